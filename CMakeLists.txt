@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.22)
+project(vislab VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(VISLAB_BUILD_APP "Build the GUI lab and command line (needs GLFW, ImGui, glad)" ON)
+option(VISLAB_BUILD_TESTS "Build the doctest suites" ON)
+option(VISLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(VISLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(VISLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
+endif()
+
+set(CMAKE_FIND_PACKAGE_TARGETS_GLOBAL ON)  # imported targets of third_party/ are seen everywhere
+enable_testing()
+add_subdirectory(third_party)
+add_subdirectory(core)
+if(VISLAB_BUILD_APP)
+  add_subdirectory(app)
+endif()
+add_subdirectory(tests)

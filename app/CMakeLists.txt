@@ -1,0 +1,17 @@
+# The lab: vislab_core plus OpenGL (glad), GLFW and Dear ImGui.
+add_library(vislab_app_state STATIC state.cpp)
+target_include_directories(vislab_app_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vislab_app_state PUBLIC vislab::core PRIVATE nlohmann_json::nlohmann_json)
+
+# The thin OpenGL layer and the views, as a library so tests/app can drive them without the window loop.
+file(GLOB VISLAB_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cpp)
+add_library(vislab_gl STATIC ${VISLAB_GL_SOURCES})
+target_include_directories(vislab_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vislab_gl PUBLIC vislab_app_state vislab::core vislab::glad glfw OpenGL::GL TBB::tbb)
+
+file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.cpp)
+add_executable(vislab ${VISLAB_APP_SOURCES})
+target_compile_definitions(vislab PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(vislab PRIVATE vislab_gl vislab::imgui CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,19 @@
+#pragma once
+// The headless subcommands (REFERENCE.md section 9), one file each. Each add* registers its options on
+// the CLI11 app and sets `run` to the work it does when chosen; errors are thrown as vislab::Error.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace vislab::cli {
+
+using Runner = std::function<void()>;
+
+void addColormapCommand(CLI::App& app, Runner& run);
+void addFilterCommand(CLI::App& app, Runner& run);
+void addSmokeCommand(CLI::App& app, Runner& run);
+
+// Runs work once, then `repeat` more times, and prints "<name>: median X ms over N runs" (computation only).
+void timedRepeat(const char* name, int repeat, const std::function<void()>& work);
+
+}  // namespace vislab::cli

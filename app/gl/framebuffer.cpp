@@ -1,0 +1,60 @@
+#include "gl/framebuffer.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace vislab::gl {
+
+Framebuffer::Framebuffer() {
+  glGenFramebuffers(1, &fbo_);
+  glGenTextures(1, &color_);
+  glGenRenderbuffers(1, &depth_);
+  resize(16, 16);
+}
+
+Framebuffer::~Framebuffer() {
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteTextures(1, &color_);
+  glDeleteRenderbuffers(1, &depth_);
+}
+
+void Framebuffer::resize(int w, int h) {
+  w = std::max(w, 1);
+  h = std::max(h, 1);
+  if (w == w_ && h == h_) return;
+  w_ = w;
+  h_ = h;
+  glBindTexture(GL_TEXTURE_2D, color_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_, 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Framebuffer::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, w_, h_);
+}
+
+void Framebuffer::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+
+std::vector<unsigned char> Framebuffer::readRgba() const {
+  std::vector<unsigned char> px(static_cast<size_t>(w_) * h_ * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  std::vector<unsigned char> flipped(px.size());
+  const size_t row = static_cast<size_t>(w_) * 4;
+  for (int y = 0; y < h_; ++y) std::memcpy(&flipped[y * row], &px[(h_ - 1 - y) * row], row);
+  return flipped;
+}
+
+}  // namespace vislab::gl

@@ -1,0 +1,32 @@
+#pragma once
+#include <vector>
+
+#include "gl/gl.h"
+
+namespace vislab::gl {
+
+// An off-screen RGBA8 colour target with a depth buffer; views draw into it and ImGui shows it.
+class Framebuffer {
+ public:
+  Framebuffer();
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  // Resizes when needed (sizes below 1 become 1).
+  void resize(int w, int h);
+  // Binds it and sets the viewport to its size.
+  void bind() const;
+  static void unbind();
+  GLuint colorTexture() const { return color_; }
+  int width() const { return w_; }
+  int height() const { return h_; }
+  // Reads the colour attachment as RGBA8, row 0 at the top.
+  std::vector<unsigned char> readRgba() const;
+
+ private:
+  GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+  int w_ = 0, h_ = 0;
+};
+
+}  // namespace vislab::gl

@@ -1,0 +1,157 @@
+#include "gl/program.h"
+
+#include <filesystem>
+#include <fstream>
+#include <cstring>
+#include <functional>
+#include <sstream>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace vislab::gl {
+
+glsl::FileReader fileReaderUnder(const std::string& root) {
+  return [root](const std::string& path) -> std::optional<std::string> {
+    const std::filesystem::path p = std::filesystem::path(root) / path;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p, ec)) return std::nullopt;
+    std::ifstream f(p, std::ios::binary);
+    if (!f) return std::nullopt;
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  };
+}
+
+namespace {
+std::string stageName(GLenum t) { return t == GL_VERTEX_SHADER ? "vertex" : t == GL_FRAGMENT_SHADER ? "fragment" : "shader"; }
+
+GLuint compile(GLenum type, const glsl::AssembledSource& src, std::string& err) {
+  GLuint s = glCreateShader(type);
+  const char* text = src.text.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
+    std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+    glGetShaderInfoLog(s, len, nullptr, log.data());
+    log.resize(std::strlen(log.c_str()));
+    err += glsl::translateLog(log, src);
+    glDeleteShader(s);
+    return 0;
+  }
+  return s;
+}
+}  // namespace
+
+Program::Program(std::string name, std::string shaderRoot, std::vector<ShaderStage> stages, std::string prolog)
+    : name_(std::move(name)), root_(std::move(shaderRoot)), prolog_(std::move(prolog)), stages_(std::move(stages)) {}
+
+Program::~Program() {
+  if (id_) glDeleteProgram(id_);
+}
+
+size_t Program::assembleHash() const {
+  size_t h = std::hash<std::string>{}(prolog_);
+  const auto reader = fileReaderUnder(root_);
+  for (const auto& st : stages_) {
+    const auto a = glsl::assemble(st.path, "shaders", prolog_, reader);
+    h = h * 1000003u ^ std::hash<std::string>{}(a.text + a.error);
+  }
+  return h;
+}
+
+bool Program::rebuild() {
+  const auto reader = fileReaderUnder(root_);
+  std::vector<glsl::AssembledSource> srcs;
+  std::string err;
+  std::vector<std::string> files;
+  size_t h = std::hash<std::string>{}(prolog_);
+  for (const auto& st : stages_) {
+    srcs.push_back(glsl::assemble(st.path, "shaders", prolog_, reader));
+    h = h * 1000003u ^ std::hash<std::string>{}(srcs.back().text + srcs.back().error);
+    for (const auto& f : srcs.back().files) files.push_back(f);
+    if (!srcs.back().error.empty()) err += srcs.back().error + "\n";
+  }
+  hash_ = h;
+  sources_ = srcs;
+  if (!files.empty()) files_ = files;
+  if (!err.empty()) {
+    error_ = err;
+    return false;
+  }
+  std::vector<GLuint> shaders;
+  for (size_t i = 0; i < stages_.size(); ++i) {
+    std::string e;
+    GLuint s = compile(stages_[i].type, srcs[i], e);
+    if (!s) err += e.empty() ? stages_[i].path + ": " + stageName(stages_[i].type) + " shader failed to compile\n" : e;
+    else shaders.push_back(s);
+  }
+  if (!err.empty()) {
+    for (GLuint s : shaders) glDeleteShader(s);
+    error_ = err;
+    return false;
+  }
+  GLuint p = glCreateProgram();
+  for (GLuint s : shaders) glAttachShader(p, s);
+  glLinkProgram(p);
+  for (GLuint s : shaders) glDeleteShader(s);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint len = 0;
+    glGetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
+    std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+    glGetProgramInfoLog(p, len, nullptr, log.data());
+    glDeleteProgram(p);
+    error_ = name_ + ": link failed: " + std::string(log.c_str());
+    return false;
+  }
+  if (id_) glDeleteProgram(id_);
+  id_ = p;
+  locations_.clear();
+  error_.clear();
+  return true;
+}
+
+bool Program::setProlog(const std::string& prolog) {
+  if (prolog == prolog_ && id_) return true;
+  prolog_ = prolog;
+  return rebuild();
+}
+
+GLint Program::location(const char* n) const {
+  if (!id_) return -1;
+  auto it = locations_.find(n);
+  if (it != locations_.end()) return it->second;
+  const GLint l = glGetUniformLocation(id_, n);
+  locations_[n] = l;
+  return l;
+}
+
+void Program::set(const char* n, int v) const {
+  if (GLint l = location(n); l >= 0) glUniform1i(l, v);
+}
+void Program::set(const char* n, float v) const {
+  if (GLint l = location(n); l >= 0) glUniform1f(l, v);
+}
+void Program::set(const char* n, const glm::vec2& v) const {
+  if (GLint l = location(n); l >= 0) glUniform2fv(l, 1, glm::value_ptr(v));
+}
+void Program::set(const char* n, const glm::vec3& v) const {
+  if (GLint l = location(n); l >= 0) glUniform3fv(l, 1, glm::value_ptr(v));
+}
+void Program::set(const char* n, const glm::vec4& v) const {
+  if (GLint l = location(n); l >= 0) glUniform4fv(l, 1, glm::value_ptr(v));
+}
+void Program::set(const char* n, const glm::mat4& v) const {
+  if (GLint l = location(n); l >= 0) glUniformMatrix4fv(l, 1, GL_FALSE, glm::value_ptr(v));
+}
+void Program::set(const char* n, const glm::mat3& v) const {
+  if (GLint l = location(n); l >= 0) glUniformMatrix3fv(l, 1, GL_FALSE, glm::value_ptr(v));
+}
+
+}  // namespace vislab::gl

@@ -1,0 +1,52 @@
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gl/program.h"
+
+namespace vislab::gl {
+
+// One line of the Shader log panel.
+struct ShaderLogEntry {
+  double time = 0.0;    // lab time of the event, seconds
+  std::string program;  // program name
+  bool ok = true;       // rebuilt fine, or failed
+  std::string message;  // the mapped compiler log ("shaders/x.frag:12: ...") or "rebuilt"
+};
+
+// Polls the file times of every watched program's files on the main thread (glslViewer's way) and
+// rebuilds a program when one of its files changed and its assembled text really differs. A failed
+// rebuild keeps the previous program; the error goes to the log and to stderr.
+class ShaderWatcher {
+ public:
+  explicit ShaderWatcher(double intervalSeconds = 0.25) : interval_(intervalSeconds) {}
+  // Watches p (not owned; it must outlive the watcher or be removed). Builds it once now.
+  void watch(Program* p, double now);
+  void unwatch(Program* p);
+  // Checks file times when the interval has passed; returns the number of programs rebuilt.
+  int poll(double now);
+  // Forces a rebuild of every program (Shader log panel's "Rebuild all").
+  void rebuildAll(double now);
+  const std::vector<ShaderLogEntry>& log() const { return log_; }
+  void clearLog() { log_.clear(); }
+  // Programs whose last build failed (their previous version, if any, still runs).
+  std::vector<const Program*> failing() const;
+  void report(const Program& p, bool ok, double now);
+
+ private:
+  struct Watched {
+    Program* program;
+    std::map<std::string, long long> stamps;  // file -> mtime + size signature
+    size_t hash;
+    bool lastOk;
+  };
+  long long stampOf(const Program& p, const std::string& file) const;
+  void restamp(Watched& w);
+  double interval_;
+  double last_ = -1e9;
+  std::vector<Watched> watched_;
+  std::vector<ShaderLogEntry> log_;
+};
+
+}  // namespace vislab::gl

@@ -1,0 +1,386 @@
+// The lab's window and frame loop, in the shape of Dear ImGui's example_glfw_opengl3.
+#include "lab.h"
+
+#include "gl/gl.h"  // glad before GLFW (GLFW must not pull in the system gl.h first)
+// clang-format off
+#include <GLFW/glfw3.h>
+// clang-format on
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_stdlib.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "gl/shader_watcher.h"
+#include "panels/panels.h"
+#include "state.h"
+#include "views/field2d_view.h"
+#include "views/shadertoy_view.h"
+#include "views/view.h"
+#include "vislab/io/png.h"
+#include "vislab/util/error.h"
+
+namespace vislab::app {
+
+namespace {
+
+constexpr float kPanelWidth = 380.0f;
+
+// Everything that lives for one run of the GUI besides the saved settings.
+struct Lab {
+  const LabOptions& opt;
+  GLFWwindow* window = nullptr;
+  AppState state;
+  std::string message;            // last error or notice for the status line
+  smoke::SmokeSolver solver;
+  field::ScalarGrid shown;        // processed field of the 2D view
+  field::Range shownRange;
+  bool rangeForced = false;
+  gl::ShaderWatcher watcher;
+  std::unique_ptr<Field2DView> field2d;
+  std::unique_ptr<ShadertoyView> shadertoy;
+  double labTime = 0.0, simAccumulator = 0.0;
+  int frame = 0;
+  float fps = 0.0f, sps = 0.0f;
+  long stepsInWindow = 0;
+  double rateWindowStart = 0.0;
+  int framesInWindow = 0;
+  ViewInput viewInput;
+  glm::ivec2 viewSize{640, 480};
+  bool sessionDialog = false, sessionSave = false;
+  std::string sessionPath = "session.json";
+
+  explicit Lab(const LabOptions& o) : opt(o) {}
+};
+
+void applyOptions(Lab& lab) {
+  auto& s = lab.state;
+  if (!lab.opt.session.empty()) {
+    std::vector<std::string> warnings;
+    loadSession(lab.opt.session, s, warnings);  // throws: a bad --session is a command-line error
+    for (const auto& w : warnings) std::cerr << "warning: " << lab.opt.session << ": " << w << "\n";
+    lab.sessionPath = lab.opt.session;
+  }
+  if (!lab.opt.view.empty() && !viewFromName(lab.opt.view, s.view))
+    throw Error("--view " + lab.opt.view, "choose field2d, heightplot, volume or shadertoy");
+  if (!lab.opt.shadertoy.empty()) {
+    s.shadertoy.file = lab.opt.shadertoy;
+    if (lab.opt.view.empty()) s.view = ViewKind::ShaderToy;
+  }
+  if (!lab.opt.volume.empty()) s.raycaster.volume = lab.opt.volume;
+  lab.solver.setParams(s.simulation.params);
+}
+
+void simulate(Lab& lab, double dt) {
+  auto& sim = lab.state.simulation;
+  lab.solver.setParams(sim.params);
+  if (!sim.running) return;
+  lab.simAccumulator += dt * sim.stepsPerSecond;
+  int n = 0;
+  while (lab.simAccumulator >= 1.0 && n < 8) {  // at most 8 steps a frame: a slow frame never snowballs
+    lab.solver.step();
+    lab.simAccumulator -= 1.0;
+    ++n;
+  }
+  if (lab.simAccumulator > 1.0) lab.simAccumulator = 0.0;
+  lab.stepsInWindow += n;
+}
+
+void updateShownField(Lab& lab) {
+  const auto r = filters::preprocess(lab.solver.scalarField(lab.state.simulation.field), lab.state.preprocessing);
+  lab.shown = r.field;
+  lab.shownRange = field::finiteRange(lab.shown);
+  lab.rangeForced = r.forcedRange.has_value();
+  auto& m = lab.state.colormap.mapping;
+  if (r.forcedRange) {
+    m.clampMin = r.forcedRange->min;
+    m.clampMax = r.forcedRange->max;
+  } else if (lab.state.colormap.autoRange) {
+    m.clampMin = lab.shownRange.min;
+    m.clampMax = std::max(lab.shownRange.max, lab.shownRange.min + 1e-6f);
+  }
+}
+
+void stirFromMouse(Lab& lab) {
+  const ViewInput& in = lab.viewInput;
+  if (!in.hovered || !in.leftDown || lab.state.view != ViewKind::Field2D) return;
+  glm::vec2 cell;
+  const int n = lab.solver.dim();
+  if (!lab.field2d->cellAt(in.mouse, n, n, cell)) return;
+  const float dx = in.mouseDelta.x, dy = -in.mouseDelta.y;  // screen y down, grid y up
+  if (dx == 0.0f && dy == 0.0f) return;
+  lab.solver.stir(static_cast<int>(cell.x), static_cast<int>(cell.y), dx, dy);
+}
+
+void drawMenuBar(Lab& lab) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open session...")) {
+      lab.sessionDialog = true;
+      lab.sessionSave = false;
+    }
+    if (ImGui::MenuItem("Save session...")) {
+      lab.sessionDialog = true;
+      lab.sessionSave = true;
+    }
+    if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(lab.window, 1);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    for (int v = 0; v < 4; ++v)
+      if (ImGui::MenuItem(viewName(static_cast<ViewKind>(v)), nullptr, lab.state.view == static_cast<ViewKind>(v)))
+        lab.state.view = static_cast<ViewKind>(v);
+    ImGui::EndMenu();
+  }
+  if (!lab.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1.0f), "%s", lab.message.c_str());
+  ImGui::EndMainMenuBar();
+}
+
+void drawSessionDialog(Lab& lab) {
+  if (lab.sessionDialog) {
+    ImGui::OpenPopup("Session file");
+    lab.sessionDialog = false;
+  }
+  if (!ImGui::BeginPopupModal("Session file", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::InputText("path", &lab.sessionPath);
+  if (ImGui::Button(lab.sessionSave ? "Save" : "Open")) {
+    try {
+      if (lab.sessionSave) {
+        saveSession(lab.sessionPath, lab.state);
+        lab.message = "saved " + lab.sessionPath;
+      } else {
+        AppState next = lab.state;
+        std::vector<std::string> warnings;
+        loadSession(lab.sessionPath, next, warnings);
+        lab.state = next;
+        lab.message = warnings.empty() ? "opened " + lab.sessionPath : warnings.front();
+      }
+    } catch (const std::exception& e) {
+      lab.message = std::string("error: ") + e.what();  // the GUI keeps running with its previous state
+    }
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+std::string currentShadertoyError(Lab& lab) {
+  auto* p = lab.shadertoy->program();
+  return p ? p->error() : std::string();
+}
+
+void drawPanels(Lab& lab) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(vp->WorkPos);
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, vp->WorkSize.y));
+  ImGui::Begin("Panels", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  auto& s = lab.state;
+  int view = static_cast<int>(s.view);
+  if (ImGui::Combo("view", &view, "field2d\0heightplot\0volume\0shadertoy\0")) s.view = static_cast<ViewKind>(view);
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (ImGui::CollapsingHeader("Simulation")) {
+    const SimulationStatus st{lab.solver.steps(), lab.sps, lab.fps};
+    const auto req = drawSimulationPanel(s.simulation, st);
+    if (req.reset) lab.solver.reset();
+    if (req.singleStep) lab.solver.step();
+  }
+  if (ImGui::CollapsingHeader("Preprocessing")) drawPreprocessingPanel(s.preprocessing);
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (ImGui::CollapsingHeader("Colormap")) drawColormapPanel(s.colormap, lab.shownRange, lab.rangeForced);
+  if (ImGui::CollapsingHeader("Height plot")) drawHeightplotPanel(s.heightplot);
+  if (ImGui::CollapsingHeader("Isolines")) drawIsolinesPanel(s.isolines);
+  if (ImGui::CollapsingHeader("Raycaster")) drawRaycasterPanel(s.raycaster);
+  if (ImGui::CollapsingHeader("Transfer function")) drawTransferFunctionPanel(s.raycaster);
+  if (ImGui::CollapsingHeader("2D transfer function")) drawTf2dPanel(s.raycaster);
+  if (ImGui::CollapsingHeader("ShaderToy")) {
+    const auto req = drawShadertoyPanel(s.shadertoy, currentShadertoyError(lab));
+    if (req.loadFile) lab.shadertoy->setFile(s.shadertoy.file, lab.watcher, lab.labTime);
+    if (req.resetTime) s.shadertoy.time = 0.0f;
+  }
+  if (ImGui::CollapsingHeader("Shader log")) {
+    std::vector<std::string> failing;
+    for (const auto* p : lab.watcher.failing()) failing.push_back(p->name());
+    if (drawShaderLogPanel(lab.watcher.log(), failing)) lab.watcher.rebuildAll(lab.labTime);
+  }
+  ImGui::End();
+}
+
+GLuint currentViewTexture(Lab& lab) {
+  switch (lab.state.view) {
+    case ViewKind::ShaderToy: return lab.shadertoy->target().colorTexture();
+    default: return lab.field2d->target().colorTexture();
+  }
+}
+
+void drawViewWindow(Lab& lab) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + kPanelWidth, vp->WorkPos.y));
+  ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x - kPanelWidth, vp->WorkSize.y));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("View", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  lab.viewSize = {std::max(1, static_cast<int>(avail.x)), std::max(1, static_cast<int>(avail.y))};
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  // The framebuffer's row 0 is at the bottom: flip v.
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(currentViewTexture(lab))), avail, ImVec2(0, 1),
+               ImVec2(1, 0));
+  const ImGuiIO& io = ImGui::GetIO();
+  ViewInput& in = lab.viewInput;
+  in.hovered = ImGui::IsItemHovered();
+  in.mouse = {io.MousePos.x - origin.x, io.MousePos.y - origin.y};
+  in.mouseDelta = {io.MouseDelta.x, io.MouseDelta.y};
+  in.leftDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+  in.leftClicked = in.hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  in.rightDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Right);
+  in.wheel = in.hovered ? io.MouseWheel : 0.0f;
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+void renderView(Lab& lab, float dt) {
+  const int w = lab.viewSize.x, h = lab.viewSize.y;
+  switch (lab.state.view) {
+    case ViewKind::ShaderToy:
+      lab.shadertoy->render(w, h, lab.state.shadertoy.time, dt, lab.frame, lab.viewInput);
+      break;
+    default: {
+      const auto& cm = lab.state.colormap;
+      lab.field2d->render(lab.shown, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom), w, h);
+    }
+  }
+}
+
+void saveWindowPng(Lab& lab, const std::string& path) {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(lab.window, &w, &h);
+  std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4), flipped(px.size());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  const size_t row = static_cast<size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) std::copy_n(&px[(h - 1 - y) * row], row, &flipped[y * row]);
+  for (size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;
+  io::writePng(path, w, h, 4, flipped.data());
+}
+
+void frameRates(Lab& lab, double now) {
+  ++lab.framesInWindow;
+  if (now - lab.rateWindowStart < 0.5) return;
+  const double span = now - lab.rateWindowStart;
+  lab.fps = static_cast<float>(lab.framesInWindow / span);
+  lab.sps = static_cast<float>(lab.stepsInWindow / span);
+  lab.framesInWindow = 0;
+  lab.stepsInWindow = 0;
+  lab.rateWindowStart = now;
+}
+
+int loop(Lab& lab) {
+  const bool offline = lab.opt.frames > 0;
+  const double fixedStep = lab.opt.timeStep > 0 ? lab.opt.timeStep : offline ? 1.0 / 60.0 : 0.0;
+  auto last = std::chrono::steady_clock::now();
+  const auto start = last;
+  while (!glfwWindowShouldClose(lab.window)) {
+    glfwPollEvents();
+    const auto now = std::chrono::steady_clock::now();
+    const double realDt = std::chrono::duration<double>(now - last).count();
+    last = now;
+    const double dt = fixedStep > 0 ? fixedStep : std::min(realDt, 0.25);
+    lab.labTime += dt;
+    lab.watcher.poll(offline ? lab.labTime : std::chrono::duration<double>(now - start).count());
+
+    stirFromMouse(lab);
+    simulate(lab, dt);
+    if (!lab.state.shadertoy.paused) lab.state.shadertoy.time += static_cast<float>(dt);
+    updateShownField(lab);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    drawMenuBar(lab);
+    drawPanels(lab);
+    drawViewWindow(lab);
+    drawSessionDialog(lab);
+    ImGui::Render();
+
+    renderView(lab, static_cast<float>(dt));
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(lab.window, &fw, &fh);
+    glViewport(0, 0, fw, fh);
+    glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ++lab.frame;
+    frameRates(lab, std::chrono::duration<double>(now - start).count());
+    if (!lab.opt.record.empty()) {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%05d.png", lab.frame - 1);
+      saveWindowPng(lab, (std::filesystem::path(lab.opt.record) / name).string());
+    }
+    if (offline && lab.frame >= lab.opt.frames) {
+      if (!lab.opt.screenshot.empty()) saveWindowPng(lab, lab.opt.screenshot);
+      break;
+    }
+    glfwSwapBuffers(lab.window);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int runLab(const LabOptions& opt) {
+  Lab lab(opt);
+  applyOptions(lab);  // before the window: a bad --session fails fast with error: ... and exit 1
+  if (!opt.record.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.record, ec);
+    if (ec) throw Error("--record " + opt.record, ec.message());
+  }
+  glfwSetErrorCallback([](int code, const char* desc) { std::cerr << "glfw error " << code << ": " << desc << "\n"; });
+  if (!glfwInit()) throw Error("window", "cannot initialise GLFW (no display? run under xvfb-run or set DISPLAY)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+  lab.window = glfwCreateWindow(opt.width, opt.height, "vislab", nullptr, nullptr);
+  if (!lab.window) {
+    glfwTerminate();
+    throw Error("window", "cannot create an OpenGL 3.3 core window");
+  }
+  glfwMakeContextCurrent(lab.window);
+  glfwSwapInterval(opt.frames > 0 ? 0 : 1);
+  if (!gladLoadGL(glfwGetProcAddress)) throw Error("OpenGL", "cannot load the OpenGL 3.3 functions");
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // layout is fixed; nothing to persist next to the user's files
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(lab.window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  int rc = 0;
+  {
+    lab.field2d = std::make_unique<Field2DView>(opt.shaderRoot);
+    lab.shadertoy = std::make_unique<ShadertoyView>(opt.shaderRoot);
+    lab.watcher.watch(&lab.field2d->program(), 0.0);
+    lab.shadertoy->setFile(lab.state.shadertoy.file, lab.watcher, 0.0);
+    rc = loop(lab);
+    lab.field2d.reset();
+    lab.shadertoy.reset();
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(lab.window);
+  glfwTerminate();
+  return rc;
+}
+
+}  // namespace vislab::app

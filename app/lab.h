@@ -1,0 +1,24 @@
+#pragma once
+#include <string>
+
+namespace vislab::app {
+
+// GUI options from the command line (REFERENCE.md section 9).
+struct LabOptions {
+  std::string session;     // --session FILE.json
+  std::string volume;      // --volume PATH|builtin:NAME
+  std::string view;        // --view field2d|heightplot|volume|shadertoy
+  std::string shadertoy;   // --shadertoy FILE.glsl
+  int width = 1280;        // --size WxH
+  int height = 720;
+  int frames = 0;          // --frames N (0: run until closed)
+  std::string screenshot;  // --screenshot OUT.png (after the last frame)
+  double timeStep = 0.0;   // --time-step S (0: real time; --frames alone implies 1/60)
+  std::string record;      // --record DIR: one PNG per frame
+  std::string shaderRoot;  // folder that holds shaders/
+};
+
+// Opens the window and runs the lab; returns the process exit code.
+int runLab(const LabOptions& options);
+
+}  // namespace vislab::app

@@ -1,0 +1,83 @@
+// vislab: the lab window by default; subcommands run the same core headless.
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "lab.h"
+#include "vislab/util/error.h"
+
+namespace {
+
+// The folder holding shaders/: $VISLAB_ROOT, else the source tree this binary was built from, else
+// two levels above the binary (an installed layout bin/../shaders).
+std::string findShaderRoot(const char* argv0) {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("VISLAB_ROOT")) return env;
+  std::error_code ec;
+  if (fs::exists(fs::path(VISLAB_SOURCE_DIR) / "shaders", ec)) return VISLAB_SOURCE_DIR;
+  const fs::path exe = fs::weakly_canonical(fs::path(argv0), ec);
+  return exe.parent_path().parent_path().string();
+}
+
+bool parseSize(const std::string& s, int& w, int& h) {
+  const auto x = s.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    w = std::stoi(s.substr(0, x));
+    h = std::stoi(s.substr(x + 1));
+  } catch (const std::exception&) {
+    return false;
+  }
+  return w >= 64 && h >= 64 && w <= 8192 && h <= 8192;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vislab: a lab for scientific visualization (smoke, colormaps, isolines, volumes, shaders).\n"
+               "Without a subcommand it opens the lab window."};
+  vislab::app::LabOptions lab;
+  std::string size;
+  app.add_option("--session", lab.session, "open a session file (JSON)");
+  app.add_option("--volume", lab.volume, "volume to load: a file or builtin:NAME");
+  app.add_option("--view", lab.view, "main view: field2d | heightplot | volume | shadertoy");
+  app.add_option("--shadertoy", lab.shadertoy, "run this mainImage() shader in the ShaderToy view");
+  app.add_option("--size", size, "window size WxH (default 1280x720)");
+  app.add_option("--frames", lab.frames, "render N frames, then exit (with --screenshot / --record)");
+  app.add_option("--screenshot", lab.screenshot, "after the last frame, save the whole window as PNG");
+  app.add_option("--time-step", lab.timeStep, "fixed lab time per frame in seconds (repeatable frames)");
+  app.add_option("--record", lab.record, "with --frames: write DIR/frame_NNNNN.png for every frame");
+  vislab::cli::Runner run;
+  vislab::cli::addColormapCommand(app, run);
+  vislab::cli::addFilterCommand(app, run);
+  vislab::cli::addSmokeCommand(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: command line: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    if (run) {
+      run();
+      return 0;
+    }
+    if (!size.empty() && !parseSize(size, lab.width, lab.height))
+      throw vislab::Error("--size " + size, "expected WxH with each side in 64..8192");
+    if (lab.frames < 0) throw vislab::Error("--frames", "must be >= 0");
+    if (!(lab.timeStep >= 0.0 && lab.timeStep < 3600.0)) throw vislab::Error("--time-step", "must be in [0, 3600)");
+    if (!lab.screenshot.empty() && lab.frames == 0) lab.frames = 1;
+    lab.shaderRoot = findShaderRoot(argv[0]);
+    return vislab::app::runLab(lab);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

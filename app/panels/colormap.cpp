@@ -1,0 +1,71 @@
+#include <imgui.h>
+
+#include "panels/panels.h"
+#include "widgets/colormap_bar.h"
+
+namespace vislab::app {
+
+namespace {
+void colorEdit(const char* label, color::Rgb& c) { ImGui::ColorEdit3(label, &c.r, ImGuiColorEditFlags_NoInputs); }
+}  // namespace
+
+void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced) {
+  std::string current = color::colormapName(c.kind);
+  if (ImGui::BeginCombo("map", current.c_str())) {
+    for (auto k : color::allColormaps()) {
+      const std::string n = color::colormapName(k);
+      if (ImGui::Selectable(n.c_str(), k == c.kind)) c.kind = k;
+    }
+    ImGui::EndCombo();
+  }
+  if (c.kind == color::ColormapKind::Custom3) {
+    colorEdit("low", c.custom[0]);
+    ImGui::SameLine();
+    colorEdit("middle", c.custom[1]);
+    ImGui::SameLine();
+    colorEdit("high", c.custom[2]);
+  }
+  ImGui::SliderInt("colours", &c.numColors, 2, 256);
+  helpMarker("N colours sampled evenly from the map (linear interpolation between table entries). 256 = the full table.");
+  auto& m = c.mapping;
+  ImGui::BeginDisabled(c.autoRange || rangeForced);
+  ImGui::DragFloatRange2("clamp range", &m.clampMin, &m.clampMax, 0.01f, -1e6f, 1e6f, "min %.3g", "max %.3g");
+  ImGui::EndDisabled();
+  if (m.clampMax < m.clampMin) m.clampMax = m.clampMin;
+  ImGui::Checkbox("auto range", &c.autoRange);
+  helpMarker("Follow the shown field's min and max every frame. Quantization forces [0, 2^n - 1].");
+  ImGui::SameLine();
+  if (ImGui::Button("fit once")) {
+    m.clampMin = dataRange.min;
+    m.clampMax = dataRange.max;
+    c.autoRange = false;
+  }
+  int scaling = m.scaling == color::Scaling::Log ? 1 : 0;
+  if (ImGui::Combo("scaling", &scaling, "linear\0logarithmic\0")) m.scaling = scaling ? color::Scaling::Log : color::Scaling::Linear;
+  helpMarker("Logarithmic: t = log(1 + v - min) / log(1 + max - min), defined for any range.");
+  ImGui::Checkbox("diverging centre", &m.diverging);
+  if (m.diverging) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(100);
+    ImGui::DragFloat("##centre", &m.centerValue, 0.01f);
+  }
+  ImGui::Checkbox("own colours outside range", &m.distinctOutOfRange);
+  if (m.distinctOutOfRange) {
+    colorEdit("below", m.belowColor);
+    ImGui::SameLine();
+    colorEdit("above", m.aboveColor);
+    ImGui::SameLine();
+  }
+  colorEdit("NaN", m.nanColor);
+  ImGui::Checkbox("smooth (linear) texture filtering", &c.linearFilter);
+  colormapBar(color::colormapTable(c.kind, c.numColors, c.custom), m, ImGui::GetContentRegionAvail().x - 8.0f, 18.0f);
+  ImGui::Text("field range: [%.4g, %.4g]", dataRange.min, dataRange.max);
+  howItWorks(
+      "Values are clamped to [min, max], turned into a position t in [0, 1] (linear, logarithmic, or two "
+      "halves around a diverging centre) and coloured with band floor(t N) of an N-colour table. The table "
+      "samples the map at t_k = k / (N - 1); for Turbo (Mikhailov, Google 2019) that is position k / (N - 1) * 255 "
+      "of the published 256-entry table, interpolated between neighbours. viridis and cividis are perceptually "
+      "uniform; 'cyclic' (twilight) suits directions.");
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,28 @@
+#include <imgui.h>
+
+#include "panels/panels.h"
+
+namespace vislab::app {
+
+// Frames for the panels whose tasks have their own issues; each grows in place when its issue lands.
+
+void drawHeightplotPanel(HeightplotSettings& h) {
+  ImGui::SliderFloat("height scale", &h.heightScale, 0.0f, 1.0f);
+  ImGui::TextDisabled("The height plot view arrives with its issue (#4).");
+}
+
+void drawIsolinesPanel(IsolineSettings& s) {
+  ImGui::Checkbox("isolines", &s.enabled);
+  ImGui::TextDisabled("Marching squares arrives with its issue (#5).");
+}
+
+void drawRaycasterPanel(RaycasterSettings& s) {
+  ImGui::TextWrapped("volume: %s", s.volume.c_str());
+  ImGui::TextDisabled("The CPU ray caster arrives with its issue (#7).");
+}
+
+void drawTransferFunctionPanel(RaycasterSettings&) { ImGui::TextDisabled("The 1D transfer function editor arrives with #7."); }
+
+void drawTf2dPanel(RaycasterSettings&) { ImGui::TextDisabled("The 2D (Kniss triangle) editor arrives with #7."); }
+
+}  // namespace vislab::app

@@ -1,0 +1,172 @@
+#include "state.h"
+
+#include <nlohmann/json.hpp>
+
+#include "vislab/io/npy.h"
+#include "vislab/util/error.h"
+
+namespace vislab::app {
+
+using nlohmann::json;
+
+namespace {
+const char* kViewNames[] = {"field2d", "heightplot", "volume", "shadertoy"};
+const char* kFieldNames[] = {"density", "velocity", "force", "divergence"};
+const char* kGradientNames[] = {"x", "y", "magnitude", "direction"};
+
+template <typename E, size_t N>
+std::string enumName(E e, const char* (&names)[N]) {
+  return names[static_cast<size_t>(e) < N ? static_cast<size_t>(e) : 0];
+}
+template <typename E, size_t N>
+E enumFrom(const json& j, const char* (&names)[N], E fallback) {
+  if (!j.is_string()) return fallback;
+  for (size_t i = 0; i < N; ++i)
+    if (j.get<std::string>() == names[i]) return static_cast<E>(i);
+  return fallback;
+}
+json rgb(const color::Rgb& c) { return json::array({c.r, c.g, c.b}); }
+void rgbFrom(const json& j, color::Rgb& c) {
+  if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number())
+    c = {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
+}
+template <typename T>
+void num(const json& j, const char* key, T& out) {
+  if (j.contains(key) && j[key].is_number()) out = j[key].get<T>();
+}
+void flag(const json& j, const char* key, bool& out) {
+  if (j.contains(key) && j[key].is_boolean()) out = j[key].get<bool>();
+}
+void str(const json& j, const char* key, std::string& out) {
+  if (j.contains(key) && j[key].is_string()) out = j[key].get<std::string>();
+}
+const json& sub(const json& j, const char* key) {
+  static const json empty = json::object();
+  return j.contains(key) && j[key].is_object() ? j[key] : empty;
+}
+
+json toJson(const AppState& s) {
+  const auto& sim = s.simulation;
+  const auto& pp = s.preprocessing;
+  const auto& cm = s.colormap;
+  const auto& m = cm.mapping;
+  return json{
+      {"version", 1},
+      {"view", viewName(s.view)},
+      {"simulation",
+       {{"running", sim.running}, {"dim", sim.params.dim}, {"timeStep", sim.params.timeStep},
+        {"viscosity", sim.params.viscosity}, {"injectedDensity", sim.params.injectedDensity},
+        {"field", enumName(sim.field, kFieldNames)}, {"stepsPerSecond", sim.stepsPerSecond}}},
+      {"preprocessing",
+       {{"quantize", pp.quantize}, {"bits", pp.bits}, {"blur", pp.blur}, {"gradients", pp.gradients},
+        {"gradientPart", enumName(pp.gradientPart, kGradientNames)}}},
+      {"colormap",
+       {{"name", color::colormapName(cm.kind)}, {"numColors", cm.numColors}, {"clampMin", m.clampMin},
+        {"clampMax", m.clampMax}, {"autoRange", cm.autoRange},
+        {"scaling", m.scaling == color::Scaling::Log ? "log" : "linear"}, {"distinctOutOfRange", m.distinctOutOfRange},
+        {"belowColor", rgb(m.belowColor)}, {"aboveColor", rgb(m.aboveColor)}, {"nanColor", rgb(m.nanColor)},
+        {"diverging", m.diverging}, {"centerValue", m.centerValue},
+        {"custom", json::array({rgb(cm.custom[0]), rgb(cm.custom[1]), rgb(cm.custom[2])})},
+        {"linearFilter", cm.linearFilter}}},
+      {"heightplot", {{"heightScale", s.heightplot.heightScale}}},
+      {"isolines", {{"enabled", s.isolines.enabled}}},
+      {"raycaster", {{"volume", s.raycaster.volume}}},
+      {"shadertoy", {{"file", s.shadertoy.file}, {"paused", s.shadertoy.paused}, {"time", s.shadertoy.time}}},
+  };
+}
+
+void fromJson(const json& j, AppState& s) {
+  viewFromName(j.value("view", std::string(viewName(s.view))), s.view);
+  const json& sim = sub(j, "simulation");
+  flag(sim, "running", s.simulation.running);
+  num(sim, "dim", s.simulation.params.dim);
+  s.simulation.params.dim = smoke::sanitizeDim(s.simulation.params.dim);
+  num(sim, "timeStep", s.simulation.params.timeStep);
+  num(sim, "viscosity", s.simulation.params.viscosity);
+  num(sim, "injectedDensity", s.simulation.params.injectedDensity);
+  num(sim, "stepsPerSecond", s.simulation.stepsPerSecond);
+  if (sim.contains("field")) s.simulation.field = enumFrom(sim["field"], kFieldNames, s.simulation.field);
+  const json& pp = sub(j, "preprocessing");
+  flag(pp, "quantize", s.preprocessing.quantize);
+  num(pp, "bits", s.preprocessing.bits);
+  flag(pp, "blur", s.preprocessing.blur);
+  flag(pp, "gradients", s.preprocessing.gradients);
+  if (pp.contains("gradientPart"))
+    s.preprocessing.gradientPart = enumFrom(pp["gradientPart"], kGradientNames, s.preprocessing.gradientPart);
+  const json& cm = sub(j, "colormap");
+  auto& m = s.colormap.mapping;
+  if (cm.contains("name") && cm["name"].is_string()) {
+    try {
+      s.colormap.kind = color::colormapFromName(cm["name"].get<std::string>());
+    } catch (const Error&) {
+    }
+  }
+  num(cm, "numColors", s.colormap.numColors);
+  num(cm, "clampMin", m.clampMin);
+  num(cm, "clampMax", m.clampMax);
+  flag(cm, "autoRange", s.colormap.autoRange);
+  if (cm.contains("scaling")) m.scaling = cm["scaling"] == "log" ? color::Scaling::Log : color::Scaling::Linear;
+  flag(cm, "distinctOutOfRange", m.distinctOutOfRange);
+  if (cm.contains("belowColor")) rgbFrom(cm["belowColor"], m.belowColor);
+  if (cm.contains("aboveColor")) rgbFrom(cm["aboveColor"], m.aboveColor);
+  if (cm.contains("nanColor")) rgbFrom(cm["nanColor"], m.nanColor);
+  flag(cm, "diverging", m.diverging);
+  num(cm, "centerValue", m.centerValue);
+  if (cm.contains("custom") && cm["custom"].is_array())
+    for (size_t i = 0; i < 3 && i < cm["custom"].size(); ++i) rgbFrom(cm["custom"][i], s.colormap.custom[i]);
+  flag(cm, "linearFilter", s.colormap.linearFilter);
+  num(sub(j, "heightplot"), "heightScale", s.heightplot.heightScale);
+  flag(sub(j, "isolines"), "enabled", s.isolines.enabled);
+  str(sub(j, "raycaster"), "volume", s.raycaster.volume);
+  const json& st = sub(j, "shadertoy");
+  str(st, "file", s.shadertoy.file);
+  flag(st, "paused", s.shadertoy.paused);
+  num(st, "time", s.shadertoy.time);
+}
+
+// Keys of `in` that `ref` does not know, as dotted paths.
+void unknownKeys(const json& in, const json& ref, const std::string& prefix, std::vector<std::string>& out) {
+  for (auto it = in.begin(); it != in.end(); ++it) {
+    const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (!ref.contains(it.key())) out.push_back("unknown session key '" + path + "' ignored");
+    else if (it->is_object() && ref[it.key()].is_object()) unknownKeys(*it, ref[it.key()], path, out);
+  }
+}
+}  // namespace
+
+const char* viewName(ViewKind v) { return kViewNames[static_cast<int>(v)]; }
+
+bool viewFromName(const std::string& s, ViewKind& out) {
+  for (int i = 0; i < 4; ++i)
+    if (s == kViewNames[i]) {
+      out = static_cast<ViewKind>(i);
+      return true;
+    }
+  return false;
+}
+
+std::string sessionToJson(const AppState& s) { return toJson(s).dump(2) + "\n"; }
+
+void sessionFromJson(const std::string& text, const std::string& name, AppState& s, std::vector<std::string>& warnings) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw Error(name, std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw Error(name, "a session must be a JSON object");
+  unknownKeys(j, toJson(s), "", warnings);
+  fromJson(j, s);
+}
+
+void saveSession(const std::string& path, const AppState& s) {
+  const std::string text = sessionToJson(s);
+  io::writeFileAtomic(path, text.data(), text.size());
+}
+
+void loadSession(const std::string& path, AppState& s, std::vector<std::string>& warnings) {
+  const auto bytes = io::readFileBytes(path);
+  sessionFromJson(std::string(bytes.begin(), bytes.end()), path, s, warnings);
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,78 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "vislab/color/color_mapping.h"
+#include "vislab/color/colormap.h"
+#include "vislab/filters/pipeline.h"
+#include "vislab/smoke/solver.h"
+
+namespace vislab::app {
+
+// What the main area shows.
+enum class ViewKind { Field2D, HeightPlot, Volume, ShaderToy };
+const char* viewName(ViewKind v);           // "field2d", "heightplot", "volume", "shadertoy"
+bool viewFromName(const std::string& s, ViewKind& out);
+
+// Simulation panel: the smoke solver's parameters and the shown field.
+struct SimulationSettings {
+  bool running = true;                                 // play / pause
+  smoke::SmokeParams params;                           // dim 64, dt 0.4, viscosity 0.001, density 10
+  smoke::SmokeField field = smoke::SmokeField::Density;  // field shown
+  float stepsPerSecond = 60.0f;                        // simulation rate on the lab clock
+};
+
+// Colormap panel: which map, how many colours, and how values map to it.
+struct ColormapSettings {
+  color::ColormapKind kind = color::ColormapKind::Turbo;  // Turbo first (the course's map)
+  int numColors = 256;                                    // 2..256
+  color::ColorMapping mapping{0.0f, 10.0f};               // clamp range 0..10, linear
+  bool autoRange = true;                                  // follow the field's min/max every frame
+  color::Rgb custom[3] = {{0.0f, 0.2f, 0.6f}, {1.0f, 1.0f, 1.0f}, {0.8f, 0.3f, 0.0f}};  // custom 3-colour map
+  bool linearFilter = false;                              // texture filtering of the 2D view
+};
+
+// Height plot panel (issue 4 fills it in).
+struct HeightplotSettings {
+  float heightScale = 0.05f;  // height per data unit, in grid-width units
+};
+
+// Isolines panel (issue 5 fills it in).
+struct IsolineSettings {
+  bool enabled = false;  // draw isolines
+};
+
+// Raycaster panel (issue 7 fills it in).
+struct RaycasterSettings {
+  std::string volume = "builtin:lighting-scene";  // VOLUME path or builtin:NAME
+};
+
+// ShaderToy panel.
+struct ShadertoySettings {
+  std::string file = "shaders/shadertoy/compositing.glsl";  // the mainImage() shader shown
+  bool paused = false;                                       // time stopped
+  float time = 0.0f;                                         // current iTime (seconds)
+};
+
+// Every panel's settings; saved and loaded as a session (JSON).
+struct AppState {
+  ViewKind view = ViewKind::Field2D;  // the view in the main area
+  SimulationSettings simulation;
+  filters::PreprocessOptions preprocessing;
+  ColormapSettings colormap;
+  HeightplotSettings heightplot;
+  IsolineSettings isolines;
+  RaycasterSettings raycaster;
+  ShadertoySettings shadertoy;
+};
+
+// Session JSON text of a state.
+std::string sessionToJson(const AppState& s);
+// Reads session JSON into s: missing keys keep their current values; unknown keys are reported in
+// warnings. Throws vislab::Error(name, why) on malformed JSON.
+void sessionFromJson(const std::string& text, const std::string& name, AppState& s, std::vector<std::string>& warnings);
+// File versions of the above (writing goes through a temporary file and rename).
+void saveSession(const std::string& path, const AppState& s);
+void loadSession(const std::string& path, AppState& s, std::vector<std::string>& warnings);
+
+}  // namespace vislab::app

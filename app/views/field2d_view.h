@@ -1,0 +1,37 @@
+#pragma once
+#include <vector>
+
+#include "gl/framebuffer.h"
+#include "gl/fullscreen_pass.h"
+#include "gl/program.h"
+#include "gl/texture.h"
+#include "state.h"
+#include "vislab/field/grid2d.h"
+
+namespace vislab::app {
+
+// The 2D field view: the processed scalar field drawn as a texture through the colormap (shaders/field2d.frag).
+class Field2DView {
+ public:
+  explicit Field2DView(const std::string& shaderRoot);
+  gl::Program& program() { return program_; }
+  // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
+  void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w, int h);
+  const gl::Framebuffer& target() const { return fbo_; }
+  // The grid cell under a view pixel (origin top-left), or false when outside the field.
+  bool cellAt(glm::vec2 px, int gridW, int gridH, glm::vec2& cell) const;
+
+ private:
+  gl::Program program_;
+  gl::Texture fieldTex_{GL_TEXTURE_2D};
+  gl::Texture cmapTex_{GL_TEXTURE_1D};
+  gl::Framebuffer fbo_;
+  gl::FullscreenPass pass_;
+  glm::ivec4 viewport_{0};  // x, y (bottom-left), w, h of the field inside the framebuffer
+};
+
+// Sets the uniforms of shaders/lib/colormap.glsl and binds the colormap table to texture unit `unit`.
+void setColormapUniforms(const gl::Program& p, const ColormapSettings& cm, const std::vector<color::Rgb>& table,
+                         gl::Texture& tex, int unit);
+
+}  // namespace vislab::app

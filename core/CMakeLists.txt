@@ -1,0 +1,7 @@
+# vislab_core: the science. No OpenGL, GLFW, glad or ImGui here (a test in tests/core checks it).
+file(GLOB_RECURSE VISLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(vislab_core STATIC ${VISLAB_CORE_SOURCES})
+target_include_directories(vislab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vislab_core PUBLIC glm::glm PRIVATE vislab::fftw3f ZLIB::ZLIB TBB::tbb nlohmann_json::nlohmann_json)
+target_compile_definitions(vislab_core PUBLIC GLM_FORCE_XYZW_ONLY)
+add_library(vislab::core ALIAS vislab_core)

@@ -1,0 +1,100 @@
+#include "vislab/color/colormap.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tables.h"
+#include "vislab/util/error.h"
+
+namespace vislab::color {
+
+namespace {
+Rgb lerp(const Rgb& a, const Rgb& b, float t) {
+  return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
+}
+// Position p in [0, 255] of a 256-entry table, interpolated between the two neighbouring entries.
+Rgb tableAt(const std::array<Rgb, 256>& table, float t) {
+  const float p = std::clamp(t, 0.0f, 1.0f) * 255.0f;
+  const int i0 = std::min(static_cast<int>(std::floor(p)), 254);
+  return lerp(table[i0], table[i0 + 1], p - static_cast<float>(i0));
+}
+// Piecewise linear through three colours at 0, 0.5, 1.
+Rgb threeStop(const Rgb& a, const Rgb& b, const Rgb& c, float t) {
+  return t < 0.5f ? lerp(a, b, t * 2.0f) : lerp(b, c, (t - 0.5f) * 2.0f);
+}
+// The rainbow of the original Smoke framework (Telea, Data Visualization, 2nd ed., listing 5.1).
+Rgb telearainbow(float t) {
+  const float dx = 0.8f, v = (6.0f - 2.0f * dx) * t + dx;
+  return {std::max(0.0f, (3.0f - std::fabs(v - 4.0f) - std::fabs(v - 5.0f)) / 2.0f),
+          std::max(0.0f, (4.0f - std::fabs(v - 2.0f) - std::fabs(v - 4.0f)) / 2.0f),
+          std::max(0.0f, (3.0f - std::fabs(v - 1.0f) - std::fabs(v - 2.0f)) / 2.0f)};
+}
+const Rgb kDefaultCustom[3] = {{0.0f, 0.2f, 0.6f}, {1.0f, 1.0f, 1.0f}, {0.8f, 0.3f, 0.0f}};
+
+struct NamedKind {
+  ColormapKind kind;
+  const char* name;
+};
+const NamedKind kNames[] = {{ColormapKind::Turbo, "turbo"},         {ColormapKind::Grayscale, "grayscale"},
+                            {ColormapKind::Rainbow, "rainbow"},     {ColormapKind::Heat, "heat"},
+                            {ColormapKind::BlueYellow, "blue-yellow"}, {ColormapKind::Custom3, "custom"},
+                            {ColormapKind::Viridis, "viridis"},     {ColormapKind::Cividis, "cividis"},
+                            {ColormapKind::Diverging, "diverging"}, {ColormapKind::Cyclic, "cyclic"}};
+}  // namespace
+
+const std::vector<ColormapKind>& allColormaps() {
+  static const std::vector<ColormapKind> kinds = [] {
+    std::vector<ColormapKind> k;
+    for (const auto& n : kNames) k.push_back(n.kind);
+    return k;
+  }();
+  return kinds;
+}
+
+std::string colormapName(ColormapKind kind) {
+  for (const auto& n : kNames)
+    if (n.kind == kind) return n.name;
+  return "turbo";
+}
+
+ColormapKind colormapFromName(std::string_view name) {
+  std::string valid;
+  for (const auto& n : kNames) {
+    if (name == n.name) return n.kind;
+    valid += (valid.empty() ? "" : ", ") + std::string(n.name);
+  }
+  throw Error("colormap '" + std::string(name) + "'", "unknown; choose one of " + valid);
+}
+
+const Rgb* turboTable() { return tables::kTurboTable.data(); }
+
+Rgb colormapAt(ColormapKind kind, float t, const Rgb custom3[3]) {
+  t = std::isnan(t) ? 0.0f : std::clamp(t, 0.0f, 1.0f);
+  switch (kind) {
+    case ColormapKind::Turbo: return tableAt(tables::kTurboTable, t);
+    case ColormapKind::Grayscale: return {t, t, t};
+    case ColormapKind::Rainbow: return telearainbow(t);
+    case ColormapKind::Heat: return threeStop({0, 0, 0}, {1, 0, 0}, {1, 1, 1}, t);
+    case ColormapKind::BlueYellow: return threeStop({0, 0, 0.9f}, {0.6f, 0.6f, 0.6f}, {0.9f, 0.9f, 0}, t);
+    case ColormapKind::Custom3: {
+      const Rgb* c = custom3 ? custom3 : kDefaultCustom;
+      return threeStop(c[0], c[1], c[2], t);
+    }
+    case ColormapKind::Viridis: return tableAt(tables::kViridisTable, t);
+    case ColormapKind::Cividis: return tableAt(tables::kCividisTable, t);
+    // Moreland's cool-warm end points (2009), through a light grey centre.
+    case ColormapKind::Diverging:
+      return threeStop({0.230f, 0.299f, 0.754f}, {0.865f, 0.865f, 0.865f}, {0.706f, 0.016f, 0.150f}, t);
+    case ColormapKind::Cyclic: return tableAt(tables::kTwilightTable, t);
+  }
+  return {t, t, t};
+}
+
+std::vector<Rgb> colormapTable(ColormapKind kind, int numColors, const Rgb custom3[3]) {
+  const int n = std::clamp(numColors, 2, 256);
+  std::vector<Rgb> out(n);
+  for (int k = 0; k < n; ++k) out[k] = colormapAt(kind, static_cast<float>(k) / static_cast<float>(n - 1), custom3);
+  return out;
+}
+
+}  // namespace vislab::color

@@ -1,0 +1,26 @@
+#version 330 core
+// Inserted by the lab before every ShaderToy shader (see app/views/shadertoy_view.cpp); the shader
+// itself starts after this prolog, and compile errors are mapped back to its own lines.
+uniform vec3 iResolution;
+uniform float iTime;
+uniform float iTimeDelta;
+uniform int iFrame;
+uniform float iFrameRate;
+uniform vec4 iMouse;
+uniform vec4 iDate;
+uniform float iSampleRate;
+uniform sampler2D iChannel0;
+uniform sampler2D iChannel1;
+uniform sampler2D iChannel2;
+uniform sampler2D iChannel3;
+uniform vec3 iChannelResolution[4];
+uniform float iChannelTime[4];
+out vec4 vislabFragColor;
+#define iGlobalTime iTime
+#define texture2D texture
+void mainImage(out vec4 fragColor, in vec2 fragCoord);
+void main() {
+  vec4 c = vec4(0.0, 0.0, 0.0, 1.0);
+  mainImage(c, gl_FragCoord.xy);
+  vislabFragColor = vec4(c.rgb, 1.0);
+}

@@ -1,0 +1,7 @@
+add_subdirectory(core)
+if(VISLAB_BUILD_APP)
+  add_subdirectory(app)
+endif()
+if(VISLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,12 @@
+find_package(doctest REQUIRED)
+file(GLOB VISLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(test_core ${VISLAB_CORE_TESTS})
+target_link_libraries(test_core PRIVATE vislab::core doctest::doctest)
+if(TARGET vislab_app_state)
+  target_link_libraries(test_core PRIVATE vislab_app_state)
+  target_compile_definitions(test_core PRIVATE VISLAB_HAVE_APP_STATE=1)
+endif()
+add_test(NAME core COMMAND test_core)
+# The boundary that never bends: core includes no OpenGL, GLFW, glad or ImGui header.
+add_test(NAME core_is_pure COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](glad/|GLFW/|imgui|backends/|GL/)' core"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
