@@ -82,6 +82,7 @@ void simulate(Lab& lab, double dt) {
   lab.simAccumulator += dt * sim.stepsPerSecond;
   int n = 0;
   while (lab.simAccumulator >= 1.0 && n < 8) {  // at most 8 steps a frame: a slow frame never snowballs
+    if (sim.autoStir) smoke::scriptedStir(lab.solver, lab.solver.steps());
     lab.solver.step();
     lab.simAccumulator -= 1.0;
     ++n;
@@ -113,6 +114,7 @@ void stirFromMouse(Lab& lab) {
   if (!lab.field2d->cellAt(in.mouse, n, n, cell)) return;
   const float dx = in.mouseDelta.x, dy = -in.mouseDelta.y;  // screen y down, grid y up
   if (dx == 0.0f && dy == 0.0f) return;
+  lab.state.simulation.autoStir = false;  // the user stirs now
   lab.solver.stir(static_cast<int>(cell.x), static_cast<int>(cell.y), dx, dy);
 }
 

@@ -56,7 +56,7 @@ json toJson(const AppState& s) {
       {"simulation",
        {{"running", sim.running}, {"dim", sim.params.dim}, {"timeStep", sim.params.timeStep},
         {"viscosity", sim.params.viscosity}, {"injectedDensity", sim.params.injectedDensity},
-        {"field", enumName(sim.field, kFieldNames)}, {"stepsPerSecond", sim.stepsPerSecond}}},
+        {"field", enumName(sim.field, kFieldNames)}, {"stepsPerSecond", sim.stepsPerSecond}, {"autoStir", sim.autoStir}}},
       {"preprocessing",
        {{"quantize", pp.quantize}, {"bits", pp.bits}, {"blur", pp.blur}, {"gradients", pp.gradients},
         {"gradientPart", enumName(pp.gradientPart, kGradientNames)}}},
@@ -76,7 +76,7 @@ json toJson(const AppState& s) {
 }
 
 void fromJson(const json& j, AppState& s) {
-  viewFromName(j.value("view", std::string(viewName(s.view))), s.view);
+  if (j.contains("view") && j["view"].is_string()) viewFromName(j["view"].get<std::string>(), s.view);
   const json& sim = sub(j, "simulation");
   flag(sim, "running", s.simulation.running);
   num(sim, "dim", s.simulation.params.dim);
@@ -85,6 +85,7 @@ void fromJson(const json& j, AppState& s) {
   num(sim, "viscosity", s.simulation.params.viscosity);
   num(sim, "injectedDensity", s.simulation.params.injectedDensity);
   num(sim, "stepsPerSecond", s.simulation.stepsPerSecond);
+  flag(sim, "autoStir", s.simulation.autoStir);
   if (sim.contains("field")) s.simulation.field = enumFrom(sim["field"], kFieldNames, s.simulation.field);
   const json& pp = sub(j, "preprocessing");
   flag(pp, "quantize", s.preprocessing.quantize);

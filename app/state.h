@@ -20,6 +20,7 @@ struct SimulationSettings {
   smoke::SmokeParams params;                           // dim 64, dt 0.4, viscosity 0.001, density 10
   smoke::SmokeField field = smoke::SmokeField::Density;  // field shown
   float stepsPerSecond = 60.0f;                        // simulation rate on the lab clock
+  bool autoStir = true;                                // demo stirring until the user drags the mouse
 };
 
 // Colormap panel: which map, how many colours, and how values map to it.

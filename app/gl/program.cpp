@@ -58,7 +58,7 @@ size_t Program::assembleHash() const {
   size_t h = std::hash<std::string>{}(prolog_);
   const auto reader = fileReaderUnder(root_);
   for (const auto& st : stages_) {
-    const auto a = glsl::assemble(st.path, "shaders", prolog_, reader);
+    const auto a = glsl::assemble(st.path, "shaders", st.type == GL_FRAGMENT_SHADER ? prolog_ : "", reader);
     h = h * 1000003u ^ std::hash<std::string>{}(a.text + a.error);
   }
   return h;
@@ -71,7 +71,7 @@ bool Program::rebuild() {
   std::vector<std::string> files;
   size_t h = std::hash<std::string>{}(prolog_);
   for (const auto& st : stages_) {
-    srcs.push_back(glsl::assemble(st.path, "shaders", prolog_, reader));
+    srcs.push_back(glsl::assemble(st.path, "shaders", st.type == GL_FRAGMENT_SHADER ? prolog_ : "", reader));
     h = h * 1000003u ^ std::hash<std::string>{}(srcs.back().text + srcs.back().error);
     for (const auto& f : srcs.back().files) files.push_back(f);
     if (!srcs.back().error.empty()) err += srcs.back().error + "\n";

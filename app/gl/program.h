@@ -27,7 +27,7 @@ class Program {
 
   // Assembles, compiles and links; true on success. On failure the old program is kept.
   bool rebuild();
-  // Changes the injected prolog (e.g. #defines) and rebuilds when it differs.
+  // Changes the prolog injected into the fragment stage (e.g. #defines) and rebuilds when it differs.
   bool setProlog(const std::string& prolog);
   // A fragment stage from source text instead of a file (the ShaderToy host's generated wrapper).
   const std::string& name() const { return name_; }

@@ -22,6 +22,8 @@ SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationSt
   helpMarker("Kinematic viscosity: velocity decays by exp(-k^2 dt visc) per step. Default 0.001.");
   ImGui::SliderFloat("injected density", &s.params.injectedDensity, 0.1f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
   helpMarker("Density set at the cell under the mouse while dragging. Default 10.");
+  ImGui::Checkbox("demo stirring", &s.autoStir);
+  helpMarker("A source circling the centre stirs the fluid until you drag the mouse over the field.");
   ImGui::SliderFloat("steps per second", &s.stepsPerSecond, 1.0f, 240.0f, "%.0f");
   const char* fields[] = {"density", "velocity magnitude", "force magnitude", "divergence"};
   int f = static_cast<int>(s.field);

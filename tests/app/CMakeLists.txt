@@ -1,1 +1,14 @@
+find_package(doctest REQUIRED)
+# Tests of the GL layer (program building, includes, hot reload) in a hidden window, and of the built
+# binary (CLI round trips, GUI screenshots). Both run under Xvfb when no DISPLAY is set.
+add_executable(test_gl test_gl.cpp ../core/main.cpp)
+target_link_libraries(test_gl PRIVATE vislab_gl doctest::doctest)
+target_compile_definitions(test_gl PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME gl COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh $<TARGET_FILE:test_gl>)
 
+file(GLOB VISLAB_BINARY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_bin_*.cpp)
+add_executable(test_binary ${VISLAB_BINARY_TESTS} ../core/main.cpp)
+target_link_libraries(test_binary PRIVATE vislab::core doctest::doctest)
+target_compile_definitions(test_binary PRIVATE VISLAB_BINARY="$<TARGET_FILE:vislab>" VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_binary vislab)
+add_test(NAME binary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh $<TARGET_FILE:test_binary>)

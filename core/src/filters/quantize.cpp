@@ -20,7 +20,8 @@ field::ScalarGrid quantize(const field::ScalarGrid& in, int bits) {
       out.data[i] = x;
       continue;
     }
-    const int u = span > 0.0f ? static_cast<int>(std::lround(255.0f * (x - r.min) / span)) : 0;
+    // floor(y + 0.5) equals round-half-away-from-zero for y >= 0, and vectorises (lround does not).
+    const int u = span > 0.0f ? static_cast<int>(std::floor(255.0f * (x - r.min) / span + 0.5f)) : 0;
     out.data[i] = static_cast<float>(u >> shift);
   }
   return out;

@@ -1,74 +1,56 @@
 #include "vislab/filters/sobel.h"
 
 #include <cmath>
+#include <vector>
 
 namespace vislab::filters {
 
 namespace {
-// Row pointers of rows y-1, y, y+1 (wrapped).
-struct Rows {
-  const float* dn;
-  const float* mid;
-  const float* up;
-};
-Rows rowsAround(const field::ScalarGrid& in, int y) {
+// Per row y, two padded helper rows (index 0 and w+1 hold the wrapped neighbours):
+//   s[x] = f(x, y-1) + 2 f(x, y) + f(x, y+1)   (vertical smoothing, for gx)
+//   d[x] = f(x, y+1) - f(x, y-1)               (vertical difference, for gy)
+// so that, as the course's kernels applied as convolutions,
+//   gx = s[x+1] - s[x-1]   and   gy = d[x-1] + 2 d[x] + d[x+1].
+// gx > 0 where the field grows with x (column), gy > 0 where it grows with y (row).
+template <typename Combine>
+field::ScalarGrid sobelRows(const field::ScalarGrid& in, Combine combine) {
   const int w = in.width, h = in.height;
-  return {&in.data[static_cast<size_t>(field::wrapIndex(y - 1, h)) * w], &in.data[static_cast<size_t>(y) * w],
-          &in.data[static_cast<size_t>(field::wrapIndex(y + 1, h)) * w]};
-}
-// Kx as a convolution: gx = sum_dy w(dy) (f(x+1, y+dy) - f(x-1, y+dy)), w = 1 2 1.
-inline float gxAt(const Rows& r, int xl, int x, int xr) {
-  (void)x;
-  return (r.dn[xr] - r.dn[xl]) + 2.0f * (r.mid[xr] - r.mid[xl]) + (r.up[xr] - r.up[xl]);
-}
-// Ky as a convolution: gy = sum_dx w(dx) (f(x+dx, y+1) - f(x+dx, y-1)).
-inline float gyAt(const Rows& r, int xl, int x, int xr) {
-  return (r.up[xl] - r.dn[xl]) + 2.0f * (r.up[x] - r.dn[x]) + (r.up[xr] - r.dn[xr]);
-}
-
-template <typename Op>
-void forEachCell(const field::ScalarGrid& in, field::ScalarGrid& out, Op op) {
-  const int w = in.width;
-  for (int y = 0; y < in.height; ++y) {
-    const Rows r = rowsAround(in, y);
+  field::ScalarGrid out(w, h);
+  if (in.empty()) return out;
+  std::vector<float> sBuf(static_cast<size_t>(w) + 2), dBuf(static_cast<size_t>(w) + 2);
+  for (int y = 0; y < h; ++y) {
+    const float* up = &in.data[static_cast<size_t>(field::wrapIndex(y + 1, h)) * w];
+    const float* mid = &in.data[static_cast<size_t>(y) * w];
+    const float* dn = &in.data[static_cast<size_t>(field::wrapIndex(y - 1, h)) * w];
+    float* s = sBuf.data() + 1;
+    float* d = dBuf.data() + 1;
+    for (int x = 0; x < w; ++x) {
+      s[x] = dn[x] + 2.0f * mid[x] + up[x];
+      d[x] = up[x] - dn[x];
+    }
+    s[-1] = s[w - 1];
+    s[w] = s[0];
+    d[-1] = d[w - 1];
+    d[w] = d[0];
     float* o = &out.data[static_cast<size_t>(y) * w];
-    for (int x = 1; x + 1 < w; ++x) o[x] = op(r, x - 1, x, x + 1);
-    o[0] = op(r, field::wrapIndex(-1, w), 0, field::wrapIndex(1, w));
-    if (w > 1) o[w - 1] = op(r, w - 2, w - 1, 0);
+    for (int x = 0; x < w; ++x) o[x] = combine(s[x + 1] - s[x - 1], d[x - 1] + 2.0f * d[x] + d[x + 1]);
   }
+  return out;
 }
 }  // namespace
 
 SobelResult sobel(const field::ScalarGrid& in) {
-  SobelResult res{field::ScalarGrid(in.width, in.height), field::ScalarGrid(in.width, in.height)};
-  res.gx = sobelPart(in, GradientPart::X);
-  res.gy = sobelPart(in, GradientPart::Y);
-  return res;
+  return {sobelPart(in, GradientPart::X), sobelPart(in, GradientPart::Y)};
 }
 
 field::ScalarGrid sobelPart(const field::ScalarGrid& in, GradientPart part) {
-  field::ScalarGrid out(in.width, in.height);
-  if (in.empty()) return out;
   switch (part) {
-    case GradientPart::X:
-      forEachCell(in, out, [](const Rows& r, int l, int c, int rr) { return gxAt(r, l, c, rr); });
-      break;
-    case GradientPart::Y:
-      forEachCell(in, out, [](const Rows& r, int l, int c, int rr) { return gyAt(r, l, c, rr); });
-      break;
-    case GradientPart::Magnitude:
-      forEachCell(in, out, [](const Rows& r, int l, int c, int rr) {
-        const float gx = gxAt(r, l, c, rr), gy = gyAt(r, l, c, rr);
-        return std::sqrt(gx * gx + gy * gy);
-      });
-      break;
-    case GradientPart::Direction:
-      forEachCell(in, out, [](const Rows& r, int l, int c, int rr) {
-        return std::atan2(gyAt(r, l, c, rr), gxAt(r, l, c, rr));
-      });
-      break;
+    case GradientPart::X: return sobelRows(in, [](float gx, float) { return gx; });
+    case GradientPart::Y: return sobelRows(in, [](float, float gy) { return gy; });
+    case GradientPart::Magnitude: return sobelRows(in, [](float gx, float gy) { return std::sqrt(gx * gx + gy * gy); });
+    case GradientPart::Direction: return sobelRows(in, [](float gx, float gy) { return std::atan2(gy, gx); });
   }
-  return out;
+  return field::ScalarGrid(in.width, in.height);
 }
 
 }  // namespace vislab::filters

@@ -6,6 +6,10 @@
 #include <cmath>
 #include <mutex>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+
 namespace vislab::smoke {
 
 namespace {
@@ -15,14 +19,54 @@ std::mutex& plannerMutex() {
   return m;
 }
 
-// Bilinear, periodic sample of g at grid position (x0, y0) in cell units.
-inline float samplePeriodic(const field::ScalarGrid& g, float x0, float y0) {
-  const int n = g.width;
-  const float fx = std::floor(x0), fy = std::floor(y0);
-  const float s = x0 - fx, t = y0 - fy;
-  const int i0 = field::wrapIndex(static_cast<int>(fx), n), j0 = field::wrapIndex(static_cast<int>(fy), n);
-  const int i1 = i0 + 1 == n ? 0 : i0 + 1, j1 = j0 + 1 == n ? 0 : j0 + 1;
-  return (1 - s) * ((1 - t) * g.at(i0, j0) + t * g.at(i0, j1)) + s * ((1 - t) * g.at(i1, j0) + t * g.at(i1, j1));
+// Semi-Lagrangian advection of one row j (Stam 2001): each cell centre is traced back by n dt (u, v)
+// cells and the sources sampled bilinearly, periodic. The wrap takes a modulo only when the traced
+// position left the grid (rare), and the floor is a truncation with correction (std::floor is a library
+// call without SSE4.1). src1/dst1 may be null.
+void advectRow(int n, int j, float back, const float* u, const float* v, const float* src0, const float* src1,
+               float* dst0, float* dst1) {
+  auto floorInt = [](float x) {
+    const int t = static_cast<int>(x);
+    return t - (x < static_cast<float>(t));
+  };
+  auto wrap = [n](int i) { return (i >= 0 && i < n) ? i : field::wrapIndex(i, n); };
+  for (int i = 0; i < n; ++i) {
+    float x = static_cast<float>(i) - back * u[i], y = static_cast<float>(j) - back * v[i];
+    // Runaway (huge or NaN) velocities must not overflow the int conversion.
+    if (!(x > -1e6f && x < 1e6f)) x = std::isfinite(x) ? std::fmod(x, static_cast<float>(n)) : 0.0f;
+    if (!(y > -1e6f && y < 1e6f)) y = std::isfinite(y) ? std::fmod(y, static_cast<float>(n)) : 0.0f;
+    const int fi = floorInt(x), fj = floorInt(y);
+    const float s = x - static_cast<float>(fi), t = y - static_cast<float>(fj);
+    const int i0 = wrap(fi), j0 = wrap(fj);
+    const int i1 = i0 + 1 == n ? 0 : i0 + 1, j1 = j0 + 1 == n ? 0 : j0 + 1;
+    const size_t a = static_cast<size_t>(j0) * n + i0, b = static_cast<size_t>(j0) * n + i1,
+                 c = static_cast<size_t>(j1) * n + i0, d = static_cast<size_t>(j1) * n + i1;
+    dst0[i] = (1 - s) * ((1 - t) * src0[a] + t * src0[c]) + s * ((1 - t) * src0[b] + t * src0[d]);
+    if (src1) dst1[i] = (1 - s) * ((1 - t) * src1[a] + t * src1[c]) + s * ((1 - t) * src1[b] + t * src1[d]);
+  }
+}
+
+// Runs a and b side by side for large grids (their FFTs), one after the other for small ones.
+template <typename A, typename B>
+void both(int n, A a, B b) {
+  if (n < 128) {
+    a();
+    b();
+  } else {
+    tbb::parallel_invoke(a, b);
+  }
+}
+
+// Runs body(j) for every row j in parallel (TBB); rows are independent in every loop that uses it.
+template <typename Body>
+void forRows(int n, Body body) {
+  if (n < 128) {  // small grids: threading costs more than it saves
+    for (int j = 0; j < n; ++j) body(j);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 16), [&](const tbb::blocked_range<int>& r) {
+    for (int j = r.begin(); j != r.end(); ++j) body(j);
+  });
 }
 }  // namespace
 
@@ -86,13 +130,13 @@ void SmokeSolver::setParams(const SmokeParams& params) {
 
 void SmokeSolver::allocate() {
   const int n = params_.dim;
-  for (auto* g : {&vx_, &vy_, &vx0_, &vy0_, &fx_, &fy_, &rho_, &rho0_}) *g = field::ScalarGrid(n, n);
+  for (auto* g : {&vx_, &vy_, &fx_, &fy_, &rho_, &rho0_}) *g = field::ScalarGrid(n, n);
   fft_ = std::make_unique<Fft>(n);
   steps_ = 0;
 }
 
 void SmokeSolver::reset() {
-  for (auto* g : {&vx_, &vy_, &vx0_, &vy0_, &fx_, &fy_, &rho_, &rho0_}) std::fill(g->data.begin(), g->data.end(), 0.0f);
+  for (auto* g : {&vx_, &vy_, &fx_, &fy_, &rho_, &rho0_}) std::fill(g->data.begin(), g->data.end(), 0.0f);
   steps_ = 0;
 }
 
@@ -120,14 +164,20 @@ void SmokeSolver::addDensity(int cellX, int cellY, float amount) {
 }
 
 void SmokeSolver::step() {
-  // The framework's set_forces(): damp density and forces; the forces become the velocity sources.
-  for (size_t i = 0; i < rho_.size(); ++i) {
-    rho0_.data[i] = params_.densityDamping * rho_.data[i];
-    fx_.data[i] *= params_.forceDamping;
-    fy_.data[i] *= params_.forceDamping;
-    vx0_.data[i] = fx_.data[i];
-    vy0_.data[i] = fy_.data[i];
-  }
+  // The framework's set_forces(): damp density and forces; the damped forces are the velocity sources,
+  // added at once as Stam's solve() does first (u += dt f), fused into one pass over the grids.
+  const float dt = params_.timeStep, rd = params_.densityDamping, fd = params_.forceDamping;
+  const int n = params_.dim;
+  forRows(n, [&](int j) {
+    const size_t end = static_cast<size_t>(j + 1) * n;
+    for (size_t i = static_cast<size_t>(j) * n; i < end; ++i) {
+      rho0_.data[i] = rd * rho_.data[i];
+      fx_.data[i] *= fd;
+      fy_.data[i] *= fd;
+      vx_.data[i] += dt * fx_.data[i];
+      vy_.data[i] += dt * fy_.data[i];
+    }
+  });
   solve();
   advectDensity();
   ++steps_;
@@ -136,64 +186,62 @@ void SmokeSolver::step() {
 void SmokeSolver::solve() {
   const int n = params_.dim;
   const float dt = params_.timeStep;
-  // Add sources: u += dt u0, and keep the result for advection.
-  for (size_t i = 0; i < vx_.size(); ++i) {
-    vx_.data[i] += dt * vx0_.data[i];
-    vx0_.data[i] = vx_.data[i];
-    vy_.data[i] += dt * vy0_.data[i];
-    vy0_.data[i] = vy_.data[i];
-  }
-  // Semi-Lagrangian advection: trace each cell centre back by dt u and sample bilinearly.
-  const float nf = static_cast<float>(n);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const float x = (i + 0.5f) / nf, y = (j + 0.5f) / nf;
-      const float x0 = nf * (x - dt * vx0_.at(i, j)) - 0.5f, y0 = nf * (y - dt * vy0_.at(i, j)) - 0.5f;
-      fft_->realU[static_cast<size_t>(j) * n + i] = samplePeriodic(vx0_, x0, y0);
-      fft_->realV[static_cast<size_t>(j) * n + i] = samplePeriodic(vy0_, x0, y0);
-    }
-  }
+  // Semi-Lagrangian advection: trace each cell centre back by dt u and sample bilinearly. Cell centre
+  // x = (i + 0.5) / n, so the traced-back position in cell units is i - n dt u (Stam 2001).
+  const float back = static_cast<float>(n) * dt;
+  forRows(n, [&](int j) {
+    const size_t row = static_cast<size_t>(j) * n;
+    advectRow(n, j, back, &vx_.data[row], &vy_.data[row], vx_.data.data(), vy_.data.data(), &fft_->realU[row],
+              &fft_->realV[row]);
+  });
   fftwf_execute(fft_->fwdU);
   fftwf_execute(fft_->fwdV);
   // Fourier space: viscous decay exp(-k^2 dt visc) and projection onto divergence-free fields,
   // u_hat -= k (k . u_hat) / |k|^2. Wave numbers: kx = 0..n/2 (r2c half), ky = j or j - n.
+  // exp(-(kx^2 + ky^2) c) = exp(-kx^2 c) exp(-ky^2 c): two short tables instead of one exp per mode.
   const int nc = n / 2 + 1;
+  const float c = dt * params_.viscosity;
+  std::vector<float> decayX(nc), decayY(n);
+  for (int i = 0; i < nc; ++i) decayX[i] = std::exp(-static_cast<float>(i) * i * c);
   for (int j = 0; j < n; ++j) {
+    const float ky = static_cast<float>(j <= n / 2 ? j : j - n);
+    decayY[j] = std::exp(-ky * ky * c);
+  }
+  forRows(n, [&](int j) {
     const float ky = static_cast<float>(j <= n / 2 ? j : j - n);
     for (int i = 0; i < nc; ++i) {
       const float kx = static_cast<float>(i);
       const float r = kx * kx + ky * ky;
       if (r == 0.0f) continue;
-      const float f = std::exp(-r * dt * params_.viscosity);
+      const float f = decayX[i] * decayY[j], inv = 1.0f / r;
+      const float axx = 1 - kx * kx * inv, axy = -kx * ky * inv, ayy = 1 - ky * ky * inv;
       fftwf_complex& u = fft_->specU[static_cast<size_t>(j) * nc + i];
       fftwf_complex& v = fft_->specV[static_cast<size_t>(j) * nc + i];
-      for (int c = 0; c < 2; ++c) {
-        const float U = u[c], V = v[c];
-        u[c] = f * ((1 - kx * kx / r) * U - kx * ky / r * V);
-        v[c] = f * (-ky * kx / r * U + (1 - ky * ky / r) * V);
+      for (int q = 0; q < 2; ++q) {
+        const float U = u[q], V = v[q];
+        u[q] = f * (axx * U + axy * V);
+        v[q] = f * (axy * U + ayy * V);
       }
     }
-  }
-  fftwf_execute(fft_->invU);
-  fftwf_execute(fft_->invV);
-  const float norm = 1.0f / (nf * nf);  // FFTW's transforms are unnormalised
-  for (size_t i = 0; i < vx_.size(); ++i) {
-    vx_.data[i] = norm * fft_->realU[i];
-    vy_.data[i] = norm * fft_->realV[i];
-  }
+  });
+  both(n, [&] { fftwf_execute(fft_->invU); }, [&] { fftwf_execute(fft_->invV); });
 }
 
 void SmokeSolver::advectDensity() {
-  // The framework's diffuse_matter(): semi-Lagrangian advection of the damped density.
+  // The framework's diffuse_matter(): semi-Lagrangian advection of the damped density. Fused with the
+  // normalisation of the inverse FFT (FFTW's transforms are unnormalised: divide by n^2): the trace-back
+  // of a cell needs only the cell's own new velocity.
   const int n = params_.dim;
-  const float nf = static_cast<float>(n), dt = params_.timeStep;
-  for (int j = 0; j < n; ++j) {
+  const float back = static_cast<float>(n) * params_.timeStep;
+  const float norm = 1.0f / (static_cast<float>(n) * static_cast<float>(n));
+  forRows(n, [&](int j) {
+    const size_t row = static_cast<size_t>(j) * n;
     for (int i = 0; i < n; ++i) {
-      const float x = (i + 0.5f) / nf, y = (j + 0.5f) / nf;
-      const float x0 = nf * (x - dt * vx_.at(i, j)) - 0.5f, y0 = nf * (y - dt * vy_.at(i, j)) - 0.5f;
-      rho_.at(i, j) = samplePeriodic(rho0_, x0, y0);
+      vx_.data[row + i] = norm * fft_->realU[row + i];
+      vy_.data[row + i] = norm * fft_->realV[row + i];
     }
-  }
+    advectRow(n, j, back, &vx_.data[row], &vy_.data[row], rho0_.data.data(), nullptr, &rho_.data[row], nullptr);
+  });
 }
 
 field::ScalarGrid SmokeSolver::scalarField(SmokeField which) const {
@@ -224,7 +272,12 @@ double SmokeSolver::totalDensity() const {
   return s;
 }
 
-void SmokeSolver::benchmarkFftsOnly() {
+void SmokeSolver::benchmarkFftsOnly(bool pairsConcurrent) {
+  if (pairsConcurrent) {
+    tbb::parallel_invoke([&] { fftwf_execute(fft_->fwdU); }, [&] { fftwf_execute(fft_->fwdV); });
+    tbb::parallel_invoke([&] { fftwf_execute(fft_->invU); }, [&] { fftwf_execute(fft_->invV); });
+    return;
+  }
   fftwf_execute(fft_->fwdU);
   fftwf_execute(fft_->fwdV);
   fftwf_execute(fft_->invU);

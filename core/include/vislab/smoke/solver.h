@@ -55,8 +55,9 @@ class SmokeSolver {
   // Number of steps since the last reset.
   long steps() const { return steps_; }
 
-  // The two forward and two inverse FFTs of one step, alone (benchmark reference).
-  void benchmarkFftsOnly();
+  // The two forward and two inverse FFTs of one step, alone (benchmark reference): one after the other,
+  // or u and v side by side as step() runs them.
+  void benchmarkFftsOnly(bool pairsConcurrent = false);
 
  private:
   void allocate();
@@ -65,7 +66,7 @@ class SmokeSolver {
 
   struct Fft;
   SmokeParams params_;
-  field::ScalarGrid vx_, vy_, vx0_, vy0_, fx_, fy_, rho_, rho0_;
+  field::ScalarGrid vx_, vy_, fx_, fy_, rho_, rho0_;
   std::unique_ptr<Fft> fft_;
   long steps_ = 0;
 };

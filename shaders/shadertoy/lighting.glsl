@@ -1,0 +1,28 @@
+// Volumetric lighting (course assignment 1, task 3b), written for vislab: front-to-back compositing of
+// the two-cubes-and-sphere scene with Blinn-Phong shading from finite-difference gradients.
+#define CENTRAL_DIFFERENCES // @toggle
+#define LIGHTING // @toggle
+#include "lib/shadertoy_scene.glsl"
+
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  vec3 eye, rd;
+  sceneCamera(fragCoord, eye, rd);
+  vec2 hit = sceneBox(eye, rd);
+  vec3 color = vec3(0.0);
+  float alpha = 0.0;
+  if (hit.x < hit.y) {
+    float stepLength = (hit.y - hit.x) / float(SCENE_SAMPLES);
+    for (int i = 0; i < SCENE_SAMPLES; ++i) {
+      vec3 p = eye + rd * (hit.x + (float(i) + 0.5) * stepLength);
+      vec4 s = sceneTransfer(sceneDensity(p));
+      if (s.a <= 0.0) continue;
+#ifdef LIGHTING
+      s.rgb = blinnPhong(s.rgb, sceneGradient(p, 0.05), -rd);
+#endif
+      color += (1.0 - alpha) * s.a * s.rgb;
+      alpha += (1.0 - alpha) * s.a;
+      if (alpha > 0.99) break;  // early ray termination
+    }
+  }
+  fragColor = vec4(color + (1.0 - alpha) * vec3(1.0), 1.0);  // white background
+}

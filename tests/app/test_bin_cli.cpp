@@ -1,0 +1,119 @@
+// Command-line round trips of the built binary, checked against hand-computed values.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "binary.h"
+#include "vislab/color/colormap.h"
+#include "vislab/io/npy.h"
+
+using namespace vislab::test;
+namespace io = vislab::io;
+
+TEST_CASE("vislab --help lists the subcommands") {
+  const auto r = runVislab("--help");
+  CHECK(r.code == 0);
+  for (const char* sub : {"colormap", "filter", "smoke"}) CHECK(r.output.find(sub) != std::string::npos);
+}
+
+TEST_CASE("colormap: turbo with 7 colours as CSV") {
+  const std::string out = tmp("turbo7.csv");
+  const auto r = runVislab("colormap turbo --colors 7 --out " + out);
+  REQUIRE(r.code == 0);
+  std::ifstream f(out);
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(f, line)) lines.push_back(line);
+  REQUIRE(lines.size() == 7);
+  float rr, g, b;
+  char c1, c2;
+  std::istringstream(lines[0]) >> rr >> c1 >> g >> c2 >> b;
+  CHECK(rr == doctest::Approx(0.18995));  // Google's first Turbo entry
+  CHECK(b == doctest::Approx(0.23217));
+  const auto* t = vislab::color::turboTable();
+  std::istringstream(lines[1]) >> rr >> c1 >> g >> c2 >> b;
+  CHECK(g == doctest::Approx(0.5 * (t[42].g + t[43].g)).epsilon(1e-4));
+  CHECK(runVislab("colormap nosuchmap --out " + out).code != 0);
+  CHECK(runVislab("colormap turbo --colors 1 --out " + out).output.find("error: --colors 1") != std::string::npos);
+}
+
+TEST_CASE("filter: gaussian and sobel on a hand-made field") {
+  vislab::field::ScalarGrid g(4, 4, 0.0f);
+  g.at(0, 0) = 16.0f;
+  const std::string in = tmp("impulse.npy"), out = tmp("blur.npy");
+  io::writeGridNpy(in, g);
+  auto r = runVislab("filter " + in + " --op gaussian --out " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  auto b = io::gridFromNpy(io::readNpy(out), out);
+  CHECK(b.at(0, 0) == doctest::Approx(4.0));
+  CHECK(b.at(3, 3) == doctest::Approx(1.0));  // wrapped corner
+  // Ramp in x: gx = 4 * 2 = 8 inside.
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) g.at(x, y) = static_cast<float>(x);
+  io::writeGridNpy(in, g);
+  r = runVislab("filter " + in + " --op sobel-x --out " + out + " --repeat 3");
+  REQUIRE(r.code == 0);
+  CHECK(r.output.find("filter: median ") != std::string::npos);
+  CHECK(r.output.find("over 3 runs") != std::string::npos);
+  b = io::gridFromNpy(io::readNpy(out), out);
+  CHECK(b.at(1, 2) == doctest::Approx(8.0));
+  CHECK(b.at(0, 2) == doctest::Approx(4.0 * (1.0 - 3.0)));
+  r = runVislab("filter " + in + " --op quantize --bits 1 --out " + out);
+  REQUIRE(r.code == 0);
+  b = io::gridFromNpy(io::readNpy(out), out);
+  CHECK(b.at(0, 0) == 0.0f);
+  CHECK(b.at(3, 0) == 1.0f);  // u = 255 -> 255 >> 7 = 1
+  CHECK(b.at(1, 0) == 0.0f);  // u = 85
+}
+
+TEST_CASE("filter: bad input gives error: and a non-zero exit") {
+  const std::string out = tmp("bad_out.npy");
+  auto r = runVislab("filter /nonexistent.npy --op gaussian --out " + out);
+  CHECK(r.code == 1);
+  CHECK(r.output.rfind("error: /nonexistent.npy: ", 0) == 0);
+  // 1D and 3D arrays.
+  const float d[8] = {};
+  io::writeNpy(tmp("one.npy"), {8}, d);
+  io::writeNpy(tmp("three.npy"), {2, 2, 2}, d);
+  CHECK(runVislab("filter " + tmp("one.npy") + " --op gaussian --out " + out).output.find("expected a 2D array") !=
+        std::string::npos);
+  CHECK(runVislab("filter " + tmp("three.npy") + " --op gaussian --out " + out).code == 1);
+  // --bits 3, unknown op.
+  io::writeNpy(tmp("two.npy"), {2, 4}, d);
+  r = runVislab("filter " + tmp("two.npy") + " --op quantize --bits 3 --out " + out);
+  CHECK(r.code == 1);
+  CHECK(r.output.find("error: --bits 3") != std::string::npos);
+  CHECK(runVislab("filter " + tmp("two.npy") + " --op blur --out " + out).code == 1);
+  // Truncated file and a wrong dtype.
+  {
+    const auto bytes = io::readFileBytes(tmp("two.npy"));
+    std::ofstream(tmp("trunc.npy"), std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size() - 5);
+    std::string hdr(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    hdr.replace(hdr.find("<f4"), 3, "<c8");
+    std::ofstream(tmp("complex.npy"), std::ios::binary) << hdr;
+  }
+  r = runVislab("filter " + tmp("trunc.npy") + " --op gaussian --out " + out);
+  CHECK(r.code == 1);
+  CHECK(r.output.find("truncated") != std::string::npos);
+  r = runVislab("filter " + tmp("complex.npy") + " --op gaussian --out " + out);
+  CHECK(r.code == 1);
+  CHECK(r.output.find("unsupported dtype") != std::string::npos);
+}
+
+TEST_CASE("smoke: deterministic output of the requested size, errors for bad parameters") {
+  const std::string a = tmp("smoke_a.npy"), b = tmp("smoke_b.npy");
+  REQUIRE(runVislab("smoke --dim 32 --steps 40 --field density --out " + a).code == 0);
+  REQUIRE(runVislab("smoke --dim 32 --steps 40 --field density --out " + b).code == 0);
+  const auto fa = io::readNpy(a), fb = io::readNpy(b);
+  REQUIRE(fa.shape.size() == 2);
+  CHECK(fa.shape[0] == 32);
+  CHECK(fa.data == fb.data);
+  float mx = 0;
+  for (float v : fa.data) mx = std::max(mx, v);
+  CHECK(mx > 0.1f);  // the scripted stirring put density in
+  REQUIRE(runVislab("smoke --dim 32 --steps 40 --field velocity --out " + b).code == 0);
+  CHECK(runVislab("smoke --dim 33 --out " + a).code == 1);
+  CHECK(runVislab("smoke --dim 32 --field pressure --out " + a).output.find("error: --field pressure") != std::string::npos);
+}

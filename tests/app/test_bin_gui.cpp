@@ -1,0 +1,69 @@
+// The GUI under a display: starts, renders frames, writes a screenshot with the panel column and a view.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "binary.h"
+#include "vislab/io/npy.h"
+#include "vislab/io/png.h"
+
+using namespace vislab::test;
+
+namespace {
+vislab::io::Image shot(const std::string& args, const std::string& name) {
+  const std::string out = tmp(name);
+  std::filesystem::remove(out);
+  const auto r = runVislab(args + " --size 1280x720 --screenshot " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  return vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+}
+
+// Standard deviation of the grey level inside a rectangle (x0, y0, x1, y1), row 0 at the top.
+double spread(const vislab::io::Image& img, int x0, int y0, int x1, int y1) {
+  double s = 0, s2 = 0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const uint8_t* p = &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4];
+      const double g = (p[0] + p[1] + p[2]) / 3.0;
+      s += g;
+      s2 += g * g;
+      ++n;
+    }
+  return std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n)));
+}
+}  // namespace
+
+TEST_CASE("gui: the default lab renders the panel column and a stirred smoke field") {
+  const auto img = shot("--frames 90", "gui_default.png");
+  REQUIRE(img.width == 1280);
+  REQUIRE(img.height == 720);
+  CHECK(spread(img, 0, 30, 370, 700) > 10.0);     // panel column: text and widgets
+  CHECK(spread(img, 480, 30, 1180, 710) > 3.0);   // the 2D view: the demo stirring made smoke
+}
+
+TEST_CASE("gui: each view renders, and a session file is applied") {
+  const auto toy = shot("--view shadertoy --frames 3 --time-step 0.5", "gui_toy.png");
+  CHECK(spread(toy, 400, 40, 1270, 710) > 5.0);
+  const std::string session = tmp("gray.json");
+  {
+    std::ofstream f(session);
+    f << R"({"colormap": {"name": "grayscale"}, "simulation": {"dim": 32}})";
+  }
+  const auto gray = shot("--session " + session + " --frames 60", "gui_gray.png");
+  // Grey map: r == g == b inside the field.
+  const uint8_t* p = &gray.rgba[(static_cast<size_t>(360) * gray.width + 830) * 4];
+  CHECK(p[0] == p[1]);
+  CHECK(p[1] == p[2]);
+}
+
+TEST_CASE("gui: bad options fail with error: and exit 1") {
+  auto r = runVislab("--session /nonexistent.json --frames 1");
+  CHECK(r.code == 1);
+  CHECK(r.output.find("error: /nonexistent.json") != std::string::npos);
+  r = runVislab("--view sideways --frames 1");
+  CHECK(r.code == 1);
+  r = runVislab("--size 12 --frames 1");
+  CHECK(r.code == 1);
+}

@@ -1,0 +1,156 @@
+// The GL layer under a real (hidden) OpenGL 3.3 core context: every shader of shaders/ builds, includes
+// map errors to file:line, and a broken edit keeps the last good program drawing.
+#include <doctest/doctest.h>
+
+#include "gl/gl.h"
+// clang-format off
+#include <GLFW/glfw3.h>
+// clang-format on
+
+#include <filesystem>
+#include <fstream>
+
+#include "gl/framebuffer.h"
+#include "gl/fullscreen_pass.h"
+#include "gl/program.h"
+#include "gl/shader_watcher.h"
+
+namespace fs = std::filesystem;
+using namespace vislab::gl;
+
+namespace {
+// One hidden window and context for the whole test run.
+struct Context {
+  GLFWwindow* w = nullptr;
+  Context() {
+    if (!glfwInit()) return;
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+    w = glfwCreateWindow(64, 64, "test", nullptr, nullptr);
+    if (!w) return;
+    glfwMakeContextCurrent(w);
+    if (!gladLoadGL(glfwGetProcAddress)) w = nullptr;
+  }
+};
+Context& context() {
+  static Context c;
+  return c;
+}
+
+void writeFile(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+// Renders p as a fullscreen pass into an 8x8 target and returns the centre pixel.
+std::array<int, 4> renderCentre(const Program& p) {
+  static FullscreenPass* pass = new FullscreenPass;
+  Framebuffer fb;
+  fb.resize(8, 8);
+  fb.bind();
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  p.use();
+  pass->draw();
+  const auto px = fb.readRgba();
+  const size_t i = (4 * 8 + 4) * 4;
+  return {px[i], px[i + 1], px[i + 2], px[i + 3]};
+}
+
+const char* kVert = "#version 330 core\nvoid main() { vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);\n"
+                    "gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
+std::string frag(const std::string& colour) {
+  return "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(" + colour + ");\n}\n";
+}
+}  // namespace
+
+TEST_CASE("an OpenGL 3.3 core context is available") {
+  REQUIRE(context().w != nullptr);
+  CHECK(GLAD_GL_VERSION_3_3);
+}
+
+TEST_CASE("every shader in shaders/ compiles and links") {
+  REQUIRE(context().w != nullptr);
+  const fs::path root = VISLAB_SOURCE_DIR;
+  int built = 0;
+  const auto prolog = fileReaderUnder(root.string())("shaders/shadertoy_prolog.glsl");
+  REQUIRE(prolog.has_value());
+  for (const auto& e : fs::recursive_directory_iterator(root / "shaders")) {
+    const std::string rel = fs::relative(e.path(), root).generic_string();
+    const std::string ext = e.path().extension().string();
+    std::vector<ShaderStage> stages;
+    std::string pro;
+    if (ext == ".frag") {
+      fs::path vert = e.path();
+      vert.replace_extension(".vert");
+      stages = {{GL_VERTEX_SHADER, fs::exists(vert) ? fs::relative(vert, root).generic_string() : "shaders/fullscreen.vert"},
+                {GL_FRAGMENT_SHADER, rel}};
+    } else if (ext == ".glsl" && rel.rfind("shaders/shadertoy/", 0) == 0) {
+      stages = {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, rel}};
+      pro = *prolog;
+    } else {
+      continue;  // libraries (shaders/lib) are built through the programs that include them; .vert with .frag
+    }
+    Program p(rel, root.string(), stages, pro);
+    INFO(rel);
+    CHECK_MESSAGE(p.rebuild(), p.error());
+    ++built;
+  }
+  CHECK(built >= 4);
+}
+
+TEST_CASE("a broken edit reports file:line and the last good program keeps drawing") {
+  REQUIRE(context().w != nullptr);
+  const fs::path root = fs::temp_directory_path() / "vislab_test_reload";
+  fs::remove_all(root);
+  writeFile(root / "shaders/t.vert", kVert);
+  writeFile(root / "shaders/t.frag", frag("1.0, 0.0, 0.0, 1.0"));
+  Program p("t", root.string(), {{GL_VERTEX_SHADER, "shaders/t.vert"}, {GL_FRAGMENT_SHADER, "shaders/t.frag"}});
+  ShaderWatcher watcher(0.0);
+  watcher.watch(&p, 0.0);
+  REQUIRE(p.valid());
+  CHECK(renderCentre(p)[0] == 255);
+
+  // Line 4 now has an undeclared name; the file size changes so the watcher sees it within one poll.
+  writeFile(root / "shaders/t.frag", "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(undeclaredThing);\n}\n");
+  CHECK(watcher.poll(1.0) == 1);
+  REQUIRE_FALSE(watcher.log().empty());
+  const auto& entry = watcher.log().back();
+  CHECK_FALSE(entry.ok);
+  CHECK_MESSAGE(entry.message.find("shaders/t.frag:4:") != std::string::npos, entry.message);
+  CHECK(p.valid());                     // the old program is kept
+  CHECK(renderCentre(p)[0] == 255);     // and still draws red
+
+  // A touch without a content change is no rebuild; a fix rebuilds and draws green.
+  CHECK(watcher.poll(2.0) == 0);
+  writeFile(root / "shaders/t.frag", frag("0.0, 1.0, 0.0, 1.0"));
+  CHECK(watcher.poll(3.0) == 1);
+  CHECK(watcher.log().back().ok);
+  CHECK(renderCentre(p)[1] == 255);
+  CHECK(renderCentre(p)[0] == 0);
+  fs::remove_all(root);
+}
+
+TEST_CASE("an error inside an included file names that file and its line") {
+  REQUIRE(context().w != nullptr);
+  const fs::path root = fs::temp_directory_path() / "vislab_test_include";
+  fs::remove_all(root);
+  writeFile(root / "shaders/t.vert", kVert);
+  writeFile(root / "shaders/lib/colour.glsl", "vec4 colour() {\n  return vec4(1.0, 1.0, 0.0, 1.0);\n}\n");
+  writeFile(root / "shaders/t.frag", "#version 330 core\n#include \"lib/colour.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
+  Program p("inc", root.string(), {{GL_VERTEX_SHADER, "shaders/t.vert"}, {GL_FRAGMENT_SHADER, "shaders/t.frag"}});
+  ShaderWatcher watcher(0.0);
+  watcher.watch(&p, 0.0);
+  REQUIRE(p.valid());
+  CHECK(renderCentre(p)[1] == 255);
+  // The watcher follows the include too.
+  writeFile(root / "shaders/lib/colour.glsl", "vec4 colour() {\n  return vec4(1.0, 1.0, 0.0, 1.0)\n}\n");
+  CHECK(watcher.poll(1.0) == 1);
+  CHECK_MESSAGE(watcher.log().back().message.find("shaders/lib/colour.glsl:") != std::string::npos,
+                watcher.log().back().message);
+  CHECK(renderCentre(p)[1] == 255);
+  fs::remove_all(root);
+}

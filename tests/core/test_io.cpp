@@ -1,0 +1,85 @@
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "vislab/io/npy.h"
+#include "vislab/io/png.h"
+#include "vislab/util/error.h"
+
+namespace io = vislab::io;
+
+namespace {
+std::string tmpPath(const char* name) { return (std::filesystem::temp_directory_path() / name).string(); }
+
+// A hand-written .npy v1.0 file: header dict, padding, then little-endian data.
+std::vector<uint8_t> handNpy(const std::string& descr, const std::string& shape, const void* data, size_t n) {
+  std::string h = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
+  while ((10 + h.size() + 1) % 64) h += ' ';
+  h += '\n';
+  std::vector<uint8_t> b = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<uint8_t>(h.size() & 255),
+                            static_cast<uint8_t>(h.size() >> 8)};
+  b.insert(b.end(), h.begin(), h.end());
+  const auto* d = static_cast<const uint8_t*>(data);
+  b.insert(b.end(), d, d + n);
+  return b;
+}
+}  // namespace
+
+TEST_CASE("npy: round trip of a 2D float32 grid") {
+  vislab::field::ScalarGrid g(3, 2);
+  g.data = {1, 2, 3, 4, 5, 6.5f};
+  const std::string p = tmpPath("vislab_test_rt.npy");
+  io::writeGridNpy(p, g);
+  const auto a = io::readNpy(p);
+  REQUIRE(a.shape.size() == 2);
+  CHECK(a.shape[0] == 2);
+  CHECK(a.shape[1] == 3);
+  CHECK(a.dtype == "<f4");
+  const auto back = io::gridFromNpy(a, p);
+  CHECK(back.at(2, 1) == 6.5f);
+  CHECK(back.at(0, 1) == 4.0f);
+  std::remove(p.c_str());
+}
+
+TEST_CASE("npy: hand-written float64 and int16 headers") {
+  const double d[] = {0.5, -1.25};
+  auto a = io::parseNpy(handNpy("<f8", "(2,)", d, sizeof d), "f8");
+  REQUIRE(a.data.size() == 2);
+  CHECK(a.data[1] == -1.25f);
+  const int16_t s[] = {-300, 7, 9, 11};
+  a = io::parseNpy(handNpy("<i2", "(2, 2)", s, sizeof s), "i2");
+  CHECK(a.data[0] == -300.0f);
+  CHECK(a.shape[1] == 2);
+}
+
+TEST_CASE("npy: bad input is an error, never a crash") {
+  const float f[] = {1, 2, 3};
+  CHECK_THROWS_AS(io::parseNpy(handNpy("<f4", "(4,)", f, sizeof f), "short"), vislab::Error);  // truncated
+  CHECK_THROWS_AS(io::parseNpy(handNpy("<c8", "(1,)", f, 8), "complex"), vislab::Error);       // dtype
+  CHECK_THROWS_AS(io::parseNpy(handNpy(">f4", "(1,)", f, 4), "bigendian"), vislab::Error);
+  CHECK_THROWS_AS(io::parseNpy({1, 2, 3}, "tiny"), vislab::Error);
+  CHECK_THROWS_AS(io::parseNpy(handNpy("<f4", "(99999999999, 99999999999)", f, 4), "huge"), vislab::Error);
+  const auto one = io::parseNpy(handNpy("<f4", "(3,)", f, sizeof f), "1d");
+  CHECK_THROWS_AS(io::gridFromNpy(one, "1d"), vislab::Error);  // a 2D field is required
+  CHECK_THROWS_AS(io::readNpy("/nonexistent/file.npy"), vislab::Error);
+  try {
+    io::readNpy("/nonexistent/file.npy");
+  } catch (const vislab::Error& e) {
+    CHECK(std::string(e.what()).find("/nonexistent/file.npy: ") == 0);
+  }
+}
+
+TEST_CASE("png: encode then decode gives the same pixels") {
+  std::vector<uint8_t> px(5 * 3 * 4);
+  for (size_t i = 0; i < px.size(); ++i) px[i] = static_cast<uint8_t>(i * 7);
+  const auto bytes = io::encodePng(5, 3, 4, px.data());
+  CHECK(bytes[1] == 'P');
+  const auto img = io::decodePng(bytes, "mem");
+  CHECK(img.width == 5);
+  CHECK(img.height == 3);
+  CHECK(img.rgba == px);
+  CHECK_THROWS_AS(io::decodePng({1, 2, 3}, "junk"), vislab::Error);
+}

@@ -1,0 +1,115 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "vislab/smoke/solver.h"
+
+namespace s = vislab::smoke;
+
+namespace {
+bool allFinite(const vislab::field::ScalarGrid& g) {
+  for (float v : g.data)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+}  // namespace
+
+TEST_CASE("smoke: without velocity and damping, density is conserved exactly") {
+  s::SmokeParams p;
+  p.dim = 32;
+  p.densityDamping = 1.0f;
+  s::SmokeSolver solver(p);
+  solver.addDensity(5, 7, 3.0f);
+  solver.addDensity(20, 30, 2.0f);
+  for (int i = 0; i < 50; ++i) solver.step();
+  CHECK(solver.totalDensity() == doctest::Approx(5.0).epsilon(1e-6));
+  CHECK(solver.density().at(5, 7) == doctest::Approx(3.0));
+}
+
+TEST_CASE("smoke: a uniform velocity translates the density and conserves it") {
+  // A uniform force has only the k = 0 mode, which the projection keeps: every cell moves alike.
+  s::SmokeParams p;
+  p.dim = 32;
+  p.densityDamping = 1.0f;
+  p.forceDamping = 1.0f;
+  s::SmokeSolver solver(p);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) solver.addForce(x, y, 0.1f, 0.0f);
+  solver.addDensity(10, 10, 4.0f);
+  solver.step();  // u = dt f = 0.04 everywhere; then the force is taken away again
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) solver.addForce(x, y, -0.1f, 0.0f);
+  for (int i = 0; i < 19; ++i) solver.step();
+  CHECK(solver.totalDensity() == doctest::Approx(4.0).epsilon(1e-4));
+  // The velocity field stays uniform (dt * f = 0.04 in domain units per time).
+  CHECK(solver.velocityX().at(3, 4) == doctest::Approx(0.04).epsilon(1e-4));  // dt * f = 0.4 * 0.1
+  CHECK(solver.velocityX().at(20, 25) == doctest::Approx(0.04).epsilon(1e-4));
+  // 20 steps at 0.04 * 0.4 * 32 = 0.512 cells per step move the blob about 10 cells to the right.
+  CHECK(solver.density().at(20, 10) > solver.density().at(10, 10));
+  CHECK(std::fabs(solver.velocityY().at(3, 4)) < 1e-6);
+}
+
+TEST_CASE("smoke: projection makes the velocity divergence-free") {
+  s::SmokeParams p;
+  p.dim = 64;
+  s::SmokeSolver solver(p);
+  // A point force has a large divergent part. It is kept small: a cell whose own velocity carries it more
+  // than one cell per step advects itself away (Stam's scheme), leaving nothing to test.
+  solver.addForce(32, 32, 0.05f, 0.0f);
+  solver.step();
+  const auto div = solver.scalarField(s::SmokeField::Divergence);
+  const auto vel = solver.scalarField(s::SmokeField::VelocityMagnitude);
+  float maxDiv = 0, maxVel = 0;
+  for (size_t i = 0; i < div.size(); ++i) {
+    maxDiv = std::max(maxDiv, std::fabs(div.data[i]));
+    maxVel = std::max(maxVel, vel.data[i]);
+  }
+  CHECK(maxVel > 0.0f);
+  // Central differences of a spectrally projected field are small but not exactly zero.
+  CHECK(maxDiv < 0.2f * maxVel * 64);
+}
+
+TEST_CASE("smoke: stays finite after 10,000 steps of strong stirring, at GUI extremes") {
+  for (int dim : {16, 64}) {
+    for (float dt : {0.01f, 2.0f}) {
+      s::SmokeParams p;
+      p.dim = dim;
+      p.timeStep = dt;
+      p.viscosity = dt > 1 ? 0.0f : 0.1f;
+      p.injectedDensity = 100.0f;
+      s::SmokeSolver solver(p);
+      for (long i = 0; i < 10000; ++i) {
+        solver.stir(static_cast<int>(i * 7 % dim), static_cast<int>(i * 3 % dim), 1.0f, -1.0f);
+        s::scriptedStir(solver, i);
+        solver.step();
+      }
+      CHECK(allFinite(solver.density()));
+      CHECK(allFinite(solver.velocityX()));
+      CHECK(allFinite(solver.velocityY()));
+    }
+  }
+}
+
+TEST_CASE("smoke: deterministic, and the grid size is sanitised") {
+  s::SmokeParams p;
+  p.dim = 48;
+  s::SmokeSolver a(p), b(p);
+  for (long i = 0; i < 30; ++i) {
+    s::scriptedStir(a, i);
+    s::scriptedStir(b, i);
+    a.step();
+    b.step();
+  }
+  CHECK(a.density().data == b.density().data);
+  CHECK(s::sanitizeDim(7) == 16);
+  CHECK(s::sanitizeDim(101) == 100);
+  CHECK(s::sanitizeDim(9999) == 512);
+}
+
+TEST_CASE("smoke: the mouse stir of the original framework") {
+  s::SmokeSolver solver;
+  solver.stir(-1, 64, 3.0f, 4.0f);  // wraps to (63, 0)
+  CHECK(solver.density().at(63, 0) == doctest::Approx(10.0));
+  solver.step();  // force (0.06, 0.08) damped x0.85 becomes velocity source
+  CHECK(solver.totalDensity() > 0.0);
+}
