@@ -1,5 +1,6 @@
 #include "vislab/filters/quantize.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vislab/util/error.h"
@@ -14,15 +15,14 @@ field::ScalarGrid quantize(const field::ScalarGrid& in, int bits) {
   const float span = r.max - r.min;
   const int shift = 8 - bits;
   field::ScalarGrid out(in.width, in.height);
+  const float scale = span > 0.0f ? 255.0f / span : 0.0f;
   for (size_t i = 0; i < in.size(); ++i) {
     const float x = in.data[i];
-    if (std::isnan(x)) {
-      out.data[i] = x;
-      continue;
-    }
-    // floor(y + 0.5) equals round-half-away-from-zero for y >= 0, and vectorises (lround does not).
-    const int u = span > 0.0f ? static_cast<int>(std::floor(255.0f * (x - r.min) / span + 0.5f)) : 0;
-    out.data[i] = static_cast<float>(u >> shift);
+    // u = round(255 (x - min) / span) for x - min >= 0: truncating y + 0.5 is round-half-up and, unlike
+    // lround or floor without SSE4.1, vectorises. NaN (x != x) stays NaN.
+    const float y = std::max(0.0f, (x - r.min) * scale);
+    const int u = static_cast<int>(std::min(y, 255.0f) + 0.5f);
+    out.data[i] = x != x ? x : static_cast<float>(u >> shift);
   }
   return out;
 }
