@@ -6,6 +6,7 @@ JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 PACKAGES   := cmake g++ make pkg-config libglfw3-dev libimgui-dev libglm-dev doctest-dev python3-glad \
               libbenchmark-dev libfftw3-dev libtbb-dev nlohmann-json3-dev libcli11-dev libstb-dev \
               zlib1g-dev xvfb xauth libgl1-mesa-dri
+SHELL      := /bin/bash
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: all deps configure build run test test-core test-app bench test-asan clean
@@ -37,8 +38,11 @@ build: configure
 run: build
 	./$(BUILD)/bin/vislab
 
+# ctest -V keeps every runner's output in $(BUILD)/ctest.log; the summaries (and any failure) are shown.
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j 1
+	@cd $(BUILD) && set -o pipefail && ctest -V 2>&1 | tee ctest.log | \
+	  grep -E '\[doctest\] (test cases|Status)|Test +#|tests passed|FAILED|ERROR:|error:.*NOT' ; \
+	  status=$${PIPESTATUS[0]}; [ $$status -eq 0 ] || { echo "failures: see $(BUILD)/ctest.log"; grep -B2 -A12 'ERROR:' ctest.log | head -80; }; exit $$status
 
 bench: build
 	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
