@@ -21,7 +21,10 @@
 #include "views/field2d_view.h"
 #include "views/shadertoy_view.h"
 #include "views/view.h"
+#include "vislab/io/npy.h"
 #include "vislab/io/png.h"
+#include "vislab/isolines/export.h"
+#include "vislab/isolines/polyline.h"
 #include "vislab/util/error.h"
 
 namespace vislab::app {
@@ -49,6 +52,10 @@ struct Lab {
   long stepsInWindow = 0;
   double rateWindowStart = 0.0;
   int framesInWindow = 0;
+  std::vector<isolines::Level> isoLevels;                 // this frame's isolines
+  std::vector<std::vector<isolines::Polyline>> isoLines;  // stitched, per level
+  size_t isoSegments = 0;
+  float isoMs = 0.0f;
   ViewInput viewInput;
   glm::ivec2 viewSize{640, 480};
   bool sessionDialog = false, sessionSave = false;
@@ -104,6 +111,98 @@ void updateShownField(Lab& lab) {
     m.clampMin = lab.shownRange.min;
     m.clampMax = std::max(lab.shownRange.max, lab.shownRange.min + 1e-6f);
   }
+}
+
+void updateIsolines(Lab& lab) {
+  const auto& is = lab.state.isolines;
+  lab.isoLevels.clear();
+  lab.isoLines.clear();
+  lab.isoSegments = 0;
+  if (!is.enabled) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  field::ScalarGrid other;
+  const field::ScalarGrid* src = &lab.shown;
+  if (is.source != IsolineSource::Shown) {
+    const smoke::SmokeField f = is.source == IsolineSource::Density ? smoke::SmokeField::Density
+                                : is.source == IsolineSource::VelocityMagnitude ? smoke::SmokeField::VelocityMagnitude
+                                                                                 : smoke::SmokeField::ForceMagnitude;
+    other = lab.solver.scalarField(f);
+    src = &other;
+  }
+  isolines::Options opt;
+  opt.placement = is.placement;
+  opt.decider = is.decider;
+  opt.periodic = true;  // the smoke grid wraps
+  for (float v : isolines::isolineLevels(is.count, is.rangeMin, is.rangeMax)) {
+    lab.isoLevels.push_back({v, isolines::marchingSquares(*src, v, opt)});
+    lab.isoSegments += lab.isoLevels.back().segments.size();
+    lab.isoLines.push_back(isolines::stitch(lab.isoLevels.back().segments));
+  }
+  lab.isoMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void exportIsolines(Lab& lab) {
+  const std::string& path = lab.state.isolines.exportPath;
+  try {
+    const bool svg = path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0;
+    std::string text;
+    if (svg) {
+      const auto& cm = lab.state.colormap;
+      const auto table = color::colormapTable(cm.kind, cm.numColors, cm.custom);
+      std::vector<std::string> colors;
+      for (const auto& l : lab.isoLevels) {
+        const color::Rgb c = lab.state.isolines.colorByValue ? color::mapValue(cm.mapping, table, l.value) : color::Rgb{0.1f, 0.1f, 0.1f};
+        char b[8];
+        std::snprintf(b, sizeof b, "#%02x%02x%02x", int(c.r * 255), int(c.g * 255), int(c.b * 255));
+        colors.push_back(b);
+      }
+      text = isolines::toSvg(lab.isoLevels, lab.shown.width, lab.shown.height, colors);
+    } else {
+      text = isolines::toJson(lab.isoLevels);
+    }
+    io::writeFileAtomic(path, text.data(), text.size());
+    lab.message = "wrote " + path;
+  } catch (const std::exception& e) {
+    lab.message = std::string("error: ") + e.what();
+  }
+}
+
+// Draws the stitched isolines over the 2D view image (ImGui draw list: any width, labels).
+void drawIsolineOverlay(Lab& lab, ImVec2 origin) {
+  if (lab.isoLines.empty() || lab.state.view != ViewKind::Field2D || lab.shown.empty()) return;
+  const auto& is = lab.state.isolines;
+  const glm::ivec4 vp = lab.field2d->viewport();
+  const float fbH = static_cast<float>(lab.field2d->target().height());
+  const float sx = vp.z / static_cast<float>(lab.shown.width), sy = vp.w / static_cast<float>(lab.shown.height);
+  // Sample (x, y) is the centre of texel (x, y); the image's y runs down.
+  auto toScreen = [&](glm::vec2 p) {
+    return ImVec2(origin.x + vp.x + (p.x + 0.5f) * sx, origin.y + fbH - vp.y - (p.y + 0.5f) * sy);
+  };
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(ImVec2(origin.x + vp.x, origin.y + fbH - vp.y - vp.w), ImVec2(origin.x + vp.x + vp.z, origin.y + fbH - vp.y), true);
+  const auto& cm = lab.state.colormap;
+  const auto table = color::colormapTable(cm.kind, cm.numColors, cm.custom);
+  std::vector<ImVec2> pts;
+  for (size_t k = 0; k < lab.isoLines.size(); ++k) {
+    const color::Rgb c = is.colorByValue ? color::mapValue(cm.mapping, table, lab.isoLevels[k].value) : is.color;
+    const ImU32 col = ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f));
+    for (const auto& line : lab.isoLines[k]) {
+      pts.clear();
+      for (const auto& p : line.points) pts.push_back(toScreen(p));
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, line.closed ? ImDrawFlags_Closed : 0, is.lineWidth);
+    }
+    if (!is.labels) continue;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", lab.isoLevels[k].value);
+    const ImVec2 ts = ImGui::CalcTextSize(text);
+    for (const auto& lp : isolines::placeLabels(lab.isoLines[k], 4.0f * ts.x / sx, 1.2f * ts.x / sx, 1.4f * ts.y / sy)) {
+      const ImVec2 at = toScreen(lp.center);
+      dl->AddRectFilled(ImVec2(at.x - ts.x / 2 - 2, at.y - ts.y / 2), ImVec2(at.x + ts.x / 2 + 2, at.y + ts.y / 2),
+                        IM_COL32(0, 0, 0, 160), 3.0f);
+      dl->AddText(ImVec2(at.x - ts.x / 2, at.y - ts.y / 2), col, text);
+    }
+  }
+  dl->PopClipRect();
 }
 
 void stirFromMouse(Lab& lab) {
@@ -195,7 +294,10 @@ void drawPanels(Lab& lab) {
   ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Colormap")) drawColormapPanel(s.colormap, lab.shownRange, lab.rangeForced);
   if (ImGui::CollapsingHeader("Height plot")) drawHeightplotPanel(s.heightplot);
-  if (ImGui::CollapsingHeader("Isolines")) drawIsolinesPanel(s.isolines);
+  if (ImGui::CollapsingHeader("Isolines")) {
+    const IsolineStatus st{lab.isoSegments, lab.isoMs, {s.colormap.mapping.clampMin, s.colormap.mapping.clampMax}};
+    if (drawIsolinesPanel(s.isolines, st).exportFile) exportIsolines(lab);
+  }
   if (ImGui::CollapsingHeader("Raycaster")) drawRaycasterPanel(s.raycaster);
   if (ImGui::CollapsingHeader("Transfer function")) drawTransferFunctionPanel(s.raycaster);
   if (ImGui::CollapsingHeader("2D transfer function")) drawTf2dPanel(s.raycaster);
@@ -242,6 +344,7 @@ void drawViewWindow(Lab& lab) {
   in.leftClicked = in.hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
   in.rightDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Right);
   in.wheel = in.hovered ? io.MouseWheel : 0.0f;
+  drawIsolineOverlay(lab, origin);
   ImGui::End();
   ImGui::PopStyleVar();
 }
@@ -302,6 +405,7 @@ int loop(Lab& lab) {
     simulate(lab, dt);
     if (!lab.state.shadertoy.paused) lab.state.shadertoy.time += static_cast<float>(dt);
     updateShownField(lab);
+    updateIsolines(lab);
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   vislab::cli::addColormapCommand(app, run);
   vislab::cli::addFilterCommand(app, run);
   vislab::cli::addSmokeCommand(app, run);
+  vislab::cli::addIsolinesCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,7 @@
 #include "state.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "vislab/io/npy.h"
@@ -13,6 +15,9 @@ namespace {
 const char* kViewNames[] = {"field2d", "heightplot", "volume", "shadertoy"};
 const char* kFieldNames[] = {"density", "velocity", "force", "divergence"};
 const char* kGradientNames[] = {"x", "y", "magnitude", "direction"};
+const char* kPlacementNames[] = {"none", "linear"};
+const char* kDeciderNames[] = {"midpoint", "asymptotic"};
+const char* kSourceNames[] = {"shown", "density", "velocity", "force"};
 
 template <typename E, size_t N>
 std::string enumName(E e, const char* (&names)[N]) {
@@ -69,7 +74,13 @@ json toJson(const AppState& s) {
         {"custom", json::array({rgb(cm.custom[0]), rgb(cm.custom[1]), rgb(cm.custom[2])})},
         {"linearFilter", cm.linearFilter}}},
       {"heightplot", {{"heightScale", s.heightplot.heightScale}}},
-      {"isolines", {{"enabled", s.isolines.enabled}}},
+      {"isolines",
+       {{"enabled", s.isolines.enabled}, {"count", s.isolines.count}, {"rangeMin", s.isolines.rangeMin},
+        {"rangeMax", s.isolines.rangeMax}, {"useColormapRange", s.isolines.useColormapRange},
+        {"interp", enumName(s.isolines.placement, kPlacementNames)}, {"decider", enumName(s.isolines.decider, kDeciderNames)},
+        {"source", enumName(s.isolines.source, kSourceNames)}, {"colorByValue", s.isolines.colorByValue},
+        {"color", rgb(s.isolines.color)}, {"lineWidth", s.isolines.lineWidth}, {"labels", s.isolines.labels},
+        {"exportPath", s.isolines.exportPath}}},
       {"raycaster", {{"volume", s.raycaster.volume}}},
       {"shadertoy", {{"file", s.shadertoy.file}, {"paused", s.shadertoy.paused}, {"time", s.shadertoy.time}}},
   };
@@ -117,7 +128,22 @@ void fromJson(const json& j, AppState& s) {
     for (size_t i = 0; i < 3 && i < cm["custom"].size(); ++i) rgbFrom(cm["custom"][i], s.colormap.custom[i]);
   flag(cm, "linearFilter", s.colormap.linearFilter);
   num(sub(j, "heightplot"), "heightScale", s.heightplot.heightScale);
-  flag(sub(j, "isolines"), "enabled", s.isolines.enabled);
+  const json& il = sub(j, "isolines");
+  auto& is = s.isolines;
+  flag(il, "enabled", is.enabled);
+  num(il, "count", is.count);
+  is.count = std::clamp(is.count, 1, 50);
+  num(il, "rangeMin", is.rangeMin);
+  num(il, "rangeMax", is.rangeMax);
+  flag(il, "useColormapRange", is.useColormapRange);
+  if (il.contains("interp")) is.placement = enumFrom(il["interp"], kPlacementNames, is.placement);
+  if (il.contains("decider")) is.decider = enumFrom(il["decider"], kDeciderNames, is.decider);
+  if (il.contains("source")) is.source = enumFrom(il["source"], kSourceNames, is.source);
+  flag(il, "colorByValue", is.colorByValue);
+  if (il.contains("color")) rgbFrom(il["color"], is.color);
+  num(il, "lineWidth", is.lineWidth);
+  flag(il, "labels", is.labels);
+  str(il, "exportPath", is.exportPath);
   str(sub(j, "raycaster"), "volume", s.raycaster.volume);
   const json& st = sub(j, "shadertoy");
   str(st, "file", s.shadertoy.file);

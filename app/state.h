@@ -5,6 +5,7 @@
 #include "vislab/color/color_mapping.h"
 #include "vislab/color/colormap.h"
 #include "vislab/filters/pipeline.h"
+#include "vislab/isolines/marching_squares.h"
 #include "vislab/smoke/solver.h"
 
 namespace vislab::app {
@@ -38,9 +39,24 @@ struct HeightplotSettings {
   float heightScale = 0.05f;  // height per data unit, in grid-width units
 };
 
-// Isolines panel (issue 5 fills it in).
+// Which field an overlay (isolines) is computed from.
+enum class IsolineSource { Shown, Density, VelocityMagnitude, ForceMagnitude };
+
+// Isolines panel: marching squares over the live field.
 struct IsolineSettings {
-  bool enabled = false;  // draw isolines
+  bool enabled = false;                                         // draw isolines
+  int count = 5;                                                // 1..50 lines
+  float rangeMin = 0.0f;                                        // first isovalue
+  float rangeMax = 10.0f;                                       // last isovalue (original GUI: 0..10)
+  bool useColormapRange = true;                                 // follow the colormap's clamp range
+  isolines::Placement placement = isolines::Placement::Linear;  // edge midpoints or interpolated
+  isolines::Decider decider = isolines::Decider::Asymptotic;    // saddle decider
+  IsolineSource source = IsolineSource::Shown;                  // field the lines follow
+  bool colorByValue = false;                                    // colour each line through the colormap
+  color::Rgb color{1.0f, 1.0f, 1.0f};                           // single colour
+  float lineWidth = 1.5f;                                       // pixels
+  bool labels = false;                                          // value labels along the lines
+  std::string exportPath = "isolines.svg";                      // .svg or .json
 };
 
 // Raycaster panel (issue 7 fills it in).

@@ -12,6 +12,7 @@ using Runner = std::function<void()>;
 void addColormapCommand(CLI::App& app, Runner& run);
 void addFilterCommand(CLI::App& app, Runner& run);
 void addSmokeCommand(CLI::App& app, Runner& run);
+void addIsolinesCommand(CLI::App& app, Runner& run);
 
 // Runs work once, then `repeat` more times, and prints "<name>: median X ms over N runs" (computation only).
 void timedRepeat(const char* name, int repeat, const std::function<void()>& work);

@@ -11,11 +11,6 @@ void drawHeightplotPanel(HeightplotSettings& h) {
   ImGui::TextDisabled("The height plot view arrives with its issue (#4).");
 }
 
-void drawIsolinesPanel(IsolineSettings& s) {
-  ImGui::Checkbox("isolines", &s.enabled);
-  ImGui::TextDisabled("Marching squares arrives with its issue (#5).");
-}
-
 void drawRaycasterPanel(RaycasterSettings& s) {
   ImGui::TextWrapped("volume: %s", s.volume.c_str());
   ImGui::TextDisabled("The CPU ray caster arrives with its issue (#7).");

@@ -29,7 +29,16 @@ void drawPreprocessingPanel(filters::PreprocessOptions& p);
 void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced);
 
 void drawHeightplotPanel(HeightplotSettings& h);
-void drawIsolinesPanel(IsolineSettings& s);
+// What the Isolines panel shows and asks for.
+struct IsolineStatus {
+  size_t segments = 0;      // segments drawn this frame
+  float extractMs = 0.0f;   // time of the extraction
+  field::Range colormapRange;  // for "use colormap range"
+};
+struct IsolineRequests {
+  bool exportFile = false;  // write settings.exportPath (.svg or .json)
+};
+IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& status);
 void drawRaycasterPanel(RaycasterSettings& s);
 void drawTransferFunctionPanel(RaycasterSettings& s);
 void drawTf2dPanel(RaycasterSettings& s);

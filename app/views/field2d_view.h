@@ -18,6 +18,8 @@ class Field2DView {
   // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
   void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w, int h);
   const gl::Framebuffer& target() const { return fbo_; }
+  // Where the field sits in the framebuffer: x, y (bottom-left origin), w, h in pixels.
+  glm::ivec4 viewport() const { return viewport_; }
   // The grid cell under a view pixel (origin top-left), or false when outside the field.
   bool cellAt(glm::vec2 px, int gridW, int gridH, glm::vec2& cell) const;
 

@@ -15,7 +15,7 @@ namespace io = vislab::io;
 TEST_CASE("vislab --help lists the subcommands") {
   const auto r = runVislab("--help");
   CHECK(r.code == 0);
-  for (const char* sub : {"colormap", "filter", "smoke"}) CHECK(r.output.find(sub) != std::string::npos);
+  for (const char* sub : {"colormap", "filter", "smoke", "isolines"}) CHECK(r.output.find(sub) != std::string::npos);
 }
 
 TEST_CASE("colormap: turbo with 7 colours as CSV") {
@@ -116,4 +116,39 @@ TEST_CASE("smoke: deterministic output of the requested size, errors for bad par
   REQUIRE(runVislab("smoke --dim 32 --steps 40 --field velocity --out " + b).code == 0);
   CHECK(runVislab("smoke --dim 33 --out " + a).code == 1);
   CHECK(runVislab("smoke --dim 32 --field pressure --out " + a).output.find("error: --field pressure") != std::string::npos);
+}
+
+TEST_CASE("isolines: JSON of a hand-made diamond, SVG, and the documented bad inputs") {
+  vislab::field::ScalarGrid g(3, 3, 0.0f);
+  g.at(1, 1) = 2.0f;
+  const std::string in = tmp("diamond.npy"), json = tmp("diamond.json"), svg = tmp("diamond.svg");
+  io::writeGridNpy(in, g);
+  auto r = runVislab("isolines " + in + " --count 1 --range 1,1 --interp linear --decider midpoint --out " + json);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  std::ifstream f(json);
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  CHECK(text.find("{\"isolines\": [") == 0);
+  CHECK(text.find("\"value\": 1,") != std::string::npos);
+  // Four segments, the crossings halfway from 0 to 2: (0.5, 1), (1, 0.5), (1.5, 1), (1, 1.5).
+  CHECK(text.find("[1, 0.5, 0.5, 1]") != std::string::npos);
+  size_t n = 0;
+  for (size_t p = text.find("], ["); p != std::string::npos; p = text.find("], [", p + 1)) ++n;
+  CHECK(n == 3);  // four segments: three separators
+  r = runVislab("isolines " + in + " --count 3 --out " + svg);
+  REQUIRE(r.code == 0);
+  std::ifstream fs(svg);
+  const std::string s((std::istreambuf_iterator<char>(fs)), std::istreambuf_iterator<char>());
+  CHECK(s.find("<svg") == 0);
+  CHECK(s.find("Z\"") != std::string::npos);  // the diamond is a closed path
+  CHECK(runVislab("isolines " + in + " --count 0 --out " + json).output.find("error: --count 0") != std::string::npos);
+  r = runVislab("isolines " + in + " --count 2 --range 5,1 --out " + json);
+  CHECK(r.code == 1);
+  CHECK(r.output.find("min is greater than max") != std::string::npos);
+  CHECK(runVislab("isolines " + in + " --decider magic --out " + json).code == 1);
+  // NaN values and a constant field: no crash, an empty list.
+  g.at(0, 0) = std::nanf("");
+  io::writeGridNpy(in, g);
+  CHECK(runVislab("isolines " + in + " --count 2 --range 0.5,1.5 --out " + json).code == 0);
+  io::writeGridNpy(in, vislab::field::ScalarGrid(4, 4, 3.0f));
+  CHECK(runVislab("isolines " + in + " --count 4 --out " + json).code == 0);
 }

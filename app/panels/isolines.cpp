@@ -1,0 +1,55 @@
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "panels/panels.h"
+
+namespace vislab::app {
+
+IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& status) {
+  IsolineRequests r;
+  ImGui::Checkbox("show isolines", &s.enabled);
+  ImGui::SliderInt("number of lines", &s.count, 1, 50);
+  helpMarker("n isovalues rho_k = min + k (max - min) / (n - 1); one line gives rho = min.");
+  ImGui::Checkbox("use colormap range", &s.useColormapRange);
+  if (s.useColormapRange) {
+    s.rangeMin = status.colormapRange.min;
+    s.rangeMax = status.colormapRange.max;
+  }
+  ImGui::BeginDisabled(s.useColormapRange);
+  ImGui::DragFloatRange2("range", &s.rangeMin, &s.rangeMax, 0.01f, -1e6f, 1e6f, "min %.3g", "max %.3g");
+  ImGui::EndDisabled();
+  if (s.rangeMax < s.rangeMin) s.rangeMax = s.rangeMin;  // min > max cannot be entered
+  helpMarker("Cells with a NaN corner give no segment; a constant field gives no line.");
+  int interp = s.placement == isolines::Placement::Linear ? 1 : 0;
+  if (ImGui::Combo("interpolation", &interp, "none (edge midpoints)\0linear\0"))
+    s.placement = interp ? isolines::Placement::Linear : isolines::Placement::Midpoint;
+  int dec = s.decider == isolines::Decider::Asymptotic ? 1 : 0;
+  if (ImGui::Combo("saddle decider", &dec, "midpoint\0asymptotic\0"))
+    s.decider = dec ? isolines::Decider::Asymptotic : isolines::Decider::Midpoint;
+  helpMarker("Cases 5 and 10 (opposite corners above rho) are ambiguous. Midpoint: compare the average of the "
+             "four corners with rho. Asymptotic: compare the bilinear interpolant's saddle value "
+             "(v0 v2 - v1 v3) / (v0 + v2 - v1 - v3).");
+  int src = static_cast<int>(s.source);
+  if (ImGui::Combo("field", &src, "shown field (after preprocessing)\0density\0velocity magnitude\0force magnitude\0"))
+    s.source = static_cast<IsolineSource>(src);
+  ImGui::Checkbox("colour by value", &s.colorByValue);
+  if (!s.colorByValue) {
+    ImGui::SameLine();
+    ImGui::ColorEdit3("colour", &s.color.r, ImGuiColorEditFlags_NoInputs);
+  }
+  ImGui::SliderFloat("line width", &s.lineWidth, 0.5f, 6.0f, "%.1f px");
+  ImGui::Checkbox("value labels", &s.labels);
+  ImGui::InputText("export to", &s.exportPath);
+  helpMarker("A path ending in .svg (stitched lines) or .json (the segments, as `vislab isolines` writes them).");
+  ImGui::SameLine();
+  if (ImGui::Button("Export")) r.exportFile = true;
+  ImGui::Text("%zu segments, %.2f ms", status.segments, status.extractMs);
+  howItWorks(
+      "Marching squares: each cell's corners v0 (bottom-left), v1, v2, v3 (counter-clockwise) give a case "
+      "index b0 | b1<<1 | b2<<2 | b3<<3 with b_k = v_k > rho; a 16-entry table says which edges the line "
+      "crosses. End points sit at edge midpoints, or at t = (rho - va) / (vb - va) along the edge. Segments "
+      "that share an edge are joined into polylines; the smoke grid wraps, so cells across the border count too.");
+  return r;
+}
+
+}  // namespace vislab::app
