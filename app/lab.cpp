@@ -19,6 +19,7 @@
 #include "panels/panels.h"
 #include "state.h"
 #include "views/field2d_view.h"
+#include "views/heightplot_view.h"
 #include "views/shadertoy_view.h"
 #include "views/view.h"
 #include "vislab/io/npy.h"
@@ -46,6 +47,8 @@ struct Lab {
   gl::ShaderWatcher watcher;
   std::unique_ptr<Field2DView> field2d;
   std::unique_ptr<ShadertoyView> shadertoy;
+  std::unique_ptr<HeightplotView> heightplot;
+  field::ScalarGrid isoSource;  // the field the isolines were computed from
   double labTime = 0.0, simAccumulator = 0.0;
   int frame = 0;
   float fps = 0.0f, sps = 0.0f;
@@ -113,6 +116,16 @@ void updateShownField(Lab& lab) {
   }
 }
 
+// A field of the simulation by source, or the shown (preprocessed) field.
+const field::ScalarGrid& sourceField(Lab& lab, IsolineSource src, field::ScalarGrid& storage) {
+  if (src == IsolineSource::Shown) return lab.shown;
+  const smoke::SmokeField f = src == IsolineSource::Density ? smoke::SmokeField::Density
+                              : src == IsolineSource::VelocityMagnitude ? smoke::SmokeField::VelocityMagnitude
+                                                                         : smoke::SmokeField::ForceMagnitude;
+  storage = lab.solver.scalarField(f);
+  return storage;
+}
+
 void updateIsolines(Lab& lab) {
   const auto& is = lab.state.isolines;
   lab.isoLevels.clear();
@@ -120,15 +133,9 @@ void updateIsolines(Lab& lab) {
   lab.isoSegments = 0;
   if (!is.enabled) return;
   const auto t0 = std::chrono::steady_clock::now();
-  field::ScalarGrid other;
-  const field::ScalarGrid* src = &lab.shown;
-  if (is.source != IsolineSource::Shown) {
-    const smoke::SmokeField f = is.source == IsolineSource::Density ? smoke::SmokeField::Density
-                                : is.source == IsolineSource::VelocityMagnitude ? smoke::SmokeField::VelocityMagnitude
-                                                                                 : smoke::SmokeField::ForceMagnitude;
-    other = lab.solver.scalarField(f);
-    src = &other;
-  }
+  field::ScalarGrid storage;
+  lab.isoSource = sourceField(lab, is.source, storage);
+  const field::ScalarGrid* src = &lab.isoSource;
   isolines::Options opt;
   opt.placement = is.placement;
   opt.decider = is.decider;
@@ -317,6 +324,7 @@ void drawPanels(Lab& lab) {
 GLuint currentViewTexture(Lab& lab) {
   switch (lab.state.view) {
     case ViewKind::ShaderToy: return lab.shadertoy->target().colorTexture();
+    case ViewKind::HeightPlot: return lab.heightplot->target().colorTexture();
     default: return lab.field2d->target().colorTexture();
   }
 }
@@ -355,6 +363,27 @@ void renderView(Lab& lab, float dt) {
     case ViewKind::ShaderToy:
       lab.shadertoy->render(w, h, lab.state.shadertoy.time, dt, lab.frame, lab.viewInput);
       break;
+    case ViewKind::HeightPlot: {
+      auto& hp = lab.state.heightplot;
+      lab.heightplot->handleInput(lab.viewInput, hp, h);
+      field::ScalarGrid hs, cs;
+      const field::ScalarGrid& height = sourceField(lab, hp.heightSource, hs);
+      const field::ScalarGrid& colour = sourceField(lab, hp.colorSource, cs);
+      const auto& cm = lab.state.colormap;
+      HeightplotFrame f;
+      f.height = &height;
+      f.color = &colour;
+      f.heightOffset = cm.mapping.clampMin;
+      f.heightSpan = cm.mapping.clampMax - cm.mapping.clampMin;
+      if (lab.state.isolines.enabled) {
+        f.isolines = &lab.isoLevels;
+        f.isolineField = &lab.isoSource;
+        f.isolinesByValue = lab.state.isolines.colorByValue;
+        f.isolineColor = lab.state.isolines.color;
+      }
+      lab.heightplot->render(f, hp, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom), w, h);
+      break;
+    }
     default: {
       const auto& cm = lab.state.colormap;
       lab.field2d->render(lab.shown, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom), w, h);
@@ -475,10 +504,13 @@ int runLab(const LabOptions& opt) {
   {
     lab.field2d = std::make_unique<Field2DView>(opt.shaderRoot);
     lab.shadertoy = std::make_unique<ShadertoyView>(opt.shaderRoot);
+    lab.heightplot = std::make_unique<HeightplotView>(opt.shaderRoot);
+    lab.watcher.watch(&lab.heightplot->program(), 0.0);
     lab.watcher.watch(&lab.field2d->program(), 0.0);
     lab.shadertoy->setFile(lab.state.shadertoy.file, lab.watcher, 0.0);
     rc = loop(lab);
     lab.field2d.reset();
+    lab.heightplot.reset();
     lab.shadertoy.reset();
   }
   ImGui_ImplOpenGL3_Shutdown();

@@ -18,6 +18,8 @@ const char* kGradientNames[] = {"x", "y", "magnitude", "direction"};
 const char* kPlacementNames[] = {"none", "linear"};
 const char* kDeciderNames[] = {"midpoint", "asymptotic"};
 const char* kSourceNames[] = {"shown", "density", "velocity", "force"};
+const char* kColorModeNames[] = {"colormap", "gradient", "bivariate"};
+enum class ColorModeIndex : int {};
 
 template <typename E, size_t N>
 std::string enumName(E e, const char* (&names)[N]) {
@@ -44,6 +46,25 @@ void flag(const json& j, const char* key, bool& out) {
 }
 void str(const json& j, const char* key, std::string& out) {
   if (j.contains(key) && j[key].is_string()) out = j[key].get<std::string>();
+}
+void floats(const json& j, const char* key, float* out, size_t n) {
+  if (!j.contains(key) || !j[key].is_array() || j[key].size() != n) return;
+  for (size_t i = 0; i < n; ++i)
+    if (j[key][i].is_number()) out[i] = j[key][i].get<float>();
+}
+json cameraJson(const render::OrbitCamera& c) {
+  return {{"target", {c.target.x, c.target.y, c.target.z}}, {"yaw", c.yawDeg}, {"pitch", c.pitchDeg},
+          {"distance", c.distance}, {"fovY", c.fovYDeg}};
+}
+void cameraFrom(const json& j, render::OrbitCamera& c) {
+  float t[3] = {c.target.x, c.target.y, c.target.z};
+  floats(j, "target", t, 3);
+  c.target = {t[0], t[1], t[2]};
+  num(j, "yaw", c.yawDeg);
+  num(j, "pitch", c.pitchDeg);
+  num(j, "distance", c.distance);
+  num(j, "fovY", c.fovYDeg);
+  c.distance = std::clamp(c.distance, 1e-3f, 1e6f);
 }
 const json& sub(const json& j, const char* key) {
   static const json empty = json::object();
@@ -73,7 +94,13 @@ json toJson(const AppState& s) {
         {"diverging", m.diverging}, {"centerValue", m.centerValue},
         {"custom", json::array({rgb(cm.custom[0]), rgb(cm.custom[1]), rgb(cm.custom[2])})},
         {"linearFilter", cm.linearFilter}}},
-      {"heightplot", {{"heightScale", s.heightplot.heightScale}}},
+      {"heightplot",
+       {{"heightScale", s.heightplot.heightScale}, {"heightSource", enumName(s.heightplot.heightSource, kSourceNames)},
+        {"colorSource", enumName(s.heightplot.colorSource, kSourceNames)},
+        {"colorMode", kColorModeNames[std::clamp(s.heightplot.colorMode, 0, 2)]},
+        {"gradientScale", s.heightplot.gradientScale}, {"shading", s.heightplot.shading},
+        {"material", s.heightplot.material}, {"light", s.heightplot.light}, {"wireframe", s.heightplot.wireframe},
+        {"camera", cameraJson(s.heightplot.camera)}}},
       {"isolines",
        {{"enabled", s.isolines.enabled}, {"count", s.isolines.count}, {"rangeMin", s.isolines.rangeMin},
         {"rangeMax", s.isolines.rangeMax}, {"useColormapRange", s.isolines.useColormapRange},
@@ -127,7 +154,18 @@ void fromJson(const json& j, AppState& s) {
   if (cm.contains("custom") && cm["custom"].is_array())
     for (size_t i = 0; i < 3 && i < cm["custom"].size(); ++i) rgbFrom(cm["custom"][i], s.colormap.custom[i]);
   flag(cm, "linearFilter", s.colormap.linearFilter);
-  num(sub(j, "heightplot"), "heightScale", s.heightplot.heightScale);
+  const json& hp = sub(j, "heightplot");
+  auto& h = s.heightplot;
+  num(hp, "heightScale", h.heightScale);
+  if (hp.contains("heightSource")) h.heightSource = enumFrom(hp["heightSource"], kSourceNames, h.heightSource);
+  if (hp.contains("colorSource")) h.colorSource = enumFrom(hp["colorSource"], kSourceNames, h.colorSource);
+  if (hp.contains("colorMode")) h.colorMode = static_cast<int>(enumFrom(hp["colorMode"], kColorModeNames, static_cast<ColorModeIndex>(h.colorMode)));
+  num(hp, "gradientScale", h.gradientScale);
+  flag(hp, "shading", h.shading);
+  floats(hp, "material", h.material, 4);
+  floats(hp, "light", h.light, 3);
+  flag(hp, "wireframe", h.wireframe);
+  cameraFrom(sub(hp, "camera"), h.camera);
   const json& il = sub(j, "isolines");
   auto& is = s.isolines;
   flag(il, "enabled", is.enabled);

@@ -6,6 +6,7 @@
 #include "vislab/color/colormap.h"
 #include "vislab/filters/pipeline.h"
 #include "vislab/isolines/marching_squares.h"
+#include "vislab/render/orbit_camera.h"
 #include "vislab/smoke/solver.h"
 
 namespace vislab::app {
@@ -34,13 +35,23 @@ struct ColormapSettings {
   bool linearFilter = false;                              // texture filtering of the 2D view
 };
 
-// Height plot panel (issue 4 fills it in).
-struct HeightplotSettings {
-  float heightScale = 0.05f;  // height per data unit, in grid-width units
-};
 
-// Which field an overlay (isolines) is computed from.
+// Which field an overlay (isolines) or the height plot uses.
 enum class IsolineSource { Shown, Density, VelocityMagnitude, ForceMagnitude };
+
+// Height plot panel: the live field as a surface.
+struct HeightplotSettings {
+  float heightScale = 0.3f;                     // height of the colormap range, as a fraction of the grid width
+  IsolineSource heightSource = IsolineSource::Shown;  // field that gives the height
+  IsolineSource colorSource = IsolineSource::Shown;   // field that gives the colour
+  int colorMode = 0;                            // 0 colormap (clamped), 1 gradient |dx| |dy|, 2 bivariate
+  float gradientScale = 1.0f;                   // gradients are multiplied by this before display / clamping
+  bool shading = true;                          // Gouraud (Phong per vertex)
+  float material[4] = {0.5f, 0.5f, 1.0f, 5.0f}; // k_a, k_d, k_s, alpha (original framework defaults)
+  float light[3] = {300.0f, 300.0f, 200.0f};    // light position, original framework units (plot 500 wide)
+  bool wireframe = false;                       // grid lines over the surface
+  render::OrbitCamera camera{{0, 0, 0}, 0.0f, 45.0f, 1.6f, 45.0f};  // rotation (45, 0, 0) degrees
+};
 
 // Isolines panel: marching squares over the live field.
 struct IsolineSettings {

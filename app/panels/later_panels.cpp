@@ -6,11 +6,6 @@ namespace vislab::app {
 
 // Frames for the panels whose tasks have their own issues; each grows in place when its issue lands.
 
-void drawHeightplotPanel(HeightplotSettings& h) {
-  ImGui::SliderFloat("height scale", &h.heightScale, 0.0f, 1.0f);
-  ImGui::TextDisabled("The height plot view arrives with its issue (#4).");
-}
-
 void drawRaycasterPanel(RaycasterSettings& s) {
   ImGui::TextWrapped("volume: %s", s.volume.c_str());
   ImGui::TextDisabled("The CPU ray caster arrives with its issue (#7).");

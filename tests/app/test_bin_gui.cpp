@@ -67,3 +67,26 @@ TEST_CASE("gui: bad options fail with error: and exit 1") {
   r = runVislab("--size 12 --frames 1");
   CHECK(r.code == 1);
 }
+
+TEST_CASE("gui: the four height plot sessions of the assignment's Figure 1 render and differ") {
+  const std::string ex = std::string(VISLAB_SOURCE_DIR) + "/examples/heightplot_";
+  std::vector<vislab::io::Image> imgs;
+  for (const char* m : {"plain", "gradient", "bivariate", "shaded"})
+    imgs.push_back(shot("--session " + ex + m + ".json --frames 120", std::string("hp_") + m + ".png"));
+  for (const auto& img : imgs) CHECK(spread(img, 480, 100, 1180, 650) > 5.0);
+  // Mean absolute difference of the view area between shaded and unshaded (plain) pictures.
+  auto diff = [](const vislab::io::Image& a, const vislab::io::Image& b) {
+    double d = 0;
+    size_t n = 0;
+    for (int y = 100; y < 650; ++y)
+      for (int x = 480; x < 1180; ++x, ++n)
+        for (int k = 0; k < 3; ++k) {
+          const size_t i = (static_cast<size_t>(y) * a.width + x) * 4 + k;
+          d += std::abs(static_cast<int>(a.rgba[i]) - static_cast<int>(b.rgba[i]));
+        }
+    return d / n;
+  };
+  CHECK(diff(imgs[0], imgs[3]) > 3.0);  // shading changes the picture
+  CHECK(diff(imgs[0], imgs[1]) > 3.0);  // gradient colouring too
+  CHECK(diff(imgs[0], imgs[2]) > 3.0);  // and the bivariate map
+}

@@ -1,0 +1,161 @@
+#include "views/heightplot_view.h"
+
+#include <algorithm>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "views/field2d_view.h"
+
+namespace vislab::app {
+
+namespace {
+void setupLayout() {
+  using V = heightfield::Vertex;
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(V), reinterpret_cast<void*>(offsetof(V, x)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(V), reinterpret_cast<void*>(offsetof(V, nx)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(V), reinterpret_cast<void*>(offsetof(V, value)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, sizeof(V), reinterpret_cast<void*>(offsetof(V, dx)));
+}
+
+// Uploads into a buffer, growing it only when needed (the data is updated in place otherwise).
+void uploadInPlace(GLuint buffer, size_t& capacity, const void* data, size_t bytes) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  if (bytes > capacity) {
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_DYNAMIC_DRAW);
+    capacity = bytes;
+  } else if (bytes > 0) {
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
+  }
+}
+}  // namespace
+
+HeightplotView::HeightplotView(const std::string& shaderRoot)
+    : program_("heightplot", shaderRoot,
+               {{GL_VERTEX_SHADER, "shaders/heightplot.vert"}, {GL_FRAGMENT_SHADER, "shaders/heightplot.frag"}}) {
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glGenBuffers(1, &ebo_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+  setupLayout();
+  glGenVertexArrays(1, &lineVao_);
+  glGenBuffers(1, &lineVbo_);
+  glBindVertexArray(lineVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
+  setupLayout();
+  glBindVertexArray(0);
+}
+
+HeightplotView::~HeightplotView() {
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteVertexArrays(1, &lineVao_);
+  glDeleteBuffers(1, &vbo_);
+  glDeleteBuffers(1, &ebo_);
+  glDeleteBuffers(1, &lineVbo_);
+}
+
+void HeightplotView::handleInput(const ViewInput& in, HeightplotSettings& s, int viewHeight) const {
+  if (!in.hovered) return;
+  if (in.leftDown) s.camera.rotate(in.mouseDelta.x, in.mouseDelta.y);
+  if (in.rightDown) s.camera.pan(in.mouseDelta.x, in.mouseDelta.y, static_cast<float>(viewHeight));
+  if (in.wheel != 0.0f) s.camera.zoom(in.wheel);
+}
+
+void HeightplotView::uploadMesh(const HeightplotFrame& f, float scale) {
+  const field::ScalarGrid& h = *f.height;
+  // Height relative to the colormap minimum, so the plot starts at z = 0 whatever the range.
+  shifted_.width = h.width;
+  shifted_.height = h.height;
+  shifted_.data.resize(h.size());
+  for (size_t i = 0; i < h.size(); ++i) shifted_.data[i] = h.data[i] - f.heightOffset;
+  heightfield::buildVertices(shifted_, f.color ? *f.color : h, scale, vertices_);
+  if (f.color == nullptr || f.color == f.height)
+    for (size_t i = 0; i < h.size(); ++i) vertices_[i].value = h.data[i];
+  glBindVertexArray(vao_);
+  uploadInPlace(vbo_, vboCapacity_, vertices_.data(), vertices_.size() * sizeof(heightfield::Vertex));
+  if (h.width != meshW_ || h.height != meshH_) {
+    const auto idx = heightfield::gridIndices(h.width, h.height);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)), idx.data(), GL_STATIC_DRAW);
+    indexCount_ = idx.size();
+    meshW_ = h.width;
+    meshH_ = h.height;
+  }
+  // Isolines lifted onto the surface: z = scale * (height at the point - offset).
+  lineVertices_.clear();
+  if (f.isolines && f.isolineField) {
+    const float maxX = static_cast<float>(h.width - 1), maxY = static_cast<float>(h.height - 1);
+    for (const auto& level : *f.isolines)
+      for (const auto& sg : level.segments) {
+        if (sg.x0 > maxX || sg.x1 > maxX || sg.y0 > maxY || sg.y1 > maxY) continue;  // wrap cells: off the mesh
+        for (auto [x, y] : {std::pair{sg.x0, sg.y0}, std::pair{sg.x1, sg.y1}}) {
+          const float z = scale * (heightfield::bilinear(h, x, y) - f.heightOffset);
+          lineVertices_.push_back({x, y, z, 0, 0, 1, level.value, 0, 0});
+        }
+      }
+  }
+  glBindVertexArray(lineVao_);
+  uploadInPlace(lineVbo_, lineCapacity_, lineVertices_.data(), lineVertices_.size() * sizeof(heightfield::Vertex));
+  lineCount_ = lineVertices_.size();
+  glBindVertexArray(0);
+}
+
+void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& s, const ColormapSettings& cm,
+                            const std::vector<color::Rgb>& table, int w, int h) {
+  fbo_.resize(w, h);
+  fbo_.bind();
+  glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!f.height || f.height->width < 2 || f.height->height < 2 || !program_.valid()) return;
+  const int gw = f.height->width, gh = f.height->height;
+  // Grid units -> world: centred, the plot 1 unit wide; z scaled so the colormap range is heightScale wide.
+  const float scale = s.heightScale * static_cast<float>(gw) / std::max(f.heightSpan, 1e-6f);
+  uploadMesh(f, scale);
+  const float inv = 1.0f / static_cast<float>(gw);
+  const glm::mat4 model = glm::scale(glm::mat4(1.0f), glm::vec3(inv)) *
+                          glm::translate(glm::mat4(1.0f), glm::vec3(-(gw - 1) / 2.0f, -(gh - 1) / 2.0f, 0.0f));
+  const glm::mat4 vp = s.camera.projection(static_cast<float>(w) / static_cast<float>(h)) * s.camera.view();
+  glEnable(GL_DEPTH_TEST);
+  program_.use();
+  program_.set("model", model);
+  program_.set("viewProjection", vp);
+  program_.set("material", glm::vec4(s.material[0], s.material[1], s.material[2], s.material[3]));
+  program_.set("lightPosition", glm::vec3(s.light[0], s.light[1], s.light[2]) / 500.0f);
+  program_.set("eyePosition", s.camera.eye());
+  program_.set("colorMode", s.colorMode);
+  program_.set("gradientScale", s.gradientScale);
+  program_.set("zOffset", 0.0f);
+  setColormapUniforms(program_, cm, table, cmapTex_, 0);
+  program_.set("shading", s.shading ? 1 : 0);
+  program_.set("solidColor", glm::vec4(0.0f));
+  glBindVertexArray(vao_);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f);  // lines drawn over the surface win the depth test
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  if (s.wireframe) {
+    program_.set("shading", 0);
+    program_.set("solidColor", glm::vec4(0.05f, 0.05f, 0.05f, 1.0f));
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+  if (lineCount_ > 0) {
+    program_.set("shading", 0);
+    program_.set("colorMode", 0);
+    program_.set("solidColor", f.isolinesByValue ? glm::vec4(0.0f)
+                                                 : glm::vec4(f.isolineColor.r, f.isolineColor.g, f.isolineColor.b, 1.0f));
+    glBindVertexArray(lineVao_);
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lineCount_));
+  }
+  glBindVertexArray(0);
+  glDisable(GL_DEPTH_TEST);
+  gl::Framebuffer::unbind();
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,50 @@
+#pragma once
+#include <vector>
+
+#include "gl/framebuffer.h"
+#include "gl/program.h"
+#include "gl/texture.h"
+#include "state.h"
+#include "views/view.h"
+#include "vislab/heightfield/heightfield.h"
+#include "vislab/isolines/export.h"
+
+namespace vislab::app {
+
+// What the height plot draws this frame (plain data the lab prepares).
+struct HeightplotFrame {
+  const field::ScalarGrid* height = nullptr;  // height field
+  const field::ScalarGrid* color = nullptr;   // colour field (same size)
+  float heightOffset = 0.0f;                  // subtracted before scaling (the colormap minimum)
+  float heightSpan = 1.0f;                    // the colormap range, for the height scale
+  const std::vector<isolines::Level>* isolines = nullptr;  // lifted onto the surface when given
+  const field::ScalarGrid* isolineField = nullptr;          // the field the isolines follow
+  bool isolinesByValue = false;                             // colour them through the colormap
+  color::Rgb isolineColor{1, 1, 1};
+};
+
+// The 3D height plot (shaders/heightplot.vert, .frag): vertex data updated in place every step.
+class HeightplotView {
+ public:
+  explicit HeightplotView(const std::string& shaderRoot);
+  ~HeightplotView();
+  gl::Program& program() { return program_; }
+  // Mouse: left drag rotates, right drag pans, wheel zooms (only when the view is hovered).
+  void handleInput(const ViewInput& in, HeightplotSettings& s, int viewHeight) const;
+  void render(const HeightplotFrame& f, const HeightplotSettings& s, const ColormapSettings& cm,
+              const std::vector<color::Rgb>& table, int w, int h);
+  const gl::Framebuffer& target() const { return fbo_; }
+
+ private:
+  void uploadMesh(const HeightplotFrame& f, float scale);
+  gl::Program program_;
+  gl::Texture cmapTex_{GL_TEXTURE_1D};
+  gl::Framebuffer fbo_;
+  GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, lineVao_ = 0, lineVbo_ = 0;
+  int meshW_ = 0, meshH_ = 0;
+  size_t indexCount_ = 0, vboCapacity_ = 0, lineCapacity_ = 0, lineCount_ = 0;
+  std::vector<heightfield::Vertex> vertices_, lineVertices_;
+  field::ScalarGrid shifted_;
+};
+
+}  // namespace vislab::app

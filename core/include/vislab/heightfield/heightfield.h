@@ -1,0 +1,35 @@
+#pragma once
+#include <vector>
+
+#include "vislab/field/grid2d.h"
+
+namespace vislab::heightfield {
+
+// One vertex of a height plot, laid out for direct upload (9 floats).
+struct Vertex {
+  float x, y, z;     // position: x = column, y = row, z = scale * height
+  float nx, ny, nz;  // unit normal
+  float value;       // the colour field's value (colormapped in the shader)
+  float dx, dy;      // dh/dx and dh/dy of the unscaled height (central, periodic differences)
+};
+
+// Per-vertex gradient of the height by central differences, periodic: dx = (h(x+1) - h(x-1)) / 2,
+// dy = (h(y+1) - h(y-1)) / 2 (cell side 1).
+struct Gradient {
+  field::ScalarGrid dx;  // dh/dx
+  field::ScalarGrid dy;  // dh/dy
+};
+Gradient centralGradient(const field::ScalarGrid& h);
+
+// Fills vertices (resized to width * height) of the surface z = scale * h(x, y), with normals
+// normalize(-scale dh/dx, -scale dh/dy, 1) from the central, periodic differences. color gives the
+// per-vertex value (same size as h, or empty to use h itself). Reuses the vector's storage.
+void buildVertices(const field::ScalarGrid& h, const field::ScalarGrid& color, float scale, std::vector<Vertex>& out);
+
+// Triangle indices of a width x height vertex grid (two triangles per cell), counter-clockwise seen from +z.
+std::vector<unsigned> gridIndices(int width, int height);
+
+// Bilinear value of g at (x, y) in sample units, clamped to the grid (for lifting lines onto the surface).
+float bilinear(const field::ScalarGrid& g, float x, float y);
+
+}  // namespace vislab::heightfield

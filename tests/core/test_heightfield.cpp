@@ -1,0 +1,70 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "vislab/heightfield/heightfield.h"
+#include "vislab/render/orbit_camera.h"
+
+namespace hf = vislab::heightfield;
+using vislab::field::ScalarGrid;
+
+TEST_CASE("heightfield: a plane's normal is constant and analytic (interior vertices)") {
+  // h = 0.5 x + 0.25 y; with scale 2 the surface z = x + 0.5 y has normal (-1, -0.5, 1) / 1.5.
+  ScalarGrid h(8, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) h.at(x, y) = 0.5f * x + 0.25f * y;
+  std::vector<hf::Vertex> v;
+  hf::buildVertices(h, {}, 2.0f, v);
+  REQUIRE(v.size() == 64);
+  const auto& c = v[3 * 8 + 4];
+  CHECK(c.nx == doctest::Approx(-1.0 / 1.5));
+  CHECK(c.ny == doctest::Approx(-0.5 / 1.5));
+  CHECK(c.nz == doctest::Approx(1.0 / 1.5));
+  CHECK(c.z == doctest::Approx(2.0 * (0.5 * 4 + 0.25 * 3)));
+  CHECK(c.dx == doctest::Approx(0.5));
+  CHECK(c.dy == doctest::Approx(0.25));
+  CHECK(c.value == doctest::Approx(h.at(4, 3)));  // no colour field: the height colours itself
+}
+
+TEST_CASE("heightfield: a paraboloid's central-difference gradient is exact") {
+  // h = x^2 + 3 y^2: central differences of a quadratic are exact: dh/dx = 2x, dh/dy = 6y.
+  ScalarGrid h(10, 10);
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 10; ++x) h.at(x, y) = static_cast<float>(x * x + 3 * y * y);
+  const auto g = hf::centralGradient(h);
+  for (int y = 1; y < 9; ++y)
+    for (int x = 1; x < 9; ++x) {
+      CHECK(g.dx.at(x, y) == doctest::Approx(2.0 * x));
+      CHECK(g.dy.at(x, y) == doctest::Approx(6.0 * y));
+    }
+  // Periodic at the border: dh/dx at x = 0 is (h(1) - h(9)) / 2 = (1 - 81) / 2.
+  CHECK(g.dx.at(0, 2) == doctest::Approx(-40.0));
+  std::vector<hf::Vertex> v;
+  ScalarGrid colour(10, 10, 7.0f);
+  hf::buildVertices(h, colour, 1.0f, v);
+  CHECK(v[55].value == 7.0f);
+}
+
+TEST_CASE("heightfield: indices and bilinear lifting") {
+  const auto idx = hf::gridIndices(3, 2);
+  REQUIRE(idx.size() == 12);
+  CHECK(idx[0] == 0);
+  CHECK(idx[2] == 4);
+  ScalarGrid h(2, 2);
+  h.data = {0, 1, 2, 3};
+  CHECK(hf::bilinear(h, 0.5f, 0.5f) == doctest::Approx(1.5));
+  CHECK(hf::bilinear(h, 9.0f, -3.0f) == doctest::Approx(1.0));  // clamped to the grid
+}
+
+TEST_CASE("orbit camera: the eye is at the distance, pitch clamped, zoom multiplies") {
+  vislab::render::OrbitCamera c;
+  c.distance = 2.0f;
+  c.pitchDeg = 0.0f;
+  c.yawDeg = 0.0f;
+  CHECK(glm::length(c.eye() - c.target) == doctest::Approx(2.0));
+  CHECK(c.eye().y == doctest::Approx(-2.0));
+  c.rotate(0.0f, 1000.0f);
+  CHECK(c.pitchDeg == doctest::Approx(89.0));
+  c.zoom(1.0f);
+  CHECK(c.distance == doctest::Approx(1.8));
+}
