@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   vislab::cli::addFilterCommand(app, run);
   vislab::cli::addSmokeCommand(app, run);
   vislab::cli::addIsolinesCommand(app, run);
+  vislab::cli::addInfoCommand(app, run);
+  vislab::cli::addConvertCommand(app, run);
+  vislab::cli::addSampleCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

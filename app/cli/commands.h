@@ -13,6 +13,9 @@ void addColormapCommand(CLI::App& app, Runner& run);
 void addFilterCommand(CLI::App& app, Runner& run);
 void addSmokeCommand(CLI::App& app, Runner& run);
 void addIsolinesCommand(CLI::App& app, Runner& run);
+void addInfoCommand(CLI::App& app, Runner& run);
+void addConvertCommand(CLI::App& app, Runner& run);
+void addSampleCommand(CLI::App& app, Runner& run);
 
 // Runs work once, then `repeat` more times, and prints "<name>: median X ms over N runs" (computation only).
 void timedRepeat(const char* name, int repeat, const std::function<void()>& work);

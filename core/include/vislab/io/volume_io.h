@@ -1,0 +1,45 @@
+#pragma once
+#include <atomic>
+#include <string>
+
+#include "vislab/volume/volume.h"
+
+namespace vislab::io {
+
+// Shared between a loading thread and the GUI: how far the read is, and a request to stop.
+struct LoadProgress {
+  std::atomic<float> fraction{0.0f};  // 0..1
+  std::atomic<bool> cancel{false};    // set by the GUI; the reader then throws vislab::Error("...", "cancelled")
+};
+
+// Voxel types of the file formats.
+enum class VoxelType { U8, I8, U16, I16, U32, I32, F32, F64 };
+size_t voxelTypeSize(VoxelType t);
+const char* voxelTypeName(VoxelType t);  // "uint8", "int16", "float32", ...
+VoxelType voxelTypeFromName(const std::string& name);  // the names above; throws otherwise
+
+// Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy, or "builtin:NAME".
+// Every size in a header is checked against overflow, the 2^31-voxel limit and the file size before
+// anything is allocated. Errors: vislab::Error("<file>", "<why>").
+volume::Volume readVolume(const std::string& path, LoadProgress* progress = nullptr);
+// Raw voxels: dims and type given by the user (the GUI's raw dialog), starting at headerBytes.
+volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type, bool bigEndian = false,
+                       size_t headerBytes = 0, LoadProgress* progress = nullptr);
+// Writes a volume by extension (same list; .fld stores byte or short when the values allow it, the
+// others float32). Written through a temporary file and rename.
+void writeVolume(const std::string& path, const volume::Volume& v);
+
+// Internal helpers shared by the readers (declared here for the tests and fuzzers).
+namespace detail {
+// dims.x * dims.y * dims.z, or an error when a dim is < 1 or the product exceeds 2^31 voxels.
+size_t checkedVoxelCount(glm::ivec3 dims, const std::string& name);
+// Converts count voxels of type t (little- or big-endian) to float; reports progress, honours cancel.
+void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, float* dst, LoadProgress* progress,
+                  const std::string& name);
+// Inflates a zlib or gzip stream to exactly `expected` bytes; errors on a broken or short stream.
+std::vector<uint8_t> inflateExactly(const uint8_t* src, size_t n, size_t expected, const std::string& name);
+// Lower-cased file extension including ".nii.gz" as one.
+std::string extensionOf(const std::string& path);
+}  // namespace detail
+
+}  // namespace vislab::io

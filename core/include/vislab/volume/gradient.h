@@ -1,0 +1,27 @@
+#pragma once
+#include <vector>
+
+#include "vislab/volume/volume.h"
+
+namespace vislab::volume {
+
+// Finite-difference scheme of a gradient volume.
+enum class GradientScheme { Central, Intermediate };  // (f(x+1) - f(x-1)) / 2, or f(x+1) - f(x)
+
+// The gradient of every voxel, computed once (in parallel) and interpolated like the samples.
+struct GradientVolume {
+  glm::ivec3 dims{0};             // same as the volume's
+  std::vector<glm::vec3> data;    // one gradient per voxel, x fastest
+  float maxMagnitude = 0.0f;      // largest |gradient|
+  GradientScheme scheme = GradientScheme::Central;
+
+  const glm::vec3& at(int x, int y, int z) const { return data[(static_cast<size_t>(z) * dims.y + y) * dims.x + x]; }
+  bool empty() const { return data.empty(); }
+};
+
+// Gradients per voxel; at the border the missing neighbour is the edge voxel itself (one-sided there).
+GradientVolume computeGradients(const Volume& v, GradientScheme scheme = GradientScheme::Central);
+// Trilinear interpolation of the gradient at p (voxel coordinates); zero outside the box.
+glm::vec3 sampleGradient(const GradientVolume& g, glm::vec3 p);
+
+}  // namespace vislab::volume

@@ -1,0 +1,183 @@
+#include "vislab/io/volume_io.h"
+
+#include <zlib.h>
+
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "formats.h"
+#include "vislab/io/npy.h"
+#include "vislab/util/error.h"
+#include "vislab/volume/builtin.h"
+
+namespace vislab::io {
+
+namespace formats {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::vector<std::string> splitWords(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> w;
+  for (std::string x; in >> x;) w.push_back(x);
+  return w;
+}
+
+int parseInt(const std::string& s, const std::string& name, const std::string& what) {
+  const std::string t = trim(s);
+  long long v = 0;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (r.ec != std::errc() || r.ptr != t.data() + t.size() || v < -(1ll << 31) || v > (1ll << 31) - 1)
+    throw Error(name, what + " is not an integer: '" + t + "'");
+  return static_cast<int>(v);
+}
+
+float parseFloat(const std::string& s, const std::string& name, const std::string& what) {
+  try {
+    size_t used = 0;
+    const std::string t = trim(s);
+    const float v = std::stof(t, &used);
+    if (used != t.size()) throw std::invalid_argument(t);
+    return v;
+  } catch (const std::exception&) {
+    throw Error(name, what + " is not a number: '" + trim(s) + "'");
+  }
+}
+
+void decodeAt(const std::vector<uint8_t>& bytes, size_t offset, size_t count, VoxelType t, bool bigEndian,
+              volume::Volume& v, LoadProgress* p, const std::string& name) {
+  const size_t need = count * voxelTypeSize(t);
+  if (offset > bytes.size() || bytes.size() - offset < need)
+    throw Error(name, "truncated data: the header promises " + std::to_string(need) + " bytes of voxels, the file has " +
+                          std::to_string(offset > bytes.size() ? 0 : bytes.size() - offset));
+  v.data.resize(count);
+  detail::decodeVoxels(bytes.data() + offset, count, t, bigEndian, v.data.data(), p, name);
+  v.type = voxelTypeName(t);
+  volume::updateRange(v);
+}
+
+std::string siblingPath(const std::string& header, const std::string& file) {
+  const std::filesystem::path f(file);
+  if (f.is_absolute()) return file;
+  return (std::filesystem::path(header).parent_path() / f).string();
+}
+
+void appendFloats(std::vector<uint8_t>& out, const std::vector<float>& data) {
+  const size_t at = out.size();
+  out.resize(at + data.size() * 4);
+  if (!data.empty()) std::memcpy(out.data() + at, data.data(), data.size() * 4);
+}
+
+}  // namespace formats
+
+namespace {
+volume::Volume fromNpy(const std::string& path) {
+  const NpyArray a = readNpy(path);
+  if (a.shape.size() != 3) throw Error(path, "expected a 3D array (Z, Y, X), got " + std::to_string(a.shape.size()) + "D");
+  for (size_t d : a.shape)
+    if (d > (1u << 30)) throw Error(path, "dimension too large");
+  volume::Volume v;
+  v.dims = {static_cast<int>(a.shape[2]), static_cast<int>(a.shape[1]), static_cast<int>(a.shape[0])};
+  detail::checkedVoxelCount(v.dims, path);
+  v.data = a.data;
+  const std::string d = a.dtype.substr(1);
+  v.type = d == "f4" ? "float32" : d == "f8" ? "float64" : d == "u1" ? "uint8" : d == "i1" ? "int8" : d == "i2" ? "int16"
+         : d == "u2" ? "uint16" : d == "i4" ? "int32" : "uint32";
+  volume::updateRange(v);
+  return v;
+}
+}  // namespace
+
+volume::Volume readVolume(const std::string& path, LoadProgress* progress) {
+  if (path.rfind("builtin:", 0) == 0) return volume::makeBuiltin(path, 64);
+  const std::string ext = detail::extensionOf(path);
+  volume::Volume v;
+  if (ext == ".nii" || ext == ".nii.gz") {
+    v = formats::readNifti(path, progress);
+  } else if (ext == ".npy") {
+    v = fromNpy(path);
+  } else if (ext == ".fld" || ext == ".nrrd" || ext == ".nhdr" || ext == ".mha" || ext == ".mhd" || ext == ".vti") {
+    const auto bytes = readFileBytes(path);
+    if (progress) progress->fraction = 0.5f;
+    if (ext == ".fld") v = formats::readFld(bytes, path, progress);
+    else if (ext == ".nrrd" || ext == ".nhdr") v = formats::readNrrd(bytes, path, progress);
+    else if (ext == ".vti") v = formats::readVti(bytes, path, progress);
+    else v = formats::readMeta(bytes, path, progress);
+  } else {
+    throw Error(path, "unknown volume format '" + ext + "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy, or raw)");
+  }
+  if (progress) progress->fraction = 1.0f;
+  return v;
+}
+
+volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type, bool bigEndian, size_t headerBytes,
+                       LoadProgress* progress) {
+  volume::Volume v;
+  v.dims = dims;
+  const size_t count = detail::checkedVoxelCount(dims, path);
+  const auto bytes = readFileBytes(path);
+  formats::decodeAt(bytes, headerBytes, count, type, bigEndian, v, progress, path);
+  return v;
+}
+
+void writeVolume(const std::string& path, const volume::Volume& v) {
+  if (v.empty()) throw Error(path, "nothing to write: the volume is empty");
+  const std::string ext = detail::extensionOf(path);
+  std::vector<uint8_t> bytes;
+  if (ext == ".npy") {
+    writeNpy(path, {static_cast<size_t>(v.dims.z), static_cast<size_t>(v.dims.y), static_cast<size_t>(v.dims.x)},
+             v.data.data());
+    return;
+  }
+  if (ext == ".fld") bytes = formats::writeFld(v, path);
+  else if (ext == ".nrrd") bytes = formats::writeNrrd(v);
+  else if (ext == ".nii" || ext == ".nii.gz") bytes = formats::writeNifti(v);
+  else if (ext == ".mha") bytes = formats::writeMeta(v);
+  else if (ext == ".vti") bytes = formats::writeVti(v);
+  else if (ext == ".nhdr" || ext == ".mhd") {
+    // Detached header + raw file next to it.
+    const std::string raw = std::filesystem::path(path).replace_extension(".raw").string();
+    const std::string rawName = std::filesystem::path(raw).filename().string();
+    std::vector<uint8_t> data;
+    formats::appendFloats(data, v.data);
+    writeFileAtomic(raw, data.data(), data.size());
+    std::ostringstream h;
+    if (ext == ".nhdr") {
+      h << "NRRD0004\ntype: float\ndimension: 3\nsizes: " << v.dims.x << " " << v.dims.y << " " << v.dims.z
+        << "\nspacings: " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z
+        << "\nendian: little\nencoding: raw\ndata file: " << rawName << "\n";
+    } else {
+      h << "ObjectType = Image\nNDims = 3\nDimSize = " << v.dims.x << " " << v.dims.y << " " << v.dims.z
+        << "\nElementSpacing = " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z
+        << "\nElementType = MET_FLOAT\nBinaryData = True\nBinaryDataByteOrderMSB = False\nElementDataFile = " << rawName << "\n";
+    }
+    const std::string text = h.str();
+    writeFileAtomic(path, text.data(), text.size());
+    return;
+  } else {
+    throw Error(path, "unknown volume format '" + ext + "' for writing");
+  }
+  if (ext == ".nii.gz") {
+    // gzip the whole file (NIfTI's .nii.gz is a gzipped .nii).
+    z_stream zs{};
+    std::vector<uint8_t> z(compressBound(static_cast<uLong>(bytes.size())) + 64);
+    deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+    zs.next_in = bytes.data();
+    zs.avail_in = static_cast<uInt>(bytes.size());
+    zs.next_out = z.data();
+    zs.avail_out = static_cast<uInt>(z.size());
+    deflate(&zs, Z_FINISH);
+    z.resize(zs.total_out);
+    deflateEnd(&zs);
+    bytes.swap(z);
+  }
+  writeFileAtomic(path, bytes.data(), bytes.size());
+}
+
+}  // namespace vislab::io

@@ -1,0 +1,120 @@
+#include <zlib.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <limits>
+
+#include "vislab/io/volume_io.h"
+#include "vislab/util/error.h"
+
+namespace vislab::io {
+
+size_t voxelTypeSize(VoxelType t) {
+  switch (t) {
+    case VoxelType::U8:
+    case VoxelType::I8: return 1;
+    case VoxelType::U16:
+    case VoxelType::I16: return 2;
+    case VoxelType::U32:
+    case VoxelType::I32:
+    case VoxelType::F32: return 4;
+    case VoxelType::F64: return 8;
+  }
+  return 1;
+}
+
+const char* voxelTypeName(VoxelType t) {
+  static const char* names[] = {"uint8", "int8", "uint16", "int16", "uint32", "int32", "float32", "float64"};
+  return names[static_cast<int>(t)];
+}
+
+VoxelType voxelTypeFromName(const std::string& n) {
+  for (int i = 0; i < 8; ++i)
+    if (n == voxelTypeName(static_cast<VoxelType>(i))) return static_cast<VoxelType>(i);
+  throw Error("type '" + n + "'", "choose uint8, int8, uint16, int16, uint32, int32, float32 or float64");
+}
+
+namespace detail {
+
+size_t checkedVoxelCount(glm::ivec3 d, const std::string& name) {
+  if (d.x < 1 || d.y < 1 || d.z < 1)
+    throw Error(name, "dimensions must be at least 1, got " + std::to_string(d.x) + " x " + std::to_string(d.y) + " x " +
+                          std::to_string(d.z));
+  const unsigned long long n = 1ull * d.x * d.y * d.z;  // each < 2^31: no overflow in 64 bits
+  if (n > (1ull << 31)) throw Error(name, "more than 2^31 voxels (" + std::to_string(n) + ")");
+  return static_cast<size_t>(n);
+}
+
+namespace {
+template <typename T>
+void convert(const uint8_t* src, size_t begin, size_t end, bool swap, float* dst) {
+  for (size_t i = begin; i < end; ++i) {
+    uint8_t b[sizeof(T)];
+    std::memcpy(b, src + i * sizeof(T), sizeof(T));
+    if (swap) std::reverse(b, b + sizeof(T));
+    T v;
+    std::memcpy(&v, b, sizeof(T));
+    dst[i] = static_cast<float>(v);
+  }
+}
+}  // namespace
+
+void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, float* dst, LoadProgress* progress,
+                  const std::string& name) {
+  const size_t chunk = 1u << 20;
+  for (size_t begin = 0; begin < count; begin += chunk) {
+    if (progress && progress->cancel) throw Error(name, "cancelled");
+    const size_t end = std::min(count, begin + chunk);
+    switch (t) {
+      case VoxelType::U8: convert<uint8_t>(src, begin, end, false, dst); break;
+      case VoxelType::I8: convert<int8_t>(src, begin, end, false, dst); break;
+      case VoxelType::U16: convert<uint16_t>(src, begin, end, bigEndian, dst); break;
+      case VoxelType::I16: convert<int16_t>(src, begin, end, bigEndian, dst); break;
+      case VoxelType::U32: convert<uint32_t>(src, begin, end, bigEndian, dst); break;
+      case VoxelType::I32: convert<int32_t>(src, begin, end, bigEndian, dst); break;
+      case VoxelType::F32: convert<float>(src, begin, end, bigEndian, dst); break;
+      case VoxelType::F64: convert<double>(src, begin, end, bigEndian, dst); break;
+    }
+    if (progress) progress->fraction = 0.5f + 0.5f * static_cast<float>(end) / static_cast<float>(count);
+  }
+}
+
+std::vector<uint8_t> inflateExactly(const uint8_t* src, size_t n, size_t expected, const std::string& name) {
+  std::vector<uint8_t> out(expected);
+  z_stream zs{};
+  if (inflateInit2(&zs, 15 + 32) != Z_OK) throw Error(name, "zlib initialisation failed");  // 32: zlib or gzip
+  zs.next_in = const_cast<Bytef*>(src);
+  size_t inLeft = n, outDone = 0;
+  int rc = Z_OK;
+  while (rc == Z_OK && outDone < expected) {
+    const uInt inChunk = static_cast<uInt>(std::min<size_t>(inLeft, 1u << 30));
+    const uInt outChunk = static_cast<uInt>(std::min<size_t>(expected - outDone, 1u << 30));
+    zs.next_in = const_cast<Bytef*>(src + (n - inLeft));
+    zs.avail_in = inChunk;
+    zs.next_out = out.data() + outDone;
+    zs.avail_out = outChunk;
+    rc = inflate(&zs, Z_NO_FLUSH);
+    inLeft -= inChunk - zs.avail_in;
+    outDone += outChunk - zs.avail_out;
+    if (rc == Z_BUF_ERROR && inLeft == 0) break;
+  }
+  inflateEnd(&zs);
+  if (rc != Z_OK && rc != Z_STREAM_END) throw Error(name, "the compressed data is broken (zlib error " + std::to_string(rc) + ")");
+  if (outDone < expected)
+    throw Error(name, "compressed data ends after " + std::to_string(outDone) + " of " + std::to_string(expected) + " bytes");
+  return out;
+}
+
+std::string extensionOf(const std::string& path) {
+  std::string lower = path;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (lower.size() >= 7 && lower.compare(lower.size() - 7, 7, ".nii.gz") == 0) return ".nii.gz";
+  const auto dot = lower.find_last_of('.');
+  const auto slash = lower.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  return lower.substr(dot);
+}
+
+}  // namespace detail
+}  // namespace vislab::io

@@ -1,0 +1,49 @@
+#include "vislab/volume/histogram.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vislab::volume {
+
+namespace {
+inline int bin(float v, float lo, float hi, int n) {
+  if (!(hi > lo)) return 0;
+  return std::clamp(static_cast<int>((v - lo) / (hi - lo) * n), 0, n - 1);
+}
+}  // namespace
+
+Histogram1D histogram1D(const Volume& v, int bins) {
+  Histogram1D h{v.minValue, v.maxValue, std::vector<double>(static_cast<size_t>(std::max(bins, 1)), 0.0)};
+  for (float x : v.data)
+    if (!std::isnan(x)) h.counts[bin(x, h.lo, h.hi, bins)] += 1.0;
+  return h;
+}
+
+Histogram2D histogram2D(const Volume& v, const GradientVolume& g, int binsX, int binsY) {
+  Histogram2D h;
+  h.binsX = std::max(binsX, 1);
+  h.binsY = std::max(binsY, 1);
+  h.valueLo = v.minValue;
+  h.valueHi = v.maxValue;
+  h.gradientHi = g.maxMagnitude;
+  h.counts.assign(static_cast<size_t>(h.binsX) * h.binsY, 0.0);
+  if (g.data.size() != v.data.size()) return h;
+  for (size_t i = 0; i < v.data.size(); ++i) {
+    if (std::isnan(v.data[i])) continue;
+    const int bx = bin(v.data[i], h.valueLo, h.valueHi, h.binsX);
+    const int by = bin(glm::length(g.data[i]), 0.0f, h.gradientHi, h.binsY);
+    h.counts[static_cast<size_t>(by) * h.binsX + bx] += 1.0;
+  }
+  return h;
+}
+
+std::vector<float> logNormalized(const std::vector<double>& counts) {
+  double mx = 0.0;
+  for (double c : counts) mx = std::max(mx, std::log1p(c));
+  std::vector<float> out(counts.size(), 0.0f);
+  if (mx > 0.0)
+    for (size_t i = 0; i < counts.size(); ++i) out[i] = static_cast<float>(std::log1p(counts[i]) / mx);
+  return out;
+}
+
+}  // namespace vislab::volume

@@ -1,0 +1,93 @@
+#include "vislab/volume/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vislab/util/error.h"
+
+namespace vislab::volume {
+
+namespace {
+inline bool outside(const Volume& v, glm::vec3 p) {
+  return !(p.x >= 0.0f && p.y >= 0.0f && p.z >= 0.0f && p.x <= v.dims.x - 1 && p.y <= v.dims.y - 1 &&
+           p.z <= v.dims.z - 1);
+}
+// Bilinear interpolation in the XY plane of slice z at (x, y); x1/y1 are clamped at the far border.
+inline float bilinearXY(const Volume& v, int x0, int y0, int z, float fx, float fy) {
+  const int x1 = std::min(x0 + 1, v.dims.x - 1), y1 = std::min(y0 + 1, v.dims.y - 1);
+  const float a = v.at(x0, y0, z) + fx * (v.at(x1, y0, z) - v.at(x0, y0, z));
+  const float b = v.at(x0, y1, z) + fx * (v.at(x1, y1, z) - v.at(x0, y1, z));
+  return a + fy * (b - a);
+}
+// Catmull-Rom weights for the four neighbours at offsets -1, 0, 1, 2 (Catmull and Rom 1974).
+inline void catmullRom(float t, float w[4]) {
+  const float t2 = t * t, t3 = t2 * t;
+  w[0] = 0.5f * (-t3 + 2 * t2 - t);
+  w[1] = 0.5f * (3 * t3 - 5 * t2 + 2);
+  w[2] = 0.5f * (-3 * t3 + 4 * t2 + t);
+  w[3] = 0.5f * (t3 - t2);
+}
+}  // namespace
+
+Interpolation interpolationFromName(std::string_view n) {
+  if (n == "nearest") return Interpolation::Nearest;
+  if (n == "linear") return Interpolation::Linear;
+  if (n == "cubic") return Interpolation::Cubic;
+  throw Error("interpolation '" + std::string(n) + "'", "choose nearest, linear or cubic");
+}
+
+const char* interpolationName(Interpolation i) {
+  return i == Interpolation::Nearest ? "nearest" : i == Interpolation::Linear ? "linear" : "cubic";
+}
+
+float sampleNearest(const Volume& v, glm::vec3 p) {
+  if (v.empty() || outside(v, p)) return 0.0f;
+  return v.at(static_cast<int>(p.x + 0.5f), static_cast<int>(p.y + 0.5f), static_cast<int>(p.z + 0.5f));
+}
+
+float sampleTrilinear(const Volume& v, glm::vec3 p) {
+  if (v.empty() || outside(v, p)) return 0.0f;
+  const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y), z0 = static_cast<int>(p.z);
+  const float fx = p.x - x0, fy = p.y - y0, fz = p.z - z0;
+  const float lower = bilinearXY(v, x0, y0, z0, fx, fy);
+  if (fz == 0.0f) return lower;
+  const float upper = bilinearXY(v, x0, y0, std::min(z0 + 1, v.dims.z - 1), fx, fy);
+  return lower + fz * (upper - lower);
+}
+
+float sampleTricubic(const Volume& v, glm::vec3 p) {
+  if (v.empty() || outside(v, p)) return 0.0f;
+  const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y), z0 = static_cast<int>(p.z);
+  float wx[4], wy[4], wz[4];
+  catmullRom(p.x - x0, wx);
+  catmullRom(p.y - y0, wy);
+  catmullRom(p.z - z0, wz);
+  int xs[4], ys[4], zs[4];
+  for (int k = 0; k < 4; ++k) {
+    xs[k] = std::clamp(x0 - 1 + k, 0, v.dims.x - 1);
+    ys[k] = std::clamp(y0 - 1 + k, 0, v.dims.y - 1);
+    zs[k] = std::clamp(z0 - 1 + k, 0, v.dims.z - 1);
+  }
+  float sum = 0.0f;
+  for (int c = 0; c < 4; ++c) {
+    float plane = 0.0f;
+    for (int b = 0; b < 4; ++b) {
+      float row = 0.0f;
+      for (int a = 0; a < 4; ++a) row += wx[a] * v.at(xs[a], ys[b], zs[c]);
+      plane += wy[b] * row;
+    }
+    sum += wz[c] * plane;
+  }
+  return sum;
+}
+
+float sample(const Volume& v, glm::vec3 p, Interpolation i) {
+  switch (i) {
+    case Interpolation::Nearest: return sampleNearest(v, p);
+    case Interpolation::Linear: return sampleTrilinear(v, p);
+    case Interpolation::Cubic: return sampleTricubic(v, p);
+  }
+  return 0.0f;
+}
+
+}  // namespace vislab::volume

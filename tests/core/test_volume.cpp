@@ -1,0 +1,103 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "vislab/util/error.h"
+#include "vislab/volume/builtin.h"
+#include "vislab/volume/gradient.h"
+#include "vislab/volume/histogram.h"
+#include "vislab/volume/sampling.h"
+
+namespace vol = vislab::volume;
+
+namespace {
+vol::Volume linear(glm::ivec3 d) {
+  return vol::makeVolume(d, [](int x, int y, int z) { return 2.0f * x - 3.0f * y + 0.5f * z + 7.0f; });
+}
+}  // namespace
+
+TEST_CASE("trilinear reproduces any linear function exactly and voxel values at integer points") {
+  const auto v = linear({5, 6, 7});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> ux(0, 4), uy(0, 5), uz(0, 6);
+  for (int i = 0; i < 200; ++i) {
+    const glm::vec3 p(ux(rng), uy(rng), uz(rng));
+    CHECK(vol::sampleTrilinear(v, p) == doctest::Approx(2 * p.x - 3 * p.y + 0.5 * p.z + 7).epsilon(1e-5));
+  }
+  CHECK(vol::sampleTrilinear(v, {4, 5, 6}) == doctest::Approx(v.at(4, 5, 6)));  // the far corner
+  CHECK(vol::sampleNearest(v, {1.4f, 2.6f, 3.5f}) == v.at(1, 3, 4));
+  // Outside the box [0, dims - 1] a sample is 0.
+  CHECK(vol::sampleTrilinear(v, {-0.01f, 1, 1}) == 0.0f);
+  CHECK(vol::sampleTrilinear(v, {4.01f, 1, 1}) == 0.0f);
+  CHECK(vol::sampleTricubic(v, {1, 1, 7}) == 0.0f);
+}
+
+TEST_CASE("tricubic Catmull-Rom interpolates voxel values, reproduces linear functions inside, is smooth") {
+  vol::Volume v = vol::makeVolume({6, 6, 6}, [](int x, int y, int z) { return std::sin(1.0f * x) + y * z; });
+  for (int z = 0; z < 6; ++z)
+    for (int y = 0; y < 6; ++y)
+      for (int x = 0; x < 6; ++x) CHECK(vol::sampleTricubic(v, glm::vec3(x, y, z)) == doctest::Approx(v.at(x, y, z)));
+  const auto l = linear({8, 8, 8});
+  CHECK(vol::sampleTricubic(l, {3.3f, 2.7f, 4.1f}) == doctest::Approx(2 * 3.3 - 3 * 2.7 + 0.5 * 4.1 + 7).epsilon(1e-5));
+  // C1: the finite-difference slope just left and right of a voxel agree.
+  const float e = 1e-3f, at = 3.0f;
+  const float left = (vol::sampleTricubic(v, {at, 2, 2}) - vol::sampleTricubic(v, {at - e, 2, 2})) / e;
+  const float right = (vol::sampleTricubic(v, {at + e, 2, 2}) - vol::sampleTricubic(v, {at, 2, 2})) / e;
+  CHECK(left == doctest::Approx(right).epsilon(0.01));
+}
+
+TEST_CASE("gradients of linear and quadratic fields") {
+  const auto v = linear({6, 6, 6});
+  for (auto scheme : {vol::GradientScheme::Central, vol::GradientScheme::Intermediate}) {
+    const auto g = vol::computeGradients(v, scheme);
+    const glm::vec3 c = g.at(2, 3, 2);
+    CHECK(c.x == doctest::Approx(2.0));
+    CHECK(c.y == doctest::Approx(-3.0));
+    CHECK(c.z == doctest::Approx(0.5));
+    CHECK(g.maxMagnitude == doctest::Approx(std::sqrt(4 + 9 + 0.25)));
+    const glm::vec3 s = vol::sampleGradient(g, {2.5f, 3.25f, 1.75f});
+    CHECK(s.x == doctest::Approx(2.0));
+  }
+  // f = x^2: central difference (f(x+1) - f(x-1)) / 2 = 2x exactly; intermediate f(x+1) - f(x) = 2x + 1.
+  const auto q = vol::makeVolume({8, 3, 3}, [](int x, int, int) { return static_cast<float>(x * x); });
+  CHECK(vol::computeGradients(q, vol::GradientScheme::Central).at(3, 1, 1).x == doctest::Approx(6.0));
+  CHECK(vol::computeGradients(q, vol::GradientScheme::Intermediate).at(3, 1, 1).x == doctest::Approx(7.0));
+}
+
+TEST_CASE("histograms: counts, 2D by gradient magnitude, log normalisation") {
+  vol::Volume v = vol::makeVolume({4, 1, 1}, [](int x, int, int) { return x < 3 ? 0.0f : 1.0f; });
+  const auto h = vol::histogram1D(v, 2);
+  CHECK(h.counts[0] == 3);
+  CHECK(h.counts[1] == 1);
+  const auto g = vol::computeGradients(v);
+  const auto h2 = vol::histogram2D(v, g, 2, 2);
+  double total = 0;
+  for (double c : h2.counts) total += c;
+  CHECK(total == 4);
+  // Central differences with the edge repeated: gradients 0, 0, 0.5, 0.5 (max 0.5). Bins (value, gradient):
+  // (0, 0) holds x = 0, 1; (0, 1) holds x = 2; (1, 1) holds x = 3.
+  CHECK(h2.counts[0] == 2);
+  CHECK(h2.counts[2] == 1);
+  CHECK(h2.counts[3] == 1);
+  const auto ln = vol::logNormalized({0, 1, 3});
+  CHECK(ln[2] == doctest::Approx(1.0));
+  CHECK(ln[1] == doctest::Approx(std::log(2.0) / std::log(4.0)));
+}
+
+TEST_CASE("built-in volumes") {
+  const auto ml = vol::makeBuiltin("builtin:marschner-lobb", 41);
+  CHECK(ml.dims == glm::ivec3(41));
+  CHECK(ml.minValue >= 0.0f);
+  CHECK(ml.maxValue <= 1.0f);
+  const auto scene = vol::makeBuiltin("lighting-scene", 40);
+  // The two cubes overlap (15 + 20); the sphere only touches the larger cube at z = 2.5, between samples.
+  CHECK(scene.maxValue == doctest::Approx(35.0));
+  CHECK(scene.dims.z == 40);
+  const auto sl = vol::makeBuiltin("shepp-logan", 32);
+  CHECK(sl.at(16, 16, 16) == doctest::Approx(0.2));  // inside the skull and the brain: 1 - 0.8
+  const auto ct = vol::makeBuiltin("ct-phantom", 32);
+  CHECK(ct.maxValue == doctest::Approx(3000.0));
+  CHECK_THROWS_AS(vol::makeBuiltin("teapot"), vislab::Error);
+  CHECK_THROWS_AS(vol::makeBuiltin("shepp-logan", 4), vislab::Error);
+}

@@ -1,0 +1,173 @@
+#include <doctest/doctest.h>
+#include <zlib.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "vislab/io/volume_io.h"
+#include "vislab/util/error.h"
+#include "vislab/volume/volume.h"
+
+namespace io = vislab::io;
+namespace vol = vislab::volume;
+namespace fs = std::filesystem;
+
+namespace {
+std::string tmp(const std::string& name) {
+  const auto d = fs::temp_directory_path() / "vislab_volume_io";
+  fs::create_directories(d);
+  return (d / name).string();
+}
+void writeBytes(const std::string& path, const std::string& header, const std::vector<uint8_t>& data) {
+  std::ofstream f(path, std::ios::binary);
+  f << header;
+  f.write(reinterpret_cast<const char*>(data.data()), static_cast<std::streamsize>(data.size()));
+}
+// 3 x 2 x 2 voxels with value x + 10 y + 100 z, as int16 little-endian bytes.
+std::vector<uint8_t> int16Voxels() {
+  std::vector<uint8_t> b;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 3; ++x) {
+        const int16_t v = static_cast<int16_t>(x + 10 * y + 100 * z);
+        b.push_back(static_cast<uint8_t>(v & 0xff));
+        b.push_back(static_cast<uint8_t>(v >> 8));
+      }
+  return b;
+}
+void checkVoxels(const vol::Volume& v) {
+  REQUIRE(v.dims == glm::ivec3(3, 2, 2));
+  CHECK(v.at(2, 1, 1) == 112.0f);
+  CHECK(v.at(1, 0, 1) == 101.0f);
+  CHECK(v.minValue == 0.0f);
+  CHECK(v.maxValue == 112.0f);
+}
+std::vector<uint8_t> gzip(const std::vector<uint8_t>& in) {
+  z_stream zs{};
+  std::vector<uint8_t> out(compressBound(static_cast<uLong>(in.size())) + 64);
+  deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+  zs.next_in = const_cast<Bytef*>(in.data());
+  zs.avail_in = static_cast<uInt>(in.size());
+  zs.next_out = out.data();
+  zs.avail_out = static_cast<uInt>(out.size());
+  deflate(&zs, Z_FINISH);
+  out.resize(zs.total_out);
+  deflateEnd(&zs);
+  return out;
+}
+}  // namespace
+
+TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti, nii") {
+  const auto data = int16Voxels();
+  writeBytes(tmp("a.fld"), "# AVS\nndim=3 # three\ndim1=3\ndim2=2\ndim3=2\nnspace=3\nveclen=1\ndata=short\nfield=uniform\n\f\f", data);
+  auto v = io::readVolume(tmp("a.fld"));
+  checkVoxels(v);
+  CHECK(v.type == "int16");
+  writeBytes(tmp("a.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nspacings: 0.5 1 2\nendian: little\nencoding: raw\n\n", data);
+  v = io::readVolume(tmp("a.nrrd"));
+  checkVoxels(v);
+  CHECK(v.spacing.x == 0.5f);
+  writeBytes(tmp("g.nrrd"), "NRRD0004\ntype: int16\ndimension: 3\nsizes: 3 2 2\nencoding: gzip\n\n", gzip(data));
+  checkVoxels(io::readVolume(tmp("g.nrrd")));
+  writeBytes(tmp("d.raw"), "", data);
+  writeBytes(tmp("d.nhdr"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nencoding: raw\ndata file: d.raw\n", {});
+  checkVoxels(io::readVolume(tmp("d.nhdr")));
+  writeBytes(tmp("a.mha"), "ObjectType = Image\nNDims = 3\nDimSize = 3 2 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n", data);
+  checkVoxels(io::readVolume(tmp("a.mha")));
+  writeBytes(tmp("m.mhd"), "NDims = 3\nDimSize = 3 2 2\nElementSpacing = 1 1 3\nElementType = MET_SHORT\nElementDataFile = d.raw\n", {});
+  v = io::readVolume(tmp("m.mhd"));
+  checkVoxels(v);
+  CHECK(v.spacing.z == 3.0f);
+  std::vector<uint8_t> app = {24, 0, 0, 0};  // UInt32 byte count header
+  app.insert(app.end(), data.begin(), data.end());
+  writeBytes(tmp("a.vti"),
+             "<VTKFile type=\"ImageData\" byte_order=\"LittleEndian\"><ImageData WholeExtent=\"0 2 0 1 0 1\" Spacing=\"1 1 1\">"
+             "<Piece Extent=\"0 2 0 1 0 1\"><PointData><DataArray type=\"Int16\" Name=\"v\" format=\"appended\" offset=\"0\"/>"
+             "</PointData></Piece></ImageData><AppendedData encoding=\"raw\">_",
+             app);
+  checkVoxels(io::readVolume(tmp("a.vti")));
+  // NIfTI-1: a 348-byte header by hand (dim, datatype 4 = int16, pixdim, vox_offset 352, magic).
+  std::vector<uint8_t> nii(352, 0);
+  auto put16 = [&](size_t off, int16_t x) { std::memcpy(&nii[off], &x, 2); };
+  auto putf = [&](size_t off, float x) { std::memcpy(&nii[off], &x, 4); };
+  const int32_t hdr = 348;
+  std::memcpy(&nii[0], &hdr, 4);
+  put16(40, 3), put16(42, 3), put16(44, 2), put16(46, 2), put16(48, 1);
+  put16(70, 4), put16(72, 16);
+  putf(80, 0.9f), putf(84, 0.9f), putf(88, 1.5f), putf(108, 352.0f), putf(112, 2.0f), putf(116, -1.0f);
+  std::memcpy(&nii[344], "n+1", 4);
+  nii.insert(nii.end(), data.begin(), data.end());
+  writeBytes(tmp("a.nii"), "", nii);
+  v = io::readVolume(tmp("a.nii"));
+  REQUIRE(v.dims == glm::ivec3(3, 2, 2));
+  CHECK(v.at(2, 1, 1) == doctest::Approx(112 * 2 - 1));  // scl_slope 2, scl_inter -1
+  CHECK(v.spacing.z == doctest::Approx(1.5));
+  writeBytes(tmp("a.nii.gz"), "", gzip(nii));
+  CHECK(io::readVolume(tmp("a.nii.gz")).at(2, 1, 1) == doctest::Approx(223));
+}
+
+TEST_CASE("every writer round-trips through its reader") {
+  vol::Volume v = vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 7 * y - 20 * z); });
+  v.spacing = {0.5f, 1.0f, 2.0f};
+  for (const char* ext : {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti", ".npy"}) {
+    INFO(ext);
+    const std::string p = tmp(std::string("rt") + ext);
+    io::writeVolume(p, v);
+    const auto back = io::readVolume(p);
+    REQUIRE(back.dims == v.dims);
+    CHECK(back.data == v.data);
+    if (std::string(ext) != ".fld" && std::string(ext) != ".npy") CHECK(back.spacing.z == 2.0f);
+  }
+  vol::Volume f = v;
+  f.data[0] = 0.5f;
+  CHECK_THROWS_AS(io::writeVolume(tmp("frac.fld"), f), vislab::Error);  // .fld holds integers only
+}
+
+TEST_CASE("bad volume files are errors with the file's name, never crashes") {
+  const auto data = int16Voxels();
+  auto expectError = [](const std::string& path, const std::string& why) {
+    try {
+      io::readVolume(path);
+      FAIL("no error for " << path);
+    } catch (const vislab::Error& e) {
+      const std::string w = e.what();
+      CHECK(w.rfind(path + ": ", 0) == 0);
+      CHECK_MESSAGE(w.find(why) != std::string::npos, w);
+    }
+  };
+  // Truncated data, a header that lies, dims of 0 or beyond 2^31 voxels, unknown type and encoding.
+  writeBytes(tmp("t.fld"), "ndim=3\ndim1=3\ndim2=2\ndim3=3\ndata=short\n\f\f", data);
+  expectError(tmp("t.fld"), "truncated");
+  writeBytes(tmp("z.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 0 2\nencoding: raw\n\n", data);
+  expectError(tmp("z.nrrd"), "at least 1");
+  writeBytes(tmp("h.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 65536 65536 65536\nencoding: raw\n\n", data);
+  expectError(tmp("h.nrrd"), "2^31");
+  writeBytes(tmp("u.nrrd"), "NRRD0004\ntype: quaternion\ndimension: 3\nsizes: 3 2 2\nencoding: raw\n\n", data);
+  expectError(tmp("u.nrrd"), "unsupported NRRD type");
+  writeBytes(tmp("e.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nencoding: bzip2\n\n", data);
+  expectError(tmp("e.nrrd"), "encoding");
+  auto gz = gzip(data);
+  gz.resize(gz.size() / 2);  // a gzip stream that breaks off
+  writeBytes(tmp("b.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nencoding: gzip\n\n", gz);
+  expectError(tmp("b.nrrd"), "compressed data");
+  std::vector<uint8_t> junk(200, 0x5a);
+  writeBytes(tmp("j.nii"), "", junk);
+  expectError(tmp("j.nii"), "truncated NIfTI header");
+  writeBytes(tmp("j.mha"), "NDims = 3\nDimSize = 3 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n", data);
+  expectError(tmp("j.mha"), "DimSize");
+  writeBytes(tmp("empty.vti"), "", {});
+  expectError(tmp("empty.vti"), "not a VTK ImageData");
+  expectError(tmp("missing.nrrd"), "");
+  expectError(tmp("x.unknown"), "unknown volume format");
+}
+
+TEST_CASE("raw volumes with user-given dims and type") {
+  writeBytes(tmp("r.raw"), "HDR!", int16Voxels());
+  checkVoxels(io::readRaw(tmp("r.raw"), {3, 2, 2}, io::VoxelType::I16, false, 4));
+  CHECK_THROWS_AS(io::readRaw(tmp("r.raw"), {3, 2, 3}, io::VoxelType::I16, false, 4), vislab::Error);
+  CHECK(io::voxelTypeFromName("uint16") == io::VoxelType::U16);
+  io::LoadProgress p;
+  p.cancel = true;
+  CHECK_THROWS_AS(io::readRaw(tmp("r.raw"), {3, 2, 2}, io::VoxelType::I16, false, 4, &p), vislab::Error);
+}
