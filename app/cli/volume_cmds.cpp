@@ -1,7 +1,4 @@
 // vislab info / convert / sample: the volume subcommands.
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -57,10 +54,7 @@ void addSampleCommand(CLI::App& app, Runner& run) {
       const size_t m = pts.shape[0];
       std::vector<float> values(m);
       timedRepeat("sample", o->repeat, [&] {
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, m, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
-          for (size_t i = r.begin(); i != r.end(); ++i)
-            values[i] = volume::sample(v, {pts.data[3 * i], pts.data[3 * i + 1], pts.data[3 * i + 2]}, interp);
-        });
+        volume::sampleMany(v, pts.data.data(), m, interp, values.data());
       });
       io::writeNpy(o->out, {m}, values.data());
     };

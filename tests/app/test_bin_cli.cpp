@@ -15,7 +15,7 @@ namespace io = vislab::io;
 TEST_CASE("vislab --help lists the subcommands") {
   const auto r = runVislab("--help");
   CHECK(r.code == 0);
-  for (const char* sub : {"colormap", "filter", "smoke", "isolines"}) CHECK(r.output.find(sub) != std::string::npos);
+  for (const char* sub : {"colormap", "filter", "smoke", "isolines", "info", "convert", "sample"}) CHECK(r.output.find(sub) != std::string::npos);
 }
 
 TEST_CASE("colormap: turbo with 7 colours as CSV") {
@@ -151,4 +151,45 @@ TEST_CASE("isolines: JSON of a hand-made diamond, SVG, and the documented bad in
   CHECK(runVislab("isolines " + in + " --count 2 --range 0.5,1.5 --out " + json).code == 0);
   io::writeGridNpy(in, vislab::field::ScalarGrid(4, 4, 3.0f));
   CHECK(runVislab("isolines " + in + " --count 4 --out " + json).code == 0);
+}
+
+TEST_CASE("info, convert and sample on a built-in volume and a file") {
+  auto r = runVislab("info builtin:marschner-lobb:41");
+  REQUIRE(r.code == 0);
+  CHECK(r.output.find("dims: 41 41 41") != std::string::npos);
+  CHECK(r.output.find("spacing: 1 1 1") != std::string::npos);
+  CHECK(r.output.find("type: float32") != std::string::npos);
+  CHECK(r.output.find("range: ") != std::string::npos);
+  // A linear volume written as .nrrd, converted to .nii.gz and .fld, and sampled at known points.
+  const std::string npy = tmp("lin.npy"), nii = tmp("lin.nii.gz"), fld = tmp("lin.fld");
+  std::vector<float> d(4 * 3 * 2);
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 4; ++x) d[(z * 3 + y) * 4 + x] = static_cast<float>(x + 4 * y + 12 * z);
+  io::writeNpy(npy, {2, 3, 4}, d.data());
+  REQUIRE(runVislab("convert " + npy + " " + nii).code == 0);
+  REQUIRE(runVislab("convert " + nii + " " + fld).code == 0);
+  r = runVislab("info " + fld);
+  CHECK(r.output.find("dims: 4 3 2") != std::string::npos);
+  CHECK(r.output.find("type: uint8") != std::string::npos);
+  CHECK(r.output.find("range: 0 23") != std::string::npos);
+  const float pts[] = {1.5f, 0.5f, 0.5f, 3, 2, 1, -1, 0, 0, 0.25f, 1, 0};
+  io::writeNpy(tmp("pts.npy"), {4, 3}, pts);
+  r = runVislab("sample " + fld + " --points " + tmp("pts.npy") + " --interp linear --out " + tmp("vals.npy") + " --repeat 2");
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  CHECK(r.output.find("sample: median") != std::string::npos);
+  const auto vals = io::readNpy(tmp("vals.npy"));
+  REQUIRE(vals.data.size() == 4);
+  CHECK(vals.data[0] == doctest::Approx(1.5 + 4 * 0.5 + 12 * 0.5));  // linear: exact
+  CHECK(vals.data[1] == doctest::Approx(23.0));
+  CHECK(vals.data[2] == 0.0f);                                       // outside the box
+  CHECK(vals.data[3] == doctest::Approx(0.25 + 4));
+  r = runVislab("sample " + fld + " --points " + tmp("pts.npy") + " --interp nearest --out " + tmp("vals.npy"));
+  CHECK(io::readNpy(tmp("vals.npy")).data[3] == doctest::Approx(4.0));
+  // Errors.
+  CHECK(runVislab("info /nonexistent.nrrd").output.rfind("error: /nonexistent.nrrd: ", 0) == 0);
+  CHECK(runVislab("info builtin:teapot").code == 1);
+  CHECK(runVislab("convert " + npy + " " + tmp("x.xyz")).output.find("unknown volume format") != std::string::npos);
+  CHECK(runVislab("sample " + fld + " --points " + npy + " --out " + tmp("v.npy")).output.find("shape (M, 3)") != std::string::npos);
+  CHECK(runVislab("sample " + fld + " --points " + tmp("pts.npy") + " --interp sinc --out " + tmp("v.npy")).code == 1);
 }

@@ -95,7 +95,12 @@ volume::Volume fromNpy(const std::string& path) {
 }  // namespace
 
 volume::Volume readVolume(const std::string& path, LoadProgress* progress) {
-  if (path.rfind("builtin:", 0) == 0) return volume::makeBuiltin(path, 64);
+  if (path.rfind("builtin:", 0) == 0) {
+    // builtin:NAME or builtin:NAME:SIZE (voxels along the longest axis, default 64).
+    const auto colon = path.find(':', 8);
+    if (colon == std::string::npos) return volume::makeBuiltin(path, 64);
+    return volume::makeBuiltin(path.substr(0, colon), formats::parseInt(path.substr(colon + 1), path, "size"));
+  }
   const std::string ext = detail::extensionOf(path);
   volume::Volume v;
   if (ext == ".nii" || ext == ".nii.gz") {

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "vislab/util/error.h"
 
 namespace vislab::volume {
@@ -88,6 +91,27 @@ float sample(const Volume& v, glm::vec3 p, Interpolation i) {
     case Interpolation::Cubic: return sampleTricubic(v, p);
   }
   return 0.0f;
+}
+
+void sampleMany(const Volume& v, const float* xyz, size_t n, Interpolation interp, float* out) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
+    constexpr size_t kAhead = 16;
+    const size_t sx = static_cast<size_t>(v.dims.x), sxy = sx * static_cast<size_t>(v.dims.y);
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      if (interp == Interpolation::Linear && i + kAhead < r.end() && !v.empty()) {
+        const float* q = xyz + 3 * (i + kAhead);
+        if (q[0] >= 0 && q[1] >= 0 && q[2] >= 0 && q[0] < v.dims.x && q[1] < v.dims.y && q[2] < v.dims.z) {
+          const size_t base = static_cast<size_t>(q[2]) * sxy + static_cast<size_t>(q[1]) * sx + static_cast<size_t>(q[0]);
+          const float* d = v.data.data();
+          __builtin_prefetch(d + base);
+          __builtin_prefetch(d + std::min(base + sx, v.data.size() - 1));
+          __builtin_prefetch(d + std::min(base + sxy, v.data.size() - 1));
+          __builtin_prefetch(d + std::min(base + sxy + sx, v.data.size() - 1));
+        }
+      }
+      out[i] = sample(v, {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}, interp);
+    }
+  });
 }
 
 }  // namespace vislab::volume

@@ -18,7 +18,7 @@ size_t voxelTypeSize(VoxelType t);
 const char* voxelTypeName(VoxelType t);  // "uint8", "int16", "float32", ...
 VoxelType voxelTypeFromName(const std::string& name);  // the names above; throws otherwise
 
-// Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy, or "builtin:NAME".
+// Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy, or "builtin:NAME[:SIZE]".
 // Every size in a header is checked against overflow, the 2^31-voxel limit and the file size before
 // anything is allocated. Errors: vislab::Error("<file>", "<why>").
 volume::Volume readVolume(const std::string& path, LoadProgress* progress = nullptr);

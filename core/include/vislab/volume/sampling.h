@@ -21,5 +21,9 @@ float sampleTrilinear(const Volume& v, glm::vec3 p);
 float sampleTricubic(const Volume& v, glm::vec3 p);
 // One of the above.
 float sample(const Volume& v, glm::vec3 p, Interpolation i);
+// Samples n points (xyz interleaved) into out, in parallel. Same values as sample(); for scattered
+// points the trilinear path prefetches the voxels of points a few iterations ahead, since random
+// access into a large volume is bound by memory latency.
+void sampleMany(const Volume& v, const float* xyz, size_t n, Interpolation i, float* out);
 
 }  // namespace vislab::volume
