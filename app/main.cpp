@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   vislab::cli::addInfoCommand(app, run);
   vislab::cli::addConvertCommand(app, run);
   vislab::cli::addSampleCommand(app, run);
+  vislab::cli::addRenderCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

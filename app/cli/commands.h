@@ -16,6 +16,7 @@ void addIsolinesCommand(CLI::App& app, Runner& run);
 void addInfoCommand(CLI::App& app, Runner& run);
 void addConvertCommand(CLI::App& app, Runner& run);
 void addSampleCommand(CLI::App& app, Runner& run);
+void addRenderCommand(CLI::App& app, Runner& run);
 
 // Runs work once, then `repeat` more times, and prints "<name>: median X ms over N runs" (computation only).
 void timedRepeat(const char* name, int repeat, const std::function<void()>& work);

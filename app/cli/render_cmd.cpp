@@ -1,0 +1,113 @@
+// vislab render: the CPU ray caster headless (REFERENCE.md section 9).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "vislab/io/npy.h"
+#include "vislab/io/png.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/render/raycaster.h"
+#include "vislab/util/error.h"
+
+namespace vislab::cli {
+
+namespace {
+bool parseSize(const std::string& s, int& w, int& h) {
+  const auto x = s.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    w = std::stoi(s.substr(0, x));
+    h = std::stoi(s.substr(x + 1));
+  } catch (const std::exception&) {
+    return false;
+  }
+  return w >= 1 && h >= 1 && w <= 16384 && h <= 16384;
+}
+}  // namespace
+
+void addRenderCommand(CLI::App& app, Runner& run) {
+  struct Opts {
+    std::string volume, mode = "composite", size = "512x512", out, interp = "linear", tf, tf2d, shading = "none",
+                view, backend = "cpu", gradient = "central";
+    float step = 1.0f, azimuth = 0.0f, elevation = 0.0f, zoom = 1.0f, gamma = 0.0f;
+    double iso = std::nan("");
+    bool ortho = false, jitter = false, noBisection = false;
+    int repeat = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* sub = app.add_subcommand("render", "Render a volume with the ray caster (PNG or float .npy RGBA)");
+  sub->add_option("volume", o->volume, "volume file or builtin:NAME[:SIZE]")->required();
+  sub->add_option("--mode", o->mode, "slicer | mip | average | iso | composite | tf2d | mida (default composite)");
+  sub->add_option("--size", o->size, "image size WxH (default 512x512)");
+  sub->add_option("--out", o->out, "IMG.png or IMG.npy (float32 (H, W, 4), row 0 at the top)")->required();
+  sub->add_option("--interp", o->interp, "nearest | linear | cubic (default linear)");
+  sub->add_option("--step", o->step, "sample distance in voxels (> 0; opacity corrected to a reference of 1)");
+  sub->add_option("--iso", o->iso, "iso value for --mode iso (default: the middle of the value range)");
+  sub->add_flag("--no-bisection", o->noBisection, "iso mode: take the first sample at or above the iso value as is");
+  sub->add_option("--tf", o->tf, "1D TF JSON {\"points\": [[value, r, g, b, a], ...]} (default: the course's TF)");
+  sub->add_option("--tf2d", o->tf2d, "2D TF JSON {\"widgets\": [...]} (default: the course's triangle)");
+  sub->add_option("--shading", o->shading, "none | phong | gooch (default none)");
+  sub->add_option("--gradient", o->gradient, "central | intermediate differences for shading (default central)");
+  sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along an axis");
+  sub->add_flag("--ortho", o->ortho, "orthographic projection");
+  sub->add_option("--azimuth", o->azimuth, "degrees about +z (default 0: looking along +y)");
+  sub->add_option("--elevation", o->elevation, "degrees above the xy plane (default 0)");
+  sub->add_option("--zoom", o->zoom, "magnification (default 1: the course's camera distance)");
+  sub->add_flag("--jitter", o->jitter, "per-pixel ray-start jitter (off by default, so output is reproducible)");
+  sub->add_option("--gamma", o->gamma, "MIDA gamma in [-1, 1]: -1 compositing, 0 MIDA, +1 MIP");
+  sub->add_option("--backend", o->backend, "cpu (the GPU backend comes with the GPU ray caster)");
+  sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
+  sub->callback([o, &run] {
+    run = [o] {
+      int w = 0, h = 0;
+      if (!parseSize(o->size, w, h)) throw Error("--size " + o->size, "expected WxH, e.g. 512x512");
+      if (!(o->step > 0.0f && o->step <= 1000.0f)) throw Error("--step", "must be > 0 (in voxels)");
+      if (!(o->zoom > 0.0f)) throw Error("--zoom", "must be > 0");
+      if (o->backend != "cpu") throw Error("--backend " + o->backend, "only the cpu backend is available in this build");
+      render::RenderSettings s;
+      s.mode = render::modeFromName(o->mode);
+      s.interpolation = volume::interpolationFromName(o->interp);
+      s.shading = render::shadingFromName(o->shading);
+      if (o->gradient == "intermediate") s.gradientScheme = volume::GradientScheme::Intermediate;
+      else if (o->gradient != "central") throw Error("--gradient " + o->gradient, "choose central or intermediate");
+      s.step = o->step;
+      s.jitter = o->jitter;
+      s.bisection = !o->noBisection;
+      s.midaGamma = std::clamp(o->gamma, -1.0f, 1.0f);
+      const auto v = io::readVolume(o->volume);
+      if (v.empty()) throw Error(o->volume, "the volume is empty");
+      s.isoValue = std::isnan(o->iso) ? 0.5f * (v.minValue + v.maxValue) : static_cast<float>(o->iso);
+      const tf::TransferFunction1D tf1 = o->tf.empty() ? tf::TransferFunction1D::courseDefault(v.maxValue) : tf::readTfFile(o->tf);
+      render::Scene sc;
+      sc.volume = &v;
+      sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
+      sc.tf2d = o->tf2d.empty() ? tf::courseDefault2D() : tf::readTf2dFile(o->tf2d);
+      volume::GradientVolume g;
+      if (s.shading != render::Shading::None || s.mode == render::Mode::Tf2d) {
+        g = volume::computeGradients(v, s.gradientScheme);
+        sc.gradients = &g;
+      }
+      render::BrickGrid bricks = render::buildBricks(v);
+      render::classifyBricks(bricks, sc.tf);
+      sc.bricks = &bricks;
+      const render::VolumeCamera cam = o->view.empty()
+                                           ? render::cameraFromAngles(v.dims, o->azimuth, o->elevation, o->zoom, o->ortho, w, h)
+                                           : render::cameraFromView(v.dims, o->view, o->zoom, o->ortho, w, h);
+      render::Image img;
+      timedRepeat("render", o->repeat, [&] { render::renderImage(sc, s, cam, w, h, img); });
+      const std::string ext = io::detail::extensionOf(o->out);
+      if (ext == ".npy") {
+        io::writeNpy(o->out, {static_cast<size_t>(h), static_cast<size_t>(w), 4}, &img.pixels[0].x);
+      } else if (ext == ".png") {
+        const auto px = render::toRgba8(img);
+        io::writePng(o->out, w, h, 4, px.data());
+      } else {
+        throw Error("--out " + o->out, "write .png or .npy");
+      }
+    };
+  });
+}
+
+}  // namespace vislab::cli

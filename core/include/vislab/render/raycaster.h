@@ -1,0 +1,63 @@
+#pragma once
+#include <atomic>
+#include <vector>
+
+#include "vislab/render/settings.h"
+#include "vislab/render/volume_camera.h"
+#include "vislab/tf/transfer_function.h"
+#include "vislab/tf/transfer_function_2d.h"
+#include "vislab/volume/gradient.h"
+#include "vislab/volume/volume.h"
+
+namespace vislab::render {
+
+// An RGBA float image, row 0 at the top.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<glm::vec4> pixels;  // width * height
+  glm::vec4& at(int x, int y) { return pixels[static_cast<size_t>(y) * width + x]; }
+  const glm::vec4& at(int x, int y) const { return pixels[static_cast<size_t>(y) * width + x]; }
+};
+
+// Min/max of the voxels each brick of 8^3 voxels can reach by interpolation (its voxels plus a
+// one-voxel border), for empty-space skipping (VTK's CPU ray caster does the same).
+struct BrickGrid {
+  static constexpr int kSize = 8;
+  glm::ivec3 bricks{0};
+  std::vector<float> minV, maxV;  // per brick
+  std::vector<uint8_t> empty;     // per brick, for the current TF: 1 = fully transparent
+};
+BrickGrid buildBricks(const volume::Volume& v);
+// Marks bricks whose value range the TF maps to zero opacity everywhere (rebuilt when the TF changes).
+void classifyBricks(BrickGrid& b, const tf::TfTable& tf);
+
+// Everything a render needs besides settings and camera.
+struct Scene {
+  const volume::Volume* volume = nullptr;
+  const volume::GradientVolume* gradients = nullptr;  // needed for shading, tf2d
+  tf::TfTable tf;                                     // 1D TF over the volume's range
+  tf::TransferFunction2D tf2d;                        // for Mode::Tf2d
+  const BrickGrid* bricks = nullptr;                  // optional, for empty-space skipping
+};
+
+// Renders the scene into a w x h image with the CPU ray caster, tile-parallel (TBB). Returns false
+// (and a partial image) when `cancel` became true mid-way.
+bool renderImage(const Scene& scene, const RenderSettings& s, const VolumeCamera& cam, int w, int h, Image& out,
+                 const std::atomic<bool>* cancel = nullptr);
+
+// One ray, exposed for tests: the colour (premultiplied, alpha in .w) over the background.
+glm::vec4 castRay(const Scene& scene, const RenderSettings& s, const Ray& ray, float jitter);
+
+// Phong (ambient + diffuse + specular, white highlights) of base colour c with unit normal n, unit
+// direction to the light l and to the eye v; material = (k_a, k_d, k_s, alpha). Two-sided: n is
+// flipped to face the eye.
+glm::vec3 shadePhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::vec4 material);
+// Opacity corrected for step s in voxels (reference step 1): 1 - (1 - a)^s.
+float correctOpacity(float a, float step);
+// Per-pixel ray-start offset in [0, 1) (times the step): a hash of the pixel and a seed.
+float jitterOffset(int x, int y, int seed);
+
+// 8-bit RGBA of an image (clamped), row 0 at the top.
+std::vector<uint8_t> toRgba8(const Image& img);
+
+}  // namespace vislab::render

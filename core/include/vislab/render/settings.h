@@ -1,0 +1,43 @@
+#pragma once
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "vislab/volume/gradient.h"
+#include "vislab/volume/sampling.h"
+
+namespace vislab::render {
+
+// What a ray computes (the same names in the CPU core and the GLSL).
+enum class Mode { Slicer, Mip, Average, Iso, Composite, Tf2d, Mida };
+// How a sample is lit.
+enum class Shading { None, Phong, Gooch };
+
+const char* modeName(Mode m);          // "slicer", "mip", "average", "iso", "composite", "tf2d", "mida"
+Mode modeFromName(const std::string& s);  // throws vislab::Error listing the choices
+const char* shadingName(Shading s);     // "none", "phong", "gooch"
+Shading shadingFromName(const std::string& s);
+
+// The settings every volume renderer reads (CPU ray caster, GPU ray caster, Raycaster panel).
+struct RenderSettings {
+  Mode mode = Mode::Composite;                                 // compositing with the 1D TF
+  volume::Interpolation interpolation = volume::Interpolation::Linear;  // reconstruction
+  float step = 1.0f;                     // sample distance in voxels (opacity corrected to a reference of 1)
+  float isoValue = 0.5f;                 // iso-surface value (data units)
+  glm::vec3 isoColor{0.8f, 0.8f, 0.2f};  // iso-surface colour (course default)
+  bool bisection = true;                 // refine the iso hit by bisection
+  int bisectionSteps = 16;               // iteration cap (stops earlier when |f - iso| < 0.01)
+  Shading shading = Shading::None;       // lighting of samples / the iso-surface
+  glm::vec4 material{0.1f, 0.7f, 0.2f, 100.0f};  // k_a, k_d, k_s, alpha (course figures)
+  bool lightAtEye = true;                // light direction = view direction
+  glm::vec3 lightDirection{1.0f, -1.0f, -1.0f};  // used when not at the eye (points from the light)
+  volume::GradientScheme gradientScheme = volume::GradientScheme::Central;
+  bool jitter = false;                   // per-pixel ray-start offset in [0, step) (removes wood-grain)
+  int jitterSeed = 0;                    // changes the offsets (e.g. per frame)
+  float earlyTermination = 0.99f;        // stop compositing when the accumulated opacity exceeds this
+  bool emptySpaceSkipping = true;        // skip bricks the TF makes transparent
+  glm::vec3 background{0.0f, 0.0f, 0.0f};  // colour behind the volume
+  float midaGamma = 0.0f;                // MIDA: -1 compositing (DVR), 0 MIDA, +1 MIP (Bruckner and Groller 2009)
+};
+
+}  // namespace vislab::render

@@ -1,0 +1,310 @@
+// The CPU ray caster. The functions mirror the GLSL ray caster (shaders/lib/raycast.glsl):
+// sampleVolume, classify, shade, and one composite function per mode.
+#include "vislab/render/raycaster.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vislab::render {
+
+namespace {
+
+// Trilinear sample for positions already clipped to the box (the hot path): bilinear in XY on two
+// slices, then linear in z (the course's construction).
+inline float sampleLinearInside(const volume::Volume& v, glm::vec3 p) {
+  const int dx = v.dims.x, dy = v.dims.y, dz = v.dims.z;
+  p = glm::clamp(p, glm::vec3(0.0f), glm::vec3(dx - 1, dy - 1, dz - 1));
+  const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y), z0 = static_cast<int>(p.z);
+  const float fx = p.x - x0, fy = p.y - y0, fz = p.z - z0;
+  const size_t sx = x0 + 1 < dx ? 1 : 0, sy = y0 + 1 < dy ? static_cast<size_t>(dx) : 0,
+               sz = z0 + 1 < dz ? static_cast<size_t>(dx) * dy : 0;
+  const float* d = v.data.data() + (static_cast<size_t>(z0) * dy + y0) * dx + x0;
+  const float a0 = d[0] + fx * (d[sx] - d[0]), b0 = d[sy] + fx * (d[sy + sx] - d[sy]);
+  const float lower = a0 + fy * (b0 - a0);
+  const float* e = d + sz;
+  const float a1 = e[0] + fx * (e[sx] - e[0]), b1 = e[sy] + fx * (e[sy + sx] - e[sy]);
+  const float upper = a1 + fy * (b1 - a1);
+  return lower + fz * (upper - lower);
+}
+
+struct Ctx {
+  const Scene& sc;
+  const RenderSettings& s;
+  const volume::Volume& v;
+  glm::vec3 hi;          // box corner dims - 1
+  float valueScale;      // 1 / max for MIP/average normalisation
+  glm::vec3 lightDir;    // fixed light (direction towards the light) when not at the eye
+
+  float sampleVolume(glm::vec3 p) const {
+    return s.interpolation == volume::Interpolation::Linear ? sampleLinearInside(v, p) : volume::sample(v, p, s.interpolation);
+  }
+  glm::vec3 gradient(glm::vec3 p) const { return sc.gradients ? volume::sampleGradient(*sc.gradients, p) : glm::vec3(0.0f); }
+  // Lighting of a sample with base colour c at p, seen along direction d.
+  glm::vec3 shade(glm::vec3 c, glm::vec3 p, glm::vec3 d) const {
+    if (s.shading == Shading::None || !sc.gradients) return c;
+    const glm::vec3 g = gradient(p);
+    const float len = glm::length(g);
+    if (len < 1e-6f) return c * (s.material.x + s.material.y);  // no surface: ambient + diffuse as if facing the light
+    const glm::vec3 n = -g / len, view = -d;
+    const glm::vec3 l = s.lightAtEye ? view : lightDir;
+    if (s.shading == Shading::Gooch) {
+      // Gooch et al. 1998: k_cool = (0, 0, b) + alpha c, k_warm = (y, y, 0) + beta c, mixed by (1 + N.L) / 2.
+      glm::vec3 nn = glm::dot(n, view) < 0 ? -n : n;
+      const float t = 0.5f * (1.0f + glm::dot(nn, l));
+      const glm::vec3 cool = glm::vec3(0, 0, 0.55f) + 0.25f * c, warm = glm::vec3(0.3f, 0.3f, 0) + 0.5f * c;
+      return glm::mix(cool, warm, t);
+    }
+    return shadePhong(c, n, l, view, s.material);
+  }
+  // RGBA of the 1D or 2D transfer function at p (value v).
+  glm::vec4 classify(float val, glm::vec3 p) const {
+    if (s.mode == Mode::Tf2d) {
+      const float g = glm::length(gradient(p));
+      return sc.tf2d.evaluate(val, g, sc.gradients ? sc.gradients->maxMagnitude : 0.0f);
+    }
+    return sc.tf.lookup(val);
+  }
+  bool brickEmpty(glm::vec3 p, float& exitT, const Ray& r) const {
+    const BrickGrid* b = sc.bricks;
+    if (!b || !s.emptySpaceSkipping || b->empty.empty()) return false;
+    const glm::ivec3 bi = glm::clamp(glm::ivec3(p) / BrickGrid::kSize, glm::ivec3(0), b->bricks - 1);
+    if (!b->empty[(static_cast<size_t>(bi.z) * b->bricks.y + bi.y) * b->bricks.x + bi.x]) return false;
+    const glm::vec3 lo = glm::vec3(bi * BrickGrid::kSize), hiB = lo + glm::vec3(static_cast<float>(BrickGrid::kSize));
+    float t0, t1;
+    if (!intersectBox(r, lo, hiB, t0, t1)) return false;
+    exitT = t1;
+    return true;
+  }
+};
+
+}  // namespace
+
+float correctOpacity(float a, float step) {
+  if (a <= 0.0f) return 0.0f;
+  if (a >= 1.0f) return 1.0f;
+  return step == 1.0f ? a : 1.0f - std::pow(1.0f - a, step);
+}
+
+glm::vec3 shadePhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::vec4 m) {
+  if (glm::dot(n, v) < 0.0f) n = -n;  // two-sided
+  const float diff = std::max(glm::dot(n, l), 0.0f);
+  const glm::vec3 r = glm::reflect(-l, n);
+  const float spec = diff > 0.0f ? std::pow(std::max(glm::dot(r, v), 0.0f), m.w) : 0.0f;
+  return m.x * c + m.y * diff * c + m.z * spec * glm::vec3(1.0f);
+}
+
+float jitterOffset(int x, int y, int seed) {
+  // A small integer hash (Wang-style mixing), deterministic per pixel and seed.
+  uint32_t h = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u ^ static_cast<uint32_t>(seed) * 83492791u;
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  return static_cast<float>(h >> 8) / 16777216.0f;
+}
+
+BrickGrid buildBricks(const volume::Volume& v) {
+  BrickGrid b;
+  const int k = BrickGrid::kSize;
+  b.bricks = (v.dims + k - 1) / k;
+  b.bricks = glm::max(b.bricks, glm::ivec3(1));
+  const size_t n = static_cast<size_t>(b.bricks.x) * b.bricks.y * b.bricks.z;
+  b.minV.assign(n, 0.0f);
+  b.maxV.assign(n, 0.0f);
+  if (v.empty()) return b;
+  tbb::parallel_for(0, b.bricks.z, [&](int bz) {
+    for (int by = 0; by < b.bricks.y; ++by)
+      for (int bx = 0; bx < b.bricks.x; ++bx) {
+        float lo = 1e30f, hi = -1e30f;
+        for (int z = bz * k; z <= std::min(bz * k + k, v.dims.z - 1); ++z)
+          for (int y = by * k; y <= std::min(by * k + k, v.dims.y - 1); ++y)
+            for (int x = bx * k; x <= std::min(bx * k + k, v.dims.x - 1); ++x) {
+              const float val = v.at(x, y, z);
+              lo = std::min(lo, val);
+              hi = std::max(hi, val);
+            }
+        const size_t i = (static_cast<size_t>(bz) * b.bricks.y + by) * b.bricks.x + bx;
+        b.minV[i] = lo;
+        b.maxV[i] = hi;
+      }
+  });
+  return b;
+}
+
+void classifyBricks(BrickGrid& b, const tf::TfTable& t) {
+  b.empty.resize(b.minV.size());
+  for (size_t i = 0; i < b.minV.size(); ++i) b.empty[i] = t.maxOpacity(b.minV[i], b.maxV[i]) <= 0.0f ? 1 : 0;
+}
+
+glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float jitter) {
+  const volume::Volume& v = *sc.volume;
+  const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
+  const glm::vec4 bg(s.background, 0.0f);
+  float t0, t1;
+  if (v.empty() || !intersectBox(r, glm::vec3(0.0f), hi, t0, t1)) return bg;
+  const float step = s.step > 1e-4f ? s.step : 1.0f;
+  const float range = v.maxValue - v.minValue;
+  Ctx c{sc, s, v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection)};
+  const glm::vec3 d = r.direction;
+  float t = t0 + jitter * step;
+
+  switch (s.mode) {
+    case Mode::Slicer: {
+      // The plane through the centre facing the viewer: perpendicular to the ray of the image centre;
+      // per ray, the point of the ray on the plane dot(p - centre, d) = 0.
+      const glm::vec3 centre = 0.5f * hi;
+      const float tp = glm::dot(centre - r.origin, d);
+      const glm::vec3 p = r.origin + tp * d;
+      if (tp < 0 || glm::any(glm::lessThan(p, glm::vec3(0.0f))) || glm::any(glm::greaterThan(p, hi))) return bg;
+      const float g = range > 0 ? (c.sampleVolume(p) - v.minValue) / range : 0.0f;
+      return {g, g, g, 1.0f};
+    }
+    case Mode::Mip: {
+      // Maximum along the ray, normalised by the volume maximum (course).
+      float best = -1e30f;
+      for (; t <= t1; t += step) {
+        float exitT;
+        const glm::vec3 p = r.origin + t * d;
+        if (sc.bricks && s.emptySpaceSkipping) {
+          const BrickGrid& b = *sc.bricks;
+          const glm::ivec3 bi = glm::clamp(glm::ivec3(p) / BrickGrid::kSize, glm::ivec3(0), b.bricks - 1);
+          const size_t idx = (static_cast<size_t>(bi.z) * b.bricks.y + bi.y) * b.bricks.x + bi.x;
+          if (b.maxV[idx] <= best) {  // nothing in this brick can raise the maximum
+            const glm::vec3 lo = glm::vec3(bi * BrickGrid::kSize);
+            float a0, a1;
+            if (intersectBox(r, lo, lo + glm::vec3(static_cast<float>(BrickGrid::kSize)), a0, a1) && a1 > t) {
+              exitT = a1;
+              t += std::max(0.0f, std::floor((exitT - t) / step)) * step;
+              continue;
+            }
+          }
+        }
+        best = std::max(best, c.sampleVolume(p));
+      }
+      const float g = std::clamp(best * c.valueScale, 0.0f, 1.0f);
+      return {g, g, g, 1.0f};
+    }
+    case Mode::Average: {
+      double sum = 0.0;
+      int n = 0;
+      for (; t <= t1; t += step, ++n) sum += c.sampleVolume(r.origin + t * d);
+      const float g = n ? std::clamp(static_cast<float>(sum / n) * c.valueScale, 0.0f, 1.0f) : 0.0f;
+      return {g, g, g, 1.0f};
+    }
+    case Mode::Iso: {
+      // First sample at or above the iso value, refined by bisection on [t - step, t].
+      float prevT = t;
+      for (; t <= t1; prevT = t, t += step) {
+        const glm::vec3 p = r.origin + t * d;
+        if (c.sampleVolume(p) < s.isoValue) continue;
+        float hitT = t;
+        if (s.bisection && t > t0 + jitter * step) {
+          float a = prevT, b = t;
+          for (int i = 0; i < s.bisectionSteps; ++i) {
+            const float m = 0.5f * (a + b), f = c.sampleVolume(r.origin + m * d);
+            if (std::fabs(f - s.isoValue) < 0.01f) {
+              b = m;
+              break;
+            }
+            (f >= s.isoValue ? b : a) = m;
+          }
+          hitT = b;
+        }
+        const glm::vec3 col = c.shade(s.isoColor, r.origin + hitT * d, d);
+        return {col, 1.0f};
+      }
+      return bg;
+    }
+    case Mode::Mida: {
+      // Bruckner and Groller 2009, maximum intensity difference accumulation. delta = the increase of
+      // the running maximum (normalised values); beta = 1 - delta (1 + gamma) for gamma <= 0; gamma > 0
+      // blends the result towards MIP.
+      const float g = std::clamp(s.midaGamma, -1.0f, 1.0f);
+      glm::vec3 C(0.0f);
+      float A = 0.0f, maxN = 0.0f;
+      const float inv = range > 0 ? 1.0f / range : 0.0f;
+      for (; t <= t1; t += step) {
+        const glm::vec3 p = r.origin + t * d;
+        const float val = c.sampleVolume(p), n = std::clamp((val - v.minValue) * inv, 0.0f, 1.0f);
+        glm::vec4 rgba = c.classify(val, p);
+        const float delta = n > maxN ? n - maxN : 0.0f;
+        maxN = std::max(maxN, n);
+        if (rgba.w <= 0.0f) continue;
+        rgba.w = correctOpacity(rgba.w, step);
+        const glm::vec3 col = c.shade(glm::vec3(rgba), p, d);
+        const float beta = 1.0f - delta * (1.0f + std::min(g, 0.0f));
+        C = beta * C + (1.0f - beta * A) * rgba.w * col;
+        A = beta * A + (1.0f - beta * A) * rgba.w;
+        if (A > s.earlyTermination && g <= -1.0f) break;
+      }
+      if (g > 0.0f) {
+        const glm::vec4 mip = c.classify(v.minValue + maxN * range, r.origin);
+        C = glm::mix(C, glm::vec3(mip) * maxN, g);
+        A = glm::mix(A, maxN, g);
+      }
+      return {C + (1.0f - A) * s.background, A};
+    }
+    case Mode::Composite:
+    case Mode::Tf2d: {
+      // Front to back: C += (1 - A) a_i C_i, A += (1 - A) a_i, stop when A > 0.99.
+      glm::vec3 C(0.0f);
+      float A = 0.0f;
+      for (; t <= t1; t += step) {
+        const glm::vec3 p = r.origin + t * d;
+        float exitT;
+        if (s.mode == Mode::Composite && c.brickEmpty(p, exitT, r) && exitT > t) {
+          t += std::floor((exitT - t) / step) * step;  // stay on the sample lattice
+          continue;
+        }
+        glm::vec4 rgba = c.classify(c.sampleVolume(p), p);
+        if (rgba.w <= 0.0f) continue;
+        const float a = correctOpacity(rgba.w, step);
+        const glm::vec3 col = c.shade(glm::vec3(rgba), p, d);
+        C += (1.0f - A) * a * col;
+        A += (1.0f - A) * a;
+        if (A > s.earlyTermination) break;
+      }
+      return {C + (1.0f - A) * s.background, A};
+    }
+  }
+  return bg;
+}
+
+bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& cam, int w, int h, Image& out,
+                 const std::atomic<bool>* cancel) {
+  out.width = w;
+  out.height = h;
+  out.pixels.assign(static_cast<size_t>(w) * h, glm::vec4(s.background, 0.0f));
+  if (!sc.volume || sc.volume->empty() || w <= 0 || h <= 0) return true;
+  constexpr int kTile = 16;
+  const int tx = (w + kTile - 1) / kTile, ty = (h + kTile - 1) / kTile;
+  std::atomic<bool> stopped{false};
+  tbb::parallel_for(0, tx * ty, [&](int tile) {
+    if (cancel && cancel->load(std::memory_order_relaxed)) {
+      stopped = true;
+      return;
+    }
+    const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile;
+    for (int y = y0; y < std::min(y0 + kTile, h); ++y)
+      for (int x = x0; x < std::min(x0 + kTile, w); ++x) {
+        const Ray r = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
+        out.at(x, y) = castRay(sc, s, r, s.jitter ? jitterOffset(x, y, s.jitterSeed) : 0.0f);
+      }
+  });
+  return !stopped;
+}
+
+std::vector<uint8_t> toRgba8(const Image& img) {
+  std::vector<uint8_t> px(img.pixels.size() * 4);
+  for (size_t i = 0; i < img.pixels.size(); ++i) {
+    const glm::vec4 p = img.pixels[i];
+    for (int k = 0; k < 3; ++k) px[4 * i + k] = static_cast<uint8_t>(std::clamp(p[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+    px[4 * i + 3] = 255;
+  }
+  return px;
+}
+
+}  // namespace vislab::render
