@@ -18,8 +18,9 @@ inline float sampleLinearInside(const volume::Volume& v, glm::vec3 p) {
   p = glm::clamp(p, glm::vec3(0.0f), glm::vec3(dx - 1, dy - 1, dz - 1));
   const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y), z0 = static_cast<int>(p.z);
   const float fx = p.x - x0, fy = p.y - y0, fz = p.z - z0;
-  const size_t sx = x0 + 1 < dx ? 1 : 0, sy = y0 + 1 < dy ? static_cast<size_t>(dx) : 0,
-               sz = z0 + 1 < dz ? static_cast<size_t>(dx) * dy : 0;
+  // Branch-free neighbour offsets (0 at the far border, where the weight is 0 anyway).
+  const size_t sx = static_cast<size_t>(x0 < dx - 1), sy = static_cast<size_t>(y0 < dy - 1) * dx,
+               sz = static_cast<size_t>(z0 < dz - 1) * static_cast<size_t>(dx) * dy;
   const float* d = v.data.data() + (static_cast<size_t>(z0) * dy + y0) * dx + x0;
   const float a0 = d[0] + fx * (d[sx] - d[0]), b0 = d[sy] + fx * (d[sy + sx] - d[sy]);
   const float lower = a0 + fy * (b0 - a0);
@@ -28,6 +29,21 @@ inline float sampleLinearInside(const volume::Volume& v, glm::vec3 p) {
   const float upper = a1 + fy * (b1 - a1);
   return lower + fz * (upper - lower);
 }
+
+// The TF table read without the general lookup's checks: index = (v - lo) * scale, linear between entries.
+struct FastTf {
+  const glm::vec4* e;
+  float lo, scale, last;
+  explicit FastTf(const tf::TfTable& t)
+      : e(t.entries.data()), lo(t.lo), scale(t.hi > t.lo ? (t.entries.size() - 1) / (t.hi - t.lo) : 0.0f),
+        last(static_cast<float>(t.entries.size() - 1)) {}
+  glm::vec4 operator()(float v) const {
+    const float p = std::clamp((v - lo) * scale, 0.0f, last);
+    const int i = std::min(static_cast<int>(p), static_cast<int>(last) - 1);
+    const float f = p - static_cast<float>(i);
+    return e[i] + f * (e[i + 1] - e[i]);
+  }
+};
 
 struct Ctx {
   const Scene& sc;
@@ -91,7 +107,9 @@ glm::vec3 shadePhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::ve
   if (glm::dot(n, v) < 0.0f) n = -n;  // two-sided
   const float diff = std::max(glm::dot(n, l), 0.0f);
   const glm::vec3 r = glm::reflect(-l, n);
-  const float spec = diff > 0.0f ? std::pow(std::max(glm::dot(r, v), 0.0f), m.w) : 0.0f;
+  const float rv = glm::dot(r, v);
+  // x^alpha is below 1/4096 for x < 4096^(-1/alpha): skip the pow where the highlight cannot show.
+  const float spec = diff > 0.0f && rv > 0.0f && m.w * std::log2(rv) > -12.0f ? std::pow(rv, m.w) : 0.0f;
   return m.x * c + m.y * diff * c + m.z * spec * glm::vec3(1.0f);
 }
 
@@ -183,6 +201,7 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
           }
         }
         best = std::max(best, c.sampleVolume(p));
+        if (best >= v.maxValue) break;  // nothing can exceed the volume maximum
       }
       const float g = std::clamp(best * c.valueScale, 0.0f, 1.0f);
       return {g, g, g, 1.0f};
@@ -249,20 +268,40 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
     }
     case Mode::Composite:
     case Mode::Tf2d: {
-      // Front to back: C += (1 - A) a_i C_i, A += (1 - A) a_i, stop when A > 0.99.
+      // Front to back: C += (1 - A) a_i C_i, A += (1 - A) a_i, stop when A > 0.99. The position advances
+      // incrementally; the brick is looked up only when the sample enters a new one.
       glm::vec3 C(0.0f);
       float A = 0.0f;
-      for (; t <= t1; t += step) {
-        const glm::vec3 p = r.origin + t * d;
-        float exitT;
-        if (s.mode == Mode::Composite && c.brickEmpty(p, exitT, r) && exitT > t) {
-          t += std::floor((exitT - t) / step) * step;  // stay on the sample lattice
-          continue;
+      const FastTf tfFast(sc.tf);
+      const bool skip = s.mode == Mode::Composite && sc.bricks && s.emptySpaceSkipping && !sc.bricks->empty.empty();
+      const bool linear = s.interpolation == volume::Interpolation::Linear;
+      const bool shaded = s.shading != Shading::None && sc.gradients;
+      const float opacityExp = step;
+      float brickExit = -1.0f;  // samples before this t lie in a brick already found non-empty
+      glm::vec3 p = r.origin + t * d;
+      const glm::vec3 dp = step * d;
+      for (; t <= t1; t += step, p += dp) {
+        if (skip && t > brickExit) {
+          // Entering another brick: look it up once, skip it whole when the TF makes it transparent.
+          const BrickGrid& b = *sc.bricks;
+          const glm::ivec3 bi = glm::min(glm::ivec3(glm::max(p, glm::vec3(0.0f))) >> 3, b.bricks - 1);
+          const glm::vec3 lo = glm::vec3(bi * BrickGrid::kSize);
+          float a0, a1;
+          if (!intersectBox(r, lo, lo + glm::vec3(static_cast<float>(BrickGrid::kSize)), a0, a1)) a1 = t;
+          if (b.empty[(static_cast<size_t>(bi.z) * b.bricks.y + bi.y) * b.bricks.x + bi.x] != 0) {
+            if (a1 > t + step) {
+              t += std::floor((a1 - t) / step) * step;  // stay on the sample lattice
+              p = r.origin + t * d;
+            }
+            continue;
+          }
+          brickExit = a1;
         }
-        glm::vec4 rgba = c.classify(c.sampleVolume(p), p);
+        const float val = linear ? sampleLinearInside(v, p) : c.sampleVolume(p);
+        glm::vec4 rgba = s.mode == Mode::Tf2d ? c.classify(val, p) : tfFast(val);
         if (rgba.w <= 0.0f) continue;
-        const float a = correctOpacity(rgba.w, step);
-        const glm::vec3 col = c.shade(glm::vec3(rgba), p, d);
+        const float a = opacityExp == 1.0f ? std::min(rgba.w, 1.0f) : correctOpacity(rgba.w, opacityExp);
+        const glm::vec3 col = shaded ? c.shade(glm::vec3(rgba), p, d) : glm::vec3(rgba);
         C += (1.0f - A) * a * col;
         A += (1.0f - A) * a;
         if (A > s.earlyTermination) break;
@@ -271,6 +310,44 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
     }
   }
   return bg;
+}
+
+bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& r, float& tHit, float& value) {
+  if (!sc.volume || sc.volume->empty()) return false;
+  const volume::Volume& v = *sc.volume;
+  const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
+  float t0, t1;
+  if (!intersectBox(r, glm::vec3(0.0f), hi, t0, t1)) return false;
+  const float step = s.step > 1e-4f ? s.step : 1.0f;
+  auto f = [&](float t) { return volume::sample(v, r.origin + t * r.direction, s.interpolation); };
+  float A = 0.0f, prev = t0;
+  for (float t = t0; t <= t1; prev = t, t += step) {
+    const float val = f(t);
+    if (s.mode == Mode::Iso) {
+      if (val < s.isoValue) continue;
+      float a = prev, b = t;
+      if (s.bisection && t > t0)
+        for (int i = 0; i < s.bisectionSteps; ++i) {
+          const float m = 0.5f * (a + b), fm = f(m);
+          if (std::fabs(fm - s.isoValue) < 0.01f) {
+            b = m;
+            break;
+          }
+          (fm >= s.isoValue ? b : a) = m;
+        }
+      tHit = b;
+      value = f(b);
+      return true;
+    }
+    const float a = correctOpacity(sc.tf.lookup(val).w, step);
+    A += (1.0f - A) * a;
+    if (A > 0.5f) {
+      tHit = t;
+      value = val;
+      return true;
+    }
+  }
+  return false;
 }
 
 bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& cam, int w, int h, Image& out,

@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""CPU ray casting against VTK 9.1's vtkFixedPointVolumeRayCastMapper (Debian's python3-vtk9), side by
+side in one run: the MRI head ch2.nii.gz of Debian's mricron-data, a 512 x 512 image, sample distance
+1 voxel, trilinear, 2 threads, the same camera (60 degree field of view at the course distance, framing
+the whole volume) and the same transfer function (the course's default over [0, max]). Modes: MIP,
+unshaded compositing, Phong-shaded compositing. Prints medians and ratios.
+
+Usage: tests/bench/raycast_vs_vtk.py [build/bin/vislab]   (needs a display: run under xvfb-run)
+Installs python3-vtk9 and mricron-data with apt-get when they are missing.
+"""
+import math, os, re, statistics, subprocess, sys, time
+
+def ensure(test, package):
+    if not test():
+        subprocess.run(["apt-get", "install", "-y", "-qq", package], check=True)
+
+def have_vtk():
+    try:
+        import vtk  # noqa: F401
+        return True
+    except ImportError:
+        return False
+
+HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
+ensure(have_vtk, "python3-vtk9")
+ensure(lambda: os.path.exists(HEAD), "mricron-data")
+import vtk
+
+vislab = sys.argv[1] if len(sys.argv) > 1 else "build/bin/vislab"
+W = H = 512
+AZ, EL, REPEAT = 30.0, 20.0, 5
+
+reader = vtk.vtkNIFTIImageReader()
+reader.SetFileName(HEAD)
+reader.Update()
+img = reader.GetOutput()
+dims = img.GetDimensions()
+lo, hi = img.GetScalarRange()
+cast = vtk.vtkImageCast()  # the fixed-point mapper wants a <= 16-bit type; ch2 is uint8 already
+cast.SetInputConnection(reader.GetOutputPort())
+cast.SetOutputScalarTypeToUnsignedShort()
+cast.Update()
+
+def vtk_time(mode):
+    mapper = vtk.vtkFixedPointVolumeRayCastMapper()
+    mapper.SetInputConnection(cast.GetOutputPort())
+    mapper.SetNumberOfThreads(2)
+    mapper.AutoAdjustSampleDistancesOff()
+    mapper.SetSampleDistance(1.0)
+    mapper.SetImageSampleDistance(1.0)
+    mapper.SetBlendModeToMaximumIntensity() if mode == "mip" else mapper.SetBlendModeToComposite()
+    prop = vtk.vtkVolumeProperty()
+    prop.SetInterpolationTypeToLinear()
+    color, opacity = vtk.vtkColorTransferFunction(), vtk.vtkPiecewiseFunction()
+    if mode == "mip":
+        color.AddRGBPoint(0, 0, 0, 0); color.AddRGBPoint(hi, 1, 1, 1)
+        opacity.AddPoint(0, 0); opacity.AddPoint(hi, 1)
+    else:  # the course TF: (0, black, 0), (0.7 max, grey 0.7, 0.03), (max, white, 1)
+        color.AddRGBPoint(0, 0, 0, 0); color.AddRGBPoint(0.7 * hi, 0.7, 0.7, 0.7); color.AddRGBPoint(hi, 1, 1, 1)
+        opacity.AddPoint(0, 0); opacity.AddPoint(0.7 * hi, 0.03); opacity.AddPoint(hi, 1)
+    prop.SetColor(color); prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(1.0)
+    if mode == "phong":
+        prop.ShadeOn(); prop.SetAmbient(0.1); prop.SetDiffuse(0.7); prop.SetSpecular(0.2); prop.SetSpecularPower(100)
+    vol = vtk.vtkVolume(); vol.SetMapper(mapper); vol.SetProperty(prop)
+    ren = vtk.vtkRenderer(); ren.AddVolume(vol)
+    win = vtk.vtkRenderWindow(); win.SetOffScreenRendering(1); win.AddRenderer(ren); win.SetSize(W, H)
+    a, e = math.radians(AZ), math.radians(EL)
+    fwd = (-math.sin(a) * math.cos(e), math.cos(a) * math.cos(e), -math.sin(e))
+    c = [(d - 1) / 2.0 for d in dims]
+    dist = max(dims)
+    cam = ren.GetActiveCamera()
+    cam.SetFocalPoint(*c); cam.SetPosition(*[c[i] - fwd[i] * dist for i in range(3)]); cam.SetViewUp(0, 0, 1)
+    cam.SetViewAngle(60); ren.ResetCameraClippingRange()
+    win.Render()  # warm-up
+    times = []
+    for k in range(REPEAT):
+        cam.Azimuth(0.01)  # a real change, so every frame is cast anew
+        t0 = time.perf_counter(); win.Render(); times.append((time.perf_counter() - t0) * 1000)
+    return statistics.median(times)
+
+def ours(mode):
+    args = [vislab, "render", HEAD, "--size", f"{W}x{H}", "--azimuth", str(AZ), "--elevation", str(EL), "--step", "1",
+            "--interp", "linear", "--out", "/tmp/vislab_bench.png", "--repeat", str(REPEAT)]
+    args += ["--mode", "mip"] if mode == "mip" else ["--mode", "composite"] + (["--shading", "phong"] if mode == "phong" else [])
+    out = subprocess.run(args, check=True, capture_output=True, text=True, env=dict(os.environ, TBB_NUM_THREADS="2")).stdout
+    return float(re.search(r"median ([0-9.]+) ms", out).group(1))
+
+print(f"ch2.nii.gz {dims}, {W}x{H}, step 1 voxel, trilinear, 2 threads; VTK {vtk.vtkVersion.GetVTKVersion()}")
+for mode in ["mip", "composite", "phong"]:
+    a, b = ours(mode), vtk_time(mode)
+    print(f"  {mode:9s}: vislab {a:7.1f} ms   VTK fixed-point {b:7.1f} ms   ratio {b / a:5.2f}x")

@@ -1,0 +1,178 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "vislab/render/raycaster.h"
+#include "vislab/util/error.h"
+
+namespace r = vislab::render;
+namespace vol = vislab::volume;
+namespace tf = vislab::tf;
+
+namespace {
+r::Scene sceneOf(const vol::Volume& v, const tf::TransferFunction1D& t) {
+  r::Scene s;
+  s.volume = &v;
+  s.tf = tf::makeTable(t, v.minValue, v.maxValue, 4096);
+  return s;
+}
+}  // namespace
+
+TEST_CASE("orthographic MIP along +z equals the maximum along the axis / the volume maximum") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0, 10);
+  const auto v = vol::makeVolume({6, 5, 4}, [&](int, int, int) { return u(rng); });
+  r::RenderSettings s;
+  s.mode = r::Mode::Mip;
+  const auto cam = r::cameraFromView(v.dims, "+z", 1.0f, true, 6, 5);
+  r::Image img;
+  const auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  REQUIRE(r::renderImage(sc, s, cam, 6, 5, img));
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 6; ++x) {
+      float m = 0;
+      for (int z = 0; z < 4; ++z) m = std::max(m, v.at(x, y, z));
+      INFO("pixel " << x << "," << y);
+      CHECK(img.at(x, y).x == doctest::Approx(m / v.maxValue).epsilon(1e-5));  // row y is voxel row y
+    }
+}
+
+TEST_CASE("compositing of two known samples, front to back") {
+  // Slices z = 0 (value 0) and z = 1 (value 1). TF: value 0 -> red, alpha 0.5; value 1 -> blue, alpha 0.25.
+  const auto v = vol::makeVolume({3, 3, 2}, [](int, int, int z) { return static_cast<float>(z); });
+  const tf::TransferFunction1D t({{0.0f, {1, 0, 0, 0.5f}}, {1.0f, {0, 0, 1, 0.25f}}});
+  r::RenderSettings s;
+  s.mode = r::Mode::Composite;
+  s.emptySpaceSkipping = false;
+  const auto cam = r::cameraFromView(v.dims, "+z", 1.0f, true, 3, 3);
+  const r::Ray ray = cam.ray(1, 1, 3, 3);
+  const glm::vec4 c = r::castRay(sceneOf(v, t), s, ray, 0.0f);
+  // C = a0 c0 + (1 - a0) a1 c1 = 0.5 red + 0.5 * 0.25 blue; A = 0.5 + 0.5 * 0.25.
+  CHECK(c.x == doctest::Approx(0.5));
+  CHECK(c.z == doctest::Approx(0.125));
+  CHECK(c.w == doctest::Approx(0.625));
+}
+
+TEST_CASE("opacity correction: halving the step keeps a uniform medium's opacity") {
+  const auto v = vol::makeVolume({4, 4, 21}, [](int, int, int) { return 1.0f; });
+  const tf::TransferFunction1D t({{0.0f, {1, 1, 1, 0.1f}}, {2.0f, {1, 1, 1, 0.1f}}});
+  r::RenderSettings s;
+  s.earlyTermination = 1.0f;
+  const r::Ray ray{{1.5f, 1.5f, -5.0f}, {0, 0, 1}};
+  auto sc = sceneOf(v, t);
+  s.step = 1.0f;
+  const float a1 = r::castRay(sc, s, ray, 0.0f).w;  // 21 samples at step 1
+  s.step = 0.5f;
+  const float a2 = r::castRay(sc, s, ray, 0.0f).w;  // 41 samples at step 0.5
+  CHECK(a1 == doctest::Approx(1 - std::pow(0.9, 21)));
+  CHECK(a2 == doctest::Approx(1 - std::pow(0.9, 20.5)).epsilon(1e-4));
+  CHECK(r::correctOpacity(0.3f, 1.0f) == doctest::Approx(0.3));
+  CHECK(r::correctOpacity(0.5f, 0.5f) == doctest::Approx(1 - std::sqrt(0.5)));
+}
+
+TEST_CASE("iso hit depth of a plane with and without bisection") {
+  // f = z; iso 2.3: the first sample at or above is z = 3; bisection finds 2.3 within 0.01.
+  const auto v = vol::makeVolume({4, 4, 8}, [](int, int, int z) { return static_cast<float>(z); });
+  r::RenderSettings s;
+  s.mode = r::Mode::Iso;
+  s.isoValue = 2.3f;
+  const r::Ray ray{{1.5f, 1.5f, -1.0f}, {0, 0, 1}};  // enters at z = 0 (t = 1)
+  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(7));
+  float t, val;
+  s.bisection = false;
+  REQUIRE(r::firstHit(sc, s, ray, t, val));
+  CHECK(t - 1.0f == doctest::Approx(3.0));
+  s.bisection = true;
+  REQUIRE(r::firstHit(sc, s, ray, t, val));
+  CHECK(std::fabs((t - 1.0f) - 2.3f) < 0.01f);
+  CHECK(std::fabs(val - 2.3f) < 0.01f);
+  // The rendered colour is the iso colour (unshaded).
+  const glm::vec4 c = r::castRay(sc, s, ray, 0.0f);
+  CHECK(c.x == doctest::Approx(0.8));
+  CHECK(c.z == doctest::Approx(0.2));
+}
+
+TEST_CASE("Phong at a known normal, light and view") {
+  const glm::vec4 m(0.1f, 0.7f, 0.2f, 100.0f);
+  // Light and eye along the normal: ambient + diffuse = 0.8 of the colour, full highlight 0.2 white.
+  glm::vec3 c = r::shadePhong({1, 0, 0}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}, m);
+  CHECK(c.x == doctest::Approx(1.0));
+  CHECK(c.y == doctest::Approx(0.2));
+  // Light at 60 degrees, eye along the normal: diffuse cos 60 = 0.5; the highlight direction is off by
+  // 120 degrees... r . v = cos 120 < 0: no highlight.
+  const glm::vec3 l(std::sin(1.0471976f), 0, std::cos(1.0471976f));
+  c = r::shadePhong({1, 0, 0}, {0, 0, 1}, l, {0, 0, 1}, m);
+  CHECK(c.x == doctest::Approx(0.1 + 0.7 * 0.5));
+  CHECK(c.y == doctest::Approx(0.0));
+  // Two-sided: a normal facing away is flipped towards the eye.
+  CHECK(r::shadePhong({1, 0, 0}, {0, 0, -1}, {0, 0, 1}, {0, 0, 1}, m).x == doctest::Approx(1.0));
+}
+
+TEST_CASE("Kniss triangle opacity at the apex, the border and outside; the course defaults") {
+  const auto tf2 = tf::courseDefault2D();
+  REQUIRE(tf2.widgets.size() == 1);
+  const auto& w = tf2.widgets[0];
+  CHECK(w.intensity == 68.0f);
+  CHECK(w.radius == 38.0f);
+  const float maxG = 100.0f;
+  // On the vertical line through the apex: the full opacity 0.3 at any gradient magnitude > 0.
+  CHECK(tf::widgetOpacity(w, 68.0f, 50.0f, maxG) == doctest::Approx(0.3));
+  // At g = 50 the half-width is 38 * 0.5 = 19: halfway out (9.5) gives 0.15, the border 0.
+  CHECK(tf::widgetOpacity(w, 68.0f + 9.5f, 50.0f, maxG) == doctest::Approx(0.15));
+  CHECK(tf::widgetOpacity(w, 68.0f - 19.0f, 50.0f, maxG) == doctest::Approx(0.0));
+  CHECK(tf::widgetOpacity(w, 68.0f + 30.0f, 50.0f, maxG) == 0.0f);  // outside
+  CHECK(tf::widgetOpacity(w, 70.0f, 0.0f, maxG) == 0.0f);           // apex row: zero width
+  tf::Widget2D zero = w;
+  zero.radius = 0.0f;  // documented: only exactly on the apex line
+  CHECK(tf::widgetOpacity(zero, 68.0f, 10.0f, maxG) == doctest::Approx(0.3));
+  CHECK(tf::widgetOpacity(zero, 68.5f, 10.0f, maxG) == 0.0f);
+  const glm::vec4 c = tf2.evaluate(68.0f, 50.0f, maxG);
+  CHECK(c.y == doctest::Approx(0.8));
+  CHECK(c.w == doctest::Approx(0.3));
+}
+
+TEST_CASE("1D TF: unsorted and duplicate points, clamped opacity, JSON round trip and errors") {
+  const tf::TransferFunction1D t({{10, {1, 1, 1, 2.0f}}, {0, {0, 0, 0, 0}}, {5, {1, 0, 0, 0.5f}}, {5, {0, 1, 0, 0.7f}}});
+  CHECK(t.points().front().value == 0.0f);
+  CHECK(t.evaluate(2.5f).x == doctest::Approx(0.5));   // halfway to the first point at 5 (red)
+  CHECK(t.evaluate(7.5f).x == doctest::Approx(0.5));   // from the second point at 5 (green) to white
+  CHECK(t.evaluate(7.5f).z == doctest::Approx(0.5));
+  CHECK(t.evaluate(20.0f).w == doctest::Approx(1.0));  // clamped to 1, constant beyond the end
+  const auto back = tf::parseTf(tf::tfToJson(t), "mem");
+  CHECK(back.points().size() == 4);
+  CHECK(back.evaluate(7.5f).x == doctest::Approx(0.5));
+  CHECK_THROWS_AS(tf::parseTf("{\"points\": []}", "empty"), vislab::Error);
+  CHECK_THROWS_AS(tf::parseTf("{\"points\": [[1, 2]]}", "short"), vislab::Error);
+  CHECK_THROWS_AS(tf::parseTf("nope", "bad"), vislab::Error);
+  const auto d = tf::TransferFunction1D::courseDefault(200.0f);
+  CHECK(d.evaluate(140.0f).w == doctest::Approx(0.03));
+  CHECK(d.evaluate(140.0f).x == doctest::Approx(0.7));
+  const auto w2 = tf::parseTf2d(R"({"widgets": [{"intensity": 5, "radius": -3, "color": [1, 0, 0, 0.5]}]})", "mem");
+  CHECK(w2.widgets[0].radius == 0.0f);  // a negative radius is treated as 0
+  CHECK_THROWS_AS(tf::parseTf2d(R"({"widgets": [{"intensity": 5}]})", "bad"), vislab::Error);
+}
+
+TEST_CASE("camera conventions and bad parameters") {
+  const auto cam = r::cameraFromView({10, 8, 6}, "+z", 1.0f, true, 10, 8);
+  const r::Ray ray = cam.ray(3, 2, 10, 8);
+  float t0, t1;
+  REQUIRE(r::intersectBox(ray, glm::vec3(0), glm::vec3(9, 7, 5), t0, t1));
+  const glm::vec3 entry = ray.origin + t0 * ray.direction;
+  CHECK(entry.x == doctest::Approx(3.0));
+  CHECK(entry.y == doctest::Approx(2.0));
+  CHECK(entry.z == doctest::Approx(0.0).epsilon(1e-4));
+  CHECK_THROWS_AS(r::cameraFromView({4, 4, 4}, "+w", 1.0f, false, 4, 4), vislab::Error);
+  CHECK_THROWS_AS(r::modeFromName("xray"), vislab::Error);
+  // A step of 0 or less renders with step 1 rather than looping forever; an empty volume is background.
+  const auto v = vol::makeVolume({3, 3, 3}, [](int, int, int) { return 1.0f; });
+  r::RenderSettings s;
+  s.step = 0.0f;
+  r::Image img;
+  CHECK(r::renderImage(sceneOf(v, tf::TransferFunction1D::courseDefault(1)), s, cam, 4, 4, img));
+  vol::Volume empty;
+  r::Scene es;
+  es.volume = &empty;
+  CHECK(r::renderImage(es, s, cam, 4, 4, img));
+  CHECK(img.at(0, 0).w == 0.0f);
+}
