@@ -20,9 +20,11 @@
 #include "state.h"
 #include "views/field2d_view.h"
 #include "views/heightplot_view.h"
+#include "views/volume_view.h"
 #include "views/shadertoy_view.h"
 #include "views/view.h"
 #include "vislab/io/npy.h"
+#include "vislab/io/volume_io.h"
 #include "vislab/io/png.h"
 #include "vislab/isolines/export.h"
 #include "vislab/isolines/polyline.h"
@@ -48,6 +50,10 @@ struct Lab {
   std::unique_ptr<Field2DView> field2d;
   std::unique_ptr<ShadertoyView> shadertoy;
   std::unique_ptr<HeightplotView> heightplot;
+  std::unique_ptr<VolumeView> volume;
+  TfEditorState tfEditor;
+  VolumeInfo volumeInfo;
+  std::vector<std::string> dropped;  // files dropped on the window this frame
   field::ScalarGrid isoSource;  // the field the isolines were computed from
   double labTime = 0.0, simAccumulator = 0.0;
   int frame = 0;
@@ -282,6 +288,59 @@ std::string currentShadertoyError(Lab& lab) {
   return p ? p->error() : std::string();
 }
 
+void updateVolumeInfo(Lab& lab) {
+  VolumeInfo& vi = lab.volumeInfo;
+  const auto st = lab.volume->loadStatus();
+  vi.loading = st.loading;
+  vi.progress = st.progress;
+  vi.error = st.error;
+  const VolumeScene* sc = lab.volume->scene();
+  vi.loaded = sc != nullptr;
+  if (sc) {
+    vi.path = sc->path;
+    vi.dims = sc->volume.dims;
+    vi.spacing = sc->volume.spacing;
+    vi.type = sc->volume.type;
+    vi.minValue = sc->volume.minValue;
+    vi.maxValue = sc->volume.maxValue;
+    vi.maxGradient = sc->gradients.maxMagnitude;
+    vi.histogram = &sc->histogram.counts;
+    vi.histogram2dTexture = reinterpret_cast<void*>(static_cast<intptr_t>(lab.volume->histogram2dTexture()));
+  }
+  vi.renderMs = lab.volume->lastRenderMs();
+  vi.renderSize = lab.volume->lastRenderSize();
+  vi.command = VolumeView::equivalentCommand(lab.state.raycaster, lab.viewSize.x, lab.viewSize.y);
+  vi.probeHit = lab.state.view == ViewKind::Volume && lab.viewInput.hovered &&
+                lab.volume->probe(lab.state.raycaster, lab.viewInput.mouse, lab.viewSize.x, lab.viewSize.y, vi.probePos, vi.probeValue);
+}
+
+// Files dropped on the window: a session, a ShaderToy shader, or a volume.
+void handleDrops(Lab& lab) {
+  for (const std::string& f : lab.dropped) {
+    const std::string ext = io::detail::extensionOf(f);
+    if (ext == ".json") {
+      try {
+        std::vector<std::string> warnings;
+        AppState next = lab.state;
+        loadSession(f, next, warnings);
+        lab.state = next;
+        lab.message = "opened " + f;
+      } catch (const std::exception& e) {
+        lab.message = std::string("error: ") + e.what();
+      }
+    } else if (ext == ".glsl" || ext == ".frag") {
+      lab.state.shadertoy.file = f;
+      lab.shadertoy->setFile(f, lab.watcher, lab.labTime);
+      lab.state.view = ViewKind::ShaderToy;
+    } else {
+      lab.state.raycaster.volume = f;
+      lab.volume->requestLoad(f);
+      lab.state.view = ViewKind::Volume;
+    }
+  }
+  lab.dropped.clear();
+}
+
 void drawPanels(Lab& lab) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(vp->WorkPos);
@@ -290,7 +349,8 @@ void drawPanels(Lab& lab) {
   auto& s = lab.state;
   int view = static_cast<int>(s.view);
   if (ImGui::Combo("view", &view, "field2d\0heightplot\0volume\0shadertoy\0")) s.view = static_cast<ViewKind>(view);
-  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  const bool volumeFirst = s.view == ViewKind::Volume;  // open the panels of the view the lab starts in
+  ImGui::SetNextItemOpen(!volumeFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Simulation")) {
     const SimulationStatus st{lab.solver.steps(), lab.sps, lab.fps};
     const auto req = drawSimulationPanel(s.simulation, st);
@@ -298,16 +358,26 @@ void drawPanels(Lab& lab) {
     if (req.singleStep) lab.solver.step();
   }
   if (ImGui::CollapsingHeader("Preprocessing")) drawPreprocessingPanel(s.preprocessing);
-  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  ImGui::SetNextItemOpen(!volumeFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Colormap")) drawColormapPanel(s.colormap, lab.shownRange, lab.rangeForced);
   if (ImGui::CollapsingHeader("Height plot")) drawHeightplotPanel(s.heightplot);
   if (ImGui::CollapsingHeader("Isolines")) {
     const IsolineStatus st{lab.isoSegments, lab.isoMs, {s.colormap.mapping.clampMin, s.colormap.mapping.clampMax}};
     if (drawIsolinesPanel(s.isolines, st).exportFile) exportIsolines(lab);
   }
-  if (ImGui::CollapsingHeader("Raycaster")) drawRaycasterPanel(s.raycaster);
-  if (ImGui::CollapsingHeader("Transfer function")) drawTransferFunctionPanel(s.raycaster);
-  if (ImGui::CollapsingHeader("2D transfer function")) drawTf2dPanel(s.raycaster);
+  ImGui::SetNextItemOpen(volumeFirst, ImGuiCond_Once);
+  if (ImGui::CollapsingHeader("Raycaster")) {
+    const auto req = drawRaycasterPanel(s.raycaster, lab.volumeInfo);
+    if (!req.load.empty()) {
+      s.raycaster.volume = req.load;
+      lab.volume->requestLoad(req.load);
+      s.view = ViewKind::Volume;
+    }
+    if (req.cancelLoad) lab.volume->cancelLoad();
+  }
+  ImGui::SetNextItemOpen(volumeFirst, ImGuiCond_Once);
+  if (ImGui::CollapsingHeader("Transfer function")) drawTransferFunctionPanel(s.raycaster, lab.volumeInfo, lab.tfEditor, lab.message);
+  if (ImGui::CollapsingHeader("2D transfer function")) drawTf2dPanel(s.raycaster, lab.volumeInfo, lab.message);
   if (ImGui::CollapsingHeader("ShaderToy")) {
     const auto req = drawShadertoyPanel(s.shadertoy, currentShadertoyError(lab));
     if (req.loadFile) lab.shadertoy->setFile(s.shadertoy.file, lab.watcher, lab.labTime);
@@ -325,6 +395,7 @@ GLuint currentViewTexture(Lab& lab) {
   switch (lab.state.view) {
     case ViewKind::ShaderToy: return lab.shadertoy->target().colorTexture();
     case ViewKind::HeightPlot: return lab.heightplot->target().colorTexture();
+    case ViewKind::Volume: return lab.volume->texture();
     default: return lab.field2d->target().colorTexture();
   }
 }
@@ -340,9 +411,10 @@ void drawViewWindow(Lab& lab) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   lab.viewSize = {std::max(1, static_cast<int>(avail.x)), std::max(1, static_cast<int>(avail.y))};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  // The framebuffer's row 0 is at the bottom: flip v.
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(currentViewTexture(lab))), avail, ImVec2(0, 1),
-               ImVec2(1, 0));
+  // Framebuffers have row 0 at the bottom (flip v); the ray caster's image has row 0 at the top.
+  const bool flip = lab.state.view != ViewKind::Volume;
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(currentViewTexture(lab))), avail,
+               ImVec2(0, flip ? 1.0f : 0.0f), ImVec2(1, flip ? 0.0f : 1.0f));
   const ImGuiIO& io = ImGui::GetIO();
   ViewInput& in = lab.viewInput;
   in.hovered = ImGui::IsItemHovered();
@@ -362,6 +434,9 @@ void renderView(Lab& lab, float dt) {
   switch (lab.state.view) {
     case ViewKind::ShaderToy:
       lab.shadertoy->render(w, h, lab.state.shadertoy.time, dt, lab.frame, lab.viewInput);
+      break;
+    case ViewKind::Volume:
+      lab.volume->update(lab.state.raycaster, lab.viewInput, w, h);
       break;
     case ViewKind::HeightPlot: {
       auto& hp = lab.state.heightplot;
@@ -435,6 +510,8 @@ int loop(Lab& lab) {
     if (!lab.state.shadertoy.paused) lab.state.shadertoy.time += static_cast<float>(dt);
     updateShownField(lab);
     updateIsolines(lab);
+    handleDrops(lab);
+    updateVolumeInfo(lab);
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -505,12 +582,21 @@ int runLab(const LabOptions& opt) {
     lab.field2d = std::make_unique<Field2DView>(opt.shaderRoot);
     lab.shadertoy = std::make_unique<ShadertoyView>(opt.shaderRoot);
     lab.heightplot = std::make_unique<HeightplotView>(opt.shaderRoot);
+    lab.volume = std::make_unique<VolumeView>();
+    lab.volume->setBlocking(opt.frames > 0);
+    lab.volume->requestLoad(lab.state.raycaster.volume);
+    glfwSetWindowUserPointer(lab.window, &lab);
+    glfwSetDropCallback(lab.window, [](GLFWwindow* w, int n, const char** paths) {
+      auto* l = static_cast<Lab*>(glfwGetWindowUserPointer(w));
+      for (int i = 0; i < n; ++i) l->dropped.emplace_back(paths[i]);
+    });
     lab.watcher.watch(&lab.heightplot->program(), 0.0);
     lab.watcher.watch(&lab.field2d->program(), 0.0);
     lab.shadertoy->setFile(lab.state.shadertoy.file, lab.watcher, 0.0);
     rc = loop(lab);
     lab.field2d.reset();
     lab.heightplot.reset();
+    lab.volume.reset();
     lab.shadertoy.reset();
   }
   ImGui_ImplOpenGL3_Shutdown();

@@ -71,6 +71,78 @@ const json& sub(const json& j, const char* key) {
   return j.contains(key) && j[key].is_object() ? j[key] : empty;
 }
 
+json raycasterJson(const RaycasterSettings& r) {
+  const auto& g = r.render;
+  json pts = json::array(), ws = json::array();
+  for (const auto& p : r.tfPoints) pts.push_back({p.value, p.rgba.x, p.rgba.y, p.rgba.z, p.rgba.w});
+  for (const auto& w : r.tf2dWidgets)
+    ws.push_back({{"intensity", w.intensity}, {"radius", w.radius}, {"color", {w.color.x, w.color.y, w.color.z, w.color.w}},
+                  {"shape", w.shape == tf::WidgetShape::Rectangle ? "rectangle" : "triangle"},
+                  {"gradient", {w.gradientLo, w.gradientHi}}});
+  return {{"volume", r.volume}, {"mode", render::modeName(g.mode)}, {"interp", volume::interpolationName(g.interpolation)},
+          {"step", g.step}, {"isoValue", g.isoValue}, {"isoColor", {g.isoColor.x, g.isoColor.y, g.isoColor.z}},
+          {"bisection", g.bisection}, {"shading", render::shadingName(g.shading)},
+          {"material", {g.material.x, g.material.y, g.material.z, g.material.w}}, {"lightAtEye", g.lightAtEye},
+          {"gradient", g.gradientScheme == volume::GradientScheme::Central ? "central" : "intermediate"},
+          {"jitter", g.jitter}, {"midaGamma", g.midaGamma}, {"azimuth", r.azimuth}, {"elevation", r.elevation},
+          {"zoom", r.zoom}, {"ortho", r.ortho}, {"resolutionScale", r.resolutionScale},
+          {"interactiveScale", r.interactiveScale}, {"tf", pts}, {"tfAutoDefault", r.tfAutoDefault},
+          {"tf2d", ws}, {"histogramLog", r.histogramLog}, {"tfPath", r.tfPath}, {"tf2dPath", r.tf2dPath},
+          {"browseFolder", r.browseFolder}};
+}
+
+void raycasterFrom(const json& j, RaycasterSettings& r) {
+  auto& g = r.render;
+  str(j, "volume", r.volume);
+  try {
+    if (j.contains("mode") && j["mode"].is_string()) g.mode = render::modeFromName(j["mode"]);
+    if (j.contains("interp") && j["interp"].is_string()) g.interpolation = volume::interpolationFromName(j["interp"].get<std::string>());
+    if (j.contains("shading") && j["shading"].is_string()) g.shading = render::shadingFromName(j["shading"]);
+  } catch (const Error&) {
+  }
+  num(j, "step", g.step);
+  if (!(g.step > 0.01f)) g.step = 1.0f;
+  num(j, "isoValue", g.isoValue);
+  float iso[3] = {g.isoColor.x, g.isoColor.y, g.isoColor.z};
+  floats(j, "isoColor", iso, 3);
+  g.isoColor = {iso[0], iso[1], iso[2]};
+  flag(j, "bisection", g.bisection);
+  float m[4] = {g.material.x, g.material.y, g.material.z, g.material.w};
+  floats(j, "material", m, 4);
+  g.material = {m[0], m[1], m[2], m[3]};
+  flag(j, "lightAtEye", g.lightAtEye);
+  if (j.contains("gradient"))
+    g.gradientScheme = j["gradient"] == "intermediate" ? volume::GradientScheme::Intermediate : volume::GradientScheme::Central;
+  flag(j, "jitter", g.jitter);
+  num(j, "midaGamma", g.midaGamma);
+  num(j, "azimuth", r.azimuth);
+  num(j, "elevation", r.elevation);
+  num(j, "zoom", r.zoom);
+  if (!(r.zoom > 0.01f)) r.zoom = 1.0f;
+  flag(j, "ortho", r.ortho);
+  num(j, "resolutionScale", r.resolutionScale);
+  r.resolutionScale = std::clamp(r.resolutionScale, 0.25f, 2.0f);
+  num(j, "interactiveScale", r.interactiveScale);
+  r.interactiveScale = std::clamp(r.interactiveScale, 0.1f, 1.0f);
+  if (j.contains("tf") && j["tf"].is_array()) {
+    try {
+      r.tfPoints = tf::parseTf(json{{"points", j["tf"]}}.dump(), "session").points();
+    } catch (const Error&) {
+    }
+  }
+  flag(j, "tfAutoDefault", r.tfAutoDefault);
+  if (j.contains("tf2d") && j["tf2d"].is_array()) {
+    try {
+      r.tf2dWidgets = tf::parseTf2d(json{{"widgets", j["tf2d"]}}.dump(), "session").widgets;
+    } catch (const Error&) {
+    }
+  }
+  flag(j, "histogramLog", r.histogramLog);
+  str(j, "tfPath", r.tfPath);
+  str(j, "tf2dPath", r.tf2dPath);
+  str(j, "browseFolder", r.browseFolder);
+}
+
 json toJson(const AppState& s) {
   const auto& sim = s.simulation;
   const auto& pp = s.preprocessing;
@@ -108,7 +180,7 @@ json toJson(const AppState& s) {
         {"source", enumName(s.isolines.source, kSourceNames)}, {"colorByValue", s.isolines.colorByValue},
         {"color", rgb(s.isolines.color)}, {"lineWidth", s.isolines.lineWidth}, {"labels", s.isolines.labels},
         {"exportPath", s.isolines.exportPath}}},
-      {"raycaster", {{"volume", s.raycaster.volume}}},
+      {"raycaster", raycasterJson(s.raycaster)},
       {"shadertoy", {{"file", s.shadertoy.file}, {"paused", s.shadertoy.paused}, {"time", s.shadertoy.time}}},
   };
 }
@@ -182,7 +254,7 @@ void fromJson(const json& j, AppState& s) {
   num(il, "lineWidth", is.lineWidth);
   flag(il, "labels", is.labels);
   str(il, "exportPath", is.exportPath);
-  str(sub(j, "raycaster"), "volume", s.raycaster.volume);
+  raycasterFrom(sub(j, "raycaster"), s.raycaster);
   const json& st = sub(j, "shadertoy");
   str(st, "file", s.shadertoy.file);
   flag(st, "paused", s.shadertoy.paused);

@@ -7,6 +7,9 @@
 #include "vislab/filters/pipeline.h"
 #include "vislab/isolines/marching_squares.h"
 #include "vislab/render/orbit_camera.h"
+#include "vislab/render/settings.h"
+#include "vislab/tf/transfer_function.h"
+#include "vislab/tf/transfer_function_2d.h"
 #include "vislab/smoke/solver.h"
 
 namespace vislab::app {
@@ -70,9 +73,23 @@ struct IsolineSettings {
   std::string exportPath = "isolines.svg";                      // .svg or .json
 };
 
-// Raycaster panel (issue 7 fills it in).
+// Raycaster, Transfer function and 2D transfer function panels: what the volume view renders.
 struct RaycasterSettings {
-  std::string volume = "builtin:lighting-scene";  // VOLUME path or builtin:NAME
+  std::string volume = "builtin:ct-phantom:128";  // VOLUME path or builtin:NAME[:SIZE]
+  render::RenderSettings render;                  // mode, interpolation, step, shading, ...
+  float azimuth = 30.0f;                          // camera, degrees about +z
+  float elevation = 20.0f;                        // degrees above the xy plane
+  float zoom = 1.0f;                              // 1: the course's distance (largest dimension)
+  bool ortho = false;                             // orthographic projection
+  float resolutionScale = 1.0f;                   // render resolution / view size, 0.25..2
+  float interactiveScale = 0.35f;                 // used while dragging
+  std::vector<tf::ControlPoint> tfPoints;         // 1D TF in data units; empty: the course default
+  bool tfAutoDefault = true;                      // set the course default when a volume loads
+  std::vector<tf::Widget2D> tf2dWidgets = {tf::Widget2D{}};  // the course's triangle
+  bool histogramLog = true;                       // log counts behind the TF editors
+  std::string tfPath = "tf.json";                 // load/save path of the 1D TF
+  std::string tf2dPath = "tf2d.json";             // load/save path of the 2D TF
+  std::string browseFolder = "/usr/share/mricron/templates";  // where the volume file browser opens
 };
 
 // ShaderToy panel.
@@ -91,6 +108,8 @@ struct AppState {
   HeightplotSettings heightplot;
   IsolineSettings isolines;
   RaycasterSettings raycaster;
+  // Raycaster defaults that differ from the core's: jitter on in the GUI (off on the command line).
+  AppState() { raycaster.render.jitter = true; }
   ShadertoySettings shadertoy;
 };
 

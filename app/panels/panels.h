@@ -39,9 +39,45 @@ struct IsolineRequests {
   bool exportFile = false;  // write settings.exportPath (.svg or .json)
 };
 IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& status);
-void drawRaycasterPanel(RaycasterSettings& s);
-void drawTransferFunctionPanel(RaycasterSettings& s);
-void drawTf2dPanel(RaycasterSettings& s);
+// What the volume panels show and ask for (the view owns the volume; panels only read these).
+struct VolumeInfo {
+  bool loaded = false;
+  std::string path;                       // loaded volume
+  glm::ivec3 dims{0};
+  glm::vec3 spacing{1.0f};
+  std::string type;
+  float minValue = 0.0f, maxValue = 1.0f;
+  float maxGradient = 1.0f;               // largest gradient magnitude (2D TF axis)
+  const std::vector<double>* histogram = nullptr;  // 256 bins over [min, max]
+  bool loading = false;
+  float progress = 0.0f;
+  std::string error;
+  float renderMs = 0.0f;
+  glm::ivec2 renderSize{0};
+  std::string command;                    // the equivalent `vislab render ...`
+  bool probeHit = false;                  // first hit under the cursor
+  glm::vec3 probePos{0.0f};
+  float probeValue = 0.0f;
+  void* histogram2dTexture = nullptr;     // ImTextureID of the value x gradient histogram
+};
+struct VolumeRequests {
+  std::string load;    // path to load (file or builtin:NAME)
+  bool cancelLoad = false;
+};
+VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info);
+// Editing state of the Transfer function panel (owned by the lab): undo stack, presets, selection.
+struct TfPreset {
+  std::vector<tf::ControlPoint> points;  // the TF
+  render::Mode mode;                     // stored with it
+  render::Shading shading;
+};
+struct TfEditorState {
+  std::vector<std::vector<tf::ControlPoint>> undo;  // earlier TFs, newest last
+  std::vector<TfPreset> presets;
+  int selected = -1;                                // point edited by the colour picker
+};
+void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message);
+void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& message);
 
 // Requests of the ShaderToy panel.
 struct ShadertoyRequests {

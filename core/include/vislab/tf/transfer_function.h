@@ -10,6 +10,7 @@ namespace vislab::tf {
 struct ControlPoint {
   float value;     // data value
   glm::vec4 rgba;  // colour and opacity, each in [0, 1]
+  bool operator==(const ControlPoint& o) const { return value == o.value && rgba == o.rgba; }
 };
 
 // A 1D transfer function: RGBA interpolated linearly between control points (sorted by value, ties

@@ -1,0 +1,156 @@
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "panels/panels.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/volume/builtin.h"
+
+namespace vislab::app {
+
+namespace {
+// A small file browser: the folder's entries with volume extensions, folders first.
+bool fileBrowser(std::string& folder, std::string& chosen) {
+  namespace fs = std::filesystem;
+  bool picked = false;
+  ImGui::InputText("folder", &folder);
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) {
+    ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "not a folder");
+    return false;
+  }
+  ImGui::BeginChild("files", ImVec2(0, 160), true);
+  if (ImGui::Selectable("..")) folder = fs::path(folder).parent_path().string();
+  std::vector<fs::directory_entry> entries;
+  for (const auto& e : fs::directory_iterator(folder, fs::directory_options::skip_permission_denied, ec)) entries.push_back(e);
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    if (a.is_directory() != b.is_directory()) return a.is_directory();
+    return a.path().filename() < b.path().filename();
+  });
+  static const char* exts[] = {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti", ".npy"};
+  for (const auto& e : entries) {
+    const std::string name = e.path().filename().string();
+    if (e.is_directory(ec)) {
+      if (ImGui::Selectable((name + "/").c_str())) folder = e.path().string();
+      continue;
+    }
+    const std::string ext = io::detail::extensionOf(name);
+    if (std::find(std::begin(exts), std::end(exts), ext) == std::end(exts)) continue;
+    if (ImGui::Selectable(name.c_str())) {
+      chosen = e.path().string();
+      picked = true;
+    }
+  }
+  ImGui::EndChild();
+  return picked;
+}
+}  // namespace
+
+VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info) {
+  VolumeRequests req;
+  auto& g = s.render;
+  // Volume: file browser, built-ins, path; loading with progress and cancel.
+  std::string& folder = s.browseFolder;
+  if (ImGui::Button("Open volume...")) ImGui::OpenPopup("Open volume");
+  ImGui::SameLine();
+  if (ImGui::BeginCombo("##builtin", "built-in", ImGuiComboFlags_NoPreview)) {
+    for (const auto& n : volume::builtinNames())
+      if (ImGui::Selectable(n.c_str())) req.load = "builtin:" + n + ":128";
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("or drop a file on the window");
+  if (ImGui::BeginPopup("Open volume")) {
+    std::string chosen;
+    if (fileBrowser(folder, chosen)) {
+      req.load = chosen;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  if (info.loading) {
+    ImGui::ProgressBar(info.progress, ImVec2(-80, 0));
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) req.cancelLoad = true;
+  }
+  if (!info.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", info.error.c_str());
+  if (info.loaded) {
+    ImGui::TextWrapped("%s", info.path.c_str());
+    ImGui::Text("%d x %d x %d, spacing %g %g %g, %s", info.dims.x, info.dims.y, info.dims.z, info.spacing.x, info.spacing.y,
+                info.spacing.z, info.type.c_str());
+    ImGui::Text("range [%g, %g]", info.minValue, info.maxValue);
+    if (info.histogram && !info.histogram->empty()) {
+      std::vector<float> h(info.histogram->size());
+      for (size_t i = 0; i < h.size(); ++i) h[i] = std::log1p(static_cast<float>((*info.histogram)[i]));
+      ImGui::PlotHistogram("##hist", h.data(), static_cast<int>(h.size()), 0, "histogram (log)", 0.0f, FLT_MAX,
+                           ImVec2(-1, 50));
+    }
+  }
+  ImGui::Separator();
+  int mode = static_cast<int>(g.mode);
+  if (ImGui::Combo("mode", &mode, "slicer\0MIP\0average\0iso-surface\0composite (1D TF)\0composite (2D TF)\0MIDA\0"))
+    g.mode = static_cast<render::Mode>(mode);
+  int interp = static_cast<int>(g.interpolation);
+  if (ImGui::Combo("interpolation", &interp, "nearest\0trilinear\0tricubic (Catmull-Rom)\0"))
+    g.interpolation = static_cast<volume::Interpolation>(interp);
+  ImGui::SliderFloat("sample step", &g.step, 0.1f, 4.0f, "%.2f voxels", ImGuiSliderFlags_Logarithmic);
+  helpMarker("Distance between samples along a ray. Opacity is corrected for the step (reference 1 voxel): "
+             "a_i = 1 - (1 - a_tf)^step, so a smaller step does not brighten the picture.");
+  ImGui::Checkbox("ray-start jitter", &g.jitter);
+  helpMarker("A per-pixel offset in [0, step) along each ray removes wood-grain rings. On by default here; the "
+             "command line uses it only with --jitter.");
+  if (g.mode == render::Mode::Iso) {
+    ImGui::SliderFloat("iso value", &g.isoValue, info.minValue, info.maxValue);
+    ImGui::ColorEdit3("iso colour", &g.isoColor.x);
+    ImGui::Checkbox("bisection", &g.bisection);
+    helpMarker("Refine the first sample at or above the iso value between it and the previous sample, until "
+               "|f - iso| < 0.01 or 16 halvings.");
+  }
+  if (g.mode == render::Mode::Mida) {
+    ImGui::SliderFloat("gamma", &g.midaGamma, -1.0f, 1.0f);
+    helpMarker("Bruckner and Groller 2009: -1 is compositing (DVR), 0 MIDA, +1 MIP.");
+  }
+  int shading = static_cast<int>(g.shading);
+  if (ImGui::Combo("shading", &shading, "none\0Phong\0Gooch\0")) g.shading = static_cast<render::Shading>(shading);
+  if (g.shading != render::Shading::None) {
+    ImGui::SliderFloat("k_a", &g.material.x, 0.0f, 1.0f);
+    ImGui::SliderFloat("k_d", &g.material.y, 0.0f, 1.0f);
+    ImGui::SliderFloat("k_s", &g.material.z, 0.0f, 1.0f);
+    ImGui::SliderFloat("alpha", &g.material.w, 1.0f, 200.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+    helpMarker("Course defaults: k_a 0.1, k_d 0.7, k_s 0.2, alpha 100, light at the eye.");
+    int scheme = g.gradientScheme == volume::GradientScheme::Central ? 0 : 1;
+    if (ImGui::Combo("gradient", &scheme, "central differences\0intermediate differences\0"))
+      g.gradientScheme = scheme ? volume::GradientScheme::Intermediate : volume::GradientScheme::Central;
+  }
+  ImGui::SliderFloat("resolution", &s.resolutionScale, 0.25f, 2.0f, "%.2fx");
+  helpMarker("Render resolution relative to the view. While you drag, the view renders at the lower "
+             "'interactive' scale and refines when you stop.");
+  ImGui::SliderFloat("interactive", &s.interactiveScale, 0.1f, 1.0f, "%.2fx");
+  ImGui::Checkbox("orthographic", &s.ortho);
+  ImGui::SameLine();
+  if (ImGui::Button("reset camera")) {
+    s.azimuth = 30.0f;
+    s.elevation = 20.0f;
+    s.zoom = 1.0f;
+  }
+  ImGui::Text("%.0f ms at %d x %d", info.renderMs, info.renderSize.x, info.renderSize.y);
+  if (info.probeHit)
+    ImGui::Text("under the cursor: (%.1f, %.1f, %.1f) value %.4g", info.probePos.x, info.probePos.y, info.probePos.z,
+                info.probeValue);
+  ImGui::TextDisabled("same picture as:");
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(info.command.c_str());
+  ImGui::PopTextWrapPos();
+  if (ImGui::SmallButton("copy command")) ImGui::SetClipboardText(info.command.c_str());
+  howItWorks(
+      "For each pixel a ray enters the volume box [0, dims - 1] and is sampled every `step` voxels. Slicer: "
+      "the plane through the centre facing you. MIP: the largest sample / the volume maximum. Average: the "
+      "mean sample. Iso-surface: the first sample >= iso, refined by bisection, Phong-shaded with the gradient "
+      "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
+      "8^3 voxels that the TF makes transparent are skipped.");
+  return req;
+}
+
+}  // namespace vislab::app

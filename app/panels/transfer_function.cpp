@@ -1,0 +1,153 @@
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "panels/panels.h"
+#include "vislab/io/npy.h"
+#include "vislab/tf/transfer_function.h"
+#include "widgets/tf1d_editor.h"
+#include "widgets/tf2d_editor.h"
+
+namespace vislab::app {
+
+void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message) {
+  if (!info.loaded) {
+    ImGui::TextDisabled("Load a volume first.");
+    return;
+  }
+  if (s.tfPoints.empty()) s.tfPoints = tf::TransferFunction1D::courseDefault(info.maxValue).points();
+  bool ended = false;
+  const auto before = s.tfPoints;
+  if (tf1dEditor(s.tfPoints, st.selected, info.minValue, info.maxValue, info.histogram, s.histogramLog, ended) &&
+      (st.undo.empty() || st.undo.back() != before))
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ended) st.undo.push_back(before);
+  if (st.selected >= 0 && st.selected < static_cast<int>(s.tfPoints.size())) {
+    auto& p = s.tfPoints[st.selected];
+    const glm::vec4 old = p.rgba;
+    ImGui::ColorEdit4("point colour", &p.rgba.x, ImGuiColorEditFlags_AlphaBar);
+    if (ImGui::IsItemActivated()) st.undo.push_back(s.tfPoints), st.undo.back()[st.selected].rgba = old;
+    ImGui::DragFloat("point value", &p.value, (info.maxValue - info.minValue) / 500.0f);
+  }
+  ImGui::Checkbox("log histogram", &s.histogramLog);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(st.undo.empty());
+  if (ImGui::Button("Undo") && !st.undo.empty()) {
+    s.tfPoints = st.undo.back();
+    st.undo.pop_back();
+    st.selected = -1;
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Course default")) {
+    st.undo.push_back(s.tfPoints);
+    s.tfPoints = tf::TransferFunction1D::courseDefault(info.maxValue).points();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Auto")) {
+    st.undo.push_back(s.tfPoints);
+    if (info.histogram) s.tfPoints = tf::TransferFunction1D::fromHistogram(*info.histogram, info.minValue, info.maxValue).points();
+  }
+  helpMarker("Auto: transparent up to just above the most common value (the background), then rising opacity "
+             "from blue to white over the rest of the range.");
+  ImGui::InputText("TF file", &s.tfPath);
+  if (ImGui::Button("Load TF")) {
+    try {
+      const auto t = tf::readTfFile(s.tfPath);
+      st.undo.push_back(s.tfPoints);
+      s.tfPoints = t.points();
+      message = "loaded " + s.tfPath;
+    } catch (const std::exception& e) {
+      message = std::string("error: ") + e.what();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Save TF")) {
+    try {
+      const std::string text = tf::tfToJson(tf::TransferFunction1D(s.tfPoints));
+      io::writeFileAtomic(s.tfPath, text.data(), text.size());
+      message = "saved " + s.tfPath;
+    } catch (const std::exception& e) {
+      message = std::string("error: ") + e.what();
+    }
+  }
+  ImGui::Separator();
+  ImGui::TextUnformatted("Presets");
+  if (ImGui::Button("Store preset (TF + mode + shading)")) st.presets.push_back({s.tfPoints, s.render.mode, s.render.shading});
+  for (size_t i = 0; i < st.presets.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    tfThumbnail(tf::TransferFunction1D(st.presets[i].points), info.minValue, info.maxValue, 120.0f, 14.0f);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("apply")) {
+      st.undo.push_back(s.tfPoints);
+      s.tfPoints = st.presets[i].points;
+      s.render.mode = st.presets[i].mode;
+      s.render.shading = st.presets[i].shading;
+    }
+    ImGui::SameLine();
+    ImGui::Text("%s, %s", render::modeName(st.presets[i].mode), render::shadingName(st.presets[i].shading));
+    ImGui::PopID();
+  }
+  howItWorks("Control points (value, RGBA) in data units; colour and opacity are interpolated linearly between "
+             "them and held constant beyond the ends. The ray caster reads a 1024-entry table of this function. "
+             "Course default: (0, black, 0), (0.7 max, grey 0.7, 0.03), (max, white, 1).");
+}
+
+void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& message) {
+  if (!info.loaded) {
+    ImGui::TextDisabled("Load a volume first.");
+    return;
+  }
+  ImGuiStorage* st = ImGui::GetStateStorage();
+  const ImGuiID selId = ImGui::GetID("tf2d-selected");
+  int selected = st->GetInt(selId, 0);
+  tf2dEditor(s.tf2dWidgets, selected, info.minValue, info.maxValue, info.maxGradient, info.histogram2dTexture);
+  if (selected >= 0 && selected < static_cast<int>(s.tf2dWidgets.size())) {
+    auto& w = s.tf2dWidgets[selected];
+    ImGui::ColorEdit4("widget colour", &w.color.x, ImGuiColorEditFlags_AlphaBar);
+    ImGui::DragFloat("intensity", &w.intensity, (info.maxValue - info.minValue) / 500.0f);
+    ImGui::DragFloat("radius", &w.radius, (info.maxValue - info.minValue) / 500.0f, 0.0f, 1e9f);
+    int shape = static_cast<int>(w.shape);
+    if (ImGui::Combo("shape", &shape, "triangle\0rectangle\0")) w.shape = static_cast<tf::WidgetShape>(shape);
+    if (w.shape == tf::WidgetShape::Rectangle) ImGui::DragFloatRange2("gradient band", &w.gradientLo, &w.gradientHi, 0.005f, 0.0f, 1.0f);
+  }
+  if (ImGui::Button("Add triangle")) {
+    tf::Widget2D w;
+    w.intensity = 0.5f * (info.minValue + info.maxValue);
+    w.radius = 0.1f * (info.maxValue - info.minValue);
+    s.tf2dWidgets.push_back(w);
+    selected = static_cast<int>(s.tf2dWidgets.size()) - 1;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Remove") && selected >= 0 && selected < static_cast<int>(s.tf2dWidgets.size())) {
+    s.tf2dWidgets.erase(s.tf2dWidgets.begin() + selected);
+    selected = -1;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Course default")) s.tf2dWidgets = tf::courseDefault2D().widgets;
+  st->SetInt(selId, selected);
+  ImGui::InputText("TF2D file", &s.tf2dPath);
+  if (ImGui::Button("Load TF2D")) {
+    try {
+      s.tf2dWidgets = tf::readTf2dFile(s.tf2dPath).widgets;
+      message = "loaded " + s.tf2dPath;
+    } catch (const std::exception& e) {
+      message = std::string("error: ") + e.what();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Save TF2D")) {
+    try {
+      const std::string text = tf::tf2dToJson(tf::TransferFunction2D{s.tf2dWidgets});
+      io::writeFileAtomic(s.tf2dPath, text.data(), text.size());
+      message = "saved " + s.tf2dPath;
+    } catch (const std::exception& e) {
+      message = std::string("error: ") + e.what();
+    }
+  }
+  ImGui::TextDisabled("Used by the mode 'composite (2D TF)'.");
+  howItWorks("Kniss et al. 2002: x = value, y = gradient magnitude; a triangle with its apex at (I, 0) and top "
+             "corners at (I +- r, max |grad|). At gradient magnitude g its half-width is w = r g / max, and the "
+             "opacity is a (1 - |v - I| / w), largest on the line through the apex. Boundaries between materials "
+             "have high gradients, so they light up inside the triangle. Background: log counts of the volume.");
+}
+
+}  // namespace vislab::app

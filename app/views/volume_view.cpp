@@ -1,0 +1,209 @@
+#include "views/volume_view.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <functional>
+
+#include "vislab/util/error.h"
+
+namespace vislab::app {
+
+namespace {
+std::shared_ptr<VolumeScene> loadScene(const std::string& path, std::shared_ptr<io::LoadProgress> p) {
+  auto s = std::make_shared<VolumeScene>();
+  s->path = path;
+  s->volume = io::readVolume(path, p.get());
+  if (s->volume.empty()) throw Error(path, "the volume is empty");
+  s->gradients = volume::computeGradients(s->volume);
+  s->bricks = render::buildBricks(s->volume);
+  s->histogram = volume::histogram1D(s->volume, 256);
+  s->histogram2d = volume::histogram2D(s->volume, s->gradients, 256, 128);
+  return s;
+}
+
+// A hash of everything that changes the picture.
+size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int h) {
+  const auto& g = rs.render;
+  size_t k = std::hash<const void*>{}(sc);
+  auto mix = [&](auto v) { k = k * 1000003u ^ std::hash<decltype(v)>{}(v); };
+  mix(w), mix(h), mix(static_cast<int>(g.mode)), mix(static_cast<int>(g.interpolation)), mix(g.step), mix(g.isoValue);
+  mix(g.isoColor.x), mix(g.isoColor.y), mix(g.isoColor.z), mix(g.bisection), mix(static_cast<int>(g.shading));
+  mix(g.material.x), mix(g.material.y), mix(g.material.z), mix(g.material.w), mix(g.lightAtEye), mix(g.jitter);
+  mix(static_cast<int>(g.gradientScheme)), mix(g.midaGamma), mix(rs.azimuth), mix(rs.elevation), mix(rs.zoom), mix(rs.ortho);
+  for (const auto& p : rs.tfPoints) mix(p.value), mix(p.rgba.x), mix(p.rgba.y), mix(p.rgba.z), mix(p.rgba.w);
+  for (const auto& w2 : rs.tf2dWidgets)
+    mix(w2.intensity), mix(w2.radius), mix(w2.color.x), mix(w2.color.y), mix(w2.color.z), mix(w2.color.w),
+        mix(static_cast<int>(w2.shape)), mix(w2.gradientLo), mix(w2.gradientHi);
+  return k;
+}
+}  // namespace
+
+VolumeView::~VolumeView() {
+  cancel_->store(true);
+  if (progress_) progress_->cancel = true;
+  if (job_ && job_->result.valid()) job_->result.wait();
+  if (loading_.valid()) loading_.wait();
+}
+
+void VolumeView::requestLoad(const std::string& path) {
+  cancelLoad();
+  if (loading_.valid()) loading_.wait();
+  progress_ = std::make_shared<io::LoadProgress>();
+  loadingPath_ = path;
+  error_.clear();
+  loading_ = std::async(std::launch::async, loadScene, path, progress_);
+}
+
+void VolumeView::cancelLoad() {
+  if (progress_) progress_->cancel = true;
+}
+
+VolumeLoadStatus VolumeView::loadStatus() const {
+  VolumeLoadStatus s;
+  s.loading = loading_.valid();
+  s.progress = progress_ ? progress_->fraction.load() : 0.0f;
+  s.error = error_;
+  s.loaded = scene_ ? scene_->path : "";
+  return s;
+}
+
+tf::TransferFunction1D VolumeView::transferFunction(const RaycasterSettings& rs, const volume::Volume& v) {
+  if (rs.tfPoints.empty()) return tf::TransferFunction1D::courseDefault(v.maxValue);
+  return tf::TransferFunction1D(rs.tfPoints);
+}
+
+void VolumeView::finishLoad() {
+  if (!loading_.valid() || loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  try {
+    auto s = loading_.get();
+    // Wait for a render that still reads the old scene before replacing it.
+    if (job_ && job_->result.valid()) {
+      cancel_->store(true);
+      job_->result.wait();
+      job_.reset();
+    }
+    scene_ = std::move(s);
+    scheme_ = volume::GradientScheme::Central;
+    // The 2D histogram as a grey texture (log counts), row 0 = gradient 0 at the bottom of the editor.
+    const auto& h2 = scene_->histogram2d;
+    const auto norm = volume::logNormalized(h2.counts);
+    std::vector<uint8_t> px(norm.size() * 4);
+    for (int y = 0; y < h2.binsY; ++y)
+      for (int x = 0; x < h2.binsX; ++x) {
+        const uint8_t g = static_cast<uint8_t>(255.0f * std::sqrt(norm[static_cast<size_t>(y) * h2.binsX + x]));
+        const size_t o = (static_cast<size_t>(h2.binsY - 1 - y) * h2.binsX + x) * 4;
+        px[o] = px[o + 1] = px[o + 2] = g;
+        px[o + 3] = 255;
+      }
+    if (!hist2d_) hist2d_ = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
+    hist2d_->upload(h2.binsX, h2.binsY, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    shownKey_ = 0;
+  } catch (const std::exception& e) {
+    error_ = std::string("error: ") + e.what();  // the previous volume stays
+  }
+  progress_.reset();
+}
+
+void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t key) {
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  auto sc = scene_;
+  auto cancel = cancel_;
+  const render::RenderSettings s = rs.render;
+  const auto tfn = transferFunction(rs, sc->volume);
+  const tf::TransferFunction2D tf2{rs.tf2dWidgets};
+  const auto cam = render::cameraFromAngles(sc->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  if (s.gradientScheme != scheme_) {  // recompute gradients on the main thread: rare, and the job reads them
+    sc->gradients = volume::computeGradients(sc->volume, s.gradientScheme);
+    scheme_ = s.gradientScheme;
+  }
+  job_ = std::make_unique<Job>();
+  job_->key = key;
+  job_->w = w;
+  job_->h = h;
+  job_->start = std::chrono::steady_clock::now();
+  job_->result = std::async(std::launch::async, [sc, cancel, s, tfn, tf2, cam, w, h]() -> std::shared_ptr<render::Image> {
+    render::Scene scene;
+    scene.volume = &sc->volume;
+    scene.gradients = &sc->gradients;
+    scene.tf = tf::makeTable(tfn, sc->volume.minValue, sc->volume.maxValue);
+    scene.tf2d = tf2;
+    render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
+    render::classifyBricks(bricks, scene.tf);
+    scene.bricks = &bricks;
+    auto img = std::make_shared<render::Image>();
+    if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
+    return img;
+  });
+}
+
+void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h) {
+  if (blocking_ && loading_.valid()) loading_.wait();
+  finishLoad();
+  // Trackball-style orbit: left drag rotates, right drag zooms, wheel zooms (ImGui keeps its own input).
+  const bool drag = in.hovered && (in.leftDown || in.rightDown) && (in.mouseDelta.x != 0 || in.mouseDelta.y != 0);
+  if (in.hovered && in.leftDown) {
+    rs.azimuth -= 0.4f * in.mouseDelta.x;
+    rs.elevation = std::clamp(rs.elevation + 0.4f * in.mouseDelta.y, -89.0f, 89.0f);
+  }
+  if (in.hovered && in.rightDown) rs.zoom = std::clamp(rs.zoom * std::pow(1.01f, -in.mouseDelta.y), 0.05f, 50.0f);
+  if (in.hovered && in.wheel != 0.0f) rs.zoom = std::clamp(rs.zoom * std::pow(1.1f, in.wheel), 0.05f, 50.0f);
+  dragging_ = drag || (in.hovered && (in.leftDown || in.rightDown));
+  // Collect a finished render.
+  if (blocking_ && job_ && job_->result.valid()) job_->result.wait();
+  if (job_ && job_->result.valid() && job_->result.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    auto img = job_->result.get();
+    if (img) {
+      const auto px = render::toRgba8(*img);
+      if (!image_) image_ = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
+      image_->upload(img->width, img->height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+      image_->setFilter(GL_LINEAR);
+      lastMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - job_->start).count();
+      lastSize_ = {img->width, img->height};
+      shownKey_ = job_->key;
+    }
+    job_.reset();
+  }
+  if (!scene_) return;
+  const float scale = dragging_ ? std::min(rs.interactiveScale, rs.resolutionScale) : rs.resolutionScale;
+  const int rw = std::max(8, static_cast<int>(w * scale)), rh = std::max(8, static_cast<int>(h * scale));
+  const size_t key = renderKey(rs, scene_.get(), rw, rh);
+  if (key == shownKey_ || (job_ && job_->key == key)) return;
+  if (job_) {
+    cancel_->store(true);  // outdated: stop it (tiles check the flag), the newest request wins
+    if (job_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    job_.reset();
+  }
+  startRender(rs, rw, rh, key);
+  if (blocking_) update(rs, ViewInput{}, w, h);  // wait for it and show it now
+}
+
+bool VolumeView::probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, glm::vec3& pos, float& value) const {
+  if (!scene_ || w <= 0 || h <= 0) return false;
+  render::Scene sc;
+  sc.volume = &scene_->volume;
+  sc.tf = tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue, 256);
+  const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  const render::Ray ray = cam.ray(px.x, px.y, w, h);
+  float t;
+  if (!render::firstHit(sc, rs.render, ray, t, value)) return false;
+  pos = ray.origin + t * ray.direction;
+  return true;
+}
+
+std::string VolumeView::equivalentCommand(const RaycasterSettings& rs, int w, int h) {
+  const auto& g = rs.render;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "vislab render %s --mode %s --size %dx%d --interp %s --step %g --shading %s --azimuth %g --elevation %g --zoom %g%s%s",
+                rs.volume.c_str(), render::modeName(g.mode), w, h, volume::interpolationName(g.interpolation), g.step,
+                render::shadingName(g.shading), rs.azimuth, rs.elevation, rs.zoom, rs.ortho ? " --ortho" : "",
+                g.jitter ? " --jitter" : "");
+  std::string cmd = buf;
+  if (g.mode == render::Mode::Iso) cmd += " --iso " + std::to_string(g.isoValue) + (g.bisection ? "" : " --no-bisection");
+  if (g.mode == render::Mode::Mida) cmd += " --gamma " + std::to_string(g.midaGamma);
+  if (!rs.tfPoints.empty() && (g.mode == render::Mode::Composite || g.mode == render::Mode::Mida)) cmd += " --tf " + rs.tfPath;
+  if (g.mode == render::Mode::Tf2d) cmd += " --tf2d " + rs.tf2dPath;
+  return cmd + " --out out.png";
+}
+
+}  // namespace vislab::app

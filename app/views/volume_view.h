@@ -1,0 +1,92 @@
+#pragma once
+#include <atomic>
+#include <future>
+#include <memory>
+#include <string>
+
+#include "gl/texture.h"
+#include "state.h"
+#include "views/view.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/render/raycaster.h"
+#include "vislab/volume/histogram.h"
+
+namespace vislab::app {
+
+// A loaded volume with what the renderers and editors derive from it (built on the loading thread).
+struct VolumeScene {
+  std::string path;                  // what was loaded
+  volume::Volume volume;
+  volume::GradientVolume gradients;  // central differences (recomputed when the scheme changes)
+  render::BrickGrid bricks;          // min/max per brick for empty-space skipping
+  volume::Histogram1D histogram;     // 256 bins
+  volume::Histogram2D histogram2d;   // 256 x 128 bins, value x gradient magnitude
+};
+
+// Status of the background loading, for the Raycaster panel.
+struct VolumeLoadStatus {
+  bool loading = false;     // a load is running
+  float progress = 0.0f;    // 0..1
+  std::string error;        // last failure (the previous volume stays loaded)
+  std::string loaded;       // path of the volume shown
+};
+
+// The volume view: renders the loaded volume with the core's CPU ray caster on a background thread,
+// tile-parallel, at a reduced resolution while the user drags and at full resolution when the user
+// stops; the window never waits for a render or a load.
+class VolumeView {
+ public:
+  VolumeView() = default;
+  ~VolumeView();
+  VolumeView(const VolumeView&) = delete;
+  VolumeView& operator=(const VolumeView&) = delete;
+
+  // Starts loading a file or builtin:NAME in the background (a running load is cancelled first).
+  void requestLoad(const std::string& path);
+  // Offline frames (--frames): every update waits for the load and the full-resolution render, so a
+  // screenshot shows the finished picture.
+  void setBlocking(bool b) { blocking_ = b; }
+  void cancelLoad();
+  VolumeLoadStatus loadStatus() const;
+  // Once a frame: finishes loads, applies the mouse to the camera settings (left drag rotates, right
+  // drag pans the zoom... wheel zooms), starts and collects renders, uploads the newest image.
+  void update(RaycasterSettings& rs, const ViewInput& in, int w, int h);
+  GLuint texture() const { return image_ ? image_->id() : 0; }
+  const VolumeScene* scene() const { return scene_.get(); }
+  float lastRenderMs() const { return lastMs_; }
+  glm::ivec2 lastRenderSize() const { return lastSize_; }
+  // The TF table the renderer uses for settings rs (the course default when rs has no points).
+  static tf::TransferFunction1D transferFunction(const RaycasterSettings& rs, const volume::Volume& v);
+  // First hit under the cursor (view pixels, origin top-left): position and value, for the probe.
+  bool probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, glm::vec3& pos, float& value) const;
+  // The 2D histogram (log) as a texture for the 2D TF editor; 0 when no volume is loaded.
+  GLuint histogram2dTexture() const { return hist2d_ ? hist2d_->id() : 0; }
+  // The `vislab render ...` command that makes the same picture.
+  static std::string equivalentCommand(const RaycasterSettings& rs, int w, int h);
+
+ private:
+  struct Job {
+    size_t key;
+    int w, h;
+    std::future<std::shared_ptr<render::Image>> result;
+    std::chrono::steady_clock::time_point start;
+  };
+  void startRender(const RaycasterSettings& rs, int w, int h, size_t key);
+  void finishLoad();
+
+  std::shared_ptr<VolumeScene> scene_;
+  std::future<std::shared_ptr<VolumeScene>> loading_;
+  std::shared_ptr<io::LoadProgress> progress_;
+  std::string loadingPath_, error_;
+  std::unique_ptr<Job> job_;
+  std::shared_ptr<std::atomic<bool>> cancel_ = std::make_shared<std::atomic<bool>>(false);
+  size_t shownKey_ = 0;
+  bool dragging_ = false;
+  bool blocking_ = false;
+  std::unique_ptr<gl::Texture> image_, hist2d_;
+  float lastMs_ = 0.0f;
+  glm::ivec2 lastSize_{0};
+  volume::GradientScheme scheme_ = volume::GradientScheme::Central;
+};
+
+}  // namespace vislab::app
