@@ -90,3 +90,19 @@ TEST_CASE("gui: the four height plot sessions of the assignment's Figure 1 rende
   CHECK(diff(imgs[0], imgs[1]) > 3.0);  // gradient colouring too
   CHECK(diff(imgs[0], imgs[2]) > 3.0);  // and the bivariate map
 }
+
+TEST_CASE("gui: every ray-casting mode renders the volume view") {
+  for (const char* mode : {"slicer", "mip", "average", "iso", "composite", "tf2d", "mida"}) {
+    const std::string session = tmp(std::string("mode_") + mode + ".json");
+    {
+      std::ofstream f(session);
+      f << R"({"view": "volume", "raycaster": {"volume": "builtin:shepp-logan:32", "mode": ")" << mode
+        << R"(", "isoValue": 0.15, "shading": "phong", "resolutionScale": 0.5,
+             "tf2d": [{"intensity": 0.2, "radius": 0.2, "color": [1, 1, 1, 1]}],
+             "tf": [[0, 0, 0, 0, 0], [0.1, 1, 1, 1, 0.2], [1, 1, 1, 1, 0.5]]}})";
+    }
+    INFO(mode);
+    const auto img = shot("--session " + session + " --frames 2", std::string("mode_") + mode + ".png");
+    CHECK(spread(img, 480, 100, 1180, 650) > 5.0);
+  }
+}
