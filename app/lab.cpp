@@ -349,7 +349,8 @@ void drawPanels(Lab& lab) {
   auto& s = lab.state;
   int view = static_cast<int>(s.view);
   if (ImGui::Combo("view", &view, "field2d\0heightplot\0volume\0shadertoy\0")) s.view = static_cast<ViewKind>(view);
-  const bool volumeFirst = s.view == ViewKind::Volume;  // open the panels of the view the lab starts in
+  // Open the panels of the view the lab starts in.
+  const bool volumeFirst = s.view == ViewKind::Volume || s.view == ViewKind::ShaderToy;
   ImGui::SetNextItemOpen(!volumeFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Simulation")) {
     const SimulationStatus st{lab.solver.steps(), lab.sps, lab.fps};
@@ -378,9 +379,19 @@ void drawPanels(Lab& lab) {
   ImGui::SetNextItemOpen(volumeFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Transfer function")) drawTransferFunctionPanel(s.raycaster, lab.volumeInfo, lab.tfEditor, lab.message);
   if (ImGui::CollapsingHeader("2D transfer function")) drawTf2dPanel(s.raycaster, lab.volumeInfo, lab.message);
+  ImGui::SetNextItemOpen(s.view == ViewKind::ShaderToy, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("ShaderToy")) {
-    const auto req = drawShadertoyPanel(s.shadertoy, currentShadertoyError(lab));
-    if (req.loadFile) lab.shadertoy->setFile(s.shadertoy.file, lab.watcher, lab.labTime);
+    ShadertoyStatus st;
+    st.error = currentShadertoyError(lab);
+    st.annotations = &lab.shadertoy->annotations();
+    st.inspected = s.view == ViewKind::ShaderToy && lab.viewInput.hovered && lab.shadertoy->inspect(lab.viewInput.mouse, st.pixel);
+    st.generatedSource = lab.shadertoy->generatedSource();
+    const auto req = drawShadertoyPanel(s.shadertoy, st);
+    if (req.loadFile) {
+      lab.shadertoy->setFile(s.shadertoy.file, lab.watcher, lab.labTime);
+      lab.shadertoy->setToggles(s.shadertoy.toggles);
+    }
+    if (req.togglesChanged) lab.shadertoy->setToggles(s.shadertoy.toggles);
     if (req.resetTime) s.shadertoy.time = 0.0f;
   }
   if (ImGui::CollapsingHeader("Shader log")) {
@@ -433,7 +444,7 @@ void renderView(Lab& lab, float dt) {
   const int w = lab.viewSize.x, h = lab.viewSize.y;
   switch (lab.state.view) {
     case ViewKind::ShaderToy:
-      lab.shadertoy->render(w, h, lab.state.shadertoy.time, dt, lab.frame, lab.viewInput);
+      lab.shadertoy->render(w, h, lab.state.shadertoy.time, dt, lab.frame, lab.viewInput, lab.state.shadertoy.uniforms);
       break;
     case ViewKind::Volume:
       lab.volume->update(lab.state.raycaster, lab.viewInput, w, h);
@@ -593,6 +604,7 @@ int runLab(const LabOptions& opt) {
     lab.watcher.watch(&lab.heightplot->program(), 0.0);
     lab.watcher.watch(&lab.field2d->program(), 0.0);
     lab.shadertoy->setFile(lab.state.shadertoy.file, lab.watcher, 0.0);
+    lab.shadertoy->setToggles(lab.state.shadertoy.toggles);
     rc = loop(lab);
     lab.field2d.reset();
     lab.heightplot.reset();

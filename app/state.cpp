@@ -181,7 +181,8 @@ json toJson(const AppState& s) {
         {"color", rgb(s.isolines.color)}, {"lineWidth", s.isolines.lineWidth}, {"labels", s.isolines.labels},
         {"exportPath", s.isolines.exportPath}}},
       {"raycaster", raycasterJson(s.raycaster)},
-      {"shadertoy", {{"file", s.shadertoy.file}, {"paused", s.shadertoy.paused}, {"time", s.shadertoy.time}}},
+      {"shadertoy", {{"file", s.shadertoy.file}, {"paused", s.shadertoy.paused}, {"time", s.shadertoy.time},
+                     {"uniforms", s.shadertoy.uniforms}, {"toggles", s.shadertoy.toggles}}},
   };
 }
 
@@ -259,6 +260,17 @@ void fromJson(const json& j, AppState& s) {
   str(st, "file", s.shadertoy.file);
   flag(st, "paused", s.shadertoy.paused);
   num(st, "time", s.shadertoy.time);
+  if (st.contains("uniforms") && st["uniforms"].is_object())
+    for (auto it = st["uniforms"].begin(); it != st["uniforms"].end(); ++it) {
+      std::vector<float> v;
+      if (it->is_array())
+        for (const auto& x : *it)
+          if (x.is_number()) v.push_back(x.get<float>());
+      if (!v.empty() && v.size() <= 4) s.shadertoy.uniforms[it.key()] = v;
+    }
+  if (st.contains("toggles") && st["toggles"].is_object())
+    for (auto it = st["toggles"].begin(); it != st["toggles"].end(); ++it)
+      if (it->is_boolean()) s.shadertoy.toggles[it.key()] = it->get<bool>();
 }
 
 // Keys of `in` that `ref` does not know, as dotted paths.
@@ -266,7 +278,8 @@ void unknownKeys(const json& in, const json& ref, const std::string& prefix, std
   for (auto it = in.begin(); it != in.end(); ++it) {
     const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
     if (!ref.contains(it.key())) out.push_back("unknown session key '" + path + "' ignored");
-    else if (it->is_object() && ref[it.key()].is_object()) unknownKeys(*it, ref[it.key()], path, out);
+    else if (it->is_object() && ref[it.key()].is_object() && it.key() != "uniforms" && it.key() != "toggles")
+      unknownKeys(*it, ref[it.key()], path, out);
   }
 }
 }  // namespace

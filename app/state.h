@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,8 @@ struct ShadertoySettings {
   std::string file = "shaders/shadertoy/compositing.glsl";  // the mainImage() shader shown
   bool paused = false;                                       // time stopped
   float time = 0.0f;                                         // current iTime (seconds)
+  std::map<std::string, std::vector<float>> uniforms;        // values of annotated uniforms (by name)
+  std::map<std::string, bool> toggles;                       // @toggle defines switched on or off
 };
 
 // Every panel's settings; saved and loaded as a session (JSON).

@@ -8,6 +8,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "vislab/glsl/annotations.h"
+
 namespace vislab::gl {
 
 glsl::FileReader fileReaderUnder(const std::string& root) {
@@ -58,7 +60,8 @@ size_t Program::assembleHash() const {
   size_t h = std::hash<std::string>{}(prolog_);
   const auto reader = fileReaderUnder(root_);
   for (const auto& st : stages_) {
-    const auto a = glsl::assemble(st.path, "shaders", st.type == GL_FRAGMENT_SHADER ? prolog_ : "", reader);
+    auto a = glsl::assemble(st.path, "shaders", st.type == GL_FRAGMENT_SHADER ? prolog_ : "", reader);
+    if (!toggles_.empty()) a.text = glsl::applyToggles(a.text, toggles_);
     h = h * 1000003u ^ std::hash<std::string>{}(a.text + a.error);
   }
   return h;
@@ -72,6 +75,7 @@ bool Program::rebuild() {
   size_t h = std::hash<std::string>{}(prolog_);
   for (const auto& st : stages_) {
     srcs.push_back(glsl::assemble(st.path, "shaders", st.type == GL_FRAGMENT_SHADER ? prolog_ : "", reader));
+    if (!toggles_.empty()) srcs.back().text = glsl::applyToggles(srcs.back().text, toggles_);
     h = h * 1000003u ^ std::hash<std::string>{}(srcs.back().text + srcs.back().error);
     for (const auto& f : srcs.back().files) files.push_back(f);
     if (!srcs.back().error.empty()) err += srcs.back().error + "\n";
@@ -120,6 +124,12 @@ bool Program::rebuild() {
 bool Program::setProlog(const std::string& prolog) {
   if (prolog == prolog_ && id_) return true;
   prolog_ = prolog;
+  return rebuild();
+}
+
+bool Program::setToggles(const std::map<std::string, bool>& toggles) {
+  if (toggles == toggles_ && id_) return true;
+  toggles_ = toggles;
   return rebuild();
 }
 

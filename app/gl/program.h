@@ -29,7 +29,8 @@ class Program {
   bool rebuild();
   // Changes the prolog injected into the fragment stage (e.g. #defines) and rebuilds when it differs.
   bool setProlog(const std::string& prolog);
-  // A fragment stage from source text instead of a file (the ShaderToy host's generated wrapper).
+  // Switches `#define NAME // @toggle` lines on or off (glsl::applyToggles) and rebuilds.
+  bool setToggles(const std::map<std::string, bool>& toggles);
   const std::string& name() const { return name_; }
   bool valid() const { return id_ != 0; }
   GLuint id() const { return id_; }
@@ -58,6 +59,7 @@ class Program {
 
  private:
   std::string name_, root_, prolog_;
+  std::map<std::string, bool> toggles_;
   std::vector<ShaderStage> stages_;
   GLuint id_ = 0;
   std::string error_;

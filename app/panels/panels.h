@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gl/shader_watcher.h"
+#include "vislab/glsl/annotations.h"
 #include "state.h"
 #include "vislab/field/grid2d.h"
 
@@ -83,8 +84,17 @@ void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& me
 struct ShadertoyRequests {
   bool loadFile = false;  // (re)load settings.file
   bool resetTime = false; // set time to 0
+  bool togglesChanged = false;  // a @toggle checkbox changed: rebuild
 };
-ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const std::string& currentError);
+// What the ShaderToy panel shows besides settings.
+struct ShadertoyStatus {
+  std::string error;                                // the current program's error (last good keeps running)
+  const std::vector<glsl::Annotation>* annotations = nullptr;  // widgets to draw
+  bool inspected = false;                           // pixel under the cursor
+  glm::vec4 pixel{0.0f};
+  std::string generatedSource;                      // what the compiler gets
+};
+ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status);
 
 // Returns true when the user asked to rebuild every program.
 bool drawShaderLogPanel(const std::vector<gl::ShaderLogEntry>& log, const std::vector<std::string>& failing);

@@ -15,7 +15,34 @@ void ShadertoyView::setFile(const std::string& path, gl::ShaderWatcher& watcher,
   watcher.watch(program_.get(), now);
 }
 
-void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in) {
+const std::vector<glsl::Annotation>& ShadertoyView::annotations() {
+  if (program_ && program_->contentHash() != annotatedHash_) {
+    annotatedHash_ = program_->contentHash();
+    const auto src = glsl::assemble(file_, "shaders", "", gl::fileReaderUnder(root_));
+    annotations_ = src.error.empty() ? glsl::parseAnnotations(src.text) : std::vector<glsl::Annotation>{};
+  }
+  return annotations_;
+}
+
+bool ShadertoyView::inspect(glm::vec2 px, glm::vec4& rgba) const {
+  const int x = static_cast<int>(px.x), y = fbo_.height() - 1 - static_cast<int>(px.y);
+  if (x < 0 || y < 0 || x >= fbo_.width() || y >= fbo_.height()) return false;
+  unsigned char p[4] = {};
+  fbo_.bind();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  gl::Framebuffer::unbind();
+  rgba = glm::vec4(p[0], p[1], p[2], p[3]);
+  return true;
+}
+
+std::string ShadertoyView::generatedSource() const {
+  if (!program_ || program_->sources().size() < 2) return {};
+  return program_->sources()[1].text;
+}
+
+void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in,
+                           const std::map<std::string, std::vector<float>>& uniforms) {
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
@@ -41,6 +68,20 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   localtime_r(&t, &lt);
   P.set("iDate", glm::vec4(lt.tm_year + 1900, lt.tm_mon, lt.tm_mday, lt.tm_hour * 3600 + lt.tm_min * 60 + lt.tm_sec));
   P.set("iSampleRate", 44100.0f);
+  // Annotated uniforms: the panel's values, else the annotation's defaults.
+  for (const auto& a : annotations()) {
+    if (a.kind == glsl::AnnotationKind::Toggle) continue;
+    const auto it = uniforms.find(a.name);
+    const std::vector<float>& v = it != uniforms.end() ? it->second : a.defaults;
+    if (v.empty()) continue;
+    const GLint loc = P.location(a.name.c_str());
+    if (loc < 0) continue;
+    if (a.type == "int") glUniform1i(loc, static_cast<int>(v[0]));
+    else if (a.type == "float") glUniform1f(loc, v[0]);
+    else if (a.type == "vec2" && v.size() >= 2) glUniform2f(loc, v[0], v[1]);
+    else if (a.type == "vec3" && v.size() >= 3) glUniform3f(loc, v[0], v[1], v[2]);
+    else if (a.type == "vec4" && v.size() >= 4) glUniform4f(loc, v[0], v[1], v[2], v[3]);
+  }
   glDisable(GL_DEPTH_TEST);
   pass_.draw();
   gl::Framebuffer::unbind();

@@ -7,12 +7,13 @@ const vec3 SCENE_MIN = vec3(-1.5);
 const vec3 SCENE_MAX = vec3(2.5, 2.5, 3.5);
 const int SCENE_SAMPLES = 256;
 
-// A soft edge of width 0.04 gives the finite differences something to differentiate.
+// A soft edge of width 0.3 gives the finite differences something to differentiate (a hard step would
+// light only a one-sample shell).
 float insideCube(vec3 p, vec3 c, float h) {
   vec3 d = abs(p - c) - vec3(h);
-  return 1.0 - smoothstep(-0.02, 0.02, max(d.x, max(d.y, d.z)));
+  return 1.0 - smoothstep(-0.15, 0.15, max(d.x, max(d.y, d.z)));
 }
-float insideSphere(vec3 p, vec3 c, float r) { return 1.0 - smoothstep(-0.02, 0.02, length(p - c) - r); }
+float insideSphere(vec3 p, vec3 c, float r) { return 1.0 - smoothstep(-0.15, 0.15, length(p - c) - r); }
 
 float sceneDensity(vec3 p) {
   return 0.015 * insideCube(p, vec3(0.0), 1.0) + 0.02 * insideCube(p, vec3(1.0), 1.5) +

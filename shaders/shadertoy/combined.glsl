@@ -20,7 +20,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
       vec4 s = sceneTransfer(d);
       ++count;
       if (s.a <= 0.0) continue;
-      vec3 lit = blinnPhong(s.rgb, sceneGradient(p, 0.05), -rd);
+      vec3 lit = blinnPhong(s.rgb, sceneGradient(p, 0.1), -rd);
       if (technique == 0) {
         color += (1.0 - alpha) * s.a * lit;
         alpha += (1.0 - alpha) * s.a;

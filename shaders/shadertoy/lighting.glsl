@@ -17,7 +17,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
       vec4 s = sceneTransfer(sceneDensity(p));
       if (s.a <= 0.0) continue;
 #ifdef LIGHTING
-      s.rgb = blinnPhong(s.rgb, sceneGradient(p, 0.05), -rd);
+      s.rgb = blinnPhong(s.rgb, sceneGradient(p, 0.1), -rd);
 #endif
       color += (1.0 - alpha) * s.a * s.rgb;
       alpha += (1.0 - alpha) * s.a;

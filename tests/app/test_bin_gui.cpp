@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include "binary.h"
 #include "vislab/io/npy.h"
@@ -105,4 +106,22 @@ TEST_CASE("gui: every ray-casting mode renders the volume view") {
     const auto img = shot("--session " + session + " --frames 2", std::string("mode_") + mode + ".png");
     CHECK(spread(img, 480, 100, 1180, 650) > 5.0);
   }
+}
+
+TEST_CASE("gui: each course ShaderToy shader renders; annotated uniforms and toggles change the picture") {
+  const std::string ex = std::string(VISLAB_SOURCE_DIR) + "/examples/shadertoy_";
+  std::map<std::string, vislab::io::Image> img;
+  for (const char* e : {"compositing_0", "compositing_1", "compositing_2", "lighting_central", "lighting_unlit", "combined"}) {
+    img[e] = shot("--session " + ex + e + ".json --frames 2 --time-step 0.1", std::string("st_") + e + ".png");
+    INFO(e);
+    CHECK(spread(img[e], 480, 100, 1180, 650) > 5.0);
+  }
+  auto diff = [](const vislab::io::Image& a, const vislab::io::Image& b) {
+    double d = 0;
+    for (size_t i = 0; i < a.rgba.size(); ++i) d += std::abs(static_cast<int>(a.rgba[i]) - static_cast<int>(b.rgba[i]));
+    return d / static_cast<double>(a.rgba.size());
+  };
+  CHECK(diff(img["compositing_0"], img["compositing_1"]) > 1.0);  // @choice technique: accumulation vs MIP
+  CHECK(diff(img["compositing_1"], img["compositing_2"]) > 1.0);  // MIP vs average
+  CHECK(diff(img["lighting_central"], img["lighting_unlit"]) > 0.2);  // @toggle LIGHTING rebuilds the program
 }

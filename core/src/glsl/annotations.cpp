@@ -1,0 +1,122 @@
+#include "vislab/glsl/annotations.h"
+
+#include <regex>
+#include <sstream>
+
+namespace vislab::glsl {
+
+namespace {
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> w;
+  for (std::string x; in >> x;) w.push_back(x);
+  return w;
+}
+bool toFloat(const std::string& s, float& out) {
+  try {
+    size_t used = 0;
+    out = std::stof(s, &used);
+    return used == s.size();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+int components(const std::string& type) {
+  if (type == "vec2" || type == "ivec2") return 2;
+  if (type == "vec3" || type == "ivec3") return 3;
+  if (type == "vec4" || type == "ivec4") return 4;
+  return 1;
+}
+}  // namespace
+
+std::vector<Annotation> parseAnnotations(const std::string& text, std::vector<std::string>* problems) {
+  static const std::regex uniformRe(R"(^\s*uniform\s+(\w+)\s+(\w+)\s*;\s*//\s*@(\w+)(.*)$)");
+  static const std::regex defineRe(R"(^\s*#\s*define\s+(\w+)\b.*//\s*@toggle\s*$)");
+  std::vector<Annotation> out;
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  auto problem = [&](const std::string& why) {
+    if (problems) problems->push_back("line " + std::to_string(n) + ": " + why);
+  };
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::smatch m;
+    if (std::regex_match(line, m, defineRe)) {
+      Annotation a{AnnotationKind::Toggle, "define", m[1]};
+      a.line = n;
+      out.push_back(a);
+      continue;
+    }
+    if (!std::regex_match(line, m, uniformRe)) continue;
+    Annotation a{AnnotationKind::Range, m[1], m[2]};
+    a.line = n;
+    const std::string tag = m[3];
+    const auto args = words(m[4]);
+    if (tag == "range") {
+      // @range MIN MAX [= D [D ...]]
+      if (args.size() < 2 || !toFloat(args[0], a.min) || !toFloat(args[1], a.max) || !(a.min < a.max)) {
+        problem("@range needs MIN MAX with MIN < MAX");
+        continue;
+      }
+      if (args.size() > 2) {
+        if (args[2] != "=") {
+          problem("@range defaults follow '='");
+          continue;
+        }
+        for (size_t i = 3; i < args.size(); ++i) {
+          float d;
+          if (toFloat(args[i], d)) a.defaults.push_back(d);
+        }
+      }
+      while (static_cast<int>(a.defaults.size()) < components(a.type)) a.defaults.push_back(a.defaults.empty() ? a.min : a.defaults.back());
+    } else if (tag == "choice") {
+      a.kind = AnnotationKind::Choice;
+      a.choices = args;
+      if (a.choices.empty() || a.type != "int") {
+        problem("@choice needs an int uniform and at least one label");
+        continue;
+      }
+      a.defaults = {0.0f};
+    } else if (tag == "direction") {
+      a.kind = AnnotationKind::Direction;
+      if (a.type != "vec3") {
+        problem("@direction needs a vec3 uniform");
+        continue;
+      }
+      a.defaults = {1.0f, -1.0f, -1.0f};
+      for (size_t i = 0; i < args.size() && i < 3; ++i) toFloat(args[i], a.defaults[i]);
+    } else if (tag == "color") {
+      a.kind = AnnotationKind::Color;
+      if (a.type != "vec3" && a.type != "vec4") {
+        problem("@color needs a vec3 or vec4 uniform");
+        continue;
+      }
+      a.defaults.assign(static_cast<size_t>(components(a.type)), 1.0f);
+      for (size_t i = 0; i < args.size() && i < a.defaults.size(); ++i) toFloat(args[i], a.defaults[i]);
+    } else {
+      problem("unknown annotation @" + tag);
+      continue;
+    }
+    out.push_back(a);
+  }
+  return out;
+}
+
+std::string applyToggles(const std::string& text, const std::map<std::string, bool>& toggles) {
+  static const std::regex defineRe(R"(^\s*#\s*define\s+(\w+)\b.*//\s*@toggle\s*$)");
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, defineRe)) {
+      auto it = toggles.find(m[1]);
+      if (it != toggles.end() && !it->second) line = "// (off) " + line;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace vislab::glsl
