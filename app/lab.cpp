@@ -423,7 +423,7 @@ void drawViewWindow(Lab& lab) {
   lab.viewSize = {std::max(1, static_cast<int>(avail.x)), std::max(1, static_cast<int>(avail.y))};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   // Framebuffers have row 0 at the bottom (flip v); the ray caster's image has row 0 at the top.
-  const bool flip = lab.state.view != ViewKind::Volume;
+  const bool flip = lab.state.view != ViewKind::Volume || lab.volume->textureFlipped();
   ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(currentViewTexture(lab))), avail,
                ImVec2(0, flip ? 1.0f : 0.0f), ImVec2(1, flip ? 0.0f : 1.0f));
   const ImGuiIO& io = ImGui::GetIO();
@@ -593,7 +593,7 @@ int runLab(const LabOptions& opt) {
     lab.field2d = std::make_unique<Field2DView>(opt.shaderRoot);
     lab.shadertoy = std::make_unique<ShadertoyView>(opt.shaderRoot);
     lab.heightplot = std::make_unique<HeightplotView>(opt.shaderRoot);
-    lab.volume = std::make_unique<VolumeView>();
+    lab.volume = std::make_unique<VolumeView>(opt.shaderRoot, &lab.watcher);
     lab.volume->setBlocking(opt.frames > 0);
     lab.volume->requestLoad(lab.state.raycaster.volume);
     glfwSetWindowUserPointer(lab.window, &lab);

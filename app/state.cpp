@@ -88,7 +88,7 @@ json raycasterJson(const RaycasterSettings& r) {
           {"zoom", r.zoom}, {"ortho", r.ortho}, {"resolutionScale", r.resolutionScale},
           {"interactiveScale", r.interactiveScale}, {"tf", pts}, {"tfAutoDefault", r.tfAutoDefault},
           {"tf2d", ws}, {"histogramLog", r.histogramLog}, {"tfPath", r.tfPath}, {"tf2dPath", r.tf2dPath},
-          {"browseFolder", r.browseFolder}};
+          {"browseFolder", r.browseFolder}, {"backend", r.gpu ? "gpu" : "cpu"}};
 }
 
 void raycasterFrom(const json& j, RaycasterSettings& r) {
@@ -141,6 +141,7 @@ void raycasterFrom(const json& j, RaycasterSettings& r) {
   str(j, "tfPath", r.tfPath);
   str(j, "tf2dPath", r.tf2dPath);
   str(j, "browseFolder", r.browseFolder);
+  if (j.contains("backend") && j["backend"].is_string()) r.gpu = j["backend"] == "gpu";
 }
 
 json toJson(const AppState& s) {

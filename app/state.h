@@ -91,6 +91,7 @@ struct RaycasterSettings {
   std::string tfPath = "tf.json";                 // load/save path of the 1D TF
   std::string tf2dPath = "tf2d.json";             // load/save path of the 2D TF
   std::string browseFolder = "/usr/share/mricron/templates";  // where the volume file browser opens
+  bool gpu = false;                               // backend: the CPU core (false) or shaders/raycast.frag
 };
 
 // ShaderToy panel.

@@ -1,10 +1,16 @@
 // vislab render: the CPU ray caster headless (REFERENCE.md section 9).
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
+#include "gl/gl.h"
+// clang-format off
+#include <GLFW/glfw3.h>
+// clang-format on
+#include "views/gpu_raycaster.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
@@ -25,6 +31,29 @@ bool parseSize(const std::string& s, int& w, int& h) {
   }
   return w >= 1 && h >= 1 && w <= 16384 && h <= 16384;
 }
+// A hidden window, only for its OpenGL 3.3 context (the GPU backend).
+struct HiddenContext {
+  GLFWwindow* window = nullptr;
+  HiddenContext() {
+    if (!glfwInit()) throw Error("--backend gpu", "no OpenGL context (no display: run under xvfb-run or set DISPLAY)");
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
+    window = glfwCreateWindow(64, 64, "vislab render", nullptr, nullptr);
+    if (!window) {
+      glfwTerminate();
+      throw Error("--backend gpu", "cannot create an OpenGL 3.3 core context");
+    }
+    glfwMakeContextCurrent(window);
+    if (!gladLoadGL(glfwGetProcAddress)) throw Error("--backend gpu", "cannot load OpenGL functions");
+  }
+  ~HiddenContext() {
+    glfwDestroyWindow(window);
+    glfwTerminate();
+  }
+};
 }  // namespace
 
 void addRenderCommand(CLI::App& app, Runner& run) {
@@ -57,7 +86,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--zoom", o->zoom, "magnification (default 1: the course's camera distance)");
   sub->add_flag("--jitter", o->jitter, "per-pixel ray-start jitter (off by default, so output is reproducible)");
   sub->add_option("--gamma", o->gamma, "MIDA gamma in [-1, 1]: -1 compositing, 0 MIDA, +1 MIP");
-  sub->add_option("--backend", o->backend, "cpu (the GPU backend comes with the GPU ray caster)");
+  sub->add_option("--backend", o->backend, "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
   sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
   sub->callback([o, &run] {
     run = [o] {
@@ -65,7 +94,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       if (!parseSize(o->size, w, h)) throw Error("--size " + o->size, "expected WxH, e.g. 512x512");
       if (!(o->step > 0.0f && o->step <= 1000.0f)) throw Error("--step", "must be > 0 (in voxels)");
       if (!(o->zoom > 0.0f)) throw Error("--zoom", "must be > 0");
-      if (o->backend != "cpu") throw Error("--backend " + o->backend, "only the cpu backend is available in this build");
+      if (o->backend != "cpu" && o->backend != "gpu") throw Error("--backend " + o->backend, "choose cpu or gpu");
       render::RenderSettings s;
       s.mode = render::modeFromName(o->mode);
       s.interpolation = volume::interpolationFromName(o->interp);
@@ -85,7 +114,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
       sc.tf2d = o->tf2d.empty() ? tf::courseDefault2D() : tf::readTf2dFile(o->tf2d);
       volume::GradientVolume g;
-      if (s.shading != render::Shading::None || s.mode == render::Mode::Tf2d) {
+      if (s.shading != render::Shading::None || s.mode == render::Mode::Tf2d || o->backend == "gpu") {
         g = volume::computeGradients(v, s.gradientScheme);
         sc.gradients = &g;
       }
@@ -96,7 +125,20 @@ void addRenderCommand(CLI::App& app, Runner& run) {
                                            ? render::cameraFromAngles(v.dims, o->azimuth, o->elevation, o->zoom, o->ortho, w, h)
                                            : render::cameraFromView(v.dims, o->view, o->zoom, o->ortho, w, h);
       render::Image img;
-      timedRepeat("render", o->repeat, [&] { render::renderImage(sc, s, cam, w, h, img); });
+      if (o->backend == "gpu") {
+        HiddenContext ctx;
+        char* root = std::getenv("VISLAB_ROOT");
+        app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);
+        if (!gpu.program().rebuild()) throw Error("shaders/raycast.frag", gpu.program().error());
+        gpu.setVolume(v, g);
+        timedRepeat("render", o->repeat, [&] {
+          gpu.render(s, cam, sc.tf, sc.tf2d, w, h);
+          glFinish();  // the time of the whole frame, not of queuing it
+        });
+        img = gpu.readImage();
+      } else {
+        timedRepeat("render", o->repeat, [&] { render::renderImage(sc, s, cam, w, h, img); });
+      }
       const std::string ext = io::detail::extensionOf(o->out);
       if (ext == ".npy") {
         io::writeNpy(o->out, {static_cast<size_t>(h), static_cast<size_t>(w), 4}, &img.pixels[0].x);

@@ -89,6 +89,10 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info) 
     }
   }
   ImGui::Separator();
+  int backend = s.gpu ? 1 : 0;
+  if (ImGui::Combo("backend", &backend, "CPU (core ray caster)\0GPU (shaders/raycast.frag)\0")) s.gpu = backend == 1;
+  helpMarker("Both implement the same modes with the same names (sampleVolume, classify, shade, ...); a test holds "
+             "their images against each other. The GPU shader hot-reloads when you edit it.");
   int mode = static_cast<int>(g.mode);
   if (ImGui::Combo("mode", &mode, "slicer\0MIP\0average\0iso-surface\0composite (1D TF)\0composite (2D TF)\0MIDA\0"))
     g.mode = static_cast<render::Mode>(mode);

@@ -39,6 +39,30 @@ size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int 
 }
 }  // namespace
 
+GLuint VolumeView::texture() const {
+  if (showingGpu_ && gpu_) return gpu_->target().colorTexture();
+  return image_ ? image_->id() : 0;
+}
+
+void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key) {
+  if (!gpu_) {
+    gpu_ = std::make_unique<GpuRaycaster>(root_);
+    if (watcher_) watcher_->watch(&gpu_->program(), 0.0);
+    else gpu_->program().rebuild();
+  }
+  gpu_->setVolume(scene_->volume, scene_->gradients);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  const auto table = tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
+  if (gpu_->render(rs.render, cam, table, tf::TransferFunction2D{rs.tf2dWidgets}, w, h)) {
+    glFinish();
+    lastMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    lastSize_ = {w, h};
+    shownKey_ = key;
+    showingGpu_ = true;
+  }
+}
+
 VolumeView::~VolumeView() {
   cancel_->store(true);
   if (progress_) progress_->cancel = true;
@@ -168,6 +192,14 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
   const float scale = dragging_ ? std::min(rs.interactiveScale, rs.resolutionScale) : rs.resolutionScale;
   const int rw = std::max(8, static_cast<int>(w * scale)), rh = std::max(8, static_cast<int>(h * scale));
   const size_t key = renderKey(rs, scene_.get(), rw, rh);
+  if (rs.gpu) {
+    // The GPU backend renders on this thread (a frame of a real GPU); its program hot-reloads, so a
+    // rebuilt program (hash) also asks for a new frame.
+    const size_t gkey = key ^ (gpu_ ? gpu_->program().contentHash() * 31u : 0u) ^ 0x9e3779b9u;
+    if (gkey != shownKey_ || !showingGpu_) renderGpu(rs, rw, rh, gkey);
+    return;
+  }
+  showingGpu_ = false;
   if (key == shownKey_ || (job_ && job_->key == key)) return;
   if (job_) {
     cancel_->store(true);  // outdated: stop it (tiles check the flag), the newest request wins
@@ -203,6 +235,7 @@ std::string VolumeView::equivalentCommand(const RaycasterSettings& rs, int w, in
   if (g.mode == render::Mode::Mida) cmd += " --gamma " + std::to_string(g.midaGamma);
   if (!rs.tfPoints.empty() && (g.mode == render::Mode::Composite || g.mode == render::Mode::Mida)) cmd += " --tf " + rs.tfPath;
   if (g.mode == render::Mode::Tf2d) cmd += " --tf2d " + rs.tf2dPath;
+  if (rs.gpu) cmd += " --backend gpu";
   return cmd + " --out out.png";
 }
 

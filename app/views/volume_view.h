@@ -4,7 +4,9 @@
 #include <memory>
 #include <string>
 
+#include "gl/shader_watcher.h"
 #include "gl/texture.h"
+#include "views/gpu_raycaster.h"
 #include "state.h"
 #include "views/view.h"
 #include "vislab/io/volume_io.h"
@@ -36,7 +38,8 @@ struct VolumeLoadStatus {
 // stops; the window never waits for a render or a load.
 class VolumeView {
  public:
-  VolumeView() = default;
+  // shaderRoot: where shaders/raycast.frag is (the GPU backend; hot-reloaded through the watcher).
+  VolumeView(std::string shaderRoot, gl::ShaderWatcher* watcher) : root_(std::move(shaderRoot)), watcher_(watcher) {}
   ~VolumeView();
   VolumeView(const VolumeView&) = delete;
   VolumeView& operator=(const VolumeView&) = delete;
@@ -51,7 +54,9 @@ class VolumeView {
   // Once a frame: finishes loads, applies the mouse to the camera settings (left drag rotates, right
   // drag pans the zoom... wheel zooms), starts and collects renders, uploads the newest image.
   void update(RaycasterSettings& rs, const ViewInput& in, int w, int h);
-  GLuint texture() const { return image_ ? image_->id() : 0; }
+  GLuint texture() const;
+  // The GPU backend's image is a framebuffer (row 0 at the bottom): the view flips it.
+  bool textureFlipped() const { return showingGpu_; }
   const VolumeScene* scene() const { return scene_.get(); }
   float lastRenderMs() const { return lastMs_; }
   glm::ivec2 lastRenderSize() const { return lastSize_; }
@@ -74,6 +79,11 @@ class VolumeView {
   void startRender(const RaycasterSettings& rs, int w, int h, size_t key);
   void finishLoad();
 
+  void renderGpu(const RaycasterSettings& rs, int w, int h, size_t key);
+  std::string root_;
+  gl::ShaderWatcher* watcher_ = nullptr;
+  std::unique_ptr<GpuRaycaster> gpu_;
+  bool showingGpu_ = false;
   std::shared_ptr<VolumeScene> scene_;
   std::future<std::shared_ptr<VolumeScene>> loading_;
   std::shared_ptr<io::LoadProgress> progress_;

@@ -154,3 +154,62 @@ TEST_CASE("an error inside an included file names that file and its line") {
   CHECK(renderCentre(p)[1] == 255);
   fs::remove_all(root);
 }
+
+#include "views/gpu_raycaster.h"
+#include "vislab/volume/builtin.h"
+
+TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 16/255 off silhouettes)") {
+  REQUIRE(context().w != nullptr);
+  namespace r = vislab::render;
+  const auto v = vislab::volume::makeBuiltin("ct-phantom", 48);
+  const auto g = vislab::volume::computeGradients(v);
+  vislab::app::GpuRaycaster gpu(VISLAB_SOURCE_DIR);
+  REQUIRE_MESSAGE(gpu.program().rebuild(), gpu.program().error());
+  gpu.setVolume(v, g);
+  r::Scene sc;
+  sc.volume = &v;
+  sc.gradients = &g;
+  const vislab::tf::TransferFunction1D tf1({{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.02f}}, {1500, {1, 1, 0.9f, 0.2f}}, {3000, {1, 1, 1, 0.9f}}});
+  sc.tf = vislab::tf::makeTable(tf1, v.minValue, v.maxValue);
+  sc.tf2d.widgets = {vislab::tf::Widget2D{1800, 900, {1, 0.9f, 0.8f, 0.7f}}};
+  const r::BrickGrid bricksBase = r::buildBricks(v);
+  const int w = 96, h = 96;
+  for (int m = 0; m < 7; ++m) {
+    r::RenderSettings s;
+    s.mode = static_cast<r::Mode>(m);
+    s.isoValue = 1000.0f;
+    s.shading = (s.mode == r::Mode::Iso || s.mode == r::Mode::Composite) ? r::Shading::Phong : r::Shading::None;
+    s.midaGamma = 0.0f;
+    r::BrickGrid bricks = bricksBase;
+    r::classifyBricks(bricks, sc.tf);
+    sc.bricks = &bricks;
+    const auto cam = r::cameraFromAngles(v.dims, 30, 20, 1.0f, false, w, h);
+    r::Image cpu, gpuImg;
+    r::renderImage(sc, s, cam, w, h, cpu);
+    REQUIRE(gpu.render(s, cam, sc.tf, sc.tf2d, w, h));
+    gpuImg = gpu.readImage();
+    // Silhouette pixels: the CPU image changes by more than 0.1 to a 4-neighbour.
+    double sum = 0;
+    float maxOff = 0;
+    size_t n = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        bool edge = false;
+        const glm::vec4 c = glm::clamp(cpu.at(x, y), 0.0f, 1.0f);
+        for (auto [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+          const int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
+          const glm::vec4 q = glm::clamp(cpu.at(xx, yy), 0.0f, 1.0f);
+          for (int k = 0; k < 3; ++k) edge = edge || std::fabs(q[k] - c[k]) > 0.1f;
+        }
+        for (int k = 0; k < 3; ++k) {
+          const float d = std::fabs(c[k] - gpuImg.at(x, y)[k]);
+          sum += d;
+          ++n;
+          if (!edge) maxOff = std::max(maxOff, d);
+        }
+      }
+    INFO("mode " << r::modeName(s.mode));
+    CHECK(sum / n <= 2.0 / 255.0);
+    CHECK(maxOff <= 16.0f / 255.0f);
+  }
+}

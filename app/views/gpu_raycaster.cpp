@@ -1,0 +1,104 @@
+#include "views/gpu_raycaster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vislab::app {
+
+GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
+    : program_("raycast", shaderRoot, {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}) {}
+
+void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g) {
+  if (&v != uploadedVolume_ || v.dims != dims_) {
+    volumeTex_.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, v.data.data());
+    uploadedVolume_ = &v;
+    dims_ = v.dims;
+    minV_ = v.minValue;
+    maxV_ = v.maxValue;
+  }
+  if (&g != uploadedGradients_ && g.data.size() == v.data.size()) {
+    gradientTex_.upload(g.dims.x, g.dims.y, g.dims.z, GL_RGB32F, GL_RGB, GL_FLOAT, g.data.data());
+    uploadedGradients_ = &g;
+    maxG_ = g.maxMagnitude;
+  }
+}
+
+bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
+                          const tf::TransferFunction2D& tf2d, int w, int h) {
+  fbo_.resize(w, h);
+  fbo_.bind();
+  glClearColor(s.background.x, s.background.y, s.background.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (!program_.valid() || !uploadedVolume_) {
+    gl::Framebuffer::unbind();
+    return false;
+  }
+  tfTex_.upload(static_cast<int>(tf.entries.size()), 1, 1, GL_RGBA32F, GL_RGBA, GL_FLOAT, tf.entries.data());
+  tfTex_.setFilter(GL_LINEAR);
+  volumeTex_.setFilter(GL_LINEAR);
+  gradientTex_.setFilter(GL_LINEAR);
+  const auto& P = program_;
+  P.use();
+  volumeTex_.bind(0);
+  gradientTex_.bind(1);
+  tfTex_.bind(2);
+  P.set("volumeTex", 0);
+  P.set("gradientTex", 1);
+  P.set("tfTex", 2);
+  P.set("dims", glm::vec3(dims_));
+  P.set("valueMin", tf.lo);
+  P.set("valueMax", tf.hi);
+  P.set("maxGradient", maxG_);
+  P.set("interpolation", static_cast<int>(s.interpolation));
+  P.set("mode", static_cast<int>(s.mode));
+  P.set("stepSize", s.step);
+  P.set("isoValue", s.isoValue);
+  P.set("isoColor", s.isoColor);
+  P.set("bisection", s.bisection ? 1 : 0);
+  P.set("bisectionSteps", s.bisectionSteps);
+  P.set("shading", static_cast<int>(s.shading));
+  P.set("material", s.material);
+  P.set("lightAtEye", s.lightAtEye ? 1 : 0);
+  P.set("lightDirection", s.lightDirection);
+  P.set("jitter", s.jitter ? 1 : 0);
+  P.set("jitterSeed", s.jitterSeed);
+  P.set("earlyTermination", s.earlyTermination);
+  P.set("background", s.background);
+  P.set("midaGamma", s.midaGamma);
+  P.set("camTarget", cam.target);
+  P.set("camForward", cam.forward);
+  P.set("camRight", glm::normalize(glm::cross(cam.forward, cam.up)));
+  P.set("camUp", cam.up);
+  P.set("camDistance", cam.distance);
+  P.set("camFocal", 0.5f * static_cast<float>(h) / std::tan(0.5f * cam.fovYDeg * 3.14159265f / 180.0f));
+  P.set("camOrtho", cam.ortho ? 1 : 0);
+  P.set("camPixel", cam.orthoPixel / cam.zoom);
+  P.set("imageSize", glm::vec2(w, h));
+  const int n = std::min<int>(8, static_cast<int>(tf2d.widgets.size()));
+  P.set("widgetCount", n);
+  for (int i = 0; i < n; ++i) {
+    const auto& wd = tf2d.widgets[i];
+    const std::string k = "[" + std::to_string(i) + "]";
+    P.set(("widgetColor" + k).c_str(), wd.color);
+    P.set(("widgetShape" + k).c_str(), glm::vec4(wd.intensity, wd.radius, wd.shape == tf::WidgetShape::Rectangle ? 1.0f : 0.0f, 0.0f));
+    P.set(("widgetBand" + k).c_str(), glm::vec2(wd.gradientLo, wd.gradientHi));
+  }
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  pass_.draw();
+  gl::Framebuffer::unbind();
+  return true;
+}
+
+render::Image GpuRaycaster::readImage() const {
+  render::Image img;
+  img.width = fbo_.width();
+  img.height = fbo_.height();
+  const auto px = fbo_.readRgba();
+  img.pixels.resize(static_cast<size_t>(img.width) * img.height);
+  for (size_t i = 0; i < img.pixels.size(); ++i)
+    img.pixels[i] = glm::vec4(px[4 * i], px[4 * i + 1], px[4 * i + 2], px[4 * i + 3]) / 255.0f;
+  return img;
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,50 @@
+// The GPU ray caster's pieces, named like the CPU core's (core/src/render/raycaster.cpp): sampleVolume,
+// classify, shade, and one compositing loop per mode. Voxel coordinates: the box [0, dims - 1]; voxel i
+// sits at texture coordinate (i + 0.5) / dims.
+uniform sampler3D volumeTex;    // R32F voxels in data units
+uniform sampler3D gradientTex;  // RGB32F gradients per voxel
+uniform sampler1D tfTex;        // RGBA of the 1D TF over [valueMin, valueMax]
+uniform vec3 dims;              // voxels along x, y, z
+uniform float valueMin;
+uniform float valueMax;
+uniform float maxGradient;      // for the 2D TF's axis
+uniform int interpolation;      // 0 nearest, 1 trilinear, 2 tricubic (Catmull-Rom)
+
+vec3 toTex(vec3 p) { return (p + 0.5) / dims; }
+
+float catmullRomWeight(float x) {
+  x = abs(x);
+  if (x < 1.0) return 1.5 * x * x * x - 2.5 * x * x + 1.0;
+  if (x < 2.0) return -0.5 * x * x * x + 2.5 * x * x - 4.0 * x + 2.0;
+  return 0.0;
+}
+
+float sampleCubic(vec3 p) {
+  vec3 b = floor(p);
+  float sum = 0.0;
+  for (int k = -1; k <= 2; ++k)
+    for (int j = -1; j <= 2; ++j)
+      for (int i = -1; i <= 2; ++i) {
+        vec3 q = clamp(b + vec3(i, j, k), vec3(0.0), dims - 1.0);
+        float w = catmullRomWeight(p.x - (b.x + float(i))) * catmullRomWeight(p.y - (b.y + float(j))) *
+                  catmullRomWeight(p.z - (b.z + float(k)));
+        sum += w * texelFetch(volumeTex, ivec3(q), 0).r;
+      }
+  return sum;
+}
+
+float sampleVolume(vec3 p) {
+  if (any(lessThan(p, vec3(0.0))) || any(greaterThan(p, dims - 1.0))) return 0.0;
+  if (interpolation == 0) return texelFetch(volumeTex, ivec3(floor(p + 0.5)), 0).r;
+  if (interpolation == 2) return sampleCubic(p);
+  return texture(volumeTex, toTex(p)).r;  // hardware trilinear (the sampler filters linearly)
+}
+
+vec3 sampleGradient(vec3 p) { return texture(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0))).rgb; }
+
+vec4 classify1D(float v) {
+  float t = valueMax > valueMin ? (v - valueMin) / (valueMax - valueMin) : 0.0;
+  // The table has N entries at lo + k (hi - lo) / (N - 1): sample entry centres.
+  float n = float(textureSize(tfTex, 0));
+  return texture(tfTex, (clamp(t, 0.0, 1.0) * (n - 1.0) + 0.5) / n);
+}

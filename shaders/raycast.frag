@@ -1,0 +1,229 @@
+#version 330 core
+// GPU ray caster: the same modes, parameters and camera as the CPU core (vislab::render::castRay).
+#include "lib/raycast.glsl"
+
+out vec4 fragColor;
+
+uniform int mode;             // 0 slicer, 1 MIP, 2 average, 3 iso, 4 composite, 5 tf2d, 6 mida
+uniform float stepSize;       // voxels
+uniform float isoValue;
+uniform vec3 isoColor;
+uniform int bisection;
+uniform int bisectionSteps;
+uniform int shading;          // 0 none, 1 Phong, 2 Gooch
+uniform vec4 material;        // k_a, k_d, k_s, alpha
+uniform int lightAtEye;
+uniform vec3 lightDirection;  // towards the light when not at the eye
+uniform int jitter;
+uniform int jitterSeed;
+uniform float earlyTermination;
+uniform vec3 background;
+uniform float midaGamma;
+// Camera (VolumeCamera): target, forward, right, up, distance, focal length in pixels, ortho pixel size.
+uniform vec3 camTarget;
+uniform vec3 camForward;
+uniform vec3 camRight;
+uniform vec3 camUp;
+uniform float camDistance;
+uniform float camFocal;
+uniform int camOrtho;
+uniform float camPixel;
+uniform vec2 imageSize;
+// 2D TF widgets (Kniss et al. 2002): intensity, radius, shape (0 triangle, 1 rectangle), band lo, band hi.
+uniform int widgetCount;
+uniform vec4 widgetColor[8];
+uniform vec4 widgetShape[8];  // x intensity, y radius, z shape, w unused
+uniform vec2 widgetBand[8];
+
+float jitterOffset(ivec2 px, int seed) {
+  uint h = uint(px.x) * 73856093u ^ uint(px.y) * 19349663u ^ uint(seed) * 83492791u;
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  return float(h >> 8) / 16777216.0;
+}
+
+vec4 classify2D(float v, float g) {
+  vec3 c = vec3(0.0);
+  float a = 0.0;
+  for (int i = 0; i < widgetCount; ++i) {
+    float op = 0.0, wa = clamp(widgetColor[i].a, 0.0, 1.0);
+    float d = abs(v - widgetShape[i].x);
+    if (widgetShape[i].z > 0.5) {
+      float gn = maxGradient > 0.0 ? g / maxGradient : 0.0;
+      op = (d <= widgetShape[i].y && gn >= widgetBand[i].x && gn <= widgetBand[i].y) ? wa : 0.0;
+    } else {
+      float half_ = maxGradient > 0.0 ? max(widgetShape[i].y, 0.0) * g / maxGradient : 0.0;
+      op = half_ <= 0.0 ? (d == 0.0 ? wa : 0.0) : wa * max(0.0, 1.0 - d / half_);
+    }
+    c += op * widgetColor[i].rgb;
+    a += op;
+  }
+  return a <= 0.0 ? vec4(0.0) : vec4(c / a, min(a, 1.0));
+}
+
+vec4 classify(float v, vec3 p) {
+  if (mode == 5) return classify2D(v, length(sampleGradient(p)));
+  return classify1D(v);
+}
+
+vec3 shadePhong(vec3 c, vec3 n, vec3 l, vec3 v) {
+  if (dot(n, v) < 0.0) n = -n;
+  float diff = max(dot(n, l), 0.0);
+  vec3 r = reflect(-l, n);
+  float rv = dot(r, v);
+  float spec = (diff > 0.0 && rv > 0.0 && material.w * log2(rv) > -12.0) ? pow(rv, material.w) : 0.0;
+  return material.x * c + material.y * diff * c + material.z * spec * vec3(1.0);
+}
+
+vec3 shade(vec3 c, vec3 p, vec3 d) {
+  if (shading == 0) return c;
+  vec3 g = sampleGradient(p);
+  float len = length(g);
+  if (len < 1e-6) return c * (material.x + material.y);
+  vec3 n = -g / len, view = -d;
+  vec3 l = lightAtEye == 1 ? view : normalize(-lightDirection);
+  if (shading == 2) {  // Gooch et al. 1998
+    vec3 nn = dot(n, view) < 0.0 ? -n : n;
+    float t = 0.5 * (1.0 + dot(nn, l));
+    return mix(vec3(0.0, 0.0, 0.55) + 0.25 * c, vec3(0.3, 0.3, 0.0) + 0.5 * c, t);
+  }
+  return shadePhong(c, n, l, view);
+}
+
+float correctOpacity(float a, float s) {
+  if (a <= 0.0) return 0.0;
+  if (a >= 1.0) return 1.0;
+  return s == 1.0 ? a : 1.0 - pow(1.0 - a, s);
+}
+
+bool intersectBox(vec3 o, vec3 d, vec3 lo, vec3 hi, out float t0, out float t1) {
+  t0 = 0.0;
+  t1 = 1e30;
+  for (int k = 0; k < 3; ++k) {
+    if (abs(d[k]) < 1e-12) {
+      if (o[k] < lo[k] || o[k] > hi[k]) return false;
+      continue;
+    }
+    float inv = 1.0 / d[k];
+    float a = (lo[k] - o[k]) * inv, b = (hi[k] - o[k]) * inv;
+    t0 = max(t0, min(a, b));
+    t1 = min(t1, max(a, b));
+  }
+  return t0 <= t1;
+}
+
+void main() {
+  // gl_FragCoord has y up; the CPU image has row 0 at the top.
+  vec2 px = vec2(gl_FragCoord.x - 0.5, imageSize.y - gl_FragCoord.y - 0.5);
+  float u = (px.x + 0.5) - 0.5 * imageSize.x, v = 0.5 * imageSize.y - (px.y + 0.5);
+  vec3 o, d;
+  if (camOrtho == 1) {
+    o = camTarget - camForward * camDistance + camRight * (u * camPixel) + camUp * (v * camPixel);
+    d = camForward;
+  } else {
+    o = camTarget - camForward * camDistance;
+    d = normalize(camForward * camFocal + camRight * u + camUp * v);
+  }
+  vec3 hi = dims - 1.0;
+  vec4 bg = vec4(background, 1.0);  // opaque: the output is composited over the background
+  float t0, t1;
+  if (!intersectBox(o, d, vec3(0.0), hi, t0, t1)) {
+    fragColor = bg;
+    return;
+  }
+  float s = stepSize > 1e-4 ? stepSize : 1.0;
+  float j = jitter == 1 ? jitterOffset(ivec2(px), jitterSeed) : 0.0;
+  float t = t0 + j * s;
+  float range = valueMax - valueMin;
+  float scale = valueMax > 0.0 ? 1.0 / valueMax : 1.0;
+  if (mode == 0) {
+    vec3 centre = 0.5 * hi;
+    float tp = dot(centre - o, d);
+    vec3 p = o + tp * d;
+    if (tp < 0.0 || any(lessThan(p, vec3(0.0))) || any(greaterThan(p, hi))) {
+      fragColor = bg;
+      return;
+    }
+    float g = range > 0.0 ? (sampleVolume(p) - valueMin) / range : 0.0;
+    fragColor = vec4(g, g, g, 1.0);
+  } else if (mode == 1) {
+    float best = -1e30;
+    for (; t <= t1; t += s) {
+      best = max(best, sampleVolume(o + t * d));
+      if (best >= valueMax) break;
+    }
+    float g = clamp(best * scale, 0.0, 1.0);
+    fragColor = vec4(g, g, g, 1.0);
+  } else if (mode == 2) {
+    float sum = 0.0;
+    int n = 0;
+    for (; t <= t1; t += s, ++n) sum += sampleVolume(o + t * d);
+    float g = n > 0 ? clamp(sum / float(n) * scale, 0.0, 1.0) : 0.0;
+    fragColor = vec4(g, g, g, 1.0);
+  } else if (mode == 3) {
+    fragColor = bg;
+    float prevT = t;
+    for (; t <= t1; prevT = t, t += s) {
+      if (sampleVolume(o + t * d) < isoValue) continue;
+      float hitT = t;
+      if (bisection == 1 && t > t0 + j * s) {
+        float a = prevT, b = t;
+        for (int i = 0; i < bisectionSteps; ++i) {
+          float m = 0.5 * (a + b), f = sampleVolume(o + m * d);
+          if (abs(f - isoValue) < 0.01) {
+            b = m;
+            break;
+          }
+          if (f >= isoValue) b = m; else a = m;
+        }
+        hitT = b;
+      }
+      fragColor = vec4(shade(isoColor, o + hitT * d, d), 1.0);
+      break;
+    }
+  } else if (mode == 6) {
+    // MIDA (Bruckner and Groller 2009), as the CPU core.
+    float g = clamp(midaGamma, -1.0, 1.0);
+    vec3 C = vec3(0.0);
+    float A = 0.0, maxN = 0.0, inv = range > 0.0 ? 1.0 / range : 0.0;
+    for (; t <= t1; t += s) {
+      vec3 p = o + t * d;
+      float val = sampleVolume(p), n = clamp((val - valueMin) * inv, 0.0, 1.0);
+      vec4 c = classify(val, p);
+      float delta = n > maxN ? n - maxN : 0.0;
+      maxN = max(maxN, n);
+      if (c.a <= 0.0) continue;
+      c.a = correctOpacity(c.a, s);
+      vec3 col = shade(c.rgb, p, d);
+      float beta = 1.0 - delta * (1.0 + min(g, 0.0));
+      C = beta * C + (1.0 - beta * A) * c.a * col;
+      A = beta * A + (1.0 - beta * A) * c.a;
+      if (A > earlyTermination && g <= -1.0) break;
+    }
+    if (g > 0.0) {
+      vec4 mip = classify(valueMin + maxN * range, o);
+      C = mix(C, mip.rgb * maxN, g);
+      A = mix(A, maxN, g);
+    }
+    fragColor = vec4(C + (1.0 - A) * background, A);
+  } else {
+    // Front to back: C += (1 - A) a C_i, A += (1 - A) a, stop at A > 0.99.
+    vec3 C = vec3(0.0);
+    float A = 0.0;
+    for (; t <= t1; t += s) {
+      vec3 p = o + t * d;
+      vec4 c = classify(sampleVolume(p), p);
+      if (c.a <= 0.0) continue;
+      float a = correctOpacity(c.a, s);
+      vec3 col = shade(c.rgb, p, d);
+      C += (1.0 - A) * a * col;
+      A += (1.0 - A) * a;
+      if (A > earlyTermination) break;
+    }
+    fragColor = vec4(C + (1.0 - A) * background, A);
+  }
+  fragColor.a = 1.0;  // composited over the background: opaque (the CPU's .npy keeps A; see README)
+}
