@@ -9,7 +9,10 @@ PACKAGES   := cmake g++ make pkg-config libglfw3-dev libimgui-dev libglm-dev doc
 SHELL      := /bin/bash
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps configure build run test test-core test-app bench test-asan clean
+FUZZ_SECONDS ?= 20
+FUZZERS    := fld nrrd nii niigz mha vti npy npymem tf tf2d session glsl
+
+.PHONY: all deps configure build run test test-core test-app bench test-asan fuzz clean
 
 all: build
 
@@ -51,6 +54,20 @@ test-asan: deps
 	cmake --preset asan
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ctest --output-on-failure
+
+# Every libFuzzer target for FUZZ_SECONDS each, from the seed corpus (tests/fuzz/corpus is made by
+# fuzz_make_seeds; crashes land in build-fuzz/crashes/ and are kept as regression inputs in tests/fuzz/regressions).
+fuzz: deps
+	@command -v clang++ >/dev/null || $(SUDO) apt-get install -y -qq clang libclang-rt-14-dev
+	cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+	  -DVISLAB_FUZZ=ON -DVISLAB_BUILD_APP=OFF -DVISLAB_BUILD_BENCH=OFF
+	cmake --build build-fuzz -j $(JOBS)
+	./build-fuzz/bin/fuzz_make_seeds build-fuzz/corpus
+	@mkdir -p build-fuzz/crashes; for f in $(FUZZERS); do \
+	  echo "== fuzz_$$f ($(FUZZ_SECONDS) s)"; mkdir -p build-fuzz/work/$$f; \
+	  ./build-fuzz/bin/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -rss_limit_mb=2048 \
+	    -artifact_prefix=build-fuzz/crashes/$$f- build-fuzz/work/$$f build-fuzz/corpus/$$f tests/fuzz/regressions 2>&1 | tail -2 || exit 1; \
+	done
 
 clean:
 	rm -rf $(BUILD) build-asan build-debug

@@ -11,6 +11,7 @@
 #include <imgui_stdlib.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -73,8 +74,32 @@ struct Lab {
   explicit Lab(const LabOptions& o) : opt(o) {}
 };
 
+// Where the lab keeps the last session: $XDG_CONFIG_HOME/vislab (or ~/.config/vislab)/last-session.json.
+// Offline runs (--frames), an explicit --session and VISLAB_NO_AUTOSAVE=1 neither restore nor save it.
+std::string autosavePath(const LabOptions& opt) {
+  if (opt.frames > 0 || !opt.session.empty() || std::getenv("VISLAB_NO_AUTOSAVE")) return {};
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  if (!xdg && !home) return {};
+  const std::filesystem::path dir = xdg ? std::filesystem::path(xdg) / "vislab" : std::filesystem::path(home) / ".config" / "vislab";
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  return ec ? std::string() : (dir / "last-session.json").string();
+}
+
 void applyOptions(Lab& lab) {
   auto& s = lab.state;
+  if (const std::string last = autosavePath(lab.opt); !last.empty() && std::filesystem::exists(last)) {
+    try {
+      std::vector<std::string> warnings;
+      AppState restored;
+      loadSession(last, restored, warnings);  // an older or newer session: defaults for what it lacks
+      s = restored;
+      lab.message = "restored the last session";
+    } catch (const std::exception& e) {
+      lab.message = std::string("error: ") + e.what() + " (starting with defaults)";
+    }
+  }
   if (!lab.opt.session.empty()) {
     std::vector<std::string> warnings;
     loadSession(lab.opt.session, s, warnings);  // throws: a bad --session is a command-line error
@@ -606,6 +631,13 @@ int runLab(const LabOptions& opt) {
     lab.shadertoy->setFile(lab.state.shadertoy.file, lab.watcher, 0.0);
     lab.shadertoy->setToggles(lab.state.shadertoy.toggles);
     rc = loop(lab);
+    if (const std::string last = autosavePath(opt); !last.empty()) {
+      try {
+        saveSession(last, lab.state);  // written to a temporary file and renamed: never half a file
+      } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+      }
+    }
     lab.field2d.reset();
     lab.heightplot.reset();
     lab.volume.reset();

@@ -213,3 +213,42 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
     CHECK(maxOff <= 16.0f / 255.0f);
   }
 }
+
+TEST_CASE("hot reload under stress: deleted, empty, half-written, renamed over, self-including, touched") {
+  REQUIRE(context().w != nullptr);
+  const fs::path root = fs::temp_directory_path() / "vislab_test_stress";
+  fs::remove_all(root);
+  writeFile(root / "shaders/t.vert", kVert);
+  const fs::path frag = root / "shaders/t.frag";
+  writeFile(frag, ::frag("1.0, 0.0, 0.0, 1.0"));
+  Program p("stress", root.string(), {{GL_VERTEX_SHADER, "shaders/t.vert"}, {GL_FRAGMENT_SHADER, "shaders/t.frag"}});
+  ShaderWatcher watcher(0.0);
+  watcher.watch(&p, 0.0);
+  REQUIRE(p.valid());
+  double now = 1.0;
+  auto pollNext = [&] { return watcher.poll(now += 1.0); };
+  // Deleted: the error says so, the old program keeps drawing red.
+  fs::remove(frag);
+  CHECK(pollNext() == 1);
+  CHECK(watcher.log().back().message.find("cannot read") != std::string::npos);
+  CHECK(renderCentre(p)[0] == 255);
+  // Replaced by an empty file, then half-written.
+  writeFile(frag, "");
+  CHECK(pollNext() == 1);
+  CHECK(watcher.log().back().message.find("empty") != std::string::npos);
+  writeFile(frag, "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(0.0, 0.0");
+  CHECK(pollNext() == 1);
+  CHECK_FALSE(watcher.log().back().ok);
+  CHECK(renderCentre(p)[0] == 255);
+  // An editor's save: write a temporary file, rename it over the original (with a self-include).
+  writeFile(root / "shaders/t.frag.tmp", "#version 330 core\n#include \"t.frag\"\nout vec4 c;\nvoid main() {\n  c = vec4(0.0, 0.0, 1.0, 1.0);\n}\n");
+  fs::rename(root / "shaders/t.frag.tmp", frag);
+  CHECK(pollNext() == 1);
+  CHECK(watcher.log().back().ok);
+  CHECK(renderCentre(p)[2] == 255);
+  // Saved again with the same content (a touch): no rebuild.
+  const std::string same = "#version 330 core\n#include \"t.frag\"\nout vec4 c;\nvoid main() {\n  c = vec4(0.0, 0.0, 1.0, 1.0);\n}\n";
+  writeFile(frag, same);
+  CHECK(pollNext() == 0);
+  fs::remove_all(root);
+}

@@ -41,13 +41,20 @@ cast.SetInputConnection(reader.GetOutputPort())
 cast.SetOutputScalarTypeToUnsignedShort()
 cast.Update()
 
-def vtk_time(mode):
-    mapper = vtk.vtkFixedPointVolumeRayCastMapper()
-    mapper.SetInputConnection(cast.GetOutputPort())
-    mapper.SetNumberOfThreads(2)
-    mapper.AutoAdjustSampleDistancesOff()
-    mapper.SetSampleDistance(1.0)
-    mapper.SetImageSampleDistance(1.0)
+def vtk_time(mode, gpu=False):
+    if gpu:  # vtkOpenGLGPUVolumeRayCastMapper through the factory, on the same (software) OpenGL
+        mapper = vtk.vtkGPUVolumeRayCastMapper()
+        mapper.SetInputConnection(reader.GetOutputPort())
+        mapper.AutoAdjustSampleDistancesOff()
+        mapper.SetSampleDistance(1.0)
+        mapper.SetImageSampleDistance(1.0)
+    else:
+        mapper = vtk.vtkFixedPointVolumeRayCastMapper()
+        mapper.SetInputConnection(cast.GetOutputPort())
+        mapper.SetNumberOfThreads(2)
+        mapper.AutoAdjustSampleDistancesOff()
+        mapper.SetSampleDistance(1.0)
+        mapper.SetImageSampleDistance(1.0)
     mapper.SetBlendModeToMaximumIntensity() if mode == "mip" else mapper.SetBlendModeToComposite()
     prop = vtk.vtkVolumeProperty()
     prop.SetInterpolationTypeToLinear()
@@ -76,11 +83,11 @@ def vtk_time(mode):
     times = []
     for k in range(REPEAT):
         cam.Azimuth(0.01)  # a real change, so every frame is cast anew
-        t0 = time.perf_counter(); win.Render(); times.append((time.perf_counter() - t0) * 1000)
+        t0 = time.perf_counter(); win.Render(); win.WaitForCompletion(); times.append((time.perf_counter() - t0) * 1000)
     return statistics.median(times)
 
-def ours(mode):
-    args = [vislab, "render", HEAD, "--size", f"{W}x{H}", "--azimuth", str(AZ), "--elevation", str(EL), "--step", "1",
+def ours(mode, gpu=False):
+    args = [vislab, "render", HEAD, "--backend", "gpu" if gpu else "cpu", "--size", f"{W}x{H}", "--azimuth", str(AZ), "--elevation", str(EL), "--step", "1",
             "--interp", "linear", "--out", "/tmp/vislab_bench.png", "--repeat", str(REPEAT)]
     args += ["--mode", "mip"] if mode == "mip" else ["--mode", "composite"] + (["--shading", "phong"] if mode == "phong" else [])
     out = subprocess.run(args, check=True, capture_output=True, text=True, env=dict(os.environ, TBB_NUM_THREADS="2")).stdout
@@ -89,4 +96,7 @@ def ours(mode):
 print(f"ch2.nii.gz {dims}, {W}x{H}, step 1 voxel, trilinear, 2 threads; VTK {vtk.vtkVersion.GetVTKVersion()}")
 for mode in ["mip", "composite", "phong"]:
     a, b = ours(mode), vtk_time(mode)
-    print(f"  {mode:9s}: vislab {a:7.1f} ms   VTK fixed-point {b:7.1f} ms   ratio {b / a:5.2f}x")
+    print(f"  CPU {mode:9s}: vislab {a:7.1f} ms   VTK fixed-point {b:7.1f} ms   ratio {b / a:5.2f}x")
+for mode in ["mip", "composite", "phong"]:
+    a, b = ours(mode, gpu=True), vtk_time(mode, gpu=True)
+    print(f"  GPU {mode:9s}: vislab {a:7.1f} ms   VTK OpenGL GPU mapper {b:7.1f} ms   ratio {b / a:5.2f}x (same OpenGL)")

@@ -1,0 +1,85 @@
+// Bad input everywhere has one shape: `error: <what>: <why>` and exit 1; never a signal, never a hang.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <random>
+
+#include "binary.h"
+#include "vislab/io/npy.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/volume/volume.h"
+
+using namespace vislab::test;
+
+namespace {
+void writeBytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+std::string randomBytes(size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::string s(n, '\0');
+  for (char& c : s) c = static_cast<char>(rng() & 0xff);
+  return s;
+}
+
+// The four bad versions of a valid file: missing, empty, truncated to half, random bytes.
+std::vector<std::string> badVersions(const std::string& valid, const std::string& ext, const std::string& tag) {
+  const std::string base = tmp("bad_" + tag);
+  std::ifstream f(valid, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  writeBytes(base + "_empty" + ext, "");
+  writeBytes(base + "_trunc" + ext, bytes.substr(0, bytes.size() / 2));
+  writeBytes(base + "_random" + ext, randomBytes(1000, static_cast<unsigned>(bytes.size())));
+  return {base + "_missing" + ext, base + "_empty" + ext, base + "_trunc" + ext, base + "_random" + ext};
+}
+
+void expectError(const std::string& args) {
+  const auto r = runVislab(args);
+  INFO(args << "\n" << r.output);
+  CHECK(r.code == 1);  // not a signal (-1), not the 120 s timeout (124)
+  CHECK(r.output.find("error: ") != std::string::npos);
+}
+}  // namespace
+
+TEST_CASE("every volume-reading subcommand with missing, empty, truncated and random files of every format") {
+  const auto v = vislab::volume::makeVolume({6, 5, 4}, [](int x, int y, int z) { return static_cast<float>(x + y + z); });
+  const float pts[] = {1, 1, 1};
+  vislab::io::writeNpy(tmp("robust_pts.npy"), {1, 3}, pts);
+  for (const char* ext : {".fld", ".nrrd", ".nii", ".nii.gz", ".mha", ".vti", ".npy"}) {
+    const std::string valid = tmp(std::string("robust_valid") + ext);
+    vislab::io::writeVolume(valid, v);
+    REQUIRE(runVislab("info " + valid).code == 0);
+    for (const auto& bad : badVersions(valid, ext, std::string(ext).substr(1))) {
+      expectError("info " + bad);
+      expectError("convert " + bad + " " + tmp("robust_out.nrrd"));
+      expectError("sample " + bad + " --points " + tmp("robust_pts.npy") + " --out " + tmp("robust_v.npy"));
+      expectError("render " + bad + " --size 16x16 --out " + tmp("robust.png"));
+    }
+  }
+}
+
+TEST_CASE("2D-field subcommands, TF files and sessions with bad files") {
+  vislab::field::ScalarGrid g(4, 4, 1.0f);
+  const std::string field = tmp("robust_field.npy");
+  vislab::io::writeGridNpy(field, g);
+  for (const auto& bad : badVersions(field, ".npy", "field")) {
+    expectError("filter " + bad + " --op gaussian --out " + tmp("robust_f.npy"));
+    expectError("isolines " + bad + " --count 3 --out " + tmp("robust_i.json"));
+    expectError("sample builtin:shepp-logan:16 --points " + bad + " --out " + tmp("robust_v.npy"));
+  }
+  const std::string tf = tmp("robust_tf.json");
+  writeBytes(tf, R"({"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]})");
+  for (const auto& bad : badVersions(tf, ".json", "tf")) {
+    expectError("render builtin:shepp-logan:16 --size 16x16 --tf " + bad + " --out " + tmp("robust.png"));
+    expectError("render builtin:shepp-logan:16 --mode tf2d --size 16x16 --tf2d " + bad + " --out " + tmp("robust.png"));
+    expectError("--session " + bad + " --frames 1");
+  }
+  // Bad parameters.
+  expectError("render builtin:shepp-logan:16 --step 0 --out " + tmp("robust.png"));
+  expectError("render builtin:shepp-logan:16 --step -1 --out " + tmp("robust.png"));
+  expectError("render builtin:shepp-logan:16 --size 0x5 --out " + tmp("robust.png"));
+  expectError("render builtin:shepp-logan:16 --out " + tmp("robust.bmp"));
+  expectError("render builtin:shepp-logan:16 --mode xray --out " + tmp("robust.png"));
+  expectError("render builtin:shepp-logan:16 --backend quantum --out " + tmp("robust.png"));
+  // An unwritable output path.
+  expectError("render builtin:shepp-logan:16 --size 8x8 --out /nonexistent/dir/x.png");
+}

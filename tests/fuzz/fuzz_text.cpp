@@ -1,0 +1,49 @@
+// libFuzzer targets for the text parsers: npy (in memory), TF and TF2D JSON, session JSON, and the GLSL
+// include resolver / annotation parser. VISLAB_FUZZ_KIND picks one.
+#include <string>
+
+#include "state.h"
+#include "vislab/glsl/annotations.h"
+#include "vislab/glsl/preprocess.h"
+#include "vislab/io/npy.h"
+#include "vislab/tf/transfer_function.h"
+#include "vislab/tf/transfer_function_2d.h"
+#include "vislab/util/error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+#if VISLAB_FUZZ_KIND == 0
+    const auto a = vislab::io::parseNpy(std::vector<uint8_t>(data, data + size), "fuzz");
+    size_t n = 1;
+    for (size_t d : a.shape) n *= d;
+    if (n != a.data.size()) __builtin_trap();
+#elif VISLAB_FUZZ_KIND == 1
+    const auto t = vislab::tf::parseTf(text, "fuzz");
+    (void)vislab::tf::makeTable(t, 0.0f, 1.0f, 64).lookup(0.5f);
+#elif VISLAB_FUZZ_KIND == 2
+    const auto t = vislab::tf::parseTf2d(text, "fuzz");
+    (void)t.evaluate(0.5f, 0.5f, 1.0f);
+#elif VISLAB_FUZZ_KIND == 3
+    vislab::app::AppState s;
+    std::vector<std::string> warnings;
+    vislab::app::sessionFromJson(text, "fuzz", s, warnings);
+    (void)vislab::app::sessionToJson(s);
+#else
+    // The include resolver over a tiny in-memory tree whose files are slices of the input.
+    const size_t cut = size / 2;
+    const std::string a = text.substr(0, cut), b = text.substr(cut);
+    const auto reader = [&](const std::string& p) -> std::optional<std::string> {
+      if (p == "shaders/a.frag") return a;
+      if (p == "shaders/lib/b.glsl" || p == "shaders/b.glsl") return b;
+      return std::nullopt;
+    };
+    const auto src = vislab::glsl::assemble("shaders/a.frag", "shaders", "#define X 1", reader);
+    (void)vislab::glsl::translateLog("0:3(1): error: x\n" + text.substr(0, 64), src);
+    (void)vislab::glsl::parseAnnotations(src.text);
+    (void)vislab::glsl::applyToggles(src.text, {{"A", false}});
+#endif
+  } catch (const vislab::Error&) {
+  }
+  return 0;
+}
