@@ -1,5 +1,5 @@
 # The lab: vislab_core plus OpenGL (glad), GLFW and Dear ImGui.
-add_library(vislab_app_state STATIC state.cpp)
+add_library(vislab_app_state STATIC state.cpp panels/help.cpp)
 target_include_directories(vislab_app_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_app_state PUBLIC vislab::core PRIVATE nlohmann_json::nlohmann_json)
 
@@ -12,6 +12,7 @@ target_link_libraries(vislab_gl PUBLIC vislab_app_state vislab::core vislab::gla
 file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.cpp)
+list(REMOVE_ITEM VISLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/panels/help.cpp)  # in vislab_app_state
 add_executable(vislab ${VISLAB_APP_SOURCES})
 target_compile_definitions(vislab PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(vislab PRIVATE vislab_gl vislab::imgui CLI11::CLI11 nlohmann_json::nlohmann_json)

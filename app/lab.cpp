@@ -30,6 +30,7 @@
 #include "vislab/isolines/export.h"
 #include "vislab/isolines/polyline.h"
 #include "vislab/util/error.h"
+#include "vislab/util/history.h"
 
 namespace vislab::app {
 
@@ -55,6 +56,10 @@ struct Lab {
   TfEditorState tfEditor;
   VolumeInfo volumeInfo;
   std::vector<std::string> dropped;  // files dropped on the window this frame
+  History<std::string> history;      // undo/redo over every settings change (session JSON snapshots)
+  bool showShortcuts = false;
+  std::string screenshotPath = "screenshot.png";
+  bool screenshotDialog = false, screenshotViewOnly = false, screenshotPending = false;
   field::ScalarGrid isoSource;  // the field the isolines were computed from
   double labTime = 0.0, simAccumulator = 0.0;
   int frame = 0;
@@ -255,6 +260,78 @@ void stirFromMouse(Lab& lab) {
   lab.solver.stir(static_cast<int>(cell.x), static_cast<int>(cell.y), dx, dy);
 }
 
+// Undo/redo (Ctrl+Z / Ctrl+Y), space pauses the simulation, R resets the camera of the view, F1 lists
+// the shortcuts; only when ImGui does not want the keyboard (a text field has focus).
+void handleKeys(Lab& lab) {
+  const ImGuiIO& io = ImGui::GetIO();
+  auto restore = [&](const std::string& json) {
+    std::vector<std::string> w;
+    try {
+      AppState next = lab.state;
+      sessionFromJson(json, "history", next, w);
+      next.shadertoy.time = lab.state.shadertoy.time;  // the clock is not part of an edit
+      next.simulation.autoStir = lab.state.simulation.autoStir;
+      lab.state = next;
+    } catch (const std::exception&) {
+    }
+  };
+  if (!io.WantCaptureKeyboard) {
+    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z)) && lab.history.canUndo()) restore(lab.history.undo());
+    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y)) && lab.history.canRedo()) restore(lab.history.redo());
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) lab.state.simulation.running = !lab.state.simulation.running;
+    if (!io.KeyCtrl && ImGui::IsKeyPressed('R')) {
+      if (lab.state.view == ViewKind::HeightPlot) lab.state.heightplot.camera = HeightplotSettings{}.camera;
+      if (lab.state.view == ViewKind::Volume) {
+        lab.state.raycaster.azimuth = 30.0f;
+        lab.state.raycaster.elevation = 20.0f;
+        lab.state.raycaster.zoom = 1.0f;
+      }
+    }
+    if (ImGui::IsKeyPressed(GLFW_KEY_F1)) lab.showShortcuts = !lab.showShortcuts;
+  }
+  // A settings change becomes one undo step once the mouse is released (a drag is one step).
+  // Values that follow the data or the clock every frame are not user edits: leave them out.
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+    AppState snap = lab.state;
+    snap.shadertoy.time = 0.0f;
+    snap.simulation.autoStir = false;
+    if (snap.colormap.autoRange) snap.colormap.mapping.clampMin = snap.colormap.mapping.clampMax = 0.0f;
+    if (snap.isolines.useColormapRange) snap.isolines.rangeMin = snap.isolines.rangeMax = 0.0f;
+    lab.history.record(sessionToJson(snap));
+  }
+}
+
+void drawShortcuts(Lab& lab) {
+  if (!lab.showShortcuts) return;
+  ImGui::SetNextWindowPos(ImVec2(420, 60), ImGuiCond_Appearing);
+  ImGui::Begin("Shortcuts (F1)", &lab.showShortcuts, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::TextUnformatted("Ctrl+Z / Ctrl+Y   undo / redo any settings change\n"
+                         "Space             pause or run the simulation\n"
+                         "R                 reset the camera (height plot, volume)\n"
+                         "F1                this list\n"
+                         "Mouse             drag on the 2D field stirs it; in 3D views left drag rotates,\n"
+                         "                  right drag pans (height plot) or zooms (volume), wheel zooms\n"
+                         "Drop a file       a volume, a .glsl ShaderToy shader or a .json session");
+  ImGui::End();
+}
+
+void drawScreenshotDialog(Lab& lab) {
+  if (lab.screenshotDialog) {
+    ImGui::OpenPopup("Save screenshot");
+    lab.screenshotDialog = false;
+  }
+  if (!ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::InputText("path (.png)", &lab.screenshotPath);
+  ImGui::Checkbox("view only (not the whole window)", &lab.screenshotViewOnly);
+  if (ImGui::Button("Save")) {
+    lab.screenshotPending = true;  // written after this frame is drawn
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 void drawMenuBar(Lab& lab) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
@@ -266,7 +343,24 @@ void drawMenuBar(Lab& lab) {
       lab.sessionDialog = true;
       lab.sessionSave = true;
     }
+    if (ImGui::MenuItem("Save screenshot...")) lab.screenshotDialog = true;
     if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(lab.window, 1);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, lab.history.canUndo())) {
+      std::vector<std::string> w;
+      AppState next = lab.state;
+      sessionFromJson(lab.history.undo(), "history", next, w);
+      lab.state = next;
+    }
+    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, lab.history.canRedo())) {
+      std::vector<std::string> w;
+      AppState next = lab.state;
+      sessionFromJson(lab.history.redo(), "history", next, w);
+      lab.state = next;
+    }
+    if (ImGui::MenuItem("Shortcuts", "F1")) lab.showShortcuts = true;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -516,6 +610,24 @@ void saveWindowPng(Lab& lab, const std::string& path) {
   io::writePng(path, w, h, 4, flipped.data());
 }
 
+// The current view alone: its framebuffer (or the ray caster's last image), as PNG.
+void saveViewPng(Lab& lab, const std::string& path) {
+  GLuint tex = currentViewTexture(lab);
+  GLint w = 0, h = 0;
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h);
+  if (w <= 0 || h <= 0) throw Error(path, "the view has no picture yet");
+  std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4), out(px.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  const bool flip = lab.state.view != ViewKind::Volume || lab.volume->textureFlipped();
+  const size_t row = static_cast<size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) std::copy_n(&px[(flip ? h - 1 - y : y) * row], row, &out[y * row]);
+  for (size_t i = 3; i < out.size(); i += 4) out[i] = 255;
+  io::writePng(path, w, h, 4, out.data());
+}
+
 void frameRates(Lab& lab, double now) {
   ++lab.framesInWindow;
   if (now - lab.rateWindowStart < 0.5) return;
@@ -556,6 +668,9 @@ int loop(Lab& lab) {
     drawPanels(lab);
     drawViewWindow(lab);
     drawSessionDialog(lab);
+    drawScreenshotDialog(lab);
+    drawShortcuts(lab);
+    handleKeys(lab);
     ImGui::Render();
 
     renderView(lab, static_cast<float>(dt));
@@ -565,6 +680,16 @@ int loop(Lab& lab) {
     glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (lab.screenshotPending) {
+      lab.screenshotPending = false;
+      try {
+        if (lab.screenshotViewOnly) saveViewPng(lab, lab.screenshotPath);
+        else saveWindowPng(lab, lab.screenshotPath);
+        lab.message = "saved " + lab.screenshotPath;
+      } catch (const std::exception& e) {
+        lab.message = std::string("error: ") + e.what();
+      }
+    }
     ++lab.frame;
     frameRates(lab, std::chrono::duration<double>(now - start).count());
     if (!lab.opt.record.empty()) {

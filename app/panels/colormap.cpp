@@ -60,12 +60,7 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
   ImGui::Checkbox("smooth (linear) texture filtering", &c.linearFilter);
   colormapBar(color::colormapTable(c.kind, c.numColors, c.custom), m, ImGui::GetContentRegionAvail().x - 8.0f, 18.0f);
   ImGui::Text("field range: [%.4g, %.4g]", dataRange.min, dataRange.max);
-  howItWorks(
-      "Values are clamped to [min, max], turned into a position t in [0, 1] (linear, logarithmic, or two "
-      "halves around a diverging centre) and coloured with band floor(t N) of an N-colour table. The table "
-      "samples the map at t_k = k / (N - 1); for Turbo (Mikhailov, Google 2019) that is position k / (N - 1) * 255 "
-      "of the published 256-entry table, interpolated between neighbours. viridis and cividis are perceptually "
-      "uniform; 'cyclic' (twilight) suits directions.");
+  howItWorks(helpText("Colormap"));
 }
 
 }  // namespace vislab::app

@@ -33,11 +33,7 @@ void drawHeightplotPanel(HeightplotSettings& h) {
   ImGui::SameLine();
   if (ImGui::Button("reset rotation")) h.camera = HeightplotSettings{}.camera;
   ImGui::TextDisabled("Left drag rotates, right drag pans, wheel zooms.");
-  howItWorks(
-      "Each grid sample is a vertex at (x, y, s h(x, y)). Normals come from central differences, wrapping "
-      "around: n = normalize(-s dh/dx, -s dh/dy, 1) with dh/dx = (h(x+1) - h(x-1)) / 2. The vertex shader "
-      "computes Phong's reflection (Gouraud shading); the fragment shader maps the value through the "
-      "colormap with clamping, or shows the gradient, or the bivariate map.");
+  howItWorks(helpText("Height plot"));
 }
 
 }  // namespace vislab::app

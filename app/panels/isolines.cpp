@@ -44,11 +44,7 @@ IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& statu
   ImGui::SameLine();
   if (ImGui::Button("Export")) r.exportFile = true;
   ImGui::Text("%zu segments, %.2f ms", status.segments, status.extractMs);
-  howItWorks(
-      "Marching squares: each cell's corners v0 (bottom-left), v1, v2, v3 (counter-clockwise) give a case "
-      "index b0 | b1<<1 | b2<<2 | b3<<3 with b_k = v_k > rho; a 16-entry table says which edges the line "
-      "crosses. End points sit at edge midpoints, or at t = (rho - va) / (vb - va) along the edge. Segments "
-      "that share an edge are joined into polylines; the smoke grid wraps, so cells across the border count too.");
+  howItWorks(helpText("Isolines"));
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gl/shader_watcher.h"
+#include "panels/help.h"
 #include "vislab/glsl/annotations.h"
 #include "state.h"
 #include "vislab/field/grid2d.h"
@@ -103,5 +104,6 @@ bool drawShaderLogPanel(const std::vector<gl::ShaderLogEntry>& log, const std::v
 void helpMarker(const char* text);
 // A collapsed "How it works" section with the method's formula and source.
 void howItWorks(const char* text);
+
 
 }  // namespace vislab::app

@@ -21,11 +21,7 @@ void drawPreprocessingPanel(filters::PreprocessOptions& p) {
   int part = static_cast<int>(p.gradientPart);
   if (ImGui::Combo("show", &part, parts, 4)) p.gradientPart = static_cast<filters::GradientPart>(part);
   ImGui::EndDisabled();
-  howItWorks(
-      "Order: quantize, blur, gradients (each optional). Quantization: u = round(255 (x - min) / (max - min)), "
-      "q = floor(u / 2^(8-n)). Gaussian: 3x3 binomial kernel / 16. Sobel (course kernels as convolutions): "
-      "gx = sum over rows of (1, 2, 1)-weighted f(x+1) - f(x-1), gy likewise over columns; magnitude "
-      "sqrt(gx^2 + gy^2), direction atan2(gy, gx). All wrap around the periodic grid.");
+  howItWorks(helpText("Preprocessing"));
 }
 
 }  // namespace vislab::app

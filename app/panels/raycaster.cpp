@@ -148,12 +148,7 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info) 
   ImGui::TextUnformatted(info.command.c_str());
   ImGui::PopTextWrapPos();
   if (ImGui::SmallButton("copy command")) ImGui::SetClipboardText(info.command.c_str());
-  howItWorks(
-      "For each pixel a ray enters the volume box [0, dims - 1] and is sampled every `step` voxels. Slicer: "
-      "the plane through the centre facing you. MIP: the largest sample / the volume maximum. Average: the "
-      "mean sample. Iso-surface: the first sample >= iso, refined by bisection, Phong-shaded with the gradient "
-      "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
-      "8^3 voxels that the TF makes transparent are skipped.");
+  howItWorks(helpText("Raycaster"));
   return req;
 }
 

@@ -86,6 +86,7 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
   }
   if (status.inspected)
     ImGui::Text("pixel under the cursor: %.0f %.0f %.0f %.0f", status.pixel.x, status.pixel.y, status.pixel.z, status.pixel.w);
+  howItWorks(helpText("ShaderToy"));
   if (ImGui::TreeNode("Show generated source")) {
     ImGui::BeginChild("gensrc", ImVec2(0, 200), true, ImGuiWindowFlags_HorizontalScrollbar);
     ImGui::TextUnformatted(status.generatedSource.c_str());
@@ -114,6 +115,7 @@ bool drawShaderLogPanel(const std::vector<gl::ShaderLogEntry>& log, const std::v
     ImGui::PopStyleColor();
   }
   ImGui::EndChild();
+  howItWorks(helpText("Shader log"));
   return rebuild;
 }
 

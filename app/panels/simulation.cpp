@@ -30,12 +30,7 @@ SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationSt
   if (ImGui::Combo("field shown", &f, fields, 4)) s.field = static_cast<smoke::SmokeField>(f);
   ImGui::Text("%ld steps, %.0f steps/s, %.0f frames/s", status.steps, status.stepsPerSecond, status.framesPerSecond);
   ImGui::TextDisabled("Drag the mouse over the field to stir it.");
-  howItWorks(
-      "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "
-      "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "
-      "cell back by dt u, sample bilinearly); in Fourier space viscosity damps each wave by exp(-|k|^2 dt "
-      "visc) and the projection u_hat -= k (k . u_hat) / |k|^2 removes divergence; finally the density, "
-      "damped x0.995, is advected by the new velocity. The grid wraps left-right and top-bottom.");
+  howItWorks(helpText("Simulation"));
   return r;
 }
 

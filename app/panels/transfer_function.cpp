@@ -86,9 +86,7 @@ void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfE
     ImGui::Text("%s, %s", render::modeName(st.presets[i].mode), render::shadingName(st.presets[i].shading));
     ImGui::PopID();
   }
-  howItWorks("Control points (value, RGBA) in data units; colour and opacity are interpolated linearly between "
-             "them and held constant beyond the ends. The ray caster reads a 1024-entry table of this function. "
-             "Course default: (0, black, 0), (0.7 max, grey 0.7, 0.03), (max, white, 1).");
+  howItWorks(helpText("Transfer function"));
 }
 
 void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& message) {
@@ -144,10 +142,7 @@ void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& me
     }
   }
   ImGui::TextDisabled("Used by the mode 'composite (2D TF)'.");
-  howItWorks("Kniss et al. 2002: x = value, y = gradient magnitude; a triangle with its apex at (I, 0) and top "
-             "corners at (I +- r, max |grad|). At gradient magnitude g its half-width is w = r g / max, and the "
-             "opacity is a (1 - |v - I| / w), largest on the line through the apex. Boundaries between materials "
-             "have high gradients, so they light up inside the triangle. Background: log counts of the volume.");
+  howItWorks(helpText("2D transfer function"));
 }
 
 }  // namespace vislab::app

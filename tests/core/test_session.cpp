@@ -52,3 +52,19 @@ TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON thro
   CHECK(s.simulation.params.dim == 64);
 }
 #endif
+
+#ifdef VISLAB_HAVE_APP_STATE
+#include <cstring>
+
+#include "panels/help.h"
+
+TEST_CASE("every panel has its How it works text") {
+  const auto& names = vislab::app::panelNames();
+  CHECK(names.size() == 10);
+  for (const auto& n : names) {
+    INFO(n);
+    CHECK(std::strlen(vislab::app::helpText(n)) > 80);
+  }
+  CHECK(std::strlen(vislab::app::helpText("no such panel")) == 0);
+}
+#endif
