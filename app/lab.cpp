@@ -54,6 +54,7 @@ struct Lab {
   std::unique_ptr<HeightplotView> heightplot;
   std::unique_ptr<VolumeView> volume;
   TfEditorState tfEditor;
+  RawLayout rawLayout;
   VolumeInfo volumeInfo;
   std::vector<std::string> dropped;  // files dropped on the window this frame
   History<std::string> history;      // undo/redo over every settings change (session JSON snapshots)
@@ -487,7 +488,13 @@ void drawPanels(Lab& lab) {
   }
   ImGui::SetNextItemOpen(volumeFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Raycaster")) {
-    const auto req = drawRaycasterPanel(s.raycaster, lab.volumeInfo);
+    const auto req = drawRaycasterPanel(s.raycaster, lab.volumeInfo, lab.rawLayout);
+    if (req.loadRaw) {
+      const RawLayout& r = lab.rawLayout;
+      lab.volume->requestLoadRaw(r.path, {r.dims[0], r.dims[1], r.dims[2]}, static_cast<io::VoxelType>(r.type), r.bigEndian,
+                                 static_cast<size_t>(r.headerBytes));
+      s.view = ViewKind::Volume;
+    }
     if (!req.load.empty()) {
       s.raycaster.volume = req.load;
       lab.volume->requestLoad(req.load);
@@ -530,6 +537,20 @@ GLuint currentViewTexture(Lab& lab) {
   }
 }
 
+// Probe of the 2D view: the grid cell under the cursor, its raw and preprocessed value and gradient.
+void drawProbe(Lab& lab) {
+  const ViewInput& in = lab.viewInput;
+  if (!in.hovered || lab.state.view != ViewKind::Field2D || lab.shown.empty()) return;
+  glm::vec2 cell;
+  const int n = lab.solver.dim();
+  if (!lab.field2d->cellAt(in.mouse, n, n, cell)) return;
+  const int x = std::clamp(static_cast<int>(cell.x), 0, n - 1), y = std::clamp(static_cast<int>(cell.y), 0, n - 1);
+  const field::ScalarGrid raw = lab.solver.scalarField(lab.state.simulation.field);
+  const float gx = 0.5f * (lab.shown.atWrap(x + 1, y) - lab.shown.atWrap(x - 1, y));
+  const float gy = 0.5f * (lab.shown.atWrap(x, y + 1) - lab.shown.atWrap(x, y - 1));
+  ImGui::SetTooltip("cell (%d, %d)\nvalue %.4g (raw %.4g)\ngradient (%.3g, %.3g)", x, y, lab.shown.at(x, y), raw.at(x, y), gx, gy);
+}
+
 void drawViewWindow(Lab& lab) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + kPanelWidth, vp->WorkPos.y));
@@ -555,6 +576,7 @@ void drawViewWindow(Lab& lab) {
   in.rightDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Right);
   in.wheel = in.hovered ? io.MouseWheel : 0.0f;
   drawIsolineOverlay(lab, origin);
+  drawProbe(lab);
   ImGui::End();
   ImGui::PopStyleVar();
 }

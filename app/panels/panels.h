@@ -62,11 +62,20 @@ struct VolumeInfo {
   float probeValue = 0.0f;
   void* histogram2dTexture = nullptr;     // ImTextureID of the value x gradient histogram
 };
+// A raw file's layout, given by the user in the raw dialog.
+struct RawLayout {
+  std::string path;
+  int dims[3] = {256, 256, 256};
+  int type = 3;            // index into uint8, int8, uint16, int16, uint32, int32, float32, float64
+  bool bigEndian = false;
+  int headerBytes = 0;     // bytes to skip before the voxels
+};
 struct VolumeRequests {
   std::string load;    // path to load (file or builtin:NAME)
   bool cancelLoad = false;
+  bool loadRaw = false;  // load rawLayout
 };
-VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info);
+VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw);
 // Editing state of the Transfer function panel (owned by the lab): undo stack, presets, selection.
 struct TfPreset {
   std::vector<tf::ControlPoint> points;  // the TF

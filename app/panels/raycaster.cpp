@@ -2,6 +2,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "panels/panels.h"
@@ -48,7 +49,7 @@ bool fileBrowser(std::string& folder, std::string& chosen) {
 }
 }  // namespace
 
-VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info) {
+VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw) {
   VolumeRequests req;
   auto& g = s.render;
   // Volume: file browser, built-ins, path; loading with progress and cancel.
@@ -61,6 +62,21 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info) 
     ImGui::EndCombo();
   }
   ImGui::SameLine();
+  if (ImGui::Button("Raw...")) ImGui::OpenPopup("Open raw volume");
+  if (ImGui::BeginPopup("Open raw volume")) {
+    ImGui::InputText("file", &raw.path);
+    ImGui::InputInt3("dims x y z", raw.dims);
+    ImGui::Combo("voxel type", &raw.type, "uint8\0int8\0uint16\0int16\0uint32\0int32\0float32\0float64\0");
+    ImGui::Checkbox("big-endian", &raw.bigEndian);
+    ImGui::InputInt("header bytes", &raw.headerBytes);
+    raw.headerBytes = std::max(0, raw.headerBytes);
+    helpMarker("The voxels are read x fastest after `header bytes`; the file must hold dims x * y * z voxels of the type.");
+    if (ImGui::Button("Load")) {
+      req.loadRaw = true;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
   ImGui::TextDisabled("or drop a file on the window");
   if (ImGui::BeginPopup("Open volume")) {
     std::string chosen;
@@ -82,10 +98,21 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info) 
                 info.spacing.z, info.type.c_str());
     ImGui::Text("range [%g, %g]", info.minValue, info.maxValue);
     if (info.histogram && !info.histogram->empty()) {
-      std::vector<float> h(info.histogram->size());
-      for (size_t i = 0; i < h.size(); ++i) h[i] = std::log1p(static_cast<float>((*info.histogram)[i]));
-      ImGui::PlotHistogram("##hist", h.data(), static_cast<int>(h.size()), 0, "histogram (log)", 0.0f, FLT_MAX,
-                           ImVec2(-1, 50));
+      // Value histogram, log counts (the background's huge bin would flatten everything else).
+      const auto& h = *info.histogram;
+      double mx = 0.0;
+      for (double c : h) mx = std::max(mx, std::log1p(c));
+      const float w = ImGui::GetContentRegionAvail().x, ht = 50.0f;
+      const ImVec2 p0 = ImGui::GetCursorScreenPos();
+      ImDrawList* dl = ImGui::GetWindowDrawList();
+      dl->AddRectFilled(p0, ImVec2(p0.x + w, p0.y + ht), IM_COL32(30, 30, 34, 255));
+      const float bw = w / static_cast<float>(h.size());
+      for (size_t i = 0; i < h.size(); ++i) {
+        const float bh = mx > 0 ? static_cast<float>(std::log1p(h[i]) / mx) * ht : 0.0f;
+        dl->AddRectFilled(ImVec2(p0.x + i * bw, p0.y + ht - bh), ImVec2(p0.x + (i + 1) * bw, p0.y + ht), IM_COL32(150, 150, 170, 255));
+      }
+      ImGui::Dummy(ImVec2(w, ht));
+      ImGui::TextDisabled("value histogram (log counts)");
     }
   }
   ImGui::Separator();

@@ -10,10 +10,11 @@
 namespace vislab::app {
 
 namespace {
-std::shared_ptr<VolumeScene> loadScene(const std::string& path, std::shared_ptr<io::LoadProgress> p) {
+std::shared_ptr<VolumeScene> loadScene(const std::string& path, const std::function<volume::Volume(io::LoadProgress*)>& read,
+                                       std::shared_ptr<io::LoadProgress> p) {
   auto s = std::make_shared<VolumeScene>();
   s->path = path;
-  s->volume = io::readVolume(path, p.get());
+  s->volume = read(p.get());
   if (s->volume.empty()) throw Error(path, "the volume is empty");
   s->gradients = volume::computeGradients(s->volume);
   s->bricks = render::buildBricks(s->volume);
@@ -70,13 +71,24 @@ VolumeView::~VolumeView() {
   if (loading_.valid()) loading_.wait();
 }
 
-void VolumeView::requestLoad(const std::string& path) {
+void VolumeView::startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read) {
   cancelLoad();
-  if (loading_.valid()) loading_.wait();
+  if (loading_.valid()) {
+    loading_.wait();
+    finishLoad();  // the cancelled load reports "cancelled"; the newer request follows
+  }
   progress_ = std::make_shared<io::LoadProgress>();
-  loadingPath_ = path;
+  loadingPath_ = label;
   error_.clear();
-  loading_ = std::async(std::launch::async, loadScene, path, progress_);
+  loading_ = std::async(std::launch::async, loadScene, label, std::move(read), progress_);
+}
+
+void VolumeView::requestLoad(const std::string& path) {
+  startLoad(path, [path](io::LoadProgress* p) { return io::readVolume(path, p); });
+}
+
+void VolumeView::requestLoadRaw(const std::string& path, glm::ivec3 dims, io::VoxelType type, bool big, size_t header) {
+  startLoad(path, [=](io::LoadProgress* p) { return io::readRaw(path, dims, type, big, header, p); });
 }
 
 void VolumeView::cancelLoad() {

@@ -1,5 +1,6 @@
 #pragma once
 #include <atomic>
+#include <functional>
 #include <future>
 #include <memory>
 #include <string>
@@ -46,6 +47,8 @@ class VolumeView {
 
   // Starts loading a file or builtin:NAME in the background (a running load is cancelled first).
   void requestLoad(const std::string& path);
+  // Starts loading a raw file with a layout the user gave.
+  void requestLoadRaw(const std::string& path, glm::ivec3 dims, io::VoxelType type, bool bigEndian, size_t headerBytes);
   // Offline frames (--frames): every update waits for the load and the full-resolution render, so a
   // screenshot shows the finished picture.
   void setBlocking(bool b) { blocking_ = b; }
@@ -78,6 +81,7 @@ class VolumeView {
   };
   void startRender(const RaycasterSettings& rs, int w, int h, size_t key);
   void finishLoad();
+  void startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read);
 
   void renderGpu(const RaycasterSettings& rs, int w, int h, size_t key);
   std::string root_;

@@ -1,6 +1,7 @@
 #include "vislab/filters/sobel.h"
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace vislab::filters {
@@ -12,6 +13,15 @@ namespace {
 // so that, as the course's kernels applied as convolutions,
 //   gx = s[x+1] - s[x-1]   and   gy = d[x-1] + 2 d[x] + d[x+1].
 // gx > 0 where the field grows with x (column), gy > 0 where it grows with y (row).
+// The magnitude row kernel, compiled twice (AVX2 and baseline x86-64) and chosen at run time: the
+// filter is compute-bound at SSE width.
+__attribute__((target_clones("avx2", "default"))) void magnitudeRow(const float* s, const float* d, float* o, int w) {
+  for (int x = 0; x < w; ++x) {
+    const float gx = s[x + 1] - s[x - 1], gy = d[x - 1] + 2.0f * d[x] + d[x + 1];
+    o[x] = std::sqrt(gx * gx + gy * gy);
+  }
+}
+
 template <typename Combine>
 field::ScalarGrid sobelRows(const field::ScalarGrid& in, Combine combine) {
   const int w = in.width, h = in.height;
@@ -33,7 +43,11 @@ field::ScalarGrid sobelRows(const field::ScalarGrid& in, Combine combine) {
     d[-1] = d[w - 1];
     d[w] = d[0];
     float* o = &out.data[static_cast<size_t>(y) * w];
-    for (int x = 0; x < w; ++x) o[x] = combine(s[x + 1] - s[x - 1], d[x - 1] + 2.0f * d[x] + d[x + 1]);
+    if constexpr (std::is_same_v<Combine, std::nullptr_t>) {
+      magnitudeRow(s, d, o, w);
+    } else {
+      for (int x = 0; x < w; ++x) o[x] = combine(s[x + 1] - s[x - 1], d[x - 1] + 2.0f * d[x] + d[x + 1]);
+    }
   }
   return out;
 }
@@ -47,7 +61,7 @@ field::ScalarGrid sobelPart(const field::ScalarGrid& in, GradientPart part) {
   switch (part) {
     case GradientPart::X: return sobelRows(in, [](float gx, float) { return gx; });
     case GradientPart::Y: return sobelRows(in, [](float, float gy) { return gy; });
-    case GradientPart::Magnitude: return sobelRows(in, [](float gx, float gy) { return std::sqrt(gx * gx + gy * gy); });
+    case GradientPart::Magnitude: return sobelRows(in, nullptr);
     case GradientPart::Direction: return sobelRows(in, [](float gx, float gy) { return std::atan2(gy, gx); });
   }
   return field::ScalarGrid(in.width, in.height);
