@@ -88,7 +88,9 @@ json raycasterJson(const RaycasterSettings& r) {
           {"zoom", r.zoom}, {"ortho", r.ortho}, {"resolutionScale", r.resolutionScale},
           {"interactiveScale", r.interactiveScale}, {"tf", pts}, {"tfAutoDefault", r.tfAutoDefault},
           {"tf2d", ws}, {"histogramLog", r.histogramLog}, {"tfPath", r.tfPath}, {"tf2dPath", r.tf2dPath},
-          {"browseFolder", r.browseFolder}, {"backend", r.gpu ? "gpu" : "cpu"}};
+          {"browseFolder", r.browseFolder}, {"backend", r.gpu ? "gpu" : "cpu"},
+          {"cropMin", {g.cropMin.x, g.cropMin.y, g.cropMin.z}}, {"cropMax", {g.cropMax.x, g.cropMax.y, g.cropMax.z}},
+          {"clip", g.clip}, {"clipNormal", {g.clipNormal.x, g.clipNormal.y, g.clipNormal.z}}, {"clipOffset", g.clipOffset}};
 }
 
 void raycasterFrom(const json& j, RaycasterSettings& r) {
@@ -142,6 +144,16 @@ void raycasterFrom(const json& j, RaycasterSettings& r) {
   str(j, "tf2dPath", r.tf2dPath);
   str(j, "browseFolder", r.browseFolder);
   if (j.contains("backend") && j["backend"].is_string()) r.gpu = j["backend"] == "gpu";
+  auto vec3From = [&](const char* key, glm::vec3& v) {
+    float f[3] = {v.x, v.y, v.z};
+    floats(j, key, f, 3);
+    v = {f[0], f[1], f[2]};
+  };
+  vec3From("cropMin", g.cropMin);
+  vec3From("cropMax", g.cropMax);
+  flag(j, "clip", g.clip);
+  vec3From("clipNormal", g.clipNormal);
+  num(j, "clipOffset", g.clipOffset);
 }
 
 json toJson(const AppState& s) {

@@ -19,6 +19,11 @@ uniform int jitterSeed;
 uniform float earlyTermination;
 uniform vec3 background;
 uniform float midaGamma;
+uniform vec3 cropMin;         // crop box as fractions of the volume box
+uniform vec3 cropMax;
+uniform int clipEnabled;      // cut with a plane: dot(p - centre, n) > offset is removed
+uniform vec3 clipNormal;
+uniform float clipOffset;
 // Camera (VolumeCamera): target, forward, right, up, distance, focal length in pixels, ortho pixel size.
 uniform vec3 camTarget;
 uniform vec3 camForward;
@@ -130,7 +135,18 @@ void main() {
   vec3 hi = dims - 1.0;
   vec4 bg = vec4(background, 1.0);  // opaque: the output is composited over the background
   float t0, t1;
-  if (!intersectBox(o, d, vec3(0.0), hi, t0, t1)) {
+  // The visible range: the crop box, then the kept side of the clipping plane (render::visibleRange).
+  vec3 clo = clamp(cropMin, 0.0, 1.0) * hi, chi = clamp(cropMax, 0.0, 1.0) * hi;
+  bool visible = intersectBox(o, d, min(clo, chi), max(clo, chi), t0, t1);
+  if (visible && clipEnabled == 1 && length(clipNormal) > 1e-6) {
+    vec3 n = normalize(clipNormal);
+    float f0 = dot(o - 0.5 * hi, n) - clipOffset, dn = dot(d, n);
+    if (abs(dn) < 1e-12) visible = f0 <= 0.0;
+    else if (dn > 0.0) t1 = min(t1, -f0 / dn);
+    else t0 = max(t0, -f0 / dn);
+    visible = visible && t0 <= t1;
+  }
+  if (!visible) {
     fragColor = bg;
     return;
   }
@@ -143,7 +159,7 @@ void main() {
     vec3 centre = 0.5 * hi;
     float tp = dot(centre - o, d);
     vec3 p = o + tp * d;
-    if (tp < 0.0 || any(lessThan(p, vec3(0.0))) || any(greaterThan(p, hi))) {
+    if (tp < 0.0 || tp < t0 || tp > t1) {
       fragColor = bg;
       return;
     }

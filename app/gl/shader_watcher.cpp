@@ -12,7 +12,9 @@ long long ShaderWatcher::stampOf(const Program& p, const std::string& file) cons
   const auto t = std::filesystem::last_write_time(path, ec);
   if (ec) return -1;  // missing right now (an editor mid-save): a change when it comes back
   const auto size = std::filesystem::file_size(path, ec);
-  return static_cast<long long>(t.time_since_epoch().count()) * 31 + static_cast<long long>(ec ? 0 : size);
+  // Mixed in unsigned arithmetic: wrapping is defined there (a signed overflow would be UB).
+  const auto mixed = static_cast<unsigned long long>(t.time_since_epoch().count()) * 31u + (ec ? 0u : size);
+  return static_cast<long long>(mixed & 0x7fffffffffffffffull);
 }
 
 void ShaderWatcher::restamp(Watched& w) {

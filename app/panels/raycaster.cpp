@@ -155,6 +155,22 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     if (ImGui::Combo("gradient", &scheme, "central differences\0intermediate differences\0"))
       g.gradientScheme = scheme ? volume::GradientScheme::Intermediate : volume::GradientScheme::Central;
   }
+  if (ImGui::TreeNode("Crop box and clipping plane")) {
+    const char* axes[] = {"crop x", "crop y", "crop z"};
+    for (int k = 0; k < 3; ++k) ImGui::DragFloatRange2(axes[k], &g.cropMin[k], &g.cropMax[k], 0.005f, 0.0f, 1.0f, "%.2f", "%.2f");
+    ImGui::Checkbox("clipping plane", &g.clip);
+    helpMarker("Removes the side the normal points to, beyond `offset` voxels from the centre.");
+    if (g.clip) {
+      ImGui::DragFloat3("normal", &g.clipNormal.x, 0.01f, -1.0f, 1.0f);
+      ImGui::DragFloat("offset", &g.clipOffset, 0.5f);
+    }
+    if (ImGui::SmallButton("reset cut")) {
+      g.cropMin = glm::vec3(0.0f);
+      g.cropMax = glm::vec3(1.0f);
+      g.clip = false;
+    }
+    ImGui::TreePop();
+  }
   ImGui::SliderFloat("resolution", &s.resolutionScale, 0.25f, 2.0f, "%.2fx");
   helpMarker("Render resolution relative to the view. While you drag, the view renders at the lower "
              "'interactive' scale and refines when you stop.");

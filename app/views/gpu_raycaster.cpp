@@ -65,6 +65,11 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   P.set("earlyTermination", s.earlyTermination);
   P.set("background", s.background);
   P.set("midaGamma", s.midaGamma);
+  P.set("cropMin", s.cropMin);
+  P.set("cropMax", s.cropMax);
+  P.set("clipEnabled", s.clip ? 1 : 0);
+  P.set("clipNormal", s.clipNormal);
+  P.set("clipOffset", s.clipOffset);
   P.set("camTarget", cam.target);
   P.set("camForward", cam.forward);
   P.set("camRight", glm::normalize(glm::cross(cam.forward, cam.up)));

@@ -31,7 +31,9 @@ size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int 
   mix(w), mix(h), mix(static_cast<int>(g.mode)), mix(static_cast<int>(g.interpolation)), mix(g.step), mix(g.isoValue);
   mix(g.isoColor.x), mix(g.isoColor.y), mix(g.isoColor.z), mix(g.bisection), mix(static_cast<int>(g.shading));
   mix(g.material.x), mix(g.material.y), mix(g.material.z), mix(g.material.w), mix(g.lightAtEye), mix(g.jitter);
-  mix(static_cast<int>(g.gradientScheme)), mix(g.midaGamma), mix(rs.azimuth), mix(rs.elevation), mix(rs.zoom), mix(rs.ortho);
+  mix(static_cast<int>(g.gradientScheme)), mix(g.midaGamma), mix(g.clip), mix(g.clipOffset), mix(g.clipNormal.x),
+      mix(g.clipNormal.y), mix(g.clipNormal.z), mix(g.cropMin.x), mix(g.cropMin.y), mix(g.cropMin.z), mix(g.cropMax.x),
+      mix(g.cropMax.y), mix(g.cropMax.z), mix(rs.azimuth), mix(rs.elevation), mix(rs.zoom), mix(rs.ortho);
   for (const auto& p : rs.tfPoints) mix(p.value), mix(p.rgba.x), mix(p.rgba.y), mix(p.rgba.z), mix(p.rgba.w);
   for (const auto& w2 : rs.tf2dWidgets)
     mix(w2.intensity), mix(w2.radius), mix(w2.color.x), mix(w2.color.y), mix(w2.color.z), mix(w2.color.w),

@@ -174,9 +174,17 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
   sc.tf2d.widgets = {vislab::tf::Widget2D{1800, 900, {1, 0.9f, 0.8f, 0.7f}}};
   const r::BrickGrid bricksBase = r::buildBricks(v);
   const int w = 96, h = 96;
-  for (int m = 0; m < 7; ++m) {
+  for (int m = 0; m < 8; ++m) {
     r::RenderSettings s;
-    s.mode = static_cast<r::Mode>(m);
+    s.mode = static_cast<r::Mode>(m % 7);
+    if (m == 7) {  // composite again, cut open by the crop box and a clipping plane
+      s.mode = r::Mode::Composite;
+      s.cropMin = {0.1f, 0.0f, 0.2f};
+      s.cropMax = {0.9f, 0.8f, 1.0f};
+      s.clip = true;
+      s.clipNormal = {1.0f, 1.0f, 0.0f};
+      s.clipOffset = 3.0f;
+    }
     s.isoValue = 1000.0f;
     s.shading = (s.mode == r::Mode::Iso || s.mode == r::Mode::Composite) ? r::Shading::Phong : r::Shading::None;
     s.midaGamma = 0.0f;

@@ -176,3 +176,32 @@ TEST_CASE("camera conventions and bad parameters") {
   CHECK(r::renderImage(es, s, cam, 4, 4, img));
   CHECK(img.at(0, 0).w == 0.0f);
 }
+
+TEST_CASE("crop box and clipping plane cut the volume open") {
+  // 9 x 4 x 4 voxels of value 1: an orthographic MIP along +z sees 1 everywhere...
+  const auto v = vol::makeVolume({9, 4, 4}, [](int, int, int) { return 1.0f; });
+  r::RenderSettings s;
+  s.mode = r::Mode::Mip;
+  const auto cam = r::cameraFromView(v.dims, "+z", 1.0f, true, 9, 4);
+  const auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(1));
+  r::Image img;
+  // ...until the crop box keeps x in [0, 0.5 * 8] = [0, 4]: columns 0..4 stay, 5..8 are background.
+  s.cropMax.x = 0.5f;
+  r::renderImage(sc, s, cam, 9, 4, img);
+  CHECK(img.at(4, 1).x == doctest::Approx(1.0));
+  CHECK(img.at(5, 1).w == 0.0f);
+  // A clipping plane with normal +x through x = 4 + 2 = 6 removes x > 6.
+  s.cropMax.x = 1.0f;
+  s.clip = true;
+  s.clipNormal = {1, 0, 0};
+  s.clipOffset = 2.0f;
+  r::renderImage(sc, s, cam, 9, 4, img);
+  CHECK(img.at(6, 2).x == doctest::Approx(1.0));
+  CHECK(img.at(7, 2).w == 0.0f);
+  // Normal -x keeps the right side instead.
+  s.clipNormal = {-1, 0, 0};
+  s.clipOffset = 0.0f;
+  r::renderImage(sc, s, cam, 9, 4, img);
+  CHECK(img.at(3, 2).w == 0.0f);
+  CHECK(img.at(5, 2).x == doctest::Approx(1.0));
+}

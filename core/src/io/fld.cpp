@@ -10,6 +10,7 @@
 namespace vislab::io::formats {
 
 volume::Volume readFld(const std::vector<uint8_t>& bytes, const std::string& name, LoadProgress* p) {
+  if (bytes.empty()) throw Error(name, "the file is empty: not an AVS .fld file");
   const char* b = reinterpret_cast<const char*>(bytes.data());
   const void* ff = bytes.size() >= 2 ? memmem(b, bytes.size(), "\f\f", 2) : nullptr;
   if (!ff) throw Error(name, "no end of header (two form feeds) found: not an AVS .fld file");

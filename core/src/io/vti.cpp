@@ -38,6 +38,7 @@ VoxelType vtkType(const std::string& t, const std::string& name) {
 }  // namespace
 
 volume::Volume readVti(const std::vector<uint8_t>& bytes, const std::string& name, LoadProgress* p) {
+  if (bytes.empty()) throw Error(name, "not a VTK ImageData file (the file is empty)");
   const char* b = reinterpret_cast<const char*>(bytes.data());
   // The XML part ends where raw appended data begins (after "<AppendedData ...>" and its "_").
   const void* app = memmem(b, bytes.size(), "<AppendedData", 13);

@@ -162,7 +162,7 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
   const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
   const glm::vec4 bg(s.background, 0.0f);
   float t0, t1;
-  if (v.empty() || !intersectBox(r, glm::vec3(0.0f), hi, t0, t1)) return bg;
+  if (v.empty() || !visibleRange(r, s, hi, t0, t1)) return bg;
   const float step = s.step > 1e-4f ? s.step : 1.0f;
   const float range = v.maxValue - v.minValue;
   Ctx c{sc, s, v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection)};
@@ -176,7 +176,7 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       const glm::vec3 centre = 0.5f * hi;
       const float tp = glm::dot(centre - r.origin, d);
       const glm::vec3 p = r.origin + tp * d;
-      if (tp < 0 || glm::any(glm::lessThan(p, glm::vec3(0.0f))) || glm::any(glm::greaterThan(p, hi))) return bg;
+      if (tp < 0 || tp < t0 || tp > t1) return bg;  // outside the (cropped, clipped) box
       const float g = range > 0 ? (c.sampleVolume(p) - v.minValue) / range : 0.0f;
       return {g, g, g, 1.0f};
     }
@@ -317,7 +317,7 @@ bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& r, float& tHi
   const volume::Volume& v = *sc.volume;
   const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
   float t0, t1;
-  if (!intersectBox(r, glm::vec3(0.0f), hi, t0, t1)) return false;
+  if (!visibleRange(r, s, hi, t0, t1)) return false;
   const float step = s.step > 1e-4f ? s.step : 1.0f;
   auto f = [&](float t) { return volume::sample(v, r.origin + t * r.direction, s.interpolation); };
   float A = 0.0f, prev = t0;

@@ -1,5 +1,9 @@
 #include "vislab/render/settings.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "vislab/render/volume_camera.h"
 #include "vislab/util/error.h"
 
 namespace vislab::render {
@@ -23,6 +27,20 @@ Shading shadingFromName(const std::string& s) {
   for (int i = 0; i < 3; ++i)
     if (s == kShadings[i]) return static_cast<Shading>(i);
   throw Error("--shading " + s, "choose none, phong or gooch");
+}
+
+bool visibleRange(const Ray& r, const RenderSettings& s, glm::vec3 hi, float& t0, float& t1) {
+  const glm::vec3 lo = glm::clamp(s.cropMin, 0.0f, 1.0f) * hi, up = glm::clamp(s.cropMax, 0.0f, 1.0f) * hi;
+  if (!intersectBox(r, glm::min(lo, up), glm::max(lo, up), t0, t1)) return false;
+  if (!s.clip || glm::length(s.clipNormal) < 1e-6f) return true;
+  // Removed where dot(p - c, n) > offset; along the ray f(t) = f(0) + t dot(d, n).
+  const glm::vec3 n = glm::normalize(s.clipNormal);
+  const float f0 = glm::dot(r.origin - 0.5f * hi, n) - s.clipOffset, dn = glm::dot(r.direction, n);
+  if (std::fabs(dn) < 1e-12f) return f0 <= 0.0f;
+  const float tc = -f0 / dn;
+  if (dn > 0.0f) t1 = std::min(t1, tc);
+  else t0 = std::max(t0, tc);
+  return t0 <= t1;
 }
 
 }  // namespace vislab::render

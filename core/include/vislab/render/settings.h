@@ -38,6 +38,16 @@ struct RenderSettings {
   bool emptySpaceSkipping = true;        // skip bricks the TF makes transparent
   glm::vec3 background{0.0f, 0.0f, 0.0f};  // colour behind the volume
   float midaGamma = 0.0f;                // MIDA: -1 compositing (DVR), 0 MIDA, +1 MIP (Bruckner and Groller 2009)
+  glm::vec3 cropMin{0.0f};               // crop box, as fractions of the volume box per axis
+  glm::vec3 cropMax{1.0f};
+  bool clip = false;                     // cut the volume open with a plane
+  glm::vec3 clipNormal{1.0f, 0.0f, 0.0f};  // the side the normal points to is removed
+  float clipOffset = 0.0f;               // plane position from the centre along the normal, in voxels
 };
+
+// The part of a ray inside the crop box and on the kept side of the clipping plane: [t0, t1], false when
+// empty. hi is the volume box corner dims - 1.
+struct Ray;
+bool visibleRange(const Ray& r, const RenderSettings& s, glm::vec3 hi, float& t0, float& t1);
 
 }  // namespace vislab::render
