@@ -12,7 +12,7 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 FUZZ_SECONDS ?= 20
 FUZZERS    := fld nrrd nii niigz mha vti npy npymem tf tf2d session glsl
 
-.PHONY: all deps configure build run test test-core test-app bench test-asan fuzz clean
+.PHONY: all deps configure build run test asan-suite bench test-asan fuzz clean
 
 all: build
 
@@ -41,19 +41,32 @@ build: configure
 run: build
 	./$(BUILD)/bin/vislab
 
-# ctest -V keeps every runner's output in $(BUILD)/ctest.log; the summaries (and any failure) are shown.
-test: build
-	@cd $(BUILD) && set -o pipefail && ctest -V 2>&1 | tee ctest.log | \
+# ctest -V keeps every runner's output in <build>/ctest.log; the summaries (and any failure) are shown.
+# `make test` runs the Release suite, then the same suite built with ASan + UBSan (the `asan` preset);
+# SKIP_ASAN=1 leaves the second out.
+define run_ctest
+	@cd $(1) && set -o pipefail && ctest -V 2>&1 | tee ctest.log | \
 	  grep -E '\[doctest\] (test cases|Status)|Test +#|tests passed|FAILED|ERROR:|error:.*NOT' ; \
-	  status=$${PIPESTATUS[0]}; [ $$status -eq 0 ] || { echo "failures: see $(BUILD)/ctest.log"; grep -B2 -A12 'ERROR:' ctest.log | head -80; }; exit $$status
+	  status=$${PIPESTATUS[0]}; [ $$status -eq 0 ] || { echo "failures: see $(1)/ctest.log"; grep -B2 -A12 'ERROR:' ctest.log | head -80; }; exit $$status
+endef
+
+test: build
+	@echo "== Release suite"
+	$(call run_ctest,$(BUILD))
+ifneq ($(SKIP_ASAN),1)
+	@$(MAKE) --no-print-directory asan-suite
+endif
+
+asan-suite:
+	@echo "== AddressSanitizer + UndefinedBehaviorSanitizer suite (build-asan)"
+	@cmake --preset asan > /dev/null
+	@cmake --build build-asan -j $(JOBS) > build-asan.log 2>&1 || { tail -40 build-asan.log; exit 1; }
+	$(call run_ctest,build-asan)
 
 bench: build
 	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
 
-test-asan: deps
-	cmake --preset asan
-	cmake --build build-asan -j $(JOBS)
-	cd build-asan && ctest --output-on-failure
+test-asan: deps asan-suite
 
 # Every libFuzzer target for FUZZ_SECONDS each, from the seed corpus (tests/fuzz/corpus is made by
 # fuzz_make_seeds; crashes land in build-fuzz/crashes/ and are kept as regression inputs in tests/fuzz/regressions).
