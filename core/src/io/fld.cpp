@@ -9,7 +9,7 @@
 
 namespace vislab::io::formats {
 
-volume::Volume readFld(const std::vector<uint8_t>& bytes, const std::string& name, LoadProgress* p) {
+volume::Volume readFld(ByteView bytes, const std::string& name, LoadProgress* p) {
   if (bytes.empty()) throw Error(name, "the file is empty: not an AVS .fld file");
   const char* b = reinterpret_cast<const char*>(bytes.data());
   const void* ff = bytes.size() >= 2 ? memmem(b, bytes.size(), "\f\f", 2) : nullptr;

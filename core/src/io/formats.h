@@ -5,18 +5,51 @@
 #include <vector>
 
 #include "vislab/io/volume_io.h"
+#include "vislab/util/default_init_allocator.h"
 
 namespace vislab::io::formats {
 
-volume::Volume readFld(const std::vector<uint8_t>& bytes, const std::string& name, LoadProgress* p);
+// A read-only view of bytes (a mapped file, a vector, an inflated buffer).
+struct ByteView {
+  const uint8_t* ptr = nullptr;
+  size_t n = 0;
+  ByteView() = default;
+  ByteView(const uint8_t* p, size_t size) : ptr(p), n(size) {}
+  template <typename C>
+  ByteView(const C& c) : ptr(reinterpret_cast<const uint8_t*>(c.data())), n(c.size()) {}  // NOLINT: implicit on purpose
+  const uint8_t* data() const { return ptr; }
+  size_t size() const { return n; }
+  bool empty() const { return n == 0; }
+  const uint8_t* begin() const { return ptr; }
+  const uint8_t* end() const { return ptr + n; }
+  uint8_t operator[](size_t i) const { return ptr[i]; }
+};
+
+// A whole file mapped read-only (mmap): no copy, no zero fill; the page cache serves it.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path);
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ByteView view() const { return {static_cast<const uint8_t*>(addr_), size_}; }
+
+ private:
+  void* addr_ = nullptr;
+  size_t size_ = 0;
+};
+
+using Bytes = std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>>;
+
+volume::Volume readFld(ByteView bytes, const std::string& name, LoadProgress* p);
 std::vector<uint8_t> writeFld(const volume::Volume& v, const std::string& name);
-volume::Volume readNrrd(const std::vector<uint8_t>& bytes, const std::string& path, LoadProgress* p);
+volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p);
 std::vector<uint8_t> writeNrrd(const volume::Volume& v);
 volume::Volume readNifti(const std::string& path, LoadProgress* p);
 std::vector<uint8_t> writeNifti(const volume::Volume& v);
-volume::Volume readMeta(const std::vector<uint8_t>& bytes, const std::string& path, LoadProgress* p);
+volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p);
 std::vector<uint8_t> writeMeta(const volume::Volume& v);
-volume::Volume readVti(const std::vector<uint8_t>& bytes, const std::string& name, LoadProgress* p);
+volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p);
 std::vector<uint8_t> writeVti(const volume::Volume& v);
 
 // Helpers of the text headers.
@@ -25,11 +58,11 @@ std::vector<std::string> splitWords(const std::string& s);
 int parseInt(const std::string& s, const std::string& name, const std::string& what);
 float parseFloat(const std::string& s, const std::string& name, const std::string& what);
 // Decodes `count` voxels from bytes[offset...], checking the size first.
-void decodeAt(const std::vector<uint8_t>& bytes, size_t offset, size_t count, VoxelType t, bool bigEndian,
+void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian,
               volume::Volume& v, LoadProgress* p, const std::string& name);
 // The raw file next to a header (.nhdr / .mhd data file), relative to the header's folder.
 std::string siblingPath(const std::string& header, const std::string& file);
 // Appends the bytes of a float32 little-endian array.
-void appendFloats(std::vector<uint8_t>& out, const std::vector<float>& data);
+void appendFloats(std::vector<uint8_t>& out, const float* data, size_t n);
 
 }  // namespace vislab::io::formats

@@ -1,5 +1,6 @@
 // MetaImage (ITK): "Key = Value" lines; ElementDataFile = LOCAL (.mha, data follows) or a file name
 // (.mhd + raw). CompressedData = True means a zlib stream.
+#include <optional>
 #include <sstream>
 
 #include "formats.h"
@@ -22,7 +23,7 @@ VoxelType metaType(const std::string& t, const std::string& name) {
 }
 }  // namespace
 
-volume::Volume readMeta(const std::vector<uint8_t>& bytes, const std::string& path, LoadProgress* p) {
+volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p) {
   std::map<std::string, std::string> kv;
   size_t pos = 0, dataStart = bytes.size();
   while (pos < bytes.size()) {
@@ -60,13 +61,13 @@ volume::Volume readMeta(const std::vector<uint8_t>& bytes, const std::string& pa
                    (kv.count("ElementByteOrderMSB") && kv["ElementByteOrderMSB"] == "True");
   const bool compressed = kv.count("CompressedData") && kv["CompressedData"] == "True";
   const std::string file = need("ElementDataFile");
-  std::vector<uint8_t> external;
-  const std::vector<uint8_t>* src = &bytes;
+  std::optional<MappedFile> external;
+  ByteView src = bytes;
   size_t offset = dataStart;
   if (file != "LOCAL") {
     if (file.find('%') != std::string::npos || file == "LIST") throw Error(path, "multi-file MetaImage data is not supported");
-    external = readFileBytes(siblingPath(path, file));
-    src = &external;
+    external.emplace(siblingPath(path, file));
+    src = external->view();
     offset = 0;
   }
   if (kv.count("HeaderSize")) {
@@ -74,11 +75,11 @@ volume::Volume readMeta(const std::vector<uint8_t>& bytes, const std::string& pa
     if (hs > 0) offset += static_cast<size_t>(hs);
   }
   if (compressed) {
-    if (offset > src->size()) throw Error(path, "truncated file");
-    const auto raw = detail::inflateExactly(src->data() + offset, src->size() - offset, count * voxelTypeSize(t), path);
+    if (offset > src.size()) throw Error(path, "truncated file");
+    const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, count * voxelTypeSize(t), path);
     decodeAt(raw, 0, count, t, big, v, p, path);
   } else {
-    decodeAt(*src, offset, count, t, big, v, p, path);
+    decodeAt(src, offset, count, t, big, v, p, path);
   }
   return v;
 }
@@ -90,7 +91,7 @@ std::vector<uint8_t> writeMeta(const volume::Volume& v) {
     << "\nElementType = MET_FLOAT\nBinaryData = True\nBinaryDataByteOrderMSB = False\nElementDataFile = LOCAL\n";
   const std::string text = h.str();
   std::vector<uint8_t> out(text.begin(), text.end());
-  appendFloats(out, v.data);
+  appendFloats(out, v.data.data(), v.data.size());
   return out;
 }
 

@@ -83,7 +83,7 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
     throw Error(path, "truncated data: the header promises " + std::to_string(bytes) + " bytes of voxels");
   std::vector<uint8_t> skipBuf(skip);
   if (skip && gzread(f.get(), skipBuf.data(), static_cast<unsigned>(skip)) != static_cast<int>(skip)) throw Error(path, "truncated file");
-  std::vector<uint8_t> raw(bytes);
+  Bytes raw(bytes);
   size_t done = 0;
   while (done < bytes) {
     if (p && p->cancel) throw Error(path, "cancelled");
@@ -120,7 +120,7 @@ std::vector<uint8_t> writeNifti(const volume::Volume& v) {
   put<float>(h, 108, 352.0f);
   put<float>(h, 112, 1.0f);
   std::memcpy(h + 344, "n+1", 4);
-  appendFloats(out, v.data);
+  appendFloats(out, v.data.data(), v.data.size());
   return out;
 }
 

@@ -1,5 +1,6 @@
 // NRRD (teem): "NRRD000X" magic, "field: value" lines, a blank line, then the data (attached), or a
 // detached .nhdr naming its "data file". Encodings raw and gzip.
+#include <optional>
 #include <sstream>
 
 #include "formats.h"
@@ -22,7 +23,7 @@ VoxelType nrrdType(const std::string& t, const std::string& name) {
 }
 }  // namespace
 
-volume::Volume readNrrd(const std::vector<uint8_t>& bytes, const std::string& path, LoadProgress* p) {
+volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p) {
   if (bytes.size() < 8 || std::string(bytes.begin(), bytes.begin() + 4) != "NRRD") throw Error(path, "not a NRRD file (no NRRD magic)");
   // Header: lines up to the first empty line (or the end for a detached header).
   size_t pos = 0, dataStart = bytes.size();
@@ -68,23 +69,23 @@ volume::Volume readNrrd(const std::vector<uint8_t>& bytes, const std::string& pa
   }
   const bool big = kv.count("endian") && kv["endian"] == "big";
   const std::string enc = kv.count("encoding") ? kv["encoding"] : "raw";
-  std::vector<uint8_t> external;
-  const std::vector<uint8_t>* src = &bytes;
+  std::optional<MappedFile> external;
+  ByteView src = bytes;
   size_t offset = dataStart;
   std::string dataFile = kv.count("data file") ? kv["data file"] : kv.count("datafile") ? kv["datafile"] : "";
   if (!dataFile.empty()) {
-    external = readFileBytes(siblingPath(path, dataFile));
-    src = &external;
+    external.emplace(siblingPath(path, dataFile));
+    src = external->view();
     offset = 0;
   } else if (dataStart >= bytes.size() && count > 0) {
     throw Error(path, "no data after the header (and no 'data file')");
   }
   if (kv.count("byte skip")) offset += static_cast<size_t>(std::max(0, parseInt(kv["byte skip"], path, "byte skip")));
   if (enc == "raw") {
-    decodeAt(*src, offset, count, t, big, v, p, path);
+    decodeAt(src, offset, count, t, big, v, p, path);
   } else if (enc == "gzip" || enc == "gz") {
-    if (offset > src->size()) throw Error(path, "truncated file");
-    const auto raw = detail::inflateExactly(src->data() + offset, src->size() - offset, count * voxelTypeSize(t), path);
+    if (offset > src.size()) throw Error(path, "truncated file");
+    const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, count * voxelTypeSize(t), path);
     decodeAt(raw, 0, count, t, big, v, p, path);
   } else {
     throw Error(path, "unsupported NRRD encoding '" + enc + "' (raw or gzip)");
@@ -98,7 +99,7 @@ std::vector<uint8_t> writeNrrd(const volume::Volume& v) {
     << "\nspacings: " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z << "\nendian: little\nencoding: raw\n\n";
   const std::string text = h.str();
   std::vector<uint8_t> out(text.begin(), text.end());
-  appendFloats(out, v.data);
+  appendFloats(out, v.data.data(), v.data.size());
   return out;
 }
 

@@ -2,6 +2,12 @@
 
 #include <zlib.h>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
@@ -50,13 +56,19 @@ float parseFloat(const std::string& s, const std::string& name, const std::strin
   }
 }
 
-void decodeAt(const std::vector<uint8_t>& bytes, size_t offset, size_t count, VoxelType t, bool bigEndian,
+void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian,
               volume::Volume& v, LoadProgress* p, const std::string& name) {
   const size_t need = count * voxelTypeSize(t);
   if (offset > bytes.size() || bytes.size() - offset < need)
     throw Error(name, "truncated data: the header promises " + std::to_string(need) + " bytes of voxels, the file has " +
                           std::to_string(offset > bytes.size() ? 0 : bytes.size() - offset));
   v.data.resize(count);
+  // Large volumes: ask for transparent huge pages, so filling the buffer takes 512x fewer page faults.
+  if (count * sizeof(float) >= (8u << 20)) {
+    const uintptr_t a = (reinterpret_cast<uintptr_t>(v.data.data()) + (2u << 20) - 1) & ~uintptr_t((2u << 20) - 1);
+    const uintptr_t e = (reinterpret_cast<uintptr_t>(v.data.data() + count)) & ~uintptr_t((2u << 20) - 1);
+    if (e > a) ::madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE);
+  }
   detail::decodeVoxels(bytes.data() + offset, count, t, bigEndian, v.data.data(), p, name);
   v.type = voxelTypeName(t);
   volume::updateRange(v);
@@ -68,10 +80,38 @@ std::string siblingPath(const std::string& header, const std::string& file) {
   return (std::filesystem::path(header).parent_path() / f).string();
 }
 
-void appendFloats(std::vector<uint8_t>& out, const std::vector<float>& data) {
+void appendFloats(std::vector<uint8_t>& out, const float* data, size_t n) {
   const size_t at = out.size();
-  out.resize(at + data.size() * 4);
-  if (!data.empty()) std::memcpy(out.data() + at, data.data(), data.size() * 4);
+  out.resize(at + n * 4);
+  if (n) std::memcpy(out.data() + at, data, n * 4);
+}
+
+MappedFile::MappedFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path, "is a directory, not a file");
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw Error(path, std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    ::close(fd);
+    throw Error(path, "cannot determine the file size");
+  }
+  size_ = static_cast<size_t>(st.st_size);
+  if (size_ > 0) {
+    // MAP_POPULATE: map the whole file in one go instead of one page fault per 4 KiB.
+    addr_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (addr_ == MAP_FAILED) {
+      addr_ = nullptr;
+      ::close(fd);
+      throw Error(path, std::string("cannot map the file: ") + std::strerror(errno));
+    }
+    ::madvise(addr_, size_, MADV_SEQUENTIAL);
+  }
+  ::close(fd);
+}
+
+MappedFile::~MappedFile() {
+  if (addr_) ::munmap(addr_, size_);
 }
 
 }  // namespace formats
@@ -85,7 +125,7 @@ volume::Volume fromNpy(const std::string& path) {
   volume::Volume v;
   v.dims = {static_cast<int>(a.shape[2]), static_cast<int>(a.shape[1]), static_cast<int>(a.shape[0])};
   detail::checkedVoxelCount(v.dims, path);
-  v.data = a.data;
+  v.data.assign(a.data.begin(), a.data.end());
   const std::string d = a.dtype.substr(1);
   v.type = d == "f4" ? "float32" : d == "f8" ? "float64" : d == "u1" ? "uint8" : d == "i1" ? "int8" : d == "i2" ? "int16"
          : d == "u2" ? "uint16" : d == "i4" ? "int32" : "uint32";
@@ -108,7 +148,8 @@ volume::Volume readVolume(const std::string& path, LoadProgress* progress) {
   } else if (ext == ".npy") {
     v = fromNpy(path);
   } else if (ext == ".fld" || ext == ".nrrd" || ext == ".nhdr" || ext == ".mha" || ext == ".mhd" || ext == ".vti") {
-    const auto bytes = readFileBytes(path);
+    const formats::MappedFile file(path);
+    const formats::ByteView bytes = file.view();
     if (progress) progress->fraction = 0.5f;
     if (ext == ".fld") v = formats::readFld(bytes, path, progress);
     else if (ext == ".nrrd" || ext == ".nhdr") v = formats::readNrrd(bytes, path, progress);
@@ -126,8 +167,8 @@ volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type,
   volume::Volume v;
   v.dims = dims;
   const size_t count = detail::checkedVoxelCount(dims, path);
-  const auto bytes = readFileBytes(path);
-  formats::decodeAt(bytes, headerBytes, count, type, bigEndian, v, progress, path);
+  const formats::MappedFile file(path);
+  formats::decodeAt(file.view(), headerBytes, count, type, bigEndian, v, progress, path);
   return v;
 }
 
@@ -150,7 +191,7 @@ void writeVolume(const std::string& path, const volume::Volume& v) {
     const std::string raw = std::filesystem::path(path).replace_extension(".raw").string();
     const std::string rawName = std::filesystem::path(raw).filename().string();
     std::vector<uint8_t> data;
-    formats::appendFloats(data, v.data);
+    formats::appendFloats(data, v.data.data(), v.data.size());
     writeFileAtomic(raw, data.data(), data.size());
     std::ostringstream h;
     if (ext == ".nhdr") {

@@ -1,3 +1,4 @@
+#include <sys/mman.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -80,8 +81,14 @@ void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian,
   }
 }
 
-std::vector<uint8_t> inflateExactly(const uint8_t* src, size_t n, size_t expected, const std::string& name) {
-  std::vector<uint8_t> out(expected);
+std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
+                                                                        const std::string& name) {
+  std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> out(expected);
+  if (expected >= (8u << 20)) {  // transparent huge pages: far fewer page faults while inflating
+    const uintptr_t a = (reinterpret_cast<uintptr_t>(out.data()) + (2u << 20) - 1) & ~uintptr_t((2u << 20) - 1);
+    const uintptr_t e = reinterpret_cast<uintptr_t>(out.data() + expected) & ~uintptr_t((2u << 20) - 1);
+    if (e > a) ::madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE);
+  }
   z_stream zs{};
   if (inflateInit2(&zs, 15 + 32) != Z_OK) throw Error(name, "zlib initialisation failed");  // 32: zlib or gzip
   zs.next_in = const_cast<Bytef*>(src);

@@ -37,7 +37,7 @@ VoxelType vtkType(const std::string& t, const std::string& name) {
 }
 }  // namespace
 
-volume::Volume readVti(const std::vector<uint8_t>& bytes, const std::string& name, LoadProgress* p) {
+volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p) {
   if (bytes.empty()) throw Error(name, "not a VTK ImageData file (the file is empty)");
   const char* b = reinterpret_cast<const char*>(bytes.data());
   // The XML part ends where raw appended data begins (after "<AppendedData ...>" and its "_").
@@ -106,7 +106,7 @@ std::vector<uint8_t> writeVti(const volume::Volume& v) {
   const std::string text = h.str();
   std::vector<uint8_t> out(text.begin(), text.end());
   for (int i = 0; i < 8; ++i) out.push_back(static_cast<uint8_t>(n >> (8 * i)));
-  appendFloats(out, v.data);
+  appendFloats(out, v.data.data(), v.data.size());
   const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
   out.insert(out.end(), tail.begin(), tail.end());
   return out;

@@ -2,6 +2,7 @@
 #include <atomic>
 #include <string>
 
+#include "vislab/util/default_init_allocator.h"
 #include "vislab/volume/volume.h"
 
 namespace vislab::io {
@@ -37,7 +38,7 @@ size_t checkedVoxelCount(glm::ivec3 dims, const std::string& name);
 void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, float* dst, LoadProgress* progress,
                   const std::string& name);
 // Inflates a zlib or gzip stream to exactly `expected` bytes; errors on a broken or short stream.
-std::vector<uint8_t> inflateExactly(const uint8_t* src, size_t n, size_t expected, const std::string& name);
+std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected, const std::string& name);
 // Lower-cased file extension including ".nii.gz" as one.
 std::string extensionOf(const std::string& path);
 }  // namespace detail

@@ -5,6 +5,8 @@
 
 #include <glm/glm.hpp>
 
+#include "vislab/util/default_init_allocator.h"
+
 namespace vislab::volume {
 
 // A scalar volume: float32 voxels at integer coordinates (x, y, z), x fastest in memory. The box is
@@ -12,7 +14,7 @@ namespace vislab::volume {
 struct Volume {
   glm::ivec3 dims{0};              // voxels along x, y, z
   glm::vec3 spacing{1.0f};         // voxel size (world units)
-  std::vector<float> data;         // dims.x * dims.y * dims.z values
+  std::vector<float, util::DefaultInitAllocator<float>> data;  // dims.x * dims.y * dims.z values (resize does not zero)
   std::string type = "float32";    // the type the voxels had in their file (uint8, int16, ...)
   float minValue = 0.0f;           // smallest voxel
   float maxValue = 0.0f;           // largest voxel
