@@ -12,7 +12,7 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 FUZZ_SECONDS ?= 20
 FUZZERS    := fld nrrd nii niigz mha vti npy npymem tf tf2d session glsl
 
-.PHONY: all deps configure build run test asan-suite bench test-asan fuzz clean
+.PHONY: all deps configure build run test asan-suite bench bench-compare test-asan fuzz clean
 
 all: build
 
@@ -65,6 +65,12 @@ asan-suite:
 
 bench: build
 	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
+
+bench-compare: build
+	tests/bench/isolines_vs_contourpy.py $(BUILD)/bin/vislab
+	tests/bench/sample_vs_scipy.py $(BUILD)/bin/vislab
+	tests/bench/load_vs_zcat.py $(BUILD)/bin/vislab
+	xvfb-run -a tests/bench/raycast_vs_vtk.py $(BUILD)/bin/vislab
 
 test-asan: deps asan-suite
 
