@@ -90,7 +90,8 @@ json raycasterJson(const RaycasterSettings& r) {
           {"tf2d", ws}, {"histogramLog", r.histogramLog}, {"tfPath", r.tfPath}, {"tf2dPath", r.tf2dPath},
           {"browseFolder", r.browseFolder}, {"backend", r.gpu ? "gpu" : "cpu"},
           {"cropMin", {g.cropMin.x, g.cropMin.y, g.cropMin.z}}, {"cropMax", {g.cropMax.x, g.cropMax.y, g.cropMax.z}},
-          {"clip", g.clip}, {"clipNormal", {g.clipNormal.x, g.clipNormal.y, g.clipNormal.z}}, {"clipOffset", g.clipOffset}};
+          {"boundary", {g.boundaryK, g.boundaryExp}}, {"silhouette", {g.silhouetteK, g.silhouetteExp}},
+          {"depthCue", {g.depthCueK, g.depthCueExp}}, {"clip", g.clip}, {"clipNormal", {g.clipNormal.x, g.clipNormal.y, g.clipNormal.z}}, {"clipOffset", g.clipOffset}};
 }
 
 void raycasterFrom(const json& j, RaycasterSettings& r) {
@@ -151,6 +152,15 @@ void raycasterFrom(const json& j, RaycasterSettings& r) {
   };
   vec3From("cropMin", g.cropMin);
   vec3From("cropMax", g.cropMax);
+  float pair[2] = {g.boundaryK, g.boundaryExp};
+  floats(j, "boundary", pair, 2);
+  g.boundaryK = pair[0], g.boundaryExp = pair[1];
+  pair[0] = g.silhouetteK, pair[1] = g.silhouetteExp;
+  floats(j, "silhouette", pair, 2);
+  g.silhouetteK = pair[0], g.silhouetteExp = pair[1];
+  pair[0] = g.depthCueK, pair[1] = g.depthCueExp;
+  floats(j, "depthCue", pair, 2);
+  g.depthCueK = pair[0], g.depthCueExp = pair[1];
   flag(j, "clip", g.clip);
   vec3From("clipNormal", g.clipNormal);
   num(j, "clipOffset", g.clipOffset);

@@ -19,6 +19,13 @@ uniform int jitterSeed;
 uniform float earlyTermination;
 uniform vec3 background;
 uniform float midaGamma;
+// Volume illustration (Rheingans and Ebert 2001), as render::illustrationOpacityFactor / depthCue.
+uniform float boundaryK;
+uniform float boundaryExp;
+uniform float silhouetteK;
+uniform float silhouetteExp;
+uniform float depthCueK;
+uniform float depthCueExp;
 uniform vec3 cropMin;         // crop box as fractions of the volume box
 uniform vec3 cropMax;
 uniform int clipEnabled;      // cut with a plane: dot(p - centre, n) > offset is removed
@@ -229,12 +236,22 @@ void main() {
     // Front to back: C += (1 - A) a C_i, A += (1 - A) a, stop at A > 0.99.
     vec3 C = vec3(0.0);
     float A = 0.0;
+    float depthScale = 1.0 / max(1e-6, length(hi));
     for (; t <= t1; t += s) {
       vec3 p = o + t * d;
       vec4 c = classify(sampleVolume(p), p);
       if (c.a <= 0.0) continue;
+      if (boundaryK > 0.0 || silhouetteK > 0.0) {
+        vec3 gv = sampleGradient(p);
+        float gl = length(gv), f = 1.0;
+        if (boundaryK > 0.0 && maxGradient > 0.0) f *= 1.0 + boundaryK * pow(clamp(gl / maxGradient, 0.0, 1.0), boundaryExp);
+        float ndv = gl > 1e-6 ? dot(gv / gl, d) : 1.0;
+        if (silhouetteK > 0.0) f *= 1.0 + silhouetteK * pow(clamp(1.0 - abs(ndv), 0.0, 1.0), silhouetteExp);
+        c.a = min(1.0, c.a * f);
+      }
       float a = correctOpacity(c.a, s);
       vec3 col = shade(c.rgb, p, d);
+      if (depthCueK > 0.0) col = mix(col, background, clamp(depthCueK * pow(clamp((t - t0) * depthScale, 0.0, 1.0), depthCueExp), 0.0, 1.0));
       C += (1.0 - A) * a * col;
       A += (1.0 - A) * a;
       if (A > earlyTermination) break;

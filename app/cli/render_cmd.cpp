@@ -60,7 +60,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   struct Opts {
     std::string volume, mode = "composite", size = "512x512", out, interp = "linear", tf, tf2d, shading = "none",
                 view, backend = "cpu", gradient = "central";
-    float step = 1.0f, azimuth = 0.0f, elevation = 0.0f, zoom = 1.0f, gamma = 0.0f;
+    float step = 1.0f, azimuth = 0.0f, elevation = 0.0f, zoom = 1.0f, gamma = 0.0f, boundary = 0.0f, silhouette = 0.0f,
+          depthCue = 0.0f;
     double iso = std::nan("");
     bool ortho = false, jitter = false, noBisection = false;
     int repeat = 0;
@@ -86,6 +87,9 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--zoom", o->zoom, "magnification (default 1: the course's camera distance)");
   sub->add_flag("--jitter", o->jitter, "per-pixel ray-start jitter (off by default, so output is reproducible)");
   sub->add_option("--gamma", o->gamma, "MIDA gamma in [-1, 1]: -1 compositing, 0 MIDA, +1 MIP");
+  sub->add_option("--boundary", o->boundary, "boundary enhancement k_gs (Rheingans and Ebert 2001; 0 = off)");
+  sub->add_option("--silhouette", o->silhouette, "silhouette enhancement k_ss (0 = off)");
+  sub->add_option("--depth-cue", o->depthCue, "depth cueing k_ds towards the background (0 = off)");
   sub->add_option("--backend", o->backend, "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
   sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
   sub->callback([o, &run] {
@@ -105,6 +109,9 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       s.jitter = o->jitter;
       s.bisection = !o->noBisection;
       s.midaGamma = std::clamp(o->gamma, -1.0f, 1.0f);
+      s.boundaryK = std::max(0.0f, o->boundary);
+      s.silhouetteK = std::max(0.0f, o->silhouette);
+      s.depthCueK = std::max(0.0f, o->depthCue);
       const auto v = io::readVolume(o->volume);
       if (v.empty()) throw Error(o->volume, "the volume is empty");
       s.isoValue = std::isnan(o->iso) ? 0.5f * (v.minValue + v.maxValue) : static_cast<float>(o->iso);
@@ -114,7 +121,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
       sc.tf2d = o->tf2d.empty() ? tf::courseDefault2D() : tf::readTf2dFile(o->tf2d);
       volume::GradientVolume g;
-      if (s.shading != render::Shading::None || s.mode == render::Mode::Tf2d || o->backend == "gpu") {
+      if (s.shading != render::Shading::None || s.mode == render::Mode::Tf2d || o->backend == "gpu" || s.boundaryK > 0 ||
+          s.silhouetteK > 0) {
         g = volume::computeGradients(v, s.gradientScheme);
         sc.gradients = &g;
       }

@@ -155,6 +155,18 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     if (ImGui::Combo("gradient", &scheme, "central differences\0intermediate differences\0"))
       g.gradientScheme = scheme ? volume::GradientScheme::Intermediate : volume::GradientScheme::Central;
   }
+  if ((g.mode == render::Mode::Composite || g.mode == render::Mode::Tf2d) && ImGui::TreeNode("Illustration (Rheingans and Ebert 2001)")) {
+    ImGui::SliderFloat("boundary k_gs", &g.boundaryK, 0.0f, 20.0f);
+    ImGui::SliderFloat("boundary k_ge", &g.boundaryExp, 0.1f, 4.0f);
+    helpMarker("Opacity x (1 + k_gs (|grad| / max)^k_ge): material boundaries stand out. 0 = off.");
+    ImGui::SliderFloat("silhouette k_ss", &g.silhouetteK, 0.0f, 20.0f);
+    ImGui::SliderFloat("silhouette k_se", &g.silhouetteExp, 0.1f, 8.0f);
+    helpMarker("Opacity x (1 + k_ss (1 - |N . V|)^k_se): surfaces seen edge-on stand out.");
+    ImGui::SliderFloat("depth cue k_ds", &g.depthCueK, 0.0f, 1.0f);
+    ImGui::SliderFloat("depth cue k_de", &g.depthCueExp, 0.1f, 4.0f);
+    helpMarker("Colour mixed towards the background by k_ds depth^k_de: far parts fade.");
+    ImGui::TreePop();
+  }
   if (ImGui::TreeNode("Crop box and clipping plane")) {
     const char* axes[] = {"crop x", "crop y", "crop z"};
     for (int k = 0; k < 3; ++k) ImGui::DragFloatRange2(axes[k], &g.cropMin[k], &g.cropMax[k], 0.005f, 0.0f, 1.0f, "%.2f", "%.2f");

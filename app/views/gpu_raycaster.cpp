@@ -65,6 +65,12 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   P.set("earlyTermination", s.earlyTermination);
   P.set("background", s.background);
   P.set("midaGamma", s.midaGamma);
+  P.set("boundaryK", s.boundaryK);
+  P.set("boundaryExp", s.boundaryExp);
+  P.set("silhouetteK", s.silhouetteK);
+  P.set("silhouetteExp", s.silhouetteExp);
+  P.set("depthCueK", s.depthCueK);
+  P.set("depthCueExp", s.depthCueExp);
   P.set("cropMin", s.cropMin);
   P.set("cropMax", s.cropMax);
   P.set("clipEnabled", s.clip ? 1 : 0);

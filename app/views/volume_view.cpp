@@ -31,7 +31,8 @@ size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int 
   mix(w), mix(h), mix(static_cast<int>(g.mode)), mix(static_cast<int>(g.interpolation)), mix(g.step), mix(g.isoValue);
   mix(g.isoColor.x), mix(g.isoColor.y), mix(g.isoColor.z), mix(g.bisection), mix(static_cast<int>(g.shading));
   mix(g.material.x), mix(g.material.y), mix(g.material.z), mix(g.material.w), mix(g.lightAtEye), mix(g.jitter);
-  mix(static_cast<int>(g.gradientScheme)), mix(g.midaGamma), mix(g.clip), mix(g.clipOffset), mix(g.clipNormal.x),
+  mix(static_cast<int>(g.gradientScheme)), mix(g.midaGamma), mix(g.clip), mix(g.clipOffset), mix(g.boundaryK), mix(g.boundaryExp), mix(g.silhouetteK),
+      mix(g.silhouetteExp), mix(g.depthCueK), mix(g.depthCueExp), mix(g.clipNormal.x),
       mix(g.clipNormal.y), mix(g.clipNormal.z), mix(g.cropMin.x), mix(g.cropMin.y), mix(g.cropMin.z), mix(g.cropMax.x),
       mix(g.cropMax.y), mix(g.cropMax.z), mix(rs.azimuth), mix(rs.elevation), mix(rs.zoom), mix(rs.ortho);
   for (const auto& p : rs.tfPoints) mix(p.value), mix(p.rgba.x), mix(p.rgba.y), mix(p.rgba.z), mix(p.rgba.w);

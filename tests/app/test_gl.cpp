@@ -174,9 +174,16 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
   sc.tf2d.widgets = {vislab::tf::Widget2D{1800, 900, {1, 0.9f, 0.8f, 0.7f}}};
   const r::BrickGrid bricksBase = r::buildBricks(v);
   const int w = 96, h = 96;
-  for (int m = 0; m < 8; ++m) {
+  for (int m = 0; m < 9; ++m) {
     r::RenderSettings s;
     s.mode = static_cast<r::Mode>(m % 7);
+    if (m == 8) s.mode = r::Mode::Composite;
+    if (m == 8) {  // composite with volume illustration
+      s.mode = r::Mode::Composite;
+      s.boundaryK = 4.0f;
+      s.silhouetteK = 2.0f;
+      s.depthCueK = 0.6f;
+    }
     if (m == 7) {  // composite again, cut open by the crop box and a clipping plane
       s.mode = r::Mode::Composite;
       s.cropMin = {0.1f, 0.0f, 0.2f};

@@ -205,3 +205,27 @@ TEST_CASE("crop box and clipping plane cut the volume open") {
   CHECK(img.at(3, 2).w == 0.0f);
   CHECK(img.at(5, 2).x == doctest::Approx(1.0));
 }
+
+TEST_CASE("volume illustration factors against hand values (Rheingans and Ebert 2001)") {
+  r::RenderSettings s;
+  // Off by default: factor 1, colour unchanged.
+  CHECK(r::illustrationOpacityFactor(s, 5.0f, 10.0f, 0.3f) == doctest::Approx(1.0));
+  // Boundary enhancement is 1 where the gradient is 0, and 1 + k_gs (g / max)^k_ge elsewhere.
+  s.boundaryK = 3.0f;
+  s.boundaryExp = 2.0f;
+  CHECK(r::illustrationOpacityFactor(s, 0.0f, 10.0f, 1.0f) == doctest::Approx(1.0));
+  CHECK(r::illustrationOpacityFactor(s, 5.0f, 10.0f, 1.0f) == doctest::Approx(1.0 + 3.0 * 0.25));
+  // Silhouette: 1 facing the viewer (|N . V| = 1), 1 + k_ss edge-on.
+  s.boundaryK = 0.0f;
+  s.silhouetteK = 2.0f;
+  s.silhouetteExp = 1.0f;
+  CHECK(r::illustrationOpacityFactor(s, 5.0f, 10.0f, -1.0f) == doctest::Approx(1.0));
+  CHECK(r::illustrationOpacityFactor(s, 5.0f, 10.0f, 0.0f) == doctest::Approx(3.0));
+  CHECK(r::illustrationOpacityFactor(s, 5.0f, 10.0f, 0.5f) == doctest::Approx(2.0));
+  // Depth cue: k_ds depth^k_de towards the background.
+  s.depthCueK = 0.5f;
+  s.background = {1, 1, 1};
+  const glm::vec3 c = r::depthCue(s, {0, 0, 0}, 1.0f);
+  CHECK(c.x == doctest::Approx(0.5));
+  CHECK(r::depthCue(s, {0, 0, 0}, 0.0f).x == doctest::Approx(0.0));
+}

@@ -97,6 +97,19 @@ struct Ctx {
 
 }  // namespace
 
+float illustrationOpacityFactor(const RenderSettings& s, float g, float gMax, float nDotV) {
+  float f = 1.0f;
+  if (s.boundaryK > 0.0f && gMax > 0.0f) f *= 1.0f + s.boundaryK * std::pow(std::clamp(g / gMax, 0.0f, 1.0f), s.boundaryExp);
+  if (s.silhouetteK > 0.0f) f *= 1.0f + s.silhouetteK * std::pow(std::clamp(1.0f - std::fabs(nDotV), 0.0f, 1.0f), s.silhouetteExp);
+  return f;
+}
+
+glm::vec3 depthCue(const RenderSettings& s, glm::vec3 c, float depth) {
+  if (s.depthCueK <= 0.0f) return c;
+  const float k = std::clamp(s.depthCueK * std::pow(std::clamp(depth, 0.0f, 1.0f), s.depthCueExp), 0.0f, 1.0f);
+  return glm::mix(c, s.background, k);
+}
+
 float correctOpacity(float a, float step) {
   if (a <= 0.0f) return 0.0f;
   if (a >= 1.0f) return 1.0f;
@@ -276,6 +289,9 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       const bool skip = s.mode == Mode::Composite && sc.bricks && s.emptySpaceSkipping && !sc.bricks->empty.empty();
       const bool linear = s.interpolation == volume::Interpolation::Linear;
       const bool shaded = s.shading != Shading::None && sc.gradients;
+      const bool illustrate = (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients;
+      const float gMax = sc.gradients ? sc.gradients->maxMagnitude : 0.0f;
+      const float depthScale = 1.0f / std::max(1e-6f, glm::length(hi));  // depth 0..1 across the box diagonal
       const float opacityExp = step;
       float brickExit = -1.0f;  // samples before this t lie in a brick already found non-empty
       glm::vec3 p = r.origin + t * d;
@@ -300,8 +316,14 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
         const float val = linear ? sampleLinearInside(v, p) : c.sampleVolume(p);
         glm::vec4 rgba = s.mode == Mode::Tf2d ? c.classify(val, p) : tfFast(val);
         if (rgba.w <= 0.0f) continue;
+        if (illustrate) {
+          const glm::vec3 gv = c.gradient(p);
+          const float gl = glm::length(gv);
+          rgba.w = std::min(1.0f, rgba.w * illustrationOpacityFactor(s, gl, gMax, gl > 1e-6f ? glm::dot(gv / gl, d) : 1.0f));
+        }
         const float a = opacityExp == 1.0f ? std::min(rgba.w, 1.0f) : correctOpacity(rgba.w, opacityExp);
-        const glm::vec3 col = shaded ? c.shade(glm::vec3(rgba), p, d) : glm::vec3(rgba);
+        glm::vec3 col = shaded ? c.shade(glm::vec3(rgba), p, d) : glm::vec3(rgba);
+        if (s.depthCueK > 0.0f) col = depthCue(s, col, depthScale > 0 ? (t - t0) * depthScale : 0.0f);
         C += (1.0f - A) * a * col;
         A += (1.0f - A) * a;
         if (A > s.earlyTermination) break;

@@ -56,6 +56,13 @@ bool firstHit(const Scene& scene, const RenderSettings& s, const Ray& ray, float
 // direction to the light l and to the eye v; material = (k_a, k_d, k_s, alpha). Two-sided: n is
 // flipped to face the eye.
 glm::vec3 shadePhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::vec4 material);
+// Rheingans and Ebert 2001 volume illustration, per sample: the opacity factor of boundary enhancement
+// k_gc + k_gs (g / gMax)^k_ge with k_gc = 1 (so k_gs = 0 leaves the opacity alone, and a zero gradient
+// keeps factor 1), times silhouette enhancement k_sc + k_ss (1 - |N . V|)^k_se with k_sc = 1.
+float illustrationOpacityFactor(const RenderSettings& s, float gradientMagnitude, float maxGradient, float nDotV);
+// Depth cueing: c mixed towards the background by k_ds depth^k_de (depth in [0, 1] across the box).
+glm::vec3 depthCue(const RenderSettings& s, glm::vec3 c, float depth);
+
 // Opacity corrected for step s in voxels (reference step 1): 1 - (1 - a)^s.
 float correctOpacity(float a, float step);
 // Per-pixel ray-start offset in [0, 1) (times the step): a hash of the pixel and a seed.

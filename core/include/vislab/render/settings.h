@@ -38,6 +38,13 @@ struct RenderSettings {
   bool emptySpaceSkipping = true;        // skip bricks the TF makes transparent
   glm::vec3 background{0.0f, 0.0f, 0.0f};  // colour behind the volume
   float midaGamma = 0.0f;                // MIDA: -1 compositing (DVR), 0 MIDA, +1 MIP (Bruckner and Groller 2009)
+  // Volume illustration (Rheingans and Ebert 2001), applied to composited samples; all off at 0.
+  float boundaryK = 0.0f;     // k_gs: opacity x (k_gc + k_gs (|grad| / max)^k_ge), with k_gc = 1
+  float boundaryExp = 1.0f;   // k_ge
+  float silhouetteK = 0.0f;   // k_ss: opacity x (k_sc + k_ss (1 - |N . V|)^k_se), k_sc = 1
+  float silhouetteExp = 2.0f; // k_se
+  float depthCueK = 0.0f;     // k_ds: colour mixed towards the background by k_ds d^k_de, d = depth in [0, 1]
+  float depthCueExp = 1.0f;   // k_de
   glm::vec3 cropMin{0.0f};               // crop box, as fractions of the volume box per axis
   glm::vec3 cropMax{1.0f};
   bool clip = false;                     // cut the volume open with a plane
