@@ -22,17 +22,6 @@ std::string findShaderRoot(const char* argv0) {
   return exe.parent_path().parent_path().string();
 }
 
-bool parseSize(const std::string& s, int& w, int& h) {
-  const auto x = s.find('x');
-  if (x == std::string::npos) return false;
-  try {
-    w = std::stoi(s.substr(0, x));
-    h = std::stoi(s.substr(x + 1));
-  } catch (const std::exception&) {
-    return false;
-  }
-  return w >= 64 && h >= 64 && w <= 8192 && h <= 8192;
-}
 
 }  // namespace
 
@@ -74,7 +63,7 @@ int main(int argc, char** argv) {
       run();
       return 0;
     }
-    if (!size.empty() && !parseSize(size, lab.width, lab.height))
+    if (!size.empty() && !vislab::cli::parseSize(size, lab.width, lab.height, 64, 8192))
       throw vislab::Error("--size " + size, "expected WxH with each side in 64..8192");
     if (lab.frames < 0) throw vislab::Error("--frames", "must be >= 0");
     if (!(lab.timeStep >= 0.0 && lab.timeStep < 3600.0)) throw vislab::Error("--time-step", "must be in [0, 3600)");

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 
 namespace vislab::cli {
 
@@ -17,6 +18,9 @@ void addInfoCommand(CLI::App& app, Runner& run);
 void addConvertCommand(CLI::App& app, Runner& run);
 void addSampleCommand(CLI::App& app, Runner& run);
 void addRenderCommand(CLI::App& app, Runner& run);
+
+// Parses "WxH" with each side in [minSide, maxSide]; false when malformed or out of range.
+bool parseSize(const std::string& text, int& w, int& h, int minSide, int maxSide);
 
 // Runs work once, then `repeat` more times, and prints "<name>: median X ms over N runs" (computation only).
 void timedRepeat(const char* name, int repeat, const std::function<void()>& work);

@@ -20,17 +20,6 @@
 namespace vislab::cli {
 
 namespace {
-bool parseSize(const std::string& s, int& w, int& h) {
-  const auto x = s.find('x');
-  if (x == std::string::npos) return false;
-  try {
-    w = std::stoi(s.substr(0, x));
-    h = std::stoi(s.substr(x + 1));
-  } catch (const std::exception&) {
-    return false;
-  }
-  return w >= 1 && h >= 1 && w <= 16384 && h <= 16384;
-}
 // A hidden window, only for its OpenGL 3.3 context (the GPU backend).
 struct HiddenContext {
   GLFWwindow* window = nullptr;
@@ -95,7 +84,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->callback([o, &run] {
     run = [o] {
       int w = 0, h = 0;
-      if (!parseSize(o->size, w, h)) throw Error("--size " + o->size, "expected WxH, e.g. 512x512");
+      if (!parseSize(o->size, w, h, 1, 16384)) throw Error("--size " + o->size, "expected WxH, e.g. 512x512");
       if (!(o->step > 0.0f && o->step <= 1000.0f)) throw Error("--step", "must be > 0 (in voxels)");
       if (!(o->zoom > 0.0f)) throw Error("--zoom", "must be > 0");
       if (o->backend != "cpu" && o->backend != "gpu") throw Error("--backend " + o->backend, "choose cpu or gpu");

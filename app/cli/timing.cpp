@@ -1,11 +1,26 @@
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <cstdio>
 #include <vector>
 
 #include "cli/commands.h"
 
 namespace vislab::cli {
+
+bool parseSize(const std::string& text, int& w, int& h, int minSide, int maxSide) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    size_t a = 0, b = 0;
+    w = std::stoi(text.substr(0, x), &a);
+    h = std::stoi(text.substr(x + 1), &b);
+    if (a != x || b != text.size() - x - 1) return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  return w >= minSide && h >= minSide && w <= maxSide && h <= maxSide;
+}
 
 void timedRepeat(const char* name, int repeat, const std::function<void()>& work) {
   work();

@@ -8,11 +8,8 @@ Installs python3-contourpy and python3-numpy with apt-get when they are missing.
 """
 import os, re, subprocess, sys, tempfile, time
 
-def ensure(module, package):
-    try:
-        __import__(module)
-    except ImportError:
-        subprocess.run(["apt-get", "install", "-y", "-qq", package], check=True)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchlib import ensure  # noqa: E402
 
 ensure("numpy", "python3-numpy")
 ensure("contourpy", "python3-contourpy")

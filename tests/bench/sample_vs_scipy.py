@@ -7,11 +7,8 @@ Usage: tests/bench/sample_vs_scipy.py [build/bin/vislab] [points]
 """
 import os, re, subprocess, sys, tempfile, time
 
-def ensure(module, package):
-    try:
-        __import__(module)
-    except ImportError:
-        subprocess.run(["apt-get", "install", "-y", "-qq", package], check=True)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchlib import ensure  # noqa: E402
 
 ensure("numpy", "python3-numpy")
 ensure("scipy", "python3-scipy")
