@@ -261,21 +261,24 @@ void stirFromMouse(Lab& lab) {
   lab.solver.stir(static_cast<int>(cell.x), static_cast<int>(cell.y), dx, dy);
 }
 
+// Applies an undo/redo snapshot; the clock and the demo stirring are not part of an edit.
+void restoreSnapshot(Lab& lab, const std::string& json) {
+  std::vector<std::string> w;
+  try {
+    AppState next = lab.state;
+    sessionFromJson(json, "history", next, w);
+    next.shadertoy.time = lab.state.shadertoy.time;
+    next.simulation.autoStir = lab.state.simulation.autoStir;
+    lab.state = next;
+  } catch (const std::exception&) {
+  }
+}
+
 // Undo/redo (Ctrl+Z / Ctrl+Y), space pauses the simulation, R resets the camera of the view, F1 lists
 // the shortcuts; only when ImGui does not want the keyboard (a text field has focus).
 void handleKeys(Lab& lab) {
   const ImGuiIO& io = ImGui::GetIO();
-  auto restore = [&](const std::string& json) {
-    std::vector<std::string> w;
-    try {
-      AppState next = lab.state;
-      sessionFromJson(json, "history", next, w);
-      next.shadertoy.time = lab.state.shadertoy.time;  // the clock is not part of an edit
-      next.simulation.autoStir = lab.state.simulation.autoStir;
-      lab.state = next;
-    } catch (const std::exception&) {
-    }
-  };
+  auto restore = [&](const std::string& json) { restoreSnapshot(lab, json); };
   if (!io.WantCaptureKeyboard) {
     if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z)) && lab.history.canUndo()) restore(lab.history.undo());
     if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y)) && lab.history.canRedo()) restore(lab.history.redo());
@@ -349,18 +352,8 @@ void drawMenuBar(Lab& lab) {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, lab.history.canUndo())) {
-      std::vector<std::string> w;
-      AppState next = lab.state;
-      sessionFromJson(lab.history.undo(), "history", next, w);
-      lab.state = next;
-    }
-    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, lab.history.canRedo())) {
-      std::vector<std::string> w;
-      AppState next = lab.state;
-      sessionFromJson(lab.history.redo(), "history", next, w);
-      lab.state = next;
-    }
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, lab.history.canUndo())) restoreSnapshot(lab, lab.history.undo());
+    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, lab.history.canRedo())) restoreSnapshot(lab, lab.history.redo());
     if (ImGui::MenuItem("Shortcuts", "F1")) lab.showShortcuts = true;
     ImGui::EndMenu();
   }
