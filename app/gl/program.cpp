@@ -56,29 +56,33 @@ Program::~Program() {
   if (id_) glDeleteProgram(id_);
 }
 
-size_t Program::assembleHash() const {
-  size_t h = std::hash<std::string>{}(prolog_);
+// Every stage assembled (includes resolved, the prolog in the fragment stage, @toggle defines
+// applied), and the hash of the result: the one place both rebuild() and the watcher's check use.
+size_t Program::assembleAll(std::vector<glsl::AssembledSource>& out) const {
   const auto reader = fileReaderUnder(root_);
+  size_t h = std::hash<std::string>{}(prolog_);
+  out.clear();
   for (const auto& st : stages_) {
-    auto a = glsl::assemble(st.path, "shaders", st.type == GL_FRAGMENT_SHADER ? prolog_ : "", reader);
-    if (!toggles_.empty()) a.text = glsl::applyToggles(a.text, toggles_);
-    h = h * 1000003u ^ std::hash<std::string>{}(a.text + a.error);
+    out.push_back(glsl::assemble(st.path, "shaders", st.type == GL_FRAGMENT_SHADER ? prolog_ : "", reader));
+    if (!toggles_.empty()) out.back().text = glsl::applyToggles(out.back().text, toggles_);
+    h = h * 1000003u ^ std::hash<std::string>{}(out.back().text + out.back().error);
   }
   return h;
 }
 
-bool Program::rebuild() {
-  const auto reader = fileReaderUnder(root_);
+size_t Program::assembleHash() const {
   std::vector<glsl::AssembledSource> srcs;
+  return assembleAll(srcs);
+}
+
+bool Program::rebuild() {
+  std::vector<glsl::AssembledSource> srcs;
+  const size_t h = assembleAll(srcs);
   std::string err;
   std::vector<std::string> files;
-  size_t h = std::hash<std::string>{}(prolog_);
-  for (const auto& st : stages_) {
-    srcs.push_back(glsl::assemble(st.path, "shaders", st.type == GL_FRAGMENT_SHADER ? prolog_ : "", reader));
-    if (!toggles_.empty()) srcs.back().text = glsl::applyToggles(srcs.back().text, toggles_);
-    h = h * 1000003u ^ std::hash<std::string>{}(srcs.back().text + srcs.back().error);
-    for (const auto& f : srcs.back().files) files.push_back(f);
-    if (!srcs.back().error.empty()) err += srcs.back().error + "\n";
+  for (const auto& src : srcs) {
+    for (const auto& f : src.files) files.push_back(f);
+    if (!src.error.empty()) err += src.error + "\n";
   }
   hash_ = h;
   sources_ = srcs;

@@ -58,6 +58,7 @@ class Program {
   GLint location(const char* n) const;
 
  private:
+  size_t assembleAll(std::vector<glsl::AssembledSource>& out) const;
   std::string name_, root_, prolog_;
   std::map<std::string, bool> toggles_;
   std::vector<ShaderStage> stages_;

@@ -82,17 +82,6 @@ struct Ctx {
     }
     return sc.tf.lookup(val);
   }
-  bool brickEmpty(glm::vec3 p, float& exitT, const Ray& r) const {
-    const BrickGrid* b = sc.bricks;
-    if (!b || !s.emptySpaceSkipping || b->empty.empty()) return false;
-    const glm::ivec3 bi = glm::clamp(glm::ivec3(p) / BrickGrid::kSize, glm::ivec3(0), b->bricks - 1);
-    if (!b->empty[(static_cast<size_t>(bi.z) * b->bricks.y + bi.y) * b->bricks.x + bi.x]) return false;
-    const glm::vec3 lo = glm::vec3(bi * BrickGrid::kSize), hiB = lo + glm::vec3(static_cast<float>(BrickGrid::kSize));
-    float t0, t1;
-    if (!intersectBox(r, lo, hiB, t0, t1)) return false;
-    exitT = t1;
-    return true;
-  }
 };
 
 }  // namespace
