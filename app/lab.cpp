@@ -463,8 +463,9 @@ void drawPanels(Lab& lab) {
   int view = static_cast<int>(s.view);
   if (ImGui::Combo("view", &view, "field2d\0heightplot\0volume\0shadertoy\0")) s.view = static_cast<ViewKind>(view);
   // Open the panels of the view the lab starts in.
-  const bool volumeFirst = s.view == ViewKind::Volume || s.view == ViewKind::ShaderToy;
-  ImGui::SetNextItemOpen(!volumeFirst, ImGuiCond_Once);
+  const bool volumeFirst = s.view == ViewKind::Volume;
+  const bool fieldFirst = s.view == ViewKind::Field2D || s.view == ViewKind::HeightPlot;
+  ImGui::SetNextItemOpen(fieldFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Simulation")) {
     const SimulationStatus st{lab.solver.steps(), lab.sps, lab.fps};
     const auto req = drawSimulationPanel(s.simulation, st);
@@ -472,7 +473,7 @@ void drawPanels(Lab& lab) {
     if (req.singleStep) lab.solver.step();
   }
   if (ImGui::CollapsingHeader("Preprocessing")) drawPreprocessingPanel(s.preprocessing);
-  ImGui::SetNextItemOpen(!volumeFirst, ImGuiCond_Once);
+  ImGui::SetNextItemOpen(fieldFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Colormap")) drawColormapPanel(s.colormap, lab.shownRange, lab.rangeForced);
   if (ImGui::CollapsingHeader("Height plot")) drawHeightplotPanel(s.heightplot);
   if (ImGui::CollapsingHeader("Isolines")) {
