@@ -419,7 +419,14 @@ void updateVolumeInfo(Lab& lab) {
     vi.maxGradient = sc->gradients.maxMagnitude;
     vi.histogram = &sc->histogram.counts;
     vi.histogram2dTexture = reinterpret_cast<void*>(static_cast<intptr_t>(lab.volume->histogram2dTexture()));
+    vi.histogramSecondTexture = reinterpret_cast<void*>(static_cast<intptr_t>(lab.volume->histogramSecondTexture()));
+    vi.maxSecond = sc->second.maxAbs;
   }
+  const auto ao = lab.volume->occlusionStatus();
+  vi.aoComputing = ao.computing;
+  vi.aoProgress = ao.progress;
+  vi.aoMs = ao.ms;
+  vi.aoDims = ao.dims;
   vi.renderMs = lab.volume->lastRenderMs();
   vi.renderSize = lab.volume->lastRenderSize();
   vi.command = VolumeView::equivalentCommand(lab.state.raycaster, lab.viewSize.x, lab.viewSize.y);

@@ -78,7 +78,7 @@ json raycasterJson(const RaycasterSettings& r) {
   for (const auto& w : r.tf2dWidgets)
     ws.push_back({{"intensity", w.intensity}, {"radius", w.radius}, {"color", {w.color.x, w.color.y, w.color.z, w.color.w}},
                   {"shape", w.shape == tf::WidgetShape::Rectangle ? "rectangle" : "triangle"},
-                  {"gradient", {w.gradientLo, w.gradientHi}}});
+                  {"gradient", {w.gradientLo, w.gradientHi}}, {"second", {w.secondLo, w.secondHi}}});
   return {{"volume", r.volume}, {"mode", render::modeName(g.mode)}, {"interp", volume::interpolationName(g.interpolation)},
           {"step", g.step}, {"isoValue", g.isoValue}, {"isoColor", {g.isoColor.x, g.isoColor.y, g.isoColor.z}},
           {"bisection", g.bisection}, {"shading", render::shadingName(g.shading)},
@@ -91,7 +91,9 @@ json raycasterJson(const RaycasterSettings& r) {
           {"browseFolder", r.browseFolder}, {"backend", r.gpu ? "gpu" : "cpu"},
           {"cropMin", {g.cropMin.x, g.cropMin.y, g.cropMin.z}}, {"cropMax", {g.cropMax.x, g.cropMax.y, g.cropMax.z}},
           {"boundary", {g.boundaryK, g.boundaryExp}}, {"silhouette", {g.silhouetteK, g.silhouetteExp}},
-          {"depthCue", {g.depthCueK, g.depthCueExp}}, {"clip", g.clip}, {"clipNormal", {g.clipNormal.x, g.clipNormal.y, g.clipNormal.z}}, {"clipOffset", g.clipOffset}};
+          {"depthCue", {g.depthCueK, g.depthCueExp}}, {"clip", g.clip}, {"clipNormal", {g.clipNormal.x, g.clipNormal.y, g.clipNormal.z}}, {"clipOffset", g.clipOffset},
+          {"gooch", {g.goochBlue, g.goochYellow, g.goochAlpha, g.goochBeta, g.goochEdge}},
+          {"ao", {g.aoStrength, g.aoRadius, static_cast<float>(g.aoSamples)}}};
 }
 
 void raycasterFrom(const json& j, RaycasterSettings& r) {
@@ -164,6 +166,15 @@ void raycasterFrom(const json& j, RaycasterSettings& r) {
   flag(j, "clip", g.clip);
   vec3From("clipNormal", g.clipNormal);
   num(j, "clipOffset", g.clipOffset);
+  float gooch[5] = {g.goochBlue, g.goochYellow, g.goochAlpha, g.goochBeta, g.goochEdge};
+  floats(j, "gooch", gooch, 5);
+  g.goochBlue = gooch[0], g.goochYellow = gooch[1], g.goochAlpha = gooch[2], g.goochBeta = gooch[3];
+  g.goochEdge = std::clamp(gooch[4], 0.0f, 1.0f);
+  float ao[3] = {g.aoStrength, g.aoRadius, static_cast<float>(g.aoSamples)};
+  floats(j, "ao", ao, 3);
+  g.aoStrength = std::clamp(ao[0], 0.0f, 1.0f);
+  g.aoRadius = std::clamp(ao[1], 1.0f, 64.0f);
+  g.aoSamples = static_cast<int>(std::clamp(ao[2], 1.0f, 256.0f));
 }
 
 json toJson(const AppState& s) {

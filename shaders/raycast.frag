@@ -19,6 +19,12 @@ uniform int jitterSeed;
 uniform float earlyTermination;
 uniform vec3 background;
 uniform float midaGamma;
+uniform vec4 gooch;           // Gooch et al. 1998: k_blue, k_yellow, alpha, beta
+uniform float goochEdge;      // silhouette darkening: x min(1, |N . V| / edge); 0 = off
+uniform float aoStrength;     // ambient occlusion: colour x (1 - strength occlusion); 0 = off
+uniform sampler3D occlusionTex;  // R32F occlusion grid (render::OcclusionVolume)
+uniform vec3 occlusionDims;   // grid points per axis
+uniform float occlusionStride;   // voxels between grid points
 // Volume illustration (Rheingans and Ebert 2001), as render::illustrationOpacityFactor / depthCue.
 uniform float boundaryK;
 uniform float boundaryExp;
@@ -45,7 +51,7 @@ uniform vec2 imageSize;
 uniform int widgetCount;
 uniform vec4 widgetColor[8];
 uniform vec4 widgetShape[8];  // x intensity, y radius, z shape, w unused
-uniform vec2 widgetBand[8];
+uniform vec4 widgetBand[8];   // gradient band lo, hi (rectangles); second-derivative band lo, hi (both shapes)
 
 float jitterOffset(ivec2 px, int seed) {
   uint h = uint(px.x) * 73856093u ^ uint(px.y) * 19349663u ^ uint(seed) * 83492791u;
@@ -57,11 +63,15 @@ float jitterOffset(ivec2 px, int seed) {
   return float(h >> 8) / 16777216.0;
 }
 
-vec4 classify2D(float v, float g) {
+vec4 classify2D(float v, float g, float d2) {
   vec3 c = vec3(0.0);
   float a = 0.0;
   for (int i = 0; i < widgetCount; ++i) {
     float op = 0.0, wa = clamp(widgetColor[i].a, 0.0, 1.0);
+    if (maxSecond > 0.0 && (widgetBand[i].z > -1.0 || widgetBand[i].w < 1.0)) {
+      float n2 = d2 / maxSecond;
+      if (n2 < widgetBand[i].z || n2 > widgetBand[i].w) continue;
+    }
     float d = abs(v - widgetShape[i].x);
     if (widgetShape[i].z > 0.5) {
       float gn = maxGradient > 0.0 ? g / maxGradient : 0.0;
@@ -77,7 +87,7 @@ vec4 classify2D(float v, float g) {
 }
 
 vec4 classify(float v, vec3 p) {
-  if (mode == 5) return classify2D(v, length(sampleGradient(p)));
+  if (mode == 5) return classify2D(v, length(sampleGradient(p)), sampleSecond(p));
   return classify1D(v);
 }
 
@@ -97,12 +107,21 @@ vec3 shade(vec3 c, vec3 p, vec3 d) {
   if (len < 1e-6) return c * (material.x + material.y);
   vec3 n = -g / len, view = -d;
   vec3 l = lightAtEye == 1 ? view : normalize(-lightDirection);
-  if (shading == 2) {  // Gooch et al. 1998
-    vec3 nn = dot(n, view) < 0.0 ? -n : n;
-    float t = 0.5 * (1.0 + dot(nn, l));
-    return mix(vec3(0.0, 0.0, 0.55) + 0.25 * c, vec3(0.3, 0.3, 0.0) + 0.5 * c, t);
+  if (shading == 2) {  // Gooch et al. 1998, as render::shadeGooch
+    if (dot(n, view) < 0.0) n = -n;
+    float t = 0.5 * (1.0 + dot(n, l));
+    vec3 col = t * (vec3(gooch.y, gooch.y, 0.0) + gooch.w * c) + (1.0 - t) * (vec3(0.0, 0.0, gooch.x) + gooch.z * c);
+    if (goochEdge > 0.0) col *= min(1.0, abs(dot(n, view)) / goochEdge);
+    return col;
   }
   return shadePhong(c, n, l, view);
+}
+
+// Ambient occlusion darkening at p (render::OcclusionVolume::sample: trilinear on the coarse grid).
+vec3 ambient(vec3 c, vec3 p) {
+  if (aoStrength <= 0.0) return c;
+  vec3 q = clamp(p / occlusionStride, vec3(0.0), occlusionDims - 1.0);
+  return c * (1.0 - min(aoStrength, 1.0) * texture(occlusionTex, (q + 0.5) / occlusionDims).r);
 }
 
 float correctOpacity(float a, float s) {
@@ -204,7 +223,7 @@ void main() {
         }
         hitT = b;
       }
-      fragColor = vec4(shade(isoColor, o + hitT * d, d), 1.0);
+      fragColor = vec4(ambient(shade(isoColor, o + hitT * d, d), o + hitT * d), 1.0);
       break;
     }
   } else if (mode == 6) {
@@ -220,7 +239,7 @@ void main() {
       maxN = max(maxN, n);
       if (c.a <= 0.0) continue;
       c.a = correctOpacity(c.a, s);
-      vec3 col = shade(c.rgb, p, d);
+      vec3 col = ambient(shade(c.rgb, p, d), p);
       float beta = 1.0 - delta * (1.0 + min(g, 0.0));
       C = beta * C + (1.0 - beta * A) * c.a * col;
       A = beta * A + (1.0 - beta * A) * c.a;
@@ -228,8 +247,9 @@ void main() {
     }
     if (g > 0.0) {
       vec4 mip = classify(valueMin + maxN * range, o);
-      C = mix(C, mip.rgb * maxN, g);
-      A = mix(A, maxN, g);
+      float aMax = clamp(mip.a, 0.0, 1.0);
+      C = mix(C, mip.rgb * aMax, g);
+      A = mix(A, aMax, g);
     }
     fragColor = vec4(C + (1.0 - A) * background, A);
   } else {
@@ -250,7 +270,7 @@ void main() {
         c.a = min(1.0, c.a * f);
       }
       float a = correctOpacity(c.a, s);
-      vec3 col = shade(c.rgb, p, d);
+      vec3 col = ambient(shade(c.rgb, p, d), p);
       if (depthCueK > 0.0) col = mix(col, background, clamp(depthCueK * pow(clamp((t - t0) * depthScale, 0.0, 1.0), depthCueExp), 0.0, 1.0));
       C += (1.0 - A) * a * col;
       A += (1.0 - A) * a;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -48,7 +49,9 @@ struct HiddenContext {
 void addRenderCommand(CLI::App& app, Runner& run) {
   struct Opts {
     std::string volume, mode = "composite", size = "512x512", out, interp = "linear", tf, tf2d, shading = "none",
-                view, backend = "cpu", gradient = "central";
+                view, backend = "cpu", gradient = "central", gooch;
+    float aoStrength = 0.0f, aoRadius = 6.0f, goochEdge = 0.0f;
+    int aoSamples = 16;
     float step = 1.0f, azimuth = 0.0f, elevation = 0.0f, zoom = 1.0f, gamma = 0.0f, boundary = 0.0f, silhouette = 0.0f,
           depthCue = 0.0f;
     double iso = std::nan("");
@@ -79,6 +82,11 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--boundary", o->boundary, "boundary enhancement k_gs (Rheingans and Ebert 2001; 0 = off)");
   sub->add_option("--silhouette", o->silhouette, "silhouette enhancement k_ss (0 = off)");
   sub->add_option("--depth-cue", o->depthCue, "depth cueing k_ds towards the background (0 = off)");
+  sub->add_option("--gooch", o->gooch, "Gooch k_blue,k_yellow,alpha,beta (default 0.55,0.3,0.25,0.5; with --shading gooch)");
+  sub->add_option("--gooch-edge", o->goochEdge, "Gooch silhouette darkening: colour x min(1, |N.V| / EDGE) (0 = off)");
+  sub->add_option("--ao", o->aoStrength, "ambient occlusion strength in [0, 1] (0 = off)");
+  sub->add_option("--ao-radius", o->aoRadius, "ambient occlusion radius in voxels (default 6)");
+  sub->add_option("--ao-samples", o->aoSamples, "ambient occlusion directions (default 16)");
   sub->add_option("--backend", o->backend, "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
   sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
   sub->callback([o, &run] {
@@ -101,6 +109,18 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       s.boundaryK = std::max(0.0f, o->boundary);
       s.silhouetteK = std::max(0.0f, o->silhouette);
       s.depthCueK = std::max(0.0f, o->depthCue);
+      if (!o->gooch.empty()) {
+        float k[4];
+        if (std::sscanf(o->gooch.c_str(), "%f,%f,%f,%f", &k[0], &k[1], &k[2], &k[3]) != 4)
+          throw Error("--gooch " + o->gooch, "expected four numbers k_blue,k_yellow,alpha,beta, e.g. 0.55,0.3,0.25,0.5");
+        s.goochBlue = k[0], s.goochYellow = k[1], s.goochAlpha = k[2], s.goochBeta = k[3];
+      }
+      if (!(o->goochEdge >= 0.0f && o->goochEdge <= 1.0f)) throw Error("--gooch-edge", "must be in [0, 1]");
+      s.goochEdge = o->goochEdge;
+      if (!(o->aoStrength >= 0.0f && o->aoStrength <= 1.0f)) throw Error("--ao", "must be in [0, 1]");
+      if (!(o->aoRadius >= 1.0f && o->aoRadius <= 64.0f)) throw Error("--ao-radius", "must be in [1, 64] voxels");
+      if (o->aoSamples < 1 || o->aoSamples > 256) throw Error("--ao-samples", "must be in 1..256");
+      s.aoStrength = o->aoStrength, s.aoRadius = o->aoRadius, s.aoSamples = o->aoSamples;
       const auto v = io::readVolume(o->volume);
       if (v.empty()) throw Error(o->volume, "the volume is empty");
       s.isoValue = std::isnan(o->iso) ? 0.5f * (v.minValue + v.maxValue) : static_cast<float>(o->iso);
@@ -110,10 +130,23 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
       sc.tf2d = o->tf2d.empty() ? tf::courseDefault2D() : tf::readTf2dFile(o->tf2d);
       volume::GradientVolume g;
+      volume::SecondDerivativeVolume second;
       if (s.shading != render::Shading::None || s.mode == render::Mode::Tf2d || o->backend == "gpu" || s.boundaryK > 0 ||
           s.silhouetteK > 0) {
         g = volume::computeGradients(v, s.gradientScheme);
         sc.gradients = &g;
+      }
+      const bool third = std::any_of(sc.tf2d.widgets.begin(), sc.tf2d.widgets.end(),
+                                     [](const tf::Widget2D& x) { return x.secondLo > -1.0f || x.secondHi < 1.0f; });
+      if (s.mode == render::Mode::Tf2d && third) {
+        second = volume::computeSecondDerivative(g);
+        sc.second = &second;
+      }
+      render::OcclusionVolume occlusion;
+      if (s.aoStrength > 0.0f) {
+        const auto opacity = s.mode == render::Mode::Tf2d ? render::voxelOpacity(v, sc.tf2d, g, sc.second) : render::voxelOpacity(v, sc.tf);
+        occlusion = render::computeOcclusion(v.dims, opacity, s.aoRadius, s.aoSamples);
+        sc.occlusion = &occlusion;
       }
       render::BrickGrid bricks = render::buildBricks(v);
       render::classifyBricks(bricks, sc.tf);
@@ -127,7 +160,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
         char* root = std::getenv("VISLAB_ROOT");
         app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);
         if (!gpu.program().rebuild()) throw Error("shaders/raycast.frag", gpu.program().error());
-        gpu.setVolume(v, g);
+        gpu.setVolume(v, g, sc.second);
+        gpu.setOcclusion(sc.occlusion, 1);
         timedRepeat("render", o->repeat, [&] {
           gpu.render(s, cam, sc.tf, sc.tf2d, w, h);
           glFinish();  // the time of the whole frame, not of queuing it

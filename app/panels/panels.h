@@ -61,6 +61,12 @@ struct VolumeInfo {
   glm::vec3 probePos{0.0f};
   float probeValue = 0.0f;
   void* histogram2dTexture = nullptr;     // ImTextureID of the value x gradient histogram
+  void* histogramSecondTexture = nullptr; // ImTextureID of the value x second-derivative histogram
+  float maxSecond = 0.0f;                 // largest |f''| (third axis runs over [-maxSecond, maxSecond])
+  bool aoComputing = false;               // the ambient-occlusion grid is being computed
+  float aoProgress = 0.0f;
+  float aoMs = 0.0f;                      // time of the last AO computation
+  glm::ivec3 aoDims{0};                   // its grid points
 };
 // A raw file's layout, given by the user in the raw dialog.
 struct RawLayout {

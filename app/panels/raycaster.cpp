@@ -151,6 +151,18 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     ImGui::SliderFloat("k_s", &g.material.z, 0.0f, 1.0f);
     ImGui::SliderFloat("alpha", &g.material.w, 1.0f, 200.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
     helpMarker("Course defaults: k_a 0.1, k_d 0.7, k_s 0.2, alpha 100, light at the eye.");
+    if (g.shading == render::Shading::Gooch) {
+      ImGui::SliderFloat("k_blue", &g.goochBlue, 0.0f, 1.0f);
+      ImGui::SliderFloat("k_yellow", &g.goochYellow, 0.0f, 1.0f);
+      ImGui::SliderFloat("Gooch alpha", &g.goochAlpha, 0.0f, 1.0f);
+      ImGui::SliderFloat("Gooch beta", &g.goochBeta, 0.0f, 1.0f);
+      helpMarker("Gooch et al. 1998: k_cool = (0, 0, k_blue) + alpha colour, k_warm = (k_yellow, k_yellow, 0) + beta "
+                 "colour, mixed by (1 + N . L) / 2: surfaces facing the light are warm, facing away cool. Defaults "
+                 "0.55, 0.3, 0.25, 0.5.");
+      ImGui::SliderFloat("silhouette darkening", &g.goochEdge, 0.0f, 1.0f);
+      helpMarker("Colour x min(1, |N . V| / edge): surfaces seen edge-on go dark, drawing outlines. 0 = off; 0.3 "
+                 "gives thin lines.");
+    }
     int scheme = g.gradientScheme == volume::GradientScheme::Central ? 0 : 1;
     if (ImGui::Combo("gradient", &scheme, "central differences\0intermediate differences\0"))
       g.gradientScheme = scheme ? volume::GradientScheme::Intermediate : volume::GradientScheme::Central;
@@ -165,6 +177,23 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     ImGui::SliderFloat("depth cue k_ds", &g.depthCueK, 0.0f, 1.0f);
     ImGui::SliderFloat("depth cue k_de", &g.depthCueExp, 0.1f, 4.0f);
     helpMarker("Colour mixed towards the background by k_ds depth^k_de: far parts fade.");
+    ImGui::TreePop();
+  }
+  if (g.mode != render::Mode::Slicer && g.mode != render::Mode::Mip && g.mode != render::Mode::Average &&
+      ImGui::TreeNode("Ambient occlusion")) {
+    ImGui::SliderFloat("AO strength", &g.aoStrength, 0.0f, 1.0f);
+    helpMarker("Colour x (1 - strength x occlusion). Occlusion = the opacity a short ray collects, averaged over "
+               "the sample directions (local ambient occlusion after Hernell et al. 2007 / Kroes et al. 2015). "
+               "0 = off: the base modes cost nothing extra.");
+    ImGui::SliderFloat("AO radius", &g.aoRadius, 1.0f, 32.0f, "%.0f voxels");
+    ImGui::SliderInt("AO samples", &g.aoSamples, 1, 128);
+    helpMarker("Directions per point, spread evenly over the sphere. The occlusion grid is computed once per "
+               "transfer function, radius and sample count, on a coarse grid (at most 64 points per axis).");
+    if (info.aoComputing) {
+      ImGui::ProgressBar(info.aoProgress, ImVec2(-1, 0), "computing occlusion");
+    } else if (info.aoDims.x > 0) {
+      ImGui::TextDisabled("occlusion grid %d x %d x %d, %.0f ms", info.aoDims.x, info.aoDims.y, info.aoDims.z, info.aoMs);
+    }
     ImGui::TreePop();
   }
   if (ImGui::TreeNode("Crop box and clipping plane")) {

@@ -89,6 +89,36 @@ void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfE
   howItWorks(helpText("Transfer function"));
 }
 
+namespace {
+// The third histogram projection: value (x) x f'' (y, -max at the bottom, +max at the top), with each widget's
+// value span and f'' band drawn over it.
+void secondDerivativeProjection(const std::vector<tf::Widget2D>& ws, int selected, const VolumeInfo& info) {
+  const float w = std::max(100.0f, ImGui::GetContentRegionAvail().x), h = 80.0f;
+  const ImVec2 p0 = ImGui::GetCursorScreenPos(), p1(p0.x + w, p0.y + h);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(p0, p1, IM_COL32(20, 20, 24, 255));
+  if (info.histogramSecondTexture) dl->AddImage(reinterpret_cast<ImTextureID>(info.histogramSecondTexture), p0, p1);
+  const float span = info.maxValue > info.minValue ? info.maxValue - info.minValue : 1.0f;
+  auto sx = [&](float v) { return p0.x + (v - info.minValue) / span * w; };
+  auto sy = [&](float n) { return p1.y - 0.5f * (n + 1.0f) * h; };
+  dl->PushClipRect(p0, p1, true);
+  dl->AddLine(ImVec2(p0.x, sy(0.0f)), ImVec2(p1.x, sy(0.0f)), IM_COL32(120, 120, 140, 160));
+  for (int i = 0; i < static_cast<int>(ws.size()); ++i) {
+    const auto& x = ws[i];
+    const ImU32 edge = i == selected ? IM_COL32(255, 200, 0, 255) : IM_COL32(240, 240, 240, 200);
+    dl->AddRect(ImVec2(sx(x.intensity - x.radius), sy(x.secondHi)), ImVec2(sx(x.intensity + x.radius), sy(x.secondLo)), edge, 0, 0, 1.5f);
+  }
+  dl->PopClipRect();
+  ImGui::Dummy(ImVec2(w, h));
+  if (ImGui::IsItemHovered()) {
+    const float n = std::clamp((p1.y - ImGui::GetIO().MousePos.y) / h * 2.0f - 1.0f, -1.0f, 1.0f);
+    ImGui::SetTooltip("value x second derivative along the gradient (log counts)\nf'' = %.4g (%.2f of the maximum)",
+                      n * info.maxSecond, n);
+  }
+  ImGui::TextDisabled("value x f'' (third axis; 0 = boundary centres)");
+}
+}  // namespace
+
 void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& message) {
   if (!info.loaded) {
     ImGui::TextDisabled("Load a volume first.");
@@ -106,7 +136,12 @@ void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& me
     int shape = static_cast<int>(w.shape);
     if (ImGui::Combo("shape", &shape, "triangle\0rectangle\0")) w.shape = static_cast<tf::WidgetShape>(shape);
     if (w.shape == tf::WidgetShape::Rectangle) ImGui::DragFloatRange2("gradient band", &w.gradientLo, &w.gradientHi, 0.005f, 0.0f, 1.0f);
+    ImGui::DragFloatRange2("f'' band", &w.secondLo, &w.secondHi, 0.005f, -1.0f, 1.0f);
+    helpMarker("Third axis (Kniss et al. 2002): the widget acts only where the second derivative along the gradient, "
+               "f'' / max|f''|, lies in this band. -1..1 is the whole axis. A band around 0 keeps the centres of "
+               "boundaries; below 0 their inner side, above 0 the outer side.");
   }
+  secondDerivativeProjection(s.tf2dWidgets, selected, info);
   if (ImGui::Button("Add triangle")) {
     tf::Widget2D w;
     w.intensity = 0.5f * (info.minValue + info.maxValue);

@@ -8,19 +8,34 @@ namespace vislab::app {
 GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
     : program_("raycast", shaderRoot, {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}) {}
 
-void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g) {
+void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second,
+                             unsigned revision) {
   if (&v != uploadedVolume_ || v.dims != dims_) {
     volumeTex_.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, v.data.data());
-    uploadedVolume_ = &v;
     dims_ = v.dims;
     minV_ = v.minValue;
     maxV_ = v.maxValue;
+  } else if (revision == revision_) {
+    return;
   }
-  if (&g != uploadedGradients_ && g.data.size() == v.data.size()) {
-    gradientTex_.upload(g.dims.x, g.dims.y, g.dims.z, GL_RGB32F, GL_RGB, GL_FLOAT, g.data.data());
-    uploadedGradients_ = &g;
-    maxG_ = g.maxMagnitude;
-  }
+  uploadedVolume_ = &v;
+  revision_ = revision;
+  if (g.data.size() != v.data.size()) return;
+  const bool third = second && second->data.size() == v.data.size();
+  std::vector<glm::vec4> packed(g.data.size());
+  for (size_t i = 0; i < packed.size(); ++i) packed[i] = glm::vec4(g.data[i], third ? second->data[i] : 0.0f);
+  gradientTex_.upload(g.dims.x, g.dims.y, g.dims.z, GL_RGBA32F, GL_RGBA, GL_FLOAT, packed.data());
+  maxG_ = g.maxMagnitude;
+  maxSecond_ = third ? second->maxAbs : 0.0f;
+}
+
+void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revision) {
+  hasOcclusion_ = o && !o->empty();
+  if (!hasOcclusion_ || revision == occlusionRevision_) return;
+  occlusionTex_.upload(o->dims.x, o->dims.y, o->dims.z, GL_R32F, GL_RED, GL_FLOAT, o->data.data());
+  occlusionDims_ = o->dims;
+  occlusionStride_ = o->stride;
+  occlusionRevision_ = revision;
 }
 
 bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
@@ -37,11 +52,20 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   tfTex_.setFilter(GL_LINEAR);
   volumeTex_.setFilter(GL_LINEAR);
   gradientTex_.setFilter(GL_LINEAR);
+  occlusionTex_.setFilter(GL_LINEAR);
   const auto& P = program_;
   P.use();
   volumeTex_.bind(0);
   gradientTex_.bind(1);
   tfTex_.bind(2);
+  occlusionTex_.bind(3);
+  P.set("occlusionTex", 3);
+  P.set("aoStrength", hasOcclusion_ ? s.aoStrength : 0.0f);
+  P.set("occlusionDims", glm::vec3(occlusionDims_));
+  P.set("occlusionStride", static_cast<float>(occlusionStride_));
+  P.set("gooch", glm::vec4(s.goochBlue, s.goochYellow, s.goochAlpha, s.goochBeta));
+  P.set("goochEdge", s.goochEdge);
+  P.set("maxSecond", maxSecond_);
   P.set("volumeTex", 0);
   P.set("gradientTex", 1);
   P.set("tfTex", 2);
@@ -92,7 +116,7 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
     const std::string k = "[" + std::to_string(i) + "]";
     P.set(("widgetColor" + k).c_str(), wd.color);
     P.set(("widgetShape" + k).c_str(), glm::vec4(wd.intensity, wd.radius, wd.shape == tf::WidgetShape::Rectangle ? 1.0f : 0.0f, 0.0f));
-    P.set(("widgetBand" + k).c_str(), glm::vec2(wd.gradientLo, wd.gradientHi));
+    P.set(("widgetBand" + k).c_str(), glm::vec4(wd.gradientLo, wd.gradientHi, wd.secondLo, wd.secondHi));
   }
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);

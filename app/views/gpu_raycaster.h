@@ -16,8 +16,13 @@ class GpuRaycaster {
  public:
   explicit GpuRaycaster(const std::string& shaderRoot);
   gl::Program& program() { return program_; }
-  // Uploads a volume and its gradients (when they changed: pointer identity).
-  void setVolume(const volume::Volume& v, const volume::GradientVolume& g);
+  // Uploads a volume, its gradients and (optionally) the second derivative along them, packed with the
+  // gradients as RGBA. Uploads again when the volume's address or `revision` changes (bump it when the
+  // gradients are recomputed in place).
+  void setVolume(const volume::Volume& v, const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second = nullptr,
+                 unsigned revision = 0);
+  // The ambient-occlusion grid (null: none; then aoStrength has no effect); uploaded when `revision` changes.
+  void setOcclusion(const render::OcclusionVolume* o, unsigned revision);
   // Renders into the internal framebuffer (w x h); false when the program is not valid.
   bool render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
               const tf::TransferFunction2D& tf2d, int w, int h);
@@ -27,13 +32,15 @@ class GpuRaycaster {
 
  private:
   gl::Program program_;
-  gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D};
+  gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D}, occlusionTex_{GL_TEXTURE_3D};
   gl::Framebuffer fbo_;
   gl::FullscreenPass pass_;
   const void* uploadedVolume_ = nullptr;
-  const void* uploadedGradients_ = nullptr;
-  glm::ivec3 dims_{0};
-  float minV_ = 0, maxV_ = 1, maxG_ = 1;
+  unsigned revision_ = ~0u, occlusionRevision_ = ~0u;
+  bool hasOcclusion_ = false;
+  glm::ivec3 dims_{0}, occlusionDims_{1};
+  int occlusionStride_ = 1;
+  float minV_ = 0, maxV_ = 1, maxG_ = 1, maxSecond_ = 0;
 };
 
 }  // namespace vislab::app

@@ -20,13 +20,47 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path, const std::funct
   s->bricks = render::buildBricks(s->volume);
   s->histogram = volume::histogram1D(s->volume, 256);
   s->histogram2d = volume::histogram2D(s->volume, s->gradients, 256, 128);
+  s->second = volume::computeSecondDerivative(s->gradients);
+  s->histogramSecond = volume::histogramValueSecond(s->volume, s->second, 256, 128);
   return s;
 }
 
-// A hash of everything that changes the picture.
-size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int h) {
+// A 2D histogram as a grey texture (log counts, square root for contrast), row 0 at the bottom.
+void uploadHistogram(std::unique_ptr<gl::Texture>& tex, const volume::Histogram2D& h2) {
+  const auto norm = volume::logNormalized(h2.counts);
+  std::vector<uint8_t> px(norm.size() * 4);
+  for (int y = 0; y < h2.binsY; ++y)
+    for (int x = 0; x < h2.binsX; ++x) {
+      const uint8_t g = static_cast<uint8_t>(255.0f * std::sqrt(norm[static_cast<size_t>(y) * h2.binsX + x]));
+      const size_t o = (static_cast<size_t>(h2.binsY - 1 - y) * h2.binsX + x) * 4;
+      px[o] = px[o + 1] = px[o + 2] = g;
+      px[o + 3] = 255;
+    }
+  if (!tex) tex = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
+  tex->upload(h2.binsX, h2.binsY, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+}
+
+// A hash of what the occlusion grid depends on: the classification (TF or 2D TF), radius and samples.
+size_t occlusionKey(const RaycasterSettings& rs, const VolumeScene* sc, unsigned gradientRevision) {
   const auto& g = rs.render;
-  size_t k = std::hash<const void*>{}(sc);
+  size_t k = std::hash<const void*>{}(sc) ^ gradientRevision * 7919u;
+  auto mix = [&](auto v) { k = k * 1000003u ^ std::hash<decltype(v)>{}(v); };
+  const bool twoD = g.mode == render::Mode::Tf2d;
+  mix(twoD), mix(g.aoRadius), mix(g.aoSamples);
+  if (twoD) {
+    for (const auto& w : rs.tf2dWidgets)
+      mix(w.intensity), mix(w.radius), mix(w.color.w), mix(static_cast<int>(w.shape)), mix(w.gradientLo), mix(w.gradientHi),
+          mix(w.secondLo), mix(w.secondHi);
+  } else {
+    for (const auto& p : rs.tfPoints) mix(p.value), mix(p.rgba.w);
+  }
+  return k;
+}
+
+// A hash of everything that changes the picture.
+size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int h, unsigned revision) {
+  const auto& g = rs.render;
+  size_t k = std::hash<const void*>{}(sc) ^ revision * 2654435761u;
   auto mix = [&](auto v) { k = k * 1000003u ^ std::hash<decltype(v)>{}(v); };
   mix(w), mix(h), mix(static_cast<int>(g.mode)), mix(static_cast<int>(g.interpolation)), mix(g.step), mix(g.isoValue);
   mix(g.isoColor.x), mix(g.isoColor.y), mix(g.isoColor.z), mix(g.bisection), mix(static_cast<int>(g.shading));
@@ -35,10 +69,11 @@ size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int 
       mix(g.silhouetteExp), mix(g.depthCueK), mix(g.depthCueExp), mix(g.clipNormal.x),
       mix(g.clipNormal.y), mix(g.clipNormal.z), mix(g.cropMin.x), mix(g.cropMin.y), mix(g.cropMin.z), mix(g.cropMax.x),
       mix(g.cropMax.y), mix(g.cropMax.z), mix(rs.azimuth), mix(rs.elevation), mix(rs.zoom), mix(rs.ortho);
+  mix(g.goochBlue), mix(g.goochYellow), mix(g.goochAlpha), mix(g.goochBeta), mix(g.goochEdge), mix(g.aoStrength);
   for (const auto& p : rs.tfPoints) mix(p.value), mix(p.rgba.x), mix(p.rgba.y), mix(p.rgba.z), mix(p.rgba.w);
   for (const auto& w2 : rs.tf2dWidgets)
     mix(w2.intensity), mix(w2.radius), mix(w2.color.x), mix(w2.color.y), mix(w2.color.z), mix(w2.color.w),
-        mix(static_cast<int>(w2.shape)), mix(w2.gradientLo), mix(w2.gradientHi);
+        mix(static_cast<int>(w2.shape)), mix(w2.gradientLo), mix(w2.gradientHi), mix(w2.secondLo), mix(w2.secondHi);
   return k;
 }
 }  // namespace
@@ -54,7 +89,9 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
     if (watcher_) watcher_->watch(&gpu_->program(), 0.0);
     else gpu_->program().rebuild();
   }
-  gpu_->setVolume(scene_->volume, scene_->gradients);
+  if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
+  gpu_->setVolume(scene_->volume, scene_->gradients, &scene_->second, gradientRevision_);
+  gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
   const auto t0 = std::chrono::steady_clock::now();
   const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
   const auto table = tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
@@ -72,6 +109,75 @@ VolumeView::~VolumeView() {
   if (progress_) progress_->cancel = true;
   if (job_ && job_->result.valid()) job_->result.wait();
   if (loading_.valid()) loading_.wait();
+  if (occlusionCancel_) occlusionCancel_->store(true);
+  if (occlusionJob_.valid()) occlusionJob_.wait();
+}
+
+void VolumeView::recomputeDerived(volume::GradientScheme scheme) {
+  // On the main thread: rare, and render jobs read these (a running one is waited for first).
+  if (job_ && job_->result.valid()) {
+    cancel_->store(true);
+    job_->result.wait();
+    job_.reset();
+  }
+  dropOcclusionJob();
+  scene_->gradients = volume::computeGradients(scene_->volume, scheme);
+  scene_->second = volume::computeSecondDerivative(scene_->gradients);
+  scheme_ = scheme;
+  ++gradientRevision_;
+}
+
+void VolumeView::dropOcclusionJob() {
+  if (!occlusionJob_.valid()) return;
+  occlusionCancel_->store(true);
+  occlusionJob_.wait();
+  occlusionJob_ = {};
+}
+
+OcclusionStatus VolumeView::occlusionStatus() const {
+  OcclusionStatus st;
+  st.computing = occlusionJob_.valid();
+  st.progress = occlusionProgress_ ? occlusionProgress_->load() : 0.0f;
+  st.ms = occlusionMs_;
+  if (occlusion_) st.dims = occlusion_->dims;
+  return st;
+}
+
+void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
+  if (occlusionJob_.valid() && (blocking_ || occlusionJob_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
+    auto grid = occlusionJob_.get();
+    if (grid && !grid->empty()) {
+      occlusion_ = std::move(grid);
+      occlusionKey_ = occlusionJobKey_;
+      ++occlusionRevision_;
+      occlusionMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - occlusionStart_).count();
+    }
+  }
+  if (!scene_ || rs.render.aoStrength <= 0.0f) return;
+  const size_t key = occlusionKey(rs, scene_.get(), gradientRevision_);
+  if (key == occlusionKey_ || (occlusionJob_.valid() && occlusionJobKey_ == key)) return;
+  if (occlusionJob_.valid()) {  // outdated: stop it, start the newest when it has returned
+    occlusionCancel_->store(true);
+    return;
+  }
+  auto sc = scene_;
+  const bool twoD = rs.render.mode == render::Mode::Tf2d;
+  const auto table = tf::makeTable(transferFunction(rs, sc->volume), sc->volume.minValue, sc->volume.maxValue);
+  const tf::TransferFunction2D tf2{rs.tf2dWidgets};
+  const float radius = rs.render.aoRadius;
+  const int samples = std::clamp(rs.render.aoSamples, 1, 256);
+  occlusionCancel_ = std::make_shared<std::atomic<bool>>(false);
+  occlusionProgress_ = std::make_shared<std::atomic<float>>(0.0f);
+  occlusionJobKey_ = key;
+  occlusionStart_ = std::chrono::steady_clock::now();
+  occlusionJob_ = std::async(std::launch::async, [sc, twoD, table, tf2, radius, samples, cancel = occlusionCancel_,
+                                                  progress = occlusionProgress_]() -> std::shared_ptr<const render::OcclusionVolume> {
+    const auto opacity = twoD ? render::voxelOpacity(sc->volume, tf2, sc->gradients, &sc->second) : render::voxelOpacity(sc->volume, table);
+    auto grid = std::make_shared<render::OcclusionVolume>(
+        render::computeOcclusion(sc->volume.dims, opacity, radius, samples, 0, cancel.get(), progress.get()));
+    return grid;
+  });
+  if (blocking_) updateOcclusion(rs);
 }
 
 void VolumeView::startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read) {
@@ -124,19 +230,13 @@ void VolumeView::finishLoad() {
     }
     scene_ = std::move(s);
     scheme_ = volume::GradientScheme::Central;
-    // The 2D histogram as a grey texture (log counts), row 0 = gradient 0 at the bottom of the editor.
-    const auto& h2 = scene_->histogram2d;
-    const auto norm = volume::logNormalized(h2.counts);
-    std::vector<uint8_t> px(norm.size() * 4);
-    for (int y = 0; y < h2.binsY; ++y)
-      for (int x = 0; x < h2.binsX; ++x) {
-        const uint8_t g = static_cast<uint8_t>(255.0f * std::sqrt(norm[static_cast<size_t>(y) * h2.binsX + x]));
-        const size_t o = (static_cast<size_t>(h2.binsY - 1 - y) * h2.binsX + x) * 4;
-        px[o] = px[o + 1] = px[o + 2] = g;
-        px[o + 3] = 255;
-      }
-    if (!hist2d_) hist2d_ = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
-    hist2d_->upload(h2.binsX, h2.binsY, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    // The histograms as grey textures (log counts), row 0 = the axis' low end at the bottom of the editor.
+    uploadHistogram(hist2d_, scene_->histogram2d);
+    uploadHistogram(hist2dSecond_, scene_->histogramSecond);
+    dropOcclusionJob();
+    occlusion_.reset();
+    occlusionKey_ = 0;
+    ++gradientRevision_;
     shownKey_ = 0;
   } catch (const std::exception& e) {
     error_ = std::string("error: ") + e.what();  // the previous volume stays
@@ -152,19 +252,18 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   const auto tfn = transferFunction(rs, sc->volume);
   const tf::TransferFunction2D tf2{rs.tf2dWidgets};
   const auto cam = render::cameraFromAngles(sc->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
-  if (s.gradientScheme != scheme_) {  // recompute gradients on the main thread: rare, and the job reads them
-    sc->gradients = volume::computeGradients(sc->volume, s.gradientScheme);
-    scheme_ = s.gradientScheme;
-  }
+  auto occlusion = s.aoStrength > 0.0f ? occlusion_ : nullptr;
   job_ = std::make_unique<Job>();
   job_->key = key;
   job_->w = w;
   job_->h = h;
   job_->start = std::chrono::steady_clock::now();
-  job_->result = std::async(std::launch::async, [sc, cancel, s, tfn, tf2, cam, w, h]() -> std::shared_ptr<render::Image> {
+  job_->result = std::async(std::launch::async, [sc, cancel, s, tfn, tf2, cam, w, h, occlusion]() -> std::shared_ptr<render::Image> {
     render::Scene scene;
     scene.volume = &sc->volume;
     scene.gradients = &sc->gradients;
+    scene.second = &sc->second;
+    scene.occlusion = occlusion.get();
     scene.tf = tf::makeTable(tfn, sc->volume.minValue, sc->volume.maxValue);
     scene.tf2d = tf2;
     render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
@@ -204,9 +303,11 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
     job_.reset();
   }
   if (!scene_) return;
+  if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
+  updateOcclusion(rs);
   const float scale = dragging_ ? std::min(rs.interactiveScale, rs.resolutionScale) : rs.resolutionScale;
   const int rw = std::max(8, static_cast<int>(w * scale)), rh = std::max(8, static_cast<int>(h * scale));
-  const size_t key = renderKey(rs, scene_.get(), rw, rh);
+  const size_t key = renderKey(rs, scene_.get(), rw, rh, gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u));
   if (rs.gpu) {
     // The GPU backend renders on this thread (a frame of a real GPU); its program hot-reloads, so a
     // rebuilt program (hash) also asks for a new frame.
@@ -248,6 +349,16 @@ std::string VolumeView::equivalentCommand(const RaycasterSettings& rs, int w, in
   std::string cmd = buf;
   if (g.mode == render::Mode::Iso) cmd += " --iso " + std::to_string(g.isoValue) + (g.bisection ? "" : " --no-bisection");
   if (g.mode == render::Mode::Mida) cmd += " --gamma " + std::to_string(g.midaGamma);
+  char extra[256];
+  if (g.shading == render::Shading::Gooch) {
+    std::snprintf(extra, sizeof extra, " --gooch %g,%g,%g,%g --gooch-edge %g", g.goochBlue, g.goochYellow, g.goochAlpha,
+                  g.goochBeta, g.goochEdge);
+    cmd += extra;
+  }
+  if (g.aoStrength > 0.0f) {
+    std::snprintf(extra, sizeof extra, " --ao %g --ao-radius %g --ao-samples %d", g.aoStrength, g.aoRadius, g.aoSamples);
+    cmd += extra;
+  }
   if (!rs.tfPoints.empty() && (g.mode == render::Mode::Composite || g.mode == render::Mode::Mida)) cmd += " --tf " + rs.tfPath;
   if (g.mode == render::Mode::Tf2d) cmd += " --tf2d " + rs.tf2dPath;
   if (rs.gpu) cmd += " --backend gpu";

@@ -24,6 +24,16 @@ struct VolumeScene {
   render::BrickGrid bricks;          // min/max per brick for empty-space skipping
   volume::Histogram1D histogram;     // 256 bins
   volume::Histogram2D histogram2d;   // 256 x 128 bins, value x gradient magnitude
+  volume::SecondDerivativeVolume second;  // f'' along the gradient (the 2D TF's third axis)
+  volume::Histogram2D histogramSecond;    // 256 x 128 bins, value x f''
+};
+
+// Status of the ambient-occlusion grid (computed in the background when the TF or its parameters change).
+struct OcclusionStatus {
+  bool computing = false;
+  float progress = 0.0f;  // 0..1
+  float ms = 0.0f;        // time of the last computation
+  glm::ivec3 dims{0};     // grid points of the grid in use
 };
 
 // Status of the background loading, for the Raycaster panel.
@@ -69,6 +79,9 @@ class VolumeView {
   bool probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, glm::vec3& pos, float& value) const;
   // The 2D histogram (log) as a texture for the 2D TF editor; 0 when no volume is loaded.
   GLuint histogram2dTexture() const { return hist2d_ ? hist2d_->id() : 0; }
+  // The value x second-derivative histogram (log) as a texture: the third projection.
+  GLuint histogramSecondTexture() const { return hist2dSecond_ ? hist2dSecond_->id() : 0; }
+  OcclusionStatus occlusionStatus() const;
   // The `vislab render ...` command that makes the same picture.
   static std::string equivalentCommand(const RaycasterSettings& rs, int w, int h);
 
@@ -84,6 +97,10 @@ class VolumeView {
   void startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read);
 
   void renderGpu(const RaycasterSettings& rs, int w, int h, size_t key);
+  // Starts (or collects) the occlusion grid for the current TF when ambient occlusion is on.
+  void updateOcclusion(const RaycasterSettings& rs);
+  void recomputeDerived(volume::GradientScheme scheme);
+  void dropOcclusionJob();  // cancels a running occlusion computation and waits for it
   std::string root_;
   gl::ShaderWatcher* watcher_ = nullptr;
   std::unique_ptr<GpuRaycaster> gpu_;
@@ -97,7 +114,17 @@ class VolumeView {
   size_t shownKey_ = 0;
   bool dragging_ = false;
   bool blocking_ = false;
-  std::unique_ptr<gl::Texture> image_, hist2d_;
+  std::unique_ptr<gl::Texture> image_, hist2d_, hist2dSecond_;
+  unsigned gradientRevision_ = 0;
+  // Ambient occlusion: the grid in use, its key (TF, radius, samples, gradients) and a running computation.
+  std::shared_ptr<const render::OcclusionVolume> occlusion_;
+  size_t occlusionKey_ = 0, occlusionJobKey_ = 0;
+  unsigned occlusionRevision_ = 0;
+  std::future<std::shared_ptr<const render::OcclusionVolume>> occlusionJob_;
+  std::shared_ptr<std::atomic<float>> occlusionProgress_;
+  std::shared_ptr<std::atomic<bool>> occlusionCancel_;
+  std::chrono::steady_clock::time_point occlusionStart_;
+  float occlusionMs_ = 0.0f;
   float lastMs_ = 0.0f;
   glm::ivec2 lastSize_{0};
   volume::GradientScheme scheme_ = volume::GradientScheme::Central;

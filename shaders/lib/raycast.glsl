@@ -2,12 +2,13 @@
 // classify, shade, and one compositing loop per mode. Voxel coordinates: the box [0, dims - 1]; voxel i
 // sits at texture coordinate (i + 0.5) / dims.
 uniform sampler3D volumeTex;    // R32F voxels in data units
-uniform sampler3D gradientTex;  // RGB32F gradients per voxel
+uniform sampler3D gradientTex;  // RGBA32F per voxel: the gradient, and f'' along it in .a (the 2D TF's third axis)
 uniform sampler1D tfTex;        // RGBA of the 1D TF over [valueMin, valueMax]
 uniform vec3 dims;              // voxels along x, y, z
 uniform float valueMin;
 uniform float valueMax;
 uniform float maxGradient;      // for the 2D TF's axis
+uniform float maxSecond;        // largest |f''| (0: no third axis)
 uniform int interpolation;      // 0 nearest, 1 trilinear, 2 tricubic (Catmull-Rom)
 
 vec3 toTex(vec3 p) { return (p + 0.5) / dims; }
@@ -41,6 +42,7 @@ float sampleVolume(vec3 p) {
 }
 
 vec3 sampleGradient(vec3 p) { return texture(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0))).rgb; }
+float sampleSecond(vec3 p) { return texture(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0))).a; }
 
 vec4 classify1D(float v) {
   float t = valueMax > valueMin ? (v - valueMin) / (valueMax - valueMin) : 0.0;

@@ -173,8 +173,13 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
   sc.tf = vislab::tf::makeTable(tf1, v.minValue, v.maxValue);
   sc.tf2d.widgets = {vislab::tf::Widget2D{1800, 900, {1, 0.9f, 0.8f, 0.7f}}};
   const r::BrickGrid bricksBase = r::buildBricks(v);
+  // The extensions' inputs: the second derivative (third TF axis) and an occlusion grid of the 1D TF.
+  const auto second = vislab::volume::computeSecondDerivative(g);
+  const auto occlusion = r::computeOcclusion(v.dims, r::voxelOpacity(v, sc.tf), 4.0f, 12);
+  gpu.setVolume(v, g, &second, 1);
+  gpu.setOcclusion(&occlusion, 1);
   const int w = 96, h = 96;
-  for (int m = 0; m < 9; ++m) {
+  for (int m = 0; m < 13; ++m) {
     r::RenderSettings s;
     s.mode = static_cast<r::Mode>(m % 7);
     if (m == 8) s.mode = r::Mode::Composite;
@@ -195,6 +200,25 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
     s.isoValue = 1000.0f;
     s.shading = (s.mode == r::Mode::Iso || s.mode == r::Mode::Composite) ? r::Shading::Phong : r::Shading::None;
     s.midaGamma = 0.0f;
+    sc.second = nullptr;
+    sc.occlusion = nullptr;
+    if (m == 9 || m == 10) {  // Gooch with its parameters and silhouettes, and ambient occlusion
+      s.mode = m == 9 ? r::Mode::Iso : r::Mode::Composite;
+      s.shading = r::Shading::Gooch;
+      s.goochBlue = 0.7f, s.goochYellow = 0.4f, s.goochAlpha = 0.3f, s.goochBeta = 0.6f, s.goochEdge = 0.3f;
+      s.aoStrength = 0.8f;
+      sc.occlusion = &occlusion;
+    }
+    if (m == 11) {  // the 2D TF with a band on the third axis
+      s.mode = r::Mode::Tf2d;
+      sc.second = &second;
+      sc.tf2d.widgets[0].secondLo = -0.05f;
+      sc.tf2d.widgets[0].secondHi = 0.3f;
+    }
+    if (m == 12) {  // MIDA half way to MIP
+      s.mode = r::Mode::Mida;
+      s.midaGamma = 0.5f;
+    }
     r::BrickGrid bricks = bricksBase;
     r::classifyBricks(bricks, sc.tf);
     sc.bricks = &bricks;
@@ -223,7 +247,9 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
           if (!edge) maxOff = std::max(maxOff, d);
         }
       }
-    INFO("mode " << r::modeName(s.mode));
+    sc.tf2d.widgets[0].secondLo = -1.0f;
+    sc.tf2d.widgets[0].secondHi = 1.0f;
+    INFO("case " << m << ", mode " << r::modeName(s.mode));
     CHECK(sum / n <= 2.0 / 255.0);
     CHECK(maxOff <= 16.0f / 255.0f);
   }

@@ -65,26 +65,35 @@ struct Ctx {
     if (len < 1e-6f) return c * (s.material.x + s.material.y);  // no surface: ambient + diffuse as if facing the light
     const glm::vec3 n = -g / len, view = -d;
     const glm::vec3 l = s.lightAtEye ? view : lightDir;
-    if (s.shading == Shading::Gooch) {
-      // Gooch et al. 1998: k_cool = (0, 0, b) + alpha c, k_warm = (y, y, 0) + beta c, mixed by (1 + N.L) / 2.
-      glm::vec3 nn = glm::dot(n, view) < 0 ? -n : n;
-      const float t = 0.5f * (1.0f + glm::dot(nn, l));
-      const glm::vec3 cool = glm::vec3(0, 0, 0.55f) + 0.25f * c, warm = glm::vec3(0.3f, 0.3f, 0) + 0.5f * c;
-      return glm::mix(cool, warm, t);
-    }
+    if (s.shading == Shading::Gooch) return shadeGooch(c, n, l, view, s);
     return shadePhong(c, n, l, view, s.material);
   }
   // RGBA of the 1D or 2D transfer function at p (value v).
   glm::vec4 classify(float val, glm::vec3 p) const {
     if (s.mode == Mode::Tf2d) {
       const float g = glm::length(gradient(p));
-      return sc.tf2d.evaluate(val, g, sc.gradients ? sc.gradients->maxMagnitude : 0.0f);
+      const bool third = sc.second && !sc.second->empty();
+      return sc.tf2d.evaluate(val, g, sc.gradients ? sc.gradients->maxMagnitude : 0.0f,
+                              third ? volume::sampleSecondDerivative(*sc.second, p) : 0.0f, third ? sc.second->maxAbs : 0.0f);
     }
     return sc.tf.lookup(val);
   }
+  bool occluded() const { return s.aoStrength > 0.0f && sc.occlusion && !sc.occlusion->empty(); }
+  // Ambient occlusion darkening of a lit colour at p.
+  glm::vec3 ambient(glm::vec3 c, glm::vec3 p) const { return c * (1.0f - std::min(s.aoStrength, 1.0f) * sc.occlusion->sample(p)); }
 };
 
 }  // namespace
+
+glm::vec3 shadeGooch(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, const RenderSettings& s) {
+  if (glm::dot(n, v) < 0.0f) n = -n;  // two-sided
+  const float t = 0.5f * (1.0f + glm::dot(n, l));
+  const glm::vec3 cool = glm::vec3(0.0f, 0.0f, s.goochBlue) + s.goochAlpha * c;
+  const glm::vec3 warm = glm::vec3(s.goochYellow, s.goochYellow, 0.0f) + s.goochBeta * c;
+  glm::vec3 out = t * warm + (1.0f - t) * cool;
+  if (s.goochEdge > 0.0f) out *= std::min(1.0f, std::fabs(glm::dot(n, v)) / s.goochEdge);  // silhouettes go dark
+  return out;
+}
 
 float illustrationOpacityFactor(const RenderSettings& s, float g, float gMax, float nDotV) {
   float f = 1.0f;
@@ -234,7 +243,9 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
           }
           hitT = b;
         }
-        const glm::vec3 col = c.shade(s.isoColor, r.origin + hitT * d, d);
+        const glm::vec3 hit = r.origin + hitT * d;
+        glm::vec3 col = c.shade(s.isoColor, hit, d);
+        if (c.occluded()) col = c.ambient(col, hit);
         return {col, 1.0f};
       }
       return bg;
@@ -255,16 +266,19 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
         maxN = std::max(maxN, n);
         if (rgba.w <= 0.0f) continue;
         rgba.w = correctOpacity(rgba.w, step);
-        const glm::vec3 col = c.shade(glm::vec3(rgba), p, d);
+        glm::vec3 col = c.shade(glm::vec3(rgba), p, d);
+        if (c.occluded()) col = c.ambient(col, p);
         const float beta = 1.0f - delta * (1.0f + std::min(g, 0.0f));
         C = beta * C + (1.0f - beta * A) * rgba.w * col;
         A = beta * A + (1.0f - beta * A) * rgba.w;
         if (A > s.earlyTermination && g <= -1.0f) break;
       }
       if (g > 0.0f) {
+        // The MIP end: the TF's colour and opacity at the maximum (premultiplied), blended in by gamma.
         const glm::vec4 mip = c.classify(v.minValue + maxN * range, r.origin);
-        C = glm::mix(C, glm::vec3(mip) * maxN, g);
-        A = glm::mix(A, maxN, g);
+        const float aMax = std::clamp(mip.w, 0.0f, 1.0f);
+        C = glm::mix(C, glm::vec3(mip) * aMax, g);
+        A = glm::mix(A, aMax, g);
       }
       return {C + (1.0f - A) * s.background, A};
     }
@@ -278,6 +292,7 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       const bool skip = s.mode == Mode::Composite && sc.bricks && s.emptySpaceSkipping && !sc.bricks->empty.empty();
       const bool linear = s.interpolation == volume::Interpolation::Linear;
       const bool shaded = s.shading != Shading::None && sc.gradients;
+      const bool occluded = c.occluded();
       const bool illustrate = (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients;
       const float gMax = sc.gradients ? sc.gradients->maxMagnitude : 0.0f;
       const float depthScale = 1.0f / std::max(1e-6f, glm::length(hi));  // depth 0..1 across the box diagonal
@@ -312,6 +327,7 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
         }
         const float a = opacityExp == 1.0f ? std::min(rgba.w, 1.0f) : correctOpacity(rgba.w, opacityExp);
         glm::vec3 col = shaded ? c.shade(glm::vec3(rgba), p, d) : glm::vec3(rgba);
+        if (occluded) col = c.ambient(col, p);
         if (s.depthCueK > 0.0f) col = depthCue(s, col, depthScale > 0 ? (t - t0) * depthScale : 0.0f);
         C += (1.0f - A) * a * col;
         A += (1.0f - A) * a;

@@ -9,7 +9,11 @@
 
 namespace vislab::tf {
 
-float widgetOpacity(const Widget2D& w, float v, float g, float maxMagnitude) {
+float widgetOpacity(const Widget2D& w, float v, float g, float maxMagnitude, float d2, float maxSecond) {
+  if (maxSecond > 0.0f && (w.secondLo > -1.0f || w.secondHi < 1.0f)) {
+    const float n = d2 / maxSecond;
+    if (n < w.secondLo || n > w.secondHi) return 0.0f;
+  }
   const float a = std::clamp(w.color.w, 0.0f, 1.0f);
   if (w.shape == WidgetShape::Rectangle) {
     const float gn = maxMagnitude > 0 ? g / maxMagnitude : 0.0f;
@@ -22,11 +26,11 @@ float widgetOpacity(const Widget2D& w, float v, float g, float maxMagnitude) {
   return a * std::max(0.0f, 1.0f - d / half);
 }
 
-glm::vec4 TransferFunction2D::evaluate(float v, float g, float maxMagnitude) const {
+glm::vec4 TransferFunction2D::evaluate(float v, float g, float maxMagnitude, float d2, float maxSecond) const {
   glm::vec3 color(0.0f);
   float alpha = 0.0f;
   for (const auto& w : widgets) {
-    const float a = widgetOpacity(w, v, g, maxMagnitude);
+    const float a = widgetOpacity(w, v, g, maxMagnitude, d2, maxSecond);
     color += a * glm::vec3(w.color);
     alpha += a;
   }
@@ -63,6 +67,11 @@ TransferFunction2D parseTf2d(const std::string& text, const std::string& name) {
       x.gradientLo = w["gradient"][0].get<float>();
       x.gradientHi = w["gradient"][1].get<float>();
     }
+    if (w.contains("second") && w["second"].is_array() && w["second"].size() == 2 && w["second"][0].is_number() &&
+        w["second"][1].is_number()) {
+      x.secondLo = std::clamp(w["second"][0].get<float>(), -1.0f, 1.0f);
+      x.secondHi = std::clamp(w["second"][1].get<float>(), -1.0f, 1.0f);
+    }
     tf.widgets.push_back(x);
   }
   return tf;
@@ -72,7 +81,8 @@ std::string tf2dToJson(const TransferFunction2D& tf) {
   nlohmann::json ws = nlohmann::json::array();
   for (const auto& w : tf.widgets)
     ws.push_back({{"intensity", w.intensity}, {"radius", w.radius}, {"color", {w.color.x, w.color.y, w.color.z, w.color.w}},
-                  {"shape", w.shape == WidgetShape::Rectangle ? "rectangle" : "triangle"}, {"gradient", {w.gradientLo, w.gradientHi}}});
+                  {"shape", w.shape == WidgetShape::Rectangle ? "rectangle" : "triangle"}, {"gradient", {w.gradientLo, w.gradientHi}},
+                  {"second", {w.secondLo, w.secondHi}}});
   return nlohmann::json{{"widgets", ws}}.dump(2) + "\n";
 }
 

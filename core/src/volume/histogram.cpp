@@ -37,6 +37,24 @@ Histogram2D histogram2D(const Volume& v, const GradientVolume& g, int binsX, int
   return h;
 }
 
+Histogram2D histogramValueSecond(const Volume& v, const SecondDerivativeVolume& d, int binsX, int binsY) {
+  Histogram2D h;
+  h.binsX = std::max(binsX, 1);
+  h.binsY = std::max(binsY, 1);
+  h.valueLo = v.minValue;
+  h.valueHi = v.maxValue;
+  h.gradientHi = d.maxAbs;
+  h.counts.assign(static_cast<size_t>(h.binsX) * h.binsY, 0.0);
+  if (d.data.size() != v.data.size()) return h;
+  for (size_t i = 0; i < v.data.size(); ++i) {
+    if (std::isnan(v.data[i])) continue;
+    const int bx = bin(v.data[i], h.valueLo, h.valueHi, h.binsX);
+    const int by = bin(d.data[i], -h.gradientHi, h.gradientHi, h.binsY);
+    h.counts[static_cast<size_t>(by) * h.binsX + bx] += 1.0;
+  }
+  return h;
+}
+
 std::vector<float> logNormalized(const std::vector<double>& counts) {
   double mx = 0.0;
   for (double c : counts) mx = std::max(mx, std::log1p(c));

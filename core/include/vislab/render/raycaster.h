@@ -2,6 +2,7 @@
 #include <atomic>
 #include <vector>
 
+#include "vislab/render/ambient_occlusion.h"
 #include "vislab/render/settings.h"
 #include "vislab/render/volume_camera.h"
 #include "vislab/tf/transfer_function.h"
@@ -38,6 +39,8 @@ struct Scene {
   tf::TfTable tf;                                     // 1D TF over the volume's range
   tf::TransferFunction2D tf2d;                        // for Mode::Tf2d
   const BrickGrid* bricks = nullptr;                  // optional, for empty-space skipping
+  const volume::SecondDerivativeVolume* second = nullptr;  // optional: the 2D TF's third axis
+  const OcclusionVolume* occlusion = nullptr;         // optional: ambient occlusion (used when aoStrength > 0)
 };
 
 // Renders the scene into a w x h image with the CPU ray caster, tile-parallel (TBB). Returns false
@@ -56,6 +59,10 @@ bool firstHit(const Scene& scene, const RenderSettings& s, const Ray& ray, float
 // direction to the light l and to the eye v; material = (k_a, k_d, k_s, alpha). Two-sided: n is
 // flipped to face the eye.
 glm::vec3 shadePhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::vec4 material);
+// Gooch et al. 1998 cool-to-warm shading of base colour c with the settings' k_blue, k_yellow, alpha, beta:
+// t = (1 + N . L) / 2, colour = t k_warm + (1 - t) k_cool, darkened by min(1, |N . V| / edge) when edge > 0.
+// n is flipped to face the eye first (two-sided, as Phong).
+glm::vec3 shadeGooch(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, const RenderSettings& s);
 // Rheingans and Ebert 2001 volume illustration, per sample: the opacity factor of boundary enhancement
 // k_gc + k_gs (g / gMax)^k_ge with k_gc = 1 (so k_gs = 0 leaves the opacity alone, and a zero gradient
 // keeps factor 1), times silhouette enhancement k_sc + k_ss (1 - |N . V|)^k_se with k_sc = 1.

@@ -37,6 +37,14 @@ struct RenderSettings {
   float earlyTermination = 0.99f;        // stop compositing when the accumulated opacity exceeds this
   bool emptySpaceSkipping = true;        // skip bricks the TF makes transparent
   glm::vec3 background{0.0f, 0.0f, 0.0f};  // colour behind the volume
+  // Gooch et al. 1998 cool-to-warm shading (Shading::Gooch): k_cool = (0, 0, b) + alpha c, k_warm = (y, y, 0) +
+  // beta c, mixed by (1 + N . L) / 2; silhouette darkening multiplies by min(1, |N . V| / edge) (0 = off).
+  float goochBlue = 0.55f, goochYellow = 0.3f, goochAlpha = 0.25f, goochBeta = 0.5f;
+  float goochEdge = 0.0f;
+  // Local ambient occlusion (render/ambient_occlusion.h): colour x (1 - strength x occlusion); 0 = off.
+  float aoStrength = 0.0f;
+  float aoRadius = 6.0f;  // voxels
+  int aoSamples = 16;     // directions
   float midaGamma = 0.0f;                // MIDA: -1 compositing (DVR), 0 MIDA, +1 MIP (Bruckner and Groller 2009)
   // Volume illustration (Rheingans and Ebert 2001), applied to composited samples; all off at 0.
   float boundaryK = 0.0f;     // k_gs: opacity x (k_gc + k_gs (|grad| / max)^k_ge), with k_gc = 1

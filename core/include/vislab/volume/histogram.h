@@ -2,6 +2,7 @@
 #include <vector>
 
 #include "vislab/volume/gradient.h"
+#include "vislab/volume/second_derivative.h"
 #include "vislab/volume/volume.h"
 
 namespace vislab::volume {
@@ -20,6 +21,10 @@ struct Histogram2D {
   std::vector<double> counts;   // binsX * binsY, x fastest
 };
 Histogram2D histogram2D(const Volume& v, const GradientVolume& g, int binsX = 256, int binsY = 128);
+
+// The third projection of the multi-dimensional TF (Kniss et al. 2002): value (x, over [v.min, v.max]) x
+// second directional derivative (y, bins over [-d.maxAbs, d.maxAbs]; gradientHi holds d.maxAbs).
+Histogram2D histogramValueSecond(const Volume& v, const SecondDerivativeVolume& d, int binsX = 256, int binsY = 128);
 
 // log(1 + count) scaled to [0, 1] by the largest bin, for display.
 std::vector<float> logNormalized(const std::vector<double>& counts);

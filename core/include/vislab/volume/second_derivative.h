@@ -1,0 +1,26 @@
+#pragma once
+#include <vector>
+
+#include "vislab/volume/gradient.h"
+
+namespace vislab::volume {
+
+// The second directional derivative along the gradient, f'' = (g^T H g) / |g|^2 per voxel: the third
+// axis of Kniss et al. 2002's multi-dimensional transfer functions: across a boundary f'' > 0 on its low
+// side, 0 at its centre (the steepest point) and < 0 on its high side.
+struct SecondDerivativeVolume {
+  glm::ivec3 dims{0};       // same as the volume's
+  std::vector<float> data;  // one value per voxel, x fastest
+  float maxAbs = 0.0f;      // largest |f''| (the axis runs over [-maxAbs, maxAbs])
+
+  float at(int x, int y, int z) const { return data[(static_cast<size_t>(z) * dims.y + y) * dims.x + x]; }
+  bool empty() const { return data.empty(); }
+};
+
+// The Hessian columns are central differences of the gradient volume (the neighbour at the border is the
+// edge voxel itself, as for the gradients); f'' = 0 where |g| < 1e-6 (no direction to differentiate along).
+SecondDerivativeVolume computeSecondDerivative(const GradientVolume& g);
+// Trilinear interpolation at p (voxel coordinates, clamped to the box).
+float sampleSecondDerivative(const SecondDerivativeVolume& d, glm::vec3 p);
+
+}  // namespace vislab::volume

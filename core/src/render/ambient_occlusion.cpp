@@ -1,0 +1,100 @@
+#include "vislab/render/ambient_occlusion.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vislab::render {
+
+namespace {
+// Trilinear opacity at p; zero outside the box [0, dims - 1].
+float opacityAt(const std::vector<float>& a, glm::ivec3 d, glm::vec3 p) {
+  if (!(p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x <= d.x - 1 && p.y <= d.y - 1 && p.z <= d.z - 1)) return 0.0f;
+  const glm::ivec3 i0 = glm::min(glm::ivec3(p), d - 1), i1 = glm::min(i0 + 1, d - 1);
+  const glm::vec3 f = p - glm::vec3(i0);
+  auto at = [&](int x, int y, int z) { return a[(static_cast<size_t>(z) * d.y + y) * d.x + x]; };
+  auto lerp = [](float u, float v, float t) { return u + t * (v - u); };
+  const float c0 = lerp(lerp(at(i0.x, i0.y, i0.z), at(i1.x, i0.y, i0.z), f.x), lerp(at(i0.x, i1.y, i0.z), at(i1.x, i1.y, i0.z), f.x), f.y);
+  const float c1 = lerp(lerp(at(i0.x, i0.y, i1.z), at(i1.x, i0.y, i1.z), f.x), lerp(at(i0.x, i1.y, i1.z), at(i1.x, i1.y, i1.z), f.x), f.y);
+  return lerp(c0, c1, f.z);
+}
+}  // namespace
+
+float OcclusionVolume::sample(glm::vec3 p) const {
+  if (empty()) return 0.0f;
+  const glm::vec3 q = glm::clamp(p / static_cast<float>(stride), glm::vec3(0.0f), glm::vec3(dims - 1));
+  const glm::ivec3 i0 = glm::min(glm::ivec3(q), dims - 1), i1 = glm::min(i0 + 1, dims - 1);
+  const glm::vec3 f = q - glm::vec3(i0);
+  auto lerp = [](float u, float v, float t) { return u + t * (v - u); };
+  const float c0 = lerp(lerp(at(i0.x, i0.y, i0.z), at(i1.x, i0.y, i0.z), f.x), lerp(at(i0.x, i1.y, i0.z), at(i1.x, i1.y, i0.z), f.x), f.y);
+  const float c1 = lerp(lerp(at(i0.x, i0.y, i1.z), at(i1.x, i0.y, i1.z), f.x), lerp(at(i0.x, i1.y, i1.z), at(i1.x, i1.y, i1.z), f.x), f.y);
+  return lerp(c0, c1, f.z);
+}
+
+std::vector<glm::vec3> sphereDirections(int n) {
+  std::vector<glm::vec3> d;
+  n = std::max(n, 1);
+  const float golden = 3.14159265f * (3.0f - std::sqrt(5.0f));
+  for (int i = 0; i < n; ++i) {
+    const float z = 1.0f - (2.0f * i + 1.0f) / static_cast<float>(n);  // equal-area bands
+    const float r = std::sqrt(std::max(0.0f, 1.0f - z * z)), phi = golden * static_cast<float>(i);
+    d.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
+  }
+  return d;
+}
+
+std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TfTable& tf) {
+  std::vector<float> a(v.data.size());
+  tbb::parallel_for(size_t{0}, a.size(), [&](size_t i) { a[i] = std::clamp(tf.lookup(v.data[i]).w, 0.0f, 1.0f); });
+  return a;
+}
+
+std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TransferFunction2D& tf2d, const volume::GradientVolume& g,
+                                const volume::SecondDerivativeVolume* second) {
+  std::vector<float> a(v.data.size(), 0.0f);
+  if (g.data.size() != v.data.size()) return a;
+  const bool useSecond = second && second->data.size() == v.data.size();
+  tbb::parallel_for(size_t{0}, a.size(), [&](size_t i) {
+    a[i] = tf2d.evaluate(v.data[i], glm::length(g.data[i]), g.maxMagnitude, useSecond ? second->data[i] : 0.0f,
+                         useSecond ? second->maxAbs : 0.0f).w;
+  });
+  return a;
+}
+
+OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opacity, float radius, int samples, int stride,
+                                 const std::atomic<bool>* cancel, std::atomic<float>* progress) {
+  OcclusionVolume o;
+  if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0 || opacity.size() != static_cast<size_t>(dims.x) * dims.y * dims.z) return o;
+  const int largest = std::max({dims.x, dims.y, dims.z});
+  o.stride = stride > 0 ? stride : std::max(1, (largest + 63) / 64);
+  o.dims = (dims - 1) / o.stride + 1;
+  o.data.assign(static_cast<size_t>(o.dims.x) * o.dims.y * o.dims.z, 0.0f);
+  const auto dirs = sphereDirections(samples);
+  const int steps = std::max(1, static_cast<int>(std::floor(radius)));
+  std::atomic<int> slicesDone{0};
+  std::atomic<bool> stopped{false};
+  tbb::parallel_for(0, o.dims.z, [&](int z) {
+    if (stopped || (cancel && cancel->load(std::memory_order_relaxed))) {
+      stopped = true;
+      return;
+    }
+    for (int y = 0; y < o.dims.y; ++y)
+      for (int x = 0; x < o.dims.x; ++x) {
+        const glm::vec3 p = glm::min(glm::vec3(glm::ivec3(x, y, z) * o.stride), glm::vec3(dims - 1));
+        float sum = 0.0f;
+        for (const glm::vec3& d : dirs) {
+          float transparency = 1.0f;
+          for (int j = 1; j <= steps && transparency > 0.01f; ++j)
+            transparency *= 1.0f - opacityAt(opacity, dims, p + static_cast<float>(j) * d);
+          sum += 1.0f - transparency;
+        }
+        o.data[(static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x] = sum / static_cast<float>(dirs.size());
+      }
+    if (progress) progress->store(static_cast<float>(++slicesDone) / static_cast<float>(o.dims.z));
+  });
+  if (stopped) return {};
+  return o;
+}
+
+}  // namespace vislab::render
