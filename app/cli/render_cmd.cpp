@@ -144,8 +144,9 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       }
       render::OcclusionVolume occlusion;
       if (s.aoStrength > 0.0f) {
-        const auto opacity = s.mode == render::Mode::Tf2d ? render::voxelOpacity(v, sc.tf2d, g, sc.second) : render::voxelOpacity(v, sc.tf);
-        occlusion = render::computeOcclusion(v.dims, opacity, s.aoRadius, s.aoSamples);
+        if (g.empty()) g = volume::computeGradients(v, s.gradientScheme);  // the occlusion's hemispheres
+        const auto opacity = render::occlusionOpacity(s, v, sc.tf, sc.tf2d, &g, sc.second);
+        occlusion = render::computeOcclusion(v.dims, opacity, s.aoRadius, s.aoSamples, 0, &g);
         sc.occlusion = &occlusion;
       }
       render::BrickGrid bricks = render::buildBricks(v);

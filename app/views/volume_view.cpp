@@ -46,8 +46,10 @@ size_t occlusionKey(const RaycasterSettings& rs, const VolumeScene* sc, unsigned
   size_t k = std::hash<const void*>{}(sc) ^ gradientRevision * 7919u;
   auto mix = [&](auto v) { k = k * 1000003u ^ std::hash<decltype(v)>{}(v); };
   const bool twoD = g.mode == render::Mode::Tf2d;
-  mix(twoD), mix(g.aoRadius), mix(g.aoSamples);
-  if (twoD) {
+  mix(static_cast<int>(g.mode == render::Mode::Iso ? 1 : twoD ? 2 : 0)), mix(g.aoRadius), mix(g.aoSamples);
+  if (g.mode == render::Mode::Iso) {
+    mix(g.isoValue);
+  } else if (twoD) {
     for (const auto& w : rs.tf2dWidgets)
       mix(w.intensity), mix(w.radius), mix(w.color.w), mix(static_cast<int>(w.shape)), mix(w.gradientLo), mix(w.gradientHi),
           mix(w.secondLo), mix(w.secondHi);
@@ -161,7 +163,7 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
     return;
   }
   auto sc = scene_;
-  const bool twoD = rs.render.mode == render::Mode::Tf2d;
+  const render::RenderSettings settings = rs.render;
   const auto table = tf::makeTable(transferFunction(rs, sc->volume), sc->volume.minValue, sc->volume.maxValue);
   const tf::TransferFunction2D tf2{rs.tf2dWidgets};
   const float radius = rs.render.aoRadius;
@@ -170,11 +172,11 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
   occlusionProgress_ = std::make_shared<std::atomic<float>>(0.0f);
   occlusionJobKey_ = key;
   occlusionStart_ = std::chrono::steady_clock::now();
-  occlusionJob_ = std::async(std::launch::async, [sc, twoD, table, tf2, radius, samples, cancel = occlusionCancel_,
+  occlusionJob_ = std::async(std::launch::async, [sc, settings, table, tf2, radius, samples, cancel = occlusionCancel_,
                                                   progress = occlusionProgress_]() -> std::shared_ptr<const render::OcclusionVolume> {
-    const auto opacity = twoD ? render::voxelOpacity(sc->volume, tf2, sc->gradients, &sc->second) : render::voxelOpacity(sc->volume, table);
-    auto grid = std::make_shared<render::OcclusionVolume>(
-        render::computeOcclusion(sc->volume.dims, opacity, radius, samples, 0, cancel.get(), progress.get()));
+    const auto opacity = render::occlusionOpacity(settings, sc->volume, table, tf2, &sc->gradients, &sc->second);
+    auto grid = std::make_shared<render::OcclusionVolume>(render::computeOcclusion(
+        sc->volume.dims, opacity, radius, samples, 0, &sc->gradients, cancel.get(), progress.get()));
     return grid;
   });
   if (blocking_) updateOcclusion(rs);

@@ -175,7 +175,7 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
   const r::BrickGrid bricksBase = r::buildBricks(v);
   // The extensions' inputs: the second derivative (third TF axis) and an occlusion grid of the 1D TF.
   const auto second = vislab::volume::computeSecondDerivative(g);
-  const auto occlusion = r::computeOcclusion(v.dims, r::voxelOpacity(v, sc.tf), 4.0f, 12);
+  const auto occlusion = r::computeOcclusion(v.dims, r::voxelOpacity(v, sc.tf), 4.0f, 12, 0, &g);
   gpu.setVolume(v, g, &second, 1);
   gpu.setOcclusion(&occlusion, 1);
   const int w = 96, h = 96;

@@ -107,20 +107,37 @@ TEST_CASE("ambient occlusion: empty, fully opaque, a uniform medium, the corner 
   // Transparent everywhere: no occlusion.
   auto o = r::computeOcclusion(dims, std::vector<float>(n, 0.0f), 4.0f, 16, 1);
   for (float x : o.data) REQUIRE(x == 0.0f);
-  // Opaque everywhere: every direction from an inside point is blocked at its first step.
-  o = r::computeOcclusion(dims, std::vector<float>(n, 1.0f), 4.0f, 16, 1);
-  CHECK(o.at(10, 10, 10) == doctest::Approx(1.0));
-  // From the corner only the directions into the box (one octant, 1/8 of the sphere) are blocked.
-  o = r::computeOcclusion(dims, std::vector<float>(n, 1.0f), 4.0f, 1024, 1);
-  CHECK(o.at(0, 0, 0) == doctest::Approx(0.125).epsilon(0.1));
+  // Nearly opaque everywhere (0.49: below the 'solid' threshold): the first step blocks 49%, the next ones the
+  // rest of what passes: 1 - 0.51^4 from an inside point.
+  o = r::computeOcclusion(dims, std::vector<float>(n, 0.49f), 4.0f, 16, 1);
+  CHECK(o.at(10, 10, 10) == doctest::Approx(1.0 - std::pow(0.51, 4)));
   // A uniform medium of opacity 0.2, radius 3: 1 - 0.8^3 = 0.488 in every direction.
   o = r::computeOcclusion(dims, std::vector<float>(n, 0.2f), 3.0f, 16, 1);
   CHECK(o.at(10, 10, 10) == doctest::Approx(0.488));
+  // The corner of a medium of opacity 0.4, radius 1 (one step): only the directions into the box (the
+  // fraction (1/2)^k with k = the coordinates at 0) are blocked, so before smoothing f = 0.4 h(x) h(y) h(z)
+  // with h(0) = 1/2, h(>= 1) = 1; the [1 2 1] / 4 pass (the border point counts itself for its missing
+  // neighbour) makes h(0) = (3 / 2 + 1) / 4 = 0.625 on each axis: 0.4 x 0.625^3.
+  const auto corner = r::computeOcclusion({40, 40, 40}, std::vector<float>(64000, 0.4f), 1.0f, 4096, 1);
+  CHECK(corner.at(20, 20, 20) == doctest::Approx(0.4));
+  CHECK(corner.at(0, 0, 0) == doctest::Approx(0.4 * 0.625 * 0.625 * 0.625).epsilon(0.02));
+  CHECK(corner.at(0, 20, 20) == doctest::Approx(0.4 * 0.625).epsilon(0.02));
   // The grid is coarse for large volumes (at most 64 points per axis) and is sampled trilinearly.
-  o = r::computeOcclusion({200, 20, 20}, std::vector<float>(200 * 20 * 20, 0.2f), 3.0f, 8, 0);
+  o = r::computeOcclusion({400, 20, 20}, std::vector<float>(400 * 20 * 20, 0.2f), 3.0f, 8, 0);
   CHECK(o.stride == 4);
-  CHECK(o.dims == glm::ivec3(50, 5, 5));
-  CHECK(o.sample({100.0f, 10.0f, 10.0f}) == doctest::Approx(0.488));
+  CHECK(o.dims == glm::ivec3(100, 5, 5));
+  CHECK(o.sample({200.0f, 10.0f, 10.0f}) == doctest::Approx(0.488));
+  // A flat opaque wall (z >= 10): from the voxel in front of it the whole sphere sees the wall in about half
+  // the directions, the hemisphere facing down the gradient (away from the wall) nothing (the final
+  // smoothing brings in a little of the unlit voxel behind it, whose discrete gradient is 0).
+  const auto wall = vol::makeVolume(dims, [](int, int, int z) { return z >= 10 ? 1.0f : 0.0f; });
+  const auto wallG = vol::computeGradients(wall);
+  const auto wallA = r::voxelOpacityIso(wall, 0.5f);
+  CHECK(r::computeOcclusion(dims, wallA, 6.0f, 64, 1).at(10, 10, 9) > 0.3f);
+  const auto wallO = r::computeOcclusion(dims, wallA, 6.0f, 64, 1, &wallG);
+  CHECK(wallO.at(10, 10, 9) < 0.15f);
+  // The wall's own voxels take the value seen from the outside, so the surface between does not band.
+  CHECK(wallO.at(10, 10, 10) == doctest::Approx(wallO.at(10, 10, 9)).epsilon(0.5));
   // Fibonacci directions are unit vectors that balance out.
   glm::vec3 sum(0.0f);
   for (const auto& d : r::sphereDirections(64)) {

@@ -44,6 +44,12 @@ std::vector<glm::vec3> sphereDirections(int n) {
   return d;
 }
 
+std::vector<float> voxelOpacityIso(const volume::Volume& v, float isoValue) {
+  std::vector<float> a(v.data.size());
+  for (size_t i = 0; i < a.size(); ++i) a[i] = v.data[i] >= isoValue ? 1.0f : 0.0f;
+  return a;
+}
+
 std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TfTable& tf) {
   std::vector<float> a(v.data.size());
   tbb::parallel_for(size_t{0}, a.size(), [&](size_t i) { a[i] = std::clamp(tf.lookup(v.data[i]).w, 0.0f, 1.0f); });
@@ -62,16 +68,26 @@ std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TransferFunct
   return a;
 }
 
+std::vector<float> occlusionOpacity(const RenderSettings& s, const volume::Volume& v, const tf::TfTable& tf,
+                                    const tf::TransferFunction2D& tf2d, const volume::GradientVolume* g,
+                                    const volume::SecondDerivativeVolume* second) {
+  if (s.mode == Mode::Iso) return voxelOpacityIso(v, s.isoValue);
+  if (s.mode == Mode::Tf2d && g) return voxelOpacity(v, tf2d, *g, second);
+  return voxelOpacity(v, tf);
+}
+
 OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opacity, float radius, int samples, int stride,
-                                 const std::atomic<bool>* cancel, std::atomic<float>* progress) {
+                                 const volume::GradientVolume* gradients, const std::atomic<bool>* cancel,
+                                 std::atomic<float>* progress) {
   OcclusionVolume o;
   if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0 || opacity.size() != static_cast<size_t>(dims.x) * dims.y * dims.z) return o;
   const int largest = std::max({dims.x, dims.y, dims.z});
-  o.stride = stride > 0 ? stride : std::max(1, (largest + 63) / 64);
+  o.stride = stride > 0 ? stride : std::max(1, (largest + 127) / 128);
   o.dims = (dims - 1) / o.stride + 1;
   o.data.assign(static_cast<size_t>(o.dims.x) * o.dims.y * o.dims.z, 0.0f);
   const auto dirs = sphereDirections(samples);
   const int steps = std::max(1, static_cast<int>(std::floor(radius)));
+  const bool hemisphere = gradients && gradients->dims == dims && !gradients->empty();
   std::atomic<int> slicesDone{0};
   std::atomic<bool> stopped{false};
   tbb::parallel_for(0, o.dims.z, [&](int z) {
@@ -81,19 +97,80 @@ OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opac
     }
     for (int y = 0; y < o.dims.y; ++y)
       for (int x = 0; x < o.dims.x; ++x) {
-        const glm::vec3 p = glm::min(glm::vec3(glm::ivec3(x, y, z) * o.stride), glm::vec3(dims - 1));
+        const glm::ivec3 voxel = glm::min(glm::ivec3(x, y, z) * o.stride, dims - 1);
+        const glm::vec3 p(voxel);
+        glm::vec3 out(0.0f);  // down the gradient: out of the material
+        if (hemisphere) {
+          const glm::vec3 g = gradients->at(voxel.x, voxel.y, voxel.z);
+          const float len = glm::length(g);
+          if (len > 1e-6f * std::max(1.0f, gradients->maxMagnitude)) out = -g / len;
+        }
+        const bool half = out != glm::vec3(0.0f);
         float sum = 0.0f;
+        int used = 0;
         for (const glm::vec3& d : dirs) {
+          if (half && glm::dot(d, out) <= 0.0f) continue;
+          ++used;
           float transparency = 1.0f;
           for (int j = 1; j <= steps && transparency > 0.01f; ++j)
             transparency *= 1.0f - opacityAt(opacity, dims, p + static_cast<float>(j) * d);
           sum += 1.0f - transparency;
         }
-        o.data[(static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x] = sum / static_cast<float>(dirs.size());
+        o.data[(static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x] = used ? sum / static_cast<float>(used) : 0.0f;
       }
     if (progress) progress->store(static_cast<float>(++slicesDone) / static_cast<float>(o.dims.z));
   });
   if (stopped) return {};
+  // Grid points inside opaque material (opacity >= 0.5) take the mean of their neighbours seen from the
+  // outside, two layers deep: a surface between two grid points then interpolates (and is smoothed) between
+  // values seen from the outside, not towards a buried point's occlusion (which would band along the grid).
+  std::vector<uint8_t> known(o.data.size());
+  for (int z = 0; z < o.dims.z; ++z)
+    for (int y = 0; y < o.dims.y; ++y)
+      for (int x = 0; x < o.dims.x; ++x) {
+        const glm::ivec3 v = glm::min(glm::ivec3(x, y, z) * o.stride, dims - 1);
+        known[(static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x] =
+            opacity[(static_cast<size_t>(v.z) * dims.y + v.y) * dims.x + v.x] < 0.5f ? 1 : 0;
+      }
+  std::vector<float> filled = o.data;
+  for (int layer = 0; layer < 2; ++layer) {
+    std::vector<uint8_t> nowKnown = known;
+    tbb::parallel_for(0, o.dims.z, [&](int z) {
+      for (int y = 0; y < o.dims.y; ++y)
+        for (int x = 0; x < o.dims.x; ++x) {
+          const size_t i = (static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x;
+          if (known[i]) continue;
+          float sum = 0.0f;
+          int n = 0;
+          for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                const glm::ivec3 q(x + dx, y + dy, z + dz);
+                if (glm::any(glm::lessThan(q, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(q, o.dims))) continue;
+                const size_t j = (static_cast<size_t>(q.z) * o.dims.y + q.y) * o.dims.x + q.x;
+                if (!known[j]) continue;
+                sum += filled[j];
+                ++n;
+              }
+          if (n) filled[i] = sum / static_cast<float>(n), nowKnown[i] = 1;
+        }
+    });
+    known.swap(nowKnown);
+  }
+  // One [1 2 1] / 4 pass per axis smooths the lattice of the coarse grid points out of the picture.
+  for (int axis = 0; axis < 3; ++axis) {
+    const glm::ivec3 e(axis == 0, axis == 1, axis == 2);
+    tbb::parallel_for(0, o.dims.z, [&](int z) {
+      for (int y = 0; y < o.dims.y; ++y)
+        for (int x = 0; x < o.dims.x; ++x) {
+          const glm::ivec3 q(x, y, z), a = glm::max(q - e, glm::ivec3(0)), b = glm::min(q + e, o.dims - 1);
+          auto f = [&](glm::ivec3 i) { return filled[(static_cast<size_t>(i.z) * o.dims.y + i.y) * o.dims.x + i.x]; };
+          o.data[(static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x] = 0.25f * (f(a) + 2.0f * f(q) + f(b));
+        }
+    });
+    filled.swap(o.data);
+  }
+  o.data = std::move(filled);
   return o;
 }
 

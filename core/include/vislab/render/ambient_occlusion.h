@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include "vislab/render/settings.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
 #include "vislab/volume/gradient.h"
@@ -18,8 +19,11 @@ namespace vislab::render {
 //   occlusion(p) = 1/K sum_k A_k,   A_k = 1 - prod_{j=1..R} (1 - alpha(p + j d_k)),
 // front to back in steps of one voxel up to the radius R, where alpha is the TF opacity of the voxels,
 // interpolated trilinearly (classified at the voxels first: the documented approximation), and zero outside
-// the volume. It is computed once per transfer function, radius and sample count on a coarser grid (one
-// point every `stride` voxels, at most ~64 per axis) and interpolated trilinearly while rendering.
+// the volume. Where the volume has a gradient, only the directions of the hemisphere facing down the gradient
+// (out of the material, towards lower values) count, so a flat surface is unoccluded and a crease or cavity
+// dark; inside homogeneous regions (no gradient) the whole sphere counts. It is computed once per transfer
+// function, radius and sample count on a coarser grid (one point every `stride` voxels, at most ~64 per
+// axis) and interpolated trilinearly while rendering.
 struct OcclusionVolume {
   glm::ivec3 dims{0};       // grid points per axis
   int stride = 1;           // voxels between grid points
@@ -33,15 +37,25 @@ struct OcclusionVolume {
 // n unit directions spread evenly over the sphere (golden-angle spiral).
 std::vector<glm::vec3> sphereDirections(int n);
 
+// The opacity of every voxel for an iso-surface: 1 at or above the iso value (the solid), else 0.
+std::vector<float> voxelOpacityIso(const volume::Volume& v, float isoValue);
 // The opacity of every voxel under the 1D TF, or under the 2D TF when tf2d is given (needs gradients;
 // the second derivative is optional, for the third axis).
 std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TfTable& tf);
 std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TransferFunction2D& tf2d, const volume::GradientVolume& g,
                                 const volume::SecondDerivativeVolume* second);
 
+// The opacity the occlusion integrates for settings s: the iso-surface's solid in Mode::Iso, the 2D TF in
+// Mode::Tf2d (needs g), otherwise the 1D TF.
+std::vector<float> occlusionOpacity(const RenderSettings& s, const volume::Volume& v, const tf::TfTable& tf,
+                                    const tf::TransferFunction2D& tf2d, const volume::GradientVolume* g,
+                                    const volume::SecondDerivativeVolume* second);
+
 // The occlusion grid over a volume of `dims` with per-voxel `opacity`. stride 0 picks one so that no axis
-// has more than 64 points. Returns an empty volume when cancelled; progress (0..1) is stored when given.
+// has more than 64 points. `gradients` (optional, same dims) selects the hemisphere per point. Returns an
+// empty volume when cancelled; progress (0..1) is stored when given.
 OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opacity, float radius, int samples,
-                                 int stride = 0, const std::atomic<bool>* cancel = nullptr, std::atomic<float>* progress = nullptr);
+                                 int stride = 0, const volume::GradientVolume* gradients = nullptr,
+                                 const std::atomic<bool>* cancel = nullptr, std::atomic<float>* progress = nullptr);
 
 }  // namespace vislab::render
