@@ -470,7 +470,9 @@ void drawPanels(Lab& lab) {
   int view = static_cast<int>(s.view);
   if (ImGui::Combo("view", &view, "field2d\0heightplot\0volume\0shadertoy\0")) s.view = static_cast<ViewKind>(view);
   // Open the panels of the view the lab starts in.
-  const bool volumeFirst = s.view == ViewKind::Volume;
+  // A 2D-TF session opens its editor (with the histogram projections) instead of the Raycaster panel.
+  const bool tf2dFirst = s.view == ViewKind::Volume && s.raycaster.render.mode == render::Mode::Tf2d;
+  const bool volumeFirst = s.view == ViewKind::Volume && !tf2dFirst;
   const bool fieldFirst = s.view == ViewKind::Field2D || s.view == ViewKind::HeightPlot;
   ImGui::SetNextItemOpen(fieldFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Simulation")) {
@@ -505,6 +507,7 @@ void drawPanels(Lab& lab) {
   }
   ImGui::SetNextItemOpen(volumeFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Transfer function")) drawTransferFunctionPanel(s.raycaster, lab.volumeInfo, lab.tfEditor, lab.message);
+  ImGui::SetNextItemOpen(tf2dFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("2D transfer function")) drawTf2dPanel(s.raycaster, lab.volumeInfo, lab.message);
   ImGui::SetNextItemOpen(s.view == ViewKind::ShaderToy, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("ShaderToy")) {

@@ -69,7 +69,7 @@ vec4 classify2D(float v, float g, float d2) {
   for (int i = 0; i < widgetCount; ++i) {
     float op = 0.0, wa = clamp(widgetColor[i].a, 0.0, 1.0);
     if (maxSecond > 0.0 && (widgetBand[i].z > -1.0 || widgetBand[i].w < 1.0)) {
-      float n2 = d2 / maxSecond;
+      float n2 = clamp(d2 / maxSecond, -1.0, 1.0);
       if (n2 < widgetBand[i].z || n2 > widgetBand[i].w) continue;
     }
     float d = abs(v - widgetShape[i].x);

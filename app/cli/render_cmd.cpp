@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -145,8 +146,12 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       render::OcclusionVolume occlusion;
       if (s.aoStrength > 0.0f) {
         if (g.empty()) g = volume::computeGradients(v, s.gradientScheme);  // the occlusion's hemispheres
+        const auto t0 = std::chrono::steady_clock::now();
         const auto opacity = render::occlusionOpacity(s, v, sc.tf, sc.tf2d, &g, sc.second);
         occlusion = render::computeOcclusion(v.dims, opacity, s.aoRadius, s.aoSamples, 0, &g);
+        if (o->repeat > 0)  // computed once per TF: reported on its own
+          std::printf("occlusion grid %d x %d x %d: %.3f ms\n", occlusion.dims.x, occlusion.dims.y, occlusion.dims.z,
+                      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         sc.occlusion = &occlusion;
       }
       render::BrickGrid bricks = render::buildBricks(v);

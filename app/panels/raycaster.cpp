@@ -167,6 +167,8 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     if (ImGui::Combo("gradient", &scheme, "central differences\0intermediate differences\0"))
       g.gradientScheme = scheme ? volume::GradientScheme::Intermediate : volume::GradientScheme::Central;
   }
+  const bool illustrated = g.boundaryK > 0.0f || g.silhouetteK > 0.0f || g.depthCueK > 0.0f;
+  if (illustrated) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if ((g.mode == render::Mode::Composite || g.mode == render::Mode::Tf2d) && ImGui::TreeNode("Illustration (Rheingans and Ebert 2001)")) {
     ImGui::SliderFloat("boundary k_gs", &g.boundaryK, 0.0f, 20.0f);
     ImGui::SliderFloat("boundary k_ge", &g.boundaryExp, 0.1f, 4.0f);
@@ -179,8 +181,9 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     helpMarker("Colour mixed towards the background by k_ds depth^k_de: far parts fade.");
     ImGui::TreePop();
   }
-  if (g.mode != render::Mode::Slicer && g.mode != render::Mode::Mip && g.mode != render::Mode::Average &&
-      ImGui::TreeNode("Ambient occlusion")) {
+  const bool aoModes = g.mode != render::Mode::Slicer && g.mode != render::Mode::Mip && g.mode != render::Mode::Average;
+  if (aoModes && g.aoStrength > 0.0f) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (aoModes && ImGui::TreeNode("Ambient occlusion")) {
     ImGui::SliderFloat("AO strength", &g.aoStrength, 0.0f, 1.0f);
     helpMarker("Colour x (1 - strength x occlusion). Occlusion = the opacity a short ray collects, averaged over "
                "the sample directions (local ambient occlusion after Hernell et al. 2007 / Kroes et al. 2015). "

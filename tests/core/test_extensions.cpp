@@ -197,7 +197,11 @@ TEST_CASE("second directional derivative along the gradient: quadratics, a linea
   CHECK(de.at(7, 1, 1) > 0.0f);
   CHECK(de.at(10, 1, 1) == doctest::Approx(0.0).epsilon(1e-6));
   CHECK(de.at(13, 1, 1) < 0.0f);
-  CHECK(de.maxAbs >= std::fabs(de.at(7, 1, 1)));
+  // The axis' scale is the 99th percentile of |f''| (here: near the largest of the 189 values).
+  CHECK(de.maxAbs > 0.0f);
+  size_t below = 0;
+  for (float d : de.data) below += std::fabs(d) <= de.maxAbs;
+  CHECK(below >= static_cast<size_t>(0.98 * de.data.size()));
   // The third histogram projection counts every voxel once.
   const auto h = vol::histogramValueSecond(e, de, 16, 8);
   double total = 0;
@@ -218,6 +222,11 @@ TEST_CASE("2D TF third axis: a widget acts only inside its f'' band") {
   CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 5.0f, 10.0f) == doctest::Approx(0.0));  // 0.5: outside
   CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, -3.0f, 10.0f) == doctest::Approx(0.0)); // -0.3: outside
   CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 5.0f, 0.0f) == doctest::Approx(0.8));   // no third axis
+  w.secondLo = 0.5f;  // beyond the axis' scale counts as its end: a band up to 1 keeps the outliers
+  w.secondHi = 1.0f;
+  CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 30.0f, 10.0f) == doctest::Approx(0.8));
+  w.secondLo = -0.2f;
+  w.secondHi = 0.2f;
   const auto back = tf::parseTf2d(tf::tf2dToJson(tf::TransferFunction2D{{w}}), "round trip");
   REQUIRE(back.widgets.size() == 1);
   CHECK(back.widgets[0].secondLo == doctest::Approx(-0.2));

@@ -11,7 +11,7 @@ namespace vislab::tf {
 
 float widgetOpacity(const Widget2D& w, float v, float g, float maxMagnitude, float d2, float maxSecond) {
   if (maxSecond > 0.0f && (w.secondLo > -1.0f || w.secondHi < 1.0f)) {
-    const float n = d2 / maxSecond;
+    const float n = std::clamp(d2 / maxSecond, -1.0f, 1.0f);  // beyond the axis' scale counts as its end
     if (n < w.secondLo || n > w.secondHi) return 0.0f;
   }
   const float a = std::clamp(w.color.w, 0.0f, 1.0f);

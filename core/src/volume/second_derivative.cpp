@@ -31,7 +31,17 @@ SecondDerivativeVolume computeSecondDerivative(const GradientVolume& g) {
         d.data[(static_cast<size_t>(z) * n.y + y) * n.x + x] = glm::dot(gv, hg) / len2;
       }
   });
-  for (float v : d.data) d.maxAbs = std::max(d.maxAbs, std::fabs(v));
+  // The axis' scale: the 99th percentile of |f''| where it is not 0, so that a few noisy voxels do not squeeze
+  // everything else into the middle of the axis (values beyond it count as +-1).
+  std::vector<float> mags;
+  mags.reserve(d.data.size());
+  for (float v : d.data)
+    if (v != 0.0f && std::isfinite(v)) mags.push_back(std::fabs(v));
+  if (!mags.empty()) {
+    const size_t k = std::min(mags.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(mags.size())));
+    std::nth_element(mags.begin(), mags.begin() + static_cast<std::ptrdiff_t>(k), mags.end());
+    d.maxAbs = mags[k];
+  }
   return d;
 }
 

@@ -25,7 +25,7 @@ struct Widget2D {
 // top corners (I +- r, maxMag); the half-width at g is w = r g / maxMag and the opacity is
 // a max(0, 1 - |v - I| / w) (w = 0, i.e. g = 0 or r = 0: a where v = I exactly, else 0). Rectangle:
 // a where |v - I| <= r and g / maxMag in [gradientLo, gradientHi], else 0. Either shape is 0 where
-// maxSecond > 0 and d2 / maxSecond lies outside [secondLo, secondHi] (the third axis).
+// maxSecond > 0 and d2 / maxSecond, clamped to [-1, 1], lies outside [secondLo, secondHi] (the third axis).
 float widgetOpacity(const Widget2D& w, float v, float g, float maxMagnitude, float d2 = 0.0f, float maxSecond = 0.0f);
 
 // The 2D TF: several widgets blended (opacities add up to at most 1, colours weighted by opacity).

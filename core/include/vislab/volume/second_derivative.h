@@ -11,7 +11,7 @@ namespace vislab::volume {
 struct SecondDerivativeVolume {
   glm::ivec3 dims{0};       // same as the volume's
   std::vector<float> data;  // one value per voxel, x fastest
-  float maxAbs = 0.0f;      // largest |f''| (the axis runs over [-maxAbs, maxAbs])
+  float maxAbs = 0.0f;      // the axis' scale, [-maxAbs, maxAbs]: the 99th percentile of the non-zero |f''|
 
   float at(int x, int y, int z) const { return data[(static_cast<size_t>(z) * dims.y + y) * dims.x + x]; }
   bool empty() const { return data.empty(); }
