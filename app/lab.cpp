@@ -19,6 +19,7 @@
 #include "gl/shader_watcher.h"
 #include "panels/panels.h"
 #include "state.h"
+#include "views/compare_view.h"
 #include "views/field2d_view.h"
 #include "views/heightplot_view.h"
 #include "views/volume_view.h"
@@ -38,6 +39,26 @@ namespace {
 
 constexpr float kPanelWidth = 380.0f;
 
+// What the 2D pipeline made of the live field this frame, for one side of a comparison.
+struct FieldFrame {
+  field::ScalarGrid shown;  // processed field of the 2D view
+  field::Range shownRange;
+  bool rangeForced = false;
+  field::ScalarGrid isoSource;                            // the field the isolines were computed from
+  std::vector<isolines::Level> isoLevels;                 // this frame's isolines
+  std::vector<std::vector<isolines::Polyline>> isoLines;  // stitched, per level
+  size_t isoSegments = 0;
+  float isoMs = 0.0f;
+};
+
+// The B side's views (made when a comparison starts): the same kinds as A's, drawing B's settings.
+struct SideViews {
+  std::unique_ptr<Field2DView> field2d;
+  std::unique_ptr<HeightplotView> heightplot;
+  std::unique_ptr<VolumeView> volume;
+  std::unique_ptr<ShadertoyView> shadertoy;
+};
+
 // Everything that lives for one run of the GUI besides the saved settings.
 struct Lab {
   const LabOptions& opt;
@@ -45,14 +66,16 @@ struct Lab {
   AppState state;
   std::string message;            // last error or notice for the status line
   smoke::SmokeSolver solver;
-  field::ScalarGrid shown;        // processed field of the 2D view
-  field::Range shownRange;
-  bool rangeForced = false;
+  FieldFrame fa, fb;              // the 2D pipeline's output for A and B
   gl::ShaderWatcher watcher;
   std::unique_ptr<Field2DView> field2d;
   std::unique_ptr<ShadertoyView> shadertoy;
   std::unique_ptr<HeightplotView> heightplot;
   std::unique_ptr<VolumeView> volume;
+  SideViews sideB;                      // B's views, made when a comparison starts
+  std::unique_ptr<CompareView> compare;  // composes A and B
+  std::string bVolume, bShader;         // what B's views have been asked to load
+  bool wipeDragging = false;
   TfEditorState tfEditor;
   RawLayout rawLayout;
   VolumeInfo volumeInfo;
@@ -61,17 +84,12 @@ struct Lab {
   bool showShortcuts = false;
   std::string screenshotPath = "screenshot.png";
   bool screenshotDialog = false, screenshotViewOnly = false, screenshotPending = false;
-  field::ScalarGrid isoSource;  // the field the isolines were computed from
   double labTime = 0.0, simAccumulator = 0.0;
   int frame = 0;
   float fps = 0.0f, sps = 0.0f;
   long stepsInWindow = 0;
   double rateWindowStart = 0.0;
   int framesInWindow = 0;
-  std::vector<isolines::Level> isoLevels;                 // this frame's isolines
-  std::vector<std::vector<isolines::Polyline>> isoLines;  // stitched, per level
-  size_t isoSegments = 0;
-  float isoMs = 0.0f;
   ViewInput viewInput;
   glm::ivec2 viewSize{640, 480};
   bool sessionDialog = false, sessionSave = false;
@@ -138,51 +156,57 @@ void simulate(Lab& lab, double dt) {
   lab.stepsInWindow += n;
 }
 
-void updateShownField(Lab& lab) {
-  const auto r = filters::preprocess(lab.solver.scalarField(lab.state.simulation.field), lab.state.preprocessing);
-  lab.shown = r.field;
-  lab.shownRange = field::finiteRange(lab.shown);
-  lab.rangeForced = r.forcedRange.has_value();
-  auto& m = lab.state.colormap.mapping;
+// The shown field of one side: the simulation's field through that side's preprocessing; the colormap's
+// range follows it when asked to.
+void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field, ViewSettings& vs, FieldFrame& f) {
+  const auto r = filters::preprocess(solver.scalarField(field), vs.preprocessing);
+  f.shown = r.field;
+  f.shownRange = field::finiteRange(f.shown);
+  f.rangeForced = r.forcedRange.has_value();
+  auto& m = vs.colormap.mapping;
   if (r.forcedRange) {
     m.clampMin = r.forcedRange->min;
     m.clampMax = r.forcedRange->max;
-  } else if (lab.state.colormap.autoRange) {
-    m.clampMin = lab.shownRange.min;
-    m.clampMax = std::max(lab.shownRange.max, lab.shownRange.min + 1e-6f);
+  } else if (vs.colormap.autoRange) {
+    m.clampMin = f.shownRange.min;
+    m.clampMax = std::max(f.shownRange.max, f.shownRange.min + 1e-6f);
   }
 }
 
 // A field of the simulation by source, or the shown (preprocessed) field.
-const field::ScalarGrid& sourceField(Lab& lab, IsolineSource src, field::ScalarGrid& storage) {
-  if (src == IsolineSource::Shown) return lab.shown;
-  const smoke::SmokeField f = src == IsolineSource::Density ? smoke::SmokeField::Density
+const field::ScalarGrid& sourceField(const smoke::SmokeSolver& solver, const FieldFrame& f, IsolineSource src,
+                                     field::ScalarGrid& storage) {
+  if (src == IsolineSource::Shown) return f.shown;
+  const smoke::SmokeField k = src == IsolineSource::Density ? smoke::SmokeField::Density
                               : src == IsolineSource::VelocityMagnitude ? smoke::SmokeField::VelocityMagnitude
                                                                          : smoke::SmokeField::ForceMagnitude;
-  storage = lab.solver.scalarField(f);
+  storage = solver.scalarField(k);
   return storage;
 }
 
-void updateIsolines(Lab& lab) {
-  const auto& is = lab.state.isolines;
-  lab.isoLevels.clear();
-  lab.isoLines.clear();
-  lab.isoSegments = 0;
+void updateIsolines(const smoke::SmokeSolver& solver, ViewSettings& vs, FieldFrame& f) {
+  IsolineSettings& is = vs.isolines;
+  if (is.useColormapRange) {  // follow the colormap's range every frame, panel open or not
+    is.rangeMin = vs.colormap.mapping.clampMin;
+    is.rangeMax = vs.colormap.mapping.clampMax;
+  }
+  f.isoLevels.clear();
+  f.isoLines.clear();
+  f.isoSegments = 0;
   if (!is.enabled) return;
   const auto t0 = std::chrono::steady_clock::now();
   field::ScalarGrid storage;
-  lab.isoSource = sourceField(lab, is.source, storage);
-  const field::ScalarGrid* src = &lab.isoSource;
+  f.isoSource = sourceField(solver, f, is.source, storage);
   isolines::Options opt;
   opt.placement = is.placement;
   opt.decider = is.decider;
   opt.periodic = true;  // the smoke grid wraps
   for (float v : isolines::isolineLevels(is.count, is.rangeMin, is.rangeMax)) {
-    lab.isoLevels.push_back({v, isolines::marchingSquares(*src, v, opt)});
-    lab.isoSegments += lab.isoLevels.back().segments.size();
-    lab.isoLines.push_back(isolines::stitch(lab.isoLevels.back().segments));
+    f.isoLevels.push_back({v, isolines::marchingSquares(f.isoSource, v, opt)});
+    f.isoSegments += f.isoLevels.back().segments.size();
+    f.isoLines.push_back(isolines::stitch(f.isoLevels.back().segments));
   }
-  lab.isoMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  f.isoMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void exportIsolines(Lab& lab) {
@@ -194,15 +218,15 @@ void exportIsolines(Lab& lab) {
       const auto& cm = lab.state.colormap;
       const auto table = color::colormapTable(cm.kind, cm.numColors, cm.custom);
       std::vector<std::string> colors;
-      for (const auto& l : lab.isoLevels) {
+      for (const auto& l : lab.fa.isoLevels) {
         const color::Rgb c = lab.state.isolines.colorByValue ? color::mapValue(cm.mapping, table, l.value) : color::Rgb{0.1f, 0.1f, 0.1f};
         char b[8];
         std::snprintf(b, sizeof b, "#%02x%02x%02x", int(c.r * 255), int(c.g * 255), int(c.b * 255));
         colors.push_back(b);
       }
-      text = isolines::toSvg(lab.isoLevels, lab.shown.width, lab.shown.height, colors);
+      text = isolines::toSvg(lab.fa.isoLevels, lab.fa.shown.width, lab.fa.shown.height, colors);
     } else {
-      text = isolines::toJson(lab.isoLevels);
+      text = isolines::toJson(lab.fa.isoLevels);
     }
     io::writeFileAtomic(path, text.data(), text.size());
     lab.message = "wrote " + path;
@@ -211,35 +235,38 @@ void exportIsolines(Lab& lab) {
   }
 }
 
-// Draws the stitched isolines over the 2D view image (ImGui draw list: any width, labels).
-void drawIsolineOverlay(Lab& lab, ImVec2 origin) {
-  if (lab.isoLines.empty() || lab.state.view != ViewKind::Field2D || lab.shown.empty()) return;
-  const auto& is = lab.state.isolines;
-  const glm::ivec4 vp = lab.field2d->viewport();
-  const float fbH = static_cast<float>(lab.field2d->target().height());
-  const float sx = vp.z / static_cast<float>(lab.shown.width), sy = vp.w / static_cast<float>(lab.shown.height);
+// Draws one side's stitched isolines over its 2D view image (ImGui draw list: any width, labels). origin is
+// where that side's picture starts on screen; clip limits the drawing (the wipe's half).
+void drawIsolineOverlay(const FieldFrame& f, const Field2DView& view, const IsolineSettings& is, const ColormapSettings& cm,
+                        ImVec2 origin, ImVec2 clipMin, ImVec2 clipMax) {
+  if (f.isoLines.empty() || f.shown.empty()) return;
+  const glm::ivec4 vp = view.viewport();
+  const float fbH = static_cast<float>(view.target().height());
+  const float sx = vp.z / static_cast<float>(f.shown.width), sy = vp.w / static_cast<float>(f.shown.height);
   // Sample (x, y) is the centre of texel (x, y); the image's y runs down.
   auto toScreen = [&](glm::vec2 p) {
     return ImVec2(origin.x + vp.x + (p.x + 0.5f) * sx, origin.y + fbH - vp.y - (p.y + 0.5f) * sy);
   };
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->PushClipRect(ImVec2(origin.x + vp.x, origin.y + fbH - vp.y - vp.w), ImVec2(origin.x + vp.x + vp.z, origin.y + fbH - vp.y), true);
-  const auto& cm = lab.state.colormap;
+  const ImVec2 a(std::max(clipMin.x, origin.x + vp.x), std::max(clipMin.y, origin.y + fbH - vp.y - vp.w));
+  const ImVec2 b(std::min(clipMax.x, origin.x + vp.x + vp.z), std::min(clipMax.y, origin.y + fbH - vp.y));
+  if (a.x >= b.x || a.y >= b.y) return;
+  dl->PushClipRect(a, b, true);
   const auto table = color::colormapTable(cm.kind, cm.numColors, cm.custom);
   std::vector<ImVec2> pts;
-  for (size_t k = 0; k < lab.isoLines.size(); ++k) {
-    const color::Rgb c = is.colorByValue ? color::mapValue(cm.mapping, table, lab.isoLevels[k].value) : is.color;
+  for (size_t k = 0; k < f.isoLines.size(); ++k) {
+    const color::Rgb c = is.colorByValue ? color::mapValue(cm.mapping, table, f.isoLevels[k].value) : is.color;
     const ImU32 col = ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f));
-    for (const auto& line : lab.isoLines[k]) {
+    for (const auto& line : f.isoLines[k]) {
       pts.clear();
       for (const auto& p : line.points) pts.push_back(toScreen(p));
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, line.closed ? ImDrawFlags_Closed : 0, is.lineWidth);
     }
     if (!is.labels) continue;
     char text[32];
-    std::snprintf(text, sizeof text, "%.3g", lab.isoLevels[k].value);
+    std::snprintf(text, sizeof text, "%.3g", f.isoLevels[k].value);
     const ImVec2 ts = ImGui::CalcTextSize(text);
-    for (const auto& lp : isolines::placeLabels(lab.isoLines[k], 4.0f * ts.x / sx, 1.2f * ts.x / sx, 1.4f * ts.y / sy)) {
+    for (const auto& lp : isolines::placeLabels(f.isoLines[k], 4.0f * ts.x / sx, 1.2f * ts.x / sx, 1.4f * ts.y / sy)) {
       const ImVec2 at = toScreen(lp.center);
       dl->AddRectFilled(ImVec2(at.x - ts.x / 2 - 2, at.y - ts.y / 2), ImVec2(at.x + ts.x / 2 + 2, at.y + ts.y / 2),
                         IM_COL32(0, 0, 0, 160), 3.0f);
@@ -249,8 +276,11 @@ void drawIsolineOverlay(Lab& lab, ImVec2 origin) {
   dl->PopClipRect();
 }
 
+ViewInput sideInput(const Lab& lab, ViewInput in);
+bool comparing(const Lab& lab);
+
 void stirFromMouse(Lab& lab) {
-  const ViewInput& in = lab.viewInput;
+  const ViewInput in = sideInput(lab, lab.viewInput);
   if (!in.hovered || !in.leftDown || lab.state.view != ViewKind::Field2D) return;
   glm::vec2 cell;
   const int n = lab.solver.dim();
@@ -396,18 +426,57 @@ void drawSessionDialog(Lab& lab) {
   ImGui::EndPopup();
 }
 
-std::string currentShadertoyError(Lab& lab) {
-  auto* p = lab.shadertoy->program();
-  return p ? p->error() : std::string();
+// One side's views: A's are the lab's own, B's are made when a comparison starts.
+struct SideRefs {
+  Field2DView* field2d;
+  HeightplotView* heightplot;
+  VolumeView* volume;
+  ShadertoyView* shadertoy;
+};
+SideRefs sideA(Lab& lab) { return {lab.field2d.get(), lab.heightplot.get(), lab.volume.get(), lab.shadertoy.get()}; }
+SideRefs sideB(Lab& lab) {
+  auto& b = lab.sideB;
+  return {b.field2d.get(), b.heightplot.get(), b.volume.get(), b.shadertoy.get()};
+}
+bool comparing(const Lab& lab) { return lab.state.compare.enabled && lab.sideB.field2d && lab.compare; }
+
+// Makes B's views (once) and keeps B's volume and shader file loaded as B's settings say.
+void ensureSideB(Lab& lab) {
+  auto& b = lab.sideB;
+  const ViewSettings& vs = lab.state.b;
+  if (!b.field2d) {
+    b.field2d = std::make_unique<Field2DView>(lab.opt.shaderRoot);
+    b.heightplot = std::make_unique<HeightplotView>(lab.opt.shaderRoot);
+    b.volume = std::make_unique<VolumeView>(lab.opt.shaderRoot, &lab.watcher);
+    b.volume->setBlocking(lab.opt.frames > 0);
+    b.shadertoy = std::make_unique<ShadertoyView>(lab.opt.shaderRoot);
+    lab.compare = std::make_unique<CompareView>(lab.opt.shaderRoot);
+    lab.watcher.watch(&b.field2d->program(), lab.labTime);
+    lab.watcher.watch(&b.heightplot->program(), lab.labTime);
+    lab.watcher.watch(&lab.compare->program(), lab.labTime);
+  }
+  if (lab.bVolume != vs.raycaster.volume) {
+    lab.bVolume = vs.raycaster.volume;
+    b.volume->requestLoad(lab.bVolume);
+  }
+  if (lab.bShader != vs.shadertoy.file) {
+    lab.bShader = vs.shadertoy.file;
+    b.shadertoy->setFile(lab.bShader, lab.watcher, lab.labTime);
+  }
+  b.shadertoy->setToggles(vs.shadertoy.toggles);
 }
 
 void updateVolumeInfo(Lab& lab) {
   VolumeInfo& vi = lab.volumeInfo;
-  const auto st = lab.volume->loadStatus();
+  // The panels show the side they edit.
+  const bool editB = comparing(lab) && lab.state.compare.editB;
+  VolumeView& volume = editB ? *lab.sideB.volume : *lab.volume;
+  const RaycasterSettings& rs = editB ? lab.state.b.raycaster : lab.state.raycaster;
+  const auto st = volume.loadStatus();
   vi.loading = st.loading;
   vi.progress = st.progress;
   vi.error = st.error;
-  const VolumeScene* sc = lab.volume->scene();
+  const VolumeScene* sc = volume.scene();
   vi.loaded = sc != nullptr;
   if (sc) {
     vi.path = sc->path;
@@ -418,20 +487,21 @@ void updateVolumeInfo(Lab& lab) {
     vi.maxValue = sc->volume.maxValue;
     vi.maxGradient = sc->gradients.maxMagnitude;
     vi.histogram = &sc->histogram.counts;
-    vi.histogram2dTexture = reinterpret_cast<void*>(static_cast<intptr_t>(lab.volume->histogram2dTexture()));
-    vi.histogramSecondTexture = reinterpret_cast<void*>(static_cast<intptr_t>(lab.volume->histogramSecondTexture()));
+    vi.histogram2dTexture = reinterpret_cast<void*>(static_cast<intptr_t>(volume.histogram2dTexture()));
+    vi.histogramSecondTexture = reinterpret_cast<void*>(static_cast<intptr_t>(volume.histogramSecondTexture()));
     vi.maxSecond = sc->second.maxAbs;
   }
-  const auto ao = lab.volume->occlusionStatus();
+  const auto ao = volume.occlusionStatus();
   vi.aoComputing = ao.computing;
   vi.aoProgress = ao.progress;
   vi.aoMs = ao.ms;
   vi.aoDims = ao.dims;
-  vi.renderMs = lab.volume->lastRenderMs();
-  vi.renderSize = lab.volume->lastRenderSize();
-  vi.command = VolumeView::equivalentCommand(lab.state.raycaster, lab.viewSize.x, lab.viewSize.y);
+  vi.renderMs = volume.lastRenderMs();
+  vi.renderSize = volume.lastRenderSize();
+  const glm::ivec2 size = comparing(lab) ? CompareView::sideSize(lab.state.compare.layout, lab.viewSize.x, lab.viewSize.y) : lab.viewSize;
+  vi.command = VolumeView::equivalentCommand(rs, size.x, size.y);
   vi.probeHit = lab.state.view == ViewKind::Volume && lab.viewInput.hovered &&
-                lab.volume->probe(lab.state.raycaster, lab.viewInput.mouse, lab.viewSize.x, lab.viewSize.y, vi.probePos, vi.probeValue);
+                volume.probe(rs, sideInput(lab, lab.viewInput).mouse, size.x, size.y, vi.probePos, vi.probeValue);
 }
 
 // Files dropped on the window: a session, a ShaderToy shader, or a volume.
@@ -469,6 +539,19 @@ void drawPanels(Lab& lab) {
   auto& s = lab.state;
   int view = static_cast<int>(s.view);
   if (ImGui::Combo("view", &view, "field2d\0heightplot\0volume\0shadertoy\0")) s.view = static_cast<ViewKind>(view);
+  if (s.compare.enabled) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (ImGui::CollapsingHeader("Compare")) {
+    const auto req = drawComparePanel(s.compare, s.compare.enabled ? settingsDifferences(s, s.b, s.view) : std::vector<std::string>{});
+    if (req.start || req.copyAToB) s.b = static_cast<const ViewSettings&>(s);
+    if (req.swap) std::swap(static_cast<ViewSettings&>(s), s.b);
+    if (s.compare.enabled) ensureSideB(lab);
+  }
+  // While B is edited, the panels below draw B's settings and drive B's views (swapped back at the end).
+  const bool editB = comparing(lab) && s.compare.editB;
+  if (editB) std::swap(static_cast<ViewSettings&>(s), s.b);
+  const SideRefs side = editB ? sideB(lab) : sideA(lab);
+  FieldFrame& frame = editB ? lab.fb : lab.fa;
+  if (editB) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "editing B");
   // Open the panels of the view the lab starts in.
   // A 2D-TF session opens its editor (with the histogram projections) instead of the Raycaster panel.
   const bool tf2dFirst = s.view == ViewKind::Volume && s.raycaster.render.mode == render::Mode::Tf2d;
@@ -483,10 +566,10 @@ void drawPanels(Lab& lab) {
   }
   if (ImGui::CollapsingHeader("Preprocessing")) drawPreprocessingPanel(s.preprocessing);
   ImGui::SetNextItemOpen(fieldFirst, ImGuiCond_Once);
-  if (ImGui::CollapsingHeader("Colormap")) drawColormapPanel(s.colormap, lab.shownRange, lab.rangeForced);
+  if (ImGui::CollapsingHeader("Colormap")) drawColormapPanel(s.colormap, frame.shownRange, frame.rangeForced);
   if (ImGui::CollapsingHeader("Height plot")) drawHeightplotPanel(s.heightplot);
   if (ImGui::CollapsingHeader("Isolines")) {
-    const IsolineStatus st{lab.isoSegments, lab.isoMs, {s.colormap.mapping.clampMin, s.colormap.mapping.clampMax}};
+    const IsolineStatus st{frame.isoSegments, frame.isoMs, {s.colormap.mapping.clampMin, s.colormap.mapping.clampMax}};
     if (drawIsolinesPanel(s.isolines, st).exportFile) exportIsolines(lab);
   }
   ImGui::SetNextItemOpen(volumeFirst, ImGuiCond_Once);
@@ -494,16 +577,17 @@ void drawPanels(Lab& lab) {
     const auto req = drawRaycasterPanel(s.raycaster, lab.volumeInfo, lab.rawLayout);
     if (req.loadRaw) {
       const RawLayout& r = lab.rawLayout;
-      lab.volume->requestLoadRaw(r.path, {r.dims[0], r.dims[1], r.dims[2]}, static_cast<io::VoxelType>(r.type), r.bigEndian,
+      side.volume->requestLoadRaw(r.path, {r.dims[0], r.dims[1], r.dims[2]}, static_cast<io::VoxelType>(r.type), r.bigEndian,
                                  static_cast<size_t>(r.headerBytes));
       s.view = ViewKind::Volume;
     }
     if (!req.load.empty()) {
       s.raycaster.volume = req.load;
-      lab.volume->requestLoad(req.load);
+      side.volume->requestLoad(req.load);
+      if (editB) lab.bVolume = req.load;
       s.view = ViewKind::Volume;
     }
-    if (req.cancelLoad) lab.volume->cancelLoad();
+    if (req.cancelLoad) side.volume->cancelLoad();
   }
   ImGui::SetNextItemOpen(volumeFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Transfer function")) drawTransferFunctionPanel(s.raycaster, lab.volumeInfo, lab.tfEditor, lab.message);
@@ -512,16 +596,19 @@ void drawPanels(Lab& lab) {
   ImGui::SetNextItemOpen(s.view == ViewKind::ShaderToy, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("ShaderToy")) {
     ShadertoyStatus st;
-    st.error = currentShadertoyError(lab);
-    st.annotations = &lab.shadertoy->annotations();
-    st.inspected = s.view == ViewKind::ShaderToy && lab.viewInput.hovered && lab.shadertoy->inspect(lab.viewInput.mouse, st.pixel);
-    st.generatedSource = lab.shadertoy->generatedSource();
+    auto* program = side.shadertoy->program();
+    st.error = program ? program->error() : std::string();
+    st.annotations = &side.shadertoy->annotations();
+    st.inspected = s.view == ViewKind::ShaderToy && lab.viewInput.hovered &&
+                   side.shadertoy->inspect(sideInput(lab, lab.viewInput).mouse, st.pixel);
+    st.generatedSource = side.shadertoy->generatedSource();
     const auto req = drawShadertoyPanel(s.shadertoy, st);
     if (req.loadFile) {
-      lab.shadertoy->setFile(s.shadertoy.file, lab.watcher, lab.labTime);
-      lab.shadertoy->setToggles(s.shadertoy.toggles);
+      side.shadertoy->setFile(s.shadertoy.file, lab.watcher, lab.labTime);
+      side.shadertoy->setToggles(s.shadertoy.toggles);
+      if (editB) lab.bShader = s.shadertoy.file;
     }
-    if (req.togglesChanged) lab.shadertoy->setToggles(s.shadertoy.toggles);
+    if (req.togglesChanged) side.shadertoy->setToggles(s.shadertoy.toggles);
     if (req.resetTime) s.shadertoy.time = 0.0f;
   }
   if (ImGui::CollapsingHeader("Shader log")) {
@@ -529,30 +616,101 @@ void drawPanels(Lab& lab) {
     for (const auto* p : lab.watcher.failing()) failing.push_back(p->name());
     if (drawShaderLogPanel(lab.watcher.log(), failing)) lab.watcher.rebuildAll(lab.labTime);
   }
+  if (editB) {
+    std::swap(static_cast<ViewSettings&>(s), s.b);
+    shareCameraAndTime(s.b, s);  // a camera or time B's panels changed is the shared one
+  }
   ImGui::End();
 }
 
-GLuint currentViewTexture(Lab& lab) {
+// One side's picture of the current view.
+SidePicture sidePicture(const Lab& lab, const SideRefs& v) {
   switch (lab.state.view) {
-    case ViewKind::ShaderToy: return lab.shadertoy->target().colorTexture();
-    case ViewKind::HeightPlot: return lab.heightplot->target().colorTexture();
-    case ViewKind::Volume: return lab.volume->texture();
-    default: return lab.field2d->target().colorTexture();
+    case ViewKind::ShaderToy: return {v.shadertoy->target().colorTexture(), true};
+    case ViewKind::HeightPlot: return {v.heightplot->target().colorTexture(), true};
+    case ViewKind::Volume: return {v.volume->texture(), v.volume->textureFlipped()};
+    default: return {v.field2d->target().colorTexture(), true};
   }
+}
+
+// What the view window shows: A's picture, or the composition of A and B.
+SidePicture currentPicture(Lab& lab) {
+  if (comparing(lab)) return {lab.compare->target().colorTexture(), true};
+  return sidePicture(lab, sideA(lab));
+}
+GLuint currentViewTexture(Lab& lab) { return currentPicture(lab).texture; }
+
+// The view pixel under the cursor, mapped into one side's picture (side by side: either half).
+ViewInput sideInput(const Lab& lab, ViewInput in) {
+  if (comparing(lab) && lab.state.compare.layout == CompareLayout::SideBySide) {
+    const float half = static_cast<float>(CompareView::sideSize(CompareLayout::SideBySide, lab.viewSize.x, lab.viewSize.y).x);
+    if (in.mouse.x >= half) in.mouse.x -= half;
+  }
+  return in;
 }
 
 // Probe of the 2D view: the grid cell under the cursor, its raw and preprocessed value and gradient.
 void drawProbe(Lab& lab) {
-  const ViewInput& in = lab.viewInput;
-  if (!in.hovered || lab.state.view != ViewKind::Field2D || lab.shown.empty()) return;
+  const ViewInput in = sideInput(lab, lab.viewInput);
+  if (!in.hovered || lab.state.view != ViewKind::Field2D || lab.fa.shown.empty()) return;
   glm::vec2 cell;
   const int n = lab.solver.dim();
   if (!lab.field2d->cellAt(in.mouse, n, n, cell)) return;
   const int x = std::clamp(static_cast<int>(cell.x), 0, n - 1), y = std::clamp(static_cast<int>(cell.y), 0, n - 1);
   const field::ScalarGrid raw = lab.solver.scalarField(lab.state.simulation.field);
-  const float gx = 0.5f * (lab.shown.atWrap(x + 1, y) - lab.shown.atWrap(x - 1, y));
-  const float gy = 0.5f * (lab.shown.atWrap(x, y + 1) - lab.shown.atWrap(x, y - 1));
-  ImGui::SetTooltip("cell (%d, %d)\nvalue %.4g (raw %.4g)\ngradient (%.3g, %.3g)", x, y, lab.shown.at(x, y), raw.at(x, y), gx, gy);
+  const float gx = 0.5f * (lab.fa.shown.atWrap(x + 1, y) - lab.fa.shown.atWrap(x - 1, y));
+  const float gy = 0.5f * (lab.fa.shown.atWrap(x, y + 1) - lab.fa.shown.atWrap(x, y - 1));
+  std::string text;
+  char line[160];
+  std::snprintf(line, sizeof line, "cell (%d, %d)\nvalue %.4g (raw %.4g)\ngradient (%.3g, %.3g)", x, y, lab.fa.shown.at(x, y),
+                raw.at(x, y), gx, gy);
+  text = line;
+  if (comparing(lab) && !lab.fb.shown.empty() && lab.fb.shown.width == n) {
+    std::snprintf(line, sizeof line, "\nB: value %.4g", lab.fb.shown.at(x, y));
+    text += line;
+  }
+  ImGui::SetTooltip("%s", text.c_str());
+}
+
+// The wipe line: drawn over the view, dragged with the left button (then the camera does not move).
+void handleWipe(Lab& lab, ImVec2 origin, ImVec2 size, ViewInput& in) {
+  auto& c = lab.state.compare;
+  if (!comparing(lab) || c.layout != CompareLayout::Wipe) return;
+  const float x = origin.x + c.wipe * size.x;
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  if (in.hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && std::fabs(m.x - x) < 8.0f) lab.wipeDragging = true;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) lab.wipeDragging = false;
+  if (lab.wipeDragging) {
+    c.wipe = std::clamp((m.x - origin.x) / std::max(1.0f, size.x), 0.0f, 1.0f);
+    in.leftDown = in.leftClicked = false;
+    in.mouseDelta = {0.0f, 0.0f};
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const bool near = in.hovered && std::fabs(m.x - x) < 8.0f;
+  dl->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + size.y), near || lab.wipeDragging ? IM_COL32(255, 200, 0, 255) : IM_COL32(255, 255, 255, 200), 2.0f);
+  dl->AddCircleFilled(ImVec2(x, origin.y + 0.5f * size.y), 6.0f, IM_COL32(255, 200, 0, 255));
+  if (near) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+}
+
+// "A" and "B" in the corners of their pictures.
+void drawSideLabels(const Lab& lab, ImVec2 origin, ImVec2 size) {
+  if (!comparing(lab)) return;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  auto label = [&](ImVec2 at, const char* text) {
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + ImGui::CalcTextSize(text).x + 4, at.y + ImGui::GetFontSize() + 2),
+                      IM_COL32(0, 0, 0, 170), 3.0f);
+    dl->AddText(at, IM_COL32(255, 255, 255, 255), text);
+  };
+  const auto layout = lab.state.compare.layout;
+  if (layout == CompareLayout::Difference) {
+    label(ImVec2(origin.x + 10, origin.y + 8), "|A - B|");
+    return;
+  }
+  const float bx = layout == CompareLayout::SideBySide ? origin.x + 0.5f * size.x : origin.x + lab.state.compare.wipe * size.x;
+  label(ImVec2(origin.x + 10, origin.y + 8), "A");
+  label(ImVec2(std::min(bx + 10, origin.x + size.x - 24), origin.y + 8), "B");
+  if (layout == CompareLayout::SideBySide)
+    dl->AddLine(ImVec2(bx, origin.y), ImVec2(bx, origin.y + size.y), IM_COL32(255, 255, 255, 120), 1.0f);
 }
 
 void drawViewWindow(Lab& lab) {
@@ -567,9 +725,10 @@ void drawViewWindow(Lab& lab) {
   lab.viewSize = {std::max(1, static_cast<int>(avail.x)), std::max(1, static_cast<int>(avail.y))};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   // Framebuffers have row 0 at the bottom (flip v); the ray caster's image has row 0 at the top.
-  const bool flip = lab.state.view != ViewKind::Volume || lab.volume->textureFlipped();
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(currentViewTexture(lab))), avail,
-               ImVec2(0, flip ? 1.0f : 0.0f), ImVec2(1, flip ? 0.0f : 1.0f));
+  const SidePicture pic = currentPicture(lab);
+  const bool flip = pic.bottomUp;
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(pic.texture)), avail, ImVec2(0, flip ? 1.0f : 0.0f),
+               ImVec2(1, flip ? 0.0f : 1.0f));
   const ImGuiIO& io = ImGui::GetIO();
   ViewInput& in = lab.viewInput;
   in.hovered = ImGui::IsItemHovered();
@@ -579,47 +738,78 @@ void drawViewWindow(Lab& lab) {
   in.leftClicked = in.hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
   in.rightDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Right);
   in.wheel = in.hovered ? io.MouseWheel : 0.0f;
-  drawIsolineOverlay(lab, origin);
+  if (lab.state.view == ViewKind::Field2D) {
+    const ImVec2 end(origin.x + avail.x, origin.y + avail.y);
+    const auto& c = lab.state.compare;
+    if (!comparing(lab)) {
+      drawIsolineOverlay(lab.fa, *lab.field2d, lab.state.isolines, lab.state.colormap, origin, origin, end);
+    } else if (c.layout == CompareLayout::SideBySide) {
+      const float half = 0.5f * avail.x;
+      drawIsolineOverlay(lab.fa, *lab.field2d, lab.state.isolines, lab.state.colormap, origin, origin, ImVec2(origin.x + half, end.y));
+      drawIsolineOverlay(lab.fb, *lab.sideB.field2d, lab.state.b.isolines, lab.state.b.colormap, ImVec2(origin.x + half, origin.y),
+                         ImVec2(origin.x + half, origin.y), end);
+    } else if (c.layout == CompareLayout::Wipe) {
+      const float x = origin.x + c.wipe * avail.x;
+      drawIsolineOverlay(lab.fa, *lab.field2d, lab.state.isolines, lab.state.colormap, origin, origin, ImVec2(x, end.y));
+      drawIsolineOverlay(lab.fb, *lab.sideB.field2d, lab.state.b.isolines, lab.state.b.colormap, origin, ImVec2(x, origin.y), end);
+    }
+  }
+  drawSideLabels(lab, origin, avail);
+  handleWipe(lab, origin, avail, in);
   drawProbe(lab);
   ImGui::End();
   ImGui::PopStyleVar();
 }
 
-void renderView(Lab& lab, float dt) {
-  const int w = lab.viewSize.x, h = lab.viewSize.y;
+// Renders one side's view at w x h. Only A takes the mouse (the camera is shared: B copies A's).
+void renderSide(Lab& lab, const SideRefs& v, ViewSettings& vs, FieldFrame& f, const ViewInput& in, bool isA, int w, int h, float dt) {
   switch (lab.state.view) {
     case ViewKind::ShaderToy:
-      lab.shadertoy->render(w, h, lab.state.shadertoy.time, dt, lab.frame, lab.viewInput, lab.state.shadertoy.uniforms);
+      v.shadertoy->render(w, h, vs.shadertoy.time, dt, lab.frame, in, vs.shadertoy.uniforms);
       break;
     case ViewKind::Volume:
-      lab.volume->update(lab.state.raycaster, lab.viewInput, w, h);
+      v.volume->update(vs.raycaster, isA ? in : ViewInput{}, w, h);
       break;
     case ViewKind::HeightPlot: {
-      auto& hp = lab.state.heightplot;
-      lab.heightplot->handleInput(lab.viewInput, hp, h);
+      auto& hp = vs.heightplot;
+      if (isA) v.heightplot->handleInput(in, hp, h);
       field::ScalarGrid hs, cs;
-      const field::ScalarGrid& height = sourceField(lab, hp.heightSource, hs);
-      const field::ScalarGrid& colour = sourceField(lab, hp.colorSource, cs);
-      const auto& cm = lab.state.colormap;
-      HeightplotFrame f;
-      f.height = &height;
-      f.color = &colour;
-      f.heightOffset = cm.mapping.clampMin;
-      f.heightSpan = cm.mapping.clampMax - cm.mapping.clampMin;
-      if (lab.state.isolines.enabled) {
-        f.isolines = &lab.isoLevels;
-        f.isolineField = &lab.isoSource;
-        f.isolinesByValue = lab.state.isolines.colorByValue;
-        f.isolineColor = lab.state.isolines.color;
+      const field::ScalarGrid& height = sourceField(lab.solver, f, hp.heightSource, hs);
+      const field::ScalarGrid& colour = sourceField(lab.solver, f, hp.colorSource, cs);
+      const auto& cm = vs.colormap;
+      HeightplotFrame frame;
+      frame.height = &height;
+      frame.color = &colour;
+      frame.heightOffset = cm.mapping.clampMin;
+      frame.heightSpan = cm.mapping.clampMax - cm.mapping.clampMin;
+      if (vs.isolines.enabled) {
+        frame.isolines = &f.isoLevels;
+        frame.isolineField = &f.isoSource;
+        frame.isolinesByValue = vs.isolines.colorByValue;
+        frame.isolineColor = vs.isolines.color;
       }
-      lab.heightplot->render(f, hp, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom), w, h);
+      v.heightplot->render(frame, hp, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom), w, h);
       break;
     }
     default: {
-      const auto& cm = lab.state.colormap;
-      lab.field2d->render(lab.shown, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom), w, h);
+      const auto& cm = vs.colormap;
+      v.field2d->render(f.shown, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom), w, h);
     }
   }
+}
+
+void renderView(Lab& lab, float dt) {
+  const int w = lab.viewSize.x, h = lab.viewSize.y;
+  if (!lab.state.compare.enabled) {
+    renderSide(lab, sideA(lab), lab.state, lab.fa, lab.viewInput, true, w, h, dt);
+    return;
+  }
+  ensureSideB(lab);
+  const glm::ivec2 side = CompareView::sideSize(lab.state.compare.layout, w, h);
+  renderSide(lab, sideA(lab), lab.state, lab.fa, sideInput(lab, lab.viewInput), true, side.x, side.y, dt);
+  shareCameraAndTime(lab.state, lab.state.b);  // after A took the mouse
+  renderSide(lab, sideB(lab), lab.state.b, lab.fb, sideInput(lab, lab.viewInput), false, side.x, side.y, dt);
+  lab.compare->render(sidePicture(lab, sideA(lab)), sidePicture(lab, sideB(lab)), lab.state.compare, w, h);
 }
 
 void saveWindowPng(Lab& lab, const std::string& path) {
@@ -638,7 +828,8 @@ void saveWindowPng(Lab& lab, const std::string& path) {
 
 // The current view alone: its framebuffer (or the ray caster's last image), as PNG.
 void saveViewPng(Lab& lab, const std::string& path) {
-  GLuint tex = currentViewTexture(lab);
+  const SidePicture pic = currentPicture(lab);
+  const GLuint tex = pic.texture;
   GLint w = 0, h = 0;
   glBindTexture(GL_TEXTURE_2D, tex);
   glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
@@ -647,7 +838,7 @@ void saveViewPng(Lab& lab, const std::string& path) {
   std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4), out(px.size());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-  const bool flip = lab.state.view != ViewKind::Volume || lab.volume->textureFlipped();
+  const bool flip = pic.bottomUp;
   const size_t row = static_cast<size_t>(w) * 4;
   for (int y = 0; y < h; ++y) std::copy_n(&px[(flip ? h - 1 - y : y) * row], row, &out[y * row]);
   for (size_t i = 3; i < out.size(); i += 4) out[i] = 255;
@@ -682,8 +873,12 @@ int loop(Lab& lab) {
     stirFromMouse(lab);
     simulate(lab, dt);
     if (!lab.state.shadertoy.paused) lab.state.shadertoy.time += static_cast<float>(dt);
-    updateShownField(lab);
-    updateIsolines(lab);
+    updateShownField(lab.solver, lab.state.simulation.field, lab.state, lab.fa);
+    updateIsolines(lab.solver, lab.state, lab.fa);
+    if (lab.state.compare.enabled) {
+      updateShownField(lab.solver, lab.state.simulation.field, lab.state.b, lab.fb);
+      updateIsolines(lab.solver, lab.state.b, lab.fb);
+    }
     handleDrops(lab);
     updateVolumeInfo(lab);
 
@@ -789,6 +984,8 @@ int runLab(const LabOptions& opt) {
         std::cerr << "error: " << e.what() << "\n";
       }
     }
+    lab.sideB = SideViews{};
+    lab.compare.reset();
     lab.field2d.reset();
     lab.heightplot.reset();
     lab.volume.reset();

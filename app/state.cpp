@@ -1,6 +1,7 @@
 #include "state.h"
 
 #include <algorithm>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,7 @@ const char* kPlacementNames[] = {"none", "linear"};
 const char* kDeciderNames[] = {"midpoint", "asymptotic"};
 const char* kSourceNames[] = {"shown", "density", "velocity", "force"};
 const char* kColorModeNames[] = {"colormap", "gradient", "bivariate"};
+const char* kLayoutNames[] = {"side-by-side", "wipe", "difference"};
 enum class ColorModeIndex : int {};
 
 template <typename E, size_t N>
@@ -177,18 +179,11 @@ void raycasterFrom(const json& j, RaycasterSettings& r) {
   g.aoSamples = static_cast<int>(std::clamp(ao[2], 1.0f, 256.0f));
 }
 
-json toJson(const AppState& s) {
-  const auto& sim = s.simulation;
+json viewJson(const ViewSettings& s) {
   const auto& pp = s.preprocessing;
   const auto& cm = s.colormap;
   const auto& m = cm.mapping;
   return json{
-      {"version", 1},
-      {"view", viewName(s.view)},
-      {"simulation",
-       {{"running", sim.running}, {"dim", sim.params.dim}, {"timeStep", sim.params.timeStep},
-        {"viscosity", sim.params.viscosity}, {"injectedDensity", sim.params.injectedDensity},
-        {"field", enumName(sim.field, kFieldNames)}, {"stepsPerSecond", sim.stepsPerSecond}, {"autoStir", sim.autoStir}}},
       {"preprocessing",
        {{"quantize", pp.quantize}, {"bits", pp.bits}, {"blur", pp.blur}, {"gradients", pp.gradients},
         {"gradientPart", enumName(pp.gradientPart, kGradientNames)}}},
@@ -220,18 +215,21 @@ json toJson(const AppState& s) {
   };
 }
 
-void fromJson(const json& j, AppState& s) {
-  if (j.contains("view") && j["view"].is_string()) viewFromName(j["view"].get<std::string>(), s.view);
-  const json& sim = sub(j, "simulation");
-  flag(sim, "running", s.simulation.running);
-  num(sim, "dim", s.simulation.params.dim);
-  s.simulation.params.dim = smoke::sanitizeDim(s.simulation.params.dim);
-  num(sim, "timeStep", s.simulation.params.timeStep);
-  num(sim, "viscosity", s.simulation.params.viscosity);
-  num(sim, "injectedDensity", s.simulation.params.injectedDensity);
-  num(sim, "stepsPerSecond", s.simulation.stepsPerSecond);
-  flag(sim, "autoStir", s.simulation.autoStir);
-  if (sim.contains("field")) s.simulation.field = enumFrom(sim["field"], kFieldNames, s.simulation.field);
+json toJson(const AppState& s) {
+  const auto& sim = s.simulation;
+  const auto& c = s.compare;
+  json j = viewJson(s);
+  j["version"] = 1;
+  j["view"] = viewName(s.view);
+  j["simulation"] = {{"running", sim.running}, {"dim", sim.params.dim}, {"timeStep", sim.params.timeStep},
+                     {"viscosity", sim.params.viscosity}, {"injectedDensity", sim.params.injectedDensity},
+                     {"field", enumName(sim.field, kFieldNames)}, {"stepsPerSecond", sim.stepsPerSecond}, {"autoStir", sim.autoStir}};
+  j["compare"] = {{"enabled", c.enabled}, {"layout", enumName(c.layout, kLayoutNames)}, {"wipe", c.wipe}, {"gain", c.gain},
+                  {"editB", c.editB}, {"b", viewJson(s.b)}};
+  return j;
+}
+
+void viewFrom(const json& j, ViewSettings& s) {
   const json& pp = sub(j, "preprocessing");
   flag(pp, "quantize", s.preprocessing.quantize);
   num(pp, "bits", s.preprocessing.bits);
@@ -307,6 +305,43 @@ void fromJson(const json& j, AppState& s) {
       if (it->is_boolean()) s.shadertoy.toggles[it.key()] = it->get<bool>();
 }
 
+void fromJson(const json& j, AppState& s) {
+  if (j.contains("view") && j["view"].is_string()) viewFromName(j["view"].get<std::string>(), s.view);
+  const json& sim = sub(j, "simulation");
+  flag(sim, "running", s.simulation.running);
+  num(sim, "dim", s.simulation.params.dim);
+  s.simulation.params.dim = smoke::sanitizeDim(s.simulation.params.dim);
+  num(sim, "timeStep", s.simulation.params.timeStep);
+  num(sim, "viscosity", s.simulation.params.viscosity);
+  num(sim, "injectedDensity", s.simulation.params.injectedDensity);
+  num(sim, "stepsPerSecond", s.simulation.stepsPerSecond);
+  flag(sim, "autoStir", s.simulation.autoStir);
+  if (sim.contains("field")) s.simulation.field = enumFrom(sim["field"], kFieldNames, s.simulation.field);
+  viewFrom(j, s);
+  const json& c = sub(j, "compare");
+  flag(c, "enabled", s.compare.enabled);
+  if (c.contains("layout")) s.compare.layout = enumFrom(c["layout"], kLayoutNames, s.compare.layout);
+  num(c, "wipe", s.compare.wipe);
+  s.compare.wipe = std::clamp(s.compare.wipe, 0.0f, 1.0f);
+  num(c, "gain", s.compare.gain);
+  s.compare.gain = std::clamp(s.compare.gain, 1.0f, 100.0f);
+  flag(c, "editB", s.compare.editB);
+  if (c.contains("b") && c["b"].is_object()) {
+    s.b = static_cast<const ViewSettings&>(s);  // B = A, then what the session says B changes
+    viewFrom(c["b"], s.b);
+  }
+  shareCameraAndTime(s, s.b);
+}
+
+// Leaves of a JSON object as dotted paths -> compact values.
+void flatten(const json& j, const std::string& prefix, std::map<std::string, std::string>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object() && !it->empty()) flatten(*it, path, out);
+    else out[path] = it->is_string() ? it->get<std::string>() : it->dump();
+  }
+}
+
 // Keys of `in` that `ref` does not know, as dotted paths.
 void unknownKeys(const json& in, const json& ref, const std::string& prefix, std::vector<std::string>& out) {
   for (auto it = in.begin(); it != in.end(); ++it) {
@@ -319,6 +354,47 @@ void unknownKeys(const json& in, const json& ref, const std::string& prefix, std
 }  // namespace
 
 const char* viewName(ViewKind v) { return kViewNames[static_cast<int>(v)]; }
+
+const char* compareLayoutName(CompareLayout l) { return kLayoutNames[static_cast<int>(l)]; }
+
+void shareCameraAndTime(const ViewSettings& a, ViewSettings& b) {
+  b.heightplot.camera = a.heightplot.camera;
+  b.raycaster.azimuth = a.raycaster.azimuth;
+  b.raycaster.elevation = a.raycaster.elevation;
+  b.raycaster.zoom = a.raycaster.zoom;
+  b.raycaster.ortho = a.raycaster.ortho;
+  b.shadertoy.time = a.shadertoy.time;
+  b.shadertoy.paused = a.shadertoy.paused;
+}
+
+std::vector<std::string> settingsDifferences(const ViewSettings& a, const ViewSettings& b, ViewKind view) {
+  // The sections a view draws with.
+  std::vector<std::string> sections;
+  switch (view) {
+    case ViewKind::Field2D: sections = {"preprocessing", "colormap", "isolines"}; break;
+    case ViewKind::HeightPlot: sections = {"preprocessing", "colormap", "isolines", "heightplot"}; break;
+    case ViewKind::Volume: sections = {"raycaster"}; break;
+    case ViewKind::ShaderToy: sections = {"shadertoy"}; break;
+  }
+  ViewSettings shared = b;
+  shareCameraAndTime(a, shared);
+  const json ja = viewJson(a), jb = viewJson(shared);
+  std::vector<std::string> out;
+  for (const auto& sec : sections) {
+    std::map<std::string, std::string> fa, fb;
+    flatten(ja[sec], sec, fa);
+    flatten(jb[sec], sec, fb);
+    auto shortValue = [](std::string v) { return v.size() > 40 ? v.substr(0, 37) + "..." : v; };
+    for (const auto& [key, va] : fa) {
+      const auto it = fb.find(key);
+      const std::string vb = it == fb.end() ? "-" : it->second;
+      if (va != vb) out.push_back(key + ": " + shortValue(va) + " | " + shortValue(vb));
+    }
+    for (const auto& [key, vb] : fb)
+      if (!fa.count(key)) out.push_back(key + ": - | " + shortValue(vb));
+  }
+  return out;
+}
 
 bool viewFromName(const std::string& s, ViewKind& out) {
   for (int i = 0; i < 4; ++i)

@@ -103,24 +103,51 @@ struct ShadertoySettings {
   std::map<std::string, bool> toggles;                       // @toggle defines switched on or off
 };
 
-// Every panel's settings; saved and loaded as a session (JSON).
-struct AppState {
-  ViewKind view = ViewKind::Field2D;  // the view in the main area
-  SimulationSettings simulation;
+// The settings a view draws with (everything besides the view choice and the simulation): what an A/B
+// comparison can vary. The lab's A side is the AppState itself, the B side AppState::b.
+struct ViewSettings {
   filters::PreprocessOptions preprocessing;
   ColormapSettings colormap;
   HeightplotSettings heightplot;
   IsolineSettings isolines;
   RaycasterSettings raycaster;
-  // Raycaster defaults that differ from the core's: jitter on in the GUI (off on the command line).
-  AppState() { raycaster.render.jitter = true; }
   ShadertoySettings shadertoy;
+  // Raycaster defaults that differ from the core's: jitter on in the GUI (off on the command line).
+  ViewSettings() { raycaster.render.jitter = true; }
 };
+
+// How the view shows A and B.
+enum class CompareLayout { SideBySide, Wipe, Difference };
+const char* compareLayoutName(CompareLayout l);  // "side-by-side", "wipe", "difference"
+
+// A/B compare: B has its own view settings; the camera, the simulation and the time are shared.
+struct CompareSettings {
+  bool enabled = false;
+  CompareLayout layout = CompareLayout::SideBySide;
+  float wipe = 0.5f;    // wipe line position, fraction of the view width from the left (A left of it)
+  float gain = 4.0f;    // difference image: |A - B| x gain
+  bool editB = false;   // the panels edit B instead of A
+};
+
+// Every panel's settings; saved and loaded as a session (JSON).
+struct AppState : ViewSettings {
+  ViewKind view = ViewKind::Field2D;  // the view in the main area
+  SimulationSettings simulation;
+  CompareSettings compare;
+  ViewSettings b;                     // the B side of a comparison
+};
+
+// What differs between A and B for a view, one line per setting: "raycaster.interp: nearest | trilinear"
+// (the shared camera and time are left out).
+std::vector<std::string> settingsDifferences(const ViewSettings& a, const ViewSettings& b, ViewKind view);
+// Copies the shared parts (cameras, ShaderToy time) from A into B.
+void shareCameraAndTime(const ViewSettings& a, ViewSettings& b);
 
 // Session JSON text of a state.
 std::string sessionToJson(const AppState& s);
 // Reads session JSON into s: missing keys keep their current values; unknown keys are reported in
-// warnings. Throws vislab::Error(name, why) on malformed JSON.
+// warnings. A "compare": {"b": {...}} object starts B as a copy of A and then applies its keys, so a
+// session states only what B changes. Throws vislab::Error(name, why) on malformed JSON.
 void sessionFromJson(const std::string& text, const std::string& name, AppState& s, std::vector<std::string>& warnings);
 // File versions of the above (writing goes through a temporary file and rename).
 void saveSession(const std::string& path, const AppState& s);

@@ -8,7 +8,7 @@
 namespace vislab::app {
 
 const std::vector<std::string>& panelNames() {
-  static const std::vector<std::string> names = {"Simulation", "Preprocessing", "Colormap", "Height plot", "Isolines",
+  static const std::vector<std::string> names = {"Compare", "Simulation", "Preprocessing", "Colormap", "Height plot", "Isolines",
                                                  "Raycaster", "Transfer function", "2D transfer function", "ShaderToy",
                                                  "Shader log"};
   return names;
@@ -16,6 +16,12 @@ const std::vector<std::string>& panelNames() {
 
 const char* helpText(const std::string& panel) {
   static const std::map<std::string, const char*> texts = {
+      {"Compare",
+       "A/B compare: 'Compare' copies the current settings (A) into B; from then on the panels edit A or B "
+      "(the toggle) and the view shows both, with the same camera, simulation and time: side by side (each at "
+      "half the width), a wipe (A left of the line, B right; drag the line), or the difference |A - B| per "
+      "channel, multiplied by the gain. The list names every setting that differs, A's value first. Sessions "
+      "store B as 'compare.b'; a session may name only what B changes."},
       {"Simulation",
        "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "
       "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "

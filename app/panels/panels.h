@@ -81,6 +81,13 @@ struct VolumeRequests {
   bool cancelLoad = false;
   bool loadRaw = false;  // load rawLayout
 };
+// Compare panel: A/B comparison of the current view.
+struct CompareRequests {
+  bool start = false;   // the user turned the comparison on: B = A
+  bool copyAToB = false;
+  bool swap = false;    // exchange A and B
+};
+CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::string>& differences);
 VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw);
 // Editing state of the Transfer function panel (owned by the lab): undo stack, presets, selection.
 struct TfPreset {

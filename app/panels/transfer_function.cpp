@@ -9,12 +9,8 @@
 
 namespace vislab::app {
 
-void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message) {
-  if (!info.loaded) {
-    ImGui::TextDisabled("Load a volume first.");
-    return;
-  }
-  if (s.tfPoints.empty()) s.tfPoints = tf::TransferFunction1D::courseDefault(info.maxValue).points();
+namespace {
+void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message) {
   bool ended = false;
   const auto before = s.tfPoints;
   if (tf1dEditor(s.tfPoints, st.selected, info.minValue, info.maxValue, info.histogram, s.histogramLog, ended) &&
@@ -88,6 +84,7 @@ void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfE
   }
   howItWorks(helpText("Transfer function"));
 }
+}  // namespace
 
 namespace {
 // The third histogram projection: value (x) x f'' (y, -max at the bottom, +max at the top), with each widget's
@@ -118,6 +115,19 @@ void secondDerivativeProjection(const std::vector<tf::Widget2D>& ws, int selecte
   ImGui::TextDisabled("value x f'' (third axis; 0 = boundary centres)");
 }
 }  // namespace
+
+void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message) {
+  if (!info.loaded) {
+    ImGui::TextDisabled("Load a volume first.");
+    return;
+  }
+  // No points stand for the course default: the editor shows it, and an unedited default stays "no points"
+  // (so a session, a comparison's list of differences and an undo step see no change where there was none).
+  const auto courseDefault = tf::TransferFunction1D::courseDefault(info.maxValue).points();
+  if (s.tfPoints.empty()) s.tfPoints = courseDefault;
+  transferFunctionPanelBody(s, info, st, message);
+  if (s.tfPoints == courseDefault) s.tfPoints.clear();
+}
 
 void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& message) {
   if (!info.loaded) {

@@ -125,3 +125,64 @@ TEST_CASE("gui: each course ShaderToy shader renders; annotated uniforms and tog
   CHECK(diff(img["compositing_1"], img["compositing_2"]) > 1.0);  // MIP vs average
   CHECK(diff(img["lighting_central"], img["lighting_unlit"]) > 0.2);  // @toggle LIGHTING rebuilds the program
 }
+
+namespace {
+// Pixels of the view area (right of the panel column, below the menu bar) that differ by more than 8 in a channel.
+size_t viewPixelsDiffering(const vislab::io::Image& a, const vislab::io::Image& b) {
+  size_t n = 0;
+  for (int y = 30; y < a.height; ++y)
+    for (int x = 390; x < a.width; ++x) {
+      const size_t i = (static_cast<size_t>(y) * a.width + x) * 4;
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(int(a.rgba[i + k]) - int(b.rgba[i + k])) > 8) {
+          ++n;
+          break;
+        }
+    }
+  return n;
+}
+}  // namespace
+
+TEST_CASE("gui: A/B compare, side by side, wipe and difference differ from the single view and from each other") {
+  // Nearest (A) against trilinear (B) on the Marschner-Lobb volume.
+  auto session = [](const std::string& name, const std::string& compare) {
+    const std::string path = tmp(name);
+    std::ofstream f(path);
+    f << R"({"view": "volume", "raycaster": {"volume": "builtin:marschner-lobb:24", "mode": "iso", "isoValue": 0.5,
+             "interp": "nearest", "jitter": false, "azimuth": 20, "elevation": 30, "zoom": 0.7}, "compare": )"
+      << compare << "}";
+    return path;
+  };
+  const auto single = shot("--frames 2 --session " + session("ab_single.json", R"({"enabled": false})"), "ab_single.png");
+  const std::string b = R"("b": {"raycaster": {"interp": "linear"}})";
+  const auto side = shot("--frames 2 --session " + session("ab_side.json", R"({"enabled": true, "layout": "side-by-side", )" + b + "}"),
+                         "ab_side.png");
+  const auto wipe = shot("--frames 2 --session " + session("ab_wipe.json", R"({"enabled": true, "layout": "wipe", "wipe": 0.5, )" + b + "}"),
+                         "ab_wipe.png");
+  const auto diff = shot("--frames 2 --session " + session("ab_diff.json", R"({"enabled": true, "layout": "difference", )" + b + "}"),
+                         "ab_diff.png");
+  const size_t viewArea = static_cast<size_t>(1280 - 390) * (720 - 30);
+  CHECK(viewPixelsDiffering(single, side) > viewArea / 20);
+  CHECK(viewPixelsDiffering(single, wipe) > viewArea / 200);  // B's half, where nearest and trilinear differ
+  CHECK(viewPixelsDiffering(side, wipe) > viewArea / 20);
+  CHECK(viewPixelsDiffering(wipe, diff) > viewArea / 20);
+  // The wipe shows A (the single view) left of the line: the left part of the view equals the single view.
+  size_t leftDiff = 0;
+  for (int y = 60; y < 700; ++y)
+    for (int x = 400; x < 780; ++x) {
+      const size_t i = (static_cast<size_t>(y) * 1280 + x) * 4;
+      leftDiff += std::abs(int(single.rgba[i]) - int(wipe.rgba[i])) > 8;
+    }
+  CHECK(leftDiff < 200u);  // labels only
+  // A comparison of identical sides has a black difference image.
+  const auto same = shot("--frames 2 --session " + session("ab_same.json", R"({"enabled": true, "layout": "difference", "b": {}})"),
+                         "ab_same.png");
+  double sum = 0;
+  for (int y = 60; y < 710; ++y)
+    for (int x = 420; x < 1270; ++x) sum += same.rgba[(static_cast<size_t>(y) * 1280 + x) * 4 + 1];
+  CHECK(sum / (650.0 * 850.0) < 0.5);  // black, not the grey of an empty view
+  size_t bright = 0;  // while nearest against trilinear lights up where they differ
+  for (int y = 60; y < 710; ++y)
+    for (int x = 420; x < 1270; ++x) bright += diff.rgba[(static_cast<size_t>(y) * 1280 + x) * 4 + 1] > 40;
+  CHECK(bright > 2000u);
+}

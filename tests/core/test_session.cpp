@@ -58,6 +58,53 @@ TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON thro
 
 #include "panels/help.h"
 
+TEST_CASE("session: A/B compare round trip, B as a delta of A, and the list of differences") {
+  AppState a;
+  a.view = ViewKind::Volume;
+  a.compare.enabled = true;
+  a.compare.layout = CompareLayout::Wipe;
+  a.compare.wipe = 0.3f;
+  a.compare.gain = 8.0f;
+  a.b = a;  // slicing: B = A's view settings
+  a.b.raycaster.render.interpolation = vislab::volume::Interpolation::Nearest;
+  a.b.raycaster.render.step = 0.5f;
+  a.b.isolines.decider = vislab::isolines::Decider::Midpoint;
+  AppState back;
+  std::vector<std::string> warnings;
+  sessionFromJson(sessionToJson(a), "mem", back, warnings);
+  CHECK(warnings.empty());
+  CHECK(back.compare.enabled);
+  CHECK(back.compare.layout == CompareLayout::Wipe);
+  CHECK(back.compare.wipe == doctest::Approx(0.3));
+  CHECK(back.compare.gain == doctest::Approx(8.0));
+  CHECK(back.b.raycaster.render.interpolation == vislab::volume::Interpolation::Nearest);
+  CHECK(back.raycaster.render.interpolation == vislab::volume::Interpolation::Linear);
+  CHECK(back.b.raycaster.render.step == doctest::Approx(0.5));
+  CHECK(back.b.isolines.decider == vislab::isolines::Decider::Midpoint);
+  // The volume view lists what differs in its own settings only, A's value first.
+  const auto diff = settingsDifferences(back, back.b, ViewKind::Volume);
+  REQUIRE(diff.size() == 2);
+  CHECK(diff[0] == "raycaster.interp: linear | nearest");
+  CHECK(diff[1].rfind("raycaster.step: 1", 0) == 0);
+  // The 2D view lists the isolines' decider instead; the camera is shared, so it never differs.
+  back.b.raycaster.azimuth = 99.0f;
+  const auto diff2d = settingsDifferences(back, back.b, ViewKind::Field2D);
+  REQUIRE(diff2d.size() == 1);
+  CHECK(diff2d[0] == "isolines.decider: asymptotic | midpoint");
+  // A session that names only what B changes: B starts as A.
+  AppState fromFile;
+  sessionFromJson(R"({"raycaster": {"mode": "iso", "step": 2},
+                      "compare": {"enabled": true, "layout": "difference", "b": {"raycaster": {"bisection": false}}}})",
+                  "mem", fromFile, warnings);
+  CHECK(fromFile.compare.layout == CompareLayout::Difference);
+  CHECK(fromFile.b.raycaster.render.mode == vislab::render::Mode::Iso);
+  CHECK(fromFile.b.raycaster.render.step == doctest::Approx(2.0));
+  CHECK_FALSE(fromFile.b.raycaster.render.bisection);
+  CHECK(fromFile.raycaster.render.bisection);
+  CHECK(settingsDifferences(fromFile, fromFile.b, ViewKind::Volume) ==
+        std::vector<std::string>{"raycaster.bisection: true | false"});
+}
+
 TEST_CASE("every panel has its How it works text") {
   const auto& names = vislab::app::panelNames();
   CHECK(names.size() == 10);

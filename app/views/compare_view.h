@@ -1,0 +1,35 @@
+#pragma once
+#include <string>
+
+#include "gl/framebuffer.h"
+#include "gl/fullscreen_pass.h"
+#include "gl/program.h"
+#include "state.h"
+
+namespace vislab::app {
+
+// One side's picture: a texture and whether its row 0 is the bottom (framebuffers) or the top (CPU images).
+struct SidePicture {
+  GLuint texture = 0;
+  bool bottomUp = true;
+};
+
+// Composes A and B into one picture (shaders/compare.frag): side by side (each side rendered at half the
+// width), a wipe at a given position, or the difference |A - B| x gain.
+class CompareView {
+ public:
+  explicit CompareView(const std::string& shaderRoot);
+  gl::Program& program() { return program_; }
+  // Renders the composition into the internal framebuffer of size w x h.
+  void render(const SidePicture& a, const SidePicture& b, const CompareSettings& c, int w, int h);
+  const gl::Framebuffer& target() const { return fbo_; }
+  // The size each side renders at for a view of w x h.
+  static glm::ivec2 sideSize(CompareLayout layout, int w, int h);
+
+ private:
+  gl::Program program_;
+  gl::Framebuffer fbo_;
+  gl::FullscreenPass pass_;
+};
+
+}  // namespace vislab::app
