@@ -107,7 +107,7 @@ TEST_CASE("session: A/B compare round trip, B as a delta of A, and the list of d
 
 TEST_CASE("every panel has its How it works text") {
   const auto& names = vislab::app::panelNames();
-  CHECK(names.size() == 10);
+  CHECK(names.size() == 11);
   for (const auto& n : names) {
     INFO(n);
     CHECK(std::strlen(vislab::app::helpText(n)) > 80);
