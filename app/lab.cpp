@@ -83,7 +83,7 @@ struct Lab {
   History<std::string> history;      // undo/redo over every settings change (session JSON snapshots)
   bool showShortcuts = false;
   std::string screenshotPath = "screenshot.png";
-  bool screenshotDialog = false, screenshotViewOnly = false, screenshotPending = false;
+  bool screenshotDialog = false, screenshotViewOnly = false, screenshotPending = false, screenshotDouble = false;
   double labTime = 0.0, simAccumulator = 0.0;
   int frame = 0;
   float fps = 0.0f, sps = 0.0f;
@@ -357,6 +357,11 @@ void drawScreenshotDialog(Lab& lab) {
   if (!ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::InputText("path (.png)", &lab.screenshotPath);
   ImGui::Checkbox("view only (not the whole window)", &lab.screenshotViewOnly);
+  ImGui::BeginDisabled(!lab.screenshotViewOnly);
+  ImGui::Checkbox("2x resolution", &lab.screenshotDouble);
+  ImGui::EndDisabled();
+  helpMarker("The view renders once more at twice its size for the picture (for figures in papers). The "
+             "isolines and labels drawn over the 2D view are in window screenshots only.");
   if (ImGui::Button("Save")) {
     lab.screenshotPending = true;  // written after this frame is drawn
     ImGui::CloseCurrentPopup();
@@ -845,6 +850,37 @@ void saveViewPng(Lab& lab, const std::string& path) {
   io::writePng(path, w, h, 4, out.data());
 }
 
+// The view alone at `scale` times its size: the views render once more at that size (the volume views wait
+// for their full-resolution render), then the next frame goes back to the window's size.
+void saveViewScaled(Lab& lab, const std::string& path, int scale) {
+  if (scale <= 1) {
+    saveViewPng(lab, path);
+    return;
+  }
+  const glm::ivec2 keep = lab.viewSize;
+  const ViewInput input = lab.viewInput;
+  lab.viewSize = keep * scale;
+  lab.viewInput = ViewInput{};  // the mouse already acted this frame
+  auto setBlocking = [&](bool b) {
+    lab.volume->setBlocking(b);
+    if (lab.sideB.volume) lab.sideB.volume->setBlocking(b);
+  };
+  auto restore = [&] {
+    setBlocking(lab.opt.frames > 0);
+    lab.viewSize = keep;
+    lab.viewInput = input;
+  };
+  setBlocking(true);
+  try {
+    renderView(lab, 0.0f);
+    saveViewPng(lab, path);
+  } catch (...) {
+    restore();
+    throw;
+  }
+  restore();
+}
+
 void frameRates(Lab& lab, double now) {
   ++lab.framesInWindow;
   if (now - lab.rateWindowStart < 0.5) return;
@@ -904,7 +940,7 @@ int loop(Lab& lab) {
     if (lab.screenshotPending) {
       lab.screenshotPending = false;
       try {
-        if (lab.screenshotViewOnly) saveViewPng(lab, lab.screenshotPath);
+        if (lab.screenshotViewOnly) saveViewScaled(lab, lab.screenshotPath, lab.screenshotDouble ? 2 : 1);
         else saveWindowPng(lab, lab.screenshotPath);
         lab.message = "saved " + lab.screenshotPath;
       } catch (const std::exception& e) {
@@ -919,7 +955,10 @@ int loop(Lab& lab) {
       saveWindowPng(lab, (std::filesystem::path(lab.opt.record) / name).string());
     }
     if (offline && lab.frame >= lab.opt.frames) {
-      if (!lab.opt.screenshot.empty()) saveWindowPng(lab, lab.opt.screenshot);
+      if (!lab.opt.screenshot.empty()) {
+        if (lab.opt.screenshotView) saveViewScaled(lab, lab.opt.screenshot, lab.opt.screenshotScale);
+        else saveWindowPng(lab, lab.opt.screenshot);
+      }
       break;
     }
     glfwSwapBuffers(lab.window);

@@ -13,6 +13,8 @@ struct LabOptions {
   int height = 720;
   int frames = 0;          // --frames N (0: run until closed)
   std::string screenshot;  // --screenshot OUT.png (after the last frame)
+  bool screenshotView = false;  // --screenshot-view: the view alone, not the whole window
+  int screenshotScale = 1;      // --screenshot-scale 1|2: the view rendered at that multiple of its size
   double timeStep = 0.0;   // --time-step S (0: real time; --frames alone implies 1/60)
   std::string record;      // --record DIR: one PNG per frame
   std::string shaderRoot;  // folder that holds shaders/

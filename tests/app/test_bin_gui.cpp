@@ -186,3 +186,21 @@ TEST_CASE("gui: A/B compare, side by side, wipe and difference differ from the s
     for (int x = 420; x < 1270; ++x) bright += diff.rgba[(static_cast<size_t>(y) * 1280 + x) * 4 + 1] > 40;
   CHECK(bright > 2000u);
 }
+
+TEST_CASE("gui: view-only screenshots, at 1x and 2x, show the view without the panels") {
+  const std::string one = tmp("view1.png"), two = tmp("view2.png");
+  auto r = runVislab("--view shadertoy --frames 2 --time-step 0.5 --size 1280x720 --screenshot-view --screenshot " + one);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  r = runVislab("--view shadertoy --frames 2 --time-step 0.5 --size 1280x720 --screenshot-scale 2 --screenshot " + two);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const auto a = vislab::io::decodePng(vislab::io::readFileBytes(one), one);
+  const auto b = vislab::io::decodePng(vislab::io::readFileBytes(two), two);
+  CHECK(a.width < 1280 - 300);  // the panel column is not in it
+  CHECK(a.height < 720);
+  CHECK(b.width == 2 * a.width);
+  CHECK(b.height == 2 * a.height);
+  CHECK(spread(b, 0, 0, b.width, b.height) > 5.0);  // a picture, not an empty target
+  r = runVislab("--frames 1 --screenshot-scale 3 --screenshot " + tmp("bad.png"));
+  CHECK(r.code == 1);
+  CHECK(r.output.find("error: --screenshot-scale") != std::string::npos);
+}
