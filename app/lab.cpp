@@ -9,6 +9,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 #include <imgui_stdlib.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdlib>
@@ -74,6 +75,7 @@ struct Lab {
   std::unique_ptr<VolumeView> volume;
   SideViews sideB;                      // B's views, made when a comparison starts
   std::unique_ptr<CompareView> compare;  // composes A and B
+  std::string aVolume, aShader;         // what A's views have been asked to load
   std::string bVolume, bShader;         // what B's views have been asked to load
   bool wipeDragging = false;
   TfEditorState tfEditor;
@@ -92,6 +94,8 @@ struct Lab {
   int framesInWindow = 0;
   ViewInput viewInput;
   glm::ivec2 viewSize{640, 480};
+  std::vector<std::string> recent;   // recently opened files, newest first (File > Open recent)
+  std::string recentPath;            // where the list is kept ("" for offline runs)
   bool sessionDialog = false, sessionSave = false;
   std::string sessionPath = "session.json";
 
@@ -109,6 +113,51 @@ std::string autosavePath(const LabOptions& opt) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   return ec ? std::string() : (dir / "last-session.json").string();
+}
+
+// The recent-files list lives next to the last session (recent.json), for interactive runs only.
+void loadRecent(Lab& lab) {
+  const std::string last = autosavePath(lab.opt);
+  if (last.empty()) return;
+  lab.recentPath = (std::filesystem::path(last).parent_path() / "recent.json").string();
+  try {
+    const auto bytes = io::readFileBytes(lab.recentPath);
+    const auto j = nlohmann::json::parse(std::string(bytes.begin(), bytes.end()));
+    if (j.contains("recent") && j["recent"].is_array())
+      for (const auto& p : j["recent"])
+        if (p.is_string() && lab.recent.size() < 8) lab.recent.push_back(p.get<std::string>());
+  } catch (const std::exception&) {
+    // no list yet, or an unreadable one: start empty (it is rewritten on the next open)
+  }
+}
+
+void rememberFile(Lab& lab, const std::string& path) {
+  if (path.empty() || path.rfind("builtin:", 0) == 0) return;
+  std::error_code ec;
+  const auto abs = std::filesystem::absolute(path, ec);
+  lab.recent = addRecent(lab.recent, ec ? path : abs.lexically_normal().string());
+  if (lab.recentPath.empty()) return;
+  try {
+    const std::string text = nlohmann::json{{"recent", lab.recent}}.dump(2) + "\n";
+    io::writeFileAtomic(lab.recentPath, text.data(), text.size());
+  } catch (const std::exception& e) {
+    lab.message = std::string("error: ") + e.what();
+  }
+}
+
+// Keeps a side's views loaded with the files its settings name: a panel, a dropped file, an opened session
+// and undo all just change the settings.
+void syncFiles(Lab& lab, VolumeView& volume, ShadertoyView& toy, const ViewSettings& vs, std::string& loadedVolume,
+               std::string& loadedShader) {
+  if (loadedVolume != vs.raycaster.volume) {
+    loadedVolume = vs.raycaster.volume;
+    volume.requestLoad(loadedVolume);
+  }
+  if (loadedShader != vs.shadertoy.file) {
+    loadedShader = vs.shadertoy.file;
+    toy.setFile(loadedShader, lab.watcher, lab.labTime);
+  }
+  toy.setToggles(vs.shadertoy.toggles);
 }
 
 void applyOptions(Lab& lab) {
@@ -382,6 +431,11 @@ void drawMenuBar(Lab& lab) {
       lab.sessionDialog = true;
       lab.sessionSave = true;
     }
+    if (ImGui::BeginMenu("Open recent", !lab.recent.empty())) {
+      for (const auto& f : lab.recent)
+        if (ImGui::MenuItem(f.c_str())) lab.dropped.push_back(f);  // opened like a dropped file, next frame
+      ImGui::EndMenu();
+    }
     if (ImGui::MenuItem("Save screenshot...")) lab.screenshotDialog = true;
     if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(lab.window, 1);
     ImGui::EndMenu();
@@ -414,12 +468,14 @@ void drawSessionDialog(Lab& lab) {
       if (lab.sessionSave) {
         saveSession(lab.sessionPath, lab.state);
         lab.message = "saved " + lab.sessionPath;
+        rememberFile(lab, lab.sessionPath);
       } else {
         AppState next = lab.state;
         std::vector<std::string> warnings;
         loadSession(lab.sessionPath, next, warnings);
         lab.state = next;
         lab.message = warnings.empty() ? "opened " + lab.sessionPath : warnings.front();
+        rememberFile(lab, lab.sessionPath);
       }
     } catch (const std::exception& e) {
       lab.message = std::string("error: ") + e.what();  // the GUI keeps running with its previous state
@@ -460,15 +516,7 @@ void ensureSideB(Lab& lab) {
     lab.watcher.watch(&b.heightplot->program(), lab.labTime);
     lab.watcher.watch(&lab.compare->program(), lab.labTime);
   }
-  if (lab.bVolume != vs.raycaster.volume) {
-    lab.bVolume = vs.raycaster.volume;
-    b.volume->requestLoad(lab.bVolume);
-  }
-  if (lab.bShader != vs.shadertoy.file) {
-    lab.bShader = vs.shadertoy.file;
-    b.shadertoy->setFile(lab.bShader, lab.watcher, lab.labTime);
-  }
-  b.shadertoy->setToggles(vs.shadertoy.toggles);
+  syncFiles(lab, *b.volume, *b.shadertoy, vs, lab.bVolume, lab.bShader);
 }
 
 void updateVolumeInfo(Lab& lab) {
@@ -524,17 +572,17 @@ void handleDrops(Lab& lab) {
         lab.message = std::string("error: ") + e.what();
       }
     } else if (ext == ".glsl" || ext == ".frag") {
-      lab.state.shadertoy.file = f;
-      lab.shadertoy->setFile(f, lab.watcher, lab.labTime);
+      lab.state.shadertoy.file = f;  // syncFiles loads it
       lab.state.view = ViewKind::ShaderToy;
     } else {
       lab.state.raycaster.volume = f;
-      lab.volume->requestLoad(f);
       lab.state.view = ViewKind::Volume;
     }
+    rememberFile(lab, f);
   }
   lab.dropped.clear();
 }
+
 
 void drawPanels(Lab& lab) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -587,9 +635,8 @@ void drawPanels(Lab& lab) {
       s.view = ViewKind::Volume;
     }
     if (!req.load.empty()) {
-      s.raycaster.volume = req.load;
-      side.volume->requestLoad(req.load);
-      if (editB) lab.bVolume = req.load;
+      s.raycaster.volume = req.load;  // syncFiles loads it
+      rememberFile(lab, req.load);
       s.view = ViewKind::Volume;
     }
     if (req.cancelLoad) side.volume->cancelLoad();
@@ -611,7 +658,8 @@ void drawPanels(Lab& lab) {
     if (req.loadFile) {
       side.shadertoy->setFile(s.shadertoy.file, lab.watcher, lab.labTime);
       side.shadertoy->setToggles(s.shadertoy.toggles);
-      if (editB) lab.bShader = s.shadertoy.file;
+      (editB ? lab.bShader : lab.aShader) = s.shadertoy.file;
+      rememberFile(lab, s.shadertoy.file);
     }
     if (req.togglesChanged) side.shadertoy->setToggles(s.shadertoy.toggles);
     if (req.resetTime) s.shadertoy.time = 0.0f;
@@ -916,6 +964,7 @@ int loop(Lab& lab) {
       updateIsolines(lab.solver, lab.state.b, lab.fb);
     }
     handleDrops(lab);
+    syncFiles(lab, *lab.volume, *lab.shadertoy, lab.state, lab.aVolume, lab.aShader);
     updateVolumeInfo(lab);
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -1005,7 +1054,8 @@ int runLab(const LabOptions& opt) {
     lab.heightplot = std::make_unique<HeightplotView>(opt.shaderRoot);
     lab.volume = std::make_unique<VolumeView>(opt.shaderRoot, &lab.watcher);
     lab.volume->setBlocking(opt.frames > 0);
-    lab.volume->requestLoad(lab.state.raycaster.volume);
+    lab.aVolume = lab.state.raycaster.volume;
+    lab.volume->requestLoad(lab.aVolume);
     glfwSetWindowUserPointer(lab.window, &lab);
     glfwSetDropCallback(lab.window, [](GLFWwindow* w, int n, const char** paths) {
       auto* l = static_cast<Lab*>(glfwGetWindowUserPointer(w));
@@ -1013,8 +1063,10 @@ int runLab(const LabOptions& opt) {
     });
     lab.watcher.watch(&lab.heightplot->program(), 0.0);
     lab.watcher.watch(&lab.field2d->program(), 0.0);
-    lab.shadertoy->setFile(lab.state.shadertoy.file, lab.watcher, 0.0);
+    lab.aShader = lab.state.shadertoy.file;
+    lab.shadertoy->setFile(lab.aShader, lab.watcher, 0.0);
     lab.shadertoy->setToggles(lab.state.shadertoy.toggles);
+    loadRecent(lab);
     rc = loop(lab);
     if (const std::string last = autosavePath(opt); !last.empty()) {
       try {

@@ -405,6 +405,14 @@ bool viewFromName(const std::string& s, ViewKind& out) {
   return false;
 }
 
+std::vector<std::string> addRecent(std::vector<std::string> list, const std::string& path, size_t cap) {
+  if (path.empty()) return list;
+  list.erase(std::remove(list.begin(), list.end(), path), list.end());
+  list.insert(list.begin(), path);
+  if (list.size() > cap) list.resize(cap);
+  return list;
+}
+
 std::string sessionToJson(const AppState& s) { return toJson(s).dump(2) + "\n"; }
 
 void sessionFromJson(const std::string& text, const std::string& name, AppState& s, std::vector<std::string>& warnings) {

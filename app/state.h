@@ -143,6 +143,9 @@ std::vector<std::string> settingsDifferences(const ViewSettings& a, const ViewSe
 // Copies the shared parts (cameras, ShaderToy time) from A into B.
 void shareCameraAndTime(const ViewSettings& a, ViewSettings& b);
 
+// The recent-files list after opening `path`: it moves to the front, duplicates go, at most `cap` stay.
+std::vector<std::string> addRecent(std::vector<std::string> list, const std::string& path, size_t cap = 8);
+
 // Session JSON text of a state.
 std::string sessionToJson(const AppState& s);
 // Reads session JSON into s: missing keys keep their current values; unknown keys are reported in

@@ -105,6 +105,19 @@ TEST_CASE("session: A/B compare round trip, B as a delta of A, and the list of d
         std::vector<std::string>{"raycaster.bisection: true | false"});
 }
 
+TEST_CASE("recent files: newest first, no duplicates, at most eight") {
+  std::vector<std::string> r;
+  r = addRecent(r, "a.json");
+  r = addRecent(r, "b.nii.gz");
+  r = addRecent(r, "a.json");  // opened again: back to the front, once
+  CHECK(r == std::vector<std::string>{"a.json", "b.nii.gz"});
+  CHECK(addRecent(r, "") == r);
+  for (int i = 0; i < 20; ++i) r = addRecent(r, "f" + std::to_string(i));
+  CHECK(r.size() == 8);
+  CHECK(r.front() == "f19");
+  CHECK(r.back() == "f12");
+}
+
 TEST_CASE("every panel has its How it works text") {
   const auto& names = vislab::app::panelNames();
   CHECK(names.size() == 11);
