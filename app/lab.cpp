@@ -78,6 +78,8 @@ struct Lab {
   std::string aVolume, aShader;         // what A's views have been asked to load
   std::string bVolume, bShader;         // what B's views have been asked to load
   bool wipeDragging = false;
+  bool cursorValid = false;   // one cursor shared by the 2D view and the height plot
+  glm::vec2 cursorCell{0.0f}; // grid cell (fractional; int() is the cell) last hovered in either
   TfEditorState tfEditor;
   RawLayout rawLayout;
   VolumeInfo volumeInfo;
@@ -702,15 +704,24 @@ ViewInput sideInput(const Lab& lab, ViewInput in) {
   return in;
 }
 
-// Probe of the 2D view: the grid cell under the cursor, its raw and preprocessed value and gradient.
+// Probe of the 2D view and the height plot: the grid cell under the cursor, its raw and preprocessed value
+// and gradient. The cell becomes the shared cursor, marked in both views.
 void drawProbe(Lab& lab) {
   const ViewInput in = sideInput(lab, lab.viewInput);
-  if (!in.hovered || lab.state.view != ViewKind::Field2D || lab.fa.shown.empty()) return;
+  const ViewKind view = lab.state.view;
+  if (!in.hovered || (view != ViewKind::Field2D && view != ViewKind::HeightPlot) || lab.fa.shown.empty()) return;
   glm::vec2 cell;
   const int n = lab.solver.dim();
-  if (!lab.field2d->cellAt(in.mouse, n, n, cell)) return;
+  if (view == ViewKind::Field2D && !lab.field2d->cellAt(in.mouse, n, n, cell)) return;
+  if (view == ViewKind::HeightPlot) {
+    if (!lab.heightplot->pick(in.mouse, cell)) return;
+    cell += glm::vec2(0.5f);  // sample (x, y) is the centre of cell (x, y)
+  }
+  lab.cursorValid = true;
+  lab.cursorCell = cell;
   const int x = std::clamp(static_cast<int>(cell.x), 0, n - 1), y = std::clamp(static_cast<int>(cell.y), 0, n - 1);
   const field::ScalarGrid raw = lab.solver.scalarField(lab.state.simulation.field);
+  if (lab.fa.shown.width != n || raw.width != n) return;
   const float gx = 0.5f * (lab.fa.shown.atWrap(x + 1, y) - lab.fa.shown.atWrap(x - 1, y));
   const float gy = 0.5f * (lab.fa.shown.atWrap(x, y + 1) - lab.fa.shown.atWrap(x, y - 1));
   std::string text;
@@ -723,6 +734,24 @@ void drawProbe(Lab& lab) {
     text += line;
   }
   ImGui::SetTooltip("%s", text.c_str());
+}
+
+// The shared cursor's cell, marked in the 2D view (a square around the cell) or on the height plot (a ring).
+void drawCursorMarker(Lab& lab, ImVec2 origin) {
+  if (!lab.cursorValid || lab.fa.shown.empty()) return;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const glm::vec2 sample = glm::floor(lab.cursorCell);
+  const ImU32 col = IM_COL32(255, 80, 200, 255);
+  if (lab.state.view == ViewKind::Field2D) {
+    const glm::ivec4 vp = lab.field2d->viewport();
+    const float fbH = static_cast<float>(lab.field2d->target().height());
+    const float sx = vp.z / static_cast<float>(lab.fa.shown.width), sy = vp.w / static_cast<float>(lab.fa.shown.height);
+    const ImVec2 a(origin.x + vp.x + sample.x * sx, origin.y + fbH - vp.y - (sample.y + 1.0f) * sy);
+    dl->AddRect(a, ImVec2(a.x + std::max(sx, 3.0f), a.y + std::max(sy, 3.0f)), col, 0.0f, 0, 2.0f);
+  } else if (lab.state.view == ViewKind::HeightPlot) {
+    glm::vec2 px;
+    if (lab.heightplot->project(sample, px)) dl->AddCircle(ImVec2(origin.x + px.x, origin.y + px.y), 5.0f, col, 16, 2.0f);
+  }
 }
 
 // The wipe line: drawn over the view, dragged with the left button (then the camera does not move).
@@ -807,6 +836,7 @@ void drawViewWindow(Lab& lab) {
       drawIsolineOverlay(lab.fb, *lab.sideB.field2d, lab.state.b.isolines, lab.state.b.colormap, origin, ImVec2(x, origin.y), end);
     }
   }
+  drawCursorMarker(lab, origin);
   drawSideLabels(lab, origin, avail);
   handleWipe(lab, origin, avail, in);
   drawProbe(lab);

@@ -120,6 +120,9 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   const glm::mat4 model = glm::scale(glm::mat4(1.0f), glm::vec3(inv)) *
                           glm::translate(glm::mat4(1.0f), glm::vec3(-(gw - 1) / 2.0f, -(gh - 1) / 2.0f, 0.0f));
   const glm::mat4 vp = s.camera.projection(static_cast<float>(w) / static_cast<float>(h)) * s.camera.view();
+  modelViewProjection_ = vp * model;
+  scale_ = scale;
+  size_ = {w, h};
   glEnable(GL_DEPTH_TEST);
   program_.use();
   program_.set("model", model);
@@ -156,6 +159,28 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   glBindVertexArray(0);
   glDisable(GL_DEPTH_TEST);
   gl::Framebuffer::unbind();
+}
+
+bool HeightplotView::pick(glm::vec2 px, glm::vec2& cell) const {
+  if (shifted_.width < 2 || size_.x <= 0 || size_.y <= 0) return false;
+  const glm::mat4 inv = glm::inverse(modelViewProjection_);
+  const glm::vec2 ndc(2.0f * (px.x + 0.5f) / size_.x - 1.0f, 1.0f - 2.0f * (px.y + 0.5f) / size_.y);
+  const glm::vec4 nearP = inv * glm::vec4(ndc, -1.0f, 1.0f), farP = inv * glm::vec4(ndc, 1.0f, 1.0f);
+  if (nearP.w == 0.0f || farP.w == 0.0f) return false;
+  const glm::vec3 a = glm::vec3(nearP) / nearP.w, b = glm::vec3(farP) / farP.w;  // grid units
+  glm::vec3 hit;
+  if (!heightfield::intersectSurface(shifted_, scale_, a, b - a, hit)) return false;
+  cell = {hit.x, hit.y};
+  return true;
+}
+
+bool HeightplotView::project(glm::vec2 cell, glm::vec2& px) const {
+  if (shifted_.width < 2) return false;
+  const float z = scale_ * heightfield::bilinear(shifted_, cell.x, cell.y);
+  const glm::vec4 c = modelViewProjection_ * glm::vec4(cell.x, cell.y, z, 1.0f);
+  if (c.w <= 0.0f) return false;
+  px = {(0.5f * c.x / c.w + 0.5f) * size_.x, (0.5f - 0.5f * c.y / c.w) * size_.y};
+  return true;
 }
 
 }  // namespace vislab::app

@@ -34,6 +34,10 @@ class HeightplotView {
   void render(const HeightplotFrame& f, const HeightplotSettings& s, const ColormapSettings& cm,
               const std::vector<color::Rgb>& table, int w, int h);
   const gl::Framebuffer& target() const { return fbo_; }
+  // The grid point (column, row, fractional) under a view pixel (origin top-left) in the last frame.
+  bool pick(glm::vec2 px, glm::vec2& cell) const;
+  // Where a grid point of the surface appears in the view (origin top-left); false behind the camera.
+  bool project(glm::vec2 cell, glm::vec2& px) const;
 
  private:
   void uploadMesh(const HeightplotFrame& f, float scale);
@@ -45,6 +49,9 @@ class HeightplotView {
   size_t indexCount_ = 0, vboCapacity_ = 0, lineCapacity_ = 0, lineCount_ = 0;
   std::vector<heightfield::Vertex> vertices_, lineVertices_;
   field::ScalarGrid shifted_;
+  glm::mat4 modelViewProjection_{1.0f};  // of the last frame, for picking
+  float scale_ = 1.0f;
+  glm::ivec2 size_{1};
 };
 
 }  // namespace vislab::app

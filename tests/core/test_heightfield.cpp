@@ -68,3 +68,23 @@ TEST_CASE("orbit camera: the eye is at the distance, pitch clamped, zoom multipl
   c.zoom(1.0f);
   CHECK(c.distance == doctest::Approx(1.8));
 }
+
+TEST_CASE("picking the surface: flat, oblique, sloped, a miss") {
+  namespace hf = vislab::heightfield;
+  vislab::field::ScalarGrid flat(10, 10, 2.0f);
+  glm::vec3 hit;
+  REQUIRE(hf::intersectSurface(flat, 0.5f, {3, 4, 10}, {0, 0, -1}, hit));  // z = 0.5 x 2 = 1
+  CHECK(hit.x == doctest::Approx(3.0));
+  CHECK(hit.y == doctest::Approx(4.0));
+  CHECK(hit.z == doctest::Approx(1.0).epsilon(1e-4));
+  REQUIRE(hf::intersectSurface(flat, 0.5f, {0, 5, 5}, {1, 0, -1}, hit));  // z = 5 - t meets 1 at x = 4
+  CHECK(hit.x == doctest::Approx(4.0).epsilon(1e-4));
+  vislab::field::ScalarGrid slope(10, 6, 0.0f);
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 10; ++x) slope.at(x, y) = static_cast<float>(x);
+  REQUIRE(hf::intersectSurface(slope, 1.0f, {0, 2, 6}, {1, 0, -1}, hit));  // z = 6 - t = x = t: t = 3
+  CHECK(hit.x == doctest::Approx(3.0).epsilon(1e-4));
+  CHECK(hit.z == doctest::Approx(3.0).epsilon(1e-4));
+  CHECK_FALSE(hf::intersectSurface(flat, 0.5f, {3, 4, 10}, {0, 0, 1}, hit));   // looking up
+  CHECK_FALSE(hf::intersectSurface(flat, 0.5f, {-5, 4, 10}, {-1, 0, -1}, hit)); // beside the grid
+}

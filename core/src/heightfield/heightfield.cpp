@@ -52,4 +52,50 @@ float bilinear(const field::ScalarGrid& g, float x, float y) {
   return (1 - s) * ((1 - t) * g.at(x0, y0) + t * g.at(x0, y1)) + s * ((1 - t) * g.at(x1, y0) + t * g.at(x1, y1));
 }
 
+bool intersectSurface(const field::ScalarGrid& h, float scale, glm::vec3 o, glm::vec3 d, glm::vec3& hit) {
+  if (h.width < 2 || h.height < 2 || glm::length(d) <= 0.0f) return false;
+  d = glm::normalize(d);
+  // The part of the ray over the grid's footprint (slab test in x and y).
+  float t0 = 0.0f, t1 = 1e30f;
+  const float hi[2] = {static_cast<float>(h.width - 1), static_cast<float>(h.height - 1)};
+  for (int k = 0; k < 2; ++k) {
+    if (std::fabs(d[k]) < 1e-12f) {
+      if (o[k] < 0.0f || o[k] > hi[k]) return false;
+      continue;
+    }
+    const float a = (0.0f - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
+    t0 = std::max(t0, std::min(a, b));
+    t1 = std::min(t1, std::max(a, b));
+  }
+  if (t0 > t1) return false;
+  if (t1 > 1e29f) t1 = t0 + 1e4f;  // straight down or up: a finite march along z
+  // Above the surface: f > 0. A vertical ray in the footprint still crosses quickly: step in z too.
+  auto f = [&](float t) {
+    const glm::vec3 p = o + t * d;
+    return p.z - scale * bilinear(h, p.x, p.y);
+  };
+  const float horizontal = std::hypot(d.x, d.y);
+  const float step = horizontal > 1e-3f ? 0.25f / horizontal : 0.25f;
+  float prevT = t0;
+  if (f(t0) <= 0.0f) {  // starts under the surface (inside the plot's volume): report the entry point
+    hit = o + t0 * d;
+    return true;
+  }
+  for (float t = t0 + step; t <= t1 + step; t += step) {
+    const float tc = std::min(t, t1), fc = f(tc);
+    if (fc <= 0.0f) {
+      float a = prevT, b = tc;
+      for (int i = 0; i < 30; ++i) {
+        const float m = 0.5f * (a + b);
+        (f(m) > 0.0f ? a : b) = m;
+      }
+      hit = o + b * d;
+      return true;
+    }
+    prevT = tc;
+    if (tc >= t1) break;
+  }
+  return false;
+}
+
 }  // namespace vislab::heightfield

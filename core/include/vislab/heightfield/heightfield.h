@@ -1,6 +1,8 @@
 #pragma once
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "vislab/field/grid2d.h"
 
 namespace vislab::heightfield {
@@ -31,5 +33,10 @@ std::vector<unsigned> gridIndices(int width, int height);
 
 // Bilinear value of g at (x, y) in sample units, clamped to the grid (for lifting lines onto the surface).
 float bilinear(const field::ScalarGrid& g, float x, float y);
+
+// Picking: the first point where the ray origin + t dir (t >= 0; grid units: x = column, y = row, z = scale
+// x height) meets the surface z = scale h(x, y), bilinear over [0, width - 1] x [0, height - 1]. Marches in
+// quarter cells, then bisects the crossing. False when the ray misses the surface.
+bool intersectSurface(const field::ScalarGrid& h, float scale, glm::vec3 origin, glm::vec3 dir, glm::vec3& hit);
 
 }  // namespace vislab::heightfield
