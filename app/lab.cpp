@@ -81,6 +81,7 @@ struct Lab {
   bool cursorValid = false;   // one cursor shared by the 2D view and the height plot
   glm::vec2 cursorCell{0.0f}; // grid cell (fractional; int() is the cell) last hovered in either
   TfEditorState tfEditor;
+  ShaderEditorState shaderEditor;
   RawLayout rawLayout;
   VolumeInfo volumeInfo;
   std::vector<std::string> dropped;  // files dropped on the window this frame
@@ -155,6 +156,7 @@ void syncFiles(Lab& lab, VolumeView& volume, ShadertoyView& toy, const ViewSetti
     loadedVolume = vs.raycaster.volume;
     volume.requestLoad(loadedVolume);
   }
+  toy.setChannels(vs.shadertoy.channels);
   if (loadedShader != vs.shadertoy.file) {
     loadedShader = vs.shadertoy.file;
     toy.setFile(loadedShader, lab.watcher, lab.labTime);
@@ -651,12 +653,13 @@ void drawPanels(Lab& lab) {
   if (ImGui::CollapsingHeader("ShaderToy")) {
     ShadertoyStatus st;
     auto* program = side.shadertoy->program();
-    st.error = program ? program->error() : std::string();
+    st.error = (program ? program->error() : std::string()) + side.shadertoy->passErrors();
     st.annotations = &side.shadertoy->annotations();
     st.inspected = s.view == ViewKind::ShaderToy && lab.viewInput.hovered &&
                    side.shadertoy->inspect(sideInput(lab, lab.viewInput).mouse, st.pixel);
     st.generatedSource = side.shadertoy->generatedSource();
-    const auto req = drawShadertoyPanel(s.shadertoy, st);
+    st.shaderRoot = lab.opt.shaderRoot;
+    const auto req = drawShadertoyPanel(s.shadertoy, st, lab.shaderEditor);
     if (req.loadFile) {
       side.shadertoy->setFile(s.shadertoy.file, lab.watcher, lab.labTime);
       side.shadertoy->setToggles(s.shadertoy.toggles);
@@ -847,9 +850,19 @@ void drawViewWindow(Lab& lab) {
 // Renders one side's view at w x h. Only A takes the mouse (the camera is shared: B copies A's).
 void renderSide(Lab& lab, const SideRefs& v, ViewSettings& vs, FieldFrame& f, const ViewInput& in, bool isA, int w, int h, float dt) {
   switch (lab.state.view) {
-    case ViewKind::ShaderToy:
-      v.shadertoy->render(w, h, vs.shadertoy.time, dt, lab.frame, in, vs.shadertoy.uniforms);
+    case ViewKind::ShaderToy: {
+      // The channels can read this side's colormap, its shown field and its loaded volume.
+      const auto table = color::colormapTable(vs.colormap.kind, vs.colormap.numColors, vs.colormap.custom);
+      ChannelInputs ci;
+      ci.colormap = &table;
+      ci.field = &f.shown;
+      ci.fieldMin = vs.colormap.mapping.clampMin;
+      ci.fieldMax = vs.colormap.mapping.clampMax;
+      v.volume->poll();  // a volume loaded while another view was shown
+      ci.volume = v.volume->scene() ? &v.volume->scene()->volume : nullptr;
+      v.shadertoy->render(w, h, vs.shadertoy.time, dt, lab.frame, in, vs.shadertoy, ci);
       break;
+    }
     case ViewKind::Volume:
       v.volume->update(vs.raycaster, isA ? in : ViewInput{}, w, h);
       break;
@@ -1094,6 +1107,7 @@ int runLab(const LabOptions& opt) {
     lab.watcher.watch(&lab.heightplot->program(), 0.0);
     lab.watcher.watch(&lab.field2d->program(), 0.0);
     lab.aShader = lab.state.shadertoy.file;
+    lab.shadertoy->setChannels(lab.state.shadertoy.channels);
     lab.shadertoy->setFile(lab.aShader, lab.watcher, 0.0);
     lab.shadertoy->setToggles(lab.state.shadertoy.toggles);
     loadRecent(lab);

@@ -21,6 +21,8 @@ const char* kDeciderNames[] = {"midpoint", "asymptotic"};
 const char* kSourceNames[] = {"shown", "density", "velocity", "force"};
 const char* kColorModeNames[] = {"colormap", "gradient", "bivariate"};
 const char* kLayoutNames[] = {"side-by-side", "wipe", "difference"};
+const char* kChannelNames[] = {"none", "image", "colormap", "field", "volume", "bufferA", "bufferB", "bufferC", "bufferD"};
+const char* kFilterNames[] = {"nearest", "linear", "mipmap"};
 enum class ColorModeIndex : int {};
 
 template <typename E, size_t N>
@@ -179,6 +181,33 @@ void raycasterFrom(const json& j, RaycasterSettings& r) {
   g.aoSamples = static_cast<int>(std::clamp(ao[2], 1.0f, 256.0f));
 }
 
+json channelsJson(const std::array<ChannelSettings, 4>& cs) {
+  json a = json::array();
+  for (const auto& c : cs)
+    a.push_back({{"source", enumName(c.source, kChannelNames)}, {"file", c.file}, {"filter", enumName(c.filter, kFilterNames)},
+                 {"wrap", c.repeat ? "repeat" : "clamp"}, {"vflip", c.vflip}});
+  return a;
+}
+
+void channelsFrom(const json& j, std::array<ChannelSettings, 4>& cs) {
+  if (!j.is_array()) return;
+  for (size_t i = 0; i < 4 && i < j.size(); ++i) {
+    const json& c = j[i];
+    if (!c.is_object()) continue;
+    if (c.contains("source")) cs[i].source = enumFrom(c["source"], kChannelNames, cs[i].source);
+    str(c, "file", cs[i].file);
+    if (c.contains("filter")) cs[i].filter = enumFrom(c["filter"], kFilterNames, cs[i].filter);
+    if (c.contains("wrap") && c["wrap"].is_string()) cs[i].repeat = c["wrap"] == "repeat";
+    flag(c, "vflip", cs[i].vflip);
+  }
+}
+
+json buffersJson(const std::array<BufferPass, 4>& bs) {
+  json a = json::array();
+  for (const auto& b : bs) a.push_back({{"enabled", b.enabled}, {"file", b.file}, {"channels", channelsJson(b.channels)}});
+  return a;
+}
+
 json viewJson(const ViewSettings& s) {
   const auto& pp = s.preprocessing;
   const auto& cm = s.colormap;
@@ -211,7 +240,8 @@ json viewJson(const ViewSettings& s) {
         {"exportPath", s.isolines.exportPath}}},
       {"raycaster", raycasterJson(s.raycaster)},
       {"shadertoy", {{"file", s.shadertoy.file}, {"paused", s.shadertoy.paused}, {"time", s.shadertoy.time},
-                     {"uniforms", s.shadertoy.uniforms}, {"toggles", s.shadertoy.toggles}}},
+                     {"uniforms", s.shadertoy.uniforms}, {"toggles", s.shadertoy.toggles},
+                     {"channels", channelsJson(s.shadertoy.channels)}, {"buffers", buffersJson(s.shadertoy.buffers)}}},
   };
 }
 
@@ -303,6 +333,15 @@ void viewFrom(const json& j, ViewSettings& s) {
   if (st.contains("toggles") && st["toggles"].is_object())
     for (auto it = st["toggles"].begin(); it != st["toggles"].end(); ++it)
       if (it->is_boolean()) s.shadertoy.toggles[it.key()] = it->get<bool>();
+  if (st.contains("channels")) channelsFrom(st["channels"], s.shadertoy.channels);
+  if (st.contains("buffers") && st["buffers"].is_array())
+    for (size_t i = 0; i < 4 && i < st["buffers"].size(); ++i) {
+      const json& b = st["buffers"][i];
+      if (!b.is_object()) continue;
+      flag(b, "enabled", s.shadertoy.buffers[i].enabled);
+      str(b, "file", s.shadertoy.buffers[i].file);
+      if (b.contains("channels")) channelsFrom(b["channels"], s.shadertoy.buffers[i].channels);
+    }
 }
 
 void fromJson(const json& j, AppState& s) {

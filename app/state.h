@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -94,6 +95,25 @@ struct RaycasterSettings {
   bool gpu = false;                               // backend: the CPU core (false) or shaders/raycast.frag
 };
 
+// What a ShaderToy iChannel reads (ShaderToy's inputs, plus the lab's own data).
+enum class ChannelSource { None, Image, Colormap, Field, Volume, BufferA, BufferB, BufferC, BufferD };
+enum class ChannelFilter { Nearest, Linear, Mipmap };
+// One iChannel with ShaderToy's sampler settings.
+struct ChannelSettings {
+  ChannelSource source = ChannelSource::None;
+  std::string file;                              // the PNG of ChannelSource::Image
+  ChannelFilter filter = ChannelFilter::Linear;  // ShaderToy's filter
+  bool repeat = false;                           // wrap: repeat, or clamp to the edge
+  bool vflip = true;                             // images: row 0 at the bottom (ShaderToy's default)
+};
+// A ShaderToy "Buffer" pass: its own mainImage() shader, drawn before the image into a float target that
+// any channel can read, its own included (the previous frame: feedback).
+struct BufferPass {
+  bool enabled = false;
+  std::string file;
+  std::array<ChannelSettings, 4> channels;
+};
+
 // ShaderToy panel.
 struct ShadertoySettings {
   std::string file = "shaders/shadertoy/compositing.glsl";  // the mainImage() shader shown
@@ -101,6 +121,8 @@ struct ShadertoySettings {
   float time = 0.0f;                                         // current iTime (seconds)
   std::map<std::string, std::vector<float>> uniforms;        // values of annotated uniforms (by name)
   std::map<std::string, bool> toggles;                       // @toggle defines switched on or off
+  std::array<ChannelSettings, 4> channels;                   // iChannel0..3 of the image pass
+  std::array<BufferPass, 4> buffers;                         // Buffer A..D
 };
 
 // The settings a view draws with (everything besides the view choice and the simulation): what an A/B

@@ -5,7 +5,7 @@
 
 namespace vislab::gl {
 
-Framebuffer::Framebuffer() {
+Framebuffer::Framebuffer(GLenum internalFormat) : format_(internalFormat) {
   glGenFramebuffers(1, &fbo_);
   glGenTextures(1, &color_);
   glGenRenderbuffers(1, &depth_);
@@ -25,7 +25,8 @@ void Framebuffer::resize(int w, int h) {
   w_ = w;
   h_ = h;
   glBindTexture(GL_TEXTURE_2D, color_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format_), w, h, 0, GL_RGBA, format_ == GL_RGBA8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
+               nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

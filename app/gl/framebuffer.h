@@ -8,7 +8,8 @@ namespace vislab::gl {
 // An off-screen RGBA8 colour target with a depth buffer; views draw into it and ImGui shows it.
 class Framebuffer {
  public:
-  Framebuffer();
+  // internalFormat: GL_RGBA8 (pictures) or GL_RGBA32F (ShaderToy buffers that carry data between frames).
+  explicit Framebuffer(GLenum internalFormat = GL_RGBA8);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
@@ -27,6 +28,7 @@ class Framebuffer {
  private:
   GLuint fbo_ = 0, color_ = 0, depth_ = 0;
   int w_ = 0, h_ = 0;
+  GLenum format_ = GL_RGBA8;
 };
 
 }  // namespace vislab::gl

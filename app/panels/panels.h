@@ -116,8 +116,16 @@ struct ShadertoyStatus {
   bool inspected = false;                           // pixel under the cursor
   glm::vec4 pixel{0.0f};
   std::string generatedSource;                      // what the compiler gets
+  std::string shaderRoot;                           // the folder relative file names start from
 };
-ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status);
+// The built-in shader editor's text (owned by the lab; not part of a session).
+struct ShaderEditorState {
+  std::string file;     // what the text was read from (relative to the shader root, or absolute)
+  std::string text;     // the text being edited
+  bool dirty = false;   // edited since the last save or load
+  std::string message;  // the last save's result
+};
+ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor);
 
 // Returns true when the user asked to rebuild every program.
 bool drawShaderLogPanel(const std::vector<gl::ShaderLogEntry>& log, const std::vector<std::string>& failing);

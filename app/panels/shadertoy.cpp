@@ -2,8 +2,11 @@
 #include <imgui_stdlib.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "panels/panels.h"
+#include "vislab/glsl/preprocess.h"
+#include "vislab/io/npy.h"
 
 namespace vislab::app {
 
@@ -55,9 +58,84 @@ bool annotationWidgets(ShadertoySettings& s, const std::vector<glsl::Annotation>
   }
   return toggled;
 }
+// One iChannel: its source and ShaderToy's sampler settings.
+void channelWidgets(int k, ChannelSettings& c) {
+  ImGui::PushID(k);
+  int src = static_cast<int>(c.source);
+  const std::string label = "iChannel" + std::to_string(k);
+  if (ImGui::Combo(label.c_str(), &src, "none\0image (PNG)\0colormap\0live 2D field\0volume (3D)\0Buffer A\0Buffer B\0Buffer C\0Buffer D\0"))
+    c.source = static_cast<ChannelSource>(src);
+  if (c.source == ChannelSource::Image) ImGui::InputText("PNG", &c.file);
+  if (c.source != ChannelSource::None) {
+    int filter = static_cast<int>(c.filter);
+    ImGui::SetNextItemWidth(90);
+    if (ImGui::Combo("filter", &filter, "nearest\0linear\0mipmap\0")) c.filter = static_cast<ChannelFilter>(filter);
+    ImGui::SameLine();
+    ImGui::Checkbox("repeat", &c.repeat);
+    if (c.source == ChannelSource::Image) {
+      ImGui::SameLine();
+      ImGui::Checkbox("vflip", &c.vflip);
+    }
+  }
+  ImGui::PopID();
+}
+
+std::string resolve(const std::string& root, const std::string& file) {
+  const std::filesystem::path p(file);
+  return p.is_absolute() || root.empty() ? file : (std::filesystem::path(root) / p).string();
+}
+
+// The built-in editor: the shader's text, Ctrl+S (or Save) writes it and the hot reload picks it up; the
+// compiler's messages for this file are shown at their lines below the text.
+void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& ed) {
+  const std::string path = resolve(status.shaderRoot, s.file);
+  if (ed.file != s.file) {
+    ed.file = s.file;
+    ed.dirty = false;
+    ed.message.clear();
+    try {
+      const auto bytes = io::readFileBytes(path);
+      ed.text.assign(bytes.begin(), bytes.end());
+    } catch (const std::exception& e) {
+      ed.text.clear();
+      ed.message = std::string("error: ") + e.what();
+    }
+  }
+  if (ImGui::InputTextMultiline("##source", &ed.text, ImVec2(-1, 260), ImGuiInputTextFlags_AllowTabInput)) ed.dirty = true;
+  const bool focused = ImGui::IsItemActive() || ImGui::IsItemFocused();
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool ctrlS = focused && io.KeyCtrl && ImGui::IsKeyPressed('S');  // the GLFW backend indexes keys by GLFW code ('S')
+  if (ImGui::Button(ed.dirty ? "Save (Ctrl+S) *" : "Save (Ctrl+S)") || ctrlS) {
+    try {
+      io::writeFileAtomic(path, ed.text.data(), ed.text.size());
+      ed.dirty = false;
+      ed.message = "saved " + path + ": the hot reload rebuilds it";
+    } catch (const std::exception& e) {
+      ed.message = std::string("error: ") + e.what();  // the text stays in the editor
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Revert")) ed.file.clear();  // read again next frame
+  if (!ed.message.empty()) ImGui::TextDisabled("%s", ed.message.c_str());
+  // Each message at its line: the line's text, then the message under it.
+  const auto messages = glsl::messagesForFile(status.error, s.file);
+  if (messages.empty()) return;
+  std::vector<std::string> lines;
+  size_t start = 0;
+  while (start <= ed.text.size()) {
+    const size_t end = std::min(ed.text.find('\n', start), ed.text.size());
+    lines.push_back(ed.text.substr(start, end - start));
+    start = end + 1;
+  }
+  for (const auto& m : messages) {
+    const std::string code = m.line >= 1 && m.line <= static_cast<int>(lines.size()) ? lines[m.line - 1] : "";
+    ImGui::TextDisabled("%4d | %s", m.line, code.c_str());
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "       %s", m.message.c_str());
+  }
+}
 }  // namespace
 
-ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status) {
+ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor) {
   const std::string& currentError = status.error;
   ShadertoyRequests r;
   ImGui::InputText("file", &s.file);
@@ -86,6 +164,36 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
   }
   if (status.inspected)
     ImGui::Text("pixel under the cursor: %.0f %.0f %.0f %.0f", status.pixel.x, status.pixel.y, status.pixel.z, status.pixel.w);
+  if (ImGui::TreeNode("Channels (iChannel0..3)")) {
+    for (int k = 0; k < 4; ++k) channelWidgets(k, s.channels[k]);
+    helpMarker("What each iChannel reads: a PNG, the current colormap (256 x 1), the live 2D field (values mapped to "
+               "0..1 by the colormap's range), the loaded volume (a sampler3D, values mapped to 0..1), or a "
+               "Buffer pass. iChannelResolution holds their sizes. Filter, wrap and vflip as on shadertoy.com.");
+    ImGui::TreePop();
+  }
+  if (ImGui::TreeNode("Buffers A..D (multi-pass)")) {
+    for (int i = 0; i < 4; ++i) {
+      ImGui::PushID(100 + i);
+      auto& b = s.buffers[i];
+      const std::string name = std::string("Buffer ") + static_cast<char>('A' + i);
+      ImGui::Checkbox(name.c_str(), &b.enabled);
+      if (b.enabled) {
+        ImGui::InputText("shader", &b.file);
+        ImGui::Indent();
+        for (int k = 0; k < 4; ++k) channelWidgets(k, b.channels[k]);
+        ImGui::Unindent();
+      }
+      ImGui::PopID();
+    }
+    helpMarker("Each enabled buffer runs its own mainImage() into a float target before the image, in the order "
+               "A..D. A channel bound to a buffer reads its latest output: this frame's for buffers drawn "
+               "before, the previous frame's for itself and those after (feedback).");
+    ImGui::TreePop();
+  }
+  if (ImGui::TreeNode("Editor")) {
+    editorWidgets(s, status, editor);
+    ImGui::TreePop();
+  }
   howItWorks(helpText("ShaderToy"));
   if (ImGui::TreeNode("Show generated source")) {
     ImGui::BeginChild("gensrc", ImVec2(0, 200), true, ImGuiWindowFlags_HorizontalScrollbar);

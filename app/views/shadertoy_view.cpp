@@ -1,18 +1,146 @@
 #include "views/shadertoy_view.h"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 
+#include "vislab/io/npy.h"
+#include "vislab/io/png.h"
+
 namespace vislab::app {
+
+ShadertoyView::~ShadertoyView() {
+  if (!watcher_) return;
+  if (program_) watcher_->unwatch(program_.get());
+  for (auto& p : passes_)
+    if (p.program) watcher_->unwatch(p.program.get());
+}
 
 void ShadertoyView::setFile(const std::string& path, gl::ShaderWatcher& watcher, double now) {
   if (program_) watcher.unwatch(program_.get());
+  watcher_ = &watcher;
   file_ = path;
-  const auto prolog = gl::fileReaderUnder(root_)("shaders/shadertoy_prolog.glsl").value_or("#version 330 core\n");
+  prologBase_ = gl::fileReaderUnder(root_)("shaders/shadertoy_prolog.glsl").value_or("#version 330 core\n");
   program_ = std::make_unique<gl::Program>(
       "shadertoy", root_,
-      std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, path}}, prolog);
+      std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, path}},
+      prologFor(channels_));
   watcher.watch(program_.get(), now);
+}
+
+// The prolog with each channel's sampler type: a volume is a sampler3D, everything else a sampler2D.
+std::string ShadertoyView::prologFor(const std::array<ChannelSettings, 4>& channels) const {
+  std::string p = prologBase_;
+  for (int k = 0; k < 4; ++k) {
+    if (channels[k].source != ChannelSource::Volume) continue;
+    const std::string from = "uniform sampler2D iChannel" + std::to_string(k) + ";";
+    const size_t at = p.find(from);
+    if (at != std::string::npos) p.replace(at, from.size(), "uniform sampler3D iChannel" + std::to_string(k) + ";");
+  }
+  return p;
+}
+
+gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
+  const std::string key = c.file + (c.vflip ? "|flip" : "|");
+  if (auto it = images_.find(key); it != images_.end()) return it->second.get();
+  if (imageErrors_.count(key)) return nullptr;
+  try {
+    const auto img = io::decodePng(io::readFileBytes(c.file), c.file);
+    std::vector<uint8_t> rgba(static_cast<size_t>(img.width) * img.height * 4);
+    const size_t row = static_cast<size_t>(img.width) * 4;
+    // GL's row 0 is the bottom: with vflip the picture's last row goes first (it appears upright).
+    for (int y = 0; y < img.height; ++y)
+      std::copy_n(&img.rgba[static_cast<size_t>(c.vflip ? img.height - 1 - y : y) * row], row, &rgba[static_cast<size_t>(y) * row]);
+    auto tex = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
+    tex->upload(img.width, img.height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    return (images_[key] = std::move(tex)).get();
+  } catch (const std::exception& e) {
+    imageErrors_[key] = e.what();
+    return nullptr;
+  }
+}
+
+void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelSettings, 4>& channels, const ChannelInputs& in) {
+  glm::vec3 res[4] = {};
+  for (int k = 0; k < 4; ++k) {
+    const ChannelSettings& c = channels[k];
+    glActiveTexture(GL_TEXTURE0 + k);  // before any upload: an upload binds to the active unit
+    GLenum target = GL_TEXTURE_2D;
+    GLuint id = 0;
+    glm::vec3 size(0.0f);
+    switch (c.source) {
+      case ChannelSource::Image:
+        if (gl::Texture* t = imageTexture(c)) id = t->id(), size = glm::vec3(t->size().x, t->size().y, 1);
+        break;
+      case ChannelSource::Colormap:
+        if (in.colormap && !in.colormap->empty()) {
+          std::vector<glm::vec4> px;
+          for (const auto& rgb : *in.colormap) px.emplace_back(rgb.r, rgb.g, rgb.b, 1.0f);
+          colormapTex_.upload(static_cast<int>(px.size()), 1, 1, GL_RGBA32F, GL_RGBA, GL_FLOAT, px.data());
+          id = colormapTex_.id(), size = glm::vec3(px.size(), 1, 1);
+        }
+        break;
+      case ChannelSource::Field:
+        if (in.field && !in.field->empty()) {
+          const float span = in.fieldMax > in.fieldMin ? in.fieldMax - in.fieldMin : 1.0f;
+          std::vector<float> v(in.field->data.size());
+          for (size_t i = 0; i < v.size(); ++i) v[i] = (in.field->data[i] - in.fieldMin) / span;
+          fieldTex_.upload(in.field->width, in.field->height, 1, GL_R32F, GL_RED, GL_FLOAT, v.data());
+          id = fieldTex_.id(), size = glm::vec3(in.field->width, in.field->height, 1);
+        }
+        break;
+      case ChannelSource::Volume:
+        target = GL_TEXTURE_3D;
+        if (in.volume && !in.volume->empty()) {
+          if (in.volume != uploadedVolume_ || volumeTex_.size() != in.volume->dims) {
+            const float lo = in.volume->minValue, span = in.volume->maxValue > lo ? in.volume->maxValue - lo : 1.0f;
+            std::vector<float> v(in.volume->data.size());
+            for (size_t i = 0; i < v.size(); ++i) v[i] = (in.volume->data[i] - lo) / span;
+            volumeTex_.upload(in.volume->dims.x, in.volume->dims.y, in.volume->dims.z, GL_R32F, GL_RED, GL_FLOAT, v.data());
+            uploadedVolume_ = in.volume;
+          }
+          id = volumeTex_.id(), size = glm::vec3(in.volume->dims);
+        }
+        break;
+      case ChannelSource::BufferA:
+      case ChannelSource::BufferB:
+      case ChannelSource::BufferC:
+      case ChannelSource::BufferD: {
+        const Pass& src = passes_[static_cast<int>(c.source) - static_cast<int>(ChannelSource::BufferA)];
+        if (src.front) id = src.front->colorTexture(), size = glm::vec3(src.front->width(), src.front->height(), 1);
+        break;
+      }
+      case ChannelSource::None: break;
+    }
+    glActiveTexture(GL_TEXTURE0 + k);
+    glBindTexture(target, id);
+    if (id) {
+      // ShaderToy's sampler settings, on the texture itself.
+      const GLint wrap = c.repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+      glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap);
+      glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap);
+      if (target == GL_TEXTURE_3D) glTexParameteri(target, GL_TEXTURE_WRAP_R, wrap);
+      const bool mip = c.filter == ChannelFilter::Mipmap;
+      if (mip) glGenerateMipmap(target);
+      glTexParameteri(target, GL_TEXTURE_MIN_FILTER,
+                      mip ? GL_LINEAR_MIPMAP_LINEAR : c.filter == ChannelFilter::Nearest ? GL_NEAREST : GL_LINEAR);
+      glTexParameteri(target, GL_TEXTURE_MAG_FILTER, c.filter == ChannelFilter::Nearest ? GL_NEAREST : GL_LINEAR);
+    }
+    p.set(("iChannel" + std::to_string(k)).c_str(), k);
+    res[k] = size;
+  }
+  glActiveTexture(GL_TEXTURE0);
+  const GLint loc = p.location("iChannelResolution");
+  if (loc >= 0) glUniform3fv(loc, 4, &res[0].x);
+}
+
+std::string ShadertoyView::passErrors() const {
+  std::string out;
+  for (int i = 0; i < 4; ++i)
+    if (passes_[i].program && !passes_[i].program->error().empty())
+      out += std::string("Buffer ") + static_cast<char>('A' + i) + ": " + passes_[i].program->error() + "\n";
+  for (const auto& [key, why] : imageErrors_) out += "iChannel image: " + why + "\n";
+  return out;
 }
 
 const std::vector<glsl::Annotation>& ShadertoyView::annotations() {
@@ -41,22 +169,7 @@ std::string ShadertoyView::generatedSource() const {
   return program_->sources()[1].text;
 }
 
-void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in,
-                           const std::map<std::string, std::vector<float>>& uniforms) {
-  fbo_.resize(w, h);
-  fbo_.bind();
-  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (!program_ || !program_->valid()) return;
-  // ShaderToy's iMouse: xy = position while dragging (origin bottom-left), zw = where the click began;
-  // z > 0 while the button is down, w > 0 only on the click frame.
-  const glm::vec2 p(in.mouse.x, static_cast<float>(h) - in.mouse.y);
-  if (in.hovered && in.leftClicked) mouse_ = {p.x, p.y, p.x, p.y};
-  else if (in.leftDown && mouse_.z > 0.0f) mouse_ = {p.x, p.y, mouse_.z, -std::abs(mouse_.w)};
-  else if (!in.leftDown && mouse_.z > 0.0f) mouse_.z = -mouse_.z;
-  if (!in.leftClicked && mouse_.w > 0.0f) mouse_.w = -mouse_.w;
-  const auto& P = *program_;
-  P.use();
+void ShadertoyView::setFrameUniforms(const gl::Program& P, int w, int h, float time, float dt, int frame) const {
   P.set("iResolution", glm::vec3(w, h, 1.0f));
   P.set("iTime", time);
   P.set("iTimeDelta", dt);
@@ -68,11 +181,69 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   localtime_r(&t, &lt);
   P.set("iDate", glm::vec4(lt.tm_year + 1900, lt.tm_mon, lt.tm_mday, lt.tm_hour * 3600 + lt.tm_min * 60 + lt.tm_sec));
   P.set("iSampleRate", 44100.0f);
+}
+
+void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in, const ShadertoySettings& s,
+                           const ChannelInputs& inputs) {
+  // ShaderToy's iMouse: xy = position while dragging (origin bottom-left), zw = where the click began;
+  // z > 0 while the button is down, w > 0 only on the click frame.
+  const glm::vec2 p(in.mouse.x, static_cast<float>(h) - in.mouse.y);
+  if (in.hovered && in.leftClicked) mouse_ = {p.x, p.y, p.x, p.y};
+  else if (in.leftDown && mouse_.z > 0.0f) mouse_ = {p.x, p.y, mouse_.z, -std::abs(mouse_.w)};
+  else if (!in.leftDown && mouse_.z > 0.0f) mouse_.z = -mouse_.z;
+  if (!in.leftClicked && mouse_.w > 0.0f) mouse_.w = -mouse_.w;
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  // Buffer A..D in order: a buffer reads the others' latest output (this frame's for those already drawn)
+  // and its own previous frame, as ShaderToy does.
+  for (int i = 0; i < 4; ++i) {
+    const BufferPass& b = s.buffers[i];
+    Pass& pass = passes_[i];
+    if (!b.enabled || b.file.empty()) continue;
+    if (!pass.program || pass.file != b.file) {
+      if (pass.program && watcher_) watcher_->unwatch(pass.program.get());
+      pass.file = b.file;
+      pass.program = std::make_unique<gl::Program>(
+          std::string("buffer ") + static_cast<char>('A' + i), root_,
+          std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, b.file}}, prologFor(b.channels));
+      if (watcher_) watcher_->watch(pass.program.get(), 0.0);
+      else pass.program->rebuild();
+    }
+    pass.program->setProlog(prologFor(b.channels));
+    if (!pass.front) pass.front = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
+    if (!pass.back) pass.back = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
+    if (pass.front->width() != w || pass.front->height() != h) {  // a new size starts from black
+      for (auto* f : {pass.front.get(), pass.back.get()}) {
+        f->resize(w, h);
+        f->bind();
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+      }
+    }
+    if (!pass.program->valid()) continue;
+    pass.back->bind();
+    pass.program->use();
+    setFrameUniforms(*pass.program, w, h, time, dt, frame);
+    bindChannels(*pass.program, b.channels, inputs);
+    pass_.draw();
+    std::swap(pass.front, pass.back);
+  }
+  fbo_.resize(w, h);
+  fbo_.bind();
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!program_) return;
+  setChannels(s.channels);
+  if (!program_->valid()) return;
+  const auto& P = *program_;
+  P.use();
+  setFrameUniforms(P, w, h, time, dt, frame);
+  bindChannels(P, s.channels, inputs);
   // Annotated uniforms: the panel's values, else the annotation's defaults.
   for (const auto& a : annotations()) {
     if (a.kind == glsl::AnnotationKind::Toggle) continue;
-    const auto it = uniforms.find(a.name);
-    const std::vector<float>& v = it != uniforms.end() ? it->second : a.defaults;
+    const auto it = s.uniforms.find(a.name);
+    const std::vector<float>& v = it != s.uniforms.end() ? it->second : a.defaults;
     if (v.empty()) continue;
     const GLint loc = P.location(a.name.c_str());
     if (loc < 0) continue;
@@ -82,7 +253,6 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
     else if (a.type == "vec3" && v.size() >= 3) glUniform3f(loc, v[0], v[1], v[2]);
     else if (a.type == "vec4" && v.size() >= 4) glUniform4f(loc, v[0], v[1], v[2], v[3]);
   }
-  glDisable(GL_DEPTH_TEST);
   pass_.draw();
   gl::Framebuffer::unbind();
 }

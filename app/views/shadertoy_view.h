@@ -1,28 +1,55 @@
 #pragma once
+#include <array>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gl/framebuffer.h"
 #include "gl/fullscreen_pass.h"
 #include "gl/program.h"
 #include "gl/shader_watcher.h"
+#include "gl/texture.h"
+#include "state.h"
 #include "views/view.h"
+#include "vislab/volume/volume.h"
 #include "vislab/glsl/annotations.h"
 
 namespace vislab::app {
+
+// The lab's data a ShaderToy channel can read.
+struct ChannelInputs {
+  const std::vector<color::Rgb>* colormap = nullptr;  // the current colormap (a 256 x 1 texture)
+  const field::ScalarGrid* field = nullptr;           // the shown 2D field (R32F, row 0 = y 0 at the bottom)
+  float fieldMin = 0.0f, fieldMax = 1.0f;             // mapped to 0..1 (the colormap's clamp range)
+  const volume::Volume* volume = nullptr;             // the loaded volume (a 3D texture, values mapped to 0..1)
+};
 
 // Runs a ShaderToy-style mainImage(out vec4, in vec2) shader as a fullscreen pass with the ShaderToy
 // inputs; the prolog (shaders/shadertoy_prolog.glsl) declares them and calls mainImage.
 class ShadertoyView {
  public:
   explicit ShadertoyView(std::string shaderRoot) : root_(std::move(shaderRoot)) {}
+  ~ShadertoyView();
+  ShadertoyView(const ShadertoyView&) = delete;
+  ShadertoyView& operator=(const ShadertoyView&) = delete;
   // Switches to another shader file (watched for hot reload); false with the error in the log on failure.
   void setFile(const std::string& path, gl::ShaderWatcher& watcher, double now);
   const std::string& file() const { return file_; }
   gl::Program* program() { return program_.get(); }
-  // Renders one frame at lab time `time` into a w x h target, with the annotated uniforms' values.
-  void render(int w, int h, float time, float dt, int frame, const ViewInput& in,
-              const std::map<std::string, std::vector<float>>& uniforms);
+  // Renders one frame at lab time `time` into a w x h target: the enabled Buffer passes A..D in order,
+  // then the image, with the channels and the annotated uniforms' values of s.
+  void render(int w, int h, float time, float dt, int frame, const ViewInput& in, const ShadertoySettings& s,
+              const ChannelInputs& inputs);
+  // Problems of the passes and channels besides the image shader's own error (a buffer that does not
+  // compile, an image that cannot be read), one per line; empty when all is well.
+  std::string passErrors() const;
+  // The image pass's channel settings: a volume channel makes iChannelN a sampler3D (the program is rebuilt
+  // with that prolog). Call before setFile, so the first build already has the right types.
+  void setChannels(const std::array<ChannelSettings, 4>& channels) {
+    channels_ = channels;
+    if (program_) program_->setProlog(prologFor(channels_));
+  }
   // Applies @toggle switches (rebuilds the program when they changed).
   void setToggles(const std::map<std::string, bool>& toggles) {
     if (program_) program_->setToggles(toggles);
@@ -36,8 +63,25 @@ class ShadertoyView {
   const gl::Framebuffer& target() const { return fbo_; }
 
  private:
-  std::string root_, file_;
+  // A Buffer pass: its program and two float targets (front: the latest output, back: drawn into).
+  struct Pass {
+    std::string file;
+    std::unique_ptr<gl::Program> program;
+    std::unique_ptr<gl::Framebuffer> front, back;
+  };
+  std::string prologFor(const std::array<ChannelSettings, 4>& channels) const;
+  void setFrameUniforms(const gl::Program& p, int w, int h, float time, float dt, int frame) const;
+  void bindChannels(const gl::Program& p, const std::array<ChannelSettings, 4>& channels, const ChannelInputs& in);
+  gl::Texture* imageTexture(const ChannelSettings& c);
+  std::string root_, file_, prologBase_;
+  std::array<ChannelSettings, 4> channels_{};
+  gl::ShaderWatcher* watcher_ = nullptr;
   std::unique_ptr<gl::Program> program_;
+  std::array<Pass, 4> passes_;
+  std::map<std::string, std::unique_ptr<gl::Texture>> images_;  // PNG channels by path (and flip)
+  std::map<std::string, std::string> imageErrors_;
+  gl::Texture colormapTex_{GL_TEXTURE_2D}, fieldTex_{GL_TEXTURE_2D}, volumeTex_{GL_TEXTURE_3D};
+  const void* uploadedVolume_ = nullptr;
   gl::Framebuffer fbo_;
   gl::FullscreenPass pass_;
   glm::vec4 mouse_{0.0f};

@@ -63,6 +63,11 @@ class VolumeView {
   // screenshot shows the finished picture.
   void setBlocking(bool b) { blocking_ = b; }
   void cancelLoad();
+  // Finishes a load that is done (waits for it when blocking), without rendering: for other views' use.
+  void poll() {
+    if (blocking_ && loading_.valid()) loading_.wait();
+    finishLoad();
+  }
   VolumeLoadStatus loadStatus() const;
   // Once a frame: finishes loads, applies the mouse to the camera settings (left drag rotates, right
   // drag pans the zoom... wheel zooms), starts and collects renders, uploads the newest image.

@@ -204,3 +204,58 @@ TEST_CASE("gui: view-only screenshots, at 1x and 2x, show the view without the p
   CHECK(r.code == 1);
   CHECK(r.output.find("error: --screenshot-scale") != std::string::npos);
 }
+
+namespace {
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+}
+const uint8_t* pixel(const vislab::io::Image& img, int x, int y) { return &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4]; }
+}  // namespace
+
+TEST_CASE("gui: ShaderToy channels: a feedback buffer counts frames; colormap, volume and PNG channels are read") {
+  // Buffer A adds 1/64 to its own previous frame; the image shows Buffer A: after 16 frames 16/64 = 0.25.
+  const std::string bufA = tmp("bufA.glsl"), image = tmp("image.glsl"), session = tmp("channels.json");
+  writeText(bufA, "void mainImage(out vec4 c, in vec2 p) {\n"
+                  "  c = texture(iChannel0, p / iResolution.xy) + vec4(1.0 / 64.0);\n}\n");
+  writeText(image, "void mainImage(out vec4 c, in vec2 p) {\n  vec2 uv = p / iResolution.xy;\n"
+                   "  if (uv.y > 0.75) c = texture(iChannel0, uv);\n"                      // top: Buffer A
+                   "  else if (uv.y > 0.5) c = texture(iChannel1, vec2(uv.x, 0.5));\n"     // the colormap
+                   "  else if (uv.y > 0.25) c = vec4(texture(iChannel2, vec3(uv, 0.5)).r);\n"  // the volume's middle slice
+                   "  else c = texture(iChannel3, vec2(uv.x, 4.0 * uv.y));\n}\n");          // the PNG, stretched
+  // A 2 x 2 PNG: top row red, green; bottom row blue, white (rows stored top first).
+  const std::string png = tmp("quad.png");
+  const uint8_t px[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  vislab::io::writePng(png, 2, 2, 4, px);
+  writeText(session, R"({"view": "shadertoy", "colormap": {"name": "grayscale"},
+    "raycaster": {"volume": "builtin:shepp-logan:32"},
+    "shadertoy": {"file": ")" + image + R"(", "time": 0, "paused": true,
+    "channels": [{"source": "bufferA", "filter": "nearest"}, {"source": "colormap"}, {"source": "volume"},
+                 {"source": "image", "file": ")" + png + R"(", "filter": "nearest", "vflip": true}],
+    "buffers": [{"enabled": true, "file": ")" + bufA + R"(", "channels": [{"source": "bufferA", "filter": "nearest"}]}]}})");
+  const std::string out = tmp("channels.png");
+  const auto r = runVislab("--session " + session + " --frames 16 --size 1280x720 --screenshot-view --screenshot " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+  const int w = img.width, h = img.height;
+  // Buffer A after 16 frames: 16/64 -> 64 of 255. The first frame renders before the menu bar takes its
+  // height, and a buffer starts again from black when the view's size changes (as ShaderToy's do): 15/64
+  // -> 60 is as right. No feedback would leave 1/64 -> 4.
+  const int counted = pixel(img, w / 2, h / 8)[0];
+  CHECK((std::abs(counted - 60) <= 1 || std::abs(counted - 64) <= 1));
+  // The grey colormap: dark on the left, light on the right.
+  CHECK(pixel(img, 4, 3 * h / 8)[0] < 30);
+  CHECK(pixel(img, w - 5, 3 * h / 8)[0] > 225);
+  // The volume's middle slice: the Shepp-Logan skull is bright somewhere along the row, the corner is empty.
+  int brightest = 0;
+  for (int y = h / 2 + 2; y < 3 * h / 4 - 2; ++y)
+    for (int x = 0; x < w; ++x) brightest = std::max(brightest, int(pixel(img, x, y)[0]));
+  CHECK(brightest > 200);
+  CHECK(pixel(img, 2, h / 2 + 4)[0] < 10);
+  // The PNG with vflip: upright, so the bottom left of the picture (y near the bottom) is blue.
+  const uint8_t* bottomLeft = pixel(img, w / 8, h - 4);
+  CHECK(bottomLeft[2] > 200);
+  CHECK(bottomLeft[0] < 50);
+  const uint8_t* upperLeft = pixel(img, w / 8, 3 * h / 4 + 8);  // the PNG's top row, seen in the lower quarter's top
+  CHECK(upperLeft[0] > 200);
+}

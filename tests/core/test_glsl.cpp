@@ -59,3 +59,18 @@ TEST_CASE("glsl: prolog goes first when there is no #version (ShaderToy shaders)
   CHECK(s.lines[2].file == 0);
   CHECK(s.lines[2].line == 1);
 }
+
+TEST_CASE("glsl: a translated log's messages for one file, by line, for the editor") {
+  const std::string log = "shaders/a.glsl:4: error: `x' undeclared\n"
+                          "shaders/lib/b.glsl:2: warning: unused\n"
+                          "shaders/a.glsl:12: error: syntax error\n"
+                          "shaders/a.glsl: no line here\n"
+                          "shaders/a.glsl:7 missing colon\n";
+  const auto m = vislab::glsl::messagesForFile(log, "shaders/a.glsl");
+  REQUIRE(m.size() == 2);
+  CHECK(m[0].line == 4);
+  CHECK(m[0].message == "error: `x' undeclared");
+  CHECK(m[1].line == 12);
+  CHECK(vislab::glsl::messagesForFile(log, "shaders/lib/b.glsl").size() == 1);
+  CHECK(vislab::glsl::messagesForFile("", "x").empty());
+}

@@ -1,5 +1,6 @@
 #include "vislab/glsl/preprocess.h"
 
+#include <cctype>
 #include <filesystem>
 #include <regex>
 #include <set>
@@ -147,6 +148,28 @@ std::optional<LogLocation> firstLocation(const std::string& log, const Assembled
     return LogLocation{src.files[src.lines[n - 1].file], src.lines[n - 1].line};
   }
   return std::nullopt;
+}
+
+std::vector<LineMessage> messagesForFile(const std::string& log, const std::string& file) {
+  std::vector<LineMessage> out;
+  const std::string prefix = file + ":";
+  size_t start = 0;
+  while (start < log.size()) {
+    size_t end = log.find('\n', start);
+    if (end == std::string::npos) end = log.size();
+    const std::string line = log.substr(start, end - start);
+    start = end + 1;
+    if (line.compare(0, prefix.size(), prefix) != 0) continue;
+    size_t pos = prefix.size(), digits = 0;
+    while (pos + digits < line.size() && std::isdigit(static_cast<unsigned char>(line[pos + digits]))) ++digits;
+    if (digits == 0 || digits > 9 || pos + digits >= line.size() || line[pos + digits] != ':') continue;
+    LineMessage m;
+    m.line = std::stoi(line.substr(pos, digits));
+    m.message = line.substr(pos + digits + 1);
+    while (!m.message.empty() && m.message.front() == ' ') m.message.erase(0, 1);
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 }  // namespace vislab::glsl

@@ -41,4 +41,12 @@ struct LogLocation {
 };
 std::optional<LogLocation> firstLocation(const std::string& log, const AssembledSource& src);
 
+// The messages of a translated log that name `file`, by line ("<file>:<line>: <message>" lines), in the
+// log's order, for showing each error at its line in an editor.
+struct LineMessage {
+  int line = 0;         // 1-based
+  std::string message;  // the rest of the log line
+};
+std::vector<LineMessage> messagesForFile(const std::string& translatedLog, const std::string& file);
+
 }  // namespace vislab::glsl
