@@ -1023,6 +1023,7 @@ int loop(Lab& lab) {
     ImGui::Render();
 
     renderView(lab, static_cast<float>(dt));
+    gl::Framebuffer::unbind();  // whatever a view left bound, the window is drawn into the default framebuffer
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(lab.window, &fw, &fh);
     glViewport(0, 0, fw, fh);

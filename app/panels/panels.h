@@ -124,6 +124,7 @@ struct ShaderEditorState {
   std::string text;     // the text being edited
   bool dirty = false;   // edited since the last save or load
   std::string message;  // the last save's result
+  std::string lastError;  // the compiler's error last shown (a new one opens the editor at it)
 };
 ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor);
 

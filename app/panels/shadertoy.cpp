@@ -85,6 +85,27 @@ std::string resolve(const std::string& root, const std::string& file) {
   return p.is_absolute() || root.empty() ? file : (std::filesystem::path(root) / p).string();
 }
 
+// Each compiler message at its line: the line's number and text, then the message in red under it.
+void drawLineMessages(const std::vector<glsl::LineMessage>& messages, const std::string& text) {
+  if (messages.empty()) return;
+  std::vector<std::string> lines;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = std::min(text.find('\n', start), text.size());
+    lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  for (const auto& m : messages) {
+    const std::string code = m.line >= 1 && m.line <= static_cast<int>(lines.size()) ? lines[m.line - 1] : "";
+    ImGui::TextDisabled("%4d | %s", m.line, code.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::Indent(40.0f);
+    ImGui::TextWrapped("%s", m.message.c_str());
+    ImGui::Unindent(40.0f);
+    ImGui::PopStyleColor();
+  }
+}
+
 // The built-in editor: the shader's text, Ctrl+S (or Save) writes it and the hot reload picks it up; the
 // compiler's messages for this file are shown at their lines below the text.
 void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& ed) {
@@ -101,7 +122,8 @@ void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, Sh
       ed.message = std::string("error: ") + e.what();
     }
   }
-  if (ImGui::InputTextMultiline("##source", &ed.text, ImVec2(-1, 260), ImGuiInputTextFlags_AllowTabInput)) ed.dirty = true;
+  drawLineMessages(glsl::messagesForFile(status.error, s.file), ed.text);
+  if (ImGui::InputTextMultiline("##source", &ed.text, ImVec2(-1, 220), ImGuiInputTextFlags_AllowTabInput)) ed.dirty = true;
   const bool focused = ImGui::IsItemActive() || ImGui::IsItemFocused();
   const ImGuiIO& io = ImGui::GetIO();
   const bool ctrlS = focused && io.KeyCtrl && ImGui::IsKeyPressed('S');  // the GLFW backend indexes keys by GLFW code ('S')
@@ -117,21 +139,6 @@ void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, Sh
   ImGui::SameLine();
   if (ImGui::Button("Revert")) ed.file.clear();  // read again next frame
   if (!ed.message.empty()) ImGui::TextDisabled("%s", ed.message.c_str());
-  // Each message at its line: the line's text, then the message under it.
-  const auto messages = glsl::messagesForFile(status.error, s.file);
-  if (messages.empty()) return;
-  std::vector<std::string> lines;
-  size_t start = 0;
-  while (start <= ed.text.size()) {
-    const size_t end = std::min(ed.text.find('\n', start), ed.text.size());
-    lines.push_back(ed.text.substr(start, end - start));
-    start = end + 1;
-  }
-  for (const auto& m : messages) {
-    const std::string code = m.line >= 1 && m.line <= static_cast<int>(lines.size()) ? lines[m.line - 1] : "";
-    ImGui::TextDisabled("%4d | %s", m.line, code.c_str());
-    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "       %s", m.message.c_str());
-  }
 }
 }  // namespace
 
@@ -189,6 +196,10 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
                "A..D. A channel bound to a buffer reads its latest output: this frame's for buffers drawn "
                "before, the previous frame's for itself and those after (feedback).");
     ImGui::TreePop();
+  }
+  if (status.error != editor.lastError) {  // a new compile error: open the editor to show it at its line
+    editor.lastError = status.error;
+    if (!status.error.empty()) ImGui::SetNextItemOpen(true);
   }
   if (ImGui::TreeNode("Editor")) {
     editorWidgets(s, status, editor);

@@ -33,7 +33,10 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
   fbo_.bind();
   glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (f.empty() || !program_.valid()) return;
+  if (f.empty() || !program_.valid()) {
+    gl::Framebuffer::unbind();
+    return;
+  }
   // Square cells: fit the grid into the target keeping its aspect ratio.
   const float s = std::min(static_cast<float>(w) / f.width, static_cast<float>(h) / f.height);
   const int vw = std::max(1, static_cast<int>(s * f.width)), vh = std::max(1, static_cast<int>(s * f.height));

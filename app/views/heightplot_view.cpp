@@ -111,7 +111,10 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   fbo_.bind();
   glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (!f.height || f.height->width < 2 || f.height->height < 2 || !program_.valid()) return;
+  if (!f.height || f.height->width < 2 || f.height->height < 2 || !program_.valid()) {
+    gl::Framebuffer::unbind();
+    return;
+  }
   const int gw = f.height->width, gh = f.height->height;
   // Grid units -> world: centred, the plot 1 unit wide; z scaled so the colormap range is heightScale wide.
   const float scale = s.heightScale * static_cast<float>(gw) / std::max(f.heightSpan, 1e-6f);

@@ -232,9 +232,11 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   fbo_.bind();
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (!program_) return;
-  setChannels(s.channels);
-  if (!program_->valid()) return;
+  if (program_) setChannels(s.channels);
+  if (!program_ || !program_->valid()) {
+    gl::Framebuffer::unbind();
+    return;
+  }
   const auto& P = *program_;
   P.use();
   setFrameUniforms(P, w, h, time, dt, frame);

@@ -259,3 +259,22 @@ TEST_CASE("gui: ShaderToy channels: a feedback buffer counts frames; colormap, v
   const uint8_t* upperLeft = pixel(img, w / 8, 3 * h / 4 + 8);  // the PNG's top row, seen in the lower quarter's top
   CHECK(upperLeft[0] > 200);
 }
+
+TEST_CASE("gui: a ShaderToy shader that does not compile at start: the window still draws, the error at its line") {
+  const std::string broken = tmp("broken.glsl");
+  writeText(broken, "void mainImage(out vec4 c, in vec2 p) {\n  vec2 uv = p / iResolution.xy;\n  c = vec4(uv, undefinedThing, 1.0);\n}\n");
+  const std::string out = tmp("broken.png");
+  const auto r = runVislab("--shadertoy " + broken + " --frames 3 --size 1280x720 --screenshot " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  CHECK(r.output.find("broken.glsl:3:") != std::string::npos);  // the log names the shader's own line 3
+  const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+  CHECK(spread(img, 0, 30, 370, 700) > 10.0);  // the panel column is drawn (not a black window)
+  // The editor opened at the error shows the message in red somewhere in the panel column.
+  size_t red = 0;
+  for (int y = 30; y < 720; ++y)
+    for (int x = 0; x < 370; ++x) {
+      const uint8_t* p = pixel(img, x, y);
+      red += p[0] > 200 && p[1] < 140 && p[2] < 140;
+    }
+  CHECK(red > 50u);
+}
