@@ -150,7 +150,7 @@ void rememberFile(Lab& lab, const std::string& path) {
 
 // Keeps a side's views loaded with the files its settings name: a panel, a dropped file, an opened session
 // and undo all just change the settings.
-void syncFiles(Lab& lab, VolumeView& volume, ShadertoyView& toy, const ViewSettings& vs, std::string& loadedVolume,
+void syncFiles(Lab& lab, VolumeView& volume, ShadertoyView& toy, ViewSettings& vs, std::string& loadedVolume,
                std::string& loadedShader) {
   if (loadedVolume != vs.raycaster.volume) {
     loadedVolume = vs.raycaster.volume;
@@ -160,6 +160,8 @@ void syncFiles(Lab& lab, VolumeView& volume, ShadertoyView& toy, const ViewSetti
   if (loadedShader != vs.shadertoy.file) {
     loadedShader = vs.shadertoy.file;
     toy.setFile(loadedShader, lab.watcher, lab.labTime);
+    for (const auto& [k, name] : toy.channelHints())  // what the shader asks for, where nothing is bound
+      if (vs.shadertoy.channels[k].source == ChannelSource::None) channelSourceFromName(name, vs.shadertoy.channels[k].source);
   }
   toy.setToggles(vs.shadertoy.toggles);
 }
@@ -508,7 +510,7 @@ bool comparing(const Lab& lab) { return lab.state.compare.enabled && lab.sideB.f
 // Makes B's views (once) and keeps B's volume and shader file loaded as B's settings say.
 void ensureSideB(Lab& lab) {
   auto& b = lab.sideB;
-  const ViewSettings& vs = lab.state.b;
+  ViewSettings& vs = lab.state.b;
   if (!b.field2d) {
     b.field2d = std::make_unique<Field2DView>(lab.opt.shaderRoot);
     b.heightplot = std::make_unique<HeightplotView>(lab.opt.shaderRoot);
@@ -1098,8 +1100,6 @@ int runLab(const LabOptions& opt) {
     lab.heightplot = std::make_unique<HeightplotView>(opt.shaderRoot);
     lab.volume = std::make_unique<VolumeView>(opt.shaderRoot, &lab.watcher);
     lab.volume->setBlocking(opt.frames > 0);
-    lab.aVolume = lab.state.raycaster.volume;
-    lab.volume->requestLoad(lab.aVolume);
     glfwSetWindowUserPointer(lab.window, &lab);
     glfwSetDropCallback(lab.window, [](GLFWwindow* w, int n, const char** paths) {
       auto* l = static_cast<Lab*>(glfwGetWindowUserPointer(w));
@@ -1107,10 +1107,7 @@ int runLab(const LabOptions& opt) {
     });
     lab.watcher.watch(&lab.heightplot->program(), 0.0);
     lab.watcher.watch(&lab.field2d->program(), 0.0);
-    lab.aShader = lab.state.shadertoy.file;
-    lab.shadertoy->setChannels(lab.state.shadertoy.channels);
-    lab.shadertoy->setFile(lab.aShader, lab.watcher, 0.0);
-    lab.shadertoy->setToggles(lab.state.shadertoy.toggles);
+    syncFiles(lab, *lab.volume, *lab.shadertoy, lab.state, lab.aVolume, lab.aShader);  // the shader and its hints
     loadRecent(lab);
     rc = loop(lab);
     if (const std::string last = autosavePath(opt); !last.empty()) {

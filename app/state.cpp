@@ -394,6 +394,15 @@ void unknownKeys(const json& in, const json& ref, const std::string& prefix, std
 
 const char* viewName(ViewKind v) { return kViewNames[static_cast<int>(v)]; }
 
+bool channelSourceFromName(const std::string& name, ChannelSource& out) {
+  for (size_t i = 0; i < std::size(kChannelNames); ++i)
+    if (name == kChannelNames[i]) {
+      out = static_cast<ChannelSource>(i);
+      return true;
+    }
+  return false;
+}
+
 const char* compareLayoutName(CompareLayout l) { return kLayoutNames[static_cast<int>(l)]; }
 
 void shareCameraAndTime(const ViewSettings& a, ViewSettings& b) {

@@ -1,6 +1,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -171,6 +172,10 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
   }
   if (status.inspected)
     ImGui::Text("pixel under the cursor: %.0f %.0f %.0f %.0f", status.pixel.x, status.pixel.y, status.pixel.z, status.pixel.w);
+  // Open at start where a session binds something.
+  const bool anyChannel = std::any_of(s.channels.begin(), s.channels.end(), [](const ChannelSettings& c) { return c.source != ChannelSource::None; });
+  const bool anyBuffer = std::any_of(s.buffers.begin(), s.buffers.end(), [](const BufferPass& b) { return b.enabled; });
+  if (anyChannel) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (ImGui::TreeNode("Channels (iChannel0..3)")) {
     for (int k = 0; k < 4; ++k) channelWidgets(k, s.channels[k]);
     helpMarker("What each iChannel reads: a PNG, the current colormap (256 x 1), the live 2D field (values mapped to "
@@ -178,6 +183,7 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
                "Buffer pass. iChannelResolution holds their sizes. Filter, wrap and vflip as on shadertoy.com.");
     ImGui::TreePop();
   }
+  if (anyBuffer) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (ImGui::TreeNode("Buffers A..D (multi-pass)")) {
     for (int i = 0; i < 4; ++i) {
       ImGui::PushID(100 + i);

@@ -21,6 +21,10 @@ void ShadertoyView::setFile(const std::string& path, gl::ShaderWatcher& watcher,
   watcher_ = &watcher;
   file_ = path;
   prologBase_ = gl::fileReaderUnder(root_)("shaders/shadertoy_prolog.glsl").value_or("#version 330 core\n");
+  // The file's channel hints decide the sampler types of unbound channels before the first build.
+  hints_ = glsl::parseChannelHints(gl::fileReaderUnder(root_)(path).value_or(""));
+  for (const auto& [k, name] : hints_)
+    if (channels_[k].source == ChannelSource::None) channelSourceFromName(name, channels_[k].source);
   program_ = std::make_unique<gl::Program>(
       "shadertoy", root_,
       std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, path}},

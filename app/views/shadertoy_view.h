@@ -36,6 +36,8 @@ class ShadertoyView {
   // Switches to another shader file (watched for hot reload); false with the error in the log on failure.
   void setFile(const std::string& path, gl::ShaderWatcher& watcher, double now);
   const std::string& file() const { return file_; }
+  // What the current file's "// @iChannelN SOURCE" lines ask for (applied where a channel is unbound).
+  const std::map<int, std::string>& channelHints() const { return hints_; }
   gl::Program* program() { return program_.get(); }
   // Renders one frame at lab time `time` into a w x h target: the enabled Buffer passes A..D in order,
   // then the image, with the channels and the annotated uniforms' values of s.
@@ -75,6 +77,7 @@ class ShadertoyView {
   gl::Texture* imageTexture(const ChannelSettings& c);
   std::string root_, file_, prologBase_;
   std::array<ChannelSettings, 4> channels_{};
+  std::map<int, std::string> hints_;
   gl::ShaderWatcher* watcher_ = nullptr;
   std::unique_ptr<gl::Program> program_;
   std::array<Pass, 4> passes_;

@@ -2,6 +2,8 @@
 // map errors to file:line, and a broken edit keeps the last good program drawing.
 #include <doctest/doctest.h>
 
+#include "vislab/glsl/annotations.h"
+
 #include "gl/gl.h"
 // clang-format off
 #include <GLFW/glfw3.h>
@@ -91,6 +93,12 @@ TEST_CASE("every shader in shaders/ compiles and links") {
     } else if (ext == ".glsl" && rel.rfind("shaders/shadertoy/", 0) == 0) {
       stages = {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, rel}};
       pro = *prolog;
+      // A shader that asks for a volume channel ("// @iChannelN volume") gets a sampler3D there, as in the lab.
+      for (const auto& [k, source] : vislab::glsl::parseChannelHints(*fileReaderUnder(root.string())(rel)))
+        if (source == "volume") {
+          const std::string from = "uniform sampler2D iChannel" + std::to_string(k) + ";";
+          pro.replace(pro.find(from), from.size(), "uniform sampler3D iChannel" + std::to_string(k) + ";");
+        }
     } else {
       continue;  // libraries (shaders/lib) are built through the programs that include them; .vert with .frag
     }

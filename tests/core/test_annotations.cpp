@@ -47,3 +47,13 @@ TEST_CASE("annotations: malformed ones are reported, not widgets; toggles commen
   const std::string t = g::applyToggles("#define A // @toggle\n#define B // @toggle\nvoid f();\n", {{"A", false}, {"B", true}});
   CHECK(t == "// (off) #define A // @toggle\n#define B // @toggle\nvoid f();\n");
 }
+
+TEST_CASE("annotations: channel hints say what each iChannel reads") {
+  const auto h = vislab::glsl::parseChannelHints("// @iChannel0 volume\n  // @iChannel1 colormap\n"
+                                                 "// @iChannel2 nonsense\n// @iChannel7 volume\n// @iChannel3 bufferB\n");
+  REQUIRE(h.size() == 3);
+  CHECK(h.at(0) == "volume");
+  CHECK(h.at(1) == "colormap");
+  CHECK(h.at(3) == "bufferB");
+  CHECK(vislab::glsl::parseChannelHints("void main() {}").empty());
+}

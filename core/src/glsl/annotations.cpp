@@ -1,5 +1,7 @@
 #include "vislab/glsl/annotations.h"
 
+#include <set>
+
 #include <regex>
 #include <sstream>
 
@@ -115,6 +117,24 @@ std::string applyToggles(const std::string& text, const std::map<std::string, bo
       if (it != toggles.end() && !it->second) line = "// (off) " + line;
     }
     out += line + "\n";
+  }
+  return out;
+}
+
+std::map<int, std::string> parseChannelHints(const std::string& text) {
+  static const std::set<std::string> known = {"image", "colormap", "field", "volume", "bufferA", "bufferB", "bufferC", "bufferD"};
+  std::map<int, std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t at = line.find("// @iChannel");
+    if (at == std::string::npos || at + 13 > line.size()) continue;
+    const char digit = line[at + 12];
+    if (digit < '0' || digit > '3') continue;
+    std::istringstream rest(line.substr(at + 13));
+    std::string source;
+    rest >> source;
+    if (known.count(source)) out[digit - '0'] = source;
   }
   return out;
 }

@@ -32,4 +32,9 @@ std::vector<Annotation> parseAnnotations(const std::string& text, std::vector<st
 // out (line count unchanged, so the line map stays valid).
 std::string applyToggles(const std::string& text, const std::map<std::string, bool>& toggles);
 
+// What a shader says its iChannels should read, from lines "// @iChannelN SOURCE" (N in 0..3; SOURCE one of
+// image, colormap, field, volume, bufferA..bufferD): channel -> source name. The lab binds a channel so
+// when a session leaves it unbound; "volume" makes the channel a sampler3D.
+std::map<int, std::string> parseChannelHints(const std::string& text);
+
 }  // namespace vislab::glsl
