@@ -125,14 +125,16 @@ bool Program::rebuild() {
   return true;
 }
 
+// Unchanged input is no rebuild, even for a failed program: callers set these every frame, and a file
+// that does not compile is rebuilt by the watcher when it changes.
 bool Program::setProlog(const std::string& prolog) {
-  if (prolog == prolog_ && id_) return true;
+  if (prolog == prolog_) return id_ != 0;
   prolog_ = prolog;
   return rebuild();
 }
 
 bool Program::setToggles(const std::map<std::string, bool>& toggles) {
-  if (toggles == toggles_ && id_) return true;
+  if (toggles == toggles_) return id_ != 0;
   toggles_ = toggles;
   return rebuild();
 }

@@ -8,6 +8,15 @@ Field2DView::Field2DView(const std::string& shaderRoot)
     : program_("field2d", shaderRoot,
                {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/field2d.frag"}}) {}
 
+std::string colormapProlog(const ColormapSettings& cm) {
+  const auto& m = cm.mapping;
+  const bool divergingActive = m.diverging && m.centerValue > m.clampMin && m.centerValue < m.clampMax;
+  std::string p;
+  if (m.scaling == color::Scaling::Linear && !m.diverging && !divergingActive) p += "#define COLORMAP_LINEAR 1\n";
+  if (!m.distinctOutOfRange) p += "#define COLORMAP_IN_RANGE_ONLY 1\n";
+  return p;
+}
+
 void setColormapUniforms(const gl::Program& p, const ColormapSettings& cm, const std::vector<color::Rgb>& table,
                          gl::Texture& tex, int unit) {
   tex.upload(static_cast<int>(table.size()), 1, 1, GL_RGB32F, GL_RGB, GL_FLOAT, table.data());
@@ -33,6 +42,7 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
   fbo_.bind();
   glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  program_.setProlog(colormapProlog(cm));  // rebuilds only when it changes
   if (f.empty() || !program_.valid()) {
     gl::Framebuffer::unbind();
     return;

@@ -32,6 +32,10 @@ class Field2DView {
   glm::ivec4 viewport_{0};  // x, y (bottom-left), w, h of the field inside the framebuffer
 };
 
+// The prolog that specialises shaders/lib/colormap.glsl for these settings ("#define COLORMAP_LINEAR" for
+// linear scaling without a diverging centre, "#define COLORMAP_IN_RANGE_ONLY" without own colours outside
+// the range). Programs set it before drawing.
+std::string colormapProlog(const ColormapSettings& cm);
 // Sets the uniforms of shaders/lib/colormap.glsl and binds the colormap table to texture unit `unit`.
 void setColormapUniforms(const gl::Program& p, const ColormapSettings& cm, const std::vector<color::Rgb>& table,
                          gl::Texture& tex, int unit);

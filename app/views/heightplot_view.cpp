@@ -111,6 +111,7 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   fbo_.bind();
   glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  program_.setProlog(colormapProlog(cm));  // rebuilds only when it changes
   if (!f.height || f.height->width < 2 || f.height->height < 2 || !program_.valid()) {
     gl::Framebuffer::unbind();
     return;
