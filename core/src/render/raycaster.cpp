@@ -192,26 +192,31 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       return {g, g, g, 1.0f};
     }
     case Mode::Mip: {
-      // Maximum along the ray, normalised by the volume maximum (course).
+      // Maximum along the ray, normalised by the volume maximum (course). A brick whose maximum cannot raise
+      // the running maximum is skipped whole; a brick is looked up once, when the ray enters it.
       float best = -1e30f;
-      for (; t <= t1; t += step) {
-        float exitT;
-        const glm::vec3 p = r.origin + t * d;
-        if (sc.bricks && s.emptySpaceSkipping) {
+      const bool skip = sc.bricks && s.emptySpaceSkipping && !sc.bricks->maxV.empty();
+      const bool linear = s.interpolation == volume::Interpolation::Linear;
+      float brickExit = -1.0f;  // samples before this t lie in a brick already found worth sampling
+      glm::vec3 p = r.origin + t * d;
+      const glm::vec3 dp = step * d;
+      for (; t <= t1; t += step, p += dp) {
+        if (skip && t > brickExit) {
           const BrickGrid& b = *sc.bricks;
-          const glm::ivec3 bi = glm::clamp(glm::ivec3(p) / BrickGrid::kSize, glm::ivec3(0), b.bricks - 1);
-          const size_t idx = (static_cast<size_t>(bi.z) * b.bricks.y + bi.y) * b.bricks.x + bi.x;
-          if (b.maxV[idx] <= best) {  // nothing in this brick can raise the maximum
-            const glm::vec3 lo = glm::vec3(bi * BrickGrid::kSize);
-            float a0, a1;
-            if (intersectBox(r, lo, lo + glm::vec3(static_cast<float>(BrickGrid::kSize)), a0, a1) && a1 > t) {
-              exitT = a1;
-              t += std::max(0.0f, std::floor((exitT - t) / step)) * step;
-              continue;
+          const glm::ivec3 bi = glm::min(glm::ivec3(glm::max(p, glm::vec3(0.0f))) >> 3, b.bricks - 1);
+          const glm::vec3 lo = glm::vec3(bi * BrickGrid::kSize);
+          float a0, a1;
+          if (!intersectBox(r, lo, lo + glm::vec3(static_cast<float>(BrickGrid::kSize)), a0, a1)) a1 = t;
+          if (b.maxV[(static_cast<size_t>(bi.z) * b.bricks.y + bi.y) * b.bricks.x + bi.x] <= best) {
+            if (a1 > t + step) {
+              t += std::floor((a1 - t) / step) * step;  // stay on the sample lattice
+              p = r.origin + t * d;
             }
+            continue;
           }
+          brickExit = a1;
         }
-        best = std::max(best, c.sampleVolume(p));
+        best = std::max(best, linear ? sampleLinearInside(v, p) : c.sampleVolume(p));
         if (best >= v.maxValue) break;  // nothing can exceed the volume maximum
       }
       const float g = std::clamp(best * c.valueScale, 0.0f, 1.0f);
