@@ -1,16 +1,25 @@
 #version 330 core
 // GPU ray caster: the same modes, parameters and camera as the CPU core (vislab::render::castRay).
+// The lab compiles one variant per configuration (app/views/gpu_raycaster.cpp sets the prolog): MODE,
+// SHADING and the optional terms are #defines, because a software rasteriser such as llvmpipe runs both
+// sides of every branch, and a uniform branch inside the sample loop would cost every sample of every mode.
+#ifndef MODE
+#define MODE 4  // 0 slicer, 1 MIP, 2 average, 3 iso, 4 composite, 5 tf2d, 6 mida
+#endif
+#ifndef SHADING
+#define SHADING 0  // 0 none, 1 Phong, 2 Gooch
+#endif
+// ILLUSTRATE (boundary / silhouette enhancement), DEPTH_CUE, AMBIENT (occlusion) and CORRECT_OPACITY (a step
+// other than 1 voxel) switch those terms on.
 #include "lib/raycast.glsl"
 
 out vec4 fragColor;
 
-uniform int mode;             // 0 slicer, 1 MIP, 2 average, 3 iso, 4 composite, 5 tf2d, 6 mida
 uniform float stepSize;       // voxels
 uniform float isoValue;
 uniform vec3 isoColor;
 uniform int bisection;
 uniform int bisectionSteps;
-uniform int shading;          // 0 none, 1 Phong, 2 Gooch
 uniform vec4 material;        // k_a, k_d, k_s, alpha
 uniform int lightAtEye;
 uniform vec3 lightDirection;  // towards the light when not at the eye
@@ -87,8 +96,11 @@ vec4 classify2D(float v, float g, float d2) {
 }
 
 vec4 classify(float v, vec3 p) {
-  if (mode == 5) return classify2D(v, length(sampleGradient(p)), sampleSecond(p));
+#if MODE == 5
+  return classify2D(v, length(sampleGradient(p)), sampleSecond(p));
+#else
   return classify1D(v);
+#endif
 }
 
 vec3 shadePhong(vec3 c, vec3 n, vec3 l, vec3 v) {
@@ -101,33 +113,47 @@ vec3 shadePhong(vec3 c, vec3 n, vec3 l, vec3 v) {
 }
 
 vec3 shade(vec3 c, vec3 p, vec3 d) {
-  if (shading == 0) return c;
+#if SHADING == 0
+  return c;
+#else
   vec3 g = sampleGradient(p);
   float len = length(g);
   if (len < 1e-6) return c * (material.x + material.y);
   vec3 n = -g / len, view = -d;
   vec3 l = lightAtEye == 1 ? view : normalize(-lightDirection);
-  if (shading == 2) {  // Gooch et al. 1998, as render::shadeGooch
+#if SHADING == 2  // Gooch et al. 1998, as render::shadeGooch
+  {
     if (dot(n, view) < 0.0) n = -n;
     float t = 0.5 * (1.0 + dot(n, l));
     vec3 col = t * (vec3(gooch.y, gooch.y, 0.0) + gooch.w * c) + (1.0 - t) * (vec3(0.0, 0.0, gooch.x) + gooch.z * c);
     if (goochEdge > 0.0) col *= min(1.0, abs(dot(n, view)) / goochEdge);
     return col;
   }
+#else
   return shadePhong(c, n, l, view);
+#endif
+#endif
 }
 
 // Ambient occlusion darkening at p (render::OcclusionVolume::sample: trilinear on the coarse grid).
 vec3 ambient(vec3 c, vec3 p) {
+#ifndef AMBIENT
+  return c;
+#endif
   if (aoStrength <= 0.0) return c;
   vec3 q = clamp(p / occlusionStride, vec3(0.0), occlusionDims - 1.0);
   return c * (1.0 - min(aoStrength, 1.0) * texture(occlusionTex, (q + 0.5) / occlusionDims).r);
 }
 
+// Opacity corrected for the step: 1 - (1 - a)^s; CORRECT_OPACITY is defined for steps other than 1 (the
+// reference), so the pow is left out where it changes nothing.
 float correctOpacity(float a, float s) {
-  if (a <= 0.0) return 0.0;
-  if (a >= 1.0) return 1.0;
-  return s == 1.0 ? a : 1.0 - pow(1.0 - a, s);
+  a = clamp(a, 0.0, 1.0);
+#ifdef CORRECT_OPACITY
+  return 1.0 - pow(1.0 - a, s);
+#else
+  return a;
+#endif
 }
 
 bool intersectBox(vec3 o, vec3 d, vec3 lo, vec3 hi, out float t0, out float t1) {
@@ -181,7 +207,8 @@ void main() {
   float t = t0 + j * s;
   float range = valueMax - valueMin;
   float scale = valueMax > 0.0 ? 1.0 / valueMax : 1.0;
-  if (mode == 0) {
+#if MODE == 0
+  {
     vec3 centre = 0.5 * hi;
     float tp = dot(centre - o, d);
     vec3 p = o + tp * d;
@@ -191,21 +218,29 @@ void main() {
     }
     float g = range > 0.0 ? (sampleVolume(p) - valueMin) / range : 0.0;
     fragColor = vec4(g, g, g, 1.0);
-  } else if (mode == 1) {
+  }
+#elif MODE == 1
+  {
     float best = -1e30;
-    for (; t <= t1; t += s) {
-      best = max(best, sampleVolume(o + t * d));
+    vec3 tc = toTex(o + t * d), dtc = s * d / dims;
+    for (; t <= t1; t += s, tc += dtc) {
+      best = max(best, sampleAt(o + t * d, tc));
       if (best >= valueMax) break;
     }
     float g = clamp(best * scale, 0.0, 1.0);
     fragColor = vec4(g, g, g, 1.0);
-  } else if (mode == 2) {
+  }
+#elif MODE == 2
+  {
     float sum = 0.0;
     int n = 0;
-    for (; t <= t1; t += s, ++n) sum += sampleVolume(o + t * d);
+    vec3 tc = toTex(o + t * d), dtc = s * d / dims;
+    for (; t <= t1; t += s, ++n, tc += dtc) sum += sampleAt(o + t * d, tc);
     float g = n > 0 ? clamp(sum / float(n) * scale, 0.0, 1.0) : 0.0;
     fragColor = vec4(g, g, g, 1.0);
-  } else if (mode == 3) {
+  }
+#elif MODE == 3
+  {
     fragColor = bg;
     float prevT = t;
     for (; t <= t1; prevT = t, t += s) {
@@ -226,7 +261,9 @@ void main() {
       fragColor = vec4(ambient(shade(isoColor, o + hitT * d, d), o + hitT * d), 1.0);
       break;
     }
-  } else if (mode == 6) {
+  }
+#elif MODE == 6
+  {
     // MIDA (Bruckner and Groller 2009), as the CPU core.
     float g = clamp(midaGamma, -1.0, 1.0);
     vec3 C = vec3(0.0);
@@ -252,15 +289,19 @@ void main() {
       A = mix(A, aMax, g);
     }
     fragColor = vec4(C + (1.0 - A) * background, A);
-  } else {
+  }
+#else
+  {
     // Front to back: C += (1 - A) a C_i, A += (1 - A) a, stop at A > 0.99.
     vec3 C = vec3(0.0);
     float A = 0.0;
     float depthScale = 1.0 / max(1e-6, length(hi));
-    for (; t <= t1; t += s) {
+    vec3 tc = toTex(o + t * d), dtc = s * d / dims;
+    for (; t <= t1; t += s, tc += dtc) {
       vec3 p = o + t * d;
-      vec4 c = classify(sampleVolume(p), p);
+      vec4 c = classify(sampleAt(p, tc), p);
       if (c.a <= 0.0) continue;
+#ifdef ILLUSTRATE
       if (boundaryK > 0.0 || silhouetteK > 0.0) {
         vec3 gv = sampleGradient(p);
         float gl = length(gv), f = 1.0;
@@ -269,14 +310,18 @@ void main() {
         if (silhouetteK > 0.0) f *= 1.0 + silhouetteK * pow(clamp(1.0 - abs(ndv), 0.0, 1.0), silhouetteExp);
         c.a = min(1.0, c.a * f);
       }
+#endif
       float a = correctOpacity(c.a, s);
       vec3 col = ambient(shade(c.rgb, p, d), p);
+#ifdef DEPTH_CUE
       if (depthCueK > 0.0) col = mix(col, background, clamp(depthCueK * pow(clamp((t - t0) * depthScale, 0.0, 1.0), depthCueExp), 0.0, 1.0));
+#endif
       C += (1.0 - A) * a * col;
       A += (1.0 - A) * a;
       if (A > earlyTermination) break;
     }
     fragColor = vec4(C + (1.0 - A) * background, A);
   }
+#endif
   fragColor.a = 1.0;  // composited over the background: opaque (the CPU's .npy keeps A; see README)
 }

@@ -38,8 +38,24 @@ void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revis
   occlusionRevision_ = revision;
 }
 
+namespace {
+// The shader variant for these settings: the mode, the shading and the optional terms as #defines
+// (see shaders/raycast.frag); the program is rebuilt when they change.
+std::string variantDefines(const render::RenderSettings& s, bool occlusion) {
+  std::string d = "#define MODE " + std::to_string(static_cast<int>(s.mode)) + "\n#define SHADING " +
+                  std::to_string(static_cast<int>(s.shading)) + "\n#define INTERPOLATION " +
+                  std::to_string(static_cast<int>(s.interpolation)) + "\n";
+  if (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) d += "#define ILLUSTRATE 1\n";
+  if (s.depthCueK > 0.0f) d += "#define DEPTH_CUE 1\n";
+  if (occlusion && s.aoStrength > 0.0f) d += "#define AMBIENT 1\n";
+  if (s.step != 1.0f) d += "#define CORRECT_OPACITY 1\n";
+  return d;
+}
+}  // namespace
+
 bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
                           const tf::TransferFunction2D& tf2d, int w, int h) {
+  program_.setProlog(variantDefines(s, hasOcclusion_));  // rebuilds only when the variant changes
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(s.background.x, s.background.y, s.background.z, 1.0f);
@@ -73,14 +89,12 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   P.set("valueMin", tf.lo);
   P.set("valueMax", tf.hi);
   P.set("maxGradient", maxG_);
-  P.set("interpolation", static_cast<int>(s.interpolation));
-  P.set("mode", static_cast<int>(s.mode));
+  P.set("tfEntries", static_cast<float>(tf.entries.size()));
   P.set("stepSize", s.step);
   P.set("isoValue", s.isoValue);
   P.set("isoColor", s.isoColor);
   P.set("bisection", s.bisection ? 1 : 0);
   P.set("bisectionSteps", s.bisectionSteps);
-  P.set("shading", static_cast<int>(s.shading));
   P.set("material", s.material);
   P.set("lightAtEye", s.lightAtEye ? 1 : 0);
   P.set("lightDirection", s.lightDirection);

@@ -9,7 +9,12 @@ uniform float valueMin;
 uniform float valueMax;
 uniform float maxGradient;      // for the 2D TF's axis
 uniform float maxSecond;        // largest |f''| (0: no third axis)
-uniform int interpolation;      // 0 nearest, 1 trilinear, 2 tricubic (Catmull-Rom)
+uniform float tfEntries;        // entries of tfTex
+// INTERPOLATION: 0 nearest, 1 trilinear, 2 tricubic (Catmull-Rom); a #define (one variant each, see
+// raycast.frag), as the cubic path's 64 fetches would otherwise be paid by every sample under llvmpipe.
+#ifndef INTERPOLATION
+#define INTERPOLATION 1
+#endif
 
 vec3 toTex(vec3 p) { return (p + 0.5) / dims; }
 
@@ -34,11 +39,27 @@ float sampleCubic(vec3 p) {
   return sum;
 }
 
+// Rays are clipped to the box before sampling, so p is inside but for rounding: clamp it (as the CPU's
+// trilinear hot path does) instead of a branch per sample.
 float sampleVolume(vec3 p) {
-  if (any(lessThan(p, vec3(0.0))) || any(greaterThan(p, dims - 1.0))) return 0.0;
-  if (interpolation == 0) return texelFetch(volumeTex, ivec3(floor(p + 0.5)), 0).r;
-  if (interpolation == 2) return sampleCubic(p);
+  p = clamp(p, vec3(0.0), dims - 1.0);
+#if INTERPOLATION == 0
+  return texelFetch(volumeTex, ivec3(floor(p + 0.5)), 0).r;
+#elif INTERPOLATION == 2
+  return sampleCubic(p);
+#else
   return texture(volumeTex, toTex(p)).r;  // hardware trilinear (the sampler filters linearly)
+#endif
+}
+
+// The sample at p whose texture coordinate tc the loop advances incrementally: for trilinear it is the
+// texture fetch alone (the sampler clamps to the edge, as clamping p would), else sampleVolume(p).
+float sampleAt(vec3 p, vec3 tc) {
+#if INTERPOLATION == 1
+  return texture(volumeTex, tc).r;
+#else
+  return sampleVolume(p);
+#endif
 }
 
 vec3 sampleGradient(vec3 p) { return texture(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0))).rgb; }
@@ -47,6 +68,6 @@ float sampleSecond(vec3 p) { return texture(gradientTex, toTex(clamp(p, vec3(0.0
 vec4 classify1D(float v) {
   float t = valueMax > valueMin ? (v - valueMin) / (valueMax - valueMin) : 0.0;
   // The table has N entries at lo + k (hi - lo) / (N - 1): sample entry centres.
-  float n = float(textureSize(tfTex, 0));
+  float n = tfEntries;
   return texture(tfTex, (clamp(t, 0.0, 1.0) * (n - 1.0) + 0.5) / n);
 }
