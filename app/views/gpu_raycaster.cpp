@@ -89,7 +89,13 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   P.set("valueMin", tf.lo);
   P.set("valueMax", tf.hi);
   P.set("maxGradient", maxG_);
-  P.set("tfEntries", static_cast<float>(tf.entries.size()));
+  {  // classify1D's multiply-add (shaders/lib/raycast.glsl)
+    const float n = static_cast<float>(std::max<size_t>(tf.entries.size(), 2));
+    const float span = tf.hi - tf.lo;
+    const float a = span > 0.0f ? (n - 1.0f) / (n * span) : 0.0f;
+    P.set("tfScale", glm::vec2(a, 0.5f / n - tf.lo * a));
+    P.set("tfBounds", glm::vec2(0.5f / n, (n - 0.5f) / n));
+  }
   P.set("stepSize", s.step);
   P.set("isoValue", s.isoValue);
   P.set("isoColor", s.isoColor);

@@ -9,7 +9,6 @@ uniform float valueMin;
 uniform float valueMax;
 uniform float maxGradient;      // for the 2D TF's axis
 uniform float maxSecond;        // largest |f''| (0: no third axis)
-uniform float tfEntries;        // entries of tfTex
 // INTERPOLATION: 0 nearest, 1 trilinear, 2 tricubic (Catmull-Rom); a #define (one variant each, see
 // raycast.frag), as the cubic path's 64 fetches would otherwise be paid by every sample under llvmpipe.
 #ifndef INTERPOLATION
@@ -65,9 +64,9 @@ float sampleAt(vec3 p, vec3 tc) {
 vec3 sampleGradient(vec3 p) { return texture(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0))).rgb; }
 float sampleSecond(vec3 p) { return texture(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0))).a; }
 
-vec4 classify1D(float v) {
-  float t = valueMax > valueMin ? (v - valueMin) / (valueMax - valueMin) : 0.0;
-  // The table has N entries at lo + k (hi - lo) / (N - 1): sample entry centres.
-  float n = tfEntries;
-  return texture(tfTex, (clamp(t, 0.0, 1.0) * (n - 1.0) + 0.5) / n);
-}
+// The table has N entries at lo + k (hi - lo) / (N - 1): sample entry centres. The texture coordinate
+// (clamp(t, 0, 1) (N - 1) + 0.5) / N with t = (v - lo) / (hi - lo) is one multiply-add, v tfScale.x +
+// tfScale.y, clamped to [0.5 / N, (N - 0.5) / N] (tfScale and the bounds are set by the lab).
+uniform vec2 tfScale;
+uniform vec2 tfBounds;
+vec4 classify1D(float v) { return texture(tfTex, clamp(v * tfScale.x + tfScale.y, tfBounds.x, tfBounds.y)); }
