@@ -9,6 +9,8 @@
 #ifndef SHADING
 #define SHADING 0  // 0 none, 1 Phong, 2 Gooch
 #endif
+// SKIP_BRICKS: empty-space skipping over the 8^3 bricks (as the CPU core: composite skips bricks the TF makes
+// transparent, MIP bricks whose maximum cannot raise the running maximum).
 // ILLUSTRATE (boundary / silhouette enhancement), DEPTH_CUE, AMBIENT (occlusion) and CORRECT_OPACITY (a step
 // other than 1 voxel) switch those terms on.
 #include "lib/raycast.glsl"
@@ -61,6 +63,18 @@ uniform int widgetCount;
 uniform vec4 widgetColor[8];
 uniform vec4 widgetShape[8];  // x intensity, y radius, z shape, w unused
 uniform vec4 widgetBand[8];   // gradient band lo, hi (rectangles); second-derivative band lo, hi (both shapes)
+
+uniform sampler3D brickTex;  // per 8^3 brick (render::BrickGrid): r = 1 where the TF makes it transparent, g = maximum
+uniform vec3 brickCount;     // bricks per axis
+
+// The brick holding p: its texel, and where the ray (origin o, 1 / direction invD) leaves it.
+float brickExit(vec3 o, vec3 invD, vec3 p, out vec4 info) {
+  vec3 bi = min(floor(max(p, vec3(0.0)) / 8.0), brickCount - 1.0);
+  info = texelFetch(brickTex, ivec3(bi), 0);
+  vec3 ta = (bi * 8.0 - o) * invD, tb = (bi * 8.0 + 8.0 - o) * invD;
+  vec3 far = max(ta, tb);
+  return min(min(far.x, far.y), far.z);
+}
 
 float jitterOffset(ivec2 px, int seed) {
   uint h = uint(px.x) * 73856093u ^ uint(px.y) * 19349663u ^ uint(seed) * 83492791u;
@@ -142,7 +156,7 @@ vec3 ambient(vec3 c, vec3 p) {
 #endif
   if (aoStrength <= 0.0) return c;
   vec3 q = clamp(p / occlusionStride, vec3(0.0), occlusionDims - 1.0);
-  return c * (1.0 - min(aoStrength, 1.0) * texture(occlusionTex, (q + 0.5) / occlusionDims).r);
+  return c * (1.0 - min(aoStrength, 1.0) * textureLod(occlusionTex, (q + 0.5) / occlusionDims, 0.0).r);
 }
 
 // Opacity corrected for the step: 1 - (1 - a)^s; CORRECT_OPACITY is defined for steps other than 1 (the
@@ -223,7 +237,23 @@ void main() {
   {
     float best = -1e30;
     vec3 tc = toTex(o + t * d), dtc = s * d / dims;
+#ifdef SKIP_BRICKS
+    vec3 invD = 1.0 / d;
+    float exitT = -1.0;  // samples before this t lie in a brick found worth sampling
+#endif
     for (; t <= t1; t += s, tc += dtc) {
+#ifdef SKIP_BRICKS
+      if (t > exitT) {  // entering a brick: skip it whole when its maximum cannot raise the running one
+        vec4 info;
+        exitT = brickExit(o, invD, o + t * d, info);
+        if (info.g <= best) {
+          float k = max(floor((exitT - t) / s), 0.0);  // stay on the sample lattice
+          t += k * s;
+          tc += k * dtc;
+          continue;
+        }
+      }
+#endif
       best = max(best, sampleAt(o + t * d, tc));
       if (best >= valueMax) break;
     }
@@ -297,7 +327,23 @@ void main() {
     float A = 0.0;
     float depthScale = 1.0 / max(1e-6, length(hi));
     vec3 tc = toTex(o + t * d), dtc = s * d / dims;
+#if defined(SKIP_BRICKS) && MODE == 4
+    vec3 invD = 1.0 / d;
+    float exitT = -1.0;  // samples before this t lie in a brick found not transparent
+#endif
     for (; t <= t1; t += s, tc += dtc) {
+#if defined(SKIP_BRICKS) && MODE == 4
+      if (t > exitT) {  // entering a brick: skip it whole when the TF makes it transparent
+        vec4 info;
+        exitT = brickExit(o, invD, o + t * d, info);
+        if (info.r > 0.5) {
+          float k = max(floor((exitT - t) / s), 0.0);  // stay on the sample lattice
+          t += k * s;
+          tc += k * dtc;
+          continue;
+        }
+      }
+#endif
       vec3 p = o + t * d;
       vec4 c = classify(sampleAt(p, tc), p);
       if (c.a <= 0.0) continue;

@@ -168,6 +168,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
         if (!gpu.program().rebuild()) throw Error("shaders/raycast.frag", gpu.program().error());
         gpu.setVolume(v, g, sc.second);
         gpu.setOcclusion(sc.occlusion, 1);
+        gpu.setBricks(&bricks, 1);
         timedRepeat("render", o->repeat, [&] {
           gpu.render(s, cam, sc.tf, sc.tf2d, w, h);
           glFinish();  // the time of the whole frame, not of queuing it

@@ -29,6 +29,17 @@ void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolu
   maxSecond_ = third ? second->maxAbs : 0.0f;
 }
 
+void GpuRaycaster::setBricks(const render::BrickGrid* b, unsigned revision) {
+  hasBricks_ = b && !b->maxV.empty() && b->empty.size() == b->maxV.size();
+  if (!hasBricks_ || revision == brickRevision_) return;
+  std::vector<glm::vec2> texels(b->maxV.size());
+  for (size_t i = 0; i < texels.size(); ++i) texels[i] = {b->empty[i] ? 1.0f : 0.0f, b->maxV[i]};
+  brickTex_.upload(b->bricks.x, b->bricks.y, b->bricks.z, GL_RG32F, GL_RG, GL_FLOAT, texels.data());
+  brickTex_.setFilter(GL_NEAREST);
+  brickCount_ = b->bricks;
+  brickRevision_ = revision;
+}
+
 void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revision) {
   hasOcclusion_ = o && !o->empty();
   if (!hasOcclusion_ || revision == occlusionRevision_) return;
@@ -41,7 +52,7 @@ void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revis
 namespace {
 // The shader variant for these settings: the mode, the shading and the optional terms as #defines
 // (see shaders/raycast.frag); the program is rebuilt when they change.
-std::string variantDefines(const render::RenderSettings& s, bool occlusion) {
+std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool bricks) {
   std::string d = "#define MODE " + std::to_string(static_cast<int>(s.mode)) + "\n#define SHADING " +
                   std::to_string(static_cast<int>(s.shading)) + "\n#define INTERPOLATION " +
                   std::to_string(static_cast<int>(s.interpolation)) + "\n";
@@ -49,13 +60,15 @@ std::string variantDefines(const render::RenderSettings& s, bool occlusion) {
   if (s.depthCueK > 0.0f) d += "#define DEPTH_CUE 1\n";
   if (occlusion && s.aoStrength > 0.0f) d += "#define AMBIENT 1\n";
   if (s.step != 1.0f) d += "#define CORRECT_OPACITY 1\n";
+  if (bricks && s.emptySpaceSkipping && (s.mode == render::Mode::Mip || s.mode == render::Mode::Composite))
+    d += "#define SKIP_BRICKS 1\n";
   return d;
 }
 }  // namespace
 
 bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
                           const tf::TransferFunction2D& tf2d, int w, int h) {
-  program_.setProlog(variantDefines(s, hasOcclusion_));  // rebuilds only when the variant changes
+  program_.setProlog(variantDefines(s, hasOcclusion_, hasBricks_));  // rebuilds only when the variant changes
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(s.background.x, s.background.y, s.background.z, 1.0f);
@@ -75,6 +88,9 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   gradientTex_.bind(1);
   tfTex_.bind(2);
   occlusionTex_.bind(3);
+  brickTex_.bind(4);
+  P.set("brickTex", 4);
+  P.set("brickCount", glm::vec3(brickCount_));
   P.set("occlusionTex", 3);
   P.set("aoStrength", hasOcclusion_ ? s.aoStrength : 0.0f);
   P.set("occlusionDims", glm::vec3(occlusionDims_));

@@ -21,6 +21,9 @@ class GpuRaycaster {
   // gradients are recomputed in place).
   void setVolume(const volume::Volume& v, const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second = nullptr,
                  unsigned revision = 0);
+  // The empty-space-skipping bricks, classified for the TF being rendered (render::classifyBricks); null:
+  // no skipping. Uploaded when `revision` changes.
+  void setBricks(const render::BrickGrid* b, unsigned revision);
   // The ambient-occlusion grid (null: none; then aoStrength has no effect); uploaded when `revision` changes.
   void setOcclusion(const render::OcclusionVolume* o, unsigned revision);
   // Renders into the internal framebuffer (w x h); false when the program is not valid.
@@ -32,12 +35,15 @@ class GpuRaycaster {
 
  private:
   gl::Program program_;
-  gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D}, occlusionTex_{GL_TEXTURE_3D};
+  gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D}, occlusionTex_{GL_TEXTURE_3D},
+      brickTex_{GL_TEXTURE_3D};
   gl::Framebuffer fbo_;
   gl::FullscreenPass pass_;
   const void* uploadedVolume_ = nullptr;
   unsigned revision_ = ~0u, occlusionRevision_ = ~0u;
-  bool hasOcclusion_ = false;
+  bool hasOcclusion_ = false, hasBricks_ = false;
+  unsigned brickRevision_ = ~0u;
+  glm::ivec3 brickCount_{1};
   glm::ivec3 dims_{0}, occlusionDims_{1};
   int occlusionStride_ = 1;
   float minV_ = 0, maxV_ = 1, maxG_ = 1, maxSecond_ = 0;

@@ -97,6 +97,9 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
   const auto t0 = std::chrono::steady_clock::now();
   const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
   const auto table = tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
+  render::BrickGrid bricks = scene_->bricks;  // which bricks the TF makes transparent (this render's TF)
+  render::classifyBricks(bricks, table);
+  gpu_->setBricks(&bricks, ++gpuBrickRevision_);
   if (gpu_->render(rs.render, cam, table, tf::TransferFunction2D{rs.tf2dWidgets}, w, h)) {
     glFinish();
     lastMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -120,7 +120,7 @@ class VolumeView {
   bool dragging_ = false;
   bool blocking_ = false;
   std::unique_ptr<gl::Texture> image_, hist2d_, hist2dSecond_;
-  unsigned gradientRevision_ = 0;
+  unsigned gradientRevision_ = 0, gpuBrickRevision_ = 0;
   // Ambient occlusion: the grid in use, its key (TF, radius, samples, gradients) and a running computation.
   std::shared_ptr<const render::OcclusionVolume> occlusion_;
   size_t occlusionKey_ = 0, occlusionJobKey_ = 0;

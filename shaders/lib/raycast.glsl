@@ -16,6 +16,8 @@ uniform float maxSecond;        // largest |f''| (0: no third axis)
 #endif
 
 vec3 toTex(vec3 p) { return (p + 0.5) / dims; }
+// Every fetch in the sample loops is textureLod(..., 0): the textures have one level, and an implicit-LOD
+// texture() makes a software rasteriser compute derivatives for every sample.
 
 float catmullRomWeight(float x) {
   x = abs(x);
@@ -47,7 +49,7 @@ float sampleVolume(vec3 p) {
 #elif INTERPOLATION == 2
   return sampleCubic(p);
 #else
-  return texture(volumeTex, toTex(p)).r;  // hardware trilinear (the sampler filters linearly)
+  return textureLod(volumeTex, toTex(p), 0.0).r;  // hardware trilinear (the sampler filters linearly)
 #endif
 }
 
@@ -55,18 +57,18 @@ float sampleVolume(vec3 p) {
 // texture fetch alone (the sampler clamps to the edge, as clamping p would), else sampleVolume(p).
 float sampleAt(vec3 p, vec3 tc) {
 #if INTERPOLATION == 1
-  return texture(volumeTex, tc).r;
+  return textureLod(volumeTex, tc, 0.0).r;
 #else
   return sampleVolume(p);
 #endif
 }
 
-vec3 sampleGradient(vec3 p) { return texture(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0))).rgb; }
-float sampleSecond(vec3 p) { return texture(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0))).a; }
+vec3 sampleGradient(vec3 p) { return textureLod(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0)), 0.0).rgb; }
+float sampleSecond(vec3 p) { return textureLod(gradientTex, toTex(clamp(p, vec3(0.0), dims - 1.0)), 0.0).a; }
 
 // The table has N entries at lo + k (hi - lo) / (N - 1): sample entry centres. The texture coordinate
 // (clamp(t, 0, 1) (N - 1) + 0.5) / N with t = (v - lo) / (hi - lo) is one multiply-add, v tfScale.x +
 // tfScale.y, clamped to [0.5 / N, (N - 0.5) / N] (tfScale and the bounds are set by the lab).
 uniform vec2 tfScale;
 uniform vec2 tfBounds;
-vec4 classify1D(float v) { return texture(tfTex, clamp(v * tfScale.x + tfScale.y, tfBounds.x, tfBounds.y)); }
+vec4 classify1D(float v) { return textureLod(tfTex, clamp(v * tfScale.x + tfScale.y, tfBounds.x, tfBounds.y), 0.0); }

@@ -230,6 +230,7 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
     r::BrickGrid bricks = bricksBase;
     r::classifyBricks(bricks, sc.tf);
     sc.bricks = &bricks;
+    gpu.setBricks(&bricks, static_cast<unsigned>(m + 1));  // both skip empty space the same way
     const auto cam = r::cameraFromAngles(v.dims, 30, 20, 1.0f, false, w, h);
     r::Image cpu, gpuImg;
     r::renderImage(sc, s, cam, w, h, cpu);
