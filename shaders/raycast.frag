@@ -255,7 +255,9 @@ void main() {
       }
 #endif
       best = max(best, sampleAt(o + t * d, tc));
-      if (best >= valueMax) break;
+#ifndef SKIP_BRICKS
+      if (best >= valueMax) break;  // with bricks, every later brick is skipped once the maximum is reached
+#endif
     }
     float g = clamp(best * scale, 0.0, 1.0);
     fragColor = vec4(g, g, g, 1.0);
@@ -346,7 +348,9 @@ void main() {
 #endif
       vec3 p = o + t * d;
       vec4 c = classify(sampleAt(p, tc), p);
-      if (c.a <= 0.0) continue;
+#if SHADING != 0 || defined(ILLUSTRATE) || defined(AMBIENT) || defined(DEPTH_CUE)
+      if (c.a <= 0.0) continue;  // spares the lighting; unlit, a transparent sample adds nothing anyway
+#endif
 #ifdef ILLUSTRATE
       if (boundaryK > 0.0 || silhouetteK > 0.0) {
         vec3 gv = sampleGradient(p);

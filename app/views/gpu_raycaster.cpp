@@ -64,6 +64,29 @@ std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool
     d += "#define SKIP_BRICKS 1\n";
   return d;
 }
+// The pixel rectangle (x0, y0, x1, y1; row 0 at the top) that the (cropped) volume box covers, so that the
+// pass shades no pixel whose ray misses it: those are the background either way. False when the eye is
+// inside or beside the box's depth range (then every pixel is shaded).
+bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, glm::vec3 hi, int w, int h, glm::ivec4& rect) {
+  const glm::vec3 right = glm::normalize(glm::cross(cam.forward, cam.up));
+  const float focal = 0.5f * static_cast<float>(h) / std::tan(0.5f * cam.fovYDeg * 3.14159265f / 180.0f);
+  const float pixel = cam.orthoPixel / cam.zoom;
+  const glm::vec3 lo = glm::clamp(s.cropMin, 0.0f, 1.0f) * hi, up = glm::clamp(s.cropMax, 0.0f, 1.0f) * hi;
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 c((k & 1) ? up.x : lo.x, (k & 2) ? up.y : lo.y, (k & 4) ? up.z : lo.z);
+    const glm::vec3 v = c - cam.eye();
+    const float z = glm::dot(v, cam.forward);
+    if (!cam.ortho && z < 1.0f) return false;
+    const float u = cam.ortho ? glm::dot(v, right) / pixel : focal * glm::dot(v, right) / z;
+    const float t = cam.ortho ? glm::dot(v, cam.up) / pixel : focal * glm::dot(v, cam.up) / z;
+    x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, -t), y1 = std::max(y1, -t);
+  }
+  // Pixel centres at (x + 0.5) - w / 2; one pixel of margin for rounding.
+  rect = glm::ivec4(std::max(0, static_cast<int>(std::floor(x0 + 0.5f * w)) - 1), std::max(0, static_cast<int>(std::floor(y0 + 0.5f * h)) - 1),
+                    std::min(w, static_cast<int>(std::ceil(x1 + 0.5f * w)) + 2), std::min(h, static_cast<int>(std::ceil(y1 + 0.5f * h)) + 2));
+  return rect.x < rect.z && rect.y < rect.w;
+}
 }  // namespace
 
 bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
@@ -79,6 +102,7 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   }
   tfTex_.upload(static_cast<int>(tf.entries.size()), 1, 1, GL_RGBA32F, GL_RGBA, GL_FLOAT, tf.entries.data());
   tfTex_.setFilter(GL_LINEAR);
+  tfTex_.setWrap(GL_CLAMP_TO_EDGE);  // classify1D relies on it for values beyond the TF range
   volumeTex_.setFilter(GL_LINEAR);
   gradientTex_.setFilter(GL_LINEAR);
   occlusionTex_.setFilter(GL_LINEAR);
@@ -156,7 +180,14 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   }
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
+  glm::ivec4 rect;
+  const bool scissor = boxRect(s, cam, glm::vec3(dims_) - 1.0f, w, h, rect);
+  if (scissor) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect.x, h - rect.w, rect.z - rect.x, rect.w - rect.y);  // GL's rows run bottom-up
+  }
   pass_.draw();
+  glDisable(GL_SCISSOR_TEST);
   gl::Framebuffer::unbind();
   return true;
 }
