@@ -5,6 +5,7 @@
 #include <random>
 
 #include "vislab/render/ambient_occlusion.h"
+#include "render_scene.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/volume/histogram.h"
 #include "vislab/volume/second_derivative.h"
@@ -43,14 +44,7 @@ TEST_CASE("Gooch cool-to-warm at N . L = 1, 0 and -1, and silhouette darkening")
   CHECK(r::shadeGooch(c, n, glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), s).x == doctest::Approx(0.0));  // edge-on: black
 }
 
-namespace {
-r::Scene sceneOf(const vol::Volume& v, const tf::TransferFunction1D& t) {
-  r::Scene s;
-  s.volume = &v;
-  s.tf = tf::makeTable(t, v.minValue, v.maxValue, 4096);
-  return s;
-}
-}  // namespace
+using vislab::test::sceneOf;
 
 TEST_CASE("MIDA: gamma -1 is compositing, +1 is MIP, and gamma 0 on a hand-worked ray") {
   std::mt19937 rng(11);

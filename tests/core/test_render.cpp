@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "render_scene.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/util/error.h"
 
@@ -10,14 +11,7 @@ namespace r = vislab::render;
 namespace vol = vislab::volume;
 namespace tf = vislab::tf;
 
-namespace {
-r::Scene sceneOf(const vol::Volume& v, const tf::TransferFunction1D& t) {
-  r::Scene s;
-  s.volume = &v;
-  s.tf = tf::makeTable(t, v.minValue, v.maxValue, 4096);
-  return s;
-}
-}  // namespace
+using vislab::test::sceneOf;
 
 TEST_CASE("orthographic MIP along +z equals the maximum along the axis / the volume maximum") {
   std::mt19937 rng(5);

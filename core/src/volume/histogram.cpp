@@ -19,40 +19,32 @@ Histogram1D histogram1D(const Volume& v, int bins) {
   return h;
 }
 
-Histogram2D histogram2D(const Volume& v, const GradientVolume& g, int binsX, int binsY) {
+// Counts over value (x) and a second per-voxel quantity y(i) binned over [yLo, yHi]; hi is kept in gradientHi.
+template <typename Y>
+Histogram2D valueHistogram(const Volume& v, size_t ySize, int binsX, int binsY, float yLo, float yHi, float hi, Y y) {
   Histogram2D h;
   h.binsX = std::max(binsX, 1);
   h.binsY = std::max(binsY, 1);
   h.valueLo = v.minValue;
   h.valueHi = v.maxValue;
-  h.gradientHi = g.maxMagnitude;
+  h.gradientHi = hi;
   h.counts.assign(static_cast<size_t>(h.binsX) * h.binsY, 0.0);
-  if (g.data.size() != v.data.size()) return h;
+  if (ySize != v.data.size()) return h;
   for (size_t i = 0; i < v.data.size(); ++i) {
     if (std::isnan(v.data[i])) continue;
-    const int bx = bin(v.data[i], h.valueLo, h.valueHi, h.binsX);
-    const int by = bin(glm::length(g.data[i]), 0.0f, h.gradientHi, h.binsY);
+    const int bx = bin(v.data[i], h.valueLo, h.valueHi, h.binsX), by = bin(y(i), yLo, yHi, h.binsY);
     h.counts[static_cast<size_t>(by) * h.binsX + bx] += 1.0;
   }
   return h;
 }
 
+Histogram2D histogram2D(const Volume& v, const GradientVolume& g, int binsX, int binsY) {
+  return valueHistogram(v, g.data.size(), binsX, binsY, 0.0f, g.maxMagnitude, g.maxMagnitude,
+                        [&](size_t i) { return glm::length(g.data[i]); });
+}
+
 Histogram2D histogramValueSecond(const Volume& v, const SecondDerivativeVolume& d, int binsX, int binsY) {
-  Histogram2D h;
-  h.binsX = std::max(binsX, 1);
-  h.binsY = std::max(binsY, 1);
-  h.valueLo = v.minValue;
-  h.valueHi = v.maxValue;
-  h.gradientHi = d.maxAbs;
-  h.counts.assign(static_cast<size_t>(h.binsX) * h.binsY, 0.0);
-  if (d.data.size() != v.data.size()) return h;
-  for (size_t i = 0; i < v.data.size(); ++i) {
-    if (std::isnan(v.data[i])) continue;
-    const int bx = bin(v.data[i], h.valueLo, h.valueHi, h.binsX);
-    const int by = bin(d.data[i], -h.gradientHi, h.gradientHi, h.binsY);
-    h.counts[static_cast<size_t>(by) * h.binsX + bx] += 1.0;
-  }
-  return h;
+  return valueHistogram(v, d.data.size(), binsX, binsY, -d.maxAbs, d.maxAbs, d.maxAbs, [&](size_t i) { return d.data[i]; });
 }
 
 std::vector<float> logNormalized(const std::vector<double>& counts) {
