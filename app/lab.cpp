@@ -382,10 +382,12 @@ void handleKeys(Lab& lab) {
   // Values that follow the data or the clock every frame are not user edits: leave them out.
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
     AppState snap = lab.state;
-    snap.shadertoy.time = 0.0f;
     snap.simulation.autoStir = false;
-    if (snap.colormap.autoRange) snap.colormap.mapping.clampMin = snap.colormap.mapping.clampMax = 0.0f;
-    if (snap.isolines.useColormapRange) snap.isolines.rangeMin = snap.isolines.rangeMax = 0.0f;
+    for (ViewSettings* side : {static_cast<ViewSettings*>(&snap), &snap.b}) {  // A and B alike
+      side->shadertoy.time = 0.0f;
+      if (side->colormap.autoRange) side->colormap.mapping.clampMin = side->colormap.mapping.clampMax = 0.0f;
+      if (side->isolines.useColormapRange) side->isolines.rangeMin = side->isolines.rangeMax = 0.0f;
+    }
     lab.history.record(sessionToJson(snap));
   }
 }
