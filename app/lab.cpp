@@ -700,7 +700,6 @@ SidePicture currentPicture(Lab& lab) {
   if (comparing(lab)) return {lab.compare->target().colorTexture(), true};
   return sidePicture(lab, sideA(lab));
 }
-GLuint currentViewTexture(Lab& lab) { return currentPicture(lab).texture; }
 
 // The view pixel under the cursor, mapped into one side's picture (side by side: either half).
 ViewInput sideInput(const Lab& lab, ViewInput in) {

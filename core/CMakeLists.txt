@@ -4,6 +4,7 @@ add_library(vislab_core STATIC ${VISLAB_CORE_SOURCES})
 target_include_directories(vislab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vislab_core PUBLIC glm::glm PRIVATE vislab::fftw3f ZLIB::ZLIB TBB::tbb nlohmann_json::nlohmann_json)
 target_compile_definitions(vislab_core PUBLIC GLM_FORCE_XYZW_ONLY)
-# sqrt and friends need not set errno: that lets the compiler vectorise the filter loops.
-target_compile_options(vislab_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+# sqrt and friends need not set errno, and no code here reads floating-point exception flags: that lets the
+# compiler vectorise the filter loops and the branch-free selects of the smoke solver (values are unchanged).
+target_compile_options(vislab_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno -fno-trapping-math>)
 add_library(vislab::core ALIAS vislab_core)

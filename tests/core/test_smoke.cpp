@@ -1,7 +1,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
 
+#include "vislab/smoke/advect.h"
 #include "vislab/smoke/solver.h"
 
 namespace s = vislab::smoke;
@@ -112,4 +116,53 @@ TEST_CASE("smoke: the mouse stir of the original framework") {
   CHECK(solver.density().at(63, 0) == doctest::Approx(10.0));
   solver.step();  // force (0.06, 0.08) damped x0.85 becomes velocity source
   CHECK(solver.totalDensity() > 0.0);
+}
+
+TEST_CASE("smoke advection: whole-cell shifts move the row exactly, half cells average, the edges wrap") {
+  const int n = 16;
+  std::vector<float> src(n * n), u(n), v(n), dst(n), dst2(n);
+  for (int k = 0; k < n * n; ++k) src[k] = static_cast<float>(k);  // f(i, j) = j n + i
+  const int j = 5;
+  // back u = 3 cells to the right: cell i samples i - 3 (wrapping to the row's end for i < 3).
+  for (int i = 0; i < n; ++i) u[i] = 3.0f, v[i] = 0.0f;
+  s::advectRow(n, j, 1.0f, u.data(), v.data(), src.data(), nullptr, dst.data(), nullptr);
+  for (int i = 0; i < n; ++i) CHECK(dst[i] == static_cast<float>(j * n + (i - 3 + n) % n));
+  // A quarter cell down and half a cell left: the bilinear mean of the four neighbours, by hand.
+  for (int i = 0; i < n; ++i) u[i] = -0.5f, v[i] = 0.25f;
+  s::advectRow(n, j, 1.0f, u.data(), v.data(), src.data(), src.data(), dst.data(), dst2.data(), 2.0f);
+  for (int i = 0; i < n; ++i) {
+    // position (i + 0.5, j - 0.25): rows j - 1 (weight 0.25) and j (0.75); columns i and i + 1 (0.5 each).
+    const int i1 = (i + 1) % n;
+    const float rowLo = 0.5f * ((j - 1) * n + i) + 0.5f * ((j - 1) * n + i1);
+    const float rowHi = 0.5f * (j * n + i) + 0.5f * (j * n + i1);
+    CHECK(dst[i] == doctest::Approx(2.0f * (0.25f * rowLo + 0.75f * rowHi)));
+    CHECK(dst2[i] == dst[i]);
+  }
+  // Row 0 traced half a cell down reaches row n - 1.
+  for (int i = 0; i < n; ++i) u[i] = 0.0f, v[i] = 0.5f;
+  s::advectRow(n, 0, 1.0f, u.data(), v.data(), src.data(), nullptr, dst.data(), nullptr);
+  for (int i = 0; i < n; ++i) CHECK(dst[i] == doctest::Approx(0.5f * i + 0.5f * ((n - 1) * n + i)));
+}
+
+TEST_CASE("smoke advection: the vector path equals the scalar path, runaway and NaN velocities included") {
+  for (int n : {16, 18, 22, 64}) {  // 18 and 22 leave a tail after the eight-cell groups
+    std::mt19937 rng(7u + static_cast<unsigned>(n));
+    std::uniform_real_distribution<float> any(-3.0f, 3.0f);
+    std::vector<float> src(n * n), u(n), v(n), a(n), b(n), a1(n), b1(n);
+    for (float& x : src) x = any(rng);
+    for (int j : {0, 1, n / 2, n - 1}) {
+      for (int i = 0; i < n; ++i) u[i] = any(rng), v[i] = any(rng);
+      u[1] = std::numeric_limits<float>::quiet_NaN();
+      v[2] = 1e30f;
+      u[3] = -1e9f;
+      u[4] = static_cast<float>(n) * 1000.5f;  // far but within the clamp: wraps around
+      s::advectRow(n, j, 2.5f, u.data(), v.data(), src.data(), src.data(), a.data(), a1.data(), 0.9f);
+      s::advectRowScalar(n, j, 2.5f, u.data(), v.data(), src.data(), src.data(), b.data(), b1.data(), 0.9f);
+      for (int i = 0; i < n; ++i) {
+        CHECK(std::isfinite(a[i]));
+        CHECK(a[i] == doctest::Approx(b[i]).epsilon(1e-6));
+        CHECK(a1[i] == doctest::Approx(b1[i]).epsilon(1e-6));
+      }
+    }
+  }
 }

@@ -1,5 +1,7 @@
 #include "vislab/smoke/solver.h"
 
+#include "vislab/smoke/advect.h"
+
 #include <fftw3.h>
 
 #include <algorithm>
@@ -17,33 +19,6 @@ namespace {
 std::mutex& plannerMutex() {
   static std::mutex m;
   return m;
-}
-
-// Semi-Lagrangian advection of one row j (Stam 2001): each cell centre is traced back by n dt (u, v)
-// cells and the sources sampled bilinearly, periodic. The wrap takes a modulo only when the traced
-// position left the grid (rare), and the floor is a truncation with correction (std::floor is a library
-// call without SSE4.1). src1/dst1 may be null.
-void advectRow(int n, int j, float back, const float* u, const float* v, const float* src0, const float* src1,
-               float* dst0, float* dst1) {
-  auto floorInt = [](float x) {
-    const int t = static_cast<int>(x);
-    return t - (x < static_cast<float>(t));
-  };
-  auto wrap = [n](int i) { return (i >= 0 && i < n) ? i : field::wrapIndex(i, n); };
-  for (int i = 0; i < n; ++i) {
-    float x = static_cast<float>(i) - back * u[i], y = static_cast<float>(j) - back * v[i];
-    // Runaway (huge or NaN) velocities must not overflow the int conversion.
-    if (!(x > -1e6f && x < 1e6f)) x = std::isfinite(x) ? std::fmod(x, static_cast<float>(n)) : 0.0f;
-    if (!(y > -1e6f && y < 1e6f)) y = std::isfinite(y) ? std::fmod(y, static_cast<float>(n)) : 0.0f;
-    const int fi = floorInt(x), fj = floorInt(y);
-    const float s = x - static_cast<float>(fi), t = y - static_cast<float>(fj);
-    const int i0 = wrap(fi), j0 = wrap(fj);
-    const int i1 = i0 + 1 == n ? 0 : i0 + 1, j1 = j0 + 1 == n ? 0 : j0 + 1;
-    const size_t a = static_cast<size_t>(j0) * n + i0, b = static_cast<size_t>(j0) * n + i1,
-                 c = static_cast<size_t>(j1) * n + i0, d = static_cast<size_t>(j1) * n + i1;
-    dst0[i] = (1 - s) * ((1 - t) * src0[a] + t * src0[c]) + s * ((1 - t) * src0[b] + t * src0[d]);
-    if (src1) dst1[i] = (1 - s) * ((1 - t) * src1[a] + t * src1[c]) + s * ((1 - t) * src1[b] + t * src1[d]);
-  }
 }
 
 // Runs a and b side by side for large grids (their FFTs), one after the other for small ones.
@@ -130,13 +105,13 @@ void SmokeSolver::setParams(const SmokeParams& params) {
 
 void SmokeSolver::allocate() {
   const int n = params_.dim;
-  for (auto* g : {&vx_, &vy_, &fx_, &fy_, &rho_, &rho0_}) *g = field::ScalarGrid(n, n);
+  for (auto* g : {&vx_, &vy_, &fx_, &fy_, &rho_, &rhoNext_}) *g = field::ScalarGrid(n, n);
   fft_ = std::make_unique<Fft>(n);
   steps_ = 0;
 }
 
 void SmokeSolver::reset() {
-  for (auto* g : {&vx_, &vy_, &fx_, &fy_, &rho_, &rho0_}) std::fill(g->data.begin(), g->data.end(), 0.0f);
+  for (auto* g : {&vx_, &vy_, &fx_, &fy_, &rho_, &rhoNext_}) std::fill(g->data.begin(), g->data.end(), 0.0f);
   steps_ = 0;
 }
 
@@ -164,18 +139,28 @@ void SmokeSolver::addDensity(int cellX, int cellY, float amount) {
 }
 
 void SmokeSolver::step() {
-  // The framework's set_forces(): damp density and forces; the damped forces are the velocity sources,
-  // added at once as Stam's solve() does first (u += dt f), fused into one pass over the grids.
-  const float dt = params_.timeStep, rd = params_.densityDamping, fd = params_.forceDamping;
+  // The framework's set_forces(): damp forces (and density: see advectDensity); the damped forces are the
+  // velocity sources, added at once as Stam's solve() does first (u += dt f), fused into one pass.
+  // Damped forces would sink into denormal floats after some 500 steps, where every operation on them costs
+  // a hundred cycles: below 1e-30 (nothing a velocity of order 1e-3 could feel) they become 0.
+  const float dt = params_.timeStep, fd = params_.forceDamping;
   const int n = params_.dim;
-  forRows(n, [&](int j) {
-    const size_t end = static_cast<size_t>(j + 1) * n;
-    for (size_t i = static_cast<size_t>(j) * n; i < end; ++i) {
-      rho0_.data[i] = rd * rho_.data[i];
-      fx_.data[i] *= fd;
-      fy_.data[i] *= fd;
-      vx_.data[i] += dt * fx_.data[i];
-      vy_.data[i] += dt * fy_.data[i];
+  auto damp = [fd](float f) {
+    f *= fd;
+    return std::fabs(f) < 1e-30f ? 0.0f : f;
+  };
+  forRows(n, [&, dt, damp](int j) {
+    const size_t row = static_cast<size_t>(j) * n;
+    // Distinct grids: restrict lets the loop vectorise.
+    float* __restrict fx = fx_.data.data() + row;
+    float* __restrict fy = fy_.data.data() + row;
+    float* __restrict vx = vx_.data.data() + row;
+    float* __restrict vy = vy_.data.data() + row;
+    for (int i = 0; i < n; ++i) {
+      fx[i] = damp(fx[i]);
+      fy[i] = damp(fy[i]);
+      vx[i] += dt * fx[i];
+      vy[i] += dt * fy[i];
     }
   });
   solve();
@@ -194,54 +179,66 @@ void SmokeSolver::solve() {
     advectRow(n, j, back, &vx_.data[row], &vy_.data[row], vx_.data.data(), vy_.data.data(), &fft_->realU[row],
               &fft_->realV[row]);
   });
-  fftwf_execute(fft_->fwdU);
-  fftwf_execute(fft_->fwdV);
+  both(n, [&] { fftwf_execute(fft_->fwdU); }, [&] { fftwf_execute(fft_->fwdV); });
   // Fourier space: viscous decay exp(-k^2 dt visc) and projection onto divergence-free fields,
   // u_hat -= k (k . u_hat) / |k|^2. Wave numbers: kx = 0..n/2 (r2c half), ky = j or j - n.
-  // exp(-(kx^2 + ky^2) c) = exp(-kx^2 c) exp(-ky^2 c): two short tables instead of one exp per mode.
+  // exp(-(kx^2 + ky^2) c) = exp(-kx^2 c) exp(-ky^2 c): two short tables instead of one exp per mode. The
+  // table along x also holds FFTW's normalisation 1 / n^2 (its transforms are unnormalised) and is laid out
+  // per float of the interleaved spectrum, so the loop below has no branch and vectorises. |k|^2 >= 1 except
+  // for the mean mode, where kx = ky = 0 give axx = ayy = 1, axy = 0 whatever 1 / max(|k|^2, 1) is: that mode
+  // is only normalised.
   const int nc = n / 2 + 1;
-  const float c = dt * params_.viscosity;
-  std::vector<float> decayX(nc), decayY(n);
-  for (int i = 0; i < nc; ++i) decayX[i] = std::exp(-static_cast<float>(i) * i * c);
+  const float c = dt * params_.viscosity, norm = 1.0f / (static_cast<float>(n) * static_cast<float>(n));
+  std::vector<float> decayX(2 * nc), kxs(2 * nc), decayY(n);
+  for (int e = 0; e < 2 * nc; ++e) {
+    kxs[e] = static_cast<float>(e / 2);
+    decayX[e] = norm * std::exp(-kxs[e] * kxs[e] * c);
+  }
   for (int j = 0; j < n; ++j) {
     const float ky = static_cast<float>(j <= n / 2 ? j : j - n);
     decayY[j] = std::exp(-ky * ky * c);
   }
   forRows(n, [&](int j) {
-    const float ky = static_cast<float>(j <= n / 2 ? j : j - n);
-    for (int i = 0; i < nc; ++i) {
-      const float kx = static_cast<float>(i);
-      const float r = kx * kx + ky * ky;
-      if (r == 0.0f) continue;
-      const float f = decayX[i] * decayY[j], inv = 1.0f / r;
+    const float ky = static_cast<float>(j <= n / 2 ? j : j - n), dy = decayY[j];
+    float* u = fft_->specU[static_cast<size_t>(j) * nc];
+    float* v = fft_->specV[static_cast<size_t>(j) * nc];
+    for (int e = 0; e < 2 * nc; ++e) {
+      const float kx = kxs[e], r = kx * kx + ky * ky;
+      const float inv = 1.0f / std::max(r, 1.0f), f = decayX[e] * dy;
       const float axx = 1 - kx * kx * inv, axy = -kx * ky * inv, ayy = 1 - ky * ky * inv;
-      fftwf_complex& u = fft_->specU[static_cast<size_t>(j) * nc + i];
-      fftwf_complex& v = fft_->specV[static_cast<size_t>(j) * nc + i];
-      for (int q = 0; q < 2; ++q) {
-        const float U = u[q], V = v[q];
-        u[q] = f * (axx * U + axy * V);
-        v[q] = f * (axy * U + ayy * V);
-      }
+      const float U = u[e], V = v[e];
+      u[e] = f * (axx * U + axy * V);
+      v[e] = f * (axy * U + ayy * V);
     }
   });
-  both(n, [&] { fftwf_execute(fft_->invU); }, [&] { fftwf_execute(fft_->invV); });
+  // The inverse transforms write the velocity grids directly when FFTW accepts their alignment.
+  float* outU = fft_->realU;
+  float* outV = fft_->realV;
+  if (fftwf_alignment_of(vx_.data.data()) == fftwf_alignment_of(outU) &&
+      fftwf_alignment_of(vy_.data.data()) == fftwf_alignment_of(outV)) {
+    outU = vx_.data.data();
+    outV = vy_.data.data();
+  }
+  both(n, [&] { fftwf_execute_dft_c2r(fft_->invU, fft_->specU, outU); },
+       [&] { fftwf_execute_dft_c2r(fft_->invV, fft_->specV, outV); });
+  if (outU == fft_->realU) {
+    std::copy(outU, outU + vx_.size(), vx_.data.begin());
+    std::copy(outV, outV + vy_.size(), vy_.data.begin());
+  }
 }
 
 void SmokeSolver::advectDensity() {
-  // The framework's diffuse_matter(): semi-Lagrangian advection of the damped density. Fused with the
-  // normalisation of the inverse FFT (FFTW's transforms are unnormalised: divide by n^2): the trace-back
-  // of a cell needs only the cell's own new velocity.
+  // The framework's diffuse_matter(): semi-Lagrangian advection of the density with the new velocity, and the
+  // damping of set_forces() (density x densityDamping) applied to the result (it commutes with the bilinear
+  // sampling). Written into the second grid, which then becomes the density.
   const int n = params_.dim;
   const float back = static_cast<float>(n) * params_.timeStep;
-  const float norm = 1.0f / (static_cast<float>(n) * static_cast<float>(n));
   forRows(n, [&](int j) {
     const size_t row = static_cast<size_t>(j) * n;
-    for (int i = 0; i < n; ++i) {
-      vx_.data[row + i] = norm * fft_->realU[row + i];
-      vy_.data[row + i] = norm * fft_->realV[row + i];
-    }
-    advectRow(n, j, back, &vx_.data[row], &vy_.data[row], rho0_.data.data(), nullptr, &rho_.data[row], nullptr);
+    advectRow(n, j, back, &vx_.data[row], &vy_.data[row], rho_.data.data(), nullptr, &rhoNext_.data[row],
+                      nullptr, params_.densityDamping);
   });
+  std::swap(rho_.data, rhoNext_.data);
 }
 
 field::ScalarGrid SmokeSolver::scalarField(SmokeField which) const {

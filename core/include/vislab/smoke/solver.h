@@ -66,7 +66,7 @@ class SmokeSolver {
 
   struct Fft;
   SmokeParams params_;
-  field::ScalarGrid vx_, vy_, fx_, fy_, rho_, rho0_;
+  field::ScalarGrid vx_, vy_, fx_, fy_, rho_, rhoNext_;  // rhoNext_: the density advection's output
   std::unique_ptr<Fft> fft_;
   long steps_ = 0;
 };
