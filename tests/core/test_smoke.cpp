@@ -166,3 +166,16 @@ TEST_CASE("smoke advection: the vector path equals the scalar path, runaway and 
     }
   }
 }
+
+TEST_CASE("smoke: damped forces end at exactly zero instead of lingering as denormals") {
+  s::SmokeParams p;
+  p.dim = 16;
+  s::SmokeSolver solver(p);
+  solver.addForce(3, 4, 0.1f, -0.1f);
+  // 0.1 x 0.85^k drops below 1e-30 after k = 411 steps (log(1e-29) / log(0.85) = 410.7).
+  for (int i = 0; i < 410; ++i) solver.step();
+  CHECK(solver.scalarField(s::SmokeField::ForceMagnitude).at(3, 4) > 0.0f);
+  CHECK(solver.scalarField(s::SmokeField::ForceMagnitude).at(3, 4) < 1e-29f);
+  solver.step();
+  CHECK(solver.scalarField(s::SmokeField::ForceMagnitude).at(3, 4) == 0.0f);
+}
