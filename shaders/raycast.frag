@@ -9,6 +9,7 @@
 #ifndef SHADING
 #define SHADING 0  // 0 none, 1 Phong, 2 Gooch
 #endif
+// MIP_SKIP: MIP jumps ahead where a bound channel of the volume texture allows it (see the MIP loop).
 // SKIP_BRICKS: empty-space skipping over the 8^3 bricks (as the CPU core: composite skips bricks the TF makes
 // transparent, MIP bricks whose maximum cannot raise the running maximum).
 // ILLUSTRATE (boundary / silhouette enhancement), DEPTH_CUE, AMBIENT (occlusion) and CORRECT_OPACITY (a step
@@ -18,6 +19,7 @@
 out vec4 fragColor;
 
 uniform float stepSize;       // voxels
+uniform float mipSkipVoxels;  // MIP_SKIP: voxels the bound covers (volume::kMipSkipVoxels)
 uniform float isoValue;
 uniform vec3 isoColor;
 uniform int bisection;
@@ -231,6 +233,26 @@ void main() {
       return;
     }
     float g = range > 0.0 ? (sampleVolume(p) - valueMin) / range : 0.0;
+    fragColor = vec4(g, g, g, 1.0);
+  }
+#elif MODE == 1 && defined(MIP_SKIP)
+  {
+    // volumeTex holds (value, bound), the bound being the largest voxel within mipSkipVoxels + 2 of each voxel
+    // (volume::mipBound). Where the filtered bound is no larger than the running maximum, no sample of the next
+    // mipSkipVoxels voxels can raise it: jump over them, on the sample lattice. The test rides on the fetch
+    // the sample needs anyway, so the loop stays as short as a plain MIP's (a software rasteriser runs every
+    // statement of it for all its lanes, which made the brick test of SKIP_BRICKS cost as much as a sample).
+    float best = -1e30;
+    vec3 tc = toTex(o + t * d), dtc = s * d / dims;
+    float jump = floor(mipSkipVoxels / s) + 1.0;
+    for (; t <= t1;) {
+      vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
+      float k = vb.g <= best ? jump : 1.0;
+      best = max(best, vb.r);
+      t += k * s;
+      tc += k * dtc;
+    }
+    float g = clamp(best * scale, 0.0, 1.0);
     fragColor = vec4(g, g, g, 1.0);
   }
 #elif MODE == 1

@@ -18,6 +18,7 @@
 #include "vislab/io/volume_io.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/util/error.h"
+#include "vislab/volume/dilated_max.h"
 
 namespace vislab::cli {
 
@@ -166,7 +167,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
         char* root = std::getenv("VISLAB_ROOT");
         app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);
         if (!gpu.program().rebuild()) throw Error("shaders/raycast.frag", gpu.program().error());
-        gpu.setVolume(v, g, sc.second);
+        const auto bound = s.mode == render::Mode::Mip ? volume::mipBound(v) : volume::Volume{};
+        gpu.setVolume(v, g, sc.second, 0, bound.empty() ? nullptr : &bound);
         gpu.setOcclusion(sc.occlusion, 1);
         gpu.setBricks(&bricks, 1);
         timedRepeat("render", o->repeat, [&] {

@@ -3,14 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vislab/volume/dilated_max.h"
+
 namespace vislab::app {
 
 GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
     : program_("raycast", shaderRoot, {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}) {}
 
 void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second,
-                             unsigned revision) {
+                             unsigned revision, const volume::Volume* mipBound) {
+  volume_ = &v;
+  mipBound_ = mipBound && mipBound->dims == v.dims && mipBound->data.size() == v.data.size() ? mipBound : nullptr;
   if (&v != uploadedVolume_ || v.dims != dims_) {
+    mipUploaded_ = nullptr;
     volumeTex_.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, v.data.data());
     dims_ = v.dims;
     minV_ = v.minValue;
@@ -49,10 +54,23 @@ void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revis
   occlusionRevision_ = revision;
 }
 
+bool GpuRaycaster::mipSkip(const render::RenderSettings& s) const {
+  return mipBound_ && s.emptySpaceSkipping && s.mode == render::Mode::Mip && s.interpolation == volume::Interpolation::Linear;
+}
+
+void GpuRaycaster::uploadMipTexture() {
+  if (mipUploaded_ == volume_) return;
+  std::vector<glm::vec2> packed(volume_->data.size());
+  for (size_t i = 0; i < packed.size(); ++i) packed[i] = {volume_->data[i], mipBound_->data[i]};
+  mipTex_.upload(dims_.x, dims_.y, dims_.z, GL_RG32F, GL_RG, GL_FLOAT, packed.data());
+  mipTex_.setFilter(GL_LINEAR);
+  mipUploaded_ = volume_;
+}
+
 namespace {
 // The shader variant for these settings: the mode, the shading and the optional terms as #defines
 // (see shaders/raycast.frag); the program is rebuilt when they change.
-std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool bricks) {
+std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool bricks, bool mipSkip) {
   std::string d = "#define MODE " + std::to_string(static_cast<int>(s.mode)) + "\n#define SHADING " +
                   std::to_string(static_cast<int>(s.shading)) + "\n#define INTERPOLATION " +
                   std::to_string(static_cast<int>(s.interpolation)) + "\n";
@@ -60,7 +78,9 @@ std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool
   if (s.depthCueK > 0.0f) d += "#define DEPTH_CUE 1\n";
   if (occlusion && s.aoStrength > 0.0f) d += "#define AMBIENT 1\n";
   if (s.step != 1.0f) d += "#define CORRECT_OPACITY 1\n";
-  if (bricks && s.emptySpaceSkipping && (s.mode == render::Mode::Mip || s.mode == render::Mode::Composite))
+  if (mipSkip)
+    d += "#define MIP_SKIP 1\n";
+  else if (bricks && s.emptySpaceSkipping && (s.mode == render::Mode::Mip || s.mode == render::Mode::Composite))
     d += "#define SKIP_BRICKS 1\n";
   return d;
 }
@@ -91,7 +111,8 @@ bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, g
 
 bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
                           const tf::TransferFunction2D& tf2d, int w, int h) {
-  program_.setProlog(variantDefines(s, hasOcclusion_, hasBricks_));  // rebuilds only when the variant changes
+  const bool mip = mipSkip(s);
+  program_.setProlog(variantDefines(s, hasOcclusion_, hasBricks_, mip));  // rebuilds only when the variant changes
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(s.background.x, s.background.y, s.background.z, 1.0f);
@@ -106,9 +127,11 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   volumeTex_.setFilter(GL_LINEAR);
   gradientTex_.setFilter(GL_LINEAR);
   occlusionTex_.setFilter(GL_LINEAR);
+  if (mip) uploadMipTexture();
   const auto& P = program_;
   P.use();
-  volumeTex_.bind(0);
+  if (mip) mipTex_.bind(0);  // (value, bound): the MIP variant reads both with one fetch
+  else volumeTex_.bind(0);
   gradientTex_.bind(1);
   tfTex_.bind(2);
   occlusionTex_.bind(3);
@@ -137,6 +160,7 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
     P.set("tfBounds", glm::vec2(0.5f / n, (n - 0.5f) / n));
   }
   P.set("stepSize", s.step);
+  P.set("mipSkipVoxels", static_cast<float>(volume::kMipSkipVoxels));
   P.set("isoValue", s.isoValue);
   P.set("isoColor", s.isoColor);
   P.set("bisection", s.bisection ? 1 : 0);

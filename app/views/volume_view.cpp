@@ -1,5 +1,7 @@
 #include "views/volume_view.h"
 
+#include "vislab/volume/dilated_max.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
@@ -22,6 +24,7 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path, const std::funct
   s->histogram2d = volume::histogram2D(s->volume, s->gradients, 256, 128);
   s->second = volume::computeSecondDerivative(s->gradients);
   s->histogramSecond = volume::histogramValueSecond(s->volume, s->second, 256, 128);
+  s->mipBound = volume::mipBound(s->volume);
   return s;
 }
 
@@ -92,7 +95,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
     else gpu_->program().rebuild();
   }
   if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
-  gpu_->setVolume(scene_->volume, scene_->gradients, &scene_->second, gradientRevision_);
+  gpu_->setVolume(scene_->volume, scene_->gradients, &scene_->second, gradientRevision_, &scene_->mipBound);
   gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
   const auto t0 = std::chrono::steady_clock::now();
   const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);

@@ -165,6 +165,7 @@ TEST_CASE("an error inside an included file names that file and its line") {
 
 #include "views/gpu_raycaster.h"
 #include "vislab/volume/builtin.h"
+#include "vislab/volume/dilated_max.h"
 
 TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 16/255 off silhouettes)") {
   REQUIRE(context().w != nullptr);
@@ -184,10 +185,11 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
   // The extensions' inputs: the second derivative (third TF axis) and an occlusion grid of the 1D TF.
   const auto second = vislab::volume::computeSecondDerivative(g);
   const auto occlusion = r::computeOcclusion(v.dims, r::voxelOpacity(v, sc.tf), 4.0f, 12, 0, &g);
+  const auto bound = vislab::volume::mipBound(v);
   gpu.setVolume(v, g, &second, 1);
   gpu.setOcclusion(&occlusion, 1);
   const int w = 96, h = 96;
-  for (int m = 0; m < 13; ++m) {
+  for (int m = 0; m < 14; ++m) {
     r::RenderSettings s;
     s.mode = static_cast<r::Mode>(m % 7);
     if (m == 8) s.mode = r::Mode::Composite;
@@ -227,6 +229,10 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
       s.mode = r::Mode::Mida;
       s.midaGamma = 0.5f;
     }
+    if (m == 13) {  // MIP jumping ahead with the bound (MIP_SKIP) instead of the bricks
+      s.mode = r::Mode::Mip;
+      gpu.setVolume(v, g, &second, 1, &bound);
+    }
     r::BrickGrid bricks = bricksBase;
     r::classifyBricks(bricks, sc.tf);
     sc.bricks = &bricks;
@@ -236,6 +242,15 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
     r::renderImage(sc, s, cam, w, h, cpu);
     REQUIRE(gpu.render(s, cam, sc.tf, sc.tf2d, w, h));
     gpuImg = gpu.readImage();
+    if (m == 13) {  // skipping is exact: the same picture as sampling every step
+      s.emptySpaceSkipping = false;
+      REQUIRE(gpu.render(s, cam, sc.tf, sc.tf2d, w, h));
+      const auto all = gpu.readImage();
+      float most = 0;
+      for (size_t i = 0; i < all.pixels.size(); ++i)
+        for (int k = 0; k < 3; ++k) most = std::max(most, std::fabs(all.pixels[i][k] - gpuImg.pixels[i][k]));
+      CHECK(most <= 1.0f / 255.0f);
+    }
     // Silhouette pixels: the CPU image changes by more than 0.1 to a 4-neighbour.
     double sum = 0;
     float maxOff = 0;

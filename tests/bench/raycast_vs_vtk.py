@@ -5,7 +5,8 @@ side in one run: the MRI head ch2.nii.gz of Debian's mricron-data, a 512 x 512 i
 the whole volume) and the same transfer function (the course's default over [0, max]). Modes: MIP,
 unshaded compositing, Phong-shaded compositing. Prints medians and ratios.
 
-Usage: tests/bench/raycast_vs_vtk.py [build/bin/vislab]   (needs a display: run under xvfb-run)
+Usage: tests/bench/raycast_vs_vtk.py [build/bin/vislab [cpu|gpu [mip|composite|phong]]]   (needs a display:
+run under xvfb-run); the optional words pick one backend and one mode.
 Installs python3-vtk9 and mricron-data with apt-get when they are missing.
 """
 import math, os, re, statistics, subprocess, sys, time
@@ -27,6 +28,8 @@ ensure(lambda: os.path.exists(HEAD), "mricron-data")
 import vtk
 
 vislab = sys.argv[1] if len(sys.argv) > 1 else "build/bin/vislab"
+backends = [sys.argv[2]] if len(sys.argv) > 2 else ["cpu", "gpu"]
+modes = [sys.argv[3]] if len(sys.argv) > 3 else ["mip", "composite", "phong"]
 W = H = 512
 AZ, EL, REPEAT = 30.0, 20.0, 5
 
@@ -94,9 +97,9 @@ def ours(mode, gpu=False):
     return float(re.search(r"median ([0-9.]+) ms", out).group(1))
 
 print(f"ch2.nii.gz {dims}, {W}x{H}, step 1 voxel, trilinear, 2 threads; VTK {vtk.vtkVersion.GetVTKVersion()}")
-for mode in ["mip", "composite", "phong"]:
+for mode in modes if "cpu" in backends else []:
     a, b = ours(mode), vtk_time(mode)
     print(f"  CPU {mode:9s}: vislab {a:7.1f} ms   VTK fixed-point {b:7.1f} ms   ratio {b / a:5.2f}x")
-for mode in ["mip", "composite", "phong"]:
+for mode in modes if "gpu" in backends else []:
     a, b = ours(mode, gpu=True), vtk_time(mode, gpu=True)
     print(f"  GPU {mode:9s}: vislab {a:7.1f} ms   VTK OpenGL GPU mapper {b:7.1f} ms   ratio {b / a:5.2f}x (same OpenGL)")

@@ -1,10 +1,12 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "vislab/util/error.h"
 #include "vislab/volume/builtin.h"
+#include "vislab/volume/dilated_max.h"
 #include "vislab/volume/gradient.h"
 #include "vislab/volume/histogram.h"
 #include "vislab/volume/sampling.h"
@@ -100,4 +102,34 @@ TEST_CASE("built-in volumes") {
   CHECK(ct.maxValue == doctest::Approx(3000.0));
   CHECK_THROWS_AS(vol::makeBuiltin("teapot"), vislab::Error);
   CHECK_THROWS_AS(vol::makeBuiltin("shepp-logan", 4), vislab::Error);
+}
+
+TEST_CASE("dilatedMax: each voxel is the maximum of its clipped cube, against brute force") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> any(-5.0f, 5.0f);
+  const glm::ivec3 d(9, 6, 13);  // lengths below, equal to and above the window sizes used
+  auto v = vislab::volume::makeVolume(d, [&](int, int, int) { return any(rng); });
+  for (int r : {1, 2, 3, 6}) {
+    const auto m = vislab::volume::dilatedMax(v, r);
+    int wrong = 0;
+    for (int z = 0; z < d.z; ++z)
+      for (int y = 0; y < d.y; ++y)
+        for (int x = 0; x < d.x; ++x) {
+          float best = -1e30f;
+          for (int c = std::max(0, z - r); c <= std::min(d.z - 1, z + r); ++c)
+            for (int b = std::max(0, y - r); b <= std::min(d.y - 1, y + r); ++b)
+              for (int a = std::max(0, x - r); a <= std::min(d.x - 1, x + r); ++a) best = std::max(best, v.at(a, b, c));
+          wrong += m.at(x, y, z) != best;
+        }
+    CHECK(wrong == 0);
+  }
+  // A single bright voxel grows into a cube of side 2r + 1, clipped at the border.
+  auto one = vislab::volume::makeVolume(d, [](int x, int y, int z) { return x == 1 && y == 4 && z == 6 ? 2.0f : 0.0f; });
+  const auto m = vislab::volume::dilatedMax(one, 2);
+  CHECK(m.at(0, 2, 4) == 2.0f);
+  CHECK(m.at(3, 5, 8) == 2.0f);
+  CHECK(m.at(4, 4, 6) == 0.0f);
+  CHECK(m.at(1, 1, 6) == 0.0f);
+  CHECK(m.maxValue == 2.0f);
+  CHECK(vislab::volume::dilatedMax(one, 0).at(1, 4, 6) == 2.0f);
 }

@@ -1,0 +1,19 @@
+#pragma once
+#include "vislab/volume/volume.h"
+
+namespace vislab::volume {
+
+// Grey-value dilation: every voxel becomes the largest voxel of the (2 radius + 1)^3 cube around it (clipped
+// to the volume). Separable (one pass per axis) with the van Herk / Gil-Werman running maximum, three
+// comparisons per voxel and pass whatever the radius. The GPU MIP skips ahead where this bounds what the
+// next samples can reach (see shaders/raycast.frag). radius < 1 returns a copy.
+Volume dilatedMax(const Volume& v, int radius);
+
+// The GPU MIP's jump: where the bound at a sample is no larger than the running maximum, the samples of the
+// next kMipSkipVoxels voxels cannot raise it and are skipped. A trilinear sample within that distance reads
+// voxels up to kMipSkipVoxels + 1 away, and the bound itself is filtered from corners up to 1 voxel away:
+// the bound volume is dilatedMax(v, kMipSkipVoxels + 2).
+constexpr int kMipSkipVoxels = 4;
+inline Volume mipBound(const Volume& v) { return dilatedMax(v, kMipSkipVoxels + 2); }
+
+}  // namespace vislab::volume
