@@ -352,20 +352,21 @@ void main() {
     float depthScale = 1.0 / max(1e-6, length(hi));
     vec3 tc = toTex(o + t * d), dtc = s * d / dims;
 #if defined(SKIP_BRICKS) && MODE == 4
-    vec3 invD = 1.0 / d;
-    float exitT = -1.0;  // samples before this t lie in a brick found not transparent
+    // The brick under each sample, by a nearest fetch at a coordinate advanced with the sample's: where it and
+    // its neighbours are transparent (r = 1), so is everything within 8 voxels, and the ray jumps 8 voxels. One
+    // cheap fetch per step: a software rasteriser runs every statement of the loop for all its lanes, so
+    // finding where the ray leaves a brick would cost each sample as much as the sample itself.
+    vec3 bc = (o + t * d) / (8.0 * brickCount), dbc = s * d / (8.0 * brickCount);
+    float jump = floor(8.0 / s) + 1.0;
 #endif
     for (; t <= t1; t += s, tc += dtc) {
 #if defined(SKIP_BRICKS) && MODE == 4
-      if (t > exitT) {  // entering a brick: skip it whole when the TF makes it transparent
-        vec4 info;
-        exitT = brickExit(o, invD, o + t * d, info);
-        if (info.r > 0.5) {
-          float k = max(floor((exitT - t) / s), 0.0);  // stay on the sample lattice
-          t += k * s;
-          tc += k * dtc;
-          continue;
-        }
+      float k = textureLod(brickTex, bc, 0.0).r > 0.5 ? jump : 1.0;
+      bc += k * dbc;
+      if (k > 1.0) {  // the loop adds the last step
+        t += (k - 1.0) * s;
+        tc += (k - 1.0) * dtc;
+        continue;
       }
 #endif
       vec3 p = o + t * d;

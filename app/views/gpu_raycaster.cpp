@@ -37,8 +37,20 @@ void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolu
 void GpuRaycaster::setBricks(const render::BrickGrid* b, unsigned revision) {
   hasBricks_ = b && !b->maxV.empty() && b->empty.size() == b->maxV.size();
   if (!hasBricks_ || revision == brickRevision_) return;
+  // r: the brick and its 26 neighbours are transparent, so every point within 8 voxels of any point in it is
+  // (compositing jumps 8 voxels on one fetch, see shaders/raycast.frag); g: the brick's maximum (MIP).
+  const glm::ivec3 n = b->bricks;
+  auto at = [&](int x, int y, int z) { return (static_cast<size_t>(z) * n.y + y) * n.x + x; };
   std::vector<glm::vec2> texels(b->maxV.size());
-  for (size_t i = 0; i < texels.size(); ++i) texels[i] = {b->empty[i] ? 1.0f : 0.0f, b->maxV[i]};
+  for (int z = 0; z < n.z; ++z)
+    for (int y = 0; y < n.y; ++y)
+      for (int x = 0; x < n.x; ++x) {
+        bool clear = true;
+        for (int c = std::max(0, z - 1); c <= std::min(n.z - 1, z + 1) && clear; ++c)
+          for (int bb = std::max(0, y - 1); bb <= std::min(n.y - 1, y + 1) && clear; ++bb)
+            for (int a = std::max(0, x - 1); a <= std::min(n.x - 1, x + 1) && clear; ++a) clear = b->empty[at(a, bb, c)] != 0;
+        texels[at(x, y, z)] = {clear ? 1.0f : 0.0f, b->maxV[at(x, y, z)]};
+      }
   brickTex_.upload(b->bricks.x, b->bricks.y, b->bricks.z, GL_RG32F, GL_RG, GL_FLOAT, texels.data());
   brickTex_.setFilter(GL_NEAREST);
   brickCount_ = b->bricks;
