@@ -522,6 +522,7 @@ void ensureSideB(Lab& lab) {
     lab.compare = std::make_unique<CompareView>(lab.opt.shaderRoot);
     lab.watcher.watch(&b.field2d->program(), lab.labTime);
     lab.watcher.watch(&b.heightplot->program(), lab.labTime);
+    lab.watcher.watch(&b.heightplot->lineProgram(), lab.labTime);
     lab.watcher.watch(&lab.compare->program(), lab.labTime);
   }
   syncFiles(lab, *b.volume, *b.shadertoy, vs, lab.bVolume, lab.bShader);
@@ -991,11 +992,15 @@ int loop(Lab& lab) {
   const double fixedStep = lab.opt.timeStep > 0 ? lab.opt.timeStep : offline ? 1.0 / 60.0 : 0.0;
   auto last = std::chrono::steady_clock::now();
   const auto start = last;
+  // VISLAB_FRAME_STATS=1: the median time between frames (after 10 frames of warm-up) printed at the end.
+  const bool stats = std::getenv("VISLAB_FRAME_STATS") != nullptr;
+  std::vector<double> frameTimes;
   while (!glfwWindowShouldClose(lab.window)) {
     glfwPollEvents();
     const auto now = std::chrono::steady_clock::now();
     const double realDt = std::chrono::duration<double>(now - last).count();
     last = now;
+    if (stats && lab.frame > 10) frameTimes.push_back(realDt);
     const double dt = fixedStep > 0 ? fixedStep : std::min(realDt, 0.25);
     lab.labTime += dt;
     lab.watcher.poll(offline ? lab.labTime : std::chrono::duration<double>(now - start).count());
@@ -1059,6 +1064,11 @@ int loop(Lab& lab) {
     }
     glfwSwapBuffers(lab.window);
   }
+  if (stats && !frameTimes.empty()) {
+    std::nth_element(frameTimes.begin(), frameTimes.begin() + frameTimes.size() / 2, frameTimes.end());
+    const double median = frameTimes[frameTimes.size() / 2];
+    std::printf("frames: %zu timed, median %.2f ms (%.1f fps)\n", frameTimes.size(), 1000.0 * median, 1.0 / median);
+  }
   return 0;
 }
 
@@ -1107,6 +1117,7 @@ int runLab(const LabOptions& opt) {
       for (int i = 0; i < n; ++i) l->dropped.emplace_back(paths[i]);
     });
     lab.watcher.watch(&lab.heightplot->program(), 0.0);
+    lab.watcher.watch(&lab.heightplot->lineProgram(), 0.0);
     lab.watcher.watch(&lab.field2d->program(), 0.0);
     syncFiles(lab, *lab.volume, *lab.shadertoy, lab.state, lab.aVolume, lab.aShader);  // the shader and its hints
     loadRecent(lab);

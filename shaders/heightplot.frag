@@ -4,23 +4,35 @@
 // the Gouraud lighting terms come from the vertex shader.
 #include "lib/colormap.glsl"
 
-in float vValue;
-in vec2 vGradient;
-in vec2 vLight;
 out vec4 fragColor;
 
-uniform int colorMode;         // 0 colormap, 1 gradient x/y, 2 bivariate
+// COLOR_MODE (0 colormap, 1 gradient x/y, 2 bivariate) and SOLID (wireframe and lines: solidColor when its alpha
+// is > 0) are #defines set by the lab, one program each: a software rasteriser runs every branch for every
+// fragment, and the surface is most of the frame.
+#ifndef COLOR_MODE
+#define COLOR_MODE 0
+#endif
+in float vValue;
+#if COLOR_MODE != 0
+in vec2 vGradient;
+#endif
+in vec2 vLight;
 uniform float gradientScale;   // multiplies gradients before display / clamping
-uniform vec4 solidColor;       // a > 0: draw this colour (wireframe, lines)
+uniform vec4 solidColor;       // SOLID: a > 0 draws this colour
 
 void main() {
+#ifdef SOLID
   if (solidColor.a > 0.0) {
     fragColor = solidColor;
     return;
   }
+#endif
+#if COLOR_MODE == 1  // gradient view: |dh/dx| in red, |dh/dy| in green
+  vec3 base = vec3(clamp(abs(vGradient) * gradientScale, 0.0, 1.0), 0.0);
+#elif COLOR_MODE == 2
+  vec3 base = mix(vec3(0.3), mapValue(vValue), clamp(length(vGradient) * gradientScale, 0.0, 1.0));
+#else
   vec3 base = mapValue(vValue);
-  // Gradient view: |dh/dx| in red, |dh/dy| in green.
-  if (colorMode == 1) base = vec3(clamp(abs(vGradient) * gradientScale, 0.0, 1.0), 0.0);
-  else if (colorMode == 2) base = mix(vec3(0.3), base, clamp(length(vGradient) * gradientScale, 0.0, 1.0));
+#endif
   fragColor = vec4(base * vLight.x + vec3(vLight.y), 1.0);
 }

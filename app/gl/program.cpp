@@ -56,14 +56,15 @@ Program::~Program() {
   if (id_) glDeleteProgram(id_);
 }
 
-// Every stage assembled (includes resolved, the prolog in the fragment stage, @toggle defines
+// Every stage assembled (includes resolved, the prologs in the fragment and vertex stages, @toggle defines
 // applied), and the hash of the result: the one place both rebuild() and the watcher's check use.
 size_t Program::assembleAll(std::vector<glsl::AssembledSource>& out) const {
   const auto reader = fileReaderUnder(root_);
-  size_t h = std::hash<std::string>{}(prolog_);
+  size_t h = std::hash<std::string>{}(prolog_) ^ 31u * std::hash<std::string>{}(vertexProlog_);
   out.clear();
   for (const auto& st : stages_) {
-    out.push_back(glsl::assemble(st.path, "shaders", st.type == GL_FRAGMENT_SHADER ? prolog_ : "", reader));
+    const std::string& prolog = st.type == GL_FRAGMENT_SHADER ? prolog_ : st.type == GL_VERTEX_SHADER ? vertexProlog_ : std::string();
+    out.push_back(glsl::assemble(st.path, "shaders", prolog, reader));
     if (!toggles_.empty()) out.back().text = glsl::applyToggles(out.back().text, toggles_);
     h = h * 1000003u ^ std::hash<std::string>{}(out.back().text + out.back().error);
   }
@@ -127,9 +128,12 @@ bool Program::rebuild() {
 
 // Unchanged input is no rebuild, even for a failed program: callers set these every frame, and a file
 // that does not compile is rebuilt by the watcher when it changes.
-bool Program::setProlog(const std::string& prolog) {
-  if (prolog == prolog_) return id_ != 0;
-  prolog_ = prolog;
+bool Program::setProlog(const std::string& prolog) { return setProlog(prolog, vertexProlog_); }
+
+bool Program::setProlog(const std::string& fragment, const std::string& vertex) {
+  if (fragment == prolog_ && vertex == vertexProlog_) return id_ != 0;
+  prolog_ = fragment;
+  vertexProlog_ = vertex;
   return rebuild();
 }
 

@@ -29,6 +29,8 @@ class Program {
   bool rebuild();
   // Changes the prolog injected into the fragment stage (e.g. #defines) and rebuilds when it differs.
   bool setProlog(const std::string& prolog);
+  // The same with a prolog for the vertex stage too (a variant's #defines that both stages read).
+  bool setProlog(const std::string& fragment, const std::string& vertex);
   // Switches `#define NAME // @toggle` lines on or off (glsl::applyToggles) and rebuilds.
   bool setToggles(const std::map<std::string, bool>& toggles);
   const std::string& name() const { return name_; }
@@ -59,7 +61,7 @@ class Program {
 
  private:
   size_t assembleAll(std::vector<glsl::AssembledSource>& out) const;
-  std::string name_, root_, prolog_;
+  std::string name_, root_, prolog_, vertexProlog_;
   std::map<std::string, bool> toggles_;
   std::vector<ShaderStage> stages_;
   GLuint id_ = 0;

@@ -35,7 +35,9 @@ void uploadInPlace(GLuint buffer, size_t& capacity, const void* data, size_t byt
 
 HeightplotView::HeightplotView(const std::string& shaderRoot)
     : program_("heightplot", shaderRoot,
-               {{GL_VERTEX_SHADER, "shaders/heightplot.vert"}, {GL_FRAGMENT_SHADER, "shaders/heightplot.frag"}}) {
+               {{GL_VERTEX_SHADER, "shaders/heightplot.vert"}, {GL_FRAGMENT_SHADER, "shaders/heightplot.frag"}}),
+      lineProgram_("heightplot lines", shaderRoot,
+                   {{GL_VERTEX_SHADER, "shaders/heightplot.vert"}, {GL_FRAGMENT_SHADER, "shaders/heightplot.frag"}}) {
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
   glGenBuffers(1, &ebo_);
@@ -76,10 +78,23 @@ void HeightplotView::uploadMesh(const HeightplotFrame& f, float scale) {
   heightfield::buildVertices(shifted_, f.color ? *f.color : h, scale, vertices_);
   if (f.color == nullptr || f.color == f.height)
     for (size_t i = 0; i < h.size(); ++i) vertices_[i].value = h.data[i];
+  // Rows `stride` vertices apart and cells in bands (gridIndicesBanded): llvmpipe's vertex cache then reuses
+  // most vertices instead of shading each up to six times (rows 256 apart met in it).
+  constexpr int kBand = 16;
+  const int stride = heightfield::cacheFriendlyStride(h.width, kBand);
+  const heightfield::Vertex* upload = vertices_.data();
+  if (stride != h.width) {
+    padded_.resize(static_cast<size_t>(stride) * h.height);
+    for (int y = 0; y < h.height; ++y)
+      std::copy_n(vertices_.begin() + static_cast<std::ptrdiff_t>(y) * h.width, h.width,
+                  padded_.begin() + static_cast<std::ptrdiff_t>(y) * stride);
+    upload = padded_.data();
+  }
+  const size_t uploadCount = static_cast<size_t>(stride) * h.height;
   glBindVertexArray(vao_);
-  uploadInPlace(vbo_, vboCapacity_, vertices_.data(), vertices_.size() * sizeof(heightfield::Vertex));
+  uploadInPlace(vbo_, vboCapacity_, upload, uploadCount * sizeof(heightfield::Vertex));
   if (h.width != meshW_ || h.height != meshH_) {
-    const auto idx = heightfield::gridIndices(h.width, h.height);
+    const auto idx = heightfield::gridIndicesBanded(h.width, h.height, stride, kBand);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)), idx.data(), GL_STATIC_DRAW);
     indexCount_ = idx.size();
@@ -111,7 +126,11 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   fbo_.bind();
   glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  program_.setProlog(colormapProlog(cm));  // rebuilds only when it changes
+  // Rebuilt only when the prolog changes.
+  const std::string variant =
+      "#define COLOR_MODE " + std::to_string(std::clamp(s.colorMode, 0, 2)) + "\n" + (s.shading ? "#define GOURAUD 1\n" : "");
+  program_.setProlog(colormapProlog(cm) + variant, variant);
+  lineProgram_.setProlog(colormapProlog(cm) + "#define SOLID 1\n", "");
   if (!f.height || f.height->width < 2 || f.height->height < 2 || !program_.valid()) {
     gl::Framebuffer::unbind();
     return;
@@ -129,40 +148,46 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   size_ = {w, h};
   glEnable(GL_DEPTH_TEST);
   program_.use();
-  program_.set("model", model);
-  program_.set("viewProjection", vp);
-  program_.set("material", glm::vec4(s.material[0], s.material[1], s.material[2], s.material[3]));
-  program_.set("lightPosition", glm::vec3(s.light[0], s.light[1], s.light[2]) / 500.0f);
-  program_.set("eyePosition", s.camera.eye());
-  program_.set("colorMode", s.colorMode);
-  program_.set("gradientScale", s.gradientScale);
-  program_.set("zOffset", 0.0f);
-  setColormapUniforms(program_, cm, table, cmapTex_, 0);
+  setUniforms(program_, s, cm, table, model, vp);
   program_.set("shading", s.shading ? 1 : 0);
-  program_.set("solidColor", glm::vec4(0.0f));
   glBindVertexArray(vao_);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);  // lines drawn over the surface win the depth test
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
   glDisable(GL_POLYGON_OFFSET_FILL);
-  if (s.wireframe) {
-    program_.set("shading", 0);
-    program_.set("solidColor", glm::vec4(0.05f, 0.05f, 0.05f, 1.0f));
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  }
-  if (lineCount_ > 0) {
-    program_.set("shading", 0);
-    program_.set("colorMode", 0);
-    program_.set("solidColor", f.isolinesByValue ? glm::vec4(0.0f)
-                                                 : glm::vec4(f.isolineColor.r, f.isolineColor.g, f.isolineColor.b, 1.0f));
-    glBindVertexArray(lineVao_);
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lineCount_));
+  if ((s.wireframe || lineCount_ > 0) && lineProgram_.valid()) {
+    lineProgram_.use();
+    setUniforms(lineProgram_, s, cm, table, model, vp);
+    lineProgram_.set("shading", 0);
+    if (s.wireframe) {
+      lineProgram_.set("solidColor", glm::vec4(0.05f, 0.05f, 0.05f, 1.0f));
+      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
+      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    }
+    if (lineCount_ > 0) {  // isolines: their own colour, or the colormap's (solidColor.a = 0)
+      lineProgram_.set("solidColor", f.isolinesByValue ? glm::vec4(0.0f)
+                                                       : glm::vec4(f.isolineColor.r, f.isolineColor.g, f.isolineColor.b, 1.0f));
+      glBindVertexArray(lineVao_);
+      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lineCount_));
+    }
   }
   glBindVertexArray(0);
   glDisable(GL_DEPTH_TEST);
   gl::Framebuffer::unbind();
+}
+
+void HeightplotView::setUniforms(const gl::Program& p, const HeightplotSettings& s, const ColormapSettings& cm,
+                                 const std::vector<color::Rgb>& table, const glm::mat4& model, const glm::mat4& vp) {
+  p.set("model", model);
+  p.set("viewProjection", vp);
+  p.set("material", glm::vec4(s.material[0], s.material[1], s.material[2], s.material[3]));
+  p.set("lightPosition", glm::vec3(s.light[0], s.light[1], s.light[2]) / 500.0f);
+  p.set("eyePosition", s.camera.eye());
+  p.set("gradientScale", s.gradientScale);
+  p.set("zOffset", 0.0f);
+  setColormapUniforms(p, cm, table, cmapTex_, 0);
+  p.set("solidColor", glm::vec4(0.0f));
 }
 
 bool HeightplotView::pick(glm::vec2 px, glm::vec2& cell) const {

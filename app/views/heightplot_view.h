@@ -28,7 +28,9 @@ class HeightplotView {
  public:
   explicit HeightplotView(const std::string& shaderRoot);
   ~HeightplotView();
+  // The surface's program (a variant per colour mode) and the one for wireframe and lines (SOLID).
   gl::Program& program() { return program_; }
+  gl::Program& lineProgram() { return lineProgram_; }
   // Mouse: left drag rotates, right drag pans, wheel zooms (only when the view is hovered).
   void handleInput(const ViewInput& in, HeightplotSettings& s, int viewHeight) const;
   void render(const HeightplotFrame& f, const HeightplotSettings& s, const ColormapSettings& cm,
@@ -41,13 +43,15 @@ class HeightplotView {
 
  private:
   void uploadMesh(const HeightplotFrame& f, float scale);
-  gl::Program program_;
+  void setUniforms(const gl::Program& p, const HeightplotSettings& s, const ColormapSettings& cm,
+                   const std::vector<color::Rgb>& table, const glm::mat4& model, const glm::mat4& vp);
+  gl::Program program_, lineProgram_;
   gl::Texture cmapTex_{GL_TEXTURE_1D};
   gl::Framebuffer fbo_;
   GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, lineVao_ = 0, lineVbo_ = 0;
   int meshW_ = 0, meshH_ = 0;
   size_t indexCount_ = 0, vboCapacity_ = 0, lineCapacity_ = 0, lineCount_ = 0;
-  std::vector<heightfield::Vertex> vertices_, lineVertices_;
+  std::vector<heightfield::Vertex> vertices_, lineVertices_, padded_;  // padded_: rows at the upload's stride
   field::ScalarGrid shifted_;
   glm::mat4 modelViewProjection_{1.0f};  // of the last frame, for picking
   float scale_ = 1.0f;

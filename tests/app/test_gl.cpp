@@ -110,6 +110,32 @@ TEST_CASE("every shader in shaders/ compiles and links") {
   CHECK(built >= 4);
 }
 
+TEST_CASE("a vertex prolog reaches the vertex stage; every height plot variant builds") {
+  REQUIRE(context().w != nullptr);
+  const fs::path root = fs::temp_directory_path() / "vislab_test_vprolog";
+  fs::remove_all(root);
+  // The quad moves off screen when the vertex stage sees AWAY.
+  writeFile(root / "shaders/t.vert", "#version 330 core\nvoid main() { vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);\n"
+                                     "gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n#ifdef AWAY\ngl_Position.x += 10.0;\n#endif\n}\n");
+  writeFile(root / "shaders/t.frag", frag("1.0, 0.0, 0.0, 1.0"));
+  Program p("vprolog", root.string(), {{GL_VERTEX_SHADER, "shaders/t.vert"}, {GL_FRAGMENT_SHADER, "shaders/t.frag"}});
+  REQUIRE(p.rebuild());
+  CHECK(renderCentre(p)[0] == 255);
+  REQUIRE(p.setProlog("", "#define AWAY 1\n"));
+  CHECK(renderCentre(p)[0] == 0);
+  REQUIRE(p.setProlog("#define AWAY 1\n", ""));  // the fragment prolog alone leaves the vertex stage as it was
+  CHECK(renderCentre(p)[0] == 255);
+  fs::remove_all(root);
+  // The lab's height plot programs: each colour mode with and without Gouraud shading, and the lines' variant.
+  Program hp("heightplot", VISLAB_SOURCE_DIR, {{GL_VERTEX_SHADER, "shaders/heightplot.vert"}, {GL_FRAGMENT_SHADER, "shaders/heightplot.frag"}});
+  for (int mode = 0; mode < 3; ++mode)
+    for (const char* gouraud : {"", "#define GOURAUD 1\n"}) {
+      const std::string v = "#define COLOR_MODE " + std::to_string(mode) + "\n" + gouraud;
+      CHECK_MESSAGE(hp.setProlog("#define COLORMAP_LINEAR 1\n" + v, v), hp.error());
+    }
+  CHECK_MESSAGE(hp.setProlog("#define SOLID 1\n", ""), hp.error());
+}
+
 TEST_CASE("a broken edit reports file:line and the last good program keeps drawing") {
   REQUIRE(context().w != nullptr);
   const fs::path root = fs::temp_directory_path() / "vislab_test_reload";

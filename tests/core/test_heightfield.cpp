@@ -1,6 +1,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <set>
+#include <tuple>
+#include <vector>
 
 #include "vislab/heightfield/heightfield.h"
 #include "vislab/render/orbit_camera.h"
@@ -54,6 +57,33 @@ TEST_CASE("heightfield: indices and bilinear lifting") {
   h.data = {0, 1, 2, 3};
   CHECK(hf::bilinear(h, 0.5f, 0.5f) == doctest::Approx(1.5));
   CHECK(hf::bilinear(h, 9.0f, -3.0f) == doctest::Approx(1.0));  // clamped to the grid
+}
+
+TEST_CASE("heightfield: banded indices are the same triangles, in bands, with a padded stride") {
+  // Every cell's two triangles exactly once, with the row-major order's winding, whatever the band.
+  for (auto [w, h, band] : {std::tuple{5, 4, 2}, std::tuple{7, 3, 16}, std::tuple{2, 2, 1}, std::tuple{9, 5, 3}}) {
+    const int stride = w + 3;
+    const auto idx = hf::gridIndicesBanded(w, h, stride, band);
+    REQUIRE(idx.size() == static_cast<size_t>((w - 1) * (h - 1) * 6));
+    std::set<std::vector<unsigned>> banded, plain;
+    for (size_t i = 0; i < idx.size(); i += 3) banded.insert({idx[i], idx[i + 1], idx[i + 2]});
+    const auto ref = hf::gridIndices(w, h);
+    auto restride = [&](unsigned k) { return k / w * stride + k % w; };
+    for (size_t i = 0; i < ref.size(); i += 3) plain.insert({restride(ref[i]), restride(ref[i + 1]), restride(ref[i + 2])});
+    CHECK(banded == plain);
+  }
+  // The first band is walked up all its rows before the second starts: cells (0..1, y) for every y, then x = 2.
+  const auto idx = hf::gridIndicesBanded(5, 4, 5, 2);
+  CHECK(idx[0] == 0);
+  CHECK(idx[6] == 1);
+  CHECK(idx[12] == 5);  // the next row of the band
+  CHECK(idx[36] == 2);  // after 3 rows x 2 cells, the second band
+  // Strides: 256 (rows meet modulo 256) and 512 are padded, 64 and 200 are not.
+  CHECK(hf::cacheFriendlyStride(256, 16) == 274);
+  CHECK(hf::cacheFriendlyStride(512, 16) == 530);
+  CHECK(hf::cacheFriendlyStride(250, 16) == 268);
+  CHECK(hf::cacheFriendlyStride(64, 16) == 64);
+  CHECK(hf::cacheFriendlyStride(200, 16) == 200);
 }
 
 TEST_CASE("orbit camera: the eye is at the distance, pitch clamped, zoom multiplies") {

@@ -42,6 +42,27 @@ std::vector<unsigned> gridIndices(int w, int h) {
   return idx;
 }
 
+std::vector<unsigned> gridIndicesBanded(int w, int h, int stride, int band) {
+  std::vector<unsigned> idx;
+  if (w < 2 || h < 2 || stride < w) return idx;
+  band = std::max(band, 1);
+  idx.reserve(static_cast<size_t>(w - 1) * (h - 1) * 6);
+  for (int x0 = 0; x0 + 1 < w; x0 += band)
+    for (int y = 0; y + 1 < h; ++y)
+      for (int x = x0; x < std::min(x0 + band, w - 1); ++x) {
+        const unsigned a = static_cast<unsigned>(y * stride + x), b = a + 1, c = a + static_cast<unsigned>(stride), d = c + 1;
+        idx.insert(idx.end(), {a, b, d, a, d, c});
+      }
+  return idx;
+}
+
+int cacheFriendlyStride(int width, int band) {
+  // Two consecutive rows of a band occupy cache slots (y stride + x) mod 256 for x over band + 1 columns; they
+  // collide when stride mod 256 is within band + 1 of 0 (or of 256).
+  const int r = width % 256;
+  return (r <= band + 1 || r >= 256 - band - 1) ? width + band + 2 : width;
+}
+
 float bilinear(const field::ScalarGrid& g, float x, float y) {
   if (g.empty()) return 0.0f;
   x = std::clamp(x, 0.0f, static_cast<float>(g.width - 1));

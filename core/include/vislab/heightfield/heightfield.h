@@ -31,6 +31,14 @@ void buildVertices(const field::ScalarGrid& h, const field::ScalarGrid& color, f
 // Triangle indices of a width x height vertex grid (two triangles per cell), counter-clockwise seen from +z.
 std::vector<unsigned> gridIndices(int width, int height);
 
+// The same triangles for a vertex buffer whose rows are `stride` vertices apart (vertex (x, y) at y stride + x,
+// stride >= width), visited in vertical bands of `band` cells, all rows of a band before the next: the
+// vertices a cell shares with the row below were used a band's width earlier, so a small vertex cache
+// (Mesa's draw module keeps 256, indexed by vertex number modulo 256) still holds them.
+std::vector<unsigned> gridIndicesBanded(int width, int height, int stride, int band);
+// A row stride for gridIndicesBanded: width, padded where rows would meet in a cache indexed modulo 256.
+int cacheFriendlyStride(int width, int band);
+
 // Bilinear value of g at (x, y) in sample units, clamped to the grid (for lifting lines onto the surface).
 float bilinear(const field::ScalarGrid& g, float x, float y);
 
