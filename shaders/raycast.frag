@@ -9,7 +9,8 @@
 #ifndef SHADING
 #define SHADING 0  // 0 none, 1 Phong, 2 Gooch
 #endif
-// MIP_SKIP: MIP jumps ahead where a bound channel of the volume texture allows it (see the MIP loop).
+// BOUND_SKIP: MIP and compositing jump ahead where a bound channel of the volume texture allows it (see the
+// MIP loop; compositing jumps where the bound is inside the TF's leading transparent run).
 // SKIP_BRICKS: empty-space skipping over the 8^3 bricks (as the CPU core: composite skips bricks the TF makes
 // transparent, MIP bricks whose maximum cannot raise the running maximum).
 // ILLUSTRATE (boundary / silhouette enhancement), DEPTH_CUE, AMBIENT (occlusion) and CORRECT_OPACITY (a step
@@ -19,7 +20,8 @@
 out vec4 fragColor;
 
 uniform float stepSize;       // voxels
-uniform float mipSkipVoxels;  // MIP_SKIP: voxels the bound covers (volume::kMipSkipVoxels)
+uniform float mipSkipVoxels;  // BOUND_SKIP: voxels the bound covers (volume::kMipSkipVoxels)
+uniform float transparentBelow;  // BOUND_SKIP compositing: the TF is transparent up to this value
 uniform float isoValue;
 uniform vec3 isoColor;
 uniform int bisection;
@@ -235,7 +237,7 @@ void main() {
     float g = range > 0.0 ? (sampleVolume(p) - valueMin) / range : 0.0;
     fragColor = vec4(g, g, g, 1.0);
   }
-#elif MODE == 1 && defined(MIP_SKIP)
+#elif MODE == 1 && defined(BOUND_SKIP)
   {
     // volumeTex holds (value, bound), the bound being the largest voxel within mipSkipVoxels + 2 of each voxel
     // (volume::mipBound). Where the filtered bound is no larger than the running maximum, no sample of the next
@@ -351,6 +353,9 @@ void main() {
     float A = 0.0;
     float depthScale = 1.0 / max(1e-6, length(hi));
     vec3 tc = toTex(o + t * d), dtc = s * d / dims;
+#if defined(BOUND_SKIP) && MODE == 4
+    float jump = floor(mipSkipVoxels / s) + 1.0;
+#endif
 #if defined(SKIP_BRICKS) && MODE == 4
     // The brick under each sample, by a nearest fetch at a coordinate advanced with the sample's: where it and
     // its neighbours are transparent (r = 1), so is everything within 8 voxels, and the ray jumps 8 voxels. One
@@ -370,7 +375,19 @@ void main() {
       }
 #endif
       vec3 p = o + t * d;
+#if defined(BOUND_SKIP) && MODE == 4
+      // (value, bound) in one fetch: where the bound is in the transparent run, so is every sample of the next
+      // mipSkipVoxels voxels (the loop adds the last step).
+      vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
+      if (vb.g <= transparentBelow) {
+        t += (jump - 1.0) * s;
+        tc += (jump - 1.0) * dtc;
+        continue;
+      }
+      vec4 c = classify(vb.r, p);
+#else
       vec4 c = classify(sampleAt(p, tc), p);
+#endif
 #if SHADING != 0 || defined(ILLUSTRATE) || defined(AMBIENT) || defined(DEPTH_CUE)
       if (c.a <= 0.0) continue;  // spares the lighting; unlit, a transparent sample adds nothing anyway
 #endif

@@ -167,7 +167,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
         char* root = std::getenv("VISLAB_ROOT");
         app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);
         if (!gpu.program().rebuild()) throw Error("shaders/raycast.frag", gpu.program().error());
-        const auto bound = s.mode == render::Mode::Mip ? volume::mipBound(v) : volume::Volume{};
+        const auto bound = s.mode == render::Mode::Mip || s.mode == render::Mode::Composite ? volume::mipBound(v) : volume::Volume{};
         gpu.setVolume(v, g, sc.second, 0, bound.empty() ? nullptr : &bound);
         gpu.setOcclusion(sc.occlusion, 1);
         gpu.setBricks(&bricks, 1);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "vislab/volume/dilated_max.h"
 
@@ -66,8 +67,12 @@ void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revis
   occlusionRevision_ = revision;
 }
 
-bool GpuRaycaster::mipSkip(const render::RenderSettings& s) const {
-  return mipBound_ && s.emptySpaceSkipping && s.mode == render::Mode::Mip && s.interpolation == volume::Interpolation::Linear;
+bool GpuRaycaster::boundSkip(const render::RenderSettings& s, const tf::TfTable& tf) const {
+  if (!mipBound_ || !s.emptySpaceSkipping || s.interpolation != volume::Interpolation::Linear) return false;
+  // Compositing jumps where nothing within reach rises above the TF's leading transparent run: worth it when
+  // there is one (else the bricks do better).
+  return s.mode == render::Mode::Mip ||
+         (s.mode == render::Mode::Composite && tf.transparentBelow() > std::numeric_limits<float>::lowest());
 }
 
 void GpuRaycaster::uploadMipTexture() {
@@ -82,7 +87,7 @@ void GpuRaycaster::uploadMipTexture() {
 namespace {
 // The shader variant for these settings: the mode, the shading and the optional terms as #defines
 // (see shaders/raycast.frag); the program is rebuilt when they change.
-std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool bricks, bool mipSkip) {
+std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool bricks, bool boundSkip) {
   std::string d = "#define MODE " + std::to_string(static_cast<int>(s.mode)) + "\n#define SHADING " +
                   std::to_string(static_cast<int>(s.shading)) + "\n#define INTERPOLATION " +
                   std::to_string(static_cast<int>(s.interpolation)) + "\n";
@@ -90,8 +95,8 @@ std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool
   if (s.depthCueK > 0.0f) d += "#define DEPTH_CUE 1\n";
   if (occlusion && s.aoStrength > 0.0f) d += "#define AMBIENT 1\n";
   if (s.step != 1.0f) d += "#define CORRECT_OPACITY 1\n";
-  if (mipSkip)
-    d += "#define MIP_SKIP 1\n";
+  if (boundSkip)
+    d += "#define BOUND_SKIP 1\n";
   else if (bricks && s.emptySpaceSkipping && (s.mode == render::Mode::Mip || s.mode == render::Mode::Composite))
     d += "#define SKIP_BRICKS 1\n";
   return d;
@@ -123,8 +128,8 @@ bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, g
 
 bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
                           const tf::TransferFunction2D& tf2d, int w, int h) {
-  const bool mip = mipSkip(s);
-  program_.setProlog(variantDefines(s, hasOcclusion_, hasBricks_, mip));  // rebuilds only when the variant changes
+  const bool bound = boundSkip(s, tf);
+  program_.setProlog(variantDefines(s, hasOcclusion_, hasBricks_, bound));  // rebuilds only when the variant changes
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(s.background.x, s.background.y, s.background.z, 1.0f);
@@ -139,10 +144,10 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   volumeTex_.setFilter(GL_LINEAR);
   gradientTex_.setFilter(GL_LINEAR);
   occlusionTex_.setFilter(GL_LINEAR);
-  if (mip) uploadMipTexture();
+  if (bound) uploadMipTexture();
   const auto& P = program_;
   P.use();
-  if (mip) mipTex_.bind(0);  // (value, bound): the MIP variant reads both with one fetch
+  if (bound) mipTex_.bind(0);  // (value, bound): the BOUND_SKIP variants read both with one fetch
   else volumeTex_.bind(0);
   gradientTex_.bind(1);
   tfTex_.bind(2);
@@ -173,6 +178,7 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   }
   P.set("stepSize", s.step);
   P.set("mipSkipVoxels", static_cast<float>(volume::kMipSkipVoxels));
+  P.set("transparentBelow", std::clamp(tf.transparentBelow(), -1e30f, 1e30f));
   P.set("isoValue", s.isoValue);
   P.set("isoColor", s.isoColor);
   P.set("bisection", s.bisection ? 1 : 0);

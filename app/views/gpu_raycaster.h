@@ -19,8 +19,8 @@ class GpuRaycaster {
   // Uploads a volume, its gradients and (optionally) the second derivative along them, packed with the
   // gradients as RGBA. Uploads again when the volume's address or `revision` changes (bump it when the
   // gradients are recomputed in place).
-  // mipBound (volume::mipBound of v, optional) lets MIP skip ahead; it is uploaded, packed with the values
-  // as an RG texture, the first time MIP renders, and must live as long as v.
+  // mipBound (volume::mipBound of v, optional) lets MIP and compositing skip ahead; it is uploaded, packed with
+  // the values as an RG texture, the first time such a mode renders, and must live as long as v.
   void setVolume(const volume::Volume& v, const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second = nullptr,
                  unsigned revision = 0, const volume::Volume* mipBound = nullptr);
   // The empty-space-skipping bricks, classified for the TF being rendered (render::classifyBricks); null:
@@ -45,7 +45,7 @@ class GpuRaycaster {
   const volume::Volume* volume_ = nullptr;    // what setVolume last named (for the lazy MIP texture)
   const volume::Volume* mipBound_ = nullptr;
   const void* mipUploaded_ = nullptr;         // the volume mipTex_ holds
-  bool mipSkip(const render::RenderSettings& s) const;
+  bool boundSkip(const render::RenderSettings& s, const tf::TfTable& tf) const;
   void uploadMipTexture();
   unsigned revision_ = ~0u, occlusionRevision_ = ~0u;
   bool hasOcclusion_ = false, hasBricks_ = false;

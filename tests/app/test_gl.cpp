@@ -215,7 +215,7 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
   gpu.setVolume(v, g, &second, 1);
   gpu.setOcclusion(&occlusion, 1);
   const int w = 96, h = 96;
-  for (int m = 0; m < 14; ++m) {
+  for (int m = 0; m < 15; ++m) {
     r::RenderSettings s;
     s.mode = static_cast<r::Mode>(m % 7);
     if (m == 8) s.mode = r::Mode::Composite;
@@ -255,8 +255,9 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
       s.mode = r::Mode::Mida;
       s.midaGamma = 0.5f;
     }
-    if (m == 13) {  // MIP jumping ahead with the bound (MIP_SKIP) instead of the bricks
-      s.mode = r::Mode::Mip;
+    if (m == 13 || m == 14) {  // MIP, then shaded compositing, jumping ahead with the bound (BOUND_SKIP)
+      s.mode = m == 13 ? r::Mode::Mip : r::Mode::Composite;
+      s.shading = m == 13 ? r::Shading::None : r::Shading::Phong;
       gpu.setVolume(v, g, &second, 1, &bound);
     }
     r::BrickGrid bricks = bricksBase;
@@ -268,7 +269,7 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
     r::renderImage(sc, s, cam, w, h, cpu);
     REQUIRE(gpu.render(s, cam, sc.tf, sc.tf2d, w, h));
     gpuImg = gpu.readImage();
-    if (m == 13) {  // skipping is exact: the same picture as sampling every step
+    if (m >= 13) {  // skipping is exact: the same picture as sampling every step
       s.emptySpaceSkipping = false;
       REQUIRE(gpu.render(s, cam, sc.tf, sc.tf2d, w, h));
       const auto all = gpu.readImage();

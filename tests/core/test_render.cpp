@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "render_scene.h"
@@ -222,4 +223,21 @@ TEST_CASE("volume illustration factors against hand values (Rheingans and Ebert 
   const glm::vec3 c = r::depthCue(s, {0, 0, 0}, 1.0f);
   CHECK(c.x == doctest::Approx(0.5));
   CHECK(r::depthCue(s, {0, 0, 0}, 0.0f).x == doctest::Approx(0.0));
+}
+
+TEST_CASE("TF table: the leading transparent run ends at the last zero entry") {
+  namespace tf = vislab::tf;
+  // Opacity 0 up to 100, rising to 0.5 at 200; 11 entries over [0, 300]: spacing 30, entries 0..3 (0, 30, 60,
+  // 90) are 0, entry 4 (120) is 0.1.
+  const tf::TransferFunction1D f({{0, {0, 0, 0, 0}}, {100, {1, 1, 1, 0}}, {200, {1, 1, 1, 0.5f}}, {300, {1, 1, 1, 1}}});
+  const auto t = tf::makeTable(f, 0.0f, 300.0f, 11);
+  CHECK(t.transparentBelow() == doctest::Approx(90.0f));
+  CHECK(t.maxOpacity(-50.0f, t.transparentBelow()) == 0.0f);
+  CHECK(t.lookup(90.0f).w == 0.0f);
+  CHECK(t.lookup(91.0f).w > 0.0f);
+  // Opaque from the start, and transparent everywhere.
+  const auto opaque = tf::makeTable(tf::TransferFunction1D({{0, {1, 1, 1, 0.2f}}, {1, {1, 1, 1, 0.2f}}}), 0.0f, 1.0f, 8);
+  CHECK(opaque.transparentBelow() == std::numeric_limits<float>::lowest());
+  const auto clear = tf::makeTable(tf::TransferFunction1D({{0, {1, 1, 1, 0}}, {1, {1, 1, 1, 0}}}), 0.0f, 1.0f, 8);
+  CHECK(clear.transparentBelow() == std::numeric_limits<float>::max());
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "vislab/io/npy.h"
@@ -62,6 +63,16 @@ float TfTable::maxOpacity(float a, float b) const {
   float m = 0.0f;
   for (int i = i0; i <= i1; ++i) m = std::max(m, entries[static_cast<size_t>(i)].w);
   return m;
+}
+
+float TfTable::transparentBelow() const {
+  size_t k = 0;
+  while (k < entries.size() && entries[k].w <= 0.0f) ++k;
+  if (k == entries.size()) return std::numeric_limits<float>::max();
+  if (k == 0) return std::numeric_limits<float>::lowest();
+  if (entries.size() < 2 || !(hi > lo)) return lo;
+  // Entries sit at lo + i (hi - lo) / (n - 1); between two transparent entries the interpolation is 0 too.
+  return lo + (hi - lo) * static_cast<float>(k - 1) / static_cast<float>(entries.size() - 1);
 }
 
 TfTable makeTable(const TransferFunction1D& tf, float lo, float hi, int n) {

@@ -40,6 +40,9 @@ struct TfTable {
   glm::vec4 lookup(float v) const;
   // Largest opacity of the table over [a, b] (for empty-space skipping).
   float maxOpacity(float a, float b) const;
+  // The largest value v with opacity 0 on everything up to v (the leading run of transparent entries; values
+  // below lo read the first entry): lowest() when the first entry is not transparent, max() when none is opaque.
+  float transparentBelow() const;
 };
 TfTable makeTable(const TransferFunction1D& tf, float lo, float hi, int n = 1024);
 
