@@ -47,14 +47,24 @@ inline float bilinear(const float* f, const Stencil& k) {
   return (1 - k.s) * ((1 - k.t) * f[k.a] + k.t * f[k.c]) + k.s * ((1 - k.t) * f[k.b] + k.t * f[k.d]);
 }
 
+// Results below kTiny in magnitude become 0: decaying smoke would otherwise end in denormal floats, which
+// cost a hundred cycles per operation in every later step.
+constexpr float kTiny = 1e-30f;
+inline float flushTiny(float x) { return std::fabs(x) < kTiny ? 0.0f : x; }
+
 inline void advectCell(int n, int i, float jf, float back, const float* u, const float* v, const float* src0,
                        const float* src1, float* dst0, float* dst1, float scale) {
   const Stencil k = stencil(n, static_cast<float>(i) - back * u[i], jf - back * v[i]);
-  dst0[i] = scale * bilinear(src0, k);
-  if (src1) dst1[i] = scale * bilinear(src1, k);
+  dst0[i] = flushTiny(scale * bilinear(src0, k));
+  if (src1) dst1[i] = flushTiny(scale * bilinear(src1, k));
 }
 
 #ifdef VISLAB_ADVECT_AVX2
+__attribute__((target("avx2"))) inline __m256 flushTiny8(__m256 x) {
+  const __m256 magnitude = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x);
+  return _mm256_and_ps(x, _mm256_cmp_ps(magnitude, _mm256_set1_ps(kTiny), _CMP_GE_OQ));
+}
+
 __attribute__((target("avx2"))) inline __m256 wrapCell8(__m256 fx, __m256 nf, __m256 invN) {
   __m256 r = _mm256_sub_ps(fx, _mm256_mul_ps(_mm256_floor_ps(_mm256_mul_ps(fx, invN)), nf));
   const __m256 zero = _mm256_setzero_ps();
@@ -121,8 +131,8 @@ __attribute__((target("avx2"))) void advectRowAvx2(int n, int j, float back, con
       const __m256i a = _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(fy, nf), fx));
       const __m256i c = _mm256_add_epi32(a, nI);
       const __m256 s = _mm256_sub_ps(x, fx), t = _mm256_sub_ps(y, fy);
-      _mm256_storeu_ps(dst0 + i, _mm256_mul_ps(scaleV, bilinearPairs8(src0, a, c, s, t)));
-      if (src1) _mm256_storeu_ps(dst1 + i, _mm256_mul_ps(scaleV, bilinearPairs8(src1, a, c, s, t)));
+      _mm256_storeu_ps(dst0 + i, flushTiny8(_mm256_mul_ps(scaleV, bilinearPairs8(src0, a, c, s, t))));
+      if (src1) _mm256_storeu_ps(dst1 + i, flushTiny8(_mm256_mul_ps(scaleV, bilinearPairs8(src1, a, c, s, t))));
       continue;
     }
     x = _mm256_min_ps(_mm256_max_ps(x, lo), hi);
@@ -137,8 +147,8 @@ __attribute__((target("avx2"))) void advectRowAvx2(int n, int j, float back, con
     const __m256i a = _mm256_add_epi32(row0, i0), b = _mm256_add_epi32(row0, i1);
     const __m256i c = _mm256_add_epi32(row1, i0), d = _mm256_add_epi32(row1, i1);
     const __m256 s = _mm256_sub_ps(x, fx), t = _mm256_sub_ps(y, fy);
-    _mm256_storeu_ps(dst0 + i, _mm256_mul_ps(scaleV, bilinear8(src0, a, b, c, d, s, t)));
-    if (src1) _mm256_storeu_ps(dst1 + i, _mm256_mul_ps(scaleV, bilinear8(src1, a, b, c, d, s, t)));
+    _mm256_storeu_ps(dst0 + i, flushTiny8(_mm256_mul_ps(scaleV, bilinear8(src0, a, b, c, d, s, t))));
+    if (src1) _mm256_storeu_ps(dst1 + i, flushTiny8(_mm256_mul_ps(scaleV, bilinear8(src1, a, b, c, d, s, t))));
   }
   for (; i < n; ++i) advectCell(n, i, static_cast<float>(j), back, u, v, src0, src1, dst0, dst1, scale);
 }
