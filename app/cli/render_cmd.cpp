@@ -158,6 +158,9 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       render::BrickGrid bricks = render::buildBricks(v);
       render::classifyBricks(bricks, sc.tf);
       sc.bricks = &bricks;
+      const bool bounded = s.mode == render::Mode::Mip || s.mode == render::Mode::Composite;
+      const auto cpuBound = o->backend != "gpu" && bounded ? volume::mipBound(v) : volume::Volume{};
+      if (!cpuBound.empty()) sc.mipBound = &cpuBound;
       const render::VolumeCamera cam = o->view.empty()
                                            ? render::cameraFromAngles(v.dims, o->azimuth, o->elevation, o->zoom, o->ortho, w, h)
                                            : render::cameraFromView(v.dims, o->view, o->zoom, o->ortho, w, h);

@@ -277,6 +277,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
     render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
     render::classifyBricks(bricks, scene.tf);
     scene.bricks = &bricks;
+    scene.mipBound = &sc->mipBound;
     auto img = std::make_shared<render::Image>();
     if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
     return img;

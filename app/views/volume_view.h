@@ -26,7 +26,7 @@ struct VolumeScene {
   volume::Histogram2D histogram2d;   // 256 x 128 bins, value x gradient magnitude
   volume::SecondDerivativeVolume second;  // f'' along the gradient (the 2D TF's third axis)
   volume::Histogram2D histogramSecond;    // 256 x 128 bins, value x f''
-  volume::Volume mipBound;                // volume::mipBound: the GPU MIP's skipping
+  volume::Volume mipBound;                // volume::mipBound: MIP and compositing skip ahead by it
 };
 
 // Status of the ambient-occlusion grid (computed in the background when the TF or its parameters change).

@@ -6,6 +6,7 @@
 
 #include "render_scene.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/volume/dilated_max.h"
 #include "vislab/util/error.h"
 
 namespace r = vislab::render;
@@ -240,4 +241,53 @@ TEST_CASE("TF table: the leading transparent run ends at the last zero entry") {
   CHECK(opaque.transparentBelow() == std::numeric_limits<float>::lowest());
   const auto clear = tf::makeTable(tf::TransferFunction1D({{0, {1, 1, 1, 0}}, {1, {1, 1, 1, 0}}}), 0.0f, 1.0f, 8);
   CHECK(clear.transparentBelow() == std::numeric_limits<float>::max());
+}
+
+TEST_CASE("skipping with the bound volume: MIP and compositing as if every sample were taken") {
+  // A dark volume with a few bright blobs: most of each ray is skipped, and the maximum must still be found.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(0, 1);
+  auto v = vol::makeVolume({40, 36, 30}, [&](int x, int y, int z) {
+    const float blob = std::exp(-0.05f * ((x - 12) * (x - 12) + (y - 20) * (y - 20) + (z - 9) * (z - 9)));
+    const float blob2 = std::exp(-0.2f * ((x - 30) * (x - 30) + (y - 8) * (y - 8) + (z - 22) * (z - 22)));
+    return 10.0f * blob + 6.0f * blob2 + u(rng);
+  });
+  const auto bound = vol::mipBound(v);
+  r::RenderSettings s;
+  s.mode = r::Mode::Mip;
+  for (float step : {1.0f, 0.5f, 3.0f}) {
+    s.step = step;
+    const auto cam = r::cameraFromAngles(v.dims, 35, 25, 1.0f, false, 48, 40);
+    auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+    r::Image all, skipped;
+    s.emptySpaceSkipping = false;
+    REQUIRE(r::renderImage(sc, s, cam, 48, 40, all));
+    s.emptySpaceSkipping = true;
+    sc.mipBound = &bound;
+    REQUIRE(r::renderImage(sc, s, cam, 48, 40, skipped));
+    float most = 0;
+    for (size_t i = 0; i < all.pixels.size(); ++i) most = std::max(most, std::fabs(all.pixels[i].x - skipped.pixels[i].x));
+    INFO("step " << step);
+    CHECK(most < 1e-4f);
+  }
+  // Compositing with a TF transparent up to 2 (the noise): the bound skips it, the blobs are composited alike.
+  s.mode = r::Mode::Composite;
+  s.step = 1.0f;
+  const tf::TransferFunction1D glow({{0, {0, 0, 0, 0}}, {2, {1, 0.5f, 0, 0}}, {12, {1, 1, 1, 0.6f}}});
+  auto sc = sceneOf(v, glow);
+  REQUIRE(sc.tf.transparentBelow() > 1.9f);
+  const auto cam = r::cameraFromAngles(v.dims, 35, 25, 1.0f, false, 48, 40);
+  r::Image all, skipped;
+  s.emptySpaceSkipping = false;
+  REQUIRE(r::renderImage(sc, s, cam, 48, 40, all));
+  s.emptySpaceSkipping = true;
+  sc.mipBound = &bound;
+  REQUIRE(r::renderImage(sc, s, cam, 48, 40, skipped));
+  float most = 0, lit = 0;
+  for (size_t i = 0; i < all.pixels.size(); ++i) {
+    lit = std::max(lit, all.pixels[i].w);
+    for (int k = 0; k < 4; ++k) most = std::max(most, std::fabs(all.pixels[i][k] - skipped.pixels[i][k]));
+  }
+  CHECK(lit > 0.3f);  // the blobs show
+  CHECK(most < 1e-4f);
 }

@@ -2,10 +2,13 @@
 // sampleVolume, classify, shade, and one composite function per mode.
 #include "vislab/render/raycaster.h"
 
+#include "vislab/volume/dilated_max.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vislab::render {
 
@@ -195,11 +198,35 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       // Maximum along the ray, normalised by the volume maximum (course). A brick whose maximum cannot raise
       // the running maximum is skipped whole; a brick is looked up once, when the ray enters it.
       float best = -1e30f;
-      const bool skip = sc.bricks && s.emptySpaceSkipping && !sc.bricks->maxV.empty();
       const bool linear = s.interpolation == volume::Interpolation::Linear;
-      float brickExit = -1.0f;  // samples before this t lie in a brick already found worth sampling
       glm::vec3 p = r.origin + t * d;
       const glm::vec3 dp = step * d;
+      if (linear && s.emptySpaceSkipping && sc.mipBound && sc.mipBound->dims == v.dims) {
+        // The voxel at the truncated position is within 1 voxel of p, and its bound (the largest voxel within
+        // kMipSkipVoxels + 2) covers every voxel that the samples of the next kMipSkipVoxels voxels read: where
+        // it cannot raise the maximum, jump over them (as the GPU's BOUND_SKIP).
+        const float* bound = sc.mipBound->data.data();
+        const int jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / step)) + 1;
+        const glm::vec3 jumpP = static_cast<float>(jump) * dp;
+        const float jumpT = static_cast<float>(jump) * step;
+        const size_t sy = static_cast<size_t>(v.dims.x), sz = sy * static_cast<size_t>(v.dims.y);
+        while (t <= t1) {
+          const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), hi));
+          if (bound[q.z * sz + q.y * sy + static_cast<size_t>(q.x)] <= best) {
+            t += jumpT;
+            p += jumpP;
+            continue;
+          }
+          best = std::max(best, sampleLinearInside(v, p));
+          if (best >= v.maxValue) break;
+          t += step;
+          p += dp;
+        }
+        const float g = std::clamp(best * c.valueScale, 0.0f, 1.0f);
+        return {g, g, g, 1.0f};
+      }
+      const bool skip = sc.bricks && s.emptySpaceSkipping && !sc.bricks->maxV.empty();
+      float brickExit = -1.0f;  // samples before this t lie in a brick already found worth sampling
       for (; t <= t1; t += step, p += dp) {
         if (skip && t > brickExit) {
           const BrickGrid& b = *sc.bricks;
@@ -294,8 +321,16 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       glm::vec3 C(0.0f);
       float A = 0.0f;
       const FastTf tfFast(sc.tf);
-      const bool skip = s.mode == Mode::Composite && sc.bricks && s.emptySpaceSkipping && !sc.bricks->empty.empty();
       const bool linear = s.interpolation == volume::Interpolation::Linear;
+      // With the bound volume: jump where nothing within reach leaves the TF's leading transparent run (as MIP
+      // does, see there); else whole transparent bricks.
+      const float transparent = sc.tf.transparentBelow();
+      const bool boundSkip = s.mode == Mode::Composite && linear && s.emptySpaceSkipping && sc.mipBound &&
+                             sc.mipBound->dims == v.dims && transparent > std::numeric_limits<float>::lowest();
+      const bool skip = !boundSkip && s.mode == Mode::Composite && sc.bricks && s.emptySpaceSkipping && !sc.bricks->empty.empty();
+      const float* bound = boundSkip ? sc.mipBound->data.data() : nullptr;
+      const int jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / step)) + 1;
+      const size_t sy = static_cast<size_t>(v.dims.x), sz = sy * static_cast<size_t>(v.dims.y);
       const bool shaded = s.shading != Shading::None && sc.gradients;
       const bool occluded = c.occluded();
       const bool illustrate = (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients;
@@ -306,6 +341,14 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       glm::vec3 p = r.origin + t * d;
       const glm::vec3 dp = step * d;
       for (; t <= t1; t += step, p += dp) {
+        if (bound) {
+          const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), hi));
+          if (bound[q.z * sz + q.y * sy + static_cast<size_t>(q.x)] <= transparent) {
+            t += static_cast<float>(jump - 1) * step;  // the loop adds the last step
+            p += static_cast<float>(jump - 1) * dp;
+            continue;
+          }
+        }
         if (skip && t > brickExit) {
           // Entering another brick: look it up once, skip it whole when the TF makes it transparent.
           const BrickGrid& b = *sc.bricks;

@@ -41,6 +41,7 @@ struct Scene {
   const BrickGrid* bricks = nullptr;                  // optional, for empty-space skipping
   const volume::SecondDerivativeVolume* second = nullptr;  // optional: the 2D TF's third axis
   const OcclusionVolume* occlusion = nullptr;         // optional: ambient occlusion (used when aoStrength > 0)
+  const volume::Volume* mipBound = nullptr;           // optional: volume::mipBound, finer skipping (MIP, composite)
 };
 
 // Renders the scene into a w x h image with the CPU ray caster, tile-parallel (TBB). Returns false
