@@ -46,13 +46,19 @@ std::vector<Annotation> parseAnnotations(const std::string& text, std::vector<st
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::smatch m;
     if (std::regex_match(line, m, defineRe)) {
-      Annotation a{AnnotationKind::Toggle, "define", m[1]};
+      Annotation a;
+      a.kind = AnnotationKind::Toggle;
+      a.type = "define";
+      a.name = m[1];
       a.line = n;
       out.push_back(a);
       continue;
     }
     if (!std::regex_match(line, m, uniformRe)) continue;
-    Annotation a{AnnotationKind::Range, m[1], m[2]};
+    Annotation a;
+    a.kind = AnnotationKind::Range;
+    a.type = m[1];
+    a.name = m[2];
     a.line = n;
     const std::string tag = m[3];
     const auto args = words(m[4]);

@@ -85,9 +85,12 @@ __attribute__((target("avx2"))) inline __m256 bilinear8(const float* f, __m256i 
 // The same where no corner wraps (b = a + 1, d = c + 1): each 64-bit gather fetches two neighbours at once,
 // half the gathered elements, and the shuffles split the pairs into the a/b and c/d vectors.
 __attribute__((target("avx2"))) inline void gatherPairs8(const float* f, __m256i a, __m256& left, __m256& right) {
+  // The masked form with an all-ones mask: the plain intrinsic's undefined source upsets GCC 12's
+  // -Wmaybe-uninitialized in unoptimised builds.
   const auto* base = reinterpret_cast<const double*>(f);
-  const __m256 lo = _mm256_castpd_ps(_mm256_i32gather_pd(base, _mm256_castsi256_si128(a), 4));
-  const __m256 hi = _mm256_castpd_ps(_mm256_i32gather_pd(base, _mm256_extracti128_si256(a, 1), 4));
+  const __m256d zero = _mm256_setzero_pd(), all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  const __m256 lo = _mm256_castpd_ps(_mm256_mask_i32gather_pd(zero, base, _mm256_castsi256_si128(a), all, 4));
+  const __m256 hi = _mm256_castpd_ps(_mm256_mask_i32gather_pd(zero, base, _mm256_extracti128_si256(a, 1), all, 4));
   // lo = a0 b0 a1 b1 | a2 b2 a3 b3, hi = a4 b4 a5 b5 | a6 b6 a7 b7
   left = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(_mm256_shuffle_ps(lo, hi, 0x88)), 0xD8));
   right = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(_mm256_shuffle_ps(lo, hi, 0xDD)), 0xD8));

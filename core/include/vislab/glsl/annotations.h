@@ -15,7 +15,7 @@ enum class AnnotationKind { Range, Choice, Direction, Color, Toggle };
 //   uniform vec4 material;  // @color  (or @range)            -> a colour picker
 //   #define CENTRAL // @toggle                                -> a checkbox (the program is rebuilt)
 struct Annotation {
-  AnnotationKind kind;
+  AnnotationKind kind = AnnotationKind::Range;
   std::string type;                  // float, int, vec2, vec3, vec4, or "define"
   std::string name;                  // uniform or macro name
   float min = 0.0f, max = 1.0f;      // @range bounds
