@@ -2,6 +2,8 @@
 // sampleVolume, classify, shade, and one composite function per mode.
 #include "vislab/render/raycaster.h"
 
+#include "mip_packet.h"
+
 #include "vislab/volume/dilated_max.h"
 
 #include <tbb/parallel_for.h>
@@ -432,6 +434,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   out.pixels.assign(static_cast<size_t>(w) * h, glm::vec4(s.background, 0.0f));
   if (!sc.volume || sc.volume->empty() || w <= 0 || h <= 0) return true;
   constexpr int kTile = 16;
+  const bool packets = detail::mipPacketApplies(sc, s);
   const int tx = (w + kTile - 1) / kTile, ty = (h + kTile - 1) / kTile;
   std::atomic<bool> stopped{false};
   tbb::parallel_for(0, tx * ty, [&](int tile) {
@@ -439,12 +442,24 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
       stopped = true;
       return;
     }
-    const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile;
-    for (int y = y0; y < std::min(y0 + kTile, h); ++y)
-      for (int x = x0; x < std::min(x0 + kTile, w); ++x) {
+    const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile, x1 = std::min(x0 + kTile, w);
+    for (int y = y0; y < std::min(y0 + kTile, h); ++y) {
+      int x = x0;
+      if (packets)  // eight pixels of the row at a time (detail::castMipPacket gives each castRay's colour)
+        for (; x + 8 <= x1; x += 8) {
+          Ray rays[8];
+          float jitter[8];
+          for (int k = 0; k < 8; ++k) {
+            rays[k] = cam.ray(static_cast<float>(x + k), static_cast<float>(y), w, h);
+            jitter[k] = s.jitter ? jitterOffset(x + k, y, s.jitterSeed) : 0.0f;
+          }
+          detail::castMipPacket(sc, s, rays, jitter, &out.at(x, y));
+        }
+      for (; x < x1; ++x) {
         const Ray r = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
         out.at(x, y) = castRay(sc, s, r, s.jitter ? jitterOffset(x, y, s.jitterSeed) : 0.0f);
       }
+    }
   });
   return !stopped;
 }
