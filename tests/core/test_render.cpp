@@ -291,3 +291,37 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
   CHECK(lit > 0.3f);  // the blobs show
   CHECK(most < 1e-4f);
 }
+
+TEST_CASE("MIP renders (eight rays at a time where the processor allows) equal castRay pixel by pixel") {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> u(0, 1);
+  auto v = vol::makeVolume({33, 27, 20}, [&](int x, int y, int z) {
+    return 5.0f * std::exp(-0.08f * ((x - 20) * (x - 20) + (y - 9) * (y - 9) + (z - 12) * (z - 12))) + u(rng);
+  });
+  const auto bound = vol::mipBound(v);
+  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  sc.mipBound = &bound;
+  r::RenderSettings s;
+  s.mode = r::Mode::Mip;
+  s.jitter = true;
+  s.cropMin = {0.1f, 0.0f, 0.0f};  // some rays miss the cropped box: background
+  s.cropMax = {0.8f, 1.0f, 0.9f};
+  for (float step : {1.0f, 0.7f}) {
+    s.step = step;
+    const int w = 37, h = 19;  // tiles with a tail of 5 pixels: both paths in one image
+    const auto cam = r::cameraFromAngles(v.dims, 50, -30, 1.3f, false, w, h);
+    r::Image img;
+    REQUIRE(r::renderImage(sc, s, cam, w, h, img));
+    int wrong = 0, background = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const glm::vec4 ref = r::castRay(sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
+                                         r::jitterOffset(x, y, s.jitterSeed));
+        wrong += ref != img.at(x, y);
+        background += ref.w == 0.0f;
+      }
+    INFO("step " << step);
+    CHECK(wrong == 0);
+    CHECK(background > 0);
+  }
+}

@@ -40,6 +40,30 @@ __attribute__((target("avx2"))) inline __m256 slice8(const float* data, __m256i 
   return lerp8(lerp8(d00, d10, fx), lerp8(d01, d11, fx), fy);
 }
 
+// Corners (d, d + 1) of eight lanes as 64-bit pairs: half the gathered elements of two 32-bit gathers each.
+// Only where every sampled lane has x0 < dx - 1, so d + 1 is its own neighbour (and inside the volume).
+__attribute__((target("avx2"))) inline void gatherPairs8(const float* data, __m256i d, __m256 mask, __m256& left,
+                                                         __m256& right) {
+  const auto* base = reinterpret_cast<const double*>(data);
+  const __m256i m = _mm256_castps_si256(mask);
+  const __m256d mLo = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm256_castsi256_si128(m)));
+  const __m256d mHi = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm256_extracti128_si256(m, 1)));
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256 lo = _mm256_castpd_ps(_mm256_mask_i32gather_pd(zero, base, _mm256_castsi256_si128(d), mLo, 4));
+  const __m256 hi = _mm256_castpd_ps(_mm256_mask_i32gather_pd(zero, base, _mm256_extracti128_si256(d, 1), mHi, 4));
+  // lo = a0 b0 a1 b1 | a2 b2 a3 b3, hi = a4 b4 a5 b5 | a6 b6 a7 b7
+  left = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(_mm256_shuffle_ps(lo, hi, 0x88)), 0xD8));
+  right = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(_mm256_shuffle_ps(lo, hi, 0xDD)), 0xD8));
+}
+
+__attribute__((target("avx2"))) inline __m256 slicePairs8(const float* data, __m256i d, __m256i sy, __m256 fx,
+                                                           __m256 fy, __m256 mask) {
+  __m256 d00, d10, d01, d11;
+  gatherPairs8(data, d, mask, d00, d10);
+  gatherPairs8(data, _mm256_add_epi32(d, sy), mask, d01, d11);
+  return lerp8(lerp8(d00, d10, fx), lerp8(d01, d11, fx), fy);
+}
+
 // castRay's sampleLinearInside, lane by lane: bilinear in x and y on two slices, then linear in z, the
 // neighbour offsets 0 at the far border. base: (z0 dy + y0) dx + x0 of the clamped position pc.
 __attribute__((target("avx2"))) inline __m256 trilinear8(const float* data, glm::ivec3 dims, const Vec8& pc, __m256i x0,
@@ -51,72 +75,107 @@ __attribute__((target("avx2"))) inline __m256 trilinear8(const float* data, glm:
       _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(dims.z - 1), z0), _mm256_set1_epi32(dims.x * dims.y));
   const __m256 fx = _mm256_sub_ps(pc.x, _mm256_cvtepi32_ps(x0)), fy = _mm256_sub_ps(pc.y, _mm256_cvtepi32_ps(y0));
   const __m256 fz = _mm256_sub_ps(pc.z, _mm256_cvtepi32_ps(z0));
+  const __m256 border = _mm256_and_ps(mask, _mm256_castsi256_ps(_mm256_cmpeq_epi32(sx, _mm256_setzero_si256())));
+  if (!_mm256_movemask_ps(border)) {
+    const __m256 lower = slicePairs8(data, base, sy, fx, fy, mask);
+    return lerp8(lower, slicePairs8(data, _mm256_add_epi32(base, sz), sy, fx, fy, mask), fz);
+  }
   const __m256 lower = slice8(data, base, sx, sy, fx, fy, mask);
   const __m256 upper = slice8(data, _mm256_add_epi32(base, sz), sx, sy, fx, fy, mask);
   return lerp8(lower, upper, fz);
 }
 
-__attribute__((target("avx2"))) void castMipPacketAvx2(const Scene& sc, const RenderSettings& s, const Ray* rays,
-                                                       const float* jitter, glm::vec4* out) {
-  const volume::Volume& v = *sc.volume;
-  const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
-  const float step = s.step > 1e-4f ? s.step : 1.0f;
-  const int jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / step)) + 1;
-  const float jumpT = static_cast<float>(jump) * step;
-  alignas(32) float t[8], t1[8], px[8], py[8], pz[8], dx[8], dy[8], dz[8], jx[8], jy[8], jz[8];
+// The constants of a render's MIP loop.
+struct MipParams {
+  const volume::Volume* v;
+  const float* bound;
+  glm::vec3 hi;
+  float step, jumpT;
+  int jump;
+};
+
+// Eight rays' state: per lane t, end t1, position, step and jump vectors, running maximum, and the lanes
+// still marching.
+struct MipPacket {
+  __m256 T, T1, best, active;
+  Vec8 P, DP, JP;
   bool visible[8];
-  for (int k = 0; k < 8; ++k) {
+};
+
+__attribute__((target("avx2"))) void startPacket(const MipParams& m, const RenderSettings& s, const Ray* rays,
+                                                 const float* jitter, MipPacket& k) {
+  alignas(32) float t[8], t1[8], px[8], py[8], pz[8], dx[8], dy[8], dz[8], jx[8], jy[8], jz[8];
+  for (int i = 0; i < 8; ++i) {
     float a = 0.0f, b = 0.0f;
-    visible[k] = visibleRange(rays[k], s, hi, a, b);
-    const glm::vec3 d = rays[k].direction, dp = step * d, jp = static_cast<float>(jump) * dp;
-    t[k] = a + jitter[k] * step;
-    t1[k] = visible[k] ? b : -std::numeric_limits<float>::infinity();
-    const glm::vec3 p = rays[k].origin + t[k] * d;
-    px[k] = p.x, py[k] = p.y, pz[k] = p.z, dx[k] = dp.x, dy[k] = dp.y, dz[k] = dp.z, jx[k] = jp.x, jy[k] = jp.y, jz[k] = jp.z;
+    k.visible[i] = visibleRange(rays[i], s, m.hi, a, b);
+    const glm::vec3 d = rays[i].direction, dp = m.step * d, jp = static_cast<float>(m.jump) * dp;
+    t[i] = a + jitter[i] * m.step;
+    t1[i] = k.visible[i] ? b : -std::numeric_limits<float>::infinity();
+    const glm::vec3 p = rays[i].origin + t[i] * d;
+    px[i] = p.x, py[i] = p.y, pz[i] = p.z, dx[i] = dp.x, dy[i] = dp.y, dz[i] = dp.z, jx[i] = jp.x, jy[i] = jp.y, jz[i] = jp.z;
   }
-  __m256 T = _mm256_load_ps(t);
-  const __m256 T1 = _mm256_load_ps(t1);
-  Vec8 P{_mm256_load_ps(px), _mm256_load_ps(py), _mm256_load_ps(pz)};
-  const Vec8 DP{_mm256_load_ps(dx), _mm256_load_ps(dy), _mm256_load_ps(dz)};
-  const Vec8 JP{_mm256_load_ps(jx), _mm256_load_ps(jy), _mm256_load_ps(jz)};
-  const __m256 zero = _mm256_setzero_ps(), hx = _mm256_set1_ps(hi.x), hy = _mm256_set1_ps(hi.y), hz = _mm256_set1_ps(hi.z);
-  const __m256 stepV = _mm256_set1_ps(step), jumpV = _mm256_set1_ps(jumpT), maxV = _mm256_set1_ps(v.maxValue);
-  const __m256i dxI = _mm256_set1_epi32(v.dims.x), dyI = _mm256_set1_epi32(v.dims.y);
-  const float* bound = sc.mipBound->data.data();
-  __m256 best = _mm256_set1_ps(-1e30f);
-  __m256 active = _mm256_cmp_ps(T, T1, _CMP_LE_OQ);
-  while (_mm256_movemask_ps(active)) {
-    const Vec8 pc{_mm256_min_ps(_mm256_max_ps(P.x, zero), hx), _mm256_min_ps(_mm256_max_ps(P.y, zero), hy),
-                  _mm256_min_ps(_mm256_max_ps(P.z, zero), hz)};
-    const __m256i x0 = _mm256_cvttps_epi32(pc.x), y0 = _mm256_cvttps_epi32(pc.y), z0 = _mm256_cvttps_epi32(pc.z);
-    const __m256i base = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(z0, dyI), y0), dxI), x0);
-    // The bound at the truncated position (castRay's MIP: the jump needs no sample).
-    const __m256 skip = _mm256_and_ps(active, _mm256_cmp_ps(gather(bound, base, active), best, _CMP_LE_OQ));
-    const __m256 take = _mm256_andnot_ps(skip, active);
-    if (_mm256_movemask_ps(take)) {
-      const __m256 val = trilinear8(v.data.data(), v.dims, pc, x0, y0, z0, base, take);
-      best = _mm256_blendv_ps(best, _mm256_max_ps(best, val), take);
-    }
-    const __m256 dt = _mm256_blendv_ps(stepV, jumpV, skip);
-    T = _mm256_blendv_ps(T, _mm256_add_ps(T, dt), active);
-    P.x = _mm256_blendv_ps(P.x, _mm256_add_ps(P.x, _mm256_blendv_ps(DP.x, JP.x, skip)), active);
-    P.y = _mm256_blendv_ps(P.y, _mm256_add_ps(P.y, _mm256_blendv_ps(DP.y, JP.y, skip)), active);
-    P.z = _mm256_blendv_ps(P.z, _mm256_add_ps(P.z, _mm256_blendv_ps(DP.z, JP.z, skip)), active);
-    // Lanes end past t1, or once the maximum reaches the volume's (castRay breaks there).
-    active = _mm256_and_ps(active, _mm256_cmp_ps(T, T1, _CMP_LE_OQ));
-    active = _mm256_andnot_ps(_mm256_cmp_ps(best, maxV, _CMP_GE_OQ), active);
+  k.T = _mm256_load_ps(t);
+  k.T1 = _mm256_load_ps(t1);
+  k.P = {_mm256_load_ps(px), _mm256_load_ps(py), _mm256_load_ps(pz)};
+  k.DP = {_mm256_load_ps(dx), _mm256_load_ps(dy), _mm256_load_ps(dz)};
+  k.JP = {_mm256_load_ps(jx), _mm256_load_ps(jy), _mm256_load_ps(jz)};
+  k.best = _mm256_set1_ps(-1e30f);
+  k.active = _mm256_cmp_ps(k.T, k.T1, _CMP_LE_OQ);
+}
+
+// One step of every marching lane: the bound at the truncated position decides between a jump and a sample.
+__attribute__((target("avx2"))) inline void advancePacket(const MipParams& m, MipPacket& k) {
+  const volume::Volume& v = *m.v;
+  const __m256 zero = _mm256_setzero_ps();
+  const Vec8 pc{_mm256_min_ps(_mm256_max_ps(k.P.x, zero), _mm256_set1_ps(m.hi.x)),
+                _mm256_min_ps(_mm256_max_ps(k.P.y, zero), _mm256_set1_ps(m.hi.y)),
+                _mm256_min_ps(_mm256_max_ps(k.P.z, zero), _mm256_set1_ps(m.hi.z))};
+  const __m256i x0 = _mm256_cvttps_epi32(pc.x), y0 = _mm256_cvttps_epi32(pc.y), z0 = _mm256_cvttps_epi32(pc.z);
+  const __m256i base = _mm256_add_epi32(
+      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(z0, _mm256_set1_epi32(v.dims.y)), y0), _mm256_set1_epi32(v.dims.x)), x0);
+  const __m256 skip = _mm256_and_ps(k.active, _mm256_cmp_ps(gather(m.bound, base, k.active), k.best, _CMP_LE_OQ));
+  const __m256 take = _mm256_andnot_ps(skip, k.active);
+  if (_mm256_movemask_ps(take)) {
+    const __m256 val = trilinear8(v.data.data(), v.dims, pc, x0, y0, z0, base, take);
+    k.best = _mm256_blendv_ps(k.best, _mm256_max_ps(k.best, val), take);
   }
+  const __m256 dt = _mm256_blendv_ps(_mm256_set1_ps(m.step), _mm256_set1_ps(m.jumpT), skip);
+  k.T = _mm256_blendv_ps(k.T, _mm256_add_ps(k.T, dt), k.active);
+  k.P.x = _mm256_blendv_ps(k.P.x, _mm256_add_ps(k.P.x, _mm256_blendv_ps(k.DP.x, k.JP.x, skip)), k.active);
+  k.P.y = _mm256_blendv_ps(k.P.y, _mm256_add_ps(k.P.y, _mm256_blendv_ps(k.DP.y, k.JP.y, skip)), k.active);
+  k.P.z = _mm256_blendv_ps(k.P.z, _mm256_add_ps(k.P.z, _mm256_blendv_ps(k.DP.z, k.JP.z, skip)), k.active);
+  // Lanes end past t1, or once the maximum reaches the volume's (castRay breaks there).
+  k.active = _mm256_and_ps(k.active, _mm256_cmp_ps(k.T, k.T1, _CMP_LE_OQ));
+  k.active = _mm256_andnot_ps(_mm256_cmp_ps(k.best, _mm256_set1_ps(v.maxValue), _CMP_GE_OQ), k.active);
+}
+
+__attribute__((target("avx2"))) void finishPacket(const MipParams& m, const RenderSettings& s, const MipPacket& k,
+                                                  glm::vec4* out) {
   alignas(32) float b[8];
-  _mm256_store_ps(b, best);
-  const float scale = v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f;
-  for (int k = 0; k < 8; ++k) {
-    if (!visible[k]) {
-      out[k] = glm::vec4(s.background, 0.0f);
-      continue;
-    }
-    const float g = std::fmin(std::fmax(b[k] * scale, 0.0f), 1.0f);
-    out[k] = {g, g, g, 1.0f};
+  _mm256_store_ps(b, k.best);
+  const float scale = m.v->maxValue > 0 ? 1.0f / m.v->maxValue : 1.0f;
+  for (int i = 0; i < 8; ++i) {
+    const float g = std::fmin(std::fmax(b[i] * scale, 0.0f), 1.0f);
+    out[i] = k.visible[i] ? glm::vec4(g, g, g, 1.0f) : glm::vec4(s.background, 0.0f);
   }
+}
+
+// Two packets marched in one loop: each step is a chain of dependent gathers, and the other packet's chain
+// fills the wait.
+__attribute__((target("avx2"))) void castMipPacketsAvx2(const Scene& sc, const RenderSettings& s, const Ray* rays,
+                                                        const float* jitter, glm::vec4* out) {
+  MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0};
+  m.jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / m.step)) + 1;
+  m.jumpT = static_cast<float>(m.jump) * m.step;
+  MipPacket a, b;
+  startPacket(m, s, rays, jitter, a);
+  startPacket(m, s, rays + 8, jitter + 8, b);
+  while (_mm256_movemask_ps(_mm256_or_ps(a.active, b.active))) {
+    advancePacket(m, a);
+    advancePacket(m, b);
+  }
+  finishPacket(m, s, a, out);
+  finishPacket(m, s, b, out + 8);
 }
 }  // namespace
 #endif
@@ -133,9 +192,9 @@ bool mipPacketApplies(const Scene& sc, const RenderSettings& s) {
 #endif
 }
 
-void castMipPacket(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
+void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
 #ifdef VISLAB_MIP_AVX2
-  castMipPacketAvx2(sc, s, rays, jitter, out);
+  castMipPacketsAvx2(sc, s, rays, jitter, out);
 #else
   (void)sc, (void)s, (void)rays, (void)jitter, (void)out;
 #endif

@@ -1,17 +1,18 @@
 #pragma once
-// Eight MIP rays at once (AVX2), private to the CPU ray caster (raycaster.cpp).
+// MIP rays in packets of eight (AVX2), private to the CPU ray caster (raycaster.cpp).
 #include <glm/glm.hpp>
 
 #include "vislab/render/raycaster.h"
 
 namespace vislab::render::detail {
 
-// True when castMipPacket can render these settings: MIP, trilinear, skipping with a bound volume
+// True when castMipPackets can render these settings: MIP, trilinear, skipping with a bound volume
 // (Scene::mipBound), a processor with AVX2, and fewer than 2^31 voxels (32-bit gather indices).
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s);
 
-// The eight rays' colours, the same as castRay's bound-skipping MIP gives each of them (the same arithmetic
-// lane by lane): per lane its own t, position and running maximum; the corners come from gathers.
-void castMipPacket(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out);
+// Sixteen rays' colours (two packets of eight, marched together), the same as castRay's bound-skipping MIP
+// gives each of them (the same arithmetic lane by lane): per lane its own t, position and running maximum;
+// the bound and the corners come from gathers.
+void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out);
 
 }  // namespace vislab::render::detail

@@ -445,15 +445,15 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
     const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile, x1 = std::min(x0 + kTile, w);
     for (int y = y0; y < std::min(y0 + kTile, h); ++y) {
       int x = x0;
-      if (packets)  // eight pixels of the row at a time (detail::castMipPacket gives each castRay's colour)
-        for (; x + 8 <= x1; x += 8) {
-          Ray rays[8];
-          float jitter[8];
-          for (int k = 0; k < 8; ++k) {
+      if (packets)  // sixteen pixels of the row at a time (detail::castMipPackets gives each castRay's colour)
+        for (; x + 16 <= x1; x += 16) {
+          Ray rays[16];
+          float jitter[16];
+          for (int k = 0; k < 16; ++k) {
             rays[k] = cam.ray(static_cast<float>(x + k), static_cast<float>(y), w, h);
             jitter[k] = s.jitter ? jitterOffset(x + k, y, s.jitterSeed) : 0.0f;
           }
-          detail::castMipPacket(sc, s, rays, jitter, &out.at(x, y));
+          detail::castMipPackets(sc, s, rays, jitter, &out.at(x, y));
         }
       for (; x < x1; ++x) {
         const Ray r = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
