@@ -292,7 +292,7 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
   CHECK(most < 1e-4f);
 }
 
-TEST_CASE("MIP renders (eight rays at a time where the processor allows) equal castRay pixel by pixel") {
+TEST_CASE("MIP and compositing renders (in ray packets where the processor allows) equal castRay pixel by pixel") {
   std::mt19937 rng(8);
   std::uniform_real_distribution<float> u(0, 1);
   auto v = vol::makeVolume({33, 27, 20}, [&](int x, int y, int z) {
@@ -302,12 +302,16 @@ TEST_CASE("MIP renders (eight rays at a time where the processor allows) equal c
   auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
   sc.mipBound = &bound;
   r::RenderSettings s;
-  s.mode = r::Mode::Mip;
   s.jitter = true;
   s.cropMin = {0.1f, 0.0f, 0.0f};  // some rays miss the cropped box: background
   s.cropMax = {0.8f, 1.0f, 0.9f};
-  for (float step : {1.0f, 0.7f}) {
+  // Compositing: transparent up to 1.5 (most of the noise), so the bound jumps; opaque enough to end rays early.
+  const auto glow = tf::makeTable(tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {1.5f, {0.2f, 0.4f, 1, 0}}, {4, {1, 0.8f, 0.2f, 0.9f}}}),
+                                  v.minValue, v.maxValue, 256);
+  for (auto [mode, step] : {std::pair{r::Mode::Mip, 1.0f}, std::pair{r::Mode::Mip, 0.7f}, std::pair{r::Mode::Composite, 1.0f}}) {
+    s.mode = mode;
     s.step = step;
+    if (mode == r::Mode::Composite) sc.tf = glow;
     const int w = 37, h = 19;  // tiles with a tail of 5 pixels: both paths in one image
     const auto cam = r::cameraFromAngles(v.dims, 50, -30, 1.3f, false, w, h);
     r::Image img;
@@ -320,7 +324,7 @@ TEST_CASE("MIP renders (eight rays at a time where the processor allows) equal c
         wrong += ref != img.at(x, y);
         background += ref.w == 0.0f;
       }
-    INFO("step " << step);
+    INFO("mode " << r::modeName(mode) << ", step " << step);
     CHECK(wrong == 0);
     CHECK(background > 0);
   }

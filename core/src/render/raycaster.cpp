@@ -2,7 +2,7 @@
 // sampleVolume, classify, shade, and one composite function per mode.
 #include "vislab/render/raycaster.h"
 
-#include "mip_packet.h"
+#include "ray_packets.h"
 
 #include "vislab/volume/dilated_max.h"
 
@@ -434,7 +434,8 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   out.pixels.assign(static_cast<size_t>(w) * h, glm::vec4(s.background, 0.0f));
   if (!sc.volume || sc.volume->empty() || w <= 0 || h <= 0) return true;
   constexpr int kTile = 16;
-  const bool packets = detail::mipPacketApplies(sc, s);
+  const bool mipPackets = detail::mipPacketApplies(sc, s), compositePackets = detail::compositePacketApplies(sc, s);
+  const bool packets = mipPackets || compositePackets;
   const int tx = (w + kTile - 1) / kTile, ty = (h + kTile - 1) / kTile;
   std::atomic<bool> stopped{false};
   tbb::parallel_for(0, tx * ty, [&](int tile) {
@@ -445,7 +446,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
     const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile, x1 = std::min(x0 + kTile, w);
     for (int y = y0; y < std::min(y0 + kTile, h); ++y) {
       int x = x0;
-      if (packets)  // sixteen pixels of the row at a time (detail::castMipPackets gives each castRay's colour)
+      if (packets)  // sixteen pixels of the row at a time (the packets give each castRay's colour)
         for (; x + 16 <= x1; x += 16) {
           Ray rays[16];
           float jitter[16];
@@ -453,7 +454,8 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
             rays[k] = cam.ray(static_cast<float>(x + k), static_cast<float>(y), w, h);
             jitter[k] = s.jitter ? jitterOffset(x + k, y, s.jitterSeed) : 0.0f;
           }
-          detail::castMipPackets(sc, s, rays, jitter, &out.at(x, y));
+          if (mipPackets) detail::castMipPackets(sc, s, rays, jitter, &out.at(x, y));
+          else detail::castCompositePackets(sc, s, rays, jitter, &out.at(x, y));
         }
       for (; x < x1; ++x) {
         const Ray r = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);

@@ -1,5 +1,5 @@
 #pragma once
-// MIP rays in packets of eight (AVX2), private to the CPU ray caster (raycaster.cpp).
+// MIP and compositing rays in packets of eight (AVX2), private to the CPU ray caster (raycaster.cpp).
 #include <glm/glm.hpp>
 
 #include "vislab/render/raycaster.h"
@@ -14,5 +14,10 @@ bool mipPacketApplies(const Scene& sc, const RenderSettings& s);
 // gives each of them (the same arithmetic lane by lane): per lane its own t, position and running maximum;
 // the bound and the corners come from gathers.
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out);
+
+// The same for unshaded compositing with the bound jump (castRay's path when the TF has a leading transparent
+// run), at step 1 and without the extensions' terms.
+bool compositePacketApplies(const Scene& sc, const RenderSettings& s);
+void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out);
 
 }  // namespace vislab::render::detail

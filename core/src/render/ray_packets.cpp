@@ -1,4 +1,4 @@
-#include "mip_packet.h"
+#include "ray_packets.h"
 
 #include <cmath>
 #include <limits>
@@ -177,8 +177,122 @@ __attribute__((target("avx2"))) void castMipPacketsAvx2(const Scene& sc, const R
   finishPacket(m, s, a, out);
   finishPacket(m, s, b, out + 8);
 }
+
+// Unshaded compositing with the bound jump, as castRay (step 1, so the opacity needs no correction): per
+// lane C, A; the TF table read like FastTf, its two entries' RGBA gathered.
+struct CompositePacket {
+  MipPacket ray;  // t, t1, position, step and jump vectors, the marching lanes (best unused)
+  __m256 C[3], A;
+};
+
+__attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m, const tf::TfTable& tf, float transparent,
+                                                             float termination, CompositePacket& k) {
+  const volume::Volume& v = *m.v;
+  MipPacket& r = k.ray;
+  const __m256 zero = _mm256_setzero_ps();
+  const Vec8 pc{_mm256_min_ps(_mm256_max_ps(r.P.x, zero), _mm256_set1_ps(m.hi.x)),
+                _mm256_min_ps(_mm256_max_ps(r.P.y, zero), _mm256_set1_ps(m.hi.y)),
+                _mm256_min_ps(_mm256_max_ps(r.P.z, zero), _mm256_set1_ps(m.hi.z))};
+  const __m256i x0 = _mm256_cvttps_epi32(pc.x), y0 = _mm256_cvttps_epi32(pc.y), z0 = _mm256_cvttps_epi32(pc.z);
+  const __m256i base = _mm256_add_epi32(
+      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(z0, _mm256_set1_epi32(v.dims.y)), y0), _mm256_set1_epi32(v.dims.x)), x0);
+  const __m256 skip =
+      _mm256_and_ps(r.active, _mm256_cmp_ps(gather(m.bound, base, r.active), _mm256_set1_ps(transparent), _CMP_LE_OQ));
+  const __m256 take = _mm256_andnot_ps(skip, r.active);
+  if (_mm256_movemask_ps(take)) {
+    const __m256 val = trilinear8(v.data.data(), v.dims, pc, x0, y0, z0, base, take);
+    // FastTf: p = clamp((v - lo) scale, 0, last), i = min(int(p), last - 1), e[i] + (p - i) (e[i + 1] - e[i]).
+    const float n1 = static_cast<float>(tf.entries.size() - 1);
+    const float scale = tf.hi > tf.lo ? n1 / (tf.hi - tf.lo) : 0.0f;
+    const __m256 q = _mm256_min_ps(
+        _mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(val, _mm256_set1_ps(tf.lo)), _mm256_set1_ps(scale)), zero), _mm256_set1_ps(n1));
+    const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(q), _mm256_set1_epi32(static_cast<int>(n1) - 1));
+    const __m256 f = _mm256_sub_ps(q, _mm256_cvtepi32_ps(i));
+    const float* e = &tf.entries[0].x;
+    const __m256i e0 = _mm256_slli_epi32(i, 2), e1 = _mm256_add_epi32(e0, _mm256_set1_epi32(4));
+    __m256 rgba[4];
+    for (int c = 0; c < 4; ++c) {
+      const __m256i off = _mm256_set1_epi32(c);
+      const __m256 lo = gather(e, _mm256_add_epi32(e0, off), take), hi = gather(e, _mm256_add_epi32(e1, off), take);
+      rgba[c] = _mm256_add_ps(lo, _mm256_mul_ps(f, _mm256_sub_ps(hi, lo)));
+    }
+    // Transparent samples add nothing (castRay: continue); a = min(alpha, 1).
+    const __m256 adds = _mm256_and_ps(take, _mm256_cmp_ps(rgba[3], zero, _CMP_GT_OQ));
+    const __m256 a = _mm256_min_ps(rgba[3], _mm256_set1_ps(1.0f));
+    const __m256 w = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), k.A), a);  // (1 - A) a
+    for (int c = 0; c < 3; ++c) k.C[c] = _mm256_blendv_ps(k.C[c], _mm256_add_ps(k.C[c], _mm256_mul_ps(w, rgba[c])), adds);
+    k.A = _mm256_blendv_ps(k.A, _mm256_add_ps(k.A, w), adds);
+  }
+  // A jump is castRay's (jump - 1) steps and then the loop's own step: two additions, as there.
+  const __m256 jm1 = _mm256_set1_ps(static_cast<float>(m.jump - 1) * m.step), stepV = _mm256_set1_ps(m.step);
+  const __m256 T = _mm256_blendv_ps(r.T, _mm256_add_ps(r.T, jm1), skip);
+  r.T = _mm256_blendv_ps(r.T, _mm256_add_ps(T, stepV), r.active);
+  __m256* pos[3] = {&r.P.x, &r.P.y, &r.P.z};
+  const __m256 dps[3] = {r.DP.x, r.DP.y, r.DP.z};
+  for (int c = 0; c < 3; ++c) {
+    const __m256 jp = _mm256_mul_ps(_mm256_set1_ps(static_cast<float>(m.jump - 1)), dps[c]);
+    const __m256 pj = _mm256_blendv_ps(*pos[c], _mm256_add_ps(*pos[c], jp), skip);
+    *pos[c] = _mm256_blendv_ps(*pos[c], _mm256_add_ps(pj, dps[c]), r.active);
+  }
+  r.active = _mm256_and_ps(r.active, _mm256_cmp_ps(r.T, r.T1, _CMP_LE_OQ));
+  r.active = _mm256_andnot_ps(_mm256_cmp_ps(k.A, _mm256_set1_ps(termination), _CMP_GT_OQ), r.active);
+}
+
+__attribute__((target("avx2"))) void castCompositePacketsAvx2(const Scene& sc, const RenderSettings& s, const Ray* rays,
+                                                              const float* jitter, glm::vec4* out) {
+  MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0};
+  m.jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / m.step)) + 1;
+  const float transparent = sc.tf.transparentBelow();
+  CompositePacket a, b;
+  for (CompositePacket* k : {&a, &b}) {
+    startPacket(m, s, k == &a ? rays : rays + 8, k == &a ? jitter : jitter + 8, k->ray);
+    k->C[0] = k->C[1] = k->C[2] = k->A = _mm256_setzero_ps();
+  }
+  while (_mm256_movemask_ps(_mm256_or_ps(a.ray.active, b.ray.active))) {
+    advanceComposite(m, sc.tf, transparent, s.earlyTermination, a);
+    advanceComposite(m, sc.tf, transparent, s.earlyTermination, b);
+  }
+  for (int half = 0; half < 2; ++half) {
+    const CompositePacket& k = half ? b : a;
+    alignas(32) float c[3][8], alpha[8];
+    for (int ch = 0; ch < 3; ++ch) _mm256_store_ps(c[ch], k.C[ch]);
+    _mm256_store_ps(alpha, k.A);
+    for (int i = 0; i < 8; ++i) {
+      glm::vec4& o = out[half * 8 + i];
+      if (!k.ray.visible[i]) {
+        o = glm::vec4(s.background, 0.0f);
+        continue;
+      }
+      const glm::vec3 C(c[0][i], c[1][i], c[2][i]);
+      o = glm::vec4(C + (1.0f - alpha[i]) * s.background, alpha[i]);
+    }
+  }
+}
 }  // namespace
 #endif
+
+bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
+#ifdef VISLAB_MIP_AVX2
+  const bool plain = s.shading == Shading::None && s.boundaryK <= 0.0f && s.silhouetteK <= 0.0f && s.depthCueK <= 0.0f &&
+                     !(s.aoStrength > 0.0f && sc.occlusion && !sc.occlusion->empty());
+  return hasAvx2() && s.mode == Mode::Composite && plain && s.step == 1.0f && s.interpolation == volume::Interpolation::Linear &&
+         s.emptySpaceSkipping && sc.volume && !sc.volume->empty() && sc.mipBound && sc.mipBound->dims == sc.volume->dims &&
+         sc.volume->voxelCount() < (size_t{1} << 31) && sc.tf.entries.size() >= 2 &&
+         sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();
+#else
+  (void)sc;
+  (void)s;
+  return false;
+#endif
+}
+
+void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
+#ifdef VISLAB_MIP_AVX2
+  castCompositePacketsAvx2(sc, s, rays, jitter, out);
+#else
+  (void)sc, (void)s, (void)rays, (void)jitter, (void)out;
+#endif
+}
 
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s) {
 #ifdef VISLAB_MIP_AVX2
