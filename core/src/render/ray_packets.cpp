@@ -179,11 +179,26 @@ __attribute__((target("avx2"))) void castMipPacketsAvx2(const Scene& sc, const R
 }
 
 // Unshaded compositing with the bound jump, as castRay (step 1, so the opacity needs no correction): per
-// lane C, A; the TF table read like FastTf, its two entries' RGBA gathered.
+// lane C, A; the TF table read like FastTf.
 struct CompositePacket {
   MipPacket ray;  // t, t1, position, step and jump vectors, the marching lanes (best unused)
   __m256 C[3], A;
 };
+
+// The RGBA of TF entries idx[k] + next for eight lanes, as r, g, b, a vectors: one 16-byte load per lane
+// and a 4 x 4 transpose in each half (cheaper than four gathers).
+__attribute__((target("avx2"))) inline void loadEntries(const float* e, const int* idx, int next, __m256* out) {
+  __m256 row[4];
+  for (int k = 0; k < 4; ++k)
+    row[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(e + 4 * (idx[k] + next))),
+                                  _mm_loadu_ps(e + 4 * (idx[k + 4] + next)), 1);
+  const __m256 t0 = _mm256_unpacklo_ps(row[0], row[1]), t1 = _mm256_unpackhi_ps(row[0], row[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(row[2], row[3]), t3 = _mm256_unpackhi_ps(row[2], row[3]);
+  out[0] = _mm256_shuffle_ps(t0, t2, 0x44);
+  out[1] = _mm256_shuffle_ps(t0, t2, 0xEE);
+  out[2] = _mm256_shuffle_ps(t1, t3, 0x44);
+  out[3] = _mm256_shuffle_ps(t1, t3, 0xEE);
+}
 
 __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m, const tf::TfTable& tf, float transparent,
                                                              float termination, CompositePacket& k) {
@@ -208,14 +223,13 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
         _mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(val, _mm256_set1_ps(tf.lo)), _mm256_set1_ps(scale)), zero), _mm256_set1_ps(n1));
     const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(q), _mm256_set1_epi32(static_cast<int>(n1) - 1));
     const __m256 f = _mm256_sub_ps(q, _mm256_cvtepi32_ps(i));
-    const float* e = &tf.entries[0].x;
-    const __m256i e0 = _mm256_slli_epi32(i, 2), e1 = _mm256_add_epi32(e0, _mm256_set1_epi32(4));
+    alignas(32) int idx[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(idx), i);
+    __m256 lo[4], hi[4];
+    loadEntries(&tf.entries[0].x, idx, 0, lo);
+    loadEntries(&tf.entries[0].x, idx, 1, hi);
     __m256 rgba[4];
-    for (int c = 0; c < 4; ++c) {
-      const __m256i off = _mm256_set1_epi32(c);
-      const __m256 lo = gather(e, _mm256_add_epi32(e0, off), take), hi = gather(e, _mm256_add_epi32(e1, off), take);
-      rgba[c] = _mm256_add_ps(lo, _mm256_mul_ps(f, _mm256_sub_ps(hi, lo)));
-    }
+    for (int c = 0; c < 4; ++c) rgba[c] = _mm256_add_ps(lo[c], _mm256_mul_ps(f, _mm256_sub_ps(hi[c], lo[c])));
     // Transparent samples add nothing (castRay: continue); a = min(alpha, 1).
     const __m256 adds = _mm256_and_ps(take, _mm256_cmp_ps(rgba[3], zero, _CMP_GT_OQ));
     const __m256 a = _mm256_min_ps(rgba[3], _mm256_set1_ps(1.0f));
