@@ -160,22 +160,24 @@ __attribute__((target("avx2"))) void finishPacket(const MipParams& m, const Rend
   }
 }
 
-// Two packets marched in one loop: each step is a chain of dependent gathers, and the other packet's chain
-// fills the wait.
+// kPackets packets marched in one loop: each step is a chain of dependent gathers, and the other packets'
+// chains fill the wait.
+constexpr int kPackets = kPacketRays / 8;
+
 __attribute__((target("avx2"))) void castMipPacketsAvx2(const Scene& sc, const RenderSettings& s, const Ray* rays,
                                                         const float* jitter, glm::vec4* out) {
   MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0};
   m.jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / m.step)) + 1;
   m.jumpT = static_cast<float>(m.jump) * m.step;
-  MipPacket a, b;
-  startPacket(m, s, rays, jitter, a);
-  startPacket(m, s, rays + 8, jitter + 8, b);
-  while (_mm256_movemask_ps(_mm256_or_ps(a.active, b.active))) {
-    advancePacket(m, a);
-    advancePacket(m, b);
+  MipPacket k[kPackets];
+  for (int j = 0; j < kPackets; ++j) startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j]);
+  for (;;) {
+    __m256 any = _mm256_setzero_ps();
+    for (int j = 0; j < kPackets; ++j) any = _mm256_or_ps(any, k[j].active);
+    if (!_mm256_movemask_ps(any)) break;
+    for (int j = 0; j < kPackets; ++j) advancePacket(m, k[j]);
   }
-  finishPacket(m, s, a, out);
-  finishPacket(m, s, b, out + 8);
+  for (int j = 0; j < kPackets; ++j) finishPacket(m, s, k[j], out + 8 * j);
 }
 
 // Unshaded compositing with the bound jump, as castRay (step 1, so the opacity needs no correction): per
@@ -257,23 +259,24 @@ __attribute__((target("avx2"))) void castCompositePacketsAvx2(const Scene& sc, c
   MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0};
   m.jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / m.step)) + 1;
   const float transparent = sc.tf.transparentBelow();
-  CompositePacket a, b;
-  for (CompositePacket* k : {&a, &b}) {
-    startPacket(m, s, k == &a ? rays : rays + 8, k == &a ? jitter : jitter + 8, k->ray);
-    k->C[0] = k->C[1] = k->C[2] = k->A = _mm256_setzero_ps();
+  CompositePacket k[kPackets];
+  for (int j = 0; j < kPackets; ++j) {
+    startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j].ray);
+    k[j].C[0] = k[j].C[1] = k[j].C[2] = k[j].A = _mm256_setzero_ps();
   }
-  while (_mm256_movemask_ps(_mm256_or_ps(a.ray.active, b.ray.active))) {
-    advanceComposite(m, sc.tf, transparent, s.earlyTermination, a);
-    advanceComposite(m, sc.tf, transparent, s.earlyTermination, b);
+  for (;;) {
+    __m256 any = _mm256_setzero_ps();
+    for (int j = 0; j < kPackets; ++j) any = _mm256_or_ps(any, k[j].ray.active);
+    if (!_mm256_movemask_ps(any)) break;
+    for (int j = 0; j < kPackets; ++j) advanceComposite(m, sc.tf, transparent, s.earlyTermination, k[j]);
   }
-  for (int half = 0; half < 2; ++half) {
-    const CompositePacket& k = half ? b : a;
+  for (int j = 0; j < kPackets; ++j) {
     alignas(32) float c[3][8], alpha[8];
-    for (int ch = 0; ch < 3; ++ch) _mm256_store_ps(c[ch], k.C[ch]);
-    _mm256_store_ps(alpha, k.A);
+    for (int ch = 0; ch < 3; ++ch) _mm256_store_ps(c[ch], k[j].C[ch]);
+    _mm256_store_ps(alpha, k[j].A);
     for (int i = 0; i < 8; ++i) {
-      glm::vec4& o = out[half * 8 + i];
-      if (!k.ray.visible[i]) {
+      glm::vec4& o = out[8 * j + i];
+      if (!k[j].ray.visible[i]) {
         o = glm::vec4(s.background, 0.0f);
         continue;
       }

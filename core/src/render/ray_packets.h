@@ -6,11 +6,14 @@
 
 namespace vislab::render::detail {
 
+// Rays per call of the cast functions: packets of eight, marched together.
+constexpr int kPacketRays = 16;
+
 // True when castMipPackets can render these settings: MIP, trilinear, skipping with a bound volume
 // (Scene::mipBound), a processor with AVX2, and fewer than 2^31 voxels (32-bit gather indices).
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s);
 
-// Sixteen rays' colours (two packets of eight, marched together), the same as castRay's bound-skipping MIP
+// kPacketRays rays' colours (packets of eight, marched together), the same as castRay's bound-skipping MIP
 // gives each of them (the same arithmetic lane by lane): per lane its own t, position and running maximum;
 // the bound and the corners come from gathers.
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out);

@@ -444,23 +444,31 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
       return;
     }
     const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile, x1 = std::min(x0 + kTile, w);
-    for (int y = y0; y < std::min(y0 + kTile, h); ++y) {
-      int x = x0;
-      if (packets)  // sixteen pixels of the row at a time (the packets give each castRay's colour)
-        for (; x + 16 <= x1; x += 16) {
-          Ray rays[16];
-          float jitter[16];
-          for (int k = 0; k < 16; ++k) {
-            rays[k] = cam.ray(static_cast<float>(x + k), static_cast<float>(y), w, h);
-            jitter[k] = s.jitter ? jitterOffset(x + k, y, s.jitterSeed) : 0.0f;
-          }
-          if (mipPackets) detail::castMipPackets(sc, s, rays, jitter, &out.at(x, y));
-          else detail::castCompositePackets(sc, s, rays, jitter, &out.at(x, y));
+    // Packets: rows of a full tile, kPacketRays / kTile at a time (they give each pixel castRay's colour).
+    static_assert(detail::kPacketRays % kTile == 0);
+    constexpr int kRows = detail::kPacketRays / kTile;
+    const int yEnd = std::min(y0 + kTile, h);
+    for (int y = y0; y < yEnd;) {
+      if (packets && x1 - x0 == kTile && y + kRows <= yEnd) {
+        Ray rays[detail::kPacketRays];
+        float jitter[detail::kPacketRays];
+        glm::vec4 colours[detail::kPacketRays];
+        for (int k = 0; k < detail::kPacketRays; ++k) {
+          const int px = x0 + k % kTile, py = y + k / kTile;
+          rays[k] = cam.ray(static_cast<float>(px), static_cast<float>(py), w, h);
+          jitter[k] = s.jitter ? jitterOffset(px, py, s.jitterSeed) : 0.0f;
         }
-      for (; x < x1; ++x) {
+        if (mipPackets) detail::castMipPackets(sc, s, rays, jitter, colours);
+        else detail::castCompositePackets(sc, s, rays, jitter, colours);
+        for (int k = 0; k < detail::kPacketRays; ++k) out.at(x0 + k % kTile, y + k / kTile) = colours[k];
+        y += kRows;
+        continue;
+      }
+      for (int x = x0; x < x1; ++x) {
         const Ray r = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
         out.at(x, y) = castRay(sc, s, r, s.jitter ? jitterOffset(x, y, s.jitterSeed) : 0.0f);
       }
+      ++y;
     }
   });
   return !stopped;
