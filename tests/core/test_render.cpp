@@ -253,12 +253,10 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
     return 10.0f * blob + 6.0f * blob2 + u(rng);
   });
   const auto bound = vol::mipBound(v);
-  r::RenderSettings s;
-  s.mode = r::Mode::Mip;
-  for (float step : {1.0f, 0.5f, 3.0f}) {
-    s.step = step;
-    const auto cam = r::cameraFromAngles(v.dims, 35, 25, 1.0f, false, 48, 40);
-    auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  const auto cam = r::cameraFromAngles(v.dims, 35, 25, 1.0f, false, 48, 40);
+  // The largest difference per channel between rendering every sample and skipping with the bound, and the
+  // largest alpha of the unskipped image.
+  auto compare = [&](r::Scene sc, r::RenderSettings s, float& lit) {
     r::Image all, skipped;
     s.emptySpaceSkipping = false;
     REQUIRE(r::renderImage(sc, s, cam, 48, 40, all));
@@ -266,30 +264,28 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
     sc.mipBound = &bound;
     REQUIRE(r::renderImage(sc, s, cam, 48, 40, skipped));
     float most = 0;
-    for (size_t i = 0; i < all.pixels.size(); ++i) most = std::max(most, std::fabs(all.pixels[i].x - skipped.pixels[i].x));
+    lit = 0;
+    for (size_t i = 0; i < all.pixels.size(); ++i) {
+      lit = std::max(lit, all.pixels[i].w);
+      for (int k = 0; k < 4; ++k) most = std::max(most, std::fabs(all.pixels[i][k] - skipped.pixels[i][k]));
+    }
+    return most;
+  };
+  r::RenderSettings s;
+  s.mode = r::Mode::Mip;
+  float lit = 0;
+  for (float step : {1.0f, 0.5f, 3.0f}) {
+    s.step = step;
     INFO("step " << step);
-    CHECK(most < 1e-4f);
+    CHECK(compare(sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue)), s, lit) < 1e-4f);
   }
   // Compositing with a TF transparent up to 2 (the noise): the bound skips it, the blobs are composited alike.
   s.mode = r::Mode::Composite;
   s.step = 1.0f;
-  const tf::TransferFunction1D glow({{0, {0, 0, 0, 0}}, {2, {1, 0.5f, 0, 0}}, {12, {1, 1, 1, 0.6f}}});
-  auto sc = sceneOf(v, glow);
+  const auto sc = sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {2, {1, 0.5f, 0, 0}}, {12, {1, 1, 1, 0.6f}}}));
   REQUIRE(sc.tf.transparentBelow() > 1.9f);
-  const auto cam = r::cameraFromAngles(v.dims, 35, 25, 1.0f, false, 48, 40);
-  r::Image all, skipped;
-  s.emptySpaceSkipping = false;
-  REQUIRE(r::renderImage(sc, s, cam, 48, 40, all));
-  s.emptySpaceSkipping = true;
-  sc.mipBound = &bound;
-  REQUIRE(r::renderImage(sc, s, cam, 48, 40, skipped));
-  float most = 0, lit = 0;
-  for (size_t i = 0; i < all.pixels.size(); ++i) {
-    lit = std::max(lit, all.pixels[i].w);
-    for (int k = 0; k < 4; ++k) most = std::max(most, std::fabs(all.pixels[i][k] - skipped.pixels[i][k]));
-  }
+  CHECK(compare(sc, s, lit) < 1e-4f);
   CHECK(lit > 0.3f);  // the blobs show
-  CHECK(most < 1e-4f);
 }
 
 TEST_CASE("MIP and compositing renders (in ray packets where the processor allows) equal castRay pixel by pixel") {

@@ -23,6 +23,13 @@ struct Vec8 {
   __m256 x, y, z;
 };
 
+// A position clamped to the box, its truncated voxel and that voxel's index (z0 dy + y0) dx + x0: where the
+// bound is read and the trilinear corners start (castRay: the clamped p and sampleLinearInside's x0, y0, z0).
+struct Cell8 {
+  Vec8 pc;
+  __m256i x0, y0, z0, base;
+};
+
 __attribute__((target("avx2"))) inline __m256 gather(const float* base, __m256i idx, __m256 mask) {
   return _mm256_mask_i32gather_ps(_mm256_setzero_ps(), base, idx, mask, 4);
 }
@@ -66,8 +73,9 @@ __attribute__((target("avx2"))) inline __m256 slicePairs8(const float* data, __m
 
 // castRay's sampleLinearInside, lane by lane: bilinear in x and y on two slices, then linear in z, the
 // neighbour offsets 0 at the far border. base: (z0 dy + y0) dx + x0 of the clamped position pc.
-__attribute__((target("avx2"))) inline __m256 trilinear8(const float* data, glm::ivec3 dims, const Vec8& pc, __m256i x0,
-                                                         __m256i y0, __m256i z0, __m256i base, __m256 mask) {
+__attribute__((target("avx2"))) inline __m256 trilinear8(const float* data, glm::ivec3 dims, const Cell8& q, __m256 mask) {
+  const Vec8& pc = q.pc;
+  const __m256i x0 = q.x0, y0 = q.y0, z0 = q.z0, base = q.base;
   const __m256i one = _mm256_set1_epi32(1);
   const __m256i sx = _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(dims.x - 1), x0), one);
   const __m256i sy = _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(dims.y - 1), y0), _mm256_set1_epi32(dims.x));
@@ -93,6 +101,19 @@ struct MipParams {
   float step, jumpT;
   int jump;
 };
+
+__attribute__((target("avx2"))) inline Cell8 locate(const MipParams& m, const Vec8& p) {
+  const __m256 zero = _mm256_setzero_ps();
+  Cell8 q;
+  q.pc = {_mm256_min_ps(_mm256_max_ps(p.x, zero), _mm256_set1_ps(m.hi.x)),
+          _mm256_min_ps(_mm256_max_ps(p.y, zero), _mm256_set1_ps(m.hi.y)),
+          _mm256_min_ps(_mm256_max_ps(p.z, zero), _mm256_set1_ps(m.hi.z))};
+  q.x0 = _mm256_cvttps_epi32(q.pc.x), q.y0 = _mm256_cvttps_epi32(q.pc.y), q.z0 = _mm256_cvttps_epi32(q.pc.z);
+  const glm::ivec3 d = m.v->dims;
+  q.base = _mm256_add_epi32(
+      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(q.z0, _mm256_set1_epi32(d.y)), q.y0), _mm256_set1_epi32(d.x)), q.x0);
+  return q;
+}
 
 // Eight rays' state: per lane t, end t1, position, step and jump vectors, running maximum, and the lanes
 // still marching.
@@ -126,17 +147,11 @@ __attribute__((target("avx2"))) void startPacket(const MipParams& m, const Rende
 // One step of every marching lane: the bound at the truncated position decides between a jump and a sample.
 __attribute__((target("avx2"))) inline void advancePacket(const MipParams& m, MipPacket& k) {
   const volume::Volume& v = *m.v;
-  const __m256 zero = _mm256_setzero_ps();
-  const Vec8 pc{_mm256_min_ps(_mm256_max_ps(k.P.x, zero), _mm256_set1_ps(m.hi.x)),
-                _mm256_min_ps(_mm256_max_ps(k.P.y, zero), _mm256_set1_ps(m.hi.y)),
-                _mm256_min_ps(_mm256_max_ps(k.P.z, zero), _mm256_set1_ps(m.hi.z))};
-  const __m256i x0 = _mm256_cvttps_epi32(pc.x), y0 = _mm256_cvttps_epi32(pc.y), z0 = _mm256_cvttps_epi32(pc.z);
-  const __m256i base = _mm256_add_epi32(
-      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(z0, _mm256_set1_epi32(v.dims.y)), y0), _mm256_set1_epi32(v.dims.x)), x0);
-  const __m256 skip = _mm256_and_ps(k.active, _mm256_cmp_ps(gather(m.bound, base, k.active), k.best, _CMP_LE_OQ));
+  const Cell8 q = locate(m, k.P);
+  const __m256 skip = _mm256_and_ps(k.active, _mm256_cmp_ps(gather(m.bound, q.base, k.active), k.best, _CMP_LE_OQ));
   const __m256 take = _mm256_andnot_ps(skip, k.active);
   if (_mm256_movemask_ps(take)) {
-    const __m256 val = trilinear8(v.data.data(), v.dims, pc, x0, y0, z0, base, take);
+    const __m256 val = trilinear8(v.data.data(), v.dims, q, take);
     k.best = _mm256_blendv_ps(k.best, _mm256_max_ps(k.best, val), take);
   }
   const __m256 dt = _mm256_blendv_ps(_mm256_set1_ps(m.step), _mm256_set1_ps(m.jumpT), skip);
@@ -207,17 +222,12 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
   const volume::Volume& v = *m.v;
   MipPacket& r = k.ray;
   const __m256 zero = _mm256_setzero_ps();
-  const Vec8 pc{_mm256_min_ps(_mm256_max_ps(r.P.x, zero), _mm256_set1_ps(m.hi.x)),
-                _mm256_min_ps(_mm256_max_ps(r.P.y, zero), _mm256_set1_ps(m.hi.y)),
-                _mm256_min_ps(_mm256_max_ps(r.P.z, zero), _mm256_set1_ps(m.hi.z))};
-  const __m256i x0 = _mm256_cvttps_epi32(pc.x), y0 = _mm256_cvttps_epi32(pc.y), z0 = _mm256_cvttps_epi32(pc.z);
-  const __m256i base = _mm256_add_epi32(
-      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(z0, _mm256_set1_epi32(v.dims.y)), y0), _mm256_set1_epi32(v.dims.x)), x0);
+  const Cell8 q = locate(m, r.P);
   const __m256 skip =
-      _mm256_and_ps(r.active, _mm256_cmp_ps(gather(m.bound, base, r.active), _mm256_set1_ps(transparent), _CMP_LE_OQ));
+      _mm256_and_ps(r.active, _mm256_cmp_ps(gather(m.bound, q.base, r.active), _mm256_set1_ps(transparent), _CMP_LE_OQ));
   const __m256 take = _mm256_andnot_ps(skip, r.active);
   if (_mm256_movemask_ps(take)) {
-    const __m256 val = trilinear8(v.data.data(), v.dims, pc, x0, y0, z0, base, take);
+    const __m256 val = trilinear8(v.data.data(), v.dims, q, take);
     // FastTf: p = clamp((v - lo) scale, 0, last), i = min(int(p), last - 1), e[i] + (p - i) (e[i + 1] - e[i]).
     const float n1 = static_cast<float>(tf.entries.size() - 1);
     const float scale = tf.hi > tf.lo ? n1 / (tf.hi - tf.lo) : 0.0f;
