@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "vislab/util/cpu.h"
 #include "vislab/volume/dilated_max.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -14,11 +15,6 @@ namespace vislab::render::detail {
 
 #ifdef VISLAB_MIP_AVX2
 namespace {
-bool hasAvx2() {
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-}
-
 struct Vec8 {
   __m256 x, y, z;
 };
@@ -182,7 +178,7 @@ constexpr int kPackets = kPacketRays / 8;
 __attribute__((target("avx2"))) void castMipPacketsAvx2(const Scene& sc, const RenderSettings& s, const Ray* rays,
                                                         const float* jitter, glm::vec4* out) {
   MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0};
-  m.jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / m.step)) + 1;
+  m.jump = volume::mipJumpSamples(m.step);
   m.jumpT = static_cast<float>(m.jump) * m.step;
   MipPacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j]);
@@ -267,7 +263,7 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
 __attribute__((target("avx2"))) void castCompositePacketsAvx2(const Scene& sc, const RenderSettings& s, const Ray* rays,
                                                               const float* jitter, glm::vec4* out) {
   MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0};
-  m.jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / m.step)) + 1;
+  m.jump = volume::mipJumpSamples(m.step);
   const float transparent = sc.tf.transparentBelow();
   CompositePacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) {
@@ -296,49 +292,33 @@ __attribute__((target("avx2"))) void castCompositePacketsAvx2(const Scene& sc, c
   }
 }
 }  // namespace
-#endif
+
+// What both packet kinds need: the bound jump with trilinear samples, an AVX2 processor, and 32-bit indices.
+bool packetsUsable(const Scene& sc, const RenderSettings& s) {
+  return util::hasAvx2() && s.interpolation == volume::Interpolation::Linear && s.emptySpaceSkipping && sc.volume &&
+         !sc.volume->empty() && sc.mipBound && sc.mipBound->dims == sc.volume->dims &&
+         sc.volume->voxelCount() < (size_t{1} << 31);
+}
 
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
-#ifdef VISLAB_MIP_AVX2
   const bool plain = s.shading == Shading::None && s.boundaryK <= 0.0f && s.silhouetteK <= 0.0f && s.depthCueK <= 0.0f &&
                      !(s.aoStrength > 0.0f && sc.occlusion && !sc.occlusion->empty());
-  return hasAvx2() && s.mode == Mode::Composite && plain && s.step == 1.0f && s.interpolation == volume::Interpolation::Linear &&
-         s.emptySpaceSkipping && sc.volume && !sc.volume->empty() && sc.mipBound && sc.mipBound->dims == sc.volume->dims &&
-         sc.volume->voxelCount() < (size_t{1} << 31) && sc.tf.entries.size() >= 2 &&
+  return packetsUsable(sc, s) && s.mode == Mode::Composite && plain && s.step == 1.0f && sc.tf.entries.size() >= 2 &&
          sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();
-#else
-  (void)sc;
-  (void)s;
-  return false;
-#endif
 }
-
+bool mipPacketApplies(const Scene& sc, const RenderSettings& s) { return packetsUsable(sc, s) && s.mode == Mode::Mip; }
 void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
-#ifdef VISLAB_MIP_AVX2
   castCompositePacketsAvx2(sc, s, rays, jitter, out);
-#else
-  (void)sc, (void)s, (void)rays, (void)jitter, (void)out;
-#endif
 }
-
-bool mipPacketApplies(const Scene& sc, const RenderSettings& s) {
-#ifdef VISLAB_MIP_AVX2
-  return hasAvx2() && s.mode == Mode::Mip && s.interpolation == volume::Interpolation::Linear && s.emptySpaceSkipping &&
-         sc.volume && !sc.volume->empty() && sc.mipBound && sc.mipBound->dims == sc.volume->dims &&
-         sc.volume->voxelCount() < (size_t{1} << 31);
-#else
-  (void)sc;
-  (void)s;
-  return false;
-#endif
-}
-
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
-#ifdef VISLAB_MIP_AVX2
   castMipPacketsAvx2(sc, s, rays, jitter, out);
-#else
-  (void)sc, (void)s, (void)rays, (void)jitter, (void)out;
-#endif
 }
+#else
+// No AVX2 code here: the packets never apply, and the scalar path renders everything.
+bool compositePacketApplies(const Scene&, const RenderSettings&) { return false; }
+bool mipPacketApplies(const Scene&, const RenderSettings&) { return false; }
+void castCompositePackets(const Scene&, const RenderSettings&, const Ray*, const float*, glm::vec4*) {}
+void castMipPackets(const Scene&, const RenderSettings&, const Ray*, const float*, glm::vec4*) {}
+#endif
 
 }  // namespace vislab::render::detail

@@ -207,14 +207,13 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
         // The voxel at the truncated position is within 1 voxel of p, and its bound (the largest voxel within
         // kMipSkipVoxels + 2) covers every voxel that the samples of the next kMipSkipVoxels voxels read: where
         // it cannot raise the maximum, jump over them (as the GPU's BOUND_SKIP).
-        const float* bound = sc.mipBound->data.data();
-        const int jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / step)) + 1;
+        const volume::Volume& bound = *sc.mipBound;
+        const int jump = volume::mipJumpSamples(step);
         const glm::vec3 jumpP = static_cast<float>(jump) * dp;
         const float jumpT = static_cast<float>(jump) * step;
-        const size_t sy = static_cast<size_t>(v.dims.x), sz = sy * static_cast<size_t>(v.dims.y);
         while (t <= t1) {
           const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), hi));
-          if (bound[q.z * sz + q.y * sy + static_cast<size_t>(q.x)] <= best) {
+          if (bound.at(q.x, q.y, q.z) <= best) {
             t += jumpT;
             p += jumpP;
             continue;
@@ -330,9 +329,8 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       const bool boundSkip = s.mode == Mode::Composite && linear && s.emptySpaceSkipping && sc.mipBound &&
                              sc.mipBound->dims == v.dims && transparent > std::numeric_limits<float>::lowest();
       const bool skip = !boundSkip && s.mode == Mode::Composite && sc.bricks && s.emptySpaceSkipping && !sc.bricks->empty.empty();
-      const float* bound = boundSkip ? sc.mipBound->data.data() : nullptr;
-      const int jump = static_cast<int>(std::floor(static_cast<float>(volume::kMipSkipVoxels) / step)) + 1;
-      const size_t sy = static_cast<size_t>(v.dims.x), sz = sy * static_cast<size_t>(v.dims.y);
+      const volume::Volume* bound = boundSkip ? sc.mipBound : nullptr;
+      const int jump = volume::mipJumpSamples(step);
       const bool shaded = s.shading != Shading::None && sc.gradients;
       const bool occluded = c.occluded();
       const bool illustrate = (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients;
@@ -345,7 +343,7 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       for (; t <= t1; t += step, p += dp) {
         if (bound) {
           const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), hi));
-          if (bound[q.z * sz + q.y * sy + static_cast<size_t>(q.x)] <= transparent) {
+          if (bound->at(q.x, q.y, q.z) <= transparent) {
             t += static_cast<float>(jump - 1) * step;  // the loop adds the last step
             p += static_cast<float>(jump - 1) * dp;
             continue;

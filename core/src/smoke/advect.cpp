@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "vislab/util/cpu.h"
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define VISLAB_ADVECT_AVX2 1
@@ -155,11 +157,6 @@ __attribute__((target("avx2"))) void advectRowAvx2(int n, int j, float back, con
   }
   for (; i < n; ++i) advectCell(n, i, static_cast<float>(j), back, u, v, src0, src1, dst0, dst1, scale);
 }
-
-bool hasAvx2() {
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-}
 #endif
 }  // namespace
 
@@ -172,7 +169,7 @@ void advectRowScalar(int n, int j, float back, const float* u, const float* v, c
 void advectRow(int n, int j, float back, const float* u, const float* v, const float* src0, const float* src1,
                float* dst0, float* dst1, float scale) {
 #ifdef VISLAB_ADVECT_AVX2
-  if (hasAvx2()) return advectRowAvx2(n, j, back, u, v, src0, src1, dst0, dst1, scale);
+  if (util::hasAvx2()) return advectRowAvx2(n, j, back, u, v, src0, src1, dst0, dst1, scale);
 #endif
   advectRowScalar(n, j, back, u, v, src0, src1, dst0, dst1, scale);
 }

@@ -15,5 +15,8 @@ Volume dilatedMax(const Volume& v, int radius);
 // the bound volume is dilatedMax(v, kMipSkipVoxels + 2).
 constexpr int kMipSkipVoxels = 4;
 inline Volume mipBound(const Volume& v) { return dilatedMax(v, kMipSkipVoxels + 2); }
+// Samples from one to the next that may be taken after a jump at this step: the kMipSkipVoxels voxels hold
+// floor(kMipSkipVoxels / step) skipped samples.
+inline int mipJumpSamples(float step) { return static_cast<int>(kMipSkipVoxels / step) + 1; }
 
 }  // namespace vislab::volume
