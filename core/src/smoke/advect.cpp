@@ -49,11 +49,6 @@ inline float bilinear(const float* f, const Stencil& k) {
   return (1 - k.s) * ((1 - k.t) * f[k.a] + k.t * f[k.c]) + k.s * ((1 - k.t) * f[k.b] + k.t * f[k.d]);
 }
 
-// Results below kTiny in magnitude become 0: decaying smoke would otherwise end in denormal floats, which
-// cost a hundred cycles per operation in every later step.
-constexpr float kTiny = 1e-30f;
-inline float flushTiny(float x) { return std::fabs(x) < kTiny ? 0.0f : x; }
-
 inline void advectCell(int n, int i, float jf, float back, const float* u, const float* v, const float* src0,
                        const float* src1, float* dst0, float* dst1, float scale) {
   const Stencil k = stencil(n, static_cast<float>(i) - back * u[i], jf - back * v[i]);
@@ -64,7 +59,7 @@ inline void advectCell(int n, int i, float jf, float back, const float* u, const
 #ifdef VISLAB_ADVECT_AVX2
 __attribute__((target("avx2"))) inline __m256 flushTiny8(__m256 x) {
   const __m256 magnitude = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x);
-  return _mm256_and_ps(x, _mm256_cmp_ps(magnitude, _mm256_set1_ps(kTiny), _CMP_GE_OQ));
+  return _mm256_and_ps(x, _mm256_cmp_ps(magnitude, _mm256_set1_ps(kTinyValue), _CMP_GE_OQ));
 }
 
 __attribute__((target("avx2"))) inline __m256 wrapCell8(__m256 fx, __m256 nf, __m256 invN) {

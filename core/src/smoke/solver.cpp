@@ -141,14 +141,11 @@ void SmokeSolver::addDensity(int cellX, int cellY, float amount) {
 void SmokeSolver::step() {
   // The framework's set_forces(): damp forces (and density: see advectDensity); the damped forces are the
   // velocity sources, added at once as Stam's solve() does first (u += dt f), fused into one pass.
-  // Damped forces would sink into denormal floats after some 500 steps, where every operation on them costs
-  // a hundred cycles: below 1e-30 (nothing a velocity of order 1e-3 could feel) they become 0.
+  // Damped forces would sink into denormal floats after some 500 steps: below kTinyValue (nothing a velocity
+  // of order 1e-3 could feel) they become 0.
   const float dt = params_.timeStep, fd = params_.forceDamping;
   const int n = params_.dim;
-  auto damp = [fd](float f) {
-    f *= fd;
-    return std::fabs(f) < 1e-30f ? 0.0f : f;
-  };
+  auto damp = [fd](float f) { return flushTiny(fd * f); };
   forRows(n, [&, dt, damp](int j) {
     const size_t row = static_cast<size_t>(j) * n;
     // Distinct grids: restrict lets the loop vectorise.

@@ -1,7 +1,13 @@
 #pragma once
 // Semi-Lagrangian advection of one grid row (Stam 2001): the smoke solver's inner loop.
+#include <cmath>
 
 namespace vislab::smoke {
+
+// Smoke values below this in magnitude are stored as 0: decaying fields would otherwise end in denormal
+// floats, which cost a hundred cycles per operation in every later step.
+constexpr float kTinyValue = 1e-30f;
+inline float flushTiny(float x) { return std::fabs(x) < kTinyValue ? 0.0f : x; }
 
 // Row j of an n x n periodic grid: each cell centre i is traced back to (i - back u[i], j - back v[i]) and the
 // sources are sampled bilinearly there, with wrap-around; dst = scale x the sample. src1/dst1 may be null. Traced
