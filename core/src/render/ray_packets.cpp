@@ -196,6 +196,8 @@ __attribute__((target("avx2"))) void castMipPacketsAvx2(const Scene& sc, const R
 struct CompositePacket {
   MipPacket ray;  // t, t1, position, step and jump vectors, the marching lanes (best unused)
   __m256 C[3], A;
+  __m256 opaque;  // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
+
 };
 
 // The RGBA of TF entries idx[k] + next for eight lanes, as r, g, b, a vectors: one 16-byte load per lane
@@ -219,11 +221,16 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
   MipPacket& r = k.ray;
   const __m256 zero = _mm256_setzero_ps();
   const Cell8 q = locate(m, r.P);
-  const __m256 skip =
-      _mm256_and_ps(r.active, _mm256_cmp_ps(gather(m.bound, q.base, r.active), _mm256_set1_ps(transparent), _CMP_LE_OQ));
+  // The bound is read only where the last sample was transparent-valued (castRay's checkBound).
+  const __m256 check = _mm256_andnot_ps(k.opaque, r.active);
+  __m256 skip = zero;
+  if (_mm256_movemask_ps(check))
+    skip = _mm256_and_ps(check, _mm256_cmp_ps(gather(m.bound, q.base, check), _mm256_set1_ps(transparent), _CMP_LE_OQ));
   const __m256 take = _mm256_andnot_ps(skip, r.active);
+  k.opaque = _mm256_andnot_ps(skip, k.opaque);
   if (_mm256_movemask_ps(take)) {
     const __m256 val = trilinear8(v.data.data(), v.dims, q, take);
+    k.opaque = _mm256_blendv_ps(k.opaque, _mm256_cmp_ps(val, _mm256_set1_ps(transparent), _CMP_GT_OQ), take);
     // FastTf: p = clamp((v - lo) scale, 0, last), i = min(int(p), last - 1), e[i] + (p - i) (e[i + 1] - e[i]).
     const float n1 = static_cast<float>(tf.entries.size() - 1);
     const float scale = tf.hi > tf.lo ? n1 / (tf.hi - tf.lo) : 0.0f;
@@ -268,7 +275,7 @@ __attribute__((target("avx2"))) void castCompositePacketsAvx2(const Scene& sc, c
   CompositePacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) {
     startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j].ray);
-    k[j].C[0] = k[j].C[1] = k[j].C[2] = k[j].A = _mm256_setzero_ps();
+    k[j].C[0] = k[j].C[1] = k[j].C[2] = k[j].A = k[j].opaque = _mm256_setzero_ps();
   }
   for (;;) {
     __m256 any = _mm256_setzero_ps();

@@ -340,8 +340,12 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       float brickExit = -1.0f;  // samples before this t lie in a brick already found non-empty
       glm::vec3 p = r.origin + t * d;
       const glm::vec3 dp = step * d;
+      // After a sample above the transparent run the bound is not read: one of that sample's corners lies within
+      // 2 voxels (per axis) of the next sample's voxel (step <= 1), so its bound, a maximum over 6 voxels, is
+      // above the run too. The packets follow the same rule.
+      bool checkBound = true;
       for (; t <= t1; t += step, p += dp) {
-        if (bound) {
+        if (bound && (checkBound || step > 1.0f)) {
           const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), hi));
           if (bound->at(q.x, q.y, q.z) <= transparent) {
             t += static_cast<float>(jump - 1) * step;  // the loop adds the last step
@@ -366,6 +370,7 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
           brickExit = a1;
         }
         const float val = linear ? sampleLinearInside(v, p) : c.sampleVolume(p);
+        checkBound = !(val > transparent);
         glm::vec4 rgba = s.mode == Mode::Tf2d ? c.classify(val, p) : tfFast(val);
         if (rgba.w <= 0.0f) continue;
         if (illustrate) {
