@@ -161,6 +161,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       const bool bounded = s.mode == render::Mode::Mip || s.mode == render::Mode::Composite;
       const auto cpuBound = o->backend != "gpu" && bounded ? volume::mipBound(v) : volume::Volume{};
       if (!cpuBound.empty()) sc.mipBound = &cpuBound;
+      const auto compact = cpuBound.empty() ? volume::CompactVolume{} : volume::compactVolume(v, cpuBound);
+      if (!compact.empty()) sc.compact = &compact;
       const render::VolumeCamera cam = o->view.empty()
                                            ? render::cameraFromAngles(v.dims, o->azimuth, o->elevation, o->zoom, o->ortho, w, h)
                                            : render::cameraFromView(v.dims, o->view, o->zoom, o->ortho, w, h);

@@ -25,6 +25,7 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path, const std::funct
   s->second = volume::computeSecondDerivative(s->gradients);
   s->histogramSecond = volume::histogramValueSecond(s->volume, s->second, 256, 128);
   s->mipBound = volume::mipBound(s->volume);
+  s->compact = volume::compactVolume(s->volume, s->mipBound);
   return s;
 }
 
@@ -278,6 +279,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
     render::classifyBricks(bricks, scene.tf);
     scene.bricks = &bricks;
     scene.mipBound = &sc->mipBound;
+    scene.compact = &sc->compact;
     auto img = std::make_shared<render::Image>();
     if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
     return img;

@@ -27,6 +27,7 @@ struct VolumeScene {
   volume::SecondDerivativeVolume second;  // f'' along the gradient (the 2D TF's third axis)
   volume::Histogram2D histogramSecond;    // 256 x 128 bins, value x f''
   volume::Volume mipBound;                // volume::mipBound: MIP and compositing skip ahead by it
+  volume::CompactVolume compact;          // volume and mipBound in 16 bits where exact (faster CPU packets)
 };
 
 // Status of the ambient-occlusion grid (computed in the background when the TF or its parameters change).

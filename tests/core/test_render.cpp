@@ -288,22 +288,18 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
   CHECK(lit > 0.3f);  // the blobs show
 }
 
-TEST_CASE("MIP and compositing renders (in ray packets where the processor allows) equal castRay pixel by pixel") {
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<float> u(0, 1);
-  auto v = vol::makeVolume({33, 27, 20}, [&](int x, int y, int z) {
-    return 5.0f * std::exp(-0.08f * ((x - 20) * (x - 20) + (y - 9) * (y - 9) + (z - 12) * (z - 12))) + u(rng);
-  });
-  const auto bound = vol::mipBound(v);
-  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
-  sc.mipBound = &bound;
+namespace {
+// Renders MIP (steps 1 and 0.7) and compositing with a glowing TF over [0, top] (transparent below 0.3 top, so
+// the bound jumps) and compares every pixel with castRay: the packets must give castRay's colours exactly.
+void checkPacketsEqualCastRay(r::Scene sc, float top) {
   r::RenderSettings s;
   s.jitter = true;
   s.cropMin = {0.1f, 0.0f, 0.0f};  // some rays miss the cropped box: background
   s.cropMax = {0.8f, 1.0f, 0.9f};
-  // Compositing: transparent up to 1.5 (most of the noise), so the bound jumps; opaque enough to end rays early.
-  const auto glow = tf::makeTable(tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {1.5f, {0.2f, 0.4f, 1, 0}}, {4, {1, 0.8f, 0.2f, 0.9f}}}),
-                                  v.minValue, v.maxValue, 256);
+  const auto& v = *sc.volume;
+  const auto glow = tf::makeTable(
+      tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {0.3f * top, {0.2f, 0.4f, 1, 0}}, {0.8f * top, {1, 0.8f, 0.2f, 0.9f}}}),
+      v.minValue, v.maxValue, 256);
   for (auto [mode, step] : {std::pair{r::Mode::Mip, 1.0f}, std::pair{r::Mode::Mip, 0.7f}, std::pair{r::Mode::Composite, 1.0f}}) {
     s.mode = mode;
     s.step = step;
@@ -324,4 +320,57 @@ TEST_CASE("MIP and compositing renders (in ray packets where the processor allow
     CHECK(wrong == 0);
     CHECK(background > 0);
   }
+}
+
+// A bright blob over noise in [0, 1), times `scale`, rounded when `integers`.
+vol::Volume blobOverNoise(float scale, bool integers) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> u(0, 1);
+  return vol::makeVolume({33, 27, 20}, [&](int x, int y, int z) {
+    const float f = scale * (5.0f * std::exp(-0.08f * ((x - 20) * (x - 20) + (y - 9) * (y - 9) + (z - 12) * (z - 12))) + u(rng));
+    return integers ? std::round(f) : f;
+  });
+}
+}  // namespace
+
+TEST_CASE("MIP and compositing renders (in ray packets where the processor allows) equal castRay pixel by pixel") {
+  const auto v = blobOverNoise(1.0f, false);
+  const auto bound = vol::mipBound(v);
+  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  sc.mipBound = &bound;
+  REQUIRE(vol::compactVolume(v, bound).empty());  // fractional voxels: the float volume is gathered
+  checkPacketsEqualCastRay(sc, 5.0f);
+}
+
+TEST_CASE("the same on 16-bit integer voxels, gathered from the compact volume") {
+  const auto v = blobOverNoise(40.0f, true);  // integers 0..240, as an 8-bit scan
+  const auto bound = vol::mipBound(v);
+  const auto compact = vol::compactVolume(v, bound);
+  REQUIRE_FALSE(compact.empty());
+  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  sc.mipBound = &bound;
+  sc.compact = &compact;
+  checkPacketsEqualCastRay(sc, 200.0f);
+}
+
+TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
+  auto v = vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 10 * y + 1000 * z); });
+  v.at(4, 3, 2) = 65535.0f;
+  vol::updateRange(v);
+  const auto c = vol::compactVolume(v, vol::mipBound(v));
+  REQUIRE(c.dims == v.dims);
+  REQUIRE(c.value.size() == 61);  // 60 voxels and the padding
+  CHECK(c.value[v.index(3, 2, 1)] == 1023);
+  CHECK(c.value[59] == 65535);
+  CHECK(c.value[60] == 0);
+  CHECK(c.bound[v.index(0, 0, 0)] == 65535);  // the bound reaches 6 voxels: the whole volume
+  for (float bad : {-1.0f, 0.5f, 65536.0f, std::nanf("")}) {
+    auto w = v;
+    w.at(2, 1, 1) = bad;
+    vol::updateRange(w);
+    INFO("voxel " << bad);
+    CHECK_FALSE(vol::fitsUint16(w));
+    CHECK(vol::compactVolume(w, vol::mipBound(w)).empty());
+  }
+  CHECK(vol::compactVolume(v, vol::mipBound(vol::makeVolume({2, 2, 2}, [](int, int, int) { return 1.0f; }))).empty());
 }

@@ -67,26 +67,62 @@ __attribute__((target("avx2"))) inline __m256 slicePairs8(const float* data, __m
   return lerp8(lerp8(d00, d10, fx), lerp8(d01, d11, fx), fy);
 }
 
-// castRay's sampleLinearInside, lane by lane: bilinear in x and y on two slices, then linear in z, the
-// neighbour offsets 0 at the far border. base: (z0 dy + y0) dx + x0 of the clamped position pc.
-__attribute__((target("avx2"))) inline __m256 trilinear8(const float* data, glm::ivec3 dims, const Cell8& q, __m256 mask) {
-  const Vec8& pc = q.pc;
-  const __m256i x0 = q.x0, y0 = q.y0, z0 = q.z0, base = q.base;
+// The weights and neighbour offsets of castRay's sampleLinearInside, lane by lane: fx, fy, fz and the +x, +y, +z
+// offsets, 0 at the far border (where the weight is 0 anyway).
+struct Weights8 {
+  __m256i sx, sy, sz;
+  __m256 fx, fy, fz;
+};
+
+__attribute__((target("avx2"))) inline Weights8 weights8(glm::ivec3 dims, const Cell8& q) {
   const __m256i one = _mm256_set1_epi32(1);
-  const __m256i sx = _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(dims.x - 1), x0), one);
-  const __m256i sy = _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(dims.y - 1), y0), _mm256_set1_epi32(dims.x));
-  const __m256i sz =
-      _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(dims.z - 1), z0), _mm256_set1_epi32(dims.x * dims.y));
-  const __m256 fx = _mm256_sub_ps(pc.x, _mm256_cvtepi32_ps(x0)), fy = _mm256_sub_ps(pc.y, _mm256_cvtepi32_ps(y0));
-  const __m256 fz = _mm256_sub_ps(pc.z, _mm256_cvtepi32_ps(z0));
-  const __m256 border = _mm256_and_ps(mask, _mm256_castsi256_ps(_mm256_cmpeq_epi32(sx, _mm256_setzero_si256())));
+  Weights8 w;
+  w.sx = _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(dims.x - 1), q.x0), one);
+  w.sy = _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(dims.y - 1), q.y0), _mm256_set1_epi32(dims.x));
+  w.sz = _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(dims.z - 1), q.z0), _mm256_set1_epi32(dims.x * dims.y));
+  w.fx = _mm256_sub_ps(q.pc.x, _mm256_cvtepi32_ps(q.x0));
+  w.fy = _mm256_sub_ps(q.pc.y, _mm256_cvtepi32_ps(q.y0));
+  w.fz = _mm256_sub_ps(q.pc.z, _mm256_cvtepi32_ps(q.z0));
+  return w;
+}
+
+// castRay's sampleLinearInside, lane by lane: bilinear in x and y on two slices, then linear in z.
+__attribute__((target("avx2"))) inline __m256 trilinear8(const float* data, glm::ivec3 dims, const Cell8& q, __m256 mask) {
+  const Weights8 w = weights8(dims, q);
+  const __m256 border = _mm256_and_ps(mask, _mm256_castsi256_ps(_mm256_cmpeq_epi32(w.sx, _mm256_setzero_si256())));
   if (!_mm256_movemask_ps(border)) {
-    const __m256 lower = slicePairs8(data, base, sy, fx, fy, mask);
-    return lerp8(lower, slicePairs8(data, _mm256_add_epi32(base, sz), sy, fx, fy, mask), fz);
+    const __m256 lower = slicePairs8(data, q.base, w.sy, w.fx, w.fy, mask);
+    return lerp8(lower, slicePairs8(data, _mm256_add_epi32(q.base, w.sz), w.sy, w.fx, w.fy, mask), w.fz);
   }
-  const __m256 lower = slice8(data, base, sx, sy, fx, fy, mask);
-  const __m256 upper = slice8(data, _mm256_add_epi32(base, sz), sx, sy, fx, fy, mask);
-  return lerp8(lower, upper, fz);
+  const __m256 lower = slice8(data, q.base, w.sx, w.sy, w.fx, w.fy, mask);
+  const __m256 upper = slice8(data, _mm256_add_epi32(q.base, w.sz), w.sx, w.sy, w.fx, w.fy, mask);
+  return lerp8(lower, upper, w.fz);
+}
+
+// 32-bit elements at 16-bit voxel indices: voxel idx in the low half, voxel idx + 1 in the high half.
+__attribute__((target("avx2"))) inline __m256i gather16(const uint16_t* data, __m256i idx, __m256 mask) {
+  return _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(data), idx,
+                                     _mm256_castps_si256(mask), 2);
+}
+__attribute__((target("avx2"))) inline __m256 lowHalf(__m256i g) {
+  return _mm256_cvtepi32_ps(_mm256_and_si256(g, _mm256_set1_epi32(0xFFFF)));
+}
+__attribute__((target("avx2"))) inline __m256 highHalf(__m256i g) { return _mm256_cvtepi32_ps(_mm256_srli_epi32(g, 16)); }
+
+__attribute__((target("avx2"))) inline __m256 slice16(const uint16_t* data, __m256i d, __m256i sy, __m256 fx, __m256 fy,
+                                                       __m256 mask) {
+  const __m256i g0 = gather16(data, d, mask), g1 = gather16(data, _mm256_add_epi32(d, sy), mask);
+  return lerp8(lerp8(lowHalf(g0), highHalf(g0), fx), lerp8(lowHalf(g1), highHalf(g1), fx), fy);
+}
+
+// trilinear8 on the compact volume (volume::CompactVolume): the same values as integers, so the same result.
+// At the +x border the high half is some other voxel (or the padding), but its weight fx is exactly 0 there
+// (the position is clamped to dims.x - 1), and d + 0 (e - d) = d, as castRay's offset 0 gives.
+__attribute__((target("avx2"))) inline __m256 trilinear16(const uint16_t* data, glm::ivec3 dims, const Cell8& q,
+                                                           __m256 mask) {
+  const Weights8 w = weights8(dims, q);
+  const __m256 lower = slice16(data, q.base, w.sy, w.fx, w.fy, mask);
+  return lerp8(lower, slice16(data, _mm256_add_epi32(q.base, w.sz), w.sy, w.fx, w.fy, mask), w.fz);
 }
 
 // The constants of a render's MIP loop.
@@ -96,7 +132,33 @@ struct MipParams {
   glm::vec3 hi;
   float step, jumpT;
   int jump;
+  const uint16_t *value16, *bound16;  // the compact volume, or null
 };
+
+// The constants of a packet render: the compact arrays where the scene has them.
+MipParams mipParams(const Scene& sc, const RenderSettings& s) {
+  MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0,
+              nullptr, nullptr};
+  m.jump = volume::mipJumpSamples(m.step);
+  m.jumpT = static_cast<float>(m.jump) * m.step;
+  if (sc.compact && !sc.compact->empty() && sc.compact->dims == sc.volume->dims) {
+    m.value16 = sc.compact->value.data();
+    m.bound16 = sc.compact->bound.data();
+  }
+  return m;
+}
+
+// The bound and the sample at a cell, from the compact arrays (kCompact) or the float volumes.
+template <bool kCompact>
+__attribute__((target("avx2"))) inline __m256 boundAt(const MipParams& m, const Cell8& q, __m256 mask) {
+  if constexpr (kCompact) return lowHalf(gather16(m.bound16, q.base, mask));
+  else return gather(m.bound, q.base, mask);
+}
+template <bool kCompact>
+__attribute__((target("avx2"))) inline __m256 sampleAt(const MipParams& m, const Cell8& q, __m256 mask) {
+  if constexpr (kCompact) return trilinear16(m.value16, m.v->dims, q, mask);
+  else return trilinear8(m.v->data.data(), m.v->dims, q, mask);
+}
 
 __attribute__((target("avx2"))) inline Cell8 locate(const MipParams& m, const Vec8& p) {
   const __m256 zero = _mm256_setzero_ps();
@@ -141,13 +203,14 @@ __attribute__((target("avx2"))) void startPacket(const MipParams& m, const Rende
 }
 
 // One step of every marching lane: the bound at the truncated position decides between a jump and a sample.
+template <bool kCompact>
 __attribute__((target("avx2"))) inline void advancePacket(const MipParams& m, MipPacket& k) {
   const volume::Volume& v = *m.v;
   const Cell8 q = locate(m, k.P);
-  const __m256 skip = _mm256_and_ps(k.active, _mm256_cmp_ps(gather(m.bound, q.base, k.active), k.best, _CMP_LE_OQ));
+  const __m256 skip = _mm256_and_ps(k.active, _mm256_cmp_ps(boundAt<kCompact>(m, q, k.active), k.best, _CMP_LE_OQ));
   const __m256 take = _mm256_andnot_ps(skip, k.active);
   if (_mm256_movemask_ps(take)) {
-    const __m256 val = trilinear8(v.data.data(), v.dims, q, take);
+    const __m256 val = sampleAt<kCompact>(m, q, take);
     k.best = _mm256_blendv_ps(k.best, _mm256_max_ps(k.best, val), take);
   }
   const __m256 dt = _mm256_blendv_ps(_mm256_set1_ps(m.step), _mm256_set1_ps(m.jumpT), skip);
@@ -175,18 +238,16 @@ __attribute__((target("avx2"))) void finishPacket(const MipParams& m, const Rend
 // chains fill the wait.
 constexpr int kPackets = kPacketRays / 8;
 
-__attribute__((target("avx2"))) void castMipPacketsAvx2(const Scene& sc, const RenderSettings& s, const Ray* rays,
+template <bool kCompact>
+__attribute__((target("avx2"))) void castMipPacketsAvx2(const MipParams& m, const RenderSettings& s, const Ray* rays,
                                                         const float* jitter, glm::vec4* out) {
-  MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0};
-  m.jump = volume::mipJumpSamples(m.step);
-  m.jumpT = static_cast<float>(m.jump) * m.step;
   MipPacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j]);
   for (;;) {
     __m256 any = _mm256_setzero_ps();
     for (int j = 0; j < kPackets; ++j) any = _mm256_or_ps(any, k[j].active);
     if (!_mm256_movemask_ps(any)) break;
-    for (int j = 0; j < kPackets; ++j) advancePacket(m, k[j]);
+    for (int j = 0; j < kPackets; ++j) advancePacket<kCompact>(m, k[j]);
   }
   for (int j = 0; j < kPackets; ++j) finishPacket(m, s, k[j], out + 8 * j);
 }
@@ -215,21 +276,21 @@ __attribute__((target("avx2"))) inline void loadEntries(const float* e, const in
   out[3] = _mm256_shuffle_ps(t1, t3, 0xEE);
 }
 
+template <bool kCompact>
 __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m, const tf::TfTable& tf, float transparent,
                                                              float termination, CompositePacket& k) {
-  const volume::Volume& v = *m.v;
-  MipPacket& r = k.ray;
+    MipPacket& r = k.ray;
   const __m256 zero = _mm256_setzero_ps();
   const Cell8 q = locate(m, r.P);
   // The bound is read only where the last sample was transparent-valued (castRay's checkBound).
   const __m256 check = _mm256_andnot_ps(k.opaque, r.active);
   __m256 skip = zero;
   if (_mm256_movemask_ps(check))
-    skip = _mm256_and_ps(check, _mm256_cmp_ps(gather(m.bound, q.base, check), _mm256_set1_ps(transparent), _CMP_LE_OQ));
+    skip = _mm256_and_ps(check, _mm256_cmp_ps(boundAt<kCompact>(m, q, check), _mm256_set1_ps(transparent), _CMP_LE_OQ));
   const __m256 take = _mm256_andnot_ps(skip, r.active);
   k.opaque = _mm256_andnot_ps(skip, k.opaque);
   if (_mm256_movemask_ps(take)) {
-    const __m256 val = trilinear8(v.data.data(), v.dims, q, take);
+    const __m256 val = sampleAt<kCompact>(m, q, take);
     k.opaque = _mm256_blendv_ps(k.opaque, _mm256_cmp_ps(val, _mm256_set1_ps(transparent), _CMP_GT_OQ), take);
     // FastTf: p = clamp((v - lo) scale, 0, last), i = min(int(p), last - 1), e[i] + (p - i) (e[i + 1] - e[i]).
     const float n1 = static_cast<float>(tf.entries.size() - 1);
@@ -267,10 +328,9 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
   r.active = _mm256_andnot_ps(_mm256_cmp_ps(k.A, _mm256_set1_ps(termination), _CMP_GT_OQ), r.active);
 }
 
-__attribute__((target("avx2"))) void castCompositePacketsAvx2(const Scene& sc, const RenderSettings& s, const Ray* rays,
-                                                              const float* jitter, glm::vec4* out) {
-  MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0};
-  m.jump = volume::mipJumpSamples(m.step);
+template <bool kCompact>
+__attribute__((target("avx2"))) void castCompositePacketsAvx2(const MipParams& m, const Scene& sc, const RenderSettings& s,
+                                                              const Ray* rays, const float* jitter, glm::vec4* out) {
   const float transparent = sc.tf.transparentBelow();
   CompositePacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) {
@@ -281,7 +341,7 @@ __attribute__((target("avx2"))) void castCompositePacketsAvx2(const Scene& sc, c
     __m256 any = _mm256_setzero_ps();
     for (int j = 0; j < kPackets; ++j) any = _mm256_or_ps(any, k[j].ray.active);
     if (!_mm256_movemask_ps(any)) break;
-    for (int j = 0; j < kPackets; ++j) advanceComposite(m, sc.tf, transparent, s.earlyTermination, k[j]);
+    for (int j = 0; j < kPackets; ++j) advanceComposite<kCompact>(m, sc.tf, transparent, s.earlyTermination, k[j]);
   }
   for (int j = 0; j < kPackets; ++j) {
     alignas(32) float c[3][8], alpha[8];
@@ -315,10 +375,14 @@ bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
 }
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s) { return packetsUsable(sc, s) && s.mode == Mode::Mip; }
 void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
-  castCompositePacketsAvx2(sc, s, rays, jitter, out);
+  const MipParams m = mipParams(sc, s);
+  if (m.value16) castCompositePacketsAvx2<true>(m, sc, s, rays, jitter, out);
+  else castCompositePacketsAvx2<false>(m, sc, s, rays, jitter, out);
 }
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
-  castMipPacketsAvx2(sc, s, rays, jitter, out);
+  const MipParams m = mipParams(sc, s);
+  if (m.value16) castMipPacketsAvx2<true>(m, s, rays, jitter, out);
+  else castMipPacketsAvx2<false>(m, s, rays, jitter, out);
 }
 #else
 // No AVX2 code here: the packets never apply, and the scalar path renders everything.

@@ -7,6 +7,7 @@
 #include "vislab/render/volume_camera.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
+#include "vislab/volume/compact_volume.h"
 #include "vislab/volume/gradient.h"
 #include "vislab/volume/volume.h"
 
@@ -42,6 +43,7 @@ struct Scene {
   const volume::SecondDerivativeVolume* second = nullptr;  // optional: the 2D TF's third axis
   const OcclusionVolume* occlusion = nullptr;         // optional: ambient occlusion (used when aoStrength > 0)
   const volume::Volume* mipBound = nullptr;           // optional: volume::mipBound, finer skipping (MIP, composite)
+  const volume::CompactVolume* compact = nullptr;     // optional: volume and mipBound in 16 bits (faster packets)
 };
 
 // Renders the scene into a w x h image with the CPU ray caster, tile-parallel (TBB). Returns false
