@@ -163,6 +163,10 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       if (!cpuBound.empty()) sc.mipBound = &cpuBound;
       const auto compact = cpuBound.empty() ? volume::CompactVolume{} : volume::compactVolume(v, cpuBound);
       if (!compact.empty()) sc.compact = &compact;
+      const auto compactGradients = o->backend != "gpu" && s.shading == render::Shading::Phong && !g.empty()
+                                        ? volume::compactGradients(g)
+                                        : volume::CompactGradients{};
+      if (!compactGradients.empty()) sc.compactGradients = &compactGradients;
       const render::VolumeCamera cam = o->view.empty()
                                            ? render::cameraFromAngles(v.dims, o->azimuth, o->elevation, o->zoom, o->ortho, w, h)
                                            : render::cameraFromView(v.dims, o->view, o->zoom, o->ortho, w, h);

@@ -26,6 +26,7 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path, const std::funct
   s->histogramSecond = volume::histogramValueSecond(s->volume, s->second, 256, 128);
   s->mipBound = volume::mipBound(s->volume);
   s->compact = volume::compactVolume(s->volume, s->mipBound);
+  s->compactGradients = volume::compactGradients(s->gradients);
   return s;
 }
 
@@ -131,6 +132,7 @@ void VolumeView::recomputeDerived(volume::GradientScheme scheme) {
   }
   dropOcclusionJob();
   scene_->gradients = volume::computeGradients(scene_->volume, scheme);
+  scene_->compactGradients = volume::compactGradients(scene_->gradients);
   scene_->second = volume::computeSecondDerivative(scene_->gradients);
   scheme_ = scheme;
   ++gradientRevision_;
@@ -280,6 +282,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
     scene.bricks = &bricks;
     scene.mipBound = &sc->mipBound;
     scene.compact = &sc->compact;
+    scene.compactGradients = &sc->compactGradients;
     auto img = std::make_shared<render::Image>();
     if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
     return img;

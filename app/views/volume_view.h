@@ -28,6 +28,7 @@ struct VolumeScene {
   volume::Histogram2D histogramSecond;    // 256 x 128 bins, value x f''
   volume::Volume mipBound;                // volume::mipBound: MIP and compositing skip ahead by it
   volume::CompactVolume compact;          // volume and mipBound in 16 bits where exact (faster CPU packets)
+  volume::CompactGradients compactGradients;  // gradients in 16 bits where exact (faster CPU Phong packets)
 };
 
 // Status of the ambient-occlusion grid (computed in the background when the TF or its parameters change).

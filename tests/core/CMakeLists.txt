@@ -2,6 +2,8 @@ find_package(doctest REQUIRED)
 file(GLOB VISLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_core ${VISLAB_CORE_TESTS})
 target_link_libraries(test_core PRIVATE vislab::core doctest::doctest)
+# White-box tests reach the core's private headers (core/src/render/ray_packets.h).
+target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 if(TARGET vislab_app_state)
   target_link_libraries(test_core PRIVATE vislab_app_state)
   target_compile_definitions(test_core PRIVATE VISLAB_HAVE_APP_STATE=1)

@@ -1,3 +1,4 @@
+#include "render/ray_packets.h"  // white-box: the packets' power
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -353,6 +354,64 @@ TEST_CASE("the same on 16-bit integer voxels, gathered from the compact volume")
   checkPacketsEqualCastRay(sc, 200.0f);
 }
 
+TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highlight's power approximated)") {
+  for (bool integers : {false, true}) {
+    const auto v = blobOverNoise(integers ? 40.0f : 1.0f, integers);
+    const float top = integers ? 200.0f : 5.0f;
+    const auto bound = vol::mipBound(v);
+    const auto compact = vol::compactVolume(v, bound);
+    const auto grads = vol::computeGradients(v);
+    const auto grads16 = vol::compactGradients(grads);
+    REQUIRE(grads16.empty() == !integers);  // central differences of integers are halves: exact in 16 bits
+    auto sc = sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {0.3f * top, {0.2f, 0.4f, 1, 0}}, {0.8f * top, {1, 0.8f, 0.2f, 0.5f}}}));
+    sc.mipBound = &bound;
+    sc.compact = integers ? &compact : nullptr;
+    sc.gradients = &grads;
+    sc.compactGradients = integers ? &grads16 : nullptr;
+    r::RenderSettings s;
+    s.mode = r::Mode::Composite;
+    s.shading = r::Shading::Phong;
+    s.jitter = true;
+    s.cropMin = {0.1f, 0.0f, 0.0f};
+    s.cropMax = {0.8f, 1.0f, 0.9f};
+    for (auto [atEye, alpha] : {std::pair{true, 100.0f}, std::pair{false, 7.5f}, std::pair{true, 1.0f}}) {
+      s.lightAtEye = atEye;
+      s.material = {0.1f, 0.6f, 0.8f, alpha};  // a strong highlight, so its power matters
+      const int w = 37, h = 19;
+      const auto cam = r::cameraFromAngles(v.dims, 50, -30, 1.3f, false, w, h);
+      r::Image img;
+      REQUIRE(r::renderImage(sc, s, cam, w, h, img));
+      float worst = 0, spread = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const glm::vec4 ref = r::castRay(sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
+                                           r::jitterOffset(x, y, s.jitterSeed));
+          for (int k = 0; k < 4; ++k) worst = std::max(worst, std::fabs(ref[k] - img.at(x, y)[k]));
+          spread = std::max(spread, std::fabs(ref.x - img.at(0, 0).x));
+        }
+      INFO("integers " << integers << ", light at eye " << atEye << ", alpha " << alpha);
+      CHECK(worst < 2e-5f);
+      CHECK(spread > 0.1f);  // the image is not flat
+    }
+  }
+}
+
+TEST_CASE("the packets' power x^alpha = exp2(alpha log2 x) against std::pow") {
+  float worst = 0;
+  for (float alpha : {1.0f, 7.5f, 100.0f, 0.3f}) {
+    for (int i = 0; i < 1000; i += 8) {
+      float x[8], out[8];
+      for (int k = 0; k < 8; ++k) x[k] = std::pow(10.0f, -3.0f * (i + k) / 1000.0f);  // 1 down to 1e-3
+      r::detail::powApprox8(x, alpha, out);
+      for (int k = 0; k < 8; ++k) {
+        const double ref = std::pow(static_cast<double>(x[k]), static_cast<double>(alpha));
+        if (ref > 1.0 / 4096) worst = std::max(worst, static_cast<float>(std::fabs(out[k] - ref) / ref));
+      }
+    }
+  }
+  CHECK(worst < 2e-5f);  // relative, where the highlight shows (castRay's cut: x^alpha > 1/4096)
+}
+
 TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
   auto v = vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 10 * y + 1000 * z); });
   v.at(4, 3, 2) = 65535.0f;
@@ -373,4 +432,17 @@ TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
     CHECK(vol::compactVolume(w, vol::mipBound(w)).empty());
   }
   CHECK(vol::compactVolume(v, vol::mipBound(vol::makeVolume({2, 2, 2}, [](int, int, int) { return 1.0f; }))).empty());
+  // Gradients: twice each component, (x, y, z, 0) per voxel. At (3, 2, 1): x (1024 - 1022) / 2 = 1, y (1033 - 1013)
+  // / 2 = 10, z (2023 - 23) / 2 = 1000; at the +x border (4, 0, 0) one-sided: (4 - 3) / 2 = 0.5.
+  auto smooth = v;
+  smooth.at(4, 3, 2) = 2034.0f;  // 65535 next to 1034 would give 2 g = 64501, past int16
+  const auto g = vol::compactGradients(vol::computeGradients(smooth));
+  CHECK(vol::compactGradients(vol::computeGradients(v)).empty());
+  REQUIRE(g.twice.size() == 4 * 61);
+  const size_t i = 4 * v.index(3, 2, 1);
+  CHECK(g.twice[i] == 2);
+  CHECK(g.twice[i + 1] == 20);
+  CHECK(g.twice[i + 2] == 2000);
+  CHECK(g.twice[i + 3] == 0);
+  CHECK(g.twice[4 * v.index(4, 0, 0)] == 1);
 }

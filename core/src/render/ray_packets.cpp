@@ -1,5 +1,7 @@
 #include "ray_packets.h"
 
+#include "approx_math.h"
+
 #include <cmath>
 #include <limits>
 
@@ -261,25 +263,143 @@ struct CompositePacket {
 
 };
 
-// The RGBA of TF entries idx[k] + next for eight lanes, as r, g, b, a vectors: one 16-byte load per lane
-// and a 4 x 4 transpose in each half (cheaper than four gathers).
-__attribute__((target("avx2"))) inline void loadEntries(const float* e, const int* idx, int next, __m256* out) {
-  __m256 row[4];
+// Eight rows of four floats as four vectors (lane k = row k): a 4 x 4 transpose in each half.
+__attribute__((target("avx2"))) inline void transposeRows(const float* const* row, __m256* out) {
+  __m256 r[4];
   for (int k = 0; k < 4; ++k)
-    row[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(e + 4 * (idx[k] + next))),
-                                  _mm_loadu_ps(e + 4 * (idx[k + 4] + next)), 1);
-  const __m256 t0 = _mm256_unpacklo_ps(row[0], row[1]), t1 = _mm256_unpackhi_ps(row[0], row[1]);
-  const __m256 t2 = _mm256_unpacklo_ps(row[2], row[3]), t3 = _mm256_unpackhi_ps(row[2], row[3]);
+    r[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(row[k])), _mm_loadu_ps(row[k + 4]), 1);
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
   out[0] = _mm256_shuffle_ps(t0, t2, 0x44);
   out[1] = _mm256_shuffle_ps(t0, t2, 0xEE);
   out[2] = _mm256_shuffle_ps(t1, t3, 0x44);
   out[3] = _mm256_shuffle_ps(t1, t3, 0xEE);
 }
 
-template <bool kCompact>
-__attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m, const tf::TfTable& tf, float transparent,
-                                                             float termination, CompositePacket& k) {
-    MipPacket& r = k.ray;
+// The RGBA of TF entries idx[k] + next for eight lanes, as r, g, b, a vectors: one 16-byte load per lane
+// and the transpose (cheaper than four gathers).
+__attribute__((target("avx2"))) inline void loadEntries(const float* e, const int* idx, int next, __m256* out) {
+  const float* row[8];
+  for (int k = 0; k < 8; ++k) row[k] = e + 4 * (idx[k] + next);
+  transposeRows(row, out);
+}
+
+// Two voxels' compact gradients (x, y, z, 0 each) as eight floats.
+__attribute__((target("avx2"))) inline __m256 gradientPair16(const int16_t* at) {
+  return _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(at))));
+}
+
+// The gradient at the lanes in `lanes` (castRay's sampleGradient: trilinear over the cell's corners, zero where
+// the unclamped position p lies outside the box [0, hi]), as x, y, z vectors; other lanes get 0. Per lane, each
+// +x pair of corners comes from one masked load of six floats ([g(x0), g(x0 + 1)], only g(x0) at the +x border,
+// where the weight of the other is 0), so nothing past the array is read. grad16: the compact gradients
+// (volume::CompactGradients) or null.
+__attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, const int16_t* grad16, const Cell8& q, const Weights8& w,
+                                                       const Vec8& p, glm::vec3 hi, int lanes, __m256* out) {
+  alignas(32) int base[8], sx[8], sy[8], sz[8];
+  alignas(32) float fx[8], fy[8], fz[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(base), q.base);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sx), w.sx);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sy), w.sy);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sz), w.sz);
+  _mm256_store_ps(fx, w.fx);
+  _mm256_store_ps(fy, w.fy);
+  _mm256_store_ps(fz, w.fz);
+  alignas(16) float rows[8][4] = {};
+  const __m256i pair = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, 0, 0), single = _mm256_setr_epi32(-1, -1, -1, 0, 0, 0, 0, 0);
+  const __m256i upper = _mm256_setr_epi32(3, 4, 5, 5, 5, 5, 5, 5);
+  if (grad16) {
+    // The compact gradients (twice each component): the same lerps on exact integers, halved at the end.
+    for (int bits = lanes; bits; bits &= bits - 1) {
+      const int k = __builtin_ctz(static_cast<unsigned>(bits));
+      const int16_t* c = grad16 + 4 * static_cast<size_t>(base[k]);
+      const size_t oy = 4 * static_cast<size_t>(sy[k]), oz = 4 * static_cast<size_t>(sz[k]);
+      const __m256 ky = _mm256_broadcast_ss(&fy[k]), kz = _mm256_broadcast_ss(&fz[k]);
+      const __m256 yz = lerp8(lerp8(gradientPair16(c), gradientPair16(c + oy), ky), lerp8(gradientPair16(c + oz), gradientPair16(c + oy + oz), ky), kz);
+      const __m128 a = _mm256_castps256_ps128(yz), b = _mm256_extractf128_ps(yz, 1);
+      _mm_store_ps(rows[k], _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(a, _mm_mul_ps(_mm_broadcast_ss(&fx[k]), _mm_sub_ps(b, a)))));
+    }
+  }
+  const float* data = &grad[0].x;
+  for (int bits = grad16 ? 0 : lanes; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(static_cast<unsigned>(bits));
+    const float* c = data + 3 * static_cast<size_t>(base[k]);
+    const __m256i m = sx[k] ? pair : single;
+    const size_t oy = 3 * static_cast<size_t>(sy[k]), oz = 3 * static_cast<size_t>(sz[k]);
+    const __m256 ky = _mm256_broadcast_ss(&fy[k]), kz = _mm256_broadcast_ss(&fz[k]);
+    const __m256 lower = lerp8(_mm256_maskload_ps(c, m), _mm256_maskload_ps(c + oy, m), ky);
+    const __m256 upperZ = lerp8(_mm256_maskload_ps(c + oz, m), _mm256_maskload_ps(c + oy + oz, m), ky);
+    const __m256 yz = lerp8(lower, upperZ, kz);
+    const __m128 a = _mm256_castps256_ps128(yz), b = _mm256_castps256_ps128(_mm256_permutevar8x32_ps(yz, upper));
+    _mm_store_ps(rows[k], _mm_add_ps(a, _mm_mul_ps(_mm_broadcast_ss(&fx[k]), _mm_sub_ps(b, a))));
+  }
+  const float* row[8];
+  for (int k = 0; k < 8; ++k) row[k] = rows[k];
+  __m256 g[4];
+  transposeRows(row, g);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 inside = _mm256_and_ps(
+      _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(p.x, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.x, _mm256_set1_ps(hi.x), _CMP_LE_OQ)),
+                    _mm256_and_ps(_mm256_cmp_ps(p.y, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.y, _mm256_set1_ps(hi.y), _CMP_LE_OQ))),
+      _mm256_and_ps(_mm256_cmp_ps(p.z, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.z, _mm256_set1_ps(hi.z), _CMP_LE_OQ)));
+  for (int c = 0; c < 3; ++c) out[c] = _mm256_and_ps(g[c], inside);
+}
+
+// Phong as castRay's Ctx::shade and shadePhong, lane by lane: n = -g / |g| turned to face the eye, white
+// highlights (r . v)^alpha where alpha log2(r . v) > -12; a gradient below 1e-6 gives c (k_a + k_d). d: the
+// rays' unit directions (the view is -d); the light is at the eye or the fixed direction l.
+struct Phong8 {
+  __m256 ka, kd, ks, alpha;
+  bool atEye;
+  glm::vec3 l;
+};
+
+__attribute__((target("avx2"))) inline __m256 dot8(const __m256* a, const __m256* b) {
+  return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(a[0], b[0]), _mm256_mul_ps(a[1], b[1])), _mm256_mul_ps(a[2], b[2]));
+}
+
+__attribute__((target("avx2"))) inline void phong8(const __m256* g, const Vec8& d, const Phong8& ph, __m256* c) {
+  const __m256 zero = _mm256_setzero_ps(), signBit = _mm256_set1_ps(-0.0f);
+  const __m256 len = _mm256_sqrt_ps(dot8(g, g));
+  const __m256 flat = _mm256_cmp_ps(len, _mm256_set1_ps(1e-6f), _CMP_LT_OQ);
+  __m256 n[3], v[3] = {_mm256_xor_ps(d.x, signBit), _mm256_xor_ps(d.y, signBit), _mm256_xor_ps(d.z, signBit)};
+  for (int k = 0; k < 3; ++k) n[k] = _mm256_div_ps(_mm256_xor_ps(g[k], signBit), len);
+  const __m256 back = _mm256_and_ps(_mm256_cmp_ps(dot8(n, v), zero, _CMP_LT_OQ), signBit);  // two-sided
+  for (int k = 0; k < 3; ++k) n[k] = _mm256_xor_ps(n[k], back);
+  __m256 l[3];
+  for (int k = 0; k < 3; ++k) l[k] = ph.atEye ? v[k] : _mm256_set1_ps(ph.l[k]);
+  const __m256 nl = dot8(n, l), diff = _mm256_max_ps(nl, zero);
+  // glm::reflect(-l, n) = -l - 2 (n . -l) n
+  __m256 r[3];
+  const __m256 twoNl = _mm256_mul_ps(_mm256_set1_ps(2.0f), _mm256_xor_ps(dot8(n, l), signBit));
+  for (int k = 0; k < 3; ++k) r[k] = _mm256_sub_ps(_mm256_xor_ps(l[k], signBit), _mm256_mul_ps(twoNl, n[k]));
+  const __m256 rv = dot8(r, v);
+  const __m256 e = _mm256_mul_ps(ph.alpha, log2Approx8(rv));
+  const __m256 lit = _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(diff, zero, _CMP_GT_OQ), _mm256_cmp_ps(rv, zero, _CMP_GT_OQ)),
+                                   _mm256_cmp_ps(e, _mm256_set1_ps(-12.0f), _CMP_GT_OQ));
+  const __m256 spec = _mm256_mul_ps(ph.ks, _mm256_and_ps(exp2Approx8(e), lit));
+  const __m256 kFlat = _mm256_add_ps(ph.ka, ph.kd), kdDiff = _mm256_mul_ps(ph.kd, diff);
+  for (int k = 0; k < 3; ++k) {
+    const __m256 shaded = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ph.ka, c[k]), _mm256_mul_ps(kdDiff, c[k])), spec);
+    c[k] = _mm256_blendv_ps(shaded, _mm256_mul_ps(c[k], kFlat), flat);
+  }
+}
+
+// The constants of a compositing render besides MipParams.
+struct CompositeParams {
+  const tf::TfTable* tf;
+  float transparent, termination;
+  const glm::vec3* gradients;  // for Phong
+  const int16_t* gradients16;  // the compact gradients, or null
+  Phong8 phong;
+};
+
+template <bool kCompact, bool kShaded>
+__attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m, const CompositeParams& cp,
+                                                             CompositePacket& k) {
+  const tf::TfTable& tf = *cp.tf;
+  const float transparent = cp.transparent;
+  MipPacket& r = k.ray;
   const __m256 zero = _mm256_setzero_ps();
   const Cell8 q = locate(m, r.P);
   // The bound is read only where the last sample was transparent-valued (castRay's checkBound).
@@ -295,10 +415,10 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
     // FastTf: p = clamp((v - lo) scale, 0, last), i = min(int(p), last - 1), e[i] + (p - i) (e[i + 1] - e[i]).
     const float n1 = static_cast<float>(tf.entries.size() - 1);
     const float scale = tf.hi > tf.lo ? n1 / (tf.hi - tf.lo) : 0.0f;
-    const __m256 q = _mm256_min_ps(
+    const __m256 tp = _mm256_min_ps(
         _mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(val, _mm256_set1_ps(tf.lo)), _mm256_set1_ps(scale)), zero), _mm256_set1_ps(n1));
-    const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(q), _mm256_set1_epi32(static_cast<int>(n1) - 1));
-    const __m256 f = _mm256_sub_ps(q, _mm256_cvtepi32_ps(i));
+    const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(tp), _mm256_set1_epi32(static_cast<int>(n1) - 1));
+    const __m256 f = _mm256_sub_ps(tp, _mm256_cvtepi32_ps(i));
     alignas(32) int idx[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(idx), i);
     __m256 lo[4], hi[4];
@@ -308,6 +428,14 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
     for (int c = 0; c < 4; ++c) rgba[c] = _mm256_add_ps(lo[c], _mm256_mul_ps(f, _mm256_sub_ps(hi[c], lo[c])));
     // Transparent samples add nothing (castRay: continue); a = min(alpha, 1).
     const __m256 adds = _mm256_and_ps(take, _mm256_cmp_ps(rgba[3], zero, _CMP_GT_OQ));
+    if constexpr (kShaded) {
+      const int lanes = _mm256_movemask_ps(adds);
+      if (lanes) {
+        __m256 g[3];
+        gradient8(cp.gradients, cp.gradients16, q, weights8(m.v->dims, q), r.P, m.hi, lanes, g);
+        phong8(g, r.DP, cp.phong, rgba);  // DP is the direction: the packets composite at step 1
+      }
+    }
     const __m256 a = _mm256_min_ps(rgba[3], _mm256_set1_ps(1.0f));
     const __m256 w = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), k.A), a);  // (1 - A) a
     for (int c = 0; c < 3; ++c) k.C[c] = _mm256_blendv_ps(k.C[c], _mm256_add_ps(k.C[c], _mm256_mul_ps(w, rgba[c])), adds);
@@ -325,13 +453,24 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
     *pos[c] = _mm256_blendv_ps(*pos[c], _mm256_add_ps(pj, dps[c]), r.active);
   }
   r.active = _mm256_and_ps(r.active, _mm256_cmp_ps(r.T, r.T1, _CMP_LE_OQ));
-  r.active = _mm256_andnot_ps(_mm256_cmp_ps(k.A, _mm256_set1_ps(termination), _CMP_GT_OQ), r.active);
+  r.active = _mm256_andnot_ps(_mm256_cmp_ps(k.A, _mm256_set1_ps(cp.termination), _CMP_GT_OQ), r.active);
 }
 
-template <bool kCompact>
-__attribute__((target("avx2"))) void castCompositePacketsAvx2(const MipParams& m, const Scene& sc, const RenderSettings& s,
-                                                              const Ray* rays, const float* jitter, glm::vec4* out) {
-  const float transparent = sc.tf.transparentBelow();
+__attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc, const RenderSettings& s) {
+  const bool shaded = s.shading == Shading::Phong;
+  CompositeParams cp{&sc.tf, sc.tf.transparentBelow(), s.earlyTermination, shaded ? sc.gradients->data.data() : nullptr,
+                     nullptr, {}};
+  const volume::CompactGradients* g16 = sc.compactGradients;
+  if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) cp.gradients16 = g16->twice.data();
+  cp.phong = {_mm256_set1_ps(s.material.x), _mm256_set1_ps(s.material.y), _mm256_set1_ps(s.material.z),
+              _mm256_set1_ps(s.material.w), s.lightAtEye, -glm::normalize(s.lightDirection)};
+  return cp;
+}
+
+template <bool kCompact, bool kShaded>
+__attribute__((target("avx2"))) void castCompositePacketsAvx2(const MipParams& m, const CompositeParams& cp,
+                                                              const RenderSettings& s, const Ray* rays, const float* jitter,
+                                                              glm::vec4* out) {
   CompositePacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) {
     startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j].ray);
@@ -341,7 +480,7 @@ __attribute__((target("avx2"))) void castCompositePacketsAvx2(const MipParams& m
     __m256 any = _mm256_setzero_ps();
     for (int j = 0; j < kPackets; ++j) any = _mm256_or_ps(any, k[j].ray.active);
     if (!_mm256_movemask_ps(any)) break;
-    for (int j = 0; j < kPackets; ++j) advanceComposite<kCompact>(m, sc.tf, transparent, s.earlyTermination, k[j]);
+    for (int j = 0; j < kPackets; ++j) advanceComposite<kCompact, kShaded>(m, cp, k[j]);
   }
   for (int j = 0; j < kPackets; ++j) {
     alignas(32) float c[3][8], alpha[8];
@@ -358,6 +497,9 @@ __attribute__((target("avx2"))) void castCompositePacketsAvx2(const MipParams& m
     }
   }
 }
+__attribute__((target("avx2"))) void powApprox8Avx2(const float* x, float alpha, float* out) {
+  _mm256_storeu_ps(out, exp2Approx8(_mm256_mul_ps(_mm256_set1_ps(alpha), log2Approx8(_mm256_loadu_ps(x)))));
+}
 }  // namespace
 
 // What both packet kinds need: the bound jump with trilinear samples, an AVX2 processor, and 32-bit indices.
@@ -368,7 +510,9 @@ bool packetsUsable(const Scene& sc, const RenderSettings& s) {
 }
 
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
-  const bool plain = s.shading == Shading::None && s.boundaryK <= 0.0f && s.silhouetteK <= 0.0f && s.depthCueK <= 0.0f &&
+  const bool phong = s.shading == Shading::Phong && sc.gradients && sc.gradients->dims == sc.volume->dims &&
+                     sc.gradients->data.size() == sc.volume->voxelCount();
+  const bool plain = (s.shading == Shading::None || phong) && s.boundaryK <= 0.0f && s.silhouetteK <= 0.0f && s.depthCueK <= 0.0f &&
                      !(s.aoStrength > 0.0f && sc.occlusion && !sc.occlusion->empty());
   return packetsUsable(sc, s) && s.mode == Mode::Composite && plain && s.step == 1.0f && sc.tf.entries.size() >= 2 &&
          sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();
@@ -376,8 +520,19 @@ bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s) { return packetsUsable(sc, s) && s.mode == Mode::Mip; }
 void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
   const MipParams m = mipParams(sc, s);
-  if (m.value16) castCompositePacketsAvx2<true>(m, sc, s, rays, jitter, out);
-  else castCompositePacketsAvx2<false>(m, sc, s, rays, jitter, out);
+  const bool shaded = s.shading == Shading::Phong;
+  const CompositeParams cp = compositeParams(sc, s);
+  if (m.value16) {
+    if (shaded) castCompositePacketsAvx2<true, true>(m, cp, s, rays, jitter, out);
+    else castCompositePacketsAvx2<true, false>(m, cp, s, rays, jitter, out);
+  } else {
+    if (shaded) castCompositePacketsAvx2<false, true>(m, cp, s, rays, jitter, out);
+    else castCompositePacketsAvx2<false, false>(m, cp, s, rays, jitter, out);
+  }
+}
+
+void powApprox8(const float* x, float alpha, float* out) {
+  powApprox8Avx2(x, alpha, out);
 }
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
   const MipParams m = mipParams(sc, s);
@@ -390,6 +545,9 @@ bool compositePacketApplies(const Scene&, const RenderSettings&) { return false;
 bool mipPacketApplies(const Scene&, const RenderSettings&) { return false; }
 void castCompositePackets(const Scene&, const RenderSettings&, const Ray*, const float*, glm::vec4*) {}
 void castMipPackets(const Scene&, const RenderSettings&, const Ray*, const float*, glm::vec4*) {}
+void powApprox8(const float* x, float alpha, float* out) {
+  for (int i = 0; i < 8; ++i) out[i] = std::pow(x[i], alpha);
+}
 #endif
 
 }  // namespace vislab::render::detail

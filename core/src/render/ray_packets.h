@@ -18,9 +18,13 @@ bool mipPacketApplies(const Scene& sc, const RenderSettings& s);
 // the bound and the corners come from gathers.
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out);
 
-// The same for unshaded compositing with the bound jump (castRay's path when the TF has a leading transparent
-// run), at step 1 and without the extensions' terms.
+// The same for compositing with the bound jump (castRay's path when the TF has a leading transparent run), at
+// step 1, unshaded or Phong-shaded, without the extensions' terms. Unshaded the colours equal castRay's; with
+// Phong they agree within about 1e-5 (the highlight's power is exp2(alpha log2 x), approximated: approx_math.h).
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s);
 void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out);
+
+// x[i]^alpha for eight values x > 0, as the Phong packets compute it (for tests: std::pow without AVX2).
+void powApprox8(const float* x, float alpha, float* out);
 
 }  // namespace vislab::render::detail

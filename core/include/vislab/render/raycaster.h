@@ -44,6 +44,7 @@ struct Scene {
   const OcclusionVolume* occlusion = nullptr;         // optional: ambient occlusion (used when aoStrength > 0)
   const volume::Volume* mipBound = nullptr;           // optional: volume::mipBound, finer skipping (MIP, composite)
   const volume::CompactVolume* compact = nullptr;     // optional: volume and mipBound in 16 bits (faster packets)
+  const volume::CompactGradients* compactGradients = nullptr;  // optional: gradients in 16 bits (faster Phong packets)
 };
 
 // Renders the scene into a w x h image with the CPU ray caster, tile-parallel (TBB). Returns false
