@@ -1,10 +1,10 @@
-#include "render/ray_packets.h"  // white-box: the packets' power
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
 
+#include "render/ray_packets.h"  // white-box: the packets' power
 #include "render_scene.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/volume/dilated_max.h"
