@@ -396,6 +396,40 @@ TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highligh
   }
 }
 
+TEST_CASE("compositing packets at other steps agree with castRay (the opacity correction approximated)") {
+  const auto v = blobOverNoise(40.0f, true);
+  const auto bound = vol::mipBound(v);
+  const auto compact = vol::compactVolume(v, bound);
+  const auto grads = vol::computeGradients(v);
+  auto sc = sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {60, {0.2f, 0.4f, 1, 0}}, {160, {1, 0.8f, 0.2f, 0.9f}}}));
+  sc.mipBound = &bound;
+  sc.compact = &compact;
+  sc.gradients = &grads;
+  r::RenderSettings s;
+  s.mode = r::Mode::Composite;
+  s.jitter = true;
+  for (auto [step, shading] : {std::pair{0.5f, r::Shading::None}, std::pair{0.7f, r::Shading::Phong},
+                               std::pair{2.0f, r::Shading::None}, std::pair{1.5f, r::Shading::Phong}}) {
+    s.step = step;
+    s.shading = shading;
+    const int w = 37, h = 19;
+    const auto cam = r::cameraFromAngles(v.dims, 50, -30, 1.3f, false, w, h);
+    r::Image img;
+    REQUIRE(r::renderImage(sc, s, cam, w, h, img));
+    float worst = 0, lit = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const glm::vec4 ref = r::castRay(sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
+                                         r::jitterOffset(x, y, s.jitterSeed));
+        for (int k = 0; k < 4; ++k) worst = std::max(worst, std::fabs(ref[k] - img.at(x, y)[k]));
+        lit = std::max(lit, ref.w);
+      }
+    INFO("step " << step << ", shading " << static_cast<int>(shading));
+    CHECK(worst < 2e-5f);
+    CHECK(lit > 0.5f);
+  }
+}
+
 TEST_CASE("the packets' power x^alpha = exp2(alpha log2 x) against std::pow") {
   float worst = 0;
   for (float alpha : {1.0f, 7.5f, 100.0f, 0.3f}) {

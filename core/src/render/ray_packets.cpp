@@ -254,12 +254,12 @@ __attribute__((target("avx2"))) void castMipPacketsAvx2(const MipParams& m, cons
   for (int j = 0; j < kPackets; ++j) finishPacket(m, s, k[j], out + 8 * j);
 }
 
-// Unshaded compositing with the bound jump, as castRay (step 1, so the opacity needs no correction): per
-// lane C, A; the TF table read like FastTf.
+// Compositing with the bound jump, as castRay: per lane C, A; the TF table read like FastTf.
 struct CompositePacket {
   MipPacket ray;  // t, t1, position, step and jump vectors, the marching lanes (best unused)
   __m256 C[3], A;
   __m256 opaque;  // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
+  Vec8 D;         // the rays' directions (the view for Phong)
 
 };
 
@@ -391,6 +391,8 @@ struct CompositeParams {
   float transparent, termination;
   const glm::vec3* gradients;  // for Phong
   const int16_t* gradients16;  // the compact gradients, or null
+  bool corrected;              // step != 1: the opacity is corrected for the step
+  bool boundAlways;            // step > 1: the bound is read at every sample (castRay's checkBound || step > 1)
   Phong8 phong;
 };
 
@@ -403,7 +405,7 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
   const __m256 zero = _mm256_setzero_ps();
   const Cell8 q = locate(m, r.P);
   // The bound is read only where the last sample was transparent-valued (castRay's checkBound).
-  const __m256 check = _mm256_andnot_ps(k.opaque, r.active);
+  const __m256 check = cp.boundAlways ? r.active : _mm256_andnot_ps(k.opaque, r.active);
   __m256 skip = zero;
   if (_mm256_movemask_ps(check))
     skip = _mm256_and_ps(check, _mm256_cmp_ps(boundAt<kCompact>(m, q, check), _mm256_set1_ps(transparent), _CMP_LE_OQ));
@@ -433,10 +435,16 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
       if (lanes) {
         __m256 g[3];
         gradient8(cp.gradients, cp.gradients16, q, weights8(m.v->dims, q), r.P, m.hi, lanes, g);
-        phong8(g, r.DP, cp.phong, rgba);  // DP is the direction: the packets composite at step 1
+        phong8(g, k.D, cp.phong, rgba);
       }
     }
-    const __m256 a = _mm256_min_ps(rgba[3], _mm256_set1_ps(1.0f));
+    __m256 a = _mm256_min_ps(rgba[3], _mm256_set1_ps(1.0f));
+    if (cp.corrected) {
+      // castRay's correctOpacity: 1 - (1 - a)^step, the power as exp2(step log2(1 - a)); 1 stays 1.
+      const __m256 one = _mm256_set1_ps(1.0f);
+      const __m256 c = _mm256_sub_ps(one, exp2Approx8(_mm256_mul_ps(_mm256_set1_ps(m.step), log2Approx8(_mm256_sub_ps(one, a)))));
+      a = _mm256_blendv_ps(c, one, _mm256_cmp_ps(a, one, _CMP_GE_OQ));
+    }
     const __m256 w = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), k.A), a);  // (1 - A) a
     for (int c = 0; c < 3; ++c) k.C[c] = _mm256_blendv_ps(k.C[c], _mm256_add_ps(k.C[c], _mm256_mul_ps(w, rgba[c])), adds);
     k.A = _mm256_blendv_ps(k.A, _mm256_add_ps(k.A, w), adds);
@@ -458,8 +466,9 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
 
 __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc, const RenderSettings& s) {
   const bool shaded = s.shading == Shading::Phong;
+  const float step = s.step > 1e-4f ? s.step : 1.0f;
   CompositeParams cp{&sc.tf, sc.tf.transparentBelow(), s.earlyTermination, shaded ? sc.gradients->data.data() : nullptr,
-                     nullptr, {}};
+                     nullptr, step != 1.0f, step > 1.0f, {}};
   const volume::CompactGradients* g16 = sc.compactGradients;
   if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) cp.gradients16 = g16->twice.data();
   cp.phong = {_mm256_set1_ps(s.material.x), _mm256_set1_ps(s.material.y), _mm256_set1_ps(s.material.z),
@@ -475,6 +484,10 @@ __attribute__((target("avx2"))) void castCompositePacketsAvx2(const MipParams& m
   for (int j = 0; j < kPackets; ++j) {
     startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j].ray);
     k[j].C[0] = k[j].C[1] = k[j].C[2] = k[j].A = k[j].opaque = _mm256_setzero_ps();
+    alignas(32) float d[3][8];
+    for (int i = 0; i < 8; ++i)
+      for (int c = 0; c < 3; ++c) d[c][i] = rays[8 * j + i].direction[c];
+    k[j].D = {_mm256_load_ps(d[0]), _mm256_load_ps(d[1]), _mm256_load_ps(d[2])};
   }
   for (;;) {
     __m256 any = _mm256_setzero_ps();
@@ -514,7 +527,7 @@ bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
                      sc.gradients->data.size() == sc.volume->voxelCount();
   const bool plain = (s.shading == Shading::None || phong) && s.boundaryK <= 0.0f && s.silhouetteK <= 0.0f && s.depthCueK <= 0.0f &&
                      !(s.aoStrength > 0.0f && sc.occlusion && !sc.occlusion->empty());
-  return packetsUsable(sc, s) && s.mode == Mode::Composite && plain && s.step == 1.0f && sc.tf.entries.size() >= 2 &&
+  return packetsUsable(sc, s) && s.mode == Mode::Composite && plain && sc.tf.entries.size() >= 2 &&
          sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();
 }
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s) { return packetsUsable(sc, s) && s.mode == Mode::Mip; }

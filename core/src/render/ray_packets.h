@@ -18,9 +18,10 @@ bool mipPacketApplies(const Scene& sc, const RenderSettings& s);
 // the bound and the corners come from gathers.
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out);
 
-// The same for compositing with the bound jump (castRay's path when the TF has a leading transparent run), at
-// step 1, unshaded or Phong-shaded, without the extensions' terms. Unshaded the colours equal castRay's; with
-// Phong they agree within about 1e-5 (the highlight's power is exp2(alpha log2 x), approximated: approx_math.h).
+// The same for compositing with the bound jump (castRay's path when the TF has a leading transparent run),
+// unshaded or Phong-shaded, without the extensions' terms. Unshaded at step 1 the colours equal castRay's; with
+// Phong, or at other steps, they agree within about 1e-5 (the highlight's power and the step's opacity
+// correction use exp2(y log2 x), approximated: approx_math.h).
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s);
 void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out);
 
