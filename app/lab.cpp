@@ -987,6 +987,25 @@ void frameRates(Lab& lab, double now) {
   lab.rateWindowStart = now;
 }
 
+// VISLAB_FRAME_STATS: the volume renders made while dragging, as medians (render time, time between new images).
+void printDragStats(const std::vector<VolumeView::DragRender>& d) {
+  if (d.empty()) return;
+  std::vector<float> ms, interval, pixels;
+  for (const auto& r : d) {
+    ms.push_back(r.ms);
+    pixels.push_back(static_cast<float>(r.size.x * r.size.y));
+    if (r.intervalMs > 0.0f) interval.push_back(r.intervalMs);
+  }
+  auto median = [](std::vector<float> v) {
+    if (v.empty()) return 0.0f;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const float gap = median(interval);
+  std::printf("volume while dragging: %zu renders, median %.2f ms at %.0f pixels; median %.2f ms between images (%.1f fps)\n",
+              d.size(), median(ms), median(pixels), gap, gap > 0.0f ? 1000.0f / gap : 0.0f);
+}
+
 int loop(Lab& lab) {
   const bool offline = lab.opt.frames > 0;
   const double fixedStep = lab.opt.timeStep > 0 ? lab.opt.timeStep : offline ? 1.0 / 60.0 : 0.0;
@@ -1069,6 +1088,7 @@ int loop(Lab& lab) {
     const double median = frameTimes[frameTimes.size() / 2];
     std::printf("frames: %zu timed, median %.2f ms (%.1f fps)\n", frameTimes.size(), 1000.0 * median, 1.0 / median);
   }
+  if (stats) printDragStats(lab.volume->dragRenders());
   return 0;
 }
 

@@ -90,7 +90,7 @@ json raycasterJson(const RaycasterSettings& r) {
           {"gradient", g.gradientScheme == volume::GradientScheme::Central ? "central" : "intermediate"},
           {"jitter", g.jitter}, {"midaGamma", g.midaGamma}, {"azimuth", r.azimuth}, {"elevation", r.elevation},
           {"zoom", r.zoom}, {"ortho", r.ortho}, {"resolutionScale", r.resolutionScale},
-          {"interactiveScale", r.interactiveScale}, {"tf", pts}, {"tfAutoDefault", r.tfAutoDefault},
+          {"interactiveScale", r.interactiveScale}, {"dragFps", r.dragFps}, {"dragCoarseStep", r.dragCoarseStep}, {"tf", pts}, {"tfAutoDefault", r.tfAutoDefault},
           {"tf2d", ws}, {"histogramLog", r.histogramLog}, {"tfPath", r.tfPath}, {"tf2dPath", r.tf2dPath},
           {"browseFolder", r.browseFolder}, {"backend", r.gpu ? "gpu" : "cpu"},
           {"cropMin", {g.cropMin.x, g.cropMin.y, g.cropMin.z}}, {"cropMax", {g.cropMax.x, g.cropMax.y, g.cropMax.z}},
@@ -133,6 +133,9 @@ void raycasterFrom(const json& j, RaycasterSettings& r) {
   r.resolutionScale = std::clamp(r.resolutionScale, 0.25f, 2.0f);
   num(j, "interactiveScale", r.interactiveScale);
   r.interactiveScale = std::clamp(r.interactiveScale, 0.1f, 1.0f);
+  num(j, "dragFps", r.dragFps);
+  r.dragFps = std::clamp(r.dragFps, 0.0f, 120.0f);
+  flag(j, "dragCoarseStep", r.dragCoarseStep);
   if (j.contains("tf") && j["tf"].is_array()) {
     try {
       r.tfPoints = tf::parseTf(json{{"points", j["tf"]}}.dump(), "session").points();

@@ -85,6 +85,8 @@ struct RaycasterSettings {
   bool ortho = false;                             // orthographic projection
   float resolutionScale = 1.0f;                   // render resolution / view size, 0.25..2
   float interactiveScale = 0.35f;                 // used while dragging
+  float dragFps = 30.0f;                          // while dragging, the scale drops further to keep this rate (0: off)
+  bool dragCoarseStep = true;                     // while dragging, the CPU samples at twice the step
   std::vector<tf::ControlPoint> tfPoints;         // 1D TF in data units; empty: the course default
   bool tfAutoDefault = true;                      // set the course default when a volume loads
   std::vector<tf::Widget2D> tf2dWidgets = {tf::Widget2D{}};  // the course's triangle

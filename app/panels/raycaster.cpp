@@ -219,6 +219,12 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   helpMarker("Render resolution relative to the view. While you drag, the view renders at the lower "
              "'interactive' scale and refines when you stop.");
   ImGui::SliderFloat("interactive", &s.interactiveScale, 0.1f, 1.0f, "%.2fx");
+  ImGui::SliderFloat("drag target", &s.dragFps, 0.0f, 60.0f, s.dragFps > 0.0f ? "%.0f fps" : "off");
+  helpMarker("While you drag, the resolution drops below 'interactive' as far as the last renders say is needed "
+             "for this many updates per second (0: the interactive scale alone).");
+  ImGui::Checkbox("coarser step while dragging", &s.dragCoarseStep);
+  helpMarker("While you drag, the CPU ray caster samples at twice the step (opacity-corrected, so the picture "
+             "keeps its brightness): half the samples, so a finer preview at the same rate.");
   ImGui::Checkbox("orthographic", &s.ortho);
   ImGui::SameLine();
   if (ImGui::Button("reset camera")) {

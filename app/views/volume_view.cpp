@@ -269,7 +269,10 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   job_->w = w;
   job_->h = h;
   job_->start = std::chrono::steady_clock::now();
-  job_->result = std::async(std::launch::async, [sc, cancel, s, tfn, tf2, cam, w, h, occlusion]() -> std::shared_ptr<render::Image> {
+  job_->dragging = dragging_;
+  auto renderMs = job_->renderMs;
+  job_->result = std::async(std::launch::async, [sc, cancel, s, tfn, tf2, cam, w, h, occlusion, renderMs]() -> std::shared_ptr<render::Image> {
+    const auto t0 = std::chrono::steady_clock::now();
     render::Scene scene;
     scene.volume = &sc->volume;
     scene.gradients = &sc->gradients;
@@ -285,8 +288,19 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
     scene.compactGradients = &sc->compactGradients;
     auto img = std::make_shared<render::Image>();
     if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
+    *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return img;
   });
+}
+
+float VolumeView::dragScale(float current, float interactive, float msPerPixel, int w, int h, float budgetMs) {
+  if (!(budgetMs > 0.0f) || !(msPerPixel > 0.0f) || w <= 0 || h <= 0) return interactive;
+  constexpr float kLowest = 0.05f;
+  const float fit = std::sqrt(budgetMs / (msPerPixel * static_cast<float>(w) * static_cast<float>(h)));
+  const float target = std::clamp(fit, std::min(kLowest, interactive), interactive);
+  // Down at once when renders got slower; up only by more than 15%.
+  if (current > 0.0f && current <= interactive && target >= 0.95f * current && target <= 1.15f * current) return current;
+  return target;
 }
 
 void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h) {
@@ -313,13 +327,35 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
       lastMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - job_->start).count();
       lastSize_ = {img->width, img->height};
       shownKey_ = job_->key;
+      msPerPixel_ = *job_->renderMs / static_cast<float>(std::max(1, img->width * img->height));
+      const auto now = std::chrono::steady_clock::now();
+      if (job_->dragging) {
+        const bool first = dragRenders_.empty() || lastDragImage_ == std::chrono::steady_clock::time_point{};
+        const float interval = first ? 0.0f : std::chrono::duration<float, std::milli>(now - lastDragImage_).count();
+        dragRenders_.push_back({*job_->renderMs, interval, lastSize_});
+        if (interval > 0.0f) {  // what a drag frame costs besides the render, smoothed
+          const float overhead = std::max(0.0f, interval - *job_->renderMs);
+          overheadMs_ = overheadMs_ < 0.0f ? overhead : 0.7f * overheadMs_ + 0.3f * overhead;
+        }
+        lastDragImage_ = now;
+      } else {
+        lastDragImage_ = {};
+      }
     }
     job_.reset();
   }
   if (!scene_) return;
   if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
   updateOcclusion(rs);
-  const float scale = dragging_ ? std::min(rs.interactiveScale, rs.resolutionScale) : rs.resolutionScale;
+  if (dragging_) {
+    // The render's share of the interval between images: what the frame around it (collection, upload, the
+    // panels) leaves, with a 10% margin, and never below 30% of the interval.
+    const float interval = rs.dragFps > 0.0f ? 1000.0f / rs.dragFps : 0.0f;
+    const float budget = std::max(0.3f * interval, 0.9f * (interval - std::max(0.0f, overheadMs_)));
+    dragScale_ = dragScale(dragScale_, std::min(rs.interactiveScale, rs.resolutionScale), msPerPixel_, w, h, budget);
+  }
+  const float scale = dragging_ && !rs.gpu ? dragScale_ : dragging_ ? std::min(rs.interactiveScale, rs.resolutionScale)
+                                                                      : rs.resolutionScale;
   const int rw = std::max(8, static_cast<int>(w * scale)), rh = std::max(8, static_cast<int>(h * scale));
   const size_t key = renderKey(rs, scene_.get(), rw, rh, gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u));
   if (rs.gpu) {
@@ -330,14 +366,26 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
     return;
   }
   showingGpu_ = false;
-  if (key == shownKey_ || (job_ && job_->key == key)) return;
+  // While dragging the CPU samples at twice the step (opacity-corrected, so as bright), as VTK's interactive
+  // renders do: half the samples for a finer preview. The key covers it through the step.
+  RaycasterSettings shown = rs;
+  if (dragging_ && rs.dragCoarseStep) shown.render.step = 2.0f * std::max(rs.render.step, 1e-4f);
+  const size_t ckey = dragging_ && rs.dragCoarseStep ? renderKey(shown, scene_.get(), rw, rh, gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u)) : key;
+  if (ckey == shownKey_ || (job_ && job_->key == ckey)) return;
   if (job_) {
     cancel_->store(true);  // outdated: stop it (tiles check the flag), the newest request wins
     if (job_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
     job_.reset();
   }
-  startRender(rs, rw, rh, key);
-  if (blocking_) update(rs, ViewInput{}, w, h);  // wait for it and show it now
+  startRender(shown, rw, rh, ckey);
+  if (blocking_) {
+    // Wait for it and show it now; a held button stays a drag (the same scale, so the same render).
+    ViewInput still;
+    still.hovered = in.hovered;
+    still.leftDown = in.leftDown;
+    still.rightDown = in.rightDown;
+    update(rs, still, w, h);
+  }
 }
 
 bool VolumeView::probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, glm::vec3& pos, float& value) const {

@@ -4,6 +4,7 @@
 #include <future>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gl/shader_watcher.h"
 #include "gl/texture.h"
@@ -80,6 +81,18 @@ class VolumeView {
   bool textureFlipped() const { return showingGpu_; }
   const VolumeScene* scene() const { return scene_.get(); }
   float lastRenderMs() const { return lastMs_; }
+  // The render scale while dragging: `interactive`, lowered where the last render's cost per pixel (ms) says
+  // a w x h view would take longer than budgetMs, never below 0.05. The previous scale `current` is kept while
+  // the new one is within -5% and +15% of it, so holding the mouse still does not start render after render.
+  // No budget or no cost yet: `interactive`.
+  static float dragScale(float current, float interactive, float msPerPixel, int w, int h, float budgetMs);
+  // Renders collected while dragging (for VISLAB_FRAME_STATS): their render times and the time since the
+  // previous one collected in the same drag (0 for a drag's first).
+  struct DragRender {
+    float ms, intervalMs;
+    glm::ivec2 size;
+  };
+  const std::vector<DragRender>& dragRenders() const { return dragRenders_; }
   glm::ivec2 lastRenderSize() const { return lastSize_; }
   // The TF table the renderer uses for settings rs (the course default when rs has no points).
   static tf::TransferFunction1D transferFunction(const RaycasterSettings& rs, const volume::Volume& v);
@@ -99,6 +112,8 @@ class VolumeView {
     int w, h;
     std::future<std::shared_ptr<render::Image>> result;
     std::chrono::steady_clock::time_point start;
+    std::shared_ptr<float> renderMs = std::make_shared<float>(0.0f);  // written by the render itself
+    bool dragging = false;
   };
   void startRender(const RaycasterSettings& rs, int w, int h, size_t key);
   void finishLoad();
@@ -134,6 +149,10 @@ class VolumeView {
   std::chrono::steady_clock::time_point occlusionStart_;
   float occlusionMs_ = 0.0f;
   float lastMs_ = 0.0f;
+  float msPerPixel_ = 0.0f, dragScale_ = 0.0f;  // the last CPU render's cost; the scale of the current drag
+  float overheadMs_ = -1.0f;                     // a drag frame's time besides its render (-1: not seen yet)
+  std::vector<DragRender> dragRenders_;
+  std::chrono::steady_clock::time_point lastDragImage_{};
   glm::ivec2 lastSize_{0};
   volume::GradientScheme scheme_ = volume::GradientScheme::Central;
 };

@@ -344,3 +344,26 @@ TEST_CASE("hot reload under stress: deleted, empty, half-written, renamed over, 
   CHECK(pollNext() == 0);
   fs::remove_all(root);
 }
+
+#include "views/volume_view.h"
+
+TEST_CASE("volume view: the drag scale keeps the render within its budget") {
+  using vislab::app::VolumeView;
+  // 1 us per pixel over a 1000 x 500 view: the full view costs 500 ms; a 20 ms budget fits 20000 pixels,
+  // scale sqrt(20000 / 500000) = 0.2.
+  CHECK(VolumeView::dragScale(0.0f, 0.35f, 1e-3f, 1000, 500, 20.0f) == doctest::Approx(0.2f));
+  // Cheap renders stay at the interactive scale; no budget or no cost yet: the interactive scale.
+  CHECK(VolumeView::dragScale(0.0f, 0.35f, 1e-5f, 1000, 500, 20.0f) == 0.35f);
+  CHECK(VolumeView::dragScale(0.0f, 0.35f, 1e-3f, 1000, 500, 0.0f) == 0.35f);
+  CHECK(VolumeView::dragScale(0.0f, 0.35f, 0.0f, 1000, 500, 20.0f) == 0.35f);
+  // Never below 0.05 (a very slow render: sqrt(20 / 5e6) = 0.002).
+  CHECK(VolumeView::dragScale(0.0f, 0.35f, 10.0f, 1000, 500, 20.0f) == 0.05f);
+  // Hysteresis, with a fit of 0.2: 0.21 (the fit 5% lower) and 0.175 (14% higher) are kept; 0.25 (20% lower)
+  // and 0.16 (25% higher) move to 0.2.
+  CHECK(VolumeView::dragScale(0.21f, 0.35f, 1e-3f, 1000, 500, 20.0f) == 0.21f);
+  CHECK(VolumeView::dragScale(0.175f, 0.35f, 1e-3f, 1000, 500, 20.0f) == 0.175f);
+  CHECK(VolumeView::dragScale(0.25f, 0.35f, 1e-3f, 1000, 500, 20.0f) == doctest::Approx(0.2f));
+  CHECK(VolumeView::dragScale(0.16f, 0.35f, 1e-3f, 1000, 500, 20.0f) == doctest::Approx(0.2f));
+  // A scale above a lowered interactive one is not kept.
+  CHECK(VolumeView::dragScale(0.3f, 0.1f, 1e-5f, 1000, 500, 20.0f) == 0.1f);
+}

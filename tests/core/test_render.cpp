@@ -281,12 +281,16 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
     CHECK(compare(sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue)), s, lit) < 1e-4f);
   }
   // Compositing with a TF transparent up to 2 (the noise): the bound skips it, the blobs are composited alike.
+  // Steps up to 4 skip the bound after an opaque-valued sample; 5 reads it at every sample.
   s.mode = r::Mode::Composite;
-  s.step = 1.0f;
   const auto sc = sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {2, {1, 0.5f, 0, 0}}, {12, {1, 1, 1, 0.6f}}}));
   REQUIRE(sc.tf.transparentBelow() > 1.9f);
-  CHECK(compare(sc, s, lit) < 1e-4f);
-  CHECK(lit > 0.3f);  // the blobs show
+  for (float step : {1.0f, 0.5f, 2.5f, 4.0f, 5.0f}) {
+    s.step = step;
+    INFO("compositing, step " << step);
+    CHECK(compare(sc, s, lit) < 1e-4f);
+    CHECK(lit > 0.3f);  // the blobs show
+  }
 }
 
 namespace {
@@ -305,7 +309,7 @@ void checkPacketsEqualCastRay(r::Scene sc, float top) {
     s.mode = mode;
     s.step = step;
     if (mode == r::Mode::Composite) sc.tf = glow;
-    const int w = 37, h = 19;  // tiles with a tail of 5 pixels: both paths in one image
+    const int w = 37, h = 19;  // tiles with a tail of 5 pixels (spare lanes repeat the last pixel)
     const auto cam = r::cameraFromAngles(v.dims, 50, -30, 1.3f, false, w, h);
     r::Image img;
     REQUIRE(r::renderImage(sc, s, cam, w, h, img));

@@ -20,6 +20,8 @@ TEST_CASE("session: round trip keeps every changed setting") {
   a.colormap.mapping.scaling = vislab::color::Scaling::Log;
   a.colormap.mapping.belowColor = {0.25f, 0.5f, 0.75f};
   a.shadertoy.file = "x.glsl";
+  a.raycaster.dragFps = 45.0f;
+  a.raycaster.dragCoarseStep = false;
   AppState b;
   std::vector<std::string> warnings;
   sessionFromJson(sessionToJson(a), "mem", b, warnings);
@@ -35,6 +37,8 @@ TEST_CASE("session: round trip keeps every changed setting") {
   CHECK(b.colormap.mapping.scaling == vislab::color::Scaling::Log);
   CHECK(b.colormap.mapping.belowColor.g == 0.5f);
   CHECK(b.shadertoy.file == "x.glsl");
+  CHECK(b.raycaster.dragFps == 45.0f);
+  CHECK_FALSE(b.raycaster.dragCoarseStep);
 }
 
 TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON throws") {

@@ -392,7 +392,7 @@ struct CompositeParams {
   const glm::vec3* gradients;  // for Phong
   const int16_t* gradients16;  // the compact gradients, or null
   bool corrected;              // step != 1: the opacity is corrected for the step
-  bool boundAlways;            // step > 1: the bound is read at every sample (castRay's checkBound || step > 1)
+  bool boundAlways;            // step > 4: the bound is read at every sample (castRay's checkBound || step > reach)
   Phong8 phong;
 };
 
@@ -468,7 +468,7 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
   const bool shaded = s.shading == Shading::Phong;
   const float step = s.step > 1e-4f ? s.step : 1.0f;
   CompositeParams cp{&sc.tf, sc.tf.transparentBelow(), s.earlyTermination, shaded ? sc.gradients->data.data() : nullptr,
-                     nullptr, step != 1.0f, step > 1.0f, {}};
+                     nullptr, step != 1.0f, step > static_cast<float>(volume::kMipSkipVoxels), {}};
   const volume::CompactGradients* g16 = sc.compactGradients;
   if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) cp.gradients16 = g16->twice.data();
   cp.phong = {_mm256_set1_ps(s.material.x), _mm256_set1_ps(s.material.y), _mm256_set1_ps(s.material.z),

@@ -340,12 +340,13 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       float brickExit = -1.0f;  // samples before this t lie in a brick already found non-empty
       glm::vec3 p = r.origin + t * d;
       const glm::vec3 dp = step * d;
-      // After a sample above the transparent run the bound is not read: one of that sample's corners lies within
-      // 2 voxels (per axis) of the next sample's voxel (step <= 1), so its bound, a maximum over 6 voxels, is
-      // above the run too. The packets follow the same rule.
+      // After a sample above the transparent run the bound is not read: one of that sample's corners is above the
+      // run, and it lies within step + 2 voxels (per axis) of the next sample's voxel, so for steps up to 4 that
+      // voxel's bound, a maximum over 6 voxels, is above the run too. The packets follow the same rule.
+      constexpr float kBoundReach = static_cast<float>(volume::kMipSkipVoxels);  // the bound's radius less 2
       bool checkBound = true;
       for (; t <= t1; t += step, p += dp) {
-        if (bound && (checkBound || step > 1.0f)) {
+        if (bound && (checkBound || step > kBoundReach)) {
           const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), hi));
           if (bound->at(q.x, q.y, q.z) <= transparent) {
             t += static_cast<float>(jump - 1) * step;  // the loop adds the last step
@@ -447,23 +448,26 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
       return;
     }
     const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile, x1 = std::min(x0 + kTile, w);
-    // Packets: rows of a full tile, kPacketRays / kTile at a time (they give each pixel castRay's colour).
+    // Packets: rows of a tile, kPacketRays / kTile at a time (they give each pixel castRay's colour). A tile cut
+    // by the image's right edge repeats its last pixel in the spare lanes (not written), so narrow images and
+    // their edges stay on the fast path.
     static_assert(detail::kPacketRays % kTile == 0);
     constexpr int kRows = detail::kPacketRays / kTile;
     const int yEnd = std::min(y0 + kTile, h);
     for (int y = y0; y < yEnd;) {
-      if (packets && x1 - x0 == kTile && y + kRows <= yEnd) {
+      if (packets && y + kRows <= yEnd) {
         Ray rays[detail::kPacketRays];
         float jitter[detail::kPacketRays];
         glm::vec4 colours[detail::kPacketRays];
         for (int k = 0; k < detail::kPacketRays; ++k) {
-          const int px = x0 + k % kTile, py = y + k / kTile;
+          const int px = std::min(x0 + k % kTile, x1 - 1), py = y + k / kTile;
           rays[k] = cam.ray(static_cast<float>(px), static_cast<float>(py), w, h);
           jitter[k] = s.jitter ? jitterOffset(px, py, s.jitterSeed) : 0.0f;
         }
         if (mipPackets) detail::castMipPackets(sc, s, rays, jitter, colours);
         else detail::castCompositePackets(sc, s, rays, jitter, colours);
-        for (int k = 0; k < detail::kPacketRays; ++k) out.at(x0 + k % kTile, y + k / kTile) = colours[k];
+        for (int k = 0; k < detail::kPacketRays; ++k)
+          if (x0 + k % kTile < x1) out.at(x0 + k % kTile, y + k / kTile) = colours[k];
         y += kRows;
         continue;
       }
