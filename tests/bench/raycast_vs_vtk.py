@@ -3,7 +3,7 @@
 side in one run: the MRI head ch2.nii.gz of Debian's mricron-data, a 512 x 512 image, sample distance
 1 voxel, trilinear, 2 threads, the same camera (60 degree field of view at the course distance, framing
 the whole volume) and the same transfer function (the course's default over [0, max]). Modes: MIP,
-unshaded compositing, Phong-shaded compositing. Prints medians and ratios.
+unshaded compositing, Phong-shaded compositing. Prints medians and the median ratio of alternating rounds.
 
 Usage: tests/bench/raycast_vs_vtk.py [build/bin/vislab [cpu|gpu [mip|composite|phong]]]   (needs a display:
 run under xvfb-run); the optional words pick one backend and one mode.
@@ -31,7 +31,7 @@ vislab = sys.argv[1] if len(sys.argv) > 1 else "build/bin/vislab"
 backends = [sys.argv[2]] if len(sys.argv) > 2 else ["cpu", "gpu"]
 modes = [sys.argv[3]] if len(sys.argv) > 3 else ["mip", "composite", "phong"]
 W = H = 512
-AZ, EL, REPEAT = 30.0, 20.0, 5
+AZ, EL, REPEAT, ROUNDS = 30.0, 20.0, 5, 3
 
 reader = vtk.vtkNIFTIImageReader()
 reader.SetFileName(HEAD)
@@ -96,10 +96,20 @@ def ours(mode, gpu=False):
     out = subprocess.run(args, check=True, capture_output=True, text=True, env=dict(os.environ, TBB_NUM_THREADS="2")).stdout
     return float(re.search(r"median ([0-9.]+) ms", out).group(1))
 
-print(f"ch2.nii.gz {dims}, {W}x{H}, step 1 voxel, trilinear, 2 threads; VTK {vtk.vtkVersion.GetVTKVersion()}")
+def rounds(mode, gpu):
+    """ROUNDS alternating rounds (vislab, then VTK, each the median of REPEAT frames), so both see the same
+    load of a shared machine: the medians of each side and the median of the per-round ratios."""
+    a, b = [], []
+    for _ in range(ROUNDS):
+        a.append(ours(mode, gpu))
+        b.append(vtk_time(mode, gpu))
+    return statistics.median(a), statistics.median(b), statistics.median([y / x for x, y in zip(a, b)])
+
+print(f"ch2.nii.gz {dims}, {W}x{H}, step 1 voxel, trilinear, 2 threads; VTK {vtk.vtkVersion.GetVTKVersion()}; "
+      f"{ROUNDS} alternating rounds of {REPEAT} frames")
 for mode in modes if "cpu" in backends else []:
-    a, b = ours(mode), vtk_time(mode)
-    print(f"  CPU {mode:9s}: vislab {a:7.1f} ms   VTK fixed-point {b:7.1f} ms   ratio {b / a:5.2f}x")
+    a, b, r = rounds(mode, False)
+    print(f"  CPU {mode:9s}: vislab {a:7.1f} ms   VTK fixed-point {b:7.1f} ms   ratio {r:5.2f}x")
 for mode in modes if "gpu" in backends else []:
-    a, b = ours(mode, gpu=True), vtk_time(mode, gpu=True)
-    print(f"  GPU {mode:9s}: vislab {a:7.1f} ms   VTK OpenGL GPU mapper {b:7.1f} ms   ratio {b / a:5.2f}x (same OpenGL)")
+    a, b, r = rounds(mode, True)
+    print(f"  GPU {mode:9s}: vislab {a:7.1f} ms   VTK OpenGL GPU mapper {b:7.1f} ms   ratio {r:5.2f}x (same OpenGL)")

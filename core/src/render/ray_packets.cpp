@@ -363,7 +363,8 @@ __attribute__((target("avx2"))) inline void phong8(const __m256* g, const Vec8& 
   const __m256 len = _mm256_sqrt_ps(dot8(g, g));
   const __m256 flat = _mm256_cmp_ps(len, _mm256_set1_ps(1e-6f), _CMP_LT_OQ);
   __m256 n[3], v[3] = {_mm256_xor_ps(d.x, signBit), _mm256_xor_ps(d.y, signBit), _mm256_xor_ps(d.z, signBit)};
-  for (int k = 0; k < 3; ++k) n[k] = _mm256_div_ps(_mm256_xor_ps(g[k], signBit), len);
+  const __m256 inv = _mm256_div_ps(_mm256_set1_ps(-1.0f), len);  // one division for the three components
+  for (int k = 0; k < 3; ++k) n[k] = _mm256_mul_ps(g[k], inv);
   const __m256 back = _mm256_and_ps(_mm256_cmp_ps(dot8(n, v), zero, _CMP_LT_OQ), signBit);  // two-sided
   for (int k = 0; k < 3; ++k) n[k] = _mm256_xor_ps(n[k], back);
   __m256 l[3];
