@@ -350,6 +350,7 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
 // rays' unit directions (the view is -d); the light is at the eye or the fixed direction l.
 struct Phong8 {
   __m256 ka, kd, ks, alpha;
+  __m256 rvMin;  // below it the highlight is cut: 2^(-12 / alpha), 0.1% lower (0 for alpha <= 0)
   bool atEye;
   glm::vec3 l;
 };
@@ -375,10 +376,14 @@ __attribute__((target("avx2"))) inline void phong8(const __m256* g, const Vec8& 
   const __m256 twoNl = _mm256_mul_ps(_mm256_set1_ps(2.0f), _mm256_xor_ps(dot8(n, l), signBit));
   for (int k = 0; k < 3; ++k) r[k] = _mm256_sub_ps(_mm256_xor_ps(l[k], signBit), _mm256_mul_ps(twoNl, n[k]));
   const __m256 rv = dot8(r, v);
-  const __m256 e = _mm256_mul_ps(ph.alpha, log2Approx8(rv));
-  const __m256 lit = _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(diff, zero, _CMP_GT_OQ), _mm256_cmp_ps(rv, zero, _CMP_GT_OQ)),
-                                   _mm256_cmp_ps(e, _mm256_set1_ps(-12.0f), _CMP_GT_OQ));
-  const __m256 spec = _mm256_mul_ps(ph.ks, _mm256_and_ps(exp2Approx8(e), lit));
+  const __m256 lit0 = _mm256_and_ps(_mm256_cmp_ps(diff, zero, _CMP_GT_OQ), _mm256_cmp_ps(rv, zero, _CMP_GT_OQ));
+  __m256 spec = zero;
+  // Most samples are far from the highlight: rv <= rvMin means alpha log2 rv <= -12 (with a margin), no power.
+  if (_mm256_movemask_ps(_mm256_and_ps(lit0, _mm256_cmp_ps(rv, ph.rvMin, _CMP_GT_OQ)))) {
+    const __m256 e = _mm256_mul_ps(ph.alpha, log2Approx8(rv));
+    const __m256 lit = _mm256_and_ps(lit0, _mm256_cmp_ps(e, _mm256_set1_ps(-12.0f), _CMP_GT_OQ));
+    spec = _mm256_mul_ps(ph.ks, _mm256_and_ps(exp2Approx8(e), lit));
+  }
   const __m256 kFlat = _mm256_add_ps(ph.ka, ph.kd), kdDiff = _mm256_mul_ps(ph.kd, diff);
   for (int k = 0; k < 3; ++k) {
     const __m256 shaded = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ph.ka, c[k]), _mm256_mul_ps(kdDiff, c[k])), spec);
@@ -472,8 +477,9 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
                      nullptr, step != 1.0f, step > static_cast<float>(volume::kMipSkipVoxels), {}};
   const volume::CompactGradients* g16 = sc.compactGradients;
   if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) cp.gradients16 = g16->twice.data();
+  const float rvMin = s.material.w > 0.0f ? static_cast<float>(0.999 * std::exp2(-12.0 / s.material.w)) : 0.0f;
   cp.phong = {_mm256_set1_ps(s.material.x), _mm256_set1_ps(s.material.y), _mm256_set1_ps(s.material.z),
-              _mm256_set1_ps(s.material.w), s.lightAtEye, -glm::normalize(s.lightDirection)};
+              _mm256_set1_ps(s.material.w), _mm256_set1_ps(rvMin), s.lightAtEye, -glm::normalize(s.lightDirection)};
   return cp;
 }
 
