@@ -370,7 +370,8 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
   // renders do: half the samples for a finer preview. The key covers it through the step.
   RaycasterSettings shown = rs;
   if (dragging_ && rs.dragCoarseStep) shown.render.step = 2.0f * std::max(rs.render.step, 1e-4f);
-  const size_t ckey = dragging_ && rs.dragCoarseStep ? renderKey(shown, scene_.get(), rw, rh, gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u)) : key;
+  const unsigned revision = gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u);
+  const size_t ckey = dragging_ && rs.dragCoarseStep ? renderKey(shown, scene_.get(), rw, rh, revision) : key;
   if (ckey == shownKey_ || (job_ && job_->key == ckey)) return;
   if (job_) {
     cancel_->store(true);  // outdated: stop it (tiles check the flag), the newest request wins

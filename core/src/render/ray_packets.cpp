@@ -1,10 +1,9 @@
 #include "ray_packets.h"
 
-#include "approx_math.h"
-
 #include <cmath>
 #include <limits>
 
+#include "approx_math.h"
 #include "vislab/util/cpu.h"
 #include "vislab/volume/dilated_max.h"
 
@@ -38,7 +37,7 @@ __attribute__((target("avx2"))) inline __m256 lerp8(__m256 a, __m256 b, __m256 f
 
 // One slice of the trilinear sample: bilinear over the corners d, d + sx, d + sy, d + sy + sx.
 __attribute__((target("avx2"))) inline __m256 slice8(const float* data, __m256i d, __m256i sx, __m256i sy, __m256 fx,
-                                                      __m256 fy, __m256 mask) {
+                                                     __m256 fy, __m256 mask) {
   const __m256 d00 = gather(data, d, mask), d10 = gather(data, _mm256_add_epi32(d, sx), mask);
   const __m256 d01 = gather(data, _mm256_add_epi32(d, sy), mask);
   const __m256 d11 = gather(data, _mm256_add_epi32(_mm256_add_epi32(d, sy), sx), mask);
@@ -62,7 +61,7 @@ __attribute__((target("avx2"))) inline void gatherPairs8(const float* data, __m2
 }
 
 __attribute__((target("avx2"))) inline __m256 slicePairs8(const float* data, __m256i d, __m256i sy, __m256 fx,
-                                                           __m256 fy, __m256 mask) {
+                                                          __m256 fy, __m256 mask) {
   __m256 d00, d10, d01, d11;
   gatherPairs8(data, d, mask, d00, d10);
   gatherPairs8(data, _mm256_add_epi32(d, sy), mask, d01, d11);
@@ -89,7 +88,8 @@ __attribute__((target("avx2"))) inline Weights8 weights8(glm::ivec3 dims, const 
 }
 
 // castRay's sampleLinearInside, lane by lane: bilinear in x and y on two slices, then linear in z.
-__attribute__((target("avx2"))) inline __m256 trilinear8(const float* data, glm::ivec3 dims, const Cell8& q, __m256 mask) {
+__attribute__((target("avx2"))) inline __m256 trilinear8(const float* data, glm::ivec3 dims, const Cell8& q,
+                                                         __m256 mask) {
   const Weights8 w = weights8(dims, q);
   const __m256 border = _mm256_and_ps(mask, _mm256_castsi256_ps(_mm256_cmpeq_epi32(w.sx, _mm256_setzero_si256())));
   if (!_mm256_movemask_ps(border)) {
@@ -109,10 +109,12 @@ __attribute__((target("avx2"))) inline __m256i gather16(const uint16_t* data, __
 __attribute__((target("avx2"))) inline __m256 lowHalf(__m256i g) {
   return _mm256_cvtepi32_ps(_mm256_and_si256(g, _mm256_set1_epi32(0xFFFF)));
 }
-__attribute__((target("avx2"))) inline __m256 highHalf(__m256i g) { return _mm256_cvtepi32_ps(_mm256_srli_epi32(g, 16)); }
+__attribute__((target("avx2"))) inline __m256 highHalf(__m256i g) {
+  return _mm256_cvtepi32_ps(_mm256_srli_epi32(g, 16));
+}
 
 __attribute__((target("avx2"))) inline __m256 slice16(const uint16_t* data, __m256i d, __m256i sy, __m256 fx, __m256 fy,
-                                                       __m256 mask) {
+                                                      __m256 mask) {
   const __m256i g0 = gather16(data, d, mask), g1 = gather16(data, _mm256_add_epi32(d, sy), mask);
   return lerp8(lerp8(lowHalf(g0), highHalf(g0), fx), lerp8(lowHalf(g1), highHalf(g1), fx), fy);
 }
@@ -121,7 +123,7 @@ __attribute__((target("avx2"))) inline __m256 slice16(const uint16_t* data, __m2
 // At the +x border the high half is some other voxel (or the padding), but its weight fx is exactly 0 there
 // (the position is clamped to dims.x - 1), and d + 0 (e - d) = d, as castRay's offset 0 gives.
 __attribute__((target("avx2"))) inline __m256 trilinear16(const uint16_t* data, glm::ivec3 dims, const Cell8& q,
-                                                           __m256 mask) {
+                                                          __m256 mask) {
   const Weights8 w = weights8(dims, q);
   const __m256 lower = slice16(data, q.base, w.sy, w.fx, w.fy, mask);
   return lerp8(lower, slice16(data, _mm256_add_epi32(q.base, w.sz), w.sy, w.fx, w.fy, mask), w.fz);
@@ -139,8 +141,14 @@ struct MipParams {
 
 // The constants of a packet render: the compact arrays where the scene has them.
 MipParams mipParams(const Scene& sc, const RenderSettings& s) {
-  MipParams m{sc.volume, sc.mipBound->data.data(), glm::vec3(sc.volume->dims) - 1.0f, s.step > 1e-4f ? s.step : 1.0f, 0, 0,
-              nullptr, nullptr};
+  MipParams m{sc.volume,
+              sc.mipBound->data.data(),
+              glm::vec3(sc.volume->dims) - 1.0f,
+              s.step > 1e-4f ? s.step : 1.0f,
+              0,
+              0,
+              nullptr,
+              nullptr};
   m.jump = volume::mipJumpSamples(m.step);
   m.jumpT = static_cast<float>(m.jump) * m.step;
   if (sc.compact && !sc.compact->empty() && sc.compact->dims == sc.volume->dims) {
@@ -153,13 +161,17 @@ MipParams mipParams(const Scene& sc, const RenderSettings& s) {
 // The bound and the sample at a cell, from the compact arrays (kCompact) or the float volumes.
 template <bool kCompact>
 __attribute__((target("avx2"))) inline __m256 boundAt(const MipParams& m, const Cell8& q, __m256 mask) {
-  if constexpr (kCompact) return lowHalf(gather16(m.bound16, q.base, mask));
-  else return gather(m.bound, q.base, mask);
+  if constexpr (kCompact)
+    return lowHalf(gather16(m.bound16, q.base, mask));
+  else
+    return gather(m.bound, q.base, mask);
 }
 template <bool kCompact>
 __attribute__((target("avx2"))) inline __m256 sampleAt(const MipParams& m, const Cell8& q, __m256 mask) {
-  if constexpr (kCompact) return trilinear16(m.value16, m.v->dims, q, mask);
-  else return trilinear8(m.v->data.data(), m.v->dims, q, mask);
+  if constexpr (kCompact)
+    return trilinear16(m.value16, m.v->dims, q, mask);
+  else
+    return trilinear8(m.v->data.data(), m.v->dims, q, mask);
 }
 
 __attribute__((target("avx2"))) inline Cell8 locate(const MipParams& m, const Vec8& p) {
@@ -170,8 +182,9 @@ __attribute__((target("avx2"))) inline Cell8 locate(const MipParams& m, const Ve
           _mm256_min_ps(_mm256_max_ps(p.z, zero), _mm256_set1_ps(m.hi.z))};
   q.x0 = _mm256_cvttps_epi32(q.pc.x), q.y0 = _mm256_cvttps_epi32(q.pc.y), q.z0 = _mm256_cvttps_epi32(q.pc.z);
   const glm::ivec3 d = m.v->dims;
-  q.base = _mm256_add_epi32(
-      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(q.z0, _mm256_set1_epi32(d.y)), q.y0), _mm256_set1_epi32(d.x)), q.x0);
+  q.base = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(q.z0, _mm256_set1_epi32(d.y)), q.y0),
+                                               _mm256_set1_epi32(d.x)),
+                            q.x0);
   return q;
 }
 
@@ -193,7 +206,8 @@ __attribute__((target("avx2"))) void startPacket(const MipParams& m, const Rende
     t[i] = a + jitter[i] * m.step;
     t1[i] = k.visible[i] ? b : -std::numeric_limits<float>::infinity();
     const glm::vec3 p = rays[i].origin + t[i] * d;
-    px[i] = p.x, py[i] = p.y, pz[i] = p.z, dx[i] = dp.x, dy[i] = dp.y, dz[i] = dp.z, jx[i] = jp.x, jy[i] = jp.y, jz[i] = jp.z;
+    px[i] = p.x, py[i] = p.y, pz[i] = p.z, dx[i] = dp.x, dy[i] = dp.y, dz[i] = dp.z, jx[i] = jp.x, jy[i] = jp.y,
+    jz[i] = jp.z;
   }
   k.T = _mm256_load_ps(t);
   k.T1 = _mm256_load_ps(t1);
@@ -260,7 +274,6 @@ struct CompositePacket {
   __m256 C[3], A;
   __m256 opaque;  // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
   Vec8 D;         // the rays' directions (the view for Phong)
-
 };
 
 // Eight rows of four floats as four vectors (lane k = row k): a 4 x 4 transpose in each half.
@@ -294,8 +307,9 @@ __attribute__((target("avx2"))) inline __m256 gradientPair16(const int16_t* at) 
 // +x pair of corners comes from one masked load of six floats ([g(x0), g(x0 + 1)], only g(x0) at the +x border,
 // where the weight of the other is 0), so nothing past the array is read. grad16: the compact gradients
 // (volume::CompactGradients) or null.
-__attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, const int16_t* grad16, const Cell8& q, const Weights8& w,
-                                                       const Vec8& p, glm::vec3 hi, int lanes, __m256* out) {
+__attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, const int16_t* grad16, const Cell8& q,
+                                                      const Weights8& w, const Vec8& p, glm::vec3 hi, int lanes,
+                                                      __m256* out) {
   alignas(32) int base[8], sx[8], sy[8], sz[8];
   alignas(32) float fx[8], fy[8], fz[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(base), q.base);
@@ -306,7 +320,8 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
   _mm256_store_ps(fy, w.fy);
   _mm256_store_ps(fz, w.fz);
   alignas(16) float rows[8][4] = {};
-  const __m256i pair = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, 0, 0), single = _mm256_setr_epi32(-1, -1, -1, 0, 0, 0, 0, 0);
+  const __m256i pair = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, 0, 0),
+                single = _mm256_setr_epi32(-1, -1, -1, 0, 0, 0, 0, 0);
   const __m256i upper = _mm256_setr_epi32(3, 4, 5, 5, 5, 5, 5, 5);
   if (grad16) {
     // The compact gradients (twice each component): the same lerps on exact integers, halved at the end.
@@ -315,9 +330,11 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
       const int16_t* c = grad16 + 4 * static_cast<size_t>(base[k]);
       const size_t oy = 4 * static_cast<size_t>(sy[k]), oz = 4 * static_cast<size_t>(sz[k]);
       const __m256 ky = _mm256_broadcast_ss(&fy[k]), kz = _mm256_broadcast_ss(&fz[k]);
-      const __m256 yz = lerp8(lerp8(gradientPair16(c), gradientPair16(c + oy), ky), lerp8(gradientPair16(c + oz), gradientPair16(c + oy + oz), ky), kz);
+      const __m256 yz = lerp8(lerp8(gradientPair16(c), gradientPair16(c + oy), ky),
+                              lerp8(gradientPair16(c + oz), gradientPair16(c + oy + oz), ky), kz);
       const __m128 a = _mm256_castps256_ps128(yz), b = _mm256_extractf128_ps(yz, 1);
-      _mm_store_ps(rows[k], _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(a, _mm_mul_ps(_mm_broadcast_ss(&fx[k]), _mm_sub_ps(b, a)))));
+      _mm_store_ps(rows[k], _mm_mul_ps(_mm_set1_ps(0.5f),
+                                       _mm_add_ps(a, _mm_mul_ps(_mm_broadcast_ss(&fx[k]), _mm_sub_ps(b, a)))));
     }
   }
   const float* data = &grad[0].x;
@@ -339,8 +356,9 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
   transposeRows(row, g);
   const __m256 zero = _mm256_setzero_ps();
   const __m256 inside = _mm256_and_ps(
-      _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(p.x, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.x, _mm256_set1_ps(hi.x), _CMP_LE_OQ)),
-                    _mm256_and_ps(_mm256_cmp_ps(p.y, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.y, _mm256_set1_ps(hi.y), _CMP_LE_OQ))),
+      _mm256_and_ps(
+          _mm256_and_ps(_mm256_cmp_ps(p.x, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.x, _mm256_set1_ps(hi.x), _CMP_LE_OQ)),
+          _mm256_and_ps(_mm256_cmp_ps(p.y, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.y, _mm256_set1_ps(hi.y), _CMP_LE_OQ))),
       _mm256_and_ps(_mm256_cmp_ps(p.z, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.z, _mm256_set1_ps(hi.z), _CMP_LE_OQ)));
   for (int c = 0; c < 3; ++c) out[c] = _mm256_and_ps(g[c], inside);
 }
@@ -424,7 +442,8 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
     const float n1 = static_cast<float>(tf.entries.size() - 1);
     const float scale = tf.hi > tf.lo ? n1 / (tf.hi - tf.lo) : 0.0f;
     const __m256 tp = _mm256_min_ps(
-        _mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(val, _mm256_set1_ps(tf.lo)), _mm256_set1_ps(scale)), zero), _mm256_set1_ps(n1));
+        _mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(val, _mm256_set1_ps(tf.lo)), _mm256_set1_ps(scale)), zero),
+        _mm256_set1_ps(n1));
     const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(tp), _mm256_set1_epi32(static_cast<int>(n1) - 1));
     const __m256 f = _mm256_sub_ps(tp, _mm256_cvtepi32_ps(i));
     alignas(32) int idx[8];
@@ -448,11 +467,13 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
     if (cp.corrected) {
       // castRay's correctOpacity: 1 - (1 - a)^step, the power as exp2(step log2(1 - a)); 1 stays 1.
       const __m256 one = _mm256_set1_ps(1.0f);
-      const __m256 c = _mm256_sub_ps(one, exp2Approx8(_mm256_mul_ps(_mm256_set1_ps(m.step), log2Approx8(_mm256_sub_ps(one, a)))));
+      const __m256 c =
+          _mm256_sub_ps(one, exp2Approx8(_mm256_mul_ps(_mm256_set1_ps(m.step), log2Approx8(_mm256_sub_ps(one, a)))));
       a = _mm256_blendv_ps(c, one, _mm256_cmp_ps(a, one, _CMP_GE_OQ));
     }
     const __m256 w = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), k.A), a);  // (1 - A) a
-    for (int c = 0; c < 3; ++c) k.C[c] = _mm256_blendv_ps(k.C[c], _mm256_add_ps(k.C[c], _mm256_mul_ps(w, rgba[c])), adds);
+    for (int c = 0; c < 3; ++c)
+      k.C[c] = _mm256_blendv_ps(k.C[c], _mm256_add_ps(k.C[c], _mm256_mul_ps(w, rgba[c])), adds);
     k.A = _mm256_blendv_ps(k.A, _mm256_add_ps(k.A, w), adds);
   }
   // A jump is castRay's (jump - 1) steps and then the loop's own step: two additions, as there.
@@ -473,20 +494,27 @@ __attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m,
 __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc, const RenderSettings& s) {
   const bool shaded = s.shading == Shading::Phong;
   const float step = s.step > 1e-4f ? s.step : 1.0f;
-  CompositeParams cp{&sc.tf, sc.tf.transparentBelow(), s.earlyTermination, shaded ? sc.gradients->data.data() : nullptr,
-                     nullptr, step != 1.0f, step > static_cast<float>(volume::kMipSkipVoxels), {}};
+  CompositeParams cp{&sc.tf,
+                     sc.tf.transparentBelow(),
+                     s.earlyTermination,
+                     shaded ? sc.gradients->data.data() : nullptr,
+                     nullptr,
+                     step != 1.0f,
+                     step > static_cast<float>(volume::kMipSkipVoxels),
+                     {}};
   const volume::CompactGradients* g16 = sc.compactGradients;
   if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) cp.gradients16 = g16->twice.data();
   const float rvMin = s.material.w > 0.0f ? static_cast<float>(0.999 * std::exp2(-12.0 / s.material.w)) : 0.0f;
-  cp.phong = {_mm256_set1_ps(s.material.x), _mm256_set1_ps(s.material.y), _mm256_set1_ps(s.material.z),
-              _mm256_set1_ps(s.material.w), _mm256_set1_ps(rvMin), s.lightAtEye, -glm::normalize(s.lightDirection)};
+  cp.phong = {_mm256_set1_ps(s.material.x),     _mm256_set1_ps(s.material.y), _mm256_set1_ps(s.material.z),
+              _mm256_set1_ps(s.material.w),     _mm256_set1_ps(rvMin),        s.lightAtEye,
+              -glm::normalize(s.lightDirection)};
   return cp;
 }
 
 template <bool kCompact, bool kShaded>
 __attribute__((target("avx2"))) void castCompositePacketsAvx2(const MipParams& m, const CompositeParams& cp,
-                                                              const RenderSettings& s, const Ray* rays, const float* jitter,
-                                                              glm::vec4* out) {
+                                                              const RenderSettings& s, const Ray* rays,
+                                                              const float* jitter, glm::vec4* out) {
   CompositePacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) {
     startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j].ray);
@@ -532,22 +560,29 @@ bool packetsUsable(const Scene& sc, const RenderSettings& s) {
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
   const bool phong = s.shading == Shading::Phong && sc.gradients && sc.gradients->dims == sc.volume->dims &&
                      sc.gradients->data.size() == sc.volume->voxelCount();
-  const bool plain = (s.shading == Shading::None || phong) && s.boundaryK <= 0.0f && s.silhouetteK <= 0.0f && s.depthCueK <= 0.0f &&
-                     !(s.aoStrength > 0.0f && sc.occlusion && !sc.occlusion->empty());
+  const bool plain = (s.shading == Shading::None || phong) && s.boundaryK <= 0.0f && s.silhouetteK <= 0.0f &&
+                     s.depthCueK <= 0.0f && !(s.aoStrength > 0.0f && sc.occlusion && !sc.occlusion->empty());
   return packetsUsable(sc, s) && s.mode == Mode::Composite && plain && sc.tf.entries.size() >= 2 &&
          sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();
 }
-bool mipPacketApplies(const Scene& sc, const RenderSettings& s) { return packetsUsable(sc, s) && s.mode == Mode::Mip; }
-void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
+bool mipPacketApplies(const Scene& sc, const RenderSettings& s) {
+  return packetsUsable(sc, s) && s.mode == Mode::Mip;
+}
+void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter,
+                          glm::vec4* out) {
   const MipParams m = mipParams(sc, s);
   const bool shaded = s.shading == Shading::Phong;
   const CompositeParams cp = compositeParams(sc, s);
   if (m.value16) {
-    if (shaded) castCompositePacketsAvx2<true, true>(m, cp, s, rays, jitter, out);
-    else castCompositePacketsAvx2<true, false>(m, cp, s, rays, jitter, out);
+    if (shaded)
+      castCompositePacketsAvx2<true, true>(m, cp, s, rays, jitter, out);
+    else
+      castCompositePacketsAvx2<true, false>(m, cp, s, rays, jitter, out);
   } else {
-    if (shaded) castCompositePacketsAvx2<false, true>(m, cp, s, rays, jitter, out);
-    else castCompositePacketsAvx2<false, false>(m, cp, s, rays, jitter, out);
+    if (shaded)
+      castCompositePacketsAvx2<false, true>(m, cp, s, rays, jitter, out);
+    else
+      castCompositePacketsAvx2<false, false>(m, cp, s, rays, jitter, out);
   }
 }
 
@@ -556,13 +591,19 @@ void powApprox8(const float* x, float alpha, float* out) {
 }
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
   const MipParams m = mipParams(sc, s);
-  if (m.value16) castMipPacketsAvx2<true>(m, s, rays, jitter, out);
-  else castMipPacketsAvx2<false>(m, s, rays, jitter, out);
+  if (m.value16)
+    castMipPacketsAvx2<true>(m, s, rays, jitter, out);
+  else
+    castMipPacketsAvx2<false>(m, s, rays, jitter, out);
 }
 #else
 // No AVX2 code here: the packets never apply, and the scalar path renders everything.
-bool compositePacketApplies(const Scene&, const RenderSettings&) { return false; }
-bool mipPacketApplies(const Scene&, const RenderSettings&) { return false; }
+bool compositePacketApplies(const Scene&, const RenderSettings&) {
+  return false;
+}
+bool mipPacketApplies(const Scene&, const RenderSettings&) {
+  return false;
+}
 void castCompositePackets(const Scene&, const RenderSettings&, const Ray*, const float*, glm::vec4*) {}
 void castMipPackets(const Scene&, const RenderSettings&, const Ray*, const float*, glm::vec4*) {}
 void powApprox8(const float* x, float alpha, float* out) {

@@ -1,14 +1,16 @@
 #include "vislab/volume/compact_volume.h"
 
-#include <algorithm>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
+
+#include <algorithm>
 
 namespace vislab::volume {
 
 namespace {
-bool fitsValue(float x) { return x >= 0.0f && x <= 65535.0f && static_cast<float>(static_cast<uint16_t>(x)) == x; }
+bool fitsValue(float x) {
+  return x >= 0.0f && x <= 65535.0f && static_cast<float>(static_cast<uint16_t>(x)) == x;
+}
 
 std::vector<uint16_t> narrow(const Volume& v) {
   std::vector<uint16_t> out(v.data.size() + 1, 0);
@@ -41,7 +43,9 @@ CompactVolume compactVolume(const Volume& v, const Volume& bound) {
 CompactGradients compactGradients(const GradientVolume& g) {
   CompactGradients c;
   if (g.empty()) return c;
-  auto fits = [](float x) { return x >= -32768.0f && x <= 32767.0f && static_cast<float>(static_cast<int16_t>(x)) == x; };
+  auto fits = [](float x) {
+    return x >= -32768.0f && x <= 32767.0f && static_cast<float>(static_cast<int16_t>(x)) == x;
+  };
   const bool ok = tbb::parallel_reduce(
       tbb::blocked_range<size_t>(0, g.data.size()), true,
       [&](const tbb::blocked_range<size_t>& r, bool all) {
