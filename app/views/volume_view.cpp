@@ -347,17 +347,25 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
   if (!scene_) return;
   if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
   updateOcclusion(rs);
+  // While dragging: the interactive scale, and on the CPU the drag target's scale below it and twice the step
+  // (opacity-corrected, so as bright; VTK's interactive renders do the same): half the samples for a finer
+  // preview. The key covers both (size and step).
+  RaycasterSettings shown = rs;
+  float scale = rs.resolutionScale;
   if (dragging_) {
-    // The render's share of the interval between images: what the frame around it (collection, upload, the
-    // panels) leaves, with a 10% margin, and never below 30% of the interval.
-    const float interval = rs.dragFps > 0.0f ? 1000.0f / rs.dragFps : 0.0f;
-    const float budget = std::max(0.3f * interval, 0.9f * (interval - std::max(0.0f, overheadMs_)));
-    dragScale_ = dragScale(dragScale_, std::min(rs.interactiveScale, rs.resolutionScale), msPerPixel_, w, h, budget);
+    scale = std::min(rs.interactiveScale, rs.resolutionScale);
+    if (!rs.gpu) {
+      // The render's share of the interval between images: what the frame around it (collection, upload, the
+      // panels) leaves, with a 10% margin, and never below 30% of the interval.
+      const float interval = rs.dragFps > 0.0f ? 1000.0f / rs.dragFps : 0.0f;
+      const float budget = std::max(0.3f * interval, 0.9f * (interval - std::max(0.0f, overheadMs_)));
+      scale = dragScale_ = dragScale(dragScale_, scale, msPerPixel_, w, h, budget);
+      if (rs.dragCoarseStep) shown.render.step = 2.0f * std::max(rs.render.step, 1e-4f);
+    }
   }
-  const float scale = dragging_ && !rs.gpu ? dragScale_ : dragging_ ? std::min(rs.interactiveScale, rs.resolutionScale)
-                                                                      : rs.resolutionScale;
   const int rw = std::max(8, static_cast<int>(w * scale)), rh = std::max(8, static_cast<int>(h * scale));
-  const size_t key = renderKey(rs, scene_.get(), rw, rh, gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u));
+  const unsigned revision = gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u);
+  const size_t key = renderKey(shown, scene_.get(), rw, rh, revision);
   if (rs.gpu) {
     // The GPU backend renders on this thread (a frame of a real GPU); its program hot-reloads, so a
     // rebuilt program (hash) also asks for a new frame.
@@ -366,19 +374,13 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
     return;
   }
   showingGpu_ = false;
-  // While dragging the CPU samples at twice the step (opacity-corrected, so as bright), as VTK's interactive
-  // renders do: half the samples for a finer preview. The key covers it through the step.
-  RaycasterSettings shown = rs;
-  if (dragging_ && rs.dragCoarseStep) shown.render.step = 2.0f * std::max(rs.render.step, 1e-4f);
-  const unsigned revision = gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u);
-  const size_t ckey = dragging_ && rs.dragCoarseStep ? renderKey(shown, scene_.get(), rw, rh, revision) : key;
-  if (ckey == shownKey_ || (job_ && job_->key == ckey)) return;
+  if (key == shownKey_ || (job_ && job_->key == key)) return;
   if (job_) {
     cancel_->store(true);  // outdated: stop it (tiles check the flag), the newest request wins
     if (job_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
     job_.reset();
   }
-  startRender(shown, rw, rh, ckey);
+  startRender(shown, rw, rh, key);
   if (blocking_) {
     // Wait for it and show it now; a held button stays a drag (the same scale, so the same render).
     ViewInput still;

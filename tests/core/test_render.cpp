@@ -294,6 +294,31 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
 }
 
 namespace {
+// Renders sc with s at 37 x 19 (tiles with a tail of 5 pixels: the spare lanes repeat the last pixel) and compares
+// every pixel with castRay.
+struct CastRayDiff {
+  int mismatches = 0, background = 0;  // pixels not equal to castRay's; castRay's background pixels
+  float worst = 0, lit = 0, spread = 0;  // largest difference per channel; castRay's largest alpha; red range
+};
+CastRayDiff compareWithCastRay(const r::Scene& sc, const r::RenderSettings& s) {
+  const int w = 37, h = 19;
+  const auto cam = r::cameraFromAngles(sc.volume->dims, 50, -30, 1.3f, false, w, h);
+  r::Image img;
+  REQUIRE(r::renderImage(sc, s, cam, w, h, img));
+  CastRayDiff d;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const glm::vec4 ref = r::castRay(sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
+                                       r::jitterOffset(x, y, s.jitterSeed));
+      d.mismatches += ref != img.at(x, y);
+      d.background += ref.w == 0.0f;
+      for (int k = 0; k < 4; ++k) d.worst = std::max(d.worst, std::fabs(ref[k] - img.at(x, y)[k]));
+      d.lit = std::max(d.lit, ref.w);
+      d.spread = std::max(d.spread, std::fabs(ref.x - img.at(0, 0).x));
+    }
+  return d;
+}
+
 // Renders MIP (steps 1 and 0.7) and compositing with a glowing TF over [0, top] (transparent below 0.3 top, so
 // the bound jumps) and compares every pixel with castRay: the packets must give castRay's colours exactly.
 void checkPacketsEqualCastRay(r::Scene sc, float top) {
@@ -309,21 +334,10 @@ void checkPacketsEqualCastRay(r::Scene sc, float top) {
     s.mode = mode;
     s.step = step;
     if (mode == r::Mode::Composite) sc.tf = glow;
-    const int w = 37, h = 19;  // tiles with a tail of 5 pixels (spare lanes repeat the last pixel)
-    const auto cam = r::cameraFromAngles(v.dims, 50, -30, 1.3f, false, w, h);
-    r::Image img;
-    REQUIRE(r::renderImage(sc, s, cam, w, h, img));
-    int wrong = 0, background = 0;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const glm::vec4 ref = r::castRay(sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
-                                         r::jitterOffset(x, y, s.jitterSeed));
-        wrong += ref != img.at(x, y);
-        background += ref.w == 0.0f;
-      }
+    const CastRayDiff d = compareWithCastRay(sc, s);
     INFO("mode " << r::modeName(mode) << ", step " << step);
-    CHECK(wrong == 0);
-    CHECK(background > 0);
+    CHECK(d.mismatches == 0);
+    CHECK(d.background > 0);
   }
 }
 
@@ -381,21 +395,10 @@ TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highligh
     for (auto [atEye, alpha] : {std::pair{true, 100.0f}, std::pair{false, 7.5f}, std::pair{true, 1.0f}}) {
       s.lightAtEye = atEye;
       s.material = {0.1f, 0.6f, 0.8f, alpha};  // a strong highlight, so its power matters
-      const int w = 37, h = 19;
-      const auto cam = r::cameraFromAngles(v.dims, 50, -30, 1.3f, false, w, h);
-      r::Image img;
-      REQUIRE(r::renderImage(sc, s, cam, w, h, img));
-      float worst = 0, spread = 0;
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-          const glm::vec4 ref = r::castRay(sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
-                                           r::jitterOffset(x, y, s.jitterSeed));
-          for (int k = 0; k < 4; ++k) worst = std::max(worst, std::fabs(ref[k] - img.at(x, y)[k]));
-          spread = std::max(spread, std::fabs(ref.x - img.at(0, 0).x));
-        }
+      const CastRayDiff d = compareWithCastRay(sc, s);
       INFO("integers " << integers << ", light at eye " << atEye << ", alpha " << alpha);
-      CHECK(worst < 2e-5f);
-      CHECK(spread > 0.1f);  // the image is not flat
+      CHECK(d.worst < 2e-5f);
+      CHECK(d.spread > 0.1f);  // the image is not flat
     }
   }
 }
@@ -416,21 +419,10 @@ TEST_CASE("compositing packets at other steps agree with castRay (the opacity co
                                std::pair{2.0f, r::Shading::None}, std::pair{1.5f, r::Shading::Phong}}) {
     s.step = step;
     s.shading = shading;
-    const int w = 37, h = 19;
-    const auto cam = r::cameraFromAngles(v.dims, 50, -30, 1.3f, false, w, h);
-    r::Image img;
-    REQUIRE(r::renderImage(sc, s, cam, w, h, img));
-    float worst = 0, lit = 0;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const glm::vec4 ref = r::castRay(sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
-                                         r::jitterOffset(x, y, s.jitterSeed));
-        for (int k = 0; k < 4; ++k) worst = std::max(worst, std::fabs(ref[k] - img.at(x, y)[k]));
-        lit = std::max(lit, ref.w);
-      }
+    const CastRayDiff d = compareWithCastRay(sc, s);
     INFO("step " << step << ", shading " << static_cast<int>(shading));
-    CHECK(worst < 2e-5f);
-    CHECK(lit > 0.5f);
+    CHECK(d.worst < 2e-5f);
+    CHECK(d.lit > 0.5f);
   }
 }
 

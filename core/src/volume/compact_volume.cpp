@@ -4,12 +4,28 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace vislab::volume {
 
 namespace {
-bool fitsValue(float x) {
-  return x >= 0.0f && x <= 65535.0f && static_cast<float>(static_cast<uint16_t>(x)) == x;
+// x is an integer that the 16-bit type T holds.
+template <typename T>
+bool fits(float x) {
+  return x >= static_cast<float>(std::numeric_limits<T>::min()) &&
+         x <= static_cast<float>(std::numeric_limits<T>::max()) && static_cast<float>(static_cast<T>(x)) == x;
+}
+
+// pred(i) for every i < n, in parallel; stops early in each block once one fails.
+template <typename Pred>
+bool allOf(size_t n, Pred pred) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, n), true,
+      [&](const tbb::blocked_range<size_t>& r, bool ok) {
+        for (size_t i = r.begin(); ok && i < r.end(); ++i) ok = pred(i);
+        return ok;
+      },
+      [](bool a, bool b) { return a && b; });
 }
 
 std::vector<uint16_t> narrow(const Volume& v) {
@@ -21,13 +37,7 @@ std::vector<uint16_t> narrow(const Volume& v) {
 
 bool fitsUint16(const Volume& v) {
   if (v.minValue < 0.0f || v.maxValue > 65535.0f) return false;  // the common reject, without a pass
-  return tbb::parallel_reduce(
-      tbb::blocked_range<size_t>(0, v.data.size()), true,
-      [&](const tbb::blocked_range<size_t>& r, bool ok) {
-        for (size_t i = r.begin(); ok && i < r.end(); ++i) ok = fitsValue(v.data[i]);
-        return ok;
-      },
-      [](bool a, bool b) { return a && b; });
+  return allOf(v.data.size(), [&](size_t i) { return fits<uint16_t>(v.data[i]); });
 }
 
 CompactVolume compactVolume(const Volume& v, const Volume& bound) {
@@ -42,19 +52,11 @@ CompactVolume compactVolume(const Volume& v, const Volume& bound) {
 
 CompactGradients compactGradients(const GradientVolume& g) {
   CompactGradients c;
-  if (g.empty()) return c;
-  auto fits = [](float x) {
-    return x >= -32768.0f && x <= 32767.0f && static_cast<float>(static_cast<int16_t>(x)) == x;
-  };
-  const bool ok = tbb::parallel_reduce(
-      tbb::blocked_range<size_t>(0, g.data.size()), true,
-      [&](const tbb::blocked_range<size_t>& r, bool all) {
-        for (size_t i = r.begin(); all && i < r.end(); ++i)
-          all = fits(2.0f * g.data[i].x) && fits(2.0f * g.data[i].y) && fits(2.0f * g.data[i].z);
-        return all;
-      },
-      [](bool a, bool b) { return a && b; });
-  if (!ok) return c;
+  const bool exact = allOf(g.data.size(), [&](size_t i) {
+    const glm::vec3 t = 2.0f * g.data[i];
+    return fits<int16_t>(t.x) && fits<int16_t>(t.y) && fits<int16_t>(t.z);
+  });
+  if (g.empty() || !exact) return c;
   c.dims = g.dims;
   c.twice.assign(4 * (g.data.size() + 1), 0);
   for (size_t i = 0; i < g.data.size(); ++i)
