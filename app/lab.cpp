@@ -987,6 +987,14 @@ void frameRates(Lab& lab, double now) {
   lab.rateWindowStart = now;
 }
 
+// The median of v (0 when empty).
+template <typename T>
+T medianOf(std::vector<T> v) {
+  if (v.empty()) return T(0);
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
 // VISLAB_FRAME_STATS: the volume renders made while dragging, as medians (render time, time between new images).
 void printDragStats(const std::vector<VolumeView::DragRender>& d) {
   if (d.empty()) return;
@@ -996,14 +1004,9 @@ void printDragStats(const std::vector<VolumeView::DragRender>& d) {
     pixels.push_back(static_cast<float>(r.size.x * r.size.y));
     if (r.intervalMs > 0.0f) interval.push_back(r.intervalMs);
   }
-  auto median = [](std::vector<float> v) {
-    if (v.empty()) return 0.0f;
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
-  const float gap = median(interval);
+  const float gap = medianOf(interval);
   std::printf("volume while dragging: %zu renders, median %.2f ms at %.0f pixels; median %.2f ms between images (%.1f fps)\n",
-              d.size(), median(ms), median(pixels), gap, gap > 0.0f ? 1000.0f / gap : 0.0f);
+              d.size(), medianOf(ms), medianOf(pixels), gap, gap > 0.0f ? 1000.0f / gap : 0.0f);
 }
 
 int loop(Lab& lab) {
@@ -1084,8 +1087,7 @@ int loop(Lab& lab) {
     glfwSwapBuffers(lab.window);
   }
   if (stats && !frameTimes.empty()) {
-    std::nth_element(frameTimes.begin(), frameTimes.begin() + frameTimes.size() / 2, frameTimes.end());
-    const double median = frameTimes[frameTimes.size() / 2];
+    const double median = medianOf(frameTimes);
     std::printf("frames: %zu timed, median %.2f ms (%.1f fps)\n", frameTimes.size(), 1000.0 * median, 1.0 / median);
   }
   if (stats) printDragStats(lab.volume->dragRenders());

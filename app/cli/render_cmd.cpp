@@ -158,12 +158,14 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       render::BrickGrid bricks = render::buildBricks(v);
       render::classifyBricks(bricks, sc.tf);
       sc.bricks = &bricks;
+      const bool cpu = o->backend != "gpu";
+      // The skip bound of MIP and compositing (both backends), and on the CPU its compact copies.
       const bool bounded = s.mode == render::Mode::Mip || s.mode == render::Mode::Composite;
-      const auto cpuBound = o->backend != "gpu" && bounded ? volume::mipBound(v) : volume::Volume{};
-      if (!cpuBound.empty()) sc.mipBound = &cpuBound;
-      const auto compact = cpuBound.empty() ? volume::CompactVolume{} : volume::compactVolume(v, cpuBound);
+      const auto bound = bounded ? volume::mipBound(v) : volume::Volume{};
+      if (cpu && !bound.empty()) sc.mipBound = &bound;
+      const auto compact = cpu && !bound.empty() ? volume::compactVolume(v, bound) : volume::CompactVolume{};
       if (!compact.empty()) sc.compact = &compact;
-      const auto compactGradients = o->backend != "gpu" && s.shading == render::Shading::Phong && !g.empty()
+      const auto compactGradients = cpu && s.shading == render::Shading::Phong && !g.empty()
                                         ? volume::compactGradients(g)
                                         : volume::CompactGradients{};
       if (!compactGradients.empty()) sc.compactGradients = &compactGradients;
@@ -176,7 +178,6 @@ void addRenderCommand(CLI::App& app, Runner& run) {
         char* root = std::getenv("VISLAB_ROOT");
         app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);
         if (!gpu.program().rebuild()) throw Error("shaders/raycast.frag", gpu.program().error());
-        const auto bound = s.mode == render::Mode::Mip || s.mode == render::Mode::Composite ? volume::mipBound(v) : volume::Volume{};
         gpu.setVolume(v, g, sc.second, 0, bound.empty() ? nullptr : &bound);
         gpu.setOcclusion(sc.occlusion, 1);
         gpu.setBricks(&bricks, 1);
