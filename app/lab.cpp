@@ -1,6 +1,8 @@
 // The lab's window and frame loop, in the shape of Dear ImGui's example_glfw_opengl3.
 #include "lab.h"
 
+#include "raycaster_fields.h"
+
 #include "gl/gl.h"  // glad before GLFW (GLFW must not pull in the system gl.h first)
 // clang-format off
 #include <GLFW/glfw3.h>
@@ -561,7 +563,7 @@ void updateVolumeInfo(Lab& lab) {
   vi.renderMs = volume.lastRenderMs();
   vi.renderSize = volume.lastRenderSize();
   const glm::ivec2 size = comparing(lab) ? CompareView::sideSize(lab.state.compare.layout, lab.viewSize.x, lab.viewSize.y) : lab.viewSize;
-  vi.command = VolumeView::equivalentCommand(rs, size.x, size.y);
+  vi.command = renderCommand(rs, size.x, size.y);
   vi.probeHit = lab.state.view == ViewKind::Volume && lab.viewInput.hovered &&
                 volume.probe(rs, sideInput(lab, lab.viewInput).mouse, size.x, size.y, vi.probePos, vi.probeValue);
 }

@@ -3,7 +3,7 @@
 
 namespace vislab::app {
 
-// GUI options from the command line (REFERENCE.md section 9).
+// GUI options from the command line (docs/conventions.md#command-line).
 struct LabOptions {
   std::string session;     // --session FILE.json
   std::string volume;      // --volume PATH|builtin:NAME

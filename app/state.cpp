@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "raycaster_fields.h"
 #include "vislab/io/npy.h"
+#include "vislab/render/settings_fields.h"
 #include "vislab/util/error.h"
 
 namespace vislab::app {
@@ -75,113 +77,136 @@ const json& sub(const json& j, const char* key) {
   return j.contains(key) && j[key].is_object() ? j[key] : empty;
 }
 
+// A field's value as JSON: enums by name, bools as booleans, vectors as arrays.
+template <typename S>
+json fieldJson(const fields::Field<S>& f, const fields::Value& v) {
+  switch (f.kind) {
+    case fields::Kind::Enum: return f.names->name(static_cast<int>(v.v[0]));
+    case fields::Kind::Bool: return v.v[0] != 0.0;
+    case fields::Kind::Int: return static_cast<int>(v.v[0]);
+    case fields::Kind::Float: return static_cast<float>(v.v[0]);
+    default: {
+      json a = json::array();
+      for (int i = 0; i < v.n; ++i) a.push_back(static_cast<float>(v.v[i]));
+      return a;
+    }
+  }
+}
+
+// Reads a field's JSON form into v; false with `why` when it has the wrong shape.
+template <typename S>
+bool fieldFrom(const fields::Field<S>& f, const json& x, fields::Value& v, std::string& why) {
+  v = fields::Value{};
+  v.n = fields::components(f.kind);
+  if (f.kind == fields::Kind::Enum) {
+    const int i = x.is_string() ? f.names->find(x.get<std::string>()) : -1;
+    if (i < 0) why = "choose " + f.names->choices();
+    v.v[0] = i;
+    return i >= 0;
+  }
+  if (f.kind == fields::Kind::Bool) {
+    if (!x.is_boolean()) why = "expected true or false";
+    else v.v[0] = x.get<bool>();
+    return x.is_boolean();
+  }
+  if (v.n == 1) {
+    if (!x.is_number()) why = "expected a number";
+    else v.v[0] = f.kind == fields::Kind::Int ? x.get<double>() : static_cast<float>(x.get<double>());
+    return x.is_number();
+  }
+  const bool ok = x.is_array() && x.size() == static_cast<size_t>(v.n) &&
+                  std::all_of(x.begin(), x.end(), [](const json& e) { return e.is_number(); });
+  if (!ok) why = "expected " + std::to_string(v.n) + " numbers";
+  for (int i = 0; ok && i < v.n; ++i) v.v[i] = static_cast<float>(x[i].get<double>());
+  return ok;
+}
+
+// Every field of a table into object j (array-valued keys gather their elements).
+template <typename S>
+void writeFields(std::span<const fields::Field<S>> table, const S& s, json& j) {
+  for (const auto& f : table) {
+    const json x = fieldJson(f, f.get(s));
+    if (f.index < 0) {
+      j[f.key] = x;
+      continue;
+    }
+    json& a = j[f.key];
+    if (!a.is_array()) a = json::array();
+    while (a.size() <= static_cast<size_t>(f.index)) a.push_back(0);
+    a[f.index] = x;
+  }
+}
+
+// Every field of a table that object j states, clamped into its range. A value of the wrong shape is
+// refused and an out-of-range one clamped, each with a warning that names the key ("raycaster.gooch[4]").
+template <typename S>
+void readFields(std::span<const fields::Field<S>> table, const json& j, const std::string& prefix, S& s,
+                std::vector<std::string>& warnings) {
+  for (const auto& f : table) {
+    if (!j.contains(f.key)) continue;
+    const json* x = &j[f.key];
+    std::string name = prefix + f.key;
+    if (f.index >= 0) {
+      name += "[" + std::to_string(f.index) + "]";
+      if (!x->is_array() || x->size() <= static_cast<size_t>(f.index)) {
+        warnings.push_back("session key '" + name + "': missing (expected an array); kept " +
+                           fields::formatValue(f, f.get(s)));
+        continue;
+      }
+      x = &(*x)[f.index];
+    }
+    fields::Value v;
+    std::string why;
+    if (!fieldFrom(f, *x, v, why)) {
+      warnings.push_back("session key '" + name + "': " + why + "; kept " + fields::formatValue(f, f.get(s)));
+      continue;
+    }
+    bool changed = false;
+    v = fields::clampValue(f, v, changed);
+    if (changed)
+      warnings.push_back("session key '" + name + "': " + x->dump() + " is outside " + fields::rangeText(f) +
+                         "; clamped to " + fields::formatValue(f, v));
+    f.set(s, v);
+  }
+}
+
 json raycasterJson(const RaycasterSettings& r) {
-  const auto& g = r.render;
   json pts = json::array(), ws = json::array();
   for (const auto& p : r.tfPoints) pts.push_back({p.value, p.rgba.x, p.rgba.y, p.rgba.z, p.rgba.w});
   for (const auto& w : r.tf2dWidgets)
     ws.push_back({{"intensity", w.intensity}, {"radius", w.radius}, {"color", {w.color.x, w.color.y, w.color.z, w.color.w}},
                   {"shape", w.shape == tf::WidgetShape::Rectangle ? "rectangle" : "triangle"},
                   {"gradient", {w.gradientLo, w.gradientHi}}, {"second", {w.secondLo, w.secondHi}}});
-  return {{"volume", r.volume}, {"mode", render::modeName(g.mode)}, {"interp", volume::interpolationName(g.interpolation)},
-          {"step", g.step}, {"isoValue", g.isoValue}, {"isoColor", {g.isoColor.x, g.isoColor.y, g.isoColor.z}},
-          {"bisection", g.bisection}, {"shading", render::shadingName(g.shading)},
-          {"material", {g.material.x, g.material.y, g.material.z, g.material.w}}, {"lightAtEye", g.lightAtEye},
-          {"gradient", g.gradientScheme == volume::GradientScheme::Central ? "central" : "intermediate"},
-          {"jitter", g.jitter}, {"midaGamma", g.midaGamma}, {"azimuth", r.azimuth}, {"elevation", r.elevation},
-          {"zoom", r.zoom}, {"ortho", r.ortho}, {"resolutionScale", r.resolutionScale},
-          {"interactiveScale", r.interactiveScale}, {"dragFps", r.dragFps}, {"dragCoarseStep", r.dragCoarseStep}, {"tf", pts}, {"tfAutoDefault", r.tfAutoDefault},
-          {"tf2d", ws}, {"histogramLog", r.histogramLog}, {"tfPath", r.tfPath}, {"tf2dPath", r.tf2dPath},
-          {"browseFolder", r.browseFolder}, {"backend", r.gpu ? "gpu" : "cpu"},
-          {"cropMin", {g.cropMin.x, g.cropMin.y, g.cropMin.z}}, {"cropMax", {g.cropMax.x, g.cropMax.y, g.cropMax.z}},
-          {"boundary", {g.boundaryK, g.boundaryExp}}, {"silhouette", {g.silhouetteK, g.silhouetteExp}},
-          {"depthCue", {g.depthCueK, g.depthCueExp}}, {"clip", g.clip}, {"clipNormal", {g.clipNormal.x, g.clipNormal.y, g.clipNormal.z}}, {"clipOffset", g.clipOffset},
-          {"gooch", {g.goochBlue, g.goochYellow, g.goochAlpha, g.goochBeta, g.goochEdge}},
-          {"ao", {g.aoStrength, g.aoRadius, static_cast<float>(g.aoSamples)}}};
+  json j = {{"volume", r.volume}, {"tf", pts}, {"tf2d", ws}, {"tfPath", r.tfPath}, {"tf2dPath", r.tf2dPath},
+            {"browseFolder", r.browseFolder}, {"backend", r.gpu ? "gpu" : "cpu"}};
+  writeFields(render::renderFields(), r.render, j);
+  writeFields(raycasterFields(), r, j);
+  return j;
 }
 
-void raycasterFrom(const json& j, RaycasterSettings& r) {
-  auto& g = r.render;
+void raycasterFrom(const json& j, RaycasterSettings& r, const std::string& prefix, std::vector<std::string>& warnings) {
   str(j, "volume", r.volume);
-  try {
-    if (j.contains("mode") && j["mode"].is_string()) g.mode = render::modeFromName(j["mode"]);
-    if (j.contains("interp") && j["interp"].is_string()) g.interpolation = volume::interpolationFromName(j["interp"].get<std::string>());
-    if (j.contains("shading") && j["shading"].is_string()) g.shading = render::shadingFromName(j["shading"]);
-  } catch (const Error&) {
-  }
-  num(j, "step", g.step);
-  if (!(g.step > 0.01f)) g.step = 1.0f;
-  num(j, "isoValue", g.isoValue);
-  float iso[3] = {g.isoColor.x, g.isoColor.y, g.isoColor.z};
-  floats(j, "isoColor", iso, 3);
-  g.isoColor = {iso[0], iso[1], iso[2]};
-  flag(j, "bisection", g.bisection);
-  float m[4] = {g.material.x, g.material.y, g.material.z, g.material.w};
-  floats(j, "material", m, 4);
-  g.material = {m[0], m[1], m[2], m[3]};
-  flag(j, "lightAtEye", g.lightAtEye);
-  if (j.contains("gradient"))
-    g.gradientScheme = j["gradient"] == "intermediate" ? volume::GradientScheme::Intermediate : volume::GradientScheme::Central;
-  flag(j, "jitter", g.jitter);
-  num(j, "midaGamma", g.midaGamma);
-  num(j, "azimuth", r.azimuth);
-  num(j, "elevation", r.elevation);
-  num(j, "zoom", r.zoom);
-  if (!(r.zoom > 0.01f)) r.zoom = 1.0f;
-  flag(j, "ortho", r.ortho);
-  num(j, "resolutionScale", r.resolutionScale);
-  r.resolutionScale = std::clamp(r.resolutionScale, 0.25f, 2.0f);
-  num(j, "interactiveScale", r.interactiveScale);
-  r.interactiveScale = std::clamp(r.interactiveScale, 0.1f, 1.0f);
-  num(j, "dragFps", r.dragFps);
-  r.dragFps = std::clamp(r.dragFps, 0.0f, 120.0f);
-  flag(j, "dragCoarseStep", r.dragCoarseStep);
-  if (j.contains("tf") && j["tf"].is_array()) {
+  readFields(render::renderFields(), j, prefix, r.render, warnings);
+  readFields(raycasterFields(), j, prefix, r, warnings);
+  if (j.contains("tf") && j["tf"].is_array() && j["tf"].empty()) r.tfPoints.clear();  // the course's default
+  if (j.contains("tf") && j["tf"].is_array() && !j["tf"].empty()) {
     try {
       r.tfPoints = tf::parseTf(json{{"points", j["tf"]}}.dump(), "session").points();
-    } catch (const Error&) {
+    } catch (const Error& e) {
+      warnings.push_back(std::string("session key '") + prefix + "tf' ignored: " + e.what());
     }
   }
-  flag(j, "tfAutoDefault", r.tfAutoDefault);
   if (j.contains("tf2d") && j["tf2d"].is_array()) {
     try {
       r.tf2dWidgets = tf::parseTf2d(json{{"widgets", j["tf2d"]}}.dump(), "session").widgets;
-    } catch (const Error&) {
+    } catch (const Error& e) {
+      warnings.push_back(std::string("session key '") + prefix + "tf2d' ignored: " + e.what());
     }
   }
-  flag(j, "histogramLog", r.histogramLog);
   str(j, "tfPath", r.tfPath);
   str(j, "tf2dPath", r.tf2dPath);
   str(j, "browseFolder", r.browseFolder);
   if (j.contains("backend") && j["backend"].is_string()) r.gpu = j["backend"] == "gpu";
-  auto vec3From = [&](const char* key, glm::vec3& v) {
-    float f[3] = {v.x, v.y, v.z};
-    floats(j, key, f, 3);
-    v = {f[0], f[1], f[2]};
-  };
-  vec3From("cropMin", g.cropMin);
-  vec3From("cropMax", g.cropMax);
-  float pair[2] = {g.boundaryK, g.boundaryExp};
-  floats(j, "boundary", pair, 2);
-  g.boundaryK = pair[0], g.boundaryExp = pair[1];
-  pair[0] = g.silhouetteK, pair[1] = g.silhouetteExp;
-  floats(j, "silhouette", pair, 2);
-  g.silhouetteK = pair[0], g.silhouetteExp = pair[1];
-  pair[0] = g.depthCueK, pair[1] = g.depthCueExp;
-  floats(j, "depthCue", pair, 2);
-  g.depthCueK = pair[0], g.depthCueExp = pair[1];
-  flag(j, "clip", g.clip);
-  vec3From("clipNormal", g.clipNormal);
-  num(j, "clipOffset", g.clipOffset);
-  float gooch[5] = {g.goochBlue, g.goochYellow, g.goochAlpha, g.goochBeta, g.goochEdge};
-  floats(j, "gooch", gooch, 5);
-  g.goochBlue = gooch[0], g.goochYellow = gooch[1], g.goochAlpha = gooch[2], g.goochBeta = gooch[3];
-  g.goochEdge = std::clamp(gooch[4], 0.0f, 1.0f);
-  float ao[3] = {g.aoStrength, g.aoRadius, static_cast<float>(g.aoSamples)};
-  floats(j, "ao", ao, 3);
-  g.aoStrength = std::clamp(ao[0], 0.0f, 1.0f);
-  g.aoRadius = std::clamp(ao[1], 1.0f, 64.0f);
-  g.aoSamples = static_cast<int>(std::clamp(ao[2], 1.0f, 256.0f));
 }
 
 json channelsJson(const std::array<ChannelSettings, 4>& cs) {
@@ -262,7 +287,7 @@ json toJson(const AppState& s) {
   return j;
 }
 
-void viewFrom(const json& j, ViewSettings& s) {
+void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
   const json& pp = sub(j, "preprocessing");
   flag(pp, "quantize", s.preprocessing.quantize);
   num(pp, "bits", s.preprocessing.bits);
@@ -320,7 +345,7 @@ void viewFrom(const json& j, ViewSettings& s) {
   num(il, "lineWidth", is.lineWidth);
   flag(il, "labels", is.labels);
   str(il, "exportPath", is.exportPath);
-  raycasterFrom(sub(j, "raycaster"), s.raycaster);
+  raycasterFrom(sub(j, "raycaster"), s.raycaster, prefix + "raycaster.", warnings);
   const json& st = sub(j, "shadertoy");
   str(st, "file", s.shadertoy.file);
   flag(st, "paused", s.shadertoy.paused);
@@ -347,7 +372,7 @@ void viewFrom(const json& j, ViewSettings& s) {
     }
 }
 
-void fromJson(const json& j, AppState& s) {
+void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {
   if (j.contains("view") && j["view"].is_string()) viewFromName(j["view"].get<std::string>(), s.view);
   const json& sim = sub(j, "simulation");
   flag(sim, "running", s.simulation.running);
@@ -359,7 +384,7 @@ void fromJson(const json& j, AppState& s) {
   num(sim, "stepsPerSecond", s.simulation.stepsPerSecond);
   flag(sim, "autoStir", s.simulation.autoStir);
   if (sim.contains("field")) s.simulation.field = enumFrom(sim["field"], kFieldNames, s.simulation.field);
-  viewFrom(j, s);
+  viewFrom(j, s, "", warnings);
   const json& c = sub(j, "compare");
   flag(c, "enabled", s.compare.enabled);
   if (c.contains("layout")) s.compare.layout = enumFrom(c["layout"], kLayoutNames, s.compare.layout);
@@ -370,7 +395,7 @@ void fromJson(const json& j, AppState& s) {
   flag(c, "editB", s.compare.editB);
   if (c.contains("b") && c["b"].is_object()) {
     s.b = static_cast<const ViewSettings&>(s);  // B = A, then what the session says B changes
-    viewFrom(c["b"], s.b);
+    viewFrom(c["b"], s.b, "compare.b.", warnings);
   }
   shareCameraAndTime(s, s.b);
 }
@@ -475,7 +500,7 @@ void sessionFromJson(const std::string& text, const std::string& name, AppState&
   }
   if (!j.is_object()) throw Error(name, "a session must be a JSON object");
   unknownKeys(j, toJson(s), "", warnings);
-  fromJson(j, s);
+  fromJson(j, s, warnings);
 }
 
 void saveSession(const std::string& path, const AppState& s) {

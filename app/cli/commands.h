@@ -1,5 +1,5 @@
 #pragma once
-// The headless subcommands (REFERENCE.md section 9), one file each. Each add* registers its options on
+// The headless subcommands (docs/conventions.md#command-line), one file each. Each add* registers its options on
 // the CLI11 app and sets `run` to the work it does when chosen; errors are thrown as vislab::Error.
 #include <CLI/CLI.hpp>
 

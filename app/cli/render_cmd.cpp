@@ -1,4 +1,4 @@
-// vislab render: the CPU ray caster headless (REFERENCE.md section 9).
+// vislab render: the ray caster headless (docs/command_line.md); its settings options come from the tables.
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
@@ -8,6 +8,9 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/field_options.h"
+#include "raycaster_fields.h"
+#include "state.h"
 #include "gl/gl.h"
 // clang-format off
 #include <GLFW/glfw3.h>
@@ -17,6 +20,7 @@
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/render/settings_fields.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/dilated_max.h"
 
@@ -50,90 +54,68 @@ struct HiddenContext {
 
 void addRenderCommand(CLI::App& app, Runner& run) {
   struct Opts {
-    std::string volume, mode = "composite", size = "512x512", out, interp = "linear", tf, tf2d, shading = "none",
-                view, backend = "cpu", gradient = "central", gooch;
-    float aoStrength = 0.0f, aoRadius = 6.0f, goochEdge = 0.0f;
-    int aoSamples = 16;
-    float step = 1.0f, azimuth = 0.0f, elevation = 0.0f, zoom = 1.0f, gamma = 0.0f, boundary = 0.0f, silhouette = 0.0f,
-          depthCue = 0.0f;
-    double iso = std::nan("");
-    bool ortho = false, jitter = false, noBisection = false;
+    std::string volume, size = "512x512", out, tf, tf2d, view, backend = "cpu", session;
+    bool printCommand = false;
     int repeat = 0;
+    FieldArguments render, raycaster;  // the settings tables' options
   };
   auto o = std::make_shared<Opts>();
+  const app::RaycasterSettings defaults = app::commandLineDefaults();
   auto* sub = app.add_subcommand("render", "Render a volume with the ray caster (PNG or float .npy RGBA)");
-  sub->add_option("volume", o->volume, "volume file or builtin:NAME[:SIZE]")->required();
-  sub->add_option("--mode", o->mode, "slicer | mip | average | iso | composite | tf2d | mida (default composite)");
+  sub->add_option("volume", o->volume, "volume file or builtin:NAME[:SIZE] (default with --session: its volume)");
+  sub->add_option("--session", o->session, "start from a lab session's volume view (its volume, settings, camera and TFs)");
+  sub->add_flag("--print-command", o->printCommand, "print the equivalent `vislab render` line (as the Raycaster panel "
+                "shows it) and exit");
   sub->add_option("--size", o->size, "image size WxH (default 512x512)");
-  sub->add_option("--out", o->out, "IMG.png or IMG.npy (float32 (H, W, 4), row 0 at the top)")->required();
-  sub->add_option("--interp", o->interp, "nearest | linear | cubic (default linear)");
-  sub->add_option("--step", o->step, "sample distance in voxels (> 0; opacity corrected to a reference of 1)");
-  sub->add_option("--iso", o->iso, "iso value for --mode iso (default: the middle of the value range)");
-  sub->add_flag("--no-bisection", o->noBisection, "iso mode: take the first sample at or above the iso value as is");
+  sub->add_option("--out", o->out, "IMG.png or IMG.npy (float32 (H, W, 4), row 0 at the top)");
   sub->add_option("--tf", o->tf, "1D TF JSON {\"points\": [[value, r, g, b, a], ...]} (default: the course's TF)");
   sub->add_option("--tf2d", o->tf2d, "2D TF JSON {\"widgets\": [...]} (default: the course's triangle)");
-  sub->add_option("--shading", o->shading, "none | phong | gooch (default none)");
-  sub->add_option("--gradient", o->gradient, "central | intermediate differences for shading (default central)");
   sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along an axis");
-  sub->add_flag("--ortho", o->ortho, "orthographic projection");
-  sub->add_option("--azimuth", o->azimuth, "degrees about +z (default 0: looking along +y)");
-  sub->add_option("--elevation", o->elevation, "degrees above the xy plane (default 0)");
-  sub->add_option("--zoom", o->zoom, "magnification (default 1: the course's camera distance)");
-  sub->add_flag("--jitter", o->jitter, "per-pixel ray-start jitter (off by default, so output is reproducible)");
-  sub->add_option("--gamma", o->gamma, "MIDA gamma in [-1, 1]: -1 compositing, 0 MIDA, +1 MIP");
-  sub->add_option("--boundary", o->boundary, "boundary enhancement k_gs (Rheingans and Ebert 2001; 0 = off)");
-  sub->add_option("--silhouette", o->silhouette, "silhouette enhancement k_ss (0 = off)");
-  sub->add_option("--depth-cue", o->depthCue, "depth cueing k_ds towards the background (0 = off)");
-  sub->add_option("--gooch", o->gooch, "Gooch k_blue,k_yellow,alpha,beta (default 0.55,0.3,0.25,0.5; with --shading gooch)");
-  sub->add_option("--gooch-edge", o->goochEdge, "Gooch silhouette darkening: colour x min(1, |N.V| / EDGE) (0 = off)");
-  sub->add_option("--ao", o->aoStrength, "ambient occlusion strength in [0, 1] (0 = off)");
-  sub->add_option("--ao-radius", o->aoRadius, "ambient occlusion radius in voxels (default 6)");
-  sub->add_option("--ao-samples", o->aoSamples, "ambient occlusion directions (default 16)");
+  addFieldOptions(sub, render::renderFields(), defaults.render, o->render);
+  addFieldOptions(sub, app::raycasterFields(), defaults, o->raycaster);
   sub->add_option("--backend", o->backend, "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
   sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
-  sub->callback([o, &run] {
-    run = [o] {
+  sub->callback([o, sub, &run] {
+    run = [o, sub] {
       int w = 0, h = 0;
       if (!parseSize(o->size, w, h, 1, 16384)) throw Error("--size " + o->size, "expected WxH, e.g. 512x512");
-      if (!(o->step > 0.0f && o->step <= 1000.0f)) throw Error("--step", "must be > 0 (in voxels)");
-      if (!(o->zoom > 0.0f)) throw Error("--zoom", "must be > 0");
       if (o->backend != "cpu" && o->backend != "gpu") throw Error("--backend " + o->backend, "choose cpu or gpu");
-      render::RenderSettings s;
-      s.mode = render::modeFromName(o->mode);
-      s.interpolation = volume::interpolationFromName(o->interp);
-      s.shading = render::shadingFromName(o->shading);
-      if (o->gradient == "intermediate") s.gradientScheme = volume::GradientScheme::Intermediate;
-      else if (o->gradient != "central") throw Error("--gradient " + o->gradient, "choose central or intermediate");
-      s.step = o->step;
-      s.jitter = o->jitter;
-      s.bisection = !o->noBisection;
-      s.midaGamma = std::clamp(o->gamma, -1.0f, 1.0f);
-      s.boundaryK = std::max(0.0f, o->boundary);
-      s.silhouetteK = std::max(0.0f, o->silhouette);
-      s.depthCueK = std::max(0.0f, o->depthCue);
-      if (!o->gooch.empty()) {
-        float k[4];
-        if (std::sscanf(o->gooch.c_str(), "%f,%f,%f,%f", &k[0], &k[1], &k[2], &k[3]) != 4)
-          throw Error("--gooch " + o->gooch, "expected four numbers k_blue,k_yellow,alpha,beta, e.g. 0.55,0.3,0.25,0.5");
-        s.goochBlue = k[0], s.goochYellow = k[1], s.goochAlpha = k[2], s.goochBeta = k[3];
+      app::RaycasterSettings rs = app::commandLineDefaults();
+      if (!o->session.empty()) {
+        app::AppState state;
+        std::vector<std::string> warnings;
+        app::loadSession(o->session, state, warnings);
+        for (const auto& wmsg : warnings) std::fprintf(stderr, "warning: %s: %s\n", o->session.c_str(), wmsg.c_str());
+        rs = state.raycaster;
+      } else {
+        rs.render.isoValue = std::nanf("");  // the middle of the value range, once the volume is read
+        rs.tf2dWidgets = tf::courseDefault2D().widgets;
       }
-      if (!(o->goochEdge >= 0.0f && o->goochEdge <= 1.0f)) throw Error("--gooch-edge", "must be in [0, 1]");
-      s.goochEdge = o->goochEdge;
-      if (!(o->aoStrength >= 0.0f && o->aoStrength <= 1.0f)) throw Error("--ao", "must be in [0, 1]");
-      if (!(o->aoRadius >= 1.0f && o->aoRadius <= 64.0f)) throw Error("--ao-radius", "must be in [1, 64] voxels");
-      if (o->aoSamples < 1 || o->aoSamples > 256) throw Error("--ao-samples", "must be in 1..256");
-      s.aoStrength = o->aoStrength, s.aoRadius = o->aoRadius, s.aoSamples = o->aoSamples;
-      const auto v = io::readVolume(o->volume);
-      if (v.empty()) throw Error(o->volume, "the volume is empty");
-      s.isoValue = std::isnan(o->iso) ? 0.5f * (v.minValue + v.maxValue) : static_cast<float>(o->iso);
-      const tf::TransferFunction1D tf1 = o->tf.empty() ? tf::TransferFunction1D::courseDefault(v.maxValue) : tf::readTfFile(o->tf);
+      if (!o->volume.empty()) rs.volume = o->volume;
+      if (o->volume.empty() && o->session.empty()) throw Error("render", "name a VOLUME (or a --session)");
+      if (sub->count("--backend")) rs.gpu = o->backend == "gpu";
+      applyFieldOptions(sub, render::renderFields(), o->render, rs.render);
+      applyFieldOptions(sub, app::raycasterFields(), o->raycaster, rs);
+      if (o->printCommand) {
+        std::printf("%s\n", app::renderCommand(rs, w, h).c_str());
+        return;
+      }
+      if (o->out.empty()) throw Error("render", "--out IMG.png|IMG.npy is required");
+      render::RenderSettings s = rs.render;
+      const bool gpuBackend = rs.gpu;
+      const auto v = io::readVolume(rs.volume);
+      if (v.empty()) throw Error(rs.volume, "the volume is empty");
+      if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
+      const tf::TransferFunction1D tf1 = !o->tf.empty()          ? tf::readTfFile(o->tf)
+                                         : !rs.tfPoints.empty() ? tf::TransferFunction1D(rs.tfPoints)
+                                                                : tf::TransferFunction1D::courseDefault(v.maxValue);
       render::Scene sc;
       sc.volume = &v;
       sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
-      sc.tf2d = o->tf2d.empty() ? tf::courseDefault2D() : tf::readTf2dFile(o->tf2d);
+      sc.tf2d = !o->tf2d.empty() ? tf::readTf2dFile(o->tf2d) : tf::TransferFunction2D{rs.tf2dWidgets};
       volume::GradientVolume g;
       volume::SecondDerivativeVolume second;
-      if (s.shading != render::Shading::None || s.mode == render::Mode::Tf2d || o->backend == "gpu" || s.boundaryK > 0 ||
+      if (s.shading != render::Shading::None || s.mode == render::Mode::Tf2d || gpuBackend || s.boundaryK > 0 ||
           s.silhouetteK > 0) {
         g = volume::computeGradients(v, s.gradientScheme);
         sc.gradients = &g;
@@ -158,7 +140,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       render::BrickGrid bricks = render::buildBricks(v);
       render::classifyBricks(bricks, sc.tf);
       sc.bricks = &bricks;
-      const bool cpu = o->backend != "gpu";
+      const bool cpu = !gpuBackend;
       // The skip bound of MIP and compositing (both backends), and on the CPU its compact copies.
       const bool bounded = s.mode == render::Mode::Mip || s.mode == render::Mode::Composite;
       const auto bound = bounded ? volume::mipBound(v) : volume::Volume{};
@@ -170,10 +152,10 @@ void addRenderCommand(CLI::App& app, Runner& run) {
                                         : volume::CompactGradients{};
       if (!compactGradients.empty()) sc.compactGradients = &compactGradients;
       const render::VolumeCamera cam = o->view.empty()
-                                           ? render::cameraFromAngles(v.dims, o->azimuth, o->elevation, o->zoom, o->ortho, w, h)
-                                           : render::cameraFromView(v.dims, o->view, o->zoom, o->ortho, w, h);
+                                           ? render::cameraFromAngles(v.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h)
+                                           : render::cameraFromView(v.dims, o->view, rs.zoom, rs.ortho, w, h);
       render::Image img;
-      if (o->backend == "gpu") {
+      if (gpuBackend) {
         HiddenContext ctx;
         char* root = std::getenv("VISLAB_ROOT");
         app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);

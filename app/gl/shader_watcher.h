@@ -4,16 +4,9 @@
 #include <vector>
 
 #include "gl/program.h"
+#include "gl/shader_log.h"
 
 namespace vislab::gl {
-
-// One line of the Shader log panel.
-struct ShaderLogEntry {
-  double time = 0.0;    // lab time of the event, seconds
-  std::string program;  // program name
-  bool ok = true;       // rebuilt fine, or failed
-  std::string message;  // the mapped compiler log ("shaders/x.frag:12: ...") or "rebuilt"
-};
 
 // Polls the file times of every watched program's files on the main thread (glslViewer's way) and
 // rebuilds a program when one of its files changed and its assembled text really differs. A failed

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "gl/shader_watcher.h"
+#include "gl/shader_log.h"
 #include "panels/help.h"
 #include "vislab/glsl/annotations.h"
 #include "state.h"

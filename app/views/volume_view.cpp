@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 
+#include "raycaster_fields.h"
 #include "vislab/util/error.h"
 
 namespace vislab::app {
@@ -64,23 +65,11 @@ size_t occlusionKey(const RaycasterSettings& rs, const VolumeScene* sc, unsigned
   return k;
 }
 
-// A hash of everything that changes the picture.
+// A hash of everything that changes the picture: the settings (raycaster_fields.h), the scene and the size.
 size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int h, unsigned revision) {
-  const auto& g = rs.render;
   size_t k = std::hash<const void*>{}(sc) ^ revision * 2654435761u;
   auto mix = [&](auto v) { k = k * 1000003u ^ std::hash<decltype(v)>{}(v); };
-  mix(w), mix(h), mix(static_cast<int>(g.mode)), mix(static_cast<int>(g.interpolation)), mix(g.step), mix(g.isoValue);
-  mix(g.isoColor.x), mix(g.isoColor.y), mix(g.isoColor.z), mix(g.bisection), mix(static_cast<int>(g.shading));
-  mix(g.material.x), mix(g.material.y), mix(g.material.z), mix(g.material.w), mix(g.lightAtEye), mix(g.jitter);
-  mix(static_cast<int>(g.gradientScheme)), mix(g.midaGamma), mix(g.clip), mix(g.clipOffset), mix(g.boundaryK), mix(g.boundaryExp), mix(g.silhouetteK),
-      mix(g.silhouetteExp), mix(g.depthCueK), mix(g.depthCueExp), mix(g.clipNormal.x),
-      mix(g.clipNormal.y), mix(g.clipNormal.z), mix(g.cropMin.x), mix(g.cropMin.y), mix(g.cropMin.z), mix(g.cropMax.x),
-      mix(g.cropMax.y), mix(g.cropMax.z), mix(rs.azimuth), mix(rs.elevation), mix(rs.zoom), mix(rs.ortho);
-  mix(g.goochBlue), mix(g.goochYellow), mix(g.goochAlpha), mix(g.goochBeta), mix(g.goochEdge), mix(g.aoStrength);
-  for (const auto& p : rs.tfPoints) mix(p.value), mix(p.rgba.x), mix(p.rgba.y), mix(p.rgba.z), mix(p.rgba.w);
-  for (const auto& w2 : rs.tf2dWidgets)
-    mix(w2.intensity), mix(w2.radius), mix(w2.color.x), mix(w2.color.y), mix(w2.color.z), mix(w2.color.w),
-        mix(static_cast<int>(w2.shape)), mix(w2.gradientLo), mix(w2.gradientHi), mix(w2.secondLo), mix(w2.secondHi);
+  mix(w), mix(h), mix(renderSettingsKey(rs));
   return k;
 }
 }  // namespace
@@ -402,32 +391,6 @@ bool VolumeView::probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, 
   if (!render::firstHit(sc, rs.render, ray, t, value)) return false;
   pos = ray.origin + t * ray.direction;
   return true;
-}
-
-std::string VolumeView::equivalentCommand(const RaycasterSettings& rs, int w, int h) {
-  const auto& g = rs.render;
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "vislab render %s --mode %s --size %dx%d --interp %s --step %g --shading %s --azimuth %g --elevation %g --zoom %g%s%s",
-                rs.volume.c_str(), render::modeName(g.mode), w, h, volume::interpolationName(g.interpolation), g.step,
-                render::shadingName(g.shading), rs.azimuth, rs.elevation, rs.zoom, rs.ortho ? " --ortho" : "",
-                g.jitter ? " --jitter" : "");
-  std::string cmd = buf;
-  if (g.mode == render::Mode::Iso) cmd += " --iso " + std::to_string(g.isoValue) + (g.bisection ? "" : " --no-bisection");
-  if (g.mode == render::Mode::Mida) cmd += " --gamma " + std::to_string(g.midaGamma);
-  char extra[256];
-  if (g.shading == render::Shading::Gooch) {
-    std::snprintf(extra, sizeof extra, " --gooch %g,%g,%g,%g --gooch-edge %g", g.goochBlue, g.goochYellow, g.goochAlpha,
-                  g.goochBeta, g.goochEdge);
-    cmd += extra;
-  }
-  if (g.aoStrength > 0.0f) {
-    std::snprintf(extra, sizeof extra, " --ao %g --ao-radius %g --ao-samples %d", g.aoStrength, g.aoRadius, g.aoSamples);
-    cmd += extra;
-  }
-  if (!rs.tfPoints.empty() && (g.mode == render::Mode::Composite || g.mode == render::Mode::Mida)) cmd += " --tf " + rs.tfPath;
-  if (g.mode == render::Mode::Tf2d) cmd += " --tf2d " + rs.tf2dPath;
-  if (rs.gpu) cmd += " --backend gpu";
-  return cmd + " --out out.png";
 }
 
 }  // namespace vislab::app

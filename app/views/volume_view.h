@@ -103,8 +103,6 @@ class VolumeView {
   // The value x second-derivative histogram (log) as a texture: the third projection.
   GLuint histogramSecondTexture() const { return hist2dSecond_ ? hist2dSecond_->id() : 0; }
   OcclusionStatus occlusionStatus() const;
-  // The `vislab render ...` command that makes the same picture.
-  static std::string equivalentCommand(const RaycasterSettings& rs, int w, int h);
 
  private:
   struct Job {

@@ -1,5 +1,7 @@
 #include "ray_packets.h"
 
+#include "vislab/render/settings_fields.h"
+
 #include <cmath>
 #include <limits>
 
@@ -552,7 +554,8 @@ __attribute__((target("avx2"))) void powApprox8Avx2(const float* x, float alpha,
 
 // What both packet kinds need: the bound jump with trilinear samples, an AVX2 processor, and 32-bit indices.
 bool packetsUsable(const Scene& sc, const RenderSettings& s) {
-  return util::hasAvx2() && s.interpolation == volume::Interpolation::Linear && s.emptySpaceSkipping && sc.volume &&
+  return util::hasAvx2() && packetsAllowSettings(s) && s.interpolation == volume::Interpolation::Linear &&
+         s.emptySpaceSkipping && sc.volume &&
          !sc.volume->empty() && sc.mipBound && sc.mipBound->dims == sc.volume->dims &&
          sc.volume->voxelCount() < (size_t{1} << 31);
 }
@@ -560,9 +563,9 @@ bool packetsUsable(const Scene& sc, const RenderSettings& s) {
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
   const bool phong = s.shading == Shading::Phong && sc.gradients && sc.gradients->dims == sc.volume->dims &&
                      sc.gradients->data.size() == sc.volume->voxelCount();
-  const bool plain = (s.shading == Shading::None || phong) && s.boundaryK <= 0.0f && s.silhouetteK <= 0.0f &&
-                     s.depthCueK <= 0.0f && !(s.aoStrength > 0.0f && sc.occlusion && !sc.occlusion->empty());
-  return packetsUsable(sc, s) && s.mode == Mode::Composite && plain && sc.tf.entries.size() >= 2 &&
+  // The extensions' terms are left to castRay by the allow-list in packetsUsable (fields::kPacketSafe).
+  return packetsUsable(sc, s) && s.mode == Mode::Composite && (s.shading == Shading::None || phong) &&
+         sc.tf.entries.size() >= 2 &&
          sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();
 }
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s) {

@@ -8,25 +8,35 @@
 
 namespace vislab::render {
 
-namespace {
-const char* kModes[] = {"slicer", "mip", "average", "iso", "composite", "tf2d", "mida"};
-const char* kShadings[] = {"none", "phong", "gooch"};
-}  // namespace
-
-const char* modeName(Mode m) { return kModes[static_cast<int>(m)]; }
-
-Mode modeFromName(const std::string& s) {
-  for (int i = 0; i < 7; ++i)
-    if (s == kModes[i]) return static_cast<Mode>(i);
-  throw Error("--mode " + s, "choose slicer, mip, average, iso, composite, tf2d or mida");
+const fields::EnumNames& modeNames() {
+  static constexpr const char* kNames[] = {"slicer", "mip", "average", "iso", "composite", "tf2d", "mida"};
+  static constexpr const char* kLabels[] = {"slicer",           "MIP",  "average", "iso-surface", "composite (1D TF)",
+                                            "composite (2D TF)", "MIDA"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
 }
 
-const char* shadingName(Shading s) { return kShadings[static_cast<int>(s)]; }
+const fields::EnumNames& shadingNames() {
+  static constexpr const char* kNames[] = {"none", "phong", "gooch"};
+  static constexpr const char* kLabels[] = {"none", "Phong", "Gooch"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
+const char* modeName(Mode m) { return modeNames().name(static_cast<int>(m)); }
+
+Mode modeFromName(const std::string& s) {
+  const int i = modeNames().find(s);
+  if (i < 0) throw Error("--mode " + s, "choose " + modeNames().choices());
+  return static_cast<Mode>(i);
+}
+
+const char* shadingName(Shading s) { return shadingNames().name(static_cast<int>(s)); }
 
 Shading shadingFromName(const std::string& s) {
-  for (int i = 0; i < 3; ++i)
-    if (s == kShadings[i]) return static_cast<Shading>(i);
-  throw Error("--shading " + s, "choose none, phong or gooch");
+  const int i = shadingNames().find(s);
+  if (i < 0) throw Error("--shading " + s, "choose " + shadingNames().choices());
+  return static_cast<Shading>(i);
 }
 
 bool visibleRange(const Ray& r, const RenderSettings& s, glm::vec3 hi, float& t0, float& t1) {

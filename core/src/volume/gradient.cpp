@@ -7,6 +7,13 @@
 
 namespace vislab::volume {
 
+const fields::EnumNames& gradientSchemeNames() {
+  static constexpr const char* kNames[] = {"central", "intermediate"};
+  static constexpr const char* kLabels[] = {"central differences", "intermediate differences"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
 GradientVolume computeGradients(const Volume& v, GradientScheme scheme) {
   GradientVolume g;
   g.dims = v.dims;

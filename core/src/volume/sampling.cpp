@@ -32,16 +32,20 @@ inline void catmullRom(float t, float w[4]) {
 }
 }  // namespace
 
-Interpolation interpolationFromName(std::string_view n) {
-  if (n == "nearest") return Interpolation::Nearest;
-  if (n == "linear") return Interpolation::Linear;
-  if (n == "cubic") return Interpolation::Cubic;
-  throw Error("interpolation '" + std::string(n) + "'", "choose nearest, linear or cubic");
+const fields::EnumNames& interpolationNames() {
+  static constexpr const char* kNames[] = {"nearest", "linear", "cubic"};
+  static constexpr const char* kLabels[] = {"nearest", "trilinear", "tricubic (Catmull-Rom)"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
 }
 
-const char* interpolationName(Interpolation i) {
-  return i == Interpolation::Nearest ? "nearest" : i == Interpolation::Linear ? "linear" : "cubic";
+Interpolation interpolationFromName(std::string_view n) {
+  const int i = interpolationNames().find(n);
+  if (i < 0) throw Error("interpolation '" + std::string(n) + "'", "choose " + interpolationNames().choices());
+  return static_cast<Interpolation>(i);
 }
+
+const char* interpolationName(Interpolation i) { return interpolationNames().name(static_cast<int>(i)); }
 
 float sampleNearest(const Volume& v, glm::vec3 p) {
   if (v.empty() || outside(v, p)) return 0.0f;

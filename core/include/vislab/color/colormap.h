@@ -26,7 +26,7 @@ ColormapKind colormapFromName(std::string_view name);
 // custom3 holds the three colours of the custom map (low, middle, high); ignored by other kinds.
 Rgb colormapAt(ColormapKind kind, float t, const Rgb custom3[3] = nullptr);
 
-// N colours (2..256, clamped) of a map: colour k samples the map at t_k = k / (N - 1) (REFERENCE.md 3:
+// N colours (2..256, clamped) of a map: colour k samples the map at t_k = k / (N - 1) (docs/conventions.md#colormaps:
 // for Turbo, position k / (N - 1) * 255 of the table, interpolated between the two neighbours).
 std::vector<Rgb> colormapTable(ColormapKind kind, int numColors, const Rgb custom3[3] = nullptr);
 

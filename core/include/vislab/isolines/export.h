@@ -12,7 +12,7 @@ struct Level {
   std::vector<Segment> segments;  // x = column, y = row
 };
 
-// {"isolines": [{"value": v, "segments": [[x0, y0, x1, y1], ...]}]} (REFERENCE.md 9).
+// {"isolines": [{"value": v, "segments": [[x0, y0, x1, y1], ...]}]} (docs/conventions.md#isolines-files).
 std::string toJson(const std::vector<Level>& levels);
 // An SVG of the stitched lines over a width x height grid (y up in the data, so y is flipped), one
 // <path> per level coloured by `colors` (one "#rrggbb" per level; grey when empty).

@@ -25,7 +25,7 @@ struct Segment {
 };
 
 // Marching-squares case of a cell: b0 | b1 << 1 | b2 << 2 | b3 << 3 with b_k = v_k > rho; corners
-// v0 bottom-left (i, j), v1 bottom-right, v2 top-right, v3 top-left (REFERENCE.md 5).
+// v0 bottom-left (i, j), v1 bottom-right, v2 top-right, v3 top-left (docs/conventions.md#marching-squares).
 int caseIndex(float v0, float v1, float v2, float v3, float rho);
 
 // The value at the centre of a cell used to resolve a saddle: the corners' average (midpoint decider)

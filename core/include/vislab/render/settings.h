@@ -3,6 +3,7 @@
 
 #include <glm/glm.hpp>
 
+#include "vislab/util/fields.h"
 #include "vislab/volume/gradient.h"
 #include "vislab/volume/sampling.h"
 
@@ -13,9 +14,13 @@ enum class Mode { Slicer, Mip, Average, Iso, Composite, Tf2d, Mida };
 // How a sample is lit.
 enum class Shading { None, Phong, Gooch };
 
-const char* modeName(Mode m);          // "slicer", "mip", "average", "iso", "composite", "tf2d", "mida"
+// The names ("slicer", "mip", "average", "iso", "composite", "tf2d", "mida") and panel labels of Mode.
+const fields::EnumNames& modeNames();
+// The names ("none", "phong", "gooch") and panel labels of Shading.
+const fields::EnumNames& shadingNames();
+const char* modeName(Mode m);             // modeNames()'s name of m
 Mode modeFromName(const std::string& s);  // throws vislab::Error listing the choices
-const char* shadingName(Shading s);     // "none", "phong", "gooch"
+const char* shadingName(Shading s);       // shadingNames()'s name of s
 Shading shadingFromName(const std::string& s);
 
 // The settings every volume renderer reads (CPU ray caster, GPU ray caster, Raycaster panel).

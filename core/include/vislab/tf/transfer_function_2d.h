@@ -21,7 +21,7 @@ struct Widget2D {
   float secondLo = -1.0f, secondHi = 1.0f;
 };
 
-// Opacity of one widget at value v and gradient magnitude g. Triangle (REFERENCE.md 7): apex (I, 0),
+// Opacity of one widget at value v and gradient magnitude g. Triangle (docs/conventions.md#ray-casting): apex (I, 0),
 // top corners (I +- r, maxMag); the half-width at g is w = r g / maxMag and the opacity is
 // a max(0, 1 - |v - I| / w) (w = 0, i.e. g = 0 or r = 0: a where v = I exactly, else 0). Rectangle:
 // a where |v - I| <= r and g / maxMag in [gradientLo, gradientHi], else 0. Either shape is 0 where

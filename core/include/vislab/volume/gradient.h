@@ -1,12 +1,15 @@
 #pragma once
 #include <vector>
 
+#include "vislab/util/fields.h"
 #include "vislab/volume/volume.h"
 
 namespace vislab::volume {
 
 // Finite-difference scheme of a gradient volume.
 enum class GradientScheme { Central, Intermediate };  // (f(x+1) - f(x-1)) / 2, or f(x+1) - f(x)
+// The names ("central", "intermediate") and panel labels of GradientScheme, in its order.
+const fields::EnumNames& gradientSchemeNames();
 
 // The gradient of every voxel, computed once (in parallel) and interpolated like the samples.
 struct GradientVolume {

@@ -1,6 +1,7 @@
 #pragma once
 #include <string_view>
 
+#include "vislab/util/fields.h"
 #include "vislab/volume/volume.h"
 
 namespace vislab::volume {
@@ -10,6 +11,8 @@ enum class Interpolation { Nearest, Linear, Cubic };
 // "nearest", "linear", "cubic"; throws vislab::Error for anything else.
 Interpolation interpolationFromName(std::string_view name);
 const char* interpolationName(Interpolation i);
+// The names ("nearest", "linear", "cubic") and panel labels of Interpolation, in its order.
+const fields::EnumNames& interpolationNames();
 
 // Nearest voxel (rounded coordinates); 0 outside the box [0, dims - 1].
 float sampleNearest(const Volume& v, glm::vec3 p);

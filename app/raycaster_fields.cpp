@@ -1,0 +1,110 @@
+#include "raycaster_fields.h"
+
+#include <functional>
+#include <vector>
+
+#include "vislab/render/settings_fields.h"
+
+namespace vislab::app {
+
+namespace {
+using fields::field;
+using fields::kImage;
+using R = RaycasterSettings;
+
+std::vector<RaycasterField> makeTable() {
+  return {
+      field<&R::azimuth>({"azimuth", "azimuth", -1, "--azimuth", "azimuth", "Camera angle about +z, degrees."}, -1e4,
+                         1e4, kImage),
+      field<&R::elevation>({"elevation", "elevation", -1, "--elevation", "elevation",
+                            "Camera angle above the xy plane, degrees."},
+                           -90, 90, kImage),
+      field<&R::zoom>({"zoom", "zoom", -1, "--zoom", "zoom", "Magnification (1: the course's camera distance)."}, 0.01,
+                      100, kImage),
+      field<&R::ortho>({"ortho", "ortho", -1, "--ortho", "orthographic", "Orthographic projection."}, 0, 1, kImage),
+      field<&R::resolutionScale>({"resolutionScale", "resolutionScale", -1, nullptr, "resolution",
+                                  "Render resolution relative to the view. While you drag, the view renders at the "
+                                  "lower 'interactive' scale and refines when you stop."},
+                                 0.25, 2, 0),
+      field<&R::interactiveScale>({"interactiveScale", "interactiveScale", -1, nullptr, "interactive",
+                                   "Render resolution relative to the view while you drag."},
+                                  0.1, 1, 0),
+      field<&R::dragFps>({"dragFps", "dragFps", -1, nullptr, "drag target",
+                          "While you drag, the resolution drops below 'interactive' as far as the last renders say "
+                          "is needed for this many updates per second (0: the interactive scale alone)."},
+                         0, 120, 0),
+      field<&R::dragCoarseStep>({"dragCoarseStep", "dragCoarseStep", -1, nullptr, "coarser step while dragging",
+                                 "While you drag, the CPU ray caster samples at twice the step (opacity-corrected, "
+                                 "so the picture keeps its brightness): half the samples, so a finer preview at the "
+                                 "same rate."},
+                                0, 1, 0),
+      field<&R::tfAutoDefault>({"tfAutoDefault", "tfAutoDefault", -1, nullptr, "course TF on load",
+                                "Set the course's default TF when a volume loads."},
+                               0, 1, 0),
+      field<&R::histogramLog>({"histogramLog", "histogramLog", -1, nullptr, "log histogram",
+                               "Log counts behind the TF editors."},
+                              0, 1, 0),
+  };
+}
+
+const char* const kBackendNames[] = {"cpu", "gpu"};
+}  // namespace
+
+std::span<const RaycasterField> raycasterFields() {
+  static const std::vector<RaycasterField> table = makeTable();
+  return table;
+}
+
+RaycasterSettings commandLineDefaults() {
+  RaycasterSettings d;
+  d.render = render::RenderSettings{};
+  d.azimuth = 0.0f;
+  d.elevation = 0.0f;
+  d.zoom = 1.0f;
+  d.ortho = false;
+  return d;
+}
+
+std::string renderCommand(const RaycasterSettings& rs, int w, int h) {
+  RaycasterSettings base = commandLineDefaults();
+  // The command's iso default is the middle of the value range: state the lab's value in iso mode.
+  base.render.isoValue = rs.render.mode == render::Mode::Iso ? std::nanf("") : rs.render.isoValue;
+  std::vector<std::string> args = {"vislab", "render", rs.volume, "--size", std::to_string(w) + "x" + std::to_string(h)};
+  fields::appendArguments(raycasterFields(), rs, base, args);
+  fields::appendArguments(render::renderFields(), rs.render, base.render, args);
+  const auto mode = rs.render.mode;
+  if (!rs.tfPoints.empty() && mode != render::Mode::Tf2d) args.insert(args.end(), {"--tf", rs.tfPath});
+  if (mode == render::Mode::Tf2d) args.insert(args.end(), {"--tf2d", rs.tf2dPath});
+  if (rs.gpu) args.insert(args.end(), {"--backend", kBackendNames[1]});
+  args.insert(args.end(), {"--out", "out.png"});
+  std::string out;
+  for (const auto& a : args) {
+    const bool quote = a.find_first_of(" \t'\"") != std::string::npos;
+    out += (out.empty() ? "" : " ") + (quote ? "'" + a + "'" : a);
+  }
+  return out;
+}
+
+size_t renderSettingsKey(const RaycasterSettings& rs) {
+  size_t k = 0x9e3779b9u;
+  auto mix = [&](auto v) { k = (k ^ std::hash<decltype(v)>{}(v)) * 1099511628211u + (k >> 7); };
+  auto mixFields = [&](auto table, const auto& s) {
+    for (const auto& f : table) {
+      if (!f.has(kImage)) continue;
+      const fields::Value v = f.get(s);
+      for (int i = 0; i < v.n; ++i) mix(v.v[i]);
+    }
+  };
+  mixFields(render::renderFields(), rs.render);
+  mixFields(raycasterFields(), rs);
+  mix(rs.gpu);
+  mix(rs.tfPoints.size());
+  for (const auto& p : rs.tfPoints) mix(p.value), mix(p.rgba.x), mix(p.rgba.y), mix(p.rgba.z), mix(p.rgba.w);
+  mix(rs.tf2dWidgets.size());
+  for (const auto& w2 : rs.tf2dWidgets)
+    mix(w2.intensity), mix(w2.radius), mix(w2.color.x), mix(w2.color.y), mix(w2.color.z), mix(w2.color.w),
+        mix(static_cast<int>(w2.shape)), mix(w2.gradientLo), mix(w2.gradientHi), mix(w2.secondLo), mix(w2.secondHi);
+  return k;
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,28 @@
+#pragma once
+// The Raycaster panel's own settings declared once (camera, resolution, dragging), and what is derived from
+// them together with the core's render table (vislab/render/settings_fields.h).
+#include <cstddef>
+#include <span>
+#include <string>
+
+#include "state.h"
+#include "vislab/util/fields.h"
+
+namespace vislab::app {
+
+using RaycasterField = fields::Field<RaycasterSettings>;
+
+// The RaycasterSettings fields besides `render` and the TFs and paths (those are written out in state.cpp).
+std::span<const RaycasterField> raycasterFields();
+
+// What `vislab render` assumes when an option is not given: the core's RenderSettings{} (jitter off) and the
+// camera at azimuth 0, elevation 0, zoom 1, perspective.
+RaycasterSettings commandLineDefaults();
+
+// The `vislab render` line that makes the same picture as the volume view at w x h ("same picture as").
+std::string renderCommand(const RaycasterSettings& rs, int w, int h);
+
+// A hash of every setting that changes the picture (fields::kImage of both tables, the TFs, the back end).
+size_t renderSettingsKey(const RaycasterSettings& rs);
+
+}  // namespace vislab::app

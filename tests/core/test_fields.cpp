@@ -1,0 +1,204 @@
+// Walks every row of the settings tables: sessions, clamping, the render key, the command-line arguments.
+#ifdef VISLAB_HAVE_APP_STATE
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <set>
+
+#include "../field_values.h"
+#include "raycaster_fields.h"
+#include "state.h"
+#include "vislab/render/settings_fields.h"
+#include "vislab/util/error.h"
+
+using namespace vislab;
+using nlohmann::json;
+
+namespace {
+// The JSON element a row is stored in, inside a session's "raycaster" object.
+json& element(json& session, const char* key, int index) {
+  json& j = session["raycaster"][key];
+  return index < 0 ? j : j[index];
+}
+template <typename S>
+std::string where(const fields::Field<S>& f) {
+  return std::string("raycaster.") + f.key + (f.index >= 0 ? "[" + std::to_string(f.index) + "]" : "");
+}
+}  // namespace
+
+TEST_CASE("fields: every row has a unique name, a session key, a label, help and a sane range") {
+  std::set<std::string> names, flags;
+  auto check = [&](const auto& table) {
+    for (const auto& f : table) {
+      CAPTURE(f.name);
+      CHECK(names.insert(f.name).second);
+      if (f.cli) CHECK(flags.insert(f.cli).second);
+      CHECK(std::string(f.key).size() > 0);
+      CHECK(std::string(f.label).size() > 0);
+      CHECK(std::string(f.help).size() > 10);
+      CHECK(f.min <= f.max);
+      CHECK((f.kind != fields::Kind::Enum || f.names != nullptr));
+    }
+  };
+  check(render::renderFields());
+  check(app::raycasterFields());
+  // Every RenderSettings member is in the table: 37 members, material split into its four terms.
+  CHECK(render::renderFields().size() == 40);
+}
+
+TEST_CASE("fields: every row survives a session round trip") {
+  app::AppState a;
+  auto setAll = [](const auto& table, auto& s) {
+    for (const auto& f : table) f.set(s, test::otherValue(f, s));
+  };
+  // One value per row, all at once (each row keeps its own member, so they cannot mask each other).
+  setAll(render::renderFields(), a.raycaster.render);
+  setAll(app::raycasterFields(), a.raycaster);
+  app::AppState b;
+  std::vector<std::string> warnings;
+  app::sessionFromJson(app::sessionToJson(a), "mem", b, warnings);
+  for (const auto& w : warnings) MESSAGE(w);
+  CHECK(warnings.empty());
+  for (const auto& f : render::renderFields()) {
+    CAPTURE(f.name);
+    CHECK(f.get(b.raycaster.render) == f.get(a.raycaster.render));
+    CHECK(!(f.get(b.raycaster.render) == f.get(app::AppState{}.raycaster.render)));
+  }
+  for (const auto& f : app::raycasterFields()) {
+    CAPTURE(f.name);
+    CHECK(f.get(b.raycaster) == f.get(a.raycaster));
+  }
+}
+
+TEST_CASE("fields: an out-of-range session value is clamped with a warning naming the key") {
+  auto walk = [](const auto& table, auto getter) {
+    for (const auto& f : table) {
+      if (f.kind == fields::Kind::Bool || f.kind == fields::Kind::Enum) continue;
+      CAPTURE(f.name);
+      json j = json::parse(app::sessionToJson(app::AppState{}));
+      json& e = element(j, f.key, f.index);
+      const double above = f.max + std::max(1.0, std::abs(f.max));
+      if (e.is_array())
+        for (auto& x : e) x = above;
+      else e = above;
+      app::AppState s;
+      std::vector<std::string> warnings;
+      app::sessionFromJson(j.dump(), "mem", s, warnings);
+      REQUIRE(warnings.size() == 1);
+      CHECK(warnings[0].find("'" + where(f) + "'") != std::string::npos);
+      CHECK(warnings[0].find("clamped") != std::string::npos);
+      const fields::Value v = f.get(getter(s));
+      for (int i = 0; i < v.n; ++i) CHECK(v.v[i] == doctest::Approx(f.max));
+    }
+  };
+  walk(render::renderFields(), [](app::AppState& s) -> auto& { return s.raycaster.render; });
+  walk(app::raycasterFields(), [](app::AppState& s) -> auto& { return s.raycaster; });
+}
+
+TEST_CASE("fields: a value of the wrong type is refused with a warning and the old value kept") {
+  json j = json::parse(app::sessionToJson(app::AppState{}));
+  j["raycaster"]["mode"] = "xray";
+  j["raycaster"]["gooch"][4] = "thick";
+  j["raycaster"]["cropMin"] = {0.1, 0.2};
+  app::AppState s;
+  std::vector<std::string> warnings;
+  app::sessionFromJson(j.dump(), "mem", s, warnings);
+  REQUIRE(warnings.size() == 3);
+  CHECK(warnings[0].find("'raycaster.mode'") != std::string::npos);
+  CHECK(warnings[0].find("choose slicer, mip") != std::string::npos);
+  CHECK(s.raycaster.render.mode == render::Mode::Composite);
+  CHECK(warnings[1].find("'raycaster.gooch[4]'") != std::string::npos);
+  CHECK(warnings[2].find("'raycaster.cropMin'") != std::string::npos);
+  CHECK(s.raycaster.render.cropMin == glm::vec3(0.0f));
+}
+
+TEST_CASE("fields: every picture setting changes the render key, and no other does") {
+  const app::RaycasterSettings base;
+  const size_t k0 = app::renderSettingsKey(base);
+  for (const auto& f : render::renderFields()) {
+    CAPTURE(f.name);
+    app::RaycasterSettings s = base;
+    f.set(s.render, test::otherValue(f, s.render));
+    CHECK((app::renderSettingsKey(s) != k0) == f.has(fields::kImage));
+  }
+  for (const auto& f : app::raycasterFields()) {
+    CAPTURE(f.name);
+    app::RaycasterSettings s = base;
+    f.set(s, test::otherValue(f, s));
+    CHECK((app::renderSettingsKey(s) != k0) == f.has(fields::kImage));
+  }
+}
+
+TEST_CASE("fields: the command-line arguments name every changed row and read back to the same value") {
+  for (const auto& f : render::renderFields()) {
+    if (!f.cli) continue;
+    CAPTURE(f.name);
+    render::RenderSettings s;
+    f.set(s, test::otherValue(f, s));
+    const auto args = render::renderArguments(s);
+    REQUIRE(!args.empty());
+    CHECK(args[0] == f.cli);
+    if (f.kind == fields::Kind::Bool) {
+      CHECK(args.size() == 1);
+      continue;
+    }
+    REQUIRE(args.size() == 2);
+    fields::Value v;
+    std::string why;
+    REQUIRE(fields::parseValue(f, args[1], v, why));
+    CHECK(v == f.get(s));
+  }
+}
+
+TEST_CASE("fields: parseValue refuses malformed text with a reason") {
+  const auto& step = render::renderField("step");
+  const auto& crop = render::renderField("cropMin");
+  const auto& mode = render::renderField("mode");
+  const auto& samples = render::renderField("aoSamples");
+  fields::Value v;
+  std::string why;
+  CHECK(fields::parseValue(step, "0.5", v, why));
+  CHECK(v.v[0] == 0.5);
+  CHECK(!fields::parseValue(step, "0.5x", v, why));
+  CHECK(why == "expected a number");
+  CHECK(fields::parseValue(crop, "0.1,0.2,0.3", v, why));
+  CHECK(v.v[2] == doctest::Approx(0.3));
+  CHECK(!fields::parseValue(crop, "0.1,0.2", v, why));
+  CHECK(why == "expected 3 numbers separated by commas");
+  CHECK(!fields::parseValue(mode, "xray", v, why));
+  CHECK(why == "choose slicer, mip, average, iso, composite, tf2d or mida");
+  CHECK(!fields::parseValue(samples, "2.5", v, why));
+  CHECK_THROWS_AS(render::renderField("noSuchField"), Error);
+}
+
+TEST_CASE("fields: the packets run only where every non-packet row keeps its default") {
+  render::RenderSettings s;
+  CHECK(render::packetsAllowSettings(s));
+  for (const auto& f : render::renderFields()) {
+    CAPTURE(f.name);
+    render::RenderSettings t;
+    f.set(t, test::otherValue(f, t));
+    CHECK(render::packetsAllowSettings(t) == f.has(fields::kPacketSafe));
+  }
+  // The extensions' terms the packets do not implement, by hand: boundary, silhouette, depth cue, AO.
+  for (const char* name : {"boundaryK", "silhouetteK", "depthCueK", "aoStrength"})
+    CHECK(!render::renderField(name).has(fields::kPacketSafe));
+}
+
+TEST_CASE("fields: the same-picture command states the camera, the changed rows and the TF files") {
+  app::RaycasterSettings rs = app::AppState{}.raycaster;
+  rs.volume = "/data/my head.nii.gz";
+  rs.render.mode = render::Mode::Iso;
+  rs.render.isoValue = 0.5f;  // the core's default, but the command's is the middle of the range
+  rs.render.goochEdge = 0.25f;
+  const std::string cmd = app::renderCommand(rs, 320, 200);
+  CHECK(cmd.rfind("vislab render '/data/my head.nii.gz' --size 320x200 --azimuth 30 --elevation 20", 0) == 0);
+  CHECK(cmd.find("--mode iso") != std::string::npos);
+  CHECK(cmd.find("--iso 0.5") != std::string::npos);
+  CHECK(cmd.find("--jitter") != std::string::npos);  // on in the lab, off on the command line
+  CHECK(cmd.find("--gooch-edge 0.25") != std::string::npos);
+  CHECK(cmd.find("--step") == std::string::npos);  // unchanged rows are left out
+  CHECK(cmd.find(" --out out.png") == cmd.size() - 14);
+}
+#endif
