@@ -6,6 +6,9 @@
 #include <filesystem>
 
 #include "panels/panels.h"
+#include "raycaster_fields.h"
+#include "vislab/render/settings_fields.h"
+#include "widgets/field_widget.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/volume/builtin.h"
 
@@ -120,78 +123,47 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   if (ImGui::Combo("backend", &backend, "CPU (core ray caster)\0GPU (shaders/raycast.frag)\0")) s.gpu = backend == 1;
   helpMarker("Both implement the same modes with the same names (sampleVolume, classify, shade, ...); a test holds "
              "their images against each other. The GPU shader hot-reloads when you edit it.");
-  int mode = static_cast<int>(g.mode);
-  if (ImGui::Combo("mode", &mode, "slicer\0MIP\0average\0iso-surface\0composite (1D TF)\0composite (2D TF)\0MIDA\0"))
-    g.mode = static_cast<render::Mode>(mode);
-  int interp = static_cast<int>(g.interpolation);
-  if (ImGui::Combo("interpolation", &interp, "nearest\0trilinear\0tricubic (Catmull-Rom)\0"))
-    g.interpolation = static_cast<volume::Interpolation>(interp);
-  ImGui::SliderFloat("sample step", &g.step, 0.1f, 4.0f, "%.2f voxels", ImGuiSliderFlags_Logarithmic);
-  helpMarker("Distance between samples along a ray. Opacity is corrected for the step (reference 1 voxel): "
-             "a_i = 1 - (1 - a_tf)^step, so a smaller step does not brighten the picture.");
-  ImGui::Checkbox("ray-start jitter", &g.jitter);
-  helpMarker("A per-pixel offset in [0, step) along each ray removes wood-grain rings. On by default here; the "
-             "command line uses it only with --jitter.");
+  auto row = [&](const char* name) { return fieldWidget(render::renderField(name), g); };
+  row("mode");
+  row("interpolation");
+  row("step");
+  row("jitter");
   if (g.mode == render::Mode::Iso) {
-    ImGui::SliderFloat("iso value", &g.isoValue, info.minValue, info.maxValue);
-    ImGui::ColorEdit3("iso colour", &g.isoColor.x);
-    ImGui::Checkbox("bisection", &g.bisection);
-    helpMarker("Refine the first sample at or above the iso value between it and the previous sample, until "
-               "|f - iso| < 0.01 or 16 halvings.");
+    // The iso value's slider spans the loaded volume's range (the table's is unbounded).
+    ImGui::SliderFloat(render::renderField("isoValue").label, &g.isoValue, info.minValue, info.maxValue);
+    row("isoColor");
+    row("bisection");
+    if (g.bisection) row("bisectionSteps");
   }
-  if (g.mode == render::Mode::Mida) {
-    ImGui::SliderFloat("gamma", &g.midaGamma, -1.0f, 1.0f);
-    helpMarker("Bruckner and Groller 2009: -1 is compositing (DVR), 0 MIDA, +1 MIP.");
-  }
-  int shading = static_cast<int>(g.shading);
-  if (ImGui::Combo("shading", &shading, "none\0Phong\0Gooch\0")) g.shading = static_cast<render::Shading>(shading);
+  if (g.mode == render::Mode::Mida) row("midaGamma");
+  row("shading");
   if (g.shading != render::Shading::None) {
-    ImGui::SliderFloat("k_a", &g.material.x, 0.0f, 1.0f);
-    ImGui::SliderFloat("k_d", &g.material.y, 0.0f, 1.0f);
-    ImGui::SliderFloat("k_s", &g.material.z, 0.0f, 1.0f);
-    ImGui::SliderFloat("alpha", &g.material.w, 1.0f, 200.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
-    helpMarker("Course defaults: k_a 0.1, k_d 0.7, k_s 0.2, alpha 100, light at the eye.");
-    if (g.shading == render::Shading::Gooch) {
-      ImGui::SliderFloat("k_blue", &g.goochBlue, 0.0f, 1.0f);
-      ImGui::SliderFloat("k_yellow", &g.goochYellow, 0.0f, 1.0f);
-      ImGui::SliderFloat("Gooch alpha", &g.goochAlpha, 0.0f, 1.0f);
-      ImGui::SliderFloat("Gooch beta", &g.goochBeta, 0.0f, 1.0f);
-      helpMarker("Gooch et al. 1998: k_cool = (0, 0, k_blue) + alpha colour, k_warm = (k_yellow, k_yellow, 0) + beta "
-                 "colour, mixed by (1 + N . L) / 2: surfaces facing the light are warm, facing away cool. Defaults "
-                 "0.55, 0.3, 0.25, 0.5.");
-      ImGui::SliderFloat("silhouette darkening", &g.goochEdge, 0.0f, 1.0f);
-      helpMarker("Colour x min(1, |N . V| / edge): surfaces seen edge-on go dark, drawing outlines. 0 = off; 0.3 "
-                 "gives thin lines.");
-    }
-    int scheme = g.gradientScheme == volume::GradientScheme::Central ? 0 : 1;
-    if (ImGui::Combo("gradient", &scheme, "central differences\0intermediate differences\0"))
-      g.gradientScheme = scheme ? volume::GradientScheme::Intermediate : volume::GradientScheme::Central;
+    for (const char* name : {"ambient", "diffuse", "specular", "specularPower", "lightAtEye"}) row(name);
+    if (!g.lightAtEye) row("lightDirection");
+    if (g.shading == render::Shading::Gooch)
+      for (const char* name : {"goochBlue", "goochYellow", "goochAlpha", "goochBeta", "goochEdge"}) row(name);
+    row("gradientScheme");
   }
   const bool illustrated = g.boundaryK > 0.0f || g.silhouetteK > 0.0f || g.depthCueK > 0.0f;
   if (illustrated) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
-  if ((g.mode == render::Mode::Composite || g.mode == render::Mode::Tf2d) && ImGui::TreeNode("Illustration (Rheingans and Ebert 2001)")) {
-    ImGui::SliderFloat("boundary k_gs", &g.boundaryK, 0.0f, 20.0f);
-    ImGui::SliderFloat("boundary k_ge", &g.boundaryExp, 0.1f, 4.0f);
-    helpMarker("Opacity x (1 + k_gs (|grad| / max)^k_ge): material boundaries stand out. 0 = off.");
-    ImGui::SliderFloat("silhouette k_ss", &g.silhouetteK, 0.0f, 20.0f);
-    ImGui::SliderFloat("silhouette k_se", &g.silhouetteExp, 0.1f, 8.0f);
-    helpMarker("Opacity x (1 + k_ss (1 - |N . V|)^k_se): surfaces seen edge-on stand out.");
-    ImGui::SliderFloat("depth cue k_ds", &g.depthCueK, 0.0f, 1.0f);
-    ImGui::SliderFloat("depth cue k_de", &g.depthCueExp, 0.1f, 4.0f);
-    helpMarker("Colour mixed towards the background by k_ds depth^k_de: far parts fade.");
+  if ((g.mode == render::Mode::Composite || g.mode == render::Mode::Tf2d) &&
+      ImGui::TreeNode("Illustration (Rheingans and Ebert 2001)")) {
+    for (const char* name : {"boundaryK", "boundaryExp", "silhouetteK", "silhouetteExp", "depthCueK", "depthCueExp"})
+      row(name);
     ImGui::TreePop();
+  }
+  if (g.mode == render::Mode::Composite || g.mode == render::Mode::Tf2d || g.mode == render::Mode::Mida) {
+    if (ImGui::TreeNode("Compositing")) {
+      row("earlyTermination");
+      row("emptySpaceSkipping");
+      row("background");
+      ImGui::TreePop();
+    }
   }
   const bool aoModes = g.mode != render::Mode::Slicer && g.mode != render::Mode::Mip && g.mode != render::Mode::Average;
   if (aoModes && g.aoStrength > 0.0f) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (aoModes && ImGui::TreeNode("Ambient occlusion")) {
-    ImGui::SliderFloat("AO strength", &g.aoStrength, 0.0f, 1.0f);
-    helpMarker("Colour x (1 - strength x occlusion). Occlusion = the opacity a short ray collects, averaged over "
-               "the sample directions (local ambient occlusion after Hernell et al. 2007 / Kroes et al. 2015). "
-               "0 = off: the base modes cost nothing extra.");
-    ImGui::SliderFloat("AO radius", &g.aoRadius, 1.0f, 32.0f, "%.0f voxels");
-    ImGui::SliderInt("AO samples", &g.aoSamples, 1, 128);
-    helpMarker("Directions per point, spread evenly over the sphere. The occlusion grid is computed once per "
-               "transfer function, radius and sample count, on a coarse grid (at most 64 points per axis).");
+    for (const char* name : {"aoStrength", "aoRadius", "aoSamples"}) row(name);
     if (info.aoComputing) {
       ImGui::ProgressBar(info.aoProgress, ImVec2(-1, 0), "computing occlusion");
     } else if (info.aoDims.x > 0) {
@@ -200,13 +172,17 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     ImGui::TreePop();
   }
   if (ImGui::TreeNode("Crop box and clipping plane")) {
+    // One range slider per axis over the crop rows' range (cropMin and cropMax as a pair).
+    const auto& crop = render::renderField("cropMin");
     const char* axes[] = {"crop x", "crop y", "crop z"};
-    for (int k = 0; k < 3; ++k) ImGui::DragFloatRange2(axes[k], &g.cropMin[k], &g.cropMax[k], 0.005f, 0.0f, 1.0f, "%.2f", "%.2f");
-    ImGui::Checkbox("clipping plane", &g.clip);
-    helpMarker("Removes the side the normal points to, beyond `offset` voxels from the centre.");
+    for (int k = 0; k < 3; ++k)
+      ImGui::DragFloatRange2(axes[k], &g.cropMin[k], &g.cropMax[k], 0.005f, static_cast<float>(crop.min),
+                             static_cast<float>(crop.max), "%.2f", "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    helpMarker(crop.help);
+    row("clip");
     if (g.clip) {
-      ImGui::DragFloat3("normal", &g.clipNormal.x, 0.01f, -1.0f, 1.0f);
-      ImGui::DragFloat("offset", &g.clipOffset, 0.5f);
+      row("clipNormal");
+      row("clipOffset");
     }
     if (ImGui::SmallButton("reset cut")) {
       g.cropMin = glm::vec3(0.0f);
@@ -215,22 +191,15 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     }
     ImGui::TreePop();
   }
-  ImGui::SliderFloat("resolution", &s.resolutionScale, 0.25f, 2.0f, "%.2fx");
-  helpMarker("Render resolution relative to the view. While you drag, the view renders at the lower "
-             "'interactive' scale and refines when you stop.");
-  ImGui::SliderFloat("interactive", &s.interactiveScale, 0.1f, 1.0f, "%.2fx");
-  ImGui::SliderFloat("drag target", &s.dragFps, 0.0f, 60.0f, s.dragFps > 0.0f ? "%.0f fps" : "off");
-  helpMarker("While you drag, the resolution drops below 'interactive' as far as the last renders say is needed "
-             "for this many updates per second (0: the interactive scale alone).");
-  ImGui::Checkbox("coarser step while dragging", &s.dragCoarseStep);
-  helpMarker("While you drag, the CPU ray caster samples at twice the step (opacity-corrected, so the picture "
-             "keeps its brightness): half the samples, so a finer preview at the same rate.");
-  ImGui::Checkbox("orthographic", &s.ortho);
+  for (const char* name : {"resolutionScale", "interactiveScale", "dragFps", "dragCoarseStep"})
+    fieldWidget(*fields::find(raycasterFields(), name), s);
+  fieldWidget(*fields::find(raycasterFields(), "ortho"), s);
   ImGui::SameLine();
   if (ImGui::Button("reset camera")) {
-    s.azimuth = 30.0f;
-    s.elevation = 20.0f;
-    s.zoom = 1.0f;
+    const RaycasterSettings defaults;
+    s.azimuth = defaults.azimuth;
+    s.elevation = defaults.elevation;
+    s.zoom = defaults.zoom;
   }
   ImGui::Text("%.0f ms at %d x %d", info.renderMs, info.renderSize.x, info.renderSize.y);
   if (info.probeHit)
@@ -241,6 +210,8 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   ImGui::TextUnformatted(info.command.c_str());
   ImGui::PopTextWrapPos();
   if (ImGui::SmallButton("copy command")) ImGui::SetClipboardText(info.command.c_str());
+  helpMarker("The command names the TF files of the Transfer function panels (--tf, --tf2d): save them there "
+             "first. `vislab render --session S.json --print-command` prints this line for a saved session.");
   howItWorks(helpText("Raycaster"));
   return req;
 }
