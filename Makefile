@@ -5,14 +5,14 @@ BUILD      ?= build
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 PACKAGES   := cmake g++ make pkg-config libglfw3-dev libimgui-dev libglm-dev doctest-dev python3-glad \
               libbenchmark-dev libfftw3-dev libtbb-dev nlohmann-json3-dev libcli11-dev libstb-dev \
-              zlib1g-dev xvfb xauth libgl1-mesa-dri
+              zlib1g-dev xvfb xauth libgl1-mesa-dri clang-format
 SHELL      := /bin/bash
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 FUZZ_SECONDS ?= 20
 FUZZERS    := fld nrrd nii niigz mha vti npy npymem tf tf2d session glsl
 
-.PHONY: all deps configure build run test asan-suite bench bench-compare test-asan fuzz clean
+.PHONY: all deps configure build run test format-check asan-suite bench bench-compare test-asan fuzz clean
 
 all: build
 
@@ -50,7 +50,13 @@ define run_ctest
 	  status=$${PIPESTATUS[0]}; [ $$status -eq 0 ] || { echo "failures: see $(1)/ctest.log"; grep -B2 -A12 'ERROR:' ctest.log | head -80; }; exit $$status
 endef
 
-test: build
+# Every C++ file of the project as .clang-format states it (tables.cpp's generated data is fenced off).
+format-check: deps
+	@echo "== clang-format"
+	@files=$$(git ls-files 'app/*.cpp' 'app/*.h' 'core/*.cpp' 'core/*.h' 'tests/*.cpp' 'tests/*.h'); \
+	  clang-format --dry-run --Werror $$files || { echo "clang-format differs: run clang-format -i on the files above"; exit 1; }
+
+test: format-check build
 	@echo "== Release suite"
 	$(call run_ctest,$(BUILD))
 ifneq ($(SKIP_ASAN),1)

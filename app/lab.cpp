@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -25,12 +25,12 @@
 #include "views/compare_view.h"
 #include "views/field2d_view.h"
 #include "views/heightplot_view.h"
-#include "views/volume_view.h"
 #include "views/shadertoy_view.h"
 #include "views/view.h"
+#include "views/volume_view.h"
 #include "vislab/io/npy.h"
-#include "vislab/io/volume_io.h"
 #include "vislab/io/png.h"
+#include "vislab/io/volume_io.h"
 #include "vislab/isolines/export.h"
 #include "vislab/isolines/polyline.h"
 #include "vislab/util/error.h"
@@ -67,21 +67,21 @@ struct Lab {
   const LabOptions& opt;
   GLFWwindow* window = nullptr;
   AppState state;
-  std::string message;            // last error or notice for the status line
+  std::string message;  // last error or notice for the status line
   smoke::SmokeSolver solver;
-  FieldFrame fa, fb;              // the 2D pipeline's output for A and B
+  FieldFrame fa, fb;  // the 2D pipeline's output for A and B
   gl::ShaderWatcher watcher;
   std::unique_ptr<Field2DView> field2d;
   std::unique_ptr<ShadertoyView> shadertoy;
   std::unique_ptr<HeightplotView> heightplot;
   std::unique_ptr<VolumeView> volume;
-  SideViews sideB;                      // B's views, made when a comparison starts
+  SideViews sideB;                       // B's views, made when a comparison starts
   std::unique_ptr<CompareView> compare;  // composes A and B
-  std::string aVolume, aShader;         // what A's views have been asked to load
-  std::string bVolume, bShader;         // what B's views have been asked to load
+  std::string aVolume, aShader;          // what A's views have been asked to load
+  std::string bVolume, bShader;          // what B's views have been asked to load
   bool wipeDragging = false;
-  bool cursorValid = false;   // one cursor shared by the 2D view and the height plot
-  glm::vec2 cursorCell{0.0f}; // grid cell (fractional; int() is the cell) last hovered in either
+  bool cursorValid = false;    // one cursor shared by the 2D view and the height plot
+  glm::vec2 cursorCell{0.0f};  // grid cell (fractional; int() is the cell) last hovered in either
   TfEditorState tfEditor;
   ShaderEditorState shaderEditor;
   RawLayout rawLayout;
@@ -99,8 +99,8 @@ struct Lab {
   int framesInWindow = 0;
   ViewInput viewInput;
   glm::ivec2 viewSize{640, 480};
-  std::vector<std::string> recent;   // recently opened files, newest first (File > Open recent)
-  std::string recentPath;            // where the list is kept ("" for offline runs)
+  std::vector<std::string> recent;  // recently opened files, newest first (File > Open recent)
+  std::string recentPath;           // where the list is kept ("" for offline runs)
   bool sessionDialog = false, sessionSave = false;
   std::string sessionPath = "session.json";
 
@@ -114,7 +114,8 @@ std::string autosavePath(const LabOptions& opt) {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
   const char* home = std::getenv("HOME");
   if (!xdg && !home) return {};
-  const std::filesystem::path dir = xdg ? std::filesystem::path(xdg) / "vislab" : std::filesystem::path(home) / ".config" / "vislab";
+  const std::filesystem::path dir =
+      xdg ? std::filesystem::path(xdg) / "vislab" : std::filesystem::path(home) / ".config" / "vislab";
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   return ec ? std::string() : (dir / "last-session.json").string();
@@ -163,7 +164,8 @@ void syncFiles(Lab& lab, VolumeView& volume, ShadertoyView& toy, ViewSettings& v
     loadedShader = vs.shadertoy.file;
     toy.setFile(loadedShader, lab.watcher, lab.labTime);
     for (const auto& [k, name] : toy.channelHints())  // what the shader asks for, where nothing is bound
-      if (vs.shadertoy.channels[k].source == ChannelSource::None) channelSourceFromName(name, vs.shadertoy.channels[k].source);
+      if (vs.shadertoy.channels[k].source == ChannelSource::None)
+        channelSourceFromName(name, vs.shadertoy.channels[k].source);
   }
   toy.setToggles(vs.shadertoy.toggles);
 }
@@ -234,9 +236,9 @@ void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field,
 const field::ScalarGrid& sourceField(const smoke::SmokeSolver& solver, const FieldFrame& f, IsolineSource src,
                                      field::ScalarGrid& storage) {
   if (src == IsolineSource::Shown) return f.shown;
-  const smoke::SmokeField k = src == IsolineSource::Density ? smoke::SmokeField::Density
+  const smoke::SmokeField k = src == IsolineSource::Density             ? smoke::SmokeField::Density
                               : src == IsolineSource::VelocityMagnitude ? smoke::SmokeField::VelocityMagnitude
-                                                                         : smoke::SmokeField::ForceMagnitude;
+                                                                        : smoke::SmokeField::ForceMagnitude;
   storage = solver.scalarField(k);
   return storage;
 }
@@ -276,7 +278,8 @@ void exportIsolines(Lab& lab) {
       const auto table = color::colormapTable(cm.kind, cm.numColors, cm.custom);
       std::vector<std::string> colors;
       for (const auto& l : lab.fa.isoLevels) {
-        const color::Rgb c = lab.state.isolines.colorByValue ? color::mapValue(cm.mapping, table, l.value) : color::Rgb{0.1f, 0.1f, 0.1f};
+        const color::Rgb c = lab.state.isolines.colorByValue ? color::mapValue(cm.mapping, table, l.value)
+                                                             : color::Rgb{0.1f, 0.1f, 0.1f};
         char b[8];
         std::snprintf(b, sizeof b, "#%02x%02x%02x", int(c.r * 255), int(c.g * 255), int(c.b * 255));
         colors.push_back(b);
@@ -294,8 +297,8 @@ void exportIsolines(Lab& lab) {
 
 // Draws one side's stitched isolines over its 2D view image (ImGui draw list: any width, labels). origin is
 // where that side's picture starts on screen; clip limits the drawing (the wipe's half).
-void drawIsolineOverlay(const FieldFrame& f, const Field2DView& view, const IsolineSettings& is, const ColormapSettings& cm,
-                        ImVec2 origin, ImVec2 clipMin, ImVec2 clipMax) {
+void drawIsolineOverlay(const FieldFrame& f, const Field2DView& view, const IsolineSettings& is,
+                        const ColormapSettings& cm, ImVec2 origin, ImVec2 clipMin, ImVec2 clipMax) {
   if (f.isoLines.empty() || f.shown.empty()) return;
   const glm::ivec4 vp = view.viewport();
   const float fbH = static_cast<float>(view.target().height());
@@ -317,7 +320,8 @@ void drawIsolineOverlay(const FieldFrame& f, const Field2DView& view, const Isol
     for (const auto& line : f.isoLines[k]) {
       pts.clear();
       for (const auto& p : line.points) pts.push_back(toScreen(p));
-      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, line.closed ? ImDrawFlags_Closed : 0, is.lineWidth);
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, line.closed ? ImDrawFlags_Closed : 0,
+                      is.lineWidth);
     }
     if (!is.labels) continue;
     char text[32];
@@ -367,9 +371,12 @@ void handleKeys(Lab& lab) {
   const ImGuiIO& io = ImGui::GetIO();
   auto restore = [&](const std::string& json) { restoreSnapshot(lab, json); };
   if (!io.WantCaptureKeyboard) {
-    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z)) && lab.history.canUndo()) restore(lab.history.undo());
-    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y)) && lab.history.canRedo()) restore(lab.history.redo());
-    if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) lab.state.simulation.running = !lab.state.simulation.running;
+    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z)) && lab.history.canUndo())
+      restore(lab.history.undo());
+    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y)) && lab.history.canRedo())
+      restore(lab.history.redo());
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space)))
+      lab.state.simulation.running = !lab.state.simulation.running;
     if (!io.KeyCtrl && ImGui::IsKeyPressed('R')) {
       if (lab.state.view == ViewKind::HeightPlot) lab.state.heightplot.camera = HeightplotSettings{}.camera;
       if (lab.state.view == ViewKind::Volume) {
@@ -398,13 +405,14 @@ void drawShortcuts(Lab& lab) {
   if (!lab.showShortcuts) return;
   ImGui::SetNextWindowPos(ImVec2(420, 60), ImGuiCond_Appearing);
   ImGui::Begin("Shortcuts (F1)", &lab.showShortcuts, ImGuiWindowFlags_AlwaysAutoResize);
-  ImGui::TextUnformatted("Ctrl+Z / Ctrl+Y   undo / redo any settings change\n"
-                         "Space             pause or run the simulation\n"
-                         "R                 reset the camera (height plot, volume)\n"
-                         "F1                this list\n"
-                         "Mouse             drag on the 2D field stirs it; in 3D views left drag rotates,\n"
-                         "                  right drag pans (height plot) or zooms (volume), wheel zooms\n"
-                         "Drop a file       a volume, a .glsl ShaderToy shader or a .json session");
+  ImGui::TextUnformatted(
+      "Ctrl+Z / Ctrl+Y   undo / redo any settings change\n"
+      "Space             pause or run the simulation\n"
+      "R                 reset the camera (height plot, volume)\n"
+      "F1                this list\n"
+      "Mouse             drag on the 2D field stirs it; in 3D views left drag rotates,\n"
+      "                  right drag pans (height plot) or zooms (volume), wheel zooms\n"
+      "Drop a file       a volume, a .glsl ShaderToy shader or a .json session");
   ImGui::End();
 }
 
@@ -419,8 +427,9 @@ void drawScreenshotDialog(Lab& lab) {
   ImGui::BeginDisabled(!lab.screenshotViewOnly);
   ImGui::Checkbox("2x resolution", &lab.screenshotDouble);
   ImGui::EndDisabled();
-  helpMarker("The view renders once more at twice its size for the picture (for figures in papers). The "
-             "isolines and labels drawn over the 2D view are in window screenshots only.");
+  helpMarker(
+      "The view renders once more at twice its size for the picture (for figures in papers). The "
+      "isolines and labels drawn over the 2D view are in window screenshots only.");
   if (ImGui::Button("Save")) {
     lab.screenshotPending = true;  // written after this frame is drawn
     ImGui::CloseCurrentPopup();
@@ -504,12 +513,16 @@ struct SideRefs {
   VolumeView* volume;
   ShadertoyView* shadertoy;
 };
-SideRefs sideA(Lab& lab) { return {lab.field2d.get(), lab.heightplot.get(), lab.volume.get(), lab.shadertoy.get()}; }
+SideRefs sideA(Lab& lab) {
+  return {lab.field2d.get(), lab.heightplot.get(), lab.volume.get(), lab.shadertoy.get()};
+}
 SideRefs sideB(Lab& lab) {
   auto& b = lab.sideB;
   return {b.field2d.get(), b.heightplot.get(), b.volume.get(), b.shadertoy.get()};
 }
-bool comparing(const Lab& lab) { return lab.state.compare.enabled && lab.sideB.field2d && lab.compare; }
+bool comparing(const Lab& lab) {
+  return lab.state.compare.enabled && lab.sideB.field2d && lab.compare;
+}
 
 // Makes B's views (once) and keeps B's volume and shader file loaded as B's settings say.
 void ensureSideB(Lab& lab) {
@@ -562,7 +575,8 @@ void updateVolumeInfo(Lab& lab) {
   vi.aoDims = ao.dims;
   vi.renderMs = volume.lastRenderMs();
   vi.renderSize = volume.lastRenderSize();
-  const glm::ivec2 size = comparing(lab) ? CompareView::sideSize(lab.state.compare.layout, lab.viewSize.x, lab.viewSize.y) : lab.viewSize;
+  const glm::ivec2 size =
+      comparing(lab) ? CompareView::sideSize(lab.state.compare.layout, lab.viewSize.x, lab.viewSize.y) : lab.viewSize;
   vi.command = renderCommand(rs, size.x, size.y);
   vi.probeHit = lab.state.view == ViewKind::Volume && lab.viewInput.hovered &&
                 volume.probe(rs, sideInput(lab, lab.viewInput).mouse, size.x, size.y, vi.probePos, vi.probeValue);
@@ -594,7 +608,6 @@ void handleDrops(Lab& lab) {
   lab.dropped.clear();
 }
 
-
 void drawPanels(Lab& lab) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(vp->WorkPos);
@@ -605,7 +618,8 @@ void drawPanels(Lab& lab) {
   if (ImGui::Combo("view", &view, "field2d\0heightplot\0volume\0shadertoy\0")) s.view = static_cast<ViewKind>(view);
   if (s.compare.enabled) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Compare")) {
-    const auto req = drawComparePanel(s.compare, s.compare.enabled ? settingsDifferences(s, s.b, s.view) : std::vector<std::string>{});
+    const auto req = drawComparePanel(
+        s.compare, s.compare.enabled ? settingsDifferences(s, s.b, s.view) : std::vector<std::string>{});
     if (req.start || req.copyAToB) s.b = static_cast<const ViewSettings&>(s);
     if (req.swap) std::swap(static_cast<ViewSettings&>(s), s.b);
     if (s.compare.enabled) ensureSideB(lab);
@@ -641,8 +655,8 @@ void drawPanels(Lab& lab) {
     const auto req = drawRaycasterPanel(s.raycaster, lab.volumeInfo, lab.rawLayout);
     if (req.loadRaw) {
       const RawLayout& r = lab.rawLayout;
-      side.volume->requestLoadRaw(r.path, {r.dims[0], r.dims[1], r.dims[2]}, static_cast<io::VoxelType>(r.type), r.bigEndian,
-                                 static_cast<size_t>(r.headerBytes));
+      side.volume->requestLoadRaw(r.path, {r.dims[0], r.dims[1], r.dims[2]}, static_cast<io::VoxelType>(r.type),
+                                  r.bigEndian, static_cast<size_t>(r.headerBytes));
       s.view = ViewKind::Volume;
     }
     if (!req.load.empty()) {
@@ -653,7 +667,8 @@ void drawPanels(Lab& lab) {
     if (req.cancelLoad) side.volume->cancelLoad();
   }
   ImGui::SetNextItemOpen(volumeFirst, ImGuiCond_Once);
-  if (ImGui::CollapsingHeader("Transfer function")) drawTransferFunctionPanel(s.raycaster, lab.volumeInfo, lab.tfEditor, lab.message);
+  if (ImGui::CollapsingHeader("Transfer function"))
+    drawTransferFunctionPanel(s.raycaster, lab.volumeInfo, lab.tfEditor, lab.message);
   ImGui::SetNextItemOpen(tf2dFirst, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("2D transfer function")) drawTf2dPanel(s.raycaster, lab.volumeInfo, lab.message);
   ImGui::SetNextItemOpen(s.view == ViewKind::ShaderToy, ImGuiCond_Once);
@@ -691,10 +706,14 @@ void drawPanels(Lab& lab) {
 // One side's picture of the current view.
 SidePicture sidePicture(const Lab& lab, const SideRefs& v) {
   switch (lab.state.view) {
-    case ViewKind::ShaderToy: return {v.shadertoy->target().colorTexture(), true};
-    case ViewKind::HeightPlot: return {v.heightplot->target().colorTexture(), true};
-    case ViewKind::Volume: return {v.volume->texture(), v.volume->textureFlipped()};
-    default: return {v.field2d->target().colorTexture(), true};
+    case ViewKind::ShaderToy:
+      return {v.shadertoy->target().colorTexture(), true};
+    case ViewKind::HeightPlot:
+      return {v.heightplot->target().colorTexture(), true};
+    case ViewKind::Volume:
+      return {v.volume->texture(), v.volume->textureFlipped()};
+    default:
+      return {v.field2d->target().colorTexture(), true};
   }
 }
 
@@ -707,7 +726,8 @@ SidePicture currentPicture(Lab& lab) {
 // The view pixel under the cursor, mapped into one side's picture (side by side: either half).
 ViewInput sideInput(const Lab& lab, ViewInput in) {
   if (comparing(lab) && lab.state.compare.layout == CompareLayout::SideBySide) {
-    const float half = static_cast<float>(CompareView::sideSize(CompareLayout::SideBySide, lab.viewSize.x, lab.viewSize.y).x);
+    const float half =
+        static_cast<float>(CompareView::sideSize(CompareLayout::SideBySide, lab.viewSize.x, lab.viewSize.y).x);
     if (in.mouse.x >= half) in.mouse.x -= half;
   }
   return in;
@@ -735,8 +755,8 @@ void drawProbe(Lab& lab) {
   const float gy = 0.5f * (lab.fa.shown.atWrap(x, y + 1) - lab.fa.shown.atWrap(x, y - 1));
   std::string text;
   char line[160];
-  std::snprintf(line, sizeof line, "cell (%d, %d)\nvalue %.4g (raw %.4g)\ngradient (%.3g, %.3g)", x, y, lab.fa.shown.at(x, y),
-                raw.at(x, y), gx, gy);
+  std::snprintf(line, sizeof line, "cell (%d, %d)\nvalue %.4g (raw %.4g)\ngradient (%.3g, %.3g)", x, y,
+                lab.fa.shown.at(x, y), raw.at(x, y), gx, gy);
   text = line;
   if (comparing(lab) && !lab.fb.shown.empty() && lab.fb.shown.width == n) {
     std::snprintf(line, sizeof line, "\nB: value %.4g", lab.fb.shown.at(x, y));
@@ -759,7 +779,8 @@ void drawCursorMarker(Lab& lab, ImVec2 origin) {
     dl->AddRect(a, ImVec2(a.x + std::max(sx, 3.0f), a.y + std::max(sy, 3.0f)), col, 0.0f, 0, 2.0f);
   } else if (lab.state.view == ViewKind::HeightPlot) {
     glm::vec2 px;
-    if (lab.heightplot->project(sample, px)) dl->AddCircle(ImVec2(origin.x + px.x, origin.y + px.y), 5.0f, col, 16, 2.0f);
+    if (lab.heightplot->project(sample, px))
+      dl->AddCircle(ImVec2(origin.x + px.x, origin.y + px.y), 5.0f, col, 16, 2.0f);
   }
 }
 
@@ -778,7 +799,8 @@ void handleWipe(Lab& lab, ImVec2 origin, ImVec2 size, ViewInput& in) {
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const bool near = in.hovered && std::fabs(m.x - x) < 8.0f;
-  dl->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + size.y), near || lab.wipeDragging ? IM_COL32(255, 200, 0, 255) : IM_COL32(255, 255, 255, 200), 2.0f);
+  dl->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + size.y),
+              near || lab.wipeDragging ? IM_COL32(255, 200, 0, 255) : IM_COL32(255, 255, 255, 200), 2.0f);
   dl->AddCircleFilled(ImVec2(x, origin.y + 0.5f * size.y), 6.0f, IM_COL32(255, 200, 0, 255));
   if (near) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
 }
@@ -788,7 +810,8 @@ void drawSideLabels(const Lab& lab, ImVec2 origin, ImVec2 size) {
   if (!comparing(lab)) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   auto label = [&](ImVec2 at, const char* text) {
-    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + ImGui::CalcTextSize(text).x + 4, at.y + ImGui::GetFontSize() + 2),
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2),
+                      ImVec2(at.x + ImGui::CalcTextSize(text).x + 4, at.y + ImGui::GetFontSize() + 2),
                       IM_COL32(0, 0, 0, 170), 3.0f);
     dl->AddText(at, IM_COL32(255, 255, 255, 255), text);
   };
@@ -797,7 +820,8 @@ void drawSideLabels(const Lab& lab, ImVec2 origin, ImVec2 size) {
     label(ImVec2(origin.x + 10, origin.y + 8), "|A - B|");
     return;
   }
-  const float bx = layout == CompareLayout::SideBySide ? origin.x + 0.5f * size.x : origin.x + lab.state.compare.wipe * size.x;
+  const float bx =
+      layout == CompareLayout::SideBySide ? origin.x + 0.5f * size.x : origin.x + lab.state.compare.wipe * size.x;
   label(ImVec2(origin.x + 10, origin.y + 8), "A");
   label(ImVec2(std::min(bx + 10, origin.x + size.x - 24), origin.y + 8), "B");
   if (layout == CompareLayout::SideBySide)
@@ -836,13 +860,16 @@ void drawViewWindow(Lab& lab) {
       drawIsolineOverlay(lab.fa, *lab.field2d, lab.state.isolines, lab.state.colormap, origin, origin, end);
     } else if (c.layout == CompareLayout::SideBySide) {
       const float half = 0.5f * avail.x;
-      drawIsolineOverlay(lab.fa, *lab.field2d, lab.state.isolines, lab.state.colormap, origin, origin, ImVec2(origin.x + half, end.y));
-      drawIsolineOverlay(lab.fb, *lab.sideB.field2d, lab.state.b.isolines, lab.state.b.colormap, ImVec2(origin.x + half, origin.y),
-                         ImVec2(origin.x + half, origin.y), end);
+      drawIsolineOverlay(lab.fa, *lab.field2d, lab.state.isolines, lab.state.colormap, origin, origin,
+                         ImVec2(origin.x + half, end.y));
+      drawIsolineOverlay(lab.fb, *lab.sideB.field2d, lab.state.b.isolines, lab.state.b.colormap,
+                         ImVec2(origin.x + half, origin.y), ImVec2(origin.x + half, origin.y), end);
     } else if (c.layout == CompareLayout::Wipe) {
       const float x = origin.x + c.wipe * avail.x;
-      drawIsolineOverlay(lab.fa, *lab.field2d, lab.state.isolines, lab.state.colormap, origin, origin, ImVec2(x, end.y));
-      drawIsolineOverlay(lab.fb, *lab.sideB.field2d, lab.state.b.isolines, lab.state.b.colormap, origin, ImVec2(x, origin.y), end);
+      drawIsolineOverlay(lab.fa, *lab.field2d, lab.state.isolines, lab.state.colormap, origin, origin,
+                         ImVec2(x, end.y));
+      drawIsolineOverlay(lab.fb, *lab.sideB.field2d, lab.state.b.isolines, lab.state.b.colormap, origin,
+                         ImVec2(x, origin.y), end);
     }
   }
   drawCursorMarker(lab, origin);
@@ -854,7 +881,8 @@ void drawViewWindow(Lab& lab) {
 }
 
 // Renders one side's view at w x h. Only A takes the mouse (the camera is shared: B copies A's).
-void renderSide(Lab& lab, const SideRefs& v, ViewSettings& vs, FieldFrame& f, const ViewInput& in, bool isA, int w, int h, float dt) {
+void renderSide(Lab& lab, const SideRefs& v, ViewSettings& vs, FieldFrame& f, const ViewInput& in, bool isA, int w,
+                int h, float dt) {
   switch (lab.state.view) {
     case ViewKind::ShaderToy: {
       // The channels can read this side's colormap, its shown field and its loaded volume.
@@ -1007,8 +1035,9 @@ void printDragStats(const std::vector<VolumeView::DragRender>& d) {
     if (r.intervalMs > 0.0f) interval.push_back(r.intervalMs);
   }
   const float gap = medianOf(interval);
-  std::printf("volume while dragging: %zu renders, median %.2f ms at %.0f pixels; median %.2f ms between images (%.1f fps)\n",
-              d.size(), medianOf(ms), medianOf(pixels), gap, gap > 0.0f ? 1000.0f / gap : 0.0f);
+  std::printf(
+      "volume while dragging: %zu renders, median %.2f ms at %.0f pixels; median %.2f ms between images (%.1f fps)\n",
+      d.size(), medianOf(ms), medianOf(pixels), gap, gap > 0.0f ? 1000.0f / gap : 0.0f);
 }
 
 int loop(Lab& lab) {
@@ -1065,8 +1094,10 @@ int loop(Lab& lab) {
     if (lab.screenshotPending) {
       lab.screenshotPending = false;
       try {
-        if (lab.screenshotViewOnly) saveViewScaled(lab, lab.screenshotPath, lab.screenshotDouble ? 2 : 1);
-        else saveWindowPng(lab, lab.screenshotPath);
+        if (lab.screenshotViewOnly)
+          saveViewScaled(lab, lab.screenshotPath, lab.screenshotDouble ? 2 : 1);
+        else
+          saveWindowPng(lab, lab.screenshotPath);
         lab.message = "saved " + lab.screenshotPath;
       } catch (const std::exception& e) {
         lab.message = std::string("error: ") + e.what();
@@ -1081,8 +1112,10 @@ int loop(Lab& lab) {
     }
     if (offline && lab.frame >= lab.opt.frames) {
       if (!lab.opt.screenshot.empty()) {
-        if (lab.opt.screenshotView) saveViewScaled(lab, lab.opt.screenshot, lab.opt.screenshotScale);
-        else saveWindowPng(lab, lab.opt.screenshot);
+        if (lab.opt.screenshotView)
+          saveViewScaled(lab, lab.opt.screenshot, lab.opt.screenshotScale);
+        else
+          saveWindowPng(lab, lab.opt.screenshot);
       }
       break;
     }

@@ -5,19 +5,19 @@ namespace vislab::app {
 
 // GUI options from the command line (docs/conventions.md#command-line).
 struct LabOptions {
-  std::string session;     // --session FILE.json
-  std::string volume;      // --volume PATH|builtin:NAME
-  std::string view;        // --view field2d|heightplot|volume|shadertoy
-  std::string shadertoy;   // --shadertoy FILE.glsl
-  int width = 1280;        // --size WxH
+  std::string session;    // --session FILE.json
+  std::string volume;     // --volume PATH|builtin:NAME
+  std::string view;       // --view field2d|heightplot|volume|shadertoy
+  std::string shadertoy;  // --shadertoy FILE.glsl
+  int width = 1280;       // --size WxH
   int height = 720;
-  int frames = 0;          // --frames N (0: run until closed)
-  std::string screenshot;  // --screenshot OUT.png (after the last frame)
+  int frames = 0;               // --frames N (0: run until closed)
+  std::string screenshot;       // --screenshot OUT.png (after the last frame)
   bool screenshotView = false;  // --screenshot-view: the view alone, not the whole window
   int screenshotScale = 1;      // --screenshot-scale 1|2: the view rendered at that multiple of its size
-  double timeStep = 0.0;   // --time-step S (0: real time; --frames alone implies 1/60)
-  std::string record;      // --record DIR: one PNG per frame
-  std::string shaderRoot;  // folder that holds shaders/
+  double timeStep = 0.0;        // --time-step S (0: real time; --frames alone implies 1/60)
+  std::string record;           // --record DIR: one PNG per frame
+  std::string shaderRoot;       // folder that holds shaders/
 };
 
 // Opens the window and runs the lab; returns the process exit code.

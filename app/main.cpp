@@ -22,12 +22,12 @@ std::string findShaderRoot(const char* argv0) {
   return exe.parent_path().parent_path().string();
 }
 
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"vislab: a lab for scientific visualization (smoke, colormaps, isolines, volumes, shaders).\n"
-               "Without a subcommand it opens the lab window."};
+  CLI::App app{
+      "vislab: a lab for scientific visualization (smoke, colormaps, isolines, volumes, shaders).\n"
+      "Without a subcommand it opens the lab window."};
   vislab::app::LabOptions lab;
   std::string size;
   app.add_option("--session", lab.session, "open a session file (JSON)");
@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
   app.add_option("--frames", lab.frames, "render N frames, then exit (with --screenshot / --record)");
   app.add_option("--screenshot", lab.screenshot, "after the last frame, save the whole window as PNG");
   app.add_flag("--screenshot-view", lab.screenshotView, "with --screenshot: save the view alone, not the whole window");
-  app.add_option("--screenshot-scale", lab.screenshotScale, "with --screenshot-view: render the view at 1x or 2x its size");
+  app.add_option("--screenshot-scale", lab.screenshotScale,
+                 "with --screenshot-view: render the view at 1x or 2x its size");
   app.add_option("--time-step", lab.timeStep, "fixed lab time per frame in seconds (repeatable frames)");
   app.add_option("--record", lab.record, "with --frames: write DIR/frame_NNNNN.png for every frame");
   vislab::cli::Runner run;
@@ -70,7 +71,8 @@ int main(int argc, char** argv) {
     if (lab.frames < 0) throw vislab::Error("--frames", "must be >= 0");
     if (!(lab.timeStep >= 0.0 && lab.timeStep < 3600.0)) throw vislab::Error("--time-step", "must be in [0, 3600)");
     if (!lab.screenshot.empty() && lab.frames == 0) lab.frames = 1;
-    if (lab.screenshotScale != 1 && lab.screenshotScale != 2) throw vislab::Error("--screenshot-scale", "choose 1 or 2");
+    if (lab.screenshotScale != 1 && lab.screenshotScale != 2)
+      throw vislab::Error("--screenshot-scale", "choose 1 or 2");
     if (lab.screenshotScale == 2) lab.screenshotView = true;
     lab.shaderRoot = findShaderRoot(argv[0]);
     return vislab::app::runLab(lab);

@@ -16,9 +16,9 @@ std::vector<RaycasterField> makeTable() {
   return {
       field<&R::azimuth>({"azimuth", "azimuth", -1, "--azimuth", "azimuth", "Camera angle about +z, degrees."}, -1e4,
                          1e4, kImage),
-      field<&R::elevation>({"elevation", "elevation", -1, "--elevation", "elevation",
-                            "Camera angle above the xy plane, degrees."},
-                           -90, 90, kImage),
+      field<&R::elevation>(
+          {"elevation", "elevation", -1, "--elevation", "elevation", "Camera angle above the xy plane, degrees."}, -90,
+          90, kImage),
       field<&R::zoom>({"zoom", "zoom", -1, "--zoom", "zoom", "Magnification (1: the course's camera distance)."}, 0.01,
                       100, kImage),
       field<&R::ortho>({"ortho", "ortho", -1, "--ortho", "orthographic", "Orthographic projection."}, 0, 1, kImage),
@@ -41,9 +41,8 @@ std::vector<RaycasterField> makeTable() {
       field<&R::tfAutoDefault>({"tfAutoDefault", "tfAutoDefault", -1, nullptr, "course TF on load",
                                 "Set the course's default TF when a volume loads."},
                                0, 1, 0),
-      field<&R::histogramLog>({"histogramLog", "histogramLog", -1, nullptr, "log histogram",
-                               "Log counts behind the TF editors."},
-                              0, 1, 0),
+      field<&R::histogramLog>(
+          {"histogramLog", "histogramLog", -1, nullptr, "log histogram", "Log counts behind the TF editors."}, 0, 1, 0),
   };
 }
 
@@ -69,7 +68,8 @@ std::string renderCommand(const RaycasterSettings& rs, int w, int h) {
   RaycasterSettings base = commandLineDefaults();
   // The command's iso default is the middle of the value range: state the lab's value in iso mode.
   base.render.isoValue = rs.render.mode == render::Mode::Iso ? std::nanf("") : rs.render.isoValue;
-  std::vector<std::string> args = {"vislab", "render", rs.volume, "--size", std::to_string(w) + "x" + std::to_string(h)};
+  std::vector<std::string> args = {"vislab", "render", rs.volume, "--size",
+                                   std::to_string(w) + "x" + std::to_string(h)};
   fields::appendArguments(raycasterFields(), rs, base, args);
   fields::appendArguments(render::renderFields(), rs.render, base.render, args);
   const auto mode = rs.render.mode;

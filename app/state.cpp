@@ -23,7 +23,8 @@ const char* kDeciderNames[] = {"midpoint", "asymptotic"};
 const char* kSourceNames[] = {"shown", "density", "velocity", "force"};
 const char* kColorModeNames[] = {"colormap", "gradient", "bivariate"};
 const char* kLayoutNames[] = {"side-by-side", "wipe", "difference"};
-const char* kChannelNames[] = {"none", "image", "colormap", "field", "volume", "bufferA", "bufferB", "bufferC", "bufferD"};
+const char* kChannelNames[] = {"none",    "image",   "colormap", "field",  "volume",
+                               "bufferA", "bufferB", "bufferC",  "bufferD"};
 const char* kFilterNames[] = {"nearest", "linear", "mipmap"};
 enum class ColorModeIndex : int {};
 
@@ -38,7 +39,9 @@ E enumFrom(const json& j, const char* (&names)[N], E fallback) {
     if (j.get<std::string>() == names[i]) return static_cast<E>(i);
   return fallback;
 }
-json rgb(const color::Rgb& c) { return json::array({c.r, c.g, c.b}); }
+json rgb(const color::Rgb& c) {
+  return json::array({c.r, c.g, c.b});
+}
 void rgbFrom(const json& j, color::Rgb& c) {
   if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number())
     c = {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
@@ -59,8 +62,11 @@ void floats(const json& j, const char* key, float* out, size_t n) {
     if (j[key][i].is_number()) out[i] = j[key][i].get<float>();
 }
 json cameraJson(const render::OrbitCamera& c) {
-  return {{"target", {c.target.x, c.target.y, c.target.z}}, {"yaw", c.yawDeg}, {"pitch", c.pitchDeg},
-          {"distance", c.distance}, {"fovY", c.fovYDeg}};
+  return {{"target", {c.target.x, c.target.y, c.target.z}},
+          {"yaw", c.yawDeg},
+          {"pitch", c.pitchDeg},
+          {"distance", c.distance},
+          {"fovY", c.fovYDeg}};
 }
 void cameraFrom(const json& j, render::OrbitCamera& c) {
   float t[3] = {c.target.x, c.target.y, c.target.z};
@@ -81,10 +87,14 @@ const json& sub(const json& j, const char* key) {
 template <typename S>
 json fieldJson(const fields::Field<S>& f, const fields::Value& v) {
   switch (f.kind) {
-    case fields::Kind::Enum: return f.names->name(static_cast<int>(v.v[0]));
-    case fields::Kind::Bool: return v.v[0] != 0.0;
-    case fields::Kind::Int: return static_cast<int>(v.v[0]);
-    case fields::Kind::Float: return static_cast<float>(v.v[0]);
+    case fields::Kind::Enum:
+      return f.names->name(static_cast<int>(v.v[0]));
+    case fields::Kind::Bool:
+      return v.v[0] != 0.0;
+    case fields::Kind::Int:
+      return static_cast<int>(v.v[0]);
+    case fields::Kind::Float:
+      return static_cast<float>(v.v[0]);
     default: {
       json a = json::array();
       for (int i = 0; i < v.n; ++i) a.push_back(static_cast<float>(v.v[i]));
@@ -105,13 +115,17 @@ bool fieldFrom(const fields::Field<S>& f, const json& x, fields::Value& v, std::
     return i >= 0;
   }
   if (f.kind == fields::Kind::Bool) {
-    if (!x.is_boolean()) why = "expected true or false";
-    else v.v[0] = x.get<bool>();
+    if (!x.is_boolean())
+      why = "expected true or false";
+    else
+      v.v[0] = x.get<bool>();
     return x.is_boolean();
   }
   if (v.n == 1) {
-    if (!x.is_number()) why = "expected a number";
-    else v.v[0] = f.kind == fields::Kind::Int ? x.get<double>() : static_cast<float>(x.get<double>());
+    if (!x.is_number())
+      why = "expected a number";
+    else
+      v.v[0] = f.kind == fields::Kind::Int ? x.get<double>() : static_cast<float>(x.get<double>());
     return x.is_number();
   }
   const bool ok = x.is_array() && x.size() == static_cast<size_t>(v.n) &&
@@ -174,11 +188,19 @@ json raycasterJson(const RaycasterSettings& r) {
   json pts = json::array(), ws = json::array();
   for (const auto& p : r.tfPoints) pts.push_back({p.value, p.rgba.x, p.rgba.y, p.rgba.z, p.rgba.w});
   for (const auto& w : r.tf2dWidgets)
-    ws.push_back({{"intensity", w.intensity}, {"radius", w.radius}, {"color", {w.color.x, w.color.y, w.color.z, w.color.w}},
+    ws.push_back({{"intensity", w.intensity},
+                  {"radius", w.radius},
+                  {"color", {w.color.x, w.color.y, w.color.z, w.color.w}},
                   {"shape", w.shape == tf::WidgetShape::Rectangle ? "rectangle" : "triangle"},
-                  {"gradient", {w.gradientLo, w.gradientHi}}, {"second", {w.secondLo, w.secondHi}}});
-  json j = {{"volume", r.volume}, {"tf", pts}, {"tf2d", ws}, {"tfPath", r.tfPath}, {"tf2dPath", r.tf2dPath},
-            {"browseFolder", r.browseFolder}, {"backend", r.gpu ? "gpu" : "cpu"}};
+                  {"gradient", {w.gradientLo, w.gradientHi}},
+                  {"second", {w.secondLo, w.secondHi}}});
+  json j = {{"volume", r.volume},
+            {"tf", pts},
+            {"tf2d", ws},
+            {"tfPath", r.tfPath},
+            {"tf2dPath", r.tf2dPath},
+            {"browseFolder", r.browseFolder},
+            {"backend", r.gpu ? "gpu" : "cpu"}};
   writeFields(render::renderFields(), r.render, j);
   writeFields(raycasterFields(), r, j);
   return j;
@@ -212,8 +234,11 @@ void raycasterFrom(const json& j, RaycasterSettings& r, const std::string& prefi
 json channelsJson(const std::array<ChannelSettings, 4>& cs) {
   json a = json::array();
   for (const auto& c : cs)
-    a.push_back({{"source", enumName(c.source, kChannelNames)}, {"file", c.file}, {"filter", enumName(c.filter, kFilterNames)},
-                 {"wrap", c.repeat ? "repeat" : "clamp"}, {"vflip", c.vflip}});
+    a.push_back({{"source", enumName(c.source, kChannelNames)},
+                 {"file", c.file},
+                 {"filter", enumName(c.filter, kFilterNames)},
+                 {"wrap", c.repeat ? "repeat" : "clamp"},
+                 {"vflip", c.vflip}});
   return a;
 }
 
@@ -232,7 +257,8 @@ void channelsFrom(const json& j, std::array<ChannelSettings, 4>& cs) {
 
 json buffersJson(const std::array<BufferPass, 4>& bs) {
   json a = json::array();
-  for (const auto& b : bs) a.push_back({{"enabled", b.enabled}, {"file", b.file}, {"channels", channelsJson(b.channels)}});
+  for (const auto& b : bs)
+    a.push_back({{"enabled", b.enabled}, {"file", b.file}, {"channels", channelsJson(b.channels)}});
   return a;
 }
 
@@ -242,34 +268,60 @@ json viewJson(const ViewSettings& s) {
   const auto& m = cm.mapping;
   return json{
       {"preprocessing",
-       {{"quantize", pp.quantize}, {"bits", pp.bits}, {"blur", pp.blur}, {"gradients", pp.gradients},
+       {{"quantize", pp.quantize},
+        {"bits", pp.bits},
+        {"blur", pp.blur},
+        {"gradients", pp.gradients},
         {"gradientPart", enumName(pp.gradientPart, kGradientNames)}}},
       {"colormap",
-       {{"name", color::colormapName(cm.kind)}, {"numColors", cm.numColors}, {"clampMin", m.clampMin},
-        {"clampMax", m.clampMax}, {"autoRange", cm.autoRange},
-        {"scaling", m.scaling == color::Scaling::Log ? "log" : "linear"}, {"distinctOutOfRange", m.distinctOutOfRange},
-        {"belowColor", rgb(m.belowColor)}, {"aboveColor", rgb(m.aboveColor)}, {"nanColor", rgb(m.nanColor)},
-        {"diverging", m.diverging}, {"centerValue", m.centerValue},
+       {{"name", color::colormapName(cm.kind)},
+        {"numColors", cm.numColors},
+        {"clampMin", m.clampMin},
+        {"clampMax", m.clampMax},
+        {"autoRange", cm.autoRange},
+        {"scaling", m.scaling == color::Scaling::Log ? "log" : "linear"},
+        {"distinctOutOfRange", m.distinctOutOfRange},
+        {"belowColor", rgb(m.belowColor)},
+        {"aboveColor", rgb(m.aboveColor)},
+        {"nanColor", rgb(m.nanColor)},
+        {"diverging", m.diverging},
+        {"centerValue", m.centerValue},
         {"custom", json::array({rgb(cm.custom[0]), rgb(cm.custom[1]), rgb(cm.custom[2])})},
         {"linearFilter", cm.linearFilter}}},
       {"heightplot",
-       {{"heightScale", s.heightplot.heightScale}, {"heightSource", enumName(s.heightplot.heightSource, kSourceNames)},
+       {{"heightScale", s.heightplot.heightScale},
+        {"heightSource", enumName(s.heightplot.heightSource, kSourceNames)},
         {"colorSource", enumName(s.heightplot.colorSource, kSourceNames)},
         {"colorMode", kColorModeNames[std::clamp(s.heightplot.colorMode, 0, 2)]},
-        {"gradientScale", s.heightplot.gradientScale}, {"shading", s.heightplot.shading},
-        {"material", s.heightplot.material}, {"light", s.heightplot.light}, {"wireframe", s.heightplot.wireframe},
+        {"gradientScale", s.heightplot.gradientScale},
+        {"shading", s.heightplot.shading},
+        {"material", s.heightplot.material},
+        {"light", s.heightplot.light},
+        {"wireframe", s.heightplot.wireframe},
         {"camera", cameraJson(s.heightplot.camera)}}},
       {"isolines",
-       {{"enabled", s.isolines.enabled}, {"count", s.isolines.count}, {"rangeMin", s.isolines.rangeMin},
-        {"rangeMax", s.isolines.rangeMax}, {"useColormapRange", s.isolines.useColormapRange},
-        {"interp", enumName(s.isolines.placement, kPlacementNames)}, {"decider", enumName(s.isolines.decider, kDeciderNames)},
-        {"source", enumName(s.isolines.source, kSourceNames)}, {"colorByValue", s.isolines.colorByValue},
-        {"color", rgb(s.isolines.color)}, {"lineWidth", s.isolines.lineWidth}, {"labels", s.isolines.labels},
+       {{"enabled", s.isolines.enabled},
+        {"count", s.isolines.count},
+        {"rangeMin", s.isolines.rangeMin},
+        {"rangeMax", s.isolines.rangeMax},
+        {"useColormapRange", s.isolines.useColormapRange},
+        {"interp", enumName(s.isolines.placement, kPlacementNames)},
+        {"decider", enumName(s.isolines.decider, kDeciderNames)},
+        {"source", enumName(s.isolines.source, kSourceNames)},
+        {"colorByValue", s.isolines.colorByValue},
+        {"color", rgb(s.isolines.color)},
+        {"lineWidth", s.isolines.lineWidth},
+        {"labels", s.isolines.labels},
         {"exportPath", s.isolines.exportPath}}},
       {"raycaster", raycasterJson(s.raycaster)},
-      {"shadertoy", {{"file", s.shadertoy.file}, {"paused", s.shadertoy.paused}, {"time", s.shadertoy.time},
-                     {"uniforms", s.shadertoy.uniforms}, {"toggles", s.shadertoy.toggles},
-                     {"channels", channelsJson(s.shadertoy.channels)}, {"buffers", buffersJson(s.shadertoy.buffers)}}},
+      {"shadertoy",
+       {{"file", s.shadertoy.file},
+        {"paused", s.shadertoy.paused},
+        {"time", s.shadertoy.time},
+        {"uniforms", s.shadertoy.uniforms},
+        {"toggles", s.shadertoy.toggles},
+        {"channels", channelsJson(s.shadertoy.channels)},
+        {"buffers", buffersJson(s.shadertoy.buffers)}}},
   };
 }
 
@@ -279,11 +331,17 @@ json toJson(const AppState& s) {
   json j = viewJson(s);
   j["version"] = 1;
   j["view"] = viewName(s.view);
-  j["simulation"] = {{"running", sim.running}, {"dim", sim.params.dim}, {"timeStep", sim.params.timeStep},
-                     {"viscosity", sim.params.viscosity}, {"injectedDensity", sim.params.injectedDensity},
-                     {"field", enumName(sim.field, kFieldNames)}, {"stepsPerSecond", sim.stepsPerSecond}, {"autoStir", sim.autoStir}};
-  j["compare"] = {{"enabled", c.enabled}, {"layout", enumName(c.layout, kLayoutNames)}, {"wipe", c.wipe}, {"gain", c.gain},
-                  {"editB", c.editB}, {"b", viewJson(s.b)}};
+  j["simulation"] = {{"running", sim.running},
+                     {"dim", sim.params.dim},
+                     {"timeStep", sim.params.timeStep},
+                     {"viscosity", sim.params.viscosity},
+                     {"injectedDensity", sim.params.injectedDensity},
+                     {"field", enumName(sim.field, kFieldNames)},
+                     {"stepsPerSecond", sim.stepsPerSecond},
+                     {"autoStir", sim.autoStir}};
+  j["compare"] = {{"enabled", c.enabled}, {"layout", enumName(c.layout, kLayoutNames)},
+                  {"wipe", c.wipe},       {"gain", c.gain},
+                  {"editB", c.editB},     {"b", viewJson(s.b)}};
   return j;
 }
 
@@ -322,7 +380,9 @@ void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::ve
   num(hp, "heightScale", h.heightScale);
   if (hp.contains("heightSource")) h.heightSource = enumFrom(hp["heightSource"], kSourceNames, h.heightSource);
   if (hp.contains("colorSource")) h.colorSource = enumFrom(hp["colorSource"], kSourceNames, h.colorSource);
-  if (hp.contains("colorMode")) h.colorMode = static_cast<int>(enumFrom(hp["colorMode"], kColorModeNames, static_cast<ColorModeIndex>(h.colorMode)));
+  if (hp.contains("colorMode"))
+    h.colorMode =
+        static_cast<int>(enumFrom(hp["colorMode"], kColorModeNames, static_cast<ColorModeIndex>(h.colorMode)));
   num(hp, "gradientScale", h.gradientScale);
   flag(hp, "shading", h.shading);
   floats(hp, "material", h.material, 4);
@@ -404,8 +464,10 @@ void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {
 void flatten(const json& j, const std::string& prefix, std::map<std::string, std::string>& out) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (it->is_object() && !it->empty()) flatten(*it, path, out);
-    else out[path] = it->is_string() ? it->get<std::string>() : it->dump();
+    if (it->is_object() && !it->empty())
+      flatten(*it, path, out);
+    else
+      out[path] = it->is_string() ? it->get<std::string>() : it->dump();
   }
 }
 
@@ -413,14 +475,17 @@ void flatten(const json& j, const std::string& prefix, std::map<std::string, std
 void unknownKeys(const json& in, const json& ref, const std::string& prefix, std::vector<std::string>& out) {
   for (auto it = in.begin(); it != in.end(); ++it) {
     const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (!ref.contains(it.key())) out.push_back("unknown session key '" + path + "' ignored");
+    if (!ref.contains(it.key()))
+      out.push_back("unknown session key '" + path + "' ignored");
     else if (it->is_object() && ref[it.key()].is_object() && it.key() != "uniforms" && it.key() != "toggles")
       unknownKeys(*it, ref[it.key()], path, out);
   }
 }
 }  // namespace
 
-const char* viewName(ViewKind v) { return kViewNames[static_cast<int>(v)]; }
+const char* viewName(ViewKind v) {
+  return kViewNames[static_cast<int>(v)];
+}
 
 bool channelSourceFromName(const std::string& name, ChannelSource& out) {
   for (size_t i = 0; i < std::size(kChannelNames); ++i)
@@ -431,7 +496,9 @@ bool channelSourceFromName(const std::string& name, ChannelSource& out) {
   return false;
 }
 
-const char* compareLayoutName(CompareLayout l) { return kLayoutNames[static_cast<int>(l)]; }
+const char* compareLayoutName(CompareLayout l) {
+  return kLayoutNames[static_cast<int>(l)];
+}
 
 void shareCameraAndTime(const ViewSettings& a, ViewSettings& b) {
   b.heightplot.camera = a.heightplot.camera;
@@ -447,10 +514,18 @@ std::vector<std::string> settingsDifferences(const ViewSettings& a, const ViewSe
   // The sections a view draws with.
   std::vector<std::string> sections;
   switch (view) {
-    case ViewKind::Field2D: sections = {"preprocessing", "colormap", "isolines"}; break;
-    case ViewKind::HeightPlot: sections = {"preprocessing", "colormap", "isolines", "heightplot"}; break;
-    case ViewKind::Volume: sections = {"raycaster"}; break;
-    case ViewKind::ShaderToy: sections = {"shadertoy"}; break;
+    case ViewKind::Field2D:
+      sections = {"preprocessing", "colormap", "isolines"};
+      break;
+    case ViewKind::HeightPlot:
+      sections = {"preprocessing", "colormap", "isolines", "heightplot"};
+      break;
+    case ViewKind::Volume:
+      sections = {"raycaster"};
+      break;
+    case ViewKind::ShaderToy:
+      sections = {"shadertoy"};
+      break;
   }
   ViewSettings shared = b;
   shareCameraAndTime(a, shared);
@@ -489,9 +564,12 @@ std::vector<std::string> addRecent(std::vector<std::string> list, const std::str
   return list;
 }
 
-std::string sessionToJson(const AppState& s) { return toJson(s).dump(2) + "\n"; }
+std::string sessionToJson(const AppState& s) {
+  return toJson(s).dump(2) + "\n";
+}
 
-void sessionFromJson(const std::string& text, const std::string& name, AppState& s, std::vector<std::string>& warnings) {
+void sessionFromJson(const std::string& text, const std::string& name, AppState& s,
+                     std::vector<std::string>& warnings) {
   json j;
   try {
     j = json::parse(text);

@@ -10,24 +10,24 @@
 #include "vislab/isolines/marching_squares.h"
 #include "vislab/render/orbit_camera.h"
 #include "vislab/render/settings.h"
+#include "vislab/smoke/solver.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
-#include "vislab/smoke/solver.h"
 
 namespace vislab::app {
 
 // What the main area shows.
 enum class ViewKind { Field2D, HeightPlot, Volume, ShaderToy };
-const char* viewName(ViewKind v);           // "field2d", "heightplot", "volume", "shadertoy"
+const char* viewName(ViewKind v);  // "field2d", "heightplot", "volume", "shadertoy"
 bool viewFromName(const std::string& s, ViewKind& out);
 
 // Simulation panel: the smoke solver's parameters and the shown field.
 struct SimulationSettings {
-  bool running = true;                                 // play / pause
-  smoke::SmokeParams params;                           // dim 64, dt 0.4, viscosity 0.001, density 10
+  bool running = true;                                   // play / pause
+  smoke::SmokeParams params;                             // dim 64, dt 0.4, viscosity 0.001, density 10
   smoke::SmokeField field = smoke::SmokeField::Density;  // field shown
-  float stepsPerSecond = 60.0f;                        // simulation rate on the lab clock
-  bool autoStir = true;                                // demo stirring until the user drags the mouse
+  float stepsPerSecond = 60.0f;                          // simulation rate on the lab clock
+  bool autoStir = true;                                  // demo stirring until the user drags the mouse
 };
 
 // Colormap panel: which map, how many colours, and how values map to it.
@@ -37,24 +37,23 @@ struct ColormapSettings {
   color::ColorMapping mapping{0.0f, 10.0f};               // clamp range 0..10, linear
   bool autoRange = true;                                  // follow the field's min/max every frame
   color::Rgb custom[3] = {{0.0f, 0.2f, 0.6f}, {1.0f, 1.0f, 1.0f}, {0.8f, 0.3f, 0.0f}};  // custom 3-colour map
-  bool linearFilter = false;                              // texture filtering of the 2D view
+  bool linearFilter = false;  // texture filtering of the 2D view
 };
-
 
 // Which field an overlay (isolines) or the height plot uses.
 enum class IsolineSource { Shown, Density, VelocityMagnitude, ForceMagnitude };
 
 // Height plot panel: the live field as a surface.
 struct HeightplotSettings {
-  float heightScale = 0.3f;                     // height of the colormap range, as a fraction of the grid width
+  float heightScale = 0.3f;                           // height of the colormap range, as a fraction of the grid width
   IsolineSource heightSource = IsolineSource::Shown;  // field that gives the height
   IsolineSource colorSource = IsolineSource::Shown;   // field that gives the colour
-  int colorMode = 0;                            // 0 colormap (clamped), 1 gradient |dx| |dy|, 2 bivariate
-  float gradientScale = 1.0f;                   // gradients are multiplied by this before display / clamping
-  bool shading = true;                          // Gouraud (Phong per vertex)
-  float material[4] = {0.5f, 0.5f, 1.0f, 5.0f}; // k_a, k_d, k_s, alpha (original framework defaults)
-  float light[3] = {300.0f, 300.0f, 200.0f};    // light position, original framework units (plot 500 wide)
-  bool wireframe = false;                       // grid lines over the surface
+  int colorMode = 0;                                  // 0 colormap (clamped), 1 gradient |dx| |dy|, 2 bivariate
+  float gradientScale = 1.0f;                         // gradients are multiplied by this before display / clamping
+  bool shading = true;                                // Gouraud (Phong per vertex)
+  float material[4] = {0.5f, 0.5f, 1.0f, 5.0f};       // k_a, k_d, k_s, alpha (original framework defaults)
+  float light[3] = {300.0f, 300.0f, 200.0f};          // light position, original framework units (plot 500 wide)
+  bool wireframe = false;                             // grid lines over the surface
   render::OrbitCamera camera{{0, 0, 0}, 0.0f, 45.0f, 1.6f, 45.0f};  // rotation (45, 0, 0) degrees
 };
 
@@ -89,12 +88,12 @@ struct RaycasterSettings {
   bool dragCoarseStep = true;                     // while dragging, the CPU samples at twice the step
   std::vector<tf::ControlPoint> tfPoints;         // 1D TF in data units; empty: the course default
   bool tfAutoDefault = true;                      // set the course default when a volume loads
-  std::vector<tf::Widget2D> tf2dWidgets = {tf::Widget2D{}};  // the course's triangle
-  bool histogramLog = true;                       // log counts behind the TF editors
-  std::string tfPath = "tf.json";                 // load/save path of the 1D TF
-  std::string tf2dPath = "tf2d.json";             // load/save path of the 2D TF
+  std::vector<tf::Widget2D> tf2dWidgets = {tf::Widget2D{}};   // the course's triangle
+  bool histogramLog = true;                                   // log counts behind the TF editors
+  std::string tfPath = "tf.json";                             // load/save path of the 1D TF
+  std::string tf2dPath = "tf2d.json";                         // load/save path of the 2D TF
   std::string browseFolder = "/usr/share/mricron/templates";  // where the volume file browser opens
-  bool gpu = false;                               // backend: the CPU core (false) or shaders/raycast.frag
+  bool gpu = false;                                           // backend: the CPU core (false) or shaders/raycast.frag
 };
 
 // What a ShaderToy iChannel reads (ShaderToy's inputs, plus the lab's own data).
@@ -121,12 +120,12 @@ struct BufferPass {
 // ShaderToy panel.
 struct ShadertoySettings {
   std::string file = "shaders/shadertoy/compositing.glsl";  // the mainImage() shader shown
-  bool paused = false;                                       // time stopped
-  float time = 0.0f;                                         // current iTime (seconds)
-  std::map<std::string, std::vector<float>> uniforms;        // values of annotated uniforms (by name)
-  std::map<std::string, bool> toggles;                       // @toggle defines switched on or off
-  std::array<ChannelSettings, 4> channels;                   // iChannel0..3 of the image pass
-  std::array<BufferPass, 4> buffers;                         // Buffer A..D
+  bool paused = false;                                      // time stopped
+  float time = 0.0f;                                        // current iTime (seconds)
+  std::map<std::string, std::vector<float>> uniforms;       // values of annotated uniforms (by name)
+  std::map<std::string, bool> toggles;                      // @toggle defines switched on or off
+  std::array<ChannelSettings, 4> channels;                  // iChannel0..3 of the image pass
+  std::array<BufferPass, 4> buffers;                        // Buffer A..D
 };
 
 // The settings a view draws with (everything besides the view choice and the simulation): what an A/B
@@ -150,9 +149,9 @@ const char* compareLayoutName(CompareLayout l);  // "side-by-side", "wipe", "dif
 struct CompareSettings {
   bool enabled = false;
   CompareLayout layout = CompareLayout::SideBySide;
-  float wipe = 0.5f;    // wipe line position, fraction of the view width from the left (A left of it)
-  float gain = 4.0f;    // difference image: |A - B| x gain
-  bool editB = false;   // the panels edit B instead of A
+  float wipe = 0.5f;   // wipe line position, fraction of the view width from the left (A left of it)
+  float gain = 4.0f;   // difference image: |A - B| x gain
+  bool editB = false;  // the panels edit B instead of A
 };
 
 // Every panel's settings; saved and loaded as a session (JSON).
@@ -160,7 +159,7 @@ struct AppState : ViewSettings {
   ViewKind view = ViewKind::Field2D;  // the view in the main area
   SimulationSettings simulation;
   CompareSettings compare;
-  ViewSettings b;                     // the B side of a comparison
+  ViewSettings b;  // the B side of a comparison
 };
 
 // What differs between A and B for a view, one line per setting: "raycaster.interp: nearest | trilinear"

@@ -49,7 +49,7 @@ uniform float depthCueK;
 uniform float depthCueExp;
 uniform vec3 cropMin;         // crop box as fractions of the volume box
 uniform vec3 cropMax;
-uniform int clipEnabled;      // cut with a plane: dot(p - centre, n) > offset is removed
+uniform int clip;             // cut with a plane: dot(p - centre, n) > offset is removed
 uniform vec3 clipNormal;
 uniform float clipOffset;
 // Camera (VolumeCamera): target, forward, right, up, distance, focal length in pixels, ortho pixel size.
@@ -208,7 +208,7 @@ void main() {
   // The visible range: the crop box, then the kept side of the clipping plane (render::visibleRange).
   vec3 clo = clamp(cropMin, 0.0, 1.0) * hi, chi = clamp(cropMax, 0.0, 1.0) * hi;
   bool visible = intersectBox(o, d, min(clo, chi), max(clo, chi), t0, t1);
-  if (visible && clipEnabled == 1 && length(clipNormal) > 1e-6) {
+  if (visible && clip == 1 && length(clipNormal) > 1e-6) {
     vec3 n = normalize(clipNormal);
     float f0 = dot(o - 0.5 * hi, n) - clipOffset, dn = dot(d, n);
     if (abs(dn) < 1e-12) visible = f0 <= 0.0;

@@ -16,7 +16,8 @@ void addColormapCommand(CLI::App& app, Runner& run) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("colormap", "Write N colours of a colormap as CSV lines r,g,b in [0, 1]");
-  sub->add_option("name", o->name, "turbo, grayscale, rainbow, heat, blue-yellow, custom, viridis, cividis, diverging, cyclic")
+  sub->add_option("name", o->name,
+                  "turbo, grayscale, rainbow, heat, blue-yellow, custom, viridis, cividis, diverging, cyclic")
       ->required();
   sub->add_option("--colors", o->colors, "number of colours N, 2..256 (default 256)");
   sub->add_option("--out", o->out, "output CSV file")->required();

@@ -21,23 +21,23 @@ struct FieldArguments {
 
 // Registers an option for every row of `table` with a flag; `defaults` gives the help's default values.
 template <typename S>
-void addFieldOptions(CLI::App* sub, std::span<const fields::Field<S>> table, const S& defaults,
-                     FieldArguments& args) {
+void addFieldOptions(CLI::App* sub, std::span<const fields::Field<S>> table, const S& defaults, FieldArguments& args) {
   for (const auto& f : table) {
     if (!f.cli) continue;
-    const std::string help = std::string(f.help) + " (" + fields::rangeText(f) +
-                             (f.kind == fields::Kind::Bool ? "" : "; default " + fields::formatValue(f, f.get(defaults))) +
-                             ")";
-    if (f.kind == fields::Kind::Bool) sub->add_flag(f.cli, args.switches[f.name], help);
-    else sub->add_option(f.cli, args.text[f.name], help)->type_name(f.kind == fields::Kind::Enum ? "NAME" : "VALUE");
+    const std::string help =
+        std::string(f.help) + " (" + fields::rangeText(f) +
+        (f.kind == fields::Kind::Bool ? "" : "; default " + fields::formatValue(f, f.get(defaults))) + ")";
+    if (f.kind == fields::Kind::Bool)
+      sub->add_flag(f.cli, args.switches[f.name], help);
+    else
+      sub->add_option(f.cli, args.text[f.name], help)->type_name(f.kind == fields::Kind::Enum ? "NAME" : "VALUE");
   }
 }
 
 // Sets every row the command line gave into s; throws vislab::Error("--flag VALUE", why) on a malformed or
 // out-of-range value.
 template <typename S>
-void applyFieldOptions(const CLI::App* sub, std::span<const fields::Field<S>> table, const FieldArguments& args,
-                       S& s) {
+void applyFieldOptions(const CLI::App* sub, std::span<const fields::Field<S>> table, const FieldArguments& args, S& s) {
   for (const auto& f : table) {
     if (!f.cli || sub->count(f.cli) == 0) continue;
     if (f.kind == fields::Kind::Bool) {

@@ -18,7 +18,8 @@ void addFilterCommand(CLI::App& app, Runner& run) {
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("filter", "Apply a preprocessing filter to a 2D .npy field (periodic borders)");
   sub->add_option("input", o->in, "2D .npy array, rows = y, columns = x (float32/float64/integer)")->required();
-  sub->add_option("--op", o->op, "quantize | gaussian | sobel-x | sobel-y | sobel-magnitude | sobel-direction")->required();
+  sub->add_option("--op", o->op, "quantize | gaussian | sobel-x | sobel-y | sobel-magnitude | sobel-direction")
+      ->required();
   sub->add_option("--bits", o->bits, "bits for quantize: 1, 2, 4 or 8");
   sub->add_option("--out", o->out, "output .npy (float32)")->required();
   sub->add_option("--repeat", o->repeat, "run N more times and print the median time");
@@ -35,11 +36,17 @@ void addFilterCommand(CLI::App& app, Runner& run) {
         work = [&] { result = filters::gaussianBlur3x3(g); };
       } else {
         filters::GradientPart part;
-        if (o->op == "sobel-x") part = filters::GradientPart::X;
-        else if (o->op == "sobel-y") part = filters::GradientPart::Y;
-        else if (o->op == "sobel-magnitude") part = filters::GradientPart::Magnitude;
-        else if (o->op == "sobel-direction") part = filters::GradientPart::Direction;
-        else throw Error("--op " + o->op, "choose quantize, gaussian, sobel-x, sobel-y, sobel-magnitude or sobel-direction");
+        if (o->op == "sobel-x")
+          part = filters::GradientPart::X;
+        else if (o->op == "sobel-y")
+          part = filters::GradientPart::Y;
+        else if (o->op == "sobel-magnitude")
+          part = filters::GradientPart::Magnitude;
+        else if (o->op == "sobel-direction")
+          part = filters::GradientPart::Direction;
+        else
+          throw Error("--op " + o->op,
+                      "choose quantize, gaussian, sobel-x, sobel-y, sobel-magnitude or sobel-direction");
         work = [&, part] { result = filters::sobelPart(g, part); };
       }
       timedRepeat("filter", o->repeat, work);

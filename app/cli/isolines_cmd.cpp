@@ -55,12 +55,18 @@ void addIsolinesCommand(CLI::App& app, Runner& run) {
       const auto g = io::gridFromNpy(io::readNpy(o->in), o->in);
       if (o->count < 1 || o->count > 10000) throw Error("--count " + std::to_string(o->count), "must be in 1..10000");
       isolines::Options opt;
-      if (o->interp == "linear") opt.placement = isolines::Placement::Linear;
-      else if (o->interp == "none") opt.placement = isolines::Placement::Midpoint;
-      else throw Error("--interp " + o->interp, "choose linear or none");
-      if (o->decider == "asymptotic") opt.decider = isolines::Decider::Asymptotic;
-      else if (o->decider == "midpoint") opt.decider = isolines::Decider::Midpoint;
-      else throw Error("--decider " + o->decider, "choose midpoint or asymptotic");
+      if (o->interp == "linear")
+        opt.placement = isolines::Placement::Linear;
+      else if (o->interp == "none")
+        opt.placement = isolines::Placement::Midpoint;
+      else
+        throw Error("--interp " + o->interp, "choose linear or none");
+      if (o->decider == "asymptotic")
+        opt.decider = isolines::Decider::Asymptotic;
+      else if (o->decider == "midpoint")
+        opt.decider = isolines::Decider::Midpoint;
+      else
+        throw Error("--decider " + o->decider, "choose midpoint or asymptotic");
       opt.periodic = o->periodic;
       float lo, hi;
       if (o->range.empty()) {

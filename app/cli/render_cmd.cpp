@@ -1,17 +1,17 @@
 // vislab render: the ray caster headless (docs/command_line.md); its settings options come from the tables.
 #include <algorithm>
-#include <cstdlib>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/field_options.h"
+#include "gl/gl.h"
 #include "raycaster_fields.h"
 #include "state.h"
-#include "gl/gl.h"
 // clang-format off
 #include <GLFW/glfw3.h>
 // clang-format on
@@ -63,8 +63,10 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   const app::RaycasterSettings defaults = app::commandLineDefaults();
   auto* sub = app.add_subcommand("render", "Render a volume with the ray caster (PNG or float .npy RGBA)");
   sub->add_option("volume", o->volume, "volume file or builtin:NAME[:SIZE] (default with --session: its volume)");
-  sub->add_option("--session", o->session, "start from a lab session's volume view (its volume, settings, camera and TFs)");
-  sub->add_flag("--print-command", o->printCommand, "print the equivalent `vislab render` line (as the Raycaster panel "
+  sub->add_option("--session", o->session,
+                  "start from a lab session's volume view (its volume, settings, camera and TFs)");
+  sub->add_flag("--print-command", o->printCommand,
+                "print the equivalent `vislab render` line (as the Raycaster panel "
                 "shows it) and exit");
   sub->add_option("--size", o->size, "image size WxH (default 512x512)");
   sub->add_option("--out", o->out, "IMG.png or IMG.npy (float32 (H, W, 4), row 0 at the top)");
@@ -73,7 +75,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along an axis");
   addFieldOptions(sub, render::renderFields(), defaults.render, o->render);
   addFieldOptions(sub, app::raycasterFields(), defaults, o->raycaster);
-  sub->add_option("--backend", o->backend, "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
+  sub->add_option("--backend", o->backend,
+                  "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
   sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
   sub->callback([o, sub, &run] {
     run = [o, sub] {
@@ -106,7 +109,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       const auto v = io::readVolume(rs.volume);
       if (v.empty()) throw Error(rs.volume, "the volume is empty");
       if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
-      const tf::TransferFunction1D tf1 = !o->tf.empty()          ? tf::readTfFile(o->tf)
+      const tf::TransferFunction1D tf1 = !o->tf.empty()         ? tf::readTfFile(o->tf)
                                          : !rs.tfPoints.empty() ? tf::TransferFunction1D(rs.tfPoints)
                                                                 : tf::TransferFunction1D::courseDefault(v.maxValue);
       render::Scene sc;
@@ -151,9 +154,9 @@ void addRenderCommand(CLI::App& app, Runner& run) {
                                         ? volume::compactGradients(g)
                                         : volume::CompactGradients{};
       if (!compactGradients.empty()) sc.compactGradients = &compactGradients;
-      const render::VolumeCamera cam = o->view.empty()
-                                           ? render::cameraFromAngles(v.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h)
-                                           : render::cameraFromView(v.dims, o->view, rs.zoom, rs.ortho, w, h);
+      const render::VolumeCamera cam =
+          o->view.empty() ? render::cameraFromAngles(v.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h)
+                          : render::cameraFromView(v.dims, o->view, rs.zoom, rs.ortho, w, h);
       render::Image img;
       if (gpuBackend) {
         HiddenContext ctx;

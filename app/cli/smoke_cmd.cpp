@@ -26,16 +26,22 @@ void addSmokeCommand(CLI::App& app, Runner& run) {
   sub->add_option("--repeat", o->repeat, "run N more times and print the median time");
   sub->callback([o, &run] {
     run = [o] {
-      if (o->dim < 16 || o->dim > 512 || o->dim % 2) throw Error("--dim " + std::to_string(o->dim), "must be even, 16..512");
+      if (o->dim < 16 || o->dim > 512 || o->dim % 2)
+        throw Error("--dim " + std::to_string(o->dim), "must be even, 16..512");
       if (o->steps < 0 || o->steps > 10000000) throw Error("--steps " + std::to_string(o->steps), "must be 0..10^7");
       if (!(o->dt > 0.0f && o->dt <= 10.0f)) throw Error("--time-step", "must be in (0, 10]");
       if (!(o->viscosity >= 0.0f && o->viscosity <= 10.0f)) throw Error("--viscosity", "must be in [0, 10]");
       smoke::SmokeField which;
-      if (o->field == "density") which = smoke::SmokeField::Density;
-      else if (o->field == "velocity") which = smoke::SmokeField::VelocityMagnitude;
-      else if (o->field == "force") which = smoke::SmokeField::ForceMagnitude;
-      else if (o->field == "divergence") which = smoke::SmokeField::Divergence;
-      else throw Error("--field " + o->field, "choose density, velocity, force or divergence");
+      if (o->field == "density")
+        which = smoke::SmokeField::Density;
+      else if (o->field == "velocity")
+        which = smoke::SmokeField::VelocityMagnitude;
+      else if (o->field == "force")
+        which = smoke::SmokeField::ForceMagnitude;
+      else if (o->field == "divergence")
+        which = smoke::SmokeField::Divergence;
+      else
+        throw Error("--field " + o->field, "choose density, velocity, force or divergence");
       smoke::SmokeParams p;
       p.dim = o->dim;
       p.timeStep = o->dt;

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <chrono>
-#include <stdexcept>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include "cli/commands.h"

@@ -14,7 +14,8 @@ namespace vislab::cli {
 void addInfoCommand(CLI::App& app, Runner& run) {
   auto path = std::make_shared<std::string>();
   auto* sub = app.add_subcommand("info", "Print a volume's dims, spacing, voxel type and value range");
-  sub->add_option("volume", *path, "volume file (.fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy) or builtin:NAME")->required();
+  sub->add_option("volume", *path, "volume file (.fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy) or builtin:NAME")
+      ->required();
   sub->callback([path, &run] {
     run = [path] {
       const auto v = io::readVolume(*path);
@@ -49,13 +50,10 @@ void addSampleCommand(CLI::App& app, Runner& run) {
       const auto interp = volume::interpolationFromName(o->interp);
       const auto v = io::readVolume(o->volume);
       const auto pts = io::readNpy(o->points);
-      if (pts.shape.size() != 2 || pts.shape[1] != 3)
-        throw Error(o->points, "expected a float array of shape (M, 3)");
+      if (pts.shape.size() != 2 || pts.shape[1] != 3) throw Error(o->points, "expected a float array of shape (M, 3)");
       const size_t m = pts.shape[0];
       std::vector<float> values(m);
-      timedRepeat("sample", o->repeat, [&] {
-        volume::sampleMany(v, pts.data.data(), m, interp, values.data());
-      });
+      timedRepeat("sample", o->repeat, [&] { volume::sampleMany(v, pts.data.data(), m, interp, values.data()); });
       io::writeNpy(o->out, {m}, values.data());
     };
   });

@@ -25,8 +25,8 @@ void Framebuffer::resize(int w, int h) {
   w_ = w;
   h_ = h;
   glBindTexture(GL_TEXTURE_2D, color_);
-  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format_), w, h, 0, GL_RGBA, format_ == GL_RGBA8 ? GL_UNSIGNED_BYTE : GL_FLOAT,
-               nullptr);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format_), w, h, 0, GL_RGBA,
+               format_ == GL_RGBA8 ? GL_UNSIGNED_BYTE : GL_FLOAT, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -44,7 +44,9 @@ void Framebuffer::bind() const {
   glViewport(0, 0, w_, h_);
 }
 
-void Framebuffer::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+void Framebuffer::unbind() {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
 
 std::vector<unsigned char> Framebuffer::readRgba() const {
   std::vector<unsigned char> px(static_cast<size_t>(w_) * h_ * 4);

@@ -1,8 +1,8 @@
 #include "gl/program.h"
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <cstring>
 #include <functional>
 #include <sstream>
 
@@ -26,7 +26,9 @@ glsl::FileReader fileReaderUnder(const std::string& root) {
 }
 
 namespace {
-std::string stageName(GLenum t) { return t == GL_VERTEX_SHADER ? "vertex" : t == GL_FRAGMENT_SHADER ? "fragment" : "shader"; }
+std::string stageName(GLenum t) {
+  return t == GL_VERTEX_SHADER ? "vertex" : t == GL_FRAGMENT_SHADER ? "fragment" : "shader";
+}
 
 GLuint compile(GLenum type, const glsl::AssembledSource& src, std::string& err) {
   GLuint s = glCreateShader(type);
@@ -63,7 +65,9 @@ size_t Program::assembleAll(std::vector<glsl::AssembledSource>& out) const {
   size_t h = std::hash<std::string>{}(prolog_) ^ 31u * std::hash<std::string>{}(vertexProlog_);
   out.clear();
   for (const auto& st : stages_) {
-    const std::string& prolog = st.type == GL_FRAGMENT_SHADER ? prolog_ : st.type == GL_VERTEX_SHADER ? vertexProlog_ : std::string();
+    const std::string& prolog = st.type == GL_FRAGMENT_SHADER ? prolog_
+                                : st.type == GL_VERTEX_SHADER ? vertexProlog_
+                                                              : std::string();
     out.push_back(glsl::assemble(st.path, "shaders", prolog, reader));
     if (!toggles_.empty()) out.back().text = glsl::applyToggles(out.back().text, toggles_);
     h = h * 1000003u ^ std::hash<std::string>{}(out.back().text + out.back().error);
@@ -96,8 +100,10 @@ bool Program::rebuild() {
   for (size_t i = 0; i < stages_.size(); ++i) {
     std::string e;
     GLuint s = compile(stages_[i].type, srcs[i], e);
-    if (!s) err += e.empty() ? stages_[i].path + ": " + stageName(stages_[i].type) + " shader failed to compile\n" : e;
-    else shaders.push_back(s);
+    if (!s)
+      err += e.empty() ? stages_[i].path + ": " + stageName(stages_[i].type) + " shader failed to compile\n" : e;
+    else
+      shaders.push_back(s);
   }
   if (!err.empty()) {
     for (GLuint s : shaders) glDeleteShader(s);
@@ -128,7 +134,9 @@ bool Program::rebuild() {
 
 // Unchanged input is no rebuild, even for a failed program: callers set these every frame, and a file
 // that does not compile is rebuilt by the watcher when it changes.
-bool Program::setProlog(const std::string& prolog) { return setProlog(prolog, vertexProlog_); }
+bool Program::setProlog(const std::string& prolog) {
+  return setProlog(prolog, vertexProlog_);
+}
 
 bool Program::setProlog(const std::string& fragment, const std::string& vertex) {
   if (fragment == prolog_ && vertex == vertexProlog_) return id_ != 0;

@@ -25,7 +25,9 @@ void ShaderWatcher::restamp(Watched& w) {
 
 void ShaderWatcher::report(const Program& p, bool ok, double now) {
   ShaderLogEntry e{now, p.name(), ok, ok ? "rebuilt" : p.error()};
-  if (!ok) std::cerr << "error: shader " << p.name() << ":\n" << p.error() << (p.valid() ? "(keeping the previous program)\n" : "");
+  if (!ok)
+    std::cerr << "error: shader " << p.name() << ":\n"
+              << p.error() << (p.valid() ? "(keeping the previous program)\n" : "");
   log_.push_back(std::move(e));
   if (log_.size() > 200) log_.erase(log_.begin(), log_.begin() + 100);
 }

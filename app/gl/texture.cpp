@@ -7,14 +7,20 @@ void Texture::upload(int w, int h, int d, GLenum internalFormat, GLenum format, 
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const bool same = size_ == glm::ivec3(w, h, d) && internal_ == internalFormat;
   if (target_ == GL_TEXTURE_1D) {
-    if (same) glTexSubImage1D(target_, 0, 0, w, format, type, data);
-    else glTexImage1D(target_, 0, static_cast<GLint>(internalFormat), w, 0, format, type, data);
+    if (same)
+      glTexSubImage1D(target_, 0, 0, w, format, type, data);
+    else
+      glTexImage1D(target_, 0, static_cast<GLint>(internalFormat), w, 0, format, type, data);
   } else if (target_ == GL_TEXTURE_3D) {
-    if (same) glTexSubImage3D(target_, 0, 0, 0, 0, w, h, d, format, type, data);
-    else glTexImage3D(target_, 0, static_cast<GLint>(internalFormat), w, h, d, 0, format, type, data);
+    if (same)
+      glTexSubImage3D(target_, 0, 0, 0, 0, w, h, d, format, type, data);
+    else
+      glTexImage3D(target_, 0, static_cast<GLint>(internalFormat), w, h, d, 0, format, type, data);
   } else {
-    if (same) glTexSubImage2D(target_, 0, 0, 0, w, h, format, type, data);
-    else glTexImage2D(target_, 0, static_cast<GLint>(internalFormat), w, h, 0, format, type, data);
+    if (same)
+      glTexSubImage2D(target_, 0, 0, 0, w, h, format, type, data);
+    else
+      glTexImage2D(target_, 0, static_cast<GLint>(internalFormat), w, h, 0, format, type, data);
   }
   if (!same) {
     size_ = {w, h, d};

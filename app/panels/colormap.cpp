@@ -6,7 +6,9 @@
 namespace vislab::app {
 
 namespace {
-void colorEdit(const char* label, color::Rgb& c) { ImGui::ColorEdit3(label, &c.r, ImGuiColorEditFlags_NoInputs); }
+void colorEdit(const char* label, color::Rgb& c) {
+  ImGui::ColorEdit3(label, &c.r, ImGuiColorEditFlags_NoInputs);
+}
 }  // namespace
 
 void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced) {
@@ -26,7 +28,8 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
     colorEdit("high", c.custom[2]);
   }
   ImGui::SliderInt("colours", &c.numColors, 2, 256);
-  helpMarker("N colours sampled evenly from the map (linear interpolation between table entries). 256 = the full table.");
+  helpMarker(
+      "N colours sampled evenly from the map (linear interpolation between table entries). 256 = the full table.");
   auto& m = c.mapping;
   ImGui::BeginDisabled(c.autoRange || rangeForced);
   ImGui::DragFloatRange2("clamp range", &m.clampMin, &m.clampMax, 0.01f, -1e6f, 1e6f, "min %.3g", "max %.3g");
@@ -41,7 +44,8 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
     c.autoRange = false;
   }
   int scaling = m.scaling == color::Scaling::Log ? 1 : 0;
-  if (ImGui::Combo("scaling", &scaling, "linear\0logarithmic\0")) m.scaling = scaling ? color::Scaling::Log : color::Scaling::Linear;
+  if (ImGui::Combo("scaling", &scaling, "linear\0logarithmic\0"))
+    m.scaling = scaling ? color::Scaling::Log : color::Scaling::Linear;
   helpMarker("Logarithmic: t = log(1 + v - min) / log(1 + max - min), defined for any range.");
   ImGui::Checkbox("diverging centre", &m.diverging);
   if (m.diverging) {

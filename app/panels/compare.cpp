@@ -18,7 +18,8 @@ CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::stri
     return r;
   }
   int layout = static_cast<int>(c.layout);
-  if (ImGui::Combo("layout", &layout, "side by side\0wipe\0difference |A - B|\0")) c.layout = static_cast<CompareLayout>(layout);
+  if (ImGui::Combo("layout", &layout, "side by side\0wipe\0difference |A - B|\0"))
+    c.layout = static_cast<CompareLayout>(layout);
   if (c.layout == CompareLayout::Wipe) ImGui::SliderFloat("wipe", &c.wipe, 0.0f, 1.0f, "%.2f");
   if (c.layout == CompareLayout::Difference) {
     ImGui::SliderFloat("gain", &c.gain, 1.0f, 100.0f, "x%.1f", ImGuiSliderFlags_Logarithmic);

@@ -8,9 +8,9 @@
 namespace vislab::app {
 
 const std::vector<std::string>& panelNames() {
-  static const std::vector<std::string> names = {"Compare", "Simulation", "Preprocessing", "Colormap", "Height plot", "Isolines",
-                                                 "Raycaster", "Transfer function", "2D transfer function", "ShaderToy",
-                                                 "Shader log"};
+  static const std::vector<std::string> names = {
+      "Compare",   "Simulation",        "Preprocessing",        "Colormap",  "Height plot", "Isolines",
+      "Raycaster", "Transfer function", "2D transfer function", "ShaderToy", "Shader log"};
   return names;
 }
 
@@ -18,63 +18,66 @@ const char* helpText(const std::string& panel) {
   static const std::map<std::string, const char*> texts = {
       {"Compare",
        "A/B compare: 'Compare' copies the current settings (A) into B; from then on the panels edit A or B "
-      "(the toggle) and the view shows both, with the same camera, simulation and time: side by side (each at "
-      "half the width), a wipe (A left of the line, B right; drag the line), or the difference |A - B| per "
-      "channel, multiplied by the gain. The list names every setting that differs, A's value first. Sessions "
-      "store B as 'compare.b'; a session may name only what B changes."},
+       "(the toggle) and the view shows both, with the same camera, simulation and time: side by side (each at "
+       "half the width), a wipe (A left of the line, B right; drag the line), or the difference |A - B| per "
+       "channel, multiplied by the gain. The list names every setting that differs, A's value first. Sessions "
+       "store B as 'compare.b'; a session may name only what B changes."},
       {"Simulation",
        "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "
-      "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "
-      "cell back by dt u, sample bilinearly); in Fourier space viscosity damps each wave by exp(-|k|^2 dt "
-      "visc) and the projection u_hat -= k (k . u_hat) / |k|^2 removes divergence; finally the density, "
-      "damped x0.995, is advected by the new velocity. The grid wraps left-right and top-bottom."},
+       "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "
+       "cell back by dt u, sample bilinearly); in Fourier space viscosity damps each wave by exp(-|k|^2 dt "
+       "visc) and the projection u_hat -= k (k . u_hat) / |k|^2 removes divergence; finally the density, "
+       "damped x0.995, is advected by the new velocity. The grid wraps left-right and top-bottom."},
       {"Preprocessing",
        "Order: quantize, blur, gradients (each optional). Quantization: u = round(255 (x - min) / (max - min)), "
-      "q = floor(u / 2^(8-n)). Gaussian: 3x3 binomial kernel / 16. Sobel (course kernels as convolutions): "
-      "gx = sum over rows of (1, 2, 1)-weighted f(x+1) - f(x-1), gy likewise over columns; magnitude "
-      "sqrt(gx^2 + gy^2), direction atan2(gy, gx). All wrap around the periodic grid."},
+       "q = floor(u / 2^(8-n)). Gaussian: 3x3 binomial kernel / 16. Sobel (course kernels as convolutions): "
+       "gx = sum over rows of (1, 2, 1)-weighted f(x+1) - f(x-1), gy likewise over columns; magnitude "
+       "sqrt(gx^2 + gy^2), direction atan2(gy, gx). All wrap around the periodic grid."},
       {"Colormap",
        "Values are clamped to [min, max], turned into a position t in [0, 1] (linear, logarithmic, or two "
-      "halves around a diverging centre) and coloured with band floor(t N) of an N-colour table. The table "
-      "samples the map at t_k = k / (N - 1); for Turbo (Mikhailov, Google 2019) that is position k / (N - 1) * 255 "
-      "of the published 256-entry table, interpolated between neighbours. viridis and cividis are perceptually "
-      "uniform; 'cyclic' (twilight) suits directions."},
+       "halves around a diverging centre) and coloured with band floor(t N) of an N-colour table. The table "
+       "samples the map at t_k = k / (N - 1); for Turbo (Mikhailov, Google 2019) that is position k / (N - 1) * 255 "
+       "of the published 256-entry table, interpolated between neighbours. viridis and cividis are perceptually "
+       "uniform; 'cyclic' (twilight) suits directions."},
       {"Height plot",
        "Each grid sample is a vertex at (x, y, s h(x, y)). Normals come from central differences, wrapping "
-      "around: n = normalize(-s dh/dx, -s dh/dy, 1) with dh/dx = (h(x+1) - h(x-1)) / 2. The vertex shader "
-      "computes Phong's reflection (Gouraud shading); the fragment shader maps the value through the "
-      "colormap with clamping, or shows the gradient, or the bivariate map."},
+       "around: n = normalize(-s dh/dx, -s dh/dy, 1) with dh/dx = (h(x+1) - h(x-1)) / 2. The vertex shader "
+       "computes Phong's reflection (Gouraud shading); the fragment shader maps the value through the "
+       "colormap with clamping, or shows the gradient, or the bivariate map."},
       {"Isolines",
        "Marching squares: each cell's corners v0 (bottom-left), v1, v2, v3 (counter-clockwise) give a case "
-      "index b0 | b1<<1 | b2<<2 | b3<<3 with b_k = v_k > rho; a 16-entry table says which edges the line "
-      "crosses. End points sit at edge midpoints, or at t = (rho - va) / (vb - va) along the edge. Segments "
-      "that share an edge are joined into polylines; the smoke grid wraps, so cells across the border count too."},
+       "index b0 | b1<<1 | b2<<2 | b3<<3 with b_k = v_k > rho; a 16-entry table says which edges the line "
+       "crosses. End points sit at edge midpoints, or at t = (rho - va) / (vb - va) along the edge. Segments "
+       "that share an edge are joined into polylines; the smoke grid wraps, so cells across the border count too."},
       {"Raycaster",
        "For each pixel a ray enters the volume box [0, dims - 1] and is sampled every `step` voxels. Slicer: "
-      "the plane through the centre facing you. MIP: the largest sample / the volume maximum. Average: the "
-      "mean sample. Iso-surface: the first sample >= iso, refined by bisection, Phong-shaded with the gradient "
-      "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
-      "8^3 voxels that the TF makes transparent are skipped."},
+       "the plane through the centre facing you. MIP: the largest sample / the volume maximum. Average: the "
+       "mean sample. Iso-surface: the first sample >= iso, refined by bisection, Phong-shaded with the gradient "
+       "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
+       "8^3 voxels that the TF makes transparent are skipped."},
       {"Transfer function",
        "Control points (value, RGBA) in data units; colour and opacity are interpolated linearly between "
-             "them and held constant beyond the ends. The ray caster reads a 1024-entry table of this function. "
-             "Course default: (0, black, 0), (0.7 max, grey 0.7, 0.03), (max, white, 1)."},
+       "them and held constant beyond the ends. The ray caster reads a 1024-entry table of this function. "
+       "Course default: (0, black, 0), (0.7 max, grey 0.7, 0.03), (max, white, 1)."},
       {"2D transfer function",
        "Kniss et al. 2002: x = value, y = gradient magnitude; a triangle with its apex at (I, 0) and top "
-             "corners at (I +- r, max |grad|). At gradient magnitude g its half-width is w = r g / max, and the "
-             "opacity is a (1 - |v - I| / w), largest on the line through the apex. Boundaries between materials "
-             "have high gradients, so they light up inside the triangle. Background: log counts of the volume."},
+       "corners at (I +- r, max |grad|). At gradient magnitude g its half-width is w = r g / max, and the "
+       "opacity is a (1 - |v - I| / w), largest on the line through the apex. Boundaries between materials "
+       "have high gradients, so they light up inside the triangle. Background: log counts of the volume."},
       {"ShaderToy",
        "A ShaderToy shader defines mainImage(out vec4 fragColor, in vec2 fragCoord). The lab adds a prolog "
-      "(shaders/shadertoy_prolog.glsl) that declares iResolution, iTime, iTimeDelta, iFrame, iFrameRate, iMouse, iDate, "
-      "iChannel0..3 and calls mainImage, and maps compile errors back to the shader's own lines. Comments on uniforms "
-      "become widgets: // @range MIN MAX = D, // @choice A B C, // @direction, // @color; #define X // @toggle becomes "
-      "a checkbox (the program is rebuilt). Course shaders: compositing (accumulation, MIP, average), lighting "
-      "(intermediate or central differences, Blinn-Phong), and both combined."},
+       "(shaders/shadertoy_prolog.glsl) that declares iResolution, iTime, iTimeDelta, iFrame, iFrameRate, iMouse, "
+       "iDate, "
+       "iChannel0..3 and calls mainImage, and maps compile errors back to the shader's own lines. Comments on uniforms "
+       "become widgets: // @range MIN MAX = D, // @choice A B C, // @direction, // @color; #define X // @toggle "
+       "becomes "
+       "a checkbox (the program is rebuilt). Course shaders: compositing (accumulation, MIP, average), lighting "
+       "(intermediate or central differences, Blinn-Phong), and both combined."},
       {"Shader log",
        "Every program's files and includes are polled a few times a second. When a file's time or size changes "
-      "and its assembled text differs, the program is rebuilt; a failed build keeps the previous program drawing "
-      "and its errors appear here as file:line (shaders/lib/x.glsl:42: ...), translated through the include line map."},
+       "and its assembled text differs, the program is rebuilt; a failed build keeps the previous program drawing "
+       "and its errors appear here as file:line (shaders/lib/x.glsl:42: ...), translated through the include line "
+       "map."},
   };
   const auto it = texts.find(panel);
   return it == texts.end() ? "" : it->second;

@@ -26,9 +26,10 @@ IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& statu
   int dec = s.decider == isolines::Decider::Asymptotic ? 1 : 0;
   if (ImGui::Combo("saddle decider", &dec, "midpoint\0asymptotic\0"))
     s.decider = dec ? isolines::Decider::Asymptotic : isolines::Decider::Midpoint;
-  helpMarker("Cases 5 and 10 (opposite corners above rho) are ambiguous. Midpoint: compare the average of the "
-             "four corners with rho. Asymptotic: compare the bilinear interpolant's saddle value "
-             "(v0 v2 - v1 v3) / (v0 + v2 - v1 - v3).");
+  helpMarker(
+      "Cases 5 and 10 (opposite corners above rho) are ambiguous. Midpoint: compare the average of the "
+      "four corners with rho. Asymptotic: compare the bilinear interpolant's saddle value "
+      "(v0 v2 - v1 v3) / (v0 + v2 - v1 - v3).");
   int src = static_cast<int>(s.source);
   if (ImGui::Combo("field", &src, "shown field (after preprocessing)\0density\0velocity magnitude\0force magnitude\0"))
     s.source = static_cast<IsolineSource>(src);

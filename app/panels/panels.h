@@ -6,22 +6,22 @@
 
 #include "gl/shader_log.h"
 #include "panels/help.h"
-#include "vislab/glsl/annotations.h"
 #include "state.h"
 #include "vislab/field/grid2d.h"
+#include "vislab/glsl/annotations.h"
 
 namespace vislab::app {
 
 // What the Simulation panel shows besides settings.
 struct SimulationStatus {
-  long steps = 0;               // steps since reset
-  float stepsPerSecond = 0.0f;  // measured simulation rate
-  float framesPerSecond = 0.0f; // measured frame rate
+  long steps = 0;                // steps since reset
+  float stepsPerSecond = 0.0f;   // measured simulation rate
+  float framesPerSecond = 0.0f;  // measured frame rate
 };
 // Buttons the Simulation panel pressed this frame.
 struct SimulationRequests {
-  bool reset = false;      // clear the fields
-  bool singleStep = false; // one step while paused
+  bool reset = false;       // clear the fields
+  bool singleStep = false;  // one step while paused
 };
 SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationStatus& status);
 
@@ -33,8 +33,8 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
 void drawHeightplotPanel(HeightplotSettings& h);
 // What the Isolines panel shows and asks for.
 struct IsolineStatus {
-  size_t segments = 0;      // segments drawn this frame
-  float extractMs = 0.0f;   // time of the extraction
+  size_t segments = 0;         // segments drawn this frame
+  float extractMs = 0.0f;      // time of the extraction
   field::Range colormapRange;  // for "use colormap range"
 };
 struct IsolineRequests {
@@ -44,48 +44,48 @@ IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& statu
 // What the volume panels show and ask for (the view owns the volume; panels only read these).
 struct VolumeInfo {
   bool loaded = false;
-  std::string path;                       // loaded volume
+  std::string path;  // loaded volume
   glm::ivec3 dims{0};
   glm::vec3 spacing{1.0f};
   std::string type;
   float minValue = 0.0f, maxValue = 1.0f;
-  float maxGradient = 1.0f;               // largest gradient magnitude (2D TF axis)
+  float maxGradient = 1.0f;                        // largest gradient magnitude (2D TF axis)
   const std::vector<double>* histogram = nullptr;  // 256 bins over [min, max]
   bool loading = false;
   float progress = 0.0f;
   std::string error;
   float renderMs = 0.0f;
   glm::ivec2 renderSize{0};
-  std::string command;                    // the equivalent `vislab render ...`
-  bool probeHit = false;                  // first hit under the cursor
+  std::string command;    // the equivalent `vislab render ...`
+  bool probeHit = false;  // first hit under the cursor
   glm::vec3 probePos{0.0f};
   float probeValue = 0.0f;
-  void* histogram2dTexture = nullptr;     // ImTextureID of the value x gradient histogram
-  void* histogramSecondTexture = nullptr; // ImTextureID of the value x second-derivative histogram
-  float maxSecond = 0.0f;                 // largest |f''| (third axis runs over [-maxSecond, maxSecond])
-  bool aoComputing = false;               // the ambient-occlusion grid is being computed
+  void* histogram2dTexture = nullptr;      // ImTextureID of the value x gradient histogram
+  void* histogramSecondTexture = nullptr;  // ImTextureID of the value x second-derivative histogram
+  float maxSecond = 0.0f;                  // largest |f''| (third axis runs over [-maxSecond, maxSecond])
+  bool aoComputing = false;                // the ambient-occlusion grid is being computed
   float aoProgress = 0.0f;
-  float aoMs = 0.0f;                      // time of the last AO computation
-  glm::ivec3 aoDims{0};                   // its grid points
+  float aoMs = 0.0f;     // time of the last AO computation
+  glm::ivec3 aoDims{0};  // its grid points
 };
 // A raw file's layout, given by the user in the raw dialog.
 struct RawLayout {
   std::string path;
   int dims[3] = {256, 256, 256};
-  int type = 3;            // index into uint8, int8, uint16, int16, uint32, int32, float32, float64
+  int type = 3;  // index into uint8, int8, uint16, int16, uint32, int32, float32, float64
   bool bigEndian = false;
-  int headerBytes = 0;     // bytes to skip before the voxels
+  int headerBytes = 0;  // bytes to skip before the voxels
 };
 struct VolumeRequests {
-  std::string load;    // path to load (file or builtin:NAME)
+  std::string load;  // path to load (file or builtin:NAME)
   bool cancelLoad = false;
   bool loadRaw = false;  // load rawLayout
 };
 // Compare panel: A/B comparison of the current view.
 struct CompareRequests {
-  bool start = false;   // the user turned the comparison on: B = A
+  bool start = false;  // the user turned the comparison on: B = A
   bool copyAToB = false;
-  bool swap = false;    // exchange A and B
+  bool swap = false;  // exchange A and B
 };
 CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::string>& differences);
 VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw);
@@ -98,32 +98,32 @@ struct TfPreset {
 struct TfEditorState {
   std::vector<std::vector<tf::ControlPoint>> undo;  // earlier TFs, newest last
   std::vector<TfPreset> presets;
-  int selected = -1;                                // point edited by the colour picker
+  int selected = -1;  // point edited by the colour picker
 };
 void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message);
 void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& message);
 
 // Requests of the ShaderToy panel.
 struct ShadertoyRequests {
-  bool loadFile = false;  // (re)load settings.file
-  bool resetTime = false; // set time to 0
+  bool loadFile = false;        // (re)load settings.file
+  bool resetTime = false;       // set time to 0
   bool togglesChanged = false;  // a @toggle checkbox changed: rebuild
 };
 // What the ShaderToy panel shows besides settings.
 struct ShadertoyStatus {
-  std::string error;                                // the current program's error (last good keeps running)
+  std::string error;                                           // the current program's error (last good keeps running)
   const std::vector<glsl::Annotation>* annotations = nullptr;  // widgets to draw
-  bool inspected = false;                           // pixel under the cursor
+  bool inspected = false;                                      // pixel under the cursor
   glm::vec4 pixel{0.0f};
-  std::string generatedSource;                      // what the compiler gets
-  std::string shaderRoot;                           // the folder relative file names start from
+  std::string generatedSource;  // what the compiler gets
+  std::string shaderRoot;       // the folder relative file names start from
 };
 // The built-in shader editor's text (owned by the lab; not part of a session).
 struct ShaderEditorState {
-  std::string file;     // what the text was read from (relative to the shader root, or absolute)
-  std::string text;     // the text being edited
-  bool dirty = false;   // edited since the last save or load
-  std::string message;  // the last save's result
+  std::string file;       // what the text was read from (relative to the shader root, or absolute)
+  std::string text;       // the text being edited
+  bool dirty = false;     // edited since the last save or load
+  std::string message;    // the last save's result
   std::string lastError;  // the compiler's error last shown (a new one opens the editor at it)
 };
 ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor);
@@ -135,6 +135,5 @@ bool drawShaderLogPanel(const std::vector<gl::ShaderLogEntry>& log, const std::v
 void helpMarker(const char* text);
 // A collapsed "How it works" section with the method's formula and source.
 void howItWorks(const char* text);
-
 
 }  // namespace vislab::app

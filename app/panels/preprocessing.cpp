@@ -6,7 +6,9 @@ namespace vislab::app {
 
 void drawPreprocessingPanel(filters::PreprocessOptions& p) {
   ImGui::Checkbox("quantization", &p.quantize);
-  helpMarker("Map the field to integers 0..255, keep the top n bits: q = floor(u / 2^(8-n)). The colormap range becomes [0, 2^n - 1].");
+  helpMarker(
+      "Map the field to integers 0..255, keep the top n bits: q = floor(u / 2^(8-n)). The colormap range becomes [0, "
+      "2^n - 1].");
   ImGui::BeginDisabled(!p.quantize);
   const int choices[] = {1, 2, 4, 8};
   const char* labels[] = {"1 bit", "2 bits", "4 bits", "8 bits"};

@@ -7,10 +7,10 @@
 
 #include "panels/panels.h"
 #include "raycaster_fields.h"
-#include "vislab/render/settings_fields.h"
-#include "widgets/field_widget.h"
 #include "vislab/io/volume_io.h"
+#include "vislab/render/settings_fields.h"
 #include "vislab/volume/builtin.h"
+#include "widgets/field_widget.h"
 
 namespace vislab::app {
 
@@ -28,7 +28,8 @@ bool fileBrowser(std::string& folder, std::string& chosen) {
   ImGui::BeginChild("files", ImVec2(0, 160), true);
   if (ImGui::Selectable("..")) folder = fs::path(folder).parent_path().string();
   std::vector<fs::directory_entry> entries;
-  for (const auto& e : fs::directory_iterator(folder, fs::directory_options::skip_permission_denied, ec)) entries.push_back(e);
+  for (const auto& e : fs::directory_iterator(folder, fs::directory_options::skip_permission_denied, ec))
+    entries.push_back(e);
   std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
     if (a.is_directory() != b.is_directory()) return a.is_directory();
     return a.path().filename() < b.path().filename();
@@ -73,7 +74,8 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     ImGui::Checkbox("big-endian", &raw.bigEndian);
     ImGui::InputInt("header bytes", &raw.headerBytes);
     raw.headerBytes = std::max(0, raw.headerBytes);
-    helpMarker("The voxels are read x fastest after `header bytes`; the file must hold dims x * y * z voxels of the type.");
+    helpMarker(
+        "The voxels are read x fastest after `header bytes`; the file must hold dims x * y * z voxels of the type.");
     if (ImGui::Button("Load")) {
       req.loadRaw = true;
       ImGui::CloseCurrentPopup();
@@ -97,8 +99,8 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   if (!info.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", info.error.c_str());
   if (info.loaded) {
     ImGui::TextWrapped("%s", info.path.c_str());
-    ImGui::Text("%d x %d x %d, spacing %g %g %g, %s", info.dims.x, info.dims.y, info.dims.z, info.spacing.x, info.spacing.y,
-                info.spacing.z, info.type.c_str());
+    ImGui::Text("%d x %d x %d, spacing %g %g %g, %s", info.dims.x, info.dims.y, info.dims.z, info.spacing.x,
+                info.spacing.y, info.spacing.z, info.type.c_str());
     ImGui::Text("range [%g, %g]", info.minValue, info.maxValue);
     if (info.histogram && !info.histogram->empty()) {
       // Value histogram, log counts (the background's huge bin would flatten everything else).
@@ -112,7 +114,8 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
       const float bw = w / static_cast<float>(h.size());
       for (size_t i = 0; i < h.size(); ++i) {
         const float bh = mx > 0 ? static_cast<float>(std::log1p(h[i]) / mx) * ht : 0.0f;
-        dl->AddRectFilled(ImVec2(p0.x + i * bw, p0.y + ht - bh), ImVec2(p0.x + (i + 1) * bw, p0.y + ht), IM_COL32(150, 150, 170, 255));
+        dl->AddRectFilled(ImVec2(p0.x + i * bw, p0.y + ht - bh), ImVec2(p0.x + (i + 1) * bw, p0.y + ht),
+                          IM_COL32(150, 150, 170, 255));
       }
       ImGui::Dummy(ImVec2(w, ht));
       ImGui::TextDisabled("value histogram (log counts)");
@@ -121,8 +124,9 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   ImGui::Separator();
   int backend = s.gpu ? 1 : 0;
   if (ImGui::Combo("backend", &backend, "CPU (core ray caster)\0GPU (shaders/raycast.frag)\0")) s.gpu = backend == 1;
-  helpMarker("Both implement the same modes with the same names (sampleVolume, classify, shade, ...); a test holds "
-             "their images against each other. The GPU shader hot-reloads when you edit it.");
+  helpMarker(
+      "Both implement the same modes with the same names (sampleVolume, classify, shade, ...); a test holds "
+      "their images against each other. The GPU shader hot-reloads when you edit it.");
   auto row = [&](const char* name) { return fieldWidget(render::renderField(name), g); };
   row("mode");
   row("interpolation");
@@ -167,7 +171,8 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     if (info.aoComputing) {
       ImGui::ProgressBar(info.aoProgress, ImVec2(-1, 0), "computing occlusion");
     } else if (info.aoDims.x > 0) {
-      ImGui::TextDisabled("occlusion grid %d x %d x %d, %.0f ms", info.aoDims.x, info.aoDims.y, info.aoDims.z, info.aoMs);
+      ImGui::TextDisabled("occlusion grid %d x %d x %d, %.0f ms", info.aoDims.x, info.aoDims.y, info.aoDims.z,
+                          info.aoMs);
     }
     ImGui::TreePop();
   }
@@ -210,8 +215,9 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   ImGui::TextUnformatted(info.command.c_str());
   ImGui::PopTextWrapPos();
   if (ImGui::SmallButton("copy command")) ImGui::SetClipboardText(info.command.c_str());
-  helpMarker("The command names the TF files of the Transfer function panels (--tf, --tf2d): save them there "
-             "first. `vislab render --session S.json --print-command` prints this line for a saved session.");
+  helpMarker(
+      "The command names the TF files of the Transfer function panels (--tf, --tf2d): save them there "
+      "first. `vislab render --session S.json --print-command` prints this line for a saved session.");
   howItWorks(helpText("Raycaster"));
   return req;
 }

@@ -31,7 +31,8 @@ bool annotationWidgets(ShadertoySettings& s, const std::vector<glsl::Annotation>
       case glsl::AnnotationKind::Range:
         if (a.type == "int") {
           int x = static_cast<int>(v[0]);
-          if (ImGui::SliderInt(a.name.c_str(), &x, static_cast<int>(a.min), static_cast<int>(a.max))) v[0] = static_cast<float>(x);
+          if (ImGui::SliderInt(a.name.c_str(), &x, static_cast<int>(a.min), static_cast<int>(a.max)))
+            v[0] = static_cast<float>(x);
         } else {
           ImGui::SliderScalarN(a.name.c_str(), ImGuiDataType_Float, v.data(), n, &a.min, &a.max, "%.4g");
         }
@@ -51,10 +52,13 @@ bool annotationWidgets(ShadertoySettings& s, const std::vector<glsl::Annotation>
         }
         break;
       case glsl::AnnotationKind::Color:
-        if (n == 3) ImGui::ColorEdit3(a.name.c_str(), v.data());
-        else ImGui::ColorEdit4(a.name.c_str(), v.data());
+        if (n == 3)
+          ImGui::ColorEdit3(a.name.c_str(), v.data());
+        else
+          ImGui::ColorEdit4(a.name.c_str(), v.data());
         break;
-      default: break;
+      default:
+        break;
     }
   }
   return toggled;
@@ -64,7 +68,8 @@ void channelWidgets(int k, ChannelSettings& c) {
   ImGui::PushID(k);
   int src = static_cast<int>(c.source);
   const std::string label = "iChannel" + std::to_string(k);
-  if (ImGui::Combo(label.c_str(), &src, "none\0image (PNG)\0colormap\0live 2D field\0volume (3D)\0Buffer A\0Buffer B\0Buffer C\0Buffer D\0"))
+  if (ImGui::Combo(label.c_str(), &src,
+                   "none\0image (PNG)\0colormap\0live 2D field\0volume (3D)\0Buffer A\0Buffer B\0Buffer C\0Buffer D\0"))
     c.source = static_cast<ChannelSource>(src);
   if (c.source == ChannelSource::Image) ImGui::InputText("PNG", &c.file);
   if (c.source != ChannelSource::None) {
@@ -124,10 +129,12 @@ void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, Sh
     }
   }
   drawLineMessages(glsl::messagesForFile(status.error, s.file), ed.text);
-  if (ImGui::InputTextMultiline("##source", &ed.text, ImVec2(-1, 220), ImGuiInputTextFlags_AllowTabInput)) ed.dirty = true;
+  if (ImGui::InputTextMultiline("##source", &ed.text, ImVec2(-1, 220), ImGuiInputTextFlags_AllowTabInput))
+    ed.dirty = true;
   const bool focused = ImGui::IsItemActive() || ImGui::IsItemFocused();
   const ImGuiIO& io = ImGui::GetIO();
-  const bool ctrlS = focused && io.KeyCtrl && ImGui::IsKeyPressed('S');  // the GLFW backend indexes keys by GLFW code ('S')
+  const bool ctrlS =
+      focused && io.KeyCtrl && ImGui::IsKeyPressed('S');  // the GLFW backend indexes keys by GLFW code ('S')
   if (ImGui::Button(ed.dirty ? "Save (Ctrl+S) *" : "Save (Ctrl+S)") || ctrlS) {
     try {
       io::writeFileAtomic(path, ed.text.data(), ed.text.size());
@@ -147,7 +154,8 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
   const std::string& currentError = status.error;
   ShadertoyRequests r;
   ImGui::InputText("file", &s.file);
-  helpMarker("A ShaderToy-style shader: it defines mainImage(out vec4 fragColor, in vec2 fragCoord). It reloads when saved.");
+  helpMarker(
+      "A ShaderToy-style shader: it defines mainImage(out vec4 fragColor, in vec2 fragCoord). It reloads when saved.");
   if (ImGui::Button("Load")) r.loadFile = true;
   ImGui::SameLine();
   const char* builtins[] = {"shaders/shadertoy/compositing.glsl", "shaders/shadertoy/lighting.glsl",
@@ -171,16 +179,19 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
     r.togglesChanged = annotationWidgets(s, *status.annotations);
   }
   if (status.inspected)
-    ImGui::Text("pixel under the cursor: %.0f %.0f %.0f %.0f", status.pixel.x, status.pixel.y, status.pixel.z, status.pixel.w);
+    ImGui::Text("pixel under the cursor: %.0f %.0f %.0f %.0f", status.pixel.x, status.pixel.y, status.pixel.z,
+                status.pixel.w);
   // Open at start where a session binds something.
-  const bool anyChannel = std::any_of(s.channels.begin(), s.channels.end(), [](const ChannelSettings& c) { return c.source != ChannelSource::None; });
+  const bool anyChannel = std::any_of(s.channels.begin(), s.channels.end(),
+                                      [](const ChannelSettings& c) { return c.source != ChannelSource::None; });
   const bool anyBuffer = std::any_of(s.buffers.begin(), s.buffers.end(), [](const BufferPass& b) { return b.enabled; });
   if (anyChannel) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (ImGui::TreeNode("Channels (iChannel0..3)")) {
     for (int k = 0; k < 4; ++k) channelWidgets(k, s.channels[k]);
-    helpMarker("What each iChannel reads: a PNG, the current colormap (256 x 1), the live 2D field (values mapped to "
-               "0..1 by the colormap's range), the loaded volume (a sampler3D, values mapped to 0..1), or a "
-               "Buffer pass. iChannelResolution holds their sizes. Filter, wrap and vflip as on shadertoy.com.");
+    helpMarker(
+        "What each iChannel reads: a PNG, the current colormap (256 x 1), the live 2D field (values mapped to "
+        "0..1 by the colormap's range), the loaded volume (a sampler3D, values mapped to 0..1), or a "
+        "Buffer pass. iChannelResolution holds their sizes. Filter, wrap and vflip as on shadertoy.com.");
     ImGui::TreePop();
   }
   if (anyBuffer) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
@@ -198,9 +209,10 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
       }
       ImGui::PopID();
     }
-    helpMarker("Each enabled buffer runs its own mainImage() into a float target before the image, in the order "
-               "A..D. A channel bound to a buffer reads its latest output: this frame's for buffers drawn "
-               "before, the previous frame's for itself and those after (feedback).");
+    helpMarker(
+        "Each enabled buffer runs its own mainImage() into a float target before the image, in the order "
+        "A..D. A channel bound to a buffer reads its latest output: this frame's for buffers drawn "
+        "before, the previous frame's for itself and those after (feedback).");
     ImGui::TreePop();
   }
   if (status.error != editor.lastError) {  // a new compile error: open the editor to show it at its line

@@ -40,10 +40,12 @@ void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfE
   ImGui::SameLine();
   if (ImGui::Button("Auto")) {
     st.undo.push_back(s.tfPoints);
-    if (info.histogram) s.tfPoints = tf::TransferFunction1D::fromHistogram(*info.histogram, info.minValue, info.maxValue).points();
+    if (info.histogram)
+      s.tfPoints = tf::TransferFunction1D::fromHistogram(*info.histogram, info.minValue, info.maxValue).points();
   }
-  helpMarker("Auto: transparent up to just above the most common value (the background), then rising opacity "
-             "from blue to white over the rest of the range.");
+  helpMarker(
+      "Auto: transparent up to just above the most common value (the background), then rising opacity "
+      "from blue to white over the rest of the range.");
   ImGui::InputText("TF file", &s.tfPath);
   if (ImGui::Button("Load TF")) {
     try {
@@ -67,7 +69,8 @@ void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfE
   }
   ImGui::Separator();
   ImGui::TextUnformatted("Presets");
-  if (ImGui::Button("Store preset (TF + mode + shading)")) st.presets.push_back({s.tfPoints, s.render.mode, s.render.shading});
+  if (ImGui::Button("Store preset (TF + mode + shading)"))
+    st.presets.push_back({s.tfPoints, s.render.mode, s.render.shading});
   for (size_t i = 0; i < st.presets.size(); ++i) {
     ImGui::PushID(static_cast<int>(i));
     tfThumbnail(tf::TransferFunction1D(st.presets[i].points), info.minValue, info.maxValue, 120.0f, 14.0f);
@@ -103,7 +106,8 @@ void secondDerivativeProjection(const std::vector<tf::Widget2D>& ws, int selecte
   for (int i = 0; i < static_cast<int>(ws.size()); ++i) {
     const auto& x = ws[i];
     const ImU32 edge = i == selected ? IM_COL32(255, 200, 0, 255) : IM_COL32(240, 240, 240, 200);
-    dl->AddRect(ImVec2(sx(x.intensity - x.radius), sy(x.secondHi)), ImVec2(sx(x.intensity + x.radius), sy(x.secondLo)), edge, 0, 0, 1.5f);
+    dl->AddRect(ImVec2(sx(x.intensity - x.radius), sy(x.secondHi)), ImVec2(sx(x.intensity + x.radius), sy(x.secondLo)),
+                edge, 0, 0, 1.5f);
   }
   dl->PopClipRect();
   ImGui::Dummy(ImVec2(w, h));
@@ -145,11 +149,13 @@ void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& me
     ImGui::DragFloat("radius", &w.radius, (info.maxValue - info.minValue) / 500.0f, 0.0f, 1e9f);
     int shape = static_cast<int>(w.shape);
     if (ImGui::Combo("shape", &shape, "triangle\0rectangle\0")) w.shape = static_cast<tf::WidgetShape>(shape);
-    if (w.shape == tf::WidgetShape::Rectangle) ImGui::DragFloatRange2("gradient band", &w.gradientLo, &w.gradientHi, 0.005f, 0.0f, 1.0f);
+    if (w.shape == tf::WidgetShape::Rectangle)
+      ImGui::DragFloatRange2("gradient band", &w.gradientLo, &w.gradientHi, 0.005f, 0.0f, 1.0f);
     ImGui::DragFloatRange2("f'' band", &w.secondLo, &w.secondHi, 0.005f, -1.0f, 1.0f);
-    helpMarker("Third axis (Kniss et al. 2002): the widget acts only where the second derivative along the gradient, "
-               "f'' / max|f''|, lies in this band. -1..1 is the whole axis. A band around 0 keeps the centres of "
-               "boundaries; below 0 their inner side, above 0 the outer side.");
+    helpMarker(
+        "Third axis (Kniss et al. 2002): the widget acts only where the second derivative along the gradient, "
+        "f'' / max|f''|, lies in this band. -1..1 is the whole axis. A band around 0 keeps the centres of "
+        "boundaries; below 0 their inner side, above 0 the outer side.");
   }
   secondDerivativeProjection(s.tf2dWidgets, selected, info);
   if (ImGui::Button("Add triangle")) {

@@ -5,7 +5,8 @@
 namespace vislab::app {
 
 CompareView::CompareView(const std::string& shaderRoot)
-    : program_("compare", shaderRoot, {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/compare.frag"}}) {}
+    : program_("compare", shaderRoot,
+               {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/compare.frag"}}) {}
 
 glm::ivec2 CompareView::sideSize(CompareLayout layout, int w, int h) {
   return {layout == CompareLayout::SideBySide ? std::max(1, w / 2) : std::max(1, w), std::max(1, h)};

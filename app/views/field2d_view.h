@@ -16,7 +16,8 @@ class Field2DView {
   explicit Field2DView(const std::string& shaderRoot);
   gl::Program& program() { return program_; }
   // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
-  void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w, int h);
+  void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w,
+              int h);
   const gl::Framebuffer& target() const { return fbo_; }
   // Where the field sits in the framebuffer: x, y (bottom-left origin), w, h in pixels.
   glm::ivec4 viewport() const { return viewport_; }

@@ -1,5 +1,7 @@
 #include "views/gpu_raycaster.h"
 
+#include "vislab/render/settings_fields.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,11 +10,40 @@
 
 namespace vislab::app {
 
-GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
-    : program_("raycast", shaderRoot, {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}) {}
+namespace {
+// Every kGpu row of the render table as the uniform of its name (bools and enums as int); a program skips
+// the names it does not declare. The packed ones (stepSize, material, gooch) and the gated aoStrength are set
+// by name below.
+void setFieldUniforms(const gl::Program& P, const render::RenderSettings& s) {
+  for (const auto& f : render::renderFields()) {
+    if (!f.has(fields::kGpu)) continue;
+    const fields::Value v = f.get(s);
+    const auto x = [&](int i) { return static_cast<float>(v.v[i]); };
+    switch (f.kind) {
+      case fields::Kind::Float:
+        P.set(f.name, x(0));
+        break;
+      case fields::Kind::Vec3:
+        P.set(f.name, glm::vec3(x(0), x(1), x(2)));
+        break;
+      case fields::Kind::Vec4:
+        P.set(f.name, glm::vec4(x(0), x(1), x(2), x(3)));
+        break;
+      default:
+        P.set(f.name, static_cast<int>(v.v[0]));
+        break;
+    }
+  }
+}
+}  // namespace
 
-void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second,
-                             unsigned revision, const volume::Volume* mipBound) {
+GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
+    : program_("raycast", shaderRoot,
+               {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}) {}
+
+void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g,
+                             const volume::SecondDerivativeVolume* second, unsigned revision,
+                             const volume::Volume* mipBound) {
   volume_ = &v;
   mipBound_ = mipBound && mipBound->dims == v.dims && mipBound->data.size() == v.data.size() ? mipBound : nullptr;
   if (&v != uploadedVolume_ || v.dims != dims_) {
@@ -49,7 +80,8 @@ void GpuRaycaster::setBricks(const render::BrickGrid* b, unsigned revision) {
         bool clear = true;
         for (int c = std::max(0, z - 1); c <= std::min(n.z - 1, z + 1) && clear; ++c)
           for (int bb = std::max(0, y - 1); bb <= std::min(n.y - 1, y + 1) && clear; ++bb)
-            for (int a = std::max(0, x - 1); a <= std::min(n.x - 1, x + 1) && clear; ++a) clear = b->empty[at(a, bb, c)] != 0;
+            for (int a = std::max(0, x - 1); a <= std::min(n.x - 1, x + 1) && clear; ++a)
+              clear = b->empty[at(a, bb, c)] != 0;
         texels[at(x, y, z)] = {clear ? 1.0f : 0.0f, b->maxV[at(x, y, z)]};
       }
   brickTex_.upload(b->bricks.x, b->bricks.y, b->bricks.z, GL_RG32F, GL_RG, GL_FLOAT, texels.data());
@@ -104,7 +136,8 @@ std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool
 // The pixel rectangle (x0, y0, x1, y1; row 0 at the top) that the (cropped) volume box covers, so that the
 // pass shades no pixel whose ray misses it: those are the background either way. False when the eye is
 // inside or beside the box's depth range (then every pixel is shaded).
-bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, glm::vec3 hi, int w, int h, glm::ivec4& rect) {
+bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, glm::vec3 hi, int w, int h,
+             glm::ivec4& rect) {
   const glm::vec3 right = glm::normalize(glm::cross(cam.forward, cam.up));
   const float focal = 0.5f * static_cast<float>(h) / std::tan(0.5f * cam.fovYDeg * 3.14159265f / 180.0f);
   const float pixel = cam.orthoPixel / cam.zoom;
@@ -120,8 +153,10 @@ bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, g
     x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, -t), y1 = std::max(y1, -t);
   }
   // Pixel centres at (x + 0.5) - w / 2; one pixel of margin for rounding.
-  rect = glm::ivec4(std::max(0, static_cast<int>(std::floor(x0 + 0.5f * w)) - 1), std::max(0, static_cast<int>(std::floor(y0 + 0.5f * h)) - 1),
-                    std::min(w, static_cast<int>(std::ceil(x1 + 0.5f * w)) + 2), std::min(h, static_cast<int>(std::ceil(y1 + 0.5f * h)) + 2));
+  rect = glm::ivec4(std::max(0, static_cast<int>(std::floor(x0 + 0.5f * w)) - 1),
+                    std::max(0, static_cast<int>(std::floor(y0 + 0.5f * h)) - 1),
+                    std::min(w, static_cast<int>(std::ceil(x1 + 0.5f * w)) + 2),
+                    std::min(h, static_cast<int>(std::ceil(y1 + 0.5f * h)) + 2));
   return rect.x < rect.z && rect.y < rect.w;
 }
 }  // namespace
@@ -147,8 +182,11 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   if (bound) uploadMipTexture();
   const auto& P = program_;
   P.use();
-  if (bound) mipTex_.bind(0);  // (value, bound): the BOUND_SKIP variants read both with one fetch
-  else volumeTex_.bind(0);
+  setFieldUniforms(P, s);
+  if (bound)
+    mipTex_.bind(0);  // (value, bound): the BOUND_SKIP variants read both with one fetch
+  else
+    volumeTex_.bind(0);
   gradientTex_.bind(1);
   tfTex_.bind(2);
   occlusionTex_.bind(3);
@@ -160,7 +198,6 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   P.set("occlusionDims", glm::vec3(occlusionDims_));
   P.set("occlusionStride", static_cast<float>(occlusionStride_));
   P.set("gooch", glm::vec4(s.goochBlue, s.goochYellow, s.goochAlpha, s.goochBeta));
-  P.set("goochEdge", s.goochEdge);
   P.set("maxSecond", maxSecond_);
   P.set("volumeTex", 0);
   P.set("gradientTex", 1);
@@ -174,34 +211,11 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
     const float span = tf.hi - tf.lo;
     const float a = span > 0.0f ? (n - 1.0f) / (n * span) : 0.0f;
     P.set("tfScale", glm::vec2(a, 0.5f / n - tf.lo * a));
-    P.set("tfBounds", glm::vec2(0.5f / n, (n - 0.5f) / n));
   }
   P.set("stepSize", s.step);
   P.set("mipSkipVoxels", static_cast<float>(volume::kMipSkipVoxels));
   P.set("transparentBelow", std::clamp(tf.transparentBelow(), -1e30f, 1e30f));
-  P.set("isoValue", s.isoValue);
-  P.set("isoColor", s.isoColor);
-  P.set("bisection", s.bisection ? 1 : 0);
-  P.set("bisectionSteps", s.bisectionSteps);
   P.set("material", s.material);
-  P.set("lightAtEye", s.lightAtEye ? 1 : 0);
-  P.set("lightDirection", s.lightDirection);
-  P.set("jitter", s.jitter ? 1 : 0);
-  P.set("jitterSeed", s.jitterSeed);
-  P.set("earlyTermination", s.earlyTermination);
-  P.set("background", s.background);
-  P.set("midaGamma", s.midaGamma);
-  P.set("boundaryK", s.boundaryK);
-  P.set("boundaryExp", s.boundaryExp);
-  P.set("silhouetteK", s.silhouetteK);
-  P.set("silhouetteExp", s.silhouetteExp);
-  P.set("depthCueK", s.depthCueK);
-  P.set("depthCueExp", s.depthCueExp);
-  P.set("cropMin", s.cropMin);
-  P.set("cropMax", s.cropMax);
-  P.set("clipEnabled", s.clip ? 1 : 0);
-  P.set("clipNormal", s.clipNormal);
-  P.set("clipOffset", s.clipOffset);
   P.set("camTarget", cam.target);
   P.set("camForward", cam.forward);
   P.set("camRight", glm::normalize(glm::cross(cam.forward, cam.up)));
@@ -217,7 +231,8 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
     const auto& wd = tf2d.widgets[i];
     const std::string k = "[" + std::to_string(i) + "]";
     P.set(("widgetColor" + k).c_str(), wd.color);
-    P.set(("widgetShape" + k).c_str(), glm::vec4(wd.intensity, wd.radius, wd.shape == tf::WidgetShape::Rectangle ? 1.0f : 0.0f, 0.0f));
+    P.set(("widgetShape" + k).c_str(),
+          glm::vec4(wd.intensity, wd.radius, wd.shape == tf::WidgetShape::Rectangle ? 1.0f : 0.0f, 0.0f));
     P.set(("widgetBand" + k).c_str(), glm::vec4(wd.gradientLo, wd.gradientHi, wd.secondLo, wd.secondHi));
   }
   glDisable(GL_DEPTH_TEST);

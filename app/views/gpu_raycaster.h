@@ -21,8 +21,9 @@ class GpuRaycaster {
   // gradients are recomputed in place).
   // mipBound (volume::mipBound of v, optional) lets MIP and compositing skip ahead; it is uploaded, packed with
   // the values as an RG texture, the first time such a mode renders, and must live as long as v.
-  void setVolume(const volume::Volume& v, const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second = nullptr,
-                 unsigned revision = 0, const volume::Volume* mipBound = nullptr);
+  void setVolume(const volume::Volume& v, const volume::GradientVolume& g,
+                 const volume::SecondDerivativeVolume* second = nullptr, unsigned revision = 0,
+                 const volume::Volume* mipBound = nullptr);
   // The empty-space-skipping bricks, classified for the TF being rendered (render::classifyBricks); null:
   // no skipping. Uploaded when `revision` changes.
   void setBricks(const render::BrickGrid* b, unsigned revision);
@@ -37,14 +38,14 @@ class GpuRaycaster {
 
  private:
   gl::Program program_;
-  gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D}, occlusionTex_{GL_TEXTURE_3D},
-      brickTex_{GL_TEXTURE_3D}, mipTex_{GL_TEXTURE_3D};
+  gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D},
+      occlusionTex_{GL_TEXTURE_3D}, brickTex_{GL_TEXTURE_3D}, mipTex_{GL_TEXTURE_3D};
   gl::Framebuffer fbo_;
   gl::FullscreenPass pass_;
   const void* uploadedVolume_ = nullptr;
-  const volume::Volume* volume_ = nullptr;    // what setVolume last named (for the lazy MIP texture)
+  const volume::Volume* volume_ = nullptr;  // what setVolume last named (for the lazy MIP texture)
   const volume::Volume* mipBound_ = nullptr;
-  const void* mipUploaded_ = nullptr;         // the volume mipTex_ holds
+  const void* mipUploaded_ = nullptr;  // the volume mipTex_ holds
   bool boundSkip(const render::RenderSettings& s, const tf::TfTable& tf) const;
   void uploadMipTexture();
   unsigned revision_ = ~0u, occlusionRevision_ = ~0u;

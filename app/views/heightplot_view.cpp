@@ -96,7 +96,8 @@ void HeightplotView::uploadMesh(const HeightplotFrame& f, float scale) {
   if (h.width != meshW_ || h.height != meshH_) {
     const auto idx = heightfield::gridIndicesBanded(h.width, h.height, stride, kBand);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)), idx.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)), idx.data(),
+                 GL_STATIC_DRAW);
     indexCount_ = idx.size();
     meshW_ = h.width;
     meshH_ = h.height;
@@ -127,8 +128,8 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // Rebuilt only when the prolog changes.
-  const std::string variant =
-      "#define COLOR_MODE " + std::to_string(std::clamp(s.colorMode, 0, 2)) + "\n" + (s.shading ? "#define GOURAUD 1\n" : "");
+  const std::string variant = "#define COLOR_MODE " + std::to_string(std::clamp(s.colorMode, 0, 2)) + "\n" +
+                              (s.shading ? "#define GOURAUD 1\n" : "");
   program_.setProlog(colormapProlog(cm) + variant, variant);
   lineProgram_.setProlog(colormapProlog(cm) + "#define SOLID 1\n", "");
   if (!f.height || f.height->width < 2 || f.height->height < 2 || !program_.valid()) {
@@ -166,8 +167,9 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
       glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
     if (lineCount_ > 0) {  // isolines: their own colour, or the colormap's (solidColor.a = 0)
-      lineProgram_.set("solidColor", f.isolinesByValue ? glm::vec4(0.0f)
-                                                       : glm::vec4(f.isolineColor.r, f.isolineColor.g, f.isolineColor.b, 1.0f));
+      lineProgram_.set("solidColor", f.isolinesByValue
+                                         ? glm::vec4(0.0f)
+                                         : glm::vec4(f.isolineColor.r, f.isolineColor.g, f.isolineColor.b, 1.0f));
       glBindVertexArray(lineVao_);
       glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lineCount_));
     }

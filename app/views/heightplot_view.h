@@ -13,13 +13,13 @@ namespace vislab::app {
 
 // What the height plot draws this frame (plain data the lab prepares).
 struct HeightplotFrame {
-  const field::ScalarGrid* height = nullptr;  // height field
-  const field::ScalarGrid* color = nullptr;   // colour field (same size)
-  float heightOffset = 0.0f;                  // subtracted before scaling (the colormap minimum)
-  float heightSpan = 1.0f;                    // the colormap range, for the height scale
+  const field::ScalarGrid* height = nullptr;               // height field
+  const field::ScalarGrid* color = nullptr;                // colour field (same size)
+  float heightOffset = 0.0f;                               // subtracted before scaling (the colormap minimum)
+  float heightSpan = 1.0f;                                 // the colormap range, for the height scale
   const std::vector<isolines::Level>* isolines = nullptr;  // lifted onto the surface when given
-  const field::ScalarGrid* isolineField = nullptr;          // the field the isolines follow
-  bool isolinesByValue = false;                             // colour them through the colormap
+  const field::ScalarGrid* isolineField = nullptr;         // the field the isolines follow
+  bool isolinesByValue = false;                            // colour them through the colormap
   color::Rgb isolineColor{1, 1, 1};
 };
 

@@ -54,7 +54,8 @@ gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
     const size_t row = static_cast<size_t>(img.width) * 4;
     // GL's row 0 is the bottom: with vflip the picture's last row goes first (it appears upright).
     for (int y = 0; y < img.height; ++y)
-      std::copy_n(&img.rgba[static_cast<size_t>(c.vflip ? img.height - 1 - y : y) * row], row, &rgba[static_cast<size_t>(y) * row]);
+      std::copy_n(&img.rgba[static_cast<size_t>(c.vflip ? img.height - 1 - y : y) * row], row,
+                  &rgba[static_cast<size_t>(y) * row]);
     auto tex = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
     tex->upload(img.width, img.height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     return (images_[key] = std::move(tex)).get();
@@ -64,7 +65,8 @@ gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
   }
 }
 
-void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelSettings, 4>& channels, const ChannelInputs& in) {
+void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelSettings, 4>& channels,
+                                 const ChannelInputs& in) {
   glm::vec3 res[4] = {};
   for (int k = 0; k < 4; ++k) {
     const ChannelSettings& c = channels[k];
@@ -100,7 +102,8 @@ void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelS
             const float lo = in.volume->minValue, span = in.volume->maxValue > lo ? in.volume->maxValue - lo : 1.0f;
             std::vector<float> v(in.volume->data.size());
             for (size_t i = 0; i < v.size(); ++i) v[i] = (in.volume->data[i] - lo) / span;
-            volumeTex_.upload(in.volume->dims.x, in.volume->dims.y, in.volume->dims.z, GL_R32F, GL_RED, GL_FLOAT, v.data());
+            volumeTex_.upload(in.volume->dims.x, in.volume->dims.y, in.volume->dims.z, GL_R32F, GL_RED, GL_FLOAT,
+                              v.data());
             uploadedVolume_ = in.volume;
           }
           id = volumeTex_.id(), size = glm::vec3(in.volume->dims);
@@ -114,7 +117,8 @@ void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelS
         if (src.front) id = src.front->colorTexture(), size = glm::vec3(src.front->width(), src.front->height(), 1);
         break;
       }
-      case ChannelSource::None: break;
+      case ChannelSource::None:
+        break;
     }
     glActiveTexture(GL_TEXTURE0 + k);
     glBindTexture(target, id);
@@ -127,7 +131,9 @@ void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelS
       const bool mip = c.filter == ChannelFilter::Mipmap;
       if (mip) glGenerateMipmap(target);
       glTexParameteri(target, GL_TEXTURE_MIN_FILTER,
-                      mip ? GL_LINEAR_MIPMAP_LINEAR : c.filter == ChannelFilter::Nearest ? GL_NEAREST : GL_LINEAR);
+                      mip                                  ? GL_LINEAR_MIPMAP_LINEAR
+                      : c.filter == ChannelFilter::Nearest ? GL_NEAREST
+                                                           : GL_LINEAR);
       glTexParameteri(target, GL_TEXTURE_MAG_FILTER, c.filter == ChannelFilter::Nearest ? GL_NEAREST : GL_LINEAR);
     }
     p.set(("iChannel" + std::to_string(k)).c_str(), k);
@@ -187,14 +193,17 @@ void ShadertoyView::setFrameUniforms(const gl::Program& P, int w, int h, float t
   P.set("iSampleRate", 44100.0f);
 }
 
-void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in, const ShadertoySettings& s,
-                           const ChannelInputs& inputs) {
+void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in,
+                           const ShadertoySettings& s, const ChannelInputs& inputs) {
   // ShaderToy's iMouse: xy = position while dragging (origin bottom-left), zw = where the click began;
   // z > 0 while the button is down, w > 0 only on the click frame.
   const glm::vec2 p(in.mouse.x, static_cast<float>(h) - in.mouse.y);
-  if (in.hovered && in.leftClicked) mouse_ = {p.x, p.y, p.x, p.y};
-  else if (in.leftDown && mouse_.z > 0.0f) mouse_ = {p.x, p.y, mouse_.z, -std::abs(mouse_.w)};
-  else if (!in.leftDown && mouse_.z > 0.0f) mouse_.z = -mouse_.z;
+  if (in.hovered && in.leftClicked)
+    mouse_ = {p.x, p.y, p.x, p.y};
+  else if (in.leftDown && mouse_.z > 0.0f)
+    mouse_ = {p.x, p.y, mouse_.z, -std::abs(mouse_.w)};
+  else if (!in.leftDown && mouse_.z > 0.0f)
+    mouse_.z = -mouse_.z;
   if (!in.leftClicked && mouse_.w > 0.0f) mouse_.w = -mouse_.w;
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
@@ -209,9 +218,12 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
       pass.file = b.file;
       pass.program = std::make_unique<gl::Program>(
           std::string("buffer ") + static_cast<char>('A' + i), root_,
-          std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, b.file}}, prologFor(b.channels));
-      if (watcher_) watcher_->watch(pass.program.get(), 0.0);
-      else pass.program->rebuild();
+          std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, b.file}},
+          prologFor(b.channels));
+      if (watcher_)
+        watcher_->watch(pass.program.get(), 0.0);
+      else
+        pass.program->rebuild();
     }
     pass.program->setProlog(prologFor(b.channels));
     if (!pass.front) pass.front = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
@@ -253,11 +265,16 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
     if (v.empty()) continue;
     const GLint loc = P.location(a.name.c_str());
     if (loc < 0) continue;
-    if (a.type == "int") glUniform1i(loc, static_cast<int>(v[0]));
-    else if (a.type == "float") glUniform1f(loc, v[0]);
-    else if (a.type == "vec2" && v.size() >= 2) glUniform2f(loc, v[0], v[1]);
-    else if (a.type == "vec3" && v.size() >= 3) glUniform3f(loc, v[0], v[1], v[2]);
-    else if (a.type == "vec4" && v.size() >= 4) glUniform4f(loc, v[0], v[1], v[2], v[3]);
+    if (a.type == "int")
+      glUniform1i(loc, static_cast<int>(v[0]));
+    else if (a.type == "float")
+      glUniform1f(loc, v[0]);
+    else if (a.type == "vec2" && v.size() >= 2)
+      glUniform2f(loc, v[0], v[1]);
+    else if (a.type == "vec3" && v.size() >= 3)
+      glUniform3f(loc, v[0], v[1], v[2]);
+    else if (a.type == "vec4" && v.size() >= 4)
+      glUniform4f(loc, v[0], v[1], v[2], v[3]);
   }
   pass_.draw();
   gl::Framebuffer::unbind();

@@ -12,8 +12,8 @@
 #include "gl/texture.h"
 #include "state.h"
 #include "views/view.h"
-#include "vislab/volume/volume.h"
 #include "vislab/glsl/annotations.h"
+#include "vislab/volume/volume.h"
 
 namespace vislab::app {
 

@@ -3,8 +3,8 @@
 #include "vislab/volume/dilated_max.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "raycaster_fields.h"
@@ -13,7 +13,8 @@
 namespace vislab::app {
 
 namespace {
-std::shared_ptr<VolumeScene> loadScene(const std::string& path, const std::function<volume::Volume(io::LoadProgress*)>& read,
+std::shared_ptr<VolumeScene> loadScene(const std::string& path,
+                                       const std::function<volume::Volume(io::LoadProgress*)>& read,
                                        std::shared_ptr<io::LoadProgress> p) {
   auto s = std::make_shared<VolumeScene>();
   s->path = path;
@@ -57,8 +58,8 @@ size_t occlusionKey(const RaycasterSettings& rs, const VolumeScene* sc, unsigned
     mix(g.isoValue);
   } else if (twoD) {
     for (const auto& w : rs.tf2dWidgets)
-      mix(w.intensity), mix(w.radius), mix(w.color.w), mix(static_cast<int>(w.shape)), mix(w.gradientLo), mix(w.gradientHi),
-          mix(w.secondLo), mix(w.secondHi);
+      mix(w.intensity), mix(w.radius), mix(w.color.w), mix(static_cast<int>(w.shape)), mix(w.gradientLo),
+          mix(w.gradientHi), mix(w.secondLo), mix(w.secondHi);
   } else {
     for (const auto& p : rs.tfPoints) mix(p.value), mix(p.rgba.w);
   }
@@ -82,15 +83,18 @@ GLuint VolumeView::texture() const {
 void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key) {
   if (!gpu_) {
     gpu_ = std::make_unique<GpuRaycaster>(root_);
-    if (watcher_) watcher_->watch(&gpu_->program(), 0.0);
-    else gpu_->program().rebuild();
+    if (watcher_)
+      watcher_->watch(&gpu_->program(), 0.0);
+    else
+      gpu_->program().rebuild();
   }
   if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
   gpu_->setVolume(scene_->volume, scene_->gradients, &scene_->second, gradientRevision_, &scene_->mipBound);
   gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
   const auto t0 = std::chrono::steady_clock::now();
   const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
-  const auto table = tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
+  const auto table =
+      tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
   render::BrickGrid bricks = scene_->bricks;  // which bricks the TF makes transparent (this render's TF)
   render::classifyBricks(bricks, table);
   gpu_->setBricks(&bricks, ++gpuBrickRevision_);
@@ -144,13 +148,15 @@ OcclusionStatus VolumeView::occlusionStatus() const {
 }
 
 void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
-  if (occlusionJob_.valid() && (blocking_ || occlusionJob_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
+  if (occlusionJob_.valid() &&
+      (blocking_ || occlusionJob_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
     auto grid = occlusionJob_.get();
     if (grid && !grid->empty()) {
       occlusion_ = std::move(grid);
       occlusionKey_ = occlusionJobKey_;
       ++occlusionRevision_;
-      occlusionMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - occlusionStart_).count();
+      occlusionMs_ =
+          std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - occlusionStart_).count();
     }
   }
   if (!scene_ || rs.render.aoStrength <= 0.0f) return;
@@ -170,13 +176,15 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
   occlusionProgress_ = std::make_shared<std::atomic<float>>(0.0f);
   occlusionJobKey_ = key;
   occlusionStart_ = std::chrono::steady_clock::now();
-  occlusionJob_ = std::async(std::launch::async, [sc, settings, table, tf2, radius, samples, cancel = occlusionCancel_,
-                                                  progress = occlusionProgress_]() -> std::shared_ptr<const render::OcclusionVolume> {
-    const auto opacity = render::occlusionOpacity(settings, sc->volume, table, tf2, &sc->gradients, &sc->second);
-    auto grid = std::make_shared<render::OcclusionVolume>(render::computeOcclusion(
-        sc->volume.dims, opacity, radius, samples, 0, &sc->gradients, cancel.get(), progress.get()));
-    return grid;
-  });
+  occlusionJob_ = std::async(
+      std::launch::async,
+      [sc, settings, table, tf2, radius, samples, cancel = occlusionCancel_,
+       progress = occlusionProgress_]() -> std::shared_ptr<const render::OcclusionVolume> {
+        const auto opacity = render::occlusionOpacity(settings, sc->volume, table, tf2, &sc->gradients, &sc->second);
+        auto grid = std::make_shared<render::OcclusionVolume>(render::computeOcclusion(
+            sc->volume.dims, opacity, radius, samples, 0, &sc->gradients, cancel.get(), progress.get()));
+        return grid;
+      });
   if (blocking_) updateOcclusion(rs);
 }
 
@@ -260,26 +268,28 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   job_->start = std::chrono::steady_clock::now();
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
-  job_->result = std::async(std::launch::async, [sc, cancel, s, tfn, tf2, cam, w, h, occlusion, renderMs]() -> std::shared_ptr<render::Image> {
-    const auto t0 = std::chrono::steady_clock::now();
-    render::Scene scene;
-    scene.volume = &sc->volume;
-    scene.gradients = &sc->gradients;
-    scene.second = &sc->second;
-    scene.occlusion = occlusion.get();
-    scene.tf = tf::makeTable(tfn, sc->volume.minValue, sc->volume.maxValue);
-    scene.tf2d = tf2;
-    render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
-    render::classifyBricks(bricks, scene.tf);
-    scene.bricks = &bricks;
-    scene.mipBound = &sc->mipBound;
-    scene.compact = &sc->compact;
-    scene.compactGradients = &sc->compactGradients;
-    auto img = std::make_shared<render::Image>();
-    if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
-    *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return img;
-  });
+  job_->result =
+      std::async(std::launch::async,
+                 [sc, cancel, s, tfn, tf2, cam, w, h, occlusion, renderMs]() -> std::shared_ptr<render::Image> {
+                   const auto t0 = std::chrono::steady_clock::now();
+                   render::Scene scene;
+                   scene.volume = &sc->volume;
+                   scene.gradients = &sc->gradients;
+                   scene.second = &sc->second;
+                   scene.occlusion = occlusion.get();
+                   scene.tf = tf::makeTable(tfn, sc->volume.minValue, sc->volume.maxValue);
+                   scene.tf2d = tf2;
+                   render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
+                   render::classifyBricks(bricks, scene.tf);
+                   scene.bricks = &bricks;
+                   scene.mipBound = &sc->mipBound;
+                   scene.compact = &sc->compact;
+                   scene.compactGradients = &sc->compactGradients;
+                   auto img = std::make_shared<render::Image>();
+                   if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
+                   *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                   return img;
+                 });
 }
 
 float VolumeView::dragScale(float current, float interactive, float msPerPixel, int w, int h, float budgetMs) {
@@ -288,7 +298,8 @@ float VolumeView::dragScale(float current, float interactive, float msPerPixel, 
   const float fit = std::sqrt(budgetMs / (msPerPixel * static_cast<float>(w) * static_cast<float>(h)));
   const float target = std::clamp(fit, std::min(kLowest, interactive), interactive);
   // Down at once when renders got slower; up only by more than 15%.
-  if (current > 0.0f && current <= interactive && target >= 0.95f * current && target <= 1.15f * current) return current;
+  if (current > 0.0f && current <= interactive && target >= 0.95f * current && target <= 1.15f * current)
+    return current;
   return target;
 }
 

@@ -8,8 +8,8 @@
 
 #include "gl/shader_watcher.h"
 #include "gl/texture.h"
-#include "views/gpu_raycaster.h"
 #include "state.h"
+#include "views/gpu_raycaster.h"
 #include "views/view.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/render/raycaster.h"
@@ -19,16 +19,16 @@ namespace vislab::app {
 
 // A loaded volume with what the renderers and editors derive from it (built on the loading thread).
 struct VolumeScene {
-  std::string path;                  // what was loaded
+  std::string path;  // what was loaded
   volume::Volume volume;
-  volume::GradientVolume gradients;  // central differences (recomputed when the scheme changes)
-  render::BrickGrid bricks;          // min/max per brick for empty-space skipping
-  volume::Histogram1D histogram;     // 256 bins
-  volume::Histogram2D histogram2d;   // 256 x 128 bins, value x gradient magnitude
-  volume::SecondDerivativeVolume second;  // f'' along the gradient (the 2D TF's third axis)
-  volume::Histogram2D histogramSecond;    // 256 x 128 bins, value x f''
-  volume::Volume mipBound;                // volume::mipBound: MIP and compositing skip ahead by it
-  volume::CompactVolume compact;          // volume and mipBound in 16 bits where exact (faster CPU packets)
+  volume::GradientVolume gradients;           // central differences (recomputed when the scheme changes)
+  render::BrickGrid bricks;                   // min/max per brick for empty-space skipping
+  volume::Histogram1D histogram;              // 256 bins
+  volume::Histogram2D histogram2d;            // 256 x 128 bins, value x gradient magnitude
+  volume::SecondDerivativeVolume second;      // f'' along the gradient (the 2D TF's third axis)
+  volume::Histogram2D histogramSecond;        // 256 x 128 bins, value x f''
+  volume::Volume mipBound;                    // volume::mipBound: MIP and compositing skip ahead by it
+  volume::CompactVolume compact;              // volume and mipBound in 16 bits where exact (faster CPU packets)
   volume::CompactGradients compactGradients;  // gradients in 16 bits where exact (faster CPU Phong packets)
 };
 
@@ -42,10 +42,10 @@ struct OcclusionStatus {
 
 // Status of the background loading, for the Raycaster panel.
 struct VolumeLoadStatus {
-  bool loading = false;     // a load is running
-  float progress = 0.0f;    // 0..1
-  std::string error;        // last failure (the previous volume stays loaded)
-  std::string loaded;       // path of the volume shown
+  bool loading = false;   // a load is running
+  float progress = 0.0f;  // 0..1
+  std::string error;      // last failure (the previous volume stays loaded)
+  std::string loaded;     // path of the volume shown
 };
 
 // The volume view: renders the loaded volume with the core's CPU ray caster on a background thread,
@@ -148,7 +148,7 @@ class VolumeView {
   float occlusionMs_ = 0.0f;
   float lastMs_ = 0.0f;
   float msPerPixel_ = 0.0f, dragScale_ = 0.0f;  // the last CPU render's cost; the scale of the current drag
-  float overheadMs_ = -1.0f;                     // a drag frame's time besides its render (-1: not seen yet)
+  float overheadMs_ = -1.0f;                    // a drag frame's time besides its render (-1: not seen yet)
   std::vector<DragRender> dragRenders_;
   std::chrono::steady_clock::time_point lastDragImage_{};
   glm::ivec2 lastSize_{0};

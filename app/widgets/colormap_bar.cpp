@@ -8,7 +8,9 @@
 namespace vislab::app {
 
 namespace {
-ImU32 toU32(const color::Rgb& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
+ImU32 toU32(const color::Rgb& c) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f));
+}
 }  // namespace
 
 void colormapBar(const std::vector<color::Rgb>& table, const color::ColorMapping& m, float width, float height) {
@@ -24,7 +26,8 @@ void colormapBar(const std::vector<color::Rgb>& table, const color::ColorMapping
     if (m.scaling == color::Scaling::Log && !m.diverging) v = lo + std::expm1(t * std::log1p(hi - lo));
     color::ColorMapping clamped = m;
     clamped.distinctOutOfRange = false;
-    dl->AddRectFilled(ImVec2(p.x + i, p.y), ImVec2(p.x + i + 1, p.y + height), toU32(color::mapValue(clamped, table, v)));
+    dl->AddRectFilled(ImVec2(p.x + i, p.y), ImVec2(p.x + i + 1, p.y + height),
+                      toU32(color::mapValue(clamped, table, v)));
   }
   dl->AddRect(p, ImVec2(p.x + width, p.y + height), IM_COL32(200, 200, 200, 255));
   // Ticks at nice values, placed where the map puts them.
@@ -37,7 +40,8 @@ void colormapBar(const std::vector<color::Rgb>& table, const color::ColorMapping
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", tv);
     const float tw = ImGui::CalcTextSize(buf).x;
-    dl->AddText(ImVec2(std::fmin(std::fmax(x - tw / 2, p.x), p.x + width - tw), textY + 3.0f), IM_COL32(230, 230, 230, 255), buf);
+    dl->AddText(ImVec2(std::fmin(std::fmax(x - tw / 2, p.x), p.x + width - tw), textY + 3.0f),
+                IM_COL32(230, 230, 230, 255), buf);
   }
   ImGui::Dummy(ImVec2(width, height + ImGui::GetTextLineHeight() + 8.0f));
 }

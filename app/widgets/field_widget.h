@@ -59,11 +59,14 @@ bool fieldWidget(const fields::Field<S>& f, S& s) {
       float x[4] = {};
       for (int k = 0; k < v.n; ++k) x[k] = static_cast<float>(v.v[k]);
       const std::string_view name = f.name;
-      const bool colour = f.kind == fields::Kind::Vec3 && lo == 0.0f && hi == 1.0f &&
-                          (name.ends_with("Color") || name == "background");
-      if (colour) changed = ImGui::ColorEdit3(f.label, x);
-      else if (v.n == 3) changed = ImGui::DragFloat3(f.label, x, 0.01f, lo, hi, "%.3g", ImGuiSliderFlags_AlwaysClamp);
-      else changed = ImGui::DragFloat4(f.label, x, 0.01f, lo, hi, "%.3g", ImGuiSliderFlags_AlwaysClamp);
+      const bool colour =
+          f.kind == fields::Kind::Vec3 && lo == 0.0f && hi == 1.0f && (name.ends_with("Color") || name == "background");
+      if (colour)
+        changed = ImGui::ColorEdit3(f.label, x);
+      else if (v.n == 3)
+        changed = ImGui::DragFloat3(f.label, x, 0.01f, lo, hi, "%.3g", ImGuiSliderFlags_AlwaysClamp);
+      else
+        changed = ImGui::DragFloat4(f.label, x, 0.01f, lo, hi, "%.3g", ImGuiSliderFlags_AlwaysClamp);
       for (int k = 0; k < v.n; ++k) v.v[k] = x[k];
       break;
     }

@@ -8,7 +8,9 @@
 namespace vislab::app {
 
 namespace {
-ImU32 rgba(const glm::vec4& c, float a = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, a)); }
+ImU32 rgba(const glm::vec4& c, float a = 1.0f) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, a));
+}
 }  // namespace
 
 bool tf1dEditor(std::vector<tf::ControlPoint>& pts, int& selected, float lo, float hi, const std::vector<double>* hist,
@@ -28,7 +30,8 @@ bool tf1dEditor(std::vector<tf::ControlPoint>& pts, int& selected, float lo, flo
     for (size_t i = 0; i < hist->size(); ++i) {
       const double c = logScale ? std::log1p((*hist)[i]) : (*hist)[i];
       const float bh = mx > 0 ? static_cast<float>(c / mx) * h : 0.0f;
-      dl->AddRectFilled(ImVec2(p0.x + i * bw, p1.y - bh), ImVec2(p0.x + (i + 1) * bw, p1.y), IM_COL32(90, 90, 100, 255));
+      dl->AddRectFilled(ImVec2(p0.x + i * bw, p1.y - bh), ImVec2(p0.x + (i + 1) * bw, p1.y),
+                        IM_COL32(90, 90, 100, 255));
     }
   }
   ImGui::InvisibleButton("tf1d", ImVec2(w, h), ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
@@ -60,9 +63,11 @@ bool tf1dEditor(std::vector<tf::ControlPoint>& pts, int& selected, float lo, flo
       changed = true;
     }
   }
-  if (active && dragging >= 0 && dragging < static_cast<int>(pts.size()) && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+  if (active && dragging >= 0 && dragging < static_cast<int>(pts.size()) &&
+      ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
     // Keep the order: a point cannot pass its neighbours.
-    const float left = dragging > 0 ? pts[dragging - 1].value : lo, right = dragging + 1 < static_cast<int>(pts.size()) ? pts[dragging + 1].value : hi;
+    const float left = dragging > 0 ? pts[dragging - 1].value : lo,
+                right = dragging + 1 < static_cast<int>(pts.size()) ? pts[dragging + 1].value : hi;
     pts[dragging].value = std::clamp(mv, left, right);
     pts[dragging].rgba.w = ma;
     changed = true;
@@ -79,11 +84,13 @@ bool tf1dEditor(std::vector<tf::ControlPoint>& pts, int& selected, float lo, flo
   }
   // The opacity curve and points, coloured.
   for (size_t i = 1; i < pts.size(); ++i)
-    dl->AddLine(toScreen(pts[i - 1].value, pts[i - 1].rgba.w), toScreen(pts[i].value, pts[i].rgba.w), IM_COL32(230, 230, 230, 255), 1.5f);
+    dl->AddLine(toScreen(pts[i - 1].value, pts[i - 1].rgba.w), toScreen(pts[i].value, pts[i].rgba.w),
+                IM_COL32(230, 230, 230, 255), 1.5f);
   for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
     const ImVec2 q = toScreen(pts[i].value, pts[i].rgba.w);
     dl->AddCircleFilled(q, 5.0f, rgba(pts[i].rgba));
-    dl->AddCircle(q, 5.0f, i == selected ? IM_COL32(255, 200, 0, 255) : IM_COL32(255, 255, 255, 255), 0, i == selected ? 2.5f : 1.0f);
+    dl->AddCircle(q, 5.0f, i == selected ? IM_COL32(255, 200, 0, 255) : IM_COL32(255, 255, 255, 255), 0,
+                  i == selected ? 2.5f : 1.0f);
   }
   if (hovered) ImGui::SetTooltip("value %.4g, opacity %.3f\nclick: add / drag: move / right click: delete", mv, ma);
   return changed;

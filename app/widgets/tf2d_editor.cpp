@@ -28,18 +28,24 @@ bool tf2dEditor(std::vector<tf::Widget2D>& ws, int& selected, float lo, float hi
     for (int i = 0; i < static_cast<int>(ws.size()); ++i) {
       const auto& x = ws[i];
       const float ax = sx(x.intensity), cx = sx(x.intensity + x.radius);
-      const float ay = x.shape == tf::WidgetShape::Triangle ? p1.y : 0.5f * (sy(x.gradientLo * maxG) + sy(x.gradientHi * maxG));
+      const float ay =
+          x.shape == tf::WidgetShape::Triangle ? p1.y : 0.5f * (sy(x.gradientLo * maxG) + sy(x.gradientHi * maxG));
       const float cy = x.shape == tf::WidgetShape::Triangle ? p0.y : ay;
-      if (std::hypot(m.x - cx, m.y - cy) < 8) drag = i, part = 1;
-      else if (std::hypot(m.x - ax, m.y - ay) < 10) drag = i, part = 0;
+      if (std::hypot(m.x - cx, m.y - cy) < 8)
+        drag = i, part = 1;
+      else if (std::hypot(m.x - ax, m.y - ay) < 10)
+        drag = i, part = 0;
     }
     if (drag >= 0) selected = drag;
   }
   bool changed = false;
-  if (active && drag >= 0 && drag < static_cast<int>(ws.size()) && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+  if (active && drag >= 0 && drag < static_cast<int>(ws.size()) &&
+      ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
     auto& x = ws[drag];
-    if (part == 0) x.intensity = mv;
-    else x.radius = std::max(0.0f, std::fabs(mv - x.intensity));
+    if (part == 0)
+      x.intensity = mv;
+    else
+      x.radius = std::max(0.0f, std::fabs(mv - x.intensity));
     changed = true;
   }
   if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) drag = -1;
@@ -48,15 +54,18 @@ bool tf2dEditor(std::vector<tf::Widget2D>& ws, int& selected, float lo, float hi
   dl->PushClipRect(p0, p1, true);
   for (int i = 0; i < static_cast<int>(ws.size()); ++i) {
     const auto& x = ws[i];
-    const ImU32 fill = ImGui::ColorConvertFloat4ToU32(ImVec4(x.color.x, x.color.y, x.color.z, 0.25f + 0.5f * x.color.w));
+    const ImU32 fill =
+        ImGui::ColorConvertFloat4ToU32(ImVec4(x.color.x, x.color.y, x.color.z, 0.25f + 0.5f * x.color.w));
     const ImU32 edge = i == selected ? IM_COL32(255, 200, 0, 255) : IM_COL32(240, 240, 240, 255);
     if (x.shape == tf::WidgetShape::Triangle) {
-      const ImVec2 apex(sx(x.intensity), p1.y), l(sx(x.intensity - x.radius), p0.y), r(sx(x.intensity + x.radius), p0.y);
+      const ImVec2 apex(sx(x.intensity), p1.y), l(sx(x.intensity - x.radius), p0.y),
+          r(sx(x.intensity + x.radius), p0.y);
       dl->AddTriangleFilled(apex, r, l, fill);
       dl->AddTriangle(apex, r, l, edge, 1.5f);
       dl->AddCircleFilled(r, 4.0f, edge);
     } else {
-      const ImVec2 a(sx(x.intensity - x.radius), sy(x.gradientHi * maxG)), b(sx(x.intensity + x.radius), sy(x.gradientLo * maxG));
+      const ImVec2 a(sx(x.intensity - x.radius), sy(x.gradientHi * maxG)),
+          b(sx(x.intensity + x.radius), sy(x.gradientLo * maxG));
       dl->AddRectFilled(a, b, fill);
       dl->AddRect(a, b, edge, 0, 0, 1.5f);
       dl->AddCircleFilled(ImVec2(b.x, 0.5f * (a.y + b.y)), 4.0f, edge);

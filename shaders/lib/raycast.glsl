@@ -69,7 +69,6 @@ float sampleSecond(vec3 p) { return textureLod(gradientTex, toTex(clamp(p, vec3(
 // The table has N entries at lo + k (hi - lo) / (N - 1): sample entry centres. The texture coordinate
 // (clamp(t, 0, 1) (N - 1) + 0.5) / N with t = (v - lo) / (hi - lo) is one multiply-add, v tfScale.x +
 // tfScale.y (set by the lab); the clamp is the sampler's: clamp-to-edge with linear filtering returns the
-// end entries beyond the end centres, [0.5 / N, (N - 0.5) / N] (tfBounds, kept for reference).
+// end entries beyond the end centres, [0.5 / N, (N - 0.5) / N].
 uniform vec2 tfScale;
-uniform vec2 tfBounds;
 vec4 classify1D(float v) { return textureLod(tfTex, v * tfScale.x + tfScale.y, 0.0); }

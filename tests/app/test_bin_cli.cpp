@@ -15,7 +15,8 @@ namespace io = vislab::io;
 TEST_CASE("vislab --help lists the subcommands") {
   const auto r = runVislab("--help");
   CHECK(r.code == 0);
-  for (const char* sub : {"colormap", "filter", "smoke", "isolines", "info", "convert", "sample"}) CHECK(r.output.find(sub) != std::string::npos);
+  for (const char* sub : {"colormap", "filter", "smoke", "isolines", "info", "convert", "sample"})
+    CHECK(r.output.find(sub) != std::string::npos);
 }
 
 TEST_CASE("colormap: turbo with 7 colours as CSV") {
@@ -89,7 +90,8 @@ TEST_CASE("filter: bad input gives error: and a non-zero exit") {
   // Truncated file and a wrong dtype.
   {
     const auto bytes = io::readFileBytes(tmp("two.npy"));
-    std::ofstream(tmp("trunc.npy"), std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size() - 5);
+    std::ofstream(tmp("trunc.npy"), std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), bytes.size() - 5);
     std::string hdr(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     hdr.replace(hdr.find("<f4"), 3, "<c8");
     std::ofstream(tmp("complex.npy"), std::ios::binary) << hdr;
@@ -115,7 +117,8 @@ TEST_CASE("smoke: deterministic output of the requested size, errors for bad par
   CHECK(mx > 0.1f);  // the scripted stirring put density in
   REQUIRE(runVislab("smoke --dim 32 --steps 40 --field velocity --out " + b).code == 0);
   CHECK(runVislab("smoke --dim 33 --out " + a).code == 1);
-  CHECK(runVislab("smoke --dim 32 --field pressure --out " + a).output.find("error: --field pressure") != std::string::npos);
+  CHECK(runVislab("smoke --dim 32 --field pressure --out " + a).output.find("error: --field pressure") !=
+        std::string::npos);
 }
 
 TEST_CASE("isolines: JSON of a hand-made diamond, SVG, and the documented bad inputs") {
@@ -175,14 +178,15 @@ TEST_CASE("info, convert and sample on a built-in volume and a file") {
   CHECK(r.output.find("range: 0 23") != std::string::npos);
   const float pts[] = {1.5f, 0.5f, 0.5f, 3, 2, 1, -1, 0, 0, 0.25f, 1, 0};
   io::writeNpy(tmp("pts.npy"), {4, 3}, pts);
-  r = runVislab("sample " + fld + " --points " + tmp("pts.npy") + " --interp linear --out " + tmp("vals.npy") + " --repeat 2");
+  r = runVislab("sample " + fld + " --points " + tmp("pts.npy") + " --interp linear --out " + tmp("vals.npy") +
+                " --repeat 2");
   REQUIRE_MESSAGE(r.code == 0, r.output);
   CHECK(r.output.find("sample: median") != std::string::npos);
   const auto vals = io::readNpy(tmp("vals.npy"));
   REQUIRE(vals.data.size() == 4);
   CHECK(vals.data[0] == doctest::Approx(1.5 + 4 * 0.5 + 12 * 0.5));  // linear: exact
   CHECK(vals.data[1] == doctest::Approx(23.0));
-  CHECK(vals.data[2] == 0.0f);                                       // outside the box
+  CHECK(vals.data[2] == 0.0f);  // outside the box
   CHECK(vals.data[3] == doctest::Approx(0.25 + 4));
   r = runVislab("sample " + fld + " --points " + tmp("pts.npy") + " --interp nearest --out " + tmp("vals.npy"));
   CHECK(io::readNpy(tmp("vals.npy")).data[3] == doctest::Approx(4.0));
@@ -190,6 +194,7 @@ TEST_CASE("info, convert and sample on a built-in volume and a file") {
   CHECK(runVislab("info /nonexistent.nrrd").output.rfind("error: /nonexistent.nrrd: ", 0) == 0);
   CHECK(runVislab("info builtin:teapot").code == 1);
   CHECK(runVislab("convert " + npy + " " + tmp("x.xyz")).output.find("unknown volume format") != std::string::npos);
-  CHECK(runVislab("sample " + fld + " --points " + npy + " --out " + tmp("v.npy")).output.find("shape (M, 3)") != std::string::npos);
+  CHECK(runVislab("sample " + fld + " --points " + npy + " --out " + tmp("v.npy")).output.find("shape (M, 3)") !=
+        std::string::npos);
   CHECK(runVislab("sample " + fld + " --points " + tmp("pts.npy") + " --interp sinc --out " + tmp("v.npy")).code == 1);
 }

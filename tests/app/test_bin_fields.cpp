@@ -97,7 +97,9 @@ TEST_CASE("render: for every flag, the panel's command renders what its session 
       ++checked;
     }
   };
-  walk(render::renderFields(), [](app::RaycasterSettings& r) -> auto& { return r.render; });
-  walk(app::raycasterFields(), [](app::RaycasterSettings& r) -> auto& { return r; });
+  walk(
+      render::renderFields(), [](app::RaycasterSettings & r) -> auto& { return r.render; });
+  walk(
+      app::raycasterFields(), [](app::RaycasterSettings & r) -> auto& { return r; });
   CHECK(checked >= 40);
 }

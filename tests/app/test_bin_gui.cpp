@@ -40,8 +40,8 @@ TEST_CASE("gui: the default lab renders the panel column and a stirred smoke fie
   const auto img = shot("--frames 90", "gui_default.png");
   REQUIRE(img.width == 1280);
   REQUIRE(img.height == 720);
-  CHECK(spread(img, 0, 30, 370, 700) > 10.0);     // panel column: text and widgets
-  CHECK(spread(img, 480, 30, 1180, 710) > 3.0);   // the 2D view: the demo stirring made smoke
+  CHECK(spread(img, 0, 30, 370, 700) > 10.0);    // panel column: text and widgets
+  CHECK(spread(img, 480, 30, 1180, 710) > 3.0);  // the 2D view: the demo stirring made smoke
 }
 
 TEST_CASE("gui: each view renders, and a session file is applied") {
@@ -111,7 +111,8 @@ TEST_CASE("gui: every ray-casting mode renders the volume view") {
 TEST_CASE("gui: each course ShaderToy shader renders; annotated uniforms and toggles change the picture") {
   const std::string ex = std::string(VISLAB_SOURCE_DIR) + "/examples/shadertoy_";
   std::map<std::string, vislab::io::Image> img;
-  for (const char* e : {"compositing_0", "compositing_1", "compositing_2", "lighting_central", "lighting_unlit", "combined"}) {
+  for (const char* e :
+       {"compositing_0", "compositing_1", "compositing_2", "lighting_central", "lighting_unlit", "combined"}) {
     img[e] = shot("--session " + ex + e + ".json --frames 2 --time-step 0.1", std::string("st_") + e + ".png");
     INFO(e);
     CHECK(spread(img[e], 480, 100, 1180, 650) > 5.0);
@@ -121,8 +122,8 @@ TEST_CASE("gui: each course ShaderToy shader renders; annotated uniforms and tog
     for (size_t i = 0; i < a.rgba.size(); ++i) d += std::abs(static_cast<int>(a.rgba[i]) - static_cast<int>(b.rgba[i]));
     return d / static_cast<double>(a.rgba.size());
   };
-  CHECK(diff(img["compositing_0"], img["compositing_1"]) > 1.0);  // @choice technique: accumulation vs MIP
-  CHECK(diff(img["compositing_1"], img["compositing_2"]) > 1.0);  // MIP vs average
+  CHECK(diff(img["compositing_0"], img["compositing_1"]) > 1.0);      // @choice technique: accumulation vs MIP
+  CHECK(diff(img["compositing_1"], img["compositing_2"]) > 1.0);      // MIP vs average
   CHECK(diff(img["lighting_central"], img["lighting_unlit"]) > 0.2);  // @toggle LIGHTING rebuilds the program
 }
 
@@ -153,14 +154,18 @@ TEST_CASE("gui: A/B compare, side by side, wipe and difference differ from the s
       << compare << "}";
     return path;
   };
-  const auto single = shot("--frames 2 --session " + session("ab_single.json", R"({"enabled": false})"), "ab_single.png");
+  const auto single =
+      shot("--frames 2 --session " + session("ab_single.json", R"({"enabled": false})"), "ab_single.png");
   const std::string b = R"("b": {"raycaster": {"interp": "linear"}})";
-  const auto side = shot("--frames 2 --session " + session("ab_side.json", R"({"enabled": true, "layout": "side-by-side", )" + b + "}"),
-                         "ab_side.png");
-  const auto wipe = shot("--frames 2 --session " + session("ab_wipe.json", R"({"enabled": true, "layout": "wipe", "wipe": 0.5, )" + b + "}"),
+  const auto side = shot(
+      "--frames 2 --session " + session("ab_side.json", R"({"enabled": true, "layout": "side-by-side", )" + b + "}"),
+      "ab_side.png");
+  const auto wipe = shot("--frames 2 --session " +
+                             session("ab_wipe.json", R"({"enabled": true, "layout": "wipe", "wipe": 0.5, )" + b + "}"),
                          "ab_wipe.png");
-  const auto diff = shot("--frames 2 --session " + session("ab_diff.json", R"({"enabled": true, "layout": "difference", )" + b + "}"),
-                         "ab_diff.png");
+  const auto diff =
+      shot("--frames 2 --session " + session("ab_diff.json", R"({"enabled": true, "layout": "difference", )" + b + "}"),
+           "ab_diff.png");
   const size_t viewArea = static_cast<size_t>(1280 - 390) * (720 - 30);
   CHECK(viewPixelsDiffering(single, side) > viewArea / 20);
   CHECK(viewPixelsDiffering(single, wipe) > viewArea / 200);  // B's half, where nearest and trilinear differ
@@ -175,13 +180,14 @@ TEST_CASE("gui: A/B compare, side by side, wipe and difference differ from the s
     }
   CHECK(leftDiff < 200u);  // labels only
   // A comparison of identical sides has a black difference image.
-  const auto same = shot("--frames 2 --session " + session("ab_same.json", R"({"enabled": true, "layout": "difference", "b": {}})"),
-                         "ab_same.png");
+  const auto same =
+      shot("--frames 2 --session " + session("ab_same.json", R"({"enabled": true, "layout": "difference", "b": {}})"),
+           "ab_same.png");
   double sum = 0;
   for (int y = 60; y < 710; ++y)
     for (int x = 420; x < 1270; ++x) sum += same.rgba[(static_cast<size_t>(y) * 1280 + x) * 4 + 1];
   CHECK(sum / (650.0 * 850.0) < 0.5);  // black, not the grey of an empty view
-  size_t bright = 0;  // while nearest against trilinear lights up where they differ
+  size_t bright = 0;                   // while nearest against trilinear lights up where they differ
   for (int y = 60; y < 710; ++y)
     for (int x = 420; x < 1270; ++x) bright += diff.rgba[(static_cast<size_t>(y) * 1280 + x) * 4 + 1] > 40;
   CHECK(bright > 2000u);
@@ -189,7 +195,8 @@ TEST_CASE("gui: A/B compare, side by side, wipe and difference differ from the s
 
 TEST_CASE("gui: view-only screenshots, at 1x and 2x, show the view without the panels") {
   const std::string one = tmp("view1.png"), two = tmp("view2.png");
-  auto r = runVislab("--view shadertoy --frames 2 --time-step 0.5 --size 1280x720 --screenshot-view --screenshot " + one);
+  auto r =
+      runVislab("--view shadertoy --frames 2 --time-step 0.5 --size 1280x720 --screenshot-view --screenshot " + one);
   REQUIRE_MESSAGE(r.code == 0, r.output);
   r = runVislab("--view shadertoy --frames 2 --time-step 0.5 --size 1280x720 --screenshot-scale 2 --screenshot " + two);
   REQUIRE_MESSAGE(r.code == 0, r.output);
@@ -210,31 +217,39 @@ void writeText(const std::string& path, const std::string& text) {
   std::ofstream f(path);
   f << text;
 }
-const uint8_t* pixel(const vislab::io::Image& img, int x, int y) { return &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4]; }
+const uint8_t* pixel(const vislab::io::Image& img, int x, int y) {
+  return &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4];
+}
 }  // namespace
 
 TEST_CASE("gui: ShaderToy channels: a feedback buffer counts frames; colormap, volume and PNG channels are read") {
   // Buffer A adds 1/64 to its own previous frame; the image shows Buffer A: after 16 frames 16/64 = 0.25.
   const std::string bufA = tmp("bufA.glsl"), image = tmp("image.glsl"), session = tmp("channels.json");
-  writeText(bufA, "void mainImage(out vec4 c, in vec2 p) {\n"
-                  "  c = texture(iChannel0, p / iResolution.xy) + vec4(1.0 / 64.0);\n}\n");
-  writeText(image, "void mainImage(out vec4 c, in vec2 p) {\n  vec2 uv = p / iResolution.xy;\n"
-                   "  if (uv.y > 0.75) c = texture(iChannel0, uv);\n"                      // top: Buffer A
-                   "  else if (uv.y > 0.5) c = texture(iChannel1, vec2(uv.x, 0.5));\n"     // the colormap
-                   "  else if (uv.y > 0.25) c = vec4(texture(iChannel2, vec3(uv, 0.5)).r);\n"  // the volume's middle slice
-                   "  else c = texture(iChannel3, vec2(uv.x, 4.0 * uv.y));\n}\n");          // the PNG, stretched
+  writeText(bufA,
+            "void mainImage(out vec4 c, in vec2 p) {\n"
+            "  c = texture(iChannel0, p / iResolution.xy) + vec4(1.0 / 64.0);\n}\n");
+  writeText(image,
+            "void mainImage(out vec4 c, in vec2 p) {\n  vec2 uv = p / iResolution.xy;\n"
+            "  if (uv.y > 0.75) c = texture(iChannel0, uv);\n"                          // top: Buffer A
+            "  else if (uv.y > 0.5) c = texture(iChannel1, vec2(uv.x, 0.5));\n"         // the colormap
+            "  else if (uv.y > 0.25) c = vec4(texture(iChannel2, vec3(uv, 0.5)).r);\n"  // the volume's middle slice
+            "  else c = texture(iChannel3, vec2(uv.x, 4.0 * uv.y));\n}\n");             // the PNG, stretched
   // A 2 x 2 PNG: top row red, green; bottom row blue, white (rows stored top first).
   const std::string png = tmp("quad.png");
   const uint8_t px[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
   vislab::io::writePng(png, 2, 2, 4, px);
   writeText(session, R"({"view": "shadertoy", "colormap": {"name": "grayscale"},
     "raycaster": {"volume": "builtin:shepp-logan:32"},
-    "shadertoy": {"file": ")" + image + R"(", "time": 0, "paused": true,
+    "shadertoy": {"file": ")" +
+                         image + R"(", "time": 0, "paused": true,
     "channels": [{"source": "bufferA", "filter": "nearest"}, {"source": "colormap"}, {"source": "volume"},
-                 {"source": "image", "file": ")" + png + R"(", "filter": "nearest", "vflip": true}],
-    "buffers": [{"enabled": true, "file": ")" + bufA + R"(", "channels": [{"source": "bufferA", "filter": "nearest"}]}]}})");
+                 {"source": "image", "file": ")" +
+                         png + R"(", "filter": "nearest", "vflip": true}],
+    "buffers": [{"enabled": true, "file": ")" +
+                         bufA + R"(", "channels": [{"source": "bufferA", "filter": "nearest"}]}]}})");
   const std::string out = tmp("channels.png");
-  const auto r = runVislab("--session " + session + " --frames 16 --size 1280x720 --screenshot-view --screenshot " + out);
+  const auto r =
+      runVislab("--session " + session + " --frames 16 --size 1280x720 --screenshot-view --screenshot " + out);
   REQUIRE_MESSAGE(r.code == 0, r.output);
   const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
   const int w = img.width, h = img.height;
@@ -262,7 +277,9 @@ TEST_CASE("gui: ShaderToy channels: a feedback buffer counts frames; colormap, v
 
 TEST_CASE("gui: a ShaderToy shader that does not compile at start: the window still draws, the error at its line") {
   const std::string broken = tmp("broken.glsl");
-  writeText(broken, "void mainImage(out vec4 c, in vec2 p) {\n  vec2 uv = p / iResolution.xy;\n  c = vec4(uv, undefinedThing, 1.0);\n}\n");
+  writeText(broken,
+            "void mainImage(out vec4 c, in vec2 p) {\n  vec2 uv = p / iResolution.xy;\n  c = vec4(uv, undefinedThing, "
+            "1.0);\n}\n");
   const std::string out = tmp("broken.png");
   const auto r = runVislab("--shadertoy " + broken + " --frames 3 --size 1280x720 --screenshot " + out);
   REQUIRE_MESSAGE(r.code == 0, r.output);

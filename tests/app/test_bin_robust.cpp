@@ -12,7 +12,9 @@
 using namespace vislab::test;
 
 namespace {
-void writeBytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+void writeBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
 
 std::string randomBytes(size_t n, unsigned seed) {
   std::mt19937 rng(seed);
@@ -41,7 +43,8 @@ void expectError(const std::string& args) {
 }  // namespace
 
 TEST_CASE("every volume-reading subcommand with missing, empty, truncated and random files of every format") {
-  const auto v = vislab::volume::makeVolume({6, 5, 4}, [](int x, int y, int z) { return static_cast<float>(x + y + z); });
+  const auto v =
+      vislab::volume::makeVolume({6, 5, 4}, [](int x, int y, int z) { return static_cast<float>(x + y + z); });
   const float pts[] = {1, 1, 1};
   vislab::io::writeNpy(tmp("robust_pts.npy"), {1, 3}, pts);
   for (const char* ext : {".fld", ".nrrd", ".nii", ".nii.gz", ".mha", ".vti", ".npy"}) {

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "gl/framebuffer.h"
 #include "gl/fullscreen_pass.h"
@@ -62,8 +63,9 @@ std::array<int, 4> renderCentre(const Program& p) {
   return {px[i], px[i + 1], px[i + 2], px[i + 3]};
 }
 
-const char* kVert = "#version 330 core\nvoid main() { vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);\n"
-                    "gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
+const char* kVert =
+    "#version 330 core\nvoid main() { vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);\n"
+    "gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
 std::string frag(const std::string& colour) {
   return "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(" + colour + ");\n}\n";
 }
@@ -88,8 +90,9 @@ TEST_CASE("every shader in shaders/ compiles and links") {
     if (ext == ".frag") {
       fs::path vert = e.path();
       vert.replace_extension(".vert");
-      stages = {{GL_VERTEX_SHADER, fs::exists(vert) ? fs::relative(vert, root).generic_string() : "shaders/fullscreen.vert"},
-                {GL_FRAGMENT_SHADER, rel}};
+      stages = {
+          {GL_VERTEX_SHADER, fs::exists(vert) ? fs::relative(vert, root).generic_string() : "shaders/fullscreen.vert"},
+          {GL_FRAGMENT_SHADER, rel}};
     } else if (ext == ".glsl" && rel.rfind("shaders/shadertoy/", 0) == 0) {
       stages = {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, rel}};
       pro = *prolog;
@@ -115,8 +118,9 @@ TEST_CASE("a vertex prolog reaches the vertex stage; every height plot variant b
   const fs::path root = fs::temp_directory_path() / "vislab_test_vprolog";
   fs::remove_all(root);
   // The quad moves off screen when the vertex stage sees AWAY.
-  writeFile(root / "shaders/t.vert", "#version 330 core\nvoid main() { vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);\n"
-                                     "gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n#ifdef AWAY\ngl_Position.x += 10.0;\n#endif\n}\n");
+  writeFile(root / "shaders/t.vert",
+            "#version 330 core\nvoid main() { vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);\n"
+            "gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n#ifdef AWAY\ngl_Position.x += 10.0;\n#endif\n}\n");
   writeFile(root / "shaders/t.frag", frag("1.0, 0.0, 0.0, 1.0"));
   Program p("vprolog", root.string(), {{GL_VERTEX_SHADER, "shaders/t.vert"}, {GL_FRAGMENT_SHADER, "shaders/t.frag"}});
   REQUIRE(p.rebuild());
@@ -127,7 +131,8 @@ TEST_CASE("a vertex prolog reaches the vertex stage; every height plot variant b
   CHECK(renderCentre(p)[0] == 255);
   fs::remove_all(root);
   // The lab's height plot programs: each colour mode with and without Gouraud shading, and the lines' variant.
-  Program hp("heightplot", VISLAB_SOURCE_DIR, {{GL_VERTEX_SHADER, "shaders/heightplot.vert"}, {GL_FRAGMENT_SHADER, "shaders/heightplot.frag"}});
+  Program hp("heightplot", VISLAB_SOURCE_DIR,
+             {{GL_VERTEX_SHADER, "shaders/heightplot.vert"}, {GL_FRAGMENT_SHADER, "shaders/heightplot.frag"}});
   for (int mode = 0; mode < 3; ++mode)
     for (const char* gouraud : {"", "#define GOURAUD 1\n"}) {
       const std::string v = "#define COLOR_MODE " + std::to_string(mode) + "\n" + gouraud;
@@ -149,14 +154,15 @@ TEST_CASE("a broken edit reports file:line and the last good program keeps drawi
   CHECK(renderCentre(p)[0] == 255);
 
   // Line 4 now has an undeclared name; the file size changes so the watcher sees it within one poll.
-  writeFile(root / "shaders/t.frag", "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(undeclaredThing);\n}\n");
+  writeFile(root / "shaders/t.frag",
+            "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(undeclaredThing);\n}\n");
   CHECK(watcher.poll(1.0) == 1);
   REQUIRE_FALSE(watcher.log().empty());
   const auto& entry = watcher.log().back();
   CHECK_FALSE(entry.ok);
   CHECK_MESSAGE(entry.message.find("shaders/t.frag:4:") != std::string::npos, entry.message);
-  CHECK(p.valid());                     // the old program is kept
-  CHECK(renderCentre(p)[0] == 255);     // and still draws red
+  CHECK(p.valid());                  // the old program is kept
+  CHECK(renderCentre(p)[0] == 255);  // and still draws red
 
   // A touch without a content change is no rebuild; a fix rebuilds and draws green.
   CHECK(watcher.poll(2.0) == 0);
@@ -174,7 +180,8 @@ TEST_CASE("an error inside an included file names that file and its line") {
   fs::remove_all(root);
   writeFile(root / "shaders/t.vert", kVert);
   writeFile(root / "shaders/lib/colour.glsl", "vec4 colour() {\n  return vec4(1.0, 1.0, 0.0, 1.0);\n}\n");
-  writeFile(root / "shaders/t.frag", "#version 330 core\n#include \"lib/colour.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
+  writeFile(root / "shaders/t.frag",
+            "#version 330 core\n#include \"lib/colour.glsl\"\nout vec4 c;\nvoid main() { c = colour(); }\n");
   Program p("inc", root.string(), {{GL_VERTEX_SHADER, "shaders/t.vert"}, {GL_FRAGMENT_SHADER, "shaders/t.frag"}});
   ShaderWatcher watcher(0.0);
   watcher.watch(&p, 0.0);
@@ -190,6 +197,7 @@ TEST_CASE("an error inside an included file names that file and its line") {
 }
 
 #include "views/gpu_raycaster.h"
+#include "vislab/render/settings_fields.h"
 #include "vislab/volume/builtin.h"
 #include "vislab/volume/dilated_max.h"
 
@@ -204,7 +212,8 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
   r::Scene sc;
   sc.volume = &v;
   sc.gradients = &g;
-  const vislab::tf::TransferFunction1D tf1({{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.02f}}, {1500, {1, 1, 0.9f, 0.2f}}, {3000, {1, 1, 1, 0.9f}}});
+  const vislab::tf::TransferFunction1D tf1(
+      {{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.02f}}, {1500, {1, 1, 0.9f, 0.2f}}, {3000, {1, 1, 1, 0.9f}}});
   sc.tf = vislab::tf::makeTable(tf1, v.minValue, v.maxValue);
   sc.tf2d.widgets = {vislab::tf::Widget2D{1800, 900, {1, 0.9f, 0.8f, 0.7f}}};
   const r::BrickGrid bricksBase = r::buildBricks(v);
@@ -333,13 +342,15 @@ TEST_CASE("hot reload under stress: deleted, empty, half-written, renamed over, 
   CHECK_FALSE(watcher.log().back().ok);
   CHECK(renderCentre(p)[0] == 255);
   // An editor's save: write a temporary file, rename it over the original (with a self-include).
-  writeFile(root / "shaders/t.frag.tmp", "#version 330 core\n#include \"t.frag\"\nout vec4 c;\nvoid main() {\n  c = vec4(0.0, 0.0, 1.0, 1.0);\n}\n");
+  writeFile(root / "shaders/t.frag.tmp",
+            "#version 330 core\n#include \"t.frag\"\nout vec4 c;\nvoid main() {\n  c = vec4(0.0, 0.0, 1.0, 1.0);\n}\n");
   fs::rename(root / "shaders/t.frag.tmp", frag);
   CHECK(pollNext() == 1);
   CHECK(watcher.log().back().ok);
   CHECK(renderCentre(p)[2] == 255);
   // Saved again with the same content (a touch): no rebuild.
-  const std::string same = "#version 330 core\n#include \"t.frag\"\nout vec4 c;\nvoid main() {\n  c = vec4(0.0, 0.0, 1.0, 1.0);\n}\n";
+  const std::string same =
+      "#version 330 core\n#include \"t.frag\"\nout vec4 c;\nvoid main() {\n  c = vec4(0.0, 0.0, 1.0, 1.0);\n}\n";
   writeFile(frag, same);
   CHECK(pollNext() == 0);
   fs::remove_all(root);
@@ -366,4 +377,28 @@ TEST_CASE("volume view: the drag scale keeps the render within its budget") {
   CHECK(VolumeView::dragScale(0.16f, 0.35f, 1e-3f, 1000, 500, 20.0f) == doctest::Approx(0.2f));
   // A scale above a lowered interactive one is not kept.
   CHECK(VolumeView::dragScale(0.3f, 0.1f, 1e-5f, 1000, 500, 20.0f) == 0.1f);
+}
+
+TEST_CASE("every GPU row of the render table is a uniform of the ray caster's shaders, by its name") {
+  namespace fs = std::filesystem;
+  std::string text;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(VISLAB_SOURCE_DIR) / "shaders")) {
+    if (!e.is_regular_file()) continue;
+    std::ifstream in(e.path());
+    text += std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  // Read through defines (enums, skipping) or packed into a vector uniform (gpu_raycaster.cpp sets those).
+  const std::set<std::string> packed = {
+      "mode",       "interpolation", "shading",  "gradientScheme", "emptySpaceSkipping", "step",
+      "ambient",    "diffuse",       "specular", "specularPower",  "goochBlue",          "goochYellow",
+      "goochAlpha", "goochBeta",     "aoRadius", "aoSamples"};
+  for (const auto& f : vislab::render::renderFields()) {
+    if (!f.has(vislab::fields::kGpu) || packed.count(f.name)) continue;
+    CAPTURE(std::string(f.name));
+    const char* type = f.kind == vislab::fields::Kind::Float  ? "float"
+                       : f.kind == vislab::fields::Kind::Vec3 ? "vec3"
+                       : f.kind == vislab::fields::Kind::Vec4 ? "vec4"
+                                                              : "int";
+    CHECK(text.find(std::string("uniform ") + type + " " + f.name + ";") != std::string::npos);
+  }
 }

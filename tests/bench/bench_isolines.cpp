@@ -28,8 +28,12 @@ void run(benchmark::State& st, int n, int count, bool stitch) {
       benchmark::DoNotOptimize(segs.data());
     }
 }
-void BM_Lab50Levels256(benchmark::State& st) { run(st, 256, 50, true); }
-void BM_Segments10Levels1024(benchmark::State& st) { run(st, 1024, 10, false); }
+void BM_Lab50Levels256(benchmark::State& st) {
+  run(st, 256, 50, true);
+}
+void BM_Segments10Levels1024(benchmark::State& st) {
+  run(st, 1024, 10, false);
+}
 }  // namespace
 
 BENCHMARK(BM_Lab50Levels256)->Unit(benchmark::kMillisecond);

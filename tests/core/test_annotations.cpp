@@ -39,18 +39,21 @@ TEST_CASE("annotations: range, choice, direction, colour and toggle produce thei
 TEST_CASE("annotations: malformed ones are reported, not widgets; toggles comment their define out") {
   std::vector<std::string> problems;
   const auto a = g::parseAnnotations(
-      "uniform float a; // @range 5 1\nuniform float b; // @choice X\nuniform vec2 c; // @direction\nuniform float d; // @sparkle\n",
+      "uniform float a; // @range 5 1\nuniform float b; // @choice X\nuniform vec2 c; // @direction\nuniform float d; "
+      "// @sparkle\n",
       &problems);
   CHECK(a.empty());
   REQUIRE(problems.size() == 4);
   CHECK(problems[0].rfind("line 1: ", 0) == 0);
-  const std::string t = g::applyToggles("#define A // @toggle\n#define B // @toggle\nvoid f();\n", {{"A", false}, {"B", true}});
+  const std::string t =
+      g::applyToggles("#define A // @toggle\n#define B // @toggle\nvoid f();\n", {{"A", false}, {"B", true}});
   CHECK(t == "// (off) #define A // @toggle\n#define B // @toggle\nvoid f();\n");
 }
 
 TEST_CASE("annotations: channel hints say what each iChannel reads") {
-  const auto h = vislab::glsl::parseChannelHints("// @iChannel0 volume\n  // @iChannel1 colormap\n"
-                                                 "// @iChannel2 nonsense\n// @iChannel7 volume\n// @iChannel3 bufferB\n");
+  const auto h = vislab::glsl::parseChannelHints(
+      "// @iChannel0 volume\n  // @iChannel1 colormap\n"
+      "// @iChannel2 nonsense\n// @iChannel7 volume\n// @iChannel3 bufferB\n");
   REQUIRE(h.size() == 3);
   CHECK(h.at(0) == "volume");
   CHECK(h.at(1) == "colormap");

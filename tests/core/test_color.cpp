@@ -62,10 +62,10 @@ TEST_CASE("mapping: clamping, bands, out-of-range and NaN colours, log and diver
   m.clampMin = 0.0f;
   m.clampMax = 10.0f;
   const auto table = c::colormapTable(c::ColormapKind::Grayscale, 4);  // 0, 1/3, 2/3, 1
-  CHECK(c::mapValue(m, table, -5.0f).r == 0.0f);                   // clamped low
-  CHECK(c::mapValue(m, table, 50.0f).r == doctest::Approx(1.0));   // clamped high
-  CHECK(c::mapValue(m, table, 2.4f).r == doctest::Approx(0.0));    // band floor(0.24 * 4) = 0
-  CHECK(c::mapValue(m, table, 2.6f).r == doctest::Approx(1.0 / 3));  // band 1
+  CHECK(c::mapValue(m, table, -5.0f).r == 0.0f);                       // clamped low
+  CHECK(c::mapValue(m, table, 50.0f).r == doctest::Approx(1.0));       // clamped high
+  CHECK(c::mapValue(m, table, 2.4f).r == doctest::Approx(0.0));        // band floor(0.24 * 4) = 0
+  CHECK(c::mapValue(m, table, 2.6f).r == doctest::Approx(1.0 / 3));    // band 1
   m.distinctOutOfRange = true;
   m.belowColor = {0.1f, 0.2f, 0.3f};
   CHECK(c::mapValue(m, table, -1.0f).g == doctest::Approx(0.2));

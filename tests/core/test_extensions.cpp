@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "vislab/render/ambient_occlusion.h"
 #include "render_scene.h"
+#include "vislab/render/ambient_occlusion.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/volume/histogram.h"
 #include "vislab/volume/second_derivative.h"
@@ -212,10 +212,10 @@ TEST_CASE("2D TF third axis: a widget acts only inside its f'' band") {
   w.color = {1, 0, 0, 0.8f};
   w.secondLo = -0.2f;
   w.secondHi = 0.2f;
-  CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 1.0f, 10.0f) == doctest::Approx(0.8));  // f''/max = 0.1
-  CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 5.0f, 10.0f) == doctest::Approx(0.0));  // 0.5: outside
-  CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, -3.0f, 10.0f) == doctest::Approx(0.0)); // -0.3: outside
-  CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 5.0f, 0.0f) == doctest::Approx(0.8));   // no third axis
+  CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 1.0f, 10.0f) == doctest::Approx(0.8));   // f''/max = 0.1
+  CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 5.0f, 10.0f) == doctest::Approx(0.0));   // 0.5: outside
+  CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, -3.0f, 10.0f) == doctest::Approx(0.0));  // -0.3: outside
+  CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 5.0f, 0.0f) == doctest::Approx(0.8));    // no third axis
   w.secondLo = 0.5f;  // beyond the axis' scale counts as its end: a band up to 1 keeps the outliers
   w.secondHi = 1.0f;
   CHECK(tf::widgetOpacity(w, 5.0f, 0.5f, 1.0f, 30.0f, 10.0f) == doctest::Approx(0.8));

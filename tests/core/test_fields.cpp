@@ -81,7 +81,8 @@ TEST_CASE("fields: an out-of-range session value is clamped with a warning namin
       const double above = f.max + std::max(1.0, std::abs(f.max));
       if (e.is_array())
         for (auto& x : e) x = above;
-      else e = above;
+      else
+        e = above;
       app::AppState s;
       std::vector<std::string> warnings;
       app::sessionFromJson(j.dump(), "mem", s, warnings);
@@ -92,8 +93,10 @@ TEST_CASE("fields: an out-of-range session value is clamped with a warning namin
       for (int i = 0; i < v.n; ++i) CHECK(v.v[i] == doctest::Approx(f.max));
     }
   };
-  walk(render::renderFields(), [](app::AppState& s) -> auto& { return s.raycaster.render; });
-  walk(app::raycasterFields(), [](app::AppState& s) -> auto& { return s.raycaster; });
+  walk(
+      render::renderFields(), [](app::AppState & s) -> auto& { return s.raycaster.render; });
+  walk(
+      app::raycasterFields(), [](app::AppState & s) -> auto& { return s.raycaster; });
 }
 
 TEST_CASE("fields: a value of the wrong type is refused with a warning and the old value kept") {

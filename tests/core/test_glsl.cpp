@@ -17,8 +17,9 @@ g::FileReader memoryFiles(std::map<std::string, std::string> files) {
 }  // namespace
 
 TEST_CASE("glsl: includes resolved once, line map points into each file") {
-  auto reader = memoryFiles({{"shaders/a.frag", "#version 330 core\n#include \"lib/x.glsl\"\n#include \"lib/x.glsl\"\nvoid main() {}\n"},
-                             {"shaders/lib/x.glsl", "float f() { return 1.0; }\nfloat g() { return 2.0; }\n"}});
+  auto reader = memoryFiles(
+      {{"shaders/a.frag", "#version 330 core\n#include \"lib/x.glsl\"\n#include \"lib/x.glsl\"\nvoid main() {}\n"},
+       {"shaders/lib/x.glsl", "float f() { return 1.0; }\nfloat g() { return 2.0; }\n"}});
   const auto s = g::assemble("shaders/a.frag", "shaders", "#define PROLOG 1", reader);
   REQUIRE(s.error.empty());
   REQUIRE(s.files.size() == 2);
@@ -53,7 +54,8 @@ TEST_CASE("glsl: self-include is harmless, missing include names the line, empty
 }
 
 TEST_CASE("glsl: prolog goes first when there is no #version (ShaderToy shaders)") {
-  auto reader = memoryFiles({{"shaders/t.glsl", "// comment\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(1); }\n"}});
+  auto reader =
+      memoryFiles({{"shaders/t.glsl", "// comment\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(1); }\n"}});
   const auto s = g::assemble("shaders/t.glsl", "shaders", "#version 330 core\nuniform float iTime;", reader);
   CHECK(s.text.find("#version 330 core\nuniform float iTime;\n// comment") == 0);
   CHECK(s.lines[2].file == 0);
@@ -61,11 +63,12 @@ TEST_CASE("glsl: prolog goes first when there is no #version (ShaderToy shaders)
 }
 
 TEST_CASE("glsl: a translated log's messages for one file, by line, for the editor") {
-  const std::string log = "shaders/a.glsl:4: error: `x' undeclared\n"
-                          "shaders/lib/b.glsl:2: warning: unused\n"
-                          "shaders/a.glsl:12: error: syntax error\n"
-                          "shaders/a.glsl: no line here\n"
-                          "shaders/a.glsl:7 missing colon\n";
+  const std::string log =
+      "shaders/a.glsl:4: error: `x' undeclared\n"
+      "shaders/lib/b.glsl:2: warning: unused\n"
+      "shaders/a.glsl:12: error: syntax error\n"
+      "shaders/a.glsl: no line here\n"
+      "shaders/a.glsl:7 missing colon\n";
   const auto m = vislab::glsl::messagesForFile(log, "shaders/a.glsl");
   REQUIRE(m.size() == 2);
   CHECK(m[0].line == 4);

@@ -69,7 +69,8 @@ TEST_CASE("heightfield: banded indices are the same triangles, in bands, with a 
     for (size_t i = 0; i < idx.size(); i += 3) banded.insert({idx[i], idx[i + 1], idx[i + 2]});
     const auto ref = hf::gridIndices(w, h);
     auto restride = [&](unsigned k) { return k / w * stride + k % w; };
-    for (size_t i = 0; i < ref.size(); i += 3) plain.insert({restride(ref[i]), restride(ref[i + 1]), restride(ref[i + 2])});
+    for (size_t i = 0; i < ref.size(); i += 3)
+      plain.insert({restride(ref[i]), restride(ref[i + 1]), restride(ref[i + 2])});
     CHECK(banded == plain);
   }
   // The first band is walked up all its rows before the second starts: cells (0..1, y) for every y, then x = 2.
@@ -115,6 +116,6 @@ TEST_CASE("picking the surface: flat, oblique, sloped, a miss") {
   REQUIRE(hf::intersectSurface(slope, 1.0f, {0, 2, 6}, {1, 0, -1}, hit));  // z = 6 - t = x = t: t = 3
   CHECK(hit.x == doctest::Approx(3.0).epsilon(1e-4));
   CHECK(hit.z == doctest::Approx(3.0).epsilon(1e-4));
-  CHECK_FALSE(hf::intersectSurface(flat, 0.5f, {3, 4, 10}, {0, 0, 1}, hit));   // looking up
-  CHECK_FALSE(hf::intersectSurface(flat, 0.5f, {-5, 4, 10}, {-1, 0, -1}, hit)); // beside the grid
+  CHECK_FALSE(hf::intersectSurface(flat, 0.5f, {3, 4, 10}, {0, 0, 1}, hit));     // looking up
+  CHECK_FALSE(hf::intersectSurface(flat, 0.5f, {-5, 4, 10}, {-1, 0, -1}, hit));  // beside the grid
 }

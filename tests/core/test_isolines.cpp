@@ -36,8 +36,8 @@ TEST_CASE("marching squares: every one of the 16 cases on one cell, midpoint pla
   // Expected edge pairs per case, worked out from the corner labels (saddles with the centre below rho:
   // the midpoint decider on 0/1 corners gives centre 0.5, not above 0.5).
   const std::vector<std::vector<std::pair<Mid, Mid>>> expected = {
-      {}, {{L, B}}, {{B, R}}, {{L, R}}, {{R, T}}, {{L, B}, {R, T}}, {{B, T}}, {{L, T}},
-      {{T, L}}, {{B, T}}, {{B, R}, {T, L}}, {{R, T}}, {{R, L}}, {{B, R}}, {{L, B}}, {}};
+      {},       {{L, B}}, {{B, R}},         {{L, R}}, {{R, T}}, {{L, B}, {R, T}}, {{B, T}}, {{L, T}},
+      {{T, L}}, {{B, T}}, {{B, R}, {T, L}}, {{R, T}}, {{R, L}}, {{B, R}},         {{L, B}}, {}};
   iso::Options o;
   o.placement = iso::Placement::Midpoint;
   o.decider = iso::Decider::Midpoint;
@@ -62,7 +62,8 @@ TEST_CASE("marching squares: every case with linear interpolation lands on rho")
     for (const auto& s : segs) {
       for (auto [x, y] : {std::pair{s.x0, s.y0}, std::pair{s.x1, s.y1}}) {
         // Bilinear value at the end point (which lies on an edge) equals rho.
-        const float v = (1 - x) * (1 - y) * g.at(0, 0) + x * (1 - y) * g.at(1, 0) + x * y * g.at(1, 1) + (1 - x) * y * g.at(0, 1);
+        const float v =
+            (1 - x) * (1 - y) * g.at(0, 0) + x * (1 - y) * g.at(1, 0) + x * y * g.at(1, 1) + (1 - x) * y * g.at(0, 1);
         CHECK(v == doctest::Approx(1.0));
         const float frac = std::fmod(x + y, 1.0f);  // the coordinate along the edge
         CHECK((std::fabs(frac - 0.25f) < 1e-6f || std::fabs(frac - 0.75f) < 1e-6f));
@@ -98,8 +99,8 @@ TEST_CASE("saddles: the deciders disagree and each gives its own topology") {
   const auto h = cell(0.4f, 1.0f, -1.0f, 1.0f);
   CHECK(iso::caseIndex(0.4f, 1, -1, 1, 0.5f) == 10);
   const auto c = iso::marchingSquares(h, 0.5f, mid), d = iso::marchingSquares(h, 0.5f, asy);
-  CHECK(joins(c[0], 0.5f, 0, 1, 0.5f));   // centre below: cut off v1
-  CHECK(joins(d[0], 0, 0.5f, 0.5f, 0));   // centre above: cut off v0
+  CHECK(joins(c[0], 0.5f, 0, 1, 0.5f));  // centre below: cut off v1
+  CHECK(joins(d[0], 0, 0.5f, 0.5f, 0));  // centre above: cut off v0
 }
 
 TEST_CASE("a circle's isoline: within 1e-3 of the true circle, length converges, stitched closed") {

@@ -7,8 +7,8 @@
 #include "render/ray_packets.h"  // white-box: the packets' power
 #include "render_scene.h"
 #include "vislab/render/raycaster.h"
-#include "vislab/volume/dilated_max.h"
 #include "vislab/util/error.h"
+#include "vislab/volume/dilated_max.h"
 
 namespace r = vislab::render;
 namespace vol = vislab::volume;
@@ -130,10 +130,11 @@ TEST_CASE("Kniss triangle opacity at the apex, the border and outside; the cours
 }
 
 TEST_CASE("1D TF: unsorted and duplicate points, clamped opacity, JSON round trip and errors") {
-  const tf::TransferFunction1D t({{10, {1, 1, 1, 2.0f}}, {0, {0, 0, 0, 0}}, {5, {1, 0, 0, 0.5f}}, {5, {0, 1, 0, 0.7f}}});
+  const tf::TransferFunction1D t(
+      {{10, {1, 1, 1, 2.0f}}, {0, {0, 0, 0, 0}}, {5, {1, 0, 0, 0.5f}}, {5, {0, 1, 0, 0.7f}}});
   CHECK(t.points().front().value == 0.0f);
-  CHECK(t.evaluate(2.5f).x == doctest::Approx(0.5));   // halfway to the first point at 5 (red)
-  CHECK(t.evaluate(7.5f).x == doctest::Approx(0.5));   // from the second point at 5 (green) to white
+  CHECK(t.evaluate(2.5f).x == doctest::Approx(0.5));  // halfway to the first point at 5 (red)
+  CHECK(t.evaluate(7.5f).x == doctest::Approx(0.5));  // from the second point at 5 (green) to white
   CHECK(t.evaluate(7.5f).z == doctest::Approx(0.5));
   CHECK(t.evaluate(20.0f).w == doctest::Approx(1.0));  // clamped to 1, constant beyond the end
   const auto back = tf::parseTf(tf::tfToJson(t), "mem");
@@ -238,7 +239,8 @@ TEST_CASE("TF table: the leading transparent run ends at the last zero entry") {
   CHECK(t.lookup(90.0f).w == 0.0f);
   CHECK(t.lookup(91.0f).w > 0.0f);
   // Opaque from the start, and transparent everywhere.
-  const auto opaque = tf::makeTable(tf::TransferFunction1D({{0, {1, 1, 1, 0.2f}}, {1, {1, 1, 1, 0.2f}}}), 0.0f, 1.0f, 8);
+  const auto opaque =
+      tf::makeTable(tf::TransferFunction1D({{0, {1, 1, 1, 0.2f}}, {1, {1, 1, 1, 0.2f}}}), 0.0f, 1.0f, 8);
   CHECK(opaque.transparentBelow() == std::numeric_limits<float>::lowest());
   const auto clear = tf::makeTable(tf::TransferFunction1D({{0, {1, 1, 1, 0}}, {1, {1, 1, 1, 0}}}), 0.0f, 1.0f, 8);
   CHECK(clear.transparentBelow() == std::numeric_limits<float>::max());
@@ -297,7 +299,7 @@ namespace {
 // Renders sc with s at 37 x 19 (tiles with a tail of 5 pixels: the spare lanes repeat the last pixel) and compares
 // every pixel with castRay.
 struct CastRayDiff {
-  int mismatches = 0, background = 0;  // pixels not equal to castRay's; castRay's background pixels
+  int mismatches = 0, background = 0;    // pixels not equal to castRay's; castRay's background pixels
   float worst = 0, lit = 0, spread = 0;  // largest difference per channel; castRay's largest alpha; red range
 };
 CastRayDiff compareWithCastRay(const r::Scene& sc, const r::RenderSettings& s) {
@@ -327,10 +329,12 @@ void checkPacketsEqualCastRay(r::Scene sc, float top) {
   s.cropMin = {0.1f, 0.0f, 0.0f};  // some rays miss the cropped box: background
   s.cropMax = {0.8f, 1.0f, 0.9f};
   const auto& v = *sc.volume;
-  const auto glow = tf::makeTable(
-      tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {0.3f * top, {0.2f, 0.4f, 1, 0}}, {0.8f * top, {1, 0.8f, 0.2f, 0.9f}}}),
-      v.minValue, v.maxValue, 256);
-  for (auto [mode, step] : {std::pair{r::Mode::Mip, 1.0f}, std::pair{r::Mode::Mip, 0.7f}, std::pair{r::Mode::Composite, 1.0f}}) {
+  const auto glow =
+      tf::makeTable(tf::TransferFunction1D(
+                        {{0, {0, 0, 0, 0}}, {0.3f * top, {0.2f, 0.4f, 1, 0}}, {0.8f * top, {1, 0.8f, 0.2f, 0.9f}}}),
+                    v.minValue, v.maxValue, 256);
+  for (auto [mode, step] :
+       {std::pair{r::Mode::Mip, 1.0f}, std::pair{r::Mode::Mip, 0.7f}, std::pair{r::Mode::Composite, 1.0f}}) {
     s.mode = mode;
     s.step = step;
     if (mode == r::Mode::Composite) sc.tf = glow;
@@ -346,7 +350,8 @@ vol::Volume blobOverNoise(float scale, bool integers) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<float> u(0, 1);
   return vol::makeVolume({33, 27, 20}, [&](int x, int y, int z) {
-    const float f = scale * (5.0f * std::exp(-0.08f * ((x - 20) * (x - 20) + (y - 9) * (y - 9) + (z - 12) * (z - 12))) + u(rng));
+    const float f =
+        scale * (5.0f * std::exp(-0.08f * ((x - 20) * (x - 20) + (y - 9) * (y - 9) + (z - 12) * (z - 12))) + u(rng));
     return integers ? std::round(f) : f;
   });
 }
@@ -381,7 +386,9 @@ TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highligh
     const auto grads = vol::computeGradients(v);
     const auto grads16 = vol::compactGradients(grads);
     REQUIRE(grads16.empty() == !integers);  // central differences of integers are halves: exact in 16 bits
-    auto sc = sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {0.3f * top, {0.2f, 0.4f, 1, 0}}, {0.8f * top, {1, 0.8f, 0.2f, 0.5f}}}));
+    auto sc =
+        sceneOf(v, tf::TransferFunction1D(
+                       {{0, {0, 0, 0, 0}}, {0.3f * top, {0.2f, 0.4f, 1, 0}}, {0.8f * top, {1, 0.8f, 0.2f, 0.5f}}}));
     sc.mipBound = &bound;
     sc.compact = integers ? &compact : nullptr;
     sc.gradients = &grads;
@@ -408,7 +415,8 @@ TEST_CASE("compositing packets at other steps agree with castRay (the opacity co
   const auto bound = vol::mipBound(v);
   const auto compact = vol::compactVolume(v, bound);
   const auto grads = vol::computeGradients(v);
-  auto sc = sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {60, {0.2f, 0.4f, 1, 0}}, {160, {1, 0.8f, 0.2f, 0.9f}}}));
+  auto sc =
+      sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {60, {0.2f, 0.4f, 1, 0}}, {160, {1, 0.8f, 0.2f, 0.9f}}}));
   sc.mipBound = &bound;
   sc.compact = &compact;
   sc.gradients = &grads;

@@ -183,9 +183,9 @@ TEST_CASE("smoke: damped forces end at exactly zero instead of lingering as deno
 TEST_CASE("smoke advection: results below 1e-30 become zero, larger ones are kept") {
   const int n = 16;
   std::vector<float> src(n * n, 0.0f), u(n, 0.0f), v(n, 0.0f), dst(n), ref(n);
-  src[5 * n + 2] = 5e-31f;  // below the limit
+  src[5 * n + 2] = 5e-31f;   // below the limit
   src[5 * n + 3] = -2e-30f;  // above it (in magnitude)
-  src[5 * n + 4] = 1e-38f;  // denormal
+  src[5 * n + 4] = 1e-38f;   // denormal
   src[5 * n + 9] = 3.0f;
   for (auto* f : {&s::advectRow, &s::advectRowScalar}) {
     f(n, 5, 1.0f, u.data(), v.data(), src.data(), nullptr, dst.data(), nullptr, 1.0f);

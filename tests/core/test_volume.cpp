@@ -124,7 +124,8 @@ TEST_CASE("dilatedMax: each voxel is the maximum of its clipped cube, against br
     CHECK(wrong == 0);
   }
   // A single bright voxel grows into a cube of side 2r + 1, clipped at the border.
-  auto one = vislab::volume::makeVolume(d, [](int x, int y, int z) { return x == 1 && y == 4 && z == 6 ? 2.0f : 0.0f; });
+  auto one =
+      vislab::volume::makeVolume(d, [](int x, int y, int z) { return x == 1 && y == 4 && z == 6 ? 2.0f : 0.0f; });
   const auto m = vislab::volume::dilatedMax(one, 2);
   CHECK(m.at(0, 2, 4) == 2.0f);
   CHECK(m.at(3, 5, 8) == 2.0f);

@@ -60,11 +60,15 @@ std::vector<uint8_t> gzip(const std::vector<uint8_t>& in) {
 
 TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti, nii") {
   const auto data = int16Voxels();
-  writeBytes(tmp("a.fld"), "# AVS\nndim=3 # three\ndim1=3\ndim2=2\ndim3=2\nnspace=3\nveclen=1\ndata=short\nfield=uniform\n\f\f", data);
+  writeBytes(tmp("a.fld"),
+             "# AVS\nndim=3 # three\ndim1=3\ndim2=2\ndim3=2\nnspace=3\nveclen=1\ndata=short\nfield=uniform\n\f\f",
+             data);
   auto v = io::readVolume(tmp("a.fld"));
   checkVoxels(v);
   CHECK(v.type == "int16");
-  writeBytes(tmp("a.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nspacings: 0.5 1 2\nendian: little\nencoding: raw\n\n", data);
+  writeBytes(tmp("a.nrrd"),
+             "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nspacings: 0.5 1 2\nendian: little\nencoding: raw\n\n",
+             data);
   v = io::readVolume(tmp("a.nrrd"));
   checkVoxels(v);
   CHECK(v.spacing.x == 0.5f);
@@ -73,19 +77,25 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
   writeBytes(tmp("d.raw"), "", data);
   writeBytes(tmp("d.nhdr"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nencoding: raw\ndata file: d.raw\n", {});
   checkVoxels(io::readVolume(tmp("d.nhdr")));
-  writeBytes(tmp("a.mha"), "ObjectType = Image\nNDims = 3\nDimSize = 3 2 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n", data);
+  writeBytes(tmp("a.mha"),
+             "ObjectType = Image\nNDims = 3\nDimSize = 3 2 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n",
+             data);
   checkVoxels(io::readVolume(tmp("a.mha")));
-  writeBytes(tmp("m.mhd"), "NDims = 3\nDimSize = 3 2 2\nElementSpacing = 1 1 3\nElementType = MET_SHORT\nElementDataFile = d.raw\n", {});
+  writeBytes(tmp("m.mhd"),
+             "NDims = 3\nDimSize = 3 2 2\nElementSpacing = 1 1 3\nElementType = MET_SHORT\nElementDataFile = d.raw\n",
+             {});
   v = io::readVolume(tmp("m.mhd"));
   checkVoxels(v);
   CHECK(v.spacing.z == 3.0f);
   std::vector<uint8_t> app = {24, 0, 0, 0};  // UInt32 byte count header
   app.insert(app.end(), data.begin(), data.end());
-  writeBytes(tmp("a.vti"),
-             "<VTKFile type=\"ImageData\" byte_order=\"LittleEndian\"><ImageData WholeExtent=\"0 2 0 1 0 1\" Spacing=\"1 1 1\">"
-             "<Piece Extent=\"0 2 0 1 0 1\"><PointData><DataArray type=\"Int16\" Name=\"v\" format=\"appended\" offset=\"0\"/>"
-             "</PointData></Piece></ImageData><AppendedData encoding=\"raw\">_",
-             app);
+  writeBytes(
+      tmp("a.vti"),
+      "<VTKFile type=\"ImageData\" byte_order=\"LittleEndian\"><ImageData WholeExtent=\"0 2 0 1 0 1\" Spacing=\"1 1 "
+      "1\">"
+      "<Piece Extent=\"0 2 0 1 0 1\"><PointData><DataArray type=\"Int16\" Name=\"v\" format=\"appended\" offset=\"0\"/>"
+      "</PointData></Piece></ImageData><AppendedData encoding=\"raw\">_",
+      app);
   checkVoxels(io::readVolume(tmp("a.vti")));
   // NIfTI-1: a 348-byte header by hand (dim, datatype 4 = int16, pixdim, vox_offset 352, magic).
   std::vector<uint8_t> nii(352, 0);
@@ -108,7 +118,8 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
 }
 
 TEST_CASE("every writer round-trips through its reader") {
-  vol::Volume v = vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 7 * y - 20 * z); });
+  vol::Volume v =
+      vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 7 * y - 20 * z); });
   v.spacing = {0.5f, 1.0f, 2.0f};
   for (const char* ext : {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti", ".npy"}) {
     INFO(ext);

@@ -12,7 +12,8 @@
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   const fs::path out = argc > 1 ? argv[1] : "corpus";
-  auto v = vislab::volume::makeVolume({3, 2, 2}, [](int x, int y, int z) { return static_cast<float>(x + 4 * y + 9 * z); });
+  auto v =
+      vislab::volume::makeVolume({3, 2, 2}, [](int x, int y, int z) { return static_cast<float>(x + 4 * y + 9 * z); });
   for (const char* ext : {"fld", "nrrd", "nii", "mha", "vti", "npy"}) {
     fs::create_directories(out / ext);
     vislab::io::writeVolume((out / ext / (std::string("seed.") + ext)).string(), v);
@@ -27,7 +28,8 @@ int main(int argc, char** argv) {
   text("tf2d", "seed.json", vislab::tf::tf2dToJson(vislab::tf::courseDefault2D()));
   text("session", "seed.json", vislab::app::sessionToJson(vislab::app::AppState{}));
   text("glsl", "seed.glsl",
-       "#version 330 core\n#include \"lib/b.glsl\"\nuniform float s; // @range 0 1 = 0.5\n#define A // @toggle\nvoid main() {}\n"
+       "#version 330 core\n#include \"lib/b.glsl\"\nuniform float s; // @range 0 1 = 0.5\n#define A // @toggle\nvoid "
+       "main() {}\n"
        "uniform int t; // @choice X Y\nfloat f() { return 1.0; }\n");
   fs::create_directories(out / "npymem");
   fs::copy_file(out / "npy" / "seed.npy", out / "npymem" / "seed.npy", fs::copy_options::overwrite_existing);

@@ -35,11 +35,16 @@ struct NamedKind {
   ColormapKind kind;
   const char* name;
 };
-const NamedKind kNames[] = {{ColormapKind::Turbo, "turbo"},         {ColormapKind::Grayscale, "grayscale"},
-                            {ColormapKind::Rainbow, "rainbow"},     {ColormapKind::Heat, "heat"},
-                            {ColormapKind::BlueYellow, "blue-yellow"}, {ColormapKind::Custom3, "custom"},
-                            {ColormapKind::Viridis, "viridis"},     {ColormapKind::Cividis, "cividis"},
-                            {ColormapKind::Diverging, "diverging"}, {ColormapKind::Cyclic, "cyclic"}};
+const NamedKind kNames[] = {{ColormapKind::Turbo, "turbo"},
+                            {ColormapKind::Grayscale, "grayscale"},
+                            {ColormapKind::Rainbow, "rainbow"},
+                            {ColormapKind::Heat, "heat"},
+                            {ColormapKind::BlueYellow, "blue-yellow"},
+                            {ColormapKind::Custom3, "custom"},
+                            {ColormapKind::Viridis, "viridis"},
+                            {ColormapKind::Cividis, "cividis"},
+                            {ColormapKind::Diverging, "diverging"},
+                            {ColormapKind::Cyclic, "cyclic"}};
 }  // namespace
 
 const std::vector<ColormapKind>& allColormaps() {
@@ -66,26 +71,36 @@ ColormapKind colormapFromName(std::string_view name) {
   throw Error("colormap '" + std::string(name) + "'", "unknown; choose one of " + valid);
 }
 
-const Rgb* turboTable() { return tables::kTurboTable.data(); }
+const Rgb* turboTable() {
+  return tables::kTurboTable.data();
+}
 
 Rgb colormapAt(ColormapKind kind, float t, const Rgb custom3[3]) {
   t = std::isnan(t) ? 0.0f : std::clamp(t, 0.0f, 1.0f);
   switch (kind) {
-    case ColormapKind::Turbo: return tableAt(tables::kTurboTable, t);
-    case ColormapKind::Grayscale: return {t, t, t};
-    case ColormapKind::Rainbow: return telearainbow(t);
-    case ColormapKind::Heat: return threeStop({0, 0, 0}, {1, 0, 0}, {1, 1, 1}, t);
-    case ColormapKind::BlueYellow: return threeStop({0, 0, 0.9f}, {0.6f, 0.6f, 0.6f}, {0.9f, 0.9f, 0}, t);
+    case ColormapKind::Turbo:
+      return tableAt(tables::kTurboTable, t);
+    case ColormapKind::Grayscale:
+      return {t, t, t};
+    case ColormapKind::Rainbow:
+      return telearainbow(t);
+    case ColormapKind::Heat:
+      return threeStop({0, 0, 0}, {1, 0, 0}, {1, 1, 1}, t);
+    case ColormapKind::BlueYellow:
+      return threeStop({0, 0, 0.9f}, {0.6f, 0.6f, 0.6f}, {0.9f, 0.9f, 0}, t);
     case ColormapKind::Custom3: {
       const Rgb* c = custom3 ? custom3 : kDefaultCustom;
       return threeStop(c[0], c[1], c[2], t);
     }
-    case ColormapKind::Viridis: return tableAt(tables::kViridisTable, t);
-    case ColormapKind::Cividis: return tableAt(tables::kCividisTable, t);
+    case ColormapKind::Viridis:
+      return tableAt(tables::kViridisTable, t);
+    case ColormapKind::Cividis:
+      return tableAt(tables::kCividisTable, t);
     // Moreland's cool-warm end points (2009), through a light grey centre.
     case ColormapKind::Diverging:
       return threeStop({0.230f, 0.299f, 0.754f}, {0.865f, 0.865f, 0.865f}, {0.706f, 0.016f, 0.150f}, t);
-    case ColormapKind::Cyclic: return tableAt(tables::kTwilightTable, t);
+    case ColormapKind::Cyclic:
+      return tableAt(tables::kTwilightTable, t);
   }
   return {t, t, t};
 }

@@ -7,7 +7,9 @@
 
 namespace vislab::filters {
 
-bool isValidQuantizationBits(int bits) { return bits == 1 || bits == 2 || bits == 4 || bits == 8; }
+bool isValidQuantizationBits(int bits) {
+  return bits == 1 || bits == 2 || bits == 4 || bits == 8;
+}
 
 field::ScalarGrid quantize(const field::ScalarGrid& in, int bits) {
   if (!isValidQuantizationBits(bits)) throw Error("quantize", "bits must be 1, 2, 4 or 8, got " + std::to_string(bits));

@@ -59,10 +59,14 @@ SobelResult sobel(const field::ScalarGrid& in) {
 
 field::ScalarGrid sobelPart(const field::ScalarGrid& in, GradientPart part) {
   switch (part) {
-    case GradientPart::X: return sobelRows(in, [](float gx, float) { return gx; });
-    case GradientPart::Y: return sobelRows(in, [](float, float gy) { return gy; });
-    case GradientPart::Magnitude: return sobelRows(in, nullptr);
-    case GradientPart::Direction: return sobelRows(in, [](float gx, float gy) { return std::atan2(gy, gx); });
+    case GradientPart::X:
+      return sobelRows(in, [](float gx, float) { return gx; });
+    case GradientPart::Y:
+      return sobelRows(in, [](float, float gy) { return gy; });
+    case GradientPart::Magnitude:
+      return sobelRows(in, nullptr);
+    case GradientPart::Direction:
+      return sobelRows(in, [](float gx, float gy) { return std::atan2(gy, gx); });
   }
   return field::ScalarGrid(in.width, in.height);
 }

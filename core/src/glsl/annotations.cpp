@@ -78,7 +78,8 @@ std::vector<Annotation> parseAnnotations(const std::string& text, std::vector<st
           if (toFloat(args[i], d)) a.defaults.push_back(d);
         }
       }
-      while (static_cast<int>(a.defaults.size()) < components(a.type)) a.defaults.push_back(a.defaults.empty() ? a.min : a.defaults.back());
+      while (static_cast<int>(a.defaults.size()) < components(a.type))
+        a.defaults.push_back(a.defaults.empty() ? a.min : a.defaults.back());
     } else if (tag == "choice") {
       a.kind = AnnotationKind::Choice;
       a.choices = args;
@@ -128,7 +129,8 @@ std::string applyToggles(const std::string& text, const std::map<std::string, bo
 }
 
 std::map<int, std::string> parseChannelHints(const std::string& text) {
-  static const std::set<std::string> known = {"image", "colormap", "field", "volume", "bufferA", "bufferB", "bufferC", "bufferD"};
+  static const std::set<std::string> known = {"image",   "colormap", "field",   "volume",
+                                              "bufferA", "bufferB",  "bufferC", "bufferD"};
   std::map<int, std::string> out;
   std::istringstream in(text);
   std::string line;

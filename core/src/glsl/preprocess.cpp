@@ -93,7 +93,9 @@ std::string locationOf(const AssembledSource& src, int assembledLine) {
   return src.files[s.file] + ":" + std::to_string(s.line);
 }
 
-int parseLineNumber(const std::string& s) { return s.size() > 9 ? -1 : std::stoi(s); }
+int parseLineNumber(const std::string& s) {
+  return s.size() > 9 ? -1 : std::stoi(s);
+}
 
 // Mesa "0:12(5): error", NVIDIA "0(12) : error", AMD/ANGLE "ERROR: 0:12: ".
 const std::regex& logLineRe() {

@@ -25,8 +25,15 @@ void buildVertices(const field::ScalarGrid& h, const field::ScalarGrid& color, f
       // Normal of z = s h(x, y): the cross product of (1, 0, s dx) and (0, 1, s dy).
       const float nx = -scale * dx, ny = -scale * dy, len = std::sqrt(nx * nx + ny * ny + 1.0f);
       const size_t i = static_cast<size_t>(y) * h.width + x;
-      out[i] = {static_cast<float>(x), static_cast<float>(y), scale * h.data[i], nx / len, ny / len, 1.0f / len,
-                ownColor ? color.data[i] : h.data[i], dx, dy};
+      out[i] = {static_cast<float>(x),
+                static_cast<float>(y),
+                scale * h.data[i],
+                nx / len,
+                ny / len,
+                1.0f / len,
+                ownColor ? color.data[i] : h.data[i],
+                dx,
+                dy};
     }
 }
 
@@ -50,7 +57,8 @@ std::vector<unsigned> gridIndicesBanded(int w, int h, int stride, int band) {
   for (int x0 = 0; x0 + 1 < w; x0 += band)
     for (int y = 0; y + 1 < h; ++y)
       for (int x = x0; x < std::min(x0 + band, w - 1); ++x) {
-        const unsigned a = static_cast<unsigned>(y * stride + x), b = a + 1, c = a + static_cast<unsigned>(stride), d = c + 1;
+        const unsigned a = static_cast<unsigned>(y * stride + x), b = a + 1, c = a + static_cast<unsigned>(stride),
+                       d = c + 1;
         idx.insert(idx.end(), {a, b, d, a, d, c});
       }
   return idx;

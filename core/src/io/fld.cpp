@@ -29,16 +29,23 @@ volume::Volume readFld(ByteView bytes, const std::string& name, LoadProgress* p)
     return it->second;
   };
   if (parseInt(need("ndim"), name, "ndim") != 3) throw Error(name, "only ndim=3 volumes are supported");
-  if (kv.count("veclen") && parseInt(kv["veclen"], name, "veclen") != 1) throw Error(name, "only veclen=1 (scalar) fields are supported");
-  if (kv.count("field") && kv["field"] != "uniform") throw Error(name, "only field=uniform is supported, got '" + kv["field"] + "'");
+  if (kv.count("veclen") && parseInt(kv["veclen"], name, "veclen") != 1)
+    throw Error(name, "only veclen=1 (scalar) fields are supported");
+  if (kv.count("field") && kv["field"] != "uniform")
+    throw Error(name, "only field=uniform is supported, got '" + kv["field"] + "'");
   const std::string& data = need("data");
   VoxelType t;
-  if (data == "byte") t = VoxelType::U8;
-  else if (data == "short") t = VoxelType::I16;
-  else if (data == "float") t = VoxelType::F32;
-  else throw Error(name, "unsupported data='" + data + "' (byte, short or float)");
+  if (data == "byte")
+    t = VoxelType::U8;
+  else if (data == "short")
+    t = VoxelType::I16;
+  else if (data == "float")
+    t = VoxelType::F32;
+  else
+    throw Error(name, "unsupported data='" + data + "' (byte, short or float)");
   volume::Volume v;
-  v.dims = {parseInt(need("dim1"), name, "dim1"), parseInt(need("dim2"), name, "dim2"), parseInt(need("dim3"), name, "dim3")};
+  v.dims = {parseInt(need("dim1"), name, "dim1"), parseInt(need("dim2"), name, "dim2"),
+            parseInt(need("dim3"), name, "dim3")};
   const size_t count = detail::checkedVoxelCount(v.dims, name);
   decodeAt(bytes, headerEnd + 2, count, t, false, v, p, name);
   return v;
@@ -51,7 +58,8 @@ std::vector<uint8_t> writeFld(const volume::Volume& v, const std::string& name) 
     isByte = isByte && integral && x >= 0 && x <= 255;
     isShort = isShort && integral && x >= -32768 && x <= 32767;
   }
-  if (!isShort) throw Error(name, "AVS .fld stores byte or short voxels; these values are not all integers in -32768..32767");
+  if (!isShort)
+    throw Error(name, "AVS .fld stores byte or short voxels; these values are not all integers in -32768..32767");
   std::ostringstream h;
   h << "# AVS field file written by vislab\nndim=3\ndim1=" << v.dims.x << "\ndim2=" << v.dims.y << "\ndim3=" << v.dims.z
     << "\nnspace=3\nveclen=1\ndata=" << (isByte ? "byte" : "short") << "\nfield=uniform\n\f\f";

@@ -58,8 +58,8 @@ std::vector<std::string> splitWords(const std::string& s);
 int parseInt(const std::string& s, const std::string& name, const std::string& what);
 float parseFloat(const std::string& s, const std::string& name, const std::string& what);
 // Decodes `count` voxels from bytes[offset...], checking the size first.
-void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian,
-              volume::Volume& v, LoadProgress* p, const std::string& name);
+void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
+              LoadProgress* p, const std::string& name);
 // The raw file next to a header (.nhdr / .mhd data file), relative to the header's folder.
 std::string siblingPath(const std::string& header, const std::string& file);
 // Appends the bytes of a float32 little-endian array.

@@ -55,7 +55,9 @@ volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p
   const std::string spacingKey = kv.count("ElementSpacing") ? "ElementSpacing" : "ElementSize";
   if (kv.count(spacingKey)) {
     const auto s = splitWords(kv[spacingKey]);
-    if (s.size() == 3) v.spacing = {parseFloat(s[0], path, spacingKey), parseFloat(s[1], path, spacingKey), parseFloat(s[2], path, spacingKey)};
+    if (s.size() == 3)
+      v.spacing = {parseFloat(s[0], path, spacingKey), parseFloat(s[1], path, spacingKey),
+                   parseFloat(s[2], path, spacingKey)};
   }
   const bool big = (kv.count("BinaryDataByteOrderMSB") && kv["BinaryDataByteOrderMSB"] == "True") ||
                    (kv.count("ElementByteOrderMSB") && kv["ElementByteOrderMSB"] == "True");
@@ -65,7 +67,8 @@ volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p
   ByteView src = bytes;
   size_t offset = dataStart;
   if (file != "LOCAL") {
-    if (file.find('%') != std::string::npos || file == "LIST") throw Error(path, "multi-file MetaImage data is not supported");
+    if (file.find('%') != std::string::npos || file == "LIST")
+      throw Error(path, "multi-file MetaImage data is not supported");
     external.emplace(siblingPath(path, file));
     src = external->view();
     offset = 0;

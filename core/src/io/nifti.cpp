@@ -30,15 +30,24 @@ void put(uint8_t* h, size_t off, T v) {
 }
 VoxelType niftiType(int code, const std::string& name) {
   switch (code) {
-    case 2: return VoxelType::U8;
-    case 4: return VoxelType::I16;
-    case 8: return VoxelType::I32;
-    case 16: return VoxelType::F32;
-    case 64: return VoxelType::F64;
-    case 256: return VoxelType::I8;
-    case 512: return VoxelType::U16;
-    case 768: return VoxelType::U32;
-    default: throw Error(name, "unsupported NIfTI datatype " + std::to_string(code));
+    case 2:
+      return VoxelType::U8;
+    case 4:
+      return VoxelType::I16;
+    case 8:
+      return VoxelType::I32;
+    case 16:
+      return VoxelType::F32;
+    case 64:
+      return VoxelType::F64;
+    case 256:
+      return VoxelType::I8;
+    case 512:
+      return VoxelType::U16;
+    case 768:
+      return VoxelType::U32;
+    default:
+      throw Error(name, "unsupported NIfTI datatype " + std::to_string(code));
   }
 }
 struct GzCloser {
@@ -65,7 +74,9 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
   for (int i = 0; i < 8; ++i) dim[i] = get<int16_t>(h, 40 + 2 * i, swap);
   if (nd < 2 || nd > 7) throw Error(path, "bad dim[0] = " + std::to_string(nd));
   for (int i = 4; i <= nd; ++i)
-    if (dim[i] > 1) throw Error(path, "only 3D volumes are supported (dim[" + std::to_string(i) + "] = " + std::to_string(dim[i]) + ")");
+    if (dim[i] > 1)
+      throw Error(path,
+                  "only 3D volumes are supported (dim[" + std::to_string(i) + "] = " + std::to_string(dim[i]) + ")");
   volume::Volume v;
   v.dims = {dim[1], dim[2], nd >= 3 ? dim[3] : 1};
   const size_t count = detail::checkedVoxelCount(v.dims, path);
@@ -82,7 +93,8 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
   if (detail::extensionOf(path) == ".nii" && std::filesystem::file_size(path, ec) < 348 + skip + bytes)
     throw Error(path, "truncated data: the header promises " + std::to_string(bytes) + " bytes of voxels");
   std::vector<uint8_t> skipBuf(skip);
-  if (skip && gzread(f.get(), skipBuf.data(), static_cast<unsigned>(skip)) != static_cast<int>(skip)) throw Error(path, "truncated file");
+  if (skip && gzread(f.get(), skipBuf.data(), static_cast<unsigned>(skip)) != static_cast<int>(skip))
+    throw Error(path, "truncated file");
   Bytes raw(bytes);
   size_t done = 0;
   while (done < bytes) {
@@ -92,8 +104,9 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
     if (got <= 0) {
       int err = 0;
       const char* msg = gzerror(f.get(), &err);
-      throw Error(path, err < 0 ? std::string("broken compressed data: ") + msg
-                                : "truncated data: " + std::to_string(done) + " of " + std::to_string(bytes) + " bytes");
+      throw Error(path, err < 0
+                            ? std::string("broken compressed data: ") + msg
+                            : "truncated data: " + std::to_string(done) + " of " + std::to_string(bytes) + " bytes");
     }
     done += static_cast<size_t>(got);
     if (p) p->fraction = 0.5f * static_cast<float>(done) / static_cast<float>(bytes);
@@ -111,7 +124,8 @@ std::vector<uint8_t> writeNifti(const volume::Volume& v) {
   std::vector<uint8_t> out(352, 0);
   uint8_t* h = out.data();
   put<int32_t>(h, 0, 348);
-  const int16_t dims[8] = {3, static_cast<int16_t>(v.dims.x), static_cast<int16_t>(v.dims.y), static_cast<int16_t>(v.dims.z), 1, 1, 1, 1};
+  const int16_t dims[8] = {
+      3, static_cast<int16_t>(v.dims.x), static_cast<int16_t>(v.dims.y), static_cast<int16_t>(v.dims.z), 1, 1, 1, 1};
   for (int i = 0; i < 8; ++i) put<int16_t>(h, 40 + 2 * i, dims[i]);
   put<int16_t>(h, 70, 16);  // float32
   put<int16_t>(h, 72, 32);

@@ -27,14 +27,22 @@ size_t dtypeSize(const std::string& d) {
 }
 
 void convertAll(const std::string& d, const uint8_t* src, size_t n, float* dst) {
-  if (d == "<f4") convert<float>(src, n, dst);
-  else if (d == "<f8") convert<double>(src, n, dst);
-  else if (d == "|i1" || d == "<i1") convert<int8_t>(src, n, dst);
-  else if (d == "|u1" || d == "<u1") convert<uint8_t>(src, n, dst);
-  else if (d == "<i2") convert<int16_t>(src, n, dst);
-  else if (d == "<u2") convert<uint16_t>(src, n, dst);
-  else if (d == "<i4") convert<int32_t>(src, n, dst);
-  else convert<uint32_t>(src, n, dst);
+  if (d == "<f4")
+    convert<float>(src, n, dst);
+  else if (d == "<f8")
+    convert<double>(src, n, dst);
+  else if (d == "|i1" || d == "<i1")
+    convert<int8_t>(src, n, dst);
+  else if (d == "|u1" || d == "<u1")
+    convert<uint8_t>(src, n, dst);
+  else if (d == "<i2")
+    convert<int16_t>(src, n, dst);
+  else if (d == "<u2")
+    convert<uint16_t>(src, n, dst);
+  else if (d == "<i4")
+    convert<int32_t>(src, n, dst);
+  else
+    convert<uint32_t>(src, n, dst);
 }
 }  // namespace
 
@@ -59,10 +67,12 @@ NpyArray parseNpy(const std::vector<uint8_t>& b, const std::string& name) {
   if (!std::regex_search(header, m, std::regex(R"('descr'\s*:\s*'([^']*)')"))) throw Error(name, "header has no descr");
   a.dtype = m[1];
   const size_t elem = dtypeSize(a.dtype);
-  if (elem == 0) throw Error(name, "unsupported dtype '" + a.dtype + "' (use float32, float64 or a little-endian integer)");
+  if (elem == 0)
+    throw Error(name, "unsupported dtype '" + a.dtype + "' (use float32, float64 or a little-endian integer)");
   if (std::regex_search(header, m, std::regex(R"('fortran_order'\s*:\s*True)")))
     throw Error(name, "Fortran-ordered arrays are not supported (save with C order)");
-  if (!std::regex_search(header, m, std::regex(R"('shape'\s*:\s*\(([^)]*)\))"))) throw Error(name, "header has no shape");
+  if (!std::regex_search(header, m, std::regex(R"('shape'\s*:\s*\(([^)]*)\))")))
+    throw Error(name, "header has no shape");
   const std::string dims = m[1];
   size_t count = 1;
   static const std::regex digits(R"(\d+)");
@@ -83,7 +93,9 @@ NpyArray parseNpy(const std::vector<uint8_t>& b, const std::string& name) {
   return a;
 }
 
-NpyArray readNpy(const std::string& path) { return parseNpy(readFileBytes(path), path); }
+NpyArray readNpy(const std::string& path) {
+  return parseNpy(readFileBytes(path), path);
+}
 
 void writeNpy(const std::string& path, const std::vector<size_t>& shape, const float* data) {
   std::string dims;

@@ -14,7 +14,8 @@ VoxelType nrrdType(const std::string& t, const std::string& name) {
   if (t == "uchar" || t == "unsigned char" || t == "uint8" || t == "uint8_t") return VoxelType::U8;
   if (t == "signed char" || t == "char" || t == "int8" || t == "int8_t") return VoxelType::I8;
   if (t == "short" || t == "short int" || t == "signed short" || t == "int16" || t == "int16_t") return VoxelType::I16;
-  if (t == "ushort" || t == "unsigned short" || t == "unsigned short int" || t == "uint16" || t == "uint16_t") return VoxelType::U16;
+  if (t == "ushort" || t == "unsigned short" || t == "unsigned short int" || t == "uint16" || t == "uint16_t")
+    return VoxelType::U16;
   if (t == "int" || t == "signed int" || t == "int32" || t == "int32_t") return VoxelType::I32;
   if (t == "uint" || t == "unsigned int" || t == "uint32" || t == "uint32_t") return VoxelType::U32;
   if (t == "float") return VoxelType::F32;
@@ -24,7 +25,8 @@ VoxelType nrrdType(const std::string& t, const std::string& name) {
 }  // namespace
 
 volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p) {
-  if (bytes.size() < 8 || std::string(bytes.begin(), bytes.begin() + 4) != "NRRD") throw Error(path, "not a NRRD file (no NRRD magic)");
+  if (bytes.size() < 8 || std::string(bytes.begin(), bytes.begin() + 4) != "NRRD")
+    throw Error(path, "not a NRRD file (no NRRD magic)");
   // Header: lines up to the first empty line (or the end for a detached header).
   size_t pos = 0, dataStart = bytes.size();
   std::map<std::string, std::string> kv;
@@ -65,7 +67,8 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
   if (kv.count("spacings")) {
     const auto s = splitWords(kv["spacings"]);
     if (s.size() == 3)
-      v.spacing = {parseFloat(s[0], path, "spacings"), parseFloat(s[1], path, "spacings"), parseFloat(s[2], path, "spacings")};
+      v.spacing = {parseFloat(s[0], path, "spacings"), parseFloat(s[1], path, "spacings"),
+                   parseFloat(s[2], path, "spacings")};
   }
   const bool big = kv.count("endian") && kv["endian"] == "big";
   const std::string enc = kv.count("encoding") ? kv["encoding"] : "raw";
@@ -95,8 +98,9 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
 
 std::vector<uint8_t> writeNrrd(const volume::Volume& v) {
   std::ostringstream h;
-  h << "NRRD0004\n# written by vislab\ntype: float\ndimension: 3\nsizes: " << v.dims.x << " " << v.dims.y << " " << v.dims.z
-    << "\nspacings: " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z << "\nendian: little\nencoding: raw\n\n";
+  h << "NRRD0004\n# written by vislab\ntype: float\ndimension: 3\nsizes: " << v.dims.x << " " << v.dims.y << " "
+    << v.dims.z << "\nspacings: " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z
+    << "\nendian: little\nencoding: raw\n\n";
   const std::string text = h.str();
   std::vector<uint8_t> out(text.begin(), text.end());
   appendFloats(out, v.data.data(), v.data.size());

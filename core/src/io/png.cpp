@@ -14,7 +14,9 @@ namespace {
 void put32(std::vector<uint8_t>& out, uint32_t v) {
   for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<uint8_t>(v >> s));
 }
-uint32_t get32(const uint8_t* p) { return (uint32_t(p[0]) << 24) | (uint32_t(p[1]) << 16) | (uint32_t(p[2]) << 8) | p[3]; }
+uint32_t get32(const uint8_t* p) {
+  return (uint32_t(p[0]) << 24) | (uint32_t(p[1]) << 16) | (uint32_t(p[2]) << 8) | p[3];
+}
 
 // A PNG chunk: length, type, data, CRC-32 over type and data (PNG spec, section 5.3).
 void chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data, size_t n) {
@@ -27,7 +29,8 @@ void chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data, siz
 }  // namespace
 
 std::vector<uint8_t> encodePng(int w, int h, int channels, const uint8_t* px) {
-  if (w <= 0 || h <= 0 || (channels != 1 && channels != 3 && channels != 4)) throw Error("png", "bad image size or channels");
+  if (w <= 0 || h <= 0 || (channels != 1 && channels != 3 && channels != 4))
+    throw Error("png", "bad image size or channels");
   const size_t row = static_cast<size_t>(w) * channels;
   std::vector<uint8_t> raw((row + 1) * h);
   for (int y = 0; y < h; ++y) {
@@ -36,7 +39,8 @@ std::vector<uint8_t> encodePng(int w, int h, int channels, const uint8_t* px) {
   }
   uLongf zsize = compressBound(static_cast<uLong>(raw.size()));
   std::vector<uint8_t> z(zsize);
-  if (compress2(z.data(), &zsize, raw.data(), static_cast<uLong>(raw.size()), 6) != Z_OK) throw Error("png", "deflate failed");
+  if (compress2(z.data(), &zsize, raw.data(), static_cast<uLong>(raw.size()), 6) != Z_OK)
+    throw Error("png", "deflate failed");
   std::vector<uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   uint8_t ihdr[13];
   const uint32_t W = static_cast<uint32_t>(w), H = static_cast<uint32_t>(h);
@@ -97,9 +101,12 @@ Image decodePng(const std::vector<uint8_t>& b, const std::string& name) {
       const int a = i >= static_cast<size_t>(ch) ? cur[i - ch] : 0, up = prev[i],
                 c = i >= static_cast<size_t>(ch) ? prev[i - ch] : 0;
       int v = src[i];
-      if (f == 1) v += a;
-      else if (f == 2) v += up;
-      else if (f == 3) v += (a + up) / 2;
+      if (f == 1)
+        v += a;
+      else if (f == 2)
+        v += up;
+      else if (f == 3)
+        v += (a + up) / 2;
       else if (f == 4) {  // Paeth predictor (PNG spec 9.4)
         const int p = a + up - c, pa = std::abs(p - a), pb = std::abs(p - up), pc = std::abs(p - c);
         v += (pa <= pb && pa <= pc) ? a : pb <= pc ? up : c;
@@ -108,9 +115,9 @@ Image decodePng(const std::vector<uint8_t>& b, const std::string& name) {
     }
     for (int x = 0; x < w; ++x)
       for (int k = 0; k < 4; ++k)
-        img.rgba[(static_cast<size_t>(y) * w + x) * 4 + k] =
-            k < ch ? cur[x * ch + k] : (k == 3 ? 255 : cur[x * ch]);
-    if (ch == 1) for (int x = 0; x < w; ++x) img.rgba[(static_cast<size_t>(y) * w + x) * 4 + 3] = 255;
+        img.rgba[(static_cast<size_t>(y) * w + x) * 4 + k] = k < ch ? cur[x * ch + k] : (k == 3 ? 255 : cur[x * ch]);
+    if (ch == 1)
+      for (int x = 0; x < w; ++x) img.rgba[(static_cast<size_t>(y) * w + x) * 4 + 3] = 255;
     std::swap(prev, cur);
   }
   return img;

@@ -56,11 +56,12 @@ float parseFloat(const std::string& s, const std::string& name, const std::strin
   }
 }
 
-void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian,
-              volume::Volume& v, LoadProgress* p, const std::string& name) {
+void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
+              LoadProgress* p, const std::string& name) {
   const size_t need = count * voxelTypeSize(t);
   if (offset > bytes.size() || bytes.size() - offset < need)
-    throw Error(name, "truncated data: the header promises " + std::to_string(need) + " bytes of voxels, the file has " +
+    throw Error(name, "truncated data: the header promises " + std::to_string(need) +
+                          " bytes of voxels, the file has " +
                           std::to_string(offset > bytes.size() ? 0 : bytes.size() - offset));
   v.data.resize(count);
   // Large volumes: ask for transparent huge pages, so filling the buffer takes 512x fewer page faults.
@@ -119,7 +120,8 @@ MappedFile::~MappedFile() {
 namespace {
 volume::Volume fromNpy(const std::string& path) {
   const NpyArray a = readNpy(path);
-  if (a.shape.size() != 3) throw Error(path, "expected a 3D array (Z, Y, X), got " + std::to_string(a.shape.size()) + "D");
+  if (a.shape.size() != 3)
+    throw Error(path, "expected a 3D array (Z, Y, X), got " + std::to_string(a.shape.size()) + "D");
   for (size_t d : a.shape)
     if (d > (1u << 30)) throw Error(path, "dimension too large");
   volume::Volume v;
@@ -127,8 +129,14 @@ volume::Volume fromNpy(const std::string& path) {
   detail::checkedVoxelCount(v.dims, path);
   v.data.assign(a.data.begin(), a.data.end());
   const std::string d = a.dtype.substr(1);
-  v.type = d == "f4" ? "float32" : d == "f8" ? "float64" : d == "u1" ? "uint8" : d == "i1" ? "int8" : d == "i2" ? "int16"
-         : d == "u2" ? "uint16" : d == "i4" ? "int32" : "uint32";
+  v.type = d == "f4"   ? "float32"
+           : d == "f8" ? "float64"
+           : d == "u1" ? "uint8"
+           : d == "i1" ? "int8"
+           : d == "i2" ? "int16"
+           : d == "u2" ? "uint16"
+           : d == "i4" ? "int32"
+                       : "uint32";
   volume::updateRange(v);
   return v;
 }
@@ -151,12 +159,17 @@ volume::Volume readVolume(const std::string& path, LoadProgress* progress) {
     const formats::MappedFile file(path);
     const formats::ByteView bytes = file.view();
     if (progress) progress->fraction = 0.5f;
-    if (ext == ".fld") v = formats::readFld(bytes, path, progress);
-    else if (ext == ".nrrd" || ext == ".nhdr") v = formats::readNrrd(bytes, path, progress);
-    else if (ext == ".vti") v = formats::readVti(bytes, path, progress);
-    else v = formats::readMeta(bytes, path, progress);
+    if (ext == ".fld")
+      v = formats::readFld(bytes, path, progress);
+    else if (ext == ".nrrd" || ext == ".nhdr")
+      v = formats::readNrrd(bytes, path, progress);
+    else if (ext == ".vti")
+      v = formats::readVti(bytes, path, progress);
+    else
+      v = formats::readMeta(bytes, path, progress);
   } else {
-    throw Error(path, "unknown volume format '" + ext + "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy, or raw)");
+    throw Error(path,
+                "unknown volume format '" + ext + "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy, or raw)");
   }
   if (progress) progress->fraction = 1.0f;
   return v;
@@ -181,11 +194,16 @@ void writeVolume(const std::string& path, const volume::Volume& v) {
              v.data.data());
     return;
   }
-  if (ext == ".fld") bytes = formats::writeFld(v, path);
-  else if (ext == ".nrrd") bytes = formats::writeNrrd(v);
-  else if (ext == ".nii" || ext == ".nii.gz") bytes = formats::writeNifti(v);
-  else if (ext == ".mha") bytes = formats::writeMeta(v);
-  else if (ext == ".vti") bytes = formats::writeVti(v);
+  if (ext == ".fld")
+    bytes = formats::writeFld(v, path);
+  else if (ext == ".nrrd")
+    bytes = formats::writeNrrd(v);
+  else if (ext == ".nii" || ext == ".nii.gz")
+    bytes = formats::writeNifti(v);
+  else if (ext == ".mha")
+    bytes = formats::writeMeta(v);
+  else if (ext == ".vti")
+    bytes = formats::writeVti(v);
   else if (ext == ".nhdr" || ext == ".mhd") {
     // Detached header + raw file next to it.
     const std::string raw = std::filesystem::path(path).replace_extension(".raw").string();
@@ -201,7 +219,8 @@ void writeVolume(const std::string& path, const volume::Volume& v) {
     } else {
       h << "ObjectType = Image\nNDims = 3\nDimSize = " << v.dims.x << " " << v.dims.y << " " << v.dims.z
         << "\nElementSpacing = " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z
-        << "\nElementType = MET_FLOAT\nBinaryData = True\nBinaryDataByteOrderMSB = False\nElementDataFile = " << rawName << "\n";
+        << "\nElementType = MET_FLOAT\nBinaryData = True\nBinaryDataByteOrderMSB = False\nElementDataFile = " << rawName
+        << "\n";
     }
     const std::string text = h.str();
     writeFileAtomic(path, text.data(), text.size());

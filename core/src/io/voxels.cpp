@@ -14,13 +14,17 @@ namespace vislab::io {
 size_t voxelTypeSize(VoxelType t) {
   switch (t) {
     case VoxelType::U8:
-    case VoxelType::I8: return 1;
+    case VoxelType::I8:
+      return 1;
     case VoxelType::U16:
-    case VoxelType::I16: return 2;
+    case VoxelType::I16:
+      return 2;
     case VoxelType::U32:
     case VoxelType::I32:
-    case VoxelType::F32: return 4;
-    case VoxelType::F64: return 8;
+    case VoxelType::F32:
+      return 4;
+    case VoxelType::F64:
+      return 8;
   }
   return 1;
 }
@@ -40,8 +44,8 @@ namespace detail {
 
 size_t checkedVoxelCount(glm::ivec3 d, const std::string& name) {
   if (d.x < 1 || d.y < 1 || d.z < 1)
-    throw Error(name, "dimensions must be at least 1, got " + std::to_string(d.x) + " x " + std::to_string(d.y) + " x " +
-                          std::to_string(d.z));
+    throw Error(name, "dimensions must be at least 1, got " + std::to_string(d.x) + " x " + std::to_string(d.y) +
+                          " x " + std::to_string(d.z));
   const unsigned long long n = 1ull * d.x * d.y * d.z;  // each < 2^31: no overflow in 64 bits
   if (n > (1ull << 31)) throw Error(name, "more than 2^31 voxels (" + std::to_string(n) + ")");
   return static_cast<size_t>(n);
@@ -68,21 +72,37 @@ void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian,
     if (progress && progress->cancel) throw Error(name, "cancelled");
     const size_t end = std::min(count, begin + chunk);
     switch (t) {
-      case VoxelType::U8: convert<uint8_t>(src, begin, end, false, dst); break;
-      case VoxelType::I8: convert<int8_t>(src, begin, end, false, dst); break;
-      case VoxelType::U16: convert<uint16_t>(src, begin, end, bigEndian, dst); break;
-      case VoxelType::I16: convert<int16_t>(src, begin, end, bigEndian, dst); break;
-      case VoxelType::U32: convert<uint32_t>(src, begin, end, bigEndian, dst); break;
-      case VoxelType::I32: convert<int32_t>(src, begin, end, bigEndian, dst); break;
-      case VoxelType::F32: convert<float>(src, begin, end, bigEndian, dst); break;
-      case VoxelType::F64: convert<double>(src, begin, end, bigEndian, dst); break;
+      case VoxelType::U8:
+        convert<uint8_t>(src, begin, end, false, dst);
+        break;
+      case VoxelType::I8:
+        convert<int8_t>(src, begin, end, false, dst);
+        break;
+      case VoxelType::U16:
+        convert<uint16_t>(src, begin, end, bigEndian, dst);
+        break;
+      case VoxelType::I16:
+        convert<int16_t>(src, begin, end, bigEndian, dst);
+        break;
+      case VoxelType::U32:
+        convert<uint32_t>(src, begin, end, bigEndian, dst);
+        break;
+      case VoxelType::I32:
+        convert<int32_t>(src, begin, end, bigEndian, dst);
+        break;
+      case VoxelType::F32:
+        convert<float>(src, begin, end, bigEndian, dst);
+        break;
+      case VoxelType::F64:
+        convert<double>(src, begin, end, bigEndian, dst);
+        break;
     }
     if (progress) progress->fraction = 0.5f + 0.5f * static_cast<float>(end) / static_cast<float>(count);
   }
 }
 
 std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
-                                                                        const std::string& name) {
+                                                                         const std::string& name) {
   std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> out(expected);
   if (expected >= (8u << 20)) {  // transparent huge pages: far fewer page faults while inflating
     const uintptr_t a = (reinterpret_cast<uintptr_t>(out.data()) + (2u << 20) - 1) & ~uintptr_t((2u << 20) - 1);
@@ -107,9 +127,11 @@ std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const u
     if (rc == Z_BUF_ERROR && inLeft == 0) break;
   }
   inflateEnd(&zs);
-  if (rc != Z_OK && rc != Z_STREAM_END) throw Error(name, "the compressed data is broken (zlib error " + std::to_string(rc) + ")");
+  if (rc != Z_OK && rc != Z_STREAM_END)
+    throw Error(name, "the compressed data is broken (zlib error " + std::to_string(rc) + ")");
   if (outDone < expected)
-    throw Error(name, "compressed data ends after " + std::to_string(outDone) + " of " + std::to_string(expected) + " bytes");
+    throw Error(name,
+                "compressed data ends after " + std::to_string(outDone) + " of " + std::to_string(expected) + " bytes");
   return out;
 }
 

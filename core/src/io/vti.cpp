@@ -47,7 +47,8 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
   size_t at = 0;
   const std::string file = tagText(head, "VTKFile", at);
   if (file.empty() || attr(file, "type") != "ImageData") throw Error(name, "not a VTK ImageData file");
-  if (!attr(file, "compressor").empty()) throw Error(name, "compressed .vti is not supported; save without compression");
+  if (!attr(file, "compressor").empty())
+    throw Error(name, "compressed .vti is not supported; save without compression");
   const bool big = attr(file, "byte_order") == "BigEndian";
   const size_t headerBytes = attr(file, "header_type") == "UInt64" ? 8 : 4;
   const std::string image = tagText(head, "ImageData", at);
@@ -59,7 +60,9 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
   v.dims = {e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1};
   const size_t count = detail::checkedVoxelCount(v.dims, name);
   const auto sp = splitWords(attr(image, "Spacing"));
-  if (sp.size() == 3) v.spacing = {parseFloat(sp[0], name, "Spacing"), parseFloat(sp[1], name, "Spacing"), parseFloat(sp[2], name, "Spacing")};
+  if (sp.size() == 3)
+    v.spacing = {parseFloat(sp[0], name, "Spacing"), parseFloat(sp[1], name, "Spacing"),
+                 parseFloat(sp[2], name, "Spacing")};
   size_t pd = head.find("<PointData");
   if (pd == std::string::npos) throw Error(name, "no <PointData>");
   const std::string rest = head.substr(pd);
@@ -80,14 +83,16 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
     volume::updateRange(v);
     return v;
   }
-  if (format != "appended") throw Error(name, "DataArray format '" + format + "' is not supported (raw appended or ascii)");
+  if (format != "appended")
+    throw Error(name, "DataArray format '" + format + "' is not supported (raw appended or ascii)");
   if (!app) throw Error(name, "format=\"appended\" but no <AppendedData>");
   const std::string appTag(static_cast<const char*>(app), std::min<size_t>(200, bytes.size() - headLen));
   if (attr(appTag, "encoding") != "raw") throw Error(name, "only encoding=\"raw\" appended data is supported");
   const void* underscore = memchr(app, '_', bytes.size() - headLen);
   if (!underscore) throw Error(name, "appended data has no '_' marker");
   const std::string off = attr(array, "offset");
-  const size_t base = static_cast<const char*>(underscore) - b + 1 + static_cast<size_t>(off.empty() ? 0 : std::max(0, parseInt(off, name, "offset")));
+  const size_t base = static_cast<const char*>(underscore) - b + 1 +
+                      static_cast<size_t>(off.empty() ? 0 : std::max(0, parseInt(off, name, "offset")));
   if (base + headerBytes > bytes.size()) throw Error(name, "truncated appended data");
   decodeAt(bytes, base + headerBytes, count, t, big, v, p, name);
   return v;
@@ -96,7 +101,8 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
 std::vector<uint8_t> writeVti(const volume::Volume& v) {
   std::ostringstream h;
   const unsigned long long n = static_cast<unsigned long long>(v.data.size()) * 4;
-  h << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+  h << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+       "header_type=\"UInt64\">\n"
     << "  <ImageData WholeExtent=\"0 " << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " 0 " << v.dims.z - 1
     << "\" Origin=\"0 0 0\" Spacing=\"" << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z << "\">\n"
     << "    <Piece Extent=\"0 " << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " 0 " << v.dims.z - 1 << "\">\n"

@@ -1,7 +1,7 @@
 #include "vislab/isolines/polyline.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -76,7 +76,8 @@ float length(const Polyline& p) {
   return len;
 }
 
-std::vector<LabelPlacement> placeLabels(const std::vector<Polyline>& lines, float minLength, float width, float height) {
+std::vector<LabelPlacement> placeLabels(const std::vector<Polyline>& lines, float minLength, float width,
+                                        float height) {
   std::vector<LabelPlacement> out;
   for (int k = 0; k < static_cast<int>(lines.size()); ++k) {
     const Polyline& p = lines[k];

@@ -15,8 +15,10 @@ float opacityAt(const std::vector<float>& a, glm::ivec3 d, glm::vec3 p) {
   const glm::vec3 f = p - glm::vec3(i0);
   auto at = [&](int x, int y, int z) { return a[(static_cast<size_t>(z) * d.y + y) * d.x + x]; };
   auto lerp = [](float u, float v, float t) { return u + t * (v - u); };
-  const float c0 = lerp(lerp(at(i0.x, i0.y, i0.z), at(i1.x, i0.y, i0.z), f.x), lerp(at(i0.x, i1.y, i0.z), at(i1.x, i1.y, i0.z), f.x), f.y);
-  const float c1 = lerp(lerp(at(i0.x, i0.y, i1.z), at(i1.x, i0.y, i1.z), f.x), lerp(at(i0.x, i1.y, i1.z), at(i1.x, i1.y, i1.z), f.x), f.y);
+  const float c0 = lerp(lerp(at(i0.x, i0.y, i0.z), at(i1.x, i0.y, i0.z), f.x),
+                        lerp(at(i0.x, i1.y, i0.z), at(i1.x, i1.y, i0.z), f.x), f.y);
+  const float c1 = lerp(lerp(at(i0.x, i0.y, i1.z), at(i1.x, i0.y, i1.z), f.x),
+                        lerp(at(i0.x, i1.y, i1.z), at(i1.x, i1.y, i1.z), f.x), f.y);
   return lerp(c0, c1, f.z);
 }
 }  // namespace
@@ -27,8 +29,10 @@ float OcclusionVolume::sample(glm::vec3 p) const {
   const glm::ivec3 i0 = glm::min(glm::ivec3(q), dims - 1), i1 = glm::min(i0 + 1, dims - 1);
   const glm::vec3 f = q - glm::vec3(i0);
   auto lerp = [](float u, float v, float t) { return u + t * (v - u); };
-  const float c0 = lerp(lerp(at(i0.x, i0.y, i0.z), at(i1.x, i0.y, i0.z), f.x), lerp(at(i0.x, i1.y, i0.z), at(i1.x, i1.y, i0.z), f.x), f.y);
-  const float c1 = lerp(lerp(at(i0.x, i0.y, i1.z), at(i1.x, i0.y, i1.z), f.x), lerp(at(i0.x, i1.y, i1.z), at(i1.x, i1.y, i1.z), f.x), f.y);
+  const float c0 = lerp(lerp(at(i0.x, i0.y, i0.z), at(i1.x, i0.y, i0.z), f.x),
+                        lerp(at(i0.x, i1.y, i0.z), at(i1.x, i1.y, i0.z), f.x), f.y);
+  const float c1 = lerp(lerp(at(i0.x, i0.y, i1.z), at(i1.x, i0.y, i1.z), f.x),
+                        lerp(at(i0.x, i1.y, i1.z), at(i1.x, i1.y, i1.z), f.x), f.y);
   return lerp(c0, c1, f.z);
 }
 
@@ -56,14 +60,15 @@ std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TfTable& tf) 
   return a;
 }
 
-std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TransferFunction2D& tf2d, const volume::GradientVolume& g,
-                                const volume::SecondDerivativeVolume* second) {
+std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TransferFunction2D& tf2d,
+                                const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second) {
   std::vector<float> a(v.data.size(), 0.0f);
   if (g.data.size() != v.data.size()) return a;
   const bool useSecond = second && second->data.size() == v.data.size();
   tbb::parallel_for(size_t{0}, a.size(), [&](size_t i) {
     a[i] = tf2d.evaluate(v.data[i], glm::length(g.data[i]), g.maxMagnitude, useSecond ? second->data[i] : 0.0f,
-                         useSecond ? second->maxAbs : 0.0f).w;
+                         useSecond ? second->maxAbs : 0.0f)
+               .w;
   });
   return a;
 }
@@ -76,11 +81,12 @@ std::vector<float> occlusionOpacity(const RenderSettings& s, const volume::Volum
   return voxelOpacity(v, tf);
 }
 
-OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opacity, float radius, int samples, int stride,
-                                 const volume::GradientVolume* gradients, const std::atomic<bool>* cancel,
+OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opacity, float radius, int samples,
+                                 int stride, const volume::GradientVolume* gradients, const std::atomic<bool>* cancel,
                                  std::atomic<float>* progress) {
   OcclusionVolume o;
-  if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0 || opacity.size() != static_cast<size_t>(dims.x) * dims.y * dims.z) return o;
+  if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0 || opacity.size() != static_cast<size_t>(dims.x) * dims.y * dims.z)
+    return o;
   const int largest = std::max({dims.x, dims.y, dims.z});
   o.stride = stride > 0 ? stride : std::max(1, (largest + 127) / 128);
   o.dims = (dims - 1) / o.stride + 1;

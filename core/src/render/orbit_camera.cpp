@@ -19,14 +19,19 @@ void OrbitCamera::pan(float dx, float dy, float viewportHeight) {
   target += (-dx * right + dy * up) * perPixel;
 }
 
-void OrbitCamera::zoom(float steps) { distance = std::clamp(distance * std::pow(0.9f, steps), 1e-3f, 1e6f); }
+void OrbitCamera::zoom(float steps) {
+  distance = std::clamp(distance * std::pow(0.9f, steps), 1e-3f, 1e6f);
+}
 
 glm::vec3 OrbitCamera::eye() const {
   const float yaw = glm::radians(yawDeg), pitch = glm::radians(pitchDeg);
-  return target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), -std::cos(pitch) * std::cos(yaw), std::sin(pitch));
+  return target +
+         distance * glm::vec3(std::cos(pitch) * std::sin(yaw), -std::cos(pitch) * std::cos(yaw), std::sin(pitch));
 }
 
-glm::mat4 OrbitCamera::view() const { return glm::lookAt(eye(), target, glm::vec3(0, 0, 1)); }
+glm::mat4 OrbitCamera::view() const {
+  return glm::lookAt(eye(), target, glm::vec3(0, 0, 1));
+}
 
 glm::mat4 OrbitCamera::projection(float aspect) const {
   return glm::perspective(glm::radians(fovYDeg), std::max(aspect, 1e-3f), distance * 0.01f, distance * 100.0f);

@@ -555,9 +555,8 @@ __attribute__((target("avx2"))) void powApprox8Avx2(const float* x, float alpha,
 // What both packet kinds need: the bound jump with trilinear samples, an AVX2 processor, and 32-bit indices.
 bool packetsUsable(const Scene& sc, const RenderSettings& s) {
   return util::hasAvx2() && packetsAllowSettings(s) && s.interpolation == volume::Interpolation::Linear &&
-         s.emptySpaceSkipping && sc.volume &&
-         !sc.volume->empty() && sc.mipBound && sc.mipBound->dims == sc.volume->dims &&
-         sc.volume->voxelCount() < (size_t{1} << 31);
+         s.emptySpaceSkipping && sc.volume && !sc.volume->empty() && sc.mipBound &&
+         sc.mipBound->dims == sc.volume->dims && sc.volume->voxelCount() < (size_t{1} << 31);
 }
 
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
@@ -565,8 +564,7 @@ bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
                      sc.gradients->data.size() == sc.volume->voxelCount();
   // The extensions' terms are left to castRay by the allow-list in packetsUsable (fields::kPacketSafe).
   return packetsUsable(sc, s) && s.mode == Mode::Composite && (s.shading == Shading::None || phong) &&
-         sc.tf.entries.size() >= 2 &&
-         sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();
+         sc.tf.entries.size() >= 2 && sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();
 }
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s) {
   return packetsUsable(sc, s) && s.mode == Mode::Mip;

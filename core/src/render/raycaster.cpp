@@ -40,7 +40,9 @@ struct FastTf {
   const glm::vec4* e;
   float lo, scale, last;
   explicit FastTf(const tf::TfTable& t)
-      : e(t.entries.data()), lo(t.lo), scale(t.hi > t.lo ? (t.entries.size() - 1) / (t.hi - t.lo) : 0.0f),
+      : e(t.entries.data()),
+        lo(t.lo),
+        scale(t.hi > t.lo ? (t.entries.size() - 1) / (t.hi - t.lo) : 0.0f),
         last(static_cast<float>(t.entries.size() - 1)) {}
   glm::vec4 operator()(float v) const {
     const float p = std::clamp((v - lo) * scale, 0.0f, last);
@@ -54,14 +56,17 @@ struct Ctx {
   const Scene& sc;
   const RenderSettings& s;
   const volume::Volume& v;
-  glm::vec3 hi;          // box corner dims - 1
-  float valueScale;      // 1 / max for MIP/average normalisation
-  glm::vec3 lightDir;    // fixed light (direction towards the light) when not at the eye
+  glm::vec3 hi;        // box corner dims - 1
+  float valueScale;    // 1 / max for MIP/average normalisation
+  glm::vec3 lightDir;  // fixed light (direction towards the light) when not at the eye
 
   float sampleVolume(glm::vec3 p) const {
-    return s.interpolation == volume::Interpolation::Linear ? sampleLinearInside(v, p) : volume::sample(v, p, s.interpolation);
+    return s.interpolation == volume::Interpolation::Linear ? sampleLinearInside(v, p)
+                                                            : volume::sample(v, p, s.interpolation);
   }
-  glm::vec3 gradient(glm::vec3 p) const { return sc.gradients ? volume::sampleGradient(*sc.gradients, p) : glm::vec3(0.0f); }
+  glm::vec3 gradient(glm::vec3 p) const {
+    return sc.gradients ? volume::sampleGradient(*sc.gradients, p) : glm::vec3(0.0f);
+  }
   // Lighting of a sample with base colour c at p, seen along direction d.
   glm::vec3 shade(glm::vec3 c, glm::vec3 p, glm::vec3 d) const {
     if (s.shading == Shading::None || !sc.gradients) return c;
@@ -79,13 +84,16 @@ struct Ctx {
       const float g = glm::length(gradient(p));
       const bool third = sc.second && !sc.second->empty();
       return sc.tf2d.evaluate(val, g, sc.gradients ? sc.gradients->maxMagnitude : 0.0f,
-                              third ? volume::sampleSecondDerivative(*sc.second, p) : 0.0f, third ? sc.second->maxAbs : 0.0f);
+                              third ? volume::sampleSecondDerivative(*sc.second, p) : 0.0f,
+                              third ? sc.second->maxAbs : 0.0f);
     }
     return sc.tf.lookup(val);
   }
   bool occluded() const { return s.aoStrength > 0.0f && sc.occlusion && !sc.occlusion->empty(); }
   // Ambient occlusion darkening of a lit colour at p.
-  glm::vec3 ambient(glm::vec3 c, glm::vec3 p) const { return c * (1.0f - std::min(s.aoStrength, 1.0f) * sc.occlusion->sample(p)); }
+  glm::vec3 ambient(glm::vec3 c, glm::vec3 p) const {
+    return c * (1.0f - std::min(s.aoStrength, 1.0f) * sc.occlusion->sample(p));
+  }
 };
 
 }  // namespace
@@ -102,8 +110,10 @@ glm::vec3 shadeGooch(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, const R
 
 float illustrationOpacityFactor(const RenderSettings& s, float g, float gMax, float nDotV) {
   float f = 1.0f;
-  if (s.boundaryK > 0.0f && gMax > 0.0f) f *= 1.0f + s.boundaryK * std::pow(std::clamp(g / gMax, 0.0f, 1.0f), s.boundaryExp);
-  if (s.silhouetteK > 0.0f) f *= 1.0f + s.silhouetteK * std::pow(std::clamp(1.0f - std::fabs(nDotV), 0.0f, 1.0f), s.silhouetteExp);
+  if (s.boundaryK > 0.0f && gMax > 0.0f)
+    f *= 1.0f + s.boundaryK * std::pow(std::clamp(g / gMax, 0.0f, 1.0f), s.boundaryExp);
+  if (s.silhouetteK > 0.0f)
+    f *= 1.0f + s.silhouetteK * std::pow(std::clamp(1.0f - std::fabs(nDotV), 0.0f, 1.0f), s.silhouetteExp);
   return f;
 }
 
@@ -131,7 +141,8 @@ glm::vec3 shadePhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::ve
 
 float jitterOffset(int x, int y, int seed) {
   // A small integer hash (Wang-style mixing), deterministic per pixel and seed.
-  uint32_t h = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u ^ static_cast<uint32_t>(seed) * 83492791u;
+  uint32_t h = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u ^
+               static_cast<uint32_t>(seed) * 83492791u;
   h ^= h >> 16;
   h *= 0x7feb352du;
   h ^= h >> 15;
@@ -328,7 +339,8 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
       const float transparent = sc.tf.transparentBelow();
       const bool boundSkip = s.mode == Mode::Composite && linear && s.emptySpaceSkipping && sc.mipBound &&
                              sc.mipBound->dims == v.dims && transparent > std::numeric_limits<float>::lowest();
-      const bool skip = !boundSkip && s.mode == Mode::Composite && sc.bricks && s.emptySpaceSkipping && !sc.bricks->empty.empty();
+      const bool skip =
+          !boundSkip && s.mode == Mode::Composite && sc.bricks && s.emptySpaceSkipping && !sc.bricks->empty.empty();
       const volume::Volume* bound = boundSkip ? sc.mipBound : nullptr;
       const int jump = volume::mipJumpSamples(step);
       const bool shaded = s.shading != Shading::None && sc.gradients;
@@ -377,7 +389,8 @@ glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float 
         if (illustrate) {
           const glm::vec3 gv = c.gradient(p);
           const float gl = glm::length(gv);
-          rgba.w = std::min(1.0f, rgba.w * illustrationOpacityFactor(s, gl, gMax, gl > 1e-6f ? glm::dot(gv / gl, d) : 1.0f));
+          rgba.w =
+              std::min(1.0f, rgba.w * illustrationOpacityFactor(s, gl, gMax, gl > 1e-6f ? glm::dot(gv / gl, d) : 1.0f));
         }
         const float a = opacityExp == 1.0f ? std::min(rgba.w, 1.0f) : correctOpacity(rgba.w, opacityExp);
         glm::vec3 col = shaded ? c.shade(glm::vec3(rgba), p, d) : glm::vec3(rgba);
@@ -464,8 +477,10 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
           rays[k] = cam.ray(static_cast<float>(px), static_cast<float>(py), w, h);
           jitter[k] = s.jitter ? jitterOffset(px, py, s.jitterSeed) : 0.0f;
         }
-        if (mipPackets) detail::castMipPackets(sc, s, rays, jitter, colours);
-        else detail::castCompositePackets(sc, s, rays, jitter, colours);
+        if (mipPackets)
+          detail::castMipPackets(sc, s, rays, jitter, colours);
+        else
+          detail::castCompositePackets(sc, s, rays, jitter, colours);
         for (int k = 0; k < detail::kPacketRays; ++k)
           if (x0 + k % kTile < x1) out.at(x0 + k % kTile, y + k / kTile) = colours[k];
         y += kRows;

@@ -10,8 +10,8 @@ namespace vislab::render {
 
 const fields::EnumNames& modeNames() {
   static constexpr const char* kNames[] = {"slicer", "mip", "average", "iso", "composite", "tf2d", "mida"};
-  static constexpr const char* kLabels[] = {"slicer",           "MIP",  "average", "iso-surface", "composite (1D TF)",
-                                            "composite (2D TF)", "MIDA"};
+  static constexpr const char* kLabels[] = {
+      "slicer", "MIP", "average", "iso-surface", "composite (1D TF)", "composite (2D TF)", "MIDA"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }
@@ -23,7 +23,9 @@ const fields::EnumNames& shadingNames() {
   return names;
 }
 
-const char* modeName(Mode m) { return modeNames().name(static_cast<int>(m)); }
+const char* modeName(Mode m) {
+  return modeNames().name(static_cast<int>(m));
+}
 
 Mode modeFromName(const std::string& s) {
   const int i = modeNames().find(s);
@@ -31,7 +33,9 @@ Mode modeFromName(const std::string& s) {
   return static_cast<Mode>(i);
 }
 
-const char* shadingName(Shading s) { return shadingNames().name(static_cast<int>(s)); }
+const char* shadingName(Shading s) {
+  return shadingNames().name(static_cast<int>(s));
+}
 
 Shading shadingFromName(const std::string& s) {
   const int i = shadingNames().find(s);
@@ -48,8 +52,10 @@ bool visibleRange(const Ray& r, const RenderSettings& s, glm::vec3 hi, float& t0
   const float f0 = glm::dot(r.origin - 0.5f * hi, n) - s.clipOffset, dn = glm::dot(r.direction, n);
   if (std::fabs(dn) < 1e-12f) return f0 <= 0.0f;
   const float tc = -f0 / dn;
-  if (dn > 0.0f) t1 = std::min(t1, tc);
-  else t0 = std::max(t0, tc);
+  if (dn > 0.0f)
+    t1 = std::min(t1, tc);
+  else
+    t0 = std::max(t0, tc);
   return t0 <= t1;
 }
 

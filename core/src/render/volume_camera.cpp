@@ -48,13 +48,20 @@ VolumeCamera cameraFromView(glm::ivec3 dims, const std::string& view, float zoom
   VolumeCamera c;
   // +z: right = forward x up = +x and rows run along +y (row 0 is y = 0), like a (Z, Y, X) array's max
   // over axis 0; -z: right = +x, up = +y.
-  if (view == "+z") c.forward = {0, 0, 1}, c.up = {0, -1, 0};
-  else if (view == "-z") c.forward = {0, 0, -1}, c.up = {0, 1, 0};
-  else if (view == "+x") c.forward = {1, 0, 0}, c.up = {0, 0, 1};
-  else if (view == "-x") c.forward = {-1, 0, 0}, c.up = {0, 0, 1};
-  else if (view == "+y") c.forward = {0, 1, 0}, c.up = {0, 0, 1};
-  else if (view == "-y") c.forward = {0, -1, 0}, c.up = {0, 0, 1};
-  else throw Error("--view " + view, "choose +x, -x, +y, -y, +z or -z");
+  if (view == "+z")
+    c.forward = {0, 0, 1}, c.up = {0, -1, 0};
+  else if (view == "-z")
+    c.forward = {0, 0, -1}, c.up = {0, 1, 0};
+  else if (view == "+x")
+    c.forward = {1, 0, 0}, c.up = {0, 0, 1};
+  else if (view == "-x")
+    c.forward = {-1, 0, 0}, c.up = {0, 0, 1};
+  else if (view == "+y")
+    c.forward = {0, 1, 0}, c.up = {0, 0, 1};
+  else if (view == "-y")
+    c.forward = {0, -1, 0}, c.up = {0, 0, 1};
+  else
+    throw Error("--view " + view, "choose +x, -x, +y, -y, +z or -z");
   c.ortho = ortho;
   c.zoom = zoom > 0 ? zoom : 1.0f;
   c.fit(dims, w, h);

@@ -41,8 +41,12 @@ inline Stencil stencil(int n, float x, float y) {
   const float fx = std::floor(x), fy = std::floor(y);
   const int i0 = static_cast<int>(wrapCell(fx, nf, invN)), j0 = static_cast<int>(wrapCell(fy, nf, invN));
   const int i1 = i0 + 1 == n ? 0 : i0 + 1, j1 = j0 + 1 == n ? 0 : j0 + 1;
-  return {static_cast<size_t>(j0 * n + i0), static_cast<size_t>(j0 * n + i1), static_cast<size_t>(j1 * n + i0),
-          static_cast<size_t>(j1 * n + i1), x - fx, y - fy};
+  return {static_cast<size_t>(j0 * n + i0),
+          static_cast<size_t>(j0 * n + i1),
+          static_cast<size_t>(j1 * n + i0),
+          static_cast<size_t>(j1 * n + i1),
+          x - fx,
+          y - fy};
 }
 
 inline float bilinear(const float* f, const Stencil& k) {
@@ -70,7 +74,7 @@ __attribute__((target("avx2"))) inline __m256 wrapCell8(__m256 fx, __m256 nf, __
 }
 
 __attribute__((target("avx2"))) inline __m256 bilinear8(const float* f, __m256i a, __m256i b, __m256i c, __m256i d,
-                                                         __m256 s, __m256 t) {
+                                                        __m256 s, __m256 t) {
   const __m256 one = _mm256_set1_ps(1.0f), s1 = _mm256_sub_ps(one, s), t1 = _mm256_sub_ps(one, t);
   const __m256 fa = _mm256_i32gather_ps(f, a, 4), fb = _mm256_i32gather_ps(f, b, 4);
   const __m256 fc = _mm256_i32gather_ps(f, c, 4), fd = _mm256_i32gather_ps(f, d, 4);
@@ -93,8 +97,7 @@ __attribute__((target("avx2"))) inline void gatherPairs8(const float* f, __m256i
   right = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(_mm256_shuffle_ps(lo, hi, 0xDD)), 0xD8));
 }
 
-__attribute__((target("avx2"))) inline __m256 bilinearPairs8(const float* f, __m256i a, __m256i c, __m256 s,
-                                                              __m256 t) {
+__attribute__((target("avx2"))) inline __m256 bilinearPairs8(const float* f, __m256i a, __m256i c, __m256 s, __m256 t) {
   const __m256 one = _mm256_set1_ps(1.0f), s1 = _mm256_sub_ps(one, s), t1 = _mm256_sub_ps(one, t);
   __m256 fa, fb, fc, fd;
   gatherPairs8(f, a, fa, fb);
@@ -122,9 +125,9 @@ __attribute__((target("avx2"))) void advectRowAvx2(int n, int j, float back, con
     __m256 y = _mm256_sub_ps(jf, _mm256_mul_ps(backV, _mm256_loadu_ps(v + i)));
     // Fast path: all eight positions inside [0, n - 1)^2 (NaN fails the test), where no corner wraps. It gives
     // what the general path below gives there: its clamp and wrap leave such positions unchanged.
-    const __m256 inside = _mm256_and_ps(
-        _mm256_and_ps(_mm256_cmp_ps(x, zero, _CMP_GE_OQ), _mm256_cmp_ps(x, last, _CMP_LT_OQ)),
-        _mm256_and_ps(_mm256_cmp_ps(y, zero, _CMP_GE_OQ), _mm256_cmp_ps(y, last, _CMP_LT_OQ)));
+    const __m256 inside =
+        _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(x, zero, _CMP_GE_OQ), _mm256_cmp_ps(x, last, _CMP_LT_OQ)),
+                      _mm256_and_ps(_mm256_cmp_ps(y, zero, _CMP_GE_OQ), _mm256_cmp_ps(y, last, _CMP_LT_OQ)));
     if (_mm256_movemask_ps(inside) == 0xFF) {
       const __m256 fx = _mm256_floor_ps(x), fy = _mm256_floor_ps(y);
       // j0 n + i0 is an integer below 2^24: exact in float.
@@ -155,8 +158,8 @@ __attribute__((target("avx2"))) void advectRowAvx2(int n, int j, float back, con
 #endif
 }  // namespace
 
-void advectRowScalar(int n, int j, float back, const float* u, const float* v, const float* src0,
-                     const float* src1, float* dst0, float* dst1, float scale) {
+void advectRowScalar(int n, int j, float back, const float* u, const float* v, const float* src0, const float* src1,
+                     float* dst0, float* dst1, float scale) {
   const float jf = static_cast<float>(j);
   for (int i = 0; i < n; ++i) advectCell(n, i, jf, back, u, v, src0, src1, dst0, dst1, scale);
 }

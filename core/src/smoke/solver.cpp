@@ -176,7 +176,8 @@ void SmokeSolver::solve() {
     advectRow(n, j, back, &vx_.data[row], &vy_.data[row], vx_.data.data(), vy_.data.data(), &fft_->realU[row],
               &fft_->realV[row]);
   });
-  both(n, [&] { fftwf_execute(fft_->fwdU); }, [&] { fftwf_execute(fft_->fwdV); });
+  both(
+      n, [&] { fftwf_execute(fft_->fwdU); }, [&] { fftwf_execute(fft_->fwdV); });
   // Fourier space: viscous decay exp(-k^2 dt visc) and projection onto divergence-free fields,
   // u_hat -= k (k . u_hat) / |k|^2. Wave numbers: kx = 0..n/2 (r2c half), ky = j or j - n.
   // exp(-(kx^2 + ky^2) c) = exp(-kx^2 c) exp(-ky^2 c): two short tables instead of one exp per mode. The
@@ -216,8 +217,9 @@ void SmokeSolver::solve() {
     outU = vx_.data.data();
     outV = vy_.data.data();
   }
-  both(n, [&] { fftwf_execute_dft_c2r(fft_->invU, fft_->specU, outU); },
-       [&] { fftwf_execute_dft_c2r(fft_->invV, fft_->specV, outV); });
+  both(
+      n, [&] { fftwf_execute_dft_c2r(fft_->invU, fft_->specU, outU); },
+      [&] { fftwf_execute_dft_c2r(fft_->invV, fft_->specV, outV); });
   if (outU == fft_->realU) {
     std::copy(outU, outU + vx_.size(), vx_.data.begin());
     std::copy(outV, outV + vy_.size(), vy_.data.begin());
@@ -232,8 +234,8 @@ void SmokeSolver::advectDensity() {
   const float back = static_cast<float>(n) * params_.timeStep;
   forRows(n, [&](int j) {
     const size_t row = static_cast<size_t>(j) * n;
-    advectRow(n, j, back, &vx_.data[row], &vy_.data[row], rho_.data.data(), nullptr, &rhoNext_.data[row],
-                      nullptr, params_.densityDamping);
+    advectRow(n, j, back, &vx_.data[row], &vy_.data[row], rho_.data.data(), nullptr, &rhoNext_.data[row], nullptr,
+              params_.densityDamping);
   });
   std::swap(rho_.data, rhoNext_.data);
 }
@@ -242,7 +244,8 @@ field::ScalarGrid SmokeSolver::scalarField(SmokeField which) const {
   const int n = params_.dim;
   field::ScalarGrid out(n, n);
   switch (which) {
-    case SmokeField::Density: return rho_;
+    case SmokeField::Density:
+      return rho_;
     case SmokeField::VelocityMagnitude:
       for (size_t i = 0; i < out.size(); ++i) out.data[i] = std::hypot(vx_.data[i], vy_.data[i]);
       break;
@@ -253,8 +256,9 @@ field::ScalarGrid SmokeSolver::scalarField(SmokeField which) const {
       // Central differences in domain units (cell side 1 / n), periodic.
       for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
-          out.at(i, j) = 0.5f * static_cast<float>(n) * ((vx_.atWrap(i + 1, j) - vx_.atWrap(i - 1, j)) +
-                                             (vy_.atWrap(i, j + 1) - vy_.atWrap(i, j - 1)));
+          out.at(i, j) =
+              0.5f * static_cast<float>(n) *
+              ((vx_.atWrap(i + 1, j) - vx_.atWrap(i - 1, j)) + (vy_.atWrap(i, j + 1) - vy_.atWrap(i, j - 1)));
       break;
   }
   return out;

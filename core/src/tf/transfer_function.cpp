@@ -11,15 +11,18 @@
 namespace vislab::tf {
 
 TransferFunction1D::TransferFunction1D(std::vector<ControlPoint> points) : points_(std::move(points)) {
-  points_.erase(std::remove_if(points_.begin(), points_.end(), [](const ControlPoint& p) { return !std::isfinite(p.value); }),
-                points_.end());
-  std::stable_sort(points_.begin(), points_.end(), [](const ControlPoint& a, const ControlPoint& b) { return a.value < b.value; });
+  points_.erase(
+      std::remove_if(points_.begin(), points_.end(), [](const ControlPoint& p) { return !std::isfinite(p.value); }),
+      points_.end());
+  std::stable_sort(points_.begin(), points_.end(),
+                   [](const ControlPoint& a, const ControlPoint& b) { return a.value < b.value; });
   for (auto& p : points_)
     for (int k = 0; k < 4; ++k) p.rgba[k] = std::isfinite(p.rgba[k]) ? std::clamp(p.rgba[k], 0.0f, 1.0f) : 0.0f;
 }
 
 TransferFunction1D TransferFunction1D::courseDefault(float maxValue) {
-  return TransferFunction1D({{0.0f, {0, 0, 0, 0}}, {0.7f * maxValue, {0.7f, 0.7f, 0.7f, 0.03f}}, {maxValue, {1, 1, 1, 1}}});
+  return TransferFunction1D(
+      {{0.0f, {0, 0, 0, 0}}, {0.7f * maxValue, {0.7f, 0.7f, 0.7f, 0.03f}}, {maxValue, {1, 1, 1, 1}}});
 }
 
 TransferFunction1D TransferFunction1D::fromHistogram(const std::vector<double>& counts, float lo, float hi) {
@@ -38,7 +41,8 @@ glm::vec4 TransferFunction1D::evaluate(float v) const {
   if (points_.empty() || std::isnan(v)) return glm::vec4(0.0f);
   if (v <= points_.front().value) return points_.front().rgba;
   if (v >= points_.back().value) return points_.back().rgba;
-  const auto it = std::upper_bound(points_.begin(), points_.end(), v, [](float x, const ControlPoint& p) { return x < p.value; });
+  const auto it =
+      std::upper_bound(points_.begin(), points_.end(), v, [](float x, const ControlPoint& p) { return x < p.value; });
   const ControlPoint& b = *it;
   const ControlPoint& a = *(it - 1);
   const float t = b.value > a.value ? (v - a.value) / (b.value - a.value) : 1.0f;
@@ -50,7 +54,8 @@ glm::vec4 TfTable::lookup(float v) const {
   const float n1 = static_cast<float>(entries.size() - 1);
   float p = hi > lo ? (v - lo) / (hi - lo) * n1 : 0.0f;
   p = std::clamp(p, 0.0f, n1);
-  const int i = std::min(static_cast<int>(p), static_cast<int>(entries.size()) - 2 < 0 ? 0 : static_cast<int>(entries.size()) - 2);
+  const int i = std::min(static_cast<int>(p),
+                         static_cast<int>(entries.size()) - 2 < 0 ? 0 : static_cast<int>(entries.size()) - 2);
   if (entries.size() == 1) return entries[0];
   return glm::mix(entries[i], entries[i + 1], p - static_cast<float>(i));
 }

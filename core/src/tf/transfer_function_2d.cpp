@@ -38,7 +38,9 @@ glm::vec4 TransferFunction2D::evaluate(float v, float g, float maxMagnitude, flo
   return glm::vec4(color / alpha, std::min(alpha, 1.0f));
 }
 
-TransferFunction2D courseDefault2D() { return TransferFunction2D{{Widget2D{}}}; }
+TransferFunction2D courseDefault2D() {
+  return TransferFunction2D{{Widget2D{}}};
+}
 
 TransferFunction2D parseTf2d(const std::string& text, const std::string& name) {
   nlohmann::json j;
@@ -62,8 +64,8 @@ TransferFunction2D parseTf2d(const std::string& text, const std::string& name) {
       x.color[k] = std::clamp(w["color"][k].get<float>(), 0.0f, 1.0f);
     }
     if (w.contains("shape") && w["shape"] == "rectangle") x.shape = WidgetShape::Rectangle;
-    if (w.contains("gradient") && w["gradient"].is_array() && w["gradient"].size() == 2 && w["gradient"][0].is_number() &&
-        w["gradient"][1].is_number()) {
+    if (w.contains("gradient") && w["gradient"].is_array() && w["gradient"].size() == 2 &&
+        w["gradient"][0].is_number() && w["gradient"][1].is_number()) {
       x.gradientLo = w["gradient"][0].get<float>();
       x.gradientHi = w["gradient"][1].get<float>();
     }
@@ -80,8 +82,11 @@ TransferFunction2D parseTf2d(const std::string& text, const std::string& name) {
 std::string tf2dToJson(const TransferFunction2D& tf) {
   nlohmann::json ws = nlohmann::json::array();
   for (const auto& w : tf.widgets)
-    ws.push_back({{"intensity", w.intensity}, {"radius", w.radius}, {"color", {w.color.x, w.color.y, w.color.z, w.color.w}},
-                  {"shape", w.shape == WidgetShape::Rectangle ? "rectangle" : "triangle"}, {"gradient", {w.gradientLo, w.gradientHi}},
+    ws.push_back({{"intensity", w.intensity},
+                  {"radius", w.radius},
+                  {"color", {w.color.x, w.color.y, w.color.z, w.color.w}},
+                  {"shape", w.shape == WidgetShape::Rectangle ? "rectangle" : "triangle"},
+                  {"gradient", {w.gradientLo, w.gradientHi}},
                   {"second", {w.secondLo, w.secondHi}}});
   return nlohmann::json{{"widgets", ws}}.dump(2) + "\n";
 }

@@ -45,11 +45,12 @@ Volume sheppLogan(int size) {
   struct E {
     float A, a, b, c, x0, y0, z0, phiDeg;
   };
-  const E es[] = {{1.0f, 0.69f, 0.92f, 0.81f, 0, 0, 0, 0},          {-0.8f, 0.6624f, 0.874f, 0.78f, 0, -0.0184f, 0, 0},
-                  {-0.2f, 0.11f, 0.31f, 0.22f, 0.22f, 0, 0, -18},   {-0.2f, 0.16f, 0.41f, 0.28f, -0.22f, 0, 0, 18},
-                  {0.1f, 0.21f, 0.25f, 0.41f, 0, 0.35f, -0.15f, 0}, {0.1f, 0.046f, 0.046f, 0.05f, 0, 0.1f, 0.25f, 0},
-                  {0.1f, 0.046f, 0.046f, 0.05f, 0, -0.1f, 0.25f, 0}, {0.1f, 0.046f, 0.023f, 0.05f, -0.08f, -0.605f, 0, 0},
-                  {0.1f, 0.023f, 0.023f, 0.02f, 0, -0.606f, 0, 0},  {0.1f, 0.023f, 0.046f, 0.02f, 0.06f, -0.605f, 0, 0}};
+  const E es[] = {
+      {1.0f, 0.69f, 0.92f, 0.81f, 0, 0, 0, 0},           {-0.8f, 0.6624f, 0.874f, 0.78f, 0, -0.0184f, 0, 0},
+      {-0.2f, 0.11f, 0.31f, 0.22f, 0.22f, 0, 0, -18},    {-0.2f, 0.16f, 0.41f, 0.28f, -0.22f, 0, 0, 18},
+      {0.1f, 0.21f, 0.25f, 0.41f, 0, 0.35f, -0.15f, 0},  {0.1f, 0.046f, 0.046f, 0.05f, 0, 0.1f, 0.25f, 0},
+      {0.1f, 0.046f, 0.046f, 0.05f, 0, -0.1f, 0.25f, 0}, {0.1f, 0.046f, 0.023f, 0.05f, -0.08f, -0.605f, 0, 0},
+      {0.1f, 0.023f, 0.023f, 0.02f, 0, -0.606f, 0, 0},   {0.1f, 0.023f, 0.046f, 0.02f, 0.06f, -0.605f, 0, 0}};
   return makeVolume(glm::ivec3(size), [&](int x, int y, int z) {
     const glm::vec3 p(-1 + 2.0f * x / (size - 1), -1 + 2.0f * y / (size - 1), -1 + 2.0f * z / (size - 1));
     float v = 0.0f;
@@ -74,7 +75,7 @@ Volume ctPhantom(int size) {
     float v = body > 0.8f ? 900.0f : 1040.0f;
     for (float side : {-0.4f, 0.4f})
       if ((px - side) * (px - side) / 0.08f + (py + 0.05f) * (py + 0.05f) / 0.16f + pz * pz / 0.5f < 1.0f) v = 150.0f;
-    if (px * px + (py - 0.5f) * (py - 0.5f) < 0.012f) v = 1800.0f;                   // spine
+    if (px * px + (py - 0.5f) * (py - 0.5f) < 0.012f) v = 1800.0f;  // spine
     const float ring = std::sqrt(px * px / 0.64f + py * py / 0.36f);
     if (std::fabs(ring - 0.93f) < 0.03f && std::fmod(std::fabs(pz) + 1.0f, 0.25f) < 0.08f) v = 1800.0f;  // ribs
     if ((px + 0.1f) * (px + 0.1f) + (py + 0.35f) * (py + 0.35f) + (pz - 0.3f) * (pz - 0.3f) < 0.004f) v = 3000.0f;
@@ -92,11 +93,17 @@ Volume makeBuiltin(const std::string& nameIn, int size) {
   const std::string name = nameIn.rfind("builtin:", 0) == 0 ? nameIn.substr(8) : nameIn;
   if (size < 8 || size > 512) throw Error("builtin:" + name, "size must be in 8..512");
   Volume v;
-  if (name == "lighting-scene") v = lightingScene(size);
-  else if (name == "marschner-lobb") v = marschnerLobb(size);
-  else if (name == "shepp-logan") v = sheppLogan(size);
-  else if (name == "ct-phantom") v = ctPhantom(size);
-  else throw Error("builtin:" + name, "unknown built-in volume; choose lighting-scene, marschner-lobb, shepp-logan or ct-phantom");
+  if (name == "lighting-scene")
+    v = lightingScene(size);
+  else if (name == "marschner-lobb")
+    v = marschnerLobb(size);
+  else if (name == "shepp-logan")
+    v = sheppLogan(size);
+  else if (name == "ct-phantom")
+    v = ctPhantom(size);
+  else
+    throw Error("builtin:" + name,
+                "unknown built-in volume; choose lighting-scene, marschner-lobb, shepp-logan or ct-phantom");
   return v;
 }
 

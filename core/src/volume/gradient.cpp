@@ -48,10 +48,12 @@ GradientVolume computeGradients(const Volume& v, GradientScheme scheme) {
 }
 
 glm::vec3 sampleGradient(const GradientVolume& g, glm::vec3 p) {
-  if (g.empty() || !(p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x <= g.dims.x - 1 && p.y <= g.dims.y - 1 && p.z <= g.dims.z - 1))
+  if (g.empty() ||
+      !(p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x <= g.dims.x - 1 && p.y <= g.dims.y - 1 && p.z <= g.dims.z - 1))
     return glm::vec3(0.0f);
   const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y), z0 = static_cast<int>(p.z);
-  const int x1 = std::min(x0 + 1, g.dims.x - 1), y1 = std::min(y0 + 1, g.dims.y - 1), z1 = std::min(z0 + 1, g.dims.z - 1);
+  const int x1 = std::min(x0 + 1, g.dims.x - 1), y1 = std::min(y0 + 1, g.dims.y - 1),
+            z1 = std::min(z0 + 1, g.dims.z - 1);
   const float fx = p.x - x0, fy = p.y - y0, fz = p.z - z0;
   auto xy = [&](int z) {
     const glm::vec3 a = glm::mix(g.at(x0, y0, z), g.at(x1, y0, z), fx);

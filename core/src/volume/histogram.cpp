@@ -44,7 +44,8 @@ Histogram2D histogram2D(const Volume& v, const GradientVolume& g, int binsX, int
 }
 
 Histogram2D histogramValueSecond(const Volume& v, const SecondDerivativeVolume& d, int binsX, int binsY) {
-  return valueHistogram(v, d.data.size(), binsX, binsY, -d.maxAbs, d.maxAbs, d.maxAbs, [&](size_t i) { return d.data[i]; });
+  return valueHistogram(v, d.data.size(), binsX, binsY, -d.maxAbs, d.maxAbs, d.maxAbs,
+                        [&](size_t i) { return d.data[i]; });
 }
 
 std::vector<float> logNormalized(const std::vector<double>& counts) {

@@ -45,7 +45,9 @@ Interpolation interpolationFromName(std::string_view n) {
   return static_cast<Interpolation>(i);
 }
 
-const char* interpolationName(Interpolation i) { return interpolationNames().name(static_cast<int>(i)); }
+const char* interpolationName(Interpolation i) {
+  return interpolationNames().name(static_cast<int>(i));
+}
 
 float sampleNearest(const Volume& v, glm::vec3 p) {
   if (v.empty() || outside(v, p)) return 0.0f;
@@ -90,9 +92,12 @@ float sampleTricubic(const Volume& v, glm::vec3 p) {
 
 float sample(const Volume& v, glm::vec3 p, Interpolation i) {
   switch (i) {
-    case Interpolation::Nearest: return sampleNearest(v, p);
-    case Interpolation::Linear: return sampleTrilinear(v, p);
-    case Interpolation::Cubic: return sampleTricubic(v, p);
+    case Interpolation::Nearest:
+      return sampleNearest(v, p);
+    case Interpolation::Linear:
+      return sampleTrilinear(v, p);
+    case Interpolation::Cubic:
+      return sampleTricubic(v, p);
   }
   return 0.0f;
 }
@@ -105,7 +110,8 @@ void sampleMany(const Volume& v, const float* xyz, size_t n, Interpolation inter
       if (interp == Interpolation::Linear && i + kAhead < r.end() && !v.empty()) {
         const float* q = xyz + 3 * (i + kAhead);
         if (q[0] >= 0 && q[1] >= 0 && q[2] >= 0 && q[0] < v.dims.x && q[1] < v.dims.y && q[2] < v.dims.z) {
-          const size_t base = static_cast<size_t>(q[2]) * sxy + static_cast<size_t>(q[1]) * sx + static_cast<size_t>(q[0]);
+          const size_t base =
+              static_cast<size_t>(q[2]) * sxy + static_cast<size_t>(q[1]) * sx + static_cast<size_t>(q[0]);
           const float* d = v.data.data();
           __builtin_prefetch(d + base);
           __builtin_prefetch(d + std::min(base + sx, v.data.size() - 1));

@@ -25,7 +25,8 @@ SecondDerivativeVolume computeSecondDerivative(const GradientVolume& g) {
           lo[k] = std::max(lo[k] - 1, 0);
           hi[k] = std::min(hi[k] + 1, n[k] - 1);
           const int span = hi[k] - lo[k];
-          return span > 0 ? (g.at(hi.x, hi.y, hi.z) - g.at(lo.x, lo.y, lo.z)) / static_cast<float>(span) : glm::vec3(0.0f);
+          return span > 0 ? (g.at(hi.x, hi.y, hi.z) - g.at(lo.x, lo.y, lo.z)) / static_cast<float>(span)
+                          : glm::vec3(0.0f);
         };
         const glm::vec3 hg = gv.x * column(0) + gv.y * column(1) + gv.z * column(2);
         d.data[(static_cast<size_t>(z) * n.y + y) * n.x + x] = glm::dot(gv, hg) / len2;

@@ -13,9 +13,9 @@ inline int wrapIndex(int i, int n) {
 // A 2D scalar grid, row-major: element (x, y) at data[y * width + x]; y = row, origin bottom-left.
 template <typename T>
 struct Grid2D {
-  int width = 0;             // number of columns (x)
-  int height = 0;            // number of rows (y)
-  std::vector<T> data;       // width * height values, x fastest
+  int width = 0;        // number of columns (x)
+  int height = 0;       // number of rows (y)
+  std::vector<T> data;  // width * height values, x fastest
 
   Grid2D() = default;
   Grid2D(int w, int h, T value = T{}) : width(w), height(h), data(static_cast<size_t>(w) * h, value) {}

@@ -8,10 +8,10 @@ namespace vislab::filters {
 
 // The preprocessing chain of the course, each step on or off; applied in the order quantize, blur, gradients.
 struct PreprocessOptions {
-  bool quantize = false;                         // quantization on/off
-  int bits = 8;                                  // 1, 2, 4 or 8 (anything else is treated as 8)
-  bool blur = false;                             // 3x3 Gaussian on/off
-  bool gradients = false;                        // Sobel on/off
+  bool quantize = false;                                // quantization on/off
+  int bits = 8;                                         // 1, 2, 4 or 8 (anything else is treated as 8)
+  bool blur = false;                                    // 3x3 Gaussian on/off
+  bool gradients = false;                               // Sobel on/off
   GradientPart gradientPart = GradientPart::Magnitude;  // what of the gradient is shown
 };
 

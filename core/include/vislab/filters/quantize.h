@@ -12,6 +12,8 @@ bool isValidQuantizationBits(int bits);
 field::ScalarGrid quantize(const field::ScalarGrid& in, int bits);
 
 // L = 2^bits - 1, the largest quantized value.
-inline int quantizationMax(int bits) { return (1 << bits) - 1; }
+inline int quantizationMax(int bits) {
+  return (1 << bits) - 1;
+}
 
 }  // namespace vislab::filters

@@ -14,10 +14,10 @@ struct SourceLine {
 
 // A shader with its #include "..." directives resolved (each file once, like an include guard).
 struct AssembledSource {
-  std::string text;               // what goes to the compiler
-  std::vector<std::string> files; // every file read, the root first (display names, e.g. shaders/lib/x.glsl)
-  std::vector<SourceLine> lines;  // lines[k] is the origin of line k + 1 of text
-  std::string error;              // empty when assembly succeeded, else "<file>:<line>: <why>"
+  std::string text;                // what goes to the compiler
+  std::vector<std::string> files;  // every file read, the root first (display names, e.g. shaders/lib/x.glsl)
+  std::vector<SourceLine> lines;   // lines[k] is the origin of line k + 1 of text
+  std::string error;               // empty when assembly succeeded, else "<file>:<line>: <why>"
 };
 
 // Reads a file's text, or nullopt when it cannot be read.

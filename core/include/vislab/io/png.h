@@ -12,9 +12,9 @@ void writePng(const std::string& path, int width, int height, int channels, cons
 
 // A decoded PNG: 8-bit RGBA, row 0 at the top.
 struct Image {
-  int width = 0;                // pixels
-  int height = 0;               // pixels
-  std::vector<uint8_t> rgba;    // width * height * 4 bytes
+  int width = 0;              // pixels
+  int height = 0;             // pixels
+  std::vector<uint8_t> rgba;  // width * height * 4 bytes
 };
 // Decodes the PNGs this project writes (8-bit, colour types 0/2/6, no interlace); throws otherwise.
 Image decodePng(const std::vector<uint8_t>& bytes, const std::string& name);

@@ -16,7 +16,7 @@ struct LoadProgress {
 // Voxel types of the file formats.
 enum class VoxelType { U8, I8, U16, I16, U32, I32, F32, F64 };
 size_t voxelTypeSize(VoxelType t);
-const char* voxelTypeName(VoxelType t);  // "uint8", "int16", "float32", ...
+const char* voxelTypeName(VoxelType t);                // "uint8", "int16", "float32", ...
 VoxelType voxelTypeFromName(const std::string& name);  // the names above; throws otherwise
 
 // Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy, or "builtin:NAME[:SIZE]".
@@ -38,7 +38,8 @@ size_t checkedVoxelCount(glm::ivec3 dims, const std::string& name);
 void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, float* dst, LoadProgress* progress,
                   const std::string& name);
 // Inflates a zlib or gzip stream to exactly `expected` bytes; errors on a broken or short stream.
-std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected, const std::string& name);
+std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
+                                                                         const std::string& name);
 // Lower-cased file extension including ".nii.gz" as one.
 std::string extensionOf(const std::string& path);
 }  // namespace detail

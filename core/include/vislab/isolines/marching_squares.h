@@ -13,8 +13,8 @@ enum class Decider { Midpoint, Asymptotic };  // average of the corners, or the 
 // Options of one extraction.
 struct Options {
   Placement placement = Placement::Linear;  // end points on the edges
-  Decider decider = Decider::Asymptotic;     // saddle resolution
-  bool periodic = false;                     // also the cells that wrap around (the smoke grid)
+  Decider decider = Decider::Asymptotic;    // saddle resolution
+  bool periodic = false;                    // also the cells that wrap around (the smoke grid)
 };
 
 // One line segment; x = column, y = row, cell side 1. edgeA/edgeB identify the grid edges the end points

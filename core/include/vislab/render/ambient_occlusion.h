@@ -42,8 +42,8 @@ std::vector<float> voxelOpacityIso(const volume::Volume& v, float isoValue);
 // The opacity of every voxel under the 1D TF, or under the 2D TF when tf2d is given (needs gradients;
 // the second derivative is optional, for the third axis).
 std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TfTable& tf);
-std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TransferFunction2D& tf2d, const volume::GradientVolume& g,
-                                const volume::SecondDerivativeVolume* second);
+std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TransferFunction2D& tf2d,
+                                const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second);
 
 // The opacity the occlusion integrates for settings s: the iso-surface's solid in Mode::Iso, the 2D TF in
 // Mode::Tf2d (needs g), otherwise the 1D TF.
@@ -52,7 +52,7 @@ std::vector<float> occlusionOpacity(const RenderSettings& s, const volume::Volum
                                     const volume::SecondDerivativeVolume* second);
 
 // The occlusion grid over a volume of `dims` with per-voxel `opacity`. stride 0 picks one so that no axis
-// has more than 64 points. `gradients` (optional, same dims) selects the hemisphere per point. Returns an
+// has more than 128 points. `gradients` (optional, same dims) selects the hemisphere per point. Returns an
 // empty volume when cancelled; progress (0..1) is stored when given.
 OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opacity, float radius, int samples,
                                  int stride = 0, const volume::GradientVolume* gradients = nullptr,

@@ -36,14 +36,14 @@ void classifyBricks(BrickGrid& b, const tf::TfTable& tf);
 // Everything a render needs besides settings and camera.
 struct Scene {
   const volume::Volume* volume = nullptr;
-  const volume::GradientVolume* gradients = nullptr;  // needed for shading, tf2d
-  tf::TfTable tf;                                     // 1D TF over the volume's range
-  tf::TransferFunction2D tf2d;                        // for Mode::Tf2d
-  const BrickGrid* bricks = nullptr;                  // optional, for empty-space skipping
+  const volume::GradientVolume* gradients = nullptr;       // needed for shading, tf2d
+  tf::TfTable tf;                                          // 1D TF over the volume's range
+  tf::TransferFunction2D tf2d;                             // for Mode::Tf2d
+  const BrickGrid* bricks = nullptr;                       // optional, for empty-space skipping
   const volume::SecondDerivativeVolume* second = nullptr;  // optional: the 2D TF's third axis
-  const OcclusionVolume* occlusion = nullptr;         // optional: ambient occlusion (used when aoStrength > 0)
-  const volume::Volume* mipBound = nullptr;           // optional: volume::mipBound, finer skipping (MIP, composite)
-  const volume::CompactVolume* compact = nullptr;     // optional: volume and mipBound in 16 bits (faster packets)
+  const OcclusionVolume* occlusion = nullptr;              // optional: ambient occlusion (used when aoStrength > 0)
+  const volume::Volume* mipBound = nullptr;        // optional: volume::mipBound, finer skipping (MIP, composite)
+  const volume::CompactVolume* compact = nullptr;  // optional: volume and mipBound in 16 bits (faster packets)
   const volume::CompactGradients* compactGradients = nullptr;  // optional: gradients in 16 bits (faster Phong packets)
 };
 

@@ -25,22 +25,22 @@ Shading shadingFromName(const std::string& s);
 
 // The settings every volume renderer reads (CPU ray caster, GPU ray caster, Raycaster panel).
 struct RenderSettings {
-  Mode mode = Mode::Composite;                                 // compositing with the 1D TF
+  Mode mode = Mode::Composite;                                          // compositing with the 1D TF
   volume::Interpolation interpolation = volume::Interpolation::Linear;  // reconstruction
-  float step = 1.0f;                     // sample distance in voxels (opacity corrected to a reference of 1)
-  float isoValue = 0.5f;                 // iso-surface value (data units)
-  glm::vec3 isoColor{0.8f, 0.8f, 0.2f};  // iso-surface colour (course default)
-  bool bisection = true;                 // refine the iso hit by bisection
-  int bisectionSteps = 16;               // iteration cap (stops earlier when |f - iso| < 0.01)
-  Shading shading = Shading::None;       // lighting of samples / the iso-surface
+  float step = 1.0f;                             // sample distance in voxels (opacity corrected to a reference of 1)
+  float isoValue = 0.5f;                         // iso-surface value (data units)
+  glm::vec3 isoColor{0.8f, 0.8f, 0.2f};          // iso-surface colour (course default)
+  bool bisection = true;                         // refine the iso hit by bisection
+  int bisectionSteps = 16;                       // iteration cap (stops earlier when |f - iso| < 0.01)
+  Shading shading = Shading::None;               // lighting of samples / the iso-surface
   glm::vec4 material{0.1f, 0.7f, 0.2f, 100.0f};  // k_a, k_d, k_s, alpha (course figures)
-  bool lightAtEye = true;                // light direction = view direction
+  bool lightAtEye = true;                        // light direction = view direction
   glm::vec3 lightDirection{1.0f, -1.0f, -1.0f};  // used when not at the eye (points from the light)
   volume::GradientScheme gradientScheme = volume::GradientScheme::Central;
-  bool jitter = false;                   // per-pixel ray-start offset in [0, step) (removes wood-grain)
-  int jitterSeed = 0;                    // changes the offsets (e.g. per frame)
-  float earlyTermination = 0.99f;        // stop compositing when the accumulated opacity exceeds this
-  bool emptySpaceSkipping = true;        // skip bricks the TF makes transparent
+  bool jitter = false;                     // per-pixel ray-start offset in [0, step) (removes wood-grain)
+  int jitterSeed = 0;                      // changes the offsets (e.g. per frame)
+  float earlyTermination = 0.99f;          // stop compositing when the accumulated opacity exceeds this
+  bool emptySpaceSkipping = true;          // skip bricks the TF makes transparent
   glm::vec3 background{0.0f, 0.0f, 0.0f};  // colour behind the volume
   // Gooch et al. 1998 cool-to-warm shading (Shading::Gooch): k_cool = (0, 0, b) + alpha c, k_warm = (y, y, 0) +
   // beta c, mixed by (1 + N . L) / 2; silhouette darkening multiplies by min(1, |N . V| / edge) (0 = off).
@@ -48,21 +48,21 @@ struct RenderSettings {
   float goochEdge = 0.0f;
   // Local ambient occlusion (render/ambient_occlusion.h): colour x (1 - strength x occlusion); 0 = off.
   float aoStrength = 0.0f;
-  float aoRadius = 6.0f;  // voxels
-  int aoSamples = 16;     // directions
-  float midaGamma = 0.0f;                // MIDA: -1 compositing (DVR), 0 MIDA, +1 MIP (Bruckner and Groller 2009)
+  float aoRadius = 6.0f;   // voxels
+  int aoSamples = 16;      // directions
+  float midaGamma = 0.0f;  // MIDA: -1 compositing (DVR), 0 MIDA, +1 MIP (Bruckner and Groller 2009)
   // Volume illustration (Rheingans and Ebert 2001), applied to composited samples; all off at 0.
-  float boundaryK = 0.0f;     // k_gs: opacity x (k_gc + k_gs (|grad| / max)^k_ge), with k_gc = 1
-  float boundaryExp = 1.0f;   // k_ge
-  float silhouetteK = 0.0f;   // k_ss: opacity x (k_sc + k_ss (1 - |N . V|)^k_se), k_sc = 1
-  float silhouetteExp = 2.0f; // k_se
-  float depthCueK = 0.0f;     // k_ds: colour mixed towards the background by k_ds d^k_de, d = depth in [0, 1]
-  float depthCueExp = 1.0f;   // k_de
-  glm::vec3 cropMin{0.0f};               // crop box, as fractions of the volume box per axis
+  float boundaryK = 0.0f;      // k_gs: opacity x (k_gc + k_gs (|grad| / max)^k_ge), with k_gc = 1
+  float boundaryExp = 1.0f;    // k_ge
+  float silhouetteK = 0.0f;    // k_ss: opacity x (k_sc + k_ss (1 - |N . V|)^k_se), k_sc = 1
+  float silhouetteExp = 2.0f;  // k_se
+  float depthCueK = 0.0f;      // k_ds: colour mixed towards the background by k_ds d^k_de, d = depth in [0, 1]
+  float depthCueExp = 1.0f;    // k_de
+  glm::vec3 cropMin{0.0f};     // crop box, as fractions of the volume box per axis
   glm::vec3 cropMax{1.0f};
-  bool clip = false;                     // cut the volume open with a plane
+  bool clip = false;                       // cut the volume open with a plane
   glm::vec3 clipNormal{1.0f, 0.0f, 0.0f};  // the side the normal points to is removed
-  float clipOffset = 0.0f;               // plane position from the centre along the normal, in voxels
+  float clipOffset = 0.0f;                 // plane position from the centre along the normal, in voxels
 };
 
 // The part of a ray inside the crop box and on the kept side of the clipping plane: [t0, t1], false when

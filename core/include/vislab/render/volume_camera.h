@@ -15,14 +15,14 @@ struct Ray {
 // an up vector, a target (the volume centre by default), and either a perspective (vertical field of
 // view, distance) or an orthographic projection (pixel size in voxels).
 struct VolumeCamera {
-  glm::vec3 target{0.0f};        // looked-at point
-  glm::vec3 forward{0, 1, 0};    // unit view direction
-  glm::vec3 up{0, 0, 1};         // unit, perpendicular to forward
-  float distance = 100.0f;       // eye to target (perspective)
-  float fovYDeg = 60.0f;         // vertical field of view (course: 60 degrees)
-  bool ortho = false;            // orthographic projection
-  float orthoPixel = 1.0f;       // orthographic pixel size in voxels at zoom 1 (set by fit())
-  float zoom = 1.0f;             // > 1 magnifies
+  glm::vec3 target{0.0f};      // looked-at point
+  glm::vec3 forward{0, 1, 0};  // unit view direction
+  glm::vec3 up{0, 0, 1};       // unit, perpendicular to forward
+  float distance = 100.0f;     // eye to target (perspective)
+  float fovYDeg = 60.0f;       // vertical field of view (course: 60 degrees)
+  bool ortho = false;          // orthographic projection
+  float orthoPixel = 1.0f;     // orthographic pixel size in voxels at zoom 1 (set by fit())
+  float zoom = 1.0f;           // > 1 magnifies
 
   glm::vec3 eye() const { return target - forward * distance; }
   // The ray through the centre of pixel (px, py) of a w x h image, row 0 at the top.
@@ -35,7 +35,8 @@ struct VolumeCamera {
 
 // Camera from azimuth / elevation in degrees (azimuth about +z from the -y side, elevation above the
 // xy plane) and zoom, looking at the volume centre.
-VolumeCamera cameraFromAngles(glm::ivec3 dims, float azimuthDeg, float elevationDeg, float zoom, bool ortho, int w, int h);
+VolumeCamera cameraFromAngles(glm::ivec3 dims, float azimuthDeg, float elevationDeg, float zoom, bool ortho, int w,
+                              int h);
 // Camera looking along an axis: "+x" looks along +x (rays travel towards +x), and so on. Image axes:
 // +z: columns follow +x, rows follow +y (row 0 is y = 0, as in a (Z, Y, X) array's max over axis 0);
 // -z: columns +x, up +y; the x and y views have up = +z. Throws vislab::Error for other names.

@@ -7,9 +7,9 @@ namespace vislab::smoke {
 
 // Parameters of the stable-fluids solver; defaults are the original Smoke framework's.
 struct SmokeParams {
-  int dim = 64;                 // grid size n x n (even, 16..512 in the GUI)
-  float timeStep = 0.4f;        // dt
-  float viscosity = 0.001f;     // kinematic viscosity
+  int dim = 64;                   // grid size n x n (even, 16..512 in the GUI)
+  float timeStep = 0.4f;          // dt
+  float viscosity = 0.001f;       // kinematic viscosity
   float injectedDensity = 10.0f;  // density set at the stirred cell
   float densityDamping = 0.995f;  // density multiplied by this each step
   float forceDamping = 0.85f;     // forces multiplied by this each step

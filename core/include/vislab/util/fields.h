@@ -83,12 +83,18 @@ struct MemberOf<T S::*> {
 };
 template <typename T>
 constexpr Kind kindOf() {
-  if constexpr (std::is_same_v<T, bool>) return Kind::Bool;
-  else if constexpr (std::is_enum_v<T>) return Kind::Enum;
-  else if constexpr (std::is_integral_v<T>) return Kind::Int;
-  else if constexpr (std::is_floating_point_v<T>) return Kind::Float;
-  else if constexpr (std::is_same_v<T, glm::vec3>) return Kind::Vec3;
-  else return Kind::Vec4;
+  if constexpr (std::is_same_v<T, bool>)
+    return Kind::Bool;
+  else if constexpr (std::is_enum_v<T>)
+    return Kind::Enum;
+  else if constexpr (std::is_integral_v<T>)
+    return Kind::Int;
+  else if constexpr (std::is_floating_point_v<T>)
+    return Kind::Float;
+  else if constexpr (std::is_same_v<T, glm::vec3>)
+    return Kind::Vec3;
+  else
+    return Kind::Vec4;
 }
 template <typename T>
 Value toValue(const T& x) {
@@ -116,13 +122,17 @@ void fromValue(const Value& in, T& x) {
 // Member M, or its component C (C >= 0: one float of a vector member).
 template <auto M, int C>
 Value get(const typename MemberOf<decltype(M)>::Struct& s) {
-  if constexpr (C < 0) return toValue(s.*M);
-  else return toValue((s.*M)[C]);
+  if constexpr (C < 0)
+    return toValue(s.*M);
+  else
+    return toValue((s.*M)[C]);
 }
 template <auto M, int C>
 void set(typename MemberOf<decltype(M)>::Struct& s, const Value& v) {
-  if constexpr (C < 0) fromValue(v, s.*M);
-  else fromValue(v, (s.*M)[C]);
+  if constexpr (C < 0)
+    fromValue(v, s.*M);
+  else
+    fromValue(v, (s.*M)[C]);
 }
 }  // namespace detail
 
@@ -139,17 +149,30 @@ struct Text {
 // A table row for member M of S (or its component C): field<&S::step>({...}, 0.01, 16, kImage).
 template <auto M, int C = -1>
 Field<typename detail::MemberOf<decltype(M)>::Struct> field(const Text& t, double lo, double hi, unsigned flags,
-                                                             const EnumNames* names = nullptr) {
+                                                            const EnumNames* names = nullptr) {
   using T = typename detail::MemberOf<decltype(M)>::Type;
   const Kind kind = C >= 0 ? Kind::Float : detail::kindOf<T>();
   if (kind == Kind::Enum && names) hi = names->count() - 1;
   if (kind == Kind::Bool) lo = 0, hi = 1;
-  return {t.name, t.key, t.index, t.cli, t.label, t.help, kind, lo, hi, flags, names, &detail::get<M, C>,
+  return {t.name,
+          t.key,
+          t.index,
+          t.cli,
+          t.label,
+          t.help,
+          kind,
+          lo,
+          hi,
+          flags,
+          names,
+          &detail::get<M, C>,
           &detail::set<M, C>};
 }
 
 // Components of a kind's value.
-inline int components(Kind k) { return k == Kind::Vec3 ? 3 : k == Kind::Vec4 ? 4 : 1; }
+inline int components(Kind k) {
+  return k == Kind::Vec3 ? 3 : k == Kind::Vec4 ? 4 : 1;
+}
 
 // v clamped into the field's range (and whole numbers for Int, Bool, Enum); `changed` tells whether it moved.
 template <typename S>
@@ -173,8 +196,10 @@ std::string formatValue(const Field<S>& f, const Value& v) {
   std::string out;
   char buf[32];
   for (int i = 0; i < v.n; ++i) {
-    if (f.kind == Kind::Int) std::snprintf(buf, sizeof buf, "%.0f", v.v[i]);
-    else std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(v.v[i])));
+    if (f.kind == Kind::Int)
+      std::snprintf(buf, sizeof buf, "%.0f", v.v[i]);
+    else
+      std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(v.v[i])));
     out += (i ? "," : "") + std::string(buf);
   }
   return out;
@@ -230,8 +255,10 @@ std::string rangeText(const Field<S>& f) {
   if (f.kind == Kind::Enum) return f.names ? f.names->choices() : "";
   if (f.kind == Kind::Bool) return "a switch";
   char buf[64];
-  if (f.kind == Kind::Int) std::snprintf(buf, sizeof buf, "%.0f..%.0f", f.min, f.max);
-  else std::snprintf(buf, sizeof buf, "[%g, %g]", f.min, f.max);
+  if (f.kind == Kind::Int)
+    std::snprintf(buf, sizeof buf, "%.0f..%.0f", f.min, f.max);
+  else
+    std::snprintf(buf, sizeof buf, "[%g, %g]", f.min, f.max);
   return buf;
 }
 

@@ -14,9 +14,13 @@ Volume dilatedMax(const Volume& v, int radius);
 // voxels up to kMipSkipVoxels + 1 away, and the bound itself is filtered from corners up to 1 voxel away:
 // the bound volume is dilatedMax(v, kMipSkipVoxels + 2).
 constexpr int kMipSkipVoxels = 4;
-inline Volume mipBound(const Volume& v) { return dilatedMax(v, kMipSkipVoxels + 2); }
+inline Volume mipBound(const Volume& v) {
+  return dilatedMax(v, kMipSkipVoxels + 2);
+}
 // Samples from one to the next that may be taken after a jump at this step: the kMipSkipVoxels voxels hold
 // floor(kMipSkipVoxels / step) skipped samples.
-inline int mipJumpSamples(float step) { return static_cast<int>(kMipSkipVoxels / step) + 1; }
+inline int mipJumpSamples(float step) {
+  return static_cast<int>(kMipSkipVoxels / step) + 1;
+}
 
 }  // namespace vislab::volume

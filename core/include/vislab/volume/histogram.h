@@ -9,16 +9,16 @@ namespace vislab::volume {
 
 // Counts of voxel values in equal bins over [lo, hi].
 struct Histogram1D {
-  float lo = 0.0f, hi = 1.0f;   // value range covered
-  std::vector<double> counts;   // one per bin
+  float lo = 0.0f, hi = 1.0f;  // value range covered
+  std::vector<double> counts;  // one per bin
 };
 Histogram1D histogram1D(const Volume& v, int bins = 256);
 
 // Counts over value (x, bins over [v.min, v.max]) and gradient magnitude (y, bins over [0, maxMagnitude]).
 struct Histogram2D {
-  int binsX = 0, binsY = 0;     // value bins, gradient bins
+  int binsX = 0, binsY = 0;  // value bins, gradient bins
   float valueLo = 0.0f, valueHi = 1.0f, gradientHi = 1.0f;
-  std::vector<double> counts;   // binsX * binsY, x fastest
+  std::vector<double> counts;  // binsX * binsY, x fastest
 };
 Histogram2D histogram2D(const Volume& v, const GradientVolume& g, int binsX = 256, int binsY = 128);
 
