@@ -3,6 +3,11 @@ add_library(vislab_app_state STATIC state.cpp raycaster_fields.cpp panels/help.c
 target_include_directories(vislab_app_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_app_state PUBLIC vislab::core PRIVATE nlohmann_json::nlohmann_json)
 
+# What the lab does without a window (simulation, 2D pipeline, undo, sessions), tested in tests/core.
+file(GLOB VISLAB_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
+add_library(vislab_lab_model STATIC ${VISLAB_MODEL_SOURCES})
+target_link_libraries(vislab_lab_model PUBLIC vislab_app_state vislab::core)
+
 # The thin OpenGL layer and the views, as a library so tests/app can drive them without the window loop.
 file(GLOB VISLAB_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cpp)
 add_library(vislab_gl STATIC ${VISLAB_GL_SOURCES})
@@ -10,9 +15,10 @@ target_include_directories(vislab_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_gl PUBLIC vislab_app_state vislab::core vislab::glad glfw OpenGL::GL TBB::tbb)
 
 file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.cpp)
 list(REMOVE_ITEM VISLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/panels/help.cpp)  # in vislab_app_state
 add_executable(vislab ${VISLAB_APP_SOURCES})
 target_compile_definitions(vislab PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vislab PRIVATE vislab_gl vislab::imgui CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vislab PRIVATE vislab_lab_model vislab_gl vislab::imgui CLI11::CLI11 nlohmann_json::nlohmann_json)

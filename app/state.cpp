@@ -15,7 +15,6 @@ namespace vislab::app {
 using nlohmann::json;
 
 namespace {
-const char* kViewNames[] = {"field2d", "heightplot", "volume", "shadertoy"};
 const char* kFieldNames[] = {"density", "velocity", "force", "divergence"};
 const char* kGradientNames[] = {"x", "y", "magnitude", "direction"};
 const char* kPlacementNames[] = {"none", "linear"};
@@ -483,8 +482,28 @@ void unknownKeys(const json& in, const json& ref, const std::string& prefix, std
 }
 }  // namespace
 
+const fields::EnumNames& viewNames() {
+  static constexpr const char* kNames[] = {"field2d", "heightplot", "volume", "shadertoy"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+
 const char* viewName(ViewKind v) {
-  return kViewNames[static_cast<int>(v)];
+  return viewNames().name(static_cast<int>(v));
+}
+
+std::vector<std::string> viewSections(ViewKind v) {
+  switch (v) {
+    case ViewKind::Field2D:
+      return {"preprocessing", "colormap", "isolines"};
+    case ViewKind::HeightPlot:
+      return {"preprocessing", "colormap", "isolines", "heightplot"};
+    case ViewKind::Volume:
+      return {"raycaster"};
+    case ViewKind::ShaderToy:
+      return {"shadertoy"};
+  }
+  return {};
 }
 
 bool channelSourceFromName(const std::string& name, ChannelSource& out) {
@@ -511,22 +530,7 @@ void shareCameraAndTime(const ViewSettings& a, ViewSettings& b) {
 }
 
 std::vector<std::string> settingsDifferences(const ViewSettings& a, const ViewSettings& b, ViewKind view) {
-  // The sections a view draws with.
-  std::vector<std::string> sections;
-  switch (view) {
-    case ViewKind::Field2D:
-      sections = {"preprocessing", "colormap", "isolines"};
-      break;
-    case ViewKind::HeightPlot:
-      sections = {"preprocessing", "colormap", "isolines", "heightplot"};
-      break;
-    case ViewKind::Volume:
-      sections = {"raycaster"};
-      break;
-    case ViewKind::ShaderToy:
-      sections = {"shadertoy"};
-      break;
-  }
+  const std::vector<std::string> sections = viewSections(view);
   ViewSettings shared = b;
   shareCameraAndTime(a, shared);
   const json ja = viewJson(a), jb = viewJson(shared);
@@ -548,12 +552,9 @@ std::vector<std::string> settingsDifferences(const ViewSettings& a, const ViewSe
 }
 
 bool viewFromName(const std::string& s, ViewKind& out) {
-  for (int i = 0; i < 4; ++i)
-    if (s == kViewNames[i]) {
-      out = static_cast<ViewKind>(i);
-      return true;
-    }
-  return false;
+  const int i = viewNames().find(s);
+  if (i >= 0) out = static_cast<ViewKind>(i);
+  return i >= 0;
 }
 
 std::vector<std::string> addRecent(std::vector<std::string> list, const std::string& path, size_t cap) {

@@ -13,13 +13,18 @@
 #include "vislab/smoke/solver.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
+#include "vislab/util/fields.h"
 
 namespace vislab::app {
 
 // What the main area shows.
 enum class ViewKind { Field2D, HeightPlot, Volume, ShaderToy };
-const char* viewName(ViewKind v);  // "field2d", "heightplot", "volume", "shadertoy"
+// The names ("field2d", "heightplot", "volume", "shadertoy") of ViewKind: menus, combos, sessions, --view.
+const fields::EnumNames& viewNames();
+const char* viewName(ViewKind v);  // viewNames()'s name of v
 bool viewFromName(const std::string& s, ViewKind& out);
+// The settings sections a view draws with ("colormap", "raycaster", ...): its A/B difference list.
+std::vector<std::string> viewSections(ViewKind v);
 
 // Simulation panel: the smoke solver's parameters and the shown field.
 struct SimulationSettings {

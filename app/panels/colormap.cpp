@@ -11,7 +11,7 @@ void colorEdit(const char* label, color::Rgb& c) {
 }
 }  // namespace
 
-void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced) {
+void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced, field::Range shownRange) {
   std::string current = color::colormapName(c.kind);
   if (ImGui::BeginCombo("map", current.c_str())) {
     for (auto k : color::allColormaps()) {
@@ -31,8 +31,12 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
   helpMarker(
       "N colours sampled evenly from the map (linear interpolation between table entries). 256 = the full table.");
   auto& m = c.mapping;
-  ImGui::BeginDisabled(c.autoRange || rangeForced);
-  ImGui::DragFloatRange2("clamp range", &m.clampMin, &m.clampMax, 0.01f, -1e6f, 1e6f, "min %.3g", "max %.3g");
+  // With auto or a forced range the range shown is this frame's (frame state); the settings keep the user's.
+  const bool derived = c.autoRange || rangeForced;
+  float shown[2] = {shownRange.min, shownRange.max};
+  ImGui::BeginDisabled(derived);
+  ImGui::DragFloatRange2("clamp range", derived ? &shown[0] : &m.clampMin, derived ? &shown[1] : &m.clampMax, 0.01f,
+                         -1e6f, 1e6f, "min %.3g", "max %.3g");
   ImGui::EndDisabled();
   if (m.clampMax < m.clampMin) m.clampMax = m.clampMin;
   ImGui::Checkbox("auto range", &c.autoRange);

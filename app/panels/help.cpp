@@ -9,8 +9,9 @@ namespace vislab::app {
 
 const std::vector<std::string>& panelNames() {
   static const std::vector<std::string> names = {
-      "Compare",   "Simulation",        "Preprocessing",        "Colormap",  "Height plot", "Isolines",
-      "Raycaster", "Transfer function", "2D transfer function", "ShaderToy", "Shader log"};
+      "Compare",   "Simulation",  "Preprocessing", "Colormap",          "Height plot",          "Isolines",
+      "Raycaster", "Compositing", "Lighting",      "Transfer function", "2D transfer function", "ShaderToy",
+      "Shader log"};
   return names;
 }
 
@@ -55,6 +56,22 @@ const char* helpText(const std::string& panel) {
        "mean sample. Iso-surface: the first sample >= iso, refined by bisection, Phong-shaded with the gradient "
        "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
        "8^3 voxels that the TF makes transparent are skipped."},
+      {"Compositing",
+       "How the samples along a ray become a pixel, for the CPU and the GPU ray caster alike. Every `step` voxels "
+       "a sample is classified by the TF; its opacity is corrected for the step, a = 1 - (1 - a_tf)^step, and "
+       "composited front to back, C += (1 - A) a C_i, A += (1 - A) a, until A exceeds the early-termination "
+       "threshold. MIP keeps the largest sample, average the mean, iso-surface the first sample >= iso "
+       "(refined by bisection), MIDA (Bruckner and Groller 2009) blends compositing and MIP by gamma. Jitter "
+       "shifts each pixel's first sample by a hashed offset in [0, step) against wood-grain rings. The "
+       "illustration terms (Rheingans and Ebert 2001) scale the opacity at boundaries and silhouettes and fade "
+       "far samples towards the background."},
+      {"Lighting",
+       "Shading of samples and iso-surfaces with the gradient as normal, by central ((f(x+1) - f(x-1)) / 2) or "
+       "intermediate (f(x+1) - f(x)) differences. Phong: k_a c + k_d c max(N . L, 0) + k_s (R . V)^alpha, two-"
+       "sided (N flipped to face the eye); the light shines from the eye or along a fixed direction. Gooch et "
+       "al. 1998: cool-to-warm, k_cool = (0, 0, k_blue) + alpha c, k_warm = (k_yellow, k_yellow, 0) + beta c "
+       "mixed by (1 + N . L) / 2, with silhouette darkening min(1, |N . V| / edge). Ambient occlusion: the "
+       "colour times 1 - strength x the opacity that short rays collect around the sample."},
       {"Transfer function",
        "Control points (value, RGBA) in data units; colour and opacity are interpolated linearly between "
        "them and held constant beyond the ends. The ray caster reads a 1024-entry table of this function. "

@@ -11,12 +11,11 @@ IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& statu
   ImGui::SliderInt("number of lines", &s.count, 1, 50);
   helpMarker("n isovalues rho_k = min + k (max - min) / (n - 1); one line gives rho = min.");
   ImGui::Checkbox("use colormap range", &s.useColormapRange);
-  if (s.useColormapRange) {
-    s.rangeMin = status.colormapRange.min;
-    s.rangeMax = status.colormapRange.max;
-  }
+  // Following the colormap, the range shown is this frame's (frame state); the settings keep the user's own.
+  float shown[2] = {status.colormapRange.min, status.colormapRange.max};
+  float* range[2] = {s.useColormapRange ? &shown[0] : &s.rangeMin, s.useColormapRange ? &shown[1] : &s.rangeMax};
   ImGui::BeginDisabled(s.useColormapRange);
-  ImGui::DragFloatRange2("range", &s.rangeMin, &s.rangeMax, 0.01f, -1e6f, 1e6f, "min %.3g", "max %.3g");
+  ImGui::DragFloatRange2("range", range[0], range[1], 0.01f, -1e6f, 1e6f, "min %.3g", "max %.3g");
   ImGui::EndDisabled();
   if (s.rangeMax < s.rangeMin) s.rangeMax = s.rangeMin;  // min > max cannot be entered
   helpMarker("Cells with a NaN corner give no segment; a constant field gives no line.");

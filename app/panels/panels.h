@@ -27,8 +27,9 @@ SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationSt
 
 void drawPreprocessingPanel(filters::PreprocessOptions& p);
 
-// dataRange: range of the shown field (for the auto button); forced: quantization's [0, L], if any.
-void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced);
+// dataRange: range of the shown field (for the auto button); forced: quantization's [0, L], if any;
+// shownRange: this frame's effective clamp range (shown while auto or forced).
+void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced, field::Range shownRange);
 
 void drawHeightplotPanel(HeightplotSettings& h);
 // What the Isolines panel shows and asks for.
@@ -88,7 +89,12 @@ struct CompareRequests {
   bool swap = false;  // exchange A and B
 };
 CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::string>& differences);
+// Raycaster: the volume, the back end, interpolation, camera, crop and clipping, resolution.
 VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw);
+// Compositing: what a ray computes and how its samples combine (shared by the CPU and GPU ray casters).
+void drawCompositingPanel(render::RenderSettings& g, const VolumeInfo& info);
+// Lighting: the gradient, the shading model and its terms, the light, ambient occlusion.
+void drawLightingPanel(render::RenderSettings& g, const VolumeInfo& info);
 // Editing state of the Transfer function panel (owned by the lab): undo stack, presets, selection.
 struct TfPreset {
   std::vector<tf::ControlPoint> points;  // the TF

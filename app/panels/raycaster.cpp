@@ -128,54 +128,8 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
       "Both implement the same modes with the same names (sampleVolume, classify, shade, ...); a test holds "
       "their images against each other. The GPU shader hot-reloads when you edit it.");
   auto row = [&](const char* name) { return fieldWidget(render::renderField(name), g); };
-  row("mode");
   row("interpolation");
-  row("step");
-  row("jitter");
-  if (g.mode == render::Mode::Iso) {
-    // The iso value's slider spans the loaded volume's range (the table's is unbounded).
-    ImGui::SliderFloat(render::renderField("isoValue").label, &g.isoValue, info.minValue, info.maxValue);
-    row("isoColor");
-    row("bisection");
-    if (g.bisection) row("bisectionSteps");
-  }
-  if (g.mode == render::Mode::Mida) row("midaGamma");
-  row("shading");
-  if (g.shading != render::Shading::None) {
-    for (const char* name : {"ambient", "diffuse", "specular", "specularPower", "lightAtEye"}) row(name);
-    if (!g.lightAtEye) row("lightDirection");
-    if (g.shading == render::Shading::Gooch)
-      for (const char* name : {"goochBlue", "goochYellow", "goochAlpha", "goochBeta", "goochEdge"}) row(name);
-    row("gradientScheme");
-  }
-  const bool illustrated = g.boundaryK > 0.0f || g.silhouetteK > 0.0f || g.depthCueK > 0.0f;
-  if (illustrated) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
-  if ((g.mode == render::Mode::Composite || g.mode == render::Mode::Tf2d) &&
-      ImGui::TreeNode("Illustration (Rheingans and Ebert 2001)")) {
-    for (const char* name : {"boundaryK", "boundaryExp", "silhouetteK", "silhouetteExp", "depthCueK", "depthCueExp"})
-      row(name);
-    ImGui::TreePop();
-  }
-  if (g.mode == render::Mode::Composite || g.mode == render::Mode::Tf2d || g.mode == render::Mode::Mida) {
-    if (ImGui::TreeNode("Compositing")) {
-      row("earlyTermination");
-      row("emptySpaceSkipping");
-      row("background");
-      ImGui::TreePop();
-    }
-  }
-  const bool aoModes = g.mode != render::Mode::Slicer && g.mode != render::Mode::Mip && g.mode != render::Mode::Average;
-  if (aoModes && g.aoStrength > 0.0f) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
-  if (aoModes && ImGui::TreeNode("Ambient occlusion")) {
-    for (const char* name : {"aoStrength", "aoRadius", "aoSamples"}) row(name);
-    if (info.aoComputing) {
-      ImGui::ProgressBar(info.aoProgress, ImVec2(-1, 0), "computing occlusion");
-    } else if (info.aoDims.x > 0) {
-      ImGui::TextDisabled("occlusion grid %d x %d x %d, %.0f ms", info.aoDims.x, info.aoDims.y, info.aoDims.z,
-                          info.aoMs);
-    }
-    ImGui::TreePop();
-  }
+  ImGui::TextDisabled("what a ray computes: Compositing; shading: Lighting");
   if (ImGui::TreeNode("Crop box and clipping plane")) {
     // One range slider per axis over the crop rows' range (cropMin and cropMax as a pair).
     const auto& crop = render::renderField("cropMin");

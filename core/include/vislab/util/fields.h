@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <span>
 #include <string>
 #include <string_view>
@@ -196,10 +197,16 @@ std::string formatValue(const Field<S>& f, const Value& v) {
   std::string out;
   char buf[32];
   for (int i = 0; i < v.n; ++i) {
-    if (f.kind == Kind::Int)
+    if (f.kind == Kind::Int) {
       std::snprintf(buf, sizeof buf, "%.0f", v.v[i]);
-    else
-      std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(v.v[i])));
+    } else {
+      // The shortest text that reads back to the same float: "0.8", not "0.800000012".
+      const float x = static_cast<float>(v.v[i]);
+      for (int digits = 6; digits <= 9; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(x));
+        if (std::strtof(buf, nullptr) == x) break;
+      }
+    }
     out += (i ? "," : "") + std::string(buf);
   }
   return out;

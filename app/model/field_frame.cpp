@@ -1,0 +1,85 @@
+#include "model/field_frame.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "vislab/color/colormap.h"
+#include "vislab/filters/pipeline.h"
+#include "vislab/isolines/marching_squares.h"
+
+namespace vislab::app {
+
+void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field, const ViewSettings& vs,
+                      FieldFrame& f) {
+  const auto r = filters::preprocess(solver.scalarField(field), vs.preprocessing);
+  f.shown = r.field;
+  f.shownRange = field::finiteRange(f.shown);
+  f.rangeForced = r.forcedRange.has_value();
+  f.mapping = vs.colormap.mapping;
+  if (r.forcedRange) {
+    f.mapping.clampMin = r.forcedRange->min;
+    f.mapping.clampMax = r.forcedRange->max;
+  } else if (vs.colormap.autoRange) {
+    f.mapping.clampMin = f.shownRange.min;
+    f.mapping.clampMax = std::max(f.shownRange.max, f.shownRange.min + 1e-6f);
+  }
+}
+
+const field::ScalarGrid& sourceField(const smoke::SmokeSolver& solver, const FieldFrame& f, IsolineSource src,
+                                     field::ScalarGrid& storage) {
+  if (src == IsolineSource::Shown) return f.shown;
+  const smoke::SmokeField k = src == IsolineSource::Density             ? smoke::SmokeField::Density
+                              : src == IsolineSource::VelocityMagnitude ? smoke::SmokeField::VelocityMagnitude
+                                                                        : smoke::SmokeField::ForceMagnitude;
+  storage = solver.scalarField(k);
+  return storage;
+}
+
+void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f) {
+  const IsolineSettings& is = vs.isolines;
+  // Follow the colour range every frame, panel open or not.
+  f.isolineRange = is.useColormapRange ? field::Range{f.mapping.clampMin, f.mapping.clampMax}
+                                       : field::Range{is.rangeMin, is.rangeMax};
+  f.isoLevels.clear();
+  f.isoLines.clear();
+  f.isoSegments = 0;
+  if (!is.enabled) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  field::ScalarGrid storage;
+  f.isoSource = sourceField(solver, f, is.source, storage);
+  isolines::Options opt;
+  opt.placement = is.placement;
+  opt.decider = is.decider;
+  opt.periodic = true;  // the smoke grid wraps
+  for (float v : isolines::isolineLevels(is.count, f.isolineRange.min, f.isolineRange.max)) {
+    f.isoLevels.push_back({v, isolines::marchingSquares(f.isoSource, v, opt)});
+    f.isoSegments += f.isoLevels.back().segments.size();
+    f.isoLines.push_back(isolines::stitch(f.isoLevels.back().segments));
+  }
+  f.isoMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+ColormapSettings shownColormap(const ViewSettings& vs, const FieldFrame& f) {
+  ColormapSettings c = vs.colormap;
+  c.mapping = f.mapping;
+  return c;
+}
+
+std::string isolinesFileText(const FieldFrame& f, const ViewSettings& vs, const std::string& path) {
+  const bool svg = path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0;
+  if (!svg) return isolines::toJson(f.isoLevels);
+  const auto& cm = vs.colormap;
+  const auto table = color::colormapTable(cm.kind, cm.numColors, cm.custom);
+  std::vector<std::string> colors;
+  for (const auto& l : f.isoLevels) {
+    const color::Rgb c =
+        vs.isolines.colorByValue ? color::mapValue(f.mapping, table, l.value) : color::Rgb{0.1f, 0.1f, 0.1f};
+    char b[8];
+    std::snprintf(b, sizeof b, "#%02x%02x%02x", int(c.r * 255), int(c.g * 255), int(c.b * 255));
+    colors.push_back(b);
+  }
+  return isolines::toSvg(f.isoLevels, f.shown.width, f.shown.height, colors);
+}
+
+}  // namespace vislab::app

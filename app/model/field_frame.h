@@ -1,0 +1,42 @@
+#pragma once
+// The 2D pipeline's results for one side of the lab in one frame: what the settings asked for, computed.
+// Derived values (the effective colour range, the isoline range) live here, never in the settings.
+#include <vector>
+
+#include "state.h"
+#include "vislab/color/color_mapping.h"
+#include "vislab/field/grid2d.h"
+#include "vislab/isolines/export.h"
+#include "vislab/isolines/polyline.h"
+#include "vislab/smoke/solver.h"
+
+namespace vislab::app {
+
+// What the 2D pipeline made of the live field this frame, for one side of a comparison.
+struct FieldFrame {
+  field::ScalarGrid shown;                 // the processed field of the 2D view
+  field::Range shownRange;                 // its finite min / max
+  bool rangeForced = false;                // quantization fixed the colour range to [0, L]
+  color::ColorMapping mapping;             // the settings' mapping with the effective clamp range (auto, forced or set)
+  field::Range isolineRange;               // the isovalues' effective range (the colour range when asked to follow it)
+  field::ScalarGrid isoSource;             // the field the isolines were computed from
+  std::vector<isolines::Level> isoLevels;  // this frame's isolines
+  std::vector<std::vector<isolines::Polyline>> isoLines;  // stitched, per level
+  size_t isoSegments = 0;
+  float isoMs = 0.0f;
+};
+
+// The shown field of one side: the simulation's field through that side's preprocessing, and the colour
+// range it is drawn with (the preprocessing's forced range, the field's own when auto, or the settings').
+void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field, const ViewSettings& vs, FieldFrame& f);
+// This frame's isolines of one side (after updateShownField).
+void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
+// A field of the simulation by source, or the shown (preprocessed) field.
+const field::ScalarGrid& sourceField(const smoke::SmokeSolver& solver, const FieldFrame& f, IsolineSource src,
+                                     field::ScalarGrid& storage);
+// The colormap settings as a view draws them this frame: the mapping with the effective range.
+ColormapSettings shownColormap(const ViewSettings& vs, const FieldFrame& f);
+// The isolines of a frame as the file `path` asks for (.svg: coloured as the lines are; otherwise JSON).
+std::string isolinesFileText(const FieldFrame& f, const ViewSettings& vs, const std::string& path);
+
+}  // namespace vislab::app

@@ -1,0 +1,142 @@
+#include "model/lab_model.h"
+
+#include <cstdio>
+
+#include "vislab/io/npy.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/util/error.h"
+
+namespace vislab::app {
+
+ViewSettings& sideSettings(AppState& s, Side side) {
+  return side == Side::A ? static_cast<ViewSettings&>(s) : s.b;
+}
+const ViewSettings& sideSettings(const AppState& s, Side side) {
+  return side == Side::A ? static_cast<const ViewSettings&>(s) : s.b;
+}
+
+FileKind fileKind(const std::string& path) {
+  const std::string ext = io::detail::extensionOf(path);
+  if (ext == ".json") return FileKind::Session;
+  if (ext == ".glsl" || ext == ".frag") return FileKind::Shader;
+  return FileKind::Volume;
+}
+
+void LabModel::simulate(double dt) {
+  auto& sim = state.simulation;
+  solver.setParams(sim.params);
+  if (!sim.running) return;
+  simAccumulator += dt * sim.stepsPerSecond;
+  int n = 0;
+  while (simAccumulator >= 1.0 && n < 8) {
+    if (sim.autoStir) smoke::scriptedStir(solver, solver.steps());
+    solver.step();
+    simAccumulator -= 1.0;
+    ++n;
+  }
+  if (simAccumulator > 1.0) simAccumulator = 0.0;
+  stepsTaken += n;
+}
+
+void LabModel::updateFields() {
+  for (Side side : {Side::A, Side::B}) {
+    if (side == Side::B && !state.compare.enabled) break;
+    const ViewSettings& vs = sideSettings(state, side);
+    FieldFrame& f = frames[static_cast<size_t>(side)];
+    updateShownField(solver, state.simulation.field, vs, f);
+    updateIsolines(solver, vs, f);
+  }
+}
+
+void LabModel::advance(double dt) {
+  simulate(dt);
+  if (!state.shadertoy.paused) state.shadertoy.time += static_cast<float>(dt);
+  updateFields();
+}
+
+void LabModel::stir(glm::ivec2 cell, glm::vec2 delta) {
+  if (delta.x == 0.0f && delta.y == 0.0f) return;
+  state.simulation.autoStir = false;  // the user stirs now
+  solver.stir(cell.x, cell.y, delta.x, delta.y);
+}
+
+void LabModel::openSession(const std::string& path) {
+  AppState next = state;
+  std::vector<std::string> warnings;
+  loadSession(path, next, warnings);  // throws, leaving the state as it was
+  state = next;
+  solver.setParams(state.simulation.params);
+  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
+  message = "opened " + path;
+  if (!warnings.empty())
+    message += " (" + std::to_string(warnings.size()) + " warning" + (warnings.size() > 1 ? "s" : "") + ": " +
+               warnings.front() + ")";
+}
+
+void LabModel::openFile(const std::string& path) {
+  switch (fileKind(path)) {
+    case FileKind::Session:
+      openSession(path);
+      break;
+    case FileKind::Shader:
+      state.shadertoy.file = path;  // the shell's file sync loads it
+      state.view = ViewKind::ShaderToy;
+      break;
+    case FileKind::Volume:
+      state.raycaster.volume = path;
+      state.view = ViewKind::Volume;
+      break;
+  }
+}
+
+void LabModel::exportIsolines() {
+  const std::string& path = state.isolines.exportPath;
+  try {
+    const std::string text = isolinesFileText(frames[0], state, path);
+    io::writeFileAtomic(path, text.data(), text.size());
+    message = "wrote " + path;
+  } catch (const std::exception& e) {
+    message = std::string("error: ") + e.what();
+  }
+}
+
+void LabModel::recordEdit() {
+  // The clock and the demo stirring change by themselves: they are not edits.
+  AppState snap = state;
+  snap.simulation.autoStir = false;
+  snap.shadertoy.time = snap.b.shadertoy.time = 0.0f;
+  history.record(sessionToJson(snap));
+}
+
+void LabModel::restore(const std::string& snapshot) {
+  AppState next = state;
+  std::vector<std::string> ignored;  // snapshots are the lab's own JSON
+  try {
+    sessionFromJson(snapshot, "history", next, ignored);
+  } catch (const Error&) {
+    return;
+  }
+  next.shadertoy.time = state.shadertoy.time;
+  next.b.shadertoy.time = state.b.shadertoy.time;
+  next.simulation.autoStir = state.simulation.autoStir;
+  state = next;
+}
+
+void LabModel::undo() {
+  if (history.canUndo()) restore(history.undo());
+}
+void LabModel::redo() {
+  if (history.canRedo()) restore(history.redo());
+}
+
+void LabModel::resetCamera() {
+  if (state.view == ViewKind::HeightPlot) state.heightplot.camera = HeightplotSettings{}.camera;
+  if (state.view == ViewKind::Volume) {
+    const RaycasterSettings defaults;
+    state.raycaster.azimuth = defaults.azimuth;
+    state.raycaster.elevation = defaults.elevation;
+    state.raycaster.zoom = defaults.zoom;
+  }
+}
+
+}  // namespace vislab::app

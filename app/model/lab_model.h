@@ -1,0 +1,63 @@
+#pragma once
+// What the lab does, without a window: the settings, the simulation and its clock, both sides' 2D pipeline,
+// undo, sessions and opened files. lab.cpp is the window around it; tests/core/test_lab_model.cpp drives it.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "model/field_frame.h"
+#include "state.h"
+#include "vislab/smoke/solver.h"
+#include "vislab/util/history.h"
+
+namespace vislab::app {
+
+// The two sides of an A/B comparison; A is the lab's own view.
+enum class Side { A = 0, B = 1 };
+// A side's view settings: A is the AppState itself, B its `b`.
+ViewSettings& sideSettings(AppState& s, Side side);
+const ViewSettings& sideSettings(const AppState& s, Side side);
+
+// What a file opened in the lab (dropped, from the recent list, a panel) is taken for, by its extension.
+enum class FileKind { Session, Shader, Volume };
+FileKind fileKind(const std::string& path);
+
+struct LabModel {
+  AppState state;
+  smoke::SmokeSolver solver;
+  std::array<FieldFrame, 2> frames;  // this frame's 2D pipeline results, A and B
+  History<std::string> history;      // undo/redo over every settings change (session JSON snapshots)
+  std::string message;               // the last error or notice, for the status line
+  double simAccumulator = 0.0;       // simulation steps owed to the clock
+  long stepsTaken = 0;               // steps since the rate was last read (the shell's frame statistics)
+
+  // One frame of the clock: the simulation's steps for dt seconds, the ShaderToy time, both 2D pipelines.
+  void advance(double dt);
+  // The simulation's steps for dt seconds (at most 8 a frame: a slow frame never snowballs).
+  void simulate(double dt);
+  // Both sides' shown fields and isolines (B only while comparing).
+  void updateFields();
+  // The user stirs the smoke at a grid cell (the demo stirring stops).
+  void stir(glm::ivec2 cell, glm::vec2 delta);
+
+  // Opens a session into the state: missing keys keep their values, each warning goes to stderr and the
+  // status line says how many there were. Throws vislab::Error (the state unchanged) when the file is bad.
+  void openSession(const std::string& path);
+  // Opens a file by its kind: a session, a ShaderToy shader (shown in the ShaderToy view) or a volume.
+  void openFile(const std::string& path);
+  // Writes side A's isolines to its export path; the status line says what happened.
+  void exportIsolines();
+
+  // Records the settings as an undo step when they changed (called when no mouse button is held).
+  void recordEdit();
+  // Undo / redo: the settings as they were; the clock and the demo stirring are not part of an edit.
+  void undo();
+  void redo();
+  // The camera of the shown view back to its default.
+  void resetCamera();
+
+ private:
+  void restore(const std::string& snapshot);
+};
+
+}  // namespace vislab::app

@@ -1,0 +1,54 @@
+// Frame and simulation rates for the Simulation panel, and VISLAB_FRAME_STATS's medians.
+#include <algorithm>
+#include <cstdio>
+
+#include "shell/lab_shell.h"
+
+namespace vislab::app {
+
+namespace {
+// The median of v (0 when empty).
+template <typename T>
+T medianOf(std::vector<T> v) {
+  if (v.empty()) return T(0);
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// The volume renders made while dragging, as medians (render time, time between new images).
+void printDragStats(const std::vector<VolumeView::DragRender>& d) {
+  if (d.empty()) return;
+  std::vector<float> ms, interval, pixels;
+  for (const auto& r : d) {
+    ms.push_back(r.ms);
+    pixels.push_back(static_cast<float>(r.size.x * r.size.y));
+    if (r.intervalMs > 0.0f) interval.push_back(r.intervalMs);
+  }
+  const float gap = medianOf(interval);
+  std::printf(
+      "volume while dragging: %zu renders, median %.2f ms at %.0f pixels; median %.2f ms between images (%.1f fps)\n",
+      d.size(), medianOf(ms), medianOf(pixels), gap, gap > 0.0f ? 1000.0f / gap : 0.0f);
+}
+}  // namespace
+
+void updateFrameRates(Lab& lab, double now) {
+  FrameRates& r = lab.rates;
+  ++r.frames;
+  if (now - r.windowStart < 0.5) return;
+  const double span = now - r.windowStart;
+  r.fps = static_cast<float>(r.frames / span);
+  r.sps = static_cast<float>(lab.model.stepsTaken / span);
+  r.frames = 0;
+  lab.model.stepsTaken = 0;
+  r.windowStart = now;
+}
+
+void printFrameStats(const Lab& lab, const std::vector<double>& frameTimes) {
+  if (!frameTimes.empty()) {
+    const double median = medianOf(frameTimes);
+    std::printf("frames: %zu timed, median %.2f ms (%.1f fps)\n", frameTimes.size(), 1000.0 * median, 1.0 / median);
+  }
+  printDragStats(lab.sides[0].volume->dragRenders());
+}
+
+}  // namespace vislab::app

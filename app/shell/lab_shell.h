@@ -1,0 +1,126 @@
+#pragma once
+// The lab's window around its model (model/lab_model.h): the GL views of both sides, dialogs, overlays and
+// screenshots. lab.cpp owns one Lab and runs the frame loop; each concern has its file in app/shell/.
+#include "gl/gl.h"  // glad before GLFW (GLFW must not pull in the system gl.h first)
+
+// clang-format off
+#include <GLFW/glfw3.h>
+// clang-format on
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl/shader_watcher.h"
+#include "lab.h"
+#include "model/lab_model.h"
+#include "panels/panels.h"
+#include "views/compare_view.h"
+#include "views/field2d_view.h"
+#include "views/heightplot_view.h"
+#include "views/shadertoy_view.h"
+#include "views/view.h"
+#include "views/volume_view.h"
+
+namespace vislab::app {
+
+constexpr float kPanelWidth = 380.0f;
+
+// One side's views (A's made at start, B's when a comparison starts) and the files they were asked to load.
+struct SideViews {
+  std::unique_ptr<Field2DView> field2d;
+  std::unique_ptr<HeightplotView> heightplot;
+  std::unique_ptr<VolumeView> volume;
+  std::unique_ptr<ShadertoyView> shadertoy;
+  std::string loadedVolume, loadedShader;
+  bool made() const { return field2d != nullptr; }
+};
+
+// The state of the dialogs and windows the menus open (none of it is saved).
+struct Dialogs {
+  bool showShortcuts = false;
+  std::string screenshotPath = "screenshot.png";
+  bool screenshot = false, screenshotViewOnly = false, screenshotPending = false, screenshotDouble = false;
+  bool session = false, sessionSave = false;
+  std::string sessionPath = "session.json";
+};
+
+// Frame and simulation rates over half-second windows, for the Simulation panel.
+struct FrameRates {
+  float fps = 0.0f, sps = 0.0f;
+  double windowStart = 0.0;
+  int frames = 0;
+};
+
+// Everything that lives for one run of the GUI besides the model.
+struct Lab {
+  const LabOptions& opt;
+  GLFWwindow* window = nullptr;
+  LabModel model;
+  gl::ShaderWatcher watcher;
+  std::array<SideViews, 2> sides;        // A and B
+  std::unique_ptr<CompareView> compare;  // composes A and B
+  bool wipeDragging = false;
+  bool cursorValid = false;    // one cursor shared by the 2D view and the height plot
+  glm::vec2 cursorCell{0.0f};  // grid cell (fractional) last hovered in either
+  TfEditorState tfEditor;
+  ShaderEditorState shaderEditor;
+  RawLayout rawLayout;
+  VolumeInfo volumeInfo;
+  std::vector<std::string> dropped;  // files dropped on the window this frame
+  Dialogs dialogs;
+  double labTime = 0.0;
+  int frame = 0;
+  FrameRates rates;
+  ViewInput viewInput;
+  glm::ivec2 viewSize{640, 480};
+  std::vector<std::string> recent;  // recently opened files, newest first (File > Open recent)
+  std::string recentPath;           // where the list is kept ("" for offline runs)
+
+  explicit Lab(const LabOptions& o) : opt(o) {}
+  AppState& state() { return model.state; }
+  const AppState& state() const { return model.state; }
+  SideViews& views(Side s) { return sides[static_cast<size_t>(s)]; }
+};
+
+// sides.cpp: the views of both sides.
+void makeSide(Lab& lab, Side side);   // the side's views, watched by the shader watcher
+void syncFiles(Lab& lab, Side side);  // loads what the side's settings name (volume, ShaderToy file)
+bool comparing(const Lab& lab);
+// The side whose settings the panels edit: B while comparing with "edit B", else A.
+Side editedSide(const Lab& lab);
+ViewInput sideInput(const Lab& lab, ViewInput in);  // the cursor mapped into one side's picture
+SidePicture currentPicture(Lab& lab);               // A's picture, or the composition of A and B
+void renderView(Lab& lab, float dt);                // renders the shown view (both sides while comparing)
+void updateVolumeInfo(Lab& lab);                    // what the volume panels show of the edited side
+
+// recent_files.cpp: the last session and the recent-files list, next to each other in the config folder.
+std::string autosavePath(const LabOptions& opt);
+void loadRecent(Lab& lab);
+void rememberFile(Lab& lab, const std::string& path);
+
+// screenshots.cpp
+void saveWindowPng(Lab& lab, const std::string& path);
+void saveViewScaled(Lab& lab, const std::string& path, int scale);  // the view alone at scale x its size
+void saveRequestedScreenshot(Lab& lab);                             // File > Save screenshot, after a frame
+
+// menus.cpp: the menu bar, its dialogs and the keyboard shortcuts.
+void drawMenuBar(Lab& lab);
+void drawDialogs(Lab& lab);
+void handleKeys(Lab& lab);
+
+// panel_column.cpp: every panel of panelNames() (panels/help.h) in the left column.
+void drawPanels(Lab& lab);
+// Throws vislab::Error when a name of panelNames() has no panel bound to it (checked at start).
+void checkPanelRegistry();
+
+// overlays.cpp: the view window with what is drawn over the picture (isolines, probe, wipe, labels).
+void drawViewWindow(Lab& lab);
+
+// frame_stats.cpp
+void updateFrameRates(Lab& lab, double now);
+// VISLAB_FRAME_STATS: the median frame time (and the drag renders) printed when the lab ends.
+void printFrameStats(const Lab& lab, const std::vector<double>& frameTimes);
+
+}  // namespace vislab::app

@@ -1,0 +1,140 @@
+// The menu bar, the dialogs it opens, and the keyboard shortcuts.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "shell/lab_shell.h"
+
+namespace vislab::app {
+
+namespace {
+void drawFileMenu(Lab& lab) {
+  Dialogs& d = lab.dialogs;
+  if (!ImGui::BeginMenu("File")) return;
+  if (ImGui::MenuItem("Open session...")) d.session = true, d.sessionSave = false;
+  if (ImGui::MenuItem("Save session...")) d.session = true, d.sessionSave = true;
+  if (ImGui::BeginMenu("Open recent", !lab.recent.empty())) {
+    for (const auto& f : lab.recent)
+      if (ImGui::MenuItem(f.c_str())) lab.dropped.push_back(f);  // opened like a dropped file, next frame
+    ImGui::EndMenu();
+  }
+  if (ImGui::MenuItem("Save screenshot...")) d.screenshot = true;
+  if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(lab.window, 1);
+  ImGui::EndMenu();
+}
+
+void drawShortcuts(Lab& lab) {
+  if (!lab.dialogs.showShortcuts) return;
+  ImGui::SetNextWindowPos(ImVec2(420, 60), ImGuiCond_Appearing);
+  ImGui::Begin("Shortcuts (F1)", &lab.dialogs.showShortcuts, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::TextUnformatted(
+      "Ctrl+Z / Ctrl+Y   undo / redo any settings change\n"
+      "Space             pause or run the simulation\n"
+      "R                 reset the camera (height plot, volume)\n"
+      "F1                this list\n"
+      "Mouse             drag on the 2D field stirs it; in 3D views left drag rotates,\n"
+      "                  right drag pans (height plot) or zooms (volume), wheel zooms\n"
+      "Drop a file       a volume, a .glsl ShaderToy shader or a .json session");
+  ImGui::End();
+}
+
+void drawScreenshotDialog(Lab& lab) {
+  Dialogs& d = lab.dialogs;
+  if (d.screenshot) {
+    ImGui::OpenPopup("Save screenshot");
+    d.screenshot = false;
+  }
+  if (!ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::InputText("path (.png)", &d.screenshotPath);
+  ImGui::Checkbox("view only (not the whole window)", &d.screenshotViewOnly);
+  ImGui::BeginDisabled(!d.screenshotViewOnly);
+  ImGui::Checkbox("2x resolution", &d.screenshotDouble);
+  ImGui::EndDisabled();
+  helpMarker(
+      "The view renders once more at twice its size for the picture (for figures in papers). The "
+      "isolines and labels drawn over the 2D view are in window screenshots only.");
+  if (ImGui::Button("Save")) {
+    d.screenshotPending = true;  // written after this frame is drawn
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+void saveOrOpenSession(Lab& lab) {
+  Dialogs& d = lab.dialogs;
+  try {
+    if (d.sessionSave) {
+      saveSession(d.sessionPath, lab.state());
+      lab.model.message = "saved " + d.sessionPath;
+    } else {
+      lab.model.openSession(d.sessionPath);
+    }
+    rememberFile(lab, d.sessionPath);
+  } catch (const std::exception& e) {
+    lab.model.message = std::string("error: ") + e.what();  // the GUI keeps running with its previous state
+  }
+}
+
+void drawSessionDialog(Lab& lab) {
+  Dialogs& d = lab.dialogs;
+  if (d.session) {
+    ImGui::OpenPopup("Session file");
+    d.session = false;
+  }
+  if (!ImGui::BeginPopupModal("Session file", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::InputText("path", &d.sessionPath);
+  if (ImGui::Button(d.sessionSave ? "Save" : "Open")) {
+    saveOrOpenSession(lab);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+}  // namespace
+
+void drawMenuBar(Lab& lab) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  drawFileMenu(lab);
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, lab.model.history.canUndo())) lab.model.undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, lab.model.history.canRedo())) lab.model.redo();
+    if (ImGui::MenuItem("Shortcuts", "F1")) lab.dialogs.showShortcuts = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    const auto& names = viewNames();
+    for (int v = 0; v < names.count(); ++v)
+      if (ImGui::MenuItem(names.name(v), nullptr, lab.state().view == static_cast<ViewKind>(v)))
+        lab.state().view = static_cast<ViewKind>(v);
+    ImGui::EndMenu();
+  }
+  const std::string& message = lab.model.message;
+  if (!message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1.0f), "%s", message.c_str());
+  ImGui::EndMainMenuBar();
+}
+
+void drawDialogs(Lab& lab) {
+  drawSessionDialog(lab);
+  drawScreenshotDialog(lab);
+  drawShortcuts(lab);
+}
+
+// Undo/redo (Ctrl+Z / Ctrl+Y), space pauses the simulation, R resets the camera of the view, F1 lists
+// the shortcuts; only when ImGui does not want the keyboard (a text field has focus).
+void handleKeys(Lab& lab) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureKeyboard) {
+    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) lab.model.undo();
+    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) lab.model.redo();
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space)))
+      lab.state().simulation.running = !lab.state().simulation.running;
+    if (!io.KeyCtrl && ImGui::IsKeyPressed('R')) lab.model.resetCamera();
+    if (ImGui::IsKeyPressed(GLFW_KEY_F1)) lab.dialogs.showShortcuts = !lab.dialogs.showShortcuts;
+  }
+  // A settings change becomes one undo step once the mouse is released (a drag is one step).
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) lab.model.recordEdit();
+}
+
+}  // namespace vislab::app

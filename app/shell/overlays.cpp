@@ -1,0 +1,234 @@
+// The view window: the picture, and what is drawn over it (isolines, the probe, the shared cursor, the wipe,
+// the A / B labels).
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "shell/lab_shell.h"
+#include "vislab/color/colormap.h"
+#include "vislab/isolines/polyline.h"
+
+namespace vislab::app {
+
+namespace {
+// Value labels along one level's lines; toScreen maps grid points to the screen.
+template <typename ToScreen>
+void drawIsolineLabels(const std::vector<isolines::Polyline>& lines, float value, ImU32 col, glm::vec2 scale,
+                       ToScreen toScreen) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  const ImVec2 ts = ImGui::CalcTextSize(text);
+  for (const auto& lp :
+       isolines::placeLabels(lines, 4.0f * ts.x / scale.x, 1.2f * ts.x / scale.x, 1.4f * ts.y / scale.y)) {
+    const ImVec2 at = toScreen(lp.center);
+    dl->AddRectFilled(ImVec2(at.x - ts.x / 2 - 2, at.y - ts.y / 2), ImVec2(at.x + ts.x / 2 + 2, at.y + ts.y / 2),
+                      IM_COL32(0, 0, 0, 160), 3.0f);
+    dl->AddText(ImVec2(at.x - ts.x / 2, at.y - ts.y / 2), col, text);
+  }
+}
+
+// One side's stitched isolines over its 2D view image (ImGui draw list: any width, labels). origin is where
+// that side's picture starts on screen; clip limits the drawing (the wipe's half).
+void drawIsolineOverlay(const FieldFrame& f, const Field2DView& view, const ViewSettings& vs, ImVec2 origin,
+                        ImVec2 clipMin, ImVec2 clipMax) {
+  if (f.isoLines.empty() || f.shown.empty()) return;
+  const IsolineSettings& is = vs.isolines;
+  const glm::ivec4 vp = view.viewport();
+  const float fbH = static_cast<float>(view.target().height());
+  const glm::vec2 scale(vp.z / static_cast<float>(f.shown.width), vp.w / static_cast<float>(f.shown.height));
+  // Sample (x, y) is the centre of texel (x, y); the image's y runs down.
+  auto toScreen = [&](glm::vec2 p) {
+    return ImVec2(origin.x + vp.x + (p.x + 0.5f) * scale.x, origin.y + fbH - vp.y - (p.y + 0.5f) * scale.y);
+  };
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 a(std::max(clipMin.x, origin.x + vp.x), std::max(clipMin.y, origin.y + fbH - vp.y - vp.w));
+  const ImVec2 b(std::min(clipMax.x, origin.x + vp.x + vp.z), std::min(clipMax.y, origin.y + fbH - vp.y));
+  if (a.x >= b.x || a.y >= b.y) return;
+  dl->PushClipRect(a, b, true);
+  const auto& cm = vs.colormap;
+  const auto table = color::colormapTable(cm.kind, cm.numColors, cm.custom);
+  std::vector<ImVec2> pts;
+  for (size_t k = 0; k < f.isoLines.size(); ++k) {
+    const color::Rgb c = is.colorByValue ? color::mapValue(f.mapping, table, f.isoLevels[k].value) : is.color;
+    const ImU32 col = ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f));
+    for (const auto& line : f.isoLines[k]) {
+      pts.clear();
+      for (const auto& p : line.points) pts.push_back(toScreen(p));
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, line.closed ? ImDrawFlags_Closed : 0,
+                      is.lineWidth);
+    }
+    if (is.labels) drawIsolineLabels(f.isoLines[k], f.isoLevels[k].value, col, scale, toScreen);
+  }
+  dl->PopClipRect();
+}
+
+// Both sides' isolines over the 2D view, each clipped to its part of the picture.
+void drawIsolines(Lab& lab, ImVec2 origin, ImVec2 avail) {
+  if (lab.state().view != ViewKind::Field2D) return;
+  const ImVec2 end(origin.x + avail.x, origin.y + avail.y);
+  const auto& c = lab.state().compare;
+  const auto& fa = lab.model.frames[0];
+  const auto& fb = lab.model.frames[1];
+  const ViewSettings& a = lab.state();
+  const ViewSettings& b = lab.state().b;
+  if (!comparing(lab)) {
+    drawIsolineOverlay(fa, *lab.views(Side::A).field2d, a, origin, origin, end);
+  } else if (c.layout == CompareLayout::SideBySide) {
+    const float half = 0.5f * avail.x;
+    const ImVec2 mid(origin.x + half, origin.y);
+    drawIsolineOverlay(fa, *lab.views(Side::A).field2d, a, origin, origin, ImVec2(mid.x, end.y));
+    drawIsolineOverlay(fb, *lab.views(Side::B).field2d, b, mid, mid, end);
+  } else if (c.layout == CompareLayout::Wipe) {
+    const float x = origin.x + c.wipe * avail.x;
+    drawIsolineOverlay(fa, *lab.views(Side::A).field2d, a, origin, origin, ImVec2(x, end.y));
+    drawIsolineOverlay(fb, *lab.views(Side::B).field2d, b, origin, ImVec2(x, origin.y), end);
+  }
+}
+
+// The 2D view's or height plot's grid cell under the cursor, or false.
+bool hoveredCell(Lab& lab, const ViewInput& in, glm::vec2& cell) {
+  const ViewKind view = lab.state().view;
+  const int n = lab.model.solver.dim();
+  if (view == ViewKind::Field2D) return lab.views(Side::A).field2d->cellAt(in.mouse, n, n, cell);
+  if (!lab.views(Side::A).heightplot->pick(in.mouse, cell)) return false;
+  cell += glm::vec2(0.5f);  // sample (x, y) is the centre of cell (x, y)
+  return true;
+}
+
+// Probe of the 2D view and the height plot: the grid cell under the cursor, its raw and preprocessed value
+// and gradient. The cell becomes the shared cursor, marked in both views.
+void drawProbe(Lab& lab) {
+  const ViewInput in = sideInput(lab, lab.viewInput);
+  const ViewKind view = lab.state().view;
+  const FieldFrame& fa = lab.model.frames[0];
+  if (!in.hovered || (view != ViewKind::Field2D && view != ViewKind::HeightPlot) || fa.shown.empty()) return;
+  glm::vec2 cell;
+  if (!hoveredCell(lab, in, cell)) return;
+  lab.cursorValid = true;
+  lab.cursorCell = cell;
+  const int n = lab.model.solver.dim();
+  const int x = std::clamp(static_cast<int>(cell.x), 0, n - 1), y = std::clamp(static_cast<int>(cell.y), 0, n - 1);
+  const field::ScalarGrid raw = lab.model.solver.scalarField(lab.state().simulation.field);
+  if (fa.shown.width != n || raw.width != n) return;
+  const float gx = 0.5f * (fa.shown.atWrap(x + 1, y) - fa.shown.atWrap(x - 1, y));
+  const float gy = 0.5f * (fa.shown.atWrap(x, y + 1) - fa.shown.atWrap(x, y - 1));
+  char line[160];
+  std::snprintf(line, sizeof line, "cell (%d, %d)\nvalue %.4g (raw %.4g)\ngradient (%.3g, %.3g)", x, y,
+                fa.shown.at(x, y), raw.at(x, y), gx, gy);
+  std::string text = line;
+  const FieldFrame& fb = lab.model.frames[1];
+  if (comparing(lab) && !fb.shown.empty() && fb.shown.width == n) {
+    std::snprintf(line, sizeof line, "\nB: value %.4g", fb.shown.at(x, y));
+    text += line;
+  }
+  ImGui::SetTooltip("%s", text.c_str());
+}
+
+// The shared cursor's cell, marked in the 2D view (a square around the cell) or on the height plot (a ring).
+void drawCursorMarker(Lab& lab, ImVec2 origin) {
+  const FieldFrame& fa = lab.model.frames[0];
+  if (!lab.cursorValid || fa.shown.empty()) return;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const glm::vec2 sample = glm::floor(lab.cursorCell);
+  const ImU32 col = IM_COL32(255, 80, 200, 255);
+  if (lab.state().view == ViewKind::Field2D) {
+    const Field2DView& view = *lab.views(Side::A).field2d;
+    const glm::ivec4 vp = view.viewport();
+    const float fbH = static_cast<float>(view.target().height());
+    const float sx = vp.z / static_cast<float>(fa.shown.width), sy = vp.w / static_cast<float>(fa.shown.height);
+    const ImVec2 a(origin.x + vp.x + sample.x * sx, origin.y + fbH - vp.y - (sample.y + 1.0f) * sy);
+    dl->AddRect(a, ImVec2(a.x + std::max(sx, 3.0f), a.y + std::max(sy, 3.0f)), col, 0.0f, 0, 2.0f);
+  } else if (lab.state().view == ViewKind::HeightPlot) {
+    glm::vec2 px;
+    if (lab.views(Side::A).heightplot->project(sample, px))
+      dl->AddCircle(ImVec2(origin.x + px.x, origin.y + px.y), 5.0f, col, 16, 2.0f);
+  }
+}
+
+// The wipe line: drawn over the view, dragged with the left button (then the camera does not move).
+void handleWipe(Lab& lab, ImVec2 origin, ImVec2 size, ViewInput& in) {
+  auto& c = lab.state().compare;
+  if (!comparing(lab) || c.layout != CompareLayout::Wipe) return;
+  const float x = origin.x + c.wipe * size.x;
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  if (in.hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && std::fabs(m.x - x) < 8.0f) lab.wipeDragging = true;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) lab.wipeDragging = false;
+  if (lab.wipeDragging) {
+    c.wipe = std::clamp((m.x - origin.x) / std::max(1.0f, size.x), 0.0f, 1.0f);
+    in.leftDown = in.leftClicked = false;
+    in.mouseDelta = {0.0f, 0.0f};
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const bool near = in.hovered && std::fabs(m.x - x) < 8.0f;
+  dl->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + size.y),
+              near || lab.wipeDragging ? IM_COL32(255, 200, 0, 255) : IM_COL32(255, 255, 255, 200), 2.0f);
+  dl->AddCircleFilled(ImVec2(x, origin.y + 0.5f * size.y), 6.0f, IM_COL32(255, 200, 0, 255));
+  if (near) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+}
+
+// "A" and "B" in the corners of their pictures.
+void drawSideLabels(const Lab& lab, ImVec2 origin, ImVec2 size) {
+  if (!comparing(lab)) return;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  auto label = [&](ImVec2 at, const char* text) {
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2),
+                      ImVec2(at.x + ImGui::CalcTextSize(text).x + 4, at.y + ImGui::GetFontSize() + 2),
+                      IM_COL32(0, 0, 0, 170), 3.0f);
+    dl->AddText(at, IM_COL32(255, 255, 255, 255), text);
+  };
+  const auto layout = lab.state().compare.layout;
+  if (layout == CompareLayout::Difference) {
+    label(ImVec2(origin.x + 10, origin.y + 8), "|A - B|");
+    return;
+  }
+  const float bx =
+      layout == CompareLayout::SideBySide ? origin.x + 0.5f * size.x : origin.x + lab.state().compare.wipe * size.x;
+  label(ImVec2(origin.x + 10, origin.y + 8), "A");
+  label(ImVec2(std::min(bx + 10, origin.x + size.x - 24), origin.y + 8), "B");
+  if (layout == CompareLayout::SideBySide)
+    dl->AddLine(ImVec2(bx, origin.y), ImVec2(bx, origin.y + size.y), IM_COL32(255, 255, 255, 120), 1.0f);
+}
+
+// The mouse over the view image, for the views (never what ImGui wants elsewhere).
+void readViewInput(ViewInput& in, ImVec2 origin) {
+  const ImGuiIO& io = ImGui::GetIO();
+  in.hovered = ImGui::IsItemHovered();
+  in.mouse = {io.MousePos.x - origin.x, io.MousePos.y - origin.y};
+  in.mouseDelta = {io.MouseDelta.x, io.MouseDelta.y};
+  in.leftDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+  in.leftClicked = in.hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  in.rightDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Right);
+  in.wheel = in.hovered ? io.MouseWheel : 0.0f;
+}
+}  // namespace
+
+void drawViewWindow(Lab& lab) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + kPanelWidth, vp->WorkPos.y));
+  ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x - kPanelWidth, vp->WorkSize.y));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("View", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  lab.viewSize = {std::max(1, static_cast<int>(avail.x)), std::max(1, static_cast<int>(avail.y))};
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  // Framebuffers have row 0 at the bottom (flip v); the ray caster's image has row 0 at the top.
+  const SidePicture pic = currentPicture(lab);
+  const bool flip = pic.bottomUp;
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(pic.texture)), avail, ImVec2(0, flip ? 1.0f : 0.0f),
+               ImVec2(1, flip ? 0.0f : 1.0f));
+  readViewInput(lab.viewInput, origin);
+  drawIsolines(lab, origin, avail);
+  drawCursorMarker(lab, origin);
+  drawSideLabels(lab, origin, avail);
+  handleWipe(lab, origin, avail, lab.viewInput);
+  drawProbe(lab);
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,173 @@
+// The panel column: every panel of panelNames() (panels/help.h) bound to what it draws, in that order. The
+// panels edit the side the Compare panel chose (A, or B while "edit B" is on) through plain settings.
+#include <imgui.h>
+
+#include <map>
+
+#include "shell/lab_shell.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/util/error.h"
+
+namespace vislab::app {
+
+namespace {
+// What a panel entry draws with: the lab, and the settings of the side being edited.
+struct PanelContext {
+  Lab& lab;
+  Side side;
+  ViewSettings& vs;
+  FieldFrame& frame;
+};
+
+// A panel: whether it starts open for the view the lab starts in, and what it draws.
+struct PanelEntry {
+  bool (*openFirst)(const AppState& s);
+  void (*draw)(PanelContext& c);
+};
+
+bool fieldView(const AppState& s) {
+  return s.view == ViewKind::Field2D || s.view == ViewKind::HeightPlot;
+}
+bool tf2dVolume(const AppState& s) {
+  return s.view == ViewKind::Volume && s.raycaster.render.mode == render::Mode::Tf2d;
+}
+// A 2D-TF session opens its editor (with the histogram projections) instead of the Raycaster panel.
+bool volumeView(const AppState& s) {
+  return s.view == ViewKind::Volume && !tf2dVolume(s);
+}
+bool never(const AppState&) {
+  return false;
+}
+
+void drawCompare(PanelContext& c) {
+  AppState& s = c.lab.state();
+  const auto req =
+      drawComparePanel(s.compare, s.compare.enabled ? settingsDifferences(s, s.b, s.view) : std::vector<std::string>{});
+  if (req.start || req.copyAToB) s.b = static_cast<const ViewSettings&>(s);
+  if (req.swap) std::swap(static_cast<ViewSettings&>(s), s.b);
+}
+
+void drawSimulation(PanelContext& c) {
+  LabModel& m = c.lab.model;
+  const SimulationStatus st{m.solver.steps(), c.lab.rates.sps, c.lab.rates.fps};
+  const auto req = drawSimulationPanel(m.state.simulation, st);
+  if (req.reset) m.solver.reset();
+  if (req.singleStep) m.solver.step();
+}
+
+void drawIsolines(PanelContext& c) {
+  const IsolineStatus st{c.frame.isoSegments, c.frame.isoMs, {c.frame.mapping.clampMin, c.frame.mapping.clampMax}};
+  if (drawIsolinesPanel(c.vs.isolines, st).exportFile) c.lab.model.exportIsolines();
+}
+
+void drawRaycaster(PanelContext& c) {
+  Lab& lab = c.lab;
+  VolumeView& volume = *lab.views(c.side).volume;
+  const auto req = drawRaycasterPanel(c.vs.raycaster, lab.volumeInfo, lab.rawLayout);
+  if (req.loadRaw) {
+    const RawLayout& r = lab.rawLayout;
+    volume.requestLoadRaw(r.path, {r.dims[0], r.dims[1], r.dims[2]}, static_cast<io::VoxelType>(r.type), r.bigEndian,
+                          static_cast<size_t>(r.headerBytes));
+    lab.state().view = ViewKind::Volume;
+  }
+  if (!req.load.empty()) {
+    c.vs.raycaster.volume = req.load;  // syncFiles loads it
+    rememberFile(lab, req.load);
+    lab.state().view = ViewKind::Volume;
+  }
+  if (req.cancelLoad) volume.cancelLoad();
+}
+
+void drawShadertoy(PanelContext& c) {
+  Lab& lab = c.lab;
+  ShadertoyView& view = *lab.views(c.side).shadertoy;
+  auto& s = c.vs.shadertoy;
+  ShadertoyStatus st;
+  auto* program = view.program();
+  st.error = (program ? program->error() : std::string()) + view.passErrors();
+  st.annotations = &view.annotations();
+  st.inspected = lab.state().view == ViewKind::ShaderToy && lab.viewInput.hovered &&
+                 view.inspect(sideInput(lab, lab.viewInput).mouse, st.pixel);
+  st.generatedSource = view.generatedSource();
+  st.shaderRoot = lab.opt.shaderRoot;
+  const auto req = drawShadertoyPanel(s, st, lab.shaderEditor);
+  if (req.loadFile) {
+    view.setFile(s.file, lab.watcher, lab.labTime);
+    view.setToggles(s.toggles);
+    lab.views(c.side).loadedShader = s.file;
+    rememberFile(lab, s.file);
+  }
+  if (req.togglesChanged) view.setToggles(s.toggles);
+  if (req.resetTime) s.time = 0.0f;
+}
+
+void drawShaderLog(PanelContext& c) {
+  std::vector<std::string> failing;
+  for (const auto* p : c.lab.watcher.failing()) failing.push_back(p->name());
+  if (drawShaderLogPanel(c.lab.watcher.log(), failing)) c.lab.watcher.rebuildAll(c.lab.labTime);
+}
+
+// One line per panel of panelNames().
+const std::map<std::string, PanelEntry>& panelEntries() {
+  static const std::map<std::string, PanelEntry> entries = {
+      {"Compare", {[](const AppState& s) { return s.compare.enabled; }, drawCompare}},
+      {"Simulation", {fieldView, drawSimulation}},
+      {"Preprocessing", {never, [](PanelContext& c) { drawPreprocessingPanel(c.vs.preprocessing); }}},
+      {"Colormap",
+       {fieldView,
+        [](PanelContext& c) {
+          drawColormapPanel(c.vs.colormap, c.frame.shownRange, c.frame.rangeForced,
+                            {c.frame.mapping.clampMin, c.frame.mapping.clampMax});
+        }}},
+      {"Height plot", {never, [](PanelContext& c) { drawHeightplotPanel(c.vs.heightplot); }}},
+      {"Isolines", {never, drawIsolines}},
+      {"Raycaster", {volumeView, drawRaycaster}},
+      {"Compositing",
+       {volumeView, [](PanelContext& c) { drawCompositingPanel(c.vs.raycaster.render, c.lab.volumeInfo); }}},
+      {"Lighting", {never, [](PanelContext& c) { drawLightingPanel(c.vs.raycaster.render, c.lab.volumeInfo); }}},
+      {"Transfer function",
+       {volumeView,
+        [](PanelContext& c) {
+          drawTransferFunctionPanel(c.vs.raycaster, c.lab.volumeInfo, c.lab.tfEditor, c.lab.model.message);
+        }}},
+      {"2D transfer function",
+       {tf2dVolume, [](PanelContext& c) { drawTf2dPanel(c.vs.raycaster, c.lab.volumeInfo, c.lab.model.message); }}},
+      {"ShaderToy", {[](const AppState& s) { return s.view == ViewKind::ShaderToy; }, drawShadertoy}},
+      {"Shader log", {never, drawShaderLog}},
+  };
+  return entries;
+}
+}  // namespace
+
+void checkPanelRegistry() {
+  for (const auto& name : panelNames())
+    if (!panelEntries().count(name)) throw Error("panel '" + name + "'", "named in panelNames() but not bound");
+}
+
+void drawPanels(Lab& lab) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(vp->WorkPos);
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, vp->WorkSize.y));
+  ImGui::Begin("Panels", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  AppState& s = lab.state();
+  int view = static_cast<int>(s.view);
+  const auto& names = viewNames();
+  if (ImGui::Combo("view", &view, names.names.data(), names.count())) s.view = static_cast<ViewKind>(view);
+  for (const auto& name : panelNames()) {
+    const PanelEntry& e = panelEntries().at(name);
+    // Compare chooses the side the panels below edit, so each panel reads it afresh.
+    const Side side = editedSide(lab);
+    PanelContext c{lab, side, sideSettings(s, side), lab.model.frames[static_cast<size_t>(side)]};
+    if (name == "Simulation" && side == Side::B) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "editing B");
+    ImGui::SetNextItemOpen(e.openFirst(s), ImGuiCond_Once);
+    if (ImGui::CollapsingHeader(name.c_str())) e.draw(c);
+    if (name == "Compare" && s.compare.enabled) {
+      makeSide(lab, Side::B);
+      syncFiles(lab, Side::B);
+    }
+  }
+  if (editedSide(lab) == Side::B) shareCameraAndTime(s.b, s);  // a camera or time B's panels changed is shared
+  ImGui::End();
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,123 @@
+// The views of both sides of the lab: made, kept loaded with their side's files, rendered.
+#include <algorithm>
+
+#include "raycaster_fields.h"
+#include "shell/lab_shell.h"
+#include "shell/view_registry.h"
+
+namespace vislab::app {
+
+void makeSide(Lab& lab, Side side) {
+  SideViews& v = lab.views(side);
+  if (v.made()) return;
+  const std::string& root = lab.opt.shaderRoot;
+  v.field2d = std::make_unique<Field2DView>(root);
+  v.heightplot = std::make_unique<HeightplotView>(root);
+  v.volume = std::make_unique<VolumeView>(root, &lab.watcher);
+  v.volume->setBlocking(lab.opt.frames > 0);
+  v.shadertoy = std::make_unique<ShadertoyView>(root);
+  lab.watcher.watch(&v.field2d->program(), lab.labTime);
+  lab.watcher.watch(&v.heightplot->program(), lab.labTime);
+  lab.watcher.watch(&v.heightplot->lineProgram(), lab.labTime);
+  if (side == Side::B && !lab.compare) {
+    lab.compare = std::make_unique<CompareView>(root);
+    lab.watcher.watch(&lab.compare->program(), lab.labTime);
+  }
+}
+
+// A panel, a dropped file, an opened session and undo all just change the settings; this loads what they name.
+void syncFiles(Lab& lab, Side side) {
+  SideViews& v = lab.views(side);
+  ViewSettings& vs = sideSettings(lab.state(), side);
+  if (v.loadedVolume != vs.raycaster.volume) {
+    v.loadedVolume = vs.raycaster.volume;
+    v.volume->requestLoad(v.loadedVolume);
+  }
+  v.shadertoy->setChannels(vs.shadertoy.channels);
+  if (v.loadedShader != vs.shadertoy.file) {
+    v.loadedShader = vs.shadertoy.file;
+    v.shadertoy->setFile(v.loadedShader, lab.watcher, lab.labTime);
+    for (const auto& [k, name] : v.shadertoy->channelHints())  // what the shader asks for, where nothing is bound
+      if (vs.shadertoy.channels[k].source == ChannelSource::None)
+        channelSourceFromName(name, vs.shadertoy.channels[k].source);
+  }
+  v.shadertoy->setToggles(vs.shadertoy.toggles);
+}
+
+bool comparing(const Lab& lab) {
+  return lab.state().compare.enabled && lab.sides[1].made() && lab.compare;
+}
+
+Side editedSide(const Lab& lab) {
+  return comparing(lab) && lab.state().compare.editB ? Side::B : Side::A;
+}
+
+ViewInput sideInput(const Lab& lab, ViewInput in) {
+  if (comparing(lab) && lab.state().compare.layout == CompareLayout::SideBySide) {
+    const float half =
+        static_cast<float>(CompareView::sideSize(CompareLayout::SideBySide, lab.viewSize.x, lab.viewSize.y).x);
+    if (in.mouse.x >= half) in.mouse.x -= half;
+  }
+  return in;
+}
+
+SidePicture currentPicture(Lab& lab) {
+  if (comparing(lab)) return {lab.compare->target().colorTexture(), true};
+  return viewEntry(lab.state().view).picture(lab.views(Side::A));
+}
+
+void renderView(Lab& lab, float dt) {
+  const int w = lab.viewSize.x, h = lab.viewSize.y;
+  const ViewEntry& view = viewEntry(lab.state().view);
+  if (!lab.state().compare.enabled) {
+    view.render(lab, Side::A, lab.viewInput, w, h, dt);
+    return;
+  }
+  makeSide(lab, Side::B);
+  syncFiles(lab, Side::B);
+  const glm::ivec2 side = CompareView::sideSize(lab.state().compare.layout, w, h);
+  view.render(lab, Side::A, sideInput(lab, lab.viewInput), side.x, side.y, dt);
+  shareCameraAndTime(lab.state(), lab.state().b);  // after A took the mouse
+  view.render(lab, Side::B, sideInput(lab, lab.viewInput), side.x, side.y, dt);
+  lab.compare->render(view.picture(lab.views(Side::A)), view.picture(lab.views(Side::B)), lab.state().compare, w, h);
+}
+
+void updateVolumeInfo(Lab& lab) {
+  VolumeInfo& vi = lab.volumeInfo;
+  const Side side = editedSide(lab);  // the panels show the side they edit
+  VolumeView& volume = *lab.views(side).volume;
+  const RaycasterSettings& rs = sideSettings(lab.state(), side).raycaster;
+  const auto st = volume.loadStatus();
+  vi.loading = st.loading;
+  vi.progress = st.progress;
+  vi.error = st.error;
+  const VolumeScene* sc = volume.scene();
+  vi.loaded = sc != nullptr;
+  if (sc) {
+    vi.path = sc->path;
+    vi.dims = sc->volume.dims;
+    vi.spacing = sc->volume.spacing;
+    vi.type = sc->volume.type;
+    vi.minValue = sc->volume.minValue;
+    vi.maxValue = sc->volume.maxValue;
+    vi.maxGradient = sc->gradients.maxMagnitude;
+    vi.histogram = &sc->histogram.counts;
+    vi.histogram2dTexture = reinterpret_cast<void*>(static_cast<intptr_t>(volume.histogram2dTexture()));
+    vi.histogramSecondTexture = reinterpret_cast<void*>(static_cast<intptr_t>(volume.histogramSecondTexture()));
+    vi.maxSecond = sc->second.maxAbs;
+  }
+  const auto ao = volume.occlusionStatus();
+  vi.aoComputing = ao.computing;
+  vi.aoProgress = ao.progress;
+  vi.aoMs = ao.ms;
+  vi.aoDims = ao.dims;
+  vi.renderMs = volume.lastRenderMs();
+  vi.renderSize = volume.lastRenderSize();
+  const glm::ivec2 size =
+      comparing(lab) ? CompareView::sideSize(lab.state().compare.layout, lab.viewSize.x, lab.viewSize.y) : lab.viewSize;
+  vi.command = renderCommand(rs, size.x, size.y);
+  vi.probeHit = lab.state().view == ViewKind::Volume && lab.viewInput.hovered &&
+                volume.probe(rs, sideInput(lab, lab.viewInput).mouse, size.x, size.y, vi.probePos, vi.probeValue);
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,94 @@
+#include "shell/view_registry.h"
+
+#include "vislab/color/colormap.h"
+
+namespace vislab::app {
+
+namespace {
+const ViewSettings& settingsOf(const Lab& lab, Side side) {
+  return sideSettings(lab.state(), side);
+}
+const FieldFrame& frameOf(const Lab& lab, Side side) {
+  return lab.model.frames[static_cast<size_t>(side)];
+}
+
+void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
+  const ColormapSettings cm = shownColormap(settingsOf(lab, side), frameOf(lab, side));
+  lab.views(side).field2d->render(frameOf(lab, side).shown, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom),
+                                  w, h);
+}
+
+void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
+  ViewSettings& vs = sideSettings(lab.state(), side);
+  const FieldFrame& f = frameOf(lab, side);
+  HeightplotView& view = *lab.views(side).heightplot;
+  if (side == Side::A) view.handleInput(in, vs.heightplot, h);
+  field::ScalarGrid hs, cs;
+  const field::ScalarGrid& height = sourceField(lab.model.solver, f, vs.heightplot.heightSource, hs);
+  const field::ScalarGrid& colour = sourceField(lab.model.solver, f, vs.heightplot.colorSource, cs);
+  const ColormapSettings cm = shownColormap(vs, f);
+  HeightplotFrame frame;
+  frame.height = &height;
+  frame.color = &colour;
+  frame.heightOffset = cm.mapping.clampMin;
+  frame.heightSpan = cm.mapping.clampMax - cm.mapping.clampMin;
+  if (vs.isolines.enabled) {
+    frame.isolines = &f.isoLevels;
+    frame.isolineField = &f.isoSource;
+    frame.isolinesByValue = vs.isolines.colorByValue;
+    frame.isolineColor = vs.isolines.color;
+  }
+  view.render(frame, vs.heightplot, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom), w, h);
+}
+
+void renderVolume(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
+  lab.views(side).volume->update(sideSettings(lab.state(), side).raycaster, side == Side::A ? in : ViewInput{}, w, h);
+}
+
+void renderShadertoy(Lab& lab, Side side, const ViewInput& in, int w, int h, float dt) {
+  // The channels can read this side's colormap, its shown field and its loaded volume.
+  ViewSettings& vs = sideSettings(lab.state(), side);
+  const FieldFrame& f = frameOf(lab, side);
+  SideViews& v = lab.views(side);
+  const auto table = color::colormapTable(vs.colormap.kind, vs.colormap.numColors, vs.colormap.custom);
+  ChannelInputs ci;
+  ci.colormap = &table;
+  ci.field = &f.shown;
+  ci.fieldMin = f.mapping.clampMin;
+  ci.fieldMax = f.mapping.clampMax;
+  v.volume->poll();  // a volume loaded while another view was shown
+  ci.volume = v.volume->scene() ? &v.volume->scene()->volume : nullptr;
+  v.shadertoy->render(w, h, vs.shadertoy.time, dt, lab.frame, in, vs.shadertoy, ci);
+}
+
+const ViewEntry kViews[] = {
+    {ViewKind::Field2D, renderField2D,
+     [](const SideViews& v) {
+       return SidePicture{v.field2d->target().colorTexture(), true};
+     }},
+    {ViewKind::HeightPlot, renderHeightplot,
+     [](const SideViews& v) {
+       return SidePicture{v.heightplot->target().colorTexture(), true};
+     }},
+    {ViewKind::Volume, renderVolume,
+     [](const SideViews& v) {
+       return SidePicture{v.volume->texture(), v.volume->textureFlipped()};
+     }},
+    {ViewKind::ShaderToy, renderShadertoy,
+     [](const SideViews& v) {
+       return SidePicture{v.shadertoy->target().colorTexture(), true};
+     }},
+};
+}  // namespace
+
+std::span<const ViewEntry> viewRegistry() {
+  return kViews;
+}
+
+const ViewEntry& viewEntry(ViewKind kind) {
+  for (const auto& e : kViews)
+    if (e.kind == kind) return e;
+  return kViews[0];
+}
+
+}  // namespace vislab::app

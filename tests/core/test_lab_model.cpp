@@ -1,0 +1,138 @@
+// The lab's model without a window: the clock, the 2D pipeline's derived values, undo, sessions, files.
+#ifdef VISLAB_HAVE_APP_STATE
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "model/lab_model.h"
+#include "vislab/util/error.h"
+
+using namespace vislab;
+using namespace vislab::app;
+
+namespace {
+std::string tmpFile(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+}  // namespace
+
+TEST_CASE("model: the clock owes steps at the set rate, at most 8 a frame, none while paused") {
+  LabModel m;
+  m.state.simulation.stepsPerSecond = 60.0f;
+  m.simulate(1.0 / 30.0);  // 2 steps owed (up to rounding of the accumulator)
+  CHECK(m.solver.steps() >= 1);
+  CHECK(m.solver.steps() <= 2);
+  const long before = m.solver.steps();
+  m.simulate(10.0);  // 600 owed: a slow frame never snowballs
+  CHECK(m.solver.steps() - before == 8);
+  m.state.simulation.running = false;
+  m.simulate(1.0);
+  CHECK(m.solver.steps() - before == 8);
+}
+
+TEST_CASE("model: the effective colour and isoline ranges are frame state; the settings keep the user's") {
+  LabModel m;
+  for (int i = 0; i < 40; ++i) m.simulate(1.0 / 60.0);  // some smoke
+  m.state.colormap.autoRange = true;
+  m.state.colormap.mapping.clampMin = -5.0f;  // the user's manual range, kept for when auto goes off
+  m.state.colormap.mapping.clampMax = 5.0f;
+  m.state.isolines.enabled = true;
+  m.state.isolines.useColormapRange = true;
+  m.state.isolines.count = 3;
+  m.updateFields();
+  const FieldFrame& f = m.frames[0];
+  CHECK(f.mapping.clampMin == f.shownRange.min);
+  CHECK(f.mapping.clampMax == doctest::Approx(std::max(f.shownRange.max, f.shownRange.min + 1e-6f)));
+  CHECK(f.isolineRange.min == f.mapping.clampMin);
+  CHECK(f.isolineRange.max == f.mapping.clampMax);
+  CHECK(f.isoLevels.size() == 3);
+  CHECK(m.state.colormap.mapping.clampMin == -5.0f);  // not overwritten
+  CHECK(m.state.isolines.rangeMin == 0.0f);
+  // Quantization forces [0, 2^bits - 1] whatever auto says.
+  m.state.preprocessing.quantize = true;
+  m.state.preprocessing.bits = 2;
+  m.updateFields();
+  CHECK(m.frames[0].rangeForced);
+  CHECK(m.frames[0].mapping.clampMin == 0.0f);
+  CHECK(m.frames[0].mapping.clampMax == 3.0f);
+  // Auto off: the user's range.
+  m.state.preprocessing.quantize = false;
+  m.state.colormap.autoRange = false;
+  m.updateFields();
+  CHECK(m.frames[0].mapping.clampMin == -5.0f);
+  CHECK(m.frames[0].mapping.clampMax == 5.0f);
+}
+
+TEST_CASE("model: B's pipeline runs only while comparing, with B's settings") {
+  LabModel m;
+  m.state.b.preprocessing.quantize = true;
+  m.state.b.preprocessing.bits = 1;
+  m.updateFields();
+  CHECK(m.frames[1].shown.empty());
+  m.state.compare.enabled = true;
+  m.updateFields();
+  CHECK(!m.frames[1].shown.empty());
+  CHECK(m.frames[1].mapping.clampMax == 1.0f);
+  CHECK(&sideSettings(m.state, Side::B) == &m.state.b);
+  CHECK(&sideSettings(m.state, Side::A) == static_cast<ViewSettings*>(&m.state));
+}
+
+TEST_CASE("model: undo and redo restore settings, not the clock") {
+  LabModel m;
+  m.recordEdit();
+  m.state.raycaster.render.step = 0.5f;
+  m.recordEdit();
+  m.state.raycaster.render.step = 0.25f;
+  m.recordEdit();
+  m.state.shadertoy.time = 7.0f;
+  m.recordEdit();  // the clock alone is no edit
+  m.undo();
+  CHECK(m.state.raycaster.render.step == 0.5f);
+  CHECK(m.state.shadertoy.time == 7.0f);
+  m.undo();
+  CHECK(m.state.raycaster.render.step == 1.0f);
+  m.redo();
+  m.redo();
+  CHECK(m.state.raycaster.render.step == 0.25f);
+}
+
+TEST_CASE("model: one way to open a session; a bad one leaves the state alone") {
+  LabModel m;
+  m.state.raycaster.render.step = 0.5f;
+  CHECK_THROWS_AS(m.openSession(tmpFile("vislab_model_bad.json", "{not json")), Error);
+  CHECK(m.state.raycaster.render.step == 0.5f);
+  const auto path = tmpFile("vislab_model_ok.json", R"({"view": "volume", "raycaster": {"step": 99, "nope": 1}})");
+  m.openSession(path);
+  CHECK(m.state.view == ViewKind::Volume);
+  CHECK(m.state.raycaster.render.step == 16.0f);  // clamped
+  CHECK(m.message.find("opened ") == 0);
+  CHECK(m.message.find("2 warnings") != std::string::npos);
+}
+
+TEST_CASE("model: opened files by kind") {
+  CHECK(fileKind("a/b.json") == FileKind::Session);
+  CHECK(fileKind("x.glsl") == FileKind::Shader);
+  CHECK(fileKind("x.frag") == FileKind::Shader);
+  CHECK(fileKind("head.nii.gz") == FileKind::Volume);
+  LabModel m;
+  m.openFile("shaders/shadertoy/lighting.glsl");
+  CHECK(m.state.view == ViewKind::ShaderToy);
+  CHECK(m.state.shadertoy.file == "shaders/shadertoy/lighting.glsl");
+  m.openFile("builtin:shepp-logan");
+  CHECK(m.state.view == ViewKind::Volume);
+  CHECK(m.state.raycaster.volume == "builtin:shepp-logan");
+}
+
+TEST_CASE("model: R resets the shown view's camera to the struct's defaults") {
+  LabModel m;
+  m.state.view = ViewKind::Volume;
+  m.state.raycaster.azimuth = 123.0f;
+  m.state.raycaster.zoom = 3.0f;
+  m.resetCamera();
+  CHECK(m.state.raycaster.azimuth == RaycasterSettings{}.azimuth);
+  CHECK(m.state.raycaster.zoom == RaycasterSettings{}.zoom);
+}
+#endif
