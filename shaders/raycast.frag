@@ -3,11 +3,12 @@
 // The lab compiles one variant per configuration (app/views/gpu_raycaster.cpp sets the prolog): MODE,
 // SHADING and the optional terms are #defines, because a software rasteriser such as llvmpipe runs both
 // sides of every branch, and a uniform branch inside the sample loop would cost every sample of every mode.
+#include "lib/enums.glsl"
 #ifndef MODE
-#define MODE 4  // 0 slicer, 1 MIP, 2 average, 3 iso, 4 composite, 5 tf2d, 6 mida
+#define MODE MODE_COMPOSITE  // render::Mode, as lib/enums.glsl names it
 #endif
 #ifndef SHADING
-#define SHADING 0  // 0 none, 1 Phong, 2 Gooch
+#define SHADING SHADING_NONE  // render::Shading
 #endif
 // BOUND_SKIP: MIP and compositing jump ahead where a bound channel of the volume texture allows it (see the
 // MIP loop; compositing jumps where the bound is inside the TF's leading transparent run).
@@ -114,7 +115,7 @@ vec4 classify2D(float v, float g, float d2) {
 }
 
 vec4 classify(float v, vec3 p) {
-#if MODE == 5
+#if MODE == MODE_TF2D
   return classify2D(v, length(sampleGradient(p)), sampleSecond(p));
 #else
   return classify1D(v);
@@ -131,7 +132,7 @@ vec3 shadePhong(vec3 c, vec3 n, vec3 l, vec3 v) {
 }
 
 vec3 shade(vec3 c, vec3 p, vec3 d) {
-#if SHADING == 0
+#if SHADING == SHADING_NONE
   return c;
 #else
   vec3 g = sampleGradient(p);
@@ -139,7 +140,7 @@ vec3 shade(vec3 c, vec3 p, vec3 d) {
   if (len < 1e-6) return c * (material.x + material.y);
   vec3 n = -g / len, view = -d;
   vec3 l = lightAtEye == 1 ? view : normalize(-lightDirection);
-#if SHADING == 2  // Gooch et al. 1998, as render::shadeGooch
+#if SHADING == SHADING_GOOCH  // Gooch et al. 1998, as render::shadeGooch
   {
     if (dot(n, view) < 0.0) n = -n;
     float t = 0.5 * (1.0 + dot(n, l));
@@ -190,11 +191,223 @@ bool intersectBox(vec3 o, vec3 d, vec3 lo, vec3 hi, out float t0, out float t1) 
   return t0 <= t1;
 }
 
-void main() {
-  // gl_FragCoord has y up; the CPU image has row 0 at the top.
-  vec2 px = vec2(gl_FragCoord.x - 0.5, imageSize.y - gl_FragCoord.y - 0.5);
-  float u = (px.x + 0.5) - 0.5 * imageSize.x, v = 0.5 * imageSize.y - (px.y + 0.5);
+// One ray's march, as render::castRay's: the ray, its visible range [t0, t1], the first sample's t, the step s
+// and the jitter j. One function per mode with the CPU's names; only the variant's mode is compiled.
+struct March {
   vec3 o, d;
+  float t0, t1, t, s, j;
+};
+
+#if MODE == MODE_SLICER
+// The plane through the centre facing the viewer (castSlicer).
+vec4 castSlicer(March m, vec4 bg) {
+  vec3 hi = dims - 1.0, centre = 0.5 * hi;
+  float tp = dot(centre - m.o, m.d);
+  if (tp < 0.0 || tp < m.t0 || tp > m.t1) return bg;
+  float range = valueMax - valueMin;
+  float g = range > 0.0 ? (sampleVolume(m.o + tp * m.d) - valueMin) / range : 0.0;
+  return vec4(g, g, g, 1.0);
+}
+#endif
+
+// A grey value normalised by the volume maximum (MIP, average).
+vec4 grey(float value) {
+  float g = clamp(value * (valueMax > 0.0 ? 1.0 / valueMax : 1.0), 0.0, 1.0);
+  return vec4(g, g, g, 1.0);
+}
+
+#if MODE == MODE_MIP && defined(BOUND_SKIP)
+// volumeTex holds (value, bound), the bound being the largest voxel within mipSkipVoxels + 2 of each voxel
+// (volume::mipBound). Where the filtered bound is no larger than the running maximum, no sample of the next
+// mipSkipVoxels voxels can raise it: jump over them, on the sample lattice. The test rides on the fetch the
+// sample needs anyway, so the loop stays as short as a plain MIP's (a software rasteriser runs every statement
+// of it for all its lanes, which made the brick test of SKIP_BRICKS cost as much as a sample).
+vec4 castMipBound(March m) {
+  float best = -1e30, t = m.t;
+  vec3 tc = toTex(m.o + t * m.d), dtc = m.s * m.d / dims;
+  float jump = floor(mipSkipVoxels / m.s) + 1.0;
+  for (; t <= m.t1;) {
+    vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
+    float k = vb.g <= best ? jump : 1.0;
+    best = max(best, vb.r);
+    t += k * m.s;
+    tc += k * dtc;
+  }
+  return grey(best);
+}
+#elif MODE == MODE_MIP
+vec4 castMip(March m) {
+  float best = -1e30, t = m.t;
+  vec3 tc = toTex(m.o + t * m.d), dtc = m.s * m.d / dims;
+#ifdef SKIP_BRICKS
+  vec3 invD = 1.0 / m.d;
+  float exitT = -1.0;  // samples before this t lie in a brick found worth sampling
+#endif
+  for (; t <= m.t1; t += m.s, tc += dtc) {
+#ifdef SKIP_BRICKS
+    if (t > exitT) {  // entering a brick: skip it whole when its maximum cannot raise the running one
+      vec4 info;
+      exitT = brickExit(m.o, invD, m.o + t * m.d, info);
+      if (info.g <= best) {
+        float k = max(floor((exitT - t) / m.s), 0.0);  // stay on the sample lattice
+        t += k * m.s;
+        tc += k * dtc;
+        continue;
+      }
+    }
+#endif
+    best = max(best, sampleAt(m.o + t * m.d, tc));
+#ifndef SKIP_BRICKS
+    if (best >= valueMax) break;  // with bricks, every later brick is skipped once the maximum is reached
+#endif
+  }
+  return grey(best);
+}
+#endif
+
+#if MODE == MODE_AVERAGE
+vec4 castAverage(March m) {
+  float sum = 0.0;
+  int n = 0;
+  vec3 tc = toTex(m.o + m.t * m.d), dtc = m.s * m.d / dims;
+  for (float t = m.t; t <= m.t1; t += m.s, ++n, tc += dtc) sum += sampleAt(m.o + t * m.d, tc);
+  return n > 0 ? grey(sum / float(n)) : vec4(0.0, 0.0, 0.0, 1.0);
+}
+#endif
+
+#if MODE == MODE_ISO
+// The iso crossing in [a, b] by bisection, until |f - iso| < 0.01 or bisectionSteps halvings (bisectIso).
+float bisectIso(March m, float a, float b) {
+  for (int i = 0; i < bisectionSteps; ++i) {
+    float mid = 0.5 * (a + b), f = sampleVolume(m.o + mid * m.d);
+    if (abs(f - isoValue) < 0.01) return mid;
+    if (f >= isoValue) b = mid; else a = mid;
+  }
+  return b;
+}
+
+// First sample at or above the iso value, refined by bisection on [t - step, t].
+vec4 castIso(March m, vec4 bg) {
+  float prevT = m.t;
+  for (float t = m.t; t <= m.t1; prevT = t, t += m.s) {
+    if (sampleVolume(m.o + t * m.d) < isoValue) continue;
+    bool refine = bisection == 1 && t > m.t0 + m.j * m.s;
+    vec3 hit = m.o + (refine ? bisectIso(m, prevT, t) : t) * m.d;
+    return vec4(ambient(shade(isoColor, hit, m.d), hit), 1.0);
+  }
+  return bg;
+}
+#endif
+
+#if MODE == MODE_MIDA
+// MIDA (Bruckner and Groller 2009), as the CPU core's castMida.
+vec4 castMida(March m) {
+  float g = clamp(midaGamma, -1.0, 1.0), range = valueMax - valueMin;
+  vec3 C = vec3(0.0);
+  float A = 0.0, maxN = 0.0, inv = range > 0.0 ? 1.0 / range : 0.0;
+  for (float t = m.t; t <= m.t1; t += m.s) {
+    vec3 p = m.o + t * m.d;
+    float val = sampleVolume(p), n = clamp((val - valueMin) * inv, 0.0, 1.0);
+    vec4 c = classify(val, p);
+    float delta = n > maxN ? n - maxN : 0.0;
+    maxN = max(maxN, n);
+    if (c.a <= 0.0) continue;
+    c.a = correctOpacity(c.a, m.s);
+    vec3 col = ambient(shade(c.rgb, p, m.d), p);
+    float beta = 1.0 - delta * (1.0 + min(g, 0.0));
+    C = beta * C + (1.0 - beta * A) * c.a * col;
+    A = beta * A + (1.0 - beta * A) * c.a;
+    if (A > earlyTermination && g <= -1.0) break;
+  }
+  if (g > 0.0) {
+    vec4 mip = classify(valueMin + maxN * range, m.o);
+    float aMax = clamp(mip.a, 0.0, 1.0);
+    C = mix(C, mip.rgb * aMax, g);
+    A = mix(A, aMax, g);
+  }
+  return vec4(C + (1.0 - A) * background, A);
+}
+#endif
+
+#if MODE == MODE_COMPOSITE || MODE == MODE_TF2D
+// One classified sample's premultiplied contribution (compositeSample): the illustration factor, the step's
+// opacity correction, lighting, occlusion and the depth cue.
+vec4 compositeSample(vec4 c, vec3 p, vec3 d, float depth, float s) {
+#ifdef ILLUSTRATE
+  if (boundaryK > 0.0 || silhouetteK > 0.0) {
+    vec3 gv = sampleGradient(p);
+    float gl = length(gv), f = 1.0;
+    if (boundaryK > 0.0 && maxGradient > 0.0) f *= 1.0 + boundaryK * pow(clamp(gl / maxGradient, 0.0, 1.0), boundaryExp);
+    float ndv = gl > 1e-6 ? dot(gv / gl, d) : 1.0;
+    if (silhouetteK > 0.0) f *= 1.0 + silhouetteK * pow(clamp(1.0 - abs(ndv), 0.0, 1.0), silhouetteExp);
+    c.a = min(1.0, c.a * f);
+  }
+#endif
+  float a = correctOpacity(c.a, s);
+  vec3 col = ambient(shade(c.rgb, p, d), p);
+#ifdef DEPTH_CUE
+  if (depthCueK > 0.0) col = mix(col, background, clamp(depthCueK * pow(clamp(depth, 0.0, 1.0), depthCueExp), 0.0, 1.0));
+#endif
+  return vec4(col, a);
+}
+
+// Front to back: C += (1 - A) a C_i, A += (1 - A) a, stop at A > earlyTermination.
+vec4 castComposite(March m) {
+  vec3 C = vec3(0.0);
+  float A = 0.0, t = m.t, s = m.s;
+  float depthScale = 1.0 / max(1e-6, length(dims - 1.0));
+  vec3 tc = toTex(m.o + t * m.d), dtc = s * m.d / dims;
+#if defined(BOUND_SKIP) && MODE == MODE_COMPOSITE
+  float jump = floor(mipSkipVoxels / s) + 1.0;
+#endif
+#if defined(SKIP_BRICKS) && MODE == MODE_COMPOSITE
+  // The brick under each sample, by a nearest fetch at a coordinate advanced with the sample's: where it and its
+  // neighbours are transparent (r = 1), so is everything within 8 voxels, and the ray jumps 8 voxels. One cheap
+  // fetch per step: a software rasteriser runs every statement of the loop for all its lanes, so finding where
+  // the ray leaves a brick would cost each sample as much as the sample itself.
+  vec3 bc = (m.o + t * m.d) / (8.0 * brickCount), dbc = s * m.d / (8.0 * brickCount);
+  float jump = floor(8.0 / s) + 1.0;
+#endif
+  for (; t <= m.t1; t += s, tc += dtc) {
+#if defined(SKIP_BRICKS) && MODE == MODE_COMPOSITE
+    float k = textureLod(brickTex, bc, 0.0).r > 0.5 ? jump : 1.0;
+    bc += k * dbc;
+    if (k > 1.0) {  // the loop adds the last step
+      t += (k - 1.0) * s;
+      tc += (k - 1.0) * dtc;
+      continue;
+    }
+#endif
+    vec3 p = m.o + t * m.d;
+#if defined(BOUND_SKIP) && MODE == MODE_COMPOSITE
+    // (value, bound) in one fetch: where the bound is in the transparent run, so is every sample of the next
+    // mipSkipVoxels voxels (the loop adds the last step).
+    vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
+    if (vb.g <= transparentBelow) {
+      t += (jump - 1.0) * s;
+      tc += (jump - 1.0) * dtc;
+      continue;
+    }
+    vec4 c = classify(vb.r, p);
+#else
+    vec4 c = classify(sampleAt(p, tc), p);
+#endif
+#if SHADING != SHADING_NONE || defined(ILLUSTRATE) || defined(AMBIENT) || defined(DEPTH_CUE)
+    if (c.a <= 0.0) continue;  // spares the lighting; unlit, a transparent sample adds nothing anyway
+#endif
+    vec4 ca = compositeSample(c, p, m.d, (t - m.t0) * depthScale, s);
+    C += (1.0 - A) * ca.a * ca.rgb;
+    A += (1.0 - A) * ca.a;
+    if (A > earlyTermination) break;
+  }
+  return vec4(C + (1.0 - A) * background, A);
+}
+#endif
+
+// The pixel's ray (VolumeCamera::ray): gl_FragCoord has y up; the CPU image has row 0 at the top.
+void pixelRay(out vec2 px, out vec3 o, out vec3 d) {
+  px = vec2(gl_FragCoord.x - 0.5, imageSize.y - gl_FragCoord.y - 0.5);
+  float u = (px.x + 0.5) - 0.5 * imageSize.x, v = 0.5 * imageSize.y - (px.y + 0.5);
   if (camOrtho == 1) {
     o = camTarget - camForward * camDistance + camRight * (u * camPixel) + camUp * (v * camPixel);
     d = camForward;
@@ -202,10 +415,11 @@ void main() {
     o = camTarget - camForward * camDistance;
     d = normalize(camForward * camFocal + camRight * u + camUp * v);
   }
+}
+
+// The visible range: the crop box, then the kept side of the clipping plane (render::visibleRange).
+bool visibleRange(vec3 o, vec3 d, out float t0, out float t1) {
   vec3 hi = dims - 1.0;
-  vec4 bg = vec4(background, 1.0);  // opaque: the output is composited over the background
-  float t0, t1;
-  // The visible range: the crop box, then the kept side of the clipping plane (render::visibleRange).
   vec3 clo = clamp(cropMin, 0.0, 1.0) * hi, chi = clamp(cropMax, 0.0, 1.0) * hi;
   bool visible = intersectBox(o, d, min(clo, chi), max(clo, chi), t0, t1);
   if (visible && clip == 1 && length(clipNormal) > 1e-6) {
@@ -216,202 +430,36 @@ void main() {
     else t0 = max(t0, -f0 / dn);
     visible = visible && t0 <= t1;
   }
-  if (!visible) {
+  return visible;
+}
+
+void main() {
+  vec2 px;
+  vec3 o, d;
+  pixelRay(px, o, d);
+  vec4 bg = vec4(background, 1.0);  // opaque: the output is composited over the background
+  float t0, t1;
+  if (!visibleRange(o, d, t0, t1)) {
     fragColor = bg;
     return;
   }
   float s = stepSize > 1e-4 ? stepSize : 1.0;
   float j = jitter == 1 ? jitterOffset(ivec2(px), jitterSeed) : 0.0;
-  float t = t0 + j * s;
-  float range = valueMax - valueMin;
-  float scale = valueMax > 0.0 ? 1.0 / valueMax : 1.0;
-#if MODE == 0
-  {
-    vec3 centre = 0.5 * hi;
-    float tp = dot(centre - o, d);
-    vec3 p = o + tp * d;
-    if (tp < 0.0 || tp < t0 || tp > t1) {
-      fragColor = bg;
-      return;
-    }
-    float g = range > 0.0 ? (sampleVolume(p) - valueMin) / range : 0.0;
-    fragColor = vec4(g, g, g, 1.0);
-  }
-#elif MODE == 1 && defined(BOUND_SKIP)
-  {
-    // volumeTex holds (value, bound), the bound being the largest voxel within mipSkipVoxels + 2 of each voxel
-    // (volume::mipBound). Where the filtered bound is no larger than the running maximum, no sample of the next
-    // mipSkipVoxels voxels can raise it: jump over them, on the sample lattice. The test rides on the fetch
-    // the sample needs anyway, so the loop stays as short as a plain MIP's (a software rasteriser runs every
-    // statement of it for all its lanes, which made the brick test of SKIP_BRICKS cost as much as a sample).
-    float best = -1e30;
-    vec3 tc = toTex(o + t * d), dtc = s * d / dims;
-    float jump = floor(mipSkipVoxels / s) + 1.0;
-    for (; t <= t1;) {
-      vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
-      float k = vb.g <= best ? jump : 1.0;
-      best = max(best, vb.r);
-      t += k * s;
-      tc += k * dtc;
-    }
-    float g = clamp(best * scale, 0.0, 1.0);
-    fragColor = vec4(g, g, g, 1.0);
-  }
-#elif MODE == 1
-  {
-    float best = -1e30;
-    vec3 tc = toTex(o + t * d), dtc = s * d / dims;
-#ifdef SKIP_BRICKS
-    vec3 invD = 1.0 / d;
-    float exitT = -1.0;  // samples before this t lie in a brick found worth sampling
-#endif
-    for (; t <= t1; t += s, tc += dtc) {
-#ifdef SKIP_BRICKS
-      if (t > exitT) {  // entering a brick: skip it whole when its maximum cannot raise the running one
-        vec4 info;
-        exitT = brickExit(o, invD, o + t * d, info);
-        if (info.g <= best) {
-          float k = max(floor((exitT - t) / s), 0.0);  // stay on the sample lattice
-          t += k * s;
-          tc += k * dtc;
-          continue;
-        }
-      }
-#endif
-      best = max(best, sampleAt(o + t * d, tc));
-#ifndef SKIP_BRICKS
-      if (best >= valueMax) break;  // with bricks, every later brick is skipped once the maximum is reached
-#endif
-    }
-    float g = clamp(best * scale, 0.0, 1.0);
-    fragColor = vec4(g, g, g, 1.0);
-  }
-#elif MODE == 2
-  {
-    float sum = 0.0;
-    int n = 0;
-    vec3 tc = toTex(o + t * d), dtc = s * d / dims;
-    for (; t <= t1; t += s, ++n, tc += dtc) sum += sampleAt(o + t * d, tc);
-    float g = n > 0 ? clamp(sum / float(n) * scale, 0.0, 1.0) : 0.0;
-    fragColor = vec4(g, g, g, 1.0);
-  }
-#elif MODE == 3
-  {
-    fragColor = bg;
-    float prevT = t;
-    for (; t <= t1; prevT = t, t += s) {
-      if (sampleVolume(o + t * d) < isoValue) continue;
-      float hitT = t;
-      if (bisection == 1 && t > t0 + j * s) {
-        float a = prevT, b = t;
-        for (int i = 0; i < bisectionSteps; ++i) {
-          float m = 0.5 * (a + b), f = sampleVolume(o + m * d);
-          if (abs(f - isoValue) < 0.01) {
-            b = m;
-            break;
-          }
-          if (f >= isoValue) b = m; else a = m;
-        }
-        hitT = b;
-      }
-      fragColor = vec4(ambient(shade(isoColor, o + hitT * d, d), o + hitT * d), 1.0);
-      break;
-    }
-  }
-#elif MODE == 6
-  {
-    // MIDA (Bruckner and Groller 2009), as the CPU core.
-    float g = clamp(midaGamma, -1.0, 1.0);
-    vec3 C = vec3(0.0);
-    float A = 0.0, maxN = 0.0, inv = range > 0.0 ? 1.0 / range : 0.0;
-    for (; t <= t1; t += s) {
-      vec3 p = o + t * d;
-      float val = sampleVolume(p), n = clamp((val - valueMin) * inv, 0.0, 1.0);
-      vec4 c = classify(val, p);
-      float delta = n > maxN ? n - maxN : 0.0;
-      maxN = max(maxN, n);
-      if (c.a <= 0.0) continue;
-      c.a = correctOpacity(c.a, s);
-      vec3 col = ambient(shade(c.rgb, p, d), p);
-      float beta = 1.0 - delta * (1.0 + min(g, 0.0));
-      C = beta * C + (1.0 - beta * A) * c.a * col;
-      A = beta * A + (1.0 - beta * A) * c.a;
-      if (A > earlyTermination && g <= -1.0) break;
-    }
-    if (g > 0.0) {
-      vec4 mip = classify(valueMin + maxN * range, o);
-      float aMax = clamp(mip.a, 0.0, 1.0);
-      C = mix(C, mip.rgb * aMax, g);
-      A = mix(A, aMax, g);
-    }
-    fragColor = vec4(C + (1.0 - A) * background, A);
-  }
+  March m = March(o, d, t0, t1, t0 + j * s, s, j);
+#if MODE == MODE_SLICER
+  fragColor = castSlicer(m, bg);
+#elif MODE == MODE_MIP && defined(BOUND_SKIP)
+  fragColor = castMipBound(m);
+#elif MODE == MODE_MIP
+  fragColor = castMip(m);
+#elif MODE == MODE_AVERAGE
+  fragColor = castAverage(m);
+#elif MODE == MODE_ISO
+  fragColor = castIso(m, bg);
+#elif MODE == MODE_MIDA
+  fragColor = castMida(m);
 #else
-  {
-    // Front to back: C += (1 - A) a C_i, A += (1 - A) a, stop at A > 0.99.
-    vec3 C = vec3(0.0);
-    float A = 0.0;
-    float depthScale = 1.0 / max(1e-6, length(hi));
-    vec3 tc = toTex(o + t * d), dtc = s * d / dims;
-#if defined(BOUND_SKIP) && MODE == 4
-    float jump = floor(mipSkipVoxels / s) + 1.0;
-#endif
-#if defined(SKIP_BRICKS) && MODE == 4
-    // The brick under each sample, by a nearest fetch at a coordinate advanced with the sample's: where it and
-    // its neighbours are transparent (r = 1), so is everything within 8 voxels, and the ray jumps 8 voxels. One
-    // cheap fetch per step: a software rasteriser runs every statement of the loop for all its lanes, so
-    // finding where the ray leaves a brick would cost each sample as much as the sample itself.
-    vec3 bc = (o + t * d) / (8.0 * brickCount), dbc = s * d / (8.0 * brickCount);
-    float jump = floor(8.0 / s) + 1.0;
-#endif
-    for (; t <= t1; t += s, tc += dtc) {
-#if defined(SKIP_BRICKS) && MODE == 4
-      float k = textureLod(brickTex, bc, 0.0).r > 0.5 ? jump : 1.0;
-      bc += k * dbc;
-      if (k > 1.0) {  // the loop adds the last step
-        t += (k - 1.0) * s;
-        tc += (k - 1.0) * dtc;
-        continue;
-      }
-#endif
-      vec3 p = o + t * d;
-#if defined(BOUND_SKIP) && MODE == 4
-      // (value, bound) in one fetch: where the bound is in the transparent run, so is every sample of the next
-      // mipSkipVoxels voxels (the loop adds the last step).
-      vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
-      if (vb.g <= transparentBelow) {
-        t += (jump - 1.0) * s;
-        tc += (jump - 1.0) * dtc;
-        continue;
-      }
-      vec4 c = classify(vb.r, p);
-#else
-      vec4 c = classify(sampleAt(p, tc), p);
-#endif
-#if SHADING != 0 || defined(ILLUSTRATE) || defined(AMBIENT) || defined(DEPTH_CUE)
-      if (c.a <= 0.0) continue;  // spares the lighting; unlit, a transparent sample adds nothing anyway
-#endif
-#ifdef ILLUSTRATE
-      if (boundaryK > 0.0 || silhouetteK > 0.0) {
-        vec3 gv = sampleGradient(p);
-        float gl = length(gv), f = 1.0;
-        if (boundaryK > 0.0 && maxGradient > 0.0) f *= 1.0 + boundaryK * pow(clamp(gl / maxGradient, 0.0, 1.0), boundaryExp);
-        float ndv = gl > 1e-6 ? dot(gv / gl, d) : 1.0;
-        if (silhouetteK > 0.0) f *= 1.0 + silhouetteK * pow(clamp(1.0 - abs(ndv), 0.0, 1.0), silhouetteExp);
-        c.a = min(1.0, c.a * f);
-      }
-#endif
-      float a = correctOpacity(c.a, s);
-      vec3 col = ambient(shade(c.rgb, p, d), p);
-#ifdef DEPTH_CUE
-      if (depthCueK > 0.0) col = mix(col, background, clamp(depthCueK * pow(clamp((t - t0) * depthScale, 0.0, 1.0), depthCueExp), 0.0, 1.0));
-#endif
-      C += (1.0 - A) * a * col;
-      A += (1.0 - A) * a;
-      if (A > earlyTermination) break;
-    }
-    fragColor = vec4(C + (1.0 - A) * background, A);
-  }
+  fragColor = castComposite(m);
 #endif
   fragColor.a = 1.0;  // composited over the background: opaque (the CPU's .npy keeps A; see README)
 }

@@ -19,6 +19,7 @@
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
+#include "vislab/render/march_plan.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/util/error.h"
@@ -145,8 +146,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
       sc.bricks = &bricks;
       const bool cpu = !gpuBackend;
       // The skip bound of MIP and compositing (both backends), and on the CPU its compact copies.
-      const bool bounded = s.mode == render::Mode::Mip || s.mode == render::Mode::Composite;
-      const auto bound = bounded ? volume::mipBound(v) : volume::Volume{};
+      const auto bound = render::usesBoundVolume(s.mode) ? volume::mipBound(v) : volume::Volume{};
       if (cpu && !bound.empty()) sc.mipBound = &bound;
       const auto compact = cpu && !bound.empty() ? volume::compactVolume(v, bound) : volume::CompactVolume{};
       if (!compact.empty()) sc.compact = &compact;

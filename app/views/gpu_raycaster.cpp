@@ -1,5 +1,6 @@
 #include "views/gpu_raycaster.h"
 
+#include "vislab/render/march_plan.h"
 #include "vislab/render/settings_fields.h"
 
 #include <algorithm>
@@ -99,14 +100,6 @@ void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revis
   occlusionRevision_ = revision;
 }
 
-bool GpuRaycaster::boundSkip(const render::RenderSettings& s, const tf::TfTable& tf) const {
-  if (!mipBound_ || !s.emptySpaceSkipping || s.interpolation != volume::Interpolation::Linear) return false;
-  // Compositing jumps where nothing within reach rises above the TF's leading transparent run: worth it when
-  // there is one (else the bricks do better).
-  return s.mode == render::Mode::Mip ||
-         (s.mode == render::Mode::Composite && tf.transparentBelow() > std::numeric_limits<float>::lowest());
-}
-
 void GpuRaycaster::uploadMipTexture() {
   if (mipUploaded_ == volume_) return;
   std::vector<glm::vec2> packed(volume_->data.size());
@@ -117,22 +110,6 @@ void GpuRaycaster::uploadMipTexture() {
 }
 
 namespace {
-// The shader variant for these settings: the mode, the shading and the optional terms as #defines
-// (see shaders/raycast.frag); the program is rebuilt when they change.
-std::string variantDefines(const render::RenderSettings& s, bool occlusion, bool bricks, bool boundSkip) {
-  std::string d = "#define MODE " + std::to_string(static_cast<int>(s.mode)) + "\n#define SHADING " +
-                  std::to_string(static_cast<int>(s.shading)) + "\n#define INTERPOLATION " +
-                  std::to_string(static_cast<int>(s.interpolation)) + "\n";
-  if (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) d += "#define ILLUSTRATE 1\n";
-  if (s.depthCueK > 0.0f) d += "#define DEPTH_CUE 1\n";
-  if (occlusion && s.aoStrength > 0.0f) d += "#define AMBIENT 1\n";
-  if (s.step != 1.0f) d += "#define CORRECT_OPACITY 1\n";
-  if (boundSkip)
-    d += "#define BOUND_SKIP 1\n";
-  else if (bricks && s.emptySpaceSkipping && (s.mode == render::Mode::Mip || s.mode == render::Mode::Composite))
-    d += "#define SKIP_BRICKS 1\n";
-  return d;
-}
 // The pixel rectangle (x0, y0, x1, y1; row 0 at the top) that the (cropped) volume box covers, so that the
 // pass shades no pixel whose ray misses it: those are the background either way. False when the eye is
 // inside or beside the box's depth range (then every pixel is shaded).
@@ -163,8 +140,10 @@ bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, g
 
 bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
                           const tf::TransferFunction2D& tf2d, int w, int h) {
-  const bool bound = boundSkip(s, tf);
-  program_.setProlog(variantDefines(s, hasOcclusion_, hasBricks_, bound));  // rebuilds only when the variant changes
+  // The core's plan decides the skipping, as for the CPU; the variant's defines follow from it.
+  const render::MarchPlan plan = render::planSkipping(s, tf, mipBound_ != nullptr, hasBricks_);
+  const bool bound = plan.boundJump;
+  program_.setProlog(render::gpuDefines(s, plan, hasOcclusion_));  // rebuilds only when the variant changes
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(s.background.x, s.background.y, s.background.z, 1.0f);

@@ -46,7 +46,6 @@ class GpuRaycaster {
   const volume::Volume* volume_ = nullptr;  // what setVolume last named (for the lazy MIP texture)
   const volume::Volume* mipBound_ = nullptr;
   const void* mipUploaded_ = nullptr;  // the volume mipTex_ holds
-  bool boundSkip(const render::RenderSettings& s, const tf::TfTable& tf) const;
   void uploadMipTexture();
   unsigned revision_ = ~0u, occlusionRevision_ = ~0u;
   bool hasOcclusion_ = false, hasBricks_ = false;

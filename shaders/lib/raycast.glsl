@@ -11,8 +11,9 @@ uniform float maxGradient;      // for the 2D TF's axis
 uniform float maxSecond;        // largest |f''| (0: no third axis)
 // INTERPOLATION: 0 nearest, 1 trilinear, 2 tricubic (Catmull-Rom); a #define (one variant each, see
 // raycast.frag), as the cubic path's 64 fetches would otherwise be paid by every sample under llvmpipe.
+#include "lib/enums.glsl"
 #ifndef INTERPOLATION
-#define INTERPOLATION 1
+#define INTERPOLATION INTERPOLATION_LINEAR
 #endif
 
 vec3 toTex(vec3 p) { return (p + 0.5) / dims; }
@@ -44,9 +45,9 @@ float sampleCubic(vec3 p) {
 // trilinear hot path does) instead of a branch per sample.
 float sampleVolume(vec3 p) {
   p = clamp(p, vec3(0.0), dims - 1.0);
-#if INTERPOLATION == 0
+#if INTERPOLATION == INTERPOLATION_NEAREST
   return texelFetch(volumeTex, ivec3(floor(p + 0.5)), 0).r;
-#elif INTERPOLATION == 2
+#elif INTERPOLATION == INTERPOLATION_CUBIC
   return sampleCubic(p);
 #else
   return textureLod(volumeTex, toTex(p), 0.0).r;  // hardware trilinear (the sampler filters linearly)
@@ -56,7 +57,7 @@ float sampleVolume(vec3 p) {
 // The sample at p whose texture coordinate tc the loop advances incrementally: for trilinear it is the
 // texture fetch alone (the sampler clamps to the edge, as clamping p would), else sampleVolume(p).
 float sampleAt(vec3 p, vec3 tc) {
-#if INTERPOLATION == 1
+#if INTERPOLATION == INTERPOLATION_LINEAR
   return textureLod(volumeTex, tc, 0.0).r;
 #else
   return sampleVolume(p);

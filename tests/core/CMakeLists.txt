@@ -8,6 +8,7 @@ if(TARGET vislab_app_state)
   target_link_libraries(test_core PRIVATE vislab_app_state vislab_lab_model nlohmann_json::nlohmann_json)
   target_compile_definitions(test_core PRIVATE VISLAB_HAVE_APP_STATE=1)
 endif()
+target_compile_definitions(test_core PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME core COMMAND test_core)
 # The boundary that never bends: core includes no OpenGL, GLFW, glad or ImGui header.
 add_test(NAME core_is_pure COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](glad/|GLFW/|imgui|backends/|GL/)' core"

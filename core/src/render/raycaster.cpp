@@ -2,6 +2,8 @@
 // sampleVolume, classify, shade, and one composite function per mode.
 #include "vislab/render/raycaster.h"
 
+#include "vislab/render/march_plan.h"
+
 #include "ray_packets.h"
 
 #include "vislab/volume/dilated_max.h"
@@ -56,9 +58,10 @@ struct Ctx {
   const Scene& sc;
   const RenderSettings& s;
   const volume::Volume& v;
-  glm::vec3 hi;        // box corner dims - 1
-  float valueScale;    // 1 / max for MIP/average normalisation
-  glm::vec3 lightDir;  // fixed light (direction towards the light) when not at the eye
+  glm::vec3 hi;                  // box corner dims - 1
+  float valueScale;              // 1 / max for MIP/average normalisation
+  glm::vec3 lightDir;            // fixed light (direction towards the light) when not at the eye
+  glm::vec3 rayDirection{0.0f};  // the ray's direction (castRay)
 
   float sampleVolume(glm::vec3 p) const {
     return s.interpolation == volume::Interpolation::Linear ? sampleLinearInside(v, p)
@@ -184,226 +187,274 @@ void classifyBricks(BrickGrid& b, const tf::TfTable& t) {
   for (size_t i = 0; i < b.minV.size(); ++i) b.empty[i] = t.maxOpacity(b.minV[i], b.maxV[i]) <= 0.0f ? 1 : 0;
 }
 
-glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float jitter) {
+namespace {
+// One ray's march: the ray, its visible range [t0, t1] and the first sample's t (jittered).
+struct March {
+  const Ray& r;
+  float t0, t1, t, step;
+};
+
+// The plane through the centre facing the viewer: perpendicular to the ray of the image centre; per ray, the
+// point of the ray on the plane dot(p - centre, d) = 0.
+glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg) {
+  const glm::vec3 d = m.r.direction, centre = 0.5f * c.hi;
+  const float tp = glm::dot(centre - m.r.origin, d);
+  if (tp < 0 || tp < m.t0 || tp > m.t1) return bg;  // outside the (cropped, clipped) box
+  const float range = c.v.maxValue - c.v.minValue;
+  const float g = range > 0 ? (c.sampleVolume(m.r.origin + tp * d) - c.v.minValue) / range : 0.0f;
+  return {g, g, g, 1.0f};
+}
+
+// A grey value normalised by the volume maximum (MIP, average).
+glm::vec4 grey(const Ctx& c, float value) {
+  const float g = std::clamp(value * c.valueScale, 0.0f, 1.0f);
+  return {g, g, g, 1.0f};
+}
+
+// The brick under p when the ray enters one: its index and the t where the ray leaves it.
+size_t enterBrick(const BrickGrid& b, const Ray& r, glm::vec3 p, float t, float& exitT) {
+  const glm::ivec3 bi = glm::min(glm::ivec3(glm::max(p, glm::vec3(0.0f))) >> 3, b.bricks - 1);
+  const glm::vec3 lo = glm::vec3(bi * BrickGrid::kSize);
+  float a0;
+  if (!intersectBox(r, lo, lo + glm::vec3(static_cast<float>(BrickGrid::kSize)), a0, exitT)) exitT = t;
+  return (static_cast<size_t>(bi.z) * b.bricks.y + bi.y) * b.bricks.x + bi.x;
+}
+
+// Skips a brick whole: t moves to the last sample of the lattice before exitT.
+void skipBrick(const Ray& r, float step, float exitT, float& t, glm::vec3& p) {
+  if (exitT <= t + step) return;
+  t += std::floor((exitT - t) / step) * step;  // stay on the sample lattice
+  p = r.origin + t * r.direction;
+}
+
+// MIP with the bound volume: the voxel at the truncated position is within 1 voxel of p, and its bound (the
+// largest voxel within kMipSkipVoxels + 2) covers every voxel that the samples of the next kMipSkipVoxels
+// voxels read: where it cannot raise the maximum, jump over them (as the GPU's BOUND_SKIP).
+glm::vec4 castMipBound(const Ctx& c, const March& m) {
+  const volume::Volume& bound = *c.sc.mipBound;
+  const glm::vec3 dp = m.step * m.r.direction;
+  const int jump = volume::mipJumpSamples(m.step);
+  const glm::vec3 jumpP = static_cast<float>(jump) * dp;
+  const float jumpT = static_cast<float>(jump) * m.step;
+  float best = -1e30f, t = m.t;
+  glm::vec3 p = m.r.origin + t * m.r.direction;
+  while (t <= m.t1) {
+    const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), c.hi));
+    if (bound.at(q.x, q.y, q.z) <= best) {
+      t += jumpT;
+      p += jumpP;
+      continue;
+    }
+    best = std::max(best, sampleLinearInside(c.v, p));
+    if (best >= c.v.maxValue) break;
+    t += m.step;
+    p += dp;
+  }
+  return grey(c, best);
+}
+
+// Maximum along the ray, normalised by the volume maximum (course). A brick whose maximum cannot raise the
+// running maximum is skipped whole; a brick is looked up once, when the ray enters it.
+glm::vec4 castMip(const Ctx& c, const March& m, const MarchPlan& plan) {
+  if (plan.boundJump) return castMipBound(c, m);
+  const bool linear = c.s.interpolation == volume::Interpolation::Linear;
+  const glm::vec3 dp = m.step * m.r.direction;
+  float best = -1e30f, t = m.t, brickExit = -1.0f;  // samples before brickExit lie in a brick worth sampling
+  glm::vec3 p = m.r.origin + t * m.r.direction;
+  for (; t <= m.t1; t += m.step, p += dp) {
+    if (plan.brickSkip && t > brickExit) {
+      float exitT;
+      const size_t b = enterBrick(*c.sc.bricks, m.r, p, t, exitT);
+      if (c.sc.bricks->maxV[b] <= best) {
+        skipBrick(m.r, m.step, exitT, t, p);
+        continue;
+      }
+      brickExit = exitT;
+    }
+    best = std::max(best, linear ? sampleLinearInside(c.v, p) : c.sampleVolume(p));
+    if (best >= c.v.maxValue) break;  // nothing can exceed the volume maximum
+  }
+  return grey(c, best);
+}
+
+glm::vec4 castAverage(const Ctx& c, const March& m) {
+  double sum = 0.0;
+  int n = 0;
+  for (float t = m.t; t <= m.t1; t += m.step, ++n) sum += c.sampleVolume(m.r.origin + t * m.r.direction);
+  return n ? grey(c, static_cast<float>(sum / n)) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+}
+
+// The iso crossing in [a, b] (f(a) < iso <= f(b)) by bisection, until |f - iso| < 0.01 or `steps` halvings.
+template <typename F>
+float bisectIso(F f, float a, float b, float iso, int steps) {
+  for (int i = 0; i < steps; ++i) {
+    const float mid = 0.5f * (a + b), fm = f(mid);
+    if (std::fabs(fm - iso) < 0.01f) return mid;
+    (fm >= iso ? b : a) = mid;
+  }
+  return b;
+}
+
+// First sample at or above the iso value, refined by bisection on [t - step, t].
+glm::vec4 castIso(const Ctx& c, const March& m, float jitter, glm::vec4 bg) {
+  const RenderSettings& s = c.s;
+  const glm::vec3 o = m.r.origin, d = m.r.direction;
+  auto f = [&](float t) { return c.sampleVolume(o + t * d); };
+  float prevT = m.t;
+  for (float t = m.t; t <= m.t1; prevT = t, t += m.step) {
+    if (f(t) < s.isoValue) continue;
+    const bool refine = s.bisection && t > m.t0 + jitter * m.step;
+    const glm::vec3 hit = o + (refine ? bisectIso(f, prevT, t, s.isoValue, s.bisectionSteps) : t) * d;
+    glm::vec3 col = c.shade(s.isoColor, hit, d);
+    if (c.occluded()) col = c.ambient(col, hit);
+    return {col, 1.0f};
+  }
+  return bg;
+}
+
+// Bruckner and Groller 2009, maximum intensity difference accumulation. delta = the increase of the running
+// maximum (normalised values); beta = 1 - delta (1 + gamma) for gamma <= 0; gamma > 0 blends towards MIP.
+glm::vec4 castMida(const Ctx& c, const March& m) {
+  const RenderSettings& s = c.s;
+  const volume::Volume& v = c.v;
+  const float g = std::clamp(s.midaGamma, -1.0f, 1.0f), range = v.maxValue - v.minValue;
+  const float inv = range > 0 ? 1.0f / range : 0.0f;
+  glm::vec3 C(0.0f);
+  float A = 0.0f, maxN = 0.0f;
+  for (float t = m.t; t <= m.t1; t += m.step) {
+    const glm::vec3 p = m.r.origin + t * m.r.direction;
+    const float val = c.sampleVolume(p), n = std::clamp((val - v.minValue) * inv, 0.0f, 1.0f);
+    glm::vec4 rgba = c.classify(val, p);
+    const float delta = n > maxN ? n - maxN : 0.0f;
+    maxN = std::max(maxN, n);
+    if (rgba.w <= 0.0f) continue;
+    rgba.w = correctOpacity(rgba.w, m.step);
+    glm::vec3 col = c.shade(glm::vec3(rgba), p, m.r.direction);
+    if (c.occluded()) col = c.ambient(col, p);
+    const float beta = 1.0f - delta * (1.0f + std::min(g, 0.0f));
+    C = beta * C + (1.0f - beta * A) * rgba.w * col;
+    A = beta * A + (1.0f - beta * A) * rgba.w;
+    if (A > s.earlyTermination && g <= -1.0f) break;
+  }
+  if (g > 0.0f) {
+    // The MIP end: the TF's colour and opacity at the maximum (premultiplied), blended in by gamma.
+    const glm::vec4 mip = c.classify(v.minValue + maxN * range, m.r.origin);
+    const float aMax = std::clamp(mip.w, 0.0f, 1.0f);
+    C = glm::mix(C, glm::vec3(mip) * aMax, g);
+    A = glm::mix(A, aMax, g);
+  }
+  return {C + (1.0f - A) * s.background, A};
+}
+
+// What compositing reads per render besides the context: the terms that are on.
+struct CompositeTerms {
+  bool shaded, occluded, illustrate;
+  float gMax, depthScale;  // largest gradient; 1 / the box diagonal (depth 0..1 across it)
+};
+
+// One classified sample's premultiplied contribution: the opacity after the illustration factor and the
+// step's correction, and its (lit, occluded, depth-cued) colour.
+glm::vec4 compositeSample(const Ctx& c, const CompositeTerms& k, glm::vec4 rgba, glm::vec3 p, float depth, float step) {
+  const RenderSettings& s = c.s;
+  const glm::vec3 d = c.rayDirection;
+  if (k.illustrate) {
+    const glm::vec3 gv = c.gradient(p);
+    const float gl = glm::length(gv);
+    rgba.w =
+        std::min(1.0f, rgba.w * illustrationOpacityFactor(s, gl, k.gMax, gl > 1e-6f ? glm::dot(gv / gl, d) : 1.0f));
+  }
+  const float a = step == 1.0f ? std::min(rgba.w, 1.0f) : correctOpacity(rgba.w, step);
+  glm::vec3 col = k.shaded ? c.shade(glm::vec3(rgba), p, d) : glm::vec3(rgba);
+  if (k.occluded) col = c.ambient(col, p);
+  if (s.depthCueK > 0.0f) col = depthCue(s, col, depth);
+  return {col, a};
+}
+
+// Front to back: C += (1 - A) a_i C_i, A += (1 - A) a_i, stop when A > 0.99. The position advances
+// incrementally; the brick is looked up only when the sample enters a new one. With the bound volume: jump
+// where nothing within reach leaves the TF's leading transparent run (as MIP does); else whole transparent
+// bricks.
+glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan) {
+  const RenderSettings& s = c.s;
+  const Scene& sc = c.sc;
+  const FastTf tfFast(sc.tf);
+  const bool linear = s.interpolation == volume::Interpolation::Linear;
+  const float transparent = sc.tf.transparentBelow(), step = m.step;
+  const volume::Volume* bound = plan.boundJump && s.mode == Mode::Composite ? sc.mipBound : nullptr;
+  const bool skip = plan.brickSkip && s.mode == Mode::Composite;
+  const int jump = volume::mipJumpSamples(step);
+  const CompositeTerms k{s.shading != Shading::None && sc.gradients != nullptr, c.occluded(),
+                         (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients,
+                         sc.gradients ? sc.gradients->maxMagnitude : 0.0f, 1.0f / std::max(1e-6f, glm::length(c.hi))};
+  glm::vec3 C(0.0f);
+  float A = 0.0f, t = m.t, brickExit = -1.0f;  // samples before brickExit lie in a brick found non-empty
+  glm::vec3 p = m.r.origin + t * m.r.direction;
+  const glm::vec3 dp = step * m.r.direction;
+  // After a sample above the transparent run the bound is not read: one of that sample's corners is above the
+  // run, and it lies within step + 2 voxels (per axis) of the next sample's voxel, so for steps up to 4 that
+  // voxel's bound, a maximum over 6 voxels, is above the run too. The packets follow the same rule.
+  constexpr float kBoundReach = static_cast<float>(volume::kMipSkipVoxels);  // the bound's radius less 2
+  bool checkBound = true;
+  for (; t <= m.t1; t += step, p += dp) {
+    if (bound && (checkBound || step > kBoundReach)) {
+      const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), c.hi));
+      if (bound->at(q.x, q.y, q.z) <= transparent) {
+        t += static_cast<float>(jump - 1) * step;  // the loop adds the last step
+        p += static_cast<float>(jump - 1) * dp;
+        continue;
+      }
+    }
+    if (skip && t > brickExit) {  // entering another brick: skip it whole when the TF makes it transparent
+      float exitT;
+      if (sc.bricks->empty[enterBrick(*sc.bricks, m.r, p, t, exitT)] != 0) {
+        skipBrick(m.r, step, exitT, t, p);
+        continue;
+      }
+      brickExit = exitT;
+    }
+    const float val = linear ? sampleLinearInside(c.v, p) : c.sampleVolume(p);
+    checkBound = !(val > transparent);
+    const glm::vec4 rgba = s.mode == Mode::Tf2d ? c.classify(val, p) : tfFast(val);
+    if (rgba.w <= 0.0f) continue;
+    const glm::vec4 ca = compositeSample(c, k, rgba, p, k.depthScale > 0 ? (t - m.t0) * k.depthScale : 0.0f, step);
+    C += (1.0f - A) * ca.w * glm::vec3(ca);
+    A += (1.0f - A) * ca.w;
+    if (A > s.earlyTermination) break;
+  }
+  return {C + (1.0f - A) * s.background, A};
+}
+
+// castRay with the render's plan (renderImage makes it once).
+glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& r, float jitter) {
   const volume::Volume& v = *sc.volume;
   const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
   const glm::vec4 bg(s.background, 0.0f);
   float t0, t1;
   if (v.empty() || !visibleRange(r, s, hi, t0, t1)) return bg;
   const float step = s.step > 1e-4f ? s.step : 1.0f;
-  const float range = v.maxValue - v.minValue;
-  Ctx c{sc, s, v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection)};
-  const glm::vec3 d = r.direction;
-  float t = t0 + jitter * step;
-
+  const Ctx c{sc, s, v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection), r.direction};
+  const March m{r, t0, t1, t0 + jitter * step, step};
   switch (s.mode) {
-    case Mode::Slicer: {
-      // The plane through the centre facing the viewer: perpendicular to the ray of the image centre;
-      // per ray, the point of the ray on the plane dot(p - centre, d) = 0.
-      const glm::vec3 centre = 0.5f * hi;
-      const float tp = glm::dot(centre - r.origin, d);
-      const glm::vec3 p = r.origin + tp * d;
-      if (tp < 0 || tp < t0 || tp > t1) return bg;  // outside the (cropped, clipped) box
-      const float g = range > 0 ? (c.sampleVolume(p) - v.minValue) / range : 0.0f;
-      return {g, g, g, 1.0f};
-    }
-    case Mode::Mip: {
-      // Maximum along the ray, normalised by the volume maximum (course). A brick whose maximum cannot raise
-      // the running maximum is skipped whole; a brick is looked up once, when the ray enters it.
-      float best = -1e30f;
-      const bool linear = s.interpolation == volume::Interpolation::Linear;
-      glm::vec3 p = r.origin + t * d;
-      const glm::vec3 dp = step * d;
-      if (linear && s.emptySpaceSkipping && sc.mipBound && sc.mipBound->dims == v.dims) {
-        // The voxel at the truncated position is within 1 voxel of p, and its bound (the largest voxel within
-        // kMipSkipVoxels + 2) covers every voxel that the samples of the next kMipSkipVoxels voxels read: where
-        // it cannot raise the maximum, jump over them (as the GPU's BOUND_SKIP).
-        const volume::Volume& bound = *sc.mipBound;
-        const int jump = volume::mipJumpSamples(step);
-        const glm::vec3 jumpP = static_cast<float>(jump) * dp;
-        const float jumpT = static_cast<float>(jump) * step;
-        while (t <= t1) {
-          const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), hi));
-          if (bound.at(q.x, q.y, q.z) <= best) {
-            t += jumpT;
-            p += jumpP;
-            continue;
-          }
-          best = std::max(best, sampleLinearInside(v, p));
-          if (best >= v.maxValue) break;
-          t += step;
-          p += dp;
-        }
-        const float g = std::clamp(best * c.valueScale, 0.0f, 1.0f);
-        return {g, g, g, 1.0f};
-      }
-      const bool skip = sc.bricks && s.emptySpaceSkipping && !sc.bricks->maxV.empty();
-      float brickExit = -1.0f;  // samples before this t lie in a brick already found worth sampling
-      for (; t <= t1; t += step, p += dp) {
-        if (skip && t > brickExit) {
-          const BrickGrid& b = *sc.bricks;
-          const glm::ivec3 bi = glm::min(glm::ivec3(glm::max(p, glm::vec3(0.0f))) >> 3, b.bricks - 1);
-          const glm::vec3 lo = glm::vec3(bi * BrickGrid::kSize);
-          float a0, a1;
-          if (!intersectBox(r, lo, lo + glm::vec3(static_cast<float>(BrickGrid::kSize)), a0, a1)) a1 = t;
-          if (b.maxV[(static_cast<size_t>(bi.z) * b.bricks.y + bi.y) * b.bricks.x + bi.x] <= best) {
-            if (a1 > t + step) {
-              t += std::floor((a1 - t) / step) * step;  // stay on the sample lattice
-              p = r.origin + t * d;
-            }
-            continue;
-          }
-          brickExit = a1;
-        }
-        best = std::max(best, linear ? sampleLinearInside(v, p) : c.sampleVolume(p));
-        if (best >= v.maxValue) break;  // nothing can exceed the volume maximum
-      }
-      const float g = std::clamp(best * c.valueScale, 0.0f, 1.0f);
-      return {g, g, g, 1.0f};
-    }
-    case Mode::Average: {
-      double sum = 0.0;
-      int n = 0;
-      for (; t <= t1; t += step, ++n) sum += c.sampleVolume(r.origin + t * d);
-      const float g = n ? std::clamp(static_cast<float>(sum / n) * c.valueScale, 0.0f, 1.0f) : 0.0f;
-      return {g, g, g, 1.0f};
-    }
-    case Mode::Iso: {
-      // First sample at or above the iso value, refined by bisection on [t - step, t].
-      float prevT = t;
-      for (; t <= t1; prevT = t, t += step) {
-        const glm::vec3 p = r.origin + t * d;
-        if (c.sampleVolume(p) < s.isoValue) continue;
-        float hitT = t;
-        if (s.bisection && t > t0 + jitter * step) {
-          float a = prevT, b = t;
-          for (int i = 0; i < s.bisectionSteps; ++i) {
-            const float m = 0.5f * (a + b), f = c.sampleVolume(r.origin + m * d);
-            if (std::fabs(f - s.isoValue) < 0.01f) {
-              b = m;
-              break;
-            }
-            (f >= s.isoValue ? b : a) = m;
-          }
-          hitT = b;
-        }
-        const glm::vec3 hit = r.origin + hitT * d;
-        glm::vec3 col = c.shade(s.isoColor, hit, d);
-        if (c.occluded()) col = c.ambient(col, hit);
-        return {col, 1.0f};
-      }
-      return bg;
-    }
-    case Mode::Mida: {
-      // Bruckner and Groller 2009, maximum intensity difference accumulation. delta = the increase of
-      // the running maximum (normalised values); beta = 1 - delta (1 + gamma) for gamma <= 0; gamma > 0
-      // blends the result towards MIP.
-      const float g = std::clamp(s.midaGamma, -1.0f, 1.0f);
-      glm::vec3 C(0.0f);
-      float A = 0.0f, maxN = 0.0f;
-      const float inv = range > 0 ? 1.0f / range : 0.0f;
-      for (; t <= t1; t += step) {
-        const glm::vec3 p = r.origin + t * d;
-        const float val = c.sampleVolume(p), n = std::clamp((val - v.minValue) * inv, 0.0f, 1.0f);
-        glm::vec4 rgba = c.classify(val, p);
-        const float delta = n > maxN ? n - maxN : 0.0f;
-        maxN = std::max(maxN, n);
-        if (rgba.w <= 0.0f) continue;
-        rgba.w = correctOpacity(rgba.w, step);
-        glm::vec3 col = c.shade(glm::vec3(rgba), p, d);
-        if (c.occluded()) col = c.ambient(col, p);
-        const float beta = 1.0f - delta * (1.0f + std::min(g, 0.0f));
-        C = beta * C + (1.0f - beta * A) * rgba.w * col;
-        A = beta * A + (1.0f - beta * A) * rgba.w;
-        if (A > s.earlyTermination && g <= -1.0f) break;
-      }
-      if (g > 0.0f) {
-        // The MIP end: the TF's colour and opacity at the maximum (premultiplied), blended in by gamma.
-        const glm::vec4 mip = c.classify(v.minValue + maxN * range, r.origin);
-        const float aMax = std::clamp(mip.w, 0.0f, 1.0f);
-        C = glm::mix(C, glm::vec3(mip) * aMax, g);
-        A = glm::mix(A, aMax, g);
-      }
-      return {C + (1.0f - A) * s.background, A};
-    }
+    case Mode::Slicer:
+      return castSlicer(c, m, bg);
+    case Mode::Mip:
+      return castMip(c, m, plan);
+    case Mode::Average:
+      return castAverage(c, m);
+    case Mode::Iso:
+      return castIso(c, m, jitter, bg);
+    case Mode::Mida:
+      return castMida(c, m);
     case Mode::Composite:
-    case Mode::Tf2d: {
-      // Front to back: C += (1 - A) a_i C_i, A += (1 - A) a_i, stop when A > 0.99. The position advances
-      // incrementally; the brick is looked up only when the sample enters a new one.
-      glm::vec3 C(0.0f);
-      float A = 0.0f;
-      const FastTf tfFast(sc.tf);
-      const bool linear = s.interpolation == volume::Interpolation::Linear;
-      // With the bound volume: jump where nothing within reach leaves the TF's leading transparent run (as MIP
-      // does, see there); else whole transparent bricks.
-      const float transparent = sc.tf.transparentBelow();
-      const bool boundSkip = s.mode == Mode::Composite && linear && s.emptySpaceSkipping && sc.mipBound &&
-                             sc.mipBound->dims == v.dims && transparent > std::numeric_limits<float>::lowest();
-      const bool skip =
-          !boundSkip && s.mode == Mode::Composite && sc.bricks && s.emptySpaceSkipping && !sc.bricks->empty.empty();
-      const volume::Volume* bound = boundSkip ? sc.mipBound : nullptr;
-      const int jump = volume::mipJumpSamples(step);
-      const bool shaded = s.shading != Shading::None && sc.gradients;
-      const bool occluded = c.occluded();
-      const bool illustrate = (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients;
-      const float gMax = sc.gradients ? sc.gradients->maxMagnitude : 0.0f;
-      const float depthScale = 1.0f / std::max(1e-6f, glm::length(hi));  // depth 0..1 across the box diagonal
-      const float opacityExp = step;
-      float brickExit = -1.0f;  // samples before this t lie in a brick already found non-empty
-      glm::vec3 p = r.origin + t * d;
-      const glm::vec3 dp = step * d;
-      // After a sample above the transparent run the bound is not read: one of that sample's corners is above the
-      // run, and it lies within step + 2 voxels (per axis) of the next sample's voxel, so for steps up to 4 that
-      // voxel's bound, a maximum over 6 voxels, is above the run too. The packets follow the same rule.
-      constexpr float kBoundReach = static_cast<float>(volume::kMipSkipVoxels);  // the bound's radius less 2
-      bool checkBound = true;
-      for (; t <= t1; t += step, p += dp) {
-        if (bound && (checkBound || step > kBoundReach)) {
-          const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), hi));
-          if (bound->at(q.x, q.y, q.z) <= transparent) {
-            t += static_cast<float>(jump - 1) * step;  // the loop adds the last step
-            p += static_cast<float>(jump - 1) * dp;
-            continue;
-          }
-        }
-        if (skip && t > brickExit) {
-          // Entering another brick: look it up once, skip it whole when the TF makes it transparent.
-          const BrickGrid& b = *sc.bricks;
-          const glm::ivec3 bi = glm::min(glm::ivec3(glm::max(p, glm::vec3(0.0f))) >> 3, b.bricks - 1);
-          const glm::vec3 lo = glm::vec3(bi * BrickGrid::kSize);
-          float a0, a1;
-          if (!intersectBox(r, lo, lo + glm::vec3(static_cast<float>(BrickGrid::kSize)), a0, a1)) a1 = t;
-          if (b.empty[(static_cast<size_t>(bi.z) * b.bricks.y + bi.y) * b.bricks.x + bi.x] != 0) {
-            if (a1 > t + step) {
-              t += std::floor((a1 - t) / step) * step;  // stay on the sample lattice
-              p = r.origin + t * d;
-            }
-            continue;
-          }
-          brickExit = a1;
-        }
-        const float val = linear ? sampleLinearInside(v, p) : c.sampleVolume(p);
-        checkBound = !(val > transparent);
-        glm::vec4 rgba = s.mode == Mode::Tf2d ? c.classify(val, p) : tfFast(val);
-        if (rgba.w <= 0.0f) continue;
-        if (illustrate) {
-          const glm::vec3 gv = c.gradient(p);
-          const float gl = glm::length(gv);
-          rgba.w =
-              std::min(1.0f, rgba.w * illustrationOpacityFactor(s, gl, gMax, gl > 1e-6f ? glm::dot(gv / gl, d) : 1.0f));
-        }
-        const float a = opacityExp == 1.0f ? std::min(rgba.w, 1.0f) : correctOpacity(rgba.w, opacityExp);
-        glm::vec3 col = shaded ? c.shade(glm::vec3(rgba), p, d) : glm::vec3(rgba);
-        if (occluded) col = c.ambient(col, p);
-        if (s.depthCueK > 0.0f) col = depthCue(s, col, depthScale > 0 ? (t - t0) * depthScale : 0.0f);
-        C += (1.0f - A) * a * col;
-        A += (1.0f - A) * a;
-        if (A > s.earlyTermination) break;
-      }
-      return {C + (1.0f - A) * s.background, A};
-    }
+    case Mode::Tf2d:
+      return castComposite(c, m, plan);
   }
   return bg;
+}
+}  // namespace
+
+glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float jitter) {
+  return castRayPlanned(sc, s, planMarch(sc, s), r, jitter);
 }
 
 bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& r, float& tHit, float& value) {
@@ -419,18 +470,8 @@ bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& r, float& tHi
     const float val = f(t);
     if (s.mode == Mode::Iso) {
       if (val < s.isoValue) continue;
-      float a = prev, b = t;
-      if (s.bisection && t > t0)
-        for (int i = 0; i < s.bisectionSteps; ++i) {
-          const float m = 0.5f * (a + b), fm = f(m);
-          if (std::fabs(fm - s.isoValue) < 0.01f) {
-            b = m;
-            break;
-          }
-          (fm >= s.isoValue ? b : a) = m;
-        }
-      tHit = b;
-      value = f(b);
+      tHit = s.bisection && t > t0 ? bisectIso(f, prev, t, s.isoValue, s.bisectionSteps) : t;
+      value = f(tHit);
       return true;
     }
     const float a = correctOpacity(sc.tf.lookup(val).w, step);
@@ -451,8 +492,8 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   out.pixels.assign(static_cast<size_t>(w) * h, glm::vec4(s.background, 0.0f));
   if (!sc.volume || sc.volume->empty() || w <= 0 || h <= 0) return true;
   constexpr int kTile = 16;
-  const bool mipPackets = detail::mipPacketApplies(sc, s), compositePackets = detail::compositePacketApplies(sc, s);
-  const bool packets = mipPackets || compositePackets;
+  const MarchPlan plan = planMarch(sc, s);  // once per render: skipping and packets
+  const bool mipPackets = plan.mipPackets, packets = plan.mipPackets || plan.compositePackets;
   const int tx = (w + kTile - 1) / kTile, ty = (h + kTile - 1) / kTile;
   std::atomic<bool> stopped{false};
   tbb::parallel_for(0, tx * ty, [&](int tile) {
@@ -488,7 +529,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
       }
       for (int x = x0; x < x1; ++x) {
         const Ray r = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
-        out.at(x, y) = castRay(sc, s, r, s.jitter ? jitterOffset(x, y, s.jitterSeed) : 0.0f);
+        out.at(x, y) = castRayPlanned(sc, s, plan, r, s.jitter ? jitterOffset(x, y, s.jitterSeed) : 0.0f);
       }
       ++y;
     }
