@@ -81,6 +81,95 @@ std::vector<float> occlusionOpacity(const RenderSettings& s, const volume::Volum
   return voxelOpacity(v, tf);
 }
 
+namespace {
+// The mean opacity that short rays from grid point p collect over the directions (those out of the material
+// only, when `out` is not zero).
+float occlusionAt(const std::vector<float>& opacity, glm::ivec3 dims, glm::vec3 p, glm::vec3 out,
+                  const std::vector<glm::vec3>& dirs, int steps) {
+  const bool half = out != glm::vec3(0.0f);
+  float sum = 0.0f;
+  int used = 0;
+  for (const glm::vec3& d : dirs) {
+    if (half && glm::dot(d, out) <= 0.0f) continue;
+    ++used;
+    float transparency = 1.0f;
+    for (int j = 1; j <= steps && transparency > 0.01f; ++j)
+      transparency *= 1.0f - opacityAt(opacity, dims, p + static_cast<float>(j) * d);
+    sum += 1.0f - transparency;
+  }
+  return used ? sum / static_cast<float>(used) : 0.0f;
+}
+
+// The direction out of the material at a voxel (down the gradient), or zero where the gradient vanishes.
+glm::vec3 outward(const volume::GradientVolume* gradients, glm::ivec3 voxel) {
+  if (!gradients) return glm::vec3(0.0f);
+  const glm::vec3 g = gradients->at(voxel.x, voxel.y, voxel.z);
+  const float len = glm::length(g);
+  return len > 1e-6f * std::max(1.0f, gradients->maxMagnitude) ? -g / len : glm::vec3(0.0f);
+}
+
+size_t gridIndex(glm::ivec3 n, int x, int y, int z) {
+  return (static_cast<size_t>(z) * n.y + y) * n.x + x;
+}
+
+// Grid points inside opaque material (opacity >= 0.5) take the mean of their neighbours seen from the
+// outside, two layers deep: a surface between two grid points then interpolates (and is smoothed) between
+// values seen from the outside, not towards a buried point's occlusion (which would band along the grid).
+std::vector<float> fillBuried(const OcclusionVolume& o, const std::vector<float>& opacity, glm::ivec3 dims) {
+  std::vector<uint8_t> known(o.data.size());
+  for (int z = 0; z < o.dims.z; ++z)
+    for (int y = 0; y < o.dims.y; ++y)
+      for (int x = 0; x < o.dims.x; ++x) {
+        const glm::ivec3 v = glm::min(glm::ivec3(x, y, z) * o.stride, dims - 1);
+        known[gridIndex(o.dims, x, y, z)] = opacity[gridIndex(dims, v.x, v.y, v.z)] < 0.5f ? 1 : 0;
+      }
+  std::vector<float> filled = o.data;
+  for (int layer = 0; layer < 2; ++layer) {
+    std::vector<uint8_t> nowKnown = known;
+    tbb::parallel_for(0, o.dims.z, [&](int z) {
+      for (int y = 0; y < o.dims.y; ++y)
+        for (int x = 0; x < o.dims.x; ++x) {
+          const size_t i = gridIndex(o.dims, x, y, z);
+          if (known[i]) continue;
+          float sum = 0.0f;
+          int n = 0;
+          for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                const glm::ivec3 q(x + dx, y + dy, z + dz);
+                if (glm::any(glm::lessThan(q, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(q, o.dims))) continue;
+                const size_t j = gridIndex(o.dims, q.x, q.y, q.z);
+                if (!known[j]) continue;
+                sum += filled[j];
+                ++n;
+              }
+          if (n) filled[i] = sum / static_cast<float>(n), nowKnown[i] = 1;
+        }
+    });
+    known.swap(nowKnown);
+  }
+  return filled;
+}
+
+// One [1 2 1] / 4 pass per axis over `filled` smooths the lattice of the coarse grid points out of the
+// picture; the result goes into o.data.
+void smoothGrid(OcclusionVolume& o, std::vector<float> filled) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const glm::ivec3 e(axis == 0, axis == 1, axis == 2);
+    tbb::parallel_for(0, o.dims.z, [&](int z) {
+      for (int y = 0; y < o.dims.y; ++y)
+        for (int x = 0; x < o.dims.x; ++x) {
+          const glm::ivec3 q(x, y, z), a = glm::max(q - e, glm::ivec3(0)), b = glm::min(q + e, o.dims - 1);
+          auto f = [&](glm::ivec3 i) { return filled[gridIndex(o.dims, i.x, i.y, i.z)]; };
+          o.data[gridIndex(o.dims, x, y, z)] = 0.25f * (f(a) + 2.0f * f(q) + f(b));
+        }
+    });
+    filled.swap(o.data);
+  }
+  o.data = std::move(filled);
+}
+}  // namespace
+
 OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opacity, float radius, int samples,
                                  int stride, const volume::GradientVolume* gradients, const std::atomic<bool>* cancel,
                                  std::atomic<float>* progress) {
@@ -104,79 +193,13 @@ OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opac
     for (int y = 0; y < o.dims.y; ++y)
       for (int x = 0; x < o.dims.x; ++x) {
         const glm::ivec3 voxel = glm::min(glm::ivec3(x, y, z) * o.stride, dims - 1);
-        const glm::vec3 p(voxel);
-        glm::vec3 out(0.0f);  // down the gradient: out of the material
-        if (hemisphere) {
-          const glm::vec3 g = gradients->at(voxel.x, voxel.y, voxel.z);
-          const float len = glm::length(g);
-          if (len > 1e-6f * std::max(1.0f, gradients->maxMagnitude)) out = -g / len;
-        }
-        const bool half = out != glm::vec3(0.0f);
-        float sum = 0.0f;
-        int used = 0;
-        for (const glm::vec3& d : dirs) {
-          if (half && glm::dot(d, out) <= 0.0f) continue;
-          ++used;
-          float transparency = 1.0f;
-          for (int j = 1; j <= steps && transparency > 0.01f; ++j)
-            transparency *= 1.0f - opacityAt(opacity, dims, p + static_cast<float>(j) * d);
-          sum += 1.0f - transparency;
-        }
-        o.data[(static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x] = used ? sum / static_cast<float>(used) : 0.0f;
+        const glm::vec3 out = outward(hemisphere ? gradients : nullptr, voxel);  // out of the material
+        o.data[gridIndex(o.dims, x, y, z)] = occlusionAt(opacity, dims, glm::vec3(voxel), out, dirs, steps);
       }
     if (progress) progress->store(static_cast<float>(++slicesDone) / static_cast<float>(o.dims.z));
   });
   if (stopped) return {};
-  // Grid points inside opaque material (opacity >= 0.5) take the mean of their neighbours seen from the
-  // outside, two layers deep: a surface between two grid points then interpolates (and is smoothed) between
-  // values seen from the outside, not towards a buried point's occlusion (which would band along the grid).
-  std::vector<uint8_t> known(o.data.size());
-  for (int z = 0; z < o.dims.z; ++z)
-    for (int y = 0; y < o.dims.y; ++y)
-      for (int x = 0; x < o.dims.x; ++x) {
-        const glm::ivec3 v = glm::min(glm::ivec3(x, y, z) * o.stride, dims - 1);
-        known[(static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x] =
-            opacity[(static_cast<size_t>(v.z) * dims.y + v.y) * dims.x + v.x] < 0.5f ? 1 : 0;
-      }
-  std::vector<float> filled = o.data;
-  for (int layer = 0; layer < 2; ++layer) {
-    std::vector<uint8_t> nowKnown = known;
-    tbb::parallel_for(0, o.dims.z, [&](int z) {
-      for (int y = 0; y < o.dims.y; ++y)
-        for (int x = 0; x < o.dims.x; ++x) {
-          const size_t i = (static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x;
-          if (known[i]) continue;
-          float sum = 0.0f;
-          int n = 0;
-          for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-              for (int dx = -1; dx <= 1; ++dx) {
-                const glm::ivec3 q(x + dx, y + dy, z + dz);
-                if (glm::any(glm::lessThan(q, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(q, o.dims))) continue;
-                const size_t j = (static_cast<size_t>(q.z) * o.dims.y + q.y) * o.dims.x + q.x;
-                if (!known[j]) continue;
-                sum += filled[j];
-                ++n;
-              }
-          if (n) filled[i] = sum / static_cast<float>(n), nowKnown[i] = 1;
-        }
-    });
-    known.swap(nowKnown);
-  }
-  // One [1 2 1] / 4 pass per axis smooths the lattice of the coarse grid points out of the picture.
-  for (int axis = 0; axis < 3; ++axis) {
-    const glm::ivec3 e(axis == 0, axis == 1, axis == 2);
-    tbb::parallel_for(0, o.dims.z, [&](int z) {
-      for (int y = 0; y < o.dims.y; ++y)
-        for (int x = 0; x < o.dims.x; ++x) {
-          const glm::ivec3 q(x, y, z), a = glm::max(q - e, glm::ivec3(0)), b = glm::min(q + e, o.dims - 1);
-          auto f = [&](glm::ivec3 i) { return filled[(static_cast<size_t>(i.z) * o.dims.y + i.y) * o.dims.x + i.x]; };
-          o.data[(static_cast<size_t>(z) * o.dims.y + y) * o.dims.x + x] = 0.25f * (f(a) + 2.0f * f(q) + f(b));
-        }
-    });
-    filled.swap(o.data);
-  }
-  o.data = std::move(filled);
+  smoothGrid(o, fillBuried(o, opacity, dims));
   return o;
 }
 
