@@ -344,7 +344,7 @@ json toJson(const AppState& s) {
   return j;
 }
 
-void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
+void preprocessingFrom(const json& j, ViewSettings& s) {
   const json& pp = sub(j, "preprocessing");
   flag(pp, "quantize", s.preprocessing.quantize);
   num(pp, "bits", s.preprocessing.bits);
@@ -352,12 +352,16 @@ void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::ve
   flag(pp, "gradients", s.preprocessing.gradients);
   if (pp.contains("gradientPart"))
     s.preprocessing.gradientPart = enumFrom(pp["gradientPart"], kGradientNames, s.preprocessing.gradientPart);
+}
+
+void colormapFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
   const json& cm = sub(j, "colormap");
   auto& m = s.colormap.mapping;
   if (cm.contains("name") && cm["name"].is_string()) {
     try {
       s.colormap.kind = color::colormapFromName(cm["name"].get<std::string>());
-    } catch (const Error&) {
+    } catch (const Error& e) {
+      warnings.push_back("session key '" + prefix + "colormap.name' ignored: " + e.what());
     }
   }
   num(cm, "numColors", s.colormap.numColors);
@@ -374,6 +378,9 @@ void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::ve
   if (cm.contains("custom") && cm["custom"].is_array())
     for (size_t i = 0; i < 3 && i < cm["custom"].size(); ++i) rgbFrom(cm["custom"][i], s.colormap.custom[i]);
   flag(cm, "linearFilter", s.colormap.linearFilter);
+}
+
+void heightplotFrom(const json& j, ViewSettings& s) {
   const json& hp = sub(j, "heightplot");
   auto& h = s.heightplot;
   num(hp, "heightScale", h.heightScale);
@@ -388,6 +395,9 @@ void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::ve
   floats(hp, "light", h.light, 3);
   flag(hp, "wireframe", h.wireframe);
   cameraFrom(sub(hp, "camera"), h.camera);
+}
+
+void isolinesFrom(const json& j, ViewSettings& s) {
   const json& il = sub(j, "isolines");
   auto& is = s.isolines;
   flag(il, "enabled", is.enabled);
@@ -404,7 +414,9 @@ void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::ve
   num(il, "lineWidth", is.lineWidth);
   flag(il, "labels", is.labels);
   str(il, "exportPath", is.exportPath);
-  raycasterFrom(sub(j, "raycaster"), s.raycaster, prefix + "raycaster.", warnings);
+}
+
+void shadertoyFrom(const json& j, ViewSettings& s) {
   const json& st = sub(j, "shadertoy");
   str(st, "file", s.shadertoy.file);
   flag(st, "paused", s.shadertoy.paused);
@@ -429,6 +441,15 @@ void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::ve
       str(b, "file", s.shadertoy.buffers[i].file);
       if (b.contains("channels")) channelsFrom(b["channels"], s.shadertoy.buffers[i].channels);
     }
+}
+
+void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
+  preprocessingFrom(j, s);
+  colormapFrom(j, s, prefix, warnings);
+  heightplotFrom(j, s);
+  isolinesFrom(j, s);
+  raycasterFrom(sub(j, "raycaster"), s.raycaster, prefix + "raycaster.", warnings);
+  shadertoyFrom(j, s);
 }
 
 void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {

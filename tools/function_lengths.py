@@ -50,7 +50,7 @@ def main():
             for n, line, header in functions(f):
                 found.append((n, f"{f}:{line}", header))
     found.sort(reverse=True)
-    for n, where, header in found[:15]:
+    for n, where, header in found[: 3 if limit is not None else 15]:
         print(f"{n:5d}  {where}  {header}")
     if limit is not None and found and found[0][0] > limit:
         print(f"error: functions: the longest is {found[0][0]} lines (limit {limit})")

@@ -2,7 +2,6 @@
 // words, and its source. One place, so a test can check that every panel has one.
 #include "panels/help.h"
 
-#include <map>
 #include <string>
 
 namespace vislab::app {
@@ -15,89 +14,98 @@ const std::vector<std::string>& panelNames() {
   return names;
 }
 
+namespace {
+// Each panel's text by title.
+struct HelpEntry {
+  const char* panel;
+  const char* text;
+};
+constexpr HelpEntry kHelp[] = {
+    {"Compare",
+     "A/B compare: 'Compare' copies the current settings (A) into B; from then on the panels edit A or B "
+     "(the toggle) and the view shows both, with the same camera, simulation and time: side by side (each at "
+     "half the width), a wipe (A left of the line, B right; drag the line), or the difference |A - B| per "
+     "channel, multiplied by the gain. The list names every setting that differs, A's value first. Sessions "
+     "store B as 'compare.b'; a session may name only what B changes."},
+    {"Simulation",
+     "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "
+     "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "
+     "cell back by dt u, sample bilinearly); in Fourier space viscosity damps each wave by exp(-|k|^2 dt "
+     "visc) and the projection u_hat -= k (k . u_hat) / |k|^2 removes divergence; finally the density, "
+     "damped x0.995, is advected by the new velocity. The grid wraps left-right and top-bottom."},
+    {"Preprocessing",
+     "Order: quantize, blur, gradients (each optional). Quantization: u = round(255 (x - min) / (max - min)), "
+     "q = floor(u / 2^(8-n)). Gaussian: 3x3 binomial kernel / 16. Sobel (course kernels as convolutions): "
+     "gx = sum over rows of (1, 2, 1)-weighted f(x+1) - f(x-1), gy likewise over columns; magnitude "
+     "sqrt(gx^2 + gy^2), direction atan2(gy, gx). All wrap around the periodic grid."},
+    {"Colormap",
+     "Values are clamped to [min, max], turned into a position t in [0, 1] (linear, logarithmic, or two "
+     "halves around a diverging centre) and coloured with band floor(t N) of an N-colour table. The table "
+     "samples the map at t_k = k / (N - 1); for Turbo (Mikhailov, Google 2019) that is position k / (N - 1) * 255 "
+     "of the published 256-entry table, interpolated between neighbours. viridis and cividis are perceptually "
+     "uniform; 'cyclic' (twilight) suits directions."},
+    {"Height plot",
+     "Each grid sample is a vertex at (x, y, s h(x, y)). Normals come from central differences, wrapping "
+     "around: n = normalize(-s dh/dx, -s dh/dy, 1) with dh/dx = (h(x+1) - h(x-1)) / 2. The vertex shader "
+     "computes Phong's reflection (Gouraud shading); the fragment shader maps the value through the "
+     "colormap with clamping, or shows the gradient, or the bivariate map."},
+    {"Isolines",
+     "Marching squares: each cell's corners v0 (bottom-left), v1, v2, v3 (counter-clockwise) give a case "
+     "index b0 | b1<<1 | b2<<2 | b3<<3 with b_k = v_k > rho; a 16-entry table says which edges the line "
+     "crosses. End points sit at edge midpoints, or at t = (rho - va) / (vb - va) along the edge. Segments "
+     "that share an edge are joined into polylines; the smoke grid wraps, so cells across the border count too."},
+    {"Raycaster",
+     "For each pixel a ray enters the volume box [0, dims - 1] and is sampled every `step` voxels. Slicer: "
+     "the plane through the centre facing you. MIP: the largest sample / the volume maximum. Average: the "
+     "mean sample. Iso-surface: the first sample >= iso, refined by bisection, Phong-shaded with the gradient "
+     "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
+     "8^3 voxels that the TF makes transparent are skipped."},
+    {"Compositing",
+     "How the samples along a ray become a pixel, for the CPU and the GPU ray caster alike. Every `step` voxels "
+     "a sample is classified by the TF; its opacity is corrected for the step, a = 1 - (1 - a_tf)^step, and "
+     "composited front to back, C += (1 - A) a C_i, A += (1 - A) a, until A exceeds the early-termination "
+     "threshold. MIP keeps the largest sample, average the mean, iso-surface the first sample >= iso "
+     "(refined by bisection), MIDA (Bruckner and Groller 2009) blends compositing and MIP by gamma. Jitter "
+     "shifts each pixel's first sample by a hashed offset in [0, step) against wood-grain rings. The "
+     "illustration terms (Rheingans and Ebert 2001) scale the opacity at boundaries and silhouettes and fade "
+     "far samples towards the background."},
+    {"Lighting",
+     "Shading of samples and iso-surfaces with the gradient as normal, by central ((f(x+1) - f(x-1)) / 2) or "
+     "intermediate (f(x+1) - f(x)) differences. Phong: k_a c + k_d c max(N . L, 0) + k_s (R . V)^alpha, two-"
+     "sided (N flipped to face the eye); the light shines from the eye or along a fixed direction. Gooch et "
+     "al. 1998: cool-to-warm, k_cool = (0, 0, k_blue) + alpha c, k_warm = (k_yellow, k_yellow, 0) + beta c "
+     "mixed by (1 + N . L) / 2, with silhouette darkening min(1, |N . V| / edge). Ambient occlusion: the "
+     "colour times 1 - strength x the opacity that short rays collect around the sample."},
+    {"Transfer function",
+     "Control points (value, RGBA) in data units; colour and opacity are interpolated linearly between "
+     "them and held constant beyond the ends. The ray caster reads a 1024-entry table of this function. "
+     "Course default: (0, black, 0), (0.7 max, grey 0.7, 0.03), (max, white, 1)."},
+    {"2D transfer function",
+     "Kniss et al. 2002: x = value, y = gradient magnitude; a triangle with its apex at (I, 0) and top "
+     "corners at (I +- r, max |grad|). At gradient magnitude g its half-width is w = r g / max, and the "
+     "opacity is a (1 - |v - I| / w), largest on the line through the apex. Boundaries between materials "
+     "have high gradients, so they light up inside the triangle. Background: log counts of the volume."},
+    {"ShaderToy",
+     "A ShaderToy shader defines mainImage(out vec4 fragColor, in vec2 fragCoord). The lab adds a prolog "
+     "(shaders/shadertoy_prolog.glsl) that declares iResolution, iTime, iTimeDelta, iFrame, iFrameRate, iMouse, "
+     "iDate, "
+     "iChannel0..3 and calls mainImage, and maps compile errors back to the shader's own lines. Comments on uniforms "
+     "become widgets: // @range MIN MAX = D, // @choice A B C, // @direction, // @color; #define X // @toggle "
+     "becomes "
+     "a checkbox (the program is rebuilt). Course shaders: compositing (accumulation, MIP, average), lighting "
+     "(intermediate or central differences, Blinn-Phong), and both combined."},
+    {"Shader log",
+     "Every program's files and includes are polled a few times a second. When a file's time or size changes "
+     "and its assembled text differs, the program is rebuilt; a failed build keeps the previous program drawing "
+     "and its errors appear here as file:line (shaders/lib/x.glsl:42: ...), translated through the include line "
+     "map."},
+};
+}  // namespace
+
 const char* helpText(const std::string& panel) {
-  static const std::map<std::string, const char*> texts = {
-      {"Compare",
-       "A/B compare: 'Compare' copies the current settings (A) into B; from then on the panels edit A or B "
-       "(the toggle) and the view shows both, with the same camera, simulation and time: side by side (each at "
-       "half the width), a wipe (A left of the line, B right; drag the line), or the difference |A - B| per "
-       "channel, multiplied by the gain. The list names every setting that differs, A's value first. Sessions "
-       "store B as 'compare.b'; a session may name only what B changes."},
-      {"Simulation",
-       "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "
-       "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "
-       "cell back by dt u, sample bilinearly); in Fourier space viscosity damps each wave by exp(-|k|^2 dt "
-       "visc) and the projection u_hat -= k (k . u_hat) / |k|^2 removes divergence; finally the density, "
-       "damped x0.995, is advected by the new velocity. The grid wraps left-right and top-bottom."},
-      {"Preprocessing",
-       "Order: quantize, blur, gradients (each optional). Quantization: u = round(255 (x - min) / (max - min)), "
-       "q = floor(u / 2^(8-n)). Gaussian: 3x3 binomial kernel / 16. Sobel (course kernels as convolutions): "
-       "gx = sum over rows of (1, 2, 1)-weighted f(x+1) - f(x-1), gy likewise over columns; magnitude "
-       "sqrt(gx^2 + gy^2), direction atan2(gy, gx). All wrap around the periodic grid."},
-      {"Colormap",
-       "Values are clamped to [min, max], turned into a position t in [0, 1] (linear, logarithmic, or two "
-       "halves around a diverging centre) and coloured with band floor(t N) of an N-colour table. The table "
-       "samples the map at t_k = k / (N - 1); for Turbo (Mikhailov, Google 2019) that is position k / (N - 1) * 255 "
-       "of the published 256-entry table, interpolated between neighbours. viridis and cividis are perceptually "
-       "uniform; 'cyclic' (twilight) suits directions."},
-      {"Height plot",
-       "Each grid sample is a vertex at (x, y, s h(x, y)). Normals come from central differences, wrapping "
-       "around: n = normalize(-s dh/dx, -s dh/dy, 1) with dh/dx = (h(x+1) - h(x-1)) / 2. The vertex shader "
-       "computes Phong's reflection (Gouraud shading); the fragment shader maps the value through the "
-       "colormap with clamping, or shows the gradient, or the bivariate map."},
-      {"Isolines",
-       "Marching squares: each cell's corners v0 (bottom-left), v1, v2, v3 (counter-clockwise) give a case "
-       "index b0 | b1<<1 | b2<<2 | b3<<3 with b_k = v_k > rho; a 16-entry table says which edges the line "
-       "crosses. End points sit at edge midpoints, or at t = (rho - va) / (vb - va) along the edge. Segments "
-       "that share an edge are joined into polylines; the smoke grid wraps, so cells across the border count too."},
-      {"Raycaster",
-       "For each pixel a ray enters the volume box [0, dims - 1] and is sampled every `step` voxels. Slicer: "
-       "the plane through the centre facing you. MIP: the largest sample / the volume maximum. Average: the "
-       "mean sample. Iso-surface: the first sample >= iso, refined by bisection, Phong-shaded with the gradient "
-       "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
-       "8^3 voxels that the TF makes transparent are skipped."},
-      {"Compositing",
-       "How the samples along a ray become a pixel, for the CPU and the GPU ray caster alike. Every `step` voxels "
-       "a sample is classified by the TF; its opacity is corrected for the step, a = 1 - (1 - a_tf)^step, and "
-       "composited front to back, C += (1 - A) a C_i, A += (1 - A) a, until A exceeds the early-termination "
-       "threshold. MIP keeps the largest sample, average the mean, iso-surface the first sample >= iso "
-       "(refined by bisection), MIDA (Bruckner and Groller 2009) blends compositing and MIP by gamma. Jitter "
-       "shifts each pixel's first sample by a hashed offset in [0, step) against wood-grain rings. The "
-       "illustration terms (Rheingans and Ebert 2001) scale the opacity at boundaries and silhouettes and fade "
-       "far samples towards the background."},
-      {"Lighting",
-       "Shading of samples and iso-surfaces with the gradient as normal, by central ((f(x+1) - f(x-1)) / 2) or "
-       "intermediate (f(x+1) - f(x)) differences. Phong: k_a c + k_d c max(N . L, 0) + k_s (R . V)^alpha, two-"
-       "sided (N flipped to face the eye); the light shines from the eye or along a fixed direction. Gooch et "
-       "al. 1998: cool-to-warm, k_cool = (0, 0, k_blue) + alpha c, k_warm = (k_yellow, k_yellow, 0) + beta c "
-       "mixed by (1 + N . L) / 2, with silhouette darkening min(1, |N . V| / edge). Ambient occlusion: the "
-       "colour times 1 - strength x the opacity that short rays collect around the sample."},
-      {"Transfer function",
-       "Control points (value, RGBA) in data units; colour and opacity are interpolated linearly between "
-       "them and held constant beyond the ends. The ray caster reads a 1024-entry table of this function. "
-       "Course default: (0, black, 0), (0.7 max, grey 0.7, 0.03), (max, white, 1)."},
-      {"2D transfer function",
-       "Kniss et al. 2002: x = value, y = gradient magnitude; a triangle with its apex at (I, 0) and top "
-       "corners at (I +- r, max |grad|). At gradient magnitude g its half-width is w = r g / max, and the "
-       "opacity is a (1 - |v - I| / w), largest on the line through the apex. Boundaries between materials "
-       "have high gradients, so they light up inside the triangle. Background: log counts of the volume."},
-      {"ShaderToy",
-       "A ShaderToy shader defines mainImage(out vec4 fragColor, in vec2 fragCoord). The lab adds a prolog "
-       "(shaders/shadertoy_prolog.glsl) that declares iResolution, iTime, iTimeDelta, iFrame, iFrameRate, iMouse, "
-       "iDate, "
-       "iChannel0..3 and calls mainImage, and maps compile errors back to the shader's own lines. Comments on uniforms "
-       "become widgets: // @range MIN MAX = D, // @choice A B C, // @direction, // @color; #define X // @toggle "
-       "becomes "
-       "a checkbox (the program is rebuilt). Course shaders: compositing (accumulation, MIP, average), lighting "
-       "(intermediate or central differences, Blinn-Phong), and both combined."},
-      {"Shader log",
-       "Every program's files and includes are polled a few times a second. When a file's time or size changes "
-       "and its assembled text differs, the program is rebuilt; a failed build keeps the previous program drawing "
-       "and its errors appear here as file:line (shaders/lib/x.glsl:42: ...), translated through the include line "
-       "map."},
-  };
-  const auto it = texts.find(panel);
-  return it == texts.end() ? "" : it->second;
+  for (const auto& e : kHelp)
+    if (panel == e.panel) return e.text;
+  return "";
 }
 
 }  // namespace vislab::app

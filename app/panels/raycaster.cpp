@@ -51,13 +51,44 @@ bool fileBrowser(std::string& folder, std::string& chosen) {
   ImGui::EndChild();
   return picked;
 }
-}  // namespace
+// The raw dialog: the file's layout, given by the user.
+void drawRawPopup(RawLayout& raw, VolumeRequests& req) {
+  if (!ImGui::BeginPopup("Open raw volume")) return;
+  ImGui::InputText("file", &raw.path);
+  ImGui::InputInt3("dims x y z", raw.dims);
+  ImGui::Combo("voxel type", &raw.type, "uint8\0int8\0uint16\0int16\0uint32\0int32\0float32\0float64\0");
+  ImGui::Checkbox("big-endian", &raw.bigEndian);
+  ImGui::InputInt("header bytes", &raw.headerBytes);
+  raw.headerBytes = std::max(0, raw.headerBytes);
+  helpMarker(
+      "The voxels are read x fastest after `header bytes`; the file must hold dims x * y * z voxels of the type.");
+  if (ImGui::Button("Load")) {
+    req.loadRaw = true;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
 
-VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw) {
-  VolumeRequests req;
-  auto& g = s.render;
-  // Volume: file browser, built-ins, path; loading with progress and cancel.
-  std::string& folder = s.browseFolder;
+// Value histogram, log counts (the background's huge bin would flatten everything else).
+void drawValueHistogram(const std::vector<double>& h) {
+  double mx = 0.0;
+  for (double c : h) mx = std::max(mx, std::log1p(c));
+  const float w = ImGui::GetContentRegionAvail().x, ht = 50.0f;
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(p0, ImVec2(p0.x + w, p0.y + ht), IM_COL32(30, 30, 34, 255));
+  const float bw = w / static_cast<float>(h.size());
+  for (size_t i = 0; i < h.size(); ++i) {
+    const float bh = mx > 0 ? static_cast<float>(std::log1p(h[i]) / mx) * ht : 0.0f;
+    dl->AddRectFilled(ImVec2(p0.x + i * bw, p0.y + ht - bh), ImVec2(p0.x + (i + 1) * bw, p0.y + ht),
+                      IM_COL32(150, 150, 170, 255));
+  }
+  ImGui::Dummy(ImVec2(w, ht));
+  ImGui::TextDisabled("value histogram (log counts)");
+}
+
+// Volume: file browser, built-ins, raw files; loading with progress and cancel; what is loaded.
+void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw, VolumeRequests& req) {
   if (ImGui::Button("Open volume...")) ImGui::OpenPopup("Open volume");
   ImGui::SameLine();
   if (ImGui::BeginCombo("##builtin", "built-in", ImGuiComboFlags_NoPreview)) {
@@ -67,25 +98,11 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   }
   ImGui::SameLine();
   if (ImGui::Button("Raw...")) ImGui::OpenPopup("Open raw volume");
-  if (ImGui::BeginPopup("Open raw volume")) {
-    ImGui::InputText("file", &raw.path);
-    ImGui::InputInt3("dims x y z", raw.dims);
-    ImGui::Combo("voxel type", &raw.type, "uint8\0int8\0uint16\0int16\0uint32\0int32\0float32\0float64\0");
-    ImGui::Checkbox("big-endian", &raw.bigEndian);
-    ImGui::InputInt("header bytes", &raw.headerBytes);
-    raw.headerBytes = std::max(0, raw.headerBytes);
-    helpMarker(
-        "The voxels are read x fastest after `header bytes`; the file must hold dims x * y * z voxels of the type.");
-    if (ImGui::Button("Load")) {
-      req.loadRaw = true;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-  }
+  drawRawPopup(raw, req);
   ImGui::TextDisabled("or drop a file on the window");
   if (ImGui::BeginPopup("Open volume")) {
     std::string chosen;
-    if (fileBrowser(folder, chosen)) {
+    if (fileBrowser(s.browseFolder, chosen)) {
       req.load = chosen;
       ImGui::CloseCurrentPopup();
     }
@@ -97,30 +114,19 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     if (ImGui::Button("Cancel")) req.cancelLoad = true;
   }
   if (!info.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", info.error.c_str());
-  if (info.loaded) {
-    ImGui::TextWrapped("%s", info.path.c_str());
-    ImGui::Text("%d x %d x %d, spacing %g %g %g, %s", info.dims.x, info.dims.y, info.dims.z, info.spacing.x,
-                info.spacing.y, info.spacing.z, info.type.c_str());
-    ImGui::Text("range [%g, %g]", info.minValue, info.maxValue);
-    if (info.histogram && !info.histogram->empty()) {
-      // Value histogram, log counts (the background's huge bin would flatten everything else).
-      const auto& h = *info.histogram;
-      double mx = 0.0;
-      for (double c : h) mx = std::max(mx, std::log1p(c));
-      const float w = ImGui::GetContentRegionAvail().x, ht = 50.0f;
-      const ImVec2 p0 = ImGui::GetCursorScreenPos();
-      ImDrawList* dl = ImGui::GetWindowDrawList();
-      dl->AddRectFilled(p0, ImVec2(p0.x + w, p0.y + ht), IM_COL32(30, 30, 34, 255));
-      const float bw = w / static_cast<float>(h.size());
-      for (size_t i = 0; i < h.size(); ++i) {
-        const float bh = mx > 0 ? static_cast<float>(std::log1p(h[i]) / mx) * ht : 0.0f;
-        dl->AddRectFilled(ImVec2(p0.x + i * bw, p0.y + ht - bh), ImVec2(p0.x + (i + 1) * bw, p0.y + ht),
-                          IM_COL32(150, 150, 170, 255));
-      }
-      ImGui::Dummy(ImVec2(w, ht));
-      ImGui::TextDisabled("value histogram (log counts)");
-    }
-  }
+  if (!info.loaded) return;
+  ImGui::TextWrapped("%s", info.path.c_str());
+  ImGui::Text("%d x %d x %d, spacing %g %g %g, %s", info.dims.x, info.dims.y, info.dims.z, info.spacing.x,
+              info.spacing.y, info.spacing.z, info.type.c_str());
+  ImGui::Text("range [%g, %g]", info.minValue, info.maxValue);
+  if (info.histogram && !info.histogram->empty()) drawValueHistogram(*info.histogram);
+}
+}  // namespace
+
+VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw) {
+  VolumeRequests req;
+  auto& g = s.render;
+  drawVolumeSource(s, info, raw, req);
   ImGui::Separator();
   int backend = s.gpu ? 1 : 0;
   if (ImGui::Combo("backend", &backend, "CPU (core ray caster)\0GPU (shaders/raycast.frag)\0")) s.gpu = backend == 1;

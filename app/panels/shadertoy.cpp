@@ -148,11 +148,8 @@ void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, Sh
   if (ImGui::Button("Revert")) ed.file.clear();  // read again next frame
   if (!ed.message.empty()) ImGui::TextDisabled("%s", ed.message.c_str());
 }
-}  // namespace
-
-ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor) {
-  const std::string& currentError = status.error;
-  ShadertoyRequests r;
+// The shader file, the course shaders, and the clock (play, pause, reset, step, iTime).
+void drawFileAndClock(ShadertoySettings& s, ShadertoyRequests& r) {
   ImGui::InputText("file", &s.file);
   helpMarker(
       "A ShaderToy-style shader: it defines mainImage(out vec4 fragColor, in vec2 fragCoord). It reloads when saved.");
@@ -174,14 +171,11 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
   ImGui::SameLine();
   if (ImGui::Button("Step")) s.time += 1.0f / 60.0f;
   ImGui::DragFloat("iTime", &s.time, 0.01f, 0.0f, 1e6f, "%.2f s");
-  if (status.annotations && !status.annotations->empty()) {
-    ImGui::TextDisabled("annotated uniforms:");
-    r.togglesChanged = annotationWidgets(s, *status.annotations);
-  }
-  if (status.inspected)
-    ImGui::Text("pixel under the cursor: %.0f %.0f %.0f %.0f", status.pixel.x, status.pixel.y, status.pixel.z,
-                status.pixel.w);
-  // Open at start where a session binds something.
+}
+
+// The image pass's channels and the Buffer passes A..D, each with its channels; open at start where a
+// session binds something.
+void drawPassWidgets(ShadertoySettings& s) {
   const bool anyChannel = std::any_of(s.channels.begin(), s.channels.end(),
                                       [](const ChannelSettings& c) { return c.source != ChannelSource::None; });
   const bool anyBuffer = std::any_of(s.buffers.begin(), s.buffers.end(), [](const BufferPass& b) { return b.enabled; });
@@ -215,6 +209,21 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
         "before, the previous frame's for itself and those after (feedback).");
     ImGui::TreePop();
   }
+}
+}  // namespace
+
+ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor) {
+  const std::string& currentError = status.error;
+  ShadertoyRequests r;
+  drawFileAndClock(s, r);
+  if (status.annotations && !status.annotations->empty()) {
+    ImGui::TextDisabled("annotated uniforms:");
+    r.togglesChanged = annotationWidgets(s, *status.annotations);
+  }
+  if (status.inspected)
+    ImGui::Text("pixel under the cursor: %.0f %.0f %.0f %.0f", status.pixel.x, status.pixel.y, status.pixel.z,
+                status.pixel.w);
+  drawPassWidgets(s);
   if (status.error != editor.lastError) {  // a new compile error: open the editor to show it at its line
     editor.lastError = status.error;
     if (!status.error.empty()) ImGui::SetNextItemOpen(true);

@@ -36,6 +36,33 @@ void setFieldUniforms(const gl::Program& P, const render::RenderSettings& s) {
     }
   }
 }
+
+// The camera as raycast.frag's pixelRay reads it (VolumeCamera::ray).
+void setCameraUniforms(const gl::Program& P, const render::VolumeCamera& cam, int w, int h) {
+  P.set("camTarget", cam.target);
+  P.set("camForward", cam.forward);
+  P.set("camRight", glm::normalize(glm::cross(cam.forward, cam.up)));
+  P.set("camUp", cam.up);
+  P.set("camDistance", cam.distance);
+  P.set("camFocal", cam.focalPixels(h));
+  P.set("camOrtho", cam.ortho ? 1 : 0);
+  P.set("camPixel", cam.orthoPixel / cam.zoom);
+  P.set("imageSize", glm::vec2(w, h));
+}
+
+// The 2D TF's widgets (at most 8) as raycast.frag's classify2D reads them.
+void setWidgetUniforms(const gl::Program& P, const tf::TransferFunction2D& tf2d) {
+  const int n = std::min<int>(8, static_cast<int>(tf2d.widgets.size()));
+  P.set("widgetCount", n);
+  for (int i = 0; i < n; ++i) {
+    const auto& wd = tf2d.widgets[i];
+    const std::string k = "[" + std::to_string(i) + "]";
+    P.set(("widgetColor" + k).c_str(), wd.color);
+    P.set(("widgetShape" + k).c_str(),
+          glm::vec4(wd.intensity, wd.radius, wd.shape == tf::WidgetShape::Rectangle ? 1.0f : 0.0f, 0.0f));
+    P.set(("widgetBand" + k).c_str(), glm::vec4(wd.gradientLo, wd.gradientHi, wd.secondLo, wd.secondHi));
+  }
+}
 }  // namespace
 
 GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
@@ -116,7 +143,7 @@ namespace {
 bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, glm::vec3 hi, int w, int h,
              glm::ivec4& rect) {
   const glm::vec3 right = glm::normalize(glm::cross(cam.forward, cam.up));
-  const float focal = 0.5f * static_cast<float>(h) / std::tan(0.5f * cam.fovYDeg * 3.14159265f / 180.0f);
+  const float focal = cam.focalPixels(h);
   const float pixel = cam.orthoPixel / cam.zoom;
   const glm::vec3 lo = glm::clamp(s.cropMin, 0.0f, 1.0f) * hi, up = glm::clamp(s.cropMax, 0.0f, 1.0f) * hi;
   float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
@@ -195,25 +222,8 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   P.set("mipSkipVoxels", static_cast<float>(volume::kMipSkipVoxels));
   P.set("transparentBelow", std::clamp(tf.transparentBelow(), -1e30f, 1e30f));
   P.set("material", s.material);
-  P.set("camTarget", cam.target);
-  P.set("camForward", cam.forward);
-  P.set("camRight", glm::normalize(glm::cross(cam.forward, cam.up)));
-  P.set("camUp", cam.up);
-  P.set("camDistance", cam.distance);
-  P.set("camFocal", 0.5f * static_cast<float>(h) / std::tan(0.5f * cam.fovYDeg * 3.14159265f / 180.0f));
-  P.set("camOrtho", cam.ortho ? 1 : 0);
-  P.set("camPixel", cam.orthoPixel / cam.zoom);
-  P.set("imageSize", glm::vec2(w, h));
-  const int n = std::min<int>(8, static_cast<int>(tf2d.widgets.size()));
-  P.set("widgetCount", n);
-  for (int i = 0; i < n; ++i) {
-    const auto& wd = tf2d.widgets[i];
-    const std::string k = "[" + std::to_string(i) + "]";
-    P.set(("widgetColor" + k).c_str(), wd.color);
-    P.set(("widgetShape" + k).c_str(),
-          glm::vec4(wd.intensity, wd.radius, wd.shape == tf::WidgetShape::Rectangle ? 1.0f : 0.0f, 0.0f));
-    P.set(("widgetBand" + k).c_str(), glm::vec4(wd.gradientLo, wd.gradientHi, wd.secondLo, wd.secondHi));
-  }
+  setCameraUniforms(P, cam, w, h);
+  setWidgetUniforms(P, tf2d);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glm::ivec4 rect;

@@ -193,8 +193,7 @@ void ShadertoyView::setFrameUniforms(const gl::Program& P, int w, int h, float t
   P.set("iSampleRate", 44100.0f);
 }
 
-void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in,
-                           const ShadertoySettings& s, const ChannelInputs& inputs) {
+void ShadertoyView::updateMouse(const ViewInput& in, int h) {
   // ShaderToy's iMouse: xy = position while dragging (origin bottom-left), zw = where the click began;
   // z > 0 while the button is down, w > 0 only on the click frame.
   const glm::vec2 p(in.mouse.x, static_cast<float>(h) - in.mouse.y);
@@ -205,38 +204,71 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   else if (!in.leftDown && mouse_.z > 0.0f)
     mouse_.z = -mouse_.z;
   if (!in.leftClicked && mouse_.w > 0.0f) mouse_.w = -mouse_.w;
+}
+
+// Buffer pass i's program for its file (made, and watched, when the file changes) and its two float targets
+// (cleared to black at a new size). False while the program does not build.
+bool ShadertoyView::preparePass(int i, const BufferPass& b, int w, int h) {
+  Pass& pass = passes_[i];
+  if (!pass.program || pass.file != b.file) {
+    if (pass.program && watcher_) watcher_->unwatch(pass.program.get());
+    pass.file = b.file;
+    pass.program = std::make_unique<gl::Program>(
+        std::string("buffer ") + static_cast<char>('A' + i), root_,
+        std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, b.file}},
+        prologFor(b.channels));
+    if (watcher_)
+      watcher_->watch(pass.program.get(), 0.0);
+    else
+      pass.program->rebuild();
+  }
+  pass.program->setProlog(prologFor(b.channels));
+  if (!pass.front) pass.front = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
+  if (!pass.back) pass.back = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
+  if (pass.front->width() != w || pass.front->height() != h) {  // a new size starts from black
+    for (auto* f : {pass.front.get(), pass.back.get()}) {
+      f->resize(w, h);
+      f->bind();
+      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
+  }
+  return pass.program->valid();
+}
+
+// Annotated uniforms: the panel's values, else the annotation's defaults.
+void ShadertoyView::setAnnotatedUniforms(const gl::Program& P, const ShadertoySettings& s) {
+  for (const auto& a : annotations()) {
+    if (a.kind == glsl::AnnotationKind::Toggle) continue;
+    const auto it = s.uniforms.find(a.name);
+    const std::vector<float>& v = it != s.uniforms.end() ? it->second : a.defaults;
+    if (v.empty()) continue;
+    const GLint loc = P.location(a.name.c_str());
+    if (loc < 0) continue;
+    if (a.type == "int")
+      glUniform1i(loc, static_cast<int>(v[0]));
+    else if (a.type == "float")
+      glUniform1f(loc, v[0]);
+    else if (a.type == "vec2" && v.size() >= 2)
+      glUniform2f(loc, v[0], v[1]);
+    else if (a.type == "vec3" && v.size() >= 3)
+      glUniform3f(loc, v[0], v[1], v[2]);
+    else if (a.type == "vec4" && v.size() >= 4)
+      glUniform4f(loc, v[0], v[1], v[2], v[3]);
+  }
+}
+
+void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in,
+                           const ShadertoySettings& s, const ChannelInputs& inputs) {
+  updateMouse(in, h);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   // Buffer A..D in order: a buffer reads the others' latest output (this frame's for those already drawn)
   // and its own previous frame, as ShaderToy does.
   for (int i = 0; i < 4; ++i) {
     const BufferPass& b = s.buffers[i];
+    if (!b.enabled || b.file.empty() || !preparePass(i, b, w, h)) continue;
     Pass& pass = passes_[i];
-    if (!b.enabled || b.file.empty()) continue;
-    if (!pass.program || pass.file != b.file) {
-      if (pass.program && watcher_) watcher_->unwatch(pass.program.get());
-      pass.file = b.file;
-      pass.program = std::make_unique<gl::Program>(
-          std::string("buffer ") + static_cast<char>('A' + i), root_,
-          std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, b.file}},
-          prologFor(b.channels));
-      if (watcher_)
-        watcher_->watch(pass.program.get(), 0.0);
-      else
-        pass.program->rebuild();
-    }
-    pass.program->setProlog(prologFor(b.channels));
-    if (!pass.front) pass.front = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
-    if (!pass.back) pass.back = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
-    if (pass.front->width() != w || pass.front->height() != h) {  // a new size starts from black
-      for (auto* f : {pass.front.get(), pass.back.get()}) {
-        f->resize(w, h);
-        f->bind();
-        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-      }
-    }
-    if (!pass.program->valid()) continue;
     pass.back->bind();
     pass.program->use();
     setFrameUniforms(*pass.program, w, h, time, dt, frame);
@@ -257,25 +289,7 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   P.use();
   setFrameUniforms(P, w, h, time, dt, frame);
   bindChannels(P, s.channels, inputs);
-  // Annotated uniforms: the panel's values, else the annotation's defaults.
-  for (const auto& a : annotations()) {
-    if (a.kind == glsl::AnnotationKind::Toggle) continue;
-    const auto it = s.uniforms.find(a.name);
-    const std::vector<float>& v = it != s.uniforms.end() ? it->second : a.defaults;
-    if (v.empty()) continue;
-    const GLint loc = P.location(a.name.c_str());
-    if (loc < 0) continue;
-    if (a.type == "int")
-      glUniform1i(loc, static_cast<int>(v[0]));
-    else if (a.type == "float")
-      glUniform1f(loc, v[0]);
-    else if (a.type == "vec2" && v.size() >= 2)
-      glUniform2f(loc, v[0], v[1]);
-    else if (a.type == "vec3" && v.size() >= 3)
-      glUniform3f(loc, v[0], v[1], v[2]);
-    else if (a.type == "vec4" && v.size() >= 4)
-      glUniform4f(loc, v[0], v[1], v[2], v[3]);
-  }
+  setAnnotatedUniforms(P, s);
   pass_.draw();
   gl::Framebuffer::unbind();
 }

@@ -73,6 +73,9 @@ class ShadertoyView {
   };
   std::string prologFor(const std::array<ChannelSettings, 4>& channels) const;
   void setFrameUniforms(const gl::Program& p, int w, int h, float time, float dt, int frame) const;
+  void updateMouse(const ViewInput& in, int h);                // ShaderToy's iMouse
+  bool preparePass(int i, const BufferPass& b, int w, int h);  // buffer pass i, ready to draw
+  void setAnnotatedUniforms(const gl::Program& p, const ShadertoySettings& s);
   void bindChannels(const gl::Program& p, const std::array<ChannelSettings, 4>& channels, const ChannelInputs& in);
   gl::Texture* imageTexture(const ChannelSettings& c);
   std::string root_, file_, prologBase_;

@@ -303,9 +303,7 @@ float VolumeView::dragScale(float current, float interactive, float msPerPixel, 
   return target;
 }
 
-void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h) {
-  if (blocking_ && loading_.valid()) loading_.wait();
-  finishLoad();
+void VolumeView::orbit(RaycasterSettings& rs, const ViewInput& in) {
   // Trackball-style orbit: left drag rotates, right drag zooms, wheel zooms (ImGui keeps its own input).
   const bool drag = in.hovered && (in.leftDown || in.rightDown) && (in.mouseDelta.x != 0 || in.mouseDelta.y != 0);
   if (in.hovered && in.leftDown) {
@@ -315,54 +313,73 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
   if (in.hovered && in.rightDown) rs.zoom = std::clamp(rs.zoom * std::pow(1.01f, -in.mouseDelta.y), 0.05f, 50.0f);
   if (in.hovered && in.wheel != 0.0f) rs.zoom = std::clamp(rs.zoom * std::pow(1.1f, in.wheel), 0.05f, 50.0f);
   dragging_ = drag || (in.hovered && (in.leftDown || in.rightDown));
-  // Collect a finished render.
-  if (blocking_ && job_ && job_->result.valid()) job_->result.wait();
-  if (job_ && job_->result.valid() && job_->result.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-    auto img = job_->result.get();
-    if (img) {
-      const auto px = render::toRgba8(*img);
-      if (!image_) image_ = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
-      image_->upload(img->width, img->height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-      image_->setFilter(GL_LINEAR);
-      lastMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - job_->start).count();
-      lastSize_ = {img->width, img->height};
-      shownKey_ = job_->key;
-      msPerPixel_ = *job_->renderMs / static_cast<float>(std::max(1, img->width * img->height));
-      const auto now = std::chrono::steady_clock::now();
-      if (job_->dragging) {
-        const bool first = dragRenders_.empty() || lastDragImage_ == std::chrono::steady_clock::time_point{};
-        const float interval = first ? 0.0f : std::chrono::duration<float, std::milli>(now - lastDragImage_).count();
-        dragRenders_.push_back({*job_->renderMs, interval, lastSize_});
-        if (interval > 0.0f) {  // what a drag frame costs besides the render, smoothed
-          const float overhead = std::max(0.0f, interval - *job_->renderMs);
-          overheadMs_ = overheadMs_ < 0.0f ? overhead : 0.7f * overheadMs_ + 0.3f * overhead;
-        }
-        lastDragImage_ = now;
-      } else {
-        lastDragImage_ = {};
-      }
-    }
-    job_.reset();
+}
+
+// A render made while dragging: its time and the interval since the last one (the drag statistics and the
+// frame's overhead that the drag scale plans with).
+void VolumeView::noteDragRender(float renderMs) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!job_->dragging) {
+    lastDragImage_ = {};
+    return;
   }
+  const bool first = dragRenders_.empty() || lastDragImage_ == std::chrono::steady_clock::time_point{};
+  const float interval = first ? 0.0f : std::chrono::duration<float, std::milli>(now - lastDragImage_).count();
+  dragRenders_.push_back({renderMs, interval, lastSize_});
+  if (interval > 0.0f) {  // what a drag frame costs besides the render, smoothed
+    const float overhead = std::max(0.0f, interval - renderMs);
+    overheadMs_ = overheadMs_ < 0.0f ? overhead : 0.7f * overheadMs_ + 0.3f * overhead;
+  }
+  lastDragImage_ = now;
+}
+
+// Shows a finished CPU render.
+void VolumeView::collectRender() {
+  if (blocking_ && job_ && job_->result.valid()) job_->result.wait();
+  if (!job_ || !job_->result.valid() || job_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+    return;
+  if (auto img = job_->result.get()) {
+    const auto px = render::toRgba8(*img);
+    if (!image_) image_ = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
+    image_->upload(img->width, img->height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    image_->setFilter(GL_LINEAR);
+    lastMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - job_->start).count();
+    lastSize_ = {img->width, img->height};
+    shownKey_ = job_->key;
+    msPerPixel_ = *job_->renderMs / static_cast<float>(std::max(1, img->width * img->height));
+    noteDragRender(*job_->renderMs);
+  }
+  job_.reset();
+}
+
+// While dragging: the interactive scale, and on the CPU the drag target's scale below it and twice the step
+// (opacity-corrected, so as bright; VTK's interactive renders do the same): half the samples for a finer
+// preview. The render key covers both (size and step).
+RaycasterSettings VolumeView::dragSettings(const RaycasterSettings& rs, int w, int h, float& scale) {
+  RaycasterSettings shown = rs;
+  scale = rs.resolutionScale;
+  if (!dragging_) return shown;
+  scale = std::min(rs.interactiveScale, rs.resolutionScale);
+  if (rs.gpu) return shown;
+  // The render's share of the interval between images: what the frame around it (collection, upload, the
+  // panels) leaves, with a 10% margin, and never below 30% of the interval.
+  const float interval = rs.dragFps > 0.0f ? 1000.0f / rs.dragFps : 0.0f;
+  const float budget = std::max(0.3f * interval, 0.9f * (interval - std::max(0.0f, overheadMs_)));
+  scale = dragScale_ = dragScale(dragScale_, scale, msPerPixel_, w, h, budget);
+  if (rs.dragCoarseStep) shown.render.step = 2.0f * std::max(rs.render.step, 1e-4f);
+  return shown;
+}
+
+void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h) {
+  if (blocking_ && loading_.valid()) loading_.wait();
+  finishLoad();
+  orbit(rs, in);
+  collectRender();
   if (!scene_) return;
   if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
   updateOcclusion(rs);
-  // While dragging: the interactive scale, and on the CPU the drag target's scale below it and twice the step
-  // (opacity-corrected, so as bright; VTK's interactive renders do the same): half the samples for a finer
-  // preview. The key covers both (size and step).
-  RaycasterSettings shown = rs;
-  float scale = rs.resolutionScale;
-  if (dragging_) {
-    scale = std::min(rs.interactiveScale, rs.resolutionScale);
-    if (!rs.gpu) {
-      // The render's share of the interval between images: what the frame around it (collection, upload, the
-      // panels) leaves, with a 10% margin, and never below 30% of the interval.
-      const float interval = rs.dragFps > 0.0f ? 1000.0f / rs.dragFps : 0.0f;
-      const float budget = std::max(0.3f * interval, 0.9f * (interval - std::max(0.0f, overheadMs_)));
-      scale = dragScale_ = dragScale(dragScale_, scale, msPerPixel_, w, h, budget);
-      if (rs.dragCoarseStep) shown.render.step = 2.0f * std::max(rs.render.step, 1e-4f);
-    }
-  }
+  float scale = 1.0f;
+  const RaycasterSettings shown = dragSettings(rs, w, h, scale);
   const int rw = std::max(8, static_cast<int>(w * scale)), rh = std::max(8, static_cast<int>(h * scale));
   const unsigned revision = gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u);
   const size_t key = renderKey(shown, scene_.get(), rw, rh, revision);

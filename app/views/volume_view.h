@@ -115,6 +115,10 @@ class VolumeView {
   };
   void startRender(const RaycasterSettings& rs, int w, int h, size_t key);
   void finishLoad();
+  void orbit(RaycasterSettings& rs, const ViewInput& in);  // the mouse moves the camera
+  void collectRender();                                    // shows a finished CPU render
+  void noteDragRender(float renderMs);                     // drag statistics of the collected render
+  RaycasterSettings dragSettings(const RaycasterSettings& rs, int w, int h, float& scale);
   void startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read);
 
   void renderGpu(const RaycasterSettings& rs, int w, int h, size_t key);

@@ -11,6 +11,33 @@ namespace {
 ImU32 rgba(const glm::vec4& c, float a = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, a));
 }
+
+// Histogram bars (log or linear counts) behind the editor at p0, w x h.
+void drawHistogramBars(ImDrawList* dl, const std::vector<double>& hist, bool logScale, ImVec2 p0, float w, float h) {
+  double mx = 0;
+  for (double c : hist) mx = std::max(mx, logScale ? std::log1p(c) : c);
+  const float bw = w / static_cast<float>(hist.size());
+  for (size_t i = 0; i < hist.size(); ++i) {
+    const double c = logScale ? std::log1p(hist[i]) : hist[i];
+    const float bh = mx > 0 ? static_cast<float>(c / mx) * h : 0.0f;
+    dl->AddRectFilled(ImVec2(p0.x + i * bw, p0.y + h - bh), ImVec2(p0.x + (i + 1) * bw, p0.y + h),
+                      IM_COL32(90, 90, 100, 255));
+  }
+}
+
+// The opacity curve and its points, coloured (the selected one ringed).
+template <typename ToScreen>
+void drawCurve(ImDrawList* dl, const std::vector<tf::ControlPoint>& pts, int selected, ToScreen toScreen) {
+  for (size_t i = 1; i < pts.size(); ++i)
+    dl->AddLine(toScreen(pts[i - 1].value, pts[i - 1].rgba.w), toScreen(pts[i].value, pts[i].rgba.w),
+                IM_COL32(230, 230, 230, 255), 1.5f);
+  for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+    const ImVec2 q = toScreen(pts[i].value, pts[i].rgba.w);
+    dl->AddCircleFilled(q, 5.0f, rgba(pts[i].rgba));
+    dl->AddCircle(q, 5.0f, i == selected ? IM_COL32(255, 200, 0, 255) : IM_COL32(255, 255, 255, 255), 0,
+                  i == selected ? 2.5f : 1.0f);
+  }
+}
 }  // namespace
 
 bool tf1dEditor(std::vector<tf::ControlPoint>& pts, int& selected, float lo, float hi, const std::vector<double>* hist,
@@ -22,18 +49,7 @@ bool tf1dEditor(std::vector<tf::ControlPoint>& pts, int& selected, float lo, flo
   dl->AddRectFilled(p0, p1, IM_COL32(30, 30, 34, 255));
   const float span = hi > lo ? hi - lo : 1.0f;
   auto toScreen = [&](float v, float a) { return ImVec2(p0.x + (v - lo) / span * w, p1.y - a * h); };
-  // Histogram bars (log or linear counts).
-  if (hist && !hist->empty()) {
-    double mx = 0;
-    for (double c : *hist) mx = std::max(mx, logScale ? std::log1p(c) : c);
-    const float bw = w / static_cast<float>(hist->size());
-    for (size_t i = 0; i < hist->size(); ++i) {
-      const double c = logScale ? std::log1p((*hist)[i]) : (*hist)[i];
-      const float bh = mx > 0 ? static_cast<float>(c / mx) * h : 0.0f;
-      dl->AddRectFilled(ImVec2(p0.x + i * bw, p1.y - bh), ImVec2(p0.x + (i + 1) * bw, p1.y),
-                        IM_COL32(90, 90, 100, 255));
-    }
-  }
+  if (hist && !hist->empty()) drawHistogramBars(dl, *hist, logScale, p0, w, h);
   ImGui::InvisibleButton("tf1d", ImVec2(w, h), ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
   const ImVec2 m = ImGui::GetIO().MousePos;
@@ -82,16 +98,7 @@ bool tf1dEditor(std::vector<tf::ControlPoint>& pts, int& selected, float lo, flo
     selected = -1;
     changed = editEnded = true;
   }
-  // The opacity curve and points, coloured.
-  for (size_t i = 1; i < pts.size(); ++i)
-    dl->AddLine(toScreen(pts[i - 1].value, pts[i - 1].rgba.w), toScreen(pts[i].value, pts[i].rgba.w),
-                IM_COL32(230, 230, 230, 255), 1.5f);
-  for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
-    const ImVec2 q = toScreen(pts[i].value, pts[i].rgba.w);
-    dl->AddCircleFilled(q, 5.0f, rgba(pts[i].rgba));
-    dl->AddCircle(q, 5.0f, i == selected ? IM_COL32(255, 200, 0, 255) : IM_COL32(255, 255, 255, 255), 0,
-                  i == selected ? 2.5f : 1.0f);
-  }
+  drawCurve(dl, pts, selected, toScreen);
   if (hovered) ImGui::SetTooltip("value %.4g, opacity %.3f\nclick: add / drag: move / right click: delete", mv, ma);
   return changed;
 }

@@ -14,8 +14,11 @@ Ray VolumeCamera::ray(float px, float py, int w, int h) const {
     const float s = orthoPixel / zoom;
     return {target - forward * distance + right * (u * s) + up * (v * s), forward};
   }
-  const float f = 0.5f * static_cast<float>(h) / std::tan(0.5f * fovYDeg * 3.14159265f / 180.0f);
-  return {eye(), glm::normalize(forward * f + right * u + up * v)};
+  return {eye(), glm::normalize(forward * focalPixels(h) + right * u + up * v)};
+}
+
+float VolumeCamera::focalPixels(int h) const {
+  return 0.5f * static_cast<float>(h) / std::tan(0.5f * fovYDeg * 3.14159265f / 180.0f);
 }
 
 void VolumeCamera::fit(glm::ivec3 dims, int w, int h) {

@@ -25,6 +25,8 @@ struct VolumeCamera {
   float zoom = 1.0f;           // > 1 magnifies
 
   glm::vec3 eye() const { return target - forward * distance; }
+  // The perspective focal length in pixels for an image h pixels tall: (h / 2) / tan(fovY / 2).
+  float focalPixels(int h) const;
   // The ray through the centre of pixel (px, py) of a w x h image, row 0 at the top.
   Ray ray(float px, float py, int w, int h) const;
   // Looks at the volume centre from the course's distance (the largest dimension); for orthographic
