@@ -522,7 +522,7 @@ std::vector<std::string> viewSections(ViewKind v) {
     case ViewKind::Volume:
       return {"raycaster"};
     case ViewKind::ShaderToy:
-      return {"shadertoy"};
+      return {"shadertoy", "raycaster"};  // @setting uniforms read the render settings
   }
   return {};
 }

@@ -12,10 +12,17 @@
 namespace vislab::app {
 
 namespace {
-// One widget per annotation (@range, @choice, @direction, @color, @toggle).
+// One widget per annotation (@range, @choice, @direction, @color, @toggle); @setting ones say what they follow.
 bool annotationWidgets(ShadertoySettings& s, const std::vector<glsl::Annotation>& as) {
   bool toggled = false;
   for (const auto& a : as) {
+    if (a.kind == glsl::AnnotationKind::Setting) {  // driven by the Compositing / Lighting panels
+      ImGui::TextDisabled("%s follows %s", a.name.c_str(), a.setting.c_str());
+      helpMarker(
+          "A // @setting annotation: the value comes from the render setting of that name, which the "
+          "Compositing and Lighting panels edit for the ray casters too.");
+      continue;
+    }
     if (a.kind == glsl::AnnotationKind::Toggle) {
       bool on = s.toggles.count(a.name) ? s.toggles[a.name] : true;
       if (ImGui::Checkbox(a.name.c_str(), &on)) {

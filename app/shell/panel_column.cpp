@@ -4,6 +4,7 @@
 
 #include <map>
 
+#include "model/setting_bindings.h"
 #include "shell/lab_shell.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
@@ -91,13 +92,14 @@ void drawShadertoy(PanelContext& c) {
   st.generatedSource = view.generatedSource();
   st.shaderRoot = lab.opt.shaderRoot;
   const auto req = drawShadertoyPanel(s, st, lab.shaderEditor);
+  const auto toggles = [&] { return shaderToggles(view.annotations(), s.toggles, c.vs.raycaster.render); };
   if (req.loadFile) {
     view.setFile(s.file, lab.watcher, lab.labTime);
-    view.setToggles(s.toggles);
+    view.setToggles(toggles());
     lab.views(c.side).loadedShader = s.file;
     rememberFile(lab, s.file);
   }
-  if (req.togglesChanged) view.setToggles(s.toggles);
+  if (req.togglesChanged) view.setToggles(toggles());
   if (req.resetTime) s.time = 0.0f;
 }
 

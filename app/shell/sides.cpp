@@ -1,6 +1,7 @@
 // The views of both sides of the lab: made, kept loaded with their side's files, rendered.
 #include <algorithm>
 
+#include "model/setting_bindings.h"
 #include "raycaster_fields.h"
 #include "shell/lab_shell.h"
 #include "shell/view_registry.h"
@@ -41,7 +42,8 @@ void syncFiles(Lab& lab, Side side) {
       if (vs.shadertoy.channels[k].source == ChannelSource::None)
         channelSourceFromName(name, vs.shadertoy.channels[k].source);
   }
-  v.shadertoy->setToggles(vs.shadertoy.toggles);
+  // @toggle defines as the session chose, @setting ones as the render settings say (a change rebuilds).
+  v.shadertoy->setToggles(shaderToggles(v.shadertoy->annotations(), vs.shadertoy.toggles, vs.raycaster.render));
 }
 
 bool comparing(const Lab& lab) {

@@ -1,5 +1,7 @@
 #include "views/shadertoy_view.h"
 
+#include "model/setting_bindings.h"
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -236,12 +238,18 @@ bool ShadertoyView::preparePass(int i, const BufferPass& b, int w, int h) {
   return pass.program->valid();
 }
 
-// Annotated uniforms: the panel's values, else the annotation's defaults.
-void ShadertoyView::setAnnotatedUniforms(const gl::Program& P, const ShadertoySettings& s) {
+// Annotated uniforms: the panel's values, else the annotation's defaults; @setting ones the render settings'.
+void ShadertoyView::setAnnotatedUniforms(const gl::Program& P, const ShadertoySettings& s,
+                                         const render::RenderSettings* r) {
   for (const auto& a : annotations()) {
-    if (a.kind == glsl::AnnotationKind::Toggle) continue;
+    if (a.kind == glsl::AnnotationKind::Toggle || (a.kind == glsl::AnnotationKind::Setting && a.type == "define"))
+      continue;
     const auto it = s.uniforms.find(a.name);
-    const std::vector<float>& v = it != s.uniforms.end() ? it->second : a.defaults;
+    const std::vector<float> bound =
+        a.kind == glsl::AnnotationKind::Setting && r ? settingUniform(a, *r) : std::vector<float>{};
+    const std::vector<float>& v = a.kind == glsl::AnnotationKind::Setting ? bound
+                                  : it != s.uniforms.end()                ? it->second
+                                                                          : a.defaults;
     if (v.empty()) continue;
     const GLint loc = P.location(a.name.c_str());
     if (loc < 0) continue;
@@ -289,7 +297,7 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   P.use();
   setFrameUniforms(P, w, h, time, dt, frame);
   bindChannels(P, s.channels, inputs);
-  setAnnotatedUniforms(P, s);
+  setAnnotatedUniforms(P, s, inputs.render);
   pass_.draw();
   gl::Framebuffer::unbind();
 }

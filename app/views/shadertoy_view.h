@@ -13,6 +13,7 @@
 #include "state.h"
 #include "views/view.h"
 #include "vislab/glsl/annotations.h"
+#include "vislab/render/settings.h"
 #include "vislab/volume/volume.h"
 
 namespace vislab::app {
@@ -23,6 +24,7 @@ struct ChannelInputs {
   const field::ScalarGrid* field = nullptr;           // the shown 2D field (R32F, row 0 = y 0 at the bottom)
   float fieldMin = 0.0f, fieldMax = 1.0f;             // mapped to 0..1 (the colormap's clamp range)
   const volume::Volume* volume = nullptr;             // the loaded volume (a 3D texture, values mapped to 0..1)
+  const render::RenderSettings* render = nullptr;     // the side's render settings (@setting uniforms)
 };
 
 // Runs a ShaderToy-style mainImage(out vec4, in vec2) shader as a fullscreen pass with the ShaderToy
@@ -75,7 +77,7 @@ class ShadertoyView {
   void setFrameUniforms(const gl::Program& p, int w, int h, float time, float dt, int frame) const;
   void updateMouse(const ViewInput& in, int h);                // ShaderToy's iMouse
   bool preparePass(int i, const BufferPass& b, int w, int h);  // buffer pass i, ready to draw
-  void setAnnotatedUniforms(const gl::Program& p, const ShadertoySettings& s);
+  void setAnnotatedUniforms(const gl::Program& p, const ShadertoySettings& s, const render::RenderSettings* r);
   void bindChannels(const gl::Program& p, const std::array<ChannelSettings, 4>& channels, const ChannelInputs& in);
   gl::Texture* imageTexture(const ChannelSettings& c);
   std::string root_, file_, prologBase_;

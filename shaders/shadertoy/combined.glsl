@@ -1,9 +1,10 @@
 // Compositing and lighting combined (course assignment 1, task 3c), written for vislab: the lighting
 // scene under the three compositing schemes, with Blinn-Phong applied to every sample along the ray.
-#define CENTRAL_DIFFERENCES // @toggle
+// The Lighting panel's gradient and the Compositing panel's mode drive it, as they drive the ray casters.
+#define CENTRAL_DIFFERENCES // @setting gradientScheme central
 #include "lib/shadertoy_scene.glsl"
 
-uniform int technique; // @choice Accumulation MIP Average
+uniform int technique; // @setting mode composite mip average
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
   vec3 eye, rd;

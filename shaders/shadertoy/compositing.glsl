@@ -1,9 +1,10 @@
 // Direct volume rendering with three compositing schemes (course assignment 1, task 3a), written for
 // vislab after the course's description: an animated volume of two radial sine waves in the box
 // [-0.5, 0.5]^3, 150 samples per ray, a blue-white-red transfer function with alpha 0.1 v (0 below 0.2).
-// Runs unchanged on shadertoy.com; in the lab, `technique` is a combo box.
+// Runs unchanged on shadertoy.com (technique 0 there); in the lab `technique` follows the Compositing panel's
+// mode, as the ray casters do: composite (accumulation), MIP or average.
 
-uniform int technique; // @choice Accumulation MIP Average
+uniform int technique; // @setting mode composite mip average
 
 const int NUM_SAMPLES = 150;
 const float VOXEL_WIDTH = 1.0 / 64.0;

@@ -1,7 +1,9 @@
 // Volumetric lighting (course assignment 1, task 3b), written for vislab: front-to-back compositing of
 // the two-cubes-and-sphere scene with Blinn-Phong shading from finite-difference gradients.
-#define CENTRAL_DIFFERENCES // @toggle
-#define LIGHTING // @toggle
+// The Lighting panel drives it as it drives the ray casters: its gradient (central or intermediate
+// differences) and whether samples are shaded at all (the course's Blinn-Phong terms stay the shader's own).
+#define CENTRAL_DIFFERENCES // @setting gradientScheme central
+#define LIGHTING // @setting shading phong gooch
 #include "lib/shadertoy_scene.glsl"
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {

@@ -136,3 +136,47 @@ TEST_CASE("model: R resets the shown view's camera to the struct's defaults") {
   CHECK(m.state.raycaster.zoom == RaycasterSettings{}.zoom);
 }
 #endif
+
+#ifdef VISLAB_HAVE_APP_STATE
+#include "model/setting_bindings.h"
+
+TEST_CASE("model: @setting uniforms and defines follow the render settings") {
+  const auto as = vislab::glsl::parseAnnotations(
+      "uniform int technique; // @setting mode composite mip average\n"
+      "uniform float k; // @setting ambient\n"
+      "uniform vec3 light; // @setting lightDirection\n"
+      "#define CENTRAL // @setting gradientScheme central\n"
+      "#define LIT // @setting shading phong gooch\n"
+      "#define JIT // @setting jitter\n"
+      "#define MINE // @toggle\n");
+  REQUIRE(as.size() == 7);
+  CHECK(as[0].kind == vislab::glsl::AnnotationKind::Setting);
+  CHECK(as[0].setting == "mode");
+  CHECK(as[3].type == "define");
+  render::RenderSettings r;
+  r.mode = render::Mode::Mip;
+  CHECK(settingUniform(as[0], r) == std::vector<float>{1.0f});
+  r.mode = render::Mode::Iso;  // not listed: the first
+  CHECK(settingUniform(as[0], r) == std::vector<float>{0.0f});
+  r.material.x = 0.25f;
+  CHECK(settingUniform(as[1], r) == std::vector<float>{0.25f});
+  CHECK(settingUniform(as[2], r) == std::vector<float>{1.0f, -1.0f, -1.0f});
+  CHECK(settingDefined(as[3], r));
+  r.gradientScheme = vislab::volume::GradientScheme::Intermediate;
+  CHECK(!settingDefined(as[3], r));
+  CHECK(!settingDefined(as[4], r));  // shading none
+  r.shading = render::Shading::Gooch;
+  CHECK(settingDefined(as[4], r));
+  CHECK(!settingDefined(as[5], r));
+  const auto t = shaderToggles(as, {{"MINE", false}}, r);
+  CHECK(t.at("MINE") == false);
+  CHECK(t.at("LIT") == true);
+  CHECK(t.at("CENTRAL") == false);
+  // applyToggles switches @setting defines as it does @toggle ones.
+  const std::string text = vislab::glsl::applyToggles("#define CENTRAL // @setting gradientScheme central\n", t);
+  CHECK(text.rfind("// (off) ", 0) == 0);
+  vislab::glsl::Annotation unknown = as[1];
+  unknown.setting = "noSuchRow";
+  CHECK(settingUniform(unknown, r).empty());
+}
+#endif

@@ -34,6 +34,7 @@ int components(const std::string& type) {
 std::vector<Annotation> parseAnnotations(const std::string& text, std::vector<std::string>* problems) {
   static const std::regex uniformRe(R"(^\s*uniform\s+(\w+)\s+(\w+)\s*;\s*//\s*@(\w+)(.*)$)");
   static const std::regex defineRe(R"(^\s*#\s*define\s+(\w+)\b.*//\s*@toggle\s*$)");
+  static const std::regex settingDefineRe(R"(^\s*#\s*define\s+(\w+)\b.*//\s*@setting\s+(\w+)(.*)$)");
   std::vector<Annotation> out;
   std::istringstream in(text);
   std::string line;
@@ -45,12 +46,13 @@ std::vector<Annotation> parseAnnotations(const std::string& text, std::vector<st
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::smatch m;
-    if (std::regex_match(line, m, defineRe)) {
+    if (std::regex_match(line, m, defineRe) || std::regex_match(line, m, settingDefineRe)) {
       Annotation a;
-      a.kind = AnnotationKind::Toggle;
+      a.kind = m.size() > 2 ? AnnotationKind::Setting : AnnotationKind::Toggle;
       a.type = "define";
       a.name = m[1];
       a.line = n;
+      if (m.size() > 2) a.setting = m[2], a.choices = words(m[3]);
       out.push_back(a);
       continue;
     }
@@ -104,6 +106,15 @@ std::vector<Annotation> parseAnnotations(const std::string& text, std::vector<st
       }
       a.defaults.assign(static_cast<size_t>(components(a.type)), 1.0f);
       for (size_t i = 0; i < args.size() && i < a.defaults.size(); ++i) toFloat(args[i], a.defaults[i]);
+    } else if (tag == "setting") {
+      // @setting ROW [VALUE ...]: the uniform follows a render setting of the Compositing / Lighting panels.
+      a.kind = AnnotationKind::Setting;
+      if (args.empty()) {
+        problem("@setting needs the name of a render setting");
+        continue;
+      }
+      a.setting = args[0];
+      a.choices.assign(args.begin() + 1, args.end());
     } else {
       problem("unknown annotation @" + tag);
       continue;
@@ -114,7 +125,7 @@ std::vector<Annotation> parseAnnotations(const std::string& text, std::vector<st
 }
 
 std::string applyToggles(const std::string& text, const std::map<std::string, bool>& toggles) {
-  static const std::regex defineRe(R"(^\s*#\s*define\s+(\w+)\b.*//\s*@toggle\s*$)");
+  static const std::regex defineRe(R"(^\s*#\s*define\s+(\w+)\b.*//\s*@(toggle\s*|setting\b.*)$)");
   std::istringstream in(text);
   std::string line, out;
   while (std::getline(in, line)) {

@@ -1,0 +1,47 @@
+#!/usr/bin/python3
+"""Two builds of vislab side by side in one run, alternating, so both see the same load of a shared machine:
+the CPU ray caster (MIP, unshaded and Phong-shaded compositing on the MRI head ch2.nii.gz, 512 x 512, the
+settings of raycast_vs_vtk.py), the smoke solver, a filter and marching squares. Prints the median of each
+side over the rounds and the median of the per-round ratios after / before (below 1: the second is faster).
+
+Usage: tests/bench/before_after.py BEFORE_BIN AFTER_BIN [ROUNDS]
+(a before build: git worktree add /tmp/before <commit> && cmake -S /tmp/before -B /tmp/before/build
+ -DCMAKE_BUILD_TYPE=Release && cmake --build /tmp/before/build --target vislab). Installs mricron-data when
+the head is missing."""
+import os, re, statistics, subprocess, sys, tempfile
+
+HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
+if not os.path.exists(HEAD):
+    subprocess.run(["apt-get", "install", "-y", "-qq", "mricron-data"], check=True)
+before, after = sys.argv[1], sys.argv[2]
+ROUNDS = int(sys.argv[3]) if len(sys.argv) > 3 else 5
+tmp = tempfile.mkdtemp(prefix="vislab_before_after_")
+field = os.path.join(tmp, "rho.npy")
+subprocess.run([after, "smoke", "--dim", "256", "--steps", "200", "--out", field], check=True, capture_output=True)
+render = ["render", HEAD, "--size", "512x512", "--azimuth", "30", "--elevation", "20", "--step", "1", "--interp",
+          "linear", "--out", os.path.join(tmp, "x.png"), "--repeat", "5"]
+CASES = {
+    "render mip": render + ["--mode", "mip"],
+    "render composite": render + ["--mode", "composite"],
+    "render phong": render + ["--mode", "composite", "--shading", "phong"],
+    "smoke 256": ["smoke", "--dim", "256", "--steps", "20", "--out", os.path.join(tmp, "s.npy"), "--repeat", "5"],
+    "filter gaussian": ["filter", field, "--op", "gaussian", "--out", os.path.join(tmp, "g.npy"), "--repeat", "20"],
+    "isolines 16": ["isolines", field, "--count", "16", "--out", os.path.join(tmp, "l.json"), "--repeat", "20"],
+}
+
+
+def median_ms(binary, args):
+    out = subprocess.run([binary] + args, check=True, capture_output=True, text=True,
+                         env=dict(os.environ, TBB_NUM_THREADS="2")).stdout
+    return float(re.search(r"median ([0-9.]+) ms", out).group(1))
+
+
+print(f"{ROUNDS} alternating rounds; before = {before}, after = {after}")
+for name, args in CASES.items():
+    a, b = [], []
+    for _ in range(ROUNDS):
+        a.append(median_ms(before, args))
+        b.append(median_ms(after, args))
+    ratio = statistics.median([y / x for x, y in zip(a, b)])
+    print(f"  {name:17s} before {statistics.median(a):8.2f} ms   after {statistics.median(b):8.2f} ms   "
+          f"after / before {ratio:5.3f}")
