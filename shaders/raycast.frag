@@ -21,7 +21,7 @@
 out vec4 fragColor;
 
 uniform float stepSize;       // voxels
-uniform float mipSkipVoxels;  // BOUND_SKIP: voxels the bound covers (volume::kMipSkipVoxels)
+uniform float boundSkipVoxels;  // BOUND_SKIP: voxels the bound covers (volume::kBoundSkipVoxels)
 uniform float transparentBelow;  // BOUND_SKIP compositing: the TF is transparent up to this value
 uniform float isoValue;
 uniform vec3 isoColor;
@@ -217,15 +217,15 @@ vec4 grey(float value) {
 }
 
 #if MODE == MODE_MIP && defined(BOUND_SKIP)
-// volumeTex holds (value, bound), the bound being the largest voxel within mipSkipVoxels + 2 of each voxel
-// (volume::mipBound). Where the filtered bound is no larger than the running maximum, no sample of the next
-// mipSkipVoxels voxels can raise it: jump over them, on the sample lattice. The test rides on the fetch the
+// volumeTex holds (value, bound), the bound being the largest voxel within boundSkipVoxels + 2 of each voxel
+// (volume::skipBound). Where the filtered bound is no larger than the running maximum, no sample of the next
+// boundSkipVoxels voxels can raise it: jump over them, on the sample lattice. The test rides on the fetch the
 // sample needs anyway, so the loop stays as short as a plain MIP's (a software rasteriser runs every statement
 // of it for all its lanes, which made the brick test of SKIP_BRICKS cost as much as a sample).
 vec4 castMipBound(March m) {
   float best = -1e30, t = m.t;
   vec3 tc = toTex(m.o + t * m.d), dtc = m.s * m.d / dims;
-  float jump = floor(mipSkipVoxels / m.s) + 1.0;
+  float jump = floor(boundSkipVoxels / m.s) + 1.0;
   for (; t <= m.t1;) {
     vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
     float k = vb.g <= best ? jump : 1.0;
@@ -358,7 +358,7 @@ vec4 castComposite(March m) {
   float depthScale = 1.0 / max(1e-6, length(dims - 1.0));
   vec3 tc = toTex(m.o + t * m.d), dtc = s * m.d / dims;
 #if defined(BOUND_SKIP) && MODE == MODE_COMPOSITE
-  float jump = floor(mipSkipVoxels / s) + 1.0;
+  float jump = floor(boundSkipVoxels / s) + 1.0;
 #endif
 #if defined(SKIP_BRICKS) && MODE == MODE_COMPOSITE
   // The brick under each sample, by a nearest fetch at a coordinate advanced with the sample's: where it and its
@@ -381,7 +381,7 @@ vec4 castComposite(March m) {
     vec3 p = m.o + t * m.d;
 #if defined(BOUND_SKIP) && MODE == MODE_COMPOSITE
     // (value, bound) in one fetch: where the bound is in the transparent run, so is every sample of the next
-    // mipSkipVoxels voxels (the loop adds the last step).
+    // boundSkipVoxels voxels (the loop adds the last step).
     vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
     if (vb.g <= transparentBelow) {
       t += (jump - 1.0) * s;

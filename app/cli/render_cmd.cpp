@@ -139,9 +139,9 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
   d.bricks = render::buildBricks(v);
   render::classifyBricks(d.bricks, sc.tf);
   sc.bricks = &d.bricks;
-  if (render::usesBoundVolume(s.mode)) d.bound = volume::mipBound(v);
+  if (render::usesBoundVolume(s.mode)) d.bound = volume::skipBound(v);
   if (rs.gpu || d.bound.empty()) return;
-  sc.mipBound = &d.bound;
+  sc.skipBound = &d.bound;
   d.compact = volume::compactVolume(v, d.bound);
   if (!d.compact.empty()) sc.compact = &d.compact;
   if (s.shading == render::Shading::Phong && !d.gradients.empty())

@@ -71,11 +71,11 @@ GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
 
 void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g,
                              const volume::SecondDerivativeVolume* second, unsigned revision,
-                             const volume::Volume* mipBound) {
+                             const volume::Volume* skipBound) {
   volume_ = &v;
-  mipBound_ = mipBound && mipBound->dims == v.dims && mipBound->data.size() == v.data.size() ? mipBound : nullptr;
+  skipBound_ = skipBound && skipBound->dims == v.dims && skipBound->data.size() == v.data.size() ? skipBound : nullptr;
   if (&v != uploadedVolume_ || v.dims != dims_) {
-    mipUploaded_ = nullptr;
+    boundUploaded_ = nullptr;
     volumeTex_.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, v.data.data());
     dims_ = v.dims;
     minV_ = v.minValue;
@@ -127,13 +127,13 @@ void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revis
   occlusionRevision_ = revision;
 }
 
-void GpuRaycaster::uploadMipTexture() {
-  if (mipUploaded_ == volume_) return;
+void GpuRaycaster::uploadBoundTexture() {
+  if (boundUploaded_ == volume_) return;
   std::vector<glm::vec2> packed(volume_->data.size());
-  for (size_t i = 0; i < packed.size(); ++i) packed[i] = {volume_->data[i], mipBound_->data[i]};
-  mipTex_.upload(dims_.x, dims_.y, dims_.z, GL_RG32F, GL_RG, GL_FLOAT, packed.data());
-  mipTex_.setFilter(GL_LINEAR);
-  mipUploaded_ = volume_;
+  for (size_t i = 0; i < packed.size(); ++i) packed[i] = {volume_->data[i], skipBound_->data[i]};
+  boundTex_.upload(dims_.x, dims_.y, dims_.z, GL_RG32F, GL_RG, GL_FLOAT, packed.data());
+  boundTex_.setFilter(GL_LINEAR);
+  boundUploaded_ = volume_;
 }
 
 namespace {
@@ -168,7 +168,7 @@ bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, g
 bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
                           const tf::TransferFunction2D& tf2d, int w, int h) {
   // The core's plan decides the skipping, as for the CPU; the variant's defines follow from it.
-  const render::MarchPlan plan = render::planSkipping(s, tf, mipBound_ != nullptr, hasBricks_);
+  const render::MarchPlan plan = render::planSkipping(s, tf, skipBound_ != nullptr, hasBricks_);
   const bool bound = plan.boundJump;
   program_.setProlog(render::gpuDefines(s, plan, hasOcclusion_));  // rebuilds only when the variant changes
   fbo_.resize(w, h);
@@ -185,12 +185,12 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   volumeTex_.setFilter(GL_LINEAR);
   gradientTex_.setFilter(GL_LINEAR);
   occlusionTex_.setFilter(GL_LINEAR);
-  if (bound) uploadMipTexture();
+  if (bound) uploadBoundTexture();
   const auto& P = program_;
   P.use();
   setFieldUniforms(P, s);
   if (bound)
-    mipTex_.bind(0);  // (value, bound): the BOUND_SKIP variants read both with one fetch
+    boundTex_.bind(0);  // (value, bound): the BOUND_SKIP variants read both with one fetch
   else
     volumeTex_.bind(0);
   gradientTex_.bind(1);
@@ -219,7 +219,7 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
     P.set("tfScale", glm::vec2(a, 0.5f / n - tf.lo * a));
   }
   P.set("stepSize", s.step);
-  P.set("mipSkipVoxels", static_cast<float>(volume::kMipSkipVoxels));
+  P.set("boundSkipVoxels", static_cast<float>(volume::kBoundSkipVoxels));
   P.set("transparentBelow", std::clamp(tf.transparentBelow(), -1e30f, 1e30f));
   P.set("material", s.material);
   setCameraUniforms(P, cam, w, h);

@@ -19,11 +19,11 @@ class GpuRaycaster {
   // Uploads a volume, its gradients and (optionally) the second derivative along them, packed with the
   // gradients as RGBA. Uploads again when the volume's address or `revision` changes (bump it when the
   // gradients are recomputed in place).
-  // mipBound (volume::mipBound of v, optional) lets MIP and compositing skip ahead; it is uploaded, packed with
+  // skipBound (volume::skipBound of v, optional) lets MIP and compositing skip ahead; it is uploaded, packed with
   // the values as an RG texture, the first time such a mode renders, and must live as long as v.
   void setVolume(const volume::Volume& v, const volume::GradientVolume& g,
                  const volume::SecondDerivativeVolume* second = nullptr, unsigned revision = 0,
-                 const volume::Volume* mipBound = nullptr);
+                 const volume::Volume* skipBound = nullptr);
   // The empty-space-skipping bricks, classified for the TF being rendered (render::classifyBricks); null:
   // no skipping. Uploaded when `revision` changes.
   void setBricks(const render::BrickGrid* b, unsigned revision);
@@ -39,14 +39,14 @@ class GpuRaycaster {
  private:
   gl::Program program_;
   gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D},
-      occlusionTex_{GL_TEXTURE_3D}, brickTex_{GL_TEXTURE_3D}, mipTex_{GL_TEXTURE_3D};
+      occlusionTex_{GL_TEXTURE_3D}, brickTex_{GL_TEXTURE_3D}, boundTex_{GL_TEXTURE_3D};
   gl::Framebuffer fbo_;
   gl::FullscreenPass pass_;
   const void* uploadedVolume_ = nullptr;
   const volume::Volume* volume_ = nullptr;  // what setVolume last named (for the lazy MIP texture)
-  const volume::Volume* mipBound_ = nullptr;
-  const void* mipUploaded_ = nullptr;  // the volume mipTex_ holds
-  void uploadMipTexture();
+  const volume::Volume* skipBound_ = nullptr;
+  const void* boundUploaded_ = nullptr;  // the volume boundTex_ holds
+  void uploadBoundTexture();
   unsigned revision_ = ~0u, occlusionRevision_ = ~0u;
   bool hasOcclusion_ = false, hasBricks_ = false;
   unsigned brickRevision_ = ~0u;

@@ -26,8 +26,8 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path,
   s->histogram2d = volume::histogram2D(s->volume, s->gradients, 256, 128);
   s->second = volume::computeSecondDerivative(s->gradients);
   s->histogramSecond = volume::histogramValueSecond(s->volume, s->second, 256, 128);
-  s->mipBound = volume::mipBound(s->volume);
-  s->compact = volume::compactVolume(s->volume, s->mipBound);
+  s->skipBound = volume::skipBound(s->volume);
+  s->compact = volume::compactVolume(s->volume, s->skipBound);
   s->compactGradients = volume::compactGradients(s->gradients);
   return s;
 }
@@ -89,7 +89,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
       gpu_->program().rebuild();
   }
   if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
-  gpu_->setVolume(scene_->volume, scene_->gradients, &scene_->second, gradientRevision_, &scene_->mipBound);
+  gpu_->setVolume(scene_->volume, scene_->gradients, &scene_->second, gradientRevision_, &scene_->skipBound);
   gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
   const auto t0 = std::chrono::steady_clock::now();
   const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
@@ -282,7 +282,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
                    render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
                    render::classifyBricks(bricks, scene.tf);
                    scene.bricks = &bricks;
-                   scene.mipBound = &sc->mipBound;
+                   scene.skipBound = &sc->skipBound;
                    scene.compact = &sc->compact;
                    scene.compactGradients = &sc->compactGradients;
                    auto img = std::make_shared<render::Image>();

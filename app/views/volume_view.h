@@ -27,8 +27,8 @@ struct VolumeScene {
   volume::Histogram2D histogram2d;            // 256 x 128 bins, value x gradient magnitude
   volume::SecondDerivativeVolume second;      // f'' along the gradient (the 2D TF's third axis)
   volume::Histogram2D histogramSecond;        // 256 x 128 bins, value x f''
-  volume::Volume mipBound;                    // volume::mipBound: MIP and compositing skip ahead by it
-  volume::CompactVolume compact;              // volume and mipBound in 16 bits where exact (faster CPU packets)
+  volume::Volume skipBound;                   // volume::skipBound: MIP and compositing skip ahead by it
+  volume::CompactVolume compact;              // volume and skipBound in 16 bits where exact (faster CPU packets)
   volume::CompactGradients compactGradients;  // gradients in 16 bits where exact (faster CPU Phong packets)
 };
 

@@ -220,7 +220,7 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
   // The extensions' inputs: the second derivative (third TF axis) and an occlusion grid of the 1D TF.
   const auto second = vislab::volume::computeSecondDerivative(g);
   const auto occlusion = r::computeOcclusion(v.dims, r::voxelOpacity(v, sc.tf), 4.0f, 12, 0, &g);
-  const auto bound = vislab::volume::mipBound(v);
+  const auto bound = vislab::volume::skipBound(v);
   gpu.setVolume(v, g, &second, 1);
   gpu.setOcclusion(&occlusion, 1);
   const int w = 96, h = 96;

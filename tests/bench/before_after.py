@@ -14,10 +14,10 @@ HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
 if not os.path.exists(HEAD):
     subprocess.run(["apt-get", "install", "-y", "-qq", "mricron-data"], check=True)
 before, after = sys.argv[1], sys.argv[2]
-ROUNDS = int(sys.argv[3]) if len(sys.argv) > 3 else 5
+ROUNDS = int(sys.argv[3]) if len(sys.argv) > 3 else 7
 tmp = tempfile.mkdtemp(prefix="vislab_before_after_")
 field = os.path.join(tmp, "rho.npy")
-subprocess.run([after, "smoke", "--dim", "256", "--steps", "200", "--out", field], check=True, capture_output=True)
+subprocess.run([after, "smoke", "--dim", "512", "--steps", "100", "--out", field], check=True, capture_output=True)
 render = ["render", HEAD, "--size", "512x512", "--azimuth", "30", "--elevation", "20", "--step", "1", "--interp",
           "linear", "--out", os.path.join(tmp, "x.png"), "--repeat", "5"]
 CASES = {

@@ -77,7 +77,7 @@ TEST_CASE("march plan: the GPU variant's defines follow the plan") {
 
 TEST_CASE("march plan: the CPU plan sees the scene's helpers and the packets") {
   const auto v = vislab::volume::makeBuiltin("ct-phantom", 32);
-  const auto bound = vislab::volume::mipBound(v);
+  const auto bound = vislab::volume::skipBound(v);
   r::BrickGrid bricks = r::buildBricks(v);
   r::Scene sc;
   sc.volume = &v;
@@ -87,7 +87,7 @@ TEST_CASE("march plan: the CPU plan sees the scene's helpers and the packets") {
   r::RenderSettings s;
   s.mode = r::Mode::Mip;
   CHECK(r::planMarch(sc, s).brickSkip);
-  sc.mipBound = &bound;
+  sc.skipBound = &bound;
   const auto p = r::planMarch(sc, s);
   CHECK(p.boundJump);
   CHECK(!p.compositePackets);

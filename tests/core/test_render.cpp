@@ -255,7 +255,7 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
     const float blob2 = std::exp(-0.2f * ((x - 30) * (x - 30) + (y - 8) * (y - 8) + (z - 22) * (z - 22)));
     return 10.0f * blob + 6.0f * blob2 + u(rng);
   });
-  const auto bound = vol::mipBound(v);
+  const auto bound = vol::skipBound(v);
   const auto cam = r::cameraFromAngles(v.dims, 35, 25, 1.0f, false, 48, 40);
   // The largest difference per channel between rendering every sample and skipping with the bound, and the
   // largest alpha of the unskipped image.
@@ -264,7 +264,7 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
     s.emptySpaceSkipping = false;
     REQUIRE(r::renderImage(sc, s, cam, 48, 40, all));
     s.emptySpaceSkipping = true;
-    sc.mipBound = &bound;
+    sc.skipBound = &bound;
     REQUIRE(r::renderImage(sc, s, cam, 48, 40, skipped));
     float most = 0;
     lit = 0;
@@ -359,20 +359,20 @@ vol::Volume blobOverNoise(float scale, bool integers) {
 
 TEST_CASE("MIP and compositing renders (in ray packets where the processor allows) equal castRay pixel by pixel") {
   const auto v = blobOverNoise(1.0f, false);
-  const auto bound = vol::mipBound(v);
+  const auto bound = vol::skipBound(v);
   auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
-  sc.mipBound = &bound;
+  sc.skipBound = &bound;
   REQUIRE(vol::compactVolume(v, bound).empty());  // fractional voxels: the float volume is gathered
   checkPacketsEqualCastRay(sc, 5.0f);
 }
 
 TEST_CASE("the same on 16-bit integer voxels, gathered from the compact volume") {
   const auto v = blobOverNoise(40.0f, true);  // integers 0..240, as an 8-bit scan
-  const auto bound = vol::mipBound(v);
+  const auto bound = vol::skipBound(v);
   const auto compact = vol::compactVolume(v, bound);
   REQUIRE_FALSE(compact.empty());
   auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
-  sc.mipBound = &bound;
+  sc.skipBound = &bound;
   sc.compact = &compact;
   checkPacketsEqualCastRay(sc, 200.0f);
 }
@@ -381,7 +381,7 @@ TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highligh
   for (bool integers : {false, true}) {
     const auto v = blobOverNoise(integers ? 40.0f : 1.0f, integers);
     const float top = integers ? 200.0f : 5.0f;
-    const auto bound = vol::mipBound(v);
+    const auto bound = vol::skipBound(v);
     const auto compact = vol::compactVolume(v, bound);
     const auto grads = vol::computeGradients(v);
     const auto grads16 = vol::compactGradients(grads);
@@ -389,7 +389,7 @@ TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highligh
     auto sc =
         sceneOf(v, tf::TransferFunction1D(
                        {{0, {0, 0, 0, 0}}, {0.3f * top, {0.2f, 0.4f, 1, 0}}, {0.8f * top, {1, 0.8f, 0.2f, 0.5f}}}));
-    sc.mipBound = &bound;
+    sc.skipBound = &bound;
     sc.compact = integers ? &compact : nullptr;
     sc.gradients = &grads;
     sc.compactGradients = integers ? &grads16 : nullptr;
@@ -412,12 +412,12 @@ TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highligh
 
 TEST_CASE("compositing packets at other steps agree with castRay (the opacity correction approximated)") {
   const auto v = blobOverNoise(40.0f, true);
-  const auto bound = vol::mipBound(v);
+  const auto bound = vol::skipBound(v);
   const auto compact = vol::compactVolume(v, bound);
   const auto grads = vol::computeGradients(v);
   auto sc =
       sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {60, {0.2f, 0.4f, 1, 0}}, {160, {1, 0.8f, 0.2f, 0.9f}}}));
-  sc.mipBound = &bound;
+  sc.skipBound = &bound;
   sc.compact = &compact;
   sc.gradients = &grads;
   r::RenderSettings s;
@@ -454,7 +454,7 @@ TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
   auto v = vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 10 * y + 1000 * z); });
   v.at(4, 3, 2) = 65535.0f;
   vol::updateRange(v);
-  const auto c = vol::compactVolume(v, vol::mipBound(v));
+  const auto c = vol::compactVolume(v, vol::skipBound(v));
   REQUIRE(c.dims == v.dims);
   REQUIRE(c.value.size() == 61);  // 60 voxels and the padding
   CHECK(c.value[v.index(3, 2, 1)] == 1023);
@@ -467,9 +467,9 @@ TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
     vol::updateRange(w);
     INFO("voxel " << bad);
     CHECK_FALSE(vol::fitsUint16(w));
-    CHECK(vol::compactVolume(w, vol::mipBound(w)).empty());
+    CHECK(vol::compactVolume(w, vol::skipBound(w)).empty());
   }
-  CHECK(vol::compactVolume(v, vol::mipBound(vol::makeVolume({2, 2, 2}, [](int, int, int) { return 1.0f; }))).empty());
+  CHECK(vol::compactVolume(v, vol::skipBound(vol::makeVolume({2, 2, 2}, [](int, int, int) { return 1.0f; }))).empty());
   // Gradients: twice each component, (x, y, z, 0) per voxel. At (3, 2, 1): x (1024 - 1022) / 2 = 1, y (1033 - 1013)
   // / 2 = 10, z (2023 - 23) / 2 = 1000; at the +x border (4, 0, 0) one-sided: (4 - 3) / 2 = 0.5.
   auto smooth = v;

@@ -11,12 +11,12 @@
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
-#define VISLAB_MIP_AVX2 1
+#define VISLAB_PACKETS_AVX2 1
 #endif
 
 namespace vislab::render::detail {
 
-#ifdef VISLAB_MIP_AVX2
+#ifdef VISLAB_PACKETS_AVX2
 namespace {
 struct Vec8 {
   __m256 x, y, z;
@@ -132,7 +132,7 @@ __attribute__((target("avx2"))) inline __m256 trilinear16(const uint16_t* data, 
 }
 
 // The constants of a render's MIP loop.
-struct MipParams {
+struct PacketParams {
   const volume::Volume* v;
   const float* bound;
   glm::vec3 hi;
@@ -142,16 +142,16 @@ struct MipParams {
 };
 
 // The constants of a packet render: the compact arrays where the scene has them.
-MipParams mipParams(const Scene& sc, const RenderSettings& s) {
-  MipParams m{sc.volume,
-              sc.mipBound->data.data(),
-              glm::vec3(sc.volume->dims) - 1.0f,
-              s.step > 1e-4f ? s.step : 1.0f,
-              0,
-              0,
-              nullptr,
-              nullptr};
-  m.jump = volume::mipJumpSamples(m.step);
+PacketParams packetParams(const Scene& sc, const RenderSettings& s) {
+  PacketParams m{sc.volume,
+                 sc.skipBound->data.data(),
+                 glm::vec3(sc.volume->dims) - 1.0f,
+                 s.step > 1e-4f ? s.step : 1.0f,
+                 0,
+                 0,
+                 nullptr,
+                 nullptr};
+  m.jump = volume::boundJumpSamples(m.step);
   m.jumpT = static_cast<float>(m.jump) * m.step;
   if (sc.compact && !sc.compact->empty() && sc.compact->dims == sc.volume->dims) {
     m.value16 = sc.compact->value.data();
@@ -162,21 +162,21 @@ MipParams mipParams(const Scene& sc, const RenderSettings& s) {
 
 // The bound and the sample at a cell, from the compact arrays (kCompact) or the float volumes.
 template <bool kCompact>
-__attribute__((target("avx2"))) inline __m256 boundAt(const MipParams& m, const Cell8& q, __m256 mask) {
+__attribute__((target("avx2"))) inline __m256 boundAt(const PacketParams& m, const Cell8& q, __m256 mask) {
   if constexpr (kCompact)
     return lowHalf(gather16(m.bound16, q.base, mask));
   else
     return gather(m.bound, q.base, mask);
 }
 template <bool kCompact>
-__attribute__((target("avx2"))) inline __m256 sampleAt(const MipParams& m, const Cell8& q, __m256 mask) {
+__attribute__((target("avx2"))) inline __m256 sampleAt(const PacketParams& m, const Cell8& q, __m256 mask) {
   if constexpr (kCompact)
     return trilinear16(m.value16, m.v->dims, q, mask);
   else
     return trilinear8(m.v->data.data(), m.v->dims, q, mask);
 }
 
-__attribute__((target("avx2"))) inline Cell8 locate(const MipParams& m, const Vec8& p) {
+__attribute__((target("avx2"))) inline Cell8 locate(const PacketParams& m, const Vec8& p) {
   const __m256 zero = _mm256_setzero_ps();
   Cell8 q;
   q.pc = {_mm256_min_ps(_mm256_max_ps(p.x, zero), _mm256_set1_ps(m.hi.x)),
@@ -192,14 +192,14 @@ __attribute__((target("avx2"))) inline Cell8 locate(const MipParams& m, const Ve
 
 // Eight rays' state: per lane t, end t1, position, step and jump vectors, running maximum, and the lanes
 // still marching.
-struct MipPacket {
+struct RayPacket {
   __m256 T, T1, best, active;
   Vec8 P, DP, JP;
   bool visible[8];
 };
 
-__attribute__((target("avx2"))) void startPacket(const MipParams& m, const RenderSettings& s, const Ray* rays,
-                                                 const float* jitter, MipPacket& k) {
+__attribute__((target("avx2"))) void startPacket(const PacketParams& m, const RenderSettings& s, const Ray* rays,
+                                                 const float* jitter, RayPacket& k) {
   alignas(32) float t[8], t1[8], px[8], py[8], pz[8], dx[8], dy[8], dz[8], jx[8], jy[8], jz[8];
   for (int i = 0; i < 8; ++i) {
     float a = 0.0f, b = 0.0f;
@@ -222,7 +222,7 @@ __attribute__((target("avx2"))) void startPacket(const MipParams& m, const Rende
 
 // One step of every marching lane: the bound at the truncated position decides between a jump and a sample.
 template <bool kCompact>
-__attribute__((target("avx2"))) inline void advancePacket(const MipParams& m, MipPacket& k) {
+__attribute__((target("avx2"))) inline void advancePacket(const PacketParams& m, RayPacket& k) {
   const volume::Volume& v = *m.v;
   const Cell8 q = locate(m, k.P);
   const __m256 skip = _mm256_and_ps(k.active, _mm256_cmp_ps(boundAt<kCompact>(m, q, k.active), k.best, _CMP_LE_OQ));
@@ -241,7 +241,7 @@ __attribute__((target("avx2"))) inline void advancePacket(const MipParams& m, Mi
   k.active = _mm256_andnot_ps(_mm256_cmp_ps(k.best, _mm256_set1_ps(v.maxValue), _CMP_GE_OQ), k.active);
 }
 
-__attribute__((target("avx2"))) void finishPacket(const MipParams& m, const RenderSettings& s, const MipPacket& k,
+__attribute__((target("avx2"))) void finishPacket(const PacketParams& m, const RenderSettings& s, const RayPacket& k,
                                                   glm::vec4* out) {
   alignas(32) float b[8];
   _mm256_store_ps(b, k.best);
@@ -257,9 +257,9 @@ __attribute__((target("avx2"))) void finishPacket(const MipParams& m, const Rend
 constexpr int kPackets = kPacketRays / 8;
 
 template <bool kCompact>
-__attribute__((target("avx2"))) void castMipPacketsAvx2(const MipParams& m, const RenderSettings& s, const Ray* rays,
+__attribute__((target("avx2"))) void castMipPacketsAvx2(const PacketParams& m, const RenderSettings& s, const Ray* rays,
                                                         const float* jitter, glm::vec4* out) {
-  MipPacket k[kPackets];
+  RayPacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j]);
   for (;;) {
     __m256 any = _mm256_setzero_ps();
@@ -272,7 +272,7 @@ __attribute__((target("avx2"))) void castMipPacketsAvx2(const MipParams& m, cons
 
 // Compositing with the bound jump, as castRay: per lane C, A; the TF table read like FastTf.
 struct CompositePacket {
-  MipPacket ray;  // t, t1, position, step and jump vectors, the marching lanes (best unused)
+  RayPacket ray;  // t, t1, position, step and jump vectors, the marching lanes (best unused)
   __m256 C[3], A;
   __m256 opaque;  // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
   Vec8 D;         // the rays' directions (the view for Phong)
@@ -411,7 +411,7 @@ __attribute__((target("avx2"))) inline void phong8(const __m256* g, const Vec8& 
   }
 }
 
-// The constants of a compositing render besides MipParams.
+// The constants of a compositing render besides PacketParams.
 struct CompositeParams {
   const tf::TfTable* tf;
   float transparent, termination;
@@ -423,11 +423,11 @@ struct CompositeParams {
 };
 
 template <bool kCompact, bool kShaded>
-__attribute__((target("avx2"))) inline void advanceComposite(const MipParams& m, const CompositeParams& cp,
+__attribute__((target("avx2"))) inline void advanceComposite(const PacketParams& m, const CompositeParams& cp,
                                                              CompositePacket& k) {
   const tf::TfTable& tf = *cp.tf;
   const float transparent = cp.transparent;
-  MipPacket& r = k.ray;
+  RayPacket& r = k.ray;
   const __m256 zero = _mm256_setzero_ps();
   const Cell8 q = locate(m, r.P);
   // The bound is read only where the last sample was transparent-valued (castRay's checkBound).
@@ -502,7 +502,7 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
                      shaded ? sc.gradients->data.data() : nullptr,
                      nullptr,
                      step != 1.0f,
-                     step > static_cast<float>(volume::kMipSkipVoxels),
+                     step > static_cast<float>(volume::kBoundSkipVoxels),
                      {}};
   const volume::CompactGradients* g16 = sc.compactGradients;
   if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) cp.gradients16 = g16->twice.data();
@@ -514,7 +514,7 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
 }
 
 template <bool kCompact, bool kShaded>
-__attribute__((target("avx2"))) void castCompositePacketsAvx2(const MipParams& m, const CompositeParams& cp,
+__attribute__((target("avx2"))) void castCompositePacketsAvx2(const PacketParams& m, const CompositeParams& cp,
                                                               const RenderSettings& s, const Ray* rays,
                                                               const float* jitter, glm::vec4* out) {
   CompositePacket k[kPackets];
@@ -555,8 +555,8 @@ __attribute__((target("avx2"))) void powApprox8Avx2(const float* x, float alpha,
 // What both packet kinds need: the bound jump with trilinear samples, an AVX2 processor, and 32-bit indices.
 bool packetsUsable(const Scene& sc, const RenderSettings& s) {
   return util::hasAvx2() && packetsAllowSettings(s) && s.interpolation == volume::Interpolation::Linear &&
-         s.emptySpaceSkipping && sc.volume && !sc.volume->empty() && sc.mipBound &&
-         sc.mipBound->dims == sc.volume->dims && sc.volume->voxelCount() < (size_t{1} << 31);
+         s.emptySpaceSkipping && sc.volume && !sc.volume->empty() && sc.skipBound &&
+         sc.skipBound->dims == sc.volume->dims && sc.volume->voxelCount() < (size_t{1} << 31);
 }
 
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
@@ -571,7 +571,7 @@ bool mipPacketApplies(const Scene& sc, const RenderSettings& s) {
 }
 void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter,
                           glm::vec4* out) {
-  const MipParams m = mipParams(sc, s);
+  const PacketParams m = packetParams(sc, s);
   const bool shaded = s.shading == Shading::Phong;
   const CompositeParams cp = compositeParams(sc, s);
   if (m.value16) {
@@ -591,7 +591,7 @@ void powApprox8(const float* x, float alpha, float* out) {
   powApprox8Avx2(x, alpha, out);
 }
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
-  const MipParams m = mipParams(sc, s);
+  const PacketParams m = packetParams(sc, s);
   if (m.value16)
     castMipPacketsAvx2<true>(m, s, rays, jitter, out);
   else

@@ -10,7 +10,7 @@ namespace vislab::render::detail {
 constexpr int kPacketRays = 16;
 
 // True when castMipPackets can render these settings: MIP, trilinear, skipping with a bound volume
-// (Scene::mipBound), a processor with AVX2, and fewer than 2^31 voxels (32-bit gather indices).
+// (Scene::skipBound), a processor with AVX2, and fewer than 2^31 voxels (32-bit gather indices).
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s);
 
 // kPacketRays rays' colours (packets of eight, marched together), the same as castRay's bound-skipping MIP

@@ -228,12 +228,12 @@ void skipBrick(const Ray& r, float step, float exitT, float& t, glm::vec3& p) {
 }
 
 // MIP with the bound volume: the voxel at the truncated position is within 1 voxel of p, and its bound (the
-// largest voxel within kMipSkipVoxels + 2) covers every voxel that the samples of the next kMipSkipVoxels
+// largest voxel within kBoundSkipVoxels + 2) covers every voxel that the samples of the next kBoundSkipVoxels
 // voxels read: where it cannot raise the maximum, jump over them (as the GPU's BOUND_SKIP).
 glm::vec4 castMipBound(const Ctx& c, const March& m) {
-  const volume::Volume& bound = *c.sc.mipBound;
+  const volume::Volume& bound = *c.sc.skipBound;
   const glm::vec3 dp = m.step * m.r.direction;
-  const int jump = volume::mipJumpSamples(m.step);
+  const int jump = volume::boundJumpSamples(m.step);
   const glm::vec3 jumpP = static_cast<float>(jump) * dp;
   const float jumpT = static_cast<float>(jump) * m.step;
   float best = -1e30f, t = m.t;
@@ -380,9 +380,9 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan) {
   const FastTf tfFast(sc.tf);
   const bool linear = s.interpolation == volume::Interpolation::Linear;
   const float transparent = sc.tf.transparentBelow(), step = m.step;
-  const volume::Volume* bound = plan.boundJump && s.mode == Mode::Composite ? sc.mipBound : nullptr;
+  const volume::Volume* bound = plan.boundJump && s.mode == Mode::Composite ? sc.skipBound : nullptr;
   const bool skip = plan.brickSkip && s.mode == Mode::Composite;
-  const int jump = volume::mipJumpSamples(step);
+  const int jump = volume::boundJumpSamples(step);
   const CompositeTerms k{s.shading != Shading::None && sc.gradients != nullptr, c.occluded(),
                          (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients,
                          sc.gradients ? sc.gradients->maxMagnitude : 0.0f, 1.0f / std::max(1e-6f, glm::length(c.hi))};
@@ -393,7 +393,7 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan) {
   // After a sample above the transparent run the bound is not read: one of that sample's corners is above the
   // run, and it lies within step + 2 voxels (per axis) of the next sample's voxel, so for steps up to 4 that
   // voxel's bound, a maximum over 6 voxels, is above the run too. The packets follow the same rule.
-  constexpr float kBoundReach = static_cast<float>(volume::kMipSkipVoxels);  // the bound's radius less 2
+  constexpr float kBoundReach = static_cast<float>(volume::kBoundSkipVoxels);  // the bound's radius less 2
   bool checkBound = true;
   for (; t <= m.t1; t += step, p += dp) {
     if (bound && (checkBound || step > kBoundReach)) {

@@ -12,13 +12,13 @@ struct Scene;
 
 // The skipping of one render (at most one of boundJump and brickSkip), and whether the CPU's packets run.
 struct MarchPlan {
-  bool boundJump = false;         // jump volume::mipJumpSamples at a time where the bound volume allows it
+  bool boundJump = false;         // jump volume::boundJumpSamples at a time where the bound volume allows it
   bool brickSkip = false;         // else skip whole 8^3 bricks (MIP: by their maximum; composite: TF-transparent)
   bool mipPackets = false;        // CPU: MIP rays eight at a time (ray_packets.h)
   bool compositePackets = false;  // CPU: compositing rays eight at a time
 };
 
-// True for the modes whose skipping can use a bound volume (volume::mipBound): worth building one for.
+// True for the modes whose skipping can use a bound volume (volume::skipBound): worth building one for.
 bool usesBoundVolume(Mode m);
 // The plan where `hasBound` says a bound volume of the volume's size exists and `hasBricks` a brick grid:
 // MIP jumps by the bound, compositing too where the TF has a leading transparent run (else the bricks do

@@ -42,8 +42,8 @@ struct Scene {
   const BrickGrid* bricks = nullptr;                       // optional, for empty-space skipping
   const volume::SecondDerivativeVolume* second = nullptr;  // optional: the 2D TF's third axis
   const OcclusionVolume* occlusion = nullptr;              // optional: ambient occlusion (used when aoStrength > 0)
-  const volume::Volume* mipBound = nullptr;        // optional: volume::mipBound, finer skipping (MIP, composite)
-  const volume::CompactVolume* compact = nullptr;  // optional: volume and mipBound in 16 bits (faster packets)
+  const volume::Volume* skipBound = nullptr;       // optional: volume::skipBound, finer skipping (MIP, composite)
+  const volume::CompactVolume* compact = nullptr;  // optional: volume and skipBound in 16 bits (faster packets)
   const volume::CompactGradients* compactGradients = nullptr;  // optional: gradients in 16 bits (faster Phong packets)
 };
 

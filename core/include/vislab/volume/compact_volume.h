@@ -7,7 +7,7 @@
 
 namespace vislab::volume {
 
-// A volume and its skip bound (volume::mipBound) as 16-bit unsigned integers, kept only where that is exact:
+// A volume and its skip bound (volume::skipBound) as 16-bit unsigned integers, kept only where that is exact:
 // every voxel an integer in [0, 65535], as the voxels of 8- and 16-bit unsigned scans are. The CPU ray packets
 // then gather half the bytes, and one 32-bit element brings a voxel together with its +x neighbour. Each array
 // has one padding element after the last voxel, so that element never reaches past the end.

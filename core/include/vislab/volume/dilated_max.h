@@ -10,17 +10,17 @@ namespace vislab::volume {
 Volume dilatedMax(const Volume& v, int radius);
 
 // The GPU MIP's jump: where the bound at a sample is no larger than the running maximum, the samples of the
-// next kMipSkipVoxels voxels cannot raise it and are skipped. A trilinear sample within that distance reads
-// voxels up to kMipSkipVoxels + 1 away, and the bound itself is filtered from corners up to 1 voxel away:
-// the bound volume is dilatedMax(v, kMipSkipVoxels + 2).
-constexpr int kMipSkipVoxels = 4;
-inline Volume mipBound(const Volume& v) {
-  return dilatedMax(v, kMipSkipVoxels + 2);
+// next kBoundSkipVoxels voxels cannot raise it and are skipped. A trilinear sample within that distance reads
+// voxels up to kBoundSkipVoxels + 1 away, and the bound itself is filtered from corners up to 1 voxel away:
+// the bound volume is dilatedMax(v, kBoundSkipVoxels + 2).
+constexpr int kBoundSkipVoxels = 4;
+inline Volume skipBound(const Volume& v) {
+  return dilatedMax(v, kBoundSkipVoxels + 2);
 }
-// Samples from one to the next that may be taken after a jump at this step: the kMipSkipVoxels voxels hold
-// floor(kMipSkipVoxels / step) skipped samples.
-inline int mipJumpSamples(float step) {
-  return static_cast<int>(kMipSkipVoxels / step) + 1;
+// Samples from one to the next that may be taken after a jump at this step: the kBoundSkipVoxels voxels hold
+// floor(kBoundSkipVoxels / step) skipped samples.
+inline int boundJumpSamples(float step) {
+  return static_cast<int>(kBoundSkipVoxels / step) + 1;
 }
 
 }  // namespace vislab::volume
