@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "raycaster_fields.h"
+#include "view_fields.h"
 #include "vislab/io/npy.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/util/error.h"
@@ -15,17 +16,9 @@ namespace vislab::app {
 using nlohmann::json;
 
 namespace {
-const char* kFieldNames[] = {"density", "velocity", "force", "divergence"};
-const char* kGradientNames[] = {"x", "y", "magnitude", "direction"};
-const char* kPlacementNames[] = {"none", "linear"};
-const char* kDeciderNames[] = {"midpoint", "asymptotic"};
-const char* kSourceNames[] = {"shown", "density", "velocity", "force"};
-const char* kColorModeNames[] = {"colormap", "gradient", "bivariate"};
-const char* kLayoutNames[] = {"side-by-side", "wipe", "difference"};
 const char* kChannelNames[] = {"none",    "image",   "colormap", "field",  "volume",
                                "bufferA", "bufferB", "bufferC",  "bufferD"};
 const char* kFilterNames[] = {"nearest", "linear", "mipmap"};
-enum class ColorModeIndex : int {};
 
 template <typename E, size_t N>
 std::string enumName(E e, const char* (&names)[N]) {
@@ -54,28 +47,6 @@ void flag(const json& j, const char* key, bool& out) {
 }
 void str(const json& j, const char* key, std::string& out) {
   if (j.contains(key) && j[key].is_string()) out = j[key].get<std::string>();
-}
-void floats(const json& j, const char* key, float* out, size_t n) {
-  if (!j.contains(key) || !j[key].is_array() || j[key].size() != n) return;
-  for (size_t i = 0; i < n; ++i)
-    if (j[key][i].is_number()) out[i] = j[key][i].get<float>();
-}
-json cameraJson(const render::OrbitCamera& c) {
-  return {{"target", {c.target.x, c.target.y, c.target.z}},
-          {"yaw", c.yawDeg},
-          {"pitch", c.pitchDeg},
-          {"distance", c.distance},
-          {"fovY", c.fovYDeg}};
-}
-void cameraFrom(const json& j, render::OrbitCamera& c) {
-  float t[3] = {c.target.x, c.target.y, c.target.z};
-  floats(j, "target", t, 3);
-  c.target = {t[0], t[1], t[2]};
-  num(j, "yaw", c.yawDeg);
-  num(j, "pitch", c.pitchDeg);
-  num(j, "distance", c.distance);
-  num(j, "fovY", c.fovYDeg);
-  c.distance = std::clamp(c.distance, 1e-3f, 1e6f);
 }
 const json& sub(const json& j, const char* key) {
   static const json empty = json::object();
@@ -262,56 +233,21 @@ json buffersJson(const std::array<BufferPass, 4>& bs) {
 }
 
 json viewJson(const ViewSettings& s) {
-  const auto& pp = s.preprocessing;
-  const auto& cm = s.colormap;
-  const auto& m = cm.mapping;
+  json pp = json::object(), cm = json::object(), hp = json::object(), cam = json::object(), il = json::object();
+  writeFields(preprocessingFields(), s.preprocessing, pp);
+  writeFields(colormapFields(), s.colormap, cm);
+  writeFields(colorMappingFields(), s.colormap.mapping, cm);
+  cm["custom"] = json::array({rgb(s.colormap.custom[0]), rgb(s.colormap.custom[1]), rgb(s.colormap.custom[2])});
+  writeFields(heightplotFields(), s.heightplot, hp);
+  writeFields(orbitCameraFields(), s.heightplot.camera, cam);
+  hp["camera"] = cam;
+  writeFields(isolineFields(), s.isolines, il);
+  il["exportPath"] = s.isolines.exportPath;
   return json{
-      {"preprocessing",
-       {{"quantize", pp.quantize},
-        {"bits", pp.bits},
-        {"blur", pp.blur},
-        {"gradients", pp.gradients},
-        {"gradientPart", enumName(pp.gradientPart, kGradientNames)}}},
-      {"colormap",
-       {{"name", color::colormapName(cm.kind)},
-        {"numColors", cm.numColors},
-        {"clampMin", m.clampMin},
-        {"clampMax", m.clampMax},
-        {"autoRange", cm.autoRange},
-        {"scaling", m.scaling == color::Scaling::Log ? "log" : "linear"},
-        {"distinctOutOfRange", m.distinctOutOfRange},
-        {"belowColor", rgb(m.belowColor)},
-        {"aboveColor", rgb(m.aboveColor)},
-        {"nanColor", rgb(m.nanColor)},
-        {"diverging", m.diverging},
-        {"centerValue", m.centerValue},
-        {"custom", json::array({rgb(cm.custom[0]), rgb(cm.custom[1]), rgb(cm.custom[2])})},
-        {"linearFilter", cm.linearFilter}}},
-      {"heightplot",
-       {{"heightScale", s.heightplot.heightScale},
-        {"heightSource", enumName(s.heightplot.heightSource, kSourceNames)},
-        {"colorSource", enumName(s.heightplot.colorSource, kSourceNames)},
-        {"colorMode", kColorModeNames[std::clamp(s.heightplot.colorMode, 0, 2)]},
-        {"gradientScale", s.heightplot.gradientScale},
-        {"shading", s.heightplot.shading},
-        {"material", s.heightplot.material},
-        {"light", s.heightplot.light},
-        {"wireframe", s.heightplot.wireframe},
-        {"camera", cameraJson(s.heightplot.camera)}}},
-      {"isolines",
-       {{"enabled", s.isolines.enabled},
-        {"count", s.isolines.count},
-        {"rangeMin", s.isolines.rangeMin},
-        {"rangeMax", s.isolines.rangeMax},
-        {"useColormapRange", s.isolines.useColormapRange},
-        {"interp", enumName(s.isolines.placement, kPlacementNames)},
-        {"decider", enumName(s.isolines.decider, kDeciderNames)},
-        {"source", enumName(s.isolines.source, kSourceNames)},
-        {"colorByValue", s.isolines.colorByValue},
-        {"color", rgb(s.isolines.color)},
-        {"lineWidth", s.isolines.lineWidth},
-        {"labels", s.isolines.labels},
-        {"exportPath", s.isolines.exportPath}}},
+      {"preprocessing", pp},
+      {"colormap", cm},
+      {"heightplot", hp},
+      {"isolines", il},
       {"raycaster", raycasterJson(s.raycaster)},
       {"shadertoy",
        {{"file", s.shadertoy.file},
@@ -325,95 +261,34 @@ json viewJson(const ViewSettings& s) {
 }
 
 json toJson(const AppState& s) {
-  const auto& sim = s.simulation;
-  const auto& c = s.compare;
   json j = viewJson(s);
   j["version"] = 1;
   j["view"] = viewName(s.view);
-  j["simulation"] = {{"running", sim.running},
-                     {"dim", sim.params.dim},
-                     {"timeStep", sim.params.timeStep},
-                     {"viscosity", sim.params.viscosity},
-                     {"injectedDensity", sim.params.injectedDensity},
-                     {"field", enumName(sim.field, kFieldNames)},
-                     {"stepsPerSecond", sim.stepsPerSecond},
-                     {"autoStir", sim.autoStir}};
-  j["compare"] = {{"enabled", c.enabled}, {"layout", enumName(c.layout, kLayoutNames)},
-                  {"wipe", c.wipe},       {"gain", c.gain},
-                  {"editB", c.editB},     {"b", viewJson(s.b)}};
+  json sim = json::object(), c = json::object();
+  writeFields(simulationFields(), s.simulation, sim);
+  writeFields(smokeParamsFields(), s.simulation.params, sim);
+  writeFields(compareFields(), s.compare, c);
+  c["b"] = viewJson(s.b);
+  j["simulation"] = sim;
+  j["compare"] = c;
   return j;
 }
 
-void preprocessingFrom(const json& j, ViewSettings& s) {
-  const json& pp = sub(j, "preprocessing");
-  flag(pp, "quantize", s.preprocessing.quantize);
-  num(pp, "bits", s.preprocessing.bits);
-  flag(pp, "blur", s.preprocessing.blur);
-  flag(pp, "gradients", s.preprocessing.gradients);
-  if (pp.contains("gradientPart"))
-    s.preprocessing.gradientPart = enumFrom(pp["gradientPart"], kGradientNames, s.preprocessing.gradientPart);
-}
-
-void colormapFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
+// The 2D pipeline's sections, each from its tables (view_fields.h); the custom colours, the camera object
+// and the export path by hand.
+void pipelineFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
+  readFields(preprocessingFields(), sub(j, "preprocessing"), prefix + "preprocessing.", s.preprocessing, warnings);
   const json& cm = sub(j, "colormap");
-  auto& m = s.colormap.mapping;
-  if (cm.contains("name") && cm["name"].is_string()) {
-    try {
-      s.colormap.kind = color::colormapFromName(cm["name"].get<std::string>());
-    } catch (const Error& e) {
-      warnings.push_back("session key '" + prefix + "colormap.name' ignored: " + e.what());
-    }
-  }
-  num(cm, "numColors", s.colormap.numColors);
-  num(cm, "clampMin", m.clampMin);
-  num(cm, "clampMax", m.clampMax);
-  flag(cm, "autoRange", s.colormap.autoRange);
-  if (cm.contains("scaling")) m.scaling = cm["scaling"] == "log" ? color::Scaling::Log : color::Scaling::Linear;
-  flag(cm, "distinctOutOfRange", m.distinctOutOfRange);
-  if (cm.contains("belowColor")) rgbFrom(cm["belowColor"], m.belowColor);
-  if (cm.contains("aboveColor")) rgbFrom(cm["aboveColor"], m.aboveColor);
-  if (cm.contains("nanColor")) rgbFrom(cm["nanColor"], m.nanColor);
-  flag(cm, "diverging", m.diverging);
-  num(cm, "centerValue", m.centerValue);
+  readFields(colormapFields(), cm, prefix + "colormap.", s.colormap, warnings);
+  readFields(colorMappingFields(), cm, prefix + "colormap.", s.colormap.mapping, warnings);
   if (cm.contains("custom") && cm["custom"].is_array())
     for (size_t i = 0; i < 3 && i < cm["custom"].size(); ++i) rgbFrom(cm["custom"][i], s.colormap.custom[i]);
-  flag(cm, "linearFilter", s.colormap.linearFilter);
-}
-
-void heightplotFrom(const json& j, ViewSettings& s) {
   const json& hp = sub(j, "heightplot");
-  auto& h = s.heightplot;
-  num(hp, "heightScale", h.heightScale);
-  if (hp.contains("heightSource")) h.heightSource = enumFrom(hp["heightSource"], kSourceNames, h.heightSource);
-  if (hp.contains("colorSource")) h.colorSource = enumFrom(hp["colorSource"], kSourceNames, h.colorSource);
-  if (hp.contains("colorMode"))
-    h.colorMode =
-        static_cast<int>(enumFrom(hp["colorMode"], kColorModeNames, static_cast<ColorModeIndex>(h.colorMode)));
-  num(hp, "gradientScale", h.gradientScale);
-  flag(hp, "shading", h.shading);
-  floats(hp, "material", h.material, 4);
-  floats(hp, "light", h.light, 3);
-  flag(hp, "wireframe", h.wireframe);
-  cameraFrom(sub(hp, "camera"), h.camera);
-}
-
-void isolinesFrom(const json& j, ViewSettings& s) {
+  readFields(heightplotFields(), hp, prefix + "heightplot.", s.heightplot, warnings);
+  readFields(orbitCameraFields(), sub(hp, "camera"), prefix + "heightplot.camera.", s.heightplot.camera, warnings);
   const json& il = sub(j, "isolines");
-  auto& is = s.isolines;
-  flag(il, "enabled", is.enabled);
-  num(il, "count", is.count);
-  is.count = std::clamp(is.count, 1, 50);
-  num(il, "rangeMin", is.rangeMin);
-  num(il, "rangeMax", is.rangeMax);
-  flag(il, "useColormapRange", is.useColormapRange);
-  if (il.contains("interp")) is.placement = enumFrom(il["interp"], kPlacementNames, is.placement);
-  if (il.contains("decider")) is.decider = enumFrom(il["decider"], kDeciderNames, is.decider);
-  if (il.contains("source")) is.source = enumFrom(il["source"], kSourceNames, is.source);
-  flag(il, "colorByValue", is.colorByValue);
-  if (il.contains("color")) rgbFrom(il["color"], is.color);
-  num(il, "lineWidth", is.lineWidth);
-  flag(il, "labels", is.labels);
-  str(il, "exportPath", is.exportPath);
+  readFields(isolineFields(), il, prefix + "isolines.", s.isolines, warnings);
+  str(il, "exportPath", s.isolines.exportPath);
 }
 
 void shadertoyFrom(const json& j, ViewSettings& s) {
@@ -444,10 +319,7 @@ void shadertoyFrom(const json& j, ViewSettings& s) {
 }
 
 void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
-  preprocessingFrom(j, s);
-  colormapFrom(j, s, prefix, warnings);
-  heightplotFrom(j, s);
-  isolinesFrom(j, s);
+  pipelineFrom(j, s, prefix, warnings);
   raycasterFrom(sub(j, "raycaster"), s.raycaster, prefix + "raycaster.", warnings);
   shadertoyFrom(j, s);
 }
@@ -455,24 +327,12 @@ void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::ve
 void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {
   if (j.contains("view") && j["view"].is_string()) viewFromName(j["view"].get<std::string>(), s.view);
   const json& sim = sub(j, "simulation");
-  flag(sim, "running", s.simulation.running);
-  num(sim, "dim", s.simulation.params.dim);
+  readFields(simulationFields(), sim, "simulation.", s.simulation, warnings);
+  readFields(smokeParamsFields(), sim, "simulation.", s.simulation.params, warnings);
   s.simulation.params.dim = smoke::sanitizeDim(s.simulation.params.dim);
-  num(sim, "timeStep", s.simulation.params.timeStep);
-  num(sim, "viscosity", s.simulation.params.viscosity);
-  num(sim, "injectedDensity", s.simulation.params.injectedDensity);
-  num(sim, "stepsPerSecond", s.simulation.stepsPerSecond);
-  flag(sim, "autoStir", s.simulation.autoStir);
-  if (sim.contains("field")) s.simulation.field = enumFrom(sim["field"], kFieldNames, s.simulation.field);
   viewFrom(j, s, "", warnings);
   const json& c = sub(j, "compare");
-  flag(c, "enabled", s.compare.enabled);
-  if (c.contains("layout")) s.compare.layout = enumFrom(c["layout"], kLayoutNames, s.compare.layout);
-  num(c, "wipe", s.compare.wipe);
-  s.compare.wipe = std::clamp(s.compare.wipe, 0.0f, 1.0f);
-  num(c, "gain", s.compare.gain);
-  s.compare.gain = std::clamp(s.compare.gain, 1.0f, 100.0f);
-  flag(c, "editB", s.compare.editB);
+  readFields(compareFields(), c, "compare.", s.compare, warnings);
   if (c.contains("b") && c["b"].is_object()) {
     s.b = static_cast<const ViewSettings&>(s);  // B = A, then what the session says B changes
     viewFrom(c["b"], s.b, "compare.b.", warnings);
@@ -537,7 +397,7 @@ bool channelSourceFromName(const std::string& name, ChannelSource& out) {
 }
 
 const char* compareLayoutName(CompareLayout l) {
-  return kLayoutNames[static_cast<int>(l)];
+  return compareLayoutNames().name(static_cast<int>(l));
 }
 
 void shareCameraAndTime(const ViewSettings& a, ViewSettings& b) {

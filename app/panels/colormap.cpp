@@ -1,7 +1,9 @@
 #include <imgui.h>
 
 #include "panels/panels.h"
+#include "view_fields.h"
 #include "widgets/colormap_bar.h"
+#include "widgets/field_widget.h"
 
 namespace vislab::app {
 
@@ -27,9 +29,7 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
     ImGui::SameLine();
     colorEdit("high", c.custom[2]);
   }
-  ImGui::SliderInt("colours", &c.numColors, 2, 256);
-  helpMarker(
-      "N colours sampled evenly from the map (linear interpolation between table entries). 256 = the full table.");
+  fieldWidget(*fields::find(colormapFields(), "numColors"), c);
   auto& m = c.mapping;
   // With auto or a forced range the range shown is this frame's (frame state); the settings keep the user's.
   const bool derived = c.autoRange || rangeForced;

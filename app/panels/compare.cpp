@@ -2,6 +2,8 @@
 
 #include "panels/help.h"
 #include "panels/panels.h"
+#include "view_fields.h"
+#include "widgets/field_widget.h"
 
 namespace vislab::app {
 
@@ -17,14 +19,10 @@ CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::stri
     howItWorks(helpText("Compare"));
     return r;
   }
-  int layout = static_cast<int>(c.layout);
-  if (ImGui::Combo("layout", &layout, "side by side\0wipe\0difference |A - B|\0"))
-    c.layout = static_cast<CompareLayout>(layout);
-  if (c.layout == CompareLayout::Wipe) ImGui::SliderFloat("wipe", &c.wipe, 0.0f, 1.0f, "%.2f");
-  if (c.layout == CompareLayout::Difference) {
-    ImGui::SliderFloat("gain", &c.gain, 1.0f, 100.0f, "x%.1f", ImGuiSliderFlags_Logarithmic);
-    helpMarker("Each channel shows |A - B| x gain, clamped: black where the two agree.");
-  }
+  auto row = [&](const char* name) { return fieldWidget(*fields::find(compareFields(), name), c); };
+  row("layout");
+  if (c.layout == CompareLayout::Wipe) row("wipe");
+  if (c.layout == CompareLayout::Difference) row("gain");
   int side = c.editB ? 1 : 0;
   ImGui::TextUnformatted("panels edit:");
   ImGui::SameLine();

@@ -1,6 +1,8 @@
 #include <imgui.h>
 
 #include "panels/panels.h"
+#include "view_fields.h"
+#include "widgets/field_widget.h"
 
 namespace vislab::app {
 
@@ -13,21 +15,11 @@ SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationSt
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Reset")) r.reset = true;
-  int dim = s.params.dim;
-  if (ImGui::SliderInt("grid size", &dim, 16, 512)) s.params.dim = smoke::sanitizeDim(dim);
-  helpMarker("n x n cells (even, 16..512); changing it restarts the simulation. Default 64.");
-  ImGui::SliderFloat("time step", &s.params.timeStep, 0.01f, 2.0f, "%.3f");
-  helpMarker("dt of one step. Default 0.4 (the original Smoke framework).");
-  ImGui::SliderFloat("viscosity", &s.params.viscosity, 0.0f, 0.1f, "%.5f", ImGuiSliderFlags_Logarithmic);
-  helpMarker("Kinematic viscosity: velocity decays by exp(-k^2 dt visc) per step. Default 0.001.");
-  ImGui::SliderFloat("injected density", &s.params.injectedDensity, 0.1f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
-  helpMarker("Density set at the cell under the mouse while dragging. Default 10.");
-  ImGui::Checkbox("demo stirring", &s.autoStir);
-  helpMarker("A source circling the centre stirs the fluid until you drag the mouse over the field.");
-  ImGui::SliderFloat("steps per second", &s.stepsPerSecond, 1.0f, 240.0f, "%.0f");
-  const char* fields[] = {"density", "velocity magnitude", "force magnitude", "divergence"};
-  int f = static_cast<int>(s.field);
-  if (ImGui::Combo("field shown", &f, fields, 4)) s.field = static_cast<smoke::SmokeField>(f);
+  auto param = [&](const char* name) { return fieldWidget(*fields::find(smokeParamsFields(), name), s.params); };
+  if (param("dim")) s.params.dim = smoke::sanitizeDim(s.params.dim);
+  for (const char* name : {"timeStep", "viscosity", "injectedDensity"}) param(name);
+  for (const char* name : {"autoStir", "stepsPerSecond", "field"})
+    fieldWidget(*fields::find(simulationFields(), name), s);
   ImGui::Text("%ld steps, %.0f steps/s, %.0f frames/s", status.steps, status.stepsPerSecond, status.framesPerSecond);
   ImGui::TextDisabled("Drag the mouse over the field to stir it.");
   howItWorks(helpText("Simulation"));

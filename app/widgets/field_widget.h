@@ -20,7 +20,7 @@ bool fieldWidget(const fields::Field<S>& f, S& s) {
   bool changed = false;
   const float lo = static_cast<float>(f.min), hi = static_cast<float>(f.max);
   const bool unbounded = f.max - f.min > 1e4;
-  const bool logarithmic = f.min > 0.0 && f.max / f.min >= 100.0;
+  const bool logarithmic = f.has(fields::kLogarithmic) || (f.min > 0.0 && f.max / f.min >= 100.0);
   const ImGuiSliderFlags sliderFlags = (logarithmic ? ImGuiSliderFlags_Logarithmic : 0) | ImGuiSliderFlags_AlwaysClamp;
   switch (f.kind) {
     case fields::Kind::Bool: {

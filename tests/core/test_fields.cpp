@@ -205,3 +205,64 @@ TEST_CASE("fields: the same-picture command states the camera, the changed rows 
   CHECK(cmd.find(" --out out.png") == cmd.size() - 14);
 }
 #endif
+
+#ifdef VISLAB_HAVE_APP_STATE
+#include "view_fields.h"
+
+namespace {
+// Walks one table whose rows live in the session object at `path` (e.g. {"heightplot", "camera"}): a value
+// for every row survives the round trip, and a value beyond each numeric row's range is clamped with a warning
+// that names the key.
+template <typename Table, typename Member>
+void walkTable(const Table& table, Member member, const std::vector<std::string>& path) {
+  std::string where;
+  for (const auto& p : path) where += p + ".";
+  for (const auto& f : table) {
+    const std::string name = f.name;
+    CAPTURE(name);
+    app::AppState a;
+    auto& s = member(a);
+    fields::Value other = test::otherValue(f, s);
+    if (name == "dim") other.v[0] = 128;  // a grid size sanitizeDim keeps
+    f.set(s, other);
+    app::AppState b;
+    std::vector<std::string> warnings;
+    app::sessionFromJson(app::sessionToJson(a), "mem", b, warnings);
+    CHECK(warnings.empty());
+    CHECK(f.get(member(b)) == f.get(s));
+    if (f.kind == fields::Kind::Bool || f.kind == fields::Kind::Enum || f.max > 1e29) continue;
+    json j = json::parse(app::sessionToJson(app::AppState{}));
+    json* o = &j;
+    for (const auto& p : path) o = &(*o)[p];
+    json& e = f.index < 0 ? (*o)[f.key] : (*o)[f.key][f.index];
+    const double above = f.max + std::max(1.0, std::abs(f.max));
+    if (e.is_array())
+      for (auto& x : e) x = above;
+    else
+      e = above;
+    app::AppState c;
+    warnings.clear();
+    app::sessionFromJson(j.dump(), "mem", c, warnings);
+    REQUIRE(warnings.size() == 1);
+    const std::string key = where + f.key + (f.index >= 0 ? "[" + std::to_string(f.index) + "]" : "");
+    CHECK(warnings[0].find("'" + key + "'") != std::string::npos);
+    const fields::Value v = f.get(member(c));
+    if (name != "dim")  // sanitizeDim then makes the grid size one the solver takes
+      for (int i = 0; i < v.n; ++i) CHECK(v.v[i] == doctest::Approx(f.max));
+  }
+}
+}  // namespace
+
+TEST_CASE("fields: every row of the 2D, simulation and compare tables round-trips and clamps with a warning") {
+  walkTable(app::simulationFields(), [](app::AppState & s) -> auto& { return s.simulation; }, {"simulation"});
+  walkTable(app::smokeParamsFields(), [](app::AppState & s) -> auto& { return s.simulation.params; }, {"simulation"});
+  walkTable(app::preprocessingFields(), [](app::AppState & s) -> auto& { return s.preprocessing; }, {"preprocessing"});
+  walkTable(app::colormapFields(), [](app::AppState & s) -> auto& { return s.colormap; }, {"colormap"});
+  walkTable(app::colorMappingFields(), [](app::AppState & s) -> auto& { return s.colormap.mapping; }, {"colormap"});
+  walkTable(app::heightplotFields(), [](app::AppState & s) -> auto& { return s.heightplot; }, {"heightplot"});
+  walkTable(app::orbitCameraFields(), [](app::AppState & s) -> auto& { return s.heightplot.camera; },
+            {"heightplot", "camera"});
+  walkTable(app::isolineFields(), [](app::AppState & s) -> auto& { return s.isolines; }, {"isolines"});
+  walkTable(app::compareFields(), [](app::AppState & s) -> auto& { return s.compare; }, {"compare"});
+}
+#endif

@@ -5,6 +5,13 @@
 
 namespace vislab::color {
 
+const fields::EnumNames& scalingNames() {
+  static constexpr const char* kNames[] = {"linear", "log"};
+  static constexpr const char* kLabels[] = {"linear", "logarithmic"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
 float normalizedPosition(const ColorMapping& m, float v) {
   if (std::isnan(v)) return v;
   const float lo = m.clampMin, hi = m.clampMax;

@@ -56,19 +56,22 @@ const std::vector<ColormapKind>& allColormaps() {
   return kinds;
 }
 
+const fields::EnumNames& colormapNames() {
+  static constexpr const char* kNames[] = {"turbo",  "grayscale", "rainbow", "heat",      "blue-yellow",
+                                           "custom", "viridis",   "cividis", "diverging", "cyclic"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+
 std::string colormapName(ColormapKind kind) {
-  for (const auto& n : kNames)
-    if (n.kind == kind) return n.name;
-  return "turbo";
+  const char* n = colormapNames().name(static_cast<int>(kind));
+  return *n ? n : "turbo";
 }
 
 ColormapKind colormapFromName(std::string_view name) {
-  std::string valid;
-  for (const auto& n : kNames) {
-    if (name == n.name) return n.kind;
-    valid += (valid.empty() ? "" : ", ") + std::string(n.name);
-  }
-  throw Error("colormap '" + std::string(name) + "'", "unknown; choose one of " + valid);
+  const int i = colormapNames().find(name);
+  if (i < 0) throw Error("colormap '" + std::string(name) + "'", "unknown; choose one of " + colormapNames().choices());
+  return static_cast<ColormapKind>(i);
 }
 
 const Rgb* turboTable() {

@@ -6,6 +6,12 @@
 
 namespace vislab::filters {
 
+const fields::EnumNames& gradientPartNames() {
+  static constexpr const char* kNames[] = {"x", "y", "magnitude", "direction"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+
 namespace {
 // Per row y, two padded helper rows (index 0 and w+1 hold the wrapped neighbours):
 //   s[x] = f(x, y-1) + 2 f(x, y) + f(x, y+1)   (vertical smoothing, for gx)

@@ -8,6 +8,19 @@
 
 namespace vislab::isolines {
 
+const fields::EnumNames& placementNames() {
+  static constexpr const char* kNames[] = {"none", "linear"};
+  static constexpr const char* kLabels[] = {"none (edge midpoints)", "linear"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
+const fields::EnumNames& deciderNames() {
+  static constexpr const char* kNames[] = {"midpoint", "asymptotic"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+
 namespace {
 // Edges of a cell: 0 bottom (v0-v1), 1 right (v1-v2), 2 top (v3-v2), 3 left (v0-v3).
 // The 16 cases as a table of edge pairs (-1 = none). The saddles 5 and 10 list the variant for a centre

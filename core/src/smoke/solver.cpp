@@ -14,6 +14,12 @@
 
 namespace vislab::smoke {
 
+const fields::EnumNames& smokeFieldNames() {
+  static constexpr const char* kNames[] = {"density", "velocity", "force", "divergence"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+
 namespace {
 // FFTW's planner is not thread-safe; guard plan creation and destruction.
 std::mutex& plannerMutex() {

@@ -1,5 +1,6 @@
 #pragma once
 #include <vector>
+#include "vislab/util/fields.h"
 
 #include "vislab/color/colormap.h"
 
@@ -7,6 +8,8 @@ namespace vislab::color {
 
 // How values become positions on a colormap.
 enum class Scaling { Linear, Log };
+// The names ("linear", "log") of Scaling.
+const fields::EnumNames& scalingNames();
 
 // Value-to-colour settings of a colour-mapped view.
 struct ColorMapping {

@@ -2,6 +2,7 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include "vislab/util/fields.h"
 
 namespace vislab::color {
 
@@ -18,6 +19,8 @@ enum class ColormapKind { Turbo, Grayscale, Rainbow, Heat, BlueYellow, Custom3, 
 // All kinds, in menu order.
 const std::vector<ColormapKind>& allColormaps();
 // Lower-case name used on the command line and in sessions ("turbo", "blue-yellow", ...).
+// The names ("turbo", "grayscale", ...) of ColormapKind, in its order: sessions, the CLI and panels.
+const fields::EnumNames& colormapNames();
 std::string colormapName(ColormapKind kind);
 // Kind for a name; throws vislab::Error listing the valid names.
 ColormapKind colormapFromName(std::string_view name);

@@ -1,10 +1,13 @@
 #pragma once
 #include "vislab/field/grid2d.h"
+#include "vislab/util/fields.h"
 
 namespace vislab::filters {
 
 // What of the Sobel gradient a filter returns.
 enum class GradientPart { X, Y, Magnitude, Direction };
+// The names ("x", "y", "magnitude", "direction") of GradientPart.
+const fields::EnumNames& gradientPartNames();
 
 // Sobel gradients with the course kernels Kx = [1 0 -1; 2 0 -2; 1 0 -1], Ky = [1 2 1; 0 0 0; -1 -2 -1]
 // applied as convolutions, periodic borders. Signs: gx > 0 where the field grows with x (column),

@@ -1,5 +1,6 @@
 #pragma once
 #include <vector>
+#include "vislab/util/fields.h"
 
 #include "vislab/field/grid2d.h"
 
@@ -9,6 +10,9 @@ namespace vislab::isolines {
 enum class Placement { Midpoint, Linear };  // edge midpoint ("none" on the CLI) or linear interpolation
 // How the saddle cases 5 and 10 are resolved.
 enum class Decider { Midpoint, Asymptotic };  // average of the corners, or the bilinear saddle value
+// The names ("none", "linear") of Placement and ("midpoint", "asymptotic") of Decider.
+const fields::EnumNames& placementNames();
+const fields::EnumNames& deciderNames();
 
 // Options of one extraction.
 struct Options {

@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include "vislab/util/fields.h"
 
 #include "vislab/field/grid2d.h"
 
@@ -17,6 +18,8 @@ struct SmokeParams {
 
 // Which scalar field of the simulation to show.
 enum class SmokeField { Density, VelocityMagnitude, ForceMagnitude, Divergence };
+// The names ("density", "velocity", "force", "divergence") of SmokeField.
+const fields::EnumNames& smokeFieldNames();
 
 // Stable fluids after Stam, "A Simple Fluid Solver based on the FFT" (J. Graphics Tools, 2001):
 // add forces, semi-Lagrangian advection, viscous diffusion and projection in Fourier space (FFTW

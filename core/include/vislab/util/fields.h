@@ -50,10 +50,11 @@ struct Value {
 
 // What a field does and who reads it.
 enum Flag : unsigned {
-  kImage = 1u,       // changes the picture (part of the render key)
-  kGpu = 2u,         // the GPU ray caster reads it (a uniform or a define)
-  kPacketSafe = 4u,  // the CPU ray packets render any value of it as castRay does (they read it, or the modes
-                     // they serve ignore it); a field without it must keep its default for the packets to run
+  kImage = 1u,        // changes the picture (part of the render key)
+  kGpu = 2u,          // the GPU ray caster reads it (a uniform or a define)
+  kPacketSafe = 4u,   // the CPU ray packets render any value of it as castRay does (they read it, or the modes
+                      // they serve ignore it); a field without it must keep its default for the packets to run
+  kLogarithmic = 8u,  // panels: a logarithmic slider (ranges from 0 spanning decades, e.g. viscosity)
 };
 
 // One setting of a struct S.
@@ -82,9 +83,18 @@ struct MemberOf<T S::*> {
   using Struct = S;
   using Type = T;
 };
+// A colour struct with r, g, b members (color::Rgb), held as a Vec3.
+template <typename T>
+concept RgbLike = requires(T t) {
+  t.r;
+  t.g;
+  t.b;
+};
 template <typename T>
 constexpr Kind kindOf() {
-  if constexpr (std::is_same_v<T, bool>)
+  if constexpr (RgbLike<T>)
+    return Kind::Vec3;
+  else if constexpr (std::is_same_v<T, bool>)
     return Kind::Bool;
   else if constexpr (std::is_enum_v<T>)
     return Kind::Enum;
@@ -100,7 +110,10 @@ constexpr Kind kindOf() {
 template <typename T>
 Value toValue(const T& x) {
   Value out;
-  if constexpr (std::is_same_v<T, glm::vec3> || std::is_same_v<T, glm::vec4>) {
+  if constexpr (RgbLike<T>) {
+    out.n = 3;
+    out.v = {x.r, x.g, x.b, 0.0};
+  } else if constexpr (std::is_same_v<T, glm::vec3> || std::is_same_v<T, glm::vec4>) {
     out.n = T::length();
     for (int i = 0; i < out.n; ++i) out.v[i] = x[i];
   } else {
@@ -110,7 +123,9 @@ Value toValue(const T& x) {
 }
 template <typename T>
 void fromValue(const Value& in, T& x) {
-  if constexpr (std::is_same_v<T, glm::vec3> || std::is_same_v<T, glm::vec4>) {
+  if constexpr (RgbLike<T>) {
+    x.r = static_cast<float>(in.v[0]), x.g = static_cast<float>(in.v[1]), x.b = static_cast<float>(in.v[2]);
+  } else if constexpr (std::is_same_v<T, glm::vec3> || std::is_same_v<T, glm::vec4>) {
     for (int i = 0; i < T::length() && i < in.n; ++i) x[i] = static_cast<float>(in.v[i]);
   } else if constexpr (std::is_same_v<T, bool>) {
     x = in.v[0] != 0.0;
@@ -152,7 +167,9 @@ template <auto M, int C = -1>
 Field<typename detail::MemberOf<decltype(M)>::Struct> field(const Text& t, double lo, double hi, unsigned flags,
                                                             const EnumNames* names = nullptr) {
   using T = typename detail::MemberOf<decltype(M)>::Type;
-  const Kind kind = C >= 0 ? Kind::Float : detail::kindOf<T>();
+  // An int with names (a combo's index) is an enum too.
+  const bool namedInt = names && std::is_integral_v<T> && !std::is_same_v<T, bool>;
+  const Kind kind = C >= 0 ? Kind::Float : namedInt ? Kind::Enum : detail::kindOf<T>();
   if (kind == Kind::Enum && names) hi = names->count() - 1;
   if (kind == Kind::Bool) lo = 0, hi = 1;
   return {t.name,

@@ -1,0 +1,224 @@
+#include "view_fields.h"
+
+#include <vector>
+
+#include "vislab/color/colormap.h"
+#include "vislab/filters/sobel.h"
+#include "vislab/isolines/marching_squares.h"
+
+namespace vislab::app {
+
+using fields::field;
+
+const fields::EnumNames& isolineSourceNames() {
+  static constexpr const char* kNames[] = {"shown", "density", "velocity", "force"};
+  static constexpr const char* kLabels[] = {"shown field", "density", "velocity magnitude", "force magnitude"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
+const fields::EnumNames& heightColorModeNames() {
+  static constexpr const char* kNames[] = {"colormap", "gradient", "bivariate"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+
+const fields::EnumNames& compareLayoutNames() {
+  static constexpr const char* kNames[] = {"side-by-side", "wipe", "difference"};
+  static constexpr const char* kLabels[] = {"side by side", "wipe", "difference |A - B|"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
+std::span<const fields::Field<SimulationSettings>> simulationFields() {
+  using S = SimulationSettings;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::running>({"running", "running", -1, nullptr, "running", "Play or pause the simulation."}, 0, 1, 0),
+      field<&S::field>({"field", "field", -1, nullptr, "field shown", "The simulation's field the 2D view shows."}, 0,
+                       0, 0, &smoke::smokeFieldNames()),
+      field<&S::stepsPerSecond>({"stepsPerSecond", "stepsPerSecond", -1, nullptr, "steps per second",
+                                 "Simulation rate on the lab clock (at most 8 steps a frame)."},
+                                1, 240, 0),
+      field<&S::autoStir>({"autoStir", "autoStir", -1, nullptr, "demo stirring",
+                           "A source circling the centre stirs the fluid until you drag the mouse over the field."},
+                          0, 1, 0),
+  };
+  return t;
+}
+
+std::span<const fields::Field<smoke::SmokeParams>> smokeParamsFields() {
+  using S = smoke::SmokeParams;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::dim>({"dim", "dim", -1, nullptr, "grid size",
+                      "n x n cells (even, 16..512); changing it restarts the simulation. Default 64."},
+                     16, 512, 0),
+      field<&S::timeStep>({"timeStep", "timeStep", -1, nullptr, "time step",
+                           "dt of one step. Default 0.4 (the original Smoke framework)."},
+                          0.01, 2, 0),
+      field<&S::viscosity>({"viscosity", "viscosity", -1, nullptr, "viscosity",
+                            "Kinematic viscosity: velocity decays by exp(-k^2 dt visc) per step. Default 0.001."},
+                           0, 0.1, fields::kLogarithmic),
+      field<&S::injectedDensity>({"injectedDensity", "injectedDensity", -1, nullptr, "injected density",
+                                  "Density set at the cell under the mouse while dragging. Default 10."},
+                                 0.1, 100, 0),
+  };
+  return t;
+}
+
+std::span<const fields::Field<filters::PreprocessOptions>> preprocessingFields() {
+  using S = filters::PreprocessOptions;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::quantize>({"quantize", "quantize", -1, nullptr, "quantize", "Quantize to 2^bits levels."}, 0, 1, 0),
+      field<&S::bits>({"bits", "bits", -1, nullptr, "bits", "1, 2, 4 or 8 (others are treated as 8)."}, 1, 8, 0),
+      field<&S::blur>({"blur", "blur", -1, nullptr, "Gaussian blur", "3x3 binomial kernel / 16."}, 0, 1, 0),
+      field<&S::gradients>({"gradients", "gradients", -1, nullptr, "Sobel gradients", "Show the Sobel gradient."}, 0, 1,
+                           0),
+      field<&S::gradientPart>({"gradientPart", "gradientPart", -1, nullptr, "gradient part",
+                               "x, y, magnitude sqrt(gx^2 + gy^2) or direction atan2(gy, gx)."},
+                              0, 0, 0, &filters::gradientPartNames()),
+  };
+  return t;
+}
+
+std::span<const fields::Field<ColormapSettings>> colormapFields() {
+  using S = ColormapSettings;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::kind>({"kind", "name", -1, nullptr, "map", "The colour map."}, 0, 0, 0, &color::colormapNames()),
+      field<&S::numColors>({"numColors", "numColors", -1, nullptr, "colours",
+                            "N colours sampled evenly from the map (linear interpolation between table entries). "
+                            "256 = the full table."},
+                           2, 256, 0),
+      field<&S::autoRange>({"autoRange", "autoRange", -1, nullptr, "auto range",
+                            "Follow the shown field's min and max every frame. Quantization forces [0, 2^n - 1]."},
+                           0, 1, 0),
+      field<&S::linearFilter>({"linearFilter", "linearFilter", -1, nullptr, "smooth (linear) texture filtering",
+                               "Interpolate the 2D view's texture between cells."},
+                              0, 1, 0),
+  };
+  return t;
+}
+
+std::span<const fields::Field<color::ColorMapping>> colorMappingFields() {
+  using S = color::ColorMapping;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::clampMin>({"clampMin", "clampMin", -1, nullptr, "clamp min", "Values below are clamped."}, -1e30, 1e30,
+                          0),
+      field<&S::clampMax>({"clampMax", "clampMax", -1, nullptr, "clamp max", "Values above are clamped."}, -1e30, 1e30,
+                          0),
+      field<&S::scaling>({"scaling", "scaling", -1, nullptr, "scaling",
+                          "Logarithmic: t = log(1 + v - min) / log(1 + max - min), defined for any range."},
+                         0, 0, 0, &color::scalingNames()),
+      field<&S::distinctOutOfRange>({"distinctOutOfRange", "distinctOutOfRange", -1, nullptr,
+                                     "own colours outside range", "Values outside get their own colours."},
+                                    0, 1, 0),
+      field<&S::belowColor>({"belowColor", "belowColor", -1, nullptr, "below", "Colour below the range."}, 0, 1, 0),
+      field<&S::aboveColor>({"aboveColor", "aboveColor", -1, nullptr, "above", "Colour above the range."}, 0, 1, 0),
+      field<&S::nanColor>({"nanColor", "nanColor", -1, nullptr, "NaN", "Colour of NaN values."}, 0, 1, 0),
+      field<&S::diverging>({"diverging", "diverging", -1, nullptr, "diverging centre",
+                            "The centre value maps to the middle of the map."},
+                           0, 1, 0),
+      field<&S::centerValue>({"centerValue", "centerValue", -1, nullptr, "centre", "Centre of a diverging map."}, -1e30,
+                             1e30, 0),
+  };
+  return t;
+}
+
+std::span<const fields::Field<HeightplotSettings>> heightplotFields() {
+  using S = HeightplotSettings;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::heightScale>({"heightScale", "heightScale", -1, nullptr, "height scale",
+                              "Height of the colormap's clamp range, as a fraction of the plot's width. Default 0.3."},
+                             0, 2, 0),
+      field<&S::heightSource>(
+          {"heightSource", "heightSource", -1, nullptr, "height from", "The field that gives the height."}, 0, 0, 0,
+          &isolineSourceNames()),
+      field<&S::colorSource>(
+          {"colorSource", "colorSource", -1, nullptr, "colour from", "The field that gives the colour."}, 0, 0, 0,
+          &isolineSourceNames()),
+      field<&S::colorMode>(
+          {"colorMode", "colorMode", -1, nullptr, "colour",
+           "Gradient: |dh/dx| in red, |dh/dy| in green. Bivariate: the gradient magnitude, clamped to [0, 1], "
+           "mixes grey (0.3, 0.3, 0.3) at 0 to the colormap colour at 1."},
+          0, 0, 0, &heightColorModeNames()),
+      field<&S::gradientScale>({"gradientScale", "gradientScale", -1, nullptr, "gradient scale",
+                                "Gradients are multiplied by this before display and clamping."},
+                               0.01, 100, 0),
+      field<&S::shading>({"shading", "shading", -1, nullptr, "Gouraud shading", "Phong's reflection per vertex."}, 0, 1,
+                         0),
+      field<&S::material, 0>({"ambient", "material", 0, nullptr, "k_a", "Ambient coefficient."}, 0, 1, 0),
+      field<&S::material, 1>({"diffuse", "material", 1, nullptr, "k_d", "Diffuse coefficient."}, 0, 1, 0),
+      field<&S::material, 2>({"specular", "material", 2, nullptr, "k_s", "Specular coefficient."}, 0, 1, 0),
+      field<&S::material, 3>({"specularPower", "material", 3, nullptr, "alpha",
+                              "Phong reflection per vertex: k_a + k_d max(N.L, 0) times the colour, plus k_s "
+                              "max(R.V, 0)^alpha. Defaults (0.5, 0.5, 1.0, 5.0) as in the original framework."},
+                             1, 200, 0),
+      field<&S::light, 0>({"lightX", "light", 0, nullptr, "light x", "Light position (plot 500 wide)."}, -1e4, 1e4, 0),
+      field<&S::light, 1>({"lightY", "light", 1, nullptr, "light y", "Light position."}, -1e4, 1e4, 0),
+      field<&S::light, 2>({"lightZ", "light", 2, nullptr, "light z", "Light position."}, -1e4, 1e4, 0),
+      field<&S::wireframe>({"wireframe", "wireframe", -1, nullptr, "wireframe", "Grid lines over the surface."}, 0, 1,
+                           0),
+  };
+  return t;
+}
+
+std::span<const fields::Field<render::OrbitCamera>> orbitCameraFields() {
+  using S = render::OrbitCamera;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::target>({"target", "target", -1, nullptr, "target", "The point looked at."}, -1e6, 1e6, 0),
+      field<&S::yawDeg>({"yawDeg", "yaw", -1, nullptr, "yaw", "Rotation about the up axis, degrees."}, -1e6, 1e6, 0),
+      field<&S::pitchDeg>({"pitchDeg", "pitch", -1, nullptr, "pitch", "Elevation, degrees."}, -89, 89, 0),
+      field<&S::distance>({"distance", "distance", -1, nullptr, "distance", "From the target."}, 1e-3, 1e6, 0),
+      field<&S::fovYDeg>({"fovYDeg", "fovY", -1, nullptr, "field of view", "Vertical, degrees."}, 1, 170, 0),
+  };
+  return t;
+}
+
+std::span<const fields::Field<IsolineSettings>> isolineFields() {
+  using S = IsolineSettings;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::enabled>({"enabled", "enabled", -1, nullptr, "show isolines", "Draw the isolines."}, 0, 1, 0),
+      field<&S::count>({"count", "count", -1, nullptr, "number of lines",
+                        "n isovalues rho_k = min + k (max - min) / (n - 1); one line gives rho = min."},
+                       1, 50, 0),
+      field<&S::rangeMin>({"rangeMin", "rangeMin", -1, nullptr, "range min", "First isovalue."}, -1e30, 1e30, 0),
+      field<&S::rangeMax>({"rangeMax", "rangeMax", -1, nullptr, "range max", "Last isovalue."}, -1e30, 1e30, 0),
+      field<&S::useColormapRange>({"useColormapRange", "useColormapRange", -1, nullptr, "use colormap range",
+                                   "Follow the colormap's effective range every frame."},
+                                  0, 1, 0),
+      field<&S::placement>({"placement", "interp", -1, nullptr, "interpolation",
+                            "End points at edge midpoints, or interpolated linearly along the edge."},
+                           0, 0, 0, &isolines::placementNames()),
+      field<&S::decider>({"decider", "decider", -1, nullptr, "saddle decider",
+                          "Cases 5 and 10 (opposite corners above rho) are ambiguous. Midpoint: compare the "
+                          "average of the four corners with rho. Asymptotic: compare the bilinear interpolant's "
+                          "saddle value (v0 v2 - v1 v3) / (v0 + v2 - v1 - v3)."},
+                         0, 0, 0, &isolines::deciderNames()),
+      field<&S::source>({"source", "source", -1, nullptr, "field", "The field the lines follow."}, 0, 0, 0,
+                        &isolineSourceNames()),
+      field<&S::colorByValue>(
+          {"colorByValue", "colorByValue", -1, nullptr, "colour by value", "Each line in its value's colour."}, 0, 1,
+          0),
+      field<&S::color>({"color", "color", -1, nullptr, "colour", "The lines' single colour."}, 0, 1, 0),
+      field<&S::lineWidth>({"lineWidth", "lineWidth", -1, nullptr, "line width", "Pixels."}, 0.5, 6, 0),
+      field<&S::labels>({"labels", "labels", -1, nullptr, "value labels", "Value labels along the lines."}, 0, 1, 0),
+  };
+  return t;
+}
+
+std::span<const fields::Field<CompareSettings>> compareFields() {
+  using S = CompareSettings;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::enabled>({"enabled", "enabled", -1, nullptr, "compare A / B", "Show A and B."}, 0, 1, 0),
+      field<&S::layout>({"layout", "layout", -1, nullptr, "layout", "Side by side, a wipe, or the difference."}, 0, 0,
+                        0, &compareLayoutNames()),
+      field<&S::wipe>({"wipe", "wipe", -1, nullptr, "wipe", "Wipe line, a fraction of the width from the left."}, 0, 1,
+                      0),
+      field<&S::gain>({"gain", "gain", -1, nullptr, "gain",
+                       "Each channel shows |A - B| x gain, clamped: black where the two agree."},
+                      1, 100, 0),
+      field<&S::editB>({"editB", "editB", -1, nullptr, "edit B", "The panels edit B instead of A."}, 0, 1, 0),
+  };
+  return t;
+}
+
+}  // namespace vislab::app
