@@ -148,6 +148,11 @@ vec3 shade(vec3 c, vec3 p, vec3 d) {
     if (goochEdge > 0.0) col *= min(1.0, abs(dot(n, view)) / goochEdge);
     return col;
   }
+#elif SHADING == SHADING_BLINN_PHONG  // Blinn 1977, as render::shadeBlinnPhong
+  if (dot(n, view) < 0.0) n = -n;
+  float diff = max(dot(n, l), 0.0), nh = dot(n, normalize(l + view));
+  float spec = diff > 0.0 && nh > 0.0 ? pow(nh, material.w) : 0.0;
+  return material.x * c + material.y * diff * c + material.z * spec * vec3(1.0);
 #else
   return shadePhong(c, n, l, view);
 #endif
@@ -165,7 +170,8 @@ vec3 ambient(vec3 c, vec3 p) {
 }
 
 // Opacity corrected for the step: 1 - (1 - a)^s; CORRECT_OPACITY is defined for steps other than 1 (the
-// reference), so the pow is left out where it changes nothing.
+// reference) while the correction is on (RenderSettings::opacityCorrection), so the pow is left out where it
+// changes nothing.
 float correctOpacity(float a, float s) {
   a = clamp(a, 0.0, 1.0);
 #ifdef CORRECT_OPACITY

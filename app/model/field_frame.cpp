@@ -17,6 +17,7 @@ void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field,
   f.shownRange = field::finiteRange(f.shown);
   f.rangeForced = r.forcedRange.has_value();
   f.mapping = vs.colormap.mapping;
+  f.table = color::colormapTable(vs.colormap.kind, vs.colormap.numColors, vs.colormap.custom);
   if (r.forcedRange) {
     f.mapping.clampMin = r.forcedRange->min;
     f.mapping.clampMax = r.forcedRange->max;
@@ -69,8 +70,7 @@ ColormapSettings shownColormap(const ViewSettings& vs, const FieldFrame& f) {
 std::string isolinesFileText(const FieldFrame& f, const ViewSettings& vs, const std::string& path) {
   const bool svg = path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0;
   if (!svg) return isolines::toJson(f.isoLevels);
-  const auto& cm = vs.colormap;
-  const auto table = color::colormapTable(cm.kind, cm.numColors, cm.custom);
+  const auto& table = f.table;
   std::vector<std::string> colors;
   for (const auto& l : f.isoLevels) {
     const color::Rgb c =

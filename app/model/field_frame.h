@@ -18,6 +18,7 @@ struct FieldFrame {
   field::Range shownRange;                 // its finite min / max
   bool rangeForced = false;                // quantization fixed the colour range to [0, L]
   color::ColorMapping mapping;             // the settings' mapping with the effective clamp range (auto, forced or set)
+  std::vector<color::Rgb> table;           // the colormap's colours, made once a frame for the views and overlays
   field::Range isolineRange;               // the isovalues' effective range (the colour range when asked to follow it)
   field::ScalarGrid isoSource;             // the field the isolines were computed from
   std::vector<isolines::Level> isoLevels;  // this frame's isolines

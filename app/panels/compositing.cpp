@@ -20,6 +20,7 @@ void drawCompositingPanel(render::RenderSettings& g, const VolumeInfo& info) {
     if (g.bisection) row("bisectionSteps");
   }
   if (g.mode == render::Mode::Mida) row("midaGamma");
+  row("opacityCorrection");
   row("earlyTermination");
   row("emptySpaceSkipping");
   row("background");

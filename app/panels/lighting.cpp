@@ -13,7 +13,7 @@ void drawLightingPanel(render::RenderSettings& g, const VolumeInfo& info) {
   if (g.shading != render::Shading::None) {
     for (const char* name : {"ambient", "diffuse", "specular", "specularPower", "lightAtEye"}) row(name);
     if (!g.lightAtEye) row("lightDirection");
-    if (g.shading == render::Shading::Gooch)
+    if (g.shading == render::Shading::Gooch)  // Gooch's tones (Phong and Blinn-Phong use the terms above)
       for (const char* name : {"goochBlue", "goochYellow", "goochAlpha", "goochBeta", "goochEdge"}) row(name);
   }
   const bool aoModes = g.mode != render::Mode::Slicer && g.mode != render::Mode::Mip && g.mode != render::Mode::Average;

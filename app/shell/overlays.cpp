@@ -48,8 +48,7 @@ void drawIsolineOverlay(const FieldFrame& f, const Field2DView& view, const View
   const ImVec2 b(std::min(clipMax.x, origin.x + vp.x + vp.z), std::min(clipMax.y, origin.y + fbH - vp.y));
   if (a.x >= b.x || a.y >= b.y) return;
   dl->PushClipRect(a, b, true);
-  const auto& cm = vs.colormap;
-  const auto table = color::colormapTable(cm.kind, cm.numColors, cm.custom);
+  const auto& table = f.table;
   std::vector<ImVec2> pts;
   for (size_t k = 0; k < f.isoLines.size(); ++k) {
     const color::Rgb c = is.colorByValue ? color::mapValue(f.mapping, table, f.isoLevels[k].value) : is.color;

@@ -14,8 +14,7 @@ const FieldFrame& frameOf(const Lab& lab, Side side) {
 
 void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
   const ColormapSettings cm = shownColormap(settingsOf(lab, side), frameOf(lab, side));
-  lab.views(side).field2d->render(frameOf(lab, side).shown, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom),
-                                  w, h);
+  lab.views(side).field2d->render(frameOf(lab, side).shown, cm, frameOf(lab, side).table, w, h);
 }
 
 void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
@@ -38,7 +37,7 @@ void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, fl
     frame.isolinesByValue = vs.isolines.colorByValue;
     frame.isolineColor = vs.isolines.color;
   }
-  view.render(frame, vs.heightplot, cm, color::colormapTable(cm.kind, cm.numColors, cm.custom), w, h);
+  view.render(frame, vs.heightplot, cm, f.table, w, h);
 }
 
 void renderVolume(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
@@ -50,9 +49,8 @@ void renderShadertoy(Lab& lab, Side side, const ViewInput& in, int w, int h, flo
   ViewSettings& vs = sideSettings(lab.state(), side);
   const FieldFrame& f = frameOf(lab, side);
   SideViews& v = lab.views(side);
-  const auto table = color::colormapTable(vs.colormap.kind, vs.colormap.numColors, vs.colormap.custom);
   ChannelInputs ci;
-  ci.colormap = &table;
+  ci.colormap = &f.table;
   ci.field = &f.shown;
   ci.fieldMin = f.mapping.clampMin;
   ci.fieldMax = f.mapping.clampMax;

@@ -3,7 +3,7 @@
 // The Lighting panel drives it as it drives the ray casters: its gradient (central or intermediate
 // differences) and whether samples are shaded at all (the course's Blinn-Phong terms stay the shader's own).
 #define CENTRAL_DIFFERENCES // @setting gradientScheme central
-#define LIGHTING // @setting shading phong gooch
+#define LIGHTING // @setting shading phong gooch blinn-phong
 #include "lib/shadertoy_scene.glsl"
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {

@@ -224,7 +224,7 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
   gpu.setVolume(v, g, &second, 1);
   gpu.setOcclusion(&occlusion, 1);
   const int w = 96, h = 96;
-  for (int m = 0; m < 15; ++m) {
+  for (int m = 0; m < 16; ++m) {
     r::RenderSettings s;
     s.mode = static_cast<r::Mode>(m % 7);
     if (m == 8) s.mode = r::Mode::Composite;
@@ -268,6 +268,13 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
       s.mode = m == 13 ? r::Mode::Mip : r::Mode::Composite;
       s.shading = m == 13 ? r::Shading::None : r::Shading::Phong;
       gpu.setVolume(v, g, &second, 1, &bound);
+    }
+    if (m == 15) {  // Blinn-Phong compositing with a fixed light
+      s.mode = r::Mode::Composite;
+      s.shading = r::Shading::BlinnPhong;
+      s.material = {0.3f, 0.6f, 0.5f, 30.0f};
+      s.lightAtEye = false;
+      s.lightDirection = {1.0f, -1.0f, -1.0f};
     }
     r::BrickGrid bricks = bricksBase;
     r::classifyBricks(bricks, sc.tf);
@@ -391,7 +398,7 @@ TEST_CASE("every GPU row of the render table is a uniform of the ray caster's sh
   const std::set<std::string> packed = {
       "mode",       "interpolation", "shading",  "gradientScheme", "emptySpaceSkipping", "step",
       "ambient",    "diffuse",       "specular", "specularPower",  "goochBlue",          "goochYellow",
-      "goochAlpha", "goochBeta",     "aoRadius", "aoSamples"};
+      "goochAlpha", "goochBeta",     "aoRadius", "aoSamples",      "opacityCorrection"};
   for (const auto& f : vislab::render::renderFields()) {
     if (!f.has(vislab::fields::kGpu) || packed.count(f.name)) continue;
     CAPTURE(std::string(f.name));

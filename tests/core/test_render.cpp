@@ -484,3 +484,22 @@ TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
   CHECK(g.twice[i + 3] == 0);
   CHECK(g.twice[4 * v.index(4, 0, 0)] == 1);
 }
+
+TEST_CASE("Blinn-Phong: the half-vector highlight, worked by hand") {
+  namespace r = vislab::render;
+  const glm::vec3 c(1.0f, 0.5f, 0.25f), n(0, 0, 1);
+  const glm::vec3 l = glm::normalize(glm::vec3(1, 0, 1)), v(0, 0, 1);
+  const glm::vec4 m(0.1f, 0.7f, 0.2f, 8.0f);
+  // N . L = 1/sqrt(2); H = normalize(L + V) has N . H = cos(22.5 degrees).
+  const float diff = 1.0f / std::sqrt(2.0f), nh = std::cos(glm::radians(22.5f));
+  const glm::vec3 expected = 0.1f * c + 0.7f * diff * c + 0.2f * std::pow(nh, 8.0f) * glm::vec3(1.0f);
+  const glm::vec3 got = r::shadeBlinnPhong(c, n, l, v, m);
+  for (int k = 0; k < 3; ++k) CHECK(got[k] == doctest::Approx(expected[k]).epsilon(1e-5));
+  // Two-sided: the normal facing away shades the same; light behind: ambient only.
+  const glm::vec3 flipped = r::shadeBlinnPhong(c, -n, l, v, m);
+  for (int k = 0; k < 3; ++k) CHECK(flipped[k] == doctest::Approx(got[k]));
+  const glm::vec3 behind = r::shadeBlinnPhong(c, n, -l, v, m);
+  for (int k = 0; k < 3; ++k) CHECK(behind[k] == doctest::Approx(0.1f * c[k]));
+  // It differs from Phong's reflected-light highlight at the same angles.
+  CHECK(r::shadePhong(c, n, l, v, m).x != doctest::Approx(got.x));
+}

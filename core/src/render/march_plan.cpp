@@ -36,7 +36,10 @@ std::string glslEnumConstants() {
   auto block = [&](const char* prefix, const fields::EnumNames& names) {
     for (int i = 0; i < names.count(); ++i) {
       std::string name = names.name(i);
-      for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      for (char& ch : name)  // "blinn-phong" -> BLINN_PHONG
+        ch = std::isalnum(static_cast<unsigned char>(ch))
+                 ? static_cast<char>(std::toupper(static_cast<unsigned char>(ch)))
+                 : '_';
       out += "#define " + std::string(prefix) + name + " " + std::to_string(i) + "\n";
     }
   };
@@ -53,7 +56,7 @@ std::string gpuDefines(const RenderSettings& s, const MarchPlan& plan, bool occl
   if (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) d += "#define ILLUSTRATE 1\n";
   if (s.depthCueK > 0.0f) d += "#define DEPTH_CUE 1\n";
   if (occlusion && s.aoStrength > 0.0f) d += "#define AMBIENT 1\n";
-  if (s.step != 1.0f) d += "#define CORRECT_OPACITY 1\n";
+  if (s.step != 1.0f && s.opacityCorrection) d += "#define CORRECT_OPACITY 1\n";
   if (plan.boundJump) d += "#define BOUND_SKIP 1\n";
   if (plan.brickSkip) d += "#define SKIP_BRICKS 1\n";
   return d;

@@ -79,6 +79,7 @@ struct Ctx {
     const glm::vec3 n = -g / len, view = -d;
     const glm::vec3 l = s.lightAtEye ? view : lightDir;
     if (s.shading == Shading::Gooch) return shadeGooch(c, n, l, view, s);
+    if (s.shading == Shading::BlinnPhong) return shadeBlinnPhong(c, n, l, view, s.material);
     return shadePhong(c, n, l, view, s.material);
   }
   // RGBA of the 1D or 2D transfer function at p (value v).
@@ -139,6 +140,15 @@ glm::vec3 shadePhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::ve
   const float rv = glm::dot(r, v);
   // x^alpha is below 1/4096 for x < 4096^(-1/alpha): skip the pow where the highlight cannot show.
   const float spec = diff > 0.0f && rv > 0.0f && m.w * std::log2(rv) > -12.0f ? std::pow(rv, m.w) : 0.0f;
+  return m.x * c + m.y * diff * c + m.z * spec * glm::vec3(1.0f);
+}
+
+glm::vec3 shadeBlinnPhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::vec4 m) {
+  if (glm::dot(n, v) < 0.0f) n = -n;  // two-sided
+  const float diff = std::max(glm::dot(n, l), 0.0f);
+  const glm::vec3 h = glm::normalize(l + v);
+  const float nh = glm::dot(n, h);
+  const float spec = diff > 0.0f && nh > 0.0f ? std::pow(nh, m.w) : 0.0f;
   return m.x * c + m.y * diff * c + m.z * spec * glm::vec3(1.0f);
 }
 
@@ -328,7 +338,7 @@ glm::vec4 castMida(const Ctx& c, const March& m) {
     const float delta = n > maxN ? n - maxN : 0.0f;
     maxN = std::max(maxN, n);
     if (rgba.w <= 0.0f) continue;
-    rgba.w = correctOpacity(rgba.w, m.step);
+    rgba.w = s.opacityCorrection ? correctOpacity(rgba.w, m.step) : std::min(rgba.w, 1.0f);
     glm::vec3 col = c.shade(glm::vec3(rgba), p, m.r.direction);
     if (c.occluded()) col = c.ambient(col, p);
     const float beta = 1.0f - delta * (1.0f + std::min(g, 0.0f));
@@ -363,7 +373,7 @@ glm::vec4 compositeSample(const Ctx& c, const CompositeTerms& k, glm::vec4 rgba,
     rgba.w =
         std::min(1.0f, rgba.w * illustrationOpacityFactor(s, gl, k.gMax, gl > 1e-6f ? glm::dot(gv / gl, d) : 1.0f));
   }
-  const float a = step == 1.0f ? std::min(rgba.w, 1.0f) : correctOpacity(rgba.w, step);
+  const float a = step == 1.0f || !s.opacityCorrection ? std::min(rgba.w, 1.0f) : correctOpacity(rgba.w, step);
   glm::vec3 col = k.shaded ? c.shade(glm::vec3(rgba), p, d) : glm::vec3(rgba);
   if (k.occluded) col = c.ambient(col, p);
   if (s.depthCueK > 0.0f) col = depthCue(s, col, depth);
@@ -474,7 +484,7 @@ bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& r, float& tHi
       value = f(tHit);
       return true;
     }
-    const float a = correctOpacity(sc.tf.lookup(val).w, step);
+    const float tfa = sc.tf.lookup(val).w, a = s.opacityCorrection ? correctOpacity(tfa, step) : std::min(tfa, 1.0f);
     A += (1.0f - A) * a;
     if (A > 0.5f) {
       tHit = t;

@@ -17,8 +17,8 @@ const fields::EnumNames& modeNames() {
 }
 
 const fields::EnumNames& shadingNames() {
-  static constexpr const char* kNames[] = {"none", "phong", "gooch"};
-  static constexpr const char* kLabels[] = {"none", "Phong", "Gooch"};
+  static constexpr const char* kNames[] = {"none", "phong", "gooch", "blinn-phong"};
+  static constexpr const char* kLabels[] = {"none", "Phong", "Gooch", "Blinn-Phong"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }

@@ -106,6 +106,11 @@ void compositingRows(std::vector<RenderField>& t) {
               {"earlyTermination", "earlyTermination", -1, "--early-termination", "early termination",
                "Compositing stops when the accumulated opacity exceeds this."},
               0.5, 1, kAll),
+          field<&S::opacityCorrection>(
+              {"opacityCorrection", "opacityCorrection", -1, "--no-opacity-correction", "opacity correction",
+               "a_i = 1 - (1 - a_tf)^step, so a smaller step does not brighten the picture. Off: "
+               "each sample takes the TF's opacity as it is (the ray packets step aside)."},
+              0, 1, kImage | kGpu),
           field<&S::emptySpaceSkipping>(
               {"emptySpaceSkipping", "emptySpaceSkipping", -1, "--no-skipping", "empty-space skipping",
                "Skip bricks the TF makes transparent (exact: the picture stays the same)."},

@@ -63,6 +63,9 @@ bool firstHit(const Scene& scene, const RenderSettings& s, const Ray& ray, float
 // direction to the light l and to the eye v; material = (k_a, k_d, k_s, alpha). Two-sided: n is
 // flipped to face the eye.
 glm::vec3 shadePhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::vec4 material);
+// Blinn-Phong (Blinn 1977): as shadePhong with the half vector h = normalize(l + v) in place of the reflected
+// light, spec = (N . H)^alpha (the course's ShaderToy lighting model). Two-sided.
+glm::vec3 shadeBlinnPhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::vec4 material);
 // Gooch et al. 1998 cool-to-warm shading of base colour c with the settings' k_blue, k_yellow, alpha, beta:
 // t = (1 + N . L) / 2, colour = t k_warm + (1 - t) k_cool, darkened by min(1, |N . V| / edge) when edge > 0.
 // n is flipped to face the eye first (two-sided, as Phong).

@@ -12,11 +12,11 @@ namespace vislab::render {
 // What a ray computes (the same names in the CPU core and the GLSL).
 enum class Mode { Slicer, Mip, Average, Iso, Composite, Tf2d, Mida };
 // How a sample is lit.
-enum class Shading { None, Phong, Gooch };
+enum class Shading { None, Phong, Gooch, BlinnPhong };
 
 // The names ("slicer", "mip", "average", "iso", "composite", "tf2d", "mida") and panel labels of Mode.
 const fields::EnumNames& modeNames();
-// The names ("none", "phong", "gooch") and panel labels of Shading.
+// The names ("none", "phong", "gooch", "blinn-phong") and panel labels of Shading.
 const fields::EnumNames& shadingNames();
 const char* modeName(Mode m);             // modeNames()'s name of m
 Mode modeFromName(const std::string& s);  // throws vislab::Error listing the choices
@@ -40,6 +40,7 @@ struct RenderSettings {
   bool jitter = false;                     // per-pixel ray-start offset in [0, step) (removes wood-grain)
   int jitterSeed = 0;                      // changes the offsets (e.g. per frame)
   float earlyTermination = 0.99f;          // stop compositing when the accumulated opacity exceeds this
+  bool opacityCorrection = true;           // a = 1 - (1 - a_tf)^step (off: the TF's opacity per sample as it is)
   bool emptySpaceSkipping = true;          // skip bricks the TF makes transparent
   glm::vec3 background{0.0f, 0.0f, 0.0f};  // colour behind the volume
   // Gooch et al. 1998 cool-to-warm shading (Shading::Gooch): k_cool = (0, 0, b) + alpha c, k_warm = (y, y, 0) +
