@@ -190,7 +190,7 @@ int runInWindow(Lab& lab) {
   const int rc = loop(lab);
   if (const std::string last = autosavePath(lab.opt); !last.empty()) {
     try {
-      saveSession(last, lab.state());  // written to a temporary file and renamed: never half a file
+      saveSession(last, lab.model.stateToSave());  // written to a temporary file and renamed: never half a file
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
     }

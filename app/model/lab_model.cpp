@@ -50,7 +50,7 @@ void LabModel::updateFields() {
 
 void LabModel::advance(double dt) {
   simulate(dt);
-  if (!state.shadertoy.paused) state.shadertoy.time += static_cast<float>(dt);
+  if (!state.shadertoy.paused) shadertoyTime += static_cast<float>(dt);
   updateFields();
 }
 
@@ -65,6 +65,7 @@ void LabModel::openSession(const std::string& path) {
   std::vector<std::string> warnings;
   loadSession(path, next, warnings);  // throws, leaving the state as it was
   state = next;
+  shadertoyTime = state.shadertoy.time;  // the clock starts where the session says
   solver.setParams(state.simulation.params);
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
   message = "opened " + path;
@@ -101,10 +102,9 @@ void LabModel::exportIsolines() {
 }
 
 void LabModel::recordEdit() {
-  // The clock and the demo stirring change by themselves: they are not edits.
+  // The demo stirring changes by itself: it is no edit (the clock is frame state, not in the settings).
   AppState snap = state;
   snap.simulation.autoStir = false;
-  snap.shadertoy.time = snap.b.shadertoy.time = 0.0f;
   history.record(sessionToJson(snap));
 }
 
@@ -116,10 +116,14 @@ void LabModel::restore(const std::string& snapshot) {
   } catch (const Error&) {
     return;
   }
-  next.shadertoy.time = state.shadertoy.time;
-  next.b.shadertoy.time = state.b.shadertoy.time;
   next.simulation.autoStir = state.simulation.autoStir;
   state = next;
+}
+
+AppState LabModel::stateToSave() const {
+  AppState s = state;
+  s.shadertoy.time = s.b.shadertoy.time = shadertoyTime;
+  return s;
 }
 
 void LabModel::undo() {

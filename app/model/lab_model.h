@@ -30,6 +30,8 @@ struct LabModel {
   std::string message;               // the last error or notice, for the status line
   double simAccumulator = 0.0;       // simulation steps owed to the clock
   long stepsTaken = 0;               // steps since the rate was last read (the shell's frame statistics)
+  float shadertoyTime = 0.0f;        // the ShaderToy clock (iTime), shared by A and B: frame state, set from a
+                                     // session's "time" when one opens and written back when one is saved
 
   // One frame of the clock: the simulation's steps for dt seconds, the ShaderToy time, both 2D pipelines.
   void advance(double dt);
@@ -40,6 +42,8 @@ struct LabModel {
   // The user stirs the smoke at a grid cell (the demo stirring stops).
   void stir(glm::ivec2 cell, glm::vec2 delta);
 
+  // The state as a session saves it: the settings, with the ShaderToy clock as its "time".
+  AppState stateToSave() const;
   // Opens a session into the state: missing keys keep their values, each warning goes to stderr and the
   // status line says how many there were. Throws vislab::Error (the state unchanged) when the file is bad.
   void openSession(const std::string& path);

@@ -132,7 +132,9 @@ struct ShaderEditorState {
   std::string message;    // the last save's result
   std::string lastError;  // the compiler's error last shown (a new one opens the editor at it)
 };
-ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor);
+// `time` is the ShaderToy clock (the lab's frame state; iTime): the panel steps and sets it.
+ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor,
+                                     float& time);
 
 // Returns true when the user asked to rebuild every program.
 bool drawShaderLogPanel(const std::vector<gl::ShaderLogEntry>& log, const std::vector<std::string>& failing);

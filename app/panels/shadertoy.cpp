@@ -156,7 +156,7 @@ void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, Sh
   if (!ed.message.empty()) ImGui::TextDisabled("%s", ed.message.c_str());
 }
 // The shader file, the course shaders, and the clock (play, pause, reset, step, iTime).
-void drawFileAndClock(ShadertoySettings& s, ShadertoyRequests& r) {
+void drawFileAndClock(ShadertoySettings& s, ShadertoyRequests& r, float& time) {
   ImGui::InputText("file", &s.file);
   helpMarker(
       "A ShaderToy-style shader: it defines mainImage(out vec4 fragColor, in vec2 fragCoord). It reloads when saved.");
@@ -176,8 +176,8 @@ void drawFileAndClock(ShadertoySettings& s, ShadertoyRequests& r) {
   ImGui::SameLine();
   if (ImGui::Button("Reset time")) r.resetTime = true;
   ImGui::SameLine();
-  if (ImGui::Button("Step")) s.time += 1.0f / 60.0f;
-  ImGui::DragFloat("iTime", &s.time, 0.01f, 0.0f, 1e6f, "%.2f s");
+  if (ImGui::Button("Step")) time += 1.0f / 60.0f;
+  ImGui::DragFloat("iTime", &time, 0.01f, 0.0f, 1e6f, "%.2f s");
 }
 
 // The image pass's channels and the Buffer passes A..D, each with its channels; open at start where a
@@ -219,10 +219,11 @@ void drawPassWidgets(ShadertoySettings& s) {
 }
 }  // namespace
 
-ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor) {
+ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor,
+                                     float& time) {
   const std::string& currentError = status.error;
   ShadertoyRequests r;
-  drawFileAndClock(s, r);
+  drawFileAndClock(s, r, time);
   if (status.annotations && !status.annotations->empty()) {
     ImGui::TextDisabled("annotated uniforms:");
     r.togglesChanged = annotationWidgets(s, *status.annotations);

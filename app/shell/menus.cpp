@@ -65,7 +65,7 @@ void saveOrOpenSession(Lab& lab) {
   Dialogs& d = lab.dialogs;
   try {
     if (d.sessionSave) {
-      saveSession(d.sessionPath, lab.state());
+      saveSession(d.sessionPath, lab.model.stateToSave());
       lab.model.message = "saved " + d.sessionPath;
     } else {
       lab.model.openSession(d.sessionPath);

@@ -91,7 +91,7 @@ void drawShadertoy(PanelContext& c) {
                  view.inspect(sideInput(lab, lab.viewInput).mouse, st.pixel);
   st.generatedSource = view.generatedSource();
   st.shaderRoot = lab.opt.shaderRoot;
-  const auto req = drawShadertoyPanel(s, st, lab.shaderEditor);
+  const auto req = drawShadertoyPanel(s, st, lab.shaderEditor, lab.model.shadertoyTime);
   const auto toggles = [&] { return shaderToggles(view.annotations(), s.toggles, c.vs.raycaster.render); };
   if (req.loadFile) {
     view.setFile(s.file, lab.watcher, lab.labTime);
@@ -100,7 +100,7 @@ void drawShadertoy(PanelContext& c) {
     rememberFile(lab, s.file);
   }
   if (req.togglesChanged) view.setToggles(toggles());
-  if (req.resetTime) s.time = 0.0f;
+  if (req.resetTime) lab.model.shadertoyTime = 0.0f;
 }
 
 void drawShaderLog(PanelContext& c) {

@@ -87,16 +87,29 @@ TEST_CASE("model: undo and redo restore settings, not the clock") {
   m.recordEdit();
   m.state.raycaster.render.step = 0.25f;
   m.recordEdit();
-  m.state.shadertoy.time = 7.0f;
-  m.recordEdit();  // the clock alone is no edit
+  m.shadertoyTime = 7.0f;
+  m.recordEdit();  // the clock is frame state: no edit
   m.undo();
   CHECK(m.state.raycaster.render.step == 0.5f);
-  CHECK(m.state.shadertoy.time == 7.0f);
+  CHECK(m.shadertoyTime == 7.0f);
   m.undo();
   CHECK(m.state.raycaster.render.step == 1.0f);
   m.redo();
   m.redo();
   CHECK(m.state.raycaster.render.step == 0.25f);
+}
+
+TEST_CASE("model: the ShaderToy clock is frame state: a session sets it, a saved session holds it") {
+  LabModel m;
+  m.openSession(tmpFile("vislab_model_time.json", R"({"shadertoy": {"time": 1.5, "paused": false}})"));
+  CHECK(m.shadertoyTime == 1.5f);
+  m.advance(0.25);
+  CHECK(m.shadertoyTime == 1.75f);
+  CHECK(m.state.shadertoy.time == 1.5f);  // the settings keep what the session said
+  CHECK(m.stateToSave().shadertoy.time == 1.75f);
+  m.state.shadertoy.paused = true;
+  m.advance(0.25);
+  CHECK(m.shadertoyTime == 1.75f);
 }
 
 TEST_CASE("model: one way to open a session; a bad one leaves the state alone") {
