@@ -163,7 +163,7 @@ void drawPanels(Lab& lab) {
     if (name == "Simulation" && side == Side::B) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "editing B");
     ImGui::SetNextItemOpen(e.openFirst(s), ImGuiCond_Once);
     if (ImGui::CollapsingHeader(name.c_str())) e.draw(c);
-    if (name == "Compare" && s.compare.enabled) {
+    if (name == "Compare" && s.compare.enabled && !lab.views(Side::B).made()) {  // turned on this frame
       makeSide(lab, Side::B);
       syncFiles(lab, Side::B);
     }

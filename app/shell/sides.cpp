@@ -75,8 +75,7 @@ void renderView(Lab& lab, float dt) {
     view.render(lab, Side::A, lab.viewInput, w, h, dt);
     return;
   }
-  makeSide(lab, Side::B);
-  syncFiles(lab, Side::B);
+  makeSide(lab, Side::B);  // made (and its files synced) by updateModel or the Compare panel; a no-op then
   const glm::ivec2 side = CompareView::sideSize(lab.state().compare.layout, w, h);
   view.render(lab, Side::A, sideInput(lab, lab.viewInput), side.x, side.y, dt);
   shareCameraAndTime(lab.state(), lab.state().b);  // after A took the mouse

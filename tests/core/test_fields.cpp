@@ -9,6 +9,7 @@
 #include "../field_values.h"
 #include "raycaster_fields.h"
 #include "state.h"
+#include "view_fields.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/util/error.h"
 
@@ -16,14 +17,47 @@ using namespace vislab;
 using nlohmann::json;
 
 namespace {
-// The JSON element a row is stored in, inside a session's "raycaster" object.
-json& element(json& session, const char* key, int index) {
-  json& j = session["raycaster"][key];
-  return index < 0 ? j : j[index];
-}
-template <typename S>
-std::string where(const fields::Field<S>& f) {
-  return std::string("raycaster.") + f.key + (f.index >= 0 ? "[" + std::to_string(f.index) + "]" : "");
+// Walks one table whose rows live in the session object at `path` (e.g. {"heightplot", "camera"}): a value
+// for every row survives the round trip, and a value beyond each numeric row's range is clamped with a warning
+// that names the key.
+template <typename Table, typename Member>
+void walkTable(const Table& table, Member member, const std::vector<std::string>& path) {
+  std::string where;
+  for (const auto& p : path) where += p + ".";
+  for (const auto& f : table) {
+    const std::string name = f.name;
+    CAPTURE(name);
+    app::AppState a;
+    auto& s = member(a);
+    fields::Value other = test::otherValue(f, s);
+    if (name == "dim") other.v[0] = 128;  // a grid size sanitizeDim keeps
+    f.set(s, other);
+    app::AppState b;
+    std::vector<std::string> warnings;
+    app::sessionFromJson(app::sessionToJson(a), "mem", b, warnings);
+    CHECK(warnings.empty());
+    CHECK(f.get(member(b)) == f.get(s));
+    if (f.kind == fields::Kind::Bool || f.kind == fields::Kind::Enum) continue;
+    json j = json::parse(app::sessionToJson(app::AppState{}));
+    json* o = &j;
+    for (const auto& p : path) o = &(*o)[p];
+    json& e = f.index < 0 ? (*o)[f.key] : (*o)[f.key][f.index];
+    const double above = f.max + std::max(1.0, std::abs(f.max));
+    if (e.is_array())
+      for (auto& x : e) x = above;
+    else
+      e = above;
+    app::AppState c;
+    warnings.clear();
+    app::sessionFromJson(j.dump(), "mem", c, warnings);
+    REQUIRE(warnings.size() == 1);
+    const std::string key = where + f.key + (f.index >= 0 ? "[" + std::to_string(f.index) + "]" : "");
+    CHECK(warnings[0].find("'" + key + "'") != std::string::npos);
+    CHECK(warnings[0].find("clamped") != std::string::npos);
+    const fields::Value v = f.get(member(c));
+    if (name != "dim")  // sanitizeDim then makes the grid size one the solver takes
+      for (int i = 0; i < v.n; ++i) CHECK(v.v[i] == doctest::Approx(f.max));
+  }
 }
 }  // namespace
 
@@ -71,32 +105,9 @@ TEST_CASE("fields: every row survives a session round trip") {
   }
 }
 
-TEST_CASE("fields: an out-of-range session value is clamped with a warning naming the key") {
-  auto walk = [](const auto& table, auto getter) {
-    for (const auto& f : table) {
-      if (f.kind == fields::Kind::Bool || f.kind == fields::Kind::Enum) continue;
-      CAPTURE(f.name);
-      json j = json::parse(app::sessionToJson(app::AppState{}));
-      json& e = element(j, f.key, f.index);
-      const double above = f.max + std::max(1.0, std::abs(f.max));
-      if (e.is_array())
-        for (auto& x : e) x = above;
-      else
-        e = above;
-      app::AppState s;
-      std::vector<std::string> warnings;
-      app::sessionFromJson(j.dump(), "mem", s, warnings);
-      REQUIRE(warnings.size() == 1);
-      CHECK(warnings[0].find("'" + where(f) + "'") != std::string::npos);
-      CHECK(warnings[0].find("clamped") != std::string::npos);
-      const fields::Value v = f.get(getter(s));
-      for (int i = 0; i < v.n; ++i) CHECK(v.v[i] == doctest::Approx(f.max));
-    }
-  };
-  walk(
-      render::renderFields(), [](app::AppState & s) -> auto& { return s.raycaster.render; });
-  walk(
-      app::raycasterFields(), [](app::AppState & s) -> auto& { return s.raycaster; });
+TEST_CASE("fields: every render and Raycaster row round-trips, and out of range is clamped with a warning") {
+  walkTable(render::renderFields(), [](app::AppState & s) -> auto& { return s.raycaster.render; }, {"raycaster"});
+  walkTable(app::raycasterFields(), [](app::AppState & s) -> auto& { return s.raycaster; }, {"raycaster"});
 }
 
 TEST_CASE("fields: a value of the wrong type is refused with a warning and the old value kept") {
@@ -207,52 +218,6 @@ TEST_CASE("fields: the same-picture command states the camera, the changed rows 
 #endif
 
 #ifdef VISLAB_HAVE_APP_STATE
-#include "view_fields.h"
-
-namespace {
-// Walks one table whose rows live in the session object at `path` (e.g. {"heightplot", "camera"}): a value
-// for every row survives the round trip, and a value beyond each numeric row's range is clamped with a warning
-// that names the key.
-template <typename Table, typename Member>
-void walkTable(const Table& table, Member member, const std::vector<std::string>& path) {
-  std::string where;
-  for (const auto& p : path) where += p + ".";
-  for (const auto& f : table) {
-    const std::string name = f.name;
-    CAPTURE(name);
-    app::AppState a;
-    auto& s = member(a);
-    fields::Value other = test::otherValue(f, s);
-    if (name == "dim") other.v[0] = 128;  // a grid size sanitizeDim keeps
-    f.set(s, other);
-    app::AppState b;
-    std::vector<std::string> warnings;
-    app::sessionFromJson(app::sessionToJson(a), "mem", b, warnings);
-    CHECK(warnings.empty());
-    CHECK(f.get(member(b)) == f.get(s));
-    if (f.kind == fields::Kind::Bool || f.kind == fields::Kind::Enum || f.max > 1e29) continue;
-    json j = json::parse(app::sessionToJson(app::AppState{}));
-    json* o = &j;
-    for (const auto& p : path) o = &(*o)[p];
-    json& e = f.index < 0 ? (*o)[f.key] : (*o)[f.key][f.index];
-    const double above = f.max + std::max(1.0, std::abs(f.max));
-    if (e.is_array())
-      for (auto& x : e) x = above;
-    else
-      e = above;
-    app::AppState c;
-    warnings.clear();
-    app::sessionFromJson(j.dump(), "mem", c, warnings);
-    REQUIRE(warnings.size() == 1);
-    const std::string key = where + f.key + (f.index >= 0 ? "[" + std::to_string(f.index) + "]" : "");
-    CHECK(warnings[0].find("'" + key + "'") != std::string::npos);
-    const fields::Value v = f.get(member(c));
-    if (name != "dim")  // sanitizeDim then makes the grid size one the solver takes
-      for (int i = 0; i < v.n; ++i) CHECK(v.v[i] == doctest::Approx(f.max));
-  }
-}
-}  // namespace
-
 TEST_CASE("fields: every row of the 2D, simulation and compare tables round-trips and clamps with a warning") {
   walkTable(app::simulationFields(), [](app::AppState & s) -> auto& { return s.simulation; }, {"simulation"});
   walkTable(app::smokeParamsFields(), [](app::AppState & s) -> auto& { return s.simulation.params; }, {"simulation"});

@@ -14,8 +14,9 @@ bool usesBoundVolume(Mode m) {
 
 MarchPlan planSkipping(const RenderSettings& s, const tf::TfTable& tf, bool hasBound, bool hasBricks) {
   MarchPlan p;
+  p.transparentBelow = tf.transparentBelow();  // once per render, not once per ray
   if (!s.emptySpaceSkipping || !usesBoundVolume(s.mode)) return p;
-  const bool transparentRun = tf.transparentBelow() > std::numeric_limits<float>::lowest();
+  const bool transparentRun = p.transparentBelow > std::numeric_limits<float>::lowest();
   p.boundJump = hasBound && s.interpolation == volume::Interpolation::Linear && (s.mode == Mode::Mip || transparentRun);
   p.brickSkip = !p.boundJump && hasBricks;
   return p;

@@ -389,7 +389,7 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan) {
   const Scene& sc = c.sc;
   const FastTf tfFast(sc.tf);
   const bool linear = s.interpolation == volume::Interpolation::Linear;
-  const float transparent = sc.tf.transparentBelow(), step = m.step;
+  const float transparent = plan.transparentBelow, step = m.step;
   const volume::Volume* bound = plan.boundJump && s.mode == Mode::Composite ? sc.skipBound : nullptr;
   const bool skip = plan.brickSkip && s.mode == Mode::Composite;
   const int jump = volume::boundJumpSamples(step);

@@ -16,6 +16,7 @@ struct MarchPlan {
   bool brickSkip = false;         // else skip whole 8^3 bricks (MIP: by their maximum; composite: TF-transparent)
   bool mipPackets = false;        // CPU: MIP rays eight at a time (ray_packets.h)
   bool compositePackets = false;  // CPU: compositing rays eight at a time
+  float transparentBelow = 0.0f;  // the TF's leading transparent run ends here (TfTable::transparentBelow)
 };
 
 // True for the modes whose skipping can use a bound volume (volume::skipBound): worth building one for.
