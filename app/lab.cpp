@@ -36,10 +36,10 @@ void applyOptions(Lab& lab) {
   if (!lab.opt.view.empty() && !viewFromName(lab.opt.view, s.view))
     throw Error("--view " + lab.opt.view, "choose " + viewNames().choices());
   if (!lab.opt.shadertoy.empty()) {
-    s.shadertoy.file = lab.opt.shadertoy;
+    s.a().shadertoy.file = lab.opt.shadertoy;
     if (lab.opt.view.empty()) s.view = ViewKind::ShaderToy;
   }
-  if (!lab.opt.volume.empty()) s.raycaster.volume = lab.opt.volume;
+  if (!lab.opt.volume.empty()) s.a().raycaster.volume = lab.opt.volume;
   m.solver.setParams(s.simulation.params);
 }
 

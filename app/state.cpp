@@ -261,14 +261,14 @@ json viewJson(const ViewSettings& s) {
 }
 
 json toJson(const AppState& s) {
-  json j = viewJson(s);
+  json j = viewJson(s.a());
   j["version"] = 1;
   j["view"] = viewName(s.view);
   json sim = json::object(), c = json::object();
   writeFields(simulationFields(), s.simulation, sim);
   writeFields(smokeParamsFields(), s.simulation.params, sim);
   writeFields(compareFields(), s.compare, c);
-  c["b"] = viewJson(s.b);
+  c["b"] = viewJson(s.b());
   j["simulation"] = sim;
   j["compare"] = c;
   return j;
@@ -330,14 +330,14 @@ void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {
   readFields(simulationFields(), sim, "simulation.", s.simulation, warnings);
   readFields(smokeParamsFields(), sim, "simulation.", s.simulation.params, warnings);
   s.simulation.params.dim = smoke::sanitizeDim(s.simulation.params.dim);
-  viewFrom(j, s, "", warnings);
+  viewFrom(j, s.a(), "", warnings);
   const json& c = sub(j, "compare");
   readFields(compareFields(), c, "compare.", s.compare, warnings);
   if (c.contains("b") && c["b"].is_object()) {
-    s.b = static_cast<const ViewSettings&>(s);  // B = A, then what the session says B changes
-    viewFrom(c["b"], s.b, "compare.b.", warnings);
+    s.b() = s.a();  // B = A, then what the session says B changes
+    viewFrom(c["b"], s.b(), "compare.b.", warnings);
   }
-  shareCameraAndTime(s, s.b);
+  shareCameraAndTime(s.a(), s.b());
 }
 
 // Leaves of a JSON object as dotted paths -> compact values.

@@ -134,7 +134,7 @@ struct ShadertoySettings {
 };
 
 // The settings a view draws with (everything besides the view choice and the simulation): what an A/B
-// comparison can vary. The lab's A side is the AppState itself, the B side AppState::b.
+// comparison can vary. AppState holds one per side.
 struct ViewSettings {
   filters::PreprocessOptions preprocessing;
   ColormapSettings colormap;
@@ -159,12 +159,22 @@ struct CompareSettings {
   bool editB = false;  // the panels edit B instead of A
 };
 
-// Every panel's settings; saved and loaded as a session (JSON).
-struct AppState : ViewSettings {
+// The two sides of an A/B comparison; A is the lab's own view (and the only one when not comparing).
+enum class Side { A = 0, B = 1 };
+
+// Every panel's settings; saved and loaded as a session (JSON): A's at the top level, B's as "compare.b".
+struct AppState {
   ViewKind view = ViewKind::Field2D;  // the view in the main area
   SimulationSettings simulation;
   CompareSettings compare;
-  ViewSettings b;  // the B side of a comparison
+  std::array<ViewSettings, 2> sides;  // A and B
+
+  ViewSettings& side(Side s) { return sides[static_cast<size_t>(s)]; }
+  const ViewSettings& side(Side s) const { return sides[static_cast<size_t>(s)]; }
+  ViewSettings& a() { return sides[0]; }
+  const ViewSettings& a() const { return sides[0]; }
+  ViewSettings& b() { return sides[1]; }
+  const ViewSettings& b() const { return sides[1]; }
 };
 
 // What differs between A and B for a view, one line per setting: "raycaster.interp: nearest | trilinear"

@@ -1,7 +1,7 @@
 #version 330 core
 // Height plot (course assignment 1, task 2b): the surface z = scale * h, with Phong reflection computed
 // per vertex (Gouraud shading); the colour value and the gradient go on to the fragment shader.
-#include "lib/phong.glsl"
+#include "lib/shading.glsl"
 
 layout(location = 0) in vec3 position;  // x = column, y = row, z = scaled height
 layout(location = 1) in vec3 normal;

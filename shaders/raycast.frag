@@ -17,6 +17,7 @@
 // ILLUSTRATE (boundary / silhouette enhancement), DEPTH_CUE, AMBIENT (occlusion) and CORRECT_OPACITY (a step
 // other than 1 voxel) switch those terms on.
 #include "lib/raycast.glsl"
+#include "lib/shading.glsl"
 
 out vec4 fragColor;
 
@@ -122,15 +123,6 @@ vec4 classify(float v, vec3 p) {
 #endif
 }
 
-vec3 shadePhong(vec3 c, vec3 n, vec3 l, vec3 v) {
-  if (dot(n, v) < 0.0) n = -n;
-  float diff = max(dot(n, l), 0.0);
-  vec3 r = reflect(-l, n);
-  float rv = dot(r, v);
-  float spec = (diff > 0.0 && rv > 0.0 && material.w * log2(rv) > -12.0) ? pow(rv, material.w) : 0.0;
-  return material.x * c + material.y * diff * c + material.z * spec * vec3(1.0);
-}
-
 vec3 shade(vec3 c, vec3 p, vec3 d) {
 #if SHADING == SHADING_NONE
   return c;
@@ -138,23 +130,14 @@ vec3 shade(vec3 c, vec3 p, vec3 d) {
   vec3 g = sampleGradient(p);
   float len = length(g);
   if (len < 1e-6) return c * (material.x + material.y);
-  vec3 n = -g / len, view = -d;
+  vec3 view = -d, n = faceViewer(-g / len, view);
   vec3 l = lightAtEye == 1 ? view : normalize(-lightDirection);
-#if SHADING == SHADING_GOOCH  // Gooch et al. 1998, as render::shadeGooch
-  {
-    if (dot(n, view) < 0.0) n = -n;
-    float t = 0.5 * (1.0 + dot(n, l));
-    vec3 col = t * (vec3(gooch.y, gooch.y, 0.0) + gooch.w * c) + (1.0 - t) * (vec3(0.0, 0.0, gooch.x) + gooch.z * c);
-    if (goochEdge > 0.0) col *= min(1.0, abs(dot(n, view)) / goochEdge);
-    return col;
-  }
-#elif SHADING == SHADING_BLINN_PHONG  // Blinn 1977, as render::shadeBlinnPhong
-  if (dot(n, view) < 0.0) n = -n;
-  float diff = max(dot(n, l), 0.0), nh = dot(n, normalize(l + view));
-  float spec = diff > 0.0 && nh > 0.0 ? pow(nh, material.w) : 0.0;
-  return material.x * c + material.y * diff * c + material.z * spec * vec3(1.0);
+#if SHADING == SHADING_GOOCH
+  return goochColor(c, n, l, view, gooch, goochEdge);
+#elif SHADING == SHADING_BLINN_PHONG
+  return litColor(c, blinnPhongTerms(n, l, view, material));
 #else
-  return shadePhong(c, n, l, view);
+  return litColor(c, phongTerms(n, l, view, material));
 #endif
 #endif
 }

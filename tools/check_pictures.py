@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Regenerates every README picture (docs/*.png) with the command README gives for it and compares it with the
-committed one: tools/check_pictures.py [build/bin/vislab [OUT_DIR]] [--update] [--base OTHER_BIN]
+committed one: tools/check_pictures.py [build/bin/vislab [OUT_DIR]] [--update] [--base OTHER_BIN] [--only A,B]
 With --base the pictures of another build (an earlier commit's) are the reference instead of the committed
-ones: the check that a change left every picture as it was.
+ones: the check that a change left every picture as it was. --only checks the pictures whose names start with
+one of the given prefixes.
 
 Pictures are whole-window screenshots; the view area (right of the 380-pixel panel column, below the menu bar)
 is what the renderers draw, so that is compared: the largest channel difference and the share of pixels that
@@ -59,10 +60,13 @@ def command(vislab, name, out):
 
 def main():
     argv = sys.argv[1:]
-    base = None
+    base, only = None, None
     if "--base" in argv:
         i = argv.index("--base")
         base, argv = argv[i + 1], argv[:i] + argv[i + 2:]
+    if "--only" in argv:
+        i = argv.index("--only")
+        only, argv = argv[i + 1].split(","), argv[:i] + argv[i + 2:]
     args = [a for a in argv if a != "--update"]
     vislab = args[0] if args else "build/bin/vislab"
     out_dir = Path(args[1] if len(args) > 1 else tempfile.mkdtemp(prefix="vislab_pictures_"))
@@ -71,6 +75,8 @@ def main():
     for png in sorted(Path("docs").glob("*.png")):
         name, out = png.stem, str(out_dir / png.name)
         if name != "lab" and not Path(f"examples/{name}.json").exists():
+            continue
+        if only and not any(name.startswith(p) for p in only):
             continue
         env = dict(os.environ, VISLAB_NO_AUTOSAVE="1")
         run = subprocess.run(command(vislab, name, out), capture_output=True, text=True, env=env)

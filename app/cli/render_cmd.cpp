@@ -71,7 +71,7 @@ app::RaycasterSettings settingsFromCommand(const RenderOpts& o, const CLI::App* 
     std::vector<std::string> warnings;
     app::loadSession(o.session, state, warnings);
     for (const auto& w : warnings) std::fprintf(stderr, "warning: %s: %s\n", o.session.c_str(), w.c_str());
-    rs = state.raycaster;
+    rs = state.a().raycaster;
   } else {
     rs.render.isoValue = std::nanf("");  // the middle of the value range, once the volume is read
     rs.tf2dWidgets = tf::courseDefault2D().widgets;

@@ -8,13 +8,6 @@
 
 namespace vislab::app {
 
-ViewSettings& sideSettings(AppState& s, Side side) {
-  return side == Side::A ? static_cast<ViewSettings&>(s) : s.b;
-}
-const ViewSettings& sideSettings(const AppState& s, Side side) {
-  return side == Side::A ? static_cast<const ViewSettings&>(s) : s.b;
-}
-
 FileKind fileKind(const std::string& path) {
   const std::string ext = io::detail::extensionOf(path);
   if (ext == ".json") return FileKind::Session;
@@ -41,7 +34,7 @@ void LabModel::simulate(double dt) {
 void LabModel::updateFields() {
   for (Side side : {Side::A, Side::B}) {
     if (side == Side::B && !state.compare.enabled) break;
-    const ViewSettings& vs = sideSettings(state, side);
+    const ViewSettings& vs = state.side(side);
     FieldFrame& f = frames[static_cast<size_t>(side)];
     updateShownField(solver, state.simulation.field, vs, f);
     updateIsolines(solver, vs, f);
@@ -50,7 +43,7 @@ void LabModel::updateFields() {
 
 void LabModel::advance(double dt) {
   simulate(dt);
-  if (!state.shadertoy.paused) shadertoyTime += static_cast<float>(dt);
+  if (!state.a().shadertoy.paused) shadertoyTime += static_cast<float>(dt);
   updateFields();
 }
 
@@ -65,7 +58,7 @@ void LabModel::openSession(const std::string& path) {
   std::vector<std::string> warnings;
   loadSession(path, next, warnings);  // throws, leaving the state as it was
   state = next;
-  shadertoyTime = state.shadertoy.time;  // the clock starts where the session says
+  shadertoyTime = state.a().shadertoy.time;  // the clock starts where the session says
   solver.setParams(state.simulation.params);
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
   message = "opened " + path;
@@ -80,20 +73,20 @@ void LabModel::openFile(const std::string& path) {
       openSession(path);
       break;
     case FileKind::Shader:
-      state.shadertoy.file = path;  // the shell's file sync loads it
+      state.a().shadertoy.file = path;  // the shell's file sync loads it
       state.view = ViewKind::ShaderToy;
       break;
     case FileKind::Volume:
-      state.raycaster.volume = path;
+      state.a().raycaster.volume = path;
       state.view = ViewKind::Volume;
       break;
   }
 }
 
 void LabModel::exportIsolines() {
-  const std::string& path = state.isolines.exportPath;
+  const std::string& path = state.a().isolines.exportPath;
   try {
-    const std::string text = isolinesFileText(frames[0], state, path);
+    const std::string text = isolinesFileText(frames[0], state.a(), path);
     io::writeFileAtomic(path, text.data(), text.size());
     message = "wrote " + path;
   } catch (const std::exception& e) {
@@ -122,7 +115,7 @@ void LabModel::restore(const std::string& snapshot) {
 
 AppState LabModel::stateToSave() const {
   AppState s = state;
-  s.shadertoy.time = s.b.shadertoy.time = shadertoyTime;
+  s.a().shadertoy.time = s.b().shadertoy.time = shadertoyTime;
   return s;
 }
 
@@ -134,12 +127,12 @@ void LabModel::redo() {
 }
 
 void LabModel::resetCamera() {
-  if (state.view == ViewKind::HeightPlot) state.heightplot.camera = HeightplotSettings{}.camera;
+  if (state.view == ViewKind::HeightPlot) state.a().heightplot.camera = HeightplotSettings{}.camera;
   if (state.view == ViewKind::Volume) {
     const RaycasterSettings defaults;
-    state.raycaster.azimuth = defaults.azimuth;
-    state.raycaster.elevation = defaults.elevation;
-    state.raycaster.zoom = defaults.zoom;
+    state.a().raycaster.azimuth = defaults.azimuth;
+    state.a().raycaster.elevation = defaults.elevation;
+    state.a().raycaster.zoom = defaults.zoom;
   }
 }
 

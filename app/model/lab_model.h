@@ -12,12 +12,6 @@
 
 namespace vislab::app {
 
-// The two sides of an A/B comparison; A is the lab's own view.
-enum class Side { A = 0, B = 1 };
-// A side's view settings: A is the AppState itself, B its `b`.
-ViewSettings& sideSettings(AppState& s, Side side);
-const ViewSettings& sideSettings(const AppState& s, Side side);
-
 // What a file opened in the lab (dropped, from the recent list, a panel) is taken for, by its extension.
 enum class FileKind { Session, Shader, Volume };
 FileKind fileKind(const std::string& path);

@@ -6,9 +6,21 @@
 
 namespace vislab::app {
 
+namespace {
+// The rows stored as elements of one session key ("material": ambient, diffuse, specular, specularPower), in
+// element order, at most four (a GLSL vector's size).
+std::vector<float> arrayKeyValues(const std::string& key, const render::RenderSettings& r) {
+  std::vector<float> out;
+  for (int index = 0; index < 4; ++index)
+    for (const auto& f : render::renderFields())
+      if (f.key == key && f.index == index) out.push_back(static_cast<float>(f.get(r).v[0]));
+  return out;
+}
+}  // namespace
+
 std::vector<float> settingUniform(const glsl::Annotation& a, const render::RenderSettings& r) {
   const auto* f = fields::find(render::renderFields(), a.setting);
-  if (!f) return {};
+  if (!f) return a.choices.empty() ? arrayKeyValues(a.setting, r) : std::vector<float>{};
   const fields::Value v = f->get(r);
   if (!a.choices.empty()) {
     const auto it = std::find(a.choices.begin(), a.choices.end(), fields::formatValue(*f, v));

@@ -11,8 +11,9 @@
 namespace vislab::app {
 
 // The uniform's value for a @setting annotation: with a list of values, the index of the row's value in it
-// (0 when it is not listed); without, the row's value itself (bools and enums as 0/1 and their index). Empty
-// when the row does not exist.
+// (0 when it is not listed); without, the row's value itself (bools and enums as 0/1 and their index). A
+// session key whose elements are rows ("material", "gooch") gives its first four elements in order. Empty when
+// neither exists.
 std::vector<float> settingUniform(const glsl::Annotation& a, const render::RenderSettings& r);
 // Whether a @setting define is defined: the row's value is one of the listed ones (a bool row: it is on).
 bool settingDefined(const glsl::Annotation& a, const render::RenderSettings& r);

@@ -71,8 +71,8 @@ void drawIsolines(Lab& lab, ImVec2 origin, ImVec2 avail) {
   const auto& c = lab.state().compare;
   const auto& fa = lab.model.frames[0];
   const auto& fb = lab.model.frames[1];
-  const ViewSettings& a = lab.state();
-  const ViewSettings& b = lab.state().b;
+  const ViewSettings& a = lab.state().a();
+  const ViewSettings& b = lab.state().b();
   if (!comparing(lab)) {
     drawIsolineOverlay(fa, *lab.views(Side::A).field2d, a, origin, origin, end);
   } else if (c.layout == CompareLayout::SideBySide) {

@@ -30,7 +30,7 @@ bool fieldView(const AppState& s) {
   return s.view == ViewKind::Field2D || s.view == ViewKind::HeightPlot;
 }
 bool tf2dVolume(const AppState& s) {
-  return s.view == ViewKind::Volume && s.raycaster.render.mode == render::Mode::Tf2d;
+  return s.view == ViewKind::Volume && s.a().raycaster.render.mode == render::Mode::Tf2d;
 }
 // A 2D-TF session opens its editor (with the histogram projections) instead of the Raycaster panel.
 bool volumeView(const AppState& s) {
@@ -42,10 +42,10 @@ bool never(const AppState&) {
 
 void drawCompare(PanelContext& c) {
   AppState& s = c.lab.state();
-  const auto req =
-      drawComparePanel(s.compare, s.compare.enabled ? settingsDifferences(s, s.b, s.view) : std::vector<std::string>{});
-  if (req.start || req.copyAToB) s.b = static_cast<const ViewSettings&>(s);
-  if (req.swap) std::swap(static_cast<ViewSettings&>(s), s.b);
+  const auto req = drawComparePanel(
+      s.compare, s.compare.enabled ? settingsDifferences(s.a(), s.b(), s.view) : std::vector<std::string>{});
+  if (req.start || req.copyAToB) s.b() = s.a();
+  if (req.swap) std::swap(s.sides[0], s.sides[1]);
 }
 
 void drawSimulation(PanelContext& c) {
@@ -159,7 +159,7 @@ void drawPanels(Lab& lab) {
     const PanelEntry& e = panelEntries().at(name);
     // Compare chooses the side the panels below edit, so each panel reads it afresh.
     const Side side = editedSide(lab);
-    PanelContext c{lab, side, sideSettings(s, side), lab.model.frames[static_cast<size_t>(side)]};
+    PanelContext c{lab, side, s.side(side), lab.model.frames[static_cast<size_t>(side)]};
     if (name == "Simulation" && side == Side::B) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "editing B");
     ImGui::SetNextItemOpen(e.openFirst(s), ImGuiCond_Once);
     if (ImGui::CollapsingHeader(name.c_str())) e.draw(c);
@@ -168,7 +168,7 @@ void drawPanels(Lab& lab) {
       syncFiles(lab, Side::B);
     }
   }
-  if (editedSide(lab) == Side::B) shareCameraAndTime(s.b, s);  // a camera or time B's panels changed is shared
+  if (editedSide(lab) == Side::B) shareCameraAndTime(s.b(), s.a());  // a camera or time B's panels changed is shared
   ImGui::End();
 }
 

@@ -29,7 +29,7 @@ void makeSide(Lab& lab, Side side) {
 // A panel, a dropped file, an opened session and undo all just change the settings; this loads what they name.
 void syncFiles(Lab& lab, Side side) {
   SideViews& v = lab.views(side);
-  ViewSettings& vs = sideSettings(lab.state(), side);
+  ViewSettings& vs = lab.state().side(side);
   if (v.loadedVolume != vs.raycaster.volume) {
     v.loadedVolume = vs.raycaster.volume;
     v.volume->requestLoad(v.loadedVolume);
@@ -78,7 +78,7 @@ void renderView(Lab& lab, float dt) {
   makeSide(lab, Side::B);  // made (and its files synced) by updateModel or the Compare panel; a no-op then
   const glm::ivec2 side = CompareView::sideSize(lab.state().compare.layout, w, h);
   view.render(lab, Side::A, sideInput(lab, lab.viewInput), side.x, side.y, dt);
-  shareCameraAndTime(lab.state(), lab.state().b);  // after A took the mouse
+  shareCameraAndTime(lab.state().a(), lab.state().b());  // after A took the mouse
   view.render(lab, Side::B, sideInput(lab, lab.viewInput), side.x, side.y, dt);
   lab.compare->render(view.picture(lab.views(Side::A)), view.picture(lab.views(Side::B)), lab.state().compare, w, h);
 }
@@ -87,7 +87,7 @@ void updateVolumeInfo(Lab& lab) {
   VolumeInfo& vi = lab.volumeInfo;
   const Side side = editedSide(lab);  // the panels show the side they edit
   VolumeView& volume = *lab.views(side).volume;
-  const RaycasterSettings& rs = sideSettings(lab.state(), side).raycaster;
+  const RaycasterSettings& rs = lab.state().side(side).raycaster;
   const auto st = volume.loadStatus();
   vi.loading = st.loading;
   vi.progress = st.progress;

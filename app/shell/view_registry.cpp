@@ -6,7 +6,7 @@ namespace vislab::app {
 
 namespace {
 const ViewSettings& settingsOf(const Lab& lab, Side side) {
-  return sideSettings(lab.state(), side);
+  return lab.state().side(side);
 }
 const FieldFrame& frameOf(const Lab& lab, Side side) {
   return lab.model.frames[static_cast<size_t>(side)];
@@ -18,7 +18,7 @@ void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
 }
 
 void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
-  ViewSettings& vs = sideSettings(lab.state(), side);
+  ViewSettings& vs = lab.state().side(side);
   const FieldFrame& f = frameOf(lab, side);
   HeightplotView& view = *lab.views(side).heightplot;
   if (side == Side::A) view.handleInput(in, vs.heightplot, h);
@@ -41,12 +41,12 @@ void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, fl
 }
 
 void renderVolume(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
-  lab.views(side).volume->update(sideSettings(lab.state(), side).raycaster, side == Side::A ? in : ViewInput{}, w, h);
+  lab.views(side).volume->update(lab.state().side(side).raycaster, side == Side::A ? in : ViewInput{}, w, h);
 }
 
 void renderShadertoy(Lab& lab, Side side, const ViewInput& in, int w, int h, float dt) {
   // The channels can read this side's colormap, its shown field and its loaded volume.
-  ViewSettings& vs = sideSettings(lab.state(), side);
+  ViewSettings& vs = lab.state().side(side);
   const FieldFrame& f = frameOf(lab, side);
   SideViews& v = lab.views(side);
   ChannelInputs ci;

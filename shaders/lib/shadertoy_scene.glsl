@@ -49,15 +49,24 @@ vec3 sceneGradient(vec3 p, float h) {
 #endif
 }
 
-// Blinn-Phong with the skeleton's constants: k_a 0.5, k_d 0.5, k_s 0.7, exponent 50, light direction (1, -1, -1).
-vec3 blinnPhong(vec3 base, vec3 gradient, vec3 viewDir) {
-  const vec3 lightDir = normalize(vec3(1.0, -1.0, -1.0));
-  if (dot(gradient, gradient) < 1e-12) return base;
-  vec3 n = -normalize(gradient);  // the normal points out of the denser side
-  if (dot(n, viewDir) < 0.0) n = -n;
-  vec3 l = -lightDir, hv = normalize(l + viewDir);
-  float diff = max(dot(n, l), 0.0), spec = pow(max(dot(n, hv), 0.0), 50.0);
-  return 0.5 * base + 0.5 * diff * base + 0.7 * spec * vec3(1.0);
+// The Lighting panel's model, material and light, the same settings both ray casters read (the course's
+// skeleton used Blinn-Phong with k_a 0.5, k_d 0.5, k_s 0.7, alpha 50 and light direction (1, -1, -1): the example
+// sessions set those).
+uniform int shadingModel;     // @setting shading phong gooch blinn-phong
+uniform vec4 material;        // @setting material
+uniform int lightAtEye;       // @setting lightAtEye
+uniform vec3 lightDirection;  // @setting lightDirection
+uniform vec4 gooch;           // @setting gooch
+uniform float goochEdge;      // @setting goochEdge
+#include "lib/shading.glsl"
+
+// A sample's colour lit by the Lighting panel's model; a zero gradient gives base (k_a + k_d), as the ray casters.
+vec3 sceneShade(vec3 base, vec3 gradient, vec3 viewDir) {
+  if (dot(gradient, gradient) < 1e-12) return base * (material.x + material.y);
+  vec3 n = faceViewer(-normalize(gradient), viewDir);  // the normal points out of the denser side
+  vec3 l = lightAtEye == 1 ? viewDir : normalize(-lightDirection);
+  if (shadingModel == 1) return goochColor(base, n, l, viewDir, gooch, goochEdge);
+  return litColor(base, shadingModel == 2 ? blinnPhongTerms(n, l, viewDir, material) : phongTerms(n, l, viewDir, material));
 }
 
 void sceneCamera(vec2 fragCoord, out vec3 eye, out vec3 rd) {

@@ -1,7 +1,9 @@
 // Compositing and lighting combined (course assignment 1, task 3c), written for vislab: the lighting
-// scene under the three compositing schemes, with Blinn-Phong applied to every sample along the ray.
-// The Lighting panel's gradient and the Compositing panel's mode drive it, as they drive the ray casters.
+// scene under the three compositing schemes, every sample along the ray lit.
+// The Lighting panel (gradient, model, material, light) and the Compositing panel's mode drive it, as they
+// drive the ray casters.
 #define CENTRAL_DIFFERENCES // @setting gradientScheme central
+#define LIGHTING // @setting shading phong gooch blinn-phong
 #include "lib/shadertoy_scene.glsl"
 
 uniform int technique; // @setting mode composite mip average
@@ -21,7 +23,10 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
       vec4 s = sceneTransfer(d);
       ++count;
       if (s.a <= 0.0) continue;
-      vec3 lit = blinnPhong(s.rgb, sceneGradient(p, 0.1), -rd);
+      vec3 lit = s.rgb;
+#ifdef LIGHTING
+      lit = sceneShade(s.rgb, sceneGradient(p, 0.1), -rd);
+#endif
       if (technique == 0) {
         color += (1.0 - alpha) * s.a * lit;
         alpha += (1.0 - alpha) * s.a;

@@ -1,7 +1,7 @@
 // Volumetric lighting (course assignment 1, task 3b), written for vislab: front-to-back compositing of
-// the two-cubes-and-sphere scene with Blinn-Phong shading from finite-difference gradients.
+// the two-cubes-and-sphere scene, shaded from finite-difference gradients.
 // The Lighting panel drives it as it drives the ray casters: its gradient (central or intermediate
-// differences) and whether samples are shaded at all (the course's Blinn-Phong terms stay the shader's own).
+// differences), the model (none, Phong, Blinn-Phong, Gooch), k_a, k_d, k_s, alpha and the light.
 #define CENTRAL_DIFFERENCES // @setting gradientScheme central
 #define LIGHTING // @setting shading phong gooch blinn-phong
 #include "lib/shadertoy_scene.glsl"
@@ -19,7 +19,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
       vec4 s = sceneTransfer(sceneDensity(p));
       if (s.a <= 0.0) continue;
 #ifdef LIGHTING
-      s.rgb = blinnPhong(s.rgb, sceneGradient(p, 0.1), -rd);
+      s.rgb = sceneShade(s.rgb, sceneGradient(p, 0.1), -rd);
 #endif
       color += (1.0 - alpha) * s.a * s.rgb;
       alpha += (1.0 - alpha) * s.a;

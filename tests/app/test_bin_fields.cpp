@@ -1,5 +1,5 @@
 // The settings tables seen from outside: every flag in `render --help` with its range, and for every render
-// setting with a flag, the line the Raycaster panel shows renders the same image as the session it describes.
+// setting with a flag, the line the Raycaster panel shows renders the same image as the lab's volume view.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -11,25 +11,25 @@
 #include "raycaster_fields.h"
 #include "state.h"
 #include "vislab/io/npy.h"
+#include "vislab/io/png.h"
 #include "vislab/render/settings_fields.h"
 
 using namespace vislab;
 using namespace vislab::test;
 
 namespace {
-// Largest difference between two float images.
-float maxDifference(const std::string& a, const std::string& b) {
-  const auto x = io::readNpy(a), y = io::readNpy(b);
-  if (x.shape != y.shape || x.data.size() != y.data.size()) return INFINITY;
-  float d = 0.0f;
-  for (size_t i = 0; i < x.data.size(); ++i) d = std::max(d, std::abs(x.data[i] - y.data[i]));
+// Largest channel difference (0..255) between two 8-bit pictures; 255 when their sizes differ.
+int maxPngDifference(const io::Image& a, const io::Image& b) {
+  if (a.width != b.width || a.height != b.height) return 255;
+  int d = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) d = std::max(d, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
   return d;
 }
 // The session of a lab whose volume view shows rs.
 std::string writeSession(const app::RaycasterSettings& rs, const std::string& name) {
   app::AppState s;
   s.view = app::ViewKind::Volume;
-  s.raycaster = rs;
+  s.a().raycaster = rs;
   const std::string path = tmp(name);
   std::ofstream(path) << app::sessionToJson(s);
   return path;
@@ -59,9 +59,9 @@ TEST_CASE("render: an option outside its range is refused with the range") {
   CHECK(r.output.find("error: --ao-radius 100: must be in [1, 64]") != std::string::npos);
 }
 
-TEST_CASE("render: for every flag, the panel's command renders what its session renders") {
+TEST_CASE("render: for every flag, the panel's command renders what the lab's volume view shows") {
   // The lab's own starting point: jitter on, the camera at 30 / 20 degrees; a small volume and image.
-  app::RaycasterSettings base = app::AppState{}.raycaster;
+  app::RaycasterSettings base = app::AppState{}.a().raycaster;
   base.volume = "builtin:ct-phantom:24";
   // The panel's command names the 2D TF's file: the course's triangle, written by hand.
   base.tf2dPath = tmp("fields_tf2d.json");
@@ -76,7 +76,14 @@ TEST_CASE("render: for every flag, the panel's command renders what its session 
       auto& s = member(rs);
       f.set(s, otherValue(f, s));
       const std::string session = writeSession(rs, std::string("fields_") + f.name + ".json");
-      const auto printed = runVislab("render --session " + session + " --size 40x32 --print-command");
+      // What the lab shows: its volume view alone (the CPU renderer at the view's size), after a few frames.
+      const std::string shown = tmp("fields_lab.png");
+      const auto lab =
+          runVislab("--session " + session + " --size 640x400 --frames 3 --screenshot-view --screenshot " + shown);
+      REQUIRE_MESSAGE(lab.code == 0, lab.output);
+      const auto view = io::decodePng(io::readFileBytes(shown), shown);
+      const std::string size = std::to_string(view.width) + "x" + std::to_string(view.height);
+      const auto printed = runVislab("render --session " + session + " --size " + size + " --print-command");
       REQUIRE(printed.code == 0);
       std::string cmd = printed.output.substr(0, printed.output.find('\n'));
       // The flag is there when the value differs from the command's default (iso values only in iso mode).
@@ -87,13 +94,11 @@ TEST_CASE("render: for every flag, the panel's command renders what its session 
       const std::string tail = " --out out.png";
       REQUIRE(cmd.size() > tail.size());
       REQUIRE(cmd.substr(cmd.size() - tail.size()) == tail);
-      const std::string a = tmp("fields_cmd.npy"), b = tmp("fields_session.npy");
-      cmd = cmd.substr(std::string("vislab ").size(), cmd.size() - std::string("vislab ").size() - 7) + a;
+      const std::string rendered = tmp("fields_cmd.png");
+      cmd = cmd.substr(std::string("vislab ").size(), cmd.size() - std::string("vislab ").size() - 7) + rendered;
       const auto byCommand = runVislab(cmd);
       REQUIRE_MESSAGE(byCommand.code == 0, byCommand.output);
-      const auto bySession = runVislab("render --session " + session + " --size 40x32 --out " + b);
-      REQUIRE(bySession.code == 0);
-      CHECK(maxDifference(a, b) <= 1.0f / 255.0f);
+      CHECK(maxPngDifference(io::decodePng(io::readFileBytes(rendered), rendered), view) <= 1);
       ++checked;
     }
   };

@@ -38,7 +38,8 @@ void walkTable(const Table& table, Member member, const std::vector<std::string>
     CHECK(warnings.empty());
     CHECK(f.get(member(b)) == f.get(s));
     if (f.kind == fields::Kind::Bool || f.kind == fields::Kind::Enum) continue;
-    json j = json::parse(app::sessionToJson(app::AppState{}));
+    const app::AppState defaults;
+    json j = json::parse(app::sessionToJson(defaults));
     json* o = &j;
     for (const auto& p : path) o = &(*o)[p];
     json& e = f.index < 0 ? (*o)[f.key] : (*o)[f.key][f.index];
@@ -87,8 +88,8 @@ TEST_CASE("fields: every row survives a session round trip") {
     for (const auto& f : table) f.set(s, test::otherValue(f, s));
   };
   // One value per row, all at once (each row keeps its own member, so they cannot mask each other).
-  setAll(render::renderFields(), a.raycaster.render);
-  setAll(app::raycasterFields(), a.raycaster);
+  setAll(render::renderFields(), a.a().raycaster.render);
+  setAll(app::raycasterFields(), a.a().raycaster);
   app::AppState b;
   std::vector<std::string> warnings;
   app::sessionFromJson(app::sessionToJson(a), "mem", b, warnings);
@@ -96,18 +97,18 @@ TEST_CASE("fields: every row survives a session round trip") {
   CHECK(warnings.empty());
   for (const auto& f : render::renderFields()) {
     CAPTURE(f.name);
-    CHECK(f.get(b.raycaster.render) == f.get(a.raycaster.render));
-    CHECK(!(f.get(b.raycaster.render) == f.get(app::AppState{}.raycaster.render)));
+    CHECK(f.get(b.a().raycaster.render) == f.get(a.a().raycaster.render));
+    CHECK(!(f.get(b.a().raycaster.render) == f.get(app::AppState{}.a().raycaster.render)));
   }
   for (const auto& f : app::raycasterFields()) {
     CAPTURE(f.name);
-    CHECK(f.get(b.raycaster) == f.get(a.raycaster));
+    CHECK(f.get(b.a().raycaster) == f.get(a.a().raycaster));
   }
 }
 
 TEST_CASE("fields: every render and Raycaster row round-trips, and out of range is clamped with a warning") {
-  walkTable(render::renderFields(), [](app::AppState & s) -> auto& { return s.raycaster.render; }, {"raycaster"});
-  walkTable(app::raycasterFields(), [](app::AppState & s) -> auto& { return s.raycaster; }, {"raycaster"});
+  walkTable(render::renderFields(), [](app::AppState & s) -> auto& { return s.a().raycaster.render; }, {"raycaster"});
+  walkTable(app::raycasterFields(), [](app::AppState & s) -> auto& { return s.a().raycaster; }, {"raycaster"});
 }
 
 TEST_CASE("fields: a value of the wrong type is refused with a warning and the old value kept") {
@@ -121,10 +122,10 @@ TEST_CASE("fields: a value of the wrong type is refused with a warning and the o
   REQUIRE(warnings.size() == 3);
   CHECK(warnings[0].find("'raycaster.mode'") != std::string::npos);
   CHECK(warnings[0].find("choose slicer, mip") != std::string::npos);
-  CHECK(s.raycaster.render.mode == render::Mode::Composite);
+  CHECK(s.a().raycaster.render.mode == render::Mode::Composite);
   CHECK(warnings[1].find("'raycaster.gooch[4]'") != std::string::npos);
   CHECK(warnings[2].find("'raycaster.cropMin'") != std::string::npos);
-  CHECK(s.raycaster.render.cropMin == glm::vec3(0.0f));
+  CHECK(s.a().raycaster.render.cropMin == glm::vec3(0.0f));
 }
 
 TEST_CASE("fields: every picture setting changes the render key, and no other does") {
@@ -201,7 +202,7 @@ TEST_CASE("fields: the packets run only where every non-packet row keeps its def
 }
 
 TEST_CASE("fields: the same-picture command states the camera, the changed rows and the TF files") {
-  app::RaycasterSettings rs = app::AppState{}.raycaster;
+  app::RaycasterSettings rs = app::AppState{}.a().raycaster;
   rs.volume = "/data/my head.nii.gz";
   rs.render.mode = render::Mode::Iso;
   rs.render.isoValue = 0.5f;  // the core's default, but the command's is the middle of the range
@@ -221,13 +222,14 @@ TEST_CASE("fields: the same-picture command states the camera, the changed rows 
 TEST_CASE("fields: every row of the 2D, simulation and compare tables round-trips and clamps with a warning") {
   walkTable(app::simulationFields(), [](app::AppState & s) -> auto& { return s.simulation; }, {"simulation"});
   walkTable(app::smokeParamsFields(), [](app::AppState & s) -> auto& { return s.simulation.params; }, {"simulation"});
-  walkTable(app::preprocessingFields(), [](app::AppState & s) -> auto& { return s.preprocessing; }, {"preprocessing"});
-  walkTable(app::colormapFields(), [](app::AppState & s) -> auto& { return s.colormap; }, {"colormap"});
-  walkTable(app::colorMappingFields(), [](app::AppState & s) -> auto& { return s.colormap.mapping; }, {"colormap"});
-  walkTable(app::heightplotFields(), [](app::AppState & s) -> auto& { return s.heightplot; }, {"heightplot"});
-  walkTable(app::orbitCameraFields(), [](app::AppState & s) -> auto& { return s.heightplot.camera; },
+  walkTable(app::preprocessingFields(), [](app::AppState & s) -> auto& { return s.a().preprocessing; },
+            {"preprocessing"});
+  walkTable(app::colormapFields(), [](app::AppState & s) -> auto& { return s.a().colormap; }, {"colormap"});
+  walkTable(app::colorMappingFields(), [](app::AppState & s) -> auto& { return s.a().colormap.mapping; }, {"colormap"});
+  walkTable(app::heightplotFields(), [](app::AppState & s) -> auto& { return s.a().heightplot; }, {"heightplot"});
+  walkTable(app::orbitCameraFields(), [](app::AppState & s) -> auto& { return s.a().heightplot.camera; },
             {"heightplot", "camera"});
-  walkTable(app::isolineFields(), [](app::AppState & s) -> auto& { return s.isolines; }, {"isolines"});
+  walkTable(app::isolineFields(), [](app::AppState & s) -> auto& { return s.a().isolines; }, {"isolines"});
   walkTable(app::compareFields(), [](app::AppState & s) -> auto& { return s.compare; }, {"compare"});
 }
 #endif

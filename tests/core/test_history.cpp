@@ -33,21 +33,21 @@ TEST_CASE("history of the lab's settings: undo returns every settings struct to 
   AppState s;
   h.record(vislab::app::sessionToJson(s));
   const AppState before = s;
-  s.colormap.numColors = 9;
+  s.a().colormap.numColors = 9;
   s.simulation.params.viscosity = 0.05f;
-  s.isolines.count = 12;
-  s.heightplot.material[2] = 0.25f;
-  s.raycaster.render.step = 0.5f;
-  s.shadertoy.uniforms["technique"] = {2};
+  s.a().isolines.count = 12;
+  s.a().heightplot.material[2] = 0.25f;
+  s.a().raycaster.render.step = 0.5f;
+  s.a().shadertoy.uniforms["technique"] = {2};
   h.record(vislab::app::sessionToJson(s));
   AppState restored;
   std::vector<std::string> warnings;
   vislab::app::sessionFromJson(h.undo(), "undo", restored, warnings);
   CHECK(vislab::app::sessionToJson(restored) == vislab::app::sessionToJson(before));
-  CHECK(restored.colormap.numColors == 256);
-  CHECK(restored.raycaster.render.step == 1.0f);
+  CHECK(restored.a().colormap.numColors == 256);
+  CHECK(restored.a().raycaster.render.step == 1.0f);
   vislab::app::sessionFromJson(h.redo(), "redo", restored, warnings);
-  CHECK(restored.isolines.count == 12);
-  CHECK(restored.shadertoy.uniforms["technique"][0] == 2.0f);
+  CHECK(restored.a().isolines.count == 12);
+  CHECK(restored.a().shadertoy.uniforms["technique"][0] == 2.0f);
 }
 #endif

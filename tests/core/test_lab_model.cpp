@@ -36,12 +36,12 @@ TEST_CASE("model: the clock owes steps at the set rate, at most 8 a frame, none 
 TEST_CASE("model: the effective colour and isoline ranges are frame state; the settings keep the user's") {
   LabModel m;
   for (int i = 0; i < 40; ++i) m.simulate(1.0 / 60.0);  // some smoke
-  m.state.colormap.autoRange = true;
-  m.state.colormap.mapping.clampMin = -5.0f;  // the user's manual range, kept for when auto goes off
-  m.state.colormap.mapping.clampMax = 5.0f;
-  m.state.isolines.enabled = true;
-  m.state.isolines.useColormapRange = true;
-  m.state.isolines.count = 3;
+  m.state.a().colormap.autoRange = true;
+  m.state.a().colormap.mapping.clampMin = -5.0f;  // the user's manual range, kept for when auto goes off
+  m.state.a().colormap.mapping.clampMax = 5.0f;
+  m.state.a().isolines.enabled = true;
+  m.state.a().isolines.useColormapRange = true;
+  m.state.a().isolines.count = 3;
   m.updateFields();
   const FieldFrame& f = m.frames[0];
   CHECK(f.mapping.clampMin == f.shownRange.min);
@@ -49,18 +49,18 @@ TEST_CASE("model: the effective colour and isoline ranges are frame state; the s
   CHECK(f.isolineRange.min == f.mapping.clampMin);
   CHECK(f.isolineRange.max == f.mapping.clampMax);
   CHECK(f.isoLevels.size() == 3);
-  CHECK(m.state.colormap.mapping.clampMin == -5.0f);  // not overwritten
-  CHECK(m.state.isolines.rangeMin == 0.0f);
+  CHECK(m.state.a().colormap.mapping.clampMin == -5.0f);  // not overwritten
+  CHECK(m.state.a().isolines.rangeMin == 0.0f);
   // Quantization forces [0, 2^bits - 1] whatever auto says.
-  m.state.preprocessing.quantize = true;
-  m.state.preprocessing.bits = 2;
+  m.state.a().preprocessing.quantize = true;
+  m.state.a().preprocessing.bits = 2;
   m.updateFields();
   CHECK(m.frames[0].rangeForced);
   CHECK(m.frames[0].mapping.clampMin == 0.0f);
   CHECK(m.frames[0].mapping.clampMax == 3.0f);
   // Auto off: the user's range.
-  m.state.preprocessing.quantize = false;
-  m.state.colormap.autoRange = false;
+  m.state.a().preprocessing.quantize = false;
+  m.state.a().colormap.autoRange = false;
   m.updateFields();
   CHECK(m.frames[0].mapping.clampMin == -5.0f);
   CHECK(m.frames[0].mapping.clampMax == 5.0f);
@@ -68,35 +68,35 @@ TEST_CASE("model: the effective colour and isoline ranges are frame state; the s
 
 TEST_CASE("model: B's pipeline runs only while comparing, with B's settings") {
   LabModel m;
-  m.state.b.preprocessing.quantize = true;
-  m.state.b.preprocessing.bits = 1;
+  m.state.b().preprocessing.quantize = true;
+  m.state.b().preprocessing.bits = 1;
   m.updateFields();
   CHECK(m.frames[1].shown.empty());
   m.state.compare.enabled = true;
   m.updateFields();
   CHECK(!m.frames[1].shown.empty());
   CHECK(m.frames[1].mapping.clampMax == 1.0f);
-  CHECK(&sideSettings(m.state, Side::B) == &m.state.b);
-  CHECK(&sideSettings(m.state, Side::A) == static_cast<ViewSettings*>(&m.state));
+  CHECK(&m.state.side(Side::B) == &m.state.sides[1]);
+  CHECK(&m.state.side(Side::A) == &m.state.sides[0]);
 }
 
 TEST_CASE("model: undo and redo restore settings, not the clock") {
   LabModel m;
   m.recordEdit();
-  m.state.raycaster.render.step = 0.5f;
+  m.state.a().raycaster.render.step = 0.5f;
   m.recordEdit();
-  m.state.raycaster.render.step = 0.25f;
+  m.state.a().raycaster.render.step = 0.25f;
   m.recordEdit();
   m.shadertoyTime = 7.0f;
   m.recordEdit();  // the clock is frame state: no edit
   m.undo();
-  CHECK(m.state.raycaster.render.step == 0.5f);
+  CHECK(m.state.a().raycaster.render.step == 0.5f);
   CHECK(m.shadertoyTime == 7.0f);
   m.undo();
-  CHECK(m.state.raycaster.render.step == 1.0f);
+  CHECK(m.state.a().raycaster.render.step == 1.0f);
   m.redo();
   m.redo();
-  CHECK(m.state.raycaster.render.step == 0.25f);
+  CHECK(m.state.a().raycaster.render.step == 0.25f);
 }
 
 TEST_CASE("model: the ShaderToy clock is frame state: a session sets it, a saved session holds it") {
@@ -105,22 +105,22 @@ TEST_CASE("model: the ShaderToy clock is frame state: a session sets it, a saved
   CHECK(m.shadertoyTime == 1.5f);
   m.advance(0.25);
   CHECK(m.shadertoyTime == 1.75f);
-  CHECK(m.state.shadertoy.time == 1.5f);  // the settings keep what the session said
-  CHECK(m.stateToSave().shadertoy.time == 1.75f);
-  m.state.shadertoy.paused = true;
+  CHECK(m.state.a().shadertoy.time == 1.5f);  // the settings keep what the session said
+  CHECK(m.stateToSave().a().shadertoy.time == 1.75f);
+  m.state.a().shadertoy.paused = true;
   m.advance(0.25);
   CHECK(m.shadertoyTime == 1.75f);
 }
 
 TEST_CASE("model: one way to open a session; a bad one leaves the state alone") {
   LabModel m;
-  m.state.raycaster.render.step = 0.5f;
+  m.state.a().raycaster.render.step = 0.5f;
   CHECK_THROWS_AS(m.openSession(tmpFile("vislab_model_bad.json", "{not json")), Error);
-  CHECK(m.state.raycaster.render.step == 0.5f);
+  CHECK(m.state.a().raycaster.render.step == 0.5f);
   const auto path = tmpFile("vislab_model_ok.json", R"({"view": "volume", "raycaster": {"step": 99, "nope": 1}})");
   m.openSession(path);
   CHECK(m.state.view == ViewKind::Volume);
-  CHECK(m.state.raycaster.render.step == 16.0f);  // clamped
+  CHECK(m.state.a().raycaster.render.step == 16.0f);  // clamped
   CHECK(m.message.find("opened ") == 0);
   CHECK(m.message.find("2 warnings") != std::string::npos);
 }
@@ -133,20 +133,20 @@ TEST_CASE("model: opened files by kind") {
   LabModel m;
   m.openFile("shaders/shadertoy/lighting.glsl");
   CHECK(m.state.view == ViewKind::ShaderToy);
-  CHECK(m.state.shadertoy.file == "shaders/shadertoy/lighting.glsl");
+  CHECK(m.state.a().shadertoy.file == "shaders/shadertoy/lighting.glsl");
   m.openFile("builtin:shepp-logan");
   CHECK(m.state.view == ViewKind::Volume);
-  CHECK(m.state.raycaster.volume == "builtin:shepp-logan");
+  CHECK(m.state.a().raycaster.volume == "builtin:shepp-logan");
 }
 
 TEST_CASE("model: R resets the shown view's camera to the struct's defaults") {
   LabModel m;
   m.state.view = ViewKind::Volume;
-  m.state.raycaster.azimuth = 123.0f;
-  m.state.raycaster.zoom = 3.0f;
+  m.state.a().raycaster.azimuth = 123.0f;
+  m.state.a().raycaster.zoom = 3.0f;
   m.resetCamera();
-  CHECK(m.state.raycaster.azimuth == RaycasterSettings{}.azimuth);
-  CHECK(m.state.raycaster.zoom == RaycasterSettings{}.zoom);
+  CHECK(m.state.a().raycaster.azimuth == RaycasterSettings{}.azimuth);
+  CHECK(m.state.a().raycaster.zoom == RaycasterSettings{}.zoom);
 }
 #endif
 
@@ -191,5 +191,16 @@ TEST_CASE("model: @setting uniforms and defines follow the render settings") {
   vislab::glsl::Annotation unknown = as[1];
   unknown.setting = "noSuchRow";
   CHECK(settingUniform(unknown, r).empty());
+  // A session key whose elements are rows: the elements in order, at most four (gooch has five).
+  vislab::glsl::Annotation array = as[1];
+  array.setting = "material";
+  r.material = {0.5f, 0.25f, 0.75f, 40.0f};
+  CHECK(settingUniform(array, r) == std::vector<float>{0.5f, 0.25f, 0.75f, 40.0f});
+  array.setting = "gooch";
+  r.goochBlue = 0.1f;
+  r.goochYellow = 0.2f;
+  r.goochAlpha = 0.3f;
+  r.goochBeta = 0.4f;
+  CHECK(settingUniform(array, r) == std::vector<float>{0.1f, 0.2f, 0.3f, 0.4f});
 }
 #endif

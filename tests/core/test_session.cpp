@@ -12,16 +12,16 @@ TEST_CASE("session: round trip keeps every changed setting") {
   a.simulation.params.dim = 128;
   a.simulation.params.viscosity = 0.01f;
   a.simulation.field = vislab::smoke::SmokeField::ForceMagnitude;
-  a.preprocessing.quantize = true;
-  a.preprocessing.bits = 2;
-  a.preprocessing.gradientPart = vislab::filters::GradientPart::Direction;
-  a.colormap.kind = vislab::color::ColormapKind::Viridis;
-  a.colormap.numColors = 7;
-  a.colormap.mapping.scaling = vislab::color::Scaling::Log;
-  a.colormap.mapping.belowColor = {0.25f, 0.5f, 0.75f};
-  a.shadertoy.file = "x.glsl";
-  a.raycaster.dragFps = 45.0f;
-  a.raycaster.dragCoarseStep = false;
+  a.a().preprocessing.quantize = true;
+  a.a().preprocessing.bits = 2;
+  a.a().preprocessing.gradientPart = vislab::filters::GradientPart::Direction;
+  a.a().colormap.kind = vislab::color::ColormapKind::Viridis;
+  a.a().colormap.numColors = 7;
+  a.a().colormap.mapping.scaling = vislab::color::Scaling::Log;
+  a.a().colormap.mapping.belowColor = {0.25f, 0.5f, 0.75f};
+  a.a().shadertoy.file = "x.glsl";
+  a.a().raycaster.dragFps = 45.0f;
+  a.a().raycaster.dragCoarseStep = false;
   AppState b;
   std::vector<std::string> warnings;
   sessionFromJson(sessionToJson(a), "mem", b, warnings);
@@ -30,22 +30,22 @@ TEST_CASE("session: round trip keeps every changed setting") {
   CHECK(b.simulation.params.dim == 128);
   CHECK(b.simulation.params.viscosity == doctest::Approx(0.01));
   CHECK(b.simulation.field == vislab::smoke::SmokeField::ForceMagnitude);
-  CHECK(b.preprocessing.bits == 2);
-  CHECK(b.preprocessing.gradientPart == vislab::filters::GradientPart::Direction);
-  CHECK(b.colormap.kind == vislab::color::ColormapKind::Viridis);
-  CHECK(b.colormap.numColors == 7);
-  CHECK(b.colormap.mapping.scaling == vislab::color::Scaling::Log);
-  CHECK(b.colormap.mapping.belowColor.g == 0.5f);
-  CHECK(b.shadertoy.file == "x.glsl");
-  CHECK(b.raycaster.dragFps == 45.0f);
-  CHECK_FALSE(b.raycaster.dragCoarseStep);
+  CHECK(b.a().preprocessing.bits == 2);
+  CHECK(b.a().preprocessing.gradientPart == vislab::filters::GradientPart::Direction);
+  CHECK(b.a().colormap.kind == vislab::color::ColormapKind::Viridis);
+  CHECK(b.a().colormap.numColors == 7);
+  CHECK(b.a().colormap.mapping.scaling == vislab::color::Scaling::Log);
+  CHECK(b.a().colormap.mapping.belowColor.g == 0.5f);
+  CHECK(b.a().shadertoy.file == "x.glsl");
+  CHECK(b.a().raycaster.dragFps == 45.0f);
+  CHECK_FALSE(b.a().raycaster.dragCoarseStep);
 }
 
 TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON throws") {
   AppState s;
   std::vector<std::string> warnings;
   sessionFromJson(R"({"colormap": {"numColors": 16, "sparkle": 1}, "future": true})", "mem", s, warnings);
-  CHECK(s.colormap.numColors == 16);
+  CHECK(s.a().colormap.numColors == 16);
   CHECK(s.simulation.params.dim == 64);  // untouched default
   REQUIRE(warnings.size() == 2);
   CHECK(warnings[0].find("colormap.sparkle") != std::string::npos);
@@ -69,10 +69,10 @@ TEST_CASE("session: A/B compare round trip, B as a delta of A, and the list of d
   a.compare.layout = CompareLayout::Wipe;
   a.compare.wipe = 0.3f;
   a.compare.gain = 8.0f;
-  a.b = a;  // slicing: B = A's view settings
-  a.b.raycaster.render.interpolation = vislab::volume::Interpolation::Nearest;
-  a.b.raycaster.render.step = 0.5f;
-  a.b.isolines.decider = vislab::isolines::Decider::Midpoint;
+  a.b() = a.a();  // B = A's view settings
+  a.b().raycaster.render.interpolation = vislab::volume::Interpolation::Nearest;
+  a.b().raycaster.render.step = 0.5f;
+  a.b().isolines.decider = vislab::isolines::Decider::Midpoint;
   AppState back;
   std::vector<std::string> warnings;
   sessionFromJson(sessionToJson(a), "mem", back, warnings);
@@ -81,18 +81,18 @@ TEST_CASE("session: A/B compare round trip, B as a delta of A, and the list of d
   CHECK(back.compare.layout == CompareLayout::Wipe);
   CHECK(back.compare.wipe == doctest::Approx(0.3));
   CHECK(back.compare.gain == doctest::Approx(8.0));
-  CHECK(back.b.raycaster.render.interpolation == vislab::volume::Interpolation::Nearest);
-  CHECK(back.raycaster.render.interpolation == vislab::volume::Interpolation::Linear);
-  CHECK(back.b.raycaster.render.step == doctest::Approx(0.5));
-  CHECK(back.b.isolines.decider == vislab::isolines::Decider::Midpoint);
+  CHECK(back.b().raycaster.render.interpolation == vislab::volume::Interpolation::Nearest);
+  CHECK(back.a().raycaster.render.interpolation == vislab::volume::Interpolation::Linear);
+  CHECK(back.b().raycaster.render.step == doctest::Approx(0.5));
+  CHECK(back.b().isolines.decider == vislab::isolines::Decider::Midpoint);
   // The volume view lists what differs in its own settings only, A's value first.
-  const auto diff = settingsDifferences(back, back.b, ViewKind::Volume);
+  const auto diff = settingsDifferences(back.a(), back.b(), ViewKind::Volume);
   REQUIRE(diff.size() == 2);
   CHECK(diff[0] == "raycaster.interp: linear | nearest");
   CHECK(diff[1].rfind("raycaster.step: 1", 0) == 0);
   // The 2D view lists the isolines' decider instead; the camera is shared, so it never differs.
-  back.b.raycaster.azimuth = 99.0f;
-  const auto diff2d = settingsDifferences(back, back.b, ViewKind::Field2D);
+  back.b().raycaster.azimuth = 99.0f;
+  const auto diff2d = settingsDifferences(back.a(), back.b(), ViewKind::Field2D);
   REQUIRE(diff2d.size() == 1);
   CHECK(diff2d[0] == "isolines.decider: asymptotic | midpoint");
   // A session that names only what B changes: B starts as A.
@@ -101,11 +101,11 @@ TEST_CASE("session: A/B compare round trip, B as a delta of A, and the list of d
                       "compare": {"enabled": true, "layout": "difference", "b": {"raycaster": {"bisection": false}}}})",
                   "mem", fromFile, warnings);
   CHECK(fromFile.compare.layout == CompareLayout::Difference);
-  CHECK(fromFile.b.raycaster.render.mode == vislab::render::Mode::Iso);
-  CHECK(fromFile.b.raycaster.render.step == doctest::Approx(2.0));
-  CHECK_FALSE(fromFile.b.raycaster.render.bisection);
-  CHECK(fromFile.raycaster.render.bisection);
-  CHECK(settingsDifferences(fromFile, fromFile.b, ViewKind::Volume) ==
+  CHECK(fromFile.b().raycaster.render.mode == vislab::render::Mode::Iso);
+  CHECK(fromFile.b().raycaster.render.step == doctest::Approx(2.0));
+  CHECK_FALSE(fromFile.b().raycaster.render.bisection);
+  CHECK(fromFile.a().raycaster.render.bisection);
+  CHECK(settingsDifferences(fromFile.a(), fromFile.b(), ViewKind::Volume) ==
         std::vector<std::string>{"raycaster.bisection: true | false"});
 }
 
