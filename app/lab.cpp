@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "shell/lab_shell.h"
+#include "shell/view_registry.h"
 #include "vislab/util/error.h"
 
 namespace vislab::app {
@@ -62,7 +63,7 @@ void stirFromMouse(Lab& lab) {
   if (!in.hovered || !in.leftDown || lab.state().view != ViewKind::Field2D) return;
   glm::vec2 cell;
   const int n = lab.model.solver.dim();
-  if (!lab.views(Side::A).field2d->cellAt(in.mouse, n, n, cell)) return;
+  if (!lab.views(Side::A).field2d().cellAt(in.mouse, n, n, cell)) return;
   lab.model.stir(glm::ivec2(cell), {in.mouseDelta.x, -in.mouseDelta.y});  // screen y down, grid y up
 }
 
@@ -204,6 +205,7 @@ int runInWindow(Lab& lab) {
 
 int runLab(const LabOptions& opt) {
   checkPanelRegistry();
+  checkViewRegistry();
   Lab lab(opt);
   applyOptions(lab);  // before the window: a bad --session fails fast with error: ... and exit 1
   if (!opt.record.empty()) {

@@ -16,20 +16,20 @@ namespace vislab::app {
 using nlohmann::json;
 
 namespace {
-const char* kChannelNames[] = {"none",    "image",   "colormap", "field",  "volume",
-                               "bufferA", "bufferB", "bufferC",  "bufferD"};
-const char* kFilterNames[] = {"nearest", "linear", "mipmap"};
-
-template <typename E, size_t N>
-std::string enumName(E e, const char* (&names)[N]) {
-  return names[static_cast<size_t>(e) < N ? static_cast<size_t>(e) : 0];
+// An enum's name in a session, and back: an unknown name or a wrong type keeps the value, with a warning.
+template <typename E>
+std::string enumName(E e, const fields::EnumNames& names) {
+  return names.name(static_cast<int>(e));
 }
-template <typename E, size_t N>
-E enumFrom(const json& j, const char* (&names)[N], E fallback) {
-  if (!j.is_string()) return fallback;
-  for (size_t i = 0; i < N; ++i)
-    if (j.get<std::string>() == names[i]) return static_cast<E>(i);
-  return fallback;
+template <typename E>
+void enumFrom(const json& j, const fields::EnumNames& names, const std::string& key, E& out,
+              std::vector<std::string>& warnings) {
+  const int i = j.is_string() ? names.find(j.get<std::string>()) : -1;
+  if (i >= 0)
+    out = static_cast<E>(i);
+  else
+    warnings.push_back("session key '" + key + "': " + j.dump() + " is not " + names.choices() + "; kept " +
+                       names.name(static_cast<int>(out)));
 }
 json rgb(const color::Rgb& c) {
   return json::array({c.r, c.g, c.b});
@@ -204,22 +204,24 @@ void raycasterFrom(const json& j, RaycasterSettings& r, const std::string& prefi
 json channelsJson(const std::array<ChannelSettings, 4>& cs) {
   json a = json::array();
   for (const auto& c : cs)
-    a.push_back({{"source", enumName(c.source, kChannelNames)},
+    a.push_back({{"source", enumName(c.source, channelSourceNames())},
                  {"file", c.file},
-                 {"filter", enumName(c.filter, kFilterNames)},
+                 {"filter", enumName(c.filter, channelFilterNames())},
                  {"wrap", c.repeat ? "repeat" : "clamp"},
                  {"vflip", c.vflip}});
   return a;
 }
 
-void channelsFrom(const json& j, std::array<ChannelSettings, 4>& cs) {
+void channelsFrom(const json& j, const std::string& prefix, std::array<ChannelSettings, 4>& cs,
+                  std::vector<std::string>& warnings) {
   if (!j.is_array()) return;
   for (size_t i = 0; i < 4 && i < j.size(); ++i) {
     const json& c = j[i];
     if (!c.is_object()) continue;
-    if (c.contains("source")) cs[i].source = enumFrom(c["source"], kChannelNames, cs[i].source);
+    const std::string key = prefix + "channels[" + std::to_string(i) + "].";
+    if (c.contains("source")) enumFrom(c["source"], channelSourceNames(), key + "source", cs[i].source, warnings);
     str(c, "file", cs[i].file);
-    if (c.contains("filter")) cs[i].filter = enumFrom(c["filter"], kFilterNames, cs[i].filter);
+    if (c.contains("filter")) enumFrom(c["filter"], channelFilterNames(), key + "filter", cs[i].filter, warnings);
     if (c.contains("wrap") && c["wrap"].is_string()) cs[i].repeat = c["wrap"] == "repeat";
     flag(c, "vflip", cs[i].vflip);
   }
@@ -291,7 +293,7 @@ void pipelineFrom(const json& j, ViewSettings& s, const std::string& prefix, std
   str(il, "exportPath", s.isolines.exportPath);
 }
 
-void shadertoyFrom(const json& j, ViewSettings& s) {
+void shadertoyFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
   const json& st = sub(j, "shadertoy");
   str(st, "file", s.shadertoy.file);
   flag(st, "paused", s.shadertoy.paused);
@@ -307,21 +309,23 @@ void shadertoyFrom(const json& j, ViewSettings& s) {
   if (st.contains("toggles") && st["toggles"].is_object())
     for (auto it = st["toggles"].begin(); it != st["toggles"].end(); ++it)
       if (it->is_boolean()) s.shadertoy.toggles[it.key()] = it->get<bool>();
-  if (st.contains("channels")) channelsFrom(st["channels"], s.shadertoy.channels);
+  if (st.contains("channels")) channelsFrom(st["channels"], prefix + "shadertoy.", s.shadertoy.channels, warnings);
   if (st.contains("buffers") && st["buffers"].is_array())
     for (size_t i = 0; i < 4 && i < st["buffers"].size(); ++i) {
       const json& b = st["buffers"][i];
       if (!b.is_object()) continue;
       flag(b, "enabled", s.shadertoy.buffers[i].enabled);
       str(b, "file", s.shadertoy.buffers[i].file);
-      if (b.contains("channels")) channelsFrom(b["channels"], s.shadertoy.buffers[i].channels);
+      if (b.contains("channels"))
+        channelsFrom(b["channels"], prefix + "shadertoy.buffers[" + std::to_string(i) + "].",
+                     s.shadertoy.buffers[i].channels, warnings);
     }
 }
 
 void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
   pipelineFrom(j, s, prefix, warnings);
   raycasterFrom(sub(j, "raycaster"), s.raycaster, prefix + "raycaster.", warnings);
-  shadertoyFrom(j, s);
+  shadertoyFrom(j, s, prefix, warnings);
 }
 
 void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {
@@ -363,10 +367,31 @@ void unknownKeys(const json& in, const json& ref, const std::string& prefix, std
 }
 }  // namespace
 
+namespace {
+// Every view, in ViewKind's order: its name (sessions, menus, the view combo, --view) and the settings sections
+// it draws with (its A/B difference list). How a view is made and rendered is the shell's registry
+// (shell/view_registry.cpp), one line per view in the same order.
+struct ViewInfo {
+  ViewKind kind;
+  const char* name;
+  std::vector<std::string> sections;
+};
+const ViewInfo kViewInfo[] = {
+    {ViewKind::Field2D, "field2d", {"preprocessing", "colormap", "isolines"}},
+    {ViewKind::HeightPlot, "heightplot", {"preprocessing", "colormap", "isolines", "heightplot"}},
+    {ViewKind::Volume, "volume", {"raycaster"}},
+    {ViewKind::ShaderToy, "shadertoy", {"shadertoy", "raycaster"}},  // @setting uniforms read the render settings
+};
+}  // namespace
+
 const fields::EnumNames& viewNames() {
-  static constexpr const char* kNames[] = {"field2d", "heightplot", "volume", "shadertoy"};
-  static const fields::EnumNames names{kNames, {}};
-  return names;
+  static const std::vector<const char*> names = [] {
+    std::vector<const char*> out;
+    for (const auto& v : kViewInfo) out.push_back(v.name);
+    return out;
+  }();
+  static const fields::EnumNames enumNames{names, {}};
+  return enumNames;
 }
 
 const char* viewName(ViewKind v) {
@@ -374,26 +399,30 @@ const char* viewName(ViewKind v) {
 }
 
 std::vector<std::string> viewSections(ViewKind v) {
-  switch (v) {
-    case ViewKind::Field2D:
-      return {"preprocessing", "colormap", "isolines"};
-    case ViewKind::HeightPlot:
-      return {"preprocessing", "colormap", "isolines", "heightplot"};
-    case ViewKind::Volume:
-      return {"raycaster"};
-    case ViewKind::ShaderToy:
-      return {"shadertoy", "raycaster"};  // @setting uniforms read the render settings
-  }
+  for (const auto& info : kViewInfo)
+    if (info.kind == v) return info.sections;
   return {};
 }
 
+const fields::EnumNames& channelSourceNames() {
+  static constexpr const char* kNames[] = {"none",    "image",   "colormap", "field",  "volume",
+                                           "bufferA", "bufferB", "bufferC",  "bufferD"};
+  static constexpr const char* kLabels[] = {"none",     "image (PNG)", "colormap", "live 2D field", "volume (3D)",
+                                            "Buffer A", "Buffer B",    "Buffer C", "Buffer D"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
+const fields::EnumNames& channelFilterNames() {
+  static constexpr const char* kNames[] = {"nearest", "linear", "mipmap"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+
 bool channelSourceFromName(const std::string& name, ChannelSource& out) {
-  for (size_t i = 0; i < std::size(kChannelNames); ++i)
-    if (name == kChannelNames[i]) {
-      out = static_cast<ChannelSource>(i);
-      return true;
-    }
-  return false;
+  const int i = channelSourceNames().find(name);
+  if (i >= 0) out = static_cast<ChannelSource>(i);
+  return i >= 0;
 }
 
 const char* compareLayoutName(CompareLayout l) {

@@ -104,7 +104,11 @@ struct RaycasterSettings {
 // What a ShaderToy iChannel reads (ShaderToy's inputs, plus the lab's own data).
 enum class ChannelSource { None, Image, Colormap, Field, Volume, BufferA, BufferB, BufferC, BufferD };
 enum class ChannelFilter { Nearest, Linear, Mipmap };
-// "volume" -> ChannelSource::Volume etc. (the session's and the @iChannel hints' names); false if unknown.
+// The names of ChannelSource ("none", "image", ..., "bufferD": sessions and the @iChannel hints) with the
+// panel's labels, and of ChannelFilter.
+const fields::EnumNames& channelSourceNames();
+const fields::EnumNames& channelFilterNames();
+// "volume" -> ChannelSource::Volume etc. by channelSourceNames(); false if unknown.
 bool channelSourceFromName(const std::string& name, ChannelSource& out);
 // One iChannel with ShaderToy's sampler settings.
 struct ChannelSettings {

@@ -75,14 +75,16 @@ void channelWidgets(int k, ChannelSettings& c) {
   ImGui::PushID(k);
   int src = static_cast<int>(c.source);
   const std::string label = "iChannel" + std::to_string(k);
-  if (ImGui::Combo(label.c_str(), &src,
-                   "none\0image (PNG)\0colormap\0live 2D field\0volume (3D)\0Buffer A\0Buffer B\0Buffer C\0Buffer D\0"))
+  const auto& sources = channelSourceNames();
+  if (ImGui::Combo(label.c_str(), &src, sources.labels.data(), sources.count()))
     c.source = static_cast<ChannelSource>(src);
   if (c.source == ChannelSource::Image) ImGui::InputText("PNG", &c.file);
   if (c.source != ChannelSource::None) {
     int filter = static_cast<int>(c.filter);
     ImGui::SetNextItemWidth(90);
-    if (ImGui::Combo("filter", &filter, "nearest\0linear\0mipmap\0")) c.filter = static_cast<ChannelFilter>(filter);
+    const auto& filters = channelFilterNames();
+    if (ImGui::Combo("filter", &filter, filters.names.data(), filters.count()))
+      c.filter = static_cast<ChannelFilter>(filter);
     ImGui::SameLine();
     ImGui::Checkbox("repeat", &c.repeat);
     if (c.source == ChannelSource::Image) {

@@ -48,7 +48,7 @@ void printFrameStats(const Lab& lab, const std::vector<double>& frameTimes) {
     const double median = medianOf(frameTimes);
     std::printf("frames: %zu timed, median %.2f ms (%.1f fps)\n", frameTimes.size(), 1000.0 * median, 1.0 / median);
   }
-  printDragStats(lab.sides[0].volume->dragRenders());
+  printDragStats(lab.sides[0].volume().dragRenders());
 }
 
 }  // namespace vislab::app

@@ -27,14 +27,18 @@ namespace vislab::app {
 
 constexpr float kPanelWidth = 380.0f;
 
-// One side's views (A's made at start, B's when a comparison starts) and the files they were asked to load.
+// One side's views, one per entry of the view registry (shell/view_registry.h), by ViewKind; A's made at start,
+// B's when a comparison starts. And the files they were asked to load.
 struct SideViews {
-  std::unique_ptr<Field2DView> field2d;
-  std::unique_ptr<HeightplotView> heightplot;
-  std::unique_ptr<VolumeView> volume;
-  std::unique_ptr<ShadertoyView> shadertoy;
+  std::vector<std::unique_ptr<LabView>> views;
   std::string loadedVolume, loadedShader;
-  bool made() const { return field2d != nullptr; }
+  bool made() const { return !views.empty(); }
+  LabView& view(ViewKind k) const { return *views[static_cast<size_t>(k)]; }
+  // The views the shell reaches beyond the registry: the cursor's cell, the volume panels, the ShaderToy panel.
+  Field2DView& field2d() const { return static_cast<Field2DView&>(view(ViewKind::Field2D)); }
+  HeightplotView& heightplot() const { return static_cast<HeightplotView&>(view(ViewKind::HeightPlot)); }
+  VolumeView& volume() const { return static_cast<VolumeView&>(view(ViewKind::Volume)); }
+  ShadertoyView& shadertoy() const { return static_cast<ShadertoyView&>(view(ViewKind::ShaderToy)); }
 };
 
 // The state of the dialogs and windows the menus open (none of it is saved).
@@ -85,7 +89,7 @@ struct Lab {
 };
 
 // sides.cpp: the views of both sides.
-void makeSide(Lab& lab, Side side);   // the side's views, watched by the shader watcher
+void makeSide(Lab& lab, Side side);   // the side's views (the registry's), their programs watched
 void syncFiles(Lab& lab, Side side);  // loads what the side's settings name (volume, ShaderToy file)
 bool comparing(const Lab& lab);
 // The side whose settings the panels edit: B while comparing with "edit B", else A.

@@ -74,16 +74,16 @@ void drawIsolines(Lab& lab, ImVec2 origin, ImVec2 avail) {
   const ViewSettings& a = lab.state().a();
   const ViewSettings& b = lab.state().b();
   if (!comparing(lab)) {
-    drawIsolineOverlay(fa, *lab.views(Side::A).field2d, a, origin, origin, end);
+    drawIsolineOverlay(fa, lab.views(Side::A).field2d(), a, origin, origin, end);
   } else if (c.layout == CompareLayout::SideBySide) {
     const float half = 0.5f * avail.x;
     const ImVec2 mid(origin.x + half, origin.y);
-    drawIsolineOverlay(fa, *lab.views(Side::A).field2d, a, origin, origin, ImVec2(mid.x, end.y));
-    drawIsolineOverlay(fb, *lab.views(Side::B).field2d, b, mid, mid, end);
+    drawIsolineOverlay(fa, lab.views(Side::A).field2d(), a, origin, origin, ImVec2(mid.x, end.y));
+    drawIsolineOverlay(fb, lab.views(Side::B).field2d(), b, mid, mid, end);
   } else if (c.layout == CompareLayout::Wipe) {
     const float x = origin.x + c.wipe * avail.x;
-    drawIsolineOverlay(fa, *lab.views(Side::A).field2d, a, origin, origin, ImVec2(x, end.y));
-    drawIsolineOverlay(fb, *lab.views(Side::B).field2d, b, origin, ImVec2(x, origin.y), end);
+    drawIsolineOverlay(fa, lab.views(Side::A).field2d(), a, origin, origin, ImVec2(x, end.y));
+    drawIsolineOverlay(fb, lab.views(Side::B).field2d(), b, origin, ImVec2(x, origin.y), end);
   }
 }
 
@@ -91,8 +91,8 @@ void drawIsolines(Lab& lab, ImVec2 origin, ImVec2 avail) {
 bool hoveredCell(Lab& lab, const ViewInput& in, glm::vec2& cell) {
   const ViewKind view = lab.state().view;
   const int n = lab.model.solver.dim();
-  if (view == ViewKind::Field2D) return lab.views(Side::A).field2d->cellAt(in.mouse, n, n, cell);
-  if (!lab.views(Side::A).heightplot->pick(in.mouse, cell)) return false;
+  if (view == ViewKind::Field2D) return lab.views(Side::A).field2d().cellAt(in.mouse, n, n, cell);
+  if (!lab.views(Side::A).heightplot().pick(in.mouse, cell)) return false;
   cell += glm::vec2(0.5f);  // sample (x, y) is the centre of cell (x, y)
   return true;
 }
@@ -134,7 +134,7 @@ void drawCursorMarker(Lab& lab, ImVec2 origin) {
   const glm::vec2 sample = glm::floor(lab.cursorCell);
   const ImU32 col = IM_COL32(255, 80, 200, 255);
   if (lab.state().view == ViewKind::Field2D) {
-    const Field2DView& view = *lab.views(Side::A).field2d;
+    const Field2DView& view = lab.views(Side::A).field2d();
     const glm::ivec4 vp = view.viewport();
     const float fbH = static_cast<float>(view.target().height());
     const float sx = vp.z / static_cast<float>(fa.shown.width), sy = vp.w / static_cast<float>(fa.shown.height);
@@ -142,7 +142,7 @@ void drawCursorMarker(Lab& lab, ImVec2 origin) {
     dl->AddRect(a, ImVec2(a.x + std::max(sx, 3.0f), a.y + std::max(sy, 3.0f)), col, 0.0f, 0, 2.0f);
   } else if (lab.state().view == ViewKind::HeightPlot) {
     glm::vec2 px;
-    if (lab.views(Side::A).heightplot->project(sample, px))
+    if (lab.views(Side::A).heightplot().project(sample, px))
       dl->AddCircle(ImVec2(origin.x + px.x, origin.y + px.y), 5.0f, col, 16, 2.0f);
   }
 }

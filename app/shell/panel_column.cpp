@@ -63,7 +63,7 @@ void drawIsolines(PanelContext& c) {
 
 void drawRaycaster(PanelContext& c) {
   Lab& lab = c.lab;
-  VolumeView& volume = *lab.views(c.side).volume;
+  VolumeView& volume = lab.views(c.side).volume();
   const auto req = drawRaycasterPanel(c.vs.raycaster, lab.volumeInfo, lab.rawLayout);
   if (req.loadRaw) {
     const RawLayout& r = lab.rawLayout;
@@ -81,7 +81,7 @@ void drawRaycaster(PanelContext& c) {
 
 void drawShadertoy(PanelContext& c) {
   Lab& lab = c.lab;
-  ShadertoyView& view = *lab.views(c.side).shadertoy;
+  ShadertoyView& view = lab.views(c.side).shadertoy();
   auto& s = c.vs.shadertoy;
   ShadertoyStatus st;
   auto* program = view.program();

@@ -32,7 +32,7 @@ void saveViewPng(Lab& lab, const std::string& path) {
 
 void setBlocking(Lab& lab, bool b) {
   for (auto& side : lab.sides)
-    if (side.volume) side.volume->setBlocking(b);
+    if (side.made()) side.volume().setBlocking(b);
 }
 }  // namespace
 

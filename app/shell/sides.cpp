@@ -11,17 +11,12 @@ namespace vislab::app {
 void makeSide(Lab& lab, Side side) {
   SideViews& v = lab.views(side);
   if (v.made()) return;
-  const std::string& root = lab.opt.shaderRoot;
-  v.field2d = std::make_unique<Field2DView>(root);
-  v.heightplot = std::make_unique<HeightplotView>(root);
-  v.volume = std::make_unique<VolumeView>(root, &lab.watcher);
-  v.volume->setBlocking(lab.opt.frames > 0);
-  v.shadertoy = std::make_unique<ShadertoyView>(root);
-  lab.watcher.watch(&v.field2d->program(), lab.labTime);
-  lab.watcher.watch(&v.heightplot->program(), lab.labTime);
-  lab.watcher.watch(&v.heightplot->lineProgram(), lab.labTime);
+  for (const ViewEntry& e : viewRegistry()) {
+    v.views.push_back(e.make(lab));
+    for (gl::Program* p : v.views.back()->programs()) lab.watcher.watch(p, lab.labTime);
+  }
   if (side == Side::B && !lab.compare) {
-    lab.compare = std::make_unique<CompareView>(root);
+    lab.compare = std::make_unique<CompareView>(lab.opt.shaderRoot);
     lab.watcher.watch(&lab.compare->program(), lab.labTime);
   }
 }
@@ -32,18 +27,18 @@ void syncFiles(Lab& lab, Side side) {
   ViewSettings& vs = lab.state().side(side);
   if (v.loadedVolume != vs.raycaster.volume) {
     v.loadedVolume = vs.raycaster.volume;
-    v.volume->requestLoad(v.loadedVolume);
+    v.volume().requestLoad(v.loadedVolume);
   }
-  v.shadertoy->setChannels(vs.shadertoy.channels);
+  v.shadertoy().setChannels(vs.shadertoy.channels);
   if (v.loadedShader != vs.shadertoy.file) {
     v.loadedShader = vs.shadertoy.file;
-    v.shadertoy->setFile(v.loadedShader, lab.watcher, lab.labTime);
-    for (const auto& [k, name] : v.shadertoy->channelHints())  // what the shader asks for, where nothing is bound
+    v.shadertoy().setFile(v.loadedShader, lab.watcher, lab.labTime);
+    for (const auto& [k, name] : v.shadertoy().channelHints())  // what the shader asks for, where nothing is bound
       if (vs.shadertoy.channels[k].source == ChannelSource::None)
         channelSourceFromName(name, vs.shadertoy.channels[k].source);
   }
   // @toggle defines as the session chose, @setting ones as the render settings say (a change rebuilds).
-  v.shadertoy->setToggles(shaderToggles(v.shadertoy->annotations(), vs.shadertoy.toggles, vs.raycaster.render));
+  v.shadertoy().setToggles(shaderToggles(v.shadertoy().annotations(), vs.shadertoy.toggles, vs.raycaster.render));
 }
 
 bool comparing(const Lab& lab) {
@@ -65,7 +60,7 @@ ViewInput sideInput(const Lab& lab, ViewInput in) {
 
 SidePicture currentPicture(Lab& lab) {
   if (comparing(lab)) return {lab.compare->target().colorTexture(), true};
-  return viewEntry(lab.state().view).picture(lab.views(Side::A));
+  return lab.views(Side::A).view(lab.state().view).picture();
 }
 
 void renderView(Lab& lab, float dt) {
@@ -80,13 +75,14 @@ void renderView(Lab& lab, float dt) {
   view.render(lab, Side::A, sideInput(lab, lab.viewInput), side.x, side.y, dt);
   shareCameraAndTime(lab.state().a(), lab.state().b());  // after A took the mouse
   view.render(lab, Side::B, sideInput(lab, lab.viewInput), side.x, side.y, dt);
-  lab.compare->render(view.picture(lab.views(Side::A)), view.picture(lab.views(Side::B)), lab.state().compare, w, h);
+  lab.compare->render(lab.views(Side::A).view(view.kind).picture(), lab.views(Side::B).view(view.kind).picture(),
+                      lab.state().compare, w, h);
 }
 
 void updateVolumeInfo(Lab& lab) {
   VolumeInfo& vi = lab.volumeInfo;
   const Side side = editedSide(lab);  // the panels show the side they edit
-  VolumeView& volume = *lab.views(side).volume;
+  VolumeView& volume = lab.views(side).volume();
   const RaycasterSettings& rs = lab.state().side(side).raycaster;
   const auto st = volume.loadStatus();
   vi.loading = st.loading;

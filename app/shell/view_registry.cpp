@@ -1,6 +1,7 @@
 #include "shell/view_registry.h"
 
 #include "vislab/color/colormap.h"
+#include "vislab/util/error.h"
 
 namespace vislab::app {
 
@@ -14,13 +15,13 @@ const FieldFrame& frameOf(const Lab& lab, Side side) {
 
 void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
   const ColormapSettings cm = shownColormap(settingsOf(lab, side), frameOf(lab, side));
-  lab.views(side).field2d->render(frameOf(lab, side).shown, cm, frameOf(lab, side).table, w, h);
+  lab.views(side).field2d().render(frameOf(lab, side).shown, cm, frameOf(lab, side).table, w, h);
 }
 
 void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
   ViewSettings& vs = lab.state().side(side);
   const FieldFrame& f = frameOf(lab, side);
-  HeightplotView& view = *lab.views(side).heightplot;
+  HeightplotView& view = lab.views(side).heightplot();
   if (side == Side::A) view.handleInput(in, vs.heightplot, h);
   field::ScalarGrid hs, cs;
   const field::ScalarGrid& height = sourceField(lab.model.solver, f, vs.heightplot.heightSource, hs);
@@ -41,7 +42,7 @@ void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, fl
 }
 
 void renderVolume(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
-  lab.views(side).volume->update(lab.state().side(side).raycaster, side == Side::A ? in : ViewInput{}, w, h);
+  lab.views(side).volume().update(lab.state().side(side).raycaster, side == Side::A ? in : ViewInput{}, w, h);
 }
 
 void renderShadertoy(Lab& lab, Side side, const ViewInput& in, int w, int h, float dt) {
@@ -54,29 +55,32 @@ void renderShadertoy(Lab& lab, Side side, const ViewInput& in, int w, int h, flo
   ci.field = &f.shown;
   ci.fieldMin = f.mapping.clampMin;
   ci.fieldMax = f.mapping.clampMax;
-  v.volume->poll();  // a volume loaded while another view was shown
-  ci.volume = v.volume->scene() ? &v.volume->scene()->volume : nullptr;
+  v.volume().poll();  // a volume loaded while another view was shown
+  ci.volume = v.volume().scene() ? &v.volume().scene()->volume : nullptr;
   ci.render = &vs.raycaster.render;  // what @setting uniforms follow
-  v.shadertoy->render(w, h, lab.model.shadertoyTime, dt, lab.frame, in, vs.shadertoy, ci);
+  v.shadertoy().render(w, h, lab.model.shadertoyTime, dt, lab.frame, in, vs.shadertoy, ci);
+}
+
+std::unique_ptr<LabView> makeField2D(Lab& lab) {
+  return std::make_unique<Field2DView>(lab.opt.shaderRoot);
+}
+std::unique_ptr<LabView> makeHeightplot(Lab& lab) {
+  return std::make_unique<HeightplotView>(lab.opt.shaderRoot);
+}
+std::unique_ptr<LabView> makeVolume(Lab& lab) {
+  auto v = std::make_unique<VolumeView>(lab.opt.shaderRoot, &lab.watcher);
+  v->setBlocking(lab.opt.frames > 0);  // a scripted run waits for each render: its screenshots are complete
+  return v;
+}
+std::unique_ptr<LabView> makeShadertoy(Lab& lab) {
+  return std::make_unique<ShadertoyView>(lab.opt.shaderRoot);
 }
 
 const ViewEntry kViews[] = {
-    {ViewKind::Field2D, renderField2D,
-     [](const SideViews& v) {
-       return SidePicture{v.field2d->target().colorTexture(), true};
-     }},
-    {ViewKind::HeightPlot, renderHeightplot,
-     [](const SideViews& v) {
-       return SidePicture{v.heightplot->target().colorTexture(), true};
-     }},
-    {ViewKind::Volume, renderVolume,
-     [](const SideViews& v) {
-       return SidePicture{v.volume->texture(), v.volume->textureFlipped()};
-     }},
-    {ViewKind::ShaderToy, renderShadertoy,
-     [](const SideViews& v) {
-       return SidePicture{v.shadertoy->target().colorTexture(), true};
-     }},
+    {ViewKind::Field2D, makeField2D, renderField2D},
+    {ViewKind::HeightPlot, makeHeightplot, renderHeightplot},
+    {ViewKind::Volume, makeVolume, renderVolume},
+    {ViewKind::ShaderToy, makeShadertoy, renderShadertoy},
 };
 }  // namespace
 
@@ -88,6 +92,17 @@ const ViewEntry& viewEntry(ViewKind kind) {
   for (const auto& e : kViews)
     if (e.kind == kind) return e;
   return kViews[0];
+}
+
+void checkViewRegistry() {
+  const auto& names = viewNames();
+  if (static_cast<int>(std::size(kViews)) != names.count())
+    throw Error("view registry", std::to_string(std::size(kViews)) + " entries for " + std::to_string(names.count()) +
+                                     " views (" + names.choices() + ")");
+  for (size_t i = 0; i < std::size(kViews); ++i)
+    if (static_cast<size_t>(kViews[i].kind) != i)
+      throw Error("view registry",
+                  std::string("entry ") + std::to_string(i) + " is not view '" + names.name(static_cast<int>(i)) + "'");
 }
 
 }  // namespace vislab::app

@@ -5,15 +5,11 @@
 #include "gl/fullscreen_pass.h"
 #include "gl/program.h"
 #include "state.h"
+#include "views/view.h"
 
 namespace vislab::app {
 
 // One side's picture: a texture and whether its row 0 is the bottom (framebuffers) or the top (CPU images).
-struct SidePicture {
-  GLuint texture = 0;
-  bool bottomUp = true;
-};
-
 // Composes A and B into one picture (shaders/compare.frag): side by side (each side rendered at half the
 // width), a wipe at a given position, or the difference |A - B| x gain.
 class CompareView {

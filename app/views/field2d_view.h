@@ -6,15 +6,18 @@
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "state.h"
+#include "views/view.h"
 #include "vislab/field/grid2d.h"
 
 namespace vislab::app {
 
 // The 2D field view: the processed scalar field drawn as a texture through the colormap (shaders/field2d.frag).
-class Field2DView {
+class Field2DView : public LabView {
  public:
   explicit Field2DView(const std::string& shaderRoot);
   gl::Program& program() { return program_; }
+  SidePicture picture() const override { return {fbo_.colorTexture(), true}; }
+  std::vector<gl::Program*> programs() override { return {&program_}; }
   // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
   void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w,
               int h);

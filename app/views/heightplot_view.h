@@ -24,13 +24,15 @@ struct HeightplotFrame {
 };
 
 // The 3D height plot (shaders/heightplot.vert, .frag): vertex data updated in place every step.
-class HeightplotView {
+class HeightplotView : public LabView {
  public:
   explicit HeightplotView(const std::string& shaderRoot);
   ~HeightplotView();
   // The surface's program (a variant per colour mode) and the one for wireframe and lines (SOLID).
   gl::Program& program() { return program_; }
   gl::Program& lineProgram() { return lineProgram_; }
+  SidePicture picture() const override { return {fbo_.colorTexture(), true}; }
+  std::vector<gl::Program*> programs() override { return {&program_, &lineProgram_}; }
   // Mouse: left drag rotates, right drag pans, wheel zooms (only when the view is hovered).
   void handleInput(const ViewInput& in, HeightplotSettings& s, int viewHeight) const;
   void render(const HeightplotFrame& f, const HeightplotSettings& s, const ColormapSettings& cm,

@@ -29,7 +29,7 @@ struct ChannelInputs {
 
 // Runs a ShaderToy-style mainImage(out vec4, in vec2) shader as a fullscreen pass with the ShaderToy
 // inputs; the prolog (shaders/shadertoy_prolog.glsl) declares them and calls mainImage.
-class ShadertoyView {
+class ShadertoyView : public LabView {
  public:
   explicit ShadertoyView(std::string shaderRoot) : root_(std::move(shaderRoot)) {}
   ~ShadertoyView();
@@ -65,6 +65,8 @@ class ShadertoyView {
   // The source the compiler gets (the lab's prolog, the shader, its includes), for "show generated source".
   std::string generatedSource() const;
   const gl::Framebuffer& target() const { return fbo_; }
+  // The image pass (its program, and the buffers', are watched through setFile and the passes).
+  SidePicture picture() const override { return {fbo_.colorTexture(), true}; }
 
  private:
   // A Buffer pass: its program and two float targets (front: the latest output, back: drawn into).

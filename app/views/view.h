@@ -1,7 +1,31 @@
 #pragma once
+#include <vector>
+
 #include <glm/glm.hpp>
 
+#include "gl/gl.h"
+
+namespace vislab::gl {
+class Program;
+}
+
 namespace vislab::app {
+
+// A view's last picture: a texture and whether its row 0 is the bottom (GL's convention) or the top.
+struct SidePicture {
+  GLuint texture = 0;
+  bool bottomUp = true;
+};
+
+// What the shell needs of every view of the main area (the view registry makes one per side): its picture and
+// the programs the shader watcher rebuilds when their files change.
+class LabView {
+ public:
+  virtual ~LabView() = default;
+  virtual SidePicture picture() const = 0;
+  // A view that watches its own program variants (the GPU ray caster's) returns none.
+  virtual std::vector<gl::Program*> programs() { return {}; }
+};
 
 // Mouse state over a view, in view pixels (origin top-left), as the lab hands it to views.
 struct ViewInput {

@@ -51,7 +51,7 @@ struct VolumeLoadStatus {
 // The volume view: renders the loaded volume with the core's CPU ray caster on a background thread,
 // tile-parallel, at a reduced resolution while the user drags and at full resolution when the user
 // stops; the window never waits for a render or a load.
-class VolumeView {
+class VolumeView : public LabView {
  public:
   // shaderRoot: where shaders/raycast.frag is (the GPU backend; hot-reloaded through the watcher).
   VolumeView(std::string shaderRoot, gl::ShaderWatcher* watcher) : root_(std::move(shaderRoot)), watcher_(watcher) {}
@@ -79,6 +79,8 @@ class VolumeView {
   GLuint texture() const;
   // The GPU backend's image is a framebuffer (row 0 at the bottom): the view flips it.
   bool textureFlipped() const { return showingGpu_; }
+  // The GPU variants are watched by the view itself (it builds them on demand).
+  SidePicture picture() const override { return {texture(), textureFlipped()}; }
   const VolumeScene* scene() const { return scene_.get(); }
   float lastRenderMs() const { return lastMs_; }
   // The render scale while dragging: `interactive`, lowered where the last render's cost per pixel (ms) says

@@ -125,6 +125,16 @@ TEST_CASE("gui: each course ShaderToy shader renders; annotated uniforms and tog
   CHECK(diff(img["compositing_0"], img["compositing_1"]) > 1.0);      // @choice technique: accumulation vs MIP
   CHECK(diff(img["compositing_1"], img["compositing_2"]) > 1.0);      // MIP vs average
   CHECK(diff(img["lighting_central"], img["lighting_unlit"]) > 0.2);  // @toggle LIGHTING rebuilds the program
+  // The Lighting panel's model and material move the course's scene as they move the ray casters.
+  const std::string gooch = tmp("st_lighting_gooch.json"), dim = tmp("st_lighting_dim.json");
+  const std::string scene = R"({"view": "shadertoy", "shadertoy": {"file": "shaders/shadertoy/lighting.glsl",
+      "time": 1.0, "paused": true}, "raycaster": {"gradient": "central", "lightAtEye": false, "lightDirection": [1, -1, -1],)";
+  std::ofstream(gooch) << scene << R"("shading": "gooch", "material": [0.5, 0.5, 0.7, 50]}})";
+  std::ofstream(dim) << scene << R"("shading": "blinn-phong", "material": [0.1, 0.3, 0.0, 50]}})";
+  const auto byGooch = shot("--session " + gooch + " --frames 2 --time-step 0.1", "st_gooch.png");
+  const auto byDim = shot("--session " + dim + " --frames 2 --time-step 0.1", "st_dim.png");
+  CHECK(diff(img["lighting_central"], byGooch) > 1.0);
+  CHECK(diff(img["lighting_central"], byDim) > 1.0);
 }
 
 namespace {

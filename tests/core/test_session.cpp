@@ -1,6 +1,8 @@
 #ifdef VISLAB_HAVE_APP_STATE
 #include <doctest/doctest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "state.h"
 #include "vislab/util/error.h"
 
@@ -54,6 +56,20 @@ TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON thro
   // Wrong types are ignored rather than crashing.
   sessionFromJson(R"({"simulation": {"dim": "big", "running": 3}, "view": 5})", "mem", s, warnings);
   CHECK(s.simulation.params.dim == 64);
+  // A ShaderToy channel's unknown source or filter keeps the value and names the key (B's too).
+  warnings.clear();
+  sessionFromJson(R"({"shadertoy": {"channels": [{"source": "volume"}, {"source": "webcam", "filter": 3}]},
+                      "compare": {"b": {"shadertoy": {"buffers": [{"channels": [{"source": "bufferZ"}]}]}}}})",
+                  "mem", s, warnings);
+  CHECK(s.a().shadertoy.channels[0].source == ChannelSource::Volume);
+  CHECK(s.a().shadertoy.channels[1].source == ChannelSource::None);
+  REQUIRE(warnings.size() == 3);
+  CHECK(warnings[0] ==
+        "session key 'shadertoy.channels[1].source': \"webcam\" is not none, image, colormap, field, "
+        "volume, bufferA, bufferB, bufferC or bufferD; kept none");
+  CHECK(warnings[1].find("'shadertoy.channels[1].filter': 3 is not nearest, linear or mipmap; kept linear") !=
+        std::string::npos);
+  CHECK(warnings[2].find("'compare.b.shadertoy.buffers[0].channels[0].source'") != std::string::npos);
 }
 #endif
 
@@ -107,6 +123,27 @@ TEST_CASE("session: A/B compare round trip, B as a delta of A, and the list of d
   CHECK(fromFile.a().raycaster.render.bisection);
   CHECK(settingsDifferences(fromFile.a(), fromFile.b(), ViewKind::Volume) ==
         std::vector<std::string>{"raycaster.bisection: true | false"});
+}
+
+TEST_CASE("views: one name each in ViewKind's order, and settings sections that sessions hold") {
+  const auto& names = viewNames();
+  CHECK(names.count() == 4);
+  const AppState defaults;
+  const auto session = nlohmann::json::parse(sessionToJson(defaults));
+  for (int i = 0; i < names.count(); ++i) {
+    INFO(names.name(i));
+    ViewKind k = ViewKind::Field2D;
+    REQUIRE(viewFromName(names.name(i), k));
+    CHECK(static_cast<int>(k) == i);
+    CHECK(std::string(viewName(k)) == names.name(i));
+    const auto sections = viewSections(k);
+    CHECK(!sections.empty());
+    for (const auto& sec : sections) CHECK(session.contains(sec));
+  }
+  CHECK(viewSections(ViewKind::Volume) == std::vector<std::string>{"raycaster"});
+  ViewKind unknown = ViewKind::Volume;
+  CHECK(!viewFromName("no such view", unknown));
+  CHECK(unknown == ViewKind::Volume);
 }
 
 TEST_CASE("recent files: newest first, no duplicates, at most eight") {
