@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   vislab::cli::addConvertCommand(app, run);
   vislab::cli::addSampleCommand(app, run);
   vislab::cli::addRenderCommand(app, run);
+  vislab::cli::addCompareCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,7 +9,6 @@
 
 namespace vislab::app {
 
-// One side's picture: a texture and whether its row 0 is the bottom (framebuffers) or the top (CPU images).
 // Composes A and B into one picture (shaders/compare.frag): side by side (each side rendered at half the
 // width), a wipe at a given position, or the difference |A - B| x gain.
 class CompareView {

@@ -2,12 +2,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "binary.h"
 #include "vislab/color/colormap.h"
 #include "vislab/io/npy.h"
+#include "vislab/io/png.h"
 
 using namespace vislab::test;
 namespace io = vislab::io;
@@ -15,7 +17,7 @@ namespace io = vislab::io;
 TEST_CASE("vislab --help lists the subcommands") {
   const auto r = runVislab("--help");
   CHECK(r.code == 0);
-  for (const char* sub : {"colormap", "filter", "smoke", "isolines", "info", "convert", "sample"})
+  for (const char* sub : {"colormap", "filter", "smoke", "isolines", "info", "convert", "sample", "render", "compare"})
     CHECK(r.output.find(sub) != std::string::npos);
 }
 
@@ -197,4 +199,43 @@ TEST_CASE("info, convert and sample on a built-in volume and a file") {
   CHECK(runVislab("sample " + fld + " --points " + npy + " --out " + tmp("v.npy")).output.find("shape (M, 3)") !=
         std::string::npos);
   CHECK(runVislab("sample " + fld + " --points " + tmp("pts.npy") + " --interp sinc --out " + tmp("v.npy")).code == 1);
+}
+
+TEST_CASE("compare: the numbers of two pictures as JSON, the difference picture, and the documented errors") {
+  const std::string data = std::string(VISLAB_SOURCE_DIR) + "/tests/core/data/";
+  const std::string a = data + "metrics_a.png", b = data + "metrics_b.png", diff = tmp("compare_diff.png");
+  std::filesystem::remove(diff);
+  auto r = runVislab("compare " + a + " " + b + " --json --out " + diff + " --gain 4");
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  // scikit-image's values for this pair (tests/reference/image_metrics.py).
+  const auto number = [&](const std::string& key) {
+    const size_t at = r.output.find("\"" + key + "\":");
+    REQUIRE(at != std::string::npos);
+    return std::stod(r.output.substr(at + key.size() + 3));
+  };
+  CHECK(std::abs(number("ssim") - 0.859907) < 1e-3);
+  CHECK(std::abs(number("psnr") - 21.072740) < 1e-3);
+  CHECK(std::abs(number("over_1_255") - 0.997070) < 1e-6);
+  CHECK(r.output.find("\"max\":[0.15686") != std::string::npos);
+  const auto d = io::decodePng(io::readFileBytes(diff), diff);
+  CHECK(d.width == 64);
+  CHECK(d.height == 48);
+  r = runVislab("compare " + a + " " + a + " --json");
+  CHECK(r.output.find("\"psnr\":null") != std::string::npos);
+  CHECK(r.output.find("\"ssim\":1.0") != std::string::npos);
+  r = runVislab("compare " + a + " " + a);
+  CHECK(r.output.find("PSNR   infinite (identical)") != std::string::npos);
+  // Different sizes, a missing file, something that is no picture: error: and exit 1.
+  const std::string small = tmp("compare_small.png");
+  const std::vector<uint8_t> px(4 * 4 * 3, 10);
+  io::writePng(small, 4, 4, 3, px.data());
+  r = runVislab("compare " + a + " " + small);
+  CHECK(r.code == 1);
+  CHECK(r.output.find("error: " + small + ": is 4x4, " + a + " is 64x48: compare needs one size") != std::string::npos);
+  r = runVislab("compare " + a + " " + tmp("no_such.png"));
+  CHECK(r.code == 1);
+  CHECK(r.output.find("error: ") != std::string::npos);
+  r = runVislab("compare " + a + " " + data + "../test_image_metrics.cpp");
+  CHECK(r.code == 1);
+  CHECK(r.output.find("not a readable image") != std::string::npos);
 }
