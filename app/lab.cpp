@@ -94,6 +94,7 @@ void drawUi(Lab& lab) {
 
 void drawWindow(Lab& lab, float dt) {
   renderView(lab, dt);
+  updateCompareNumbers(lab);
   gl::Framebuffer::unbind();  // whatever a view left bound, the window is drawn into the default framebuffer
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(lab.window, &fw, &fh);

@@ -151,16 +151,17 @@ struct ViewSettings {
 };
 
 // How the view shows A and B.
-enum class CompareLayout { SideBySide, Wipe, Difference };
-const char* compareLayoutName(CompareLayout l);  // "side-by-side", "wipe", "difference"
+enum class CompareLayout { SideBySide, Wipe, Difference, Flicker };
+const char* compareLayoutName(CompareLayout l);  // "side-by-side", "wipe", "difference", "flicker"
 
 // A/B compare: B has its own view settings; the camera, the simulation and the time are shared.
 struct CompareSettings {
   bool enabled = false;
   CompareLayout layout = CompareLayout::SideBySide;
-  float wipe = 0.5f;   // wipe line position, fraction of the view width from the left (A left of it)
-  float gain = 4.0f;   // difference image: |A - B| x gain
-  bool editB = false;  // the panels edit B instead of A
+  float wipe = 0.5f;         // wipe line position, fraction of the view width from the left (A left of it)
+  float gain = 4.0f;         // difference image: |A - B| x gain
+  float flickerRate = 2.0f;  // flicker: A and B alternate this many times a second (each shown half the period)
+  bool editB = false;        // the panels edit B instead of A
 };
 
 // The two sides of an A/B comparison; A is the lab's own view (and the only one when not comparing).

@@ -24,8 +24,8 @@ const fields::EnumNames& heightColorModeNames() {
 }
 
 const fields::EnumNames& compareLayoutNames() {
-  static constexpr const char* kNames[] = {"side-by-side", "wipe", "difference"};
-  static constexpr const char* kLabels[] = {"side by side", "wipe", "difference |A - B|"};
+  static constexpr const char* kNames[] = {"side-by-side", "wipe", "difference", "flicker"};
+  static constexpr const char* kLabels[] = {"side by side", "wipe", "difference |A - B|", "flicker A / B"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }
@@ -209,13 +209,18 @@ std::span<const fields::Field<CompareSettings>> compareFields() {
   using S = CompareSettings;
   static const std::vector<fields::Field<S>> t = {
       field<&S::enabled>({"enabled", "enabled", -1, nullptr, "compare A / B", "Show A and B."}, 0, 1, 0),
-      field<&S::layout>({"layout", "layout", -1, nullptr, "layout", "Side by side, a wipe, or the difference."}, 0, 0,
-                        0, &compareLayoutNames()),
+      field<&S::layout>(
+          {"layout", "layout", -1, nullptr, "layout", "Side by side, a wipe, the difference, or A and B in turn."}, 0,
+          0, 0, &compareLayoutNames()),
       field<&S::wipe>({"wipe", "wipe", -1, nullptr, "wipe", "Wipe line, a fraction of the width from the left."}, 0, 1,
                       0),
       field<&S::gain>({"gain", "gain", -1, nullptr, "gain",
                        "Each channel shows |A - B| x gain, clamped: black where the two agree."},
                       1, 100, 0),
+      field<&S::flickerRate>({"flickerRate", "flickerRate", -1, nullptr, "flicker rate",
+                              "A and B alternate this many times a second, in the same place: the eye catches "
+                              "small shifts that side by side hides."},
+                             0.25, 15, 0),
       field<&S::editB>({"editB", "editB", -1, nullptr, "edit B", "The panels edit B instead of A."}, 0, 1, 0),
   };
   return t;

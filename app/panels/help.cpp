@@ -24,8 +24,11 @@ constexpr HelpEntry kHelp[] = {
     {"Compare",
      "A/B compare: 'Compare' copies the current settings (A) into B; from then on the panels edit A or B "
      "(the toggle) and the view shows both, with the same camera, simulation and time: side by side (each at "
-     "half the width), a wipe (A left of the line, B right; drag the line), or the difference |A - B| per "
-     "channel, multiplied by the gain. The list names every setting that differs, A's value first. Sessions "
+     "half the width), a wipe (A left of the line, B right; drag the line), the difference |A - B| per "
+     "channel, multiplied by the gain, or flicker (A, then B, in the same place). The numbers measure the two "
+     "pictures as `vislab compare` does: max and mean |A - B| per channel, PSNR, SSIM (luminance, 7 x 7 "
+     "windows) and the share of pixels off by more than 1/255. The list names every setting that differs, A's value "
+     "first. Sessions "
      "store B as 'compare.b'; a session may name only what B changes."},
     {"Simulation",
      "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "

@@ -8,6 +8,7 @@
 #include "panels/help.h"
 #include "state.h"
 #include "vislab/field/grid2d.h"
+#include "vislab/filters/image_metrics.h"
 #include "vislab/glsl/annotations.h"
 
 namespace vislab::app {
@@ -88,7 +89,15 @@ struct CompareRequests {
   bool copyAToB = false;
   bool swap = false;  // exchange A and B
 };
-CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::string>& differences);
+// The numbers of the two pictures shown (the shell measures them twice a second while comparing).
+struct CompareNumbers {
+  bool valid = false;
+  filters::ImageDifference d;
+  int width = 0, height = 0;  // the pictures' size
+  std::string note;           // why there are none (pictures of different sizes)
+};
+CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::string>& differences,
+                                 const CompareNumbers& numbers);
 // Raycaster: the volume, the back end, interpolation, camera, crop and clipping, resolution.
 VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw);
 // Compositing: what a ray computes and how its samples combine (shared by the CPU and GPU ray casters).

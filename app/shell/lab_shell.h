@@ -79,6 +79,8 @@ struct Lab {
   FrameRates rates;
   ViewInput viewInput;
   glm::ivec2 viewSize{640, 480};
+  CompareNumbers compareNumbers;    // of A's and B's pictures (compare_numbers.cpp)
+  double compareNumbersAt = -1.0;   // lab time they were measured at
   std::vector<std::string> recent;  // recently opened files, newest first (File > Open recent)
   std::string recentPath;           // where the list is kept ("" for offline runs)
 
@@ -105,9 +107,15 @@ void loadRecent(Lab& lab);
 void rememberFile(Lab& lab, const std::string& path);
 
 // screenshots.cpp
+// A picture's pixels as RGBA8, row 0 at the top (w = h = 0 when it has none yet).
+std::vector<unsigned char> readPicture(const SidePicture& pic, int& w, int& h);
 void saveWindowPng(Lab& lab, const std::string& path);
 void saveViewScaled(Lab& lab, const std::string& path, int scale);  // the view alone at scale x its size
 void saveRequestedScreenshot(Lab& lab);                             // File > Save screenshot, after a frame
+
+// compare_numbers.cpp: the Compare panel's numbers of A's and B's pictures, measured twice a second of the lab
+// clock while comparing (and in the first frame of it), after the view rendered.
+void updateCompareNumbers(Lab& lab);
 
 // menus.cpp: the menu bar, its dialogs and the keyboard shortcuts.
 void drawMenuBar(Lab& lab);

@@ -84,6 +84,10 @@ void drawIsolines(Lab& lab, ImVec2 origin, ImVec2 avail) {
     const float x = origin.x + c.wipe * avail.x;
     drawIsolineOverlay(fa, lab.views(Side::A).field2d(), a, origin, origin, ImVec2(x, end.y));
     drawIsolineOverlay(fb, lab.views(Side::B).field2d(), b, origin, ImVec2(x, origin.y), end);
+  } else if (c.layout == CompareLayout::Flicker) {
+    const bool showB = CompareView::flickerShowsB(c, lab.labTime);
+    drawIsolineOverlay(showB ? fb : fa, lab.views(showB ? Side::B : Side::A).field2d(), showB ? b : a, origin, origin,
+                       end);
   }
 }
 
@@ -181,6 +185,11 @@ void drawSideLabels(const Lab& lab, ImVec2 origin, ImVec2 size) {
   const auto layout = lab.state().compare.layout;
   if (layout == CompareLayout::Difference) {
     label(ImVec2(origin.x + 10, origin.y + 8), "|A - B|");
+    return;
+  }
+  if (layout == CompareLayout::Flicker) {
+    label(ImVec2(origin.x + 10, origin.y + 8),
+          CompareView::flickerShowsB(lab.state().compare, lab.labTime) ? "B" : "A");
     return;
   }
   const float bx =

@@ -43,7 +43,8 @@ bool never(const AppState&) {
 void drawCompare(PanelContext& c) {
   AppState& s = c.lab.state();
   const auto req = drawComparePanel(
-      s.compare, s.compare.enabled ? settingsDifferences(s.a(), s.b(), s.view) : std::vector<std::string>{});
+      s.compare, s.compare.enabled ? settingsDifferences(s.a(), s.b(), s.view) : std::vector<std::string>{},
+      c.lab.compareNumbers);
   if (req.start || req.copyAToB) s.b() = s.a();
   if (req.swap) std::swap(s.sides[0], s.sides[1]);
 }

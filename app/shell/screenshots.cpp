@@ -18,16 +18,10 @@ void writeOpaquePng(const std::string& path, int w, int h, std::vector<unsigned 
 }
 
 void saveViewPng(Lab& lab, const std::string& path) {
-  const SidePicture pic = currentPicture(lab);
-  GLint w = 0, h = 0;
-  glBindTexture(GL_TEXTURE_2D, pic.texture);
-  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
-  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h);
+  int w = 0, h = 0;
+  std::vector<unsigned char> px = readPicture(currentPicture(lab), w, h);
   if (w <= 0 || h <= 0) throw Error(path, "the view has no picture yet");
-  std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-  writeOpaquePng(path, w, h, px, pic.bottomUp);
+  writeOpaquePng(path, w, h, px, false);
 }
 
 void setBlocking(Lab& lab, bool b) {
@@ -35,6 +29,21 @@ void setBlocking(Lab& lab, bool b) {
     if (side.made()) side.volume().setBlocking(b);
 }
 }  // namespace
+
+std::vector<unsigned char> readPicture(const SidePicture& pic, int& w, int& h) {
+  w = h = 0;
+  if (pic.texture == 0) return {};
+  glBindTexture(GL_TEXTURE_2D, pic.texture);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h);
+  if (w <= 0 || h <= 0) return {};
+  std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4), out(px.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  const size_t row = static_cast<size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) std::copy_n(&px[(pic.bottomUp ? h - 1 - y : y) * row], row, &out[y * row]);
+  return out;
+}
 
 void saveWindowPng(Lab& lab, const std::string& path) {
   int w = 0, h = 0;

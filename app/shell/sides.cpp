@@ -76,7 +76,7 @@ void renderView(Lab& lab, float dt) {
   shareCameraAndTime(lab.state().a(), lab.state().b());  // after A took the mouse
   view.render(lab, Side::B, sideInput(lab, lab.viewInput), side.x, side.y, dt);
   lab.compare->render(lab.views(Side::A).view(view.kind).picture(), lab.views(Side::B).view(view.kind).picture(),
-                      lab.state().compare, w, h);
+                      lab.state().compare, lab.labTime, w, h);
 }
 
 void updateVolumeInfo(Lab& lab) {

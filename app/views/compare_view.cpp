@@ -1,6 +1,7 @@
 #include "views/compare_view.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace vislab::app {
 
@@ -12,7 +13,13 @@ glm::ivec2 CompareView::sideSize(CompareLayout layout, int w, int h) {
   return {layout == CompareLayout::SideBySide ? std::max(1, w / 2) : std::max(1, w), std::max(1, h)};
 }
 
-void CompareView::render(const SidePicture& a, const SidePicture& b, const CompareSettings& c, int w, int h) {
+bool CompareView::flickerShowsB(const CompareSettings& c, double time) {
+  const double phase = time * std::max(c.flickerRate, 0.01f);
+  return phase - std::floor(phase) >= 0.5;
+}
+
+void CompareView::render(const SidePicture& a, const SidePicture& b, const CompareSettings& c, double time, int w,
+                         int h) {
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
@@ -31,6 +38,7 @@ void CompareView::render(const SidePicture& a, const SidePicture& b, const Compa
     program_.set("arrangement", static_cast<int>(c.layout));
     program_.set("wipe", c.wipe);
     program_.set("gain", c.gain);
+    program_.set("showB", flickerShowsB(c, time) ? 1 : 0);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     pass_.draw();

@@ -201,6 +201,14 @@ TEST_CASE("gui: A/B compare, side by side, wipe and difference differ from the s
   for (int y = 60; y < 710; ++y)
     for (int x = 420; x < 1270; ++x) bright += diff.rgba[(static_cast<size_t>(y) * 1280 + x) * 4 + 1] > 40;
   CHECK(bright > 2000u);
+  // Flicker at 1 Hz: A's picture in the first half of each second, B's in the second (the corner label aside).
+  const std::string flicker =
+      session("ab_flicker.json", R"({"enabled": true, "layout": "flicker", "flickerRate": 1, )" + b + "}");
+  const auto showsA = shot("--frames 2 --time-step 0.1 --session " + flicker, "ab_flicker_a.png");  // t = 0.2 s
+  const auto showsB = shot("--frames 2 --time-step 0.3 --session " + flicker, "ab_flicker_b.png");  // t = 0.6 s
+  CHECK(viewPixelsDiffering(single, showsA) < 200u);
+  CHECK(viewPixelsDiffering(single, showsB) > viewArea / 200);
+  CHECK(viewPixelsDiffering(showsA, showsB) > viewArea / 200);
 }
 
 TEST_CASE("gui: view-only screenshots, at 1x and 2x, show the view without the panels") {
