@@ -20,6 +20,7 @@
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/render/march_plan.h"
+#include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/util/error.h"
@@ -56,7 +57,7 @@ struct HiddenContext {
 namespace {
 // What `vislab render` was given besides the settings tables' options.
 struct RenderOpts {
-  std::string volume, size = "512x512", out, tf, tf2d, view, backend = "cpu", session;
+  std::string volume, size = "512x512", out, tf, tf2d, view, backend = "cpu", session, tracePixel, traceOut;
   bool printCommand = false;
   int repeat = 0;
   FieldArguments render, raycaster;  // the settings tables' options
@@ -178,6 +179,24 @@ void writeImage(const std::string& path, const render::Image& img) {
   }
 }
 
+// --trace-pixel X,Y --trace-out F: the CPU ray caster's ray through pixel (X, Y) recorded sample by sample.
+void writeTrace(const RenderOpts& o, const SceneData& d, const render::RenderSettings& s,
+                const render::VolumeCamera& cam, int w, int h) {
+  int x = 0, y = 0;
+  char rest = 0;
+  if (std::sscanf(o.tracePixel.c_str(), "%d,%d%c", &x, &y, &rest) != 2)
+    throw Error("--trace-pixel " + o.tracePixel, "expected X,Y (column, row from the top)");
+  if (x < 0 || y < 0 || x >= w || y >= h)
+    throw Error("--trace-pixel " + o.tracePixel, "outside the " + o.size + " image");
+  const std::string ext = io::detail::extensionOf(o.traceOut);
+  if (ext != ".csv" && ext != ".json") throw Error("--trace-out " + o.traceOut, "write .csv or .json");
+  const render::Ray ray = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
+  const render::RayTrace trace =
+      render::traceRay(d.scene, s, ray, s.jitter ? render::jitterOffset(x, y, s.jitterSeed) : 0.0f);
+  const std::string text = ext == ".csv" ? render::rayTraceCsv(trace) : render::rayTraceJson(trace);
+  io::writeFileAtomic(o.traceOut, text.data(), text.size());
+}
+
 void runRender(const RenderOpts& o, const CLI::App* sub) {
   int w = 0, h = 0;
   if (!parseSize(o.size, w, h, 1, 16384)) throw Error("--size " + o.size, "expected WxH, e.g. 512x512");
@@ -186,7 +205,9 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
     std::printf("%s\n", app::renderCommand(rs, w, h).c_str());
     return;
   }
-  if (o.out.empty()) throw Error("render", "--out IMG.png|IMG.npy is required");
+  if (o.tracePixel.empty() != o.traceOut.empty())
+    throw Error("--trace-pixel", "goes with --trace-out RAY.csv|RAY.json");
+  if (o.out.empty() && o.traceOut.empty()) throw Error("render", "--out IMG.png|IMG.npy is required");
   render::RenderSettings s = rs.render;
   SceneData d;
   buildScene(o, rs, s, d);
@@ -194,6 +215,8 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   const render::VolumeCamera cam =
       o.view.empty() ? render::cameraFromAngles(dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h)
                      : render::cameraFromView(dims, o.view, rs.zoom, rs.ortho, w, h);
+  if (!o.traceOut.empty()) writeTrace(o, d, s, cam, w, h);
+  if (o.out.empty()) return;
   render::Image img;
   if (rs.gpu)
     img = renderOnGpu(d, s, cam, w, h, o.repeat);
@@ -222,6 +245,11 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--backend", o->backend,
                   "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
   sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
+  sub->add_option("--trace-pixel", o->tracePixel,
+                  "X,Y: record the CPU ray of that pixel (column, row from the top) sample by sample");
+  sub->add_option("--trace-out", o->traceOut,
+                  "RAY.csv (t,x,y,z,value,r,g,b,a,alpha,acc_r,acc_g,acc_b,acc_a,gradient,skipped; last line "
+                  "'# stop: <reason> at t=<t>') or RAY.json (with the skipped spans and the bisection)");
   sub->callback([o, sub, &run] { run = [o, sub] { runRender(*o, sub); }; });
 }
 

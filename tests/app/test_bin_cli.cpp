@@ -1,6 +1,7 @@
 // Command-line round trips of the built binary, checked against hand-computed values.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -238,4 +239,65 @@ TEST_CASE("compare: the numbers of two pictures as JSON, the difference picture,
   r = runVislab("compare " + a + " " + data + "../test_image_metrics.cpp");
   CHECK(r.code == 1);
   CHECK(r.output.find("not a readable image") != std::string::npos);
+}
+
+namespace {
+std::string readText(const std::string& path) {
+  const auto bytes = io::readFileBytes(path);
+  return std::string(bytes.begin(), bytes.end());
+}
+}  // namespace
+
+TEST_CASE("render --trace-pixel: a slab's ray as CSV, sample by sample, with its stop; JSON; bad input") {
+  // (Z, Y, X) = (20, 4, 4): value 1 for z in [5, 14]; the TF gives value 1 opacity 0.25, red.
+  std::vector<float> vox(20 * 4 * 4, 0.0f);
+  for (int z = 5; z <= 14; ++z)
+    for (int i = 0; i < 16; ++i) vox[z * 16 + i] = 1.0f;
+  const std::string vol = tmp("trace_slab.npy"), tf = tmp("trace_tf.json"), csv = tmp("trace.csv");
+  io::writeNpy(vol, {20, 4, 4}, vox.data());
+  std::ofstream(tf) << R"({"points": [[0, 1, 0, 0, 0], [1, 1, 0, 0, 0.25]]})";
+  const std::string base = "render " + vol + " --view +z --ortho --size 4x4 --tf " + tf + " --no-skipping";
+  auto r = runVislab(base + " --trace-pixel 1,1 --trace-out " + csv);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  std::istringstream in(readText(csv));
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "t,x,y,z,value,r,g,b,a,alpha,acc_r,acc_g,acc_b,acc_a,gradient,skipped");
+  std::vector<std::vector<double>> rows;
+  std::string stop;
+  while (std::getline(in, line)) {
+    if (line.rfind("# stop: ", 0) == 0) {
+      stop = line;
+      break;
+    }
+    std::vector<double> row;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    REQUIRE(row.size() == 16);
+    rows.push_back(row);
+  }
+  REQUIRE(rows.size() == 20);  // z = 0 .. 19, one voxel apart
+  for (int z = 0; z < 20; ++z) {
+    INFO(z);
+    const int inside = std::clamp(z - 4, 0, 10);
+    CHECK(rows[z][3] == doctest::Approx(z));                               // z
+    CHECK(rows[z][0] - rows[0][0] == doctest::Approx(z));                  // t, step 1
+    CHECK(rows[z][9] == doctest::Approx(z >= 5 && z <= 14 ? 0.25 : 0.0));  // alpha
+    CHECK(rows[z][13] == doctest::Approx(1.0 - std::pow(0.75, inside)));   // acc_a
+  }
+  CHECK(stop.rfind("# stop: left-box at t=", 0) == 0);
+  CHECK(std::stod(stop.substr(std::string("# stop: left-box at t=").size())) == doctest::Approx(rows[19][0]));
+  // JSON has the same samples and the stop.
+  const std::string json = tmp("trace.json");
+  r = runVislab(base + " --trace-pixel 1,1 --trace-out " + json);
+  REQUIRE(r.code == 0);
+  CHECK(readText(json).find("\"stop\": \"left-box\"") != std::string::npos);
+  // Bad input: outside the image, malformed, without --trace-out, an unknown extension.
+  for (const char* bad : {" --trace-pixel 4,0 --trace-out x.csv", " --trace-pixel 1 --trace-out x.csv",
+                          " --trace-pixel 1,1", " --trace-pixel 1,1 --trace-out x.txt"}) {
+    INFO(bad);
+    r = runVislab(base + bad);
+    CHECK(r.code == 1);
+    CHECK(r.output.find("error: --trace-") != std::string::npos);
+  }
 }

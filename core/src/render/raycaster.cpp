@@ -3,6 +3,7 @@
 #include "vislab/render/raycaster.h"
 
 #include "vislab/render/march_plan.h"
+#include "vislab/render/ray_trace.h"
 
 #include "ray_packets.h"
 
@@ -97,6 +98,72 @@ struct Ctx {
   // Ambient occlusion darkening of a lit colour at p.
   glm::vec3 ambient(glm::vec3 c, glm::vec3 p) const {
     return c * (1.0f - std::min(s.aoStrength, 1.0f) * sc.occlusion->sample(p));
+  }
+};
+
+// The ray recorder of the per-mode functions: NoTrace (every render) compiles to nothing; Tracer fills a
+// RayTrace (traceRay, the ray inspector).
+struct NoTrace {
+  void sample(const Ctx&, float, glm::vec3, float, glm::vec4, float, glm::vec4, float = 1.0f) {}
+  void skip(float, float) {}
+  void bisect(float) {}
+  void bracket(float, float) {}
+  void stop(RayStop, float) {}
+};
+
+struct Tracer {
+  RayTrace& out;
+  bool pendingSkip = false, stopped = false;
+
+  void sample(const Ctx& c, float t, glm::vec3 p, float value, glm::vec4 tf, float alpha, glm::vec4 acc,
+              float weight = 1.0f) {
+    RaySample r;
+    r.t = t;
+    r.p = p;
+    r.value = value;
+    r.tf = tf;
+    r.alpha = alpha;
+    r.acc = acc;
+    r.weight = weight;
+    r.skippedBefore = pendingSkip;
+    pendingSkip = false;
+    if (c.sc.gradients) {
+      const glm::vec3 g = c.gradient(p);
+      r.gradient = glm::length(g);
+      r.terms = shadingTerms(c, g);
+    }
+    out.samples.push_back(r);
+  }
+  // The factors shade() applies at a sample with gradient g (what the plot shows of the lighting).
+  static glm::vec3 shadingTerms(const Ctx& c, glm::vec3 g) {
+    const RenderSettings& s = c.s;
+    const float len = glm::length(g);
+    if (s.shading == Shading::None) return glm::vec3(0.0f);
+    if (len < 1e-6f) return {s.material.x, s.material.y, 0.0f};
+    const glm::vec3 view = -c.rayDirection, l = s.lightAtEye ? view : c.lightDir;
+    glm::vec3 n = -g / len;
+    if (glm::dot(n, view) < 0.0f) n = -n;
+    const float diff = std::max(glm::dot(n, l), 0.0f);
+    if (s.shading == Shading::Gooch) return {0.5f * (1.0f + glm::dot(n, l)), 0.0f, 0.0f};
+    const float x =
+        s.shading == Shading::BlinnPhong ? glm::dot(n, glm::normalize(l + view)) : glm::dot(glm::reflect(-l, n), view);
+    const float spec = diff > 0.0f && x > 0.0f ? std::pow(x, s.material.w) : 0.0f;
+    return {s.material.x, s.material.y * diff, s.material.z * spec};
+  }
+  void skip(float from, float to) {
+    out.skipped.push_back({from, to});
+    pendingSkip = true;
+  }
+  void bisect(float t) { out.bisection.push_back(t); }
+  void bracket(float lo, float hi) {
+    out.bracketLo = lo;
+    out.bracketHi = hi;
+  }
+  void stop(RayStop why, float t) {
+    if (stopped) return;
+    stopped = true;
+    out.stop = why;
+    out.stopT = t;
   }
 };
 
@@ -206,12 +273,18 @@ struct March {
 
 // The plane through the centre facing the viewer: perpendicular to the ray of the image centre; per ray, the
 // point of the ray on the plane dot(p - centre, d) = 0.
-glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg) {
+template <class Rec>
+glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg, Rec& rec) {
   const glm::vec3 d = m.r.direction, centre = 0.5f * c.hi;
   const float tp = glm::dot(centre - m.r.origin, d);
-  if (tp < 0 || tp < m.t0 || tp > m.t1) return bg;  // outside the (cropped, clipped) box
+  if (tp < 0 || tp < m.t0 || tp > m.t1) {  // outside the (cropped, clipped) box
+    rec.stop(RayStop::LeftBox, m.t1);
+    return bg;
+  }
   const float range = c.v.maxValue - c.v.minValue;
-  const float g = range > 0 ? (c.sampleVolume(m.r.origin + tp * d) - c.v.minValue) / range : 0.0f;
+  const float val = c.sampleVolume(m.r.origin + tp * d), g = range > 0 ? (val - c.v.minValue) / range : 0.0f;
+  rec.sample(c, tp, m.r.origin + tp * d, val, glm::vec4(0.0f), 1.0f, glm::vec4(g, g, g, 1.0f));
+  rec.stop(RayStop::Hit, tp);
   return {g, g, g, 1.0f};
 }
 
@@ -240,7 +313,8 @@ void skipBrick(const Ray& r, float step, float exitT, float& t, glm::vec3& p) {
 // MIP with the bound volume: the voxel at the truncated position is within 1 voxel of p, and its bound (the
 // largest voxel within kBoundSkipVoxels + 2) covers every voxel that the samples of the next kBoundSkipVoxels
 // voxels read: where it cannot raise the maximum, jump over them (as the GPU's BOUND_SKIP).
-glm::vec4 castMipBound(const Ctx& c, const March& m) {
+template <class Rec>
+glm::vec4 castMipBound(const Ctx& c, const March& m, Rec& rec) {
   const volume::Volume& bound = *c.sc.skipBound;
   const glm::vec3 dp = m.step * m.r.direction;
   const int jump = volume::boundJumpSamples(m.step);
@@ -251,22 +325,30 @@ glm::vec4 castMipBound(const Ctx& c, const March& m) {
   while (t <= m.t1) {
     const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), c.hi));
     if (bound.at(q.x, q.y, q.z) <= best) {
+      rec.skip(t, t + jumpT);
       t += jumpT;
       p += jumpP;
       continue;
     }
-    best = std::max(best, sampleLinearInside(c.v, p));
-    if (best >= c.v.maxValue) break;
+    const float val = sampleLinearInside(c.v, p);
+    best = std::max(best, val);
+    rec.sample(c, t, p, val, glm::vec4(0.0f), 0.0f, grey(c, best));
+    if (best >= c.v.maxValue) {
+      rec.stop(RayStop::Max, t);
+      break;
+    }
     t += m.step;
     p += dp;
   }
+  rec.stop(RayStop::LeftBox, m.t1);
   return grey(c, best);
 }
 
 // Maximum along the ray, normalised by the volume maximum (course). A brick whose maximum cannot raise the
 // running maximum is skipped whole; a brick is looked up once, when the ray enters it.
-glm::vec4 castMip(const Ctx& c, const March& m, const MarchPlan& plan) {
-  if (plan.boundJump) return castMipBound(c, m);
+template <class Rec>
+glm::vec4 castMip(const Ctx& c, const March& m, const MarchPlan& plan, Rec& rec) {
+  if (plan.boundJump) return castMipBound(c, m, rec);
   const bool linear = c.s.interpolation == volume::Interpolation::Linear;
   const glm::vec3 dp = m.step * m.r.direction;
   float best = -1e30f, t = m.t, brickExit = -1.0f;  // samples before brickExit lie in a brick worth sampling
@@ -276,29 +358,45 @@ glm::vec4 castMip(const Ctx& c, const March& m, const MarchPlan& plan) {
       float exitT;
       const size_t b = enterBrick(*c.sc.bricks, m.r, p, t, exitT);
       if (c.sc.bricks->maxV[b] <= best) {
+        const float from = t;
         skipBrick(m.r, m.step, exitT, t, p);
+        rec.skip(from, t + m.step);
         continue;
       }
       brickExit = exitT;
     }
-    best = std::max(best, linear ? sampleLinearInside(c.v, p) : c.sampleVolume(p));
-    if (best >= c.v.maxValue) break;  // nothing can exceed the volume maximum
+    const float val = linear ? sampleLinearInside(c.v, p) : c.sampleVolume(p);
+    best = std::max(best, val);
+    rec.sample(c, t, p, val, glm::vec4(0.0f), 0.0f, grey(c, best));
+    if (best >= c.v.maxValue) {  // nothing can exceed the volume maximum
+      rec.stop(RayStop::Max, t);
+      break;
+    }
   }
+  rec.stop(RayStop::LeftBox, m.t1);
   return grey(c, best);
 }
 
-glm::vec4 castAverage(const Ctx& c, const March& m) {
+template <class Rec>
+glm::vec4 castAverage(const Ctx& c, const March& m, Rec& rec) {
   double sum = 0.0;
   int n = 0;
-  for (float t = m.t; t <= m.t1; t += m.step, ++n) sum += c.sampleVolume(m.r.origin + t * m.r.direction);
+  for (float t = m.t; t <= m.t1; t += m.step, ++n) {
+    const float val = c.sampleVolume(m.r.origin + t * m.r.direction);
+    sum += val;
+    rec.sample(c, t, m.r.origin + t * m.r.direction, val, glm::vec4(0.0f), 0.0f,
+               grey(c, static_cast<float>(sum / (n + 1))));
+  }
+  rec.stop(RayStop::LeftBox, m.t1);
   return n ? grey(c, static_cast<float>(sum / n)) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
 }
 
 // The iso crossing in [a, b] (f(a) < iso <= f(b)) by bisection, until |f - iso| < 0.01 or `steps` halvings.
-template <typename F>
-float bisectIso(F f, float a, float b, float iso, int steps) {
+template <typename F, class Rec>
+float bisectIso(F f, float a, float b, float iso, int steps, Rec& rec) {
   for (int i = 0; i < steps; ++i) {
     const float mid = 0.5f * (a + b), fm = f(mid);
+    rec.bisect(mid);
     if (std::fabs(fm - iso) < 0.01f) return mid;
     (fm >= iso ? b : a) = mid;
   }
@@ -306,25 +404,35 @@ float bisectIso(F f, float a, float b, float iso, int steps) {
 }
 
 // First sample at or above the iso value, refined by bisection on [t - step, t].
-glm::vec4 castIso(const Ctx& c, const March& m, float jitter, glm::vec4 bg) {
+template <class Rec>
+glm::vec4 castIso(const Ctx& c, const March& m, float jitter, glm::vec4 bg, Rec& rec) {
   const RenderSettings& s = c.s;
   const glm::vec3 o = m.r.origin, d = m.r.direction;
   auto f = [&](float t) { return c.sampleVolume(o + t * d); };
   float prevT = m.t;
   for (float t = m.t; t <= m.t1; prevT = t, t += m.step) {
-    if (f(t) < s.isoValue) continue;
+    const float val = f(t);
+    const bool above = val >= s.isoValue;
+    rec.sample(c, t, o + t * d, val, glm::vec4(0.0f), above ? 1.0f : 0.0f,
+               glm::vec4(0.0f, 0.0f, 0.0f, above ? 1.0f : 0.0f));
+    if (!above) continue;
     const bool refine = s.bisection && t > m.t0 + jitter * m.step;
-    const glm::vec3 hit = o + (refine ? bisectIso(f, prevT, t, s.isoValue, s.bisectionSteps) : t) * d;
+    rec.bracket(prevT, t);
+    const float hitT = refine ? bisectIso(f, prevT, t, s.isoValue, s.bisectionSteps, rec) : t;
+    const glm::vec3 hit = o + hitT * d;
     glm::vec3 col = c.shade(s.isoColor, hit, d);
     if (c.occluded()) col = c.ambient(col, hit);
+    rec.stop(RayStop::Hit, hitT);
     return {col, 1.0f};
   }
+  rec.stop(RayStop::LeftBox, m.t1);
   return bg;
 }
 
 // Bruckner and Groller 2009, maximum intensity difference accumulation. delta = the increase of the running
 // maximum (normalised values); beta = 1 - delta (1 + gamma) for gamma <= 0; gamma > 0 blends towards MIP.
-glm::vec4 castMida(const Ctx& c, const March& m) {
+template <class Rec>
+glm::vec4 castMida(const Ctx& c, const March& m, Rec& rec) {
   const RenderSettings& s = c.s;
   const volume::Volume& v = c.v;
   const float g = std::clamp(s.midaGamma, -1.0f, 1.0f), range = v.maxValue - v.minValue;
@@ -337,15 +445,24 @@ glm::vec4 castMida(const Ctx& c, const March& m) {
     glm::vec4 rgba = c.classify(val, p);
     const float delta = n > maxN ? n - maxN : 0.0f;
     maxN = std::max(maxN, n);
-    if (rgba.w <= 0.0f) continue;
+    const glm::vec4 tfRgba = rgba;
+    if (rgba.w <= 0.0f) {
+      rec.sample(c, t, p, val, tfRgba, 0.0f, glm::vec4(C, A));
+      continue;
+    }
     rgba.w = s.opacityCorrection ? correctOpacity(rgba.w, m.step) : std::min(rgba.w, 1.0f);
     glm::vec3 col = c.shade(glm::vec3(rgba), p, m.r.direction);
     if (c.occluded()) col = c.ambient(col, p);
     const float beta = 1.0f - delta * (1.0f + std::min(g, 0.0f));
     C = beta * C + (1.0f - beta * A) * rgba.w * col;
     A = beta * A + (1.0f - beta * A) * rgba.w;
-    if (A > s.earlyTermination && g <= -1.0f) break;
+    rec.sample(c, t, p, val, tfRgba, rgba.w, glm::vec4(C, A), beta);
+    if (A > s.earlyTermination && g <= -1.0f) {
+      rec.stop(RayStop::EarlyTermination, t);
+      break;
+    }
   }
+  rec.stop(RayStop::LeftBox, m.t1);
   if (g > 0.0f) {
     // The MIP end: the TF's colour and opacity at the maximum (premultiplied), blended in by gamma.
     const glm::vec4 mip = c.classify(v.minValue + maxN * range, m.r.origin);
@@ -384,7 +501,8 @@ glm::vec4 compositeSample(const Ctx& c, const CompositeTerms& k, glm::vec4 rgba,
 // incrementally; the brick is looked up only when the sample enters a new one. With the bound volume: jump
 // where nothing within reach leaves the TF's leading transparent run (as MIP does); else whole transparent
 // bricks.
-glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan) {
+template <class Rec>
+glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec& rec) {
   const RenderSettings& s = c.s;
   const Scene& sc = c.sc;
   const FastTf tfFast(sc.tf);
@@ -409,6 +527,7 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan) {
     if (bound && (checkBound || step > kBoundReach)) {
       const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), c.hi));
       if (bound->at(q.x, q.y, q.z) <= transparent) {
+        rec.skip(t, t + static_cast<float>(jump) * step);
         t += static_cast<float>(jump - 1) * step;  // the loop adds the last step
         p += static_cast<float>(jump - 1) * dp;
         continue;
@@ -417,7 +536,9 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan) {
     if (skip && t > brickExit) {  // entering another brick: skip it whole when the TF makes it transparent
       float exitT;
       if (sc.bricks->empty[enterBrick(*sc.bricks, m.r, p, t, exitT)] != 0) {
+        const float from = t;
         skipBrick(m.r, step, exitT, t, p);
+        rec.skip(from, t + step);
         continue;
       }
       brickExit = exitT;
@@ -425,17 +546,27 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan) {
     const float val = linear ? sampleLinearInside(c.v, p) : c.sampleVolume(p);
     checkBound = !(val > transparent);
     const glm::vec4 rgba = s.mode == Mode::Tf2d ? c.classify(val, p) : tfFast(val);
-    if (rgba.w <= 0.0f) continue;
+    if (rgba.w <= 0.0f) {
+      rec.sample(c, t, p, val, rgba, 0.0f, glm::vec4(C, A));
+      continue;
+    }
     const glm::vec4 ca = compositeSample(c, k, rgba, p, k.depthScale > 0 ? (t - m.t0) * k.depthScale : 0.0f, step);
     C += (1.0f - A) * ca.w * glm::vec3(ca);
     A += (1.0f - A) * ca.w;
-    if (A > s.earlyTermination) break;
+    rec.sample(c, t, p, val, rgba, ca.w, glm::vec4(C, A));
+    if (A > s.earlyTermination) {
+      rec.stop(RayStop::EarlyTermination, t);
+      break;
+    }
   }
+  rec.stop(RayStop::LeftBox, m.t1);
   return {C + (1.0f - A) * s.background, A};
 }
 
-// castRay with the render's plan (renderImage makes it once).
-glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& r, float jitter) {
+// castRay with the render's plan (renderImage makes it once) and a recorder (NoTrace: none).
+template <class Rec>
+glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& r, float jitter,
+                         Rec& rec) {
   const volume::Volume& v = *sc.volume;
   const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
   const glm::vec4 bg(s.background, 0.0f);
@@ -446,25 +577,41 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
   const March m{r, t0, t1, t0 + jitter * step, step};
   switch (s.mode) {
     case Mode::Slicer:
-      return castSlicer(c, m, bg);
+      return castSlicer(c, m, bg, rec);
     case Mode::Mip:
-      return castMip(c, m, plan);
+      return castMip(c, m, plan, rec);
     case Mode::Average:
-      return castAverage(c, m);
+      return castAverage(c, m, rec);
     case Mode::Iso:
-      return castIso(c, m, jitter, bg);
+      return castIso(c, m, jitter, bg, rec);
     case Mode::Mida:
-      return castMida(c, m);
+      return castMida(c, m, rec);
     case Mode::Composite:
     case Mode::Tf2d:
-      return castComposite(c, m, plan);
+      return castComposite(c, m, plan, rec);
   }
   return bg;
+}
+
+glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& r, float jitter) {
+  NoTrace none;
+  return castRayPlanned(sc, s, plan, r, jitter, none);
 }
 }  // namespace
 
 glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float jitter) {
   return castRayPlanned(sc, s, planMarch(sc, s), r, jitter);
+}
+
+RayTrace traceRay(const Scene& sc, const RenderSettings& s, const Ray& r, float jitter) {
+  RayTrace out;
+  out.ray = r;
+  out.step = s.step > 1e-4f ? s.step : 1.0f;
+  if (sc.volume && !sc.volume->empty())
+    visibleRange(r, s, glm::vec3(sc.volume->dims) - 1.0f, out.t0, out.t1);  // Missed stays when it fails
+  Tracer tracer{out};
+  out.color = castRayPlanned(sc, s, planMarch(sc, s), r, jitter, tracer);
+  return out;
 }
 
 bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& r, float& tHit, float& value) {
@@ -480,7 +627,8 @@ bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& r, float& tHi
     const float val = f(t);
     if (s.mode == Mode::Iso) {
       if (val < s.isoValue) continue;
-      tHit = s.bisection && t > t0 ? bisectIso(f, prev, t, s.isoValue, s.bisectionSteps) : t;
+      NoTrace none;
+      tHit = s.bisection && t > t0 ? bisectIso(f, prev, t, s.isoValue, s.bisectionSteps, none) : t;
       value = f(tHit);
       return true;
     }
