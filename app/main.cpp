@@ -1,6 +1,7 @@
 // vislab: the lab window by default; subcommands run the same core headless.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -42,6 +43,9 @@ int main(int argc, char** argv) {
                  "with --screenshot-view: render the view at 1x or 2x its size");
   app.add_option("--time-step", lab.timeStep, "fixed lab time per frame in seconds (repeatable frames)");
   app.add_option("--record", lab.record, "with --frames: write DIR/frame_NNNNN.png for every frame");
+  std::string tracePixel;
+  app.add_option("--trace-pixel", tracePixel,
+                 "X,Y: the Ray panel records the volume view's ray through that pixel (column, row from the top)");
   vislab::cli::Runner run;
   vislab::cli::addColormapCommand(app, run);
   vislab::cli::addFilterCommand(app, run);
@@ -75,6 +79,13 @@ int main(int argc, char** argv) {
     if (lab.screenshotScale != 1 && lab.screenshotScale != 2)
       throw vislab::Error("--screenshot-scale", "choose 1 or 2");
     if (lab.screenshotScale == 2) lab.screenshotView = true;
+    if (!tracePixel.empty()) {
+      char rest = 0;
+      if (std::sscanf(tracePixel.c_str(), "%d,%d%c", &lab.traceX, &lab.traceY, &rest) != 2 || lab.traceX < 0 ||
+          lab.traceY < 0)
+        throw vislab::Error("--trace-pixel " + tracePixel, "expected X,Y (a column and a row of the view, from 0)");
+      lab.tracing = true;
+    }
     lab.shaderRoot = findShaderRoot(argv[0]);
     return vislab::app::runLab(lab);
   } catch (const std::exception& e) {

@@ -9,8 +9,8 @@ namespace vislab::app {
 const std::vector<std::string>& panelNames() {
   static const std::vector<std::string> names = {
       "Compare",   "Simulation",  "Preprocessing", "Colormap",          "Height plot",          "Isolines",
-      "Raycaster", "Compositing", "Lighting",      "Transfer function", "2D transfer function", "ShaderToy",
-      "Shader log"};
+      "Raycaster", "Compositing", "Lighting",      "Transfer function", "2D transfer function", "Ray",
+      "ShaderToy", "Shader log"};
   return names;
 }
 
@@ -30,6 +30,16 @@ constexpr HelpEntry kHelp[] = {
      "windows) and the share of pixels off by more than 1/255. The list names every setting that differs, A's value "
      "first. Sessions "
      "store B as 'compare.b'; a session may name only what B changes."},
+    {"Ray",
+     "The ray inspector: hold Ctrl over the volume view and the CPU ray caster casts the ray of the pixel under "
+     "the cursor once more with a recorder (the renders run without it). The plot runs along the ray "
+     "parameter t in voxels: the sample value (over the volume's maximum), the TF's opacity, the opacity after "
+     "the step's correction 1 - (1 - a)^step, the accumulated opacity and colour (front to back: C += (1 - A) "
+     "a c, A += (1 - A) a), the gradient magnitude (over its maximum) and the shading terms. Grey: spans the "
+     "empty-space skipping jumped over; a box: the iso-surface's bracket, ticks: its bisection; red: where and "
+     "why the ray stopped (left the box, early termination, hit, the volume's maximum). Hover the plot for one "
+     "sample's numbers (the view marks it on the ray); while comparing, B's ray is drawn faint. Save CSV "
+     "writes what `vislab render ... --trace-pixel X,Y --trace-out ray.csv` writes."},
     {"Simulation",
      "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "
      "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "

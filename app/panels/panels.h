@@ -1,6 +1,7 @@
 #pragma once
 // One ImGui panel per task, each a free function over plain settings (the imgui_demo shape). Panels
 // never call OpenGL; what they cannot do themselves they return as a request.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "vislab/field/grid2d.h"
 #include "vislab/filters/image_metrics.h"
 #include "vislab/glsl/annotations.h"
+#include "vislab/render/ray_trace.h"
 
 namespace vislab::app {
 
@@ -70,6 +72,23 @@ struct VolumeInfo {
   float aoMs = 0.0f;     // time of the last AO computation
   glm::ivec3 aoDims{0};  // its grid points
 };
+// Ray panel: the recorded rays of one view pixel (A's, and B's while comparing), filled by the shell while Ctrl
+// is held over the volume view.
+struct RayInspector {
+  bool valid = false;
+  glm::ivec2 pixel{0};  // view pixel, row 0 at the top
+  glm::ivec2 size{0};   // the view (side) size the rays were cast for
+  std::array<render::RayTrace, 2> traces;
+  bool hasB = false;                          // traces[1] is B's ray
+  float maxValue = 1.0f, maxGradient = 1.0f;  // plot normalisation (the volume's)
+  glm::ivec3 dims{0};                         // the volume's, for the inset
+  float azimuth = 0.0f, elevation = 0.0f;     // the view's camera (the inset looks from 90 degrees beside it)
+  int cursor = -1;                            // index of A's sample under the plot cursor (-1: none); the view marks it
+  std::array<bool, 8> shown = {true, false, true, true, true, false, false, false};  // plotSeries()' order
+  std::string csvPath = "ray.csv", jsonPath = "ray.json";
+  std::string message;  // what the last export did
+};
+void drawRayPanel(RayInspector& st);
 // A raw file's layout, given by the user in the raw dialog.
 struct RawLayout {
   std::string path;

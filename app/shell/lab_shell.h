@@ -80,6 +80,7 @@ struct Lab {
   ViewInput viewInput;
   glm::ivec2 viewSize{640, 480};
   CompareNumbers compareNumbers;    // of A's and B's pictures (compare_numbers.cpp)
+  RayInspector rayInspector;        // the rays under the cursor while Ctrl is held (sides.cpp)
   double compareNumbersAt = -1.0;   // lab time they were measured at
   std::vector<std::string> recent;  // recently opened files, newest first (File > Open recent)
   std::string recentPath;           // where the list is kept ("" for offline runs)

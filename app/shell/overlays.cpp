@@ -200,6 +200,22 @@ void drawSideLabels(const Lab& lab, ImVec2 origin, ImVec2 size) {
     dl->AddLine(ImVec2(bx, origin.y), ImVec2(bx, origin.y + size.y), IM_COL32(255, 255, 255, 120), 1.0f);
 }
 
+// The ray inspector's pixel: a crosshair in the volume view (in both halves side by side).
+void drawRayMarker(const Lab& lab, ImVec2 origin) {
+  const RayInspector& ri = lab.rayInspector;
+  if (!ri.valid || lab.state().view != ViewKind::Volume) return;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  auto cross = [&](float x0) {
+    const ImVec2 c(x0 + ri.pixel.x + 0.5f, origin.y + ri.pixel.y + 0.5f);
+    dl->AddLine(ImVec2(c.x - 9, c.y), ImVec2(c.x - 3, c.y), IM_COL32(255, 255, 0, 230), 1.5f);
+    dl->AddLine(ImVec2(c.x + 3, c.y), ImVec2(c.x + 9, c.y), IM_COL32(255, 255, 0, 230), 1.5f);
+    dl->AddLine(ImVec2(c.x, c.y - 9), ImVec2(c.x, c.y - 3), IM_COL32(255, 255, 0, 230), 1.5f);
+    dl->AddLine(ImVec2(c.x, c.y + 3), ImVec2(c.x, c.y + 9), IM_COL32(255, 255, 0, 230), 1.5f);
+  };
+  cross(origin.x);
+  if (comparing(lab) && lab.state().compare.layout == CompareLayout::SideBySide) cross(origin.x + ri.size.x);
+}
+
 // The mouse over the view image, for the views (never what ImGui wants elsewhere).
 void readViewInput(ViewInput& in, ImVec2 origin) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -207,6 +223,7 @@ void readViewInput(ViewInput& in, ImVec2 origin) {
   in.mouse = {io.MousePos.x - origin.x, io.MousePos.y - origin.y};
   in.mouseDelta = {io.MouseDelta.x, io.MouseDelta.y};
   in.leftDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+  in.ctrl = io.KeyCtrl;
   in.leftClicked = in.hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
   in.rightDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Right);
   in.wheel = in.hovered ? io.MouseWheel : 0.0f;
@@ -235,6 +252,7 @@ void drawViewWindow(Lab& lab) {
   drawSideLabels(lab, origin, avail);
   handleWipe(lab, origin, avail, lab.viewInput);
   drawProbe(lab);
+  drawRayMarker(lab, origin);
   ImGui::End();
   ImGui::PopStyleVar();
 }

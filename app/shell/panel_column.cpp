@@ -135,6 +135,7 @@ const std::map<std::string, PanelEntry>& panelEntries() {
         }}},
       {"2D transfer function",
        {tf2dVolume, [](PanelContext& c) { drawTf2dPanel(c.vs.raycaster, c.lab.volumeInfo, c.lab.model.message); }}},
+      {"Ray", {never, [](PanelContext& c) { drawRayPanel(c.lab.rayInspector); }}},
       {"ShaderToy", {[](const AppState& s) { return s.view == ViewKind::ShaderToy; }, drawShadertoy}},
       {"Shader log", {never, drawShaderLog}},
   };
@@ -162,7 +163,8 @@ void drawPanels(Lab& lab) {
     const Side side = editedSide(lab);
     PanelContext c{lab, side, s.side(side), lab.model.frames[static_cast<size_t>(side)]};
     if (name == "Simulation" && side == Side::B) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "editing B");
-    ImGui::SetNextItemOpen(e.openFirst(s), ImGuiCond_Once);
+    // A --trace-pixel run shows the Ray panel alone (its figures).
+    ImGui::SetNextItemOpen(lab.opt.tracing ? name == "Ray" : e.openFirst(s), ImGuiCond_Once);
     if (ImGui::CollapsingHeader(name.c_str())) e.draw(c);
     if (name == "Compare" && s.compare.enabled && !lab.views(Side::B).made()) {  // turned on this frame
       makeSide(lab, Side::B);

@@ -79,6 +79,28 @@ void renderView(Lab& lab, float dt) {
                       lab.state().compare, lab.labTime, w, h);
 }
 
+// Ctrl over the volume view: both sides' rays of the pixel under the cursor, for the Ray panel.
+void updateRayInspector(Lab& lab, glm::ivec2 size) {
+  const ViewInput in = sideInput(lab, lab.viewInput);
+  if (lab.state().view != ViewKind::Volume || (!lab.opt.tracing && (!in.hovered || !in.ctrl))) return;
+  const glm::ivec2 px = lab.opt.tracing ? glm::ivec2(lab.opt.traceX, lab.opt.traceY) : glm::ivec2(in.mouse);
+  if (px.x < 0 || px.y < 0 || px.x >= size.x || px.y >= size.y) return;
+  RayInspector& ri = lab.rayInspector;
+  const RaycasterSettings& a = lab.state().a().raycaster;
+  VolumeView& view = lab.views(Side::A).volume();
+  if (!view.trace(a, px, size.x, size.y, ri.traces[0])) return;
+  ri.valid = true;
+  ri.pixel = px;
+  ri.size = size;
+  ri.hasB =
+      comparing(lab) && lab.views(Side::B).volume().trace(lab.state().b().raycaster, px, size.x, size.y, ri.traces[1]);
+  ri.maxValue = view.scene()->volume.maxValue;
+  ri.maxGradient = std::max(view.scene()->gradients.maxMagnitude, 1e-6f);
+  ri.dims = view.scene()->volume.dims;
+  ri.azimuth = a.azimuth;
+  ri.elevation = a.elevation;
+}
+
 void updateVolumeInfo(Lab& lab) {
   VolumeInfo& vi = lab.volumeInfo;
   const Side side = editedSide(lab);  // the panels show the side they edit
@@ -113,6 +135,7 @@ void updateVolumeInfo(Lab& lab) {
   const glm::ivec2 size =
       comparing(lab) ? CompareView::sideSize(lab.state().compare.layout, lab.viewSize.x, lab.viewSize.y) : lab.viewSize;
   vi.command = renderCommand(rs, size.x, size.y);
+  updateRayInspector(lab, size);
   vi.probeHit = lab.state().view == ViewKind::Volume && lab.viewInput.hovered &&
                 volume.probe(rs, sideInput(lab, lab.viewInput).mouse, size.x, size.y, vi.probePos, vi.probeValue);
 }

@@ -36,6 +36,7 @@ struct ViewInput {
   bool leftClicked = false;    // left button went down this frame
   bool rightDown = false;      // right button held
   float wheel = 0.0f;          // wheel steps this frame
+  bool ctrl = false;           // Ctrl held (the ray inspector follows the cursor)
 };
 
 }  // namespace vislab::app

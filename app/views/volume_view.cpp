@@ -408,6 +408,27 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
   }
 }
 
+bool VolumeView::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out) const {
+  if (!scene_ || w <= 0 || h <= 0) return false;
+  const VolumeScene& sc = *scene_;
+  render::Scene scene;
+  scene.volume = &sc.volume;
+  scene.gradients = &sc.gradients;
+  scene.second = &sc.second;
+  scene.occlusion = rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr;
+  scene.tf = tf::makeTable(transferFunction(rs, sc.volume), sc.volume.minValue, sc.volume.maxValue);
+  scene.tf2d = tf::TransferFunction2D{rs.tf2dWidgets};
+  render::BrickGrid bricks = sc.bricks;  // classified by this TF, as a render does
+  render::classifyBricks(bricks, scene.tf);
+  scene.bricks = &bricks;
+  scene.skipBound = &sc.skipBound;
+  const auto cam = render::cameraFromAngles(sc.volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  const render::Ray ray = cam.ray(static_cast<float>(px.x), static_cast<float>(px.y), w, h);
+  const render::RenderSettings& s = rs.render;
+  out = render::traceRay(scene, s, ray, s.jitter ? render::jitterOffset(px.x, px.y, s.jitterSeed) : 0.0f);
+  return true;
+}
+
 bool VolumeView::probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, glm::vec3& pos, float& value) const {
   if (!scene_ || w <= 0 || h <= 0) return false;
   render::Scene sc;

@@ -12,6 +12,7 @@
 #include "views/gpu_raycaster.h"
 #include "views/view.h"
 #include "vislab/io/volume_io.h"
+#include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/volume/histogram.h"
 
@@ -100,6 +101,9 @@ class VolumeView : public LabView {
   static tf::TransferFunction1D transferFunction(const RaycasterSettings& rs, const volume::Volume& v);
   // First hit under the cursor (view pixels, origin top-left): position and value, for the probe.
   bool probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, glm::vec3& pos, float& value) const;
+  // The CPU ray of view pixel px (w x h, as `vislab render --size WxH --trace-pixel` casts it) recorded sample
+  // by sample with this render's scene; false without a volume.
+  bool trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out) const;
   // The 2D histogram (log) as a texture for the 2D TF editor; 0 when no volume is loaded.
   GLuint histogram2dTexture() const { return hist2d_ ? hist2d_->id() : 0; }
   // The value x second-derivative histogram (log) as a texture: the third projection.

@@ -313,3 +313,21 @@ TEST_CASE("gui: a ShaderToy shader that does not compile at start: the window st
     }
   CHECK(red > 50u);
 }
+
+TEST_CASE("gui: --trace-pixel opens the Ray panel with the recorded ray; a bad pixel is refused") {
+  const std::string session = tmp("ray_gui.json");
+  std::ofstream(session) << R"({"view": "volume", "raycaster": {"volume": "builtin:ct-phantom:48", "jitter": false}})";
+  const auto traced = shot("--session " + session + " --frames 3 --trace-pixel 400,300", "ray_traced.png");
+  const auto plain = shot("--session " + session + " --frames 3", "ray_plain.png");
+  // The panel column shows the plot (a dark box with curves) where the plain run shows closed headers.
+  CHECK(spread(traced, 10, 380, 360, 560) > 10.0);
+  size_t differing = 0;
+  for (int y = 330; y < 700; ++y)
+    for (int x = 0; x < 370; ++x)
+      differing +=
+          traced.rgba[(static_cast<size_t>(y) * 1280 + x) * 4] != plain.rgba[(static_cast<size_t>(y) * 1280 + x) * 4];
+  CHECK(differing > 20000u);
+  const auto bad = runVislab("--session " + session + " --frames 1 --trace-pixel 3");
+  CHECK(bad.code == 1);
+  CHECK(bad.output.find("error: --trace-pixel 3: expected X,Y") != std::string::npos);
+}

@@ -503,3 +503,18 @@ TEST_CASE("Blinn-Phong: the half-vector highlight, worked by hand") {
   // It differs from Phong's reflected-light highlight at the same angles.
   CHECK(r::shadePhong(c, n, l, v, m).x != doctest::Approx(got.x));
 }
+
+TEST_CASE("camera: project is the inverse of ray, perspective and orthographic") {
+  for (bool ortho : {false, true}) {
+    const auto cam = r::cameraFromAngles({30, 20, 10}, 35.0f, 25.0f, 1.3f, ortho, 64, 48);
+    for (glm::vec2 px : {glm::vec2(0, 0), glm::vec2(63, 47), glm::vec2(17.25f, 30.5f)}) {
+      const r::Ray ray = cam.ray(px.x, px.y, 64, 48);
+      glm::vec2 back;
+      REQUIRE(cam.project(ray.origin + 40.0f * ray.direction, 64, 48, back));
+      CHECK(back.x == doctest::Approx(px.x).epsilon(1e-4));
+      CHECK(back.y == doctest::Approx(px.y).epsilon(1e-4));
+    }
+    glm::vec2 behind;
+    if (!ortho) CHECK(!cam.project(cam.eye() - 5.0f * cam.forward, 64, 48, behind));
+  }
+}

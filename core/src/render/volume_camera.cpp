@@ -17,6 +17,24 @@ Ray VolumeCamera::ray(float px, float py, int w, int h) const {
   return {eye(), glm::normalize(forward * focalPixels(h) + right * u + up * v)};
 }
 
+bool VolumeCamera::project(glm::vec3 p, int w, int h, glm::vec2& px) const {
+  const glm::vec3 right = glm::normalize(glm::cross(forward, up));
+  const glm::vec3 d = p - (target - forward * distance);
+  float u = glm::dot(d, right), v = glm::dot(d, up);
+  if (ortho) {
+    const float s = orthoPixel / zoom;
+    u /= s;
+    v /= s;
+  } else {
+    const float z = glm::dot(d, forward);
+    if (z <= 1e-6f) return false;
+    u *= focalPixels(h) / z;
+    v *= focalPixels(h) / z;
+  }
+  px = {u + 0.5f * static_cast<float>(w) - 0.5f, 0.5f * static_cast<float>(h) - v - 0.5f};
+  return true;
+}
+
 float VolumeCamera::focalPixels(int h) const {
   return 0.5f * static_cast<float>(h) / std::tan(0.5f * fovYDeg * 3.14159265f / 180.0f);
 }

@@ -29,6 +29,9 @@ struct VolumeCamera {
   float focalPixels(int h) const;
   // The ray through the centre of pixel (px, py) of a w x h image, row 0 at the top.
   Ray ray(float px, float py, int w, int h) const;
+  // The inverse: the pixel (px, py) whose ray passes through p (ray(px, py) for the returned values); false
+  // when p is not in front of a perspective eye.
+  bool project(glm::vec3 p, int w, int h, glm::vec2& px) const;
   // Looks at the volume centre from the course's distance (the largest dimension); for orthographic
   // views the pixel size makes the volume fit: with w x h equal to the volume's extent across the view,
   // pixel centres fall on voxel centres.
