@@ -16,6 +16,9 @@ namespace vislab::app {
 using nlohmann::json;
 
 namespace {
+// The pass inspector's passes (ShadertoySettings::shownPass).
+const std::string kPassNames[] = {"image", "bufferA", "bufferB", "bufferC", "bufferD"};
+
 // An enum's name in a session, and back: an unknown name or a wrong type keeps the value, with a warning.
 template <typename E>
 std::string enumName(E e, const fields::EnumNames& names) {
@@ -258,7 +261,9 @@ json viewJson(const ViewSettings& s) {
         {"uniforms", s.shadertoy.uniforms},
         {"toggles", s.shadertoy.toggles},
         {"channels", channelsJson(s.shadertoy.channels)},
-        {"buffers", buffersJson(s.shadertoy.buffers)}}},
+        {"buffers", buffersJson(s.shadertoy.buffers)},
+        {"shownPass", kPassNames[std::clamp(s.shadertoy.shownPass, 0, 4)]},
+        {"markInvalid", s.shadertoy.markInvalid}}},
   };
 }
 
@@ -297,6 +302,18 @@ void shadertoyFrom(const json& j, ViewSettings& s, const std::string& prefix, st
   const json& st = sub(j, "shadertoy");
   str(st, "file", s.shadertoy.file);
   flag(st, "paused", s.shadertoy.paused);
+  flag(st, "markInvalid", s.shadertoy.markInvalid);
+  if (st.contains("shownPass")) {
+    const auto it = st["shownPass"].is_string()
+                        ? std::find(std::begin(kPassNames), std::end(kPassNames), st["shownPass"].get<std::string>())
+                        : std::end(kPassNames);
+    if (it != std::end(kPassNames))
+      s.shadertoy.shownPass = static_cast<int>(it - std::begin(kPassNames));
+    else
+      warnings.push_back("session key '" + prefix + "shadertoy.shownPass': " + st["shownPass"].dump() +
+                         " is not image, bufferA, bufferB, bufferC or bufferD; kept " +
+                         kPassNames[s.shadertoy.shownPass]);
+  }
   num(st, "time", s.shadertoy.time);
   if (st.contains("uniforms") && st["uniforms"].is_object())
     for (auto it = st["uniforms"].begin(); it != st["uniforms"].end(); ++it) {

@@ -135,6 +135,8 @@ struct ShadertoySettings {
   std::map<std::string, bool> toggles;                      // @toggle defines switched on or off
   std::array<ChannelSettings, 4> channels;                  // iChannel0..3 of the image pass
   std::array<BufferPass, 4> buffers;                        // Buffer A..D
+  int shownPass = 0;         // pass inspector: what the view shows, 0 the image, 1..4 Buffer A..D
+  bool markInvalid = false;  // pass inspector: NaN, Inf and values outside 0..1 in loud colours
 };
 
 // The settings a view draws with (everything besides the view choice and the simulation): what an A/B

@@ -12,8 +12,11 @@ uniform int showB;      // flicker: 1 while B is shown
 uniform float wipe;     // wipe position, fraction of the width
 uniform float gain;     // difference amplification
 
+// A side's colour as its 8-bit picture holds it: float targets (the ShaderToy image) are clamped and rounded, so
+// the difference is of what each side shows, as `vislab compare` measures the screenshots.
 vec3 fetch(sampler2D t, int bottomUp, vec2 uv) {
-  return texture(t, vec2(uv.x, bottomUp == 1 ? uv.y : 1.0 - uv.y)).rgb;
+  vec3 c = texture(t, vec2(uv.x, bottomUp == 1 ? uv.y : 1.0 - uv.y)).rgb;
+  return floor(clamp(c, 0.0, 1.0) * 255.0 + 0.5) / 255.0;
 }
 
 void main() {

@@ -151,6 +151,13 @@ struct ShadertoyStatus {
   glm::vec4 pixel{0.0f};
   std::string generatedSource;  // what the compiler gets
   std::string shaderRoot;       // the folder relative file names start from
+  // The pass inspector: every pass's float value under the cursor, and the shown pass's invalid pixels.
+  struct PassValue {
+    std::string pass;
+    glm::vec4 value{0.0f};
+  };
+  std::vector<PassValue> passValues;
+  size_t nanPixels = 0, infPixels = 0, belowPixels = 0, abovePixels = 0;
 };
 // The built-in shader editor's text (owned by the lab; not part of a session).
 struct ShaderEditorState {

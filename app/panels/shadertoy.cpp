@@ -70,6 +70,25 @@ bool annotationWidgets(ShadertoySettings& s, const std::vector<glsl::Annotation>
   }
   return toggled;
 }
+// The pass inspector: which pass the view shows, the invalid-pixel marks and counts, every pass's floats under
+// the cursor.
+void drawPassInspector(ShadertoySettings& s, const ShadertoyStatus& st) {
+  if (!ImGui::TreeNode("Pass inspector")) return;
+  static constexpr const char* kPasses[] = {"Image", "Buffer A", "Buffer B", "Buffer C", "Buffer D"};
+  ImGui::Combo("show", &s.shownPass, kPasses, 5);
+  helpMarker("The view shows this pass's float target (a Buffer's latest output) instead of the image.");
+  ImGui::Checkbox("mark NaN / Inf / out of range", &s.markInvalid);
+  helpMarker("Magenta: NaN, yellow: Inf, cyan: below 0, orange: above 1 (in r, g or b) in the shown pass.");
+  if (s.markInvalid)
+    ImGui::Text("NaN %zu  Inf %zu  < 0: %zu  > 1: %zu pixels", st.nanPixels, st.infPixels, st.belowPixels,
+                st.abovePixels);
+  for (const auto& p : st.passValues)
+    ImGui::Text("%-9s %.4g %.4g %.4g %.4g", p.pass.c_str(), p.value.x, p.value.y, p.value.z, p.value.w);
+  if (st.passValues.empty()) ImGui::TextDisabled("hover the view: each pass's value at that pixel");
+  ImGui::TextDisabled("pause and Step to follow a feedback buffer frame by frame");
+  ImGui::TreePop();
+}
+
 // One iChannel: its source and ShaderToy's sampler settings.
 void channelWidgets(int k, ChannelSettings& c) {
   ImGui::PushID(k);
@@ -233,6 +252,7 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
   if (status.inspected)
     ImGui::Text("pixel under the cursor: %.0f %.0f %.0f %.0f", status.pixel.x, status.pixel.y, status.pixel.z,
                 status.pixel.w);
+  drawPassInspector(s, status);
   drawPassWidgets(s);
   if (status.error != editor.lastError) {  // a new compile error: open the editor to show it at its line
     editor.lastError = status.error;

@@ -90,6 +90,14 @@ void drawShadertoy(PanelContext& c) {
   st.annotations = &view.annotations();
   st.inspected = lab.state().view == ViewKind::ShaderToy && lab.viewInput.hovered &&
                  view.inspect(sideInput(lab, lab.viewInput).mouse, st.pixel);
+  if (st.inspected)
+    for (const auto& p : view.passValues(sideInput(lab, lab.viewInput).mouse))
+      st.passValues.push_back({p.pass, p.value});
+  const auto& counts = view.invalidCounts();
+  st.nanPixels = counts.nan;
+  st.infPixels = counts.inf;
+  st.belowPixels = counts.below;
+  st.abovePixels = counts.above;
   st.generatedSource = view.generatedSource();
   st.shaderRoot = lab.opt.shaderRoot;
   const auto req = drawShadertoyPanel(s, st, lab.shaderEditor, lab.model.shadertoyTime);

@@ -4,12 +4,19 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 
 namespace vislab::app {
+
+ShadertoyView::ShadertoyView(std::string shaderRoot)
+    : root_(std::move(shaderRoot)),
+      inspectProgram_(
+          "pass inspector", root_,
+          {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/pass_inspect.frag"}}) {}
 
 ShadertoyView::~ShadertoyView() {
   if (!watcher_) return;
@@ -176,6 +183,66 @@ bool ShadertoyView::inspect(glm::vec2 px, glm::vec4& rgba) const {
   return true;
 }
 
+std::vector<ShadertoyView::PassValue> ShadertoyView::passValues(glm::vec2 px) const {
+  std::vector<PassValue> out;
+  auto read = [&](const gl::Framebuffer& f, const std::string& name) {
+    const int x = static_cast<int>(px.x), y = f.height() - 1 - static_cast<int>(px.y);
+    if (x < 0 || y < 0 || x >= f.width() || y >= f.height()) return;
+    glm::vec4 v(0.0f);
+    f.bind();
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, &v.x);
+    out.push_back({name, v});
+  };
+  read(fbo_, "Image");
+  for (int i = 0; i < 4; ++i)
+    if (passes_[i].front && passes_[i].program && passes_[i].program->valid())
+      read(*passes_[i].front, std::string("Buffer ") + static_cast<char>('A' + i));
+  gl::Framebuffer::unbind();
+  return out;
+}
+
+namespace {
+// Counts the shown pass's invalid pixels on the CPU (the same tests the shader marks with).
+ShadertoyView::InvalidCounts countInvalid(const gl::Framebuffer& f) {
+  ShadertoyView::InvalidCounts n;
+  std::vector<float> px(static_cast<size_t>(f.width()) * f.height() * 4);
+  f.bind();
+  glReadPixels(0, 0, f.width(), f.height(), GL_RGBA, GL_FLOAT, px.data());
+  for (size_t i = 0; i < px.size(); i += 4) {
+    bool nan = false, inf = false, below = false, above = false;
+    for (int c = 0; c < 4; ++c) {
+      nan |= std::isnan(px[i + c]);
+      inf |= std::isinf(px[i + c]);
+      below |= c < 3 && px[i + c] < 0.0f;
+      above |= c < 3 && px[i + c] > 1.0f;
+    }
+    n.nan += nan;
+    n.inf += !nan && inf;
+    n.below += !nan && !inf && below;
+    n.above += !nan && !inf && !below && above;
+  }
+  return n;
+}
+}  // namespace
+
+void ShadertoyView::drawInspector(const ShadertoySettings& s, int w, int h) {
+  const int k = std::clamp(s.shownPass, 0, 4);
+  const gl::Framebuffer* src = k == 0 ? &fbo_ : passes_[k - 1].front.get();
+  inspecting_ = (k != 0 || s.markInvalid) && src && inspectProgram_.valid();
+  counts_ = {};
+  if (!inspecting_) return;
+  if (s.markInvalid) counts_ = countInvalid(*src);
+  shown_.resize(w, h);
+  shown_.bind();
+  inspectProgram_.use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, src->colorTexture());
+  inspectProgram_.set("src", 0);
+  inspectProgram_.set("mark", s.markInvalid ? 1 : 0);
+  pass_.draw();
+  gl::Framebuffer::unbind();
+}
+
 std::string ShadertoyView::generatedSource() const {
   if (!program_ || program_->sources().size() < 2) return {};
   return program_->sources()[1].text;
@@ -291,6 +358,7 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   if (program_) setChannels(s.channels);
   if (!program_ || !program_->valid()) {
     gl::Framebuffer::unbind();
+    drawInspector(s, w, h);  // a buffer can still be inspected
     return;
   }
   const auto& P = *program_;
@@ -300,6 +368,7 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   setAnnotatedUniforms(P, s, inputs.render);
   pass_.draw();
   gl::Framebuffer::unbind();
+  drawInspector(s, w, h);
 }
 
 }  // namespace vislab::app

@@ -31,7 +31,7 @@ struct ChannelInputs {
 // inputs; the prolog (shaders/shadertoy_prolog.glsl) declares them and calls mainImage.
 class ShadertoyView : public LabView {
  public:
-  explicit ShadertoyView(std::string shaderRoot) : root_(std::move(shaderRoot)) {}
+  explicit ShadertoyView(std::string shaderRoot);
   ~ShadertoyView();
   ShadertoyView(const ShadertoyView&) = delete;
   ShadertoyView& operator=(const ShadertoyView&) = delete;
@@ -62,11 +62,25 @@ class ShadertoyView : public LabView {
   const std::vector<glsl::Annotation>& annotations();
   // RGBA (0..255) of the pixel under the cursor in the last frame, when the cursor is over the view.
   bool inspect(glm::vec2 px, glm::vec4& rgba) const;
+  // The pass inspector: every pass's float value at view pixel px ("Image", "Buffer A", ...; the enabled ones).
+  struct PassValue {
+    std::string pass;
+    glm::vec4 value;
+  };
+  std::vector<PassValue> passValues(glm::vec2 px) const;
+  // How many pixels of the shown pass were NaN, Inf, below 0 and above 1 (in r, g or b) in the last frame
+  // (counted while marking).
+  struct InvalidCounts {
+    size_t nan = 0, inf = 0, below = 0, above = 0;
+  };
+  const InvalidCounts& invalidCounts() const { return counts_; }
   // The source the compiler gets (the lab's prolog, the shader, its includes), for "show generated source".
   std::string generatedSource() const;
   const gl::Framebuffer& target() const { return fbo_; }
-  // The image pass (its program, and the buffers', are watched through setFile and the passes).
-  SidePicture picture() const override { return {fbo_.colorTexture(), true}; }
+  // The image pass, or the pass inspector's picture (its program, and the buffers', are watched through
+  // setFile and the passes).
+  SidePicture picture() const override { return {inspecting_ ? shown_.colorTexture() : fbo_.colorTexture(), true}; }
+  std::vector<gl::Program*> programs() override { return {&inspectProgram_}; }
 
  private:
   // A Buffer pass: its program and two float targets (front: the latest output, back: drawn into).
@@ -92,7 +106,12 @@ class ShadertoyView : public LabView {
   std::map<std::string, std::string> imageErrors_;
   gl::Texture colormapTex_{GL_TEXTURE_2D}, fieldTex_{GL_TEXTURE_2D}, volumeTex_{GL_TEXTURE_3D};
   const void* uploadedVolume_ = nullptr;
-  gl::Framebuffer fbo_;
+  void drawInspector(const ShadertoySettings& s, int w, int h);  // the shown pass, marked, into shown_
+  gl::Framebuffer fbo_{GL_RGBA32F};  // the image pass: float, so NaN and Inf stay visible to the inspector
+  gl::Framebuffer shown_;            // the pass inspector's picture
+  gl::Program inspectProgram_;
+  bool inspecting_ = false;
+  InvalidCounts counts_;
   gl::FullscreenPass pass_;
   glm::vec4 mouse_{0.0f};
   std::vector<glsl::Annotation> annotations_;

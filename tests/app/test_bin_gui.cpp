@@ -331,3 +331,30 @@ TEST_CASE("gui: --trace-pixel opens the Ray panel with the recorded ray; a bad p
   CHECK(bad.code == 1);
   CHECK(bad.output.find("error: --trace-pixel 3: expected X,Y") != std::string::npos);
 }
+
+TEST_CASE("gui: the pass inspector marks exactly the pixels a shader makes NaN, Inf, negative or above 1") {
+  const std::string shader = tmp("invalid.glsl"), session = tmp("invalid.json"), out = tmp("invalid.png");
+  writeText(shader, R"(void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+  float x = fragCoord.x;
+  fragColor = vec4(0.25, 0.5, 0.75, 1.0);
+  if (x < 10.0) fragColor.r = uintBitsToFloat(0x7fc00000u);       // NaN
+  else if (x < 20.0) fragColor.g = uintBitsToFloat(0x7f800000u);  // +Inf
+  else if (x < 30.0) fragColor.b = -0.5;
+  else if (x < 40.0) fragColor.r = 2.0;
+}
+)");
+  writeText(session, R"({"view": "shadertoy", "shadertoy": {"file": ")" + shader + R"(", "markInvalid": true}})");
+  const auto r = runVislab("--session " + session + " --frames 2 --size 640x400 --screenshot-view --screenshot " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+  REQUIRE(img.width > 60);
+  size_t wrong = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const uint8_t* p = pixel(img, x, y);
+      const int expected[5][3] = {{255, 0, 255}, {255, 255, 0}, {0, 255, 255}, {255, 128, 0}, {64, 128, 191}};
+      const int* e = expected[std::min(x / 10, 4)];
+      wrong += std::abs(p[0] - e[0]) > 1 || std::abs(p[1] - e[1]) > 1 || std::abs(p[2] - e[2]) > 1;
+    }
+  CHECK(wrong == 0u);
+}

@@ -22,6 +22,8 @@ TEST_CASE("session: round trip keeps every changed setting") {
   a.a().colormap.mapping.scaling = vislab::color::Scaling::Log;
   a.a().colormap.mapping.belowColor = {0.25f, 0.5f, 0.75f};
   a.a().shadertoy.file = "x.glsl";
+  a.a().shadertoy.shownPass = 3;
+  a.a().shadertoy.markInvalid = true;
   a.a().raycaster.dragFps = 45.0f;
   a.a().raycaster.dragCoarseStep = false;
   AppState b;
@@ -39,6 +41,9 @@ TEST_CASE("session: round trip keeps every changed setting") {
   CHECK(b.a().colormap.mapping.scaling == vislab::color::Scaling::Log);
   CHECK(b.a().colormap.mapping.belowColor.g == 0.5f);
   CHECK(b.a().shadertoy.file == "x.glsl");
+  CHECK(b.a().shadertoy.shownPass == 3);  // "bufferC"
+  CHECK(b.a().shadertoy.markInvalid);
+  CHECK(sessionToJson(a).find("\"shownPass\": \"bufferC\"") != std::string::npos);
   CHECK(b.a().raycaster.dragFps == 45.0f);
   CHECK_FALSE(b.a().raycaster.dragCoarseStep);
 }
@@ -70,6 +75,12 @@ TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON thro
   CHECK(warnings[1].find("'shadertoy.channels[1].filter': 3 is not nearest, linear or mipmap; kept linear") !=
         std::string::npos);
   CHECK(warnings[2].find("'compare.b.shadertoy.buffers[0].channels[0].source'") != std::string::npos);
+  warnings.clear();
+  sessionFromJson(R"({"shadertoy": {"shownPass": "bufferQ"}})", "mem", s, warnings);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0] ==
+        "session key 'shadertoy.shownPass': \"bufferQ\" is not image, bufferA, bufferB, bufferC or "
+        "bufferD; kept image");
 }
 #endif
 
