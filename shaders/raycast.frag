@@ -180,6 +180,35 @@ bool intersectBox(vec3 o, vec3 d, vec3 lo, vec3 hi, out float t0, out float t1) 
   return t0 <= t1;
 }
 
+// TRACE: the ray inspector's variant. The target is (2 N + 1) x 1 texels for the one pixel tracePixel: texel k
+// holds sample k's (t, value, opacity, 1), texel N + k its accumulation (premultiplied colour and opacity), the
+// last (stop: 0 left the box, 1 early termination, 2 hit, 3 the maximum; its t; the sample count; 1); texels
+// past the last sample stay 0. Each fragment marches the whole ray and keeps the sample of its index
+// (render::traceRay records the CPU's). Composite, 2D TF, MIP and iso record; the other modes give no samples.
+#ifdef TRACE
+uniform vec2 tracePixel;
+uniform int traceSamples;  // N
+int traceIndex = 0, traceCount = 0;
+bool traceAccumulation = false, traceStopRow = false, traceEnded = false;
+vec4 traceOut = vec4(0.0);
+float traceStop = 0.0, traceStopT = 0.0;
+void traceSample(float t, float value, float alpha, vec4 acc) {
+  if (traceCount == traceIndex && !traceStopRow) traceOut = traceAccumulation ? acc : vec4(t, value, alpha, 1.0);
+  ++traceCount;
+}
+void traceEnd(float why, float t) {  // the first call says why the ray stopped
+  if (traceEnded) return;
+  traceEnded = true;
+  traceStop = why;
+  traceStopT = t;
+}
+#define TRACE_SAMPLE(t, v, a, acc) traceSample(t, v, a, acc)
+#define TRACE_END(why, t) traceEnd(why, t)
+#else
+#define TRACE_SAMPLE(t, v, a, acc)
+#define TRACE_END(why, t)
+#endif
+
 // One ray's march, as render::castRay's: the ray, its visible range [t0, t1], the first sample's t, the step s
 // and the jitter j. One function per mode with the CPU's names; only the variant's mode is compiled.
 struct March {
@@ -219,9 +248,11 @@ vec4 castMipBound(March m) {
     vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
     float k = vb.g <= best ? jump : 1.0;
     best = max(best, vb.r);
+    TRACE_SAMPLE(t, vb.r, 0.0, grey(best));
     t += k * m.s;
     tc += k * dtc;
   }
+  TRACE_END(0.0, m.t1);
   return grey(best);
 }
 #elif MODE == MODE_MIP
@@ -245,11 +276,17 @@ vec4 castMip(March m) {
       }
     }
 #endif
-    best = max(best, sampleAt(m.o + t * m.d, tc));
+    float v = sampleAt(m.o + t * m.d, tc);
+    best = max(best, v);
+    TRACE_SAMPLE(t, v, 0.0, grey(best));
 #ifndef SKIP_BRICKS
-    if (best >= valueMax) break;  // with bricks, every later brick is skipped once the maximum is reached
+    if (best >= valueMax) {  // with bricks, every later brick is skipped once the maximum is reached
+      TRACE_END(3.0, t);
+      break;
+    }
 #endif
   }
+  TRACE_END(0.0, m.t1);
   return grey(best);
 }
 #endif
@@ -279,11 +316,16 @@ float bisectIso(March m, float a, float b) {
 vec4 castIso(March m, vec4 bg) {
   float prevT = m.t;
   for (float t = m.t; t <= m.t1; prevT = t, t += m.s) {
-    if (sampleVolume(m.o + t * m.d) < isoValue) continue;
+    float v = sampleVolume(m.o + t * m.d);
+    TRACE_SAMPLE(t, v, v < isoValue ? 0.0 : 1.0, vec4(0.0, 0.0, 0.0, v < isoValue ? 0.0 : 1.0));
+    if (v < isoValue) continue;
     bool refine = bisection == 1 && t > m.t0 + m.j * m.s;
-    vec3 hit = m.o + (refine ? bisectIso(m, prevT, t) : t) * m.d;
+    float hitT = refine ? bisectIso(m, prevT, t) : t;
+    vec3 hit = m.o + hitT * m.d;
+    TRACE_END(2.0, hitT);
     return vec4(ambient(shade(isoColor, hit, m.d), hit), 1.0);
   }
+  TRACE_END(0.0, m.t1);
   return bg;
 }
 #endif
@@ -377,25 +419,38 @@ vec4 castComposite(March m) {
       tc += (jump - 1.0) * dtc;
       continue;
     }
-    vec4 c = classify(vb.r, p);
+    float v = vb.r;
 #else
-    vec4 c = classify(sampleAt(p, tc), p);
+    float v = sampleAt(p, tc);
 #endif
+    vec4 c = classify(v, p);
 #if SHADING != SHADING_NONE || defined(ILLUSTRATE) || defined(AMBIENT) || defined(DEPTH_CUE)
-    if (c.a <= 0.0) continue;  // spares the lighting; unlit, a transparent sample adds nothing anyway
+    if (c.a <= 0.0) {  // spares the lighting; unlit, a transparent sample adds nothing anyway
+      TRACE_SAMPLE(t, v, 0.0, vec4(C, A));
+      continue;
+    }
 #endif
     vec4 ca = compositeSample(c, p, m.d, (t - m.t0) * depthScale, s);
     C += (1.0 - A) * ca.a * ca.rgb;
     A += (1.0 - A) * ca.a;
-    if (A > earlyTermination) break;
+    TRACE_SAMPLE(t, v, ca.a, vec4(C, A));
+    if (A > earlyTermination) {
+      TRACE_END(1.0, t);
+      break;
+    }
   }
+  TRACE_END(0.0, m.t1);
   return vec4(C + (1.0 - A) * background, A);
 }
 #endif
 
 // The pixel's ray (VolumeCamera::ray): gl_FragCoord has y up; the CPU image has row 0 at the top.
 void pixelRay(out vec2 px, out vec3 o, out vec3 d) {
+#ifdef TRACE
+  px = tracePixel;
+#else
   px = vec2(gl_FragCoord.x - 0.5, imageSize.y - gl_FragCoord.y - 0.5);
+#endif
   float u = (px.x + 0.5) - 0.5 * imageSize.x, v = 0.5 * imageSize.y - (px.y + 0.5);
   if (camOrtho == 1) {
     o = camTarget - camForward * camDistance + camRight * (u * camPixel) + camUp * (v * camPixel);
@@ -423,6 +478,12 @@ bool visibleRange(vec3 o, vec3 d, out float t0, out float t1) {
 }
 
 void main() {
+#ifdef TRACE
+  int texel = int(gl_FragCoord.x);
+  traceAccumulation = texel >= traceSamples;
+  traceStopRow = texel == 2 * traceSamples;
+  traceIndex = traceAccumulation ? texel - traceSamples : texel;
+#endif
   vec2 px;
   vec3 o, d;
   pixelRay(px, o, d);
@@ -430,6 +491,9 @@ void main() {
   float t0, t1;
   if (!visibleRange(o, d, t0, t1)) {
     fragColor = bg;
+#ifdef TRACE
+    fragColor = vec4(0.0);
+#endif
     return;
   }
   float s = stepSize > 1e-4 ? stepSize : 1.0;
@@ -451,4 +515,7 @@ void main() {
   fragColor = castComposite(m);
 #endif
   fragColor.a = 1.0;  // composited over the background: opaque (the CPU's .npy keeps A; see README)
+#ifdef TRACE
+  fragColor = traceStopRow ? vec4(traceStop, traceStopT, float(traceCount), 1.0) : traceOut;
+#endif
 }

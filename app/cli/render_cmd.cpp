@@ -150,8 +150,41 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
   if (!d.compactGradients.empty()) sc.compactGradients = &d.compactGradients;
 }
 
+// --trace-pixel X,Y --trace-out F: the pixel, checked against the image and the file's extension.
+glm::ivec2 tracePixelOf(const RenderOpts& o, int w, int h) {
+  int x = 0, y = 0;
+  char rest = 0;
+  if (std::sscanf(o.tracePixel.c_str(), "%d,%d%c", &x, &y, &rest) != 2)
+    throw Error("--trace-pixel " + o.tracePixel, "expected X,Y (column, row from the top)");
+  if (x < 0 || y < 0 || x >= w || y >= h)
+    throw Error("--trace-pixel " + o.tracePixel, "outside the " + o.size + " image");
+  const std::string ext = io::detail::extensionOf(o.traceOut);
+  if (ext != ".csv" && ext != ".json") throw Error("--trace-out " + o.traceOut, "write .csv or .json");
+  return {x, y};
+}
+
+void writeTrace(const std::string& path, const render::RayTrace& trace) {
+  const std::string text =
+      io::detail::extensionOf(path) == ".csv" ? render::rayTraceCsv(trace) : render::rayTraceJson(trace);
+  io::writeFileAtomic(path, text.data(), text.size());
+}
+
+// The CPU ray caster's ray through pixel px, recorded sample by sample.
+render::RayTrace traceCpu(const SceneData& d, const render::RenderSettings& s, const render::VolumeCamera& cam,
+                          glm::ivec2 px, int w, int h) {
+  const render::Ray ray = cam.ray(static_cast<float>(px.x), static_cast<float>(px.y), w, h);
+  return render::traceRay(d.scene, s, ray, s.jitter ? render::jitterOffset(px.x, px.y, s.jitterSeed) : 0.0f);
+}
+
+// A pixel the GPU records (--backend gpu --trace-pixel) and where its record goes.
+struct GpuTrace {
+  bool on = false;
+  glm::ivec2 pixel{0};
+  std::string path;
+};
+
 render::Image renderOnGpu(const SceneData& d, const render::RenderSettings& s, const render::VolumeCamera& cam, int w,
-                          int h, int repeat) {
+                          int h, int repeat, const GpuTrace& trace) {
   HiddenContext ctx;
   char* root = std::getenv("VISLAB_ROOT");
   app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);
@@ -159,6 +192,12 @@ render::Image renderOnGpu(const SceneData& d, const render::RenderSettings& s, c
   gpu.setVolume(d.volume, d.gradients, d.scene.second, 0, d.bound.empty() ? nullptr : &d.bound);
   gpu.setOcclusion(d.scene.occlusion, 1);
   gpu.setBricks(&d.bricks, 1);
+  if (trace.on) {
+    render::RayTrace t;
+    if (!gpu.trace(s, cam, d.scene.tf, d.scene.tf2d, w, h, trace.pixel, t))
+      throw Error("shaders/raycast.frag (TRACE)", gpu.traceProgram().error());
+    writeTrace(trace.path, t);
+  }
   timedRepeat("render", repeat, [&] {
     gpu.render(s, cam, d.scene.tf, d.scene.tf2d, w, h);
     glFinish();  // the time of the whole frame, not of queuing it
@@ -179,24 +218,6 @@ void writeImage(const std::string& path, const render::Image& img) {
   }
 }
 
-// --trace-pixel X,Y --trace-out F: the CPU ray caster's ray through pixel (X, Y) recorded sample by sample.
-void writeTrace(const RenderOpts& o, const SceneData& d, const render::RenderSettings& s,
-                const render::VolumeCamera& cam, int w, int h) {
-  int x = 0, y = 0;
-  char rest = 0;
-  if (std::sscanf(o.tracePixel.c_str(), "%d,%d%c", &x, &y, &rest) != 2)
-    throw Error("--trace-pixel " + o.tracePixel, "expected X,Y (column, row from the top)");
-  if (x < 0 || y < 0 || x >= w || y >= h)
-    throw Error("--trace-pixel " + o.tracePixel, "outside the " + o.size + " image");
-  const std::string ext = io::detail::extensionOf(o.traceOut);
-  if (ext != ".csv" && ext != ".json") throw Error("--trace-out " + o.traceOut, "write .csv or .json");
-  const render::Ray ray = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
-  const render::RayTrace trace =
-      render::traceRay(d.scene, s, ray, s.jitter ? render::jitterOffset(x, y, s.jitterSeed) : 0.0f);
-  const std::string text = ext == ".csv" ? render::rayTraceCsv(trace) : render::rayTraceJson(trace);
-  io::writeFileAtomic(o.traceOut, text.data(), text.size());
-}
-
 void runRender(const RenderOpts& o, const CLI::App* sub) {
   int w = 0, h = 0;
   if (!parseSize(o.size, w, h, 1, 16384)) throw Error("--size " + o.size, "expected WxH, e.g. 512x512");
@@ -215,14 +236,21 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   const render::VolumeCamera cam =
       o.view.empty() ? render::cameraFromAngles(dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h)
                      : render::cameraFromView(dims, o.view, rs.zoom, rs.ortho, w, h);
-  if (!o.traceOut.empty()) writeTrace(o, d, s, cam, w, h);
-  if (o.out.empty()) return;
+  GpuTrace gpuTrace;
+  if (!o.traceOut.empty()) {
+    const glm::ivec2 px = tracePixelOf(o, w, h);
+    if (rs.gpu)
+      gpuTrace = {true, px, o.traceOut};  // recorded by the GPU's TRACE variant in renderOnGpu
+    else
+      writeTrace(o.traceOut, traceCpu(d, s, cam, px, w, h));
+  }
+  if (o.out.empty() && !gpuTrace.on) return;
   render::Image img;
   if (rs.gpu)
-    img = renderOnGpu(d, s, cam, w, h, o.repeat);
+    img = renderOnGpu(d, s, cam, w, h, o.repeat, gpuTrace);
   else
     timedRepeat("render", o.repeat, [&] { render::renderImage(d.scene, s, cam, w, h, img); });
-  writeImage(o.out, img);
+  if (!o.out.empty()) writeImage(o.out, img);
 }
 }  // namespace
 
@@ -246,7 +274,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
                   "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
   sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
   sub->add_option("--trace-pixel", o->tracePixel,
-                  "X,Y: record the CPU ray of that pixel (column, row from the top) sample by sample");
+                  "X,Y: record the ray of that pixel (column, row from the top) sample by sample (with --backend gpu "
+                  "the GPU's: t, value, opacity and accumulation; composite, tf2d, mip and iso)");
   sub->add_option("--trace-out", o->traceOut,
                   "RAY.csv (t,x,y,z,value,r,g,b,a,alpha,acc_r,acc_g,acc_b,acc_a,gradient,skipped; last line "
                   "'# stop: <reason> at t=<t>') or RAY.json (with the skipped spans and the bisection)");

@@ -79,7 +79,9 @@ struct RayInspector {
   glm::ivec2 pixel{0};  // view pixel, row 0 at the top
   glm::ivec2 size{0};   // the view (side) size the rays were cast for
   std::array<render::RayTrace, 2> traces;
-  bool hasB = false;                          // traces[1] is B's ray
+  bool hasB = false;     // traces[1] is B's ray
+  render::RayTrace gpu;  // A's ray through the GPU ray caster (when A renders on the GPU)
+  bool hasGpu = false;
   float maxValue = 1.0f, maxGradient = 1.0f;  // plot normalisation (the volume's)
   glm::ivec3 dims{0};                         // the volume's, for the inset
   float azimuth = 0.0f, elevation = 0.0f;     // the view's camera (the inset looks from 90 degrees beside it)

@@ -85,6 +85,15 @@ void drawCurves(ImDrawList* dl, const PlotFrame& f, const render::RayTrace& tr, 
   }
 }
 
+// The GPU's samples as dots over the CPU's curves (the quantities the GPU records: value, opacity, accumulation).
+void drawGpuPoints(ImDrawList* dl, const PlotFrame& f, const RayInspector& st) {
+  const auto& series = plotSeries();
+  for (size_t k : {size_t(0), size_t(2), size_t(3), size_t(4)}) {
+    if (!st.shown[k]) continue;
+    for (const auto& s : st.gpu.samples) dl->AddCircle(f.at(s.t, series[k].value(s, st)), 2.0f, series[k].colour);
+  }
+}
+
 // The sample nearest to the mouse's t: the cursor line and its numbers in a tooltip.
 void hoverCursor(ImDrawList* dl, const PlotFrame& f, RayInspector& st) {
   const auto& samples = st.traces[0].samples;
@@ -121,6 +130,7 @@ void drawPlot(RayInspector& st) {
   drawMarks(dl, f, a);
   if (st.hasB) drawCurves(dl, f, st.traces[1], st, true);
   drawCurves(dl, f, a, st, false);
+  if (st.hasGpu) drawGpuPoints(dl, f, st);
   dl->AddRect(f.lo, f.hi, IM_COL32(120, 120, 120, 255));
   hoverCursor(dl, f, st);
   ImGui::TextDisabled("t %.1f .. %.1f (voxels)%s", t0, t1, st.hasB ? "; faint: B" : "");
@@ -160,6 +170,19 @@ void drawInset(const RayInspector& st) {
   if (tr.stop != render::RayStop::Missed) dl->AddCircleFilled(at(pos(tr.stopT)), 3.0f, IM_COL32(255, 60, 60, 255));
   if (st.cursor >= 0 && st.cursor < static_cast<int>(tr.samples.size()))
     dl->AddCircleFilled(at(tr.samples[st.cursor].p), 4.0f, IM_COL32(255, 255, 0, 255));
+}
+
+// The largest accumulated-opacity difference between the GPU's samples and the CPU's at the same t.
+float gpuDifference(const RayInspector& st) {
+  float worst = 0.0f;
+  const auto& cpu = st.traces[0].samples;
+  for (const auto& g : st.gpu.samples) {
+    const auto it = std::min_element(cpu.begin(), cpu.end(), [&](const auto& a, const auto& b) {
+      return std::abs(a.t - g.t) < std::abs(b.t - g.t);
+    });
+    if (it != cpu.end() && std::abs(it->t - g.t) < 1e-3f) worst = std::max(worst, std::abs(it->acc.w - g.acc.w));
+  }
+  return worst;
 }
 
 void drawLegend(RayInspector& st) {
@@ -207,6 +230,9 @@ void drawRayPanel(RayInspector& st) {
     ImGui::Text("B: %zu samples, stop: %s at t = %.2f", st.traces[1].samples.size(),
                 render::rayStopName(st.traces[1].stop), st.traces[1].stopT);
   if (!a.skipped.empty()) ImGui::TextDisabled("%zu spans skipped (grey)", a.skipped.size());
+  if (st.hasGpu)
+    ImGui::TextWrapped("GPU (circles): %zu samples, stop: %s at t = %.2f; largest accumulated-opacity difference %.4f",
+                       st.gpu.samples.size(), render::rayStopName(st.gpu.stop), st.gpu.stopT, gpuDifference(st));
   drawPlot(st);
   drawLegend(st);
   drawInset(st);

@@ -94,6 +94,7 @@ void updateRayInspector(Lab& lab, glm::ivec2 size) {
   ri.size = size;
   ri.hasB =
       comparing(lab) && lab.views(Side::B).volume().trace(lab.state().b().raycaster, px, size.x, size.y, ri.traces[1]);
+  ri.hasGpu = a.gpu && view.traceGpu(a, px, size.x, size.y, ri.gpu);
   ri.maxValue = view.scene()->volume.maxValue;
   ri.maxGradient = std::max(view.scene()->gradients.maxMagnitude, 1e-6f);
   ri.dims = view.scene()->volume.dims;

@@ -67,7 +67,9 @@ void setWidgetUniforms(const gl::Program& P, const tf::TransferFunction2D& tf2d)
 
 GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
     : program_("raycast", shaderRoot,
-               {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}) {}
+               {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}),
+      traceProgram_("raycast trace", shaderRoot,
+                    {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}) {}
 
 void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g,
                              const volume::SecondDerivativeVolume* second, unsigned revision,
@@ -179,6 +181,24 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
     gl::Framebuffer::unbind();
     return false;
   }
+  setDrawUniforms(program_, s, cam, tf, tf2d, w, h, bound);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glm::ivec4 rect;
+  const bool scissor = boxRect(s, cam, glm::vec3(dims_) - 1.0f, w, h, rect);
+  if (scissor) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect.x, h - rect.w, rect.z - rect.x, rect.w - rect.y);  // GL's rows run bottom-up
+  }
+  pass_.draw();
+  glDisable(GL_SCISSOR_TEST);
+  gl::Framebuffer::unbind();
+  return true;
+}
+
+void GpuRaycaster::setDrawUniforms(const gl::Program& P, const render::RenderSettings& s,
+                                   const render::VolumeCamera& cam, const tf::TfTable& tf,
+                                   const tf::TransferFunction2D& tf2d, int w, int h, bool bound) {
   tfTex_.upload(static_cast<int>(tf.entries.size()), 1, 1, GL_RGBA32F, GL_RGBA, GL_FLOAT, tf.entries.data());
   tfTex_.setFilter(GL_LINEAR);
   tfTex_.setWrap(GL_CLAMP_TO_EDGE);  // classify1D relies on it for values beyond the TF range
@@ -186,7 +206,6 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   gradientTex_.setFilter(GL_LINEAR);
   occlusionTex_.setFilter(GL_LINEAR);
   if (bound) uploadBoundTexture();
-  const auto& P = program_;
   P.use();
   setFieldUniforms(P, s);
   if (bound)
@@ -224,17 +243,49 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   P.set("material", s.material);
   setCameraUniforms(P, cam, w, h);
   setWidgetUniforms(P, tf2d);
+}
+
+bool GpuRaycaster::trace(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
+                         const tf::TransferFunction2D& tf2d, int w, int h, glm::ivec2 px, render::RayTrace& out) {
+  const render::MarchPlan plan = render::planSkipping(s, tf, skipBound_ != nullptr, hasBricks_);
+  traceProgram_.setProlog(render::gpuDefines(s, plan, hasOcclusion_) + "#define TRACE\n");
+  if (!traceProgram_.valid() || !uploadedVolume_) return false;
+  // N: every sample of the longest ray through the box (the diagonal over the step), and one texel more.
+  const float step = s.step > 1e-4f ? s.step : 1.0f;
+  const int n = static_cast<int>(glm::length(glm::vec3(dims_)) / step) + 2;
+  traceFbo_.resize(2 * n + 1, 1);
+  traceFbo_.bind();
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  traceProgram_.use();
+  setDrawUniforms(traceProgram_, s, cam, tf, tf2d, w, h, plan.boundJump);
+  traceProgram_.set("tracePixel", glm::vec2(px));
+  traceProgram_.set("traceSamples", n);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  glm::ivec4 rect;
-  const bool scissor = boxRect(s, cam, glm::vec3(dims_) - 1.0f, w, h, rect);
-  if (scissor) {
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(rect.x, h - rect.w, rect.z - rect.x, rect.w - rect.y);  // GL's rows run bottom-up
-  }
   pass_.draw();
-  glDisable(GL_SCISSOR_TEST);
+  std::vector<glm::vec4> texels(static_cast<size_t>(2 * n + 1));
+  glReadPixels(0, 0, 2 * n + 1, 1, GL_RGBA, GL_FLOAT, texels.data());
   gl::Framebuffer::unbind();
+  out = render::RayTrace{};
+  out.ray = cam.ray(static_cast<float>(px.x), static_cast<float>(px.y), w, h);
+  out.step = step;
+  const glm::vec4 stop = texels[2 * n];
+  const int count = std::min(static_cast<int>(stop.z), n);
+  for (int k = 0; k < count; ++k) {
+    render::RaySample r;
+    r.t = texels[k].x;
+    r.p = out.ray.origin + r.t * out.ray.direction;
+    r.value = texels[k].y;
+    r.alpha = texels[k].z;
+    r.acc = texels[n + k];
+    out.samples.push_back(r);
+  }
+  static constexpr render::RayStop kStops[] = {render::RayStop::LeftBox, render::RayStop::EarlyTermination,
+                                               render::RayStop::Hit, render::RayStop::Max};
+  out.stop = stop.w > 0.0f ? kStops[std::clamp(static_cast<int>(stop.x), 0, 3)] : render::RayStop::Missed;
+  out.stopT = stop.y;
+  if (!out.samples.empty()) out.color = out.samples.back().acc;
   return true;
 }
 

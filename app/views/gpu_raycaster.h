@@ -6,6 +6,7 @@
 #include "gl/fullscreen_pass.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
 
 namespace vislab::app {
@@ -35,9 +36,19 @@ class GpuRaycaster {
   const gl::Framebuffer& target() const { return fbo_; }
   // The last render as an image (row 0 at the top), for the CLI and the CPU/GPU comparison.
   render::Image readImage() const;
+  // The ray of pixel px (row 0 at the top) of a w x h render through the shader's TRACE variant: its samples'
+  // t, value, opacity and accumulation (the other fields stay 0), the stop and the pixel's colour (composite,
+  // 2D TF, MIP and iso record; other modes give no samples). False when the variant does not build.
+  bool trace(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
+             const tf::TransferFunction2D& tf2d, int w, int h, glm::ivec2 px, render::RayTrace& out);
+  gl::Program& traceProgram() { return traceProgram_; }
 
  private:
-  gl::Program program_;
+  // Every uniform and texture a draw reads, for the render and for the trace variant.
+  void setDrawUniforms(const gl::Program& P, const render::RenderSettings& s, const render::VolumeCamera& cam,
+                       const tf::TfTable& tf, const tf::TransferFunction2D& tf2d, int w, int h, bool bound);
+  gl::Program program_, traceProgram_;
+  gl::Framebuffer traceFbo_{GL_RGBA32F};
   gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D},
       occlusionTex_{GL_TEXTURE_3D}, brickTex_{GL_TEXTURE_3D}, boundTex_{GL_TEXTURE_3D};
   gl::Framebuffer fbo_;

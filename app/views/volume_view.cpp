@@ -107,6 +107,17 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
   }
 }
 
+bool VolumeView::traceGpu(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out) {
+  if (!gpu_ || !scene_ || w <= 0 || h <= 0) return false;
+  const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  const auto table =
+      tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
+  render::BrickGrid bricks = scene_->bricks;
+  render::classifyBricks(bricks, table);
+  gpu_->setBricks(&bricks, ++gpuBrickRevision_);
+  return gpu_->trace(rs.render, cam, table, tf::TransferFunction2D{rs.tf2dWidgets}, w, h, px, out);
+}
+
 VolumeView::~VolumeView() {
   cancel_->store(true);
   if (progress_) progress_->cancel = true;

@@ -104,6 +104,8 @@ class VolumeView : public LabView {
   // The CPU ray of view pixel px (w x h, as `vislab render --size WxH --trace-pixel` casts it) recorded sample
   // by sample with this render's scene; false without a volume.
   bool trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out) const;
+  // The same pixel's ray through the GPU ray caster's TRACE variant (after it rendered once); false otherwise.
+  bool traceGpu(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out);
   // The 2D histogram (log) as a texture for the 2D TF editor; 0 when no volume is loaded.
   GLuint histogram2dTexture() const { return hist2d_ ? hist2d_->id() : 0; }
   // The value x second-derivative histogram (log) as a texture: the third projection.

@@ -287,6 +287,13 @@ TEST_CASE("render --trace-pixel: a slab's ray as CSV, sample by sample, with its
   }
   CHECK(stop.rfind("# stop: left-box at t=", 0) == 0);
   CHECK(std::stod(stop.substr(std::string("# stop: left-box at t=").size())) == doctest::Approx(rows[19][0]));
+  // The GPU's TRACE variant records the same rows (t, value, opacity, accumulation) and the same stop.
+  const std::string gpuCsv = tmp("trace_gpu.csv");
+  r = runVislab(base + " --backend gpu --trace-pixel 1,1 --trace-out " + gpuCsv);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const std::string gpuText = readText(gpuCsv);
+  CHECK(std::count(gpuText.begin(), gpuText.end(), '\n') == 22);  // header, 20 samples, stop
+  CHECK(gpuText.find("# stop: left-box at t=") != std::string::npos);
   // JSON has the same samples and the stop.
   const std::string json = tmp("trace.json");
   r = runVislab(base + " --trace-pixel 1,1 --trace-out " + json);

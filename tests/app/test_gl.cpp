@@ -409,3 +409,47 @@ TEST_CASE("every GPU row of the render table is a uniform of the ray caster's sh
     CHECK(text.find(std::string("uniform ") + type + " " + f.name + ";") != std::string::npos);
   }
 }
+
+TEST_CASE("ray inspector: the GPU's TRACE variant records the same samples as the CPU's traceRay") {
+  REQUIRE(context().w != nullptr);
+  namespace r = vislab::render;
+  const auto v = vislab::volume::makeBuiltin("ct-phantom", 48);
+  const auto g = vislab::volume::computeGradients(v);
+  vislab::app::GpuRaycaster gpu(VISLAB_SOURCE_DIR);
+  gpu.setVolume(v, g);
+  r::Scene sc;
+  sc.volume = &v;
+  sc.gradients = &g;
+  sc.tf = vislab::tf::makeTable(
+      vislab::tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.02f}}, {3000, {1, 1, 1, 0.3f}}}),
+      v.minValue, v.maxValue);
+  const int w = 64, h = 64;
+  const auto cam = r::cameraFromAngles(v.dims, 30.0f, 20.0f, 1.0f, false, w, h);
+  for (r::Mode mode : {r::Mode::Composite, r::Mode::Mip, r::Mode::Iso}) {
+    for (r::Shading shading : {r::Shading::None, r::Shading::Phong}) {
+      r::RenderSettings s;
+      s.mode = mode;
+      s.shading = shading;
+      s.emptySpaceSkipping = false;  // both record every sample
+      s.isoValue = 1200.0f;
+      CAPTURE(static_cast<int>(mode));
+      CAPTURE(static_cast<int>(shading));
+      const glm::ivec2 px(33, 30);
+      const r::RayTrace cpu = r::traceRay(sc, s, cam.ray(33.0f, 30.0f, w, h), 0.0f);
+      REQUIRE(cpu.samples.size() > 10);
+      r::RayTrace gpuTrace;
+      REQUIRE_MESSAGE(gpu.trace(s, cam, sc.tf, sc.tf2d, w, h, px, gpuTrace), gpu.traceProgram().error());
+      REQUIRE(gpuTrace.samples.size() == cpu.samples.size());
+      CHECK(gpuTrace.stop == cpu.stop);
+      CHECK(gpuTrace.stopT == doctest::Approx(cpu.stopT).epsilon(1e-3));
+      float worstValue = 0.0f, worstAcc = 0.0f;
+      for (size_t k = 0; k < cpu.samples.size(); ++k) {
+        CHECK(gpuTrace.samples[k].t == doctest::Approx(cpu.samples[k].t).epsilon(1e-4));
+        worstValue = std::max(worstValue, std::abs(gpuTrace.samples[k].value - cpu.samples[k].value));
+        worstAcc = std::max(worstAcc, std::abs(gpuTrace.samples[k].acc.w - cpu.samples[k].acc.w));
+      }
+      CHECK(worstValue <= 0.01f * (v.maxValue - v.minValue));  // texture filtering's 8-bit weights
+      CHECK(worstAcc <= 2.0f / 255.0f);
+    }
+  }
+}

@@ -24,6 +24,8 @@ CASES = {
     "render mip": render + ["--mode", "mip"],
     "render composite": render + ["--mode", "composite"],
     "render phong": render + ["--mode", "composite", "--shading", "phong"],
+    "render iso": render + ["--mode", "iso", "--iso", "80", "--shading", "phong"],  # castRay's scalar path
+    "render mida": render + ["--mode", "mida"],
     "smoke 256": ["smoke", "--dim", "256", "--steps", "20", "--out", os.path.join(tmp, "s.npy"), "--repeat", "5"],
     "filter gaussian": ["filter", field, "--op", "gaussian", "--out", os.path.join(tmp, "g.npy"), "--repeat", "20"],
     "isolines 16": ["isolines", field, "--count", "16", "--out", os.path.join(tmp, "l.json"), "--repeat", "20"],
