@@ -73,6 +73,7 @@ bool annotationWidgets(ShadertoySettings& s, const std::vector<glsl::Annotation>
 // The pass inspector: which pass the view shows, the invalid-pixel marks and counts, every pass's floats under
 // the cursor.
 void drawPassInspector(ShadertoySettings& s, const ShadertoyStatus& st) {
+  if (s.shownPass != 0 || s.markInvalid) ImGui::SetNextItemOpen(true, ImGuiCond_Once);  // a session that uses it
   if (!ImGui::TreeNode("Pass inspector")) return;
   static constexpr const char* kPasses[] = {"Image", "Buffer A", "Buffer B", "Buffer C", "Buffer D"};
   ImGui::Combo("show", &s.shownPass, kPasses, 5);
