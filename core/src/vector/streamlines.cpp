@@ -1,0 +1,195 @@
+#include "vislab/vector/streamlines.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "vislab/util/error.h"
+
+namespace vislab::vector {
+
+const fields::EnumNames& integratorNames() {
+  static constexpr const char* kNames[] = {"euler", "rk2", "rk4", "rk45"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+const fields::EnumNames& directionNames() {
+  static constexpr const char* kNames[] = {"forward", "backward", "both"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+const fields::EnumNames& stepUnitNames() {
+  static constexpr const char* kNames[] = {"length", "time"};
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+
+namespace {
+// The integrated field: v, or v / |v| for arc-length steps; sign -1 integrates backward. `ok` goes false where
+// the speed is below the terminal speed (the line stops there).
+struct Rhs {
+  const VectorGrid& v;
+  const StreamlineOptions& o;
+  double sign;
+  glm::dvec2 operator()(glm::dvec2 p, bool& ok) const {
+    const glm::dvec2 u = sampleBilinear(v, p, o.periodic);
+    const double speed = glm::length(u);
+    if (!(speed >= o.terminalSpeed) || speed == 0.0) {
+      ok = false;
+      return glm::dvec2(0.0);
+    }
+    return sign * (o.unit == StepUnit::Length ? u / speed : u);
+  }
+};
+
+// One fixed step of size h from p (Euler, the midpoint rule, classical RK4).
+glm::dvec2 fixedStep(const Rhs& f, Integrator m, glm::dvec2 p, double h, bool& ok) {
+  const glm::dvec2 k1 = f(p, ok);
+  if (m == Integrator::Euler) return p + h * k1;
+  if (m == Integrator::RK2) return p + h * f(p + 0.5 * h * k1, ok);
+  const glm::dvec2 k2 = f(p + 0.5 * h * k1, ok), k3 = f(p + 0.5 * h * k2, ok), k4 = f(p + h * k3, ok);
+  return p + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+// One Dormand-Prince 5(4) step: the fifth-order result and the difference to the embedded fourth-order one
+// (Dormand and Prince 1980's tableau).
+glm::dvec2 dormandPrince(const Rhs& f, glm::dvec2 p, double h, bool& ok, double& error) {
+  const glm::dvec2 k1 = f(p, ok);
+  const glm::dvec2 k2 = f(p + h * (1.0 / 5.0) * k1, ok);
+  const glm::dvec2 k3 = f(p + h * ((3.0 / 40.0) * k1 + (9.0 / 40.0) * k2), ok);
+  const glm::dvec2 k4 = f(p + h * ((44.0 / 45.0) * k1 - (56.0 / 15.0) * k2 + (32.0 / 9.0) * k3), ok);
+  const glm::dvec2 k5 = f(
+      p + h * ((19372.0 / 6561.0) * k1 - (25360.0 / 2187.0) * k2 + (64448.0 / 6561.0) * k3 - (212.0 / 729.0) * k4), ok);
+  const glm::dvec2 k6 = f(p + h * ((9017.0 / 3168.0) * k1 - (355.0 / 33.0) * k2 + (46732.0 / 5247.0) * k3 +
+                                   (49.0 / 176.0) * k4 - (5103.0 / 18656.0) * k5),
+                          ok);
+  const glm::dvec2 y5 = p + h * ((35.0 / 384.0) * k1 + (500.0 / 1113.0) * k3 + (125.0 / 192.0) * k4 -
+                                 (2187.0 / 6784.0) * k5 + (11.0 / 84.0) * k6);
+  const glm::dvec2 k7 = f(y5, ok);
+  const glm::dvec2 y4 = p + h * ((5179.0 / 57600.0) * k1 + (7571.0 / 16695.0) * k3 + (393.0 / 640.0) * k4 -
+                                 (92097.0 / 339200.0) * k5 + (187.0 / 2100.0) * k6 + (1.0 / 40.0) * k7);
+  error = glm::length(y5 - y4);
+  return y5;
+}
+
+Streamline traceOne(const VectorGrid& v, glm::dvec2 seed, const StreamlineOptions& o, bool backward) {
+  Streamline line;
+  line.seed = glm::vec2(seed);
+  line.backward = backward;
+  line.points.push_back(seed);
+  const Rhs f{v, o, backward ? -1.0 : 1.0};
+  glm::dvec2 p = seed;
+  double length = 0.0, h = std::clamp(static_cast<double>(o.step), 1e-6, 1e6);
+  for (int steps = 0; steps < o.maxSteps && length < o.maxLength;) {
+    bool ok = true;
+    glm::dvec2 next;
+    if (o.integrator == Integrator::RK45) {
+      double error = 0.0;
+      next = dormandPrince(f, p, h, ok, error);
+      if (!ok) break;
+      const double tol = o.tolerance, lo = o.minStep, hi = o.maxStep;
+      const double scale = error > 0.0 ? 0.9 * std::pow(tol / error, 0.2) : 2.0;  // the error goes as h^5
+      if (error > tol && h > lo) {                                                // rejected: retry smaller
+        h = std::max(lo, h * std::max(0.2, scale));
+        continue;
+      }
+      h = std::clamp(h * std::clamp(scale, 0.2, 5.0), lo, hi);
+    } else {
+      next = fixedStep(f, o.integrator, p, h, ok);
+      if (!ok) break;
+    }
+    if (!insideDomain(v, next, o.periodic)) break;
+    length += glm::length(next - p);
+    p = next;
+    line.points.push_back(p);
+    ++steps;
+  }
+  return line;
+}
+
+std::vector<float> parseNumbers(const std::string& text, const std::string& what) {
+  std::vector<float> out;
+  size_t at = 0;
+  while (at <= text.size()) {
+    const size_t comma = text.find(',', at);
+    const std::string part = text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+    char* end = nullptr;
+    const float x = std::strtof(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(x))
+      throw Error("--seeds " + what, "'" + part + "' is no number");
+    out.push_back(x);
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<Streamline> traceStreamlines(const VectorGrid& v, const std::vector<glm::vec2>& seeds,
+                                         const StreamlineOptions& o) {
+  std::vector<Streamline> out;
+  for (const glm::vec2 s : seeds) {
+    if (o.direction != Direction::Backward) out.push_back(traceOne(v, glm::dvec2(s), o, false));
+    if (o.direction != Direction::Forward) out.push_back(traceOne(v, glm::dvec2(s), o, true));
+  }
+  return out;
+}
+
+std::vector<glm::vec2> rakeSeeds(glm::vec2 a, glm::vec2 b, int n) {
+  std::vector<glm::vec2> out;
+  for (int i = 0; i < n; ++i) out.push_back(n == 1 ? a : glm::mix(a, b, static_cast<float>(i) / (n - 1)));
+  return out;
+}
+
+std::vector<glm::vec2> gridSeeds(int nx, int ny, int w, int h) {
+  std::vector<glm::vec2> out;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      out.push_back({(i + 0.5f) * static_cast<float>(w - 1) / nx, (j + 0.5f) * static_cast<float>(h - 1) / ny});
+  return out;
+}
+
+std::vector<glm::vec2> parseSeeds(const std::string& text, int w, int h) {
+  if (text.rfind("rake:", 0) == 0) {
+    const auto n = parseNumbers(text.substr(5), text);
+    if (n.size() != 5 || n[4] < 1 || n[4] > 1e6 || n[4] != std::floor(n[4]))
+      throw Error("--seeds " + text, "expected rake:x0,y0,x1,y1,N with N a count of at least 1");
+    return rakeSeeds({n[0], n[1]}, {n[2], n[3]}, static_cast<int>(n[4]));
+  }
+  if (text.rfind("grid:", 0) == 0) {
+    int nx = 0, ny = 0;
+    char rest = 0;
+    if (std::sscanf(text.c_str() + 5, "%dx%d%c", &nx, &ny, &rest) != 2 || nx < 1 || ny < 1 || nx * ny > 1000000)
+      throw Error("--seeds " + text, "expected grid:NxM with N, M at least 1");
+    return gridSeeds(nx, ny, w, h);
+  }
+  throw Error("--seeds " + text, "expected rake:x0,y0,x1,y1,N, grid:NxM or a seeds .json file");
+}
+
+std::string streamlinesJson(const std::vector<Streamline>& lines) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& l : lines) {
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& p : l.points) pts.push_back({p.x, p.y});
+    a.push_back({{"seed", {l.seed.x, l.seed.y}}, {"points", pts}});
+  }
+  return nlohmann::json{{"streamlines", a}}.dump() + "\n";
+}
+
+std::string streamlinesSvg(const std::vector<Streamline>& lines, int w, int h) {
+  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"-0.5 -0.5 " + std::to_string(w) + " " +
+                    std::to_string(h) + "\">\n";
+  char buf[64];
+  for (const auto& l : lines) {
+    out += "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"0.1\" points=\"";
+    for (const auto& p : l.points) {
+      std::snprintf(buf, sizeof buf, "%.4g,%.4g ", p.x, (h - 1) - p.y);
+      out += buf;
+    }
+    out += "\"/>\n";
+  }
+  return out + "</svg>\n";
+}
+
+}  // namespace vislab::vector

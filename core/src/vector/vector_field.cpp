@@ -1,0 +1,70 @@
+#include "vislab/vector/vector_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "vislab/util/error.h"
+
+namespace vislab::vector {
+
+glm::dvec2 sampleBilinear(const VectorGrid& v, glm::dvec2 p, bool periodic) {
+  if (v.empty()) return glm::dvec2(0.0);
+  if (!periodic) p = glm::clamp(p, glm::dvec2(0.0), glm::dvec2(v.width - 1, v.height - 1));
+  const double fx = std::floor(p.x), fy = std::floor(p.y);
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  const double ax = p.x - fx, ay = p.y - fy;
+  auto at = [&](int x, int y) {
+    return glm::dvec2(periodic ? v.atWrap(x, y) : v.at(std::min(x, v.width - 1), std::min(y, v.height - 1)));
+  };
+  const glm::dvec2 lower = glm::mix(at(x0, y0), at(x0 + 1, y0), ax);
+  const glm::dvec2 upper = glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), ax);
+  return glm::mix(lower, upper, ay);
+}
+
+glm::vec2 sampleBilinear(const VectorGrid& v, glm::vec2 p, bool periodic) {
+  return glm::vec2(sampleBilinear(v, glm::dvec2(p), periodic));
+}
+
+bool insideDomain(const VectorGrid& v, glm::dvec2 p, bool periodic) {
+  if (periodic) return std::isfinite(p.x) && std::isfinite(p.y);
+  return p.x >= 0.0 && p.y >= 0.0 && p.x <= v.width - 1.0 && p.y <= v.height - 1.0;
+}
+
+namespace {
+// f(v at x, y; the neighbours' differences dv/dx and dv/dy) for every cell.
+template <typename F>
+field::ScalarGrid derive(const VectorGrid& v, F f) {
+  field::ScalarGrid out(v.width, v.height);
+  for (int y = 0; y < v.height; ++y)
+    for (int x = 0; x < v.width; ++x) {
+      const glm::vec2 dx = 0.5f * (v.atWrap(x + 1, y) - v.atWrap(x - 1, y));
+      const glm::vec2 dy = 0.5f * (v.atWrap(x, y + 1) - v.atWrap(x, y - 1));
+      out.at(x, y) = f(v.at(x, y), dx, dy);
+    }
+  return out;
+}
+}  // namespace
+
+field::ScalarGrid magnitude(const VectorGrid& v) {
+  return derive(v, [](glm::vec2 c, glm::vec2, glm::vec2) { return glm::length(c); });
+}
+field::ScalarGrid vorticity(const VectorGrid& v) {
+  return derive(v, [](glm::vec2, glm::vec2 dx, glm::vec2 dy) { return dx.y - dy.x; });
+}
+field::ScalarGrid divergence(const VectorGrid& v) {
+  return derive(v, [](glm::vec2, glm::vec2 dx, glm::vec2 dy) { return dx.x + dy.y; });
+}
+field::ScalarGrid angle(const VectorGrid& v) {
+  return derive(v, [](glm::vec2 c, glm::vec2, glm::vec2) { return std::atan2(c.y, c.x); });
+}
+
+VectorGrid fromArray(const std::vector<size_t>& shape, const std::vector<float>& data, const std::string& name) {
+  if (shape.size() != 3 || shape[2] != 2 || shape[0] == 0 || shape[1] == 0)
+    throw Error(name, "expected a float array of shape (H, W, 2) holding (vx, vy) per cell");
+  VectorGrid v(static_cast<int>(shape[1]), static_cast<int>(shape[0]));
+  for (size_t i = 0; i < v.data.size(); ++i) v.data[i] = {data[2 * i], data[2 * i + 1]};
+  return v;
+}
+
+}  // namespace vislab::vector

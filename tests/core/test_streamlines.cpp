@@ -1,0 +1,132 @@
+// Streamlines against analytic fields: a rigid rotation (circles), a saddle (hyperbolas), a uniform flow
+// (straight parallel lines), the periodic wrap. The fields are linear, so bilinear sampling is exact and what
+// remains is the integrator's own error.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "vislab/util/error.h"
+#include "vislab/vector/streamlines.h"
+
+namespace v = vislab::vector;
+
+namespace {
+template <typename F>
+v::VectorGrid sampled(int w, int h, F f) {
+  v::VectorGrid g(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) g.at(x, y) = f(static_cast<float>(x), static_cast<float>(y));
+  return g;
+}
+// Largest distance along one turn of the rotation about the grid's centre from radius r, at arc-length step h,
+// between point k and the exact solution after an arc of k h: c + r (cos(k h / r), sin(k h / r)).
+double turnError(v::Integrator m, float h, float r = 8.0f) {
+  const int n = 2 * static_cast<int>(r) + 25;
+  const glm::vec2 c(0.5f * (n - 1), 0.5f * (n - 1));
+  const auto rot = sampled(n, n, [&](float x, float y) { return glm::vec2(-(y - c.y), x - c.x); });
+  v::StreamlineOptions o;
+  o.integrator = m;
+  o.step = h;
+  o.maxLength = 2.0f * 3.14159265f * r;
+  o.maxSteps = 1000000;
+  const auto lines = v::traceStreamlines(rot, {c + glm::vec2(r, 0.0f)}, o);
+  double worst = 0.0;
+  for (size_t k = 0; k < lines[0].points.size(); ++k) {
+    const double a = m == v::Integrator::RK45 ? std::atan2(lines[0].points[k].y - c.y, lines[0].points[k].x - c.x)
+                                              : static_cast<double>(k) * h / r;  // RK45 chooses its steps
+    const glm::dvec2 exact(c.x + r * std::cos(a), c.y + r * std::sin(a));
+    worst = std::max(worst, glm::length(lines[0].points[k] - exact));
+  }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("streamlines: a rigid rotation gives circles; RK4, RK2 and Euler converge at orders 4, 2 and 1") {
+  CHECK(turnError(v::Integrator::RK4, 0.1f) < 1e-4 * 8.0);
+  // Halving the step: ~16x, ~4x, ~2x less error (on a radius of 64, where the steps are in the asymptotic range).
+  const double rk4 = turnError(v::Integrator::RK4, 2.0f, 64.0f) / turnError(v::Integrator::RK4, 1.0f, 64.0f);
+  const double rk2 = turnError(v::Integrator::RK2, 1.0f, 64.0f) / turnError(v::Integrator::RK2, 0.5f, 64.0f);
+  const double euler = turnError(v::Integrator::Euler, 1.0f, 64.0f) / turnError(v::Integrator::Euler, 0.5f, 64.0f);
+  MESSAGE("error ratios per halved step: RK4 " << rk4 << ", RK2 " << rk2 << ", Euler " << euler);
+  CHECK(rk4 > 12.0);
+  CHECK(rk4 < 20.0);
+  CHECK(rk2 > 3.0);
+  CHECK(rk2 < 5.0);
+  CHECK(euler > 1.7);
+  CHECK(euler < 2.3);
+  // RK45 keeps to its tolerance with steps it chooses itself.
+  CHECK(turnError(v::Integrator::RK45, 0.5f) < 1e-3);
+}
+
+TEST_CASE("streamlines: a saddle's lines follow its hyperbolas; a uniform flow gives straight parallel lines") {
+  const auto saddle = sampled(41, 41, [](float x, float y) { return glm::vec2(x - 20.0f, -(y - 20.0f)); });
+  v::StreamlineOptions o;
+  o.step = 0.05f;
+  o.maxLength = 15.0f;
+  const auto s = v::traceStreamlines(saddle, {{21.0f, 30.0f}}, o);
+  REQUIRE(s[0].points.size() > 100);
+  for (const auto& p : s[0].points) CHECK((p.x - 20.0f) * (p.y - 20.0f) == doctest::Approx(10.0).epsilon(1e-3));
+  const auto uniform = sampled(32, 32, [](float, float) { return glm::vec2(1.0f, 0.5f); });
+  o.step = 0.7f;
+  const auto lines = v::traceStreamlines(uniform, {{2.0f, 3.0f}, {2.0f, 6.0f}}, o);
+  const glm::vec2 d = glm::normalize(glm::vec2(1.0f, 0.5f));
+  for (const auto& l : lines) {
+    REQUIRE(l.points.size() > 10);
+    for (const auto& p : l.points) {
+      const glm::dvec2 q = p - glm::dvec2(l.seed);
+      CHECK(std::abs(q.x * d.y - q.y * d.x) < 1e-4);  // on the seed's line
+    }
+    CHECK(glm::length(l.points[1] - l.points[0]) == doctest::Approx(0.7));  // arc-length steps
+  }
+  // Parallel: the second line is the first shifted by the seeds' offset.
+  CHECK(lines[1].points[5].y - lines[0].points[5].y == doctest::Approx(3.0));
+}
+
+TEST_CASE("streamlines: the periodic wrap joins lines across the border; stopping rules; both directions") {
+  const auto flow = sampled(16, 8, [](float, float) { return glm::vec2(1.0f, 0.0f); });
+  v::StreamlineOptions o;
+  o.step = 0.5f;
+  o.maxLength = 6.0f;
+  o.periodic = true;
+  auto l = v::traceStreamlines(flow, {{13.0f, 3.0f}}, o)[0];
+  CHECK(l.points.back().x == doctest::Approx(19.0));  // continuous across x = 15.5 .. 0
+  CHECK(l.points.size() == 13);
+  o.periodic = false;
+  l = v::traceStreamlines(flow, {{13.0f, 3.0f}}, o)[0];
+  CHECK(l.points.back().x <= 15.0f);  // stops where it would leave the domain
+  CHECK(l.points.back().x == doctest::Approx(15.0));
+  o.maxSteps = 3;
+  CHECK(v::traceStreamlines(flow, {{1.0f, 3.0f}}, o)[0].points.size() == 4);  // the seed and 3 steps
+  o.maxSteps = 2000;
+  o.direction = v::Direction::Both;
+  const auto both = v::traceStreamlines(flow, {{8.0f, 3.0f}}, o);
+  REQUIRE(both.size() == 2);
+  CHECK(!both[0].backward);
+  CHECK(both[1].backward);
+  CHECK(both[1].points.back().x < both[1].seed.x);
+  const auto still = sampled(8, 8, [](float, float) { return glm::vec2(0.0f); });
+  CHECK(v::traceStreamlines(still, {{3.0f, 3.0f}}, o)[0].points.size() == 1);  // terminal speed at the seed
+  // A time step follows the field as given: twice the speed, twice the distance per step.
+  const auto fast = sampled(32, 8, [](float, float) { return glm::vec2(2.0f, 0.0f); });
+  o.direction = v::Direction::Forward;
+  o.unit = v::StepUnit::Time;
+  CHECK(v::traceStreamlines(fast, {{1.0f, 3.0f}}, o)[0].points[1].x == doctest::Approx(2.0));
+}
+
+TEST_CASE("streamlines: seeds on a rake and a grid; vorticity and divergence of a rotation") {
+  const auto rake = v::parseSeeds("rake:0,0,4,2,5", 10, 10);
+  REQUIRE(rake.size() == 5);
+  CHECK(rake[0] == glm::vec2(0.0f, 0.0f));
+  CHECK(rake[4] == glm::vec2(4.0f, 2.0f));
+  CHECK(rake[2] == glm::vec2(2.0f, 1.0f));
+  CHECK(v::parseSeeds("grid:3x2", 10, 7).size() == 6);
+  CHECK_THROWS_AS(v::parseSeeds("rake:0,0,4", 10, 10), vislab::Error);
+  CHECK_THROWS_AS(v::parseSeeds("grid:0x2", 10, 10), vislab::Error);
+  CHECK_THROWS_AS(v::parseSeeds("ring:5", 10, 10), vislab::Error);
+  const auto rot = sampled(16, 16, [](float x, float y) { return glm::vec2(-(y - 8.0f), x - 8.0f); });
+  CHECK(v::vorticity(rot).at(8, 8) == doctest::Approx(2.0));
+  CHECK(v::divergence(rot).at(5, 9) == doctest::Approx(0.0));
+  CHECK(v::magnitude(rot).at(11, 12) == doctest::Approx(5.0));
+  const std::string json = v::streamlinesJson(v::traceStreamlines(rot, {{10.0f, 8.0f}}, v::StreamlineOptions{}));
+  CHECK(json.rfind("{\"streamlines\":[{\"points\":[[10.0,8.0],", 0) == 0);
+}
