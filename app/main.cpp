@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   vislab::cli::addSampleCommand(app, run);
   vislab::cli::addRenderCommand(app, run);
   vislab::cli::addCompareCommand(app, run);
+  vislab::cli::addStreamlinesCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

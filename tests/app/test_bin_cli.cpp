@@ -18,7 +18,8 @@ namespace io = vislab::io;
 TEST_CASE("vislab --help lists the subcommands") {
   const auto r = runVislab("--help");
   CHECK(r.code == 0);
-  for (const char* sub : {"colormap", "filter", "smoke", "isolines", "info", "convert", "sample", "render", "compare"})
+  for (const char* sub :
+       {"colormap", "filter", "smoke", "isolines", "info", "convert", "sample", "render", "compare", "streamlines"})
     CHECK(r.output.find(sub) != std::string::npos);
 }
 
@@ -307,4 +308,49 @@ TEST_CASE("render --trace-pixel: a slab's ray as CSV, sample by sample, with its
     CHECK(r.code == 1);
     CHECK(r.output.find("error: --trace-") != std::string::npos);
   }
+}
+
+TEST_CASE("streamlines: a rotation's lines as JSON, the smoke's velocity as (H, W, 2), and the documented errors") {
+  // v = (-(y - 16), x - 16) on a 33 x 33 grid: circles about (16, 16).
+  std::vector<float> v(33 * 33 * 2);
+  for (int y = 0; y < 33; ++y)
+    for (int x = 0; x < 33; ++x) {
+      v[(y * 33 + x) * 2] = -(y - 16.0f);
+      v[(y * 33 + x) * 2 + 1] = x - 16.0f;
+    }
+  const std::string field = tmp("rotation.npy"), out = tmp("lines.json");
+  io::writeNpy(field, {33, 33, 2}, v.data());
+  auto r = runVislab("streamlines " + field + " --seeds rake:20,16,26,16,3 --integrator rk4 --step 0.1 --max-length " +
+                     std::to_string(2 * 3.14159265 * 4) + " --out " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const std::string text = readText(out);
+  CHECK(text.rfind("{\"streamlines\":[", 0) == 0);
+  CHECK(std::count(text.begin(), text.end(), 's') >= 3);
+  // The first line starts at its seed (20, 16) and ends a turn later where it started.
+  const size_t first = text.find("\"points\":[[20.0,16.0]");
+  REQUIRE(first != std::string::npos);
+  const size_t end = text.find("]]", first);
+  const size_t last = text.rfind("[", end);
+  float x = 0, y = 0;
+  REQUIRE(std::sscanf(text.c_str() + last, "[%f,%f]", &x, &y) == 2);
+  CHECK(std::hypot(x - 20.0f, y - 16.0f) < 0.15f);  // within one step of the seed
+  CHECK(std::abs(std::hypot(x - 16.0f, y - 16.0f) - 4.0f) < 4e-4f);
+  // The smoke's velocity has both components; speed and vorticity are scalars.
+  const std::string vel = tmp("vel.npy"), vort = tmp("vort.npy");
+  REQUIRE(runVislab("smoke --dim 32 --steps 20 --field velocity --out " + vel).code == 0);
+  CHECK(io::readNpy(vel).shape == std::vector<size_t>{32, 32, 2});
+  REQUIRE(runVislab("smoke --dim 32 --steps 20 --field vorticity --out " + vort).code == 0);
+  CHECK(io::readNpy(vort).shape == std::vector<size_t>{32, 32});
+  REQUIRE(runVislab("streamlines " + vel + " --seeds grid:4x4 --periodic --out " + tmp("lines.svg")).code == 0);
+  CHECK(readText(tmp("lines.svg")).find("<polyline") != std::string::npos);
+  for (const std::string bad : {" --seeds rake:1,2 --out x.json", " --seeds grid:2x2 --integrator rk3 --out x.json",
+                                " --seeds grid:2x2 --out x.txt", " --seeds grid:2x2 --step 0 --out x.json"}) {
+    INFO(bad);
+    r = runVislab("streamlines " + field + bad);
+    CHECK(r.code == 1);
+    CHECK(r.output.find("error: --") != std::string::npos);
+  }
+  r = runVislab("streamlines " + vort + " --seeds grid:2x2 --out " + out);  // a scalar field
+  CHECK(r.code == 1);
+  CHECK(r.output.find("expected a float array of shape (H, W, 2)") != std::string::npos);
 }
