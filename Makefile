@@ -82,6 +82,7 @@ bench-compare: build
 	xvfb-run -a tests/bench/raycast_vs_vtk.py $(BUILD)/bin/vislab
 	xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/drag_fps.py $(BUILD)/bin/vislab
 	tests/bench/extension_costs.py $(BUILD)/bin/vislab
+	tests/bench/streamlines_vs_vtk.py $(BUILD)/bin/vislab
 
 test-asan: deps asan-suite
 
