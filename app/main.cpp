@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   vislab::cli::addRenderCommand(app, run);
   vislab::cli::addCompareCommand(app, run);
   vislab::cli::addStreamlinesCommand(app, run);
+  vislab::cli::addLicCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -20,6 +20,7 @@ void addSampleCommand(CLI::App& app, Runner& run);
 void addRenderCommand(CLI::App& app, Runner& run);
 void addCompareCommand(CLI::App& app, Runner& run);
 void addStreamlinesCommand(CLI::App& app, Runner& run);
+void addLicCommand(CLI::App& app, Runner& run);
 
 // Parses "WxH" with each side in [minSide, maxSide]; false when malformed or out of range.
 bool parseSize(const std::string& text, int& w, int& h, int minSide, int maxSide);

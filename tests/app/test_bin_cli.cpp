@@ -18,8 +18,8 @@ namespace io = vislab::io;
 TEST_CASE("vislab --help lists the subcommands") {
   const auto r = runVislab("--help");
   CHECK(r.code == 0);
-  for (const char* sub :
-       {"colormap", "filter", "smoke", "isolines", "info", "convert", "sample", "render", "compare", "streamlines"})
+  for (const char* sub : {"colormap", "filter", "smoke", "isolines", "info", "convert", "sample", "render", "compare",
+                          "streamlines", "lic"})
     CHECK(r.output.find(sub) != std::string::npos);
 }
 
@@ -350,6 +350,16 @@ TEST_CASE("streamlines: a rotation's lines as JSON, the smoke's velocity as (H, 
     CHECK(r.code == 1);
     CHECK(r.output.find("error: --") != std::string::npos);
   }
+  // LIC of the same field: float (H, W) in [0, 1], or a grey PNG; its documented errors.
+  const std::string lic = tmp("lic.npy"), licPng = tmp("lic.png");
+  REQUIRE(runVislab("lic " + vel + " --length 5 --out " + lic).code == 0);
+  const auto licArray = io::readNpy(lic);
+  CHECK(licArray.shape == std::vector<size_t>{32, 32});
+  CHECK(*std::max_element(licArray.data.begin(), licArray.data.end()) <= 1.0f);
+  REQUIRE(runVislab("lic " + vel + " --length 5 --seed 3 --out " + licPng).code == 0);
+  CHECK(io::decodePng(io::readFileBytes(licPng), licPng).width == 32);
+  CHECK(runVislab("lic " + vel + " --length 300 --out " + lic).output.find("error: --length") != std::string::npos);
+  CHECK(runVislab("lic " + vel + " --out x.txt").output.find("error: --out x.txt") != std::string::npos);
   r = runVislab("streamlines " + vort + " --seeds grid:2x2 --out " + out);  // a scalar field
   CHECK(r.code == 1);
   CHECK(r.output.find("expected a float array of shape (H, W, 2)") != std::string::npos);

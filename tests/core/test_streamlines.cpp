@@ -130,3 +130,44 @@ TEST_CASE("streamlines: seeds on a rake and a grid; vorticity and divergence of 
   const std::string json = v::streamlinesJson(v::traceStreamlines(rot, {{10.0f, 8.0f}}, v::StreamlineOptions{}));
   CHECK(json.rfind("{\"streamlines\":[{\"points\":[[10.0,8.0],", 0) == 0);
 }
+
+#include "vislab/vector/lic.h"
+
+TEST_CASE("LIC of a rotation correlates strongly along circles and weakly across them") {
+  const int n = 129;
+  const auto rot = sampled(n, n, [](float x, float y) { return glm::vec2(-(y - 64.0f), x - 64.0f); });
+  v::LicOptions o;
+  o.length = 10.0f;
+  o.periodic = false;
+  const auto lic = v::lineIntegralConvolution(rot, o);
+  // Pearson correlation of the pixels at radius 20..50 with the pixel 2 cells further along the circle, and
+  // with the pixel 2 cells further out.
+  auto correlation = [&](bool along) {
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    int count = 0;
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const double dx = x - 64.0, dy = y - 64.0, r = std::hypot(dx, dy);
+        if (r < 20.0 || r > 50.0) continue;
+        const double a = std::atan2(dy, dx) + (along ? 2.0 / r : 0.0), rr = along ? r : r + 2.0;
+        const int qx = static_cast<int>(std::lround(64.0 + rr * std::cos(a)));
+        const int qy = static_cast<int>(std::lround(64.0 + rr * std::sin(a)));
+        const double p = lic.at(x, y), q = lic.at(qx, qy);
+        sx += p, sy += q, sxx += p * p, syy += q * q, sxy += p * q, ++count;
+      }
+    const double cov = sxy / count - sx / count * sy / count;
+    return cov / std::sqrt((sxx / count - sx * sx / count / count) * (syy / count - sy * sy / count / count));
+  };
+  const double along = correlation(true), across = correlation(false);
+  MESSAGE("LIC correlation along " << along << ", across " << across);
+  CHECK(along > 0.7);
+  CHECK(std::abs(across) < 0.2);
+  // The noise is what the seed says: the same seed, the same picture; another seed, another.
+  CHECK(v::lineIntegralConvolution(rot, o).data == lic.data);
+  o.seed = 2;
+  CHECK(v::lineIntegralConvolution(rot, o).data != lic.data);
+  for (float x : lic.data) {
+    CHECK(x >= 0.0f);
+    CHECK(x <= 1.0f);
+  }
+}
