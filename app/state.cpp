@@ -238,7 +238,8 @@ json buffersJson(const std::array<BufferPass, 4>& bs) {
 }
 
 json viewJson(const ViewSettings& s) {
-  json pp = json::object(), cm = json::object(), hp = json::object(), cam = json::object(), il = json::object();
+  json pp = json::object(), cm = json::object(), hp = json::object(), cam = json::object(), il = json::object(),
+       vf = json::object();
   writeFields(preprocessingFields(), s.preprocessing, pp);
   writeFields(colormapFields(), s.colormap, cm);
   writeFields(colorMappingFields(), s.colormap.mapping, cm);
@@ -247,12 +248,14 @@ json viewJson(const ViewSettings& s) {
   writeFields(orbitCameraFields(), s.heightplot.camera, cam);
   hp["camera"] = cam;
   writeFields(isolineFields(), s.isolines, il);
+  writeFields(vectorFields(), s.vectors, vf);
   il["exportPath"] = s.isolines.exportPath;
   return json{
       {"preprocessing", pp},
       {"colormap", cm},
       {"heightplot", hp},
       {"isolines", il},
+      {"vectors", vf},
       {"raycaster", raycasterJson(s.raycaster)},
       {"shadertoy",
        {{"file", s.shadertoy.file},
@@ -295,6 +298,7 @@ void pipelineFrom(const json& j, ViewSettings& s, const std::string& prefix, std
   readFields(orbitCameraFields(), sub(hp, "camera"), prefix + "heightplot.camera.", s.heightplot.camera, warnings);
   const json& il = sub(j, "isolines");
   readFields(isolineFields(), il, prefix + "isolines.", s.isolines, warnings);
+  readFields(vectorFields(), sub(j, "vectors"), prefix + "vectors.", s.vectors, warnings);
   str(il, "exportPath", s.isolines.exportPath);
 }
 
@@ -394,7 +398,7 @@ struct ViewInfo {
   std::vector<std::string> sections;
 };
 const ViewInfo kViewInfo[] = {
-    {ViewKind::Field2D, "field2d", {"preprocessing", "colormap", "isolines"}},
+    {ViewKind::Field2D, "field2d", {"preprocessing", "colormap", "isolines", "vectors"}},
     {ViewKind::HeightPlot, "heightplot", {"preprocessing", "colormap", "isolines", "heightplot"}},
     {ViewKind::Volume, "volume", {"raycaster"}},
     {ViewKind::ShaderToy, "shadertoy", {"shadertoy", "raycaster"}},  // @setting uniforms read the render settings

@@ -14,6 +14,7 @@
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
 #include "vislab/util/fields.h"
+#include "vislab/vector/streamlines.h"
 
 namespace vislab::app {
 
@@ -77,6 +78,22 @@ struct IsolineSettings {
   float lineWidth = 1.5f;                                       // pixels
   bool labels = false;                                          // value labels along the lines
   std::string exportPath = "isolines.svg";                      // .svg or .json
+};
+
+// Vector field panel: the smoke's velocity as glyphs and streamlines over the 2D view.
+enum class GlyphKind { Lines, Arrows, Triangles };
+struct VectorSettings {
+  bool glyphs = false;             // draw glyphs
+  int glyphsX = 24, glyphsY = 24;  // a grid of glyphs, sampled (bilinear), independent of the simulation size
+  GlyphKind glyphKind = GlyphKind::Arrows;
+  float glyphScale = 1.0f;     // the fastest glyph's length, in glyph cells
+  bool streamlines = false;    // draw streamlines (RK on the live velocity, periodic)
+  int seedsX = 8, seedsY = 8;  // seeds on a grid
+  vector::Integrator integrator = vector::Integrator::RK4;
+  float step = 0.5f;  // cells of arc length
+  int maxSteps = 200;
+  bool bothDirections = true;  // forward and backward from each seed
+  float lineWidth = 1.5f;      // pixels
 };
 
 // Raycaster, Transfer function and 2D transfer function panels: what the volume view renders.
@@ -146,6 +163,7 @@ struct ViewSettings {
   ColormapSettings colormap;
   HeightplotSettings heightplot;
   IsolineSettings isolines;
+  VectorSettings vectors;
   RaycasterSettings raycaster;
   ShadertoySettings shadertoy;
   // Raycaster defaults that differ from the core's: jitter on in the GUI (off on the command line).

@@ -173,6 +173,48 @@ std::span<const fields::Field<render::OrbitCamera>> orbitCameraFields() {
   return t;
 }
 
+const fields::EnumNames& glyphKindNames() {
+  static constexpr const char* kNames[] = {"lines", "arrows", "triangles"};
+  static constexpr const char* kLabels[] = {"hedgehog lines", "arrows", "triangles (cones)"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
+std::span<const fields::Field<VectorSettings>> vectorFields() {
+  using S = VectorSettings;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::glyphs>({"glyphs", "glyphs", -1, nullptr, "glyphs", "Draw the velocity as glyphs."}, 0, 1, 0),
+      field<&S::glyphsX>({"glyphsX", "glyphsX", -1, nullptr, "glyphs across",
+                          "Glyph columns: the velocity is sampled (bilinear) at their centres, whatever the grid."},
+                         2, 128, 0),
+      field<&S::glyphsY>({"glyphsY", "glyphsY", -1, nullptr, "glyphs down", "Glyph rows."}, 2, 128, 0),
+      field<&S::glyphKind>({"glyphKind", "glyphKind", -1, nullptr, "glyph", "Hedgehog lines, arrows or triangles."}, 0,
+                           0, 0, &glyphKindNames()),
+      field<&S::glyphScale>({"glyphScale", "glyphScale", -1, nullptr, "glyph length",
+                             "The fastest glyph's length in glyph cells; the others scale linearly with the speed "
+                             "(colour: the speed through the colormap)."},
+                            0.1, 4, 0),
+      field<&S::streamlines>({"streamlines", "streamlines", -1, nullptr, "streamlines",
+                              "Streamlines of the live velocity (periodic), seeded on a grid."},
+                             0, 1, 0),
+      field<&S::seedsX>({"seedsX", "seedsX", -1, nullptr, "seeds across", "Seed columns."}, 1, 64, 0),
+      field<&S::seedsY>({"seedsY", "seedsY", -1, nullptr, "seeds down", "Seed rows."}, 1, 64, 0),
+      field<&S::integrator>({"integrator", "integrator", -1, nullptr, "integrator",
+                             "Euler, RK2 (midpoint), RK4, or RK45 (Dormand-Prince with error control)."},
+                            0, 0, 0, &vector::integratorNames()),
+      field<&S::step>({"step", "step", -1, nullptr, "step",
+                       "Cells of arc length per step over v / |v| (as vtkStreamTracer's length unit)."},
+                      0.05, 4, 0),
+      field<&S::maxSteps>({"maxSteps", "maxSteps", -1, nullptr, "max steps", "Steps per line and direction."}, 1, 5000,
+                          0),
+      field<&S::bothDirections>({"bothDirections", "bothDirections", -1, nullptr, "both directions",
+                                 "Integrate forward and backward from each seed."},
+                                0, 1, 0),
+      field<&S::lineWidth>({"lineWidth", "lineWidth", -1, nullptr, "line width", "Pixels."}, 0.5, 6, 0),
+  };
+  return t;
+}
+
 std::span<const fields::Field<IsolineSettings>> isolineFields() {
   using S = IsolineSettings;
   static const std::vector<fields::Field<S>> t = {

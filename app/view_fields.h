@@ -22,6 +22,8 @@ std::span<const fields::Field<color::ColorMapping>> colorMappingFields();       
 std::span<const fields::Field<HeightplotSettings>> heightplotFields();             // "heightplot"
 std::span<const fields::Field<render::OrbitCamera>> orbitCameraFields();           // "heightplot.camera"
 std::span<const fields::Field<IsolineSettings>> isolineFields();                   // "isolines"
+std::span<const fields::Field<VectorSettings>> vectorFields();                     // "vectors"
+const fields::EnumNames& glyphKindNames();                                         // "lines", "arrows", "triangles"
 std::span<const fields::Field<CompareSettings>> compareFields();                   // "compare"
 
 }  // namespace vislab::app

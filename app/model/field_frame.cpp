@@ -37,6 +37,30 @@ const field::ScalarGrid& sourceField(const smoke::SmokeSolver& solver, const Fie
   return storage;
 }
 
+void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f) {
+  const VectorSettings& s = vs.vectors;
+  f.streamlines.clear();
+  if (!s.glyphs && !s.streamlines) return;
+  const auto& vx = solver.velocityX();
+  const auto& vy = solver.velocityY();
+  f.velocity = vector::VectorGrid(vx.width, vx.height);
+  f.maxSpeed = 0.0f;
+  for (size_t i = 0; i < f.velocity.data.size(); ++i) {
+    f.velocity.data[i] = {vx.data[i], vy.data[i]};
+    f.maxSpeed = std::max(f.maxSpeed, glm::length(f.velocity.data[i]));
+  }
+  if (!s.streamlines) return;
+  vector::StreamlineOptions o;
+  o.integrator = s.integrator;
+  o.step = s.step;
+  o.maxSteps = s.maxSteps;
+  o.periodic = true;  // the smoke's domain
+  o.direction = s.bothDirections ? vector::Direction::Both : vector::Direction::Forward;
+  o.terminalSpeed = 1e-6f * std::max(f.maxSpeed, 1e-12f);
+  f.streamlines = vector::traceStreamlines(
+      f.velocity, vector::gridSeeds(s.seedsX, s.seedsY, f.velocity.width, f.velocity.height), o);
+}
+
 void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f) {
   const IsolineSettings& is = vs.isolines;
   // Follow the colour range every frame, panel open or not.

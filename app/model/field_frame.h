@@ -9,6 +9,7 @@
 #include "vislab/isolines/export.h"
 #include "vislab/isolines/polyline.h"
 #include "vislab/smoke/solver.h"
+#include "vislab/vector/streamlines.h"
 
 namespace vislab::app {
 
@@ -25,6 +26,9 @@ struct FieldFrame {
   std::vector<std::vector<isolines::Polyline>> isoLines;  // stitched, per level
   size_t isoSegments = 0;
   float isoMs = 0.0f;
+  vector::VectorGrid velocity;                  // the simulation's velocity (while vectors are drawn)
+  float maxSpeed = 0.0f;                        // its largest |v|, the glyphs' and lines' colour scale
+  std::vector<vector::Streamline> streamlines;  // this frame's streamlines
 };
 
 // The shown field of one side: the simulation's field through that side's preprocessing, and the colour
@@ -32,6 +36,8 @@ struct FieldFrame {
 void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field, const ViewSettings& vs, FieldFrame& f);
 // This frame's isolines of one side (after updateShownField).
 void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
+// This frame's velocity and streamlines of one side, when its Vector field panel draws them.
+void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
 // A field of the simulation by source, or the shown (preprocessed) field.
 const field::ScalarGrid& sourceField(const smoke::SmokeSolver& solver, const FieldFrame& f, IsolineSource src,
                                      field::ScalarGrid& storage);

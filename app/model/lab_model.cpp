@@ -38,6 +38,7 @@ void LabModel::updateFields() {
     FieldFrame& f = frames[static_cast<size_t>(side)];
     updateShownField(solver, state.simulation.field, vs, f);
     updateIsolines(solver, vs, f);
+    updateVectors(solver, vs, f);
   }
 }
 

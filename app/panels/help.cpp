@@ -8,9 +8,9 @@ namespace vislab::app {
 
 const std::vector<std::string>& panelNames() {
   static const std::vector<std::string> names = {
-      "Compare",   "Simulation",  "Preprocessing", "Colormap",          "Height plot",          "Isolines",
-      "Raycaster", "Compositing", "Lighting",      "Transfer function", "2D transfer function", "Ray",
-      "ShaderToy", "Shader log"};
+      "Compare",           "Simulation",           "Preprocessing", "Colormap",    "Height plot",
+      "Isolines",          "Vector field",         "Raycaster",     "Compositing", "Lighting",
+      "Transfer function", "2D transfer function", "Ray",           "ShaderToy",   "Shader log"};
   return names;
 }
 
@@ -40,6 +40,14 @@ constexpr HelpEntry kHelp[] = {
      "why the ray stopped (left the box, early termination, hit, the volume's maximum). Hover the plot for one "
      "sample's numbers (the view marks it on the ray); while comparing, B's ray is drawn faint. Save CSV "
      "writes what `vislab render ... --trace-pixel X,Y --trace-out ray.csv` writes."},
+    {"Vector field",
+     "The smoke's velocity (vx, vy) as vectors over the 2D view. Glyphs: a grid of N x M sampled bilinearly at "
+     "the cells' centres (periodic, as the simulation), whatever the simulation's size; each glyph's length is "
+     "linear in the speed (the fastest 'glyph length' cells long) and its colour the speed through the colormap. "
+     "Streamlines: from a grid of seeds, dp/ds = v / |v| integrated over arc length s with Euler, RK2 "
+     "(midpoint), RK4 or RK45 (Dormand and Prince 1980, with error control), forward and backward, stopped by the "
+     "step count or where the flow stands still; on the periodic domain a line that leaves one side comes back "
+     "on the other. `vislab streamlines` and `vislab lic` do the same headless."},
     {"Simulation",
      "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "
      "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "

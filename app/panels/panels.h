@@ -91,6 +91,9 @@ struct RayInspector {
   std::string message;  // what the last export did
 };
 void drawRayPanel(RayInspector& st);
+// Vector field: glyphs and streamlines of the velocity over the 2D view; frame: this frame's lines and speed.
+struct FieldFrame;
+void drawVectorPanel(VectorSettings& s, const FieldFrame& frame);
 // A raw file's layout, given by the user in the raw dialog.
 struct RawLayout {
   std::string path;

@@ -30,24 +30,40 @@ void drawIsolineLabels(const std::vector<isolines::Polyline>& lines, float value
   }
 }
 
+// Grid positions of one side's 2D view on the screen: sample (x, y) is the centre of texel (x, y); the image's y
+// runs down. begin() clips the draw list to the picture (and the wipe's half); false when nothing is visible.
+struct GridScreen {
+  ImVec2 origin;
+  glm::ivec4 vp;
+  float fbH;
+  glm::vec2 scale;
+  GridScreen(const Field2DView& view, int gw, int gh, ImVec2 o)
+      : origin(o),
+        vp(view.viewport()),
+        fbH(static_cast<float>(view.target().height())),
+        scale(vp.z / static_cast<float>(std::max(gw, 1)), vp.w / static_cast<float>(std::max(gh, 1))) {}
+  ImVec2 operator()(glm::vec2 p) const {
+    return ImVec2(origin.x + vp.x + (p.x + 0.5f) * scale.x, origin.y + fbH - vp.y - (p.y + 0.5f) * scale.y);
+  }
+  bool begin(ImVec2 clipMin, ImVec2 clipMax) const {
+    const ImVec2 a(std::max(clipMin.x, origin.x + vp.x), std::max(clipMin.y, origin.y + fbH - vp.y - vp.w));
+    const ImVec2 b(std::min(clipMax.x, origin.x + vp.x + vp.z), std::min(clipMax.y, origin.y + fbH - vp.y));
+    if (a.x >= b.x || a.y >= b.y) return false;
+    ImGui::GetWindowDrawList()->PushClipRect(a, b, true);
+    return true;
+  }
+};
+
 // One side's stitched isolines over its 2D view image (ImGui draw list: any width, labels). origin is where
 // that side's picture starts on screen; clip limits the drawing (the wipe's half).
 void drawIsolineOverlay(const FieldFrame& f, const Field2DView& view, const ViewSettings& vs, ImVec2 origin,
                         ImVec2 clipMin, ImVec2 clipMax) {
   if (f.isoLines.empty() || f.shown.empty()) return;
   const IsolineSettings& is = vs.isolines;
-  const glm::ivec4 vp = view.viewport();
-  const float fbH = static_cast<float>(view.target().height());
-  const glm::vec2 scale(vp.z / static_cast<float>(f.shown.width), vp.w / static_cast<float>(f.shown.height));
-  // Sample (x, y) is the centre of texel (x, y); the image's y runs down.
-  auto toScreen = [&](glm::vec2 p) {
-    return ImVec2(origin.x + vp.x + (p.x + 0.5f) * scale.x, origin.y + fbH - vp.y - (p.y + 0.5f) * scale.y);
-  };
+  const GridScreen toScreen(view, f.shown.width, f.shown.height, origin);
+  const glm::vec2 scale = toScreen.scale;
+  if (!toScreen.begin(clipMin, clipMax)) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 a(std::max(clipMin.x, origin.x + vp.x), std::max(clipMin.y, origin.y + fbH - vp.y - vp.w));
-  const ImVec2 b(std::min(clipMax.x, origin.x + vp.x + vp.z), std::min(clipMax.y, origin.y + fbH - vp.y));
-  if (a.x >= b.x || a.y >= b.y) return;
-  dl->PushClipRect(a, b, true);
   const auto& table = f.table;
   std::vector<ImVec2> pts;
   for (size_t k = 0; k < f.isoLines.size(); ++k) {
@@ -64,6 +80,79 @@ void drawIsolineOverlay(const FieldFrame& f, const Field2DView& view, const View
   dl->PopClipRect();
 }
 
+// A colour of the colormap for a speed, over [0, the frame's largest speed].
+ImU32 speedColour(const FieldFrame& f, float speed) {
+  if (f.table.empty()) return IM_COL32(255, 255, 255, 230);
+  const float t = f.maxSpeed > 0.0f ? std::clamp(speed / f.maxSpeed, 0.0f, 1.0f) : 0.0f;
+  const color::Rgb c = f.table[static_cast<size_t>(t * static_cast<float>(f.table.size() - 1) + 0.5f)];
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 0.95f));
+}
+
+// The glyphs: a grid sampled bilinearly at its cells' centres, length linear in the speed (the fastest
+// glyphScale cells long), coloured by the speed.
+void drawGlyphs(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const glm::vec2 cell(static_cast<float>(f.velocity.width) / s.glyphsX,
+                       static_cast<float>(f.velocity.height) / s.glyphsY);
+  const float unit = s.glyphScale * std::min(cell.x, cell.y) / std::max(f.maxSpeed, 1e-12f);
+  for (int j = 0; j < s.glyphsY; ++j)
+    for (int i = 0; i < s.glyphsX; ++i) {
+      const glm::vec2 p((i + 0.5f) * cell.x - 0.5f, (j + 0.5f) * cell.y - 0.5f);
+      const glm::vec2 v = vector::sampleBilinear(f.velocity, p, true);
+      const float speed = glm::length(v);
+      if (speed <= 1e-6f * f.maxSpeed) continue;
+      const ImU32 col = speedColour(f, speed);
+      const glm::vec2 tip = p + unit * v, side = 0.25f * unit * glm::vec2(-v.y, v.x);
+      if (s.glyphKind == GlyphKind::Triangles) {
+        dl->AddTriangleFilled(at(p + side), at(p - side), at(tip), col);
+        continue;
+      }
+      dl->AddLine(at(p), at(tip), col, 1.5f);
+      if (s.glyphKind == GlyphKind::Arrows) {
+        const glm::vec2 back = tip - 0.3f * unit * v;
+        dl->AddTriangleFilled(at(back + 0.5f * side), at(back - 0.5f * side), at(tip), col);
+      }
+    }
+}
+
+// The glyphs and streamlines of one side over its 2D view.
+void drawVectorOverlay(const FieldFrame& f, const Field2DView& view, const ViewSettings& vs, ImVec2 origin,
+                       ImVec2 clipMin, ImVec2 clipMax) {
+  const VectorSettings& s = vs.vectors;
+  if ((!s.glyphs && !s.streamlines) || f.velocity.empty()) return;
+  const GridScreen at(view, f.velocity.width, f.velocity.height, origin);
+  if (!at.begin(clipMin, clipMax)) return;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  std::vector<ImVec2> pts;
+  const glm::dvec2 size(f.velocity.width, f.velocity.height);
+  auto flush = [&] {
+    if (pts.size() > 1)
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 255, 255, 200), 0, s.lineWidth);
+    pts.clear();
+  };
+  for (const auto& line : f.streamlines) {  // unwrapped lines, drawn wrapped: a new piece at each border
+    glm::dvec2 shift(0.0);
+    for (const auto& p : line.points) {
+      const glm::dvec2 wrap = glm::floor((p + 0.5) / size) * size;
+      if (wrap != shift) {
+        flush();
+        shift = wrap;
+      }
+      pts.push_back(at(glm::vec2(p - wrap)));
+    }
+    flush();
+  }
+  if (s.glyphs) drawGlyphs(f, s, at);
+  dl->PopClipRect();
+}
+
+// What is drawn over one side's 2D view: isolines, glyphs, streamlines.
+void drawFieldOverlays(const FieldFrame& f, const Field2DView& view, const ViewSettings& vs, ImVec2 origin,
+                       ImVec2 clipMin, ImVec2 clipMax) {
+  drawIsolineOverlay(f, view, vs, origin, clipMin, clipMax);
+  drawVectorOverlay(f, view, vs, origin, clipMin, clipMax);
+}
+
 // Both sides' isolines over the 2D view, each clipped to its part of the picture.
 void drawIsolines(Lab& lab, ImVec2 origin, ImVec2 avail) {
   if (lab.state().view != ViewKind::Field2D) return;
@@ -74,20 +163,20 @@ void drawIsolines(Lab& lab, ImVec2 origin, ImVec2 avail) {
   const ViewSettings& a = lab.state().a();
   const ViewSettings& b = lab.state().b();
   if (!comparing(lab)) {
-    drawIsolineOverlay(fa, lab.views(Side::A).field2d(), a, origin, origin, end);
+    drawFieldOverlays(fa, lab.views(Side::A).field2d(), a, origin, origin, end);
   } else if (c.layout == CompareLayout::SideBySide) {
     const float half = 0.5f * avail.x;
     const ImVec2 mid(origin.x + half, origin.y);
-    drawIsolineOverlay(fa, lab.views(Side::A).field2d(), a, origin, origin, ImVec2(mid.x, end.y));
-    drawIsolineOverlay(fb, lab.views(Side::B).field2d(), b, mid, mid, end);
+    drawFieldOverlays(fa, lab.views(Side::A).field2d(), a, origin, origin, ImVec2(mid.x, end.y));
+    drawFieldOverlays(fb, lab.views(Side::B).field2d(), b, mid, mid, end);
   } else if (c.layout == CompareLayout::Wipe) {
     const float x = origin.x + c.wipe * avail.x;
-    drawIsolineOverlay(fa, lab.views(Side::A).field2d(), a, origin, origin, ImVec2(x, end.y));
-    drawIsolineOverlay(fb, lab.views(Side::B).field2d(), b, origin, ImVec2(x, origin.y), end);
+    drawFieldOverlays(fa, lab.views(Side::A).field2d(), a, origin, origin, ImVec2(x, end.y));
+    drawFieldOverlays(fb, lab.views(Side::B).field2d(), b, origin, ImVec2(x, origin.y), end);
   } else if (c.layout == CompareLayout::Flicker) {
     const bool showB = CompareView::flickerShowsB(c, lab.labTime);
-    drawIsolineOverlay(showB ? fb : fa, lab.views(showB ? Side::B : Side::A).field2d(), showB ? b : a, origin, origin,
-                       end);
+    drawFieldOverlays(showB ? fb : fa, lab.views(showB ? Side::B : Side::A).field2d(), showB ? b : a, origin, origin,
+                      end);
   }
 }
 
@@ -122,6 +211,14 @@ void drawProbe(Lab& lab) {
   std::snprintf(line, sizeof line, "cell (%d, %d)\nvalue %.4g (raw %.4g)\ngradient (%.3g, %.3g)", x, y,
                 fa.shown.at(x, y), raw.at(x, y), gx, gy);
   std::string text = line;
+  {  // the velocity and its curl (dvy/dx - dvx/dy, central differences on the periodic grid)
+    const auto& vx = lab.model.solver.velocityX();
+    const auto& vy = lab.model.solver.velocityY();
+    const float curl =
+        0.5f * (vy.atWrap(x + 1, y) - vy.atWrap(x - 1, y)) - 0.5f * (vx.atWrap(x, y + 1) - vx.atWrap(x, y - 1));
+    std::snprintf(line, sizeof line, "\nvelocity (%.3g, %.3g), vorticity %.3g", vx.at(x, y), vy.at(x, y), curl);
+    text += line;
+  }
   const FieldFrame& fb = lab.model.frames[1];
   if (comparing(lab) && !fb.shown.empty() && fb.shown.width == n) {
     std::snprintf(line, sizeof line, "\nB: value %.4g", fb.shown.at(x, y));

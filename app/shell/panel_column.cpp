@@ -132,6 +132,7 @@ const std::map<std::string, PanelEntry>& panelEntries() {
         }}},
       {"Height plot", {never, [](PanelContext& c) { drawHeightplotPanel(c.vs.heightplot); }}},
       {"Isolines", {never, drawIsolines}},
+      {"Vector field", {never, [](PanelContext& c) { drawVectorPanel(c.vs.vectors, c.frame); }}},
       {"Raycaster", {volumeView, drawRaycaster}},
       {"Compositing",
        {volumeView, [](PanelContext& c) { drawCompositingPanel(c.vs.raycaster.render, c.lab.volumeInfo); }}},

@@ -358,3 +358,13 @@ TEST_CASE("gui: the pass inspector marks exactly the pixels a shader makes NaN, 
     }
   CHECK(wrong == 0u);
 }
+
+TEST_CASE("gui: the Vector field panel draws glyphs and streamlines over the 2D view") {
+  const std::string with = tmp("vectors_on.json"), without = tmp("vectors_off.json");
+  writeText(with, R"({"view": "field2d", "vectors": {"glyphs": true, "streamlines": true, "seedsX": 6, "seedsY": 6}})");
+  writeText(without, R"({"view": "field2d"})");
+  const auto on = shot("--session " + with + " --frames 60", "vectors_on.png");
+  const auto off = shot("--session " + without + " --frames 60", "vectors_off.png");
+  const size_t viewArea = static_cast<size_t>(1280 - 390) * (720 - 30);
+  CHECK(viewPixelsDiffering(on, off) > viewArea / 50);  // lines and arrows over the same simulation
+}

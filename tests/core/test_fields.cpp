@@ -230,6 +230,7 @@ TEST_CASE("fields: every row of the 2D, simulation and compare tables round-trip
   walkTable(app::orbitCameraFields(), [](app::AppState & s) -> auto& { return s.a().heightplot.camera; },
             {"heightplot", "camera"});
   walkTable(app::isolineFields(), [](app::AppState & s) -> auto& { return s.a().isolines; }, {"isolines"});
+  walkTable(app::vectorFields(), [](app::AppState & s) -> auto& { return s.a().vectors; }, {"vectors"});
   walkTable(app::compareFields(), [](app::AppState & s) -> auto& { return s.compare; }, {"compare"});
 }
 #endif

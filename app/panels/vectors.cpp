@@ -1,0 +1,38 @@
+// Vector field panel: glyphs and streamlines of the smoke's velocity.
+#include <imgui.h>
+
+#include "model/field_frame.h"
+#include "panels/help.h"
+#include "panels/panels.h"
+#include "view_fields.h"
+#include "widgets/field_widget.h"
+
+namespace vislab::app {
+
+void drawVectorPanel(VectorSettings& s, const FieldFrame& frame) {
+  auto row = [&](const char* name) { return fieldWidget(*fields::find(vectorFields(), name), s); };
+  row("glyphs");
+  if (s.glyphs) {
+    row("glyphsX");
+    row("glyphsY");
+    row("glyphKind");
+    row("glyphScale");
+  }
+  row("streamlines");
+  if (s.streamlines) {
+    row("seedsX");
+    row("seedsY");
+    row("integrator");
+    row("step");
+    row("maxSteps");
+    row("bothDirections");
+    row("lineWidth");
+    size_t points = 0;
+    for (const auto& l : frame.streamlines) points += l.points.size();
+    ImGui::TextDisabled("%zu lines, %zu points this frame", frame.streamlines.size(), points);
+  }
+  if (s.glyphs || s.streamlines) ImGui::TextDisabled("largest speed %.4g cells per time unit", frame.maxSpeed);
+  howItWorks(helpText("Vector field"));
+}
+
+}  // namespace vislab::app
