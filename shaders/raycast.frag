@@ -184,7 +184,7 @@ bool intersectBox(vec3 o, vec3 d, vec3 lo, vec3 hi, out float t0, out float t1) 
 // holds sample k's (t, value, opacity, 1), texel N + k its accumulation (premultiplied colour and opacity), the
 // last (stop: 0 left the box, 1 early termination, 2 hit, 3 the maximum; its t; the sample count; 1); texels
 // past the last sample stay 0. Each fragment marches the whole ray and keeps the sample of its index
-// (render::traceRay records the CPU's). Composite, 2D TF, MIP and iso record; the other modes give no samples.
+// (render::traceRay records the CPU's). Every mode records.
 #ifdef TRACE
 uniform vec2 tracePixel;
 uniform int traceSamples;  // N
@@ -221,9 +221,14 @@ struct March {
 vec4 castSlicer(March m, vec4 bg) {
   vec3 hi = dims - 1.0, centre = 0.5 * hi;
   float tp = dot(centre - m.o, m.d);
-  if (tp < 0.0 || tp < m.t0 || tp > m.t1) return bg;
+  if (tp < 0.0 || tp < m.t0 || tp > m.t1) {
+    TRACE_END(0.0, m.t1);
+    return bg;
+  }
   float range = valueMax - valueMin;
-  float g = range > 0.0 ? (sampleVolume(m.o + tp * m.d) - valueMin) / range : 0.0;
+  float v = sampleVolume(m.o + tp * m.d), g = range > 0.0 ? (v - valueMin) / range : 0.0;
+  TRACE_SAMPLE(tp, v, 1.0, vec4(g, g, g, 1.0));
+  TRACE_END(2.0, tp);
   return vec4(g, g, g, 1.0);
 }
 #endif
@@ -296,7 +301,12 @@ vec4 castAverage(March m) {
   float sum = 0.0;
   int n = 0;
   vec3 tc = toTex(m.o + m.t * m.d), dtc = m.s * m.d / dims;
-  for (float t = m.t; t <= m.t1; t += m.s, ++n, tc += dtc) sum += sampleAt(m.o + t * m.d, tc);
+  for (float t = m.t; t <= m.t1; t += m.s, ++n, tc += dtc) {
+    float v = sampleAt(m.o + t * m.d, tc);
+    sum += v;
+    TRACE_SAMPLE(t, v, 0.0, grey(sum / float(n + 1)));
+  }
+  TRACE_END(0.0, m.t1);
   return n > 0 ? grey(sum / float(n)) : vec4(0.0, 0.0, 0.0, 1.0);
 }
 #endif
@@ -342,14 +352,22 @@ vec4 castMida(March m) {
     vec4 c = classify(val, p);
     float delta = n > maxN ? n - maxN : 0.0;
     maxN = max(maxN, n);
-    if (c.a <= 0.0) continue;
+    if (c.a <= 0.0) {
+      TRACE_SAMPLE(t, val, 0.0, vec4(C, A));
+      continue;
+    }
     c.a = correctOpacity(c.a, m.s);
     vec3 col = ambient(shade(c.rgb, p, m.d), p);
     float beta = 1.0 - delta * (1.0 + min(g, 0.0));
     C = beta * C + (1.0 - beta * A) * c.a * col;
     A = beta * A + (1.0 - beta * A) * c.a;
-    if (A > earlyTermination && g <= -1.0) break;
+    TRACE_SAMPLE(t, val, c.a, vec4(C, A));
+    if (A > earlyTermination && g <= -1.0) {
+      TRACE_END(1.0, t);
+      break;
+    }
   }
+  TRACE_END(0.0, m.t1);
   if (g > 0.0) {
     vec4 mip = classify(valueMin + maxN * range, m.o);
     float aMax = clamp(mip.a, 0.0, 1.0);

@@ -275,7 +275,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
   sub->add_option("--trace-pixel", o->tracePixel,
                   "X,Y: record the ray of that pixel (column, row from the top) sample by sample (with --backend gpu "
-                  "the GPU's: t, value, opacity and accumulation; composite, tf2d, mip and iso)");
+                  "the GPU's: t, value, opacity and accumulation)");
   sub->add_option("--trace-out", o->traceOut,
                   "RAY.csv (t,x,y,z,value,r,g,b,a,alpha,acc_r,acc_g,acc_b,acc_a,gradient,skipped; last line "
                   "'# stop: <reason> at t=<t>') or RAY.json (with the skipped spans and the bisection)");

@@ -37,8 +37,8 @@ class GpuRaycaster {
   // The last render as an image (row 0 at the top), for the CLI and the CPU/GPU comparison.
   render::Image readImage() const;
   // The ray of pixel px (row 0 at the top) of a w x h render through the shader's TRACE variant: its samples'
-  // t, value, opacity and accumulation (the other fields stay 0), the stop and the pixel's colour (composite,
-  // 2D TF, MIP and iso record; other modes give no samples). False when the variant does not build.
+  // t, value, opacity and accumulation (the other fields stay 0), the stop and the pixel's colour, in every
+  // mode. False when the variant does not build.
   bool trace(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
              const tf::TransferFunction2D& tf2d, int w, int h, glm::ivec2 px, render::RayTrace& out);
   gl::Program& traceProgram() { return traceProgram_; }

@@ -423,9 +423,11 @@ TEST_CASE("ray inspector: the GPU's TRACE variant records the same samples as th
   sc.tf = vislab::tf::makeTable(
       vislab::tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.02f}}, {3000, {1, 1, 1, 0.3f}}}),
       v.minValue, v.maxValue);
+  sc.tf2d.widgets = {vislab::tf::Widget2D{1800, 900, {1, 0.9f, 0.8f, 0.7f}}};
   const int w = 64, h = 64;
   const auto cam = r::cameraFromAngles(v.dims, 30.0f, 20.0f, 1.0f, false, w, h);
-  for (r::Mode mode : {r::Mode::Composite, r::Mode::Mip, r::Mode::Iso}) {
+  for (r::Mode mode : {r::Mode::Composite, r::Mode::Tf2d, r::Mode::Mip, r::Mode::Iso, r::Mode::Average, r::Mode::Mida,
+                       r::Mode::Slicer}) {
     for (r::Shading shading : {r::Shading::None, r::Shading::Phong}) {
       r::RenderSettings s;
       s.mode = mode;
@@ -436,7 +438,7 @@ TEST_CASE("ray inspector: the GPU's TRACE variant records the same samples as th
       CAPTURE(static_cast<int>(shading));
       const glm::ivec2 px(33, 30);
       const r::RayTrace cpu = r::traceRay(sc, s, cam.ray(33.0f, 30.0f, w, h), 0.0f);
-      REQUIRE(cpu.samples.size() > 10);
+      REQUIRE(cpu.samples.size() > (mode == r::Mode::Slicer ? 0u : 10u));
       r::RayTrace gpuTrace;
       REQUIRE_MESSAGE(gpu.trace(s, cam, sc.tf, sc.tf2d, w, h, px, gpuTrace), gpu.traceProgram().error());
       REQUIRE(gpuTrace.samples.size() == cpu.samples.size());
