@@ -1,5 +1,7 @@
 #include "vislab/vector/lic.h"
 
+#include "vislab/render/raycaster.h"
+
 #include <tbb/parallel_for.h>
 
 #include <thread>
@@ -12,17 +14,8 @@ namespace vislab::vector {
 
 field::ScalarGrid whiteNoise(int w, int h, uint32_t seed) {
   field::ScalarGrid n(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      // A small integer hash (Wang-style mixing) of the cell and the seed.
-      uint32_t k = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u ^ seed * 83492791u;
-      k ^= k >> 16;
-      k *= 0x7feb352du;
-      k ^= k >> 15;
-      k *= 0x846ca68bu;
-      k ^= k >> 16;
-      n.at(x, y) = static_cast<float>(k >> 8) / 16777215.0f;
-    }
+  for (int y = 0; y < h; ++y)  // the ray caster's per-pixel hash, as noise
+    for (int x = 0; x < w; ++x) n.at(x, y) = render::jitterOffset(x, y, static_cast<int>(seed));
   return n;
 }
 
