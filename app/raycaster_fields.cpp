@@ -22,6 +22,29 @@ std::vector<RaycasterField> makeTable() {
       field<&R::zoom>({"zoom", "zoom", -1, "--zoom", "zoom", "Magnification (1: the course's camera distance)."}, 0.01,
                       100, kImage),
       field<&R::ortho>({"ortho", "ortho", -1, "--ortho", "orthographic", "Orthographic projection."}, 0, 1, kImage),
+      field<&R::cameraPosition>({"cameraPosition", "cameraPosition", -1, "--camera-position", "position",
+                                 "ParaView's CameraPosition (world units). With a focal point elsewhere it replaces "
+                                 "the orbit angles."},
+                                -1e9, 1e9, kImage),
+      field<&R::focalPoint>({"focalPoint", "focalPoint", -1, "--focal-point", "focal point",
+                             "ParaView's CameraFocalPoint: the point looked at (world units)."},
+                            -1e9, 1e9, kImage),
+      field<&R::viewUp>({"viewUp", "viewUp", -1, "--view-up", "view up",
+                         "ParaView's CameraViewUp: points up in the image (made perpendicular to the view)."},
+                        -1e9, 1e9, kImage),
+      field<&R::viewAngle>({"viewAngle", "viewAngle", -1, "--view-angle", "view angle",
+                            "ParaView's CameraViewAngle: the vertical field of view, degrees (VTK's default 30)."},
+                           0.01, 179, kImage),
+      field<&R::parallelScale>({"parallelScale", "parallelScale", -1, "--parallel-scale", "parallel scale",
+                                "ParaView's CameraParallelScale (with --ortho): half the image height in world "
+                                "units; 0 fits the volume."},
+                               0, 1e9, kImage),
+      field<&R::clipNear>({"clipNear", "clipNear", -1, "--clip-near", "near plane",
+                           "Clipping range: the near plane's distance from the eye along the view (0: none)."},
+                          0, 1e9, kImage),
+      field<&R::clipFar>({"clipFar", "clipFar", -1, "--clip-far", "far plane",
+                          "Clipping range: the far plane's distance from the eye along the view (0: none)."},
+                         0, 1e9, kImage),
       field<&R::resolutionScale>({"resolutionScale", "resolutionScale", -1, nullptr, "resolution",
                                   "Render resolution relative to the view. While you drag, the view renders at the "
                                   "lower 'interactive' scale and refines when you stop."},
@@ -62,6 +85,26 @@ RaycasterSettings commandLineDefaults() {
   d.zoom = 1.0f;
   d.ortho = false;
   return d;
+}
+
+render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Volume& v, int w, int h,
+                                  const std::string& view) {
+  if (rs.cameraPosition != rs.focalPoint) {
+    render::CameraSpec spec;
+    spec.position = rs.cameraPosition;
+    spec.focalPoint = rs.focalPoint;
+    spec.viewUp = rs.viewUp;
+    spec.viewAngle = rs.viewAngle;
+    spec.ortho = rs.ortho;
+    spec.clipRange = {rs.clipNear, rs.clipFar};
+    // Parallel scale 0: the orbit camera's fit across this view direction.
+    render::VolumeCamera fit = render::cameraFromSpec({spec.position, spec.focalPoint, spec.viewUp}, w, h);
+    fit.fit(v.geometry, v.dims, w, h);
+    spec.parallelScale = rs.parallelScale > 0.0f ? rs.parallelScale : 0.5f * static_cast<float>(h) * fit.orthoPixel;
+    return render::cameraFromSpec(spec, w, h);
+  }
+  if (!view.empty()) return render::cameraFromView(v.geometry, v.dims, view, rs.zoom, rs.ortho, w, h);
+  return render::cameraFromAngles(v.geometry, v.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
 }
 
 std::string renderCommand(const RaycasterSettings& rs, int w, int h) {

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "state.h"
+#include "vislab/render/volume_camera.h"
+#include "vislab/volume/volume.h"
 #include "vislab/util/fields.h"
 
 namespace vislab::app {
@@ -18,6 +20,12 @@ std::span<const RaycasterField> raycasterFields();
 // What `vislab render` assumes when an option is not given: the core's RenderSettings{} (jitter off) and the
 // camera at azimuth 0, elevation 0, zoom 1, perspective.
 RaycasterSettings commandLineDefaults();
+
+// The camera of the volume view and of `vislab render` for a w x h image of v: the ParaView-style camera when its
+// position and focal point differ, else the view along a world axis (`view`: "+x" ... "-z") or the orbit
+// angles, both around the centre of v's world box.
+render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Volume& v, int w, int h,
+                                  const std::string& view = "");
 
 // The `vislab render` line that makes the same picture as the volume view at w x h ("same picture as").
 std::string renderCommand(const RaycasterSettings& rs, int w, int h);

@@ -104,6 +104,15 @@ struct RaycasterSettings {
   float elevation = 20.0f;                        // degrees above the xy plane
   float zoom = 1.0f;                              // 1: the course's distance (largest dimension)
   bool ortho = false;                             // orthographic projection
+  // The camera in ParaView's terms (world coordinates); used instead of the orbit angles while the position and
+  // the focal point differ (render::CameraSpec).
+  glm::vec3 cameraPosition{0.0f};
+  glm::vec3 focalPoint{0.0f};
+  glm::vec3 viewUp{0.0f, 0.0f, 1.0f};
+  float viewAngle = 30.0f;     // vertical field of view of that camera, degrees
+  float parallelScale = 0.0f;  // with ortho: half the image height in world units (0: fit the volume)
+  float clipNear = 0.0f;       // clipping range, distances from the eye (0, 0: none)
+  float clipFar = 0.0f;
   float resolutionScale = 1.0f;                   // render resolution / view size, 0.25..2
   float interactiveScale = 0.35f;                 // used while dragging
   float dragFps = 30.0f;                          // while dragging, the scale drops further to keep this rate (0: off)

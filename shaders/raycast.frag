@@ -64,6 +64,13 @@ uniform float camFocal;
 uniform int camOrtho;
 uniform float camPixel;
 uniform vec2 imageSize;
+uniform vec2 camClip;          // near, far distances from the eye along camForward (0, 0: none)
+// The volume's geometry (render::marchRay): world rays go into index space once per ray; t counts the smallest
+// spacing of world distance, so steps and the opacity reference are in those units.
+uniform mat4 worldToIndex;
+uniform float marchScale;      // the smallest spacing
+uniform mat3 marchToWorld;     // index-space vectors to world ones, over the smallest spacing
+vec3 worldDir;                 // the pixel's ray in the world: the view of shading
 // 2D TF widgets (Kniss et al. 2002): intensity, radius, shape (0 triangle, 1 rectangle), band lo, band hi.
 uniform int widgetCount;
 uniform vec4 widgetColor[8];
@@ -220,7 +227,7 @@ struct March {
 // The plane through the centre facing the viewer (castSlicer).
 vec4 castSlicer(March m, vec4 bg) {
   vec3 hi = dims - 1.0, centre = 0.5 * hi;
-  float tp = dot(centre - m.o, m.d);
+  float tp = dot(marchToWorld * (centre - m.o), worldDir);  // the plane is perpendicular in the world
   if (tp < 0.0 || tp < m.t0 || tp > m.t1) {
     TRACE_END(0.0, m.t1);
     return bg;
@@ -333,7 +340,7 @@ vec4 castIso(March m, vec4 bg) {
     float hitT = refine ? bisectIso(m, prevT, t) : t;
     vec3 hit = m.o + hitT * m.d;
     TRACE_END(2.0, hitT);
-    return vec4(ambient(shade(isoColor, hit, m.d), hit), 1.0);
+    return vec4(ambient(shade(isoColor, hit, worldDir), hit), 1.0);
   }
   TRACE_END(0.0, m.t1);
   return bg;
@@ -357,7 +364,7 @@ vec4 castMida(March m) {
       continue;
     }
     c.a = correctOpacity(c.a, m.s);
-    vec3 col = ambient(shade(c.rgb, p, m.d), p);
+    vec3 col = ambient(shade(c.rgb, p, worldDir), p);
     float beta = 1.0 - delta * (1.0 + min(g, 0.0));
     C = beta * C + (1.0 - beta * A) * c.a * col;
     A = beta * A + (1.0 - beta * A) * c.a;
@@ -404,7 +411,7 @@ vec4 compositeSample(vec4 c, vec3 p, vec3 d, float depth, float s) {
 vec4 castComposite(March m) {
   vec3 C = vec3(0.0);
   float A = 0.0, t = m.t, s = m.s;
-  float depthScale = 1.0 / max(1e-6, length(dims - 1.0));
+  float depthScale = 1.0 / max(1e-6, length(marchToWorld * (dims - 1.0)));
   vec3 tc = toTex(m.o + t * m.d), dtc = s * m.d / dims;
 #if defined(BOUND_SKIP) && MODE == MODE_COMPOSITE
   float jump = floor(boundSkipVoxels / s) + 1.0;
@@ -448,7 +455,7 @@ vec4 castComposite(March m) {
       continue;
     }
 #endif
-    vec4 ca = compositeSample(c, p, m.d, (t - m.t0) * depthScale, s);
+    vec4 ca = compositeSample(c, p, worldDir, (t - m.t0) * depthScale, s);
     C += (1.0 - A) * ca.a * ca.rgb;
     A += (1.0 - A) * ca.a;
     TRACE_SAMPLE(t, v, ca.a, vec4(C, A));
@@ -479,11 +486,15 @@ void pixelRay(out vec2 px, out vec3 o, out vec3 d) {
   }
 }
 
-// The visible range: the crop box, then the kept side of the clipping plane (render::visibleRange).
-bool visibleRange(vec3 o, vec3 d, out float t0, out float t1) {
+// The visible range: the camera's clipping range [tMin, tMax], the crop box, then the kept side of the clipping
+// plane (render::visibleRange).
+bool visibleRange(vec3 o, vec3 d, float tMin, float tMax, out float t0, out float t1) {
   vec3 hi = dims - 1.0;
   vec3 clo = clamp(cropMin, 0.0, 1.0) * hi, chi = clamp(cropMax, 0.0, 1.0) * hi;
   bool visible = intersectBox(o, d, min(clo, chi), max(clo, chi), t0, t1);
+  t0 = max(t0, tMin);
+  t1 = min(t1, tMax);
+  visible = visible && t0 <= t1;
   if (visible && clip == 1 && length(clipNormal) > 1e-6) {
     vec3 n = normalize(clipNormal);
     float f0 = dot(o - 0.5 * hi, n) - clipOffset, dn = dot(d, n);
@@ -505,9 +516,20 @@ void main() {
   vec2 px;
   vec3 o, d;
   pixelRay(px, o, d);
+  // The clipping range along this ray (VolumeCamera::ray), then the march ray (render::marchRay).
+  float c = dot(d, camForward), tMin = 0.0, tMax = 1e30;
+  if (camClip.x > 0.0 || camClip.y > 0.0) {
+    tMin = camClip.x / c;
+    tMax = camClip.y > 0.0 ? camClip.y / c : 1e30;
+  }
+  worldDir = d;
+  o = (worldToIndex * vec4(o, 1.0)).xyz;
+  d = mat3(worldToIndex) * d * marchScale;
+  tMin /= marchScale;
+  tMax = tMax < 1e30 ? tMax / marchScale : 1e30;
   vec4 bg = vec4(background, 1.0);  // opaque: the output is composited over the background
   float t0, t1;
-  if (!visibleRange(o, d, t0, t1)) {
+  if (!visibleRange(o, d, tMin, tMax, t0, t1)) {
     fragColor = bg;
 #ifdef TRACE
     fragColor = vec4(0.0);

@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "vislab/io/volume_io.h"
+
 namespace vislab::cli {
 
 using Runner = std::function<void()>;
@@ -21,6 +23,17 @@ void addRenderCommand(CLI::App& app, Runner& run);
 void addCompareCommand(CLI::App& app, Runner& run);
 void addStreamlinesCommand(CLI::App& app, Runner& run);
 void addLicCommand(CLI::App& app, Runner& run);
+
+// The options every volume-reading subcommand takes: --spacing X,Y,Z, --origin X,Y,Z (for .npy and raw, which
+// have none; they replace a file's own) and --array NAME (legacy .vtk files with several arrays).
+struct VolumeArgs {
+  std::string spacing, origin, array;
+};
+void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args);
+// Reads the volume with those options; the reader's warnings go to stderr as "warning: <file>: <what>".
+volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args);
+// "X,Y,Z" as three finite numbers; errors name the option.
+glm::dvec3 parseTriple(const std::string& text, const std::string& option);
 
 // Parses "WxH" with each side in [minSide, maxSide]; false when malformed or out of range.
 bool parseSize(const std::string& text, int& w, int& h, int minSide, int maxSide);

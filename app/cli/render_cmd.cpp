@@ -61,6 +61,7 @@ struct RenderOpts {
   bool printCommand = false;
   int repeat = 0;
   FieldArguments render, raycaster;  // the settings tables' options
+  VolumeArgs read;
 };
 
 // The settings to render with: the session's volume view (or the command's defaults), then the options.
@@ -125,7 +126,7 @@ void addDerived(const render::RenderSettings& s, bool gpu, int repeat, SceneData
 // Reads the volume and builds what the settings need: TFs, gradients, occlusion, bricks, the skip bound (both
 // back ends) and on the CPU its compact copies.
 void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d) {
-  d.volume = io::readVolume(rs.volume);
+  d.volume = readVolumeWith(rs.volume, o.read);
   const auto& v = d.volume;
   if (v.empty()) throw Error(rs.volume, "the volume is empty");
   if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
@@ -232,10 +233,7 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   render::RenderSettings s = rs.render;
   SceneData d;
   buildScene(o, rs, s, d);
-  const auto& dims = d.volume.dims;
-  const render::VolumeCamera cam =
-      o.view.empty() ? render::cameraFromAngles(dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h)
-                     : render::cameraFromView(dims, o.view, rs.zoom, rs.ortho, w, h);
+  const render::VolumeCamera cam = app::volumeCamera(rs, d.volume, w, h, o.view);
   GpuTrace gpuTrace;
   if (!o.traceOut.empty()) {
     const glm::ivec2 px = tracePixelOf(o, w, h);
@@ -267,7 +265,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--out", o->out, "IMG.png or IMG.npy (float32 (H, W, 4), row 0 at the top)");
   sub->add_option("--tf", o->tf, "1D TF JSON {\"points\": [[value, r, g, b, a], ...]} (default: the course's TF)");
   sub->add_option("--tf2d", o->tf2d, "2D TF JSON {\"widgets\": [...]} (default: the course's triangle)");
-  sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along an axis");
+  sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along a world axis");
+  addVolumeReadOptions(sub, o->read);
   addFieldOptions(sub, render::renderFields(), defaults.render, o->render);
   addFieldOptions(sub, app::raycasterFields(), defaults, o->raycaster);
   sub->add_option("--backend", o->backend,

@@ -1,5 +1,8 @@
 // vislab info / convert / sample: the volume subcommands.
+#include <cmath>
 #include <cstdio>
+
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <string>
 
@@ -11,35 +14,130 @@
 
 namespace vislab::cli {
 
+glm::dvec3 parseTriple(const std::string& text, const std::string& option) {
+  double a, b, c;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &a, &b, &c, &rest) != 3 || !std::isfinite(a) || !std::isfinite(b) ||
+      !std::isfinite(c))
+    throw Error(option + " " + text, "expected X,Y,Z (three numbers)");
+  return {a, b, c};
+}
+
+void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args) {
+  sub->add_option("--spacing", args.spacing, "X,Y,Z voxel size in world units (for .npy and raw; replaces a file's)");
+  sub->add_option("--origin", args.origin, "X,Y,Z world position of voxel (0, 0, 0) (replaces a file's)");
+  sub->add_option("--array", args.array, "the array to read from a legacy .vtk file (default: its first scalar one)");
+}
+
+volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args) {
+  io::ReadOptions o;
+  o.array = args.array;
+  if (!args.spacing.empty()) o.spacing = parseTriple(args.spacing, "--spacing");
+  if (!args.origin.empty()) o.origin = parseTriple(args.origin, "--origin");
+  volume::Volume v = io::readVolume(path, nullptr, o);
+  for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
+  return v;
+}
+
+namespace {
+nlohmann::json rows(const glm::dmat4& m, int n) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int r = 0; r < n; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < n; ++c) row.push_back(m[c][r]);
+    out.push_back(row);
+  }
+  return out;
+}
+// The JSON object of `vislab info --json` (index (i, j, k) = (x, y, z); world in RAS for anatomical formats).
+nlohmann::json volumeInfo(const volume::Volume& v) {
+  const auto& g = v.geometry;
+  nlohmann::json j = {{"dims", {v.dims.x, v.dims.y, v.dims.z}},
+                      {"type", v.type},
+                      {"range", {v.minValue, v.maxValue}},
+                      {"spacing", {g.spacing.x, g.spacing.y, g.spacing.z}},
+                      {"origin", {g.origin.x, g.origin.y, g.origin.z}},
+                      {"direction", rows(glm::dmat4(g.direction), 3)},
+                      {"index_to_world", rows(g.indexToWorld(), 4)},
+                      {"orientation", volume::orientationCode(g)}};
+  if (!v.arrayName.empty()) j["array"] = v.arrayName;
+  if (!v.arrays.empty()) j["arrays"] = v.arrays;
+  return j;
+}
+void printInfo(const volume::Volume& v) {
+  const auto& g = v.geometry;
+  std::printf("dims: %d %d %d\nspacing: %g %g %g\ntype: %s\nrange: %g %g\norigin: %g %g %g\n", v.dims.x, v.dims.y,
+              v.dims.z, g.spacing.x, g.spacing.y, g.spacing.z, v.type.c_str(), v.minValue, v.maxValue, g.origin.x,
+              g.origin.y, g.origin.z);
+  std::printf("direction (columns: i, j, k):\n");
+  for (int r = 0; r < 3; ++r) std::printf("  %9.6f %9.6f %9.6f\n", g.direction[0][r], g.direction[1][r], g.direction[2][r]);
+  const std::string code = volume::orientationCode(g);
+  std::printf("orientation: %s\n", code.empty() ? "(no anatomical frame)" : (code + " (world: RAS)").c_str());
+  if (!v.arrays.empty()) {
+    std::printf("arrays:");
+    for (const auto& a : v.arrays) std::printf(" %s%s", a.c_str(), a == v.arrayName ? " (read)" : "");
+    std::printf("\n");
+  }
+}
+}  // namespace
+
 void addInfoCommand(CLI::App& app, Runner& run) {
-  auto path = std::make_shared<std::string>();
-  auto* sub = app.add_subcommand("info", "Print a volume's dims, spacing, voxel type and value range");
-  sub->add_option("volume", *path, "volume file (.fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy) or builtin:NAME")
+  struct Opts {
+    std::string path;
+    bool json = false;
+    VolumeArgs read;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* sub = app.add_subcommand("info", "Print a volume's dims, voxel type, value range and geometry");
+  sub->add_option("volume", o->path,
+                  "volume file (.fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy) or builtin:NAME")
       ->required();
-  sub->callback([path, &run] {
-    run = [path] {
-      const auto v = io::readVolume(*path);
-      std::printf("dims: %d %d %d\nspacing: %g %g %g\ntype: %s\nrange: %g %g\n", v.dims.x, v.dims.y, v.dims.z,
-                  v.spacing.x, v.spacing.y, v.spacing.z, v.type.c_str(), v.minValue, v.maxValue);
+  sub->add_flag("--json", o->json,
+                "print one JSON object: dims, type, range, spacing, origin, direction (3 rows), index_to_world (4 "
+                "rows), orientation (nibabel's code, \"\" without an anatomical frame)");
+  addVolumeReadOptions(sub, o->read);
+  sub->callback([o, &run] {
+    run = [o] {
+      const auto v = readVolumeWith(o->path, o->read);
+      if (o->json)
+        std::printf("%s\n", volumeInfo(v).dump().c_str());
+      else
+        printInfo(v);
     };
   });
 }
 
 void addConvertCommand(CLI::App& app, Runner& run) {
-  auto in = std::make_shared<std::string>(), out = std::make_shared<std::string>();
-  auto* sub = app.add_subcommand("convert", "Convert a volume between formats (chosen by extension)");
-  sub->add_option("input", *in, "volume file or builtin:NAME")->required();
-  sub->add_option("output", *out, "output: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy")->required();
-  sub->callback([in, out, &run] { run = [in, out] { io::writeVolume(*out, io::readVolume(*in)); }; });
+  struct Opts {
+    std::string in, out;
+    VolumeArgs read;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* sub = app.add_subcommand("convert", "Convert a volume between formats (chosen by extension), geometry kept");
+  sub->add_option("input", o->in, "volume file or builtin:NAME")->required();
+  sub->add_option("output", o->out, "output: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy")->required();
+  addVolumeReadOptions(sub, o->read);
+  sub->callback([o, &run] {
+    run = [o] {
+      const auto v = readVolumeWith(o->in, o->read);
+      if (const std::string loss = io::geometryLoss(o->out, v.geometry); !loss.empty())
+        std::fprintf(stderr, "warning: %s: %s\n", o->out.c_str(), loss.c_str());
+      io::writeVolume(o->out, v);
+    };
+  });
 }
 
 void addSampleCommand(CLI::App& app, Runner& run) {
   struct Opts {
     std::string volume, points, interp = "linear", out;
     int repeat = 0;
+    bool world = false;
+    VolumeArgs read;
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("sample", "Sample a volume at points (x y z voxel coordinates); 0 outside the box");
+  sub->add_flag("--world", o->world, "the points are world coordinates (the file's geometry; RAS for anatomical formats)");
+  addVolumeReadOptions(sub, o->read);
   sub->add_option("volume", o->volume, "volume file or builtin:NAME")->required();
   sub->add_option("--points", o->points, "float .npy of shape (M, 3): x y z per row")->required();
   sub->add_option("--interp", o->interp, "nearest | linear (trilinear) | cubic (Catmull-Rom); default linear");
@@ -48,10 +146,16 @@ void addSampleCommand(CLI::App& app, Runner& run) {
   sub->callback([o, &run] {
     run = [o] {
       const auto interp = volume::interpolationFromName(o->interp);
-      const auto v = io::readVolume(o->volume);
-      const auto pts = io::readNpy(o->points);
+      const auto v = readVolumeWith(o->volume, o->read);
+      auto pts = io::readNpy(o->points);
       if (pts.shape.size() != 2 || pts.shape[1] != 3) throw Error(o->points, "expected a float array of shape (M, 3)");
       const size_t m = pts.shape[0];
+      if (o->world)  // to index coordinates once, before the timed sampling
+        for (size_t i = 0; i < m; ++i) {
+          float* p = pts.data.data() + 3 * i;
+          const glm::dvec3 q = v.geometry.toIndex({p[0], p[1], p[2]});
+          p[0] = static_cast<float>(q.x), p[1] = static_cast<float>(q.y), p[2] = static_cast<float>(q.z);
+        }
       std::vector<float> values(m);
       timedRepeat("sample", o->repeat, [&] { volume::sampleMany(v, pts.data.data(), m, interp, values.data()); });
       io::writeNpy(o->out, {m}, values.data());

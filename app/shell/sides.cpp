@@ -116,7 +116,7 @@ void updateVolumeInfo(Lab& lab) {
   if (sc) {
     vi.path = sc->path;
     vi.dims = sc->volume.dims;
-    vi.spacing = sc->volume.spacing;
+    vi.spacing = glm::vec3(sc->volume.geometry.spacing);
     vi.type = sc->volume.type;
     vi.minValue = sc->volume.minValue;
     vi.maxValue = sc->volume.maxValue;

@@ -37,8 +37,15 @@ void setFieldUniforms(const gl::Program& P, const render::RenderSettings& s) {
   }
 }
 
-// The camera as raycast.frag's pixelRay reads it (VolumeCamera::ray).
-void setCameraUniforms(const gl::Program& P, const render::VolumeCamera& cam, int w, int h) {
+// The camera as raycast.frag's pixelRay reads it (VolumeCamera::ray), and the volume's geometry as its marchRay
+// does (render::marchRay: world rays into index space, t in units of the smallest spacing).
+void setCameraUniforms(const gl::Program& P, const render::VolumeCamera& cam, const volume::Geometry& g, int w, int h) {
+  const glm::dmat4 toIndex = g.worldToIndex();
+  const float hmin = static_cast<float>(g.minSpacing());
+  P.set("worldToIndex", glm::mat4(toIndex));
+  P.set("marchScale", hmin);
+  P.set("marchToWorld", render::marchToWorld(g));
+  P.set("camClip", glm::vec2(cam.nearClip, cam.farClip));
   P.set("camTarget", cam.target);
   P.set("camForward", cam.forward);
   P.set("camRight", glm::normalize(glm::cross(cam.forward, cam.up)));
@@ -75,6 +82,7 @@ void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolu
                              const volume::SecondDerivativeVolume* second, unsigned revision,
                              const volume::Volume* skipBound) {
   volume_ = &v;
+  geometry_ = v.geometry;
   skipBound_ = skipBound && skipBound->dims == v.dims && skipBound->data.size() == v.data.size() ? skipBound : nullptr;
   if (&v != uploadedVolume_ || v.dims != dims_) {
     boundUploaded_ = nullptr;
@@ -142,15 +150,15 @@ namespace {
 // The pixel rectangle (x0, y0, x1, y1; row 0 at the top) that the (cropped) volume box covers, so that the
 // pass shades no pixel whose ray misses it: those are the background either way. False when the eye is
 // inside or beside the box's depth range (then every pixel is shaded).
-bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, glm::vec3 hi, int w, int h,
-             glm::ivec4& rect) {
+bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, const volume::Geometry& g, glm::vec3 hi,
+             int w, int h, glm::ivec4& rect) {
   const glm::vec3 right = glm::normalize(glm::cross(cam.forward, cam.up));
   const float focal = cam.focalPixels(h);
   const float pixel = cam.orthoPixel / cam.zoom;
   const glm::vec3 lo = glm::clamp(s.cropMin, 0.0f, 1.0f) * hi, up = glm::clamp(s.cropMax, 0.0f, 1.0f) * hi;
   float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
   for (int k = 0; k < 8; ++k) {
-    const glm::vec3 c((k & 1) ? up.x : lo.x, (k & 2) ? up.y : lo.y, (k & 4) ? up.z : lo.z);
+    const glm::vec3 c(g.toWorld(glm::dvec3((k & 1) ? up.x : lo.x, (k & 2) ? up.y : lo.y, (k & 4) ? up.z : lo.z)));
     const glm::vec3 v = c - cam.eye();
     const float z = glm::dot(v, cam.forward);
     if (!cam.ortho && z < 1.0f) return false;
@@ -185,7 +193,7 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glm::ivec4 rect;
-  const bool scissor = boxRect(s, cam, glm::vec3(dims_) - 1.0f, w, h, rect);
+  const bool scissor = boxRect(s, cam, geometry_, glm::vec3(dims_) - 1.0f, w, h, rect);
   if (scissor) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(rect.x, h - rect.w, rect.z - rect.x, rect.w - rect.y);  // GL's rows run bottom-up
@@ -241,7 +249,7 @@ void GpuRaycaster::setDrawUniforms(const gl::Program& P, const render::RenderSet
   P.set("boundSkipVoxels", static_cast<float>(volume::kBoundSkipVoxels));
   P.set("transparentBelow", std::clamp(tf.transparentBelow(), -1e30f, 1e30f));
   P.set("material", s.material);
-  setCameraUniforms(P, cam, w, h);
+  setCameraUniforms(P, cam, geometry_, w, h);
   setWidgetUniforms(P, tf2d);
 }
 

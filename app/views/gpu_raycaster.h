@@ -63,6 +63,7 @@ class GpuRaycaster {
   unsigned brickRevision_ = ~0u;
   glm::ivec3 brickCount_{1};
   glm::ivec3 dims_{0}, occlusionDims_{1};
+  volume::Geometry geometry_;  // of the uploaded volume: world rays into index space
   int occlusionStride_ = 1;
   float minV_ = 0, maxV_ = 1, maxG_ = 1, maxSecond_ = 0;
 };

@@ -92,7 +92,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
   gpu_->setVolume(scene_->volume, scene_->gradients, &scene_->second, gradientRevision_, &scene_->skipBound);
   gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  const auto cam = volumeCamera(rs, scene_->volume, w, h);
   const auto table =
       tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
   render::BrickGrid bricks = scene_->bricks;  // which bricks the TF makes transparent (this render's TF)
@@ -109,7 +109,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
 
 bool VolumeView::traceGpu(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out) {
   if (!gpu_ || !scene_ || w <= 0 || h <= 0) return false;
-  const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  const auto cam = volumeCamera(rs, scene_->volume, w, h);
   const auto table =
       tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
   render::BrickGrid bricks = scene_->bricks;
@@ -270,7 +270,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   const render::RenderSettings s = rs.render;
   const auto tfn = transferFunction(rs, sc->volume);
   const tf::TransferFunction2D tf2{rs.tf2dWidgets};
-  const auto cam = render::cameraFromAngles(sc->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  const auto cam = volumeCamera(rs, sc->volume, w, h);
   auto occlusion = s.aoStrength > 0.0f ? occlusion_ : nullptr;
   job_ = std::make_unique<Job>();
   job_->key = key;
@@ -433,7 +433,7 @@ bool VolumeView::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h,
   render::classifyBricks(bricks, scene.tf);
   scene.bricks = &bricks;
   scene.skipBound = &sc.skipBound;
-  const auto cam = render::cameraFromAngles(sc.volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  const auto cam = volumeCamera(rs, sc.volume, w, h);
   const render::Ray ray = cam.ray(static_cast<float>(px.x), static_cast<float>(px.y), w, h);
   const render::RenderSettings& s = rs.render;
   out = render::traceRay(scene, s, ray, s.jitter ? render::jitterOffset(px.x, px.y, s.jitterSeed) : 0.0f);
@@ -445,11 +445,12 @@ bool VolumeView::probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, 
   render::Scene sc;
   sc.volume = &scene_->volume;
   sc.tf = tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue, 256);
-  const auto cam = render::cameraFromAngles(scene_->volume.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  const auto cam = volumeCamera(rs, scene_->volume, w, h);
   const render::Ray ray = cam.ray(px.x, px.y, w, h);
   float t;
   if (!render::firstHit(sc, rs.render, ray, t, value)) return false;
-  pos = ray.origin + t * ray.direction;
+  const render::Ray march = render::marchRay(ray, scene_->volume.geometry);  // t is along the march ray
+  pos = march.origin + t * march.direction;
   return true;
 }
 

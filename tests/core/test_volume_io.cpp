@@ -71,7 +71,7 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
              data);
   v = io::readVolume(tmp("a.nrrd"));
   checkVoxels(v);
-  CHECK(v.spacing.x == 0.5f);
+  CHECK(v.geometry.spacing.x == 0.5);
   writeBytes(tmp("g.nrrd"), "NRRD0004\ntype: int16\ndimension: 3\nsizes: 3 2 2\nencoding: gzip\n\n", gzip(data));
   checkVoxels(io::readVolume(tmp("g.nrrd")));
   writeBytes(tmp("d.raw"), "", data);
@@ -86,7 +86,7 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
              {});
   v = io::readVolume(tmp("m.mhd"));
   checkVoxels(v);
-  CHECK(v.spacing.z == 3.0f);
+  CHECK(v.geometry.spacing.z == 3.0);
   std::vector<uint8_t> app = {24, 0, 0, 0};  // UInt32 byte count header
   app.insert(app.end(), data.begin(), data.end());
   writeBytes(
@@ -112,7 +112,7 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
   v = io::readVolume(tmp("a.nii"));
   REQUIRE(v.dims == glm::ivec3(3, 2, 2));
   CHECK(v.at(2, 1, 1) == doctest::Approx(112 * 2 - 1));  // scl_slope 2, scl_inter -1
-  CHECK(v.spacing.z == doctest::Approx(1.5));
+  CHECK(v.geometry.spacing.z == doctest::Approx(1.5));
   writeBytes(tmp("a.nii.gz"), "", gzip(nii));
   CHECK(io::readVolume(tmp("a.nii.gz")).at(2, 1, 1) == doctest::Approx(223));
 }
@@ -120,15 +120,15 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
 TEST_CASE("every writer round-trips through its reader") {
   vol::Volume v =
       vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 7 * y - 20 * z); });
-  v.spacing = {0.5f, 1.0f, 2.0f};
-  for (const char* ext : {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti", ".npy"}) {
+  v.geometry.spacing = {0.5, 1.0, 2.0};
+  for (const char* ext : {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti", ".vtk", ".npy"}) {
     INFO(ext);
     const std::string p = tmp(std::string("rt") + ext);
     io::writeVolume(p, v);
     const auto back = io::readVolume(p);
     REQUIRE(back.dims == v.dims);
     CHECK(back.data == v.data);
-    if (std::string(ext) != ".fld" && std::string(ext) != ".npy") CHECK(back.spacing.z == 2.0f);
+    if (std::string(ext) != ".fld" && std::string(ext) != ".npy") CHECK(back.geometry.spacing.z == 2.0);
   }
   vol::Volume f = v;
   f.data[0] = 0.5f;

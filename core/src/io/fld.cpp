@@ -1,5 +1,6 @@
 // AVS field (.fld), the volume course's format: `key=value` text lines (`#` starts a comment) ending in
-// two form feeds, then raw little-endian voxels, x fastest.
+// two form feeds, then raw little-endian voxels, x fastest. `min_ext` / `max_ext` (the world box of the voxel
+// centres) give origin and spacing where present.
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -47,6 +48,17 @@ volume::Volume readFld(ByteView bytes, const std::string& name, LoadProgress* p)
   v.dims = {parseInt(need("dim1"), name, "dim1"), parseInt(need("dim2"), name, "dim2"),
             parseInt(need("dim3"), name, "dim3")};
   const size_t count = detail::checkedVoxelCount(v.dims, name);
+  if (kv.count("min_ext") && kv.count("max_ext")) {
+    const auto lo = splitWords(kv["min_ext"]), hi = splitWords(kv["max_ext"]);
+    if (lo.size() != 3 || hi.size() != 3) throw Error(name, "min_ext and max_ext must list 3 numbers");
+    glm::dvec3 origin, spacing;
+    for (int i = 0; i < 3; ++i) {
+      origin[i] = parseFloat(lo[i], name, "min_ext");
+      const double span = parseFloat(hi[i], name, "max_ext") - origin[i];
+      spacing[i] = v.dims[i] > 1 && span > 0 ? span / (v.dims[i] - 1) : 1.0;
+    }
+    v.geometry = volume::geometryFrom(spacing, glm::dmat3(1.0), origin, false, name);
+  }
   decodeAt(bytes, headerEnd + 2, count, t, false, v, p, name);
   return v;
 }
@@ -61,8 +73,13 @@ std::vector<uint8_t> writeFld(const volume::Volume& v, const std::string& name) 
   if (!isShort)
     throw Error(name, "AVS .fld stores byte or short voxels; these values are not all integers in -32768..32767");
   std::ostringstream h;
+  h.precision(9);
   h << "# AVS field file written by vislab\nndim=3\ndim1=" << v.dims.x << "\ndim2=" << v.dims.y << "\ndim3=" << v.dims.z
-    << "\nnspace=3\nveclen=1\ndata=" << (isByte ? "byte" : "short") << "\nfield=uniform\n\f\f";
+    << "\nnspace=3\nveclen=1\ndata=" << (isByte ? "byte" : "short") << "\nfield=uniform\n";
+  const volume::Geometry& g = v.geometry;
+  const glm::dvec3 hi = g.origin + g.spacing * (glm::dvec3(v.dims) - 1.0);
+  h << "min_ext=" << g.origin.x << " " << g.origin.y << " " << g.origin.z << "\nmax_ext=" << hi.x << " " << hi.y << " "
+    << hi.z << "\n\f\f";
   const std::string text = h.str();
   std::vector<uint8_t> out(text.begin(), text.end());
   for (float x : v.data) {

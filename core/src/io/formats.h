@@ -45,12 +45,19 @@ volume::Volume readFld(ByteView bytes, const std::string& name, LoadProgress* p)
 std::vector<uint8_t> writeFld(const volume::Volume& v, const std::string& name);
 volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p);
 std::vector<uint8_t> writeNrrd(const volume::Volume& v);
+// The header text (without the blank line that ends an attached header); dataFile "" for attached data.
+std::string nrrdHeader(const volume::Volume& v, const std::string& dataFile);
 volume::Volume readNifti(const std::string& path, LoadProgress* p);
 std::vector<uint8_t> writeNifti(const volume::Volume& v);
 volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p);
 std::vector<uint8_t> writeMeta(const volume::Volume& v);
+// The header text; dataFile is "LOCAL" for attached data.
+std::string metaHeader(const volume::Volume& v, const std::string& dataFile);
 volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p);
 std::vector<uint8_t> writeVti(const volume::Volume& v);
+// Legacy .vtk: the array named `array`, or the first scalar point array when it is "".
+volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std::string& array, LoadProgress* p);
+std::vector<uint8_t> writeVtkLegacy(const volume::Volume& v);
 
 // Helpers of the text headers.
 std::string trim(const std::string& s);

@@ -1,5 +1,7 @@
 // MetaImage (ITK): "Key = Value" lines; ElementDataFile = LOCAL (.mha, data follows) or a file name
-// (.mhd + raw). CompressedData = True means a zlib stream.
+// (.mhd + raw). CompressedData = True means a zlib stream. Geometry: ElementSpacing, TransformMatrix (the
+// direction of each index axis in turn, as ITK writes it; also Rotation / Orientation) and Offset (also
+// Position / Origin), in ITK's LPS world, turned into RAS.
 #include <optional>
 #include <sstream>
 
@@ -21,7 +23,48 @@ VoxelType metaType(const std::string& t, const std::string& name) {
   if (t == "MET_DOUBLE") return VoxelType::F64;
   throw Error(name, "unsupported ElementType '" + t + "'");
 }
+// The first of the keys that the header has, or "".
+std::string firstOf(std::map<std::string, std::string>& kv, std::initializer_list<const char*> keys) {
+  for (const char* k : keys)
+    if (kv.count(k)) return kv[k];
+  return "";
+}
+volume::Geometry metaGeometry(std::map<std::string, std::string>& kv, const std::string& path) {
+  glm::dvec3 spacing(1.0), origin(0.0);
+  glm::dmat3 dir(1.0);
+  const std::string spacingKey = kv.count("ElementSpacing") ? "ElementSpacing" : "ElementSize";
+  if (kv.count(spacingKey)) {
+    const auto s = splitWords(kv[spacingKey]);
+    if (s.size() == 3)
+      for (int i = 0; i < 3; ++i) spacing[i] = parseFloat(s[i], path, spacingKey);
+  }
+  if (const auto m = splitWords(firstOf(kv, {"TransformMatrix", "Rotation", "Orientation"})); !m.empty()) {
+    if (m.size() != 9) throw Error(path, "TransformMatrix must list 9 numbers");
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) dir[c][r] = parseFloat(m[3 * c + r], path, "TransformMatrix");
+  }
+  if (const auto o = splitWords(firstOf(kv, {"Offset", "Position", "Origin"})); !o.empty()) {
+    if (o.size() != 3) throw Error(path, "Offset must list 3 numbers");
+    for (int i = 0; i < 3; ++i) origin[i] = parseFloat(o[i], path, "Offset");
+  }
+  return volume::flipLpsRas(volume::geometryFrom(spacing, dir, origin, true, path));
+}
 }  // namespace
+
+std::string metaHeader(const volume::Volume& v, const std::string& dataFile) {
+  const volume::Geometry g = volume::flipLpsRas(v.geometry);  // ITK's LPS
+  std::ostringstream h;
+  h.precision(9);
+  h << "ObjectType = Image\nNDims = 3\nDimSize = " << v.dims.x << " " << v.dims.y << " " << v.dims.z
+    << "\nTransformMatrix =";
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) h << " " << g.direction[c][r];
+  h << "\nOffset = " << g.origin.x << " " << g.origin.y << " " << g.origin.z << "\nElementSpacing = " << g.spacing.x
+    << " " << g.spacing.y << " " << g.spacing.z
+    << "\nElementType = MET_FLOAT\nBinaryData = True\nBinaryDataByteOrderMSB = False\nElementDataFile = " << dataFile
+    << "\n";
+  return h.str();
+}
 
 volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p) {
   std::map<std::string, std::string> kv;
@@ -52,13 +95,7 @@ volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p
   v.dims = {parseInt(d[0], path, "DimSize"), parseInt(d[1], path, "DimSize"), parseInt(d[2], path, "DimSize")};
   const size_t count = detail::checkedVoxelCount(v.dims, path);
   const VoxelType t = metaType(need("ElementType"), path);
-  const std::string spacingKey = kv.count("ElementSpacing") ? "ElementSpacing" : "ElementSize";
-  if (kv.count(spacingKey)) {
-    const auto s = splitWords(kv[spacingKey]);
-    if (s.size() == 3)
-      v.spacing = {parseFloat(s[0], path, spacingKey), parseFloat(s[1], path, spacingKey),
-                   parseFloat(s[2], path, spacingKey)};
-  }
+  v.geometry = metaGeometry(kv, path);
   const bool big = (kv.count("BinaryDataByteOrderMSB") && kv["BinaryDataByteOrderMSB"] == "True") ||
                    (kv.count("ElementByteOrderMSB") && kv["ElementByteOrderMSB"] == "True");
   const bool compressed = kv.count("CompressedData") && kv["CompressedData"] == "True";
@@ -88,11 +125,7 @@ volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p
 }
 
 std::vector<uint8_t> writeMeta(const volume::Volume& v) {
-  std::ostringstream h;
-  h << "ObjectType = Image\nNDims = 3\nDimSize = " << v.dims.x << " " << v.dims.y << " " << v.dims.z
-    << "\nElementSpacing = " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z
-    << "\nElementType = MET_FLOAT\nBinaryData = True\nBinaryDataByteOrderMSB = False\nElementDataFile = LOCAL\n";
-  const std::string text = h.str();
+  const std::string text = metaHeader(v, "LOCAL");
   std::vector<uint8_t> out(text.begin(), text.end());
   appendFloats(out, v.data.data(), v.data.size());
   return out;

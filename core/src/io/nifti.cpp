@@ -1,6 +1,7 @@
 // NIfTI-1 single-file images (.nii, and gzipped .nii.gz read through zlib's gzread): the 348-byte
 // header (sizeof_hdr, dim[8], datatype, bitpix, pixdim[8], vox_offset, scl_slope, scl_inter, magic
-// "n+1") then the voxels, x fastest.
+// "n+1") then the voxels, x fastest. Geometry as nibabel reads it: the sform when sform_code > 0, else the
+// qform (quaternion, qfac and offsets) when qform_code > 0, else nibabel's base affine from pixdim.
 #include <zlib.h>
 
 #include <algorithm>
@@ -50,6 +51,63 @@ VoxelType niftiType(int code, const std::string& name) {
       throw Error(name, "unsupported NIfTI datatype " + std::to_string(code));
   }
 }
+// The NIfTI-1 quaternion (b, c, d; a = sqrt(1 - b^2 - c^2 - d^2)) as a rotation matrix (nifti1.h, method 2).
+glm::dmat3 quaternionMatrix(double b, double c, double d) {
+  double a = 1.0 - (b * b + c * c + d * d);
+  if (a < 1e-7) {  // a quaternion of length > 1: normalise (b, c, d), a = 0 (nifti1_io does the same)
+    const double n = std::sqrt(b * b + c * c + d * d);
+    b /= n, c /= n, d /= n, a = 0.0;
+  } else {
+    a = std::sqrt(a);
+  }
+  glm::dmat3 r;  // r[column][row]
+  r[0] = {a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c)};
+  r[1] = {2 * (b * c - a * d), a * a + c * c - b * b - d * d, 2 * (c * d + a * b)};
+  r[2] = {2 * (b * d + a * c), 2 * (c * d - a * b), a * a + d * d - c * c - b * b};
+  return r;
+}
+// The inverse for a proper rotation: (b, c, d) with a >= 0 (Shepperd's method, the largest pivot).
+glm::dvec3 rotationQuaternion(const glm::dmat3& r) {
+  auto m = [&](int row, int col) { return r[col][row]; };
+  const double tr = m(0, 0) + m(1, 1) + m(2, 2);
+  double a, b, c, d;
+  if (tr > 0) {
+    const double s = 2.0 * std::sqrt(1.0 + tr);
+    a = 0.25 * s, b = (m(2, 1) - m(1, 2)) / s, c = (m(0, 2) - m(2, 0)) / s, d = (m(1, 0) - m(0, 1)) / s;
+  } else if (m(0, 0) > m(1, 1) && m(0, 0) > m(2, 2)) {
+    const double s = 2.0 * std::sqrt(1.0 + m(0, 0) - m(1, 1) - m(2, 2));
+    a = (m(2, 1) - m(1, 2)) / s, b = 0.25 * s, c = (m(0, 1) + m(1, 0)) / s, d = (m(0, 2) + m(2, 0)) / s;
+  } else if (m(1, 1) > m(2, 2)) {
+    const double s = 2.0 * std::sqrt(1.0 + m(1, 1) - m(0, 0) - m(2, 2));
+    a = (m(0, 2) - m(2, 0)) / s, b = (m(0, 1) + m(1, 0)) / s, c = 0.25 * s, d = (m(1, 2) + m(2, 1)) / s;
+  } else {
+    const double s = 2.0 * std::sqrt(1.0 + m(2, 2) - m(0, 0) - m(1, 1));
+    a = (m(1, 0) - m(0, 1)) / s, b = (m(0, 2) + m(2, 0)) / s, c = (m(1, 2) + m(2, 1)) / s, d = 0.25 * s;
+  }
+  return a < 0 ? glm::dvec3(-b, -c, -d) : glm::dvec3(b, c, d);
+}
+// The header's index-to-world affine, as nibabel's get_best_affine.
+volume::Geometry niftiGeometry(const uint8_t* h, bool swap, glm::ivec3 dims, const std::string& path) {
+  glm::dvec3 zoom;
+  for (int i = 0; i < 3; ++i) {
+    const double s = std::fabs(get<float>(h, 80 + 4 * i, swap));
+    zoom[i] = std::isfinite(s) && s > 0 ? s : 1.0;
+  }
+  glm::dmat4 a(1.0);
+  if (get<int16_t>(h, 254, swap) > 0) {  // sform: srow_x, srow_y, srow_z are the affine's rows
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 4; ++col) a[col][row] = get<float>(h, 280 + 16 * row + 4 * col, swap);
+  } else if (get<int16_t>(h, 252, swap) > 0) {
+    const glm::dmat3 r = quaternionMatrix(get<float>(h, 256, swap), get<float>(h, 260, swap), get<float>(h, 264, swap));
+    const double qfac = get<float>(h, 76, swap) < 0 ? -1.0 : 1.0;
+    for (int col = 0; col < 3; ++col) a[col] = glm::dvec4(r[col] * zoom[col] * (col == 2 ? qfac : 1.0), 0.0);
+    a[3] = {get<float>(h, 268, swap), get<float>(h, 272, swap), get<float>(h, 276, swap), 1.0};
+  } else {  // nibabel's base affine: x flipped, the centre voxel at the world origin
+    a[0][0] = -zoom.x, a[1][1] = zoom.y, a[2][2] = zoom.z;
+    a[3] = {(dims.x - 1) / 2.0 * zoom.x, -(dims.y - 1) / 2.0 * zoom.y, -(dims.z - 1) / 2.0 * zoom.z, 1.0};
+  }
+  return volume::geometryFromAffine(a, true, path);
+}
 struct GzCloser {
   void operator()(gzFile_s* f) const { gzclose(f); }
 };
@@ -73,18 +131,17 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
   int dim[8];
   for (int i = 0; i < 8; ++i) dim[i] = get<int16_t>(h, 40 + 2 * i, swap);
   if (nd < 2 || nd > 7) throw Error(path, "bad dim[0] = " + std::to_string(nd));
-  for (int i = 4; i <= nd; ++i)
-    if (dim[i] > 1)
-      throw Error(path,
-                  "only 3D volumes are supported (dim[" + std::to_string(i) + "] = " + std::to_string(dim[i]) + ")");
   volume::Volume v;
+  for (int i = 4; i <= nd; ++i)
+    if (dim[i] > 1) {
+      v.warnings.push_back("a " + std::to_string(nd) + "D image: only its first 3D volume is read (dim[" +
+                           std::to_string(i) + "] = " + std::to_string(dim[i]) + ")");
+      break;
+    }
   v.dims = {dim[1], dim[2], nd >= 3 ? dim[3] : 1};
   const size_t count = detail::checkedVoxelCount(v.dims, path);
   const VoxelType t = niftiType(get<int16_t>(h, 70, swap), path);
-  for (int i = 0; i < 3; ++i) {
-    const float s = std::fabs(get<float>(h, 80 + 4 * i, swap));
-    v.spacing[i] = std::isfinite(s) && s > 0 ? s : 1.0f;
-  }
+  v.geometry = niftiGeometry(h, swap, v.dims, path);
   const float voxOffset = get<float>(h, 108, swap);
   if (!(voxOffset >= 348.0f && voxOffset < 1e9f)) throw Error(path, "bad vox_offset");
   const size_t skip = static_cast<size_t>(voxOffset) - 348;
@@ -129,8 +186,23 @@ std::vector<uint8_t> writeNifti(const volume::Volume& v) {
   for (int i = 0; i < 8; ++i) put<int16_t>(h, 40 + 2 * i, dims[i]);
   put<int16_t>(h, 70, 16);  // float32
   put<int16_t>(h, 72, 32);
-  const float pix[8] = {1, v.spacing.x, v.spacing.y, v.spacing.z, 1, 1, 1, 1};
+  // The affine as the sform and, for readers that use only the qform, as quaternion + qfac (code 2: aligned).
+  const volume::Geometry& g = v.geometry;
+  const double det = glm::determinant(g.direction);
+  glm::dmat3 rot = g.direction;
+  if (det < 0) rot[2] = -rot[2];  // qfac -1 flips k
+  const float pix[8] = {det < 0 ? -1.0f : 1.0f, static_cast<float>(g.spacing.x), static_cast<float>(g.spacing.y),
+                        static_cast<float>(g.spacing.z), 1, 1, 1, 1};
   for (int i = 0; i < 8; ++i) put<float>(h, 76 + 4 * i, pix[i]);
+  put<int16_t>(h, 252, 2);
+  put<int16_t>(h, 254, 2);
+  const glm::dvec3 q = rotationQuaternion(rot);
+  for (int i = 0; i < 3; ++i) put<float>(h, 256 + 4 * i, static_cast<float>(q[i]));
+  for (int i = 0; i < 3; ++i) put<float>(h, 268 + 4 * i, static_cast<float>(g.origin[i]));
+  const glm::dmat4 a = g.indexToWorld();
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 4; ++col) put<float>(h, 280 + 16 * row + 4 * col, static_cast<float>(a[col][row]));
+  put<uint8_t>(h, 123, 2 | (8 << 3));  // xyzt_units: mm, seconds
   put<float>(h, 108, 352.0f);
   put<float>(h, 112, 1.0f);
   std::memcpy(h + 344, "n+1", 4);

@@ -1,5 +1,7 @@
 // NRRD (teem): "NRRD000X" magic, "field: value" lines, a blank line, then the data (attached), or a
-// detached .nhdr naming its "data file". Encodings raw and gzip.
+// detached .nhdr naming its "data file". Encodings raw and gzip. Geometry: `space` (RAS, LPS or LAS, turned
+// into RAS; `space dimension: 3` for a frame without anatomy), `space directions` (one vector per axis, spacing
+// included) and `space origin`; or `spacings` alone.
 #include <optional>
 #include <sstream>
 
@@ -22,7 +24,83 @@ VoxelType nrrdType(const std::string& t, const std::string& name) {
   if (t == "double") return VoxelType::F64;
   throw Error(name, "unsupported NRRD type '" + t + "'");
 }
+// "(a,b,c)" as a vector.
+glm::dvec3 nrrdVector(const std::string& text, const std::string& name, const std::string& what) {
+  std::string t = trim(text);
+  if (t.size() < 2 || t.front() != '(' || t.back() != ')')
+    throw Error(name, "'" + what + "' vector '" + text + "' is not (x,y,z)");
+  for (char& ch : t)
+    if (ch == ',' || ch == '(' || ch == ')') ch = ' ';
+  const auto w = splitWords(t);
+  if (w.size() != 3) throw Error(name, "'" + what + "' vector '" + text + "' does not have 3 components");
+  return {parseFloat(w[0], name, what), parseFloat(w[1], name, what), parseFloat(w[2], name, what)};
+}
+// The vectors of a "space directions" or "space origin" value: "(..) (..) (..)".
+std::vector<glm::dvec3> nrrdVectors(const std::string& text, const std::string& name, const std::string& what) {
+  std::vector<glm::dvec3> out;
+  size_t at = 0;
+  while ((at = text.find('(', at)) != std::string::npos) {
+    const size_t end = text.find(')', at);
+    if (end == std::string::npos) throw Error(name, "'" + what + "' has an unclosed '('");
+    out.push_back(nrrdVector(text.substr(at, end - at + 1), name, what));
+    at = end + 1;
+  }
+  return out;
+}
+// The NRRD geometry fields as a RAS (or plain) geometry.
+volume::Geometry nrrdGeometry(std::map<std::string, std::string>& kv, const std::string& path) {
+  volume::Geometry g;
+  if (!kv.count("space directions")) {
+    if (kv.count("spacings")) {
+      const auto s = splitWords(kv["spacings"]);
+      if (s.size() == 3)
+        for (int i = 0; i < 3; ++i) {
+          const double x = parseFloat(s[i], path, "spacings");
+          g.spacing[i] = std::isfinite(x) && x > 0 ? x : 1.0;
+        }
+    }
+    return g;
+  }
+  const std::string space = kv.count("space") ? kv["space"] : "";
+  bool lps = false, las = false, anatomical = true;
+  if (space == "right-anterior-superior" || space == "RAS")
+    ;
+  else if (space == "left-posterior-superior" || space == "LPS")
+    lps = true;
+  else if (space == "left-anterior-superior" || space == "LAS")
+    las = true;
+  else if (space.empty() && kv.count("space dimension") && trim(kv["space dimension"]) == "3")
+    anatomical = false;
+  else
+    throw Error(path, "NRRD space '" + space + "' is not supported (RAS, LPS, LAS or 'space dimension: 3')");
+  const auto dirs = nrrdVectors(kv["space directions"], path, "space directions");
+  if (dirs.size() != 3) throw Error(path, "'space directions' must give 3 vectors");
+  glm::dmat4 a(1.0);
+  for (int i = 0; i < 3; ++i) a[i] = glm::dvec4(dirs[i], 0.0);
+  if (kv.count("space origin")) a[3] = glm::dvec4(nrrdVector(kv["space origin"], path, "space origin"), 1.0);
+  g = volume::geometryFromAffine(a, anatomical, path);
+  if (lps) g = volume::flipLpsRas(g);
+  if (las) {  // LAS to RAS: only x changes sign
+    for (int c = 0; c < 3; ++c) g.direction[c].x *= -1.0;
+    g.origin.x *= -1.0;
+  }
+  return g;
+}
 }  // namespace
+
+std::string nrrdHeader(const volume::Volume& v, const std::string& dataFile) {
+  std::ostringstream h;
+  h.precision(9);
+  const volume::Geometry& g = v.geometry;
+  const glm::dmat4 a = g.indexToWorld();
+  h << "NRRD0004\n# written by vislab\ntype: float\ndimension: 3\n"
+    << (g.anatomical ? "space: right-anterior-superior\n" : "space dimension: 3\n") << "sizes: " << v.dims.x << " "
+    << v.dims.y << " " << v.dims.z << "\nspace directions:";
+  for (int c = 0; c < 3; ++c) h << " (" << a[c].x << "," << a[c].y << "," << a[c].z << ")";
+  h << "\nspace origin: (" << g.origin.x << "," << g.origin.y << "," << g.origin.z << ")\nendian: little\nencoding: raw\n";
+  if (!dataFile.empty()) h << "data file: " << dataFile << "\n";
+  return h.str();
+}
 
 volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p) {
   if (bytes.size() < 8 || std::string(bytes.begin(), bytes.begin() + 4) != "NRRD")
@@ -64,12 +142,7 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
   volume::Volume v;
   v.dims = {parseInt(sizes[0], path, "sizes"), parseInt(sizes[1], path, "sizes"), parseInt(sizes[2], path, "sizes")};
   const size_t count = detail::checkedVoxelCount(v.dims, path);
-  if (kv.count("spacings")) {
-    const auto s = splitWords(kv["spacings"]);
-    if (s.size() == 3)
-      v.spacing = {parseFloat(s[0], path, "spacings"), parseFloat(s[1], path, "spacings"),
-                   parseFloat(s[2], path, "spacings")};
-  }
+  v.geometry = nrrdGeometry(kv, path);
   const bool big = kv.count("endian") && kv["endian"] == "big";
   const std::string enc = kv.count("encoding") ? kv["encoding"] : "raw";
   std::optional<MappedFile> external;
@@ -97,11 +170,7 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
 }
 
 std::vector<uint8_t> writeNrrd(const volume::Volume& v) {
-  std::ostringstream h;
-  h << "NRRD0004\n# written by vislab\ntype: float\ndimension: 3\nsizes: " << v.dims.x << " " << v.dims.y << " "
-    << v.dims.z << "\nspacings: " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z
-    << "\nendian: little\nencoding: raw\n\n";
-  const std::string text = h.str();
+  const std::string text = nrrdHeader(v, "") + "\n";
   std::vector<uint8_t> out(text.begin(), text.end());
   appendFloats(out, v.data.data(), v.data.size());
   return out;

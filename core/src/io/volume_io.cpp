@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
@@ -142,7 +143,36 @@ volume::Volume fromNpy(const std::string& path) {
 }
 }  // namespace
 
-volume::Volume readVolume(const std::string& path, LoadProgress* progress) {
+namespace {
+volume::Volume readByExtension(const std::string& path, LoadProgress* progress, const ReadOptions& options);
+}  // namespace
+
+volume::Volume readVolume(const std::string& path, LoadProgress* progress, const ReadOptions& options) {
+  volume::Volume v = readByExtension(path, progress, options);
+  if (options.spacing || options.origin) {
+    volume::Geometry& g = v.geometry;
+    const glm::dvec3 s = options.spacing.value_or(g.spacing);
+    for (int i = 0; i < 3; ++i)
+      if (!(s[i] > 0) || !std::isfinite(s[i])) throw Error("--spacing", "each spacing must be a positive number");
+    g = volume::geometryFrom(s, g.direction, options.origin.value_or(g.origin), g.anatomical, path);
+  }
+  if (!options.array.empty() && v.arrayName != options.array)
+    throw Error(path, "--array " + options.array + ": this format has one unnamed array");
+  return v;
+}
+
+std::string geometryLoss(const std::string& path, const volume::Geometry& g) {
+  const std::string ext = detail::extensionOf(path);
+  const bool turned = g.direction != glm::dmat3(1.0);
+  if (ext == ".npy" && !g.isIdentity()) return "npy stores no spacing, origin or direction";
+  if ((ext == ".fld" || ext == ".vtk") && turned) return ext + " stores no direction (only spacing and origin)";
+  if ((ext == ".vti" || ext == ".vtk" || ext == ".fld") && g.anatomical)
+    return ext + " has no anatomical frame: the RAS world is stored as plain coordinates";
+  return "";
+}
+
+namespace {
+volume::Volume readByExtension(const std::string& path, LoadProgress* progress, const ReadOptions& options) {
   if (path.rfind("builtin:", 0) == 0) {
     // builtin:NAME or builtin:NAME:SIZE (voxels along the longest axis, default 64).
     const auto colon = path.find(':', 8);
@@ -155,7 +185,8 @@ volume::Volume readVolume(const std::string& path, LoadProgress* progress) {
     v = formats::readNifti(path, progress);
   } else if (ext == ".npy") {
     v = fromNpy(path);
-  } else if (ext == ".fld" || ext == ".nrrd" || ext == ".nhdr" || ext == ".mha" || ext == ".mhd" || ext == ".vti") {
+  } else if (ext == ".fld" || ext == ".nrrd" || ext == ".nhdr" || ext == ".mha" || ext == ".mhd" || ext == ".vti" ||
+             ext == ".vtk") {
     const formats::MappedFile file(path);
     const formats::ByteView bytes = file.view();
     if (progress) progress->fraction = 0.5f;
@@ -165,15 +196,19 @@ volume::Volume readVolume(const std::string& path, LoadProgress* progress) {
       v = formats::readNrrd(bytes, path, progress);
     else if (ext == ".vti")
       v = formats::readVti(bytes, path, progress);
+    else if (ext == ".vtk")
+      v = formats::readVtkLegacy(bytes, path, options.array, progress);
     else
       v = formats::readMeta(bytes, path, progress);
   } else {
     throw Error(path,
-                "unknown volume format '" + ext + "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy, or raw)");
+                "unknown volume format '" + ext +
+                    "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy, or raw)");
   }
   if (progress) progress->fraction = 1.0f;
   return v;
 }
+}  // namespace
 
 volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type, bool bigEndian, size_t headerBytes,
                        LoadProgress* progress) {
@@ -204,6 +239,8 @@ void writeVolume(const std::string& path, const volume::Volume& v) {
     bytes = formats::writeMeta(v);
   else if (ext == ".vti")
     bytes = formats::writeVti(v);
+  else if (ext == ".vtk")
+    bytes = formats::writeVtkLegacy(v);
   else if (ext == ".nhdr" || ext == ".mhd") {
     // Detached header + raw file next to it.
     const std::string raw = std::filesystem::path(path).replace_extension(".raw").string();
@@ -211,18 +248,7 @@ void writeVolume(const std::string& path, const volume::Volume& v) {
     std::vector<uint8_t> data;
     formats::appendFloats(data, v.data.data(), v.data.size());
     writeFileAtomic(raw, data.data(), data.size());
-    std::ostringstream h;
-    if (ext == ".nhdr") {
-      h << "NRRD0004\ntype: float\ndimension: 3\nsizes: " << v.dims.x << " " << v.dims.y << " " << v.dims.z
-        << "\nspacings: " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z
-        << "\nendian: little\nencoding: raw\ndata file: " << rawName << "\n";
-    } else {
-      h << "ObjectType = Image\nNDims = 3\nDimSize = " << v.dims.x << " " << v.dims.y << " " << v.dims.z
-        << "\nElementSpacing = " << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z
-        << "\nElementType = MET_FLOAT\nBinaryData = True\nBinaryDataByteOrderMSB = False\nElementDataFile = " << rawName
-        << "\n";
-    }
-    const std::string text = h.str();
+    const std::string text = ext == ".nhdr" ? formats::nrrdHeader(v, rawName) : formats::metaHeader(v, rawName);
     writeFileAtomic(path, text.data(), text.size());
     return;
   } else {

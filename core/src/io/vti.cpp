@@ -1,6 +1,8 @@
-// VTK XML image data (.vti): <ImageData WholeExtent Spacing>, the first <DataArray> of <PointData>,
+// VTK XML image data (.vti): <ImageData WholeExtent Origin Spacing Direction> (Direction row-major, as
+// vtkImageData's direction matrix: its columns are the index axes; the world as stored, no anatomical frame), the first <DataArray> of <PointData>,
 // format "appended" with <AppendedData encoding="raw"> (a byte-count header of header_type, then the
 // values) or format "ascii". Compressed and base64 data are not read: save with raw appended data.
+#include <cmath>
 #include <cstring>
 #include <regex>
 #include <sstream>
@@ -35,6 +37,23 @@ VoxelType vtkType(const std::string& t, const std::string& name) {
   if (t == "Float64") return VoxelType::F64;
   throw Error(name, "unsupported DataArray type '" + t + "'");
 }
+// Origin, Spacing and Direction of the <ImageData> tag; voxel 0 of the volume is extent e[0], e[2], e[4].
+volume::Geometry vtiGeometry(const std::string& image, const int* e, const std::string& name) {
+  glm::dvec3 spacing(1.0), origin(0.0);
+  glm::dmat3 dir(1.0);
+  if (const auto sp = splitWords(attr(image, "Spacing")); sp.size() == 3)
+    for (int i = 0; i < 3; ++i) spacing[i] = std::fabs(parseFloat(sp[i], name, "Spacing"));
+  if (const auto o = splitWords(attr(image, "Origin")); o.size() == 3)
+    for (int i = 0; i < 3; ++i) origin[i] = parseFloat(o[i], name, "Origin");
+  if (const auto d = splitWords(attr(image, "Direction")); !d.empty()) {
+    if (d.size() != 9) throw Error(name, "Direction must list 9 numbers");
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) dir[c][r] = parseFloat(d[3 * r + c], name, "Direction");
+  }
+  for (int i = 0; i < 3; ++i)
+    if (!(spacing[i] > 0)) spacing[i] = 1.0;
+  return volume::geometryFrom(spacing, dir, origin + dir * (spacing * glm::dvec3(e[0], e[2], e[4])), false, name);
+}
 }  // namespace
 
 volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p) {
@@ -59,10 +78,7 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
   for (int i = 0; i < 6; ++i) e[i] = parseInt(ext[i], name, "WholeExtent");
   v.dims = {e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1};
   const size_t count = detail::checkedVoxelCount(v.dims, name);
-  const auto sp = splitWords(attr(image, "Spacing"));
-  if (sp.size() == 3)
-    v.spacing = {parseFloat(sp[0], name, "Spacing"), parseFloat(sp[1], name, "Spacing"),
-                 parseFloat(sp[2], name, "Spacing")};
+  v.geometry = vtiGeometry(image, e, name);
   size_t pd = head.find("<PointData");
   if (pd == std::string::npos) throw Error(name, "no <PointData>");
   const std::string rest = head.substr(pd);
@@ -100,11 +116,17 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
 
 std::vector<uint8_t> writeVti(const volume::Volume& v) {
   std::ostringstream h;
+  h.precision(9);
+  const volume::Geometry& g = v.geometry;
   const unsigned long long n = static_cast<unsigned long long>(v.data.size()) * 4;
   h << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
        "header_type=\"UInt64\">\n"
     << "  <ImageData WholeExtent=\"0 " << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " 0 " << v.dims.z - 1
-    << "\" Origin=\"0 0 0\" Spacing=\"" << v.spacing.x << " " << v.spacing.y << " " << v.spacing.z << "\">\n"
+    << "\" Origin=\"" << g.origin.x << " " << g.origin.y << " " << g.origin.z << "\" Spacing=\"" << g.spacing.x << " "
+    << g.spacing.y << " " << g.spacing.z << "\" Direction=\"";
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) h << g.direction[c][r] << (r == 2 && c == 2 ? "" : " ");
+  h << "\">\n"
     << "    <Piece Extent=\"0 " << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " 0 " << v.dims.z - 1 << "\">\n"
     << "      <PointData Scalars=\"values\">\n"
     << "        <DataArray type=\"Float32\" Name=\"values\" format=\"appended\" offset=\"0\"/>\n"

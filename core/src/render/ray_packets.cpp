@@ -516,14 +516,15 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
 template <bool kCompact, bool kShaded>
 __attribute__((target("avx2"))) void castCompositePacketsAvx2(const PacketParams& m, const CompositeParams& cp,
                                                               const RenderSettings& s, const Ray* rays,
-                                                              const float* jitter, glm::vec4* out) {
+                                                              const glm::vec3* views, const float* jitter,
+                                                              glm::vec4* out) {
   CompositePacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) {
     startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j].ray);
     k[j].C[0] = k[j].C[1] = k[j].C[2] = k[j].A = k[j].opaque = _mm256_setzero_ps();
     alignas(32) float d[3][8];
     for (int i = 0; i < 8; ++i)
-      for (int c = 0; c < 3; ++c) d[c][i] = rays[8 * j + i].direction[c];
+      for (int c = 0; c < 3; ++c) d[c][i] = views[8 * j + i][c];
     k[j].D = {_mm256_load_ps(d[0]), _mm256_load_ps(d[1]), _mm256_load_ps(d[2])};
   }
   for (;;) {
@@ -569,21 +570,22 @@ bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s) {
   return packetsUsable(sc, s) && s.mode == Mode::Mip;
 }
-void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter,
+void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const glm::vec3* views,
+                          const float* jitter,
                           glm::vec4* out) {
   const PacketParams m = packetParams(sc, s);
   const bool shaded = s.shading == Shading::Phong;
   const CompositeParams cp = compositeParams(sc, s);
   if (m.value16) {
     if (shaded)
-      castCompositePacketsAvx2<true, true>(m, cp, s, rays, jitter, out);
+      castCompositePacketsAvx2<true, true>(m, cp, s, rays, views, jitter, out);
     else
-      castCompositePacketsAvx2<true, false>(m, cp, s, rays, jitter, out);
+      castCompositePacketsAvx2<true, false>(m, cp, s, rays, views, jitter, out);
   } else {
     if (shaded)
-      castCompositePacketsAvx2<false, true>(m, cp, s, rays, jitter, out);
+      castCompositePacketsAvx2<false, true>(m, cp, s, rays, views, jitter, out);
     else
-      castCompositePacketsAvx2<false, false>(m, cp, s, rays, jitter, out);
+      castCompositePacketsAvx2<false, false>(m, cp, s, rays, views, jitter, out);
   }
 }
 
@@ -605,7 +607,7 @@ bool compositePacketApplies(const Scene&, const RenderSettings&) {
 bool mipPacketApplies(const Scene&, const RenderSettings&) {
   return false;
 }
-void castCompositePackets(const Scene&, const RenderSettings&, const Ray*, const float*, glm::vec4*) {}
+void castCompositePackets(const Scene&, const RenderSettings&, const Ray*, const glm::vec3*, const float*, glm::vec4*) {}
 void castMipPackets(const Scene&, const RenderSettings&, const Ray*, const float*, glm::vec4*) {}
 void powApprox8(const float* x, float alpha, float* out) {
   for (int i = 0; i < 8; ++i) out[i] = std::pow(x[i], alpha);

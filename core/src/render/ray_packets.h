@@ -23,8 +23,9 @@ void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, c
 // Phong, or at other steps, they agree within about 1e-5 (the highlight's power and the step's opacity
 // correction use exp2(y log2 x), approximated: approx_math.h).
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s);
-void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter,
-                          glm::vec4* out);
+// rays are march rays (marchRay), views their world directions (Phong's view).
+void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const glm::vec3* views,
+                          const float* jitter, glm::vec4* out);
 
 // x[i]^alpha for eight values x > 0, as the Phong packets compute it (for tests: std::pow without AVX2).
 void powApprox8(const float* x, float alpha, float* out);

@@ -62,7 +62,8 @@ struct Ctx {
   glm::vec3 hi;                  // box corner dims - 1
   float valueScale;              // 1 / max for MIP/average normalisation
   glm::vec3 lightDir;            // fixed light (direction towards the light) when not at the eye
-  glm::vec3 rayDirection{0.0f};  // the ray's direction (castRay)
+  glm::vec3 rayDirection{0.0f};  // the ray's world direction (castRay): the view of shading
+  glm::mat3 toWorld{1.0f};       // march-space vectors to world ones (marchToWorld)
 
   float sampleVolume(glm::vec3 p) const {
     return s.interpolation == volume::Interpolation::Linear ? sampleLinearInside(v, p)
@@ -276,7 +277,7 @@ struct March {
 template <class Rec>
 glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg, Rec& rec) {
   const glm::vec3 d = m.r.direction, centre = 0.5f * c.hi;
-  const float tp = glm::dot(centre - m.r.origin, d);
+  const float tp = glm::dot(c.toWorld * (centre - m.r.origin), c.rayDirection);  // the plane is perpendicular in the world
   if (tp < 0 || tp < m.t0 || tp > m.t1) {  // outside the (cropped, clipped) box
     rec.stop(RayStop::LeftBox, m.t1);
     return bg;
@@ -420,7 +421,7 @@ glm::vec4 castIso(const Ctx& c, const March& m, float jitter, glm::vec4 bg, Rec&
     rec.bracket(prevT, t);
     const float hitT = refine ? bisectIso(f, prevT, t, s.isoValue, s.bisectionSteps, rec) : t;
     const glm::vec3 hit = o + hitT * d;
-    glm::vec3 col = c.shade(s.isoColor, hit, d);
+    glm::vec3 col = c.shade(s.isoColor, hit, c.rayDirection);
     if (c.occluded()) col = c.ambient(col, hit);
     rec.stop(RayStop::Hit, hitT);
     return {col, 1.0f};
@@ -451,7 +452,7 @@ glm::vec4 castMida(const Ctx& c, const March& m, Rec& rec) {
       continue;
     }
     rgba.w = s.opacityCorrection ? correctOpacity(rgba.w, m.step) : std::min(rgba.w, 1.0f);
-    glm::vec3 col = c.shade(glm::vec3(rgba), p, m.r.direction);
+    glm::vec3 col = c.shade(glm::vec3(rgba), p, c.rayDirection);
     if (c.occluded()) col = c.ambient(col, p);
     const float beta = 1.0f - delta * (1.0f + std::min(g, 0.0f));
     C = beta * C + (1.0f - beta * A) * rgba.w * col;
@@ -476,7 +477,7 @@ glm::vec4 castMida(const Ctx& c, const March& m, Rec& rec) {
 // What compositing reads per render besides the context: the terms that are on.
 struct CompositeTerms {
   bool shaded, occluded, illustrate;
-  float gMax, depthScale;  // largest gradient; 1 / the box diagonal (depth 0..1 across it)
+  float gMax, depthScale;  // largest gradient; 1 / the box diagonal in march units (depth 0..1 across it)
 };
 
 // One classified sample's premultiplied contribution: the opacity after the illustration factor and the
@@ -513,7 +514,8 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
   const int jump = volume::boundJumpSamples(step);
   const CompositeTerms k{s.shading != Shading::None && sc.gradients != nullptr, c.occluded(),
                          (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients,
-                         sc.gradients ? sc.gradients->maxMagnitude : 0.0f, 1.0f / std::max(1e-6f, glm::length(c.hi))};
+                         sc.gradients ? sc.gradients->maxMagnitude : 0.0f,
+                         1.0f / std::max(1e-6f, glm::length(c.toWorld * c.hi))};
   glm::vec3 C(0.0f);
   float A = 0.0f, t = m.t, brickExit = -1.0f;  // samples before brickExit lie in a brick found non-empty
   glm::vec3 p = m.r.origin + t * m.r.direction;
@@ -563,17 +565,19 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
   return {C + (1.0f - A) * s.background, A};
 }
 
-// castRay with the render's plan (renderImage makes it once) and a recorder (NoTrace: none).
+// castRay with the render's plan (renderImage makes it once) and a recorder (NoTrace: none): the march ray r
+// (marchRay) of the world direction `world`.
 template <class Rec>
-glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& r, float jitter,
-                         Rec& rec) {
+glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& r,
+                         glm::vec3 world, float jitter, Rec& rec) {
   const volume::Volume& v = *sc.volume;
   const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
   const glm::vec4 bg(s.background, 0.0f);
   float t0, t1;
   if (v.empty() || !visibleRange(r, s, hi, t0, t1)) return bg;
   const float step = s.step > 1e-4f ? s.step : 1.0f;
-  const Ctx c{sc, s, v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection), r.direction};
+  const Ctx c{sc,    s, v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection),
+              world, marchToWorld(v.geometry)};
   const March m{r, t0, t1, t0 + jitter * step, step};
   switch (s.mode) {
     case Mode::Slicer:
@@ -593,30 +597,33 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
   return bg;
 }
 
-glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& r, float jitter) {
+glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& world,
+                         float jitter) {
   NoTrace none;
-  return castRayPlanned(sc, s, plan, r, jitter, none);
+  return castRayPlanned(sc, s, plan, marchRay(world, sc.volume->geometry), world.direction, jitter, none);
 }
 }  // namespace
 
-glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& r, float jitter) {
-  return castRayPlanned(sc, s, planMarch(sc, s), r, jitter);
+glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& world, float jitter) {
+  if (!sc.volume) return glm::vec4(s.background, 0.0f);
+  return castRayPlanned(sc, s, planMarch(sc, s), world, jitter);
 }
 
-RayTrace traceRay(const Scene& sc, const RenderSettings& s, const Ray& r, float jitter) {
+RayTrace traceRay(const Scene& sc, const RenderSettings& s, const Ray& world, float jitter) {
   RayTrace out;
-  out.ray = r;
+  out.ray = sc.volume ? marchRay(world, sc.volume->geometry) : world;
   out.step = s.step > 1e-4f ? s.step : 1.0f;
   if (sc.volume && !sc.volume->empty())
-    visibleRange(r, s, glm::vec3(sc.volume->dims) - 1.0f, out.t0, out.t1);  // Missed stays when it fails
+    visibleRange(out.ray, s, glm::vec3(sc.volume->dims) - 1.0f, out.t0, out.t1);  // Missed stays when it fails
   Tracer tracer{out};
-  out.color = castRayPlanned(sc, s, planMarch(sc, s), r, jitter, tracer);
+  if (sc.volume) out.color = castRayPlanned(sc, s, planMarch(sc, s), out.ray, world.direction, jitter, tracer);
   return out;
 }
 
-bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& r, float& tHit, float& value) {
+bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& world, float& tHit, float& value) {
   if (!sc.volume || sc.volume->empty()) return false;
   const volume::Volume& v = *sc.volume;
+  const Ray r = marchRay(world, v.geometry);
   const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
   float t0, t1;
   if (!visibleRange(r, s, hi, t0, t1)) return false;
@@ -669,17 +676,20 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
     for (int y = y0; y < yEnd;) {
       if (packets && y + kRows <= yEnd) {
         Ray rays[detail::kPacketRays];
+        glm::vec3 views[detail::kPacketRays];
         float jitter[detail::kPacketRays];
         glm::vec4 colours[detail::kPacketRays];
         for (int k = 0; k < detail::kPacketRays; ++k) {
           const int px = std::min(x0 + k % kTile, x1 - 1), py = y + k / kTile;
-          rays[k] = cam.ray(static_cast<float>(px), static_cast<float>(py), w, h);
+          const Ray world = cam.ray(static_cast<float>(px), static_cast<float>(py), w, h);
+          rays[k] = marchRay(world, sc.volume->geometry);
+          views[k] = world.direction;
           jitter[k] = s.jitter ? jitterOffset(px, py, s.jitterSeed) : 0.0f;
         }
         if (mipPackets)
           detail::castMipPackets(sc, s, rays, jitter, colours);
         else
-          detail::castCompositePackets(sc, s, rays, jitter, colours);
+          detail::castCompositePackets(sc, s, rays, views, jitter, colours);
         for (int k = 0; k < detail::kPacketRays; ++k)
           if (x0 + k % kTile < x1) out.at(x0 + k % kTile, y + k / kTile) = colours[k];
         y += kRows;

@@ -7,14 +7,79 @@
 
 namespace vislab::render {
 
+Ray marchRay(const Ray& world, const volume::Geometry& g) {
+  if (g.isIdentity()) return world;
+  const glm::dvec3 o = g.toIndex(glm::dvec3(world.origin));
+  const glm::dvec3 d = (glm::transpose(g.direction) * glm::dvec3(world.direction)) / g.spacing * g.minSpacing();
+  const float toMarch = static_cast<float>(1.0 / g.minSpacing());  // march t = world distance / smallest spacing
+  return {glm::vec3(o), glm::vec3(d), world.tMin * toMarch, world.tMax < 1e30f ? world.tMax * toMarch : 1e30f};
+}
+
+glm::mat3 marchToWorld(const volume::Geometry& g) {
+  glm::dmat3 m = g.direction;
+  for (int c = 0; c < 3; ++c) m[c] *= g.spacing[c] / g.minSpacing();
+  return glm::mat3(m);
+}
+
 Ray VolumeCamera::ray(float px, float py, int w, int h) const {
   const glm::vec3 right = glm::normalize(glm::cross(forward, up));
   const float u = (px + 0.5f) - 0.5f * static_cast<float>(w), v = 0.5f * static_cast<float>(h) - (py + 0.5f);
+  Ray r;
   if (ortho) {
     const float s = orthoPixel / zoom;
-    return {target - forward * distance + right * (u * s) + up * (v * s), forward};
+    r = {target - forward * distance + right * (u * s) + up * (v * s), forward};
+  } else {
+    r = {eye(), glm::normalize(forward * focalPixels(h) + right * u + up * v)};
   }
-  return {eye(), glm::normalize(forward * focalPixels(h) + right * u + up * v)};
+  if (nearClip > 0.0f || farClip > 0.0f) {  // planes at these depths along forward: t = depth / (d . forward)
+    const float c = glm::dot(r.direction, forward);
+    r.tMin = nearClip / c;
+    r.tMax = farClip > 0.0f ? farClip / c : 1e30f;
+  }
+  return r;
+}
+
+VolumeCamera cameraFromSpec(const CameraSpec& spec, int w, int h) {
+  (void)w;
+  const glm::vec3 view = spec.focalPoint - spec.position;
+  const float dist = glm::length(view);
+  if (!(dist > 1e-9f)) throw Error("--camera-position", "the camera is at its focal point; move one of them");
+  VolumeCamera c;
+  c.forward = view / dist;
+  const glm::vec3 up = spec.viewUp - glm::dot(spec.viewUp, c.forward) * c.forward;
+  if (!(glm::length(up) > 1e-6f * std::max(1.0f, glm::length(spec.viewUp))))
+    throw Error("--view-up", "is parallel to the view direction (or zero); give a vector across it");
+  c.up = glm::normalize(up);
+  c.target = spec.focalPoint;
+  c.distance = dist;
+  if (!(spec.viewAngle > 0.0f && spec.viewAngle < 180.0f))
+    throw Error("--view-angle", "must be between 0 and 180 degrees");
+  c.fovYDeg = spec.viewAngle;
+  c.ortho = spec.ortho;
+  if (spec.ortho && !(spec.parallelScale > 0.0f)) throw Error("--parallel-scale", "must be positive");
+  c.orthoPixel = 2.0f * spec.parallelScale / static_cast<float>(std::max(h, 1));
+  if (spec.clipRange != glm::vec2(0.0f)) {
+    if (!(spec.clipRange.x >= 0.0f && spec.clipRange.y > spec.clipRange.x))
+      throw Error("--clip-range", "expected NEAR,FAR with 0 <= NEAR < FAR");
+    c.nearClip = spec.clipRange.x;
+    c.farClip = spec.clipRange.y;
+  }
+  return c;
+}
+
+CameraSpec specOfCamera(const VolumeCamera& c, int h) {
+  CameraSpec s;
+  s.position = c.eye();
+  s.focalPoint = c.target;
+  s.viewUp = c.up;
+  s.viewAngle = c.fovYDeg;
+  s.ortho = c.ortho;
+  s.parallelScale = 0.5f * static_cast<float>(h) * c.orthoPixel / c.zoom;
+  if (!c.ortho && c.zoom != 1.0f) {  // zoom narrows the field of view: tan(fov' / 2) = tan(fov / 2) / zoom
+    s.viewAngle = 2.0f * std::atan(std::tan(0.5f * c.fovYDeg * 3.14159265f / 180.0f) / c.zoom) * 180.0f / 3.14159265f;
+  }
+  s.clipRange = {c.nearClip, c.farClip};
+  return s;
 }
 
 bool VolumeCamera::project(glm::vec3 p, int w, int h, glm::vec2& px) const {
@@ -36,23 +101,32 @@ bool VolumeCamera::project(glm::vec3 p, int w, int h, glm::vec2& px) const {
 }
 
 float VolumeCamera::focalPixels(int h) const {
-  return 0.5f * static_cast<float>(h) / std::tan(0.5f * fovYDeg * 3.14159265f / 180.0f);
+  return zoom * 0.5f * static_cast<float>(h) / std::tan(0.5f * fovYDeg * 3.14159265f / 180.0f);
 }
 
-void VolumeCamera::fit(glm::ivec3 dims, int w, int h) {
-  const glm::vec3 extent = glm::vec3(dims) - 1.0f;
-  target = 0.5f * extent;
-  distance = static_cast<float>(std::max({dims.x, dims.y, dims.z}));
+void VolumeCamera::fit(const volume::Geometry& g, glm::ivec3 dims, int w, int h) {
+  target = glm::vec3(g.toWorld(0.5 * (glm::dvec3(dims) - 1.0)));
+  // The box's edges in the world: dims x spacing along each index axis (a voxel's width included).
+  glm::vec3 edge[3];
+  float longest = 0.0f;
+  for (int i = 0; i < 3; ++i) {
+    edge[i] = glm::vec3(g.direction[i] * (g.spacing[i] * dims[i]));
+    longest = std::max(longest, glm::length(edge[i]));
+  }
+  distance = longest;
   const glm::vec3 right = glm::normalize(glm::cross(forward, up));
-  // Extent of the box across the view (projected on right and up).
-  const glm::vec3 d(dims);
-  const float across = std::fabs(right.x) * d.x + std::fabs(right.y) * d.y + std::fabs(right.z) * d.z;
-  const float tall = std::fabs(up.x) * d.x + std::fabs(up.y) * d.y + std::fabs(up.z) * d.z;
+  // Extent of the box across the view (its edges projected on right and up).
+  float across = 0.0f, tall = 0.0f;
+  for (const glm::vec3& e : edge) {
+    across += std::fabs(glm::dot(e, right));
+    tall += std::fabs(glm::dot(e, up));
+  }
   orthoPixel = std::max(across / std::max(w, 1), tall / std::max(h, 1));
-  if (ortho) distance = 2.0f * std::max({d.x, d.y, d.z});  // start well outside the box
+  if (ortho) distance = 2.0f * longest;  // start well outside the box
 }
 
-VolumeCamera cameraFromAngles(glm::ivec3 dims, float az, float el, float zoom, bool ortho, int w, int h) {
+VolumeCamera cameraFromAngles(const volume::Geometry& g, glm::ivec3 dims, float az, float el, float zoom, bool ortho,
+                              int w, int h) {
   const float a = az * 3.14159265f / 180.0f, e = std::clamp(el, -89.9f, 89.9f) * 3.14159265f / 180.0f;
   VolumeCamera c;
   // Eye on the -y side at azimuth 0, elevation 0: looking along +y with +z up.
@@ -61,11 +135,12 @@ VolumeCamera cameraFromAngles(glm::ivec3 dims, float az, float el, float zoom, b
   c.up = glm::normalize(glm::cross(right, c.forward));
   c.ortho = ortho;
   c.zoom = zoom > 0 ? zoom : 1.0f;
-  c.fit(dims, w, h);
+  c.fit(g, dims, w, h);
   return c;
 }
 
-VolumeCamera cameraFromView(glm::ivec3 dims, const std::string& view, float zoom, bool ortho, int w, int h) {
+VolumeCamera cameraFromView(const volume::Geometry& g, glm::ivec3 dims, const std::string& view, float zoom,
+                            bool ortho, int w, int h) {
   VolumeCamera c;
   // +z: right = forward x up = +x and rows run along +y (row 0 is y = 0), like a (Z, Y, X) array's max
   // over axis 0; -z: right = +x, up = +y.
@@ -85,13 +160,13 @@ VolumeCamera cameraFromView(glm::ivec3 dims, const std::string& view, float zoom
     throw Error("--view " + view, "choose +x, -x, +y, -y, +z or -z");
   c.ortho = ortho;
   c.zoom = zoom > 0 ? zoom : 1.0f;
-  c.fit(dims, w, h);
+  c.fit(g, dims, w, h);
   return c;
 }
 
 bool intersectBox(const Ray& r, glm::vec3 lo, glm::vec3 hi, float& tNear, float& tFar) {
-  tNear = 0.0f;
-  tFar = 1e30f;
+  tNear = r.tMin;
+  tFar = r.tMax;
   for (int k = 0; k < 3; ++k) {
     if (std::fabs(r.direction[k]) < 1e-12f) {
       if (r.origin[k] < lo[k] || r.origin[k] > hi[k]) return false;

@@ -21,6 +21,13 @@ GradientVolume computeGradients(const Volume& v, GradientScheme scheme) {
   g.data.resize(v.voxelCount());
   if (v.empty()) return g;
   const glm::ivec3 d = v.dims;
+  // World gradients: index differences divided by the spacing, turned by the direction (grad_world =
+  // A^-T grad_index for the affine's 3 x 3 A = R S); the identity leaves them alone.
+  const Geometry& geo = v.geometry;
+  const bool world = geo.spacing != glm::dvec3(1.0) || geo.direction != glm::dmat3(1.0);
+  glm::dmat3 toWorldD = geo.direction;
+  for (int c = 0; c < 3; ++c) toWorldD[c] /= geo.spacing[c];
+  const glm::mat3 toWorld(toWorldD);
   std::vector<float> sliceMax(static_cast<size_t>(d.z), 0.0f);
   tbb::parallel_for(0, d.z, [&](int z) {
     float mx = 0.0f;
@@ -37,6 +44,7 @@ GradientVolume computeGradients(const Volume& v, GradientScheme scheme) {
           const float f = v.at(x, y, z);
           grad = glm::vec3(v.at(xp, y, z) - f, v.at(x, yp, z) - f, v.at(x, y, zp) - f);
         }
+        if (world) grad = toWorld * grad;
         g.data[v.index(x, y, z)] = grad;
         mx = std::max(mx, glm::length(grad));
       }

@@ -1,5 +1,6 @@
 #pragma once
 #include <atomic>
+#include <optional>
 #include <string>
 
 #include "vislab/util/default_init_allocator.h"
@@ -19,10 +20,20 @@ size_t voxelTypeSize(VoxelType t);
 const char* voxelTypeName(VoxelType t);                // "uint8", "int16", "float32", ...
 VoxelType voxelTypeFromName(const std::string& name);  // the names above; throws otherwise
 
-// Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .npy, or "builtin:NAME[:SIZE]".
-// Every size in a header is checked against overflow, the 2^31-voxel limit and the file size before
-// anything is allocated. Errors: vislab::Error("<file>", "<why>").
-volume::Volume readVolume(const std::string& path, LoadProgress* progress = nullptr);
+// What the user says about a file beyond its path.
+struct ReadOptions {
+  std::string array;                   // the array to read from a file with several (.vtk); "" = the first scalar one
+  std::optional<glm::dvec3> spacing;   // replaces the file's spacing (for .npy and raw, which have none)
+  std::optional<glm::dvec3> origin;    // replaces the file's origin
+};
+
+// Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy, or
+// "builtin:NAME[:SIZE]". Every size in a header is checked against overflow, the 2^31-voxel limit and the file
+// size before anything is allocated. Errors: vislab::Error("<file>", "<why>").
+volume::Volume readVolume(const std::string& path, LoadProgress* progress = nullptr, const ReadOptions& options = {});
+// What writing g to `path` would lose ("" when the format keeps all of it): npy keeps no geometry, .fld and
+// legacy .vtk no direction, .vti and .vtk no anatomical frame.
+std::string geometryLoss(const std::string& path, const volume::Geometry& g);
 // Raw voxels: dims and type given by the user (the GUI's raw dialog), starting at headerBytes.
 volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type, bool bigEndian = false,
                        size_t headerBytes = 0, LoadProgress* progress = nullptr);

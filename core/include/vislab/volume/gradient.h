@@ -22,7 +22,8 @@ struct GradientVolume {
   bool empty() const { return data.empty(); }
 };
 
-// Gradients per voxel; at the border the missing neighbour is the edge voxel itself (one-sided there).
+// Gradients per voxel in world units and axes (index differences / spacing, turned by the direction; the
+// identity geometry: index differences); at the border the missing neighbour is the edge voxel (one-sided).
 GradientVolume computeGradients(const Volume& v, GradientScheme scheme = GradientScheme::Central);
 // Trilinear interpolation of the gradient at p (voxel coordinates); zero outside the box.
 glm::vec3 sampleGradient(const GradientVolume& g, glm::vec3 p);

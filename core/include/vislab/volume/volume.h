@@ -6,18 +6,22 @@
 #include <glm/glm.hpp>
 
 #include "vislab/util/default_init_allocator.h"
+#include "vislab/volume/geometry.h"
 
 namespace vislab::volume {
 
 // A scalar volume: float32 voxels at integer coordinates (x, y, z), x fastest in memory. The box is
-// [0, dims - 1]; spacing only scales the box in world space.
+// [0, dims - 1] in index space; `geometry` places it in the world (spacing, direction, origin).
 struct Volume {
   glm::ivec3 dims{0};                                          // voxels along x, y, z
-  glm::vec3 spacing{1.0f};                                     // voxel size (world units)
+  Geometry geometry;                                           // index to world
   std::vector<float, util::DefaultInitAllocator<float>> data;  // dims.x * dims.y * dims.z values (resize does not zero)
   std::string type = "float32";  // the type the voxels had in their file (uint8, int16, ...)
   float minValue = 0.0f;         // smallest voxel
   float maxValue = 0.0f;         // largest voxel
+  std::string arrayName;               // the file's array that was read, where the format names arrays
+  std::vector<std::string> arrays;     // every scalar array of the file (to pick another: ReadOptions::array)
+  std::vector<std::string> warnings;  // what the reader changed or left out (a resampled grid, a 4D file's frame)
 
   size_t index(int x, int y, int z) const { return (static_cast<size_t>(z) * dims.y + y) * dims.x + x; }
   float at(int x, int y, int z) const { return data[index(x, y, z)]; }
