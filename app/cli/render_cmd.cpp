@@ -57,7 +57,7 @@ struct HiddenContext {
 namespace {
 // What `vislab render` was given besides the settings tables' options.
 struct RenderOpts {
-  std::string volume, size = "512x512", out, tf, tf2d, view, backend = "cpu", session, tracePixel, traceOut;
+  std::string volume, size = "512x512", out, tf, tf2d, view, backend = "cpu", session, tracePixel, traceOut, clipRange;
   bool printCommand = false;
   int repeat = 0;
   FieldArguments render, raycaster;  // the settings tables' options
@@ -83,6 +83,14 @@ app::RaycasterSettings settingsFromCommand(const RenderOpts& o, const CLI::App* 
   if (sub->count("--backend")) rs.gpu = o.backend == "gpu";
   applyFieldOptions(sub, render::renderFields(), o.render, rs.render);
   applyFieldOptions(sub, app::raycasterFields(), o.raycaster, rs);
+  if (!o.clipRange.empty()) {  // ParaView's CameraClippingRange: both planes at once
+    float n = 0, f = 0;
+    char rest = 0;
+    if (std::sscanf(o.clipRange.c_str(), "%f,%f%c", &n, &f, &rest) != 2 || !(n >= 0 && f > n))
+      throw Error("--clip-range " + o.clipRange, "expected NEAR,FAR with 0 <= NEAR < FAR (distances from the eye)");
+    rs.clipNear = n;
+    rs.clipFar = f;
+  }
   return rs;
 }
 
@@ -267,6 +275,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--tf2d", o->tf2d, "2D TF JSON {\"widgets\": [...]} (default: the course's triangle)");
   sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along a world axis");
   addVolumeReadOptions(sub, o->read);
+  sub->add_option("--clip-range", o->clipRange,
+                  "NEAR,FAR: ParaView's CameraClippingRange, planes across the view at these distances from the eye");
   addFieldOptions(sub, render::renderFields(), defaults.render, o->render);
   addFieldOptions(sub, app::raycasterFields(), defaults, o->raycaster);
   sub->add_option("--backend", o->backend,

@@ -364,3 +364,49 @@ TEST_CASE("streamlines: a rotation's lines as JSON, the smoke's velocity as (H, 
   CHECK(r.code == 1);
   CHECK(r.output.find("expected a float array of shape (H, W, 2)") != std::string::npos);
 }
+
+TEST_CASE("physical space: info --json, convert keeps the affine, sample --world, a ParaView camera") {
+  const std::string src = std::string(VISLAB_SOURCE_DIR) + "/tests/core/data/geometry_sform.nii";
+  auto r = runVislab("info --json " + src);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  // nibabel's affine of this file (tests/reference/nifti_geometry.py), row 0 and the orientation code.
+  CHECK(r.output.find("\"dims\":[4,5,6]") != std::string::npos);
+  CHECK(r.output.find("\"orientation\":\"LAS\"") != std::string::npos);
+  CHECK(r.output.find("\"index_to_world\":[[-1.96961") != std::string::npos);
+  CHECK(r.output.find("117.8000") != std::string::npos);
+  r = runVislab("info " + src);
+  CHECK(r.output.find("orientation: LAS (world: RAS)") != std::string::npos);
+  // Through MetaImage (LPS on disk) and legacy VTK; .npy cannot keep it and says so.
+  REQUIRE(runVislab("convert " + src + " " + tmp("g.mha")).code == 0);
+  r = runVislab("info --json " + tmp("g.mha"));
+  CHECK(r.output.find("\"index_to_world\":[[-1.96961") != std::string::npos);
+  r = runVislab("convert " + src + " " + tmp("g.npy"));
+  CHECK(r.code == 0);
+  CHECK(r.output.find("warning: " + tmp("g.npy") + ": npy stores no spacing") != std::string::npos);
+  // .npy with a spacing and origin given: world points sample where the grid puts them.
+  std::vector<float> d(4 * 3 * 2);
+  for (int i = 0; i < 24; ++i) d[static_cast<size_t>(i)] = static_cast<float>(i % 4);  // value = x index
+  io::writeNpy(tmp("x.npy"), {2, 3, 4}, d.data());
+  const float world[] = {10.5f + 2.0f * 2.5f, 0, 0};  // x index 2.5 at spacing 2 from origin 10.5
+  io::writeNpy(tmp("wpts.npy"), {1, 3}, world);
+  r = runVislab("sample " + tmp("x.npy") + " --spacing 2,1,1 --origin 10.5,0,0 --world --points " + tmp("wpts.npy") +
+                " --out " + tmp("wv.npy"));
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  CHECK(io::readNpy(tmp("wv.npy")).data[0] == doctest::Approx(2.5));
+  CHECK(runVislab("info " + tmp("x.npy") + " --spacing 1,a,2").output.find("error: --spacing 1,a,2") !=
+        std::string::npos);
+  // A camera as ParaView states it: the same picture as the orbit camera it describes. Azimuth 0, elevation 0
+  // looks along +y from the -y side at the course's distance (the longest edge: 32 voxels) at the centre of the
+  // 32 x 32 x 24 box.
+  const std::string vol = "builtin:ct-phantom:32";
+  REQUIRE(runVislab("render " + vol + " --size 48x40 --out " + tmp("orbit.png")).code == 0);
+  r = runVislab("render " + vol + " --size 48x40 --camera-position 15.5,-16.5,11.5 --focal-point 15.5,15.5,11.5 " +
+                "--view-up 0,0,1 --view-angle 60 --out " + tmp("spec.png"));
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  r = runVislab("compare " + tmp("orbit.png") + " " + tmp("spec.png") + " --json");
+  CHECK(r.output.find("\"max\":[0.0,0.0,0.0]") != std::string::npos);
+  r = runVislab("render " + vol + " --camera-position 1,2,3 --focal-point 0,0,0 --view-angle 200 --out " + tmp("x.png"));
+  CHECK(r.output.find("error: --view-angle") != std::string::npos);
+  r = runVislab("render " + vol + " --camera-position 0,0,9 --focal-point 0,0,0 --view-up 0,0,1 --out " + tmp("x.png"));
+  CHECK(r.output.find("error: --view-up") != std::string::npos);
+}

@@ -201,10 +201,13 @@ TEST_CASE("an error inside an included file names that file and its line") {
 #include "vislab/volume/builtin.h"
 #include "vislab/volume/dilated_max.h"
 
-TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 16/255 off silhouettes)") {
+namespace {
+// The GPU-vs-CPU agreement in every mode for the CT phantom placed by `geo`.
+void checkEveryModeAgrees(const vislab::volume::Geometry& geo) {
   REQUIRE(context().w != nullptr);
   namespace r = vislab::render;
-  const auto v = vislab::volume::makeBuiltin("ct-phantom", 48);
+  auto v = vislab::volume::makeBuiltin("ct-phantom", 48);
+  v.geometry = geo;
   const auto g = vislab::volume::computeGradients(v);
   vislab::app::GpuRaycaster gpu(VISLAB_SOURCE_DIR);
   REQUIRE_MESSAGE(gpu.program().rebuild(), gpu.program().error());
@@ -280,7 +283,7 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
     r::classifyBricks(bricks, sc.tf);
     sc.bricks = &bricks;
     gpu.setBricks(&bricks, static_cast<unsigned>(m + 1));  // both skip empty space the same way
-    const auto cam = r::cameraFromAngles(v.dims, 30, 20, 1.0f, false, w, h);
+    const auto cam = r::cameraFromAngles(v.geometry, v.dims, 30, 20, 1.0f, false, w, h);
     r::Image cpu, gpuImg;
     r::renderImage(sc, s, cam, w, h, cpu);
     REQUIRE(gpu.render(s, cam, sc.tf, sc.tf2d, w, h));
@@ -320,6 +323,19 @@ TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 1
     CHECK(sum / n <= 2.0 / 255.0);
     CHECK(maxOff <= 16.0f / 255.0f);
   }
+}
+}  // namespace
+
+TEST_CASE("GPU and CPU ray casters agree for every mode (mean <= 2/255, max <= 16/255 off silhouettes)") {
+  checkEveryModeAgrees(vislab::volume::Geometry{});
+}
+
+TEST_CASE("... and on an anisotropic, oblique volume (world-space rays, gradients and shading)") {
+  const double a = 0.5;  // 0.9 x 0.6 x 1.4 mm voxels turned by about 29 degrees about (1, 1, 0)
+  const glm::dvec3 k = glm::normalize(glm::dvec3(1, 1, 0));
+  const glm::dmat3 kx(0, k.z, -k.y, -k.z, 0, k.x, k.y, -k.x, 0);
+  const glm::dmat3 rot = glm::dmat3(1.0) + std::sin(a) * kx + (1 - std::cos(a)) * kx * kx;  // Rodrigues
+  checkEveryModeAgrees(vislab::volume::geometryFrom({0.9, 0.6, 1.4}, rot, {-20, 5, 13}, true, "oblique"));
 }
 
 TEST_CASE("hot reload under stress: deleted, empty, half-written, renamed over, self-including, touched") {
