@@ -3,6 +3,7 @@
 #include <functional>
 #include <vector>
 
+#include "vislab/render/camera_spec.h"
 #include "vislab/render/settings_fields.h"
 
 namespace vislab::app {
@@ -45,6 +46,14 @@ std::vector<RaycasterField> makeTable() {
       field<&R::clipFar>({"clipFar", "clipFar", -1, "--clip-far", "far plane",
                           "Clipping range: the far plane's distance from the eye along the view (0: none)."},
                          0, 1e9, kImage),
+      field<&R::showOrientation>({"showOrientation", "showOrientation", -1, nullptr, "orientation marker",
+                                  "A cube labelled R/L, A/P, S/I (anatomical volumes) or an x, y, z triad, turned as "
+                                  "the camera sees the world axes (`vislab render --annotations`)."},
+                                 0, 1, 0),
+      field<&R::showScaleBar>({"showScaleBar", "showScaleBar", -1, nullptr, "scale bar",
+                               "A bar of a round length in world units (mm for anatomical volumes) at the focal "
+                               "point's depth."},
+                              0, 1, 0),
       field<&R::resolutionScale>({"resolutionScale", "resolutionScale", -1, nullptr, "resolution",
                                   "Render resolution relative to the view. While you drag, the view renders at the "
                                   "lower 'interactive' scale and refines when you stop."},
@@ -87,8 +96,8 @@ RaycasterSettings commandLineDefaults() {
   return d;
 }
 
-render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Volume& v, int w, int h,
-                                  const std::string& view) {
+render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Geometry& g, glm::ivec3 dims, int w,
+                                  int h, const std::string& view) {
   if (rs.cameraPosition != rs.focalPoint) {
     render::CameraSpec spec;
     spec.position = rs.cameraPosition;
@@ -99,12 +108,12 @@ render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Vol
     spec.clipRange = {rs.clipNear, rs.clipFar};
     // Parallel scale 0: the orbit camera's fit across this view direction.
     render::VolumeCamera fit = render::cameraFromSpec({spec.position, spec.focalPoint, spec.viewUp}, w, h);
-    fit.fit(v.geometry, v.dims, w, h);
+    fit.fit(g, dims, w, h);
     spec.parallelScale = rs.parallelScale > 0.0f ? rs.parallelScale : 0.5f * static_cast<float>(h) * fit.orthoPixel;
     return render::cameraFromSpec(spec, w, h);
   }
-  if (!view.empty()) return render::cameraFromView(v.geometry, v.dims, view, rs.zoom, rs.ortho, w, h);
-  return render::cameraFromAngles(v.geometry, v.dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
+  if (!view.empty()) return render::cameraFromView(g, dims, view, rs.zoom, rs.ortho, w, h);
+  return render::cameraFromAngles(g, dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
 }
 
 std::string renderCommand(const RaycasterSettings& rs, int w, int h) {

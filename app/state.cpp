@@ -168,6 +168,7 @@ json raycasterJson(const RaycasterSettings& r) {
                   {"gradient", {w.gradientLo, w.gradientHi}},
                   {"second", {w.secondLo, w.secondHi}}});
   json j = {{"volume", r.volume},
+            {"volumeArray", r.volumeArray},
             {"tf", pts},
             {"tf2d", ws},
             {"tfPath", r.tfPath},
@@ -181,6 +182,7 @@ json raycasterJson(const RaycasterSettings& r) {
 
 void raycasterFrom(const json& j, RaycasterSettings& r, const std::string& prefix, std::vector<std::string>& warnings) {
   str(j, "volume", r.volume);
+  str(j, "volumeArray", r.volumeArray);
   readFields(render::renderFields(), j, prefix, r.render, warnings);
   readFields(raycasterFields(), j, prefix, r, warnings);
   if (j.contains("tf") && j["tf"].is_array() && j["tf"].empty()) r.tfPoints.clear();  // the course's default

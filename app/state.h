@@ -99,6 +99,7 @@ struct VectorSettings {
 // Raycaster, Transfer function and 2D transfer function panels: what the volume view renders.
 struct RaycasterSettings {
   std::string volume = "builtin:ct-phantom:128";  // VOLUME path or builtin:NAME[:SIZE]
+  std::string volumeArray;                        // the array of a file with several (.vtk); "": the first
   render::RenderSettings render;                  // mode, interpolation, step, shading, ...
   float azimuth = 30.0f;                          // camera, degrees about +z
   float elevation = 20.0f;                        // degrees above the xy plane
@@ -113,6 +114,8 @@ struct RaycasterSettings {
   float parallelScale = 0.0f;  // with ortho: half the image height in world units (0: fit the volume)
   float clipNear = 0.0f;       // clipping range, distances from the eye (0, 0: none)
   float clipFar = 0.0f;
+  bool showOrientation = false;  // the orientation marker over the volume view (render --annotations)
+  bool showScaleBar = false;     // a scale bar in world units over the volume view
   float resolutionScale = 1.0f;                   // render resolution / view size, 0.25..2
   float interactiveScale = 0.35f;                 // used while dragging
   float dragFps = 30.0f;                          // while dragging, the scale drops further to keep this rate (0: off)

@@ -69,6 +69,9 @@ uniform vec2 camClip;          // near, far distances from the eye along camForw
 // spacing of world distance, so steps and the opacity reference are in those units.
 uniform mat4 worldToIndex;
 uniform float marchScale;      // the smallest spacing
+uniform float opacityUnitDistance;  // world units; 0: the smallest spacing (RenderSettings::opacityUnitDistance)
+// The opacity correction's unit in march steps.
+float opacityScale() { return opacityUnitDistance > 0.0 ? marchScale / opacityUnitDistance : 1.0; }
 uniform mat3 marchToWorld;     // index-space vectors to world ones, over the smallest spacing
 vec3 worldDir;                 // the pixel's ray in the world: the view of shading
 // 2D TF widgets (Kniss et al. 2002): intensity, radius, shape (0 triangle, 1 rectangle), band lo, band hi.
@@ -363,7 +366,7 @@ vec4 castMida(March m) {
       TRACE_SAMPLE(t, val, 0.0, vec4(C, A));
       continue;
     }
-    c.a = correctOpacity(c.a, m.s);
+    c.a = correctOpacity(c.a, m.s * opacityScale());
     vec3 col = ambient(shade(c.rgb, p, worldDir), p);
     float beta = 1.0 - delta * (1.0 + min(g, 0.0));
     C = beta * C + (1.0 - beta * A) * c.a * col;
@@ -399,7 +402,7 @@ vec4 compositeSample(vec4 c, vec3 p, vec3 d, float depth, float s) {
     c.a = min(1.0, c.a * f);
   }
 #endif
-  float a = correctOpacity(c.a, s);
+  float a = correctOpacity(c.a, s * opacityScale());
   vec3 col = ambient(shade(c.rgb, p, d), p);
 #ifdef DEPTH_CUE
   if (depthCueK > 0.0) col = mix(col, background, clamp(depthCueK * pow(clamp(depth, 0.0, 1.0), depthCueExp), 0.0, 1.0));

@@ -23,6 +23,7 @@
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/render/settings_fields.h"
+#include "vislab/render/view_annotations.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/dilated_max.h"
 
@@ -58,8 +59,9 @@ namespace {
 // What `vislab render` was given besides the settings tables' options.
 struct RenderOpts {
   std::string volume, size = "512x512", out, tf, tf2d, view, backend = "cpu", session, tracePixel, traceOut, clipRange;
-  bool printCommand = false;
+  bool printCommand = false, annotations = false;
   int repeat = 0;
+  double sampleDistance = 0.0;  // world units; 0: --step (in smallest spacings)
   FieldArguments render, raycaster;  // the settings tables' options
   VolumeArgs read;
 };
@@ -241,7 +243,12 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   render::RenderSettings s = rs.render;
   SceneData d;
   buildScene(o, rs, s, d);
-  const render::VolumeCamera cam = app::volumeCamera(rs, d.volume, w, h, o.view);
+  if (o.sampleDistance > 0.0) {  // world units into the step's smallest spacings
+    s.step = static_cast<float>(o.sampleDistance / d.volume.geometry.minSpacing());
+    if (!(s.step >= 0.01f && s.step <= 16.0f))
+      throw Error("--sample-distance", "is " + std::to_string(s.step) + " smallest spacings; keep it within 0.01..16");
+  }
+  const render::VolumeCamera cam = app::volumeCamera(rs, d.volume.geometry, d.volume.dims, w, h, o.view);
   GpuTrace gpuTrace;
   if (!o.traceOut.empty()) {
     const glm::ivec2 px = tracePixelOf(o, w, h);
@@ -256,6 +263,11 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
     img = renderOnGpu(d, s, cam, w, h, o.repeat, gpuTrace);
   else
     timedRepeat("render", o.repeat, [&] { render::renderImage(d.scene, s, cam, w, h, img); });
+  if (o.annotations) {
+    const bool anatomical = d.volume.geometry.anatomical;
+    render::drawOverlay(img, render::orientationMarker(cam, anatomical, w, h));
+    render::drawOverlay(img, render::scaleBar(cam, anatomical, w, h));
+  }
   if (!o.out.empty()) writeImage(o.out, img);
 }
 }  // namespace
@@ -264,6 +276,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   auto o = std::make_shared<RenderOpts>();
   const app::RaycasterSettings defaults = app::commandLineDefaults();
   auto* sub = app.add_subcommand("render", "Render a volume with the ray caster (PNG or float .npy RGBA)");
+  sub->formatter(std::make_shared<CLI::Formatter>());
+  sub->get_formatter()->column_width(34);  // "--opacity-unit-distance VALUE" and its help on one line
   sub->add_option("volume", o->volume, "volume file or builtin:NAME[:SIZE] (default with --session: its volume)");
   sub->add_option("--session", o->session,
                   "start from a lab session's volume view (its volume, settings, camera and TFs)");
@@ -275,6 +289,11 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--tf2d", o->tf2d, "2D TF JSON {\"widgets\": [...]} (default: the course's triangle)");
   sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along a world axis");
   addVolumeReadOptions(sub, o->read);
+  sub->add_flag("--annotations", o->annotations,
+                "draw the orientation marker (R/L A/P S/I cube, or an x y z triad) and a scale bar into the image");
+  sub->add_option("--sample-distance", o->sampleDistance,
+                  "D: the sample step in world units (instead of --step, which counts the smallest spacing)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--clip-range", o->clipRange,
                   "NEAR,FAR: ParaView's CameraClippingRange, planes across the view at these distances from the eye");
   addFieldOptions(sub, render::renderFields(), defaults.render, o->render);

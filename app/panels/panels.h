@@ -50,7 +50,9 @@ struct VolumeInfo {
   bool loaded = false;
   std::string path;  // loaded volume
   glm::ivec3 dims{0};
-  glm::vec3 spacing{1.0f};
+  volume::Geometry geometry;
+  std::vector<std::string> arrays, warnings;  // the file's scalar arrays (.vtk); what the reader changed
+  std::string arrayName;                     // the array read
   std::string type;
   float minValue = 0.0f, maxValue = 1.0f;
   float maxGradient = 1.0f;                        // largest gradient magnitude (2D TF axis)

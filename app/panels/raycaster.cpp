@@ -8,6 +8,7 @@
 #include "panels/panels.h"
 #include "raycaster_fields.h"
 #include "vislab/io/volume_io.h"
+#include "vislab/render/camera_spec.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/volume/builtin.h"
 #include "widgets/field_widget.h"
@@ -34,7 +35,7 @@ bool fileBrowser(std::string& folder, std::string& chosen) {
     if (a.is_directory() != b.is_directory()) return a.is_directory();
     return a.path().filename() < b.path().filename();
   });
-  static const char* exts[] = {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti", ".npy"};
+  static const char* exts[] = {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti", ".vtk", ".npy"};
   for (const auto& e : entries) {
     const std::string name = e.path().filename().string();
     if (e.is_directory(ec)) {
@@ -87,6 +88,24 @@ void drawValueHistogram(const std::vector<double>& h) {
   ImGui::TextDisabled("value histogram (log counts)");
 }
 
+// The loaded volume's size, type and where it is in the world.
+void drawGeometry(const VolumeInfo& info) {
+  const volume::Geometry& g = info.geometry;
+  ImGui::Text("%d x %d x %d %s, spacing %g x %g x %g", info.dims.x, info.dims.y, info.dims.z, info.type.c_str(),
+              g.spacing.x, g.spacing.y, g.spacing.z);
+  const std::string code = volume::orientationCode(g);
+  ImGui::Text("origin (%g, %g, %g), %s", g.origin.x, g.origin.y, g.origin.z,
+              code.empty() ? "no anatomical frame" : (code + " (world RAS)").c_str());
+  if (ImGui::IsItemHovered()) {
+    const glm::dmat4 a = g.indexToWorld();
+    ImGui::BeginTooltip();
+    ImGui::TextUnformatted("index to world (the file's affine; columns i, j, k, origin):");
+    for (int r = 0; r < 3; ++r) ImGui::Text("%10.4f %10.4f %10.4f %10.3f", a[0][r], a[1][r], a[2][r], a[3][r]);
+    ImGui::TextUnformatted("orientation: where each index axis points most (nibabel's aff2axcodes)");
+    ImGui::EndTooltip();
+  }
+}
+
 // Volume: file browser, built-ins, raw files; loading with progress and cancel; what is loaded.
 void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw, VolumeRequests& req) {
   if (ImGui::Button("Open volume...")) ImGui::OpenPopup("Open volume");
@@ -116,10 +135,72 @@ void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& r
   if (!info.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", info.error.c_str());
   if (!info.loaded) return;
   ImGui::TextWrapped("%s", info.path.c_str());
-  ImGui::Text("%d x %d x %d, spacing %g %g %g, %s", info.dims.x, info.dims.y, info.dims.z, info.spacing.x,
-              info.spacing.y, info.spacing.z, info.type.c_str());
+  drawGeometry(info);
+  if (info.arrays.size() > 1 && ImGui::BeginCombo("array", info.arrayName.c_str())) {
+    for (const auto& a : info.arrays)
+      if (ImGui::Selectable(a.c_str(), a == info.arrayName)) s.volumeArray = a;  // syncFiles reloads with it
+    ImGui::EndCombo();
+  }
+  for (const auto& w : info.warnings) ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "note: %s", w.c_str());
   ImGui::Text("range [%g, %g]", info.minValue, info.maxValue);
   if (info.histogram && !info.histogram->empty()) drawValueHistogram(*info.histogram);
+}
+// Looking along a world axis, named for anatomical volumes (RAS: +x points to the patient's right).
+void drawAxisViews(RaycasterSettings& s, const VolumeInfo& info, glm::ivec2 size) {
+  static const char* kAxes[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  static const char* kAnatomical[] = {"from the left", "from the right", "from behind",
+                                      "from the front", "from below",    "from above"};
+  for (int k = 0; k < 6; ++k) {
+    if (k % 2) ImGui::SameLine();
+    const bool named = info.geometry.anatomical;
+    const std::string label = named ? std::string(kAnatomical[k]) + " (" + kAxes[k] + ")" : std::string("along ") + kAxes[k];
+    if (ImGui::SmallButton(label.c_str())) {
+      const auto cam = render::cameraFromView(info.geometry, info.dims, kAxes[k], 1.0f, s.ortho, size.x, size.y);
+      const auto spec = render::specOfCamera(cam, size.y);
+      s.cameraPosition = spec.position;
+      s.focalPoint = spec.focalPoint;
+      s.viewUp = spec.viewUp;
+      s.viewAngle = cam.fovYDeg;
+      s.parallelScale = spec.parallelScale;
+    }
+  }
+}
+
+// The camera in ParaView's terms: what the view uses now, editable, and copied as options or ParaView Python.
+void drawCamera(RaycasterSettings& s, const VolumeInfo& info) {
+  if (!ImGui::TreeNode("Camera (world units)")) return;
+  const glm::ivec2 size = glm::max(info.renderSize, glm::ivec2(1));
+  const render::VolumeCamera cam = volumeCamera(s, info.geometry, info.dims, size.x, size.y);
+  const render::CameraSpec spec = render::specOfCamera(cam, size.y);
+  const bool explicitCamera = s.cameraPosition != s.focalPoint;
+  if (explicitCamera) {
+    for (const char* name :
+         {"cameraPosition", "focalPoint", "viewUp", "viewAngle", "parallelScale", "clipNear", "clipFar"})
+      fieldWidget(*fields::find(raycasterFields(), name), s);
+    if (ImGui::SmallButton("back to the orbit camera")) s.cameraPosition = s.focalPoint = glm::vec3(0.0f);
+    helpMarker("Dragging in the view orbits this camera about its focal point; the wheel moves it closer.");
+  } else {
+    ImGui::Text("position (%.4g, %.4g, %.4g)", spec.position.x, spec.position.y, spec.position.z);
+    ImGui::Text("focal point (%.4g, %.4g, %.4g)", spec.focalPoint.x, spec.focalPoint.y, spec.focalPoint.z);
+    ImGui::Text("view up (%.3f, %.3f, %.3f), %s %.4g", spec.viewUp.x, spec.viewUp.y, spec.viewUp.z,
+                spec.ortho ? "parallel scale" : "view angle", spec.ortho ? spec.parallelScale : spec.viewAngle);
+    if (ImGui::SmallButton("edit in these terms")) {
+      s.cameraPosition = spec.position;
+      s.focalPoint = spec.focalPoint;
+      s.viewUp = spec.viewUp;
+      s.viewAngle = spec.viewAngle;
+      s.parallelScale = spec.parallelScale;
+    }
+  }
+  drawAxisViews(s, info, size);
+  if (ImGui::SmallButton("copy as options")) ImGui::SetClipboardText(render::cameraSpecOptions(spec).c_str());
+  ImGui::SameLine();
+  if (ImGui::SmallButton("copy as ParaView Python")) ImGui::SetClipboardText(render::cameraSpecPython(spec).c_str());
+  const double h = info.geometry.minSpacing();
+  ImGui::Text("sample distance %.4g, opacity unit %.4g (world units)", s.render.step * h,
+              s.render.opacityUnitDistance > 0 ? s.render.opacityUnitDistance : h);
+  helpMarker("The step counts the smallest spacing; `vislab render --sample-distance D` takes world units.");
+  ImGui::TreePop();
 }
 }  // namespace
 
@@ -158,6 +239,10 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   }
   for (const char* name : {"resolutionScale", "interactiveScale", "dragFps", "dragCoarseStep"})
     fieldWidget(*fields::find(raycasterFields(), name), s);
+  if (info.loaded) drawCamera(s, info);
+  fieldWidget(*fields::find(raycasterFields(), "showOrientation"), s);
+  ImGui::SameLine();
+  fieldWidget(*fields::find(raycasterFields(), "showScaleBar"), s);
   fieldWidget(*fields::find(raycasterFields(), "ortho"), s);
   ImGui::SameLine();
   if (ImGui::Button("reset camera")) {

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "raycaster_fields.h"
 #include "shell/lab_shell.h"
+#include "vislab/render/view_annotations.h"
 #include "vislab/color/colormap.h"
 #include "vislab/isolines/polyline.h"
 
@@ -313,6 +315,30 @@ void drawRayMarker(const Lab& lab, ImVec2 origin) {
   if (comparing(lab) && lab.state().compare.layout == CompareLayout::SideBySide) cross(origin.x + ri.size.x);
 }
 
+// The orientation marker and the scale bar over the volume view (render::orientationMarker, scaleBar).
+void drawVolumeAnnotations(Lab& lab, ImVec2 origin, ImVec2 size) {
+  const RaycasterSettings& rs = lab.state().a().raycaster;
+  const VolumeScene* sc = lab.views(Side::A).volume().scene();
+  if (lab.state().view != ViewKind::Volume || !sc || (!rs.showOrientation && !rs.showScaleBar)) return;
+  const int w = std::max(1, static_cast<int>(size.x)), h = std::max(1, static_cast<int>(size.y));
+  const render::VolumeCamera cam = volumeCamera(rs, sc->volume.geometry, sc->volume.dims, w, h);
+  const bool anatomical = sc->volume.geometry.anatomical;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  auto colour = [](glm::vec3 c) { return IM_COL32(static_cast<int>(255 * c.x), static_cast<int>(255 * c.y), static_cast<int>(255 * c.z), 255); };
+  auto draw = [&](const render::Overlay& o) {
+    for (const auto& l : o.lines)
+      dl->AddLine(ImVec2(origin.x + l.a.x, origin.y + l.a.y), ImVec2(origin.x + l.b.x, origin.y + l.b.y), colour(l.color),
+                  l.width);
+    for (const auto& t : o.labels) {
+      const ImVec2 ts = ImGui::CalcTextSize(t.text.c_str());
+      dl->AddText(ImVec2(origin.x + t.centre.x - 0.5f * ts.x, origin.y + t.centre.y - 0.5f * ts.y), colour(t.color),
+                  t.text.c_str());
+    }
+  };
+  if (rs.showOrientation) draw(render::orientationMarker(cam, anatomical, w, h));
+  if (rs.showScaleBar) draw(render::scaleBar(cam, anatomical, w, h));
+}
+
 // The mouse over the view image, for the views (never what ImGui wants elsewhere).
 void readViewInput(ViewInput& in, ImVec2 origin) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -350,6 +376,7 @@ void drawViewWindow(Lab& lab) {
   handleWipe(lab, origin, avail, lab.viewInput);
   drawProbe(lab);
   drawRayMarker(lab, origin);
+  drawVolumeAnnotations(lab, origin, avail);
   ImGui::End();
   ImGui::PopStyleVar();
 }

@@ -25,9 +25,10 @@ void makeSide(Lab& lab, Side side) {
 void syncFiles(Lab& lab, Side side) {
   SideViews& v = lab.views(side);
   ViewSettings& vs = lab.state().side(side);
-  if (v.loadedVolume != vs.raycaster.volume) {
-    v.loadedVolume = vs.raycaster.volume;
-    v.volume().requestLoad(v.loadedVolume);
+  const std::string wanted = vs.raycaster.volume + '\n' + vs.raycaster.volumeArray;  // a path and its array
+  if (v.loadedVolume != wanted) {
+    v.loadedVolume = wanted;
+    v.volume().requestLoad(vs.raycaster.volume, vs.raycaster.volumeArray);
   }
   v.shadertoy().setChannels(vs.shadertoy.channels);
   if (v.loadedShader != vs.shadertoy.file) {
@@ -116,7 +117,10 @@ void updateVolumeInfo(Lab& lab) {
   if (sc) {
     vi.path = sc->path;
     vi.dims = sc->volume.dims;
-    vi.spacing = glm::vec3(sc->volume.geometry.spacing);
+    vi.geometry = sc->volume.geometry;
+    vi.arrays = sc->volume.arrays;
+    vi.arrayName = sc->volume.arrayName;
+    vi.warnings = sc->volume.warnings;
     vi.type = sc->volume.type;
     vi.minValue = sc->volume.minValue;
     vi.maxValue = sc->volume.maxValue;

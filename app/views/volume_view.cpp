@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <functional>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "raycaster_fields.h"
 #include "vislab/util/error.h"
 
@@ -92,7 +94,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
   gpu_->setVolume(scene_->volume, scene_->gradients, &scene_->second, gradientRevision_, &scene_->skipBound);
   gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cam = volumeCamera(rs, scene_->volume, w, h);
+  const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
   const auto table =
       tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
   render::BrickGrid bricks = scene_->bricks;  // which bricks the TF makes transparent (this render's TF)
@@ -109,7 +111,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
 
 bool VolumeView::traceGpu(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out) {
   if (!gpu_ || !scene_ || w <= 0 || h <= 0) return false;
-  const auto cam = volumeCamera(rs, scene_->volume, w, h);
+  const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
   const auto table =
       tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
   render::BrickGrid bricks = scene_->bricks;
@@ -211,8 +213,10 @@ void VolumeView::startLoad(const std::string& label, std::function<volume::Volum
   loading_ = std::async(std::launch::async, loadScene, label, std::move(read), progress_);
 }
 
-void VolumeView::requestLoad(const std::string& path) {
-  startLoad(path, [path](io::LoadProgress* p) { return io::readVolume(path, p); });
+void VolumeView::requestLoad(const std::string& path, const std::string& array) {
+  io::ReadOptions options;
+  options.array = array;
+  startLoad(path, [path, options](io::LoadProgress* p) { return io::readVolume(path, p, options); });
 }
 
 void VolumeView::requestLoadRaw(const std::string& path, glm::ivec3 dims, io::VoxelType type, bool big, size_t header) {
@@ -270,7 +274,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   const render::RenderSettings s = rs.render;
   const auto tfn = transferFunction(rs, sc->volume);
   const tf::TransferFunction2D tf2{rs.tf2dWidgets};
-  const auto cam = volumeCamera(rs, sc->volume, w, h);
+  const auto cam = volumeCamera(rs, sc->volume.geometry, sc->volume.dims, w, h);
   auto occlusion = s.aoStrength > 0.0f ? occlusion_ : nullptr;
   job_ = std::make_unique<Job>();
   job_->key = key;
@@ -314,9 +318,37 @@ float VolumeView::dragScale(float current, float interactive, float msPerPixel, 
   return target;
 }
 
+namespace {
+// The ParaView-style camera moved as VTK's interactor does: azimuth about the view-up through the focal point,
+// elevation about the right vector, dolly towards the focal point (parallel projections scale instead).
+void orbitExplicitCamera(RaycasterSettings& rs, const ViewInput& in) {
+  const glm::vec3 up = glm::normalize(rs.viewUp);
+  glm::vec3 offset = rs.cameraPosition - rs.focalPoint;
+  if (in.leftDown) {
+    offset = glm::angleAxis(glm::radians(-0.4f * in.mouseDelta.x), up) * offset;
+    const glm::vec3 right = glm::normalize(glm::cross(-offset, up));
+    const glm::vec3 turned = glm::angleAxis(glm::radians(0.4f * in.mouseDelta.y), right) * offset;
+    if (std::fabs(glm::dot(glm::normalize(turned), up)) < 0.995f) offset = turned;  // stop short of the poles
+  }
+  float dolly = 1.0f;
+  if (in.rightDown) dolly *= std::pow(1.01f, in.mouseDelta.y);
+  if (in.wheel != 0.0f) dolly *= std::pow(1.1f, -in.wheel);
+  if (rs.ortho)
+    rs.parallelScale = std::max(rs.parallelScale * dolly, 1e-6f);
+  else
+    offset *= dolly;
+  if (glm::length(offset) > 1e-6f) rs.cameraPosition = rs.focalPoint + offset;
+}
+}  // namespace
+
 void VolumeView::orbit(RaycasterSettings& rs, const ViewInput& in) {
   // Trackball-style orbit: left drag rotates, right drag zooms, wheel zooms (ImGui keeps its own input).
   const bool drag = in.hovered && (in.leftDown || in.rightDown) && (in.mouseDelta.x != 0 || in.mouseDelta.y != 0);
+  if (in.hovered && rs.cameraPosition != rs.focalPoint) {
+    orbitExplicitCamera(rs, in);
+    dragging_ = drag || in.leftDown || in.rightDown;
+    return;
+  }
   if (in.hovered && in.leftDown) {
     rs.azimuth -= 0.4f * in.mouseDelta.x;
     rs.elevation = std::clamp(rs.elevation + 0.4f * in.mouseDelta.y, -89.0f, 89.0f);
@@ -433,7 +465,7 @@ bool VolumeView::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h,
   render::classifyBricks(bricks, scene.tf);
   scene.bricks = &bricks;
   scene.skipBound = &sc.skipBound;
-  const auto cam = volumeCamera(rs, sc.volume, w, h);
+  const auto cam = volumeCamera(rs, sc.volume.geometry, sc.volume.dims, w, h);
   const render::Ray ray = cam.ray(static_cast<float>(px.x), static_cast<float>(px.y), w, h);
   const render::RenderSettings& s = rs.render;
   out = render::traceRay(scene, s, ray, s.jitter ? render::jitterOffset(px.x, px.y, s.jitterSeed) : 0.0f);
@@ -445,7 +477,7 @@ bool VolumeView::probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, 
   render::Scene sc;
   sc.volume = &scene_->volume;
   sc.tf = tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue, 256);
-  const auto cam = volumeCamera(rs, scene_->volume, w, h);
+  const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
   const render::Ray ray = cam.ray(px.x, px.y, w, h);
   float t;
   if (!render::firstHit(sc, rs.render, ray, t, value)) return false;

@@ -61,7 +61,7 @@ class VolumeView : public LabView {
   VolumeView& operator=(const VolumeView&) = delete;
 
   // Starts loading a file or builtin:NAME in the background (a running load is cancelled first).
-  void requestLoad(const std::string& path);
+  void requestLoad(const std::string& path, const std::string& array = "");
   // Starts loading a raw file with a layout the user gave.
   void requestLoadRaw(const std::string& path, glm::ivec3 dims, io::VoxelType type, bool bigEndian, size_t headerBytes);
   // Offline frames (--frames): every update waits for the load and the full-resolution render, so a

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "render_scene.h"
+#include "vislab/render/camera_spec.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/gradient.h"
@@ -202,4 +203,20 @@ TEST_CASE("the same picture in index and in world units when the geometry only m
   for (size_t i = 0; i < ia.pixels.size(); ++i)
     for (int k = 0; k < 4; ++k) most = std::max(most, std::fabs(ia.pixels[i][k] - ib.pixels[i][k]));
   CHECK(most < 1e-3f);
+}
+
+TEST_CASE("opacity refers to the smallest spacing, or to the opacity unit distance in world units") {
+  // A uniform medium of 0.5 mm voxels, 21 samples at step 1 (0.5 mm apart) over 10 mm: per sample the TF's 0.1
+  // as it is (the reference is one smallest spacing), or corrected to 0.5 / 1 of it with a unit distance of 1 mm.
+  vol::Volume v = vol::makeVolume({4, 4, 21}, [](int, int, int) { return 1.0f; });
+  v.geometry = vol::geometryFrom({0.5, 0.5, 0.5}, glm::dmat3(1.0), {0, 0, 0}, false, "half");
+  const tf::TransferFunction1D t({{0.0f, {1, 1, 1, 0.1f}}, {2.0f, {1, 1, 1, 0.1f}}});
+  r::RenderSettings s;
+  s.earlyTermination = 1.0f;
+  s.emptySpaceSkipping = false;
+  const r::Ray ray{{0.75f, 0.75f, -3.0f}, {0, 0, 1}};
+  const auto sc = vislab::test::sceneOf(v, t);
+  CHECK(r::castRay(sc, s, ray, 0.0f).w == doctest::Approx(1.0 - std::pow(0.9, 21)).epsilon(1e-4));
+  s.opacityUnitDistance = 1.0f;
+  CHECK(r::castRay(sc, s, ray, 0.0f).w == doctest::Approx(1.0 - std::pow(0.9, 21 * 0.5)).epsilon(1e-4));
 }

@@ -1,5 +1,7 @@
 # libFuzzer targets (clang only): `make fuzz` configures build-fuzz with clang and runs each for a bounded time.
-add_library(vislab_fuzz_state STATIC ${PROJECT_SOURCE_DIR}/app/state.cpp)
+# The app's settings and sessions, without GL (the same sources as app/'s vislab_app_state).
+add_library(vislab_fuzz_state STATIC ${PROJECT_SOURCE_DIR}/app/state.cpp ${PROJECT_SOURCE_DIR}/app/raycaster_fields.cpp
+                                     ${PROJECT_SOURCE_DIR}/app/view_fields.cpp ${PROJECT_SOURCE_DIR}/app/panels/help.cpp)
 target_include_directories(vislab_fuzz_state PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(vislab_fuzz_state PUBLIC vislab::core PRIVATE nlohmann_json::nlohmann_json)
 
@@ -7,7 +9,7 @@ add_executable(fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(fuzz_make_seeds PRIVATE vislab_fuzz_state)
 
 set(VISLAB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-foreach(ext fld nrrd nii mha vti npy)
+foreach(ext fld nrrd nii mha vti vtk npy)
   add_executable(fuzz_${ext} fuzz_volume.cpp)
   target_compile_definitions(fuzz_${ext} PRIVATE VISLAB_FUZZ_EXT=".${ext}")
   target_compile_options(fuzz_${ext} PRIVATE ${VISLAB_FUZZ_FLAGS})

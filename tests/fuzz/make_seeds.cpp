@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   const fs::path out = argc > 1 ? argv[1] : "corpus";
   auto v =
       vislab::volume::makeVolume({3, 2, 2}, [](int x, int y, int z) { return static_cast<float>(x + 4 * y + 9 * z); });
-  for (const char* ext : {"fld", "nrrd", "nii", "mha", "vti", "npy"}) {
+  for (const char* ext : {"fld", "nrrd", "nii", "mha", "vti", "vtk", "npy"}) {
     fs::create_directories(out / ext);
     vislab::io::writeVolume((out / ext / (std::string("seed.") + ext)).string(), v);
   }
@@ -31,6 +31,10 @@ int main(int argc, char** argv) {
        "#version 330 core\n#include \"lib/b.glsl\"\nuniform float s; // @range 0 1 = 0.5\n#define A // @toggle\nvoid "
        "main() {}\n"
        "uniform int t; // @choice X Y\nfloat f() { return 1.0; }\n");
+  text("vtk", "ascii.vtk",
+       "# vtk DataFile Version 3.0\nseed\nASCII\nDATASET RECTILINEAR_GRID\nDIMENSIONS 2 2 1\nX_COORDINATES 2 float\n0 "
+       "1\nY_COORDINATES 2 float\n0 3\nZ_COORDINATES 1 float\n0\nPOINT_DATA 4\nSCALARS a float\nLOOKUP_TABLE "
+       "default\n1 2 3 4\nFIELD f 1\nb 1 4 int\n5 6 7 8\n");
   fs::create_directories(out / "npymem");
   fs::copy_file(out / "npy" / "seed.npy", out / "npymem" / "seed.npy", fs::copy_options::overwrite_existing);
   return 0;

@@ -57,7 +57,7 @@ std::string gpuDefines(const RenderSettings& s, const MarchPlan& plan, bool occl
   if (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) d += "#define ILLUSTRATE 1\n";
   if (s.depthCueK > 0.0f) d += "#define DEPTH_CUE 1\n";
   if (occlusion && s.aoStrength > 0.0f) d += "#define AMBIENT 1\n";
-  if (s.step != 1.0f && s.opacityCorrection) d += "#define CORRECT_OPACITY 1\n";
+  if ((s.step != 1.0f || s.opacityUnitDistance > 0.0f) && s.opacityCorrection) d += "#define CORRECT_OPACITY 1\n";
   if (plan.boundJump) d += "#define BOUND_SKIP 1\n";
   if (plan.brickSkip) d += "#define SKIP_BRICKS 1\n";
   return d;

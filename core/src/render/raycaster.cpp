@@ -270,7 +270,14 @@ namespace {
 struct March {
   const Ray& r;
   float t0, t1, t, step;
+  float opacityStep;  // the step over the opacity's unit distance: the exponent of the opacity correction
 };
+
+// step x (smallest spacing / opacity unit distance): a step of 1 is one smallest spacing of world distance.
+float opacityExponent(const RenderSettings& s, const volume::Volume& v, float step) {
+  return s.opacityUnitDistance > 0.0f ? step * static_cast<float>(v.geometry.minSpacing()) / s.opacityUnitDistance
+                                      : step;
+}
 
 // The plane through the centre facing the viewer: perpendicular to the ray of the image centre; per ray, the
 // point of the ray on the plane dot(p - centre, d) = 0.
@@ -451,7 +458,7 @@ glm::vec4 castMida(const Ctx& c, const March& m, Rec& rec) {
       rec.sample(c, t, p, val, tfRgba, 0.0f, glm::vec4(C, A));
       continue;
     }
-    rgba.w = s.opacityCorrection ? correctOpacity(rgba.w, m.step) : std::min(rgba.w, 1.0f);
+    rgba.w = s.opacityCorrection ? correctOpacity(rgba.w, m.opacityStep) : std::min(rgba.w, 1.0f);
     glm::vec3 col = c.shade(glm::vec3(rgba), p, c.rayDirection);
     if (c.occluded()) col = c.ambient(col, p);
     const float beta = 1.0f - delta * (1.0f + std::min(g, 0.0f));
@@ -552,7 +559,8 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
       rec.sample(c, t, p, val, rgba, 0.0f, glm::vec4(C, A));
       continue;
     }
-    const glm::vec4 ca = compositeSample(c, k, rgba, p, k.depthScale > 0 ? (t - m.t0) * k.depthScale : 0.0f, step);
+    const glm::vec4 ca =
+        compositeSample(c, k, rgba, p, k.depthScale > 0 ? (t - m.t0) * k.depthScale : 0.0f, m.opacityStep);
     C += (1.0f - A) * ca.w * glm::vec3(ca);
     A += (1.0f - A) * ca.w;
     rec.sample(c, t, p, val, rgba, ca.w, glm::vec4(C, A));
@@ -578,7 +586,7 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
   const float step = s.step > 1e-4f ? s.step : 1.0f;
   const Ctx c{sc,    s, v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection),
               world, marchToWorld(v.geometry)};
-  const March m{r, t0, t1, t0 + jitter * step, step};
+  const March m{r, t0, t1, t0 + jitter * step, step, opacityExponent(s, v, step)};
   switch (s.mode) {
     case Mode::Slicer:
       return castSlicer(c, m, bg, rec);
@@ -639,7 +647,8 @@ bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& world, float&
       value = f(tHit);
       return true;
     }
-    const float tfa = sc.tf.lookup(val).w, a = s.opacityCorrection ? correctOpacity(tfa, step) : std::min(tfa, 1.0f);
+    const float tfa = sc.tf.lookup(val).w;
+    const float a = s.opacityCorrection ? correctOpacity(tfa, opacityExponent(s, v, step)) : std::min(tfa, 1.0f);
     A += (1.0f - A) * a;
     if (A > 0.5f) {
       tHit = t;

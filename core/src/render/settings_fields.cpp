@@ -22,9 +22,10 @@ void modeRows(std::vector<RenderField>& t) {
                                     "Reconstruction between voxels (the packets run trilinear only)."},
                                    0, 0, kAll, &volume::interpolationNames()),
           field<&S::step>({"step", "step", -1, "--step", "sample step",
-                           "Distance between samples along a ray, in voxels. Opacity is corrected for the step "
-                           "(reference 1 voxel): a_i = 1 - (1 - a_tf)^step, so a smaller step does not brighten the "
-                           "picture."},
+                           "Distance between samples along a ray, in the volume's smallest spacing (voxels for "
+                           "unit spacing; `vislab render --sample-distance` takes world units). Opacity is corrected "
+                           "for the step (reference 1, or the opacity unit distance): a_i = 1 - (1 - a_tf)^step, so a "
+                           "smaller step does not brighten the picture."},
                           0.01, 16.0, kAll),
           field<&S::jitter>({"jitter", "jitter", -1, "--jitter", "ray-start jitter",
                              "A per-pixel offset in [0, step) along each ray removes wood-grain rings. On by default "
@@ -111,6 +112,11 @@ void compositingRows(std::vector<RenderField>& t) {
                "a_i = 1 - (1 - a_tf)^step, so a smaller step does not brighten the picture. Off: "
                "each sample takes the TF's opacity as it is (the ray packets step aside)."},
               0, 1, kImage | kGpu),
+          field<&S::opacityUnitDistance>(
+              {"opacityUnitDistance", "opacityUnitDistance", -1, "--opacity-unit-distance", "opacity unit distance",
+               "The world distance the TF's opacity is for (VTK's ScalarOpacityUnitDistance): a sample step of d "
+               "world units gets 1 - (1 - a_tf)^(d / this). 0: the volume's smallest spacing, as a step of 1."},
+              0, 1e6, kImage | kGpu),
           field<&S::emptySpaceSkipping>(
               {"emptySpaceSkipping", "emptySpaceSkipping", -1, "--no-skipping", "empty-space skipping",
                "Skip bricks the TF makes transparent (exact: the picture stays the same)."},

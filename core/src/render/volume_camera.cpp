@@ -39,49 +39,6 @@ Ray VolumeCamera::ray(float px, float py, int w, int h) const {
   return r;
 }
 
-VolumeCamera cameraFromSpec(const CameraSpec& spec, int w, int h) {
-  (void)w;
-  const glm::vec3 view = spec.focalPoint - spec.position;
-  const float dist = glm::length(view);
-  if (!(dist > 1e-9f)) throw Error("--camera-position", "the camera is at its focal point; move one of them");
-  VolumeCamera c;
-  c.forward = view / dist;
-  const glm::vec3 up = spec.viewUp - glm::dot(spec.viewUp, c.forward) * c.forward;
-  if (!(glm::length(up) > 1e-6f * std::max(1.0f, glm::length(spec.viewUp))))
-    throw Error("--view-up", "is parallel to the view direction (or zero); give a vector across it");
-  c.up = glm::normalize(up);
-  c.target = spec.focalPoint;
-  c.distance = dist;
-  if (!(spec.viewAngle > 0.0f && spec.viewAngle < 180.0f))
-    throw Error("--view-angle", "must be between 0 and 180 degrees");
-  c.fovYDeg = spec.viewAngle;
-  c.ortho = spec.ortho;
-  if (spec.ortho && !(spec.parallelScale > 0.0f)) throw Error("--parallel-scale", "must be positive");
-  c.orthoPixel = 2.0f * spec.parallelScale / static_cast<float>(std::max(h, 1));
-  if (spec.clipRange != glm::vec2(0.0f)) {
-    if (!(spec.clipRange.x >= 0.0f && spec.clipRange.y > spec.clipRange.x))
-      throw Error("--clip-range", "expected NEAR,FAR with 0 <= NEAR < FAR");
-    c.nearClip = spec.clipRange.x;
-    c.farClip = spec.clipRange.y;
-  }
-  return c;
-}
-
-CameraSpec specOfCamera(const VolumeCamera& c, int h) {
-  CameraSpec s;
-  s.position = c.eye();
-  s.focalPoint = c.target;
-  s.viewUp = c.up;
-  s.viewAngle = c.fovYDeg;
-  s.ortho = c.ortho;
-  s.parallelScale = 0.5f * static_cast<float>(h) * c.orthoPixel / c.zoom;
-  if (!c.ortho && c.zoom != 1.0f) {  // zoom narrows the field of view: tan(fov' / 2) = tan(fov / 2) / zoom
-    s.viewAngle = 2.0f * std::atan(std::tan(0.5f * c.fovYDeg * 3.14159265f / 180.0f) / c.zoom) * 180.0f / 3.14159265f;
-  }
-  s.clipRange = {c.nearClip, c.farClip};
-  return s;
-}
-
 bool VolumeCamera::project(glm::vec3 p, int w, int h, glm::vec2& px) const {
   const glm::vec3 right = glm::normalize(glm::cross(forward, up));
   const glm::vec3 d = p - (target - forward * distance);

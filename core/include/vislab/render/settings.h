@@ -41,6 +41,8 @@ struct RenderSettings {
   int jitterSeed = 0;                      // changes the offsets (e.g. per frame)
   float earlyTermination = 0.99f;          // stop compositing when the accumulated opacity exceeds this
   bool opacityCorrection = true;           // a = 1 - (1 - a_tf)^step (off: the TF's opacity per sample as it is)
+  float opacityUnitDistance = 0.0f;        // world distance the TF's opacity refers to (VTK's
+                                           // ScalarOpacityUnitDistance); 0: the smallest spacing (one step of 1)
   bool emptySpaceSkipping = true;          // skip bricks the TF makes transparent
   glm::vec3 background{0.0f, 0.0f, 0.0f};  // colour behind the volume
   // Gooch et al. 1998 cool-to-warm shading (Shading::Gooch): k_cool = (0, 0, b) + alpha c, k_warm = (y, y, 0) +
