@@ -91,11 +91,11 @@ void drawValueHistogram(const std::vector<double>& h) {
 // The loaded volume's size, type and where it is in the world.
 void drawGeometry(const VolumeInfo& info) {
   const volume::Geometry& g = info.geometry;
-  ImGui::Text("%d x %d x %d %s, spacing %g x %g x %g", info.dims.x, info.dims.y, info.dims.z, info.type.c_str(),
-              g.spacing.x, g.spacing.y, g.spacing.z);
+  ImGui::TextWrapped("%d x %d x %d %s, spacing %g x %g x %g", info.dims.x, info.dims.y, info.dims.z,
+                     info.type.c_str(), g.spacing.x, g.spacing.y, g.spacing.z);
   const std::string code = volume::orientationCode(g);
-  ImGui::Text("origin (%g, %g, %g), %s", g.origin.x, g.origin.y, g.origin.z,
-              code.empty() ? "no anatomical frame" : (code + " (world RAS)").c_str());
+  ImGui::TextWrapped("origin (%g, %g, %g), %s", g.origin.x, g.origin.y, g.origin.z,
+                     code.empty() ? "no anatomical frame" : (code + ", world RAS").c_str());
   if (ImGui::IsItemHovered()) {
     const glm::dmat4 a = g.indexToWorld();
     ImGui::BeginTooltip();
@@ -141,7 +141,9 @@ void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& r
       if (ImGui::Selectable(a.c_str(), a == info.arrayName)) s.volumeArray = a;  // syncFiles reloads with it
     ImGui::EndCombo();
   }
-  for (const auto& w : info.warnings) ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "note: %s", w.c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.75f, 0.3f, 1));
+  for (const auto& w : info.warnings) ImGui::TextWrapped("note: %s", w.c_str());
+  ImGui::PopStyleColor();
   ImGui::Text("range [%g, %g]", info.minValue, info.maxValue);
   if (info.histogram && !info.histogram->empty()) drawValueHistogram(*info.histogram);
 }

@@ -16,6 +16,7 @@
 #include "lab.h"
 #include "model/lab_model.h"
 #include "panels/panels.h"
+#include "vislab/render/view_annotations.h"
 #include "views/compare_view.h"
 #include "views/field2d_view.h"
 #include "views/heightplot_view.h"
@@ -110,6 +111,9 @@ void rememberFile(Lab& lab, const std::string& path);
 // screenshots.cpp
 // A picture's pixels as RGBA8, row 0 at the top (w = h = 0 when it has none yet).
 std::vector<unsigned char> readPicture(const SidePicture& pic, int& w, int& h);
+// The orientation marker and scale bar the volume view shows over a w x h picture (Raycaster panel toggles);
+// false when the view shows none.
+bool volumeAnnotations(Lab& lab, int w, int h, render::Overlay& out);
 void saveWindowPng(Lab& lab, const std::string& path);
 void saveViewScaled(Lab& lab, const std::string& path, int scale);  // the view alone at scale x its size
 void saveRequestedScreenshot(Lab& lab);                             // File > Save screenshot, after a frame

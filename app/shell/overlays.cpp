@@ -14,6 +14,22 @@
 
 namespace vislab::app {
 
+bool volumeAnnotations(Lab& lab, int w, int h, render::Overlay& out) {
+  const RaycasterSettings& rs = lab.state().a().raycaster;
+  const VolumeScene* sc = lab.views(Side::A).volume().scene();
+  if (lab.state().view != ViewKind::Volume || !sc || (!rs.showOrientation && !rs.showScaleBar)) return false;
+  const render::VolumeCamera cam = volumeCamera(rs, sc->volume.geometry, sc->volume.dims, w, h);
+  const bool anatomical = sc->volume.geometry.anatomical;
+  out = {};
+  auto add = [&](const render::Overlay& o) {
+    out.lines.insert(out.lines.end(), o.lines.begin(), o.lines.end());
+    out.labels.insert(out.labels.end(), o.labels.begin(), o.labels.end());
+  };
+  if (rs.showOrientation) add(render::orientationMarker(cam, anatomical, w, h));
+  if (rs.showScaleBar) add(render::scaleBar(cam, anatomical, w, h));
+  return true;
+}
+
 namespace {
 // Value labels along one level's lines; toScreen maps grid points to the screen.
 template <typename ToScreen>
@@ -317,12 +333,9 @@ void drawRayMarker(const Lab& lab, ImVec2 origin) {
 
 // The orientation marker and the scale bar over the volume view (render::orientationMarker, scaleBar).
 void drawVolumeAnnotations(Lab& lab, ImVec2 origin, ImVec2 size) {
-  const RaycasterSettings& rs = lab.state().a().raycaster;
-  const VolumeScene* sc = lab.views(Side::A).volume().scene();
-  if (lab.state().view != ViewKind::Volume || !sc || (!rs.showOrientation && !rs.showScaleBar)) return;
-  const int w = std::max(1, static_cast<int>(size.x)), h = std::max(1, static_cast<int>(size.y));
-  const render::VolumeCamera cam = volumeCamera(rs, sc->volume.geometry, sc->volume.dims, w, h);
-  const bool anatomical = sc->volume.geometry.anatomical;
+  render::Overlay overlay;
+  if (!volumeAnnotations(lab, std::max(1, static_cast<int>(size.x)), std::max(1, static_cast<int>(size.y)), overlay))
+    return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   auto colour = [](glm::vec3 c) { return IM_COL32(static_cast<int>(255 * c.x), static_cast<int>(255 * c.y), static_cast<int>(255 * c.z), 255); };
   auto draw = [&](const render::Overlay& o) {
@@ -335,8 +348,7 @@ void drawVolumeAnnotations(Lab& lab, ImVec2 origin, ImVec2 size) {
                   t.text.c_str());
     }
   };
-  if (rs.showOrientation) draw(render::orientationMarker(cam, anatomical, w, h));
-  if (rs.showScaleBar) draw(render::scaleBar(cam, anatomical, w, h));
+  draw(overlay);
 }
 
 // The mouse over the view image, for the views (never what ImGui wants elsewhere).

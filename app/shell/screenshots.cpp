@@ -21,6 +21,17 @@ void saveViewPng(Lab& lab, const std::string& path) {
   int w = 0, h = 0;
   std::vector<unsigned char> px = readPicture(currentPicture(lab), w, h);
   if (w <= 0 || h <= 0) throw Error(path, "the view has no picture yet");
+  render::Overlay overlay;
+  if (volumeAnnotations(lab, w, h, overlay)) {  // the marker and bar the view shows, drawn into the picture
+    render::Image img;
+    img.width = w;
+    img.height = h;
+    img.pixels.resize(static_cast<size_t>(w) * h);
+    for (size_t i = 0; i < img.pixels.size(); ++i)
+      img.pixels[i] = glm::vec4(px[4 * i], px[4 * i + 1], px[4 * i + 2], 255.0f) / 255.0f;
+    render::drawOverlay(img, overlay);
+    px = render::toRgba8(img);
+  }
   writeOpaquePng(path, w, h, px, false);
 }
 

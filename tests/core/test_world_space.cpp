@@ -6,6 +6,7 @@
 
 #include "render_scene.h"
 #include "vislab/render/camera_spec.h"
+#include "vislab/render/view_annotations.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/gradient.h"
@@ -219,4 +220,32 @@ TEST_CASE("opacity refers to the smallest spacing, or to the opacity unit distan
   CHECK(r::castRay(sc, s, ray, 0.0f).w == doctest::Approx(1.0 - std::pow(0.9, 21)).epsilon(1e-4));
   s.opacityUnitDistance = 1.0f;
   CHECK(r::castRay(sc, s, ray, 0.0f).w == doctest::Approx(1.0 - std::pow(0.9, 21 * 0.5)).epsilon(1e-4));
+}
+
+TEST_CASE("annotations: the orientation cube labels the faces that face the eye; the scale bar is a round length") {
+  // Looking along +y (from behind the patient): only the posterior face, P, faces the eye.
+  r::VolumeCamera cam = r::cameraFromView({10, 10, 10}, "+y", 1.0f, true, 200, 100);
+  auto marker = r::orientationMarker(cam, true, 200, 100);
+  REQUIRE(marker.labels.size() == 1);
+  CHECK(marker.labels[0].text == "P");
+  CHECK(marker.lines.size() == 12);  // the cube's edges
+  // Without an anatomical frame: a triad x, y, z; +x points right in the image, +z up (row numbers fall).
+  marker = r::orientationMarker(cam, false, 200, 100);
+  REQUIRE(marker.lines.size() == 3);
+  CHECK(marker.lines[0].b.x > marker.lines[0].a.x);
+  CHECK(marker.lines[2].b.y < marker.lines[2].a.y);
+  // 0.5 world units per pixel: a fifth of 200 px is 20 units, a round length: 40 px, labelled "20 mm".
+  cam.orthoPixel = 0.5f;
+  const auto bar = r::scaleBar(cam, true, 200, 100);
+  CHECK(bar.lines[0].b.x - bar.lines[0].a.x == doctest::Approx(40.0f));
+  CHECK(bar.labels[0].text == "20 mm");
+  CHECK(r::roundLength(76) == 100);
+  CHECK(r::roundLength(0.031) == doctest::Approx(0.02));
+  r::Image img;
+  img.width = 200, img.height = 100;
+  img.pixels.assign(200 * 100, glm::vec4(0.0f));
+  r::drawOverlay(img, bar);
+  const glm::vec2 mid = 0.5f * (bar.lines[0].a + bar.lines[0].b);
+  CHECK(img.at(static_cast<int>(mid.x), static_cast<int>(mid.y)).x > 0.9f);
+  CHECK(img.at(5, 5).x == 0.0f);
 }

@@ -19,7 +19,7 @@ glm::vec2 onScreen(const VolumeCamera& cam, glm::vec3 v) {
 
 Overlay orientationMarker(const VolumeCamera& cam, bool anatomical, int w, int h) {
   Overlay o;
-  const float size = 0.07f * static_cast<float>(std::min(w, h)) + 14.0f;  // half the cube's edge, pixels
+  const float size = 0.035f * static_cast<float>(std::min(w, h)) + 12.0f;  // half the cube's edge, pixels
   const glm::vec2 centre(size * 1.6f + 6.0f, static_cast<float>(h) - size * 1.6f - 6.0f);
   const glm::vec3 axisColor[3] = {{1.0f, 0.35f, 0.3f}, {0.35f, 0.9f, 0.35f}, {0.4f, 0.6f, 1.0f}};
   if (!anatomical) {  // a triad: world x, y, z
