@@ -1,5 +1,6 @@
 #include "raycaster_fields.h"
 
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -116,10 +117,14 @@ render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Geo
   return render::cameraFromAngles(g, dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
 }
 
-std::string renderCommand(const RaycasterSettings& rs, int w, int h) {
-  RaycasterSettings base = commandLineDefaults();
-  // The command's iso default is the middle of the value range: state the lab's value in iso mode.
-  base.render.isoValue = rs.render.mode == render::Mode::Iso ? std::nanf("") : rs.render.isoValue;
+std::string renderCommand(const RaycasterSettings& settings, int w, int h) {
+  RaycasterSettings base = commandLineDefaults(), rs = settings;
+  // The command's iso default is the middle of the value range: state the lab's value in iso mode. A value not
+  // known yet (NaN: a command line before the volume is read) is that default, so it is left out.
+  if (std::isnan(rs.render.isoValue)) rs.render.isoValue = 0.0f;
+  base.render.isoValue = rs.render.mode == render::Mode::Iso && !std::isnan(settings.render.isoValue)
+                             ? std::nanf("")
+                             : rs.render.isoValue;
   std::vector<std::string> args = {"vislab", "render", rs.volume, "--size",
                                    std::to_string(w) + "x" + std::to_string(h)};
   fields::appendArguments(raycasterFields(), rs, base, args);

@@ -1,15 +1,16 @@
 #!/usr/bin/python3
 """CPU ray casting against VTK 9.1's vtkFixedPointVolumeRayCastMapper (Debian's python3-vtk9), side by
-side in one run: the MRI head ch2.nii.gz of Debian's mricron-data, a 512 x 512 image, sample distance
-1 voxel, trilinear, 2 threads, the same camera (60 degree field of view at the course distance, framing
-the whole volume) and the same transfer function (the course's default over [0, max]). Modes: MIP,
+side in one run: the MRI head ch2.nii.gz of Debian's mricron-data and an anisotropic CT phantom (0.5 x 0.5 x 1.5
+mm voxels), a 512 x 512 image, sample distance one smallest spacing, trilinear, 2 threads, the same world camera
+given to both by position, focal point, view up and view angle (60 degrees, at the course distance), and the same
+transfer function (the course's default over [0, max]). Modes: MIP,
 unshaded compositing, Phong-shaded compositing. Prints medians and the median ratio of alternating rounds.
 
 Usage: tests/bench/raycast_vs_vtk.py [build/bin/vislab [cpu|gpu [mip|composite|phong]]]   (needs a display:
 run under xvfb-run); the optional words pick one backend and one mode.
 Installs python3-vtk9 and mricron-data with apt-get when they are missing.
 """
-import math, os, re, statistics, subprocess, sys, time
+import json, math, os, re, statistics, subprocess, sys, time
 
 def ensure(test, package):
     if not test():
@@ -33,31 +34,57 @@ modes = [sys.argv[3]] if len(sys.argv) > 3 else ["mip", "composite", "phong"]
 W = H = 512
 AZ, EL, REPEAT, ROUNDS = 30.0, 20.0, 5, 3
 
-reader = vtk.vtkNIFTIImageReader()
-reader.SetFileName(HEAD)
-reader.Update()
-img = reader.GetOutput()
-dims = img.GetDimensions()
-lo, hi = img.GetScalarRange()
-cast = vtk.vtkImageCast()  # the fixed-point mapper wants a <= 16-bit type; ch2 is uint8 already
-cast.SetInputConnection(reader.GetOutputPort())
-cast.SetOutputScalarTypeToUnsignedShort()
-cast.Update()
+class Data:
+    """A volume both sides read, in the same world: VTK's image gets the origin and spacing vislab reports."""
+    def __init__(self, name, path):
+        self.name, self.path = name, path
+        info = json.loads(subprocess.run([vislab, "info", "--json", path], check=True, capture_output=True,
+                                         text=True).stdout)
+        if path.endswith(".vti"):
+            reader = vtk.vtkXMLImageDataReader()
+        else:
+            reader = vtk.vtkNIFTIImageReader()  # the voxels of ch2 (RAS, identity direction)
+        reader.SetFileName(path)
+        change = vtk.vtkImageChangeInformation()  # the world vislab uses: its origin and spacing
+        change.SetInputConnection(reader.GetOutputPort())
+        change.SetOutputOrigin(*info["origin"])
+        change.SetOutputSpacing(*info["spacing"])
+        change.Update()
+        self.port = change.GetOutputPort()
+        img = change.GetOutput()
+        self.dims = img.GetDimensions()
+        self.lo, self.hi = img.GetScalarRange()
+        self.cast = vtk.vtkImageCast()  # the fixed-point mapper wants a <= 16-bit type
+        self.cast.SetInputConnection(self.port)
+        self.cast.SetOutputScalarTypeToUnsignedShort()
+        self.cast.Update()
+        self.spacing = info["spacing"]
+        self.hmin = min(self.spacing)
+        # The camera, stated the same way to both (ParaView's terms): the orbit at AZ, EL about the world box's
+        # centre from the longest edge's distance, 60 degrees.
+        a, e = math.radians(AZ), math.radians(EL)
+        fwd = (-math.sin(a) * math.cos(e), math.cos(a) * math.cos(e), -math.sin(e))
+        self.focal = [info["origin"][i] + (self.dims[i] - 1) / 2.0 * self.spacing[i] for i in range(3)]
+        dist = max(self.dims[i] * self.spacing[i] for i in range(3))
+        self.position = [self.focal[i] - fwd[i] * dist for i in range(3)]
 
-def vtk_time(mode, gpu=False):
+    def camera_options(self):
+        f = lambda v: ",".join(f"{x:.6f}" for x in v)
+        return ["--camera-position", f(self.position), "--focal-point", f(self.focal), "--view-up", "0,0,1",
+                "--view-angle", "60"]
+
+def vtk_time(d, mode, gpu=False):
+    hi = d.hi
     if gpu:  # vtkOpenGLGPUVolumeRayCastMapper through the factory, on the same (software) OpenGL
         mapper = vtk.vtkGPUVolumeRayCastMapper()
-        mapper.SetInputConnection(reader.GetOutputPort())
-        mapper.AutoAdjustSampleDistancesOff()
-        mapper.SetSampleDistance(1.0)
-        mapper.SetImageSampleDistance(1.0)
+        mapper.SetInputConnection(d.port)
     else:
         mapper = vtk.vtkFixedPointVolumeRayCastMapper()
-        mapper.SetInputConnection(cast.GetOutputPort())
+        mapper.SetInputConnection(d.cast.GetOutputPort())
         mapper.SetNumberOfThreads(2)
-        mapper.AutoAdjustSampleDistancesOff()
-        mapper.SetSampleDistance(1.0)
-        mapper.SetImageSampleDistance(1.0)
+    mapper.AutoAdjustSampleDistancesOff()
+    mapper.SetSampleDistance(d.hmin)  # one smallest spacing, as vislab's step 1
+    mapper.SetImageSampleDistance(1.0)
     mapper.SetBlendModeToMaximumIntensity() if mode == "mip" else mapper.SetBlendModeToComposite()
     prop = vtk.vtkVolumeProperty()
     prop.SetInterpolationTypeToLinear()
@@ -69,18 +96,14 @@ def vtk_time(mode, gpu=False):
         color.AddRGBPoint(0, 0, 0, 0); color.AddRGBPoint(0.7 * hi, 0.7, 0.7, 0.7); color.AddRGBPoint(hi, 1, 1, 1)
         opacity.AddPoint(0, 0); opacity.AddPoint(0.7 * hi, 0.03); opacity.AddPoint(hi, 1)
     prop.SetColor(color); prop.SetScalarOpacity(opacity)
-    prop.SetScalarOpacityUnitDistance(1.0)
+    prop.SetScalarOpacityUnitDistance(d.hmin)  # vislab's opacity reference: one smallest spacing
     if mode == "phong":
         prop.ShadeOn(); prop.SetAmbient(0.1); prop.SetDiffuse(0.7); prop.SetSpecular(0.2); prop.SetSpecularPower(100)
     vol = vtk.vtkVolume(); vol.SetMapper(mapper); vol.SetProperty(prop)
     ren = vtk.vtkRenderer(); ren.AddVolume(vol)
     win = vtk.vtkRenderWindow(); win.SetOffScreenRendering(1); win.AddRenderer(ren); win.SetSize(W, H)
-    a, e = math.radians(AZ), math.radians(EL)
-    fwd = (-math.sin(a) * math.cos(e), math.cos(a) * math.cos(e), -math.sin(e))
-    c = [(d - 1) / 2.0 for d in dims]
-    dist = max(dims)
     cam = ren.GetActiveCamera()
-    cam.SetFocalPoint(*c); cam.SetPosition(*[c[i] - fwd[i] * dist for i in range(3)]); cam.SetViewUp(0, 0, 1)
+    cam.SetFocalPoint(*d.focal); cam.SetPosition(*d.position); cam.SetViewUp(0, 0, 1)
     cam.SetViewAngle(60); ren.ResetCameraClippingRange()
     win.Render()  # warm-up
     times = []
@@ -89,27 +112,38 @@ def vtk_time(mode, gpu=False):
         t0 = time.perf_counter(); win.Render(); win.WaitForCompletion(); times.append((time.perf_counter() - t0) * 1000)
     return statistics.median(times)
 
-def ours(mode, gpu=False):
-    args = [vislab, "render", HEAD, "--backend", "gpu" if gpu else "cpu", "--size", f"{W}x{H}", "--azimuth", str(AZ), "--elevation", str(EL), "--step", "1",
-            "--interp", "linear", "--out", "/tmp/vislab_bench.png", "--repeat", str(REPEAT)]
+def ours(d, mode, gpu=False):
+    args = [vislab, "render", d.path, "--backend", "gpu" if gpu else "cpu", "--size", f"{W}x{H}"] + d.camera_options() + [
+            "--step", "1", "--interp", "linear", "--out", "/tmp/vislab_bench.png", "--repeat", str(REPEAT)]
     args += ["--mode", "mip"] if mode == "mip" else ["--mode", "composite"] + (["--shading", "phong"] if mode == "phong" else [])
     out = subprocess.run(args, check=True, capture_output=True, text=True, env=dict(os.environ, TBB_NUM_THREADS="2")).stdout
     return float(re.search(r"median ([0-9.]+) ms", out).group(1))
 
-def rounds(mode, gpu):
+def rounds(d, mode, gpu):
     """ROUNDS alternating rounds (vislab, then VTK, each the median of REPEAT frames), so both see the same
     load of a shared machine: the medians of each side and the median of the per-round ratios."""
     a, b = [], []
     for _ in range(ROUNDS):
-        a.append(ours(mode, gpu))
-        b.append(vtk_time(mode, gpu))
+        a.append(ours(d, mode, gpu))
+        b.append(vtk_time(d, mode, gpu))
     return statistics.median(a), statistics.median(b), statistics.median([y / x for x, y in zip(a, b)])
 
-print(f"ch2.nii.gz {dims}, {W}x{H}, step 1 voxel, trilinear, 2 threads; VTK {vtk.vtkVersion.GetVTKVersion()}; "
+def anisotropic():
+    """The CT phantom at 256 voxels along its longest axis with CT-like voxels of 0.5 x 0.5 x 1.5 mm, as .vti."""
+    path = "/tmp/vislab_bench_ct_aniso.vti"
+    if not os.path.exists(path):
+        subprocess.run([vislab, "convert", "builtin:ct-phantom:256", path, "--spacing", "0.5,0.5,1.5"], check=True)
+    return path
+
+datasets = [Data("ch2.nii.gz (1 mm)", HEAD), Data("CT phantom, 0.5 x 0.5 x 1.5 mm", anisotropic())]
+print(f"{W}x{H}, step 1 smallest spacing, trilinear, 2 threads, the same world camera on both sides "
+      f"(--camera-position/--focal-point/--view-up/--view-angle); VTK {vtk.vtkVersion.GetVTKVersion()}; "
       f"{ROUNDS} alternating rounds of {REPEAT} frames")
-for mode in modes if "cpu" in backends else []:
-    a, b, r = rounds(mode, False)
-    print(f"  CPU {mode:9s}: vislab {a:7.1f} ms   VTK fixed-point {b:7.1f} ms   ratio {r:5.2f}x")
-for mode in modes if "gpu" in backends else []:
-    a, b, r = rounds(mode, True)
-    print(f"  GPU {mode:9s}: vislab {a:7.1f} ms   VTK OpenGL GPU mapper {b:7.1f} ms   ratio {r:5.2f}x (same OpenGL)")
+for d in datasets:
+    print(f"{d.name} {d.dims}")
+    for mode in modes if "cpu" in backends else []:
+        a, b, r = rounds(d, mode, False)
+        print(f"  CPU {mode:9s}: vislab {a:7.1f} ms   VTK fixed-point {b:7.1f} ms   ratio {r:5.2f}x")
+    for mode in modes if "gpu" in backends else []:
+        a, b, r = rounds(d, mode, True)
+        print(f"  GPU {mode:9s}: vislab {a:7.1f} ms   VTK OpenGL GPU mapper {b:7.1f} ms   ratio {r:5.2f}x (same OpenGL)")
