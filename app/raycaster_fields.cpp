@@ -97,8 +97,8 @@ RaycasterSettings commandLineDefaults() {
   return d;
 }
 
-render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Geometry& g, glm::ivec3 dims, int w,
-                                  int h, const std::string& view) {
+render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Geometry& g, glm::ivec3 dims, int w, int h,
+                                  const std::string& view) {
   if (rs.cameraPosition != rs.focalPoint) {
     render::CameraSpec spec;
     spec.position = rs.cameraPosition;
@@ -122,9 +122,8 @@ std::string renderCommand(const RaycasterSettings& settings, int w, int h) {
   // The command's iso default is the middle of the value range: state the lab's value in iso mode. A value not
   // known yet (NaN: a command line before the volume is read) is that default, so it is left out.
   if (std::isnan(rs.render.isoValue)) rs.render.isoValue = 0.0f;
-  base.render.isoValue = rs.render.mode == render::Mode::Iso && !std::isnan(settings.render.isoValue)
-                             ? std::nanf("")
-                             : rs.render.isoValue;
+  base.render.isoValue =
+      rs.render.mode == render::Mode::Iso && !std::isnan(settings.render.isoValue) ? std::nanf("") : rs.render.isoValue;
   std::vector<std::string> args = {"vislab", "render", rs.volume, "--size",
                                    std::to_string(w) + "x" + std::to_string(h)};
   fields::appendArguments(raycasterFields(), rs, base, args);

@@ -7,8 +7,8 @@
 
 #include "state.h"
 #include "vislab/render/volume_camera.h"
-#include "vislab/volume/volume.h"
 #include "vislab/util/fields.h"
+#include "vislab/volume/volume.h"
 
 namespace vislab::app {
 
@@ -21,11 +21,11 @@ std::span<const RaycasterField> raycasterFields();
 // camera at azimuth 0, elevation 0, zoom 1, perspective.
 RaycasterSettings commandLineDefaults();
 
-// The camera of the volume view and of `vislab render` for a w x h image of a volume (geometry, dims): the ParaView-style camera when its
-// position and focal point differ, else the view along a world axis (`view`: "+x" ... "-z") or the orbit
-// angles, both around the centre of v's world box.
-render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Geometry& g, glm::ivec3 dims, int w,
-                                  int h, const std::string& view = "");
+// The camera of the volume view and of `vislab render` for a w x h image of a volume (geometry, dims): the
+// ParaView-style camera when its position and focal point differ, else the view along a world axis (`view`: "+x" ...
+// "-z") or the orbit angles, both around the centre of v's world box.
+render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Geometry& g, glm::ivec3 dims, int w, int h,
+                                  const std::string& view = "");
 
 // The `vislab render` line that makes the same picture as the volume view at w x h ("same picture as").
 std::string renderCommand(const RaycasterSettings& rs, int w, int h);

@@ -114,14 +114,14 @@ struct RaycasterSettings {
   float parallelScale = 0.0f;  // with ortho: half the image height in world units (0: fit the volume)
   float clipNear = 0.0f;       // clipping range, distances from the eye (0, 0: none)
   float clipFar = 0.0f;
-  bool showOrientation = false;  // the orientation marker over the volume view (render --annotations)
-  bool showScaleBar = false;     // a scale bar in world units over the volume view
-  float resolutionScale = 1.0f;                   // render resolution / view size, 0.25..2
-  float interactiveScale = 0.35f;                 // used while dragging
-  float dragFps = 30.0f;                          // while dragging, the scale drops further to keep this rate (0: off)
-  bool dragCoarseStep = true;                     // while dragging, the CPU samples at twice the step
-  std::vector<tf::ControlPoint> tfPoints;         // 1D TF in data units; empty: the course default
-  bool tfAutoDefault = true;                      // set the course default when a volume loads
+  bool showOrientation = false;            // the orientation marker over the volume view (render --annotations)
+  bool showScaleBar = false;               // a scale bar in world units over the volume view
+  float resolutionScale = 1.0f;            // render resolution / view size, 0.25..2
+  float interactiveScale = 0.35f;          // used while dragging
+  float dragFps = 30.0f;                   // while dragging, the scale drops further to keep this rate (0: off)
+  bool dragCoarseStep = true;              // while dragging, the CPU samples at twice the step
+  std::vector<tf::ControlPoint> tfPoints;  // 1D TF in data units; empty: the course default
+  bool tfAutoDefault = true;               // set the course default when a volume loads
   std::vector<tf::Widget2D> tf2dWidgets = {tf::Widget2D{}};   // the course's triangle
   bool histogramLog = true;                                   // log counts behind the TF editors
   std::string tfPath = "tf.json";                             // load/save path of the 1D TF

@@ -61,7 +61,7 @@ struct RenderOpts {
   std::string volume, size = "512x512", out, tf, tf2d, view, backend = "cpu", session, tracePixel, traceOut, clipRange;
   bool printCommand = false, annotations = false;
   int repeat = 0;
-  double sampleDistance = 0.0;  // world units; 0: --step (in smallest spacings)
+  double sampleDistance = 0.0;       // world units; 0: --step (in smallest spacings)
   FieldArguments render, raycaster;  // the settings tables' options
   VolumeArgs read;
 };

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <nlohmann/json.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli/commands.h"
@@ -26,7 +26,9 @@ glm::dvec3 parseTriple(const std::string& text, const std::string& option) {
 void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args) {
   sub->add_option("--spacing", args.spacing, "X,Y,Z voxel size in world units (for .npy and raw; replaces a file's)");
   sub->add_option("--origin", args.origin, "X,Y,Z world position of voxel (0, 0, 0) (replaces a file's)");
-  sub->add_option("--array", args.array, "the array to read from a legacy .vtk file (default: its first scalar one)");
+  sub->add_option("--array,--series", args.array,
+                  "the array of a legacy .vtk file (default: its first scalar one), or the Series Instance UID of a "
+                  "DICOM folder (default: the largest series; `vislab info FOLDER` lists them)");
 }
 
 volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args) {
@@ -60,8 +62,9 @@ nlohmann::json volumeInfo(const volume::Volume& v) {
                       {"direction", rows(glm::dmat4(g.direction), 3)},
                       {"index_to_world", rows(g.indexToWorld(), 4)},
                       {"orientation", volume::orientationCode(g)}};
-  if (!v.arrayName.empty()) j["array"] = v.arrayName;
-  if (!v.arrays.empty()) j["arrays"] = v.arrays;
+  const bool series = v.arrayKind == "series";
+  if (!v.arrayName.empty()) j[series ? "series" : "array"] = v.arrayName;
+  if (!v.arrays.empty()) j[series ? "series_list" : "arrays"] = v.arrays;
   return j;
 }
 void printInfo(const volume::Volume& v) {
@@ -70,11 +73,12 @@ void printInfo(const volume::Volume& v) {
               v.dims.z, g.spacing.x, g.spacing.y, g.spacing.z, v.type.c_str(), v.minValue, v.maxValue, g.origin.x,
               g.origin.y, g.origin.z);
   std::printf("direction (columns: i, j, k):\n");
-  for (int r = 0; r < 3; ++r) std::printf("  %9.6f %9.6f %9.6f\n", g.direction[0][r], g.direction[1][r], g.direction[2][r]);
+  for (int r = 0; r < 3; ++r)
+    std::printf("  %9.6f %9.6f %9.6f\n", g.direction[0][r], g.direction[1][r], g.direction[2][r]);
   const std::string code = volume::orientationCode(g);
   std::printf("orientation: %s\n", code.empty() ? "(no anatomical frame)" : (code + " (world: RAS)").c_str());
   if (!v.arrays.empty()) {
-    std::printf("arrays:");
+    std::printf("%s:", v.arrayKind == "series" ? "series" : "arrays");
     for (const auto& a : v.arrays) std::printf(" %s%s", a.c_str(), a == v.arrayName ? " (read)" : "");
     std::printf("\n");
   }
@@ -136,7 +140,8 @@ void addSampleCommand(CLI::App& app, Runner& run) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("sample", "Sample a volume at points (x y z voxel coordinates); 0 outside the box");
-  sub->add_flag("--world", o->world, "the points are world coordinates (the file's geometry; RAS for anatomical formats)");
+  sub->add_flag("--world", o->world,
+                "the points are world coordinates (the file's geometry; RAS for anatomical formats)");
   addVolumeReadOptions(sub, o->read);
   sub->add_option("volume", o->volume, "volume file or builtin:NAME")->required();
   sub->add_option("--points", o->points, "float .npy of shape (M, 3): x y z per row")->required();

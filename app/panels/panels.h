@@ -52,7 +52,8 @@ struct VolumeInfo {
   glm::ivec3 dims{0};
   volume::Geometry geometry;
   std::vector<std::string> arrays, warnings;  // the file's scalar arrays (.vtk); what the reader changed
-  std::string arrayName;                     // the array read
+  std::string arrayName;                      // the array read
+  std::string arrayKind = "array";            // "series" for DICOM
   std::string type;
   float minValue = 0.0f, maxValue = 1.0f;
   float maxGradient = 1.0f;                        // largest gradient magnitude (2D TF axis)

@@ -91,8 +91,8 @@ void drawValueHistogram(const std::vector<double>& h) {
 // The loaded volume's size, type and where it is in the world.
 void drawGeometry(const VolumeInfo& info) {
   const volume::Geometry& g = info.geometry;
-  ImGui::TextWrapped("%d x %d x %d %s, spacing %g x %g x %g", info.dims.x, info.dims.y, info.dims.z,
-                     info.type.c_str(), g.spacing.x, g.spacing.y, g.spacing.z);
+  ImGui::TextWrapped("%d x %d x %d %s, spacing %g x %g x %g", info.dims.x, info.dims.y, info.dims.z, info.type.c_str(),
+                     g.spacing.x, g.spacing.y, g.spacing.z);
   const std::string code = volume::orientationCode(g);
   ImGui::TextWrapped("origin (%g, %g, %g), %s", g.origin.x, g.origin.y, g.origin.z,
                      code.empty() ? "no anatomical frame" : (code + ", world RAS").c_str());
@@ -136,7 +136,7 @@ void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& r
   if (!info.loaded) return;
   ImGui::TextWrapped("%s", info.path.c_str());
   drawGeometry(info);
-  if (info.arrays.size() > 1 && ImGui::BeginCombo("array", info.arrayName.c_str())) {
+  if (info.arrays.size() > 1 && ImGui::BeginCombo(info.arrayKind.c_str(), info.arrayName.c_str())) {
     for (const auto& a : info.arrays)
       if (ImGui::Selectable(a.c_str(), a == info.arrayName)) s.volumeArray = a;  // syncFiles reloads with it
     ImGui::EndCombo();
@@ -150,12 +150,13 @@ void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& r
 // Looking along a world axis, named for anatomical volumes (RAS: +x points to the patient's right).
 void drawAxisViews(RaycasterSettings& s, const VolumeInfo& info, glm::ivec2 size) {
   static const char* kAxes[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  static const char* kAnatomical[] = {"from the left", "from the right", "from behind",
-                                      "from the front", "from below",    "from above"};
+  static const char* kAnatomical[] = {"from the left",  "from the right", "from behind",
+                                      "from the front", "from below",     "from above"};
   for (int k = 0; k < 6; ++k) {
     if (k % 2) ImGui::SameLine();
     const bool named = info.geometry.anatomical;
-    const std::string label = named ? std::string(kAnatomical[k]) + " (" + kAxes[k] + ")" : std::string("along ") + kAxes[k];
+    const std::string label =
+        named ? std::string(kAnatomical[k]) + " (" + kAxes[k] + ")" : std::string("along ") + kAxes[k];
     if (ImGui::SmallButton(label.c_str())) {
       const auto cam = render::cameraFromView(info.geometry, info.dims, kAxes[k], 1.0f, s.ortho, size.x, size.y);
       const auto spec = render::specOfCamera(cam, size.y);

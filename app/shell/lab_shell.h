@@ -16,13 +16,13 @@
 #include "lab.h"
 #include "model/lab_model.h"
 #include "panels/panels.h"
-#include "vislab/render/view_annotations.h"
 #include "views/compare_view.h"
 #include "views/field2d_view.h"
 #include "views/heightplot_view.h"
 #include "views/shadertoy_view.h"
 #include "views/view.h"
 #include "views/volume_view.h"
+#include "vislab/render/view_annotations.h"
 
 namespace vislab::app {
 

@@ -8,9 +8,9 @@
 
 #include "raycaster_fields.h"
 #include "shell/lab_shell.h"
-#include "vislab/render/view_annotations.h"
 #include "vislab/color/colormap.h"
 #include "vislab/isolines/polyline.h"
+#include "vislab/render/view_annotations.h"
 
 namespace vislab::app {
 
@@ -337,11 +337,13 @@ void drawVolumeAnnotations(Lab& lab, ImVec2 origin, ImVec2 size) {
   if (!volumeAnnotations(lab, std::max(1, static_cast<int>(size.x)), std::max(1, static_cast<int>(size.y)), overlay))
     return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  auto colour = [](glm::vec3 c) { return IM_COL32(static_cast<int>(255 * c.x), static_cast<int>(255 * c.y), static_cast<int>(255 * c.z), 255); };
+  auto colour = [](glm::vec3 c) {
+    return IM_COL32(static_cast<int>(255 * c.x), static_cast<int>(255 * c.y), static_cast<int>(255 * c.z), 255);
+  };
   auto draw = [&](const render::Overlay& o) {
     for (const auto& l : o.lines)
-      dl->AddLine(ImVec2(origin.x + l.a.x, origin.y + l.a.y), ImVec2(origin.x + l.b.x, origin.y + l.b.y), colour(l.color),
-                  l.width);
+      dl->AddLine(ImVec2(origin.x + l.a.x, origin.y + l.a.y), ImVec2(origin.x + l.b.x, origin.y + l.b.y),
+                  colour(l.color), l.width);
     for (const auto& t : o.labels) {
       const ImVec2 ts = ImGui::CalcTextSize(t.text.c_str());
       dl->AddText(ImVec2(origin.x + t.centre.x - 0.5f * ts.x, origin.y + t.centre.y - 0.5f * ts.y), colour(t.color),

@@ -120,6 +120,7 @@ void updateVolumeInfo(Lab& lab) {
     vi.geometry = sc->volume.geometry;
     vi.arrays = sc->volume.arrays;
     vi.arrayName = sc->volume.arrayName;
+    vi.arrayKind = sc->volume.arrayKind;
     vi.warnings = sc->volume.warnings;
     vi.type = sc->volume.type;
     vi.minValue = sc->volume.minValue;

@@ -405,7 +405,8 @@ TEST_CASE("physical space: info --json, convert keeps the affine, sample --world
   REQUIRE_MESSAGE(r.code == 0, r.output);
   r = runVislab("compare " + tmp("orbit.png") + " " + tmp("spec.png") + " --json");
   CHECK(r.output.find("\"max\":[0.0,0.0,0.0]") != std::string::npos);
-  r = runVislab("render " + vol + " --camera-position 1,2,3 --focal-point 0,0,0 --view-angle 200 --out " + tmp("x.png"));
+  r = runVislab("render " + vol + " --camera-position 1,2,3 --focal-point 0,0,0 --view-angle 200 --out " +
+                tmp("x.png"));
   CHECK(r.output.find("error: --view-angle") != std::string::npos);
   r = runVislab("render " + vol + " --camera-position 0,0,9 --focal-point 0,0,0 --view-up 0,0,1 --out " + tmp("x.png"));
   CHECK(r.output.find("error: --view-up") != std::string::npos);

@@ -4,7 +4,7 @@ the CPU ray caster (MIP, unshaded and Phong-shaded compositing on the MRI head c
 settings of raycast_vs_vtk.py), the smoke solver, a filter and marching squares. Prints the median of each
 side over the rounds and the median of the per-round ratios after / before (below 1: the second is faster).
 
-Usage: tests/bench/before_after.py BEFORE_BIN AFTER_BIN [ROUNDS]
+Usage: tests/bench/before_after.py BEFORE_BIN AFTER_BIN [ROUNDS [PREFIX]]   (PREFIX: only the cases named so)
 (a before build: git worktree add /tmp/before <commit> && cmake -S /tmp/before -B /tmp/before/build
  -DCMAKE_BUILD_TYPE=Release && cmake --build /tmp/before/build --target vislab). Installs mricron-data when
 the head is missing."""
@@ -15,6 +15,7 @@ if not os.path.exists(HEAD):
     subprocess.run(["apt-get", "install", "-y", "-qq", "mricron-data"], check=True)
 before, after = sys.argv[1], sys.argv[2]
 ROUNDS = int(sys.argv[3]) if len(sys.argv) > 3 else 7
+ONLY = sys.argv[4] if len(sys.argv) > 4 else ""
 tmp = tempfile.mkdtemp(prefix="vislab_before_after_")
 field = os.path.join(tmp, "rho.npy")
 subprocess.run([after, "smoke", "--dim", "512", "--steps", "100", "--out", field], check=True, capture_output=True)
@@ -40,6 +41,8 @@ def median_ms(binary, args):
 
 print(f"{ROUNDS} alternating rounds; before = {before}, after = {after}")
 for name, args in CASES.items():
+    if not name.startswith(ONLY):
+        continue
     a, b = [], []
     for _ in range(ROUNDS):
         a.append(median_ms(before, args))

@@ -21,8 +21,12 @@ std::string tmp(const std::string& name) {
   fs::create_directories(d);
   return (d / name).string();
 }
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-std::string data(const std::string& name) { return std::string(VISLAB_SOURCE_DIR) + "/tests/core/data/" + name; }
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+std::string data(const std::string& name) {
+  return std::string(VISLAB_SOURCE_DIR) + "/tests/core/data/" + name;
+}
 
 // |a - b| per element of the 3 x 4 part.
 void checkAffine(const glm::dmat4& a, const double (&rows)[3][4], double tol) {
@@ -185,8 +189,9 @@ TEST_CASE("legacy VTK: structured points in ASCII and big-endian binary, every t
                        doctest::Contains("the file has: density, temperature, pressure"), vislab::Error);
 
   // BINARY, big-endian, each type: value x + 3 y + 6 z.
-  const std::pair<const char*, int> types[] = {{"unsigned_char", 1}, {"char", 1},        {"short", 2}, {"unsigned_short", 2},
-                                               {"int", 4},           {"unsigned_int", 4}, {"float", 4}, {"double", 8}};
+  const std::pair<const char*, int> types[] = {{"unsigned_char", 1},  {"char", 1},  {"short", 2},
+                                               {"unsigned_short", 2}, {"int", 4},   {"unsigned_int", 4},
+                                               {"float", 4},          {"double", 8}};
   for (const auto& [type, size] : types) {
     INFO(type);
     std::string body;
@@ -216,18 +221,19 @@ TEST_CASE("legacy VTK: structured points in ASCII and big-endian binary, every t
 
 TEST_CASE("legacy VTK rectilinear grids: uniform coordinates are a spacing, others are resampled") {
   const std::string head = "# vtk DataFile Version 3.0\nr\nASCII\nDATASET RECTILINEAR_GRID\nDIMENSIONS 4 2 2\n";
-  const std::string rest = "Y_COORDINATES 2 float\n0 2\nZ_COORDINATES 2 float\n5 6\nPOINT_DATA 16\n"
-                           "SCALARS x float\nLOOKUP_TABLE default\n";
+  const std::string rest =
+      "Y_COORDINATES 2 float\n0 2\nZ_COORDINATES 2 float\n5 6\nPOINT_DATA 16\n"
+      "SCALARS x float\nLOOKUP_TABLE default\n";
   // Values equal to the x coordinate: linear, so resampling must give the coordinate again.
-  writeText(tmp("u.vtk"), head + "X_COORDINATES 4 float\n0 0.5 1 1.5\n" + rest +
-                              "0 0.5 1 1.5 0 0.5 1 1.5 0 0.5 1 1.5 0 0.5 1 1.5\n");
+  writeText(tmp("u.vtk"),
+            head + "X_COORDINATES 4 float\n0 0.5 1 1.5\n" + rest + "0 0.5 1 1.5 0 0.5 1 1.5 0 0.5 1 1.5 0 0.5 1 1.5\n");
   const auto u = io::readVolume(tmp("u.vtk"));
   CHECK(u.dims == glm::ivec3(4, 2, 2));
   CHECK(u.geometry.spacing == glm::dvec3(0.5, 2.0, 1.0));
   CHECK(u.geometry.origin == glm::dvec3(0.0, 0.0, 5.0));
   CHECK(u.warnings.empty());
-  writeText(tmp("n.vtk"), head + "X_COORDINATES 4 float\n0 0.25 1 2\n" + rest +
-                              "0 0.25 1 2 0 0.25 1 2 0 0.25 1 2 0 0.25 1 2\n");
+  writeText(tmp("n.vtk"),
+            head + "X_COORDINATES 4 float\n0 0.25 1 2\n" + rest + "0 0.25 1 2 0 0.25 1 2 0 0.25 1 2 0 0.25 1 2\n");
   const auto n = io::readVolume(tmp("n.vtk"));
   REQUIRE(n.dims == glm::ivec3(9, 2, 2));  // 0 .. 2 at the finest step 0.25
   CHECK(n.geometry.spacing.x == 0.25);

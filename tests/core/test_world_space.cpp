@@ -6,8 +6,8 @@
 
 #include "render_scene.h"
 #include "vislab/render/camera_spec.h"
-#include "vislab/render/view_annotations.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/render/view_annotations.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/gradient.h"
 
@@ -55,7 +55,7 @@ TEST_CASE("a camera stated as ParaView does projects known points where a hand c
   glm::vec2 px;
   REQUIRE(cam.project({0, 5, 0}, 100, 100, px));  // 5 up at depth 10: 25 px above the centre
   CHECK(px.x == doctest::Approx(49.5));
-  CHECK(px.y == doctest::Approx(24.5));  // row 0 at the top
+  CHECK(px.y == doctest::Approx(24.5));           // row 0 at the top
   REQUIRE(cam.project({5, 0, 0}, 100, 100, px));  // 25 px right
   CHECK(px.x == doctest::Approx(74.5));
   CHECK(px.y == doctest::Approx(49.5));
@@ -198,8 +198,8 @@ TEST_CASE("the same picture in index and in world units when the geometry only m
   s.mode = r::Mode::Composite;
   r::Image ia, ib;
   r::renderImage(vislab::test::sceneOf(a, t), s, r::cameraFromAngles(a.dims, 30, 20, 1, false, 40, 40), 40, 40, ia);
-  r::renderImage(vislab::test::sceneOf(b, t), s, r::cameraFromAngles(b.geometry, b.dims, 30, 20, 1, false, 40, 40),
-                 40, 40, ib);
+  r::renderImage(vislab::test::sceneOf(b, t), s, r::cameraFromAngles(b.geometry, b.dims, 30, 20, 1, false, 40, 40), 40,
+                 40, ib);
   float most = 0;
   for (size_t i = 0; i < ia.pixels.size(); ++i)
     for (int k = 0; k < 4; ++k) most = std::max(most, std::fabs(ia.pixels[i][k] - ib.pixels[i][k]));

@@ -58,6 +58,8 @@ std::vector<uint8_t> writeVti(const volume::Volume& v);
 // Legacy .vtk: the array named `array`, or the first scalar point array when it is "".
 volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std::string& array, LoadProgress* p);
 std::vector<uint8_t> writeVtkLegacy(const volume::Volume& v);
+// A DICOM series (a folder, or a file of it): the series `uid`, or the file's, or the largest. Not written.
+volume::Volume readDicom(const std::string& path, const std::string& uid, LoadProgress* p);
 
 // Helpers of the text headers.
 std::string trim(const std::string& s);

@@ -191,8 +191,14 @@ std::vector<uint8_t> writeNifti(const volume::Volume& v) {
   const double det = glm::determinant(g.direction);
   glm::dmat3 rot = g.direction;
   if (det < 0) rot[2] = -rot[2];  // qfac -1 flips k
-  const float pix[8] = {det < 0 ? -1.0f : 1.0f, static_cast<float>(g.spacing.x), static_cast<float>(g.spacing.y),
-                        static_cast<float>(g.spacing.z), 1, 1, 1, 1};
+  const float pix[8] = {det < 0 ? -1.0f : 1.0f,
+                        static_cast<float>(g.spacing.x),
+                        static_cast<float>(g.spacing.y),
+                        static_cast<float>(g.spacing.z),
+                        1,
+                        1,
+                        1,
+                        1};
   for (int i = 0; i < 8; ++i) put<float>(h, 76 + 4 * i, pix[i]);
   put<int16_t>(h, 252, 2);
   put<int16_t>(h, 254, 2);

@@ -97,7 +97,8 @@ std::string nrrdHeader(const volume::Volume& v, const std::string& dataFile) {
     << (g.anatomical ? "space: right-anterior-superior\n" : "space dimension: 3\n") << "sizes: " << v.dims.x << " "
     << v.dims.y << " " << v.dims.z << "\nspace directions:";
   for (int c = 0; c < 3; ++c) h << " (" << a[c].x << "," << a[c].y << "," << a[c].z << ")";
-  h << "\nspace origin: (" << g.origin.x << "," << g.origin.y << "," << g.origin.z << ")\nendian: little\nencoding: raw\n";
+  h << "\nspace origin: (" << g.origin.x << "," << g.origin.y << "," << g.origin.z
+    << ")\nendian: little\nencoding: raw\n";
   if (!dataFile.empty()) h << "data file: " << dataFile << "\n";
   return h.str();
 }

@@ -8,10 +8,11 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "formats.h"
@@ -172,6 +173,13 @@ std::string geometryLoss(const std::string& path, const volume::Geometry& g) {
 }
 
 namespace {
+// DICOM Part 10: "DICM" after a 128-byte preamble (files of a series often have no extension).
+bool isDicomFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  char b[132] = {};
+  return f.read(b, 132) && std::string(b + 128, 4) == "DICM";
+}
+
 volume::Volume readByExtension(const std::string& path, LoadProgress* progress, const ReadOptions& options) {
   if (path.rfind("builtin:", 0) == 0) {
     // builtin:NAME or builtin:NAME:SIZE (voxels along the longest axis, default 64).
@@ -181,7 +189,10 @@ volume::Volume readByExtension(const std::string& path, LoadProgress* progress, 
   }
   const std::string ext = detail::extensionOf(path);
   volume::Volume v;
-  if (ext == ".nii" || ext == ".nii.gz") {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec) || ext == ".dcm" || isDicomFile(path)) {
+    v = formats::readDicom(path, options.array, progress);
+  } else if (ext == ".nii" || ext == ".nii.gz") {
     v = formats::readNifti(path, progress);
   } else if (ext == ".npy") {
     v = fromNpy(path);
@@ -201,9 +212,8 @@ volume::Volume readByExtension(const std::string& path, LoadProgress* progress, 
     else
       v = formats::readMeta(bytes, path, progress);
   } else {
-    throw Error(path,
-                "unknown volume format '" + ext +
-                    "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy, or raw)");
+    throw Error(path, "unknown volume format '" + ext +
+                          "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy, or raw)");
   }
   if (progress) progress->fraction = 1.0f;
   return v;

@@ -1,7 +1,7 @@
 // VTK XML image data (.vti): <ImageData WholeExtent Origin Spacing Direction> (Direction row-major, as
-// vtkImageData's direction matrix: its columns are the index axes; the world as stored, no anatomical frame), the first <DataArray> of <PointData>,
-// format "appended" with <AppendedData encoding="raw"> (a byte-count header of header_type, then the
-// values) or format "ascii". Compressed and base64 data are not read: save with raw appended data.
+// vtkImageData's direction matrix: its columns are the index axes; the world as stored, no anatomical frame), the first
+// <DataArray> of <PointData>, format "appended" with <AppendedData encoding="raw"> (a byte-count header of header_type,
+// then the values) or format "ascii". Compressed and base64 data are not read: save with raw appended data.
 #include <cmath>
 #include <cstring>
 #include <regex>

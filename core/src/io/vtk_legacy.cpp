@@ -227,8 +227,9 @@ void readGeometry(Cursor& c, Header& h, ByteView bytes, const std::string& name,
       const int a = keyword[0] - 'X';
       const long n = c.count(keyword);
       const VoxelType t = legacyType(c.word(), name);
-      if (n != h.dims[a]) throw Error(name, keyword + " lists " + std::to_string(n) + " values for a dimension of " +
-                                                std::to_string(h.dims[a]));
+      if (n != h.dims[a])
+        throw Error(
+            name, keyword + " lists " + std::to_string(n) + " values for a dimension of " + std::to_string(h.dims[a]));
       h.coords[a] = readDoubles(c, h, static_cast<size_t>(n), t, bytes, name);
     } else if (keyword == "FIELD") {  // field data of the data set (e.g. TIME): skipped
       c.word();
@@ -254,13 +255,15 @@ volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std:
   c.line();  // title
   Header h;
   const std::string mode = upper(c.word());
-  if (mode != "ASCII" && mode != "BINARY") throw Error(name, "the third line must be ASCII or BINARY, not '" + mode + "'");
+  if (mode != "ASCII" && mode != "BINARY")
+    throw Error(name, "the third line must be ASCII or BINARY, not '" + mode + "'");
   h.binary = mode == "BINARY";
   if (upper(c.word()) != "DATASET") throw Error(name, "no DATASET line");
   const std::string kind = upper(c.word());
   if (kind == "STRUCTURED_GRID")
-    throw Error(name, "STRUCTURED_GRID (curvilinear points) cannot be a volume; resample it to image data in "
-                      "ParaView (Resample To Image) and save as .vti or STRUCTURED_POINTS");
+    throw Error(name,
+                "STRUCTURED_GRID (curvilinear points) cannot be a volume; resample it to image data in "
+                "ParaView (Resample To Image) and save as .vti or STRUCTURED_POINTS");
   if (kind != "STRUCTURED_POINTS" && kind != "RECTILINEAR_GRID")
     throw Error(name, "DATASET " + kind + " is not a volume (STRUCTURED_POINTS or RECTILINEAR_GRID)");
   h.rectilinear = kind == "RECTILINEAR_GRID";
@@ -339,13 +342,15 @@ volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std:
   }
   v.arrays = names;
   if (!found)
-    throw Error(name, arrayName.empty() ? "no scalar point array"
-                                        : "no scalar point array '" + arrayName + "' (the file has: " +
-                                              [&] {
-                                                std::string s;
-                                                for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-                                                return s.empty() ? std::string("none") : s;
-                                              }() + ")");
+    throw Error(
+        name, arrayName.empty() ? "no scalar point array"
+                                : "no scalar point array '" + arrayName + "' (the file has: " +
+                                      [&] {
+                                        std::string s;
+                                        for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+                                        return s.empty() ? std::string("none") : s;
+                                      }() +
+                                      ")");
   if (h.rectilinear) {
     for (int a = 0; a < 3; ++a)
       if (h.coords[a].size() != static_cast<size_t>(h.dims[a])) throw Error(name, "missing coordinates of an axis");
@@ -360,8 +365,8 @@ std::vector<uint8_t> writeVtkLegacy(const volume::Volume& v) {
   const volume::Geometry& g = v.geometry;
   std::ostringstream h;
   h.precision(9);
-  h << "# vtk DataFile Version 3.0\nwritten by vislab\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS " << v.dims.x << " "
-    << v.dims.y << " " << v.dims.z << "\nORIGIN " << g.origin.x << " " << g.origin.y << " " << g.origin.z
+  h << "# vtk DataFile Version 3.0\nwritten by vislab\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS " << v.dims.x
+    << " " << v.dims.y << " " << v.dims.z << "\nORIGIN " << g.origin.x << " " << g.origin.y << " " << g.origin.z
     << "\nSPACING " << g.spacing.x << " " << g.spacing.y << " " << g.spacing.z << "\nPOINT_DATA " << v.voxelCount()
     << "\nSCALARS " << (v.arrayName.empty() ? "values" : v.arrayName) << " float 1\nLOOKUP_TABLE default\n";
   const std::string text = h.str();

@@ -571,8 +571,7 @@ bool mipPacketApplies(const Scene& sc, const RenderSettings& s) {
   return packetsUsable(sc, s) && s.mode == Mode::Mip;
 }
 void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const glm::vec3* views,
-                          const float* jitter,
-                          glm::vec4* out) {
+                          const float* jitter, glm::vec4* out) {
   const PacketParams m = packetParams(sc, s);
   const bool shaded = s.shading == Shading::Phong;
   const CompositeParams cp = compositeParams(sc, s);
@@ -607,7 +606,8 @@ bool compositePacketApplies(const Scene&, const RenderSettings&) {
 bool mipPacketApplies(const Scene&, const RenderSettings&) {
   return false;
 }
-void castCompositePackets(const Scene&, const RenderSettings&, const Ray*, const glm::vec3*, const float*, glm::vec4*) {}
+void castCompositePackets(const Scene&, const RenderSettings&, const Ray*, const glm::vec3*, const float*, glm::vec4*) {
+}
 void castMipPackets(const Scene&, const RenderSettings&, const Ray*, const float*, glm::vec4*) {}
 void powApprox8(const float* x, float alpha, float* out) {
   for (int i = 0; i < 8; ++i) out[i] = std::pow(x[i], alpha);

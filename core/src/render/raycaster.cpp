@@ -284,8 +284,9 @@ float opacityExponent(const RenderSettings& s, const volume::Volume& v, float st
 template <class Rec>
 glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg, Rec& rec) {
   const glm::vec3 d = m.r.direction, centre = 0.5f * c.hi;
-  const float tp = glm::dot(c.toWorld * (centre - m.r.origin), c.rayDirection);  // the plane is perpendicular in the world
-  if (tp < 0 || tp < m.t0 || tp > m.t1) {  // outside the (cropped, clipped) box
+  const float tp =
+      glm::dot(c.toWorld * (centre - m.r.origin), c.rayDirection);  // the plane is perpendicular in the world
+  if (tp < 0 || tp < m.t0 || tp > m.t1) {                           // outside the (cropped, clipped) box
     rec.stop(RayStop::LeftBox, m.t1);
     return bg;
   }
@@ -573,19 +574,19 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
   return {C + (1.0f - A) * s.background, A};
 }
 
-// castRay with the render's plan (renderImage makes it once) and a recorder (NoTrace: none): the march ray r
-// (marchRay) of the world direction `world`.
+// castRay with the render's plan and march transform (renderImage makes them once) and a recorder (NoTrace:
+// none): the march ray r (marchRay) of the world direction `world`.
 template <class Rec>
-glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& r,
-                         glm::vec3 world, float jitter, Rec& rec) {
+glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const MarchTransform& mt,
+                         const Ray& r, glm::vec3 world, float jitter, Rec& rec) {
   const volume::Volume& v = *sc.volume;
   const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
   const glm::vec4 bg(s.background, 0.0f);
   float t0, t1;
   if (v.empty() || !visibleRange(r, s, hi, t0, t1)) return bg;
   const float step = s.step > 1e-4f ? s.step : 1.0f;
-  const Ctx c{sc,    s, v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection),
-              world, marchToWorld(v.geometry)};
+  const Ctx c{sc,    s,         v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection),
+              world, mt.toWorld};
   const March m{r, t0, t1, t0 + jitter * step, step, opacityExponent(s, v, step)};
   switch (s.mode) {
     case Mode::Slicer:
@@ -605,26 +606,27 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
   return bg;
 }
 
-glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const Ray& world,
-                         float jitter) {
+glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const MarchTransform& mt,
+                         const Ray& world, float jitter) {
   NoTrace none;
-  return castRayPlanned(sc, s, plan, marchRay(world, sc.volume->geometry), world.direction, jitter, none);
+  return castRayPlanned(sc, s, plan, mt, mt(world), world.direction, jitter, none);
 }
 }  // namespace
 
 glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& world, float jitter) {
   if (!sc.volume) return glm::vec4(s.background, 0.0f);
-  return castRayPlanned(sc, s, planMarch(sc, s), world, jitter);
+  return castRayPlanned(sc, s, planMarch(sc, s), MarchTransform(sc.volume->geometry), world, jitter);
 }
 
 RayTrace traceRay(const Scene& sc, const RenderSettings& s, const Ray& world, float jitter) {
   RayTrace out;
-  out.ray = sc.volume ? marchRay(world, sc.volume->geometry) : world;
+  const MarchTransform mt(sc.volume ? sc.volume->geometry : volume::Geometry{});
+  out.ray = mt(world);
   out.step = s.step > 1e-4f ? s.step : 1.0f;
   if (sc.volume && !sc.volume->empty())
     visibleRange(out.ray, s, glm::vec3(sc.volume->dims) - 1.0f, out.t0, out.t1);  // Missed stays when it fails
   Tracer tracer{out};
-  if (sc.volume) out.color = castRayPlanned(sc, s, planMarch(sc, s), out.ray, world.direction, jitter, tracer);
+  if (sc.volume) out.color = castRayPlanned(sc, s, planMarch(sc, s), mt, out.ray, world.direction, jitter, tracer);
   return out;
 }
 
@@ -666,7 +668,8 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   out.pixels.assign(static_cast<size_t>(w) * h, glm::vec4(s.background, 0.0f));
   if (!sc.volume || sc.volume->empty() || w <= 0 || h <= 0) return true;
   constexpr int kTile = 16;
-  const MarchPlan plan = planMarch(sc, s);  // once per render: skipping and packets
+  const MarchPlan plan = planMarch(sc, s);       // once per render: skipping and packets
+  const MarchTransform mt(sc.volume->geometry);  // world rays into index space
   const bool mipPackets = plan.mipPackets, packets = plan.mipPackets || plan.compositePackets;
   const int tx = (w + kTile - 1) / kTile, ty = (h + kTile - 1) / kTile;
   std::atomic<bool> stopped{false};
@@ -691,7 +694,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
         for (int k = 0; k < detail::kPacketRays; ++k) {
           const int px = std::min(x0 + k % kTile, x1 - 1), py = y + k / kTile;
           const Ray world = cam.ray(static_cast<float>(px), static_cast<float>(py), w, h);
-          rays[k] = marchRay(world, sc.volume->geometry);
+          rays[k] = mt(world);
           views[k] = world.direction;
           jitter[k] = s.jitter ? jitterOffset(px, py, s.jitterSeed) : 0.0f;
         }
@@ -706,7 +709,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
       }
       for (int x = x0; x < x1; ++x) {
         const Ray r = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
-        out.at(x, y) = castRayPlanned(sc, s, plan, r, s.jitter ? jitterOffset(x, y, s.jitterSeed) : 0.0f);
+        out.at(x, y) = castRayPlanned(sc, s, plan, mt, r, s.jitter ? jitterOffset(x, y, s.jitterSeed) : 0.0f);
       }
       ++y;
     }

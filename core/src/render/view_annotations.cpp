@@ -39,8 +39,8 @@ Overlay orientationMarker(const VolumeCamera& cam, bool anatomical, int w, int h
       if (a & (1 << k)) continue;
       const int b = a | (1 << k);
       auto corner = [](int c) { return glm::vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1); };
-      o.lines.push_back({centre + size * onScreen(cam, corner(a)), centre + size * onScreen(cam, corner(b)),
-                         glm::vec3(0.85f), 1.0f});
+      o.lines.push_back(
+          {centre + size * onScreen(cam, corner(a)), centre + size * onScreen(cam, corner(b)), glm::vec3(0.85f), 1.0f});
     }
   const char* faces[3][2] = {{"R", "L"}, {"A", "P"}, {"S", "I"}};
   for (int k = 0; k < 3; ++k)
@@ -80,8 +80,10 @@ Overlay scaleBar(const VolumeCamera& cam, bool anatomical, int w, int h) {
 
 namespace {
 void fillRect(Image& img, float x0, float y0, float x1, float y1, glm::vec3 c) {
-  const int ax = std::max(0, static_cast<int>(std::floor(x0))), bx = std::min(img.width, static_cast<int>(std::ceil(x1)));
-  const int ay = std::max(0, static_cast<int>(std::floor(y0))), by = std::min(img.height, static_cast<int>(std::ceil(y1)));
+  const int ax = std::max(0, static_cast<int>(std::floor(x0))),
+            bx = std::min(img.width, static_cast<int>(std::ceil(x1)));
+  const int ay = std::max(0, static_cast<int>(std::floor(y0))),
+            by = std::min(img.height, static_cast<int>(std::ceil(y1)));
   for (int y = ay; y < by; ++y)
     for (int x = ax; x < bx; ++x) img.at(x, y) = glm::vec4(c, 1.0f);
 }

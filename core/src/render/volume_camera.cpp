@@ -8,17 +8,29 @@
 namespace vislab::render {
 
 Ray marchRay(const Ray& world, const volume::Geometry& g) {
-  if (g.isIdentity()) return world;
-  const glm::dvec3 o = g.toIndex(glm::dvec3(world.origin));
-  const glm::dvec3 d = (glm::transpose(g.direction) * glm::dvec3(world.direction)) / g.spacing * g.minSpacing();
-  const float toMarch = static_cast<float>(1.0 / g.minSpacing());  // march t = world distance / smallest spacing
-  return {glm::vec3(o), glm::vec3(d), world.tMin * toMarch, world.tMax < 1e30f ? world.tMax * toMarch : 1e30f};
+  return MarchTransform(g)(world);
 }
 
 glm::mat3 marchToWorld(const volume::Geometry& g) {
   glm::dmat3 m = g.direction;
   for (int c = 0; c < 3; ++c) m[c] *= g.spacing[c] / g.minSpacing();
   return glm::mat3(m);
+}
+
+MarchTransform::MarchTransform(const volume::Geometry& g)
+    : identity(g.isIdentity()), hmin(static_cast<float>(g.minSpacing())), toWorld(marchToWorld(g)) {
+  glm::dmat3 m = glm::transpose(g.direction);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m[c][r] /= g.spacing[r];
+  toIndex = glm::mat3(m);
+  offset = glm::vec3(-(m * g.origin));
+}
+
+Ray MarchTransform::operator()(const Ray& world) const {
+  if (identity) return world;
+  const float toMarch = 1.0f / hmin;  // march t = world distance / smallest spacing
+  return {toIndex * world.origin + offset, (toIndex * world.direction) * hmin, world.tMin * toMarch,
+          world.tMax < 1e30f ? world.tMax * toMarch : 1e30f};
 }
 
 Ray VolumeCamera::ray(float px, float py, int w, int h) const {
@@ -96,8 +108,8 @@ VolumeCamera cameraFromAngles(const volume::Geometry& g, glm::ivec3 dims, float 
   return c;
 }
 
-VolumeCamera cameraFromView(const volume::Geometry& g, glm::ivec3 dims, const std::string& view, float zoom,
-                            bool ortho, int w, int h) {
+VolumeCamera cameraFromView(const volume::Geometry& g, glm::ivec3 dims, const std::string& view, float zoom, bool ortho,
+                            int w, int h) {
   VolumeCamera c;
   // +z: right = forward x up = +x and rows run along +y (row 0 is y = 0), like a (Z, Y, X) array's max
   // over axis 0; -z: right = +x, up = +y.

@@ -23,15 +23,21 @@ glm::dmat4 Geometry::indexToWorld() const {
   return a;
 }
 
-glm::dmat4 Geometry::worldToIndex() const { return glm::inverse(indexToWorld()); }
+glm::dmat4 Geometry::worldToIndex() const {
+  return glm::inverse(indexToWorld());
+}
 
-glm::dvec3 Geometry::toWorld(glm::dvec3 index) const { return direction * (spacing * index) + origin; }
+glm::dvec3 Geometry::toWorld(glm::dvec3 index) const {
+  return direction * (spacing * index) + origin;
+}
 
 glm::dvec3 Geometry::toIndex(glm::dvec3 world) const {
   return (glm::transpose(direction) * (world - origin)) / spacing;  // direction is orthonormal
 }
 
-double Geometry::minSpacing() const { return std::min({spacing.x, spacing.y, spacing.z}); }
+double Geometry::minSpacing() const {
+  return std::min({spacing.x, spacing.y, spacing.z});
+}
 
 bool Geometry::isIdentity() const {
   return spacing == glm::dvec3(1.0) && origin == glm::dvec3(0.0) && direction == glm::dmat3(1.0);
@@ -43,7 +49,8 @@ Geometry geometryFromAffine(const glm::dmat4& a, bool anatomical, const std::str
   for (int c = 0; c < 3; ++c) {
     const glm::dvec3 col(a[c]);
     const double len = glm::length(col);
-    if (!(len > 0.0) || !std::isfinite(len)) throw Error(what, "the index-to-world matrix has a zero or invalid column");
+    if (!(len > 0.0) || !std::isfinite(len))
+      throw Error(what, "the index-to-world matrix has a zero or invalid column");
     g.spacing[c] = len;
     g.direction[c] = col / len;
   }

@@ -22,14 +22,16 @@ VoxelType voxelTypeFromName(const std::string& name);  // the names above; throw
 
 // What the user says about a file beyond its path.
 struct ReadOptions {
-  std::string array;                   // the array to read from a file with several (.vtk); "" = the first scalar one
-  std::optional<glm::dvec3> spacing;   // replaces the file's spacing (for .npy and raw, which have none)
-  std::optional<glm::dvec3> origin;    // replaces the file's origin
+  std::string
+      array;  // the array of a file with several (.vtk), or a DICOM folder's series UID; "": the first / largest
+  std::optional<glm::dvec3> spacing;  // replaces the file's spacing (for .npy and raw, which have none)
+  std::optional<glm::dvec3> origin;   // replaces the file's origin
 };
 
-// Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy, or
-// "builtin:NAME[:SIZE]". Every size in a header is checked against overflow, the 2^31-voxel limit and the file
-// size before anything is allocated. Errors: vislab::Error("<file>", "<why>").
+// Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy, a DICOM series (a folder,
+// a .dcm file or a file with the DICM magic: its folder's series), or "builtin:NAME[:SIZE]". Every size in a header is
+// checked against overflow, the 2^31-voxel limit and the file size before anything is allocated. Errors:
+// vislab::Error("<file>", "<why>").
 volume::Volume readVolume(const std::string& path, LoadProgress* progress = nullptr, const ReadOptions& options = {});
 // What writing g to `path` would lose ("" when the format keeps all of it): npy keeps no geometry, .fld and
 // legacy .vtk no direction, .vti and .vtk no anatomical frame.

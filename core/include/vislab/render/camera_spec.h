@@ -14,10 +14,10 @@ struct CameraSpec {
   glm::vec3 position{0.0f, -1.0f, 0.0f};
   glm::vec3 focalPoint{0.0f};
   glm::vec3 viewUp{0.0f, 0.0f, 1.0f};
-  float viewAngle = 30.0f;      // vertical field of view, degrees (VTK's default)
-  bool ortho = false;           // parallel projection
-  float parallelScale = 1.0f;   // with ortho: half the image height in world units
-  glm::vec2 clipRange{0.0f};    // near, far distances from the eye along the view direction; (0, 0): none
+  float viewAngle = 30.0f;     // vertical field of view, degrees (VTK's default)
+  bool ortho = false;          // parallel projection
+  float parallelScale = 1.0f;  // with ortho: half the image height in world units
+  glm::vec2 clipRange{0.0f};   // near, far distances from the eye along the view direction; (0, 0): none
 };
 // The camera of a spec for a w x h image; vislab::Error when the position is the focal point, the view-up is
 // parallel to the view direction, the angle is outside (0, 180) or the scale or clipping range is not positive.

@@ -22,6 +22,16 @@ Ray marchRay(const Ray& world, const volume::Geometry& g);
 // Index-space vectors to world vectors in units of the smallest spacing: marchToWorld(g) * marchRay(r).direction
 // = r.direction.
 glm::mat3 marchToWorld(const volume::Geometry& g);
+// marchRay in float, its matrices made once (per render) instead of per ray.
+struct MarchTransform {
+  explicit MarchTransform(const volume::Geometry& g);
+  Ray operator()(const Ray& world) const;
+  bool identity = true;
+  glm::mat3 toIndex{1.0f};  // world vectors to index ones: S^-1 R^T
+  glm::vec3 offset{0.0f};   // the index of the world origin
+  float hmin = 1.0f;        // the smallest spacing
+  glm::mat3 toWorld{1.0f};  // marchToWorld
+};
 
 // The camera of the volume renderers, in world coordinates (the volume's box placed by its geometry; voxel
 // coordinates for the identity): a view direction, an up vector, a target (the box centre by default), and
@@ -65,8 +75,8 @@ inline VolumeCamera cameraFromAngles(glm::ivec3 dims, float az, float el, float 
 // Camera looking along an axis: "+x" looks along +x (rays travel towards +x), and so on. Image axes:
 // +z: columns follow +x, rows follow +y (row 0 is y = 0, as in a (Z, Y, X) array's max over axis 0);
 // -z: columns +x, up +y; the x and y views have up = +z (world axes). Throws vislab::Error for other names.
-VolumeCamera cameraFromView(const volume::Geometry& g, glm::ivec3 dims, const std::string& view, float zoom,
-                            bool ortho, int w, int h);
+VolumeCamera cameraFromView(const volume::Geometry& g, glm::ivec3 dims, const std::string& view, float zoom, bool ortho,
+                            int w, int h);
 inline VolumeCamera cameraFromView(glm::ivec3 dims, const std::string& view, float zoom, bool ortho, int w, int h) {
   return cameraFromView(volume::Geometry{}, dims, view, zoom, ortho, w, h);
 }

@@ -16,11 +16,12 @@ struct Volume {
   glm::ivec3 dims{0};                                          // voxels along x, y, z
   Geometry geometry;                                           // index to world
   std::vector<float, util::DefaultInitAllocator<float>> data;  // dims.x * dims.y * dims.z values (resize does not zero)
-  std::string type = "float32";  // the type the voxels had in their file (uint8, int16, ...)
-  float minValue = 0.0f;         // smallest voxel
-  float maxValue = 0.0f;         // largest voxel
-  std::string arrayName;               // the file's array that was read, where the format names arrays
-  std::vector<std::string> arrays;     // every scalar array of the file (to pick another: ReadOptions::array)
+  std::string type = "float32";       // the type the voxels had in their file (uint8, int16, ...)
+  float minValue = 0.0f;              // smallest voxel
+  float maxValue = 0.0f;              // largest voxel
+  std::string arrayName;              // the file's array that was read, where the format names arrays
+  std::vector<std::string> arrays;    // every scalar array of the file (to pick another: ReadOptions::array)
+  std::string arrayKind = "array";    // what `arrays` lists: "array" (.vtk) or "series" (DICOM series UIDs)
   std::vector<std::string> warnings;  // what the reader changed or left out (a resampled grid, a 4D file's frame)
 
   size_t index(int x, int y, int z) const { return (static_cast<size_t>(z) * dims.y + y) * dims.x + x; }

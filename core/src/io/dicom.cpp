@@ -1,0 +1,188 @@
+// DICOM series through GDCM (Debian's libgdcm-dev): the files of a folder (or of one file's folder) grouped by
+// Series Instance UID, the largest series unless one is named, its slices sorted by Image Position (Patient) along
+// the slice normal (never by file name). Geometry from Image Orientation (Patient), Image Position (Patient),
+// Pixel Spacing and the measured slice spacing, in DICOM's LPS, turned into RAS; values through Rescale Slope and
+// Intercept; every transfer syntax GDCM decodes (compressed ones included).
+#include <gdcmDirectory.h>
+#include <gdcmImage.h>
+#include <gdcmImageReader.h>
+#include <gdcmScanner.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "formats.h"
+#include "vislab/util/error.h"
+
+namespace vislab::io::formats {
+
+namespace {
+const gdcm::Tag kSeries(0x0020, 0x000e), kPosition(0x0020, 0x0032), kOrientation(0x0020, 0x0037), kRows(0x0028, 0x0010),
+    kColumns(0x0028, 0x0011);
+
+// "a\b\c" as numbers.
+std::vector<double> numbers(const char* text) {
+  std::vector<double> out;
+  if (!text) return out;
+  std::string s(text);
+  std::replace(s.begin(), s.end(), '\\', ' ');
+  std::istringstream in(s);
+  for (double x; in >> x;) out.push_back(x);
+  return out;
+}
+std::string trimmed(const char* text) {
+  return text ? trim(text) : std::string();
+}
+
+struct Slice {
+  std::string file;
+  glm::dvec3 position;
+  double depth = 0.0;  // along the slice normal
+};
+
+VoxelType dicomType(const gdcm::PixelFormat& pf, const std::string& file) {
+  switch (pf.GetScalarType()) {
+    case gdcm::PixelFormat::UINT8:
+      return VoxelType::U8;
+    case gdcm::PixelFormat::INT8:
+      return VoxelType::I8;
+    case gdcm::PixelFormat::UINT16:
+      return VoxelType::U16;
+    case gdcm::PixelFormat::INT16:
+      return VoxelType::I16;
+    case gdcm::PixelFormat::UINT32:
+      return VoxelType::U32;
+    case gdcm::PixelFormat::INT32:
+      return VoxelType::I32;
+    case gdcm::PixelFormat::FLOAT32:
+      return VoxelType::F32;
+    case gdcm::PixelFormat::FLOAT64:
+      return VoxelType::F64;
+    default:
+      throw Error(file, std::string("unsupported DICOM pixel type ") + pf.GetScalarTypeAsString());
+  }
+}
+
+// Reads one slice's voxels (after the rescale) into dst; its size must be w x h.
+void readSlice(const std::string& file, int w, int h, float* dst) {
+  gdcm::ImageReader reader;
+  reader.SetFileName(file.c_str());
+  if (!reader.Read()) throw Error(file, "GDCM cannot read this DICOM image (or decode its transfer syntax)");
+  const gdcm::Image& img = reader.GetImage();
+  if (static_cast<int>(img.GetColumns()) != w || static_cast<int>(img.GetRows()) != h)
+    throw Error(file, "slices of different sizes in one series (" + std::to_string(img.GetColumns()) + " x " +
+                          std::to_string(img.GetRows()) + " against " + std::to_string(w) + " x " + std::to_string(h) +
+                          ")");
+  const gdcm::PixelFormat& pf = img.GetPixelFormat();
+  if (pf.GetSamplesPerPixel() != 1) throw Error(file, "colour DICOM images are not volumes (one sample per pixel)");
+  std::vector<char> buf(img.GetBufferLength());
+  if (!img.GetBuffer(buf.data())) throw Error(file, "GDCM cannot decode the pixel data");
+  const size_t n = static_cast<size_t>(w) * h;
+  const VoxelType t = dicomType(pf, file);
+  if (buf.size() < n * voxelTypeSize(t)) throw Error(file, "the pixel data is shorter than the image");
+  detail::decodeVoxels(reinterpret_cast<const uint8_t*>(buf.data()), n, t, false, dst, nullptr, file);
+  const double slope = img.GetSlope(), intercept = img.GetIntercept();
+  if (slope != 1.0 || intercept != 0.0)
+    for (size_t i = 0; i < n; ++i) dst[i] = static_cast<float>(dst[i] * slope + intercept);
+}
+
+// The DICOM files of a folder (not recursing) grouped by series.
+std::map<std::string, std::vector<std::string>> seriesOf(const std::string& folder, gdcm::Scanner& scanner) {
+  gdcm::Directory dir;
+  dir.Load(folder.c_str(), false);
+  scanner.AddTag(kSeries);
+  scanner.AddTag(kPosition);
+  scanner.AddTag(kOrientation);
+  scanner.AddTag(kRows);
+  scanner.AddTag(kColumns);
+  if (!scanner.Scan(dir.GetFilenames())) throw Error(folder, "cannot scan the folder's DICOM files");
+  std::map<std::string, std::vector<std::string>> series;
+  for (const auto& f : dir.GetFilenames()) {
+    if (!scanner.IsKey(f.c_str())) continue;  // not DICOM
+    const std::string uid = trimmed(scanner.GetValue(f.c_str(), kSeries));
+    if (scanner.GetValue(f.c_str(), kPosition)) series[uid].push_back(f);
+  }
+  return series;
+}
+}  // namespace
+
+volume::Volume readDicom(const std::string& path, const std::string& seriesUid, LoadProgress* p) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool isDir = fs::is_directory(path, ec);
+  const std::string folder = isDir ? path : fs::path(path).parent_path().string();
+  gdcm::Scanner scanner;
+  const auto series = seriesOf(folder.empty() ? "." : folder, scanner);
+  if (series.empty()) throw Error(path, "no DICOM images with an Image Position (Patient) here");
+  // The series: named, else the one of the file given, else the largest.
+  std::string uid = seriesUid;
+  if (uid.empty() && !isDir && scanner.IsKey(path.c_str())) uid = trimmed(scanner.GetValue(path.c_str(), kSeries));
+  if (uid.empty())
+    uid = std::max_element(series.begin(), series.end(), [](const auto& a, const auto& b) {
+            return a.second.size() < b.second.size();
+          })->first;
+  const auto chosen = series.find(uid);
+  if (chosen == series.end())
+    throw Error(path, "no series '" + uid + "' here (--series UID; `vislab info` lists them)");
+  const auto& files = chosen->second;
+  // Orientation of the first slice: rows along r, columns along c, slices along n = r x c.
+  const auto iop = numbers(scanner.GetValue(files[0].c_str(), kOrientation));
+  if (iop.size() != 6) throw Error(files[0], "no Image Orientation (Patient) of 6 numbers");
+  // Unit cosines (files round them to a few digits), so the pixel spacing stays as written.
+  const glm::dvec3 r = glm::normalize(glm::dvec3(iop[0], iop[1], iop[2])),
+                   c = glm::normalize(glm::dvec3(iop[3], iop[4], iop[5]));
+  const glm::dvec3 n = glm::normalize(glm::cross(r, c));
+  std::vector<Slice> slices;
+  for (const auto& f : files) {
+    const auto ipp = numbers(scanner.GetValue(f.c_str(), kPosition));
+    if (ipp.size() != 3) throw Error(f, "no Image Position (Patient) of 3 numbers");
+    Slice s{f, {ipp[0], ipp[1], ipp[2]}};
+    s.depth = glm::dot(s.position, n);
+    slices.push_back(s);
+  }
+  std::sort(slices.begin(), slices.end(), [](const Slice& a, const Slice& b) { return a.depth < b.depth; });
+  volume::Volume v;
+  for (const auto& [id, fs] : series) v.arrays.push_back(id);
+  v.arrayName = uid;
+  v.arrayKind = "series";
+  // The slice spacing as measured; uneven spacing and gaps (a missing slice) are reported.
+  double spacingZ = 1.0;
+  if (slices.size() > 1) {
+    std::vector<double> gaps;
+    for (size_t i = 1; i < slices.size(); ++i) gaps.push_back(slices[i].depth - slices[i - 1].depth);
+    std::vector<double> sorted = gaps;
+    std::sort(sorted.begin(), sorted.end());
+    spacingZ = sorted[sorted.size() / 2];
+    if (!(spacingZ > 1e-6)) throw Error(path, "two slices at the same position: not one volume");
+    if (sorted.back() - sorted.front() > 1e-3 * spacingZ) {
+      std::ostringstream w;
+      w << "uneven slice spacing (" << sorted.front() << " to " << sorted.back() << "; " << spacingZ << " used)";
+      if (sorted.back() > 1.5 * spacingZ) w << ": a slice may be missing";
+      v.warnings.push_back(w.str());
+    }
+  }
+  // The first slice decides the size and the in-plane spacing.
+  gdcm::ImageReader first;
+  first.SetFileName(slices[0].file.c_str());
+  if (!first.Read()) throw Error(slices[0].file, "GDCM cannot read this DICOM image");
+  const gdcm::Image& img = first.GetImage();
+  v.dims = {static_cast<int>(img.GetColumns()), static_cast<int>(img.GetRows()), static_cast<int>(slices.size())};
+  const size_t perSlice = static_cast<size_t>(v.dims.x) * v.dims.y;
+  detail::checkedVoxelCount(v.dims, path);
+  v.type = voxelTypeName(dicomType(img.GetPixelFormat(), slices[0].file));
+  v.data.resize(perSlice * slices.size());
+  for (size_t i = 0; i < slices.size(); ++i) {
+    if (p && p->cancel) throw Error(path, "cancelled");
+    readSlice(slices[i].file, v.dims.x, v.dims.y, v.data.data() + i * perSlice);
+    if (p) p->fraction = static_cast<float>(i + 1) / static_cast<float>(slices.size());
+  }
+  volume::updateRange(v);
+  const glm::dvec3 spacing(img.GetSpacing(0), img.GetSpacing(1), spacingZ);  // GDCM: x along rows, y down columns
+  v.geometry = volume::flipLpsRas(volume::geometryFrom(spacing, glm::dmat3(r, c, n), slices[0].position, true, path));
+  return v;
+}
+
+}  // namespace vislab::io::formats
