@@ -1,14 +1,14 @@
 #!/usr/bin/python3
 """CPU ray casting against VTK 9.1's vtkFixedPointVolumeRayCastMapper (Debian's python3-vtk9), side by
-side in one run: the MRI head ch2.nii.gz of Debian's mricron-data and an anisotropic CT phantom (0.5 x 0.5 x 1.5
-mm voxels), a 512 x 512 image, sample distance one smallest spacing, trilinear, 2 threads, the same world camera
+side in one run: the MRI head ch2.nii.gz of Debian's mricron-data and the stent CT of python3-imageio with
+anisotropic voxels (0.5 x 0.5 x 1.5 mm), a 512 x 512 image, sample distance one smallest spacing, trilinear, 2 threads, the same world camera
 given to both by position, focal point, view up and view angle (60 degrees, at the course distance), and the same
 transfer function (the course's default over [0, max]). Modes: MIP,
 unshaded compositing, Phong-shaded compositing. Prints medians and the median ratio of alternating rounds.
 
 Usage: tests/bench/raycast_vs_vtk.py [build/bin/vislab [cpu|gpu [mip|composite|phong]]]   (needs a display:
 run under xvfb-run); the optional words pick one backend and one mode.
-Installs python3-vtk9 and mricron-data with apt-get when they are missing.
+Installs python3-vtk9, mricron-data and python3-imageio with apt-get when they are missing.
 """
 import json, math, os, re, statistics, subprocess, sys, time
 
@@ -128,14 +128,27 @@ def rounds(d, mode, gpu):
         b.append(vtk_time(d, mode, gpu))
     return statistics.median(a), statistics.median(b), statistics.median([y / x for x, y in zip(a, b)])
 
-def anisotropic():
-    """The CT phantom at 256 voxels along its longest axis with CT-like voxels of 0.5 x 0.5 x 1.5 mm, as .vti."""
-    path = "/tmp/vislab_bench_ct_aniso.vti"
-    if not os.path.exists(path):
-        subprocess.run([vislab, "convert", "builtin:ct-phantom:256", path, "--spacing", "0.5,0.5,1.5"], check=True)
-    return path
+STENT = "/usr/lib/python3/dist-packages/imageio/resources/images/stent.npz"
 
-datasets = [Data("ch2.nii.gz (1 mm)", HEAD), Data("CT phantom, 0.5 x 0.5 x 1.5 mm", anisotropic())]
+def anisotropic():
+    """python3-imageio's stent CT (128 x 128 x 256 int16) with voxels of 0.5 x 0.5 x 1.5 mm, as .vti (both sides
+    read it); the CT phantom with the same voxels where imageio is missing."""
+    path = "/tmp/vislab_bench_stent.vti"
+    if os.path.exists(path):
+        return "stent, 0.5 x 0.5 x 1.5 mm", path
+    ensure(lambda: os.path.exists(STENT), "python3-imageio")
+    try:
+        import numpy as np
+        npy = "/tmp/vislab_bench_stent.npy"
+        np.save(npy, np.load(STENT)["arr_0"].astype(np.float32))
+        subprocess.run([vislab, "convert", npy, path, "--spacing", "0.5,0.5,1.5"], check=True)
+        return "stent, 0.5 x 0.5 x 1.5 mm", path
+    except (OSError, KeyError, ImportError, subprocess.CalledProcessError):
+        path = "/tmp/vislab_bench_ct_aniso.vti"
+        subprocess.run([vislab, "convert", "builtin:ct-phantom:256", path, "--spacing", "0.5,0.5,1.5"], check=True)
+        return "CT phantom, 0.5 x 0.5 x 1.5 mm", path
+
+datasets = [Data("ch2.nii.gz (1 mm)", HEAD), Data(*anisotropic())]
 print(f"{W}x{H}, step 1 smallest spacing, trilinear, 2 threads, the same world camera on both sides "
       f"(--camera-position/--focal-point/--view-up/--view-angle); VTK {vtk.vtkVersion.GetVTKVersion()}; "
       f"{ROUNDS} alternating rounds of {REPEAT} frames")

@@ -661,6 +661,26 @@ bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& world, float&
   return false;
 }
 
+namespace {
+// The pixels (x0, y0, x1, y1; row 0 at the top) whose rays can meet the (cropped) box: the rectangle around its
+// projected corners plus a pixel of margin; the whole image when a corner is not in front of the eye. Rays outside
+// it miss the box (it is convex), so their tiles are left at the background, as VTK's ray casters leave the
+// pixels outside the volume's projection.
+glm::ivec4 coveredPixels(const VolumeCamera& cam, const volume::Volume& v, const RenderSettings& s, int w, int h) {
+  const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
+  const glm::vec3 lo = glm::clamp(s.cropMin, 0.0f, 1.0f) * hi, up = glm::clamp(s.cropMax, 0.0f, 1.0f) * hi;
+  glm::vec2 a(1e30f), b(-1e30f);
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 c((k & 1) ? up.x : lo.x, (k & 2) ? up.y : lo.y, (k & 4) ? up.z : lo.z);
+    glm::vec2 px;
+    if (!cam.project(glm::vec3(v.geometry.toWorld(c)), w, h, px)) return {0, 0, w, h};
+    a = glm::min(a, px), b = glm::max(b, px);
+  }
+  return {std::max(0, static_cast<int>(std::floor(a.x)) - 1), std::max(0, static_cast<int>(std::floor(a.y)) - 1),
+          std::min(w, static_cast<int>(std::ceil(b.x)) + 2), std::min(h, static_cast<int>(std::ceil(b.y)) + 2)};
+}
+}  // namespace
+
 bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& cam, int w, int h, Image& out,
                  const std::atomic<bool>* cancel) {
   out.width = w;
@@ -672,6 +692,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   const MarchTransform mt(sc.volume->geometry);  // world rays into index space
   const bool mipPackets = plan.mipPackets, packets = plan.mipPackets || plan.compositePackets;
   const int tx = (w + kTile - 1) / kTile, ty = (h + kTile - 1) / kTile;
+  const glm::ivec4 covered = coveredPixels(cam, *sc.volume, s, w, h);
   std::atomic<bool> stopped{false};
   tbb::parallel_for(0, tx * ty, [&](int tile) {
     if (cancel && cancel->load(std::memory_order_relaxed)) {
@@ -679,6 +700,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
       return;
     }
     const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile, x1 = std::min(x0 + kTile, w);
+    if (x1 <= covered.x || x0 >= covered.z || y0 + kTile <= covered.y || y0 >= covered.w) return;  // background
     // Packets: rows of a tile, kPacketRays / kTile at a time (they give each pixel castRay's colour). A tile cut
     // by the image's right edge repeats its last pixel in the spare lanes (not written), so narrow images and
     // their edges stay on the fast path.
