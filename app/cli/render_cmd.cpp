@@ -120,7 +120,7 @@ void addDerived(const render::RenderSettings& s, bool gpu, int repeat, SceneData
   const bool third = std::any_of(sc.tf2d.widgets.begin(), sc.tf2d.widgets.end(),
                                  [](const tf::Widget2D& x) { return x.secondLo > -1.0f || x.secondHi < 1.0f; });
   if (s.mode == render::Mode::Tf2d && third) {
-    d.second = volume::computeSecondDerivative(d.gradients);
+    d.second = volume::computeSecondDerivative(d.gradients, d.volume.geometry);
     sc.second = &d.second;
   }
   if (s.aoStrength <= 0.0f) return;

@@ -26,7 +26,7 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path,
   s->bricks = render::buildBricks(s->volume);
   s->histogram = volume::histogram1D(s->volume, 256);
   s->histogram2d = volume::histogram2D(s->volume, s->gradients, 256, 128);
-  s->second = volume::computeSecondDerivative(s->gradients);
+  s->second = volume::computeSecondDerivative(s->gradients, s->volume.geometry);
   s->histogramSecond = volume::histogramValueSecond(s->volume, s->second, 256, 128);
   s->skipBound = volume::skipBound(s->volume);
   s->compact = volume::compactVolume(s->volume, s->skipBound);
@@ -139,7 +139,7 @@ void VolumeView::recomputeDerived(volume::GradientScheme scheme) {
   dropOcclusionJob();
   scene_->gradients = volume::computeGradients(scene_->volume, scheme);
   scene_->compactGradients = volume::compactGradients(scene_->gradients);
-  scene_->second = volume::computeSecondDerivative(scene_->gradients);
+  scene_->second = volume::computeSecondDerivative(scene_->gradients, scene_->volume.geometry);
   scheme_ = scheme;
   ++gradientRevision_;
 }

@@ -10,6 +10,7 @@
 #include "vislab/render/view_annotations.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/gradient.h"
+#include "vislab/volume/second_derivative.h"
 
 namespace r = vislab::render;
 namespace vol = vislab::volume;
@@ -248,4 +249,20 @@ TEST_CASE("annotations: the orientation cube labels the faces that face the eye;
   const glm::vec2 mid = 0.5f * (bar.lines[0].a + bar.lines[0].b);
   CHECK(img.at(static_cast<int>(mid.x), static_cast<int>(mid.y)).x > 0.9f);
   CHECK(img.at(5, 5).x == 0.0f);
+}
+
+TEST_CASE("the second derivative along the gradient in world units: a paraboloid in an oblique grid") {
+  // f = |p_world - c|^2 has H = 2 I in the world: f'' = 2 along any direction, whatever the grid.
+  const vol::Geometry g = obliqueGeometry();
+  const glm::dvec3 c = g.toWorld({6, 6, 6});
+  vol::Volume v = vol::makeVolume({13, 13, 13}, [&](int x, int y, int z) {
+    const glm::dvec3 d = g.toWorld({x, y, z}) - c;
+    return static_cast<float>(glm::dot(d, d));
+  });
+  v.geometry = g;
+  const auto second = vol::computeSecondDerivative(vol::computeGradients(v), v.geometry);
+  for (glm::ivec3 p : {glm::ivec3(4, 6, 6), glm::ivec3(7, 5, 8), glm::ivec3(6, 8, 4)}) {
+    INFO(p.x << "," << p.y << "," << p.z);
+    CHECK(second.at(p.x, p.y, p.z) == doctest::Approx(2.0).epsilon(1e-3));
+  }
 }

@@ -7,12 +7,16 @@
 
 namespace vislab::volume {
 
-SecondDerivativeVolume computeSecondDerivative(const GradientVolume& g) {
+SecondDerivativeVolume computeSecondDerivative(const GradientVolume& g, const Geometry& geo) {
   SecondDerivativeVolume d;
   d.dims = g.dims;
   d.data.assign(g.data.size(), 0.0f);
   if (g.empty()) return d;
   const glm::ivec3 n = g.dims;
+  glm::dmat3 toIndexD = glm::transpose(geo.direction);  // world vectors to index rates: S^-1 R^T
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) toIndexD[c][r] /= geo.spacing[r];
+  const glm::mat3 toIndex(toIndexD);
   tbb::parallel_for(0, n.z, [&](int z) {
     for (int y = 0; y < n.y; ++y)
       for (int x = 0; x < n.x; ++x) {
@@ -28,7 +32,8 @@ SecondDerivativeVolume computeSecondDerivative(const GradientVolume& g) {
           return span > 0 ? (g.at(hi.x, hi.y, hi.z) - g.at(lo.x, lo.y, lo.z)) / static_cast<float>(span)
                           : glm::vec3(0.0f);
         };
-        const glm::vec3 hg = gv.x * column(0) + gv.y * column(1) + gv.z * column(2);
+        const glm::vec3 q = toIndex * gv;  // the index-space rate along g
+        const glm::vec3 hg = q.x * column(0) + q.y * column(1) + q.z * column(2);
         d.data[(static_cast<size_t>(z) * n.y + y) * n.x + x] = glm::dot(gv, hg) / len2;
       }
   });

@@ -18,8 +18,10 @@ struct SecondDerivativeVolume {
 };
 
 // The Hessian columns are central differences of the gradient volume (the neighbour at the border is the
-// edge voxel itself, as for the gradients); f'' = 0 where |g| < 1e-6 (no direction to differentiate along).
-SecondDerivativeVolume computeSecondDerivative(const GradientVolume& g);
+// edge voxel itself, as for the gradients); f'' = 0 where |g| < 1e-6 (no direction to differentiate along). The
+// gradients are world gradients (computeGradients) of a volume placed by `geo`: the differences along index axes
+// become world derivatives by the chain rule, H g = sum_k dg/di_k (S^-1 R^T g)_k.
+SecondDerivativeVolume computeSecondDerivative(const GradientVolume& g, const Geometry& geo = {});
 // Trilinear interpolation at p (voxel coordinates, clamped to the box).
 float sampleSecondDerivative(const SecondDerivativeVolume& d, glm::vec3 p);
 
