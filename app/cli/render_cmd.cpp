@@ -126,7 +126,8 @@ void addDerived(const render::RenderSettings& s, bool gpu, int repeat, SceneData
   if (s.aoStrength <= 0.0f) return;
   const auto t0 = std::chrono::steady_clock::now();
   const auto opacity = render::occlusionOpacity(s, v, sc.tf, sc.tf2d, &d.gradients, sc.second);
-  d.occlusion = render::computeOcclusion(v.dims, opacity, s.aoRadius, s.aoSamples, 0, &d.gradients);
+  d.occlusion =
+      render::computeOcclusion(v.dims, opacity, s.aoRadius, s.aoSamples, 0, &d.gradients, nullptr, nullptr, v.geometry);
   if (repeat > 0)  // computed once per TF: reported on its own
     std::printf("occlusion grid %d x %d x %d: %.3f ms\n", d.occlusion.dims.x, d.occlusion.dims.y, d.occlusion.dims.z,
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

@@ -194,8 +194,9 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
       [sc, settings, table, tf2, radius, samples, cancel = occlusionCancel_,
        progress = occlusionProgress_]() -> std::shared_ptr<const render::OcclusionVolume> {
         const auto opacity = render::occlusionOpacity(settings, sc->volume, table, tf2, &sc->gradients, &sc->second);
-        auto grid = std::make_shared<render::OcclusionVolume>(render::computeOcclusion(
-            sc->volume.dims, opacity, radius, samples, 0, &sc->gradients, cancel.get(), progress.get()));
+        auto grid = std::make_shared<render::OcclusionVolume>(
+            render::computeOcclusion(sc->volume.dims, opacity, radius, samples, 0, &sc->gradients, cancel.get(),
+                                     progress.get(), sc->volume.geometry));
         return grid;
       });
   if (blocking_) updateOcclusion(rs);

@@ -172,7 +172,7 @@ void smoothGrid(OcclusionVolume& o, std::vector<float> filled) {
 
 OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opacity, float radius, int samples,
                                  int stride, const volume::GradientVolume* gradients, const std::atomic<bool>* cancel,
-                                 std::atomic<float>* progress) {
+                                 std::atomic<float>* progress, const volume::Geometry& geometry) {
   OcclusionVolume o;
   if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0 || opacity.size() != static_cast<size_t>(dims.x) * dims.y * dims.z)
     return o;
@@ -183,6 +183,12 @@ OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opac
   const auto dirs = sphereDirections(samples);
   const int steps = std::max(1, static_cast<int>(std::floor(radius)));
   const bool hemisphere = gradients && gradients->dims == dims && !gradients->empty();
+  // The gradients are world gradients; the rays march in index space. An index direction d points out of the
+  // material where its world direction (R S d) does: dot(d, S R^T out) > 0.
+  glm::dmat3 covector = glm::transpose(geometry.direction);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) covector[c][r] *= geometry.spacing[r];
+  const glm::mat3 toIndex(covector);
   std::atomic<int> slicesDone{0};
   std::atomic<bool> stopped{false};
   tbb::parallel_for(0, o.dims.z, [&](int z) {
@@ -193,7 +199,7 @@ OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opac
     for (int y = 0; y < o.dims.y; ++y)
       for (int x = 0; x < o.dims.x; ++x) {
         const glm::ivec3 voxel = glm::min(glm::ivec3(x, y, z) * o.stride, dims - 1);
-        const glm::vec3 out = outward(hemisphere ? gradients : nullptr, voxel);  // out of the material
+        const glm::vec3 out = toIndex * outward(hemisphere ? gradients : nullptr, voxel);  // out of the material
         o.data[gridIndex(o.dims, x, y, z)] = occlusionAt(opacity, dims, glm::vec3(voxel), out, dirs, steps);
       }
     if (progress) progress->store(static_cast<float>(++slicesDone) / static_cast<float>(o.dims.z));

@@ -59,11 +59,11 @@ struct Ctx {
   const Scene& sc;
   const RenderSettings& s;
   const volume::Volume& v;
-  glm::vec3 hi;                  // box corner dims - 1
-  float valueScale;              // 1 / max for MIP/average normalisation
-  glm::vec3 lightDir;            // fixed light (direction towards the light) when not at the eye
-  glm::vec3 rayDirection{0.0f};  // the ray's world direction (castRay): the view of shading
-  glm::mat3 toWorld{1.0f};       // march-space vectors to world ones (marchToWorld)
+  glm::vec3 hi;                        // box corner dims - 1
+  float valueScale;                    // 1 / max for MIP/average normalisation
+  glm::vec3 lightDir;                  // fixed light (direction towards the light) when not at the eye
+  glm::vec3 rayDirection{0.0f};        // the ray's world direction (castRay): the view of shading
+  const glm::mat3* toWorld = nullptr;  // march-space vectors to world ones (MarchTransform::toWorld)
 
   float sampleVolume(glm::vec3 p) const {
     return s.interpolation == volume::Interpolation::Linear ? sampleLinearInside(v, p)
@@ -285,8 +285,8 @@ template <class Rec>
 glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg, Rec& rec) {
   const glm::vec3 d = m.r.direction, centre = 0.5f * c.hi;
   const float tp =
-      glm::dot(c.toWorld * (centre - m.r.origin), c.rayDirection);  // the plane is perpendicular in the world
-  if (tp < 0 || tp < m.t0 || tp > m.t1) {                           // outside the (cropped, clipped) box
+      glm::dot(*c.toWorld * (centre - m.r.origin), c.rayDirection);  // the plane is perpendicular in the world
+  if (tp < 0 || tp < m.t0 || tp > m.t1) {                            // outside the (cropped, clipped) box
     rec.stop(RayStop::LeftBox, m.t1);
     return bg;
   }
@@ -414,7 +414,7 @@ float bisectIso(F f, float a, float b, float iso, int steps, Rec& rec) {
 
 // First sample at or above the iso value, refined by bisection on [t - step, t].
 template <class Rec>
-glm::vec4 castIso(const Ctx& c, const March& m, float jitter, glm::vec4 bg, Rec& rec) {
+[[gnu::always_inline]] inline glm::vec4 castIso(const Ctx& c, const March& m, float jitter, glm::vec4 bg, Rec& rec) {
   const RenderSettings& s = c.s;
   const glm::vec3 o = m.r.origin, d = m.r.direction;
   auto f = [&](float t) { return c.sampleVolume(o + t * d); };
@@ -523,7 +523,7 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
   const CompositeTerms k{s.shading != Shading::None && sc.gradients != nullptr, c.occluded(),
                          (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients,
                          sc.gradients ? sc.gradients->maxMagnitude : 0.0f,
-                         1.0f / std::max(1e-6f, glm::length(c.toWorld * c.hi))};
+                         1.0f / std::max(1e-6f, glm::length(*c.toWorld * c.hi))};
   glm::vec3 C(0.0f);
   float A = 0.0f, t = m.t, brickExit = -1.0f;  // samples before brickExit lie in a brick found non-empty
   glm::vec3 p = m.r.origin + t * m.r.direction;
@@ -585,8 +585,8 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
   float t0, t1;
   if (v.empty() || !visibleRange(r, s, hi, t0, t1)) return bg;
   const float step = s.step > 1e-4f ? s.step : 1.0f;
-  const Ctx c{sc,    s,         v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection),
-              world, mt.toWorld};
+  const Ctx c{sc,    s,          v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection),
+              world, &mt.toWorld};
   const March m{r, t0, t1, t0 + jitter * step, step, opacityExponent(s, v, step)};
   switch (s.mode) {
     case Mode::Slicer:
@@ -690,6 +690,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   constexpr int kTile = 16;
   const MarchPlan plan = planMarch(sc, s);       // once per render: skipping and packets
   const MarchTransform mt(sc.volume->geometry);  // world rays into index space
+  const PixelRays camRays(cam, w, h);
   const bool mipPackets = plan.mipPackets, packets = plan.mipPackets || plan.compositePackets;
   const int tx = (w + kTile - 1) / kTile, ty = (h + kTile - 1) / kTile;
   const glm::ivec4 covered = coveredPixels(cam, *sc.volume, s, w, h);
@@ -715,7 +716,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
         glm::vec4 colours[detail::kPacketRays];
         for (int k = 0; k < detail::kPacketRays; ++k) {
           const int px = std::min(x0 + k % kTile, x1 - 1), py = y + k / kTile;
-          const Ray world = cam.ray(static_cast<float>(px), static_cast<float>(py), w, h);
+          const Ray world = camRays(static_cast<float>(px), static_cast<float>(py));
           rays[k] = mt(world);
           views[k] = world.direction;
           jitter[k] = s.jitter ? jitterOffset(px, py, s.jitterSeed) : 0.0f;
@@ -730,7 +731,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
         continue;
       }
       for (int x = x0; x < x1; ++x) {
-        const Ray r = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
+        const Ray r = camRays(static_cast<float>(x), static_cast<float>(y));
         out.at(x, y) = castRayPlanned(sc, s, plan, mt, r, s.jitter ? jitterOffset(x, y, s.jitterSeed) : 0.0f);
       }
       ++y;

@@ -26,29 +26,22 @@ MarchTransform::MarchTransform(const volume::Geometry& g)
   offset = glm::vec3(-(m * g.origin));
 }
 
-Ray MarchTransform::operator()(const Ray& world) const {
-  if (identity) return world;
-  const float toMarch = 1.0f / hmin;  // march t = world distance / smallest spacing
-  return {toIndex * world.origin + offset, (toIndex * world.direction) * hmin, world.tMin * toMarch,
-          world.tMax < 1e30f ? world.tMax * toMarch : 1e30f};
-}
+PixelRays::PixelRays(const VolumeCamera& c, int w, int h)
+    : base(c.target - c.forward * c.distance),
+      forward(c.forward),
+      right(glm::normalize(glm::cross(c.forward, c.up))),
+      up(c.up),
+      halfW(0.5f * static_cast<float>(w)),
+      halfH(0.5f * static_cast<float>(h)),
+      focal(c.focalPixels(h)),
+      pixel(c.orthoPixel / c.zoom),
+      nearClip(c.nearClip),
+      farClip(c.farClip),
+      ortho(c.ortho),
+      clipped(c.nearClip > 0.0f || c.farClip > 0.0f) {}
 
 Ray VolumeCamera::ray(float px, float py, int w, int h) const {
-  const glm::vec3 right = glm::normalize(glm::cross(forward, up));
-  const float u = (px + 0.5f) - 0.5f * static_cast<float>(w), v = 0.5f * static_cast<float>(h) - (py + 0.5f);
-  Ray r;
-  if (ortho) {
-    const float s = orthoPixel / zoom;
-    r = {target - forward * distance + right * (u * s) + up * (v * s), forward};
-  } else {
-    r = {eye(), glm::normalize(forward * focalPixels(h) + right * u + up * v)};
-  }
-  if (nearClip > 0.0f || farClip > 0.0f) {  // planes at these depths along forward: t = depth / (d . forward)
-    const float c = glm::dot(r.direction, forward);
-    r.tMin = nearClip / c;
-    r.tMax = farClip > 0.0f ? farClip / c : 1e30f;
-  }
-  return r;
+  return PixelRays(*this, w, h)(px, py);
 }
 
 bool VolumeCamera::project(glm::vec3 p, int w, int h, glm::vec2& px) const {

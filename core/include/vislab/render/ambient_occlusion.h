@@ -56,6 +56,7 @@ std::vector<float> occlusionOpacity(const RenderSettings& s, const volume::Volum
 // empty volume when cancelled; progress (0..1) is stored when given.
 OcclusionVolume computeOcclusion(glm::ivec3 dims, const std::vector<float>& opacity, float radius, int samples,
                                  int stride = 0, const volume::GradientVolume* gradients = nullptr,
-                                 const std::atomic<bool>* cancel = nullptr, std::atomic<float>* progress = nullptr);
+                                 const std::atomic<bool>* cancel = nullptr, std::atomic<float>* progress = nullptr,
+                                 const volume::Geometry& geometry = {});
 
 }  // namespace vislab::render

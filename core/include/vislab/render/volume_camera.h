@@ -25,7 +25,12 @@ glm::mat3 marchToWorld(const volume::Geometry& g);
 // marchRay in float, its matrices made once (per render) instead of per ray.
 struct MarchTransform {
   explicit MarchTransform(const volume::Geometry& g);
-  Ray operator()(const Ray& world) const;
+  Ray operator()(const Ray& world) const {  // inline: once per ray
+    if (identity) return world;
+    const float toMarch = 1.0f / hmin;  // march t = world distance / smallest spacing
+    return {toIndex * world.origin + offset, (toIndex * world.direction) * hmin, world.tMin * toMarch,
+            world.tMax < 1e30f ? world.tMax * toMarch : 1e30f};
+  }
   bool identity = true;
   glm::mat3 toIndex{1.0f};  // world vectors to index ones: S^-1 R^T
   glm::vec3 offset{0.0f};   // the index of the world origin
@@ -63,6 +68,26 @@ struct VolumeCamera {
   // centres fall on voxel centres.
   void fit(const volume::Geometry& g, glm::ivec3 dims, int w, int h);
   void fit(glm::ivec3 dims, int w, int h) { fit(volume::Geometry{}, dims, w, h); }
+};
+
+// The rays of a camera for a w x h image with the per-camera work (basis, focal length) done once: what renders
+// call per pixel. VolumeCamera::ray is one of these made for one ray.
+struct PixelRays {
+  PixelRays(const VolumeCamera& c, int w, int h);
+  Ray operator()(float px, float py) const {
+    const float u = (px + 0.5f) - halfW, v = halfH - (py + 0.5f);
+    Ray r = ortho ? Ray{base + right * (u * pixel) + up * (v * pixel), forward}
+                  : Ray{base, glm::normalize(forward * focal + right * u + up * v)};
+    if (clipped) {  // planes at these depths along forward: t = depth / (d . forward)
+      const float c = glm::dot(r.direction, forward);
+      r.tMin = nearClip / c;
+      r.tMax = farClip > 0.0f ? farClip / c : 1e30f;
+    }
+    return r;
+  }
+  glm::vec3 base, forward, right, up;  // base: the eye, or the orthographic view plane's centre
+  float halfW, halfH, focal, pixel, nearClip, farClip;
+  bool ortho, clipped;
 };
 
 // Camera from azimuth / elevation in degrees (azimuth about world +z from the -y side, elevation above the

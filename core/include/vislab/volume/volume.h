@@ -13,12 +13,13 @@ namespace vislab::volume {
 // A scalar volume: float32 voxels at integer coordinates (x, y, z), x fastest in memory. The box is
 // [0, dims - 1] in index space; `geometry` places it in the world (spacing, direction, origin).
 struct Volume {
+  // What the samplers read first, together (dims, voxels, range), then the rest.
   glm::ivec3 dims{0};                                          // voxels along x, y, z
-  Geometry geometry;                                           // index to world
   std::vector<float, util::DefaultInitAllocator<float>> data;  // dims.x * dims.y * dims.z values (resize does not zero)
   std::string type = "float32";       // the type the voxels had in their file (uint8, int16, ...)
   float minValue = 0.0f;              // smallest voxel
   float maxValue = 0.0f;              // largest voxel
+  Geometry geometry;                  // index to world
   std::string arrayName;              // the file's array that was read, where the format names arrays
   std::vector<std::string> arrays;    // every scalar array of the file (to pick another: ReadOptions::array)
   std::string arrayKind = "array";    // what `arrays` lists: "array" (.vtk) or "series" (DICOM series UIDs)
