@@ -117,6 +117,20 @@ render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Geo
   return render::cameraFromAngles(g, dims, rs.azimuth, rs.elevation, rs.zoom, rs.ortho, w, h);
 }
 
+void resetVolumeCamera(RaycasterSettings& rs) {
+  const RaycasterSettings d;
+  rs.azimuth = d.azimuth;
+  rs.elevation = d.elevation;
+  rs.zoom = d.zoom;
+  rs.cameraPosition = d.cameraPosition;
+  rs.focalPoint = d.focalPoint;
+  rs.viewUp = d.viewUp;
+  rs.viewAngle = d.viewAngle;
+  rs.parallelScale = d.parallelScale;
+  rs.clipNear = d.clipNear;
+  rs.clipFar = d.clipFar;
+}
+
 std::string renderCommand(const RaycasterSettings& settings, int w, int h) {
   RaycasterSettings base = commandLineDefaults(), rs = settings;
   // The command's iso default is the middle of the value range: state the lab's value in iso mode. A value not

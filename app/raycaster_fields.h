@@ -27,6 +27,9 @@ RaycasterSettings commandLineDefaults();
 render::VolumeCamera volumeCamera(const RaycasterSettings& rs, const volume::Geometry& g, glm::ivec3 dims, int w, int h,
                                   const std::string& view = "");
 
+// Back to the default orbit camera (angles, zoom), the ParaView-style camera and clipping range cleared.
+void resetVolumeCamera(RaycasterSettings& rs);
+
 // The `vislab render` line that makes the same picture as the volume view at w x h ("same picture as").
 std::string renderCommand(const RaycasterSettings& rs, int w, int h);
 

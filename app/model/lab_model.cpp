@@ -1,5 +1,7 @@
 #include "model/lab_model.h"
 
+#include "raycaster_fields.h"
+
 #include <cstdio>
 
 #include "vislab/io/npy.h"
@@ -129,12 +131,7 @@ void LabModel::redo() {
 
 void LabModel::resetCamera() {
   if (state.view == ViewKind::HeightPlot) state.a().heightplot.camera = HeightplotSettings{}.camera;
-  if (state.view == ViewKind::Volume) {
-    const RaycasterSettings defaults;
-    state.a().raycaster.azimuth = defaults.azimuth;
-    state.a().raycaster.elevation = defaults.elevation;
-    state.a().raycaster.zoom = defaults.zoom;
-  }
+  if (state.view == ViewKind::Volume) resetVolumeCamera(state.a().raycaster);
 }
 
 }  // namespace vislab::app

@@ -248,12 +248,7 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   fieldWidget(*fields::find(raycasterFields(), "showScaleBar"), s);
   fieldWidget(*fields::find(raycasterFields(), "ortho"), s);
   ImGui::SameLine();
-  if (ImGui::Button("reset camera")) {
-    const RaycasterSettings defaults;
-    s.azimuth = defaults.azimuth;
-    s.elevation = defaults.elevation;
-    s.zoom = defaults.zoom;
-  }
+  if (ImGui::Button("reset camera")) resetVolumeCamera(s);
   ImGui::Text("%.0f ms at %d x %d", info.renderMs, info.renderSize.x, info.renderSize.y);
   if (info.probeHit)
     ImGui::Text("under the cursor: (%.1f, %.1f, %.1f) value %.4g", info.probePos.x, info.probePos.y, info.probePos.z,

@@ -144,9 +144,13 @@ TEST_CASE("model: R resets the shown view's camera to the struct's defaults") {
   m.state.view = ViewKind::Volume;
   m.state.a().raycaster.azimuth = 123.0f;
   m.state.a().raycaster.zoom = 3.0f;
+  m.state.a().raycaster.cameraPosition = {1, 2, 3};  // a ParaView-style camera is cleared too
+  m.state.a().raycaster.clipFar = 50.0f;
   m.resetCamera();
   CHECK(m.state.a().raycaster.azimuth == RaycasterSettings{}.azimuth);
   CHECK(m.state.a().raycaster.zoom == RaycasterSettings{}.zoom);
+  CHECK(m.state.a().raycaster.cameraPosition == m.state.a().raycaster.focalPoint);  // the orbit camera again
+  CHECK(m.state.a().raycaster.clipFar == 0.0f);
 }
 #endif
 
