@@ -44,6 +44,40 @@ TEST_CASE("colormap: turbo with 7 colours as CSV") {
   CHECK(runVislab("colormap turbo --colors 1 --out " + out).output.find("error: --colors 1") != std::string::npos);
 }
 
+TEST_CASE("colormap: a ParaView preset file is listed, sampled in its colour space, and the lab's maps export to it") {
+  const std::string presets = tmp("presets.json"), out = tmp("preset5.csv"), exported = tmp("viridis_preset.json");
+  std::ofstream(presets) << R"([{"Name": "Red to magenta", "ColorSpace": "HSV", "RGBPoints": [0, 1, 0, 0, 4, 1, 0, 1]},
+    {"Name": "Two", "ColorSpace": "RGB", "RGBPoints": [0, 0, 0, 0, 1, 1, 1, 1], "Points": [0, 0, 0.5, 0, 1, 1, 0.5, 0]}])";
+  const auto list = runVislab("colormap --preset-file " + presets + " --list");
+  REQUIRE(list.code == 0);
+  CHECK(list.output.find("Red to magenta\tHSV") != std::string::npos);
+  CHECK(list.output.find("Two\tRGB, with opacity") != std::string::npos);
+  REQUIRE(runVislab("colormap --preset-file " + presets + " --name 'Red to magenta' --colors 5 --out " + out).code ==
+          0);
+  std::ifstream f(out);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(f, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 5);
+  CHECK(lines[2] == "0.000000,1.000000,0.500000");  // hue 5/12 at the middle: HSV without wrap (by hand)
+  const auto missing = runVislab("colormap --preset-file " + presets + " --name Nope --out " + out);
+  CHECK(missing.code != 0);
+  CHECK(missing.output.find("error: " + presets + ": preset 'Nope': not in the file; it has Red to magenta, Two") !=
+        std::string::npos);
+  // The lab's map exported as a preset and sampled back gives the lab's own colours (4 nodes, 4 samples: exact).
+  const std::string direct = tmp("viridis4.csv");
+  REQUIRE(runVislab("colormap viridis --colors 4 --out " + direct).code == 0);
+  REQUIRE(runVislab("colormap viridis --colors 4 --out " + exported).code == 0);
+  const auto back =
+      runVislab("colormap --preset-file " + exported + " --name 'vislab viridis' --colors 4 --out " + out);
+  REQUIRE(back.code == 0);
+  auto text = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  CHECK(text(out) == text(direct));
+  CHECK(text(exported).find("\"ColorSpace\": \"RGB\"") != std::string::npos);
+}
+
 TEST_CASE("filter: gaussian and sobel on a hand-made field") {
   vislab::field::ScalarGrid g(4, 4, 0.0f);
   g.at(0, 0) = 16.0f;
