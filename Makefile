@@ -12,7 +12,7 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 FUZZ_SECONDS ?= 20
 FUZZERS    := fld nrrd nii niigz mha vti vtk npy npymem tf tf2d session glsl
 
-.PHONY: all deps configure build run test format-check asan-suite bench bench-compare test-asan fuzz clean
+.PHONY: all deps configure build run test format-check asan-suite bench bench-compare test-asan test-paraview fuzz clean
 
 all: build
 
@@ -62,6 +62,8 @@ format-check: deps
 test: format-check build
 	@echo "== Release suite"
 	$(call run_ctest,$(BUILD))
+	@if command -v pvbatch >/dev/null 2>&1; then $(MAKE) --no-print-directory test-paraview; \
+	  else echo "== ParaView hand-off: no pvbatch here (apt-get install paraview to run it)"; fi
 ifneq ($(SKIP_ASAN),1)
 	@$(MAKE) --no-print-directory asan-suite
 endif
@@ -85,6 +87,24 @@ bench-compare: build
 	tests/bench/streamlines_vs_vtk.py $(BUILD)/bin/vislab
 
 test-asan: deps asan-suite
+
+# The ParaView hand-off against ParaView itself (pvbatch from Debian's paraview package). Its Python modules
+# (python3-paraview) conflict with python3-vtk9, the speed reference, so they are unpacked into the build folder
+# (apt-get download + dpkg -x) and put on pvbatch's PYTHONPATH only.
+PV_PYTHON := $(abspath $(BUILD))/paraview-python
+PV_PATH   := $(PV_PYTHON)/usr/lib/python3/dist-packages
+test-paraview: build
+	@command -v pvbatch >/dev/null 2>&1 || { echo "test-paraview: no pvbatch (apt-get install paraview)"; exit 1; }
+	@if [ ! -d $(PV_PATH)/paraview ]; then \
+	  echo "== unpacking python3-paraview into $(PV_PYTHON)"; mkdir -p $(PV_PYTHON) && cd $(PV_PYTHON) && \
+	  { apt-get download -q python3-paraview=$$(dpkg-query -W -f='$${Version}' paraview) >/dev/null 2>&1 || \
+	    { echo "cannot download python3-paraview (apt-get download)"; exit 1; }; } && \
+	  dpkg -x python3-paraview_*.deb . ; fi
+	@echo "== ParaView presets: every preset ParaView ships, against its own lookup"
+	PYTHONPATH=$(PV_PATH) pvbatch tests/paraview/presets_vs_paraview.py $(BUILD)/bin/vislab $(BUILD)/paraview-work
+	@echo "== ParaView hand-off: the exported view in pvbatch (1 and 2 MPI ranks) against the lab's render"
+	PYTHONPATH=$(PV_PATH) xvfb-run -a /usr/bin/python3 tests/paraview/export_vs_paraview.py $(BUILD)/bin/vislab \
+	  $(BUILD)/paraview-work
 
 # Every libFuzzer target for FUZZ_SECONDS each, from the seed corpus (tests/fuzz/corpus is made by
 # fuzz_make_seeds; crashes land in build-fuzz/crashes/ and are kept as regression inputs in tests/fuzz/regressions).

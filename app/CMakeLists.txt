@@ -1,5 +1,5 @@
 # The lab: vislab_core plus OpenGL (glad), GLFW and Dear ImGui.
-add_library(vislab_app_state STATIC state.cpp raycaster_fields.cpp view_fields.cpp panels/help.cpp)
+add_library(vislab_app_state STATIC state.cpp raycaster_fields.cpp view_fields.cpp paraview_export.cpp panels/help.cpp)
 target_include_directories(vislab_app_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_app_state PUBLIC vislab::core PRIVATE nlohmann_json::nlohmann_json)
 

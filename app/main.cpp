@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   vislab::cli::addCompareCommand(app, run);
   vislab::cli::addStreamlinesCommand(app, run);
   vislab::cli::addLicCommand(app, run);
+  vislab::cli::addParaViewExportCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -62,7 +62,7 @@ for p in allp:
     if diff > 1.0:
         failures.append(f"{name} ({space}): differs from ParaView by {diff:.2f}/255")
 
-print(f"presets: {len(allp)} imported and compared; largest difference {worst:.3f}/255; by colour space: " +
+print(f"presets: {len(allp)} in ParaView's list, {len(seen)} distinct names imported and compared; largest difference {worst:.3f}/255; by colour space: " +
       ", ".join(f"{k} {v:.3f}" for k, v in sorted(spaces.items())))
 for f in failures:
     print("FAILED:", f)

@@ -54,7 +54,10 @@ std::vector<uint8_t> writeMeta(const volume::Volume& v);
 // The header text; dataFile is "LOCAL" for attached data.
 std::string metaHeader(const volume::Volume& v, const std::string& dataFile);
 volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p);
-std::vector<uint8_t> writeVti(const volume::Volume& v);
+// The slab of planes z0..z1 (z1 < 0: the last) as its own file, its extent and origin those of the whole volume.
+std::vector<uint8_t> writeVti(const volume::Volume& v, int z0 = 0, int z1 = -1);
+// A parallel image (.pvti): its pieces' .vti files (relative to the .pvti's folder) assembled into one volume.
+volume::Volume readPvti(ByteView bytes, const std::string& path, LoadProgress* p);
 // Legacy .vtk: the array named `array`, or the first scalar point array when it is "".
 volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std::string& array, LoadProgress* p);
 std::vector<uint8_t> writeVtkLegacy(const volume::Volume& v);

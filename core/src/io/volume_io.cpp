@@ -197,7 +197,7 @@ volume::Volume readByExtension(const std::string& path, LoadProgress* progress, 
   } else if (ext == ".npy") {
     v = fromNpy(path);
   } else if (ext == ".fld" || ext == ".nrrd" || ext == ".nhdr" || ext == ".mha" || ext == ".mhd" || ext == ".vti" ||
-             ext == ".vtk") {
+             ext == ".vtk" || ext == ".pvti") {
     const formats::MappedFile file(path);
     const formats::ByteView bytes = file.view();
     if (progress) progress->fraction = 0.5f;
@@ -207,13 +207,15 @@ volume::Volume readByExtension(const std::string& path, LoadProgress* progress, 
       v = formats::readNrrd(bytes, path, progress);
     else if (ext == ".vti")
       v = formats::readVti(bytes, path, progress);
+    else if (ext == ".pvti")
+      v = formats::readPvti(bytes, path, progress);
     else if (ext == ".vtk")
       v = formats::readVtkLegacy(bytes, path, options.array, progress);
     else
       v = formats::readMeta(bytes, path, progress);
   } else {
     throw Error(path, "unknown volume format '" + ext +
-                          "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy, or raw)");
+                          "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .pvti .vtk .npy, or raw)");
   }
   if (progress) progress->fraction = 1.0f;
   return v;

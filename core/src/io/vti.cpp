@@ -2,12 +2,14 @@
 // vtkImageData's direction matrix: its columns are the index axes; the world as stored, no anatomical frame), the first
 // <DataArray> of <PointData>, format "appended" with <AppendedData encoding="raw"> (a byte-count header of header_type,
 // then the values) or format "ascii". Compressed and base64 data are not read: save with raw appended data.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <regex>
 #include <sstream>
 
 #include "formats.h"
+#include "vislab/io/npy.h"
 #include "vislab/util/error.h"
 
 namespace vislab::io::formats {
@@ -114,30 +116,128 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
   return v;
 }
 
-std::vector<uint8_t> writeVti(const volume::Volume& v) {
+std::vector<uint8_t> writeVti(const volume::Volume& v, int z0, int z1) {
+  if (z1 < 0) z1 = v.dims.z - 1;
   std::ostringstream h;
   h.precision(9);
   const volume::Geometry& g = v.geometry;
-  const unsigned long long n = static_cast<unsigned long long>(v.data.size()) * 4;
+  const size_t slice = static_cast<size_t>(v.dims.x) * v.dims.y;
+  const size_t count = slice * static_cast<size_t>(z1 - z0 + 1);
+  const unsigned long long n = static_cast<unsigned long long>(count) * 4;
+  const std::string extent = "0 " + std::to_string(v.dims.x - 1) + " 0 " + std::to_string(v.dims.y - 1) + " " +
+                             std::to_string(z0) + " " + std::to_string(z1);
   h << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
        "header_type=\"UInt64\">\n"
-    << "  <ImageData WholeExtent=\"0 " << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " 0 " << v.dims.z - 1
-    << "\" Origin=\"" << g.origin.x << " " << g.origin.y << " " << g.origin.z << "\" Spacing=\"" << g.spacing.x << " "
-    << g.spacing.y << " " << g.spacing.z << "\" Direction=\"";
+    << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"" << g.origin.x << " " << g.origin.y << " " << g.origin.z
+    << "\" Spacing=\"" << g.spacing.x << " " << g.spacing.y << " " << g.spacing.z << "\" Direction=\"";
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) h << g.direction[c][r] << (r == 2 && c == 2 ? "" : " ");
   h << "\">\n"
-    << "    <Piece Extent=\"0 " << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " 0 " << v.dims.z - 1 << "\">\n"
+    << "    <Piece Extent=\"" << extent << "\">\n"
     << "      <PointData Scalars=\"values\">\n"
     << "        <DataArray type=\"Float32\" Name=\"values\" format=\"appended\" offset=\"0\"/>\n"
     << "      </PointData>\n    </Piece>\n  </ImageData>\n  <AppendedData encoding=\"raw\">\n   _";
   const std::string text = h.str();
   std::vector<uint8_t> out(text.begin(), text.end());
   for (int i = 0; i < 8; ++i) out.push_back(static_cast<uint8_t>(n >> (8 * i)));
-  appendFloats(out, v.data.data(), v.data.size());
+  appendFloats(out, v.data.data() + slice * static_cast<size_t>(z0), count);
   const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
   out.insert(out.end(), tail.begin(), tail.end());
   return out;
 }
 
+namespace {
+// Copies piece p (its dims at offset z0 of the whole) into v, counting how often each plane is written.
+void placePiece(const volume::Volume& piece, int z0, volume::Volume& v, std::vector<int>& planes,
+                const std::string& name) {
+  if (piece.dims.x != v.dims.x || piece.dims.y != v.dims.y || z0 < 0 || z0 + piece.dims.z > v.dims.z)
+    throw Error(name, "a piece's extent does not fit the WholeExtent (pieces split along z only are read)");
+  const size_t slice = static_cast<size_t>(v.dims.x) * v.dims.y;
+  std::copy(piece.data.begin(), piece.data.end(), v.data.begin() + slice * static_cast<size_t>(z0));
+  for (int z = 0; z < piece.dims.z; ++z) ++planes[z0 + z];
+}
+}  // namespace
+
+volume::Volume readPvti(ByteView bytes, const std::string& path, LoadProgress* p) {
+  const std::string head(reinterpret_cast<const char*>(bytes.data()), std::min<size_t>(bytes.size(), 1 << 20));
+  size_t at = 0;
+  if (attr(tagText(head, "VTKFile", at), "type") != "PImageData") throw Error(path, "not a VTK PImageData file");
+  const std::string image = tagText(head, "PImageData", at);
+  const auto ext = splitWords(attr(image, "WholeExtent"));
+  if (ext.size() != 6) throw Error(path, "PImageData has no WholeExtent of 6 numbers");
+  int e[6];
+  for (int i = 0; i < 6; ++i) e[i] = parseInt(ext[i], path, "WholeExtent");
+  volume::Volume v;
+  v.dims = {e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1};
+  v.data.resize(detail::checkedVoxelCount(v.dims, path));
+  v.geometry = vtiGeometry(image, e, path);
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  std::vector<int> planes(static_cast<size_t>(v.dims.z), 0);
+  for (size_t pos = head.find("<Piece", at); pos != std::string::npos; pos = head.find("<Piece", pos + 6)) {
+    const std::string tag = head.substr(pos, head.find('>', pos) - pos + 1);
+    const auto pe = splitWords(attr(tag, "Extent"));
+    const std::string source = attr(tag, "Source");
+    if (pe.size() != 6 || source.empty()) throw Error(path, "a <Piece> needs an Extent and a Source");
+    if (detail::extensionOf(source) != ".vti") throw Error(path, "piece '" + source + "' is not a .vti file");
+    if (p && p->cancel) throw Error(path, "cancelled");
+    const volume::Volume piece = readVolume(source[0] == '/' ? source : dir + source);
+    placePiece(piece, parseInt(pe[4], path, "Extent") - e[4], v, planes, path + ": " + source);
+    if (p)
+      p->fraction = static_cast<float>(std::count_if(planes.begin(), planes.end(), [](int c) { return c > 0; })) /
+                    static_cast<float>(v.dims.z);
+  }
+  for (int z = 0; z < v.dims.z; ++z)
+    if (planes[z] == 0) throw Error(path, "no piece covers plane z = " + std::to_string(z + e[4]));
+  v.type = "float32";
+  v.arrayName = "values";
+  volume::updateRange(v);
+  return v;
+}
+
 }  // namespace vislab::io::formats
+
+namespace vislab::io {
+
+std::vector<glm::ivec2> pieceExtents(int dimZ, int pieces) {
+  const int cells = dimZ - 1;
+  if (pieces < 1 || pieces > std::max(cells, 1))
+    throw Error("--pieces " + std::to_string(pieces),
+                "must be in 1.." + std::to_string(std::max(cells, 1)) + " (one cell layer at least per piece along z)");
+  std::vector<glm::ivec2> out;
+  for (int k = 0; k < pieces; ++k) out.push_back({k * cells / pieces, (k + 1) * cells / pieces});
+  if (cells == 0) out = {{0, 0}};
+  return out;
+}
+
+void writePvti(const std::string& path, const volume::Volume& v, int pieces) {
+  const auto extents = pieceExtents(v.dims.z, pieces);
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  std::string stem = path.substr(dir.size());
+  stem = stem.substr(0, stem.size() - std::min<size_t>(stem.size(), 5));  // without ".pvti"
+  const volume::Geometry& g = v.geometry;
+  std::ostringstream h;
+  h.precision(9);
+  h << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+       "header_type=\"UInt64\">\n  <PImageData WholeExtent=\"0 "
+    << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " 0 " << v.dims.z - 1 << "\" GhostLevel=\"0\" Origin=\"" << g.origin.x
+    << " " << g.origin.y << " " << g.origin.z << "\" Spacing=\"" << g.spacing.x << " " << g.spacing.y << " "
+    << g.spacing.z << "\" Direction=\"";
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) h << g.direction[c][r] << (r == 2 && c == 2 ? "" : " ");
+  h << "\">\n    <PPointData Scalars=\"values\">\n      <PDataArray type=\"Float32\" Name=\"values\"/>\n"
+       "    </PPointData>\n";
+  for (size_t k = 0; k < extents.size(); ++k) {
+    const std::string source = stem + "_" + std::to_string(k) + ".vti";
+    const auto bytes = formats::writeVti(v, extents[k].x, extents[k].y);
+    writeFileAtomic(dir + source, bytes.data(), bytes.size());
+    h << "    <Piece Extent=\"0 " << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " " << extents[k].x << " " << extents[k].y
+      << "\" Source=\"" << source << "\"/>\n";
+  }
+  h << "  </PImageData>\n</VTKFile>\n";
+  const std::string text = h.str();
+  writeFileAtomic(path, text.data(), text.size());
+}
+
+}  // namespace vislab::io

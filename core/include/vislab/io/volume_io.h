@@ -43,6 +43,14 @@ volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type,
 // others float32). Written through a temporary file and rename.
 void writeVolume(const std::string& path, const volume::Volume& v);
 
+// A ParaView parallel image: `pieces` slabs along z, each its own .vti next to the .pvti (<stem>_<k>.vti), which
+// ParaView's readers spread over MPI ranks. Neighbouring slabs share one plane of points (as VTK's pieces do), so
+// the cells are covered exactly once. readVolume reads .pvti back.
+void writePvti(const std::string& path, const volume::Volume& v, int pieces);
+// The z extents [first, last] of those slabs: the dimZ - 1 cell layers split as evenly as possible; vislab::Error
+// when pieces is outside 1..dimZ - 1.
+std::vector<glm::ivec2> pieceExtents(int dimZ, int pieces);
+
 // Internal helpers shared by the readers (declared here for the tests and fuzzers).
 namespace detail {
 // dims.x * dims.y * dims.z, or an error when a dim is < 1 or the product exceeds 2^31 voxels.

@@ -1,0 +1,136 @@
+#include "paraview_export.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "raycaster_fields.h"
+#include "vislab/io/npy.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/render/camera_spec.h"
+#include "vislab/tf/transfer_function.h"
+#include "vislab/util/error.h"
+
+namespace vislab::app {
+
+namespace {
+using render::Mode;
+using render::ParaViewMode;
+
+std::string num(float x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+// The lab's grey ramps: MIP and average show clamp(v / max), the slicer (v - min) / (max - min); opaque.
+void greyRamp(float lo, float hi, render::ParaViewView& pv) {
+  if (!(hi > lo)) hi = lo + 1.0f;
+  pv.rgbPoints = {lo, 0, 0, 0, hi, 1, 1, 1};
+  pv.opacityPoints = {lo, 1, 0.5, 0, hi, 1, 0.5, 0};
+}
+
+void tfPoints(const RaycasterSettings& rs, const volume::Volume& v, render::ParaViewView& pv) {
+  const tf::TransferFunction1D tf =
+      rs.tfPoints.empty() ? tf::TransferFunction1D::courseDefault(v.maxValue) : tf::TransferFunction1D(rs.tfPoints);
+  for (const auto& p : tf.points()) {
+    pv.rgbPoints.insert(pv.rgbPoints.end(), {p.value, p.rgba.x, p.rgba.y, p.rgba.z});
+    pv.opacityPoints.insert(pv.opacityPoints.end(), {p.value, p.rgba.w, 0.5, 0.0});
+  }
+}
+
+void modeOf(const RaycasterSettings& rs, const volume::Volume& v, render::ParaViewView& pv) {
+  const auto& s = rs.render;
+  switch (s.mode) {
+    case Mode::Slicer:
+      pv.mode = ParaViewMode::Slice;
+      greyRamp(v.minValue, v.maxValue, pv);
+      return;
+    case Mode::Mip:
+    case Mode::Average:
+      pv.mode = s.mode == Mode::Mip ? ParaViewMode::Mip : ParaViewMode::Average;
+      greyRamp(std::min(0.0f, v.minValue), v.maxValue, pv);
+      return;
+    case Mode::Iso:
+      pv.mode = ParaViewMode::Contour;
+      pv.contourValue = std::isnan(s.isoValue) ? 0.5f * (v.minValue + v.maxValue) : s.isoValue;
+      pv.contourColor = s.isoColor;
+      tfPoints(rs, v, pv);
+      return;
+    case Mode::Tf2d:
+      pv.skipped.push_back("the 2D transfer function (Kniss triangles): rendered with the 1D TF");
+      break;
+    case Mode::Mida:
+      pv.skipped.push_back("MIDA (gamma " + num(s.midaGamma) + "): rendered as plain compositing");
+      break;
+    case Mode::Composite:
+      break;
+  }
+  pv.mode = ParaViewMode::Composite;
+  tfPoints(rs, v, pv);
+}
+
+void lightingOf(const render::RenderSettings& s, render::ParaViewView& pv) {
+  pv.shade = s.shading == render::Shading::Phong || s.shading == render::Shading::BlinnPhong;
+  pv.material = s.material;
+  if (s.shading == render::Shading::BlinnPhong)
+    pv.skipped.push_back("Blinn-Phong's half vector: ParaView's Phong terms are used");
+  if (s.shading == render::Shading::Gooch) pv.skipped.push_back("Gooch shading: rendered unshaded");
+  if (pv.shade && !s.lightAtEye) pv.skipped.push_back("the light direction: ParaView's headlight is at the eye");
+  if (s.aoStrength > 0.0f) pv.skipped.push_back("ambient occlusion (strength " + num(s.aoStrength) + ")");
+}
+
+void extrasOf(const render::RenderSettings& s, render::ParaViewView& pv) {
+  if (s.boundaryK > 0.0f) pv.skipped.push_back("boundary enhancement (k_gs " + num(s.boundaryK) + ")");
+  if (s.silhouetteK > 0.0f) pv.skipped.push_back("silhouette enhancement (k_ss " + num(s.silhouetteK) + ")");
+  if (s.depthCueK > 0.0f) pv.skipped.push_back("depth cueing (k_ds " + num(s.depthCueK) + ")");
+  if (s.goochEdge > 0.0f && s.shading == render::Shading::Gooch) pv.skipped.push_back("Gooch silhouette darkening");
+  if (s.cropMin != glm::vec3(0.0f) || s.cropMax != glm::vec3(1.0f)) pv.skipped.push_back("the crop box");
+  if (s.clip) pv.skipped.push_back("the clipping plane");
+  if (!s.opacityCorrection) pv.skipped.push_back("opacity correction off (ParaView always corrects for the step)");
+  if (s.interpolation != volume::Interpolation::Linear)
+    pv.skipped.push_back("the interpolation (" + std::string(volume::interpolationName(s.interpolation)) +
+                         "): ParaView interpolates linearly");
+}
+}  // namespace
+
+render::ParaViewView paraViewViewOf(const RaycasterSettings& rs, const volume::Volume& v, int w, int h) {
+  render::ParaViewView pv;
+  pv.dataFile = "volume.vti";
+  pv.width = w;
+  pv.height = h;
+  modeOf(rs, v, pv);
+  lightingOf(rs.render, pv);
+  extrasOf(rs.render, pv);
+  const auto& g = v.geometry;
+  pv.opacityUnitDistance =
+      rs.render.opacityUnitDistance > 0.0f ? rs.render.opacityUnitDistance : static_cast<float>(g.minSpacing());
+  const render::VolumeCamera cam = volumeCamera(rs, g, v.dims, w, h);
+  pv.camera = render::specOfCamera(cam, h);
+  pv.background = rs.render.background;
+  pv.sliceOrigin = glm::vec3(g.toWorld(0.5 * (glm::dvec3(v.dims) - 1.0)));
+  pv.sliceNormal = -cam.forward;
+  return pv;
+}
+
+render::ParaViewView exportForParaView(const RaycasterSettings& rs, const volume::Volume& v, const ParaViewExport& e) {
+  if (v.empty()) throw Error("paraview-export", "no volume to export");
+  io::pieceExtents(v.dims.z, e.pieces);  // checks the count before anything is written
+  std::error_code ec;
+  std::filesystem::create_directories(e.dir, ec);
+  if (ec) throw Error(e.dir, "cannot create the folder: " + ec.message());
+  render::ParaViewView pv = paraViewViewOf(rs, v, e.width, e.height);
+  pv.madeBy = e.madeBy;
+  const std::string dir = e.dir.empty() || e.dir.back() == '/' ? e.dir : e.dir + "/";
+  if (e.pieces > 1) {
+    pv.dataFile = "volume.pvti";
+    io::writePvti(dir + pv.dataFile, v, e.pieces);
+  } else {
+    io::writeVolume(dir + pv.dataFile, v);
+  }
+  const std::string script = render::paraViewScript(pv);
+  io::writeFileAtomic(dir + "view.py", script.data(), script.size());
+  return pv;
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,25 @@
+#pragma once
+// File > Export for ParaView and `vislab paraview-export`: the volume view's data and a pvbatch script of it.
+#include <string>
+
+#include "state.h"
+#include "vislab/render/paraview_script.h"
+#include "vislab/volume/volume.h"
+
+namespace vislab::app {
+
+// The volume view of rs on v at w x h as ParaView states it: blend mode or filter, the TFs in data units, the
+// camera, background, Phong terms, and the settings ParaView has no counterpart for (view.skipped).
+render::ParaViewView paraViewViewOf(const RaycasterSettings& rs, const volume::Volume& v, int w, int h);
+
+// What to write where: into `dir` (created), volume.vti (pieces 1) or volume.pvti with its pieces, and view.py.
+struct ParaViewExport {
+  std::string dir;
+  int pieces = 1;
+  int width = 512, height = 512;
+  std::string madeBy;  // a comment in the script: the command or session
+};
+// Writes the files; returns the view written (its skipped list is what the user should be told).
+render::ParaViewView exportForParaView(const RaycasterSettings& rs, const volume::Volume& v, const ParaViewExport& e);
+
+}  // namespace vislab::app
