@@ -246,6 +246,9 @@ json viewJson(const ViewSettings& s) {
   writeFields(colormapFields(), s.colormap, cm);
   writeFields(colorMappingFields(), s.colormap.mapping, cm);
   cm["custom"] = json::array({rgb(s.colormap.custom[0]), rgb(s.colormap.custom[1]), rgb(s.colormap.custom[2])});
+  json presetColors = json::array();
+  for (const auto& c : s.colormap.presetColors) presetColors.push_back(rgb(c));
+  cm["preset"] = {{"name", s.colormap.presetName}, {"colors", presetColors}};
   writeFields(heightplotFields(), s.heightplot, hp);
   writeFields(orbitCameraFields(), s.heightplot.camera, cam);
   hp["camera"] = cam;
@@ -295,6 +298,13 @@ void pipelineFrom(const json& j, ViewSettings& s, const std::string& prefix, std
   readFields(colorMappingFields(), cm, prefix + "colormap.", s.colormap.mapping, warnings);
   if (cm.contains("custom") && cm["custom"].is_array())
     for (size_t i = 0; i < 3 && i < cm["custom"].size(); ++i) rgbFrom(cm["custom"][i], s.colormap.custom[i]);
+  const json& preset = sub(cm, "preset");
+  str(preset, "name", s.colormap.presetName);
+  if (preset.contains("colors") && preset["colors"].is_array()) {
+    s.colormap.presetColors.clear();
+    for (size_t i = 0; i < preset["colors"].size() && i < 4096; ++i)
+      rgbFrom(preset["colors"][i], s.colormap.presetColors.emplace_back());
+  }
   const json& hp = sub(j, "heightplot");
   readFields(heightplotFields(), hp, prefix + "heightplot.", s.heightplot, warnings);
   readFields(orbitCameraFields(), sub(hp, "camera"), prefix + "heightplot.camera.", s.heightplot.camera, warnings);
@@ -496,6 +506,12 @@ std::vector<std::string> addRecent(std::vector<std::string> list, const std::str
   list.insert(list.begin(), path);
   if (list.size() > cap) list.resize(cap);
   return list;
+}
+
+std::vector<color::Rgb> colormapTableOf(const ColormapSettings& c) {
+  if (c.kind == color::ColormapKind::Preset && !c.presetColors.empty())
+    return color::resampleTable(c.presetColors, c.numColors);
+  return color::colormapTable(c.kind, c.numColors, c.custom);
 }
 
 std::string sessionToJson(const AppState& s) {

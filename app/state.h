@@ -44,7 +44,13 @@ struct ColormapSettings {
   bool autoRange = true;                                  // follow the field's min/max every frame
   color::Rgb custom[3] = {{0.0f, 0.2f, 0.6f}, {1.0f, 1.0f, 1.0f}, {0.8f, 0.3f, 0.0f}};  // custom 3-colour map
   bool linearFilter = false;  // texture filtering of the 2D view
+  // ColormapKind::Preset: a ParaView preset's name and 256 colours of it (saved in the session, so the session
+  // does not need the preset file).
+  std::string presetName;
+  std::vector<color::Rgb> presetColors;
 };
+// The colours the 2D views use: numColors of the map (of presetColors for ColormapKind::Preset).
+std::vector<color::Rgb> colormapTableOf(const ColormapSettings& c);
 
 // Which field an overlay (isolines) or the height plot uses.
 enum class IsolineSource { Shown, Density, VelocityMagnitude, ForceMagnitude };

@@ -52,6 +52,7 @@ void runColormap(const ColormapOpts& o) {
   if (o.name.empty()) throw Error("colormap", "name a map (turbo, viridis, ...) or give --preset-file F --name N");
   if (o.out.empty()) throw Error("colormap", "--out c.csv|preset.json is required");
   if (o.colors < 2 || o.colors > 256) throw Error("--colors " + std::to_string(o.colors), "must be in 2..256");
+  if (o.name == "preset") throw Error("colormap preset", "give the preset's file and name: --preset-file F --name N");
   const auto table = color::colormapTable(color::colormapFromName(o.name), o.colors);
   if (io::detail::extensionOf(o.out) == ".json") {  // ParaView's preset format, over [0, 1]
     const std::string text = color::presetsToJson({color::presetFromTable("vislab " + o.name, table, 0.0, 1.0)});

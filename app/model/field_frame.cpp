@@ -17,7 +17,7 @@ void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field,
   f.shownRange = field::finiteRange(f.shown);
   f.rangeForced = r.forcedRange.has_value();
   f.mapping = vs.colormap.mapping;
-  f.table = color::colormapTable(vs.colormap.kind, vs.colormap.numColors, vs.colormap.custom);
+  f.table = colormapTableOf(vs.colormap);
   if (r.forcedRange) {
     f.mapping.clampMin = r.forcedRange->min;
     f.mapping.clampMax = r.forcedRange->max;

@@ -1,9 +1,12 @@
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "panels/panels.h"
 #include "view_fields.h"
 #include "widgets/colormap_bar.h"
 #include "widgets/field_widget.h"
+#include "widgets/preset_picker.h"
 
 namespace vislab::app {
 
@@ -11,13 +14,33 @@ namespace {
 void colorEdit(const char* label, color::Rgb& c) {
   ImGui::ColorEdit3(label, &c.r, ImGuiColorEditFlags_NoInputs);
 }
+
+// ParaView presets: one becomes the map (its 256 colours kept in the settings), the map exports as one.
+void presetSection(ColormapSettings& c, PresetBrowser& b, std::string& message) {
+  if (!ImGui::TreeNode("ParaView presets")) return;
+  ImGui::PushID("colormap presets");
+  if (presetPicker(b, "Use as colormap", message)) {
+    const color::Preset& p = b.presets[b.selected];
+    c.kind = color::ColormapKind::Preset;
+    c.presetName = p.name;
+    c.presetColors = color::presetTable(p, 256);
+    if (p.categorical()) c.numColors = std::clamp(static_cast<int>(c.presetColors.size()), 2, 256);
+  }
+  const std::string name = c.kind == color::ColormapKind::Preset ? c.presetName : color::colormapName(c.kind);
+  presetExport(b, "Export map", {color::presetFromTable("vislab " + name, colormapTableOf(c), 0.0, 1.0)}, message);
+  ImGui::PopID();
+  ImGui::TreePop();
+}
 }  // namespace
 
-void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced, field::Range shownRange) {
-  std::string current = color::colormapName(c.kind);
+void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced, field::Range shownRange,
+                       PresetBrowser& presets, std::string& message) {
+  const bool preset = c.kind == color::ColormapKind::Preset;
+  std::string current = preset ? "preset: " + c.presetName : color::colormapName(c.kind);
   if (ImGui::BeginCombo("map", current.c_str())) {
     for (auto k : color::allColormaps()) {
-      const std::string n = color::colormapName(k);
+      if (k == color::ColormapKind::Preset && c.presetColors.empty()) continue;  // until a preset is loaded
+      const std::string n = k == color::ColormapKind::Preset ? "preset: " + c.presetName : color::colormapName(k);
       if (ImGui::Selectable(n.c_str(), k == c.kind)) c.kind = k;
     }
     ImGui::EndCombo();
@@ -66,7 +89,8 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
   }
   colorEdit("NaN", m.nanColor);
   ImGui::Checkbox("smooth (linear) texture filtering", &c.linearFilter);
-  colormapBar(color::colormapTable(c.kind, c.numColors, c.custom), m, ImGui::GetContentRegionAvail().x - 8.0f, 18.0f);
+  presetSection(c, presets, message);
+  colormapBar(colormapTableOf(c), m, ImGui::GetContentRegionAvail().x - 8.0f, 18.0f);
   ImGui::Text("field range: [%.4g, %.4g]", dataRange.min, dataRange.max);
   howItWorks(helpText("Colormap"));
 }

@@ -12,6 +12,7 @@
 #include "vislab/filters/image_metrics.h"
 #include "vislab/glsl/annotations.h"
 #include "vislab/render/ray_trace.h"
+#include "widgets/preset_picker.h"
 
 namespace vislab::app {
 
@@ -32,7 +33,9 @@ void drawPreprocessingPanel(filters::PreprocessOptions& p);
 
 // dataRange: range of the shown field (for the auto button); forced: quantization's [0, L], if any;
 // shownRange: this frame's effective clamp range (shown while auto or forced).
-void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced, field::Range shownRange);
+// ParaView presets (widgets/preset_picker.h) import as the map and the map exports as one.
+void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeForced, field::Range shownRange,
+                       PresetBrowser& presets, std::string& message);
 
 void drawHeightplotPanel(HeightplotSettings& h);
 // What the Isolines panel shows and asks for.
@@ -142,7 +145,9 @@ struct TfEditorState {
   std::vector<TfPreset> presets;
   int selected = -1;  // point edited by the colour picker
 };
-void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message);
+// ParaView presets apply as the TF's colours (and opacities, where the preset has them); the TF exports as one.
+void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, PresetBrowser& presets,
+                               std::string& message);
 void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& message);
 
 // Requests of the ShaderToy panel.

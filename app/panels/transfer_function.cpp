@@ -3,6 +3,7 @@
 
 #include "panels/panels.h"
 #include "vislab/io/npy.h"
+#include "vislab/tf/preset_tf.h"
 #include "vislab/tf/transfer_function.h"
 #include "widgets/tf1d_editor.h"
 #include "widgets/tf2d_editor.h"
@@ -120,7 +121,36 @@ void secondDerivativeProjection(const std::vector<tf::Widget2D>& ws, int selecte
 }
 }  // namespace
 
-void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message) {
+namespace {
+// ParaView presets as the TF over the volume's value range (the opacity kept where the preset has none), and the
+// TF exported as a preset in data units.
+void presetSection(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, PresetBrowser& b,
+                   std::string& message) {
+  if (!ImGui::TreeNode("ParaView presets")) return;
+  ImGui::PushID("tf presets");
+  if (presetPicker(b, "Apply to the TF", message)) {
+    try {
+      const tf::TransferFunction1D current(s.tfPoints);
+      const auto t = tf::tfFromPreset(b.presets[b.selected], info.minValue, info.maxValue, &current);
+      st.undo.push_back(s.tfPoints);
+      s.tfPoints = t.points();
+      message = "applied preset " + b.presets[b.selected].name + " over [" + std::to_string(info.minValue) + ", " +
+                std::to_string(info.maxValue) + "]";
+    } catch (const std::exception& e) {
+      message = std::string("error: ") + e.what();
+    }
+  }
+  helpMarker(
+      "The preset is stretched over the volume's value range, as ParaView applies a preset to the data range. "
+      "Presets without opacity keep the TF's opacity.");
+  presetExport(b, "Export TF", {tf::presetFromTf(tf::TransferFunction1D(s.tfPoints), "vislab TF")}, message);
+  ImGui::PopID();
+  ImGui::TreePop();
+}
+}  // namespace
+
+void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, PresetBrowser& presets,
+                               std::string& message) {
   if (!info.loaded) {
     ImGui::TextDisabled("Load a volume first.");
     return;
@@ -130,6 +160,7 @@ void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfE
   const auto courseDefault = tf::TransferFunction1D::courseDefault(info.maxValue).points();
   if (s.tfPoints.empty()) s.tfPoints = courseDefault;
   transferFunctionPanelBody(s, info, st, message);
+  presetSection(s, info, st, presets, message);
   if (s.tfPoints == courseDefault) s.tfPoints.clear();
 }
 

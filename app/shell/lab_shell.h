@@ -49,6 +49,10 @@ struct Dialogs {
   bool screenshot = false, screenshotViewOnly = false, screenshotPending = false, screenshotDouble = false;
   bool session = false, sessionSave = false;
   std::string sessionPath = "session.json";
+  bool paraview = false;                        // File > Export for ParaView
+  std::string paraviewDir = "paraview_export";  // the folder it writes volume.vti|pvti and view.py into
+  int paraviewPieces = 1;                       // > 1: a .pvti of that many slabs (for MPI ranks)
+  std::string paraviewResult;                   // what the last export wrote and left out
 };
 
 // Frame and simulation rates over half-second windows, for the Simulation panel.
@@ -70,6 +74,7 @@ struct Lab {
   bool cursorValid = false;    // one cursor shared by the 2D view and the height plot
   glm::vec2 cursorCell{0.0f};  // grid cell (fractional) last hovered in either
   TfEditorState tfEditor;
+  PresetBrowser presets;  // the ParaView preset file of the Colormap and Transfer function panels
   ShaderEditorState shaderEditor;
   RawLayout rawLayout;
   VolumeInfo volumeInfo;

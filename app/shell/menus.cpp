@@ -2,7 +2,11 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
+
+#include "paraview_export.h"
 #include "shell/lab_shell.h"
+#include "vislab/util/error.h"
 
 namespace vislab::app {
 
@@ -18,6 +22,7 @@ void drawFileMenu(Lab& lab) {
     ImGui::EndMenu();
   }
   if (ImGui::MenuItem("Save screenshot...")) d.screenshot = true;
+  if (ImGui::MenuItem("Export for ParaView...")) d.paraview = true;
   if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(lab.window, 1);
   ImGui::EndMenu();
 }
@@ -58,6 +63,46 @@ void drawScreenshotDialog(Lab& lab) {
   }
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+// The edited side's volume view as volume.vti (or .pvti) and view.py; the result lines stay in the dialog.
+void exportParaView(Lab& lab) {
+  Dialogs& d = lab.dialogs;
+  const VolumeScene* scene = lab.views(editedSide(lab)).volume().scene();
+  try {
+    if (!scene) throw Error("Export for ParaView", "no volume is loaded yet (open one in the Raycaster panel)");
+    const auto pv = exportForParaView(
+        lab.state().side(editedSide(lab)).raycaster, scene->volume,
+        {d.paraviewDir, d.paraviewPieces, lab.viewSize.x, lab.viewSize.y, "the lab, File > Export for ParaView"});
+    d.paraviewResult = "wrote " + d.paraviewDir + "/" + pv.dataFile + " and view.py\nrun: pvbatch " + d.paraviewDir +
+                       "/view.py --screenshot out.png";
+    for (const auto& k : pv.skipped) d.paraviewResult += "\nnot in ParaView, left out: " + k;
+    lab.model.message = "exported for ParaView: " + d.paraviewDir;
+  } catch (const std::exception& e) {
+    d.paraviewResult = std::string("error: ") + e.what();
+  }
+}
+
+void drawParaViewDialog(Lab& lab) {
+  Dialogs& d = lab.dialogs;
+  if (d.paraview) {
+    ImGui::OpenPopup("Export for ParaView");
+    d.paraview = false;
+    d.paraviewResult.clear();
+  }
+  if (!ImGui::BeginPopupModal("Export for ParaView", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::TextUnformatted("The volume view's data and a pvbatch script of the same view (TFs, camera, mode).");
+  ImGui::InputText("folder", &d.paraviewDir);
+  ImGui::InputInt("pieces", &d.paraviewPieces);
+  d.paraviewPieces = std::max(1, d.paraviewPieces);
+  helpMarker(
+      "1: one volume.vti. N > 1: volume.pvti with N slabs along z, which ParaView spreads over the ranks of "
+      "`mpiexec -n N pvbatch view.py`.");
+  if (ImGui::Button("Export")) exportParaView(lab);
+  ImGui::SameLine();
+  if (ImGui::Button("Close")) ImGui::CloseCurrentPopup();
+  if (!d.paraviewResult.empty()) ImGui::TextWrapped("%s", d.paraviewResult.c_str());
   ImGui::EndPopup();
 }
 
@@ -118,6 +163,7 @@ void drawMenuBar(Lab& lab) {
 void drawDialogs(Lab& lab) {
   drawSessionDialog(lab);
   drawScreenshotDialog(lab);
+  drawParaViewDialog(lab);
   drawShortcuts(lab);
 }
 

@@ -128,7 +128,7 @@ const std::map<std::string, PanelEntry>& panelEntries() {
        {fieldView,
         [](PanelContext& c) {
           drawColormapPanel(c.vs.colormap, c.frame.shownRange, c.frame.rangeForced,
-                            {c.frame.mapping.clampMin, c.frame.mapping.clampMax});
+                            {c.frame.mapping.clampMin, c.frame.mapping.clampMax}, c.lab.presets, c.lab.model.message);
         }}},
       {"Height plot", {never, [](PanelContext& c) { drawHeightplotPanel(c.vs.heightplot); }}},
       {"Isolines", {never, drawIsolines}},
@@ -140,7 +140,8 @@ const std::map<std::string, PanelEntry>& panelEntries() {
       {"Transfer function",
        {volumeView,
         [](PanelContext& c) {
-          drawTransferFunctionPanel(c.vs.raycaster, c.lab.volumeInfo, c.lab.tfEditor, c.lab.model.message);
+          drawTransferFunctionPanel(c.vs.raycaster, c.lab.volumeInfo, c.lab.tfEditor, c.lab.presets,
+                                    c.lab.model.message);
         }}},
       {"2D transfer function",
        {tf2dVolume, [](PanelContext& c) { drawTf2dPanel(c.vs.raycaster, c.lab.volumeInfo, c.lab.model.message); }}},

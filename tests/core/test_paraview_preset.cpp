@@ -3,10 +3,12 @@
 // of every preset it ships is tests/paraview/presets_vs_paraview.py (make test-paraview).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "vislab/color/paraview_preset.h"
+#include "vislab/tf/preset_tf.h"
 #include "vislab/util/error.h"
 
 namespace c = vislab::color;
@@ -140,4 +142,39 @@ TEST_CASE("presets: export and import give the same preset; bad files name the p
   CHECK(why("[]").find("expected a list of presets") != std::string::npos);
   const auto all = c::parsePresets(c::presetsToJson({p, p}), "two");
   CHECK_THROWS_WITH_AS(c::findPreset(all, "nope", "two"), doctest::Contains("has x, x"), vislab::Error);
+}
+
+TEST_CASE("presets as 1D TFs: rescaled to the data range, within 1/255 of the preset's own lookup") {
+  const auto cw = onePreset(R"({"Name": "Cool to Warm", "ColorSpace": "Diverging", "RGBPoints": [0, 0.231372549,
+      0.298039216, 0.752941176, 0.5, 0.865, 0.865, 0.865, 1, 0.705882353, 0.015686275, 0.149019608]})");
+  const vislab::tf::TransferFunction1D ramp({{100.0f, {0, 0, 0, 0.0f}}, {300.0f, {0, 0, 0, 0.5f}}});
+  const auto tf = vislab::tf::tfFromPreset(cw, 100.0f, 300.0f, &ramp);
+  double worst = 0.0;
+  for (int k = 0; k <= 200; ++k) {
+    const float value = 100.0f + static_cast<float>(k);
+    const glm::vec4 got = tf.evaluate(value);
+    const c::Rgb want = c::presetColorAt(cw, (value - 100.0) / 200.0);
+    worst = std::max({worst, double(std::fabs(got.x - want.r)), double(std::fabs(got.y - want.g)),
+                      double(std::fabs(got.z - want.b))});
+    CHECK(got.w == doctest::Approx((value - 100.0f) / 400.0f).epsilon(1e-4));  // the opacity kept from `ramp`
+  }
+  CHECK(worst * 255.0 < 1.0);
+  // Step presets stay steps; their Points give the opacity, rescaled from their own range.
+  const auto st = onePreset(R"({"Name": "s", "ColorSpace": "Step", "RGBPoints": [0, 1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1],
+      "Points": [-1, 0, 0.5, 0, 1, 1, 0.5, 0]})");
+  const auto ts = vislab::tf::tfFromPreset(st, 0.0f, 20.0f);
+  CHECK(ts.evaluate(5.0f) == glm::vec4(0, 1, 0, 0.25f));  // value 5: preset x 0.5 -> green; opacity x -0.5 -> 0.25
+  CHECK(ts.evaluate(15.0f).z == doctest::Approx(1.0f));
+  CHECK(ts.evaluate(15.0f).w == doctest::Approx(0.75f));
+  const auto cat = onePreset(R"({"Name": "cat", "IndexedColors": [1, 0, 0]})");
+  CHECK_THROWS_AS(vislab::tf::tfFromPreset(cat, 0, 1), vislab::Error);
+  // A TF as a preset and back: the same colours and opacities (both interpolate linearly in RGB).
+  const vislab::tf::TransferFunction1D mine(
+      {{0.0f, {0, 0, 1, 0}}, {40.0f, {1, 0.5f, 0, 0.2f}}, {100.0f, {1, 1, 1, 1}}});
+  const auto p = vislab::tf::presetFromTf(mine, "mine");
+  for (float value : {0.0f, 13.0f, 40.0f, 77.0f, 100.0f}) {
+    const c::Rgb col = c::presetColorAt(p, value);
+    CHECK(col.g == doctest::Approx(mine.evaluate(value).y));
+    CHECK(c::presetOpacityAt(p, value) == doctest::Approx(mine.evaluate(value).w));
+  }
 }

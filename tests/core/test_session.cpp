@@ -48,6 +48,27 @@ TEST_CASE("session: round trip keeps every changed setting") {
   CHECK_FALSE(b.a().raycaster.dragCoarseStep);
 }
 
+TEST_CASE("session: a ParaView preset as the colormap keeps its colours, without the preset file") {
+  AppState a;
+  a.a().colormap.kind = vislab::color::ColormapKind::Preset;
+  a.a().colormap.presetName = "Black-Body Radiation";
+  a.a().colormap.presetColors = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0.5f}};
+  a.a().colormap.numColors = 5;
+  AppState b;
+  std::vector<std::string> warnings;
+  sessionFromJson(sessionToJson(a), "s", b, warnings);
+  CHECK(warnings.empty());
+  CHECK(b.a().colormap.kind == vislab::color::ColormapKind::Preset);
+  CHECK(b.a().colormap.presetName == "Black-Body Radiation");
+  REQUIRE(b.a().colormap.presetColors.size() == 3);
+  CHECK(b.a().colormap.presetColors[2].b == 0.5f);
+  const auto table = colormapTableOf(b.a().colormap);  // 5 colours of the 3: halfway points interpolated
+  REQUIRE(table.size() == 5);
+  CHECK(table[1].r == doctest::Approx(0.5f));
+  CHECK(table[3].g == doctest::Approx(0.5f));
+  CHECK(table[3].b == doctest::Approx(0.25f));
+}
+
 TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON throws") {
   AppState s;
   std::vector<std::string> warnings;

@@ -44,7 +44,8 @@ const NamedKind kNames[] = {{ColormapKind::Turbo, "turbo"},
                             {ColormapKind::Viridis, "viridis"},
                             {ColormapKind::Cividis, "cividis"},
                             {ColormapKind::Diverging, "diverging"},
-                            {ColormapKind::Cyclic, "cyclic"}};
+                            {ColormapKind::Cyclic, "cyclic"},
+                            {ColormapKind::Preset, "preset"}};
 }  // namespace
 
 const std::vector<ColormapKind>& allColormaps() {
@@ -57,8 +58,8 @@ const std::vector<ColormapKind>& allColormaps() {
 }
 
 const fields::EnumNames& colormapNames() {
-  static constexpr const char* kNames[] = {"turbo",  "grayscale", "rainbow", "heat",      "blue-yellow",
-                                           "custom", "viridis",   "cividis", "diverging", "cyclic"};
+  static constexpr const char* kNames[] = {"turbo",   "grayscale", "rainbow",   "heat",   "blue-yellow", "custom",
+                                           "viridis", "cividis",   "diverging", "cyclic", "preset"};
   static const fields::EnumNames names{kNames, {}};
   return names;
 }
@@ -104,6 +105,8 @@ Rgb colormapAt(ColormapKind kind, float t, const Rgb custom3[3]) {
       return threeStop({0.230f, 0.299f, 0.754f}, {0.865f, 0.865f, 0.865f}, {0.706f, 0.016f, 0.150f}, t);
     case ColormapKind::Cyclic:
       return tableAt(tables::kTwilightTable, t);
+    case ColormapKind::Preset:  // the table is the lab's (resampleTable); grey without it
+      return {t, t, t};
   }
   return {t, t, t};
 }
@@ -112,6 +115,19 @@ std::vector<Rgb> colormapTable(ColormapKind kind, int numColors, const Rgb custo
   const int n = std::clamp(numColors, 2, 256);
   std::vector<Rgb> out(n);
   for (int k = 0; k < n; ++k) out[k] = colormapAt(kind, static_cast<float>(k) / static_cast<float>(n - 1), custom3);
+  return out;
+}
+
+std::vector<Rgb> resampleTable(const std::vector<Rgb>& table, int numColors) {
+  const int n = std::clamp(numColors, 2, 4096);
+  std::vector<Rgb> out(n);
+  if (table.empty()) return out;
+  const float last = static_cast<float>(table.size() - 1);
+  for (int k = 0; k < n; ++k) {
+    const float p = last * static_cast<float>(k) / static_cast<float>(n - 1);
+    const int i0 = std::min(static_cast<int>(p), std::max(0, static_cast<int>(table.size()) - 2));
+    out[k] = table.size() == 1 ? table[0] : lerp(table[i0], table[i0 + 1], p - static_cast<float>(i0));
+  }
   return out;
 }
 

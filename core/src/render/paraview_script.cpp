@@ -19,7 +19,9 @@ std::string list(const std::vector<double>& v) {
   return out + "]";
 }
 std::string vec(glm::vec3 v) {
-  return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "[%.9g, %.9g, %.9g]", v.x, v.y, v.z);
+  return buf;
 }
 
 std::string header(const ParaViewView& v) {

@@ -14,7 +14,20 @@ struct Rgb {
 };
 
 // The colormaps the lab offers; Turbo first (the course's map).
-enum class ColormapKind { Turbo, Grayscale, Rainbow, Heat, BlueYellow, Custom3, Viridis, Cividis, Diverging, Cyclic };
+// Preset: a table the lab holds (a ParaView preset sampled; ColormapSettings::presetColors), grey here.
+enum class ColormapKind {
+  Turbo,
+  Grayscale,
+  Rainbow,
+  Heat,
+  BlueYellow,
+  Custom3,
+  Viridis,
+  Cividis,
+  Diverging,
+  Cyclic,
+  Preset
+};
 
 // All kinds, in menu order.
 const std::vector<ColormapKind>& allColormaps();
@@ -32,6 +45,9 @@ Rgb colormapAt(ColormapKind kind, float t, const Rgb custom3[3] = nullptr);
 // N colours (2..256, clamped) of a map: colour k samples the map at t_k = k / (N - 1) (docs/conventions.md#colormaps:
 // for Turbo, position k / (N - 1) * 255 of the table, interpolated between the two neighbours).
 std::vector<Rgb> colormapTable(ColormapKind kind, int numColors, const Rgb custom3[3] = nullptr);
+
+// n colours (2..4096) at t_k = k / (n - 1) of a table of evenly spaced colours, interpolated linearly.
+std::vector<Rgb> resampleTable(const std::vector<Rgb>& table, int n);
 
 // The 256-entry Turbo table as published by Google (2019).
 const Rgb* turboTable();
