@@ -1,11 +1,13 @@
-// libFuzzer targets for the text parsers: npy (in memory), TF and TF2D JSON, session JSON, and the GLSL
-// include resolver / annotation parser. VISLAB_FUZZ_KIND picks one.
+// libFuzzer targets for the text parsers: npy (in memory), TF and TF2D JSON, session JSON, ParaView presets, and the
+// GLSL include resolver / annotation parser. VISLAB_FUZZ_KIND picks one.
 #include <string>
 
 #include "state.h"
+#include "vislab/color/paraview_preset.h"
 #include "vislab/glsl/annotations.h"
 #include "vislab/glsl/preprocess.h"
 #include "vislab/io/npy.h"
+#include "vislab/tf/preset_tf.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
 #include "vislab/util/error.h"
@@ -29,6 +31,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::vector<std::string> warnings;
     vislab::app::sessionFromJson(text, "fuzz", s, warnings);
     (void)vislab::app::sessionToJson(s);
+#elif VISLAB_FUZZ_KIND == 4
+    for (const auto& p : vislab::color::parsePresets(text, "fuzz")) {
+      for (double x : {p.lo(), 0.5 * (p.lo() + p.hi()), p.hi(), -1e300, 1e300}) {
+        (void)vislab::color::presetColorAt(p, x);
+        (void)vislab::color::presetOpacityAt(p, x);
+      }
+      (void)vislab::color::presetTable(p, 8);
+      if (!p.categorical()) (void)vislab::tf::tfFromPreset(p, 0.0f, 1.0f);
+      (void)vislab::color::presetsToJson({p});
+    }
 #else
     // The include resolver over a tiny in-memory tree whose files are slices of the input.
     const size_t cut = size / 2;

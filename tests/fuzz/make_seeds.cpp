@@ -26,6 +26,12 @@ int main(int argc, char** argv) {
   };
   text("tf", "seed.json", vislab::tf::tfToJson(vislab::tf::TransferFunction1D::courseDefault(255)));
   text("tf2d", "seed.json", vislab::tf::tf2dToJson(vislab::tf::courseDefault2D()));
+  text(
+      "preset", "seed.json",
+      R"([{"Name": "d", "ColorSpace": "Diverging", "RGBPoints": [0, 0.23, 0.3, 0.75, 0.5, 0.86, 0.86, 0.86, 1, 0.7, 0.02, 0.15],
+  "Points": [0, 0, 0.5, 0, 1, 1, 0.5, 0]}, {"Name": "s", "ColorSpace": "Step", "RGBPoints": [0, 1, 0, 0, 1, 0, 0, 1]},
+  {"Name": "h", "ColorSpace": "HSV", "RGBPoints": [0, 1, 0, 0, 1, 1, 0, 1]},
+  {"Name": "c", "Annotations": ["1", "a", "2", "b"], "IndexedColors": [1, 0, 0, 0, 1, 0], "NanColor": [1, 1, 0]}])");
   text("session", "seed.json", vislab::app::sessionToJson(vislab::app::AppState{}));
   text("glsl", "seed.glsl",
        "#version 330 core\n#include \"lib/b.glsl\"\nuniform float s; // @range 0 1 = 0.5\n#define A // @toggle\nvoid "
