@@ -101,6 +101,9 @@ render::ParaViewView paraViewViewOf(const RaycasterSettings& rs, const volume::V
   pv.height = h;
   modeOf(rs, v, pv);
   lightingOf(rs.render, pv);
+  // The lab's slicer, MIP and average are unlit grey: so are ParaView's.
+  if (pv.mode == ParaViewMode::Slice || pv.mode == ParaViewMode::Mip || pv.mode == ParaViewMode::Average)
+    pv.shade = false;
   extrasOf(rs.render, pv);
   const auto& g = v.geometry;
   pv.opacityUnitDistance =

@@ -154,8 +154,10 @@ TEST_CASE("paraview export: a session's view in world units, its TF as points, a
   CHECK(pv.skipped.size() == 4);
   CHECK(pv.mode == render::ParaViewMode::Composite);
   rs.render.mode = render::Mode::Slicer;
+  rs.render.shading = render::Shading::Phong;
   pv = vislab::app::paraViewViewOf(rs, v, 300, 200);
   CHECK(pv.mode == render::ParaViewMode::Slice);
+  CHECK(!pv.shade);  // the lab's slicer is unlit grey
   CHECK(pv.sliceOrigin.y == doctest::Approx(23.0f));
   CHECK(pv.sliceNormal.y == doctest::Approx(-1.0f));                     // towards the viewer
   CHECK(pv.rgbPoints == std::vector<double>{0, 0, 0, 0, 199, 1, 1, 1});  // the slicer's grey over the value range
