@@ -22,5 +22,9 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord);
 void main() {
   vec4 c = vec4(0.0, 0.0, 0.0, 1.0);
   mainImage(c, gl_FragCoord.xy);
-  vislabFragColor = vec4(c.rgb, 1.0);
+#ifdef VISLAB_KEEP_ALPHA
+  vislabFragColor = c;  // a buffer pass: RGBA as the shader wrote it (ShaderToy's buffers keep alpha)
+#else
+  vislabFragColor = vec4(c.rgb, 1.0);  // the image pass is shown opaque
+#endif
 }

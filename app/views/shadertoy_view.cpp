@@ -42,8 +42,9 @@ void ShadertoyView::setFile(const std::string& path, gl::ShaderWatcher& watcher,
 }
 
 // The prolog with each channel's sampler type: a volume is a sampler3D, everything else a sampler2D.
-std::string ShadertoyView::prologFor(const std::array<ChannelSettings, 4>& channels) const {
+std::string ShadertoyView::prologFor(const std::array<ChannelSettings, 4>& channels, bool buffer) const {
   std::string p = prologBase_;
+  if (buffer) p.insert(p.find('\n') + 1, "#define VISLAB_KEEP_ALPHA\n");  // after #version
   for (int k = 0; k < 4; ++k) {
     if (channels[k].source != ChannelSource::Volume) continue;
     const std::string from = "uniform sampler2D iChannel" + std::to_string(k) + ";";
@@ -285,13 +286,13 @@ bool ShadertoyView::preparePass(int i, const BufferPass& b, int w, int h) {
     pass.program = std::make_unique<gl::Program>(
         std::string("buffer ") + static_cast<char>('A' + i), root_,
         std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, b.file}},
-        prologFor(b.channels));
+        prologFor(b.channels, true));
     if (watcher_)
       watcher_->watch(pass.program.get(), 0.0);
     else
       pass.program->rebuild();
   }
-  pass.program->setProlog(prologFor(b.channels));
+  pass.program->setProlog(prologFor(b.channels, true));
   if (!pass.front) pass.front = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
   if (!pass.back) pass.back = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
   if (pass.front->width() != w || pass.front->height() != h) {  // a new size starts from black

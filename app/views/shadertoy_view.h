@@ -89,7 +89,9 @@ class ShadertoyView : public LabView {
     std::unique_ptr<gl::Program> program;
     std::unique_ptr<gl::Framebuffer> front, back;
   };
-  std::string prologFor(const std::array<ChannelSettings, 4>& channels) const;
+  // The prolog for a pass: each channel's sampler type; buffers keep the alpha their shader writes (ShaderToy's
+  // buffers are RGBA: state kept in alpha), the image pass is opaque.
+  std::string prologFor(const std::array<ChannelSettings, 4>& channels, bool buffer = false) const;
   void setFrameUniforms(const gl::Program& p, int w, int h, float time, float dt, int frame) const;
   void updateMouse(const ViewInput& in, int h);                // ShaderToy's iMouse
   bool preparePass(int i, const BufferPass& b, int w, int h);  // buffer pass i, ready to draw

@@ -293,6 +293,26 @@ TEST_CASE("gui: ShaderToy channels: a feedback buffer counts frames; colormap, v
   CHECK(upperLeft[0] > 200);
 }
 
+TEST_CASE("gui: ShaderToy buffers keep the alpha their shader writes (state in alpha), as the site's RGBA targets") {
+  // Buffer A keeps a counter in alpha: a = previous a + 1/32, rgb 0. After 8 frames a = 8/32 = 0.25; the image
+  // shows it as grey (a forced to 1 would read 1.0 -> 255, never 64).
+  const std::string bufA = tmp("alphaA.glsl"), image = tmp("alphaImage.glsl"), session = tmp("alpha.json");
+  writeText(bufA,
+            "void mainImage(out vec4 c, in vec2 p) {\n"
+            "  c = vec4(0.0, 0.0, 0.0, texture(iChannel0, p / iResolution.xy).a + 1.0 / 32.0);\n}\n");
+  writeText(image, "void mainImage(out vec4 c, in vec2 p) {\n  c = vec4(texture(iChannel0, p / iResolution.xy).a);\n}\n");
+  writeText(session, R"({"view": "shadertoy", "shadertoy": {"file": ")" + image + R"(", "time": 0, "paused": true,
+    "channels": [{"source": "bufferA", "filter": "nearest"}],
+    "buffers": [{"enabled": true, "file": ")" +
+                         bufA + R"(", "channels": [{"source": "bufferA", "filter": "nearest"}]}]}})");
+  const std::string out = tmp("alpha.png");
+  const auto r = runVislab("--session " + session + " --frames 8 --size 640x480 --screenshot-view --screenshot " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+  const int a = pixel(img, img.width / 2, img.height / 2)[0];
+  CHECK((std::abs(a - 64) <= 1 || std::abs(a - 56) <= 1));  // 8/32, or 7/32 when the first frame's size differed
+}
+
 TEST_CASE("gui: a ShaderToy shader that does not compile at start: the window still draws, the error at its line") {
   const std::string broken = tmp("broken.glsl");
   writeText(broken,
