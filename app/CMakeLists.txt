@@ -12,7 +12,7 @@ target_link_libraries(vislab_lab_model PUBLIC vislab_app_state vislab::core)
 file(GLOB VISLAB_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cpp)
 add_library(vislab_gl STATIC ${VISLAB_GL_SOURCES})
 target_include_directories(vislab_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vislab_gl PUBLIC vislab_lab_model vislab_app_state vislab::core vislab::glad glfw OpenGL::GL TBB::tbb)
+target_link_libraries(vislab_gl PUBLIC vislab_lab_model vislab_app_state vislab::core vislab::glad vislab::stb glfw OpenGL::GL TBB::tbb)
 
 file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp

@@ -8,7 +8,8 @@ struct LabOptions {
   std::string session;    // --session FILE.json
   std::string volume;     // --volume PATH|builtin:NAME
   std::string view;       // --view field2d|heightplot|volume|shadertoy
-  std::string shadertoy;  // --shadertoy FILE.glsl
+  std::string shadertoy;  // --shadertoy FILE.glsl | FILE.json (a shadertoy.com export)
+  std::string media;      // --media DIR: the textures a ShaderToy export names (default: media/ next to it)
   int width = 1280;       // --size WxH
   int height = 720;
   int frames = 0;               // --frames N (0: run until closed)

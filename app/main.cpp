@@ -34,7 +34,10 @@ int main(int argc, char** argv) {
   app.add_option("--session", lab.session, "open a session file (JSON)");
   app.add_option("--volume", lab.volume, "volume to load: a file or builtin:NAME");
   app.add_option("--view", lab.view, "main view: field2d | heightplot | volume | shadertoy");
-  app.add_option("--shadertoy", lab.shadertoy, "run this mainImage() shader in the ShaderToy view");
+  app.add_option("--shadertoy", lab.shadertoy,
+                 "run this mainImage() shader in the ShaderToy view, or a shadertoy.com export (.json: every pass)");
+  app.add_option("--media", lab.media,
+                 "where a ShaderToy export's textures are (/media/a/<file> by file name; default: media/ next to it)");
   app.add_option("--size", size, "window size WxH (default 1280x720)");
   app.add_option("--frames", lab.frames, "render N frames, then exit (with --screenshot / --record)");
   app.add_option("--screenshot", lab.screenshot, "after the last frame, save the whole window as PNG");

@@ -32,6 +32,12 @@ void ShaderWatcher::report(const Program& p, bool ok, double now) {
   if (log_.size() > 200) log_.erase(log_.begin(), log_.begin() + 100);
 }
 
+void ShaderWatcher::note(const std::string& source, const std::string& message, double now) {
+  std::cerr << "note: " << source << ": " << message << "\n";
+  log_.push_back({now, source, false, message});
+  if (log_.size() > 200) log_.erase(log_.begin(), log_.begin() + 100);
+}
+
 void ShaderWatcher::watch(Program* p, double now) {
   const bool ok = p->rebuild();
   if (!ok) report(*p, ok, now);

@@ -26,6 +26,8 @@ class ShaderWatcher {
   // Programs whose last build failed (their previous version, if any, still runs).
   std::vector<const Program*> failing() const;
   void report(const Program& p, bool ok, double now);
+  // A line for the log that is no build (an imported shader's unbound input), shown as a warning and on stderr.
+  void note(const std::string& source, const std::string& message, double now);
 
  private:
   struct Watched {

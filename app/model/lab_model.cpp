@@ -1,5 +1,8 @@
 #include "model/lab_model.h"
 
+#include <filesystem>
+#include <string_view>
+
 #include "raycaster_fields.h"
 
 #include <cstdio>
@@ -12,7 +15,19 @@ namespace vislab::app {
 
 FileKind fileKind(const std::string& path) {
   const std::string ext = io::detail::extensionOf(path);
-  if (ext == ".json") return FileKind::Session;
+  if (ext == ".json") {  // a session, or a shadertoy.com export (its shaders have "renderpass" lists)
+    std::error_code ec;
+    if (std::filesystem::file_size(path, ec) < (64u << 20) && !ec) {
+      try {
+        const auto bytes = io::readFileBytes(path);
+        if (std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()).find("\"renderpass\"") !=
+            std::string_view::npos)
+          return FileKind::Shader;
+      } catch (const std::exception&) {  // unreadable: openSession reports it
+      }
+    }
+    return FileKind::Session;
+  }
   if (ext == ".glsl" || ext == ".frag") return FileKind::Shader;
   return FileKind::Volume;
 }

@@ -2,9 +2,11 @@
 #include <algorithm>
 
 #include "model/setting_bindings.h"
+#include "model/shadertoy_import.h"
 #include "raycaster_fields.h"
 #include "shell/lab_shell.h"
 #include "shell/view_registry.h"
+#include "vislab/io/volume_io.h"
 
 namespace vislab::app {
 
@@ -22,6 +24,26 @@ void makeSide(Lab& lab, Side side) {
 }
 
 // A panel, a dropped file, an opened session and undo all just change the settings; this loads what they name.
+namespace {
+// A shadertoy.com export named as the ShaderToy file: its passes written next to it and bound (the settings then
+// name the image pass); what could not be bound goes to the Shader log and the message line. A bad file keeps the
+// shader that was shown.
+void importShadertoyFile(Lab& lab, ShadertoySettings& s, const std::string& shown) {
+  const std::string json = s.file;
+  try {
+    const ShadertoyImport r = importShadertoy(json, lab.opt.media, 0, s);
+    s = r.settings;
+    lab.model.message = "imported " + json + " into " + r.folder + "/";
+    for (const auto& n : r.notes) lab.watcher.note(json, n, lab.labTime);
+    if (!r.notes.empty()) lab.model.message += " (" + std::to_string(r.notes.size()) + " notes in the Shader log)";
+    rememberFile(lab, json);
+  } catch (const std::exception& e) {
+    lab.model.message = std::string("error: ") + e.what();
+    s.file = shown;
+  }
+}
+}  // namespace
+
 void syncFiles(Lab& lab, Side side) {
   SideViews& v = lab.views(side);
   ViewSettings& vs = lab.state().side(side);
@@ -30,6 +52,7 @@ void syncFiles(Lab& lab, Side side) {
     v.loadedVolume = wanted;
     v.volume().requestLoad(vs.raycaster.volume, vs.raycaster.volumeArray);
   }
+  if (io::detail::extensionOf(vs.shadertoy.file) == ".json") importShadertoyFile(lab, vs.shadertoy, v.loadedShader);
   v.shadertoy().setChannels(vs.shadertoy.channels);
   if (v.loadedShader != vs.shadertoy.file) {
     v.loadedShader = vs.shadertoy.file;

@@ -1,5 +1,7 @@
 #include "views/shadertoy_view.h"
 
+#include <stb_image.h>
+
 #include "model/setting_bindings.h"
 
 #include <algorithm>
@@ -9,6 +11,8 @@
 
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/util/error.h"
 
 namespace vislab::app {
 
@@ -54,12 +58,29 @@ std::string ShadertoyView::prologFor(const std::array<ChannelSettings, 4>& chann
   return p;
 }
 
+namespace {
+// PNG by the core's reader; JPEG (most of shadertoy.com's textures) and the other formats stb_image reads.
+io::Image decodeImage(const std::string& path) {
+  const auto bytes = io::readFileBytes(path);
+  if (io::detail::extensionOf(path) == ".png") return io::decodePng(bytes, path);
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h, &n, 4);
+  if (!px) throw Error(path, std::string("cannot decode the image: ") + stbi_failure_reason());
+  io::Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.assign(px, px + static_cast<size_t>(w) * h * 4);
+  stbi_image_free(px);
+  return img;
+}
+}  // namespace
+
 gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
   const std::string key = c.file + (c.vflip ? "|flip" : "|");
   if (auto it = images_.find(key); it != images_.end()) return it->second.get();
   if (imageErrors_.count(key)) return nullptr;
   try {
-    const auto img = io::decodePng(io::readFileBytes(c.file), c.file);
+    const auto img = decodeImage(c.file);
     std::vector<uint8_t> rgba(static_cast<size_t>(img.width) * img.height * 4);
     const size_t row = static_cast<size_t>(img.width) * 4;
     // GL's row 0 is the bottom: with vflip the picture's last row goes first (it appears upright).

@@ -1,6 +1,8 @@
 // The GUI under a display: starts, renders frames, writes a screenshot with the panel column and a view.
 #include <doctest/doctest.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -300,7 +302,8 @@ TEST_CASE("gui: ShaderToy buffers keep the alpha their shader writes (state in a
   writeText(bufA,
             "void mainImage(out vec4 c, in vec2 p) {\n"
             "  c = vec4(0.0, 0.0, 0.0, texture(iChannel0, p / iResolution.xy).a + 1.0 / 32.0);\n}\n");
-  writeText(image, "void mainImage(out vec4 c, in vec2 p) {\n  c = vec4(texture(iChannel0, p / iResolution.xy).a);\n}\n");
+  writeText(image,
+            "void mainImage(out vec4 c, in vec2 p) {\n  c = vec4(texture(iChannel0, p / iResolution.xy).a);\n}\n");
   writeText(session, R"({"view": "shadertoy", "shadertoy": {"file": ")" + image + R"(", "time": 0, "paused": true,
     "channels": [{"source": "bufferA", "filter": "nearest"}],
     "buffers": [{"enabled": true, "file": ")" +
@@ -311,6 +314,64 @@ TEST_CASE("gui: ShaderToy buffers keep the alpha their shader writes (state in a
   const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
   const int a = pixel(img, img.width / 2, img.height / 2)[0];
   CHECK((std::abs(a - 64) <= 1 || std::abs(a - 56) <= 1));  // 8/32, or 7/32 when the first frame's size differed
+}
+
+TEST_CASE("gui: a shadertoy.com export (Common + Buffer A feeding itself + Image) runs as the same passes as files") {
+  const std::string common = "float stepOf() { return 1.0 / 32.0; }\n";
+  const std::string buffer =
+      "void mainImage(out vec4 c, in vec2 p) { c = texture(iChannel0, p / iResolution.xy) + vec4(stepOf()); }\n";
+  const std::string image =
+      "void mainImage(out vec4 c, in vec2 p) { vec2 uv = p / iResolution.xy; c = uv.x < 0.5 ? texture(iChannel0, uv) "
+      ": texture(iChannel1, uv); }\n";
+  auto quote = [](const std::string& code) {  // as JSON text
+    std::string q;
+    for (char ch : code) q += ch == '\n' ? std::string("\\n") : ch == '"' ? std::string("\\\"") : std::string(1, ch);
+    return q;
+  };
+  const std::string dir = tmp("export"), json = dir + "/counter.json";
+  std::filesystem::create_directories(dir + "/media");
+  const uint8_t px[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  vislab::io::writePng(dir + "/media/quad.png", 2, 2, 4, px);
+  writeText(json, R"({"Shader": {"info": {"id": "abcd12", "name": "Counter"}, "renderpass": [
+    {"inputs": [], "outputs": [], "code": ")" +
+                      quote(common) + R"(", "name": "Common", "type": "common"},
+    {"inputs": [{"id": "4dXGR8", "ctype": "buffer", "channel": 0, "sampler": {"filter": "nearest", "wrap": "clamp",
+      "vflip": "true"}}], "outputs": [{"id": "4dXGR8", "channel": 0}], "code": ")" +
+                      quote(buffer) + R"(", "name": "Buffer A", "type": "buffer"},
+    {"inputs": [{"id": "4dXGR8", "ctype": "buffer", "channel": 0, "sampler": {"filter": "nearest", "wrap": "clamp"}},
+      {"id": "XdX3zn", "src": "/media/a/quad.png", "ctype": "texture", "channel": 1,
+       "sampler": {"filter": "nearest", "wrap": "repeat", "vflip": "true"}},
+      {"id": "4dXGRr", "src": "/presets/tex00.jpg", "ctype": "keyboard", "channel": 2}],
+     "outputs": [{"id": "4dfGRr", "channel": 0}], "code": ")" +
+                      quote(image) + R"(", "name": "Image", "type": "image"}]}})");
+  // The same passes by hand: files with Common in front, channels as the export's samplers say.
+  const std::string bufFile = tmp("hand_buffer.glsl"), imageFile = tmp("hand_image.glsl"), session = tmp("hand.json");
+  writeText(bufFile, common + buffer);
+  writeText(imageFile, common + image);
+  writeText(session, R"({"view": "shadertoy", "shadertoy": {"file": ")" + imageFile + R"(", "time": 0,
+    "channels": [{"source": "bufferA", "filter": "nearest"}, {"source": "image", "file": ")" +
+                         dir +
+                         R"(/media/quad.png", "filter": "nearest", "repeat": true, "vflip": true}],
+    "buffers": [{"enabled": true, "file": ")" +
+                         bufFile + R"(", "channels": [{"source": "bufferA", "filter": "nearest"}]}]}})");
+  const std::string a = tmp("export.png"), b = tmp("hand.png");
+  const auto ra = runVislab("--shadertoy " + json +
+                            " --view shadertoy --frames 8 --size 640x480 --screenshot-view "
+                            "--screenshot " +
+                            a);
+  REQUIRE_MESSAGE(ra.code == 0, ra.output);
+  CHECK(ra.output.find("pass Image: iChannel2: keyboard input is not supported yet") != std::string::npos);
+  const auto rb = runVislab("--session " + session + " --frames 8 --size 640x480 --screenshot-view --screenshot " + b);
+  REQUIRE_MESSAGE(rb.code == 0, rb.output);
+  const auto ia = vislab::io::decodePng(vislab::io::readFileBytes(a), a);
+  const auto ib = vislab::io::decodePng(vislab::io::readFileBytes(b), b);
+  REQUIRE(ia.rgba.size() == ib.rgba.size());
+  int worst = 0;
+  for (size_t i = 0; i < ia.rgba.size(); ++i) worst = std::max(worst, std::abs(int(ia.rgba[i]) - int(ib.rgba[i])));
+  CHECK(worst <= 1);
+  const int counted = pixel(ia, ia.width / 4, ia.height / 2)[0];  // the buffer's count: 8/32 (or 7/32)
+  CHECK((std::abs(counted - 64) <= 1 || std::abs(counted - 56) <= 1));
+  CHECK(pixel(ia, 3 * ia.width / 4, ia.height / 4)[1] > 200);  // the texture's top right: green
 }
 
 TEST_CASE("gui: a ShaderToy shader that does not compile at start: the window still draws, the error at its line") {

@@ -1,0 +1,134 @@
+#include "model/shadertoy_import.h"
+
+#include <cctype>
+#include <filesystem>
+
+#include "vislab/glsl/shadertoy_json.h"
+#include "vislab/io/npy.h"
+#include "vislab/io/png.h"
+#include "vislab/util/error.h"
+
+namespace vislab::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string slug(const std::string& name) {
+  std::string s;
+  for (char c : name) s += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
+  return s.empty() ? "pass" : s;
+}
+
+// A 64 x 64 checkerboard of 8-pixel squares: what a missing texture reads.
+std::string checkerboard(const std::string& folder) {
+  const std::string path = folder + "/missing_texture.png";
+  std::vector<uint8_t> px(64 * 64 * 4);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const uint8_t v = ((x / 8 + y / 8) % 2) ? 200 : 60;
+      uint8_t* p = &px[(static_cast<size_t>(y) * 64 + x) * 4];
+      p[0] = p[1] = p[2] = v;
+      p[3] = 255;
+    }
+  io::writePng(path, 64, 64, 4, px.data());
+  return path;
+}
+
+struct Context {
+  const glsl::ShadertoyShader& shader;
+  std::vector<std::string> mediaDirs;
+  std::string folder;
+  std::vector<std::string>& notes;
+};
+
+ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pass, Context& c) {
+  ChannelSettings ch;
+  ch.filter = in.filter == "nearest"  ? ChannelFilter::Nearest
+              : in.filter == "linear" ? ChannelFilter::Linear
+                                      : ChannelFilter::Mipmap;
+  ch.repeat = in.wrap == "repeat";
+  ch.vflip = in.vflip;
+  const std::string where = "pass " + pass + ": iChannel" + std::to_string(in.channel) + ": ";
+  if (in.ctype == "buffer") {
+    int k = glsl::shadertoyBufferIndex(in.id, in.src);
+    for (const auto& p : c.shader.passes)
+      if (k < 0 && p.type == "buffer" && !in.id.empty() && p.outputId == in.id) k = p.buffer;
+    if (k < 0) {
+      c.notes.push_back(where + "a buffer input that names no Buffer A..D (id " + in.id + "): unbound");
+      return ch;
+    }
+    ch.source = static_cast<ChannelSource>(static_cast<int>(ChannelSource::BufferA) + k);
+    return ch;
+  }
+  if (in.ctype == "texture") {
+    const std::string file = fs::path(in.src).filename().string();
+    for (const auto& d : c.mediaDirs)
+      if (!file.empty() && fs::exists(d + "/" + file)) {
+        ch.source = ChannelSource::Image;
+        ch.file = d + "/" + file;
+        return ch;
+      }
+    c.notes.push_back(where + in.src + " is not in the media folder (" + c.mediaDirs.front() + "): a checkerboard");
+    ch.source = ChannelSource::Image;
+    ch.file = checkerboard(c.folder);
+    return ch;
+  }
+  c.notes.push_back(where + (in.ctype.empty() ? "an input" : in.ctype) + " input is not supported yet: unbound");
+  return ch;
+}
+
+std::array<ChannelSettings, 4> channelsOf(const glsl::ShadertoyPass& p, Context& c) {
+  std::array<ChannelSettings, 4> out{};
+  for (const auto& in : p.inputs)
+    if (in.channel >= 0 && in.channel < 4) out[in.channel] = channelOf(in, p.name, c);
+  return out;
+}
+
+std::string writePass(const glsl::ShadertoyPass& p, const glsl::ShadertoyPass* common, const std::string& folder) {
+  const std::string path = folder + "/" + slug(p.name.empty() ? p.type : p.name) + ".glsl";
+  const std::string text = (common ? common->code + "\n" : std::string()) + p.code + "\n";
+  io::writeFileAtomic(path, text.data(), text.size());
+  return path;
+}
+}  // namespace
+
+ShadertoyImport importShadertoy(const std::string& jsonPath, const std::string& mediaDir, int index,
+                                const ShadertoySettings& base) {
+  const auto bytes = io::readFileBytes(jsonPath);
+  const auto shaders = glsl::parseShadertoyJson(std::string(bytes.begin(), bytes.end()), jsonPath);
+  if (index < 0 || index >= static_cast<int>(shaders.size()))
+    throw Error(jsonPath, "has " + std::to_string(shaders.size()) + " shaders; no number " + std::to_string(index));
+  const glsl::ShadertoyShader& sh = shaders[index];
+  ShadertoyImport r;
+  const fs::path json(jsonPath);
+  r.folder = (json.parent_path() / (json.stem().string() + ".passes")).string();
+  std::error_code ec;
+  fs::create_directories(r.folder, ec);
+  if (ec) throw Error(r.folder, "cannot create the folder for the passes: " + ec.message());
+  const std::string dir = json.parent_path().empty() ? "." : json.parent_path().string();
+  Context c{sh, {}, r.folder, r.notes};
+  if (!mediaDir.empty()) c.mediaDirs.push_back(mediaDir);
+  c.mediaDirs.push_back(dir + "/media");
+  c.mediaDirs.push_back(dir);
+  r.settings = base;
+  r.settings.buffers = {};
+  const glsl::ShadertoyPass* common = sh.pass("common");
+  for (const auto& p : sh.passes) {
+    if (p.type == "image") {
+      r.settings.file = writePass(p, common, r.folder);
+      r.settings.channels = channelsOf(p, c);
+    } else if (p.type == "buffer") {
+      BufferPass& b = r.settings.buffers[p.buffer];
+      b.enabled = true;
+      b.file = writePass(p, common, r.folder);
+      b.channels = channelsOf(p, c);
+    } else if (p.type == "sound") {
+      r.notes.push_back("pass " + p.name + ": a sound pass (mainSound) is not played");
+    } else if (p.type == "cubemap") {
+      r.notes.push_back("pass " + p.name + ": cubemap passes are not supported yet: not run");
+    }
+  }
+  return r;
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,25 @@
+#pragma once
+// A shadertoy.com export (JSON) as the lab's passes: the ShaderToy view then runs it like its own files.
+#include <string>
+#include <vector>
+
+#include "state.h"
+
+namespace vislab::app {
+
+struct ShadertoyImport {
+  ShadertoySettings settings;      // file = the image pass, buffers A..D, every pass's channels
+  std::vector<std::string> notes;  // what could not be bound or run, one line each ("pass Image: iChannel1: ...")
+  std::string folder;              // where the passes were written
+};
+
+// Imports shader `index` of the export at jsonPath: each pass's code, with the Common pass before it, is written to
+// <json without extension>.passes/<pass>.glsl (hot reload then works on those files); buffer inputs bind Buffer
+// A..D, texture inputs the file of that name in mediaDir (default: a media/ folder next to the JSON, then the JSON's
+// own folder) or a checkerboard where it is missing; samplers give filter, wrap and vflip. Keyboard, cubemap, sound,
+// video and webcam inputs stay unbound, with a note; a sound pass is not played (a note). `base` gives the rest of the
+// settings (time, uniforms). vislab::Error for a file that is not an export.
+ShadertoyImport importShadertoy(const std::string& jsonPath, const std::string& mediaDir = "", int index = 0,
+                                const ShadertoySettings& base = {});
+
+}  // namespace vislab::app

@@ -1,0 +1,109 @@
+// shadertoy.com's JSON export: parsed, and imported as the lab's passes (files, channels, notes).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "vislab/glsl/shadertoy_json.h"
+#include "vislab/util/error.h"
+
+#ifdef VISLAB_HAVE_APP_STATE
+#include "model/shadertoy_import.h"
+#endif
+
+namespace g = vislab::glsl;
+
+namespace {
+const char* kExport = R"({"Shader": {"info": {"id": "x1", "name": "Two buffers", "username": "me"}, "renderpass": [
+  {"inputs": [], "outputs": [], "code": "#define K 2.0", "name": "Common", "type": "common"},
+  {"inputs": [{"id": "XsXGR8", "ctype": "buffer", "channel": 1, "sampler": {"filter": "linear", "wrap": "repeat",
+    "vflip": "false"}}], "outputs": [{"id": "4dXGR8", "channel": 0}], "code": "void mainImage(out vec4 c, in vec2 p) {}",
+   "name": "Buffer A", "type": "buffer"},
+  {"inputs": [], "outputs": [{"id": "XsXGR8", "channel": 0}], "code": "void mainImage(out vec4 c, in vec2 p) {}",
+   "name": "Buffer B", "type": "buffer"},
+  {"inputs": [{"id": "4dXGR8", "ctype": "buffer", "channel": 0},
+              {"id": "t1", "src": "/media/a/present.png", "ctype": "texture", "channel": 1},
+              {"id": "t2", "src": "/media/a/absent.jpg", "ctype": "texture", "channel": 2},
+              {"id": "k", "src": "/presets/tex00.jpg", "ctype": "keyboard", "channel": 3}],
+   "outputs": [{"id": "4dfGRr", "channel": 0}], "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(K); }",
+   "name": "Image", "type": "image"},
+  {"inputs": [], "outputs": [], "code": "vec2 mainSound(int s, float t) { return vec2(0); }", "name": "Sound",
+   "type": "sound"}]}})";
+std::string why(const std::string& text) {
+  try {
+    g::parseShadertoyJson(text, "x.json");
+  } catch (const vislab::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST_CASE("shadertoy json: passes, inputs, samplers and buffers as the site exports them") {
+  const auto all = g::parseShadertoyJson(kExport, "x.json");
+  REQUIRE(all.size() == 1);
+  const auto& s = all[0];
+  CHECK(s.name == "Two buffers");
+  CHECK(s.author == "me");
+  REQUIRE(s.passes.size() == 5);
+  CHECK(s.passes[1].buffer == 0);
+  CHECK(s.passes[2].buffer == 1);
+  const auto& in = s.passes[1].inputs[0];
+  CHECK(in.channel == 1);
+  CHECK(in.filter == "linear");
+  CHECK(in.wrap == "repeat");
+  CHECK(!in.vflip);  // "false" as a string, as the site writes it
+  CHECK(s.pass("image")->inputs.size() == 4);
+  CHECK(s.pass("cubemap") == nullptr);
+  // A list of shaders and the API's {"Results": [...]}.
+  CHECK(g::parseShadertoyJson("[" + std::string(kExport) + "," + kExport + "]", "l").size() == 2);
+  CHECK(g::parseShadertoyJson(R"({"Shaders": 1, "Results": [)" + std::string(kExport) + "]}", "r").size() == 1);
+  CHECK(g::shadertoyBufferIndex("XdfGR8", "") == 3);
+  CHECK(g::shadertoyBufferIndex("", "/media/previz/buffer02.png") == 2);
+  CHECK(g::shadertoyBufferIndex("zzz", "") == -1);
+  CHECK(why("{").find("x.json: not JSON") == 0);
+  CHECK(why(R"({"Shader": {}})").find("no \"Shader\": {\"renderpass\"") != std::string::npos);
+  CHECK(why(R"({"Shader": {"renderpass": [{"type": "buffer", "name": "Buffer A", "code": ""}]}})")
+            .find("has no image pass") != std::string::npos);
+  CHECK(why(R"({"Shader": {"renderpass": [{"type": "image", "name": "Image"}]}})").find("pass 'Image' has no code") !=
+        std::string::npos);
+  CHECK(why(R"({"Shader": {"renderpass": [{"type": "buffer", "name": "Buffer E", "code": ""}]}})")
+            .find("is not Buffer A..D") != std::string::npos);
+}
+
+#ifdef VISLAB_HAVE_APP_STATE
+TEST_CASE("shadertoy import: passes written with Common first, channels bound, what is missing noted") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "vislab_shadertoy_import";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "media");
+  std::ofstream(dir / "two.json") << kExport;
+  std::ofstream(dir / "media" / "present.png") << "not read here";
+  const auto r = vislab::app::importShadertoy((dir / "two.json").string());
+  CHECK(r.folder == (dir / "two.passes").string());
+  std::ifstream image(r.settings.file);
+  const std::string text((std::istreambuf_iterator<char>(image)), {});
+  CHECK(text.find("#define K 2.0\nvoid mainImage") == 0);  // Common, then the pass
+  using vislab::app::ChannelSource;
+  CHECK(r.settings.buffers[0].enabled);
+  CHECK(r.settings.buffers[1].enabled);
+  CHECK(!r.settings.buffers[2].enabled);
+  CHECK(r.settings.buffers[0].channels[1].source == ChannelSource::BufferB);
+  CHECK(r.settings.buffers[0].channels[1].filter == vislab::app::ChannelFilter::Linear);
+  CHECK(r.settings.buffers[0].channels[1].repeat);
+  CHECK(!r.settings.buffers[0].channels[1].vflip);
+  const auto& ch = r.settings.channels;
+  CHECK(ch[0].source == ChannelSource::BufferA);
+  CHECK(ch[1].source == ChannelSource::Image);
+  CHECK(ch[1].file == (dir / "media" / "present.png").string());
+  CHECK(ch[2].source == ChannelSource::Image);  // the checkerboard
+  CHECK(fs::exists(ch[2].file));
+  CHECK(ch[3].source == ChannelSource::None);
+  REQUIRE(r.notes.size() == 3);
+  CHECK(r.notes[0].find("pass Image: iChannel2: /media/a/absent.jpg is not in the media folder") == 0);
+  CHECK(r.notes[1].find("pass Image: iChannel3: keyboard input is not supported yet") == 0);
+  CHECK(r.notes[2].find("pass Sound: a sound pass (mainSound) is not played") == 0);
+  CHECK_THROWS_AS(vislab::app::importShadertoy((dir / "two.json").string(), "", 1), vislab::Error);
+}
+#endif
