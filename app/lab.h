@@ -9,6 +9,7 @@ struct LabOptions {
   std::string volume;     // --volume PATH|builtin:NAME
   std::string view;       // --view field2d|heightplot|volume|shadertoy
   std::string shadertoy;  // --shadertoy FILE.glsl | FILE.json (a shadertoy.com export)
+  std::string keys;       // --keys "t:code,...": scripted ShaderToy key presses
   std::string media;      // --media DIR: the textures a ShaderToy export names (default: media/ next to it)
   int width = 1280;       // --size WxH
   int height = 720;

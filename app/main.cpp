@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
   app.add_option("--view", lab.view, "main view: field2d | heightplot | volume | shadertoy");
   app.add_option("--shadertoy", lab.shadertoy,
                  "run this mainImage() shader in the ShaderToy view, or a shadertoy.com export (.json: every pass)");
+  app.add_option("--keys", lab.keys,
+                 "scripted ShaderToy keys: time:keycode,... (JavaScript key codes; each event flips the key, the first "
+                 "presses it), e.g. --keys 0.5:32,1.0:32; the window's keys are then not read");
   app.add_option("--media", lab.media,
                  "where a ShaderToy export's textures are (/media/a/<file> by file name; default: media/ next to it)");
   app.add_option("--size", size, "window size WxH (default 1280x720)");

@@ -438,10 +438,11 @@ std::vector<std::string> viewSections(ViewKind v) {
 }
 
 const fields::EnumNames& channelSourceNames() {
-  static constexpr const char* kNames[] = {"none",    "image",   "colormap", "field",  "volume",
-                                           "bufferA", "bufferB", "bufferC",  "bufferD"};
-  static constexpr const char* kLabels[] = {"none",     "image (PNG)", "colormap", "live 2D field", "volume (3D)",
-                                            "Buffer A", "Buffer B",    "Buffer C", "Buffer D"};
+  static constexpr const char* kNames[] = {"none",    "image",   "colormap", "field",   "volume",
+                                           "bufferA", "bufferB", "bufferC",  "bufferD", "keyboard"};
+  static constexpr const char* kLabels[] = {"none",        "image (PNG, JPEG)", "colormap", "live 2D field",
+                                            "volume (3D)", "Buffer A",          "Buffer B", "Buffer C",
+                                            "Buffer D",    "keyboard (256 x 3)"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }

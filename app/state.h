@@ -137,7 +137,7 @@ struct RaycasterSettings {
 };
 
 // What a ShaderToy iChannel reads (ShaderToy's inputs, plus the lab's own data).
-enum class ChannelSource { None, Image, Colormap, Field, Volume, BufferA, BufferB, BufferC, BufferD };
+enum class ChannelSource { None, Image, Colormap, Field, Volume, BufferA, BufferB, BufferC, BufferD, Keyboard };
 enum class ChannelFilter { Nearest, Linear, Mipmap };
 // The names of ChannelSource ("none", "image", ..., "bufferD": sessions and the @iChannel hints) with the
 // panel's labels, and of ChannelFilter.

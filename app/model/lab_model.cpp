@@ -62,6 +62,11 @@ void LabModel::updateFields() {
 void LabModel::advance(double dt) {
   simulate(dt);
   if (!state.a().shadertoy.paused) shadertoyTime += static_cast<float>(dt);
+  keys.beginFrame();
+  if (!keyTrack.empty()) {  // a frame at time t sees the events up to t
+    glsl::applyKeyTrack(keyTrack, keyTrackTime, shadertoyTime, keys);
+    keyTrackTime = shadertoyTime;
+  }
   updateFields();
 }
 

@@ -7,6 +7,7 @@
 
 #include "model/field_frame.h"
 #include "state.h"
+#include "vislab/glsl/keyboard.h"
 #include "vislab/smoke/solver.h"
 #include "vislab/util/history.h"
 
@@ -19,13 +20,17 @@ FileKind fileKind(const std::string& path);
 struct LabModel {
   AppState state;
   smoke::SmokeSolver solver;
-  std::array<FieldFrame, 2> frames;  // this frame's 2D pipeline results, A and B
-  History<std::string> history;      // undo/redo over every settings change (session JSON snapshots)
-  std::string message;               // the last error or notice, for the status line
-  double simAccumulator = 0.0;       // simulation steps owed to the clock
-  long stepsTaken = 0;               // steps since the rate was last read (the shell's frame statistics)
-  float shadertoyTime = 0.0f;        // the ShaderToy clock (iTime), shared by A and B: frame state, set from a
-                                     // session's "time" when one opens and written back when one is saved
+  std::array<FieldFrame, 2> frames;      // this frame's 2D pipeline results, A and B
+  History<std::string> history;          // undo/redo over every settings change (session JSON snapshots)
+  std::string message;                   // the last error or notice, for the status line
+  double simAccumulator = 0.0;           // simulation steps owed to the clock
+  long stepsTaken = 0;                   // steps since the rate was last read (the shell's frame statistics)
+  glsl::KeyboardState keys;              // ShaderToy's keyboard texture, this frame
+  std::vector<glsl::KeyEvent> keyTrack;  // --keys: scripted presses on the ShaderToy clock (then the window's keys
+                                         // are not read)
+  double keyTrackTime = -1.0;            // the clock up to which the track has been applied
+  float shadertoyTime = 0.0f;            // the ShaderToy clock (iTime), shared by A and B: frame state, set from a
+                                         // session's "time" when one opens and written back when one is saved
 
   // One frame of the clock: the simulation's steps for dt seconds, the ShaderToy time, both 2D pipelines.
   void advance(double dt);

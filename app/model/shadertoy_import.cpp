@@ -73,6 +73,11 @@ ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pas
     ch.file = checkerboard(c.folder);
     return ch;
   }
+  if (in.ctype == "keyboard") {
+    ch.source = ChannelSource::Keyboard;
+    ch.filter = ChannelFilter::Nearest;
+    return ch;
+  }
   c.notes.push_back(where + (in.ctype.empty() ? "an input" : in.ctype) + " input is not supported yet: unbound");
   return ch;
 }

@@ -58,6 +58,7 @@ void renderShadertoy(Lab& lab, Side side, const ViewInput& in, int w, int h, flo
   v.volume().poll();  // a volume loaded while another view was shown
   ci.volume = v.volume().scene() ? &v.volume().scene()->volume : nullptr;
   ci.render = &vs.raycaster.render;  // what @setting uniforms follow
+  ci.keyboard = lab.model.keys.texels.data();
   v.shadertoy().render(w, h, lab.model.shadertoyTime, dt, lab.frame, in, vs.shadertoy, ci);
 }
 

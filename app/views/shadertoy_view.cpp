@@ -148,6 +148,12 @@ void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelS
         if (src.front) id = src.front->colorTexture(), size = glm::vec3(src.front->width(), src.front->height(), 1);
         break;
       }
+      case ChannelSource::Keyboard:
+        if (in.keyboard) {
+          keyboardTex_.upload(256, 3, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, in.keyboard);
+          id = keyboardTex_.id(), size = glm::vec3(256, 3, 1);
+        }
+        break;
       case ChannelSource::None:
         break;
     }

@@ -25,6 +25,7 @@ struct ChannelInputs {
   float fieldMin = 0.0f, fieldMax = 1.0f;             // mapped to 0..1 (the colormap's clamp range)
   const volume::Volume* volume = nullptr;             // the loaded volume (a 3D texture, values mapped to 0..1)
   const render::RenderSettings* render = nullptr;     // the side's render settings (@setting uniforms)
+  const uint8_t* keyboard = nullptr;                  // ShaderToy's 256 x 3 keyboard texels (glsl/keyboard.h)
 };
 
 // Runs a ShaderToy-style mainImage(out vec4, in vec2) shader as a fullscreen pass with the ShaderToy
@@ -107,6 +108,7 @@ class ShadertoyView : public LabView {
   std::map<std::string, std::unique_ptr<gl::Texture>> images_;  // PNG channels by path (and flip)
   std::map<std::string, std::string> imageErrors_;
   gl::Texture colormapTex_{GL_TEXTURE_2D}, fieldTex_{GL_TEXTURE_2D}, volumeTex_{GL_TEXTURE_3D};
+  gl::Texture keyboardTex_{GL_TEXTURE_2D};
   const void* uploadedVolume_ = nullptr;
   void drawInspector(const ShadertoySettings& s, int w, int h);  // the shown pass, marked, into shown_
   gl::Framebuffer fbo_{GL_RGBA32F};  // the image pass: float, so NaN and Inf stay visible to the inspector

@@ -1,6 +1,8 @@
 // The GUI under a display: starts, renders frames, writes a screenshot with the panel column and a view.
 #include <doctest/doctest.h>
 
+#include <array>
+
 #include <filesystem>
 
 #include <cmath>
@@ -360,7 +362,7 @@ TEST_CASE("gui: a shadertoy.com export (Common + Buffer A feeding itself + Image
                             "--screenshot " +
                             a);
   REQUIRE_MESSAGE(ra.code == 0, ra.output);
-  CHECK(ra.output.find("pass Image: iChannel2: keyboard input is not supported yet") != std::string::npos);
+  CHECK(ra.output.find("note: ") == std::string::npos);  // every input bound (the keyboard too)
   const auto rb = runVislab("--session " + session + " --frames 8 --size 640x480 --screenshot-view --screenshot " + b);
   REQUIRE_MESSAGE(rb.code == 0, rb.output);
   const auto ia = vislab::io::decodePng(vislab::io::readFileBytes(a), a);
@@ -372,6 +374,34 @@ TEST_CASE("gui: a shadertoy.com export (Common + Buffer A feeding itself + Image
   const int counted = pixel(ia, ia.width / 4, ia.height / 2)[0];  // the buffer's count: 8/32 (or 7/32)
   CHECK((std::abs(counted - 64) <= 1 || std::abs(counted - 56) <= 1));
   CHECK(pixel(ia, 3 * ia.width / 4, ia.height / 4)[1] > 200);  // the texture's top right: green
+}
+
+TEST_CASE("gui: ShaderToy's keyboard texture follows a scripted --keys track (down, pressed this frame, toggled)") {
+  // Key 32 (space): rows 0, 1, 2 of the 256 x 3 texture as red, green, blue.
+  const std::string image = tmp("keys.glsl"), session = tmp("keys.json");
+  writeText(image,
+            "void mainImage(out vec4 c, in vec2 p) {\n"
+            "  c = vec4(texelFetch(iChannel0, ivec2(32, 0), 0).x, texelFetch(iChannel0, ivec2(32, 1), 0).x,\n"
+            "           texelFetch(iChannel0, ivec2(32, 2), 0).x, 1.0);\n}\n");
+  writeText(session, R"({"view": "shadertoy", "shadertoy": {"file": ")" + image + R"(", "time": 0,
+    "channels": [{"source": "keyboard", "filter": "nearest"}]}})");
+  auto rgbAfter = [&](int frames, const std::string& keys) {
+    const std::string out = tmp("keys_" + std::to_string(frames) + ".png");
+    const auto r =
+        runVislab("--session " + session + " --frames " + std::to_string(frames) + " --time-step 0.02 --keys " + keys +
+                  " --size 640x480 --screenshot-view --screenshot " + out);
+    REQUIRE_MESSAGE(r.code == 0, r.output);
+    const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+    const uint8_t* p = pixel(img, img.width / 2, img.height / 2);
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  // Frames at t = 0.02, 0.04, 0.06, ...: the press at 0.05 is seen by the frame at 0.06.
+  CHECK(rgbAfter(2, "0.05:32") == std::array<int, 3>{0, 0, 0});
+  CHECK(rgbAfter(3, "0.05:32") == std::array<int, 3>{255, 255, 255});      // down, pressed now, toggled
+  CHECK(rgbAfter(5, "0.05:32") == std::array<int, 3>{255, 0, 255});        // still down, toggled
+  CHECK(rgbAfter(5, "0.05:32,0.07:32") == std::array<int, 3>{0, 0, 255});  // released at 0.07: up, still toggled
+  CHECK(runVislab("--keys 1:999 --frames 1 --screenshot " + tmp("k.png")).output.find("error: --keys 1:999") !=
+        std::string::npos);
 }
 
 TEST_CASE("gui: a ShaderToy shader that does not compile at start: the window still draws, the error at its line") {

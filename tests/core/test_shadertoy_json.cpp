@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "vislab/glsl/keyboard.h"
 #include "vislab/glsl/shadertoy_json.h"
 #include "vislab/util/error.h"
 
@@ -99,11 +100,49 @@ TEST_CASE("shadertoy import: passes written with Common first, channels bound, w
   CHECK(ch[1].file == (dir / "media" / "present.png").string());
   CHECK(ch[2].source == ChannelSource::Image);  // the checkerboard
   CHECK(fs::exists(ch[2].file));
-  CHECK(ch[3].source == ChannelSource::None);
-  REQUIRE(r.notes.size() == 3);
+  CHECK(ch[3].source == ChannelSource::Keyboard);
+  REQUIRE(r.notes.size() == 2);
   CHECK(r.notes[0].find("pass Image: iChannel2: /media/a/absent.jpg is not in the media folder") == 0);
-  CHECK(r.notes[1].find("pass Image: iChannel3: keyboard input is not supported yet") == 0);
-  CHECK(r.notes[2].find("pass Sound: a sound pass (mainSound) is not played") == 0);
+  CHECK(r.notes[1].find("pass Sound: a sound pass (mainSound) is not played") == 0);
   CHECK_THROWS_AS(vislab::app::importShadertoy((dir / "two.json").string(), "", 1), vislab::Error);
 }
 #endif
+
+TEST_CASE("keyboard: rows down, pressed this frame, toggled; a scripted track flips keys at their times") {
+  g::KeyboardState k;
+  k.set(32, true);  // a press: down, pressed, toggled
+  CHECK(k.texels[32] == 255);
+  CHECK(k.texels[256 + 32] == 255);
+  CHECK(k.texels[512 + 32] == 255);
+  k.beginFrame();  // next frame, still held: pressed clears, the rest stays
+  k.set(32, true);
+  CHECK(k.texels[32] == 255);
+  CHECK(k.texels[256 + 32] == 0);
+  CHECK(k.texels[512 + 32] == 255);
+  k.set(32, false);  // released: up, toggle kept until the next press
+  CHECK(k.texels[32] == 0);
+  CHECK(k.texels[512 + 32] == 255);
+  k.set(32, true);  // the second press toggles back
+  CHECK(k.texels[512 + 32] == 0);
+  k.set(300, true);                                             // outside the texture: ignored
+  const auto track = g::parseKeyTrack("1.0:65,0.5:65,0.5:32");  // sorted by time, ties in order
+  REQUIRE(track.size() == 3);
+  CHECK(track[0].time == 0.5);
+  CHECK(track[0].key == 65);
+  CHECK(track[2].time == 1.0);
+  g::KeyboardState s;
+  g::applyKeyTrack(track, -1.0, 0.4, s);  // nothing yet
+  CHECK(!s.down(65));
+  g::applyKeyTrack(track, 0.4, 0.5, s);  // the frame at 0.5 sees the presses at 0.5
+  CHECK(s.down(65));
+  CHECK(s.down(32));
+  CHECK(s.texels[256 + 65] == 255);
+  s.beginFrame();
+  g::applyKeyTrack(track, 0.5, 1.0, s);  // 65 flips up at 1.0
+  CHECK(!s.down(65));
+  CHECK(s.down(32));
+  CHECK(s.texels[512 + 65] == 255);  // toggled once
+  CHECK_THROWS_WITH_AS(g::parseKeyTrack("0.5:32,x"), doctest::Contains("'x' is not time:keycode"), vislab::Error);
+  CHECK_THROWS_AS(g::parseKeyTrack("0.5:256"), vislab::Error);
+  CHECK_THROWS_AS(g::parseKeyTrack("-1:32"), vislab::Error);
+}

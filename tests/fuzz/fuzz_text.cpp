@@ -6,6 +6,7 @@
 #include "vislab/color/paraview_preset.h"
 #include "vislab/glsl/annotations.h"
 #include "vislab/glsl/preprocess.h"
+#include "vislab/glsl/shadertoy_json.h"
 #include "vislab/io/npy.h"
 #include "vislab/tf/preset_tf.h"
 #include "vislab/tf/transfer_function.h"
@@ -41,6 +42,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (!p.categorical()) (void)vislab::tf::tfFromPreset(p, 0.0f, 1.0f);
       (void)vislab::color::presetsToJson({p});
     }
+#elif VISLAB_FUZZ_KIND == 5
+    for (const auto& sh : vislab::glsl::parseShadertoyJson(text, "fuzz"))
+      for (const auto& p : sh.passes)
+        for (const auto& in : p.inputs) (void)vislab::glsl::shadertoyBufferIndex(in.id, in.src);
 #else
     // The include resolver over a tiny in-memory tree whose files are slices of the input.
     const size_t cut = size / 2;
