@@ -96,6 +96,65 @@ gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
   }
 }
 
+// The texture channel c reads (uploaded when it comes from the lab's data), its target and size; 0 for none.
+GLuint ShadertoyView::channelTexture(const ChannelSettings& c, const ChannelInputs& in, GLenum& target,
+                                     glm::vec3& size) {
+  GLuint id = 0;
+  switch (c.source) {
+    case ChannelSource::Image:
+      if (gl::Texture* t = imageTexture(c)) id = t->id(), size = glm::vec3(t->size().x, t->size().y, 1);
+      break;
+    case ChannelSource::Colormap:
+      if (in.colormap && !in.colormap->empty()) {
+        std::vector<glm::vec4> px;
+        for (const auto& rgb : *in.colormap) px.emplace_back(rgb.r, rgb.g, rgb.b, 1.0f);
+        colormapTex_.upload(static_cast<int>(px.size()), 1, 1, GL_RGBA32F, GL_RGBA, GL_FLOAT, px.data());
+        id = colormapTex_.id(), size = glm::vec3(px.size(), 1, 1);
+      }
+      break;
+    case ChannelSource::Field:
+      if (in.field && !in.field->empty()) {
+        const float span = in.fieldMax > in.fieldMin ? in.fieldMax - in.fieldMin : 1.0f;
+        std::vector<float> v(in.field->data.size());
+        for (size_t i = 0; i < v.size(); ++i) v[i] = (in.field->data[i] - in.fieldMin) / span;
+        fieldTex_.upload(in.field->width, in.field->height, 1, GL_R32F, GL_RED, GL_FLOAT, v.data());
+        id = fieldTex_.id(), size = glm::vec3(in.field->width, in.field->height, 1);
+      }
+      break;
+    case ChannelSource::Volume:
+      target = GL_TEXTURE_3D;
+      if (in.volume && !in.volume->empty()) {
+        if (in.volume != uploadedVolume_ || volumeTex_.size() != in.volume->dims) {
+          const float lo = in.volume->minValue, span = in.volume->maxValue > lo ? in.volume->maxValue - lo : 1.0f;
+          std::vector<float> v(in.volume->data.size());
+          for (size_t i = 0; i < v.size(); ++i) v[i] = (in.volume->data[i] - lo) / span;
+          volumeTex_.upload(in.volume->dims.x, in.volume->dims.y, in.volume->dims.z, GL_R32F, GL_RED, GL_FLOAT,
+                            v.data());
+          uploadedVolume_ = in.volume;
+        }
+        id = volumeTex_.id(), size = glm::vec3(in.volume->dims);
+      }
+      break;
+    case ChannelSource::BufferA:
+    case ChannelSource::BufferB:
+    case ChannelSource::BufferC:
+    case ChannelSource::BufferD: {
+      const Pass& src = passes_[static_cast<int>(c.source) - static_cast<int>(ChannelSource::BufferA)];
+      if (src.front) id = src.front->colorTexture(), size = glm::vec3(src.front->width(), src.front->height(), 1);
+      break;
+    }
+    case ChannelSource::Keyboard:
+      if (in.keyboard) {
+        keyboardTex_.upload(256, 3, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, in.keyboard);
+        id = keyboardTex_.id(), size = glm::vec3(256, 3, 1);
+      }
+      break;
+    case ChannelSource::None:
+      break;
+  }
+  return id;
+}
+
 void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelSettings, 4>& channels,
                                  const ChannelInputs& in) {
   glm::vec3 res[4] = {};
@@ -103,60 +162,8 @@ void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelS
     const ChannelSettings& c = channels[k];
     glActiveTexture(GL_TEXTURE0 + k);  // before any upload: an upload binds to the active unit
     GLenum target = GL_TEXTURE_2D;
-    GLuint id = 0;
     glm::vec3 size(0.0f);
-    switch (c.source) {
-      case ChannelSource::Image:
-        if (gl::Texture* t = imageTexture(c)) id = t->id(), size = glm::vec3(t->size().x, t->size().y, 1);
-        break;
-      case ChannelSource::Colormap:
-        if (in.colormap && !in.colormap->empty()) {
-          std::vector<glm::vec4> px;
-          for (const auto& rgb : *in.colormap) px.emplace_back(rgb.r, rgb.g, rgb.b, 1.0f);
-          colormapTex_.upload(static_cast<int>(px.size()), 1, 1, GL_RGBA32F, GL_RGBA, GL_FLOAT, px.data());
-          id = colormapTex_.id(), size = glm::vec3(px.size(), 1, 1);
-        }
-        break;
-      case ChannelSource::Field:
-        if (in.field && !in.field->empty()) {
-          const float span = in.fieldMax > in.fieldMin ? in.fieldMax - in.fieldMin : 1.0f;
-          std::vector<float> v(in.field->data.size());
-          for (size_t i = 0; i < v.size(); ++i) v[i] = (in.field->data[i] - in.fieldMin) / span;
-          fieldTex_.upload(in.field->width, in.field->height, 1, GL_R32F, GL_RED, GL_FLOAT, v.data());
-          id = fieldTex_.id(), size = glm::vec3(in.field->width, in.field->height, 1);
-        }
-        break;
-      case ChannelSource::Volume:
-        target = GL_TEXTURE_3D;
-        if (in.volume && !in.volume->empty()) {
-          if (in.volume != uploadedVolume_ || volumeTex_.size() != in.volume->dims) {
-            const float lo = in.volume->minValue, span = in.volume->maxValue > lo ? in.volume->maxValue - lo : 1.0f;
-            std::vector<float> v(in.volume->data.size());
-            for (size_t i = 0; i < v.size(); ++i) v[i] = (in.volume->data[i] - lo) / span;
-            volumeTex_.upload(in.volume->dims.x, in.volume->dims.y, in.volume->dims.z, GL_R32F, GL_RED, GL_FLOAT,
-                              v.data());
-            uploadedVolume_ = in.volume;
-          }
-          id = volumeTex_.id(), size = glm::vec3(in.volume->dims);
-        }
-        break;
-      case ChannelSource::BufferA:
-      case ChannelSource::BufferB:
-      case ChannelSource::BufferC:
-      case ChannelSource::BufferD: {
-        const Pass& src = passes_[static_cast<int>(c.source) - static_cast<int>(ChannelSource::BufferA)];
-        if (src.front) id = src.front->colorTexture(), size = glm::vec3(src.front->width(), src.front->height(), 1);
-        break;
-      }
-      case ChannelSource::Keyboard:
-        if (in.keyboard) {
-          keyboardTex_.upload(256, 3, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, in.keyboard);
-          id = keyboardTex_.id(), size = glm::vec3(256, 3, 1);
-        }
-        break;
-      case ChannelSource::None:
-        break;
-    }
+    const GLuint id = channelTexture(c, in, target, size);
     glActiveTexture(GL_TEXTURE0 + k);
     glBindTexture(target, id);
     if (id) {

@@ -92,6 +92,7 @@ class ShadertoyView : public LabView {
   };
   // The prolog for a pass: each channel's sampler type; buffers keep the alpha their shader writes (ShaderToy's
   // buffers are RGBA: state kept in alpha), the image pass is opaque.
+  GLuint channelTexture(const ChannelSettings& c, const ChannelInputs& in, GLenum& target, glm::vec3& size);
   std::string prologFor(const std::array<ChannelSettings, 4>& channels, bool buffer = false) const;
   void setFrameUniforms(const gl::Program& p, int w, int h, float time, float dt, int frame) const;
   void updateMouse(const ViewInput& in, int h);                // ShaderToy's iMouse
