@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "model/shadertoy_import.h"
 #include "shell/lab_shell.h"
 #include "shell/view_registry.h"
 #include "vislab/util/error.h"
@@ -41,6 +42,8 @@ void applyOptions(Lab& lab) {
     if (lab.opt.view.empty()) s.view = ViewKind::ShaderToy;
   }
   if (!lab.opt.volume.empty()) s.a().raycaster.volume = lab.opt.volume;
+  for (int k = 0; k < 4; ++k)
+    if (!lab.opt.ichannel[k].empty()) applyChannelOption(k, lab.opt.ichannel[k], s.a().shadertoy, s.a().raycaster);
   if (!lab.opt.keys.empty()) m.keyTrack = glsl::parseKeyTrack(lab.opt.keys);  // throws: a command-line error
   m.solver.setParams(s.simulation.params);
 }

@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
   app.add_option("--keys", lab.keys,
                  "scripted ShaderToy keys: time:keycode,... (JavaScript key codes; each event flips the key, the first "
                  "presses it), e.g. --keys 0.5:32,1.0:32; the window's keys are then not read");
+  for (int k = 0; k < 4; ++k)
+    app.add_option("--ichannel" + std::to_string(k), lab.ichannel[static_cast<size_t>(k)],
+                   k ? "the same for iChannel" + std::to_string(k)
+                     : "bind the image pass's iChannel0 without a session: texture:IMG, volume:FILE, keyboard, "
+                       "colormap, field, buffer-a:FILE.glsl .. buffer-d:FILE.glsl");
   app.add_option("--media", lab.media,
                  "where a ShaderToy export's textures are (/media/a/<file> by file name; default: media/ next to it)");
   app.add_option("--size", size, "window size WxH (default 1280x720)");

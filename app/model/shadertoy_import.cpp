@@ -137,3 +137,43 @@ ShadertoyImport importShadertoy(const std::string& jsonPath, const std::string& 
 }
 
 }  // namespace vislab::app
+
+namespace vislab::app {
+
+void applyChannelOption(int k, const std::string& spec, ShadertoySettings& s, RaycasterSettings& r) {
+  const std::string what = "--ichannel" + std::to_string(k) + " " + spec;
+  const auto colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon), path = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  ChannelSettings& c = s.channels[static_cast<size_t>(k)];
+  auto needPath = [&] {
+    if (path.empty()) throw Error(what, kind + " needs a file: " + kind + ":PATH");
+  };
+  if (kind == "texture") {
+    needPath();
+    c = {ChannelSource::Image, path};
+  } else if (kind == "volume") {
+    needPath();
+    c = {ChannelSource::Volume};
+    r.volume = path;
+  } else if (kind == "keyboard" || kind == "colormap" || kind == "field") {
+    c = {kind == "keyboard"   ? ChannelSource::Keyboard
+         : kind == "colormap" ? ChannelSource::Colormap
+                              : ChannelSource::Field};
+    if (kind == "keyboard") c.filter = ChannelFilter::Nearest;
+  } else if (kind.size() == 8 && kind.rfind("buffer-", 0) == 0 && kind[7] >= 'a' && kind[7] <= 'd') {
+    needPath();
+    const int b = kind[7] - 'a';
+    BufferPass& pass = s.buffers[static_cast<size_t>(b)];
+    pass.enabled = true;
+    pass.file = path;
+    if (pass.channels[0].source == ChannelSource::None)
+      pass.channels[0] = {static_cast<ChannelSource>(static_cast<int>(ChannelSource::BufferA) + b)};
+    c = {static_cast<ChannelSource>(static_cast<int>(ChannelSource::BufferA) + b)};
+  } else if (kind == "audio" || kind == "cubemap") {
+    throw Error(what, kind + " inputs are not supported yet (texture, volume, keyboard, colormap, field, buffer-a..d)");
+  } else {
+    throw Error(what, "unknown kind '" + kind + "': texture, volume, keyboard, colormap, field or buffer-a..buffer-d");
+  }
+}
+
+}  // namespace vislab::app

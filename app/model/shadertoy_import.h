@@ -23,3 +23,13 @@ ShadertoyImport importShadertoy(const std::string& jsonPath, const std::string& 
                                 const ShadertoySettings& base = {});
 
 }  // namespace vislab::app
+
+namespace vislab::app {
+
+// --ichannelN KIND[:PATH] on the image pass's channel k: texture:IMG (PNG, JPEG), volume:FILE (also the volume the
+// lab loads), keyboard, colormap, field, buffer-a..buffer-d:FILE.glsl (that buffer's mainImage, enabled; it reads its
+// own previous frame on iChannel0 unless it binds something there). vislab::Error("--ichannelN SPEC", why) otherwise;
+// audio and cubemap inputs say they are not supported yet.
+void applyChannelOption(int k, const std::string& spec, ShadertoySettings& s, RaycasterSettings& r);
+
+}  // namespace vislab::app

@@ -58,8 +58,11 @@ TEST_CASE("shadertoy json: passes, inputs, samplers and buffers as the site expo
   CHECK(s.pass("image")->inputs.size() == 4);
   CHECK(s.pass("cubemap") == nullptr);
   // A list of shaders and the API's {"Results": [...]}.
-  CHECK(g::parseShadertoyJson("[" + std::string(kExport) + "," + kExport + "]", "l").size() == 2);
-  CHECK(g::parseShadertoyJson(R"({"Shaders": 1, "Results": [)" + std::string(kExport) + "]}", "r").size() == 1);
+  std::string list = "[", results = R"({"Shaders": 1, "Results": [)";
+  list.append(kExport).append(",").append(kExport).append("]");
+  results.append(kExport).append("]}");
+  CHECK(g::parseShadertoyJson(list, "l").size() == 2);
+  CHECK(g::parseShadertoyJson(results, "r").size() == 1);
   CHECK(g::shadertoyBufferIndex("XdfGR8", "") == 3);
   CHECK(g::shadertoyBufferIndex("", "/media/previz/buffer02.png") == 2);
   CHECK(g::shadertoyBufferIndex("zzz", "") == -1);
@@ -105,6 +108,37 @@ TEST_CASE("shadertoy import: passes written with Common first, channels bound, w
   CHECK(r.notes[0].find("pass Image: iChannel2: /media/a/absent.jpg is not in the media folder") == 0);
   CHECK(r.notes[1].find("pass Sound: a sound pass (mainSound) is not played") == 0);
   CHECK_THROWS_AS(vislab::app::importShadertoy((dir / "two.json").string(), "", 1), vislab::Error);
+}
+
+TEST_CASE("--ichannelN: the image pass's channels without a session") {
+  using vislab::app::ChannelSource;
+  vislab::app::ShadertoySettings s;
+  vislab::app::RaycasterSettings r;
+  vislab::app::applyChannelOption(0, "texture:a.png", s, r);
+  CHECK(s.channels[0].source == ChannelSource::Image);
+  CHECK(s.channels[0].file == "a.png");
+  vislab::app::applyChannelOption(1, "volume:/data/head.nii.gz", s, r);
+  CHECK(s.channels[1].source == ChannelSource::Volume);
+  CHECK(r.volume == "/data/head.nii.gz");
+  vislab::app::applyChannelOption(2, "buffer-c:feedback.glsl", s, r);
+  CHECK(s.channels[2].source == ChannelSource::BufferC);
+  CHECK(s.buffers[2].enabled);
+  CHECK(s.buffers[2].file == "feedback.glsl");
+  CHECK(s.buffers[2].channels[0].source == ChannelSource::BufferC);  // its own previous frame
+  vislab::app::applyChannelOption(3, "keyboard", s, r);
+  CHECK(s.channels[3].source == ChannelSource::Keyboard);
+  auto why = [&](const std::string& spec) {
+    try {
+      vislab::app::applyChannelOption(0, spec, s, r);
+    } catch (const vislab::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(why("texture").find("--ichannel0 texture: texture needs a file") == 0);
+  CHECK(why("audio:song.wav").find("not supported yet") != std::string::npos);
+  CHECK(why("webcam").find("unknown kind 'webcam'") != std::string::npos);
+  CHECK(why("buffer-e:x.glsl").find("unknown kind") != std::string::npos);
 }
 #endif
 
