@@ -23,17 +23,8 @@ std::string findShaderRoot(const char* argv0) {
   return exe.parent_path().parent_path().string();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "vislab: a lab for scientific visualization (smoke, colormaps, isolines, volumes, shaders).\n"
-      "Without a subcommand it opens the lab window."};
-  vislab::app::LabOptions lab;
-  std::string size;
-  app.add_option("--session", lab.session, "open a session file (JSON)");
-  app.add_option("--volume", lab.volume, "volume to load: a file or builtin:NAME");
-  app.add_option("--view", lab.view, "main view: field2d | heightplot | volume | shadertoy");
+// The ShaderToy view's options: the shader or export, scripted keys, channels, media.
+void addShadertoyOptions(CLI::App& app, vislab::app::LabOptions& lab) {
   app.add_option("--shadertoy", lab.shadertoy,
                  "run this mainImage() shader in the ShaderToy view, or a shadertoy.com export (.json: every pass)");
   app.add_option("--keys", lab.keys,
@@ -46,6 +37,20 @@ int main(int argc, char** argv) {
                        "colormap, field, buffer-a:FILE.glsl .. buffer-d:FILE.glsl");
   app.add_option("--media", lab.media,
                  "where a ShaderToy export's textures are (/media/a/<file> by file name; default: media/ next to it)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "vislab: a lab for scientific visualization (smoke, colormaps, isolines, volumes, shaders).\n"
+      "Without a subcommand it opens the lab window."};
+  vislab::app::LabOptions lab;
+  std::string size;
+  app.add_option("--session", lab.session, "open a session file (JSON)");
+  app.add_option("--volume", lab.volume, "volume to load: a file or builtin:NAME");
+  app.add_option("--view", lab.view, "main view: field2d | heightplot | volume | shadertoy");
+  addShadertoyOptions(app, lab);
   app.add_option("--size", size, "window size WxH (default 1280x720)");
   app.add_option("--frames", lab.frames, "render N frames, then exit (with --screenshot / --record)");
   app.add_option("--screenshot", lab.screenshot, "after the last frame, save the whole window as PNG");
