@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
   vislab::cli::addStreamlinesCommand(app, run);
   vislab::cli::addLicCommand(app, run);
   vislab::cli::addParaViewExportCommand(app, run);
+  vislab::cli::addShadertoyCheckCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -24,6 +24,7 @@ void addCompareCommand(CLI::App& app, Runner& run);
 void addStreamlinesCommand(CLI::App& app, Runner& run);
 void addLicCommand(CLI::App& app, Runner& run);
 void addParaViewExportCommand(CLI::App& app, Runner& run);
+void addShadertoyCheckCommand(CLI::App& app, Runner& run);
 
 // The options every volume-reading subcommand takes: --spacing X,Y,Z, --origin X,Y,Z (for .npy and raw, which
 // have none; they replace a file's own) and --array NAME (legacy .vtk files with several arrays).

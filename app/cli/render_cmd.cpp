@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/field_options.h"
+#include "cli/hidden_context.h"
 #include "gl/gl.h"
 #include "raycaster_fields.h"
 #include "state.h"
@@ -28,32 +29,6 @@
 #include "vislab/volume/dilated_max.h"
 
 namespace vislab::cli {
-
-namespace {
-// A hidden window, only for its OpenGL 3.3 context (the GPU backend).
-struct HiddenContext {
-  GLFWwindow* window = nullptr;
-  HiddenContext() {
-    if (!glfwInit()) throw Error("--backend gpu", "no OpenGL context (no display: run under xvfb-run or set DISPLAY)");
-    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GL_TRUE);
-    window = glfwCreateWindow(64, 64, "vislab render", nullptr, nullptr);
-    if (!window) {
-      glfwTerminate();
-      throw Error("--backend gpu", "cannot create an OpenGL 3.3 core context");
-    }
-    glfwMakeContextCurrent(window);
-    if (!gladLoadGL(glfwGetProcAddress)) throw Error("--backend gpu", "cannot load OpenGL functions");
-  }
-  ~HiddenContext() {
-    glfwDestroyWindow(window);
-    glfwTerminate();
-  }
-};
-}  // namespace
 
 namespace {
 // What `vislab render` was given besides the settings tables' options.
@@ -197,7 +172,7 @@ struct GpuTrace {
 
 render::Image renderOnGpu(const SceneData& d, const render::RenderSettings& s, const render::VolumeCamera& cam, int w,
                           int h, int repeat, const GpuTrace& trace) {
-  HiddenContext ctx;
+  HiddenContext ctx("--backend gpu");
   char* root = std::getenv("VISLAB_ROOT");
   app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);
   if (!gpu.program().rebuild()) throw Error("shaders/raycast.frag", gpu.program().error());

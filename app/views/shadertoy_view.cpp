@@ -260,6 +260,18 @@ ShadertoyView::InvalidCounts countInvalid(const gl::Framebuffer& f) {
 }
 }  // namespace
 
+size_t ShadertoyView::nonFinitePixels(const ShadertoySettings& s) const {
+  InvalidCounts c = countInvalid(fbo_);
+  size_t n = c.nan + c.inf;
+  for (int i = 0; i < 4; ++i)
+    if (s.buffers[i].enabled && passes_[i].front) {
+      c = countInvalid(*passes_[i].front);
+      n += c.nan + c.inf;
+    }
+  gl::Framebuffer::unbind();
+  return n;
+}
+
 void ShadertoyView::drawInspector(const ShadertoySettings& s, int w, int h) {
   const int k = std::clamp(s.shownPass, 0, 4);
   const gl::Framebuffer* src = k == 0 ? &fbo_ : passes_[k - 1].front.get();

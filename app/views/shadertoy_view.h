@@ -75,6 +75,8 @@ class ShadertoyView : public LabView {
     size_t nan = 0, inf = 0, below = 0, above = 0;
   };
   const InvalidCounts& invalidCounts() const { return counts_; }
+  // NaN or Inf pixels in the last frame of the image pass and every enabled buffer, together (reads them back).
+  size_t nonFinitePixels(const ShadertoySettings& s) const;
   // The source the compiler gets (the lab's prolog, the shader, its includes), for "show generated source".
   std::string generatedSource() const;
   const gl::Framebuffer& target() const { return fbo_; }
@@ -90,9 +92,9 @@ class ShadertoyView : public LabView {
     std::unique_ptr<gl::Program> program;
     std::unique_ptr<gl::Framebuffer> front, back;
   };
+  GLuint channelTexture(const ChannelSettings& c, const ChannelInputs& in, GLenum& target, glm::vec3& size);
   // The prolog for a pass: each channel's sampler type; buffers keep the alpha their shader writes (ShaderToy's
   // buffers are RGBA: state kept in alpha), the image pass is opaque.
-  GLuint channelTexture(const ChannelSettings& c, const ChannelInputs& in, GLenum& target, glm::vec3& size);
   std::string prologFor(const std::array<ChannelSettings, 4>& channels, bool buffer = false) const;
   void setFrameUniforms(const gl::Program& p, int w, int h, float time, float dt, int frame) const;
   void updateMouse(const ViewInput& in, int h);                // ShaderToy's iMouse

@@ -404,6 +404,25 @@ TEST_CASE("gui: ShaderToy's keyboard texture follows a scripted --keys track (do
         std::string::npos);
 }
 
+TEST_CASE("shadertoy-check: a broken shader with its line, a NaN shader, a good one; JSON; non-zero exit") {
+  const std::string dir = tmp("check");
+  std::filesystem::create_directories(dir);
+  writeText(dir + "/broken.glsl", "void mainImage(out vec4 c, in vec2 p) {\n  c = vec4(p, nothing, 1.0);\n}\n");
+  writeText(dir + "/nan.glsl",
+            "void mainImage(out vec4 c, in vec2 p) { c = vec4(sqrt(-1.0 - p.x), 0.0, 0.0, 1.0); }\n");
+  writeText(dir + "/good.glsl", "void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.0, 1.0); }\n");
+  const auto r = runVislab("shadertoy-check " + dir + " --frames 3 --size 64x48 --json");
+  CHECK(r.code == 1);
+  CHECK(r.output.find("\"" + dir + "/broken.glsl:2: error:") != std::string::npos);  // the error at its line
+  const size_t nan = r.output.find("\"file\": \"" + dir + "/nan.glsl\"");
+  REQUIRE(nan != std::string::npos);
+  CHECK(r.output.find("\"nan_frames\": 3", nan) != std::string::npos);  // every frame of it
+  CHECK(r.output.find("error: shadertoy-check: 2 of 3 failed") != std::string::npos);
+  const auto good = runVislab("shadertoy-check " + dir + "/good.glsl --frames 2");
+  CHECK(good.code == 0);
+  CHECK(good.output.find("ok   " + dir + "/good.glsl: 1 pass, compiled, 0 frames with NaN/Inf") != std::string::npos);
+}
+
 TEST_CASE("gui: a ShaderToy shader that does not compile at start: the window still draws, the error at its line") {
   const std::string broken = tmp("broken.glsl");
   writeText(broken,
