@@ -438,11 +438,11 @@ std::vector<std::string> viewSections(ViewKind v) {
 }
 
 const fields::EnumNames& channelSourceNames() {
-  static constexpr const char* kNames[] = {"none",    "image",   "colormap", "field",   "volume",
-                                           "bufferA", "bufferB", "bufferC",  "bufferD", "keyboard"};
-  static constexpr const char* kLabels[] = {"none",        "image (PNG, JPEG)", "colormap", "live 2D field",
-                                            "volume (3D)", "Buffer A",          "Buffer B", "Buffer C",
-                                            "Buffer D",    "keyboard (256 x 3)"};
+  static constexpr const char* kNames[] = {"none",    "image",   "colormap", "field",    "volume", "bufferA",
+                                           "bufferB", "bufferC", "bufferD",  "keyboard", "audio"};
+  static constexpr const char* kLabels[] = {
+      "none",     "image (PNG, JPEG)", "colormap", "live 2D field",      "volume (3D)",         "Buffer A",
+      "Buffer B", "Buffer C",          "Buffer D", "keyboard (256 x 3)", "audio (WAV: 512 x 2)"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }

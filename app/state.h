@@ -137,7 +137,7 @@ struct RaycasterSettings {
 };
 
 // What a ShaderToy iChannel reads (ShaderToy's inputs, plus the lab's own data).
-enum class ChannelSource { None, Image, Colormap, Field, Volume, BufferA, BufferB, BufferC, BufferD, Keyboard };
+enum class ChannelSource { None, Image, Colormap, Field, Volume, BufferA, BufferB, BufferC, BufferD, Keyboard, Audio };
 enum class ChannelFilter { Nearest, Linear, Mipmap };
 // The names of ChannelSource ("none", "image", ..., "bufferD": sessions and the @iChannel hints) with the
 // panel's labels, and of ChannelFilter.
@@ -148,7 +148,7 @@ bool channelSourceFromName(const std::string& name, ChannelSource& out);
 // One iChannel with ShaderToy's sampler settings.
 struct ChannelSettings {
   ChannelSource source = ChannelSource::None;
-  std::string file;                              // the PNG of ChannelSource::Image
+  std::string file;                              // the PNG / JPEG of Image, the WAV of Audio
   ChannelFilter filter = ChannelFilter::Linear;  // ShaderToy's filter
   bool repeat = false;                           // wrap: repeat, or clamp to the edge
   bool vflip = true;                             // images: row 0 at the bottom (ShaderToy's default)

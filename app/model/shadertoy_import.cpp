@@ -6,6 +6,7 @@
 #include "vislab/glsl/shadertoy_json.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
+#include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
 
 namespace vislab::app {
@@ -71,6 +72,20 @@ ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pas
     c.notes.push_back(where + in.src + " is not in the media folder (" + c.mediaDirs.front() + "): a checkerboard");
     ch.source = ChannelSource::Image;
     ch.file = checkerboard(c.folder);
+    return ch;
+  }
+  if (in.ctype == "music" || in.ctype == "musicstream" || in.ctype == "mic") {
+    const fs::path file = fs::path(in.src).filename();
+    fs::path wav = file;
+    wav.replace_extension(".wav");  // a WAV of the same name (the site's music is MP3 / OGG)
+    for (const auto& d : c.mediaDirs)
+      for (const auto& f : {file, wav})
+        if (!f.empty() && io::detail::extensionOf(f.string()) == ".wav" && fs::exists(d + "/" + f.string()))
+          return {ChannelSource::Audio, d + "/" + f.string(), ChannelFilter::Nearest};
+    c.notes.push_back(where + in.ctype + " input " + (in.src.empty() ? "" : in.src + " ") +
+                      "has no WAV in the media folder: convert it (ffmpeg -i x.mp3 x.wav) or bind one with "
+                      "--ichannel" +
+                      std::to_string(in.channel) + " audio:FILE.wav; unbound");
     return ch;
   }
   if (in.ctype == "keyboard") {
@@ -169,10 +184,17 @@ void applyChannelOption(int k, const std::string& spec, ShadertoySettings& s, Ra
     if (pass.channels[0].source == ChannelSource::None)
       pass.channels[0] = {static_cast<ChannelSource>(static_cast<int>(ChannelSource::BufferA) + b)};
     c = {static_cast<ChannelSource>(static_cast<int>(ChannelSource::BufferA) + b)};
-  } else if (kind == "audio" || kind == "cubemap") {
-    throw Error(what, kind + " inputs are not supported yet (texture, volume, keyboard, colormap, field, buffer-a..d)");
+  } else if (kind == "audio") {
+    needPath();
+    c = {ChannelSource::Audio, path};
+    c.filter = ChannelFilter::Nearest;
+  } else if (kind == "cubemap") {
+    throw Error(what,
+                "cubemap inputs are not supported yet (texture, volume, keyboard, audio, colormap, field, "
+                "buffer-a..d)");
   } else {
-    throw Error(what, "unknown kind '" + kind + "': texture, volume, keyboard, colormap, field or buffer-a..buffer-d");
+    throw Error(what,
+                "unknown kind '" + kind + "': texture, volume, keyboard, audio, colormap, field or buffer-a..buffer-d");
   }
 }
 

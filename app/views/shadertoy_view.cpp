@@ -75,6 +75,17 @@ io::Image decodeImage(const std::string& path) {
 }
 }  // namespace
 
+const audio::Sound* ShadertoyView::soundOf(const std::string& path) {
+  if (auto it = sounds_.find(path); it != sounds_.end()) return &it->second;
+  if (imageErrors_.count(path)) return nullptr;
+  try {
+    return &(sounds_[path] = audio::readWav(path));
+  } catch (const std::exception& e) {
+    imageErrors_[path] = e.what();  // reported with the channels' other problems
+    return nullptr;
+  }
+}
+
 gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
   const std::string key = c.file + (c.vflip ? "|flip" : "|");
   if (auto it = images_.find(key); it != images_.end()) return it->second.get();
@@ -147,6 +158,13 @@ GLuint ShadertoyView::channelTexture(const ChannelSettings& c, const ChannelInpu
       if (in.keyboard) {
         keyboardTex_.upload(256, 3, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, in.keyboard);
         id = keyboardTex_.id(), size = glm::vec3(256, 3, 1);
+      }
+      break;
+    case ChannelSource::Audio:
+      if (const audio::Sound* sound = soundOf(c.file)) {  // spectrum and waveform at this frame's time
+        const auto texels = audio::musicTexture(*sound, frameTime_);
+        audioTex_.upload(512, 2, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, texels.data());
+        id = audioTex_.id(), size = glm::vec3(512, 2, 1);
       }
       break;
     case ChannelSource::None:
@@ -383,6 +401,7 @@ void ShadertoyView::setAnnotatedUniforms(const gl::Program& P, const ShadertoySe
 void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in,
                            const ShadertoySettings& s, const ChannelInputs& inputs) {
   updateMouse(in, h);
+  frameTime_ = time;
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   // Buffer A..D in order: a buffer reads the others' latest output (this frame's for those already drawn)

@@ -12,6 +12,7 @@
 #include "gl/texture.h"
 #include "state.h"
 #include "views/view.h"
+#include "vislab/audio/music_texture.h"
 #include "vislab/glsl/annotations.h"
 #include "vislab/render/settings.h"
 #include "vislab/volume/volume.h"
@@ -111,7 +112,10 @@ class ShadertoyView : public LabView {
   std::map<std::string, std::unique_ptr<gl::Texture>> images_;  // PNG channels by path (and flip)
   std::map<std::string, std::string> imageErrors_;
   gl::Texture colormapTex_{GL_TEXTURE_2D}, fieldTex_{GL_TEXTURE_2D}, volumeTex_{GL_TEXTURE_3D};
-  gl::Texture keyboardTex_{GL_TEXTURE_2D};
+  gl::Texture keyboardTex_{GL_TEXTURE_2D}, audioTex_{GL_TEXTURE_2D};
+  std::map<std::string, audio::Sound> sounds_;  // decoded sound files of Audio channels
+  float frameTime_ = 0.0f;                      // the time of the frame being rendered (Audio channels)
+  const audio::Sound* soundOf(const std::string& path);
   const void* uploadedVolume_ = nullptr;
   void drawInspector(const ShadertoySettings& s, int w, int h);  // the shown pass, marked, into shown_
   gl::Framebuffer fbo_{GL_RGBA32F};  // the image pass: float, so NaN and Inf stay visible to the inspector
