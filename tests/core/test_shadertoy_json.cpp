@@ -136,7 +136,9 @@ TEST_CASE("--ichannelN: the image pass's channels without a session") {
     return std::string("no error");
   };
   CHECK(why("texture").find("--ichannel0 texture: texture needs a file") == 0);
-  CHECK(why("audio:song.wav").find("not supported yet") != std::string::npos);
+  CHECK(why("cubemap:sky.png").find("not supported yet") != std::string::npos);
+  CHECK(why("audio:song.wav") == "no error");
+  CHECK(s.channels[0].source == ChannelSource::Audio);
   CHECK(why("webcam").find("unknown kind 'webcam'") != std::string::npos);
   CHECK(why("buffer-e:x.glsl").find("unknown kind") != std::string::npos);
 }
