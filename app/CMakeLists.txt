@@ -14,6 +14,13 @@ add_library(vislab_gl STATIC ${VISLAB_GL_SOURCES})
 target_include_directories(vislab_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_gl PUBLIC vislab_lab_model vislab_app_state vislab::core vislab::glad vislab::stb glfw OpenGL::GL TBB::tbb)
 
+# Video files (--record out.mp4): FFmpeg's libraries through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+add_library(vislab_video STATIC video/video_writer.cpp)
+target_include_directories(vislab_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vislab_video PUBLIC vislab::core PRIVATE PkgConfig::LIBAV)
+
 file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
@@ -21,4 +28,5 @@ file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
 list(REMOVE_ITEM VISLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/panels/help.cpp)  # in vislab_app_state
 add_executable(vislab ${VISLAB_APP_SOURCES})
 target_compile_definitions(vislab PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vislab PRIVATE vislab_lab_model vislab_gl vislab::imgui CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vislab PRIVATE vislab_lab_model vislab_gl vislab_video vislab::imgui CLI11::CLI11
+                                     nlohmann_json::nlohmann_json)

@@ -159,15 +159,38 @@ void drawWindow(Lab& lab, float dt) {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
+bool recordsVideo(const std::string& record) {
+  const std::string ext = io::detail::extensionOf(record);
+  return ext == ".mp4" || ext == ".webm";
+}
+
+// --record: the window as frame_NNNNN.png in a folder, or as the next frame of a video at the fixed time step.
+void recordFrame(Lab& lab) {
+  if (!recordsVideo(lab.opt.record)) {
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%05d.png", lab.frame - 1);
+    saveWindowPng(lab, (std::filesystem::path(lab.opt.record) / name).string());
+    return;
+  }
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(lab.window, &w, &h);
+  if (!lab.video) {
+    const double step = lab.opt.timeStep > 0 ? lab.opt.timeStep : 1.0 / 60.0;
+    lab.video = std::make_unique<video::VideoWriter>(lab.opt.record, w, h, static_cast<int>(std::lround(1.0 / step)));
+  }
+  std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  lab.video->addFrame(px.data(), true);
+}
+
 // After a frame is drawn: the requested screenshot, the --record frame; true when an offline run is done.
 bool afterFrame(Lab& lab) {
   saveRequestedScreenshot(lab);
   ++lab.frame;
-  if (!lab.opt.record.empty()) {
-    char name[64];
-    std::snprintf(name, sizeof name, "frame_%05d.png", lab.frame - 1);
-    saveWindowPng(lab, (std::filesystem::path(lab.opt.record) / name).string());
-  }
+  if (!lab.opt.record.empty()) recordFrame(lab);
   if (lab.opt.frames <= 0 || lab.frame < lab.opt.frames) return false;
   if (!lab.opt.screenshot.empty()) {
     if (lab.opt.screenshotView)
@@ -245,6 +268,11 @@ int runInWindow(Lab& lab) {
   syncFiles(lab, Side::A);  // the shader and its hints
   loadRecent(lab);
   const int rc = loop(lab);
+  if (lab.video) {
+    lab.video->finish();  // the trailer, and the file renamed into place
+    std::fprintf(stderr, "recorded %d frames to %s\n", lab.video->frames(), lab.opt.record.c_str());
+    lab.video.reset();
+  }
   if (const std::string last = autosavePath(lab.opt); !last.empty()) {
     try {
       saveSession(last, lab.model.stateToSave());  // written to a temporary file and renamed: never half a file
@@ -264,7 +292,7 @@ int runLab(const LabOptions& opt) {
   checkViewRegistry();
   Lab lab(opt);
   applyOptions(lab);  // before the window: a bad --session fails fast with error: ... and exit 1
-  if (!opt.record.empty()) {
+  if (!opt.record.empty() && !recordsVideo(opt.record)) {
     std::error_code ec;
     std::filesystem::create_directories(opt.record, ec);
     if (ec) throw Error("--record " + opt.record, ec.message());

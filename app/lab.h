@@ -20,7 +20,7 @@ struct LabOptions {
   bool screenshotView = false;  // --screenshot-view: the view alone, not the whole window
   int screenshotScale = 1;      // --screenshot-scale 1|2: the view rendered at that multiple of its size
   double timeStep = 0.0;        // --time-step S (0: real time; --frames alone implies 1/60)
-  std::string record;           // --record DIR: one PNG per frame
+  std::string record;           // --record DIR (one PNG per frame) | FILE.mp4 | FILE.webm
   bool tracing = false;         // --trace-pixel X,Y: the Ray panel records that view pixel's ray every frame
   int traceX = 0, traceY = 0;   // (as if Ctrl were held over it; for figures and tests)
   std::string shaderRoot;       // folder that holds shaders/

@@ -16,6 +16,7 @@
 #include "lab.h"
 #include "model/lab_model.h"
 #include "panels/panels.h"
+#include "video/video_writer.h"
 #include "views/compare_view.h"
 #include "views/field2d_view.h"
 #include "views/heightplot_view.h"
@@ -85,11 +86,12 @@ struct Lab {
   FrameRates rates;
   ViewInput viewInput;
   glm::ivec2 viewSize{640, 480};
-  CompareNumbers compareNumbers;    // of A's and B's pictures (compare_numbers.cpp)
-  RayInspector rayInspector;        // the rays under the cursor while Ctrl is held (sides.cpp)
-  double compareNumbersAt = -1.0;   // lab time they were measured at
-  std::vector<std::string> recent;  // recently opened files, newest first (File > Open recent)
-  std::string recentPath;           // where the list is kept ("" for offline runs)
+  CompareNumbers compareNumbers;              // of A's and B's pictures (compare_numbers.cpp)
+  RayInspector rayInspector;                  // the rays under the cursor while Ctrl is held (sides.cpp)
+  double compareNumbersAt = -1.0;             // lab time they were measured at
+  std::vector<std::string> recent;            // recently opened files, newest first (File > Open recent)
+  std::string recentPath;                     // where the list is kept ("" for offline runs)
+  std::unique_ptr<video::VideoWriter> video;  // --record FILE.mp4 | .webm: every frame of the window
 
   explicit Lab(const LabOptions& o) : opt(o) {}
   AppState& state() { return model.state; }

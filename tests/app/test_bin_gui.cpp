@@ -10,6 +10,7 @@
 #include <map>
 
 #include "binary.h"
+#include "video/video_writer.h"
 #include "vislab/audio/music_texture.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
@@ -450,6 +451,28 @@ TEST_CASE("gui: --ichannel0 audio:FILE.wav: the music texture's spectrum peaks a
   const auto bad =
       runVislab("--shadertoy " + image + " --ichannel0 audio:" + image + " --frames 1 --screenshot " + out);
   CHECK(bad.code == 0);  // the lab keeps running; the channel is unbound and the panel says why
+}
+
+TEST_CASE("gui: --record out.mp4 and out.webm: H.264 / VP9 with one frame per frame at the fixed time step") {
+  const std::string mp4 = tmp("rec.mp4"), webm = tmp("rec.webm");
+  std::filesystem::remove(mp4);
+  auto r = runVislab("--frames 30 --time-step 0.02 --size 640x480 --record " + mp4);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  CHECK(r.output.find("recorded 30 frames to " + mp4) != std::string::npos);
+  CHECK(!std::filesystem::exists(mp4 + ".part"));
+  const auto v = vislab::video::probeVideo(mp4);  // read back with libavformat
+  CHECK(v.codec == "h264");
+  CHECK(v.frames == 30);
+  CHECK(v.width == 640);
+  CHECK(v.height == 480);
+  CHECK(v.seconds == doctest::Approx(0.6).epsilon(0.05));                       // 30 frames at 50 per second
+  r = runVislab("--frames 6 --time-step 0.1 --size 320x241 --record " + webm);  // an odd height: made even
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const auto w = vislab::video::probeVideo(webm);
+  CHECK(w.codec == "vp9");
+  CHECK(w.frames == 6);
+  CHECK(w.height == 240);
+  CHECK(w.seconds == doctest::Approx(0.6).epsilon(0.05));
 }
 
 TEST_CASE("gui: a ShaderToy shader that does not compile at start: the window still draws, the error at its line") {

@@ -1,0 +1,189 @@
+#include "video/video_writer.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <cstdio>
+#include <filesystem>
+
+#include "vislab/io/volume_io.h"
+#include "vislab/util/error.h"
+
+namespace vislab::video {
+
+namespace {
+std::string averror(int code) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, buf, sizeof buf);
+  return buf;
+}
+}  // namespace
+
+struct VideoWriter::Impl {
+  std::string path, part;
+  int width = 0, height = 0, count = 0;  // even
+  int srcWidth = 0, srcHeight = 0;       // of the pixels addFrame is given
+  AVFormatContext* fmt = nullptr;
+  AVCodecContext* ctx = nullptr;
+  AVStream* stream = nullptr;
+  SwsContext* sws = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  bool finished = false;
+
+  void check(int rc, const char* what) const {
+    if (rc < 0) throw Error(path, std::string(what) + ": " + averror(rc));
+  }
+  // Sends a frame (null: flush) and writes every packet the encoder gives back.
+  void encode(AVFrame* f) {
+    check(avcodec_send_frame(ctx, f), "cannot encode a frame");
+    for (;;) {
+      const int rc = avcodec_receive_packet(ctx, packet);
+      if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
+      check(rc, "cannot encode a frame");
+      if (packet->duration == 0) packet->duration = 1;  // one frame: the file's duration counts the last one too
+      av_packet_rescale_ts(packet, ctx->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      check(av_interleaved_write_frame(fmt, packet), "cannot write a frame");
+    }
+  }
+  void open(int fps);
+  void release() {
+    sws_freeContext(sws);
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+    avcodec_free_context(&ctx);
+    if (fmt && fmt->pb) avio_closep(&fmt->pb);
+    avformat_free_context(fmt);
+    fmt = nullptr;
+  }
+};
+
+void VideoWriter::Impl::open(int fps) {
+  const std::string ext = io::detail::extensionOf(path);
+  if (ext != ".mp4" && ext != ".webm")
+    throw Error(path, "record to .mp4 (H.264) or .webm (VP9), or to a folder of PNGs");
+  check(avformat_alloc_output_context2(&fmt, nullptr, ext == ".mp4" ? "mp4" : "webm", part.c_str()),
+        "cannot make the container");
+  const AVCodec* codec = avcodec_find_encoder(ext == ".mp4" ? AV_CODEC_ID_H264 : AV_CODEC_ID_VP9);
+  if (!codec) throw Error(path, std::string("this FFmpeg has no ") + (ext == ".mp4" ? "H.264" : "VP9") + " encoder");
+  stream = avformat_new_stream(fmt, nullptr);
+  ctx = avcodec_alloc_context3(codec);
+  if (!stream || !ctx) throw Error(path, "out of memory");
+  ctx->width = width;
+  ctx->height = height;
+  ctx->time_base = {1, fps};
+  ctx->framerate = {fps, 1};
+  ctx->pix_fmt = AV_PIX_FMT_YUV420P;
+  ctx->gop_size = 2 * fps;
+  if (fmt->oformat->flags & AVFMT_GLOBALHEADER) ctx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  if (ext == ".mp4") {  // fast and visually lossless enough for figures
+    av_opt_set(ctx->priv_data, "preset", "veryfast", 0);
+    av_opt_set(ctx->priv_data, "crf", "18", 0);
+  } else {
+    av_opt_set(ctx->priv_data, "deadline", "realtime", 0);
+    av_opt_set(ctx->priv_data, "cpu-used", "8", 0);
+    av_opt_set(ctx->priv_data, "crf", "24", 0);
+    ctx->bit_rate = 0;
+  }
+  check(avcodec_open2(ctx, codec, nullptr), "cannot open the encoder");
+  check(avcodec_parameters_from_context(stream->codecpar, ctx), "cannot set the stream");
+  stream->time_base = ctx->time_base;
+  check(avio_open(&fmt->pb, part.c_str(), AVIO_FLAG_WRITE), "cannot write the file");
+  check(avformat_write_header(fmt, nullptr), "cannot write the header");
+  sws = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
+                       nullptr, nullptr);
+  frame = av_frame_alloc();
+  packet = av_packet_alloc();
+  if (!sws || !frame || !packet) throw Error(path, "out of memory");
+  frame->format = AV_PIX_FMT_YUV420P;
+  frame->width = width;
+  frame->height = height;
+  check(av_frame_get_buffer(frame, 0), "cannot allocate a frame");
+}
+
+VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.path = path;
+  m.part = path + ".part";
+  m.srcWidth = width;
+  m.srcHeight = height;
+  m.width = width & ~1;
+  m.height = height & ~1;
+  if (m.width < 2 || m.height < 2 || fps < 1 || fps > 1000) throw Error(path, "video size or rate out of range");
+  av_log_set_level(AV_LOG_ERROR);  // the encoders' statistics are not the lab's output
+  try {
+    m.open(fps);
+  } catch (...) {
+    m.release();
+    std::remove(m.part.c_str());
+    throw;
+  }
+}
+
+VideoWriter::~VideoWriter() {
+  try {
+    finish();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+  }
+}
+
+void VideoWriter::addFrame(const uint8_t* rgba, bool bottomUp) {
+  Impl& m = *impl_;
+  m.check(av_frame_make_writable(m.frame), "cannot reuse a frame");
+  // The rows are those of the size asked for (before it was made even): the top m.height of them.
+  const int stride = 4 * m.srcWidth;
+  const uint8_t* src[1] = {bottomUp ? rgba + static_cast<size_t>(m.srcHeight - 1) * stride : rgba};
+  const int strides[1] = {bottomUp ? -stride : stride};
+  sws_scale(m.sws, src, strides, 0, m.height, m.frame->data, m.frame->linesize);
+  m.frame->pts = m.count++;
+  m.encode(m.frame);
+}
+
+void VideoWriter::finish() {
+  Impl& m = *impl_;
+  if (m.finished || !m.fmt) return;
+  m.finished = true;
+  m.encode(nullptr);
+  m.check(av_write_trailer(m.fmt), "cannot finish the file");
+  m.release();
+  std::error_code ec;
+  std::filesystem::rename(m.part, m.path, ec);
+  if (ec) throw Error(m.path, "cannot rename " + m.part + " into place: " + ec.message());
+}
+
+int VideoWriter::frames() const {
+  return impl_->count;
+}
+
+VideoInfo probeVideo(const std::string& path) {
+  AVFormatContext* fmt = nullptr;
+  if (const int rc = avformat_open_input(&fmt, path.c_str(), nullptr, nullptr); rc < 0)
+    throw Error(path, "cannot open the video: " + averror(rc));
+  VideoInfo info;
+  if (avformat_find_stream_info(fmt, nullptr) >= 0) {
+    const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    if (s >= 0) {
+      const AVStream* st = fmt->streams[s];
+      info.width = st->codecpar->width;
+      info.height = st->codecpar->height;
+      info.codec = avcodec_get_name(st->codecpar->codec_id);
+      info.seconds = fmt->duration > 0 ? static_cast<double>(fmt->duration) / AV_TIME_BASE : 0.0;
+      AVPacket* p = av_packet_alloc();
+      while (av_read_frame(fmt, p) >= 0) {
+        if (p->stream_index == s) ++info.frames;
+        av_packet_unref(p);
+      }
+      av_packet_free(&p);
+    }
+  }
+  avformat_close_input(&fmt);
+  return info;
+}
+
+}  // namespace vislab::video
