@@ -182,8 +182,8 @@ void recordFrame(Lab& lab) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glReadBuffer(GL_BACK);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-  lab.video->addFrame(px.data(), true);
+  glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, px.data());  // Mesa's own layout: no swizzle
+  lab.video->addFrame(px.data(), true, true);
 }
 
 // After a frame is drawn: the requested screenshot, the --record frame; true when an offline run is done.

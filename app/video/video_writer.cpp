@@ -7,8 +7,13 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
@@ -25,8 +30,8 @@ std::string averror(int code) {
 
 struct VideoWriter::Impl {
   std::string path, part;
-  int width = 0, height = 0, count = 0;  // even
-  int srcWidth = 0, srcHeight = 0;       // of the pixels addFrame is given
+  int width = 0, height = 0, count = 0, encoded = 0;  // even sizes; frames queued, frames encoded
+  int srcWidth = 0, srcHeight = 0;                    // of the pixels addFrame is given
   AVFormatContext* fmt = nullptr;
   AVCodecContext* ctx = nullptr;
   AVStream* stream = nullptr;
@@ -34,6 +39,47 @@ struct VideoWriter::Impl {
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
   bool finished = false;
+  // The encoder runs on its own thread: addFrame queues a copy (at most kQueue frames, then it waits, so every
+  // frame is kept) and the lab's frame goes on while the previous ones are converted and encoded.
+  static constexpr size_t kQueue = 3;
+  struct Queued {
+    std::vector<uint8_t> pixels;
+    bool bottomUp, bgra;
+  };
+  std::deque<Queued> queue;
+  std::mutex lock;
+  std::condition_variable changed;
+  bool closing = false;
+  std::string failure;  // the worker's error, rethrown on the lab's thread
+  std::thread worker;
+
+  SwsContext* swsBgra = nullptr;
+  void convertAndEncode(const Queued& q);
+  void work() {
+    for (;;) {
+      std::unique_lock<std::mutex> l(lock);
+      changed.wait(l, [&] { return !queue.empty() || closing; });
+      if (queue.empty()) return;
+      auto item = std::move(queue.front());
+      queue.pop_front();
+      changed.notify_all();
+      l.unlock();
+      try {
+        if (failure.empty()) convertAndEncode(item);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> g(lock);
+        failure = e.what();
+      }
+    }
+  }
+  void stopWorker() {
+    {
+      std::lock_guard<std::mutex> g(lock);
+      closing = true;
+    }
+    changed.notify_all();
+    if (worker.joinable()) worker.join();
+  }
 
   void check(int rc, const char* what) const {
     if (rc < 0) throw Error(path, std::string(what) + ": " + averror(rc));
@@ -54,6 +100,8 @@ struct VideoWriter::Impl {
   void open(int fps);
   void release() {
     sws_freeContext(sws);
+    sws_freeContext(swsBgra);
+    sws = swsBgra = nullptr;
     av_frame_free(&frame);
     av_packet_free(&packet);
     avcodec_free_context(&ctx);
@@ -81,8 +129,8 @@ void VideoWriter::Impl::open(int fps) {
   ctx->pix_fmt = AV_PIX_FMT_YUV420P;
   ctx->gop_size = 2 * fps;
   if (fmt->oformat->flags & AVFMT_GLOBALHEADER) ctx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  if (ext == ".mp4") {  // fast and visually lossless enough for figures
-    av_opt_set(ctx->priv_data, "preset", "veryfast", 0);
+  if (ext == ".mp4") {  // ultrafast: the lab keeps its frame rate on two cores; crf 18 keeps figures clean
+    av_opt_set(ctx->priv_data, "preset", "ultrafast", 0);
     av_opt_set(ctx->priv_data, "crf", "18", 0);
   } else {
     av_opt_set(ctx->priv_data, "deadline", "realtime", 0);
@@ -118,6 +166,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   av_log_set_level(AV_LOG_ERROR);  // the encoders' statistics are not the lab's output
   try {
     m.open(fps);
+    m.worker = std::thread([&m] { m.work(); });
   } catch (...) {
     m.release();
     std::remove(m.part.c_str());
@@ -133,15 +182,31 @@ VideoWriter::~VideoWriter() {
   }
 }
 
-void VideoWriter::addFrame(const uint8_t* rgba, bool bottomUp) {
+void VideoWriter::addFrame(const uint8_t* rgba, bool bottomUp, bool bgra) {
   Impl& m = *impl_;
+  std::unique_lock<std::mutex> l(m.lock);
+  if (!m.failure.empty()) throw Error(m.path, m.failure);
+  m.changed.wait(l, [&] { return m.queue.size() < Impl::kQueue; });
+  m.queue.push_back(
+      {std::vector<uint8_t>(rgba, rgba + static_cast<size_t>(m.srcWidth) * m.srcHeight * 4), bottomUp, bgra});
+  ++m.count;
+  m.changed.notify_all();
+}
+
+void VideoWriter::Impl::convertAndEncode(const Queued& q) {
+  Impl& m = *this;
+  const uint8_t* rgba = q.pixels.data();
+  const bool bottomUp = q.bottomUp;
+  if (q.bgra && !m.swsBgra)
+    m.swsBgra = sws_getContext(m.width, m.height, AV_PIX_FMT_BGRA, m.width, m.height, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
+                               nullptr, nullptr, nullptr);
   m.check(av_frame_make_writable(m.frame), "cannot reuse a frame");
   // The rows are those of the size asked for (before it was made even): the top m.height of them.
   const int stride = 4 * m.srcWidth;
   const uint8_t* src[1] = {bottomUp ? rgba + static_cast<size_t>(m.srcHeight - 1) * stride : rgba};
   const int strides[1] = {bottomUp ? -stride : stride};
-  sws_scale(m.sws, src, strides, 0, m.height, m.frame->data, m.frame->linesize);
-  m.frame->pts = m.count++;
+  sws_scale(q.bgra ? m.swsBgra : m.sws, src, strides, 0, m.height, m.frame->data, m.frame->linesize);
+  m.frame->pts = m.encoded++;
   m.encode(m.frame);
 }
 
@@ -149,6 +214,11 @@ void VideoWriter::finish() {
   Impl& m = *impl_;
   if (m.finished || !m.fmt) return;
   m.finished = true;
+  m.stopWorker();
+  if (!m.failure.empty()) {
+    m.release();
+    throw Error(m.path, m.failure);
+  }
   m.encode(nullptr);
   m.check(av_write_trailer(m.fmt), "cannot finish the file");
   m.release();

@@ -16,9 +16,9 @@ class VideoWriter {
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
-  // One frame of RGBA8 pixels, `width` x `height` as given to the constructor; bottomUp: row 0 is the bottom
-  // (glReadPixels), else the top.
-  void addFrame(const uint8_t* rgba, bool bottomUp);
+  // One frame of RGBA8 pixels (BGRA8 with bgra: what software OpenGL reads back without a swizzle), `width` x
+  // `height` as given to the constructor; bottomUp: row 0 is the bottom (glReadPixels), else the top.
+  void addFrame(const uint8_t* rgba, bool bottomUp, bool bgra = false);
   // Flushes the encoder, writes the trailer and renames the file into place (also done by the destructor).
   void finish();
   int frames() const;
