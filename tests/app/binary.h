@@ -15,8 +15,9 @@ struct RunResult {
 
 // Runs `vislab ARGS` through the shell with a 120 s time limit.
 inline RunResult runVislab(const std::string& args) {
-  // GUI runs (--frames), the GPU back end and shadertoy-check (a hidden GL context) load Mesa and X libraries whose few bytes left
-  // at exit LeakSanitizer reports from frames it cannot name; leak checking stays on for the other subcommands.
+  // GUI runs (--frames), the GPU back end and shadertoy-check (a hidden GL context) load Mesa and X libraries whose few
+  // bytes left at exit LeakSanitizer reports from frames it cannot name; leak checking stays on for the other
+  // subcommands.
   const bool gui = args.find("--frames") != std::string::npos || args.find("--backend gpu") != std::string::npos ||
                    args.find("shadertoy-check") != std::string::npos;
   const std::string env = gui ? "env ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 " : "";
