@@ -48,56 +48,6 @@ void applyOptions(Lab& lab) {
   m.solver.setParams(s.simulation.params);
 }
 
-// GLFW's key codes as the JavaScript key codes ShaderToy's keyboard texture is indexed by: letters, digits and
-// space are the same; the others by this table.
-int jsKeyCode(int glfwKey) {
-  if ((glfwKey >= GLFW_KEY_A && glfwKey <= GLFW_KEY_Z) || (glfwKey >= GLFW_KEY_0 && glfwKey <= GLFW_KEY_9) ||
-      glfwKey == GLFW_KEY_SPACE)
-    return glfwKey;
-  if (glfwKey >= GLFW_KEY_F1 && glfwKey <= GLFW_KEY_F12) return 112 + glfwKey - GLFW_KEY_F1;
-  switch (glfwKey) {
-    case GLFW_KEY_LEFT:
-      return 37;
-    case GLFW_KEY_UP:
-      return 38;
-    case GLFW_KEY_RIGHT:
-      return 39;
-    case GLFW_KEY_DOWN:
-      return 40;
-    case GLFW_KEY_ENTER:
-      return 13;
-    case GLFW_KEY_ESCAPE:
-      return 27;
-    case GLFW_KEY_TAB:
-      return 9;
-    case GLFW_KEY_BACKSPACE:
-      return 8;
-    case GLFW_KEY_LEFT_SHIFT:
-    case GLFW_KEY_RIGHT_SHIFT:
-      return 16;
-    case GLFW_KEY_LEFT_CONTROL:
-    case GLFW_KEY_RIGHT_CONTROL:
-      return 17;
-    case GLFW_KEY_LEFT_ALT:
-    case GLFW_KEY_RIGHT_ALT:
-      return 18;
-    default:
-      return -1;
-  }
-}
-
-// The window's keys into ShaderToy's keyboard texture while the ShaderToy view is shown and no text field has the
-// keyboard (a --keys track replaces them).
-void readShadertoyKeys(Lab& lab) {
-  if (!lab.model.keyTrack.empty() || !lab.window) return;
-  const ImGuiIO& io = ImGui::GetIO();
-  const bool listening = lab.state().view == ViewKind::ShaderToy && !io.WantCaptureKeyboard;
-  bool down[256] = {};  // both shift keys are one code: gathered first
-  for (int key = GLFW_KEY_SPACE; key <= GLFW_KEY_LAST && key < IM_ARRAYSIZE(io.KeysDown); ++key)
-    if (const int js = jsKeyCode(key); js >= 0) down[js] = down[js] || (listening && io.KeysDown[key]);
-  for (int js = 0; js < 256; ++js) lab.model.keys.set(js, down[js]);
-}
-
 // Files dropped on the window (or picked from File > Open recent) this frame.
 void openDropped(Lab& lab) {
   for (const std::string& f : lab.dropped) {
@@ -157,33 +107,6 @@ void drawWindow(Lab& lab, float dt) {
   glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-}
-
-bool recordsVideo(const std::string& record) {
-  const std::string ext = io::detail::extensionOf(record);
-  return ext == ".mp4" || ext == ".webm";
-}
-
-// --record: the window as frame_NNNNN.png in a folder, or as the next frame of a video at the fixed time step.
-void recordFrame(Lab& lab) {
-  if (!recordsVideo(lab.opt.record)) {
-    char name[64];
-    std::snprintf(name, sizeof name, "frame_%05d.png", lab.frame - 1);
-    saveWindowPng(lab, (std::filesystem::path(lab.opt.record) / name).string());
-    return;
-  }
-  int w = 0, h = 0;
-  glfwGetFramebufferSize(lab.window, &w, &h);
-  if (!lab.video) {
-    const double step = lab.opt.timeStep > 0 ? lab.opt.timeStep : 1.0 / 60.0;
-    lab.video = std::make_unique<video::VideoWriter>(lab.opt.record, w, h, static_cast<int>(std::lround(1.0 / step)));
-  }
-  std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, px.data());  // Mesa's own layout: no swizzle
-  lab.video->addFrame(px.data(), true, true);
 }
 
 // After a frame is drawn: the requested screenshot, the --record frame; true when an offline run is done.

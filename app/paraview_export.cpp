@@ -10,6 +10,7 @@
 #include "vislab/render/camera_spec.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/util/error.h"
+#include "vislab/util/format.h"
 
 namespace vislab::app {
 
@@ -18,9 +19,7 @@ using render::Mode;
 using render::ParaViewMode;
 
 std::string num(float x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
+  return util::formatNumber(x);
 }
 
 // The lab's grey ramps: MIP and average show clamp(v / max), the slicer (v - min) / (max - min); opaque.

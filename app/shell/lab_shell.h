@@ -129,6 +129,13 @@ void saveRequestedScreenshot(Lab& lab);                             // File > Sa
 // clock while comparing (and in the first frame of it), after the view rendered.
 void updateCompareNumbers(Lab& lab);
 
+// shadertoy_keys.cpp: the window's keys into the model's ShaderToy keyboard texture (not with a --keys track).
+void readShadertoyKeys(Lab& lab);
+
+// recording.cpp: --record DIR | FILE.mp4 | FILE.webm.
+bool recordsVideo(const std::string& record);
+void recordFrame(Lab& lab);  // the window's frame just drawn
+
 // menus.cpp: the menu bar, its dialogs and the keyboard shortcuts.
 void drawMenuBar(Lab& lab);
 void drawDialogs(Lab& lab);

@@ -4,14 +4,13 @@
 #include <cstdio>
 
 #include "vislab/isolines/polyline.h"
+#include "vislab/util/format.h"
 
 namespace vislab::isolines {
 
 namespace {
 std::string num(float v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
+  return util::formatNumber(v);
 }
 }  // namespace
 

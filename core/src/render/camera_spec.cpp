@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "vislab/util/error.h"
+#include "vislab/util/format.h"
 
 namespace vislab::render {
 
@@ -58,9 +59,7 @@ std::string triple(glm::vec3 v, const char* sep) {
   return buf;
 }
 std::string number(float x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
+  return util::formatNumber(x);
 }
 }  // namespace
 

@@ -3,15 +3,15 @@
 // MIP and average go through the raw server-manager property, which every MPI rank applies.
 #include "vislab/render/paraview_script.h"
 
+#include "vislab/util/format.h"
+
 #include <cstdio>
 
 namespace vislab::render {
 
 namespace {
 std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
+  return util::formatNumber(x, 9);
 }
 std::string list(const std::vector<double>& v) {
   std::string out = "[";
