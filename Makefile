@@ -86,6 +86,7 @@ bench-compare: build
 	xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/drag_fps.py $(BUILD)/bin/vislab
 	tests/bench/extension_costs.py $(BUILD)/bin/vislab
 	tests/bench/streamlines_vs_vtk.py $(BUILD)/bin/vislab
+	tests/bench/lic_vs_numpy.py $(BUILD)/bin/vislab
 
 test-asan: deps asan-suite
 

@@ -9,6 +9,7 @@
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
+#include "vislab/util/format.h"
 #include "vislab/vector/lic.h"
 
 namespace vislab::cli {
@@ -25,6 +26,7 @@ void addLicCommand(CLI::App& app, Runner& run) {
   sub->add_option("field", o->field, "FIELD.npy, float (H, W, 2): (vx, vy) per cell")->required();
   sub->add_option("--length", o->lic.length, "kernel half-length in cells, each way along the line (default 20)");
   sub->add_option("--seed", o->lic.seed, "white-noise seed (default 1)");
+  sub->add_option("--step", o->lic.step, "cells between samples along the line, 0.05..1 (default 1)");
   sub->add_flag("--clamp", o->clamp, "the field does not wrap (lines stop at the border); default: periodic");
   sub->add_option("--repeat", o->repeat, "compute N more times and print the median time");
   sub->add_option("--out", o->out, "lic.npy (float (H, W) in [0, 1], rows = y) or lic.png (grey, row 0 at the top)")
@@ -32,14 +34,17 @@ void addLicCommand(CLI::App& app, Runner& run) {
   sub->callback([o, &run] {
     run = [o] {
       if (!(o->lic.length >= 0.0f && o->lic.length <= 256.0f))
-        throw Error("--length " + std::to_string(o->lic.length), "must be in [0, 256] cells");
+        throw Error("--length " + util::formatNumber(o->lic.length), "must be in [0, 256] cells");
+      if (!(o->lic.step >= 0.05f && o->lic.step <= 1.0f))
+        throw Error("--step " + util::formatNumber(o->lic.step), "must be in [0.05, 1] cells");
       const std::string ext = io::detail::extensionOf(o->out);
       if (ext != ".npy" && ext != ".png") throw Error("--out " + o->out, "write .npy or .png");
       o->lic.periodic = !o->clamp;
       const io::NpyArray a = io::readNpy(o->field);
       const vector::VectorGrid v = vector::fromArray(a.shape, a.data, o->field);
       field::ScalarGrid result;
-      timedRepeat("lic", o->repeat, [&] { result = vector::lineIntegralConvolution(v, o->lic); });
+      vector::LicWorkspace ws;  // kept across --repeat runs, as the lab keeps it across frames
+      timedRepeat("lic", o->repeat, [&] { vector::lineIntegralConvolution(v, o->lic, ws, result); });
       if (ext == ".npy") {
         io::writeGridNpy(o->out, result);
         return;

@@ -394,6 +394,9 @@ TEST_CASE("streamlines: a rotation's lines as JSON, the smoke's velocity as (H, 
   CHECK(io::decodePng(io::readFileBytes(licPng), licPng).width == 32);
   CHECK(runVislab("lic " + vel + " --length 300 --out " + lic).output.find("error: --length") != std::string::npos);
   CHECK(runVislab("lic " + vel + " --out x.txt").output.find("error: --out x.txt") != std::string::npos);
+  CHECK(runVislab("lic " + vel + " --step 2 --out " + lic).output.find("error: --step 2: must be in [0.05, 1]") !=
+        std::string::npos);
+  REQUIRE(runVislab("lic " + vel + " --length 5 --step 0.25 --out " + lic).code == 0);
   r = runVislab("streamlines " + vort + " --seeds grid:2x2 --out " + out);  // a scalar field
   CHECK(r.code == 1);
   CHECK(r.output.find("expected a float array of shape (H, W, 2)") != std::string::npos);

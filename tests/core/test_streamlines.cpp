@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "vislab/util/error.h"
 #include "vislab/vector/streamlines.h"
@@ -170,4 +171,62 @@ TEST_CASE("LIC of a rotation correlates strongly along circles and weakly across
     CHECK(x >= 0.0f);
     CHECK(x <= 1.0f);
   }
+}
+
+TEST_CASE("LIC: eight lanes at once trace what one line at a time traces; a kept workspace changes nothing") {
+  // A periodic field with every direction in it: the lanes (AVX2 where the processor has it) must follow the
+  // same cells as the scalar lines, so the pictures agree; a workspace reused across calls and sizes gives what
+  // a fresh one gives.
+  const int n = 96;
+  const float wave = 2.0f * 3.14159265f / n;
+  const auto swirl = sampled(n, n, [&](float x, float y) { return glm::vec2(std::sin(wave * y), std::cos(wave * x)); });
+  v::LicOptions o;
+  o.length = 8.0f;
+  const auto lanes = v::lineIntegralConvolution(swirl, o);
+  o.vectorised = false;
+  const auto scalar = v::lineIntegralConvolution(swirl, o);
+  double diff = 0.0;
+  for (size_t i = 0; i < lanes.data.size(); ++i) diff += std::abs(lanes.data[i] - scalar.data[i]);
+  MESSAGE("mean |lanes - scalar| " << diff / lanes.data.size());
+  CHECK(diff / lanes.data.size() < 1e-4);
+  v::LicWorkspace ws;
+  vislab::field::ScalarGrid out;
+  const auto small = sampled(40, 24, [](float, float) { return glm::vec2(1.0f, 0.5f); });
+  v::lineIntegralConvolution(small, o, ws, out);
+  CHECK(out.data == v::lineIntegralConvolution(small, o).data);
+  v::lineIntegralConvolution(swirl, o, ws, out);
+  CHECK(out.data == scalar.data);
+  // A uniform flow along x at one-cell steps: every line runs along its row through whole cells, so each pixel
+  // is the mean of the noise over the 2k + 1 cells of its row centred on it (the row wraps), k = length / step.
+  const auto flow = v::lineIntegralConvolution(sampled(64, 48, [](float, float) { return glm::vec2(1.0f, 0.0f); }), o);
+  const auto noise = v::whiteNoise(64, 48, o.seed);
+  const int kernel = static_cast<int>(o.length / o.step);
+  double worst = 0.0;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) {
+      double mean = 0.0;
+      for (int i = -kernel; i <= kernel; ++i) mean += noise.atWrap(x + i, y);
+      worst = std::max(worst, std::abs(flow.at(x, y) - mean / (2 * kernel + 1)));
+    }
+  CHECK(o.step == 1.0f);
+  CHECK(worst < 1e-5);
+}
+
+TEST_CASE("LIC: a field with NaN, infinite and zero vectors gives finite values in [0, 1]") {
+  auto odd = sampled(32, 32, [](float x, float y) { return glm::vec2(1.0f, 0.3f * (x - y)); });
+  odd.at(3, 4) = glm::vec2(std::nanf(""), 1.0f);
+  odd.at(10, 10) = glm::vec2(std::numeric_limits<float>::infinity(), 0.0f);
+  for (int x = 0; x < 32; ++x) odd.at(x, 20) = glm::vec2(0.0f);
+  for (bool periodic : {true, false})
+    for (bool vectorised : {true, false}) {
+      v::LicOptions o;
+      o.periodic = periodic;
+      o.vectorised = vectorised;
+      o.step = 5.0f;  // clamped to one cell
+      for (float x : v::lineIntegralConvolution(odd, o).data) {
+        REQUIRE(std::isfinite(x));
+        CHECK(x >= 0.0f);
+        CHECK(x <= 1.0f);
+      }
+    }
 }

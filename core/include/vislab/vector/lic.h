@@ -1,9 +1,11 @@
 #pragma once
 // Line integral convolution (Cabral and Leedom 1993): white noise averaged along each pixel's streamline, so
 // the picture shows the flow's direction everywhere. Each pixel follows the normalised field v / |v| forward
-// and backward for `length` cells in half-cell RK2 steps and averages the noise it passes (a box kernel),
-// with the fast-LIC reuse of Stalling and Hege 1995 (one line serves every pixel along it).
+// and backward for `length` cells in RK2 steps of `step` cells and averages the noise it passes (a box kernel),
+// with the fast-LIC reuse of Stalling and Hege 1995 (one line serves every pixel along it), eight lines traced
+// at once with AVX2 where the processor has it.
 #include <cstdint>
+#include <vector>
 
 #include "vislab/field/grid2d.h"
 #include "vislab/vector/vector_field.h"
@@ -11,15 +13,38 @@
 namespace vislab::vector {
 
 struct LicOptions {
-  float length = 20.0f;  // kernel half-length in cells, each way (0..256)
-  float step = 0.5f;     // cells per sample along the line
-  uint32_t seed = 1;     // the white noise's seed (the same seed, the same picture)
-  bool periodic = true;  // the smoke's domain wraps; otherwise lines stop at the border
+  float length = 20.0f;    // kernel half-length in cells, each way (0..256)
+  float step = 1.0f;       // cells per sample along the line (0.05..1): one cell, as the noise has one value a cell
+  uint32_t seed = 1;       // the white noise's seed (the same seed, the same picture)
+  bool periodic = true;    // the smoke's domain wraps; otherwise lines stop at the border
+  bool vectorised = true;  // trace eight lines at once with AVX2 where the processor has it (false: one by one)
+};
+
+// The rows are split into this many bands traced in parallel, each with its own hit counts: a fixed number,
+// so a seed gives the same picture on every machine.
+constexpr int kLicBands = 2;
+
+// The sums and hits that one band's lines leave in every cell (merged after the bands have run).
+struct Deposits {
+  std::vector<float> sum;
+  std::vector<uint16_t> hits;  // 2 bytes a cell (cache); a cell stops counting at 65535
+};
+
+// What a caller that computes LIC again and again (the lab every frame, `vislab lic --repeat`) keeps between
+// calls: the noise for its size and seed, the normalised field and the bands' deposits, so the megabytes are
+// not allocated (and faulted in) anew each time.
+struct LicWorkspace {
+  field::ScalarGrid noise;
+  uint32_t noiseSeed = 0;
+  std::vector<uint32_t> unit;  // the normalised field, two int16 per cell
+  std::vector<Deposits> bands;
 };
 
 // White noise in [0, 1) per cell: render::jitterOffset, the hash of (x, y, seed).
 field::ScalarGrid whiteNoise(int w, int h, uint32_t seed);
 // The LIC of v over white noise of the same size: values in [0, 1] (the noise's mean along each line).
 field::ScalarGrid lineIntegralConvolution(const VectorGrid& v, const LicOptions& o);
+// The same into out, reusing ws's buffers.
+void lineIntegralConvolution(const VectorGrid& v, const LicOptions& o, LicWorkspace& ws, field::ScalarGrid& out);
 
 }  // namespace vislab::vector
