@@ -86,7 +86,8 @@ struct IsolineSettings {
   std::string exportPath = "isolines.svg";                      // .svg or .json
 };
 
-// Vector field panel: the smoke's velocity as glyphs and streamlines over the 2D view.
+// Vector field and LIC panels: the smoke's velocity as glyphs and streamlines over the 2D view, and as line
+// integral convolution shading it.
 enum class GlyphKind { Lines, Arrows, Triangles };
 struct VectorSettings {
   bool glyphs = false;             // draw glyphs
@@ -100,6 +101,11 @@ struct VectorSettings {
   int maxSteps = 200;
   bool bothDirections = true;  // forward and backward from each seed
   float lineWidth = 1.5f;      // pixels
+  bool lic = false;            // shade the 2D view with the LIC of the velocity
+  float licLength = 10.0f;     // kernel half-length, cells each way
+  float licStrength = 0.8f;    // 0: the colours alone, 1: the colours times the LIC texture
+  float licContrast = 1.0f;    // 1: +-2.5 standard deviations of the LIC span black to white
+  int licSeed = 1;             // the white noise's seed
 };
 
 // Raycaster, Transfer function and 2D transfer function panels: what the volume view renders.

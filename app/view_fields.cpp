@@ -211,6 +211,20 @@ std::span<const fields::Field<VectorSettings>> vectorFields() {
                                  "Integrate forward and backward from each seed."},
                                 0, 1, 0),
       field<&S::lineWidth>({"lineWidth", "lineWidth", -1, nullptr, "line width", "Pixels."}, 0.5, 6, 0),
+      field<&S::lic>({"lic", "lic", -1, nullptr, "LIC",
+                      "Shade the 2D view with the line integral convolution of "
+                      "the velocity: white noise smeared along the flow."},
+                     0, 1, 0),
+      field<&S::licLength>({"licLength", "licLength", -1, nullptr, "kernel length",
+                            "Cells each way along the flow that each pixel averages: longer, smoother streaks."},
+                           1, 100, 0),
+      field<&S::licStrength>({"licStrength", "licStrength", -1, nullptr, "strength",
+                              "0: the colormap alone; 1: the colours times the LIC texture (2 x its brightness)."},
+                             0, 1, 0),
+      field<&S::licContrast>({"licContrast", "licContrast", -1, nullptr, "contrast",
+                              "1: the LIC's mean +- 2.5 standard deviations span dark to bright; more: harder."},
+                             0.25, 4, 0),
+      field<&S::licSeed>({"licSeed", "licSeed", -1, nullptr, "noise seed", "The white noise's seed."}, 1, 1000, 0),
   };
   return t;
 }

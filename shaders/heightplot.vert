@@ -16,7 +16,7 @@ uniform vec3 eyePosition;    // world units
 uniform int shading;         // 1: Gouraud, 0: unlit (where GOURAUD is defined: the surface's variant)
 uniform float zOffset;       // lifts lines drawn over the surface
 
-// COLOR_MODE and GOURAUD: the lab's #defines, as in heightplot.frag. Each varying costs a plane equation per
+// COLOR_MODE, GOURAUD and LIC: the lab's #defines, as in heightplot.frag. Each varying costs a plane equation per
 // triangle in a software rasteriser, so the gradient is passed on only where the colour uses it.
 #ifndef COLOR_MODE
 #define COLOR_MODE 0
@@ -26,11 +26,17 @@ out float vValue;
 out vec2 vGradient;    // (dh/dx, dh/dy)
 #endif
 out vec2 vLight;       // (ambient + diffuse, specular)
+#ifdef LIC
+out vec2 vCell;        // the grid position, where the LIC shading is looked up
+#endif
 
 void main() {
   vec4 world = model * vec4(position + vec3(0.0, 0.0, zOffset), 1.0);
   vec3 n = normalize(mat3(model) * normal);
   vValue = value;
+#ifdef LIC
+  vCell = position.xy;
+#endif
 #if COLOR_MODE != 0
   vGradient = gradient;
 #endif

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "vislab/color/colormap.h"
@@ -37,10 +38,36 @@ const field::ScalarGrid& sourceField(const smoke::SmokeSolver& solver, const Fie
   return storage;
 }
 
+namespace {
+// The LIC of the velocity and the mean and deviation the view's shading stretches around.
+void updateLic(const VectorSettings& s, FieldFrame& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  vector::LicOptions o;
+  o.length = s.licLength;
+  o.seed = static_cast<uint32_t>(std::max(1, s.licSeed));
+  o.periodic = true;  // the smoke's domain
+  vector::lineIntegralConvolution(f.velocity, o, f.licWork, f.lic);
+  double sum = 0.0, squares = 0.0;
+  for (float x : f.lic.data) {
+    sum += x;
+    squares += static_cast<double>(x) * x;
+  }
+  const double n = std::max<size_t>(1, f.lic.data.size());
+  f.licMean = static_cast<float>(sum / n);
+  f.licDeviation = static_cast<float>(std::sqrt(std::max(0.0, squares / n - (sum / n) * (sum / n))));
+  f.licMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+float licScale(const VectorSettings& s, const FieldFrame& f) {
+  return s.licContrast * 0.2f / std::max(f.licDeviation, 1e-6f);
+}
+
 void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f) {
   const VectorSettings& s = vs.vectors;
   f.streamlines.clear();
-  if (!s.glyphs && !s.streamlines) return;
+  if (!s.lic) f.lic = field::ScalarGrid();
+  if (!s.glyphs && !s.streamlines && !s.lic) return;
   const auto& vx = solver.velocityX();
   const auto& vy = solver.velocityY();
   f.velocity = vector::VectorGrid(vx.width, vx.height);
@@ -49,6 +76,7 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fie
     f.velocity.data[i] = {vx.data[i], vy.data[i]};
     f.maxSpeed = std::max(f.maxSpeed, glm::length(f.velocity.data[i]));
   }
+  if (s.lic) updateLic(s, f);
   if (!s.streamlines) return;
   vector::StreamlineOptions o;
   o.integrator = s.integrator;

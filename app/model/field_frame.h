@@ -9,6 +9,7 @@
 #include "vislab/isolines/export.h"
 #include "vislab/isolines/polyline.h"
 #include "vislab/smoke/solver.h"
+#include "vislab/vector/lic.h"
 #include "vislab/vector/streamlines.h"
 
 namespace vislab::app {
@@ -29,6 +30,10 @@ struct FieldFrame {
   vector::VectorGrid velocity;                  // the simulation's velocity (while vectors are drawn)
   float maxSpeed = 0.0f;                        // its largest |v|, the glyphs' and lines' colour scale
   std::vector<vector::Streamline> streamlines;  // this frame's streamlines
+  field::ScalarGrid lic;                        // the velocity's LIC, while the LIC panel shades the view
+  float licMean = 0.5f, licDeviation = 0.0f;    // its mean and standard deviation (the shading's contrast)
+  float licMs = 0.0f;                           // what computing it took
+  vector::LicWorkspace licWork;                 // kept from frame to frame
 };
 
 // The shown field of one side: the simulation's field through that side's preprocessing, and the colour
@@ -36,8 +41,10 @@ struct FieldFrame {
 void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field, const ViewSettings& vs, FieldFrame& f);
 // This frame's isolines of one side (after updateShownField).
 void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
-// This frame's velocity and streamlines of one side, when its Vector field panel draws them.
+// This frame's velocity, streamlines and LIC of one side, when its Vector field and LIC panels draw them.
 void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
+// The stretch of the LIC shading: contrast 1 maps the LIC's mean +- 2.5 standard deviations onto [0, 1].
+float licScale(const VectorSettings& s, const FieldFrame& f);
 // A field of the simulation by source, or the shown (preprocessed) field.
 const field::ScalarGrid& sourceField(const smoke::SmokeSolver& solver, const FieldFrame& f, IsolineSource src,
                                      field::ScalarGrid& storage);

@@ -90,7 +90,12 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
   colorEdit("NaN", m.nanColor);
   ImGui::Checkbox("smooth (linear) texture filtering", &c.linearFilter);
   presetSection(c, presets, message);
-  colormapBar(colormapTableOf(c), m, ImGui::GetContentRegionAvail().x - 8.0f, 18.0f);
+  color::ColorMapping barMapping = m;  // the legend shows the range the view uses this frame
+  if (derived) {
+    barMapping.clampMin = shownRange.min;
+    barMapping.clampMax = shownRange.max;
+  }
+  colormapBar(colormapTableOf(c), barMapping, ImGui::GetContentRegionAvail().x - 8.0f, 18.0f);
   ImGui::Text("field range: [%.4g, %.4g]", dataRange.min, dataRange.max);
   howItWorks(helpText("Colormap"));
 }

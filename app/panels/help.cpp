@@ -7,10 +7,22 @@
 namespace vislab::app {
 
 const std::vector<std::string>& panelNames() {
-  static const std::vector<std::string> names = {
-      "Compare",           "Simulation",           "Preprocessing", "Colormap",    "Height plot",
-      "Isolines",          "Vector field",         "Raycaster",     "Compositing", "Lighting",
-      "Transfer function", "2D transfer function", "Ray",           "ShaderToy",   "Shader log"};
+  static const std::vector<std::string> names = {"Compare",
+                                                 "Simulation",
+                                                 "Preprocessing",
+                                                 "Colormap",
+                                                 "Height plot",
+                                                 "Isolines",
+                                                 "Vector field",
+                                                 "LIC",
+                                                 "Raycaster",
+                                                 "Compositing",
+                                                 "Lighting",
+                                                 "Transfer function",
+                                                 "2D transfer function",
+                                                 "Ray",
+                                                 "ShaderToy",
+                                                 "Shader log"};
   return names;
 }
 
@@ -48,6 +60,15 @@ constexpr HelpEntry kHelp[] = {
      "(midpoint), RK4 or RK45 (Dormand and Prince 1980, with error control), forward and backward, stopped by the "
      "step count or where the flow stands still; on the periodic domain a line that leaves one side comes back "
      "on the other. `vislab streamlines` and `vislab lic` do the same headless."},
+    {"LIC",
+     "Line integral convolution (Cabral and Leedom 1993): a white-noise texture (one value per cell, from the "
+     "seed) averaged along the flow, so the picture streaks wherever the velocity points. Each pixel's value is "
+     "the mean of the noise over 2L + 1 samples of its streamline, L = kernel length in cells each way, traced "
+     "with RK2 steps of one cell over v / |v| (the speed does not matter, only the direction). Fast LIC "
+     "(Stalling and Hege 1995): one long line serves every pixel it passes with a running sum, and pixels that "
+     "lines already crossed start none of their own; eight lines are traced at once (AVX2). The texture shades "
+     "the colormapped field: colour x mix(1, 2 l, strength), l the LIC stretched so that its mean +- 2.5 "
+     "standard deviations / contrast span [0, 1]. `vislab lic` computes the same headless."},
     {"Simulation",
      "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "
      "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "

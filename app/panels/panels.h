@@ -100,6 +100,8 @@ void drawRayPanel(RayInspector& st);
 // Vector field: glyphs and streamlines of the velocity over the 2D view; frame: this frame's lines and speed.
 struct FieldFrame;
 void drawVectorPanel(VectorSettings& s, const FieldFrame& frame);
+// LIC: the velocity's line integral convolution shading the 2D view; frame: this frame's LIC and its cost.
+void drawLicPanel(VectorSettings& s, const FieldFrame& frame);
 // A raw file's layout, given by the user in the raw dialog.
 struct RawLayout {
   std::string path;

@@ -14,8 +14,12 @@ const FieldFrame& frameOf(const Lab& lab, Side side) {
 }
 
 void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
-  const ColormapSettings cm = shownColormap(settingsOf(lab, side), frameOf(lab, side));
-  lab.views(side).field2d().render(frameOf(lab, side).shown, cm, frameOf(lab, side).table, w, h);
+  const ViewSettings& vs = settingsOf(lab, side);
+  const FieldFrame& f = frameOf(lab, side);
+  const ColormapSettings cm = shownColormap(vs, f);
+  LicShading lic;
+  if (vs.vectors.lic) lic = {&f.lic, vs.vectors.licStrength, f.licMean, licScale(vs.vectors, f)};
+  lab.views(side).field2d().render(f.shown, cm, f.table, w, h, lic);
 }
 
 void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
@@ -38,6 +42,7 @@ void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, fl
     frame.isolinesByValue = vs.isolines.colorByValue;
     frame.isolineColor = vs.isolines.color;
   }
+  if (vs.vectors.lic) frame.lic = {&f.lic, vs.vectors.licStrength, f.licMean, licScale(vs.vectors, f)};
   view.render(frame, vs.heightplot, cm, f.table, w, h);
 }
 

@@ -37,7 +37,7 @@ void setColormapUniforms(const gl::Program& p, const ColormapSettings& cm, const
 }
 
 void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table,
-                         int w, int h) {
+                         int w, int h, const LicShading& lic) {
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
@@ -59,6 +59,7 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
   fieldTex_.bind(0);
   program_.set("field", 0);
   setColormapUniforms(program_, cm, table, cmapTex_, 1);
+  setLicUniforms(program_, lic, licTex_, 2);
   glDisable(GL_DEPTH_TEST);
   pass_.draw();
   gl::Framebuffer::unbind();

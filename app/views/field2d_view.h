@@ -6,6 +6,7 @@
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "state.h"
+#include "views/lic_shading.h"
 #include "views/view.h"
 #include "vislab/field/grid2d.h"
 
@@ -20,7 +21,7 @@ class Field2DView : public LabView {
   std::vector<gl::Program*> programs() override { return {&program_}; }
   // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
   void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w,
-              int h);
+              int h, const LicShading& lic = {});
   const gl::Framebuffer& target() const { return fbo_; }
   // Where the field sits in the framebuffer: x, y (bottom-left origin), w, h in pixels.
   glm::ivec4 viewport() const { return viewport_; }
@@ -31,6 +32,7 @@ class Field2DView : public LabView {
   gl::Program program_;
   gl::Texture fieldTex_{GL_TEXTURE_2D};
   gl::Texture cmapTex_{GL_TEXTURE_1D};
+  gl::Texture licTex_{GL_TEXTURE_2D};
   gl::Framebuffer fbo_;
   gl::FullscreenPass pass_;
   glm::ivec4 viewport_{0};  // x, y (bottom-left), w, h of the field inside the framebuffer

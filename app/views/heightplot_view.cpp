@@ -129,7 +129,7 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // Rebuilt only when the prolog changes.
   const std::string variant = "#define COLOR_MODE " + std::to_string(std::clamp(s.colorMode, 0, 2)) + "\n" +
-                              (s.shading ? "#define GOURAUD 1\n" : "");
+                              (s.shading ? "#define GOURAUD 1\n" : "") + (f.lic.active() ? "#define LIC 1\n" : "");
   program_.setProlog(colormapProlog(cm) + variant, variant);
   lineProgram_.setProlog(colormapProlog(cm) + "#define SOLID 1\n", "");
   if (!f.height || f.height->width < 2 || f.height->height < 2 || !program_.valid()) {
@@ -151,6 +151,7 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   program_.use();
   setUniforms(program_, s, cm, table, model, vp);
   program_.set("shading", s.shading ? 1 : 0);
+  setLicUniforms(program_, f.lic, licTex_, 1);
   glBindVertexArray(vao_);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);  // lines drawn over the surface win the depth test

@@ -5,6 +5,7 @@
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "state.h"
+#include "views/lic_shading.h"
 #include "views/view.h"
 #include "vislab/heightfield/heightfield.h"
 #include "vislab/isolines/export.h"
@@ -21,6 +22,7 @@ struct HeightplotFrame {
   const field::ScalarGrid* isolineField = nullptr;         // the field the isolines follow
   bool isolinesByValue = false;                            // colour them through the colormap
   color::Rgb isolineColor{1, 1, 1};
+  LicShading lic;  // the velocity's LIC over the surface's colours, when active
 };
 
 // The 3D height plot (shaders/heightplot.vert, .frag): vertex data updated in place every step.
@@ -49,6 +51,7 @@ class HeightplotView : public LabView {
                    const std::vector<color::Rgb>& table, const glm::mat4& model, const glm::mat4& vp);
   gl::Program program_, lineProgram_;
   gl::Texture cmapTex_{GL_TEXTURE_1D};
+  gl::Texture licTex_{GL_TEXTURE_2D};
   gl::Framebuffer fbo_;
   GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, lineVao_ = 0, lineVbo_ = 0;
   int meshW_ = 0, meshH_ = 0;

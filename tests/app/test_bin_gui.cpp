@@ -550,3 +550,17 @@ TEST_CASE("gui: the Vector field panel draws glyphs and streamlines over the 2D 
   const size_t viewArea = static_cast<size_t>(1280 - 390) * (720 - 30);
   CHECK(viewPixelsDiffering(on, off) > viewArea / 50);  // lines and arrows over the same simulation
 }
+
+TEST_CASE("gui: the LIC panel shades the 2D view with the velocity's LIC, and strength 0 leaves it as it was") {
+  const std::string with = tmp("lic_on.json"), zero = tmp("lic_zero.json"), without = tmp("lic_off.json");
+  writeText(with, R"({"view": "field2d", "simulation": {"field": "velocity"}, "vectors": {"lic": true}})");
+  writeText(zero, R"({"view": "field2d", "simulation": {"field": "velocity"},
+                      "vectors": {"lic": true, "licStrength": 0}})");
+  writeText(without, R"({"view": "field2d", "simulation": {"field": "velocity"}})");
+  const auto on = shot("--session " + with + " --frames 60", "lic_on.png");
+  const auto none = shot("--session " + zero + " --frames 60", "lic_zero.png");
+  const auto off = shot("--session " + without + " --frames 60", "lic_off.png");
+  const size_t viewArea = static_cast<size_t>(1280 - 390) * (720 - 30);
+  CHECK(viewPixelsDiffering(on, off) > viewArea / 4);  // streaks over the whole field
+  CHECK(viewPixelsDiffering(none, off) == 0u);
+}
