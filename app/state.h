@@ -89,13 +89,16 @@ struct IsolineSettings {
 // Vector field and LIC panels: the smoke's velocity as glyphs and streamlines over the 2D view, and as line
 // integral convolution shading it.
 enum class GlyphKind { Lines, Arrows, Triangles };
+enum class SeedMode { Grid, Even };  // seeds on a grid, or evenly spaced lines (Jobard and Lefer 1997)
 struct VectorSettings {
   bool glyphs = false;             // draw glyphs
   int glyphsX = 24, glyphsY = 24;  // a grid of glyphs, sampled (bilinear), independent of the simulation size
   GlyphKind glyphKind = GlyphKind::Arrows;
-  float glyphScale = 1.0f;     // the fastest glyph's length, in glyph cells
-  bool streamlines = false;    // draw streamlines (RK on the live velocity, periodic)
+  float glyphScale = 1.0f;   // the fastest glyph's length, in glyph cells
+  bool streamlines = false;  // draw streamlines (RK on the live velocity, periodic)
+  SeedMode seeding = SeedMode::Grid;
   int seedsX = 8, seedsY = 8;  // seeds on a grid
+  float separation = 4.0f;     // evenly spaced lines: cells between neighbours
   vector::Integrator integrator = vector::Integrator::RK4;
   float step = 0.5f;  // cells of arc length
   int maxSteps = 200;

@@ -173,6 +173,13 @@ std::span<const fields::Field<render::OrbitCamera>> orbitCameraFields() {
   return t;
 }
 
+const fields::EnumNames& seedModeNames() {
+  static constexpr const char* kNames[] = {"grid", "even"};
+  static constexpr const char* kLabels[] = {"grid", "evenly spaced"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
 const fields::EnumNames& glyphKindNames() {
   static constexpr const char* kNames[] = {"lines", "arrows", "triangles"};
   static constexpr const char* kLabels[] = {"hedgehog lines", "arrows", "triangles (cones)"};
@@ -197,6 +204,14 @@ std::span<const fields::Field<VectorSettings>> vectorFields() {
       field<&S::streamlines>({"streamlines", "streamlines", -1, nullptr, "streamlines",
                               "Streamlines of the live velocity (periodic), seeded on a grid."},
                              0, 1, 0),
+      field<&S::seeding>({"seeding", "seeding", -1, nullptr, "seeding",
+                          "A grid of seeds, or evenly spaced lines (Jobard and Lefer 1997): each line stops where it "
+                          "comes within half the separation of another, and new seeds are taken at the separation "
+                          "beside the lines until the domain is full."},
+                         0, 0, 0, &seedModeNames()),
+      field<&S::separation>({"separation", "separation", -1, nullptr, "separation",
+                             "Evenly spaced lines: cells between neighbouring lines."},
+                            1, 32, 0),
       field<&S::seedsX>({"seedsX", "seedsX", -1, nullptr, "seeds across", "Seed columns."}, 1, 64, 0),
       field<&S::seedsY>({"seedsY", "seedsY", -1, nullptr, "seeds down", "Seed rows."}, 1, 64, 0),
       field<&S::integrator>({"integrator", "integrator", -1, nullptr, "integrator",

@@ -1,5 +1,6 @@
 // vislab streamlines field.npy --seeds ... --out lines.json|lines.svg: streamlines of a (H, W, 2) vector field.
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
+#include "vislab/vector/even_streamlines.h"
 #include "vislab/vector/streamlines.h"
 
 namespace vislab::cli {
@@ -47,6 +49,15 @@ std::vector<glm::vec2> seedsFromFile(const std::string& path) {
   return out;
 }
 
+// even:D, the separation of evenly spaced lines in cells.
+float evenSeparation(const std::string& text) {
+  char* end = nullptr;
+  const float d = std::strtof(text.c_str() + 5, &end);
+  if (end == text.c_str() + 5 || *end != '\0' || !(d >= 0.5f && d <= 1000.0f))
+    throw Error("--seeds " + text, "expected even:D with D the separation in cells, 0.5..1000");
+  return d;
+}
+
 void checkOptions(const vector::StreamlineOptions& o) {
   if (!(o.step > 0.0f && o.step <= 1000.0f)) throw Error("--step " + std::to_string(o.step), "must be in (0, 1000]");
   if (!(o.maxLength > 0.0f)) throw Error("--max-length", "must be > 0");
@@ -64,11 +75,17 @@ void runStreamlines(StreamlineOpts& s) {
   if (ext != ".json" && ext != ".svg") throw Error("--out " + s.out, "write .json or .svg");
   const io::NpyArray a = io::readNpy(s.field);
   const vector::VectorGrid v = vector::fromArray(a.shape, a.data, s.field);
-  const auto seeds = s.seeds.rfind("rake:", 0) == 0 || s.seeds.rfind("grid:", 0) == 0
-                         ? vector::parseSeeds(s.seeds, v.width, v.height)
-                         : seedsFromFile(s.seeds);
   std::vector<vector::Streamline> lines;
-  timedRepeat("streamlines", s.repeat, [&] { lines = vector::traceStreamlines(v, seeds, o); });
+  if (s.seeds.rfind("even:", 0) == 0) {  // evenly spaced: seeded by the lines themselves, both ways
+    vector::EvenSpacing e;
+    e.separation = evenSeparation(s.seeds);
+    timedRepeat("streamlines", s.repeat, [&] { lines = vector::evenlySpacedStreamlines(v, o, e); });
+  } else {
+    const auto seeds = s.seeds.rfind("rake:", 0) == 0 || s.seeds.rfind("grid:", 0) == 0
+                           ? vector::parseSeeds(s.seeds, v.width, v.height)
+                           : seedsFromFile(s.seeds);
+    timedRepeat("streamlines", s.repeat, [&] { lines = vector::traceStreamlines(v, seeds, o); });
+  }
   const std::string text =
       ext == ".json" ? vector::streamlinesJson(lines) : vector::streamlinesSvg(lines, v.width, v.height);
   io::writeFileAtomic(s.out, text.data(), text.size());
@@ -81,7 +98,10 @@ void addStreamlinesCommand(CLI::App& app, Runner& run) {
                                  "Streamlines of a (H, W, 2) vector field (vislab smoke --field "
                                  "velocity writes one); positions in cells, centres at integers");
   sub->add_option("field", s->field, "FIELD.npy, float (H, W, 2): (vx, vy) per cell")->required();
-  sub->add_option("--seeds", s->seeds, "rake:x0,y0,x1,y1,N (both ends included) | grid:NxM | seeds.json")->required();
+  sub->add_option("--seeds", s->seeds,
+                  "rake:x0,y0,x1,y1,N (both ends included) | grid:NxM | seeds.json | even:D (evenly spaced lines D "
+                  "cells apart, Jobard and Lefer 1997; both directions)")
+      ->required();
   sub->add_option("--integrator", s->integrator, "euler | rk2 | rk4 | rk45 (default rk4)");
   sub->add_option("--step", s->o.step, "step size (default 0.2): cells of arc length, or time with --step-unit time");
   sub->add_option("--step-unit", s->unit, "length (over v / |v|, as vtkStreamTracer) | time (default length)");

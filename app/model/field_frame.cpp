@@ -8,6 +8,7 @@
 #include "vislab/color/colormap.h"
 #include "vislab/filters/pipeline.h"
 #include "vislab/isolines/marching_squares.h"
+#include "vislab/vector/even_streamlines.h"
 
 namespace vislab::app {
 
@@ -85,6 +86,12 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fie
   o.periodic = true;  // the smoke's domain
   o.direction = s.bothDirections ? vector::Direction::Both : vector::Direction::Forward;
   o.terminalSpeed = 1e-6f * std::max(f.maxSpeed, 1e-12f);
+  if (s.seeding == SeedMode::Even) {
+    vector::EvenSpacing e;
+    e.separation = s.separation;
+    f.streamlines = vector::evenlySpacedStreamlines(f.velocity, o, e);
+    return;
+  }
   f.streamlines = vector::traceStreamlines(
       f.velocity, vector::gridSeeds(s.seedsX, s.seedsY, f.velocity.width, f.velocity.height), o);
 }

@@ -56,7 +56,9 @@ constexpr HelpEntry kHelp[] = {
      "The smoke's velocity (vx, vy) as vectors over the 2D view. Glyphs: a grid of N x M sampled bilinearly at "
      "the cells' centres (periodic, as the simulation), whatever the simulation's size; each glyph's length is "
      "linear in the speed (the fastest 'glyph length' cells long) and its colour the speed through the colormap. "
-     "Streamlines: from a grid of seeds, dp/ds = v / |v| integrated over arc length s with Euler, RK2 "
+     "Streamlines: from a grid of seeds, or evenly spaced (Jobard and Lefer 1997: a line stops where it comes "
+     "within half the separation of another, new seeds are taken at the separation beside the accepted lines "
+     "until none fits), dp/ds = v / |v| integrated over arc length s with Euler, RK2 "
      "(midpoint), RK4 or RK45 (Dormand and Prince 1980, with error control), forward and backward, stopped by the "
      "step count or where the flow stands still; on the periodic domain a line that leaves one side comes back "
      "on the other. `vislab streamlines` and `vislab lic` do the same headless."},

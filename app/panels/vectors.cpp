@@ -20,12 +20,17 @@ void drawVectorPanel(VectorSettings& s, const FieldFrame& frame) {
   }
   row("streamlines");
   if (s.streamlines) {
-    row("seedsX");
-    row("seedsY");
+    row("seeding");
+    if (s.seeding == SeedMode::Even) {
+      row("separation");
+    } else {
+      row("seedsX");
+      row("seedsY");
+      row("bothDirections");
+    }
     row("integrator");
     row("step");
     row("maxSteps");
-    row("bothDirections");
     row("lineWidth");
     size_t points = 0;
     for (const auto& l : frame.streamlines) points += l.points.size();

@@ -377,8 +377,16 @@ TEST_CASE("streamlines: a rotation's lines as JSON, the smoke's velocity as (H, 
   CHECK(io::readNpy(vort).shape == std::vector<size_t>{32, 32});
   REQUIRE(runVislab("streamlines " + vel + " --seeds grid:4x4 --periodic --out " + tmp("lines.svg")).code == 0);
   CHECK(readText(tmp("lines.svg")).find("<polyline") != std::string::npos);
+  // Evenly spaced lines of the rotation: circles 4 cells apart, each as a forward and a backward entry.
+  REQUIRE(runVislab("streamlines " + field + " --seeds even:4 --step 0.1 --max-steps 3000 --out " + out).code == 0);
+  const std::string even = readText(out);
+  size_t entries = 0;
+  for (size_t at = even.find("\"seed\""); at != std::string::npos; at = even.find("\"seed\"", at + 1)) ++entries;
+  CHECK(entries >= 6);
+  CHECK(entries % 2 == 0);
   for (const std::string bad : {" --seeds rake:1,2 --out x.json", " --seeds grid:2x2 --integrator rk3 --out x.json",
-                                " --seeds grid:2x2 --out x.txt", " --seeds grid:2x2 --step 0 --out x.json"}) {
+                                " --seeds grid:2x2 --out x.txt", " --seeds grid:2x2 --step 0 --out x.json",
+                                " --seeds even:0.1 --out x.json", " --seeds even:x --out x.json"}) {
     INFO(bad);
     r = runVislab("streamlines " + field + bad);
     CHECK(r.code == 1);

@@ -230,3 +230,55 @@ TEST_CASE("LIC: a field with NaN, infinite and zero vectors gives finite values 
       }
     }
 }
+
+#include "vislab/vector/even_streamlines.h"
+
+namespace {
+// The smallest distance between points of different lines (a line's two entries count as one line).
+double closestOtherLine(const std::vector<v::Streamline>& lines) {
+  double best = 1e30;
+  for (size_t a = 0; a < lines.size(); ++a)
+    for (size_t b = a + 1; b < lines.size(); ++b) {
+      if (a / 2 == b / 2) continue;
+      for (const auto& p : lines[a].points)
+        for (const auto& q : lines[b].points) best = std::min(best, glm::length(p - q));
+    }
+  return best;
+}
+}  // namespace
+
+TEST_CASE("evenly spaced streamlines keep their separation and cover the domain") {
+  v::StreamlineOptions o;
+  o.step = 0.25f;
+  o.maxSteps = 4000;
+  v::EvenSpacing e;
+  e.separation = 6.0f;
+  // A uniform flow along x: horizontal lines d apart, each across the whole domain.
+  const auto uniform = sampled(60, 40, [](float, float) { return glm::vec2(1.0f, 0.0f); });
+  const auto rows = v::evenlySpacedStreamlines(uniform, o, e);
+  std::vector<double> ys;
+  for (size_t i = 0; i < rows.size(); i += 2) {
+    CHECK(rows[i].seed.y == doctest::Approx(rows[i].points.back().y));
+    ys.push_back(rows[i].seed.y);
+  }
+  std::sort(ys.begin(), ys.end());
+  REQUIRE(ys.size() >= 6);
+  for (size_t i = 1; i < ys.size(); ++i) CHECK(ys[i] - ys[i - 1] == doctest::Approx(6.0).epsilon(1e-4));
+  CHECK(ys.front() <= 6.0);
+  CHECK(ys.back() >= 39.0 - 6.0);
+  // A rotation: circles about the centre; no two lines closer than d_test (less a step), and every cell within
+  // d of some line.
+  const auto rot = sampled(64, 64, [](float x, float y) { return glm::vec2(-(y - 31.5f), x - 31.5f); });
+  const auto rings = v::evenlySpacedStreamlines(rot, o, e);
+  MESSAGE((rings.size() / 2) << " lines in the rotation");
+  CHECK(closestOtherLine(rings) >= 0.5 * 6.0 - 0.25 - 1e-6);
+  int far = 0;
+  for (int y = 0; y < 64; y += 3)
+    for (int x = 0; x < 64; x += 3) {
+      double best = 1e30;
+      for (const auto& l : rings)
+        for (const auto& p : l.points) best = std::min(best, glm::length(p - glm::dvec2(x, y)));
+      far += best > 6.0;
+    }
+  CHECK(far == 0);
+}

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 
@@ -73,7 +74,10 @@ glm::dvec2 dormandPrince(const Rhs& f, glm::dvec2 p, double h, bool& ok, double&
   return y5;
 }
 
-Streamline traceOne(const VectorGrid& v, glm::dvec2 seed, const StreamlineOptions& o, bool backward) {
+}  // namespace
+
+Streamline traceStreamline(const VectorGrid& v, glm::dvec2 seed, const StreamlineOptions& o, bool backward,
+                           const std::function<bool(glm::dvec2)>& accept) {
   Streamline line;
   line.seed = glm::vec2(seed);
   line.backward = backward;
@@ -99,7 +103,7 @@ Streamline traceOne(const VectorGrid& v, glm::dvec2 seed, const StreamlineOption
       next = fixedStep(f, o.integrator, p, h, ok);
       if (!ok) break;
     }
-    if (!insideDomain(v, next, o.periodic)) break;
+    if (!insideDomain(v, next, o.periodic) || (accept && !accept(next))) break;
     length += glm::length(next - p);
     p = next;
     line.points.push_back(p);
@@ -108,6 +112,7 @@ Streamline traceOne(const VectorGrid& v, glm::dvec2 seed, const StreamlineOption
   return line;
 }
 
+namespace {
 std::vector<float> parseNumbers(const std::string& text, const std::string& what) {
   std::vector<float> out;
   size_t at = 0;
@@ -130,8 +135,8 @@ std::vector<Streamline> traceStreamlines(const VectorGrid& v, const std::vector<
                                          const StreamlineOptions& o) {
   std::vector<Streamline> out;
   for (const glm::vec2 s : seeds) {
-    if (o.direction != Direction::Backward) out.push_back(traceOne(v, glm::dvec2(s), o, false));
-    if (o.direction != Direction::Forward) out.push_back(traceOne(v, glm::dvec2(s), o, true));
+    if (o.direction != Direction::Backward) out.push_back(traceStreamline(v, glm::dvec2(s), o, false));
+    if (o.direction != Direction::Forward) out.push_back(traceStreamline(v, glm::dvec2(s), o, true));
   }
   return out;
 }

@@ -2,6 +2,7 @@
 // Streamlines of a 2D vector field (vector_field.h): fixed-step Euler, RK2 (midpoint) and RK4, and RK45
 // (Dormand and Prince 1980) with error control, as vtkStreamTracer offers them; forward, backward or both,
 // stopped by length, steps, speed or leaving a non-periodic domain.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct Streamline {
   bool backward = false;
 };
 
+// One streamline from seed, forward or backward; accept (optional) is asked about every new point, and the
+// line stops before the first one it refuses (evenly spaced lines stop near their neighbours so).
+Streamline traceStreamline(const VectorGrid& v, glm::dvec2 seed, const StreamlineOptions& o, bool backward,
+                           const std::function<bool(glm::dvec2)>& accept = {});
 // One streamline per seed and direction (Both: the forward line, then the backward one, as two entries).
 std::vector<Streamline> traceStreamlines(const VectorGrid& v, const std::vector<glm::vec2>& seeds,
                                          const StreamlineOptions& o);
