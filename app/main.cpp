@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   vislab::cli::addCompareCommand(app, run);
   vislab::cli::addStreamlinesCommand(app, run);
   vislab::cli::addLicCommand(app, run);
+  vislab::cli::addGlyphsCommand(app, run);
   vislab::cli::addParaViewExportCommand(app, run);
   vislab::cli::addShadertoyCheckCommand(app, run);
   try {

@@ -14,6 +14,7 @@
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
 #include "vislab/util/fields.h"
+#include "vislab/vector/glyphs.h"
 #include "vislab/vector/streamlines.h"
 
 namespace vislab::app {
@@ -88,12 +89,14 @@ struct IsolineSettings {
 
 // Vector field and LIC panels: the smoke's velocity as glyphs and streamlines over the 2D view, and as line
 // integral convolution shading it.
-enum class GlyphKind { Lines, Arrows, Triangles };
+using vector::GlyphKind;
 enum class SeedMode { Grid, Even };  // seeds on a grid, or evenly spaced lines (Jobard and Lefer 1997)
 struct VectorSettings {
   bool glyphs = false;             // draw glyphs
   int glyphsX = 24, glyphsY = 24;  // a grid of glyphs, sampled (bilinear), independent of the simulation size
   GlyphKind glyphKind = GlyphKind::Arrows;
+  vector::GlyphPlacement glyphPlacement = vector::GlyphPlacement::Grid;
+  vector::GlyphLength glyphLength = vector::GlyphLength::Linear;
   float glyphScale = 1.0f;   // the fastest glyph's length, in glyph cells
   bool streamlines = false;  // draw streamlines (RK on the live velocity, periodic)
   SeedMode seeding = SeedMode::Grid;

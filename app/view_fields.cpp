@@ -180,13 +180,6 @@ const fields::EnumNames& seedModeNames() {
   return names;
 }
 
-const fields::EnumNames& glyphKindNames() {
-  static constexpr const char* kNames[] = {"lines", "arrows", "triangles"};
-  static constexpr const char* kLabels[] = {"hedgehog lines", "arrows", "triangles (cones)"};
-  static const fields::EnumNames names{kNames, kLabels};
-  return names;
-}
-
 std::span<const fields::Field<VectorSettings>> vectorFields() {
   using S = VectorSettings;
   static const std::vector<fields::Field<S>> t = {
@@ -196,7 +189,17 @@ std::span<const fields::Field<VectorSettings>> vectorFields() {
                          2, 128, 0),
       field<&S::glyphsY>({"glyphsY", "glyphsY", -1, nullptr, "glyphs down", "Glyph rows."}, 2, 128, 0),
       field<&S::glyphKind>({"glyphKind", "glyphKind", -1, nullptr, "glyph", "Hedgehog lines, arrows or triangles."}, 0,
-                           0, 0, &glyphKindNames()),
+                           0, 0, &vector::glyphKindNames()),
+      field<&S::glyphPlacement>({"glyphPlacement", "glyphPlacement", -1, nullptr, "placement",
+                                 "Grid: the cells' centres; jittered: a random offset within each cell (no grid "
+                                 "pattern to read as flow); Poisson disc (Bridson 2007): random points no closer "
+                                 "than a spacing, about as many as the grid."},
+                                0, 0, 0, &vector::glyphPlacementNames()),
+      field<&S::glyphLength>({"glyphLength", "glyphLength", -1, nullptr, "length",
+                              "Linear in the speed; logarithmic (log(1 + 100 s / max) / log 101: slow flow stays "
+                              "visible); clamped (full length from half the largest speed on); fixed (the colour "
+                              "alone carries the speed)."},
+                             0, 0, 0, &vector::glyphLengthNames()),
       field<&S::glyphScale>({"glyphScale", "glyphScale", -1, nullptr, "glyph length",
                              "The fastest glyph's length in glyph cells; the others scale linearly with the speed "
                              "(colour: the speed through the colormap)."},

@@ -24,7 +24,6 @@ std::span<const fields::Field<render::OrbitCamera>> orbitCameraFields();        
 std::span<const fields::Field<IsolineSettings>> isolineFields();                   // "isolines"
 std::span<const fields::Field<VectorSettings>> vectorFields();                     // "vectors"
 const fields::EnumNames& seedModeNames();                                          // "grid", "even"
-const fields::EnumNames& glyphKindNames();                                         // "lines", "arrows", "triangles"
 std::span<const fields::Field<CompareSettings>> compareFields();                   // "compare"
 
 }  // namespace vislab::app

@@ -23,6 +23,7 @@ void addRenderCommand(CLI::App& app, Runner& run);
 void addCompareCommand(CLI::App& app, Runner& run);
 void addStreamlinesCommand(CLI::App& app, Runner& run);
 void addLicCommand(CLI::App& app, Runner& run);
+void addGlyphsCommand(CLI::App& app, Runner& run);
 void addParaViewExportCommand(CLI::App& app, Runner& run);
 void addShadertoyCheckCommand(CLI::App& app, Runner& run);
 

@@ -54,8 +54,10 @@ constexpr HelpEntry kHelp[] = {
      "writes what `vislab render ... --trace-pixel X,Y --trace-out ray.csv` writes."},
     {"Vector field",
      "The smoke's velocity (vx, vy) as vectors over the 2D view. Glyphs: a grid of N x M sampled bilinearly at "
-     "the cells' centres (periodic, as the simulation), whatever the simulation's size; each glyph's length is "
-     "linear in the speed (the fastest 'glyph length' cells long) and its colour the speed through the colormap. "
+     "the cells' centres (periodic, as the simulation), whatever the simulation's size, or jittered within their "
+     "cells, or Poisson-disc points (Bridson 2007: random, never closer than a spacing); each glyph's length is "
+     "linear in the speed (the fastest 'glyph length' cells long), logarithmic, clamped or fixed, and its colour "
+     "the speed through the colormap. "
      "Streamlines: from a grid of seeds, or evenly spaced (Jobard and Lefer 1997: a line stops where it comes "
      "within half the separation of another, new seeds are taken at the separation beside the accepted lines "
      "until none fits), dp/ds = v / |v| integrated over arc length s with Euler, RK2 "

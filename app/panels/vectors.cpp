@@ -16,6 +16,8 @@ void drawVectorPanel(VectorSettings& s, const FieldFrame& frame) {
     row("glyphsX");
     row("glyphsY");
     row("glyphKind");
+    row("glyphPlacement");
+    row("glyphLength");
     row("glyphScale");
   }
   row("streamlines");

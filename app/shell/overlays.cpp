@@ -106,31 +106,22 @@ ImU32 speedColour(const FieldFrame& f, float speed) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 0.95f));
 }
 
-// The glyphs: a grid sampled bilinearly at its cells' centres, length linear in the speed (the fastest
-// glyphScale cells long), coloured by the speed.
+// The glyphs (vector::makeGlyphs: placement, length mode and outline as the settings say), coloured by the speed.
 void drawGlyphs(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const glm::vec2 cell(static_cast<float>(f.velocity.width) / s.glyphsX,
-                       static_cast<float>(f.velocity.height) / s.glyphsY);
-  const float unit = s.glyphScale * std::min(cell.x, cell.y) / std::max(f.maxSpeed, 1e-12f);
-  for (int j = 0; j < s.glyphsY; ++j)
-    for (int i = 0; i < s.glyphsX; ++i) {
-      const glm::vec2 p((i + 0.5f) * cell.x - 0.5f, (j + 0.5f) * cell.y - 0.5f);
-      const glm::vec2 v = vector::sampleBilinear(f.velocity, p, true);
-      const float speed = glm::length(v);
-      if (speed <= 1e-6f * f.maxSpeed) continue;
-      const ImU32 col = speedColour(f, speed);
-      const glm::vec2 tip = p + unit * v, side = 0.25f * unit * glm::vec2(-v.y, v.x);
-      if (s.glyphKind == GlyphKind::Triangles) {
-        dl->AddTriangleFilled(at(p + side), at(p - side), at(tip), col);
-        continue;
-      }
-      dl->AddLine(at(p), at(tip), col, 1.5f);
-      if (s.glyphKind == GlyphKind::Arrows) {
-        const glm::vec2 back = tip - 0.3f * unit * v;
-        dl->AddTriangleFilled(at(back + 0.5f * side), at(back - 0.5f * side), at(tip), col);
-      }
-    }
+  vector::GlyphOptions o;
+  o.columns = s.glyphsX;
+  o.rows = s.glyphsY;
+  o.placement = s.glyphPlacement;
+  o.length = s.glyphLength;
+  o.scale = s.glyphScale;
+  for (const vector::Glyph& g : vector::makeGlyphs(f.velocity, o, f.maxSpeed)) {
+    const ImU32 col = speedColour(f, g.speed);
+    const vector::GlyphOutline shape = vector::glyphOutline(g, s.glyphKind);
+    if (shape.hasLine) dl->AddLine(at(shape.line[0]), at(shape.line[1]), col, 1.5f);
+    if (shape.hasTriangle)
+      dl->AddTriangleFilled(at(shape.triangle[0]), at(shape.triangle[1]), at(shape.triangle[2]), col);
+  }
 }
 
 // The glyphs and streamlines of one side over its 2D view.

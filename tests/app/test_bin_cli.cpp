@@ -377,6 +377,21 @@ TEST_CASE("streamlines: a rotation's lines as JSON, the smoke's velocity as (H, 
   CHECK(io::readNpy(vort).shape == std::vector<size_t>{32, 32});
   REQUIRE(runVislab("streamlines " + vel + " --seeds grid:4x4 --periodic --out " + tmp("lines.svg")).code == 0);
   CHECK(readText(tmp("lines.svg")).find("<polyline") != std::string::npos);
+  // Glyphs of the rotation as SVG: 6 x 6 arrows (no glyph centre falls on the still centre), and a legend.
+  const std::string glyphs = tmp("glyphs.svg");
+  r = runVislab("glyphs " + field + " --grid 6x6 --kind arrows --color vorticity --clamp --out " + glyphs);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const std::string svg = readText(glyphs);
+  size_t polygons = 0;
+  for (size_t at = svg.find("<polygon"); at != std::string::npos; at = svg.find("<polygon", at + 1)) ++polygons;
+  CHECK(polygons == 36);
+  CHECK(svg.find(">vorticity</text>") != std::string::npos);
+  for (const std::string bad : {" --grid 0x3", " --kind cones", " --length cubic", " --color heat", " --scale -1"}) {
+    INFO(bad);
+    r = runVislab("glyphs " + field + bad + " --out " + glyphs);
+    CHECK(r.code == 1);
+    CHECK(r.output.find("error: --") != std::string::npos);
+  }
   // Evenly spaced lines of the rotation: circles 4 cells apart, each as a forward and a backward entry.
   REQUIRE(runVislab("streamlines " + field + " --seeds even:4 --step 0.1 --max-steps 3000 --out " + out).code == 0);
   const std::string even = readText(out);

@@ -282,3 +282,64 @@ TEST_CASE("evenly spaced streamlines keep their separation and cover the domain"
     }
   CHECK(far == 0);
 }
+
+#include "vislab/vector/glyphs.h"
+
+TEST_CASE("glyphs: placements, the four length modes and the outlines, against hand values") {
+  v::GlyphOptions o;
+  o.columns = 4;
+  o.rows = 2;
+  // A 16 x 8 field: glyph cells of 4 x 4, centres at (4 i + 2 - 0.5, 4 j + 2 - 0.5).
+  const auto grid = v::glyphPositions(16, 8, o);
+  REQUIRE(grid.size() == 8);
+  CHECK(grid[0] == glm::vec2(1.5f, 1.5f));
+  CHECK(grid[5] == glm::vec2(5.5f, 5.5f));
+  o.placement = v::GlyphPlacement::Jittered;
+  const auto jittered = v::glyphPositions(16, 8, o);
+  REQUIRE(jittered.size() == 8);
+  for (size_t i = 0; i < 8; ++i) {
+    CHECK(std::abs(jittered[i].x - grid[i].x) <= 0.4f * 4.0f + 1e-5f);
+    CHECK(std::abs(jittered[i].y - grid[i].y) <= 0.4f * 4.0f + 1e-5f);
+  }
+  CHECK(jittered != grid);
+  // Poisson disc over 64 x 64 asking for 16 x 16: about 256 points, none closer than r.
+  o.columns = o.rows = 16;
+  o.placement = v::GlyphPlacement::PoissonDisc;
+  const auto disc = v::glyphPositions(64, 64, o);
+  const float r = std::sqrt(0.65f * 64.0f * 64.0f / 256.0f);
+  CHECK(disc.size() > 180);
+  CHECK(disc.size() < 340);
+  float closest = 1e30f;
+  for (size_t a = 0; a < disc.size(); ++a)
+    for (size_t b = a + 1; b < disc.size(); ++b) closest = std::min(closest, glm::length(disc[a] - disc[b]));
+  CHECK(closest >= r * (1.0f - 1e-5f));
+  // Lengths: unit 2, the largest speed 4.
+  CHECK(v::glyphLength(v::GlyphLength::Linear, 1.0f, 4.0f, 2.0f, 0.5f) == doctest::Approx(0.5f));
+  CHECK(v::glyphLength(v::GlyphLength::Log, 1.0f, 4.0f, 2.0f, 0.5f) ==
+        doctest::Approx(2.0 * std::log1p(25.0) / std::log1p(100.0)));
+  CHECK(v::glyphLength(v::GlyphLength::Clamped, 1.0f, 4.0f, 2.0f, 0.5f) == doctest::Approx(1.0f));
+  CHECK(v::glyphLength(v::GlyphLength::Clamped, 3.0f, 4.0f, 2.0f, 0.5f) == doctest::Approx(2.0f));
+  CHECK(v::glyphLength(v::GlyphLength::Fixed, 0.1f, 4.0f, 2.0f, 0.5f) == doctest::Approx(2.0f));
+  // A uniform flow (3, 4): every glyph points along (0.6, 0.8), the fastest (all) one glyph cell long.
+  o.placement = v::GlyphPlacement::Grid;
+  o.columns = o.rows = 4;
+  const auto flow = sampled(16, 16, [](float, float) { return glm::vec2(3.0f, 4.0f); });
+  const auto glyphs = v::makeGlyphs(flow, o, 5.0f);
+  REQUIRE(glyphs.size() == 16);
+  for (const auto& g : glyphs) {
+    CHECK(g.speed == doctest::Approx(5.0f));
+    CHECK(g.tip.x - g.base.x == doctest::Approx(0.6f * 4.0f));
+    CHECK(g.tip.y - g.base.y == doctest::Approx(0.8f * 4.0f));
+  }
+  // Outlines: an arrow is its segment and a head from 70% of the way; a triangle's base is half the length wide.
+  const v::Glyph g{{0.0f, 0.0f}, {10.0f, 0.0f}, 1.0f};
+  const auto arrow = v::glyphOutline(g, v::GlyphKind::Arrows);
+  CHECK(arrow.hasLine);
+  CHECK(arrow.hasTriangle);
+  CHECK(arrow.triangle[2] == glm::vec2(10.0f, 0.0f));
+  CHECK(arrow.triangle[0] == glm::vec2(7.0f, 1.25f));
+  const auto tri = v::glyphOutline(g, v::GlyphKind::Triangles);
+  CHECK(!tri.hasLine);
+  CHECK(glm::length(tri.triangle[0] - tri.triangle[1]) == doctest::Approx(5.0f));
+  CHECK(!v::glyphOutline(g, v::GlyphKind::Lines).hasTriangle);
+}

@@ -26,6 +26,19 @@ glm::vec2 sampleBilinear(const VectorGrid& v, glm::vec2 p, bool periodic) {
   return glm::vec2(sampleBilinear(v, glm::dvec2(p), periodic));
 }
 
+float sampleBilinear(const field::ScalarGrid& g, glm::vec2 p, bool periodic) {
+  if (g.empty()) return 0.0f;
+  if (!periodic) p = glm::clamp(p, glm::vec2(0.0f), glm::vec2(g.width - 1, g.height - 1));
+  const float fx = std::floor(p.x), fy = std::floor(p.y), ax = p.x - fx, ay = p.y - fy;
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  auto at = [&](int x, int y) {
+    return periodic ? g.atWrap(x, y) : g.at(std::min(x, g.width - 1), std::min(y, g.height - 1));
+  };
+  const float lower = at(x0, y0) + ax * (at(x0 + 1, y0) - at(x0, y0));
+  const float upper = at(x0, y0 + 1) + ax * (at(x0 + 1, y0 + 1) - at(x0, y0 + 1));
+  return lower + ay * (upper - lower);
+}
+
 bool insideDomain(const VectorGrid& v, glm::dvec2 p, bool periodic) {
   if (periodic) return std::isfinite(p.x) && std::isfinite(p.y);
   return p.x >= 0.0 && p.y >= 0.0 && p.x <= v.width - 1.0 && p.y <= v.height - 1.0;

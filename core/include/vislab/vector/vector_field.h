@@ -16,6 +16,8 @@ using VectorGrid = field::Grid2D<glm::vec2>;
 // to [0, width - 1] x [0, height - 1].
 glm::vec2 sampleBilinear(const VectorGrid& v, glm::vec2 p, bool periodic);
 glm::dvec2 sampleBilinear(const VectorGrid& v, glm::dvec2 p, bool periodic);  // in double (the integrators)
+// The same for a derived scalar (magnitude, vorticity...), to colour what sits between cell centres.
+float sampleBilinear(const field::ScalarGrid& g, glm::vec2 p, bool periodic);
 // Whether p lies in the sampled domain [0, width - 1] x [0, height - 1] (always, when periodic).
 bool insideDomain(const VectorGrid& v, glm::dvec2 p, bool periodic);
 
