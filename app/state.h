@@ -15,6 +15,7 @@
 #include "vislab/tf/transfer_function_2d.h"
 #include "vislab/util/fields.h"
 #include "vislab/vector/glyphs.h"
+#include "vislab/vector/particles.h"
 #include "vislab/vector/streamlines.h"
 
 namespace vislab::app {
@@ -105,13 +106,16 @@ struct VectorSettings {
   vector::Integrator integrator = vector::Integrator::RK4;
   float step = 0.5f;  // cells of arc length
   int maxSteps = 200;
-  bool bothDirections = true;  // forward and backward from each seed
-  float lineWidth = 1.5f;      // pixels
-  bool lic = false;            // shade the 2D view with the LIC of the velocity
-  float licLength = 10.0f;     // kernel half-length, cells each way
-  float licStrength = 0.8f;    // 0: the colours alone, 1: the colours times the LIC texture
-  float licContrast = 1.0f;    // 1: +-2.5 standard deviations of the LIC span black to white
-  int licSeed = 1;             // the white noise's seed
+  bool bothDirections = true;                                  // forward and backward from each seed
+  float lineWidth = 1.5f;                                      // pixels
+  vector::ParticleMode particles = vector::ParticleMode::Off;  // pathlines or streaklines from the seed grid
+  int trail = 40;                                              // points per pathline, particles per streakline
+  int lifetime = 200;                                          // pathlines: steps before a particle restarts
+  bool lic = false;                                            // shade the 2D view with the LIC of the velocity
+  float licLength = 10.0f;                                     // kernel half-length, cells each way
+  float licStrength = 0.8f;  // 0: the colours alone, 1: the colours times the LIC texture
+  float licContrast = 1.0f;  // 1: +-2.5 standard deviations of the LIC span black to white
+  int licSeed = 1;           // the white noise's seed
 };
 
 // Raycaster, Transfer function and 2D transfer function panels: what the volume view renders.

@@ -229,6 +229,18 @@ std::span<const fields::Field<VectorSettings>> vectorFields() {
                                  "Integrate forward and backward from each seed."},
                                 0, 1, 0),
       field<&S::lineWidth>({"lineWidth", "lineWidth", -1, nullptr, "line width", "Pixels."}, 0.5, 6, 0),
+      field<&S::particles>({"particles", "particles", -1, nullptr, "particles",
+                            "Pathlines: particles from the seed grid carried by the changing flow, each drawn with "
+                            "its trail; streaklines: particles released from each seed every step, joined in order "
+                            "(dye from a nozzle). In a steady flow both are streamlines."},
+                           0, 0, 0, &vector::particleModeNames()),
+      field<&S::trail>({"trail", "trail", -1, nullptr, "trail",
+                        "Points kept per pathline (its last steps), particles per streakline."},
+                       2, 1000, 0),
+      field<&S::lifetime>({"lifetime", "lifetime", -1, nullptr, "lifetime",
+                           "Pathlines: steps before a particle starts again from its seed (0: never), so the "
+                           "particles do not all gather where the flow converges."},
+                          0, 10000, 0),
       field<&S::lic>({"lic", "lic", -1, nullptr, "LIC",
                       "Shade the 2D view with the line integral convolution of "
                       "the velocity: white noise smeared along the flow."},

@@ -64,11 +64,33 @@ float licScale(const VectorSettings& s, const FieldFrame& f) {
   return s.licContrast * 0.2f / std::max(f.licDeviation, 1e-6f);
 }
 
+// The particles follow the simulation's steps since the last frame (at most 8, with this frame's velocity);
+// they start again when the mode, the seeds or the trail change, or the simulation was reset.
+void updateParticles(const smoke::SmokeSolver& solver, const VectorSettings& s, FieldFrame& f) {
+  vector::ParticleOptions o;
+  o.mode = s.particles;
+  o.trail = s.trail;
+  o.lifetime = s.lifetime;
+  const auto seeds = vector::gridSeeds(s.seedsX, s.seedsY, f.velocity.width, f.velocity.height);
+  const vector::ParticleOptions& was = f.particles.options();
+  if (f.particleStep < 0 || solver.steps() < f.particleStep || seeds != f.particleSeeds || was.mode != o.mode ||
+      was.trail != std::clamp(o.trail, 2, 100000) || was.lifetime != o.lifetime) {
+    f.particles.reset(seeds, o);
+    f.particleSeeds = seeds;
+    f.particleStep = solver.steps();
+  }
+  const double h = static_cast<double>(solver.dim()) * solver.params().timeStep;  // cells per unit velocity
+  for (long i = 0; i < std::min<long>(8, solver.steps() - f.particleStep); ++i) f.particles.advance(f.velocity, h);
+  f.particleStep = solver.steps();
+}
+
 void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f) {
   const VectorSettings& s = vs.vectors;
   f.streamlines.clear();
   if (!s.lic) f.lic = field::ScalarGrid();
-  if (!s.glyphs && !s.streamlines && !s.lic) return;
+  const bool particles = s.particles != vector::ParticleMode::Off;
+  if (!particles) f.particleStep = -1;
+  if (!s.glyphs && !s.streamlines && !s.lic && !particles) return;
   const auto& vx = solver.velocityX();
   const auto& vy = solver.velocityY();
   f.velocity = vector::VectorGrid(vx.width, vx.height);
@@ -78,6 +100,7 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fie
     f.maxSpeed = std::max(f.maxSpeed, glm::length(f.velocity.data[i]));
   }
   if (s.lic) updateLic(s, f);
+  if (particles) updateParticles(solver, s, f);
   if (!s.streamlines) return;
   vector::StreamlineOptions o;
   o.integrator = s.integrator;

@@ -10,6 +10,7 @@
 #include "vislab/isolines/polyline.h"
 #include "vislab/smoke/solver.h"
 #include "vislab/vector/lic.h"
+#include "vislab/vector/particles.h"
 #include "vislab/vector/streamlines.h"
 
 namespace vislab::app {
@@ -34,6 +35,9 @@ struct FieldFrame {
   float licMean = 0.5f, licDeviation = 0.0f;    // its mean and standard deviation (the shading's contrast)
   float licMs = 0.0f;                           // what computing it took
   vector::LicWorkspace licWork;                 // kept from frame to frame
+  vector::ParticleTracer particles;             // pathlines or streaklines, advanced with the simulation's steps
+  std::vector<glm::vec2> particleSeeds;         // what they were started from
+  long particleStep = -1;                       // the solver's step count they are at (-1: not started)
 };
 
 // The shown field of one side: the simulation's field through that side's preprocessing, and the colour

@@ -63,7 +63,10 @@ constexpr HelpEntry kHelp[] = {
      "until none fits), dp/ds = v / |v| integrated over arc length s with Euler, RK2 "
      "(midpoint), RK4 or RK45 (Dormand and Prince 1980, with error control), forward and backward, stopped by the "
      "step count or where the flow stands still; on the periodic domain a line that leaves one side comes back "
-     "on the other. `vislab streamlines` and `vislab lic` do the same headless."},
+     "on the other. Particles: pathlines carry particles from the seed grid with the changing flow, each "
+     "simulation step by the midpoint rule p += h v(p + h/2 v(p)) over that step's velocity (h = n dt), with a "
+     "fading trail; streaklines release a particle from each seed every step and join them in order of release. "
+     "`vislab streamlines`, `vislab glyphs` and `vislab lic` do the same headless."},
     {"LIC",
      "Line integral convolution (Cabral and Leedom 1993): a white-noise texture (one value per cell, from the "
      "seed) averaged along the flow, so the picture streaks wherever the velocity points. Each pixel's value is "

@@ -38,6 +38,16 @@ void drawVectorPanel(VectorSettings& s, const FieldFrame& frame) {
     for (const auto& l : frame.streamlines) points += l.points.size();
     ImGui::TextDisabled("%zu lines, %zu points this frame", frame.streamlines.size(), points);
   }
+  row("particles");
+  if (s.particles != vector::ParticleMode::Off) {
+    if (!s.streamlines) {  // the seed grid is the streamlines'
+      row("seedsX");
+      row("seedsY");
+    }
+    row("trail");
+    if (s.particles == vector::ParticleMode::Pathlines) row("lifetime");
+    ImGui::TextDisabled("%zu particles' trails, %ld steps", frame.particles.trails().size(), frame.particles.steps());
+  }
   if (s.glyphs || s.streamlines) ImGui::TextDisabled("largest speed %.4g cells per time unit", frame.maxSpeed);
   howItWorks(helpText("Vector field"));
 }

@@ -124,11 +124,33 @@ void drawGlyphs(const FieldFrame& f, const VectorSettings& s, const GridScreen& 
   }
 }
 
+// Pathlines and streaklines, fading from transparent at their oldest point to opaque at the newest; a
+// pathline's particle is a dot at its head.
+void drawParticles(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const glm::dvec2 size(f.velocity.width, f.velocity.height);
+  for (const auto& t : f.particles.trails()) {
+    const size_t n = t.points.size();
+    for (size_t k = 1; k < n; ++k) {
+      const glm::dvec2 a = t.points[k - 1], b = t.points[k];
+      const glm::dvec2 wrap = glm::floor((b + 0.5) / size) * size;
+      if (wrap != glm::floor((a + 0.5) / size) * size) continue;  // across the border: the piece is skipped
+      const int alpha = static_cast<int>(255.0 * static_cast<double>(k) / static_cast<double>(n - 1));
+      dl->AddLine(at(glm::vec2(a - wrap)), at(glm::vec2(b - wrap)), IM_COL32(255, 220, 120, alpha), s.lineWidth);
+    }
+    if (s.particles == vector::ParticleMode::Pathlines && n > 0) {
+      const glm::dvec2 p = t.points.back();
+      dl->AddCircleFilled(at(glm::vec2(p - glm::floor((p + 0.5) / size) * size)), 2.0f, IM_COL32(255, 220, 120, 255));
+    }
+  }
+}
+
 // The glyphs and streamlines of one side over its 2D view.
 void drawVectorOverlay(const FieldFrame& f, const Field2DView& view, const ViewSettings& vs, ImVec2 origin,
                        ImVec2 clipMin, ImVec2 clipMax) {
   const VectorSettings& s = vs.vectors;
-  if ((!s.glyphs && !s.streamlines) || f.velocity.empty()) return;
+  const bool particles = s.particles != vector::ParticleMode::Off;
+  if ((!s.glyphs && !s.streamlines && !particles) || f.velocity.empty()) return;
   const GridScreen at(view, f.velocity.width, f.velocity.height, origin);
   if (!at.begin(clipMin, clipMax)) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -152,6 +174,7 @@ void drawVectorOverlay(const FieldFrame& f, const Field2DView& view, const ViewS
     flush();
   }
   if (s.glyphs) drawGlyphs(f, s, at);
+  if (particles) drawParticles(f, s, at);
   dl->PopClipRect();
 }
 

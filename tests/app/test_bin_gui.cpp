@@ -564,3 +564,17 @@ TEST_CASE("gui: the LIC panel shades the 2D view with the velocity's LIC, and st
   CHECK(viewPixelsDiffering(on, off) > viewArea / 4);  // streaks over the whole field
   CHECK(viewPixelsDiffering(none, off) == 0u);
 }
+
+TEST_CASE("gui: pathlines and streaklines move over the 2D view with the simulation") {
+  const std::string paths = tmp("paths.json"), streaks = tmp("streaks.json"), without = tmp("no_paths.json");
+  writeText(paths, R"({"view": "field2d", "vectors": {"particles": "pathlines", "seedsX": 12, "seedsY": 12}})");
+  writeText(streaks, R"({"view": "field2d", "vectors": {"particles": "streaklines", "seedsX": 6, "seedsY": 6}})");
+  writeText(without, R"({"view": "field2d"})");
+  const auto p = shot("--session " + paths + " --frames 90", "paths.png");
+  const auto s = shot("--session " + streaks + " --frames 90", "streaks.png");
+  const auto off = shot("--session " + without + " --frames 90", "no_paths.png");
+  const size_t viewArea = static_cast<size_t>(1280 - 390) * (720 - 30);
+  CHECK(viewPixelsDiffering(p, off) > viewArea / 400);  // 144 dots and their trails
+  CHECK(viewPixelsDiffering(s, off) > viewArea / 400);
+  CHECK(viewPixelsDiffering(p, s) > viewArea / 400);
+}

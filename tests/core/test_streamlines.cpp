@@ -343,3 +343,57 @@ TEST_CASE("glyphs: placements, the four length modes and the outlines, against h
   CHECK(glm::length(tri.triangle[0] - tri.triangle[1]) == doctest::Approx(5.0f));
   CHECK(!v::glyphOutline(g, v::GlyphKind::Lines).hasTriangle);
 }
+
+#include "vislab/vector/particles.h"
+
+TEST_CASE("pathlines and streaklines: uniform flow, and the midpoint rule's exact growth on a rotation") {
+  // Uniform (1, 0.5), h = 0.5: each step moves a particle by (0.5, 0.25).
+  const auto flow = sampled(64, 64, [](float, float) { return glm::vec2(1.0f, 0.5f); });
+  v::ParticleOptions o;
+  o.trail = 5;
+  v::ParticleTracer paths;
+  paths.reset({{10.0f, 10.0f}}, o);
+  for (int i = 0; i < 8; ++i) paths.advance(flow, 0.5);
+  const auto& trail = paths.trails()[0].points;
+  REQUIRE(trail.size() == 5);  // the last five positions, oldest first
+  for (size_t k = 0; k < trail.size(); ++k) {
+    CHECK(trail[k].x == doctest::Approx(10.0 + 0.5 * (4 + k)));
+    CHECK(trail[k].y == doctest::Approx(10.0 + 0.25 * (4 + k)));
+  }
+  o.mode = v::ParticleMode::Streaklines;
+  v::ParticleTracer streaks;
+  streaks.reset({{10.0f, 10.0f}}, o);
+  for (int i = 0; i < 8; ++i) streaks.advance(flow, 0.5);
+  const auto& streak = streaks.trails()[0].points;
+  REQUIRE(streak.size() == 5);  // released at steps 4..8, the newest at the seed
+  CHECK(streak.back() == glm::dvec2(10.0, 10.0));
+  for (size_t k = 0; k < streak.size(); ++k) CHECK(streak[k].x == doctest::Approx(10.0 + 0.5 * (4 - k)));
+  // The rotation v = (-(y - 32), x - 32): one midpoint step multiplies the radius by sqrt(1 + h^4 / 4) exactly
+  // ((I + h R + h^2 R^2 / 2) with R^2 = -I), so after N steps it is r (1 + h^4 / 4)^(N / 2); in a steady flow
+  // the streak lies on the same circle.
+  const auto rot = sampled(64, 64, [](float x, float y) { return glm::vec2(-(y - 32.0f), x - 32.0f); });
+  const double h = 0.05, r = 12.0;
+  o.trail = 1000;
+  o.lifetime = 0;
+  for (auto mode : {v::ParticleMode::Pathlines, v::ParticleMode::Streaklines}) {
+    o.mode = mode;
+    v::ParticleTracer t;
+    t.reset({{32.0f + 12.0f, 32.0f}}, o);
+    for (int i = 0; i < 100; ++i) t.advance(rot, h);
+    const auto& pts = t.trails()[0].points;
+    REQUIRE(pts.size() == 101);
+    const double oldest = glm::length(pts.front() - glm::dvec2(32.0)) / r;  // 100 steps old in either mode
+    const double newest = glm::length(pts.back() - glm::dvec2(32.0)) / r;
+    const double grown = std::pow(1.0 + h * h * h * h / 4.0, 50.0);
+    CHECK((mode == v::ParticleMode::Pathlines ? newest : oldest) == doctest::Approx(grown).epsilon(1e-9));
+    CHECK((mode == v::ParticleMode::Pathlines ? oldest : newest) == doctest::Approx(1.0).epsilon(1e-9));
+  }
+  // A pathline starts again from its seed after its lifetime.
+  o.mode = v::ParticleMode::Pathlines;
+  o.lifetime = 3;
+  v::ParticleTracer young;
+  young.reset({{5.0f, 5.0f}}, o);
+  for (int i = 0; i < 4; ++i) young.advance(flow, 1.0);
+  CHECK(young.trails()[0].points.size() == 1);
+  CHECK(young.trails()[0].points.back() == glm::dvec2(5.0, 5.0));
+}
