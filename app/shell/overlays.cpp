@@ -11,6 +11,7 @@
 #include "vislab/color/colormap.h"
 #include "vislab/isolines/polyline.h"
 #include "vislab/render/view_annotations.h"
+#include "vislab/util/simplify.h"
 
 namespace vislab::app {
 
@@ -156,10 +157,14 @@ void drawVectorOverlay(const FieldFrame& f, const Field2DView& view, const ViewS
   ImDrawList* dl = ImGui::GetWindowDrawList();
   std::vector<ImVec2> pts;
   const glm::dvec2 size(f.velocity.width, f.velocity.height);
-  auto flush = [&] {
-    if (pts.size() > 1)
+  std::vector<glm::vec2> screen;
+  auto flush = [&] {  // simplified to a third of a pixel: software OpenGL pays per segment
+    if (screen.size() > 1) {
+      pts.clear();
+      for (const glm::vec2 p : util::simplifyPolyline(screen, 0.33f)) pts.push_back(ImVec2(p.x, p.y));
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 255, 255, 200), 0, s.lineWidth);
-    pts.clear();
+    }
+    screen.clear();
   };
   for (const auto& line : f.streamlines) {  // unwrapped lines, drawn wrapped: a new piece at each border
     glm::dvec2 shift(0.0);
@@ -169,7 +174,8 @@ void drawVectorOverlay(const FieldFrame& f, const Field2DView& view, const ViewS
         flush();
         shift = wrap;
       }
-      pts.push_back(at(glm::vec2(p - wrap)));
+      const ImVec2 q = at(glm::vec2(p - wrap));
+      screen.push_back({q.x, q.y});
     }
     flush();
   }

@@ -397,3 +397,17 @@ TEST_CASE("pathlines and streaklines: uniform flow, and the midpoint rule's exac
   CHECK(young.trails()[0].points.size() == 1);
   CHECK(young.trails()[0].points.back() == glm::dvec2(5.0, 5.0));
 }
+
+#include "vislab/util/simplify.h"
+
+TEST_CASE("Douglas-Peucker keeps the corners and drops what lies within the tolerance") {
+  // A straight run with a bump of 0.2 and a right-angle corner: at tolerance 0.5 only the ends and the corner
+  // stay; at 0.1 the bump's tip stays too, and (1, 0), (3, 0) lie 0.2 / hypot(2, 0.2) = 0.0995 from its chords.
+  const std::vector<glm::vec2> line = {{0, 0}, {1, 0}, {2, 0.2f}, {3, 0}, {4, 0}, {4, 1}, {4, 2}};
+  const auto coarse = vislab::util::simplifyPolyline(line, 0.5f);
+  CHECK(coarse == std::vector<glm::vec2>{{0, 0}, {4, 0}, {4, 2}});
+  const auto fine = vislab::util::simplifyPolyline(line, 0.1f);
+  CHECK(fine == std::vector<glm::vec2>{{0, 0}, {2, 0.2f}, {4, 0}, {4, 2}});
+  CHECK(vislab::util::simplifyPolyline(line, 0.09f).size() == 6);
+  CHECK(vislab::util::simplifyPolyline({{1, 1}, {2, 2}}, 1.0f).size() == 2);
+}

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <functional>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <nlohmann/json.hpp>
 
 #include "vislab/util/error.h"
@@ -133,11 +135,16 @@ std::vector<float> parseNumbers(const std::string& text, const std::string& what
 
 std::vector<Streamline> traceStreamlines(const VectorGrid& v, const std::vector<glm::vec2>& seeds,
                                          const StreamlineOptions& o) {
-  std::vector<Streamline> out;
-  for (const glm::vec2 s : seeds) {
-    if (o.direction != Direction::Backward) out.push_back(traceStreamline(v, glm::dvec2(s), o, false));
-    if (o.direction != Direction::Forward) out.push_back(traceStreamline(v, glm::dvec2(s), o, true));
-  }
+  // Seeds in parallel, each line into its own slot: the same lines in the same order whatever the threads.
+  const bool forward = o.direction != Direction::Backward, backward = o.direction != Direction::Forward;
+  const size_t per = (forward ? 1 : 0) + (backward ? 1 : 0);
+  std::vector<Streamline> out(seeds.size() * per);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, seeds.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      if (forward) out[per * i] = traceStreamline(v, glm::dvec2(seeds[i]), o, false);
+      if (backward) out[per * i + per - 1] = traceStreamline(v, glm::dvec2(seeds[i]), o, true);
+    }
+  });
   return out;
 }
 

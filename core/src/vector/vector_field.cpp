@@ -14,11 +14,18 @@ glm::dvec2 sampleBilinear(const VectorGrid& v, glm::dvec2 p, bool periodic) {
   const double fx = std::floor(p.x), fy = std::floor(p.y);
   const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
   const double ax = p.x - fx, ay = p.y - fy;
-  auto at = [&](int x, int y) {
-    return glm::dvec2(periodic ? v.atWrap(x, y) : v.at(std::min(x, v.width - 1), std::min(y, v.height - 1)));
-  };
-  const glm::dvec2 lower = glm::mix(at(x0, y0), at(x0 + 1, y0), ax);
-  const glm::dvec2 upper = glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), ax);
+  // The four corners' columns and rows, wrapped (or clamped) once each: this runs for every integrator stage.
+  int xa = x0, ya = y0, xb = x0 + 1, yb = y0 + 1;
+  if (periodic) {
+    xa = field::wrapIndex(xa, v.width), ya = field::wrapIndex(ya, v.height);
+    xb = xa + 1 == v.width ? 0 : xa + 1, yb = ya + 1 == v.height ? 0 : ya + 1;
+  } else {
+    xb = std::min(xb, v.width - 1), yb = std::min(yb, v.height - 1);
+  }
+  const glm::vec2* r0 = &v.data[static_cast<size_t>(ya) * v.width];
+  const glm::vec2* r1 = &v.data[static_cast<size_t>(yb) * v.width];
+  const glm::dvec2 lower = glm::mix(glm::dvec2(r0[xa]), glm::dvec2(r0[xb]), ax);
+  const glm::dvec2 upper = glm::mix(glm::dvec2(r1[xa]), glm::dvec2(r1[xb]), ax);
   return glm::mix(lower, upper, ay);
 }
 
