@@ -106,8 +106,8 @@ struct VectorSettings {
   vector::Integrator integrator = vector::Integrator::RK4;
   float step = 0.5f;  // cells of arc length
   int maxSteps = 200;
-  bool bothDirections = true;                                  // forward and backward from each seed
-  float lineWidth = 1.5f;                                      // pixels
+  bool bothDirections = true;  // forward and backward from each seed
+  float lineWidth = 1.0f;      // pixels: 1 is drawn by OpenGL (thousands of lines stay fast), wider by the overlay
   vector::ParticleMode particles = vector::ParticleMode::Off;  // pathlines or streaklines from the seed grid
   int trail = 40;                                              // points per pathline, particles per streakline
   int lifetime = 200;                                          // pathlines: steps before a particle restarts

@@ -180,9 +180,11 @@ const fields::EnumNames& seedModeNames() {
   return names;
 }
 
-std::span<const fields::Field<VectorSettings>> vectorFields() {
+namespace {
+// The Vector field panel's glyph and streamline rows (vectorFields() continues with the particles and LIC).
+std::vector<fields::Field<VectorSettings>> glyphAndStreamlineFields() {
   using S = VectorSettings;
-  static const std::vector<fields::Field<S>> t = {
+  return {
       field<&S::glyphs>({"glyphs", "glyphs", -1, nullptr, "glyphs", "Draw the velocity as glyphs."}, 0, 1, 0),
       field<&S::glyphsX>({"glyphsX", "glyphsX", -1, nullptr, "glyphs across",
                           "Glyph columns: the velocity is sampled (bilinear) at their centres, whatever the grid."},
@@ -228,34 +230,53 @@ std::span<const fields::Field<VectorSettings>> vectorFields() {
       field<&S::bothDirections>({"bothDirections", "bothDirections", -1, nullptr, "both directions",
                                  "Integrate forward and backward from each seed."},
                                 0, 1, 0),
-      field<&S::lineWidth>({"lineWidth", "lineWidth", -1, nullptr, "line width", "Pixels."}, 0.5, 6, 0),
-      field<&S::particles>({"particles", "particles", -1, nullptr, "particles",
-                            "Pathlines: particles from the seed grid carried by the changing flow, each drawn with "
-                            "its trail; streaklines: particles released from each seed every step, joined in order "
-                            "(dye from a nozzle). In a steady flow both are streamlines."},
-                           0, 0, 0, &vector::particleModeNames()),
-      field<&S::trail>({"trail", "trail", -1, nullptr, "trail",
-                        "Points kept per pathline (its last steps), particles per streakline."},
-                       2, 1000, 0),
-      field<&S::lifetime>({"lifetime", "lifetime", -1, nullptr, "lifetime",
-                           "Pathlines: steps before a particle starts again from its seed (0: never), so the "
-                           "particles do not all gather where the flow converges."},
-                          0, 10000, 0),
-      field<&S::lic>({"lic", "lic", -1, nullptr, "LIC",
-                      "Shade the 2D view with the line integral convolution of "
-                      "the velocity: white noise smeared along the flow."},
-                     0, 1, 0),
-      field<&S::licLength>({"licLength", "licLength", -1, nullptr, "kernel length",
-                            "Cells each way along the flow that each pixel averages: longer, smoother streaks."},
-                           1, 100, 0),
-      field<&S::licStrength>({"licStrength", "licStrength", -1, nullptr, "strength",
-                              "0: the colormap alone; 1: the colours times the LIC texture (2 x its brightness)."},
-                             0, 1, 0),
-      field<&S::licContrast>({"licContrast", "licContrast", -1, nullptr, "contrast",
-                              "1: the LIC's mean +- 2.5 standard deviations span dark to bright; more: harder."},
-                             0.25, 4, 0),
-      field<&S::licSeed>({"licSeed", "licSeed", -1, nullptr, "noise seed", "The white noise's seed."}, 1, 1000, 0),
+      field<&S::lineWidth>({"lineWidth", "lineWidth", -1, nullptr, "line width",
+                            "Pixels. 1: streamlines are drawn as OpenGL lines in the view (thousands stay fast "
+                            "under software OpenGL); wider: as overlay polygons, slower. Trails use it too."},
+                           1, 6, 0),
   };
+}
+}  // namespace
+
+std::span<const fields::Field<VectorSettings>> vectorFields() {
+  using S = VectorSettings;
+  static const std::vector<fields::Field<S>> t = [] {
+    std::vector<fields::Field<S>> rows = glyphAndStreamlineFields();
+    rows.insert(
+        rows.end(),
+        {
+            field<&S::particles>(
+                {"particles", "particles", -1, nullptr, "particles",
+                 "Pathlines: particles from the seed grid carried by the changing flow, each drawn with "
+                 "its trail; streaklines: particles released from each seed every step, joined in order "
+                 "(dye from a nozzle). In a steady flow both are streamlines."},
+                0, 0, 0, &vector::particleModeNames()),
+            field<&S::trail>({"trail", "trail", -1, nullptr, "trail",
+                              "Points kept per pathline (its last steps), particles per streakline."},
+                             2, 1000, 0),
+            field<&S::lifetime>({"lifetime", "lifetime", -1, nullptr, "lifetime",
+                                 "Pathlines: steps before a particle starts again from its seed (0: never), so the "
+                                 "particles do not all gather where the flow converges."},
+                                0, 10000, 0),
+            field<&S::lic>({"lic", "lic", -1, nullptr, "LIC",
+                            "Shade the 2D view with the line integral convolution of "
+                            "the velocity: white noise smeared along the flow."},
+                           0, 1, 0),
+            field<&S::licLength>({"licLength", "licLength", -1, nullptr, "kernel length",
+                                  "Cells each way along the flow that each pixel averages: longer, smoother streaks."},
+                                 1, 100, 0),
+            field<&S::licStrength>(
+                {"licStrength", "licStrength", -1, nullptr, "strength",
+                 "0: the colormap alone; 1: the colours times the LIC texture (2 x its brightness)."},
+                0, 1, 0),
+            field<&S::licContrast>({"licContrast", "licContrast", -1, nullptr, "contrast",
+                                    "1: the LIC's mean +- 2.5 standard deviations span dark to bright; more: harder."},
+                                   0.25, 4, 0),
+            field<&S::licSeed>({"licSeed", "licSeed", -1, nullptr, "noise seed", "The white noise's seed."}, 1, 1000,
+                               0),
+        });
+    return rows;
+  }();
   return t;
 }
 

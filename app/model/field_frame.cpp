@@ -87,6 +87,7 @@ void updateParticles(const smoke::SmokeSolver& solver, const VectorSettings& s, 
 void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f) {
   const VectorSettings& s = vs.vectors;
   f.streamlines.clear();
+  f.streamlineSegments.clear();
   if (!s.lic) f.lic = field::ScalarGrid();
   const bool particles = s.particles != vector::ParticleMode::Off;
   if (!particles) f.particleStep = -1;
@@ -113,10 +114,11 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fie
     vector::EvenSpacing e;
     e.separation = s.separation;
     f.streamlines = vector::evenlySpacedStreamlines(f.velocity, o, e);
-    return;
+  } else {
+    f.streamlines = vector::traceStreamlines(
+        f.velocity, vector::gridSeeds(s.seedsX, s.seedsY, f.velocity.width, f.velocity.height), o);
   }
-  f.streamlines = vector::traceStreamlines(
-      f.velocity, vector::gridSeeds(s.seedsX, s.seedsY, f.velocity.width, f.velocity.height), o);
+  f.streamlineSegments = vector::wrappedSegments(f.streamlines, f.velocity.width, f.velocity.height, 0.02f);
 }
 
 void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f) {

@@ -31,6 +31,7 @@ struct FieldFrame {
   vector::VectorGrid velocity;                  // the simulation's velocity (while vectors are drawn)
   float maxSpeed = 0.0f;                        // its largest |v|, the glyphs' and lines' colour scale
   std::vector<vector::Streamline> streamlines;  // this frame's streamlines
+  std::vector<glm::vec2> streamlineSegments;    // the same wrapped into the domain, two points a segment
   field::ScalarGrid lic;                        // the velocity's LIC, while the LIC panel shades the view
   float licMean = 0.5f, licDeviation = 0.0f;    // its mean and standard deviation (the shading's contrast)
   float licMs = 0.0f;                           // what computing it took

@@ -146,39 +146,40 @@ void drawParticles(const FieldFrame& f, const VectorSettings& s, const GridScree
   }
 }
 
-// The glyphs and streamlines of one side over its 2D view.
+// Streamlines wider than a pixel as overlay polylines (one-pixel lines are GL lines in the view's picture),
+// simplified to a third of a pixel first: a software rasteriser pays per segment.
+void drawWideStreamlines(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  std::vector<ImVec2> pts;
+  std::vector<glm::vec2> screen;
+  for (size_t k = 0; k + 1 < f.streamlineSegments.size(); k += 2) {
+    const ImVec2 a = at(f.streamlineSegments[k]), b = at(f.streamlineSegments[k + 1]);
+    if (!screen.empty() && (screen.back().x != a.x || screen.back().y != a.y)) {  // a new piece
+      pts.clear();
+      for (const glm::vec2 p : util::simplifyPolyline(screen, 0.33f)) pts.push_back(ImVec2(p.x, p.y));
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 255, 255, 200), 0, s.lineWidth);
+      screen.clear();
+    }
+    if (screen.empty()) screen.push_back({a.x, a.y});
+    screen.push_back({b.x, b.y});
+  }
+  pts.clear();
+  for (const glm::vec2 p : util::simplifyPolyline(screen, 0.33f)) pts.push_back(ImVec2(p.x, p.y));
+  if (pts.size() > 1)
+    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 255, 255, 200), 0, s.lineWidth);
+}
+
+// The glyphs, wide streamlines and particles of one side over its 2D view.
 void drawVectorOverlay(const FieldFrame& f, const Field2DView& view, const ViewSettings& vs, ImVec2 origin,
                        ImVec2 clipMin, ImVec2 clipMax) {
   const VectorSettings& s = vs.vectors;
   const bool particles = s.particles != vector::ParticleMode::Off;
-  if ((!s.glyphs && !s.streamlines && !particles) || f.velocity.empty()) return;
+  const bool wide = s.streamlines && s.lineWidth > 1.0f;
+  if ((!s.glyphs && !particles && !wide) || f.velocity.empty()) return;
   const GridScreen at(view, f.velocity.width, f.velocity.height, origin);
   if (!at.begin(clipMin, clipMax)) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  std::vector<ImVec2> pts;
-  const glm::dvec2 size(f.velocity.width, f.velocity.height);
-  std::vector<glm::vec2> screen;
-  auto flush = [&] {  // simplified to a third of a pixel: software OpenGL pays per segment
-    if (screen.size() > 1) {
-      pts.clear();
-      for (const glm::vec2 p : util::simplifyPolyline(screen, 0.33f)) pts.push_back(ImVec2(p.x, p.y));
-      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 255, 255, 200), 0, s.lineWidth);
-    }
-    screen.clear();
-  };
-  for (const auto& line : f.streamlines) {  // unwrapped lines, drawn wrapped: a new piece at each border
-    glm::dvec2 shift(0.0);
-    for (const auto& p : line.points) {
-      const glm::dvec2 wrap = glm::floor((p + 0.5) / size) * size;
-      if (wrap != shift) {
-        flush();
-        shift = wrap;
-      }
-      const ImVec2 q = at(glm::vec2(p - wrap));
-      screen.push_back({q.x, q.y});
-    }
-    flush();
-  }
+  if (wide) drawWideStreamlines(f, s, at);
   if (s.glyphs) drawGlyphs(f, s, at);
   if (particles) drawParticles(f, s, at);
   dl->PopClipRect();

@@ -19,7 +19,11 @@ void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
   const ColormapSettings cm = shownColormap(vs, f);
   LicShading lic;
   if (vs.vectors.lic) lic = {&f.lic, vs.vectors.licStrength, f.licMean, licScale(vs.vectors, f)};
-  lab.views(side).field2d().render(f.shown, cm, f.table, w, h, lic);
+  Field2DView& view = lab.views(side).field2d();
+  // One-pixel streamlines as GL lines in the view's picture (wider ones: the overlay).
+  const bool thin = vs.vectors.streamlines && vs.vectors.lineWidth <= 1.0f;
+  view.setLines(thin ? f.streamlineSegments : std::vector<glm::vec2>{}, glm::vec4(1.0f, 1.0f, 1.0f, 0.8f));
+  view.render(f.shown, cm, f.table, w, h, lic);
 }
 
 void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {

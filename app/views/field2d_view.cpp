@@ -6,7 +6,44 @@ namespace vislab::app {
 
 Field2DView::Field2DView(const std::string& shaderRoot)
     : program_("field2d", shaderRoot,
-               {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/field2d.frag"}}) {}
+               {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/field2d.frag"}}),
+      lineProgram_("field_lines", shaderRoot,
+                   {{GL_VERTEX_SHADER, "shaders/field_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/field_lines.frag"}}) {
+  glGenVertexArrays(1, &lineVao_);
+  glGenBuffers(1, &lineVbo_);
+  glBindVertexArray(lineVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+  glBindVertexArray(0);
+}
+
+Field2DView::~Field2DView() {
+  glDeleteBuffers(1, &lineVbo_);
+  glDeleteVertexArrays(1, &lineVao_);
+}
+
+void Field2DView::setLines(std::vector<glm::vec2> segments, glm::vec4 color) {
+  lines_ = std::move(segments);
+  lineColor_ = color;
+}
+
+void Field2DView::drawLines(glm::vec2 gridSize) {
+  if (lines_.empty() || !lineProgram_.valid()) return;
+  glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines_.size() * sizeof(glm::vec2)), lines_.data(),
+               GL_STREAM_DRAW);
+  lineProgram_.use();
+  lineProgram_.set("gridSize", gridSize);
+  lineProgram_.set("color", lineColor_);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glLineWidth(1.0f);  // wider lines are not forward-compatible OpenGL: the overlay draws those
+  glBindVertexArray(lineVao_);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines_.size()));
+  glBindVertexArray(0);
+  glDisable(GL_BLEND);
+}
 
 std::string colormapProlog(const ColormapSettings& cm) {
   const auto& m = cm.mapping;
@@ -62,6 +99,7 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
   setLicUniforms(program_, lic, licTex_, 2);
   glDisable(GL_DEPTH_TEST);
   pass_.draw();
+  drawLines(glm::vec2(f.width, f.height));
   gl::Framebuffer::unbind();
 }
 

@@ -16,9 +16,15 @@ namespace vislab::app {
 class Field2DView : public LabView {
  public:
   explicit Field2DView(const std::string& shaderRoot);
+  ~Field2DView();
+  Field2DView(const Field2DView&) = delete;
+  Field2DView& operator=(const Field2DView&) = delete;
   gl::Program& program() { return program_; }
   SidePicture picture() const override { return {fbo_.colorTexture(), true}; }
-  std::vector<gl::Program*> programs() override { return {&program_}; }
+  std::vector<gl::Program*> programs() override { return {&program_, &lineProgram_}; }
+  // Segments (pairs of points, in cells) that the next render draws over the field as GL_LINES in one colour:
+  // thousands of streamlines cost a software rasteriser far less so than as overlay polygons.
+  void setLines(std::vector<glm::vec2> segments, glm::vec4 color);
   // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
   void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w,
               int h, const LicShading& lic = {});
@@ -29,7 +35,12 @@ class Field2DView : public LabView {
   bool cellAt(glm::vec2 px, int gridW, int gridH, glm::vec2& cell) const;
 
  private:
+  void drawLines(glm::vec2 gridSize);
   gl::Program program_;
+  gl::Program lineProgram_;
+  GLuint lineVao_ = 0, lineVbo_ = 0;
+  std::vector<glm::vec2> lines_;
+  glm::vec4 lineColor_{1.0f};
   gl::Texture fieldTex_{GL_TEXTURE_2D};
   gl::Texture cmapTex_{GL_TEXTURE_1D};
   gl::Texture licTex_{GL_TEXTURE_2D};

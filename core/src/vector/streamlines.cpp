@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vislab/util/error.h"
+#include "vislab/util/simplify.h"
 
 namespace vislab::vector {
 
@@ -177,6 +178,23 @@ std::vector<glm::vec2> parseSeeds(const std::string& text, int w, int h) {
     return gridSeeds(nx, ny, w, h);
   }
   throw Error("--seeds " + text, "expected rake:x0,y0,x1,y1,N, grid:NxM or a seeds .json file");
+}
+
+std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance) {
+  std::vector<glm::vec2> out, line;
+  const glm::vec2 size(w, h);
+  for (const auto& l : lines) {
+    line.assign(l.points.begin(), l.points.end());
+    if (tolerance > 0.0f) line = util::simplifyPolyline(line, tolerance);
+    for (size_t k = 1; k < line.size(); ++k) {
+      const glm::vec2 a = line[k - 1], b = line[k];
+      const glm::vec2 shift = glm::floor((b + 0.5f) / size) * size;  // cells span [-0.5, w - 0.5)
+      if (shift != glm::floor((a + 0.5f) / size) * size) continue;
+      out.push_back(a - shift);
+      out.push_back(b - shift);
+    }
+  }
+  return out;
 }
 
 std::string streamlinesJson(const std::vector<Streamline>& lines) {

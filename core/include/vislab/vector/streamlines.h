@@ -55,6 +55,12 @@ std::vector<glm::vec2> gridSeeds(int nx, int ny, int w, int h);
 // "rake:x0,y0,x1,y1,N" or "grid:NxM" (for a w x h field); throws vislab::Error("--seeds ...", why).
 std::vector<glm::vec2> parseSeeds(const std::string& text, int w, int h);
 
+// The lines as segments (two points each) inside the periodic w x h domain: each unwrapped line shifted back by
+// whole periods, a segment whose ends fall in different periods left out (it crosses the border). What a GPU
+// draws as GL_LINES. tolerance > 0 first simplifies each line (util::simplifyPolyline, in cells): a software
+// rasteriser pays per segment, and a fraction of a pixel does not show.
+std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance = 0.0f);
+
 // {"streamlines": [{"seed": [x, y], "points": [[x, y], ...]}, ...]}
 std::string streamlinesJson(const std::vector<Streamline>& lines);
 // The lines as SVG polylines over a w x h field (row 0 at the bottom, as the isolines' SVG).
