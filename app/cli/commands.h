@@ -7,6 +7,8 @@
 #include <string>
 
 #include "vislab/io/volume_io.h"
+#include "vislab/util/error.h"
+#include "vislab/util/fields.h"
 
 namespace vislab::cli {
 
@@ -37,6 +39,14 @@ void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args);
 volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args);
 // "X,Y,Z" as three finite numbers; errors name the option.
 glm::dvec3 parseTriple(const std::string& text, const std::string& option);
+
+// The enum value that `value` names among names; throws vislab::Error("<flag> <value>", "choose ...").
+template <typename E>
+E enumOption(const fields::EnumNames& names, const std::string& flag, const std::string& value) {
+  const int i = names.find(value);
+  if (i < 0) throw Error(flag + " " + value, "choose " + names.choices());
+  return static_cast<E>(i);
+}
 
 // Parses "WxH" with each side in [minSide, maxSide]; false when malformed or out of range.
 bool parseSize(const std::string& text, int& w, int& h, int minSide, int maxSide);

@@ -23,13 +23,6 @@ struct GlyphOpts {
   bool clamp = false;
 };
 
-template <typename E>
-E named(const fields::EnumNames& names, const std::string& flag, const std::string& value) {
-  const int i = names.find(value);
-  if (i < 0) throw Error(flag + " " + value, "choose " + names.choices());
-  return static_cast<E>(i);
-}
-
 // The scalar each glyph is coloured by, at its base: speed, vorticity, divergence or angle.
 field::ScalarGrid colourField(const vector::VectorGrid& v, const std::string& by) {
   if (by == "speed") return vector::magnitude(v);
@@ -46,11 +39,10 @@ void runGlyphs(GlyphOpts& s) {
     throw Error("--grid " + s.grid, "expected NxM with N, M in 1..4096");
   if (!(s.o.scale > 0.0f && s.o.scale <= 100.0f))
     throw Error("--scale " + util::formatNumber(s.o.scale), "must be in (0, 100]");
-  s.o.placement = named<vector::GlyphPlacement>(vector::glyphPlacementNames(), "--placement", s.placement);
-  s.o.length = named<vector::GlyphLength>(vector::glyphLengthNames(), "--length", s.length);
-  const auto kind = named<vector::GlyphKind>(vector::glyphKindNames(), "--kind", s.kind);
-  const int map = color::colormapNames().find(s.colormap);
-  if (map < 0) throw Error("--colormap " + s.colormap, "choose " + color::colormapNames().choices());
+  s.o.placement = enumOption<vector::GlyphPlacement>(vector::glyphPlacementNames(), "--placement", s.placement);
+  s.o.length = enumOption<vector::GlyphLength>(vector::glyphLengthNames(), "--length", s.length);
+  const auto kind = enumOption<vector::GlyphKind>(vector::glyphKindNames(), "--kind", s.kind);
+  const auto map = enumOption<color::ColormapKind>(color::colormapNames(), "--colormap", s.colormap);
   if (io::detail::extensionOf(s.out) != ".svg") throw Error("--out " + s.out, "write .svg");
   s.o.periodic = !s.clamp;
   const io::NpyArray a = io::readNpy(s.field);
@@ -65,7 +57,7 @@ void runGlyphs(GlyphOpts& s) {
   color::ColorMapping m;
   m.clampMin = values.empty() ? 0.0f : *std::min_element(values.begin(), values.end());
   m.clampMax = values.empty() ? 1.0f : *std::max_element(values.begin(), values.end());
-  const auto table = color::colormapTable(static_cast<color::ColormapKind>(map), 256);
+  const auto table = color::colormapTable(map, 256);
   std::vector<color::Rgb> colors;
   for (float x : values) colors.push_back(color::mapValue(m, table, x));
   const std::string text = vector::glyphsSvg(glyphs, kind, colors, v.width, v.height, m, table, s.colorBy);

@@ -22,13 +22,6 @@ struct StreamlineOpts {
   int repeat = 0;
 };
 
-template <typename E>
-E enumOption(const fields::EnumNames& names, const std::string& flag, const std::string& value) {
-  const int i = names.find(value);
-  if (i < 0) throw Error(flag + " " + value, "choose " + names.choices());
-  return static_cast<E>(i);
-}
-
 // A seeds file: {"seeds": [[x, y], ...]} (or a bare list of points).
 std::vector<glm::vec2> seedsFromFile(const std::string& path) {
   const auto bytes = io::readFileBytes(path);

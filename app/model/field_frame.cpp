@@ -72,9 +72,8 @@ void updateParticles(const smoke::SmokeSolver& solver, const VectorSettings& s, 
   o.trail = s.trail;
   o.lifetime = s.lifetime;
   const auto seeds = vector::gridSeeds(s.seedsX, s.seedsY, f.velocity.width, f.velocity.height);
-  const vector::ParticleOptions& was = f.particles.options();
-  if (f.particleStep < 0 || solver.steps() < f.particleStep || seeds != f.particleSeeds || was.mode != o.mode ||
-      was.trail != std::clamp(o.trail, 2, 100000) || was.lifetime != o.lifetime) {
+  if (f.particleStep < 0 || solver.steps() < f.particleStep || seeds != f.particleSeeds ||
+      !(f.particles.options() == o)) {
     f.particles.reset(seeds, o);
     f.particleSeeds = seeds;
     f.particleStep = solver.steps();

@@ -11,7 +11,6 @@
 #include "vislab/color/colormap.h"
 #include "vislab/isolines/polyline.h"
 #include "vislab/render/view_annotations.h"
-#include "vislab/util/simplify.h"
 
 namespace vislab::app {
 
@@ -146,27 +145,25 @@ void drawParticles(const FieldFrame& f, const VectorSettings& s, const GridScree
   }
 }
 
-// Streamlines wider than a pixel as overlay polylines (one-pixel lines are GL lines in the view's picture),
-// simplified to a third of a pixel first: a software rasteriser pays per segment.
+// Streamlines wider than a pixel as overlay polylines (one-pixel lines are GL lines in the view's picture):
+// the frame's wrapped, simplified segments joined back into pieces where one ends where the next begins.
 void drawWideStreamlines(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  std::vector<ImVec2> pts;
-  std::vector<glm::vec2> screen;
-  for (size_t k = 0; k + 1 < f.streamlineSegments.size(); k += 2) {
-    const ImVec2 a = at(f.streamlineSegments[k]), b = at(f.streamlineSegments[k + 1]);
-    if (!screen.empty() && (screen.back().x != a.x || screen.back().y != a.y)) {  // a new piece
-      pts.clear();
-      for (const glm::vec2 p : util::simplifyPolyline(screen, 0.33f)) pts.push_back(ImVec2(p.x, p.y));
-      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 255, 255, 200), 0, s.lineWidth);
-      screen.clear();
+  std::vector<ImVec2> piece;
+  auto flush = [&] {
+    if (piece.size() > 1)
+      dl->AddPolyline(piece.data(), static_cast<int>(piece.size()), IM_COL32(255, 255, 255, 200), 0, s.lineWidth);
+    piece.clear();
+  };
+  const auto& seg = f.streamlineSegments;
+  for (size_t k = 0; k + 1 < seg.size(); k += 2) {
+    if (k == 0 || seg[k] != seg[k - 1]) {
+      flush();
+      piece.push_back(at(seg[k]));
     }
-    if (screen.empty()) screen.push_back({a.x, a.y});
-    screen.push_back({b.x, b.y});
+    piece.push_back(at(seg[k + 1]));
   }
-  pts.clear();
-  for (const glm::vec2 p : util::simplifyPolyline(screen, 0.33f)) pts.push_back(ImVec2(p.x, p.y));
-  if (pts.size() > 1)
-    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 255, 255, 200), 0, s.lineWidth);
+  flush();
 }
 
 // The glyphs, wide streamlines and particles of one side over its 2D view.

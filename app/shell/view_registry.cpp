@@ -13,17 +13,21 @@ const FieldFrame& frameOf(const Lab& lab, Side side) {
   return lab.model.frames[static_cast<size_t>(side)];
 }
 
+// The LIC shading of a side's 2D view and height plot (none while its LIC panel is off).
+LicShading licShadingOf(const ViewSettings& vs, const FieldFrame& f) {
+  if (!vs.vectors.lic) return {};
+  return {&f.lic, vs.vectors.licStrength, f.licMean, licScale(vs.vectors, f)};
+}
+
 void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
   const ViewSettings& vs = settingsOf(lab, side);
   const FieldFrame& f = frameOf(lab, side);
   const ColormapSettings cm = shownColormap(vs, f);
-  LicShading lic;
-  if (vs.vectors.lic) lic = {&f.lic, vs.vectors.licStrength, f.licMean, licScale(vs.vectors, f)};
   Field2DView& view = lab.views(side).field2d();
   // One-pixel streamlines as GL lines in the view's picture (wider ones: the overlay).
   const bool thin = vs.vectors.streamlines && vs.vectors.lineWidth <= 1.0f;
   view.setLines(thin ? f.streamlineSegments : std::vector<glm::vec2>{}, glm::vec4(1.0f, 1.0f, 1.0f, 0.8f));
-  view.render(f.shown, cm, f.table, w, h, lic);
+  view.render(f.shown, cm, f.table, w, h, licShadingOf(vs, f));
 }
 
 void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, float) {
@@ -46,7 +50,7 @@ void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, fl
     frame.isolinesByValue = vs.isolines.colorByValue;
     frame.isolineColor = vs.isolines.color;
   }
-  if (vs.vectors.lic) frame.lic = {&f.lic, vs.vectors.licStrength, f.licMean, licScale(vs.vectors, f)};
+  frame.lic = licShadingOf(vs, f);
   view.render(frame, vs.heightplot, cm, f.table, w, h);
 }
 

@@ -83,7 +83,7 @@ uint32_t cellOf(int w, int h, glm::vec2 q) {
   return static_cast<uint32_t>(y) * static_cast<uint32_t>(w) + static_cast<uint32_t>(x);
 }
 
-// One line of a batch: the pixel it starts from and the cells it passes, in order.
+// One lane's line: the pixel it starts from and the cells it passes, in order.
 struct Line {
   int x = 0, y = 0;
   int seedIndex = 0;  // where the pixel itself is in cells

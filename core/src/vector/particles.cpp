@@ -13,7 +13,6 @@ const fields::EnumNames& particleModeNames() {
 
 void ParticleTracer::reset(const std::vector<glm::vec2>& seeds, const ParticleOptions& o) {
   o_ = o;
-  o_.trail = std::clamp(o.trail, 2, 100000);
   trails_.clear();
   for (const glm::vec2 s : seeds) trails_.push_back({s, {glm::dvec2(s)}});
   age_.assign(trails_.size(), 0);
@@ -30,7 +29,7 @@ glm::dvec2 ParticleTracer::move(const VectorGrid& v, glm::dvec2 p, double h, boo
 void ParticleTracer::advance(const VectorGrid& v, double h) {
   if (v.empty()) return;
   ++steps_;
-  const size_t keep = static_cast<size_t>(o_.trail);
+  const size_t keep = static_cast<size_t>(std::clamp(o_.trail, 2, 100000));
   for (size_t i = 0; i < trails_.size(); ++i) {
     ParticleTrail& t = trails_[i];
     bool inside = true;

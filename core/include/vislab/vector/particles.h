@@ -20,6 +20,8 @@ struct ParticleOptions {
   int trail = 40;        // points kept per pathline, particles per streakline
   int lifetime = 200;    // pathlines: steps before a particle starts again from its seed (0: never)
   bool periodic = true;  // the smoke's domain; otherwise a particle that leaves it starts again from its seed
+
+  bool operator==(const ParticleOptions&) const = default;
 };
 
 // One drawn curve: points oldest first (a pathline's oldest position, a streakline's oldest particle); the
@@ -32,7 +34,7 @@ struct ParticleTrail {
 
 class ParticleTracer {
  public:
-  // Starts again: one trail per seed, each at its seed.
+  // Starts again: one trail per seed, each at its seed. The options are kept as given (options() returns them).
   void reset(const std::vector<glm::vec2>& seeds, const ParticleOptions& o);
   // One simulation step of the field v: h cells per unit velocity.
   void advance(const VectorGrid& v, double h);
