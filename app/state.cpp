@@ -232,11 +232,21 @@ void channelsFrom(const json& j, const std::string& prefix, std::array<ChannelSe
   }
 }
 
+json passJson(const BufferPass& b) {
+  return {{"enabled", b.enabled}, {"file", b.file}, {"channels", channelsJson(b.channels)}};
+}
+
 json buffersJson(const std::array<BufferPass, 4>& bs) {
   json a = json::array();
-  for (const auto& b : bs)
-    a.push_back({{"enabled", b.enabled}, {"file", b.file}, {"channels", channelsJson(b.channels)}});
+  for (const auto& b : bs) a.push_back(passJson(b));
   return a;
+}
+
+void passFrom(const json& b, const std::string& prefix, BufferPass& pass, std::vector<std::string>& warnings) {
+  if (!b.is_object()) return;
+  flag(b, "enabled", pass.enabled);
+  str(b, "file", pass.file);
+  if (b.contains("channels")) channelsFrom(b["channels"], prefix, pass.channels, warnings);
 }
 
 json viewJson(const ViewSettings& s) {
@@ -270,6 +280,8 @@ json viewJson(const ViewSettings& s) {
         {"toggles", s.shadertoy.toggles},
         {"channels", channelsJson(s.shadertoy.channels)},
         {"buffers", buffersJson(s.shadertoy.buffers)},
+        {"cubeA", passJson(s.shadertoy.cubeA)},
+        {"cubeSize", s.shadertoy.cubeSize},
         {"shownPass", kPassNames[std::clamp(s.shadertoy.shownPass, 0, 4)]},
         {"markInvalid", s.shadertoy.markInvalid}}},
   };
@@ -344,15 +356,12 @@ void shadertoyFrom(const json& j, ViewSettings& s, const std::string& prefix, st
       if (it->is_boolean()) s.shadertoy.toggles[it.key()] = it->get<bool>();
   if (st.contains("channels")) channelsFrom(st["channels"], prefix + "shadertoy.", s.shadertoy.channels, warnings);
   if (st.contains("buffers") && st["buffers"].is_array())
-    for (size_t i = 0; i < 4 && i < st["buffers"].size(); ++i) {
-      const json& b = st["buffers"][i];
-      if (!b.is_object()) continue;
-      flag(b, "enabled", s.shadertoy.buffers[i].enabled);
-      str(b, "file", s.shadertoy.buffers[i].file);
-      if (b.contains("channels"))
-        channelsFrom(b["channels"], prefix + "shadertoy.buffers[" + std::to_string(i) + "].",
-                     s.shadertoy.buffers[i].channels, warnings);
-    }
+    for (size_t i = 0; i < 4 && i < st["buffers"].size(); ++i)
+      passFrom(st["buffers"][i], prefix + "shadertoy.buffers[" + std::to_string(i) + "].", s.shadertoy.buffers[i],
+               warnings);
+  if (st.contains("cubeA")) passFrom(st["cubeA"], prefix + "shadertoy.cubeA.", s.shadertoy.cubeA, warnings);
+  if (st.contains("cubeSize") && st["cubeSize"].is_number_integer())
+    s.shadertoy.cubeSize = std::clamp(st["cubeSize"].get<int>(), 16, 2048);
 }
 
 void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
@@ -438,11 +447,21 @@ std::vector<std::string> viewSections(ViewKind v) {
 }
 
 const fields::EnumNames& channelSourceNames() {
-  static constexpr const char* kNames[] = {"none",    "image",   "colormap", "field",    "volume", "bufferA",
-                                           "bufferB", "bufferC", "bufferD",  "keyboard", "audio"};
-  static constexpr const char* kLabels[] = {
-      "none",     "image (PNG, JPEG)", "colormap", "live 2D field",      "volume (3D)",         "Buffer A",
-      "Buffer B", "Buffer C",          "Buffer D", "keyboard (256 x 3)", "audio (WAV: 512 x 2)"};
+  static constexpr const char* kNames[] = {"none",    "image",   "colormap", "field", "volume",  "bufferA", "bufferB",
+                                           "bufferC", "bufferD", "keyboard", "audio", "cubemap", "cubeA"};
+  static constexpr const char* kLabels[] = {"none",
+                                            "image (PNG, JPEG)",
+                                            "colormap",
+                                            "live 2D field",
+                                            "volume (3D)",
+                                            "Buffer A",
+                                            "Buffer B",
+                                            "Buffer C",
+                                            "Buffer D",
+                                            "keyboard (256 x 3)",
+                                            "audio (WAV, FLAC, OGG, MP3: 512 x 2)",
+                                            "cubemap (cross or six pictures)",
+                                            "Cube A"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }

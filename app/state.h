@@ -153,7 +153,21 @@ struct RaycasterSettings {
 };
 
 // What a ShaderToy iChannel reads (ShaderToy's inputs, plus the lab's own data).
-enum class ChannelSource { None, Image, Colormap, Field, Volume, BufferA, BufferB, BufferC, BufferD, Keyboard, Audio };
+enum class ChannelSource {
+  None,
+  Image,
+  Colormap,
+  Field,
+  Volume,
+  BufferA,
+  BufferB,
+  BufferC,
+  BufferD,
+  Keyboard,
+  Audio,
+  Cubemap,  // a samplerCube from a cross picture, six files, or shadertoy.com's name_1 .. name_5 (glsl/cubemap.h)
+  CubeA     // the Cube A pass (a samplerCube)
+};
 enum class ChannelFilter { Nearest, Linear, Mipmap };
 // The names of ChannelSource ("none", "image", ..., "bufferD": sessions and the @iChannel hints) with the
 // panel's labels, and of ChannelFilter.
@@ -164,7 +178,7 @@ bool channelSourceFromName(const std::string& name, ChannelSource& out);
 // One iChannel with ShaderToy's sampler settings.
 struct ChannelSettings {
   ChannelSource source = ChannelSource::None;
-  std::string file;                              // the PNG / JPEG of Image, the WAV of Audio
+  std::string file;                              // the PNG / JPEG of Image (or Cubemap), the WAV of Audio
   ChannelFilter filter = ChannelFilter::Linear;  // ShaderToy's filter
   bool repeat = false;                           // wrap: repeat, or clamp to the edge
   bool vflip = true;                             // images: row 0 at the bottom (ShaderToy's default)
@@ -186,7 +200,9 @@ struct ShadertoySettings {
   std::map<std::string, bool> toggles;                      // @toggle defines switched on or off
   std::array<ChannelSettings, 4> channels;                  // iChannel0..3 of the image pass
   std::array<BufferPass, 4> buffers;                        // Buffer A..D
-  int shownPass = 0;         // pass inspector: what the view shows, 0 the image, 1..4 Buffer A..D
+  BufferPass cubeA;     // Cube A: mainCubemap(out vec4, in vec2, in vec3 rayOri, in vec3 rayDir), after the buffers
+  int cubeSize = 1024;  // Cube A's faces (n x n; shadertoy.com's 1024)
+  int shownPass = 0;    // pass inspector: what the view shows, 0 the image, 1..4 Buffer A..D
   bool markInvalid = false;  // pass inspector: NaN, Inf and values outside 0..1 in loud colours
 };
 

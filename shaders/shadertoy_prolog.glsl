@@ -18,6 +18,18 @@ uniform float iChannelTime[4];
 out vec4 vislabFragColor;
 #define iGlobalTime iTime
 #define texture2D texture
+#ifdef VISLAB_CUBEMAP
+// A Cube A pass draws each face of a cube map: rayDir is the direction whose lookup finds this texel (the face's
+// matrix comes from core/glsl/cubemap.h), rayOri the cube's centre, as on shadertoy.com.
+uniform mat3 vislabCubeFace;
+void mainCubemap(out vec4 fragColor, in vec2 fragCoord, in vec3 rayOri, in vec3 rayDir);
+void main() {
+  vec4 c = vec4(0.0, 0.0, 0.0, 1.0);
+  vec2 sc = 2.0 * gl_FragCoord.xy / iResolution.xy - 1.0;
+  mainCubemap(c, gl_FragCoord.xy, vec3(0.0), normalize(vislabCubeFace * vec3(sc, 1.0)));
+  vislabFragColor = c;
+}
+#else
 void mainImage(out vec4 fragColor, in vec2 fragCoord);
 void main() {
   vec4 c = vec4(0.0, 0.0, 0.0, 1.0);
@@ -28,3 +40,4 @@ void main() {
   vislabFragColor = vec4(c.rgb, 1.0);  // the image pass is shown opaque
 #endif
 }
+#endif

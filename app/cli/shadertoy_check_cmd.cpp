@@ -142,9 +142,11 @@ CheckResult checkOne(const std::string& file, const CheckOpts& o, int w, int h, 
   if (view.program()) addLines(view.program()->error(), r.errors);
   addLines(view.passErrors(), r.errors);
   r.compiled = view.program() && view.program()->valid() && view.program()->error().empty() &&
-               view.passErrors().find("Buffer ") == std::string::npos;
-  r.passes = 1 + static_cast<int>(std::count_if(s.buffers.begin(), s.buffers.end(),
-                                                [](const app::BufferPass& b) { return b.enabled; }));
+               view.passErrors().find("Buffer ") == std::string::npos &&
+               view.passErrors().find("Cube A: ") == std::string::npos;
+  r.passes = 1 + s.cubeA.enabled +
+             static_cast<int>(
+                 std::count_if(s.buffers.begin(), s.buffers.end(), [](const app::BufferPass& b) { return b.enabled; }));
   if (!times.empty()) {
     std::sort(times.begin(), times.end());
     r.msPerFrame = times[times.size() / 2];

@@ -30,6 +30,15 @@ void Texture::upload(int w, int h, int d, GLenum internalFormat, GLenum format, 
   }
 }
 
+void Texture::uploadFace(int face, int w, int h, GLenum internalFormat, GLenum format, GLenum type, const void* data) {
+  glBindTexture(GL_TEXTURE_CUBE_MAP, id_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, static_cast<GLint>(internalFormat), w, h, 0, format, type,
+               data);
+  size_ = {w, h, 1};
+  internal_ = internalFormat;
+}
+
 void Texture::setFilter(GLenum filter) {
   glBindTexture(target_, id_);
   glTexParameteri(target_, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(filter));

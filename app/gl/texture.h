@@ -16,6 +16,8 @@ class Texture {
   // Uploads w x h x d values of the given format (GL_RED, GL_RGB, GL_RGBA) as float data; internal
   // format R32F / RGB32F / RGBA32F / RGBA8 as given.
   void upload(int w, int h, int d, GLenum internalFormat, GLenum format, GLenum type, const void* data);
+  // One face (0..5: +x, -x, +y, -y, +z, -z) of a GL_TEXTURE_CUBE_MAP texture, w x h texels, first row first.
+  void uploadFace(int face, int w, int h, GLenum internalFormat, GLenum format, GLenum type, const void* data);
   void setFilter(GLenum filter);
   void setWrap(GLenum wrap);
   void bind(int unit) const;

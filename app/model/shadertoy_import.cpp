@@ -42,6 +42,27 @@ struct Context {
   std::vector<std::string>& notes;
 };
 
+// A cubemap input: Cube A's output (shadertoy.com's id 4dX3Rr, or its preview picture), else a cube from the media
+// folder (the file and its name_1 .. name_5, or a cross); a checkerboard on every face where it is missing.
+ChannelSettings cubemapChannel(const glsl::ShadertoyInput& in, ChannelSettings ch, const std::string& where,
+                               Context& c) {
+  if (in.id == "4dX3Rr" || in.src.find("previz/cubemap") != std::string::npos) {
+    ch.source = ChannelSource::CubeA;
+    return ch;
+  }
+  ch.source = ChannelSource::Cubemap;
+  const std::string file = fs::path(in.src).filename().string();
+  for (const auto& d : c.mediaDirs)
+    if (!file.empty() && fs::exists(d + "/" + file)) {
+      ch.file = d + "/" + file;
+      return ch;
+    }
+  c.notes.push_back(where + "cubemap " + in.src + " is not in the media folder (" + c.mediaDirs.front() +
+                    "; its six faces are name, name_1 .. name_5): a checkerboard on every face");
+  ch.file = checkerboard(c.folder);
+  return ch;
+}
+
 ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pass, Context& c) {
   ChannelSettings ch;
   ch.filter = in.filter == "nearest"  ? ChannelFilter::Nearest
@@ -74,6 +95,7 @@ ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pas
     ch.file = checkerboard(c.folder);
     return ch;
   }
+  if (in.ctype == "cubemap") return cubemapChannel(in, ch, where, c);
   if (in.ctype == "music" || in.ctype == "musicstream" || in.ctype == "mic") {
     const fs::path file = fs::path(in.src).filename();
     fs::path wav = file;
@@ -132,6 +154,7 @@ ShadertoyImport importShadertoy(const std::string& jsonPath, const std::string& 
   c.mediaDirs.push_back(dir);
   r.settings = base;
   r.settings.buffers = {};
+  r.settings.cubeA = {};
   const glsl::ShadertoyPass* common = sh.pass("common");
   for (const auto& p : sh.passes) {
     if (p.type == "image") {
@@ -145,7 +168,9 @@ ShadertoyImport importShadertoy(const std::string& jsonPath, const std::string& 
     } else if (p.type == "sound") {
       r.notes.push_back("pass " + p.name + ": a sound pass (mainSound) is not played");
     } else if (p.type == "cubemap") {
-      r.notes.push_back("pass " + p.name + ": cubemap passes are not supported yet: not run");
+      r.settings.cubeA.enabled = true;
+      r.settings.cubeA.file = writePass(p, common, r.folder);
+      r.settings.cubeA.channels = channelsOf(p, c);
     }
   }
   return r;
@@ -189,12 +214,17 @@ void applyChannelOption(int k, const std::string& spec, ShadertoySettings& s, Ra
     c = {ChannelSource::Audio, path};
     c.filter = ChannelFilter::Nearest;
   } else if (kind == "cubemap") {
-    throw Error(what,
-                "cubemap inputs are not supported yet (texture, volume, keyboard, audio, colormap, field, "
-                "buffer-a..d)");
+    needPath();
+    c = {ChannelSource::Cubemap, path};
+  } else if (kind == "cube-a") {
+    needPath();
+    s.cubeA.enabled = true;
+    s.cubeA.file = path;
+    c = {ChannelSource::CubeA};
   } else {
     throw Error(what,
-                "unknown kind '" + kind + "': texture, volume, keyboard, audio, colormap, field or buffer-a..buffer-d");
+                "unknown kind '" + kind +
+                    "': texture, volume, keyboard, audio, cubemap, colormap, field, buffer-a..buffer-d or cube-a");
   }
 }
 

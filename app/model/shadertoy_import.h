@@ -16,9 +16,10 @@ struct ShadertoyImport {
 // Imports shader `index` of the export at jsonPath: each pass's code, with the Common pass before it, is written to
 // <json without extension>.passes/<pass>.glsl (hot reload then works on those files); buffer inputs bind Buffer
 // A..D, texture inputs the file of that name in mediaDir (default: a media/ folder next to the JSON, then the JSON's
-// own folder) or a checkerboard where it is missing; samplers give filter, wrap and vflip. Keyboard, cubemap, sound,
-// video and webcam inputs stay unbound, with a note; a sound pass is not played (a note). `base` gives the rest of the
-// settings (time, uniforms). vislab::Error for a file that is not an export.
+// own folder) or a checkerboard where it is missing; samplers give filter, wrap and vflip. A cubemap pass becomes Cube
+// A, cubemap inputs read it (id 4dX3Rr) or a cube from the media folder; keyboard and music inputs bind the keyboard
+// and a sound file. Video and webcam inputs stay unbound, with a note; a sound pass is not played (a note). `base`
+// gives the rest of the settings (time, uniforms). vislab::Error for a file that is not an export.
 ShadertoyImport importShadertoy(const std::string& jsonPath, const std::string& mediaDir = "", int index = 0,
                                 const ShadertoySettings& base = {});
 
@@ -28,8 +29,8 @@ namespace vislab::app {
 
 // --ichannelN KIND[:PATH] on the image pass's channel k: texture:IMG (PNG, JPEG), volume:FILE (also the volume the
 // lab loads), keyboard, colormap, field, buffer-a..buffer-d:FILE.glsl (that buffer's mainImage, enabled; it reads its
-// own previous frame on iChannel0 unless it binds something there). vislab::Error("--ichannelN SPEC", why) otherwise;
-// audio and cubemap inputs say they are not supported yet.
+// own previous frame on iChannel0 unless it binds something there), audio:FILE, cubemap:PATH (a cross picture, six
+// files or a folder of them), cube-a:FILE.glsl (a mainCubemap pass). vislab::Error("--ichannelN SPEC", why) otherwise.
 void applyChannelOption(int k, const std::string& spec, ShadertoySettings& s, RaycasterSettings& r);
 
 }  // namespace vislab::app

@@ -98,7 +98,14 @@ void channelWidgets(int k, ChannelSettings& c) {
   const auto& sources = channelSourceNames();
   if (ImGui::Combo(label.c_str(), &src, sources.labels.data(), sources.count()))
     c.source = static_cast<ChannelSource>(src);
-  if (c.source == ChannelSource::Image) ImGui::InputText("PNG", &c.file);
+  if (c.source == ChannelSource::Image) ImGui::InputText("PNG / JPEG", &c.file);
+  if (c.source == ChannelSource::Audio) ImGui::InputText("sound file", &c.file);
+  if (c.source == ChannelSource::Cubemap) {
+    ImGui::InputText("cubemap", &c.file);
+    helpMarker(
+        "A cross picture (4 x 3 or 3 x 4 squares), a folder of px nx py ny pz nz pictures, or the first of "
+        "shadertoy.com's six files (name.jpg, name_1.jpg .. name_5.jpg: +x, -x, +y, -y, +z, -z).");
+  }
   if (c.source != ChannelSource::None) {
     int filter = static_cast<int>(c.filter);
     ImGui::SetNextItemWidth(90);
@@ -202,6 +209,32 @@ void drawFileAndClock(ShadertoySettings& s, ShadertoyRequests& r, float& time) {
   ImGui::DragFloat("iTime", &time, 0.01f, 0.0f, 1e6f, "%.2f s");
 }
 
+// Cube A: a mainCubemap() pass drawn into the six faces of a cube map after the buffers.
+void drawCubeWidgets(ShadertoySettings& s) {
+  if (s.cubeA.enabled) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (!ImGui::TreeNode("Cube A (cubemap pass)")) return;
+  ImGui::PushID(200);
+  ImGui::Checkbox("Cube A", &s.cubeA.enabled);
+  if (s.cubeA.enabled) {
+    ImGui::InputText("shader", &s.cubeA.file);
+    static constexpr int kSizes[] = {128, 256, 512, 1024};
+    static constexpr const char* kLabels[] = {"128", "256", "512", "1024 (shadertoy.com)"};
+    int at = static_cast<int>(std::find(std::begin(kSizes), std::end(kSizes), s.cubeSize) - std::begin(kSizes));
+    if (ImGui::Combo("face size", &at, kLabels, 4)) s.cubeSize = kSizes[std::clamp(at, 0, 3)];
+    ImGui::Indent();
+    for (int k = 0; k < 4; ++k) channelWidgets(k, s.cubeA.channels[k]);
+    ImGui::Unindent();
+  }
+  ImGui::PopID();
+  helpMarker(
+      "mainCubemap(out vec4 fragColor, in vec2 fragCoord, in vec3 rayOri, in vec3 rayDir) runs for each texel of "
+      "the six faces (+x, -x, +y, -y, +z, -z) with rayDir the direction whose lookup finds that texel, as on "
+      "shadertoy.com. A channel bound to Cube A reads it as a samplerCube (its own previous faces in Cube A). "
+      "Under software OpenGL the six 1024 x 1024 faces cost as much as a large picture: a smaller face size "
+      "draws faster.");
+  ImGui::TreePop();
+}
+
 // The image pass's channels and the Buffer passes A..D, each with its channels; open at start where a
 // session binds something.
 void drawPassWidgets(ShadertoySettings& s) {
@@ -238,6 +271,7 @@ void drawPassWidgets(ShadertoySettings& s) {
         "before, the previous frame's for itself and those after (feedback).");
     ImGui::TreePop();
   }
+  drawCubeWidgets(s);
 }
 }  // namespace
 

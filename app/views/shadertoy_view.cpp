@@ -9,6 +9,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "vislab/glsl/cubemap.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
@@ -27,6 +28,7 @@ ShadertoyView::~ShadertoyView() {
   if (program_) watcher_->unwatch(program_.get());
   for (auto& p : passes_)
     if (p.program) watcher_->unwatch(p.program.get());
+  if (cube_.program) watcher_->unwatch(cube_.program.get());
 }
 
 void ShadertoyView::setFile(const std::string& path, gl::ShaderWatcher& watcher, double now) {
@@ -45,17 +47,38 @@ void ShadertoyView::setFile(const std::string& path, gl::ShaderWatcher& watcher,
   watcher.watch(program_.get(), now);
 }
 
-// The prolog with each channel's sampler type: a volume is a sampler3D, everything else a sampler2D.
-std::string ShadertoyView::prologFor(const std::array<ChannelSettings, 4>& channels, bool buffer) const {
+// The prolog with each channel's sampler type: a volume is a sampler3D, a cubemap a samplerCube, everything else a
+// sampler2D.
+std::string ShadertoyView::prologFor(const std::array<ChannelSettings, 4>& channels, PassKind kind) const {
   std::string p = prologBase_;
-  if (buffer) p.insert(p.find('\n') + 1, "#define VISLAB_KEEP_ALPHA\n");  // after #version
+  const size_t afterVersion = p.find('\n') + 1;
+  if (kind == PassKind::Buffer) p.insert(afterVersion, "#define VISLAB_KEEP_ALPHA\n");
+  if (kind == PassKind::Cube) p.insert(afterVersion, "#define VISLAB_CUBEMAP\n");
   for (int k = 0; k < 4; ++k) {
-    if (channels[k].source != ChannelSource::Volume) continue;
+    const ChannelSource src = channels[k].source;
+    const char* type = src == ChannelSource::Volume                                   ? "sampler3D"
+                       : src == ChannelSource::Cubemap || src == ChannelSource::CubeA ? "samplerCube"
+                                                                                      : nullptr;
+    if (!type) continue;
     const std::string from = "uniform sampler2D iChannel" + std::to_string(k) + ";";
     const size_t at = p.find(from);
-    if (at != std::string::npos) p.replace(at, from.size(), "uniform sampler3D iChannel" + std::to_string(k) + ";");
+    if (at != std::string::npos)
+      p.replace(at, from.size(), std::string("uniform ") + type + " iChannel" + std::to_string(k) + ";");
   }
   return p;
+}
+
+// A pass's program for its file, watched for hot reload (built at once where the view has no watcher).
+std::unique_ptr<gl::Program> ShadertoyView::passProgram(const std::string& name, const std::string& file,
+                                                        const std::string& prolog) {
+  auto program = std::make_unique<gl::Program>(
+      name, root_,
+      std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, file}}, prolog);
+  if (watcher_)
+    watcher_->watch(program.get(), 0.0);
+  else
+    program->rebuild();
+  return program;
 }
 
 namespace {
@@ -100,6 +123,33 @@ gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
                   &rgba[static_cast<size_t>(y) * row]);
     auto tex = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
     tex->upload(img.width, img.height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    return (images_[key] = std::move(tex)).get();
+  } catch (const std::exception& e) {
+    imageErrors_[key] = e.what();
+    return nullptr;
+  }
+}
+
+// The six faces of a cubemap channel: one cross picture, or six files (glsl/cubemap.h), each uploaded first row
+// first as a cube map takes them (no flip).
+gl::Texture* ShadertoyView::cubemapTexture(const ChannelSettings& c) {
+  const std::string key = "cube|" + c.file;
+  if (auto it = images_.find(key); it != images_.end()) return it->second.get();
+  if (imageErrors_.count(key)) return nullptr;
+  try {
+    glsl::CubeFaces faces;
+    const auto files = glsl::cubeFaceFiles(c.file);
+    if (files[0].empty())
+      faces = glsl::cubeFacesOfCross(decodeImage(c.file), c.file);
+    else
+      for (int f = 0; f < glsl::kCubeFaces; ++f) faces[f] = decodeImage(files[f]);
+    for (int f = 0; f < glsl::kCubeFaces; ++f)
+      if (faces[f].width != faces[0].width || faces[f].height != faces[0].width)
+        throw Error(files[0].empty() ? c.file : files[f], std::string("cubemap face ") + glsl::kCubeFaceNames[f] +
+                                                              " is not a square of the first face's size");
+    auto tex = std::make_unique<gl::Texture>(GL_TEXTURE_CUBE_MAP);
+    for (int f = 0; f < glsl::kCubeFaces; ++f)
+      tex->uploadFace(f, faces[f].width, faces[f].height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, faces[f].rgba.data());
     return (images_[key] = std::move(tex)).get();
   } catch (const std::exception& e) {
     imageErrors_[key] = e.what();
@@ -167,6 +217,14 @@ GLuint ShadertoyView::channelTexture(const ChannelSettings& c, const ChannelInpu
         id = audioTex_.id(), size = glm::vec3(512, 2, 1);
       }
       break;
+    case ChannelSource::Cubemap:
+      target = GL_TEXTURE_CUBE_MAP;
+      if (gl::Texture* t = cubemapTexture(c)) id = t->id(), size = glm::vec3(t->size().x, t->size().y, 1);
+      break;
+    case ChannelSource::CubeA:
+      target = GL_TEXTURE_CUBE_MAP;
+      if (cube_.front) id = cube_.front->texture(), size = glm::vec3(cube_.front->size(), cube_.front->size(), 1);
+      break;
     case ChannelSource::None:
       break;
   }
@@ -189,7 +247,7 @@ void ShadertoyView::bindChannels(const gl::Program& p, const std::array<ChannelS
       const GLint wrap = c.repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
       glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap);
       glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap);
-      if (target == GL_TEXTURE_3D) glTexParameteri(target, GL_TEXTURE_WRAP_R, wrap);
+      if (target != GL_TEXTURE_2D) glTexParameteri(target, GL_TEXTURE_WRAP_R, wrap);
       const bool mip = c.filter == ChannelFilter::Mipmap;
       if (mip) glGenerateMipmap(target);
       glTexParameteri(target, GL_TEXTURE_MIN_FILTER,
@@ -211,6 +269,7 @@ std::string ShadertoyView::passErrors() const {
   for (int i = 0; i < 4; ++i)
     if (passes_[i].program && !passes_[i].program->error().empty())
       out += std::string("Buffer ") + static_cast<char>('A' + i) + ": " + passes_[i].program->error() + "\n";
+  if (cube_.program && !cube_.program->error().empty()) out += "Cube A: " + cube_.program->error() + "\n";
   for (const auto& [key, why] : imageErrors_) out += "iChannel image: " + why + "\n";
   return out;
 }
@@ -286,6 +345,9 @@ size_t ShadertoyView::nonFinitePixels(const ShadertoySettings& s) const {
       c = countInvalid(*passes_[i].front);
       n += c.nan + c.inf;
     }
+  if (s.cubeA.enabled && cube_.front)
+    for (int f = 0; f < glsl::kCubeFaces; ++f)
+      for (float v : cube_.front->readFace(f)) n += !std::isfinite(v);  // counts values, not pixels: any is a fault
   gl::Framebuffer::unbind();
   return n;
 }
@@ -347,16 +409,10 @@ bool ShadertoyView::preparePass(int i, const BufferPass& b, int w, int h) {
   if (!pass.program || pass.file != b.file) {
     if (pass.program && watcher_) watcher_->unwatch(pass.program.get());
     pass.file = b.file;
-    pass.program = std::make_unique<gl::Program>(
-        std::string("buffer ") + static_cast<char>('A' + i), root_,
-        std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, b.file}},
-        prologFor(b.channels, true));
-    if (watcher_)
-      watcher_->watch(pass.program.get(), 0.0);
-    else
-      pass.program->rebuild();
+    pass.program = passProgram(std::string("buffer ") + static_cast<char>('A' + i), b.file,
+                               prologFor(b.channels, PassKind::Buffer));
   }
-  pass.program->setProlog(prologFor(b.channels, true));
+  pass.program->setProlog(prologFor(b.channels, PassKind::Buffer));
   if (!pass.front) pass.front = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
   if (!pass.back) pass.back = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
   if (pass.front->width() != w || pass.front->height() != h) {  // a new size starts from black
@@ -368,6 +424,41 @@ bool ShadertoyView::preparePass(int i, const BufferPass& b, int w, int h) {
     }
   }
   return pass.program->valid();
+}
+
+// Cube A's program for its file and its two cube targets at the settings' size. False while it does not build.
+bool ShadertoyView::prepareCube(const ShadertoySettings& s) {
+  const BufferPass& b = s.cubeA;
+  if (!cube_.program || cube_.file != b.file) {
+    if (cube_.program && watcher_) watcher_->unwatch(cube_.program.get());
+    cube_.file = b.file;
+    cube_.program = passProgram("cube A", b.file, prologFor(b.channels, PassKind::Cube));
+  }
+  cube_.program->setProlog(prologFor(b.channels, PassKind::Cube));
+  if (!cube_.front) cube_.front = std::make_unique<gl::CubeTarget>();
+  if (!cube_.back) cube_.back = std::make_unique<gl::CubeTarget>();
+  const int n = std::clamp(s.cubeSize, 16, 2048);
+  cube_.front->resize(n);
+  cube_.back->resize(n);
+  return cube_.program->valid();
+}
+
+// Cube A's six faces (+x .. -z), each a fullscreen pass whose rays leave the cube's centre through its texels; the
+// pass reads its own previous faces, as shadertoy.com's does.
+void ShadertoyView::drawCube(const ShadertoySettings& s, float time, float dt, int frame, const ChannelInputs& inputs) {
+  if (!s.cubeA.enabled || s.cubeA.file.empty() || !prepareCube(s)) return;
+  const gl::Program& P = *cube_.program;
+  P.use();
+  const int n = cube_.back->size();
+  setFrameUniforms(P, n, n, time, dt, frame);
+  bindChannels(P, s.cubeA.channels, inputs);
+  for (int f = 0; f < glsl::kCubeFaces; ++f) {
+    cube_.back->bindFace(f);
+    P.set("vislabCubeFace", glsl::cubeFaceBasis(f));
+    pass_.draw();
+  }
+  gl::Framebuffer::unbind();
+  std::swap(cube_.front, cube_.back);
 }
 
 // Annotated uniforms: the panel's values, else the annotation's defaults; @setting ones the render settings'.
@@ -404,6 +495,7 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   frameTime_ = time;
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
+  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // cubemap lookups filter across face edges, as WebGL 2 does
   // Buffer A..D in order: a buffer reads the others' latest output (this frame's for those already drawn)
   // and its own previous frame, as ShaderToy does.
   for (int i = 0; i < 4; ++i) {
@@ -417,6 +509,7 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
     pass_.draw();
     std::swap(pass.front, pass.back);
   }
+  drawCube(s, time, dt, frame, inputs);
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gl/cube_target.h"
 #include "gl/framebuffer.h"
 #include "gl/fullscreen_pass.h"
 #include "gl/program.h"
@@ -76,7 +77,8 @@ class ShadertoyView : public LabView {
     size_t nan = 0, inf = 0, below = 0, above = 0;
   };
   const InvalidCounts& invalidCounts() const { return counts_; }
-  // NaN or Inf pixels in the last frame of the image pass and every enabled buffer, together (reads them back).
+  // NaN or Inf pixels in the last frame of the image pass, every enabled buffer and Cube A's faces, together (reads
+  // them back).
   size_t nonFinitePixels(const ShadertoySettings& s) const;
   // The source the compiler gets (the lab's prolog, the shader, its includes), for "show generated source".
   std::string generatedSource() const;
@@ -93,10 +95,21 @@ class ShadertoyView : public LabView {
     std::unique_ptr<gl::Program> program;
     std::unique_ptr<gl::Framebuffer> front, back;
   };
+  // Cube A: its program and two cube targets (front: the latest faces, back: drawn into).
+  struct CubePass {
+    std::string file;
+    std::unique_ptr<gl::Program> program;
+    std::unique_ptr<gl::CubeTarget> front, back;
+  };
+  enum class PassKind { Image, Buffer, Cube };
   GLuint channelTexture(const ChannelSettings& c, const ChannelInputs& in, GLenum& target, glm::vec3& size);
   // The prolog for a pass: each channel's sampler type; buffers keep the alpha their shader writes (ShaderToy's
-  // buffers are RGBA: state kept in alpha), the image pass is opaque.
-  std::string prologFor(const std::array<ChannelSettings, 4>& channels, bool buffer = false) const;
+  // buffers are RGBA: state kept in alpha), the image pass is opaque, a cube pass calls mainCubemap per face.
+  std::string prologFor(const std::array<ChannelSettings, 4>& channels, PassKind kind = PassKind::Image) const;
+  std::unique_ptr<gl::Program> passProgram(const std::string& name, const std::string& file, const std::string& prolog);
+  bool prepareCube(const ShadertoySettings& s);  // Cube A, ready to draw
+  void drawCube(const ShadertoySettings& s, float time, float dt, int frame, const ChannelInputs& inputs);
+  gl::Texture* cubemapTexture(const ChannelSettings& c);
   void setFrameUniforms(const gl::Program& p, int w, int h, float time, float dt, int frame) const;
   void updateMouse(const ViewInput& in, int h);                // ShaderToy's iMouse
   bool preparePass(int i, const BufferPass& b, int w, int h);  // buffer pass i, ready to draw
@@ -109,7 +122,8 @@ class ShadertoyView : public LabView {
   gl::ShaderWatcher* watcher_ = nullptr;
   std::unique_ptr<gl::Program> program_;
   std::array<Pass, 4> passes_;
-  std::map<std::string, std::unique_ptr<gl::Texture>> images_;  // PNG channels by path (and flip)
+  CubePass cube_;
+  std::map<std::string, std::unique_ptr<gl::Texture>> images_;  // PNG channels by path (and flip), cubemaps by path
   std::map<std::string, std::string> imageErrors_;
   gl::Texture colormapTex_{GL_TEXTURE_2D}, fieldTex_{GL_TEXTURE_2D}, volumeTex_{GL_TEXTURE_3D};
   gl::Texture keyboardTex_{GL_TEXTURE_2D}, audioTex_{GL_TEXTURE_2D};

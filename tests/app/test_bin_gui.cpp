@@ -1,6 +1,7 @@
 // The GUI under a display: starts, renders frames, writes a screenshot with the panel column and a view.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 
 #include <filesystem>
@@ -451,6 +452,83 @@ TEST_CASE("gui: --ichannel0 audio:FILE.wav: the music texture's spectrum peaks a
   const auto bad =
       runVislab("--shadertoy " + image + " --ichannel0 audio:" + image + " --frames 1 --screenshot " + out);
   CHECK(bad.code == 0);  // the lab keeps running; the channel is unbound and the panel says why
+}
+
+namespace {
+// The image's mean RGB in the middle of strip i of 6 (left to right), row 0 at the top.
+std::array<int, 3> stripColour(const vislab::io::Image& img, int i) {
+  const uint8_t* p = pixel(img, (2 * i + 1) * img.width / 12, img.height / 2);
+  return {p[0], p[1], p[2]};
+}
+// An image pass whose strip i (of 6, left to right) shows iChannel0 looked up along dirs[i].
+std::string stripShader(const std::string& dirs) {
+  return "void mainImage(out vec4 c, in vec2 p) {\n  vec3 d[6] = vec3[6](" + dirs +
+         ");\n  int i = clamp(int(6.0 * p.x / iResolution.x), 0, 5);\n  c = texture(iChannel0, normalize(d[i]));\n}\n";
+}
+}  // namespace
+
+TEST_CASE("gui: a Cube A pass draws each face with shadertoy.com's ray directions; lookups find them") {
+  // Cube A writes its ray direction as a colour; the image looks it up along six directions (one nearest each of
+  // +x, -x, +y, -y, +z, -z, none on an axis): each strip shows its own direction, so face and texel placement and the
+  // lookup agree (the face directions themselves are held against shadertoy.com's corners in tests/core).
+  const std::string cube = tmp("cubeA.glsl"), image = tmp("cubeImage.glsl"), session = tmp("cube.json");
+  writeText(cube, "void mainCubemap(out vec4 c, in vec2 p, in vec3 ro, in vec3 rd) { c = vec4(0.5 + 0.5 * rd, 1); }\n");
+  const std::string dirs =
+      "vec3(1, 0.3, -0.2), vec3(-1, -0.4, 0.5), vec3(0.2, 1, 0.6), vec3(-0.5, -1, -0.3), vec3(0.4, -0.5, 1), "
+      "vec3(-0.3, 0.2, -1)";
+  writeText(image, stripShader(dirs));
+  writeText(session, R"({"view": "shadertoy", "shadertoy": {"file": ")" + image + R"(", "time": 0, "cubeSize": 64,
+    "channels": [{"source": "cubeA", "filter": "linear"}],
+    "cubeA": {"enabled": true, "file": ")" +
+                         cube + R"("}}})");
+  const std::string out = tmp("cube.png");
+  const auto r = runVislab("--session " + session + " --frames 2 --size 640x480 --screenshot-view --screenshot " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+  const float d[6][3] = {{1, 0.3f, -0.2f},   {-1, -0.4f, 0.5f}, {0.2f, 1, 0.6f},
+                         {-0.5f, -1, -0.3f}, {0.4f, -0.5f, 1},  {-0.3f, 0.2f, -1}};
+  for (int i = 0; i < 6; ++i) {
+    CAPTURE(i);
+    const float len = std::sqrt(d[i][0] * d[i][0] + d[i][1] * d[i][1] + d[i][2] * d[i][2]);
+    const auto rgb = stripColour(img, i);
+    for (int c = 0; c < 3; ++c) CHECK(std::abs(rgb[c] - (0.5f + 0.5f * d[i][c] / len) * 255.0f) <= 3.0f);
+  }
+}
+
+TEST_CASE("gui: cubemap inputs: a cross picture and shadertoy.com's six files put each face on its axis") {
+  // Face f is a solid colour; the image looks up along +x, -x, +y, -y, +z, -z: strip f shows face f's colour.
+  const uint8_t colours[6][3] = {{255, 0, 0}, {0, 255, 255}, {0, 255, 0}, {255, 0, 255}, {0, 0, 255}, {255, 255, 0}};
+  const int n = 8, at[6][2] = {{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}};  // the horizontal cross's squares
+  std::vector<uint8_t> cross(static_cast<size_t>(4 * n) * 3 * n * 4, 0);
+  const std::string dir = tmp("cubemaps");
+  std::filesystem::create_directories(dir);
+  for (int f = 0; f < 6; ++f) {
+    std::vector<uint8_t> face(static_cast<size_t>(n) * n * 4, 255);
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        std::copy_n(colours[f], 3, &face[(static_cast<size_t>(y) * n + x) * 4]);
+        uint8_t* q = &cross[(static_cast<size_t>(at[f][1] * n + y) * 4 * n + at[f][0] * n + x) * 4];
+        std::copy_n(colours[f], 3, q);
+        q[3] = 255;
+      }
+    vislab::io::writePng(dir + "/sky" + (f ? "_" + std::to_string(f) : std::string()) + ".png", n, n, 4, face.data());
+  }
+  vislab::io::writePng(dir + "/cross.png", 4 * n, 3 * n, 4, cross.data());
+  const std::string image = tmp("cubeAxes.glsl");
+  writeText(image, stripShader("vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, -1, 0), vec3(0, 0, 1), "
+                               "vec3(0, 0, -1)"));
+  for (const std::string& file : {dir + "/cross.png", dir + "/sky.png"}) {
+    CAPTURE(file);
+    const std::string out = tmp("cubemap_input.png");
+    const auto r = runVislab("--shadertoy " + image + " --ichannel0 cubemap:" + file +
+                             " --frames 1 --size 640x480 --screenshot-view --screenshot " + out);
+    REQUIRE_MESSAGE(r.code == 0, r.output);
+    const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+    for (int f = 0; f < 6; ++f) {
+      CAPTURE(f);
+      CHECK(stripColour(img, f) == std::array<int, 3>{colours[f][0], colours[f][1], colours[f][2]});
+    }
+  }
 }
 
 TEST_CASE("gui: --record out.mp4 and out.webm: H.264 / VP9 with one frame per frame at the fixed time step") {

@@ -96,12 +96,18 @@ TEST_CASE("every shader in shaders/ compiles and links") {
     } else if (ext == ".glsl" && rel.rfind("shaders/shadertoy/", 0) == 0) {
       stages = {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, rel}};
       pro = *prolog;
-      // A shader that asks for a volume channel ("// @iChannelN volume") gets a sampler3D there, as in the lab.
-      for (const auto& [k, source] : vislab::glsl::parseChannelHints(*fileReaderUnder(root.string())(rel)))
-        if (source == "volume") {
-          const std::string from = "uniform sampler2D iChannel" + std::to_string(k) + ";";
-          pro.replace(pro.find(from), from.size(), "uniform sampler3D iChannel" + std::to_string(k) + ";");
-        }
+      // A shader that asks for a volume channel ("// @iChannelN volume") gets a sampler3D there, a cube map
+      // ("cubemap", "cubeA") a samplerCube, as in the lab; a mainCubemap() file is built as a Cube A pass.
+      const std::string text = *fileReaderUnder(root.string())(rel);
+      for (const auto& [k, source] : vislab::glsl::parseChannelHints(text)) {
+        const char* type = source == "volume" ? "sampler3D" : source.rfind("cube", 0) == 0 ? "samplerCube" : nullptr;
+        if (!type) continue;
+        const std::string from = "uniform sampler2D iChannel" + std::to_string(k) + ";";
+        pro.replace(pro.find(from), from.size(),
+                    std::string("uniform ") + type + " iChannel" + std::to_string(k) + ";");
+      }
+      if (text.find("void mainCubemap(") != std::string::npos)
+        pro.insert(pro.find('\n') + 1, "#define VISLAB_CUBEMAP\n");
     } else {
       continue;  // libraries (shaders/lib) are built through the programs that include them; .vert with .frag
     }

@@ -110,6 +110,36 @@ TEST_CASE("shadertoy import: passes written with Common first, channels bound, w
   CHECK_THROWS_AS(vislab::app::importShadertoy((dir / "two.json").string(), "", 1), vislab::Error);
 }
 
+TEST_CASE("shadertoy import: a cubemap pass becomes Cube A; cubemap inputs read it or a cube of the media folder") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "vislab_shadertoy_cube";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "media");
+  std::ofstream(dir / "media" / "sky.jpg") << "not read here";
+  std::ofstream(dir / "cube.json") << R"({"Shader": {"info": {"id": "c"}, "renderpass": [
+    {"type": "cubemap", "name": "Cube A", "code": "void mainCubemap(out vec4 c, in vec2 f, in vec3 o, in vec3 d) {}",
+     "inputs": [{"channel": 0, "type": "cubemap", "id": "4dX3Rr", "src": "/media/previz/cubemap00.png"}],
+     "outputs": [{"id": "4dX3Rr", "channel": 0}]},
+    {"type": "image", "name": "Image", "code": "void mainImage(out vec4 c, in vec2 f) {}", "inputs": [
+      {"channel": 0, "type": "cubemap", "id": "4dX3Rr", "src": "/media/previz/cubemap00.png",
+       "sampler": {"filter": "linear"}},
+      {"channel": 1, "type": "cubemap", "id": "XdX3zn", "src": "/media/a/sky.jpg"},
+      {"channel": 2, "type": "cubemap", "id": "XsX3zn", "src": "/media/a/gone.png"}]}]}})";
+  const auto r = vislab::app::importShadertoy((dir / "cube.json").string());
+  using vislab::app::ChannelSource;
+  CHECK(r.settings.cubeA.enabled);
+  CHECK(r.settings.cubeA.file == (dir / "cube.passes" / "cube_a.glsl").string());
+  CHECK(r.settings.cubeA.channels[0].source == ChannelSource::CubeA);  // its own previous faces
+  CHECK(r.settings.channels[0].source == ChannelSource::CubeA);
+  CHECK(r.settings.channels[0].filter == vislab::app::ChannelFilter::Linear);
+  CHECK(r.settings.channels[1].source == ChannelSource::Cubemap);
+  CHECK(r.settings.channels[1].file == (dir / "media" / "sky.jpg").string());
+  CHECK(r.settings.channels[2].source == ChannelSource::Cubemap);  // a checkerboard on every face
+  CHECK(fs::exists(r.settings.channels[2].file));
+  REQUIRE(r.notes.size() == 1);
+  CHECK(r.notes[0].find("pass Image: iChannel2: cubemap /media/a/gone.png is not in the media folder") == 0);
+}
+
 TEST_CASE("--ichannelN: the image pass's channels without a session") {
   using vislab::app::ChannelSource;
   vislab::app::ShadertoySettings s;
@@ -136,7 +166,13 @@ TEST_CASE("--ichannelN: the image pass's channels without a session") {
     return std::string("no error");
   };
   CHECK(why("texture").find("--ichannel0 texture: texture needs a file") == 0);
-  CHECK(why("cubemap:sky.png").find("not supported yet") != std::string::npos);
+  CHECK(why("cubemap:sky.png") == "no error");
+  CHECK(s.channels[0].source == ChannelSource::Cubemap);
+  CHECK(s.channels[0].file == "sky.png");
+  CHECK(why("cube-a:cube.glsl") == "no error");
+  CHECK(s.channels[0].source == ChannelSource::CubeA);
+  CHECK(s.cubeA.enabled);
+  CHECK(s.cubeA.file == "cube.glsl");
   CHECK(why("audio:song.wav") == "no error");
   CHECK(s.channels[0].source == ChannelSource::Audio);
   CHECK(why("webcam").find("unknown kind 'webcam'") != std::string::npos);

@@ -140,8 +140,8 @@ std::string applyToggles(const std::string& text, const std::map<std::string, bo
 }
 
 std::map<int, std::string> parseChannelHints(const std::string& text) {
-  static const std::set<std::string> known = {"image",   "colormap", "field",   "volume",
-                                              "bufferA", "bufferB",  "bufferC", "bufferD"};
+  static const std::set<std::string> known = {"image",   "colormap", "field",   "volume",   "bufferA",
+                                              "bufferB", "bufferC",  "bufferD", "keyboard", "cubeA"};
   std::map<int, std::string> out;
   std::istringstream in(text);
   std::string line;

@@ -39,8 +39,8 @@ std::vector<Annotation> parseAnnotations(const std::string& text, std::vector<st
 std::string applyToggles(const std::string& text, const std::map<std::string, bool>& toggles);
 
 // What a shader says its iChannels should read, from lines "// @iChannelN SOURCE" (N in 0..3; SOURCE one of
-// image, colormap, field, volume, bufferA..bufferD): channel -> source name. The lab binds a channel so
-// when a session leaves it unbound; "volume" makes the channel a sampler3D.
+// image, colormap, field, volume, bufferA..bufferD, keyboard, cubeA): channel -> source name. The lab binds a channel
+// so when a session leaves it unbound; "volume" makes the channel a sampler3D, "cubeA" a samplerCube.
 std::map<int, std::string> parseChannelHints(const std::string& text);
 
 }  // namespace vislab::glsl
