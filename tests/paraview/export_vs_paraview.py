@@ -69,9 +69,20 @@ for name, rc in sessions.items():
 pieces = os.path.join(work, "pieces")
 run([vislab, "paraview-export", "--session", os.path.join(work, "composite.json"), "--out", pieces, "--pieces", "2",
      "--size", SIZE])
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-run(["mpiexec", "-n", "2", "-x", "DISPLAY", "-x", "XAUTHORITY", "pvbatch", os.path.join(pieces, "view.py"), "--screenshot",
-     os.path.join(pieces, "paraview_mpi2.png")], env=env)
+# Idle ranks yield the processor: two busy-polling ranks on a 2-core machine with Xvfb beside them can starve each
+# other (a run once spun for over ten minutes); a run that still hangs is stopped and tried again.
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1",
+           OMPI_MCA_mpi_yield_when_idle="1")
+mpi = ["mpiexec", "-n", "2", "-x", "DISPLAY", "-x", "XAUTHORITY", "pvbatch", os.path.join(pieces, "view.py"), "--screenshot",
+       os.path.join(pieces, "paraview_mpi2.png")]
+for attempt in range(3):
+    try:
+        run(mpi, env=env, timeout=240)
+        break
+    except subprocess.TimeoutExpired:
+        print(f"mpiexec -n 2: no picture after 240 s (attempt {attempt + 1} of 3)")
+else:
+    sys.exit("FAILED: mpiexec -n 2 pvbatch hung three times")
 one, two = rgb(os.path.join(work, "composite", "paraview.png")), rgb(os.path.join(pieces, "paraview_mpi2.png"))
 diff = np.abs(one - two)
 mad, mx = diff.reshape(-1, 3).mean(axis=0).max() * 255, diff.max() * 255
