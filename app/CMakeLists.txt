@@ -12,12 +12,12 @@ target_link_libraries(vislab_lab_model PUBLIC vislab_app_state vislab::core)
 file(GLOB VISLAB_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cpp)
 add_library(vislab_gl STATIC ${VISLAB_GL_SOURCES})
 target_include_directories(vislab_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vislab_gl PUBLIC vislab_lab_model vislab_app_state vislab::core vislab::glad vislab::stb glfw OpenGL::GL TBB::tbb)
+target_link_libraries(vislab_gl PUBLIC vislab_lab_model vislab_app_state vislab_video vislab::core vislab::glad vislab::stb glfw OpenGL::GL TBB::tbb)
 
 # Video files (--record out.mp4): FFmpeg's libraries through pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
-add_library(vislab_video STATIC video/video_writer.cpp)
+add_library(vislab_video STATIC video/video_writer.cpp video/sound_file.cpp)
 target_include_directories(vislab_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_video PUBLIC vislab::core PRIVATE PkgConfig::LIBAV)
 

@@ -97,17 +97,18 @@ ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pas
   }
   if (in.ctype == "cubemap") return cubemapChannel(in, ch, where, c);
   if (in.ctype == "music" || in.ctype == "musicstream" || in.ctype == "mic") {
+    // The file itself (the site's MP3 / OGG, decoded by FFmpeg), else a WAV or FLAC of the same name.
     const fs::path file = fs::path(in.src).filename();
-    fs::path wav = file;
-    wav.replace_extension(".wav");  // a WAV of the same name (the site's music is MP3 / OGG)
+    std::vector<fs::path> names = {file};
+    for (const char* ext : {".wav", ".flac", ".ogg", ".mp3"}) names.push_back(fs::path(file).replace_extension(ext));
     for (const auto& d : c.mediaDirs)
-      for (const auto& f : {file, wav})
-        if (!f.empty() && io::detail::extensionOf(f.string()) == ".wav" && fs::exists(d + "/" + f.string()))
+      for (const auto& f : names)
+        if (!file.empty() && fs::is_regular_file(d + "/" + f.string()))
           return {ChannelSource::Audio, d + "/" + f.string(), ChannelFilter::Nearest};
     c.notes.push_back(where + in.ctype + " input " + (in.src.empty() ? "" : in.src + " ") +
-                      "has no WAV in the media folder: convert it (ffmpeg -i x.mp3 x.wav) or bind one with "
-                      "--ichannel" +
-                      std::to_string(in.channel) + " audio:FILE.wav; unbound");
+                      "is not in the media folder (" + c.mediaDirs.front() +
+                      "): put it there or bind a sound with --ichannel" + std::to_string(in.channel) +
+                      " audio:FILE; unbound");
     return ch;
   }
   if (in.ctype == "keyboard") {

@@ -3,6 +3,7 @@
 #include <stb_image.h>
 
 #include "model/setting_bindings.h"
+#include "video/sound_file.h"
 
 #include <algorithm>
 #include <chrono>
@@ -102,7 +103,7 @@ const audio::Sound* ShadertoyView::soundOf(const std::string& path) {
   if (auto it = sounds_.find(path); it != sounds_.end()) return &it->second;
   if (imageErrors_.count(path)) return nullptr;
   try {
-    return &(sounds_[path] = audio::readWav(path));
+    return &(sounds_[path] = video::readSound(path));
   } catch (const std::exception& e) {
     imageErrors_[path] = e.what();  // reported with the channels' other problems
     return nullptr;

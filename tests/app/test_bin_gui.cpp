@@ -11,6 +11,7 @@
 #include <map>
 
 #include "binary.h"
+#include "video/sound_file.h"
 #include "video/video_writer.h"
 #include "vislab/audio/music_texture.h"
 #include "vislab/io/npy.h"
@@ -426,29 +427,42 @@ TEST_CASE("shadertoy-check: a broken shader with its line, a NaN shader, a good 
   CHECK(good.output.find("ok   " + dir + "/good.glsl: 1 pass, compiled, 0 frames with NaN/Inf") != std::string::npos);
 }
 
-TEST_CASE("gui: --ichannel0 audio:FILE.wav: the music texture's spectrum peaks at the tone's bin, row 1 is the wave") {
+TEST_CASE(
+    "gui: --ichannel0 audio:FILE (WAV, FLAC, Ogg Vorbis, MP3): the spectrum peaks at the tone's bin, row 1 is "
+    "the wave") {
   // A 0.01-amplitude tone at bin 100 (2153.3 Hz at 44.1 kHz): the shader shows texel (100, 0) in red, (300, 0) in
-  // green (no energy there) and the waveform's texel (0, 1) in blue (128 + 128 x, near 128 for a quiet tone).
+  // green (no energy there) and the waveform's texel (0, 1) in blue (128 + 128 x, near 128 for a quiet tone). The
+  // WAV is written by hand (the core's encoder, stereo); FLAC is lossless and Vorbis / MP3 keep a pure tone within a
+  // few tenths of a dB (their coding noise stays under the -100 dB floor at bin 300, or just above it).
   vislab::audio::Sound tone;
   tone.rate = 44100;
   for (int i = 0; i < 44100; ++i)
     tone.samples.push_back(
         static_cast<float>(0.01 * std::sin(2.0 * 3.14159265358979 * 100.0 * 44100.0 / 2048.0 * i / 44100.0)));
-  const std::string wav = tmp("tone.wav"), image = tmp("music.glsl"), out = tmp("music.png");
-  const auto bytes = vislab::audio::encodeWav16(tone, 2);
-  std::ofstream(wav, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  const std::string image = tmp("music.glsl"), out = tmp("music.png");
   writeText(image,
             "void mainImage(out vec4 c, in vec2 p) {\n"
             "  c = vec4(texelFetch(iChannel0, ivec2(100, 0), 0).x, texelFetch(iChannel0, ivec2(300, 0), 0).x,\n"
             "           texelFetch(iChannel0, ivec2(0, 1), 0).x, 1.0);\n}\n");
-  const auto r = runVislab("--shadertoy " + image + " --ichannel0 audio:" + wav +
-                           " --frames 3 --time-step 0.1 --size 640x480 --screenshot-view --screenshot " + out);
-  REQUIRE_MESSAGE(r.code == 0, r.output);
-  const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
-  const uint8_t* p = pixel(img, img.width / 2, img.height / 2);
-  CHECK(std::abs(int(p[0]) - 169) <= 2);  // -53.6 dB (by hand in tests/core/test_music_texture.cpp)
-  CHECK(int(p[1]) == 0);
-  CHECK(std::abs(int(p[2]) - 128) <= 2);
+  for (const std::string ext : {".wav", ".flac", ".ogg", ".mp3"}) {
+    CAPTURE(ext);
+    const std::string file = tmp("tone" + ext);
+    if (ext == ".wav") {
+      const auto bytes = vislab::audio::encodeWav16(tone, 2);
+      std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    } else {
+      vislab::video::writeSound(tone, file);
+    }
+    const auto r = runVislab("--shadertoy " + image + " --ichannel0 audio:" + file +
+                             " --frames 3 --time-step 0.1 --size 640x480 --screenshot-view --screenshot " + out);
+    REQUIRE_MESSAGE(r.code == 0, r.output);
+    const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+    const uint8_t* p = pixel(img, img.width / 2, img.height / 2);
+    const bool lossy = ext == ".ogg" || ext == ".mp3";
+    CHECK(std::abs(int(p[0]) - 169) <= (lossy ? 4 : 2));  // -53.6 dB (by hand in tests/core/test_music_texture.cpp)
+    CHECK(int(p[1]) <= (lossy ? 12 : 0));
+    CHECK(std::abs(int(p[2]) - 128) <= 2);
+  }
   const auto bad =
       runVislab("--shadertoy " + image + " --ichannel0 audio:" + image + " --frames 1 --screenshot " + out);
   CHECK(bad.code == 0);  // the lab keeps running; the channel is unbound and the panel says why

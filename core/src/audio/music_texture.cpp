@@ -69,7 +69,7 @@ void magnitudes(const float* window, float* mag) {
 
 Sound parseWav(const std::vector<uint8_t>& b, const std::string& name) {
   if (b.size() < 12 || std::memcmp(b.data(), "RIFF", 4) != 0 || std::memcmp(b.data() + 8, "WAVE", 4) != 0)
-    throw Error(name, "not a WAV file (RIFF/WAVE); convert other formats: ffmpeg -i in.ogg out.wav");
+    throw Error(name, "not a WAV file (RIFF/WAVE)");
   int format = 0, channels = 0, bits = 0;
   Sound s;
   const uint8_t* data = nullptr;

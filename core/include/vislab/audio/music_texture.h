@@ -15,7 +15,7 @@ struct Sound {
 };
 
 // A RIFF/WAVE file: PCM 8, 16, 24 or 32 bit, or IEEE float 32 / 64, any channel count; vislab::Error(path, why)
-// for anything else (compressed WAV, FLAC, OGG: convert with ffmpeg -i in.ogg out.wav).
+// for anything else (compressed WAV, FLAC, OGG: the lab decodes those with FFmpeg, app/video/sound_file.h).
 Sound readWav(const std::string& path);
 Sound parseWav(const std::vector<uint8_t>& bytes, const std::string& name);
 // The sound as a 16-bit PCM WAV with `channels` equal channels (for test tones and examples).
