@@ -282,6 +282,7 @@ json viewJson(const ViewSettings& s) {
         {"buffers", buffersJson(s.shadertoy.buffers)},
         {"cubeA", passJson(s.shadertoy.cubeA)},
         {"cubeSize", s.shadertoy.cubeSize},
+        {"sound", s.shadertoy.soundFile},
         {"shownPass", kPassNames[std::clamp(s.shadertoy.shownPass, 0, 4)]},
         {"markInvalid", s.shadertoy.markInvalid}}},
   };
@@ -360,6 +361,7 @@ void shadertoyFrom(const json& j, ViewSettings& s, const std::string& prefix, st
       passFrom(st["buffers"][i], prefix + "shadertoy.buffers[" + std::to_string(i) + "].", s.shadertoy.buffers[i],
                warnings);
   if (st.contains("cubeA")) passFrom(st["cubeA"], prefix + "shadertoy.cubeA.", s.shadertoy.cubeA, warnings);
+  str(st, "sound", s.shadertoy.soundFile);
   if (st.contains("cubeSize") && st["cubeSize"].is_number_integer())
     s.shadertoy.cubeSize = std::clamp(st["cubeSize"].get<int>(), 16, 2048);
 }

@@ -200,9 +200,10 @@ struct ShadertoySettings {
   std::map<std::string, bool> toggles;                      // @toggle defines switched on or off
   std::array<ChannelSettings, 4> channels;                  // iChannel0..3 of the image pass
   std::array<BufferPass, 4> buffers;                        // Buffer A..D
-  BufferPass cubeA;     // Cube A: mainCubemap(out vec4, in vec2, in vec3 rayOri, in vec3 rayDir), after the buffers
-  int cubeSize = 1024;  // Cube A's faces (n x n; shadertoy.com's 1024)
-  int shownPass = 0;    // pass inspector: what the view shows, 0 the image, 1..4 Buffer A..D
+  BufferPass cubeA;       // Cube A: mainCubemap(out vec4, in vec2, in vec3 rayOri, in vec3 rayDir), after the buffers
+  int cubeSize = 1024;    // Cube A's faces (n x n; shadertoy.com's 1024)
+  std::string soundFile;  // a sound pass (vec2 mainSound(int samp, float time)): compiled and reported, not played
+  int shownPass = 0;      // pass inspector: what the view shows, 0 the image, 1..4 Buffer A..D
   bool markInvalid = false;  // pass inspector: NaN, Inf and values outside 0..1 in loud colours
 };
 

@@ -18,7 +18,7 @@ uniform float iChannelTime[4];
 out vec4 vislabFragColor;
 #define iGlobalTime iTime
 #define texture2D texture
-#ifdef VISLAB_CUBEMAP
+#if defined(VISLAB_CUBEMAP)
 // A Cube A pass draws each face of a cube map: rayDir is the direction whose lookup finds this texel (the face's
 // matrix comes from core/glsl/cubemap.h), rayOri the cube's centre, as on shadertoy.com.
 uniform mat3 vislabCubeFace;
@@ -28,6 +28,22 @@ void main() {
   vec2 sc = 2.0 * gl_FragCoord.xy / iResolution.xy - 1.0;
   mainCubemap(c, gl_FragCoord.xy, vec3(0.0), normalize(vislabCubeFace * vec3(sc, 1.0)));
   vislabFragColor = c;
+}
+#elif defined(VISLAB_SOUND)
+// A sound pass: compiled (its errors reported), and drawn as sample `samp` per texel of a 512-wide block, left
+// to right and bottom to top; the lab has no sound output, so nothing plays it.
+#ifdef VISLAB_SOUND_SAMPLE
+vec2 mainSound(int samp, float time);
+#else
+vec2 mainSound(float time);
+#endif
+void main() {
+  int samp = int(gl_FragCoord.y) * 512 + int(gl_FragCoord.x);
+#ifdef VISLAB_SOUND_SAMPLE
+  vislabFragColor = vec4(mainSound(samp, float(samp) / iSampleRate), 0.0, 1.0);
+#else
+  vislabFragColor = vec4(mainSound(float(samp) / iSampleRate), 0.0, 1.0);
+#endif
 }
 #else
 void mainImage(out vec4 fragColor, in vec2 fragCoord);

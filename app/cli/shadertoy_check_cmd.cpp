@@ -143,8 +143,9 @@ CheckResult checkOne(const std::string& file, const CheckOpts& o, int w, int h, 
   addLines(view.passErrors(), r.errors);
   r.compiled = view.program() && view.program()->valid() && view.program()->error().empty() &&
                view.passErrors().find("Buffer ") == std::string::npos &&
-               view.passErrors().find("Cube A: ") == std::string::npos;
-  r.passes = 1 + s.cubeA.enabled +
+               view.passErrors().find("Cube A: ") == std::string::npos &&
+               view.passErrors().find("Sound: ") == std::string::npos;
+  r.passes = 1 + s.cubeA.enabled + !s.soundFile.empty() +
              static_cast<int>(
                  std::count_if(s.buffers.begin(), s.buffers.end(), [](const app::BufferPass& b) { return b.enabled; }));
   if (!times.empty()) {

@@ -156,6 +156,7 @@ ShadertoyImport importShadertoy(const std::string& jsonPath, const std::string& 
   r.settings = base;
   r.settings.buffers = {};
   r.settings.cubeA = {};
+  r.settings.soundFile.clear();
   const glsl::ShadertoyPass* common = sh.pass("common");
   for (const auto& p : sh.passes) {
     if (p.type == "image") {
@@ -167,7 +168,10 @@ ShadertoyImport importShadertoy(const std::string& jsonPath, const std::string& 
       b.file = writePass(p, common, r.folder);
       b.channels = channelsOf(p, c);
     } else if (p.type == "sound") {
-      r.notes.push_back("pass " + p.name + ": a sound pass (mainSound) is not played");
+      r.settings.soundFile = writePass(p, common, r.folder);
+      r.notes.push_back("pass " + p.name +
+                        ": a sound pass (mainSound) is compiled, not played (the lab has no sound "
+                        "output)");
     } else if (p.type == "cubemap") {
       r.settings.cubeA.enabled = true;
       r.settings.cubeA.file = writePass(p, common, r.folder);

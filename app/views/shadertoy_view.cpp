@@ -30,6 +30,7 @@ ShadertoyView::~ShadertoyView() {
   for (auto& p : passes_)
     if (p.program) watcher_->unwatch(p.program.get());
   if (cube_.program) watcher_->unwatch(cube_.program.get());
+  if (sound_) watcher_->unwatch(sound_.get());
 }
 
 void ShadertoyView::setFile(const std::string& path, gl::ShaderWatcher& watcher, double now) {
@@ -55,6 +56,7 @@ std::string ShadertoyView::prologFor(const std::array<ChannelSettings, 4>& chann
   const size_t afterVersion = p.find('\n') + 1;
   if (kind == PassKind::Buffer) p.insert(afterVersion, "#define VISLAB_KEEP_ALPHA\n");
   if (kind == PassKind::Cube) p.insert(afterVersion, "#define VISLAB_CUBEMAP\n");
+  if (kind == PassKind::Sound) p.insert(afterVersion, "#define VISLAB_SOUND\n");
   for (int k = 0; k < 4; ++k) {
     const ChannelSource src = channels[k].source;
     const char* type = src == ChannelSource::Volume                                   ? "sampler3D"
@@ -271,6 +273,7 @@ std::string ShadertoyView::passErrors() const {
     if (passes_[i].program && !passes_[i].program->error().empty())
       out += std::string("Buffer ") + static_cast<char>('A' + i) + ": " + passes_[i].program->error() + "\n";
   if (cube_.program && !cube_.program->error().empty()) out += "Cube A: " + cube_.program->error() + "\n";
+  if (sound_ && !sound_->error().empty()) out += "Sound: " + sound_->error() + "\n";
   for (const auto& [key, why] : imageErrors_) out += "iChannel image: " + why + "\n";
   return out;
 }
@@ -444,6 +447,23 @@ bool ShadertoyView::prepareCube(const ShadertoySettings& s) {
   return cube_.program->valid();
 }
 
+// The sound pass is built for its errors only (nothing plays it). shadertoy.com's mainSound takes (int samp, float
+// time) today and (float time) in older shaders: the prolog declares the form the file uses.
+void ShadertoyView::compileSound(const std::string& file) {
+  if (file == soundFile_ && (sound_ || file.empty())) return;
+  if (sound_ && watcher_) watcher_->unwatch(sound_.get());
+  sound_.reset();
+  soundFile_ = file;
+  if (file.empty()) return;
+  const std::string text = gl::fileReaderUnder(root_)(file).value_or("");
+  const size_t at = text.find("mainSound(");
+  const bool sample =
+      at != std::string::npos && text.substr(at, text.find(')', at) - at).find("int") != std::string::npos;
+  std::string prolog = prologFor({}, PassKind::Sound);
+  if (sample) prolog.insert(prolog.find('\n') + 1, "#define VISLAB_SOUND_SAMPLE\n");
+  sound_ = passProgram("sound", file, prolog);
+}
+
 // Cube A's six faces (+x .. -z), each a fullscreen pass whose rays leave the cube's centre through its texels; the
 // pass reads its own previous faces, as shadertoy.com's does.
 void ShadertoyView::drawCube(const ShadertoySettings& s, float time, float dt, int frame, const ChannelInputs& inputs) {
@@ -511,6 +531,7 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
     std::swap(pass.front, pass.back);
   }
   drawCube(s, time, dt, frame, inputs);
+  compileSound(s.soundFile);
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);

@@ -101,13 +101,14 @@ class ShadertoyView : public LabView {
     std::unique_ptr<gl::Program> program;
     std::unique_ptr<gl::CubeTarget> front, back;
   };
-  enum class PassKind { Image, Buffer, Cube };
+  enum class PassKind { Image, Buffer, Cube, Sound };
   GLuint channelTexture(const ChannelSettings& c, const ChannelInputs& in, GLenum& target, glm::vec3& size);
   // The prolog for a pass: each channel's sampler type; buffers keep the alpha their shader writes (ShaderToy's
   // buffers are RGBA: state kept in alpha), the image pass is opaque, a cube pass calls mainCubemap per face.
   std::string prologFor(const std::array<ChannelSettings, 4>& channels, PassKind kind = PassKind::Image) const;
   std::unique_ptr<gl::Program> passProgram(const std::string& name, const std::string& file, const std::string& prolog);
   bool prepareCube(const ShadertoySettings& s);  // Cube A, ready to draw
+  void compileSound(const std::string& file);    // the sound pass: built (and watched) for its errors
   void drawCube(const ShadertoySettings& s, float time, float dt, int frame, const ChannelInputs& inputs);
   gl::Texture* cubemapTexture(const ChannelSettings& c);
   void setFrameUniforms(const gl::Program& p, int w, int h, float time, float dt, int frame) const;
@@ -123,6 +124,8 @@ class ShadertoyView : public LabView {
   std::unique_ptr<gl::Program> program_;
   std::array<Pass, 4> passes_;
   CubePass cube_;
+  std::string soundFile_;
+  std::unique_ptr<gl::Program> sound_;
   std::map<std::string, std::unique_ptr<gl::Texture>> images_;  // PNG channels by path (and flip), cubemaps by path
   std::map<std::string, std::string> imageErrors_;
   gl::Texture colormapTex_{GL_TEXTURE_2D}, fieldTex_{GL_TEXTURE_2D}, volumeTex_{GL_TEXTURE_3D};

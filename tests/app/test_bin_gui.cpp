@@ -425,6 +425,28 @@ TEST_CASE("shadertoy-check: a broken shader with its line, a NaN shader, a good 
   const auto good = runVislab("shadertoy-check " + dir + "/good.glsl --frames 2");
   CHECK(good.code == 0);
   CHECK(good.output.find("ok   " + dir + "/good.glsl: 1 pass, compiled, 0 frames with NaN/Inf") != std::string::npos);
+  // A sound pass is compiled (shadertoy.com's two forms of mainSound) and its errors named at their lines.
+  const std::string sounds = tmp("check_sound");
+  std::filesystem::create_directories(sounds);
+  const std::string image =
+      R"({"type": "image", "name": "Image", "code": "void mainImage(out vec4 c, in vec2 p) { c = vec4(1); }"})";
+  writeText(sounds + "/sound_ok.json",
+            R"({"Shader": {"renderpass": [)" + image + R"(, {"type": "sound", "name": "Sound",
+    "code": "vec2 mainSound(in int samp, float time) { return vec2(sin(6.2831 * 440.0 * time) * exp(-3.0 * time)); }"}]}})");
+  writeText(sounds + "/sound_old.json",
+            R"({"Shader": {"renderpass": [)" + image + R"(, {"type": "sound", "name": "Sound",
+    "code": "vec2 mainSound(float time) { return vec2(sin(6.2831 * 440.0 * time)); }"}]}})");
+  writeText(sounds + "/sound_bad.json",
+            R"({"Shader": {"renderpass": [)" + image + R"(, {"type": "sound", "name": "Sound",
+    "code": "vec2 mainSound(in int samp, float time) {\n  return vec2(nothing);\n}"}]}})");
+  for (const char* name : {"sound_ok", "sound_old"}) {
+    const auto ok = runVislab("shadertoy-check " + sounds + "/" + name + ".json --frames 1 --json");
+    CHECK_MESSAGE(ok.code == 0, ok.output);
+    CHECK(ok.output.find("\"passes\": 2") != std::string::npos);
+  }
+  const auto bad = runVislab("shadertoy-check " + sounds + "/sound_bad.json --frames 1 --json");
+  CHECK(bad.code == 1);
+  CHECK_MESSAGE(bad.output.find("sound_bad.passes/sound.glsl:2: error:") != std::string::npos, bad.output);
 }
 
 TEST_CASE(

@@ -106,7 +106,8 @@ TEST_CASE("shadertoy import: passes written with Common first, channels bound, w
   CHECK(ch[3].source == ChannelSource::Keyboard);
   REQUIRE(r.notes.size() == 2);
   CHECK(r.notes[0].find("pass Image: iChannel2: /media/a/absent.jpg is not in the media folder") == 0);
-  CHECK(r.notes[1].find("pass Sound: a sound pass (mainSound) is not played") == 0);
+  CHECK(r.notes[1].find("pass Sound: a sound pass (mainSound) is compiled, not played") == 0);
+  CHECK(r.settings.soundFile == (dir / "two.passes" / "sound.glsl").string());
   CHECK_THROWS_AS(vislab::app::importShadertoy((dir / "two.json").string(), "", 1), vislab::Error);
 }
 
