@@ -41,6 +41,7 @@ struct CheckResult {
   std::string file;
   bool compiled = false;
   std::vector<std::string> errors, unbound;
+  std::vector<std::string> webgl;  // where shadertoy.com's WebGL would draw otherwise (notes: not failures)
   int passes = 1, nanFrames = 0;
   double msPerFrame = 0.0;
   bool ok() const { return compiled && nanFrames == 0; }
@@ -98,7 +99,7 @@ app::ShadertoySettings settingsFor(const std::string& file, const CheckOpts& o, 
 }
 
 CheckResult checkOne(const std::string& file, const CheckOpts& o, int w, int h, const std::string& root) {
-  CheckResult r{file};
+  CheckResult r{file, false, {}, {}, {}};
   app::RaycasterSettings rs;
   app::ShadertoySettings s;
   try {
@@ -141,6 +142,7 @@ CheckResult checkOne(const std::string& file, const CheckOpts& o, int w, int h, 
   }
   if (view.program()) addLines(view.program()->error(), r.errors);
   addLines(view.passErrors(), r.errors);
+  r.webgl = view.webglNotes();
   r.compiled = view.program() && view.program()->valid() && view.program()->error().empty() &&
                view.passErrors().find("Buffer ") == std::string::npos &&
                view.passErrors().find("Cube A: ") == std::string::npos &&
@@ -165,7 +167,8 @@ void report(const std::vector<CheckResult>& results, bool json) {
                      {"passes", r.passes},
                      {"unbound", r.unbound},
                      {"nan_frames", r.nanFrames},
-                     {"ms_per_frame", r.msPerFrame}});
+                     {"ms_per_frame", r.msPerFrame},
+                     {"webgl", r.webgl}});
     std::printf("%s\n", out.dump(2).c_str());
     return;
   }
@@ -175,6 +178,7 @@ void report(const std::vector<CheckResult>& results, bool json) {
                 r.nanFrames, r.nanFrames == 1 ? "" : "s", r.msPerFrame);
     for (const auto& e : r.errors) std::printf("    %s\n", e.c_str());
     for (const auto& u : r.unbound) std::printf("    unbound: %s\n", u.c_str());
+    for (const auto& n : r.webgl) std::printf("    webgl: %s\n", n.c_str());
   }
 }
 
@@ -211,7 +215,7 @@ void addShadertoyCheckCommand(CLI::App& app, Runner& run) {
   sub->add_option("--media", o->media, "the textures of the exports (default: media/ next to each)");
   sub->add_flag("--json", o->json,
                 "print [{\"file\", \"compiled\", \"errors\", \"passes\", \"unbound\", \"nan_frames\", "
-                "\"ms_per_frame\"}, ...]");
+                "\"ms_per_frame\", \"webgl\"}, ...]");
   sub->callback([o, &run] { run = [o] { runCheck(*o); }; });
 }
 

@@ -164,8 +164,9 @@ struct ShadertoyStatus {
   const std::vector<glsl::Annotation>* annotations = nullptr;  // widgets to draw
   bool inspected = false;                                      // pixel under the cursor
   glm::vec4 pixel{0.0f};
-  std::string generatedSource;  // what the compiler gets
-  std::string shaderRoot;       // the folder relative file names start from
+  std::string generatedSource;                           // what the compiler gets
+  const std::vector<std::string>* webglNotes = nullptr;  // where shadertoy.com's WebGL would draw otherwise
+  std::string shaderRoot;                                // the folder relative file names start from
   // The pass inspector: every pass's float value under the cursor, and the shown pass's invalid pixels.
   struct PassValue {
     std::string pass;

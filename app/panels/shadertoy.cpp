@@ -273,6 +273,21 @@ void drawPassWidgets(ShadertoySettings& s) {
   }
   drawCubeWidgets(s);
 }
+// Where the shader means something else on shadertoy.com (its WebGL) than here, one line each, in amber.
+void drawWebglNotes(const ShadertoyStatus& status) {
+  if (!status.webglNotes || status.webglNotes->empty()) return;
+  const std::string title = "WebGL differences (" + std::to_string(status.webglNotes->size()) + ")###webgl";
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (!ImGui::TreeNode(title.c_str())) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1.0f));
+  for (const auto& n : *status.webglNotes) ImGui::TextWrapped("%s", n.c_str());
+  ImGui::PopStyleColor();
+  helpMarker(
+      "Constructs whose result differs between shadertoy.com (WebGL 2 through ANGLE) and desktop OpenGL: "
+      "the shader may draw here what it does not draw there. Each line says what to write instead.");
+  ImGui::TreePop();
+}
+
 }  // namespace
 
 ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor,
@@ -309,6 +324,7 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
     ImGui::TextWrapped("%s", currentError.c_str());
     ImGui::PopStyleColor();
   }
+  drawWebglNotes(status);
   return r;
 }
 

@@ -88,6 +88,7 @@ void drawShadertoy(PanelContext& c) {
   auto* program = view.program();
   st.error = (program ? program->error() : std::string()) + view.passErrors();
   st.annotations = &view.annotations();
+  st.webglNotes = &view.webglNotes();
   st.inspected = lab.state().view == ViewKind::ShaderToy && lab.viewInput.hovered &&
                  view.inspect(sideInput(lab, lab.viewInput).mouse, st.pixel);
   if (st.inspected)

@@ -11,6 +11,7 @@
 #include <ctime>
 
 #include "vislab/glsl/cubemap.h"
+#include "vislab/glsl/webgl_differences.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
@@ -374,6 +375,27 @@ void ShadertoyView::drawInspector(const ShadertoySettings& s, int w, int h) {
   gl::Framebuffer::unbind();
 }
 
+void ShadertoyView::updateWebglNotes(const ShadertoySettings& s) {
+  std::vector<std::pair<std::string, const gl::Program*>> passes = {{s.file, program_.get()}};
+  for (int i = 0; i < 4; ++i)
+    if (s.buffers[i].enabled) passes.push_back({s.buffers[i].file, passes_[i].program.get()});
+  if (s.cubeA.enabled) passes.push_back({s.cubeA.file, cube_.program.get()});
+  passes.push_back({s.soundFile, sound_.get()});
+  size_t hash = passes.size();
+  for (const auto& [file, p] : passes)
+    hash = hash * 1000003u ^ std::hash<std::string>{}(file) ^ (p ? p->contentHash() : 0);
+  if (hash == webglHash_) return;
+  webglHash_ = hash;
+  webglLines_.clear();
+  for (const auto& [file, p] : passes) {
+    if (file.empty()) continue;
+    for (const auto& d : glsl::webglDifferences(gl::fileReaderUnder(root_)(file).value_or(""))) {
+      webglLines_.push_back(file + ":" + std::to_string(d.line) + ": note: " + d.message);
+      if (watcher_) watcher_->note("WebGL differences", webglLines_.back(), frameTime_);
+    }
+  }
+}
+
 std::string ShadertoyView::generatedSource() const {
   if (!program_ || program_->sources().size() < 2) return {};
   return program_->sources()[1].text;
@@ -532,6 +554,7 @@ void ShadertoyView::render(int w, int h, float time, float dt, int frame, const 
   }
   drawCube(s, time, dt, frame, inputs);
   compileSound(s.soundFile);
+  updateWebglNotes(s);
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);

@@ -80,6 +80,9 @@ class ShadertoyView : public LabView {
   // NaN or Inf pixels in the last frame of the image pass, every enabled buffer and Cube A's faces, together (reads
   // them back).
   size_t nonFinitePixels(const ShadertoySettings& s) const;
+  // Where shadertoy.com's WebGL and desktop OpenGL differ in the passes' files (glsl/webgl_differences.h), one
+  // "file:line: note: ..." each; found again (and written to the Shader log) when a pass's program changed.
+  const std::vector<std::string>& webglNotes() const { return webglLines_; }
   // The source the compiler gets (the lab's prolog, the shader, its includes), for "show generated source".
   std::string generatedSource() const;
   const gl::Framebuffer& target() const { return fbo_; }
@@ -143,6 +146,9 @@ class ShadertoyView : public LabView {
   gl::FullscreenPass pass_;
   glm::vec4 mouse_{0.0f};
   std::vector<glsl::Annotation> annotations_;
+  std::vector<std::string> webglLines_;
+  size_t webglHash_ = 0;  // the passes' programs the notes were found for
+  void updateWebglNotes(const ShadertoySettings& s);
   size_t annotatedHash_ = 0;
 };
 

@@ -413,7 +413,7 @@ TEST_CASE("shadertoy-check: a broken shader with its line, a NaN shader, a good 
   std::filesystem::create_directories(dir);
   writeText(dir + "/broken.glsl", "void mainImage(out vec4 c, in vec2 p) {\n  c = vec4(p, nothing, 1.0);\n}\n");
   writeText(dir + "/nan.glsl",
-            "void mainImage(out vec4 c, in vec2 p) { c = vec4(sqrt(-1.0 - p.x), 0.0, 0.0, 1.0); }\n");
+            "void mainImage(out vec4 c, in vec2 p) {\n  float s;\n  c = vec4(sqrt(-1.0 - p.x), 0.0, 0.0, 1.0);\n}\n");
   writeText(dir + "/good.glsl", "void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.0, 1.0); }\n");
   const auto r = runVislab("shadertoy-check " + dir + " --frames 3 --size 64x48 --json");
   CHECK(r.code == 1);
@@ -421,6 +421,8 @@ TEST_CASE("shadertoy-check: a broken shader with its line, a NaN shader, a good 
   const size_t nan = r.output.find("\"file\": \"" + dir + "/nan.glsl\"");
   REQUIRE(nan != std::string::npos);
   CHECK(r.output.find("\"nan_frames\": 3", nan) != std::string::npos);  // every frame of it
+  // The WebGL difference (an uninitialised local) is named at its line, a note that does not fail the shader.
+  CHECK(r.output.find(dir + "/nan.glsl:2: note: 'float s' is declared without a value", nan) != std::string::npos);
   CHECK(r.output.find("error: shadertoy-check: 2 of 3 failed") != std::string::npos);
   const auto good = runVislab("shadertoy-check " + dir + "/good.glsl --frames 2");
   CHECK(good.code == 0);

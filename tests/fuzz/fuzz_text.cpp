@@ -7,6 +7,7 @@
 #include "vislab/glsl/annotations.h"
 #include "vislab/glsl/preprocess.h"
 #include "vislab/glsl/shadertoy_json.h"
+#include "vislab/glsl/webgl_differences.h"
 #include "vislab/io/npy.h"
 #include "vislab/tf/preset_tf.h"
 #include "vislab/tf/transfer_function.h"
@@ -59,6 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     (void)vislab::glsl::translateLog("0:3(1): error: x\n" + text.substr(0, 64), src);
     (void)vislab::glsl::parseAnnotations(src.text);
     (void)vislab::glsl::applyToggles(src.text, {{"A", false}});
+    (void)vislab::glsl::webglDifferences(text);
 #endif
   } catch (const vislab::Error&) {
   }
