@@ -124,6 +124,15 @@ bool afterFrame(Lab& lab) {
   return true;
 }
 
+// The moment a frame drawn with a rebuilt program was handed to the display, as Unix seconds (the clock a script
+// that saves the file reads).
+void traceReload() {
+  glFinish();
+  const double t = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  std::fprintf(stderr, "reload: on screen at %.6f\n", t);
+  std::fflush(stderr);
+}
+
 int loop(Lab& lab) {
   const bool offline = lab.opt.frames > 0;
   const double fixedStep = lab.opt.timeStep > 0 ? lab.opt.timeStep : offline ? 1.0 / 60.0 : 0.0;
@@ -131,6 +140,8 @@ int loop(Lab& lab) {
   const auto start = last;
   // VISLAB_FRAME_STATS=1: the median time between frames (after 10 frames of warm-up) printed at the end.
   const bool stats = std::getenv("VISLAB_FRAME_STATS") != nullptr;
+  // VISLAB_RELOAD_TRACE=1: the wall-clock time each hot reload is on screen (tests/bench/reload_latency.py).
+  const bool trace = std::getenv("VISLAB_RELOAD_TRACE") != nullptr;
   std::vector<double> frameTimes;
   while (!glfwWindowShouldClose(lab.window)) {
     glfwPollEvents();
@@ -140,7 +151,7 @@ int loop(Lab& lab) {
     if (stats && lab.frame > 10) frameTimes.push_back(realDt);
     const double dt = fixedStep > 0 ? fixedStep : std::min(realDt, 0.25);  // deterministic time offline
     lab.labTime += dt;
-    lab.watcher.poll(offline ? lab.labTime : std::chrono::duration<double>(now - start).count());
+    const int rebuilt = lab.watcher.poll(offline ? lab.labTime : std::chrono::duration<double>(now - start).count());
     updateModel(lab, dt);
     drawUi(lab);
     drawWindow(lab, static_cast<float>(dt));
@@ -148,6 +159,7 @@ int loop(Lab& lab) {
     updateFrameRates(lab, std::chrono::duration<double>(now - start).count());
     if (done) break;
     glfwSwapBuffers(lab.window);
+    if (trace && rebuilt > 0) traceReload();
   }
   if (stats) printFrameStats(lab, frameTimes);
   return 0;

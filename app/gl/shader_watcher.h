@@ -13,7 +13,7 @@ namespace vislab::gl {
 // rebuild keeps the previous program; the error goes to the log and to stderr.
 class ShaderWatcher {
  public:
-  explicit ShaderWatcher(double intervalSeconds = 0.25) : interval_(intervalSeconds) {}
+  explicit ShaderWatcher(double intervalSeconds = 0.1) : interval_(intervalSeconds) {}
   // Watches p (not owned; it must outlive the watcher or be removed). Builds it once now.
   void watch(Program* p, double now);
   void unwatch(Program* p);
