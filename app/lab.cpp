@@ -113,7 +113,7 @@ void drawWindow(Lab& lab, float dt) {
 bool afterFrame(Lab& lab) {
   saveRequestedScreenshot(lab);
   ++lab.frame;
-  if (!lab.opt.record.empty()) recordFrame(lab);
+  if (lab.recording.active()) recordFrame(lab);
   if (lab.opt.frames <= 0 || lab.frame < lab.opt.frames) return false;
   if (!lab.opt.screenshot.empty()) {
     if (lab.opt.screenshotView)
@@ -149,7 +149,8 @@ int loop(Lab& lab) {
     const double realDt = std::chrono::duration<double>(now - last).count();
     last = now;
     if (stats && lab.frame > 10) frameTimes.push_back(realDt);
-    const double dt = fixedStep > 0 ? fixedStep : std::min(realDt, 0.25);  // deterministic time offline
+    // Deterministic time offline; while recording, one video frame's time per frame (the video plays at lab speed).
+    const double dt = lab.recording.active() ? lab.recording.step : fixedStep > 0 ? fixedStep : std::min(realDt, 0.25);
     lab.labTime += dt;
     const int rebuilt = lab.watcher.poll(offline ? lab.labTime : std::chrono::duration<double>(now - start).count());
     updateModel(lab, dt);
@@ -202,12 +203,10 @@ int runInWindow(Lab& lab) {
   });
   syncFiles(lab, Side::A);  // the shader and its hints
   loadRecent(lab);
+  if (!lab.opt.record.empty())
+    startRecording(lab, lab.opt.record, lab.opt.timeStep > 0 ? lab.opt.timeStep : 1.0 / 60.0);
   const int rc = loop(lab);
-  if (lab.video) {
-    lab.video->finish();  // the trailer, and the file renamed into place
-    std::fprintf(stderr, "recorded %d frames to %s\n", lab.video->frames(), lab.opt.record.c_str());
-    lab.video.reset();
-  }
+  stopRecording(lab);
   if (const std::string last = autosavePath(lab.opt); !last.empty()) {
     try {
       saveSession(last, lab.model.stateToSave());  // written to a temporary file and renamed: never half a file

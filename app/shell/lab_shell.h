@@ -54,6 +54,19 @@ struct Dialogs {
   std::string paraviewDir = "paraview_export";  // the folder it writes volume.vti|pvti and view.py into
   int paraviewPieces = 1;                       // > 1: a .pvti of that many slabs (for MPI ranks)
   std::string paraviewResult;                   // what the last export wrote and left out
+  bool record = false;                          // File > Record video
+  std::string recordPath = "recording.mp4";     // .mp4 (H.264), .webm (VP9), or a folder of PNGs
+  int recordFps = 60;                           // frames per second of the video: the clock's step while recording
+};
+
+// A recording of the window (--record, File > Record): every frame, the lab clock stepping 1 / fps per frame so the
+// video plays at the speed the lab ran at.
+struct Recording {
+  std::string path;  // DIR (one PNG per frame) | FILE.mp4 | FILE.webm; empty while not recording
+  double step = 1.0 / 60.0;
+  int frames = 0;                             // written so far
+  std::unique_ptr<video::VideoWriter> video;  // for .mp4 / .webm
+  bool active() const { return !path.empty(); }
 };
 
 // Frame and simulation rates over half-second windows, for the Simulation panel.
@@ -86,12 +99,12 @@ struct Lab {
   FrameRates rates;
   ViewInput viewInput;
   glm::ivec2 viewSize{640, 480};
-  CompareNumbers compareNumbers;              // of A's and B's pictures (compare_numbers.cpp)
-  RayInspector rayInspector;                  // the rays under the cursor while Ctrl is held (sides.cpp)
-  double compareNumbersAt = -1.0;             // lab time they were measured at
-  std::vector<std::string> recent;            // recently opened files, newest first (File > Open recent)
-  std::string recentPath;                     // where the list is kept ("" for offline runs)
-  std::unique_ptr<video::VideoWriter> video;  // --record FILE.mp4 | .webm: every frame of the window
+  CompareNumbers compareNumbers;    // of A's and B's pictures (compare_numbers.cpp)
+  RayInspector rayInspector;        // the rays under the cursor while Ctrl is held (sides.cpp)
+  double compareNumbersAt = -1.0;   // lab time they were measured at
+  std::vector<std::string> recent;  // recently opened files, newest first (File > Open recent)
+  std::string recentPath;           // where the list is kept ("" for offline runs)
+  Recording recording;
 
   explicit Lab(const LabOptions& o) : opt(o) {}
   AppState& state() { return model.state; }
@@ -132,9 +145,12 @@ void updateCompareNumbers(Lab& lab);
 // shadertoy_keys.cpp: the window's keys into the model's ShaderToy keyboard texture (not with a --keys track).
 void readShadertoyKeys(Lab& lab);
 
-// recording.cpp: --record DIR | FILE.mp4 | FILE.webm.
+// recording.cpp: --record DIR | FILE.mp4 | FILE.webm, and File > Record.
 bool recordsVideo(const std::string& record);
-void recordFrame(Lab& lab);  // the window's frame just drawn
+// vislab::Error where the folder of a PNG recording cannot be made.
+void startRecording(Lab& lab, const std::string& path, double step);
+void recordFrame(Lab& lab);    // the window's frame just drawn
+void stopRecording(Lab& lab);  // the video finished and renamed into place; the message says where
 
 // menus.cpp: the menu bar, its dialogs and the keyboard shortcuts.
 void drawMenuBar(Lab& lab);

@@ -22,6 +22,11 @@ void drawFileMenu(Lab& lab) {
     ImGui::EndMenu();
   }
   if (ImGui::MenuItem("Save screenshot...")) d.screenshot = true;
+  if (!lab.recording.active() && ImGui::MenuItem("Record video...")) d.record = true;
+  if (lab.recording.active()) {
+    const std::string stop = "Stop recording (" + std::to_string(lab.recording.frames) + " frames)";
+    if (ImGui::MenuItem(stop.c_str())) stopRecording(lab);
+  }
   if (ImGui::MenuItem("Export for ParaView...")) d.paraview = true;
   if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(lab.window, 1);
   ImGui::EndMenu();
@@ -106,6 +111,35 @@ void drawParaViewDialog(Lab& lab) {
   ImGui::EndPopup();
 }
 
+void drawRecordDialog(Lab& lab) {
+  Dialogs& d = lab.dialogs;
+  if (d.record) {
+    ImGui::OpenPopup("Record video");
+    d.record = false;
+  }
+  if (!ImGui::BeginPopupModal("Record video", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::InputText("path", &d.recordPath);
+  helpMarker(
+      ".mp4: H.264, .webm: VP9 (FFmpeg's libraries), anything else: a folder of frame_NNNNN.png. Written "
+      "as <path>.part and renamed when you stop (File > Stop recording), so a file under the name is whole.");
+  ImGui::InputInt("frames per second", &d.recordFps);
+  d.recordFps = std::clamp(d.recordFps, 1, 240);
+  ImGui::TextDisabled("while recording the lab clock steps 1/%d s per frame: the video plays at the lab's speed",
+                      d.recordFps);
+  if (ImGui::Button("Start")) {
+    try {
+      startRecording(lab, d.recordPath, 1.0 / d.recordFps);
+      lab.model.message = "recording to " + d.recordPath + " (File > Stop recording)";
+    } catch (const std::exception& e) {
+      lab.model.message = std::string("error: ") + e.what();
+    }
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 void saveOrOpenSession(Lab& lab) {
   Dialogs& d = lab.dialogs;
   try {
@@ -155,6 +189,8 @@ void drawMenuBar(Lab& lab) {
         lab.state().view = static_cast<ViewKind>(v);
     ImGui::EndMenu();
   }
+  if (lab.recording.active())
+    ImGui::TextColored(ImVec4(1.0f, 0.25f, 0.2f, 1.0f), "REC %.1f s", lab.recording.frames * lab.recording.step);
   const std::string& message = lab.model.message;
   if (!message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1.0f), "%s", message.c_str());
   ImGui::EndMainMenuBar();
@@ -164,6 +200,7 @@ void drawDialogs(Lab& lab) {
   drawSessionDialog(lab);
   drawScreenshotDialog(lab);
   drawParaViewDialog(lab);
+  drawRecordDialog(lab);
   drawShortcuts(lab);
 }
 

@@ -1,10 +1,11 @@
-// --record: every frame of the window, as PNGs in a folder or as a video (video/video_writer.h).
+// --record and File > Record: every frame of the window, as PNGs in a folder or as a video (video/video_writer.h).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "shell/lab_shell.h"
 #include "vislab/io/volume_io.h"
+#include "vislab/util/error.h"
 
 namespace vislab::app {
 
@@ -13,26 +14,64 @@ bool recordsVideo(const std::string& record) {
   return ext == ".mp4" || ext == ".webm";
 }
 
-// --record: the window as frame_NNNNN.png in a folder, or as the next frame of a video at the fixed time step.
-void recordFrame(Lab& lab) {
-  if (!recordsVideo(lab.opt.record)) {
-    char name[64];
-    std::snprintf(name, sizeof name, "frame_%05d.png", lab.frame - 1);
-    saveWindowPng(lab, (std::filesystem::path(lab.opt.record) / name).string());
-    return;
+void startRecording(Lab& lab, const std::string& path, double step) {
+  stopRecording(lab);
+  lab.recording.path = path;
+  lab.recording.step = step > 0 ? step : 1.0 / 60.0;
+  lab.recording.frames = 0;
+  if (recordsVideo(path)) return;
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) {
+    lab.recording.path.clear();
+    throw Error(path, "cannot create the folder for the frames: " + ec.message());
   }
+}
+
+void stopRecording(Lab& lab) {
+  Recording& r = lab.recording;
+  if (!r.active()) return;
+  std::string message = "recorded " + std::to_string(r.frames) + " frames to " + r.path;
+  try {
+    if (r.video) r.video->finish();  // the trailer, and the file renamed into place
+  } catch (const std::exception& e) {
+    message = std::string("error: ") + e.what();
+  }
+  std::fprintf(stderr, "%s\n", message.c_str());
+  lab.model.message = message;
+  r.video.reset();
+  r.path.clear();
+}
+
+// The window as frame_NNNNN.png in a folder, or as the next frame of a video at the recording's step. A window that
+// changes size ends the recording (a video's frames are all one size).
+void recordFrame(Lab& lab) {
+  Recording& r = lab.recording;
   int w = 0, h = 0;
   glfwGetFramebufferSize(lab.window, &w, &h);
-  if (!lab.video) {
-    const double step = lab.opt.timeStep > 0 ? lab.opt.timeStep : 1.0 / 60.0;
-    lab.video = std::make_unique<video::VideoWriter>(lab.opt.record, w, h, static_cast<int>(std::lround(1.0 / step)));
+  try {
+    if (!recordsVideo(r.path)) {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%05d.png", r.frames++);
+      saveWindowPng(lab, (std::filesystem::path(r.path) / name).string());
+      return;
+    }
+    if (!r.video)
+      r.video = std::make_unique<video::VideoWriter>(r.path, w, h, static_cast<int>(std::lround(1.0 / r.step)));
+    else if (w - w % 2 != r.video->width() || h - h % 2 != r.video->height())
+      throw Error(r.path, "the window changed size: recording stopped, the frames so far are kept");
+    std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, px.data());  // Mesa's own layout: no swizzle
+    r.video->addFrame(px.data(), true, true);
+    ++r.frames;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    stopRecording(lab);
+    lab.model.message = std::string("error: ") + e.what();
   }
-  std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, px.data());  // Mesa's own layout: no swizzle
-  lab.video->addFrame(px.data(), true, true);
 }
 
 }  // namespace vislab::app

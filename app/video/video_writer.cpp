@@ -231,6 +231,14 @@ int VideoWriter::frames() const {
   return impl_->count;
 }
 
+int VideoWriter::width() const {
+  return impl_->width;
+}
+
+int VideoWriter::height() const {
+  return impl_->height;
+}
+
 VideoInfo probeVideo(const std::string& path) {
   AVFormatContext* fmt = nullptr;
   if (const int rc = avformat_open_input(&fmt, path.c_str(), nullptr, nullptr); rc < 0)

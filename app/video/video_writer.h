@@ -22,6 +22,8 @@ class VideoWriter {
   // Flushes the encoder, writes the trailer and renames the file into place (also done by the destructor).
   void finish();
   int frames() const;
+  int width() const;  // the video's (even) size
+  int height() const;
 
  private:
   struct Impl;

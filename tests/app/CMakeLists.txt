@@ -12,3 +12,6 @@ target_link_libraries(test_binary PRIVATE vislab_app_state vislab_video vislab::
 target_compile_definitions(test_binary PRIVATE VISLAB_BINARY="$<TARGET_FILE:vislab>" VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_binary vislab)
 add_test(NAME binary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh $<TARGET_FILE:test_binary>)
+# File > Record video clicked through as a user does (XTEST), the video checked whole.
+add_test(NAME gui_record_menu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/record_menu.py $<TARGET_FILE:vislab>)
