@@ -66,6 +66,8 @@ struct Recording {
   double step = 1.0 / 60.0;
   int frames = 0;                             // written so far
   std::unique_ptr<video::VideoWriter> video;  // for .mp4 / .webm
+  int audioRate = 0;                          // the video's sound track (the ShaderToy view's music), 0 for none
+  double audioClock = -1.0;                   // the ShaderToy time of the previous frame (silence while it stands)
   bool active() const { return !path.empty(); }
 };
 

@@ -19,6 +19,8 @@ void startRecording(Lab& lab, const std::string& path, double step) {
   lab.recording.path = path;
   lab.recording.step = step > 0 ? step : 1.0 / 60.0;
   lab.recording.frames = 0;
+  lab.recording.audioRate = 0;
+  lab.recording.audioClock = -1.0;
   if (recordsVideo(path)) return;
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
@@ -43,6 +45,20 @@ void stopRecording(Lab& lab) {
   r.path.clear();
 }
 
+namespace {
+// One frame's time of the sound track: the ShaderToy view's music up to its clock, or silence while the clock stands
+// (paused) or no music of the track's rate plays.
+std::vector<float> frameAudio(Lab& lab, const audio::Sound* sound) {
+  Recording& r = lab.recording;
+  if (r.audioRate <= 0) return {};
+  const int n = static_cast<int>(std::lround(r.step * r.audioRate));
+  const double clock = lab.views(Side::A).shadertoy().frameTime();
+  const bool plays = sound && sound->rate == r.audioRate && clock != r.audioClock;
+  r.audioClock = clock;
+  return plays ? audio::samplesBefore(*sound, clock, n) : std::vector<float>(static_cast<size_t>(n), 0.0f);
+}
+}  // namespace
+
 // The window as frame_NNNNN.png in a folder, or as the next frame of a video at the recording's step. A window that
 // changes size ends the recording (a video's frames are all one size).
 void recordFrame(Lab& lab) {
@@ -56,16 +72,21 @@ void recordFrame(Lab& lab) {
       saveWindowPng(lab, (std::filesystem::path(r.path) / name).string());
       return;
     }
-    if (!r.video)
-      r.video = std::make_unique<video::VideoWriter>(r.path, w, h, static_cast<int>(std::lround(1.0 / r.step)));
-    else if (w - w % 2 != r.video->width() || h - h % 2 != r.video->height())
+    const audio::Sound* sound = lab.state().view == ViewKind::ShaderToy
+                                    ? lab.views(Side::A).shadertoy().playingSound(lab.state().a().shadertoy)
+                                    : nullptr;
+    if (!r.video) {
+      r.audioRate = sound ? sound->rate : 0;
+      r.video =
+          std::make_unique<video::VideoWriter>(r.path, w, h, static_cast<int>(std::lround(1.0 / r.step)), r.audioRate);
+    } else if (w - w % 2 != r.video->width() || h - h % 2 != r.video->height())
       throw Error(r.path, "the window changed size: recording stopped, the frames so far are kept");
     std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, px.data());  // Mesa's own layout: no swizzle
-    r.video->addFrame(px.data(), true, true);
+    r.video->addFrame(px.data(), true, true, frameAudio(lab, sound));
     ++r.frames;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -7,6 +7,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -45,7 +46,17 @@ struct VideoWriter::Impl {
   struct Queued {
     std::vector<uint8_t> pixels;
     bool bottomUp, bgra;
+    std::vector<float> audio;  // the sound during the frame
   };
+  // The sound track: its encoder and stream, the samples waiting for a whole codec frame, and those sent.
+  int audioRate = 0;
+  AVCodecContext* actx = nullptr;
+  AVStream* astream = nullptr;
+  AVFrame* aframe = nullptr;
+  std::vector<float> pending;
+  int64_t audioSent = 0;
+  void openAudio(bool mp4);
+  void pushAudio(const std::vector<float>& samples, bool flush);
   std::deque<Queued> queue;
   std::mutex lock;
   std::condition_variable changed;
@@ -84,16 +95,17 @@ struct VideoWriter::Impl {
   void check(int rc, const char* what) const {
     if (rc < 0) throw Error(path, std::string(what) + ": " + averror(rc));
   }
-  // Sends a frame (null: flush) and writes every packet the encoder gives back.
-  void encode(AVFrame* f) {
-    check(avcodec_send_frame(ctx, f), "cannot encode a frame");
+  // Sends a frame (null: flush) to the encoder c of stream st and writes every packet it gives back.
+  void encode(AVFrame* f, AVCodecContext* c = nullptr, AVStream* st = nullptr) {
+    if (!c) c = ctx, st = stream;
+    check(avcodec_send_frame(c, f), "cannot encode a frame");
     for (;;) {
-      const int rc = avcodec_receive_packet(ctx, packet);
+      const int rc = avcodec_receive_packet(c, packet);
       if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
       check(rc, "cannot encode a frame");
-      if (packet->duration == 0) packet->duration = 1;  // one frame: the file's duration counts the last one too
-      av_packet_rescale_ts(packet, ctx->time_base, stream->time_base);
-      packet->stream_index = stream->index;
+      if (packet->duration == 0 && c == ctx) packet->duration = 1;  // the file's duration counts the last frame
+      av_packet_rescale_ts(packet, c->time_base, st->time_base);
+      packet->stream_index = st->index;
       check(av_interleaved_write_frame(fmt, packet), "cannot write a frame");
     }
   }
@@ -103,8 +115,10 @@ struct VideoWriter::Impl {
     sws_freeContext(swsBgra);
     sws = swsBgra = nullptr;
     av_frame_free(&frame);
+    av_frame_free(&aframe);
     av_packet_free(&packet);
     avcodec_free_context(&ctx);
+    avcodec_free_context(&actx);
     if (fmt && fmt->pb) avio_closep(&fmt->pb);
     avformat_free_context(fmt);
     fmt = nullptr;
@@ -141,6 +155,7 @@ void VideoWriter::Impl::open(int fps) {
   check(avcodec_open2(ctx, codec, nullptr), "cannot open the encoder");
   check(avcodec_parameters_from_context(stream->codecpar, ctx), "cannot set the stream");
   stream->time_base = ctx->time_base;
+  if (audioRate > 0) openAudio(ext == ".mp4");
   check(avio_open(&fmt->pb, part.c_str(), AVIO_FLAG_WRITE), "cannot write the file");
   check(avformat_write_header(fmt, nullptr), "cannot write the header");
   sws = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
@@ -154,9 +169,57 @@ void VideoWriter::Impl::open(int fps) {
   check(av_frame_get_buffer(frame, 0), "cannot allocate a frame");
 }
 
-VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps) : impl_(std::make_unique<Impl>()) {
+// AAC in MP4 and Vorbis in WebM (both take any common rate; Opus would need 48 kHz), mono float planes.
+void VideoWriter::Impl::openAudio(bool mp4) {
+  const AVCodec* codec = mp4 ? avcodec_find_encoder(AV_CODEC_ID_AAC) : avcodec_find_encoder_by_name("libvorbis");
+  if (!codec) throw Error(path, std::string("this FFmpeg has no ") + (mp4 ? "AAC" : "Vorbis") + " encoder");
+  astream = avformat_new_stream(fmt, nullptr);
+  actx = avcodec_alloc_context3(codec);
+  if (!astream || !actx) throw Error(path, "out of memory");
+  actx->sample_rate = audioRate;
+  actx->sample_fmt = AV_SAMPLE_FMT_FLTP;
+  actx->bit_rate = 128000;
+  actx->time_base = {1, audioRate};
+  av_channel_layout_default(&actx->ch_layout, 1);
+  if (fmt->oformat->flags & AVFMT_GLOBALHEADER) actx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  check(avcodec_open2(actx, codec, nullptr), "cannot open the sound encoder");
+  check(avcodec_parameters_from_context(astream->codecpar, actx), "cannot set the sound stream");
+  astream->time_base = actx->time_base;
+  aframe = av_frame_alloc();
+  if (!aframe) throw Error(path, "out of memory");
+  aframe->format = AV_SAMPLE_FMT_FLTP;
+  aframe->sample_rate = audioRate;
+  aframe->nb_samples = actx->frame_size > 0 ? actx->frame_size : 1024;
+  check(av_channel_layout_copy(&aframe->ch_layout, &actx->ch_layout), "cannot set the sound layout");
+  check(av_frame_get_buffer(aframe, 0), "cannot allocate a sound frame");
+}
+
+// Whole codec frames of the samples so far (with flush: the rest too, padded with silence, then the encoder's tail).
+void VideoWriter::Impl::pushAudio(const std::vector<float>& samples, bool flush) {
+  if (!actx) return;
+  pending.insert(pending.end(), samples.begin(), samples.end());
+  const size_t n = static_cast<size_t>(aframe->nb_samples);
+  size_t used = 0;
+  while (pending.size() - used >= n || (flush && used < pending.size())) {
+    check(av_frame_make_writable(aframe), "cannot reuse a sound frame");
+    auto* d = reinterpret_cast<float*>(aframe->data[0]);
+    const size_t take = std::min(n, pending.size() - used);
+    std::copy_n(pending.begin() + static_cast<std::ptrdiff_t>(used), take, d);
+    std::fill(d + take, d + n, 0.0f);
+    aframe->pts = audioSent;
+    audioSent += static_cast<int64_t>(n);
+    encode(aframe, actx, astream);
+    used += take;
+  }
+  pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(used));
+  if (flush) encode(nullptr, actx, astream);
+}
+
+VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps, int audioRate)
+    : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.path = path;
+  m.audioRate = std::clamp(audioRate, 0, 384000);
   m.part = path + ".part";
   m.srcWidth = width;
   m.srcHeight = height;
@@ -182,13 +245,13 @@ VideoWriter::~VideoWriter() {
   }
 }
 
-void VideoWriter::addFrame(const uint8_t* rgba, bool bottomUp, bool bgra) {
+void VideoWriter::addFrame(const uint8_t* rgba, bool bottomUp, bool bgra, std::vector<float> audio) {
   Impl& m = *impl_;
   std::unique_lock<std::mutex> l(m.lock);
   if (!m.failure.empty()) throw Error(m.path, m.failure);
   m.changed.wait(l, [&] { return m.queue.size() < Impl::kQueue; });
-  m.queue.push_back(
-      {std::vector<uint8_t>(rgba, rgba + static_cast<size_t>(m.srcWidth) * m.srcHeight * 4), bottomUp, bgra});
+  m.queue.push_back({std::vector<uint8_t>(rgba, rgba + static_cast<size_t>(m.srcWidth) * m.srcHeight * 4), bottomUp,
+                     bgra, std::move(audio)});
   ++m.count;
   m.changed.notify_all();
 }
@@ -208,6 +271,7 @@ void VideoWriter::Impl::convertAndEncode(const Queued& q) {
   sws_scale(q.bgra ? m.swsBgra : m.sws, src, strides, 0, m.height, m.frame->data, m.frame->linesize);
   m.frame->pts = m.encoded++;
   m.encode(m.frame);
+  m.pushAudio(q.audio, false);
 }
 
 void VideoWriter::finish() {
@@ -220,6 +284,7 @@ void VideoWriter::finish() {
     throw Error(m.path, m.failure);
   }
   m.encode(nullptr);
+  m.pushAudio({}, true);
   m.check(av_write_trailer(m.fmt), "cannot finish the file");
   m.release();
   std::error_code ec;
@@ -252,11 +317,19 @@ VideoInfo probeVideo(const std::string& path) {
       info.height = st->codecpar->height;
       info.codec = avcodec_get_name(st->codecpar->codec_id);
       info.seconds = fmt->duration > 0 ? static_cast<double>(fmt->duration) / AV_TIME_BASE : 0.0;
+      const int a = av_find_best_stream(fmt, AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0);
+      if (a >= 0) {
+        info.audioCodec = avcodec_get_name(fmt->streams[a]->codecpar->codec_id);
+        info.audioRate = fmt->streams[a]->codecpar->sample_rate;
+      }
+      int64_t audioEnd = 0;
       AVPacket* p = av_packet_alloc();
       while (av_read_frame(fmt, p) >= 0) {
         if (p->stream_index == s) ++info.frames;
+        if (p->stream_index == a && p->pts != AV_NOPTS_VALUE) audioEnd = std::max(audioEnd, p->pts + p->duration);
         av_packet_unref(p);
       }
+      if (a >= 0) info.audioSeconds = static_cast<double>(audioEnd) * av_q2d(fmt->streams[a]->time_base);
       av_packet_free(&p);
     }
   }

@@ -113,6 +113,13 @@ const audio::Sound* ShadertoyView::soundOf(const std::string& path) {
   }
 }
 
+const audio::Sound* ShadertoyView::playingSound(const ShadertoySettings& s) {
+  for (const auto& c : s.channels)
+    if (c.source == ChannelSource::Audio && !c.file.empty())
+      if (const audio::Sound* sound = soundOf(c.file)) return sound;
+  return nullptr;
+}
+
 gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
   const std::string key = c.file + (c.vflip ? "|flip" : "|");
   if (auto it = images_.find(key); it != images_.end()) return it->second.get();

@@ -83,6 +83,10 @@ class ShadertoyView : public LabView {
   // Where shadertoy.com's WebGL and desktop OpenGL differ in the passes' files (glsl/webgl_differences.h), one
   // "file:line: note: ..." each; found again (and written to the Shader log) when a pass's program changed.
   const std::vector<std::string>& webglNotes() const { return webglLines_; }
+  // The sound of the image pass's first audio channel (loaded if need be), null for none; and the ShaderToy time of
+  // the last frame rendered: what a recording's sound track plays.
+  const audio::Sound* playingSound(const ShadertoySettings& s);
+  float frameTime() const { return frameTime_; }
   // The source the compiler gets (the lab's prolog, the shader, its includes), for "show generated source".
   std::string generatedSource() const;
   const gl::Framebuffer& target() const { return fbo_; }

@@ -589,6 +589,35 @@ TEST_CASE("gui: --record out.mp4 and out.webm: H.264 / VP9 with one frame per fr
   CHECK(w.frames == 6);
   CHECK(w.height == 240);
   CHECK(w.seconds == doctest::Approx(0.6).epsilon(0.05));
+  CHECK(v.audioCodec.empty());  // no music plays: no sound track
+}
+
+TEST_CASE("gui: --record with ShaderToy music: the video has the sound track (AAC in MP4, Vorbis in WebM), in time") {
+  // A 0.3-amplitude 441 Hz tone; 30 frames at 50 per second: 0.6 s of picture and of sound, whose RMS is 0.3 / sqrt 2.
+  vislab::audio::Sound tone;
+  tone.rate = 44100;
+  for (int i = 0; i < 44100; ++i)
+    tone.samples.push_back(static_cast<float>(0.3 * std::sin(2.0 * M_PI * 441.0 * i / 44100.0)));
+  const std::string wav = tmp("rec_tone.wav"), image = tmp("rec_music.glsl");
+  vislab::video::writeSound(tone, wav);
+  writeText(image,
+            "void mainImage(out vec4 c, in vec2 p) { c = vec4(texelFetch(iChannel0, ivec2(10, 0), 0).xxx, 1); }\n");
+  for (const std::string ext : {".mp4", ".webm"}) {
+    CAPTURE(ext);
+    const std::string out = tmp("rec_music" + ext);
+    const auto r = runVislab("--shadertoy " + image + " --ichannel0 audio:" + wav +
+                             " --frames 30 --time-step 0.02 --size 320x240 --record " + out);
+    REQUIRE_MESSAGE(r.code == 0, r.output);
+    const auto v = vislab::video::probeVideo(out);
+    CHECK(v.frames == 30);
+    CHECK(v.audioCodec == (ext == ".mp4" ? "aac" : "vorbis"));
+    CHECK(v.audioRate == 44100);
+    CHECK(std::abs(v.audioSeconds - 0.6) < 0.06);      // the codec's last block and priming at most
+    const auto heard = vislab::video::readSound(out);  // the track decoded again with FFmpeg
+    double sum = 0;
+    for (size_t i = 4096; i + 4096 < heard.samples.size(); ++i) sum += heard.samples[i] * heard.samples[i];
+    CHECK(std::sqrt(sum / (heard.samples.size() - 8192)) == doctest::Approx(0.3 / std::sqrt(2.0)).epsilon(0.1));
+  }
 }
 
 TEST_CASE("gui: a ShaderToy shader that does not compile at start: the window still draws, the error at its line") {

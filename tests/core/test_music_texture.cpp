@@ -78,3 +78,14 @@ TEST_CASE("music: a pure tone peaks at its bin at the level worked out by hand; 
   CHECK(q[10] == 0);
   CHECK(q[600] == 128);
 }
+
+TEST_CASE("music: the samples before time t, the sound looping (a recording's sound track)") {
+  a::Sound s;
+  s.rate = 10;
+  for (int i = 0; i < 10; ++i) s.samples.push_back(static_cast<float>(i));
+  // t = 0.35 s is sample 3: the four up to it are 0 1 2 3; at t = 0.15 they wrap to the end: 8 9 0 1.
+  CHECK(a::samplesBefore(s, 0.35, 4) == std::vector<float>{0, 1, 2, 3});
+  CHECK(a::samplesBefore(s, 0.15, 4) == std::vector<float>{8, 9, 0, 1});
+  CHECK(a::samplesBefore(s, 2.05, 2) == std::vector<float>{9, 0});  // the third loop
+  CHECK(a::samplesBefore(a::Sound{}, 1.0, 3) == std::vector<float>{0, 0, 0});
+}

@@ -135,6 +135,16 @@ Sound readWav(const std::string& path) {
   return parseWav(io::readFileBytes(path), path);
 }
 
+std::vector<float> samplesBefore(const Sound& s, double t, int n) {
+  std::vector<float> out(static_cast<size_t>(std::max(n, 0)), 0.0f);
+  const long size = static_cast<long>(s.samples.size());
+  if (size == 0) return out;
+  const long end = static_cast<long>(std::floor(std::max(0.0, t) * s.rate));
+  for (int i = 0; i < n; ++i)
+    out[static_cast<size_t>(i)] = s.samples[static_cast<size_t>(((end - n + 1 + i) % size + size) % size)];
+  return out;
+}
+
 std::array<uint8_t, 1024> musicTexture(const Sound& s, double t) {
   std::array<uint8_t, 1024> tex{};
   const long n = static_cast<long>(s.samples.size());

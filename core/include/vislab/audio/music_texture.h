@@ -27,4 +27,8 @@ std::vector<uint8_t> encodeWav16(const Sound& s, int channels = 1);
 // row 1 (texels 512..1023) the waveform, the last 512 of those samples as 128 (1 + x).
 std::array<uint8_t, 1024> musicTexture(const Sound& s, double t);
 
+// The n samples up to the sample at time t (the one musicTexture ends at), the sound looping: what plays during the
+// frame that shows time t (a recording's sound track).
+std::vector<float> samplesBefore(const Sound& s, double t, int n);
+
 }  // namespace vislab::audio
