@@ -21,6 +21,13 @@ add_library(vislab_video STATIC video/video_writer.cpp video/sound_file.cpp)
 target_include_directories(vislab_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_video PUBLIC vislab::core PRIVATE PkgConfig::LIBAV)
 
+# The ShaderToy music played (ALSA, Debian's libasound2-dev).
+find_package(Threads REQUIRED)
+pkg_check_modules(ALSA REQUIRED IMPORTED_TARGET alsa)
+add_library(vislab_audio STATIC audio/sound_player.cpp)
+target_include_directories(vislab_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vislab_audio PUBLIC vislab::core PRIVATE PkgConfig::ALSA Threads::Threads)
+
 file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
@@ -28,5 +35,5 @@ file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
 list(REMOVE_ITEM VISLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/panels/help.cpp)  # in vislab_app_state
 add_executable(vislab ${VISLAB_APP_SOURCES})
 target_compile_definitions(vislab PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vislab PRIVATE vislab_lab_model vislab_gl vislab_video vislab::imgui CLI11::CLI11
+target_link_libraries(vislab PRIVATE vislab_lab_model vislab_gl vislab_video vislab_audio vislab::imgui CLI11::CLI11
                                      nlohmann_json::nlohmann_json)

@@ -156,6 +156,7 @@ int loop(Lab& lab) {
     updateModel(lab, dt);
     drawUi(lab);
     drawWindow(lab, static_cast<float>(dt));
+    updateSound(lab);
     const bool done = afterFrame(lab);
     updateFrameRates(lab, std::chrono::duration<double>(now - start).count());
     if (done) break;
@@ -207,6 +208,7 @@ int runInWindow(Lab& lab) {
     startRecording(lab, lab.opt.record, lab.opt.timeStep > 0 ? lab.opt.timeStep : 1.0 / 60.0);
   const int rc = loop(lab);
   stopRecording(lab);
+  stopSound(lab);
   if (const std::string last = autosavePath(lab.opt); !last.empty()) {
     try {
       saveSession(last, lab.model.stateToSave());  // written to a temporary file and renamed: never half a file

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "audio/sound_player.h"
 #include "gl/shader_watcher.h"
 #include "lab.h"
 #include "model/lab_model.h"
@@ -107,6 +108,7 @@ struct Lab {
   std::vector<std::string> recent;  // recently opened files, newest first (File > Open recent)
   std::string recentPath;           // where the list is kept ("" for offline runs)
   Recording recording;
+  std::unique_ptr<audio::SoundPlayer> player;  // the ShaderToy music, audible (made when music first plays)
 
   explicit Lab(const LabOptions& o) : opt(o) {}
   AppState& state() { return model.state; }
@@ -153,6 +155,11 @@ bool recordsVideo(const std::string& record);
 void startRecording(Lab& lab, const std::string& path, double step);
 void recordFrame(Lab& lab);    // the window's frame just drawn
 void stopRecording(Lab& lab);  // the video finished and renamed into place; the message says where
+
+// sound.cpp: the ShaderToy view's music played while the view is shown (interactive runs; offline runs only with
+// VISLAB_AUDIO_DEVICE set), following its clock.
+void updateSound(Lab& lab);
+void stopSound(Lab& lab);  // at the end of the run: stops it (offline runs say how much was played)
 
 // menus.cpp: the menu bar, its dialogs and the keyboard shortcuts.
 void drawMenuBar(Lab& lab);

@@ -592,6 +592,38 @@ TEST_CASE("gui: --record out.mp4 and out.webm: H.264 / VP9 with one frame per fr
   CHECK(v.audioCodec.empty());  // no music plays: no sound track
 }
 
+TEST_CASE("gui: the music plays on the sound device, on the ShaderToy clock, and not while paused") {
+  // ALSA's null device takes the samples as a sound card would. 60 frames at 50 a second play the sound from the first
+  // frame's clock (0.02 s) to the last (1.2 s), plus the player's 0.1 s lead: 1.28 s of samples.
+  vislab::audio::Sound tone;
+  tone.rate = 44100;
+  tone.samples.assign(44100, 0.25f);
+  const std::string wav = tmp("play_tone.wav"), image = tmp("play.glsl"), paused = tmp("play_paused.json");
+  vislab::video::writeSound(tone, wav);
+  writeText(image,
+            "void mainImage(out vec4 c, in vec2 p) { c = vec4(texelFetch(iChannel0, ivec2(10, 0), 0).xxx, 1); }\n");
+  writeText(paused, R"({"view": "shadertoy", "shadertoy": {"file": ")" + image + R"(", "paused": true, "time": 0.5,
+    "channels": [{"source": "audio", "file": ")" +
+                        wav + R"("}]}})");
+  setenv("VISLAB_AUDIO_DEVICE", "null", 1);
+  const auto r = runVislab("--shadertoy " + image + " --ichannel0 audio:" + wav + " --frames 60 --time-step 0.02");
+  const auto p = runVislab("--session " + paused + " --frames 30 --time-step 0.02");
+  setenv("VISLAB_AUDIO_DEVICE", "no-such-device", 1);
+  const auto none = runVislab("--shadertoy " + image + " --ichannel0 audio:" + wav + " --frames 5");
+  unsetenv("VISLAB_AUDIO_DEVICE");
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const size_t at = r.output.find("sound: played ");
+  REQUIRE_MESSAGE(at != std::string::npos, r.output);
+  const long long played = std::stoll(r.output.substr(at + 14));
+  CHECK(played >= std::llround(1.18 * 44100));
+  CHECK(played <= std::llround(1.33 * 44100));
+  CHECK(p.output.find("sound: played 0 samples on null") != std::string::npos);  // paused: silence
+  CHECK(none.code == 0);  // no such device: the lab goes on silent and says so
+  CHECK(none.output.find("cannot open the sound device 'no-such-device'") != std::string::npos);
+  CHECK(runVislab("--shadertoy " + image + " --ichannel0 audio:" + wav + " --frames 5").output.find("sound:") ==
+        std::string::npos);  // offline runs without a named device stay silent
+}
+
 TEST_CASE("gui: --record with ShaderToy music: the video has the sound track (AAC in MP4, Vorbis in WebM), in time") {
   // A 0.3-amplitude 441 Hz tone; 30 frames at 50 per second: 0.6 s of picture and of sound, whose RMS is 0.3 / sqrt 2.
   vislab::audio::Sound tone;
