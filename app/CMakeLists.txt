@@ -17,7 +17,7 @@ target_link_libraries(vislab_gl PUBLIC vislab_lab_model vislab_app_state vislab_
 # Video files (--record out.mp4): FFmpeg's libraries through pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
-add_library(vislab_video STATIC video/video_writer.cpp video/sound_file.cpp)
+add_library(vislab_video STATIC video/video_writer.cpp video/video_reader.cpp video/sound_file.cpp)
 target_include_directories(vislab_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_video PUBLIC vislab::core PRIVATE PkgConfig::LIBAV)
 

@@ -31,11 +31,12 @@ void addShadertoyOptions(CLI::App& app, vislab::app::LabOptions& lab) {
                  "scripted ShaderToy keys: time:keycode,... (JavaScript key codes; each event flips the key, the first "
                  "presses it), e.g. --keys 0.5:32,1.0:32; the window's keys are then not read");
   for (int k = 0; k < 4; ++k)
-    app.add_option("--ichannel" + std::to_string(k), lab.ichannel[static_cast<size_t>(k)],
-                   k ? "the same for iChannel" + std::to_string(k)
-                     : "bind the image pass's iChannel0 without a session: texture:IMG, volume:FILE, keyboard, "
-                       "audio:FILE (WAV, FLAC, OGG, MP3), cubemap:PATH (a cross picture, six files or a folder), "
-                       "colormap, field, buffer-a:FILE.glsl .. buffer-d:FILE.glsl, cube-a:FILE.glsl (mainCubemap)");
+    app.add_option(
+        "--ichannel" + std::to_string(k), lab.ichannel[static_cast<size_t>(k)],
+        k ? "the same for iChannel" + std::to_string(k)
+          : "bind the image pass's iChannel0 without a session: texture:IMG, video:FILE, volume:FILE, keyboard, "
+            "audio:FILE (WAV, FLAC, OGG, MP3), cubemap:PATH (a cross picture, six files or a folder), "
+            "colormap, field, buffer-a:FILE.glsl .. buffer-d:FILE.glsl, cube-a:FILE.glsl (mainCubemap)");
   app.add_option("--media", lab.media,
                  "where a ShaderToy export's textures are (/media/a/<file> by file name; default: media/ next to it)");
 }

@@ -450,7 +450,7 @@ std::vector<std::string> viewSections(ViewKind v) {
 
 const fields::EnumNames& channelSourceNames() {
   static constexpr const char* kNames[] = {"none",    "image",   "colormap", "field", "volume",  "bufferA", "bufferB",
-                                           "bufferC", "bufferD", "keyboard", "audio", "cubemap", "cubeA"};
+                                           "bufferC", "bufferD", "keyboard", "audio", "cubemap", "cubeA",   "video"};
   static constexpr const char* kLabels[] = {"none",
                                             "image (PNG, JPEG)",
                                             "colormap",
@@ -463,7 +463,8 @@ const fields::EnumNames& channelSourceNames() {
                                             "keyboard (256 x 3)",
                                             "audio (WAV, FLAC, OGG, MP3: 512 x 2)",
                                             "cubemap (cross or six pictures)",
-                                            "Cube A"};
+                                            "Cube A",
+                                            "video (MP4, WebM, OGV: FFmpeg)"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }

@@ -166,7 +166,8 @@ enum class ChannelSource {
   Keyboard,
   Audio,
   Cubemap,  // a samplerCube from a cross picture, six files, or shadertoy.com's name_1 .. name_5 (glsl/cubemap.h)
-  CubeA     // the Cube A pass (a samplerCube)
+  CubeA,    // the Cube A pass (a samplerCube)
+  Video     // a video file's frame at the ShaderToy time (looping; video/video_reader.h)
 };
 enum class ChannelFilter { Nearest, Linear, Mipmap };
 // The names of ChannelSource ("none", "image", ..., "bufferD": sessions and the @iChannel hints) with the
@@ -178,7 +179,7 @@ bool channelSourceFromName(const std::string& name, ChannelSource& out);
 // One iChannel with ShaderToy's sampler settings.
 struct ChannelSettings {
   ChannelSource source = ChannelSource::None;
-  std::string file;                              // the PNG / JPEG of Image (or Cubemap), the WAV of Audio
+  std::string file;                              // the picture of Image (or Cubemap), the sound of Audio, the video
   ChannelFilter filter = ChannelFilter::Linear;  // ShaderToy's filter
   bool repeat = false;                           // wrap: repeat, or clamp to the edge
   bool vflip = true;                             // images: row 0 at the bottom (ShaderToy's default)

@@ -82,11 +82,11 @@ ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pas
     ch.source = static_cast<ChannelSource>(static_cast<int>(ChannelSource::BufferA) + k);
     return ch;
   }
-  if (in.ctype == "texture") {
+  if (in.ctype == "texture" || in.ctype == "video") {
     const std::string file = fs::path(in.src).filename().string();
     for (const auto& d : c.mediaDirs)
       if (!file.empty() && fs::exists(d + "/" + file)) {
-        ch.source = ChannelSource::Image;
+        ch.source = in.ctype == "video" ? ChannelSource::Video : ChannelSource::Image;
         ch.file = d + "/" + file;
         return ch;
       }
@@ -221,15 +221,18 @@ void applyChannelOption(int k, const std::string& spec, ShadertoySettings& s, Ra
   } else if (kind == "cubemap") {
     needPath();
     c = {ChannelSource::Cubemap, path};
+  } else if (kind == "video") {
+    needPath();
+    c = {ChannelSource::Video, path};
   } else if (kind == "cube-a") {
     needPath();
     s.cubeA.enabled = true;
     s.cubeA.file = path;
     c = {ChannelSource::CubeA};
   } else {
-    throw Error(what,
-                "unknown kind '" + kind +
-                    "': texture, volume, keyboard, audio, cubemap, colormap, field, buffer-a..buffer-d or cube-a");
+    throw Error(what, "unknown kind '" + kind +
+                          "': texture, video, volume, keyboard, audio, cubemap, colormap, field, buffer-a..buffer-d or "
+                          "cube-a");
   }
 }
 

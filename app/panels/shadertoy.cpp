@@ -100,6 +100,7 @@ void channelWidgets(int k, ChannelSettings& c) {
     c.source = static_cast<ChannelSource>(src);
   if (c.source == ChannelSource::Image) ImGui::InputText("PNG / JPEG", &c.file);
   if (c.source == ChannelSource::Audio) ImGui::InputText("sound file", &c.file);
+  if (c.source == ChannelSource::Video) ImGui::InputText("video file", &c.file);
   if (c.source == ChannelSource::Cubemap) {
     ImGui::InputText("cubemap", &c.file);
     helpMarker(
@@ -114,7 +115,7 @@ void channelWidgets(int k, ChannelSettings& c) {
       c.filter = static_cast<ChannelFilter>(filter);
     ImGui::SameLine();
     ImGui::Checkbox("repeat", &c.repeat);
-    if (c.source == ChannelSource::Image) {
+    if (c.source == ChannelSource::Image || c.source == ChannelSource::Video) {
       ImGui::SameLine();
       ImGui::Checkbox("vflip", &c.vflip);
     }

@@ -141,6 +141,30 @@ gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
   }
 }
 
+// A video channel's frame at this frame's ShaderToy time (the video looping), flipped as the sampler says.
+GLuint ShadertoyView::videoTexture(const ChannelSettings& c, glm::vec3& size) {
+  if (imageErrors_.count(c.file)) return 0;
+  auto& reader = videos_[c.file];
+  try {
+    if (!reader) reader = std::make_unique<video::VideoReader>(c.file);
+    const auto& rgba = reader->frameAt(frameTime_);
+    const int w = reader->width(), h = reader->height();
+    const size_t row = static_cast<size_t>(w) * 4;
+    std::vector<uint8_t> px(rgba.size());
+    for (int y = 0; y < h; ++y)  // GL's row 0 is the bottom: vflip puts the picture upright, as for images
+      std::copy_n(&rgba[static_cast<size_t>(c.vflip ? h - 1 - y : y) * row], row, &px[static_cast<size_t>(y) * row]);
+    auto& tex = videoTextures_[c.file];
+    if (!tex) tex = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
+    tex->upload(w, h, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    size = glm::vec3(w, h, 1);
+    return tex->id();
+  } catch (const std::exception& e) {
+    imageErrors_[c.file] = e.what();
+    videos_.erase(c.file);
+    return 0;
+  }
+}
+
 // The six faces of a cubemap channel: one cross picture, or six files (glsl/cubemap.h), each uploaded first row
 // first as a cube map takes them (no flip).
 gl::Texture* ShadertoyView::cubemapTexture(const ChannelSettings& c) {
@@ -235,6 +259,9 @@ GLuint ShadertoyView::channelTexture(const ChannelSettings& c, const ChannelInpu
     case ChannelSource::CubeA:
       target = GL_TEXTURE_CUBE_MAP;
       if (cube_.front) id = cube_.front->texture(), size = glm::vec3(cube_.front->size(), cube_.front->size(), 1);
+      break;
+    case ChannelSource::Video:
+      id = videoTexture(c, size);
       break;
     case ChannelSource::None:
       break;

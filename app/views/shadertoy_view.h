@@ -12,6 +12,7 @@
 #include "gl/shader_watcher.h"
 #include "gl/texture.h"
 #include "state.h"
+#include "video/video_reader.h"
 #include "views/view.h"
 #include "vislab/audio/music_texture.h"
 #include "vislab/glsl/annotations.h"
@@ -140,6 +141,9 @@ class ShadertoyView : public LabView {
   std::map<std::string, audio::Sound> sounds_;  // decoded sound files of Audio channels
   float frameTime_ = 0.0f;                      // the time of the frame being rendered (Audio channels)
   const audio::Sound* soundOf(const std::string& path);
+  std::map<std::string, std::unique_ptr<video::VideoReader>> videos_;  // video channels' files, each with its texture
+  std::map<std::string, std::unique_ptr<gl::Texture>> videoTextures_;
+  GLuint videoTexture(const ChannelSettings& c, glm::vec3& size);
   const void* uploadedVolume_ = nullptr;
   void drawInspector(const ShadertoySettings& s, int w, int h);  // the shown pass, marked, into shown_
   gl::Framebuffer fbo_{GL_RGBA32F};  // the image pass: float, so NaN and Inf stay visible to the inspector

@@ -592,6 +592,34 @@ TEST_CASE("gui: --record out.mp4 and out.webm: H.264 / VP9 with one frame per fr
   CHECK(v.audioCodec.empty());  // no music plays: no sound track
 }
 
+TEST_CASE("gui: --ichannel0 video:FILE shows the video's frame at the ShaderToy time, looping") {
+  // Ten solid frames at 10 per second, frame i of red 30 + 20 i (written with the lab's own H.264 writer): at t =
+  // 0.45 s the frame 4 (red 110) shows; at 1.25 s the video has looped to frame 2 (red 70).
+  const std::string clip = tmp("clip.mp4"), image = tmp("video.glsl");
+  {
+    vislab::video::VideoWriter w(clip, 64, 48, 10);
+    for (int i = 0; i < 10; ++i) {
+      std::vector<uint8_t> px(64 * 48 * 4, 0);
+      for (size_t k = 0; k < px.size(); k += 4) px[k] = static_cast<uint8_t>(30 + 20 * i), px[k + 3] = 255;
+      w.addFrame(px.data(), false);
+    }
+    w.finish();
+  }
+  writeText(image, "void mainImage(out vec4 c, in vec2 p) { c = texture(iChannel0, vec2(0.5)); }\n");
+  auto redAfter = [&](int frames) {
+    const std::string out = tmp("video_" + std::to_string(frames) + ".png");
+    const auto r =
+        runVislab("--shadertoy " + image + " --ichannel0 video:" + clip + " --frames " + std::to_string(frames) +
+                  " --time-step 0.05 --size 320x240 --screenshot-view --screenshot " + out);
+    REQUIRE_MESSAGE(r.code == 0, r.output);
+    const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+    return int(pixel(img, img.width / 2, img.height / 2)[0]);
+  };
+  CHECK(std::abs(redAfter(9) - 110) <= 4);
+  CHECK(std::abs(redAfter(25) - 70) <= 4);
+  CHECK(std::abs(redAfter(2) - 50) <= 4);  // t = 0.1: frame 1
+}
+
 TEST_CASE("gui: the music plays on the sound device, on the ShaderToy clock, and not while paused") {
   // ALSA's null device takes the samples as a sound card would. 60 frames at 50 a second play the sound from the first
   // frame's clock (0.02 s) to the last (1.2 s), plus the player's 0.1 s lead: 1.28 s of samples.

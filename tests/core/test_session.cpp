@@ -92,7 +92,7 @@ TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON thro
   REQUIRE(warnings.size() == 3);
   CHECK(warnings[0] ==
         "session key 'shadertoy.channels[1].source': \"webcam\" is not none, image, colormap, field, "
-        "volume, bufferA, bufferB, bufferC, bufferD, keyboard, audio, cubemap or cubeA; kept none");
+        "volume, bufferA, bufferB, bufferC, bufferD, keyboard, audio, cubemap, cubeA or video; kept none");
   CHECK(warnings[1].find("'shadertoy.channels[1].filter': 3 is not nearest, linear or mipmap; kept linear") !=
         std::string::npos);
   CHECK(warnings[2].find("'compare.b.shadertoy.buffers[0].channels[0].source'") != std::string::npos);
