@@ -12,6 +12,7 @@ extern "C" {
 #include <fstream>
 #include <memory>
 
+#include "video/av_error.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
@@ -19,12 +20,6 @@ extern "C" {
 namespace vislab::video {
 
 namespace {
-std::string averror(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
-
 // Sample i of channel c of a decoded frame as a float in [-1, 1], for every sample format libavcodec gives.
 float sampleOf(const AVFrame* f, int c, int i, int channels) {
   const auto fmt = static_cast<AVSampleFormat>(f->format);

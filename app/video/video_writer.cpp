@@ -16,18 +16,11 @@ extern "C" {
 #include <thread>
 #include <vector>
 
+#include "video/av_error.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
 
 namespace vislab::video {
-
-namespace {
-std::string averror(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
-}  // namespace
 
 struct VideoWriter::Impl {
   std::string path, part;
