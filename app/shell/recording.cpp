@@ -81,12 +81,12 @@ void recordFrame(Lab& lab) {
           std::make_unique<video::VideoWriter>(r.path, w, h, static_cast<int>(std::lround(1.0 / r.step)), r.audioRate);
     } else if (w - w % 2 != r.video->width() || h - h % 2 != r.video->height())
       throw Error(r.path, "the window changed size: recording stopped, the frames so far are kept");
-    std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4);
+    std::vector<unsigned char> px = r.video->buffer();  // reused from encoded frames: no fresh pages a frame
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, px.data());  // Mesa's own layout: no swizzle
-    r.video->addFrame(px.data(), true, true, frameAudio(lab, sound));
+    r.video->addFrame(std::move(px), true, true, frameAudio(lab, sound));
     ++r.frames;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

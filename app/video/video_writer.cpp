@@ -51,6 +51,7 @@ struct VideoWriter::Impl {
   void openAudio(bool mp4);
   void pushAudio(const std::vector<float>& samples, bool flush);
   std::deque<Queued> queue;
+  std::vector<std::vector<uint8_t>> spare;  // pixel buffers of encoded frames, for buffer()
   std::mutex lock;
   std::condition_variable changed;
   bool closing = false;
@@ -74,6 +75,8 @@ struct VideoWriter::Impl {
         std::lock_guard<std::mutex> g(lock);
         failure = e.what();
       }
+      std::lock_guard<std::mutex> g(lock);
+      if (spare.size() < kQueue) spare.push_back(std::move(item.pixels));
     }
   }
   void stopWorker() {
@@ -239,12 +242,30 @@ VideoWriter::~VideoWriter() {
 }
 
 void VideoWriter::addFrame(const uint8_t* rgba, bool bottomUp, bool bgra, std::vector<float> audio) {
+  std::vector<uint8_t> px = buffer();
+  std::copy_n(rgba, px.size(), px.data());
+  addFrame(std::move(px), bottomUp, bgra, std::move(audio));
+}
+
+std::vector<uint8_t> VideoWriter::buffer() {
   Impl& m = *impl_;
+  const size_t size = static_cast<size_t>(m.srcWidth) * m.srcHeight * 4;
+  std::lock_guard<std::mutex> g(m.lock);
+  if (m.spare.empty()) return std::vector<uint8_t>(size);
+  std::vector<uint8_t> b = std::move(m.spare.back());
+  m.spare.pop_back();
+  b.resize(size);
+  return b;
+}
+
+void VideoWriter::addFrame(std::vector<uint8_t>&& pixels, bool bottomUp, bool bgra, std::vector<float> audio) {
+  Impl& m = *impl_;
+  if (pixels.size() != static_cast<size_t>(m.srcWidth) * m.srcHeight * 4)
+    throw Error(m.path, "a frame of another size");
   std::unique_lock<std::mutex> l(m.lock);
   if (!m.failure.empty()) throw Error(m.path, m.failure);
   m.changed.wait(l, [&] { return m.queue.size() < Impl::kQueue; });
-  m.queue.push_back({std::vector<uint8_t>(rgba, rgba + static_cast<size_t>(m.srcWidth) * m.srcHeight * 4), bottomUp,
-                     bgra, std::move(audio)});
+  m.queue.push_back({std::move(pixels), bottomUp, bgra, std::move(audio)});
   ++m.count;
   m.changed.notify_all();
 }

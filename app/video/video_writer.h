@@ -23,6 +23,10 @@ class VideoWriter {
   // `height` as given to the constructor; bottomUp: row 0 is the bottom (glReadPixels), else the top.
   // `audio`: the sound during this frame (mono, at audioRate; any count: they are encoded in the codec's chunks).
   void addFrame(const uint8_t* rgba, bool bottomUp, bool bgra = false, std::vector<float> audio = {});
+  // The same without a copy: `pixels` (width x height x 4 bytes) is handed over; buffer() gives one to fill, reused
+  // from frames already encoded (a fresh 3.7 MB buffer a frame costs its page faults).
+  void addFrame(std::vector<uint8_t>&& pixels, bool bottomUp, bool bgra, std::vector<float> audio);
+  std::vector<uint8_t> buffer();
   // Flushes the encoder, writes the trailer and renames the file into place (also done by the destructor).
   void finish();
   int frames() const;
