@@ -142,9 +142,13 @@ constexpr HelpEntry kHelp[] = {
      "become widgets: // @range MIN MAX = D, // @choice A B C, // @direction, // @color; #define X // @toggle "
      "becomes "
      "a checkbox (the program is rebuilt). Course shaders: compositing (accumulation, MIP, average), lighting "
-     "(intermediate or central differences, Blinn-Phong), and both combined."},
+     "(intermediate or central differences, Blinn-Phong), and both combined. Buffers A..D and Cube A (mainCubemap, "
+     "six faces of a cube map, rays as on shadertoy.com) run before the image; channels read pictures, cubemaps, "
+     "videos and music (the spectrum and wave of the sound at iTime, which also plays) as the site does. Where "
+     "the site's WebGL would draw otherwise (a local without a value, a texture bias in a loop, an integer "
+     "division by zero) the panel lists it at its line."},
     {"Shader log",
-     "Every program's files and includes are polled a few times a second. When a file's time or size changes "
+     "Every program's files and includes are polled ten times a second. When a file's time or size changes "
      "and its assembled text differs, the program is rebuilt; a failed build keeps the previous program drawing "
      "and its errors appear here as file:line (shaders/lib/x.glsl:42: ...), translated through the include line "
      "map."},
