@@ -234,6 +234,14 @@ std::vector<fields::Field<VectorSettings>> glyphAndStreamlineFields() {
                             "Pixels. 1: streamlines are drawn as OpenGL lines in the view (thousands stay fast "
                             "under software OpenGL); wider: as overlay polygons, slower. Trails use it too."},
                            1, 6, 0),
+      field<&S::speedColor>({"speedColor", "speedColor", -1, nullptr, "colour by speed",
+                             "Each point of a line in the colour of its speed, over [0, the largest speed] through "
+                             "the colormap (as the glyphs)."},
+                            0, 1, 0),
+      field<&S::speedWidth>({"speedWidth", "speedWidth", -1, nullptr, "width by speed",
+                             "Lines wider than a pixel taper where the flow is slow: line width x (0.25 + 0.75 "
+                             "|v| / largest speed)."},
+                            0, 1, 0),
   };
 }
 }  // namespace

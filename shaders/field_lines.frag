@@ -1,7 +1,7 @@
 #version 330 core
-// One colour for every line (app/views/field2d_view.cpp).
-uniform vec4 color;
+// Each point's colour, blended between the two ends of a segment (app/views/field2d_view.cpp).
+in vec4 lineColor;
 out vec4 fragColor;
 void main() {
-  fragColor = color;
+  fragColor = lineColor;
 }

@@ -87,6 +87,7 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fie
   const VectorSettings& s = vs.vectors;
   f.streamlines.clear();
   f.streamlineSegments.clear();
+  f.streamlineSpeeds.clear();
   if (!s.lic) f.lic = field::ScalarGrid();
   const bool particles = s.particles != vector::ParticleMode::Off;
   if (!particles) f.particleStep = -1;
@@ -118,6 +119,16 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fie
         f.velocity, vector::gridSeeds(s.seedsX, s.seedsY, f.velocity.width, f.velocity.height), o);
   }
   f.streamlineSegments = vector::wrappedSegments(f.streamlines, f.velocity.width, f.velocity.height, 0.02f);
+  f.streamlineSpeeds.clear();
+  if (s.speedColor || s.speedWidth)
+    for (const glm::vec2 p : f.streamlineSegments)
+      f.streamlineSpeeds.push_back(glm::length(vector::sampleBilinear(f.velocity, p, true)));
+}
+
+color::Rgb speedColor(const FieldFrame& f, float speed) {
+  if (f.table.empty()) return {1.0f, 1.0f, 1.0f};
+  const float t = f.maxSpeed > 0.0f ? std::clamp(speed / f.maxSpeed, 0.0f, 1.0f) : 0.0f;
+  return f.table[static_cast<size_t>(t * static_cast<float>(f.table.size() - 1) + 0.5f)];
 }
 
 void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f) {

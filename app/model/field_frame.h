@@ -32,6 +32,7 @@ struct FieldFrame {
   float maxSpeed = 0.0f;                        // its largest |v|, the glyphs' and lines' colour scale
   std::vector<vector::Streamline> streamlines;  // this frame's streamlines
   std::vector<glm::vec2> streamlineSegments;    // the same wrapped into the domain, two points a segment
+  std::vector<float> streamlineSpeeds;          // |v| at each of those points (lines coloured or tapered by speed)
   field::ScalarGrid lic;                        // the velocity's LIC, while the LIC panel shades the view
   float licMean = 0.5f, licDeviation = 0.0f;    // its mean and standard deviation (the shading's contrast)
   float licMs = 0.0f;                           // what computing it took
@@ -48,6 +49,8 @@ void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field,
 void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
 // This frame's velocity, streamlines and LIC of one side, when its Vector field and LIC panels draw them.
 void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
+// The colormap's colour of a speed over [0, the frame's largest speed] (glyphs, lines); white without a colormap.
+color::Rgb speedColor(const FieldFrame& f, float speed);
 // The stretch of the LIC shading: contrast 1 maps the LIC's mean +- 2.5 standard deviations onto [0, 1].
 float licScale(const VectorSettings& s, const FieldFrame& f);
 // A field of the simulation by source, or the shown (preprocessed) field.

@@ -34,6 +34,8 @@ void drawVectorPanel(VectorSettings& s, const FieldFrame& frame) {
     row("step");
     row("maxSteps");
     row("lineWidth");
+    row("speedColor");
+    if (s.lineWidth > 1.0f) row("speedWidth");
     size_t points = 0;
     for (const auto& l : frame.streamlines) points += l.points.size();
     ImGui::TextDisabled("%zu lines, %zu points this frame", frame.streamlines.size(), points);

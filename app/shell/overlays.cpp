@@ -100,9 +100,7 @@ void drawIsolineOverlay(const FieldFrame& f, const Field2DView& view, const View
 
 // A colour of the colormap for a speed, over [0, the frame's largest speed].
 ImU32 speedColour(const FieldFrame& f, float speed) {
-  if (f.table.empty()) return IM_COL32(255, 255, 255, 230);
-  const float t = f.maxSpeed > 0.0f ? std::clamp(speed / f.maxSpeed, 0.0f, 1.0f) : 0.0f;
-  const color::Rgb c = f.table[static_cast<size_t>(t * static_cast<float>(f.table.size() - 1) + 0.5f)];
+  const color::Rgb c = speedColor(f, speed);
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 0.95f));
 }
 
@@ -149,6 +147,17 @@ void drawParticles(const FieldFrame& f, const VectorSettings& s, const GridScree
 // the frame's wrapped, simplified segments joined back into pieces where one ends where the next begins.
 void drawWideStreamlines(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
+  const auto& v = f.streamlineSpeeds;
+  if ((s.speedColor || s.speedWidth) && v.size() == f.streamlineSegments.size()) {  // segment by segment
+    for (size_t k = 0; k + 1 < v.size(); k += 2) {
+      const float speed = 0.5f * (v[k] + v[k + 1]);
+      const float width =
+          s.speedWidth && f.maxSpeed > 0.0f ? s.lineWidth * (0.25f + 0.75f * speed / f.maxSpeed) : s.lineWidth;
+      dl->AddLine(at(f.streamlineSegments[k]), at(f.streamlineSegments[k + 1]),
+                  s.speedColor ? speedColour(f, speed) : IM_COL32(255, 255, 255, 200), width);
+    }
+    return;
+  }
   std::vector<ImVec2> piece;
   auto flush = [&] {
     if (piece.size() > 1)

@@ -26,7 +26,14 @@ void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
   Field2DView& view = lab.views(side).field2d();
   // One-pixel streamlines as GL lines in the view's picture (wider ones: the overlay).
   const bool thin = vs.vectors.streamlines && vs.vectors.lineWidth <= 1.0f;
-  view.setLines(thin ? f.streamlineSegments : std::vector<glm::vec2>{}, glm::vec4(1.0f, 1.0f, 1.0f, 0.8f));
+  std::vector<glm::vec4> colors;  // per point: the speed's colour, else one white
+  if (thin && vs.vectors.speedColor && f.streamlineSpeeds.size() == f.streamlineSegments.size())
+    for (const float v : f.streamlineSpeeds) {
+      const color::Rgb c = speedColor(f, v);
+      colors.emplace_back(c.r, c.g, c.b, 0.9f);
+    }
+  view.setLines(thin ? f.streamlineSegments : std::vector<glm::vec2>{}, glm::vec4(1.0f, 1.0f, 1.0f, 0.8f),
+                std::move(colors));
   view.render(f.shown, cm, f.table, w, h, licShadingOf(vs, f));
 }
 

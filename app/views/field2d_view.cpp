@@ -11,21 +11,26 @@ Field2DView::Field2DView(const std::string& shaderRoot)
                    {{GL_VERTEX_SHADER, "shaders/field_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/field_lines.frag"}}) {
   glGenVertexArrays(1, &lineVao_);
   glGenBuffers(1, &lineVbo_);
+  glGenBuffers(1, &colorVbo_);
   glBindVertexArray(lineVao_);
   glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, colorVbo_);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);  // enabled while colours are given
   glBindVertexArray(0);
 }
 
 Field2DView::~Field2DView() {
   glDeleteBuffers(1, &lineVbo_);
+  glDeleteBuffers(1, &colorVbo_);
   glDeleteVertexArrays(1, &lineVao_);
 }
 
-void Field2DView::setLines(std::vector<glm::vec2> segments, glm::vec4 color) {
+void Field2DView::setLines(std::vector<glm::vec2> segments, glm::vec4 color, std::vector<glm::vec4> colors) {
   lines_ = std::move(segments);
   lineColor_ = color;
+  lineColors_ = colors.size() == lines_.size() ? std::move(colors) : std::vector<glm::vec4>{};
 }
 
 void Field2DView::drawLines(glm::vec2 gridSize) {
@@ -33,9 +38,18 @@ void Field2DView::drawLines(glm::vec2 gridSize) {
   glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines_.size() * sizeof(glm::vec2)), lines_.data(),
                GL_STREAM_DRAW);
+  glBindVertexArray(lineVao_);
+  if (lineColors_.empty()) {
+    glDisableVertexAttribArray(1);
+    glVertexAttrib4f(1, lineColor_.x, lineColor_.y, lineColor_.z, lineColor_.w);  // one colour for every point
+  } else {
+    glBindBuffer(GL_ARRAY_BUFFER, colorVbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineColors_.size() * sizeof(glm::vec4)), lineColors_.data(),
+                 GL_STREAM_DRAW);
+    glEnableVertexAttribArray(1);
+  }
   lineProgram_.use();
   lineProgram_.set("gridSize", gridSize);
-  lineProgram_.set("color", lineColor_);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glLineWidth(1.0f);  // wider lines are not forward-compatible OpenGL: the overlay draws those

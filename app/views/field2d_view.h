@@ -24,7 +24,8 @@ class Field2DView : public LabView {
   std::vector<gl::Program*> programs() override { return {&program_, &lineProgram_}; }
   // Segments (pairs of points, in cells) that the next render draws over the field as GL_LINES in one colour:
   // thousands of streamlines cost a software rasteriser far less so than as overlay polygons.
-  void setLines(std::vector<glm::vec2> segments, glm::vec4 color);
+  // colors: one per point (the lines coloured along their length), or empty for `color` everywhere.
+  void setLines(std::vector<glm::vec2> segments, glm::vec4 color, std::vector<glm::vec4> colors = {});
   // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
   void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w,
               int h, const LicShading& lic = {});
@@ -38,7 +39,8 @@ class Field2DView : public LabView {
   void drawLines(glm::vec2 gridSize);
   gl::Program program_;
   gl::Program lineProgram_;
-  GLuint lineVao_ = 0, lineVbo_ = 0;
+  GLuint lineVao_ = 0, lineVbo_ = 0, colorVbo_ = 0;
+  std::vector<glm::vec4> lineColors_;
   std::vector<glm::vec2> lines_;
   glm::vec4 lineColor_{1.0f};
   gl::Texture fieldTex_{GL_TEXTURE_2D};

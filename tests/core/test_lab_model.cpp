@@ -208,3 +208,30 @@ TEST_CASE("model: @setting uniforms and defines follow the render settings") {
   CHECK(settingUniform(array, r) == std::vector<float>{0.1f, 0.2f, 0.3f, 0.4f});
 }
 #endif
+
+TEST_CASE("model: streamlines coloured or tapered by speed carry |v| at every point, by bilinear interpolation") {
+  LabModel m;
+  m.state.a().vectors.streamlines = true;
+  m.simulate(0.5);  // the demo stirring moves the fluid
+  m.updateFields();
+  CHECK(m.frames[0].streamlineSpeeds.empty());  // neither option: nothing computed
+  m.state.a().vectors.speedColor = true;
+  m.updateFields();
+  const FieldFrame& f = m.frames[0];
+  REQUIRE(!f.streamlineSegments.empty());
+  REQUIRE(f.streamlineSpeeds.size() == f.streamlineSegments.size());
+  const auto& vx = m.solver.velocityX();
+  const auto& vy = m.solver.velocityY();
+  auto at = [&](const field::ScalarGrid& g, glm::vec2 p) {  // bilinear between cell centres, wrapping around
+    const int x0 = static_cast<int>(std::floor(p.x)), y0 = static_cast<int>(std::floor(p.y));
+    const float tx = p.x - x0, ty = p.y - y0;
+    return (1 - tx) * (1 - ty) * g.atWrap(x0, y0) + tx * (1 - ty) * g.atWrap(x0 + 1, y0) +
+           (1 - tx) * ty * g.atWrap(x0, y0 + 1) + tx * ty * g.atWrap(x0 + 1, y0 + 1);
+  };
+  for (size_t i = 0; i < f.streamlineSegments.size(); i += 7) {
+    const glm::vec2 p = f.streamlineSegments[i];
+    const float speed = std::hypot(at(vx, p), at(vy, p));
+    CHECK(f.streamlineSpeeds[i] == doctest::Approx(speed).epsilon(1e-4).scale(f.maxSpeed));
+    CHECK(f.streamlineSpeeds[i] <= f.maxSpeed * 1.0001f);
+  }
+}
