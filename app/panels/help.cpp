@@ -7,22 +7,10 @@
 namespace vislab::app {
 
 const std::vector<std::string>& panelNames() {
-  static const std::vector<std::string> names = {"Compare",
-                                                 "Simulation",
-                                                 "Preprocessing",
-                                                 "Colormap",
-                                                 "Height plot",
-                                                 "Isolines",
-                                                 "Vector field",
-                                                 "LIC",
-                                                 "Raycaster",
-                                                 "Compositing",
-                                                 "Lighting",
-                                                 "Transfer function",
-                                                 "2D transfer function",
-                                                 "Ray",
-                                                 "ShaderToy",
-                                                 "Shader log"};
+  static const std::vector<std::string> names = {
+      "Compare",           "Simulation",           "Preprocessing", "Colormap",  "Height plot", "Isolines",
+      "Vector field",      "Streamlines",          "LIC",           "Raycaster", "Compositing", "Lighting",
+      "Transfer function", "2D transfer function", "Ray",           "ShaderToy", "Shader log"};
   return names;
 }
 
@@ -57,8 +45,11 @@ constexpr HelpEntry kHelp[] = {
      "the cells' centres (periodic, as the simulation), whatever the simulation's size, or jittered within their "
      "cells, or Poisson-disc points (Bridson 2007: random, never closer than a spacing); each glyph's length is "
      "linear in the speed (the fastest 'glyph length' cells long), logarithmic, clamped or fixed, and its colour "
-     "the speed through the colormap. "
-     "Streamlines: from a grid of seeds, or evenly spaced (Jobard and Lefer 1997: a line stops where it comes "
+     "the speed through the colormap. The probe shows the velocity and the vorticity (dvy/dx - dvx/dy) under the "
+     "cursor. `vislab glyphs` draws the same glyphs headless as SVG."},
+    {"Streamlines",
+     "Streamlines of the live velocity: from a grid of seeds, or evenly spaced (Jobard and Lefer 1997: a line stops "
+     "where it comes "
      "within half the separation of another, new seeds are taken at the separation beside the accepted lines "
      "until none fits), dp/ds = v / |v| integrated over arc length s with Euler, RK2 "
      "(midpoint), RK4 or RK45 (Dormand and Prince 1980, with error control), forward and backward, stopped by the "
@@ -66,7 +57,8 @@ constexpr HelpEntry kHelp[] = {
      "on the other. Particles: pathlines carry particles from the seed grid with the changing flow, each "
      "simulation step by the midpoint rule p += h v(p + h/2 v(p)) over that step's velocity (h = n dt), with a "
      "fading trail; streaklines release a particle from each seed every step and join them in order of release. "
-     "`vislab streamlines`, `vislab glyphs` and `vislab lic` do the same headless."},
+     "Lines can be coloured by the speed (the colormap over [0, the largest speed]) and, wider than a pixel, "
+     "tapered where the flow is slow. `vislab streamlines` traces the same lines headless (JSON or SVG)."},
     {"LIC",
      "Line integral convolution (Cabral and Leedom 1993): a white-noise texture (one value per cell, from the "
      "seed) averaged along the flow, so the picture streaks wherever the velocity points. Each pixel's value is "

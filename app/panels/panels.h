@@ -97,9 +97,12 @@ struct RayInspector {
   std::string message;  // what the last export did
 };
 void drawRayPanel(RayInspector& st);
-// Vector field: glyphs and streamlines of the velocity over the 2D view; frame: this frame's lines and speed.
+// Vector field: glyphs of the velocity over the 2D view; Streamlines: its streamlines, pathlines and streaklines;
+// frame: this frame's lines and speed.
 struct FieldFrame;
 void drawVectorPanel(VectorSettings& s, const FieldFrame& frame);
+// Streamlines panel: streamlines (seeds, integrator, step, stopping), pathlines and streaklines.
+void drawStreamlinesPanel(VectorSettings& s, const FieldFrame& frame);
 // LIC: the velocity's line integral convolution shading the 2D view; frame: this frame's LIC and its cost.
 void drawLicPanel(VectorSettings& s, const FieldFrame& frame);
 // A raw file's layout, given by the user in the raw dialog.

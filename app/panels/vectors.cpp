@@ -1,4 +1,4 @@
-// Vector field panel: glyphs and streamlines of the smoke's velocity.
+// Vector field panel: glyphs of the smoke's velocity.
 #include <imgui.h>
 
 #include "model/field_frame.h"
@@ -20,37 +20,7 @@ void drawVectorPanel(VectorSettings& s, const FieldFrame& frame) {
     row("glyphLength");
     row("glyphScale");
   }
-  row("streamlines");
-  if (s.streamlines) {
-    row("seeding");
-    if (s.seeding == SeedMode::Even) {
-      row("separation");
-    } else {
-      row("seedsX");
-      row("seedsY");
-      row("bothDirections");
-    }
-    row("integrator");
-    row("step");
-    row("maxSteps");
-    row("lineWidth");
-    row("speedColor");
-    if (s.lineWidth > 1.0f) row("speedWidth");
-    size_t points = 0;
-    for (const auto& l : frame.streamlines) points += l.points.size();
-    ImGui::TextDisabled("%zu lines, %zu points this frame", frame.streamlines.size(), points);
-  }
-  row("particles");
-  if (s.particles != vector::ParticleMode::Off) {
-    if (!s.streamlines) {  // the seed grid is the streamlines'
-      row("seedsX");
-      row("seedsY");
-    }
-    row("trail");
-    if (s.particles == vector::ParticleMode::Pathlines) row("lifetime");
-    ImGui::TextDisabled("%zu particles' trails, %ld steps", frame.particles.trails().size(), frame.particles.steps());
-  }
-  if (s.glyphs || s.streamlines) ImGui::TextDisabled("largest speed %.4g cells per time unit", frame.maxSpeed);
+  if (s.glyphs) ImGui::TextDisabled("largest speed %.4g cells per time unit", frame.maxSpeed);
   howItWorks(helpText("Vector field"));
 }
 

@@ -134,6 +134,11 @@ const std::map<std::string, PanelEntry>& panelEntries() {
       {"Height plot", {never, [](PanelContext& c) { drawHeightplotPanel(c.vs.heightplot); }}},
       {"Isolines", {never, drawIsolines}},
       {"Vector field", {never, [](PanelContext& c) { drawVectorPanel(c.vs.vectors, c.frame); }}},
+      {"Streamlines",
+       {[](const AppState& s) {
+          return s.a().vectors.streamlines || s.a().vectors.particles != vector::ParticleMode::Off;
+        },
+        [](PanelContext& c) { drawStreamlinesPanel(c.vs.vectors, c.frame); }}},
       {"LIC",
        {[](const AppState& s) { return s.a().vectors.lic; },
         [](PanelContext& c) { drawLicPanel(c.vs.vectors, c.frame); }}},

@@ -746,7 +746,7 @@ TEST_CASE("gui: the pass inspector marks exactly the pixels a shader makes NaN, 
   CHECK(wrong == 0u);
 }
 
-TEST_CASE("gui: the Vector field panel draws glyphs and streamlines over the 2D view") {
+TEST_CASE("gui: the Vector field and Streamlines panels draw glyphs and streamlines over the 2D view") {
   const std::string with = tmp("vectors_on.json"), without = tmp("vectors_off.json");
   writeText(with, R"({"view": "field2d", "vectors": {"glyphs": true, "streamlines": true, "seedsX": 6, "seedsY": 6}})");
   writeText(without, R"({"view": "field2d"})");

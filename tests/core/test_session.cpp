@@ -193,7 +193,7 @@ TEST_CASE("recent files: newest first, no duplicates, at most eight") {
 
 TEST_CASE("every panel has its How it works text") {
   const auto& names = vislab::app::panelNames();
-  CHECK(names.size() == 16);
+  CHECK(names.size() == 17);
   for (const auto& n : names) {
     INFO(n);
     CHECK(std::strlen(vislab::app::helpText(n)) > 80);

@@ -1,0 +1,48 @@
+// Streamlines panel: streamlines, pathlines and streaklines of the smoke's velocity.
+#include <imgui.h>
+
+#include "model/field_frame.h"
+#include "panels/help.h"
+#include "panels/panels.h"
+#include "view_fields.h"
+#include "widgets/field_widget.h"
+
+namespace vislab::app {
+
+void drawStreamlinesPanel(VectorSettings& s, const FieldFrame& frame) {
+  auto row = [&](const char* name) { return fieldWidget(*fields::find(vectorFields(), name), s); };
+  row("streamlines");
+  if (s.streamlines) {
+    row("seeding");
+    if (s.seeding == SeedMode::Even) {
+      row("separation");
+    } else {
+      row("seedsX");
+      row("seedsY");
+      row("bothDirections");
+    }
+    row("integrator");
+    row("step");
+    row("maxSteps");
+    row("lineWidth");
+    row("speedColor");
+    if (s.lineWidth > 1.0f) row("speedWidth");
+    size_t points = 0;
+    for (const auto& l : frame.streamlines) points += l.points.size();
+    ImGui::TextDisabled("%zu lines, %zu points this frame", frame.streamlines.size(), points);
+  }
+  row("particles");
+  if (s.particles != vector::ParticleMode::Off) {
+    if (!s.streamlines) {  // the seed grid is the streamlines'
+      row("seedsX");
+      row("seedsY");
+    }
+    row("trail");
+    if (s.particles == vector::ParticleMode::Pathlines) row("lifetime");
+    ImGui::TextDisabled("%zu particles' trails, %ld steps", frame.particles.trails().size(), frame.particles.steps());
+  }
+  if (s.streamlines) ImGui::TextDisabled("largest speed %.4g cells per time unit", frame.maxSpeed);
+  howItWorks(helpText("Streamlines"));
+}
+
+}  // namespace vislab::app
