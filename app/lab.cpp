@@ -61,13 +61,29 @@ void openDropped(Lab& lab) {
   lab.dropped.clear();
 }
 
-// The user stirs the smoke by dragging over the 2D view.
+// Shift+drag draws the rake, Shift+click adds a seed point, where the Streamlines panel seeds so; true when the
+// mouse went to the seeds (not to stirring).
+bool placeSeeds(VectorSettings& v, const ViewInput& in, glm::vec2 cell) {
+  if (!in.shift || !v.streamlines || (v.seeding != SeedMode::Rake && v.seeding != SeedMode::Points)) return false;
+  const glm::vec2 c = cell - glm::vec2(0.5f);  // cell centres at integers, as the lines' positions
+  if (v.seeding == SeedMode::Points) {
+    if (in.leftClicked) v.seedPoints.push_back(c);
+  } else if (in.leftClicked) {
+    v.rakeX0 = v.rakeX1 = c.x, v.rakeY0 = v.rakeY1 = c.y;
+  } else {
+    v.rakeX1 = c.x, v.rakeY1 = c.y;
+  }
+  return true;
+}
+
+// The user stirs the smoke by dragging over the 2D view (or places seeds with Shift).
 void stirFromMouse(Lab& lab) {
   const ViewInput in = sideInput(lab, lab.viewInput);
   if (!in.hovered || !in.leftDown || lab.state().view != ViewKind::Field2D) return;
   glm::vec2 cell;
   const int n = lab.model.solver.dim();
   if (!lab.views(Side::A).field2d().cellAt(in.mouse, n, n, cell)) return;
+  if (placeSeeds(lab.state().side(editedSide(lab)).vectors, in, cell)) return;
   lab.model.stir(glm::ivec2(cell), {in.mouseDelta.x, -in.mouseDelta.y});  // screen y down, grid y up
 }
 

@@ -264,6 +264,8 @@ json viewJson(const ViewSettings& s) {
   hp["camera"] = cam;
   writeFields(isolineFields(), s.isolines, il);
   writeFields(vectorFields(), s.vectors, vf);
+  vf["seedPoints"] = json::array();
+  for (const auto& p : s.vectors.seedPoints) vf["seedPoints"].push_back({p.x, p.y});
   il["exportPath"] = s.isolines.exportPath;
   return json{
       {"preprocessing", pp},
@@ -324,6 +326,12 @@ void pipelineFrom(const json& j, ViewSettings& s, const std::string& prefix, std
   const json& il = sub(j, "isolines");
   readFields(isolineFields(), il, prefix + "isolines.", s.isolines, warnings);
   readFields(vectorFields(), sub(j, "vectors"), prefix + "vectors.", s.vectors, warnings);
+  if (const json& pts = sub(j, "vectors").value("seedPoints", json::array()); pts.is_array()) {
+    s.vectors.seedPoints.clear();
+    for (const auto& p : pts)
+      if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number())
+        s.vectors.seedPoints.emplace_back(p[0].get<float>(), p[1].get<float>());
+  }
   str(il, "exportPath", s.isolines.exportPath);
 }
 

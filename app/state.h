@@ -91,7 +91,8 @@ struct IsolineSettings {
 // Vector field and LIC panels: the smoke's velocity as glyphs and streamlines over the 2D view, and as line
 // integral convolution shading it.
 using vector::GlyphKind;
-enum class SeedMode { Grid, Even };  // seeds on a grid, or evenly spaced lines (Jobard and Lefer 1997)
+// Seeds on a grid, evenly spaced lines (Jobard and Lefer 1997), a rake (N seeds on a segment) or points clicked.
+enum class SeedMode { Grid, Even, Rake, Points };
 struct VectorSettings {
   bool glyphs = false;             // draw glyphs
   int glyphsX = 24, glyphsY = 24;  // a grid of glyphs, sampled (bilinear), independent of the simulation size
@@ -101,8 +102,11 @@ struct VectorSettings {
   float glyphScale = 1.0f;   // the fastest glyph's length, in glyph cells
   bool streamlines = false;  // draw streamlines (RK on the live velocity, periodic)
   SeedMode seeding = SeedMode::Grid;
-  int seedsX = 8, seedsY = 8;  // seeds on a grid
-  float separation = 4.0f;     // evenly spaced lines: cells between neighbours
+  int seedsX = 8, seedsY = 8;                                           // seeds on a grid
+  float separation = 4.0f;                                              // evenly spaced lines: cells between neighbours
+  float rakeX0 = 8.0f, rakeY0 = 32.0f, rakeX1 = 56.0f, rakeY1 = 32.0f;  // a rake's ends, in cells (Shift+drag)
+  int rakeSeeds = 16;                                                   // seeds on it, both ends included
+  std::vector<glm::vec2> seedPoints;                                    // seeds clicked (Shift+click), in cells
   vector::Integrator integrator = vector::Integrator::RK4;
   float step = 0.5f;  // cells of arc length
   int maxSteps = 200;

@@ -174,8 +174,8 @@ std::span<const fields::Field<render::OrbitCamera>> orbitCameraFields() {
 }
 
 const fields::EnumNames& seedModeNames() {
-  static constexpr const char* kNames[] = {"grid", "even"};
-  static constexpr const char* kLabels[] = {"grid", "evenly spaced"};
+  static constexpr const char* kNames[] = {"grid", "even", "rake", "points"};
+  static constexpr const char* kLabels[] = {"grid", "evenly spaced", "rake (Shift+drag)", "points (Shift+click)"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }
@@ -212,11 +212,19 @@ std::vector<fields::Field<VectorSettings>> glyphAndStreamlineFields() {
       field<&S::seeding>({"seeding", "seeding", -1, nullptr, "seeding",
                           "A grid of seeds, or evenly spaced lines (Jobard and Lefer 1997): each line stops where it "
                           "comes within half the separation of another, and new seeds are taken at the separation "
-                          "beside the lines until the domain is full."},
+                          "beside the lines until the domain is full; a rake of N seeds (Shift+drag on the 2D view "
+                          "draws it), or points (Shift+click on the 2D view adds one)."},
                          0, 0, 0, &seedModeNames()),
       field<&S::separation>({"separation", "separation", -1, nullptr, "separation",
                              "Evenly spaced lines: cells between neighbouring lines."},
                             1, 32, 0),
+      field<&S::rakeX0>({"rakeX0", "rakeX0", -1, nullptr, "rake x0", "The rake's first end, cells."}, -1e4, 1e4, 0),
+      field<&S::rakeY0>({"rakeY0", "rakeY0", -1, nullptr, "rake y0", "Cells (y up, as the grid)."}, -1e4, 1e4, 0),
+      field<&S::rakeX1>({"rakeX1", "rakeX1", -1, nullptr, "rake x1", "The rake's other end, cells."}, -1e4, 1e4, 0),
+      field<&S::rakeY1>({"rakeY1", "rakeY1", -1, nullptr, "rake y1", "Cells."}, -1e4, 1e4, 0),
+      field<&S::rakeSeeds>({"rakeSeeds", "rakeSeeds", -1, nullptr, "seeds on the rake",
+                            "Evenly spaced from one end to the other, both included (as --seeds rake:...)."},
+                           1, 1000, 0),
       field<&S::seedsX>({"seedsX", "seedsX", -1, nullptr, "seeds across", "Seed columns."}, 1, 64, 0),
       field<&S::seedsY>({"seedsY", "seedsY", -1, nullptr, "seeds down", "Seed rows."}, 1, 64, 0),
       field<&S::integrator>({"integrator", "integrator", -1, nullptr, "integrator",

@@ -23,7 +23,7 @@ std::span<const fields::Field<HeightplotSettings>> heightplotFields();          
 std::span<const fields::Field<render::OrbitCamera>> orbitCameraFields();           // "heightplot.camera"
 std::span<const fields::Field<IsolineSettings>> isolineFields();                   // "isolines"
 std::span<const fields::Field<VectorSettings>> vectorFields();                     // "vectors"
-const fields::EnumNames& seedModeNames();                                          // "grid", "even"
+const fields::EnumNames& seedModeNames();                                          // "grid", "even", "rake", "points"
 std::span<const fields::Field<CompareSettings>> compareFields();                   // "compare"
 
 }  // namespace vislab::app

@@ -115,14 +115,24 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fie
     e.separation = s.separation;
     f.streamlines = vector::evenlySpacedStreamlines(f.velocity, o, e);
   } else {
-    f.streamlines = vector::traceStreamlines(
-        f.velocity, vector::gridSeeds(s.seedsX, s.seedsY, f.velocity.width, f.velocity.height), o);
+    f.streamlines = vector::traceStreamlines(f.velocity, seedsOf(s, f.velocity), o);
   }
   f.streamlineSegments = vector::wrappedSegments(f.streamlines, f.velocity.width, f.velocity.height, 0.02f);
   f.streamlineSpeeds.clear();
   if (s.speedColor || s.speedWidth)
     for (const glm::vec2 p : f.streamlineSegments)
       f.streamlineSpeeds.push_back(glm::length(vector::sampleBilinear(f.velocity, p, true)));
+}
+
+std::vector<glm::vec2> seedsOf(const VectorSettings& s, const vector::VectorGrid& v) {
+  switch (s.seeding) {
+    case SeedMode::Rake:
+      return vector::rakeSeeds({s.rakeX0, s.rakeY0}, {s.rakeX1, s.rakeY1}, s.rakeSeeds);
+    case SeedMode::Points:
+      return s.seedPoints;
+    default:
+      return vector::gridSeeds(s.seedsX, s.seedsY, v.width, v.height);
+  }
 }
 
 color::Rgb speedColor(const FieldFrame& f, float speed) {

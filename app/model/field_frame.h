@@ -49,6 +49,8 @@ void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field,
 void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
 // This frame's velocity, streamlines and LIC of one side, when its Vector field and LIC panels draw them.
 void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
+// The seeds of the grid, rake or clicked points mode (evenly spaced lines place their own).
+std::vector<glm::vec2> seedsOf(const VectorSettings& s, const vector::VectorGrid& v);
 // The colormap's colour of a speed over [0, the frame's largest speed] (glyphs, lines); white without a colormap.
 color::Rgb speedColor(const FieldFrame& f, float speed);
 // The stretch of the LIC shading: contrast 1 maps the LIC's mean +- 2.5 standard deviations onto [0, 1].

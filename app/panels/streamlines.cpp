@@ -16,6 +16,13 @@ void drawStreamlinesPanel(VectorSettings& s, const FieldFrame& frame) {
     row("seeding");
     if (s.seeding == SeedMode::Even) {
       row("separation");
+    } else if (s.seeding == SeedMode::Rake) {
+      for (const char* r : {"rakeX0", "rakeY0", "rakeX1", "rakeY1", "rakeSeeds", "bothDirections"}) row(r);
+      ImGui::TextDisabled("Shift+drag on the 2D view draws the rake");
+    } else if (s.seeding == SeedMode::Points) {
+      ImGui::TextDisabled("Shift+click on the 2D view adds a seed (%zu)", s.seedPoints.size());
+      if (ImGui::Button("clear seeds")) s.seedPoints.clear();
+      row("bothDirections");
     } else {
       row("seedsX");
       row("seedsY");

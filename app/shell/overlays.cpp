@@ -175,19 +175,29 @@ void drawWideStreamlines(const FieldFrame& f, const VectorSettings& s, const Gri
   flush();
 }
 
+// The rake (its line and seeds) or the clicked seed points, where the Streamlines panel seeds so.
+void drawSeeds(const VectorSettings& s, const vector::VectorGrid& v, const GridScreen& at) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImU32 col = IM_COL32(120, 255, 160, 255);
+  if (s.seeding == SeedMode::Rake) dl->AddLine(at({s.rakeX0, s.rakeY0}), at({s.rakeX1, s.rakeY1}), col, 1.5f);
+  for (const glm::vec2 p : seedsOf(s, v)) dl->AddCircle(at(p), 3.0f, col, 8, 1.5f);
+}
+
 // The glyphs, wide streamlines and particles of one side over its 2D view.
 void drawVectorOverlay(const FieldFrame& f, const Field2DView& view, const ViewSettings& vs, ImVec2 origin,
                        ImVec2 clipMin, ImVec2 clipMax) {
   const VectorSettings& s = vs.vectors;
   const bool particles = s.particles != vector::ParticleMode::Off;
   const bool wide = s.streamlines && s.lineWidth > 1.0f;
-  if ((!s.glyphs && !particles && !wide) || f.velocity.empty()) return;
+  const bool seeds = s.streamlines && (s.seeding == SeedMode::Rake || s.seeding == SeedMode::Points);
+  if ((!s.glyphs && !particles && !wide && !seeds) || f.velocity.empty()) return;
   const GridScreen at(view, f.velocity.width, f.velocity.height, origin);
   if (!at.begin(clipMin, clipMax)) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   if (wide) drawWideStreamlines(f, s, at);
   if (s.glyphs) drawGlyphs(f, s, at);
   if (particles) drawParticles(f, s, at);
+  if (seeds) drawSeeds(s, f.velocity, at);
   dl->PopClipRect();
 }
 
@@ -388,6 +398,7 @@ void readViewInput(ViewInput& in, ImVec2 origin) {
   in.mouseDelta = {io.MouseDelta.x, io.MouseDelta.y};
   in.leftDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Left);
   in.ctrl = io.KeyCtrl;
+  in.shift = io.KeyShift;
   in.leftClicked = in.hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
   in.rightDown = in.hovered && ImGui::IsMouseDown(ImGuiMouseButton_Right);
   in.wheel = in.hovered ? io.MouseWheel : 0.0f;

@@ -37,6 +37,7 @@ struct ViewInput {
   bool rightDown = false;      // right button held
   float wheel = 0.0f;          // wheel steps this frame
   bool ctrl = false;           // Ctrl held (the ray inspector follows the cursor)
+  bool shift = false;          // Shift held (the 2D view's seeds are placed instead of stirring)
 };
 
 }  // namespace vislab::app

@@ -15,3 +15,6 @@ add_test(NAME binary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh $<TARGE
 # File > Record video clicked through as a user does (XTEST), the video checked whole.
 add_test(NAME gui_record_menu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/record_menu.py $<TARGET_FILE:vislab>)
+# Seeds placed by gesture (Shift+drag draws the rake, Shift+click adds a point), with XTEST.
+add_test(NAME gui_seed_gestures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/seed_gestures.py $<TARGET_FILE:vislab>)

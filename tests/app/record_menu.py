@@ -6,32 +6,16 @@ lab says it recorded, and the menu bar must have shown REC while recording.
 tests/app/record_menu.py build/bin/vislab   (needs a display: tests/app/with_display.sh gives one)
 The clicks are at the places the 1280 x 720 window puts ImGui 1.86's default font and style (menu items 17 pixels
 apart, the modal dialog centred)."""
-import ctypes, os, re, subprocess, sys, tempfile, time
-from PIL import ImageGrab
+import os, re, subprocess, sys, tempfile, time
 
-x11, xtst = ctypes.CDLL("libX11.so.6"), ctypes.CDLL("libXtst.so.6")
-x11.XOpenDisplay.restype, x11.XOpenDisplay.argtypes = ctypes.c_void_p, [ctypes.c_char_p]
-x11.XFlush.argtypes = [ctypes.c_void_p]
-xtst.XTestFakeMotionEvent.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_ulong]
-xtst.XTestFakeButtonEvent.argtypes = [ctypes.c_void_p, ctypes.c_uint, ctypes.c_int, ctypes.c_ulong]
+from xtest import Display, screenshot
+
 FILE, RECORD_ITEM, START, QUIT_ITEM = (22, 9), (60, 102), (352, 400), (25, 136)
-
-
-def click(display, at):
-    xtst.XTestFakeMotionEvent(display, -1, at[0], at[1], 0)
-    x11.XFlush(display)
-    time.sleep(0.4)
-    xtst.XTestFakeButtonEvent(display, 1, 1, 0)
-    x11.XFlush(display)
-    time.sleep(0.2)
-    xtst.XTestFakeButtonEvent(display, 1, 0, 0)
-    x11.XFlush(display)
-    time.sleep(0.8)
 
 
 def red_text_in_menu_bar():
     """Pixels of the REC indicator's red in the menu bar (right of the menus)."""
-    bar = ImageGrab.grab(xdisplay=os.environ["DISPLAY"]).convert("RGB").crop((140, 0, 1280, 19))
+    bar = screenshot().crop((140, 0, 1280, 19))
     return sum(1 for r, g, b in bar.getdata() if r > 200 and g < 110 and b < 110)
 
 
@@ -44,18 +28,18 @@ def main():
                ASAN_OPTIONS=(asan + ":" if asan else "") + "detect_leaks=0")
     lab = subprocess.Popen([vislab, "--size", "1280x720"], cwd=work, env=env,
                            stderr=subprocess.PIPE, text=True)
-    display = x11.XOpenDisplay(None)
+    display = Display()
     time.sleep(8.0 if "asan" in vislab else 4.0)  # the window and its first frames
     try:
-        click(display, FILE)
-        click(display, RECORD_ITEM)
-        click(display, START)
+        display.click(FILE)
+        display.click(RECORD_ITEM)
+        display.click(START)
         time.sleep(2.0)
         recording_shown = red_text_in_menu_bar()
-        click(display, FILE)
-        click(display, RECORD_ITEM)  # now "Stop recording (N frames)"
-        click(display, FILE)
-        click(display, QUIT_ITEM)
+        display.click(FILE)
+        display.click(RECORD_ITEM)  # now "Stop recording (N frames)"
+        display.click(FILE)
+        display.click(QUIT_ITEM)
         _, err = lab.communicate(timeout=30)
     finally:
         if lab.poll() is None:

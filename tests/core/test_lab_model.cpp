@@ -235,3 +235,36 @@ TEST_CASE("model: streamlines coloured or tapered by speed carry |v| at every po
     CHECK(f.streamlineSpeeds[i] <= f.maxSpeed * 1.0001f);
   }
 }
+
+TEST_CASE("model: a rake's seeds are evenly spaced between its ends; clicked points are the seeds; both round-trip") {
+  LabModel m;
+  VectorSettings& v = m.state.a().vectors;
+  v.streamlines = true;
+  v.bothDirections = false;
+  v.seeding = SeedMode::Rake;
+  v.rakeX0 = 10, v.rakeY0 = 20, v.rakeX1 = 40, v.rakeY1 = 50;
+  v.rakeSeeds = 4;  // (10, 20), (20, 30), (30, 40), (40, 50)
+  m.simulate(0.5);
+  m.updateFields();
+  const auto& lines = m.frames[0].streamlines;
+  REQUIRE(lines.size() == 4);
+  for (int k = 0; k < 4; ++k) {
+    CHECK(lines[k].seed.x == doctest::Approx(10 + 10 * k));
+    CHECK(lines[k].seed.y == doctest::Approx(20 + 10 * k));
+  }
+  v.seeding = SeedMode::Points;
+  v.seedPoints = {{5.5f, 6.5f}, {30, 31}};
+  m.updateFields();
+  REQUIRE(m.frames[0].streamlines.size() == 2);
+  CHECK(m.frames[0].streamlines[1].seed.x == doctest::Approx(30));
+  const std::string path = (std::filesystem::temp_directory_path() / "vislab_seeds.json").string();
+  saveSession(path, m.state);
+  std::vector<std::string> warnings;
+  AppState back;
+  loadSession(path, back, warnings);
+  CHECK(warnings.empty());
+  CHECK(back.a().vectors.seeding == SeedMode::Points);
+  REQUIRE(back.a().vectors.seedPoints.size() == 2);
+  CHECK(back.a().vectors.seedPoints[0].y == doctest::Approx(6.5f));
+  CHECK(back.a().vectors.rakeX1 == doctest::Approx(40));
+}
