@@ -58,6 +58,7 @@ void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, fl
     frame.isolineColor = vs.isolines.color;
   }
   frame.lic = licShadingOf(vs, f);
+  if (vs.vectors.streamlines) frame.streamlines = &f.streamlineSegments;
   view.render(frame, vs.heightplot, cm, f.table, w, h);
 }
 

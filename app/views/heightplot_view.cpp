@@ -115,6 +115,18 @@ void HeightplotView::uploadMesh(const HeightplotFrame& f, float scale) {
         }
       }
   }
+  isolineCount_ = lineVertices_.size();
+  if (f.streamlines) {  // the same lift; pieces in the last column's wrap cell are off the mesh
+    const auto& seg = *f.streamlines;
+    const float maxX = static_cast<float>(h.width - 1), maxY = static_cast<float>(h.height - 1);
+    for (size_t k = 0; k + 1 < seg.size(); k += 2) {
+      const glm::vec2 a = seg[k], b = seg[k + 1];
+      if (std::max(a.x, b.x) > maxX || std::max(a.y, b.y) > maxY || std::min({a.x, a.y, b.x, b.y}) < 0.0f) continue;
+      for (const glm::vec2 p : {a, b})
+        lineVertices_.push_back(
+            {p.x, p.y, scale * (heightfield::bilinear(h, p.x, p.y) - f.heightOffset), 0, 0, 1, 0, 0, 0});
+    }
+  }
   glBindVertexArray(lineVao_);
   uploadInPlace(lineVbo_, lineCapacity_, lineVertices_.data(), lineVertices_.size() * sizeof(heightfield::Vertex));
   lineCount_ = lineVertices_.size();
@@ -167,12 +179,16 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
       glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
       glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
-    if (lineCount_ > 0) {  // isolines: their own colour, or the colormap's (solidColor.a = 0)
+    glBindVertexArray(lineVao_);
+    if (isolineCount_ > 0) {  // isolines: their own colour, or the colormap's (solidColor.a = 0)
       lineProgram_.set("solidColor", f.isolinesByValue
                                          ? glm::vec4(0.0f)
                                          : glm::vec4(f.isolineColor.r, f.isolineColor.g, f.isolineColor.b, 1.0f));
-      glBindVertexArray(lineVao_);
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lineCount_));
+      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(isolineCount_));
+    }
+    if (lineCount_ > isolineCount_) {  // streamlines, white, on the surface
+      lineProgram_.set("solidColor", glm::vec4(1.0f, 1.0f, 1.0f, 1.0f));
+      glDrawArrays(GL_LINES, static_cast<GLint>(isolineCount_), static_cast<GLsizei>(lineCount_ - isolineCount_));
     }
   }
   glBindVertexArray(0);

@@ -22,7 +22,8 @@ struct HeightplotFrame {
   const field::ScalarGrid* isolineField = nullptr;         // the field the isolines follow
   bool isolinesByValue = false;                            // colour them through the colormap
   color::Rgb isolineColor{1, 1, 1};
-  LicShading lic;  // the velocity's LIC over the surface's colours, when active
+  LicShading lic;                                       // the velocity's LIC over the surface's colours, when active
+  const std::vector<glm::vec2>* streamlines = nullptr;  // segments (two points each, in cells) lifted onto the surface
 };
 
 // The 3D height plot (shaders/heightplot.vert, .frag): vertex data updated in place every step.
@@ -56,6 +57,7 @@ class HeightplotView : public LabView {
   GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, lineVao_ = 0, lineVbo_ = 0;
   int meshW_ = 0, meshH_ = 0;
   size_t indexCount_ = 0, vboCapacity_ = 0, lineCapacity_ = 0, lineCount_ = 0;
+  size_t isolineCount_ = 0;  // the first vertices of the lines are the isolines', the rest the streamlines'
   std::vector<heightfield::Vertex> vertices_, lineVertices_, padded_;  // padded_: rows at the upload's stride
   field::ScalarGrid shifted_;
   glm::mat4 modelViewProjection_{1.0f};  // of the last frame, for picking

@@ -756,6 +756,16 @@ TEST_CASE("gui: the Vector field and Streamlines panels draw glyphs and streamli
   CHECK(viewPixelsDiffering(on, off) > viewArea / 50);  // lines and arrows over the same simulation
 }
 
+TEST_CASE("gui: streamlines lie on the height plot too, lifted onto its surface") {
+  const std::string with = tmp("hp_lines_on.json"), without = tmp("hp_lines_off.json");
+  writeText(with, R"({"view": "heightplot", "vectors": {"streamlines": true, "seeding": "even", "separation": 3}})");
+  writeText(without, R"({"view": "heightplot"})");
+  const auto on = shot("--session " + with + " --frames 60", "hp_lines_on.png");
+  const auto off = shot("--session " + without + " --frames 60", "hp_lines_off.png");
+  const size_t viewArea = static_cast<size_t>(1280 - 390) * (720 - 30);
+  CHECK(viewPixelsDiffering(on, off) > viewArea / 100);  // white lines over the same surface
+}
+
 TEST_CASE("gui: the LIC panel shades the 2D view with the velocity's LIC, and strength 0 leaves it as it was") {
   const std::string with = tmp("lic_on.json"), zero = tmp("lic_zero.json"), without = tmp("lic_off.json");
   writeText(with, R"({"view": "field2d", "simulation": {"field": "velocity"}, "vectors": {"lic": true}})");
