@@ -135,6 +135,22 @@ std::vector<glm::vec2> seedsOf(const VectorSettings& s, const vector::VectorGrid
   }
 }
 
+void particleSegments(const FieldFrame& f, std::vector<glm::vec2>& segments, std::vector<glm::vec4>& colors) {
+  const glm::dvec2 size(f.velocity.width, f.velocity.height);
+  for (const auto& t : f.particles.trails()) {
+    const size_t n = t.points.size();
+    for (size_t k = 1; k < n; ++k) {
+      const glm::dvec2 a = t.points[k - 1], b = t.points[k];
+      const glm::dvec2 wrap = glm::floor((b + 0.5) / size) * size;
+      if (wrap != glm::floor((a + 0.5) / size) * size) continue;  // across the border
+      segments.emplace_back(a - wrap);
+      segments.emplace_back(b - wrap);
+      colors.emplace_back(1.0f, 0.86f, 0.47f, static_cast<float>(k - 1) / static_cast<float>(n - 1));
+      colors.emplace_back(1.0f, 0.86f, 0.47f, static_cast<float>(k) / static_cast<float>(n - 1));
+    }
+  }
+}
+
 color::Rgb speedColor(const FieldFrame& f, float speed) {
   if (f.table.empty()) return {1.0f, 1.0f, 1.0f};
   const float t = f.maxSpeed > 0.0f ? std::clamp(speed / f.maxSpeed, 0.0f, 1.0f) : 0.0f;

@@ -51,6 +51,10 @@ void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fi
 void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
 // The seeds of the grid, rake or clicked points mode (evenly spaced lines place their own).
 std::vector<glm::vec2> seedsOf(const VectorSettings& s, const vector::VectorGrid& v);
+// The particles' trails as segments inside the domain (two points each; pieces that cross the periodic border are
+// left out), each point's colour fading from transparent at a trail's oldest point to opaque at its newest: what the
+// 2D view draws as GL lines. Appended to segments and colors.
+void particleSegments(const FieldFrame& f, std::vector<glm::vec2>& segments, std::vector<glm::vec4>& colors);
 // The colormap's colour of a speed over [0, the frame's largest speed] (glyphs, lines); white without a colormap.
 color::Rgb speedColor(const FieldFrame& f, float speed);
 // The stretch of the LIC shading: contrast 1 maps the LIC's mean +- 2.5 standard deviations onto [0, 1].

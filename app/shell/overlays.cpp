@@ -122,20 +122,21 @@ void drawGlyphs(const FieldFrame& f, const VectorSettings& s, const GridScreen& 
   }
 }
 
-// Pathlines and streaklines, fading from transparent at their oldest point to opaque at the newest; a
-// pathline's particle is a dot at its head.
+// A pathline's particle as a dot at its head; trails wider than a pixel as overlay lines, fading from transparent at
+// their oldest point to opaque at the newest (one-pixel trails are GL lines in the view's picture).
 void drawParticles(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const glm::dvec2 size(f.velocity.width, f.velocity.height);
+  if (s.lineWidth > 1.0f) {
+    std::vector<glm::vec2> segs;
+    std::vector<glm::vec4> colors;
+    particleSegments(f, segs, colors);
+    for (size_t k = 0; k + 1 < segs.size(); k += 2)
+      dl->AddLine(at(segs[k]), at(segs[k + 1]), IM_COL32(255, 220, 120, static_cast<int>(255.0f * colors[k + 1].w)),
+                  s.lineWidth);
+  }
   for (const auto& t : f.particles.trails()) {
     const size_t n = t.points.size();
-    for (size_t k = 1; k < n; ++k) {
-      const glm::dvec2 a = t.points[k - 1], b = t.points[k];
-      const glm::dvec2 wrap = glm::floor((b + 0.5) / size) * size;
-      if (wrap != glm::floor((a + 0.5) / size) * size) continue;  // across the border: the piece is skipped
-      const int alpha = static_cast<int>(255.0 * static_cast<double>(k) / static_cast<double>(n - 1));
-      dl->AddLine(at(glm::vec2(a - wrap)), at(glm::vec2(b - wrap)), IM_COL32(255, 220, 120, alpha), s.lineWidth);
-    }
     if (s.particles == vector::ParticleMode::Pathlines && n > 0) {
       const glm::dvec2 p = t.points.back();
       dl->AddCircleFilled(at(glm::vec2(p - glm::floor((p + 0.5) / size) * size)), 2.0f, IM_COL32(255, 220, 120, 255));

@@ -19,21 +19,38 @@ LicShading licShadingOf(const ViewSettings& vs, const FieldFrame& f) {
   return {&f.lic, vs.vectors.licStrength, f.licMean, licScale(vs.vectors, f)};
 }
 
+// One-pixel streamlines and particle trails, drawn as GL lines in the 2D view's picture (wider ones: the overlay).
+std::vector<glm::vec2> thinLines(const VectorSettings& s, const FieldFrame& f) {
+  if (s.lineWidth > 1.0f) return {};
+  std::vector<glm::vec2> segs = s.streamlines ? f.streamlineSegments : std::vector<glm::vec2>{};
+  std::vector<glm::vec4> unused;
+  if (s.particles != vector::ParticleMode::Off) particleSegments(f, segs, unused);
+  return segs;
+}
+
+// Their colours, point by point: the speed's (or white) for the streamlines, the trails fading to their oldest point.
+std::vector<glm::vec4> thinLineColors(const VectorSettings& s, const FieldFrame& f) {
+  const bool particles = s.particles != vector::ParticleMode::Off;
+  if (s.lineWidth > 1.0f || (!particles && !s.speedColor)) return {};  // one white for all
+  std::vector<glm::vec4> colors;
+  if (s.streamlines) {
+    const bool bySpeed = s.speedColor && f.streamlineSpeeds.size() == f.streamlineSegments.size();
+    for (size_t i = 0; i < f.streamlineSegments.size(); ++i) {
+      const color::Rgb c = bySpeed ? speedColor(f, f.streamlineSpeeds[i]) : color::Rgb{1.0f, 1.0f, 1.0f};
+      colors.emplace_back(c.r, c.g, c.b, bySpeed ? 0.9f : 0.8f);
+    }
+  }
+  std::vector<glm::vec2> unused;
+  if (particles) particleSegments(f, unused, colors);
+  return colors;
+}
+
 void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
   const ViewSettings& vs = settingsOf(lab, side);
   const FieldFrame& f = frameOf(lab, side);
   const ColormapSettings cm = shownColormap(vs, f);
   Field2DView& view = lab.views(side).field2d();
-  // One-pixel streamlines as GL lines in the view's picture (wider ones: the overlay).
-  const bool thin = vs.vectors.streamlines && vs.vectors.lineWidth <= 1.0f;
-  std::vector<glm::vec4> colors;  // per point: the speed's colour, else one white
-  if (thin && vs.vectors.speedColor && f.streamlineSpeeds.size() == f.streamlineSegments.size())
-    for (const float v : f.streamlineSpeeds) {
-      const color::Rgb c = speedColor(f, v);
-      colors.emplace_back(c.r, c.g, c.b, 0.9f);
-    }
-  view.setLines(thin ? f.streamlineSegments : std::vector<glm::vec2>{}, glm::vec4(1.0f, 1.0f, 1.0f, 0.8f),
-                std::move(colors));
+  view.setLines(thinLines(vs.vectors, f), glm::vec4(1.0f, 1.0f, 1.0f, 0.8f), thinLineColors(vs.vectors, f));
   view.render(f.shown, cm, f.table, w, h, licShadingOf(vs, f));
 }
 
