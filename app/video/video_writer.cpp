@@ -141,6 +141,9 @@ void VideoWriter::Impl::open(int fps) {
   if (fmt->oformat->flags & AVFMT_GLOBALHEADER) ctx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   if (ext == ".mp4") {  // ultrafast: the lab keeps its frame rate on two cores; crf 18 keeps figures clean
     av_opt_set(ctx->priv_data, "preset", "ultrafast", 0);
+    // zerolatency: no lookahead and no B-frames, so each frame is encoded as it comes (about 1 ms less a frame
+    // beside the lab on two cores; the file is somewhat larger).
+    av_opt_set(ctx->priv_data, "tune", "zerolatency", 0);
     av_opt_set(ctx->priv_data, "crf", "18", 0);
   } else {
     av_opt_set(ctx->priv_data, "deadline", "realtime", 0);
