@@ -19,30 +19,22 @@ LicShading licShadingOf(const ViewSettings& vs, const FieldFrame& f) {
   return {&f.lic, vs.vectors.licStrength, f.licMean, licScale(vs.vectors, f)};
 }
 
-// One-pixel streamlines and particle trails, drawn as GL lines in the 2D view's picture (wider ones: the overlay).
-std::vector<glm::vec2> thinLines(const VectorSettings& s, const FieldFrame& f) {
-  if (s.lineWidth > 1.0f) return {};
-  std::vector<glm::vec2> segs = s.streamlines ? f.streamlineSegments : std::vector<glm::vec2>{};
-  std::vector<glm::vec4> unused;
-  if (s.particles != vector::ParticleMode::Off) particleSegments(f, segs, unused);
-  return segs;
-}
-
-// Their colours, point by point: the speed's (or white) for the streamlines, the trails fading to their oldest point.
-std::vector<glm::vec4> thinLineColors(const VectorSettings& s, const FieldFrame& f) {
+// One-pixel streamlines and particle trails, drawn as GL lines in the 2D view's picture (wider ones: the overlay),
+// with their colours point by point where they are not all one white: the speed's for the streamlines, the trails
+// fading to their oldest point.
+void thinLines(const VectorSettings& s, const FieldFrame& f, std::vector<glm::vec2>& segs,
+               std::vector<glm::vec4>& colors) {
+  if (s.lineWidth > 1.0f) return;
   const bool particles = s.particles != vector::ParticleMode::Off;
-  if (s.lineWidth > 1.0f || (!particles && !s.speedColor)) return {};  // one white for all
-  std::vector<glm::vec4> colors;
-  if (s.streamlines) {
-    const bool bySpeed = s.speedColor && f.streamlineSpeeds.size() == f.streamlineSegments.size();
-    for (size_t i = 0; i < f.streamlineSegments.size(); ++i) {
+  if (s.streamlines) segs = f.streamlineSegments;
+  if (particles || s.speedColor) {
+    const bool bySpeed = s.speedColor && f.streamlineSpeeds.size() == segs.size();
+    for (size_t i = 0; i < segs.size(); ++i) {
       const color::Rgb c = bySpeed ? speedColor(f, f.streamlineSpeeds[i]) : color::Rgb{1.0f, 1.0f, 1.0f};
       colors.emplace_back(c.r, c.g, c.b, bySpeed ? 0.9f : 0.8f);
     }
   }
-  std::vector<glm::vec2> unused;
-  if (particles) particleSegments(f, unused, colors);
-  return colors;
+  if (particles) particleSegments(f, segs, colors);
 }
 
 void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
@@ -50,7 +42,10 @@ void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
   const FieldFrame& f = frameOf(lab, side);
   const ColormapSettings cm = shownColormap(vs, f);
   Field2DView& view = lab.views(side).field2d();
-  view.setLines(thinLines(vs.vectors, f), glm::vec4(1.0f, 1.0f, 1.0f, 0.8f), thinLineColors(vs.vectors, f));
+  std::vector<glm::vec2> segs;
+  std::vector<glm::vec4> colors;
+  thinLines(vs.vectors, f, segs, colors);
+  view.setLines(std::move(segs), glm::vec4(1.0f, 1.0f, 1.0f, 0.8f), std::move(colors));
   view.render(f.shown, cm, f.table, w, h, licShadingOf(vs, f));
 }
 

@@ -100,6 +100,16 @@ io::Image decodeImage(const std::string& path) {
   stbi_image_free(px);
   return img;
 }
+
+// RGBA rows (row 0 at the top) in GL's order, row 0 at the bottom: with vflip the last row goes first, so the picture
+// appears upright as on shadertoy.com.
+std::vector<uint8_t> rowsForGl(const std::vector<uint8_t>& rgba, int w, int h, bool vflip) {
+  std::vector<uint8_t> out(rgba.size());
+  const size_t row = static_cast<size_t>(w) * 4;
+  for (int y = 0; y < h; ++y)
+    std::copy_n(&rgba[static_cast<size_t>(vflip ? h - 1 - y : y) * row], row, &out[static_cast<size_t>(y) * row]);
+  return out;
+}
 }  // namespace
 
 const audio::Sound* ShadertoyView::soundOf(const std::string& path) {
@@ -126,12 +136,7 @@ gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
   if (imageErrors_.count(key)) return nullptr;
   try {
     const auto img = decodeImage(c.file);
-    std::vector<uint8_t> rgba(static_cast<size_t>(img.width) * img.height * 4);
-    const size_t row = static_cast<size_t>(img.width) * 4;
-    // GL's row 0 is the bottom: with vflip the picture's last row goes first (it appears upright).
-    for (int y = 0; y < img.height; ++y)
-      std::copy_n(&img.rgba[static_cast<size_t>(c.vflip ? img.height - 1 - y : y) * row], row,
-                  &rgba[static_cast<size_t>(y) * row]);
+    const std::vector<uint8_t> rgba = rowsForGl(img.rgba, img.width, img.height, c.vflip);
     auto tex = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
     tex->upload(img.width, img.height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     return (images_[key] = std::move(tex)).get();
@@ -147,12 +152,8 @@ GLuint ShadertoyView::videoTexture(const ChannelSettings& c, glm::vec3& size) {
   auto& reader = videos_[c.file];
   try {
     if (!reader) reader = std::make_unique<video::VideoReader>(c.file);
-    const auto& rgba = reader->frameAt(frameTime_);
     const int w = reader->width(), h = reader->height();
-    const size_t row = static_cast<size_t>(w) * 4;
-    std::vector<uint8_t> px(rgba.size());
-    for (int y = 0; y < h; ++y)  // GL's row 0 is the bottom: vflip puts the picture upright, as for images
-      std::copy_n(&rgba[static_cast<size_t>(c.vflip ? h - 1 - y : y) * row], row, &px[static_cast<size_t>(y) * row]);
+    const std::vector<uint8_t> px = rowsForGl(reader->frameAt(frameTime_), w, h, c.vflip);
     auto& tex = videoTextures_[c.file];
     if (!tex) tex = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
     tex->upload(w, h, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
