@@ -118,7 +118,6 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fie
     f.streamlines = vector::traceStreamlines(f.velocity, seedsOf(s, f.velocity), o);
   }
   f.streamlineSegments = vector::wrappedSegments(f.streamlines, f.velocity.width, f.velocity.height, 0.02f);
-  f.streamlineSpeeds.clear();
   if (s.speedColor || s.speedWidth)
     for (const glm::vec2 p : f.streamlineSegments)
       f.streamlineSpeeds.push_back(glm::length(vector::sampleBilinear(f.velocity, p, true)));
