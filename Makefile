@@ -88,6 +88,7 @@ bench-compare: build
 	tests/bench/streamlines_vs_vtk.py $(BUILD)/bin/vislab
 	tests/bench/lic_vs_numpy.py $(BUILD)/bin/vislab
 	tests/bench/reload_latency.py $(BUILD)/bin/vislab
+	xvfb-run -a tests/bench/large_volume_vs_vtk.py $(BUILD)/bin/vislab
 
 test-asan: deps asan-suite
 

@@ -36,7 +36,8 @@ struct VolumeArgs {
 };
 void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args);
 // Reads the volume with those options; the reader's warnings go to stderr as "warning: <file>: <what>".
-volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args);
+// `progress` (optional) follows the read and carries the memory check's helpers (io::LoadProgress).
+volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args, io::LoadProgress* progress = nullptr);
 // "X,Y,Z" as three finite numbers; errors name the option.
 glm::dvec3 parseTriple(const std::string& text, const std::string& option);
 

@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/field_options.h"
 #include "cli/hidden_context.h"
+#include "cli/progress_line.h"
 #include "gl/gl.h"
 #include "raycaster_fields.h"
 #include "state.h"
@@ -23,9 +24,11 @@
 #include "vislab/render/march_plan.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/render/scene_memory.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/render/view_annotations.h"
 #include "vislab/util/error.h"
+#include "vislab/util/memory.h"
 #include "vislab/volume/dilated_max.h"
 
 namespace vislab::cli {
@@ -84,21 +87,23 @@ struct SceneData {
   render::Scene scene;
 };
 
-// The gradients (shading, the 2D TF, illustration, the GPU), the 2D TF's third axis and the occlusion grid.
-void addDerived(const render::RenderSettings& s, bool gpu, int repeat, SceneData& d) {
+// The gradients, the 2D TF's third axis and the occlusion grid, where `needs` asks for them.
+void addDerived(const render::RenderSettings& s, const render::SceneNeeds& needs, int repeat, SceneData& d,
+                ProgressLine& line) {
   render::Scene& sc = d.scene;
   const auto& v = d.volume;
-  const bool read =
-      s.shading != render::Shading::None || s.mode == render::Mode::Tf2d || gpu || s.boundaryK > 0 || s.silhouetteK > 0;
-  if (read || s.aoStrength > 0.0f) d.gradients = volume::computeGradients(v, s.gradientScheme);  // AO: hemispheres
-  if (read) sc.gradients = &d.gradients;
-  const bool third = std::any_of(sc.tf2d.widgets.begin(), sc.tf2d.widgets.end(),
-                                 [](const tf::Widget2D& x) { return x.secondLo > -1.0f || x.secondHi < 1.0f; });
-  if (s.mode == render::Mode::Tf2d && third) {
+  if (needs.gradients) {
+    line.step("gradients");
+    d.gradients = volume::computeGradients(v, s.gradientScheme);
+  }
+  if (needs.gradientsSampled) sc.gradients = &d.gradients;
+  if (needs.secondDerivative) {
+    line.step("second derivative");
     d.second = volume::computeSecondDerivative(d.gradients, d.volume.geometry);
     sc.second = &d.second;
   }
-  if (s.aoStrength <= 0.0f) return;
+  if (!needs.occlusionOpacity) return;
+  line.step("ambient occlusion");
   const auto t0 = std::chrono::steady_clock::now();
   const auto opacity = render::occlusionOpacity(s, v, sc.tf, sc.tf2d, &d.gradients, sc.second);
   d.occlusion =
@@ -109,32 +114,59 @@ void addDerived(const render::RenderSettings& s, bool gpu, int repeat, SceneData
   sc.occlusion = &d.occlusion;
 }
 
-// Reads the volume and builds what the settings need: TFs, gradients, occlusion, bricks, the skip bound (both
-// back ends) and on the CPU its compact copies.
-void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d) {
-  d.volume = readVolumeWith(rs.volume, o.read);
+// The 16-bit copies of the CPU packets (optional speed-ups): built where exact and where they fit beside the rest.
+void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_t available, SceneData& d,
+                      ProgressLine& line) {
+  render::Scene& sc = d.scene;
+  if (d.gradients.empty()) needs.compactGradients = false;
+  if (!needs.compact) return;
+  if (render::totalBytes(render::memoryEstimate(d.volume.dims, needs)) > available) {
+    std::fprintf(stderr, "note: %s: the 16-bit copies are left out (they would not fit in %s): slower rendering\n",
+                 path.c_str(), util::formatBytes(available).c_str());
+    return;
+  }
+  line.step("16-bit copies");
+  d.compact = volume::compactVolume(d.volume, d.bound);
+  if (!d.compact.empty()) sc.compact = &d.compact;
+  if (needs.compactGradients) d.compactGradients = volume::compactGradients(d.gradients);
+  if (!d.compactGradients.empty()) sc.compactGradients = &d.compactGradients;
+}
+
+// Reads the volume and builds what the settings need (render::sceneNeeds): TFs, gradients, occlusion, bricks, the
+// skip bound (both back ends) and on the CPU its compact copies. Refuses a volume whose voxels and helpers would not
+// fit in memory before allocating it; shows a progress line on a terminal.
+void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d,
+                io::LoadProgress& progress, ProgressLine& line) {
+  render::Scene& sc = d.scene;
+  sc.tf2d = !o.tf2d.empty() ? tf::readTf2dFile(o.tf2d) : tf::TransferFunction2D{rs.tf2dWidgets};
+  const bool third = std::any_of(sc.tf2d.widgets.begin(), sc.tf2d.widgets.end(),
+                                 [](const tf::Widget2D& x) { return x.secondLo > -1.0f || x.secondHi < 1.0f; });
+  const render::SceneNeeds needs = render::sceneNeeds(s, rs.gpu, third);
+  progress.available = util::availableMemory();
+  progress.helperBytes = [&](glm::ivec3 dims) {
+    return render::helperBytes(dims, render::withoutCompactCopies(needs));
+  };
+  d.volume = readVolumeWith(rs.volume, o.read, &progress);
   const auto& v = d.volume;
   if (v.empty()) throw Error(rs.volume, "the volume is empty");
   if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
   const tf::TransferFunction1D tf1 = !o.tf.empty()          ? tf::readTfFile(o.tf)
                                      : !rs.tfPoints.empty() ? tf::TransferFunction1D(rs.tfPoints)
                                                             : tf::TransferFunction1D::courseDefault(v.maxValue);
-  render::Scene& sc = d.scene;
   sc.volume = &v;
   sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
-  sc.tf2d = !o.tf2d.empty() ? tf::readTf2dFile(o.tf2d) : tf::TransferFunction2D{rs.tf2dWidgets};
-  addDerived(s, rs.gpu, o.repeat, d);
+  addDerived(s, needs, o.repeat, d, line);
+  line.step("bricks");
   d.bricks = render::buildBricks(v);
   render::classifyBricks(d.bricks, sc.tf);
   sc.bricks = &d.bricks;
-  if (render::usesBoundVolume(s.mode)) d.bound = volume::skipBound(v);
+  if (needs.skipBound) {
+    line.step("skip bound");
+    d.bound = volume::skipBound(v);
+  }
   if (rs.gpu || d.bound.empty()) return;
   sc.skipBound = &d.bound;
-  d.compact = volume::compactVolume(v, d.bound);
-  if (!d.compact.empty()) sc.compact = &d.compact;
-  if (s.shading == render::Shading::Phong && !d.gradients.empty())
-    d.compactGradients = volume::compactGradients(d.gradients);
-  if (!d.compactGradients.empty()) sc.compactGradients = &d.compactGradients;
+  addCompactCopies(rs.volume, needs, progress.available, d, line);
 }
 
 // --trace-pixel X,Y --trace-out F: the pixel, checked against the image and the file's extension.
@@ -218,7 +250,9 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   if (o.out.empty() && o.traceOut.empty()) throw Error("render", "--out IMG.png|IMG.npy is required");
   render::RenderSettings s = rs.render;
   SceneData d;
-  buildScene(o, rs, s, d);
+  io::LoadProgress progress;
+  ProgressLine line(rs.volume, progress);
+  buildScene(o, rs, s, d, progress, line);
   if (o.sampleDistance > 0.0) {  // world units into the step's smallest spacings
     s.step = static_cast<float>(o.sampleDistance / d.volume.geometry.minSpacing());
     if (!(s.step >= 0.01f && s.step <= 16.0f))
@@ -234,6 +268,7 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
       writeTrace(o.traceOut, traceCpu(d, s, cam, px, w, h));
   }
   if (o.out.empty() && !gpuTrace.on) return;
+  line.step("rendering");
   render::Image img;
   if (rs.gpu)
     img = renderOnGpu(d, s, cam, w, h, o.repeat, gpuTrace);

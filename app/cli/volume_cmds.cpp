@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/progress_line.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
@@ -31,12 +32,12 @@ void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args) {
                   "DICOM folder (default: the largest series; `vislab info FOLDER` lists them)");
 }
 
-volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args) {
+volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args, io::LoadProgress* progress) {
   io::ReadOptions o;
   o.array = args.array;
   if (!args.spacing.empty()) o.spacing = parseTriple(args.spacing, "--spacing");
   if (!args.origin.empty()) o.origin = parseTriple(args.origin, "--origin");
-  volume::Volume v = io::readVolume(path, nullptr, o);
+  volume::Volume v = io::readVolume(path, progress, o);
   for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
   return v;
 }
@@ -123,7 +124,11 @@ void addConvertCommand(CLI::App& app, Runner& run) {
   addVolumeReadOptions(sub, o->read);
   sub->callback([o, &run] {
     run = [o] {
-      const auto v = readVolumeWith(o->in, o->read);
+      io::LoadProgress progress;  // the memory check counts what writing holds beside the voxels
+      progress.helperBytes = [&](glm::ivec3 dims) { return io::writeBufferBytes(o->out, dims); };
+      ProgressLine line(o->in, progress);
+      const auto v = readVolumeWith(o->in, o->read, &progress);
+      line.step("writing");
       if (const std::string loss = io::geometryLoss(o->out, v.geometry); !loss.empty())
         std::fprintf(stderr, "warning: %s: %s\n", o->out.c_str(), loss.c_str());
       io::writeVolume(o->out, v);

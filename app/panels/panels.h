@@ -12,6 +12,7 @@
 #include "vislab/filters/image_metrics.h"
 #include "vislab/glsl/annotations.h"
 #include "vislab/render/ray_trace.h"
+#include "vislab/render/scene_memory.h"
 #include "widgets/preset_picker.h"
 
 namespace vislab::app {
@@ -63,7 +64,10 @@ struct VolumeInfo {
   const std::vector<double>* histogram = nullptr;  // 256 bins over [min, max]
   bool loading = false;
   float progress = 0.0f;
+  std::string loadStep;  // what the load does now
   std::string error;
+  std::vector<render::MemoryItem> memory;  // bytes of the voxels and of each helper, voxels first
+  uint64_t memoryAvailable = 0;            // what a new volume may use (util::availableMemory)
   float renderMs = 0.0f;
   glm::ivec2 renderSize{0};
   std::string command;    // the equivalent `vislab render ...`

@@ -10,6 +10,7 @@
 #include "vislab/io/volume_io.h"
 #include "vislab/render/camera_spec.h"
 #include "vislab/render/settings_fields.h"
+#include "vislab/util/memory.h"
 #include "vislab/volume/builtin.h"
 #include "widgets/field_widget.h"
 
@@ -107,6 +108,28 @@ void drawGeometry(const VolumeInfo& info) {
 }
 
 // Volume: file browser, built-ins, raw files; loading with progress and cancel; what is loaded.
+// The memory held by the volume and each helper, and what a new volume may use.
+void drawMemory(const VolumeInfo& info) {
+  const std::string total = util::formatBytes(render::totalBytes(info.memory));
+  if (!ImGui::TreeNode("memory", "memory: %s", total.c_str())) return;
+  if (ImGui::BeginTable("memory", 2, ImGuiTableFlags_SizingStretchProp)) {
+    for (const auto& m : info.memory) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted(m.name.c_str());
+      ImGui::TableSetColumnIndex(1);
+      ImGui::TextUnformatted(util::formatBytes(m.bytes).c_str());
+    }
+    ImGui::EndTable();
+  }
+  if (info.memoryAvailable > 0)
+    ImGui::TextDisabled("%s available for the next volume", util::formatBytes(info.memoryAvailable).c_str());
+  helpMarker(
+      "A volume whose voxels and helpers would not fit is refused before anything is allocated; the "
+      "previous volume stays. VISLAB_MEMORY_LIMIT=2G in the environment sets what is available.");
+  ImGui::TreePop();
+}
+
 void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw, VolumeRequests& req) {
   if (ImGui::Button("Open volume...")) ImGui::OpenPopup("Open volume");
   ImGui::SameLine();
@@ -128,7 +151,8 @@ void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& r
     ImGui::EndPopup();
   }
   if (info.loading) {
-    ImGui::ProgressBar(info.progress, ImVec2(-80, 0));
+    const std::string label = info.loadStep + " " + std::to_string(static_cast<int>(100 * info.progress)) + "%";
+    ImGui::ProgressBar(info.progress, ImVec2(-80, 0), label.c_str());
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) req.cancelLoad = true;
   }
@@ -146,6 +170,7 @@ void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& r
   ImGui::PopStyleColor();
   ImGui::Text("range [%g, %g]", info.minValue, info.maxValue);
   if (info.histogram && !info.histogram->empty()) drawValueHistogram(*info.histogram);
+  drawMemory(info);
 }
 // Looking along a world axis, named for anatomical volumes (RAS: +x points to the patient's right).
 void drawAxisViews(RaycasterSettings& s, const VolumeInfo& info, glm::ivec2 size) {

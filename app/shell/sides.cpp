@@ -7,6 +7,7 @@
 #include "shell/lab_shell.h"
 #include "shell/view_registry.h"
 #include "vislab/io/volume_io.h"
+#include "vislab/util/memory.h"
 
 namespace vislab::app {
 
@@ -134,7 +135,14 @@ void updateVolumeInfo(Lab& lab) {
   const auto st = volume.loadStatus();
   vi.loading = st.loading;
   vi.progress = st.progress;
+  vi.loadStep = st.step;
   vi.error = st.error;
+  vi.memory = volume.memoryInUse();
+  try {
+    vi.memoryAvailable = util::availableMemory();
+  } catch (const std::exception&) {  // a malformed VISLAB_MEMORY_LIMIT: the next load says so
+    vi.memoryAvailable = 0;
+  }
   const VolumeScene* sc = volume.scene();
   vi.loaded = sc != nullptr;
   if (sc) {

@@ -10,27 +10,59 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "raycaster_fields.h"
+#include "vislab/render/scene_memory.h"
 #include "vislab/util/error.h"
+#include "vislab/util/memory.h"
 
 namespace vislab::app {
 
 namespace {
+// The helpers a lab scene builds after its voxels are read, in order, as load steps (cancel is checked between).
+void buildHelpers(VolumeScene& s, io::LoadProgress& p, bool compactCopies) {
+  const std::pair<const char*, std::function<void()>> steps[] = {
+      {"gradients", [&] { s.gradients = volume::computeGradients(s.volume); }},
+      {"bricks", [&] { s.bricks = render::buildBricks(s.volume); }},
+      {"histograms",
+       [&] {
+         s.histogram = volume::histogram1D(s.volume, 256);
+         s.histogram2d = volume::histogram2D(s.volume, s.gradients, 256, 128);
+       }},
+      {"second derivative",
+       [&] {
+         s.second = volume::computeSecondDerivative(s.gradients, s.volume.geometry);
+         s.histogramSecond = volume::histogramValueSecond(s.volume, s.second, 256, 128);
+       }},
+      {"skip bound", [&] { s.skipBound = volume::skipBound(s.volume); }},
+      {"16-bit copies",
+       [&] {
+         if (!compactCopies) return;
+         s.compact = volume::compactVolume(s.volume, s.skipBound);
+         s.compactGradients = volume::compactGradients(s.gradients);
+       }},
+  };
+  const float n = static_cast<float>(std::size(steps));
+  for (size_t i = 0; i < std::size(steps); ++i) {
+    if (p.cancel) throw Error(s.path, "cancelled");
+    p.step = steps[i].first;
+    p.fraction = static_cast<float>(i) / n;
+    steps[i].second();
+  }
+}
+
 std::shared_ptr<VolumeScene> loadScene(const std::string& path,
                                        const std::function<volume::Volume(io::LoadProgress*)>& read,
                                        std::shared_ptr<io::LoadProgress> p) {
   auto s = std::make_shared<VolumeScene>();
   s->path = path;
+  const render::SceneNeeds needs = render::allSceneNeeds();
+  p->available = util::availableMemory();  // refused before the voxels are allocated when the rest will not fit
+  p->helperBytes = [needs](glm::ivec3 d) { return render::helperBytes(d, render::withoutCompactCopies(needs)); };
   s->volume = read(p.get());
   if (s->volume.empty()) throw Error(path, "the volume is empty");
-  s->gradients = volume::computeGradients(s->volume);
-  s->bricks = render::buildBricks(s->volume);
-  s->histogram = volume::histogram1D(s->volume, 256);
-  s->histogram2d = volume::histogram2D(s->volume, s->gradients, 256, 128);
-  s->second = volume::computeSecondDerivative(s->gradients, s->volume.geometry);
-  s->histogramSecond = volume::histogramValueSecond(s->volume, s->second, 256, 128);
-  s->skipBound = volume::skipBound(s->volume);
-  s->compact = volume::compactVolume(s->volume, s->skipBound);
-  s->compactGradients = volume::compactGradients(s->gradients);
+  // The 16-bit copies only speed the CPU packets up: left out where they would not fit.
+  const bool room = render::totalBytes(render::memoryEstimate(s->volume.dims, needs)) <= p->available;
+  if (!room) s->volume.warnings.push_back("the 16-bit copies are left out (no room in memory): slower CPU renders");
+  buildHelpers(*s, *p, room);
   return s;
 }
 
@@ -160,6 +192,30 @@ OcclusionStatus VolumeView::occlusionStatus() const {
   return st;
 }
 
+namespace {
+template <typename V>
+uint64_t bytesOf(const V& v) {
+  return static_cast<uint64_t>(v.capacity()) * sizeof(typename V::value_type);
+}
+}  // namespace
+
+std::vector<render::MemoryItem> VolumeView::memoryInUse() const {
+  if (!scene_) return {};
+  const VolumeScene& s = *scene_;
+  std::vector<render::MemoryItem> items{
+      {"voxels", bytesOf(s.volume.data)},
+      {"bricks", bytesOf(s.bricks.minV) + bytesOf(s.bricks.maxV) + bytesOf(s.bricks.empty)},
+      {"gradients", bytesOf(s.gradients.data)},
+      {"second derivative", bytesOf(s.second.data)},
+      {"skip bound", bytesOf(s.skipBound.data)},
+      {"compact voxels and bound", bytesOf(s.compact.value) + bytesOf(s.compact.bound)},
+      {"compact gradients", bytesOf(s.compactGradients.twice)},
+      {"histograms", bytesOf(s.histogram.counts) + bytesOf(s.histogram2d.counts) + bytesOf(s.histogramSecond.counts)},
+      {"occlusion grid", occlusion_ ? bytesOf(occlusion_->data) : 0}};
+  std::erase_if(items, [](const render::MemoryItem& m) { return m.bytes == 0; });
+  return items;
+}
+
 void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
   if (occlusionJob_.valid() &&
       (blocking_ || occlusionJob_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
@@ -232,6 +288,7 @@ VolumeLoadStatus VolumeView::loadStatus() const {
   VolumeLoadStatus s;
   s.loading = loading_.valid();
   s.progress = progress_ ? progress_->fraction.load() : 0.0f;
+  s.step = progress_ ? progress_->step.load() : "";
   s.error = error_;
   s.loaded = scene_ ? scene_->path : "";
   return s;

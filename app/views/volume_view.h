@@ -14,6 +14,7 @@
 #include "vislab/io/volume_io.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/render/scene_memory.h"
 #include "vislab/volume/histogram.h"
 
 namespace vislab::app {
@@ -45,6 +46,7 @@ struct OcclusionStatus {
 struct VolumeLoadStatus {
   bool loading = false;   // a load is running
   float progress = 0.0f;  // 0..1
+  std::string step;       // what the load does now ("reading", "gradients", ...)
   std::string error;      // last failure (the previous volume stays loaded)
   std::string loaded;     // path of the volume shown
 };
@@ -111,6 +113,9 @@ class VolumeView : public LabView {
   // The value x second-derivative histogram (log) as a texture: the third projection.
   GLuint histogramSecondTexture() const { return hist2dSecond_ ? hist2dSecond_->id() : 0; }
   OcclusionStatus occlusionStatus() const;
+  // The bytes held now by the volume's voxels and by each helper (the arrays' sizes), voxels first; empty
+  // without a volume.
+  std::vector<render::MemoryItem> memoryInUse() const;
 
  private:
   struct Job {

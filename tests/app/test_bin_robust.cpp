@@ -1,6 +1,8 @@
 // Bad input everywhere has one shape: `error: <what>: <why>` and exit 1; never a signal, never a hang.
 #include <doctest/doctest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 
@@ -85,4 +87,44 @@ TEST_CASE("2D-field subcommands, TF files and sessions with bad files") {
   expectError("render builtin:shepp-logan:16 --backend quantum --out " + tmp("robust.png"));
   // An unwritable output path.
   expectError("render builtin:shepp-logan:16 --size 8x8 --out /nonexistent/dir/x.png");
+}
+
+TEST_CASE("a volume that would not fit in memory is refused before it is read: render, convert, info") {
+  // A 1024^3 uint16 scan as a detached NRRD header and a sparse 2 GiB data file (no disk used, nothing read).
+  const std::string raw = tmp("huge.raw"), header = tmp("huge.nhdr");
+  std::ofstream(raw, std::ios::binary).close();
+  std::filesystem::resize_file(raw, 2ull << 30);
+  writeBytes(header,
+             "NRRD0004\ntype: ushort\ndimension: 3\nsizes: 1024 1024 1024\nspacings: 1 1 1\n"
+             "encoding: raw\nendian: little\ndata file: huge.raw\n\n");
+  ::setenv("VISLAB_MEMORY_LIMIT", "2G", 1);
+  // Hand-worked needs for 2^30 voxels: float voxels 4 GiB; shading adds gradients (12 GiB) and the skip bound
+  // (4 GiB), plus 128^3 bricks of 9 bytes (18 MiB): 20.0 GiB. MIP: voxels and bound, 8.0 GiB. Converting to .nrrd
+  // holds the file's float image too: 8.0 GiB; .npy is written as it goes: 4.0 GiB.
+  const std::pair<std::string, std::string> cases[] = {
+      {"render " + header + " --shading phong --out " + tmp("huge.png"), "needs 20.0 GiB, 2.0 GiB available"},
+      {"render " + header + " --mode mip --out " + tmp("huge.png"), "needs 8.0 GiB, 2.0 GiB available"},
+      {"convert " + header + " " + tmp("huge_out.nrrd"), "needs 8.0 GiB, 2.0 GiB available"},
+      {"convert " + header + " " + tmp("huge_out.npy"), "needs 4.0 GiB, 2.0 GiB available"},
+      {"info " + header, "needs 4.0 GiB, 2.0 GiB available"}};
+  for (const auto& [args, message] : cases) {
+    const auto r = runVislab(args);
+    INFO(args << "\n" << r.output);
+    CHECK(r.code == 1);
+    CHECK(r.output.find("error: " + header + ": " + message) != std::string::npos);
+  }
+  ::setenv("VISLAB_MEMORY_LIMIT", "2x", 1);
+  const auto bad = runVislab("info builtin:ct-phantom");
+  CHECK(bad.code == 1);
+  CHECK(bad.output.find("error: VISLAB_MEMORY_LIMIT=2x: expected a size such as 2G") != std::string::npos);
+  // Within the limit the same commands run; VISLAB_PROGRESS=1 logs the progress line's steps.
+  ::setenv("VISLAB_MEMORY_LIMIT", "2G", 1);
+  ::setenv("VISLAB_PROGRESS", "1", 1);
+  const auto ok = runVislab("render builtin:ct-phantom:64 --shading phong --size 64x64 --out " + tmp("small.png"));
+  ::unsetenv("VISLAB_PROGRESS");
+  ::unsetenv("VISLAB_MEMORY_LIMIT");
+  INFO(ok.output);
+  CHECK(ok.code == 0);
+  CHECK(ok.output.find("progress: builtin:ct-phantom:64: ") != std::string::npos);
+  std::filesystem::remove(raw);
 }

@@ -408,6 +408,36 @@ TEST_CASE("volume view: the drag scale keeps the render within its budget") {
   CHECK(VolumeView::dragScale(0.3f, 0.1f, 1e-5f, 1000, 500, 20.0f) == 0.1f);
 }
 
+TEST_CASE("volume view: a volume that would not fit is refused with a message, and the previous one stays") {
+  using vislab::app::VolumeView;
+  REQUIRE(context().w != nullptr);  // the histograms become textures
+  ::setenv("VISLAB_MEMORY_LIMIT", "40M", 1);
+  {
+    VolumeView view(VISLAB_SOURCE_DIR, nullptr);
+    view.setBlocking(true);
+    view.requestLoad("builtin:ct-phantom:64");  // 64 x 64 x 48 with every helper: about 7 MiB
+    view.poll();
+    REQUIRE(view.scene() != nullptr);
+    CHECK(view.loadStatus().error.empty());
+    // The Raycaster panel's figures: each helper as its arrays hold it (voxels 64 * 64 * 48 * 4 bytes).
+    const auto items = view.memoryInUse();
+    REQUIRE(!items.empty());
+    CHECK(items.front().name == "voxels");
+    CHECK(items.front().bytes == 64u * 64 * 48 * 4);
+    // builtin:ct-phantom:128 counts as at most 128^3 voxels: voxels, gradients, second derivative and skip bound
+    // take 8 + 24 + 8 + 8 MiB; 16^3 bricks of 9 bytes and the histograms' (256 + 2 * 256 * 128) doubles bring it
+    // to 50894848 bytes, 48.5 MiB.
+    view.requestLoad("builtin:ct-phantom:128");
+    view.poll();
+    CHECK(view.loadStatus().error ==
+          "error: builtin:ct-phantom:128: needs 48.5 MiB, 40.0 MiB available (VISLAB_MEMORY_LIMIT or the system's "
+          "free memory)");
+    REQUIRE(view.scene() != nullptr);
+    CHECK(view.scene()->path == "builtin:ct-phantom:64");
+  }
+  ::unsetenv("VISLAB_MEMORY_LIMIT");
+}
+
 TEST_CASE("every GPU row of the render table is a uniform of the ray caster's shaders, by its name") {
   namespace fs = std::filesystem;
   std::string text;

@@ -172,6 +172,7 @@ volume::Volume readDicom(const std::string& path, const std::string& seriesUid, 
   v.dims = {static_cast<int>(img.GetColumns()), static_cast<int>(img.GetRows()), static_cast<int>(slices.size())};
   const size_t perSlice = static_cast<size_t>(v.dims.x) * v.dims.y;
   detail::checkedVoxelCount(v.dims, path);
+  detail::requireVoxelMemory(v.dims, 0, p, path);
   v.type = voxelTypeName(dicomType(img.GetPixelFormat(), slices[0].file));
   v.data.resize(perSlice * slices.size());
   for (size_t i = 0; i < slices.size(); ++i) {

@@ -116,6 +116,7 @@ volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p
   }
   if (compressed) {
     if (offset > src.size()) throw Error(path, "truncated file");
+    detail::requireVoxelMemory(v.dims, count * voxelTypeSize(t), p, path);  // the inflated payload too
     const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, count * voxelTypeSize(t), path);
     decodeAt(raw, 0, count, t, big, v, p, path);
   } else {

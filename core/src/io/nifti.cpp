@@ -149,6 +149,7 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
   // A plain .nii must be large enough before anything is allocated (a .gz is checked while reading).
   if (detail::extensionOf(path) == ".nii" && std::filesystem::file_size(path, ec) < 348 + skip + bytes)
     throw Error(path, "truncated data: the header promises " + std::to_string(bytes) + " bytes of voxels");
+  detail::requireVoxelMemory(v.dims, bytes, p, path);  // the payload is read into a buffer, then converted
   std::vector<uint8_t> skipBuf(skip);
   if (skip && gzread(f.get(), skipBuf.data(), static_cast<unsigned>(skip)) != static_cast<int>(skip))
     throw Error(path, "truncated file");

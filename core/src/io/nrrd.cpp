@@ -162,6 +162,7 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
     decodeAt(src, offset, count, t, big, v, p, path);
   } else if (enc == "gzip" || enc == "gz") {
     if (offset > src.size()) throw Error(path, "truncated file");
+    detail::requireVoxelMemory(v.dims, count * voxelTypeSize(t), p, path);  // the inflated payload too
     const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, count * voxelTypeSize(t), path);
     decodeAt(raw, 0, count, t, big, v, p, path);
   } else {

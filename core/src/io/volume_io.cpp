@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -65,6 +66,7 @@ void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool big
     throw Error(name, "truncated data: the header promises " + std::to_string(need) +
                           " bytes of voxels, the file has " +
                           std::to_string(offset > bytes.size() ? 0 : bytes.size() - offset));
+  detail::requireVoxelMemory(v.dims, 0, p, name);
   v.data.resize(count);
   // Large volumes: ask for transparent huge pages, so filling the buffer takes 512x fewer page faults.
   if (count * sizeof(float) >= (8u << 20)) {
@@ -129,6 +131,7 @@ volume::Volume fromNpy(const std::string& path) {
   volume::Volume v;
   v.dims = {static_cast<int>(a.shape[2]), static_cast<int>(a.shape[1]), static_cast<int>(a.shape[0])};
   detail::checkedVoxelCount(v.dims, path);
+  detail::requireVoxelMemory(v.dims, 0, nullptr, path);
   v.data.assign(a.data.begin(), a.data.end());
   const std::string d = a.dtype.substr(1);
   v.type = d == "f4"   ? "float32"
@@ -184,8 +187,9 @@ volume::Volume readByExtension(const std::string& path, LoadProgress* progress, 
   if (path.rfind("builtin:", 0) == 0) {
     // builtin:NAME or builtin:NAME:SIZE (voxels along the longest axis, default 64).
     const auto colon = path.find(':', 8);
-    if (colon == std::string::npos) return volume::makeBuiltin(path, 64);
-    return volume::makeBuiltin(path.substr(0, colon), formats::parseInt(path.substr(colon + 1), path, "size"));
+    const int size = colon == std::string::npos ? 64 : formats::parseInt(path.substr(colon + 1), path, "size");
+    detail::requireVoxelMemory(glm::ivec3(std::clamp(size, 8, 512)), 0, progress, path);  // at most a cube
+    return volume::makeBuiltin(colon == std::string::npos ? path : path.substr(0, colon), size);
   }
   const std::string ext = detail::extensionOf(path);
   volume::Volume v;
@@ -230,6 +234,12 @@ volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type,
   const formats::MappedFile file(path);
   formats::decodeAt(file.view(), headerBytes, count, type, bigEndian, v, progress, path);
   return v;
+}
+
+uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims) {
+  const std::string ext = detail::extensionOf(path);
+  const uint64_t image = static_cast<uint64_t>(dims.x) * dims.y * dims.z * sizeof(float);
+  return ext == ".npy" ? 0 : ext == ".nii.gz" ? 2 * image : image;
 }
 
 void writeVolume(const std::string& path, const volume::Volume& v) {

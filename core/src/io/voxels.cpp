@@ -8,6 +8,7 @@
 
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
+#include "vislab/util/memory.h"
 
 namespace vislab::io {
 
@@ -49,6 +50,13 @@ size_t checkedVoxelCount(glm::ivec3 d, const std::string& name) {
   const unsigned long long n = 1ull * d.x * d.y * d.z;  // each < 2^31: no overflow in 64 bits
   if (n > (1ull << 31)) throw Error(name, "more than 2^31 voxels (" + std::to_string(n) + ")");
   return static_cast<size_t>(n);
+}
+
+void requireVoxelMemory(glm::ivec3 dims, uint64_t transientBytes, const LoadProgress* p, const std::string& name) {
+  const uint64_t voxels = static_cast<uint64_t>(dims.x) * dims.y * dims.z * sizeof(float);
+  const uint64_t helpers = p && p->helperBytes ? p->helperBytes(dims) : 0;
+  util::requireMemory(name, voxels + transientBytes + helpers,
+                      p && p->available > 0 ? p->available : util::availableMemory());
 }
 
 namespace {

@@ -94,6 +94,7 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
     const size_t open = rest.find('>', at) + 1, close = rest.find("</DataArray>", open);
     if (close == std::string::npos) throw Error(name, "unterminated ascii <DataArray>");
     std::istringstream in(rest.substr(open, close - open));
+    detail::requireVoxelMemory(v.dims, 0, p, name);
     v.data.resize(count);
     for (size_t i = 0; i < count; ++i)
       if (!(in >> v.data[i])) throw Error(name, "ascii data has fewer than " + std::to_string(count) + " values");
@@ -169,7 +170,9 @@ volume::Volume readPvti(ByteView bytes, const std::string& path, LoadProgress* p
   for (int i = 0; i < 6; ++i) e[i] = parseInt(ext[i], path, "WholeExtent");
   volume::Volume v;
   v.dims = {e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1};
-  v.data.resize(detail::checkedVoxelCount(v.dims, path));
+  const size_t count = detail::checkedVoxelCount(v.dims, path);
+  detail::requireVoxelMemory(v.dims, 0, p, path);
+  v.data.resize(count);
   v.geometry = vtiGeometry(image, e, path);
   const auto slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);

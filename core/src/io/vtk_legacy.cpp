@@ -138,6 +138,7 @@ void readVoxels(Cursor& c, const Header& h, ByteView bytes, size_t count, VoxelT
     decodeAt(bytes, at, count, t, true, v, p, name);
     return;
   }
+  detail::requireVoxelMemory(v.dims, 0, p, name);
   v.data.resize(count);
   for (size_t i = 0; i < count; ++i) {
     if (p && (i & 0xfffff) == 0) {
@@ -183,6 +184,7 @@ void resampleRectilinear(volume::Volume& v, const std::vector<double> (&coords)[
     glm::ivec3 dims = v.dims;
     dims[a] = n;
     detail::checkedVoxelCount(dims, name);
+    detail::requireVoxelMemory(dims, v.voxelCount() * sizeof(float), nullptr, name);  // beside the read grid
     volume::Volume out;
     out.dims = dims;
     out.data.resize(out.voxelCount());

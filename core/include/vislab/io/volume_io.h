@@ -1,5 +1,7 @@
 #pragma once
 #include <atomic>
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -8,10 +10,15 @@
 
 namespace vislab::io {
 
-// Shared between a loading thread and the GUI: how far the read is, and a request to stop.
+// Shared between a loading thread and its caller: how far the read is, a request to stop, and what the memory
+// check before the voxels are allocated counts besides them.
 struct LoadProgress {
-  std::atomic<float> fraction{0.0f};  // 0..1
-  std::atomic<bool> cancel{false};    // set by the GUI; the reader then throws vislab::Error("...", "cancelled")
+  std::atomic<float> fraction{0.0f};         // 0..1
+  std::atomic<bool> cancel{false};           // set by the GUI; the reader then throws vislab::Error("...", "cancelled")
+  std::atomic<const char*> step{"reading"};  // what runs now, for a progress line ("reading", "gradients", ...)
+  uint64_t available = 0;  // bytes the volume may use; 0: util::availableMemory() when the reader asks
+  // The bytes the caller will allocate beside the float voxels for a volume of these dims (its helpers).
+  std::function<uint64_t(glm::ivec3)> helperBytes;
 };
 
 // Voxel types of the file formats.
@@ -42,6 +49,9 @@ volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type,
 // Writes a volume by extension (same list; .fld stores byte or short when the values allow it, the
 // others float32). Written through a temporary file and rename.
 void writeVolume(const std::string& path, const volume::Volume& v);
+// The bytes writeVolume holds in memory beside a dims volume while it writes `path`: the file's image (float32
+// voxels), and its compressed copy for .nii.gz; none for .npy, which is written as it goes.
+uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims);
 
 // A ParaView parallel image: `pieces` slabs along z, each its own .vti next to the .pvti (<stem>_<k>.vti), which
 // ParaView's readers spread over MPI ranks. Neighbouring slabs share one plane of points (as VTK's pieces do), so
@@ -55,6 +65,10 @@ std::vector<glm::ivec2> pieceExtents(int dimZ, int pieces);
 namespace detail {
 // dims.x * dims.y * dims.z, or an error when a dim is < 1 or the product exceeds 2^31 voxels.
 size_t checkedVoxelCount(glm::ivec3 dims, const std::string& name);
+// Before the float voxels of a dims volume are allocated: vislab::Error(name, "needs .., .. available") when
+// they, the reader's own `transientBytes` (an inflated payload, say) and the caller's helpers (p->helperBytes)
+// would not fit in p->available (or util::availableMemory()).
+void requireVoxelMemory(glm::ivec3 dims, uint64_t transientBytes, const LoadProgress* p, const std::string& name);
 // Converts count voxels of type t (little- or big-endian) to float; reports progress, honours cancel.
 void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, float* dst, LoadProgress* progress,
                   const std::string& name);

@@ -1,0 +1,47 @@
+#pragma once
+// What a volume and the helpers a render reads beside it (render::Scene) take in memory: the one list of which
+// helpers a render builds, the estimate made before anything is allocated, and the bytes in use once built.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "vislab/render/settings.h"
+
+namespace vislab::render {
+
+// The helpers a scene holds beside the float voxels (each one of Scene's optional members).
+struct SceneNeeds {
+  bool gradients = false;         // volume::GradientVolume: shading, the 2D TF, illustration, AO, the GPU
+  bool gradientsSampled = false;  // the render reads them (Scene::gradients), not only the occlusion grid
+  bool secondDerivative = false;  // volume::SecondDerivativeVolume: the 2D TF's third axis
+  bool skipBound = false;         // volume::skipBound: MIP and compositing skip ahead by it
+  bool compact = false;           // volume::CompactVolume: voxels and bound in 16 bits (CPU packets), where exact
+  bool compactGradients = false;  // volume::CompactGradients: gradients in 16 bits (CPU Phong packets), where exact
+  bool occlusionOpacity = false;  // the opacity per voxel the ambient-occlusion grid is computed from (transient)
+  bool histograms = false;        // the Raycaster panel's 1D and 2D histograms
+};
+
+// What a render of s builds: gradients where shading, the 2D TF, illustration, ambient occlusion or the GPU read
+// them; the second derivative where the 2D TF uses its third axis; the skip bound for MIP and compositing; the
+// compact copies (optional speed-ups, built only where exact and where they fit) on the CPU.
+SceneNeeds sceneNeeds(const RenderSettings& s, bool gpu, bool secondAxis);
+// Everything (the lab's Raycaster view, which offers every mode without reloading).
+SceneNeeds allSceneNeeds();
+
+// One block of memory: what it is ("voxels", "gradients", ...) and its bytes.
+struct MemoryItem {
+  std::string name;
+  uint64_t bytes = 0;
+};
+// The bytes of the float voxels of a dims volume and of each helper in n, voxels first, as the helpers allocate
+// them (sizes of their arrays; the 8^3 brick grid is always there).
+std::vector<MemoryItem> memoryEstimate(glm::ivec3 dims, const SceneNeeds& n);
+// n without the compact copies: what must fit before a volume is read (the copies are added where they fit).
+SceneNeeds withoutCompactCopies(SceneNeeds n);
+uint64_t totalBytes(const std::vector<MemoryItem>& items);
+// The bytes of n's helpers alone (memoryEstimate without the voxels).
+uint64_t helperBytes(glm::ivec3 dims, const SceneNeeds& n);
+
+}  // namespace vislab::render

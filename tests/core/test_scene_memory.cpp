@@ -1,0 +1,111 @@
+// The memory estimate against what the helpers really allocate, byte sizes as text, and the limit's parsing.
+#include <doctest/doctest.h>
+#include <malloc.h>
+
+#include <cstdlib>
+
+#include "vislab/render/raycaster.h"
+#include "vislab/render/scene_memory.h"
+#include "vislab/util/error.h"
+#include "vislab/util/memory.h"
+#include "vislab/volume/compact_volume.h"
+#include "vislab/volume/dilated_max.h"
+#include "vislab/volume/histogram.h"
+#include "vislab/volume/second_derivative.h"
+
+namespace {
+// Bytes the process's heap holds now (glibc: the arenas' used blocks plus the mmapped large blocks).
+size_t heapInUse() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+}  // namespace
+
+TEST_CASE("memory: byte sizes are parsed and printed as people write them") {
+  using vislab::util::parseByteSize;
+  CHECK(parseByteSize("2G") == 2ull << 30);
+  CHECK(parseByteSize("512M") == 512ull << 20);
+  CHECK(parseByteSize("64k") == 64ull << 10);
+  CHECK(parseByteSize("1.5GiB") == 3ull << 29);
+  CHECK(parseByteSize("12345") == 12345u);
+  CHECK(parseByteSize(" 3 GB ") == 3ull << 30);
+  CHECK_FALSE(parseByteSize("2x"));
+  CHECK_FALSE(parseByteSize("-1G"));
+  CHECK_FALSE(parseByteSize(""));
+  CHECK_FALSE(parseByteSize("G"));
+  CHECK(vislab::util::formatBytes(512) == "512 B");
+  CHECK(vislab::util::formatBytes(3ull << 29) == "1.5 GiB");
+  CHECK(vislab::util::formatBytes(31ull * (1ull << 30) + (1ull << 30) / 5) == "31.2 GiB");
+  CHECK(vislab::util::formatBytes(640ull << 20) == "640.0 MiB");
+}
+
+TEST_CASE("memory: VISLAB_MEMORY_LIMIT stands for the memory available; a refusal names both sizes") {
+  ::setenv("VISLAB_MEMORY_LIMIT", "2G", 1);
+  CHECK(vislab::util::availableMemory() == 2ull << 30);
+  ::setenv("VISLAB_MEMORY_LIMIT", "lots", 1);
+  CHECK_THROWS_WITH_AS(vislab::util::availableMemory(), doctest::Contains("VISLAB_MEMORY_LIMIT=lots: expected a size"),
+                       vislab::Error);
+  ::unsetenv("VISLAB_MEMORY_LIMIT");
+  CHECK(vislab::util::availableMemory() > 0);
+  // 31.2 GiB against 22.1 GiB, the sizes of the message written out by hand.
+  const uint64_t gib = 1ull << 30;
+  CHECK_THROWS_WITH_AS(vislab::util::requireMemory("ct.nrrd", 31 * gib + gib / 5, 22 * gib + gib / 10),
+                       doctest::Contains("ct.nrrd: needs 31.2 GiB, 22.1 GiB available"), vislab::Error);
+  CHECK_NOTHROW(vislab::util::requireMemory("ct.nrrd", gib, gib));
+}
+
+TEST_CASE("memory: what a render builds, by its settings") {
+  using namespace vislab::render;
+  RenderSettings s;
+  s.mode = Mode::Mip;
+  s.shading = Shading::None;
+  auto n = sceneNeeds(s, false, false);
+  CHECK(n.skipBound);
+  CHECK(n.compact);
+  CHECK_FALSE(n.gradients);
+  s.mode = Mode::Composite;
+  s.shading = Shading::Phong;
+  n = sceneNeeds(s, false, false);
+  CHECK(n.gradients);
+  CHECK(n.compactGradients);
+  CHECK_FALSE(n.secondDerivative);
+  n = sceneNeeds(s, true, false);  // the GPU: gradients as a texture, no 16-bit copies
+  CHECK(n.gradients);
+  CHECK_FALSE(n.compact);
+  // A 1024^3 volume shaded on the CPU without its copies: voxels 4 GiB, gradients 12 GiB, skip bound 4 GiB, and
+  // 128^3 bricks of 9 bytes.
+  const uint64_t expect = (20ull << 30) + 128ull * 128 * 128 * 9;
+  CHECK(totalBytes(memoryEstimate({1024, 1024, 1024}, withoutCompactCopies(sceneNeeds(s, false, false)))) == expect);
+  CHECK(helperBytes({1024, 1024, 1024}, withoutCompactCopies(sceneNeeds(s, false, false))) == expect - (4ull << 30));
+}
+
+TEST_CASE("memory: the estimate matches the heap the lab's helpers really take, within 10%") {
+#if defined(__SANITIZE_ADDRESS__)
+  MESSAGE("skipped under AddressSanitizer: its allocator does not report to mallinfo2");
+#else
+  namespace vol = vislab::volume;
+  namespace render = vislab::render;
+  const glm::ivec3 dims{96, 80, 64};  // integer voxels in [0, 400], unit spacing: every 16-bit copy is exact
+  const size_t before = heapInUse();
+  {
+    const vol::Volume v =
+        vol::makeVolume(dims, [](int x, int y, int z) { return static_cast<float>((x * y + z) % 401); });
+    const vol::GradientVolume g = vol::computeGradients(v);
+    const render::BrickGrid bricks = render::buildBricks(v);
+    const auto h1 = vol::histogram1D(v, 256);
+    const auto h2 = vol::histogram2D(v, g, 256, 128);
+    const auto second = vol::computeSecondDerivative(g, v.geometry);
+    const auto hs = vol::histogramValueSecond(v, second, 256, 128);
+    const vol::Volume bound = vol::skipBound(v);
+    const auto compact = vol::compactVolume(v, bound);
+    const auto compactGradients = vol::compactGradients(g);
+    REQUIRE_FALSE(compact.empty());
+    REQUIRE_FALSE(compactGradients.empty());
+    const double real = static_cast<double>(heapInUse() - before);
+    const double estimate =
+        static_cast<double>(render::totalBytes(render::memoryEstimate(dims, render::allSceneNeeds())));
+    INFO("heap " << real << " bytes, estimate " << estimate);
+    CHECK(estimate == doctest::Approx(real).epsilon(0.10));
+  }
+#endif
+}
