@@ -377,22 +377,6 @@ TEST_CASE("the same on 16-bit integer voxels, gathered from the compact volume")
   checkPacketsEqualCastRay(sc, 200.0f);
 }
 
-TEST_CASE(
-    "the same on negative integer voxels (an int16 CT), gathered from the compact volume shifted by its minimum") {
-  auto v = blobOverNoise(40.0f, true);  // integers 0..240, then -1000..-760: a CT's air and soft tissue
-  for (float& x : v.data) x -= 1000.0f;
-  vol::updateRange(v);
-  const auto bound = vol::skipBound(v);
-  const auto compact = vol::compactVolume(v, bound);
-  REQUIRE_FALSE(compact.empty());
-  CHECK(compact.offset == v.minValue);
-  CHECK(compact.value[v.index(3, 2, 1)] == static_cast<uint16_t>(v.at(3, 2, 1) - v.minValue));
-  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
-  sc.skipBound = &bound;
-  sc.compact = &compact;
-  checkPacketsEqualCastRay(sc, 200.0f);
-}
-
 TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highlight's power approximated)") {
   for (bool integers : {false, true}) {
     const auto v = blobOverNoise(integers ? 40.0f : 1.0f, integers);

@@ -115,29 +115,20 @@ __attribute__((target("avx2"))) inline __m256 highHalf(__m256i g) {
   return _mm256_cvtepi32_ps(_mm256_srli_epi32(g, 16));
 }
 
-// kShift: add `offset` to each voxel before interpolating (a shifted compact volume), so the lerps see the float
-// volume's very values and give its results exactly.
-template <bool kShift>
 __attribute__((target("avx2"))) inline __m256 slice16(const uint16_t* data, __m256i d, __m256i sy, __m256 fx, __m256 fy,
-                                                      __m256 mask, __m256 offset) {
+                                                      __m256 mask) {
   const __m256i g0 = gather16(data, d, mask), g1 = gather16(data, _mm256_add_epi32(d, sy), mask);
-  __m256 a = lowHalf(g0), b = highHalf(g0), c = lowHalf(g1), e = highHalf(g1);
-  if constexpr (kShift) {
-    a = _mm256_add_ps(a, offset), b = _mm256_add_ps(b, offset);
-    c = _mm256_add_ps(c, offset), e = _mm256_add_ps(e, offset);
-  }
-  return lerp8(lerp8(a, b, fx), lerp8(c, e, fx), fy);
+  return lerp8(lerp8(lowHalf(g0), highHalf(g0), fx), lerp8(lowHalf(g1), highHalf(g1), fx), fy);
 }
 
 // trilinear8 on the compact volume (volume::CompactVolume): the same values as integers, so the same result.
 // At the +x border the high half is some other voxel (or the padding), but its weight fx is exactly 0 there
 // (the position is clamped to dims.x - 1), and d + 0 (e - d) = d, as castRay's offset 0 gives.
-template <bool kShift>
 __attribute__((target("avx2"))) inline __m256 trilinear16(const uint16_t* data, glm::ivec3 dims, const Cell8& q,
-                                                          __m256 mask, __m256 offset) {
+                                                          __m256 mask) {
   const Weights8 w = weights8(dims, q);
-  const __m256 lower = slice16<kShift>(data, q.base, w.sy, w.fx, w.fy, mask, offset);
-  return lerp8(lower, slice16<kShift>(data, _mm256_add_epi32(q.base, w.sz), w.sy, w.fx, w.fy, mask, offset), w.fz);
+  const __m256 lower = slice16(data, q.base, w.sy, w.fx, w.fy, mask);
+  return lerp8(lower, slice16(data, _mm256_add_epi32(q.base, w.sz), w.sy, w.fx, w.fy, mask), w.fz);
 }
 
 // The constants of a render's MIP loop.
@@ -148,7 +139,6 @@ struct PacketParams {
   float step, jumpT;
   int jump;
   const uint16_t *value16, *bound16;  // the compact volume, or null
-  float offset16;                     // its offset: a voxel is its stored value + offset16
 };
 
 // The constants of a packet render: the compact arrays where the scene has them.
@@ -160,38 +150,28 @@ PacketParams packetParams(const Scene& sc, const RenderSettings& s) {
                  0,
                  0,
                  nullptr,
-                 nullptr,
-                 0.0f};
+                 nullptr};
   m.jump = volume::boundJumpSamples(m.step);
   m.jumpT = static_cast<float>(m.jump) * m.step;
   if (sc.compact && !sc.compact->empty() && sc.compact->dims == sc.volume->dims) {
     m.value16 = sc.compact->value.data();
     m.bound16 = sc.compact->bound.data();
-    m.offset16 = sc.compact->offset;
   }
   return m;
 }
 
-// How the packets gather voxels: from the float volume, the compact one, or the compact one shifted by its offset.
-enum Gather : int { kFloat = 0, kCompact16 = 1, kShifted16 = 2 };
-Gather gatherOf(const PacketParams& m) {
-  return !m.value16 ? kFloat : m.offset16 != 0.0f ? kShifted16 : kCompact16;
-}
-
 // The bound and the sample at a cell, from the compact arrays (kCompact) or the float volumes.
-template <int kCompact>
+template <bool kCompact>
 __attribute__((target("avx2"))) inline __m256 boundAt(const PacketParams& m, const Cell8& q, __m256 mask) {
-  if constexpr (kCompact == kShifted16)
-    return _mm256_add_ps(lowHalf(gather16(m.bound16, q.base, mask)), _mm256_set1_ps(m.offset16));
-  else if constexpr (kCompact == kCompact16)
+  if constexpr (kCompact)
     return lowHalf(gather16(m.bound16, q.base, mask));
   else
     return gather(m.bound, q.base, mask);
 }
-template <int kCompact>
+template <bool kCompact>
 __attribute__((target("avx2"))) inline __m256 sampleAt(const PacketParams& m, const Cell8& q, __m256 mask) {
   if constexpr (kCompact)
-    return trilinear16<kCompact == kShifted16>(m.value16, m.v->dims, q, mask, _mm256_set1_ps(m.offset16));
+    return trilinear16(m.value16, m.v->dims, q, mask);
   else
     return trilinear8(m.v->data.data(), m.v->dims, q, mask);
 }
@@ -241,7 +221,7 @@ __attribute__((target("avx2"))) void startPacket(const PacketParams& m, const Re
 }
 
 // One step of every marching lane: the bound at the truncated position decides between a jump and a sample.
-template <int kCompact>
+template <bool kCompact>
 __attribute__((target("avx2"))) inline void advancePacket(const PacketParams& m, RayPacket& k) {
   const volume::Volume& v = *m.v;
   const Cell8 q = locate(m, k.P);
@@ -276,7 +256,7 @@ __attribute__((target("avx2"))) void finishPacket(const PacketParams& m, const R
 // chains fill the wait.
 constexpr int kPackets = kPacketRays / 8;
 
-template <int kCompact>
+template <bool kCompact>
 __attribute__((target("avx2"))) void castMipPacketsAvx2(const PacketParams& m, const RenderSettings& s, const Ray* rays,
                                                         const float* jitter, glm::vec4* out) {
   RayPacket k[kPackets];
@@ -442,7 +422,7 @@ struct CompositeParams {
   Phong8 phong;
 };
 
-template <int kCompact, bool kShaded>
+template <bool kCompact, bool kShaded>
 __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams& m, const CompositeParams& cp,
                                                              CompositePacket& k) {
   const tf::TfTable& tf = *cp.tf;
@@ -533,7 +513,7 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
   return cp;
 }
 
-template <int kCompact, bool kShaded>
+template <bool kCompact, bool kShaded>
 __attribute__((target("avx2"))) void castCompositePacketsAvx2(const PacketParams& m, const CompositeParams& cp,
                                                               const RenderSettings& s, const Ray* rays,
                                                               const glm::vec3* views, const float* jitter,
@@ -595,16 +575,16 @@ void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* r
   const PacketParams m = packetParams(sc, s);
   const bool shaded = s.shading == Shading::Phong;
   const CompositeParams cp = compositeParams(sc, s);
-  switch (gatherOf(m)) {
-    case kFloat:
-      return shaded ? castCompositePacketsAvx2<kFloat, true>(m, cp, s, rays, views, jitter, out)
-                    : castCompositePacketsAvx2<kFloat, false>(m, cp, s, rays, views, jitter, out);
-    case kCompact16:
-      return shaded ? castCompositePacketsAvx2<kCompact16, true>(m, cp, s, rays, views, jitter, out)
-                    : castCompositePacketsAvx2<kCompact16, false>(m, cp, s, rays, views, jitter, out);
-    case kShifted16:
-      return shaded ? castCompositePacketsAvx2<kShifted16, true>(m, cp, s, rays, views, jitter, out)
-                    : castCompositePacketsAvx2<kShifted16, false>(m, cp, s, rays, views, jitter, out);
+  if (m.value16) {
+    if (shaded)
+      castCompositePacketsAvx2<true, true>(m, cp, s, rays, views, jitter, out);
+    else
+      castCompositePacketsAvx2<true, false>(m, cp, s, rays, views, jitter, out);
+  } else {
+    if (shaded)
+      castCompositePacketsAvx2<false, true>(m, cp, s, rays, views, jitter, out);
+    else
+      castCompositePacketsAvx2<false, false>(m, cp, s, rays, views, jitter, out);
   }
 }
 
@@ -613,14 +593,10 @@ void powApprox8(const float* x, float alpha, float* out) {
 }
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
   const PacketParams m = packetParams(sc, s);
-  switch (gatherOf(m)) {
-    case kFloat:
-      return castMipPacketsAvx2<kFloat>(m, s, rays, jitter, out);
-    case kCompact16:
-      return castMipPacketsAvx2<kCompact16>(m, s, rays, jitter, out);
-    case kShifted16:
-      return castMipPacketsAvx2<kShifted16>(m, s, rays, jitter, out);
-  }
+  if (m.value16)
+    castMipPacketsAvx2<true>(m, s, rays, jitter, out);
+  else
+    castMipPacketsAvx2<false>(m, s, rays, jitter, out);
 }
 #else
 // No AVX2 code here: the packets never apply, and the scalar path renders everything.

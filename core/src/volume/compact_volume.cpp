@@ -4,7 +4,6 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace vislab::volume {
@@ -29,35 +28,25 @@ bool allOf(size_t n, Pred pred) {
       [](bool a, bool b) { return a && b; });
 }
 
-std::vector<uint16_t> narrow(const Volume& v, float offset) {
+std::vector<uint16_t> narrow(const Volume& v) {
   std::vector<uint16_t> out(v.data.size() + 1, 0);
-  std::transform(v.data.begin(), v.data.end(), out.begin(),
-                 [offset](float x) { return static_cast<uint16_t>(x - offset); });
+  std::transform(v.data.begin(), v.data.end(), out.begin(), [](float x) { return static_cast<uint16_t>(x); });
   return out;
-}
-
-// Every voxel less offset is an integer in [0, 65535] (x - offset is exact: both are integers below 2^24).
-bool fitsShifted(const Volume& v, float offset) {
-  if (v.minValue < offset || v.maxValue - offset > 65535.0f) return false;  // the common reject, without a pass
-  return allOf(v.data.size(), [&](size_t i) { return fits<uint16_t>(v.data[i] - offset); });
 }
 }  // namespace
 
 bool fitsUint16(const Volume& v) {
-  return fitsShifted(v, 0.0f);
+  if (v.minValue < 0.0f || v.maxValue > 65535.0f) return false;  // the common reject, without a pass
+  return allOf(v.data.size(), [&](size_t i) { return fits<uint16_t>(v.data[i]); });
 }
 
 CompactVolume compactVolume(const Volume& v, const Volume& bound) {
   CompactVolume c;
-  // The bound is a maximum of voxels: at least the minimum, so the same offset holds it where it fits.
-  const float offset = v.minValue < 0.0f && std::isfinite(v.minValue) ? v.minValue : 0.0f;
-  if (v.empty() || bound.dims != v.dims || bound.data.size() != v.data.size() || !fitsShifted(v, offset) ||
-      !fitsShifted(bound, offset))
+  if (v.empty() || bound.dims != v.dims || bound.data.size() != v.data.size() || !fitsUint16(v) || !fitsUint16(bound))
     return c;
   c.dims = v.dims;
-  c.offset = offset;
-  c.value = narrow(v, offset);
-  c.bound = narrow(bound, offset);
+  c.value = narrow(v);
+  c.bound = narrow(bound);
   return c;
 }
 

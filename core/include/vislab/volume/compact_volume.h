@@ -8,14 +8,12 @@
 namespace vislab::volume {
 
 // A volume and its skip bound (volume::skipBound) as 16-bit unsigned integers, kept only where that is exact:
-// every voxel an integer in [0, 65535], as the voxels of 8- and 16-bit unsigned scans are, or, for a volume with
-// negative integers, every voxel less its minimum (an int16 CT's -1024 .. 3071 stored as 0 .. 4095). The CPU ray
-// packets then gather half the bytes, and one 32-bit element brings a voxel together with its +x neighbour. Each array
+// every voxel an integer in [0, 65535], as the voxels of 8- and 16-bit unsigned scans are. The CPU ray packets
+// then gather half the bytes, and one 32-bit element brings a voxel together with its +x neighbour. Each array
 // has one padding element after the last voxel, so that element never reaches past the end.
 struct CompactVolume {
   glm::ivec3 dims{0};
   std::vector<uint16_t> value, bound;  // x fastest, voxelCount + 1 entries each (the last one 0)
-  float offset = 0.0f;                 // a voxel is its stored value + offset (a CT's negative minimum; else 0)
 
   bool empty() const { return value.empty(); }
 };
@@ -32,8 +30,8 @@ struct CompactGradients {
 
 // True when every voxel of v is an integer in [0, 65535] (NaN is not).
 bool fitsUint16(const Volume& v);
-// The compact copies of v and bound (shifted by v's minimum where it is below 0), or an empty CompactVolume when
-// either does not fit 16 bits exactly or their dims differ.
+// The compact copies of v and bound, or an empty CompactVolume when either does not fit 16 bits exactly or
+// their dims differ.
 CompactVolume compactVolume(const Volume& v, const Volume& bound);
 // The compact copy of g, or empty where some 2 g is not an integer in [-32768, 32767].
 CompactGradients compactGradients(const GradientVolume& g);
