@@ -9,22 +9,45 @@
 namespace vislab::volume {
 
 namespace {
-// Running maximum over windows of w = 2r + 1 along one line (van Herk 1992, Gil and Werman 1993): the line is
-// padded with -inf by r on both sides and cut into blocks of w; g holds maxima from each block's start, h to
-// each block's end, and the window starting at padded index i is max(h[i], g[i + w - 1]).
-struct LineMax {
+constexpr float kLow = -std::numeric_limits<float>::infinity();
+
+// Running maximum over windows of w = 2r + 1 (van Herk 1992, Gil and Werman 1993), on `width` lines at once: n
+// rows of `width` contiguous values, row i at base + i * stride. The lines are padded with -inf by r on both
+// sides and cut into blocks of w; g holds maxima from each block's start, h to each block's end, and the window
+// starting at padded row i is max(h[i], g[i + w - 1]). Rows of many lines keep the y and z passes contiguous
+// in memory and let the compiler vectorise along x.
+struct RowMax {
   int r;
   std::vector<float> pad, g, h;
 
-  void run(float* line, int n, size_t stride) {
+  void run(float* base, int n, size_t stride, int width) {
     const int w = 2 * r + 1, m = n + 2 * r;
-    pad.assign(m, -std::numeric_limits<float>::infinity());
-    for (int i = 0; i < n; ++i) pad[r + i] = line[static_cast<size_t>(i) * stride];
-    g.resize(m);
-    h.resize(m);
-    for (int i = 0; i < m; ++i) g[i] = (i % w == 0) ? pad[i] : std::max(g[i - 1], pad[i]);
-    for (int i = m - 1; i >= 0; --i) h[i] = (i == m - 1 || (i + 1) % w == 0) ? pad[i] : std::max(h[i + 1], pad[i]);
-    for (int i = 0; i < n; ++i) line[static_cast<size_t>(i) * stride] = std::max(h[i], g[i + w - 1]);
+    const size_t wd = static_cast<size_t>(width);
+    pad.assign(static_cast<size_t>(m) * wd, kLow);
+    g.resize(pad.size());
+    h.resize(pad.size());
+    for (int i = 0; i < n; ++i) std::copy_n(base + i * stride, wd, pad.data() + (r + i) * wd);
+    for (int i = 0, k = 0; i < m; ++i, k = k + 1 == w ? 0 : k + 1) {  // k = i mod w
+      float* gi = g.data() + i * wd;
+      const float* pi = pad.data() + i * wd;
+      if (k == 0)
+        std::copy_n(pi, wd, gi);
+      else
+        for (size_t x = 0; x < wd; ++x) gi[x] = std::max(gi[x - wd], pi[x]);
+    }
+    for (int i = m - 1; i >= 0; --i) {
+      float* hi = h.data() + i * wd;
+      const float* pi = pad.data() + i * wd;
+      if (i == m - 1 || (i + 1) % w == 0)
+        std::copy_n(pi, wd, hi);
+      else
+        for (size_t x = 0; x < wd; ++x) hi[x] = std::max(hi[x + wd], pi[x]);
+    }
+    for (int i = 0; i < n; ++i) {
+      const float *hi = h.data() + i * wd, *gi = g.data() + (i + w - 1) * wd;
+      float* out = base + i * stride;
+      for (size_t x = 0; x < wd; ++x) out[x] = std::max(hi[x], gi[x]);
+    }
   }
 };
 }  // namespace
@@ -33,17 +56,16 @@ Volume dilatedMax(const Volume& v, int radius) {
   Volume out = v;
   if (radius < 1 || v.empty()) return out;
   const glm::ivec3 d = v.dims;
-  const size_t sx = 1, sy = static_cast<size_t>(d.x), sz = static_cast<size_t>(d.x) * d.y;
-  // Lines along x, then y, then z; the lines of one pass are independent.
-  auto pass = [&](int lines, int outer, int n, size_t stride, auto start) {
-    tbb::parallel_for(0, lines, [&](int k) {
-      LineMax lm{radius, {}, {}, {}};
-      for (int q = 0; q < outer; ++q) lm.run(out.data.data() + start(k, q), n, stride);
-    });
-  };
-  pass(d.z, d.y, d.x, sx, [&](int z, int y) { return z * sz + static_cast<size_t>(y) * sy; });
-  pass(d.z, d.x, d.y, sy, [&](int z, int x) { return z * sz + static_cast<size_t>(x); });
-  pass(d.y, d.x, d.z, sz, [&](int y, int x) { return static_cast<size_t>(y) * sy + static_cast<size_t>(x); });
+  const size_t sy = static_cast<size_t>(d.x), sz = static_cast<size_t>(d.x) * d.y;
+  float* data = out.data.data();
+  // Lines along x (each a row of one value, stride 1), then y and z (rows of d.x values); the lines of one pass
+  // are independent.
+  tbb::parallel_for(0, d.z, [&](int z) {
+    RowMax rm{radius, {}, {}, {}};
+    for (int y = 0; y < d.y; ++y) rm.run(data + z * sz + y * sy, d.x, 1, 1);
+  });
+  tbb::parallel_for(0, d.z, [&](int z) { RowMax{radius, {}, {}, {}}.run(data + z * sz, d.y, sy, d.x); });
+  tbb::parallel_for(0, d.y, [&](int y) { RowMax{radius, {}, {}, {}}.run(data + y * sy, d.z, sz, d.x); });
   updateRange(out);
   return out;
 }
