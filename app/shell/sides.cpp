@@ -121,7 +121,8 @@ void updateRayInspector(Lab& lab, glm::ivec2 size) {
       comparing(lab) && lab.views(Side::B).volume().trace(lab.state().b().raycaster, px, size.x, size.y, ri.traces[1]);
   ri.hasGpu = a.gpu && view.traceGpu(a, px, size.x, size.y, ri.gpu);
   ri.maxValue = view.scene()->volume.maxValue;
-  ri.maxGradient = std::max(view.scene()->gradients.maxMagnitude, 1e-6f);
+  const auto& grads = view.scene()->gradients;
+  ri.maxGradient = std::max(grads ? grads->gradients.maxMagnitude : 0.0f, 1e-6f);
   ri.dims = view.scene()->volume.dims;
   ri.azimuth = a.azimuth;
   ri.elevation = a.elevation;
@@ -156,11 +157,11 @@ void updateVolumeInfo(Lab& lab) {
     vi.type = sc->volume.type;
     vi.minValue = sc->volume.minValue;
     vi.maxValue = sc->volume.maxValue;
-    vi.maxGradient = sc->gradients.maxMagnitude;
+    vi.maxGradient = sc->gradients ? sc->gradients->gradients.maxMagnitude : 1.0f;
     vi.histogram = &sc->histogram.counts;
     vi.histogram2dTexture = reinterpret_cast<void*>(static_cast<intptr_t>(volume.histogram2dTexture()));
     vi.histogramSecondTexture = reinterpret_cast<void*>(static_cast<intptr_t>(volume.histogramSecondTexture()));
-    vi.maxSecond = sc->second.maxAbs;
+    vi.maxSecond = sc->gradients ? sc->gradients->second.maxAbs : 0.0f;
   }
   const auto ao = volume.occlusionStatus();
   vi.aoComputing = ao.computing;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <initializer_list>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -17,36 +18,24 @@
 namespace vislab::app {
 
 namespace {
-// The helpers a lab scene builds after its voxels are read, in order, as load steps (cancel is checked between).
-void buildHelpers(VolumeScene& s, io::LoadProgress& p, bool compactCopies) {
-  const std::pair<const char*, std::function<void()>> steps[] = {
-      {"gradients", [&] { s.gradients = volume::computeGradients(s.volume); }},
-      {"bricks", [&] { s.bricks = render::buildBricks(s.volume); }},
-      {"histograms",
-       [&] {
-         s.histogram = volume::histogram1D(s.volume, 256);
-         s.histogram2d = volume::histogram2D(s.volume, s.gradients, 256, 128);
-       }},
-      {"second derivative",
-       [&] {
-         s.second = volume::computeSecondDerivative(s.gradients, s.volume.geometry);
-         s.histogramSecond = volume::histogramValueSecond(s.volume, s.second, 256, 128);
-       }},
-      {"skip bound", [&] { s.skipBound = volume::skipBound(s.volume); }},
-      {"16-bit copies",
-       [&] {
-         if (!compactCopies) return;
-         s.compact = volume::compactVolume(s.volume, s.skipBound);
-         s.compactGradients = volume::compactGradients(s.gradients);
-       }},
-  };
-  const float n = static_cast<float>(std::size(steps));
-  for (size_t i = 0; i < std::size(steps); ++i) {
-    if (p.cancel) throw Error(s.path, "cancelled");
-    p.step = steps[i].first;
-    p.fraction = static_cast<float>(i) / n;
-    steps[i].second();
+// Runs named steps in order as a job's progress (step name and fraction); cancel is checked between them.
+void runSteps(const std::string& what, io::LoadProgress& p,
+              std::initializer_list<std::pair<const char*, std::function<void()>>> steps) {
+  const float n = static_cast<float>(steps.size());
+  float i = 0;
+  for (const auto& [name, step] : steps) {
+    if (p.cancel) throw Error(what, "cancelled");
+    p.step = name;
+    p.fraction = i++ / n;
+    step();
   }
+}
+
+// What a lab scene holds beside its voxels from the start (the gradients come when something needs them).
+render::SceneNeeds sceneBaseNeeds() {
+  render::SceneNeeds n;
+  n.skipBound = n.compact = n.histograms = true;
+  return n;
 }
 
 std::shared_ptr<VolumeScene> loadScene(const std::string& path,
@@ -54,7 +43,7 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path,
                                        std::shared_ptr<io::LoadProgress> p) {
   auto s = std::make_shared<VolumeScene>();
   s->path = path;
-  const render::SceneNeeds needs = render::allSceneNeeds();
+  const render::SceneNeeds needs = sceneBaseNeeds();
   p->available = util::availableMemory();  // refused before the voxels are allocated when the rest will not fit
   p->helperBytes = [needs](glm::ivec3 d) { return render::helperBytes(d, render::withoutCompactCopies(needs)); };
   s->volume = read(p.get());
@@ -62,8 +51,46 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path,
   // The 16-bit copies only speed the CPU packets up: left out where they would not fit.
   const bool room = render::totalBytes(render::memoryEstimate(s->volume.dims, needs)) <= p->available;
   if (!room) s->volume.warnings.push_back("the 16-bit copies are left out (no room in memory): slower CPU renders");
-  buildHelpers(*s, *p, room);
+  runSteps(path, *p,
+           {{"bricks", [&] { s->bricks = render::buildBricks(s->volume); }},
+            {"histogram", [&] { s->histogram = volume::histogram1D(s->volume, 256); }},
+            {"skip bound", [&] { s->skipBound = volume::skipBound(s->volume); }},
+            {"16-bit copies", [&] {
+               if (room) s->compact = volume::compactVolume(s->volume, s->skipBound);
+             }}});
   return s;
+}
+
+// The bytes of a gradient set with or without its 16-bit copy (render::memoryEstimate's items for it).
+uint64_t gradientSetBytes(glm::ivec3 dims, bool compact) {
+  render::SceneNeeds g;
+  g.gradients = g.secondDerivative = true;
+  g.compactGradients = compact;
+  return render::totalBytes(render::memoryEstimate(dims, g)) - render::totalBytes(render::memoryEstimate(dims, {}));
+}
+
+// The gradient set of sc's volume (on a job's thread): refused when it would not fit beside what sc holds.
+std::shared_ptr<const GradientSet> buildGradientSet(std::shared_ptr<const VolumeScene> sc,
+                                                    volume::GradientScheme scheme, uint64_t held, io::LoadProgress& p) {
+  const glm::ivec3 d = sc->volume.dims;
+  const uint64_t available = util::availableBeside(held);
+  util::requireMemory(sc->path + ": gradients", gradientSetBytes(d, false), available);
+  const bool room = gradientSetBytes(d, true) <= available;
+  auto g = std::make_shared<GradientSet>();
+  g->scheme = scheme;
+  runSteps(
+      sc->path, p,
+      {{"gradients", [&] { g->gradients = volume::computeGradients(sc->volume, scheme); }},
+       {"16-bit gradients",
+        [&] {
+          if (room) g->compactGradients = volume::compactGradients(g->gradients);
+        }},
+       {"second derivative", [&] { g->second = volume::computeSecondDerivative(g->gradients, sc->volume.geometry); }},
+       {"histograms", [&] {
+          g->histogram2d = volume::histogram2D(sc->volume, g->gradients, 256, 128);
+          g->histogramSecond = volume::histogramValueSecond(sc->volume, g->second, 256, 128);
+        }}});
+  return g;
 }
 
 // A 2D histogram as a grey texture (log counts, square root for contrast), row 0 at the bottom.
@@ -122,8 +149,9 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
     else
       gpu_->program().rebuild();
   }
-  if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
-  gpu_->setVolume(scene_->volume, scene_->gradients, &scene_->second, gradientRevision_, &scene_->skipBound);
+  if (!scene_->gradients) return;  // the GPU's textures carry them: wait for the set (update starts it)
+  const GradientSet& g = *scene_->gradients;
+  gpu_->setVolume(scene_->volume, g.gradients, &g.second, gradientRevision_, &scene_->skipBound);
   gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
   const auto t0 = std::chrono::steady_clock::now();
   const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
@@ -159,21 +187,36 @@ VolumeView::~VolumeView() {
   if (loading_.valid()) loading_.wait();
   if (occlusionCancel_) occlusionCancel_->store(true);
   if (occlusionJob_.valid()) occlusionJob_.wait();
+  if (deriveProgress_) deriveProgress_->cancel = true;
+  if (deriving_.valid()) deriving_.wait();
 }
 
-void VolumeView::recomputeDerived(volume::GradientScheme scheme) {
-  // On the main thread: rare, and render jobs read these (a running one is waited for first).
-  if (job_ && job_->result.valid()) {
-    cancel_->store(true);
-    job_->result.wait();
-    job_.reset();
+void VolumeView::updateGradients(const RaycasterSettings& rs) {
+  if (deriving_.valid() && (blocking_ || deriving_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
+    try {
+      scene_->gradients = deriving_.get();  // running renders keep the set they started with
+      uploadHistogram(hist2d_, scene_->gradients->histogram2d);
+      uploadHistogram(hist2dSecond_, scene_->gradients->histogramSecond);
+      ++gradientRevision_;
+    } catch (const std::exception& e) {
+      error_ = std::string("error: ") + e.what();
+      failedDeriveKey_ = deriveKey_;
+    }
+    deriveProgress_.reset();
   }
-  dropOcclusionJob();
-  scene_->gradients = volume::computeGradients(scene_->volume, scheme);
-  scene_->compactGradients = volume::compactGradients(scene_->gradients);
-  scene_->second = volume::computeSecondDerivative(scene_->gradients, scene_->volume.geometry);
-  scheme_ = scheme;
-  ++gradientRevision_;
+  const volume::GradientScheme scheme = rs.render.gradientScheme;
+  if (!render::sceneNeeds(rs.render, rs.gpu, false).gradients || deriving_.valid()) return;
+  if (scene_->gradients && scene_->gradients->scheme == scheme) return;
+  const size_t key = std::hash<const void*>{}(scene_.get()) ^ (static_cast<size_t>(scheme) + 1) * 2654435761u ^
+                     renderSettingsKey(rs) * 31u;
+  if (key == failedDeriveKey_) return;  // refused or cancelled: again once a setting changes
+  deriveKey_ = key;
+  deriveProgress_ = std::make_shared<io::LoadProgress>();
+  deriveProgress_->step = "gradients";
+  const uint64_t held = render::totalBytes(memoryInUse());  // an old set stays until the new one is done
+  deriving_ = std::async(std::launch::async, [sc = std::shared_ptr<const VolumeScene>(scene_), scheme, held,
+                                              p = deriveProgress_] { return buildGradientSet(sc, scheme, held, *p); });
+  if (blocking_) updateGradients(rs);
 }
 
 void VolumeView::dropOcclusionJob() {
@@ -202,15 +245,17 @@ uint64_t bytesOf(const V& v) {
 std::vector<render::MemoryItem> VolumeView::memoryInUse() const {
   if (!scene_) return {};
   const VolumeScene& s = *scene_;
+  const GradientSet none;
+  const GradientSet& g = s.gradients ? *s.gradients : none;
   std::vector<render::MemoryItem> items{
       {"voxels", bytesOf(s.volume.data)},
       {"bricks", bytesOf(s.bricks.minV) + bytesOf(s.bricks.maxV) + bytesOf(s.bricks.empty)},
-      {"gradients", bytesOf(s.gradients.data)},
-      {"second derivative", bytesOf(s.second.data)},
+      {"gradients", bytesOf(g.gradients.data)},
+      {"second derivative", bytesOf(g.second.data)},
       {"skip bound", bytesOf(s.skipBound.data)},
       {"compact voxels and bound", bytesOf(s.compact.value) + bytesOf(s.compact.bound)},
-      {"compact gradients", bytesOf(s.compactGradients.twice)},
-      {"histograms", bytesOf(s.histogram.counts) + bytesOf(s.histogram2d.counts) + bytesOf(s.histogramSecond.counts)},
+      {"compact gradients", bytesOf(g.compactGradients.twice)},
+      {"histograms", bytesOf(s.histogram.counts) + bytesOf(g.histogram2d.counts) + bytesOf(g.histogramSecond.counts)},
       {"occlusion grid", occlusion_ ? bytesOf(occlusion_->data) : 0}};
   std::erase_if(items, [](const render::MemoryItem& m) { return m.bytes == 0; });
   return items;
@@ -228,7 +273,7 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
           std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - occlusionStart_).count();
     }
   }
-  if (!scene_ || rs.render.aoStrength <= 0.0f) return;
+  if (!scene_ || rs.render.aoStrength <= 0.0f || !scene_->gradients) return;  // the hemispheres face the gradients
   const size_t key = occlusionKey(rs, scene_.get(), gradientRevision_);
   if (key == occlusionKey_ || (occlusionJob_.valid() && occlusionJobKey_ == key)) return;
   if (occlusionJob_.valid()) {  // outdated: stop it, start the newest when it has returned
@@ -236,6 +281,7 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
     return;
   }
   auto sc = scene_;
+  auto grads = scene_->gradients;
   const render::RenderSettings settings = rs.render;
   const auto table = tf::makeTable(transferFunction(rs, sc->volume), sc->volume.minValue, sc->volume.maxValue);
   const tf::TransferFunction2D tf2{rs.tf2dWidgets};
@@ -245,16 +291,16 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
   occlusionProgress_ = std::make_shared<std::atomic<float>>(0.0f);
   occlusionJobKey_ = key;
   occlusionStart_ = std::chrono::steady_clock::now();
-  occlusionJob_ = std::async(
-      std::launch::async,
-      [sc, settings, table, tf2, radius, samples, cancel = occlusionCancel_,
-       progress = occlusionProgress_]() -> std::shared_ptr<const render::OcclusionVolume> {
-        const auto opacity = render::occlusionOpacity(settings, sc->volume, table, tf2, &sc->gradients, &sc->second);
-        auto grid = std::make_shared<render::OcclusionVolume>(
-            render::computeOcclusion(sc->volume.dims, opacity, radius, samples, 0, &sc->gradients, cancel.get(),
-                                     progress.get(), sc->volume.geometry));
-        return grid;
-      });
+  occlusionJob_ = std::async(std::launch::async,
+                             [sc, grads, settings, table, tf2, radius, samples, cancel = occlusionCancel_,
+                              progress = occlusionProgress_]() -> std::shared_ptr<const render::OcclusionVolume> {
+                               const auto opacity = render::occlusionOpacity(settings, sc->volume, table, tf2,
+                                                                             &grads->gradients, &grads->second);
+                               auto grid = std::make_shared<render::OcclusionVolume>(render::computeOcclusion(
+                                   sc->volume.dims, opacity, radius, samples, 0, &grads->gradients, cancel.get(),
+                                   progress.get(), sc->volume.geometry));
+                               return grid;
+                             });
   if (blocking_) updateOcclusion(rs);
 }
 
@@ -282,13 +328,15 @@ void VolumeView::requestLoadRaw(const std::string& path, glm::ivec3 dims, io::Vo
 
 void VolumeView::cancelLoad() {
   if (progress_) progress_->cancel = true;
+  if (deriveProgress_) deriveProgress_->cancel = true;
 }
 
 VolumeLoadStatus VolumeView::loadStatus() const {
   VolumeLoadStatus s;
-  s.loading = loading_.valid();
-  s.progress = progress_ ? progress_->fraction.load() : 0.0f;
-  s.step = progress_ ? progress_->step.load() : "";
+  s.loading = loading_.valid() || deriving_.valid();
+  const io::LoadProgress* p = progress_ ? progress_.get() : deriveProgress_.get();  // the load first
+  s.progress = p ? p->fraction.load() : 0.0f;
+  s.step = p ? p->step.load() : "";
   s.error = error_;
   s.loaded = scene_ ? scene_->path : "";
   return s;
@@ -309,11 +357,15 @@ void VolumeView::finishLoad() {
       job_->result.wait();
       job_.reset();
     }
+    if (deriving_.valid()) {  // the old scene's gradients: no longer wanted
+      deriveProgress_->cancel = true;
+      deriving_.wait();
+      deriving_ = {};
+      deriveProgress_.reset();
+    }
     scene_ = std::move(s);
-    scheme_ = volume::GradientScheme::Central;
-    // The histograms as grey textures (log counts), row 0 = the axis' low end at the bottom of the editor.
-    uploadHistogram(hist2d_, scene_->histogram2d);
-    uploadHistogram(hist2dSecond_, scene_->histogramSecond);
+    hist2d_.reset();
+    hist2dSecond_.reset();
     dropOcclusionJob();
     occlusion_.reset();
     occlusionKey_ = 0;
@@ -334,6 +386,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   const tf::TransferFunction2D tf2{rs.tf2dWidgets};
   const auto cam = volumeCamera(rs, sc->volume.geometry, sc->volume.dims, w, h);
   auto occlusion = s.aoStrength > 0.0f ? occlusion_ : nullptr;
+  auto grads = sc->gradients;  // null until built: the render is unshaded meanwhile
   job_ = std::make_unique<Job>();
   job_->key = key;
   job_->w = w;
@@ -343,12 +396,12 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   auto renderMs = job_->renderMs;
   job_->result =
       std::async(std::launch::async,
-                 [sc, cancel, s, tfn, tf2, cam, w, h, occlusion, renderMs]() -> std::shared_ptr<render::Image> {
+                 [sc, grads, cancel, s, tfn, tf2, cam, w, h, occlusion, renderMs]() -> std::shared_ptr<render::Image> {
                    const auto t0 = std::chrono::steady_clock::now();
                    render::Scene scene;
                    scene.volume = &sc->volume;
-                   scene.gradients = &sc->gradients;
-                   scene.second = &sc->second;
+                   scene.gradients = grads ? &grads->gradients : nullptr;
+                   scene.second = grads ? &grads->second : nullptr;
                    scene.occlusion = occlusion.get();
                    scene.tf = tf::makeTable(tfn, sc->volume.minValue, sc->volume.maxValue);
                    scene.tf2d = tf2;
@@ -357,7 +410,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
                    scene.bricks = &bricks;
                    scene.skipBound = &sc->skipBound;
                    scene.compact = &sc->compact;
-                   scene.compactGradients = &sc->compactGradients;
+                   scene.compactGradients = grads ? &grads->compactGradients : nullptr;
                    auto img = std::make_shared<render::Image>();
                    if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
                    *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -477,7 +530,7 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
   orbit(rs, in);
   collectRender();
   if (!scene_) return;
-  if (rs.render.gradientScheme != scheme_) recomputeDerived(rs.render.gradientScheme);
+  updateGradients(rs);
   updateOcclusion(rs);
   float scale = 1.0f;
   const RaycasterSettings shown = dragSettings(rs, w, h, scale);
@@ -514,8 +567,8 @@ bool VolumeView::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h,
   const VolumeScene& sc = *scene_;
   render::Scene scene;
   scene.volume = &sc.volume;
-  scene.gradients = &sc.gradients;
-  scene.second = &sc.second;
+  scene.gradients = sc.gradients ? &sc.gradients->gradients : nullptr;
+  scene.second = sc.gradients ? &sc.gradients->second : nullptr;
   scene.occlusion = rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr;
   scene.tf = tf::makeTable(transferFunction(rs, sc.volume), sc.volume.minValue, sc.volume.maxValue);
   scene.tf2d = tf::TransferFunction2D{rs.tf2dWidgets};

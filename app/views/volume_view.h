@@ -19,19 +19,28 @@
 
 namespace vislab::app {
 
-// A loaded volume with what the renderers and editors derive from it (built on the loading thread).
+// The gradients of a volume and what derives from them, built in the background when a setting first needs
+// them (shading, the 2D TF, illustration, ambient occlusion, the GPU: render::sceneNeeds) and rebuilt when the
+// scheme changes; shared with the renders that read them, so a new set never changes one under a render.
+struct GradientSet {
+  volume::GradientScheme scheme = volume::GradientScheme::Central;
+  volume::GradientVolume gradients;
+  volume::CompactGradients compactGradients;  // gradients in 16 bits where exact and where they fit (CPU Phong)
+  volume::SecondDerivativeVolume second;      // f'' along the gradient (the 2D TF's third axis)
+  volume::Histogram2D histogram2d;            // 256 x 128 bins, value x gradient magnitude
+  volume::Histogram2D histogramSecond;        // 256 x 128 bins, value x f''
+};
+
+// A loaded volume with what the renderers and editors derive from it (built on the loading thread; the
+// gradients when something needs them).
 struct VolumeScene {
   std::string path;  // what was loaded
   volume::Volume volume;
-  volume::GradientVolume gradients;           // central differences (recomputed when the scheme changes)
-  render::BrickGrid bricks;                   // min/max per brick for empty-space skipping
-  volume::Histogram1D histogram;              // 256 bins
-  volume::Histogram2D histogram2d;            // 256 x 128 bins, value x gradient magnitude
-  volume::SecondDerivativeVolume second;      // f'' along the gradient (the 2D TF's third axis)
-  volume::Histogram2D histogramSecond;        // 256 x 128 bins, value x f''
-  volume::Volume skipBound;                   // volume::skipBound: MIP and compositing skip ahead by it
-  volume::CompactVolume compact;              // volume and skipBound in 16 bits where exact (faster CPU packets)
-  volume::CompactGradients compactGradients;  // gradients in 16 bits where exact (faster CPU Phong packets)
+  render::BrickGrid bricks;                      // min/max per brick for empty-space skipping
+  volume::Histogram1D histogram;                 // 256 bins
+  volume::Volume skipBound;                      // volume::skipBound: MIP and compositing skip ahead by it
+  volume::CompactVolume compact;                 // volume and skipBound in 16 bits where exact (faster CPU packets)
+  std::shared_ptr<const GradientSet> gradients;  // null until needed (main thread only; renders hold a copy)
 };
 
 // Status of the ambient-occlusion grid (computed in the background when the TF or its parameters change).
@@ -137,7 +146,8 @@ class VolumeView : public LabView {
   void renderGpu(const RaycasterSettings& rs, int w, int h, size_t key);
   // Starts (or collects) the occlusion grid for the current TF when ambient occlusion is on.
   void updateOcclusion(const RaycasterSettings& rs);
-  void recomputeDerived(volume::GradientScheme scheme);
+  // Collects a finished gradient set, or starts one where the settings need gradients the scene lacks.
+  void updateGradients(const RaycasterSettings& rs);
   void dropOcclusionJob();  // cancels a running occlusion computation and waits for it
   std::string root_;
   gl::ShaderWatcher* watcher_ = nullptr;
@@ -169,7 +179,11 @@ class VolumeView : public LabView {
   std::vector<DragRender> dragRenders_;
   std::chrono::steady_clock::time_point lastDragImage_{};
   glm::ivec2 lastSize_{0};
-  volume::GradientScheme scheme_ = volume::GradientScheme::Central;
+  // The gradient set being built, its progress (Cancel stops it) and the key of one that failed (not retried
+  // until a setting changes).
+  std::future<std::shared_ptr<const GradientSet>> deriving_;
+  std::shared_ptr<io::LoadProgress> deriveProgress_;
+  size_t deriveKey_ = 0, failedDeriveKey_ = 0;
 };
 
 }  // namespace vislab::app

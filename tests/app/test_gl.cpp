@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 // clang-format on
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -386,6 +387,7 @@ TEST_CASE("hot reload under stress: deleted, empty, half-written, renamed over, 
 }
 
 #include "views/volume_view.h"
+#include "vislab/util/memory.h"
 
 TEST_CASE("volume view: the drag scale keeps the render within its budget") {
   using vislab::app::VolumeView;
@@ -411,29 +413,66 @@ TEST_CASE("volume view: the drag scale keeps the render within its budget") {
 TEST_CASE("volume view: a volume that would not fit is refused with a message, and the previous one stays") {
   using vislab::app::VolumeView;
   REQUIRE(context().w != nullptr);  // the histograms become textures
-  ::setenv("VISLAB_MEMORY_LIMIT", "40M", 1);
+  ::setenv("VISLAB_MEMORY_LIMIT", "12M", 1);
   {
     VolumeView view(VISLAB_SOURCE_DIR, nullptr);
     view.setBlocking(true);
-    view.requestLoad("builtin:ct-phantom:64");  // 64 x 64 x 48 with every helper: about 7 MiB
+    view.requestLoad("builtin:ct-phantom:64");  // 64 x 64 x 48: voxels, bound, 16-bit copy, about 2.3 MiB
     view.poll();
     REQUIRE(view.scene() != nullptr);
     CHECK(view.loadStatus().error.empty());
-    // The Raycaster panel's figures: each helper as its arrays hold it (voxels 64 * 64 * 48 * 4 bytes).
+    // The Raycaster panel's figures: each helper as its arrays hold it (voxels 64 * 64 * 48 * 4 bytes); no
+    // gradients until a setting needs them.
     const auto items = view.memoryInUse();
     REQUIRE(!items.empty());
     CHECK(items.front().name == "voxels");
     CHECK(items.front().bytes == 64u * 64 * 48 * 4);
-    // builtin:ct-phantom:128 counts as at most 128^3 voxels: voxels, gradients, second derivative and skip bound
-    // take 8 + 24 + 8 + 8 MiB; 16^3 bricks of 9 bytes and the histograms' (256 + 2 * 256 * 128) doubles bring it
-    // to 50894848 bytes, 48.5 MiB.
+    CHECK(std::none_of(items.begin(), items.end(), [](const auto& m) { return m.name == "gradients"; }));
+    // builtin:ct-phantom:128 counts as at most 128^3 voxels: voxels and skip bound take 8 + 8 MiB; 16^3 bricks of
+    // 9 bytes and the histograms' (256 + 2 * 256 * 128) doubles bring it to 17340416 bytes, 16.5 MiB.
     view.requestLoad("builtin:ct-phantom:128");
     view.poll();
     CHECK(view.loadStatus().error ==
-          "error: builtin:ct-phantom:128: needs 48.5 MiB, 40.0 MiB available (VISLAB_MEMORY_LIMIT or the system's "
+          "error: builtin:ct-phantom:128: needs 16.5 MiB, 12.0 MiB available (VISLAB_MEMORY_LIMIT or the system's "
           "free memory)");
     REQUIRE(view.scene() != nullptr);
     CHECK(view.scene()->path == "builtin:ct-phantom:64");
+  }
+  ::unsetenv("VISLAB_MEMORY_LIMIT");
+}
+
+TEST_CASE("volume view: gradients are built when shading first needs them, and refused where they would not fit") {
+  using vislab::app::VolumeView;
+  REQUIRE(context().w != nullptr);
+  vislab::app::RaycasterSettings rs;
+  rs.render.mode = vislab::render::Mode::Composite;
+  rs.render.shading = vislab::render::Shading::Phong;
+  const vislab::app::ViewInput still;
+  for (const char* limit : {"", "5M"}) {
+    ::setenv("VISLAB_MEMORY_LIMIT", limit, 1);
+    VolumeView view(VISLAB_SOURCE_DIR, nullptr);
+    view.setBlocking(true);
+    view.requestLoad("builtin:ct-phantom:64");
+    view.poll();
+    REQUIRE(view.scene() != nullptr);
+    const uint64_t held = vislab::render::totalBytes(view.memoryInUse());
+    view.update(rs, still, 32, 32);
+    const auto items = view.memoryInUse();
+    const auto grads = std::find_if(items.begin(), items.end(), [](const auto& m) { return m.name == "gradients"; });
+    INFO("limit '" << limit << "': " << view.loadStatus().error);
+    if (*limit == 0) {
+      REQUIRE(view.scene()->gradients != nullptr);
+      REQUIRE(grads != items.end());
+      CHECK(grads->bytes == 64u * 64 * 48 * 12);
+      CHECK(view.loadStatus().error.empty());
+    } else {
+      // Gradients and second derivative: 196608 voxels x 16 bytes = 3.0 MiB, beside what the scene holds.
+      CHECK(grads == items.end());
+      CHECK(view.loadStatus().error == "error: builtin:ct-phantom:64: gradients: needs 3.0 MiB, " +
+                                           vislab::util::formatBytes((5ull << 20) - held) +
+                                           " available (VISLAB_MEMORY_LIMIT or the system's free memory)");
+      CHECK(view.lastRenderMs() > 0.0f);  // the view renders on, unshaded
+    }
   }
   ::unsetenv("VISLAB_MEMORY_LIMIT");
 }

@@ -79,6 +79,13 @@ uint64_t availableMemory() {
   return avail;
 }
 
+uint64_t availableBeside(uint64_t held) {
+  const uint64_t available = availableMemory();
+  const char* limit = std::getenv("VISLAB_MEMORY_LIMIT");
+  if (!limit || !*limit) return available;
+  return available > held ? available - held : 0;
+}
+
 void requireMemory(const std::string& what, uint64_t needed, uint64_t available) {
   if (needed > available)
     throw Error(what, "needs " + formatBytes(needed) + ", " + formatBytes(available) +

@@ -16,6 +16,9 @@ std::string formatBytes(uint64_t bytes);
 // when it is not a size), else MemAvailable of /proc/meminfo, lowered to what the cgroup's memory.max leaves
 // above memory.current where a limit is set. UINT64_MAX when neither can be read.
 uint64_t availableMemory();
+// What a volume that already holds `held` bytes may add: VISLAB_MEMORY_LIMIT less `held` when it is set (the limit
+// stands for all the volume may use), else availableMemory() (the system's free memory has counted them already).
+uint64_t availableBeside(uint64_t held);
 // Throws vislab::Error(what, "needs 31.2 GiB, 22.1 GiB available") when needed > available.
 void requireMemory(const std::string& what, uint64_t needed, uint64_t available);
 
