@@ -75,14 +75,17 @@ env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
            OMPI_MCA_mpi_yield_when_idle="1")
 mpi = ["mpiexec", "-n", "2", "-x", "DISPLAY", "-x", "XAUTHORITY", "pvbatch", os.path.join(pieces, "view.py"), "--screenshot",
        os.path.join(pieces, "paraview_mpi2.png")]
+# A run that fails outright (once: a rank lost its X connection while another Xvfb came and went) is tried again too.
 for attempt in range(3):
     try:
-        run(mpi, env=env, timeout=240)
-        break
+        r = subprocess.run(mpi, capture_output=True, text=True, env=env, timeout=240)
+        if r.returncode == 0:
+            break
+        print(f"mpiexec -n 2: exit {r.returncode} (attempt {attempt + 1} of 3)\n{r.stderr[-400:]}")
     except subprocess.TimeoutExpired:
         print(f"mpiexec -n 2: no picture after 240 s (attempt {attempt + 1} of 3)")
 else:
-    sys.exit("FAILED: mpiexec -n 2 pvbatch hung three times")
+    sys.exit("FAILED: mpiexec -n 2 pvbatch failed or hung three times")
 one, two = rgb(os.path.join(work, "composite", "paraview.png")), rgb(os.path.join(pieces, "paraview_mpi2.png"))
 diff = np.abs(one - two)
 mad, mx = diff.reshape(-1, 3).mean(axis=0).max() * 255, diff.max() * 255

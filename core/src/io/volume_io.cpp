@@ -67,13 +67,7 @@ void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool big
                           " bytes of voxels, the file has " +
                           std::to_string(offset > bytes.size() ? 0 : bytes.size() - offset));
   detail::requireVoxelMemory(v.dims, 0, p, name);
-  v.data.resize(count);
-  // Large volumes: ask for transparent huge pages, so filling the buffer takes 512x fewer page faults.
-  if (count * sizeof(float) >= (8u << 20)) {
-    const uintptr_t a = (reinterpret_cast<uintptr_t>(v.data.data()) + (2u << 20) - 1) & ~uintptr_t((2u << 20) - 1);
-    const uintptr_t e = (reinterpret_cast<uintptr_t>(v.data.data() + count)) & ~uintptr_t((2u << 20) - 1);
-    if (e > a) ::madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE);
-  }
+  v.data.resize(count);  // huge pages where large (util::DefaultInitAllocator)
   detail::decodeVoxels(bytes.data() + offset, count, t, bigEndian, v.data.data(), p, name);
   v.type = voxelTypeName(t);
   volume::updateRange(v);

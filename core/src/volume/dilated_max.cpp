@@ -50,6 +50,32 @@ struct RowMax {
     }
   }
 };
+
+// The window maxima along one contiguous line (the x pass), by doubling: A_1 = the line padded with -inf by r,
+// A_2p[i] = max(A_p[i], A_p[i + p]) holds the maximum of [i, i + 2p), and with p the largest power of two <= w
+// the window [i, i + w) is max(A_p[i], A_p[i + w - p]) (two overlapping runs). Each pass is a plain loop over
+// the line that the compiler vectorises.
+struct LineMax {
+  int r;
+  std::vector<float> a, b;
+
+  void run(float* line, int n) {
+    const int w = 2 * r + 1, m = n + 2 * r;
+    a.assign(static_cast<size_t>(m), kLow);
+    b.resize(a.size());
+    std::copy_n(line, n, a.data() + r);
+    int p = 1, valid = m;  // A_p is defined on [0, valid)
+    for (; 2 * p <= w; p *= 2) {
+      valid -= p;
+      const float *src = a.data(), *ahead = a.data() + p;
+      float* dst = b.data();
+      for (int i = 0; i < valid; ++i) dst[i] = std::max(src[i], ahead[i]);
+      a.swap(b);
+    }
+    const float *lo = a.data(), *hi = a.data() + (w - p);
+    for (int i = 0; i < n; ++i) line[i] = std::max(lo[i], hi[i]);
+  }
+};
 }  // namespace
 
 Volume dilatedMax(const Volume& v, int radius) {
@@ -58,11 +84,10 @@ Volume dilatedMax(const Volume& v, int radius) {
   const glm::ivec3 d = v.dims;
   const size_t sy = static_cast<size_t>(d.x), sz = static_cast<size_t>(d.x) * d.y;
   float* data = out.data.data();
-  // Lines along x (each a row of one value, stride 1), then y and z (rows of d.x values); the lines of one pass
-  // are independent.
+  // Lines along x, then y and z (rows of d.x values); the lines of one pass are independent.
   tbb::parallel_for(0, d.z, [&](int z) {
-    RowMax rm{radius, {}, {}, {}};
-    for (int y = 0; y < d.y; ++y) rm.run(data + z * sz + y * sy, d.x, 1, 1);
+    LineMax lm{radius, {}, {}};
+    for (int y = 0; y < d.y; ++y) lm.run(data + z * sz + y * sy, d.x);
   });
   tbb::parallel_for(0, d.z, [&](int z) { RowMax{radius, {}, {}, {}}.run(data + z * sz, d.y, sy, d.x); });
   tbb::parallel_for(0, d.y, [&](int y) { RowMax{radius, {}, {}, {}}.run(data + y * sy, d.z, sz, d.x); });

@@ -1,6 +1,7 @@
 #pragma once
 #include <vector>
 
+#include "vislab/util/default_init_allocator.h"
 #include "vislab/util/fields.h"
 #include "vislab/volume/volume.h"
 
@@ -13,9 +14,9 @@ const fields::EnumNames& gradientSchemeNames();
 
 // The gradient of every voxel, computed once (in parallel) and interpolated like the samples.
 struct GradientVolume {
-  glm::ivec3 dims{0};           // same as the volume's
-  std::vector<glm::vec3> data;  // one gradient per voxel, x fastest
-  float maxMagnitude = 0.0f;    // largest |gradient|
+  glm::ivec3 dims{0};                                                  // same as the volume's
+  std::vector<glm::vec3, util::DefaultInitAllocator<glm::vec3>> data;  // one per voxel, x fastest (resize: unset)
+  float maxMagnitude = 0.0f;                                           // largest |gradient|
   GradientScheme scheme = GradientScheme::Central;
 
   const glm::vec3& at(int x, int y, int z) const { return data[(static_cast<size_t>(z) * dims.y + y) * dims.x + x]; }
