@@ -113,6 +113,33 @@ struct GzCloser {
 };
 }  // namespace
 
+namespace {
+// The payload of a .nii.gz after `skip` bytes of extensions, inflated into a buffer and converted into v.
+void readGzPayload(gzFile_s* f, size_t skip, size_t bytes, size_t count, VoxelType t, bool swap, volume::Volume& v,
+                   LoadProgress* p, const std::string& path) {
+  std::vector<uint8_t> skipBuf(skip);
+  if (skip && gzread(f, skipBuf.data(), static_cast<unsigned>(skip)) != static_cast<int>(skip))
+    throw Error(path, "truncated file");
+  Bytes raw(bytes);
+  size_t done = 0;
+  while (done < bytes) {
+    if (p && p->cancel) throw Error(path, "cancelled");
+    const unsigned chunk = static_cast<unsigned>(std::min<size_t>(bytes - done, 1u << 24));
+    const int got = gzread(f, raw.data() + done, chunk);
+    if (got <= 0) {
+      int err = 0;
+      const char* msg = gzerror(f, &err);
+      throw Error(path, err < 0
+                            ? std::string("broken compressed data: ") + msg
+                            : "truncated data: " + std::to_string(done) + " of " + std::to_string(bytes) + " bytes");
+    }
+    done += static_cast<size_t>(got);
+    if (p) p->fraction = 0.5f * static_cast<float>(done) / static_cast<float>(bytes);
+  }
+  decodeAt(raw, 0, count, t, swap, v, p, path);
+}
+}  // namespace
+
 volume::Volume readNifti(const std::string& path, LoadProgress* p) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
@@ -149,27 +176,13 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
   // A plain .nii must be large enough before anything is allocated (a .gz is checked while reading).
   if (detail::extensionOf(path) == ".nii" && std::filesystem::file_size(path, ec) < 348 + skip + bytes)
     throw Error(path, "truncated data: the header promises " + std::to_string(bytes) + " bytes of voxels");
-  detail::requireVoxelMemory(v.dims, bytes, p, path);  // the payload is read into a buffer, then converted
-  std::vector<uint8_t> skipBuf(skip);
-  if (skip && gzread(f.get(), skipBuf.data(), static_cast<unsigned>(skip)) != static_cast<int>(skip))
-    throw Error(path, "truncated file");
-  Bytes raw(bytes);
-  size_t done = 0;
-  while (done < bytes) {
-    if (p && p->cancel) throw Error(path, "cancelled");
-    const unsigned chunk = static_cast<unsigned>(std::min<size_t>(bytes - done, 1u << 24));
-    const int got = gzread(f.get(), raw.data() + done, chunk);
-    if (got <= 0) {
-      int err = 0;
-      const char* msg = gzerror(f.get(), &err);
-      throw Error(path, err < 0
-                            ? std::string("broken compressed data: ") + msg
-                            : "truncated data: " + std::to_string(done) + " of " + std::to_string(bytes) + " bytes");
-    }
-    done += static_cast<size_t>(got);
-    if (p) p->fraction = 0.5f * static_cast<float>(done) / static_cast<float>(bytes);
+  if (detail::extensionOf(path) == ".nii") {  // a plain file: its payload is mapped and converted, not read first
+    const MappedFile file(path);
+    decodeAt(file.view(), static_cast<size_t>(voxOffset), count, t, swap, v, p, path);
+  } else {
+    detail::requireVoxelMemory(v.dims, bytes, p, path);  // the payload is inflated into a buffer, then converted
+    readGzPayload(f.get(), skip, bytes, count, t, swap, v, p, path);
   }
-  decodeAt(raw, 0, count, t, swap, v, p, path);
   const float slope = get<float>(h, 112, swap), inter = get<float>(h, 116, swap);
   if (std::isfinite(slope) && slope != 0.0f && std::isfinite(inter) && (slope != 1.0f || inter != 0.0f)) {
     for (float& x : v.data) x = x * slope + inter;
