@@ -256,7 +256,7 @@ vec4 grey(float value) {
 // sample needs anyway, so the loop stays as short as a plain MIP's (a software rasteriser runs every statement
 // of it for all its lanes, which made the brick test of SKIP_BRICKS cost as much as a sample).
 vec4 castMipBound(March m) {
-  float best = -1e30, t = m.t;
+  float best = 0.0, t = m.t;  // grey() shows every maximum <= 0 as black (the CPU's kMipFloor)
   vec3 tc = toTex(m.o + t * m.d), dtc = m.s * m.d / dims;
   float jump = floor(boundSkipVoxels / m.s) + 1.0;
   for (; t <= m.t1;) {
@@ -272,7 +272,7 @@ vec4 castMipBound(March m) {
 }
 #elif MODE == MODE_MIP
 vec4 castMip(March m) {
-  float best = -1e30, t = m.t;
+  float best = 0.0, t = m.t;  // grey() shows every maximum <= 0 as black (the CPU's kMipFloor)
   vec3 tc = toTex(m.o + t * m.d), dtc = m.s * m.d / dims;
 #ifdef SKIP_BRICKS
   vec3 invD = 1.0 / m.d;

@@ -35,6 +35,36 @@ TEST_CASE("orthographic MIP along +z equals the maximum along the axis / the vol
     }
 }
 
+TEST_CASE("MIP over a CT's air (values near -1000) skips it and still equals the maximum along the axis") {
+  // Air at -1000 with noise, a positive blob in some columns, negative everywhere else: each pixel is
+  // max(0, max_z v) / max (grey() shows every negative maximum as black), through the bound's jumps and the packets.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> noise(-30, 30);
+  const auto v = vol::makeVolume({40, 36, 30}, [&](int x, int y, int z) {
+    const float r2 = static_cast<float>((x - 25) * (x - 25) + (y - 12) * (y - 12) + (z - 15) * (z - 15));
+    return r2 < 40.0f ? 800.0f - 10.0f * r2 : -1000.0f + noise(rng);
+  });
+  const auto bound = vol::skipBound(v);
+  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  sc.skipBound = &bound;
+  r::RenderSettings s;
+  s.mode = r::Mode::Mip;
+  const auto cam = r::cameraFromView(v.dims, "+z", 1.0f, true, 40, 36);
+  r::Image img;
+  REQUIRE(r::renderImage(sc, s, cam, 40, 36, img));
+  int lit = 0;
+  for (int y = 0; y < 36; ++y)
+    for (int x = 0; x < 40; ++x) {
+      float m = -1e30f;
+      for (int z = 0; z < 30; ++z) m = std::max(m, v.at(x, y, z));
+      const float expect = std::clamp(m / v.maxValue, 0.0f, 1.0f);
+      lit += expect > 0.0f;
+      INFO("pixel " << x << "," << y);
+      CHECK(img.at(x, y).x == doctest::Approx(expect).epsilon(1e-5));
+    }
+  CHECK(lit > 20);  // the blob shows
+}
+
 TEST_CASE("compositing of two known samples, front to back") {
   // Slices z = 0 (value 0) and z = 1 (value 1). TF: value 0 -> red, alpha 0.5; value 1 -> blue, alpha 0.25.
   const auto v = vol::makeVolume({3, 3, 2}, [](int, int, int z) { return static_cast<float>(z); });

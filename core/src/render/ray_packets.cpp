@@ -216,7 +216,7 @@ __attribute__((target("avx2"))) void startPacket(const PacketParams& m, const Re
   k.P = {_mm256_load_ps(px), _mm256_load_ps(py), _mm256_load_ps(pz)};
   k.DP = {_mm256_load_ps(dx), _mm256_load_ps(dy), _mm256_load_ps(dz)};
   k.JP = {_mm256_load_ps(jx), _mm256_load_ps(jy), _mm256_load_ps(jz)};
-  k.best = _mm256_set1_ps(-1e30f);
+  k.best = _mm256_set1_ps(0.0f);  // castRay's kMipFloor: every maximum <= 0 shows as black
   k.active = _mm256_cmp_ps(k.T, k.T1, _CMP_LE_OQ);
 }
 

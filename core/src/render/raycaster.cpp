@@ -297,6 +297,10 @@ glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg, Rec& rec) {
   return {g, g, g, 1.0f};
 }
 
+// Where a MIP's running maximum starts: grey() shows every maximum <= 0 as black, so starting at 0 draws the same
+// picture and lets the bound skip the air of a CT (CT numbers near -1000) at once.
+constexpr float kMipFloor = 0.0f;
+
 // A grey value normalised by the volume maximum (MIP, average).
 glm::vec4 grey(const Ctx& c, float value) {
   const float g = std::clamp(value * c.valueScale, 0.0f, 1.0f);
@@ -329,7 +333,7 @@ glm::vec4 castMipBound(const Ctx& c, const March& m, Rec& rec) {
   const int jump = volume::boundJumpSamples(m.step);
   const glm::vec3 jumpP = static_cast<float>(jump) * dp;
   const float jumpT = static_cast<float>(jump) * m.step;
-  float best = -1e30f, t = m.t;
+  float best = kMipFloor, t = m.t;
   glm::vec3 p = m.r.origin + t * m.r.direction;
   while (t <= m.t1) {
     const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), c.hi));
@@ -360,7 +364,7 @@ glm::vec4 castMip(const Ctx& c, const March& m, const MarchPlan& plan, Rec& rec)
   if (plan.boundJump) return castMipBound(c, m, rec);
   const bool linear = c.s.interpolation == volume::Interpolation::Linear;
   const glm::vec3 dp = m.step * m.r.direction;
-  float best = -1e30f, t = m.t, brickExit = -1.0f;  // samples before brickExit lie in a brick worth sampling
+  float best = kMipFloor, t = m.t, brickExit = -1.0f;  // samples before brickExit lie in a brick worth sampling
   glm::vec3 p = m.r.origin + t * m.r.direction;
   for (; t <= m.t1; t += m.step, p += dp) {
     if (plan.brickSkip && t > brickExit) {
