@@ -61,23 +61,26 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path,
   return s;
 }
 
-// The bytes of a gradient set with or without its 16-bit copy (render::memoryEstimate's items for it).
-uint64_t gradientSetBytes(glm::ivec3 dims, bool compact) {
+// The bytes of a gradient set with or without its 16-bit copy and second derivative (render::memoryEstimate's).
+uint64_t gradientSetBytes(glm::ivec3 dims, bool compact, bool second) {
   render::SceneNeeds g;
-  g.gradients = g.secondDerivative = true;
+  g.gradients = true;
+  g.secondDerivative = second;
   g.compactGradients = compact;
   return render::totalBytes(render::memoryEstimate(dims, g)) - render::totalBytes(render::memoryEstimate(dims, {}));
 }
 
 // The gradient set of sc's volume (on a job's thread): refused when it would not fit beside what sc holds.
 std::shared_ptr<const GradientSet> buildGradientSet(std::shared_ptr<const VolumeScene> sc,
-                                                    volume::GradientScheme scheme, uint64_t held, io::LoadProgress& p) {
+                                                    volume::GradientScheme scheme, bool second, uint64_t held,
+                                                    io::LoadProgress& p) {
   const glm::ivec3 d = sc->volume.dims;
   const uint64_t available = util::availableBeside(held);
-  util::requireMemory(sc->path + ": gradients", gradientSetBytes(d, false), available);
-  const bool room = gradientSetBytes(d, true) <= available;
+  util::requireMemory(sc->path + ": gradients", gradientSetBytes(d, false, second), available);
+  const bool room = gradientSetBytes(d, true, second) <= available;
   auto g = std::make_shared<GradientSet>();
   g->scheme = scheme;
+  g->withSecond = second;
   runSteps(
       sc->path, p,
       {{"gradients", [&] { g->gradients = volume::computeGradients(sc->volume, scheme); }},
@@ -85,10 +88,13 @@ std::shared_ptr<const GradientSet> buildGradientSet(std::shared_ptr<const Volume
         [&] {
           if (room) g->compactGradients = volume::compactGradients(g->gradients);
         }},
-       {"second derivative", [&] { g->second = volume::computeSecondDerivative(g->gradients, sc->volume.geometry); }},
+       {"second derivative",
+        [&] {
+          if (second) g->second = volume::computeSecondDerivative(g->gradients, sc->volume.geometry);
+        }},
        {"histograms", [&] {
           g->histogram2d = volume::histogram2D(sc->volume, g->gradients, 256, 128);
-          g->histogramSecond = volume::histogramValueSecond(sc->volume, g->second, 256, 128);
+          if (second) g->histogramSecond = volume::histogramValueSecond(sc->volume, g->second, 256, 128);
         }}});
   return g;
 }
@@ -151,7 +157,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
   }
   if (!scene_->gradients) return;  // the GPU's textures carry them: wait for the set (update starts it)
   const GradientSet& g = *scene_->gradients;
-  gpu_->setVolume(scene_->volume, g.gradients, &g.second, gradientRevision_, &scene_->skipBound);
+  gpu_->setVolume(scene_->volume, g.gradients, g.secondOrNull(), gradientRevision_, &scene_->skipBound);
   gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
   const auto t0 = std::chrono::steady_clock::now();
   const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
@@ -196,7 +202,10 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
     try {
       scene_->gradients = deriving_.get();  // running renders keep the set they started with
       uploadHistogram(hist2d_, scene_->gradients->histogram2d);
-      uploadHistogram(hist2dSecond_, scene_->gradients->histogramSecond);
+      if (scene_->gradients->withSecond)
+        uploadHistogram(hist2dSecond_, scene_->gradients->histogramSecond);
+      else
+        hist2dSecond_.reset();
       ++gradientRevision_;
     } catch (const std::exception& e) {
       error_ = std::string("error: ") + e.what();
@@ -206,16 +215,19 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
   }
   const volume::GradientScheme scheme = rs.render.gradientScheme;
   if (!render::sceneNeeds(rs.render, rs.gpu, false).gradients || deriving_.valid()) return;
-  if (scene_->gradients && scene_->gradients->scheme == scheme) return;
+  const bool second = rs.render.mode == render::Mode::Tf2d;  // its third axis; else 4 bytes a voxel saved
+  if (scene_->gradients && scene_->gradients->scheme == scheme && (scene_->gradients->withSecond || !second)) return;
   const size_t key = std::hash<const void*>{}(scene_.get()) ^ (static_cast<size_t>(scheme) + 1) * 2654435761u ^
-                     renderSettingsKey(rs) * 31u;
+                     renderSettingsKey(rs) * 31u ^ second;
   if (key == failedDeriveKey_) return;  // refused or cancelled: again once a setting changes
   deriveKey_ = key;
   deriveProgress_ = std::make_shared<io::LoadProgress>();
   deriveProgress_->step = "gradients";
   const uint64_t held = render::totalBytes(memoryInUse());  // an old set stays until the new one is done
-  deriving_ = std::async(std::launch::async, [sc = std::shared_ptr<const VolumeScene>(scene_), scheme, held,
-                                              p = deriveProgress_] { return buildGradientSet(sc, scheme, held, *p); });
+  deriving_ = std::async(std::launch::async,
+                         [sc = std::shared_ptr<const VolumeScene>(scene_), scheme, second, held, p = deriveProgress_] {
+                           return buildGradientSet(sc, scheme, second, held, *p);
+                         });
   if (blocking_) updateGradients(rs);
 }
 
@@ -295,7 +307,7 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
                              [sc, grads, settings, table, tf2, radius, samples, cancel = occlusionCancel_,
                               progress = occlusionProgress_]() -> std::shared_ptr<const render::OcclusionVolume> {
                                const auto opacity = render::occlusionOpacity(settings, sc->volume, table, tf2,
-                                                                             &grads->gradients, &grads->second);
+                                                                             &grads->gradients, grads->secondOrNull());
                                auto grid = std::make_shared<render::OcclusionVolume>(render::computeOcclusion(
                                    sc->volume.dims, opacity, radius, samples, 0, &grads->gradients, cancel.get(),
                                    progress.get(), sc->volume.geometry));
@@ -401,7 +413,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
                    render::Scene scene;
                    scene.volume = &sc->volume;
                    scene.gradients = grads ? &grads->gradients : nullptr;
-                   scene.second = grads ? &grads->second : nullptr;
+                   scene.second = grads ? grads->secondOrNull() : nullptr;
                    scene.occlusion = occlusion.get();
                    scene.tf = tf::makeTable(tfn, sc->volume.minValue, sc->volume.maxValue);
                    scene.tf2d = tf2;
@@ -568,7 +580,7 @@ bool VolumeView::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h,
   render::Scene scene;
   scene.volume = &sc.volume;
   scene.gradients = sc.gradients ? &sc.gradients->gradients : nullptr;
-  scene.second = sc.gradients ? &sc.gradients->second : nullptr;
+  scene.second = sc.gradients ? sc.gradients->secondOrNull() : nullptr;
   scene.occlusion = rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr;
   scene.tf = tf::makeTable(transferFunction(rs, sc.volume), sc.volume.minValue, sc.volume.maxValue);
   scene.tf2d = tf::TransferFunction2D{rs.tf2dWidgets};

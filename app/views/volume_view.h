@@ -26,9 +26,12 @@ struct GradientSet {
   volume::GradientScheme scheme = volume::GradientScheme::Central;
   volume::GradientVolume gradients;
   volume::CompactGradients compactGradients;  // gradients in 16 bits where exact and where they fit (CPU Phong)
-  volume::SecondDerivativeVolume second;      // f'' along the gradient (the 2D TF's third axis)
+  bool withSecond = false;                    // the 2D TF mode asked for the second derivative too
+  volume::SecondDerivativeVolume second;      // f'' along the gradient (the 2D TF's third axis), where asked
   volume::Histogram2D histogram2d;            // 256 x 128 bins, value x gradient magnitude
-  volume::Histogram2D histogramSecond;        // 256 x 128 bins, value x f''
+  volume::Histogram2D histogramSecond;        // 256 x 128 bins, value x f'', where asked
+
+  const volume::SecondDerivativeVolume* secondOrNull() const { return withSecond ? &second : nullptr; }
 };
 
 // A loaded volume with what the renderers and editors derive from it (built on the loading thread; the
