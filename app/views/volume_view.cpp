@@ -81,21 +81,20 @@ std::shared_ptr<const GradientSet> buildGradientSet(std::shared_ptr<const Volume
   auto g = std::make_shared<GradientSet>();
   g->scheme = scheme;
   g->withSecond = second;
-  runSteps(
-      sc->path, p,
-      {{"gradients", [&] { g->gradients = volume::computeGradients(sc->volume, scheme); }},
-       {"16-bit gradients",
-        [&] {
-          if (room) g->compactGradients = volume::compactGradients(g->gradients);
-        }},
-       {"second derivative",
-        [&] {
-          if (second) g->second = volume::computeSecondDerivative(g->gradients, sc->volume.geometry);
-        }},
-       {"histograms", [&] {
-          g->histogram2d = volume::histogram2D(sc->volume, g->gradients, 256, 128);
-          if (second) g->histogramSecond = volume::histogramValueSecond(sc->volume, g->second, 256, 128);
-        }}});
+  runSteps(sc->path, p,
+           {{"gradients", [&] { g->gradients = volume::computeGradients(sc->volume, scheme); }},
+            {"16-bit gradients",
+             [&] {
+               if (room) g->compactGradients = volume::compactGradients(g->gradients);
+             }},
+            {"second derivative",
+             [&] {
+               if (second) g->second = volume::computeSecondDerivative(g->gradients, sc->volume.geometry);
+             }},
+            {"histograms", [&] {
+               g->histogram2d = volume::histogram2D(sc->volume, g->gradients, 256, 128);
+               if (second) g->histogramSecond = volume::histogramValueSecond(sc->volume, g->second, 256, 128);
+             }}});
   return g;
 }
 
@@ -224,10 +223,9 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
   deriveProgress_ = std::make_shared<io::LoadProgress>();
   deriveProgress_->step = "gradients";
   const uint64_t held = render::totalBytes(memoryInUse());  // an old set stays until the new one is done
-  deriving_ = std::async(std::launch::async,
-                         [sc = std::shared_ptr<const VolumeScene>(scene_), scheme, second, held, p = deriveProgress_] {
-                           return buildGradientSet(sc, scheme, second, held, *p);
-                         });
+  deriving_ =
+      std::async(std::launch::async, [sc = std::shared_ptr<const VolumeScene>(scene_), scheme, second, held,
+                                      p = deriveProgress_] { return buildGradientSet(sc, scheme, second, held, *p); });
   if (blocking_) updateGradients(rs);
 }
 

@@ -444,11 +444,12 @@ TEST_CASE("volume view: a volume that would not fit is refused with a message, a
 TEST_CASE("volume view: gradients are built when shading first needs them, and refused where they would not fit") {
   using vislab::app::VolumeView;
   REQUIRE(context().w != nullptr);
-  vislab::app::RaycasterSettings rs;
-  rs.render.mode = vislab::render::Mode::Composite;
-  rs.render.shading = vislab::render::Shading::Phong;
   const vislab::app::ViewInput still;
+  // Phong: the gradients alone; the 2D TF under a 5 MiB limit: gradients and second derivative refused.
   for (const char* limit : {"", "5M"}) {
+    vislab::app::RaycasterSettings rs;
+    rs.render.mode = *limit ? vislab::render::Mode::Tf2d : vislab::render::Mode::Composite;
+    rs.render.shading = vislab::render::Shading::Phong;
     ::setenv("VISLAB_MEMORY_LIMIT", limit, 1);
     VolumeView view(VISLAB_SOURCE_DIR, nullptr);
     view.setBlocking(true);
@@ -458,16 +459,19 @@ TEST_CASE("volume view: gradients are built when shading first needs them, and r
     const uint64_t held = vislab::render::totalBytes(view.memoryInUse());
     view.update(rs, still, 32, 32);
     const auto items = view.memoryInUse();
-    const auto grads = std::find_if(items.begin(), items.end(), [](const auto& m) { return m.name == "gradients"; });
+    auto named = [&](const char* n) {
+      return std::find_if(items.begin(), items.end(), [&](const auto& m) { return m.name == n; });
+    };
     INFO("limit '" << limit << "': " << view.loadStatus().error);
     if (*limit == 0) {
       REQUIRE(view.scene()->gradients != nullptr);
-      REQUIRE(grads != items.end());
-      CHECK(grads->bytes == 64u * 64 * 48 * 12);
+      REQUIRE(named("gradients") != items.end());
+      CHECK(named("gradients")->bytes == 64u * 64 * 48 * 12);
+      CHECK(named("second derivative") == items.end());  // only the 2D TF mode asks for it
       CHECK(view.loadStatus().error.empty());
     } else {
       // Gradients and second derivative: 196608 voxels x 16 bytes = 3.0 MiB, beside what the scene holds.
-      CHECK(grads == items.end());
+      CHECK(named("gradients") == items.end());
       CHECK(view.loadStatus().error == "error: builtin:ct-phantom:64: gradients: needs 3.0 MiB, " +
                                            vislab::util::formatBytes((5ull << 20) - held) +
                                            " available (VISLAB_MEMORY_LIMIT or the system's free memory)");
