@@ -18,6 +18,12 @@
 namespace vislab::app {
 
 namespace {
+// The bytes a vector holds.
+template <typename V>
+uint64_t bytesOf(const V& v) {
+  return static_cast<uint64_t>(v.capacity()) * sizeof(typename V::value_type);
+}
+
 // Runs named steps in order as a job's progress (step name and fraction); cancel is checked between them.
 void runSteps(const std::string& what, io::LoadProgress& p,
               std::initializer_list<std::pair<const char*, std::function<void()>>> steps) {
@@ -56,7 +62,8 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path,
             {"histogram", [&] { s->histogram = volume::histogram1D(s->volume, 256); }},
             {"skip bound", [&] { s->skipBound = volume::skipBound(s->volume); }},
             {"16-bit copies", [&] {
-               if (room) s->compact = volume::compactVolume(s->volume, s->skipBound);
+               if (room)
+                 s->compact = std::make_shared<volume::CompactVolume>(volume::compactVolume(s->volume, s->skipBound));
              }}});
   return s;
 }
@@ -196,6 +203,23 @@ VolumeView::~VolumeView() {
   if (deriving_.valid()) deriving_.wait();
 }
 
+// The 16-bit copy only speeds the CPU packets up; gradients that a setting needs come first: where they would not fit
+// beside it but would without it, it goes (after the running render that reads it).
+void VolumeView::yieldCompactCopy(bool second) {
+  if (!scene_->compact || scene_->gradients) return;
+  const uint64_t held = render::totalBytes(memoryInUse()), need = gradientSetBytes(scene_->volume.dims, false, second);
+  const uint64_t copy = bytesOf(scene_->compact->value) + bytesOf(scene_->compact->bound);
+  const uint64_t available = util::availableBeside(held);
+  if (need <= available || need > util::availableBeside(held - copy)) return;
+  if (job_ && job_->result.valid()) {
+    cancel_->store(true);
+    job_->result.wait();
+    job_.reset();
+  }
+  scene_->compact.reset();
+  scene_->volume.warnings.push_back("the 16-bit copies made room for the gradients: slower CPU renders");
+}
+
 void VolumeView::updateGradients(const RaycasterSettings& rs) {
   if (deriving_.valid() && (blocking_ || deriving_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
     try {
@@ -222,6 +246,7 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
   deriveKey_ = key;
   deriveProgress_ = std::make_shared<io::LoadProgress>();
   deriveProgress_->step = "gradients";
+  yieldCompactCopy(second);
   const uint64_t held = render::totalBytes(memoryInUse());  // an old set stays until the new one is done
   deriving_ =
       std::async(std::launch::async, [sc = std::shared_ptr<const VolumeScene>(scene_), scheme, second, held,
@@ -245,13 +270,6 @@ OcclusionStatus VolumeView::occlusionStatus() const {
   return st;
 }
 
-namespace {
-template <typename V>
-uint64_t bytesOf(const V& v) {
-  return static_cast<uint64_t>(v.capacity()) * sizeof(typename V::value_type);
-}
-}  // namespace
-
 std::vector<render::MemoryItem> VolumeView::memoryInUse() const {
   if (!scene_) return {};
   const VolumeScene& s = *scene_;
@@ -263,7 +281,7 @@ std::vector<render::MemoryItem> VolumeView::memoryInUse() const {
       {"gradients", bytesOf(g.gradients.data)},
       {"second derivative", bytesOf(g.second.data)},
       {"skip bound", bytesOf(s.skipBound.data)},
-      {"compact voxels and bound", bytesOf(s.compact.value) + bytesOf(s.compact.bound)},
+      {"compact voxels and bound", s.compact ? bytesOf(s.compact->value) + bytesOf(s.compact->bound) : 0},
       {"compact gradients", bytesOf(g.compactGradients.twice)},
       {"histograms", bytesOf(s.histogram.counts) + bytesOf(g.histogram2d.counts) + bytesOf(g.histogramSecond.counts)},
       {"occlusion grid", occlusion_ ? bytesOf(occlusion_->data) : 0}};
@@ -397,6 +415,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   const auto cam = volumeCamera(rs, sc->volume.geometry, sc->volume.dims, w, h);
   auto occlusion = s.aoStrength > 0.0f ? occlusion_ : nullptr;
   auto grads = sc->gradients;  // null until built: the render is unshaded meanwhile
+  auto compact = sc->compact;
   job_ = std::make_unique<Job>();
   job_->key = key;
   job_->w = w;
@@ -404,28 +423,28 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   job_->start = std::chrono::steady_clock::now();
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
-  job_->result =
-      std::async(std::launch::async,
-                 [sc, grads, cancel, s, tfn, tf2, cam, w, h, occlusion, renderMs]() -> std::shared_ptr<render::Image> {
-                   const auto t0 = std::chrono::steady_clock::now();
-                   render::Scene scene;
-                   scene.volume = &sc->volume;
-                   scene.gradients = grads ? &grads->gradients : nullptr;
-                   scene.second = grads ? grads->secondOrNull() : nullptr;
-                   scene.occlusion = occlusion.get();
-                   scene.tf = tf::makeTable(tfn, sc->volume.minValue, sc->volume.maxValue);
-                   scene.tf2d = tf2;
-                   render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
-                   render::classifyBricks(bricks, scene.tf);
-                   scene.bricks = &bricks;
-                   scene.skipBound = &sc->skipBound;
-                   scene.compact = &sc->compact;
-                   scene.compactGradients = grads ? &grads->compactGradients : nullptr;
-                   auto img = std::make_shared<render::Image>();
-                   if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
-                   *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                   return img;
-                 });
+  job_->result = std::async(
+      std::launch::async,
+      [sc, grads, compact, cancel, s, tfn, tf2, cam, w, h, occlusion, renderMs]() -> std::shared_ptr<render::Image> {
+        const auto t0 = std::chrono::steady_clock::now();
+        render::Scene scene;
+        scene.volume = &sc->volume;
+        scene.gradients = grads ? &grads->gradients : nullptr;
+        scene.second = grads ? grads->secondOrNull() : nullptr;
+        scene.occlusion = occlusion.get();
+        scene.tf = tf::makeTable(tfn, sc->volume.minValue, sc->volume.maxValue);
+        scene.tf2d = tf2;
+        render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
+        render::classifyBricks(bricks, scene.tf);
+        scene.bricks = &bricks;
+        scene.skipBound = &sc->skipBound;
+        scene.compact = compact.get();
+        scene.compactGradients = grads ? &grads->compactGradients : nullptr;
+        auto img = std::make_shared<render::Image>();
+        if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
+        *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        return img;
+      });
 }
 
 float VolumeView::dragScale(float current, float interactive, float msPerPixel, int w, int h, float budgetMs) {

@@ -39,10 +39,11 @@ struct GradientSet {
 struct VolumeScene {
   std::string path;  // what was loaded
   volume::Volume volume;
-  render::BrickGrid bricks;                      // min/max per brick for empty-space skipping
-  volume::Histogram1D histogram;                 // 256 bins
-  volume::Volume skipBound;                      // volume::skipBound: MIP and compositing skip ahead by it
-  volume::CompactVolume compact;                 // volume and skipBound in 16 bits where exact (faster CPU packets)
+  render::BrickGrid bricks;       // min/max per brick for empty-space skipping
+  volume::Histogram1D histogram;  // 256 bins
+  volume::Volume skipBound;       // volume::skipBound: MIP and compositing skip ahead by it
+  // Volume and skipBound in 16 bits where exact (faster CPU packets); dropped where the gradients need the room.
+  std::shared_ptr<const volume::CompactVolume> compact;
   std::shared_ptr<const GradientSet> gradients;  // null until needed (main thread only; renders hold a copy)
 };
 
@@ -151,6 +152,7 @@ class VolumeView : public LabView {
   void updateOcclusion(const RaycasterSettings& rs);
   // Collects a finished gradient set, or starts one where the settings need gradients the scene lacks.
   void updateGradients(const RaycasterSettings& rs);
+  void yieldCompactCopy(bool second);
   void dropOcclusionJob();  // cancels a running occlusion computation and waits for it
   std::string root_;
   gl::ShaderWatcher* watcher_ = nullptr;

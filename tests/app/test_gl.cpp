@@ -445,8 +445,9 @@ TEST_CASE("volume view: gradients are built when shading first needs them, and r
   using vislab::app::VolumeView;
   REQUIRE(context().w != nullptr);
   const vislab::app::ViewInput still;
-  // Phong: the gradients alone; the 2D TF under a 5 MiB limit: gradients and second derivative refused.
-  for (const char* limit : {"", "5M"}) {
+  // Phong: the gradients alone; the 2D TF under a 4 MiB limit: gradients and second derivative refused, even
+  // without the 16-bit copy.
+  for (const char* limit : {"", "4M"}) {
     vislab::app::RaycasterSettings rs;
     rs.render.mode = *limit ? vislab::render::Mode::Tf2d : vislab::render::Mode::Composite;
     rs.render.shading = vislab::render::Shading::Phong;
@@ -473,10 +474,38 @@ TEST_CASE("volume view: gradients are built when shading first needs them, and r
       // Gradients and second derivative: 196608 voxels x 16 bytes = 3.0 MiB, beside what the scene holds.
       CHECK(named("gradients") == items.end());
       CHECK(view.loadStatus().error == "error: builtin:ct-phantom:64: gradients: needs 3.0 MiB, " +
-                                           vislab::util::formatBytes((5ull << 20) - held) +
+                                           vislab::util::formatBytes((4ull << 20) - held) +
                                            " available (VISLAB_MEMORY_LIMIT or the system's free memory)");
       CHECK(view.lastRenderMs() > 0.0f);  // the view renders on, unshaded
     }
+  }
+  ::unsetenv("VISLAB_MEMORY_LIMIT");
+}
+
+TEST_CASE("volume view: the 16-bit copy makes room for gradients that would not fit beside it") {
+  using vislab::app::VolumeView;
+  REQUIRE(context().w != nullptr);
+  // ct-phantom:64 (196608 voxels) holds voxels and bound, 786432 bytes each, its 16-bit copy 2 x 196609 x 2 = 786436,
+  // 384 bricks' minima and maxima 3072 and 256 histogram bins 2048: 2364420 bytes. Phong's gradients take
+  // 196608 x 12 = 2359296: under 4.4 MiB (4613734 bytes) they fit only once the copy is gone.
+  ::setenv("VISLAB_MEMORY_LIMIT", "4.4M", 1);
+  {
+    VolumeView view(VISLAB_SOURCE_DIR, nullptr);
+    view.setBlocking(true);
+    view.requestLoad("builtin:ct-phantom:64");
+    view.poll();
+    REQUIRE(view.scene() != nullptr);
+    REQUIRE(view.scene()->compact != nullptr);
+    CHECK(vislab::render::totalBytes(view.memoryInUse()) == 2364420u);
+    vislab::app::RaycasterSettings rs;
+    rs.render.mode = vislab::render::Mode::Composite;
+    rs.render.shading = vislab::render::Shading::Phong;
+    view.update(rs, vislab::app::ViewInput{}, 32, 32);
+    INFO(view.loadStatus().error);
+    CHECK(view.scene()->compact == nullptr);
+    REQUIRE(view.scene()->gradients != nullptr);
+    CHECK(view.loadStatus().error.empty());
+    CHECK(view.scene()->volume.warnings.back().find("made room for the gradients") != std::string::npos);
   }
   ::unsetenv("VISLAB_MEMORY_LIMIT");
 }
