@@ -7,8 +7,9 @@ extension (libXtst through ctypes): the left button held, the pointer circling. 
 (--frames), so every frame waits for its render: the interval between images is a render plus one frame of the
 panels, no better than the live lab. VISLAB_FRAME_STATS=1 makes the lab print the renders made while dragging.
 
-Usage: xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/drag_fps.py [build/bin/vislab [drag target fps]]
-(the optional fps is the Raycaster panel's "drag target"; 0 renders at the interactive scale alone).
+Usage: xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/drag_fps.py [build/bin/vislab [drag target fps [VOLUME
+[MODES]]]] (the optional fps is the Raycaster panel's "drag target"; 0 renders at the interactive scale alone; VOLUME
+another volume than the head; MODES a comma-separated choice of mip, composite, phong).
 """
 import ctypes, json, math, os, re, subprocess, sys, tempfile, threading, time
 
@@ -17,6 +18,8 @@ if not os.path.exists(HEAD):
     subprocess.run(["apt-get", "install", "-y", "-qq", "mricron-data"], check=True)
 vislab = sys.argv[1] if len(sys.argv) > 1 else "build/bin/vislab"
 target = float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
+volume = sys.argv[3] if len(sys.argv) > 3 else HEAD
+chosen = sys.argv[4].split(",") if len(sys.argv) > 4 else ["mip", "composite", "phong"]
 
 x11, xtst = ctypes.CDLL("libX11.so.6"), ctypes.CDLL("libXtst.so.6")
 x11.XOpenDisplay.restype = ctypes.c_void_p
@@ -48,9 +51,9 @@ def drag(proc):
 
 modes = [("mip", {"mode": "mip"}), ("composite", {"mode": "composite"}),
          ("phong", {"mode": "composite", "shading": "phong"})]
-print(f"ch2.nii.gz, 1280 x 720 window, CPU backend, drag target {target:g} fps")
-for name, raycaster in modes:
-    session = {"view": "volume", "raycaster": dict(raycaster, volume=HEAD, dragFps=target)}
+print(f"{os.path.basename(volume)}, 1280 x 720 window, CPU backend, drag target {target:g} fps")
+for name, raycaster in [m for m in modes if m[0] in chosen]:
+    session = {"view": "volume", "raycaster": dict(raycaster, volume=volume, dragFps=target)}
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
         json.dump(session, f)
     env = dict(os.environ, VISLAB_FRAME_STATS="1", VISLAB_NO_AUTOSAVE="1")
