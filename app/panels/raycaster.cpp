@@ -156,7 +156,11 @@ void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& r
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) req.cancelLoad = true;
   }
-  if (!info.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", info.error.c_str());
+  if (!info.error.empty()) {  // wrapped: a refusal names its sizes at the end
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.5f, 0.4f, 1));
+    ImGui::TextWrapped("%s", info.error.c_str());
+    ImGui::PopStyleColor();
+  }
   if (!info.loaded) return;
   ImGui::TextWrapped("%s", info.path.c_str());
   drawGeometry(info);

@@ -209,8 +209,8 @@ void VolumeView::yieldCompactCopy(bool second) {
   if (!scene_->compact || scene_->gradients) return;
   const uint64_t held = render::totalBytes(memoryInUse()), need = gradientSetBytes(scene_->volume.dims, false, second);
   const uint64_t copy = bytesOf(scene_->compact->value) + bytesOf(scene_->compact->bound);
-  const uint64_t available = util::availableBeside(held);
-  if (need <= available || need > util::availableBeside(held - copy)) return;
+  const uint64_t available = util::availableBeside(held);  // the copy's bytes come back to it either way
+  if (need <= available || need > available + copy) return;
   if (job_ && job_->result.valid()) {
     cancel_->store(true);
     job_->result.wait();
