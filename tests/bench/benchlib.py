@@ -8,3 +8,43 @@ def ensure(module, package):
         __import__(module)
     except ImportError:
         subprocess.run(["apt-get", "install", "-y", "-qq", package], check=True)
+
+
+def vtk_volume_property(vtk, mode, hi, hmin):
+    """The VTK side's vtkVolumeProperty of the side-by-side ray casting scripts: trilinear, vislab's course TF over
+    [0, hi] ((0, black, 0), (0.7 hi, grey 0.7, 0.03), (hi, white, 1); MIP: black to white), opacity per smallest
+    spacing hmin, and for mode "phong" the course's material (k_a 0.1, k_d 0.7, k_s 0.2, power 100)."""
+    prop = vtk.vtkVolumeProperty()
+    prop.SetInterpolationTypeToLinear()
+    color, opacity = vtk.vtkColorTransferFunction(), vtk.vtkPiecewiseFunction()
+    if mode == "mip":
+        color.AddRGBPoint(0, 0, 0, 0); color.AddRGBPoint(hi, 1, 1, 1)
+        opacity.AddPoint(0, 0); opacity.AddPoint(hi, 1)
+    else:
+        color.AddRGBPoint(0, 0, 0, 0); color.AddRGBPoint(0.7 * hi, 0.7, 0.7, 0.7); color.AddRGBPoint(hi, 1, 1, 1)
+        opacity.AddPoint(0, 0); opacity.AddPoint(0.7 * hi, 0.03); opacity.AddPoint(hi, 1)
+    prop.SetColor(color); prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(hmin)  # vislab's opacity reference: one smallest spacing
+    if mode == "phong":
+        prop.ShadeOn(); prop.SetAmbient(0.1); prop.SetDiffuse(0.7); prop.SetSpecular(0.2); prop.SetSpecularPower(100)
+    return prop
+
+
+def write_nrrd_slabs(path, n, nrrd_type, dtype, spacing, slab):
+    """Writes an n^3 raw NRRD one z slab at a time (so a large one needs little memory): slab(zz, xx, yy, rng) gives
+    the float values of the slab at zz, with xx, yy, zz in [-1, 1]; clipped to the range of dtype (a numpy type
+    string such as "<i2"). Written to path + ".part" and renamed; an existing file is kept."""
+    import os
+    import numpy as np
+    if os.path.exists(path):
+        return path
+    rng = np.random.default_rng(1)
+    yy, xx = np.mgrid[0:n, 0:n].astype(np.float32) / (n - 1) * 2 - 1
+    info = np.iinfo(dtype)
+    with open(path + ".part", "wb") as f:
+        f.write(f"NRRD0004\ntype: {nrrd_type}\ndimension: 3\nsizes: {n} {n} {n}\nspacings: {spacing}\n"
+                f"encoding: raw\nendian: little\n\n".encode())
+        for z in range(n):
+            f.write(np.clip(slab(z / (n - 1) * 2 - 1, xx, yy, rng), info.min, info.max).astype(dtype).tobytes())
+    os.replace(path + ".part", path)
+    return path

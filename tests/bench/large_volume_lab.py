@@ -12,7 +12,7 @@ the gradients) and a display: xvfb-run -a -s "-screen 0 1280x720x24" tests/bench
 import json, os, re, subprocess, sys, tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchlib import ensure  # noqa: E402
+from benchlib import ensure, write_nrrd_slabs  # noqa: E402
 
 ensure("numpy", "python3-numpy")
 import numpy as np  # noqa: E402
@@ -22,25 +22,14 @@ N = 1024
 path = os.path.join(tempfile.gettempdir(), f"vislab_bench_mr{N}.nrrd")
 
 
-def generate():
-    """An MRI-like 1024^3 uint16 head: a shell of 'skin', 'bone' and 'brain' values with folds and noise."""
-    if os.path.exists(path):
-        return
-    rng = np.random.default_rng(2)
-    yy, xx = np.mgrid[0:N, 0:N].astype(np.float32) / (N - 1) * 2 - 1
-    with open(path + ".part", "wb") as f:
-        f.write(f"NRRD0004\ntype: ushort\ndimension: 3\nsizes: {N} {N} {N}\nspacings: 0.25 0.25 0.25\n"
-                f"encoding: raw\nendian: little\n\n".encode())
-        for z in range(N):
-            zz = z / (N - 1) * 2 - 1
-            r = np.sqrt((xx / 0.8) ** 2 + (yy / 0.9) ** 2 + (zz / 0.85) ** 2)
-            s = np.where(r < 1.0, 300.0, 20.0).astype(np.float32)
-            s[(r > 0.88) & (r < 0.94)] = 2400.0
-            brain = r < 0.86
-            s[brain] = 900.0 + 300.0 * np.sin(18 * xx[brain] + 11 * zz) * np.cos(14 * yy[brain])
-            s += rng.normal(0, 25, (N, N)).astype(np.float32)
-            f.write(np.clip(s, 0, 65535).astype("<u2").tobytes())
-    os.replace(path + ".part", path)
+def mr_slab(zz, xx, yy, rng):
+    """An MRI-like slab of a head: 'skin', a 'bone' shell and folded 'brain' values, with noise."""
+    r = np.sqrt((xx / 0.8) ** 2 + (yy / 0.9) ** 2 + (zz / 0.85) ** 2)
+    s = np.where(r < 1.0, 300.0, 20.0).astype(np.float32)
+    s[(r > 0.88) & (r < 0.94)] = 2400.0
+    brain = r < 0.86
+    s[brain] = 900.0 + 300.0 * np.sin(18 * xx[brain] + 11 * zz) * np.cos(14 * yy[brain])
+    return s + rng.normal(0, 25, xx.shape).astype(np.float32)
 
 
 def timed(cmd, env):
@@ -51,7 +40,7 @@ def timed(cmd, env):
     return r, seconds, peak
 
 
-generate()
+write_nrrd_slabs(path, N, "ushort", "<u2", "0.25 0.25 0.25", mr_slab)
 env = dict(os.environ, VISLAB_NO_AUTOSAVE="1", VISLAB_FRAME_STATS="1")
 session = {"view": "volume", "raycaster": {"volume": path, "mode": "composite", "shading": "phong"}}
 with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:

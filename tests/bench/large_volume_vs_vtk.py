@@ -16,7 +16,7 @@ Usage: xvfb-run -a tests/bench/large_volume_vs_vtk.py [build/bin/vislab] [--size
 import json, math, os, re, statistics, subprocess, sys, tempfile, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchlib import ensure  # noqa: E402
+from benchlib import ensure, write_nrrd_slabs  # noqa: E402
 
 ensure("vtk", "python3-vtk9")
 ensure("numpy", "python3-numpy")
@@ -31,32 +31,22 @@ AZ, EL, REPEAT = 30.0, 20.0, 3
 HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
 
 
-def ct_like(n, path):
-    """An n^3 int16 CT-like volume as raw NRRD (z slabs at a time, so generating it needs little memory)."""
-    if os.path.exists(path):
-        return path
-    rng = np.random.default_rng(1)
-    yy, xx = np.mgrid[0:n, 0:n].astype(np.float32) / (n - 1) * 2 - 1
-    with open(path + ".part", "wb") as f:
-        f.write(f"NRRD0004\ntype: short\ndimension: 3\nsizes: {n} {n} {n}\nspacings: 0.5 0.5 1.25\n"
-                f"encoding: raw\nendian: little\n\n".encode())
-        for z in range(n):
-            zz = z / (n - 1) * 2 - 1
-            r = np.sqrt((xx / 0.8) ** 2 + (yy / 0.7) ** 2 + (zz / 0.9) ** 2)
-            s = np.full((n, n), -1000.0, np.float32)
-            s[r < 1.0] = 40.0
-            s[(r > 0.86) & (r < 0.93)] = 1200.0
-            s[np.hypot(xx - 0.2, yy + 0.1) + abs(zz) * 0.1 < 0.08] = 300.0  # a contrast-filled vessel
-            s += rng.normal(0, 20, (n, n)).astype(np.float32)
-            f.write(s.astype("<i2").tobytes())
-    os.replace(path + ".part", path)
-    return path
+def ct_slab(zz, xx, yy, rng):
+    """A CT-like slab: air -1000, a body ellipsoid of soft tissue near 40, a bone shell near 1200, a vessel, noise."""
+    r = np.sqrt((xx / 0.8) ** 2 + (yy / 0.7) ** 2 + (zz / 0.9) ** 2)
+    s = np.full(xx.shape, -1000.0, np.float32)
+    s[r < 1.0] = 40.0
+    s[(r > 0.86) & (r < 0.93)] = 1200.0
+    s[np.hypot(xx - 0.2, yy + 0.1) + abs(zz) * 0.1 < 0.08] = 300.0  # a contrast-filled vessel
+    return s + rng.normal(0, 20, xx.shape).astype(np.float32)
 
 
 VTK_SCRIPT = r'''
 import math, statistics, sys, time
 t_start = time.perf_counter()
 import vtk
+sys.path.insert(0, sys.argv[12])
+from benchlib import vtk_volume_property
 path, mode, W, H, repeat = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 pos, focal = [float(x) for x in sys.argv[6].split(",")], [float(x) for x in sys.argv[7].split(",")]
 if path.endswith(".nrrd"):  # the generated raw NRRD: VTK 9.1's vtkNrrdReader does not take it, so its payload
@@ -84,19 +74,7 @@ mapper.AutoAdjustSampleDistancesOff()
 mapper.SetSampleDistance(hmin)
 mapper.SetImageSampleDistance(1.0)
 mapper.SetBlendModeToMaximumIntensity() if mode == "mip" else mapper.SetBlendModeToComposite()
-prop = vtk.vtkVolumeProperty()
-prop.SetInterpolationTypeToLinear()
-color, opacity = vtk.vtkColorTransferFunction(), vtk.vtkPiecewiseFunction()
-if mode == "mip":
-    color.AddRGBPoint(0, 0, 0, 0); color.AddRGBPoint(hi, 1, 1, 1)
-    opacity.AddPoint(0, 0); opacity.AddPoint(hi, 1)
-else:
-    color.AddRGBPoint(0, 0, 0, 0); color.AddRGBPoint(0.7 * hi, 0.7, 0.7, 0.7); color.AddRGBPoint(hi, 1, 1, 1)
-    opacity.AddPoint(0, 0); opacity.AddPoint(0.7 * hi, 0.03); opacity.AddPoint(hi, 1)
-prop.SetColor(color); prop.SetScalarOpacity(opacity)
-prop.SetScalarOpacityUnitDistance(hmin)
-if mode == "phong":
-    prop.ShadeOn(); prop.SetAmbient(0.1); prop.SetDiffuse(0.7); prop.SetSpecular(0.2); prop.SetSpecularPower(100)
+prop = vtk_volume_property(vtk, mode, hi, hmin)
 vol = vtk.vtkVolume(); vol.SetMapper(mapper); vol.SetProperty(prop)
 ren = vtk.vtkRenderer(); ren.AddVolume(vol)
 win = vtk.vtkRenderWindow(); win.SetOffScreenRendering(1); win.AddRenderer(ren); win.SetSize(W, H)
@@ -161,7 +139,8 @@ def measure(path, label):
         header = open(path, "rb").read(4096).find(b"\n\n") + 2 if path.endswith(".nrrd") else 0
         out, vtk_total, vtk_peak = timed(["/usr/bin/python3", script, path, mode, str(W), str(H), str(REPEAT),
                                           f(pos), f(focal), str(info["dims"][0]), str(header),
-                                          f(info["origin"]), f(info["spacing"])])
+                                          f(info["origin"]), f(info["spacing"]),
+                                          os.path.dirname(os.path.abspath(__file__))])
         vtk_first = float(re.search(r"first ([0-9.]+) ms", out).group(1)) / 1000
         vtk_frame = float(re.search(r"median ([0-9.]+) ms", out).group(1))
         print(f"  {mode:9s} first picture: vislab {ours_first:6.2f} s  VTK {vtk_first:6.2f} s (process "
@@ -173,7 +152,8 @@ def measure(path, label):
 if __name__ == "__main__":
     print(f"{W}x{H}, step 1 smallest spacing, trilinear, 2 threads; one fresh process per side and mode "
           f"(/usr/bin/time -v); per frame: median of {REPEAT}")
-    ct = ct_like(N, os.path.join(tempfile.gettempdir(), f"vislab_bench_ct{N}.nrrd"))
+    ct = write_nrrd_slabs(os.path.join(tempfile.gettempdir(), f"vislab_bench_ct{N}.nrrd"), N, "short", "<i2",
+                          "0.5 0.5 1.25", ct_slab)
     measure(ct, f"generated CT {N}^3, 0.5 x 0.5 x 1.25 mm")
     if "--no-head" not in sys.argv and os.path.exists(HEAD):
         measure(HEAD, "MRI head ch2.nii.gz")

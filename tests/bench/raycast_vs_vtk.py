@@ -25,6 +25,8 @@ def have_vtk():
 
 HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
 ensure(have_vtk, "python3-vtk9")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchlib import vtk_volume_property  # noqa: E402
 ensure(lambda: os.path.exists(HEAD), "mricron-data")
 import vtk
 
@@ -86,19 +88,7 @@ def vtk_time(d, mode, gpu=False):
     mapper.SetSampleDistance(d.hmin)  # one smallest spacing, as vislab's step 1
     mapper.SetImageSampleDistance(1.0)
     mapper.SetBlendModeToMaximumIntensity() if mode == "mip" else mapper.SetBlendModeToComposite()
-    prop = vtk.vtkVolumeProperty()
-    prop.SetInterpolationTypeToLinear()
-    color, opacity = vtk.vtkColorTransferFunction(), vtk.vtkPiecewiseFunction()
-    if mode == "mip":
-        color.AddRGBPoint(0, 0, 0, 0); color.AddRGBPoint(hi, 1, 1, 1)
-        opacity.AddPoint(0, 0); opacity.AddPoint(hi, 1)
-    else:  # the course TF: (0, black, 0), (0.7 max, grey 0.7, 0.03), (max, white, 1)
-        color.AddRGBPoint(0, 0, 0, 0); color.AddRGBPoint(0.7 * hi, 0.7, 0.7, 0.7); color.AddRGBPoint(hi, 1, 1, 1)
-        opacity.AddPoint(0, 0); opacity.AddPoint(0.7 * hi, 0.03); opacity.AddPoint(hi, 1)
-    prop.SetColor(color); prop.SetScalarOpacity(opacity)
-    prop.SetScalarOpacityUnitDistance(d.hmin)  # vislab's opacity reference: one smallest spacing
-    if mode == "phong":
-        prop.ShadeOn(); prop.SetAmbient(0.1); prop.SetDiffuse(0.7); prop.SetSpecular(0.2); prop.SetSpecularPower(100)
+    prop = vtk_volume_property(vtk, mode, hi, d.hmin)
     vol = vtk.vtkVolume(); vol.SetMapper(mapper); vol.SetProperty(prop)
     ren = vtk.vtkRenderer(); ren.AddVolume(vol)
     win = vtk.vtkRenderWindow(); win.SetOffScreenRendering(1); win.AddRenderer(ren); win.SetSize(W, H)
