@@ -240,9 +240,14 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
   if (!render::sceneNeeds(rs.render, rs.gpu, false).gradients || deriving_.valid()) return;
   const bool second = rs.render.mode == render::Mode::Tf2d;  // its third axis; else 4 bytes a voxel saved
   if (scene_->gradients && scene_->gradients->scheme == scheme && (scene_->gradients->withSecond || !second)) return;
-  const size_t key = std::hash<const void*>{}(scene_.get()) ^ (static_cast<size_t>(scheme) + 1) * 2654435761u ^
-                     renderSettingsKey(rs) * 31u ^ second;
-  if (key == failedDeriveKey_) return;  // refused or cancelled: again once a setting changes
+  // What asked for the set: a refused or cancelled one is asked for again once one of these changes (not the camera).
+  const render::RenderSettings& g = rs.render;
+  size_t key = std::hash<const void*>{}(scene_.get());
+  for (int x : std::initializer_list<int>{static_cast<int>(scheme), second, static_cast<int>(g.shading),
+                                          static_cast<int>(g.mode), rs.gpu, g.aoStrength > 0.0f, g.boundaryK > 0.0f,
+                                          g.silhouetteK > 0.0f})
+    key = key * 1000003u ^ static_cast<size_t>(x + 1);
+  if (key == failedDeriveKey_) return;
   deriveKey_ = key;
   deriveProgress_ = std::make_shared<io::LoadProgress>();
   deriveProgress_->step = "gradients";

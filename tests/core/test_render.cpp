@@ -7,6 +7,7 @@
 #include "render/ray_packets.h"  // white-box: the packets' power
 #include "render_scene.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/util/cpu.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/dilated_max.h"
 
@@ -459,6 +460,17 @@ TEST_CASE("compositing packets at other steps agree with castRay (the opacity co
     s.shading = shading;
     const CastRayDiff d = compareWithCastRay(sc, s);
     INFO("step " << step << ", shading " << static_cast<int>(shading));
+    CHECK(d.worst < 2e-5f);
+    CHECK(d.lit > 0.5f);
+  }
+  // An opacity unit distance other than the smallest spacing: the exponent step x spacing / distance, as castRay.
+  for (auto [step, unit] : {std::pair{1.0f, 0.5f}, std::pair{0.7f, 2.0f}, std::pair{1.0f, 1.0f}}) {
+    s.step = step;
+    s.shading = r::Shading::Phong;
+    s.opacityUnitDistance = unit;
+    REQUIRE(r::detail::compositePacketApplies(sc, s) == vislab::util::hasAvx2());
+    const CastRayDiff d = compareWithCastRay(sc, s);
+    INFO("step " << step << ", opacity unit distance " << unit);
     CHECK(d.worst < 2e-5f);
     CHECK(d.lit > 0.5f);
   }

@@ -417,7 +417,8 @@ struct CompositeParams {
   float transparent, termination;
   const glm::vec3* gradients;  // for Phong
   const int16_t* gradients16;  // the compact gradients, or null
-  bool corrected;              // step != 1: the opacity is corrected for the step
+  float exponent;              // the opacity correction's (render::opacityExponent)
+  bool corrected;              // exponent != 1: the opacity is corrected for the step
   bool boundAlways;            // step > 4: the bound is read at every sample (castRay's checkBound || step > reach)
   Phong8 phong;
 };
@@ -469,8 +470,8 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
     if (cp.corrected) {
       // castRay's correctOpacity: 1 - (1 - a)^step, the power as exp2(step log2(1 - a)); 1 stays 1.
       const __m256 one = _mm256_set1_ps(1.0f);
-      const __m256 c =
-          _mm256_sub_ps(one, exp2Approx8(_mm256_mul_ps(_mm256_set1_ps(m.step), log2Approx8(_mm256_sub_ps(one, a)))));
+      const __m256 c = _mm256_sub_ps(
+          one, exp2Approx8(_mm256_mul_ps(_mm256_set1_ps(cp.exponent), log2Approx8(_mm256_sub_ps(one, a)))));
       a = _mm256_blendv_ps(c, one, _mm256_cmp_ps(a, one, _CMP_GE_OQ));
     }
     const __m256 w = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), k.A), a);  // (1 - A) a
@@ -501,7 +502,8 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
                      s.earlyTermination,
                      shaded ? sc.gradients->data.data() : nullptr,
                      nullptr,
-                     step != 1.0f,
+                     opacityExponent(s, *sc.volume, step),
+                     opacityExponent(s, *sc.volume, step) != 1.0f,
                      step > static_cast<float>(volume::kBoundSkipVoxels),
                      {}};
   const volume::CompactGradients* g16 = sc.compactGradients;

@@ -195,6 +195,11 @@ glm::vec3 depthCue(const RenderSettings& s, glm::vec3 c, float depth) {
   return glm::mix(c, s.background, k);
 }
 
+float opacityExponent(const RenderSettings& s, const volume::Volume& v, float step) {
+  return s.opacityUnitDistance > 0.0f ? step * static_cast<float>(v.geometry.minSpacing()) / s.opacityUnitDistance
+                                      : step;
+}
+
 float correctOpacity(float a, float step) {
   if (a <= 0.0f) return 0.0f;
   if (a >= 1.0f) return 1.0f;
@@ -272,12 +277,6 @@ struct March {
   float t0, t1, t, step;
   float opacityStep;  // the step over the opacity's unit distance: the exponent of the opacity correction
 };
-
-// step x (smallest spacing / opacity unit distance): a step of 1 is one smallest spacing of world distance.
-float opacityExponent(const RenderSettings& s, const volume::Volume& v, float step) {
-  return s.opacityUnitDistance > 0.0f ? step * static_cast<float>(v.geometry.minSpacing()) / s.opacityUnitDistance
-                                      : step;
-}
 
 // The plane through the centre facing the viewer: perpendicular to the ray of the image centre; per ray, the
 // point of the ray on the plane dot(p - centre, d) = 0.

@@ -116,7 +116,7 @@ void compositingRows(std::vector<RenderField>& t) {
               {"opacityUnitDistance", "opacityUnitDistance", -1, "--opacity-unit-distance", "opacity unit distance",
                "The world distance the TF's opacity is for (VTK's ScalarOpacityUnitDistance): a sample step of d "
                "world units gets 1 - (1 - a_tf)^(d / this). 0: the volume's smallest spacing, as a step of 1."},
-              0, 1e6, kImage | kGpu),
+              0, 1e6, kAll),
           field<&S::emptySpaceSkipping>(
               {"emptySpaceSkipping", "emptySpaceSkipping", -1, "--no-skipping", "empty-space skipping",
                "Skip bricks the TF makes transparent (exact: the picture stays the same)."},

@@ -79,6 +79,9 @@ glm::vec3 depthCue(const RenderSettings& s, glm::vec3 c, float depth);
 
 // Opacity corrected for step s in voxels (reference step 1): 1 - (1 - a)^s.
 float correctOpacity(float a, float step);
+// The exponent of that correction for a step in smallest spacings of v: step x (smallest spacing / opacity unit
+// distance), so a step of 1 is one smallest spacing of world distance; the step itself where no unit distance is set.
+float opacityExponent(const RenderSettings& s, const volume::Volume& v, float step);
 // Per-pixel ray-start offset in [0, 1) (times the step): a hash of the pixel and a seed.
 float jitterOffset(int x, int y, int seed);
 
