@@ -25,9 +25,11 @@ void printDragStats(const std::vector<VolumeView::DragRender>& d) {
     if (r.intervalMs > 0.0f) interval.push_back(r.intervalMs);
   }
   const float gap = medianOf(interval);
+  const auto preview = std::count_if(d.begin(), d.end(), [](const auto& r) { return r.preview; });
   std::printf(
-      "volume while dragging: %zu renders, median %.2f ms at %.0f pixels; median %.2f ms between images (%.1f fps)\n",
-      d.size(), medianOf(ms), medianOf(pixels), gap, gap > 0.0f ? 1000.0f / gap : 0.0f);
+      "volume while dragging: %zu renders (%td of the half-resolution preview), median %.2f ms at %.0f pixels; "
+      "median %.2f ms between images (%.1f fps)\n",
+      d.size(), preview, medianOf(ms), medianOf(pixels), gap, gap > 0.0f ? 1000.0f / gap : 0.0f);
 }
 }  // namespace
 

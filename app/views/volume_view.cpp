@@ -1,6 +1,7 @@
 #include "views/volume_view.h"
 
 #include "vislab/volume/dilated_max.h"
+#include "vislab/volume/half_resolution.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +23,21 @@ namespace {
 template <typename V>
 uint64_t bytesOf(const V& v) {
   return static_cast<uint64_t>(v.capacity()) * sizeof(typename V::value_type);
+}
+
+// The bytes held by a scene's voxels and by each of its helpers, voxels first.
+std::vector<render::MemoryItem> memoryOf(const VolumeScene& s) {
+  const GradientSet none;
+  const GradientSet& g = s.gradients ? *s.gradients : none;
+  return {
+      {"voxels", bytesOf(s.volume.data)},
+      {"bricks", bytesOf(s.bricks.minV) + bytesOf(s.bricks.maxV) + bytesOf(s.bricks.empty)},
+      {"gradients", bytesOf(g.gradients.data)},
+      {"second derivative", bytesOf(g.second.data)},
+      {"skip bound", bytesOf(s.skipBound.data)},
+      {"compact voxels and bound", s.compact ? bytesOf(s.compact->value) + bytesOf(s.compact->bound) : 0},
+      {"compact gradients", bytesOf(g.compactGradients.twice)},
+      {"histograms", bytesOf(s.histogram.counts) + bytesOf(g.histogram2d.counts) + bytesOf(g.histogramSecond.counts)}};
 }
 
 // Runs named steps in order as a job's progress (step name and fraction); cancel is checked between them.
@@ -103,6 +119,30 @@ std::shared_ptr<const GradientSet> buildGradientSet(std::shared_ptr<const Volume
                if (second) g->histogramSecond = volume::histogramValueSecond(sc->volume, g->second, 256, 128);
              }}});
   return g;
+}
+
+// The half-resolution preview of `full` and its helpers (on a job's thread), with central-difference gradients
+// where the settings' shading may need them: refused when it would not fit beside what `full` holds.
+std::shared_ptr<const VolumeScene> buildPreview(std::shared_ptr<const VolumeScene> full, uint64_t held,
+                                                io::LoadProgress& p) {
+  const glm::ivec3 hd = (full->volume.dims + 1) / 2;
+  render::SceneNeeds n = sceneBaseNeeds();
+  n.gradients = true;
+  n.histograms = false;
+  const uint64_t available = util::availableBeside(held);
+  util::requireMemory(full->path + ": drag preview", render::totalBytes(render::memoryEstimate(hd, n)), available);
+  auto s = std::make_shared<VolumeScene>();
+  s->path = full->path;
+  runSteps(full->path, p,
+           {{"preview", [&] { s->volume = volume::halfResolution(full->volume); }},
+            {"preview bricks", [&] { s->bricks = render::buildBricks(s->volume); }},
+            {"preview skip bound", [&] { s->skipBound = volume::skipBound(s->volume); }},
+            {"preview 16-bit copy", [&] {
+               s->compact = std::make_shared<volume::CompactVolume>(volume::compactVolume(s->volume, s->skipBound));
+             }}});
+  s->gradients =
+      buildGradientSet(s, volume::GradientScheme::Central, false, held + render::totalBytes(memoryOf(*s)), p);
+  return s;
 }
 
 // A 2D histogram as a grey texture (log counts, square root for contrast), row 0 at the bottom.
@@ -201,6 +241,40 @@ VolumeView::~VolumeView() {
   if (occlusionJob_.valid()) occlusionJob_.wait();
   if (deriveProgress_) deriveProgress_->cancel = true;
   if (deriving_.valid()) deriving_.wait();
+  if (previewProgress_) previewProgress_->cancel = true;
+  if (previewing_.valid()) previewing_.wait();
+}
+
+void VolumeView::updatePreview(const RaycasterSettings& rs) {
+  if (previewing_.valid() &&
+      (blocking_ || previewing_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
+    try {
+      scene_->preview = previewing_.get();
+    } catch (const std::exception& e) {  // no room (or cancelled): the drags render the volume itself
+      scene_->volume.warnings.push_back(std::string("no half-resolution drag preview: ") + e.what());
+    }
+    previewProgress_.reset();
+    return;
+  }
+  // One try per volume, once its gradients (if the settings want them) are there: both jobs count memory.
+  if (rs.gpu || previewing_.valid() || deriving_.valid() || previewFor_ == sceneSerial_ ||
+      scene_->volume.voxelCount() < kPreviewVoxels)
+    return;
+  previewFor_ = sceneSerial_;
+  previewProgress_ = std::make_shared<io::LoadProgress>();
+  const uint64_t held = render::totalBytes(memoryInUse());
+  previewing_ = std::async(std::launch::async, [full = std::shared_ptr<const VolumeScene>(scene_), held,
+                                                p = previewProgress_] { return buildPreview(full, held, *p); });
+  if (blocking_) updatePreview(rs);
+}
+
+std::shared_ptr<const VolumeScene> VolumeView::usablePreview(const RaycasterSettings& rs) const {
+  const auto& p = scene_->preview;
+  const render::RenderSettings& g = rs.render;
+  if (!p || rs.gpu || g.mode == render::Mode::Tf2d || g.aoStrength > 0.0f) return nullptr;
+  if (render::sceneNeeds(g, false, false).gradients && (!p->gradients || p->gradients->scheme != g.gradientScheme))
+    return nullptr;
+  return p;
 }
 
 // The 16-bit copy only speeds the CPU packets up; gradients that a setting needs come first: where they would not fit
@@ -237,7 +311,7 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
     deriveProgress_.reset();
   }
   const volume::GradientScheme scheme = rs.render.gradientScheme;
-  if (!render::sceneNeeds(rs.render, rs.gpu, false).gradients || deriving_.valid()) return;
+  if (!render::sceneNeeds(rs.render, rs.gpu, false).gradients || deriving_.valid() || previewing_.valid()) return;
   const bool second = rs.render.mode == render::Mode::Tf2d;  // its third axis; else 4 bytes a voxel saved
   if (scene_->gradients && scene_->gradients->scheme == scheme && (scene_->gradients->withSecond || !second)) return;
   // What asked for the set: a refused or cancelled one is asked for again once one of these changes (not the camera).
@@ -277,19 +351,9 @@ OcclusionStatus VolumeView::occlusionStatus() const {
 
 std::vector<render::MemoryItem> VolumeView::memoryInUse() const {
   if (!scene_) return {};
-  const VolumeScene& s = *scene_;
-  const GradientSet none;
-  const GradientSet& g = s.gradients ? *s.gradients : none;
-  std::vector<render::MemoryItem> items{
-      {"voxels", bytesOf(s.volume.data)},
-      {"bricks", bytesOf(s.bricks.minV) + bytesOf(s.bricks.maxV) + bytesOf(s.bricks.empty)},
-      {"gradients", bytesOf(g.gradients.data)},
-      {"second derivative", bytesOf(g.second.data)},
-      {"skip bound", bytesOf(s.skipBound.data)},
-      {"compact voxels and bound", s.compact ? bytesOf(s.compact->value) + bytesOf(s.compact->bound) : 0},
-      {"compact gradients", bytesOf(g.compactGradients.twice)},
-      {"histograms", bytesOf(s.histogram.counts) + bytesOf(g.histogram2d.counts) + bytesOf(g.histogramSecond.counts)},
-      {"occlusion grid", occlusion_ ? bytesOf(occlusion_->data) : 0}};
+  std::vector<render::MemoryItem> items = memoryOf(*scene_);
+  items.push_back({"occlusion grid", occlusion_ ? bytesOf(occlusion_->data) : 0});
+  if (scene_->preview) items.push_back({"drag preview", render::totalBytes(memoryOf(*scene_->preview))});
   std::erase_if(items, [](const render::MemoryItem& m) { return m.bytes == 0; });
   return items;
 }
@@ -396,7 +460,14 @@ void VolumeView::finishLoad() {
       deriving_ = {};
       deriveProgress_.reset();
     }
+    if (previewing_.valid()) {  // nor its preview
+      previewProgress_->cancel = true;
+      previewing_.wait();
+      previewing_ = {};
+      previewProgress_.reset();
+    }
     scene_ = std::move(s);
+    ++sceneSerial_;
     hist2d_.reset();
     hist2dSecond_.reset();
     dropOcclusionJob();
@@ -410,46 +481,50 @@ void VolumeView::finishLoad() {
   progress_.reset();
 }
 
-void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t key) {
+void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t key,
+                             std::shared_ptr<const VolumeScene> sc) {
   cancel_ = std::make_shared<std::atomic<bool>>(false);
-  auto sc = scene_;
   auto cancel = cancel_;
   const render::RenderSettings s = rs.render;
-  const auto tfn = transferFunction(rs, sc->volume);
+  // The volume's TF, range and camera, whichever scene (the volume or its preview) is marched.
+  const auto tfn = transferFunction(rs, scene_->volume);
+  const float lo = scene_->volume.minValue, hi = scene_->volume.maxValue;
   const tf::TransferFunction2D tf2{rs.tf2dWidgets};
-  const auto cam = volumeCamera(rs, sc->volume.geometry, sc->volume.dims, w, h);
+  const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
   auto occlusion = s.aoStrength > 0.0f ? occlusion_ : nullptr;
   auto grads = sc->gradients;  // null until built: the render is unshaded meanwhile
   auto compact = sc->compact;
   job_ = std::make_unique<Job>();
   job_->key = key;
+  job_->preview = sc != scene_;
   job_->w = w;
   job_->h = h;
   job_->start = std::chrono::steady_clock::now();
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
-  job_->result = std::async(
-      std::launch::async,
-      [sc, grads, compact, cancel, s, tfn, tf2, cam, w, h, occlusion, renderMs]() -> std::shared_ptr<render::Image> {
-        const auto t0 = std::chrono::steady_clock::now();
-        render::Scene scene;
-        scene.volume = &sc->volume;
-        scene.gradients = grads ? &grads->gradients : nullptr;
-        scene.second = grads ? grads->secondOrNull() : nullptr;
-        scene.occlusion = occlusion.get();
-        scene.tf = tf::makeTable(tfn, sc->volume.minValue, sc->volume.maxValue);
-        scene.tf2d = tf2;
-        render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
-        render::classifyBricks(bricks, scene.tf);
-        scene.bricks = &bricks;
-        scene.skipBound = &sc->skipBound;
-        scene.compact = compact.get();
-        scene.compactGradients = grads ? &grads->compactGradients : nullptr;
-        auto img = std::make_shared<render::Image>();
-        if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
-        *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        return img;
-      });
+  job_->result =
+      std::async(std::launch::async,
+                 [sc, grads, compact, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion,
+                  renderMs]() -> std::shared_ptr<render::Image> {
+                   const auto t0 = std::chrono::steady_clock::now();
+                   render::Scene scene;
+                   scene.volume = &sc->volume;
+                   scene.gradients = grads ? &grads->gradients : nullptr;
+                   scene.second = grads ? grads->secondOrNull() : nullptr;
+                   scene.occlusion = occlusion.get();
+                   scene.tf = tf::makeTable(tfn, lo, hi);
+                   scene.tf2d = tf2;
+                   render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
+                   render::classifyBricks(bricks, scene.tf);
+                   scene.bricks = &bricks;
+                   scene.skipBound = &sc->skipBound;
+                   scene.compact = compact.get();
+                   scene.compactGradients = grads ? &grads->compactGradients : nullptr;
+                   auto img = std::make_shared<render::Image>();
+                   if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
+                   *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                   return img;
+                 });
 }
 
 float VolumeView::dragScale(float current, float interactive, float msPerPixel, int w, int h, float budgetMs) {
@@ -513,7 +588,7 @@ void VolumeView::noteDragRender(float renderMs) {
   }
   const bool first = dragRenders_.empty() || lastDragImage_ == std::chrono::steady_clock::time_point{};
   const float interval = first ? 0.0f : std::chrono::duration<float, std::milli>(now - lastDragImage_).count();
-  dragRenders_.push_back({renderMs, interval, lastSize_});
+  dragRenders_.push_back({renderMs, interval, lastSize_, job_->preview});
   if (interval > 0.0f) {  // what a drag frame costs besides the render, smoothed
     const float overhead = std::max(0.0f, interval - renderMs);
     overheadMs_ = overheadMs_ < 0.0f ? overhead : 0.7f * overheadMs_ + 0.3f * overhead;
@@ -534,7 +609,8 @@ void VolumeView::collectRender() {
     lastMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - job_->start).count();
     lastSize_ = {img->width, img->height};
     shownKey_ = job_->key;
-    msPerPixel_ = *job_->renderMs / static_cast<float>(std::max(1, img->width * img->height));
+    (job_->preview ? previewMsPerPixel_ : msPerPixel_) =
+        *job_->renderMs / static_cast<float>(std::max(1, img->width * img->height));
     noteDragRender(*job_->renderMs);
   }
   job_.reset();
@@ -543,17 +619,20 @@ void VolumeView::collectRender() {
 // While dragging: the interactive scale, and on the CPU the drag target's scale below it and twice the step
 // (opacity-corrected, so as bright; VTK's interactive renders do the same): half the samples for a finer
 // preview. The render key covers both (size and step).
+// The render's share of the interval between images while dragging: what the frame around it (collection, upload,
+// the panels) leaves, with a 10% margin, and never below 30% of the interval.
+float VolumeView::dragBudgetMs(const RaycasterSettings& rs) const {
+  const float interval = rs.dragFps > 0.0f ? 1000.0f / rs.dragFps : 0.0f;
+  return std::max(0.3f * interval, 0.9f * (interval - std::max(0.0f, overheadMs_)));
+}
+
 RaycasterSettings VolumeView::dragSettings(const RaycasterSettings& rs, int w, int h, float& scale) {
   RaycasterSettings shown = rs;
   scale = rs.resolutionScale;
   if (!dragging_) return shown;
   scale = std::min(rs.interactiveScale, rs.resolutionScale);
   if (rs.gpu) return shown;
-  // The render's share of the interval between images: what the frame around it (collection, upload, the
-  // panels) leaves, with a 10% margin, and never below 30% of the interval.
-  const float interval = rs.dragFps > 0.0f ? 1000.0f / rs.dragFps : 0.0f;
-  const float budget = std::max(0.3f * interval, 0.9f * (interval - std::max(0.0f, overheadMs_)));
-  scale = dragScale_ = dragScale(dragScale_, scale, msPerPixel_, w, h, budget);
+  scale = dragScale_ = dragScale(dragScale_, scale, msPerPixel_, w, h, dragBudgetMs(rs));
   if (rs.dragCoarseStep) shown.render.step = 2.0f * std::max(rs.render.step, 1e-4f);
   return shown;
 }
@@ -565,12 +644,24 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
   collectRender();
   if (!scene_) return;
   updateGradients(rs);
+  updatePreview(rs);
   updateOcclusion(rs);
   float scale = 1.0f;
-  const RaycasterSettings shown = dragSettings(rs, w, h, scale);
+  RaycasterSettings shown = dragSettings(rs, w, h, scale);
+  std::shared_ptr<const VolumeScene> marched = scene_;
+  // The drag target not met at full resolution: the half-resolution preview, at the scale its own renders allow.
+  if (auto preview = dragging_ ? usablePreview(rs) : nullptr;
+      preview && scale < std::min(rs.interactiveScale, rs.resolutionScale)) {
+    marched = preview;
+    shown = rs;                                    // its samples are already twice as far apart: no coarser step on top
+    if (shown.render.opacityUnitDistance <= 0.0f)  // the opacity of the volume's spacing, not the preview's
+      shown.render.opacityUnitDistance = static_cast<float>(scene_->volume.geometry.minSpacing());
+    scale = previewScale_ = dragScale(previewScale_, std::min(rs.interactiveScale, rs.resolutionScale),
+                                      previewMsPerPixel_, w, h, dragBudgetMs(rs));
+  }
   const int rw = std::max(8, static_cast<int>(w * scale)), rh = std::max(8, static_cast<int>(h * scale));
   const unsigned revision = gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u);
-  const size_t key = renderKey(shown, scene_.get(), rw, rh, revision);
+  const size_t key = renderKey(shown, marched.get(), rw, rh, revision);
   if (rs.gpu) {
     // The GPU backend renders on this thread (a frame of a real GPU); its program hot-reloads, so a
     // rebuilt program (hash) also asks for a new frame.
@@ -585,7 +676,7 @@ void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h
     if (job_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
     job_.reset();
   }
-  startRender(shown, rw, rh, key);
+  startRender(shown, rw, rh, key, marched);
   if (blocking_) {
     // Wait for it and show it now; a held button stays a drag (the same scale, so the same render).
     ViewInput still;

@@ -45,7 +45,11 @@ struct VolumeScene {
   // Volume and skipBound in 16 bits where exact (faster CPU packets); dropped where the gradients need the room.
   std::shared_ptr<const volume::CompactVolume> compact;
   std::shared_ptr<const GradientSet> gradients;  // null until needed (main thread only; renders hold a copy)
+  // The half-resolution preview marched while a drag cannot keep up (volume::halfResolution, with its own helpers
+  // and central-difference gradients), for volumes of at least kPreviewVoxels where it fits; null until built.
+  std::shared_ptr<const VolumeScene> preview;
 };
+constexpr size_t kPreviewVoxels = size_t{1} << 23;  // 8.4 million voxels: about 200^3
 
 // Status of the ambient-occlusion grid (computed in the background when the TF or its parameters change).
 struct OcclusionStatus {
@@ -109,6 +113,7 @@ class VolumeView : public LabView {
   struct DragRender {
     float ms, intervalMs;
     glm::ivec2 size;
+    bool preview;  // the half-resolution preview was marched
   };
   const std::vector<DragRender>& dragRenders() const { return dragRenders_; }
   glm::ivec2 lastRenderSize() const { return lastSize_; }
@@ -134,17 +139,24 @@ class VolumeView : public LabView {
   struct Job {
     size_t key;
     int w, h;
+    bool preview = false;  // marched the half-resolution preview
     std::future<std::shared_ptr<render::Image>> result;
     std::chrono::steady_clock::time_point start;
     std::shared_ptr<float> renderMs = std::make_shared<float>(0.0f);  // written by the render itself
     bool dragging = false;
   };
-  void startRender(const RaycasterSettings& rs, int w, int h, size_t key);
+  void startRender(const RaycasterSettings& rs, int w, int h, size_t key, std::shared_ptr<const VolumeScene> sc);
+  // Collects a finished preview, or starts building one for a large volume.
+  void updatePreview(const RaycasterSettings& rs);
+  // The preview where it can stand in for the volume under these settings (CPU, no 2D TF, no occlusion grid, its
+  // gradients where they are needed); else null.
+  std::shared_ptr<const VolumeScene> usablePreview(const RaycasterSettings& rs) const;
   void finishLoad();
   void orbit(RaycasterSettings& rs, const ViewInput& in);  // the mouse moves the camera
   void collectRender();                                    // shows a finished CPU render
   void noteDragRender(float renderMs);                     // drag statistics of the collected render
   RaycasterSettings dragSettings(const RaycasterSettings& rs, int w, int h, float& scale);
+  float dragBudgetMs(const RaycasterSettings& rs) const;
   void startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read);
 
   void renderGpu(const RaycasterSettings& rs, int w, int h, size_t key);
@@ -179,8 +191,12 @@ class VolumeView : public LabView {
   std::chrono::steady_clock::time_point occlusionStart_;
   float occlusionMs_ = 0.0f;
   float lastMs_ = 0.0f;
-  float msPerPixel_ = 0.0f, dragScale_ = 0.0f;  // the last CPU render's cost; the scale of the current drag
-  float overheadMs_ = -1.0f;                    // a drag frame's time besides its render (-1: not seen yet)
+  float msPerPixel_ = 0.0f, dragScale_ = 0.0f;            // the last CPU render's cost; the scale of the current drag
+  float previewMsPerPixel_ = 0.0f, previewScale_ = 0.0f;  // the same for the preview's renders
+  std::future<std::shared_ptr<const VolumeScene>> previewing_;
+  std::shared_ptr<io::LoadProgress> previewProgress_;
+  unsigned sceneSerial_ = 0, previewFor_ = 0;  // loads so far; the load a preview was tried for
+  float overheadMs_ = -1.0f;                   // a drag frame's time besides its render (-1: not seen yet)
   std::vector<DragRender> dragRenders_;
   std::chrono::steady_clock::time_point lastDragImage_{};
   glm::ivec2 lastSize_{0};

@@ -510,6 +510,35 @@ TEST_CASE("volume view: the 16-bit copy makes room for gradients that would not 
   ::unsetenv("VISLAB_MEMORY_LIMIT");
 }
 
+TEST_CASE("volume view: a large volume's half-resolution preview is marched while a drag cannot keep up") {
+  using vislab::app::VolumeView;
+  REQUIRE(context().w != nullptr);
+  VolumeView view(VISLAB_SOURCE_DIR, nullptr);
+  view.setBlocking(true);
+  view.requestLoad("builtin:ct-phantom:256");  // 256 x 256 x 192: above kPreviewVoxels
+  view.poll();
+  REQUIRE(view.scene() != nullptr);
+  REQUIRE(view.scene()->volume.voxelCount() >= vislab::app::kPreviewVoxels);
+  vislab::app::RaycasterSettings rs;
+  rs.render.mode = vislab::render::Mode::Mip;
+  rs.dragFps = 120.0f;  // a budget of under 8 ms: the full resolution's interactive scale cannot keep it
+  view.update(rs, vislab::app::ViewInput{}, 1280, 720);  // a full render, and the preview built (blocking)
+  REQUIRE(view.scene()->preview != nullptr);
+  CHECK(view.scene()->preview->volume.dims == glm::ivec3(128, 128, 96));
+  const auto items = view.memoryInUse();
+  CHECK(std::any_of(items.begin(), items.end(), [](const auto& m) { return m.name == "drag preview"; }));
+  vislab::app::ViewInput drag;
+  drag.hovered = drag.leftDown = true;
+  drag.mouseDelta = {4.0f, 0.0f};
+  for (int i = 0; i < 4; ++i) view.update(rs, drag, 1280, 720);
+  const auto& renders = view.dragRenders();
+  REQUIRE(!renders.empty());
+  CHECK(std::any_of(renders.begin(), renders.end(), [](const auto& r) { return r.preview; }));
+  // Released: the full resolution again.
+  view.update(rs, vislab::app::ViewInput{}, 1280, 720);
+  CHECK(view.lastRenderSize() == glm::ivec2(1280, 720));
+}
+
 TEST_CASE("every GPU row of the render table is a uniform of the ray caster's shaders, by its name") {
   namespace fs = std::filesystem;
   std::string text;

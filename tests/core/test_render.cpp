@@ -4,12 +4,16 @@
 #include <limits>
 #include <random>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "render/ray_packets.h"  // white-box: the packets' power
 #include "render_scene.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/util/cpu.h"
 #include "vislab/util/error.h"
+#include "vislab/volume/builtin.h"
 #include "vislab/volume/dilated_max.h"
+#include "vislab/volume/half_resolution.h"
 
 namespace r = vislab::render;
 namespace vol = vislab::volume;
@@ -64,6 +68,39 @@ TEST_CASE("MIP over a CT's air (values near -1000) skips it and still equals the
       CHECK(img.at(x, y).x == doctest::Approx(expect).epsilon(1e-5));
     }
   CHECK(lit > 20);  // the blob shows
+}
+
+TEST_CASE("a half-resolution preview draws the volume's picture: the same world camera and opacity per distance") {
+  // The lab marches volume::halfResolution while a drag cannot keep up: the volume's camera, its TF range and its
+  // opacity unit distance (one full spacing), on an anisotropic, oblique volume.
+  auto v = vol::makeBuiltin("ct-phantom", 96);
+  v.geometry = vol::geometryFrom({0.7, 0.7, 1.2}, glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0, 0, 1))),
+                                 {5.0, -3.0, 1.0}, false, "test");
+  const auto h = vol::halfResolution(v);
+  const auto tf1 = tf::TransferFunction1D::courseDefault(v.maxValue);
+  const auto full = sceneOf(v, tf1);
+  auto half = sceneOf(h, tf1);
+  half.tf = full.tf;  // the volume's TF range, not the preview's own
+  const auto cam = r::cameraFromAngles(v.geometry, v.dims, 30, 20, 1.0f, false, 48, 48);
+  for (r::Mode mode : {r::Mode::Mip, r::Mode::Composite}) {
+    r::RenderSettings s;
+    s.mode = mode;
+    r::Image a, b;
+    REQUIRE(r::renderImage(full, s, cam, 48, 48, a));
+    s.opacityUnitDistance = static_cast<float>(v.geometry.minSpacing());
+    REQUIRE(r::renderImage(half, s, cam, 48, 48, b));
+    double diff = 0, lit = 0;
+    for (size_t i = 0; i < a.pixels.size(); ++i) {
+      diff += std::fabs(a.pixels[i].x - b.pixels[i].x) + std::fabs(a.pixels[i].w - b.pixels[i].w);
+      lit += a.pixels[i].x;
+    }
+    const double n = static_cast<double>(a.pixels.size());
+    INFO("mode " << r::modeName(mode) << ": mean difference " << diff / n << ", mean grey " << lit / n);
+    CHECK(lit / n > 0.05);  // a picture, not the background
+    // Within 20% of the picture's mean (measured: MIP 15%, the block means lower thin maxima; compositing 11%).
+    // Without the unit distance compositing is off by 166%: the preview's samples lie twice as far apart.
+    CHECK(diff / n < 0.2 * lit / n);
+  }
 }
 
 TEST_CASE("compositing of two known samples, front to back") {

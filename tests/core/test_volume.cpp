@@ -4,10 +4,13 @@
 #include <cmath>
 #include <random>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "vislab/util/error.h"
 #include "vislab/volume/builtin.h"
 #include "vislab/volume/dilated_max.h"
 #include "vislab/volume/gradient.h"
+#include "vislab/volume/half_resolution.h"
 #include "vislab/volume/histogram.h"
 #include "vislab/volume/sampling.h"
 
@@ -133,4 +136,26 @@ TEST_CASE("dilatedMax: each voxel is the maximum of its clipped cube, against br
   CHECK(m.at(1, 1, 6) == 0.0f);
   CHECK(m.maxValue == 2.0f);
   CHECK(vislab::volume::dilatedMax(one, 0).at(1, 4, 6) == 2.0f);
+}
+
+TEST_CASE("halfResolution: block means by hand, and each preview voxel at its block's centre in the world") {
+  // 5 x 4 x 3, value x + 10 y + 100 z: a block's mean is its centre's value, (2i + 0.5) + 10 (2j + 0.5) + ...;
+  // the odd edges (x = 4, z = 2) repeat their last voxel: x mean 4, z mean 200 z-part.
+  auto v = vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 10 * y + 100 * z); });
+  v.geometry = vol::geometryFrom({0.5, 0.7, 1.25},
+                                 glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.4, glm::normalize(glm::dvec3(1, 2, 3)))),
+                                 {10.0, -4.0, 2.5}, true, "test");
+  const vol::Volume h = vol::halfResolution(v);
+  REQUIRE(h.dims == glm::ivec3(3, 2, 2));
+  CHECK(h.at(0, 0, 0) == doctest::Approx(0.5 + 5 + 50));
+  CHECK(h.at(1, 1, 0) == doctest::Approx(2.5 + 25 + 50));
+  CHECK(h.at(2, 1, 1) == doctest::Approx(4 + 25 + 200));  // x = 4 and z = 2 alone
+  CHECK(h.minValue == doctest::Approx(55.5));
+  for (glm::dvec3 j : {glm::dvec3(0, 0, 0), glm::dvec3(1, 1, 0), glm::dvec3(2, 0, 1)}) {
+    const glm::dvec3 a = h.geometry.toWorld(j), b = v.geometry.toWorld(2.0 * j + 0.5);
+    INFO("preview voxel " << j.x << "," << j.y << "," << j.z);
+    CHECK(glm::length(a - b) < 1e-9);
+  }
+  CHECK(h.geometry.anatomical);
+  CHECK(vol::halfResolution(vol::Volume{}).empty());
 }
