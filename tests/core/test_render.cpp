@@ -372,7 +372,7 @@ struct CastRayDiff {
 };
 CastRayDiff compareWithCastRay(const r::Scene& sc, const r::RenderSettings& s) {
   const int w = 37, h = 19;
-  const auto cam = r::cameraFromAngles(sc.volume->dims, 50, -30, 1.3f, false, w, h);
+  const auto cam = r::cameraFromAngles(sc.volume->geometry, sc.volume->dims, 50, -30, 1.3f, false, w, h);
   r::Image img;
   REQUIRE(r::renderImage(sc, s, cam, w, h, img));
   CastRayDiff d;
@@ -452,7 +452,7 @@ TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highligh
     const auto bound = vol::skipBound(v);
     const auto compact = vol::compactVolume(v, bound);
     const auto grads = vol::computeGradients(v);
-    const auto grads16 = vol::compactGradients(grads);
+    const auto grads16 = vol::compactGradients(grads, v.geometry);
     REQUIRE(grads16.empty() == !integers);  // central differences of integers are halves: exact in 16 bits
     auto sc =
         sceneOf(v, tf::TransferFunction1D(
@@ -553,8 +553,8 @@ TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
   // / 2 = 10, z (2023 - 23) / 2 = 1000; at the +x border (4, 0, 0) one-sided: (4 - 3) / 2 = 0.5.
   auto smooth = v;
   smooth.at(4, 3, 2) = 2034.0f;  // 65535 next to 1034 would give 2 g = 64501, past int16
-  const auto g = vol::compactGradients(vol::computeGradients(smooth));
-  CHECK(vol::compactGradients(vol::computeGradients(v)).empty());
+  const auto g = vol::compactGradients(vol::computeGradients(smooth), smooth.geometry);
+  CHECK(vol::compactGradients(vol::computeGradients(v), v.geometry).empty());
   REQUIRE(g.twice.size() == 4 * 61);
   const size_t i = 4 * v.index(3, 2, 1);
   CHECK(g.twice[i] == 2);
@@ -562,6 +562,57 @@ TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
   CHECK(g.twice[i + 2] == 2000);
   CHECK(g.twice[i + 3] == 0);
   CHECK(g.twice[4 * v.index(4, 0, 0)] == 1);
+}
+
+TEST_CASE("compact gradients of anisotropic, flipped and swapped axes: scaled per world axis, exact") {
+  // Integer voxels at spacing (0.5, 0.5, 1.5): central differences (a - b) / 2 / spacing times 2 x spacing are
+  // a - b. With the index axes swapped and flipped (index x along world -y, y along world x) the scales follow.
+  auto v = blobOverNoise(40.0f, true);
+  v.geometry = vol::geometryFrom({0.5, 0.5, 1.5}, glm::dmat3(1.0), {0, 0, 0}, false, "test");
+  auto g = vol::computeGradients(v);
+  auto c = vol::compactGradients(g, v.geometry);
+  REQUIRE_FALSE(c.empty());
+  CHECK(c.scale == glm::vec3(1.0f, 1.0f, 3.0f));
+  const size_t i = v.index(10, 7, 5);
+  CHECK(c.twice[4 * i + 2] == static_cast<int16_t>(v.at(10, 7, 6) - v.at(10, 7, 4)));  // z: a - b
+  for (int k = 0; k < 3; ++k) CHECK(c.twice[4 * i + k] / c.scale[k] == doctest::Approx(g.data[i][k]).epsilon(1e-6));
+  const glm::dmat3 swapped(glm::dvec3(0, -1, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 0, 1));  // columns: index axes
+  v.geometry = vol::geometryFrom({0.5, 0.8, 1.5}, swapped, {0, 0, 0}, false, "test");
+  CHECK(vol::gradientScale(v.geometry) == glm::vec3(1.6f, 1.0f, 3.0f));  // world x <- index y, world y <- index x
+  g = vol::computeGradients(v);
+  c = vol::compactGradients(g, v.geometry);
+  REQUIRE_FALSE(c.empty());
+  for (int k = 0; k < 3; ++k) CHECK(c.twice[4 * i + k] / c.scale[k] == doctest::Approx(g.data[i][k]).epsilon(1e-6));
+  // Oblique: the components mix axes, no exact integers.
+  v.geometry = vol::geometryFrom({0.5, 0.5, 1.5}, glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0, 0, 1))),
+                                 {0, 0, 0}, false, "test");
+  CHECK(vol::compactGradients(vol::computeGradients(v), v.geometry).empty());
+}
+
+TEST_CASE("Phong packets on anisotropic compact gradients agree with castRay") {
+  auto v = blobOverNoise(40.0f, true);
+  v.geometry = vol::geometryFrom({0.5, 0.5, 1.5}, glm::dmat3(1.0), {0, 0, 0}, false, "test");
+  const auto bound = vol::skipBound(v);
+  const auto compact = vol::compactVolume(v, bound);
+  const auto grads = vol::computeGradients(v);
+  const auto grads16 = vol::compactGradients(grads, v.geometry);
+  REQUIRE_FALSE(grads16.empty());
+  auto sc =
+      sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {60, {0.2f, 0.4f, 1, 0}}, {160, {1, 0.8f, 0.2f, 0.9f}}}));
+  sc.skipBound = &bound;
+  sc.compact = &compact;
+  sc.gradients = &grads;
+  sc.compactGradients = &grads16;
+  r::RenderSettings s;
+  s.mode = r::Mode::Composite;
+  s.shading = r::Shading::Phong;
+  s.jitter = true;  // compareWithCastRay gives castRay each pixel's jitter
+  s.material = {0.1f, 0.6f, 0.8f, 7.5f};
+  const CastRayDiff d = compareWithCastRay(sc, s);
+  CHECK(d.worst < 2e-5f);
+  CHECK(d.lit > 0.5f);
+  s.lightAtEye = false;
+  CHECK(compareWithCastRay(sc, s).worst < 2e-5f);
 }
 
 TEST_CASE("Blinn-Phong: the half-vector highlight, worked by hand") {

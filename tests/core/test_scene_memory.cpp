@@ -98,7 +98,7 @@ TEST_CASE("memory: the estimate matches the heap the lab's helpers really take, 
     const auto hs = vol::histogramValueSecond(v, second, 256, 128);
     const vol::Volume bound = vol::skipBound(v);
     const auto compact = vol::compactVolume(v, bound);
-    const auto compactGradients = vol::compactGradients(g);
+    const auto compactGradients = vol::compactGradients(g, v.geometry);
     REQUIRE_FALSE(compact.empty());
     REQUIRE_FALSE(compactGradients.empty());
     const double real = static_cast<double>(heapInUse() - before);

@@ -308,10 +308,10 @@ __attribute__((target("avx2"))) inline __m256 gradientPair16(const int16_t* at) 
 // the unclamped position p lies outside the box [0, hi]), as x, y, z vectors; other lanes get 0. Per lane, each
 // +x pair of corners comes from one masked load of six floats ([g(x0), g(x0 + 1)], only g(x0) at the +x border,
 // where the weight of the other is 0), so nothing past the array is read. grad16: the compact gradients
-// (volume::CompactGradients) or null.
-__attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, const int16_t* grad16, const Cell8& q,
-                                                      const Weights8& w, const Vec8& p, glm::vec3 hi, int lanes,
-                                                      __m256* out) {
+// (volume::CompactGradients) or null; inverseScale: 1 / their scale (x, y, z, 0).
+__attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, const int16_t* grad16, __m128 inverseScale,
+                                                      const Cell8& q, const Weights8& w, const Vec8& p, glm::vec3 hi,
+                                                      int lanes, __m256* out) {
   alignas(32) int base[8], sx[8], sy[8], sz[8];
   alignas(32) float fx[8], fy[8], fz[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(base), q.base);
@@ -326,7 +326,8 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
                 single = _mm256_setr_epi32(-1, -1, -1, 0, 0, 0, 0, 0);
   const __m256i upper = _mm256_setr_epi32(3, 4, 5, 5, 5, 5, 5, 5);
   if (grad16) {
-    // The compact gradients (twice each component): the same lerps on exact integers, halved at the end.
+    // The compact gradients (each component times its scale): the same lerps on exact integers, scaled back at the
+    // end (halved, exactly, for unit spacing).
     for (int bits = lanes; bits; bits &= bits - 1) {
       const int k = __builtin_ctz(static_cast<unsigned>(bits));
       const int16_t* c = grad16 + 4 * static_cast<size_t>(base[k]);
@@ -335,8 +336,8 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
       const __m256 yz = lerp8(lerp8(gradientPair16(c), gradientPair16(c + oy), ky),
                               lerp8(gradientPair16(c + oz), gradientPair16(c + oy + oz), ky), kz);
       const __m128 a = _mm256_castps256_ps128(yz), b = _mm256_extractf128_ps(yz, 1);
-      _mm_store_ps(rows[k], _mm_mul_ps(_mm_set1_ps(0.5f),
-                                       _mm_add_ps(a, _mm_mul_ps(_mm_broadcast_ss(&fx[k]), _mm_sub_ps(b, a)))));
+      _mm_store_ps(rows[k],
+                   _mm_mul_ps(inverseScale, _mm_add_ps(a, _mm_mul_ps(_mm_broadcast_ss(&fx[k]), _mm_sub_ps(b, a)))));
     }
   }
   const float* data = &grad[0].x;
@@ -417,6 +418,7 @@ struct CompositeParams {
   float transparent, termination;
   const glm::vec3* gradients;  // for Phong
   const int16_t* gradients16;  // the compact gradients, or null
+  glm::vec4 inverseScale;      // 1 / their scale, (x, y, z, 0)
   float exponent;              // the opacity correction's (render::opacityExponent)
   bool corrected;              // exponent != 1: the opacity is corrected for the step
   bool boundAlways;            // step > 4: the bound is read at every sample (castRay's checkBound || step > reach)
@@ -462,7 +464,8 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
       const int lanes = _mm256_movemask_ps(adds);
       if (lanes) {
         __m256 g[3];
-        gradient8(cp.gradients, cp.gradients16, q, weights8(m.v->dims, q), r.P, m.hi, lanes, g);
+        gradient8(cp.gradients, cp.gradients16, _mm_loadu_ps(&cp.inverseScale.x), q, weights8(m.v->dims, q), r.P, m.hi,
+                  lanes, g);
         phong8(g, k.D, cp.phong, rgba);
       }
     }
@@ -502,12 +505,16 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
                      s.earlyTermination,
                      shaded ? sc.gradients->data.data() : nullptr,
                      nullptr,
+                     glm::vec4(0.5f, 0.5f, 0.5f, 0.0f),
                      opacityExponent(s, *sc.volume, step),
                      opacityExponent(s, *sc.volume, step) != 1.0f,
                      step > static_cast<float>(volume::kBoundSkipVoxels),
                      {}};
   const volume::CompactGradients* g16 = sc.compactGradients;
-  if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) cp.gradients16 = g16->twice.data();
+  if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) {
+    cp.gradients16 = g16->twice.data();
+    cp.inverseScale = glm::vec4(1.0f / g16->scale, 0.0f);
+  }
   const float rvMin = s.material.w > 0.0f ? static_cast<float>(0.999 * std::exp2(-12.0 / s.material.w)) : 0.0f;
   cp.phong = {_mm256_set1_ps(s.material.x),     _mm256_set1_ps(s.material.y), _mm256_set1_ps(s.material.z),
               _mm256_set1_ps(s.material.w),     _mm256_set1_ps(rvMin),        s.lightAtEye,

@@ -50,17 +50,42 @@ CompactVolume compactVolume(const Volume& v, const Volume& bound) {
   return c;
 }
 
-CompactGradients compactGradients(const GradientVolume& g) {
+glm::vec3 gradientScale(const Geometry& geo) {
+  glm::vec3 scale(2.0f);
+  for (int w = 0; w < 3; ++w) {  // world axis w: the index axis whose direction column points along it
+    int along = -1;
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 col = geo.direction[k];
+      const bool axis = std::fabs(std::fabs(col[w]) - 1.0) < 1e-9 && std::fabs(col[(w + 1) % 3]) < 1e-9 &&
+                        std::fabs(col[(w + 2) % 3]) < 1e-9;
+      if (axis) along = k;
+    }
+    if (along < 0) return glm::vec3(2.0f);  // oblique: the components mix axes
+    scale[w] = static_cast<float>(2.0 * geo.spacing[along]);
+  }
+  return scale;
+}
+
+namespace {
+// x is within float rounding of an integer that int16 holds.
+bool nearInt16(float x) {
+  return x >= -32768.0f && x <= 32767.0f && std::fabs(x - std::nearbyint(x)) <= 0.01f;
+}
+}  // namespace
+
+CompactGradients compactGradients(const GradientVolume& g, const Geometry& geo) {
   CompactGradients c;
+  const glm::vec3 scale = gradientScale(geo);
   const bool exact = allOf(g.data.size(), [&](size_t i) {
-    const glm::vec3 t = 2.0f * g.data[i];
-    return fits<int16_t>(t.x) && fits<int16_t>(t.y) && fits<int16_t>(t.z);
+    const glm::vec3 t = scale * g.data[i];
+    return nearInt16(t.x) && nearInt16(t.y) && nearInt16(t.z);
   });
   if (g.empty() || !exact) return c;
   c.dims = g.dims;
+  c.scale = scale;
   c.twice.assign(4 * (g.data.size() + 1), 0);
   for (size_t i = 0; i < g.data.size(); ++i)
-    for (int k = 0; k < 3; ++k) c.twice[4 * i + k] = static_cast<int16_t>(2.0f * g.data[i][k]);
+    for (int k = 0; k < 3; ++k) c.twice[4 * i + k] = static_cast<int16_t>(std::nearbyint(scale[k] * g.data[i][k]));
   return c;
 }
 

@@ -18,11 +18,14 @@ struct CompactVolume {
   bool empty() const { return value.empty(); }
 };
 
-// Gradients as 16-bit integers where exact: twice each component (central differences of integer voxels are
-// halves) as (x, y, z, 0) per voxel, so a voxel and its +x neighbour are one 16-byte load for the Phong packets.
-// One padding voxel at the end, as CompactVolume.
+// Gradients as 16-bit integers where exact: each world component times a per-axis scale, as (x, y, z, 0) per voxel,
+// so a voxel and its +x neighbour are one 16-byte load for the Phong packets. Central differences of integer voxels
+// are halves of integers over the spacing: for a volume whose index axes lie along the world's (any spacing, axes
+// flipped or swapped), scale 2 x the spacing of the index axis along that world axis makes every component an
+// integer (2 for unit spacing). One padding voxel at the end, as CompactVolume.
 struct CompactGradients {
   glm::ivec3 dims{0};
+  glm::vec3 scale{2.0f};       // stored = gradient x scale, per world axis
   std::vector<int16_t> twice;  // 4 (voxelCount + 1) entries
 
   bool empty() const { return twice.empty(); }
@@ -33,7 +36,11 @@ bool fitsUint16(const Volume& v);
 // The compact copies of v and bound, or an empty CompactVolume when either does not fit 16 bits exactly or
 // their dims differ.
 CompactVolume compactVolume(const Volume& v, const Volume& bound);
-// The compact copy of g, or empty where some 2 g is not an integer in [-32768, 32767].
-CompactGradients compactGradients(const GradientVolume& g);
+// The scales that make the gradients of a volume with geometry geo integers (CompactGradients::scale): 2 x the
+// spacing of the index axis along each world axis where the direction is a signed permutation, else 2.
+glm::vec3 gradientScale(const Geometry& geo);
+// The compact copy of g (computed with geometry geo), or empty where some scaled component is not an integer in
+// [-32768, 32767] (within float rounding: 0.01).
+CompactGradients compactGradients(const GradientVolume& g, const Geometry& geo);
 
 }  // namespace vislab::volume
