@@ -117,8 +117,9 @@ struct VectorSettings {
   vector::ParticleMode particles = vector::ParticleMode::Off;  // pathlines or streaklines from the seed grid
   int trail = 40;                                              // points per pathline, particles per streakline
   int lifetime = 200;                                          // pathlines: steps before a particle restarts
-  bool lic = false;                                            // shade the 2D view with the LIC of the velocity
-  float licLength = 10.0f;                                     // kernel half-length, cells each way
+  float streakGap = 1.0f;    // streaklines: cells between neighbours beyond which particles are inserted (0: never)
+  bool lic = false;          // shade the 2D view with the LIC of the velocity
+  float licLength = 10.0f;   // kernel half-length, cells each way
   float licStrength = 0.8f;  // 0: the colours alone, 1: the colours times the LIC texture
   float licContrast = 1.0f;  // 1: +-2.5 standard deviations of the LIC span black to white
   int licSeed = 1;           // the white noise's seed

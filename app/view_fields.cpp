@@ -274,6 +274,12 @@ std::span<const fields::Field<VectorSettings>> vectorFields() {
                                  "Pathlines: steps before a particle starts again from its seed (0: never), so the "
                                  "particles do not all gather where the flow converges."},
                                 0, 10000, 0),
+            field<&S::streakGap>(
+                {"streakGap", "streakGap", -1, nullptr, "refine gaps",
+                 "Streaklines: where two neighbouring particles drift more than this many cells apart (the flow "
+                 "stretches the streak), particles are inserted between them where ones released in between would "
+                 "be (a Hermite curve over the release times), so the streak stays a curve. 0: never."},
+                0, 8, 0),
             field<&S::lic>({"lic", "lic", -1, nullptr, "LIC",
                             "Shade the 2D view with the line integral convolution of "
                             "the velocity: white noise smeared along the flow."},

@@ -71,6 +71,7 @@ void updateParticles(const smoke::SmokeSolver& solver, const VectorSettings& s, 
   o.mode = s.particles;
   o.trail = s.trail;
   o.lifetime = s.lifetime;
+  o.maxGap = s.streakGap;
   const auto seeds = vector::gridSeeds(s.seedsX, s.seedsY, f.velocity.width, f.velocity.height);
   if (f.particleStep < 0 || solver.steps() < f.particleStep || seeds != f.particleSeeds ||
       !(f.particles.options() == o)) {
@@ -138,14 +139,22 @@ void particleSegments(const FieldFrame& f, std::vector<glm::vec2>& segments, std
   const glm::dvec2 size(f.velocity.width, f.velocity.height);
   for (const auto& t : f.particles.trails()) {
     const size_t n = t.points.size();
+    // Opacity by age: a streak's by release time (refined streaks hold particles between the steps), a
+    // pathline's by its points.
+    const bool byRelease = t.released.size() == n && n > 1 && t.released.back() > t.released.front();
+    const auto alpha = [&](size_t k) {
+      return byRelease
+                 ? static_cast<float>((t.released[k] - t.released.front()) / (t.released.back() - t.released.front()))
+                 : static_cast<float>(k) / static_cast<float>(n - 1);
+    };
     for (size_t k = 1; k < n; ++k) {
       const glm::dvec2 a = t.points[k - 1], b = t.points[k];
       const glm::dvec2 wrap = glm::floor((b + 0.5) / size) * size;
       if (wrap != glm::floor((a + 0.5) / size) * size) continue;  // across the border
       segments.emplace_back(a - wrap);
       segments.emplace_back(b - wrap);
-      colors.emplace_back(1.0f, 0.86f, 0.47f, static_cast<float>(k - 1) / static_cast<float>(n - 1));
-      colors.emplace_back(1.0f, 0.86f, 0.47f, static_cast<float>(k) / static_cast<float>(n - 1));
+      colors.emplace_back(1.0f, 0.86f, 0.47f, alpha(k - 1));
+      colors.emplace_back(1.0f, 0.86f, 0.47f, alpha(k));
     }
   }
 }

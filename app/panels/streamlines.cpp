@@ -46,6 +46,7 @@ void drawStreamlinesPanel(VectorSettings& s, const FieldFrame& frame) {
     }
     row("trail");
     if (s.particles == vector::ParticleMode::Pathlines) row("lifetime");
+    if (s.particles == vector::ParticleMode::Streaklines) row("streakGap");
     ImGui::TextDisabled("%zu particles' trails, %ld steps", frame.particles.trails().size(), frame.particles.steps());
   }
   if (s.streamlines) ImGui::TextDisabled("largest speed %.4g cells per time unit", frame.maxSpeed);

@@ -411,3 +411,67 @@ TEST_CASE("Douglas-Peucker keeps the corners and drops what lies within the tole
   CHECK(vislab::util::simplifyPolyline(line, 0.09f).size() == 6);
   CHECK(vislab::util::simplifyPolyline({{1, 1}, {2, 2}}, 1.0f).size() == 2);
 }
+
+TEST_CASE("streaklines refined: inserted particles where a particle released then would be") {
+  // Uniform (4, 2), h = 0.5: neighbours drift sqrt(5) = 2.24 cells apart each step; with a largest gap of 0.5
+  // each gap gets four particles at release times a fifth of a step apart, exactly on the line (a Hermite curve
+  // through positions linear in the release time is that line): the particle released at r is at
+  // seed + (steps - r) h v.
+  const auto flow = sampled(64, 64, [](float, float) { return glm::vec2(4.0f, 2.0f); });
+  v::ParticleOptions o;
+  o.mode = v::ParticleMode::Streaklines;
+  o.trail = 6;
+  o.maxGap = 0.5f;
+  o.periodic = false;
+  v::ParticleTracer t;
+  t.reset({{8.0f, 8.0f}}, o);
+  for (int i = 0; i < 10; ++i) t.advance(flow, 0.5);
+  const auto& s = t.trails()[0];
+  REQUIRE(s.points.size() == s.released.size());
+  CHECK(s.released.front() == doctest::Approx(5.0));  // released more than six steps ago: gone
+  CHECK(s.released.back() == 10.0);
+  CHECK(s.points.size() == 5 * 5 + 1);  // steps 5..10, four between each pair
+  for (size_t k = 0; k < s.points.size(); ++k) {
+    const double age = 10.0 - s.released[k];
+    CHECK(s.points[k].x == doctest::Approx(8.0 + age * 2.0).epsilon(1e-12));
+    CHECK(s.points[k].y == doctest::Approx(8.0 + age * 1.0).epsilon(1e-12));
+    if (k > 0) {
+      CHECK(s.released[k] > s.released[k - 1]);
+      CHECK(glm::length(s.points[k] - s.points[k - 1]) <= 0.5 + 1e-9);
+    }
+  }
+  // A rotation about (32, 32) at radius 10, h = 0.3: neighbours 3 cells apart along the circle. The inserted
+  // particles lie on the released particles' spiral to within the Hermite curve's error over a 0.3 radian arc
+  // (tangents exact for quadratics: an error of order r 0.3^4 / 384 = 2e-4 cells; checked at 1e-3), and every
+  // gap is within the largest.
+  const auto rot = sampled(64, 64, [](float x, float y) { return glm::vec2(-(y - 32.0f), x - 32.0f); });
+  o.trail = 12;
+  o.periodic = true;
+  v::ParticleTracer r;
+  r.reset({{42.0f, 32.0f}}, o);
+  for (int i = 0; i < 12; ++i) r.advance(rot, 0.3);
+  const auto& c = r.trails()[0];
+  REQUIRE(c.points.size() > 60);
+  double lo = 1e9, hi = 0.0;
+  for (size_t k = 0; k < c.points.size(); ++k) {
+    const double radius = glm::length(c.points[k] - glm::dvec2(32.0));
+    if (c.released[k] == std::floor(c.released[k])) {  // released particles: the midpoint rule's spiral
+      lo = std::min(lo, radius);
+      hi = std::max(hi, radius);
+    }
+    if (k > 0) CHECK(glm::length(c.points[k] - c.points[k - 1]) <= 0.5 + 1e-9);
+  }
+  for (const auto& p : c.points) {
+    const double radius = glm::length(p - glm::dvec2(32.0));
+    CHECK(radius >= lo - 1e-3);
+    CHECK(radius <= hi + 1e-3);
+  }
+  // The cap: at most maxInserted inserted particles per streak (the released ones all stay).
+  o.maxInserted = 20;
+  v::ParticleTracer capped;
+  capped.reset({{42.0f, 32.0f}}, o);
+  for (int i = 0; i < 12; ++i) capped.advance(rot, 0.3);
+  const auto& rel = capped.trails()[0].released;
+  CHECK(std::count_if(rel.begin(), rel.end(), [](double x) { return x != std::floor(x); }) == 20);
+  CHECK(rel.size() == 12 + 20);
+}

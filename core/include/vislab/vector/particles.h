@@ -20,6 +20,13 @@ struct ParticleOptions {
   int trail = 40;        // points kept per pathline, particles per streakline
   int lifetime = 200;    // pathlines: steps before a particle starts again from its seed (0: never)
   bool periodic = true;  // the smoke's domain; otherwise a particle that leaves it starts again from its seed
+  // Streaklines: where two neighbouring particles have drifted more than this many cells apart, particles are
+  // inserted between them (0: never), so a streak stays a curve where the flow stretches it. Each is placed where
+  // a particle released at its moment would be: a cubic Hermite curve through its neighbours over their release
+  // times (each tangent the derivative of the parabola through three neighbours), exact while the streak's
+  // particles move quadratically in their release time.
+  float maxGap = 0.0f;
+  int maxInserted = 0;  // streaklines: at most this many inserted particles per streak (0: 16 x trail)
 
   bool operator==(const ParticleOptions&) const = default;
 };
@@ -30,6 +37,7 @@ struct ParticleOptions {
 struct ParticleTrail {
   glm::vec2 seed{0.0f};
   std::deque<glm::dvec2> points;
+  std::deque<double> released;  // streaklines: each particle's release step (fractional for inserted ones)
 };
 
 class ParticleTracer {
@@ -44,6 +52,8 @@ class ParticleTracer {
 
  private:
   glm::dvec2 move(const VectorGrid& v, glm::dvec2 p, double h, bool& inside) const;
+  void advanceStreak(const VectorGrid& v, double h, ParticleTrail& t) const;
+  void refine(ParticleTrail& t) const;
   ParticleOptions o_;
   std::vector<ParticleTrail> trails_;
   std::vector<int> age_;  // pathlines: steps since each particle (re)started
