@@ -167,9 +167,9 @@ int loop(Lab& lab) {
     if (stats && lab.frame > 10) frameTimes.push_back(realDt);
     // Deterministic time offline; while recording, one video frame's time per frame (the video plays at lab speed).
     const double dt = lab.recording.active() ? lab.recording.step : fixedStep > 0 ? fixedStep : std::min(realDt, 0.25);
-    lab.labTime += dt;
-    const int rebuilt = lab.watcher.poll(offline ? lab.labTime : std::chrono::duration<double>(now - start).count());
-    updateModel(lab, dt);
+    updateModel(lab, dt);  // the lab's clock (model.clock) moves on by dt
+    const int rebuilt =
+        lab.watcher.poll(offline ? lab.model.clock : std::chrono::duration<double>(now - start).count());
     drawUi(lab);
     drawWindow(lab, static_cast<float>(dt));
     updateSound(lab);

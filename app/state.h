@@ -123,6 +123,9 @@ struct VectorSettings {
   float licStrength = 0.8f;  // 0: the colours alone, 1: the colours times the LIC texture
   float licContrast = 1.0f;  // 1: +-2.5 standard deviations of the LIC span black to white
   int licSeed = 1;           // the white noise's seed
+  bool licAnimate = false;   // a rippled kernel whose phase follows the lab's clock: the streaks flow
+  float licRipple = 8.0f;    // the ripple's wavelength, cells
+  float licSpeed = 8.0f;     // how fast the picture flows downstream, cells per second of the lab's clock
 };
 
 // Raycaster, Transfer function and 2D transfer function panels: what the volume view renders.

@@ -296,6 +296,20 @@ std::span<const fields::Field<VectorSettings>> vectorFields() {
                                    0.25, 4, 0),
             field<&S::licSeed>({"licSeed", "licSeed", -1, nullptr, "noise seed", "The white noise's seed."}, 1, 1000,
                                0),
+            field<&S::licAnimate>(
+                {"licAnimate", "licAnimate", -1, nullptr, "animate",
+                 "A ripple on the kernel (each sample m cells along weighs 1 + cos(2 pi m / wavelength + "
+                 "phase)) whose phase follows the lab's clock, so the streaks flow downstream (Cabral and "
+                 "Leedom 1993; Forssell 1994). `vislab lic --ripple W --phase P` makes one frame."},
+                0, 1, 0),
+            field<&S::licRipple>({"licRipple", "licRipple", -1, nullptr, "wavelength",
+                                  "Cells from one ripple of the kernel to the next: the spacing of the moving "
+                                  "pulses."},
+                                 2, 64, 0),
+            field<&S::licSpeed>({"licSpeed", "licSpeed", -1, nullptr, "speed",
+                                 "Cells per second the picture flows downstream (the phase rises by 2 pi speed t / "
+                                 "wavelength); the same for every pixel, whatever the flow's speed."},
+                                0, 64, 0),
         });
     return rows;
   }();

@@ -27,7 +27,8 @@ EXTRA = {"shadertoy_trails": ["--frames", "90", "--time-step", "0.02"], "compare
          "ray_inspector": ["--frames", "4", "--trace-pixel", "450,300", "--size", "1280x900"],
          "shadertoy_inspector": ["--frames", "90", "--time-step", "0.02"], "vectors": ["--frames", "150"],
          "lic": ["--frames", "150"], "even_streamlines": ["--frames", "150"], "pathlines": ["--frames", "150"],
-         "speed_lines": ["--frames", "150"], "streaklines": ["--frames", "150"]}
+         "speed_lines": ["--frames", "150"], "streaklines": ["--frames", "150"],
+         "lic_animated": ["--frames", "150", "--time-step", "0.02"]}
 
 
 def read_png(path):

@@ -1,5 +1,7 @@
-// vislab lic FIELD.npy --length L [--seed N] --out lic.npy|lic.png: line integral convolution of a vector field.
+// vislab lic FIELD.npy --length L [--seed N] [--ripple W --phase P] --out lic.npy|lic.png: line integral
+// convolution of a vector field.
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +29,12 @@ void addLicCommand(CLI::App& app, Runner& run) {
   sub->add_option("--length", o->lic.length, "kernel half-length in cells, each way along the line (default 20)");
   sub->add_option("--seed", o->lic.seed, "white-noise seed (default 1)");
   sub->add_option("--step", o->lic.step, "cells between samples along the line, 0.05..1 (default 1)");
+  sub->add_option("--ripple", o->lic.ripple,
+                  "wavelength in cells of a ripple on the kernel, 1 + cos(2 pi m / W + phase) (animation); default "
+                  "0, the box kernel");
+  sub->add_option("--phase", o->lic.phase,
+                  "the ripple's phase in radians: + 2 pi d / W moves the picture d cells "
+                  "downstream (default 0)");
   sub->add_flag("--clamp", o->clamp, "the field does not wrap (lines stop at the border); default: periodic");
   sub->add_option("--repeat", o->repeat, "compute N more times and print the median time");
   sub->add_option("--out", o->out, "lic.npy (float (H, W) in [0, 1], rows = y) or lic.png (grey, row 0 at the top)")
@@ -37,6 +45,9 @@ void addLicCommand(CLI::App& app, Runner& run) {
         throw Error("--length " + util::formatNumber(o->lic.length), "must be in [0, 256] cells");
       if (!(o->lic.step >= 0.05f && o->lic.step <= 1.0f))
         throw Error("--step " + util::formatNumber(o->lic.step), "must be in [0.05, 1] cells");
+      if (!(o->lic.ripple == 0.0f || (o->lic.ripple >= 2.0f * o->lic.step && o->lic.ripple <= 256.0f)))
+        throw Error("--ripple " + util::formatNumber(o->lic.ripple), "must be 0 (none) or in [2 x step, 256] cells");
+      if (!std::isfinite(o->lic.phase)) throw Error("--phase", "must be a finite number of radians");
       const std::string ext = io::detail::extensionOf(o->out);
       if (ext != ".npy" && ext != ".png") throw Error("--out " + o->out, "write .npy or .png");
       o->lic.periodic = !o->clamp;

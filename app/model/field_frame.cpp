@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "vislab/color/colormap.h"
 #include "vislab/filters/pipeline.h"
@@ -41,10 +42,14 @@ const field::ScalarGrid& sourceField(const smoke::SmokeSolver& solver, const Fie
 
 namespace {
 // The LIC of the velocity and the mean and deviation the view's shading stretches around.
-void updateLic(const VectorSettings& s, FieldFrame& f) {
+void updateLic(const VectorSettings& s, double clock, FieldFrame& f) {
   const auto t0 = std::chrono::steady_clock::now();
   vector::LicOptions o;
   o.length = s.licLength;
+  if (s.licAnimate && s.licRipple > 0.0f) {  // the phase of speed x clock cells downstream, within one period
+    o.ripple = s.licRipple;
+    o.phase = static_cast<float>(2.0 * std::numbers::pi * std::fmod(s.licSpeed * clock / s.licRipple, 1.0));
+  }
   o.seed = static_cast<uint32_t>(std::max(1, s.licSeed));
   o.periodic = true;  // the smoke's domain
   vector::lineIntegralConvolution(f.velocity, o, f.licWork, f.lic);
@@ -84,7 +89,7 @@ void updateParticles(const smoke::SmokeSolver& solver, const VectorSettings& s, 
   f.particleStep = solver.steps();
 }
 
-void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f) {
+void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, double clock, FieldFrame& f) {
   const VectorSettings& s = vs.vectors;
   f.streamlines.clear();
   f.streamlineSegments.clear();
@@ -101,7 +106,7 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fie
     f.velocity.data[i] = {vx.data[i], vy.data[i]};
     f.maxSpeed = std::max(f.maxSpeed, glm::length(f.velocity.data[i]));
   }
-  if (s.lic) updateLic(s, f);
+  if (s.lic) updateLic(s, clock, f);
   if (particles) updateParticles(solver, s, f);
   if (!s.streamlines) return;
   vector::StreamlineOptions o;

@@ -47,8 +47,9 @@ struct FieldFrame {
 void updateShownField(const smoke::SmokeSolver& solver, smoke::SmokeField field, const ViewSettings& vs, FieldFrame& f);
 // This frame's isolines of one side (after updateShownField).
 void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
-// This frame's velocity, streamlines and LIC of one side, when its Vector field and LIC panels draw them.
-void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, FieldFrame& f);
+// This frame's velocity, streamlines and LIC of one side, when its Vector field and LIC panels draw them; clock
+// (seconds of the lab's clock) sets the animated LIC's phase.
+void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, double clock, FieldFrame& f);
 // The seeds of the grid, rake or clicked points mode (evenly spaced lines place their own).
 std::vector<glm::vec2> seedsOf(const VectorSettings& s, const vector::VectorGrid& v);
 // The particles' trails as segments inside the domain (two points each; pieces that cross the periodic border are

@@ -55,11 +55,12 @@ void LabModel::updateFields() {
     FieldFrame& f = frames[static_cast<size_t>(side)];
     updateShownField(solver, state.simulation.field, vs, f);
     updateIsolines(solver, vs, f);
-    updateVectors(solver, vs, f);
+    updateVectors(solver, vs, clock, f);
   }
 }
 
 void LabModel::advance(double dt) {
+  clock += dt;
   simulate(dt);
   if (!state.a().shadertoy.paused) shadertoyTime += static_cast<float>(dt);
   keys.beginFrame();

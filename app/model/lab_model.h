@@ -25,6 +25,7 @@ struct LabModel {
   std::string message;                   // the last error or notice, for the status line
   double simAccumulator = 0.0;           // simulation steps owed to the clock
   long stepsTaken = 0;                   // steps since the rate was last read (the shell's frame statistics)
+  double clock = 0.0;                    // seconds of the lab's clock (every frame's dt): the animated LIC's phase
   glsl::KeyboardState keys;              // ShaderToy's keyboard texture, this frame
   std::vector<glsl::KeyEvent> keyTrack;  // --keys: scripted presses on the ShaderToy clock (then the window's keys
                                          // are not read)

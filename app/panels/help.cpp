@@ -67,7 +67,11 @@ constexpr HelpEntry kHelp[] = {
      "(Stalling and Hege 1995): one long line serves every pixel it passes with a running sum, and pixels that "
      "lines already crossed start none of their own; eight lines are traced at once (AVX2). The texture shades "
      "the colormapped field: colour x mix(1, 2 l, strength), l the LIC stretched so that its mean +- 2.5 "
-     "standard deviations / contrast span [0, 1]. `vislab lic` computes the same headless."},
+     "standard deviations / contrast span [0, 1]. Animate: the kernel gets a ripple, weights 1 + cos(2 pi m / "
+     "wavelength + phase) for the sample m cells along, and the phase follows the lab's clock (2 pi speed t / "
+     "wavelength), so the streaks flow downstream at `speed` cells a second (Cabral and Leedom 1993; Forssell "
+     "1994); the cosine's running sum slides along the lines as the box's does. `vislab lic` computes the same "
+     "headless."},
     {"Simulation",
      "Stable fluids (Stam, 'A Simple Fluid Solver based on the FFT', 2001). Each step: forces are damped "
      "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "

@@ -17,6 +17,11 @@ void drawLicPanel(VectorSettings& s, const FieldFrame& frame) {
     row("licStrength");
     row("licContrast");
     row("licSeed");
+    row("licAnimate");
+    if (s.licAnimate) {
+      row("licRipple");
+      row("licSpeed");
+    }
     if (!frame.lic.empty())
       ImGui::TextDisabled("%d x %d in %.1f ms; mean %.3f, deviation %.3f", frame.lic.width, frame.lic.height,
                           frame.licMs, frame.licMean, frame.licDeviation);

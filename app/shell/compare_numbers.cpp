@@ -20,8 +20,8 @@ void updateCompareNumbers(Lab& lab) {
     lab.compareNumbersAt = -1.0;
     return;
   }
-  if (lab.compareNumbersAt >= 0.0 && lab.labTime - lab.compareNumbersAt < kInterval) return;
-  lab.compareNumbersAt = lab.labTime;
+  if (lab.compareNumbersAt >= 0.0 && lab.model.clock - lab.compareNumbersAt < kInterval) return;
+  lab.compareNumbersAt = lab.model.clock;
   const ViewKind kind = lab.state().view;
   int wa = 0, ha = 0, wb = 0, hb = 0;
   const auto a = readPicture(lab.views(Side::A).view(kind).picture(), wa, ha);

@@ -97,7 +97,6 @@ struct Lab {
   VolumeInfo volumeInfo;
   std::vector<std::string> dropped;  // files dropped on the window this frame
   Dialogs dialogs;
-  double labTime = 0.0;
   int frame = 0;
   FrameRates rates;
   ViewInput viewInput;

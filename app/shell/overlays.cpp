@@ -230,7 +230,7 @@ void drawIsolines(Lab& lab, ImVec2 origin, ImVec2 avail) {
     drawFieldOverlays(fa, lab.views(Side::A).field2d(), a, origin, origin, ImVec2(x, end.y));
     drawFieldOverlays(fb, lab.views(Side::B).field2d(), b, origin, ImVec2(x, origin.y), end);
   } else if (c.layout == CompareLayout::Flicker) {
-    const bool showB = CompareView::flickerShowsB(c, lab.labTime);
+    const bool showB = CompareView::flickerShowsB(c, lab.model.clock);
     drawFieldOverlays(showB ? fb : fa, lab.views(showB ? Side::B : Side::A).field2d(), showB ? b : a, origin, origin,
                       end);
   }
@@ -342,7 +342,7 @@ void drawSideLabels(const Lab& lab, ImVec2 origin, ImVec2 size) {
   }
   if (layout == CompareLayout::Flicker) {
     label(ImVec2(origin.x + 10, origin.y + 8),
-          CompareView::flickerShowsB(lab.state().compare, lab.labTime) ? "B" : "A");
+          CompareView::flickerShowsB(lab.state().compare, lab.model.clock) ? "B" : "A");
     return;
   }
   const float bx =

@@ -104,7 +104,7 @@ void drawShadertoy(PanelContext& c) {
   const auto req = drawShadertoyPanel(s, st, lab.shaderEditor, lab.model.shadertoyTime);
   const auto toggles = [&] { return shaderToggles(view.annotations(), s.toggles, c.vs.raycaster.render); };
   if (req.loadFile) {
-    view.setFile(s.file, lab.watcher, lab.labTime);
+    view.setFile(s.file, lab.watcher, lab.model.clock);
     view.setToggles(toggles());
     lab.views(c.side).loadedShader = s.file;
     rememberFile(lab, s.file);
@@ -116,7 +116,7 @@ void drawShadertoy(PanelContext& c) {
 void drawShaderLog(PanelContext& c) {
   std::vector<std::string> failing;
   for (const auto* p : c.lab.watcher.failing()) failing.push_back(p->name());
-  if (drawShaderLogPanel(c.lab.watcher.log(), failing)) c.lab.watcher.rebuildAll(c.lab.labTime);
+  if (drawShaderLogPanel(c.lab.watcher.log(), failing)) c.lab.watcher.rebuildAll(c.lab.model.clock);
 }
 
 // One line per panel of panelNames().

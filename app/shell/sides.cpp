@@ -16,11 +16,11 @@ void makeSide(Lab& lab, Side side) {
   if (v.made()) return;
   for (const ViewEntry& e : viewRegistry()) {
     v.views.push_back(e.make(lab));
-    for (gl::Program* p : v.views.back()->programs()) lab.watcher.watch(p, lab.labTime);
+    for (gl::Program* p : v.views.back()->programs()) lab.watcher.watch(p, lab.model.clock);
   }
   if (side == Side::B && !lab.compare) {
     lab.compare = std::make_unique<CompareView>(lab.opt.shaderRoot);
-    lab.watcher.watch(&lab.compare->program(), lab.labTime);
+    lab.watcher.watch(&lab.compare->program(), lab.model.clock);
   }
 }
 
@@ -35,7 +35,7 @@ void importShadertoyFile(Lab& lab, ShadertoySettings& s, const std::string& show
     const ShadertoyImport r = importShadertoy(json, lab.opt.media, 0, s);
     s = r.settings;
     lab.model.message = "imported " + json + " into " + r.folder + "/";
-    for (const auto& n : r.notes) lab.watcher.note(json, n, lab.labTime);
+    for (const auto& n : r.notes) lab.watcher.note(json, n, lab.model.clock);
     if (!r.notes.empty()) lab.model.message += " (" + std::to_string(r.notes.size()) + " notes in the Shader log)";
     rememberFile(lab, json);
   } catch (const std::exception& e) {
@@ -57,7 +57,7 @@ void syncFiles(Lab& lab, Side side) {
   v.shadertoy().setChannels(vs.shadertoy.channels);
   if (v.loadedShader != vs.shadertoy.file) {
     v.loadedShader = vs.shadertoy.file;
-    v.shadertoy().setFile(v.loadedShader, lab.watcher, lab.labTime);
+    v.shadertoy().setFile(v.loadedShader, lab.watcher, lab.model.clock);
     for (const auto& [k, name] : v.shadertoy().channelHints())  // what the shader asks for, where nothing is bound
       if (vs.shadertoy.channels[k].source == ChannelSource::None)
         channelSourceFromName(name, vs.shadertoy.channels[k].source);
@@ -101,7 +101,7 @@ void renderView(Lab& lab, float dt) {
   shareCameraAndTime(lab.state().a(), lab.state().b());  // after A took the mouse
   view.render(lab, Side::B, sideInput(lab, lab.viewInput), side.x, side.y, dt);
   lab.compare->render(lab.views(Side::A).view(view.kind).picture(), lab.views(Side::B).view(view.kind).picture(),
-                      lab.state().compare, lab.labTime, w, h);
+                      lab.state().compare, lab.model.clock, w, h);
 }
 
 // Ctrl over the volume view: both sides' rays of the pixel under the cursor, for the Ray panel.

@@ -16,7 +16,7 @@ void updateSound(Lab& lab) {
   if (!sound && !lab.player) return;
   if (!lab.player) {
     lab.player = std::make_unique<audio::SoundPlayer>(device ? device : "default");
-    if (!lab.player->ok()) lab.watcher.note("sound", lab.player->why(), lab.labTime);
+    if (!lab.player->ok()) lab.watcher.note("sound", lab.player->why(), lab.model.clock);
   }
   lab.player->update(sound, view.frameTime(), !s.paused);
 }

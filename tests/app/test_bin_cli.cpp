@@ -420,6 +420,17 @@ TEST_CASE("streamlines: a rotation's lines as JSON, the smoke's velocity as (H, 
   CHECK(runVislab("lic " + vel + " --step 2 --out " + lic).output.find("error: --step 2: must be in [0.05, 1]") !=
         std::string::npos);
   REQUIRE(runVislab("lic " + vel + " --length 5 --step 0.25 --out " + lic).code == 0);
+  // A rippled kernel: another picture than the box's, another again at another phase; its errors.
+  const std::string rippled = tmp("lic_ripple.npy");
+  REQUIRE(runVislab("lic " + vel + " --length 5 --out " + lic).code == 0);
+  REQUIRE(runVislab("lic " + vel + " --length 5 --ripple 6 --phase 1 --out " + rippled).code == 0);
+  const auto box = io::readNpy(lic).data, ripple1 = io::readNpy(rippled).data;
+  CHECK(ripple1 != box);
+  REQUIRE(runVislab("lic " + vel + " --length 5 --ripple 6 --phase 2 --out " + rippled).code == 0);
+  CHECK(io::readNpy(rippled).data != ripple1);
+  CHECK(runVislab("lic " + vel + " --ripple 1 --out " + lic).output.find("error: --ripple 1: must be 0 (none)") !=
+        std::string::npos);
+  CHECK(runVislab("lic " + vel + " --ripple 8 --phase inf --out " + lic).code == 1);
   r = runVislab("streamlines " + vort + " --seeds grid:2x2 --out " + out);  // a scalar field
   CHECK(r.code == 1);
   CHECK(r.output.find("expected a float array of shape (H, W, 2)") != std::string::npos);

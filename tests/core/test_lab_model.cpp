@@ -268,3 +268,35 @@ TEST_CASE("model: a rake's seeds are evenly spaced between its ends; clicked poi
   CHECK(back.a().vectors.seedPoints[0].y == doctest::Approx(6.5f));
   CHECK(back.a().vectors.rakeX1 == doctest::Approx(40));
 }
+
+TEST_CASE(
+    "model: the animated LIC's phase follows the lab's clock: speed x t cells downstream, the simulation paused") {
+  LabModel m;
+  for (int i = 0; i < 30; ++i) m.advance(1.0 / 60.0);  // some flow
+  m.state.simulation.running = false;                  // the field stays; only the clock moves
+  VectorSettings& s = m.state.a().vectors;
+  s.lic = true;
+  s.licAnimate = true;
+  s.licRipple = 8.0f;
+  s.licSpeed = 4.0f;
+  m.advance(0.5);
+  const field::ScalarGrid first = m.frames[0].lic;
+  // The same picture from the core: phase 2 pi frac(speed t / ripple) for the clock t the model has reached.
+  vector::LicOptions o;
+  o.length = s.licLength;
+  o.ripple = 8.0f;
+  o.phase = static_cast<float>(2.0 * 3.141592653589793 * std::fmod(4.0 * m.clock / 8.0, 1.0));
+  CHECK(vector::lineIntegralConvolution(m.frames[0].velocity, o).data == first.data);
+  m.advance(0.25);  // one cell downstream: another picture
+  CHECK(m.frames[0].lic.data != first.data);
+  m.advance(1.75);  // two seconds on, eight cells: one wavelength, the first picture again (up to the phase's floats)
+  double worst = 0.0;
+  for (size_t i = 0; i < first.data.size(); ++i)
+    worst = std::max(worst, static_cast<double>(std::abs(m.frames[0].lic.data[i] - first.data[i])));
+  CHECK(worst < 1e-4);
+  s.licAnimate = false;  // still: the box kernel, whatever the clock
+  m.advance(0.3);
+  const field::ScalarGrid still = m.frames[0].lic;
+  m.advance(0.3);
+  CHECK(m.frames[0].lic.data == still.data);
+}

@@ -212,6 +212,56 @@ TEST_CASE("LIC: eight lanes at once trace what one line at a time traces; a kept
   CHECK(worst < 1e-5);
 }
 
+TEST_CASE("LIC with a rippled kernel: the weighted mean by hand, and the phase moves the picture downstream") {
+  // A uniform flow along x at one-cell steps: each pixel is the noise of its row weighted by
+  // 1 + cos(2 pi m / ripple + phase) over m = -k..k, divided by the weights' sum (worked out here directly).
+  const auto flow = sampled(64, 48, [](float, float) { return glm::vec2(1.0f, 0.0f); });
+  const auto noise = v::whiteNoise(64, 48, 1);
+  v::LicOptions o;
+  o.length = 9.0f;
+  o.ripple = 6.0f;
+  for (const bool vectorised : {true, false})
+    for (const float phase : {0.0f, 1.0f, 2.5f}) {
+      o.phase = phase;
+      o.vectorised = vectorised;
+      const auto lic = v::lineIntegralConvolution(flow, o);
+      double worst = 0.0;
+      for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+          double sum = 0.0, weights = 0.0;
+          for (int m = -9; m <= 9; ++m) {
+            const double w = 1.0 + std::cos(2.0 * 3.14159265358979 * m / 6.0 + phase);
+            sum += w * noise.atWrap(x + m, y);
+            weights += w;
+          }
+          worst = std::max(worst, std::abs(lic.at(x, y) - sum / weights));
+        }
+      CHECK(worst < 1e-5);
+    }
+  // On a ring of 63 cells with a kernel of all 63 (k = 31) and a ripple of 9 (seven periods a turn), raising the
+  // phase by 2 pi / 9 moves the picture one cell downstream exactly (up to float rounding).
+  const auto ring = sampled(63, 8, [](float, float) { return glm::vec2(1.0f, 0.0f); });
+  o.length = 31.0f;
+  o.ripple = 9.0f;
+  o.phase = 0.4f;
+  const auto before = v::lineIntegralConvolution(ring, o);
+  o.phase += 2.0f * 3.14159265f / 9.0f;
+  const auto after = v::lineIntegralConvolution(ring, o);
+  double moved = 0.0, still = 0.0;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 63; ++x) {
+      moved = std::max(moved, static_cast<double>(std::abs(after.at((x + 1) % 63, y) - before.at(x, y))));
+      still = std::max(still, static_cast<double>(std::abs(after.at(x, y) - before.at(x, y))));
+    }
+  CHECK(moved < 1e-5);
+  CHECK(still > 0.01);  // the picture did change
+  // No ripple: the box kernel, whatever the phase.
+  o.ripple = 0.0f;
+  const auto box = v::lineIntegralConvolution(ring, o);
+  o.phase = 0.0f;
+  CHECK(v::lineIntegralConvolution(ring, o).data == box.data);
+}
+
 TEST_CASE("LIC: a field with NaN, infinite and zero vectors gives finite values in [0, 1]") {
   auto odd = sampled(32, 32, [](float x, float y) { return glm::vec2(1.0f, 0.3f * (x - y)); });
   odd.at(3, 4) = glm::vec2(std::nanf(""), 1.0f);

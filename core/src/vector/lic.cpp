@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
+#include <numbers>
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -231,23 +233,55 @@ __attribute__((target("avx2"))) void stepLanesAvx2(const Directions& dir, const 
 }
 #endif
 
-// The box kernel of 2k + 1 samples slid along one line with a running sum; each sample's convolution is added
-// to the cell it lies in. Only the pixel's own sample takes a kernel truncated at the line's ends.
-void deposit(const Line& l, const field::ScalarGrid& noise, int k, std::vector<float>& values, Deposits& d) {
-  const int m = static_cast<int>(l.cells.size());
+// The kernel of 2k + 1 samples slid along one line with running sums; each sample's convolution is added to the
+// cell it lies in. Only the pixel's own sample takes a kernel truncated at the line's ends. The ripple's weight
+// 1 + cos(w (j - i) + phase) at sample j of a kernel centred on i is 1 + Re(e^{i (phase - w i)} e^{i w j}): the
+// running sums of n_j e^{i w j} and of e^{i w j} give the weighted sum and the weights' sum at every i.
+struct Kernel {
+  int k = 0;
+  double omega = 0.0, phase = 0.0;  // radians per sample and the phase; omega 0: the box
+};
+
+void deposit(const Line& l, const field::ScalarGrid& noise, const Kernel& kernel, std::vector<float>& values,
+             Deposits& d) {
+  const int m = static_cast<int>(l.cells.size()), k = kernel.k;
   values.resize(l.cells.size());
   for (int i = 0; i < m; ++i) values[i] = noise.data[l.cells[i]];
+  const bool ripple = kernel.omega != 0.0;
+  const std::complex<double> turn = std::polar(1.0, kernel.omega);  // e^{i w}: the exponentials by recurrence
+  std::complex<double> eHi = std::polar(1.0, -kernel.omega), eLo(1.0, 0.0), eAt = std::polar(1.0, kernel.phase);
+  std::complex<double> noiseSum, weightSum;  // sums of n_j e^{i w j} and e^{i w j} over the window
   double run = 0.0;
   const double inverse = 1.0 / (2 * k + 1);
   int lo = 0, hi = -1;
-  for (int i = 0; i < m; ++i) {
-    while (hi < std::min(m - 1, i + k)) run += values[++hi];
-    while (lo < i - k) run -= values[lo++];
+  for (int i = 0; i < m; ++i, eAt *= std::conj(turn)) {  // eAt = e^{i (phase - w i)}
+    while (hi < std::min(m - 1, i + k)) {
+      run += values[++hi];
+      if (ripple) {
+        eHi *= turn;
+        noiseSum += static_cast<double>(values[hi]) * eHi;
+        weightSum += eHi;
+      }
+    }
+    while (lo < i - k) {
+      run -= values[lo];
+      if (ripple) {
+        noiseSum -= static_cast<double>(values[lo]) * eLo;
+        weightSum -= eLo;
+        eLo *= turn;
+      }
+      ++lo;
+    }
     const bool whole = i - k >= 0 && i + k < m;
     if (!whole && i != l.seedIndex) continue;
     const uint32_t c = l.cells[i];
     if (d.hits[c] == std::numeric_limits<uint16_t>::max()) continue;  // enough: the mean of these stands
-    d.sum[c] += static_cast<float>(whole ? run * inverse : run / (hi - lo + 1));
+    double value = whole ? run * inverse : run / (hi - lo + 1);
+    if (ripple) {
+      const double weights = (hi - lo + 1) + (eAt * weightSum).real();
+      if (weights > 1e-9) value = (run + (eAt * noiseSum).real()) / weights;
+    }
+    d.sum[c] += static_cast<float>(value);
     ++d.hits[c];
   }
 }
@@ -259,12 +293,14 @@ void deposit(const Line& l, const field::ScalarGrid& noise, int k, std::vector<f
 // cells that already have enough (in a converging flow most lines soon run along others).
 class BandTracer {
  public:
-  BandTracer(const Directions& dir, const field::ScalarGrid& noise, float step, int k, int y0, int y1, Deposits& d)
+  BandTracer(const Directions& dir, const field::ScalarGrid& noise, float step, Kernel kernel, int y0, int y1,
+             Deposits& d)
       : dir_(dir),
         noise_(noise),
         step_(step),
-        k_(k),
-        reach_(3 * k + 8),
+        kernel_(kernel),
+        k_(kernel.k),
+        reach_(3 * kernel.k + 8),
         enough_(std::max(1, static_cast<int>(std::lround(1.0f / step)))),
         d_(d) {
     const size_t first = static_cast<size_t>(y0) * noise.width, count = static_cast<size_t>(y1 - y0) * noise.width;
@@ -329,13 +365,14 @@ class BandTracer {
       begin(j, step_);
       return true;
     }
-    deposit(l, noise_, k_, values_, d_);
+    deposit(l, noise_, kernel_, values_, d_);
     return false;
   }
 
   const Directions& dir_;
   const field::ScalarGrid& noise_;
   float step_;
+  Kernel kernel_;
   int k_, reach_;
   int enough_;  // the hits one line leaves in a cell it crosses (about 1 / step): a pixel with these is done
   Deposits& d_;
@@ -357,7 +394,12 @@ void lineIntegralConvolution(const VectorGrid& v, const LicOptions& o, LicWorksp
   const size_t n = ws.noise.data.size();
   LicOptions walk = o;
   walk.step = std::clamp(o.step, 0.05f, 1.0f);  // a step of at most one cell keeps positions within a wrap
-  const int k = static_cast<int>(std::ceil(std::clamp(o.length, 0.0f, 256.0f) / walk.step));
+  Kernel kernel;
+  kernel.k = static_cast<int>(std::ceil(std::clamp(o.length, 0.0f, 256.0f) / walk.step));
+  if (o.ripple > 0.0f) {  // radians per sample of walk.step cells
+    kernel.omega = 2.0 * std::numbers::pi * walk.step / std::clamp(o.ripple, 2.0f * walk.step, 256.0f);
+    kernel.phase = o.phase;
+  }
   normalise(v, ws.unit);
   const Directions dir{ws.unit.data(), v.width, v.height, o.periodic};
   const bool simd = o.vectorised && util::hasAvx2();
@@ -367,7 +409,7 @@ void lineIntegralConvolution(const VectorGrid& v, const LicOptions& o, LicWorksp
     Deposits& d = ws.bands[static_cast<size_t>(b)];
     d.sum.assign(n, 0.0f);
     d.hits.assign(n + 1, 0);  // one of padding: the lanes read the counts two bytes at a time as four
-    BandTracer(dir, ws.noise, walk.step, k, b * v.height / bands, (b + 1) * v.height / bands, d).run(simd);
+    BandTracer(dir, ws.noise, walk.step, kernel, b * v.height / bands, (b + 1) * v.height / bands, d).run(simd);
   });
   out.width = v.width;
   out.height = v.height;

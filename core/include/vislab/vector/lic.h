@@ -3,7 +3,8 @@
 // the picture shows the flow's direction everywhere. Each pixel follows the normalised field v / |v| forward
 // and backward for `length` cells in RK2 steps of `step` cells and averages the noise it passes (a box kernel),
 // with the fast-LIC reuse of Stalling and Hege 1995 (one line serves every pixel along it), eight lines traced
-// at once with AVX2 where the processor has it.
+// at once with AVX2 where the processor has it. A rippled kernel (LicOptions::ripple) keeps the reuse: its
+// cosine is the real part of a complex exponential, whose running sum slides along the line as the box's does.
 #include <cstdint>
 #include <vector>
 
@@ -18,6 +19,12 @@ struct LicOptions {
   uint32_t seed = 1;       // the white noise's seed (the same seed, the same picture)
   bool periodic = true;    // the smoke's domain wraps; otherwise lines stop at the border
   bool vectorised = true;  // trace eight lines at once with AVX2 where the processor has it (false: one by one)
+  // A periodic ripple on the kernel for animation (Cabral and Leedom 1993, section 5; Forssell 1994): the sample
+  // m cells downstream of the pixel weighs 1 + cos(2 pi m / ripple + phase), so raising the phase by
+  // 2 pi d / ripple moves the picture d cells downstream: frames over one period of the phase loop the flow's
+  // motion. 0: the box kernel (no ripple, the phase unused).
+  float ripple = 0.0f;  // wavelength in cells (2..256, or 0)
+  float phase = 0.0f;   // radians
 };
 
 // The rows are split into this many bands traced in parallel, each with its own hit counts: a fixed number,
