@@ -8,8 +8,9 @@
 out vec4 fragColor;
 
 // COLOR_MODE (0 colormap, 1 gradient x/y, 2 bivariate), LIC (the velocity's LIC shades the colours) and SOLID
-// (wireframe and lines: solidColor when its alpha is > 0) are #defines set by the lab, one program each: a software rasteriser runs every branch for every
-// fragment, and the surface is most of the frame.
+// (wireframe and lines: each point's colour, solidColor when its alpha is > 0, else the colormap) are #defines set
+// by the lab, one program each: a software rasteriser runs every branch for every fragment, and the surface is
+// most of the frame.
 #ifndef COLOR_MODE
 #define COLOR_MODE 0
 #endif
@@ -23,9 +24,17 @@ in vec2 vCell;
 #endif
 uniform float gradientScale;   // multiplies gradients before display / clamping
 uniform vec4 solidColor;       // SOLID: a > 0 draws this colour
+#ifdef SOLID
+uniform int pointColors;       // SOLID: 1 draws each point's own colour (the vector panels' lines and glyphs)
+in vec4 vLineColor;
+#endif
 
 void main() {
 #ifdef SOLID
+  if (pointColors == 1) {
+    fragColor = vLineColor;
+    return;
+  }
   if (solidColor.a > 0.0) {
     fragColor = solidColor;
     return;

@@ -7,6 +7,10 @@ layout(location = 0) in vec3 position;  // x = column, y = row, z = scaled heigh
 layout(location = 1) in vec3 normal;
 layout(location = 2) in float value;    // colour field
 layout(location = 3) in vec2 gradient;  // (dh/dx, dh/dy) of the unscaled height
+#ifdef SOLID
+layout(location = 4) in vec4 lineColor;  // lines and glyphs of the vector panels: a colour per point
+out vec4 vLineColor;
+#endif
 
 uniform mat4 model;          // grid units to world
 uniform mat4 viewProjection;
@@ -34,6 +38,9 @@ void main() {
   vec4 world = model * vec4(position + vec3(0.0, 0.0, zOffset), 1.0);
   vec3 n = normalize(mat3(model) * normal);
   vValue = value;
+#ifdef SOLID
+  vLineColor = lineColor;
+#endif
 #ifdef LIC
   vCell = position.xy;
 #endif

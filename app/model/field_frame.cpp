@@ -164,6 +164,51 @@ void particleSegments(const FieldFrame& f, std::vector<glm::vec2>& segments, std
   }
 }
 
+std::vector<vector::Glyph> glyphsOf(const VectorSettings& s, const FieldFrame& f) {
+  vector::GlyphOptions o;
+  o.columns = s.glyphsX;
+  o.rows = s.glyphsY;
+  o.placement = s.glyphPlacement;
+  o.length = s.glyphLength;
+  o.scale = s.glyphScale;
+  return vector::makeGlyphs(f.velocity, o, f.maxSpeed);
+}
+
+namespace {
+void addGlyphs(const VectorSettings& s, const FieldFrame& f, VectorLines& out) {
+  for (const vector::Glyph& g : glyphsOf(s, f)) {
+    const color::Rgb c = speedColor(f, g.speed);
+    const glm::vec4 rgba(c.r, c.g, c.b, 0.95f);
+    const vector::GlyphOutline shape = vector::glyphOutline(g, s.glyphKind);
+    if (shape.hasLine) {
+      out.segments.insert(out.segments.end(), {shape.line[0], shape.line[1]});
+      out.colors.insert(out.colors.end(), 2, rgba);
+    }
+    if (shape.hasTriangle) {
+      out.triangles.insert(out.triangles.end(), {shape.triangle[0], shape.triangle[1], shape.triangle[2]});
+      out.triangleColors.insert(out.triangleColors.end(), 3, rgba);
+    }
+  }
+}
+}  // namespace
+
+VectorLines vectorLines(const VectorSettings& s, const FieldFrame& f, bool heightplot) {
+  VectorLines out;
+  if (!heightplot && s.lineWidth > 1.0f) return out;
+  const bool particles = s.particles != vector::ParticleMode::Off;
+  if (s.streamlines) out.segments = f.streamlineSegments;
+  if (particles || s.speedColor || heightplot) {  // a colour per point
+    const bool bySpeed = s.speedColor && f.streamlineSpeeds.size() == out.segments.size();
+    for (size_t i = 0; i < out.segments.size(); ++i) {
+      const color::Rgb c = bySpeed ? speedColor(f, f.streamlineSpeeds[i]) : color::Rgb{1.0f, 1.0f, 1.0f};
+      out.colors.emplace_back(c.r, c.g, c.b, bySpeed ? 0.9f : (heightplot ? 1.0f : 0.8f));
+    }
+  }
+  if (particles) particleSegments(f, out.segments, out.colors);
+  if (heightplot && s.glyphs && !f.velocity.empty()) addGlyphs(s, f, out);
+  return out;
+}
+
 color::Rgb speedColor(const FieldFrame& f, float speed) {
   if (f.table.empty()) return {1.0f, 1.0f, 1.0f};
   const float t = f.maxSpeed > 0.0f ? std::clamp(speed / f.maxSpeed, 0.0f, 1.0f) : 0.0f;

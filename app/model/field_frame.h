@@ -3,12 +3,14 @@
 // Derived values (the effective colour range, the isoline range) live here, never in the settings.
 #include <vector>
 
+#include "model/vector_lines.h"
 #include "state.h"
 #include "vislab/color/color_mapping.h"
 #include "vislab/field/grid2d.h"
 #include "vislab/isolines/export.h"
 #include "vislab/isolines/polyline.h"
 #include "vislab/smoke/solver.h"
+#include "vislab/vector/glyphs.h"
 #include "vislab/vector/lic.h"
 #include "vislab/vector/particles.h"
 #include "vislab/vector/streamlines.h"
@@ -52,6 +54,12 @@ void updateIsolines(const smoke::SmokeSolver& solver, const ViewSettings& vs, Fi
 void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, double clock, FieldFrame& f);
 // The seeds of the grid, rake or clicked points mode (evenly spaced lines place their own).
 std::vector<glm::vec2> seedsOf(const VectorSettings& s, const vector::VectorGrid& v);
+// The streamlines (white, or by speed) and the particles' trails (fading). For the 2D view only lines one pixel
+// wide (it draws wider ones and the glyphs over its picture); for the height plot every line as one pixel, and the
+// glyphs' outlines (coloured by speed) with them.
+VectorLines vectorLines(const VectorSettings& s, const FieldFrame& f, bool heightplot);
+// The glyphs the settings ask for (placement, length mode) over this frame's velocity.
+std::vector<vector::Glyph> glyphsOf(const VectorSettings& s, const FieldFrame& f);
 // The particles' trails as segments inside the domain (two points each; pieces that cross the periodic border are
 // left out), each point's colour fading from transparent at a trail's oldest point to opaque at its newest: what the
 // 2D view draws as GL lines. Appended to segments and colors.

@@ -107,13 +107,7 @@ ImU32 speedColour(const FieldFrame& f, float speed) {
 // The glyphs (vector::makeGlyphs: placement, length mode and outline as the settings say), coloured by the speed.
 void drawGlyphs(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  vector::GlyphOptions o;
-  o.columns = s.glyphsX;
-  o.rows = s.glyphsY;
-  o.placement = s.glyphPlacement;
-  o.length = s.glyphLength;
-  o.scale = s.glyphScale;
-  for (const vector::Glyph& g : vector::makeGlyphs(f.velocity, o, f.maxSpeed)) {
+  for (const vector::Glyph& g : glyphsOf(s, f)) {
     const ImU32 col = speedColour(f, g.speed);
     const vector::GlyphOutline shape = vector::glyphOutline(g, s.glyphKind);
     if (shape.hasLine) dl->AddLine(at(shape.line[0]), at(shape.line[1]), col, 1.5f);

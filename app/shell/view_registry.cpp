@@ -19,33 +19,14 @@ LicShading licShadingOf(const ViewSettings& vs, const FieldFrame& f) {
   return {&f.lic, vs.vectors.licStrength, f.licMean, licScale(vs.vectors, f)};
 }
 
-// One-pixel streamlines and particle trails, drawn as GL lines in the 2D view's picture (wider ones: the overlay),
-// with their colours point by point where they are not all one white: the speed's for the streamlines, the trails
-// fading to their oldest point.
-void thinLines(const VectorSettings& s, const FieldFrame& f, std::vector<glm::vec2>& segs,
-               std::vector<glm::vec4>& colors) {
-  if (s.lineWidth > 1.0f) return;
-  const bool particles = s.particles != vector::ParticleMode::Off;
-  if (s.streamlines) segs = f.streamlineSegments;
-  if (particles || s.speedColor) {
-    const bool bySpeed = s.speedColor && f.streamlineSpeeds.size() == segs.size();
-    for (size_t i = 0; i < segs.size(); ++i) {
-      const color::Rgb c = bySpeed ? speedColor(f, f.streamlineSpeeds[i]) : color::Rgb{1.0f, 1.0f, 1.0f};
-      colors.emplace_back(c.r, c.g, c.b, bySpeed ? 0.9f : 0.8f);
-    }
-  }
-  if (particles) particleSegments(f, segs, colors);
-}
-
 void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
   const ViewSettings& vs = settingsOf(lab, side);
   const FieldFrame& f = frameOf(lab, side);
   const ColormapSettings cm = shownColormap(vs, f);
   Field2DView& view = lab.views(side).field2d();
-  std::vector<glm::vec2> segs;
-  std::vector<glm::vec4> colors;
-  thinLines(vs.vectors, f, segs, colors);
-  view.setLines(std::move(segs), glm::vec4(1.0f, 1.0f, 1.0f, 0.8f), std::move(colors));
+  // One-pixel streamlines and trails as GL lines in the picture (wider ones and the glyphs: the overlay).
+  VectorLines lines = vectorLines(vs.vectors, f, false);
+  view.setLines(std::move(lines.segments), glm::vec4(1.0f, 1.0f, 1.0f, 0.8f), std::move(lines.colors));
   view.render(f.shown, cm, f.table, w, h, licShadingOf(vs, f));
 }
 
@@ -70,7 +51,8 @@ void renderHeightplot(Lab& lab, Side side, const ViewInput& in, int w, int h, fl
     frame.isolineColor = vs.isolines.color;
   }
   frame.lic = licShadingOf(vs, f);
-  if (vs.vectors.streamlines) frame.streamlines = &f.streamlineSegments;
+  const VectorLines lines = vectorLines(vs.vectors, f, true);
+  frame.vectors = &lines;
   view.render(frame, vs.heightplot, cm, f.table, w, h);
 }
 

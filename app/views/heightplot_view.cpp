@@ -47,9 +47,13 @@ HeightplotView::HeightplotView(const std::string& shaderRoot)
   setupLayout();
   glGenVertexArrays(1, &lineVao_);
   glGenBuffers(1, &lineVbo_);
+  glGenBuffers(1, &lineColorVbo_);
   glBindVertexArray(lineVao_);
   glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
   setupLayout();
+  glBindBuffer(GL_ARRAY_BUFFER, lineColorVbo_);
+  glEnableVertexAttribArray(4);
+  glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
   glBindVertexArray(0);
 }
 
@@ -59,6 +63,7 @@ HeightplotView::~HeightplotView() {
   glDeleteBuffers(1, &vbo_);
   glDeleteBuffers(1, &ebo_);
   glDeleteBuffers(1, &lineVbo_);
+  glDeleteBuffers(1, &lineColorVbo_);
 }
 
 void HeightplotView::handleInput(const ViewInput& in, HeightplotSettings& s, int viewHeight) const {
@@ -116,21 +121,45 @@ void HeightplotView::uploadMesh(const HeightplotFrame& f, float scale) {
       }
   }
   isolineCount_ = lineVertices_.size();
-  if (f.streamlines) {  // the same lift; pieces in the last column's wrap cell are off the mesh
-    const auto& seg = *f.streamlines;
-    const float maxX = static_cast<float>(h.width - 1), maxY = static_cast<float>(h.height - 1);
-    for (size_t k = 0; k + 1 < seg.size(); k += 2) {
-      const glm::vec2 a = seg[k], b = seg[k + 1];
-      if (std::max(a.x, b.x) > maxX || std::max(a.y, b.y) > maxY || std::min({a.x, a.y, b.x, b.y}) < 0.0f) continue;
-      for (const glm::vec2 p : {a, b})
-        lineVertices_.push_back(
-            {p.x, p.y, scale * (heightfield::bilinear(h, p.x, p.y) - f.heightOffset), 0, 0, 1, 0, 0, 0});
-    }
-  }
+  lineColors_.assign(isolineCount_, glm::vec4(0.0f));
+  vectorSegmentCount_ = 0;
+  if (f.vectors) liftVectors(*f.vectors, scale);
   glBindVertexArray(lineVao_);
   uploadInPlace(lineVbo_, lineCapacity_, lineVertices_.data(), lineVertices_.size() * sizeof(heightfield::Vertex));
+  uploadInPlace(lineColorVbo_, lineColorCapacity_, lineColors_.data(), lineColors_.size() * sizeof(glm::vec4));
   lineCount_ = lineVertices_.size();
   glBindVertexArray(0);
+}
+
+// The vector panels' segments and triangles lifted onto the surface: z = scale * (height at the point - offset),
+// segments cut into pieces of at most half a cell so they follow the surface between its vertices; pieces and
+// triangles with a point off the mesh (the last column's and row's wrap cells) are left out.
+void HeightplotView::liftVectors(const VectorLines& v, float scale) {
+  const float maxX = static_cast<float>(shifted_.width - 1), maxY = static_cast<float>(shifted_.height - 1);
+  const auto onMesh = [&](glm::vec2 p) { return p.x >= 0.0f && p.y >= 0.0f && p.x <= maxX && p.y <= maxY; };
+  const auto lift = [&](glm::vec2 p, glm::vec4 c) {
+    lineVertices_.push_back({p.x, p.y, scale * heightfield::bilinear(shifted_, p.x, p.y), 0, 0, 1, 0, 0, 0});
+    lineColors_.push_back(c);
+  };
+  const glm::vec4 white(1.0f);
+  for (size_t k = 0; k + 1 < v.segments.size(); k += 2) {
+    const glm::vec2 a = v.segments[k], b = v.segments[k + 1];
+    const glm::vec4 ca = k < v.colors.size() ? v.colors[k] : white,
+                    cb = k + 1 < v.colors.size() ? v.colors[k + 1] : white;
+    const int pieces = std::clamp(static_cast<int>(std::ceil(2.0f * glm::length(b - a))), 1, 64);
+    for (int i = 0; i < pieces; ++i) {
+      const float t0 = static_cast<float>(i) / pieces, t1 = static_cast<float>(i + 1) / pieces;
+      const glm::vec2 p0 = glm::mix(a, b, t0), p1 = glm::mix(a, b, t1);
+      if (!onMesh(p0) || !onMesh(p1)) continue;
+      lift(p0, glm::mix(ca, cb, t0));
+      lift(p1, glm::mix(ca, cb, t1));
+    }
+  }
+  vectorSegmentCount_ = lineVertices_.size() - isolineCount_;
+  for (size_t k = 0; k + 2 < v.triangles.size(); k += 3) {
+    if (!onMesh(v.triangles[k]) || !onMesh(v.triangles[k + 1]) || !onMesh(v.triangles[k + 2])) continue;
+    for (size_t i = k; i < k + 3; ++i) lift(v.triangles[i], i < v.triangleColors.size() ? v.triangleColors[i] : white);
+  }
 }
 
 void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& s, const ColormapSettings& cm,
@@ -143,7 +172,7 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   const std::string variant = "#define COLOR_MODE " + std::to_string(std::clamp(s.colorMode, 0, 2)) + "\n" +
                               (s.shading ? "#define GOURAUD 1\n" : "") + (f.lic.active() ? "#define LIC 1\n" : "");
   program_.setProlog(colormapProlog(cm) + variant, variant);
-  lineProgram_.setProlog(colormapProlog(cm) + "#define SOLID 1\n", "");
+  lineProgram_.setProlog(colormapProlog(cm) + "#define SOLID 1\n", "#define SOLID 1\n");  // both stages: colours
   if (!f.height || f.height->width < 2 || f.height->height < 2 || !program_.valid()) {
     gl::Framebuffer::unbind();
     return;
@@ -172,28 +201,43 @@ void HeightplotView::render(const HeightplotFrame& f, const HeightplotSettings& 
   if ((s.wireframe || lineCount_ > 0) && lineProgram_.valid()) {
     lineProgram_.use();
     setUniforms(lineProgram_, s, cm, table, model, vp);
-    lineProgram_.set("shading", 0);
-    if (s.wireframe) {
-      lineProgram_.set("solidColor", glm::vec4(0.05f, 0.05f, 0.05f, 1.0f));
-      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    }
-    glBindVertexArray(lineVao_);
-    if (isolineCount_ > 0) {  // isolines: their own colour, or the colormap's (solidColor.a = 0)
-      lineProgram_.set("solidColor", f.isolinesByValue
-                                         ? glm::vec4(0.0f)
-                                         : glm::vec4(f.isolineColor.r, f.isolineColor.g, f.isolineColor.b, 1.0f));
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(isolineCount_));
-    }
-    if (lineCount_ > isolineCount_) {  // streamlines, white, on the surface
-      lineProgram_.set("solidColor", glm::vec4(1.0f, 1.0f, 1.0f, 1.0f));
-      glDrawArrays(GL_LINES, static_cast<GLint>(isolineCount_), static_cast<GLsizei>(lineCount_ - isolineCount_));
-    }
+    drawLines(f, s);
   }
   glBindVertexArray(0);
   glDisable(GL_DEPTH_TEST);
   gl::Framebuffer::unbind();
+}
+
+// The wireframe, the isolines (their colour or the colormap's) and the vector panels' lines and glyphs (their
+// points' colours, blended: trails fade), over the surface; the line program is in use.
+void HeightplotView::drawLines(const HeightplotFrame& f, const HeightplotSettings& s) {
+  lineProgram_.set("shading", 0);
+  lineProgram_.set("pointColors", 0);
+  if (s.wireframe) {
+    lineProgram_.set("solidColor", glm::vec4(0.05f, 0.05f, 0.05f, 1.0f));
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+  glBindVertexArray(lineVao_);
+  if (isolineCount_ > 0) {  // isolines: their own colour, or the colormap's (solidColor.a = 0)
+    lineProgram_.set("solidColor", f.isolinesByValue
+                                       ? glm::vec4(0.0f)
+                                       : glm::vec4(f.isolineColor.r, f.isolineColor.g, f.isolineColor.b, 1.0f));
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(isolineCount_));
+  }
+  if (lineCount_ == isolineCount_) return;
+  lineProgram_.set("pointColors", 1);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDrawArrays(GL_LINES, static_cast<GLint>(isolineCount_), static_cast<GLsizei>(vectorSegmentCount_));
+  const size_t triangles = isolineCount_ + vectorSegmentCount_;
+  if (lineCount_ > triangles) {  // glyph heads, lifted a little so the surface between their corners stays below
+    lineProgram_.set("zOffset", 0.01f * s.heightScale * static_cast<float>(shifted_.width));
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(triangles), static_cast<GLsizei>(lineCount_ - triangles));
+    lineProgram_.set("zOffset", 0.0f);
+  }
+  glDisable(GL_BLEND);
 }
 
 void HeightplotView::setUniforms(const gl::Program& p, const HeightplotSettings& s, const ColormapSettings& cm,

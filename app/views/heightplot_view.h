@@ -4,6 +4,7 @@
 #include "gl/framebuffer.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "model/vector_lines.h"
 #include "state.h"
 #include "views/lic_shading.h"
 #include "views/view.h"
@@ -22,8 +23,8 @@ struct HeightplotFrame {
   const field::ScalarGrid* isolineField = nullptr;         // the field the isolines follow
   bool isolinesByValue = false;                            // colour them through the colormap
   color::Rgb isolineColor{1, 1, 1};
-  LicShading lic;                                       // the velocity's LIC over the surface's colours, when active
-  const std::vector<glm::vec2>* streamlines = nullptr;  // segments (two points each, in cells) lifted onto the surface
+  LicShading lic;                        // the velocity's LIC over the surface's colours, when active
+  const VectorLines* vectors = nullptr;  // streamlines, trails and glyphs, lifted onto the surface
 };
 
 // The 3D height plot (shaders/heightplot.vert, .frag): vertex data updated in place every step.
@@ -48,6 +49,8 @@ class HeightplotView : public LabView {
 
  private:
   void uploadMesh(const HeightplotFrame& f, float scale);
+  void liftVectors(const VectorLines& v, float scale);
+  void drawLines(const HeightplotFrame& f, const HeightplotSettings& s);
   void setUniforms(const gl::Program& p, const HeightplotSettings& s, const ColormapSettings& cm,
                    const std::vector<color::Rgb>& table, const glm::mat4& model, const glm::mat4& vp);
   gl::Program program_, lineProgram_;
@@ -57,7 +60,11 @@ class HeightplotView : public LabView {
   GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, lineVao_ = 0, lineVbo_ = 0;
   int meshW_ = 0, meshH_ = 0;
   size_t indexCount_ = 0, vboCapacity_ = 0, lineCapacity_ = 0, lineCount_ = 0;
-  size_t isolineCount_ = 0;  // the first vertices of the lines are the isolines', the rest the streamlines'
+  // The line buffer holds the isolines' segments, then the vector panels' segments, then their triangles.
+  size_t isolineCount_ = 0, vectorSegmentCount_ = 0;
+  std::vector<glm::vec4> lineColors_;  // a colour per vertex of the line buffer (the isolines' unused)
+  GLuint lineColorVbo_ = 0;
+  size_t lineColorCapacity_ = 0;
   std::vector<heightfield::Vertex> vertices_, lineVertices_, padded_;  // padded_: rows at the upload's stride
   field::ScalarGrid shifted_;
   glm::mat4 modelViewProjection_{1.0f};  // of the last frame, for picking

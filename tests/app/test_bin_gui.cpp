@@ -766,6 +766,21 @@ TEST_CASE("gui: streamlines lie on the height plot too, lifted onto its surface"
   CHECK(viewPixelsDiffering(on, off) > viewArea / 100);  // white lines over the same surface
 }
 
+TEST_CASE("gui: glyphs and streaklines lie on the height plot too, each on its own") {
+  const std::string glyphs = tmp("hp_glyphs.json"), streaks = tmp("hp_streaks.json"), without = tmp("hp_plain.json");
+  writeText(glyphs, R"({"view": "heightplot",
+                          "vectors": {"glyphs": true, "glyphsX": 16, "glyphsY": 16, "glyphLength": "fixed"}})");
+  writeText(streaks, R"({"view": "heightplot", "vectors": {"particles": "streaklines", "seedsX": 6, "seedsY": 6}})");
+  writeText(without, R"({"view": "heightplot"})");
+  const auto g = shot("--session " + glyphs + " --frames 60", "hp_glyphs.png");
+  const auto s = shot("--session " + streaks + " --frames 60", "hp_streaks.png");
+  const auto off = shot("--session " + without + " --frames 60", "hp_plain.png");
+  const size_t viewArea = static_cast<size_t>(1280 - 390) * (720 - 30);
+  CHECK(viewPixelsDiffering(g, off) > viewArea / 400);   // 256 arrows of one length
+  CHECK(viewPixelsDiffering(s, off) > viewArea / 1000);  // 36 streaks
+  CHECK(viewPixelsDiffering(g, s) > viewArea / 400);
+}
+
 TEST_CASE("gui: the LIC panel shades the 2D view with the velocity's LIC, and strength 0 leaves it as it was") {
   const std::string with = tmp("lic_on.json"), zero = tmp("lic_zero.json"), without = tmp("lic_off.json");
   writeText(with, R"({"view": "field2d", "simulation": {"field": "velocity"}, "vectors": {"lic": true}})");

@@ -145,7 +145,7 @@ TEST_CASE("a vertex prolog reaches the vertex stage; every height plot variant b
       const std::string v = "#define COLOR_MODE " + std::to_string(mode) + "\n" + gouraud;
       CHECK_MESSAGE(hp.setProlog("#define COLORMAP_LINEAR 1\n" + v, v), hp.error());
     }
-  CHECK_MESSAGE(hp.setProlog("#define SOLID 1\n", ""), hp.error());
+  CHECK_MESSAGE(hp.setProlog("#define SOLID 1\n", "#define SOLID 1\n"), hp.error());
 }
 
 TEST_CASE("a broken edit reports file:line and the last good program keeps drawing") {
