@@ -407,15 +407,20 @@ void drawViewWindow(Lab& lab) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::Begin("View", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus);
+                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                   ImGuiWindowFlags_NoBackground);  // the picture covers it
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   lab.viewSize = {std::max(1, static_cast<int>(avail.x)), std::max(1, static_cast<int>(avail.y))};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   // Framebuffers have row 0 at the bottom (flip v); the ray caster's image has row 0 at the top.
   const SidePicture pic = currentPicture(lab);
   const bool flip = pic.bottomUp;
+  // The picture is opaque: drawn without blending, a software rasteriser does not read what lies below it.
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
   ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(pic.texture)), avail, ImVec2(0, flip ? 1.0f : 0.0f),
                ImVec2(1, flip ? 0.0f : 1.0f));
+  dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   readViewInput(lab.viewInput, origin);
   drawIsolines(lab, origin, avail);
   drawCursorMarker(lab, origin);
