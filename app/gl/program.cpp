@@ -169,6 +169,9 @@ void Program::set(const char* n, float v) const {
 void Program::set(const char* n, const glm::vec2& v) const {
   if (GLint l = location(n); l >= 0) glUniform2fv(l, 1, glm::value_ptr(v));
 }
+void Program::set(const char* n, const glm::ivec2& v) const {
+  if (GLint l = location(n); l >= 0) glUniform2iv(l, 1, glm::value_ptr(v));
+}
 void Program::set(const char* n, const glm::vec3& v) const {
   if (GLint l = location(n); l >= 0) glUniform3fv(l, 1, glm::value_ptr(v));
 }

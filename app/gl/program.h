@@ -53,6 +53,7 @@ class Program {
   void set(const char* n, int v) const;
   void set(const char* n, float v) const;
   void set(const char* n, const glm::vec2& v) const;
+  void set(const char* n, const glm::ivec2& v) const;
   void set(const char* n, const glm::vec3& v) const;
   void set(const char* n, const glm::vec4& v) const;
   void set(const char* n, const glm::mat4& v) const;

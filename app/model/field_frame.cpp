@@ -116,6 +116,7 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, dou
   o.periodic = true;  // the smoke's domain
   o.direction = s.bothDirections ? vector::Direction::Both : vector::Direction::Forward;
   o.terminalSpeed = 1e-6f * std::max(f.maxSpeed, 1e-12f);
+  o.singlePrecision = true;  // for drawing: float lanes
   if (s.seeding == SeedMode::Even) {
     vector::EvenSpacing e;
     e.separation = s.separation;
@@ -123,7 +124,10 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, dou
   } else {
     f.streamlines = vector::traceStreamlines(f.velocity, seedsOf(s, f.velocity), o);
   }
-  f.streamlineSegments = vector::wrappedSegments(f.streamlines, f.velocity.width, f.velocity.height, 0.02f);
+  // Lines wider than a pixel are overlay polygons, which pay per segment: simplified to 0.02 cells. One-pixel
+  // lines are drawn on the CPU (they pay per pixel) and the height plot cuts lines into half cells anyway.
+  const float tolerance = s.lineWidth > 1.0f ? 0.02f : 0.0f;
+  f.streamlineSegments = vector::wrappedSegments(f.streamlines, f.velocity.width, f.velocity.height, tolerance);
   if (s.speedColor || s.speedWidth)
     for (const glm::vec2 p : f.streamlineSegments)
       f.streamlineSpeeds.push_back(glm::length(vector::sampleBilinear(f.velocity, p, true)));

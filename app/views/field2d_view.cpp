@@ -6,26 +6,7 @@ namespace vislab::app {
 
 Field2DView::Field2DView(const std::string& shaderRoot)
     : program_("field2d", shaderRoot,
-               {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/field2d.frag"}}),
-      lineProgram_("field_lines", shaderRoot,
-                   {{GL_VERTEX_SHADER, "shaders/field_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/field_lines.frag"}}) {
-  glGenVertexArrays(1, &lineVao_);
-  glGenBuffers(1, &lineVbo_);
-  glGenBuffers(1, &colorVbo_);
-  glBindVertexArray(lineVao_);
-  glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
-  glBindBuffer(GL_ARRAY_BUFFER, colorVbo_);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);  // enabled while colours are given
-  glBindVertexArray(0);
-}
-
-Field2DView::~Field2DView() {
-  glDeleteBuffers(1, &lineVbo_);
-  glDeleteBuffers(1, &colorVbo_);
-  glDeleteVertexArrays(1, &lineVao_);
-}
+               {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/field2d.frag"}}) {}
 
 void Field2DView::setLines(std::vector<glm::vec2> segments, glm::vec4 color, std::vector<glm::vec4> colors) {
   lines_ = std::move(segments);
@@ -33,30 +14,20 @@ void Field2DView::setLines(std::vector<glm::vec2> segments, glm::vec4 color, std
   lineColors_ = colors.size() == lines_.size() ? std::move(colors) : std::vector<glm::vec4>{};
 }
 
+// The lines drawn on the CPU at the viewport's pixels (cell centre (i, j) at the centre of texel (i, j) of the
+// field) and uploaded as the overlay texture that field2d.frag puts over the colours.
 void Field2DView::drawLines(glm::vec2 gridSize) {
-  if (lines_.empty() || !lineProgram_.valid()) return;
-  glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines_.size() * sizeof(glm::vec2)), lines_.data(),
-               GL_STREAM_DRAW);
-  glBindVertexArray(lineVao_);
-  if (lineColors_.empty()) {
-    glDisableVertexAttribArray(1);
-    glVertexAttrib4f(1, lineColor_.x, lineColor_.y, lineColor_.z, lineColor_.w);  // one colour for every point
+  const glm::vec2 toPixels = glm::vec2(viewport_.z, viewport_.w) / gridSize;
+  pixels_.resize(lines_.size());
+  for (size_t i = 0; i < lines_.size(); ++i) pixels_[i] = (lines_[i] + 0.5f) * toPixels;
+  if (lineColors_.empty()) {  // one colour: counts are enough (a byte a pixel)
+    util::countLines(pixels_, viewport_.z, viewport_.w, counts_);
+    linesTex_.upload(counts_.width, counts_.height, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, counts_.counts.data());
   } else {
-    glBindBuffer(GL_ARRAY_BUFFER, colorVbo_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineColors_.size() * sizeof(glm::vec4)), lineColors_.data(),
-                 GL_STREAM_DRAW);
-    glEnableVertexAttribArray(1);
+    util::rasterizeLines(pixels_, lineColors_, lineColor_, viewport_.z, viewport_.w, overlay_);
+    linesTex_.upload(overlay_.width, overlay_.height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, overlay_.rgba.data());
   }
-  lineProgram_.use();
-  lineProgram_.set("gridSize", gridSize);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glLineWidth(1.0f);  // wider lines are not forward-compatible OpenGL: the overlay draws those
-  glBindVertexArray(lineVao_);
-  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines_.size()));
-  glBindVertexArray(0);
-  glDisable(GL_BLEND);
+  linesTex_.setFilter(GL_NEAREST);
 }
 
 std::string colormapProlog(const ColormapSettings& cm) {
@@ -93,7 +64,11 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
   fbo_.bind();
   glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  program_.setProlog(colormapProlog(cm));  // rebuilds only when it changes
+  const bool lines = !lines_.empty();
+  // Rebuilt only when the prolog changes: lines of one colour come as counts, of several as colours.
+  program_.setProlog(colormapProlog(cm) + (!lines                ? ""
+                                           : lineColors_.empty() ? "#define LINE_COUNTS 1\n"
+                                                                 : "#define LINES 1\n"));
   if (f.empty() || !program_.valid()) {
     gl::Framebuffer::unbind();
     return;
@@ -111,9 +86,15 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
   program_.set("field", 0);
   setColormapUniforms(program_, cm, table, cmapTex_, 1);
   setLicUniforms(program_, lic, licTex_, 2);
+  if (lines) {
+    drawLines(glm::vec2(f.width, f.height));
+    linesTex_.bind(3);
+    program_.set("lines", 3);
+    program_.set("linesOrigin", glm::ivec2(viewport_.x, viewport_.y));
+    program_.set("lineColor", lineColor_);
+  }
   glDisable(GL_DEPTH_TEST);
   pass_.draw();
-  drawLines(glm::vec2(f.width, f.height));
   gl::Framebuffer::unbind();
 }
 

@@ -9,6 +9,7 @@
 #include "views/lic_shading.h"
 #include "views/view.h"
 #include "vislab/field/grid2d.h"
+#include "vislab/util/line_raster.h"
 
 namespace vislab::app {
 
@@ -16,15 +17,12 @@ namespace vislab::app {
 class Field2DView : public LabView {
  public:
   explicit Field2DView(const std::string& shaderRoot);
-  ~Field2DView();
-  Field2DView(const Field2DView&) = delete;
-  Field2DView& operator=(const Field2DView&) = delete;
   gl::Program& program() { return program_; }
   SidePicture picture() const override { return {fbo_.colorTexture(), true}; }
-  std::vector<gl::Program*> programs() override { return {&program_, &lineProgram_}; }
-  // Segments (pairs of points, in cells) that the next render draws over the field as GL_LINES in one colour:
-  // thousands of streamlines cost a software rasteriser far less so than as overlay polygons.
-  // colors: one per point (the lines coloured along their length), or empty for `color` everywhere.
+  std::vector<gl::Program*> programs() override { return {&program_}; }
+  // Segments (pairs of points, in cells) that the next render draws over the field, one pixel wide: drawn on the
+  // CPU (util::rasterizeLines, thousands of streamlines in a few milliseconds where a software OpenGL's lines take
+  // tens) and put over the colours by field2d.frag. colors: one per point, or empty for `color` everywhere.
   void setLines(std::vector<glm::vec2> segments, glm::vec4 color, std::vector<glm::vec4> colors = {});
   // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
   void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w,
@@ -38,10 +36,11 @@ class Field2DView : public LabView {
  private:
   void drawLines(glm::vec2 gridSize);
   gl::Program program_;
-  gl::Program lineProgram_;
-  GLuint lineVao_ = 0, lineVbo_ = 0, colorVbo_ = 0;
   std::vector<glm::vec4> lineColors_;
-  std::vector<glm::vec2> lines_;
+  std::vector<glm::vec2> lines_, pixels_;
+  util::LineOverlay overlay_;
+  util::LineCounts counts_;
+  gl::Texture linesTex_{GL_TEXTURE_2D};
   glm::vec4 lineColor_{1.0f};
   gl::Texture fieldTex_{GL_TEXTURE_2D};
   gl::Texture cmapTex_{GL_TEXTURE_1D};

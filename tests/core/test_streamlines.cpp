@@ -525,3 +525,59 @@ TEST_CASE("streaklines refined: inserted particles where a particle released the
   CHECK(std::count_if(rel.begin(), rel.end(), [](double x) { return x != std::floor(x); }) == 20);
   CHECK(rel.size() == 12 + 20);
 }
+
+TEST_CASE("streamlines in float lanes (for drawing) follow the double lines, stop where they stop, survive NaN") {
+  // A rotation, a saddle and a uniform flow toward the border, each integrator, both directions: the float lanes
+  // (AVX2 where the processor has it; else the double lanes) within 1e-3 cells of the double lines, point for point
+  // (the saddle's lines run for 50 cells, so its small float errors grow as they do along its hyperbolas).
+  const auto rot = sampled(64, 64, [](float x, float y) { return glm::vec2(-(y - 32.0f), x - 32.0f); });
+  const auto saddle = sampled(64, 64, [](float x, float y) { return glm::vec2(x - 32.0f, -(y - 32.0f)); });
+  const auto flow = sampled(64, 64, [](float, float) { return glm::vec2(1.0f, 0.25f); });
+  // Off the saddle's axes: a line into its stagnation point stops where float and double round differently.
+  const std::vector<glm::vec2> seeds = {{40.3f, 31.7f}, {20.2f, 25.1f}, {33.4f, 50.2f}, {5.3f, 5.6f}};
+  for (const auto* field : {&rot, &saddle, &flow})
+    for (auto m : {v::Integrator::Euler, v::Integrator::RK2, v::Integrator::RK4})
+      for (bool periodic : {false, true}) {
+        if (periodic && field != &flow) continue;  // wrapped, the rotation and the saddle jump at the border
+        v::StreamlineOptions o;
+        o.integrator = m;
+        o.step = 0.1f;
+        o.maxSteps = 500;
+        o.direction = v::Direction::Both;
+        o.periodic = periodic;
+        const auto exact = v::traceStreamlines(*field, seeds, o);
+        o.singlePrecision = true;
+        const auto fast = v::traceStreamlines(*field, seeds, o);
+        REQUIRE(fast.size() == exact.size());
+        double worst = 0.0;
+        for (size_t i = 0; i < fast.size(); ++i) {
+          // A clamped line may take one step more or less where float and double disagree on leaving the domain.
+          const size_t n = std::min(fast[i].points.size(), exact[i].points.size());
+          CHECK(n + (periodic ? 0 : 1) >= std::max(fast[i].points.size(), exact[i].points.size()));
+          CHECK(fast[i].backward == exact[i].backward);
+          for (size_t k = 0; k < n; ++k) worst = std::max(worst, glm::length(fast[i].points[k] - exact[i].points[k]));
+        }
+        CHECK(worst < 1e-3);
+      }
+  // Time steps, a terminal speed and a length limit stop the lanes where they stop the double lines.
+  v::StreamlineOptions o;
+  o.unit = v::StepUnit::Time;
+  o.step = 0.05f;
+  o.maxLength = 7.0f;
+  o.terminalSpeed = 2.0f;
+  o.singlePrecision = true;
+  const auto cut = v::traceStreamlines(rot, {{40.0f, 32.0f}, {33.0f, 32.0f}}, o);
+  CHECK(cut[1].points.size() == 1);  // |v| = 1 < 2 at the seed: no step
+  o.singlePrecision = false;
+  CHECK(v::traceStreamlines(rot, {{40.0f, 32.0f}}, o)[0].points.size() == cut[0].points.size());
+  // NaN and infinite vectors: lines stop, nothing reads outside the field.
+  auto odd = flow;
+  for (int x = 0; x < 64; ++x)
+    odd.at(x, 10) = glm::vec2(std::nanf(""), 1.0f), odd.at(x, 12) = glm::vec2(INFINITY, 0.0f);
+  o = v::StreamlineOptions{};
+  o.singlePrecision = true;
+  o.periodic = true;
+  o.maxSteps = 2000;
+  for (const auto& l : v::traceStreamlines(odd, v::gridSeeds(8, 8, 64, 64), o))
+    for (const auto& p : l.points) REQUIRE((std::isfinite(p.x) && std::isfinite(p.y)));
+}

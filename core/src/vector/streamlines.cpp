@@ -1,5 +1,6 @@
 #include "vislab/vector/streamlines.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -8,6 +9,7 @@
 #include <tbb/parallel_for.h>
 #include <nlohmann/json.hpp>
 
+#include "streamline_lanes.h"
 #include "vislab/util/error.h"
 #include "vislab/util/simplify.h"
 
@@ -134,17 +136,119 @@ std::vector<float> parseNumbers(const std::string& text, const std::string& what
 }
 }  // namespace
 
+namespace {
+// Fixed-step lines traced kLanes at a time, each stage of the step for every lane before the next stage: the
+// stages of one line wait on each other (a sample, a square root, a division), those of different lines do not, so
+// the processor overlaps them. The same operations in the same order as traceStreamline, so the same points.
+constexpr int kLanes = 8;
+
+class LaneTracer {
+ public:
+  LaneTracer(const VectorGrid& v, const StreamlineOptions& o, std::vector<Streamline>& out)
+      : v_(v), o_(o), out_(out), h_(std::clamp(static_cast<double>(o.step), 1e-6, 1e6)) {}
+
+  // Traces out[first, last): entry i is the line of out[i].seed, backward where out[i].backward.
+  void run(size_t first, size_t last) {
+    next_ = first;
+    last_ = last;
+    int busy = 0;
+    for (int j = 0; j < kLanes; ++j) busy += start(j);
+    while (busy > 0) {
+      step();
+      for (int j = 0; j < kLanes; ++j)
+        if (line_[j] && !advance(j)) busy -= start(j) ? 0 : 1;
+    }
+  }
+
+ private:
+  bool start(int j) {
+    line_[j] = nullptr;
+    if (next_ == last_) return false;
+    Streamline& l = out_[next_++];
+    l.points.assign(1, glm::dvec2(l.seed));
+    line_[j] = &l;
+    p_[j] = glm::dvec2(l.seed);
+    length_[j] = 0.0;
+    steps_[j] = 0;
+    if (!(steps_[j] < o_.maxSteps && length_[j] < o_.maxLength)) return start(j);
+    return true;
+  }
+
+  glm::dvec2 rhs(int j, glm::dvec2 p) { return Rhs{v_, o_, line_[j]->backward ? -1.0 : 1.0}(p, ok_[j]); }
+
+  // One step of every busy lane into next_[j] (fixedStep's arithmetic, stage by stage).
+  void step() {
+    const double h = h_;
+    const Integrator m = o_.integrator;
+    glm::dvec2 k1[kLanes], k2[kLanes], k3[kLanes];
+    for (int j = 0; j < kLanes; ++j)
+      if (line_[j]) ok_[j] = true, k1[j] = rhs(j, p_[j]);
+    if (m == Integrator::Euler) {
+      for (int j = 0; j < kLanes; ++j)
+        if (line_[j]) to_[j] = p_[j] + h * k1[j];
+      return;
+    }
+    if (m == Integrator::RK2) {
+      for (int j = 0; j < kLanes; ++j)
+        if (line_[j]) to_[j] = p_[j] + h * rhs(j, p_[j] + 0.5 * h * k1[j]);
+      return;
+    }
+    for (int j = 0; j < kLanes; ++j)
+      if (line_[j]) k2[j] = rhs(j, p_[j] + 0.5 * h * k1[j]);
+    for (int j = 0; j < kLanes; ++j)
+      if (line_[j]) k3[j] = rhs(j, p_[j] + 0.5 * h * k2[j]);
+    for (int j = 0; j < kLanes; ++j)
+      if (line_[j]) {
+        const glm::dvec2 k4 = rhs(j, p_[j] + h * k3[j]);
+        to_[j] = p_[j] + (h / 6.0) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4);
+      }
+  }
+
+  // Takes lane j's step; false when its line is done.
+  bool advance(int j) {
+    if (!ok_[j] || !insideDomain(v_, to_[j], o_.periodic)) return false;
+    length_[j] += glm::length(to_[j] - p_[j]);
+    p_[j] = to_[j];
+    line_[j]->points.push_back(p_[j]);
+    ++steps_[j];
+    return steps_[j] < o_.maxSteps && length_[j] < o_.maxLength;
+  }
+
+  const VectorGrid& v_;
+  const StreamlineOptions& o_;
+  std::vector<Streamline>& out_;
+  double h_;
+  size_t next_ = 0, last_ = 0;
+  Streamline* line_[kLanes] = {};
+  glm::dvec2 p_[kLanes], to_[kLanes];
+  double length_[kLanes] = {};
+  int steps_[kLanes] = {};
+  bool ok_[kLanes] = {};
+};
+}  // namespace
+
 std::vector<Streamline> traceStreamlines(const VectorGrid& v, const std::vector<glm::vec2>& seeds,
                                          const StreamlineOptions& o) {
-  // Seeds in parallel, each line into its own slot: the same lines in the same order whatever the threads.
+  // Each line into its own slot (the forward line of a seed, then its backward one), blocks of them in
+  // parallel: the same lines in the same order whatever the threads.
   const bool forward = o.direction != Direction::Backward, backward = o.direction != Direction::Forward;
   const size_t per = (forward ? 1 : 0) + (backward ? 1 : 0);
   std::vector<Streamline> out(seeds.size() * per);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, seeds.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) {
-      if (forward) out[per * i] = traceStreamline(v, glm::dvec2(seeds[i]), o, false);
-      if (backward) out[per * i + per - 1] = traceStreamline(v, glm::dvec2(seeds[i]), o, true);
+  for (size_t i = 0; i < seeds.size(); ++i) {
+    if (forward) out[per * i].seed = seeds[i];
+    if (backward) out[per * i + per - 1].seed = seeds[i], out[per * i + per - 1].backward = true;
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 4 * kLanes), [&](const tbb::blocked_range<size_t>& r) {
+    if (o.integrator != Integrator::RK45 && o.singlePrecision && detail::floatLanesAvailable()) {
+      detail::traceFloatLanes(v, o, out, r.begin(), r.end());
+      return;
     }
+    if (o.integrator != Integrator::RK45) {
+      LaneTracer(v, o, out).run(r.begin(), r.end());
+      return;
+    }
+    for (size_t i = r.begin(); i != r.end(); ++i)
+      out[i] = traceStreamline(v, glm::dvec2(out[i].seed), o, out[i].backward);
   });
   return out;
 }
@@ -180,20 +284,45 @@ std::vector<glm::vec2> parseSeeds(const std::string& text, int w, int h) {
   throw Error("--seeds " + text, "expected rake:x0,y0,x1,y1,N, grid:NxM or a seeds .json file");
 }
 
-std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance) {
-  std::vector<glm::vec2> out, line;
-  const glm::vec2 size(w, h);
-  for (const auto& l : lines) {
-    line.assign(l.points.begin(), l.points.end());
-    if (tolerance > 0.0f) line = util::simplifyPolyline(line, tolerance);
-    for (size_t k = 1; k < line.size(); ++k) {
-      const glm::vec2 a = line[k - 1], b = line[k];
-      const glm::vec2 shift = glm::floor((b + 0.5f) / size) * size;  // cells span [-0.5, w - 0.5)
-      if (shift != glm::floor((a + 0.5f) / size) * size) continue;
-      out.push_back(a - shift);
-      out.push_back(b - shift);
-    }
+namespace {
+// The period a point lies in along one axis, floor((p + 0.5) / n) (cells span [-0.5, n - 0.5)), without a call.
+inline int periodOf(float p, float inverse) {
+  const float q = (p + 0.5f) * inverse;
+  const int i = static_cast<int>(q);
+  return i - (q < static_cast<float>(i) ? 1 : 0);
+}
+
+void appendWrapped(const std::vector<glm::vec2>& line, int w, int h, std::vector<glm::vec2>& out) {
+  const float iw = 1.0f / static_cast<float>(w), ih = 1.0f / static_cast<float>(h);
+  for (size_t k = 1; k < line.size(); ++k) {
+    const glm::vec2 a = line[k - 1], b = line[k];
+    if (!(std::abs(b.x) < 1e7f && std::abs(b.y) < 1e7f && std::abs(a.x) < 1e7f && std::abs(a.y) < 1e7f)) continue;
+    const int px = periodOf(b.x, iw), py = periodOf(b.y, ih);
+    if (px != periodOf(a.x, iw) || py != periodOf(a.y, ih)) continue;  // across the border
+    const glm::vec2 shift(static_cast<float>(px * w), static_cast<float>(py * h));
+    out.push_back(a - shift);
+    out.push_back(b - shift);
   }
+}
+}  // namespace
+
+std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance) {
+  // Lines in parallel, each into its own part, joined in order: the same segments whatever the threads.
+  std::vector<std::vector<glm::vec2>> parts(lines.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, lines.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+    std::vector<glm::vec2> line;
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      line.assign(lines[i].points.begin(), lines[i].points.end());
+      if (tolerance > 0.0f) line = util::simplifyPolyline(line, tolerance);
+      parts[i].reserve(2 * line.size());
+      appendWrapped(line, w, h, parts[i]);
+    }
+  });
+  size_t total = 0;
+  for (const auto& p : parts) total += p.size();
+  std::vector<glm::vec2> out;
+  out.reserve(total);
+  for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
   return out;
 }
 

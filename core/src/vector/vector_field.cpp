@@ -2,22 +2,41 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "vislab/util/error.h"
 
 namespace vislab::vector {
 
+namespace {
+// floor(x) for a finite x well inside the int range, without a call: the baseline x86-64 has no instruction that
+// rounds a double down, and this runs twice for every integrator stage.
+inline int floorInt(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < static_cast<double>(i) ? 1 : 0);
+}
+
+// i mod n in [0, n) without an integer division (unwrapped periodic lines leave [0, n) for good).
+inline int wrapInt(int i, int n, double inverse) {
+  if (i >= 0 && i < n) return i;
+  int r = i - n * floorInt(static_cast<double>(i) * inverse);
+  r = r >= n ? r - n : r;
+  return r < 0 ? r + n : r;
+}
+}  // namespace
+
 glm::dvec2 sampleBilinear(const VectorGrid& v, glm::dvec2 p, bool periodic) {
   if (v.empty()) return glm::dvec2(0.0);
+  constexpr double kFar = 1e9;  // beyond (and NaN): no cell, and no valid int either
+  if (!(std::abs(p.x) < kFar && std::abs(p.y) < kFar)) return glm::dvec2(std::numeric_limits<double>::quiet_NaN());
   if (!periodic) p = glm::clamp(p, glm::dvec2(0.0), glm::dvec2(v.width - 1, v.height - 1));
-  const double fx = std::floor(p.x), fy = std::floor(p.y);
-  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-  const double ax = p.x - fx, ay = p.y - fy;
+  const int x0 = floorInt(p.x), y0 = floorInt(p.y);
+  const double ax = p.x - x0, ay = p.y - y0;
   // The four corners' columns and rows, wrapped (or clamped) once each: this runs for every integrator stage.
   int xa = x0, ya = y0, xb = x0 + 1, yb = y0 + 1;
   if (periodic) {
-    xa = field::wrapIndex(xa, v.width), ya = field::wrapIndex(ya, v.height);
+    xa = wrapInt(x0, v.width, 1.0 / v.width), ya = wrapInt(y0, v.height, 1.0 / v.height);
     xb = xa + 1 == v.width ? 0 : xa + 1, yb = ya + 1 == v.height ? 0 : ya + 1;
   } else {
     xb = std::min(xb, v.width - 1), yb = std::min(yb, v.height - 1);

@@ -31,6 +31,9 @@ struct StreamlineOptions {
   bool periodic = false;                  // the grid wraps; otherwise a line stops where it leaves the domain
   float tolerance = 1e-6f;                // RK45: largest local error per step, cells
   float minStep = 1e-3f, maxStep = 2.0f;  // RK45's step range
+  // Fixed steps in float, eight lines at once with AVX2 where the processor has it (else as in double): within
+  // about 1e-4 cells of the double lines over hundreds of steps, for drawing a thousand lines every frame.
+  bool singlePrecision = false;
 };
 
 struct Streamline {
