@@ -14,6 +14,7 @@ uniform sampler2D lines;    // LINES: premultiplied, colour x (1 - a) + rgb puts
                             // LINE_COUNTS: n / 255, the lines of lineColor over the pixel
 uniform ivec2 linesOrigin;  // the viewport's lower-left pixel
 uniform vec4 lineColor;     // LINE_COUNTS: their one colour (straight alpha)
+uniform float lineKeep;     // LINE_COUNTS: log2(1 - its alpha), what one line leaves of the colour below
 #endif
 void main() {
   vec3 c = licShade(mapValue(texture(field, vUv).r), vUv);
@@ -22,7 +23,7 @@ void main() {
   c = l.rgb + c * (1.0 - l.a);
 #elif defined(LINE_COUNTS)
   float n = texelFetch(lines, ivec2(gl_FragCoord.xy) - linesOrigin, 0).r * 255.0;
-  float through = pow(1.0 - lineColor.a, n);  // what n lines of alpha a leave of the colour below
+  float through = exp2(n * lineKeep);  // (1 - a)^n: what n lines of alpha a leave of the colour below
   c = mix(lineColor.rgb, c, through);
 #endif
   fragColor = vec4(c, 1.0);

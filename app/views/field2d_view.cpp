@@ -1,6 +1,10 @@
 #include "views/field2d_view.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace vislab::app {
 
@@ -19,7 +23,9 @@ void Field2DView::setLines(std::vector<glm::vec2> segments, glm::vec4 color, std
 void Field2DView::drawLines(glm::vec2 gridSize) {
   const glm::vec2 toPixels = glm::vec2(viewport_.z, viewport_.w) / gridSize;
   pixels_.resize(lines_.size());
-  for (size_t i = 0; i < lines_.size(); ++i) pixels_[i] = (lines_[i] + 0.5f) * toPixels;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, lines_.size(), 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) pixels_[i] = (lines_[i] + 0.5f) * toPixels;
+  });
   if (lineColors_.empty()) {  // one colour: counts are enough (a byte a pixel)
     util::countLines(pixels_, viewport_.z, viewport_.w, counts_);
     linesTex_.upload(counts_.width, counts_.height, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, counts_.counts.data());
@@ -92,6 +98,7 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
     program_.set("lines", 3);
     program_.set("linesOrigin", glm::ivec2(viewport_.x, viewport_.y));
     program_.set("lineColor", lineColor_);
+    program_.set("lineKeep", std::log2(std::max(1.0f - lineColor_.w, 1e-6f)));
   }
   glDisable(GL_DEPTH_TEST);
   pass_.draw();

@@ -529,7 +529,8 @@ TEST_CASE("streaklines refined: inserted particles where a particle released the
 TEST_CASE("streamlines in float lanes (for drawing) follow the double lines, stop where they stop, survive NaN") {
   // A rotation, a saddle and a uniform flow toward the border, each integrator, both directions: the float lanes
   // (AVX2 where the processor has it; else the double lanes) within 1e-3 cells of the double lines, point for point
-  // (the saddle's lines run for 50 cells, so its small float errors grow as they do along its hyperbolas).
+  // (the saddle's lines run for 50 cells, so its small float errors grow as they do along its hyperbolas). RK4's
+  // 16000 samples here read the table of cell corners, Euler's and RK2's (fewer than 2 x 4096) gather from the field.
   const auto rot = sampled(64, 64, [](float x, float y) { return glm::vec2(-(y - 32.0f), x - 32.0f); });
   const auto saddle = sampled(64, 64, [](float x, float y) { return glm::vec2(x - 32.0f, -(y - 32.0f)); });
   const auto flow = sampled(64, 64, [](float, float) { return glm::vec2(1.0f, 0.25f); });

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstring>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace vislab::util {
 
@@ -150,12 +152,32 @@ void rasterizeLines(std::span<const glm::vec2> points, std::span<const glm::vec4
 void countLines(std::span<const glm::vec2> points, int width, int height, LineCounts& out) {
   out.width = std::max(0, width);
   out.height = std::max(0, height);
-  out.counts.assign(static_cast<size_t>(out.width) * out.height, 0);
-  if (out.counts.empty() || points.size() < 2) return;
-  uint8_t* counts = out.counts.data();
-  inBands(points, out.height, out.bins, [&](uint32_t k, int y0, int y1) {
-    walkSegment(points[k], points[k + 1], y0, y1, out.width,
-                [&](size_t at, int, int) { counts[at] = static_cast<uint8_t>(counts[at] + (counts[at] < 255)); });
+  const size_t size = static_cast<size_t>(out.width) * out.height;
+  out.counts.assign(size, 0);
+  if (size == 0 || points.size() < 2) return;
+  const size_t segments = points.size() / 2;
+  // One share per worker (a few thousand segments at least each: a share costs a cleared and added picture).
+  const int shares = static_cast<int>(std::clamp<size_t>(segments / 4096, 1, tbb::this_task_arena::max_concurrency()));
+  out.shares.resize(shares - 1);
+  tbb::parallel_for(0, shares, [&](int c) {
+    std::vector<uint8_t>* share = c == 0 ? &out.counts : &out.shares[c - 1];
+    if (c > 0) share->assign(size, 0);
+    uint8_t* counts = share->data();
+    for (size_t s = segments * c / shares; s < segments * (c + 1) / shares; ++s) {
+      const glm::vec2 p = points[2 * s], q = points[2 * s + 1];
+      if (!(std::abs(p.x) < kFar && std::abs(p.y) < kFar && std::abs(q.x) < kFar && std::abs(q.y) < kFar)) continue;
+      walkSegment(p, q, 0, out.height, out.width,
+                  [&](size_t at, int, int) { counts[at] = static_cast<uint8_t>(counts[at] + (counts[at] < 255)); });
+    }
+  });
+  if (shares == 1) return;
+  // Saturating sums, in rows of pixels in parallel (each share saturated already, so the sum saturates right).
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, size, 1 << 16), [&](const tbb::blocked_range<size_t>& r) {
+    uint8_t* __restrict sum = out.counts.data();
+    for (const auto& share : out.shares) {
+      const uint8_t* __restrict add = share.data();
+      for (size_t i = r.begin(); i < r.end(); ++i) sum[i] = static_cast<uint8_t>(std::min(255, sum[i] + add[i]));
+    }
   });
 }
 

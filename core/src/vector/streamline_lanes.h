@@ -11,8 +11,12 @@ namespace vislab::vector::detail {
 
 // Whether this processor runs the lanes (AVX2).
 bool floatLanesAvailable();
-// Traces out[first, last) (each entry's seed and direction set) as traceStreamline would, in float.
-void traceFloatLanes(const VectorGrid& v, const StreamlineOptions& o, std::vector<Streamline>& out, size_t first,
-                     size_t last);
+// Each cell's four corners (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1) as eight floats (vx, vy each), the
+// neighbours wrapped or clamped: a bilinear sample reads one row instead of gathering four cells.
+std::vector<float> cellCorners(const VectorGrid& v, bool periodic);
+// Traces out[first, last) (each entry's seed and direction set) as traceStreamline would, in float; corners:
+// cellCorners(v, o.periodic), or empty to gather from v.
+void traceFloatLanes(const VectorGrid& v, const std::vector<float>& corners, const StreamlineOptions& o,
+                     std::vector<Streamline>& out, size_t first, size_t last);
 
 }  // namespace vislab::vector::detail

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <span>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -238,9 +239,15 @@ std::vector<Streamline> traceStreamlines(const VectorGrid& v, const std::vector<
     if (forward) out[per * i].seed = seeds[i];
     if (backward) out[per * i + per - 1].seed = seeds[i], out[per * i + per - 1].backward = true;
   }
+  const bool floatLanes = o.integrator != Integrator::RK45 && o.singlePrecision && detail::floatLanesAvailable();
+  // The corner table costs a pass over the field: it pays where the lines take more samples than it has cells.
+  const int stages = o.integrator == Integrator::RK4 ? 4 : o.integrator == Integrator::RK2 ? 2 : 1;
+  const double samples = static_cast<double>(out.size()) * std::max(o.maxSteps, 0) * stages;
+  const bool table = floatLanes && samples >= 2.0 * static_cast<double>(v.width) * v.height;
+  const std::vector<float> corners = table ? detail::cellCorners(v, o.periodic) : std::vector<float>{};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 4 * kLanes), [&](const tbb::blocked_range<size_t>& r) {
-    if (o.integrator != Integrator::RK45 && o.singlePrecision && detail::floatLanesAvailable()) {
-      detail::traceFloatLanes(v, o, out, r.begin(), r.end());
+    if (floatLanes) {
+      detail::traceFloatLanes(v, corners, o, out, r.begin(), r.end());
       return;
     }
     if (o.integrator != Integrator::RK45) {
@@ -292,37 +299,59 @@ inline int periodOf(float p, float inverse) {
   return i - (q < static_cast<float>(i) ? 1 : 0);
 }
 
-void appendWrapped(const std::vector<glm::vec2>& line, int w, int h, std::vector<glm::vec2>& out) {
+// The segments of a line that lie in one period, each moved into the domain: emit(a, b) for each, in order. Each
+// point's period is found once (a segment's end is the next one's start).
+template <typename Point, typename Emit>
+void forEachWrapped(std::span<const Point> line, int w, int h, Emit&& emit) {
   const float iw = 1.0f / static_cast<float>(w), ih = 1.0f / static_cast<float>(h);
+  const auto finite = [](glm::vec2 p) { return std::abs(p.x) < 1e7f && std::abs(p.y) < 1e7f; };
+  if (line.empty()) return;
+  glm::vec2 a(line[0]);
+  bool aOk = finite(a);
+  // Periods of points held inside +-1e7 (NaN too: min(limit, NaN) is the limit), so no int comes from a float out
+  // of range; such points are dropped anyway.
+  const auto period = [](float p, float inverse) { return periodOf(std::max(-1e7f, std::min(1e7f, p)), inverse); };
+  int ax = period(a.x, iw), ay = period(a.y, ih);
   for (size_t k = 1; k < line.size(); ++k) {
-    const glm::vec2 a = line[k - 1], b = line[k];
-    if (!(std::abs(b.x) < 1e7f && std::abs(b.y) < 1e7f && std::abs(a.x) < 1e7f && std::abs(a.y) < 1e7f)) continue;
-    const int px = periodOf(b.x, iw), py = periodOf(b.y, ih);
-    if (px != periodOf(a.x, iw) || py != periodOf(a.y, ih)) continue;  // across the border
-    const glm::vec2 shift(static_cast<float>(px * w), static_cast<float>(py * h));
-    out.push_back(a - shift);
-    out.push_back(b - shift);
+    const glm::vec2 b(line[k]);
+    const bool bOk = finite(b);
+    const int bx = period(b.x, iw), by = period(b.y, ih);
+    if (aOk && bOk && ax == bx && ay == by) {  // not across the border
+      const glm::vec2 shift(static_cast<float>(bx * w), static_cast<float>(by * h));
+      emit(a - shift, b - shift);
+    }
+    a = b, aOk = bOk, ax = bx, ay = by;
   }
 }
 }  // namespace
 
 std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance) {
-  // Lines in parallel, each into its own part, joined in order: the same segments whatever the threads.
-  std::vector<std::vector<glm::vec2>> parts(lines.size());
+  // Simplified lines first (when asked), then in parallel: each line's segments counted, the counts summed into
+  // offsets, each line's segments written at its offset: the same segments in the same order whatever the threads.
+  std::vector<std::vector<glm::vec2>> simplified(tolerance > 0.0f ? lines.size() : 0);
+  const auto pointsOf = [&](size_t i, auto&& use) {
+    if (tolerance > 0.0f) return use(std::span<const glm::vec2>(simplified[i]));
+    return use(std::span<const glm::dvec2>(lines[i].points));
+  };
+  std::vector<size_t> offset(lines.size() + 1, 0);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, lines.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
-    std::vector<glm::vec2> line;
     for (size_t i = r.begin(); i != r.end(); ++i) {
-      line.assign(lines[i].points.begin(), lines[i].points.end());
-      if (tolerance > 0.0f) line = util::simplifyPolyline(line, tolerance);
-      parts[i].reserve(2 * line.size());
-      appendWrapped(line, w, h, parts[i]);
+      if (tolerance > 0.0f) {
+        const std::vector<glm::vec2> line(lines[i].points.begin(), lines[i].points.end());
+        simplified[i] = util::simplifyPolyline(line, tolerance);
+      }
+      pointsOf(i, [&](auto line) { forEachWrapped(line, w, h, [&](glm::vec2, glm::vec2) { offset[i + 1] += 2; }); });
     }
   });
-  size_t total = 0;
-  for (const auto& p : parts) total += p.size();
-  std::vector<glm::vec2> out;
-  out.reserve(total);
-  for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  for (size_t i = 0; i < lines.size(); ++i) offset[i + 1] += offset[i];
+  std::vector<glm::vec2> out(offset.back());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, lines.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      glm::vec2* at = out.data() + offset[i];
+      pointsOf(i,
+               [&](auto line) { forEachWrapped(line, w, h, [&](glm::vec2 a, glm::vec2 b) { *at++ = a, *at++ = b; }); });
+    }
+  });
   return out;
 }
 

@@ -25,11 +25,12 @@ struct LineOverlay {
 };
 
 // Lines of one colour need no order: n of them over a pixel leave picture x (1 - a)^n + rgb (1 - (1 - a)^n), so
-// counting the lines that cross each pixel is enough (a byte a pixel, saturating at 255).
+// counting the lines that cross each pixel is enough (a byte a pixel, saturating at 255). Without an order the
+// segments need no bands either: each worker counts its share into its own picture and the pictures are added.
 struct LineCounts {
   int width = 0, height = 0;
-  std::vector<uint8_t> counts;  // row 0 at the bottom
-  LineBins bins;
+  std::vector<uint8_t> counts;               // row 0 at the bottom
+  std::vector<std::vector<uint8_t>> shares;  // the other workers' counts, kept between calls
 };
 
 // Draws the segments (point pairs, in pixels: pixel (i, j) covers [i, i + 1) x [j, j + 1), y up) into `out`,
