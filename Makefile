@@ -87,6 +87,7 @@ bench-compare: build
 	tests/bench/extension_costs.py $(BUILD)/bin/vislab
 	tests/bench/streamlines_vs_vtk.py $(BUILD)/bin/vislab
 	tests/bench/lic_vs_numpy.py $(BUILD)/bin/vislab
+	xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/vector_fps.py $(BUILD)/bin/vislab
 	tests/bench/reload_latency.py $(BUILD)/bin/vislab
 	xvfb-run -a tests/bench/large_volume_vs_vtk.py $(BUILD)/bin/vislab
 

@@ -111,7 +111,7 @@ struct VectorSettings {
   float step = 0.5f;  // cells of arc length
   int maxSteps = 200;
   bool bothDirections = true;  // forward and backward from each seed
-  float lineWidth = 1.0f;      // pixels: 1 is drawn by OpenGL (thousands of lines stay fast), wider by the overlay
+  float lineWidth = 1.0f;      // pixels: 1 is drawn on the CPU into the picture (thousands stay fast), wider: overlay
   bool speedColor = false;     // streamlines coloured by the speed through the colormap (else white)
   bool speedWidth = false;     // wide streamlines thinner where the flow is slow (width x (0.25 + 0.75 |v| / max))
   vector::ParticleMode particles = vector::ParticleMode::Off;  // pathlines or streaklines from the seed grid

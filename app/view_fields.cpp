@@ -239,8 +239,9 @@ std::vector<fields::Field<VectorSettings>> glyphAndStreamlineFields() {
                                  "Integrate forward and backward from each seed."},
                                 0, 1, 0),
       field<&S::lineWidth>({"lineWidth", "lineWidth", -1, nullptr, "line width",
-                            "Pixels. 1: streamlines are drawn as OpenGL lines in the view (thousands stay fast "
-                            "under software OpenGL); wider: as overlay polygons, slower. Trails use it too."},
+                            "Pixels. 1: streamlines are drawn on the CPU into an overlay the view's shader lays over "
+                            "the field (thousands stay fast under software OpenGL); wider: as overlay polygons, "
+                            "slower. Trails use it too."},
                            1, 6, 0),
       field<&S::speedColor>({"speedColor", "speedColor", -1, nullptr, "colour by speed",
                              "Each point of a line in the colour of its speed, over [0, the largest speed] through "

@@ -127,7 +127,7 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, dou
   // Lines wider than a pixel are overlay polygons, which pay per segment: simplified to 0.02 cells. One-pixel
   // lines are drawn on the CPU (they pay per pixel) and the height plot cuts lines into half cells anyway.
   const float tolerance = s.lineWidth > 1.0f ? 0.02f : 0.0f;
-  f.streamlineSegments = vector::wrappedSegments(f.streamlines, f.velocity.width, f.velocity.height, tolerance);
+  vector::wrappedSegments(f.streamlines, f.velocity.width, f.velocity.height, tolerance, f.streamlineSegments);
   if (s.speedColor || s.speedWidth)
     for (const glm::vec2 p : f.streamlineSegments)
       f.streamlineSpeeds.push_back(glm::length(vector::sampleBilinear(f.velocity, p, true)));
@@ -198,9 +198,25 @@ void addGlyphs(const VectorSettings& s, const FieldFrame& f, VectorLines& out) {
 
 VectorLines vectorLines(const VectorSettings& s, const FieldFrame& f, bool heightplot) {
   VectorLines out;
-  if (!heightplot && s.lineWidth > 1.0f) return out;
+  vectorLines(s, f, heightplot, out);
+  out.segments.insert(out.segments.begin(), out.borrowed.begin(), out.borrowed.end());  // owned: no borrowing
+  out.borrowed = {};
+  return out;
+}
+
+void vectorLines(const VectorSettings& s, const FieldFrame& f, bool heightplot, VectorLines& out) {
+  out.borrowed = {};
+  out.segments.clear();
+  out.colors.clear();
+  out.triangles.clear();
+  out.triangleColors.clear();
+  if (!heightplot && s.lineWidth > 1.0f) return;
   const bool particles = s.particles != vector::ParticleMode::Off;
-  if (s.streamlines) out.segments = f.streamlineSegments;
+  if (s.streamlines && !heightplot && !particles && !s.speedColor) {  // white lines alone: the frame's own
+    out.borrowed = f.streamlineSegments;
+    return;
+  }
+  if (s.streamlines) out.segments.assign(f.streamlineSegments.begin(), f.streamlineSegments.end());
   if (particles || s.speedColor || heightplot) {  // a colour per point
     const bool bySpeed = s.speedColor && f.streamlineSpeeds.size() == out.segments.size();
     for (size_t i = 0; i < out.segments.size(); ++i) {
@@ -210,7 +226,6 @@ VectorLines vectorLines(const VectorSettings& s, const FieldFrame& f, bool heigh
   }
   if (particles) particleSegments(f, out.segments, out.colors);
   if (heightplot && s.glyphs && !f.velocity.empty()) addGlyphs(s, f, out);
-  return out;
 }
 
 color::Rgb speedColor(const FieldFrame& f, float speed) {

@@ -58,6 +58,9 @@ std::vector<glm::vec2> seedsOf(const VectorSettings& s, const vector::VectorGrid
 // wide (it draws wider ones and the glyphs over its picture); for the height plot every line as one pixel, and the
 // glyphs' outlines (coloured by speed) with them.
 VectorLines vectorLines(const VectorSettings& s, const FieldFrame& f, bool heightplot);
+// The same into out (cleared first; its buffers are kept: the 2D view's hundreds of thousands of points a frame
+// would otherwise be fresh pages every frame).
+void vectorLines(const VectorSettings& s, const FieldFrame& f, bool heightplot, VectorLines& out);
 // The glyphs the settings ask for (placement, length mode) over this frame's velocity.
 std::vector<vector::Glyph> glyphsOf(const VectorSettings& s, const FieldFrame& f);
 // The particles' trails as segments inside the domain (two points each; pieces that cross the periodic border are

@@ -1,5 +1,6 @@
 #pragma once
 // What the vector panels draw as GL lines in a view's picture, in cells: plain data from the model to the views.
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -9,6 +10,9 @@ namespace vislab::app {
 // Segments (two points each) and filled triangles (three each), with a colour per point; colors is empty where
 // every segment is the 2D view's white.
 struct VectorLines {
+  // The 2D view's white streamlines, borrowed from the frame that holds them (valid while it is, not copied: a
+  // thousand lines are hundreds of thousands of points a frame). Set only where segments is empty.
+  std::span<const glm::vec2> borrowed;
   std::vector<glm::vec2> segments;
   std::vector<glm::vec4> colors;
   std::vector<glm::vec2> triangles;

@@ -24,9 +24,8 @@ void renderField2D(Lab& lab, Side side, const ViewInput&, int w, int h, float) {
   const FieldFrame& f = frameOf(lab, side);
   const ColormapSettings cm = shownColormap(vs, f);
   Field2DView& view = lab.views(side).field2d();
-  // One-pixel streamlines and trails as GL lines in the picture (wider ones and the glyphs: the overlay).
-  VectorLines lines = vectorLines(vs.vectors, f, false);
-  view.setLines(std::move(lines.segments), glm::vec4(1.0f, 1.0f, 1.0f, 0.8f), std::move(lines.colors));
+  // One-pixel streamlines and trails drawn into the picture (wider ones and the glyphs: the overlay).
+  vectorLines(vs.vectors, f, false, view.lines());
   view.render(f.shown, cm, f.table, w, h, licShadingOf(vs, f));
 }
 

@@ -12,25 +12,21 @@ Field2DView::Field2DView(const std::string& shaderRoot)
     : program_("field2d", shaderRoot,
                {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/field2d.frag"}}) {}
 
-void Field2DView::setLines(std::vector<glm::vec2> segments, glm::vec4 color, std::vector<glm::vec4> colors) {
-  lines_ = std::move(segments);
-  lineColor_ = color;
-  lineColors_ = colors.size() == lines_.size() ? std::move(colors) : std::vector<glm::vec4>{};
-}
-
 // The lines drawn on the CPU at the viewport's pixels (cell centre (i, j) at the centre of texel (i, j) of the
 // field) and uploaded as the overlay texture that field2d.frag puts over the colours.
 void Field2DView::drawLines(glm::vec2 gridSize) {
   const glm::vec2 toPixels = glm::vec2(viewport_.z, viewport_.w) / gridSize;
-  pixels_.resize(lines_.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, lines_.size(), 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i < r.end(); ++i) pixels_[i] = (lines_[i] + 0.5f) * toPixels;
-  });
-  if (lineColors_.empty()) {  // one colour: counts are enough (a byte a pixel)
-    util::countLines(pixels_, viewport_.z, viewport_.w, counts_);
+  if (!perPointColours()) {  // one colour: counts are enough (a byte a pixel), taken to pixels on the way
+    const std::span<const glm::vec2> cells = lines_.segments.empty() ? lines_.borrowed : lines_.segments;
+    util::countLines(cells, viewport_.z, viewport_.w, counts_, toPixels, glm::vec2(0.5f));
     linesTex_.upload(counts_.width, counts_.height, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, counts_.counts.data());
   } else {
-    util::rasterizeLines(pixels_, lineColors_, lineColor_, viewport_.z, viewport_.w, overlay_);
+    const std::vector<glm::vec2>& cells = lines_.segments;
+    pixels_.resize(cells.size());
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, cells.size(), 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t i = r.begin(); i < r.end(); ++i) pixels_[i] = (cells[i] + 0.5f) * toPixels;
+    });
+    util::rasterizeLines(pixels_, lines_.colors, lineColor_, viewport_.z, viewport_.w, overlay_);
     linesTex_.upload(overlay_.width, overlay_.height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, overlay_.rgba.data());
   }
   linesTex_.setFilter(GL_NEAREST);
@@ -70,11 +66,11 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
   fbo_.bind();
   glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const bool lines = !lines_.empty();
+  const bool lines = !lines_.segments.empty() || !lines_.borrowed.empty();
   // Rebuilt only when the prolog changes: lines of one colour come as counts, of several as colours.
-  program_.setProlog(colormapProlog(cm) + (!lines                ? ""
-                                           : lineColors_.empty() ? "#define LINE_COUNTS 1\n"
-                                                                 : "#define LINES 1\n"));
+  program_.setProlog(colormapProlog(cm) + (!lines               ? ""
+                                           : !perPointColours() ? "#define LINE_COUNTS 1\n"
+                                                                : "#define LINES 1\n"));
   if (f.empty() || !program_.valid()) {
     gl::Framebuffer::unbind();
     return;
@@ -94,6 +90,7 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
   setLicUniforms(program_, lic, licTex_, 2);
   if (lines) {
     drawLines(glm::vec2(f.width, f.height));
+    lines_.borrowed = {};  // the caller's, for this render only
     linesTex_.bind(3);
     program_.set("lines", 3);
     program_.set("linesOrigin", glm::ivec2(viewport_.x, viewport_.y));

@@ -5,6 +5,7 @@
 #include "gl/fullscreen_pass.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "model/vector_lines.h"
 #include "state.h"
 #include "views/lic_shading.h"
 #include "views/view.h"
@@ -21,9 +22,11 @@ class Field2DView : public LabView {
   SidePicture picture() const override { return {fbo_.colorTexture(), true}; }
   std::vector<gl::Program*> programs() override { return {&program_}; }
   // Segments (pairs of points, in cells) that the next render draws over the field, one pixel wide: drawn on the
-  // CPU (util::rasterizeLines, thousands of streamlines in a few milliseconds where a software OpenGL's lines take
-  // tens) and put over the colours by field2d.frag. colors: one per point, or empty for `color` everywhere.
-  void setLines(std::vector<glm::vec2> segments, glm::vec4 color, std::vector<glm::vec4> colors = {});
+  // CPU (util::countLines / rasterizeLines, thousands of streamlines in a few milliseconds where a software
+  // OpenGL's lines take tens) and put over the colours by field2d.frag. colors: one per point, or empty for white
+  // at 0.8 everywhere. The caller fills them in place, so their buffers are kept between frames (borrowed lines
+  // count for the next render only); triangles are not drawn here.
+  VectorLines& lines() { return lines_; }
   // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
   void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w,
               int h, const LicShading& lic = {});
@@ -35,13 +38,14 @@ class Field2DView : public LabView {
 
  private:
   void drawLines(glm::vec2 gridSize);
+  bool perPointColours() const { return !lines_.segments.empty() && lines_.colors.size() == lines_.segments.size(); }
   gl::Program program_;
-  std::vector<glm::vec4> lineColors_;
-  std::vector<glm::vec2> lines_, pixels_;
+  VectorLines lines_;
+  std::vector<glm::vec2> pixels_;
   util::LineOverlay overlay_;
   util::LineCounts counts_;
   gl::Texture linesTex_{GL_TEXTURE_2D};
-  glm::vec4 lineColor_{1.0f};
+  glm::vec4 lineColor_{1.0f, 1.0f, 1.0f, 0.8f};
   gl::Texture fieldTex_{GL_TEXTURE_2D};
   gl::Texture cmapTex_{GL_TEXTURE_1D};
   gl::Texture licTex_{GL_TEXTURE_2D};

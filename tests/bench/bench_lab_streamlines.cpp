@@ -52,8 +52,16 @@ void BM_Trace(benchmark::State& st) {
   const auto seeds = vv::gridSeeds(32, 32, 64, 64);
   for (auto _ : st) benchmark::DoNotOptimize(vv::traceStreamlines(velocity(), seeds, labOptions()).data());
 }
+// A fresh buffer every call (pages the kernel must fault in) against the lab's buffer kept between frames.
 void BM_Wrap(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(vv::wrappedSegments(lines(), 64, 64).data());
+}
+void BM_WrapKept(benchmark::State& st) {
+  std::vector<glm::vec2> out;
+  for (auto _ : st) {
+    vv::wrappedSegments(lines(), 64, 64, 0.0f, out);
+    benchmark::DoNotOptimize(out.data());
+  }
 }
 void BM_Count(benchmark::State& st) {
   const auto p = pixels();
@@ -68,5 +76,6 @@ void BM_Count(benchmark::State& st) {
 
 BENCHMARK(BM_Trace)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Wrap)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WrapKept)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Count)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -47,6 +47,12 @@ TEST_CASE("line raster: one pixel per column whose centre lies in [a, b), in the
                                        {3.0f, 3.0f},   {4.0f, 4.0f},   {4.0f, 4.0f}};
   u::countLines(none, 8, 8, c);
   CHECK(total(c) == 0);
+  // In other units: (0, 0.5) -> (2.5, 0.5) in cells of 2 pixels, offset by 0.25 cells, is (0.5, 1.5) -> (5.5, 1.5)
+  // in pixels: columns 0..4 of row 1.
+  const std::vector<glm::vec2> cells = {{0.0f, 0.5f}, {2.5f, 0.5f}};
+  u::countLines(cells, 8, 8, c, glm::vec2(2.0f), glm::vec2(0.25f));
+  for (int x = 0; x < 5; ++x) CHECK(countAt(c, x, 1) == 1);
+  CHECK(total(c) == 5);
 }
 
 TEST_CASE("line raster: a line across every band of rows lights each row once; counts add up and saturate") {

@@ -582,3 +582,21 @@ TEST_CASE("streamlines in float lanes (for drawing) follow the double lines, sto
   for (const auto& l : v::traceStreamlines(odd, v::gridSeeds(8, 8, 64, 64), o))
     for (const auto& p : l.points) REQUIRE((std::isfinite(p.x) && std::isfinite(p.y)));
 }
+
+TEST_CASE("wrapped segments: shifted into the domain by whole periods, the border crossing left out, buffer reused") {
+  // w = 4: x's period is floor((x + 0.5) / 4), so 2 and 3 lie in period 0 and 3.6, 4.2 and 5 in period 1.
+  v::Streamline line;
+  line.points = {{2.0, 1.0}, {3.0, 1.0}, {3.6, 1.0}, {4.2, 1.0}, {5.0, 1.0}};
+  const std::vector<glm::vec2> expected = {{2.0f, 1.0f}, {3.0f, 1.0f}, {-0.4f, 1.0f},
+                                           {0.2f, 1.0f}, {0.2f, 1.0f}, {1.0f, 1.0f}};
+  std::vector<glm::vec2> out(100, glm::vec2(7.0f));  // a kept buffer holding an earlier frame's points
+  v::wrappedSegments({line}, 4, 4, 0.0f, out);
+  REQUIRE(out.size() == expected.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    CHECK(out[i].x == doctest::Approx(expected[i].x).epsilon(1e-6));
+    CHECK(out[i].y == doctest::Approx(expected[i].y));
+  }
+  CHECK(v::wrappedSegments({line}, 4, 4) == out);
+  v::wrappedSegments({}, 4, 4, 0.0f, out);
+  CHECK(out.empty());
+}

@@ -149,7 +149,8 @@ void rasterizeLines(std::span<const glm::vec2> points, std::span<const glm::vec4
   });
 }
 
-void countLines(std::span<const glm::vec2> points, int width, int height, LineCounts& out) {
+void countLines(std::span<const glm::vec2> points, int width, int height, LineCounts& out, glm::vec2 scale,
+                glm::vec2 offset) {
   out.width = std::max(0, width);
   out.height = std::max(0, height);
   const size_t size = static_cast<size_t>(out.width) * out.height;
@@ -164,7 +165,7 @@ void countLines(std::span<const glm::vec2> points, int width, int height, LineCo
     if (c > 0) share->assign(size, 0);
     uint8_t* counts = share->data();
     for (size_t s = segments * c / shares; s < segments * (c + 1) / shares; ++s) {
-      const glm::vec2 p = points[2 * s], q = points[2 * s + 1];
+      const glm::vec2 p = (points[2 * s] + offset) * scale, q = (points[2 * s + 1] + offset) * scale;
       if (!(std::abs(p.x) < kFar && std::abs(p.y) < kFar && std::abs(q.x) < kFar && std::abs(q.y) < kFar)) continue;
       walkSegment(p, q, 0, out.height, out.width,
                   [&](size_t at, int, int) { counts[at] = static_cast<uint8_t>(counts[at] + (counts[at] < 255)); });

@@ -326,6 +326,12 @@ void forEachWrapped(std::span<const Point> line, int w, int h, Emit&& emit) {
 }  // namespace
 
 std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance) {
+  std::vector<glm::vec2> out;
+  wrappedSegments(lines, w, h, tolerance, out);
+  return out;
+}
+
+void wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance, std::vector<glm::vec2>& out) {
   // Simplified lines first (when asked), then in parallel: each line's segments counted, the counts summed into
   // offsets, each line's segments written at its offset: the same segments in the same order whatever the threads.
   std::vector<std::vector<glm::vec2>> simplified(tolerance > 0.0f ? lines.size() : 0);
@@ -344,7 +350,7 @@ std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int
     }
   });
   for (size_t i = 0; i < lines.size(); ++i) offset[i + 1] += offset[i];
-  std::vector<glm::vec2> out(offset.back());
+  out.resize(offset.back());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, lines.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i) {
       glm::vec2* at = out.data() + offset[i];
@@ -352,7 +358,6 @@ std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int
                [&](auto line) { forEachWrapped(line, w, h, [&](glm::vec2 a, glm::vec2 b) { *at++ = a, *at++ = b; }); });
     }
   });
-  return out;
 }
 
 std::string streamlinesJson(const std::vector<Streamline>& lines) {

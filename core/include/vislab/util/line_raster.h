@@ -40,7 +40,9 @@ struct LineCounts {
 // polyline's joints are drawn once.
 void rasterizeLines(std::span<const glm::vec2> points, std::span<const glm::vec4> colors, glm::vec4 color, int width,
                     int height, LineOverlay& out);
-// The same pixels, counted.
-void countLines(std::span<const glm::vec2> points, int width, int height, LineCounts& out);
+// The same pixels, counted, of the points taken to pixels as (p + offset) x scale on the way (a caller with points
+// in other units saves a pass over them).
+void countLines(std::span<const glm::vec2> points, int width, int height, LineCounts& out,
+                glm::vec2 scale = glm::vec2(1.0f), glm::vec2 offset = glm::vec2(0.0f));
 
 }  // namespace vislab::util

@@ -63,6 +63,8 @@ std::vector<glm::vec2> parseSeeds(const std::string& text, int w, int h);
 // draws as GL_LINES. tolerance > 0 first simplifies each line (util::simplifyPolyline, in cells): a software
 // rasteriser pays per segment, and a fraction of a pixel does not show.
 std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance = 0.0f);
+// The same into out (resized; its buffer is kept, so a caller drawing every frame allocates it once).
+void wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance, std::vector<glm::vec2>& out);
 
 // {"streamlines": [{"seed": [x, y], "points": [[x, y], ...]}, ...]}
 std::string streamlinesJson(const std::vector<Streamline>& lines);
