@@ -65,7 +65,7 @@ void vectorLines(const VectorSettings& s, const FieldFrame& f, bool heightplot, 
 std::vector<vector::Glyph> glyphsOf(const VectorSettings& s, const FieldFrame& f);
 // The particles' trails as segments inside the domain (two points each; pieces that cross the periodic border are
 // left out), each point's colour fading from transparent at a trail's oldest point to opaque at its newest: what the
-// 2D view draws as GL lines. Appended to segments and colors.
+// 2D view draws into its picture as one-pixel lines. Appended to segments and colors.
 void particleSegments(const FieldFrame& f, std::vector<glm::vec2>& segments, std::vector<glm::vec4>& colors);
 // The colormap's colour of a speed over [0, the frame's largest speed] (glyphs, lines); white without a colormap.
 color::Rgb speedColor(const FieldFrame& f, float speed);

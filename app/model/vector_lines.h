@@ -1,5 +1,5 @@
 #pragma once
-// What the vector panels draw as GL lines in a view's picture, in cells: plain data from the model to the views.
+// What the vector panels draw as lines in a view's picture, in cells: plain data from the model to the views.
 #include <span>
 #include <vector>
 

@@ -117,7 +117,7 @@ void drawGlyphs(const FieldFrame& f, const VectorSettings& s, const GridScreen& 
 }
 
 // A pathline's particle as a dot at its head; trails wider than a pixel as overlay lines, fading from transparent at
-// their oldest point to opaque at the newest (one-pixel trails are GL lines in the view's picture).
+// their oldest point to opaque at the newest (one-pixel trails are drawn into the view's picture).
 void drawParticles(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const glm::dvec2 size(f.velocity.width, f.velocity.height);
@@ -138,7 +138,7 @@ void drawParticles(const FieldFrame& f, const VectorSettings& s, const GridScree
   }
 }
 
-// Streamlines wider than a pixel as overlay polylines (one-pixel lines are GL lines in the view's picture):
+// Streamlines wider than a pixel as overlay polylines (one-pixel lines are drawn into the view's picture):
 // the frame's wrapped, simplified segments joined back into pieces where one ends where the next begins.
 void drawWideStreamlines(const FieldFrame& f, const VectorSettings& s, const GridScreen& at) {
   ImDrawList* dl = ImGui::GetWindowDrawList();

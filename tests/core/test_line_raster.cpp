@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "vislab/util/line_raster.h"
 
@@ -55,6 +56,37 @@ TEST_CASE("line raster: one pixel per column whose centre lies in [a, b), in the
   CHECK(total(c) == 5);
 }
 
+TEST_CASE("line raster: short segments, as streamlines' steps are, light the pixels worked out by hand") {
+  u::LineCounts c;
+  // (1.5, 1.5) -> (4.5, 2.5): centres 1.5, 2.5, 3.5 at y = 1.5 + (x - 1.5) / 3 = 1.5, 1.83, 2.17: rows 1, 1, 2.
+  const std::vector<glm::vec2> shallow = {{1.5f, 1.5f}, {4.5f, 2.5f}};
+  u::countLines(shallow, 8, 8, c);
+  CHECK(countAt(c, 1, 1) == 1);
+  CHECK(countAt(c, 2, 1) == 1);
+  CHECK(countAt(c, 3, 2) == 1);
+  CHECK(total(c) == 3);
+  // Steep and backwards, (5.5, 6.5) -> (5.0, 3.5): row centres 6.5, 5.5, 4.5 in (3.5, 6.5], at x = 5.5 + (y - 6.5)
+  // / 6 = 5.5, 5.33, 5.17: column 5 of rows 6, 5, 4.
+  const std::vector<glm::vec2> steep = {{5.5f, 6.5f}, {5.0f, 3.5f}};
+  u::countLines(steep, 8, 8, c);
+  for (int y = 4; y <= 6; ++y) CHECK(countAt(c, 5, y) == 1);
+  CHECK(total(c) == 3);
+  // Four pixels: (1.2, 3.5) -> (5.2, 3.5) lights columns 1..4. (6.6, 3.5) ->
+  // (7.4, 3.5) holds no centre (6.5 and 7.5 lie outside [6.6, 7.4)), and a point lights nothing.
+  const std::vector<glm::vec2> four = {{1.2f, 3.5f}, {5.2f, 3.5f}, {6.6f, 3.5f},
+                                       {7.4f, 3.5f}, {3.0f, 3.0f}, {3.0f, 3.0f}};
+  u::countLines(four, 8, 8, c);
+  for (int x = 1; x <= 4; ++x) CHECK(countAt(c, x, 3) == 1);
+  CHECK(total(c) == 4);
+  // Saturation: 300 copies of a two-pixel segment.
+  std::vector<glm::vec2> many;
+  for (int i = 0; i < 300; ++i) many.insert(many.end(), {{2.5f, 2.5f}, {4.5f, 2.5f}});
+  u::countLines(many, 8, 8, c);
+  CHECK(countAt(c, 2, 2) == 255);
+  CHECK(countAt(c, 3, 2) == 255);
+  CHECK(total(c) == 510);
+}
+
 TEST_CASE("line raster: a line across every band of rows lights each row once; counts add up and saturate") {
   u::LineCounts c;
   // Vertical through 203 rows: the eight bands' borders neither drop nor repeat a row.
@@ -103,4 +135,29 @@ TEST_CASE("line raster: colours go over in order, premultiplied; one colour's co
     const double through = std::pow(1.0 - 0.8, c.counts[0]);
     CHECK(overlay == doctest::Approx(1.0 * (1.0 - through) + bg * through).epsilon(0.01));
   }
+}
+
+TEST_CASE("line raster: counts light the pixels the ordered drawing lights, for many short random segments") {
+  // rasterizeLines draws in bands of rows, countLines in shares of the segments over the whole picture. Each
+  // segment alone, opaque, partly off the picture or not: the same pixels, one count each.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> pos(-2.0f, 34.0f), len(-4.5f, 4.5f);
+  u::LineCounts c;
+  u::LineOverlay o;
+  int drawn = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const glm::vec2 a(pos(rng), pos(rng));
+    const std::vector<glm::vec2> seg = {a, a + glm::vec2(len(rng), len(rng))};
+    u::countLines(seg, 32, 32, c);
+    u::rasterizeLines(seg, {}, glm::vec4(1.0f), 32, 32, o);
+    int differ = 0, lit = 0;
+    for (size_t i = 0; i < c.counts.size(); ++i) {
+      differ += (c.counts[i] != 0) != (o.rgba[4 * i + 3] != 0);
+      lit += c.counts[i];
+    }
+    CHECK(differ == 0);
+    CHECK(lit <= 5);
+    drawn += lit > 0;
+  }
+  CHECK(drawn > 1000);  // most segments light pixels
 }
