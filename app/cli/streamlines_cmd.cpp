@@ -1,6 +1,7 @@
 // vislab streamlines field.npy --seeds ... --out lines.json|lines.svg: streamlines of a (H, W, 2) vector field.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -22,8 +23,11 @@ struct StreamlineOpts {
   int repeat = 0;
 };
 
-// A seeds file: {"seeds": [[x, y], ...]} (or a bare list of points).
+// A seeds file: {"seeds": [[x, y], ...]} (or a bare list of points). A word that names no file was meant as one
+// of the other forms: the error lists them.
 std::vector<glm::vec2> seedsFromFile(const std::string& path) {
+  if (!std::filesystem::exists(path))
+    throw Error("--seeds " + path, "expected rake:x0,y0,x1,y1,N, grid:NxM, even:D or a seeds .json file (none there)");
   const auto bytes = io::readFileBytes(path);
   nlohmann::json j;
   try {

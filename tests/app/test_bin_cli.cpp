@@ -399,9 +399,10 @@ TEST_CASE("streamlines: a rotation's lines as JSON, the smoke's velocity as (H, 
   for (size_t at = even.find("\"seed\""); at != std::string::npos; at = even.find("\"seed\"", at + 1)) ++entries;
   CHECK(entries >= 6);
   CHECK(entries % 2 == 0);
-  for (const std::string bad : {" --seeds rake:1,2 --out x.json", " --seeds grid:2x2 --integrator rk3 --out x.json",
-                                " --seeds grid:2x2 --out x.txt", " --seeds grid:2x2 --step 0 --out x.json",
-                                " --seeds even:0.1 --out x.json", " --seeds even:x --out x.json"}) {
+  for (const std::string bad :
+       {" --seeds rake:1,2 --out x.json", " --seeds grid:2x2 --integrator rk3 --out x.json",
+        " --seeds grid:2x2 --out x.txt", " --seeds grid:2x2 --step 0 --out x.json", " --seeds even:0.1 --out x.json",
+        " --seeds even:x --out x.json", " --seeds bad --out x.json"}) {
     INFO(bad);
     r = runVislab("streamlines " + field + bad);
     CHECK(r.code == 1);
