@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 namespace vislab::app {
 
 Field2DView::Field2DView(const std::string& shaderRoot)
@@ -16,17 +13,14 @@ Field2DView::Field2DView(const std::string& shaderRoot)
 // field) and uploaded as the overlay texture that field2d.frag puts over the colours.
 void Field2DView::drawLines(glm::vec2 gridSize) {
   const glm::vec2 toPixels = glm::vec2(viewport_.z, viewport_.w) / gridSize;
-  if (!perPointColours()) {  // one colour: counts are enough (a byte a pixel), taken to pixels on the way
+  // Both take the cells to pixels on the way.
+  if (!perPointColours()) {  // one colour: counts are enough (a byte a pixel)
     const std::span<const glm::vec2> cells = lines_.segments.empty() ? lines_.borrowed : lines_.segments;
     util::countLines(cells, viewport_.z, viewport_.w, counts_, toPixels, glm::vec2(0.5f));
     linesTex_.upload(counts_.width, counts_.height, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, counts_.counts.data());
   } else {
-    const std::vector<glm::vec2>& cells = lines_.segments;
-    pixels_.resize(cells.size());
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, cells.size(), 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t i = r.begin(); i < r.end(); ++i) pixels_[i] = (cells[i] + 0.5f) * toPixels;
-    });
-    util::rasterizeLines(pixels_, lines_.colors, lineColor_, viewport_.z, viewport_.w, overlay_);
+    util::rasterizeLines(lines_.segments, lines_.colors, lineColor_, viewport_.z, viewport_.w, overlay_, toPixels,
+                         glm::vec2(0.5f));
     linesTex_.upload(overlay_.width, overlay_.height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, overlay_.rgba.data());
   }
   linesTex_.setFilter(GL_NEAREST);

@@ -41,7 +41,6 @@ class Field2DView : public LabView {
   bool perPointColours() const { return !lines_.segments.empty() && lines_.colors.size() == lines_.segments.size(); }
   gl::Program program_;
   VectorLines lines_;
-  std::vector<glm::vec2> pixels_;
   util::LineOverlay overlay_;
   util::LineCounts counts_;
   gl::Texture linesTex_{GL_TEXTURE_2D};

@@ -107,8 +107,8 @@ void drawSegment(glm::vec2 a, glm::vec2 b, const Ink& ca, const Ink& cb, int y0,
 // The binning runs in parallel too: chunk c of the segments into bins[c][band], a band takes its bins by chunk.
 constexpr int kChunks = 16;
 
-template <typename Draw>
-void inBands(std::span<const glm::vec2> points, int height, LineBins& bins, Draw&& draw) {
+template <typename Place, typename Draw>
+void inBands(std::span<const glm::vec2> points, int height, LineBins& bins, Place&& place, Draw&& draw) {
   auto& lists = bins.bands;
   lists.resize(kChunks * kBands);
   const size_t segments = points.size() / 2;
@@ -116,7 +116,7 @@ void inBands(std::span<const glm::vec2> points, int height, LineBins& bins, Draw
   tbb::parallel_for(0, kChunks, [&](int c) {
     for (int b = 0; b < kBands; ++b) lists[c * kBands + b].clear();
     for (size_t s = segments * c / kChunks; s < segments * (c + 1) / kChunks; ++s) {
-      const glm::vec2 p = points[2 * s], q = points[2 * s + 1];
+      const glm::vec2 p = place(points[2 * s]), q = place(points[2 * s + 1]);
       if (!(std::abs(p.x) < kFar && std::abs(p.y) < kFar && std::abs(q.x) < kFar && std::abs(q.y) < kFar)) continue;
       const float lo = std::min(p.y, q.y), hi = std::max(p.y, q.y);
       if (hi < 0.0f || lo >= static_cast<float>(height)) continue;  // off the picture
@@ -135,7 +135,7 @@ void inBands(std::span<const glm::vec2> points, int height, LineBins& bins, Draw
 }  // namespace
 
 void rasterizeLines(std::span<const glm::vec2> points, std::span<const glm::vec4> colors, glm::vec4 color, int width,
-                    int height, LineOverlay& out) {
+                    int height, LineOverlay& out, glm::vec2 scale, glm::vec2 offset) {
   out.width = std::max(0, width);
   out.height = std::max(0, height);
   out.rgba.resize(static_cast<size_t>(out.width) * out.height * 4);
@@ -144,8 +144,10 @@ void rasterizeLines(std::span<const glm::vec2> points, std::span<const glm::vec4
   const bool perPoint = colors.size() == points.size();
   std::vector<Ink> inks(perPoint ? colors.size() : 1);
   for (size_t i = 0; i < inks.size(); ++i) inks[i] = inkOf(perPoint ? colors[i] : color);
-  inBands(points, out.height, out.bins, [&](uint32_t k, int y0, int y1) {
-    drawSegment(points[k], points[k + 1], inks[perPoint ? k : 0], inks[perPoint ? k + 1 : 0], y0, y1, out);
+  const auto place = [&](glm::vec2 p) { return (p + offset) * scale; };
+  inBands(points, out.height, out.bins, place, [&](uint32_t k, int y0, int y1) {
+    drawSegment(place(points[k]), place(points[k + 1]), inks[perPoint ? k : 0], inks[perPoint ? k + 1 : 0], y0, y1,
+                out);
   });
 }
 

@@ -37,11 +37,12 @@ struct LineCounts {
 // resized to width x height and cleared first. colors: one per point, interpolated along each segment, or empty
 // for `color` everywhere. A segment lights one pixel per column (per row where it is steeper) whose centre lies
 // in [a, b) along that axis, the one it crosses there (a DDA); b is left to the segment that starts there, so a
-// polyline's joints are drawn once.
+// polyline's joints are drawn once. Points in other units are taken to pixels as (p + offset) x scale on the way
+// (the caller saves a pass over them).
 void rasterizeLines(std::span<const glm::vec2> points, std::span<const glm::vec4> colors, glm::vec4 color, int width,
-                    int height, LineOverlay& out);
-// The same pixels, counted, of the points taken to pixels as (p + offset) x scale on the way (a caller with points
-// in other units saves a pass over them).
+                    int height, LineOverlay& out, glm::vec2 scale = glm::vec2(1.0f),
+                    glm::vec2 offset = glm::vec2(0.0f));
+// The same pixels, counted.
 void countLines(std::span<const glm::vec2> points, int width, int height, LineCounts& out,
                 glm::vec2 scale = glm::vec2(1.0f), glm::vec2 offset = glm::vec2(0.0f));
 

@@ -59,9 +59,9 @@ std::vector<glm::vec2> gridSeeds(int nx, int ny, int w, int h);
 std::vector<glm::vec2> parseSeeds(const std::string& text, int w, int h);
 
 // The lines as segments (two points each) inside the periodic w x h domain: each unwrapped line shifted back by
-// whole periods, a segment whose ends fall in different periods left out (it crosses the border). What a GPU
-// draws as GL_LINES. tolerance > 0 first simplifies each line (util::simplifyPolyline, in cells): a software
-// rasteriser pays per segment, and a fraction of a pixel does not show.
+// whole periods, a segment whose ends fall in different periods left out (it crosses the border). What the
+// views draw segment by segment. tolerance > 0 first simplifies each line (util::simplifyPolyline, in cells): a
+// software rasteriser pays per segment, and a fraction of a pixel does not show.
 std::vector<glm::vec2> wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance = 0.0f);
 // The same into out (resized; its buffer is kept, so a caller drawing every frame allocates it once).
 void wrappedSegments(const std::vector<Streamline>& lines, int w, int h, float tolerance, std::vector<glm::vec2>& out);
