@@ -91,7 +91,7 @@ void updateParticles(const smoke::SmokeSolver& solver, const VectorSettings& s, 
 
 void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, double clock, FieldFrame& f) {
   const VectorSettings& s = vs.vectors;
-  f.streamlines.clear();
+  if (!s.streamlines) f.streamlines.clear();  // else traced into the kept lines below
   f.streamlineSegments.clear();
   f.streamlineSpeeds.clear();
   if (!s.lic) f.lic = field::ScalarGrid();
@@ -122,7 +122,7 @@ void updateVectors(const smoke::SmokeSolver& solver, const ViewSettings& vs, dou
     e.separation = s.separation;
     f.streamlines = vector::evenlySpacedStreamlines(f.velocity, o, e);
   } else {
-    f.streamlines = vector::traceStreamlines(f.velocity, seedsOf(s, f.velocity), o);
+    vector::traceStreamlines(f.velocity, seedsOf(s, f.velocity), o, f.streamlines);
   }
   // Lines wider than a pixel are overlay polygons, which pay per segment: simplified to 0.02 cells. One-pixel
   // lines are drawn on the CPU (they pay per pixel) and the height plot cuts lines into half cells anyway.

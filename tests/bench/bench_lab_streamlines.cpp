@@ -48,9 +48,18 @@ std::vector<glm::vec2> pixels() {
   return p;
 }
 
+// Fresh lines every call against the lab's lines kept between frames (their point buffers allocated once).
 void BM_Trace(benchmark::State& st) {
   const auto seeds = vv::gridSeeds(32, 32, 64, 64);
   for (auto _ : st) benchmark::DoNotOptimize(vv::traceStreamlines(velocity(), seeds, labOptions()).data());
+}
+void BM_TraceKept(benchmark::State& st) {
+  const auto seeds = vv::gridSeeds(32, 32, 64, 64);
+  std::vector<vv::Streamline> out;
+  for (auto _ : st) {
+    vv::traceStreamlines(velocity(), seeds, labOptions(), out);
+    benchmark::DoNotOptimize(out.data());
+  }
 }
 // A fresh buffer every call (pages the kernel must fault in) against the lab's buffer kept between frames.
 void BM_Wrap(benchmark::State& st) {
@@ -75,6 +84,7 @@ void BM_Count(benchmark::State& st) {
 }  // namespace
 
 BENCHMARK(BM_Trace)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TraceKept)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Wrap)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WrapKept)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Count)->Unit(benchmark::kMillisecond)->UseRealTime();

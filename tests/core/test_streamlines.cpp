@@ -83,6 +83,37 @@ TEST_CASE("streamlines: a saddle's lines follow its hyperbolas; a uniform flow g
   CHECK(lines[1].points[5].y - lines[0].points[5].y == doctest::Approx(3.0));
 }
 
+TEST_CASE("streamlines traced into kept lines: each line starts afresh, in float lanes and in double") {
+  // A uniform flow along x at half-cell steps: from seed (x, y) the points are (x + 0.5 k, y), k = 0..steps.
+  const auto uniform = sampled(32, 32, [](float, float) { return glm::vec2(1.0f, 0.0f); });
+  for (const bool lanes : {true, false}) {
+    v::StreamlineOptions o;
+    o.step = 0.5f;
+    o.singlePrecision = lanes;
+    o.direction = v::Direction::Both;
+    o.maxSteps = 20;
+    std::vector<v::Streamline> kept;
+    v::traceStreamlines(uniform, {{3.0f, 4.0f}, {5.0f, 6.0f}, {7.0f, 8.0f}}, o, kept);
+    REQUIRE(kept.size() == 6);
+    CHECK(kept[1].backward);
+    // Fewer seeds, one direction, fewer steps: what the earlier lines held (the backward flags, 21 points each)
+    // is gone.
+    o.direction = v::Direction::Forward;
+    o.maxSteps = 4;
+    v::traceStreamlines(uniform, {{10.0f, 2.0f}, {12.0f, 9.0f}}, o, kept);
+    REQUIRE(kept.size() == 2);
+    for (size_t i = 0; i < 2; ++i) {
+      CHECK_FALSE(kept[i].backward);
+      REQUIRE(kept[i].points.size() == 5);
+      for (int k = 0; k < 5; ++k) {
+        CHECK(kept[i].points[k].x == doctest::Approx(kept[i].seed.x + 0.5 * k).epsilon(1e-6));
+        CHECK(kept[i].points[k].y == doctest::Approx(kept[i].seed.y).epsilon(1e-6));
+      }
+    }
+    CHECK(kept[1].seed == glm::vec2(12.0f, 9.0f));
+  }
+}
+
 TEST_CASE("streamlines: the periodic wrap joins lines across the border; stopping rules; both directions") {
   const auto flow = sampled(16, 8, [](float, float) { return glm::vec2(1.0f, 0.0f); });
   v::StreamlineOptions o;

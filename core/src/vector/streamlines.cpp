@@ -230,13 +230,20 @@ class LaneTracer {
 
 std::vector<Streamline> traceStreamlines(const VectorGrid& v, const std::vector<glm::vec2>& seeds,
                                          const StreamlineOptions& o) {
+  std::vector<Streamline> out;
+  traceStreamlines(v, seeds, o, out);
+  return out;
+}
+
+void traceStreamlines(const VectorGrid& v, const std::vector<glm::vec2>& seeds, const StreamlineOptions& o,
+                      std::vector<Streamline>& out) {
   // Each line into its own slot (the forward line of a seed, then its backward one), blocks of them in
-  // parallel: the same lines in the same order whatever the threads.
+  // parallel: the same lines in the same order whatever the threads. The tracers start each line's points afresh.
   const bool forward = o.direction != Direction::Backward, backward = o.direction != Direction::Forward;
   const size_t per = (forward ? 1 : 0) + (backward ? 1 : 0);
-  std::vector<Streamline> out(seeds.size() * per);
+  out.resize(seeds.size() * per);
   for (size_t i = 0; i < seeds.size(); ++i) {
-    if (forward) out[per * i].seed = seeds[i];
+    if (forward) out[per * i].seed = seeds[i], out[per * i].backward = false;
     if (backward) out[per * i + per - 1].seed = seeds[i], out[per * i + per - 1].backward = true;
   }
   const bool floatLanes = o.integrator != Integrator::RK45 && o.singlePrecision && detail::floatLanesAvailable();
@@ -257,7 +264,6 @@ std::vector<Streamline> traceStreamlines(const VectorGrid& v, const std::vector<
     for (size_t i = r.begin(); i != r.end(); ++i)
       out[i] = traceStreamline(v, glm::dvec2(out[i].seed), o, out[i].backward);
   });
-  return out;
 }
 
 std::vector<glm::vec2> rakeSeeds(glm::vec2 a, glm::vec2 b, int n) {

@@ -50,6 +50,10 @@ Streamline traceStreamline(const VectorGrid& v, glm::dvec2 seed, const Streamlin
 // One streamline per seed and direction (Both: the forward line, then the backward one, as two entries).
 std::vector<Streamline> traceStreamlines(const VectorGrid& v, const std::vector<glm::vec2>& seeds,
                                          const StreamlineOptions& o);
+// The same into out, whose lines keep their point buffers: a caller tracing every frame allocates them once (fresh
+// buffers cost a thousand allocations and the kernel's fresh pages every frame).
+void traceStreamlines(const VectorGrid& v, const std::vector<glm::vec2>& seeds, const StreamlineOptions& o,
+                      std::vector<Streamline>& out);
 
 // n seeds evenly spaced from a to b, both ends included (n = 1: a).
 std::vector<glm::vec2> rakeSeeds(glm::vec2 a, glm::vec2 b, int n);
