@@ -5,7 +5,7 @@
 
 namespace vislab::gl {
 
-Framebuffer::Framebuffer(GLenum internalFormat) : format_(internalFormat) {
+Framebuffer::Framebuffer(GLenum internalFormat, GLenum filter) : format_(internalFormat), filter_(filter) {
   glGenFramebuffers(1, &fbo_);
   glGenTextures(1, &color_);
   glGenRenderbuffers(1, &depth_);
@@ -27,8 +27,8 @@ void Framebuffer::resize(int w, int h) {
   glBindTexture(GL_TEXTURE_2D, color_);
   glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format_), w, h, 0, GL_RGBA,
                format_ == GL_RGBA8 ? GL_UNSIGNED_BYTE : GL_FLOAT, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(filter_));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(filter_));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_);

@@ -9,7 +9,9 @@ namespace vislab::gl {
 class Framebuffer {
  public:
   // internalFormat: GL_RGBA8 (pictures) or GL_RGBA32F (ShaderToy buffers that carry data between frames).
-  explicit Framebuffer(GLenum internalFormat = GL_RGBA8);
+  // filter: how its texture is sampled; GL_NEAREST for a picture always shown at its own size (the same picture,
+  // and a software OpenGL's copy of it costs a third less than with GL_LINEAR).
+  explicit Framebuffer(GLenum internalFormat = GL_RGBA8, GLenum filter = GL_LINEAR);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
@@ -29,6 +31,7 @@ class Framebuffer {
   GLuint fbo_ = 0, color_ = 0, depth_ = 0;
   int w_ = 0, h_ = 0;
   GLenum format_ = GL_RGBA8;
+  GLenum filter_ = GL_LINEAR;
 };
 
 }  // namespace vislab::gl

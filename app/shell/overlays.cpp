@@ -385,6 +385,42 @@ void drawVolumeAnnotations(Lab& lab, ImVec2 origin, ImVec2 size) {
   draw(overlay);
 }
 
+// The 2D view alone at the window's own resolution draws straight into the window (Field2DView::drawIntoWindow)
+// this frame; any other picture is the view's texture, copied.
+void drawPicture(Lab& lab, ImVec2 origin, ImVec2 size) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool direct = lab.state().view == ViewKind::Field2D && !comparing(lab) &&
+                      io.DisplayFramebufferScale.x == 1.0f && io.DisplayFramebufferScale.y == 1.0f;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  Field2DView& field = lab.views(Side::A).field2d();
+  field.drawIntoWindowAt(std::nullopt);
+  if (direct) {
+    const int x = static_cast<int>(std::lround(origin.x)), top = static_cast<int>(std::lround(origin.y));
+    field.drawIntoWindowAt(glm::ivec4(x, static_cast<int>(io.DisplaySize.y) - top - lab.viewSize.y, lab.viewSize));
+    dl->AddCallback(
+        [](const ImDrawList*, const ImDrawCmd* c) {
+          // ImGui's clip rectangle (top-left origin) as GL's scissor (bottom-left).
+          const float h = ImGui::GetIO().DisplaySize.y;
+          const ImVec4 r = c->ClipRect;
+          const auto px = [](float v) { return static_cast<int>(std::lround(v)); };
+          static_cast<Field2DView*>(c->UserCallbackData)
+              ->drawIntoWindow(glm::ivec4(px(r.x), px(h - r.w), px(r.z - r.x), px(r.w - r.y)));
+        },
+        &field);
+    dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+    ImGui::Dummy(size);
+    return;
+  }
+  // Framebuffers have row 0 at the bottom (flip v); the ray caster's image has row 0 at the top.
+  const SidePicture pic = currentPicture(lab);
+  const bool flip = pic.bottomUp;
+  // The picture is opaque: drawn without blending, a software rasteriser does not read what lies below it.
+  dl->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(pic.texture)), size, ImVec2(0, flip ? 1.0f : 0.0f),
+               ImVec2(1, flip ? 0.0f : 1.0f));
+  dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+}
+
 // The mouse over the view image, for the views (never what ImGui wants elsewhere).
 void readViewInput(ViewInput& in, ImVec2 origin) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -412,15 +448,7 @@ void drawViewWindow(Lab& lab) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   lab.viewSize = {std::max(1, static_cast<int>(avail.x)), std::max(1, static_cast<int>(avail.y))};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  // Framebuffers have row 0 at the bottom (flip v); the ray caster's image has row 0 at the top.
-  const SidePicture pic = currentPicture(lab);
-  const bool flip = pic.bottomUp;
-  // The picture is opaque: drawn without blending, a software rasteriser does not read what lies below it.
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(pic.texture)), avail, ImVec2(0, flip ? 1.0f : 0.0f),
-               ImVec2(1, flip ? 0.0f : 1.0f));
-  dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+  drawPicture(lab, origin, avail);
   readViewInput(lab.viewInput, origin);
   drawIsolines(lab, origin, avail);
   drawCursorMarker(lab, origin);

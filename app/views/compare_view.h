@@ -25,7 +25,7 @@ class CompareView {
 
  private:
   gl::Program program_;
-  gl::Framebuffer fbo_;
+  gl::Framebuffer fbo_{GL_RGBA8, GL_NEAREST};  // shown at its own size
   gl::FullscreenPass pass_;
 };
 

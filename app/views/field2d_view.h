@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "gl/framebuffer.h"
@@ -19,7 +20,8 @@ class Field2DView : public LabView {
  public:
   explicit Field2DView(const std::string& shaderRoot);
   gl::Program& program() { return program_; }
-  SidePicture picture() const override { return {fbo_.colorTexture(), true}; }
+  // The framebuffer's picture, drawn first where the last render drew into the window only.
+  SidePicture picture() override;
   std::vector<gl::Program*> programs() override { return {&program_}; }
   // Segments (pairs of points, in cells) that the next render draws over the field, one pixel wide: drawn on the
   // CPU (util::countLines / rasterizeLines, thousands of streamlines in a few milliseconds where a software
@@ -27,9 +29,17 @@ class Field2DView : public LabView {
   // at 0.8 everywhere. The caller fills them in place, so their buffers are kept between frames (borrowed lines
   // count for the next render only); triangles are not drawn here.
   VectorLines& lines() { return lines_; }
-  // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins).
+  // Draws the field into the view's framebuffer of size w x h (aspect kept, grey margins); where the shell draws the
+  // picture straight into the window (drawIntoWindowAt), it only uploads and sets what that draw needs.
   void render(const field::ScalarGrid& f, const ColormapSettings& cm, const std::vector<color::Rgb>& table, int w,
               int h, const LicShading& lic = {});
+  // From the next render on: the picture goes straight into the window at rect (x, y from the window's bottom-left,
+  // the render's w x h), drawn by drawIntoWindow from the window's draw list; nullopt: into the framebuffer, which
+  // the window copies. A software OpenGL pays a millisecond or two a frame for that copy of the whole picture.
+  void drawIntoWindowAt(std::optional<glm::ivec4> rect) { windowRect_ = rect; }
+  // Draws the last render's picture at the rect into the bound (window's) framebuffer, inside clip (x, y from the
+  // bottom-left, w, h); GL state is the caller's to restore (ImGui's ImDrawCallback_ResetRenderState).
+  void drawIntoWindow(glm::ivec4 clip);
   const gl::Framebuffer& target() const { return fbo_; }
   // Where the field sits in the framebuffer: x, y (bottom-left origin), w, h in pixels.
   glm::ivec4 viewport() const { return viewport_; }
@@ -38,6 +48,8 @@ class Field2DView : public LabView {
 
  private:
   void drawLines(glm::vec2 gridSize);
+  void drawPass(glm::ivec2 origin);  // the field at the viewport's size, its lower-left at origin
+  void drawFramebuffer();
   bool perPointColours() const { return !lines_.segments.empty() && lines_.colors.size() == lines_.segments.size(); }
   gl::Program program_;
   VectorLines lines_;
@@ -48,9 +60,13 @@ class Field2DView : public LabView {
   gl::Texture fieldTex_{GL_TEXTURE_2D};
   gl::Texture cmapTex_{GL_TEXTURE_1D};
   gl::Texture licTex_{GL_TEXTURE_2D};
-  gl::Framebuffer fbo_;
+  gl::Framebuffer fbo_{GL_RGBA8, GL_NEAREST};  // shown at its own size
   gl::FullscreenPass pass_;
   glm::ivec4 viewport_{0};  // x, y (bottom-left), w, h of the field inside the framebuffer
+  std::optional<glm::ivec4> windowRect_;
+  bool prepared_ = false;  // the last render left a field to draw (textures uploaded, uniforms set)
+  bool hasLines_ = false;  // ... with lines over it
+  bool drawn_ = false;     // the framebuffer holds the last render's picture
 };
 
 // The prolog that specialises shaders/lib/colormap.glsl for these settings ("#define COLORMAP_LINEAR" for

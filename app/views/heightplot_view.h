@@ -35,7 +35,7 @@ class HeightplotView : public LabView {
   // The surface's program (a variant per colour mode) and the one for wireframe and lines (SOLID).
   gl::Program& program() { return program_; }
   gl::Program& lineProgram() { return lineProgram_; }
-  SidePicture picture() const override { return {fbo_.colorTexture(), true}; }
+  SidePicture picture() override { return {fbo_.colorTexture(), true}; }
   std::vector<gl::Program*> programs() override { return {&program_, &lineProgram_}; }
   // Mouse: left drag rotates, right drag pans, wheel zooms (only when the view is hovered).
   void handleInput(const ViewInput& in, HeightplotSettings& s, int viewHeight) const;
@@ -56,7 +56,7 @@ class HeightplotView : public LabView {
   gl::Program program_, lineProgram_;
   gl::Texture cmapTex_{GL_TEXTURE_1D};
   gl::Texture licTex_{GL_TEXTURE_2D};
-  gl::Framebuffer fbo_;
+  gl::Framebuffer fbo_{GL_RGBA8, GL_NEAREST};  // shown at its own size
   GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, lineVao_ = 0, lineVbo_ = 0;
   int meshW_ = 0, meshH_ = 0;
   size_t indexCount_ = 0, vboCapacity_ = 0, lineCapacity_ = 0, lineCount_ = 0;

@@ -93,7 +93,7 @@ class ShadertoyView : public LabView {
   const gl::Framebuffer& target() const { return fbo_; }
   // The image pass, or the pass inspector's picture (its program, and the buffers', are watched through
   // setFile and the passes).
-  SidePicture picture() const override { return {inspecting_ ? shown_.colorTexture() : fbo_.colorTexture(), true}; }
+  SidePicture picture() override { return {inspecting_ ? shown_.colorTexture() : fbo_.colorTexture(), true}; }
   std::vector<gl::Program*> programs() override { return {&inspectProgram_}; }
 
  private:
@@ -146,8 +146,9 @@ class ShadertoyView : public LabView {
   GLuint videoTexture(const ChannelSettings& c, glm::vec3& size);
   const void* uploadedVolume_ = nullptr;
   void drawInspector(const ShadertoySettings& s, int w, int h);  // the shown pass, marked, into shown_
-  gl::Framebuffer fbo_{GL_RGBA32F};  // the image pass: float, so NaN and Inf stay visible to the inspector
-  gl::Framebuffer shown_;            // the pass inspector's picture
+  gl::Framebuffer fbo_{GL_RGBA32F, GL_NEAREST};  // the image pass (shown at its own size): float, so NaN and
+                                                 // Inf stay visible to the inspector
+  gl::Framebuffer shown_{GL_RGBA8, GL_NEAREST};  // the pass inspector's picture
   gl::Program inspectProgram_;
   bool inspecting_ = false;
   InvalidCounts counts_;

@@ -22,7 +22,8 @@ struct SidePicture {
 class LabView {
  public:
   virtual ~LabView() = default;
-  virtual SidePicture picture() const = 0;
+  // The view's last picture (a view may draw it into its texture only when asked: non-const).
+  virtual SidePicture picture() = 0;
   // A view that watches its own program variants (the GPU ray caster's) returns none.
   virtual std::vector<gl::Program*> programs() { return {}; }
 };

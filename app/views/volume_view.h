@@ -100,7 +100,7 @@ class VolumeView : public LabView {
   // The GPU backend's image is a framebuffer (row 0 at the bottom): the view flips it.
   bool textureFlipped() const { return showingGpu_; }
   // The GPU variants are watched by the view itself (it builds them on demand).
-  SidePicture picture() const override { return {texture(), textureFlipped()}; }
+  SidePicture picture() override { return {texture(), textureFlipped()}; }
   const VolumeScene* scene() const { return scene_.get(); }
   float lastRenderMs() const { return lastMs_; }
   // The render scale while dragging: `interactive`, lowered where the last render's cost per pixel (ms) says

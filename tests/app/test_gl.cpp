@@ -608,3 +608,84 @@ TEST_CASE("ray inspector: the GPU's TRACE variant records the same samples as th
     }
   }
 }
+
+#include "views/field2d_view.h"
+
+namespace {
+// The 2D view's scene for the tests below: a 4 x 4 field of 0.5 through a grey map, shaded by a LIC of 1.0
+// (strength 1, mean 0.5, scale 0.5: l = 0.75, the colour times 2 l = 1.5), one white line (alpha 0.8) along cell
+// row 0 from cell 0 to cell 3, drawn at 16 x 16 (4 pixels a cell).
+struct Field2DScene {
+  vislab::field::ScalarGrid field{4, 4}, lic{4, 4};
+  vislab::app::ColormapSettings cm;
+  std::vector<vislab::color::Rgb> table{{0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.5f}};
+  vislab::app::LicShading shading;
+  Field2DScene() {
+    std::fill(field.data.begin(), field.data.end(), 0.5f);
+    std::fill(lic.data.begin(), lic.data.end(), 1.0f);
+    cm.mapping.clampMin = 0.0f;
+    cm.mapping.clampMax = 1.0f;
+    shading = {&lic, 1.0f, 0.5f, 0.5f};
+  }
+  void render(vislab::app::Field2DView& view) {
+    view.lines().segments = {{0.0f, 0.0f}, {3.0f, 0.0f}};
+    view.render(field, cm, table, 16, 16, shading);
+  }
+};
+// Red of pixel (x, y) (y from the bottom) of a picture read top row first.
+int redAt(const std::vector<unsigned char>& px, int w, int h, int x, int y) {
+  return px[(static_cast<size_t>(h - 1 - y) * w + x) * 4];
+}
+}  // namespace
+
+TEST_CASE("2D view: LIC and lines together each read their own texture (0.5 x 1.5 = 191; on the line 242)") {
+  REQUIRE(context().w != nullptr);
+  vislab::app::Field2DView view(VISLAB_SOURCE_DIR);
+  Field2DScene scene;
+  scene.render(view);
+  REQUIRE(view.program().valid());
+  const auto px = view.target().readRgba();
+  // Off the line: 0.5 x 1.5 = 0.75 (191). The LIC read from the lines' texture instead (0 there) gave
+  // l = 0.25, 0.5 x 0.5 (64).
+  CHECK(std::abs(redAt(px, 16, 16, 8, 8) - 191) <= 1);
+  // On it (row 2 from the bottom, cell row 0's centre): 0.8 white over 0.75, 0.8 + 0.2 x 0.75 = 0.95 (242).
+  CHECK(std::abs(redAt(px, 16, 16, 8, 2) - 242) <= 1);
+  CHECK(std::abs(redAt(px, 16, 16, 8, 3) - 191) <= 1);
+}
+
+TEST_CASE("2D view: the picture drawn straight into the window is the framebuffer's, inside the clip only") {
+  REQUIRE(context().w != nullptr);
+  vislab::app::Field2DView view(VISLAB_SOURCE_DIR);
+  Field2DScene scene;
+  scene.render(view);
+  REQUIRE(view.program().valid());
+  const auto copied = view.target().readRgba();
+  // Into a 24 x 24 "window" at (4, 4): the framebuffer is not drawn; picture() draws it when asked.
+  view.drawIntoWindowAt(glm::ivec4(4, 4, 16, 16));
+  scene.render(view);
+  Framebuffer window;
+  window.resize(24, 24);
+  window.bind();
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  view.drawIntoWindow(glm::ivec4(0, 0, 24, 24));
+  const auto direct = window.readRgba();
+  int differ = 0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) differ += redAt(direct, 24, 24, x + 4, y + 4) != redAt(copied, 16, 16, x, y);
+  CHECK(differ == 0);
+  CHECK(redAt(direct, 24, 24, 2, 2) == 0);  // outside the rect: the window's own
+  // A clip that ends at x = 10 leaves the rest of the rect as it was.
+  window.bind();  // readRgba unbinds
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  view.drawIntoWindow(glm::ivec4(0, 0, 10, 24));
+  const auto clipped = window.readRgba();
+  Framebuffer::unbind();
+  CHECK(std::abs(redAt(clipped, 24, 24, 9, 12) - 191) <= 1);
+  CHECK(redAt(clipped, 24, 24, 10, 12) == 0);
+  const auto picture = view.picture();  // drawn now, as the last render asked
+  REQUIRE(picture.texture == view.target().colorTexture());
+  CHECK(view.target().readRgba() == copied);
+}
