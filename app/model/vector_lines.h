@@ -16,6 +16,10 @@ struct VectorLines {
   std::vector<glm::vec2> segments;
   std::vector<glm::vec4> colors;
   std::vector<glm::vec2> triangles;
+  // The segments' points as drawn: the borrowed lines where set, else segments.
+  std::span<const glm::vec2> points() const {
+    return borrowed.empty() ? std::span<const glm::vec2>(segments) : borrowed;
+  }
   std::vector<glm::vec4> triangleColors;
 };
 

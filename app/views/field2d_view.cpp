@@ -19,8 +19,7 @@ void Field2DView::drawLines(glm::vec2 gridSize) {
   const glm::vec2 toPixels = glm::vec2(viewport_.z, viewport_.w) / gridSize;
   // Both take the cells to pixels on the way.
   if (!perPointColours()) {  // one colour: counts are enough (a byte a pixel)
-    const std::span<const glm::vec2> cells = lines_.segments.empty() ? lines_.borrowed : lines_.segments;
-    util::countLines(cells, viewport_.z, viewport_.w, counts_, toPixels, glm::vec2(0.5f));
+    util::countLines(lines_.points(), viewport_.z, viewport_.w, counts_, toPixels, glm::vec2(0.5f));
     linesTex_.upload(counts_.width, counts_.height, 1, GL_R8, GL_RED, GL_UNSIGNED_BYTE, counts_.counts.data());
   } else {
     util::rasterizeLines(lines_.segments, lines_.colors, lineColor_, viewport_.z, viewport_.w, overlay_, toPixels,
@@ -62,7 +61,7 @@ void Field2DView::render(const field::ScalarGrid& f, const ColormapSettings& cm,
                          int w, int h, const LicShading& lic) {
   fbo_.resize(w, h);
   prepared_ = drawn_ = false;
-  hasLines_ = !lines_.segments.empty() || !lines_.borrowed.empty();
+  hasLines_ = !lines_.points().empty();
   // Rebuilt only when the prolog changes: lines of one colour come as counts, of several as colours.
   program_.setProlog(colormapProlog(cm) + (!hasLines_           ? ""
                                            : !perPointColours() ? "#define LINE_COUNTS 1\n"

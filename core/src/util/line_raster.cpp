@@ -19,17 +19,15 @@ inline int floorOf(float x) {
   return i - (x < static_cast<float>(i) ? 1 : 0);
 }
 
-// A straight-alpha colour as premultiplied channels in 16.16 fixed point (r, g, b, a; 0..255).
-struct Ink {
-  int32_t c[4];
-};
+// A straight-alpha colour as premultiplied channels in 16.16 fixed point (r, g, b, a; 0..255): LineOverlay::Ink.
+using Ink = LineOverlay::Ink;
 
 Ink inkOf(glm::vec4 c) {
   const float a = std::clamp(c.w, 0.0f, 1.0f);
   Ink k{};
   for (int i = 0; i < 3; ++i)
-    k.c[i] = static_cast<int32_t>((std::clamp(c[i], 0.0f, 1.0f) * a * 255.0f + 0.5f) * 65536.0f);
-  k.c[3] = static_cast<int32_t>((a * 255.0f + 0.5f) * 65536.0f);
+    k[i] = static_cast<int32_t>((std::clamp(c[i], 0.0f, 1.0f) * a * 255.0f + 0.5f) * 65536.0f);
+  k[3] = static_cast<int32_t>((a * 255.0f + 0.5f) * 65536.0f);
   return k;
 }
 
@@ -89,15 +87,15 @@ void walkSegment(glm::vec2 a, glm::vec2 b, int y0, int y1, int width, Visit&& vi
 // Segment a -> b (inks ca, cb) into rows [y0, y1) of the overlay.
 void drawSegment(glm::vec2 a, glm::vec2 b, const Ink& ca, const Ink& cb, int y0, int y1, LineOverlay& out) {
   auto* pixels = reinterpret_cast<uint32_t*>(out.rgba.data());
-  const bool flat = std::equal(ca.c, ca.c + 4, cb.c);
-  const uint32_t color = packed(ca.c);
+  const bool flat = ca == cb;
+  const uint32_t color = packed(ca.data());
   walkSegment(a, b, y0, y1, out.width, [&](size_t at, int i, int n) {
     if (flat) {
       pixels[at] = over(color, pixels[at]);
       return;
     }
     int32_t c[4];
-    for (int k = 0; k < 4; ++k) c[k] = ca.c[k] + static_cast<int32_t>((int64_t{cb.c[k]} - ca.c[k]) * i / n);
+    for (int k = 0; k < 4; ++k) c[k] = ca[k] + static_cast<int32_t>((int64_t{cb[k]} - ca[k]) * i / n);
     pixels[at] = over(packed(c), pixels[at]);
   });
 }
@@ -142,7 +140,8 @@ void rasterizeLines(std::span<const glm::vec2> points, std::span<const glm::vec4
   std::memset(out.rgba.data(), 0, out.rgba.size());
   if (out.rgba.empty() || points.size() < 2) return;
   const bool perPoint = colors.size() == points.size();
-  std::vector<Ink> inks(perPoint ? colors.size() : 1);
+  std::vector<Ink>& inks = out.inks;  // kept: a frame's coloured lines are a few megabytes of them
+  inks.resize(perPoint ? colors.size() : 1);
   for (size_t i = 0; i < inks.size(); ++i) inks[i] = inkOf(perPoint ? colors[i] : color);
   const auto place = [&](glm::vec2 p) { return (p + offset) * scale; };
   inBands(points, out.height, out.bins, place, [&](uint32_t k, int y0, int y1) {

@@ -4,6 +4,7 @@
 // in parallel. The overlay is premultiplied: each line goes over the earlier ones as GL's
 // (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) blending would put it over the picture, so picture x (1 - a) + rgb is the same
 // as drawing the lines in order over the picture.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -19,9 +20,11 @@ struct LineBins {
 };
 
 struct LineOverlay {
+  using Ink = std::array<int32_t, 4>;  // a colour as premultiplied r, g, b, a in 16.16 fixed point (0..255)
   int width = 0, height = 0;
   std::vector<uint8_t> rgba;  // row 0 at the bottom (as GL's textures), premultiplied colour and coverage
   LineBins bins;
+  std::vector<Ink> inks;  // the points' colours as drawn, kept between calls
 };
 
 // Lines of one colour need no order: n of them over a pixel leave picture x (1 - a)^n + rgb (1 - (1 - a)^n), so
