@@ -25,19 +25,35 @@ uint64_t bytesOf(const V& v) {
   return static_cast<uint64_t>(v.capacity()) * sizeof(typename V::value_type);
 }
 
-// The bytes held by a scene's voxels and by each of its helpers, voxels first.
+// The bytes held by a scene's voxels and by each of its helpers, voxels first (render::sceneMemory's blocks; the
+// occlusion opacity is transient, held only while the occlusion grid is computed).
 std::vector<render::MemoryItem> memoryOf(const VolumeScene& s) {
   const GradientSet none;
   const GradientSet& g = s.gradients ? *s.gradients : none;
-  return {
-      {"voxels", bytesOf(s.volume.data)},
-      {"bricks", bytesOf(s.bricks.minV) + bytesOf(s.bricks.maxV) + bytesOf(s.bricks.empty)},
-      {"gradients", bytesOf(g.gradients.data)},
-      {"second derivative", bytesOf(g.second.data)},
-      {"skip bound", bytesOf(s.skipBound.data)},
-      {"compact voxels and bound", s.compact ? bytesOf(s.compact->value) + bytesOf(s.compact->bound) : 0},
-      {"compact gradients", bytesOf(g.compactGradients.twice)},
-      {"histograms", bytesOf(s.histogram.counts) + bytesOf(g.histogram2d.counts) + bytesOf(g.histogramSecond.counts)}};
+  using B = render::SceneBlock;
+  return render::sceneMemory([&](B b) -> uint64_t {
+    switch (b) {
+      case B::Voxels:
+        return bytesOf(s.volume.data);
+      case B::Bricks:
+        return bytesOf(s.bricks.minV) + bytesOf(s.bricks.maxV) + bytesOf(s.bricks.empty);
+      case B::Gradients:
+        return bytesOf(g.gradients.data);
+      case B::SecondDerivative:
+        return bytesOf(g.second.data);
+      case B::SkipBound:
+        return bytesOf(s.skipBound.data);
+      case B::Compact:
+        return s.compact ? bytesOf(s.compact->value) + bytesOf(s.compact->bound) : 0;
+      case B::CompactGradients:
+        return bytesOf(g.compactGradients.twice);
+      case B::OcclusionOpacity:
+        return 0;
+      case B::Histograms:
+        return bytesOf(s.histogram.counts) + bytesOf(g.histogram2d.counts) + bytesOf(g.histogramSecond.counts);
+    }
+    return 0;
+  });
 }
 
 // Runs named steps in order as a job's progress (step name and fraction); cancel is checked between them.
@@ -311,8 +327,10 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
     deriveProgress_.reset();
   }
   const volume::GradientScheme scheme = rs.render.gradientScheme;
-  if (!render::sceneNeeds(rs.render, rs.gpu, false).gradients || deriving_.valid() || previewing_.valid()) return;
-  const bool second = rs.render.mode == render::Mode::Tf2d;  // its third axis; else 4 bytes a voxel saved
+  // The lab's 2D TF editor always offers the third axis (f''): the 2D TF mode asks for the second derivative.
+  const render::SceneNeeds needs = render::sceneNeeds(rs.render, rs.gpu, true);
+  if (!needs.gradients || deriving_.valid() || previewing_.valid()) return;
+  const bool second = needs.secondDerivative;
   if (scene_->gradients && scene_->gradients->scheme == scheme && (scene_->gradients->withSecond || !second)) return;
   // What asked for the set: a refused or cancelled one is asked for again once one of these changes (not the camera).
   const render::RenderSettings& g = rs.render;

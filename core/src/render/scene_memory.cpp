@@ -32,23 +32,58 @@ SceneNeeds withoutCompactCopies(SceneNeeds n) {
   return n;
 }
 
+const char* sceneBlockName(SceneBlock b) {
+  switch (b) {
+    case SceneBlock::Voxels:
+      return "voxels";
+    case SceneBlock::Bricks:
+      return "bricks";
+    case SceneBlock::Gradients:
+      return "gradients";
+    case SceneBlock::SecondDerivative:
+      return "second derivative";
+    case SceneBlock::SkipBound:
+      return "skip bound";
+    case SceneBlock::Compact:
+      return "compact voxels and bound";
+    case SceneBlock::CompactGradients:
+      return "compact gradients";
+    case SceneBlock::OcclusionOpacity:
+      return "occlusion opacity";
+    case SceneBlock::Histograms:
+      return "histograms";
+  }
+  return "?";
+}
+
 std::vector<MemoryItem> memoryEstimate(glm::ivec3 dims, const SceneNeeds& n) {
   const uint64_t count = static_cast<uint64_t>(dims.x) * dims.y * dims.z;
   const auto bricks = [&](int d) { return static_cast<uint64_t>((d + BrickGrid::kSize - 1) / BrickGrid::kSize); };
   const uint64_t brickCount = bricks(dims.x) * bricks(dims.y) * bricks(dims.z);
-  std::vector<MemoryItem> items{{"voxels", count * sizeof(float)},
-                                {"bricks", brickCount * (2 * sizeof(float) + sizeof(uint8_t))}};
-  auto add = [&](bool on, const char* name, uint64_t bytes) {
-    if (on) items.push_back({name, bytes});
-  };
-  add(n.gradients, "gradients", count * sizeof(glm::vec3));
-  add(n.secondDerivative, "second derivative", count * sizeof(float));
-  add(n.skipBound, "skip bound", count * sizeof(float));
-  add(n.compact, "compact voxels and bound", 2 * (count + 1) * sizeof(uint16_t));
-  add(n.compactGradients, "compact gradients", 4 * (count + 1) * sizeof(int16_t));
-  add(n.occlusionOpacity, "occlusion opacity", count * sizeof(float));
-  add(n.histograms, "histograms", (256 + 2 * 256 * 128) * sizeof(double));  // 256 bins, two of 256 x 128
-  return items;
+  // As the helpers allocate them (their arrays' sizes).
+  return sceneMemory([&](SceneBlock b) -> uint64_t {
+    switch (b) {
+      case SceneBlock::Voxels:
+        return count * sizeof(float);
+      case SceneBlock::Bricks:
+        return brickCount * (2 * sizeof(float) + sizeof(uint8_t));
+      case SceneBlock::Gradients:
+        return n.gradients ? count * sizeof(glm::vec3) : 0;
+      case SceneBlock::SecondDerivative:
+        return n.secondDerivative ? count * sizeof(float) : 0;
+      case SceneBlock::SkipBound:
+        return n.skipBound ? count * sizeof(float) : 0;
+      case SceneBlock::Compact:
+        return n.compact ? 2 * (count + 1) * sizeof(uint16_t) : 0;
+      case SceneBlock::CompactGradients:
+        return n.compactGradients ? 4 * (count + 1) * sizeof(int16_t) : 0;
+      case SceneBlock::OcclusionOpacity:
+        return n.occlusionOpacity ? count * sizeof(float) : 0;
+      case SceneBlock::Histograms:  // 256 bins, two of 256 x 128
+        return n.histograms ? (256 + 2 * 256 * 128) * sizeof(double) : 0;
+    }
+    return 0;
+  });
 }
 
 uint64_t totalBytes(const std::vector<MemoryItem>& items) {
@@ -56,9 +91,6 @@ uint64_t totalBytes(const std::vector<MemoryItem>& items) {
                          [](uint64_t a, const MemoryItem& m) { return a + m.bytes; });
 }
 
-}  // namespace vislab::render
-
-namespace vislab::render {
 uint64_t helperBytes(glm::ivec3 dims, const SceneNeeds& n) {
   const auto items = memoryEstimate(dims, n);
   return totalBytes(items) - items.front().bytes;

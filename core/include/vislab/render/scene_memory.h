@@ -35,6 +35,33 @@ struct MemoryItem {
   std::string name;
   uint64_t bytes = 0;
 };
+// The blocks a scene holds, the voxels first: the one list that the estimate before a load and the bytes held
+// after it (the lab's Raycaster panel) both go through, so neither can leave one out (their switches over it are
+// checked by -Wswitch).
+enum class SceneBlock {
+  Voxels,
+  Bricks,
+  Gradients,
+  SecondDerivative,
+  SkipBound,
+  Compact,
+  CompactGradients,
+  OcclusionOpacity,
+  Histograms
+};
+inline constexpr SceneBlock kSceneBlocks[] = {
+    SceneBlock::Voxels,           SceneBlock::Bricks,           SceneBlock::Gradients,
+    SceneBlock::SecondDerivative, SceneBlock::SkipBound,        SceneBlock::Compact,
+    SceneBlock::CompactGradients, SceneBlock::OcclusionOpacity, SceneBlock::Histograms};
+const char* sceneBlockName(SceneBlock b);  // "voxels", "bricks", "gradients", ...
+// One item per block, in kSceneBlocks' order, with bytes(block); blocks of 0 bytes are left out, the voxels never.
+template <typename Bytes>
+std::vector<MemoryItem> sceneMemory(Bytes&& bytes) {
+  std::vector<MemoryItem> items;
+  for (const SceneBlock b : kSceneBlocks)
+    if (const uint64_t n = bytes(b); n > 0 || b == SceneBlock::Voxels) items.push_back({sceneBlockName(b), n});
+  return items;
+}
 // The bytes of the float voxels of a dims volume and of each helper in n, voxels first, as the helpers allocate
 // them (sizes of their arrays; the 8^3 brick grid is always there).
 std::vector<MemoryItem> memoryEstimate(glm::ivec3 dims, const SceneNeeds& n);
