@@ -78,18 +78,18 @@ render::SceneNeeds sceneBaseNeeds() {
 
 std::shared_ptr<VolumeScene> loadScene(const std::string& path,
                                        const std::function<volume::Volume(io::LoadProgress*)>& read,
-                                       std::shared_ptr<io::LoadProgress> p) {
+                                       io::LoadProgress& p) {
   auto s = std::make_shared<VolumeScene>();
   s->path = path;
   const render::SceneNeeds needs = sceneBaseNeeds();
-  p->available = util::availableMemory();  // refused before the voxels are allocated when the rest will not fit
-  p->helperBytes = [needs](glm::ivec3 d) { return render::helperBytes(d, render::withoutCompactCopies(needs)); };
-  s->volume = read(p.get());
+  p.available = util::availableMemory();  // refused before the voxels are allocated when the rest will not fit
+  p.helperBytes = [needs](glm::ivec3 d) { return render::helperBytes(d, render::withoutCompactCopies(needs)); };
+  s->volume = read(&p);
   if (s->volume.empty()) throw Error(path, "the volume is empty");
   // The 16-bit copies only speed the CPU packets up: left out where they would not fit.
-  const bool room = render::totalBytes(render::memoryEstimate(s->volume.dims, needs)) <= p->available;
+  const bool room = render::totalBytes(render::memoryEstimate(s->volume.dims, needs)) <= p.available;
   if (!room) s->volume.warnings.push_back("the 16-bit copies are left out (no room in memory): slower CPU renders");
-  runSteps(path, *p,
+  runSteps(path, p,
            {{"bricks", [&] { s->bricks = render::buildBricks(s->volume); }},
             {"histogram", [&] { s->histogram = volume::histogram1D(s->volume, 256); }},
             {"skip bound", [&] { s->skipBound = volume::skipBound(s->volume); }},
@@ -250,37 +250,32 @@ bool VolumeView::traceGpu(const RaycasterSettings& rs, glm::ivec2 px, int w, int
 
 VolumeView::~VolumeView() {
   cancel_->store(true);
-  if (progress_) progress_->cancel = true;
   if (job_ && job_->result.valid()) job_->result.wait();
-  if (loading_.valid()) loading_.wait();
+  loading_.drop();
   if (occlusionCancel_) occlusionCancel_->store(true);
   if (occlusionJob_.valid()) occlusionJob_.wait();
-  if (deriveProgress_) deriveProgress_->cancel = true;
-  if (deriving_.valid()) deriving_.wait();
-  if (previewProgress_) previewProgress_->cancel = true;
-  if (previewing_.valid()) previewing_.wait();
+  deriving_.drop();
+  previewing_.drop();
 }
 
 void VolumeView::updatePreview(const RaycasterSettings& rs) {
-  if (previewing_.valid() &&
-      (blocking_ || previewing_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
+  if (previewing_.done(blocking_)) {
     try {
-      scene_->preview = previewing_.get();
+      scene_->preview = previewing_.take();
     } catch (const std::exception& e) {  // no room (or cancelled): the drags render the volume itself
       scene_->volume.warnings.push_back(std::string("no half-resolution drag preview: ") + e.what());
     }
-    previewProgress_.reset();
     return;
   }
   // One try per volume, once its gradients (if the settings want them) are there: both jobs count memory.
-  if (rs.gpu || previewing_.valid() || deriving_.valid() || previewFor_ == sceneSerial_ ||
+  if (rs.gpu || previewing_.running() || deriving_.running() || previewFor_ == sceneSerial_ ||
       scene_->volume.voxelCount() < kPreviewVoxels)
     return;
   previewFor_ = sceneSerial_;
-  previewProgress_ = std::make_shared<io::LoadProgress>();
   const uint64_t held = render::totalBytes(memoryInUse());
-  previewing_ = std::async(std::launch::async, [full = std::shared_ptr<const VolumeScene>(scene_), held,
-                                                p = previewProgress_] { return buildPreview(full, held, *p); });
+  previewing_.start([full = std::shared_ptr<const VolumeScene>(scene_), held](io::LoadProgress& p) {
+    return buildPreview(full, held, p);
+  });
   if (blocking_) updatePreview(rs);
 }
 
@@ -311,9 +306,9 @@ void VolumeView::yieldCompactCopy(bool second) {
 }
 
 void VolumeView::updateGradients(const RaycasterSettings& rs) {
-  if (deriving_.valid() && (blocking_ || deriving_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
+  if (deriving_.done(blocking_)) {
     try {
-      scene_->gradients = deriving_.get();  // running renders keep the set they started with
+      scene_->gradients = deriving_.take();  // running renders keep the set they started with
       uploadHistogram(hist2d_, scene_->gradients->histogram2d);
       if (scene_->gradients->withSecond)
         uploadHistogram(hist2dSecond_, scene_->gradients->histogramSecond);
@@ -324,12 +319,11 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
       error_ = std::string("error: ") + e.what();
       failedDeriveKey_ = deriveKey_;
     }
-    deriveProgress_.reset();
   }
   const volume::GradientScheme scheme = rs.render.gradientScheme;
   // The lab's 2D TF editor always offers the third axis (f''): the 2D TF mode asks for the second derivative.
   const render::SceneNeeds needs = render::sceneNeeds(rs.render, rs.gpu, true);
-  if (!needs.gradients || deriving_.valid() || previewing_.valid()) return;
+  if (!needs.gradients || deriving_.running() || previewing_.running()) return;
   const bool second = needs.secondDerivative;
   if (scene_->gradients && scene_->gradients->scheme == scheme && (scene_->gradients->withSecond || !second)) return;
   // What asked for the set: a refused or cancelled one is asked for again once one of these changes (not the camera).
@@ -341,13 +335,12 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
     key = key * 1000003u ^ static_cast<size_t>(x + 1);
   if (key == failedDeriveKey_) return;
   deriveKey_ = key;
-  deriveProgress_ = std::make_shared<io::LoadProgress>();
-  deriveProgress_->step = "gradients";
   yieldCompactCopy(second);
   const uint64_t held = render::totalBytes(memoryInUse());  // an old set stays until the new one is done
-  deriving_ =
-      std::async(std::launch::async, [sc = std::shared_ptr<const VolumeScene>(scene_), scheme, second, held,
-                                      p = deriveProgress_] { return buildGradientSet(sc, scheme, second, held, *p); });
+  deriving_.start([sc = std::shared_ptr<const VolumeScene>(scene_), scheme, second, held](io::LoadProgress& p) {
+    p.step = "gradients";
+    return buildGradientSet(sc, scheme, second, held, p);
+  });
   if (blocking_) updateGradients(rs);
 }
 
@@ -421,14 +414,10 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
 
 void VolumeView::startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read) {
   cancelLoad();
-  if (loading_.valid()) {
-    loading_.wait();
-    finishLoad();  // the cancelled load reports "cancelled"; the newer request follows
-  }
-  progress_ = std::make_shared<io::LoadProgress>();
+  if (loading_.done(true)) finishLoad();  // the cancelled load reports "cancelled"; the newer request follows
   loadingPath_ = label;
   error_.clear();
-  loading_ = std::async(std::launch::async, loadScene, label, std::move(read), progress_);
+  loading_.start([label, read = std::move(read)](io::LoadProgress& p) { return loadScene(label, read, p); });
 }
 
 void VolumeView::requestLoad(const std::string& path, const std::string& array) {
@@ -442,14 +431,14 @@ void VolumeView::requestLoadRaw(const std::string& path, glm::ivec3 dims, io::Vo
 }
 
 void VolumeView::cancelLoad() {
-  if (progress_) progress_->cancel = true;
-  if (deriveProgress_) deriveProgress_->cancel = true;
+  loading_.cancel();
+  deriving_.cancel();
 }
 
 VolumeLoadStatus VolumeView::loadStatus() const {
   VolumeLoadStatus s;
-  s.loading = loading_.valid() || deriving_.valid();
-  const io::LoadProgress* p = progress_ ? progress_.get() : deriveProgress_.get();  // the load first
+  s.loading = loading_.running() || deriving_.running();
+  const io::LoadProgress* p = loading_.progress() ? loading_.progress() : deriving_.progress();  // the load first
   s.progress = p ? p->fraction.load() : 0.0f;
   s.step = p ? p->step.load() : "";
   s.error = error_;
@@ -463,27 +452,17 @@ tf::TransferFunction1D VolumeView::transferFunction(const RaycasterSettings& rs,
 }
 
 void VolumeView::finishLoad() {
-  if (!loading_.valid() || loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  if (!loading_.done(blocking_)) return;
   try {
-    auto s = loading_.get();
+    auto s = loading_.take();
     // Wait for a render that still reads the old scene before replacing it.
     if (job_ && job_->result.valid()) {
       cancel_->store(true);
       job_->result.wait();
       job_.reset();
     }
-    if (deriving_.valid()) {  // the old scene's gradients: no longer wanted
-      deriveProgress_->cancel = true;
-      deriving_.wait();
-      deriving_ = {};
-      deriveProgress_.reset();
-    }
-    if (previewing_.valid()) {  // nor its preview
-      previewProgress_->cancel = true;
-      previewing_.wait();
-      previewing_ = {};
-      previewProgress_.reset();
-    }
+    deriving_.drop();    // the old scene's gradients: no longer wanted
+    previewing_.drop();  // nor its preview
     scene_ = std::move(s);
     ++sceneSerial_;
     hist2d_.reset();
@@ -496,7 +475,6 @@ void VolumeView::finishLoad() {
   } catch (const std::exception& e) {
     error_ = std::string("error: ") + e.what();  // the previous volume stays
   }
-  progress_.reset();
 }
 
 void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t key,
@@ -656,8 +634,7 @@ RaycasterSettings VolumeView::dragSettings(const RaycasterSettings& rs, int w, i
 }
 
 void VolumeView::update(RaycasterSettings& rs, const ViewInput& in, int w, int h) {
-  if (blocking_ && loading_.valid()) loading_.wait();
-  finishLoad();
+  finishLoad();  // waits for a running load when blocking
   orbit(rs, in);
   collectRender();
   if (!scene_) return;

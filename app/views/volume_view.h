@@ -9,6 +9,7 @@
 #include "gl/shader_watcher.h"
 #include "gl/texture.h"
 #include "state.h"
+#include "views/background_job.h"
 #include "views/gpu_raycaster.h"
 #include "views/view.h"
 #include "vislab/io/volume_io.h"
@@ -88,10 +89,7 @@ class VolumeView : public LabView {
   void setBlocking(bool b) { blocking_ = b; }
   void cancelLoad();
   // Finishes a load that is done (waits for it when blocking), without rendering: for other views' use.
-  void poll() {
-    if (blocking_ && loading_.valid()) loading_.wait();
-    finishLoad();
-  }
+  void poll() { finishLoad(); }
   VolumeLoadStatus loadStatus() const;
   // Once a frame: finishes loads, applies the mouse to the camera settings (left drag rotates, right
   // drag pans the zoom... wheel zooms), starts and collects renders, uploads the newest image.
@@ -171,8 +169,7 @@ class VolumeView : public LabView {
   std::unique_ptr<GpuRaycaster> gpu_;
   bool showingGpu_ = false;
   std::shared_ptr<VolumeScene> scene_;
-  std::future<std::shared_ptr<VolumeScene>> loading_;
-  std::shared_ptr<io::LoadProgress> progress_;
+  BackgroundJob<std::shared_ptr<VolumeScene>> loading_;
   std::string loadingPath_, error_;
   std::unique_ptr<Job> job_;
   std::shared_ptr<std::atomic<bool>> cancel_ = std::make_shared<std::atomic<bool>>(false);
@@ -193,17 +190,15 @@ class VolumeView : public LabView {
   float lastMs_ = 0.0f;
   float msPerPixel_ = 0.0f, dragScale_ = 0.0f;            // the last CPU render's cost; the scale of the current drag
   float previewMsPerPixel_ = 0.0f, previewScale_ = 0.0f;  // the same for the preview's renders
-  std::future<std::shared_ptr<const VolumeScene>> previewing_;
-  std::shared_ptr<io::LoadProgress> previewProgress_;
+  BackgroundJob<std::shared_ptr<const VolumeScene>> previewing_;
   unsigned sceneSerial_ = 0, previewFor_ = 0;  // loads so far; the load a preview was tried for
   float overheadMs_ = -1.0f;                   // a drag frame's time besides its render (-1: not seen yet)
   std::vector<DragRender> dragRenders_;
   std::chrono::steady_clock::time_point lastDragImage_{};
   glm::ivec2 lastSize_{0};
-  // The gradient set being built, its progress (Cancel stops it) and the key of one that failed (not retried
-  // until a setting changes).
-  std::future<std::shared_ptr<const GradientSet>> deriving_;
-  std::shared_ptr<io::LoadProgress> deriveProgress_;
+  // The gradient set being built (Cancel stops it) and the key of one that failed (not retried until a setting
+  // changes).
+  BackgroundJob<std::shared_ptr<const GradientSet>> deriving_;
   size_t deriveKey_ = 0, failedDeriveKey_ = 0;
 };
 
