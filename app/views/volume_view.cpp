@@ -137,13 +137,11 @@ std::shared_ptr<const GradientSet> buildGradientSet(std::shared_ptr<const Volume
   return g;
 }
 
-// The half-resolution preview of `full` and its helpers (on a job's thread), with central-difference gradients
-// where the settings' shading may need them: refused when it would not fit beside what `full` holds.
-std::shared_ptr<const VolumeScene> buildPreview(std::shared_ptr<const VolumeScene> full, uint64_t held,
-                                                io::LoadProgress& p) {
+// The half-resolution preview of `full` and its helpers (on a job's thread), without gradients (built for it when
+// the settings shade: VolumeView::updatePreview): refused when it would not fit beside what `full` holds.
+std::shared_ptr<VolumeScene> buildPreview(std::shared_ptr<const VolumeScene> full, uint64_t held, io::LoadProgress& p) {
   const glm::ivec3 hd = (full->volume.dims + 1) / 2;
   render::SceneNeeds n = sceneBaseNeeds();
-  n.gradients = true;
   n.histograms = false;
   const uint64_t available = util::availableBeside(held);
   util::requireMemory(full->path + ": drag preview", render::totalBytes(render::memoryEstimate(hd, n)), available);
@@ -156,9 +154,12 @@ std::shared_ptr<const VolumeScene> buildPreview(std::shared_ptr<const VolumeScen
             {"preview 16-bit copy", [&] {
                s->compact = std::make_shared<volume::CompactVolume>(volume::compactVolume(s->volume, s->skipBound));
              }}});
-  s->gradients =
-      buildGradientSet(s, volume::GradientScheme::Central, false, held + render::totalBytes(memoryOf(*s)), p);
   return s;
+}
+
+// The preview can stand in for the volume under these settings: the CPU, no 2D TF, no occlusion grid.
+bool previewApplies(const RaycasterSettings& rs) {
+  return !rs.gpu && rs.render.mode != render::Mode::Tf2d && rs.render.aoStrength <= 0.0f;
 }
 
 // A 2D histogram as a grey texture (log counts, square root for contrast), row 0 at the bottom.
@@ -256,6 +257,7 @@ VolumeView::~VolumeView() {
   if (occlusionJob_.valid()) occlusionJob_.wait();
   deriving_.drop();
   previewing_.drop();
+  previewDeriving_.drop();
 }
 
 void VolumeView::updatePreview(const RaycasterSettings& rs) {
@@ -265,24 +267,41 @@ void VolumeView::updatePreview(const RaycasterSettings& rs) {
     } catch (const std::exception& e) {  // no room (or cancelled): the drags render the volume itself
       scene_->volume.warnings.push_back(std::string("no half-resolution drag preview: ") + e.what());
     }
-    return;
   }
-  // One try per volume, once its gradients (if the settings want them) are there: both jobs count memory.
-  if (rs.gpu || previewing_.running() || deriving_.running() || previewFor_ == sceneSerial_ ||
-      scene_->volume.voxelCount() < kPreviewVoxels)
-    return;
-  previewFor_ = sceneSerial_;
+  if (previewDeriving_.done(blocking_)) {
+    try {
+      scene_->preview->gradients = previewDeriving_.take();  // renders hold the set they started with
+    } catch (const std::exception& e) {                      // the shaded drags render the volume itself
+      scene_->volume.warnings.push_back(std::string("no gradients for the drag preview: ") + e.what());
+    }
+  }
+  // One job at a time, after the volume's own gradients (every job counts the memory the others hold).
+  if (!previewApplies(rs) || previewing_.running() || deriving_.running() || previewDeriving_.running()) return;
   const uint64_t held = render::totalBytes(memoryInUse());
-  previewing_.start([full = std::shared_ptr<const VolumeScene>(scene_), held](io::LoadProgress& p) {
-    return buildPreview(full, held, p);
-  });
+  if (!scene_->preview) {  // one try per volume
+    if (previewFor_ == sceneSerial_ || scene_->volume.voxelCount() < kPreviewVoxels) return;
+    previewFor_ = sceneSerial_;
+    previewing_.start([full = std::shared_ptr<const VolumeScene>(scene_), held](io::LoadProgress& p) {
+      return buildPreview(full, held, p);
+    });
+  } else {  // its gradients once the settings shade, in their scheme: one try per volume and scheme
+    const volume::GradientScheme scheme = rs.render.gradientScheme;
+    const auto& have = scene_->preview->gradients;
+    const size_t key = sceneSerial_ * 8u + static_cast<size_t>(scheme) + 1;
+    if (!render::sceneNeeds(rs.render, false, false).gradients || (have && have->scheme == scheme) ||
+        previewDeriveFor_ == key)
+      return;
+    previewDeriveFor_ = key;
+    previewDeriving_.start([pv = std::shared_ptr<const VolumeScene>(scene_->preview), scheme,
+                            held](io::LoadProgress& p) { return buildGradientSet(pv, scheme, false, held, p); });
+  }
   if (blocking_) updatePreview(rs);
 }
 
 std::shared_ptr<const VolumeScene> VolumeView::usablePreview(const RaycasterSettings& rs) const {
   const auto& p = scene_->preview;
   const render::RenderSettings& g = rs.render;
-  if (!p || rs.gpu || g.mode == render::Mode::Tf2d || g.aoStrength > 0.0f) return nullptr;
+  if (!p || !previewApplies(rs)) return nullptr;
   if (render::sceneNeeds(g, false, false).gradients && (!p->gradients || p->gradients->scheme != g.gradientScheme))
     return nullptr;
   return p;
@@ -463,6 +482,7 @@ void VolumeView::finishLoad() {
     }
     deriving_.drop();    // the old scene's gradients: no longer wanted
     previewing_.drop();  // nor its preview
+    previewDeriving_.drop();
     scene_ = std::move(s);
     ++sceneSerial_;
     hist2d_.reset();

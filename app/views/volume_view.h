@@ -46,9 +46,10 @@ struct VolumeScene {
   // Volume and skipBound in 16 bits where exact (faster CPU packets); dropped where the gradients need the room.
   std::shared_ptr<const volume::CompactVolume> compact;
   std::shared_ptr<const GradientSet> gradients;  // null until needed (main thread only; renders hold a copy)
-  // The half-resolution preview marched while a drag cannot keep up (volume::halfResolution, with its own helpers
-  // and central-difference gradients), for volumes of at least kPreviewVoxels where it fits; null until built.
-  std::shared_ptr<const VolumeScene> preview;
+  // The half-resolution preview marched while a drag cannot keep up (volume::halfResolution, with its own helpers;
+  // its gradients, in the settings' scheme, once they shade), for volumes of at least kPreviewVoxels where it fits;
+  // null until built.
+  std::shared_ptr<VolumeScene> preview;
 };
 constexpr size_t kPreviewVoxels = size_t{1} << 23;  // 8.4 million voxels: about 200^3
 
@@ -144,7 +145,8 @@ class VolumeView : public LabView {
     bool dragging = false;
   };
   void startRender(const RaycasterSettings& rs, int w, int h, size_t key, std::shared_ptr<const VolumeScene> sc);
-  // Collects a finished preview, or starts building one for a large volume.
+  // Collects a finished preview or its gradients, or starts building one for a large volume, or its gradients
+  // where the settings shade.
   void updatePreview(const RaycasterSettings& rs);
   // The preview where it can stand in for the volume under these settings (CPU, no 2D TF, no occlusion grid, its
   // gradients where they are needed); else null.
@@ -190,9 +192,11 @@ class VolumeView : public LabView {
   float lastMs_ = 0.0f;
   float msPerPixel_ = 0.0f, dragScale_ = 0.0f;            // the last CPU render's cost; the scale of the current drag
   float previewMsPerPixel_ = 0.0f, previewScale_ = 0.0f;  // the same for the preview's renders
-  BackgroundJob<std::shared_ptr<const VolumeScene>> previewing_;
-  unsigned sceneSerial_ = 0, previewFor_ = 0;  // loads so far; the load a preview was tried for
-  float overheadMs_ = -1.0f;                   // a drag frame's time besides its render (-1: not seen yet)
+  BackgroundJob<std::shared_ptr<VolumeScene>> previewing_;
+  BackgroundJob<std::shared_ptr<const GradientSet>> previewDeriving_;  // the preview's gradients
+  unsigned sceneSerial_ = 0, previewFor_ = 0;                          // loads so far; the load a preview was tried for
+  size_t previewDeriveFor_ = 0;  // the load and scheme its gradients were tried for
+  float overheadMs_ = -1.0f;     // a drag frame's time besides its render (-1: not seen yet)
   std::vector<DragRender> dragRenders_;
   std::chrono::steady_clock::time_point lastDragImage_{};
   glm::ivec2 lastSize_{0};

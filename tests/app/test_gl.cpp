@@ -537,6 +537,22 @@ TEST_CASE("volume view: a large volume's half-resolution preview is marched whil
   // Released: the full resolution again.
   view.update(rs, vislab::app::ViewInput{}, 1280, 720);
   CHECK(view.lastRenderSize() == glm::ivec2(1280, 720));
+  // MIP reads no gradients, so the preview has none (12 + 8 bytes a voxel saved); shading builds them for the
+  // volume and then for the preview, in the settings' scheme, and the shaded drags march the preview again.
+  CHECK(view.scene()->preview->gradients == nullptr);
+  rs.render.mode = vislab::render::Mode::Composite;
+  rs.render.shading = vislab::render::Shading::Phong;
+  rs.render.gradientScheme = vislab::volume::GradientScheme::Intermediate;
+  view.update(rs, vislab::app::ViewInput{}, 1280, 720);
+  REQUIRE(view.scene()->gradients != nullptr);
+  REQUIRE(view.scene()->preview->gradients != nullptr);
+  CHECK(view.scene()->preview->gradients->scheme == vislab::volume::GradientScheme::Intermediate);
+  CHECK(view.scene()->preview->gradients->gradients.dims == glm::ivec3(128, 128, 96));
+  const size_t before = view.dragRenders().size();
+  for (int i = 0; i < 4; ++i) view.update(rs, drag, 1280, 720);
+  const auto& shaded = view.dragRenders();
+  REQUIRE(shaded.size() > before);
+  CHECK(std::any_of(shaded.begin() + static_cast<long>(before), shaded.end(), [](const auto& r) { return r.preview; }));
 }
 
 TEST_CASE("every GPU row of the render table is a uniform of the ray caster's shaders, by its name") {
