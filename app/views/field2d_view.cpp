@@ -107,6 +107,7 @@ void Field2DView::drawPass(glm::ivec2 origin) {
 
 void Field2DView::drawFramebuffer() {
   fbo_.bind();
+  glDisable(GL_SCISSOR_TEST);  // drawn on demand too, after whatever the window's drawing left
   glClearColor(kMargin.x, kMargin.y, kMargin.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (prepared_) drawPass({viewport_.x, viewport_.y});
