@@ -7,6 +7,7 @@
 #include "render_scene.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/volume/builtin.h"
+#include "vislab/volume/dilated_max.h"
 #include "vislab/volume/gradient.h"
 
 namespace r = vislab::render;
@@ -80,6 +81,33 @@ TEST_CASE("ray trace: empty bricks are skipped as spans, and the next sample say
   CHECK(tr.samples.front().p.z <= 20.0f);  // no slab sample is skipped
   CHECK(tr.samples.front().t > 5.0f);
   CHECK(tr.color == r::castRay(sc, s, kRay, 0.0f));  // the same result as the unrecorded march
+}
+
+TEST_CASE("ray trace: after a bound read that finds no jump, the next kBoundRecheckSamples samples read none") {
+  // One voxel of 10 at (1, 1, 20) in zeros, a TF transparent up to 2, a ray along z at x = y = 1.9: its samples
+  // weigh that voxel by 0.1 x 0.1 (at most 0.1, transparent-valued), but the bound (the maximum within 6 voxels)
+  // is 10 for z in [14, 26]. From z = 0 the bound jumps 5 samples at a time (0, 5, 10); at z = 15 it finds the
+  // voxel, and it is read again every kBoundRecheckSamples + 1 samples until a read past z = 26 jumps again.
+  const auto v =
+      vol::makeVolume({4, 4, 200}, [](int x, int y, int z) { return x == 1 && y == 1 && z == 20 ? 10.0f : 0.0f; });
+  auto sc = sceneOf(v, tf::TransferFunction1D({{0.0f, {1, 1, 1, 0}}, {2.0f, {1, 1, 1, 0}}, {10.0f, {1, 1, 1, 0.6f}}}));
+  REQUIRE(sc.tf.transparentBelow() > 1.9f);
+  const vol::Volume bound = vol::skipBound(v);
+  sc.skipBound = &bound;
+  r::RenderSettings s;
+  const r::Ray ray{{1.9f, 1.9f, -5.0f}, {0, 0, 1}};  // t = z + 5
+  const r::RayTrace tr = r::traceRay(sc, s, ray, 0.0f);
+  int again = 15;  // the reads after z = 15's: every kBoundRecheckSamples + 1 samples, the first past 26 jumps
+  while (again <= 26) again += vol::kBoundRecheckSamples + 1;
+  REQUIRE(again < 190);
+  REQUIRE(tr.skipped.size() >= 4);
+  for (int k = 0; k < 3; ++k) CHECK(tr.skipped[k].from == doctest::Approx(5.0 + 5 * k));  // z = 0, 5, 10
+  CHECK(tr.skipped[3].from == doctest::Approx(again + 5.0));
+  // Every sample from z = 15 to that read is taken.
+  int taken = 0;
+  for (const r::RaySample& x : tr.samples) taken += x.p.z >= 15.0f && x.p.z < static_cast<float>(again);
+  CHECK(taken == again - 15);
+  CHECK(tr.color == r::castRay(sc, s, ray, 0.0f));
 }
 
 TEST_CASE("ray trace: the iso-surface bracket and its bisection at the known crossing") {

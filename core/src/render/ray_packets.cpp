@@ -274,8 +274,9 @@ __attribute__((target("avx2"))) void castMipPacketsAvx2(const PacketParams& m, c
 struct CompositePacket {
   RayPacket ray;  // t, t1, position, step and jump vectors, the marching lanes (best unused)
   __m256 C[3], A;
-  __m256 opaque;  // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
-  Vec8 D;         // the rays' directions (the view for Phong)
+  __m256 opaque;    // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
+  __m256i recheck;  // castRay's recheckIn: due samples until the lane reads the bound again
+  Vec8 D;           // the rays' directions (the view for Phong)
 };
 
 // Eight rows of four floats as four vectors (lane k = row k): a 4 x 4 transpose in each half.
@@ -433,11 +434,18 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
   RayPacket& r = k.ray;
   const __m256 zero = _mm256_setzero_ps();
   const Cell8 q = locate(m, r.P);
-  // The bound is read only where the last sample was transparent-valued (castRay's checkBound).
-  const __m256 check = cp.boundAlways ? r.active : _mm256_andnot_ps(k.opaque, r.active);
+  // The bound is read only where the last sample was transparent-valued (castRay's checkBound), and not in the
+  // kBoundRecheckSamples due samples after a read that found no jump (castRay's recheckIn).
+  const __m256i one = _mm256_set1_epi32(1);
+  const __m256 due = cp.boundAlways ? r.active : _mm256_andnot_ps(k.opaque, r.active);
+  const __m256 check = _mm256_and_ps(due, _mm256_castsi256_ps(_mm256_cmpgt_epi32(one, k.recheck)));
+  k.recheck = _mm256_sub_epi32(k.recheck, _mm256_and_si256(_mm256_castps_si256(due), one));
   __m256 skip = zero;
-  if (_mm256_movemask_ps(check))
+  if (_mm256_movemask_ps(check)) {
     skip = _mm256_and_ps(check, _mm256_cmp_ps(boundAt<kCompact>(m, q, check), _mm256_set1_ps(transparent), _CMP_LE_OQ));
+    k.recheck = _mm256_blendv_epi8(k.recheck, _mm256_set1_epi32(volume::kBoundRecheckSamples),
+                                   _mm256_castps_si256(_mm256_andnot_ps(skip, check)));
+  }
   const __m256 take = _mm256_andnot_ps(skip, r.active);
   k.opaque = _mm256_andnot_ps(skip, k.opaque);
   if (_mm256_movemask_ps(take)) {
@@ -531,6 +539,7 @@ __attribute__((target("avx2"))) void castCompositePacketsAvx2(const PacketParams
   for (int j = 0; j < kPackets; ++j) {
     startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j].ray);
     k[j].C[0] = k[j].C[1] = k[j].C[2] = k[j].A = k[j].opaque = _mm256_setzero_ps();
+    k[j].recheck = _mm256_setzero_si256();
     alignas(32) float d[3][8];
     for (int i = 0; i < 8; ++i)
       for (int c = 0; c < 3; ++c) d[c][i] = views[8 * j + i][c];

@@ -536,8 +536,9 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
   // voxel's bound, a maximum over 6 voxels, is above the run too. The packets follow the same rule.
   constexpr float kBoundReach = static_cast<float>(volume::kBoundSkipVoxels);  // the bound's radius less 2
   bool checkBound = true;
+  int recheckIn = 0;  // due samples until the bound is read again after a read that found no jump
   for (; t <= m.t1; t += step, p += dp) {
-    if (bound && (checkBound || step > kBoundReach)) {
+    if (bound && (checkBound || step > kBoundReach) && recheckIn-- <= 0) {
       const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), c.hi));
       if (bound->at(q.x, q.y, q.z) <= transparent) {
         rec.skip(t, t + static_cast<float>(jump) * step);
@@ -545,6 +546,7 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
         p += static_cast<float>(jump - 1) * dp;
         continue;
       }
+      recheckIn = volume::kBoundRecheckSamples;
     }
     if (skip && t > brickExit) {  // entering another brick: skip it whole when the TF makes it transparent
       float exitT;
