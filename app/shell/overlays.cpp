@@ -386,10 +386,11 @@ void drawVolumeAnnotations(Lab& lab, ImVec2 origin, ImVec2 size) {
 }
 
 // The 2D view alone at the window's own resolution draws straight into the window (Field2DView::drawIntoWindow)
-// this frame; any other picture is the view's texture, copied.
+// this frame; any other picture is the view's texture, copied. "Alone" as renderView decides it (no comparison
+// asked for), so A renders at the window's size whenever it is asked to draw into it.
 void drawPicture(Lab& lab, ImVec2 origin, ImVec2 size) {
   const ImGuiIO& io = ImGui::GetIO();
-  const bool direct = lab.state().view == ViewKind::Field2D && !comparing(lab) &&
+  const bool direct = lab.state().view == ViewKind::Field2D && !lab.state().compare.enabled &&
                       io.DisplayFramebufferScale.x == 1.0f && io.DisplayFramebufferScale.y == 1.0f;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   Field2DView& field = lab.views(Side::A).field2d();

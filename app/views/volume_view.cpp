@@ -277,10 +277,10 @@ void VolumeView::updatePreview(const RaycasterSettings& rs) {
   }
   // One job at a time, after the volume's own gradients (every job counts the memory the others hold).
   if (!previewApplies(rs) || previewing_.running() || deriving_.running() || previewDeriving_.running()) return;
-  const uint64_t held = render::totalBytes(memoryInUse());
   if (!scene_->preview) {  // one try per volume
     if (previewFor_ == sceneSerial_ || scene_->volume.voxelCount() < kPreviewVoxels) return;
     previewFor_ = sceneSerial_;
+    const uint64_t held = render::totalBytes(memoryInUse());
     previewing_.start([full = std::shared_ptr<const VolumeScene>(scene_), held](io::LoadProgress& p) {
       return buildPreview(full, held, p);
     });
@@ -292,6 +292,7 @@ void VolumeView::updatePreview(const RaycasterSettings& rs) {
         previewDeriveFor_ == key)
       return;
     previewDeriveFor_ = key;
+    const uint64_t held = render::totalBytes(memoryInUse());
     previewDeriving_.start([pv = std::shared_ptr<const VolumeScene>(scene_->preview), scheme,
                             held](io::LoadProgress& p) { return buildGradientSet(pv, scheme, false, held, p); });
   }
