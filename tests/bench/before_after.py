@@ -7,7 +7,7 @@ side over the rounds and the median of the per-round ratios after / before (belo
 Usage: tests/bench/before_after.py BEFORE_BIN AFTER_BIN [ROUNDS [PREFIX]]   (PREFIX: only the cases named so)
 (a before build: git worktree add /tmp/before <commit> && cmake -S /tmp/before -B /tmp/before/build
  -DCMAKE_BUILD_TYPE=Release && cmake --build /tmp/before/build --target vislab). Installs mricron-data when
-the head is missing."""
+the head is missing; the stent cases run where raycast_vs_vtk.py has written its stent."""
 import os, re, statistics, subprocess, sys, tempfile
 
 HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
@@ -19,6 +19,7 @@ ONLY = sys.argv[4] if len(sys.argv) > 4 else ""
 tmp = tempfile.mkdtemp(prefix="vislab_before_after_")
 field = os.path.join(tmp, "rho.npy")
 subprocess.run([after, "smoke", "--dim", "512", "--steps", "100", "--out", field], check=True, capture_output=True)
+STENT = "/tmp/vislab_bench_stent.vti"
 render = ["render", HEAD, "--size", "512x512", "--azimuth", "30", "--elevation", "20", "--step", "1", "--interp",
           "linear", "--out", os.path.join(tmp, "x.png"), "--repeat", "5"]
 CASES = {
@@ -27,6 +28,10 @@ CASES = {
     "render phong": render + ["--mode", "composite", "--shading", "phong"],
     "render iso": render + ["--mode", "iso", "--iso", "80", "--shading", "phong"],  # castRay's scalar path
     "render mida": render + ["--mode", "mida"],
+    # The anisotropic stent CT raycast_vs_vtk.py writes (where it has run): 0.5 x 0.5 x 1.5 mm voxels.
+    "stent mip": ["render", STENT] + render[2:] + ["--mode", "mip"],
+    "stent composite": ["render", STENT] + render[2:] + ["--mode", "composite"],
+    "stent phong": ["render", STENT] + render[2:] + ["--mode", "composite", "--shading", "phong"],
     "smoke 256": ["smoke", "--dim", "256", "--steps", "20", "--out", os.path.join(tmp, "s.npy"), "--repeat", "5"],
     "filter gaussian": ["filter", field, "--op", "gaussian", "--out", os.path.join(tmp, "g.npy"), "--repeat", "20"],
     "isolines 16": ["isolines", field, "--count", "16", "--out", os.path.join(tmp, "l.json"), "--repeat", "20"],
@@ -41,7 +46,7 @@ def median_ms(binary, args):
 
 print(f"{ROUNDS} alternating rounds; before = {before}, after = {after}")
 for name, args in CASES.items():
-    if not name.startswith(ONLY):
+    if not name.startswith(ONLY) or (name.startswith("stent") and not os.path.exists(STENT)):
         continue
     a, b = [], []
     for _ in range(ROUNDS):

@@ -505,7 +505,7 @@ TEST_CASE("compositing packets at other steps agree with castRay (the opacity co
     s.step = step;
     s.shading = r::Shading::Phong;
     s.opacityUnitDistance = unit;
-    REQUIRE(r::detail::compositePacketApplies(sc, s) == vislab::util::hasAvx2());
+    REQUIRE(r::detail::compositePacketApplies(sc, s) == (vislab::util::hasAvx2() && vislab::util::hasFma()));
     const CastRayDiff d = compareWithCastRay(sc, s);
     INFO("step " << step << ", opacity unit distance " << unit);
     CHECK(d.worst < 2e-5f);

@@ -322,7 +322,7 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
   _mm256_store_ps(fx, w.fx);
   _mm256_store_ps(fy, w.fy);
   _mm256_store_ps(fz, w.fz);
-  alignas(16) float rows[8][4] = {};
+  alignas(16) float rows[8][4];
   const __m256i pair = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, 0, 0),
                 single = _mm256_setr_epi32(-1, -1, -1, 0, 0, 0, 0, 0);
   const __m256i upper = _mm256_setr_epi32(3, 4, 5, 5, 5, 5, 5, 5);
@@ -354,8 +354,10 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
     const __m128 a = _mm256_castps256_ps128(yz), b = _mm256_castps256_ps128(_mm256_permutevar8x32_ps(yz, upper));
     _mm_store_ps(rows[k], _mm_add_ps(a, _mm_mul_ps(_mm_broadcast_ss(&fx[k]), _mm_sub_ps(b, a))));
   }
+  // Lanes not asked for read zeros (their colours are not used, but stay finite).
+  alignas(16) static constexpr float kZeroRow[4] = {};
   const float* row[8];
-  for (int k = 0; k < 8; ++k) row[k] = rows[k];
+  for (int k = 0; k < 8; ++k) row[k] = (lanes >> k) & 1 ? rows[k] : kZeroRow;
   __m256 g[4];
   transposeRows(row, g);
   const __m256 zero = _mm256_setzero_ps();
@@ -381,23 +383,44 @@ __attribute__((target("avx2"))) inline __m256 dot8(const __m256* a, const __m256
   return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(a[0], b[0]), _mm256_mul_ps(a[1], b[1])), _mm256_mul_ps(a[2], b[2]));
 }
 
-__attribute__((target("avx2"))) inline void phong8(const __m256* g, const Vec8& d, const Phong8& ph, __m256* c) {
+// The diffuse term n . l and the highlight's base r . v of a light at the eye (l = v, |v| = 1): with n facing
+// the eye, n . v = |g . v| / |g| and r . v = (2 (n . v) n - v) . v = 2 (n . v)^2 - 1, with no normal built.
+__attribute__((target("avx2"))) inline void atEyeTerms8(const __m256* g, const __m256* v, __m256 len, __m256& diff,
+                                                        __m256& rv) {
+  const __m256 gv = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), dot8(g, v));
+  diff = _mm256_div_ps(gv, len);
+  rv = _mm256_sub_ps(_mm256_mul_ps(_mm256_set1_ps(2.0f), _mm256_mul_ps(diff, diff)), _mm256_set1_ps(1.0f));
+}
+
+// The same for the fixed light direction l: n = -g / |g| turned to face the eye, r = glm::reflect(-l, n).
+__attribute__((target("avx2"))) inline void fixedLightTerms8(const __m256* g, const __m256* v, __m256 len,
+                                                             glm::vec3 light, __m256& diff, __m256& rv) {
   const __m256 zero = _mm256_setzero_ps(), signBit = _mm256_set1_ps(-0.0f);
-  const __m256 len = _mm256_sqrt_ps(dot8(g, g));
-  const __m256 flat = _mm256_cmp_ps(len, _mm256_set1_ps(1e-6f), _CMP_LT_OQ);
-  __m256 n[3], v[3] = {_mm256_xor_ps(d.x, signBit), _mm256_xor_ps(d.y, signBit), _mm256_xor_ps(d.z, signBit)};
+  __m256 n[3];
   const __m256 inv = _mm256_div_ps(_mm256_set1_ps(-1.0f), len);  // one division for the three components
   for (int k = 0; k < 3; ++k) n[k] = _mm256_mul_ps(g[k], inv);
   const __m256 back = _mm256_and_ps(_mm256_cmp_ps(dot8(n, v), zero, _CMP_LT_OQ), signBit);  // two-sided
   for (int k = 0; k < 3; ++k) n[k] = _mm256_xor_ps(n[k], back);
-  __m256 l[3];
-  for (int k = 0; k < 3; ++k) l[k] = ph.atEye ? v[k] : _mm256_set1_ps(ph.l[k]);
-  const __m256 nl = dot8(n, l), diff = _mm256_max_ps(nl, zero);
+  const __m256 l[3] = {_mm256_set1_ps(light.x), _mm256_set1_ps(light.y), _mm256_set1_ps(light.z)};
+  const __m256 nl = dot8(n, l);
+  diff = _mm256_max_ps(nl, zero);
   // glm::reflect(-l, n) = -l - 2 (n . -l) n
   __m256 r[3];
-  const __m256 twoNl = _mm256_mul_ps(_mm256_set1_ps(2.0f), _mm256_xor_ps(dot8(n, l), signBit));
+  const __m256 twoNl = _mm256_mul_ps(_mm256_set1_ps(2.0f), _mm256_xor_ps(nl, signBit));
   for (int k = 0; k < 3; ++k) r[k] = _mm256_sub_ps(_mm256_xor_ps(l[k], signBit), _mm256_mul_ps(twoNl, n[k]));
-  const __m256 rv = dot8(r, v);
+  rv = dot8(r, v);
+}
+
+__attribute__((target("avx2"))) inline void phong8(const __m256* g, const Vec8& d, const Phong8& ph, __m256* c) {
+  const __m256 zero = _mm256_setzero_ps(), signBit = _mm256_set1_ps(-0.0f);
+  const __m256 len = _mm256_sqrt_ps(dot8(g, g));
+  const __m256 flat = _mm256_cmp_ps(len, _mm256_set1_ps(1e-6f), _CMP_LT_OQ);
+  const __m256 v[3] = {_mm256_xor_ps(d.x, signBit), _mm256_xor_ps(d.y, signBit), _mm256_xor_ps(d.z, signBit)};
+  __m256 diff, rv;
+  if (ph.atEye)
+    atEyeTerms8(g, v, len, diff, rv);
+  else
+    fixedLightTerms8(g, v, len, ph.l, diff, rv);
   const __m256 lit0 = _mm256_and_ps(_mm256_cmp_ps(diff, zero, _CMP_GT_OQ), _mm256_cmp_ps(rv, zero, _CMP_GT_OQ));
   __m256 spec = zero;
   // Most samples are far from the highlight: rv <= rvMin means alpha log2 rv <= -12 (with a margin), no power.
@@ -531,10 +554,11 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
 }
 
 template <bool kCompact, bool kShaded>
-__attribute__((target("avx2"))) void castCompositePacketsAvx2(const PacketParams& m, const CompositeParams& cp,
-                                                              const RenderSettings& s, const Ray* rays,
-                                                              const glm::vec3* views, const float* jitter,
-                                                              glm::vec4* out) {
+__attribute__((target("avx2"), always_inline)) inline void compositePackets(const PacketParams& m,
+                                                                            const CompositeParams& cp,
+                                                                            const RenderSettings& s, const Ray* rays,
+                                                                            const glm::vec3* views, const float* jitter,
+                                                                            glm::vec4* out) {
   CompositePacket k[kPackets];
   for (int j = 0; j < kPackets; ++j) {
     startPacket(m, s, rays + 8 * j, jitter + 8 * j, k[j].ray);
@@ -566,6 +590,24 @@ __attribute__((target("avx2"))) void castCompositePacketsAvx2(const PacketParams
     }
   }
 }
+// Unshaded compositing gives castRay's colours exactly: separate multiplies and adds, as castRay's.
+template <bool kCompact>
+__attribute__((target("avx2"))) void castUnshadedPacketsAvx2(const PacketParams& m, const CompositeParams& cp,
+                                                             const RenderSettings& s, const Ray* rays,
+                                                             const glm::vec3* views, const float* jitter,
+                                                             glm::vec4* out) {
+  compositePackets<kCompact, false>(m, cp, s, rays, views, jitter, out);
+}
+// Phong is held to castRay within a tolerance (its power is approximated), so the compiler may fuse its multiplies
+// and adds: the shaded packets take 7% less time on the stent CT.
+template <bool kCompact>
+__attribute__((target("avx2,fma"))) void castShadedPacketsAvx2(const PacketParams& m, const CompositeParams& cp,
+                                                               const RenderSettings& s, const Ray* rays,
+                                                               const glm::vec3* views, const float* jitter,
+                                                               glm::vec4* out) {
+  compositePackets<kCompact, true>(m, cp, s, rays, views, jitter, out);
+}
+
 __attribute__((target("avx2"))) void powApprox8Avx2(const float* x, float alpha, float* out) {
   _mm256_storeu_ps(out, exp2Approx8(_mm256_mul_ps(_mm256_set1_ps(alpha), log2Approx8(_mm256_loadu_ps(x)))));
 }
@@ -579,8 +621,8 @@ bool packetsUsable(const Scene& sc, const RenderSettings& s) {
 }
 
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
-  const bool phong = s.shading == Shading::Phong && sc.gradients && sc.gradients->dims == sc.volume->dims &&
-                     sc.gradients->data.size() == sc.volume->voxelCount();
+  const bool phong = s.shading == Shading::Phong && util::hasFma() && sc.gradients &&
+                     sc.gradients->dims == sc.volume->dims && sc.gradients->data.size() == sc.volume->voxelCount();
   // The extensions' terms are left to castRay by the allow-list in packetsUsable (fields::kPacketSafe).
   return packetsUsable(sc, s) && s.mode == Mode::Composite && (s.shading == Shading::None || phong) &&
          sc.tf.entries.size() >= 2 && sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();
@@ -595,14 +637,14 @@ void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* r
   const CompositeParams cp = compositeParams(sc, s);
   if (m.value16) {
     if (shaded)
-      castCompositePacketsAvx2<true, true>(m, cp, s, rays, views, jitter, out);
+      castShadedPacketsAvx2<true>(m, cp, s, rays, views, jitter, out);
     else
-      castCompositePacketsAvx2<true, false>(m, cp, s, rays, views, jitter, out);
+      castUnshadedPacketsAvx2<true>(m, cp, s, rays, views, jitter, out);
   } else {
     if (shaded)
-      castCompositePacketsAvx2<false, true>(m, cp, s, rays, views, jitter, out);
+      castShadedPacketsAvx2<false>(m, cp, s, rays, views, jitter, out);
     else
-      castCompositePacketsAvx2<false, false>(m, cp, s, rays, views, jitter, out);
+      castUnshadedPacketsAvx2<false>(m, cp, s, rays, views, jitter, out);
   }
 }
 

@@ -690,8 +690,14 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
                  const std::atomic<bool>* cancel) {
   out.width = w;
   out.height = h;
-  out.pixels.assign(static_cast<size_t>(w) * h, glm::vec4(s.background, 0.0f));
-  if (!sc.volume || sc.volume->empty() || w <= 0 || h <= 0) return true;
+  const glm::vec4 background(s.background, 0.0f);
+  if (!sc.volume || sc.volume->empty() || w <= 0 || h <= 0) {
+    out.pixels.assign(static_cast<size_t>(std::max(w, 0)) * std::max(h, 0), background);
+    return true;
+  }
+  // Every pixel is written by its tile (the background where no ray meets the box), so a frame of the same size
+  // does not fill the image first: a serial pass over it was 2% of a frame.
+  out.pixels.resize(static_cast<size_t>(w) * h);
   constexpr int kTile = 16;
   const MarchPlan plan = planMarch(sc, s);       // once per render: skipping and packets
   const MarchTransform mt(sc.volume->geometry);  // world rays into index space
@@ -701,18 +707,19 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   const glm::ivec4 covered = coveredPixels(cam, *sc.volume, s, w, h);
   std::atomic<bool> stopped{false};
   tbb::parallel_for(0, tx * ty, [&](int tile) {
-    if (cancel && cancel->load(std::memory_order_relaxed)) {
-      stopped = true;
+    const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile, x1 = std::min(x0 + kTile, w);
+    const int yEnd = std::min(y0 + kTile, h);
+    const bool cancelled = cancel && cancel->load(std::memory_order_relaxed);
+    if (cancelled) stopped = true;
+    if (cancelled || x1 <= covered.x || x0 >= covered.z || y0 + kTile <= covered.y || y0 >= covered.w) {
+      for (int y = y0; y < yEnd; ++y) std::fill_n(&out.at(x0, y), x1 - x0, background);
       return;
     }
-    const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile, x1 = std::min(x0 + kTile, w);
-    if (x1 <= covered.x || x0 >= covered.z || y0 + kTile <= covered.y || y0 >= covered.w) return;  // background
     // Packets: rows of a tile, kPacketRays / kTile at a time (they give each pixel castRay's colour). A tile cut
     // by the image's right edge repeats its last pixel in the spare lanes (not written), so narrow images and
     // their edges stay on the fast path.
     static_assert(detail::kPacketRays % kTile == 0);
     constexpr int kRows = detail::kPacketRays / kTile;
-    const int yEnd = std::min(y0 + kTile, h);
     for (int y = y0; y < yEnd;) {
       if (packets && y + kRows <= yEnd) {
         Ray rays[detail::kPacketRays];

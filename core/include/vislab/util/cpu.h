@@ -12,4 +12,13 @@ inline bool hasAvx2() {
 #endif
 }
 
+inline bool hasFma() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool yes = __builtin_cpu_supports("fma");
+  return yes;
+#else
+  return false;
+#endif
+}
+
 }  // namespace vislab::util
