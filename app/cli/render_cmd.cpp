@@ -97,6 +97,7 @@ void addDerived(const render::RenderSettings& s, const render::SceneNeeds& needs
     d.gradients = volume::computeGradients(v, s.gradientScheme);
   }
   if (needs.gradientsSampled) sc.gradients = &d.gradients;
+  sc.gradientsFromVoxels = needs.gradientsFromVoxels && !needs.gradients;
   if (needs.secondDerivative) {
     line.step("second derivative");
     d.second = volume::computeSecondDerivative(d.gradients, d.volume.geometry);
@@ -137,6 +138,20 @@ void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_
   if (!d.compactGradients.empty()) sc.compactGradients = &d.compactGradients;
 }
 
+// Stored gradients or the voxels differentiated where the Phong packets sample (render::withoutStoredGradients):
+// a single picture differentiates (computing a gradient volume takes longer than the 10-20% of one frame it saves),
+// --repeat stores them where they fit.
+render::SceneNeeds shadingNeeds(const std::string& path, glm::ivec3 dims, const render::SceneNeeds& full,
+                                const render::SceneNeeds& least, int repeat, uint64_t available) {
+  if (!full.gradientsFromVoxels || repeat == 0) return least;
+  if (render::totalBytes(render::memoryEstimate(dims, render::withoutCompactCopies(full))) <= available) return full;
+  std::fprintf(stderr,
+               "note: %s: no gradient volume (it would not fit in %s): the voxels are differentiated where "
+               "they are sampled, slower frames\n",
+               path.c_str(), util::formatBytes(available).c_str());
+  return least;
+}
+
 // Reads the volume and builds what the settings need (render::sceneNeeds): TFs, gradients, occlusion, bricks, the
 // skip bound (both back ends) and on the CPU its compact copies. Refuses a volume whose voxels and helpers would not
 // fit in memory before allocating it; shows a progress line on a terminal.
@@ -146,14 +161,16 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
   sc.tf2d = !o.tf2d.empty() ? tf::readTf2dFile(o.tf2d) : tf::TransferFunction2D{rs.tf2dWidgets};
   const bool third = std::any_of(sc.tf2d.widgets.begin(), sc.tf2d.widgets.end(),
                                  [](const tf::Widget2D& x) { return x.secondLo > -1.0f || x.secondHi < 1.0f; });
-  const render::SceneNeeds needs = render::sceneNeeds(s, rs.gpu, third);
+  const render::SceneNeeds full = render::sceneNeeds(s, rs.gpu, third);
+  const render::SceneNeeds least = render::withoutStoredGradients(full);
   progress.available = util::availableMemory();
   progress.helperBytes = [&](glm::ivec3 dims) {
-    return render::helperBytes(dims, render::withoutCompactCopies(needs));
+    return render::helperBytes(dims, render::withoutCompactCopies(least));
   };
   d.volume = readVolumeWith(rs.volume, o.read, &progress);
   const auto& v = d.volume;
   if (v.empty()) throw Error(rs.volume, "the volume is empty");
+  const render::SceneNeeds needs = shadingNeeds(rs.volume, v.dims, full, least, o.repeat, progress.available);
   if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
   const tf::TransferFunction1D tf1 = !o.tf.empty()          ? tf::readTfFile(o.tf)
                                      : !rs.tfPoints.empty() ? tf::TransferFunction1D(rs.tfPoints)

@@ -370,7 +370,7 @@ struct CastRayDiff {
   int mismatches = 0, background = 0;    // pixels not equal to castRay's; castRay's background pixels
   float worst = 0, lit = 0, spread = 0;  // largest difference per channel; castRay's largest alpha; red range
 };
-CastRayDiff compareWithCastRay(const r::Scene& sc, const r::RenderSettings& s) {
+CastRayDiff compareWithCastRay(const r::Scene& sc, const r::RenderSettings& s, const r::Scene* reference = nullptr) {
   const int w = 37, h = 19;
   const auto cam = r::cameraFromAngles(sc.volume->geometry, sc.volume->dims, 50, -30, 1.3f, false, w, h);
   r::Image img;
@@ -378,8 +378,9 @@ CastRayDiff compareWithCastRay(const r::Scene& sc, const r::RenderSettings& s) {
   CastRayDiff d;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const glm::vec4 ref = r::castRay(sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
-                                       r::jitterOffset(x, y, s.jitterSeed));
+      const glm::vec4 ref =
+          r::castRay(reference ? *reference : sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
+                     r::jitterOffset(x, y, s.jitterSeed));
       d.mismatches += ref != img.at(x, y);
       d.background += ref.w == 0.0f;
       for (int k = 0; k < 4; ++k) d.worst = std::max(d.worst, std::fabs(ref[k] - img.at(x, y)[k]));
@@ -613,6 +614,52 @@ TEST_CASE("Phong packets on anisotropic compact gradients agree with castRay") {
   CHECK(d.lit > 0.5f);
   s.lightAtEye = false;
   CHECK(compareWithCastRay(sc, s).worst < 2e-5f);
+}
+
+TEST_CASE("Phong packets differentiating the voxels agree with castRay on stored gradients") {
+  // An anisotropic, oblique grid, so the differences are divided by the spacing and turned to the world; rays cross
+  // interior cells (gathered) and border cells (one-sided differences, lane by lane).
+  for (bool integers : {false, true}) {
+    auto v = blobOverNoise(integers ? 40.0f : 1.0f, integers);
+    v.geometry = vol::geometryFrom({0.5, 0.8, 1.5}, glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(1, 2, 3))),
+                                   {0, 0, 0}, false, "test");
+    const float top = integers ? 200.0f : 5.0f;
+    const auto bound = vol::skipBound(v);
+    const auto compact = vol::compactVolume(v, bound);
+    REQUIRE(compact.empty() == !integers);
+    const auto grads = vol::computeGradients(v);
+    auto sc =
+        sceneOf(v, tf::TransferFunction1D(
+                       {{0, {0, 0, 0, 0}}, {0.3f * top, {0.2f, 0.4f, 1, 0}}, {0.8f * top, {1, 0.8f, 0.2f, 0.5f}}}));
+    sc.skipBound = &bound;
+    sc.compact = integers ? &compact : nullptr;
+    r::Scene stored = sc;
+    stored.gradients = &grads;
+    sc.gradientsFromVoxels = true;  // and no gradients
+    r::RenderSettings s;
+    s.mode = r::Mode::Composite;
+    s.shading = r::Shading::Phong;
+    s.jitter = true;
+    REQUIRE(r::detail::compositePacketApplies(sc, s) == (vislab::util::hasAvx2() && vislab::util::hasFma()));
+    for (auto [atEye, alpha] : {std::pair{true, 100.0f}, std::pair{false, 7.5f}}) {
+      s.lightAtEye = atEye;
+      s.material = {0.1f, 0.6f, 0.8f, alpha};
+      const CastRayDiff d = compareWithCastRay(sc, s, &stored);
+      INFO("integers " << integers << ", light at eye " << atEye);
+      CHECK(d.worst < 2e-5f);
+      CHECK(d.spread > 0.1f);
+      // castRay differentiating the voxels gives the stored gradients' floats: the same colours.
+      const auto cam = r::cameraFromAngles(v.geometry, v.dims, 50, -30, 1.3f, false, 37, 19);
+      int differ = 0;
+      for (int y = 0; y < 19; ++y)
+        for (int x = 0; x < 37; ++x) {
+          const r::Ray ray = cam.ray(static_cast<float>(x), static_cast<float>(y), 37, 19);
+          const float j = r::jitterOffset(x, y, s.jitterSeed);
+          differ += r::castRay(sc, s, ray, j) != r::castRay(stored, s, ray, j);
+        }
+      CHECK(differ == 0);
+    }
+  }
 }
 
 TEST_CASE("Blinn-Phong: the half-vector highlight, worked by hand") {

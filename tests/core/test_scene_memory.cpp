@@ -3,6 +3,7 @@
 #include <malloc.h>
 
 #include <cstdlib>
+#include <initializer_list>
 
 #include "vislab/render/raycaster.h"
 #include "vislab/render/scene_memory.h"
@@ -69,9 +70,27 @@ TEST_CASE("memory: what a render builds, by its settings") {
   CHECK(n.gradients);
   CHECK(n.compactGradients);
   CHECK_FALSE(n.secondDerivative);
+  CHECK(n.gradientsFromVoxels);  // the CPU Phong packets can differentiate the voxels instead
+  const auto lean = withoutStoredGradients(n);
+  CHECK_FALSE(lean.gradients);
+  CHECK_FALSE(lean.gradientsSampled);
+  CHECK_FALSE(lean.compactGradients);
+  CHECK(lean.compact);
   n = sceneNeeds(s, true, false);  // the GPU: gradients as a texture, no 16-bit copies
   CHECK(n.gradients);
   CHECK_FALSE(n.compact);
+  CHECK_FALSE(n.gradientsFromVoxels);
+  CHECK(withoutStoredGradients(n).gradients);
+  // What else reads gradients keeps them: the 2D TF, Gooch, intermediate differences (the packets differentiate
+  // centrally), ambient occlusion.
+  for (auto change : std::initializer_list<void (*)(RenderSettings&)>{
+           [](RenderSettings& t) { t.mode = Mode::Tf2d; }, [](RenderSettings& t) { t.shading = Shading::Gooch; },
+           [](RenderSettings& t) { t.gradientScheme = vislab::volume::GradientScheme::Intermediate; },
+           [](RenderSettings& t) { t.aoStrength = 0.5f; }}) {
+    RenderSettings t = s;
+    change(t);
+    CHECK_FALSE(sceneNeeds(t, false, false).gradientsFromVoxels);
+  }
   // A 1024^3 volume shaded on the CPU without its copies: voxels 4 GiB, gradients 12 GiB, skip bound 4 GiB, and
   // 128^3 bricks of 9 bytes.
   const uint64_t expect = (20ull << 30) + 128ull * 128 * 128 * 9;

@@ -70,6 +70,40 @@ TEST_CASE("gradients of linear and quadratic fields") {
   CHECK(vol::computeGradients(q, vol::GradientScheme::Intermediate).at(3, 1, 1).x == doctest::Approx(7.0));
 }
 
+TEST_CASE("gradients differentiated where sampled: world gradients by hand, and the stored ones' floats") {
+  // f = 2i + 3j - k in index units, voxels of 0.5 x 1 x 2, the index axes turned 90 degrees about z (i along world
+  // +y, j along world -x). The world position is W = (-j, 0.5 i, 2 k), so f = 4 W.y - 3 W.x - W.z / 2.
+  auto v = vol::makeVolume({6, 5, 4}, [](int x, int y, int z) { return 2.0f * x + 3.0f * y - 1.0f * z; });
+  const glm::dmat3 turn(glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1));
+  v.geometry = vol::geometryFrom({0.5, 1.0, 2.0}, turn, {0, 0, 0}, false, "test");
+  const vol::VoxelGradients g(v, vol::GradientScheme::Central);
+  const auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 1e-5f; };
+  CHECK(near(g.sample({2.3f, 1.6f, 1.5f}), {-3.0f, 4.0f, -0.5f}));
+  // At the border the missing neighbour is the edge voxel: 0.5 (f(1) - f(0)) along i, half the slope.
+  CHECK(near(g.at(0, 2, 2), {-3.0f, 2.0f, -0.5f}));
+  CHECK(near(g.sample({-0.01f, 2.0f, 2.0f}), glm::vec3(0.0f)));  // outside the box
+  // Intermediate differences: f(x + 1) - f(x), the full slope inside, 0 at the far border.
+  const vol::VoxelGradients forward(v, vol::GradientScheme::Intermediate);
+  CHECK(near(forward.at(2, 2, 1), {-3.0f, 4.0f, -0.5f}));
+  CHECK(near(forward.at(5, 2, 1), {-3.0f, 0.0f, -0.5f}));
+  // Noise: the same floats as the stored gradients sampled, at random points and on the box's faces.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0, 1);
+  auto noise = vol::makeVolume({9, 7, 5}, [&](int, int, int) { return u(rng); });
+  noise.geometry = v.geometry;
+  for (auto scheme : {vol::GradientScheme::Central, vol::GradientScheme::Intermediate}) {
+    const auto stored = vol::computeGradients(noise, scheme);
+    const vol::VoxelGradients voxels(noise, scheme);
+    int differ = 0;
+    for (int i = 0; i < 500; ++i) {
+      glm::vec3 p(8 * u(rng), 6 * u(rng), 4 * u(rng));
+      if (i % 5 == 0) p[i % 3] = i % 2 ? 0.0f : glm::vec3(8, 6, 4)[i % 3];
+      differ += vol::sampleGradient(stored, p) != voxels.sample(p);
+    }
+    CHECK(differ == 0);
+  }
+}
+
 TEST_CASE("histograms: counts, 2D by gradient magnitude, log normalisation") {
   vol::Volume v = vol::makeVolume({4, 1, 1}, [](int x, int, int) { return x < 3 ? 0.0f : 1.0f; });
   const auto h = vol::histogram1D(v, 2);

@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "approx_math.h"
 #include "vislab/util/cpu.h"
 #include "vislab/volume/dilated_max.h"
+#include "vislab/volume/gradient.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -369,6 +371,116 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
   for (int c = 0; c < 3; ++c) out[c] = _mm256_and_ps(g[c], inside);
 }
 
+// A voxel and its +x neighbour at each lane's index idx, from the compact volume (kCompact) or the float one.
+template <bool kCompact>
+__attribute__((target("avx2"))) inline void pairAt(const PacketParams& m, __m256i idx, __m256 mask, __m256& lo,
+                                                   __m256& hi) {
+  if constexpr (kCompact) {
+    const __m256i g = gather16(m.value16, idx, mask);
+    lo = lowHalf(g), hi = highHalf(g);
+  } else {
+    gatherPairs8(m.v->data.data(), idx, mask, lo, hi);
+  }
+}
+
+// Lanes with 1 <= c <= n - 3.
+__attribute__((target("avx2"))) inline __m256i innerAlong(__m256i c, int n) {
+  return _mm256_and_si256(_mm256_cmpgt_epi32(c, _mm256_setzero_si256()),
+                          _mm256_cmpgt_epi32(_mm256_set1_epi32(n - 2), c));
+}
+// Lanes whose cell has its 4 x 4 x 4 neighbourhood inside: 1 <= x0 <= dims - 3 on every axis.
+__attribute__((target("avx2"))) inline __m256 innerCells(const Cell8& q, glm::ivec3 d) {
+  return _mm256_castsi256_ps(
+      _mm256_and_si256(_mm256_and_si256(innerAlong(q.x0, d.x), innerAlong(q.y0, d.y)), innerAlong(q.z0, d.z)));
+}
+
+// The lanes named by the bits of `lanes` as a mask.
+__attribute__((target("avx2"))) inline __m256 laneMask(int lanes) {
+  const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  return _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(lanes), bit), bit));
+}
+
+// Central differences of the voxels interpolated over interior cells, lane by lane (index units, not yet halved):
+// along x, 1/2 [(1 - fx) (v(x0 + 1) - v(x0 - 1)) + fx (v(x0 + 2) - v(x0))] on the cell's four x rows, then
+// bilinear in y and z; the same along y and z from the rows at y0 - 1, y0 + 2 and z0 - 1, z0 + 2. This is the
+// trilinear interpolation of computeGradients' central differences at the corners, regrouped (16 pair gathers).
+template <bool kCompact>
+__attribute__((target("avx2"))) inline void innerDifferences8(const PacketParams& m, const Cell8& q, const Weights8& w,
+                                                              __m256 mask, __m256* g) {
+  const glm::ivec3 d = m.v->dims;
+  const __m256i one = _mm256_set1_epi32(1), sy = _mm256_set1_epi32(d.x), sz = _mm256_set1_epi32(d.x * d.y);
+  __m256 core[2][2][2], gx[2][2];  // core[k][j][i]: v(x0 + i, y0 + j, z0 + k)
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j) {
+      const __m256i b =
+          _mm256_add_epi32(q.base, _mm256_add_epi32(j ? sy : _mm256_setzero_si256(), k ? sz : _mm256_setzero_si256()));
+      __m256 a0, a3;
+      pairAt<kCompact>(m, _mm256_sub_epi32(b, one), mask, a0, core[k][j][0]);
+      pairAt<kCompact>(m, _mm256_add_epi32(b, one), mask, core[k][j][1], a3);
+      gx[k][j] = lerp8(_mm256_sub_ps(core[k][j][1], a0), _mm256_sub_ps(a3, core[k][j][0]), w.fx);
+    }
+  g[0] = lerp8(lerp8(gx[0][0], gx[0][1], w.fy), lerp8(gx[1][0], gx[1][1], w.fy), w.fz);
+  __m256 gy[2], gz[2];
+  for (int k = 0; k < 2; ++k) {  // y: the rows y0 - 1 and y0 + 2 of each z level
+    const __m256i b = _mm256_add_epi32(q.base, k ? sz : _mm256_setzero_si256());
+    __m256 lo[2], hi[2];
+    pairAt<kCompact>(m, _mm256_sub_epi32(b, sy), mask, lo[0], lo[1]);
+    pairAt<kCompact>(m, _mm256_add_epi32(b, _mm256_add_epi32(sy, sy)), mask, hi[0], hi[1]);
+    __m256 c[2];
+    for (int i = 0; i < 2; ++i)
+      c[i] = lerp8(_mm256_sub_ps(core[k][1][i], lo[i]), _mm256_sub_ps(hi[i], core[k][0][i]), w.fy);
+    gy[k] = lerp8(c[0], c[1], w.fx);
+  }
+  g[1] = lerp8(gy[0], gy[1], w.fz);
+  for (int j = 0; j < 2; ++j) {  // z: the slices z0 - 1 and z0 + 2 of each y row
+    const __m256i b = _mm256_add_epi32(q.base, j ? sy : _mm256_setzero_si256());
+    __m256 lo[2], hi[2];
+    pairAt<kCompact>(m, _mm256_sub_epi32(b, sz), mask, lo[0], lo[1]);
+    pairAt<kCompact>(m, _mm256_add_epi32(b, _mm256_add_epi32(sz, sz)), mask, hi[0], hi[1]);
+    __m256 c[2];
+    for (int i = 0; i < 2; ++i)
+      c[i] = lerp8(_mm256_sub_ps(core[1][j][i], lo[i]), _mm256_sub_ps(hi[i], core[0][j][i]), w.fz);
+    gz[j] = lerp8(c[0], c[1], w.fx);
+  }
+  g[2] = lerp8(gz[0], gz[1], w.fy);
+}
+
+// castRay's gradient from the voxels (volume::VoxelGradients::sample) at the lanes in `lanes`, as x, y, z vectors
+// (other lanes 0): interior cells by innerDifferences8, halved and turned to the world; cells at the border (whose
+// differences are one-sided) and positions outside the box lane by lane by VoxelGradients itself.
+template <bool kCompact>
+__attribute__((target("avx2"))) inline void voxelGradient8(const PacketParams& m, const volume::VoxelGradients& vg,
+                                                           const Cell8& q, const Weights8& w, const Vec8& p, int lanes,
+                                                           __m256* out) {
+  const __m256 fast = _mm256_and_ps(laneMask(lanes), innerCells(q, m.v->dims));
+  const int fastLanes = _mm256_movemask_ps(fast), slowLanes = lanes & ~fastLanes;
+  const __m256 half = _mm256_set1_ps(0.5f);
+  for (int c = 0; c < 3; ++c) out[c] = _mm256_setzero_ps();
+  if (fastLanes) {
+    __m256 gi[3];
+    innerDifferences8<kCompact>(m, q, w, fast, gi);
+    for (int c = 0; c < 3; ++c) gi[c] = _mm256_mul_ps(half, gi[c]);
+    const glm::mat3& a = vg.toWorld();
+    for (int r = 0; r < 3; ++r) {
+      const __m256 turned = vg.world() ? _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(a[0][r]), gi[0]),
+                                                                     _mm256_mul_ps(_mm256_set1_ps(a[1][r]), gi[1])),
+                                                       _mm256_mul_ps(_mm256_set1_ps(a[2][r]), gi[2]))
+                                       : gi[r];
+      out[r] = _mm256_and_ps(turned, fast);
+    }
+  }
+  if (!slowLanes) return;
+  alignas(32) float px[8], py[8], pz[8], g[3][8];
+  _mm256_store_ps(px, p.x), _mm256_store_ps(py, p.y), _mm256_store_ps(pz, p.z);
+  for (int c = 0; c < 3; ++c) _mm256_store_ps(g[c], out[c]);
+  for (int bits = slowLanes; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(static_cast<unsigned>(bits));
+    const glm::vec3 s = vg.sample({px[k], py[k], pz[k]});
+    g[0][k] = s.x, g[1][k] = s.y, g[2][k] = s.z;
+  }
+  for (int c = 0; c < 3; ++c) out[c] = _mm256_load_ps(g[c]);
+}
+
 // Phong as castRay's Ctx::shade and shadePhong, lane by lane: n = -g / |g| turned to face the eye, white
 // highlights (r . v)^alpha where alpha log2(r . v) > -12; a gradient below 1e-6 gives c (k_a + k_d). d: the
 // rays' unit directions (the view is -d); the light is at the eye or the fixed direction l.
@@ -447,7 +559,22 @@ struct CompositeParams {
   bool corrected;              // exponent != 1: the opacity is corrected for the step
   bool boundAlways;            // step > 4: the bound is read at every sample (castRay's checkBound || step > reach)
   Phong8 phong;
+  std::optional<volume::VoxelGradients> voxels;  // no stored gradients: differentiate the voxels (central)
 };
+
+// Phong at the lanes in `lanes` with the stored gradients or the voxels' differences.
+template <bool kCompact>
+__attribute__((target("avx2"))) inline void shadeLanes(const PacketParams& m, const CompositeParams& cp, const Cell8& q,
+                                                       const CompositePacket& k, int lanes, __m256* rgba) {
+  if (!lanes) return;
+  __m256 g[3];
+  if (cp.voxels)
+    voxelGradient8<kCompact>(m, *cp.voxels, q, weights8(m.v->dims, q), k.ray.P, lanes, g);
+  else
+    gradient8(cp.gradients, cp.gradients16, _mm_loadu_ps(&cp.inverseScale.x), q, weights8(m.v->dims, q), k.ray.P, m.hi,
+              lanes, g);
+  phong8(g, k.D, cp.phong, rgba);
+}
 
 template <bool kCompact, bool kShaded>
 __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams& m, const CompositeParams& cp,
@@ -491,15 +618,7 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
     for (int c = 0; c < 4; ++c) rgba[c] = _mm256_add_ps(lo[c], _mm256_mul_ps(f, _mm256_sub_ps(hi[c], lo[c])));
     // Transparent samples add nothing (castRay: continue); a = min(alpha, 1).
     const __m256 adds = _mm256_and_ps(take, _mm256_cmp_ps(rgba[3], zero, _CMP_GT_OQ));
-    if constexpr (kShaded) {
-      const int lanes = _mm256_movemask_ps(adds);
-      if (lanes) {
-        __m256 g[3];
-        gradient8(cp.gradients, cp.gradients16, _mm_loadu_ps(&cp.inverseScale.x), q, weights8(m.v->dims, q), r.P, m.hi,
-                  lanes, g);
-        phong8(g, k.D, cp.phong, rgba);
-      }
-    }
+    if constexpr (kShaded) shadeLanes<kCompact>(m, cp, q, k, _mm256_movemask_ps(adds), rgba);
     __m256 a = _mm256_min_ps(rgba[3], _mm256_set1_ps(1.0f));
     if (cp.corrected) {
       // castRay's correctOpacity: 1 - (1 - a)^step, the power as exp2(step log2(1 - a)); 1 stays 1.
@@ -534,13 +653,15 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
   CompositeParams cp{&sc.tf,
                      sc.tf.transparentBelow(),
                      s.earlyTermination,
-                     shaded ? sc.gradients->data.data() : nullptr,
+                     shaded && sc.gradients ? sc.gradients->data.data() : nullptr,
                      nullptr,
                      glm::vec4(0.5f, 0.5f, 0.5f, 0.0f),
                      opacityExponent(s, *sc.volume, step),
                      opacityExponent(s, *sc.volume, step) != 1.0f,
                      step > static_cast<float>(volume::kBoundSkipVoxels),
-                     {}};
+                     {},
+                     std::nullopt};
+  if (shaded && !sc.gradients) cp.voxels.emplace(*sc.volume, volume::GradientScheme::Central);
   const volume::CompactGradients* g16 = sc.compactGradients;
   if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) {
     cp.gradients16 = g16->twice.data();
@@ -621,8 +742,12 @@ bool packetsUsable(const Scene& sc, const RenderSettings& s) {
 }
 
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
-  const bool phong = s.shading == Shading::Phong && util::hasFma() && sc.gradients &&
-                     sc.gradients->dims == sc.volume->dims && sc.gradients->data.size() == sc.volume->voxelCount();
+  // Stored gradients, or central differences of the voxels (the packets differentiate those alone).
+  const bool stored =
+      sc.gradients && sc.gradients->dims == sc.volume->dims && sc.gradients->data.size() == sc.volume->voxelCount();
+  const bool fromVoxels =
+      !sc.gradients && sc.gradientsFromVoxels && s.gradientScheme == volume::GradientScheme::Central;
+  const bool phong = s.shading == Shading::Phong && util::hasFma() && (stored || fromVoxels);
   // The extensions' terms are left to castRay by the allow-list in packetsUsable (fields::kPacketSafe).
   return packetsUsable(sc, s) && s.mode == Mode::Composite && (s.shading == Shading::None || phong) &&
          sc.tf.entries.size() >= 2 && sc.tf.transparentBelow() > std::numeric_limits<float>::lowest();

@@ -64,17 +64,21 @@ struct Ctx {
   glm::vec3 lightDir;                  // fixed light (direction towards the light) when not at the eye
   glm::vec3 rayDirection{0.0f};        // the ray's world direction (castRay): the view of shading
   const glm::mat3* toWorld = nullptr;  // march-space vectors to world ones (MarchTransform::toWorld)
+  volume::VoxelGradients fromVoxels{v, s.gradientScheme};  // read where Scene::gradientsFromVoxels
 
   float sampleVolume(glm::vec3 p) const {
     return s.interpolation == volume::Interpolation::Linear ? sampleLinearInside(v, p)
                                                             : volume::sample(v, p, s.interpolation);
   }
+  // Gradients to shade with: stored, or differentiated from the voxels (Scene::gradientsFromVoxels).
+  bool shadeable() const { return sc.gradients || sc.gradientsFromVoxels; }
   glm::vec3 gradient(glm::vec3 p) const {
-    return sc.gradients ? volume::sampleGradient(*sc.gradients, p) : glm::vec3(0.0f);
+    if (sc.gradients) return volume::sampleGradient(*sc.gradients, p);
+    return sc.gradientsFromVoxels ? fromVoxels.sample(p) : glm::vec3(0.0f);
   }
   // Lighting of a sample with base colour c at p, seen along direction d.
   glm::vec3 shade(glm::vec3 c, glm::vec3 p, glm::vec3 d) const {
-    if (s.shading == Shading::None || !sc.gradients) return c;
+    if (s.shading == Shading::None || !shadeable()) return c;
     const glm::vec3 g = gradient(p);
     const float len = glm::length(g);
     if (len < 1e-6f) return c * (s.material.x + s.material.y);  // no surface: ambient + diffuse as if facing the light
@@ -87,7 +91,7 @@ struct Ctx {
   // RGBA of the 1D or 2D transfer function at p (value v).
   glm::vec4 classify(float val, glm::vec3 p) const {
     if (s.mode == Mode::Tf2d) {
-      const float g = glm::length(gradient(p));
+      const float g = sc.gradients ? glm::length(volume::sampleGradient(*sc.gradients, p)) : 0.0f;  // stored only
       const bool third = sc.second && !sc.second->empty();
       return sc.tf2d.evaluate(val, g, sc.gradients ? sc.gradients->maxMagnitude : 0.0f,
                               third ? volume::sampleSecondDerivative(*sc.second, p) : 0.0f,
@@ -128,7 +132,7 @@ struct Tracer {
     r.weight = weight;
     r.skippedBefore = pendingSkip;
     pendingSkip = false;
-    if (c.sc.gradients) {
+    if (c.shadeable()) {
       const glm::vec3 g = c.gradient(p);
       r.gradient = glm::length(g);
       r.terms = shadingTerms(c, g);
@@ -523,7 +527,7 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
   const volume::Volume* bound = plan.boundJump && s.mode == Mode::Composite ? sc.skipBound : nullptr;
   const bool skip = plan.brickSkip && s.mode == Mode::Composite;
   const int jump = volume::boundJumpSamples(step);
-  const CompositeTerms k{s.shading != Shading::None && sc.gradients != nullptr, c.occluded(),
+  const CompositeTerms k{s.shading != Shading::None && c.shadeable(), c.occluded(),
                          (s.boundaryK > 0.0f || s.silhouetteK > 0.0f) && sc.gradients,
                          sc.gradients ? sc.gradients->maxMagnitude : 0.0f,
                          1.0f / std::max(1e-6f, glm::length(*c.toWorld * c.hi))};

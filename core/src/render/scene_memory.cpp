@@ -4,11 +4,19 @@
 
 #include "vislab/render/march_plan.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/render/settings_fields.h"
 
 namespace vislab::render {
 
+bool shadesFromVoxels(const RenderSettings& s, bool gpu) {
+  return !gpu && s.mode == Mode::Composite && s.shading == Shading::Phong &&
+         s.gradientScheme == volume::GradientScheme::Central && s.aoStrength <= 0.0f && packetsAllowSettings(s) &&
+         s.interpolation == volume::Interpolation::Linear && s.emptySpaceSkipping;
+}
+
 SceneNeeds sceneNeeds(const RenderSettings& s, bool gpu, bool secondAxis) {
   SceneNeeds n;
+  n.gradientsFromVoxels = shadesFromVoxels(s, gpu);
   n.gradientsSampled =
       s.shading != Shading::None || s.mode == Mode::Tf2d || gpu || s.boundaryK > 0 || s.silhouetteK > 0;
   n.occlusionOpacity = s.aoStrength > 0.0f;
@@ -24,6 +32,11 @@ SceneNeeds allSceneNeeds() {
   SceneNeeds n;
   n.gradients = n.gradientsSampled = n.secondDerivative = n.skipBound = n.compact = n.compactGradients = true;
   n.histograms = true;
+  return n;
+}
+
+SceneNeeds withoutStoredGradients(SceneNeeds n) {
+  if (n.gradientsFromVoxels) n.gradients = n.gradientsSampled = n.compactGradients = false;
   return n;
 }
 

@@ -45,6 +45,10 @@ struct Scene {
   const volume::Volume* skipBound = nullptr;       // optional: volume::skipBound, finer skipping (MIP, composite)
   const volume::CompactVolume* compact = nullptr;  // optional: volume and skipBound in 16 bits (faster packets)
   const volume::CompactGradients* compactGradients = nullptr;  // optional: gradients in 16 bits (faster Phong packets)
+  // Without `gradients`, shading differentiates the voxels where it samples (volume::VoxelGradients, in the
+  // settings' scheme): the same normals with no gradient volume. For what reads gradients only to shade them
+  // (render::SceneNeeds::gradientsFromVoxels); the 2D TF, the illustration terms and AO need the stored ones.
+  bool gradientsFromVoxels = false;
 };
 
 // Renders the scene into a w x h image with the CPU ray caster, tile-parallel (TBB). Returns false

@@ -15,6 +15,10 @@ namespace vislab::render {
 struct SceneNeeds {
   bool gradients = false;         // volume::GradientVolume: shading, the 2D TF, illustration, AO, the GPU
   bool gradientsSampled = false;  // the render reads them (Scene::gradients), not only the occlusion grid
+  // The gradients may be left out (withoutStoredGradients): the render only shades with them, in the CPU Phong
+  // packets, which can differentiate the voxels where they sample instead (Scene::gradientsFromVoxels). Stored
+  // ones make a frame 10-20% faster; differentiating saves their 12 bytes per voxel and the time to compute them.
+  bool gradientsFromVoxels = false;
   bool secondDerivative = false;  // volume::SecondDerivativeVolume: the 2D TF's third axis
   bool skipBound = false;         // volume::skipBound: MIP and compositing skip ahead by it
   bool compact = false;           // volume::CompactVolume: voxels and bound in 16 bits (CPU packets), where exact
@@ -23,6 +27,10 @@ struct SceneNeeds {
   bool histograms = false;        // the Raycaster panel's 1D and 2D histograms
 };
 
+// Whether a render of s can shade from the voxels instead of a gradient volume: Phong compositing in the CPU
+// packets (trilinear, skipping, no term the packets leave to castRay) with central differences, and nothing else
+// that reads gradients.
+bool shadesFromVoxels(const RenderSettings& s, bool gpu);
 // What a render of s builds: gradients where shading, the 2D TF, illustration, ambient occlusion or the GPU read
 // them; the second derivative where the 2D TF uses its third axis; the skip bound for MIP and compositing; the
 // compact copies (optional speed-ups, built only where exact and where they fit) on the CPU.
@@ -67,6 +75,8 @@ std::vector<MemoryItem> sceneMemory(Bytes&& bytes) {
 std::vector<MemoryItem> memoryEstimate(glm::ivec3 dims, const SceneNeeds& n);
 // n without the compact copies: what must fit before a volume is read (the copies are added where they fit).
 SceneNeeds withoutCompactCopies(SceneNeeds n);
+// n without a gradient volume and its copy where n.gradientsFromVoxels allows it; n itself otherwise.
+SceneNeeds withoutStoredGradients(SceneNeeds n);
 uint64_t totalBytes(const std::vector<MemoryItem>& items);
 // The bytes of n's helpers alone (memoryEstimate without the voxels).
 uint64_t helperBytes(glm::ivec3 dims, const SceneNeeds& n);
