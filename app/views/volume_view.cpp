@@ -288,11 +288,14 @@ void VolumeView::updatePreview(const RaycasterSettings& rs) {
     const volume::GradientScheme scheme = rs.render.gradientScheme;
     const auto& have = scene_->preview->gradients;
     const size_t key = sceneSerial_ * 8u + static_cast<size_t>(scheme) + 1;
-    if (!render::sceneNeeds(rs.render, false, false).gradients || (have && have->scheme == scheme) ||
-        previewDeriveFor_ == key)
-      return;
+    const render::SceneNeeds needs = render::sceneNeeds(rs.render, false, false);
+    if (!needs.gradients || (have && have->scheme == scheme) || previewDeriveFor_ == key) return;
     previewDeriveFor_ = key;
     const uint64_t held = render::totalBytes(memoryInUse());
+    // Phong drags can differentiate the preview's voxels: gradients only where they fit, and no note otherwise.
+    if (needs.gradientsFromVoxels &&
+        gradientSetBytes(scene_->preview->volume.dims, false, false) > util::availableBeside(held))
+      return;
     previewDeriving_.start([pv = std::shared_ptr<const VolumeScene>(scene_->preview), scheme,
                             held](io::LoadProgress& p) { return buildGradientSet(pv, scheme, false, held, p); });
   }
@@ -303,7 +306,8 @@ std::shared_ptr<const VolumeScene> VolumeView::usablePreview(const RaycasterSett
   const auto& p = scene_->preview;
   const render::RenderSettings& g = rs.render;
   if (!p || !previewApplies(rs)) return nullptr;
-  if (render::sceneNeeds(g, false, false).gradients && (!p->gradients || p->gradients->scheme != g.gradientScheme))
+  const render::SceneNeeds needs = render::sceneNeeds(g, false, false);
+  if (needs.gradients && !needs.gradientsFromVoxels && (!p->gradients || p->gradients->scheme != g.gradientScheme))
     return nullptr;
   return p;
 }
@@ -323,6 +327,17 @@ void VolumeView::yieldCompactCopy(bool second) {
   }
   scene_->compact.reset();
   scene_->volume.warnings.push_back("the 16-bit copies made room for the gradients: slower CPU renders");
+}
+
+// Whether a gradient set fits beside what the view holds. Where Phong can differentiate the voxels instead, one
+// that does not is no error: the view notes it once and shades from the voxels (slower frames, no gradient volume).
+bool VolumeView::gradientSetFits(bool second) {
+  const uint64_t need = gradientSetBytes(scene_->volume.dims, false, second);
+  if (need <= util::availableBeside(render::totalBytes(memoryInUse()))) return true;
+  failedDeriveKey_ = deriveKey_;
+  scene_->volume.warnings.push_back("no room for gradients (" + util::formatBytes(need) +
+                                    "): Phong differentiates the voxels where it samples, slower frames");
+  return false;
 }
 
 void VolumeView::updateGradients(const RaycasterSettings& rs) {
@@ -355,7 +370,8 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
     key = key * 1000003u ^ static_cast<size_t>(x + 1);
   if (key == failedDeriveKey_) return;
   deriveKey_ = key;
-  yieldCompactCopy(second);
+  if (needs.gradientsFromVoxels && !gradientSetFits(second)) return;
+  if (!needs.gradientsFromVoxels) yieldCompactCopy(second);
   const uint64_t held = render::totalBytes(memoryInUse());  // an old set stays until the new one is done
   deriving_.start([sc = std::shared_ptr<const VolumeScene>(scene_), scheme, second, held](io::LoadProgress& p) {
     p.step = "gradients";
@@ -509,7 +525,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   const tf::TransferFunction2D tf2{rs.tf2dWidgets};
   const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
   auto occlusion = s.aoStrength > 0.0f ? occlusion_ : nullptr;
-  auto grads = sc->gradients;  // null until built: the render is unshaded meanwhile
+  auto grads = sc->gradients;  // null until built: unshaded meanwhile, or Phong from the voxels' differences
   auto compact = sc->compact;
   job_ = std::make_unique<Job>();
   job_->key = key;
@@ -527,6 +543,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
                    render::Scene scene;
                    scene.volume = &sc->volume;
                    scene.gradients = grads ? &grads->gradients : nullptr;
+                   scene.gradientsFromVoxels = !grads && render::shadesFromVoxels(s, false);
                    scene.second = grads ? grads->secondOrNull() : nullptr;
                    scene.occlusion = occlusion.get();
                    scene.tf = tf::makeTable(tfn, lo, hi);
@@ -709,6 +726,7 @@ bool VolumeView::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h,
   render::Scene scene;
   scene.volume = &sc.volume;
   scene.gradients = sc.gradients ? &sc.gradients->gradients : nullptr;
+  scene.gradientsFromVoxels = !scene.gradients && render::shadesFromVoxels(rs.render, false);  // as the render
   scene.second = sc.gradients ? sc.gradients->secondOrNull() : nullptr;
   scene.occlusion = rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr;
   scene.tf = tf::makeTable(transferFunction(rs, sc.volume), sc.volume.minValue, sc.volume.maxValue);

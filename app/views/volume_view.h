@@ -165,6 +165,7 @@ class VolumeView : public LabView {
   // Collects a finished gradient set, or starts one where the settings need gradients the scene lacks.
   void updateGradients(const RaycasterSettings& rs);
   void yieldCompactCopy(bool second);
+  bool gradientSetFits(bool second);
   void dropOcclusionJob();  // cancels a running occlusion computation and waits for it
   std::string root_;
   gl::ShaderWatcher* watcher_ = nullptr;

@@ -497,17 +497,64 @@ TEST_CASE("volume view: the 16-bit copy makes room for gradients that would not 
     REQUIRE(view.scene() != nullptr);
     REQUIRE(view.scene()->compact != nullptr);
     CHECK(vislab::render::totalBytes(view.memoryInUse()) == 2364420u);
+    // Phong differentiates the voxels where they do not fit: the copy stays, no gradients, a note, a picture.
     vislab::app::RaycasterSettings rs;
     rs.render.mode = vislab::render::Mode::Composite;
     rs.render.shading = vislab::render::Shading::Phong;
     view.update(rs, vislab::app::ViewInput{}, 32, 32);
     INFO(view.loadStatus().error);
+    CHECK(view.scene()->compact != nullptr);
+    CHECK(view.scene()->gradients == nullptr);
+    CHECK(view.loadStatus().error.empty());
+    REQUIRE(!view.scene()->volume.warnings.empty());
+    CHECK(view.scene()->volume.warnings.back().find("Phong differentiates the voxels") != std::string::npos);
+    CHECK(view.lastRenderMs() > 0.0f);
+    // Gooch reads stored gradients alone: the copy goes to make room for them.
+    rs.render.shading = vislab::render::Shading::Gooch;
+    view.update(rs, vislab::app::ViewInput{}, 32, 32);
     CHECK(view.scene()->compact == nullptr);
     REQUIRE(view.scene()->gradients != nullptr);
     CHECK(view.loadStatus().error.empty());
     CHECK(view.scene()->volume.warnings.back().find("made room for the gradients") != std::string::npos);
   }
   ::unsetenv("VISLAB_MEMORY_LIMIT");
+}
+
+TEST_CASE("volume view: Phong shades from the voxels until the gradients are built, with the same picture") {
+  using vislab::app::VolumeView;
+  REQUIRE(context().w != nullptr);
+  vislab::app::RaycasterSettings rs;
+  rs.render.mode = vislab::render::Mode::Composite;
+  rs.render.shading = vislab::render::Shading::Phong;
+  std::vector<uint8_t> pictures[2];
+  for (const char* limit : {"4.4M", ""}) {  // no room for gradients (the voxels differentiated), then room
+    ::setenv("VISLAB_MEMORY_LIMIT", limit, 1);
+    VolumeView view(VISLAB_SOURCE_DIR, nullptr);
+    view.setBlocking(true);
+    view.requestLoad("builtin:ct-phantom:64");
+    view.poll();
+    REQUIRE(view.scene() != nullptr);
+    view.update(rs, vislab::app::ViewInput{}, 48, 40);
+    CHECK((view.scene()->gradients != nullptr) == (*limit == 0));
+    REQUIRE(view.texture() != 0);
+    glBindTexture(GL_TEXTURE_2D, view.texture());
+    GLint w = 0, h = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h);
+    REQUIRE(w * h == 48 * 40);
+    auto& px = pictures[*limit == 0];
+    px.resize(static_cast<size_t>(w) * h * 4);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  }
+  ::unsetenv("VISLAB_MEMORY_LIMIT");
+  REQUIRE(pictures[0].size() == 48u * 40 * 4);
+  int lit = 0, differ = 0;
+  for (size_t i = 0; i < pictures[0].size(); ++i) {
+    lit += i % 4 == 0 && pictures[1][i] > 8;
+    differ += std::abs(pictures[0][i] - pictures[1][i]) > 1;
+  }
+  CHECK(lit > 200);  // the phantom shows
+  CHECK(differ == 0);
 }
 
 TEST_CASE("volume view: a large volume's half-resolution preview is marched while a drag cannot keep up") {
