@@ -115,16 +115,12 @@ void addDerived(const render::RenderSettings& s, const render::SceneNeeds& needs
   sc.occlusion = &d.occlusion;
 }
 
-// The 16-bit copies of the CPU packets (optional speed-ups): built where exact and where they fit beside the rest.
-// Building the 16-bit gradients of a 512^3 CT takes about 1.2 s and saves about 17 ms a Phong frame: a single picture
-// of a volume above this size goes without them; --repeat (or a smaller volume) has them.
-constexpr size_t kOneFrameCompactGradients = size_t{1} << 24;
-
-void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_t available, int repeat, SceneData& d,
+// The 16-bit copies of the CPU packets (optional speed-ups): built where exact and where they fit beside the rest. A
+// single Phong picture has no gradients to copy (shadingNeeds: it differentiates the voxels).
+void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_t available, SceneData& d,
                       ProgressLine& line) {
   render::Scene& sc = d.scene;
-  if (d.gradients.empty() || (repeat == 0 && d.volume.voxelCount() > kOneFrameCompactGradients))
-    needs.compactGradients = false;
+  if (d.gradients.empty()) needs.compactGradients = false;
   if (!needs.compact) return;
   if (render::totalBytes(render::memoryEstimate(d.volume.dims, needs)) > available) {
     std::fprintf(stderr, "note: %s: the 16-bit copies are left out (they would not fit in %s): slower rendering\n",
@@ -188,7 +184,7 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
   }
   if (rs.gpu || d.bound.empty()) return;
   sc.skipBound = &d.bound;
-  addCompactCopies(rs.volume, needs, progress.available, o.repeat, d, line);
+  addCompactCopies(rs.volume, needs, progress.available, d, line);
 }
 
 // --trace-pixel X,Y --trace-out F: the pixel, checked against the image and the file's extension.
