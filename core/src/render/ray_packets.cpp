@@ -400,6 +400,21 @@ __attribute__((target("avx2"))) inline __m256 laneMask(int lanes) {
   return _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(lanes), bit), bit));
 }
 
+// The difference along an axis of stride `stride` at the x pair (x0, x0 + 1) of row b, interpolated by f along it
+// and by fx across: 1/2 [(1 - f) (v(+1) - v(-1)) + f (v(+2) - v(0))], not yet halved; near and far: the pairs at
+// offsets 0 and +1 along the axis (gathered already), the pairs at -1 and +2 gathered here.
+template <bool kCompact>
+__attribute__((target("avx2"))) inline __m256 alongAxis8(const PacketParams& m, __m256i b, __m256i stride,
+                                                         const __m256* near, const __m256* far, __m256 f, __m256 fx,
+                                                         __m256 mask) {
+  __m256 lo[2], hi[2];
+  pairAt<kCompact>(m, _mm256_sub_epi32(b, stride), mask, lo[0], lo[1]);
+  pairAt<kCompact>(m, _mm256_add_epi32(b, _mm256_add_epi32(stride, stride)), mask, hi[0], hi[1]);
+  __m256 c[2];
+  for (int i = 0; i < 2; ++i) c[i] = lerp8(_mm256_sub_ps(far[i], lo[i]), _mm256_sub_ps(hi[i], near[i]), f);
+  return lerp8(c[0], c[1], fx);
+}
+
 // Central differences of the voxels interpolated over interior cells, lane by lane (index units, not yet halved):
 // along x, 1/2 [(1 - fx) (v(x0 + 1) - v(x0 - 1)) + fx (v(x0 + 2) - v(x0))] on the cell's four x rows, then
 // bilinear in y and z; the same along y and z from the rows at y0 - 1, y0 + 2 and z0 - 1, z0 + 2. This is the
@@ -420,29 +435,15 @@ __attribute__((target("avx2"))) inline void innerDifferences8(const PacketParams
       gx[k][j] = lerp8(_mm256_sub_ps(core[k][j][1], a0), _mm256_sub_ps(a3, core[k][j][0]), w.fx);
     }
   g[0] = lerp8(lerp8(gx[0][0], gx[0][1], w.fy), lerp8(gx[1][0], gx[1][1], w.fy), w.fz);
-  __m256 gy[2], gz[2];
-  for (int k = 0; k < 2; ++k) {  // y: the rows y0 - 1 and y0 + 2 of each z level
-    const __m256i b = _mm256_add_epi32(q.base, k ? sz : _mm256_setzero_si256());
-    __m256 lo[2], hi[2];
-    pairAt<kCompact>(m, _mm256_sub_epi32(b, sy), mask, lo[0], lo[1]);
-    pairAt<kCompact>(m, _mm256_add_epi32(b, _mm256_add_epi32(sy, sy)), mask, hi[0], hi[1]);
-    __m256 c[2];
-    for (int i = 0; i < 2; ++i)
-      c[i] = lerp8(_mm256_sub_ps(core[k][1][i], lo[i]), _mm256_sub_ps(hi[i], core[k][0][i]), w.fy);
-    gy[k] = lerp8(c[0], c[1], w.fx);
-  }
-  g[1] = lerp8(gy[0], gy[1], w.fz);
-  for (int j = 0; j < 2; ++j) {  // z: the slices z0 - 1 and z0 + 2 of each y row
-    const __m256i b = _mm256_add_epi32(q.base, j ? sy : _mm256_setzero_si256());
-    __m256 lo[2], hi[2];
-    pairAt<kCompact>(m, _mm256_sub_epi32(b, sz), mask, lo[0], lo[1]);
-    pairAt<kCompact>(m, _mm256_add_epi32(b, _mm256_add_epi32(sz, sz)), mask, hi[0], hi[1]);
-    __m256 c[2];
-    for (int i = 0; i < 2; ++i)
-      c[i] = lerp8(_mm256_sub_ps(core[1][j][i], lo[i]), _mm256_sub_ps(hi[i], core[0][j][i]), w.fz);
-    gz[j] = lerp8(c[0], c[1], w.fx);
-  }
-  g[2] = lerp8(gz[0], gz[1], w.fy);
+  // y: the rows y0 - 1 and y0 + 2 of each z level; z: the slices z0 - 1 and z0 + 2 of each y row.
+  const __m256 gy0 = alongAxis8<kCompact>(m, q.base, sy, core[0][0], core[0][1], w.fy, w.fx, mask);
+  const __m256 gy1 =
+      alongAxis8<kCompact>(m, _mm256_add_epi32(q.base, sz), sy, core[1][0], core[1][1], w.fy, w.fx, mask);
+  g[1] = lerp8(gy0, gy1, w.fz);
+  const __m256 gz0 = alongAxis8<kCompact>(m, q.base, sz, core[0][0], core[1][0], w.fz, w.fx, mask);
+  const __m256 gz1 =
+      alongAxis8<kCompact>(m, _mm256_add_epi32(q.base, sy), sz, core[0][1], core[1][1], w.fz, w.fx, mask);
+  g[2] = lerp8(gz0, gz1, w.fy);
 }
 
 // castRay's gradient from the voxels (volume::VoxelGradients::sample) at the lanes in `lanes`, as x, y, z vectors
