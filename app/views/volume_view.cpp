@@ -137,10 +137,10 @@ std::shared_ptr<const GradientSet> buildGradientSet(std::shared_ptr<const Volume
   return g;
 }
 
-// The half-resolution preview of `full` and its helpers (on a job's thread), without gradients (built for it when
-// the settings shade: VolumeView::updatePreview): refused when it would not fit beside what `full` holds.
+// The drag preview of `full` and its helpers (on a job's thread), without gradients (built for it when the settings
+// shade: VolumeView::updatePreview): refused when it would not fit beside what `full` holds.
 std::shared_ptr<VolumeScene> buildPreview(std::shared_ptr<const VolumeScene> full, uint64_t held, io::LoadProgress& p) {
-  const glm::ivec3 hd = (full->volume.dims + 1) / 2;
+  const glm::ivec3 hd = VolumeView::previewDims(full->volume.dims);
   render::SceneNeeds n = sceneBaseNeeds();
   n.histograms = false;
   const uint64_t available = util::availableBeside(held);
@@ -148,7 +148,11 @@ std::shared_ptr<VolumeScene> buildPreview(std::shared_ptr<const VolumeScene> ful
   auto s = std::make_shared<VolumeScene>();
   s->path = full->path;
   runSteps(full->path, p,
-           {{"preview", [&] { s->volume = volume::halfResolution(full->volume); }},
+           {{"preview",
+             [&] {
+               s->volume = volume::halfResolution(full->volume);
+               while (s->volume.dims != hd) s->volume = volume::halfResolution(s->volume);
+             }},
             {"preview bricks", [&] { s->bricks = render::buildBricks(s->volume); }},
             {"preview skip bound", [&] { s->skipBound = volume::skipBound(s->volume); }},
             {"preview 16-bit copy", [&] {
@@ -559,6 +563,12 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
                    *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
                    return img;
                  });
+}
+
+glm::ivec3 VolumeView::previewDims(glm::ivec3 d) {
+  do d = (d + 1) / 2;
+  while (static_cast<size_t>(d.x) * d.y * d.z > kPreviewLargest);
+  return d;
 }
 
 float VolumeView::dragScale(float current, float interactive, float msPerPixel, int w, int h, float budgetMs) {

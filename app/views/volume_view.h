@@ -46,12 +46,15 @@ struct VolumeScene {
   // Volume and skipBound in 16 bits where exact (faster CPU packets); dropped where the gradients need the room.
   std::shared_ptr<const volume::CompactVolume> compact;
   std::shared_ptr<const GradientSet> gradients;  // null until needed (main thread only; renders hold a copy)
-  // The half-resolution preview marched while a drag cannot keep up (volume::halfResolution, with its own helpers;
-  // its gradients, in the settings' scheme, once they shade), for volumes of at least kPreviewVoxels where it fits;
-  // null until built.
+  // The preview marched while a drag cannot keep up: half resolution (volume::halfResolution), halved again while
+  // above kPreviewLargest voxels, with its own helpers (its gradients, in the settings' scheme, once they shade),
+  // for volumes of at least kPreviewVoxels where it fits; null until built.
   std::shared_ptr<VolumeScene> preview;
 };
 constexpr size_t kPreviewVoxels = size_t{1} << 23;  // 8.4 million voxels: about 200^3
+// A drag's rays are sparse: through a 512^3 preview each sample waits on memory (18-20 images a second at 1024^3),
+// so a preview stays at most 256^3.
+constexpr size_t kPreviewLargest = size_t{1} << 24;
 
 // Status of the ambient-occlusion grid (computed in the background when the TF or its parameters change).
 struct OcclusionStatus {
@@ -107,6 +110,9 @@ class VolumeView : public LabView {
   // the new one is within -5% and +15% of it, so holding the mouse still does not start render after render.
   // No budget or no cost yet: `interactive`.
   static float dragScale(float current, float interactive, float msPerPixel, int w, int h, float budgetMs);
+  // The drag preview's dims for a volume of dims d: halved (rounding up), and halved again while above
+  // kPreviewLargest voxels.
+  static glm::ivec3 previewDims(glm::ivec3 d);
   // Renders collected while dragging (for VISLAB_FRAME_STATS): their render times and the time since the
   // previous one collected in the same drag (0 for a drag's first).
   struct DragRender {

@@ -557,6 +557,15 @@ TEST_CASE("volume view: Phong shades from the voxels until the gradients are bui
   CHECK(differ == 0);
 }
 
+TEST_CASE("volume view: the drag preview's size, by hand") {
+  using vislab::app::VolumeView;
+  CHECK(VolumeView::previewDims({256, 256, 192}) == glm::ivec3(128, 128, 96));      // halved once
+  CHECK(VolumeView::previewDims({512, 512, 512}) == glm::ivec3(256, 256, 256));     // 2^24 voxels: kept
+  CHECK(VolumeView::previewDims({1024, 1024, 1024}) == glm::ivec3(256, 256, 256));  // 512^3 is halved again
+  // 513 x 512 x 500 is 131 million voxels: halved again (rounding up) to 257 x 256 x 250, 16.4 million.
+  CHECK(VolumeView::previewDims({1025, 1024, 1000}) == glm::ivec3(257, 256, 250));
+}
+
 TEST_CASE("volume view: a large volume's half-resolution preview is marched while a drag cannot keep up") {
   using vislab::app::VolumeView;
   REQUIRE(context().w != nullptr);
