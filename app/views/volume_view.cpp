@@ -161,6 +161,15 @@ std::shared_ptr<VolumeScene> buildPreview(std::shared_ptr<const VolumeScene> ful
   return s;
 }
 
+// A CPU render's volume and gradients: the set where one is built, else, for Phong, the voxels' differences.
+void setVolumeAndGradients(render::Scene& scene, const VolumeScene& sc, const GradientSet* g,
+                           const render::RenderSettings& s) {
+  scene.volume = &sc.volume;
+  scene.gradients = g ? &g->gradients : nullptr;
+  scene.gradientsFromVoxels = !g && render::shadesFromVoxels(s, false);
+  scene.second = g ? g->secondOrNull() : nullptr;
+}
+
 // The preview can stand in for the volume under these settings: the CPU, no 2D TF, no occlusion grid.
 bool previewApplies(const RaycasterSettings& rs) {
   return !rs.gpu && rs.render.mode != render::Mode::Tf2d && rs.render.aoStrength <= 0.0f;
@@ -545,10 +554,7 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
                   renderMs]() -> std::shared_ptr<render::Image> {
                    const auto t0 = std::chrono::steady_clock::now();
                    render::Scene scene;
-                   scene.volume = &sc->volume;
-                   scene.gradients = grads ? &grads->gradients : nullptr;
-                   scene.gradientsFromVoxels = !grads && render::shadesFromVoxels(s, false);
-                   scene.second = grads ? grads->secondOrNull() : nullptr;
+                   setVolumeAndGradients(scene, *sc, grads.get(), s);
                    scene.occlusion = occlusion.get();
                    scene.tf = tf::makeTable(tfn, lo, hi);
                    scene.tf2d = tf2;
@@ -734,10 +740,7 @@ bool VolumeView::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h,
   if (!scene_ || w <= 0 || h <= 0) return false;
   const VolumeScene& sc = *scene_;
   render::Scene scene;
-  scene.volume = &sc.volume;
-  scene.gradients = sc.gradients ? &sc.gradients->gradients : nullptr;
-  scene.gradientsFromVoxels = !scene.gradients && render::shadesFromVoxels(rs.render, false);  // as the render
-  scene.second = sc.gradients ? sc.gradients->secondOrNull() : nullptr;
+  setVolumeAndGradients(scene, sc, sc.gradients.get(), rs.render);  // as the render
   scene.occlusion = rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr;
   scene.tf = tf::makeTable(transferFunction(rs, sc.volume), sc.volume.minValue, sc.volume.maxValue);
   scene.tf2d = tf::TransferFunction2D{rs.tf2dWidgets};

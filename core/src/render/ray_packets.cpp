@@ -662,7 +662,7 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
                      step > static_cast<float>(volume::kBoundSkipVoxels),
                      {},
                      std::nullopt};
-  if (shaded && !sc.gradients) cp.voxels.emplace(*sc.volume, volume::GradientScheme::Central);
+  if (shaded && !sc.gradients) cp.voxels.emplace(*sc.volume, s.gradientScheme);  // central: compositePacketApplies
   const volume::CompactGradients* g16 = sc.compactGradients;
   if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) {
     cp.gradients16 = g16->twice.data();
@@ -737,8 +737,7 @@ __attribute__((target("avx2"))) void powApprox8Avx2(const float* x, float alpha,
 
 // What both packet kinds need: the bound jump with trilinear samples, an AVX2 processor, and 32-bit indices.
 bool packetsUsable(const Scene& sc, const RenderSettings& s) {
-  return util::hasAvx2() && packetsAllowSettings(s) && s.interpolation == volume::Interpolation::Linear &&
-         s.emptySpaceSkipping && sc.volume && !sc.volume->empty() && sc.skipBound &&
+  return util::hasAvx2() && packetsTakeSettings(s) && sc.volume && !sc.volume->empty() && sc.skipBound &&
          sc.skipBound->dims == sc.volume->dims && sc.volume->voxelCount() < (size_t{1} << 31);
 }
 
@@ -799,5 +798,9 @@ void powApprox8(const float* x, float alpha, float* out) {
   for (int i = 0; i < 8; ++i) out[i] = std::pow(x[i], alpha);
 }
 #endif
+
+bool packetsTakeSettings(const RenderSettings& s) {
+  return packetsAllowSettings(s) && s.interpolation == volume::Interpolation::Linear && s.emptySpaceSkipping;
+}
 
 }  // namespace vislab::render::detail

@@ -9,6 +9,10 @@ namespace vislab::render::detail {
 // Rays per call of the cast functions: packets of eight, marched together.
 constexpr int kPacketRays = 16;
 
+// The settings any packet render needs, whatever the scene and processor: trilinear samples, skipping, and every
+// row the packets do not implement at its default (packetsAllowSettings).
+bool packetsTakeSettings(const RenderSettings& s);
+
 // True when castMipPackets can render these settings: MIP, trilinear, skipping with a bound volume
 // (Scene::skipBound), a processor with AVX2, and fewer than 2^31 voxels (32-bit gather indices).
 bool mipPacketApplies(const Scene& sc, const RenderSettings& s);

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace vislab::render {
 
@@ -64,17 +65,20 @@ struct Ctx {
   glm::vec3 lightDir;                  // fixed light (direction towards the light) when not at the eye
   glm::vec3 rayDirection{0.0f};        // the ray's world direction (castRay): the view of shading
   const glm::mat3* toWorld = nullptr;  // march-space vectors to world ones (MarchTransform::toWorld)
-  volume::VoxelGradients fromVoxels{v, s.gradientScheme};  // read where Scene::gradientsFromVoxels
+  // Scene::gradientsFromVoxels without stored gradients: the voxels' differences (made only then, once a ray).
+  std::optional<volume::VoxelGradients> fromVoxels =
+      sc.gradientsFromVoxels && !sc.gradients ? std::make_optional<volume::VoxelGradients>(v, s.gradientScheme)
+                                              : std::nullopt;
 
   float sampleVolume(glm::vec3 p) const {
     return s.interpolation == volume::Interpolation::Linear ? sampleLinearInside(v, p)
                                                             : volume::sample(v, p, s.interpolation);
   }
   // Gradients to shade with: stored, or differentiated from the voxels (Scene::gradientsFromVoxels).
-  bool shadeable() const { return sc.gradients || sc.gradientsFromVoxels; }
+  bool shadeable() const { return sc.gradients || fromVoxels; }
   glm::vec3 gradient(glm::vec3 p) const {
     if (sc.gradients) return volume::sampleGradient(*sc.gradients, p);
-    return sc.gradientsFromVoxels ? fromVoxels.sample(p) : glm::vec3(0.0f);
+    return fromVoxels ? fromVoxels->sample(p) : glm::vec3(0.0f);
   }
   // Lighting of a sample with base colour c at p, seen along direction d.
   glm::vec3 shade(glm::vec3 c, glm::vec3 p, glm::vec3 d) const {

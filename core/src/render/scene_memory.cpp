@@ -1,17 +1,17 @@
 #include "vislab/render/scene_memory.h"
 
+#include "ray_packets.h"
+
 #include <numeric>
 
 #include "vislab/render/march_plan.h"
 #include "vislab/render/raycaster.h"
-#include "vislab/render/settings_fields.h"
 
 namespace vislab::render {
 
 bool shadesFromVoxels(const RenderSettings& s, bool gpu) {
   return !gpu && s.mode == Mode::Composite && s.shading == Shading::Phong &&
-         s.gradientScheme == volume::GradientScheme::Central && s.aoStrength <= 0.0f && packetsAllowSettings(s) &&
-         s.interpolation == volume::Interpolation::Linear && s.emptySpaceSkipping;
+         s.gradientScheme == volume::GradientScheme::Central && detail::packetsTakeSettings(s);
 }
 
 SceneNeeds sceneNeeds(const RenderSettings& s, bool gpu, bool secondAxis) {
