@@ -29,7 +29,7 @@
 #include "vislab/render/view_annotations.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"
-#include "vislab/volume/dilated_max.h"
+#include "vislab/volume/bound_grid.h"
 
 namespace vislab::cli {
 
@@ -81,7 +81,7 @@ struct SceneData {
   volume::SecondDerivativeVolume second;
   render::OcclusionVolume occlusion;
   render::BrickGrid bricks;
-  volume::Volume bound;
+  volume::BoundGrid bound;
   volume::CompactVolume compact;
   volume::CompactGradients compactGradients;
   render::Scene scene;
@@ -122,13 +122,13 @@ void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_
   render::Scene& sc = d.scene;
   if (d.gradients.empty()) needs.compactGradients = false;
   if (!needs.compact) return;
-  if (render::totalBytes(render::memoryEstimate(d.volume.dims, needs)) > available) {
+  if (render::totalBytes(render::memoryEstimate(d.volume.dims, needs, d.volume.bytesPerVoxel())) > available) {
     std::fprintf(stderr, "note: %s: the 16-bit copies are left out (they would not fit in %s): slower rendering\n",
                  path.c_str(), util::formatBytes(available).c_str());
     return;
   }
   line.step("16-bit copies");
-  d.compact = volume::compactVolume(d.volume, d.bound);
+  d.compact = volume::compactVolume(d.volume);
   if (!d.compact.empty()) sc.compact = &d.compact;
   if (needs.compactGradients) d.compactGradients = volume::compactGradients(d.gradients, d.volume.geometry);
   if (!d.compactGradients.empty()) sc.compactGradients = &d.compactGradients;
@@ -137,10 +137,11 @@ void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_
 // Stored gradients or the voxels differentiated where the Phong packets sample (render::withoutStoredGradients):
 // a single picture differentiates (computing a gradient volume takes longer than the 10-20% of one frame it saves),
 // --repeat stores them where they fit.
-render::SceneNeeds shadingNeeds(const std::string& path, glm::ivec3 dims, const render::SceneNeeds& full,
+render::SceneNeeds shadingNeeds(const std::string& path, const volume::Volume& v, const render::SceneNeeds& full,
                                 const render::SceneNeeds& least, int repeat, uint64_t available) {
   if (!full.gradientsFromVoxels || repeat == 0) return least;
-  if (render::totalBytes(render::memoryEstimate(dims, render::withoutCompactCopies(full))) <= available) return full;
+  const auto estimate = render::memoryEstimate(v.dims, render::withoutCompactCopies(full), v.bytesPerVoxel());
+  if (render::totalBytes(estimate) <= available) return full;
   std::fprintf(stderr,
                "note: %s: no gradient volume (it would not fit in %s): the voxels are differentiated where "
                "they are sampled, slower frames\n",
@@ -160,13 +161,13 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
   const render::SceneNeeds full = render::sceneNeeds(s, rs.gpu, third);
   const render::SceneNeeds least = render::withoutStoredGradients(full);
   progress.available = util::availableMemory();
-  progress.helperBytes = [&](glm::ivec3 dims) {
-    return render::helperBytes(dims, render::withoutCompactCopies(least));
+  progress.helperBytes = [&](glm::ivec3 dims, size_t bytesPerVoxel) {
+    return render::helperBytes(dims, render::withoutCompactCopies(least), bytesPerVoxel);
   };
   d.volume = readVolumeWith(rs.volume, o.read, &progress);
   const auto& v = d.volume;
   if (v.empty()) throw Error(rs.volume, "the volume is empty");
-  const render::SceneNeeds needs = shadingNeeds(rs.volume, v.dims, full, least, o.repeat, progress.available);
+  const render::SceneNeeds needs = shadingNeeds(rs.volume, v, full, least, o.repeat, progress.available);
   if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
   const tf::TransferFunction1D tf1 = !o.tf.empty()          ? tf::readTfFile(o.tf)
                                      : !rs.tfPoints.empty() ? tf::TransferFunction1D(rs.tfPoints)
@@ -178,11 +179,9 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
   d.bricks = render::buildBricks(v);
   render::classifyBricks(d.bricks, sc.tf);
   sc.bricks = &d.bricks;
-  if (needs.skipBound) {
-    line.step("skip bound");
-    d.bound = volume::skipBound(v);
-  }
-  if (rs.gpu || d.bound.empty()) return;
+  if (rs.gpu || !needs.skipBound) return;  // the GPU builds its own bound, per voxel
+  line.step("skip bound");
+  d.bound = volume::boundGrid(v);
   sc.skipBound = &d.bound;
   addCompactCopies(rs.volume, needs, progress.available, d, line);
 }
@@ -226,7 +225,7 @@ render::Image renderOnGpu(const SceneData& d, const render::RenderSettings& s, c
   char* root = std::getenv("VISLAB_ROOT");
   app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);
   if (!gpu.program().rebuild()) throw Error("shaders/raycast.frag", gpu.program().error());
-  gpu.setVolume(d.volume, d.gradients, d.scene.second, 0, d.bound.empty() ? nullptr : &d.bound);
+  gpu.setVolume(d.volume, d.gradients, d.scene.second, 0);
   gpu.setOcclusion(d.scene.occlusion, 1);
   gpu.setBricks(&d.bricks, 1);
   if (trace.on) {

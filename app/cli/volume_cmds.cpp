@@ -125,7 +125,9 @@ void addConvertCommand(CLI::App& app, Runner& run) {
   sub->callback([o, &run] {
     run = [o] {
       io::LoadProgress progress;  // the memory check counts what writing holds beside the voxels
-      progress.helperBytes = [&](glm::ivec3 dims) { return io::writeBufferBytes(o->out, dims); };
+      progress.helperBytes = [&](glm::ivec3 dims, size_t bytesPerVoxel) {
+        return io::writeBufferBytes(o->out, dims, bytesPerVoxel);
+      };
       ProgressLine line(o->in, progress);
       const auto v = readVolumeWith(o->in, o->read, &progress);
       line.step("writing");

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "vislab/volume/dilated_max.h"
+#include "vislab/volume/bound_grid.h"
 
 namespace vislab::app {
 
@@ -79,14 +79,16 @@ GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
                     {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}) {}
 
 void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g,
-                             const volume::SecondDerivativeVolume* second, unsigned revision,
-                             const volume::Volume* skipBound) {
+                             const volume::SecondDerivativeVolume* second, unsigned revision, bool boundSkip) {
+  boundSkip_ = boundSkip;
   volume_ = &v;
   geometry_ = v.geometry;
-  skipBound_ = skipBound && skipBound->dims == v.dims && skipBound->data.size() == v.data.size() ? skipBound : nullptr;
   if (&v != uploadedVolume_ || v.dims != dims_) {
     boundUploaded_ = nullptr;
-    volumeTex_.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, v.data.data());
+    if (v.isNative())  // uploaded as float32, as the shader reads values (a copy while it uploads)
+      volumeTex_.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, volume::floatVoxels(v).data());
+    else
+      volumeTex_.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, v.data.data());
     dims_ = v.dims;
     minV_ = v.minValue;
     maxV_ = v.maxValue;
@@ -95,8 +97,8 @@ void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolu
   }
   uploadedVolume_ = &v;
   revision_ = revision;
-  if (g.data.size() != v.data.size()) return;
-  const bool third = second && second->data.size() == v.data.size();
+  if (g.data.size() != v.voxelCount()) return;
+  const bool third = second && second->data.size() == v.voxelCount();
   std::vector<glm::vec4> packed(g.data.size());
   for (size_t i = 0; i < packed.size(); ++i) packed[i] = glm::vec4(g.data[i], third ? second->data[i] : 0.0f);
   gradientTex_.upload(g.dims.x, g.dims.y, g.dims.z, GL_RGBA32F, GL_RGBA, GL_FLOAT, packed.data());
@@ -139,8 +141,9 @@ void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revis
 
 void GpuRaycaster::uploadBoundTexture() {
   if (boundUploaded_ == volume_) return;
-  std::vector<glm::vec2> packed(volume_->data.size());
-  for (size_t i = 0; i < packed.size(); ++i) packed[i] = {volume_->data[i], skipBound_->data[i]};
+  const volume::Volume bound = volume::voxelSkipBound(*volume_);
+  std::vector<glm::vec2> packed(volume_->voxelCount());
+  for (size_t i = 0; i < packed.size(); ++i) packed[i] = {volume_->value(i), bound.data[i]};
   boundTex_.upload(dims_.x, dims_.y, dims_.z, GL_RG32F, GL_RG, GL_FLOAT, packed.data());
   boundTex_.setFilter(GL_LINEAR);
   boundUploaded_ = volume_;
@@ -178,7 +181,7 @@ bool boxRect(const render::RenderSettings& s, const render::VolumeCamera& cam, c
 bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
                           const tf::TransferFunction2D& tf2d, int w, int h) {
   // The core's plan decides the skipping, as for the CPU; the variant's defines follow from it.
-  const render::MarchPlan plan = render::planSkipping(s, tf, skipBound_ != nullptr, hasBricks_);
+  const render::MarchPlan plan = render::planSkipping(s, tf, boundSkip_, hasBricks_);
   const bool bound = plan.boundJump;
   program_.setProlog(render::gpuDefines(s, plan, hasOcclusion_));  // rebuilds only when the variant changes
   fbo_.resize(w, h);
@@ -255,7 +258,7 @@ void GpuRaycaster::setDrawUniforms(const gl::Program& P, const render::RenderSet
 
 bool GpuRaycaster::trace(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
                          const tf::TransferFunction2D& tf2d, int w, int h, glm::ivec2 px, render::RayTrace& out) {
-  const render::MarchPlan plan = render::planSkipping(s, tf, skipBound_ != nullptr, hasBricks_);
+  const render::MarchPlan plan = render::planSkipping(s, tf, boundSkip_, hasBricks_);
   traceProgram_.setProlog(render::gpuDefines(s, plan, hasOcclusion_) + "#define TRACE\n");
   if (!traceProgram_.valid() || !uploadedVolume_) return false;
   // N: every sample of the longest ray through the box (the diagonal over the step), and one texel more.

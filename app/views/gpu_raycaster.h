@@ -20,11 +20,11 @@ class GpuRaycaster {
   // Uploads a volume, its gradients and (optionally) the second derivative along them, packed with the
   // gradients as RGBA. Uploads again when the volume's address or `revision` changes (bump it when the
   // gradients are recomputed in place).
-  // skipBound (volume::skipBound of v, optional) lets MIP and compositing skip ahead; it is uploaded, packed with
-  // the values as an RG texture, the first time such a mode renders, and must live as long as v.
+  // With boundSkip, MIP and compositing skip ahead by the bound per voxel (volume::voxelSkipBound of v): computed
+  // and uploaded, packed with the values as an RG texture, the first time such a mode renders; without, by the
+  // bricks alone. v must live as long as it is used.
   void setVolume(const volume::Volume& v, const volume::GradientVolume& g,
-                 const volume::SecondDerivativeVolume* second = nullptr, unsigned revision = 0,
-                 const volume::Volume* skipBound = nullptr);
+                 const volume::SecondDerivativeVolume* second = nullptr, unsigned revision = 0, bool boundSkip = true);
   // The empty-space-skipping bricks, classified for the TF being rendered (render::classifyBricks); null:
   // no skipping. Uploaded when `revision` changes.
   void setBricks(const render::BrickGrid* b, unsigned revision);
@@ -55,8 +55,8 @@ class GpuRaycaster {
   gl::FullscreenPass pass_;
   const void* uploadedVolume_ = nullptr;
   const volume::Volume* volume_ = nullptr;  // what setVolume last named (for the lazy MIP texture)
-  const volume::Volume* skipBound_ = nullptr;
-  const void* boundUploaded_ = nullptr;  // the volume boundTex_ holds
+  const void* boundUploaded_ = nullptr;     // the volume boundTex_ holds
+  bool boundSkip_ = true;
   void uploadBoundTexture();
   unsigned revision_ = ~0u, occlusionRevision_ = ~0u;
   bool hasOcclusion_ = false, hasBricks_ = false;

@@ -223,8 +223,8 @@ GLuint ShadertoyView::channelTexture(const ChannelSettings& c, const ChannelInpu
       if (in.volume && !in.volume->empty()) {
         if (in.volume != uploadedVolume_ || volumeTex_.size() != in.volume->dims) {
           const float lo = in.volume->minValue, span = in.volume->maxValue > lo ? in.volume->maxValue - lo : 1.0f;
-          std::vector<float> v(in.volume->data.size());
-          for (size_t i = 0; i < v.size(); ++i) v[i] = (in.volume->data[i] - lo) / span;
+          std::vector<float> v(in.volume->voxelCount());
+          for (size_t i = 0; i < v.size(); ++i) v[i] = (in.volume->value(i) - lo) / span;
           volumeTex_.upload(in.volume->dims.x, in.volume->dims.y, in.volume->dims.z, GL_R32F, GL_RED, GL_FLOAT,
                             v.data());
           uploadedVolume_ = in.volume;

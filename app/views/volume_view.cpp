@@ -1,6 +1,5 @@
 #include "views/volume_view.h"
 
-#include "vislab/volume/dilated_max.h"
 #include "vislab/volume/half_resolution.h"
 
 #include <algorithm>
@@ -34,7 +33,7 @@ std::vector<render::MemoryItem> memoryOf(const VolumeScene& s) {
   return render::sceneMemory([&](B b) -> uint64_t {
     switch (b) {
       case B::Voxels:
-        return bytesOf(s.volume.data);
+        return s.volume.voxelBytes();
       case B::Bricks:
         return bytesOf(s.bricks.minV) + bytesOf(s.bricks.maxV) + bytesOf(s.bricks.empty);
       case B::Gradients:
@@ -42,9 +41,9 @@ std::vector<render::MemoryItem> memoryOf(const VolumeScene& s) {
       case B::SecondDerivative:
         return bytesOf(g.second.data);
       case B::SkipBound:
-        return bytesOf(s.skipBound.data);
+        return bytesOf(s.skipBound.max);
       case B::Compact:
-        return s.compact ? bytesOf(s.compact->value) + bytesOf(s.compact->bound) : 0;
+        return s.compact ? bytesOf(s.compact->value) : 0;
       case B::CompactGradients:
         return bytesOf(g.compactGradients.twice);
       case B::OcclusionOpacity:
@@ -83,19 +82,21 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path,
   s->path = path;
   const render::SceneNeeds needs = sceneBaseNeeds();
   p.available = util::availableMemory();  // refused before the voxels are allocated when the rest will not fit
-  p.helperBytes = [needs](glm::ivec3 d) { return render::helperBytes(d, render::withoutCompactCopies(needs)); };
+  p.helperBytes = [needs](glm::ivec3 d, size_t bytesPerVoxel) {
+    return render::helperBytes(d, render::withoutCompactCopies(needs), bytesPerVoxel);
+  };
   s->volume = read(&p);
   if (s->volume.empty()) throw Error(path, "the volume is empty");
   // The 16-bit copies only speed the CPU packets up: left out where they would not fit.
-  const bool room = render::totalBytes(render::memoryEstimate(s->volume.dims, needs)) <= p.available;
+  const bool room =
+      render::totalBytes(render::memoryEstimate(s->volume.dims, needs, s->volume.bytesPerVoxel())) <= p.available;
   if (!room) s->volume.warnings.push_back("the 16-bit copies are left out (no room in memory): slower CPU renders");
   runSteps(path, p,
            {{"bricks", [&] { s->bricks = render::buildBricks(s->volume); }},
             {"histogram", [&] { s->histogram = volume::histogram1D(s->volume, 256); }},
-            {"skip bound", [&] { s->skipBound = volume::skipBound(s->volume); }},
+            {"skip bound", [&] { s->skipBound = volume::boundGrid(s->volume); }},
             {"16-bit copies", [&] {
-               if (room)
-                 s->compact = std::make_shared<volume::CompactVolume>(volume::compactVolume(s->volume, s->skipBound));
+               if (room) s->compact = std::make_shared<volume::CompactVolume>(volume::compactVolume(s->volume));
              }}});
   return s;
 }
@@ -154,10 +155,9 @@ std::shared_ptr<VolumeScene> buildPreview(std::shared_ptr<const VolumeScene> ful
                while (s->volume.dims != hd) s->volume = volume::halfResolution(s->volume);
              }},
             {"preview bricks", [&] { s->bricks = render::buildBricks(s->volume); }},
-            {"preview skip bound", [&] { s->skipBound = volume::skipBound(s->volume); }},
-            {"preview 16-bit copy", [&] {
-               s->compact = std::make_shared<volume::CompactVolume>(volume::compactVolume(s->volume, s->skipBound));
-             }}});
+            {"preview skip bound", [&] { s->skipBound = volume::boundGrid(s->volume); }},
+            {"preview 16-bit copy",
+             [&] { s->compact = std::make_shared<volume::CompactVolume>(volume::compactVolume(s->volume)); }}});
   return s;
 }
 
@@ -233,7 +233,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
   }
   if (!scene_->gradients) return;  // the GPU's textures carry them: wait for the set (update starts it)
   const GradientSet& g = *scene_->gradients;
-  gpu_->setVolume(scene_->volume, g.gradients, g.secondOrNull(), gradientRevision_, &scene_->skipBound);
+  gpu_->setVolume(scene_->volume, g.gradients, g.secondOrNull(), gradientRevision_);
   gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
   const auto t0 = std::chrono::steady_clock::now();
   const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
@@ -330,7 +330,7 @@ std::shared_ptr<const VolumeScene> VolumeView::usablePreview(const RaycasterSett
 void VolumeView::yieldCompactCopy(bool second) {
   if (!scene_->compact || scene_->gradients) return;
   const uint64_t held = render::totalBytes(memoryInUse()), need = gradientSetBytes(scene_->volume.dims, false, second);
-  const uint64_t copy = bytesOf(scene_->compact->value) + bytesOf(scene_->compact->bound);
+  const uint64_t copy = bytesOf(scene_->compact->value);
   const uint64_t available = util::availableBeside(held);  // the copy's bytes come back to it either way
   if (need <= available || need > available + copy) return;
   if (job_ && job_->result.valid()) {

@@ -42,8 +42,8 @@ struct VolumeScene {
   volume::Volume volume;
   render::BrickGrid bricks;       // min/max per brick for empty-space skipping
   volume::Histogram1D histogram;  // 256 bins
-  volume::Volume skipBound;       // volume::skipBound: MIP and compositing skip ahead by it
-  // Volume and skipBound in 16 bits where exact (faster CPU packets); dropped where the gradients need the room.
+  volume::BoundGrid skipBound;    // volume::boundGrid: CPU MIP and compositing skip ahead by it
+  // The voxels in 16 bits where exact (faster CPU packets); dropped where the gradients need the room.
   std::shared_ptr<const volume::CompactVolume> compact;
   std::shared_ptr<const GradientSet> gradients;  // null until needed (main thread only; renders hold a copy)
   // The preview marched while a drag cannot keep up: half resolution (volume::halfResolution), halved again while

@@ -97,18 +97,18 @@ TEST_CASE("a volume that would not fit in memory is refused before it is read: r
   writeBytes(header,
              "NRRD0004\ntype: ushort\ndimension: 3\nsizes: 1024 1024 1024\nspacings: 1 1 1\n"
              "encoding: raw\nendian: little\ndata file: huge.raw\n\n");
-  ::setenv("VISLAB_MEMORY_LIMIT", "2G", 1);
-  // Hand-worked needs for 2^30 voxels: float voxels 4 GiB; Gooch shading adds gradients (12 GiB) and the skip bound
-  // (4 GiB), plus 128^3 bricks of 9 bytes (18 MiB): 20.0 GiB. Phong differentiates the voxels (no gradients) and
-  // MIP reads none: voxels and bound, 8.0 GiB. Converting to .nrrd holds the file's float image too: 8.0 GiB; .npy
-  // is written as it goes: 4.0 GiB.
+  ::setenv("VISLAB_MEMORY_LIMIT", "1.5G", 1);
+  // Hand-worked needs for 2^30 voxels: uint16 voxels as they are, 2 GiB (and 8 bytes of padding); Gooch shading adds
+  // gradients (12 GiB) and the skip bound's 256^3 cells (64 MiB), plus 128^3 bricks of 9 bytes (18 MiB): 14.1 GiB.
+  // Phong differentiates the voxels (no gradients) and MIP reads none: voxels, bound and bricks, 2.1 GiB. Converting
+  // to .nrrd holds a float32 copy of the voxels and the file's float image too: 10.0 GiB; .npy the copy: 6.0 GiB.
   const std::pair<std::string, std::string> cases[] = {
-      {"render " + header + " --shading gooch --out " + tmp("huge.png"), "needs 20.0 GiB, 2.0 GiB available"},
-      {"render " + header + " --shading phong --out " + tmp("huge.png"), "needs 8.0 GiB, 2.0 GiB available"},
-      {"render " + header + " --mode mip --out " + tmp("huge.png"), "needs 8.0 GiB, 2.0 GiB available"},
-      {"convert " + header + " " + tmp("huge_out.nrrd"), "needs 8.0 GiB, 2.0 GiB available"},
-      {"convert " + header + " " + tmp("huge_out.npy"), "needs 4.0 GiB, 2.0 GiB available"},
-      {"info " + header, "needs 4.0 GiB, 2.0 GiB available"}};
+      {"render " + header + " --shading gooch --out " + tmp("huge.png"), "needs 14.1 GiB, 1.5 GiB available"},
+      {"render " + header + " --shading phong --out " + tmp("huge.png"), "needs 2.1 GiB, 1.5 GiB available"},
+      {"render " + header + " --mode mip --out " + tmp("huge.png"), "needs 2.1 GiB, 1.5 GiB available"},
+      {"convert " + header + " " + tmp("huge_out.nrrd"), "needs 10.0 GiB, 1.5 GiB available"},
+      {"convert " + header + " " + tmp("huge_out.npy"), "needs 6.0 GiB, 1.5 GiB available"},
+      {"info " + header, "needs 2.0 GiB, 1.5 GiB available"}};
   for (const auto& [args, message] : cases) {
     const auto r = runVislab(args);
     INFO(args << "\n" << r.output);

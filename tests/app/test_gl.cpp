@@ -205,8 +205,8 @@ TEST_CASE("an error inside an included file names that file and its line") {
 
 #include "views/gpu_raycaster.h"
 #include "vislab/render/settings_fields.h"
+#include "vislab/volume/bound_grid.h"
 #include "vislab/volume/builtin.h"
-#include "vislab/volume/dilated_max.h"
 
 namespace {
 // The GPU-vs-CPU agreement in every mode for the CT phantom placed by `geo`.
@@ -230,8 +230,7 @@ void checkEveryModeAgrees(const vislab::volume::Geometry& geo) {
   // The extensions' inputs: the second derivative (third TF axis) and an occlusion grid of the 1D TF.
   const auto second = vislab::volume::computeSecondDerivative(g);
   const auto occlusion = r::computeOcclusion(v.dims, r::voxelOpacity(v, sc.tf), 4.0f, 12, 0, &g);
-  const auto bound = vislab::volume::skipBound(v);
-  gpu.setVolume(v, g, &second, 1);
+  gpu.setVolume(v, g, &second, 1, false);  // the bricks skip; cases 13 and 14 the bound
   gpu.setOcclusion(&occlusion, 1);
   const int w = 96, h = 96;
   for (int m = 0; m < 16; ++m) {
@@ -277,7 +276,7 @@ void checkEveryModeAgrees(const vislab::volume::Geometry& geo) {
     if (m == 13 || m == 14) {  // MIP, then shaded compositing, jumping ahead with the bound (BOUND_SKIP)
       s.mode = m == 13 ? r::Mode::Mip : r::Mode::Composite;
       s.shading = m == 13 ? r::Shading::None : r::Shading::Phong;
-      gpu.setVolume(v, g, &second, 1, &bound);
+      gpu.setVolume(v, g, &second, 1, true);
     }
     if (m == 15) {  // Blinn-Phong compositing with a fixed light
       s.mode = r::Mode::Composite;
@@ -413,11 +412,11 @@ TEST_CASE("volume view: the drag scale keeps the render within its budget") {
 TEST_CASE("volume view: a volume that would not fit is refused with a message, and the previous one stays") {
   using vislab::app::VolumeView;
   REQUIRE(context().w != nullptr);  // the histograms become textures
-  ::setenv("VISLAB_MEMORY_LIMIT", "12M", 1);
+  ::setenv("VISLAB_MEMORY_LIMIT", "6M", 1);
   {
     VolumeView view(VISLAB_SOURCE_DIR, nullptr);
     view.setBlocking(true);
-    view.requestLoad("builtin:ct-phantom:64");  // 64 x 64 x 48: voxels, bound, 16-bit copy, about 2.3 MiB
+    view.requestLoad("builtin:ct-phantom:64");  // 64 x 64 x 48: voxels, bound grid, 16-bit copy, about 1.6 MiB
     view.poll();
     REQUIRE(view.scene() != nullptr);
     CHECK(view.loadStatus().error.empty());
@@ -428,12 +427,12 @@ TEST_CASE("volume view: a volume that would not fit is refused with a message, a
     CHECK(items.front().name == "voxels");
     CHECK(items.front().bytes == 64u * 64 * 48 * 4);
     CHECK(std::none_of(items.begin(), items.end(), [](const auto& m) { return m.name == "gradients"; }));
-    // builtin:ct-phantom:128 counts as at most 128^3 voxels: voxels and skip bound take 8 + 8 MiB; 16^3 bricks of
-    // 9 bytes and the histograms' (256 + 2 * 256 * 128) doubles bring it to 17340416 bytes, 16.5 MiB.
+    // builtin:ct-phantom:128 counts as at most 128^3 voxels: the voxels take 8 MiB and the bound's 32^3 cells 128 KiB;
+    // 16^3 bricks of 9 bytes and the histograms' (256 + 2 * 256 * 128) doubles bring it to 9082880 bytes, 8.7 MiB.
     view.requestLoad("builtin:ct-phantom:128");
     view.poll();
     CHECK(view.loadStatus().error ==
-          "error: builtin:ct-phantom:128: needs 16.5 MiB, 12.0 MiB available (VISLAB_MEMORY_LIMIT or the system's "
+          "error: builtin:ct-phantom:128: needs 8.7 MiB, 6.0 MiB available (VISLAB_MEMORY_LIMIT or the system's "
           "free memory)");
     REQUIRE(view.scene() != nullptr);
     CHECK(view.scene()->path == "builtin:ct-phantom:64");
@@ -445,9 +444,9 @@ TEST_CASE("volume view: gradients are built when shading first needs them, and r
   using vislab::app::VolumeView;
   REQUIRE(context().w != nullptr);
   const vislab::app::ViewInput still;
-  // Phong: the gradients alone; the 2D TF under a 4 MiB limit: gradients and second derivative refused, even
+  // Phong: the gradients alone; the 2D TF under a 3 MiB limit: gradients and second derivative refused, even
   // without the 16-bit copy.
-  for (const char* limit : {"", "4M"}) {
+  for (const char* limit : {"", "3M"}) {
     vislab::app::RaycasterSettings rs;
     rs.render.mode = *limit ? vislab::render::Mode::Tf2d : vislab::render::Mode::Composite;
     rs.render.shading = vislab::render::Shading::Phong;
@@ -474,7 +473,7 @@ TEST_CASE("volume view: gradients are built when shading first needs them, and r
       // Gradients and second derivative: 196608 voxels x 16 bytes = 3.0 MiB, beside what the scene holds.
       CHECK(named("gradients") == items.end());
       CHECK(view.loadStatus().error == "error: builtin:ct-phantom:64: gradients: needs 3.0 MiB, " +
-                                           vislab::util::formatBytes((4ull << 20) - held) +
+                                           vislab::util::formatBytes((3ull << 20) - held) +
                                            " available (VISLAB_MEMORY_LIMIT or the system's free memory)");
       CHECK(view.lastRenderMs() > 0.0f);  // the view renders on, unshaded
     }
@@ -485,10 +484,10 @@ TEST_CASE("volume view: gradients are built when shading first needs them, and r
 TEST_CASE("volume view: the 16-bit copy makes room for gradients that would not fit beside it") {
   using vislab::app::VolumeView;
   REQUIRE(context().w != nullptr);
-  // ct-phantom:64 (196608 voxels) holds voxels and bound, 786432 bytes each, its 16-bit copy 2 x 196609 x 2 = 786436,
-  // 384 bricks' minima and maxima 3072 and 256 histogram bins 2048: 2364420 bytes. Phong's gradients take
-  // 196608 x 12 = 2359296: under 4.4 MiB (4613734 bytes) they fit only once the copy is gone.
-  ::setenv("VISLAB_MEMORY_LIMIT", "4.4M", 1);
+  // ct-phantom:64 (196608 voxels) holds voxels 786432 bytes, the bound's 16 x 16 x 12 cells 12288, its 16-bit copy
+  // 196609 x 2 = 393218, 384 bricks' minima and maxima 3072 and 256 histogram bins 2048: 1197058 bytes. Phong's
+  // gradients take 196608 x 12 = 2359296: under 3.2 MiB (3355443 bytes) they fit only once the copy is gone.
+  ::setenv("VISLAB_MEMORY_LIMIT", "3.2M", 1);
   {
     VolumeView view(VISLAB_SOURCE_DIR, nullptr);
     view.setBlocking(true);
@@ -496,7 +495,7 @@ TEST_CASE("volume view: the 16-bit copy makes room for gradients that would not 
     view.poll();
     REQUIRE(view.scene() != nullptr);
     REQUIRE(view.scene()->compact != nullptr);
-    CHECK(vislab::render::totalBytes(view.memoryInUse()) == 2364420u);
+    CHECK(vislab::render::totalBytes(view.memoryInUse()) == 1197058u);
     // Phong differentiates the voxels where they do not fit: the copy stays, no gradients, a note, a picture.
     vislab::app::RaycasterSettings rs;
     rs.render.mode = vislab::render::Mode::Composite;
@@ -527,7 +526,7 @@ TEST_CASE("volume view: Phong shades from the voxels until the gradients are bui
   rs.render.mode = vislab::render::Mode::Composite;
   rs.render.shading = vislab::render::Shading::Phong;
   std::vector<uint8_t> pictures[2];
-  for (const char* limit : {"4.4M", ""}) {  // no room for gradients (the voxels differentiated), then room
+  for (const char* limit : {"3.2M", ""}) {  // no room for gradients (the voxels differentiated), then room
     ::setenv("VISLAB_MEMORY_LIMIT", limit, 1);
     VolumeView view(VISLAB_SOURCE_DIR, nullptr);
     view.setBlocking(true);

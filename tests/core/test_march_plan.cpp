@@ -6,8 +6,8 @@
 
 #include "vislab/render/march_plan.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/volume/bound_grid.h"
 #include "vislab/volume/builtin.h"
-#include "vislab/volume/dilated_max.h"
 
 namespace r = vislab::render;
 namespace tf = vislab::tf;
@@ -77,7 +77,7 @@ TEST_CASE("march plan: the GPU variant's defines follow the plan") {
 
 TEST_CASE("march plan: the CPU plan sees the scene's helpers and the packets") {
   const auto v = vislab::volume::makeBuiltin("ct-phantom", 32);
-  const auto bound = vislab::volume::skipBound(v);
+  const auto bound = vislab::volume::boundGrid(v);
   r::BrickGrid bricks = r::buildBricks(v);
   r::Scene sc;
   sc.volume = &v;

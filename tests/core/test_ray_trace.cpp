@@ -6,8 +6,8 @@
 
 #include "render_scene.h"
 #include "vislab/render/ray_trace.h"
+#include "vislab/volume/bound_grid.h"
 #include "vislab/volume/builtin.h"
-#include "vislab/volume/dilated_max.h"
 #include "vislab/volume/gradient.h"
 
 namespace r = vislab::render;
@@ -85,20 +85,21 @@ TEST_CASE("ray trace: empty bricks are skipped as spans, and the next sample say
 
 TEST_CASE("ray trace: after a bound read that finds no jump, the next kBoundRecheckSamples samples read none") {
   // One voxel of 10 at (1, 1, 20) in zeros, a TF transparent up to 2, a ray along z at x = y = 1.9: its samples
-  // weigh that voxel by 0.1 x 0.1 (at most 0.1, transparent-valued), but the bound (the maximum within 6 voxels)
-  // is 10 for z in [14, 26]. From z = 0 the bound jumps 5 samples at a time (0, 5, 10); at z = 15 it finds the
-  // voxel, and it is read again every kBoundRecheckSamples + 1 samples until a read past z = 26 jumps again.
+  // weigh that voxel by 0.1 x 0.1 (at most 0.1, transparent-valued), but the bound (the maximum within 6 voxels
+  // of the 4^3 cell: cell c covers z in [4c - 6, 4c + 9]) is 10 in cells 3 to 6, z in [12, 27]. From z = 0 the
+  // bound jumps 5 samples at a time (0, 5, 10); at z = 15 it finds the voxel, and it is read again every
+  // kBoundRecheckSamples + 1 samples until a read past z = 27 jumps again.
   const auto v =
       vol::makeVolume({4, 4, 200}, [](int x, int y, int z) { return x == 1 && y == 1 && z == 20 ? 10.0f : 0.0f; });
   auto sc = sceneOf(v, tf::TransferFunction1D({{0.0f, {1, 1, 1, 0}}, {2.0f, {1, 1, 1, 0}}, {10.0f, {1, 1, 1, 0.6f}}}));
   REQUIRE(sc.tf.transparentBelow() > 1.9f);
-  const vol::Volume bound = vol::skipBound(v);
+  const vol::BoundGrid bound = vol::boundGrid(v);
   sc.skipBound = &bound;
   r::RenderSettings s;
   const r::Ray ray{{1.9f, 1.9f, -5.0f}, {0, 0, 1}};  // t = z + 5
   const r::RayTrace tr = r::traceRay(sc, s, ray, 0.0f);
-  int again = 15;  // the reads after z = 15's: every kBoundRecheckSamples + 1 samples, the first past 26 jumps
-  while (again <= 26) again += vol::kBoundRecheckSamples + 1;
+  int again = 15;  // the reads after z = 15's: every kBoundRecheckSamples + 1 samples, the first past 27 jumps
+  while (again <= 27) again += vol::kBoundRecheckSamples + 1;
   REQUIRE(again < 190);
   REQUIRE(tr.skipped.size() >= 4);
   for (int k = 0; k < 3; ++k) CHECK(tr.skipped[k].from == doctest::Approx(5.0 + 5 * k));  // z = 0, 5, 10

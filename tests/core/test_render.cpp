@@ -8,11 +8,12 @@
 
 #include "render/ray_packets.h"  // white-box: the packets' power
 #include "render_scene.h"
+#include "vislab/render/march_plan.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/util/cpu.h"
 #include "vislab/util/error.h"
+#include "vislab/volume/bound_grid.h"
 #include "vislab/volume/builtin.h"
-#include "vislab/volume/dilated_max.h"
 #include "vislab/volume/half_resolution.h"
 
 namespace r = vislab::render;
@@ -49,7 +50,7 @@ TEST_CASE("MIP over a CT's air (values near -1000) skips it and still equals the
     const float r2 = static_cast<float>((x - 25) * (x - 25) + (y - 12) * (y - 12) + (z - 15) * (z - 15));
     return r2 < 40.0f ? 800.0f - 10.0f * r2 : -1000.0f + noise(rng);
   });
-  const auto bound = vol::skipBound(v);
+  const auto bound = vol::boundGrid(v);
   auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
   sc.skipBound = &bound;
   r::RenderSettings s;
@@ -323,7 +324,7 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
     const float blob2 = std::exp(-0.2f * ((x - 30) * (x - 30) + (y - 8) * (y - 8) + (z - 22) * (z - 22)));
     return 10.0f * blob + 6.0f * blob2 + u(rng);
   });
-  const auto bound = vol::skipBound(v);
+  const auto bound = vol::boundGrid(v);
   const auto cam = r::cameraFromAngles(v.dims, 35, 25, 1.0f, false, 48, 40);
   // The largest difference per channel between rendering every sample and skipping with the bound, and the
   // largest alpha of the unskipped image.
@@ -428,17 +429,17 @@ vol::Volume blobOverNoise(float scale, bool integers) {
 
 TEST_CASE("MIP and compositing renders (in ray packets where the processor allows) equal castRay pixel by pixel") {
   const auto v = blobOverNoise(1.0f, false);
-  const auto bound = vol::skipBound(v);
+  const auto bound = vol::boundGrid(v);
   auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
   sc.skipBound = &bound;
-  REQUIRE(vol::compactVolume(v, bound).empty());  // fractional voxels: the float volume is gathered
+  REQUIRE(vol::compactVolume(v).empty());  // fractional voxels: the float volume is gathered
   checkPacketsEqualCastRay(sc, 5.0f);
 }
 
 TEST_CASE("the same on 16-bit integer voxels, gathered from the compact volume") {
   const auto v = blobOverNoise(40.0f, true);  // integers 0..240, as an 8-bit scan
-  const auto bound = vol::skipBound(v);
-  const auto compact = vol::compactVolume(v, bound);
+  const auto bound = vol::boundGrid(v);
+  const auto compact = vol::compactVolume(v);
   REQUIRE_FALSE(compact.empty());
   auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
   sc.skipBound = &bound;
@@ -446,12 +447,101 @@ TEST_CASE("the same on 16-bit integer voxels, gathered from the compact volume")
   checkPacketsEqualCastRay(sc, 200.0f);
 }
 
+namespace {
+// f's voxels (integers that T holds) held natively as T, as a reader keeps a 16- or 8-bit file's.
+template <typename T>
+vol::Volume nativeOf(const vol::Volume& f) {
+  vol::Volume n;
+  n.dims = f.dims;
+  n.geometry = f.geometry;
+  auto& d = n.native.emplace<vol::VoxelVector<T>>(f.voxelCount() + vol::kNativePadding, T{0});
+  for (size_t i = 0; i < f.voxelCount(); ++i) d[i] = static_cast<T>(f.data[i]);
+  vol::updateRange(n);
+  return n;
+}
+}  // namespace
+
+TEST_CASE("native 16- and 8-bit voxels render as castRay does on the same values held as float32") {
+  // Signed voxels -100..140 (a CT's air is negative), unsigned 0..240; castRay reads the float copy as reference.
+  for (float offset : {-100.0f, 0.0f}) {
+    auto f = blobOverNoise(40.0f, true);
+    for (float& x : f.data) x += offset;
+    vol::updateRange(f);
+    const auto fBound = vol::boundGrid(f);
+    const vol::Volume n = offset < 0 ? nativeOf<int16_t>(f) : nativeOf<uint16_t>(f);
+    REQUIRE(n.minValue == f.minValue);
+    REQUIRE(n.maxValue == f.maxValue);
+    const auto bound = vol::boundGrid(n);
+    CHECK(bound.max == fBound.max);
+    CHECK(vol::compactVolume(n).empty());  // 16 bits already: no copy
+    const float top = f.maxValue;
+    const tf::TransferFunction1D glow({{f.minValue, {0, 0, 0, 0}},
+                                       {f.minValue + 0.3f * (top - f.minValue), {0.2f, 0.4f, 1, 0}},
+                                       {f.minValue + 0.8f * (top - f.minValue), {1, 0.8f, 0.2f, 0.9f}}});
+    auto sc = sceneOf(n, glow);
+    auto ref = sceneOf(f, glow);
+    sc.skipBound = &bound;
+    ref.skipBound = &fBound;
+    r::RenderSettings s;
+    s.jitter = true;
+    for (r::Mode mode : {r::Mode::Mip, r::Mode::Composite}) {
+      s.mode = mode;
+      INFO("offset " << offset << ", mode " << r::modeName(mode));
+      CHECK(r::planMarch(sc, s).mipPackets == (mode == r::Mode::Mip && vislab::util::hasAvx2()));
+      const CastRayDiff d = compareWithCastRay(sc, s, &ref);
+      CHECK(d.mismatches == 0);
+      CHECK(d.lit > 0.1f);
+    }
+    // Phong from the voxels' differences, against castRay on the floats' stored gradients.
+    const auto grads = vol::computeGradients(f);
+    ref.gradients = &grads;
+    sc.gradientsFromVoxels = true;
+    s.shading = r::Shading::Phong;
+    s.material = {0.1f, 0.6f, 0.8f, 30.0f};
+    const CastRayDiff d = compareWithCastRay(sc, s, &ref);
+    INFO("offset " << offset << ", Phong");
+    CHECK(d.worst < 2e-5f);
+    CHECK(d.spread > 0.1f);
+  }
+  // 8-bit voxels: gathered from their 16-bit copy, or without it read by castRay alone; the same picture.
+  const auto f = blobOverNoise(40.0f, true);
+  const vol::Volume n = nativeOf<uint8_t>(f);
+  const auto bound = vol::boundGrid(n);
+  const auto compact = vol::compactVolume(n);
+  REQUIRE_FALSE(compact.empty());
+  CHECK_FALSE(compact.isSigned);
+  auto sc = sceneOf(n, tf::TransferFunction1D::courseDefault(n.maxValue));
+  auto ref = sceneOf(f, tf::TransferFunction1D::courseDefault(f.maxValue));
+  sc.skipBound = ref.skipBound = &bound;
+  r::RenderSettings s;
+  s.mode = r::Mode::Mip;
+  s.jitter = true;                              // as compareWithCastRay's castRay
+  CHECK_FALSE(r::planMarch(sc, s).mipPackets);  // no lanes to gather 8 bits from
+  CHECK(compareWithCastRay(sc, s, &ref).mismatches == 0);
+  sc.compact = &compact;
+  CHECK(compareWithCastRay(sc, s, &ref).mismatches == 0);
+}
+
+TEST_CASE("the compact copy: signed where voxels are negative integers, none where they are fractional") {
+  auto f = blobOverNoise(40.0f, true);
+  f.data[5] = -1000.0f;  // a CT's air
+  vol::updateRange(f);
+  const auto c = vol::compactVolume(f);
+  REQUIRE_FALSE(c.empty());
+  CHECK(c.isSigned);
+  CHECK(static_cast<int16_t>(c.value[5]) == -1000);
+  CHECK(static_cast<int16_t>(c.value[6]) == static_cast<int16_t>(f.data[6]));
+  f.data[5] = -40000.0f;  // past int16
+  vol::updateRange(f);
+  CHECK(vol::compactVolume(f).empty());
+}
+
 TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highlight's power approximated)") {
   for (bool integers : {false, true}) {
     const auto v = blobOverNoise(integers ? 40.0f : 1.0f, integers);
     const float top = integers ? 200.0f : 5.0f;
-    const auto bound = vol::skipBound(v);
-    const auto compact = vol::compactVolume(v, bound);
+    const auto bound = vol::boundGrid(v);
+    const auto compact = vol::compactVolume(v);
     const auto grads = vol::computeGradients(v);
     const auto grads16 = vol::compactGradients(grads, v.geometry);
     REQUIRE(grads16.empty() == !integers);  // central differences of integers are halves: exact in 16 bits
@@ -481,8 +571,8 @@ TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highligh
 
 TEST_CASE("compositing packets at other steps agree with castRay (the opacity correction approximated)") {
   const auto v = blobOverNoise(40.0f, true);
-  const auto bound = vol::skipBound(v);
-  const auto compact = vol::compactVolume(v, bound);
+  const auto bound = vol::boundGrid(v);
+  const auto compact = vol::compactVolume(v);
   const auto grads = vol::computeGradients(v);
   auto sc =
       sceneOf(v, tf::TransferFunction1D({{0, {0, 0, 0, 0}}, {60, {0.2f, 0.4f, 1, 0}}, {160, {1, 0.8f, 0.2f, 0.9f}}}));
@@ -532,28 +622,26 @@ TEST_CASE("the packets' power x^alpha = exp2(alpha log2 x) against std::pow") {
 
 TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
   auto v = vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 10 * y + 1000 * z); });
-  v.at(4, 3, 2) = 65535.0f;
+  v.set(4, 3, 2) = 65535.0f;
   vol::updateRange(v);
-  const auto c = vol::compactVolume(v, vol::skipBound(v));
+  const auto c = vol::compactVolume(v);
   REQUIRE(c.dims == v.dims);
   REQUIRE(c.value.size() == 61);  // 60 voxels and the padding
   CHECK(c.value[v.index(3, 2, 1)] == 1023);
   CHECK(c.value[59] == 65535);
   CHECK(c.value[60] == 0);
-  CHECK(c.bound[v.index(0, 0, 0)] == 65535);  // the bound reaches 6 voxels: the whole volume
   for (float bad : {-1.0f, 0.5f, 65536.0f, std::nanf("")}) {
     auto w = v;
-    w.at(2, 1, 1) = bad;
+    w.set(2, 1, 1) = bad;
     vol::updateRange(w);
     INFO("voxel " << bad);
     CHECK_FALSE(vol::fitsUint16(w));
-    CHECK(vol::compactVolume(w, vol::skipBound(w)).empty());
+    CHECK(vol::compactVolume(w).empty());
   }
-  CHECK(vol::compactVolume(v, vol::skipBound(vol::makeVolume({2, 2, 2}, [](int, int, int) { return 1.0f; }))).empty());
   // Gradients: twice each component, (x, y, z, 0) per voxel. At (3, 2, 1): x (1024 - 1022) / 2 = 1, y (1033 - 1013)
   // / 2 = 10, z (2023 - 23) / 2 = 1000; at the +x border (4, 0, 0) one-sided: (4 - 3) / 2 = 0.5.
   auto smooth = v;
-  smooth.at(4, 3, 2) = 2034.0f;  // 65535 next to 1034 would give 2 g = 64501, past int16
+  smooth.set(4, 3, 2) = 2034.0f;  // 65535 next to 1034 would give 2 g = 64501, past int16
   const auto g = vol::compactGradients(vol::computeGradients(smooth), smooth.geometry);
   CHECK(vol::compactGradients(vol::computeGradients(v), v.geometry).empty());
   REQUIRE(g.twice.size() == 4 * 61);
@@ -593,8 +681,8 @@ TEST_CASE("compact gradients of anisotropic, flipped and swapped axes: scaled pe
 TEST_CASE("Phong packets on anisotropic compact gradients agree with castRay") {
   auto v = blobOverNoise(40.0f, true);
   v.geometry = vol::geometryFrom({0.5, 0.5, 1.5}, glm::dmat3(1.0), {0, 0, 0}, false, "test");
-  const auto bound = vol::skipBound(v);
-  const auto compact = vol::compactVolume(v, bound);
+  const auto bound = vol::boundGrid(v);
+  const auto compact = vol::compactVolume(v);
   const auto grads = vol::computeGradients(v);
   const auto grads16 = vol::compactGradients(grads, v.geometry);
   REQUIRE_FALSE(grads16.empty());
@@ -624,8 +712,8 @@ TEST_CASE("Phong packets differentiating the voxels agree with castRay on stored
     v.geometry = vol::geometryFrom({0.5, 0.8, 1.5}, glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(1, 2, 3))),
                                    {0, 0, 0}, false, "test");
     const float top = integers ? 200.0f : 5.0f;
-    const auto bound = vol::skipBound(v);
-    const auto compact = vol::compactVolume(v, bound);
+    const auto bound = vol::boundGrid(v);
+    const auto compact = vol::compactVolume(v);
     REQUIRE(compact.empty() == !integers);
     const auto grads = vol::computeGradients(v);
     auto sc =

@@ -1,6 +1,8 @@
 // The memory estimate against what the helpers really allocate, byte sizes as text, and the limit's parsing.
 #include <doctest/doctest.h>
+
 #include <malloc.h>
+#include <algorithm>
 
 #include <cstdlib>
 #include <initializer_list>
@@ -9,8 +11,8 @@
 #include "vislab/render/scene_memory.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"
+#include "vislab/volume/bound_grid.h"
 #include "vislab/volume/compact_volume.h"
-#include "vislab/volume/dilated_max.h"
 #include "vislab/volume/histogram.h"
 #include "vislab/volume/second_derivative.h"
 
@@ -91,11 +93,33 @@ TEST_CASE("memory: what a render builds, by its settings") {
     change(t);
     CHECK_FALSE(sceneNeeds(t, false, false).gradientsFromVoxels);
   }
-  // A 1024^3 volume shaded on the CPU without its copies: voxels 4 GiB, gradients 12 GiB, skip bound 4 GiB, and
-  // 128^3 bricks of 9 bytes.
-  const uint64_t expect = (20ull << 30) + 128ull * 128 * 128 * 9;
+  // A 1024^3 volume shaded on the CPU without its copies: voxels 4 GiB, gradients 12 GiB, the skip bound's 256^3
+  // cells of 4 bytes (64 MiB), and 128^3 bricks of 9 bytes.
+  const uint64_t expect = (16ull << 30) + (64ull << 20) + 128ull * 128 * 128 * 9;
   CHECK(totalBytes(memoryEstimate({1024, 1024, 1024}, withoutCompactCopies(sceneNeeds(s, false, false)))) == expect);
   CHECK(helperBytes({1024, 1024, 1024}, withoutCompactCopies(sceneNeeds(s, false, false))) == expect - (4ull << 30));
+}
+
+TEST_CASE("memory: native voxels take their type's bytes, as the estimate counts them, and need no 16-bit copy") {
+  namespace vol = vislab::volume;
+  namespace render = vislab::render;
+  vol::Volume v;
+  v.dims = {96, 80, 64};
+  v.native.emplace<vol::VoxelVector<int16_t>>(v.voxelCount() + vol::kNativePadding, int16_t{-5});
+  vol::updateRange(v);
+  CHECK(v.minValue == -5.0f);
+  CHECK(v.voxelBytes() == (96u * 80 * 64 + 4) * 2);
+  render::SceneNeeds n;
+  n.compact = n.skipBound = true;
+  const auto items = render::memoryEstimate(v.dims, n, v.bytesPerVoxel());
+  CHECK(items.front().bytes == v.voxelBytes());
+  CHECK(vol::compactVolume(v).empty());
+  for (const auto& m : items) CHECK(m.name != std::string("compact voxels"));
+  // The bound's 24 x 20 x 16 cells of 4 bytes.
+  const auto bound = std::find_if(items.begin(), items.end(), [](const auto& m) { return m.name == "skip bound"; });
+  REQUIRE(bound != items.end());
+  CHECK(bound->bytes == 24u * 20 * 16 * 4);
+  CHECK(vol::boundGrid(v).max.size() * sizeof(float) == bound->bytes);
 }
 
 TEST_CASE("memory: the estimate matches the heap the lab's helpers really take, within 10%") {
@@ -115,8 +139,10 @@ TEST_CASE("memory: the estimate matches the heap the lab's helpers really take, 
     const auto h2 = vol::histogram2D(v, g, 256, 128);
     const auto second = vol::computeSecondDerivative(g, v.geometry);
     const auto hs = vol::histogramValueSecond(v, second, 256, 128);
-    const vol::Volume bound = vol::skipBound(v);
-    const auto compact = vol::compactVolume(v, bound);
+    const vol::BoundGrid bound = vol::boundGrid(v);
+    const auto compact = vol::compactVolume(v);
+    const vol::Volume voxelBound = vol::voxelSkipBound(v);  // the GPU's, and its packing with the voxels
+    const std::vector<glm::vec2> packed(v.voxelCount());
     const auto compactGradients = vol::compactGradients(g, v.geometry);
     REQUIRE_FALSE(compact.empty());
     REQUIRE_FALSE(compactGradients.empty());

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "vislab/util/error.h"
+#include "vislab/volume/bound_grid.h"
 #include "vislab/volume/builtin.h"
 #include "vislab/volume/dilated_max.h"
 #include "vislab/volume/gradient.h"
@@ -170,6 +171,45 @@ TEST_CASE("dilatedMax: each voxel is the maximum of its clipped cube, against br
   CHECK(m.at(1, 1, 6) == 0.0f);
   CHECK(m.maxValue == 2.0f);
   CHECK(vislab::volume::dilatedMax(one, 0).at(1, 4, 6) == 2.0f);
+}
+
+TEST_CASE("boundGrid: each cell is the maximum within 6 voxels of its 4^3 voxels, against brute force") {
+  namespace vol = vislab::volume;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> any(-5.0f, 5.0f);
+  for (const glm::ivec3 d : {glm::ivec3(9, 6, 13), glm::ivec3(30, 17, 4), glm::ivec3(5, 3, 70), glm::ivec3(1, 1, 1)}) {
+    const auto v = vol::makeVolume(d, [&](int, int, int) { return any(rng); });
+    const vol::BoundGrid b = vol::boundGrid(v);
+    REQUIRE(b.cells == (d + 3) / 4);
+    REQUIRE(b.max.size() == static_cast<size_t>(b.cells.x) * b.cells.y * b.cells.z);
+    int wrong = 0, loose = 0;
+    for (int z = 0; z < d.z; ++z)
+      for (int y = 0; y < d.y; ++y)
+        for (int x = 0; x < d.x; ++x) {
+          const glm::ivec3 c = glm::ivec3(x, y, z) / 4;  // the cell, and the voxels it covers: [4c - 6, 4c + 9]
+          float best = -1e30f, own = -1e30f;
+          for (int k = std::max(0, 4 * c.z - 6); k <= std::min(d.z - 1, 4 * c.z + 9); ++k)
+            for (int j = std::max(0, 4 * c.y - 6); j <= std::min(d.y - 1, 4 * c.y + 9); ++j)
+              for (int i = std::max(0, 4 * c.x - 6); i <= std::min(d.x - 1, 4 * c.x + 9); ++i) {
+                best = std::max(best, v.at(i, j, k));
+                if (std::abs(i - x) <= 6 && std::abs(j - y) <= 6 && std::abs(k - z) <= 6)
+                  own = std::max(own, v.at(i, j, k));
+              }
+          wrong += b.at({x, y, z}) != best;
+          loose += b.at({x, y, z}) < own;  // never below the voxel's own bound (dilatedMax(v, 6))
+        }
+    CHECK(wrong == 0);
+    CHECK(loose == 0);
+  }
+  // A NaN voxel bounds its neighbourhood by +inf (never skipped), a voxel 10 cells away by its own maximum.
+  auto one = vol::makeVolume({48, 4, 4}, [](int x, int, int) { return x == 2 ? 3.0f : 1.0f; });
+  one.set(46, 0, 0) = std::nanf("");
+  const vol::BoundGrid b = vol::boundGrid(one);
+  CHECK(b.at({0, 0, 0}) == 3.0f);       // cell 0 covers x up to 9
+  CHECK(b.at({8, 0, 0}) == 3.0f);       // cell 2 covers x from 2
+  CHECK(b.at({12, 0, 0}) == 1.0f);      // cell 3 from 6
+  CHECK(std::isinf(b.at({40, 0, 0})));  // cell 10 covers x from 34
+  CHECK(b.at({28, 0, 0}) == 1.0f);      // cell 7 up to 37
 }
 
 TEST_CASE("halfResolution: block means by hand, and each preview voxel at its block's centre in the world") {

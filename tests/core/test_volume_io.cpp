@@ -1,9 +1,11 @@
 #include <doctest/doctest.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <variant>
 
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
@@ -38,6 +40,8 @@ std::vector<uint8_t> int16Voxels() {
 }
 void checkVoxels(const vol::Volume& v) {
   REQUIRE(v.dims == glm::ivec3(3, 2, 2));
+  CHECK(std::holds_alternative<vol::VoxelVector<int16_t>>(v.native));  // kept as int16: 2 bytes a voxel
+  CHECK(v.voxelBytes() == (12 + vol::kNativePadding) * 2);
   CHECK(v.at(2, 1, 1) == 112.0f);
   CHECK(v.at(1, 0, 1) == 101.0f);
   CHECK(v.minValue == 0.0f);
@@ -127,7 +131,8 @@ TEST_CASE("every writer round-trips through its reader") {
     io::writeVolume(p, v);
     const auto back = io::readVolume(p);
     REQUIRE(back.dims == v.dims);
-    CHECK(back.data == v.data);
+    CHECK(vol::floatVoxels(back) == v.data);
+    CHECK(back.isNative() == (std::string(ext) == ".fld"));  // .fld stores these as short, kept as int16
     if (std::string(ext) != ".fld" && std::string(ext) != ".npy") CHECK(back.geometry.spacing.z == 2.0);
   }
   vol::Volume f = v;
@@ -171,6 +176,52 @@ TEST_CASE("bad volume files are errors with the file's name, never crashes") {
   expectError(tmp("empty.vti"), "not a VTK ImageData");
   expectError(tmp("missing.nrrd"), "");
   expectError(tmp("x.unknown"), "unknown volume format");
+}
+
+TEST_CASE("voxels stay in their file's type: 8- and 16-bit integers as they are, the rest as float32") {
+  // Four voxels 1, -2, 300, -32768 (each type holds what it can: the bytes below by hand).
+  struct Case {
+    io::VoxelType type;
+    bool big;
+    std::vector<uint8_t> bytes;
+    std::vector<float> values;
+    size_t bytesPerVoxel;
+  };
+  const Case cases[] = {
+      {io::VoxelType::U8, false, {1, 254, 44, 0}, {1, 254, 44, 0}, 1},
+      {io::VoxelType::I8, false, {1, 254, 44, 128}, {1, -2, 44, -128}, 1},
+      {io::VoxelType::U16, false, {1, 0, 254, 255, 44, 1, 0, 128}, {1, 65534, 300, 32768}, 2},
+      {io::VoxelType::I16, false, {1, 0, 254, 255, 44, 1, 0, 128}, {1, -2, 300, -32768}, 2},
+      {io::VoxelType::I16, true, {0, 1, 255, 254, 1, 44, 128, 0}, {1, -2, 300, -32768}, 2},
+      {io::VoxelType::I32,
+       false,
+       {1, 0, 0, 0, 254, 255, 255, 255, 44, 1, 0, 0, 0, 128, 255, 255},
+       {1, -2, 300, -32768},
+       4},
+  };
+  for (const Case& c : cases) {
+    INFO(io::voxelTypeName(c.type) << (c.big ? " big-endian" : ""));
+    writeBytes(tmp("t.raw"), "", c.bytes);
+    const vol::Volume v = io::readRaw(tmp("t.raw"), {2, 2, 1}, c.type, c.big);
+    CHECK(v.isNative() == (c.bytesPerVoxel < 4));
+    CHECK(v.bytesPerVoxel() == c.bytesPerVoxel);
+    CHECK(v.type == io::voxelTypeName(c.type));
+    for (size_t i = 0; i < 4; ++i) CHECK(v.value(i) == c.values[i]);
+    CHECK(v.minValue == *std::min_element(c.values.begin(), c.values.end()));
+    CHECK(v.maxValue == *std::max_element(c.values.begin(), c.values.end()));
+    CHECK(vol::floatVoxels(v) == vol::VoxelVector<float>(c.values.begin(), c.values.end()));
+    // Written as float32 and read back: the same values.
+    io::writeVolume(tmp("t.nrrd"), v);
+    const vol::Volume back = io::readVolume(tmp("t.nrrd"));
+    CHECK_FALSE(back.isNative());
+    CHECK(back.data == vol::floatVoxels(v));
+  }
+  // The padding after the last voxel is zero (the packets' 32-bit gathers read into it).
+  writeBytes(tmp("t.raw"), "", {7, 0, 9, 0});
+  const vol::Volume v = io::readRaw(tmp("t.raw"), {2, 1, 1}, io::VoxelType::U16);
+  const auto& u = std::get<vol::VoxelVector<uint16_t>>(v.native);
+  REQUIRE(u.size() == 2 + vol::kNativePadding);
+  for (size_t i = 2; i < u.size(); ++i) CHECK(u[i] == 0);
 }
 
 TEST_CASE("raw volumes with user-given dims and type") {

@@ -13,6 +13,7 @@ namespace vislab::io::formats {
 struct ByteView {
   const uint8_t* ptr = nullptr;
   size_t n = 0;
+  bool mapped = false;  // a mapped file's: pages may be given back once read (they would be read again)
   ByteView() = default;
   ByteView(const uint8_t* p, size_t size) : ptr(p), n(size) {}
   template <typename C>
@@ -32,7 +33,11 @@ class MappedFile {
   ~MappedFile();
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;
-  ByteView view() const { return {static_cast<const uint8_t*>(addr_), size_}; }
+  ByteView view() const {
+    ByteView b{static_cast<const uint8_t*>(addr_), size_};
+    b.mapped = true;
+    return b;
+  }
 
  private:
   void* addr_ = nullptr;

@@ -185,6 +185,7 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
   }
   const float slope = get<float>(h, 112, swap), inter = get<float>(h, 116, swap);
   if (std::isfinite(slope) && slope != 0.0f && std::isfinite(inter) && (slope != 1.0f || inter != 0.0f)) {
+    volume::toFloatStorage(v);
     for (float& x : v.data) x = x * slope + inter;
     volume::updateRange(v);
   }

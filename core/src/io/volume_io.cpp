@@ -66,9 +66,15 @@ void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool big
     throw Error(name, "truncated data: the header promises " + std::to_string(need) +
                           " bytes of voxels, the file has " +
                           std::to_string(offset > bytes.size() ? 0 : bytes.size() - offset));
-  detail::requireVoxelMemory(v.dims, 0, p, name);
-  v.data.resize(count);  // huge pages where large (util::DefaultInitAllocator)
-  detail::decodeVoxels(bytes.data() + offset, count, t, bigEndian, v.data.data(), p, name);
+  // 8- and 16-bit voxels stay as they are; the rest become float32.
+  const bool native = detail::keptNative(t);
+  detail::requireVoxelMemory(v.dims, 0, p, name, native ? voxelTypeSize(t) : sizeof(float));
+  if (native) {
+    detail::decodeNative(bytes.data() + offset, count, t, bigEndian, v.native, p, name, bytes.mapped);
+  } else {
+    v.data.resize(count);  // huge pages where large (util::DefaultInitAllocator)
+    detail::decodeVoxels(bytes.data() + offset, count, t, bigEndian, v.data.data(), p, name, bytes.mapped);
+  }
   v.type = voxelTypeName(t);
   volume::updateRange(v);
 }
@@ -230,14 +236,16 @@ volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type,
   return v;
 }
 
-uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims) {
+uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims, size_t bytesPerVoxel) {
   const std::string ext = detail::extensionOf(path);
   const uint64_t image = static_cast<uint64_t>(dims.x) * dims.y * dims.z * sizeof(float);
-  return ext == ".npy" ? 0 : ext == ".nii.gz" ? 2 * image : image;
+  const uint64_t floats = bytesPerVoxel == sizeof(float) ? 0 : image;  // native voxels are written from a float copy
+  return floats + (ext == ".npy" ? 0 : ext == ".nii.gz" ? 2 * image : image);
 }
 
 void writeVolume(const std::string& path, const volume::Volume& v) {
   if (v.empty()) throw Error(path, "nothing to write: the volume is empty");
+  if (v.isNative()) return writeVolume(path, volume::withFloatVoxels(v));  // every format is written as float32
   const std::string ext = detail::extensionOf(path);
   std::vector<uint8_t> bytes;
   if (ext == ".npy") {

@@ -52,9 +52,10 @@ size_t checkedVoxelCount(glm::ivec3 d, const std::string& name) {
   return static_cast<size_t>(n);
 }
 
-void requireVoxelMemory(glm::ivec3 dims, uint64_t transientBytes, const LoadProgress* p, const std::string& name) {
-  const uint64_t voxels = static_cast<uint64_t>(dims.x) * dims.y * dims.z * sizeof(float);
-  const uint64_t helpers = p && p->helperBytes ? p->helperBytes(dims) : 0;
+void requireVoxelMemory(glm::ivec3 dims, uint64_t transientBytes, const LoadProgress* p, const std::string& name,
+                        size_t bytesPerVoxel) {
+  const uint64_t voxels = static_cast<uint64_t>(dims.x) * dims.y * dims.z * bytesPerVoxel;
+  const uint64_t helpers = p && p->helperBytes ? p->helperBytes(dims, bytesPerVoxel) : 0;
   util::requireMemory(name, voxels + transientBytes + helpers,
                       p && p->available > 0 ? p->available : util::availableMemory());
 }
@@ -71,14 +72,75 @@ void convert(const uint8_t* src, size_t begin, size_t end, bool swap, float* dst
     dst[i] = static_cast<float>(v);
   }
 }
-}  // namespace
 
-void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, float* dst, LoadProgress* progress,
-                  const std::string& name) {
+// Gives back the whole pages inside [from, to) of a mapped file: the copy made of them is what stays, and the
+// mapping's pages would count in the resident set beside it until the file is closed (read again from the file
+// if touched).
+void releasePages(const uint8_t* from, const uint8_t* to) {
+  const uintptr_t page = 4096;
+  const uintptr_t a = (reinterpret_cast<uintptr_t>(from) + page - 1) & ~(page - 1);
+  const uintptr_t e = reinterpret_cast<uintptr_t>(to) & ~(page - 1);
+  if (e > a) ::madvise(reinterpret_cast<void*>(a), e - a, MADV_DONTNEED);
+}
+
+// Runs step(begin, end) over count voxels in chunks: cancel checked and progress reported between chunks, the
+// source's pages released behind them where it is a mapped file.
+template <typename Step>
+void inChunks(const uint8_t* src, size_t count, size_t size, LoadProgress* progress, const std::string& name,
+              bool releaseSource, Step step) {
   const size_t chunk = 1u << 20;
   for (size_t begin = 0; begin < count; begin += chunk) {
     if (progress && progress->cancel) throw Error(name, "cancelled");
     const size_t end = std::min(count, begin + chunk);
+    step(begin, end);
+    if (releaseSource) releasePages(src + begin * size, src + end * size);
+    if (progress) progress->fraction = 0.5f + 0.5f * static_cast<float>(end) / static_cast<float>(count);
+  }
+}
+
+template <typename T>
+void copyNative(const uint8_t* src, size_t count, bool swap, volume::NativeVoxels& out, LoadProgress* progress,
+                const std::string& name, bool releaseSource) {
+  auto& d = out.emplace<volume::VoxelVector<T>>(count + volume::kNativePadding);
+  std::fill(d.begin() + static_cast<std::ptrdiff_t>(count), d.end(), T{0});
+  inChunks(src, count, sizeof(T), progress, name, releaseSource, [&](size_t begin, size_t end) {
+    if (!swap || sizeof(T) == 1) {
+      std::memcpy(d.data() + begin, src + begin * sizeof(T), (end - begin) * sizeof(T));
+      return;
+    }
+    for (size_t i = begin; i < end; ++i) {
+      uint8_t b[sizeof(T)];
+      std::memcpy(b, src + i * sizeof(T), sizeof(T));
+      std::reverse(b, b + sizeof(T));
+      std::memcpy(d.data() + i, b, sizeof(T));
+    }
+  });
+}
+}  // namespace
+
+bool keptNative(VoxelType t) {
+  return t == VoxelType::U8 || t == VoxelType::I8 || t == VoxelType::U16 || t == VoxelType::I16;
+}
+
+void decodeNative(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, volume::NativeVoxels& out,
+                  LoadProgress* progress, const std::string& name, bool releaseSource) {
+  switch (t) {
+    case VoxelType::U8:
+      return copyNative<uint8_t>(src, count, false, out, progress, name, releaseSource);
+    case VoxelType::I8:
+      return copyNative<int8_t>(src, count, false, out, progress, name, releaseSource);
+    case VoxelType::U16:
+      return copyNative<uint16_t>(src, count, bigEndian, out, progress, name, releaseSource);
+    case VoxelType::I16:
+      return copyNative<int16_t>(src, count, bigEndian, out, progress, name, releaseSource);
+    default:
+      throw Error(name, std::string("voxels of type ") + voxelTypeName(t) + " are held as float32");
+  }
+}
+
+void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, float* dst, LoadProgress* progress,
+                  const std::string& name, bool releaseSource) {
+  inChunks(src, count, voxelTypeSize(t), progress, name, releaseSource, [&](size_t begin, size_t end) {
     switch (t) {
       case VoxelType::U8:
         convert<uint8_t>(src, begin, end, false, dst);
@@ -105,8 +167,7 @@ void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian,
         convert<double>(src, begin, end, bigEndian, dst);
         break;
     }
-    if (progress) progress->fraction = 0.5f + 0.5f * static_cast<float>(end) / static_cast<float>(count);
-  }
+  });
 }
 
 std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,

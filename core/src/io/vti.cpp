@@ -154,7 +154,8 @@ void placePiece(const volume::Volume& piece, int z0, volume::Volume& v, std::vec
   if (piece.dims.x != v.dims.x || piece.dims.y != v.dims.y || z0 < 0 || z0 + piece.dims.z > v.dims.z)
     throw Error(name, "a piece's extent does not fit the WholeExtent (pieces split along z only are read)");
   const size_t slice = static_cast<size_t>(v.dims.x) * v.dims.y;
-  std::copy(piece.data.begin(), piece.data.end(), v.data.begin() + slice * static_cast<size_t>(z0));
+  const size_t at = slice * static_cast<size_t>(z0);
+  volume::visitVoxels(piece, [&](const auto* d) { std::copy_n(d, piece.voxelCount(), v.data.begin() + at); });
   for (int z = 0; z < piece.dims.z; ++z) ++planes[z0 + z];
 }
 }  // namespace
@@ -214,6 +215,7 @@ std::vector<glm::ivec2> pieceExtents(int dimZ, int pieces) {
 }
 
 void writePvti(const std::string& path, const volume::Volume& v, int pieces) {
+  if (v.isNative()) return writePvti(path, volume::withFloatVoxels(v), pieces);  // pieces are written as float32
   const auto extents = pieceExtents(v.dims.z, pieces);
   const auto slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);

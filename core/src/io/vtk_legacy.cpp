@@ -204,9 +204,10 @@ void resampleRectilinear(volume::Volume& v, const std::vector<double> (&coords)[
           q[a] = seg[i];
           glm::ivec3 r = q;
           r[a] += 1;
-          out.at(xx, y, z) = static_cast<float>((1 - frac[i]) * v.at(q.x, q.y, q.z) + frac[i] * v.at(r.x, r.y, r.z));
+          out.set(xx, y, z) = static_cast<float>((1 - frac[i]) * v.at(q.x, q.y, q.z) + frac[i] * v.at(r.x, r.y, r.z));
         }
     v.data = std::move(out.data);
+    v.native = std::monostate{};
     v.dims = dims;
     v.warnings.push_back(std::string("non-uniform ") + "XYZ"[a] + "_COORDINATES: resampled from " +
                          std::to_string(x.size()) + " to " + std::to_string(n) + " samples at the finest spacing " +

@@ -49,24 +49,24 @@ std::vector<glm::vec3> sphereDirections(int n) {
 }
 
 std::vector<float> voxelOpacityIso(const volume::Volume& v, float isoValue) {
-  std::vector<float> a(v.data.size());
-  for (size_t i = 0; i < a.size(); ++i) a[i] = v.data[i] >= isoValue ? 1.0f : 0.0f;
+  std::vector<float> a(v.voxelCount());
+  for (size_t i = 0; i < a.size(); ++i) a[i] = v.value(i) >= isoValue ? 1.0f : 0.0f;
   return a;
 }
 
 std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TfTable& tf) {
-  std::vector<float> a(v.data.size());
-  tbb::parallel_for(size_t{0}, a.size(), [&](size_t i) { a[i] = std::clamp(tf.lookup(v.data[i]).w, 0.0f, 1.0f); });
+  std::vector<float> a(v.voxelCount());
+  tbb::parallel_for(size_t{0}, a.size(), [&](size_t i) { a[i] = std::clamp(tf.lookup(v.value(i)).w, 0.0f, 1.0f); });
   return a;
 }
 
 std::vector<float> voxelOpacity(const volume::Volume& v, const tf::TransferFunction2D& tf2d,
                                 const volume::GradientVolume& g, const volume::SecondDerivativeVolume* second) {
-  std::vector<float> a(v.data.size(), 0.0f);
-  if (g.data.size() != v.data.size()) return a;
-  const bool useSecond = second && second->data.size() == v.data.size();
+  std::vector<float> a(v.voxelCount(), 0.0f);
+  if (g.data.size() != a.size()) return a;
+  const bool useSecond = second && second->data.size() == a.size();
   tbb::parallel_for(size_t{0}, a.size(), [&](size_t i) {
-    a[i] = tf2d.evaluate(v.data[i], glm::length(g.data[i]), g.maxMagnitude, useSecond ? second->data[i] : 0.0f,
+    a[i] = tf2d.evaluate(v.value(i), glm::length(g.data[i]), g.maxMagnitude, useSecond ? second->data[i] : 0.0f,
                          useSecond ? second->maxAbs : 0.0f)
                .w;
   });

@@ -23,7 +23,7 @@ MarchPlan planSkipping(const RenderSettings& s, const tf::TfTable& tf, bool hasB
 }
 
 MarchPlan planMarch(const Scene& sc, const RenderSettings& s) {
-  const bool hasBound = sc.volume && sc.skipBound && sc.skipBound->dims == sc.volume->dims;
+  const bool hasBound = sc.volume && sc.skipBound && !sc.skipBound->empty() && sc.skipBound->dims == sc.volume->dims;
   const bool hasBricks =
       sc.bricks && !sc.bricks->maxV.empty() && (s.mode != Mode::Composite || !sc.bricks->empty.empty());
   MarchPlan p = planSkipping(s, sc.tf, hasBound, hasBricks);

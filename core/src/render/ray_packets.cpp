@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <type_traits>
+#include <variant>
 
 #include "approx_math.h"
 #include "vislab/util/cpu.h"
-#include "vislab/volume/dilated_max.h"
+#include "vislab/volume/bound_grid.h"
 #include "vislab/volume/gradient.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -110,70 +112,105 @@ __attribute__((target("avx2"))) inline __m256i gather16(const uint16_t* data, __
   return _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(data), idx,
                                      _mm256_castps_si256(mask), 2);
 }
+// The halves as unsigned or (kSigned) as signed 16-bit integers: sign-extended by arithmetic shifts.
+template <bool kSigned>
 __attribute__((target("avx2"))) inline __m256 lowHalf(__m256i g) {
-  return _mm256_cvtepi32_ps(_mm256_and_si256(g, _mm256_set1_epi32(0xFFFF)));
+  if constexpr (kSigned)
+    return _mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(g, 16), 16));
+  else
+    return _mm256_cvtepi32_ps(_mm256_and_si256(g, _mm256_set1_epi32(0xFFFF)));
 }
+template <bool kSigned>
 __attribute__((target("avx2"))) inline __m256 highHalf(__m256i g) {
-  return _mm256_cvtepi32_ps(_mm256_srli_epi32(g, 16));
+  if constexpr (kSigned)
+    return _mm256_cvtepi32_ps(_mm256_srai_epi32(g, 16));
+  else
+    return _mm256_cvtepi32_ps(_mm256_srli_epi32(g, 16));
 }
 
+template <bool kSigned>
 __attribute__((target("avx2"))) inline __m256 slice16(const uint16_t* data, __m256i d, __m256i sy, __m256 fx, __m256 fy,
                                                       __m256 mask) {
   const __m256i g0 = gather16(data, d, mask), g1 = gather16(data, _mm256_add_epi32(d, sy), mask);
-  return lerp8(lerp8(lowHalf(g0), highHalf(g0), fx), lerp8(lowHalf(g1), highHalf(g1), fx), fy);
+  return lerp8(lerp8(lowHalf<kSigned>(g0), highHalf<kSigned>(g0), fx),
+               lerp8(lowHalf<kSigned>(g1), highHalf<kSigned>(g1), fx), fy);
 }
 
 // trilinear8 on the compact volume (volume::CompactVolume): the same values as integers, so the same result.
 // At the +x border the high half is some other voxel (or the padding), but its weight fx is exactly 0 there
 // (the position is clamped to dims.x - 1), and d + 0 (e - d) = d, as castRay's offset 0 gives.
+template <bool kSigned>
 __attribute__((target("avx2"))) inline __m256 trilinear16(const uint16_t* data, glm::ivec3 dims, const Cell8& q,
                                                           __m256 mask) {
   const Weights8 w = weights8(dims, q);
-  const __m256 lower = slice16(data, q.base, w.sy, w.fx, w.fy, mask);
-  return lerp8(lower, slice16(data, _mm256_add_epi32(q.base, w.sz), w.sy, w.fx, w.fy, mask), w.fz);
+  const __m256 lower = slice16<kSigned>(data, q.base, w.sy, w.fx, w.fy, mask);
+  return lerp8(lower, slice16<kSigned>(data, _mm256_add_epi32(q.base, w.sz), w.sy, w.fx, w.fy, mask), w.fz);
 }
 
 // The constants of a render's MIP loop.
 struct PacketParams {
   const volume::Volume* v;
-  const float* bound;
+  const float* bound;  // volume::BoundGrid::max
+  glm::ivec3 cells;    // the bound grid's
   glm::vec3 hi;
   float step, jumpT;
   int jump;
-  const uint16_t *value16, *bound16;  // the compact volume, or null
+  const uint16_t* value16;  // the 16-bit voxels (native or the compact copy), or null
+  bool signed16;            // value16 holds int16 bit patterns
 };
+
+// Where the packets read voxels: the float volume, or 16-bit voxels unsigned or signed.
+enum VoxelLanes : int { kFloatLanes, kU16Lanes, kS16Lanes };
+
+// The volume's own 16-bit voxels, else its compact copy's, else null (a float volume: its floats are gathered).
+const uint16_t* sixteenBits(const Scene& sc, bool& isSigned) {
+  const volume::Volume& v = *sc.volume;
+  isSigned = false;
+  if (const auto* u = std::get_if<volume::VoxelVector<uint16_t>>(&v.native)) return u->data();
+  if (const auto* i = std::get_if<volume::VoxelVector<int16_t>>(&v.native)) {
+    isSigned = true;
+    return reinterpret_cast<const uint16_t*>(i->data());  // the same bits, sign-extended when read
+  }
+  if (sc.compact && !sc.compact->empty() && sc.compact->dims == v.dims) {
+    isSigned = sc.compact->isSigned;
+    return sc.compact->value.data();
+  }
+  return nullptr;
+}
 
 // The constants of a packet render: the compact arrays where the scene has them.
 PacketParams packetParams(const Scene& sc, const RenderSettings& s) {
   PacketParams m{sc.volume,
-                 sc.skipBound->data.data(),
+                 sc.skipBound->max.data(),
+                 sc.skipBound->cells,
                  glm::vec3(sc.volume->dims) - 1.0f,
                  s.step > 1e-4f ? s.step : 1.0f,
                  0,
                  0,
                  nullptr,
-                 nullptr};
+                 false};
   m.jump = volume::boundJumpSamples(m.step);
   m.jumpT = static_cast<float>(m.jump) * m.step;
-  if (sc.compact && !sc.compact->empty() && sc.compact->dims == sc.volume->dims) {
-    m.value16 = sc.compact->value.data();
-    m.bound16 = sc.compact->bound.data();
-  }
+  m.value16 = sixteenBits(sc, m.signed16);
   return m;
 }
 
-// The bound and the sample at a cell, from the compact arrays (kCompact) or the float volumes.
-template <bool kCompact>
+// The bound at a cell's voxel (volume::BoundGrid::at): its bound cell's entry, a gather from a grid small enough
+// to stay in cache.
 __attribute__((target("avx2"))) inline __m256 boundAt(const PacketParams& m, const Cell8& q, __m256 mask) {
-  if constexpr (kCompact)
-    return lowHalf(gather16(m.bound16, q.base, mask));
-  else
-    return gather(m.bound, q.base, mask);
+  constexpr int s = volume::BoundGrid::kShift;
+  const __m256i cx = _mm256_srli_epi32(q.x0, s), cy = _mm256_srli_epi32(q.y0, s), cz = _mm256_srli_epi32(q.z0, s);
+  const __m256i i =
+      _mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(cz, _mm256_set1_epi32(m.cells.y)), cy),
+                                          _mm256_set1_epi32(m.cells.x)),
+                       cx);
+  return gather(m.bound, i, mask);
 }
-template <bool kCompact>
+// The sample at a cell, from the 16-bit voxels or the float ones.
+template <int kVox>
 __attribute__((target("avx2"))) inline __m256 sampleAt(const PacketParams& m, const Cell8& q, __m256 mask) {
-  if constexpr (kCompact)
-    return trilinear16(m.value16, m.v->dims, q, mask);
+  if constexpr (kVox != kFloatLanes)
+    return trilinear16<kVox == kS16Lanes>(m.value16, m.v->dims, q, mask);
   else
     return trilinear8(m.v->data.data(), m.v->dims, q, mask);
 }
@@ -223,14 +260,14 @@ __attribute__((target("avx2"))) void startPacket(const PacketParams& m, const Re
 }
 
 // One step of every marching lane: the bound at the truncated position decides between a jump and a sample.
-template <bool kCompact>
+template <int kVox>
 __attribute__((target("avx2"))) inline void advancePacket(const PacketParams& m, RayPacket& k) {
   const volume::Volume& v = *m.v;
   const Cell8 q = locate(m, k.P);
-  const __m256 skip = _mm256_and_ps(k.active, _mm256_cmp_ps(boundAt<kCompact>(m, q, k.active), k.best, _CMP_LE_OQ));
+  const __m256 skip = _mm256_and_ps(k.active, _mm256_cmp_ps(boundAt(m, q, k.active), k.best, _CMP_LE_OQ));
   const __m256 take = _mm256_andnot_ps(skip, k.active);
   if (_mm256_movemask_ps(take)) {
-    const __m256 val = sampleAt<kCompact>(m, q, take);
+    const __m256 val = sampleAt<kVox>(m, q, take);
     k.best = _mm256_blendv_ps(k.best, _mm256_max_ps(k.best, val), take);
   }
   const __m256 dt = _mm256_blendv_ps(_mm256_set1_ps(m.step), _mm256_set1_ps(m.jumpT), skip);
@@ -258,7 +295,7 @@ __attribute__((target("avx2"))) void finishPacket(const PacketParams& m, const R
 // chains fill the wait.
 constexpr int kPackets = kPacketRays / 8;
 
-template <bool kCompact>
+template <int kVox>
 __attribute__((target("avx2"))) void castMipPacketsAvx2(const PacketParams& m, const RenderSettings& s, const Ray* rays,
                                                         const float* jitter, glm::vec4* out) {
   RayPacket k[kPackets];
@@ -267,7 +304,7 @@ __attribute__((target("avx2"))) void castMipPacketsAvx2(const PacketParams& m, c
     __m256 any = _mm256_setzero_ps();
     for (int j = 0; j < kPackets; ++j) any = _mm256_or_ps(any, k[j].active);
     if (!_mm256_movemask_ps(any)) break;
-    for (int j = 0; j < kPackets; ++j) advancePacket<kCompact>(m, k[j]);
+    for (int j = 0; j < kPackets; ++j) advancePacket<kVox>(m, k[j]);
   }
   for (int j = 0; j < kPackets; ++j) finishPacket(m, s, k[j], out + 8 * j);
 }
@@ -371,13 +408,13 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
   for (int c = 0; c < 3; ++c) out[c] = _mm256_and_ps(g[c], inside);
 }
 
-// A voxel and its +x neighbour at each lane's index idx, from the compact volume (kCompact) or the float one.
-template <bool kCompact>
+// A voxel and its +x neighbour at each lane's index idx, from the 16-bit voxels or the float ones.
+template <int kVox>
 __attribute__((target("avx2"))) inline void pairAt(const PacketParams& m, __m256i idx, __m256 mask, __m256& lo,
                                                    __m256& hi) {
-  if constexpr (kCompact) {
+  if constexpr (kVox != kFloatLanes) {
     const __m256i g = gather16(m.value16, idx, mask);
-    lo = lowHalf(g), hi = highHalf(g);
+    lo = lowHalf<kVox == kS16Lanes>(g), hi = highHalf<kVox == kS16Lanes>(g);
   } else {
     gatherPairs8(m.v->data.data(), idx, mask, lo, hi);
   }
@@ -403,13 +440,13 @@ __attribute__((target("avx2"))) inline __m256 laneMask(int lanes) {
 // The difference along an axis of stride `stride` at the x pair (x0, x0 + 1) of row b, interpolated by f along it
 // and by fx across: 1/2 [(1 - f) (v(+1) - v(-1)) + f (v(+2) - v(0))], not yet halved; near and far: the pairs at
 // offsets 0 and +1 along the axis (gathered already), the pairs at -1 and +2 gathered here.
-template <bool kCompact>
+template <int kVox>
 __attribute__((target("avx2"))) inline __m256 alongAxis8(const PacketParams& m, __m256i b, __m256i stride,
                                                          const __m256* near, const __m256* far, __m256 f, __m256 fx,
                                                          __m256 mask) {
   __m256 lo[2], hi[2];
-  pairAt<kCompact>(m, _mm256_sub_epi32(b, stride), mask, lo[0], lo[1]);
-  pairAt<kCompact>(m, _mm256_add_epi32(b, _mm256_add_epi32(stride, stride)), mask, hi[0], hi[1]);
+  pairAt<kVox>(m, _mm256_sub_epi32(b, stride), mask, lo[0], lo[1]);
+  pairAt<kVox>(m, _mm256_add_epi32(b, _mm256_add_epi32(stride, stride)), mask, hi[0], hi[1]);
   __m256 c[2];
   for (int i = 0; i < 2; ++i) c[i] = lerp8(_mm256_sub_ps(far[i], lo[i]), _mm256_sub_ps(hi[i], near[i]), f);
   return lerp8(c[0], c[1], fx);
@@ -419,7 +456,7 @@ __attribute__((target("avx2"))) inline __m256 alongAxis8(const PacketParams& m, 
 // along x, 1/2 [(1 - fx) (v(x0 + 1) - v(x0 - 1)) + fx (v(x0 + 2) - v(x0))] on the cell's four x rows, then
 // bilinear in y and z; the same along y and z from the rows at y0 - 1, y0 + 2 and z0 - 1, z0 + 2. This is the
 // trilinear interpolation of computeGradients' central differences at the corners, regrouped (16 pair gathers).
-template <bool kCompact>
+template <int kVox>
 __attribute__((target("avx2"))) inline void innerDifferences8(const PacketParams& m, const Cell8& q, const Weights8& w,
                                                               __m256 mask, __m256* g) {
   const glm::ivec3 d = m.v->dims;
@@ -430,26 +467,24 @@ __attribute__((target("avx2"))) inline void innerDifferences8(const PacketParams
       const __m256i b =
           _mm256_add_epi32(q.base, _mm256_add_epi32(j ? sy : _mm256_setzero_si256(), k ? sz : _mm256_setzero_si256()));
       __m256 a0, a3;
-      pairAt<kCompact>(m, _mm256_sub_epi32(b, one), mask, a0, core[k][j][0]);
-      pairAt<kCompact>(m, _mm256_add_epi32(b, one), mask, core[k][j][1], a3);
+      pairAt<kVox>(m, _mm256_sub_epi32(b, one), mask, a0, core[k][j][0]);
+      pairAt<kVox>(m, _mm256_add_epi32(b, one), mask, core[k][j][1], a3);
       gx[k][j] = lerp8(_mm256_sub_ps(core[k][j][1], a0), _mm256_sub_ps(a3, core[k][j][0]), w.fx);
     }
   g[0] = lerp8(lerp8(gx[0][0], gx[0][1], w.fy), lerp8(gx[1][0], gx[1][1], w.fy), w.fz);
   // y: the rows y0 - 1 and y0 + 2 of each z level; z: the slices z0 - 1 and z0 + 2 of each y row.
-  const __m256 gy0 = alongAxis8<kCompact>(m, q.base, sy, core[0][0], core[0][1], w.fy, w.fx, mask);
-  const __m256 gy1 =
-      alongAxis8<kCompact>(m, _mm256_add_epi32(q.base, sz), sy, core[1][0], core[1][1], w.fy, w.fx, mask);
+  const __m256 gy0 = alongAxis8<kVox>(m, q.base, sy, core[0][0], core[0][1], w.fy, w.fx, mask);
+  const __m256 gy1 = alongAxis8<kVox>(m, _mm256_add_epi32(q.base, sz), sy, core[1][0], core[1][1], w.fy, w.fx, mask);
   g[1] = lerp8(gy0, gy1, w.fz);
-  const __m256 gz0 = alongAxis8<kCompact>(m, q.base, sz, core[0][0], core[1][0], w.fz, w.fx, mask);
-  const __m256 gz1 =
-      alongAxis8<kCompact>(m, _mm256_add_epi32(q.base, sy), sz, core[0][1], core[1][1], w.fz, w.fx, mask);
+  const __m256 gz0 = alongAxis8<kVox>(m, q.base, sz, core[0][0], core[1][0], w.fz, w.fx, mask);
+  const __m256 gz1 = alongAxis8<kVox>(m, _mm256_add_epi32(q.base, sy), sz, core[0][1], core[1][1], w.fz, w.fx, mask);
   g[2] = lerp8(gz0, gz1, w.fy);
 }
 
 // castRay's gradient from the voxels (volume::VoxelGradients::sample) at the lanes in `lanes`, as x, y, z vectors
 // (other lanes 0): interior cells by innerDifferences8, halved and turned to the world; cells at the border (whose
 // differences are one-sided) and positions outside the box lane by lane by VoxelGradients itself.
-template <bool kCompact>
+template <int kVox>
 __attribute__((target("avx2"))) inline void voxelGradient8(const PacketParams& m, const volume::VoxelGradients& vg,
                                                            const Cell8& q, const Weights8& w, const Vec8& p, int lanes,
                                                            __m256* out) {
@@ -459,7 +494,7 @@ __attribute__((target("avx2"))) inline void voxelGradient8(const PacketParams& m
   for (int c = 0; c < 3; ++c) out[c] = _mm256_setzero_ps();
   if (fastLanes) {
     __m256 gi[3];
-    innerDifferences8<kCompact>(m, q, w, fast, gi);
+    innerDifferences8<kVox>(m, q, w, fast, gi);
     for (int c = 0; c < 3; ++c) gi[c] = _mm256_mul_ps(half, gi[c]);
     const glm::mat3& a = vg.toWorld();
     for (int r = 0; r < 3; ++r) {
@@ -564,20 +599,20 @@ struct CompositeParams {
 };
 
 // Phong at the lanes in `lanes` with the stored gradients or the voxels' differences.
-template <bool kCompact>
+template <int kVox>
 __attribute__((target("avx2"))) inline void shadeLanes(const PacketParams& m, const CompositeParams& cp, const Cell8& q,
                                                        const CompositePacket& k, int lanes, __m256* rgba) {
   if (!lanes) return;
   __m256 g[3];
   if (cp.voxels)
-    voxelGradient8<kCompact>(m, *cp.voxels, q, weights8(m.v->dims, q), k.ray.P, lanes, g);
+    voxelGradient8<kVox>(m, *cp.voxels, q, weights8(m.v->dims, q), k.ray.P, lanes, g);
   else
     gradient8(cp.gradients, cp.gradients16, _mm_loadu_ps(&cp.inverseScale.x), q, weights8(m.v->dims, q), k.ray.P, m.hi,
               lanes, g);
   phong8(g, k.D, cp.phong, rgba);
 }
 
-template <bool kCompact, bool kShaded>
+template <int kVox, bool kShaded>
 __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams& m, const CompositeParams& cp,
                                                              CompositePacket& k) {
   const tf::TfTable& tf = *cp.tf;
@@ -593,14 +628,14 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
   k.recheck = _mm256_sub_epi32(k.recheck, _mm256_and_si256(_mm256_castps_si256(due), one));
   __m256 skip = zero;
   if (_mm256_movemask_ps(check)) {
-    skip = _mm256_and_ps(check, _mm256_cmp_ps(boundAt<kCompact>(m, q, check), _mm256_set1_ps(transparent), _CMP_LE_OQ));
+    skip = _mm256_and_ps(check, _mm256_cmp_ps(boundAt(m, q, check), _mm256_set1_ps(transparent), _CMP_LE_OQ));
     k.recheck = _mm256_blendv_epi8(k.recheck, _mm256_set1_epi32(volume::kBoundRecheckSamples),
                                    _mm256_castps_si256(_mm256_andnot_ps(skip, check)));
   }
   const __m256 take = _mm256_andnot_ps(skip, r.active);
   k.opaque = _mm256_andnot_ps(skip, k.opaque);
   if (_mm256_movemask_ps(take)) {
-    const __m256 val = sampleAt<kCompact>(m, q, take);
+    const __m256 val = sampleAt<kVox>(m, q, take);
     k.opaque = _mm256_blendv_ps(k.opaque, _mm256_cmp_ps(val, _mm256_set1_ps(transparent), _CMP_GT_OQ), take);
     // FastTf: p = clamp((v - lo) scale, 0, last), i = min(int(p), last - 1), e[i] + (p - i) (e[i + 1] - e[i]).
     const float n1 = static_cast<float>(tf.entries.size() - 1);
@@ -619,7 +654,7 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
     for (int c = 0; c < 4; ++c) rgba[c] = _mm256_add_ps(lo[c], _mm256_mul_ps(f, _mm256_sub_ps(hi[c], lo[c])));
     // Transparent samples add nothing (castRay: continue); a = min(alpha, 1).
     const __m256 adds = _mm256_and_ps(take, _mm256_cmp_ps(rgba[3], zero, _CMP_GT_OQ));
-    if constexpr (kShaded) shadeLanes<kCompact>(m, cp, q, k, _mm256_movemask_ps(adds), rgba);
+    if constexpr (kShaded) shadeLanes<kVox>(m, cp, q, k, _mm256_movemask_ps(adds), rgba);
     __m256 a = _mm256_min_ps(rgba[3], _mm256_set1_ps(1.0f));
     if (cp.corrected) {
       // castRay's correctOpacity: 1 - (1 - a)^step, the power as exp2(step log2(1 - a)); 1 stays 1.
@@ -675,7 +710,7 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
   return cp;
 }
 
-template <bool kCompact, bool kShaded>
+template <int kVox, bool kShaded>
 __attribute__((target("avx2"), always_inline)) inline void compositePackets(const PacketParams& m,
                                                                             const CompositeParams& cp,
                                                                             const RenderSettings& s, const Ray* rays,
@@ -695,7 +730,7 @@ __attribute__((target("avx2"), always_inline)) inline void compositePackets(cons
     __m256 any = _mm256_setzero_ps();
     for (int j = 0; j < kPackets; ++j) any = _mm256_or_ps(any, k[j].ray.active);
     if (!_mm256_movemask_ps(any)) break;
-    for (int j = 0; j < kPackets; ++j) advanceComposite<kCompact, kShaded>(m, cp, k[j]);
+    for (int j = 0; j < kPackets; ++j) advanceComposite<kVox, kShaded>(m, cp, k[j]);
   }
   for (int j = 0; j < kPackets; ++j) {
     alignas(32) float c[3][8], alpha[8];
@@ -713,21 +748,21 @@ __attribute__((target("avx2"), always_inline)) inline void compositePackets(cons
   }
 }
 // Unshaded compositing gives castRay's colours exactly: separate multiplies and adds, as castRay's.
-template <bool kCompact>
+template <int kVox>
 __attribute__((target("avx2"))) void castUnshadedPacketsAvx2(const PacketParams& m, const CompositeParams& cp,
                                                              const RenderSettings& s, const Ray* rays,
                                                              const glm::vec3* views, const float* jitter,
                                                              glm::vec4* out) {
-  compositePackets<kCompact, false>(m, cp, s, rays, views, jitter, out);
+  compositePackets<kVox, false>(m, cp, s, rays, views, jitter, out);
 }
 // Phong is held to castRay within a tolerance (its power is approximated), so the compiler may fuse its multiplies
 // and adds: the shaded packets take 7% less time on the stent CT.
-template <bool kCompact>
+template <int kVox>
 __attribute__((target("avx2,fma"))) void castShadedPacketsAvx2(const PacketParams& m, const CompositeParams& cp,
                                                                const RenderSettings& s, const Ray* rays,
                                                                const glm::vec3* views, const float* jitter,
                                                                glm::vec4* out) {
-  compositePackets<kCompact, true>(m, cp, s, rays, views, jitter, out);
+  compositePackets<kVox, true>(m, cp, s, rays, views, jitter, out);
 }
 
 __attribute__((target("avx2"))) void powApprox8Avx2(const float* x, float alpha, float* out) {
@@ -737,8 +772,11 @@ __attribute__((target("avx2"))) void powApprox8Avx2(const float* x, float alpha,
 
 // What both packet kinds need: the bound jump with trilinear samples, an AVX2 processor, and 32-bit indices.
 bool packetsUsable(const Scene& sc, const RenderSettings& s) {
+  bool isSigned = false;
+  // Native 8-bit voxels without their 16-bit copy have no lanes to gather: castRay reads them.
   return util::hasAvx2() && packetsTakeSettings(s) && sc.volume && !sc.volume->empty() && sc.skipBound &&
-         sc.skipBound->dims == sc.volume->dims && sc.volume->voxelCount() < (size_t{1} << 31);
+         sc.skipBound->dims == sc.volume->dims && sc.volume->voxelCount() < (size_t{1} << 31) &&
+         (!sc.volume->isNative() || sixteenBits(sc, isSigned));
 }
 
 bool compositePacketApplies(const Scene& sc, const RenderSettings& s) {
@@ -760,17 +798,19 @@ void castCompositePackets(const Scene& sc, const RenderSettings& s, const Ray* r
   const PacketParams m = packetParams(sc, s);
   const bool shaded = s.shading == Shading::Phong;
   const CompositeParams cp = compositeParams(sc, s);
-  if (m.value16) {
+  auto cast = [&](auto lanes) {
+    constexpr int kVox = decltype(lanes)::value;
     if (shaded)
-      castShadedPacketsAvx2<true>(m, cp, s, rays, views, jitter, out);
+      castShadedPacketsAvx2<kVox>(m, cp, s, rays, views, jitter, out);
     else
-      castUnshadedPacketsAvx2<true>(m, cp, s, rays, views, jitter, out);
-  } else {
-    if (shaded)
-      castShadedPacketsAvx2<false>(m, cp, s, rays, views, jitter, out);
-    else
-      castUnshadedPacketsAvx2<false>(m, cp, s, rays, views, jitter, out);
-  }
+      castUnshadedPacketsAvx2<kVox>(m, cp, s, rays, views, jitter, out);
+  };
+  if (!m.value16)
+    cast(std::integral_constant<int, kFloatLanes>{});
+  else if (m.signed16)
+    cast(std::integral_constant<int, kS16Lanes>{});
+  else
+    cast(std::integral_constant<int, kU16Lanes>{});
 }
 
 void powApprox8(const float* x, float alpha, float* out) {
@@ -778,10 +818,12 @@ void powApprox8(const float* x, float alpha, float* out) {
 }
 void castMipPackets(const Scene& sc, const RenderSettings& s, const Ray* rays, const float* jitter, glm::vec4* out) {
   const PacketParams m = packetParams(sc, s);
-  if (m.value16)
-    castMipPacketsAvx2<true>(m, s, rays, jitter, out);
+  if (!m.value16)
+    castMipPacketsAvx2<kFloatLanes>(m, s, rays, jitter, out);
+  else if (m.signed16)
+    castMipPacketsAvx2<kS16Lanes>(m, s, rays, jitter, out);
   else
-    castMipPacketsAvx2<false>(m, s, rays, jitter, out);
+    castMipPacketsAvx2<kU16Lanes>(m, s, rays, jitter, out);
 }
 #else
 // No AVX2 code here: the packets never apply, and the scalar path renders everything.

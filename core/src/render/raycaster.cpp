@@ -7,7 +7,7 @@
 
 #include "ray_packets.h"
 
-#include "vislab/volume/dilated_max.h"
+#include "vislab/volume/bound_grid.h"
 
 #include <tbb/parallel_for.h>
 
@@ -21,22 +21,27 @@ namespace vislab::render {
 namespace {
 
 // Trilinear sample for positions already clipped to the box (the hot path): bilinear in XY on two
-// slices, then linear in z (the course's construction).
-inline float sampleLinearInside(const volume::Volume& v, glm::vec3 p) {
-  const int dx = v.dims.x, dy = v.dims.y, dz = v.dims.z;
+// slices, then linear in z (the course's construction), on voxels of any type (read as float).
+template <typename T>
+inline float trilinearInside(const T* voxels, glm::ivec3 dims, glm::vec3 p) {
+  const int dx = dims.x, dy = dims.y, dz = dims.z;
   p = glm::clamp(p, glm::vec3(0.0f), glm::vec3(dx - 1, dy - 1, dz - 1));
   const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y), z0 = static_cast<int>(p.z);
   const float fx = p.x - x0, fy = p.y - y0, fz = p.z - z0;
   // Branch-free neighbour offsets (0 at the far border, where the weight is 0 anyway).
   const size_t sx = static_cast<size_t>(x0 < dx - 1), sy = static_cast<size_t>(y0 < dy - 1) * dx,
                sz = static_cast<size_t>(z0 < dz - 1) * static_cast<size_t>(dx) * dy;
-  const float* d = v.data.data() + (static_cast<size_t>(z0) * dy + y0) * dx + x0;
-  const float a0 = d[0] + fx * (d[sx] - d[0]), b0 = d[sy] + fx * (d[sy + sx] - d[sy]);
+  const T* d = voxels + (static_cast<size_t>(z0) * dy + y0) * dx + x0;
+  const auto f = [](T x) { return static_cast<float>(x); };
+  const float a0 = f(d[0]) + fx * (f(d[sx]) - f(d[0])), b0 = f(d[sy]) + fx * (f(d[sy + sx]) - f(d[sy]));
   const float lower = a0 + fy * (b0 - a0);
-  const float* e = d + sz;
-  const float a1 = e[0] + fx * (e[sx] - e[0]), b1 = e[sy] + fx * (e[sy + sx] - e[sy]);
+  const T* e = d + sz;
+  const float a1 = f(e[0]) + fx * (f(e[sx]) - f(e[0])), b1 = f(e[sy]) + fx * (f(e[sy + sx]) - f(e[sy]));
   const float upper = a1 + fy * (b1 - a1);
   return lower + fz * (upper - lower);
+}
+inline float sampleLinearInside(const volume::Volume& v, glm::vec3 p) {
+  return volume::visitVoxels(v, [&](const auto* d) { return trilinearInside(d, v.dims, p); });
 }
 
 // The TF table read without the general lookup's checks: index = (v - lo) * scale, linear between entries.
@@ -254,21 +259,23 @@ BrickGrid buildBricks(const volume::Volume& v) {
   b.minV.assign(n, 0.0f);
   b.maxV.assign(n, 0.0f);
   if (v.empty()) return b;
-  tbb::parallel_for(0, b.bricks.z, [&](int bz) {
-    for (int by = 0; by < b.bricks.y; ++by)
-      for (int bx = 0; bx < b.bricks.x; ++bx) {
-        float lo = 1e30f, hi = -1e30f;
-        for (int z = bz * k; z <= std::min(bz * k + k, v.dims.z - 1); ++z)
-          for (int y = by * k; y <= std::min(by * k + k, v.dims.y - 1); ++y)
-            for (int x = bx * k; x <= std::min(bx * k + k, v.dims.x - 1); ++x) {
-              const float val = v.at(x, y, z);
-              lo = std::min(lo, val);
-              hi = std::max(hi, val);
-            }
-        const size_t i = (static_cast<size_t>(bz) * b.bricks.y + by) * b.bricks.x + bx;
-        b.minV[i] = lo;
-        b.maxV[i] = hi;
-      }
+  volume::visitVoxels(v, [&](const auto* d) {
+    tbb::parallel_for(0, b.bricks.z, [&](int bz) {
+      for (int by = 0; by < b.bricks.y; ++by)
+        for (int bx = 0; bx < b.bricks.x; ++bx) {
+          float lo = 1e30f, hi = -1e30f;
+          for (int z = bz * k; z <= std::min(bz * k + k, v.dims.z - 1); ++z)
+            for (int y = by * k; y <= std::min(by * k + k, v.dims.y - 1); ++y)
+              for (int x = bx * k; x <= std::min(bx * k + k, v.dims.x - 1); ++x) {
+                const float val = static_cast<float>(d[v.index(x, y, z)]);
+                lo = std::min(lo, val);
+                hi = std::max(hi, val);
+              }
+          const size_t i = (static_cast<size_t>(bz) * b.bricks.y + by) * b.bricks.x + bx;
+          b.minV[i] = lo;
+          b.maxV[i] = hi;
+        }
+    });
   });
   return b;
 }
@@ -330,12 +337,12 @@ void skipBrick(const Ray& r, float step, float exitT, float& t, glm::vec3& p) {
   p = r.origin + t * r.direction;
 }
 
-// MIP with the bound volume: the voxel at the truncated position is within 1 voxel of p, and its bound (the
+// MIP with the bound grid: the voxel at the truncated position is within 1 voxel of p, and its bound (at least the
 // largest voxel within kBoundSkipVoxels + 2) covers every voxel that the samples of the next kBoundSkipVoxels
 // voxels read: where it cannot raise the maximum, jump over them (as the GPU's BOUND_SKIP).
 template <class Rec>
 glm::vec4 castMipBound(const Ctx& c, const March& m, Rec& rec) {
-  const volume::Volume& bound = *c.sc.skipBound;
+  const volume::BoundGrid& bound = *c.sc.skipBound;
   const glm::vec3 dp = m.step * m.r.direction;
   const int jump = volume::boundJumpSamples(m.step);
   const glm::vec3 jumpP = static_cast<float>(jump) * dp;
@@ -344,7 +351,7 @@ glm::vec4 castMipBound(const Ctx& c, const March& m, Rec& rec) {
   glm::vec3 p = m.r.origin + t * m.r.direction;
   while (t <= m.t1) {
     const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), c.hi));
-    if (bound.at(q.x, q.y, q.z) <= best) {
+    if (bound.at(q) <= best) {
       rec.skip(t, t + jumpT);
       t += jumpT;
       p += jumpP;
@@ -528,7 +535,7 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
   const FastTf tfFast(sc.tf);
   const bool linear = s.interpolation == volume::Interpolation::Linear;
   const float transparent = plan.transparentBelow, step = m.step;
-  const volume::Volume* bound = plan.boundJump && s.mode == Mode::Composite ? sc.skipBound : nullptr;
+  const volume::BoundGrid* bound = plan.boundJump && s.mode == Mode::Composite ? sc.skipBound : nullptr;
   const bool skip = plan.brickSkip && s.mode == Mode::Composite;
   const int jump = volume::boundJumpSamples(step);
   const CompositeTerms k{s.shading != Shading::None && c.shadeable(), c.occluded(),
@@ -541,14 +548,14 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
   const glm::vec3 dp = step * m.r.direction;
   // After a sample above the transparent run the bound is not read: one of that sample's corners is above the
   // run, and it lies within step + 2 voxels (per axis) of the next sample's voxel, so for steps up to 4 that
-  // voxel's bound, a maximum over 6 voxels, is above the run too. The packets follow the same rule.
-  constexpr float kBoundReach = static_cast<float>(volume::kBoundSkipVoxels);  // the bound's radius less 2
+  // voxel's bound, at least a maximum over 6 voxels, is above the run too. The packets follow the same rule.
+  constexpr float kSkipReach = static_cast<float>(volume::kBoundSkipVoxels);  // the bound's reach less 2
   bool checkBound = true;
   int recheckIn = 0;  // due samples until the bound is read again after a read that found no jump
   for (; t <= m.t1; t += step, p += dp) {
-    if (bound && (checkBound || step > kBoundReach) && recheckIn-- <= 0) {
+    if (bound && (checkBound || step > kSkipReach) && recheckIn-- <= 0) {
       const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), c.hi));
-      if (bound->at(q.x, q.y, q.z) <= transparent) {
+      if (bound->at(q) <= transparent) {
         rec.skip(t, t + static_cast<float>(jump) * step);
         t += static_cast<float>(jump - 1) * step;  // the loop adds the last step
         p += static_cast<float>(jump - 1) * dp;

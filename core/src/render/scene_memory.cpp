@@ -23,6 +23,7 @@ SceneNeeds sceneNeeds(const RenderSettings& s, bool gpu, bool secondAxis) {
   n.gradients = n.gradientsSampled || n.occlusionOpacity;  // AO: the hemispheres face along the gradient
   n.secondDerivative = s.mode == Mode::Tf2d && secondAxis;
   n.skipBound = usesBoundVolume(s.mode);
+  n.voxelBound = gpu && n.skipBound;
   n.compact = !gpu && n.skipBound;
   n.compactGradients = n.compact && s.shading == Shading::Phong && n.gradients;
   return n;
@@ -30,7 +31,8 @@ SceneNeeds sceneNeeds(const RenderSettings& s, bool gpu, bool secondAxis) {
 
 SceneNeeds allSceneNeeds() {
   SceneNeeds n;
-  n.gradients = n.gradientsSampled = n.secondDerivative = n.skipBound = n.compact = n.compactGradients = true;
+  n.gradients = n.gradientsSampled = n.secondDerivative = n.skipBound = n.voxelBound = n.compact = true;
+  n.compactGradients = true;
   n.histograms = true;
   return n;
 }
@@ -58,7 +60,7 @@ const char* sceneBlockName(SceneBlock b) {
     case SceneBlock::SkipBound:
       return "skip bound";
     case SceneBlock::Compact:
-      return "compact voxels and bound";
+      return "compact voxels";
     case SceneBlock::CompactGradients:
       return "compact gradients";
     case SceneBlock::OcclusionOpacity:
@@ -69,25 +71,30 @@ const char* sceneBlockName(SceneBlock b) {
   return "?";
 }
 
-std::vector<MemoryItem> memoryEstimate(glm::ivec3 dims, const SceneNeeds& n) {
+std::vector<MemoryItem> memoryEstimate(glm::ivec3 dims, const SceneNeeds& n, size_t bytesPerVoxel) {
   const uint64_t count = static_cast<uint64_t>(dims.x) * dims.y * dims.z;
   const auto bricks = [&](int d) { return static_cast<uint64_t>((d + BrickGrid::kSize - 1) / BrickGrid::kSize); };
   const uint64_t brickCount = bricks(dims.x) * bricks(dims.y) * bricks(dims.z);
+  const auto cells = [](int d) {
+    return static_cast<uint64_t>((d + volume::BoundGrid::kCell - 1) / volume::BoundGrid::kCell);
+  };
   // As the helpers allocate them (their arrays' sizes).
   return sceneMemory([&](SceneBlock b) -> uint64_t {
     switch (b) {
       case SceneBlock::Voxels:
-        return count * sizeof(float);
+        return bytesPerVoxel == sizeof(float) ? count * sizeof(float)
+                                              : (count + volume::kNativePadding) * bytesPerVoxel;
       case SceneBlock::Bricks:
         return brickCount * (2 * sizeof(float) + sizeof(uint8_t));
       case SceneBlock::Gradients:
         return n.gradients ? count * sizeof(glm::vec3) : 0;
       case SceneBlock::SecondDerivative:
         return n.secondDerivative ? count * sizeof(float) : 0;
-      case SceneBlock::SkipBound:
-        return n.skipBound ? count * sizeof(float) : 0;
+      case SceneBlock::SkipBound:  // the grid; on the GPU the bound per voxel and its packing with the voxels too
+        return (n.skipBound ? cells(dims.x) * cells(dims.y) * cells(dims.z) * sizeof(float) : 0) +
+               (n.voxelBound ? count * (sizeof(float) + sizeof(glm::vec2)) : 0);
       case SceneBlock::Compact:
-        return n.compact ? 2 * (count + 1) * sizeof(uint16_t) : 0;
+        return n.compact && bytesPerVoxel != sizeof(uint16_t) ? (count + 1) * sizeof(uint16_t) : 0;
       case SceneBlock::CompactGradients:
         return n.compactGradients ? 4 * (count + 1) * sizeof(int16_t) : 0;
       case SceneBlock::OcclusionOpacity:
@@ -104,8 +111,8 @@ uint64_t totalBytes(const std::vector<MemoryItem>& items) {
                          [](uint64_t a, const MemoryItem& m) { return a + m.bytes; });
 }
 
-uint64_t helperBytes(glm::ivec3 dims, const SceneNeeds& n) {
-  const auto items = memoryEstimate(dims, n);
+uint64_t helperBytes(glm::ivec3 dims, const SceneNeeds& n, size_t bytesPerVoxel) {
+  const auto items = memoryEstimate(dims, n, bytesPerVoxel);
   return totalBytes(items) - items.front().bytes;
 }
 }  // namespace vislab::render

@@ -28,25 +28,48 @@ bool allOf(size_t n, Pred pred) {
       [](bool a, bool b) { return a && b; });
 }
 
+// The voxels as T's bit patterns, and the padding.
+template <typename T>
 std::vector<uint16_t> narrow(const Volume& v) {
-  std::vector<uint16_t> out(v.data.size() + 1, 0);
-  std::transform(v.data.begin(), v.data.end(), out.begin(), [](float x) { return static_cast<uint16_t>(x); });
+  std::vector<uint16_t> out(v.voxelCount() + 1, 0);
+  visitVoxels(v, [&](const auto* d) {
+    std::transform(d, d + v.voxelCount(), out.begin(), [](auto x) { return static_cast<uint16_t>(static_cast<T>(x)); });
+  });
   return out;
+}
+
+template <typename T>
+bool fitsAll(const Volume& v) {
+  if (v.minValue < static_cast<float>(std::numeric_limits<T>::min()) ||
+      v.maxValue > static_cast<float>(std::numeric_limits<T>::max()))
+    return false;                 // the common reject, without a pass
+  if (v.isNative()) return true;  // integers within the range
+  return allOf(v.data.size(), [&](size_t i) { return fits<T>(v.data[i]); });
 }
 }  // namespace
 
 bool fitsUint16(const Volume& v) {
-  if (v.minValue < 0.0f || v.maxValue > 65535.0f) return false;  // the common reject, without a pass
-  return allOf(v.data.size(), [&](size_t i) { return fits<uint16_t>(v.data[i]); });
+  return fitsAll<uint16_t>(v);
 }
 
-CompactVolume compactVolume(const Volume& v, const Volume& bound) {
+bool fitsInt16(const Volume& v) {
+  return fitsAll<int16_t>(v);
+}
+
+CompactVolume compactVolume(const Volume& v) {
   CompactVolume c;
-  if (v.empty() || bound.dims != v.dims || bound.data.size() != v.data.size() || !fitsUint16(v) || !fitsUint16(bound))
+  const bool sixteen =
+      std::holds_alternative<VoxelVector<uint16_t>>(v.native) || std::holds_alternative<VoxelVector<int16_t>>(v.native);
+  if (v.empty() || sixteen) return c;
+  if (fitsUint16(v)) {
+    c.value = narrow<uint16_t>(v);
+  } else if (fitsInt16(v)) {
+    c.value = narrow<int16_t>(v);
+    c.isSigned = true;
+  } else {
     return c;
+  }
   c.dims = v.dims;
-  c.value = narrow(v);
-  c.bound = narrow(bound);
   return c;
 }
 

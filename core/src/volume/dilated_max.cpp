@@ -82,7 +82,7 @@ struct LineMax {
 }  // namespace
 
 Volume dilatedMax(const Volume& v, int radius) {
-  Volume out = v;
+  Volume out = withFloatVoxels(v);
   if (radius < 1 || v.empty()) return out;
   const glm::ivec3 d = v.dims;
   const size_t sy = static_cast<size_t>(d.x), sz = static_cast<size_t>(d.x) * d.y;

@@ -20,7 +20,7 @@ Volume halfResolution(const Volume& v) {
         const int x0 = 2 * x, x1 = std::min(2 * x + 1, d.x - 1);
         const float s = v.at(x0, y0, z0) + v.at(x1, y0, z0) + v.at(x0, y1, z0) + v.at(x1, y1, z0) + v.at(x0, y0, z1) +
                         v.at(x1, y0, z1) + v.at(x0, y1, z1) + v.at(x1, y1, z1);
-        h.at(x, y, z) = 0.125f * s;
+        h.set(x, y, z) = 0.125f * s;
       }
     }
   });

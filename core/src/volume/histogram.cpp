@@ -14,8 +14,11 @@ inline int bin(float v, float lo, float hi, int n) {
 
 Histogram1D histogram1D(const Volume& v, int bins) {
   Histogram1D h{v.minValue, v.maxValue, std::vector<double>(static_cast<size_t>(std::max(bins, 1)), 0.0)};
-  for (float x : v.data)
-    if (!std::isnan(x)) h.counts[bin(x, h.lo, h.hi, bins)] += 1.0;
+  if (v.empty()) return h;
+  visitVoxels(v, [&](const auto* d) {
+    for (size_t i = 0, n = v.voxelCount(); i < n; ++i)
+      if (const float x = static_cast<float>(d[i]); !std::isnan(x)) h.counts[bin(x, h.lo, h.hi, bins)] += 1.0;
+  });
   return h;
 }
 
@@ -29,12 +32,15 @@ Histogram2D valueHistogram(const Volume& v, size_t ySize, int binsX, int binsY, 
   h.valueHi = v.maxValue;
   h.gradientHi = hi;
   h.counts.assign(static_cast<size_t>(h.binsX) * h.binsY, 0.0);
-  if (ySize != v.data.size()) return h;
-  for (size_t i = 0; i < v.data.size(); ++i) {
-    if (std::isnan(v.data[i])) continue;
-    const int bx = bin(v.data[i], h.valueLo, h.valueHi, h.binsX), by = bin(y(i), yLo, yHi, h.binsY);
-    h.counts[static_cast<size_t>(by) * h.binsX + bx] += 1.0;
-  }
+  if (v.empty() || ySize != v.voxelCount()) return h;
+  visitVoxels(v, [&](const auto* d) {
+    for (size_t i = 0; i < ySize; ++i) {
+      const float x = static_cast<float>(d[i]);
+      if (std::isnan(x)) continue;
+      const int bx = bin(x, h.valueLo, h.valueHi, h.binsX), by = bin(y(i), yLo, yHi, h.binsY);
+      h.counts[static_cast<size_t>(by) * h.binsX + bx] += 1.0;
+    }
+  });
   return h;
 }
 

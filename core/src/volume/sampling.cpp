@@ -107,7 +107,7 @@ void sampleMany(const Volume& v, const float* xyz, size_t n, Interpolation inter
     constexpr size_t kAhead = 16;
     const size_t sx = static_cast<size_t>(v.dims.x), sxy = sx * static_cast<size_t>(v.dims.y);
     for (size_t i = r.begin(); i != r.end(); ++i) {
-      if (interp == Interpolation::Linear && i + kAhead < r.end() && !v.empty()) {
+      if (interp == Interpolation::Linear && i + kAhead < r.end() && !v.data.empty()) {
         const float* q = xyz + 3 * (i + kAhead);
         if (q[0] >= 0 && q[1] >= 0 && q[2] >= 0 && q[0] < v.dims.x && q[1] < v.dims.y && q[2] < v.dims.z) {
           const size_t base =

@@ -17,8 +17,9 @@ struct LoadProgress {
   std::atomic<bool> cancel{false};           // set by the GUI; the reader then throws vislab::Error("...", "cancelled")
   std::atomic<const char*> step{"reading"};  // what runs now, for a progress line ("reading", "gradients", ...)
   uint64_t available = 0;  // bytes the volume may use; 0: util::availableMemory() when the reader asks
-  // The bytes the caller will allocate beside the float voxels for a volume of these dims (its helpers).
-  std::function<uint64_t(glm::ivec3)> helperBytes;
+  // The bytes the caller will allocate beside the voxels for a volume of these dims whose voxels take bytesPerVoxel
+  // each as held (4: float32; 1 or 2: their native type), its helpers.
+  std::function<uint64_t(glm::ivec3, size_t bytesPerVoxel)> helperBytes;
 };
 
 // Voxel types of the file formats.
@@ -49,9 +50,10 @@ volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type,
 // Writes a volume by extension (same list; .fld stores byte or short when the values allow it, the
 // others float32). Written through a temporary file and rename.
 void writeVolume(const std::string& path, const volume::Volume& v);
-// The bytes writeVolume holds in memory beside a dims volume while it writes `path`: the file's image (float32
-// voxels), and its compressed copy for .nii.gz; none for .npy, which is written as it goes.
-uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims);
+// The bytes writeVolume holds in memory beside a dims volume (bytesPerVoxel each as held) while it writes `path`: a
+// float32 copy of native voxels, the file's image (float32 voxels), and its compressed copy for .nii.gz; no image
+// for .npy, which is written as it goes.
+uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims, size_t bytesPerVoxel = sizeof(float));
 
 // A ParaView parallel image: `pieces` slabs along z, each its own .vti next to the .pvti (<stem>_<k>.vti), which
 // ParaView's readers spread over MPI ranks. Neighbouring slabs share one plane of points (as VTK's pieces do), so
@@ -65,13 +67,20 @@ std::vector<glm::ivec2> pieceExtents(int dimZ, int pieces);
 namespace detail {
 // dims.x * dims.y * dims.z, or an error when a dim is < 1 or the product exceeds 2^31 voxels.
 size_t checkedVoxelCount(glm::ivec3 dims, const std::string& name);
-// Before the float voxels of a dims volume are allocated: vislab::Error(name, "needs .., .. available") when
-// they, the reader's own `transientBytes` (an inflated payload, say) and the caller's helpers (p->helperBytes)
-// would not fit in p->available (or util::availableMemory()).
-void requireVoxelMemory(glm::ivec3 dims, uint64_t transientBytes, const LoadProgress* p, const std::string& name);
-// Converts count voxels of type t (little- or big-endian) to float; reports progress, honours cancel.
+// Before the voxels of a dims volume are allocated (bytesPerVoxel each: 4 as float32, or their native type's size):
+// vislab::Error(name, "needs .., .. available") when they, the reader's own `transientBytes` (an inflated payload,
+// say) and the caller's helpers (p->helperBytes) would not fit in p->available (or util::availableMemory()).
+void requireVoxelMemory(glm::ivec3 dims, uint64_t transientBytes, const LoadProgress* p, const std::string& name,
+                        size_t bytesPerVoxel = sizeof(float));
+// Converts count voxels of type t (little- or big-endian) to float; reports progress, honours cancel. releaseSource:
+// src is a mapped file, whose pages are given back as they are decoded.
 void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, float* dst, LoadProgress* progress,
-                  const std::string& name);
+                  const std::string& name, bool releaseSource = false);
+// True for the types a volume keeps as they are (volume::NativeVoxels): 8- and 16-bit integers.
+bool keptNative(VoxelType t);
+// Copies count voxels of such a type (byte-swapped where big-endian) into out, with its padding; as decodeVoxels.
+void decodeNative(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, volume::NativeVoxels& out,
+                  LoadProgress* progress, const std::string& name, bool releaseSource = false);
 // Inflates a zlib or gzip stream to exactly `expected` bytes; errors on a broken or short stream.
 std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
                                                                          const std::string& name);

@@ -7,6 +7,7 @@
 #include "vislab/render/volume_camera.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
+#include "vislab/volume/bound_grid.h"
 #include "vislab/volume/compact_volume.h"
 #include "vislab/volume/gradient.h"
 #include "vislab/volume/volume.h"
@@ -42,8 +43,8 @@ struct Scene {
   const BrickGrid* bricks = nullptr;                       // optional, for empty-space skipping
   const volume::SecondDerivativeVolume* second = nullptr;  // optional: the 2D TF's third axis
   const OcclusionVolume* occlusion = nullptr;              // optional: ambient occlusion (used when aoStrength > 0)
-  const volume::Volume* skipBound = nullptr;       // optional: volume::skipBound, finer skipping (MIP, composite)
-  const volume::CompactVolume* compact = nullptr;  // optional: volume and skipBound in 16 bits (faster packets)
+  const volume::BoundGrid* skipBound = nullptr;    // optional: volume::boundGrid, finer skipping (MIP, composite)
+  const volume::CompactVolume* compact = nullptr;  // optional: the voxels in 16 bits (faster packets)
   const volume::CompactGradients* compactGradients = nullptr;  // optional: gradients in 16 bits (faster Phong packets)
   // Without `gradients`, shading differentiates the voxels where it samples (volume::VoxelGradients, in the
   // settings' scheme): the same normals with no gradient volume. For what reads gradients only to shade them

@@ -20,8 +20,9 @@ struct SceneNeeds {
   // ones make a frame 10-20% faster; differentiating saves their 12 bytes per voxel and the time to compute them.
   bool gradientsFromVoxels = false;
   bool secondDerivative = false;  // volume::SecondDerivativeVolume: the 2D TF's third axis
-  bool skipBound = false;         // volume::skipBound: MIP and compositing skip ahead by it
-  bool compact = false;           // volume::CompactVolume: voxels and bound in 16 bits (CPU packets), where exact
+  bool skipBound = false;         // volume::BoundGrid: MIP and compositing skip ahead by it (CPU)
+  bool voxelBound = false;        // the GPU's bound per voxel (volume::voxelSkipBound), packed with the voxels
+  bool compact = false;           // volume::CompactVolume: the voxels in 16 bits (CPU packets), where exact
   bool compactGradients = false;  // volume::CompactGradients: gradients in 16 bits (CPU Phong packets), where exact
   bool occlusionOpacity = false;  // the opacity per voxel the ambient-occlusion grid is computed from (transient)
   bool histograms = false;        // the Raycaster panel's 1D and 2D histograms
@@ -70,15 +71,16 @@ std::vector<MemoryItem> sceneMemory(Bytes&& bytes) {
     if (const uint64_t n = bytes(b); n > 0 || b == SceneBlock::Voxels) items.push_back({sceneBlockName(b), n});
   return items;
 }
-// The bytes of the float voxels of a dims volume and of each helper in n, voxels first, as the helpers allocate
-// them (sizes of their arrays; the 8^3 brick grid is always there).
-std::vector<MemoryItem> memoryEstimate(glm::ivec3 dims, const SceneNeeds& n);
+// The bytes of the voxels of a dims volume (bytesPerVoxel each: 4 as float32, 1 or 2 in their native type, with its
+// padding) and of each helper in n, voxels first, as the helpers allocate them (sizes of their arrays; the 8^3 brick
+// grid is always there; no 16-bit copy of voxels that are 16-bit already).
+std::vector<MemoryItem> memoryEstimate(glm::ivec3 dims, const SceneNeeds& n, size_t bytesPerVoxel = sizeof(float));
 // n without the compact copies: what must fit before a volume is read (the copies are added where they fit).
 SceneNeeds withoutCompactCopies(SceneNeeds n);
 // n without a gradient volume and its copy where n.gradientsFromVoxels allows it; n itself otherwise.
 SceneNeeds withoutStoredGradients(SceneNeeds n);
 uint64_t totalBytes(const std::vector<MemoryItem>& items);
 // The bytes of n's helpers alone (memoryEstimate without the voxels).
-uint64_t helperBytes(glm::ivec3 dims, const SceneNeeds& n);
+uint64_t helperBytes(glm::ivec3 dims, const SceneNeeds& n, size_t bytesPerVoxel = sizeof(float));
 
 }  // namespace vislab::render

@@ -7,13 +7,15 @@
 
 namespace vislab::volume {
 
-// A volume and its skip bound (volume::skipBound) as 16-bit unsigned integers, kept only where that is exact:
-// every voxel an integer in [0, 65535], as the voxels of 8- and 16-bit unsigned scans are. The CPU ray packets
-// then gather half the bytes, and one 32-bit element brings a voxel together with its +x neighbour. Each array
-// has one padding element after the last voxel, so that element never reaches past the end.
+// A volume as 16-bit integers, kept only where that is exact: every voxel an integer in [0, 65535] (unsigned) or
+// else in [-32768, 32767] (signed), as the voxels of 8-bit scans and of integer-valued float files are. The CPU ray
+// packets then gather a quarter of the bytes, and one 32-bit element brings a voxel together with its +x
+// neighbour. One padding element after the last voxel, so that element never reaches past the end. Volumes whose
+// voxels are 16-bit already (volume::NativeVoxels) need no copy: the packets gather those.
 struct CompactVolume {
   glm::ivec3 dims{0};
-  std::vector<uint16_t> value, bound;  // x fastest, voxelCount + 1 entries each (the last one 0)
+  bool isSigned = false;        // value holds int16 bit patterns
+  std::vector<uint16_t> value;  // x fastest, voxelCount + 1 entries (the last one 0)
 
   bool empty() const { return value.empty(); }
 };
@@ -33,9 +35,10 @@ struct CompactGradients {
 
 // True when every voxel of v is an integer in [0, 65535] (NaN is not).
 bool fitsUint16(const Volume& v);
-// The compact copies of v and bound, or an empty CompactVolume when either does not fit 16 bits exactly or
-// their dims differ.
-CompactVolume compactVolume(const Volume& v, const Volume& bound);
+// True when every voxel of v is an integer in [-32768, 32767].
+bool fitsInt16(const Volume& v);
+// The compact copy of v, or an empty CompactVolume when it does not fit 16 bits exactly or v is 16-bit already.
+CompactVolume compactVolume(const Volume& v);
 // The scales that make the gradients of a volume with geometry geo integers (CompactGradients::scale): 2 x the
 // spacing of the index axis along each world axis where the direction is a signed permutation, else 2.
 glm::vec3 gradientScale(const Geometry& geo);

@@ -1,6 +1,8 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -10,26 +12,54 @@
 
 namespace vislab::volume {
 
-// A scalar volume: float32 voxels at integer coordinates (x, y, z), x fastest in memory. The box is
-// [0, dims - 1] in index space; `geometry` places it in the world (spacing, direction, origin).
+template <typename T>
+using VoxelVector = std::vector<T, util::DefaultInitAllocator<T>>;  // resize does not zero
+// Voxels held in their file's 8- or 16-bit integer type: voxelCount values, then kNativePadding zeros, so that a
+// 32-bit gather at the last voxel stays inside (the CPU ray packets read a voxel and its +x neighbour at once).
+using NativeVoxels = std::variant<std::monostate, VoxelVector<uint8_t>, VoxelVector<int8_t>, VoxelVector<uint16_t>,
+                                  VoxelVector<int16_t>>;
+constexpr size_t kNativePadding = 4;
+
+// A scalar volume: voxels at integer coordinates (x, y, z), x fastest in memory, as float32 (`data`) or in their
+// file's 8- or 16-bit integer type (`native`, half or a quarter of the bytes; values() reads either as float). The
+// box is [0, dims - 1] in index space; `geometry` places it in the world (spacing, direction, origin).
 struct Volume {
   // What the samplers read first, together (dims, voxels, range), then the rest.
-  glm::ivec3 dims{0};                                          // voxels along x, y, z
-  std::vector<float, util::DefaultInitAllocator<float>> data;  // dims.x * dims.y * dims.z values (resize does not zero)
-  std::string type = "float32";       // the type the voxels had in their file (uint8, int16, ...)
-  float minValue = 0.0f;              // smallest voxel
-  float maxValue = 0.0f;              // largest voxel
-  Geometry geometry;                  // index to world
-  std::string arrayName;              // the file's array that was read, where the format names arrays
-  std::vector<std::string> arrays;    // every scalar array of the file (to pick another: ReadOptions::array)
-  std::string arrayKind = "array";    // what `arrays` lists: "array" (.vtk) or "series" (DICOM series UIDs)
+  glm::ivec3 dims{0};               // voxels along x, y, z
+  VoxelVector<float> data;          // float32 voxels, dims.x * dims.y * dims.z values; empty where `native` holds them
+  NativeVoxels native;              // or the voxels in their file's integer type (std::monostate: they are in `data`)
+  std::string type = "float32";     // the type the voxels had in their file (uint8, int16, ...)
+  float minValue = 0.0f;            // smallest voxel
+  float maxValue = 0.0f;            // largest voxel
+  Geometry geometry;                // index to world
+  std::string arrayName;            // the file's array that was read, where the format names arrays
+  std::vector<std::string> arrays;  // every scalar array of the file (to pick another: ReadOptions::array)
+  std::string arrayKind = "array";  // what `arrays` lists: "array" (.vtk) or "series" (DICOM series UIDs)
   std::vector<std::string> warnings;  // what the reader changed or left out (a resampled grid, a 4D file's frame)
 
   size_t index(int x, int y, int z) const { return (static_cast<size_t>(z) * dims.y + y) * dims.x + x; }
-  float at(int x, int y, int z) const { return data[index(x, y, z)]; }
-  float& at(int x, int y, int z) { return data[index(x, y, z)]; }
+  bool isNative() const { return native.index() != 0; }
+  // Voxel i as float, whichever way it is held.
+  float value(size_t i) const {
+    switch (native.index()) {
+      case 1:
+        return std::get<1>(native)[i];
+      case 2:
+        return std::get<2>(native)[i];
+      case 3:
+        return std::get<3>(native)[i];
+      case 4:
+        return std::get<4>(native)[i];
+    }
+    return data[i];
+  }
+  float at(int x, int y, int z) const { return value(index(x, y, z)); }
+  // Writes a float32 volume's voxel (readers and generators: native voxels are not written in place).
+  float& set(int x, int y, int z) { return data[index(x, y, z)]; }
   size_t voxelCount() const { return static_cast<size_t>(dims.x) * dims.y * dims.z; }
-  bool empty() const { return data.empty(); }
+  bool empty() const { return data.empty() && !isNative(); }
+  size_t bytesPerVoxel() const;  // 4 for float32, else the native type's size
+  uint64_t voxelBytes() const;   // the bytes the voxels take as held, padding included
   // Voxel value or 0 outside the volume.
   float atOrZero(int x, int y, int z) const {
     if (x < 0 || y < 0 || z < 0 || x >= dims.x || y >= dims.y || z >= dims.z) return 0.0f;
@@ -40,6 +70,31 @@ struct Volume {
 // Recomputes minValue/maxValue (NaN voxels ignored).
 void updateRange(Volume& v);
 
+// f(const T* voxels) with the voxels' own type (float, uint8_t, int8_t, uint16_t or int16_t): for loops over every
+// voxel, which then read them without a switch per voxel.
+template <typename F>
+decltype(auto) visitVoxels(const Volume& v, F&& f) {
+  switch (v.native.index()) {
+    case 1:
+      return f(std::get<1>(v.native).data());
+    case 2:
+      return f(std::get<2>(v.native).data());
+    case 3:
+      return f(std::get<3>(v.native).data());
+    case 4:
+      return f(std::get<4>(v.native).data());
+  }
+  return f(v.data.data());
+}
+
+// The voxels as float32 (a copy; native voxels converted exactly), for what reads floats only (writers, the GPU
+// texture, the GPU's skip bound).
+VoxelVector<float> floatVoxels(const Volume& v);
+// v with float32 voxels: v itself where they are, else a copy of everything else with the voxels converted.
+Volume withFloatVoxels(const Volume& v);
+// Turns native voxels into float32 ones in place (a reader's rescale slope, say); float32 volumes stay as they are.
+void toFloatStorage(Volume& v);
+
 // A volume of the given size filled with f(x, y, z) evaluated at every voxel.
 template <typename F>
 Volume makeVolume(glm::ivec3 dims, F f) {
@@ -48,7 +103,7 @@ Volume makeVolume(glm::ivec3 dims, F f) {
   v.data.resize(v.voxelCount());
   for (int z = 0; z < dims.z; ++z)
     for (int y = 0; y < dims.y; ++y)
-      for (int x = 0; x < dims.x; ++x) v.at(x, y, z) = f(x, y, z);
+      for (int x = 0; x < dims.x; ++x) v.set(x, y, z) = f(x, y, z);
   updateRange(v);
   return v;
 }

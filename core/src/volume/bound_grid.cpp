@@ -1,0 +1,116 @@
+#include "vislab/volume/bound_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include <tbb/parallel_for.h>
+
+#include "vislab/volume/dilated_max.h"
+
+namespace vislab::volume {
+
+namespace {
+constexpr float kLow = -std::numeric_limits<float>::infinity();
+
+// A voxel as the bound sees it: NaN as +inf (never skipped past).
+template <typename T>
+float boundValue(T x) {
+  if constexpr (std::is_floating_point_v<T>)
+    return std::isnan(x) ? std::numeric_limits<float>::infinity() : static_cast<float>(x);
+  else
+    return static_cast<float>(x);
+}
+
+// The voxels whose bound cell c's covers along an axis of n voxels: [c kCell - reach, (c + 1) kCell - 1 + reach].
+struct Span {
+  int lo, hi;
+};
+Span spanOf(int c, int n) {
+  return {std::max(0, c * BoundGrid::kCell - kBoundReach),
+          std::min(n - 1, (c + 1) * BoundGrid::kCell - 1 + kBoundReach)};
+}
+
+// Row maxima of one line of n voxels: out[c] = the largest voxel of spanOf(c, n), from the maxima of whole cells
+// (each voxel read once) and the voxels of the span's partial cells at both ends.
+template <typename T>
+void rowBounds(const T* line, int n, int cells, float* cellMax, float* out) {
+  for (int c = 0; c < cells; ++c) {
+    float m = kLow;
+    for (int x = c * BoundGrid::kCell, e = std::min(n, x + BoundGrid::kCell); x < e; ++x)
+      m = std::max(m, boundValue(line[x]));
+    cellMax[c] = m;
+  }
+  for (int c = 0; c < cells; ++c) {
+    const Span s = spanOf(c, n);
+    const int first = (s.lo + BoundGrid::kCell - 1) >> BoundGrid::kShift, last = ((s.hi + 1) >> BoundGrid::kShift) - 1;
+    float m = kLow;
+    if (first > last) {
+      for (int x = s.lo; x <= s.hi; ++x) m = std::max(m, boundValue(line[x]));
+    } else {
+      for (int x = s.lo; x < first * BoundGrid::kCell; ++x) m = std::max(m, boundValue(line[x]));
+      for (int k = first; k <= last; ++k) m = std::max(m, cellMax[k]);
+      for (int x = (last + 1) * BoundGrid::kCell; x <= s.hi; ++x) m = std::max(m, boundValue(line[x]));
+    }
+    out[c] = m;
+  }
+}
+
+// out[i] = max over rows [lo, hi] of rows of `width` values each (x fastest), row r at in + r * width.
+void maxOfRows(const float* in, Span rows, int width, float* out) {
+  std::fill_n(out, width, kLow);
+  for (int r = rows.lo; r <= rows.hi; ++r) {
+    const float* row = in + static_cast<size_t>(r) * width;
+    for (int i = 0; i < width; ++i) out[i] = std::max(out[i], row[i]);
+  }
+}
+
+// The x pass over slice z's rows, then the y pass over the cells' rows: the slice's c.x x c.y cell maxima.
+template <typename T>
+void sliceBounds(const T* voxels, glm::ivec3 d, glm::ivec3 c, int z, std::vector<float>& rows,
+                 std::vector<float>& cellMax, float* slice) {
+  for (int y = 0; y < d.y; ++y)
+    rowBounds(voxels + (static_cast<size_t>(z) * d.y + y) * d.x, d.x, c.x, cellMax.data(),
+              rows.data() + static_cast<size_t>(y) * c.x);
+  for (int cy = 0; cy < c.y; ++cy) maxOfRows(rows.data(), spanOf(cy, d.y), c.x, slice + static_cast<size_t>(cy) * c.x);
+}
+
+// Layers of cells per task: each task reduces the slices its layers reach (its own and kBoundReach more at each end,
+// a fifth more slices than there are for 16 layers of 4) and keeps only those, not the whole volume's.
+constexpr int kLayersPerTask = 16;
+
+template <typename T>
+BoundGrid boundGridOf(const T* voxels, glm::ivec3 d) {
+  BoundGrid b;
+  b.dims = d;
+  b.cells = (d + BoundGrid::kCell - 1) / BoundGrid::kCell;
+  const glm::ivec3 c = b.cells;
+  const size_t plane = static_cast<size_t>(c.x) * c.y;
+  b.max.resize(static_cast<size_t>(c.z) * plane);
+  const int tasks = (c.z + kLayersPerTask - 1) / kLayersPerTask;
+  tbb::parallel_for(0, tasks, [&](int task) {
+    const int cz0 = task * kLayersPerTask, cz1 = std::min(c.z, cz0 + kLayersPerTask);
+    const int z0 = spanOf(cz0, d.z).lo, z1 = spanOf(cz1 - 1, d.z).hi;
+    std::vector<float> rows(static_cast<size_t>(d.y) * c.x), cellMax(static_cast<size_t>(c.x));
+    std::vector<float> slices(static_cast<size_t>(z1 - z0 + 1) * plane);
+    for (int z = z0; z <= z1; ++z) sliceBounds(voxels, d, c, z, rows, cellMax, slices.data() + (z - z0) * plane);
+    for (int cz = cz0; cz < cz1; ++cz) {
+      const Span zs = spanOf(cz, d.z);
+      maxOfRows(slices.data(), {zs.lo - z0, zs.hi - z0}, static_cast<int>(plane), b.max.data() + cz * plane);
+    }
+  });
+  return b;
+}
+}  // namespace
+
+BoundGrid boundGrid(const Volume& v) {
+  if (v.empty()) return {};
+  return visitVoxels(v, [&](const auto* d) { return boundGridOf(d, v.dims); });
+}
+
+Volume voxelSkipBound(const Volume& v) {
+  return dilatedMax(v, kBoundReach);
+}
+
+}  // namespace vislab::volume
