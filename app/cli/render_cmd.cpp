@@ -165,6 +165,7 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
     return render::helperBytes(dims, render::withoutCompactCopies(least), bytesPerVoxel);
   };
   d.volume = readVolumeWith(rs.volume, o.read, &progress);
+  volume::floatWhereSmall(d.volume);
   const auto& v = d.volume;
   if (v.empty()) throw Error(rs.volume, "the volume is empty");
   const render::SceneNeeds needs = shadingNeeds(rs.volume, v, full, least, o.repeat, progress.available);

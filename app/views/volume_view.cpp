@@ -86,6 +86,7 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path,
     return render::helperBytes(d, render::withoutCompactCopies(needs), bytesPerVoxel);
   };
   s->volume = read(&p);
+  volume::floatWhereSmall(s->volume);
   if (s->volume.empty()) throw Error(path, "the volume is empty");
   // The 16-bit copies only speed the CPU packets up: left out where they would not fit.
   const bool room =

@@ -104,22 +104,33 @@ TEST_CASE("memory: native voxels take their type's bytes, as the estimate counts
   namespace vol = vislab::volume;
   namespace render = vislab::render;
   vol::Volume v;
-  v.dims = {96, 80, 64};
+  v.dims = {256, 256, 256};  // above volume::kFloatBelowVoxels: kept native
   v.native.emplace<vol::VoxelVector<int16_t>>(v.voxelCount() + vol::kNativePadding, int16_t{-5});
   vol::updateRange(v);
   CHECK(v.minValue == -5.0f);
-  CHECK(v.voxelBytes() == (96u * 80 * 64 + 4) * 2);
+  CHECK(v.voxelBytes() == (256u * 256 * 256 + 4) * 2);
   render::SceneNeeds n;
   n.compact = n.skipBound = true;
   const auto items = render::memoryEstimate(v.dims, n, v.bytesPerVoxel());
   CHECK(items.front().bytes == v.voxelBytes());
   CHECK(vol::compactVolume(v).empty());
   for (const auto& m : items) CHECK(m.name != std::string("compact voxels"));
-  // The bound's 24 x 20 x 16 cells of 4 bytes.
+  // The bound's 64^3 cells of 4 bytes.
   const auto bound = std::find_if(items.begin(), items.end(), [](const auto& m) { return m.name == "skip bound"; });
   REQUIRE(bound != items.end());
-  CHECK(bound->bytes == 24u * 20 * 16 * 4);
+  CHECK(bound->bytes == 64u * 64 * 64 * 4);
   CHECK(vol::boundGrid(v).max.size() * sizeof(float) == bound->bytes);
+  // Below 2^24 voxels a render holds them as float32 (the scalar modes read floats faster), and counts them so.
+  vol::floatWhereSmall(v);
+  CHECK(v.isNative());
+  vol::Volume small;
+  small.dims = {8, 8, 8};
+  small.native.emplace<vol::VoxelVector<int16_t>>(512 + vol::kNativePadding, int16_t{7});
+  vol::floatWhereSmall(small);
+  CHECK_FALSE(small.isNative());
+  CHECK(small.data.size() == 512);
+  CHECK(small.at(3, 4, 5) == 7.0f);
+  CHECK(render::memoryEstimate(small.dims, {}, 2).front().bytes == 512 * 4);
 }
 
 TEST_CASE("memory: the estimate matches the heap the lab's helpers really take, within 10%") {

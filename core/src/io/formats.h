@@ -77,6 +77,10 @@ float parseFloat(const std::string& s, const std::string& name, const std::strin
 // Decodes `count` voxels from bytes[offset...], checking the size first.
 void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
               LoadProgress* p, const std::string& name);
+// Inflates `count` voxels from the zlib or gzip stream at bytes[offset...] and decodes them (8- and 16-bit ones
+// straight into the volume's storage).
+void inflateAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
+               LoadProgress* p, const std::string& name);
 // The raw file next to a header (.nhdr / .mhd data file), relative to the header's folder.
 std::string siblingPath(const std::string& header, const std::string& file);
 // Appends the bytes of a float32 little-endian array.

@@ -115,10 +115,7 @@ volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p
     if (hs > 0) offset += static_cast<size_t>(hs);
   }
   if (compressed) {
-    if (offset > src.size()) throw Error(path, "truncated file");
-    detail::requireVoxelMemory(v.dims, count * voxelTypeSize(t), p, path);  // the inflated payload too
-    const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, count * voxelTypeSize(t), path);
-    decodeAt(raw, 0, count, t, big, v, p, path);
+    inflateAt(src, offset, count, t, big, v, p, path);
   } else {
     decodeAt(src, offset, count, t, big, v, p, path);
   }

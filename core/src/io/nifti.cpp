@@ -120,12 +120,15 @@ void readGzPayload(gzFile_s* f, size_t skip, size_t bytes, size_t count, VoxelTy
   std::vector<uint8_t> skipBuf(skip);
   if (skip && gzread(f, skipBuf.data(), static_cast<unsigned>(skip)) != static_cast<int>(skip))
     throw Error(path, "truncated file");
-  Bytes raw(bytes);
+  // 8- and 16-bit voxels are read straight into their storage: no second copy.
+  const bool native = detail::keptNative(t);
+  Bytes raw(native ? 0 : bytes);
+  uint8_t* dst = native ? detail::nativeStorage(v.native, t, count) : raw.data();
   size_t done = 0;
   while (done < bytes) {
     if (p && p->cancel) throw Error(path, "cancelled");
     const unsigned chunk = static_cast<unsigned>(std::min<size_t>(bytes - done, 1u << 24));
-    const int got = gzread(f, raw.data() + done, chunk);
+    const int got = gzread(f, dst + done, chunk);
     if (got <= 0) {
       int err = 0;
       const char* msg = gzerror(f, &err);
@@ -136,7 +139,10 @@ void readGzPayload(gzFile_s* f, size_t skip, size_t bytes, size_t count, VoxelTy
     done += static_cast<size_t>(got);
     if (p) p->fraction = 0.5f * static_cast<float>(done) / static_cast<float>(bytes);
   }
-  decodeAt(raw, 0, count, t, swap, v, p, path);
+  if (native)
+    detail::finishNative(v, t, swap);
+  else
+    decodeAt(raw, 0, count, t, swap, v, p, path);
 }
 }  // namespace
 
@@ -180,7 +186,11 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
     const MappedFile file(path);
     decodeAt(file.view(), static_cast<size_t>(voxOffset), count, t, swap, v, p, path);
   } else {
-    detail::requireVoxelMemory(v.dims, bytes, p, path);  // the payload is inflated into a buffer, then converted
+    // The payload is inflated into a buffer, then converted; 8- and 16-bit voxels are read into their storage.
+    if (detail::keptNative(t))
+      detail::requireVoxelMemory(v.dims, 0, p, path, voxelTypeSize(t));
+    else
+      detail::requireVoxelMemory(v.dims, bytes, p, path);
     readGzPayload(f.get(), skip, bytes, count, t, swap, v, p, path);
   }
   const float slope = get<float>(h, 112, swap), inter = get<float>(h, 116, swap);

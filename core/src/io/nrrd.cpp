@@ -161,10 +161,7 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
   if (enc == "raw") {
     decodeAt(src, offset, count, t, big, v, p, path);
   } else if (enc == "gzip" || enc == "gz") {
-    if (offset > src.size()) throw Error(path, "truncated file");
-    detail::requireVoxelMemory(v.dims, count * voxelTypeSize(t), p, path);  // the inflated payload too
-    const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, count * voxelTypeSize(t), path);
-    decodeAt(raw, 0, count, t, big, v, p, path);
+    inflateAt(src, offset, count, t, big, v, p, path);
   } else {
     throw Error(path, "unsupported NRRD encoding '" + enc + "' (raw or gzip)");
   }

@@ -79,6 +79,22 @@ void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool big
   volume::updateRange(v);
 }
 
+void inflateAt(ByteView src, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
+               LoadProgress* p, const std::string& name) {
+  if (offset > src.size()) throw Error(name, "truncated file");
+  const size_t bytes = count * voxelTypeSize(t);
+  if (!detail::keptNative(t)) {
+    detail::requireVoxelMemory(v.dims, bytes, p, name);  // the inflated payload too
+    const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, bytes, name);
+    decodeAt(raw, 0, count, t, bigEndian, v, p, name);
+    return;
+  }
+  // 8- and 16-bit voxels are inflated straight into their storage: no second copy.
+  detail::requireVoxelMemory(v.dims, 0, p, name, voxelTypeSize(t));
+  detail::inflateInto(src.data() + offset, src.size() - offset, detail::nativeStorage(v.native, t, count), bytes, name);
+  detail::finishNative(v, t, bigEndian);
+}
+
 std::string siblingPath(const std::string& header, const std::string& file) {
   const std::filesystem::path f(file);
   if (f.is_absolute()) return file;

@@ -118,6 +118,45 @@ void copyNative(const uint8_t* src, size_t count, bool swap, volume::NativeVoxel
 }
 }  // namespace
 
+namespace {
+template <typename T>
+uint8_t* emplaceNative(volume::NativeVoxels& out, size_t count) {
+  auto& d = out.emplace<volume::VoxelVector<T>>(count + volume::kNativePadding);
+  std::fill(d.begin() + static_cast<std::ptrdiff_t>(count), d.end(), T{0});
+  return reinterpret_cast<uint8_t*>(d.data());
+}
+template <typename T>
+void swapInPlace(volume::NativeVoxels& out, size_t count) {
+  auto& d = std::get<volume::VoxelVector<T>>(out);
+  for (size_t i = 0; i < count; ++i) {
+    const auto u = static_cast<uint16_t>(d[i]);
+    d[i] = static_cast<T>(static_cast<uint16_t>((u << 8) | (u >> 8)));
+  }
+}
+}  // namespace
+
+uint8_t* nativeStorage(volume::NativeVoxels& out, VoxelType t, size_t count) {
+  switch (t) {
+    case VoxelType::U8:
+      return emplaceNative<uint8_t>(out, count);
+    case VoxelType::I8:
+      return emplaceNative<int8_t>(out, count);
+    case VoxelType::U16:
+      return emplaceNative<uint16_t>(out, count);
+    case VoxelType::I16:
+      return emplaceNative<int16_t>(out, count);
+    default:
+      return nullptr;
+  }
+}
+
+void finishNative(volume::Volume& v, VoxelType t, bool bigEndian) {
+  if (bigEndian && t == VoxelType::U16) swapInPlace<uint16_t>(v.native, v.voxelCount());
+  if (bigEndian && t == VoxelType::I16) swapInPlace<int16_t>(v.native, v.voxelCount());
+  v.type = voxelTypeName(t);
+  volume::updateRange(v);
+}
+
 bool keptNative(VoxelType t) {
   return t == VoxelType::U8 || t == VoxelType::I8 || t == VoxelType::U16 || t == VoxelType::I16;
 }
@@ -170,14 +209,7 @@ void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian,
   });
 }
 
-std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
-                                                                         const std::string& name) {
-  std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> out(expected);
-  if (expected >= (8u << 20)) {  // transparent huge pages: far fewer page faults while inflating
-    const uintptr_t a = (reinterpret_cast<uintptr_t>(out.data()) + (2u << 20) - 1) & ~uintptr_t((2u << 20) - 1);
-    const uintptr_t e = reinterpret_cast<uintptr_t>(out.data() + expected) & ~uintptr_t((2u << 20) - 1);
-    if (e > a) ::madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE);
-  }
+void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, const std::string& name) {
   z_stream zs{};
   if (inflateInit2(&zs, 15 + 32) != Z_OK) throw Error(name, "zlib initialisation failed");  // 32: zlib or gzip
   zs.next_in = const_cast<Bytef*>(src);
@@ -188,7 +220,7 @@ std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const u
     const uInt outChunk = static_cast<uInt>(std::min<size_t>(expected - outDone, 1u << 30));
     zs.next_in = const_cast<Bytef*>(src + (n - inLeft));
     zs.avail_in = inChunk;
-    zs.next_out = out.data() + outDone;
+    zs.next_out = out + outDone;
     zs.avail_out = outChunk;
     rc = inflate(&zs, Z_NO_FLUSH);
     inLeft -= inChunk - zs.avail_in;
@@ -201,6 +233,12 @@ std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const u
   if (outDone < expected)
     throw Error(name,
                 "compressed data ends after " + std::to_string(outDone) + " of " + std::to_string(expected) + " bytes");
+}
+
+std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
+                                                                         const std::string& name) {
+  std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> out(expected);  // huge pages where large
+  inflateInto(src, n, out.data(), expected, name);
   return out;
 }
 

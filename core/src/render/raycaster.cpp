@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 namespace vislab::render {
 
@@ -23,7 +24,7 @@ namespace {
 // Trilinear sample for positions already clipped to the box (the hot path): bilinear in XY on two
 // slices, then linear in z (the course's construction), on voxels of any type (read as float).
 template <typename T>
-inline float trilinearInside(const T* voxels, glm::ivec3 dims, glm::vec3 p) {
+__attribute__((always_inline)) inline float trilinearInside(const T* voxels, glm::ivec3 dims, glm::vec3 p) {
   const int dx = dims.x, dy = dims.y, dz = dims.z;
   p = glm::clamp(p, glm::vec3(0.0f), glm::vec3(dx - 1, dy - 1, dz - 1));
   const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y), z0 = static_cast<int>(p.z);
@@ -32,16 +33,27 @@ inline float trilinearInside(const T* voxels, glm::ivec3 dims, glm::vec3 p) {
   const size_t sx = static_cast<size_t>(x0 < dx - 1), sy = static_cast<size_t>(y0 < dy - 1) * dx,
                sz = static_cast<size_t>(z0 < dz - 1) * static_cast<size_t>(dx) * dy;
   const T* d = voxels + (static_cast<size_t>(z0) * dy + y0) * dx + x0;
+  const T* e = d + sz;
   const auto f = [](T x) { return static_cast<float>(x); };
   const float a0 = f(d[0]) + fx * (f(d[sx]) - f(d[0])), b0 = f(d[sy]) + fx * (f(d[sy + sx]) - f(d[sy]));
   const float lower = a0 + fy * (b0 - a0);
-  const T* e = d + sz;
   const float a1 = f(e[0]) + fx * (f(e[sx]) - f(e[0])), b1 = f(e[sy]) + fx * (f(e[sy + sx]) - f(e[sy]));
   const float upper = a1 + fy * (b1 - a1);
   return lower + fz * (upper - lower);
 }
-inline float sampleLinearInside(const volume::Volume& v, glm::vec3 p) {
-  return volume::visitVoxels(v, [&](const auto* d) { return trilinearInside(d, v.dims, p); });
+// Native voxels by their type, out of line: the float path (Ctx::linear) stays small enough to inline.
+__attribute__((noinline)) float sampleLinearInside(const volume::Volume& v, glm::vec3 p) {
+  switch (v.native.index()) {
+    case 1:
+      return trilinearInside(std::get_if<1>(&v.native)->data(), v.dims, p);
+    case 2:
+      return trilinearInside(std::get_if<2>(&v.native)->data(), v.dims, p);
+    case 3:
+      return trilinearInside(std::get_if<3>(&v.native)->data(), v.dims, p);
+    case 4:
+      return trilinearInside(std::get_if<4>(&v.native)->data(), v.dims, p);
+  }
+  return trilinearInside(v.data.data(), v.dims, p);
 }
 
 // The TF table read without the general lookup's checks: index = (v - lo) * scale, linear between entries.
@@ -75,9 +87,14 @@ struct Ctx {
       sc.gradientsFromVoxels && !sc.gradients ? std::make_optional<volume::VoxelGradients>(v, s.gradientScheme)
                                               : std::nullopt;
 
-  float sampleVolume(glm::vec3 p) const {
-    return s.interpolation == volume::Interpolation::Linear ? sampleLinearInside(v, p)
-                                                            : volume::sample(v, p, s.interpolation);
+  const float* floats = v.isNative() ? nullptr : v.data.data();  // float32 voxels: read without a switch per sample
+
+  // Trilinear inside the box (clamped to it).
+  __attribute__((always_inline)) float linear(glm::vec3 p) const {
+    return floats ? trilinearInside(floats, v.dims, p) : sampleLinearInside(v, p);
+  }
+  __attribute__((always_inline)) float sampleVolume(glm::vec3 p) const {
+    return s.interpolation == volume::Interpolation::Linear ? linear(p) : volume::sample(v, p, s.interpolation);
   }
   // Gradients to shade with: stored, or differentiated from the voxels (Scene::gradientsFromVoxels).
   bool shadeable() const { return sc.gradients || fromVoxels; }
@@ -357,7 +374,7 @@ glm::vec4 castMipBound(const Ctx& c, const March& m, Rec& rec) {
       p += jumpP;
       continue;
     }
-    const float val = sampleLinearInside(c.v, p);
+    const float val = c.linear(p);
     best = std::max(best, val);
     rec.sample(c, t, p, val, glm::vec4(0.0f), 0.0f, grey(c, best));
     if (best >= c.v.maxValue) {
@@ -392,7 +409,7 @@ glm::vec4 castMip(const Ctx& c, const March& m, const MarchPlan& plan, Rec& rec)
       }
       brickExit = exitT;
     }
-    const float val = linear ? sampleLinearInside(c.v, p) : c.sampleVolume(p);
+    const float val = linear ? c.linear(p) : c.sampleVolume(p);
     best = std::max(best, val);
     rec.sample(c, t, p, val, glm::vec4(0.0f), 0.0f, grey(c, best));
     if (best >= c.v.maxValue) {  // nothing can exceed the volume maximum
@@ -573,7 +590,7 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
       }
       brickExit = exitT;
     }
-    const float val = linear ? sampleLinearInside(c.v, p) : c.sampleVolume(p);
+    const float val = linear ? c.linear(p) : c.sampleVolume(p);
     checkBound = !(val > transparent);
     const glm::vec4 rgba = s.mode == Mode::Tf2d ? c.classify(val, p) : tfFast(val);
     if (rgba.w <= 0.0f) {

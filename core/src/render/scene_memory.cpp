@@ -81,9 +81,10 @@ std::vector<MemoryItem> memoryEstimate(glm::ivec3 dims, const SceneNeeds& n, siz
   // As the helpers allocate them (their arrays' sizes).
   return sceneMemory([&](SceneBlock b) -> uint64_t {
     switch (b) {
-      case SceneBlock::Voxels:
-        return bytesPerVoxel == sizeof(float) ? count * sizeof(float)
-                                              : (count + volume::kNativePadding) * bytesPerVoxel;
+      case SceneBlock::Voxels:  // small volumes are held as float32 (volume::floatWhereSmall)
+        return bytesPerVoxel == sizeof(float) || count < volume::kFloatBelowVoxels
+                   ? count * sizeof(float)
+                   : (count + volume::kNativePadding) * bytesPerVoxel;
       case SceneBlock::Bricks:
         return brickCount * (2 * sizeof(float) + sizeof(uint8_t));
       case SceneBlock::Gradients:

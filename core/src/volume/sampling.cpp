@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -15,12 +16,38 @@ inline bool outside(const Volume& v, glm::vec3 p) {
   return !(p.x >= 0.0f && p.y >= 0.0f && p.z >= 0.0f && p.x <= v.dims.x - 1 && p.y <= v.dims.y - 1 &&
            p.z <= v.dims.z - 1);
 }
+// The voxels of v in their own type (Volume::visitVoxels), read as float at (x, y, z).
+template <typename T>
+struct Voxels {
+  const T* d;
+  glm::ivec3 dims;
+  float at(int x, int y, int z) const {
+    return static_cast<float>(d[(static_cast<size_t>(z) * dims.y + y) * dims.x + x]);
+  }
+};
 // Bilinear interpolation in the XY plane of slice z at (x, y); x1/y1 are clamped at the far border.
-inline float bilinearXY(const Volume& v, int x0, int y0, int z, float fx, float fy) {
+template <typename T>
+inline float bilinearXY(const Voxels<T>& v, int x0, int y0, int z, float fx, float fy) {
   const int x1 = std::min(x0 + 1, v.dims.x - 1), y1 = std::min(y0 + 1, v.dims.y - 1);
   const float a = v.at(x0, y0, z) + fx * (v.at(x1, y0, z) - v.at(x0, y0, z));
   const float b = v.at(x0, y1, z) + fx * (v.at(x1, y1, z) - v.at(x0, y1, z));
   return a + fy * (b - a);
+}
+template <typename T>
+float trilinear(const Voxels<T>& v, glm::vec3 p) {
+  const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y), z0 = static_cast<int>(p.z);
+  const float fx = p.x - x0, fy = p.y - y0, fz = p.z - z0;
+  const float lower = bilinearXY(v, x0, y0, z0, fx, fy);
+  if (fz == 0.0f) return lower;
+  const float upper = bilinearXY(v, x0, y0, std::min(z0 + 1, v.dims.z - 1), fx, fy);
+  return lower + fz * (upper - lower);
+}
+// f(Voxels<T>) for v's own voxel type: one dispatch per sample, none per voxel read.
+template <typename F>
+float withVoxels(const Volume& v, F f) {
+  return visitVoxels(v, [&](const auto* d) {
+    return f(Voxels<std::remove_cv_t<std::remove_pointer_t<decltype(d)>>>{d, v.dims});
+  });
 }
 // Catmull-Rom weights for the four neighbours at offsets -1, 0, 1, 2 (Catmull and Rom 1974).
 inline void catmullRom(float t, float w[4]) {
@@ -56,12 +83,7 @@ float sampleNearest(const Volume& v, glm::vec3 p) {
 
 float sampleTrilinear(const Volume& v, glm::vec3 p) {
   if (v.empty() || outside(v, p)) return 0.0f;
-  const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y), z0 = static_cast<int>(p.z);
-  const float fx = p.x - x0, fy = p.y - y0, fz = p.z - z0;
-  const float lower = bilinearXY(v, x0, y0, z0, fx, fy);
-  if (fz == 0.0f) return lower;
-  const float upper = bilinearXY(v, x0, y0, std::min(z0 + 1, v.dims.z - 1), fx, fy);
-  return lower + fz * (upper - lower);
+  return withVoxels(v, [&](const auto& voxels) { return trilinear(voxels, p); });
 }
 
 float sampleTricubic(const Volume& v, glm::vec3 p) {
@@ -77,17 +99,19 @@ float sampleTricubic(const Volume& v, glm::vec3 p) {
     ys[k] = std::clamp(y0 - 1 + k, 0, v.dims.y - 1);
     zs[k] = std::clamp(z0 - 1 + k, 0, v.dims.z - 1);
   }
-  float sum = 0.0f;
-  for (int c = 0; c < 4; ++c) {
-    float plane = 0.0f;
-    for (int b = 0; b < 4; ++b) {
-      float row = 0.0f;
-      for (int a = 0; a < 4; ++a) row += wx[a] * v.at(xs[a], ys[b], zs[c]);
-      plane += wy[b] * row;
+  return withVoxels(v, [&](const auto& voxels) {
+    float sum = 0.0f;
+    for (int c = 0; c < 4; ++c) {
+      float plane = 0.0f;
+      for (int b = 0; b < 4; ++b) {
+        float row = 0.0f;
+        for (int a = 0; a < 4; ++a) row += wx[a] * voxels.at(xs[a], ys[b], zs[c]);
+        plane += wy[b] * row;
+      }
+      sum += wz[c] * plane;
     }
-    sum += wz[c] * plane;
-  }
-  return sum;
+    return sum;
+  });
 }
 
 float sample(const Volume& v, glm::vec3 p, Interpolation i) {

@@ -65,6 +65,10 @@ Volume withFloatVoxels(const Volume& v) {
   return f;
 }
 
+void floatWhereSmall(Volume& v) {
+  if (v.voxelCount() < kFloatBelowVoxels) toFloatStorage(v);
+}
+
 void toFloatStorage(Volume& v) {
   if (!v.isNative()) return;
   v.data = floatVoxels(v);

@@ -78,10 +78,17 @@ void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian,
                   const std::string& name, bool releaseSource = false);
 // True for the types a volume keeps as they are (volume::NativeVoxels): 8- and 16-bit integers.
 bool keptNative(VoxelType t);
+// Storage for count voxels of such a type in out (with its zero padding), for a reader to fill with the file's
+// bytes (an inflated payload, say); null for the other types.
+uint8_t* nativeStorage(volume::NativeVoxels& out, VoxelType t, size_t count);
+// After a reader filled that storage: the bytes swapped where the file is big-endian, v's type and range set.
+void finishNative(volume::Volume& v, VoxelType t, bool bigEndian);
 // Copies count voxels of such a type (byte-swapped where big-endian) into out, with its padding; as decodeVoxels.
 void decodeNative(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, volume::NativeVoxels& out,
                   LoadProgress* progress, const std::string& name, bool releaseSource = false);
-// Inflates a zlib or gzip stream to exactly `expected` bytes; errors on a broken or short stream.
+// Inflates a zlib or gzip stream to exactly `expected` bytes at out; errors on a broken or short stream.
+void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, const std::string& name);
+// The same into a buffer of its own.
 std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
                                                                          const std::string& name);
 // Lower-cased file extension including ".nii.gz" as one.

@@ -94,6 +94,13 @@ VoxelVector<float> floatVoxels(const Volume& v);
 Volume withFloatVoxels(const Volume& v);
 // Turns native voxels into float32 ones in place (a reader's rescale slope, say); float32 volumes stay as they are.
 void toFloatStorage(Volume& v);
+// Volumes of fewer voxels are rendered from float32 voxels: at most 64 MiB, and castRay's scalar modes (iso-surfaces,
+// MIDA, the slicer, the 2D TF) read floats a fifth to a quarter faster than 8-bit integers (the MRI head's
+// iso-surface 90 against 115 ms). Larger volumes keep their type: there memory is what counts, and the ray packets
+// gather 16-bit voxels as fast as floats.
+constexpr size_t kFloatBelowVoxels = size_t{1} << 24;
+// toFloatStorage where v has fewer than kFloatBelowVoxels voxels (the CLI's render and the lab, after reading).
+void floatWhereSmall(Volume& v);
 
 // A volume of the given size filled with f(x, y, z) evaluated at every voxel.
 template <typename F>
