@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <type_traits>
 
 #include "vislab/volume/bound_grid.h"
 
@@ -72,6 +74,45 @@ void setWidgetUniforms(const gl::Program& P, const tf::TransferFunction2D& tf2d)
 }
 }  // namespace
 
+namespace {
+// The texture format that holds native voxels of type T exactly, normalised (the fetch gives stored / scale): the
+// unsigned ones and signed ones above their type's minimum, which a signed normalised texel cannot hold. 8-bit
+// voxels go into 16-bit texels too: an R8 texture's filtered fetch may keep 8 bits (llvmpipe's is 2 levels off).
+struct NativeFormat {
+  GLenum internal, type;
+  float scale;
+};
+template <typename T>
+std::optional<NativeFormat> nativeFormat(const volume::Volume& v) {
+  if constexpr (std::is_same_v<T, uint8_t>) return NativeFormat{GL_R16, GL_UNSIGNED_BYTE, 255.0f};
+  if constexpr (std::is_same_v<T, uint16_t>) return NativeFormat{GL_R16, GL_UNSIGNED_SHORT, 65535.0f};
+  if constexpr (std::is_same_v<T, int8_t>)
+    if (v.minValue > -128.0f) return NativeFormat{GL_R16_SNORM, GL_BYTE, 127.0f};
+  if constexpr (std::is_same_v<T, int16_t>)
+    if (v.minValue > -32768.0f) return NativeFormat{GL_R16_SNORM, GL_SHORT, 32767.0f};
+  return std::nullopt;
+}
+}  // namespace
+
+// R16 or R16_SNORM for native voxels where exact, else R32F (float voxels, or a float copy of native
+// ones while it uploads); returns the factor that turns a fetch into data units.
+float GpuRaycaster::uploadVoxels(gl::Texture& tex, const volume::Volume& v) {
+  const glm::ivec3 d = v.dims;
+  return volume::visitVoxels(v, [&](const auto* voxels) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(voxels)>>;
+    if constexpr (!std::is_same_v<T, float>) {
+      if (const auto f = nativeFormat<T>(v)) {
+        tex.upload(d.x, d.y, d.z, f->internal, GL_RED, f->type, voxels);
+        return f->scale;
+      }
+      tex.upload(d.x, d.y, d.z, GL_R32F, GL_RED, GL_FLOAT, volume::floatVoxels(v).data());
+    } else {
+      tex.upload(d.x, d.y, d.z, GL_R32F, GL_RED, GL_FLOAT, voxels);
+    }
+    return 1.0f;
+  });
+}
+
 GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
     : program_("raycast", shaderRoot,
                {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}),
@@ -85,10 +126,7 @@ void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolu
   geometry_ = v.geometry;
   if (&v != uploadedVolume_ || v.dims != dims_) {
     boundUploaded_ = nullptr;
-    if (v.isNative())  // uploaded as float32, as the shader reads values (a copy while it uploads)
-      volumeTex_.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, volume::floatVoxels(v).data());
-    else
-      volumeTex_.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, v.data.data());
+    voxelScale_ = uploadVoxels(volumeTex_, v);
     dims_ = v.dims;
     minV_ = v.minValue;
     maxV_ = v.maxValue;
@@ -236,6 +274,7 @@ void GpuRaycaster::setDrawUniforms(const gl::Program& P, const render::RenderSet
   P.set("gooch", glm::vec4(s.goochBlue, s.goochYellow, s.goochAlpha, s.goochBeta));
   P.set("maxSecond", maxSecond_);
   P.set("volumeTex", 0);
+  P.set("voxelScale", bound ? 1.0f : voxelScale_);  // the packed bound texture holds data units
   P.set("gradientTex", 1);
   P.set("tfTex", 2);
   P.set("dims", glm::vec3(dims_));

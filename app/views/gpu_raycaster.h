@@ -56,6 +56,8 @@ class GpuRaycaster {
   const void* uploadedVolume_ = nullptr;
   const volume::Volume* volume_ = nullptr;  // what setVolume last named (for the lazy MIP texture)
   const void* boundUploaded_ = nullptr;     // the volume boundTex_ holds
+  float voxelScale_ = 1.0f;                 // volumeTex_'s fetch times this is in data units (normalised textures)
+  static float uploadVoxels(gl::Texture& tex, const volume::Volume& v);
   bool boundSkip_ = true;
   void uploadBoundTexture();
   unsigned revision_ = ~0u, occlusionRevision_ = ~0u;

@@ -1,7 +1,8 @@
 // The GPU ray caster's pieces, named like the CPU core's (core/src/render/raycaster.cpp): sampleVolume,
 // classify, shade, and one compositing loop per mode. Voxel coordinates: the box [0, dims - 1]; voxel i
 // sits at texture coordinate (i + 0.5) / dims.
-uniform sampler3D volumeTex;    // R32F voxels in data units
+uniform sampler3D volumeTex;    // voxels: R32F in data units, or R16 / R16_SNORM normalised (native voxels)
+uniform float voxelScale;       // a volumeTex fetch times this is in data units (1 for R32F)
 uniform sampler3D gradientTex;  // RGBA32F per voxel: the gradient, and f'' along it in .a (the 2D TF's third axis)
 uniform sampler1D tfTex;        // RGBA of the 1D TF over [valueMin, valueMax]
 uniform vec3 dims;              // voxels along x, y, z
@@ -36,7 +37,7 @@ float sampleCubic(vec3 p) {
         vec3 q = clamp(b + vec3(i, j, k), vec3(0.0), dims - 1.0);
         float w = catmullRomWeight(p.x - (b.x + float(i))) * catmullRomWeight(p.y - (b.y + float(j))) *
                   catmullRomWeight(p.z - (b.z + float(k)));
-        sum += w * texelFetch(volumeTex, ivec3(q), 0).r;
+        sum += w * voxelScale * texelFetch(volumeTex, ivec3(q), 0).r;
       }
   return sum;
 }
@@ -46,11 +47,11 @@ float sampleCubic(vec3 p) {
 float sampleVolume(vec3 p) {
   p = clamp(p, vec3(0.0), dims - 1.0);
 #if INTERPOLATION == INTERPOLATION_NEAREST
-  return texelFetch(volumeTex, ivec3(floor(p + 0.5)), 0).r;
+  return voxelScale * texelFetch(volumeTex, ivec3(floor(p + 0.5)), 0).r;
 #elif INTERPOLATION == INTERPOLATION_CUBIC
   return sampleCubic(p);
 #else
-  return textureLod(volumeTex, toTex(p), 0.0).r;  // hardware trilinear (the sampler filters linearly)
+  return voxelScale * textureLod(volumeTex, toTex(p), 0.0).r;  // hardware trilinear (the sampler filters linearly)
 #endif
 }
 
@@ -58,7 +59,7 @@ float sampleVolume(vec3 p) {
 // texture fetch alone (the sampler clamps to the edge, as clamping p would), else sampleVolume(p).
 float sampleAt(vec3 p, vec3 tc) {
 #if INTERPOLATION == INTERPOLATION_LINEAR
-  return textureLod(volumeTex, tc, 0.0).r;
+  return voxelScale * textureLod(volumeTex, tc, 0.0).r;
 #else
   return sampleVolume(p);
 #endif

@@ -344,6 +344,49 @@ TEST_CASE("... and on an anisotropic, oblique volume (world-space rays, gradient
   checkEveryModeAgrees(vislab::volume::geometryFrom({0.9, 0.6, 1.4}, rot, {-20, 5, 13}, true, "oblique"));
 }
 
+TEST_CASE("GPU: native voxels in normalised 16-bit textures render as their float copy does") {
+  REQUIRE(context().w != nullptr);
+  namespace r = vislab::render;
+  namespace vol = vislab::volume;
+  const auto phantom = vol::makeBuiltin("ct-phantom", 32);  // CT numbers + 1000: round them to integers
+  const auto g = vol::computeGradients(phantom);
+  vislab::app::GpuRaycaster gpu(VISLAB_SOURCE_DIR);
+  REQUIRE_MESSAGE(gpu.program().rebuild(), gpu.program().error());
+  auto native = [&](auto zero, float offset) {
+    using T = decltype(zero);
+    vol::Volume n;
+    n.dims = phantom.dims;
+    auto& d = n.native.emplace<vol::VoxelVector<T>>(phantom.voxelCount() + vol::kNativePadding, T{0});
+    for (size_t i = 0; i < phantom.voxelCount(); ++i)
+      d[i] = static_cast<T>(std::round((phantom.data[i] + offset) / (sizeof(T) == 1 ? 16.0f : 1.0f)));
+    vol::updateRange(n);
+    return n;
+  };
+  const vol::Volume cases[] = {native(uint8_t{}, 0.0f), native(uint16_t{}, 0.0f), native(int16_t{}, -1000.0f)};
+  for (const vol::Volume& n : cases) {
+    const vol::Volume f = vol::withFloatVoxels(n);
+    r::RenderSettings s;
+    s.mode = r::Mode::Mip;
+    const auto table =
+        vislab::tf::makeTable(vislab::tf::TransferFunction1D::courseDefault(f.maxValue), f.minValue, f.maxValue);
+    const auto cam = r::cameraFromAngles(f.geometry, f.dims, 30, 20, 1.0f, false, 64, 64);
+    r::Image img[2];
+    for (int k = 0; k < 2; ++k) {
+      gpu.setVolume(k ? n : f, g, nullptr, static_cast<unsigned>(k), false);
+      REQUIRE(gpu.render(s, cam, table, {}, 64, 64));
+      img[k] = gpu.readImage();
+    }
+    float most = 0, lit = 0;
+    for (size_t i = 0; i < img[0].pixels.size(); ++i) {
+      most = std::max(most, std::fabs(img[0].pixels[i].x - img[1].pixels[i].x));
+      lit = std::max(lit, img[0].pixels[i].x);
+    }
+    INFO(n.bytesPerVoxel() << " bytes, min " << n.minValue);
+    CHECK(lit > 0.5f);
+    CHECK(most <= 1.0f / 255.0f);
+  }
+}
+
 TEST_CASE("hot reload under stress: deleted, empty, half-written, renamed over, self-including, touched") {
   REQUIRE(context().w != nullptr);
   const fs::path root = fs::temp_directory_path() / "vislab_test_stress";

@@ -85,9 +85,9 @@ TEST_CASE("ray trace: empty bricks are skipped as spans, and the next sample say
 
 TEST_CASE("ray trace: after a bound read that finds no jump, the next kBoundRecheckSamples samples read none") {
   // One voxel of 10 at (1, 1, 20) in zeros, a TF transparent up to 2, a ray along z at x = y = 1.9: its samples
-  // weigh that voxel by 0.1 x 0.1 (at most 0.1, transparent-valued), but the bound (the maximum within 6 voxels
-  // of the 4^3 cell: cell c covers z in [4c - 6, 4c + 9]) is 10 in cells 3 to 6, z in [12, 27]. From z = 0 the
-  // bound jumps 5 samples at a time (0, 5, 10); at z = 15 it finds the voxel, and it is read again every
+  // weigh that voxel by 0.1 x 0.1 (at most 0.1, transparent-valued), but the bound (the maximum of the 4^3 cell
+  // and 4 voxels below, 5 above: cell c covers z in [4c - 4, 4c + 8]) is 10 in cells 3 to 6, z in [12, 27]. From z = 0
+  // the bound jumps 5 samples at a time (0, 5, 10); at z = 15 it finds the voxel, and it is read again every
   // kBoundRecheckSamples + 1 samples until a read past z = 27 jumps again.
   const auto v =
       vol::makeVolume({4, 4, 200}, [](int x, int y, int z) { return x == 1 && y == 1 && z == 20 ? 10.0f : 0.0f; });

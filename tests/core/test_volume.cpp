@@ -173,7 +173,7 @@ TEST_CASE("dilatedMax: each voxel is the maximum of its clipped cube, against br
   CHECK(vislab::volume::dilatedMax(one, 0).at(1, 4, 6) == 2.0f);
 }
 
-TEST_CASE("boundGrid: each cell is the maximum within 6 voxels of its 4^3 voxels, against brute force") {
+TEST_CASE("boundGrid: each cell is the maximum from 4 voxels below its 4^3 voxels to 5 above, against brute force") {
   namespace vol = vislab::volume;
   std::mt19937 rng(12);
   std::uniform_real_distribution<float> any(-5.0f, 5.0f);
@@ -186,30 +186,30 @@ TEST_CASE("boundGrid: each cell is the maximum within 6 voxels of its 4^3 voxels
     for (int z = 0; z < d.z; ++z)
       for (int y = 0; y < d.y; ++y)
         for (int x = 0; x < d.x; ++x) {
-          const glm::ivec3 c = glm::ivec3(x, y, z) / 4;  // the cell, and the voxels it covers: [4c - 6, 4c + 9]
-          float best = -1e30f, own = -1e30f;
-          for (int k = std::max(0, 4 * c.z - 6); k <= std::min(d.z - 1, 4 * c.z + 9); ++k)
-            for (int j = std::max(0, 4 * c.y - 6); j <= std::min(d.y - 1, 4 * c.y + 9); ++j)
-              for (int i = std::max(0, 4 * c.x - 6); i <= std::min(d.x - 1, 4 * c.x + 9); ++i) {
+          const glm::ivec3 c = glm::ivec3(x, y, z) / 4;  // the cell, and the voxels it covers: [4c - 4, 4c + 8]
+          float best = -1e30f, reach = -1e30f;
+          for (int k = std::max(0, 4 * c.z - 4); k <= std::min(d.z - 1, 4 * c.z + 8); ++k)
+            for (int j = std::max(0, 4 * c.y - 4); j <= std::min(d.y - 1, 4 * c.y + 8); ++j)
+              for (int i = std::max(0, 4 * c.x - 4); i <= std::min(d.x - 1, 4 * c.x + 8); ++i) {
                 best = std::max(best, v.at(i, j, k));
-                if (std::abs(i - x) <= 6 && std::abs(j - y) <= 6 && std::abs(k - z) <= 6)
-                  own = std::max(own, v.at(i, j, k));
+                const bool read = i >= x - 4 && i <= x + 5 && j >= y - 4 && j <= y + 5 && k >= z - 4 && k <= z + 5;
+                if (read) reach = std::max(reach, v.at(i, j, k));
               }
           wrong += b.at({x, y, z}) != best;
-          loose += b.at({x, y, z}) < own;  // never below the voxel's own bound (dilatedMax(v, 6))
+          loose += b.at({x, y, z}) < reach;  // never below what the samples of the next 4 voxels read
         }
     CHECK(wrong == 0);
     CHECK(loose == 0);
   }
-  // A NaN voxel bounds its neighbourhood by +inf (never skipped), a voxel 10 cells away by its own maximum.
+  // A NaN voxel bounds its neighbourhood by +inf (never skipped); a bright voxel only the cells that reach it.
   auto one = vol::makeVolume({48, 4, 4}, [](int x, int, int) { return x == 2 ? 3.0f : 1.0f; });
   one.set(46, 0, 0) = std::nanf("");
   const vol::BoundGrid b = vol::boundGrid(one);
-  CHECK(b.at({0, 0, 0}) == 3.0f);       // cell 0 covers x up to 9
-  CHECK(b.at({8, 0, 0}) == 3.0f);       // cell 2 covers x from 2
-  CHECK(b.at({12, 0, 0}) == 1.0f);      // cell 3 from 6
-  CHECK(std::isinf(b.at({40, 0, 0})));  // cell 10 covers x from 34
-  CHECK(b.at({28, 0, 0}) == 1.0f);      // cell 7 up to 37
+  CHECK(b.at({0, 0, 0}) == 3.0f);       // cell 0 covers x up to 8
+  CHECK(b.at({4, 0, 0}) == 3.0f);       // cell 1 covers x from 0
+  CHECK(b.at({8, 0, 0}) == 1.0f);       // cell 2 from 4
+  CHECK(std::isinf(b.at({40, 0, 0})));  // cell 10 covers x from 36
+  CHECK(b.at({36, 0, 0}) == 1.0f);      // cell 9 up to 44
 }
 
 TEST_CASE("halfResolution: block means by hand, and each preview voxel at its block's centre in the world") {

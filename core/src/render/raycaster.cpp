@@ -354,9 +354,9 @@ void skipBrick(const Ray& r, float step, float exitT, float& t, glm::vec3& p) {
   p = r.origin + t * r.direction;
 }
 
-// MIP with the bound grid: the voxel at the truncated position is within 1 voxel of p, and its bound (at least the
-// largest voxel within kBoundSkipVoxels + 2) covers every voxel that the samples of the next kBoundSkipVoxels
-// voxels read: where it cannot raise the maximum, jump over them (as the GPU's BOUND_SKIP).
+// MIP with the bound grid: the bound at the truncated position q covers voxels q - 4 to q + 5 (volume::kBoundBelow,
+// kBoundAbove), every voxel that the samples of the next kBoundSkipVoxels voxels read: where it cannot raise the
+// maximum, jump over them (as the GPU's BOUND_SKIP).
 template <class Rec>
 glm::vec4 castMipBound(const Ctx& c, const March& m, Rec& rec) {
   const volume::BoundGrid& bound = *c.sc.skipBound;
@@ -452,7 +452,9 @@ template <class Rec>
 [[gnu::always_inline]] inline glm::vec4 castIso(const Ctx& c, const March& m, float jitter, glm::vec4 bg, Rec& rec) {
   const RenderSettings& s = c.s;
   const glm::vec3 o = m.r.origin, d = m.r.direction;
-  auto f = [&](float t) { return c.sampleVolume(o + t * d); };
+  auto f = [&](float t) __attribute__((always_inline)) {
+    return c.sampleVolume(o + t * d);
+  };
   float prevT = m.t;
   for (float t = m.t; t <= m.t1; prevT = t, t += m.step) {
     const float val = f(t);
@@ -564,8 +566,9 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
   glm::vec3 p = m.r.origin + t * m.r.direction;
   const glm::vec3 dp = step * m.r.direction;
   // After a sample above the transparent run the bound is not read: one of that sample's corners is above the
-  // run, and it lies within step + 2 voxels (per axis) of the next sample's voxel, so for steps up to 4 that
-  // voxel's bound, at least a maximum over 6 voxels, is above the run too. The packets follow the same rule.
+  // run, within step + 2 voxels (per axis) of the next sample's voxel, so a read would seldom jump (the bound covers
+  // 4 voxels below and 5 above), and sparing it saves a gather. A jump passes over transparent samples only, so the
+  // picture is the same either way. The packets follow the same rule.
   constexpr float kSkipReach = static_cast<float>(volume::kBoundSkipVoxels);  // the bound's reach less 2
   bool checkBound = true;
   int recheckIn = 0;  // due samples until the bound is read again after a read that found no jump

@@ -23,13 +23,13 @@ float boundValue(T x) {
     return static_cast<float>(x);
 }
 
-// The voxels whose bound cell c's covers along an axis of n voxels: [c kCell - reach, (c + 1) kCell - 1 + reach].
+// The voxels cell c's bound covers along an axis of n voxels: [c kCell - kBoundBelow, (c + 1) kCell - 1 + kBoundAbove].
 struct Span {
   int lo, hi;
 };
 Span spanOf(int c, int n) {
-  return {std::max(0, c * BoundGrid::kCell - kBoundReach),
-          std::min(n - 1, (c + 1) * BoundGrid::kCell - 1 + kBoundReach)};
+  return {std::max(0, c * BoundGrid::kCell - kBoundBelow),
+          std::min(n - 1, (c + 1) * BoundGrid::kCell - 1 + kBoundAbove)};
 }
 
 // Row maxima of one line of n voxels: out[c] = the largest voxel of spanOf(c, n), from the maxima of whole cells
@@ -76,7 +76,7 @@ void sliceBounds(const T* voxels, glm::ivec3 d, glm::ivec3 c, int z, std::vector
   for (int cy = 0; cy < c.y; ++cy) maxOfRows(rows.data(), spanOf(cy, d.y), c.x, slice + static_cast<size_t>(cy) * c.x);
 }
 
-// Layers of cells per task: each task reduces the slices its layers reach (its own and kBoundReach more at each end,
+// Layers of cells per task: each task reduces the slices its layers reach (its own and a few more at each end,
 // a fifth more slices than there are for 16 layers of 4) and keeps only those, not the whole volume's.
 constexpr int kLayersPerTask = 16;
 

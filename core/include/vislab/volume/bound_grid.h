@@ -10,10 +10,13 @@ namespace vislab::volume {
 
 // The skip bound that MIP and compositing jump by: where the bound at a sample is no larger than the running
 // maximum (MIP), or inside the TF's leading transparent run (compositing), the samples of the next kBoundSkipVoxels
-// voxels cannot change the picture and are skipped. A trilinear sample within that distance reads voxels up to
-// kBoundSkipVoxels + 1 away, and the voxel the bound is read at is up to 1 voxel from the sample: the bound at a
-// voxel must cover every voxel within kBoundReach of it.
+// voxels cannot change the picture and are skipped. The CPU reads the bound at the sample's truncated position q;
+// the samples within kBoundSkipVoxels of it (per axis) read the trilinear corners of positions in
+// [q - kBoundSkipVoxels, q + 1 + kBoundSkipVoxels): voxels q - kBoundSkipVoxels to q + kBoundSkipVoxels + 1, which
+// the bound at q must cover (kBoundBelow below, kBoundAbove above). The GPU reads a filtered bound, up to 1 voxel
+// from the sample: its bound per voxel covers kBoundReach on both sides.
 constexpr int kBoundSkipVoxels = 4;
+constexpr int kBoundBelow = kBoundSkipVoxels, kBoundAbove = kBoundSkipVoxels + 1;
 constexpr int kBoundReach = kBoundSkipVoxels + 2;
 // Compositing: after a bound read that found something within reach (a noisy run of transparent values, say), the
 // next kBoundRecheckSamples samples that would read it do not. The picture is the same either way: a jump passes
@@ -27,11 +30,11 @@ inline int boundJumpSamples(float step) {
   return static_cast<int>(kBoundSkipVoxels / step) + 1;
 }
 
-// The skip bound at brick resolution: per cell of kCell^3 voxels, the largest voxel within kBoundReach (per axis)
-// of any voxel of the cell, clipped to the volume; NaN voxels count as +inf, so nothing near one is skipped. Every
-// voxel's bound is its cell's, an upper bound of the voxel's own (larger, so a ray jumps a little less often), in
-// 1 / 16 of a float per voxel instead of a float volume; 4^3 cells skip almost as often as voxels do on the MRI head
-// and the 512^3 CT, and small enough a grid to stay in cache where the rays gather it.
+// The skip bound at brick resolution: per cell of kCell^3 voxels c kCell to c kCell + kCell - 1 along each axis, the
+// largest voxel from kBoundBelow below the cell to kBoundAbove above it (13 voxels for 4-voxel cells, as many as a
+// bound per voxel over kBoundReach on both sides spans), clipped to the volume; NaN voxels count as +inf, so nothing
+// near one is skipped. 1 / 16 of a float per voxel instead of a float volume, and a grid small enough to stay in
+// cache where the rays gather it.
 struct BoundGrid {
   static constexpr int kShift = 2;
   static constexpr int kCell = 1 << kShift;  // voxels per cell along each axis
@@ -51,7 +54,7 @@ struct BoundGrid {
 // The bound grid of v (tile-parallel, TBB): one pass over the voxels, then small passes over the cells' rows.
 BoundGrid boundGrid(const Volume& v);
 
-// The same bound per voxel (dilatedMax(v, kBoundReach)): the GPU's filtered fetch reads it beside each voxel.
+// The GPU's bound per voxel (dilatedMax(v, kBoundReach)): its filtered fetch reads it beside each voxel.
 Volume voxelSkipBound(const Volume& v);
 
 }  // namespace vislab::volume
