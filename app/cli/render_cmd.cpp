@@ -136,10 +136,10 @@ void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_
 
 // Stored gradients or the voxels differentiated where the Phong packets sample (render::withoutStoredGradients):
 // a single picture differentiates (computing a gradient volume takes longer than the 10-20% of one frame it saves),
-// --repeat stores them where they fit.
+// --repeat stores them where they fit and make frames faster (render::storedGradientsPay).
 render::SceneNeeds shadingNeeds(const std::string& path, const volume::Volume& v, const render::SceneNeeds& full,
                                 const render::SceneNeeds& least, int repeat, uint64_t available) {
-  if (!full.gradientsFromVoxels || repeat == 0) return least;
+  if (!full.gradientsFromVoxels || repeat == 0 || !render::storedGradientsPay(v.dims)) return least;
   const auto estimate = render::memoryEstimate(v.dims, render::withoutCompactCopies(full), v.bytesPerVoxel());
   if (render::totalBytes(estimate) <= available) return full;
   std::fprintf(stderr,

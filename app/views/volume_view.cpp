@@ -307,8 +307,9 @@ void VolumeView::updatePreview(const RaycasterSettings& rs) {
     previewDeriveFor_ = key;
     const uint64_t held = render::totalBytes(memoryInUse());
     // Phong drags can differentiate the preview's voxels: gradients only where they fit, and no note otherwise.
+    const glm::ivec3 pd = scene_->preview->volume.dims;
     if (needs.gradientsFromVoxels &&
-        gradientSetBytes(scene_->preview->volume.dims, false, false) > util::availableBeside(held))
+        (!render::storedGradientsPay(pd) || gradientSetBytes(pd, false, false) > util::availableBeside(held)))
       return;
     previewDeriving_.start([pv = std::shared_ptr<const VolumeScene>(scene_->preview), scheme,
                             held](io::LoadProgress& p) { return buildGradientSet(pv, scheme, false, held, p); });
@@ -384,6 +385,7 @@ void VolumeView::updateGradients(const RaycasterSettings& rs) {
     key = key * 1000003u ^ static_cast<size_t>(x + 1);
   if (key == failedDeriveKey_) return;
   deriveKey_ = key;
+  if (needs.gradientsFromVoxels && !render::storedGradientsPay(scene_->volume.dims)) return;  // the voxels are faster
   if (needs.gradientsFromVoxels && !gradientSetFits(second)) return;
   if (!needs.gradientsFromVoxels) yieldCompactCopy(second);
   const uint64_t held = render::totalBytes(memoryInUse());  // an old set stays until the new one is done

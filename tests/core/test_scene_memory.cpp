@@ -98,6 +98,10 @@ TEST_CASE("memory: what a render builds, by its settings") {
   const uint64_t expect = (16ull << 30) + (64ull << 20) + 128ull * 128 * 128 * 9;
   CHECK(totalBytes(memoryEstimate({1024, 1024, 1024}, withoutCompactCopies(sceneNeeds(s, false, false)))) == expect);
   CHECK(helperBytes({1024, 1024, 1024}, withoutCompactCopies(sceneNeeds(s, false, false))) == expect - (4ull << 30));
+  // Stored gradients pay below 2^24 voxels; from there Phong differentiates the voxels even where they would fit.
+  CHECK(storedGradientsPay({256, 256, 255}));
+  CHECK_FALSE(storedGradientsPay({256, 256, 256}));
+  CHECK_FALSE(storedGradientsPay({512, 512, 512}));
 }
 
 TEST_CASE("memory: native voxels take their type's bytes, as the estimate counts them, and need no 16-bit copy") {

@@ -204,6 +204,7 @@ TEST_CASE("voxels stay in their file's type: 8- and 16-bit integers as they are,
     writeBytes(tmp("t.raw"), "", c.bytes);
     const vol::Volume v = io::readRaw(tmp("t.raw"), {2, 2, 1}, c.type, c.big);
     CHECK(v.isNative() == (c.bytesPerVoxel < 4));
+    CHECK(v.warnings.size() == (c.bytesPerVoxel < 4 ? 0u : 1u));  // int32: a note that it is held as float32
     CHECK(v.bytesPerVoxel() == c.bytesPerVoxel);
     CHECK(v.type == io::voxelTypeName(c.type));
     for (size_t i = 0; i < 4; ++i) CHECK(v.value(i) == c.values[i]);

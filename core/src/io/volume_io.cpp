@@ -74,6 +74,9 @@ void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool big
   } else {
     v.data.resize(count);  // huge pages where large (util::DefaultInitAllocator)
     detail::decodeVoxels(bytes.data() + offset, count, t, bigEndian, v.data.data(), p, name, bytes.mapped);
+    if (t != VoxelType::F32)
+      v.warnings.push_back(std::string(voxelTypeName(t)) +
+                           " voxels are held as float32 (integers beyond 2^24 and doubles are rounded)");
   }
   v.type = voxelTypeName(t);
   volume::updateRange(v);

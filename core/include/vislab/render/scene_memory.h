@@ -1,6 +1,7 @@
 #pragma once
 // What a volume and the helpers a render reads beside it (render::Scene) take in memory: the one list of which
 // helpers a render builds, the estimate made before anything is allocated, and the bytes in use once built.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,6 +29,13 @@ struct SceneNeeds {
   bool histograms = false;        // the Raycaster panel's 1D and 2D histograms
 };
 
+// Stored gradients make a Phong frame faster than differentiating the voxels only while they are small enough to
+// stay largely in cache: the stent CT (4.2 M voxels) 17% faster, the MRI head (7.1 M) 10%, a 256^3 CT (16.8 M) the
+// same, and the 512^3 CT (134 M) 1.5x slower (63 against 43 ms a frame: 8 bytes a voxel gathered instead of 2).
+constexpr size_t kStoredGradientsBelowVoxels = size_t{1} << 24;
+inline bool storedGradientsPay(glm::ivec3 dims) {
+  return static_cast<size_t>(dims.x) * dims.y * dims.z < kStoredGradientsBelowVoxels;
+}
 // Whether a render of s can shade from the voxels instead of a gradient volume: Phong compositing in the CPU
 // packets (trilinear, skipping, no term the packets leave to castRay) with central differences, and nothing else
 // that reads gradients.
