@@ -6,8 +6,8 @@ dragging it, with the peak memory of each run (/usr/bin/time -v).
    finished first picture (the offline frames wait for the load, the gradients and the full-resolution render) and
    the peak resident set.
 2. tests/bench/drag_fps.py on the same volume (Phong): the renders made while XTEST drags the view.
-Needs about 13 GiB of memory (float voxels 4 GiB, skip bound 4 GiB, their 16-bit copies 4 GiB, the 256^3 drag
-preview; the 12 GiB of gradients do not fit beside them, so Phong differentiates the voxels) and a display: xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/large_volume_lab.py [build/bin/vislab]
+Needs about 3 GiB of memory (the uint16 voxels 2 GiB, the skip bound's 256^3 cells, the 256^3 drag preview; past
+2^24 voxels Phong differentiates the voxels instead of storing 12 GiB of gradients) and a display: xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/large_volume_lab.py [build/bin/vislab]
 """
 import json, os, re, subprocess, sys, tempfile
 
