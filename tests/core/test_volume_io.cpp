@@ -78,6 +78,12 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
   CHECK(v.geometry.spacing.x == 0.5);
   writeBytes(tmp("g.nrrd"), "NRRD0004\ntype: int16\ndimension: 3\nsizes: 3 2 2\nencoding: gzip\n\n", gzip(data));
   checkVoxels(io::readVolume(tmp("g.nrrd")));
+  // Big-endian and compressed: inflated into the int16 storage, then swapped in place.
+  auto swapped = data;
+  for (size_t i = 0; i + 1 < swapped.size(); i += 2) std::swap(swapped[i], swapped[i + 1]);
+  writeBytes(tmp("gb.nrrd"), "NRRD0004\ntype: int16\ndimension: 3\nsizes: 3 2 2\nendian: big\nencoding: gzip\n\n",
+             gzip(swapped));
+  checkVoxels(io::readVolume(tmp("gb.nrrd")));
   writeBytes(tmp("d.raw"), "", data);
   writeBytes(tmp("d.nhdr"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nencoding: raw\ndata file: d.raw\n", {});
   checkVoxels(io::readVolume(tmp("d.nhdr")));
