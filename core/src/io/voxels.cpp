@@ -99,27 +99,6 @@ void inChunks(const uint8_t* src, size_t count, size_t size, LoadProgress* progr
 }
 
 template <typename T>
-void copyNative(const uint8_t* src, size_t count, bool swap, volume::NativeVoxels& out, LoadProgress* progress,
-                const std::string& name, bool releaseSource) {
-  auto& d = out.emplace<volume::VoxelVector<T>>(count + volume::kNativePadding);
-  std::fill(d.begin() + static_cast<std::ptrdiff_t>(count), d.end(), T{0});
-  inChunks(src, count, sizeof(T), progress, name, releaseSource, [&](size_t begin, size_t end) {
-    if (!swap || sizeof(T) == 1) {
-      std::memcpy(d.data() + begin, src + begin * sizeof(T), (end - begin) * sizeof(T));
-      return;
-    }
-    for (size_t i = begin; i < end; ++i) {
-      uint8_t b[sizeof(T)];
-      std::memcpy(b, src + i * sizeof(T), sizeof(T));
-      std::reverse(b, b + sizeof(T));
-      std::memcpy(d.data() + i, b, sizeof(T));
-    }
-  });
-}
-}  // namespace
-
-namespace {
-template <typename T>
 uint8_t* emplaceNative(volume::NativeVoxels& out, size_t count) {
   auto& d = out.emplace<volume::VoxelVector<T>>(count + volume::kNativePadding);
   std::fill(d.begin() + static_cast<std::ptrdiff_t>(count), d.end(), T{0});
@@ -132,6 +111,11 @@ void swapInPlace(volume::NativeVoxels& out, size_t count) {
     const auto u = static_cast<uint16_t>(d[i]);
     d[i] = static_cast<T>(static_cast<uint16_t>((u << 8) | (u >> 8)));
   }
+}
+// The 16-bit voxels of a big-endian file in host order.
+void swapNative(volume::NativeVoxels& out, VoxelType t, size_t count) {
+  if (t == VoxelType::U16) swapInPlace<uint16_t>(out, count);
+  if (t == VoxelType::I16) swapInPlace<int16_t>(out, count);
 }
 }  // namespace
 
@@ -151,8 +135,7 @@ uint8_t* nativeStorage(volume::NativeVoxels& out, VoxelType t, size_t count) {
 }
 
 void finishNative(volume::Volume& v, VoxelType t, bool bigEndian) {
-  if (bigEndian && t == VoxelType::U16) swapInPlace<uint16_t>(v.native, v.voxelCount());
-  if (bigEndian && t == VoxelType::I16) swapInPlace<int16_t>(v.native, v.voxelCount());
+  if (bigEndian) swapNative(v.native, t, v.voxelCount());
   v.type = voxelTypeName(t);
   volume::updateRange(v);
 }
@@ -163,18 +146,13 @@ bool keptNative(VoxelType t) {
 
 void decodeNative(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, volume::NativeVoxels& out,
                   LoadProgress* progress, const std::string& name, bool releaseSource) {
-  switch (t) {
-    case VoxelType::U8:
-      return copyNative<uint8_t>(src, count, false, out, progress, name, releaseSource);
-    case VoxelType::I8:
-      return copyNative<int8_t>(src, count, false, out, progress, name, releaseSource);
-    case VoxelType::U16:
-      return copyNative<uint16_t>(src, count, bigEndian, out, progress, name, releaseSource);
-    case VoxelType::I16:
-      return copyNative<int16_t>(src, count, bigEndian, out, progress, name, releaseSource);
-    default:
-      throw Error(name, std::string("voxels of type ") + voxelTypeName(t) + " are held as float32");
-  }
+  uint8_t* dst = nativeStorage(out, t, count);
+  if (!dst) throw Error(name, std::string("voxels of type ") + voxelTypeName(t) + " are held as float32");
+  const size_t size = voxelTypeSize(t);
+  inChunks(src, count, size, progress, name, releaseSource, [&](size_t begin, size_t end) {
+    std::memcpy(dst + begin * size, src + begin * size, (end - begin) * size);
+  });
+  if (bigEndian) swapNative(out, t, count);
 }
 
 void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, float* dst, LoadProgress* progress,

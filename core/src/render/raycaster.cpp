@@ -43,17 +43,7 @@ __attribute__((always_inline)) inline float trilinearInside(const T* voxels, glm
 }
 // Native voxels by their type, out of line: the float path (Ctx::linear) stays small enough to inline.
 __attribute__((noinline)) float sampleLinearInside(const volume::Volume& v, glm::vec3 p) {
-  switch (v.native.index()) {
-    case 1:
-      return trilinearInside(std::get_if<1>(&v.native)->data(), v.dims, p);
-    case 2:
-      return trilinearInside(std::get_if<2>(&v.native)->data(), v.dims, p);
-    case 3:
-      return trilinearInside(std::get_if<3>(&v.native)->data(), v.dims, p);
-    case 4:
-      return trilinearInside(std::get_if<4>(&v.native)->data(), v.dims, p);
-  }
-  return trilinearInside(v.data.data(), v.dims, p);
+  return volume::visitVoxels(v, [&](const auto* d) { return trilinearInside(d, v.dims, p); });
 }
 
 // The TF table read without the general lookup's checks: index = (v - lo) * scale, linear between entries.

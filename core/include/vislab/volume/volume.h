@@ -39,20 +39,8 @@ struct Volume {
 
   size_t index(int x, int y, int z) const { return (static_cast<size_t>(z) * dims.y + y) * dims.x + x; }
   bool isNative() const { return native.index() != 0; }
-  // Voxel i as float, whichever way it is held.
-  float value(size_t i) const {
-    switch (native.index()) {
-      case 1:
-        return std::get<1>(native)[i];
-      case 2:
-        return std::get<2>(native)[i];
-      case 3:
-        return std::get<3>(native)[i];
-      case 4:
-        return std::get<4>(native)[i];
-    }
-    return data[i];
-  }
+  // Voxel i as float, whichever way it is held (visitVoxels, below).
+  float value(size_t i) const;
   float at(int x, int y, int z) const { return value(index(x, y, z)); }
   // Writes a float32 volume's voxel (readers and generators: native voxels are not written in place).
   float& set(int x, int y, int z) { return data[index(x, y, z)]; }
@@ -85,6 +73,10 @@ decltype(auto) visitVoxels(const Volume& v, F&& f) {
       return f(std::get<4>(v.native).data());
   }
   return f(v.data.data());
+}
+
+inline float Volume::value(size_t i) const {
+  return visitVoxels(*this, [i](const auto* d) { return static_cast<float>(d[i]); });
 }
 
 // The voxels as float32 (a copy; native voxels converted exactly), for what reads floats only (writers, the GPU
