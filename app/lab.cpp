@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "model/shadertoy_import.h"
+#include "model/user_path.h"
 #include "shell/lab_shell.h"
 #include "shell/view_registry.h"
 #include "vislab/util/error.h"
@@ -38,7 +39,7 @@ void applyOptions(Lab& lab) {
   if (!lab.opt.view.empty() && !viewFromName(lab.opt.view, s.view))
     throw Error("--view " + lab.opt.view, "choose " + viewNames().choices());
   if (!lab.opt.shadertoy.empty()) {
-    s.a().shadertoy.file = lab.opt.shadertoy;
+    s.a().shadertoy.file = userPath(lab.opt.shadertoy);  // from the folder the lab was started in
     if (lab.opt.view.empty()) s.view = ViewKind::ShaderToy;
   }
   if (!lab.opt.volume.empty()) s.a().raycaster.volume = lab.opt.volume;

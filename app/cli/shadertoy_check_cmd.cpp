@@ -19,6 +19,7 @@
 #include "gl/gl.h"
 #include "gl/shader_watcher.h"
 #include "model/shadertoy_import.h"
+#include "model/user_path.h"
 #include "views/shadertoy_view.h"
 #include "vislab/color/colormap.h"
 #include "vislab/glsl/keyboard.h"
@@ -87,11 +88,11 @@ app::ShadertoySettings settingsFor(const std::string& file, const CheckOpts& o, 
                                    CheckResult& r) {
   app::ShadertoySettings s;
   if (io::detail::extensionOf(file) == ".json") {
-    const auto imp = app::importShadertoy(file, o.media, 0, s);
+    const auto imp = app::importShadertoy(app::userPath(file), o.media, 0, s);
     s = imp.settings;
     r.unbound = imp.notes;
   } else {
-    s.file = file;
+    s.file = app::userPath(file);  // from the working directory, not the lab's folder
   }
   for (int k = 0; k < 4; ++k)
     if (!o.ichannel[k].empty()) app::applyChannelOption(k, o.ichannel[k], s, rs);

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "model/user_path.h"
 #include "vislab/glsl/shadertoy_json.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
@@ -188,7 +189,8 @@ namespace vislab::app {
 void applyChannelOption(int k, const std::string& spec, ShadertoySettings& s, RaycasterSettings& r) {
   const std::string what = "--ichannel" + std::to_string(k) + " " + spec;
   const auto colon = spec.find(':');
-  const std::string kind = spec.substr(0, colon), path = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  const std::string kind = spec.substr(0, colon);
+  const std::string path = userPath(colon == std::string::npos ? "" : spec.substr(colon + 1));
   ChannelSettings& c = s.channels[static_cast<size_t>(k)];
   auto needPath = [&] {
     if (path.empty()) throw Error(what, kind + " needs a file: " + kind + ":PATH");

@@ -236,7 +236,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
   const GradientSet& g = *scene_->gradients;
   gpu_->setVolume(scene_->volume, g.gradients, g.secondOrNull(), gradientRevision_);
   gpu_->setOcclusion(rs.render.aoStrength > 0.0f ? occlusion_.get() : nullptr, occlusionRevision_);
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = clock_();
   const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
   const auto table =
       tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue);
@@ -245,7 +245,7 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, int w, int h, size_t key
   gpu_->setBricks(&bricks, ++gpuBrickRevision_);
   if (gpu_->render(rs.render, cam, table, tf::TransferFunction2D{rs.tf2dWidgets}, w, h)) {
     glFinish();
-    lastMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    lastMs_ = millisecondsBetween(t0, clock_());
     lastSize_ = {w, h};
     shownKey_ = key;
     showingGpu_ = true;
@@ -429,8 +429,7 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
       occlusion_ = std::move(grid);
       occlusionKey_ = occlusionJobKey_;
       ++occlusionRevision_;
-      occlusionMs_ =
-          std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - occlusionStart_).count();
+      occlusionMs_ = millisecondsBetween(occlusionStart_, clock_());
     }
   }
   if (!scene_ || rs.render.aoStrength <= 0.0f || !scene_->gradients) return;  // the hemispheres face the gradients
@@ -450,7 +449,7 @@ void VolumeView::updateOcclusion(const RaycasterSettings& rs) {
   occlusionCancel_ = std::make_shared<std::atomic<bool>>(false);
   occlusionProgress_ = std::make_shared<std::atomic<float>>(0.0f);
   occlusionJobKey_ = key;
-  occlusionStart_ = std::chrono::steady_clock::now();
+  occlusionStart_ = clock_();
   occlusionJob_ = std::async(std::launch::async,
                              [sc, grads, settings, table, tf2, radius, samples, cancel = occlusionCancel_,
                               progress = occlusionProgress_]() -> std::shared_ptr<const render::OcclusionVolume> {
@@ -548,30 +547,30 @@ void VolumeView::startRender(const RaycasterSettings& rs, int w, int h, size_t k
   job_->preview = sc != scene_;
   job_->w = w;
   job_->h = h;
-  job_->start = std::chrono::steady_clock::now();
+  job_->start = clock_();
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
-  job_->result =
-      std::async(std::launch::async,
-                 [sc, grads, compact, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion,
-                  renderMs]() -> std::shared_ptr<render::Image> {
-                   const auto t0 = std::chrono::steady_clock::now();
-                   render::Scene scene;
-                   setVolumeAndGradients(scene, *sc, grads.get(), s);
-                   scene.occlusion = occlusion.get();
-                   scene.tf = tf::makeTable(tfn, lo, hi);
-                   scene.tf2d = tf2;
-                   render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
-                   render::classifyBricks(bricks, scene.tf);
-                   scene.bricks = &bricks;
-                   scene.skipBound = &sc->skipBound;
-                   scene.compact = compact.get();
-                   scene.compactGradients = grads ? &grads->compactGradients : nullptr;
-                   auto img = std::make_shared<render::Image>();
-                   if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
-                   *renderMs = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                   return img;
-                 });
+  job_->result = std::async(std::launch::async,
+                            [sc, grads, compact, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion, renderMs,
+                             clock = clock_]() -> std::shared_ptr<render::Image> {
+                              const auto t0 = clock();
+                              render::Scene scene;
+                              setVolumeAndGradients(scene, *sc, grads.get(), s);
+                              scene.occlusion = occlusion.get();
+                              scene.tf = tf::makeTable(tfn, lo, hi);
+                              scene.tf2d = tf2;
+                              render::BrickGrid bricks =
+                                  sc->bricks;  // the TF decides which bricks are empty: classify a copy
+                              render::classifyBricks(bricks, scene.tf);
+                              scene.bricks = &bricks;
+                              scene.skipBound = &sc->skipBound;
+                              scene.compact = compact.get();
+                              scene.compactGradients = grads ? &grads->compactGradients : nullptr;
+                              auto img = std::make_shared<render::Image>();
+                              if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
+                              *renderMs = millisecondsBetween(t0, clock());
+                              return img;
+                            });
 }
 
 glm::ivec3 VolumeView::previewDims(glm::ivec3 d) {
@@ -634,13 +633,13 @@ void VolumeView::orbit(RaycasterSettings& rs, const ViewInput& in) {
 // A render made while dragging: its time and the interval since the last one (the drag statistics and the
 // frame's overhead that the drag scale plans with).
 void VolumeView::noteDragRender(float renderMs) {
-  const auto now = std::chrono::steady_clock::now();
+  const auto now = clock_();
   if (!job_->dragging) {
     lastDragImage_ = {};
     return;
   }
-  const bool first = dragRenders_.empty() || lastDragImage_ == std::chrono::steady_clock::time_point{};
-  const float interval = first ? 0.0f : std::chrono::duration<float, std::milli>(now - lastDragImage_).count();
+  const bool first = dragRenders_.empty() || lastDragImage_ == TimePoint{};
+  const float interval = first ? 0.0f : millisecondsBetween(lastDragImage_, now);
   dragRenders_.push_back({renderMs, interval, lastSize_, job_->preview});
   if (interval > 0.0f) {  // what a drag frame costs besides the render, smoothed
     const float overhead = std::max(0.0f, interval - renderMs);
@@ -659,7 +658,7 @@ void VolumeView::collectRender() {
     if (!image_) image_ = std::make_unique<gl::Texture>(GL_TEXTURE_2D);
     image_->upload(img->width, img->height, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
     image_->setFilter(GL_LINEAR);
-    lastMs_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - job_->start).count();
+    lastMs_ = millisecondsBetween(job_->start, clock_());
     lastSize_ = {img->width, img->height};
     shownKey_ = job_->key;
     (job_->preview ? previewMsPerPixel_ : msPerPixel_) =

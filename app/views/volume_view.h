@@ -8,6 +8,7 @@
 
 #include "gl/shader_watcher.h"
 #include "gl/texture.h"
+#include "model/clock.h"
 #include "state.h"
 #include "views/background_job.h"
 #include "views/gpu_raycaster.h"
@@ -91,6 +92,9 @@ class VolumeView : public LabView {
   // Offline frames (--frames): every update waits for the load and the full-resolution render, so a
   // screenshot shows the finished picture.
   void setBlocking(bool b) { blocking_ = b; }
+  // The time source of render times and the drag budget (tests give their own, so that "the drag cannot keep up"
+  // does not depend on the machine's speed).
+  void setClock(Clock c) { clock_ = std::move(c); }
   void cancelLoad();
   // Finishes a load that is done (waits for it when blocking), without rendering: for other views' use.
   void poll() { finishLoad(); }
@@ -146,7 +150,7 @@ class VolumeView : public LabView {
     int w, h;
     bool preview = false;  // marched the half-resolution preview
     std::future<std::shared_ptr<render::Image>> result;
-    std::chrono::steady_clock::time_point start;
+    TimePoint start;
     std::shared_ptr<float> renderMs = std::make_shared<float>(0.0f);  // written by the render itself
     bool dragging = false;
   };
@@ -175,6 +179,7 @@ class VolumeView : public LabView {
   void dropOcclusionJob();  // cancels a running occlusion computation and waits for it
   std::string root_;
   gl::ShaderWatcher* watcher_ = nullptr;
+  Clock clock_ = steadyClock();
   std::unique_ptr<GpuRaycaster> gpu_;
   bool showingGpu_ = false;
   std::shared_ptr<VolumeScene> scene_;
@@ -194,7 +199,7 @@ class VolumeView : public LabView {
   std::future<std::shared_ptr<const render::OcclusionVolume>> occlusionJob_;
   std::shared_ptr<std::atomic<float>> occlusionProgress_;
   std::shared_ptr<std::atomic<bool>> occlusionCancel_;
-  std::chrono::steady_clock::time_point occlusionStart_;
+  TimePoint occlusionStart_;
   float occlusionMs_ = 0.0f;
   float lastMs_ = 0.0f;
   float msPerPixel_ = 0.0f, dragScale_ = 0.0f;            // the last CPU render's cost; the scale of the current drag
@@ -205,7 +210,7 @@ class VolumeView : public LabView {
   size_t previewDeriveFor_ = 0;  // the load and scheme its gradients were tried for
   float overheadMs_ = -1.0f;     // a drag frame's time besides its render (-1: not seen yet)
   std::vector<DragRender> dragRenders_;
-  std::chrono::steady_clock::time_point lastDragImage_{};
+  TimePoint lastDragImage_{};
   glm::ivec2 lastSize_{0};
   // The gradient set being built (Cancel stops it) and the key of one that failed (not retried until a setting
   // changes).

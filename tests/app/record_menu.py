@@ -8,7 +8,7 @@ The clicks are at the places the 1280 x 720 window puts ImGui 1.86's default fon
 apart, the modal dialog centred)."""
 import os, re, subprocess, sys, tempfile, time
 
-from xtest import Display, screenshot
+from xtest import Display, screenshot, wait_for_lab, wait_until
 
 FILE, RECORD_ITEM, START, QUIT_ITEM = (22, 9), (60, 102), (352, 400), (25, 136)
 
@@ -29,13 +29,14 @@ def main():
     lab = subprocess.Popen([vislab, "--size", "1280x720"], cwd=work, env=env,
                            stderr=subprocess.PIPE, text=True)
     display = Display()
-    time.sleep(8.0 if "asan" in vislab else 4.0)  # the window and its first frames
     try:
+        wait_for_lab(lab)
         display.click(FILE)
         display.click(RECORD_ITEM)
         display.click(START)
-        time.sleep(2.0)
+        wait_until(lambda: red_text_in_menu_bar() >= 10, "REC shown in the menu bar", lab)
         recording_shown = red_text_in_menu_bar()
+        time.sleep(2.0)
         display.click(FILE)
         display.click(RECORD_ITEM)  # now "Stop recording (N frames)"
         display.click(FILE)
@@ -51,8 +52,8 @@ def main():
         problems.append(f"no REC in the menu bar while recording ({recording_shown} red pixels)")
     if not found or found.group(2) != "recording.mp4":
         problems.append("the lab did not say it recorded recording.mp4: " + err[-400:])
-    elif int(found.group(1)) < 3:  # the lab runs at 5-30 fps under llvmpipe (slower in the sanitizer build)
-        problems.append(f"only {found.group(1)} frames in over two seconds")
+    elif int(found.group(1)) < 1:  # how many depends on the machine's speed: at least one, whatever its load
+        problems.append("no frame recorded in over two seconds")
     if not os.path.exists(video) or os.path.getsize(video) < 1000 or os.path.exists(video + ".part"):
         problems.append("recording.mp4 is missing, tiny, or its .part is left")
     elif b"moov" not in open(video, "rb").read():

@@ -7,7 +7,7 @@ pointer (the 64 x 64 field fills the 700 x 700 square at (480, 20) of the 1280 x
 tests/app/seed_gestures.py build/bin/vislab   (needs a display: tests/app/with_display.sh gives one)"""
 import json, os, subprocess, sys, tempfile, time
 
-from xtest import SHIFT, Display
+from xtest import SHIFT, Display, wait_for_lab
 
 FILE, SAVE_ITEM, SAVE_BUTTON, QUIT_ITEM = (22, 9), (60, 51), (537, 380), (25, 136)
 ORIGIN, SIDE, CELLS = (480, 20), 700.0, 64
@@ -28,8 +28,8 @@ def run(vislab, seeding, gesture):
     lab = subprocess.Popen([vislab, "--session", session, "--size", "1280x720"], cwd=work, env=env,
                            stderr=subprocess.PIPE, text=True)
     display = Display()
-    time.sleep(8.0 if "asan" in vislab else 4.0)
     try:
+        wait_for_lab(lab)
         display.key(SHIFT, True)
         gesture(display)
         display.key(SHIFT, False)

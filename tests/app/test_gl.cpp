@@ -10,6 +10,8 @@
 // clang-format on
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -613,6 +615,10 @@ TEST_CASE("volume view: a large volume's half-resolution preview is marched whil
   REQUIRE(context().w != nullptr);
   VolumeView view(VISLAB_SOURCE_DIR, nullptr);
   view.setBlocking(true);
+  // Every reading of the clock is 100 ms after the last: each render takes at least 100 ms, whatever the machine,
+  // so the full resolution cannot keep a 120 fps budget (no real time is measured).
+  auto ticks = std::make_shared<std::atomic<int64_t>>(0);
+  view.setClock([ticks] { return vislab::app::TimePoint{} + std::chrono::milliseconds(100 * ++*ticks); });
   view.requestLoad("builtin:ct-phantom:256");  // 256 x 256 x 192: above kPreviewVoxels
   view.poll();
   REQUIRE(view.scene() != nullptr);

@@ -50,3 +50,32 @@ class Display:
 
 def screenshot():
     return ImageGrab.grab(xdisplay=os.environ["DISPLAY"]).convert("RGB")
+
+
+def wait_until(ready, what, process=None, timeout=180.0, poll=0.5):
+    """Polls ready() until it holds: the scripts wait for what they need to see, never for a guessed time, so a
+    loaded or slow machine (the sanitizer build) only takes longer. Fails after timeout seconds, or at once when
+    process has exited."""
+    deadline = time.monotonic() + timeout
+    while not ready():
+        if process is not None and process.poll() is not None:
+            raise SystemExit(f"FAILED: the lab exited ({process.returncode}) before {what}")
+        if time.monotonic() > deadline:
+            raise SystemExit(f"FAILED: {what} did not happen within {timeout:.0f} s")
+        time.sleep(poll)
+
+
+def menu_bar_shown():
+    """The lab's ImGui menu bar is on screen: its background (the dark style's MenuBarBg, 36 36 36) fills most of the
+    top strip and the white text of File sits on it."""
+    bar = screenshot().crop((0, 0, 140, 19))
+    pixels = list(bar.getdata())
+    background = sum(1 for r, g, b in pixels if abs(r - 36) <= 3 and abs(g - 36) <= 3 and abs(b - 36) <= 3)
+    text = sum(1 for r, g, b in pixels if r > 200 and g > 200 and b > 200)
+    return background > len(pixels) // 2 and text > 10
+
+
+def wait_for_lab(process):
+    """Waits for the lab's window to draw its menu bar, then for two more seconds of frames (panels laid out)."""
+    wait_until(menu_bar_shown, "the lab's window drew its menu bar", process)
+    time.sleep(2.0)

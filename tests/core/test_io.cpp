@@ -61,7 +61,7 @@ TEST_CASE("npy: bad input is an error, never a crash") {
   const float f[] = {1, 2, 3};
   CHECK_THROWS_AS(io::parseNpy(handNpy("<f4", "(4,)", f, sizeof f), "short"), vislab::Error);  // truncated
   CHECK_THROWS_AS(io::parseNpy(handNpy("<c8", "(1,)", f, 8), "complex"), vislab::Error);       // dtype
-  CHECK_THROWS_AS(io::parseNpy(handNpy(">f4", "(1,)", f, 4), "bigendian"), vislab::Error);
+  CHECK_THROWS_AS(io::parseNpy(handNpy("<f1", "(1,)", f, 4), "no 1-byte floats"), vislab::Error);
   CHECK_THROWS_AS(io::parseNpy({1, 2, 3}, "tiny"), vislab::Error);
   CHECK_THROWS_AS(io::parseNpy(handNpy("<f4", "(99999999999, 99999999999)", f, 4), "huge"), vislab::Error);
   const auto one = io::parseNpy(handNpy("<f4", "(3,)", f, sizeof f), "1d");

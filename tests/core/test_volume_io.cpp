@@ -76,7 +76,8 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
   v = io::readVolume(tmp("a.nrrd"));
   checkVoxels(v);
   CHECK(v.geometry.spacing.x == 0.5);
-  writeBytes(tmp("g.nrrd"), "NRRD0004\ntype: int16\ndimension: 3\nsizes: 3 2 2\nencoding: gzip\n\n", gzip(data));
+  writeBytes(tmp("g.nrrd"), "NRRD0004\ntype: int16\ndimension: 3\nsizes: 3 2 2\nendian: little\nencoding: gzip\n\n",
+             gzip(data));
   checkVoxels(io::readVolume(tmp("g.nrrd")));
   // Big-endian and compressed: inflated into the int16 storage, then swapped in place.
   auto swapped = data;
@@ -85,7 +86,9 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
              gzip(swapped));
   checkVoxels(io::readVolume(tmp("gb.nrrd")));
   writeBytes(tmp("d.raw"), "", data);
-  writeBytes(tmp("d.nhdr"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nencoding: raw\ndata file: d.raw\n", {});
+  writeBytes(tmp("d.nhdr"),
+             "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nendian: little\nencoding: raw\ndata file: d.raw\n",
+             {});
   checkVoxels(io::readVolume(tmp("d.nhdr")));
   writeBytes(tmp("a.mha"),
              "ObjectType = Image\nNDims = 3\nDimSize = 3 2 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n",
@@ -167,11 +170,13 @@ TEST_CASE("bad volume files are errors with the file's name, never crashes") {
   expectError(tmp("h.nrrd"), "2^31");
   writeBytes(tmp("u.nrrd"), "NRRD0004\ntype: quaternion\ndimension: 3\nsizes: 3 2 2\nencoding: raw\n\n", data);
   expectError(tmp("u.nrrd"), "unsupported NRRD type");
-  writeBytes(tmp("e.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nencoding: bzip2\n\n", data);
+  writeBytes(tmp("e.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nendian: little\nencoding: bzip2\n\n",
+             data);
   expectError(tmp("e.nrrd"), "encoding");
   auto gz = gzip(data);
   gz.resize(gz.size() / 2);  // a gzip stream that breaks off
-  writeBytes(tmp("b.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nencoding: gzip\n\n", gz);
+  writeBytes(tmp("b.nrrd"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 3 2 2\nendian: little\nencoding: gzip\n\n",
+             gz);
   expectError(tmp("b.nrrd"), "compressed data");
   std::vector<uint8_t> junk(200, 0x5a);
   writeBytes(tmp("j.nii"), "", junk);

@@ -78,9 +78,10 @@ float parseFloat(const std::string& s, const std::string& name, const std::strin
 void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
               LoadProgress* p, const std::string& name);
 // Inflates `count` voxels from the zlib or gzip stream at bytes[offset...] and decodes them (8- and 16-bit ones
-// straight into the volume's storage).
+// straight into the volume's storage): those after the decompressed data's first `skip` bytes, or its last ones
+// with skip -1 (detail::inflateInto).
 void inflateAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
-               LoadProgress* p, const std::string& name);
+               LoadProgress* p, const std::string& name, long long skip = 0);
 // The raw file next to a header (.nhdr / .mhd data file), relative to the header's folder.
 std::string siblingPath(const std::string& header, const std::string& file);
 // Appends the bytes of a float32 little-endian array.

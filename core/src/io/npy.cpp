@@ -1,95 +1,201 @@
 #include "vislab/io/npy.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <regex>
+#include <type_traits>
 
 #include "vislab/util/error.h"
 
 namespace vislab::io {
 
 namespace {
-template <typename T>
-void convert(const uint8_t* src, size_t n, float* dst) {
-  for (size_t i = 0; i < n; ++i) {
-    T v;
-    std::memcpy(&v, src + i * sizeof(T), sizeof(T));
-    dst[i] = static_cast<float>(v);
-  }
-}
-
-size_t dtypeSize(const std::string& d) {
-  static const char* kinds[] = {"<f4", "<f8", "|i1", "|u1", "<i2", "<u2", "<i4", "<u4", "<i1", "<u1"};
-  static const size_t sizes[] = {4, 8, 1, 1, 2, 2, 4, 4, 1, 1};
-  for (size_t i = 0; i < std::size(kinds); ++i)
-    if (d == kinds[i]) return sizes[i];
-  return 0;
-}
-
-void convertAll(const std::string& d, const uint8_t* src, size_t n, float* dst) {
-  if (d == "<f4")
-    convert<float>(src, n, dst);
-  else if (d == "<f8")
-    convert<double>(src, n, dst);
-  else if (d == "|i1" || d == "<i1")
-    convert<int8_t>(src, n, dst);
-  else if (d == "|u1" || d == "<u1")
-    convert<uint8_t>(src, n, dst);
-  else if (d == "<i2")
-    convert<int16_t>(src, n, dst);
-  else if (d == "<u2")
-    convert<uint16_t>(src, n, dst);
-  else if (d == "<i4")
-    convert<int32_t>(src, n, dst);
+// IEEE 754 binary16 to float (subnormals, infinities and NaN included).
+float halfToFloat(uint16_t h) {
+  const int sign = h >> 15, exponent = (h >> 10) & 0x1f, mantissa = h & 0x3ff;
+  float v;
+  if (exponent == 0)
+    v = std::ldexp(static_cast<float>(mantissa), -24);
+  else if (exponent == 31)
+    v = mantissa ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
   else
-    convert<uint32_t>(src, n, dst);
+    v = std::ldexp(static_cast<float>(mantissa + 1024), exponent - 25);
+  return sign ? -v : v;
+}
+
+struct Half {  // a float16 element: its bits
+  uint16_t bits;
+};
+
+template <typename T>
+bool convert(const uint8_t* src, size_t n, bool swap, float* dst) {
+  bool exact = true;
+  for (size_t i = 0; i < n; ++i) {
+    uint8_t b[sizeof(T)];
+    std::memcpy(b, src + i * sizeof(T), sizeof(T));
+    if (swap) std::reverse(b, b + sizeof(T));
+    T v;
+    std::memcpy(&v, b, sizeof(T));
+    if constexpr (std::is_same_v<T, Half>) {
+      dst[i] = halfToFloat(v.bits);
+    } else {
+      dst[i] = static_cast<float>(v);
+      // 64-bit integers beyond 2^24 are rounded (the float's value compared as long double, which holds both)
+      if constexpr (std::is_integral_v<T> && sizeof(T) == 8)
+        exact = exact && static_cast<long double>(dst[i]) == static_cast<long double>(v);
+    }
+  }
+  return exact;
+}
+
+// The dictionary's value of 'key' as written (up to the next comma outside parentheses), or "".
+std::string headerValue(const std::string& header, const std::string& key) {
+  const std::regex re("['\"]" + key + "['\"]\\s*:\\s*");
+  std::smatch m;
+  if (!std::regex_search(header, m, re)) return "";
+  const size_t from = static_cast<size_t>(m.position(0) + m.length(0));
+  int depth = 0;
+  size_t i = from;
+  for (; i < header.size(); ++i) {
+    const char c = header[i];
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if ((c == ',' && depth == 0) || c == '}' || depth < 0) break;
+  }
+  return header.substr(from, i - from);
+}
+
+void parseDtype(const std::string& d, NpyHeader& h, const std::string& name) {
+  static const std::regex re(R"(^([<>|=])([fiub])([1248])$)");
+  std::smatch m;
+  if (!std::regex_match(d, m, re))
+    throw Error(name, "unsupported dtype '" + d + "' (float16/32/64, int8-64, uint8-64 or bool, either byte order)");
+  h.kind = m[2].str()[0] == 'b' ? 'u' : m[2].str()[0];
+  h.itemSize = static_cast<size_t>(m[3].str()[0] - '0');
+  h.bigEndian = m[1] == ">" && h.itemSize > 1;
+  if (h.kind == 'f' && h.itemSize == 1) throw Error(name, "unsupported dtype '" + d + "' (no 1-byte floats)");
+  if (m[2] == "b" && h.itemSize != 1) throw Error(name, "unsupported dtype '" + d + "'");
 }
 }  // namespace
 
-NpyArray parseNpy(const std::vector<uint8_t>& b, const std::string& name) {
-  if (b.size() < 10 || std::memcmp(b.data(), "\x93NUMPY", 6) != 0) throw Error(name, "not a .npy file (bad magic)");
+size_t NpyHeader::count() const {
+  size_t n = 1;
+  for (size_t d : shape) n *= d;
+  return n;
+}
+
+std::string NpyHeader::typeName() const {
+  const std::string bits = std::to_string(8 * itemSize);
+  return kind == 'f' ? "float" + bits : kind == 'i' ? "int" + bits : "uint" + bits;
+}
+
+NpyHeader parseNpyHeader(const uint8_t* b, size_t n, const std::string& name) {
+  if (n < 10 || std::memcmp(b, "\x93NUMPY", 6) != 0) throw Error(name, "not a .npy file (bad magic)");
   const int major = b[6];
   size_t headerLen = 0, start = 0;
   if (major == 1) {
     headerLen = b[8] | (b[9] << 8);
     start = 10;
   } else if (major == 2 || major == 3) {
-    if (b.size() < 12) throw Error(name, "truncated header");
+    if (n < 12) throw Error(name, "truncated header");
     headerLen = b[8] | (b[9] << 8) | (b[10] << 16) | (static_cast<size_t>(b[11]) << 24);
     start = 12;
   } else {
     throw Error(name, "unsupported .npy version " + std::to_string(major));
   }
-  if (headerLen > b.size() - start) throw Error(name, "truncated header");
-  const std::string header(reinterpret_cast<const char*>(b.data() + start), headerLen);
+  if (headerLen > n - start) throw Error(name, "truncated header");
+  const std::string header(reinterpret_cast<const char*>(b + start), headerLen);
+  NpyHeader h;
   std::smatch m;
-  NpyArray a;
-  if (!std::regex_search(header, m, std::regex(R"('descr'\s*:\s*'([^']*)')"))) throw Error(name, "header has no descr");
-  a.dtype = m[1];
-  const size_t elem = dtypeSize(a.dtype);
-  if (elem == 0)
-    throw Error(name, "unsupported dtype '" + a.dtype + "' (use float32, float64 or a little-endian integer)");
-  if (std::regex_search(header, m, std::regex(R"('fortran_order'\s*:\s*True)")))
-    throw Error(name, "Fortran-ordered arrays are not supported (save with C order)");
-  if (!std::regex_search(header, m, std::regex(R"('shape'\s*:\s*\(([^)]*)\))")))
-    throw Error(name, "header has no shape");
-  const std::string dims = m[1];
+  if (!std::regex_search(header, m, std::regex(R"(['"]descr['"]\s*:\s*['"]([^'"]*)['"])")))
+    throw Error(name, "header has no descr (structured dtypes are not read)");
+  h.dtype = m[1];
+  parseDtype(h.dtype, h, name);
+  const std::string order = headerValue(header, "fortran_order");
+  h.fortranOrder = order.find("True") != std::string::npos;
+  const std::string shape = headerValue(header, "shape");
+  if (shape.empty() || shape.find('(') == std::string::npos) throw Error(name, "header has no shape");
   size_t count = 1;
   static const std::regex digits(R"(\d+)");
-  for (std::sregex_iterator it(dims.begin(), dims.end(), digits), end; it != end; ++it) {
+  for (std::sregex_iterator it(shape.begin(), shape.end(), digits), end; it != end; ++it) {
     const std::string s = it->str();
     if (s.size() > 12) throw Error(name, "dimension too large");
     const size_t d = std::stoull(s);
     if (d != 0 && count > std::numeric_limits<size_t>::max() / 16 / d) throw Error(name, "array too large");
-    a.shape.push_back(d);
+    h.shape.push_back(d);
     count *= d;
   }
-  const size_t dataStart = start + headerLen;
-  if (count > (b.size() - dataStart) / elem)
-    throw Error(name, "truncated data: header promises " + std::to_string(count * elem) + " bytes, file has " +
-                          std::to_string(b.size() - dataStart));
+  h.dataOffset = start + headerLen;
+  if (count > (n - h.dataOffset) / h.itemSize)
+    throw Error(name, "truncated data: header promises " + std::to_string(count * h.itemSize) + " bytes, file has " +
+                          std::to_string(n - h.dataOffset));
+  return h;
+}
+
+void fortranToC(const uint8_t* src, const std::vector<size_t>& shape, size_t itemSize, uint8_t* dst) {
+  const size_t rank = shape.size();
+  size_t count = 1;
+  for (size_t d : shape) count *= d;
+  if (count == 0) return;
+  std::vector<size_t> stride(rank, 1), index(rank, 0);  // Fortran strides: the first index fastest
+  for (size_t k = 1; k < rank; ++k) stride[k] = stride[k - 1] * shape[k - 1];
+  size_t from = 0;
+  for (size_t i = 0; i < count; ++i) {  // C order: the last index fastest, an odometer over the indices
+    std::memcpy(dst + i * itemSize, src + from * itemSize, itemSize);
+    for (size_t k = rank; k-- > 0;) {
+      from += stride[k];
+      if (++index[k] < shape[k]) break;
+      from -= stride[k] * shape[k];
+      index[k] = 0;
+    }
+  }
+}
+
+bool npyToFloat(const NpyHeader& h, const uint8_t* e, size_t n, float* dst) {
+  const bool swap = h.bigEndian;
+  switch (h.kind == 'f' ? 10 + h.itemSize : h.kind == 'i' ? 20 + h.itemSize : 30 + h.itemSize) {
+    case 12:
+      return convert<Half>(e, n, swap, dst);
+    case 14:
+      return convert<float>(e, n, swap, dst);
+    case 18:
+      return convert<double>(e, n, swap, dst);
+    case 21:
+      return convert<int8_t>(e, n, swap, dst);
+    case 22:
+      return convert<int16_t>(e, n, swap, dst);
+    case 24:
+      return convert<int32_t>(e, n, swap, dst);
+    case 28:
+      return convert<int64_t>(e, n, swap, dst);
+    case 31:
+      return convert<uint8_t>(e, n, swap, dst);
+    case 32:
+      return convert<uint16_t>(e, n, swap, dst);
+    case 34:
+      return convert<uint32_t>(e, n, swap, dst);
+    default:
+      return convert<uint64_t>(e, n, swap, dst);
+  }
+}
+
+NpyArray parseNpy(const std::vector<uint8_t>& b, const std::string& name) {
+  const NpyHeader h = parseNpyHeader(b.data(), b.size(), name);
+  NpyArray a;
+  a.dtype = h.dtype;
+  a.shape = h.shape;
+  const size_t count = h.count();
+  const uint8_t* elements = b.data() + h.dataOffset;
+  std::vector<uint8_t> reordered;
+  if (h.fortranOrder && h.shape.size() > 1) {
+    reordered.resize(count * h.itemSize);
+    fortranToC(elements, h.shape, h.itemSize, reordered.data());
+    elements = reordered.data();
+  }
   a.data.resize(count);
-  convertAll(a.dtype, b.data() + dataStart, count, a.data.data());
+  a.inexact = !npyToFloat(h, elements, count, a.data.data());
   return a;
 }
 

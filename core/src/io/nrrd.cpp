@@ -86,6 +86,30 @@ volume::Geometry nrrdGeometry(std::map<std::string, std::string>& kv, const std:
   }
   return g;
 }
+// The byte order: multi-byte voxels need the 'endian' field (the format requires it); bytes have none.
+bool nrrdBigEndian(std::map<std::string, std::string>& kv, VoxelType t, const std::string& path) {
+  if (voxelTypeSize(t) == 1) return false;
+  if (!kv.count("endian"))
+    throw Error(path, "NRRD header has no 'endian' field, which " + std::to_string(voxelTypeSize(t)) +
+                          "-byte voxels need (add 'endian: little' or 'endian: big')");
+  const std::string e = kv["endian"];
+  if (e != "little" && e != "big") throw Error(path, "'endian: " + e + "' is neither little nor big");
+  return e == "big";
+}
+
+// The offset after `lines` more lines of the data from offset ("line skip" counts lines of the file as stored,
+// before any decompression).
+size_t skipLines(ByteView src, size_t offset, int lines, const std::string& path) {
+  if (lines < 0) throw Error(path, "'line skip' must be at least 0");
+  for (int i = 0; i < lines; ++i) {
+    while (offset < src.size() && src[offset] != '\n') ++offset;
+    if (offset >= src.size())
+      throw Error(path, "'line skip: " + std::to_string(lines) + "' skips past the end of the data (" +
+                            std::to_string(i) + " lines)");
+    ++offset;
+  }
+  return offset;
+}
 }  // namespace
 
 std::string nrrdHeader(const volume::Volume& v, const std::string& dataFile) {
@@ -144,7 +168,7 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
   v.dims = {parseInt(sizes[0], path, "sizes"), parseInt(sizes[1], path, "sizes"), parseInt(sizes[2], path, "sizes")};
   const size_t count = detail::checkedVoxelCount(v.dims, path);
   v.geometry = nrrdGeometry(kv, path);
-  const bool big = kv.count("endian") && kv["endian"] == "big";
+  const bool big = nrrdBigEndian(kv, t, path);
   const std::string enc = kv.count("encoding") ? kv["encoding"] : "raw";
   std::optional<MappedFile> external;
   ByteView src = bytes;
@@ -157,11 +181,18 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
   } else if (dataStart >= bytes.size() && count > 0) {
     throw Error(path, "no data after the header (and no 'data file')");
   }
-  if (kv.count("byte skip")) offset += static_cast<size_t>(std::max(0, parseInt(kv["byte skip"], path, "byte skip")));
+  if (kv.count("line skip")) offset = skipLines(src, offset, parseInt(kv["line skip"], path, "line skip"), path);
+  const long long skip = kv.count("byte skip") ? parseInt(kv["byte skip"], path, "byte skip") : 0;
+  if (skip < -1)
+    throw Error(path, "'byte skip' must be -1 (the data end the file) or at least 0, not " + kv["byte skip"]);
   if (enc == "raw") {
-    decodeAt(src, offset, count, t, big, v, p, path);
+    const size_t need = count * voxelTypeSize(t);
+    if (skip == -1 && need > src.size() - std::min(offset, src.size()))
+      throw Error(path, "truncated data: 'byte skip: -1' takes the last " + std::to_string(need) +
+                            " bytes, the file has " + std::to_string(src.size() - std::min(offset, src.size())));
+    decodeAt(src, skip == -1 ? src.size() - need : offset + static_cast<size_t>(skip), count, t, big, v, p, path);
   } else if (enc == "gzip" || enc == "gz") {
-    inflateAt(src, offset, count, t, big, v, p, path);
+    inflateAt(src, offset, count, t, big, v, p, path, skip);  // the skip counts decompressed bytes
   } else {
     throw Error(path, "unsupported NRRD encoding '" + enc + "' (raw or gzip)");
   }

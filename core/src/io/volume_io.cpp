@@ -83,18 +83,19 @@ void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool big
 }
 
 void inflateAt(ByteView src, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
-               LoadProgress* p, const std::string& name) {
+               LoadProgress* p, const std::string& name, long long skip) {
   if (offset > src.size()) throw Error(name, "truncated file");
   const size_t bytes = count * voxelTypeSize(t);
   if (!detail::keptNative(t)) {
     detail::requireVoxelMemory(v.dims, bytes, p, name);  // the inflated payload too
-    const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, bytes, name);
+    const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, bytes, name, skip);
     decodeAt(raw, 0, count, t, bigEndian, v, p, name);
     return;
   }
   // 8- and 16-bit voxels are inflated straight into their storage: no second copy.
   detail::requireVoxelMemory(v.dims, 0, p, name, voxelTypeSize(t));
-  detail::inflateInto(src.data() + offset, src.size() - offset, detail::nativeStorage(v.native, t, count), bytes, name);
+  detail::inflateInto(src.data() + offset, src.size() - offset, detail::nativeStorage(v.native, t, count), bytes, name,
+                      skip);
   detail::finishNative(v, t, bigEndian);
 }
 
@@ -141,26 +142,48 @@ MappedFile::~MappedFile() {
 }  // namespace formats
 
 namespace {
-volume::Volume fromNpy(const std::string& path) {
-  const NpyArray a = readNpy(path);
-  if (a.shape.size() != 3)
-    throw Error(path, "expected a 3D array (Z, Y, X), got " + std::to_string(a.shape.size()) + "D");
-  for (size_t d : a.shape)
+// The numpy element types that are voxel types as they are (bool as uint8); float16 and 64-bit integers are not.
+std::optional<VoxelType> npyVoxelType(const NpyHeader& h) {
+  for (int i = 0; i < 8; ++i) {
+    const auto t = static_cast<VoxelType>(i);
+    if (voxelTypeName(t) == h.typeName()) return t;
+  }
+  return std::nullopt;
+}
+
+// A 3D .npy (Z, Y, X) mapped as the other formats are: 8- and 16-bit voxels kept in their type, the rest float32;
+// Fortran-ordered arrays reordered (one transient copy of the payload), either byte order.
+volume::Volume fromNpy(const std::string& path, LoadProgress* progress) {
+  const formats::MappedFile file(path);
+  const formats::ByteView bytes = file.view();
+  const NpyHeader h = parseNpyHeader(bytes.data(), bytes.size(), path);
+  if (h.shape.size() != 3)
+    throw Error(path, "expected a 3D array (Z, Y, X), got " + std::to_string(h.shape.size()) + "D");
+  for (size_t d : h.shape)
     if (d > (1u << 30)) throw Error(path, "dimension too large");
   volume::Volume v;
-  v.dims = {static_cast<int>(a.shape[2]), static_cast<int>(a.shape[1]), static_cast<int>(a.shape[0])};
-  detail::checkedVoxelCount(v.dims, path);
-  detail::requireVoxelMemory(v.dims, 0, nullptr, path);
-  v.data.assign(a.data.begin(), a.data.end());
-  const std::string d = a.dtype.substr(1);
-  v.type = d == "f4"   ? "float32"
-           : d == "f8" ? "float64"
-           : d == "u1" ? "uint8"
-           : d == "i1" ? "int8"
-           : d == "i2" ? "int16"
-           : d == "u2" ? "uint16"
-           : d == "i4" ? "int32"
-                       : "uint32";
+  v.dims = {static_cast<int>(h.shape[2]), static_cast<int>(h.shape[1]), static_cast<int>(h.shape[0])};
+  const size_t count = detail::checkedVoxelCount(v.dims, path);
+  const auto type = npyVoxelType(h);
+  const size_t held = type && detail::keptNative(*type) ? h.itemSize : sizeof(float);
+  detail::requireVoxelMemory(v.dims, h.fortranOrder ? count * h.itemSize : 0, progress, path, held);
+  formats::ByteView elements(bytes.data() + h.dataOffset, count * h.itemSize);
+  elements.mapped = true;
+  formats::Bytes reordered;
+  if (h.fortranOrder) {
+    reordered.resize(count * h.itemSize);
+    fortranToC(elements.data(), h.shape, h.itemSize, reordered.data());
+    elements = formats::ByteView(reordered);
+  }
+  if (progress) progress->fraction = 0.5f;
+  if (type) {
+    formats::decodeAt(elements, 0, count, *type, h.bigEndian, v, progress, path);
+    return v;
+  }
+  v.data.resize(count);
+  const bool exact = npyToFloat(h, elements.data(), count, v.data.data());
+  v.type = h.typeName();
+  if (!exact) v.warnings.push_back(v.type + " voxels are held as float32: values beyond 2^24 were rounded");
   volume::updateRange(v);
   return v;
 }
@@ -218,7 +241,7 @@ volume::Volume readByExtension(const std::string& path, LoadProgress* progress, 
   } else if (ext == ".nii" || ext == ".nii.gz") {
     v = formats::readNifti(path, progress);
   } else if (ext == ".npy") {
-    v = fromNpy(path);
+    v = fromNpy(path, progress);
   } else if (ext == ".fld" || ext == ".nrrd" || ext == ".nhdr" || ext == ".mha" || ext == ".mhd" || ext == ".vti" ||
              ext == ".vtk" || ext == ".pvti") {
     const formats::MappedFile file(path);

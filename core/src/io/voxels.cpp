@@ -187,36 +187,100 @@ void decodeVoxels(const uint8_t* src, size_t count, VoxelType t, bool bigEndian,
   });
 }
 
-void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, const std::string& name) {
-  z_stream zs{};
-  if (inflateInit2(&zs, 15 + 32) != Z_OK) throw Error(name, "zlib initialisation failed");  // 32: zlib or gzip
-  zs.next_in = const_cast<Bytef*>(src);
-  size_t inLeft = n, outDone = 0;
-  int rc = Z_OK;
-  while (rc == Z_OK && outDone < expected) {
-    const uInt inChunk = static_cast<uInt>(std::min<size_t>(inLeft, 1u << 30));
-    const uInt outChunk = static_cast<uInt>(std::min<size_t>(expected - outDone, 1u << 30));
-    zs.next_in = const_cast<Bytef*>(src + (n - inLeft));
-    zs.avail_in = inChunk;
-    zs.next_out = out + outDone;
-    zs.avail_out = outChunk;
-    rc = inflate(&zs, Z_NO_FLUSH);
-    inLeft -= inChunk - zs.avail_in;
-    outDone += outChunk - zs.avail_out;
-    if (rc == Z_BUF_ERROR && inLeft == 0) break;
+namespace {
+// One zlib or gzip stream (32: either header) read through inflate; throws on a broken stream.
+class Inflater {
+ public:
+  Inflater(const uint8_t* src, size_t n, const std::string& name) : src_(src), n_(n), name_(name) {
+    if (inflateInit2(&zs_, 15 + 32) != Z_OK) throw Error(name, "zlib initialisation failed");
   }
-  inflateEnd(&zs);
-  if (rc != Z_OK && rc != Z_STREAM_END)
-    throw Error(name, "the compressed data is broken (zlib error " + std::to_string(rc) + ")");
-  if (outDone < expected)
-    throw Error(name,
-                "compressed data ends after " + std::to_string(outDone) + " of " + std::to_string(expected) + " bytes");
+  ~Inflater() { inflateEnd(&zs_); }
+  Inflater(const Inflater&) = delete;
+  Inflater& operator=(const Inflater&) = delete;
+  // Inflates up to `room` bytes into out; returns how many (0 once the stream has ended or its input is used up).
+  size_t read(uint8_t* out, size_t room) {
+    size_t done = 0;
+    while (!ended_ && done < room) {
+      const uInt inChunk = static_cast<uInt>(std::min<size_t>(n_ - used_, 1u << 30));
+      const uInt outChunk = static_cast<uInt>(std::min<size_t>(room - done, 1u << 30));
+      zs_.next_in = const_cast<Bytef*>(src_ + used_);
+      zs_.avail_in = inChunk;
+      zs_.next_out = out + done;
+      zs_.avail_out = outChunk;
+      const int rc = inflate(&zs_, Z_NO_FLUSH);
+      used_ += inChunk - zs_.avail_in;
+      done += outChunk - zs_.avail_out;
+      if (rc == Z_STREAM_END) ended_ = true;
+      if (rc == Z_BUF_ERROR) ended_ = true;  // no progress possible: the input ends inside the stream
+      if (rc != Z_OK && rc != Z_STREAM_END && rc != Z_BUF_ERROR)
+        throw Error(name_, "the compressed data is broken (zlib error " + std::to_string(rc) + ")");
+    }
+    return done;
+  }
+
+ private:
+  z_stream zs_{};
+  const uint8_t* src_;
+  size_t n_, used_ = 0;
+  const std::string& name_;
+  bool ended_ = false;
+};
+
+std::string tooLong(size_t expected) {
+  return "the decompressed data are longer than the " + std::to_string(expected) + " bytes the header's sizes say";
+}
+std::string tooShort(uint64_t got, size_t expected) {
+  return "the decompressed data end after " + std::to_string(got) + " of " + std::to_string(expected) + " bytes";
+}
+
+// The last `expected` bytes of the stream, however long it is: a ring of expected bytes at out, turned in order at
+// the end (memory: the voxels alone, whatever precedes them).
+void inflateTail(Inflater& in, uint8_t* out, size_t expected, const std::string& name) {
+  std::vector<uint8_t> chunk(1u << 20);
+  uint64_t total = 0;
+  for (;;) {
+    const size_t got = in.read(chunk.data(), chunk.size());
+    if (got == 0) break;
+    const uint8_t* from = chunk.data();
+    size_t left = got;
+    if (left > expected) {  // only this chunk's last bytes can stay
+      from += left - expected;
+      total += left - expected;
+      left = expected;
+    }
+    size_t at = static_cast<size_t>(total % expected);  // stream byte i lies at i % expected
+    total += left;
+    while (left > 0) {
+      const size_t n = std::min(left, expected - at);
+      std::memcpy(out + at, from, n);
+      from += n;
+      left -= n;
+      at = (at + n) % expected;
+    }
+  }
+  if (total < expected) throw Error(name, tooShort(total, expected));
+  std::rotate(out, out + static_cast<size_t>(total % expected), out + expected);
+}
+}  // namespace
+
+void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, const std::string& name, long long skip) {
+  Inflater in(src, n, name);
+  if (skip < 0) return inflateTail(in, out, expected, name);
+  std::vector<uint8_t> scratch(static_cast<size_t>(std::min<long long>(skip, 1 << 20)) + 1);
+  for (long long left = skip; left > 0;) {  // the bytes the header skips
+    const size_t got = in.read(scratch.data(), static_cast<size_t>(std::min<long long>(left, scratch.size())));
+    if (got == 0) throw Error(name, tooShort(static_cast<uint64_t>(skip - left), expected + skip));
+    left -= static_cast<long long>(got);
+  }
+  const size_t got = in.read(out, expected);
+  if (got < expected) throw Error(name, tooShort(got + skip, expected + skip));
+  if (in.read(scratch.data(), 1) > 0) throw Error(name, tooLong(expected + skip));
 }
 
 std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
-                                                                         const std::string& name) {
+                                                                         const std::string& name, long long skip) {
   std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> out(expected);  // huge pages where large
-  inflateInto(src, n, out.data(), expected, name);
+  inflateInto(src, n, out.data(), expected, name, skip);
   return out;
 }
 

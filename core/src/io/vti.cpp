@@ -56,6 +56,25 @@ volume::Geometry vtiGeometry(const std::string& image, const int* e, const std::
     if (!(spacing[i] > 0)) spacing[i] = 1.0;
   return volume::geometryFrom(spacing, dir, origin + dir * (spacing * glm::dvec3(e[0], e[2], e[4])), false, name);
 }
+// The text of <PointData ...> up to its </PointData>, with its first <DataArray>: the scalars of the points. Arrays
+// of <CellData> (one value per cell, dims - 1 of them along each axis) are not points: refused with a message.
+std::string pointDataSection(const std::string& head, const std::string& name) {
+  const size_t pd = head.find("<PointData");
+  const size_t tagEnd = pd == std::string::npos ? pd : head.find('>', pd);
+  std::string section;
+  if (tagEnd != std::string::npos && head[tagEnd - 1] != '/') {  // not an empty <PointData/>
+    const size_t close = head.find("</PointData>", tagEnd);
+    if (close == std::string::npos) throw Error(name, "<PointData> has no </PointData>");
+    section = head.substr(pd, close - pd);
+  }
+  if (section.find("<DataArray") != std::string::npos) return section;
+  const size_t cd = head.find("<CellData");
+  if (cd != std::string::npos && head.find("<DataArray", cd) != std::string::npos)
+    throw Error(name,
+                "the file's arrays are cell data (<CellData>, one value per cell), not point data: convert them "
+                "with ParaView's Cell Data to Point Data filter and save the result as .vti");
+  throw Error(name, "no <DataArray> in <PointData>");
+}
 }  // namespace
 
 volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p) {
@@ -81,11 +100,8 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
   v.dims = {e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1};
   const size_t count = detail::checkedVoxelCount(v.dims, name);
   v.geometry = vtiGeometry(image, e, name);
-  size_t pd = head.find("<PointData");
-  if (pd == std::string::npos) throw Error(name, "no <PointData>");
-  const std::string rest = head.substr(pd);
+  const std::string rest = pointDataSection(head, name);
   const std::string array = tagText(rest, "DataArray", at);
-  if (array.empty()) throw Error(name, "no <DataArray> in <PointData>");
   const VoxelType t = vtkType(attr(array, "type"), name);
   const std::string comps = attr(array, "NumberOfComponents");
   if (!comps.empty() && comps != "1") throw Error(name, "only scalar arrays (NumberOfComponents 1) are supported");

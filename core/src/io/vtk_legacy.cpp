@@ -151,13 +151,27 @@ void readVoxels(Cursor& c, const Header& h, ByteView bytes, size_t count, VoxelT
   volume::updateRange(v);
 }
 
-// The uniform spacing of coordinates, or 0 when they are not uniform (relative tolerance 1e-5).
+// A one-component COLOR_SCALARS array as uint8 voxels: bytes as they are in a binary file; in an ASCII one, floats
+// in [0, 1] scaled by 255 and rounded (what VTK's writer divided them by).
+void readColorScalars(Cursor& c, const Header& h, ByteView bytes, size_t count, volume::Volume& v, LoadProgress* p,
+                      const std::string& name) {
+  if (h.binary) return readVoxels(c, h, bytes, count, VoxelType::U8, v, p, name);
+  detail::requireVoxelMemory(v.dims, 0, p, name);
+  v.data.resize(count);
+  for (size_t i = 0; i < count; ++i)
+    v.data[i] = static_cast<float>(std::clamp(std::lround(c.number("COLOR_SCALARS") * 255.0), 0l, 255l));
+  v.type = "uint8";
+  volume::updateRange(v);
+}
+
+// The uniform spacing of coordinates, or 0 when they are not uniform. Steps equal within a relative 1e-3 are
+// uniform: coordinates printed with six significant digits (960700 +- 100) are a uniform grid, not resampled.
 double uniformStep(const std::vector<double>& x) {
   if (x.size() < 2) return 1.0;
   const double step = (x.back() - x.front()) / static_cast<double>(x.size() - 1);
   if (!(step > 0)) return 0.0;
   for (size_t i = 1; i < x.size(); ++i)
-    if (std::fabs(x[i] - x[i - 1] - step) > 1e-5 * step) return 0.0;
+    if (std::fabs(x[i] - x[i - 1] - step) > 1e-3 * step) return 0.0;
   return step;
 }
 
@@ -276,6 +290,7 @@ volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std:
   volume::Volume v;
   v.dims = h.dims;
   std::vector<std::string> names;
+  std::vector<std::pair<std::string, long>> colorArrays;  // COLOR_SCALARS of several components, for the error
   bool found = false, pointData = false;
   // Arrays: SCALARS name type [components] + LOOKUP_TABLE, and FIELD name n + (name components tuples type).
   for (;;) {
@@ -322,16 +337,25 @@ volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std:
           skipValues(c, h, static_cast<size_t>(comps) * tuples, voxelTypeSize(t));
         }
       }
+    } else if (keyword == "COLOR_SCALARS") {  // bytes in binary files, floats in [0, 1] in ASCII ones (VTK's writer)
+      const std::string arr = c.word();
+      const long comps = c.count(keyword);
+      const bool scalar = pointData && comps == 1;
+      if (scalar) names.push_back(arr);
+      if (scalar && !found && (arrayName.empty() || arrayName == arr)) {
+        readColorScalars(c, h, bytes, count, v, p, name);
+        v.arrayName = arr;
+        found = true;
+      } else {
+        if (pointData && comps != 1) colorArrays.push_back({arr, comps});
+        skipValues(c, h, static_cast<size_t>(comps) * (pointData ? count : 0), h.binary ? 1 : 4);
+      }
     } else if (keyword == "VECTORS" || keyword == "NORMALS" || keyword == "TENSORS" ||
-               keyword == "TEXTURE_COORDINATES" || keyword == "COLOR_SCALARS") {
+               keyword == "TEXTURE_COORDINATES") {
       c.word();
       size_t comps = keyword == "TENSORS" ? 9 : 3;
-      size_t typeSize = 0;
-      if (keyword == "TEXTURE_COORDINATES" || keyword == "COLOR_SCALARS") comps = static_cast<size_t>(c.count(keyword));
-      if (keyword == "COLOR_SCALARS")
-        typeSize = h.binary ? 1 : 4;
-      else
-        typeSize = voxelTypeSize(legacyType(c.word(), name));
+      if (keyword == "TEXTURE_COORDINATES") comps = static_cast<size_t>(c.count(keyword));
+      const size_t typeSize = voxelTypeSize(legacyType(c.word(), name));
       skipValues(c, h, comps * (pointData ? count : 0), typeSize);
     } else if (keyword == "METADATA") {  // version 5 metadata blocks: up to the next blank line
       c.line();
@@ -344,6 +368,10 @@ volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std:
     keyword = upper(c.word());
   }
   v.arrays = names;
+  for (const auto& [arr, comps] : colorArrays)
+    if (!found && (arrayName.empty() || arrayName == arr))
+      throw Error(name, "COLOR_SCALARS '" + arr + "' has " + std::to_string(comps) +
+                            " components (colours); a volume needs one: save a single-component array");
   if (!found)
     throw Error(
         name, arrayName.empty() ? "no scalar point array"

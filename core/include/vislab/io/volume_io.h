@@ -86,11 +86,14 @@ void finishNative(volume::Volume& v, VoxelType t, bool bigEndian);
 // Copies count voxels of such a type (byte-swapped where big-endian) into out, with its padding; as decodeVoxels.
 void decodeNative(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, volume::NativeVoxels& out,
                   LoadProgress* progress, const std::string& name, bool releaseSource = false);
-// Inflates a zlib or gzip stream to exactly `expected` bytes at out; errors on a broken or short stream.
-void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, const std::string& name);
+// Inflates a zlib or gzip stream and keeps `expected` bytes of it at out: those after its first `skip` bytes, where
+// the stream must end (a broken, shorter or longer stream is an error), or with skip -1 its last `expected` bytes,
+// however many precede them (NRRD's "byte skip: -1").
+void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, const std::string& name,
+                 long long skip = 0);
 // The same into a buffer of its own.
 std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
-                                                                         const std::string& name);
+                                                                         const std::string& name, long long skip = 0);
 // Lower-cased file extension including ".nii.gz" as one.
 std::string extensionOf(const std::string& path);
 }  // namespace detail
