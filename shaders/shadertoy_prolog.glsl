@@ -18,11 +18,13 @@ uniform float iChannelTime[4];
 out vec4 vislabFragColor;
 #define iGlobalTime iTime
 #define texture2D texture
+// What follows goes after the shader's own code, as shadertoy.com appends its main(): a mainImage defined as a
+// macro (golfed shaders' "#define mainImage(O, u) ...") is then expanded where main() calls it.
+#pragma vislab_epilog
 #if defined(VISLAB_CUBEMAP)
 // A Cube A pass draws each face of a cube map: rayDir is the direction whose lookup finds this texel (the face's
 // matrix comes from core/glsl/cubemap.h), rayOri the cube's centre, as on shadertoy.com.
 uniform mat3 vislabCubeFace;
-void mainCubemap(out vec4 fragColor, in vec2 fragCoord, in vec3 rayOri, in vec3 rayDir);
 void main() {
   vec4 c = vec4(0.0, 0.0, 0.0, 1.0);
   vec2 sc = 2.0 * gl_FragCoord.xy / iResolution.xy - 1.0;
@@ -32,11 +34,6 @@ void main() {
 #elif defined(VISLAB_SOUND)
 // A sound pass: compiled (its errors reported), and drawn as sample `samp` per texel of a 512-wide block, left
 // to right and bottom to top; the lab has no sound output, so nothing plays it.
-#ifdef VISLAB_SOUND_SAMPLE
-vec2 mainSound(int samp, float time);
-#else
-vec2 mainSound(float time);
-#endif
 void main() {
   int samp = int(gl_FragCoord.y) * 512 + int(gl_FragCoord.x);
 #ifdef VISLAB_SOUND_SAMPLE
@@ -46,7 +43,6 @@ void main() {
 #endif
 }
 #else
-void mainImage(out vec4 fragColor, in vec2 fragCoord);
 void main() {
   vec4 c = vec4(0.0, 0.0, 0.0, 1.0);
   mainImage(c, gl_FragCoord.xy);

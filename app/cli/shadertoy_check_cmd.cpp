@@ -136,7 +136,7 @@ CheckResult checkOne(const std::string& file, const CheckOpts& o, int w, int h, 
   const float dt = 1.0f / 60.0f;
   for (int f = 0; f < o.frames && view.program() && view.program()->valid(); ++f) {
     const auto t0 = std::chrono::steady_clock::now();
-    view.render(w, h, dt * static_cast<float>(f), dt, f, app::ViewInput{}, s, in);
+    view.render(w, h, dt * static_cast<float>(f), dt, app::ViewInput{}, s, in);
     glFinish();
     times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     if (view.nonFinitePixels(s) > 0) ++r.nanFrames;

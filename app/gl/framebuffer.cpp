@@ -39,6 +39,27 @@ void Framebuffer::resize(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+void Framebuffer::resizeKeeping(int w, int h) {
+  w = std::max(w, 1);
+  h = std::max(h, 1);
+  if (w == w_ && h == h_) return;
+  Framebuffer old(format_, filter_);  // takes the current objects, freed when it goes
+  std::swap(old.fbo_, fbo_);
+  std::swap(old.color_, color_);
+  std::swap(old.depth_, depth_);
+  std::swap(old.w_, w_);
+  std::swap(old.h_, h_);
+  resize(w, h);
+  bind();
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, old.fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
+  const int cw = std::min(w, old.w_), ch = std::min(h, old.h_);
+  glBlitFramebuffer(0, 0, cw, ch, 0, 0, cw, ch, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 void Framebuffer::bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, w_, h_);

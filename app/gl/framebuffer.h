@@ -18,6 +18,9 @@ class Framebuffer {
 
   // Resizes when needed (sizes below 1 become 1).
   void resize(int w, int h);
+  // Resizes keeping the pixels both sizes share (from row 0 at the bottom, as GL's), the rest cleared to 0: a
+  // ShaderToy buffer keeps what it wrote when the view changes size, as on shadertoy.com.
+  void resizeKeeping(int w, int h);
   // Binds it and sets the viewport to its size.
   void bind() const;
   static void unbind();

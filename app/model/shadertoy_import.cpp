@@ -117,7 +117,8 @@ ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pas
     ch.filter = ChannelFilter::Nearest;
     return ch;
   }
-  c.notes.push_back(where + (in.ctype.empty() ? "an input" : in.ctype) + " input is not supported yet: unbound");
+  c.notes.push_back(where + (in.ctype.empty() ? std::string("an input without a type (null ctype): unbound")
+                                              : in.ctype + " input is not supported yet: unbound"));
   return ch;
 }
 

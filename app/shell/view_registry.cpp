@@ -73,7 +73,7 @@ void renderShadertoy(Lab& lab, Side side, const ViewInput& in, int w, int h, flo
   ci.volume = v.volume().scene() ? &v.volume().scene()->volume : nullptr;
   ci.render = &vs.raycaster.render;  // what @setting uniforms follow
   ci.keyboard = lab.model.keys.texels.data();
-  v.shadertoy().render(w, h, lab.model.shadertoyTime, dt, lab.frame, in, vs.shadertoy, ci);
+  v.shadertoy().render(w, h, lab.model.shadertoyTime, dt, in, vs.shadertoy, ci);
 }
 
 std::unique_ptr<LabView> makeField2D(Lab& lab) {

@@ -474,9 +474,9 @@ bool ShadertoyView::preparePass(int i, const BufferPass& b, int w, int h) {
                                prologFor(b.channels, PassKind::Buffer));
   }
   pass.program->setProlog(prologFor(b.channels, PassKind::Buffer));
-  if (!pass.front) pass.front = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
-  if (!pass.back) pass.back = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
-  if (pass.front->width() != w || pass.front->height() != h) {  // a new size starts from black
+  if (!pass.front || !pass.back) {  // new targets start from black
+    pass.front = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
+    pass.back = std::make_unique<gl::Framebuffer>(GL_RGBA32F);
     for (auto* f : {pass.front.get(), pass.back.get()}) {
       f->resize(w, h);
       f->bind();
@@ -484,6 +484,9 @@ bool ShadertoyView::preparePass(int i, const BufferPass& b, int w, int h) {
       glClear(GL_COLOR_BUFFER_BIT);
     }
   }
+  // A new size keeps what the buffer holds (the window's first layout resizes the view after frame 0, whose writes
+  // a buffer that initialises itself at iFrame 0 needs).
+  for (auto* f : {pass.front.get(), pass.back.get()}) f->resizeKeeping(w, h);
   return pass.program->valid();
 }
 
@@ -567,8 +570,16 @@ void ShadertoyView::setAnnotatedUniforms(const gl::Program& P, const ShadertoySe
   }
 }
 
-void ShadertoyView::render(int w, int h, float time, float dt, int frame, const ViewInput& in,
-                           const ShadertoySettings& s, const ChannelInputs& inputs) {
+void ShadertoyView::render(int w, int h, float time, float dt, const ViewInput& in, const ShadertoySettings& s,
+                           const ChannelInputs& inputs) {
+  if (time < lastTime_) {  // the clock set back (Reset, a session): frame 0, the buffers recreated black
+    frame_ = 0;
+    for (Pass& p : passes_) p.front.reset(), p.back.reset();
+    cube_.front.reset();
+    cube_.back.reset();
+  }
+  lastTime_ = time;
+  const int frame = frame_++;
   updateMouse(in, h);
   frameTime_ = time;
   glDisable(GL_DEPTH_TEST);

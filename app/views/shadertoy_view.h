@@ -46,9 +46,13 @@ class ShadertoyView : public LabView {
   const std::map<int, std::string>& channelHints() const { return hints_; }
   gl::Program* program() { return program_.get(); }
   // Renders one frame at lab time `time` into a w x h target: the enabled Buffer passes A..D in order,
-  // then the image, with the channels and the annotated uniforms' values of s.
-  void render(int w, int h, float time, float dt, int frame, const ViewInput& in, const ShadertoySettings& s,
+  // then the image, with the channels and the annotated uniforms' values of s. iFrame counts the frames this view
+  // rendered since it started, or since its clock was set back (time below the last frame's: Reset, a session),
+  // which also empties the buffers, as shadertoy.com's reset does. A new size keeps what the buffers hold.
+  void render(int w, int h, float time, float dt, const ViewInput& in, const ShadertoySettings& s,
               const ChannelInputs& inputs);
+  // The iFrame of the next render.
+  int frame() const { return frame_; }
   // Problems of the passes and channels besides the image shader's own error (a buffer that does not
   // compile, an image that cannot be read), one per line; empty when all is well.
   std::string passErrors() const;
@@ -140,6 +144,8 @@ class ShadertoyView : public LabView {
   gl::Texture keyboardTex_{GL_TEXTURE_2D}, audioTex_{GL_TEXTURE_2D};
   std::map<std::string, audio::Sound> sounds_;  // decoded sound files of Audio channels
   float frameTime_ = 0.0f;                      // the time of the frame being rendered (Audio channels)
+  int frame_ = 0;                               // iFrame of the next render
+  float lastTime_ = 0.0f;                       // the time of the last render
   const audio::Sound* soundOf(const std::string& path);
   std::map<std::string, std::unique_ptr<video::VideoReader>> videos_;  // video channels' files, each with its texture
   std::map<std::string, std::unique_ptr<gl::Texture>> videoTextures_;

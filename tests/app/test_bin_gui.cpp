@@ -280,10 +280,10 @@ TEST_CASE("gui: ShaderToy channels: a feedback buffer counts frames; colormap, v
   const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
   const int w = img.width, h = img.height;
   // Buffer A after 16 frames: 16/64 -> 64 of 255. The first frame renders before the menu bar takes its
-  // height, and a buffer starts again from black when the view's size changes (as ShaderToy's do): 15/64
-  // -> 60 is as right. No feedback would leave 1/64 -> 4.
+  // height: the buffer keeps its pixels through the new size (as shadertoy.com's do), so all 16 count. No feedback
+  // would leave 1/64 -> 4.
   const int counted = pixel(img, w / 2, h / 8)[0];
-  CHECK((std::abs(counted - 60) <= 1 || std::abs(counted - 64) <= 1));
+  CHECK(std::abs(counted - 64) <= 1);
   // The grey colormap: dark on the left, light on the right.
   CHECK(pixel(img, 4, 3 * h / 8)[0] < 30);
   CHECK(pixel(img, w - 5, 3 * h / 8)[0] > 225);
@@ -319,7 +319,43 @@ TEST_CASE("gui: ShaderToy buffers keep the alpha their shader writes (state in a
   REQUIRE_MESSAGE(r.code == 0, r.output);
   const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
   const int a = pixel(img, img.width / 2, img.height / 2)[0];
-  CHECK((std::abs(a - 64) <= 1 || std::abs(a - 56) <= 1));  // 8/32, or 7/32 when the first frame's size differed
+  CHECK(std::abs(a - 64) <= 1);  // 8/32: the first frame's counts survive the view's first new size
+}
+
+TEST_CASE("gui: a buffer that initialises itself at iFrame 0 keeps what it wrote (the commonest simulation pattern)") {
+  // Buffer A writes 0.5 at iFrame 0 only and copies itself after; the image shows it. Frame 0 must run at the size
+  // the buffer keeps: the window's first layout changes the view's size, which restarts iFrame with the buffers.
+  const std::string bufA = tmp("initA.glsl"), image = tmp("initImage.glsl"), session = tmp("init.json");
+  writeText(bufA,
+            "void mainImage(out vec4 c, in vec2 p) {\n"
+            "  c = iFrame == 0 ? vec4(0.5) : texture(iChannel0, p / iResolution.xy);\n}\n");
+  writeText(image, "void mainImage(out vec4 c, in vec2 p) {\n  c = texture(iChannel0, p / iResolution.xy);\n}\n");
+  writeText(session, R"({"view": "shadertoy", "shadertoy": {"file": ")" + image + R"(",
+    "channels": [{"source": "bufferA", "filter": "nearest"}],
+    "buffers": [{"enabled": true, "file": ")" +
+                         bufA + R"(", "channels": [{"source": "bufferA", "filter": "nearest"}]}]}})");
+  const std::string out = tmp("init.png");
+  const auto r = runVislab("--session " + session + " --frames 5 --size 640x480 --screenshot-view --screenshot " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+  CHECK(std::abs(int(pixel(img, img.width / 2, img.height / 2)[0]) - 128) <= 1);  // 0.5, not the 0 of a lost frame
+}
+
+TEST_CASE("shadertoy-check: relative paths, a golfed mainImage macro, an #include in a false #if group") {
+  const std::string dir = tmp("check_forms");
+  std::filesystem::create_directories(dir);
+  // shadertoy.com's oldest golfed form: no function, the statements of a macro that the call in main() expands.
+  writeText(dir + "/golf.glsl", "#define mainImage(O, U) \\\n  O += mod(U.x, 8.) / 8.\n");
+  writeText(dir + "/guarded.glsl",
+            "#if 0\n#include \"missing.glsl\"\n#endif\n"
+            "void mainImage(out vec4 c, in vec2 p) { c = vec4(1.0); }\n");
+  const auto here = std::filesystem::current_path();
+  std::filesystem::current_path(dir);  // from the files' folder, by their relative names
+  const auto r = runVislab("shadertoy-check golf.glsl guarded.glsl --frames 2 --size 64x48");
+  std::filesystem::current_path(here);
+  CHECK_MESSAGE(r.code == 0, r.output);
+  CHECK(r.output.find("ok   golf.glsl: 1 pass, compiled") != std::string::npos);
+  CHECK(r.output.find("ok   guarded.glsl: 1 pass, compiled") != std::string::npos);
 }
 
 TEST_CASE("gui: a shadertoy.com export (Common + Buffer A feeding itself + Image) runs as the same passes as files") {

@@ -77,3 +77,51 @@ TEST_CASE("glsl: a translated log's messages for one file, by line, for the edit
   CHECK(vislab::glsl::messagesForFile(log, "shaders/lib/b.glsl").size() == 1);
   CHECK(vislab::glsl::messagesForFile("", "x").empty());
 }
+
+TEST_CASE("glsl: includes in conditional groups the compiler drops are not opened") {
+  auto reader = memoryFiles({{"shaders/c.glsl",
+                              "#if 0\n#include \"missing.glsl\"\n#endif\n"
+                              "#define USE_X 1\n#if USE_X && !defined(NOPE)\n#include \"x.glsl\"\n"
+                              "#else\n#include \"also_missing.glsl\"\n#endif\n"
+                              "#ifdef NOPE\n#include \"no.glsl\"\n#elif USE_X > 2\n"
+                              "#include \"no2.glsl\"\n#else\n#include \"y.glsl\"\n#endif\n"
+                              "#ifndef USE_X\n#include \"no3.glsl\"\n#endif\n"
+                              "#undef USE_X\n#ifdef USE_X\n#include \"no4.glsl\"\n#endif\n"},
+                             {"shaders/x.glsl", "float x;\n"},
+                             {"shaders/y.glsl", "float y;\n"}});
+  const auto s = g::assemble("shaders/c.glsl", "shaders", "#define FROM_PROLOG", reader);
+  CHECK_MESSAGE(s.error.empty(), s.error);
+  CHECK(s.text.find("float x;") != std::string::npos);  // USE_X is 1 and NOPE is not defined
+  CHECK(s.text.find("float y;") != std::string::npos);  // the #else after #ifdef NOPE and #elif 1 > 2
+  CHECK(s.files.size() == 3);
+  // What the text cannot decide (a name the driver defines): a missing include is left to the compiler, which
+  // reports it only where the group is compiled; one that exists is expanded as before.
+  auto driver = memoryFiles({{"shaders/d.glsl",
+                              "#ifdef GL_ES\n#include \"es_only.glsl\"\n#endif\n"
+                              "#if FROM_PROLOG_VALUE > 1\n#include \"x.glsl\"\n#endif\n"},
+                             {"shaders/x.glsl", "float x;\n"}});
+  const auto d = g::assemble("shaders/d.glsl", "shaders", "", driver);
+  CHECK(d.error.empty());
+  CHECK(d.text.find("#include \"es_only.glsl\"") != std::string::npos);
+  CHECK(d.text.find("float x;") != std::string::npos);
+  // A live group still reports a missing include at its line.
+  auto live = memoryFiles({{"shaders/l.glsl", "#define A\n#ifdef A\n#include \"gone.glsl\"\n#endif\n"}});
+  CHECK(g::assemble("shaders/l.glsl", "shaders", "", live).error ==
+        "shaders/l.glsl:3: cannot open include \"gone.glsl\"");
+}
+
+TEST_CASE("glsl: a prolog's epilog goes after the shader (ShaderToy's main() after a mainImage macro)") {
+  // Golfed shaders have no function: the macro's statements are what the call in main() expands to.
+  auto reader = memoryFiles({{"shaders/golf.glsl", "#define mainImage(O, U) \\\n  O += mod(U.x, 8.)\n"}});
+  const auto s = g::assemble("shaders/golf.glsl", "shaders",
+                             "#version 330 core\nuniform float iTime;\n#pragma vislab_epilog\n"
+                             "void main() { vec4 c; mainImage(c, gl_FragCoord.xy); }\n",
+                             reader);
+  REQUIRE(s.error.empty());
+  CHECK(s.text ==
+        "#version 330 core\nuniform float iTime;\n#define mainImage(O, U) \\\n  O += mod(U.x, 8.)\n"
+        "void main() { vec4 c; mainImage(c, gl_FragCoord.xy); }\n");
+  REQUIRE(s.lines.size() == 5);
+  CHECK(s.lines[3].file == 0);
+  CHECK(s.lines[4].file == -1);
+}

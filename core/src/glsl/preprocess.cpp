@@ -1,5 +1,7 @@
 #include "vislab/glsl/preprocess.h"
 
+#include "conditional_groups.h"
+
 #include <cctype>
 #include <filesystem>
 #include <regex>
@@ -17,6 +19,7 @@ struct Assembler {
   AssembledSource out;
   std::set<std::string> seen;
   int depth = 0;
+  detail::ConditionalGroups groups;  // across the files, as the compiler reads them: one translation unit
 
   void emit(const std::string& line, int file, int lineNo) {
     out.text += line;
@@ -51,7 +54,10 @@ struct Assembler {
     auto emitProlog = [&] {
       std::istringstream p(prolog);
       std::string pl;
-      while (std::getline(p, pl)) emit(pl, -1, 0);
+      while (std::getline(p, pl)) {
+        groups.read(pl);
+        emit(pl, -1, 0);
+      }
       prologDone = true;
     };
     if (!prologDone && !hasVersion) emitProlog();
@@ -67,9 +73,19 @@ struct Assembler {
         emitProlog();
         continue;
       }
+      groups.read(line);
       if (std::regex_match(line, m, includeRe)) {
         const std::string rel = m[1];
+        const detail::Truth live = groups.live();
+        if (live == detail::Truth::False) {  // a group the compiler drops: nothing to open
+          emit("// #include \"" + rel + "\" (in a false conditional group)", index, lineNo);
+          continue;
+        }
         auto found = find(rel, path);
+        if (!found && live == detail::Truth::Unknown) {  // maybe dropped: the compiler says so if it is not
+          emit(line, index, lineNo);
+          continue;
+        }
         if (!found) {
           out.error = path + ":" + std::to_string(lineNo) + ": cannot open include \"" + rel + "\"";
           return false;
@@ -118,7 +134,17 @@ AssembledSource assemble(const std::string& rootPath, const std::string& include
     return a.out;
   }
   a.seen.insert(root);
-  a.addFile(root, *text, prolog, true);
+  // A prolog line "#pragma vislab_epilog" ends the prolog: what follows goes after the root file.
+  static const std::regex marker(R"((^|\n)[ \t]*#[ \t]*pragma[ \t]+vislab_epilog[^\n]*(\n|$))");
+  std::smatch m;
+  std::string before = prolog, after;
+  if (std::regex_search(prolog, m, marker)) {
+    before = prolog.substr(0, static_cast<size_t>(m.position(0))) + m[1].str();
+    after = m.suffix().str();
+  }
+  if (!a.addFile(root, *text, before, true)) return a.out;
+  std::istringstream epilog(after);
+  for (std::string line; std::getline(epilog, line);) a.emit(line, -1, 0);
   return a.out;
 }
 

@@ -26,7 +26,10 @@ using FileReader = std::function<std::optional<std::string>(const std::string& p
 // Assembles rootPath: `#include "rel"` is resolved relative to includeRoot (the shaders/ folder) and
 // then relative to the including file; a file already included is skipped (so a self-include is
 // harmless); a missing file is an error naming the including line. prolog is inserted after the
-// #version line (or first, when there is none) and its lines map to file -1.
+// #version line (or first, when there is none) and its lines map to file -1. A prolog line "#pragma vislab_epilog"
+// ends it: the lines after that one go after the root file (an epilog: ShaderToy's main(), which shadertoy.com also
+// appends after the user's code, so that a mainImage defined as a macro is expanded in its call). Includes inside a
+// conditional group that is known to be false (#if 0, #ifdef of a name never defined, ...) are not opened.
 AssembledSource assemble(const std::string& rootPath, const std::string& includeRoot, const std::string& prolog,
                          const FileReader& reader);
 
