@@ -42,7 +42,11 @@ void applyOptions(Lab& lab) {
     s.a().shadertoy.file = userPath(lab.opt.shadertoy);  // from the folder the lab was started in
     if (lab.opt.view.empty()) s.view = ViewKind::ShaderToy;
   }
-  if (!lab.opt.volume.empty()) s.a().raycaster.volume = lab.opt.volume;
+  if (!lab.opt.volume.empty()) {
+    s.a().raycaster.volume = lab.opt.volume;
+    // A volume on the command line is what the user wants to see (unless --view says otherwise, or it feeds a shader).
+    if (lab.opt.view.empty() && lab.opt.shadertoy.empty()) s.view = ViewKind::Volume;
+  }
   for (int k = 0; k < 4; ++k)
     if (!lab.opt.ichannel[k].empty()) applyChannelOption(k, lab.opt.ichannel[k], s.a().shadertoy, s.a().raycaster);
   if (!lab.opt.keys.empty()) m.keyTrack = glsl::parseKeyTrack(lab.opt.keys);  // throws: a command-line error

@@ -60,7 +60,9 @@ int main(int argc, char** argv) {
   app.add_option("--screenshot-scale", lab.screenshotScale,
                  "with --screenshot-view: render the view at 1x or 2x its size");
   app.add_option("--time-step", lab.timeStep, "fixed lab time per frame in seconds (repeatable frames)");
-  app.add_option("--record", lab.record, "with --frames: write DIR/frame_NNNNN.png for every frame");
+  app.add_option("--record", lab.record,
+                 "with --frames: record every frame, as a video where the path ends in .mp4 (H.264) or .webm (VP9), "
+                 "else as DIR/frame_NNNNN.png");
   std::string tracePixel;
   app.add_option("--trace-pixel", tracePixel,
                  "X,Y: the Ray panel records the volume view's ray through that pixel (column, row from the top)");

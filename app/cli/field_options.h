@@ -24,13 +24,19 @@ template <typename S>
 void addFieldOptions(CLI::App* sub, std::span<const fields::Field<S>> table, const S& defaults, FieldArguments& args) {
   for (const auto& f : table) {
     if (!f.cli) continue;
-    const std::string help =
-        std::string(f.help) + " (" + fields::rangeText(f) +
-        (f.kind == fields::Kind::Bool ? "" : "; default " + fields::formatValue(f, f.get(defaults))) + ")";
-    if (f.kind == fields::Kind::Bool)
-      sub->add_flag(f.cli, args.switches[f.name], help);
-    else
-      sub->add_option(f.cli, args.text[f.name], help)->type_name(f.kind == fields::Kind::Enum ? "NAME" : "VALUE");
+    if (f.kind == fields::Kind::Bool) {  // the help says what the switch does: a --no- switch turns the row off
+      const bool off = std::string(f.cli).rfind("--no-", 0) == 0;
+      sub->add_flag(f.cli, args.switches[f.name],
+                    std::string(off ? "Turns off " : "Turns on ") + f.label + " (" + (off ? "on" : "off") +
+                        " by default): " + f.help);
+      continue;
+    }
+    // A row whose help states its own command-line default (the iso value: the middle of the value range) does not
+    // get the table's default beside it.
+    const bool ownDefault = std::string(f.help).find("command line default") != std::string::npos;
+    const std::string help = std::string(f.help) + " (" + fields::rangeText(f) +
+                             (ownDefault ? "" : "; default " + fields::formatValue(f, f.get(defaults))) + ")";
+    sub->add_option(f.cli, args.text[f.name], help)->type_name(f.kind == fields::Kind::Enum ? "NAME" : "VALUE");
   }
 }
 

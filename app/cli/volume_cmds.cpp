@@ -68,14 +68,19 @@ nlohmann::json volumeInfo(const volume::Volume& v) {
   if (!v.arrays.empty()) j[series ? "series_list" : "arrays"] = v.arrays;
   return j;
 }
+// x with -0 as 0: an origin of -0 (a flipped axis of 0) reads as the 0 it is.
+double noNegativeZero(double x) {
+  return x == 0.0 ? 0.0 : x;
+}
 void printInfo(const volume::Volume& v) {
   const auto& g = v.geometry;
+  const auto z = noNegativeZero;
   std::printf("dims: %d %d %d\nspacing: %g %g %g\ntype: %s\nrange: %g %g\norigin: %g %g %g\n", v.dims.x, v.dims.y,
-              v.dims.z, g.spacing.x, g.spacing.y, g.spacing.z, v.type.c_str(), v.minValue, v.maxValue, g.origin.x,
-              g.origin.y, g.origin.z);
+              v.dims.z, g.spacing.x, g.spacing.y, g.spacing.z, v.type.c_str(), z(v.minValue), z(v.maxValue),
+              z(g.origin.x), z(g.origin.y), z(g.origin.z));
   std::printf("direction (columns: i, j, k):\n");
   for (int r = 0; r < 3; ++r)
-    std::printf("  %9.6f %9.6f %9.6f\n", g.direction[0][r], g.direction[1][r], g.direction[2][r]);
+    std::printf("  %9.6f %9.6f %9.6f\n", z(g.direction[0][r]), z(g.direction[1][r]), z(g.direction[2][r]));
   const std::string code = volume::orientationCode(g);
   std::printf("orientation: %s\n", code.empty() ? "(no anatomical frame)" : (code + " (world: RAS)").c_str());
   if (!v.arrays.empty()) {
@@ -133,6 +138,8 @@ void addConvertCommand(CLI::App& app, Runner& run) {
       line.step("writing");
       if (const std::string loss = io::geometryLoss(o->out, v.geometry); !loss.empty())
         std::fprintf(stderr, "warning: %s: %s\n", o->out.c_str(), loss.c_str());
+      if (v.type != "float32")  // every writer stores float32: a wider file, or a narrower type, said so
+        std::fprintf(stderr, "note: %s: the %s voxels are written as float32\n", o->out.c_str(), v.type.c_str());
       io::writeVolume(o->out, v);
     };
   });

@@ -90,7 +90,12 @@ void recordFrame(Lab& lab) {
     ++r.frames;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    stopRecording(lab);
+    if (r.frames > 0) {
+      stopRecording(lab);  // the frames so far are kept, and said so
+    } else {               // nothing was written: the error alone, no "recorded 0 frames"
+      r.video.reset();
+      r.path.clear();
+    }
     lab.model.message = std::string("error: ") + e.what();
   }
 }

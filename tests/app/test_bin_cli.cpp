@@ -483,3 +483,34 @@ TEST_CASE("physical space: info --json, convert keeps the affine, sample --world
   r = runVislab("render " + vol + " --camera-position 0,0,9 --focal-point 0,0,0 --view-up 0,0,1 --out " + tmp("x.png"));
   CHECK(r.output.find("error: --view-up") != std::string::npos);
 }
+
+TEST_CASE("what a new user reads: switch help, the iso default, --record, info's zeros, convert's float32 note") {
+  const auto help = runVislab("render --help");
+  REQUIRE(help.code == 0);
+  CHECK(help.output.find("--no-bisection                  Turns off bisection (on by default)") != std::string::npos);
+  CHECK(help.output.find("--no-skipping                   Turns off empty-space skipping (on by default)") !=
+        std::string::npos);
+  const size_t iso = help.output.find("--iso VALUE");
+  REQUIRE(iso != std::string::npos);
+  const std::string isoLine = help.output.substr(iso, help.output.find('\n', iso) - iso);
+  CHECK(isoLine.find("the middle of the value range") != std::string::npos);
+  CHECK(isoLine.find("default 0.5") == std::string::npos);
+  CHECK(runVislab("--help").output.find(".mp4 (H.264)") != std::string::npos);
+  // An LPS frame at the origin: x and y turn to RAS as -0, printed as 0.
+  const std::string lps = tmp("lps_origin.nrrd");
+  {
+    std::ofstream f(lps, std::ios::binary);
+    f << "NRRD0004\ntype: uchar\ndimension: 3\nspace: LPS\nsizes: 2 1 1\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n"
+         "space origin: (0,0,0)\nencoding: raw\n\n";
+    f.put(1);
+    f.put(2);
+  }
+  const auto info = runVislab("info " + lps);
+  REQUIRE_MESSAGE(info.code == 0, info.output);
+  CHECK(info.output.find("origin: 0 0 0") != std::string::npos);
+  CHECK(info.output.find("-0") == std::string::npos);
+  const auto conv = runVislab("convert " + lps + " " + tmp("lps_origin.nii"));
+  CHECK(conv.code == 0);
+  CHECK(conv.output.find("note: " + tmp("lps_origin.nii") + ": the uint8 voxels are written as float32") !=
+        std::string::npos);
+}

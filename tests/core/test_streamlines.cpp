@@ -32,7 +32,8 @@ double turnError(v::Integrator m, float h, float r = 8.0f) {
   o.maxSteps = 1000000;
   const auto lines = v::traceStreamlines(rot, {c + glm::vec2(r, 0.0f)}, o);
   double worst = 0.0;
-  for (size_t k = 0; k < lines[0].points.size(); ++k) {
+  // The last point is where the turn's length cuts the last step (on its chord, not the circle): left out.
+  for (size_t k = 0; k + 1 < lines[0].points.size(); ++k) {
     const double a = m == v::Integrator::RK45 ? std::atan2(lines[0].points[k].y - c.y, lines[0].points[k].x - c.x)
                                               : static_cast<double>(k) * h / r;  // RK45 chooses its steps
     const glm::dvec2 exact(c.x + r * std::cos(a), c.y + r * std::sin(a));
@@ -630,4 +631,25 @@ TEST_CASE("wrapped segments: shifted into the domain by whole periods, the borde
   CHECK(v::wrappedSegments({line}, 4, 4) == out);
   v::wrappedSegments({}, 4, 4, 0.0f, out);
   CHECK(out.empty());
+}
+
+TEST_CASE("streamlines end at exactly the maximum length, as vtkStreamTracer shortens the last step") {
+  // A uniform flow along x: steps of 0.7 reach 4.9 after 7 steps; the 8th would end at 5.6 and is cut at 5.
+  const auto flow = sampled(32, 8, [](float, float) { return glm::vec2(1.0f, 0.0f); });
+  for (auto m : {v::Integrator::Euler, v::Integrator::RK2, v::Integrator::RK4, v::Integrator::RK45})
+    for (bool single : {false, true}) {
+      CAPTURE(static_cast<int>(m));
+      CAPTURE(single);
+      v::StreamlineOptions o;
+      o.integrator = m;
+      o.step = 0.7f;
+      o.minStep = o.maxStep = 0.7f;  // RK45 held to the same steps
+      o.maxLength = 5.0f;
+      o.singlePrecision = single;
+      const auto l = v::traceStreamlines(flow, {{2.0f, 3.0f}}, o)[0];
+      REQUIRE(l.points.size() == 9);
+      CHECK(l.points.back().x == doctest::Approx(7.0).epsilon(1e-6));
+      CHECK(l.points[7].x == doctest::Approx(6.9).epsilon(1e-5));
+      CHECK(v::traceStreamline(flow, {2.0, 3.0}, o, false).points.back().x == doctest::Approx(7.0).epsilon(1e-6));
+    }
 }

@@ -80,6 +80,21 @@ glm::dvec2 dormandPrince(const Rhs& f, glm::dvec2 p, double h, bool& ok, double&
   return y5;
 }
 
+// Ends a line at exactly maxLength of arc length, as vtkStreamTracer shortens its last step: the step that passes
+// the length is cut where the polyline reaches it (the tracers stop after that step).
+void endAtLength(Streamline& l, double maxLength) {
+  double length = 0.0;
+  for (size_t i = 1; i < l.points.size(); ++i) {
+    const double d = glm::length(l.points[i] - l.points[i - 1]);
+    if (length + d > maxLength) {
+      l.points[i] = l.points[i - 1] + ((maxLength - length) / d) * (l.points[i] - l.points[i - 1]);
+      l.points.resize(i + 1);
+      return;
+    }
+    length += d;
+  }
+}
+
 }  // namespace
 
 Streamline traceStreamline(const VectorGrid& v, glm::dvec2 seed, const StreamlineOptions& o, bool backward,
@@ -115,6 +130,7 @@ Streamline traceStreamline(const VectorGrid& v, glm::dvec2 seed, const Streamlin
     line.points.push_back(p);
     ++steps;
   }
+  endAtLength(line, o.maxLength);
   return line;
 }
 
@@ -253,16 +269,15 @@ void traceStreamlines(const VectorGrid& v, const std::vector<glm::vec2>& seeds, 
   const bool table = floatLanes && samples >= 2.0 * static_cast<double>(v.width) * v.height;
   const std::vector<float> corners = table ? detail::cellCorners(v, o.periodic) : std::vector<float>{};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 4 * kLanes), [&](const tbb::blocked_range<size_t>& r) {
-    if (floatLanes) {
+    if (floatLanes)
       detail::traceFloatLanes(v, corners, o, out, r.begin(), r.end());
-      return;
-    }
-    if (o.integrator != Integrator::RK45) {
+    else if (o.integrator != Integrator::RK45)
       LaneTracer(v, o, out).run(r.begin(), r.end());
-      return;
-    }
     for (size_t i = r.begin(); i != r.end(); ++i)
-      out[i] = traceStreamline(v, glm::dvec2(out[i].seed), o, out[i].backward);
+      if (floatLanes || o.integrator != Integrator::RK45)
+        endAtLength(out[i], o.maxLength);
+      else
+        out[i] = traceStreamline(v, glm::dvec2(out[i].seed), o, out[i].backward);
   });
 }
 
