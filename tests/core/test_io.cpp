@@ -1,9 +1,12 @@
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
@@ -84,4 +87,30 @@ TEST_CASE("png: encode then decode gives the same pixels") {
   CHECK(img.height == 3);
   CHECK(img.rgba == px);
   CHECK_THROWS_AS(io::decodePng({1, 2, 3}, "junk"), vislab::Error);
+}
+
+TEST_CASE("files that are not regular: a link is written through, never renamed over; a FIFO is read as a stream") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "vislab_not_regular";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "target.csv", link = dir / "link.csv";
+  io::writeFileAtomic(target.string(), "old", 3);
+  fs::create_symlink(target, link);
+  io::writeFileAtomic(link.string(), "new!", 4);
+  CHECK(fs::is_symlink(link));  // still the link (a rename would have put a regular file in its place)
+  const auto back = io::readFileBytes(target.string());
+  CHECK(std::string(back.begin(), back.end()) == "new!");
+  // A FIFO (what --tf <(echo ...) hands over) has no size: read to its end.
+  const fs::path fifo = dir / "fifo";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  std::thread writer([&] {
+    std::FILE* f = std::fopen(fifo.c_str(), "wb");
+    std::fputs("streamed", f);
+    std::fclose(f);
+  });
+  const auto streamed = io::readFileBytes(fifo.string());
+  writer.join();
+  CHECK(std::string(streamed.begin(), streamed.end()) == "streamed");
+  fs::remove_all(dir);
 }

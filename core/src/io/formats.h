@@ -26,7 +26,7 @@ struct ByteView {
   uint8_t operator[](size_t i) const { return ptr[i]; }
 };
 
-// A whole file mapped read-only (mmap): no copy, no zero fill; the page cache serves it.
+// A whole file mapped read-only (mmap): no copy, no zero fill; the page cache serves it. A pipe or FIFO is read.
 class MappedFile {
  public:
   explicit MappedFile(const std::string& path);
@@ -34,6 +34,7 @@ class MappedFile {
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;
   ByteView view() const {
+    if (!addr_) return ByteView(owned_.data(), owned_.size());  // a stream's bytes, read
     ByteView b{static_cast<const uint8_t*>(addr_), size_};
     b.mapped = true;
     return b;
@@ -42,6 +43,7 @@ class MappedFile {
  private:
   void* addr_ = nullptr;
   size_t size_ = 0;
+  std::vector<uint8_t> owned_;  // what a stream (a pipe, a FIFO) held: it cannot be mapped
 };
 
 using Bytes = std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>>;

@@ -121,6 +121,13 @@ MappedFile::MappedFile(const std::string& path) {
     ::close(fd);
     throw Error(path, "cannot determine the file size");
   }
+  if (!S_ISREG(st.st_mode)) {  // a pipe or FIFO: no size to map, read to its end instead
+    ::close(fd);
+    owned_ = readFileBytes(path);
+    addr_ = nullptr;
+    size_ = owned_.size();
+    return;
+  }
   size_ = static_cast<size_t>(st.st_size);
   if (size_ > 0) {
     // MAP_POPULATE: map the whole file in one go instead of one page fault per 4 KiB.
