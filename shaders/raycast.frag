@@ -191,7 +191,7 @@ bool intersectBox(vec3 o, vec3 d, vec3 lo, vec3 hi, out float t0, out float t1) 
 }
 
 // TRACE: the ray inspector's variant. The target is (2 N + 1) x 1 texels for the one pixel tracePixel: texel k
-// holds sample k's (t, value, opacity, 1), texel N + k its accumulation (premultiplied colour and opacity), the
+// holds sample k's (t, value, opacity, gradient magnitude), texel N + k its accumulation (premultiplied colour and opacity), the
 // last (stop: 0 left the box, 1 early termination, 2 hit, 3 the maximum; its t; the sample count; 1); texels
 // past the last sample stay 0. Each fragment marches the whole ray and keeps the sample of its index
 // (render::traceRay records the CPU's). Every mode records.
@@ -202,8 +202,8 @@ int traceIndex = 0, traceCount = 0;
 bool traceAccumulation = false, traceStopRow = false, traceEnded = false;
 vec4 traceOut = vec4(0.0);
 float traceStop = 0.0, traceStopT = 0.0;
-void traceSample(float t, float value, float alpha, vec4 acc) {
-  if (traceCount == traceIndex && !traceStopRow) traceOut = traceAccumulation ? acc : vec4(t, value, alpha, 1.0);
+void traceSample(float t, float value, float alpha, vec4 acc, float gradient) {
+  if (traceCount == traceIndex && !traceStopRow) traceOut = traceAccumulation ? acc : vec4(t, value, alpha, gradient);
   ++traceCount;
 }
 void traceEnd(float why, float t) {  // the first call says why the ray stopped
@@ -212,7 +212,8 @@ void traceEnd(float why, float t) {  // the first call says why the ray stopped
   traceStop = why;
   traceStopT = t;
 }
-#define TRACE_SAMPLE(t, v, a, acc) traceSample(t, v, a, acc)
+// Every mode's caller has its March m: the gradient magnitude at the sample, recorded whether or not the mode shades.
+#define TRACE_SAMPLE(t, v, a, acc) traceSample(t, v, a, acc, length(sampleGradient(m.o + (t) * m.d)))
 #define TRACE_END(why, t) traceEnd(why, t)
 #else
 #define TRACE_SAMPLE(t, v, a, acc)

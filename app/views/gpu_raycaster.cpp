@@ -328,6 +328,7 @@ bool GpuRaycaster::trace(const render::RenderSettings& s, const render::VolumeCa
     r.p = out.ray.origin + r.t * out.ray.direction;
     r.value = texels[k].y;
     r.alpha = texels[k].z;
+    r.gradient = texels[k].w;
     r.acc = texels[n + k];
     out.samples.push_back(r);
   }

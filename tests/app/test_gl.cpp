@@ -717,14 +717,20 @@ TEST_CASE("ray inspector: the GPU's TRACE variant records the same samples as th
       REQUIRE(gpuTrace.samples.size() == cpu.samples.size());
       CHECK(gpuTrace.stop == cpu.stop);
       CHECK(gpuTrace.stopT == doctest::Approx(cpu.stopT).epsilon(1e-3));
-      float worstValue = 0.0f, worstAcc = 0.0f;
+      float worstValue = 0.0f, worstAcc = 0.0f, worstGradient = 0.0f;
       for (size_t k = 0; k < cpu.samples.size(); ++k) {
         CHECK(gpuTrace.samples[k].t == doctest::Approx(cpu.samples[k].t).epsilon(1e-4));
         worstValue = std::max(worstValue, std::abs(gpuTrace.samples[k].value - cpu.samples[k].value));
         worstAcc = std::max(worstAcc, std::abs(gpuTrace.samples[k].acc.w - cpu.samples[k].acc.w));
+        worstGradient = std::max(worstGradient, std::abs(gpuTrace.samples[k].gradient - cpu.samples[k].gradient));
       }
       CHECK(worstValue <= 0.01f * (v.maxValue - v.minValue));  // texture filtering's 8-bit weights
       CHECK(worstAcc <= 2.0f / 255.0f);
+      // The gradient magnitude in every mode, shaded or not, on both (the same 8-bit filtering weights).
+      CHECK(worstGradient <= 0.01f * g.maxMagnitude);
+      if (mode != r::Mode::Slicer)  // the slicer's one sample may lie in a uniform region
+        CHECK(
+            std::any_of(cpu.samples.begin(), cpu.samples.end(), [](const r::RaySample& x) { return x.gradient > 0; }));
     }
   }
 }

@@ -153,3 +153,19 @@ TEST_CASE("ray trace: every mode records the same result castRay returns") {
   CHECK(miss.stop == r::RayStop::Missed);
   CHECK(miss.samples.empty());
 }
+
+TEST_CASE("ray trace: the gradient magnitude is recorded in every mode, shaded or not") {
+  // f = 3 z: the central (and intermediate) differences are 3 inside; at the ends one-sided, 3 as well.
+  const auto v = vol::makeVolume({4, 4, 12}, [](int, int, int z) { return 3.0f * static_cast<float>(z); });
+  const auto sc = sceneOf(v, tf::TransferFunction1D({{0.0f, {1, 1, 1, 0}}, {36.0f, {1, 1, 1, 0.01f}}}));
+  for (auto mode : {r::Mode::Mip, r::Mode::Average, r::Mode::Composite, r::Mode::Iso}) {
+    CAPTURE(static_cast<int>(mode));
+    r::RenderSettings s;
+    s.mode = mode;
+    s.isoValue = 1000.0f;  // never reached: the iso ray records every sample
+    s.shading = r::Shading::None;
+    const r::RayTrace tr = r::traceRay(sc, s, kRay, 0.0f);
+    REQUIRE(tr.samples.size() >= 10);
+    for (size_t k = 1; k + 1 < tr.samples.size(); ++k) CHECK(tr.samples[k].gradient == doctest::Approx(3.0));
+  }
+}

@@ -135,6 +135,7 @@ struct NoTrace {
 struct Tracer {
   RayTrace& out;
   bool pendingSkip = false, stopped = false;
+  std::optional<volume::VoxelGradients> own;  // a mode that does not shade: the voxels' differences, for the record
 
   void sample(const Ctx& c, float t, glm::vec3 p, float value, glm::vec4 tf, float alpha, glm::vec4 acc,
               float weight = 1.0f) {
@@ -152,6 +153,9 @@ struct Tracer {
       const glm::vec3 g = c.gradient(p);
       r.gradient = glm::length(g);
       r.terms = shadingTerms(c, g);
+    } else {  // the gradient magnitude is recorded in every mode (the terms stay 0: nothing is lit)
+      if (!own) own.emplace(c.v, c.s.gradientScheme);
+      r.gradient = glm::length(own->sample(p));
     }
     out.samples.push_back(r);
   }

@@ -24,7 +24,7 @@ struct RaySample {
   float alpha = 0.0f;          // opacity after the illustration factor and the step's correction
   glm::vec4 acc{0.0f};         // after this sample: accumulated premultiplied colour and opacity (MIP: the
                                // running maximum as grey, average: the running mean)
-  float gradient = 0.0f;       // gradient magnitude (0 without gradients)
+  float gradient = 0.0f;       // gradient magnitude (world units), recorded in every mode, shaded or not
   glm::vec3 terms{0.0f};       // shading: ambient, diffuse and specular factors (Gooch: the warm share t, 0, 0)
   float weight = 1.0f;         // MIDA's beta (1 elsewhere)
   bool skippedBefore = false;  // the first sample after a span the empty-space skipping jumped over
