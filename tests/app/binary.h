@@ -1,6 +1,8 @@
 #pragma once
 // Helpers to run the built vislab binary from tests.
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -31,6 +33,22 @@ inline RunResult runVislab(const std::string& args) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// The peak resident set (KiB) of `vislab ARGS` (its output discarded), from the kernel's account of the child; -1 when
+// it could not run.
+inline long peakResidentKib(const std::string& args) {
+  const std::string cmd = "exec " + std::string(VISLAB_BINARY) + " " + args + " > /dev/null 2>&1";
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (wait4(pid, &status, 0, &usage) != pid) return -1;
+  return usage.ru_maxrss;
 }
 
 inline std::string tmp(const std::string& name) {

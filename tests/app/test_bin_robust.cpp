@@ -115,6 +115,11 @@ TEST_CASE("a volume that would not fit in memory is refused before it is read: r
     CHECK(r.code == 1);
     CHECK(r.output.find("error: " + header + ": " + message) != std::string::npos);
   }
+  // Refused from the header: the 2 GiB payload is not mapped in before the check (a populated mapping would have
+  // made the refusal itself 2 GiB resident). The sanitizer build's own shadow stays far below the bound.
+  const long peak = peakResidentKib("info " + header);
+  CHECK(peak > 0);
+  CHECK(peak < 512 * 1024);
   ::setenv("VISLAB_MEMORY_LIMIT", "2x", 1);
   const auto bad = runVislab("info builtin:ct-phantom");
   CHECK(bad.code == 1);

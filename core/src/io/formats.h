@@ -76,7 +76,10 @@ std::string trim(const std::string& s);
 std::vector<std::string> splitWords(const std::string& s);
 int parseInt(const std::string& s, const std::string& name, const std::string& what);
 float parseFloat(const std::string& s, const std::string& name, const std::string& what);
-// Decodes `count` voxels from bytes[offset...], checking the size first.
+// Maps the n bytes at bytes[offset...] of a mapped file in one go (after the memory check: the header alone is
+// read before it); nothing for other bytes.
+void populate(ByteView bytes, size_t offset, size_t n);
+// Decodes `count` voxels from bytes[offset...], checking the size and the memory first.
 void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
               LoadProgress* p, const std::string& name);
 // Inflates `count` voxels from the zlib or gzip stream at bytes[offset...] and decodes them (8- and 16-bit ones

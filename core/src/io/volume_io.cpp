@@ -59,6 +59,18 @@ float parseFloat(const std::string& s, const std::string& name, const std::strin
   }
 }
 
+void populate(ByteView bytes, size_t offset, size_t n) {
+  if (!bytes.mapped || n == 0) return;
+#ifndef MADV_POPULATE_READ
+#define MADV_POPULATE_READ 22  // Linux 5.14; older kernels refuse it (EINVAL) and fault the pages in as they are read
+#endif
+  const uintptr_t page = 4096;
+  const uintptr_t a = reinterpret_cast<uintptr_t>(bytes.data() + offset) & ~(page - 1);
+  const uintptr_t e = reinterpret_cast<uintptr_t>(bytes.data() + offset + n);
+  if (::madvise(reinterpret_cast<void*>(a), e - a, MADV_POPULATE_READ) != 0)
+    ::madvise(reinterpret_cast<void*>(a), e - a, MADV_WILLNEED);
+}
+
 void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
               LoadProgress* p, const std::string& name) {
   const size_t need = count * voxelTypeSize(t);
@@ -69,6 +81,7 @@ void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool big
   // 8- and 16-bit voxels stay as they are; the rest become float32.
   const bool native = detail::keptNative(t);
   detail::requireVoxelMemory(v.dims, 0, p, name, native ? voxelTypeSize(t) : sizeof(float));
+  populate(bytes, offset, need);  // only now that they fit: the payload's pages
   if (native) {
     detail::decodeNative(bytes.data() + offset, count, t, bigEndian, v.native, p, name, bytes.mapped);
   } else {
@@ -88,12 +101,14 @@ void inflateAt(ByteView src, size_t offset, size_t count, VoxelType t, bool bigE
   const size_t bytes = count * voxelTypeSize(t);
   if (!detail::keptNative(t)) {
     detail::requireVoxelMemory(v.dims, bytes, p, name);  // the inflated payload too
+    populate(src, offset, src.size() - offset);
     const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, bytes, name, skip);
     decodeAt(raw, 0, count, t, bigEndian, v, p, name);
     return;
   }
   // 8- and 16-bit voxels are inflated straight into their storage: no second copy.
   detail::requireVoxelMemory(v.dims, 0, p, name, voxelTypeSize(t));
+  populate(src, offset, src.size() - offset);
   detail::inflateInto(src.data() + offset, src.size() - offset, detail::nativeStorage(v.native, t, count), bytes, name,
                       skip);
   detail::finishNative(v, t, bigEndian);
@@ -130,8 +145,9 @@ MappedFile::MappedFile(const std::string& path) {
   }
   size_ = static_cast<size_t>(st.st_size);
   if (size_ > 0) {
-    // MAP_POPULATE: map the whole file in one go instead of one page fault per 4 KiB.
-    addr_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    // Not populated here: a reader checks the memory its header asks for before any voxel page is touched
+    // (populate() then maps the payload in one go instead of one page fault per 4 KiB).
+    addr_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
     if (addr_ == MAP_FAILED) {
       addr_ = nullptr;
       ::close(fd);
