@@ -4,8 +4,13 @@
 #include <functional>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "model/user_path.h"
 #include "vislab/render/camera_spec.h"
 #include "vislab/render/settings_fields.h"
+#include "vislab/tf/transfer_function.h"
+#include "vislab/tf/transfer_function_2d.h"
 
 namespace vislab::app {
 
@@ -138,13 +143,19 @@ std::string renderCommand(const RaycasterSettings& settings, int w, int h) {
   if (std::isnan(rs.render.isoValue)) rs.render.isoValue = 0.0f;
   base.render.isoValue =
       rs.render.mode == render::Mode::Iso && !std::isnan(settings.render.isoValue) ? std::nanf("") : rs.render.isoValue;
-  std::vector<std::string> args = {"vislab", "render", rs.volume, "--size",
+  // The line runs as printed from any folder: the volume by an absolute path where it names a file here, the TFs
+  // carried in the line as their JSON (--tf and --tf2d take a file or the JSON itself), not as files that may not
+  // exist.
+  std::vector<std::string> args = {"vislab", "render", userPath(rs.volume), "--size",
                                    std::to_string(w) + "x" + std::to_string(h)};
   fields::appendArguments(raycasterFields(), rs, base, args);
   fields::appendArguments(render::renderFields(), rs.render, base.render, args);
   const auto mode = rs.render.mode;
-  if (!rs.tfPoints.empty() && mode != render::Mode::Tf2d) args.insert(args.end(), {"--tf", rs.tfPath});
-  if (mode == render::Mode::Tf2d) args.insert(args.end(), {"--tf2d", rs.tf2dPath});
+  auto oneLine = [](const std::string& json) { return nlohmann::json::parse(json).dump(); };
+  if (!rs.tfPoints.empty() && mode != render::Mode::Tf2d)
+    args.insert(args.end(), {"--tf", oneLine(tf::tfToJson(tf::TransferFunction1D(rs.tfPoints)))});
+  if (mode == render::Mode::Tf2d)
+    args.insert(args.end(), {"--tf2d", oneLine(tf::tf2dToJson(tf::TransferFunction2D{rs.tf2dWidgets}))});
   if (rs.gpu) args.insert(args.end(), {"--backend", kBackendNames[1]});
   args.insert(args.end(), {"--out", "out.png"});
   std::string out;

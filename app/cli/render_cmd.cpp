@@ -152,10 +152,22 @@ render::SceneNeeds shadingNeeds(const std::string& path, const volume::Volume& v
 // Reads the volume and builds what the settings need (render::sceneNeeds): TFs, gradients, occlusion, bricks, the
 // skip bound (both back ends) and on the CPU its compact copies. Refuses a volume whose voxels and helpers would not
 // fit in memory before allocating it; shows a progress line on a terminal.
+// --tf and --tf2d: a file, or the JSON itself (what --print-command writes, so that its line needs no file).
+bool inlineJson(const std::string& arg) {
+  const size_t at = arg.find_first_not_of(" \t\r\n");
+  return at != std::string::npos && arg[at] == '{';
+}
+tf::TransferFunction1D tfArgument(const std::string& arg) {
+  return inlineJson(arg) ? tf::parseTf(arg, "--tf") : tf::readTfFile(arg);
+}
+tf::TransferFunction2D tf2dArgument(const std::string& arg) {
+  return inlineJson(arg) ? tf::parseTf2d(arg, "--tf2d") : tf::readTf2dFile(arg);
+}
+
 void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d,
                 io::LoadProgress& progress, ProgressLine& line) {
   render::Scene& sc = d.scene;
-  sc.tf2d = !o.tf2d.empty() ? tf::readTf2dFile(o.tf2d) : tf::TransferFunction2D{rs.tf2dWidgets};
+  sc.tf2d = !o.tf2d.empty() ? tf2dArgument(o.tf2d) : tf::TransferFunction2D{rs.tf2dWidgets};
   const bool third = std::any_of(sc.tf2d.widgets.begin(), sc.tf2d.widgets.end(),
                                  [](const tf::Widget2D& x) { return x.secondLo > -1.0f || x.secondHi < 1.0f; });
   const render::SceneNeeds full = render::sceneNeeds(s, rs.gpu, third);
@@ -170,7 +182,7 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
   if (v.empty()) throw Error(rs.volume, "the volume is empty");
   const render::SceneNeeds needs = shadingNeeds(rs.volume, v, full, least, o.repeat, progress.available);
   if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
-  const tf::TransferFunction1D tf1 = !o.tf.empty()          ? tf::readTfFile(o.tf)
+  const tf::TransferFunction1D tf1 = !o.tf.empty()          ? tfArgument(o.tf)
                                      : !rs.tfPoints.empty() ? tf::TransferFunction1D(rs.tfPoints)
                                                             : tf::TransferFunction1D::courseDefault(v.maxValue);
   sc.volume = &v;
@@ -314,8 +326,11 @@ void addRenderCommand(CLI::App& app, Runner& run) {
                 "print the equivalent `vislab render` line (as the Raycaster panel shows it) and exit");
   sub->add_option("--size", o->size, "image size WxH (default 512x512)");
   sub->add_option("--out", o->out, "IMG.png or IMG.npy (float32 (H, W, 4), row 0 at the top)");
-  sub->add_option("--tf", o->tf, "1D TF JSON {\"points\": [[value, r, g, b, a], ...]} (default: the course's TF)");
-  sub->add_option("--tf2d", o->tf2d, "2D TF JSON {\"widgets\": [...]} (default: the course's triangle)");
+  sub->add_option("--tf", o->tf,
+                  "1D TF: a JSON file {\"points\": [[value, r, g, b, a], ...]} or that JSON itself (default: the "
+                  "course's TF)");
+  sub->add_option("--tf2d", o->tf2d,
+                  "2D TF: a JSON file {\"widgets\": [...]} or that JSON itself (default: the course's triangle)");
   sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along a world axis");
   addVolumeReadOptions(sub, o->read);
   sub->add_flag("--annotations", o->annotations,

@@ -288,8 +288,9 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   ImGui::PopTextWrapPos();
   if (ImGui::SmallButton("copy command")) ImGui::SetClipboardText(info.command.c_str());
   helpMarker(
-      "The command names the TF files of the Transfer function panels (--tf, --tf2d): save them there "
-      "first. `vislab render --session S.json --print-command` prints this line for a saved session.");
+      "The command carries the transfer functions in the line as their JSON (--tf and --tf2d take a file or the "
+      "JSON itself) and names the volume by its full path, so it runs as printed from any folder. `vislab render "
+      "--session S.json --print-command` prints this line for a saved session.");
   howItWorks(helpText("Raycaster"));
   return req;
 }

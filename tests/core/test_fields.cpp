@@ -215,6 +215,15 @@ TEST_CASE("fields: the same-picture command states the camera, the changed rows 
   CHECK(cmd.find("--gooch-edge 0.25") != std::string::npos);
   CHECK(cmd.find("--step") == std::string::npos);  // unchanged rows are left out
   CHECK(cmd.find(" --out out.png") == cmd.size() - 14);
+  // The TFs travel in the line as their JSON, never as a file that may not exist.
+  rs.render.mode = render::Mode::Composite;
+  rs.tfPoints = {{0.0f, {0, 0, 0, 0}}, {1.0f, {1, 0.5f, 0.25f, 1}}};
+  rs.tfPath = "tf.json";
+  const std::string withTf = app::renderCommand(rs, 320, 200);
+  CHECK(withTf.find("--tf '{\"points\":[[0.0,0.0,0.0,0.0,0.0],[1.0,1.0,0.5,0.25,1.0]]}'") != std::string::npos);
+  CHECK(withTf.find("tf.json") == std::string::npos);
+  rs.render.mode = render::Mode::Tf2d;
+  CHECK(app::renderCommand(rs, 320, 200).find("--tf2d '{\"widgets\":[{") != std::string::npos);
 }
 #endif
 
