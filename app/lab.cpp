@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "model/session_autosave.h"
 #include "model/shadertoy_import.h"
 #include "model/user_path.h"
 #include "shell/lab_shell.h"
@@ -164,6 +165,8 @@ int loop(Lab& lab) {
   // VISLAB_RELOAD_TRACE=1: the wall-clock time each hot reload is on screen (tests/bench/reload_latency.py).
   const bool trace = std::getenv("VISLAB_RELOAD_TRACE") != nullptr;
   std::vector<double> frameTimes;
+  // The session on disk at most 2 s behind the lab (where the lab keeps one: not offline, not with --session).
+  SessionAutosave autosave(autosavePath(lab.opt), 2.0);
   while (!glfwWindowShouldClose(lab.window)) {
     glfwPollEvents();
     const auto now = std::chrono::steady_clock::now();
@@ -183,6 +186,11 @@ int loop(Lab& lab) {
     if (done) break;
     glfwSwapBuffers(lab.window);
     if (trace && rebuilt > 0) traceReload();
+    std::string saveError;
+    autosave.update(
+        std::chrono::duration<double>(now - start).count(), [&] { return sessionToJson(lab.model.stateToSave()); },
+        saveError);
+    if (!saveError.empty()) lab.model.message = "error: " + saveError;
   }
   if (stats) printFrameStats(lab, frameTimes);
   return 0;

@@ -1,6 +1,8 @@
 // The GUI under a display: starts, renders frames, writes a screenshot with the panel column and a view.
 #include <doctest/doctest.h>
 
+#include <signal.h>
+
 #include <algorithm>
 #include <array>
 
@@ -843,4 +845,37 @@ TEST_CASE("gui: pathlines and streaklines move over the 2D view with the simulat
   CHECK(viewPixelsDiffering(p, off) > viewArea / 400);  // 144 dots and their trails
   CHECK(viewPixelsDiffering(s, off) > viewArea / 400);
   CHECK(viewPixelsDiffering(p, s) > viewArea / 400);
+}
+
+TEST_CASE("gui: the session is saved while the lab runs: a kill -9 leaves the last session whole") {
+  namespace fs = std::filesystem;
+  const fs::path home = tmp("autosave_home");
+  fs::remove_all(home);
+  fs::create_directories(home);
+  const fs::path saved = home / ".config" / "vislab" / "last-session.json";
+  // The lab as a user starts it (no --frames, no --session: it keeps a last session), with its own HOME.
+  const std::string cmd = "HOME=" + home.string() +
+                          " ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 exec " VISLAB_BINARY
+                          " --volume builtin:shepp-logan:16 --size 640x400 > /dev/null 2>&1";
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Written within seconds of the start (the period is 2 s of the lab's time); then the lab is killed outright.
+  bool written = false;
+  for (int i = 0; i < 1200 && !written; ++i) {
+    std::error_code ec;
+    written = fs::exists(saved, ec) && fs::file_size(saved, ec) > 0;
+    if (!written) usleep(100000);
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  REQUIRE(written);
+  const auto bytes = vislab::io::readFileBytes(saved.string());
+  const std::string text(bytes.begin(), bytes.end());
+  CHECK(text.find("builtin:shepp-logan:16") != std::string::npos);  // what this sitting opened
+  CHECK(text.find("\"view\": \"volume\"") != std::string::npos);
 }
