@@ -30,8 +30,8 @@ void greyRamp(float lo, float hi, render::ParaViewView& pv) {
 }
 
 void tfPoints(const RaycasterSettings& rs, const volume::Volume& v, render::ParaViewView& pv) {
-  const tf::TransferFunction1D tf =
-      rs.tfPoints.empty() ? tf::TransferFunction1D::courseDefault(v.maxValue) : tf::TransferFunction1D(rs.tfPoints);
+  const tf::TransferFunction1D tf = rs.tfPoints.empty() ? tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue)
+                                                        : tf::TransferFunction1D(rs.tfPoints);
   for (const auto& p : tf.points()) {
     pv.rgbPoints.insert(pv.rgbPoints.end(), {p.value, p.rgba.x, p.rgba.y, p.rgba.z});
     pv.opacityPoints.insert(pv.opacityPoints.end(), {p.value, p.rgba.w, 0.5, 0.0});

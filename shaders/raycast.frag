@@ -244,9 +244,14 @@ vec4 castSlicer(March m, vec4 bg) {
 }
 #endif
 
-// A grey value normalised by the volume maximum (MIP, average).
+// render::greyMapping: grey over [lo, valueMax], lo the minimum or 0 where the range spans 0 (MIP, average).
+float greyLo() {
+  float lo = valueMin < 0.0 && valueMax > 0.0 ? 0.0 : valueMin;
+  return valueMax > lo ? lo : valueMax > 0.0 ? 0.0 : valueMax - 1.0;  // a constant volume shows white
+}
 vec4 grey(float value) {
-  float g = clamp(value * (valueMax > 0.0 ? 1.0 / valueMax : 1.0), 0.0, 1.0);
+  float lo = greyLo();
+  float g = clamp((value - lo) / (valueMax - lo), 0.0, 1.0);
   return vec4(g, g, g, 1.0);
 }
 
@@ -257,7 +262,7 @@ vec4 grey(float value) {
 // sample needs anyway, so the loop stays as short as a plain MIP's (a software rasteriser runs every statement
 // of it for all its lanes, which made the brick test of SKIP_BRICKS cost as much as a sample).
 vec4 castMipBound(March m) {
-  float best = 0.0, t = m.t;  // grey() shows every maximum <= 0 as black (the CPU's kMipFloor)
+  float best = greyLo(), t = m.t;  // grey() shows every maximum <= lo as black (the CPU's mipFloor)
   vec3 tc = toTex(m.o + t * m.d), dtc = m.s * m.d / dims;
   float jump = floor(boundSkipVoxels / m.s) + 1.0;
   for (; t <= m.t1;) {
@@ -273,7 +278,7 @@ vec4 castMipBound(March m) {
 }
 #elif MODE == MODE_MIP
 vec4 castMip(March m) {
-  float best = 0.0, t = m.t;  // grey() shows every maximum <= 0 as black (the CPU's kMipFloor)
+  float best = greyLo(), t = m.t;  // grey() shows every maximum <= lo as black (the CPU's mipFloor)
   vec3 tc = toTex(m.o + t * m.d), dtc = m.s * m.d / dims;
 #ifdef SKIP_BRICKS
   vec3 invD = 1.0 / m.d;

@@ -182,9 +182,10 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
   if (v.empty()) throw Error(rs.volume, "the volume is empty");
   const render::SceneNeeds needs = shadingNeeds(rs.volume, v, full, least, o.repeat, progress.available);
   if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
-  const tf::TransferFunction1D tf1 = !o.tf.empty()          ? tfArgument(o.tf)
-                                     : !rs.tfPoints.empty() ? tf::TransferFunction1D(rs.tfPoints)
-                                                            : tf::TransferFunction1D::courseDefault(v.maxValue);
+  const tf::TransferFunction1D tf1 = !o.tf.empty() ? tfArgument(o.tf)
+                                     : !rs.tfPoints.empty()
+                                         ? tf::TransferFunction1D(rs.tfPoints)
+                                         : tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue);
   sc.volume = &v;
   sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
   addDerived(s, needs, o.repeat, d, line);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gl/shader_log.h"
+#include "model/shader_editor.h"
 #include "panels/help.h"
 #include "state.h"
 #include "vislab/field/grid2d.h"
@@ -181,14 +182,6 @@ struct ShadertoyStatus {
   };
   std::vector<PassValue> passValues;
   size_t nanPixels = 0, infPixels = 0, belowPixels = 0, abovePixels = 0;
-};
-// The built-in shader editor's text (owned by the lab; not part of a session).
-struct ShaderEditorState {
-  std::string file;       // what the text was read from (relative to the shader root, or absolute)
-  std::string text;       // the text being edited
-  bool dirty = false;     // edited since the last save or load
-  std::string message;    // the last save's result
-  std::string lastError;  // the compiler's error last shown (a new one opens the editor at it)
 };
 // `time` is the ShaderToy clock (the lab's frame state; iTime): the panel steps and sets it.
 ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor,

@@ -153,18 +153,7 @@ void drawLineMessages(const std::vector<glsl::LineMessage>& messages, const std:
 // compiler's messages for this file are shown at their lines below the text.
 void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& ed) {
   const std::string path = resolve(status.shaderRoot, s.file);
-  if (ed.file != s.file) {
-    ed.file = s.file;
-    ed.dirty = false;
-    ed.message.clear();
-    try {
-      const auto bytes = io::readFileBytes(path);
-      ed.text.assign(bytes.begin(), bytes.end());
-    } catch (const std::exception& e) {
-      ed.text.clear();
-      ed.message = std::string("error: ") + e.what();
-    }
-  }
+  followFile(ed, s.file, path);  // an outside edit reloads an unedited text, or is named as a conflict
   drawLineMessages(glsl::messagesForFile(status.error, s.file), ed.text);
   if (ImGui::InputTextMultiline("##source", &ed.text, ImVec2(-1, 220), ImGuiInputTextFlags_AllowTabInput))
     ed.dirty = true;
@@ -172,25 +161,29 @@ void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, Sh
   const ImGuiIO& io = ImGui::GetIO();
   const bool ctrlS =
       focused && io.KeyCtrl && ImGui::IsKeyPressed('S');  // the GLFW backend indexes keys by GLFW code ('S')
-  if (ImGui::Button(ed.dirty ? "Save (Ctrl+S) *" : "Save (Ctrl+S)") || ctrlS) {
-    try {
-      io::writeFileAtomic(path, ed.text.data(), ed.text.size());
-      ed.dirty = false;
-      ed.message = "saved " + path + ": the hot reload rebuilds it";
-    } catch (const std::exception& e) {
-      ed.message = std::string("error: ") + e.what();  // the text stays in the editor
-    }
-  }
+  if (ImGui::Button(ed.dirty ? "Save (Ctrl+S) *" : "Save (Ctrl+S)") || ctrlS) saveEditor(ed, path);
   ImGui::SameLine();
   if (ImGui::Button("Revert")) ed.file.clear();  // read again next frame
-  if (!ed.message.empty()) ImGui::TextDisabled("%s", ed.message.c_str());
+  if (ed.conflict) {
+    if (ImGui::Button("Keep my text (overwrite the file)")) saveEditor(ed, path, true);
+    ImGui::SameLine();
+    if (ImGui::Button("Take the file's text")) takeDiskText(ed);
+  }
+  if (!ed.message.empty()) ImGui::TextWrapped("%s", ed.message.c_str());
 }
 // The shader file, the course shaders, and the clock (play, pause, reset, step, iTime).
-void drawFileAndClock(ShadertoySettings& s, ShadertoyRequests& r, float& time) {
-  ImGui::InputText("file", &s.file);
+void drawFileAndClock(ShadertoySettings& s, ShadertoyRequests& r, float& time, ShaderEditorState& ed) {
+  // The field is a draft: the shader changes on Enter or Load, not at every keystroke of a path being typed.
+  if (!ed.fileTyping) ed.fileDraft = s.file;  // follows the settings (undo, a session, the course shaders)
+  const bool entered = ImGui::InputText("file", &ed.fileDraft, ImGuiInputTextFlags_EnterReturnsTrue);
+  ed.fileTyping = ImGui::IsItemActive();
   helpMarker(
-      "A ShaderToy-style shader: it defines mainImage(out vec4 fragColor, in vec2 fragCoord). It reloads when saved.");
-  if (ImGui::Button("Load")) r.loadFile = true;
+      "A ShaderToy-style shader: it defines mainImage(out vec4 fragColor, in vec2 fragCoord). Enter or Load opens "
+      "it; it reloads when saved.");
+  if (ImGui::Button("Load") || entered) {
+    s.file = ed.fileDraft;
+    r.loadFile = true;
+  }
   ImGui::SameLine();
   const char* builtins[] = {"shaders/shadertoy/compositing.glsl", "shaders/shadertoy/lighting.glsl",
                             "shaders/shadertoy/combined.glsl"};
@@ -295,7 +288,7 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
                                      float& time) {
   const std::string& currentError = status.error;
   ShadertoyRequests r;
-  drawFileAndClock(s, r, time);
+  drawFileAndClock(s, r, time, editor);
   if (status.annotations && !status.annotations->empty()) {
     ImGui::TextDisabled("annotated uniforms:");
     r.togglesChanged = annotationWidgets(s, *status.annotations);

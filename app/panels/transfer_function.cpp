@@ -36,7 +36,7 @@ void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfE
   ImGui::SameLine();
   if (ImGui::Button("Course default")) {
     st.undo.push_back(s.tfPoints);
-    s.tfPoints = tf::TransferFunction1D::courseDefault(info.maxValue).points();
+    s.tfPoints = tf::TransferFunction1D::courseDefault(info.minValue, info.maxValue).points();
   }
   ImGui::SameLine();
   if (ImGui::Button("Auto")) {
@@ -157,7 +157,7 @@ void drawTransferFunctionPanel(RaycasterSettings& s, const VolumeInfo& info, TfE
   }
   // No points stand for the course default: the editor shows it, and an unedited default stays "no points"
   // (so a session, a comparison's list of differences and an undo step see no change where there was none).
-  const auto courseDefault = tf::TransferFunction1D::courseDefault(info.maxValue).points();
+  const auto courseDefault = tf::TransferFunction1D::courseDefault(info.minValue, info.maxValue).points();
   if (s.tfPoints.empty()) s.tfPoints = courseDefault;
   transferFunctionPanelBody(s, info, st, message);
   presetSection(s, info, st, presets, message);

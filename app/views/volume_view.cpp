@@ -498,7 +498,7 @@ VolumeLoadStatus VolumeView::loadStatus() const {
 }
 
 tf::TransferFunction1D VolumeView::transferFunction(const RaycasterSettings& rs, const volume::Volume& v) {
-  if (rs.tfPoints.empty()) return tf::TransferFunction1D::courseDefault(v.maxValue);
+  if (rs.tfPoints.empty()) return tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue);
   return tf::TransferFunction1D(rs.tfPoints);
 }
 

@@ -46,7 +46,10 @@ TEST_CASE("render --help lists every table flag with its range") {
       const auto at = r.output.find(std::string(f.cli) + " ");
       REQUIRE(at != std::string::npos);
       const auto line = r.output.substr(at, r.output.find('\n', at) - at);
-      CHECK(line.find(fields::rangeText(f)) != std::string::npos);
+      if (f.kind == fields::Kind::Bool)  // a switch says what it does: "Turns off X (on by default)" or the reverse
+        CHECK(line.find(std::string(f.cli).rfind("--no-", 0) == 0 ? "Turns off " : "Turns on ") != std::string::npos);
+      else
+        CHECK(line.find(fields::rangeText(f)) != std::string::npos);
     }
   };
   check(render::renderFields());

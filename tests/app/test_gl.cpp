@@ -369,8 +369,8 @@ TEST_CASE("GPU: native voxels in normalised 16-bit textures render as their floa
     const vol::Volume f = vol::withFloatVoxels(n);
     r::RenderSettings s;
     s.mode = r::Mode::Mip;
-    const auto table =
-        vislab::tf::makeTable(vislab::tf::TransferFunction1D::courseDefault(f.maxValue), f.minValue, f.maxValue);
+    const auto table = vislab::tf::makeTable(vislab::tf::TransferFunction1D::courseDefault(f.minValue, f.maxValue),
+                                             f.minValue, f.maxValue);
     const auto cam = r::cameraFromAngles(f.geometry, f.dims, 30, 20, 1.0f, false, 64, 64);
     r::Image img[2];
     for (int k = 0; k < 2; ++k) {

@@ -81,7 +81,7 @@ TEST_CASE("march plan: the CPU plan sees the scene's helpers and the packets") {
   r::BrickGrid bricks = r::buildBricks(v);
   r::Scene sc;
   sc.volume = &v;
-  sc.tf = tf::makeTable(tf::TransferFunction1D::courseDefault(v.maxValue), v.minValue, v.maxValue);
+  sc.tf = tf::makeTable(tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue), v.minValue, v.maxValue);
   r::classifyBricks(bricks, sc.tf);
   sc.bricks = &bricks;
   r::RenderSettings s;

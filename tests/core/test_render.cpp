@@ -22,7 +22,7 @@ namespace tf = vislab::tf;
 
 using vislab::test::sceneOf;
 
-TEST_CASE("orthographic MIP along +z equals the maximum along the axis / the volume maximum") {
+TEST_CASE("orthographic MIP along +z equals the maximum along the axis over the volume's range") {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(0, 10);
   const auto v = vol::makeVolume({6, 5, 4}, [&](int, int, int) { return u(rng); });
@@ -30,15 +30,48 @@ TEST_CASE("orthographic MIP along +z equals the maximum along the axis / the vol
   s.mode = r::Mode::Mip;
   const auto cam = r::cameraFromView(v.dims, "+z", 1.0f, true, 6, 5);
   r::Image img;
-  const auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  const auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue));
   REQUIRE(r::renderImage(sc, s, cam, 6, 5, img));
   for (int y = 0; y < 5; ++y)
     for (int x = 0; x < 6; ++x) {
       float m = 0;
       for (int z = 0; z < 4; ++z) m = std::max(m, v.at(x, y, z));
       INFO("pixel " << x << "," << y);
-      CHECK(img.at(x, y).x == doctest::Approx(m / v.maxValue).epsilon(1e-5));  // row y is voxel row y
+      // Row y is voxel row y; the values lie in (0, 10): grey over [min, max].
+      CHECK(img.at(x, y).x == doctest::Approx((m - v.minValue) / (v.maxValue - v.minValue)).epsilon(1e-5));
     }
+}
+
+TEST_CASE("MIP and average over the volume's range: all-negative, all-positive, spanning 0, constant") {
+  // The grey mapping by hand: [lo, max] with lo the minimum, or 0 where the range spans 0.
+  CHECK(r::greyMapping(-2.0f, -1.0f).lo == -2.0f);
+  CHECK(r::greyMapping(-2.0f, -1.0f).scale == 1.0f);
+  CHECK(r::greyMapping(1.0f, 2.0f).lo == 1.0f);
+  CHECK(r::greyMapping(-1000.0f, 3000.0f).lo == 0.0f);
+  CHECK(r::greyMapping(-1000.0f, 3000.0f).scale == doctest::Approx(1.0 / 3000.0));
+  CHECK(r::greyMapping(1.0f, 1.0f).lo == 0.0f);     // constant: white
+  CHECK(r::greyMapping(-3.0f, -3.0f).lo == -4.0f);  // constant below 0: white too
+  // A float volume in [-2, -1] (z = 0 at -2 up to z = 3 at -1): each column's MIP is -1 (white), its average -1.5
+  // (mid grey); the old mapping over [0, max] drew both black. A [1, 2] volume's background stays black.
+  const auto neg = vol::makeVolume({3, 3, 4}, [](int, int, int z) { return -2.0f + static_cast<float>(z) / 3.0f; });
+  const auto pos = vol::makeVolume({3, 3, 4}, [](int, int, int z) { return 1.0f + static_cast<float>(z) / 3.0f; });
+  const auto cam = r::cameraFromView(neg.dims, "+z", 1.0f, true, 3, 3);
+  r::RenderSettings s;
+  r::Image img;
+  for (const auto* v : {&neg, &pos}) {
+    const auto sc = sceneOf(*v, tf::TransferFunction1D::courseDefault(v->minValue, v->maxValue));
+    s.mode = r::Mode::Mip;
+    REQUIRE(r::renderImage(sc, s, cam, 3, 3, img));
+    CHECK(img.at(1, 1).x == doctest::Approx(1.0));
+    s.mode = r::Mode::Average;
+    REQUIRE(r::renderImage(sc, s, cam, 3, 3, img));
+    CHECK(img.at(1, 1).x == doctest::Approx(0.5).epsilon(1e-4));
+  }
+  // The course TF of an all-negative volume ramps over its range (not a white box from points 0, -0.7, -1).
+  const auto tfn = tf::TransferFunction1D::courseDefault(-2.0f, -1.0f);
+  CHECK(tfn.evaluate(-2.0f).w == 0.0f);
+  CHECK(tfn.evaluate(-1.3f).w == doctest::Approx(0.03f));
+  CHECK(tfn.evaluate(-1.0f).w == 1.0f);
 }
 
 TEST_CASE("MIP over a CT's air (values near -1000) skips it and still equals the maximum along the axis") {
@@ -51,7 +84,7 @@ TEST_CASE("MIP over a CT's air (values near -1000) skips it and still equals the
     return r2 < 40.0f ? 800.0f - 10.0f * r2 : -1000.0f + noise(rng);
   });
   const auto bound = vol::boundGrid(v);
-  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue));
   sc.skipBound = &bound;
   r::RenderSettings s;
   s.mode = r::Mode::Mip;
@@ -78,7 +111,7 @@ TEST_CASE("a half-resolution preview draws the volume's picture: the same world 
   v.geometry = vol::geometryFrom({0.7, 0.7, 1.2}, glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0, 0, 1))),
                                  {5.0, -3.0, 1.0}, false, "test");
   const auto h = vol::halfResolution(v);
-  const auto tf1 = tf::TransferFunction1D::courseDefault(v.maxValue);
+  const auto tf1 = tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue);
   const auto full = sceneOf(v, tf1);
   auto half = sceneOf(h, tf1);
   half.tf = full.tf;  // the volume's TF range, not the preview's own
@@ -144,7 +177,7 @@ TEST_CASE("iso hit depth of a plane with and without bisection") {
   s.mode = r::Mode::Iso;
   s.isoValue = 2.3f;
   const r::Ray ray{{1.5f, 1.5f, -1.0f}, {0, 0, 1}};  // enters at z = 0 (t = 1)
-  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(7));
+  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(0.0f, 7));
   float t, val;
   s.bisection = false;
   REQUIRE(r::firstHit(sc, s, ray, t, val));
@@ -212,7 +245,7 @@ TEST_CASE("1D TF: unsorted and duplicate points, clamped opacity, JSON round tri
   CHECK_THROWS_AS(tf::parseTf("{\"points\": []}", "empty"), vislab::Error);
   CHECK_THROWS_AS(tf::parseTf("{\"points\": [[1, 2]]}", "short"), vislab::Error);
   CHECK_THROWS_AS(tf::parseTf("nope", "bad"), vislab::Error);
-  const auto d = tf::TransferFunction1D::courseDefault(200.0f);
+  const auto d = tf::TransferFunction1D::courseDefault(0.0f, 200.0f);
   CHECK(d.evaluate(140.0f).w == doctest::Approx(0.03));
   CHECK(d.evaluate(140.0f).x == doctest::Approx(0.7));
   const auto w2 = tf::parseTf2d(R"({"widgets": [{"intensity": 5, "radius": -3, "color": [1, 0, 0, 0.5]}]})", "mem");
@@ -236,7 +269,7 @@ TEST_CASE("camera conventions and bad parameters") {
   r::RenderSettings s;
   s.step = 0.0f;
   r::Image img;
-  CHECK(r::renderImage(sceneOf(v, tf::TransferFunction1D::courseDefault(1)), s, cam, 4, 4, img));
+  CHECK(r::renderImage(sceneOf(v, tf::TransferFunction1D::courseDefault(0.0f, 1)), s, cam, 4, 4, img));
   vol::Volume empty;
   r::Scene es;
   es.volume = &empty;
@@ -250,7 +283,7 @@ TEST_CASE("crop box and clipping plane cut the volume open") {
   r::RenderSettings s;
   s.mode = r::Mode::Mip;
   const auto cam = r::cameraFromView(v.dims, "+z", 1.0f, true, 9, 4);
-  const auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(1));
+  const auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(0.0f, 1));
   r::Image img;
   // ...until the crop box keeps x in [0, 0.5 * 8] = [0, 4]: columns 0..4 stay, 5..8 are background.
   s.cropMax.x = 0.5f;
@@ -349,7 +382,7 @@ TEST_CASE("skipping with the bound volume: MIP and compositing as if every sampl
   for (float step : {1.0f, 0.5f, 3.0f}) {
     s.step = step;
     INFO("step " << step);
-    CHECK(compare(sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue)), s, lit) < 1e-4f);
+    CHECK(compare(sceneOf(v, tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue)), s, lit) < 1e-4f);
   }
   // Compositing with a TF transparent up to 2 (the noise): the bound skips it, the blobs are composited alike.
   // Steps up to 4 skip the bound after an opaque-valued sample; 5 reads it at every sample.
@@ -430,7 +463,7 @@ vol::Volume blobOverNoise(float scale, bool integers) {
 TEST_CASE("MIP and compositing renders (in ray packets where the processor allows) equal castRay pixel by pixel") {
   const auto v = blobOverNoise(1.0f, false);
   const auto bound = vol::boundGrid(v);
-  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue));
   sc.skipBound = &bound;
   REQUIRE(vol::compactVolume(v).empty());  // fractional voxels: the float volume is gathered
   checkPacketsEqualCastRay(sc, 5.0f);
@@ -441,7 +474,7 @@ TEST_CASE("the same on 16-bit integer voxels, gathered from the compact volume")
   const auto bound = vol::boundGrid(v);
   const auto compact = vol::compactVolume(v);
   REQUIRE_FALSE(compact.empty());
-  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.maxValue));
+  auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue));
   sc.skipBound = &bound;
   sc.compact = &compact;
   checkPacketsEqualCastRay(sc, 200.0f);
@@ -510,8 +543,8 @@ TEST_CASE("native 16- and 8-bit voxels render as castRay does on the same values
   const auto compact = vol::compactVolume(n);
   REQUIRE_FALSE(compact.empty());
   CHECK_FALSE(compact.isSigned);
-  auto sc = sceneOf(n, tf::TransferFunction1D::courseDefault(n.maxValue));
-  auto ref = sceneOf(f, tf::TransferFunction1D::courseDefault(f.maxValue));
+  auto sc = sceneOf(n, tf::TransferFunction1D::courseDefault(n.minValue, n.maxValue));
+  auto ref = sceneOf(f, tf::TransferFunction1D::courseDefault(f.minValue, f.maxValue));
   sc.skipBound = ref.skipBound = &bound;
   r::RenderSettings s;
   s.mode = r::Mode::Mip;

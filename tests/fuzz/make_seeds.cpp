@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     fs::create_directories(out / dir);
     std::ofstream(out / dir / name) << s;
   };
-  text("tf", "seed.json", vislab::tf::tfToJson(vislab::tf::TransferFunction1D::courseDefault(255)));
+  text("tf", "seed.json", vislab::tf::tfToJson(vislab::tf::TransferFunction1D::courseDefault(0.0f, 255)));
   text("tf2d", "seed.json", vislab::tf::tf2dToJson(vislab::tf::courseDefault2D()));
   text(
       "preset", "seed.json",

@@ -255,7 +255,7 @@ __attribute__((target("avx2"))) void startPacket(const PacketParams& m, const Re
   k.P = {_mm256_load_ps(px), _mm256_load_ps(py), _mm256_load_ps(pz)};
   k.DP = {_mm256_load_ps(dx), _mm256_load_ps(dy), _mm256_load_ps(dz)};
   k.JP = {_mm256_load_ps(jx), _mm256_load_ps(jy), _mm256_load_ps(jz)};
-  k.best = _mm256_set1_ps(0.0f);  // castRay's kMipFloor: every maximum <= 0 shows as black
+  k.best = _mm256_set1_ps(greyMapping(m.v->minValue, m.v->maxValue).lo);  // castRay's mipFloor: <= lo is black
   k.active = _mm256_cmp_ps(k.T, k.T1, _CMP_LE_OQ);
 }
 
@@ -284,9 +284,9 @@ __attribute__((target("avx2"))) void finishPacket(const PacketParams& m, const R
                                                   glm::vec4* out) {
   alignas(32) float b[8];
   _mm256_store_ps(b, k.best);
-  const float scale = m.v->maxValue > 0 ? 1.0f / m.v->maxValue : 1.0f;
+  const GreyMapping grey = greyMapping(m.v->minValue, m.v->maxValue);
   for (int i = 0; i < 8; ++i) {
-    const float g = std::fmin(std::fmax(b[i] * scale, 0.0f), 1.0f);
+    const float g = std::fmin(std::fmax((b[i] - grey.lo) * grey.scale, 0.0f), 1.0f);
     out[i] = k.visible[i] ? glm::vec4(g, g, g, 1.0f) : glm::vec4(s.background, 0.0f);
   }
 }

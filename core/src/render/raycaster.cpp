@@ -68,7 +68,7 @@ struct Ctx {
   const RenderSettings& s;
   const volume::Volume& v;
   glm::vec3 hi;                        // box corner dims - 1
-  float valueScale;                    // 1 / max for MIP/average normalisation
+  GreyMapping grey;                    // MIP/average normalisation
   glm::vec3 lightDir;                  // fixed light (direction towards the light) when not at the eye
   glm::vec3 rayDirection{0.0f};        // the ray's world direction (castRay): the view of shading
   const glm::mat3* toWorld = nullptr;  // march-space vectors to world ones (MarchTransform::toWorld)
@@ -322,13 +322,26 @@ glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg, Rec& rec) {
   return {g, g, g, 1.0f};
 }
 
-// Where a MIP's running maximum starts: grey() shows every maximum <= 0 as black, so starting at 0 draws the same
-// picture and lets the bound skip the air of a CT (CT numbers near -1000) at once.
-constexpr float kMipFloor = 0.0f;
+}  // namespace
 
-// A grey value normalised by the volume maximum (MIP, average).
+GreyMapping greyMapping(float minValue, float maxValue) {
+  GreyMapping m;
+  m.lo = minValue < 0.0f && maxValue > 0.0f ? 0.0f : minValue;
+  if (!(maxValue > m.lo)) m.lo = maxValue > 0.0f ? 0.0f : maxValue - 1.0f;  // a constant volume shows white
+  m.scale = 1.0f / (maxValue - m.lo);
+  return m;
+}
+
+namespace {
+// A MIP's running maximum starts at the grey mapping's lo: grey() shows every maximum <= lo as black, so starting
+// there draws the same picture and lets the bound skip the air of a CT (CT numbers near -1000) at once.
+float mipFloor(const Ctx& c) {
+  return c.grey.lo;
+}
+
+// A grey value over the grey mapping (MIP, average).
 glm::vec4 grey(const Ctx& c, float value) {
-  const float g = std::clamp(value * c.valueScale, 0.0f, 1.0f);
+  const float g = std::clamp((value - c.grey.lo) * c.grey.scale, 0.0f, 1.0f);
   return {g, g, g, 1.0f};
 }
 
@@ -358,7 +371,7 @@ glm::vec4 castMipBound(const Ctx& c, const March& m, Rec& rec) {
   const int jump = volume::boundJumpSamples(m.step);
   const glm::vec3 jumpP = static_cast<float>(jump) * dp;
   const float jumpT = static_cast<float>(jump) * m.step;
-  float best = kMipFloor, t = m.t;
+  float best = mipFloor(c), t = m.t;
   glm::vec3 p = m.r.origin + t * m.r.direction;
   while (t <= m.t1) {
     const glm::ivec3 q = glm::ivec3(glm::clamp(p, glm::vec3(0.0f), c.hi));
@@ -389,7 +402,7 @@ glm::vec4 castMip(const Ctx& c, const March& m, const MarchPlan& plan, Rec& rec)
   if (plan.boundJump) return castMipBound(c, m, rec);
   const bool linear = c.s.interpolation == volume::Interpolation::Linear;
   const glm::vec3 dp = m.step * m.r.direction;
-  float best = kMipFloor, t = m.t, brickExit = -1.0f;  // samples before brickExit lie in a brick worth sampling
+  float best = mipFloor(c), t = m.t, brickExit = -1.0f;  // samples before brickExit lie in a brick worth sampling
   glm::vec3 p = m.r.origin + t * m.r.direction;
   for (; t <= m.t1; t += m.step, p += dp) {
     if (plan.brickSkip && t > brickExit) {
@@ -619,8 +632,7 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
   float t0, t1;
   if (v.empty() || !visibleRange(r, s, hi, t0, t1)) return bg;
   const float step = s.step > 1e-4f ? s.step : 1.0f;
-  const Ctx c{sc,    s,          v, hi, v.maxValue > 0 ? 1.0f / v.maxValue : 1.0f, -glm::normalize(s.lightDirection),
-              world, &mt.toWorld};
+  const Ctx c{sc, s, v, hi, greyMapping(v.minValue, v.maxValue), -glm::normalize(s.lightDirection), world, &mt.toWorld};
   const March m{r, t0, t1, t0 + jitter * step, step, opacityExponent(s, v, step)};
   switch (s.mode) {
     case Mode::Slicer:

@@ -20,17 +20,18 @@ TransferFunction1D::TransferFunction1D(std::vector<ControlPoint> points) : point
     for (int k = 0; k < 4; ++k) p.rgba[k] = std::isfinite(p.rgba[k]) ? std::clamp(p.rgba[k], 0.0f, 1.0f) : 0.0f;
 }
 
-TransferFunction1D TransferFunction1D::courseDefault(float maxValue) {
+TransferFunction1D TransferFunction1D::courseDefault(float minValue, float maxValue) {
+  const float a = maxValue > 0.0f ? 0.0f : minValue;
   return TransferFunction1D(
-      {{0.0f, {0, 0, 0, 0}}, {0.7f * maxValue, {0.7f, 0.7f, 0.7f, 0.03f}}, {maxValue, {1, 1, 1, 1}}});
+      {{a, {0, 0, 0, 0}}, {a + 0.7f * (maxValue - a), {0.7f, 0.7f, 0.7f, 0.03f}}, {maxValue, {1, 1, 1, 1}}});
 }
 
 TransferFunction1D TransferFunction1D::fromHistogram(const std::vector<double>& counts, float lo, float hi) {
-  if (counts.empty() || !(hi > lo)) return courseDefault(hi);
+  if (counts.empty() || !(hi > lo)) return courseDefault(lo, hi);
   const size_t peak = static_cast<size_t>(std::max_element(counts.begin(), counts.end()) - counts.begin());
   const float bin = (hi - lo) / static_cast<float>(counts.size());
   const float start = lo + (static_cast<float>(peak) + 1.5f) * bin, span = hi - start;
-  if (span <= 0) return courseDefault(hi);
+  if (span <= 0) return courseDefault(lo, hi);
   return TransferFunction1D({{start, {0.1f, 0.2f, 0.6f, 0.0f}},
                              {start + 0.4f * span, {0.3f, 0.5f, 0.9f, 0.02f}},
                              {start + 0.7f * span, {0.9f, 0.8f, 0.6f, 0.1f}},

@@ -57,6 +57,14 @@ struct Scene {
 bool renderImage(const Scene& scene, const RenderSettings& s, const VolumeCamera& cam, int w, int h, Image& out,
                  const std::atomic<bool>* cancel = nullptr);
 
+// How MIP and average show a value: grey (v - lo) * scale, clamped to [0, 1], over [lo, the volume's maximum]. lo is
+// the minimum, or 0 where the range spans 0 (CT numbers: air and fat below water stay black, as a MIP of a CT is
+// read), so an all-negative volume or one in [1, 2] uses its whole range instead of going black or grey.
+struct GreyMapping {
+  float lo = 0.0f, scale = 1.0f;
+};
+GreyMapping greyMapping(float minValue, float maxValue);
+
 // One ray, exposed for tests: the colour (premultiplied, alpha in .w) over the background.
 glm::vec4 castRay(const Scene& scene, const RenderSettings& s, const Ray& ray, float jitter);
 

@@ -20,8 +20,10 @@ class TransferFunction1D {
   TransferFunction1D() = default;
   // Sorts the points (stable) and clamps colour and opacity to [0, 1]. No points: transparent black.
   explicit TransferFunction1D(std::vector<ControlPoint> points);
-  // The course default over [0, maxValue]: (0, black, 0), (0.7 max, grey 0.7, 0.03), (max, white, 1).
-  static TransferFunction1D courseDefault(float maxValue);
+  // The course default over [a, max] with a = 0 (a = the minimum where the whole range is below 0, so an
+  // all-negative volume gets a ramp, not a white box): (a, black, 0), (a + 0.7 (max - a), grey 0.7, 0.03),
+  // (max, white, 1).
+  static TransferFunction1D courseDefault(float minValue, float maxValue);
   // A starting TF from a value histogram: transparent below the most common (background) value,
   // rising opacity over the upper 60 % of the rest, colours from blue to white.
   static TransferFunction1D fromHistogram(const std::vector<double>& counts, float lo, float hi);
