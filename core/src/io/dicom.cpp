@@ -7,6 +7,7 @@
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
 #include <gdcmScanner.h>
+#include <gdcmTrace.h>
 
 #include <algorithm>
 #include <cmath>
@@ -109,7 +110,27 @@ std::map<std::string, std::vector<std::string>> seriesOf(const std::string& fold
 }
 }  // namespace
 
+namespace {
+// The voxel type the values have: the file's where they are stored as they are, else the smallest integer type
+// that holds every value of a rescale by integers (a phase map in [-4096, 4094] from uint16 is int16), else float32.
+std::string valueType(const volume::Volume& v, VoxelType stored, bool rescaled, bool integralRescale) {
+  if (!rescaled) return voxelTypeName(stored);
+  if (!integralRescale) return "float32";
+  for (VoxelType t : {VoxelType::U8, VoxelType::I8, VoxelType::U16, VoxelType::I16, VoxelType::U32, VoxelType::I32}) {
+    const bool isSigned = t == VoxelType::I8 || t == VoxelType::I16 || t == VoxelType::I32;
+    const double bits = 8.0 * static_cast<double>(voxelTypeSize(t));
+    const double lo = isSigned ? -std::exp2(bits - 1) : 0.0, hi = isSigned ? std::exp2(bits - 1) - 1 : std::exp2(bits) - 1;
+    if (v.minValue >= lo && v.maxValue <= hi) return voxelTypeName(t);
+  }
+  return "float32";
+}
+}  // namespace
+
 volume::Volume readDicom(const std::string& path, const std::string& seriesUid, LoadProgress* p) {
+  // GDCM's warnings (a "Forcing Modality LUT ..." per slice) would fill the user's terminal: what matters is reported
+  // as this reader's errors and warnings.
+  gdcm::Trace::WarningOff();
+  gdcm::Trace::DebugOff();
   namespace fs = std::filesystem;
   std::error_code ec;
   const bool isDir = fs::is_directory(path, ec);
@@ -181,6 +202,9 @@ volume::Volume readDicom(const std::string& path, const std::string& seriesUid, 
     if (p) p->fraction = static_cast<float>(i + 1) / static_cast<float>(slices.size());
   }
   volume::updateRange(v);
+  const double slope = img.GetSlope(), intercept = img.GetIntercept();
+  v.type = valueType(v, dicomType(img.GetPixelFormat(), slices[0].file), slope != 1.0 || intercept != 0.0,
+                     slope == std::round(slope) && intercept == std::round(intercept));
   const glm::dvec3 spacing(img.GetSpacing(0), img.GetSpacing(1), spacingZ);  // GDCM: x along rows, y down columns
   v.geometry = volume::flipLpsRas(volume::geometryFrom(spacing, glm::dmat3(r, c, n), slices[0].position, true, path));
   return v;
