@@ -34,7 +34,8 @@ void addShadertoyOptions(CLI::App& app, vislab::app::LabOptions& lab) {
     app.add_option(
         "--ichannel" + std::to_string(k), lab.ichannel[static_cast<size_t>(k)],
         k ? "the same for iChannel" + std::to_string(k)
-          : "bind the image pass's iChannel0 without a session: texture:IMG, video:FILE, volume:FILE, keyboard, "
+          : "bind the image pass's iChannel0 without a session: texture:IMG, video:FILE, volume:FILE (a volume, or a "
+            "shadertoy.com .bin volume), keyboard, "
             "audio:FILE (WAV, FLAC, OGG, MP3), cubemap:PATH (a cross picture, six files or a folder), "
             "colormap, field, buffer-a:FILE.glsl .. buffer-d:FILE.glsl, cube-a:FILE.glsl (mainCubemap)");
   app.add_option("--media", lab.media,

@@ -7,6 +7,7 @@
 #include "vislab/glsl/shadertoy_json.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
+#include "vislab/io/shadertoy_volume.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
 
@@ -33,6 +34,25 @@ std::string checkerboard(const std::string& folder) {
       p[3] = 255;
     }
   io::writePng(path, 64, 64, 4, px.data());
+  return path;
+}
+
+// A 32^3 RGBA noise volume (a hash of the texel), what a missing shadertoy.com volume reads: its own Noise3D inputs
+// are noise of this size, so a shader that samples one runs much as it does there.
+std::string noiseVolume(const std::string& folder) {
+  const std::string path = folder + "/missing_volume.bin";
+  io::ChannelVolume v;
+  v.dims = glm::ivec3(32);
+  v.channels = 4;
+  v.bytes.resize(32 * 32 * 32 * 4);
+  uint32_t h = 2166136261u;
+  for (auto& b : v.bytes) {  // FNV-style mixing: deterministic, evenly spread
+    h = (h ^ 0x9e3779b9u) * 16777619u;
+    h ^= h >> 15;
+    b = static_cast<uint8_t>(h >> 24);
+  }
+  const auto bytes = io::shadertoyVolumeBytes(v);
+  io::writeFileAtomic(path, bytes.data(), bytes.size());
   return path;
 }
 
@@ -97,6 +117,19 @@ ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pas
     return ch;
   }
   if (in.ctype == "cubemap") return cubemapChannel(in, ch, where, c);
+  if (in.ctype == "volume") {  // the site's 3D textures: its .bin files in the media folder, a sampler3D
+    ch.source = ChannelSource::Volume;
+    const std::string file = fs::path(in.src).filename().string();
+    for (const auto& d : c.mediaDirs)
+      if (!file.empty() && fs::is_regular_file(d + "/" + file)) {
+        ch.file = d + "/" + file;
+        return ch;
+      }
+    c.notes.push_back(where + "volume " + in.src + " is not in the media folder (" + c.mediaDirs.front() +
+                      "): a 32^3 RGBA noise volume stands in");
+    ch.file = noiseVolume(c.folder);
+    return ch;
+  }
   if (in.ctype == "music" || in.ctype == "musicstream" || in.ctype == "mic") {
     // The file itself (the site's MP3 / OGG, decoded by FFmpeg), else a WAV or FLAC of the same name.
     const fs::path file = fs::path(in.src).filename();
@@ -202,7 +235,10 @@ void applyChannelOption(int k, const std::string& spec, ShadertoySettings& s, Ra
   } else if (kind == "volume") {
     needPath();
     c = {ChannelSource::Volume};
-    r.volume = path;
+    if (io::detail::extensionOf(path) == ".bin")
+      c.file = path;  // a shadertoy.com volume: this channel's own 3D texture
+    else
+      r.volume = path;  // any other volume is the lab's (the ray caster shows it too)
   } else if (kind == "keyboard" || kind == "colormap" || kind == "field") {
     c = {kind == "keyboard"   ? ChannelSource::Keyboard
          : kind == "colormap" ? ChannelSource::Colormap

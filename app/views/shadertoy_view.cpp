@@ -14,6 +14,7 @@
 #include "vislab/glsl/webgl_differences.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
+#include "vislab/io/shadertoy_volume.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
 
@@ -130,6 +131,40 @@ const audio::Sound* ShadertoyView::playingSound(const ShadertoySettings& s) {
   return nullptr;
 }
 
+// A volume channel's own file as a 3D texture: shadertoy.com's .bin volumes with their 1-4 channels, any other
+// volume the lab reads as one channel over its value range (as the lab's loaded volume is bound).
+gl::Texture* ShadertoyView::volumeFileTexture(const std::string& path) {
+  const std::string key = "volume|" + path;
+  if (auto it = images_.find(key); it != images_.end()) return it->second.get();
+  if (imageErrors_.count(key)) return nullptr;
+  try {
+    auto tex = std::make_unique<gl::Texture>(GL_TEXTURE_3D);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of 1-3 byte texels
+    if (io::detail::extensionOf(path) == ".bin") {
+      const io::ChannelVolume v = io::readShadertoyVolume(path);
+      static constexpr GLenum kFormats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+      static constexpr GLenum kBytes[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
+      static constexpr GLenum kFloats[] = {GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F};
+      const int k = v.channels - 1;
+      tex->upload(v.dims.x, v.dims.y, v.dims.z, v.isFloat ? kFloats[k] : kBytes[k], kFormats[k],
+                  v.isFloat ? GL_FLOAT : GL_UNSIGNED_BYTE,
+                  v.isFloat ? static_cast<const void*>(v.floats.data()) : v.bytes.data());
+    } else {
+      const volume::Volume v = io::readVolume(path);
+      const float lo = v.minValue, span = v.maxValue > lo ? v.maxValue - lo : 1.0f;
+      std::vector<float> f(v.voxelCount());
+      for (size_t i = 0; i < f.size(); ++i) f[i] = (v.value(i) - lo) / span;
+      tex->upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, f.data());
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    return (images_[key] = std::move(tex)).get();
+  } catch (const std::exception& e) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    imageErrors_[key] = e.what();  // reported with the channels' other problems
+    return nullptr;
+  }
+}
+
 gl::Texture* ShadertoyView::imageTexture(const ChannelSettings& c) {
   const std::string key = c.file + (c.vflip ? "|flip" : "|");
   if (auto it = images_.find(key); it != images_.end()) return it->second.get();
@@ -220,7 +255,9 @@ GLuint ShadertoyView::channelTexture(const ChannelSettings& c, const ChannelInpu
       break;
     case ChannelSource::Volume:
       target = GL_TEXTURE_3D;
-      if (in.volume && !in.volume->empty()) {
+      if (!c.file.empty()) {  // its own file (a shadertoy.com volume), else the lab's loaded volume
+        if (gl::Texture* t = volumeFileTexture(c.file)) id = t->id(), size = glm::vec3(t->size());
+      } else if (in.volume && !in.volume->empty()) {
         if (in.volume != uploadedVolume_ || volumeTex_.size() != in.volume->dims) {
           const float lo = in.volume->minValue, span = in.volume->maxValue > lo ? in.volume->maxValue - lo : 1.0f;
           std::vector<float> v(in.volume->voxelCount());

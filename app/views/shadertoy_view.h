@@ -129,6 +129,7 @@ class ShadertoyView : public LabView {
   void setAnnotatedUniforms(const gl::Program& p, const ShadertoySettings& s, const render::RenderSettings* r);
   void bindChannels(const gl::Program& p, const std::array<ChannelSettings, 4>& channels, const ChannelInputs& in);
   gl::Texture* imageTexture(const ChannelSettings& c);
+  gl::Texture* volumeFileTexture(const std::string& path);
   std::string root_, file_, prologBase_;
   std::array<ChannelSettings, 4> channels_{};
   std::map<int, std::string> hints_;

@@ -879,3 +879,47 @@ TEST_CASE("gui: the session is saved while the lab runs: a kill -9 leaves the la
   CHECK(text.find("builtin:shepp-logan:16") != std::string::npos);  // what this sitting opened
   CHECK(text.find("\"view\": \"volume\"") != std::string::npos);
 }
+
+TEST_CASE("gui: shadertoy.com volume inputs are sampler3D channels: a .bin from the media folder, a stand-in without") {
+  // A 2 x 1 x 1 RGBA volume by hand: red at x = 0, green at x = 1 (the site's header: sizes, 4 channels, 8-bit).
+  const std::string media = tmp("volume_media");
+  std::filesystem::create_directories(media);
+  const std::vector<uint8_t> bin = {'B', 'I', 'N', 0, 2, 0, 0,   0, 1, 0,   0, 0,   1, 0,
+                                    0,   0,   4,   0, 0, 0, 255, 0, 0, 255, 0, 255, 0, 255};
+  std::ofstream(media + "/27012b4e.bin", std::ios::binary).write(reinterpret_cast<const char*>(bin.data()), 28);
+  // The left half of the picture samples texel 0, the right half texel 1 (nearest).
+  const std::string image =
+      "void mainImage(out vec4 c, in vec2 p) {\n"
+      "  c = texture(iChannel0, vec3(p.x < iResolution.x * 0.5 ? 0.25 : 0.75, 0.5, 0.5));\n}\n";
+  const std::string json = tmp("volume_export.json");
+  std::string code;
+  for (char ch : image) code += ch == '\n' ? std::string("\\n") : std::string(1, ch);
+  writeText(json, R"({"Shader": {"info": {"id": "vol123", "name": "Volume"}, "renderpass": [
+    {"inputs": [{"id": "4sfGRr", "src": "/media/a/27012b4e.bin", "ctype": "volume", "channel": 0,
+                 "sampler": {"filter": "nearest", "wrap": "clamp", "vflip": "true"}}],
+     "outputs": [{"id": "4dfGRr", "channel": 0}], "code": ")" +
+                      code + R"(", "name": "Image", "type": "image"}]}})");
+  const std::string out = tmp("volume_channel.png");
+  auto r = runVislab("--shadertoy " + json + " --media " + media +
+                     " --frames 2 --size 320x240 --screenshot-view --screenshot " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  auto img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+  const uint8_t* left = pixel(img, img.width / 4, img.height / 2);
+  const uint8_t* right = pixel(img, 3 * img.width / 4, img.height / 2);
+  CHECK(left[0] > 250);
+  CHECK(left[1] < 5);
+  CHECK(right[0] < 5);
+  CHECK(right[1] > 250);
+  // Without the file: a note, and a noise volume stands in (the shader compiles and runs).
+  const auto check = runVislab("shadertoy-check " + json + " --media " + tmp("no_media") + " --frames 2 --json");
+  CHECK_MESSAGE(check.code == 0, check.output);
+  CHECK(check.output.find("a 32^3 RGBA noise volume stands in") != std::string::npos);
+  // --ichannel0 volume:FILE.bin binds the same texture to a plain shader.
+  const std::string plain = tmp("volume_plain.glsl");
+  writeText(plain, image);
+  r = runVislab("--shadertoy " + plain + " --ichannel0 volume:" + media + "/27012b4e.bin" +
+                " --frames 2 --size 320x240 --screenshot-view --screenshot " + out);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
+  CHECK(pixel(img, 3 * img.width / 4, img.height / 2)[1] > 250);
+}

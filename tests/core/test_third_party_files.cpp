@@ -278,3 +278,27 @@ TEST_CASE("npy volumes: 16-bit voxels kept in their type, Fortran order and 64-b
   CHECK(v.at(1, 0, 0) == 2.0f);
   CHECK(v.at(2, 0, 0) == 256.0f);
 }
+
+#include "vislab/io/shadertoy_volume.h"
+
+TEST_CASE("shadertoy.com volumes: the 20-byte header, 8-bit and float texels, bad files refused") {
+  // 2 x 1 x 1 RGBA8: the header by hand (signature, sizes, 4 channels, layout 0, format 0), then 8 bytes.
+  std::vector<uint8_t> b = {'B', 'I', 'N', 0, 2, 0, 0,   0, 1, 0,   0, 0,   1, 0,
+                            0,   0,   4,   0, 0, 0, 255, 0, 0, 255, 0, 128, 0, 255};
+  auto v = io::parseShadertoyVolume(b, "rgba.bin");
+  CHECK(v.dims == glm::ivec3(2, 1, 1));
+  CHECK(v.channels == 4);
+  CHECK(!v.isFloat);
+  CHECK(v.bytes == std::vector<uint8_t>{255, 0, 0, 255, 0, 128, 0, 255});
+  CHECK(io::shadertoyVolumeBytes(v) == b);  // written back byte for byte
+  // One float channel (format 10): 1.5f is 00 00 c0 3f little-endian.
+  std::vector<uint8_t> f = {'B', 'I', 'N', 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 10, 0, 0, 0, 0xc0, 0x3f};
+  v = io::parseShadertoyVolume(f, "f.bin");
+  CHECK(v.isFloat);
+  CHECK(v.floats == std::vector<float>{1.5f});
+  b.pop_back();  // a texel short
+  CHECK_THROWS_WITH_AS(io::parseShadertoyVolume(b, "short.bin"), doctest::Contains("truncated"), vislab::Error);
+  f[16] = 5;
+  CHECK_THROWS_WITH_AS(io::parseShadertoyVolume(f, "five.bin"), doctest::Contains("5 channels"), vislab::Error);
+  CHECK_THROWS_AS(io::parseShadertoyVolume({1, 2, 3}, "tiny.bin"), vislab::Error);
+}
