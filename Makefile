@@ -11,7 +11,7 @@ SHELL      := /bin/bash
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 FUZZ_SECONDS ?= 20
-FUZZERS    := fld nrrd nii niigz mha vti vtk npy npymem tf tf2d session preset shadertoy glsl
+FUZZERS    := fld nrrd nii niigz mha vti vtk npy npymem tf tf2d session preset shadertoy glsl stvol
 
 .PHONY: all deps configure build run test format-check asan-suite bench bench-compare test-asan test-paraview fuzz clean
 

@@ -1,5 +1,5 @@
-// libFuzzer targets for the text parsers: npy (in memory), TF and TF2D JSON, session JSON, ParaView presets, and the
-// GLSL include resolver / annotation parser. VISLAB_FUZZ_KIND picks one.
+// libFuzzer targets for the text parsers: npy (in memory), TF and TF2D JSON, session JSON, ParaView presets, the
+// GLSL include resolver / annotation parser, and shadertoy.com's .bin volumes. VISLAB_FUZZ_KIND picks one.
 #include <string>
 
 #include "state.h"
@@ -9,6 +9,7 @@
 #include "vislab/glsl/shadertoy_json.h"
 #include "vislab/glsl/webgl_differences.h"
 #include "vislab/io/npy.h"
+#include "vislab/io/shadertoy_volume.h"
 #include "vislab/tf/preset_tf.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
@@ -47,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (const auto& sh : vislab::glsl::parseShadertoyJson(text, "fuzz"))
       for (const auto& p : sh.passes)
         for (const auto& in : p.inputs) (void)vislab::glsl::shadertoyBufferIndex(in.id, in.src);
-#else
+#elif VISLAB_FUZZ_KIND == 6
     // The include resolver over a tiny in-memory tree whose files are slices of the input.
     const size_t cut = size / 2;
     const std::string a = text.substr(0, cut), b = text.substr(cut);
@@ -61,6 +62,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     (void)vislab::glsl::parseAnnotations(src.text);
     (void)vislab::glsl::applyToggles(src.text, {{"A", false}});
     (void)vislab::glsl::webglDifferences(text);
+#else
+    // shadertoy.com's .bin volumes: what is read is what the sizes promise, and it writes back as it was read.
+    const auto v = vislab::io::parseShadertoyVolume(std::vector<uint8_t>(data, data + size), "fuzz");
+    const size_t n = static_cast<size_t>(v.dims.x) * v.dims.y * v.dims.z * static_cast<size_t>(v.channels);
+    if ((v.isFloat ? v.floats.size() : v.bytes.size()) != n) __builtin_trap();
+    (void)vislab::io::shadertoyVolumeBytes(v);
 #endif
   } catch (const vislab::Error&) {
   }

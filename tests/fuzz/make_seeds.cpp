@@ -1,6 +1,7 @@
 // Writes the seed corpus of the fuzz targets: small valid files of every format (tests/fuzz/corpus/<target>/).
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "state.h"
 #include "vislab/io/npy.h"
@@ -41,6 +42,39 @@ int main(int argc, char** argv) {
        "# vtk DataFile Version 3.0\nseed\nASCII\nDATASET RECTILINEAR_GRID\nDIMENSIONS 2 2 1\nX_COORDINATES 2 float\n0 "
        "1\nY_COORDINATES 2 float\n0 3\nZ_COORDINATES 1 float\n0\nPOINT_DATA 4\nSCALARS a float\nLOOKUP_TABLE "
        "default\n1 2 3 4\nFIELD f 1\nb 1 4 int\n5 6 7 8\n");
+  // The third-party shapes the readers take (README, Robustness): NRRD byte skip -1 over gzip and line skip, VTI cell
+  // data, legacy COLOR_SCALARS, .npy in Fortran order, float16, int64 and big-endian, a shadertoy.com volume.
+  auto bytes = [&](const char* dir, const char* name, const std::string& head, const std::vector<uint8_t>& body) {
+    fs::create_directories(out / dir);
+    std::ofstream f(out / dir / name, std::ios::binary);
+    f << head;
+    f.write(reinterpret_cast<const char*>(body.data()), static_cast<std::streamsize>(body.size()));
+  };
+  bytes("nrrd", "lineskip.nrrd",
+        "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 1\nencoding: raw\nline skip: 1\nbyte skip: -1\n\nskip\n",
+        {1, 2, 3, 4});
+  text("vti", "cells.vti",
+       "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\"><ImageData WholeExtent=\"0 2 0 1 0 1\">"
+       "<Piece Extent=\"0 2 0 1 0 1\"><PointData></PointData><CellData><DataArray type=\"Float32\" format=\"ascii\">"
+       "1 2</DataArray></CellData></Piece></ImageData></VTKFile>\n");
+  bytes("vtk", "color.vtk",
+        "# vtk DataFile Version 3.0\nc\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 1\nORIGIN 0 0 0\nSPACING 1 1 "
+        "1\nPOINT_DATA 4\nCOLOR_SCALARS c 1\n",
+        {0, 64, 128, 255});
+  auto npy = [&](const char* name, const std::string& descr, bool fortran, const std::vector<uint8_t>& body) {
+    std::string h =
+        "{'descr': '" + descr + "', 'fortran_order': " + (fortran ? "True" : "False") + ", 'shape': (2, 1, 2), }";
+    while ((10 + h.size() + 1) % 64) h += ' ';
+    h += '\n';
+    const std::string magic("\x93NUMPY\x01\x00", 8);
+    bytes("npy", name, magic + std::string(1, static_cast<char>(h.size())) + std::string(1, '\0') + h, body);
+  };
+  npy("fortran.npy", "<i2", true, {1, 0, 2, 0, 3, 0, 4, 0});
+  npy("half.npy", "<f2", false, {0, 0x3c, 0, 0xc0, 0, 0x38, 0xff, 0x7b});
+  npy("int64.npy", "<i8", false, std::vector<uint8_t>(32, 1));
+  npy("big.npy", ">f4", false, {0x3f, 0xc0, 0, 0, 0, 0, 0, 0, 0x40, 0, 0, 0, 0x3f, 0x80, 0, 0});
+  bytes("stvol", "seed.bin", "",
+        {'B', 'I', 'N', 0, 2, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 4, 0, 0, 0, 255, 0, 0, 255, 0, 255, 0, 255});
   fs::create_directories(out / "npymem");
   fs::copy_file(out / "npy" / "seed.npy", out / "npymem" / "seed.npy", fs::copy_options::overwrite_existing);
   return 0;
