@@ -135,7 +135,7 @@ struct RaycasterSettings {
   render::RenderSettings render;                  // mode, interpolation, step, shading, ...
   float azimuth = 30.0f;                          // camera, degrees about +z
   float elevation = 20.0f;                        // degrees above the xy plane
-  float zoom = 1.0f;                              // 1: the course's distance (largest dimension)
+  float zoom = 1.0f;                              // 1: the whole volume in view (its bounding sphere fits)
   bool ortho = false;                             // orthographic projection
   // The camera in ParaView's terms (world coordinates); used instead of the orbit angles while the position and
   // the focal point differ (render::CameraSpec).

@@ -468,11 +468,12 @@ TEST_CASE("physical space: info --json, convert keeps the affine, sample --world
   CHECK(runVislab("info " + tmp("x.npy") + " --spacing 1,a,2").output.find("error: --spacing 1,a,2") !=
         std::string::npos);
   // A camera as ParaView states it: the same picture as the orbit camera it describes. Azimuth 0, elevation 0
-  // looks along +y from the -y side at the course's distance (the longest edge: 32 voxels) at the centre of the
-  // 32 x 32 x 24 box.
+  // looks along +y from the -y side at the centre of the 32 x 32 x 24 box, from where its bounding sphere (radius
+  // sqrt(32^2 + 32^2 + 24^2) / 2 = 25.612497) fits the 60 degree vertical field of view (narrower than the
+  // horizontal one at 48 x 40): 25.612497 / sin(30) = 51.224994 away, at y = 15.5 - 51.224994.
   const std::string vol = "builtin:ct-phantom:32";
   REQUIRE(runVislab("render " + vol + " --size 48x40 --out " + tmp("orbit.png")).code == 0);
-  r = runVislab("render " + vol + " --size 48x40 --camera-position 15.5,-16.5,11.5 --focal-point 15.5,15.5,11.5 " +
+  r = runVislab("render " + vol + " --size 48x40 --camera-position 15.5,-35.724994,11.5 --focal-point 15.5,15.5,11.5 " +
                 "--view-up 0,0,1 --view-angle 60 --out " + tmp("spec.png"));
   REQUIRE_MESSAGE(r.code == 0, r.output);
   r = runVislab("compare " + tmp("orbit.png") + " " + tmp("spec.png") + " --json");

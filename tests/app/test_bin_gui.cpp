@@ -170,7 +170,7 @@ TEST_CASE("gui: A/B compare, side by side, wipe and difference differ from the s
     const std::string path = tmp(name);
     std::ofstream f(path);
     f << R"({"view": "volume", "raycaster": {"volume": "builtin:marschner-lobb:24", "mode": "iso", "isoValue": 0.5,
-             "interp": "nearest", "jitter": false, "azimuth": 20, "elevation": 30, "zoom": 0.7}, "compare": )"
+             "interp": "nearest", "jitter": false, "azimuth": 20, "elevation": 30, "zoom": 1.2}, "compare": )"
       << compare << "}";
     return path;
   };

@@ -115,7 +115,8 @@ TEST_CASE("a half-resolution preview draws the volume's picture: the same world 
   const auto full = sceneOf(v, tf1);
   auto half = sceneOf(h, tf1);
   half.tf = full.tf;  // the volume's TF range, not the preview's own
-  const auto cam = r::cameraFromAngles(v.geometry, v.dims, 30, 20, 1.0f, false, 48, 48);
+  // Zoom 1.7: the volume fills the 48 x 48 view (the fitted camera leaves room around its bounding sphere).
+  const auto cam = r::cameraFromAngles(v.geometry, v.dims, 30, 20, 1.7f, false, 48, 48);
   for (r::Mode mode : {r::Mode::Mip, r::Mode::Composite}) {
     r::RenderSettings s;
     s.mode = mode;

@@ -75,7 +75,14 @@ void VolumeCamera::fit(const volume::Geometry& g, glm::ivec3 dims, int w, int h)
     edge[i] = glm::vec3(g.direction[i] * (g.spacing[i] * dims[i]));
     longest = std::max(longest, glm::length(edge[i]));
   }
-  distance = longest;
+  // Perspective: the eye far enough that the box's bounding sphere (radius: half its diagonal) fits the narrower of
+  // the two fields of view, so no view direction cuts the volume off.
+  const float radius =
+      0.5f * std::sqrt(glm::dot(edge[0], edge[0]) + glm::dot(edge[1], edge[1]) + glm::dot(edge[2], edge[2]));
+  const float halfY = 0.5f * fovYDeg * 3.14159265f / 180.0f;
+  const float halfX =
+      std::atan(std::tan(halfY) * static_cast<float>(std::max(w, 1)) / static_cast<float>(std::max(h, 1)));
+  distance = radius > 0.0f ? radius / std::sin(std::min(halfX, halfY)) : longest;
   const glm::vec3 right = glm::normalize(glm::cross(forward, up));
   // Extent of the box across the view (its edges projected on right and up).
   float across = 0.0f, tall = 0.0f;

@@ -63,9 +63,9 @@ struct VolumeCamera {
   // The inverse: the pixel (px, py) whose ray passes through p (ray(px, py) for the returned values); false
   // when p is not in front of a perspective eye.
   bool project(glm::vec3 p, int w, int h, glm::vec2& px) const;
-  // Looks at the box centre from the course's distance (the longest edge, dims x spacing); for orthographic
-  // views the pixel size makes the box fit: with w x h equal to the volume's extent across the view, pixel
-  // centres fall on voxel centres.
+  // Looks at the box centre from where its bounding sphere (half the diagonal of dims x spacing) fits the narrower
+  // field of view, so no direction cuts the volume off; for orthographic views the pixel size makes the box fit:
+  // with w x h equal to the volume's extent across the view, pixel centres fall on voxel centres.
   void fit(const volume::Geometry& g, glm::ivec3 dims, int w, int h);
   void fit(glm::ivec3 dims, int w, int h) { fit(volume::Geometry{}, dims, w, h); }
 };
