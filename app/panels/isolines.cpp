@@ -25,10 +25,13 @@ IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& statu
     ImGui::ColorEdit3("colour", &s.color.r, ImGuiColorEditFlags_NoInputs);
   }
   for (const char* name : {"lineWidth", "labels"}) row(name);
+  // The button on the field's line: the field is shortened by the button's width so both stay inside the panel.
+  ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - ImGui::CalcTextSize("Export").x -
+                          2.0f * ImGui::GetStyle().FramePadding.x - ImGui::GetStyle().ItemSpacing.x);
+  if (ImGui::Button("Export")) r.exportFile = true;
+  ImGui::SameLine();
   ImGui::InputText("export to", &s.exportPath);
   helpMarker("A path ending in .svg (stitched lines) or .json (the segments, as `vislab isolines` writes them).");
-  ImGui::SameLine();
-  if (ImGui::Button("Export")) r.exportFile = true;
   ImGui::Text("%zu segments, %.2f ms", status.segments, status.extractMs);
   howItWorks(helpText("Isolines"));
   return r;

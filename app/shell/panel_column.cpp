@@ -172,6 +172,9 @@ void drawPanels(Lab& lab) {
   ImGui::SetNextWindowPos(vp->WorkPos);
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, vp->WorkSize.y));
   ImGui::Begin("Panels", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  // Widgets leave room for their labels and help markers ("injected density (?)", "steps per second (?)"): ImGui's
+  // default of two thirds of the column cut them short.
+  ImGui::PushItemWidth(-ImGui::GetFontSize() * 12.0f);
   AppState& s = lab.state();
   int view = static_cast<int>(s.view);
   const auto& names = viewNames();
@@ -191,6 +194,7 @@ void drawPanels(Lab& lab) {
     }
   }
   if (editedSide(lab) == Side::B) shareCameraAndTime(s.b(), s.a());  // a camera or time B's panels changed is shared
+  ImGui::PopItemWidth();
   ImGui::End();
 }
 
