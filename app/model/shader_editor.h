@@ -15,9 +15,10 @@ struct ShaderEditorState {
   std::string lastError;                    // the compiler's error last shown (a new one opens the editor at it)
   std::string diskText;                     // the file's text as last read or written
   std::filesystem::file_time_type stamp{};  // its modification time then
-  bool conflict = false;    // the file changed on disk while the text had unsaved changes: the user chooses
-  std::string fileDraft;    // the file field being typed (applied on Enter or Load, not on every keystroke)
-  bool fileTyping = false;  // the field had the keyboard last frame
+  bool conflict = false;     // the file changed on disk while the text had unsaved changes: the user chooses
+  std::string fileDraft;     // the file field being typed (applied on Enter or Load, not on every keystroke)
+  bool fileTyping = false;   // the field had the keyboard last frame
+  std::string browseFolder;  // where the file browser was last
 };
 
 // Once a frame: reads `path` when the editor's file is not `file` any more, else follows the file on disk (its

@@ -13,46 +13,11 @@
 #include "vislab/util/memory.h"
 #include "vislab/volume/builtin.h"
 #include "widgets/field_widget.h"
+#include "widgets/file_browser.h"
 
 namespace vislab::app {
 
 namespace {
-// A small file browser: the folder's entries with volume extensions, folders first.
-bool fileBrowser(std::string& folder, std::string& chosen) {
-  namespace fs = std::filesystem;
-  bool picked = false;
-  ImGui::InputText("folder", &folder);
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) {
-    ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "not a folder");
-    return false;
-  }
-  ImGui::BeginChild("files", ImVec2(0, 160), true);
-  if (ImGui::Selectable("..")) folder = fs::path(folder).parent_path().string();
-  std::vector<fs::directory_entry> entries;
-  for (const auto& e : fs::directory_iterator(folder, fs::directory_options::skip_permission_denied, ec))
-    entries.push_back(e);
-  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
-    if (a.is_directory() != b.is_directory()) return a.is_directory();
-    return a.path().filename() < b.path().filename();
-  });
-  static const char* exts[] = {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti", ".vtk", ".npy"};
-  for (const auto& e : entries) {
-    const std::string name = e.path().filename().string();
-    if (e.is_directory(ec)) {
-      if (ImGui::Selectable((name + "/").c_str())) folder = e.path().string();
-      continue;
-    }
-    const std::string ext = io::detail::extensionOf(name);
-    if (std::find(std::begin(exts), std::end(exts), ext) == std::end(exts)) continue;
-    if (ImGui::Selectable(name.c_str())) {
-      chosen = e.path().string();
-      picked = true;
-    }
-  }
-  ImGui::EndChild();
-  return picked;
-}
 // The raw dialog: the file's layout, given by the user.
 void drawRawPopup(RawLayout& raw, VolumeRequests& req) {
   if (!ImGui::BeginPopup("Open raw volume")) return;
@@ -144,7 +109,7 @@ void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& r
   ImGui::TextDisabled("or drop a file on the window");
   if (ImGui::BeginPopup("Open volume")) {
     std::string chosen;
-    if (fileBrowser(s.browseFolder, chosen)) {
+    if (fileBrowser(s.browseFolder, chosen, io::volumeExtensions())) {
       req.load = chosen;
       ImGui::CloseCurrentPopup();
     }

@@ -8,6 +8,7 @@
 #include "panels/panels.h"
 #include "vislab/glsl/preprocess.h"
 #include "vislab/io/npy.h"
+#include "widgets/file_browser.h"
 
 namespace vislab::app {
 
@@ -180,7 +181,9 @@ void drawFileAndClock(ShadertoySettings& s, ShadertoyRequests& r, float& time, S
   helpMarker(
       "A ShaderToy-style shader: it defines mainImage(out vec4 fragColor, in vec2 fragCoord). Enter or Load opens "
       "it; it reloads when saved.");
-  if (ImGui::Button("Load") || entered) {
+  const bool browsed = browseButton("shader", ed.fileDraft, ed.browseFolder, {".glsl", ".frag", ".json"});
+  ImGui::SameLine();
+  if (ImGui::Button("Load") || entered || browsed) {
     s.file = ed.fileDraft;
     r.loadFile = true;
   }

@@ -5,6 +5,7 @@
 #include "vislab/io/npy.h"
 #include "vislab/tf/preset_tf.h"
 #include "vislab/tf/transfer_function.h"
+#include "widgets/file_browser.h"
 #include "widgets/tf1d_editor.h"
 #include "widgets/tf2d_editor.h"
 
@@ -48,7 +49,9 @@ void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfE
       "Auto: transparent up to just above the most common value (the background), then rising opacity "
       "from blue to white over the rest of the range.");
   ImGui::InputText("TF file", &s.tfPath);
-  if (ImGui::Button("Load TF")) {
+  const bool loadTf = ImGui::Button("Load TF");
+  ImGui::SameLine();
+  if (browseButton("tf", s.tfPath, s.browseFolder, {".json"}) || loadTf) {
     try {
       const auto t = tf::readTfFile(s.tfPath);
       st.undo.push_back(s.tfPoints);
@@ -205,7 +208,9 @@ void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& me
   if (ImGui::Button("Course default")) s.tf2dWidgets = tf::courseDefault2D().widgets;
   st->SetInt(selId, selected);
   ImGui::InputText("TF2D file", &s.tf2dPath);
-  if (ImGui::Button("Load TF2D")) {
+  const bool loadTf2d = ImGui::Button("Load TF2D");
+  ImGui::SameLine();
+  if (browseButton("tf2d", s.tf2dPath, s.browseFolder, {".json"}) || loadTf2d) {
     try {
       s.tf2dWidgets = tf::readTf2dFile(s.tf2dPath).widgets;
       message = "loaded " + s.tf2dPath;

@@ -50,6 +50,8 @@ struct Dialogs {
   std::string screenshotPath = "screenshot.png";
   bool screenshot = false, screenshotViewOnly = false, screenshotPending = false, screenshotDouble = false;
   bool session = false, sessionSave = false;
+  bool open = false;         // File > Open
+  std::string browseFolder;  // where the dialogs' file browser was last (the working directory at first)
   std::string sessionPath = "session.json";
   bool paraview = false;                        // File > Export for ParaView
   std::string paraviewDir = "paraview_export";  // the folder it writes volume.vti|pvti and view.py into

@@ -3,10 +3,13 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "paraview_export.h"
 #include "shell/lab_shell.h"
+#include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
+#include "widgets/file_browser.h"
 
 namespace vislab::app {
 
@@ -14,7 +17,7 @@ namespace {
 void drawFileMenu(Lab& lab) {
   Dialogs& d = lab.dialogs;
   if (!ImGui::BeginMenu("File")) return;
-  if (ImGui::MenuItem("Open session...")) d.session = true, d.sessionSave = false;
+  if (ImGui::MenuItem("Open...")) d.open = true;  // a session, a volume or a shader, as a dropped file
   if (ImGui::MenuItem("Save session...")) d.session = true, d.sessionSave = true;
   if (ImGui::BeginMenu("Open recent", !lab.recent.empty())) {
     for (const auto& f : lab.recent)
@@ -137,6 +140,8 @@ void drawRecordDialog(Lab& lab) {
   }
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::SameLine();  // on the buttons' row: the dialog keeps its width (and its buttons their places)
+  browseButton("record", d.recordPath, d.browseFolder, {".mp4", ".webm"});
   ImGui::EndPopup();
 }
 
@@ -169,6 +174,31 @@ void drawSessionDialog(Lab& lab) {
   }
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  ImGui::SameLine();
+  browseButton("session", d.sessionPath, d.browseFolder, {".json"});
+  ImGui::EndPopup();
+}
+
+// File > Open: one browser over everything the lab opens (sessions, shadertoy.com exports, shaders, volumes); the
+// pick is opened as a dropped file is.
+void drawOpenDialog(Lab& lab) {
+  Dialogs& d = lab.dialogs;
+  if (d.open) {
+    ImGui::OpenPopup("Open file");
+    d.open = false;
+    std::error_code ec;
+    if (d.browseFolder.empty()) d.browseFolder = std::filesystem::current_path(ec).string();
+  }
+  if (!ImGui::BeginPopupModal("Open file", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  std::vector<std::string> kinds = io::volumeExtensions();
+  for (const char* e : {".json", ".glsl", ".frag"}) kinds.push_back(e);
+  std::string chosen;
+  if (fileBrowser(d.browseFolder, chosen, kinds)) {
+    lab.dropped.push_back(chosen);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::TextDisabled("sessions and shadertoy.com exports (.json), shaders (.glsl, .frag), volumes");
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }
 }  // namespace
@@ -198,6 +228,7 @@ void drawMenuBar(Lab& lab) {
 
 void drawDialogs(Lab& lab) {
   drawSessionDialog(lab);
+  drawOpenDialog(lab);
   drawScreenshotDialog(lab);
   drawParaViewDialog(lab);
   drawRecordDialog(lab);

@@ -18,3 +18,6 @@ add_test(NAME gui_record_menu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.s
 # Seeds placed by gesture (Shift+drag draws the rake, Shift+click adds a point), with XTEST.
 add_test(NAME gui_seed_gestures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/seed_gestures.py $<TARGET_FILE:vislab>)
+# File > Open through the one file browser, clicked as a user does (XTEST).
+add_test(NAME gui_open_menu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/open_menu.py $<TARGET_FILE:vislab>)

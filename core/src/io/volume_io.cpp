@@ -216,6 +216,12 @@ namespace {
 volume::Volume readByExtension(const std::string& path, LoadProgress* progress, const ReadOptions& options);
 }  // namespace
 
+const std::vector<std::string>& volumeExtensions() {
+  static const std::vector<std::string> kExtensions = {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha",
+                                                       ".mhd", ".vti",  ".pvti", ".vtk", ".npy",    ".dcm"};
+  return kExtensions;
+}
+
 volume::Volume readVolume(const std::string& path, LoadProgress* progress, const ReadOptions& options) {
   volume::Volume v = readByExtension(path, progress, options);
   if (options.spacing || options.origin) {
@@ -283,8 +289,9 @@ volume::Volume readByExtension(const std::string& path, LoadProgress* progress, 
     else
       v = formats::readMeta(bytes, path, progress);
   } else {
-    throw Error(path, "unknown volume format '" + ext +
-                          "' (use .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .pvti .vtk .npy, or raw)");
+    std::string known;
+    for (const auto& e : volumeExtensions()) known += (known.empty() ? "" : " ") + e;
+    throw Error(path, "unknown volume format '" + ext + "' (use " + known + ", a DICOM folder, or raw)");
   }
   if (progress) progress->fraction = 1.0f;
   return v;

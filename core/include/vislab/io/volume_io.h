@@ -4,6 +4,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vislab/util/default_init_allocator.h"
 #include "vislab/volume/volume.h"
@@ -36,6 +37,8 @@ struct ReadOptions {
   std::optional<glm::dvec3> origin;   // replaces the file's origin
 };
 
+// The file endings readVolume reads (lower case, ".nii.gz" as one), for file browsers and help texts.
+const std::vector<std::string>& volumeExtensions();
 // Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy, a DICOM series (a folder,
 // a .dcm file or a file with the DICM magic: its folder's series), or "builtin:NAME[:SIZE]". Every size in a header is
 // checked against overflow, the 2^31-voxel limit and the file size before anything is allocated. Errors:
