@@ -138,7 +138,8 @@ void addConvertCommand(CLI::App& app, Runner& run) {
       line.step("writing");
       if (const std::string loss = io::geometryLoss(o->out, v.geometry); !loss.empty())
         std::fprintf(stderr, "warning: %s: %s\n", o->out.c_str(), loss.c_str());
-      if (v.type != "float32")  // every writer stores float32: a wider file, or a narrower type, said so
+      const bool keptType = io::detail::extensionOf(o->out) == ".npy" && v.isNative();  // .npy keeps 8/16-bit types
+      if (v.type != "float32" && !keptType)  // the other writers store float32: a wider file, or a narrower type
         std::fprintf(stderr, "note: %s: the %s voxels are written as float32\n", o->out.c_str(), v.type.c_str());
       io::writeVolume(o->out, v);
     };

@@ -101,13 +101,14 @@ TEST_CASE("a volume that would not fit in memory is refused before it is read: r
   // Hand-worked needs for 2^30 voxels: uint16 voxels as they are, 2 GiB (and 8 bytes of padding); Gooch shading adds
   // gradients (12 GiB) and the skip bound's 256^3 cells (64 MiB), plus 128^3 bricks of 9 bytes (18 MiB): 14.1 GiB.
   // Phong differentiates the voxels (no gradients) and MIP reads none: voxels, bound and bricks, 2.1 GiB. Converting
-  // to .nrrd holds a float32 copy of the voxels and the file's float image too: 10.0 GiB; .npy the copy: 6.0 GiB.
+  // to .nrrd holds a float32 copy of the voxels and the file's float image too: 10.0 GiB; .npy keeps uint16, its file's
+  // image beside the voxels: 4.0 GiB.
   const std::pair<std::string, std::string> cases[] = {
       {"render " + header + " --shading gooch --out " + tmp("huge.png"), "needs 14.1 GiB, 1.5 GiB available"},
       {"render " + header + " --shading phong --out " + tmp("huge.png"), "needs 2.1 GiB, 1.5 GiB available"},
       {"render " + header + " --mode mip --out " + tmp("huge.png"), "needs 2.1 GiB, 1.5 GiB available"},
       {"convert " + header + " " + tmp("huge_out.nrrd"), "needs 10.0 GiB, 1.5 GiB available"},
-      {"convert " + header + " " + tmp("huge_out.npy"), "needs 6.0 GiB, 1.5 GiB available"},
+      {"convert " + header + " " + tmp("huge_out.npy"), "needs 4.0 GiB, 1.5 GiB available"},
       {"info " + header, "needs 2.0 GiB, 1.5 GiB available"}};
   for (const auto& [args, message] : cases) {
     const auto r = runVislab(args);

@@ -302,3 +302,15 @@ TEST_CASE("shadertoy.com volumes: the 20-byte header, 8-bit and float texels, ba
   CHECK_THROWS_WITH_AS(io::parseShadertoyVolume(f, "five.bin"), doctest::Contains("5 channels"), vislab::Error);
   CHECK_THROWS_AS(io::parseShadertoyVolume({1, 2, 3}, "tiny.bin"), vislab::Error);
 }
+
+TEST_CASE("npy volumes are written in their voxels' type: an int16 volume converts to <i2, not float32") {
+  const auto c = voxels16();
+  writeFile(tmp("w.npy"), "", npy("<i2", false, "(2, 2, 3)", c.data(), c.size()));
+  const auto v = io::readVolume(tmp("w.npy"));
+  io::writeVolume(tmp("w_out.npy"), v);
+  const auto bytes = io::readFileBytes(tmp("w_out.npy"));
+  const auto h = io::parseNpyHeader(bytes.data(), bytes.size(), "w_out.npy");
+  CHECK(h.dtype == "<i2");
+  CHECK(bytes.size() == h.dataOffset + 12 * 2);  // two bytes a voxel
+  checkVoxels16(io::readVolume(tmp("w_out.npy")));
+}

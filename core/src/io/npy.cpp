@@ -203,7 +203,8 @@ NpyArray readNpy(const std::string& path) {
   return parseNpy(readFileBytes(path), path);
 }
 
-void writeNpy(const std::string& path, const std::vector<size_t>& shape, const float* data) {
+void writeNpyElements(const std::string& path, const std::vector<size_t>& shape, const std::string& descr,
+                      const void* data, size_t itemSize) {
   std::string dims;
   size_t count = 1;
   for (size_t d : shape) {
@@ -211,17 +212,21 @@ void writeNpy(const std::string& path, const std::vector<size_t>& shape, const f
     count *= d;
   }
   if (shape.size() > 1) dims.resize(dims.size() - 2);
-  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + dims + "), }";
+  std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (" + dims + "), }";
   const size_t total = 10 + header.size() + 1;
   header.append((64 - total % 64) % 64, ' ');
   header.push_back('\n');
-  std::vector<uint8_t> out(10 + header.size() + count * 4);
+  std::vector<uint8_t> out(10 + header.size() + count * itemSize);
   std::memcpy(out.data(), "\x93NUMPY\x01\x00", 8);
   out[8] = static_cast<uint8_t>(header.size() & 0xff);
   out[9] = static_cast<uint8_t>(header.size() >> 8);
   std::memcpy(out.data() + 10, header.data(), header.size());
-  if (count) std::memcpy(out.data() + 10 + header.size(), data, count * 4);
+  if (count) std::memcpy(out.data() + 10 + header.size(), data, count * itemSize);
   writeFileAtomic(path, out.data(), out.size());
+}
+
+void writeNpy(const std::string& path, const std::vector<size_t>& shape, const float* data) {
+  writeNpyElements(path, shape, "<f4", data, sizeof(float));
 }
 
 field::ScalarGrid gridFromNpy(const NpyArray& a, const std::string& name) {

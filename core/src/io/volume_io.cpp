@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "formats.h"
 #include "vislab/io/npy.h"
@@ -310,19 +311,30 @@ volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type,
 
 uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims, size_t bytesPerVoxel) {
   const std::string ext = detail::extensionOf(path);
-  const uint64_t image = static_cast<uint64_t>(dims.x) * dims.y * dims.z * sizeof(float);
+  const uint64_t voxels = static_cast<uint64_t>(dims.x) * dims.y * dims.z;
+  const uint64_t image = voxels * sizeof(float);
+  if (ext == ".npy") return voxels * bytesPerVoxel;                    // the file's image in the voxels' own type
   const uint64_t floats = bytesPerVoxel == sizeof(float) ? 0 : image;  // native voxels are written from a float copy
-  return floats + (ext == ".npy" ? 0 : ext == ".nii.gz" ? 2 * image : image);
+  return floats + (ext == ".nii.gz" ? 2 * image : image);
 }
 
 void writeVolume(const std::string& path, const volume::Volume& v) {
   if (v.empty()) throw Error(path, "nothing to write: the volume is empty");
-  if (v.isNative()) return writeVolume(path, volume::withFloatVoxels(v));  // every format is written as float32
   const std::string ext = detail::extensionOf(path);
+  const std::vector<size_t> zyx = {static_cast<size_t>(v.dims.z), static_cast<size_t>(v.dims.y),
+                                   static_cast<size_t>(v.dims.x)};
+  if (ext == ".npy" && v.isNative()) {  // .npy keeps 8- and 16-bit voxels in their type
+    volume::visitVoxels(v, [&](const auto* d) {
+      using T = std::remove_cv_t<std::remove_pointer_t<decltype(d)>>;
+      const std::string descr = std::string(std::is_signed_v<T> ? "i" : "u") + std::to_string(sizeof(T));
+      writeNpyElements(path, zyx, (sizeof(T) == 1 ? "|" : "<") + descr, d, sizeof(T));
+    });
+    return;
+  }
+  if (v.isNative()) return writeVolume(path, volume::withFloatVoxels(v));  // the other formats are written as float32
   std::vector<uint8_t> bytes;
   if (ext == ".npy") {
-    writeNpy(path, {static_cast<size_t>(v.dims.z), static_cast<size_t>(v.dims.y), static_cast<size_t>(v.dims.x)},
-             v.data.data());
+    writeNpy(path, zyx, v.data.data());
     return;
   }
   if (ext == ".fld")

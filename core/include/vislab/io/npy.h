@@ -45,6 +45,9 @@ NpyArray parseNpy(const std::vector<uint8_t>& bytes, const std::string& name);
 NpyArray readNpy(const std::string& path);
 // Writes float32 data of the given shape as .npy version 1.0 (through a temporary file and rename).
 void writeNpy(const std::string& path, const std::vector<size_t>& shape, const float* data);
+// The same for elements of any numpy type: descr ("<i2", "|u1", ...) and their size in bytes, little-endian data.
+void writeNpyElements(const std::string& path, const std::vector<size_t>& shape, const std::string& descr,
+                      const void* data, size_t itemSize);
 
 // A 2D array (rows = y, cols = x) as a grid; throws if the array is not 2D.
 field::ScalarGrid gridFromNpy(const NpyArray& a, const std::string& name);

@@ -50,12 +50,12 @@ std::string geometryLoss(const std::string& path, const volume::Geometry& g);
 // Raw voxels: dims and type given by the user (the GUI's raw dialog), starting at headerBytes.
 volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type, bool bigEndian = false,
                        size_t headerBytes = 0, LoadProgress* progress = nullptr);
-// Writes a volume by extension (same list; .fld stores byte or short when the values allow it, the
-// others float32). Written through a temporary file and rename.
+// Writes a volume by extension (same list; .fld stores byte or short when the values allow it, .npy 8- and 16-bit
+// voxels in their type, the others float32). Written through a temporary file and rename.
 void writeVolume(const std::string& path, const volume::Volume& v);
 // The bytes writeVolume holds in memory beside a dims volume (bytesPerVoxel each as held) while it writes `path`: a
-// float32 copy of native voxels, the file's image (float32 voxels), and its compressed copy for .nii.gz; no image
-// for .npy, which is written as it goes.
+// float32 copy of native voxels, the file's image (float32 voxels), and its compressed copy for .nii.gz; for .npy,
+// which keeps 8- and 16-bit voxels in their type, the file's image alone.
 uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims, size_t bytesPerVoxel = sizeof(float));
 
 // A ParaView parallel image: `pieces` slabs along z, each its own .vti next to the .pvti (<stem>_<k>.vti), which
