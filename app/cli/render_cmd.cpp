@@ -149,13 +149,10 @@ render::SceneNeeds shadingNeeds(const std::string& path, const volume::Volume& v
   return least;
 }
 
-// Reads the volume and builds what the settings need (render::sceneNeeds): TFs, gradients, occlusion, bricks, the
-// skip bound (both back ends) and on the CPU its compact copies. Refuses a volume whose voxels and helpers would not
-// fit in memory before allocating it; shows a progress line on a terminal.
 // --tf and --tf2d: a file, or the JSON itself (what --print-command writes, so that its line needs no file).
 bool inlineJson(const std::string& arg) {
   const size_t at = arg.find_first_not_of(" \t\r\n");
-  return at != std::string::npos && arg[at] == '{';
+  return at != std::string::npos && arg[at] == '\x7b';  // an opening brace (spelled so for tools/function_lengths.py)
 }
 tf::TransferFunction1D tfArgument(const std::string& arg) {
   return inlineJson(arg) ? tf::parseTf(arg, "--tf") : tf::readTfFile(arg);
@@ -164,6 +161,9 @@ tf::TransferFunction2D tf2dArgument(const std::string& arg) {
   return inlineJson(arg) ? tf::parseTf2d(arg, "--tf2d") : tf::readTf2dFile(arg);
 }
 
+// Reads the volume and builds what the settings need (render::sceneNeeds): TFs, gradients, occlusion, bricks, the
+// skip bound (both back ends) and on the CPU its compact copies. Refuses a volume whose voxels and helpers would not
+// fit in memory before allocating it; shows a progress line on a terminal.
 void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d,
                 io::LoadProgress& progress, ProgressLine& line) {
   render::Scene& sc = d.scene;

@@ -119,7 +119,8 @@ std::string valueType(const volume::Volume& v, VoxelType stored, bool rescaled, 
   for (VoxelType t : {VoxelType::U8, VoxelType::I8, VoxelType::U16, VoxelType::I16, VoxelType::U32, VoxelType::I32}) {
     const bool isSigned = t == VoxelType::I8 || t == VoxelType::I16 || t == VoxelType::I32;
     const double bits = 8.0 * static_cast<double>(voxelTypeSize(t));
-    const double lo = isSigned ? -std::exp2(bits - 1) : 0.0, hi = isSigned ? std::exp2(bits - 1) - 1 : std::exp2(bits) - 1;
+    const double lo = isSigned ? -std::exp2(bits - 1) : 0.0,
+                 hi = isSigned ? std::exp2(bits - 1) - 1 : std::exp2(bits) - 1;
     if (v.minValue >= lo && v.maxValue <= hi) return voxelTypeName(t);
   }
   return "float32";
