@@ -24,10 +24,12 @@ namespace {
 // The command line's choices over the last session (interactive runs) or a --session file.
 void applyOptions(Lab& lab) {
   LabModel& m = lab.model;
+  bool restored = false;
   if (const std::string last = autosavePath(lab.opt); !last.empty() && std::filesystem::exists(last)) {
     try {
       m.openSession(last);  // an older or newer session: defaults for what it lacks
       m.message = "restored the last session";
+      restored = true;
     } catch (const std::exception& e) {
       m.message = std::string("error: ") + e.what() + " (starting with defaults)";
     }
@@ -43,8 +45,11 @@ void applyOptions(Lab& lab) {
     s.a().shadertoy.file = userPath(lab.opt.shadertoy);  // from the folder the lab was started in
     if (lab.opt.view.empty()) s.view = ViewKind::ShaderToy;
   }
+  if (lab.opt.session.empty() && !restored)
+    m.isoFromVolume = s.a().raycaster.volume;  // a first start: the default volume's iso from its range
   if (!lab.opt.volume.empty()) {
     s.a().raycaster.volume = lab.opt.volume;
+    m.isoFromVolume = lab.opt.volume;
     // A volume on the command line is what the user wants to see (unless --view says otherwise, or it feeds a shader).
     if (lab.opt.view.empty() && lab.opt.shadertoy.empty()) s.view = ViewKind::Volume;
   }

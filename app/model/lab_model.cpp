@@ -103,8 +103,16 @@ void LabModel::openFile(const std::string& path) {
     case FileKind::Volume:
       state.a().raycaster.volume = path;
       state.view = ViewKind::Volume;
+      isoFromVolume = path;
       break;
   }
+}
+
+void LabModel::volumeLoaded(const std::string& path, float lo, float hi) {
+  if (path.empty() || path != isoFromVolume || !(hi >= lo)) return;
+  for (ViewSettings* side : {&state.a(), &state.b()})
+    if (side->raycaster.volume == path) side->raycaster.render.isoValue = 0.5f * (lo + hi);
+  isoFromVolume.clear();
 }
 
 void LabModel::exportIsolines() {

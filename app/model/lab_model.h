@@ -49,6 +49,12 @@ struct LabModel {
   void openSession(const std::string& path);
   // Opens a file by its kind: a session, a ShaderToy shader (shown in the ShaderToy view) or a volume.
   void openFile(const std::string& path);
+  // A volume the user opens (File > Open, a drop, the panel's browser, --volume, the first start) takes the iso value
+  // of the middle of its range once it has loaded, as the command line's default is; a session's iso stays.
+  std::string isoFromVolume;  // the path whose load sets the iso value ("" : none pending)
+  // Called when a volume has loaded: the iso value of each side showing `path` becomes the middle of [lo, hi] where
+  // that path is pending.
+  void volumeLoaded(const std::string& path, float lo, float hi);
   // Writes side A's isolines to its export path; the status line says what happened.
   void exportIsolines();
 

@@ -73,7 +73,8 @@ void drawRaycaster(PanelContext& c) {
     lab.state().view = ViewKind::Volume;
   }
   if (!req.load.empty()) {
-    c.vs.raycaster.volume = req.load;  // syncFiles loads it
+    c.vs.raycaster.volume = req.load;    // syncFiles loads it
+    lab.model.isoFromVolume = req.load;  // its iso value: the middle of its range, once loaded
     rememberFile(lab, req.load);
     lab.state().view = ViewKind::Volume;
   }

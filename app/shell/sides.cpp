@@ -146,6 +146,7 @@ void updateVolumeInfo(Lab& lab) {
   }
   const VolumeScene* sc = volume.scene();
   vi.loaded = sc != nullptr;
+  if (sc) lab.model.volumeLoaded(sc->path, sc->volume.minValue, sc->volume.maxValue);
   if (sc) {
     vi.path = sc->path;
     vi.dims = sc->volume.dims;

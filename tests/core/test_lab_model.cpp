@@ -300,3 +300,17 @@ TEST_CASE(
   m.advance(0.3);
   CHECK(m.frames[0].lic.data == still.data);
 }
+
+TEST_CASE("model: a volume the user opens takes the iso value of its range's middle; a session's iso stays") {
+  LabModel m;
+  m.state.a().raycaster.render.isoValue = 0.5f;
+  m.openFile("/data/head.nii.gz");                  // as File > Open or a drop
+  m.volumeLoaded("/data/other.nii", 0.0f, 100.0f);  // another load finishing: not this one
+  CHECK(m.state.a().raycaster.render.isoValue == 0.5f);
+  m.volumeLoaded("/data/head.nii.gz", 0.0f, 254.0f);  // the MRI head's range: 127, not the 0.5 of [0, 1]
+  CHECK(m.state.a().raycaster.render.isoValue == 127.0f);
+  // Once: a later change of the iso value (the user's, or a session's) is kept when the same volume reloads.
+  m.state.a().raycaster.render.isoValue = 80.0f;
+  m.volumeLoaded("/data/head.nii.gz", 0.0f, 254.0f);
+  CHECK(m.state.a().raycaster.render.isoValue == 80.0f);
+}
