@@ -63,6 +63,14 @@ struct Context {
   std::vector<std::string>& notes;
 };
 
+// The media folder's file of an input's src (by its file name: the site names them /media/a/<hash>.<ext>), or "".
+std::string inMedia(const std::string& src, const Context& c) {
+  const std::string file = fs::path(src).filename().string();
+  for (const auto& d : c.mediaDirs)
+    if (!file.empty() && fs::exists(d + "/" + file)) return d + "/" + file;
+  return "";
+}
+
 // A cubemap input: Cube A's output (shadertoy.com's id 4dX3Rr, or its preview picture), else a cube from the media
 // folder (the file and its name_1 .. name_5, or a cross); a checkerboard on every face where it is missing.
 ChannelSettings cubemapChannel(const glsl::ShadertoyInput& in, ChannelSettings ch, const std::string& where,
@@ -72,12 +80,7 @@ ChannelSettings cubemapChannel(const glsl::ShadertoyInput& in, ChannelSettings c
     return ch;
   }
   ch.source = ChannelSource::Cubemap;
-  const std::string file = fs::path(in.src).filename().string();
-  for (const auto& d : c.mediaDirs)
-    if (!file.empty() && fs::exists(d + "/" + file)) {
-      ch.file = d + "/" + file;
-      return ch;
-    }
+  if (ch.file = inMedia(in.src, c); !ch.file.empty()) return ch;
   c.notes.push_back(where + "cubemap " + in.src + " is not in the media folder (" + c.mediaDirs.front() +
                     "; its six faces are name, name_1 .. name_5): a checkerboard on every face");
   ch.file = checkerboard(c.folder);
@@ -119,12 +122,7 @@ ChannelSettings channelOf(const glsl::ShadertoyInput& in, const std::string& pas
   if (in.ctype == "cubemap") return cubemapChannel(in, ch, where, c);
   if (in.ctype == "volume") {  // the site's 3D textures: its .bin files in the media folder, a sampler3D
     ch.source = ChannelSource::Volume;
-    const std::string file = fs::path(in.src).filename().string();
-    for (const auto& d : c.mediaDirs)
-      if (!file.empty() && fs::is_regular_file(d + "/" + file)) {
-        ch.file = d + "/" + file;
-        return ch;
-      }
+    if (ch.file = inMedia(in.src, c); !ch.file.empty()) return ch;
     c.notes.push_back(where + "volume " + in.src + " is not in the media folder (" + c.mediaDirs.front() +
                       "): a 32^3 RGBA noise volume stands in");
     ch.file = noiseVolume(c.folder);

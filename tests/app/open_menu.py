@@ -8,9 +8,9 @@ The clicks are at the places the 1280 x 720 window puts ImGui 1.86's default fon
 apart; the modal dialog centred, its list's rows 17 pixels apart below the folder field)."""
 import json, os, subprocess, sys, tempfile, time
 
-from xtest import Display, wait_for_lab, wait_until
+from xtest import Display, quit_lab, wait_for_lab, wait_until
 
-FILE, OPEN_ITEM, FIRST_FILE, QUIT_ITEM = (22, 9), (40, 34), (430, 293), (25, 136)
+FILE, OPEN_ITEM, FIRST_FILE = (22, 9), (40, 34), (430, 293)
 
 
 def main():
@@ -38,9 +38,7 @@ def main():
         display.click(OPEN_ITEM)
         display.click(FIRST_FILE)  # the list: "..", then pick.json
         wait_until(names_pick, "the picked session opened (and saved as the lab's session)", lab, timeout=120)
-        display.click(FILE)
-        display.click(QUIT_ITEM)
-        lab.communicate(timeout=30)
+        quit_lab(display, lab)
     finally:
         if lab.poll() is None:
             lab.kill()

@@ -7,9 +7,9 @@ pointer (the 64 x 64 field fills the 700 x 700 square at (480, 20) of the 1280 x
 tests/app/seed_gestures.py build/bin/vislab   (needs a display: tests/app/with_display.sh gives one)"""
 import json, os, subprocess, sys, tempfile, time
 
-from xtest import SHIFT, Display, wait_for_lab
+from xtest import SHIFT, Display, quit_lab, wait_for_lab
 
-FILE, SAVE_ITEM, SAVE_BUTTON, QUIT_ITEM = (22, 9), (60, 51), (537, 380), (25, 136)
+FILE, SAVE_ITEM, SAVE_BUTTON = (22, 9), (60, 51), (537, 380)
 ORIGIN, SIDE, CELLS = (480, 20), 700.0, 64
 
 
@@ -36,9 +36,7 @@ def run(vislab, seeding, gesture):
         display.click(FILE)
         display.click(SAVE_ITEM)
         display.click(SAVE_BUTTON)
-        display.click(FILE)
-        display.click(QUIT_ITEM)
-        lab.communicate(timeout=30)
+        quit_lab(display, lab)
     finally:
         if lab.poll() is None:
             lab.kill()

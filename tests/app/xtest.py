@@ -79,3 +79,13 @@ def wait_for_lab(process):
     """Waits for the lab's window to draw its menu bar, then for two more seconds of frames (panels laid out)."""
     wait_until(menu_bar_shown, "the lab's window drew its menu bar", process)
     time.sleep(2.0)
+
+
+FILE_MENU, QUIT_ITEM = (22, 9), (25, 136)  # File, and its Quit item, in the 1280 x 720 window
+
+
+def quit_lab(display, process):
+    """File > Quit, then waits for the lab to exit (30 s at most)."""
+    display.click(FILE_MENU)
+    display.click(QUIT_ITEM)
+    process.communicate(timeout=30)

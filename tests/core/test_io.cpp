@@ -8,29 +8,19 @@
 #include <fstream>
 #include <thread>
 
+#include "hand_files.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 #include "vislab/util/error.h"
 
 namespace io = vislab::io;
+using vislab::test::handNpy;
 
 namespace {
 std::string tmpPath(const char* name) {
   return (std::filesystem::temp_directory_path() / name).string();
 }
 
-// A hand-written .npy v1.0 file: header dict, padding, then little-endian data.
-std::vector<uint8_t> handNpy(const std::string& descr, const std::string& shape, const void* data, size_t n) {
-  std::string h = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
-  while ((10 + h.size() + 1) % 64) h += ' ';
-  h += '\n';
-  std::vector<uint8_t> b = {
-      0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<uint8_t>(h.size() & 255), static_cast<uint8_t>(h.size() >> 8)};
-  b.insert(b.end(), h.begin(), h.end());
-  const auto* d = static_cast<const uint8_t*>(data);
-  b.insert(b.end(), d, d + n);
-  return b;
-}
 }  // namespace
 
 TEST_CASE("npy: round trip of a 2D float32 grid") {

@@ -1,7 +1,6 @@
 // Files as third-party writers make them (pynrrd's and teem's NRRD test files, VTK's writers, numpy's np.save),
 // each written here byte by byte by the writer's rules, with the values worked out by hand.
 #include <doctest/doctest.h>
-#include <zlib.h>
 
 #include <cmath>
 #include <cstring>
@@ -9,6 +8,7 @@
 #include <fstream>
 #include <variant>
 
+#include "hand_files.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
@@ -17,6 +17,9 @@
 namespace io = vislab::io;
 namespace vol = vislab::volume;
 namespace fs = std::filesystem;
+using vislab::test::gzipBytes;
+const auto gzip = gzipBytes;
+const auto voxels16 = vislab::test::int16Voxels;
 
 namespace {
 std::string tmp(const std::string& name) {
@@ -28,31 +31,6 @@ void writeFile(const std::string& path, const std::string& header, const std::ve
   std::ofstream f(path, std::ios::binary);
   f << header;
   f.write(reinterpret_cast<const char*>(data.data()), static_cast<std::streamsize>(data.size()));
-}
-std::vector<uint8_t> gzip(const std::vector<uint8_t>& in) {
-  z_stream zs{};
-  std::vector<uint8_t> out(compressBound(static_cast<uLong>(in.size())) + 64);
-  deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-  zs.next_in = const_cast<Bytef*>(in.data());
-  zs.avail_in = static_cast<uInt>(in.size());
-  zs.next_out = out.data();
-  zs.avail_out = static_cast<uInt>(out.size());
-  deflate(&zs, Z_FINISH);
-  out.resize(zs.total_out);
-  deflateEnd(&zs);
-  return out;
-}
-// 3 x 2 x 2 int16 voxels x + 10 y + 100 z, little-endian.
-std::vector<uint8_t> voxels16() {
-  std::vector<uint8_t> b;
-  for (int z = 0; z < 2; ++z)
-    for (int y = 0; y < 2; ++y)
-      for (int x = 0; x < 3; ++x) {
-        const auto v = static_cast<uint16_t>(x + 10 * y + 100 * z);
-        b.push_back(static_cast<uint8_t>(v & 0xff));
-        b.push_back(static_cast<uint8_t>(v >> 8));
-      }
-  return b;
 }
 void checkVoxels16(const vol::Volume& v) {
   REQUIRE(v.dims == glm::ivec3(3, 2, 2));
@@ -69,18 +47,9 @@ std::string errorOf(const std::string& path) {
   }
   return "no error";
 }
-// A .npy v1.0 file as np.save writes it: the header dict padded to 64 bytes, then the elements.
+// A .npy as np.save writes it (hand_files.h), in C or Fortran order.
 std::vector<uint8_t> npy(const std::string& descr, bool fortran, const std::string& shape, const void* data, size_t n) {
-  std::string h =
-      "{'descr': '" + descr + "', 'fortran_order': " + (fortran ? "True" : "False") + ", 'shape': " + shape + ", }";
-  while ((10 + h.size() + 1) % 64) h += ' ';
-  h += '\n';
-  std::vector<uint8_t> b = {
-      0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<uint8_t>(h.size() & 255), static_cast<uint8_t>(h.size() >> 8)};
-  b.insert(b.end(), h.begin(), h.end());
-  const auto* d = static_cast<const uint8_t*>(data);
-  b.insert(b.end(), d, d + n);
-  return b;
+  return vislab::test::handNpy(descr, shape, data, n, fortran);
 }
 }  // namespace
 

@@ -1,5 +1,4 @@
 #include <doctest/doctest.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <cstring>
@@ -7,6 +6,7 @@
 #include <fstream>
 #include <variant>
 
+#include "hand_files.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/volume.h"
@@ -14,6 +14,8 @@
 namespace io = vislab::io;
 namespace vol = vislab::volume;
 namespace fs = std::filesystem;
+using vislab::test::int16Voxels;
+const auto gzip = vislab::test::gzipBytes;
 
 namespace {
 std::string tmp(const std::string& name) {
@@ -26,18 +28,6 @@ void writeBytes(const std::string& path, const std::string& header, const std::v
   f << header;
   f.write(reinterpret_cast<const char*>(data.data()), static_cast<std::streamsize>(data.size()));
 }
-// 3 x 2 x 2 voxels with value x + 10 y + 100 z, as int16 little-endian bytes.
-std::vector<uint8_t> int16Voxels() {
-  std::vector<uint8_t> b;
-  for (int z = 0; z < 2; ++z)
-    for (int y = 0; y < 2; ++y)
-      for (int x = 0; x < 3; ++x) {
-        const int16_t v = static_cast<int16_t>(x + 10 * y + 100 * z);
-        b.push_back(static_cast<uint8_t>(v & 0xff));
-        b.push_back(static_cast<uint8_t>(v >> 8));
-      }
-  return b;
-}
 void checkVoxels(const vol::Volume& v) {
   REQUIRE(v.dims == glm::ivec3(3, 2, 2));
   CHECK(std::holds_alternative<vol::VoxelVector<int16_t>>(v.native));  // kept as int16: 2 bytes a voxel
@@ -46,19 +36,6 @@ void checkVoxels(const vol::Volume& v) {
   CHECK(v.at(1, 0, 1) == 101.0f);
   CHECK(v.minValue == 0.0f);
   CHECK(v.maxValue == 112.0f);
-}
-std::vector<uint8_t> gzip(const std::vector<uint8_t>& in) {
-  z_stream zs{};
-  std::vector<uint8_t> out(compressBound(static_cast<uLong>(in.size())) + 64);
-  deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-  zs.next_in = const_cast<Bytef*>(in.data());
-  zs.avail_in = static_cast<uInt>(in.size());
-  zs.next_out = out.data();
-  zs.avail_out = static_cast<uInt>(out.size());
-  deflate(&zs, Z_FINISH);
-  out.resize(zs.total_out);
-  deflateEnd(&zs);
-  return out;
 }
 }  // namespace
 
