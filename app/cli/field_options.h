@@ -31,11 +31,10 @@ void addFieldOptions(CLI::App* sub, std::span<const fields::Field<S>> table, con
                         " by default): " + f.help);
       continue;
     }
-    // A row whose help states its own command-line default (the iso value: the middle of the value range) does not
-    // get the table's default beside it.
-    const bool ownDefault = std::string(f.help).find("command line default") != std::string::npos;
-    const std::string help = std::string(f.help) + " (" + fields::rangeText(f) +
-                             (ownDefault ? "" : "; default " + fields::formatValue(f, f.get(defaults))) + ")";
+    // A row whose help states its own command-line default (fields::kCliOwnDefault) does not get the table's beside it.
+    const std::string help =
+        std::string(f.help) + " (" + fields::rangeText(f) +
+        (f.has(fields::kCliOwnDefault) ? "" : "; default " + fields::formatValue(f, f.get(defaults))) + ")";
     sub->add_option(f.cli, args.text[f.name], help)->type_name(f.kind == fields::Kind::Enum ? "NAME" : "VALUE");
   }
 }

@@ -131,6 +131,16 @@ const audio::Sound* ShadertoyView::playingSound(const ShadertoySettings& s) {
   return nullptr;
 }
 
+namespace {
+// A volume as a one-channel float 3D texture, its value range mapped to 0..1 (what a volume channel reads).
+void uploadOverRange(gl::Texture& tex, const volume::Volume& v) {
+  const float lo = v.minValue, span = v.maxValue > lo ? v.maxValue - lo : 1.0f;
+  std::vector<float> f(v.voxelCount());
+  for (size_t i = 0; i < f.size(); ++i) f[i] = (v.value(i) - lo) / span;
+  tex.upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, f.data());
+}
+}  // namespace
+
 // A volume channel's own file as a 3D texture: shadertoy.com's .bin volumes with their 1-4 channels, any other
 // volume the lab reads as one channel over its value range (as the lab's loaded volume is bound).
 gl::Texture* ShadertoyView::volumeFileTexture(const std::string& path) {
@@ -150,11 +160,7 @@ gl::Texture* ShadertoyView::volumeFileTexture(const std::string& path) {
                   v.isFloat ? GL_FLOAT : GL_UNSIGNED_BYTE,
                   v.isFloat ? static_cast<const void*>(v.floats.data()) : v.bytes.data());
     } else {
-      const volume::Volume v = io::readVolume(path);
-      const float lo = v.minValue, span = v.maxValue > lo ? v.maxValue - lo : 1.0f;
-      std::vector<float> f(v.voxelCount());
-      for (size_t i = 0; i < f.size(); ++i) f[i] = (v.value(i) - lo) / span;
-      tex->upload(v.dims.x, v.dims.y, v.dims.z, GL_R32F, GL_RED, GL_FLOAT, f.data());
+      uploadOverRange(*tex, io::readVolume(path));
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     return (images_[key] = std::move(tex)).get();
@@ -259,11 +265,7 @@ GLuint ShadertoyView::channelTexture(const ChannelSettings& c, const ChannelInpu
         if (gl::Texture* t = volumeFileTexture(c.file)) id = t->id(), size = glm::vec3(t->size());
       } else if (in.volume && !in.volume->empty()) {
         if (in.volume != uploadedVolume_ || volumeTex_.size() != in.volume->dims) {
-          const float lo = in.volume->minValue, span = in.volume->maxValue > lo ? in.volume->maxValue - lo : 1.0f;
-          std::vector<float> v(in.volume->voxelCount());
-          for (size_t i = 0; i < v.size(); ++i) v[i] = (in.volume->value(i) - lo) / span;
-          volumeTex_.upload(in.volume->dims.x, in.volume->dims.y, in.volume->dims.z, GL_R32F, GL_RED, GL_FLOAT,
-                            v.data());
+          uploadOverRange(volumeTex_, *in.volume);
           uploadedVolume_ = in.volume;
         }
         id = volumeTex_.id(), size = glm::vec3(in.volume->dims);

@@ -37,7 +37,7 @@ void modeRows(std::vector<RenderField>& t) {
           field<&S::isoValue>({"isoValue", "isoValue", -1, "--iso", "iso value",
                                "Iso-surface value in data units (command line default: the middle of the value "
                                "range)."},
-                              -1e30, 1e30, kAll),
+                              -1e30, 1e30, kAll | fields::kCliOwnDefault),
           field<&S::isoColor>({"isoColor", "isoColor", -1, "--iso-color", "iso colour", "Iso-surface colour, RGB."}, 0,
                               1, kAll),
           field<&S::bisection>({"bisection", "bisection", -1, "--no-bisection", "bisection",

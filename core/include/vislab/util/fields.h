@@ -50,11 +50,12 @@ struct Value {
 
 // What a field does and who reads it.
 enum Flag : unsigned {
-  kImage = 1u,        // changes the picture (part of the render key)
-  kGpu = 2u,          // the GPU ray caster reads it (a uniform or a define)
-  kPacketSafe = 4u,   // the CPU ray packets render any value of it as castRay does (they read it, or the modes
-                      // they serve ignore it); a field without it must keep its default for the packets to run
-  kLogarithmic = 8u,  // panels: a logarithmic slider (ranges from 0 spanning decades, e.g. viscosity)
+  kImage = 1u,           // changes the picture (part of the render key)
+  kGpu = 2u,             // the GPU ray caster reads it (a uniform or a define)
+  kPacketSafe = 4u,      // the CPU ray packets render any value of it as castRay does (they read it, or the modes
+                         // they serve ignore it); a field without it must keep its default for the packets to run
+  kLogarithmic = 8u,     // panels: a logarithmic slider (ranges from 0 spanning decades, e.g. viscosity)
+  kCliOwnDefault = 16u,  // the command line's default is not the table's (its help states it: the iso value)
 };
 
 // One setting of a struct S.
