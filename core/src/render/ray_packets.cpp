@@ -313,9 +313,10 @@ __attribute__((target("avx2"))) void castMipPacketsAvx2(const PacketParams& m, c
 struct CompositePacket {
   RayPacket ray;  // t, t1, position, step and jump vectors, the marching lanes (best unused)
   __m256 C[3], A;
-  __m256 opaque;    // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
-  __m256i recheck;  // castRay's recheckIn: due samples until the lane reads the bound again
-  Vec8 D;           // the rays' directions (the view for Phong)
+  __m256 opaque;       // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
+  __m256i recheck;     // castRay's recheckIn: due samples until the lane reads the bound again
+  Vec8 D;              // the rays' directions (the view for Phong)
+  int shadedLast = 0;  // the lanes shaded at the last sample (prefetchGradients)
 };
 
 // Eight rows of four floats as four vectors (lane k = row k): a 4 x 4 transpose in each half.
@@ -612,6 +613,28 @@ __attribute__((target("avx2"))) inline void shadeLanes(const PacketParams& m, co
   phong8(g, k.D, cp.phong, rgba);
 }
 
+// The gradient rows the next sample of the lanes just shaded will read (they are likely to shade again), asked for
+// one step ahead: the compact gradients (8 bytes a voxel) do not stay in cache, and each sample waits on 4 rows.
+__attribute__((target("avx2"))) inline void prefetchGradients(const PacketParams& m, const CompositeParams& cp,
+                                                              const RayPacket& r, int lanes) {
+  if (!cp.gradients16 || !lanes) return;
+  const Cell8 q = locate(m, r.P);
+  const Weights8 w = weights8(m.v->dims, q);
+  alignas(32) int base[8], sy[8], sz[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(base), q.base);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sy), w.sy);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sz), w.sz);
+  for (int bits = lanes; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(static_cast<unsigned>(bits));
+    const char* c = reinterpret_cast<const char*>(cp.gradients16 + 4 * static_cast<size_t>(base[k]));
+    const size_t oy = 8 * static_cast<size_t>(sy[k]), oz = 8 * static_cast<size_t>(sz[k]);
+    _mm_prefetch(c, _MM_HINT_T0);
+    _mm_prefetch(c + oy, _MM_HINT_T0);
+    _mm_prefetch(c + oz, _MM_HINT_T0);
+    _mm_prefetch(c + oy + oz, _MM_HINT_T0);
+  }
+}
+
 template <int kVox, bool kShaded>
 __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams& m, const CompositeParams& cp,
                                                              CompositePacket& k) {
@@ -654,7 +677,10 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
     for (int c = 0; c < 4; ++c) rgba[c] = _mm256_add_ps(lo[c], _mm256_mul_ps(f, _mm256_sub_ps(hi[c], lo[c])));
     // Transparent samples add nothing (castRay: continue); a = min(alpha, 1).
     const __m256 adds = _mm256_and_ps(take, _mm256_cmp_ps(rgba[3], zero, _CMP_GT_OQ));
-    if constexpr (kShaded) shadeLanes<kVox>(m, cp, q, k, _mm256_movemask_ps(adds), rgba);
+    if constexpr (kShaded) {
+      k.shadedLast = _mm256_movemask_ps(adds);
+      shadeLanes<kVox>(m, cp, q, k, k.shadedLast, rgba);
+    }
     __m256 a = _mm256_min_ps(rgba[3], _mm256_set1_ps(1.0f));
     if (cp.corrected) {
       // castRay's correctOpacity: 1 - (1 - a)^step, the power as exp2(step log2(1 - a)); 1 stays 1.
@@ -681,6 +707,7 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
   }
   r.active = _mm256_and_ps(r.active, _mm256_cmp_ps(r.T, r.T1, _CMP_LE_OQ));
   r.active = _mm256_andnot_ps(_mm256_cmp_ps(k.A, _mm256_set1_ps(cp.termination), _CMP_GT_OQ), r.active);
+  if constexpr (kShaded) prefetchGradients(m, cp, r, k.shadedLast);
 }
 
 __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc, const RenderSettings& s) {
