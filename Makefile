@@ -11,7 +11,7 @@ SHELL      := /bin/bash
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 FUZZ_SECONDS ?= 20
-FUZZERS    := fld nrrd nii niigz mha vti vtk npy npymem tf tf2d session preset shadertoy glsl stvol
+FUZZERS    := npymem tf tf2d session preset shadertoy glsl stvol
 
 .PHONY: all deps configure build run test format-check asan-suite bench bench-compare test-asan test-paraview fuzz clean
 
@@ -119,7 +119,12 @@ fuzz: deps
 	  -DVISLAB_FUZZ=ON -DVISLAB_BUILD_APP=OFF -DVISLAB_BUILD_BENCH=OFF
 	cmake --build build-fuzz -j $(JOBS)
 	./build-fuzz/bin/fuzz_make_seeds build-fuzz/corpus
-	@mkdir -p build-fuzz/crashes; for f in $(FUZZERS); do \
+	@mkdir -p build-fuzz/crashes; for e in $$(./build-fuzz/bin/fuzz_make_seeds --formats); do \
+	  echo "== fuzz_volume .$$e ($(FUZZ_SECONDS) s)"; mkdir -p build-fuzz/work/$$e; \
+	  VISLAB_FUZZ_EXT=.$$e ./build-fuzz/bin/fuzz_volume -max_total_time=$(FUZZ_SECONDS) -max_len=4096 \
+	    -rss_limit_mb=2048 -artifact_prefix=build-fuzz/crashes/$$e- build-fuzz/work/$$e build-fuzz/corpus/$$e \
+	    tests/fuzz/regressions 2>&1 | tail -2 || exit 1; \
+	done; for f in $(FUZZERS); do \
 	  echo "== fuzz_$$f ($(FUZZ_SECONDS) s)"; mkdir -p build-fuzz/work/$$f; \
 	  ./build-fuzz/bin/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -rss_limit_mb=2048 \
 	    -artifact_prefix=build-fuzz/crashes/$$f- build-fuzz/work/$$f build-fuzz/corpus/$$f tests/fuzz/regressions 2>&1 | tail -2 || exit 1; \

@@ -489,10 +489,6 @@ bool channelSourceFromName(const std::string& name, ChannelSource& out) {
   return i >= 0;
 }
 
-const char* compareLayoutName(CompareLayout l) {
-  return compareLayoutNames().name(static_cast<int>(l));
-}
-
 void shareCameraAndTime(const ViewSettings& a, ViewSettings& b) {
   b.heightplot.camera = a.heightplot.camera;
   b.raycaster.azimuth = a.raycaster.azimuth;

@@ -234,7 +234,6 @@ struct ViewSettings {
 
 // How the view shows A and B.
 enum class CompareLayout { SideBySide, Wipe, Difference, Flicker };
-const char* compareLayoutName(CompareLayout l);  // "side-by-side", "wipe", "difference", "flicker"
 
 // A/B compare: B has its own view settings; the camera, the simulation and the time are shared.
 struct CompareSettings {

@@ -1,4 +1,5 @@
-// vislab render: the ray caster headless (docs/command_line.md); its settings options come from the tables.
+// vislab render: the ray caster headless (README: Volumes and ray casting; docs/conventions.md); its settings options
+// come from the tables.
 #include <algorithm>
 #include <chrono>
 #include <cmath>

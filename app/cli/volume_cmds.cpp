@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/progress_line.h"
 #include "vislab/io/npy.h"
+#include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/sampling.h"
@@ -99,8 +100,7 @@ void addInfoCommand(CLI::App& app, Runner& run) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("info", "Print a volume's dims, voxel type, value range and geometry");
-  sub->add_option("volume", o->path,
-                  "volume file (.fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy) or builtin:NAME")
+  sub->add_option("volume", o->path, "volume file (" + io::extensionList(false) + ", a DICOM folder) or builtin:NAME")
       ->required();
   sub->add_flag("--json", o->json,
                 "print one JSON object: dims, type, range, spacing, origin, direction (3 rows), index_to_world (4 "
@@ -125,7 +125,7 @@ void addConvertCommand(CLI::App& app, Runner& run) {
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("convert", "Convert a volume between formats (chosen by extension), geometry kept");
   sub->add_option("input", o->in, "volume file or builtin:NAME")->required();
-  sub->add_option("output", o->out, "output: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy")->required();
+  sub->add_option("output", o->out, "output: " + io::extensionList(true))->required();
   addVolumeReadOptions(sub, o->read);
   sub->callback([o, &run] {
     run = [o] {

@@ -22,7 +22,6 @@ class ShaderWatcher {
   // Forces a rebuild of every program (Shader log panel's "Rebuild all").
   void rebuildAll(double now);
   const std::vector<ShaderLogEntry>& log() const { return log_; }
-  void clearLog() { log_.clear(); }
   // Programs whose last build failed (their previous version, if any, still runs).
   std::vector<const Program*> failing() const;
   void report(const Program& p, bool ok, double now);

@@ -7,6 +7,7 @@
 
 #include "panels/panels.h"
 #include "raycaster_fields.h"
+#include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/render/camera_spec.h"
 #include "vislab/render/settings_fields.h"
@@ -109,7 +110,7 @@ void drawVolumeSource(RaycasterSettings& s, const VolumeInfo& info, RawLayout& r
   ImGui::TextDisabled("or drop a file on the window");
   if (ImGui::BeginPopup("Open volume")) {
     std::string chosen;
-    if (fileBrowser(s.browseFolder, chosen, io::volumeExtensions())) {
+    if (fileBrowser(s.browseFolder, chosen, io::formatExtensions(false))) {
       req.load = chosen;
       ImGui::CloseCurrentPopup();
     }

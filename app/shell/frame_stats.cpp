@@ -16,7 +16,7 @@ T medianOf(std::vector<T> v) {
 }
 
 // The volume renders made while dragging, as medians (render time, time between new images).
-void printDragStats(const std::vector<VolumeView::DragRender>& d) {
+void printDragStats(const std::vector<DragRender>& d) {
   if (d.empty()) return;
   std::vector<float> ms, interval, pixels;
   for (const auto& r : d) {
@@ -50,7 +50,7 @@ void printFrameStats(const Lab& lab, const std::vector<double>& frameTimes) {
     const double median = medianOf(frameTimes);
     std::printf("frames: %zu timed, median %.2f ms (%.1f fps)\n", frameTimes.size(), 1000.0 * median, 1.0 / median);
   }
-  printDragStats(lab.sides[0].volume().dragRenders());
+  printDragStats(lab.sides[0].volume().pipeline().dragRenders());
 }
 
 }  // namespace vislab::app

@@ -7,6 +7,7 @@
 
 #include "paraview_export.h"
 #include "shell/lab_shell.h"
+#include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
 #include "widgets/file_browser.h"
@@ -77,7 +78,7 @@ void drawScreenshotDialog(Lab& lab) {
 // The edited side's volume view as volume.vti (or .pvti) and view.py; the result lines stay in the dialog.
 void exportParaView(Lab& lab) {
   Dialogs& d = lab.dialogs;
-  const VolumeScene* scene = lab.views(editedSide(lab)).volume().scene();
+  const VolumeScene* scene = lab.views(editedSide(lab)).volume().pipeline().scene();
   try {
     if (!scene) throw Error("Export for ParaView", "no volume is loaded yet (open one in the Raycaster panel)");
     const auto pv = exportForParaView(
@@ -190,7 +191,7 @@ void drawOpenDialog(Lab& lab) {
     if (d.browseFolder.empty()) d.browseFolder = std::filesystem::current_path(ec).string();
   }
   if (!ImGui::BeginPopupModal("Open file", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  std::vector<std::string> kinds = io::volumeExtensions();
+  std::vector<std::string> kinds = io::formatExtensions(false);
   for (const char* e : {".json", ".glsl", ".frag"}) kinds.push_back(e);
   std::string chosen;
   if (fileBrowser(d.browseFolder, chosen, kinds)) {

@@ -16,7 +16,7 @@ namespace vislab::app {
 
 bool volumeAnnotations(Lab& lab, int w, int h, render::Overlay& out) {
   const RaycasterSettings& rs = lab.state().a().raycaster;
-  const VolumeScene* sc = lab.views(Side::A).volume().scene();
+  const VolumeScene* sc = lab.views(Side::A).volume().pipeline().scene();
   if (lab.state().view != ViewKind::Volume || !sc || (!rs.showOrientation && !rs.showScaleBar)) return false;
   const render::VolumeCamera cam = volumeCamera(rs, sc->volume.geometry, sc->volume.dims, w, h);
   const bool anatomical = sc->volume.geometry.anatomical;

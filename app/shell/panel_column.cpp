@@ -64,7 +64,7 @@ void drawIsolines(PanelContext& c) {
 
 void drawRaycaster(PanelContext& c) {
   Lab& lab = c.lab;
-  VolumeView& volume = lab.views(c.side).volume();
+  VolumePipeline& volume = lab.views(c.side).volume().pipeline();
   const auto req = drawRaycasterPanel(c.vs.raycaster, lab.volumeInfo, lab.rawLayout);
   if (req.loadRaw) {
     const RawLayout& r = lab.rawLayout;

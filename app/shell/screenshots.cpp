@@ -37,7 +37,7 @@ void saveViewPng(Lab& lab, const std::string& path) {
 
 void setBlocking(Lab& lab, bool b) {
   for (auto& side : lab.sides)
-    if (side.made()) side.volume().setBlocking(b);
+    if (side.made()) side.volume().pipeline().setBlocking(b);
 }
 }  // namespace
 

@@ -51,7 +51,7 @@ void syncFiles(Lab& lab, Side side) {
   const std::string wanted = vs.raycaster.volume + '\n' + vs.raycaster.volumeArray;  // a path and its array
   if (v.loadedVolume != wanted) {
     v.loadedVolume = wanted;
-    v.volume().requestLoad(vs.raycaster.volume, vs.raycaster.volumeArray);
+    v.volume().pipeline().requestLoad(vs.raycaster.volume, vs.raycaster.volumeArray);
   }
   if (io::detail::extensionOf(vs.shadertoy.file) == ".json") importShadertoyFile(lab, vs.shadertoy, v.loadedShader);
   v.shadertoy().setChannels(vs.shadertoy.channels);
@@ -113,17 +113,17 @@ void updateRayInspector(Lab& lab, glm::ivec2 size) {
   RayInspector& ri = lab.rayInspector;
   const RaycasterSettings& a = lab.state().a().raycaster;
   VolumeView& view = lab.views(Side::A).volume();
-  if (!view.trace(a, px, size.x, size.y, ri.traces[0])) return;
+  if (!view.pipeline().trace(a, px, size.x, size.y, ri.traces[0])) return;
   ri.valid = true;
   ri.pixel = px;
   ri.size = size;
-  ri.hasB =
-      comparing(lab) && lab.views(Side::B).volume().trace(lab.state().b().raycaster, px, size.x, size.y, ri.traces[1]);
+  ri.hasB = comparing(lab) &&
+            lab.views(Side::B).volume().pipeline().trace(lab.state().b().raycaster, px, size.x, size.y, ri.traces[1]);
   ri.hasGpu = a.gpu && view.traceGpu(a, px, size.x, size.y, ri.gpu);
-  ri.maxValue = view.scene()->volume.maxValue;
-  const auto& grads = view.scene()->gradients;
-  ri.maxGradient = std::max(grads ? grads->gradients.maxMagnitude : 0.0f, 1e-6f);
-  ri.dims = view.scene()->volume.dims;
+  const VolumeScene& sc = *view.pipeline().scene();
+  ri.maxValue = sc.volume.maxValue;
+  ri.maxGradient = std::max(sc.gradients ? sc.gradients->gradients.maxMagnitude : 0.0f, 1e-6f);
+  ri.dims = sc.volume.dims;
   ri.azimuth = a.azimuth;
   ri.elevation = a.elevation;
 }
@@ -131,7 +131,8 @@ void updateRayInspector(Lab& lab, glm::ivec2 size) {
 void updateVolumeInfo(Lab& lab) {
   VolumeInfo& vi = lab.volumeInfo;
   const Side side = editedSide(lab);  // the panels show the side they edit
-  VolumeView& volume = lab.views(side).volume();
+  VolumeView& view = lab.views(side).volume();
+  const VolumePipeline& volume = view.pipeline();
   const RaycasterSettings& rs = lab.state().side(side).raycaster;
   const auto st = volume.loadStatus();
   vi.loading = st.loading;
@@ -160,8 +161,8 @@ void updateVolumeInfo(Lab& lab) {
     vi.maxValue = sc->volume.maxValue;
     vi.maxGradient = sc->gradients ? sc->gradients->gradients.maxMagnitude : 1.0f;
     vi.histogram = &sc->histogram.counts;
-    vi.histogram2dTexture = reinterpret_cast<void*>(static_cast<intptr_t>(volume.histogram2dTexture()));
-    vi.histogramSecondTexture = reinterpret_cast<void*>(static_cast<intptr_t>(volume.histogramSecondTexture()));
+    vi.histogram2dTexture = reinterpret_cast<void*>(static_cast<intptr_t>(view.histogram2dTexture()));
+    vi.histogramSecondTexture = reinterpret_cast<void*>(static_cast<intptr_t>(view.histogramSecondTexture()));
     vi.maxSecond = sc->gradients ? sc->gradients->second.maxAbs : 0.0f;
   }
   const auto ao = volume.occlusionStatus();

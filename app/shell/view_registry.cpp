@@ -70,7 +70,7 @@ void renderShadertoy(Lab& lab, Side side, const ViewInput& in, int w, int h, flo
   ci.fieldMin = f.mapping.clampMin;
   ci.fieldMax = f.mapping.clampMax;
   v.volume().poll();  // a volume loaded while another view was shown
-  ci.volume = v.volume().scene() ? &v.volume().scene()->volume : nullptr;
+  ci.volume = v.volume().pipeline().scene() ? &v.volume().pipeline().scene()->volume : nullptr;
   ci.render = &vs.raycaster.render;  // what @setting uniforms follow
   ci.keyboard = lab.model.keys.texels.data();
   v.shadertoy().render(w, h, lab.model.shadertoyTime, dt, in, vs.shadertoy, ci);
@@ -84,7 +84,7 @@ std::unique_ptr<LabView> makeHeightplot(Lab& lab) {
 }
 std::unique_ptr<LabView> makeVolume(Lab& lab) {
   auto v = std::make_unique<VolumeView>(lab.opt.shaderRoot, &lab.watcher);
-  v->setBlocking(lab.opt.frames > 0);  // a scripted run waits for each render: its screenshots are complete
+  v->pipeline().setBlocking(lab.opt.frames > 0);  // a scripted run waits for each render: its screenshots are complete
   return v;
 }
 std::unique_ptr<LabView> makeShadertoy(Lab& lab) {

@@ -34,7 +34,6 @@ class HeightplotView : public LabView {
   ~HeightplotView();
   // The surface's program (a variant per colour mode) and the one for wireframe and lines (SOLID).
   gl::Program& program() { return program_; }
-  gl::Program& lineProgram() { return lineProgram_; }
   SidePicture picture() override { return {fbo_.colorTexture(), true}; }
   std::vector<gl::Program*> programs() override { return {&program_, &lineProgram_}; }
   // Mouse: left drag rotates, right drag pans, wheel zooms (only when the view is hovered).

@@ -454,7 +454,7 @@ TEST_CASE("physical space: info --json, convert keeps the affine, sample --world
   CHECK(r.output.find("\"index_to_world\":[[-1.96961") != std::string::npos);
   r = runVislab("convert " + src + " " + tmp("g.npy"));
   CHECK(r.code == 0);
-  CHECK(r.output.find("warning: " + tmp("g.npy") + ": npy stores no spacing") != std::string::npos);
+  CHECK(r.output.find("warning: " + tmp("g.npy") + ": .npy stores no spacing") != std::string::npos);
   // .npy with a spacing and origin given: world points sample where the grid puts them.
   std::vector<float> d(4 * 3 * 2);
   for (int i = 0; i < 24; ++i) d[static_cast<size_t>(i)] = static_cast<float>(i % 4);  // value = x index

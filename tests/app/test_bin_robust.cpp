@@ -8,6 +8,7 @@
 
 #include "binary.h"
 #include "vislab/io/npy.h"
+#include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/volume/volume.h"
 
@@ -49,11 +50,11 @@ TEST_CASE("every volume-reading subcommand with missing, empty, truncated and ra
       vislab::volume::makeVolume({6, 5, 4}, [](int x, int y, int z) { return static_cast<float>(x + y + z); });
   const float pts[] = {1, 1, 1};
   vislab::io::writeNpy(tmp("robust_pts.npy"), {1, 3}, pts);
-  for (const char* ext : {".fld", ".nrrd", ".nii", ".nii.gz", ".mha", ".vti", ".npy"}) {
-    const std::string valid = tmp(std::string("robust_valid") + ext);
+  for (const std::string& ext : vislab::io::formatExtensions(true)) {  // io/volume_format.h's writable rows
+    const std::string valid = tmp("robust_valid" + ext);
     vislab::io::writeVolume(valid, v);
     REQUIRE(runVislab("info " + valid).code == 0);
-    for (const auto& bad : badVersions(valid, ext, std::string(ext).substr(1))) {
+    for (const auto& bad : badVersions(valid, ext, ext.substr(1))) {
       expectError("info " + bad);
       expectError("convert " + bad + " " + tmp("robust_out.nrrd"));
       expectError("sample " + bad + " --points " + tmp("robust_pts.npy") + " --out " + tmp("robust_v.npy"));

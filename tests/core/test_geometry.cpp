@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/volume.h"
@@ -123,7 +124,13 @@ TEST_CASE("convert keeps the affine through every pair of formats that can hold 
   vol::Volume v = vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 7 * y - 9 * z); });
   v.geometry = oblique();
   // Formats that hold a turned, anatomical affine, and those that hold an axis-aligned one.
-  const std::vector<std::string> full = {".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd"};
+  std::vector<std::string> full, all;  // the writers of the whole affine; of spacing and origin
+  for (const auto& f : io::volumeFormats())
+    if (f.write && f.spacing) {
+      all.insert(all.end(), f.extensions.begin(), f.extensions.end());
+      if (f.direction && f.anatomical) full.insert(full.end(), f.extensions.begin(), f.extensions.end());
+    }
+  REQUIRE(full.size() >= 6);  // NRRD, NIfTI and MetaImage, each attached and detached or compressed
   for (const auto& a : full)
     for (const auto& b : full) {
       INFO(a << " -> " << b);
@@ -138,7 +145,6 @@ TEST_CASE("convert keeps the affine through every pair of formats that can hold 
     }
   vol::Volume aligned = v;
   aligned.geometry = vol::geometryFrom({0.7, 0.8, 1.25}, glm::dmat3(1.0), {-91.5, 12.25, 40.0}, false, "aligned");
-  const std::vector<std::string> all = {".nrrd", ".nhdr", ".nii", ".mha", ".vti", ".vtk", ".fld"};
   for (const auto& a : all)
     for (const auto& b : all) {
       INFO(a << " -> " << b);

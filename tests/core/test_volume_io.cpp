@@ -4,9 +4,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <variant>
 
 #include "hand_files.h"
+#include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/volume.h"
@@ -111,15 +113,15 @@ TEST_CASE("every writer round-trips through its reader") {
   vol::Volume v =
       vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 7 * y - 20 * z); });
   v.geometry.spacing = {0.5, 1.0, 2.0};
-  for (const char* ext : {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".vti", ".vtk", ".npy"}) {
+  for (const std::string& ext : io::formatExtensions(true)) {
     INFO(ext);
-    const std::string p = tmp(std::string("rt") + ext);
+    const std::string p = tmp("rt" + ext);
     io::writeVolume(p, v);
     const auto back = io::readVolume(p);
     REQUIRE(back.dims == v.dims);
     CHECK(vol::floatVoxels(back) == v.data);
-    CHECK(back.isNative() == (std::string(ext) == ".fld"));  // .fld stores these as short, kept as int16
-    if (std::string(ext) != ".fld" && std::string(ext) != ".npy") CHECK(back.geometry.spacing.z == 2.0);
+    CHECK(back.isNative() == (ext == ".fld"));  // .fld stores these as short, kept as int16
+    if (io::formatOf(p)->spacing) CHECK(back.geometry.spacing.z == 2.0);
   }
   vol::Volume f = v;
   f.data[0] = 0.5f;
@@ -221,4 +223,34 @@ TEST_CASE("raw volumes with user-given dims and type") {
   io::LoadProgress p;
   p.cancel = true;
   CHECK_THROWS_AS(io::readRaw(tmp("r.raw"), {3, 2, 2}, io::VoxelType::I16, false, 4, &p), vislab::Error);
+}
+
+TEST_CASE("the format table: every extension once, each reaches its row, help and errors list the table") {
+  std::set<std::string> seen;
+  for (const auto& f : io::volumeFormats()) {
+    CAPTURE(std::string(f.name));
+    REQUIRE(static_cast<bool>(f.read));
+    REQUIRE(!f.extensions.empty());
+    for (const auto& e : f.extensions) {
+      CHECK(seen.insert(e).second);  // no extension in two rows
+      CHECK(e == io::detail::extensionOf("some/Folder.v2/x" + e));
+      CHECK(io::formatOf("x" + e) == &f);
+      CHECK(io::extensionList(false).find(e) != std::string::npos);
+      CHECK((io::extensionList(true).find(e) != std::string::npos) == (f.write != nullptr));
+    }
+  }
+  CHECK(io::formatOf("x.unknown") == nullptr);
+  CHECK(io::extensionList(false).find(".pvti") != std::string::npos);  // read only
+  CHECK(io::extensionList(true).find(".pvti") == std::string::npos);
+  auto errorOf = [](auto&& f) {
+    try {
+      f();
+    } catch (const vislab::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const auto v = vol::makeVolume({2, 2, 2}, [](int x, int, int) { return static_cast<float>(x); });
+  CHECK(errorOf([] { io::readVolume("x.abc"); }).find(io::extensionList(false)) != std::string::npos);
+  CHECK(errorOf([&] { io::writeVolume(tmp("x.pvti"), v); }).find(io::extensionList(true)) != std::string::npos);
 }

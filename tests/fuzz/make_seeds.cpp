@@ -1,26 +1,42 @@
-// Writes the seed corpus of the fuzz targets: small valid files of every format (tests/fuzz/corpus/<target>/).
+// Writes the seed corpus of the fuzz targets: small valid files of every format (<out>/<extension or target>/);
+// `--formats` prints the volume extensions fuzz_volume takes (io/volume_format.h's one-file formats), one a line.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <vector>
 
 #include "state.h"
 #include "vislab/io/npy.h"
+#include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
 #include "vislab/volume/volume.h"
 
+namespace {
+// The extensions (without the dot) of the formats whose one file is the whole input, and which are written.
+std::vector<std::string> fuzzedExtensions() {
+  std::vector<std::string> out;
+  for (const auto& f : vislab::io::volumeFormats())
+    if (f.singleFile && f.write)
+      for (const auto& e : f.extensions) out.push_back(e.substr(1));
+  return out;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
+  if (argc > 1 && std::string(argv[1]) == "--formats") {
+    for (const auto& e : fuzzedExtensions()) std::printf("%s\n", e.c_str());
+    return 0;
+  }
   const fs::path out = argc > 1 ? argv[1] : "corpus";
   auto v =
       vislab::volume::makeVolume({3, 2, 2}, [](int x, int y, int z) { return static_cast<float>(x + 4 * y + 9 * z); });
-  for (const char* ext : {"fld", "nrrd", "nii", "mha", "vti", "vtk", "npy"}) {
+  for (const auto& ext : fuzzedExtensions()) {
     fs::create_directories(out / ext);
-    vislab::io::writeVolume((out / ext / (std::string("seed.") + ext)).string(), v);
+    vislab::io::writeVolume((out / ext / ("seed." + ext)).string(), v);
   }
-  fs::create_directories(out / "niigz");
-  vislab::io::writeVolume((out / "niigz" / "seed.nii.gz").string(), v);
   auto text = [&](const char* dir, const char* name, const std::string& s) {
     fs::create_directories(out / dir);
     std::ofstream(out / dir / name) << s;

@@ -68,6 +68,10 @@ volume::Volume readPvti(ByteView bytes, const std::string& path, LoadProgress* p
 // Legacy .vtk: the array named `array`, or the first scalar point array when it is "".
 volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std::string& array, LoadProgress* p);
 std::vector<uint8_t> writeVtkLegacy(const volume::Volume& v);
+// A 3D .npy (Z, Y, X): 8- and 16-bit voxels kept in their type, the rest float32, either order and byte order.
+volume::Volume readNpyVolume(const std::string& path, LoadProgress* p);
+// Writes 8- and 16-bit voxels in their type, the others as float32.
+void writeNpyVolume(const std::string& path, const volume::Volume& v);
 // A DICOM series (a folder, or a file of it): the series `uid`, or the file's, or the largest. Not written.
 volume::Volume readDicom(const std::string& path, const std::string& uid, LoadProgress* p);
 

@@ -19,6 +19,7 @@
 
 #include "formats.h"
 #include "vislab/io/npy.h"
+#include "vislab/io/volume_format.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/builtin.h"
 
@@ -177,7 +178,9 @@ std::optional<VoxelType> npyVoxelType(const NpyHeader& h) {
 
 // A 3D .npy (Z, Y, X) mapped as the other formats are: 8- and 16-bit voxels kept in their type, the rest float32;
 // Fortran-ordered arrays reordered (one transient copy of the payload), either byte order.
-volume::Volume fromNpy(const std::string& path, LoadProgress* progress) {
+}  // namespace
+
+volume::Volume formats::readNpyVolume(const std::string& path, LoadProgress* progress) {
   const formats::MappedFile file(path);
   const formats::ByteView bytes = file.view();
   const NpyHeader h = parseNpyHeader(bytes.data(), bytes.size(), path);
@@ -211,17 +214,21 @@ volume::Volume fromNpy(const std::string& path, LoadProgress* progress) {
   volume::updateRange(v);
   return v;
 }
-}  // namespace
+
+void formats::writeNpyVolume(const std::string& path, const volume::Volume& v) {
+  const std::vector<size_t> zyx = {static_cast<size_t>(v.dims.z), static_cast<size_t>(v.dims.y),
+                                   static_cast<size_t>(v.dims.x)};
+  if (!v.isNative()) return writeNpy(path, zyx, v.data.data());
+  volume::visitVoxels(v, [&](const auto* d) {  // 8- and 16-bit voxels in their type
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(d)>>;
+    const std::string descr = std::string(std::is_signed_v<T> ? "i" : "u") + std::to_string(sizeof(T));
+    writeNpyElements(path, zyx, (sizeof(T) == 1 ? "|" : "<") + descr, d, sizeof(T));
+  });
+}
 
 namespace {
 volume::Volume readByExtension(const std::string& path, LoadProgress* progress, const ReadOptions& options);
 }  // namespace
-
-const std::vector<std::string>& volumeExtensions() {
-  static const std::vector<std::string> kExtensions = {".fld", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha",
-                                                       ".mhd", ".vti",  ".pvti", ".vtk", ".npy",    ".dcm"};
-  return kExtensions;
-}
 
 volume::Volume readVolume(const std::string& path, LoadProgress* progress, const ReadOptions& options) {
   volume::Volume v = readByExtension(path, progress, options);
@@ -238,11 +245,12 @@ volume::Volume readVolume(const std::string& path, LoadProgress* progress, const
 }
 
 std::string geometryLoss(const std::string& path, const volume::Geometry& g) {
+  const VolumeFormat* f = formatOf(path);
+  if (!f) return "";
   const std::string ext = detail::extensionOf(path);
-  const bool turned = g.direction != glm::dmat3(1.0);
-  if (ext == ".npy" && !g.isIdentity()) return "npy stores no spacing, origin or direction";
-  if ((ext == ".fld" || ext == ".vtk") && turned) return ext + " stores no direction (only spacing and origin)";
-  if ((ext == ".vti" || ext == ".vtk" || ext == ".fld") && g.anatomical)
+  if (!f->spacing && !g.isIdentity()) return ext + " stores no spacing, origin or direction";
+  if (!f->direction && g.direction != glm::dmat3(1.0)) return ext + " stores no direction (only spacing and origin)";
+  if (!f->anatomical && g.anatomical)
     return ext + " has no anatomical frame: the RAS world is stored as plain coordinates";
   return "";
 }
@@ -263,37 +271,13 @@ volume::Volume readByExtension(const std::string& path, LoadProgress* progress, 
     detail::requireVoxelMemory(glm::ivec3(std::clamp(size, 8, 512)), 0, progress, path);  // at most a cube
     return volume::makeBuiltin(colon == std::string::npos ? path : path.substr(0, colon), size);
   }
-  const std::string ext = detail::extensionOf(path);
-  volume::Volume v;
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec) || ext == ".dcm" || isDicomFile(path)) {
-    v = formats::readDicom(path, options.array, progress);
-  } else if (ext == ".nii" || ext == ".nii.gz") {
-    v = formats::readNifti(path, progress);
-  } else if (ext == ".npy") {
-    v = fromNpy(path, progress);
-  } else if (ext == ".fld" || ext == ".nrrd" || ext == ".nhdr" || ext == ".mha" || ext == ".mhd" || ext == ".vti" ||
-             ext == ".vtk" || ext == ".pvti") {
-    const formats::MappedFile file(path);
-    const formats::ByteView bytes = file.view();
-    if (progress) progress->fraction = 0.5f;
-    if (ext == ".fld")
-      v = formats::readFld(bytes, path, progress);
-    else if (ext == ".nrrd" || ext == ".nhdr")
-      v = formats::readNrrd(bytes, path, progress);
-    else if (ext == ".vti")
-      v = formats::readVti(bytes, path, progress);
-    else if (ext == ".pvti")
-      v = formats::readPvti(bytes, path, progress);
-    else if (ext == ".vtk")
-      v = formats::readVtkLegacy(bytes, path, options.array, progress);
-    else
-      v = formats::readMeta(bytes, path, progress);
-  } else {
-    std::string known;
-    for (const auto& e : volumeExtensions()) known += (known.empty() ? "" : " ") + e;
-    throw Error(path, "unknown volume format '" + ext + "' (use " + known + ", a DICOM folder, or raw)");
-  }
+  const VolumeFormat* f = formatOf(path);
+  if (std::filesystem::is_directory(path, ec) || (!f && isDicomFile(path))) f = formatOf("series.dcm");
+  if (!f)
+    throw Error(path, "unknown volume format '" + detail::extensionOf(path) + "' (use " + extensionList(false) +
+                          ", a DICOM folder, or raw)");
+  volume::Volume v = f->read(path, progress, options);
   if (progress) progress->fraction = 1.0f;
   return v;
 }
@@ -320,63 +304,11 @@ uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims, size_t bytes
 
 void writeVolume(const std::string& path, const volume::Volume& v) {
   if (v.empty()) throw Error(path, "nothing to write: the volume is empty");
-  const std::string ext = detail::extensionOf(path);
-  const std::vector<size_t> zyx = {static_cast<size_t>(v.dims.z), static_cast<size_t>(v.dims.y),
-                                   static_cast<size_t>(v.dims.x)};
-  if (ext == ".npy" && v.isNative()) {  // .npy keeps 8- and 16-bit voxels in their type
-    volume::visitVoxels(v, [&](const auto* d) {
-      using T = std::remove_cv_t<std::remove_pointer_t<decltype(d)>>;
-      const std::string descr = std::string(std::is_signed_v<T> ? "i" : "u") + std::to_string(sizeof(T));
-      writeNpyElements(path, zyx, (sizeof(T) == 1 ? "|" : "<") + descr, d, sizeof(T));
-    });
-    return;
-  }
-  if (v.isNative()) return writeVolume(path, volume::withFloatVoxels(v));  // the other formats are written as float32
-  std::vector<uint8_t> bytes;
-  if (ext == ".npy") {
-    writeNpy(path, zyx, v.data.data());
-    return;
-  }
-  if (ext == ".fld")
-    bytes = formats::writeFld(v, path);
-  else if (ext == ".nrrd")
-    bytes = formats::writeNrrd(v);
-  else if (ext == ".nii" || ext == ".nii.gz")
-    bytes = formats::writeNifti(v);
-  else if (ext == ".mha")
-    bytes = formats::writeMeta(v);
-  else if (ext == ".vti")
-    bytes = formats::writeVti(v);
-  else if (ext == ".vtk")
-    bytes = formats::writeVtkLegacy(v);
-  else if (ext == ".nhdr" || ext == ".mhd") {
-    // Detached header + raw file next to it.
-    const std::string raw = std::filesystem::path(path).replace_extension(".raw").string();
-    const std::string rawName = std::filesystem::path(raw).filename().string();
-    std::vector<uint8_t> data;
-    formats::appendFloats(data, v.data.data(), v.data.size());
-    writeFileAtomic(raw, data.data(), data.size());
-    const std::string text = ext == ".nhdr" ? formats::nrrdHeader(v, rawName) : formats::metaHeader(v, rawName);
-    writeFileAtomic(path, text.data(), text.size());
-    return;
-  } else {
-    throw Error(path, "unknown volume format '" + ext + "' for writing");
-  }
-  if (ext == ".nii.gz") {
-    // gzip the whole file (NIfTI's .nii.gz is a gzipped .nii).
-    z_stream zs{};
-    std::vector<uint8_t> z(compressBound(static_cast<uLong>(bytes.size())) + 64);
-    deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-    zs.next_in = bytes.data();
-    zs.avail_in = static_cast<uInt>(bytes.size());
-    zs.next_out = z.data();
-    zs.avail_out = static_cast<uInt>(z.size());
-    deflate(&zs, Z_FINISH);
-    z.resize(zs.total_out);
-    deflateEnd(&zs);
-    bytes.swap(z);
-  }
-  writeFileAtomic(path, bytes.data(), bytes.size());
+  const VolumeFormat* f = formatOf(path);
+  if (!f)
+    throw Error(path, "unknown volume format '" + detail::extensionOf(path) + "' (use " + extensionList(true) + ")");
+  if (!f->write) throw Error(path, std::string(f->name) + " is read, not written (use " + extensionList(true) + ")");
+  f->write(path, v);
 }
 
 }  // namespace vislab::io

@@ -37,12 +37,6 @@ const char* shadingName(Shading s) {
   return shadingNames().name(static_cast<int>(s));
 }
 
-Shading shadingFromName(const std::string& s) {
-  const int i = shadingNames().find(s);
-  if (i < 0) throw Error("--shading " + s, "choose " + shadingNames().choices());
-  return static_cast<Shading>(i);
-}
-
 bool visibleRange(const Ray& r, const RenderSettings& s, glm::vec3 hi, float& t0, float& t1) {
   const glm::vec3 lo = glm::clamp(s.cropMin, 0.0f, 1.0f) * hi, up = glm::clamp(s.cropMax, 0.0f, 1.0f) * hi;
   if (!intersectBox(r, glm::min(lo, up), glm::max(lo, up), t0, t1)) return false;

@@ -37,9 +37,7 @@ struct ReadOptions {
   std::optional<glm::dvec3> origin;   // replaces the file's origin
 };
 
-// The file endings readVolume reads (lower case, ".nii.gz" as one), for file browsers and help texts.
-const std::vector<std::string>& volumeExtensions();
-// Reads a volume by extension: .fld .nrrd .nhdr .nii .nii.gz .mha .mhd .vti .vtk .npy, a DICOM series (a folder,
+// Reads a volume by its format (io/volume_format.h: by extension), a DICOM series (a folder,
 // a .dcm file or a file with the DICM magic: its folder's series), or "builtin:NAME[:SIZE]". Every size in a header is
 // checked against overflow, the 2^31-voxel limit and the file size before anything is allocated. Errors:
 // vislab::Error("<file>", "<why>").
@@ -50,8 +48,8 @@ std::string geometryLoss(const std::string& path, const volume::Geometry& g);
 // Raw voxels: dims and type given by the user (the GUI's raw dialog), starting at headerBytes.
 volume::Volume readRaw(const std::string& path, glm::ivec3 dims, VoxelType type, bool bigEndian = false,
                        size_t headerBytes = 0, LoadProgress* progress = nullptr);
-// Writes a volume by extension (same list; .fld stores byte or short when the values allow it, .npy 8- and 16-bit
-// voxels in their type, the others float32). Written through a temporary file and rename.
+// Writes a volume by its format (the writable rows of io/volume_format.h; .fld stores byte or short when the values
+// allow it, .npy 8- and 16-bit voxels in their type, the others float32). Written through a temporary file and rename.
 void writeVolume(const std::string& path, const volume::Volume& v);
 // The bytes writeVolume holds in memory beside a dims volume (bytesPerVoxel each as held) while it writes `path`: a
 // float32 copy of native voxels, the file's image (float32 voxels), and its compressed copy for .nii.gz; for .npy,

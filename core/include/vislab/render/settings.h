@@ -21,7 +21,6 @@ const fields::EnumNames& shadingNames();
 const char* modeName(Mode m);             // modeNames()'s name of m
 Mode modeFromName(const std::string& s);  // throws vislab::Error listing the choices
 const char* shadingName(Shading s);       // shadingNames()'s name of s
-Shading shadingFromName(const std::string& s);
 
 // The settings every volume renderer reads (CPU ray caster, GPU ray caster, Raycaster panel).
 struct RenderSettings {

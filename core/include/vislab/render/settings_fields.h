@@ -1,7 +1,7 @@
 #pragma once
 // The one declaration of every RenderSettings field: session key, command-line flag, label, help, range, and
 // who reads it. Sessions, `vislab render`'s options, the panels, the render key, the "same picture as" command
-// and the packets' eligibility are derived from this table (docs/settings.md tells how to add a setting).
+// and the packets' eligibility are derived from this table (README's Extending tells how to add a setting).
 #include <span>
 #include <string>
 #include <string_view>

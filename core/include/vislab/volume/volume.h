@@ -48,11 +48,6 @@ struct Volume {
   bool empty() const { return data.empty() && !isNative(); }
   size_t bytesPerVoxel() const;  // 4 for float32, else the native type's size
   uint64_t voxelBytes() const;   // the bytes the voxels take as held, padding included
-  // Voxel value or 0 outside the volume.
-  float atOrZero(int x, int y, int z) const {
-    if (x < 0 || y < 0 || z < 0 || x >= dims.x || y >= dims.y || z >= dims.z) return 0.0f;
-    return at(x, y, z);
-  }
 };
 
 // Recomputes minValue/maxValue (NaN voxels ignored).
