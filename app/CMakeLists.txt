@@ -1,18 +1,18 @@
-# The lab: vislab_core plus OpenGL (glad), GLFW and Dear ImGui.
-add_library(vislab_app_state STATIC state.cpp raycaster_fields.cpp view_fields.cpp paraview_export.cpp panels/help.cpp)
-target_include_directories(vislab_app_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vislab_app_state PUBLIC vislab::core PRIVATE nlohmann_json::nlohmann_json)
+# The lab: vislab_core plus OpenGL (glad), GLFW and Dear ImGui, in layers: settings/ (no GL) <- model/ (no GL) <-
+# gl/ and views/ <- shell/, panels/, widgets/ and cli/ (the executable).
+add_subdirectory(settings)
 
-# What the lab does without a window (simulation, 2D pipeline, undo, sessions), tested in tests/core.
+# What the lab does without a window (simulation, 2D pipeline, undo, sessions, the volume pipeline), tested in
+# tests/model.
 file(GLOB VISLAB_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
 add_library(vislab_lab_model STATIC ${VISLAB_MODEL_SOURCES})
-target_link_libraries(vislab_lab_model PUBLIC vislab_app_state vislab::core)
+target_link_libraries(vislab_lab_model PUBLIC vislab_settings vislab::core)
 
 # The thin OpenGL layer and the views, as a library so tests/app can drive them without the window loop.
 file(GLOB VISLAB_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cpp)
 add_library(vislab_gl STATIC ${VISLAB_GL_SOURCES})
 target_include_directories(vislab_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vislab_gl PUBLIC vislab_lab_model vislab_app_state vislab_video vislab::core vislab::glad vislab::stb glfw OpenGL::GL TBB::tbb)
+target_link_libraries(vislab_gl PUBLIC vislab_lab_model vislab_settings vislab_video vislab::core vislab::glad vislab::stb glfw OpenGL::GL TBB::tbb)
 
 # Video files (--record out.mp4): FFmpeg's libraries through pkg-config.
 find_package(PkgConfig REQUIRED)
@@ -29,10 +29,9 @@ target_include_directories(vislab_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_audio PUBLIC vislab::core PRIVATE PkgConfig::ALSA Threads::Threads)
 
 file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.cpp)
-list(REMOVE_ITEM VISLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/panels/help.cpp)  # in vislab_app_state
 add_executable(vislab ${VISLAB_APP_SOURCES})
 target_compile_definitions(vislab PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(vislab PRIVATE vislab_lab_model vislab_gl vislab_video vislab_audio vislab::imgui CLI11::CLI11

@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "lab.h"
+#include "shell/lab.h"
 #include "vislab/util/error.h"
 
 namespace {

@@ -1,5 +1,6 @@
 add_subdirectory(core)
 if(VISLAB_BUILD_APP)
+  add_subdirectory(model)
   add_subdirectory(app)
 endif()
 if(VISLAB_BUILD_BENCH)

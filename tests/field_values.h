@@ -1,6 +1,6 @@
 #pragma once
 // A value for a settings-table row that differs from the current one and lies inside the row's range, for
-// the tests that walk every row (tests/core/test_fields.cpp, tests/app/test_bin_fields.cpp).
+// the tests that walk every row (tests/model/test_fields.cpp, tests/app/test_bin_fields.cpp).
 #include <algorithm>
 
 #include "vislab/util/fields.h"

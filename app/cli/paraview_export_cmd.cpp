@@ -4,8 +4,9 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "paraview_export.h"
-#include "state.h"
+#include "model/paraview_export.h"
+#include "settings/session.h"
+#include "settings/state.h"
 #include "vislab/util/error.h"
 
 namespace vislab::cli {

@@ -13,8 +13,9 @@
 #include "cli/hidden_context.h"
 #include "cli/progress_line.h"
 #include "gl/gl.h"
-#include "raycaster_fields.h"
-#include "state.h"
+#include "settings/raycaster_fields.h"
+#include "settings/session.h"
+#include "settings/state.h"
 // clang-format off
 #include <GLFW/glfw3.h>
 // clang-format on

@@ -19,7 +19,7 @@
 #include "gl/gl.h"
 #include "gl/shader_watcher.h"
 #include "model/shadertoy_import.h"
-#include "model/user_path.h"
+#include "settings/user_path.h"
 #include "views/shadertoy_view.h"
 #include "vislab/color/colormap.h"
 #include "vislab/glsl/keyboard.h"

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "model/vector_lines.h"
-#include "state.h"
+#include "settings/state.h"
 #include "vislab/color/color_mapping.h"
 #include "vislab/field/grid2d.h"
 #include "vislab/isolines/export.h"

@@ -3,7 +3,8 @@
 #include <filesystem>
 #include <string_view>
 
-#include "raycaster_fields.h"
+#include "settings/raycaster_fields.h"
+#include "settings/session.h"
 
 #include <cstdio>
 

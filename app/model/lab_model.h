@@ -1,12 +1,12 @@
 #pragma once
 // What the lab does, without a window: the settings, the simulation and its clock, both sides' 2D pipeline,
-// undo, sessions and opened files. lab.cpp is the window around it; tests/core/test_lab_model.cpp drives it.
+// undo, sessions and opened files. shell/lab.cpp is the window around it; tests/model/test_lab_model.cpp drives it.
 #include <array>
 #include <string>
 #include <vector>
 
 #include "model/field_frame.h"
-#include "state.h"
+#include "settings/state.h"
 #include "vislab/glsl/keyboard.h"
 #include "vislab/smoke/solver.h"
 #include "vislab/util/history.h"

@@ -3,7 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
-#include "model/user_path.h"
+#include "settings/user_path.h"
 #include "vislab/glsl/shadertoy_json.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "state.h"
+#include "settings/state.h"
 
 namespace vislab::app {
 

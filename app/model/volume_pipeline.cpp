@@ -8,7 +8,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "raycaster_fields.h"
+#include "settings/raycaster_fields.h"
 #include "vislab/render/scene_memory.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"

@@ -13,7 +13,7 @@
 #include "model/background_job.h"
 #include "model/clock.h"
 #include "model/view_input.h"
-#include "state.h"
+#include "settings/state.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/render/ambient_occlusion.h"
 #include "vislab/render/ray_trace.h"

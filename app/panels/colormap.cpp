@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "panels/panels.h"
-#include "view_fields.h"
+#include "settings/view_fields.h"
 #include "widgets/colormap_bar.h"
 #include "widgets/field_widget.h"
 #include "widgets/preset_picker.h"

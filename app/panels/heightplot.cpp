@@ -1,7 +1,7 @@
 #include <imgui.h>
 
 #include "panels/panels.h"
-#include "view_fields.h"
+#include "settings/view_fields.h"
 #include "widgets/field_widget.h"
 
 namespace vislab::app {

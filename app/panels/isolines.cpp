@@ -2,7 +2,7 @@
 #include <imgui_stdlib.h>
 
 #include "panels/panels.h"
-#include "view_fields.h"
+#include "settings/view_fields.h"
 #include "widgets/field_widget.h"
 
 namespace vislab::app {

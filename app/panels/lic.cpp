@@ -2,9 +2,9 @@
 #include <imgui.h>
 
 #include "model/field_frame.h"
-#include "panels/help.h"
 #include "panels/panels.h"
-#include "view_fields.h"
+#include "settings/panel_help.h"
+#include "settings/view_fields.h"
 #include "widgets/field_widget.h"
 
 namespace vislab::app {

@@ -7,8 +7,8 @@
 
 #include "gl/shader_log.h"
 #include "model/shader_editor.h"
-#include "panels/help.h"
-#include "state.h"
+#include "settings/panel_help.h"
+#include "settings/state.h"
 #include "vislab/field/grid2d.h"
 #include "vislab/filters/image_metrics.h"
 #include "vislab/glsl/annotations.h"

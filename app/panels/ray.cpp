@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "panels/help.h"
 #include "panels/panels.h"
+#include "settings/panel_help.h"
 #include "vislab/io/npy.h"
 
 namespace vislab::app {

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "panels/panels.h"
-#include "raycaster_fields.h"
+#include "settings/raycaster_fields.h"
 #include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/render/camera_spec.h"

@@ -14,9 +14,9 @@
 
 #include "audio/sound_player.h"
 #include "gl/shader_watcher.h"
-#include "lab.h"
 #include "model/lab_model.h"
 #include "panels/panels.h"
+#include "shell/lab.h"
 #include "video/video_writer.h"
 #include "views/compare_view.h"
 #include "views/field2d_view.h"
@@ -167,7 +167,7 @@ void drawMenuBar(Lab& lab);
 void drawDialogs(Lab& lab);
 void handleKeys(Lab& lab);
 
-// panel_column.cpp: every panel of panelNames() (panels/help.h) in the left column.
+// panel_column.cpp: every panel of panelNames() (settings/panel_help.h) in the left column.
 void drawPanels(Lab& lab);
 // Throws vislab::Error when a name of panelNames() has no panel bound to it (checked at start).
 void checkPanelRegistry();

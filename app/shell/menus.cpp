@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "paraview_export.h"
+#include "model/paraview_export.h"
+#include "settings/session.h"
 #include "shell/lab_shell.h"
 #include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "raycaster_fields.h"
+#include "settings/raycaster_fields.h"
 #include "shell/lab_shell.h"
 #include "vislab/color/colormap.h"
 #include "vislab/isolines/polyline.h"

@@ -1,10 +1,11 @@
-// The panel column: every panel of panelNames() (panels/help.h) bound to what it draws, in that order. The
+// The panel column: every panel of panelNames() (settings/panel_help.h) bound to what it draws, in that order. The
 // panels edit the side the Compare panel chose (A, or B while "edit B" is on) through plain settings.
 #include <imgui.h>
 
 #include <map>
 
 #include "model/setting_bindings.h"
+#include "settings/session.h"
 #include "shell/lab_shell.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"

@@ -3,7 +3,7 @@
 
 #include "model/setting_bindings.h"
 #include "model/shadertoy_import.h"
-#include "raycaster_fields.h"
+#include "settings/raycaster_fields.h"
 #include "shell/lab_shell.h"
 #include "shell/view_registry.h"
 #include "vislab/io/volume_io.h"

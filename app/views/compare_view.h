@@ -4,7 +4,7 @@
 #include "gl/framebuffer.h"
 #include "gl/fullscreen_pass.h"
 #include "gl/program.h"
-#include "state.h"
+#include "settings/state.h"
 #include "views/view.h"
 
 namespace vislab::app {

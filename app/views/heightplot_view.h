@@ -5,7 +5,7 @@
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "model/vector_lines.h"
-#include "state.h"
+#include "settings/state.h"
 #include "views/lic_shading.h"
 #include "views/view.h"
 #include "vislab/heightfield/heightfield.h"

@@ -11,7 +11,7 @@
 #include "gl/program.h"
 #include "gl/shader_watcher.h"
 #include "gl/texture.h"
-#include "state.h"
+#include "settings/state.h"
 #include "video/video_reader.h"
 #include "views/view.h"
 #include "vislab/audio/music_texture.h"

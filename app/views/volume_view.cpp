@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "raycaster_fields.h"
+#include "settings/raycaster_fields.h"
 
 namespace vislab::app {
 

@@ -5,7 +5,7 @@
 #include "gl/shader_watcher.h"
 #include "gl/texture.h"
 #include "model/volume_pipeline.h"
-#include "state.h"
+#include "settings/state.h"
 #include "views/gpu_raycaster.h"
 #include "views/view.h"
 

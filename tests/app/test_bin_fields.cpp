@@ -8,8 +8,9 @@
 
 #include "../field_values.h"
 #include "binary.h"
-#include "raycaster_fields.h"
-#include "state.h"
+#include "settings/raycaster_fields.h"
+#include "settings/session.h"
+#include "settings/state.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 #include "vislab/render/settings_fields.h"

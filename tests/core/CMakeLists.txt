@@ -4,10 +4,6 @@ add_executable(test_core ${VISLAB_CORE_TESTS})
 target_link_libraries(test_core PRIVATE vislab::core doctest::doctest)
 # White-box tests reach the core's private headers (core/src/render/ray_packets.h).
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
-if(TARGET vislab_app_state)
-  target_link_libraries(test_core PRIVATE vislab_app_state vislab_lab_model nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_core PRIVATE VISLAB_HAVE_APP_STATE=1)
-endif()
 target_compile_definitions(test_core PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME core COMMAND test_core)
 # The boundary that never bends: core includes no OpenGL, GLFW, glad or ImGui header.

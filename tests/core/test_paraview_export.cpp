@@ -6,38 +6,17 @@
 #include <fstream>
 #include <string>
 
+#include "../paraview_fixture.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/render/paraview_script.h"
 #include "vislab/util/error.h"
 
-#ifdef VISLAB_HAVE_APP_STATE
-#include "paraview_export.h"
-#endif
-
 namespace io = vislab::io;
 namespace render = vislab::render;
 
-namespace {
-std::string tmpPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "vislab_paraview_tests";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
-// A 5 x 4 x 10 volume whose voxel is its linear index; spacing 1 x 2 x 0.5, origin (10, 20, 30).
-vislab::volume::Volume indexVolume() {
-  vislab::volume::Volume v;
-  v.dims = {5, 4, 10};
-  v.data.resize(200);
-  for (size_t i = 0; i < v.data.size(); ++i) v.data[i] = static_cast<float>(i);
-  v.geometry.spacing = {1.0, 2.0, 0.5};
-  v.geometry.origin = {10.0, 20.0, 30.0};
-  vislab::volume::updateRange(v);
-  return v;
-}
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-}  // namespace
+using vislab::test::has;
+using vislab::test::indexVolume;
+using vislab::test::tmpPath;
 
 TEST_CASE("pvti: the pieces split the cell layers evenly, share one plane, and read back as the volume") {
   const auto e = io::pieceExtents(10, 3);  // 9 cell layers: 3 each, points 0..3, 3..6, 6..9
@@ -123,50 +102,3 @@ TEST_CASE("paraview script: contour at the iso value, slice through a point, Pho
   CHECK(has(s, "plane.SliceType.Origin = [1, 2, 3]"));
   CHECK(has(s, "plane.SliceType.Normal = [0, -1, 0]"));
 }
-
-#ifdef VISLAB_HAVE_APP_STATE
-TEST_CASE("paraview export: a session's view in world units, its TF as points, and what ParaView lacks listed") {
-  const auto v = indexVolume();  // world box: x 10..14, y 20..26, z 30..34.5; centre (12, 23, 32.25)
-  vislab::app::RaycasterSettings rs;
-  rs.azimuth = 0.0f;  // looking along +y with +z up
-  rs.elevation = 0.0f;
-  rs.render.mode = render::Mode::Composite;
-  rs.tfPoints = {{0.0f, {0, 0, 0, 0}}, {100.0f, {1.0f, 0.5f, 0.25f, 0.75f}}};
-  rs.render.background = {0.1f, 0.2f, 0.3f};
-  auto pv = vislab::app::paraViewViewOf(rs, v, 300, 200);
-  CHECK(pv.mode == render::ParaViewMode::Composite);
-  CHECK(pv.rgbPoints == std::vector<double>{0, 0, 0, 0, 100, 1.0, 0.5, 0.25});
-  CHECK(pv.opacityPoints == std::vector<double>{0, 0, 0.5, 0, 100, 0.75, 0.5, 0});
-  CHECK(pv.camera.focalPoint.x == doctest::Approx(12.0f));
-  CHECK(pv.camera.focalPoint.y == doctest::Approx(23.0f));
-  CHECK(pv.camera.focalPoint.z == doctest::Approx(32.25f));
-  CHECK(pv.camera.position.x == doctest::Approx(12.0f));  // on the -y side, level with the centre
-  CHECK(pv.camera.position.z == doctest::Approx(32.25f));
-  CHECK(pv.camera.position.y < 20.0f);
-  CHECK(pv.opacityUnitDistance == doctest::Approx(0.5f));  // the smallest spacing: the lab's step of 1
-  CHECK(pv.background == glm::vec3(0.1f, 0.2f, 0.3f));
-  CHECK(pv.skipped.empty());
-  rs.render.mode = render::Mode::Mida;
-  rs.render.shading = render::Shading::Gooch;
-  rs.render.aoStrength = 0.5f;
-  rs.render.clip = true;
-  pv = vislab::app::paraViewViewOf(rs, v, 300, 200);
-  CHECK(pv.skipped.size() == 4);
-  CHECK(pv.mode == render::ParaViewMode::Composite);
-  rs.render.mode = render::Mode::Slicer;
-  rs.render.shading = render::Shading::Phong;
-  pv = vislab::app::paraViewViewOf(rs, v, 300, 200);
-  CHECK(pv.mode == render::ParaViewMode::Slice);
-  CHECK(!pv.shade);  // the lab's slicer is unlit grey
-  CHECK(pv.sliceOrigin.y == doctest::Approx(23.0f));
-  CHECK(pv.sliceNormal.y == doctest::Approx(-1.0f));                     // towards the viewer
-  CHECK(pv.rgbPoints == std::vector<double>{0, 0, 0, 0, 199, 1, 1, 1});  // the slicer's grey over the value range
-  const std::string dir = tmpPath("export");
-  vislab::app::exportForParaView(rs, v, {dir, 2, 300, 200, "test"});
-  CHECK(std::filesystem::exists(dir + "/volume.pvti"));
-  CHECK(std::filesystem::exists(dir + "/volume_1.vti"));
-  CHECK(std::filesystem::exists(dir + "/view.py"));
-  CHECK_THROWS_WITH_AS(vislab::app::exportForParaView(rs, v, {dir, 50, 300, 200, ""}), doctest::Contains("--pieces 50"),
-                       vislab::Error);
-}
-#endif

@@ -1,12 +1,11 @@
 # libFuzzer targets (clang only): `make fuzz` configures build-fuzz with clang and runs each for a bounded time.
-# The app's settings and sessions, without GL (the same sources as app/'s vislab_app_state).
-add_library(vislab_fuzz_state STATIC ${PROJECT_SOURCE_DIR}/app/state.cpp ${PROJECT_SOURCE_DIR}/app/raycaster_fields.cpp
-                                     ${PROJECT_SOURCE_DIR}/app/view_fields.cpp ${PROJECT_SOURCE_DIR}/app/panels/help.cpp)
-target_include_directories(vislab_fuzz_state PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(vislab_fuzz_state PUBLIC vislab::core PRIVATE nlohmann_json::nlohmann_json)
+# The app's settings and sessions, without GL: the lab's own library (app/settings).
+if(NOT TARGET vislab_settings)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/app/settings ${CMAKE_CURRENT_BINARY_DIR}/settings)
+endif()
 
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(fuzz_make_seeds PRIVATE vislab_fuzz_state)
+target_link_libraries(fuzz_make_seeds PRIVATE vislab_settings)
 
 set(VISLAB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 # One volume target; the format's extension comes from the environment (the Makefile runs it for each).
@@ -20,6 +19,6 @@ foreach(name npymem tf tf2d session preset shadertoy glsl stvol)
   target_compile_definitions(fuzz_${name} PRIVATE VISLAB_FUZZ_KIND=${kind})
   target_compile_options(fuzz_${name} PRIVATE ${VISLAB_FUZZ_FLAGS})
   target_link_options(fuzz_${name} PRIVATE ${VISLAB_FUZZ_FLAGS})
-  target_link_libraries(fuzz_${name} PRIVATE vislab_fuzz_state)
+  target_link_libraries(fuzz_${name} PRIVATE vislab_settings)
   math(EXPR kind "${kind} + 1")
 endforeach()

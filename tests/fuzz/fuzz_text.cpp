@@ -2,7 +2,8 @@
 // GLSL include resolver / annotation parser, and shadertoy.com's .bin volumes. VISLAB_FUZZ_KIND picks one.
 #include <string>
 
-#include "state.h"
+#include "settings/session.h"
+#include "settings/state.h"
 #include "vislab/color/paraview_preset.h"
 #include "vislab/glsl/annotations.h"
 #include "vislab/glsl/preprocess.h"

@@ -5,7 +5,8 @@
 #include <fstream>
 #include <vector>
 
-#include "state.h"
+#include "settings/session.h"
+#include "settings/state.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"

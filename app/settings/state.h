@@ -263,23 +263,10 @@ struct AppState {
   const ViewSettings& b() const { return sides[1]; }
 };
 
-// What differs between A and B for a view, one line per setting: "raycaster.interp: nearest | trilinear"
-// (the shared camera and time are left out).
-std::vector<std::string> settingsDifferences(const ViewSettings& a, const ViewSettings& b, ViewKind view);
 // Copies the shared parts (cameras, ShaderToy time) from A into B.
 void shareCameraAndTime(const ViewSettings& a, ViewSettings& b);
 
 // The recent-files list after opening `path`: it moves to the front, duplicates go, at most `cap` stay.
 std::vector<std::string> addRecent(std::vector<std::string> list, const std::string& path, size_t cap = 8);
-
-// Session JSON text of a state.
-std::string sessionToJson(const AppState& s);
-// Reads session JSON into s: missing keys keep their current values; unknown keys are reported in
-// warnings. A "compare": {"b": {...}} object starts B as a copy of A and then applies its keys, so a
-// session states only what B changes. Throws vislab::Error(name, why) on malformed JSON.
-void sessionFromJson(const std::string& text, const std::string& name, AppState& s, std::vector<std::string>& warnings);
-// File versions of the above (writing goes through a temporary file and rename).
-void saveSession(const std::string& path, const AppState& s);
-void loadSession(const std::string& path, AppState& s, std::vector<std::string>& warnings);
 
 }  // namespace vislab::app

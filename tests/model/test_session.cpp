@@ -1,9 +1,9 @@
-#ifdef VISLAB_HAVE_APP_STATE
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "state.h"
+#include "settings/session.h"
+#include "settings/state.h"
 #include "vislab/util/error.h"
 
 using namespace vislab::app;
@@ -103,12 +103,10 @@ TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON thro
         "session key 'shadertoy.shownPass': \"bufferQ\" is not image, bufferA, bufferB, bufferC or "
         "bufferD; kept image");
 }
-#endif
 
-#ifdef VISLAB_HAVE_APP_STATE
 #include <cstring>
 
-#include "panels/help.h"
+#include "settings/panel_help.h"
 
 TEST_CASE("session: A/B compare round trip, B as a delta of A, and the list of differences") {
   AppState a;
@@ -200,4 +198,3 @@ TEST_CASE("every panel has its How it works text") {
   }
   CHECK(std::strlen(vislab::app::helpText("no such panel")) == 0);
 }
-#endif

@@ -1,4 +1,4 @@
-#include "raycaster_fields.h"
+#include "settings/raycaster_fields.h"
 
 #include <cmath>
 #include <functional>
@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/user_path.h"
+#include "settings/user_path.h"
 #include "vislab/render/camera_spec.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/tf/transfer_function.h"

@@ -1,4 +1,4 @@
-#include "view_fields.h"
+#include "settings/view_fields.h"
 
 #include <vector>
 

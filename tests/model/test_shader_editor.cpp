@@ -8,7 +8,6 @@
 
 #include "vislab/io/npy.h"
 
-#ifdef VISLAB_HAVE_APP_STATE
 #include "model/shader_editor.h"
 
 namespace {
@@ -66,4 +65,3 @@ TEST_CASE("shader editor: follows outside edits, names a conflict, never overwri
   CHECK(ed.text == "mine again");
   fs::remove_all(dir);
 }
-#endif

@@ -2,7 +2,7 @@
 // File > Export for ParaView and `vislab paraview-export`: the volume view's data and a pvbatch script of it.
 #include <string>
 
-#include "state.h"
+#include "settings/state.h"
 #include "vislab/render/paraview_script.h"
 #include "vislab/volume/volume.h"
 

@@ -1,6 +1,6 @@
 // The "How it works" text of every panel: the formula each method computes, in the project's own
 // words, and its source. One place, so a test can check that every panel has one.
-#include "panels/help.h"
+#include "settings/panel_help.h"
 
 #include <string>
 

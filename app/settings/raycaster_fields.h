@@ -5,7 +5,7 @@
 #include <span>
 #include <string>
 
-#include "state.h"
+#include "settings/state.h"
 #include "vislab/render/volume_camera.h"
 #include "vislab/util/fields.h"
 #include "vislab/volume/volume.h"
@@ -14,7 +14,7 @@ namespace vislab::app {
 
 using RaycasterField = fields::Field<RaycasterSettings>;
 
-// The RaycasterSettings fields besides `render` and the TFs and paths (those are written out in state.cpp).
+// The RaycasterSettings fields besides `render` and the TFs and paths (those are written out in session.cpp).
 std::span<const RaycasterField> raycasterFields();
 
 // What `vislab render` assumes when an option is not given: the core's RenderSettings{} (jitter off) and the

@@ -1,6 +1,6 @@
 // The lab's window and frame loop, in the shape of Dear ImGui's example_glfw_opengl3. What the lab does is
 // the model (model/lab_model.h); what draws and reads the mouse is in app/shell/.
-#include "lab.h"
+#include "shell/lab.h"
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -12,7 +12,8 @@
 
 #include "model/session_autosave.h"
 #include "model/shadertoy_import.h"
-#include "model/user_path.h"
+#include "settings/session.h"
+#include "settings/user_path.h"
 #include "shell/lab_shell.h"
 #include "shell/view_registry.h"
 #include "vislab/util/error.h"

@@ -1,11 +1,11 @@
 // The lab's model without a window: the clock, the 2D pipeline's derived values, undo, sessions, files.
-#ifdef VISLAB_HAVE_APP_STATE
 #include <doctest/doctest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "model/lab_model.h"
+#include "settings/session.h"
 #include "vislab/util/error.h"
 
 using namespace vislab;
@@ -152,9 +152,7 @@ TEST_CASE("model: R resets the shown view's camera to the struct's defaults") {
   CHECK(m.state.a().raycaster.cameraPosition == m.state.a().raycaster.focalPoint);  // the orbit camera again
   CHECK(m.state.a().raycaster.clipFar == 0.0f);
 }
-#endif
 
-#ifdef VISLAB_HAVE_APP_STATE
 #include "model/setting_bindings.h"
 
 TEST_CASE("model: @setting uniforms and defines follow the render settings") {
@@ -207,7 +205,6 @@ TEST_CASE("model: @setting uniforms and defines follow the render settings") {
   r.goochBeta = 0.4f;
   CHECK(settingUniform(array, r) == std::vector<float>{0.1f, 0.2f, 0.3f, 0.4f});
 }
-#endif
 
 TEST_CASE("model: streamlines coloured or tapered by speed carry |v| at every point, by bilinear interpolation") {
   LabModel m;

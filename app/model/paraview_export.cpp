@@ -1,10 +1,10 @@
-#include "paraview_export.h"
+#include "model/paraview_export.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
-#include "raycaster_fields.h"
+#include "settings/raycaster_fields.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/render/camera_spec.h"

@@ -1,6 +1,5 @@
 // The volume view's pipeline without a window (model/volume_pipeline.h): what is built when, what is refused where
 // memory is short, the drag budget on an injected clock, the GPU's frames and cancelling.
-#ifdef VISLAB_HAVE_APP_STATE
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -318,4 +317,3 @@ TEST_CASE("volume pipeline: a cancelled load says so and keeps the volume shown;
   CHECK(p.loadStatus().error.empty());
   CHECK(p.loadStatus().loaded == "builtin:ct-phantom:40");
 }
-#endif

@@ -1,5 +1,4 @@
 // Walks every row of the settings tables: sessions, clamping, the render key, the command-line arguments.
-#ifdef VISLAB_HAVE_APP_STATE
 #include <doctest/doctest.h>
 
 #include <nlohmann/json.hpp>
@@ -7,9 +6,10 @@
 #include <set>
 
 #include "../field_values.h"
-#include "raycaster_fields.h"
-#include "state.h"
-#include "view_fields.h"
+#include "settings/raycaster_fields.h"
+#include "settings/session.h"
+#include "settings/state.h"
+#include "settings/view_fields.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/util/error.h"
 
@@ -225,9 +225,7 @@ TEST_CASE("fields: the same-picture command states the camera, the changed rows 
   rs.render.mode = render::Mode::Tf2d;
   CHECK(app::renderCommand(rs, 320, 200).find("--tf2d '{\"widgets\":[{") != std::string::npos);
 }
-#endif
 
-#ifdef VISLAB_HAVE_APP_STATE
 TEST_CASE("fields: every row of the 2D, simulation and compare tables round-trips and clamps with a warning") {
   walkTable(app::simulationFields(), [](app::AppState & s) -> auto& { return s.simulation; }, {"simulation"});
   walkTable(app::smokeParamsFields(), [](app::AppState & s) -> auto& { return s.simulation.params; }, {"simulation"});
@@ -242,4 +240,3 @@ TEST_CASE("fields: every row of the 2D, simulation and compare tables round-trip
   walkTable(app::vectorFields(), [](app::AppState & s) -> auto& { return s.a().vectors; }, {"vectors"});
   walkTable(app::compareFields(), [](app::AppState & s) -> auto& { return s.compare; }, {"compare"});
 }
-#endif

@@ -4,7 +4,7 @@
 // naming the key; panels take their ranges and tooltips from them.
 #include <span>
 
-#include "state.h"
+#include "settings/state.h"
 #include "vislab/util/fields.h"
 
 namespace vislab::app {

@@ -5,7 +5,6 @@
 
 #include "vislab/io/npy.h"
 
-#ifdef VISLAB_HAVE_APP_STATE
 #include "model/session_autosave.h"
 
 TEST_CASE("autosave: a change is written within the period, an unchanged session is not written again") {
@@ -42,4 +41,3 @@ TEST_CASE("autosave: a change is written within the period, an unchanged session
   CHECK(!none.update(0.0, session, error));
   fs::remove_all(dir);
 }
-#endif
