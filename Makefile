@@ -52,13 +52,13 @@ define run_ctest
 endef
 
 # Every C++ file of the project as .clang-format states it (tables.cpp's generated data is fenced off), and
-# no function of app/ or core/src/render longer than 79 lines.
+# no function of app/ or core/ longer than 79 lines.
 format-check: deps
 	@echo "== clang-format"
 	@files=$$(git ls-files 'app/*.cpp' 'app/*.h' 'core/*.cpp' 'core/*.h' 'tests/*.cpp' 'tests/*.h'); \
 	  clang-format --dry-run --Werror $$files || { echo "clang-format differs: run clang-format -i on the files above"; exit 1; }
-	@echo "== function lengths (app/ and core/src/render under 80 lines)"
-	@python3 tools/function_lengths.py --max 79 app core/src/render
+	@echo "== function lengths (app/ and core/ under 80 lines)"
+	@python3 tools/function_lengths.py --max 79 app core
 
 test: format-check build
 	@echo "== Release suite"

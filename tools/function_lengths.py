@@ -4,7 +4,7 @@
 A function is a brace block opened at namespace or class level by a line that looks like a definition
 (a name followed by a parameter list); its length counts the lines from its header to its closing brace.
 With --max N the script exits 1 when any function is longer than N lines (the project keeps app/ and
-core/src/render under 80)."""
+core/ under 80)."""
 import re
 import sys
 from pathlib import Path

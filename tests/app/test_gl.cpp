@@ -237,7 +237,7 @@ void checkEveryModeAgrees(const vislab::volume::Geometry& geo) {
   const int w = 96, h = 96;
   for (int m = 0; m < 16; ++m) {
     r::RenderSettings s;
-    s.mode = static_cast<r::Mode>(m % 7);
+    s.mode = static_cast<r::Mode>(m % r::modeNames().count());  // every mode, then the variants below
     if (m == 8) s.mode = r::Mode::Composite;
     if (m == 8) {  // composite with volume illustration
       s.mode = r::Mode::Composite;

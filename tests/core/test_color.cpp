@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <set>
+#include <string>
+
 #include <cmath>
 
 #include "vislab/color/color_mapping.h"
@@ -55,6 +58,25 @@ TEST_CASE("other maps at their defining points") {
   CHECK(gray[1].g == doctest::Approx(0.25));
   CHECK(c::colormapFromName("blue-yellow") == c::ColormapKind::BlueYellow);
   CHECK_THROWS_AS(c::colormapFromName("nope"), vislab::Error);
+}
+
+TEST_CASE("the colormap table: one row per kind, its name both ways, every map in [0, 1] from black-ish to its end") {
+  const auto& kinds = c::allColormaps();
+  REQUIRE(kinds.size() == static_cast<size_t>(c::colormapNames().count()));
+  std::set<std::string> names;
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    CHECK(static_cast<size_t>(kinds[i]) == i);  // the menu's order is the enum's
+    const std::string n = c::colormapName(kinds[i]);
+    CHECK(names.insert(n).second);
+    CHECK(c::colormapFromName(n) == kinds[i]);
+    for (float t : {0.0f, 0.5f, 1.0f}) {
+      const c::Rgb x = c::colormapAt(kinds[i], t);
+      CHECK((x.r >= 0 && x.r <= 1 && x.g >= 0 && x.g <= 1 && x.b >= 0 && x.b <= 1));
+    }
+  }
+  // The names sessions and the command line have always used.
+  CHECK(names == std::set<std::string>{"turbo", "grayscale", "rainbow", "heat", "blue-yellow", "custom", "viridis",
+                                       "cividis", "diverging", "cyclic", "preset"});
 }
 
 TEST_CASE("mapping: clamping, bands, out-of-range and NaN colours, log and diverging positions") {

@@ -31,37 +31,86 @@ Rgb telearainbow(float t) {
 }
 const Rgb kDefaultCustom[3] = {{0.0f, 0.2f, 0.6f}, {1.0f, 1.0f, 1.0f}, {0.8f, 0.3f, 0.0f}};
 
-struct NamedKind {
+// The colour of each map at t in [0, 1] (custom: the three colours of the custom map, or null).
+Rgb turboAt(float t, const Rgb*) {
+  return tableAt(tables::kTurboTable, t);
+}
+Rgb grayscaleAt(float t, const Rgb*) {
+  return {t, t, t};
+}
+Rgb rainbowAt(float t, const Rgb*) {
+  return telearainbow(t);
+}
+Rgb heatAt(float t, const Rgb*) {
+  return threeStop({0, 0, 0}, {1, 0, 0}, {1, 1, 1}, t);
+}
+Rgb blueYellowAt(float t, const Rgb*) {
+  return threeStop({0, 0, 0.9f}, {0.6f, 0.6f, 0.6f}, {0.9f, 0.9f, 0}, t);
+}
+Rgb customAt(float t, const Rgb* custom) {
+  const Rgb* c = custom ? custom : kDefaultCustom;
+  return threeStop(c[0], c[1], c[2], t);
+}
+Rgb viridisAt(float t, const Rgb*) {
+  return tableAt(tables::kViridisTable, t);
+}
+Rgb cividisAt(float t, const Rgb*) {
+  return tableAt(tables::kCividisTable, t);
+}
+// Moreland's cool-warm end points (2009), through a light grey centre.
+Rgb divergingAt(float t, const Rgb*) {
+  return threeStop({0.230f, 0.299f, 0.754f}, {0.865f, 0.865f, 0.865f}, {0.706f, 0.016f, 0.150f}, t);
+}
+Rgb cyclicAt(float t, const Rgb*) {
+  return tableAt(tables::kTwilightTable, t);
+}
+
+// Every colormap, one row each in ColormapKind's order (the menu's): its kind, its name on the command line and in
+// sessions, and its colours. A preset's table is the lab's (resampleTable); grey here.
+struct ColormapRow {
   ColormapKind kind;
   const char* name;
+  Rgb (*at)(float t, const Rgb* custom);
 };
-const NamedKind kNames[] = {{ColormapKind::Turbo, "turbo"},
-                            {ColormapKind::Grayscale, "grayscale"},
-                            {ColormapKind::Rainbow, "rainbow"},
-                            {ColormapKind::Heat, "heat"},
-                            {ColormapKind::BlueYellow, "blue-yellow"},
-                            {ColormapKind::Custom3, "custom"},
-                            {ColormapKind::Viridis, "viridis"},
-                            {ColormapKind::Cividis, "cividis"},
-                            {ColormapKind::Diverging, "diverging"},
-                            {ColormapKind::Cyclic, "cyclic"},
-                            {ColormapKind::Preset, "preset"}};
+constexpr ColormapRow kColormaps[] = {
+    {ColormapKind::Turbo, "turbo", turboAt},
+    {ColormapKind::Grayscale, "grayscale", grayscaleAt},
+    {ColormapKind::Rainbow, "rainbow", rainbowAt},
+    {ColormapKind::Heat, "heat", heatAt},
+    {ColormapKind::BlueYellow, "blue-yellow", blueYellowAt},
+    {ColormapKind::Custom3, "custom", customAt},
+    {ColormapKind::Viridis, "viridis", viridisAt},
+    {ColormapKind::Cividis, "cividis", cividisAt},
+    {ColormapKind::Diverging, "diverging", divergingAt},
+    {ColormapKind::Cyclic, "cyclic", cyclicAt},
+    {ColormapKind::Preset, "preset", grayscaleAt},
+};
+constexpr bool rowsInKindOrder() {
+  for (size_t i = 0; i < std::size(kColormaps); ++i)
+    if (static_cast<size_t>(kColormaps[i].kind) != i) return false;
+  return true;
+}
+static_assert(rowsInKindOrder() && std::size(kColormaps) == static_cast<size_t>(ColormapKind::Preset) + 1,
+              "one row per ColormapKind, in its order");
 }  // namespace
 
 const std::vector<ColormapKind>& allColormaps() {
   static const std::vector<ColormapKind> kinds = [] {
     std::vector<ColormapKind> k;
-    for (const auto& n : kNames) k.push_back(n.kind);
+    for (const auto& row : kColormaps) k.push_back(row.kind);
     return k;
   }();
   return kinds;
 }
 
 const fields::EnumNames& colormapNames() {
-  static constexpr const char* kNames[] = {"turbo",   "grayscale", "rainbow",   "heat",   "blue-yellow", "custom",
-                                           "viridis", "cividis",   "diverging", "cyclic", "preset"};
-  static const fields::EnumNames names{kNames, {}};
-  return names;
+  static const std::vector<const char*> names = [] {
+    std::vector<const char*> n;
+    for (const auto& row : kColormaps) n.push_back(row.name);
+    return n;
+  }();
+  static const fields::EnumNames enumNames{names, {}};
+  return enumNames;
 }
 
 std::string colormapName(ColormapKind kind) {
@@ -81,34 +130,8 @@ const Rgb* turboTable() {
 
 Rgb colormapAt(ColormapKind kind, float t, const Rgb custom3[3]) {
   t = std::isnan(t) ? 0.0f : std::clamp(t, 0.0f, 1.0f);
-  switch (kind) {
-    case ColormapKind::Turbo:
-      return tableAt(tables::kTurboTable, t);
-    case ColormapKind::Grayscale:
-      return {t, t, t};
-    case ColormapKind::Rainbow:
-      return telearainbow(t);
-    case ColormapKind::Heat:
-      return threeStop({0, 0, 0}, {1, 0, 0}, {1, 1, 1}, t);
-    case ColormapKind::BlueYellow:
-      return threeStop({0, 0, 0.9f}, {0.6f, 0.6f, 0.6f}, {0.9f, 0.9f, 0}, t);
-    case ColormapKind::Custom3: {
-      const Rgb* c = custom3 ? custom3 : kDefaultCustom;
-      return threeStop(c[0], c[1], c[2], t);
-    }
-    case ColormapKind::Viridis:
-      return tableAt(tables::kViridisTable, t);
-    case ColormapKind::Cividis:
-      return tableAt(tables::kCividisTable, t);
-    // Moreland's cool-warm end points (2009), through a light grey centre.
-    case ColormapKind::Diverging:
-      return threeStop({0.230f, 0.299f, 0.754f}, {0.865f, 0.865f, 0.865f}, {0.706f, 0.016f, 0.150f}, t);
-    case ColormapKind::Cyclic:
-      return tableAt(tables::kTwilightTable, t);
-    case ColormapKind::Preset:  // the table is the lab's (resampleTable); grey without it
-      return {t, t, t};
-  }
-  return {t, t, t};
+  const auto i = static_cast<size_t>(kind);
+  return i < std::size(kColormaps) ? kColormaps[i].at(t, custom3) : Rgb{t, t, t};
 }
 
 std::vector<Rgb> colormapTable(ColormapKind kind, int numColors, const Rgb custom3[3]) {

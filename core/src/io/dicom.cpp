@@ -125,6 +125,24 @@ std::string valueType(const volume::Volume& v, VoxelType stored, bool rescaled, 
   }
   return "float32";
 }
+
+// The slice spacing as measured (the median gap along the normal); uneven spacing and gaps (a missing slice) are
+// reported in warnings.
+double sliceSpacing(const std::vector<Slice>& slices, const std::string& path, std::vector<std::string>& warnings) {
+  if (slices.size() < 2) return 1.0;
+  std::vector<double> gaps;
+  for (size_t i = 1; i < slices.size(); ++i) gaps.push_back(slices[i].depth - slices[i - 1].depth);
+  std::sort(gaps.begin(), gaps.end());
+  const double spacing = gaps[gaps.size() / 2];
+  if (!(spacing > 1e-6)) throw Error(path, "two slices at the same position: not one volume");
+  if (gaps.back() - gaps.front() > 1e-3 * spacing) {
+    std::ostringstream w;
+    w << "uneven slice spacing (" << gaps.front() << " to " << gaps.back() << "; " << spacing << " used)";
+    if (gaps.back() > 1.5 * spacing) w << ": a slice may be missing";
+    warnings.push_back(w.str());
+  }
+  return spacing;
+}
 }  // namespace
 
 volume::Volume readDicom(const std::string& path, const std::string& seriesUid, LoadProgress* p) {
@@ -170,22 +188,7 @@ volume::Volume readDicom(const std::string& path, const std::string& seriesUid, 
   for (const auto& [id, fs] : series) v.arrays.push_back(id);
   v.arrayName = uid;
   v.arrayKind = "series";
-  // The slice spacing as measured; uneven spacing and gaps (a missing slice) are reported.
-  double spacingZ = 1.0;
-  if (slices.size() > 1) {
-    std::vector<double> gaps;
-    for (size_t i = 1; i < slices.size(); ++i) gaps.push_back(slices[i].depth - slices[i - 1].depth);
-    std::vector<double> sorted = gaps;
-    std::sort(sorted.begin(), sorted.end());
-    spacingZ = sorted[sorted.size() / 2];
-    if (!(spacingZ > 1e-6)) throw Error(path, "two slices at the same position: not one volume");
-    if (sorted.back() - sorted.front() > 1e-3 * spacingZ) {
-      std::ostringstream w;
-      w << "uneven slice spacing (" << sorted.front() << " to " << sorted.back() << "; " << spacingZ << " used)";
-      if (sorted.back() > 1.5 * spacingZ) w << ": a slice may be missing";
-      v.warnings.push_back(w.str());
-    }
-  }
+  const double spacingZ = sliceSpacing(slices, path, v.warnings);
   // The first slice decides the size and the in-plane spacing.
   gdcm::ImageReader first;
   first.SetFileName(slices[0].file.c_str());

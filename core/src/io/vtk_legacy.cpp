@@ -265,8 +265,9 @@ void readGeometry(Cursor& c, Header& h, ByteView bytes, const std::string& name,
 
 }  // namespace
 
-volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std::string& arrayName, LoadProgress* p) {
-  Cursor c(bytes, name);
+namespace {
+// The header up to the geometry's keywords: the magic, the title, ASCII or BINARY and the dataset kind.
+Header readHeader(Cursor& c, const std::string& name) {
   const std::string magic = c.line();
   if (magic.rfind("# vtk DataFile", 0) != 0) throw Error(name, "not a legacy VTK file (no '# vtk DataFile' line)");
   c.line();  // title
@@ -284,79 +285,101 @@ volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std:
   if (kind != "STRUCTURED_POINTS" && kind != "RECTILINEAR_GRID")
     throw Error(name, "DATASET " + kind + " is not a volume (STRUCTURED_POINTS or RECTILINEAR_GRID)");
   h.rectilinear = kind == "RECTILINEAR_GRID";
-  std::string keyword;
-  readGeometry(c, h, bytes, name, keyword);
-  const size_t count = detail::checkedVoxelCount(h.dims, name);
-  volume::Volume v;
-  v.dims = h.dims;
-  std::vector<std::string> names;
+  return h;
+}
+
+// The attribute sections after the geometry: SCALARS name type [components] + LOOKUP_TABLE, FIELD name n + (name
+// components tuples type), COLOR_SCALARS; the first scalar point array (or the one asked for) is read into v.
+struct ArrayScan {
+  Cursor& c;
+  const Header& h;
+  ByteView bytes;
+  size_t count;
+  const std::string& arrayName;
+  volume::Volume& v;
+  LoadProgress* p;
+  const std::string& name;
+  std::vector<std::string> names;                         // the scalar point arrays seen
   std::vector<std::pair<std::string, long>> colorArrays;  // COLOR_SCALARS of several components, for the error
   bool found = false, pointData = false;
-  // Arrays: SCALARS name type [components] + LOOKUP_TABLE, and FIELD name n + (name components tuples type).
-  for (;;) {
-    if (keyword == "POINT_DATA" || keyword == "CELL_DATA") {
-      const long n = c.count(keyword);
-      pointData = keyword == "POINT_DATA";
-      if (pointData && static_cast<size_t>(n) != count)
-        throw Error(name, "POINT_DATA " + std::to_string(n) + " does not match DIMENSIONS (" + std::to_string(count) +
-                              " points)");
-    } else if (keyword == "SCALARS") {
+
+  bool wanted(const std::string& arr) const { return !found && (arrayName.empty() || arrayName == arr); }
+  void take(const std::string& arr) {
+    v.arrayName = arr;
+    found = true;
+  }
+  void dataSection(const std::string& keyword) {
+    const long n = c.count(keyword);
+    pointData = keyword == "POINT_DATA";
+    if (pointData && static_cast<size_t>(n) != count)
+      throw Error(name, "POINT_DATA " + std::to_string(n) + " does not match DIMENSIONS (" + std::to_string(count) +
+                            " points)");
+  }
+  void scalars() {
+    const std::string arr = c.word();
+    const VoxelType t = legacyType(c.word(), name);
+    std::istringstream in(c.line());  // optional component count
+    int comps = 1;
+    in >> comps;
+    if (upper(c.word()) != "LOOKUP_TABLE") throw Error(name, "SCALARS " + arr + " has no LOOKUP_TABLE line");
+    c.word();
+    if (pointData && comps == 1) names.push_back(arr);
+    if (pointData && comps == 1 && wanted(arr)) {
+      readVoxels(c, h, bytes, count, t, v, p, name);
+      return take(arr);
+    }
+    if (!arrayName.empty() && arrayName == arr && comps != 1)
+      throw Error(name, "array '" + arr + "' has " + std::to_string(comps) + " components; pick a scalar one");
+    skipValues(c, h, static_cast<size_t>(comps) * (pointData ? count : 0), voxelTypeSize(t));
+  }
+  void field() {
+    c.word();
+    const long arrays = c.count("FIELD");
+    for (long i = 0; i < arrays; ++i) {
       const std::string arr = c.word();
+      const long comps = c.count("components"), tuples = c.count("tuples");
       const VoxelType t = legacyType(c.word(), name);
-      std::string rest = c.line();  // optional component count
-      std::istringstream in(rest);
-      int comps = 1;
-      in >> comps;
-      if (upper(c.word()) != "LOOKUP_TABLE") throw Error(name, "SCALARS " + arr + " has no LOOKUP_TABLE line");
-      c.word();
-      const bool want = pointData && comps == 1 && !found && (arrayName.empty() || arrayName == arr);
-      if (pointData && comps == 1) names.push_back(arr);
-      if (want) {
-        readVoxels(c, h, bytes, count, t, v, p, name);
-        v.arrayName = arr;
-        found = true;
-      } else {
-        if (!arrayName.empty() && arrayName == arr && comps != 1)
-          throw Error(name, "array '" + arr + "' has " + std::to_string(comps) + " components; pick a scalar one");
-        skipValues(c, h, static_cast<size_t>(comps) * (pointData ? count : 0), voxelTypeSize(t));
-      }
-    } else if (keyword == "FIELD") {
-      c.word();
-      const long arrays = c.count("FIELD");
-      for (long i = 0; i < arrays; ++i) {
-        const std::string arr = c.word();
-        const long comps = c.count("components"), tuples = c.count("tuples");
-        const VoxelType t = legacyType(c.word(), name);
-        const bool scalar = pointData && comps == 1 && static_cast<size_t>(tuples) == count;
-        if (scalar) names.push_back(arr);
-        if (scalar && !found && (arrayName.empty() || arrayName == arr)) {
-          readVoxels(c, h, bytes, count, t, v, p, name);
-          v.arrayName = arr;
-          found = true;
-        } else {
-          skipValues(c, h, static_cast<size_t>(comps) * tuples, voxelTypeSize(t));
-        }
-      }
-    } else if (keyword == "COLOR_SCALARS") {  // bytes in binary files, floats in [0, 1] in ASCII ones (VTK's writer)
-      const std::string arr = c.word();
-      const long comps = c.count(keyword);
-      const bool scalar = pointData && comps == 1;
+      const bool scalar = pointData && comps == 1 && static_cast<size_t>(tuples) == count;
       if (scalar) names.push_back(arr);
-      if (scalar && !found && (arrayName.empty() || arrayName == arr)) {
-        readColorScalars(c, h, bytes, count, v, p, name);
-        v.arrayName = arr;
-        found = true;
+      if (scalar && wanted(arr)) {
+        readVoxels(c, h, bytes, count, t, v, p, name);
+        take(arr);
       } else {
-        if (pointData && comps != 1) colorArrays.push_back({arr, comps});
-        skipValues(c, h, static_cast<size_t>(comps) * (pointData ? count : 0), h.binary ? 1 : 4);
+        skipValues(c, h, static_cast<size_t>(comps) * tuples, voxelTypeSize(t));
       }
+    }
+  }
+  void colorScalars() {  // bytes in binary files, floats in [0, 1] in ASCII ones (VTK's writer)
+    const std::string arr = c.word();
+    const long comps = c.count("COLOR_SCALARS");
+    const bool scalar = pointData && comps == 1;
+    if (scalar) names.push_back(arr);
+    if (scalar && wanted(arr)) {
+      readColorScalars(c, h, bytes, count, v, p, name);
+      return take(arr);
+    }
+    if (pointData && comps != 1) colorArrays.push_back({arr, comps});
+    skipValues(c, h, static_cast<size_t>(comps) * (pointData ? count : 0), h.binary ? 1 : 4);
+  }
+  void otherAttribute(const std::string& keyword) {  // VECTORS, NORMALS, TENSORS, TEXTURE_COORDINATES: skipped
+    c.word();
+    size_t comps = keyword == "TENSORS" ? 9 : 3;
+    if (keyword == "TEXTURE_COORDINATES") comps = static_cast<size_t>(c.count(keyword));
+    const size_t typeSize = voxelTypeSize(legacyType(c.word(), name));
+    skipValues(c, h, comps * (pointData ? count : 0), typeSize);
+  }
+  void section(const std::string& keyword) {
+    if (keyword == "POINT_DATA" || keyword == "CELL_DATA") {
+      dataSection(keyword);
+    } else if (keyword == "SCALARS") {
+      scalars();
+    } else if (keyword == "FIELD") {
+      field();
+    } else if (keyword == "COLOR_SCALARS") {
+      colorScalars();
     } else if (keyword == "VECTORS" || keyword == "NORMALS" || keyword == "TENSORS" ||
                keyword == "TEXTURE_COORDINATES") {
-      c.word();
-      size_t comps = keyword == "TENSORS" ? 9 : 3;
-      if (keyword == "TEXTURE_COORDINATES") comps = static_cast<size_t>(c.count(keyword));
-      const size_t typeSize = voxelTypeSize(legacyType(c.word(), name));
-      skipValues(c, h, comps * (pointData ? count : 0), typeSize);
+      otherAttribute(keyword);
     } else if (keyword == "METADATA") {  // version 5 metadata blocks: up to the next blank line
       c.line();
       while (!c.atEnd() && !c.line().empty()) {
@@ -364,24 +387,38 @@ volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std:
     } else {
       throw Error(name, "unexpected keyword '" + keyword + "'");
     }
+  }
+  // After the last section: the array asked for was found, or what the file has instead.
+  void requireFound() const {
+    for (const auto& [arr, comps] : colorArrays)
+      if (!found && (arrayName.empty() || arrayName == arr))
+        throw Error(name, "COLOR_SCALARS '" + arr + "' has " + std::to_string(comps) +
+                              " components (colours); a volume needs one: save a single-component array");
+    if (found) return;
+    if (arrayName.empty()) throw Error(name, "no scalar point array");
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw Error(name,
+                "no scalar point array '" + arrayName + "' (the file has: " + (list.empty() ? "none" : list) + ")");
+  }
+};
+}  // namespace
+
+volume::Volume readVtkLegacy(ByteView bytes, const std::string& name, const std::string& arrayName, LoadProgress* p) {
+  Cursor c(bytes, name);
+  Header h = readHeader(c, name);
+  std::string keyword;
+  readGeometry(c, h, bytes, name, keyword);
+  volume::Volume v;
+  v.dims = h.dims;
+  ArrayScan scan{c, h, bytes, detail::checkedVoxelCount(h.dims, name), arrayName, v, p, name};
+  for (;;) {
+    scan.section(keyword);
     if (c.atEnd()) break;
     keyword = upper(c.word());
   }
-  v.arrays = names;
-  for (const auto& [arr, comps] : colorArrays)
-    if (!found && (arrayName.empty() || arrayName == arr))
-      throw Error(name, "COLOR_SCALARS '" + arr + "' has " + std::to_string(comps) +
-                            " components (colours); a volume needs one: save a single-component array");
-  if (!found)
-    throw Error(
-        name, arrayName.empty() ? "no scalar point array"
-                                : "no scalar point array '" + arrayName + "' (the file has: " +
-                                      [&] {
-                                        std::string s;
-                                        for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-                                        return s.empty() ? std::string("none") : s;
-                                      }() +
-                                      ")");
+  v.arrays = scan.names;
+  scan.requireFound();
   if (h.rectilinear) {
     for (int a = 0; a < 3; ++a)
       if (h.coords[a].size() != static_cast<size_t>(h.dims[a])) throw Error(name, "missing coordinates of an axis");
