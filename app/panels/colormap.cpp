@@ -97,7 +97,6 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
   }
   colormapBar(colormapTableOf(c), barMapping, ImGui::GetContentRegionAvail().x - 8.0f, 18.0f);
   ImGui::Text("field range: [%.4g, %.4g]", dataRange.min, dataRange.max);
-  howItWorks(helpText("Colormap"));
 }
 
 }  // namespace vislab::app

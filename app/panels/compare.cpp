@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "panels/panels.h"
-#include "settings/panel_help.h"
 #include "settings/view_fields.h"
 #include "widgets/field_widget.h"
 
@@ -53,7 +52,6 @@ CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::stri
   }
   helpMarker("Turning it on copies the current settings into B. The camera, the simulation and the time stay shared.");
   if (!c.enabled) {
-    howItWorks(helpText("Compare"));
     return r;
   }
   auto row = [&](const char* name) { return fieldWidget(*fields::find(compareFields(), name), c); };
@@ -79,7 +77,6 @@ CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::stri
     ImGui::TextDisabled("A | B differ in:");
     for (const auto& d : differences) ImGui::BulletText("%s", d.c_str());
   }
-  howItWorks(helpText("Compare"));
   return r;
 }
 

@@ -20,7 +20,6 @@ void drawHeightplotPanel(HeightplotSettings& h) {
   ImGui::SameLine();
   if (ImGui::Button("reset rotation")) h.camera = HeightplotSettings{}.camera;
   ImGui::TextDisabled("Left drag rotates, right drag pans, wheel zooms.");
-  howItWorks(helpText("Height plot"));
 }
 
 }  // namespace vislab::app

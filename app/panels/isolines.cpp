@@ -33,7 +33,6 @@ IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& statu
   ImGui::InputText("export to", &s.exportPath);
   helpMarker("A path ending in .svg (stitched lines) or .json (the segments, as `vislab isolines` writes them).");
   ImGui::Text("%zu segments, %.2f ms", status.segments, status.extractMs);
-  howItWorks(helpText("Isolines"));
   return r;
 }
 

@@ -3,7 +3,6 @@
 
 #include "model/field_frame.h"
 #include "panels/panels.h"
-#include "settings/panel_help.h"
 #include "settings/view_fields.h"
 #include "widgets/field_widget.h"
 
@@ -26,7 +25,6 @@ void drawLicPanel(VectorSettings& s, const FieldFrame& frame) {
       ImGui::TextDisabled("%d x %d in %.1f ms; mean %.3f, deviation %.3f", frame.lic.width, frame.lic.height,
                           frame.licMs, frame.licMean, frame.licDeviation);
   }
-  howItWorks(helpText("LIC"));
 }
 
 }  // namespace vislab::app

@@ -28,7 +28,6 @@ void drawLightingPanel(render::RenderSettings& g, const VolumeInfo& info) {
     }
     ImGui::TreePop();
   }
-  howItWorks(helpText("Lighting"));
 }
 
 }  // namespace vislab::app

@@ -7,7 +7,6 @@
 
 #include "gl/shader_log.h"
 #include "model/shader_editor.h"
-#include "settings/panel_help.h"
 #include "settings/state.h"
 #include "vislab/field/grid2d.h"
 #include "vislab/filters/image_metrics.h"

@@ -23,7 +23,6 @@ void drawPreprocessingPanel(filters::PreprocessOptions& p) {
   int part = static_cast<int>(p.gradientPart);
   if (ImGui::Combo("show", &part, parts, 4)) p.gradientPart = static_cast<filters::GradientPart>(part);
   ImGui::EndDisabled();
-  howItWorks(helpText("Preprocessing"));
 }
 
 }  // namespace vislab::app

@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "panels/panels.h"
-#include "settings/panel_help.h"
 #include "vislab/io/npy.h"
 
 namespace vislab::app {
@@ -219,7 +218,6 @@ void drawExport(RayInspector& st) {
 void drawRayPanel(RayInspector& st) {
   if (!st.valid) {
     ImGui::TextWrapped("Hold Ctrl over the volume view: the ray under the cursor is recorded and plotted here.");
-    howItWorks(helpText("Ray"));
     return;
   }
   const auto& a = st.traces[0];
@@ -237,7 +235,6 @@ void drawRayPanel(RayInspector& st) {
   drawLegend(st);
   drawInset(st);
   drawExport(st);
-  howItWorks(helpText("Ray"));
 }
 
 }  // namespace vislab::app

@@ -257,7 +257,6 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
       "The command carries the transfer functions in the line as their JSON (--tf and --tf2d take a file or the "
       "JSON itself) and names the volume by its full path, so it runs as printed from any folder. `vislab render "
       "--session S.json --print-command` prints this line for a saved session.");
-  howItWorks(helpText("Raycaster"));
   return req;
 }
 

@@ -309,7 +309,6 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
     editorWidgets(s, status, editor);
     ImGui::TreePop();
   }
-  howItWorks(helpText("ShaderToy"));
   if (ImGui::TreeNode("Show generated source")) {
     ImGui::BeginChild("gensrc", ImVec2(0, 200), true, ImGuiWindowFlags_HorizontalScrollbar);
     ImGui::TextUnformatted(status.generatedSource.c_str());
@@ -339,7 +338,6 @@ bool drawShaderLogPanel(const std::vector<gl::ShaderLogEntry>& log, const std::v
     ImGui::PopStyleColor();
   }
   ImGui::EndChild();
-  howItWorks(helpText("Shader log"));
   return rebuild;
 }
 

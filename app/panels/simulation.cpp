@@ -22,7 +22,6 @@ SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationSt
     fieldWidget(*fields::find(simulationFields(), name), s);
   ImGui::Text("%ld steps, %.0f steps/s, %.0f frames/s", status.steps, status.stepsPerSecond, status.framesPerSecond);
   ImGui::TextDisabled("Drag the mouse over the field to stir it.");
-  howItWorks(helpText("Simulation"));
   return r;
 }
 

@@ -3,7 +3,6 @@
 
 #include "model/field_frame.h"
 #include "panels/panels.h"
-#include "settings/panel_help.h"
 #include "settings/view_fields.h"
 #include "widgets/field_widget.h"
 
@@ -50,7 +49,6 @@ void drawStreamlinesPanel(VectorSettings& s, const FieldFrame& frame) {
     ImGui::TextDisabled("%zu particles' trails, %ld steps", frame.particles.trails().size(), frame.particles.steps());
   }
   if (s.streamlines) ImGui::TextDisabled("largest speed %.4g cells per time unit", frame.maxSpeed);
-  howItWorks(helpText("Streamlines"));
 }
 
 }  // namespace vislab::app

@@ -89,7 +89,6 @@ void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfE
     ImGui::Text("%s, %s", render::modeName(st.presets[i].mode), render::shadingName(st.presets[i].shading));
     ImGui::PopID();
   }
-  howItWorks(helpText("Transfer function"));
 }
 }  // namespace
 
@@ -229,7 +228,6 @@ void drawTf2dPanel(RaycasterSettings& s, const VolumeInfo& info, std::string& me
     }
   }
   ImGui::TextDisabled("Used by the mode 'composite (2D TF)'.");
-  howItWorks(helpText("2D transfer function"));
 }
 
 }  // namespace vislab::app

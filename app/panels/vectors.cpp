@@ -3,7 +3,6 @@
 
 #include "model/field_frame.h"
 #include "panels/panels.h"
-#include "settings/panel_help.h"
 #include "settings/view_fields.h"
 #include "widgets/field_widget.h"
 
@@ -21,7 +20,6 @@ void drawVectorPanel(VectorSettings& s, const FieldFrame& frame) {
     row("glyphScale");
   }
   if (s.glyphs) ImGui::TextDisabled("largest speed %.4g cells per time unit", frame.maxSpeed);
-  howItWorks(helpText("Vector field"));
 }
 
 }  // namespace vislab::app

@@ -15,6 +15,7 @@
 #include "settings/session.h"
 #include "settings/user_path.h"
 #include "shell/lab_shell.h"
+#include "shell/panel_table.h"
 #include "shell/view_registry.h"
 #include "vislab/util/error.h"
 
@@ -259,7 +260,7 @@ int runInWindow(Lab& lab) {
 }  // namespace
 
 int runLab(const LabOptions& opt) {
-  checkPanelRegistry();
+  checkPanelTable();
   checkViewRegistry();
   Lab lab(opt);
   applyOptions(lab);  // before the window: a bad --session fails fast with error: ... and exit 1

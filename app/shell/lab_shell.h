@@ -167,10 +167,8 @@ void drawMenuBar(Lab& lab);
 void drawDialogs(Lab& lab);
 void handleKeys(Lab& lab);
 
-// panel_column.cpp: every panel of panelNames() (settings/panel_help.h) in the left column.
+// panel_column.cpp: every panel of the panel table (shell/panel_table.h) in the left column.
 void drawPanels(Lab& lab);
-// Throws vislab::Error when a name of panelNames() has no panel bound to it (checked at start).
-void checkPanelRegistry();
 
 // overlays.cpp: the view window with what is drawn over the picture (isolines, probe, wipe, labels).
 void drawViewWindow(Lab& lab);

@@ -106,8 +106,6 @@ TEST_CASE("session: missing keys keep defaults, unknown keys warn, bad JSON thro
 
 #include <cstring>
 
-#include "settings/panel_help.h"
-
 TEST_CASE("session: A/B compare round trip, B as a delta of A, and the list of differences") {
   AppState a;
   a.view = ViewKind::Volume;
@@ -187,14 +185,4 @@ TEST_CASE("recent files: newest first, no duplicates, at most eight") {
   CHECK(r.size() == 8);
   CHECK(r.front() == "f19");
   CHECK(r.back() == "f12");
-}
-
-TEST_CASE("every panel has its How it works text") {
-  const auto& names = vislab::app::panelNames();
-  CHECK(names.size() == 17);
-  for (const auto& n : names) {
-    INFO(n);
-    CHECK(std::strlen(vislab::app::helpText(n)) > 80);
-  }
-  CHECK(std::strlen(vislab::app::helpText("no such panel")) == 0);
 }
