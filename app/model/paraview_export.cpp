@@ -8,6 +8,7 @@
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/render/camera_spec.h"
+#include "vislab/render/render_modes.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/util/error.h"
 #include "vislab/util/format.h"
@@ -40,32 +41,24 @@ void tfPoints(const RaycasterSettings& rs, const volume::Volume& v, render::Para
 
 void modeOf(const RaycasterSettings& rs, const volume::Volume& v, render::ParaViewView& pv) {
   const auto& s = rs.render;
-  switch (s.mode) {
-    case Mode::Slicer:
-      pv.mode = ParaViewMode::Slice;
+  const render::ModeRow& row = render::modeRow(s.mode);
+  pv.mode = row.paraview;
+  if (*row.paraviewLacks) pv.skipped.push_back(row.paraviewLacks);
+  switch (pv.mode) {
+    case ParaViewMode::Slice:
       greyRamp(v.minValue, v.maxValue, pv);
       return;
-    case Mode::Mip:
-    case Mode::Average:
-      pv.mode = s.mode == Mode::Mip ? ParaViewMode::Mip : ParaViewMode::Average;
+    case ParaViewMode::Mip:
+    case ParaViewMode::Average:
       greyRamp(std::min(0.0f, v.minValue), v.maxValue, pv);
       return;
-    case Mode::Iso:
-      pv.mode = ParaViewMode::Contour;
+    case ParaViewMode::Contour:
       pv.contourValue = std::isnan(s.isoValue) ? 0.5f * (v.minValue + v.maxValue) : s.isoValue;
       pv.contourColor = s.isoColor;
-      tfPoints(rs, v, pv);
-      return;
-    case Mode::Tf2d:
-      pv.skipped.push_back("the 2D transfer function (Kniss triangles): rendered with the 1D TF");
       break;
-    case Mode::Mida:
-      pv.skipped.push_back("MIDA (gamma " + num(s.midaGamma) + "): rendered as plain compositing");
-      break;
-    case Mode::Composite:
+    case ParaViewMode::Composite:
       break;
   }
-  pv.mode = ParaViewMode::Composite;
   tfPoints(rs, v, pv);
 }
 

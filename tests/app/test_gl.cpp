@@ -501,8 +501,8 @@ TEST_CASE("ray inspector: the GPU's TRACE variant records the same samples as th
   sc.tf2d.widgets = {vislab::tf::Widget2D{1800, 900, {1, 0.9f, 0.8f, 0.7f}}};
   const int w = 64, h = 64;
   const auto cam = r::cameraFromAngles(v.dims, 30.0f, 20.0f, 1.0f, false, w, h);
-  for (r::Mode mode : {r::Mode::Composite, r::Mode::Tf2d, r::Mode::Mip, r::Mode::Iso, r::Mode::Average, r::Mode::Mida,
-                       r::Mode::Slicer}) {
+  for (const r::ModeRow& row : r::modeTable()) {
+    const r::Mode mode = row.mode;
     for (r::Shading shading : {r::Shading::None, r::Shading::Phong}) {
       r::RenderSettings s;
       s.mode = mode;

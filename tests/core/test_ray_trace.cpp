@@ -136,9 +136,9 @@ TEST_CASE("ray trace: every mode records the same result castRay returns") {
   r::classifyBricks(bricks, sc.tf);
   sc.bricks = &bricks;
   const r::Ray ray{{-10.0f, 11.3f, 12.1f}, glm::normalize(glm::vec3(1.0f, 0.05f, -0.03f))};
-  for (r::Mode mode : {r::Mode::Slicer, r::Mode::Mip, r::Mode::Average, r::Mode::Iso, r::Mode::Mida, r::Mode::Composite,
-                       r::Mode::Tf2d}) {
+  for (const r::ModeRow& row : r::modeTable()) {  // every mode
     r::RenderSettings s;
+    const r::Mode mode = row.mode;
     s.mode = mode;
     s.shading = r::Shading::Phong;
     s.isoValue = 0.5f * (v.minValue + v.maxValue);

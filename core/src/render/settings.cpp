@@ -2,18 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include "vislab/render/render_modes.h"
 #include "vislab/render/volume_camera.h"
 #include "vislab/util/error.h"
 
 namespace vislab::render {
 
 const fields::EnumNames& modeNames() {
-  static constexpr const char* kNames[] = {"slicer", "mip", "average", "iso", "composite", "tf2d", "mida"};
-  static constexpr const char* kLabels[] = {
-      "slicer", "MIP", "average", "iso-surface", "composite (1D TF)", "composite (2D TF)", "MIDA"};
-  static const fields::EnumNames names{kNames, kLabels};
-  return names;
+  static const std::vector<const char*> names = [] {
+    std::vector<const char*> n;
+    for (const ModeRow& m : modeTable()) n.push_back(m.name);
+    return n;
+  }();
+  static const std::vector<const char*> labels = [] {
+    std::vector<const char*> n;
+    for (const ModeRow& m : modeTable()) n.push_back(m.label);
+    return n;
+  }();
+  static const fields::EnumNames enumNames{names, labels};
+  return enumNames;
 }
 
 const fields::EnumNames& shadingNames() {

@@ -3,18 +3,18 @@
 
 #include <glm/glm.hpp>
 
+#include "vislab/render/render_modes.h"  // Mode
 #include "vislab/util/fields.h"
 #include "vislab/volume/gradient.h"
 #include "vislab/volume/sampling.h"
 
 namespace vislab::render {
 
-// What a ray computes (the same names in the CPU core and the GLSL).
-enum class Mode { Slicer, Mip, Average, Iso, Composite, Tf2d, Mida };
 // How a sample is lit.
 enum class Shading { None, Phong, Gooch, BlinnPhong };
 
-// The names ("slicer", "mip", "average", "iso", "composite", "tf2d", "mida") and panel labels of Mode.
+// The names ("slicer", "mip", "average", "iso", "composite", "tf2d", "mida") and panel labels of Mode, from the mode
+// table (render_modes.h).
 const fields::EnumNames& modeNames();
 // The names ("none", "phong", "gooch", "blinn-phong") and panel labels of Shading.
 const fields::EnumNames& shadingNames();
