@@ -31,6 +31,7 @@
 #include "vislab/render/view_annotations.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"
+#include "vislab/util/pixel_hash.h"
 #include "vislab/volume/bound_grid.h"
 
 namespace vislab::cli {
@@ -225,7 +226,7 @@ void writeTrace(const std::string& path, const render::RayTrace& trace) {
 render::RayTrace traceCpu(const SceneData& d, const render::RenderSettings& s, const render::VolumeCamera& cam,
                           glm::ivec2 px, int w, int h) {
   const render::Ray ray = cam.ray(static_cast<float>(px.x), static_cast<float>(px.y), w, h);
-  return render::traceRay(d.scene, s, ray, s.jitter ? render::jitterOffset(px.x, px.y, s.jitterSeed) : 0.0f);
+  return render::traceRay(d.scene, s, ray, s.jitter ? util::pixelHash(px.x, px.y, s.jitterSeed) : 0.0f);
 }
 
 // A pixel the GPU records (--backend gpu --trace-pixel) and where its record goes.

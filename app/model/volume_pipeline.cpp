@@ -12,6 +12,7 @@
 #include "vislab/render/scene_memory.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"
+#include "vislab/util/pixel_hash.h"
 #include "vislab/volume/half_resolution.h"
 
 namespace vislab::app {
@@ -691,7 +692,7 @@ bool VolumePipeline::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, in
   const auto cam = volumeCamera(rs, sc.volume.geometry, sc.volume.dims, w, h);
   const render::Ray ray = cam.ray(static_cast<float>(px.x), static_cast<float>(px.y), w, h);
   const render::RenderSettings& s = rs.render;
-  out = render::traceRay(scene, s, ray, s.jitter ? render::jitterOffset(px.x, px.y, s.jitterSeed) : 0.0f);
+  out = render::traceRay(scene, s, ray, s.jitter ? util::pixelHash(px.x, px.y, s.jitterSeed) : 0.0f);
   return true;
 }
 

@@ -37,7 +37,9 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
                        PresetBrowser& presets, std::string& message) {
   const bool preset = c.kind == color::ColormapKind::Preset;
   std::string current = preset ? "preset: " + c.presetName : color::colormapName(c.kind);
-  if (ImGui::BeginCombo("map", current.c_str())) {
+  // The kind row, whose preset entry is offered once a preset is loaded, under its name.
+  const auto& kind = fields::row(colormapFields(), "kind");
+  if (ImGui::BeginCombo(kind.label, current.c_str())) {
     for (auto k : color::allColormaps()) {
       if (k == color::ColormapKind::Preset && c.presetColors.empty()) continue;  // until a preset is loaded
       const std::string n = k == color::ColormapKind::Preset ? "preset: " + c.presetName : color::colormapName(k);
@@ -45,6 +47,7 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
     }
     ImGui::EndCombo();
   }
+  helpMarker(kind.help);
   if (c.kind == color::ColormapKind::Custom3) {
     colorEdit("low", c.custom[0]);
     ImGui::SameLine();
@@ -52,43 +55,31 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
     ImGui::SameLine();
     colorEdit("high", c.custom[2]);
   }
-  fieldWidget(*fields::find(colormapFields(), "numColors"), c);
+  fieldWidget(colormapFields(), "numColors", c);
   auto& m = c.mapping;
+  const auto mapping = colorMappingFields();
   // With auto or a forced range the range shown is this frame's (frame state); the settings keep the user's.
   const bool derived = c.autoRange || rangeForced;
   float shown[2] = {shownRange.min, shownRange.max};
   ImGui::BeginDisabled(derived);
   ImGui::DragFloatRange2("clamp range", derived ? &shown[0] : &m.clampMin, derived ? &shown[1] : &m.clampMax, 0.01f,
-                         -1e6f, 1e6f, "min %.3g", "max %.3g");
+                         -1e6f, 1e6f, "min %.3g", "max %.3g");  // the clampMin and clampMax rows, as one range
   ImGui::EndDisabled();
   if (m.clampMax < m.clampMin) m.clampMax = m.clampMin;
-  ImGui::Checkbox("auto range", &c.autoRange);
-  helpMarker("Follow the shown field's min and max every frame. Quantization forces [0, 2^n - 1].");
+  fieldWidget(colormapFields(), "autoRange", c);
   ImGui::SameLine();
   if (ImGui::Button("fit once")) {
     m.clampMin = dataRange.min;
     m.clampMax = dataRange.max;
     c.autoRange = false;
   }
-  int scaling = m.scaling == color::Scaling::Log ? 1 : 0;
-  if (ImGui::Combo("scaling", &scaling, "linear\0logarithmic\0"))
-    m.scaling = scaling ? color::Scaling::Log : color::Scaling::Linear;
-  helpMarker("Logarithmic: t = log(1 + v - min) / log(1 + max - min), defined for any range.");
-  ImGui::Checkbox("diverging centre", &m.diverging);
-  if (m.diverging) {
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(100);
-    ImGui::DragFloat("##centre", &m.centerValue, 0.01f);
-  }
-  ImGui::Checkbox("own colours outside range", &m.distinctOutOfRange);
-  if (m.distinctOutOfRange) {
-    colorEdit("below", m.belowColor);
-    ImGui::SameLine();
-    colorEdit("above", m.aboveColor);
-    ImGui::SameLine();
-  }
-  colorEdit("NaN", m.nanColor);
-  ImGui::Checkbox("smooth (linear) texture filtering", &c.linearFilter);
+  fieldWidget(mapping, "scaling", m);
+  fieldWidget(mapping, "diverging", m);
+  if (m.diverging) fieldWidget(mapping, "centerValue", m);
+  fieldWidget(mapping, "distinctOutOfRange", m);
+  if (m.distinctOutOfRange) drawRows(mapping, m, {"belowColor", "aboveColor"});
+  fieldWidget(mapping, "nanColor", m);
+  fieldWidget(colormapFields(), "linearFilter", c);
   presetSection(c, presets, message);
   color::ColorMapping barMapping = m;  // the legend shows the range the view uses this frame
   if (derived) {

@@ -54,7 +54,7 @@ CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::stri
   if (!c.enabled) {
     return r;
   }
-  auto row = [&](const char* name) { return fieldWidget(*fields::find(compareFields(), name), c); };
+  auto row = [&](const char* name) { return fieldWidget(compareFields(), name, c); };
   row("layout");
   if (c.layout == CompareLayout::Wipe) row("wipe");
   if (c.layout == CompareLayout::Difference) row("gain");

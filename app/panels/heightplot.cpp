@@ -7,7 +7,7 @@
 namespace vislab::app {
 
 void drawHeightplotPanel(HeightplotSettings& h) {
-  auto row = [&](const char* name) { return fieldWidget(*fields::find(heightplotFields(), name), h); };
+  auto row = [&](const char* name) { return fieldWidget(heightplotFields(), name, h); };
   for (const char* name : {"heightScale", "heightSource", "colorSource", "colorMode"}) row(name);
   if (h.colorMode != 0) row("gradientScale");
   row("shading");

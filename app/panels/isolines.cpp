@@ -9,7 +9,7 @@ namespace vislab::app {
 
 IsolineRequests drawIsolinesPanel(IsolineSettings& s, const IsolineStatus& status) {
   IsolineRequests r;
-  auto row = [&](const char* name) { return fieldWidget(*fields::find(isolineFields(), name), s); };
+  auto row = [&](const char* name) { return fieldWidget(isolineFields(), name, s); };
   for (const char* name : {"enabled", "count", "useColormapRange"}) row(name);
   // Following the colormap, the range shown is this frame's (frame state); the settings keep the user's own.
   float shown[2] = {status.colormapRange.min, status.colormapRange.max};

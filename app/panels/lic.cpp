@@ -9,7 +9,7 @@
 namespace vislab::app {
 
 void drawLicPanel(VectorSettings& s, const FieldFrame& frame) {
-  auto row = [&](const char* name) { return fieldWidget(*fields::find(vectorFields(), name), s); };
+  auto row = [&](const char* name) { return fieldWidget(vectorFields(), name, s); };
   row("lic");
   if (s.lic) {
     row("licLength");

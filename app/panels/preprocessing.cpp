@@ -1,27 +1,29 @@
 #include <imgui.h>
 
 #include "panels/panels.h"
+#include "settings/view_fields.h"
+#include "widgets/field_widget.h"
 
 namespace vislab::app {
 
 void drawPreprocessingPanel(filters::PreprocessOptions& p) {
-  ImGui::Checkbox("quantization", &p.quantize);
-  helpMarker(
-      "Map the field to integers 0..255, keep the top n bits: q = floor(u / 2^(8-n)). The colormap range becomes [0, "
-      "2^n - 1].");
+  const auto table = preprocessingFields();
+  fieldWidget(table, "quantize", p);
   ImGui::BeginDisabled(!p.quantize);
-  const int choices[] = {1, 2, 4, 8};
-  const char* labels[] = {"1 bit", "2 bits", "4 bits", "8 bits"};
-  int idx = p.bits == 1 ? 0 : p.bits == 2 ? 1 : p.bits == 4 ? 2 : 3;
-  if (ImGui::Combo("bits", &idx, labels, 4)) p.bits = choices[idx];
+  {
+    // 1, 2, 4 or 8 bits: a choice of four, not a slider over 1..8 (the row's label and help).
+    const fields::Field<filters::PreprocessOptions>& f = fields::row(table, "bits");
+    const int choices[] = {1, 2, 4, 8};
+    const char* labels[] = {"1 bit", "2 bits", "4 bits", "8 bits"};
+    int idx = p.bits == 1 ? 0 : p.bits == 2 ? 1 : p.bits == 4 ? 2 : 3;
+    if (ImGui::Combo(f.label, &idx, labels, 4)) p.bits = choices[idx];
+    helpMarker(f.help);
+  }
   ImGui::EndDisabled();
-  ImGui::Checkbox("Gaussian blur (3x3)", &p.blur);
-  helpMarker("Kernel [1 2 1; 2 4 2; 1 2 1] / 16, wrapping at the borders. Try it after 1-bit quantization.");
-  ImGui::Checkbox("Sobel gradients", &p.gradients);
+  fieldWidget(table, "blur", p);
+  fieldWidget(table, "gradients", p);
   ImGui::BeginDisabled(!p.gradients);
-  const char* parts[] = {"x (gx)", "y (gy)", "magnitude", "direction (radians)"};
-  int part = static_cast<int>(p.gradientPart);
-  if (ImGui::Combo("show", &part, parts, 4)) p.gradientPart = static_cast<filters::GradientPart>(part);
+  fieldWidget(table, "gradientPart", p);
   ImGui::EndDisabled();
 }
 

@@ -174,7 +174,7 @@ void drawCamera(RaycasterSettings& s, const VolumeInfo& info) {
   if (explicitCamera) {
     for (const char* name :
          {"cameraPosition", "focalPoint", "viewUp", "viewAngle", "parallelScale", "clipNear", "clipFar"})
-      fieldWidget(*fields::find(raycasterFields(), name), s);
+      fieldWidget(raycasterFields(), name, s);
     if (ImGui::SmallButton("back to the orbit camera")) s.cameraPosition = s.focalPoint = glm::vec3(0.0f);
     helpMarker("Dragging in the view orbits this camera about its focal point; the wheel moves it closer.");
   } else {
@@ -236,12 +236,12 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
     ImGui::TreePop();
   }
   for (const char* name : {"resolutionScale", "interactiveScale", "dragFps", "dragCoarseStep"})
-    fieldWidget(*fields::find(raycasterFields(), name), s);
+    fieldWidget(raycasterFields(), name, s);
   if (info.loaded) drawCamera(s, info);
-  fieldWidget(*fields::find(raycasterFields(), "showOrientation"), s);
+  fieldWidget(raycasterFields(), "showOrientation", s);
   ImGui::SameLine();
-  fieldWidget(*fields::find(raycasterFields(), "showScaleBar"), s);
-  fieldWidget(*fields::find(raycasterFields(), "ortho"), s);
+  fieldWidget(raycasterFields(), "showScaleBar", s);
+  fieldWidget(raycasterFields(), "ortho", s);
   ImGui::SameLine();
   if (ImGui::Button("reset camera")) resetVolumeCamera(s);
   ImGui::Text("%.0f ms at %d x %d", info.renderMs, info.renderSize.x, info.renderSize.y);

@@ -15,11 +15,10 @@ SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationSt
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Reset")) r.reset = true;
-  auto param = [&](const char* name) { return fieldWidget(*fields::find(smokeParamsFields(), name), s.params); };
+  auto param = [&](const char* name) { return fieldWidget(smokeParamsFields(), name, s.params); };
   if (param("dim")) s.params.dim = smoke::sanitizeDim(s.params.dim);
   for (const char* name : {"timeStep", "viscosity", "injectedDensity"}) param(name);
-  for (const char* name : {"autoStir", "stepsPerSecond", "field"})
-    fieldWidget(*fields::find(simulationFields(), name), s);
+  for (const char* name : {"autoStir", "stepsPerSecond", "field"}) fieldWidget(simulationFields(), name, s);
   ImGui::Text("%ld steps, %.0f steps/s, %.0f frames/s", status.steps, status.stepsPerSecond, status.framesPerSecond);
   ImGui::TextDisabled("Drag the mouse over the field to stir it.");
   return r;

@@ -9,7 +9,7 @@
 namespace vislab::app {
 
 void drawVectorPanel(VectorSettings& s, const FieldFrame& frame) {
-  auto row = [&](const char* name) { return fieldWidget(*fields::find(vectorFields(), name), s); };
+  auto row = [&](const char* name) { return fieldWidget(vectorFields(), name, s); };
   row("glyphs");
   if (s.glyphs) {
     row("glyphsX");

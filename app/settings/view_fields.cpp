@@ -68,13 +68,21 @@ std::span<const fields::Field<smoke::SmokeParams>> smokeParamsFields() {
 std::span<const fields::Field<filters::PreprocessOptions>> preprocessingFields() {
   using S = filters::PreprocessOptions;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::quantize>({"quantize", "quantize", -1, nullptr, "quantize", "Quantize to 2^bits levels."}, 0, 1, 0),
-      field<&S::bits>({"bits", "bits", -1, nullptr, "bits", "1, 2, 4 or 8 (others are treated as 8)."}, 1, 8, 0),
-      field<&S::blur>({"blur", "blur", -1, nullptr, "Gaussian blur", "3x3 binomial kernel / 16."}, 0, 1, 0),
-      field<&S::gradients>({"gradients", "gradients", -1, nullptr, "Sobel gradients", "Show the Sobel gradient."}, 0, 1,
-                           0),
-      field<&S::gradientPart>({"gradientPart", "gradientPart", -1, nullptr, "gradient part",
-                               "x, y, magnitude sqrt(gx^2 + gy^2) or direction atan2(gy, gx)."},
+      field<&S::quantize>({"quantize", "quantize", -1, nullptr, "quantization",
+                           "Map the field to integers 0..255, keep the top n bits: q = floor(u / 2^(8-n)). The "
+                           "colormap range becomes [0, 2^n - 1]."},
+                          0, 1, 0),
+      field<&S::bits>({"bits", "bits", -1, nullptr, "bits", "1, 2, 4 or 8 bits kept (others are treated as 8)."}, 1, 8,
+                      0),
+      field<&S::blur>({"blur", "blur", -1, nullptr, "Gaussian blur (3x3)",
+                       "Kernel [1 2 1; 2 4 2; 1 2 1] / 16, wrapping at the borders. Try it after 1-bit quantization."},
+                      0, 1, 0),
+      field<&S::gradients>({"gradients", "gradients", -1, nullptr, "Sobel gradients",
+                            "Show the Sobel gradient of the (quantized, blurred) field instead of the field."},
+                           0, 1, 0),
+      field<&S::gradientPart>({"gradientPart", "gradientPart", -1, nullptr, "show",
+                               "x (gx), y (gy), the magnitude sqrt(gx^2 + gy^2) or the direction atan2(gy, gx) in "
+                               "radians."},
                               0, 0, 0, &filters::gradientPartNames()),
   };
   return t;

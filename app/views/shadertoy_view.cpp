@@ -51,26 +51,8 @@ void ShadertoyView::setFile(const std::string& path, gl::ShaderWatcher& watcher,
   watcher.watch(program_.get(), now);
 }
 
-// The prolog with each channel's sampler type: a volume is a sampler3D, a cubemap a samplerCube, everything else a
-// sampler2D.
 std::string ShadertoyView::prologFor(const std::array<ChannelSettings, 4>& channels, PassKind kind) const {
-  std::string p = prologBase_;
-  const size_t afterVersion = p.find('\n') + 1;
-  if (kind == PassKind::Buffer) p.insert(afterVersion, "#define VISLAB_KEEP_ALPHA\n");
-  if (kind == PassKind::Cube) p.insert(afterVersion, "#define VISLAB_CUBEMAP\n");
-  if (kind == PassKind::Sound) p.insert(afterVersion, "#define VISLAB_SOUND\n");
-  for (int k = 0; k < 4; ++k) {
-    const ChannelSource src = channels[k].source;
-    const char* type = src == ChannelSource::Volume                                   ? "sampler3D"
-                       : src == ChannelSource::Cubemap || src == ChannelSource::CubeA ? "samplerCube"
-                                                                                      : nullptr;
-    if (!type) continue;
-    const std::string from = "uniform sampler2D iChannel" + std::to_string(k) + ";";
-    const size_t at = p.find(from);
-    if (at != std::string::npos)
-      p.replace(at, from.size(), std::string("uniform ") + type + " iChannel" + std::to_string(k) + ";");
-  }
-  return p;
+  return passProlog(prologBase_, channels, kind);
 }
 
 // A pass's program for its file, watched for hot reload (built at once where the view has no watcher).
@@ -481,25 +463,12 @@ void ShadertoyView::setFrameUniforms(const gl::Program& P, int w, int h, float t
   P.set("iTimeDelta", dt);
   P.set("iFrame", frame);
   P.set("iFrameRate", dt > 0.0f ? 1.0f / dt : 60.0f);
-  P.set("iMouse", mouse_);
+  P.set("iMouse", clock_.mouse());
   const std::time_t t = std::time(nullptr);
   std::tm lt{};
   localtime_r(&t, &lt);
   P.set("iDate", glm::vec4(lt.tm_year + 1900, lt.tm_mon, lt.tm_mday, lt.tm_hour * 3600 + lt.tm_min * 60 + lt.tm_sec));
   P.set("iSampleRate", 44100.0f);
-}
-
-void ShadertoyView::updateMouse(const ViewInput& in, int h) {
-  // ShaderToy's iMouse: xy = position while dragging (origin bottom-left), zw = where the click began;
-  // z > 0 while the button is down, w > 0 only on the click frame.
-  const glm::vec2 p(in.mouse.x, static_cast<float>(h) - in.mouse.y);
-  if (in.hovered && in.leftClicked)
-    mouse_ = {p.x, p.y, p.x, p.y};
-  else if (in.leftDown && mouse_.z > 0.0f)
-    mouse_ = {p.x, p.y, mouse_.z, -std::abs(mouse_.w)};
-  else if (!in.leftDown && mouse_.z > 0.0f)
-    mouse_.z = -mouse_.z;
-  if (!in.leftClicked && mouse_.w > 0.0f) mouse_.w = -mouse_.w;
 }
 
 // Buffer pass i's program for its file (made, and watched, when the file changes) and its two float targets
@@ -555,12 +524,7 @@ void ShadertoyView::compileSound(const std::string& file) {
   soundFile_ = file;
   if (file.empty()) return;
   const std::string text = gl::fileReaderUnder(root_)(file).value_or("");
-  const size_t at = text.find("mainSound(");
-  const bool sample =
-      at != std::string::npos && text.substr(at, text.find(')', at) - at).find("int") != std::string::npos;
-  std::string prolog = prologFor({}, PassKind::Sound);
-  if (sample) prolog.insert(prolog.find('\n') + 1, "#define VISLAB_SOUND_SAMPLE\n");
-  sound_ = passProgram("sound", file, prolog);
+  sound_ = passProgram("sound", file, passProlog(prologBase_, {}, PassKind::Sound, text));
 }
 
 // Cube A's six faces (+x .. -z), each a fullscreen pass whose rays leave the cube's centre through its texels; the
@@ -611,24 +575,23 @@ void ShadertoyView::setAnnotatedUniforms(const gl::Program& P, const ShadertoySe
 
 void ShadertoyView::render(int w, int h, float time, float dt, const ViewInput& in, const ShadertoySettings& s,
                            const ChannelInputs& inputs) {
-  if (time < lastTime_) {  // the clock set back (Reset, a session): frame 0, the buffers recreated black
-    frame_ = 0;
+  const ShadertoyClock::Frame f = clock_.begin(time);
+  if (f.reset) {  // the clock set back (Reset, a session): frame 0, the buffers recreated black
     for (Pass& p : passes_) p.front.reset(), p.back.reset();
     cube_.front.reset();
     cube_.back.reset();
   }
-  lastTime_ = time;
-  const int frame = frame_++;
-  updateMouse(in, h);
+  const int frame = f.frame;
+  clock_.updateMouse(in, h);
   frameTime_ = time;
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // cubemap lookups filter across face edges, as WebGL 2 does
   // Buffer A..D in order: a buffer reads the others' latest output (this frame's for those already drawn)
   // and its own previous frame, as ShaderToy does.
-  for (int i = 0; i < 4; ++i) {
+  for (int i : bufferPasses(s)) {
     const BufferPass& b = s.buffers[i];
-    if (!b.enabled || b.file.empty() || !preparePass(i, b, w, h)) continue;
+    if (!preparePass(i, b, w, h)) continue;
     Pass& pass = passes_[i];
     pass.back->bind();
     pass.program->use();

@@ -11,6 +11,7 @@
 #include "gl/program.h"
 #include "gl/shader_watcher.h"
 #include "gl/texture.h"
+#include "model/shadertoy_frame.h"
 #include "settings/state.h"
 #include "video/video_reader.h"
 #include "views/view.h"
@@ -52,7 +53,7 @@ class ShadertoyView : public LabView {
   void render(int w, int h, float time, float dt, const ViewInput& in, const ShadertoySettings& s,
               const ChannelInputs& inputs);
   // The iFrame of the next render.
-  int frame() const { return frame_; }
+  int frame() const { return clock_.next(); }
   // Problems of the passes and channels besides the image shader's own error (a buffer that does not
   // compile, an image that cannot be read), one per line; empty when all is well.
   std::string passErrors() const;
@@ -113,10 +114,8 @@ class ShadertoyView : public LabView {
     std::unique_ptr<gl::Program> program;
     std::unique_ptr<gl::CubeTarget> front, back;
   };
-  enum class PassKind { Image, Buffer, Cube, Sound };
   GLuint channelTexture(const ChannelSettings& c, const ChannelInputs& in, GLenum& target, glm::vec3& size);
-  // The prolog for a pass: each channel's sampler type; buffers keep the alpha their shader writes (ShaderToy's
-  // buffers are RGBA: state kept in alpha), the image pass is opaque, a cube pass calls mainCubemap per face.
+  // The prolog for a pass (passProlog over shaders/shadertoy_prolog.glsl).
   std::string prologFor(const std::array<ChannelSettings, 4>& channels, PassKind kind = PassKind::Image) const;
   std::unique_ptr<gl::Program> passProgram(const std::string& name, const std::string& file, const std::string& prolog);
   bool prepareCube(const ShadertoySettings& s);  // Cube A, ready to draw
@@ -124,7 +123,6 @@ class ShadertoyView : public LabView {
   void drawCube(const ShadertoySettings& s, float time, float dt, int frame, const ChannelInputs& inputs);
   gl::Texture* cubemapTexture(const ChannelSettings& c);
   void setFrameUniforms(const gl::Program& p, int w, int h, float time, float dt, int frame) const;
-  void updateMouse(const ViewInput& in, int h);                // ShaderToy's iMouse
   bool preparePass(int i, const BufferPass& b, int w, int h);  // buffer pass i, ready to draw
   void setAnnotatedUniforms(const gl::Program& p, const ShadertoySettings& s, const render::RenderSettings* r);
   void bindChannels(const gl::Program& p, const std::array<ChannelSettings, 4>& channels, const ChannelInputs& in);
@@ -145,8 +143,7 @@ class ShadertoyView : public LabView {
   gl::Texture keyboardTex_{GL_TEXTURE_2D}, audioTex_{GL_TEXTURE_2D};
   std::map<std::string, audio::Sound> sounds_;  // decoded sound files of Audio channels
   float frameTime_ = 0.0f;                      // the time of the frame being rendered (Audio channels)
-  int frame_ = 0;                               // iFrame of the next render
-  float lastTime_ = 0.0f;                       // the time of the last render
+  ShadertoyClock clock_;                        // iFrame and iMouse
   const audio::Sound* soundOf(const std::string& path);
   std::map<std::string, std::unique_ptr<video::VideoReader>> videos_;  // video channels' files, each with its texture
   std::map<std::string, std::unique_ptr<gl::Texture>> videoTextures_;
@@ -160,7 +157,6 @@ class ShadertoyView : public LabView {
   bool inspecting_ = false;
   InvalidCounts counts_;
   gl::FullscreenPass pass_;
-  glm::vec4 mouse_{0.0f};
   std::vector<glsl::Annotation> annotations_;
   std::vector<std::string> webglLines_;
   size_t webglHash_ = 0;  // the passes' programs the notes were found for

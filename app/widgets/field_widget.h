@@ -3,6 +3,8 @@
 // row, so a panel states only which rows it shows and where.
 #include <imgui.h>
 
+#include <initializer_list>
+#include <span>
 #include <string_view>
 
 #include "vislab/util/fields.h"
@@ -76,6 +78,20 @@ bool fieldWidget(const fields::Field<S>& f, S& s) {
     bool clamped = false;
     f.set(s, fields::clampValue(f, v, clamped));
   }
+  return changed;
+}
+
+// The row `name` of table (fields::row: an error when it has none) as its widget.
+template <typename S>
+bool fieldWidget(std::span<const fields::Field<S>> table, std::string_view name, S& s) {
+  return fieldWidget(fields::row(table, name), s);
+}
+
+// The rows named, in that order, as their widgets: true when any changed.
+template <typename S>
+bool drawRows(std::span<const fields::Field<S>> table, S& s, std::initializer_list<std::string_view> names) {
+  bool changed = false;
+  for (std::string_view n : names) changed |= fieldWidget(table, n, s);
   return changed;
 }
 

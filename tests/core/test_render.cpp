@@ -12,6 +12,7 @@
 #include "vislab/render/raycaster.h"
 #include "vislab/util/cpu.h"
 #include "vislab/util/error.h"
+#include "vislab/util/pixel_hash.h"
 #include "vislab/volume/bound_grid.h"
 #include "vislab/volume/builtin.h"
 #include "vislab/volume/half_resolution.h"
@@ -415,7 +416,7 @@ CastRayDiff compareWithCastRay(const r::Scene& sc, const r::RenderSettings& s, c
     for (int x = 0; x < w; ++x) {
       const glm::vec4 ref =
           r::castRay(reference ? *reference : sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h),
-                     r::jitterOffset(x, y, s.jitterSeed));
+                     vislab::util::pixelHash(x, y, s.jitterSeed));
       d.mismatches += ref != img.at(x, y);
       d.background += ref.w == 0.0f;
       for (int k = 0; k < 4; ++k) d.worst = std::max(d.worst, std::fabs(ref[k] - img.at(x, y)[k]));
@@ -776,7 +777,7 @@ TEST_CASE("Phong packets differentiating the voxels agree with castRay on stored
       for (int y = 0; y < 19; ++y)
         for (int x = 0; x < 37; ++x) {
           const r::Ray ray = cam.ray(static_cast<float>(x), static_cast<float>(y), 37, 19);
-          const float j = r::jitterOffset(x, y, s.jitterSeed);
+          const float j = vislab::util::pixelHash(x, y, s.jitterSeed);
           differ += r::castRay(sc, s, ray, j) != r::castRay(stored, s, ray, j);
         }
       CHECK(differ == 0);

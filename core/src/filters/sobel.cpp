@@ -8,7 +8,8 @@ namespace vislab::filters {
 
 const fields::EnumNames& gradientPartNames() {
   static constexpr const char* kNames[] = {"x", "y", "magnitude", "direction"};
-  static const fields::EnumNames names{kNames, {}};
+  static constexpr const char* kLabels[] = {"x (gx)", "y (gy)", "magnitude", "direction (radians)"};
+  static const fields::EnumNames names{kNames, kLabels};
   return names;
 }
 

@@ -1,6 +1,7 @@
 // The CPU ray caster. The functions mirror the GLSL ray caster (shaders/lib/raycast.glsl):
 // sampleVolume, classify, shade, and one composite function per mode.
 #include "vislab/render/raycaster.h"
+#include "vislab/util/pixel_hash.h"
 
 #include "vislab/render/march_plan.h"
 #include "vislab/render/ray_trace.h"
@@ -247,18 +248,6 @@ glm::vec3 shadeBlinnPhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, gl
   const float nh = glm::dot(n, h);
   const float spec = diff > 0.0f && nh > 0.0f ? std::pow(nh, m.w) : 0.0f;
   return m.x * c + m.y * diff * c + m.z * spec * glm::vec3(1.0f);
-}
-
-float jitterOffset(int x, int y, int seed) {
-  // A small integer hash (Wang-style mixing), deterministic per pixel and seed.
-  uint32_t h = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u ^
-               static_cast<uint32_t>(seed) * 83492791u;
-  h ^= h >> 16;
-  h *= 0x7feb352du;
-  h ^= h >> 15;
-  h *= 0x846ca68bu;
-  h ^= h >> 16;
-  return static_cast<float>(h >> 8) / 16777216.0f;
 }
 
 BrickGrid buildBricks(const volume::Volume& v) {
@@ -772,7 +761,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
           const Ray world = camRays(static_cast<float>(px), static_cast<float>(py));
           rays[k] = mt(world);
           views[k] = world.direction;
-          jitter[k] = s.jitter ? jitterOffset(px, py, s.jitterSeed) : 0.0f;
+          jitter[k] = s.jitter ? util::pixelHash(px, py, s.jitterSeed) : 0.0f;
         }
         if (mipPackets)
           detail::castMipPackets(sc, s, rays, jitter, colours);
@@ -785,7 +774,7 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
       }
       for (int x = x0; x < x1; ++x) {
         const Ray r = camRays(static_cast<float>(x), static_cast<float>(y));
-        out.at(x, y) = castRayPlanned(sc, s, plan, mt, r, s.jitter ? jitterOffset(x, y, s.jitterSeed) : 0.0f);
+        out.at(x, y) = castRayPlanned(sc, s, plan, mt, r, s.jitter ? util::pixelHash(x, y, s.jitterSeed) : 0.0f);
       }
       ++y;
     }

@@ -198,8 +198,7 @@ std::span<const RenderField> renderFields() {
 }
 
 const RenderField& renderField(std::string_view name) {
-  if (const auto* f = fields::find(renderFields(), name)) return *f;
-  throw Error("render setting '" + std::string(name) + "'", "no such field in renderFields()");
+  return fields::row(renderFields(), name);
 }
 
 bool packetsAllowSettings(const RenderSettings& s) {

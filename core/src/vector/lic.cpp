@@ -1,6 +1,6 @@
 #include "vislab/vector/lic.h"
+#include "vislab/util/pixel_hash.h"
 
-#include "vislab/render/raycaster.h"
 #include "vislab/util/cpu.h"
 
 #include <tbb/blocked_range.h>
@@ -26,7 +26,7 @@ namespace vislab::vector {
 field::ScalarGrid whiteNoise(int w, int h, uint32_t seed) {
   field::ScalarGrid n(w, h);
   for (int y = 0; y < h; ++y)  // the ray caster's per-pixel hash, as noise
-    for (int x = 0; x < w; ++x) n.at(x, y) = render::jitterOffset(x, y, static_cast<int>(seed));
+    for (int x = 0; x < w; ++x) n.at(x, y) = util::pixelHash(x, y, static_cast<int>(seed));
   return n;
 }
 

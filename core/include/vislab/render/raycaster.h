@@ -95,8 +95,6 @@ float correctOpacity(float a, float step);
 // The exponent of that correction for a step in smallest spacings of v: step x (smallest spacing / opacity unit
 // distance), so a step of 1 is one smallest spacing of world distance; the step itself where no unit distance is set.
 float opacityExponent(const RenderSettings& s, const volume::Volume& v, float step);
-// Per-pixel ray-start offset in [0, 1) (times the step): a hash of the pixel and a seed.
-float jitterOffset(int x, int y, int seed);
 
 // 8-bit RGBA of an image (clamped), row 0 at the top.
 std::vector<uint8_t> toRgba8(const Image& img);

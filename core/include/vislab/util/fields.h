@@ -14,6 +14,8 @@
 
 #include <glm/glm.hpp>
 
+#include "vislab/util/error.h"
+
 namespace vislab::fields {
 
 // The names of an enum's values in the enum's order: what sessions and the command line write, and the
@@ -293,6 +295,12 @@ const Field<S>* find(std::span<const Field<S>> table, std::string_view name) {
   for (const auto& f : table)
     if (name == f.name) return &f;
   return nullptr;
+}
+// The row named `name`, which the caller knows is there (a panel, a test): vislab::Error when it is not.
+template <typename S>
+const Field<S>& row(std::span<const Field<S>> table, std::string_view name) {
+  if (const Field<S>* f = find(table, name)) return *f;
+  throw Error("setting '" + std::string(name) + "'", "no such row in its table");
 }
 
 // Appends the command-line arguments ("--step", "0.5"; a bool's switch alone) of every row with a flag whose

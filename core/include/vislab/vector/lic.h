@@ -47,7 +47,7 @@ struct LicWorkspace {
   std::vector<Deposits> bands;
 };
 
-// White noise in [0, 1) per cell: render::jitterOffset, the hash of (x, y, seed).
+// White noise in [0, 1) per cell: util::pixelHash of (x, y, seed).
 field::ScalarGrid whiteNoise(int w, int h, uint32_t seed);
 // The LIC of v over white noise of the same size: values in [0, 1] (the noise's mean along each line).
 field::ScalarGrid lineIntegralConvolution(const VectorGrid& v, const LicOptions& o);
