@@ -622,7 +622,7 @@ RaycasterSettings VolumePipeline::dragSettings(const RaycasterSettings& rs, int 
   scale = std::min(rs.interactiveScale, rs.resolutionScale);
   if (rs.gpu) return shown;
   scale = dragScale_ = dragScale(dragScale_, scale, msPerPixel_, w, h, dragBudgetMs(rs));
-  if (rs.dragCoarseStep) shown.render.step = 2.0f * std::max(rs.render.step, 1e-4f);
+  if (rs.dragCoarseStep) shown.render.step = 2.0f * render::marchStep(rs.render);
   return shown;
 }
 

@@ -21,66 +21,66 @@ using R = RaycasterSettings;
 
 std::vector<RaycasterField> makeTable() {
   return {
-      field<&R::azimuth>({"azimuth", "azimuth", -1, "--azimuth", "azimuth", "Camera angle about +z, degrees."}, -1e4,
-                         1e4, kImage),
+      field<&R::azimuth>({"azimuth", nullptr, -1, "--azimuth", "azimuth", "Camera angle about +z, degrees."}, -1e4, 1e4,
+                         kImage),
       field<&R::elevation>(
-          {"elevation", "elevation", -1, "--elevation", "elevation", "Camera angle above the xy plane, degrees."}, -90,
-          90, kImage),
-      field<&R::zoom>({"zoom", "zoom", -1, "--zoom", "zoom", "Magnification (1: the course's camera distance)."}, 0.01,
+          {"elevation", nullptr, -1, "--elevation", "elevation", "Camera angle above the xy plane, degrees."}, -90, 90,
+          kImage),
+      field<&R::zoom>({"zoom", nullptr, -1, "--zoom", "zoom", "Magnification (1: the course's camera distance)."}, 0.01,
                       100, kImage),
-      field<&R::ortho>({"ortho", "ortho", -1, "--ortho", "orthographic", "Orthographic projection."}, 0, 1, kImage),
-      field<&R::cameraPosition>({"cameraPosition", "cameraPosition", -1, "--camera-position", "position",
+      field<&R::ortho>({"ortho", nullptr, -1, "--ortho", "orthographic", "Orthographic projection."}, 0, 1, kImage),
+      field<&R::cameraPosition>({"cameraPosition", nullptr, -1, "--camera-position", "position",
                                  "ParaView's CameraPosition (world units). With a focal point elsewhere it replaces "
                                  "the orbit angles."},
                                 -1e9, 1e9, kImage),
-      field<&R::focalPoint>({"focalPoint", "focalPoint", -1, "--focal-point", "focal point",
+      field<&R::focalPoint>({"focalPoint", nullptr, -1, "--focal-point", "focal point",
                              "ParaView's CameraFocalPoint: the point looked at (world units)."},
                             -1e9, 1e9, kImage),
-      field<&R::viewUp>({"viewUp", "viewUp", -1, "--view-up", "view up",
+      field<&R::viewUp>({"viewUp", nullptr, -1, "--view-up", "view up",
                          "ParaView's CameraViewUp: points up in the image (made perpendicular to the view)."},
                         -1e9, 1e9, kImage),
-      field<&R::viewAngle>({"viewAngle", "viewAngle", -1, "--view-angle", "view angle",
+      field<&R::viewAngle>({"viewAngle", nullptr, -1, "--view-angle", "view angle",
                             "ParaView's CameraViewAngle: the vertical field of view, degrees (VTK's default 30)."},
                            0.01, 179, kImage),
-      field<&R::parallelScale>({"parallelScale", "parallelScale", -1, "--parallel-scale", "parallel scale",
+      field<&R::parallelScale>({"parallelScale", nullptr, -1, "--parallel-scale", "parallel scale",
                                 "ParaView's CameraParallelScale (with --ortho): half the image height in world "
                                 "units; 0 fits the volume."},
                                0, 1e9, kImage),
-      field<&R::clipNear>({"clipNear", "clipNear", -1, "--clip-near", "near plane",
+      field<&R::clipNear>({"clipNear", nullptr, -1, "--clip-near", "near plane",
                            "Clipping range: the near plane's distance from the eye along the view (0: none)."},
                           0, 1e9, kImage),
-      field<&R::clipFar>({"clipFar", "clipFar", -1, "--clip-far", "far plane",
+      field<&R::clipFar>({"clipFar", nullptr, -1, "--clip-far", "far plane",
                           "Clipping range: the far plane's distance from the eye along the view (0: none)."},
                          0, 1e9, kImage),
-      field<&R::showOrientation>({"showOrientation", "showOrientation", -1, nullptr, "orientation marker",
+      field<&R::showOrientation>({"showOrientation", nullptr, -1, nullptr, "orientation marker",
                                   "A cube labelled R/L, A/P, S/I (anatomical volumes) or an x, y, z triad, turned as "
                                   "the camera sees the world axes (`vislab render --annotations`)."},
                                  0, 1, 0),
-      field<&R::showScaleBar>({"showScaleBar", "showScaleBar", -1, nullptr, "scale bar",
+      field<&R::showScaleBar>({"showScaleBar", nullptr, -1, nullptr, "scale bar",
                                "A bar of a round length in world units (mm for anatomical volumes) at the focal "
                                "point's depth."},
                               0, 1, 0),
-      field<&R::resolutionScale>({"resolutionScale", "resolutionScale", -1, nullptr, "resolution",
+      field<&R::resolutionScale>({"resolutionScale", nullptr, -1, nullptr, "resolution",
                                   "Render resolution relative to the view. While you drag, the view renders at the "
                                   "lower 'interactive' scale and refines when you stop."},
                                  0.25, 2, 0),
-      field<&R::interactiveScale>({"interactiveScale", "interactiveScale", -1, nullptr, "interactive",
+      field<&R::interactiveScale>({"interactiveScale", nullptr, -1, nullptr, "interactive",
                                    "Render resolution relative to the view while you drag."},
                                   0.1, 1, 0),
-      field<&R::dragFps>({"dragFps", "dragFps", -1, nullptr, "drag target",
+      field<&R::dragFps>({"dragFps", nullptr, -1, nullptr, "drag target",
                           "While you drag, the resolution drops below 'interactive' as far as the last renders say "
                           "is needed for this many updates per second (0: the interactive scale alone)."},
                          0, 120, 0),
-      field<&R::dragCoarseStep>({"dragCoarseStep", "dragCoarseStep", -1, nullptr, "coarser step while dragging",
+      field<&R::dragCoarseStep>({"dragCoarseStep", nullptr, -1, nullptr, "coarser step while dragging",
                                  "While you drag, the CPU ray caster samples at twice the step (opacity-corrected, "
                                  "so the picture keeps its brightness): half the samples, so a finer preview at the "
                                  "same rate."},
                                 0, 1, 0),
-      field<&R::tfAutoDefault>({"tfAutoDefault", "tfAutoDefault", -1, nullptr, "course TF on load",
+      field<&R::tfAutoDefault>({"tfAutoDefault", nullptr, -1, nullptr, "course TF on load",
                                 "Set the course's default TF when a volume loads."},
                                0, 1, 0),
       field<&R::histogramLog>(
-          {"histogramLog", "histogramLog", -1, nullptr, "log histogram", "Log counts behind the TF editors."}, 0, 1, 0),
+          {"histogramLog", nullptr, -1, nullptr, "log histogram", "Log counts behind the TF editors."}, 0, 1, 0),
   };
 }
 

@@ -47,6 +47,7 @@ std::vector<std::string> viewSections(ViewKind v) {
 const fields::EnumNames& channelSourceNames() {
   static constexpr const char* kNames[] = {"none",    "image",   "colormap", "field", "volume",  "bufferA", "bufferB",
                                            "bufferC", "bufferD", "keyboard", "audio", "cubemap", "cubeA",   "video"};
+  static_assert(std::size(kNames) == static_cast<size_t>(ChannelSource::Video) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"none",
                                             "image (PNG, JPEG)",
                                             "colormap",
@@ -67,6 +68,7 @@ const fields::EnumNames& channelSourceNames() {
 
 const fields::EnumNames& channelFilterNames() {
   static constexpr const char* kNames[] = {"nearest", "linear", "mipmap"};
+  static_assert(std::size(kNames) == static_cast<size_t>(ChannelFilter::Mipmap) + 1, "a name per value, in order");
   static const fields::EnumNames names{kNames, {}};
   return names;
 }

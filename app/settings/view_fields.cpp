@@ -12,6 +12,8 @@ using fields::field;
 
 const fields::EnumNames& isolineSourceNames() {
   static constexpr const char* kNames[] = {"shown", "density", "velocity", "force"};
+  static_assert(std::size(kNames) == static_cast<size_t>(IsolineSource::ForceMagnitude) + 1,
+                "a name per value, in order");
   static constexpr const char* kLabels[] = {"shown field", "density", "velocity magnitude", "force magnitude"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
@@ -25,6 +27,7 @@ const fields::EnumNames& heightColorModeNames() {
 
 const fields::EnumNames& compareLayoutNames() {
   static constexpr const char* kNames[] = {"side-by-side", "wipe", "difference", "flicker"};
+  static_assert(std::size(kNames) == static_cast<size_t>(CompareLayout::Flicker) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"side by side", "wipe", "difference |A - B|", "flicker A / B"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
@@ -33,13 +36,13 @@ const fields::EnumNames& compareLayoutNames() {
 std::span<const fields::Field<SimulationSettings>> simulationFields() {
   using S = SimulationSettings;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::running>({"running", "running", -1, nullptr, "running", "Play or pause the simulation."}, 0, 1, 0),
-      field<&S::field>({"field", "field", -1, nullptr, "field shown", "The simulation's field the 2D view shows."}, 0,
+      field<&S::running>({"running", nullptr, -1, nullptr, "running", "Play or pause the simulation."}, 0, 1, 0),
+      field<&S::field>({"field", nullptr, -1, nullptr, "field shown", "The simulation's field the 2D view shows."}, 0,
                        0, 0, &smoke::smokeFieldNames()),
-      field<&S::stepsPerSecond>({"stepsPerSecond", "stepsPerSecond", -1, nullptr, "steps per second",
+      field<&S::stepsPerSecond>({"stepsPerSecond", nullptr, -1, nullptr, "steps per second",
                                  "Simulation rate on the lab clock (at most 8 steps a frame)."},
                                 1, 240, 0),
-      field<&S::autoStir>({"autoStir", "autoStir", -1, nullptr, "demo stirring",
+      field<&S::autoStir>({"autoStir", nullptr, -1, nullptr, "demo stirring",
                            "A source circling the centre stirs the fluid until you drag the mouse over the field."},
                           0, 1, 0),
   };
@@ -49,16 +52,16 @@ std::span<const fields::Field<SimulationSettings>> simulationFields() {
 std::span<const fields::Field<smoke::SmokeParams>> smokeParamsFields() {
   using S = smoke::SmokeParams;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::dim>({"dim", "dim", -1, nullptr, "grid size",
+      field<&S::dim>({"dim", nullptr, -1, nullptr, "grid size",
                       "n x n cells (even, 16..512); changing it restarts the simulation. Default 64."},
                      16, 512, 0),
-      field<&S::timeStep>({"timeStep", "timeStep", -1, nullptr, "time step",
+      field<&S::timeStep>({"timeStep", nullptr, -1, nullptr, "time step",
                            "dt of one step. Default 0.4 (the original Smoke framework)."},
                           0.01, 2, 0),
-      field<&S::viscosity>({"viscosity", "viscosity", -1, nullptr, "viscosity",
+      field<&S::viscosity>({"viscosity", nullptr, -1, nullptr, "viscosity",
                             "Kinematic viscosity: velocity decays by exp(-k^2 dt visc) per step. Default 0.001."},
                            0, 0.1, fields::kLogarithmic),
-      field<&S::injectedDensity>({"injectedDensity", "injectedDensity", -1, nullptr, "injected density",
+      field<&S::injectedDensity>({"injectedDensity", nullptr, -1, nullptr, "injected density",
                                   "Density set at the cell under the mouse while dragging. Default 10."},
                                  0.1, 100, 0),
   };
@@ -68,19 +71,19 @@ std::span<const fields::Field<smoke::SmokeParams>> smokeParamsFields() {
 std::span<const fields::Field<filters::PreprocessOptions>> preprocessingFields() {
   using S = filters::PreprocessOptions;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::quantize>({"quantize", "quantize", -1, nullptr, "quantization",
+      field<&S::quantize>({"quantize", nullptr, -1, nullptr, "quantization",
                            "Map the field to integers 0..255, keep the top n bits: q = floor(u / 2^(8-n)). The "
                            "colormap range becomes [0, 2^n - 1]."},
                           0, 1, 0),
-      field<&S::bits>({"bits", "bits", -1, nullptr, "bits", "1, 2, 4 or 8 bits kept (others are treated as 8)."}, 1, 8,
+      field<&S::bits>({"bits", nullptr, -1, nullptr, "bits", "1, 2, 4 or 8 bits kept (others are treated as 8)."}, 1, 8,
                       0),
-      field<&S::blur>({"blur", "blur", -1, nullptr, "Gaussian blur (3x3)",
+      field<&S::blur>({"blur", nullptr, -1, nullptr, "Gaussian blur (3x3)",
                        "Kernel [1 2 1; 2 4 2; 1 2 1] / 16, wrapping at the borders. Try it after 1-bit quantization."},
                       0, 1, 0),
-      field<&S::gradients>({"gradients", "gradients", -1, nullptr, "Sobel gradients",
+      field<&S::gradients>({"gradients", nullptr, -1, nullptr, "Sobel gradients",
                             "Show the Sobel gradient of the (quantized, blurred) field instead of the field."},
                            0, 1, 0),
-      field<&S::gradientPart>({"gradientPart", "gradientPart", -1, nullptr, "show",
+      field<&S::gradientPart>({"gradientPart", nullptr, -1, nullptr, "show",
                                "x (gx), y (gy), the magnitude sqrt(gx^2 + gy^2) or the direction atan2(gy, gx) in "
                                "radians."},
                               0, 0, 0, &filters::gradientPartNames()),
@@ -92,14 +95,14 @@ std::span<const fields::Field<ColormapSettings>> colormapFields() {
   using S = ColormapSettings;
   static const std::vector<fields::Field<S>> t = {
       field<&S::kind>({"kind", "name", -1, nullptr, "map", "The colour map."}, 0, 0, 0, &color::colormapNames()),
-      field<&S::numColors>({"numColors", "numColors", -1, nullptr, "colours",
+      field<&S::numColors>({"numColors", nullptr, -1, nullptr, "colours",
                             "N colours sampled evenly from the map (linear interpolation between table entries). "
                             "256 = the full table."},
                            2, 256, 0),
-      field<&S::autoRange>({"autoRange", "autoRange", -1, nullptr, "auto range",
+      field<&S::autoRange>({"autoRange", nullptr, -1, nullptr, "auto range",
                             "Follow the shown field's min and max every frame. Quantization forces [0, 2^n - 1]."},
                            0, 1, 0),
-      field<&S::linearFilter>({"linearFilter", "linearFilter", -1, nullptr, "smooth (linear) texture filtering",
+      field<&S::linearFilter>({"linearFilter", nullptr, -1, nullptr, "smooth (linear) texture filtering",
                                "Interpolate the 2D view's texture between cells."},
                               0, 1, 0),
   };
@@ -109,24 +112,22 @@ std::span<const fields::Field<ColormapSettings>> colormapFields() {
 std::span<const fields::Field<color::ColorMapping>> colorMappingFields() {
   using S = color::ColorMapping;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::clampMin>({"clampMin", "clampMin", -1, nullptr, "clamp min", "Values below are clamped."}, -1e30, 1e30,
-                          0),
-      field<&S::clampMax>({"clampMax", "clampMax", -1, nullptr, "clamp max", "Values above are clamped."}, -1e30, 1e30,
-                          0),
-      field<&S::scaling>({"scaling", "scaling", -1, nullptr, "scaling",
+      field<&S::clampMin>({"clampMin", nullptr, -1, nullptr, "clamp min", "Values below are clamped."}, -1e30, 1e30, 0),
+      field<&S::clampMax>({"clampMax", nullptr, -1, nullptr, "clamp max", "Values above are clamped."}, -1e30, 1e30, 0),
+      field<&S::scaling>({"scaling", nullptr, -1, nullptr, "scaling",
                           "Logarithmic: t = log(1 + v - min) / log(1 + max - min), defined for any range."},
                          0, 0, 0, &color::scalingNames()),
-      field<&S::distinctOutOfRange>({"distinctOutOfRange", "distinctOutOfRange", -1, nullptr,
-                                     "own colours outside range", "Values outside get their own colours."},
+      field<&S::distinctOutOfRange>({"distinctOutOfRange", nullptr, -1, nullptr, "own colours outside range",
+                                     "Values outside get their own colours."},
                                     0, 1, 0),
-      field<&S::belowColor>({"belowColor", "belowColor", -1, nullptr, "below", "Colour below the range."}, 0, 1, 0),
-      field<&S::aboveColor>({"aboveColor", "aboveColor", -1, nullptr, "above", "Colour above the range."}, 0, 1, 0),
-      field<&S::nanColor>({"nanColor", "nanColor", -1, nullptr, "NaN", "Colour of NaN values."}, 0, 1, 0),
-      field<&S::diverging>({"diverging", "diverging", -1, nullptr, "diverging centre",
-                            "The centre value maps to the middle of the map."},
-                           0, 1, 0),
-      field<&S::centerValue>({"centerValue", "centerValue", -1, nullptr, "centre", "Centre of a diverging map."}, -1e30,
-                             1e30, 0),
+      field<&S::belowColor>({"belowColor", nullptr, -1, nullptr, "below", "Colour below the range."}, 0, 1, 0),
+      field<&S::aboveColor>({"aboveColor", nullptr, -1, nullptr, "above", "Colour above the range."}, 0, 1, 0),
+      field<&S::nanColor>({"nanColor", nullptr, -1, nullptr, "NaN", "Colour of NaN values."}, 0, 1, 0),
+      field<&S::diverging>(
+          {"diverging", nullptr, -1, nullptr, "diverging centre", "The centre value maps to the middle of the map."}, 0,
+          1, 0),
+      field<&S::centerValue>({"centerValue", nullptr, -1, nullptr, "centre", "Centre of a diverging map."}, -1e30, 1e30,
+                             0),
   };
   return t;
 }
@@ -134,24 +135,22 @@ std::span<const fields::Field<color::ColorMapping>> colorMappingFields() {
 std::span<const fields::Field<HeightplotSettings>> heightplotFields() {
   using S = HeightplotSettings;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::heightScale>({"heightScale", "heightScale", -1, nullptr, "height scale",
+      field<&S::heightScale>({"heightScale", nullptr, -1, nullptr, "height scale",
                               "Height of the colormap's clamp range, as a fraction of the plot's width. Default 0.3."},
                              0, 2, 0),
-      field<&S::heightSource>(
-          {"heightSource", "heightSource", -1, nullptr, "height from", "The field that gives the height."}, 0, 0, 0,
-          &isolineSourceNames()),
-      field<&S::colorSource>(
-          {"colorSource", "colorSource", -1, nullptr, "colour from", "The field that gives the colour."}, 0, 0, 0,
-          &isolineSourceNames()),
+      field<&S::heightSource>({"heightSource", nullptr, -1, nullptr, "height from", "The field that gives the height."},
+                              0, 0, 0, &isolineSourceNames()),
+      field<&S::colorSource>({"colorSource", nullptr, -1, nullptr, "colour from", "The field that gives the colour."},
+                             0, 0, 0, &isolineSourceNames()),
       field<&S::colorMode>(
-          {"colorMode", "colorMode", -1, nullptr, "colour",
+          {"colorMode", nullptr, -1, nullptr, "colour",
            "Gradient: |dh/dx| in red, |dh/dy| in green. Bivariate: the gradient magnitude, clamped to [0, 1], "
            "mixes grey (0.3, 0.3, 0.3) at 0 to the colormap colour at 1."},
           0, 0, 0, &heightColorModeNames()),
-      field<&S::gradientScale>({"gradientScale", "gradientScale", -1, nullptr, "gradient scale",
+      field<&S::gradientScale>({"gradientScale", nullptr, -1, nullptr, "gradient scale",
                                 "Gradients are multiplied by this before display and clamping."},
                                0.01, 100, 0),
-      field<&S::shading>({"shading", "shading", -1, nullptr, "Gouraud shading", "Phong's reflection per vertex."}, 0, 1,
+      field<&S::shading>({"shading", nullptr, -1, nullptr, "Gouraud shading", "Phong's reflection per vertex."}, 0, 1,
                          0),
       field<&S::material, 0>({"ambient", "material", 0, nullptr, "k_a", "Ambient coefficient."}, 0, 1, 0),
       field<&S::material, 1>({"diffuse", "material", 1, nullptr, "k_d", "Diffuse coefficient."}, 0, 1, 0),
@@ -163,8 +162,7 @@ std::span<const fields::Field<HeightplotSettings>> heightplotFields() {
       field<&S::light, 0>({"lightX", "light", 0, nullptr, "light x", "Light position (plot 500 wide)."}, -1e4, 1e4, 0),
       field<&S::light, 1>({"lightY", "light", 1, nullptr, "light y", "Light position."}, -1e4, 1e4, 0),
       field<&S::light, 2>({"lightZ", "light", 2, nullptr, "light z", "Light position."}, -1e4, 1e4, 0),
-      field<&S::wireframe>({"wireframe", "wireframe", -1, nullptr, "wireframe", "Grid lines over the surface."}, 0, 1,
-                           0),
+      field<&S::wireframe>({"wireframe", nullptr, -1, nullptr, "wireframe", "Grid lines over the surface."}, 0, 1, 0),
   };
   return t;
 }
@@ -172,10 +170,10 @@ std::span<const fields::Field<HeightplotSettings>> heightplotFields() {
 std::span<const fields::Field<render::OrbitCamera>> orbitCameraFields() {
   using S = render::OrbitCamera;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::target>({"target", "target", -1, nullptr, "target", "The point looked at."}, -1e6, 1e6, 0),
+      field<&S::target>({"target", nullptr, -1, nullptr, "target", "The point looked at."}, -1e6, 1e6, 0),
       field<&S::yawDeg>({"yawDeg", "yaw", -1, nullptr, "yaw", "Rotation about the up axis, degrees."}, -1e6, 1e6, 0),
       field<&S::pitchDeg>({"pitchDeg", "pitch", -1, nullptr, "pitch", "Elevation, degrees."}, -89, 89, 0),
-      field<&S::distance>({"distance", "distance", -1, nullptr, "distance", "From the target."}, 1e-3, 1e6, 0),
+      field<&S::distance>({"distance", nullptr, -1, nullptr, "distance", "From the target."}, 1e-3, 1e6, 0),
       field<&S::fovYDeg>({"fovYDeg", "fovY", -1, nullptr, "field of view", "Vertical, degrees."}, 1, 170, 0),
   };
   return t;
@@ -183,6 +181,7 @@ std::span<const fields::Field<render::OrbitCamera>> orbitCameraFields() {
 
 const fields::EnumNames& seedModeNames() {
   static constexpr const char* kNames[] = {"grid", "even", "rake", "points"};
+  static_assert(std::size(kNames) == static_cast<size_t>(SeedMode::Points) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"grid", "evenly spaced", "rake (Shift+drag)", "points (Shift+click)"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
@@ -193,69 +192,68 @@ namespace {
 std::vector<fields::Field<VectorSettings>> glyphAndStreamlineFields() {
   using S = VectorSettings;
   return {
-      field<&S::glyphs>({"glyphs", "glyphs", -1, nullptr, "glyphs", "Draw the velocity as glyphs."}, 0, 1, 0),
-      field<&S::glyphsX>({"glyphsX", "glyphsX", -1, nullptr, "glyphs across",
+      field<&S::glyphs>({"glyphs", nullptr, -1, nullptr, "glyphs", "Draw the velocity as glyphs."}, 0, 1, 0),
+      field<&S::glyphsX>({"glyphsX", nullptr, -1, nullptr, "glyphs across",
                           "Glyph columns: the velocity is sampled (bilinear) at their centres, whatever the grid."},
                          2, 128, 0),
-      field<&S::glyphsY>({"glyphsY", "glyphsY", -1, nullptr, "glyphs down", "Glyph rows."}, 2, 128, 0),
-      field<&S::glyphKind>({"glyphKind", "glyphKind", -1, nullptr, "glyph", "Hedgehog lines, arrows or triangles."}, 0,
-                           0, 0, &vector::glyphKindNames()),
-      field<&S::glyphPlacement>({"glyphPlacement", "glyphPlacement", -1, nullptr, "placement",
+      field<&S::glyphsY>({"glyphsY", nullptr, -1, nullptr, "glyphs down", "Glyph rows."}, 2, 128, 0),
+      field<&S::glyphKind>({"glyphKind", nullptr, -1, nullptr, "glyph", "Hedgehog lines, arrows or triangles."}, 0, 0,
+                           0, &vector::glyphKindNames()),
+      field<&S::glyphPlacement>({"glyphPlacement", nullptr, -1, nullptr, "placement",
                                  "Grid: the cells' centres; jittered: a random offset within each cell (no grid "
                                  "pattern to read as flow); Poisson disc (Bridson 2007): random points no closer "
                                  "than a spacing, about as many as the grid."},
                                 0, 0, 0, &vector::glyphPlacementNames()),
-      field<&S::glyphLength>({"glyphLength", "glyphLength", -1, nullptr, "length",
+      field<&S::glyphLength>({"glyphLength", nullptr, -1, nullptr, "length",
                               "Linear in the speed; logarithmic (log(1 + 100 s / max) / log 101: slow flow stays "
                               "visible); clamped (full length from half the largest speed on); fixed (the colour "
                               "alone carries the speed)."},
                              0, 0, 0, &vector::glyphLengthNames()),
-      field<&S::glyphScale>({"glyphScale", "glyphScale", -1, nullptr, "glyph length",
+      field<&S::glyphScale>({"glyphScale", nullptr, -1, nullptr, "glyph length",
                              "The fastest glyph's length in glyph cells; the others scale linearly with the speed "
                              "(colour: the speed through the colormap)."},
                             0.1, 4, 0),
-      field<&S::streamlines>({"streamlines", "streamlines", -1, nullptr, "streamlines",
+      field<&S::streamlines>({"streamlines", nullptr, -1, nullptr, "streamlines",
                               "Streamlines of the live velocity (periodic), seeded on a grid."},
                              0, 1, 0),
-      field<&S::seeding>({"seeding", "seeding", -1, nullptr, "seeding",
+      field<&S::seeding>({"seeding", nullptr, -1, nullptr, "seeding",
                           "A grid of seeds, or evenly spaced lines (Jobard and Lefer 1997): each line stops where it "
                           "comes within half the separation of another, and new seeds are taken at the separation "
                           "beside the lines until the domain is full; a rake of N seeds (Shift+drag on the 2D view "
                           "draws it), or points (Shift+click on the 2D view adds one)."},
                          0, 0, 0, &seedModeNames()),
-      field<&S::separation>({"separation", "separation", -1, nullptr, "separation",
-                             "Evenly spaced lines: cells between neighbouring lines."},
-                            1, 32, 0),
-      field<&S::rakeX0>({"rakeX0", "rakeX0", -1, nullptr, "rake x0", "The rake's first end, cells."}, -1e4, 1e4, 0),
-      field<&S::rakeY0>({"rakeY0", "rakeY0", -1, nullptr, "rake y0", "Cells (y up, as the grid)."}, -1e4, 1e4, 0),
-      field<&S::rakeX1>({"rakeX1", "rakeX1", -1, nullptr, "rake x1", "The rake's other end, cells."}, -1e4, 1e4, 0),
-      field<&S::rakeY1>({"rakeY1", "rakeY1", -1, nullptr, "rake y1", "Cells."}, -1e4, 1e4, 0),
-      field<&S::rakeSeeds>({"rakeSeeds", "rakeSeeds", -1, nullptr, "seeds on the rake",
+      field<&S::separation>(
+          {"separation", nullptr, -1, nullptr, "separation", "Evenly spaced lines: cells between neighbouring lines."},
+          1, 32, 0),
+      field<&S::rakeX0>({"rakeX0", nullptr, -1, nullptr, "rake x0", "The rake's first end, cells."}, -1e4, 1e4, 0),
+      field<&S::rakeY0>({"rakeY0", nullptr, -1, nullptr, "rake y0", "Cells (y up, as the grid)."}, -1e4, 1e4, 0),
+      field<&S::rakeX1>({"rakeX1", nullptr, -1, nullptr, "rake x1", "The rake's other end, cells."}, -1e4, 1e4, 0),
+      field<&S::rakeY1>({"rakeY1", nullptr, -1, nullptr, "rake y1", "Cells."}, -1e4, 1e4, 0),
+      field<&S::rakeSeeds>({"rakeSeeds", nullptr, -1, nullptr, "seeds on the rake",
                             "Evenly spaced from one end to the other, both included (as --seeds rake:...)."},
                            1, 1000, 0),
-      field<&S::seedsX>({"seedsX", "seedsX", -1, nullptr, "seeds across", "Seed columns."}, 1, 64, 0),
-      field<&S::seedsY>({"seedsY", "seedsY", -1, nullptr, "seeds down", "Seed rows."}, 1, 64, 0),
-      field<&S::integrator>({"integrator", "integrator", -1, nullptr, "integrator",
+      field<&S::seedsX>({"seedsX", nullptr, -1, nullptr, "seeds across", "Seed columns."}, 1, 64, 0),
+      field<&S::seedsY>({"seedsY", nullptr, -1, nullptr, "seeds down", "Seed rows."}, 1, 64, 0),
+      field<&S::integrator>({"integrator", nullptr, -1, nullptr, "integrator",
                              "Euler, RK2 (midpoint), RK4, or RK45 (Dormand-Prince with error control)."},
                             0, 0, 0, &vector::integratorNames()),
-      field<&S::step>({"step", "step", -1, nullptr, "step",
+      field<&S::step>({"step", nullptr, -1, nullptr, "step",
                        "Cells of arc length per step over v / |v| (as vtkStreamTracer's length unit)."},
                       0.05, 4, 0),
-      field<&S::maxSteps>({"maxSteps", "maxSteps", -1, nullptr, "max steps", "Steps per line and direction."}, 1, 5000,
-                          0),
-      field<&S::bothDirections>({"bothDirections", "bothDirections", -1, nullptr, "both directions",
-                                 "Integrate forward and backward from each seed."},
-                                0, 1, 0),
-      field<&S::lineWidth>({"lineWidth", "lineWidth", -1, nullptr, "line width",
+      field<&S::maxSteps>({"maxSteps", nullptr, -1, nullptr, "max steps", "Steps per line and direction."}, 1, 5000, 0),
+      field<&S::bothDirections>(
+          {"bothDirections", nullptr, -1, nullptr, "both directions", "Integrate forward and backward from each seed."},
+          0, 1, 0),
+      field<&S::lineWidth>({"lineWidth", nullptr, -1, nullptr, "line width",
                             "Pixels. 1: streamlines are drawn on the CPU into an overlay the view's shader lays over "
                             "the field (thousands stay fast under software OpenGL); wider: as overlay polygons, "
                             "slower. Trails use it too."},
                            1, 6, 0),
-      field<&S::speedColor>({"speedColor", "speedColor", -1, nullptr, "colour by speed",
+      field<&S::speedColor>({"speedColor", nullptr, -1, nullptr, "colour by speed",
                              "Each point of a line in the colour of its speed, over [0, the largest speed] through "
                              "the colormap (as the glyphs)."},
                             0, 1, 0),
-      field<&S::speedWidth>({"speedWidth", "speedWidth", -1, nullptr, "width by speed",
+      field<&S::speedWidth>({"speedWidth", nullptr, -1, nullptr, "width by speed",
                              "Lines wider than a pixel taper where the flow is slow: line width x (0.25 + 0.75 "
                              "|v| / largest speed)."},
                             0, 1, 0),
@@ -271,51 +269,50 @@ std::span<const fields::Field<VectorSettings>> vectorFields() {
         rows.end(),
         {
             field<&S::particles>(
-                {"particles", "particles", -1, nullptr, "particles",
+                {"particles", nullptr, -1, nullptr, "particles",
                  "Pathlines: particles from the seed grid carried by the changing flow, each drawn with "
                  "its trail; streaklines: particles released from each seed every step, joined in order "
                  "(dye from a nozzle). In a steady flow both are streamlines."},
                 0, 0, 0, &vector::particleModeNames()),
-            field<&S::trail>({"trail", "trail", -1, nullptr, "trail",
+            field<&S::trail>({"trail", nullptr, -1, nullptr, "trail",
                               "Points kept per pathline (its last steps), particles per streakline."},
                              2, 1000, 0),
-            field<&S::lifetime>({"lifetime", "lifetime", -1, nullptr, "lifetime",
+            field<&S::lifetime>({"lifetime", nullptr, -1, nullptr, "lifetime",
                                  "Pathlines: steps before a particle starts again from its seed (0: never), so the "
                                  "particles do not all gather where the flow converges."},
                                 0, 10000, 0),
             field<&S::streakGap>(
-                {"streakGap", "streakGap", -1, nullptr, "refine gaps",
+                {"streakGap", nullptr, -1, nullptr, "refine gaps",
                  "Streaklines: where two neighbouring particles drift more than this many cells apart (the flow "
                  "stretches the streak), particles are inserted between them where ones released in between would "
                  "be (a Hermite curve over the release times), so the streak stays a curve. 0: never."},
                 0, 8, 0),
-            field<&S::lic>({"lic", "lic", -1, nullptr, "LIC",
+            field<&S::lic>({"lic", nullptr, -1, nullptr, "LIC",
                             "Shade the 2D view with the line integral convolution of "
                             "the velocity: white noise smeared along the flow."},
                            0, 1, 0),
-            field<&S::licLength>({"licLength", "licLength", -1, nullptr, "kernel length",
+            field<&S::licLength>({"licLength", nullptr, -1, nullptr, "kernel length",
                                   "Cells each way along the flow that each pixel averages: longer, smoother streaks."},
                                  1, 100, 0),
             field<&S::licStrength>(
-                {"licStrength", "licStrength", -1, nullptr, "strength",
+                {"licStrength", nullptr, -1, nullptr, "strength",
                  "0: the colormap alone; 1: the colours times the LIC texture (2 x its brightness)."},
                 0, 1, 0),
-            field<&S::licContrast>({"licContrast", "licContrast", -1, nullptr, "contrast",
+            field<&S::licContrast>({"licContrast", nullptr, -1, nullptr, "contrast",
                                     "1: the LIC's mean +- 2.5 standard deviations span dark to bright; more: harder."},
                                    0.25, 4, 0),
-            field<&S::licSeed>({"licSeed", "licSeed", -1, nullptr, "noise seed", "The white noise's seed."}, 1, 1000,
-                               0),
+            field<&S::licSeed>({"licSeed", nullptr, -1, nullptr, "noise seed", "The white noise's seed."}, 1, 1000, 0),
             field<&S::licAnimate>(
-                {"licAnimate", "licAnimate", -1, nullptr, "animate",
+                {"licAnimate", nullptr, -1, nullptr, "animate",
                  "A ripple on the kernel (each sample m cells along weighs 1 + cos(2 pi m / wavelength + "
                  "phase)) whose phase follows the lab's clock, so the streaks flow downstream (Cabral and "
                  "Leedom 1993; Forssell 1994). `vislab lic --ripple W --phase P` makes one frame."},
                 0, 1, 0),
-            field<&S::licRipple>({"licRipple", "licRipple", -1, nullptr, "wavelength",
+            field<&S::licRipple>({"licRipple", nullptr, -1, nullptr, "wavelength",
                                   "Cells from one ripple of the kernel to the next: the spacing of the moving "
                                   "pulses."},
                                  2, 64, 0),
-            field<&S::licSpeed>({"licSpeed", "licSpeed", -1, nullptr, "speed",
+            field<&S::licSpeed>({"licSpeed", nullptr, -1, nullptr, "speed",
                                  "Cells per second the picture flows downstream (the phase rises by 2 pi speed t / "
                                  "wavelength); the same for every pixel, whatever the flow's speed."},
                                 0, 64, 0),
@@ -328,31 +325,30 @@ std::span<const fields::Field<VectorSettings>> vectorFields() {
 std::span<const fields::Field<IsolineSettings>> isolineFields() {
   using S = IsolineSettings;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::enabled>({"enabled", "enabled", -1, nullptr, "show isolines", "Draw the isolines."}, 0, 1, 0),
-      field<&S::count>({"count", "count", -1, nullptr, "number of lines",
+      field<&S::enabled>({"enabled", nullptr, -1, nullptr, "show isolines", "Draw the isolines."}, 0, 1, 0),
+      field<&S::count>({"count", nullptr, -1, nullptr, "number of lines",
                         "n isovalues rho_k = min + k (max - min) / (n - 1); one line gives rho = min."},
                        1, 50, 0),
-      field<&S::rangeMin>({"rangeMin", "rangeMin", -1, nullptr, "range min", "First isovalue."}, -1e30, 1e30, 0),
-      field<&S::rangeMax>({"rangeMax", "rangeMax", -1, nullptr, "range max", "Last isovalue."}, -1e30, 1e30, 0),
-      field<&S::useColormapRange>({"useColormapRange", "useColormapRange", -1, nullptr, "use colormap range",
+      field<&S::rangeMin>({"rangeMin", nullptr, -1, nullptr, "range min", "First isovalue."}, -1e30, 1e30, 0),
+      field<&S::rangeMax>({"rangeMax", nullptr, -1, nullptr, "range max", "Last isovalue."}, -1e30, 1e30, 0),
+      field<&S::useColormapRange>({"useColormapRange", nullptr, -1, nullptr, "use colormap range",
                                    "Follow the colormap's effective range every frame."},
                                   0, 1, 0),
       field<&S::placement>({"placement", "interp", -1, nullptr, "interpolation",
                             "End points at edge midpoints, or interpolated linearly along the edge."},
                            0, 0, 0, &isolines::placementNames()),
-      field<&S::decider>({"decider", "decider", -1, nullptr, "saddle decider",
+      field<&S::decider>({"decider", nullptr, -1, nullptr, "saddle decider",
                           "Cases 5 and 10 (opposite corners above rho) are ambiguous. Midpoint: compare the "
                           "average of the four corners with rho. Asymptotic: compare the bilinear interpolant's "
                           "saddle value (v0 v2 - v1 v3) / (v0 + v2 - v1 - v3)."},
                          0, 0, 0, &isolines::deciderNames()),
-      field<&S::source>({"source", "source", -1, nullptr, "field", "The field the lines follow."}, 0, 0, 0,
+      field<&S::source>({"source", nullptr, -1, nullptr, "field", "The field the lines follow."}, 0, 0, 0,
                         &isolineSourceNames()),
       field<&S::colorByValue>(
-          {"colorByValue", "colorByValue", -1, nullptr, "colour by value", "Each line in its value's colour."}, 0, 1,
-          0),
-      field<&S::color>({"color", "color", -1, nullptr, "colour", "The lines' single colour."}, 0, 1, 0),
-      field<&S::lineWidth>({"lineWidth", "lineWidth", -1, nullptr, "line width", "Pixels."}, 0.5, 6, 0),
-      field<&S::labels>({"labels", "labels", -1, nullptr, "value labels", "Value labels along the lines."}, 0, 1, 0),
+          {"colorByValue", nullptr, -1, nullptr, "colour by value", "Each line in its value's colour."}, 0, 1, 0),
+      field<&S::color>({"color", nullptr, -1, nullptr, "colour", "The lines' single colour."}, 0, 1, 0),
+      field<&S::lineWidth>({"lineWidth", nullptr, -1, nullptr, "line width", "Pixels."}, 0.5, 6, 0),
+      field<&S::labels>({"labels", nullptr, -1, nullptr, "value labels", "Value labels along the lines."}, 0, 1, 0),
   };
   return t;
 }
@@ -360,20 +356,20 @@ std::span<const fields::Field<IsolineSettings>> isolineFields() {
 std::span<const fields::Field<CompareSettings>> compareFields() {
   using S = CompareSettings;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::enabled>({"enabled", "enabled", -1, nullptr, "compare A / B", "Show A and B."}, 0, 1, 0),
+      field<&S::enabled>({"enabled", nullptr, -1, nullptr, "compare A / B", "Show A and B."}, 0, 1, 0),
       field<&S::layout>(
-          {"layout", "layout", -1, nullptr, "layout", "Side by side, a wipe, the difference, or A and B in turn."}, 0,
-          0, 0, &compareLayoutNames()),
-      field<&S::wipe>({"wipe", "wipe", -1, nullptr, "wipe", "Wipe line, a fraction of the width from the left."}, 0, 1,
+          {"layout", nullptr, -1, nullptr, "layout", "Side by side, a wipe, the difference, or A and B in turn."}, 0, 0,
+          0, &compareLayoutNames()),
+      field<&S::wipe>({"wipe", nullptr, -1, nullptr, "wipe", "Wipe line, a fraction of the width from the left."}, 0, 1,
                       0),
-      field<&S::gain>({"gain", "gain", -1, nullptr, "gain",
+      field<&S::gain>({"gain", nullptr, -1, nullptr, "gain",
                        "Each channel shows |A - B| x gain, clamped: black where the two agree."},
                       1, 100, 0),
-      field<&S::flickerRate>({"flickerRate", "flickerRate", -1, nullptr, "flicker rate",
+      field<&S::flickerRate>({"flickerRate", nullptr, -1, nullptr, "flicker rate",
                               "A and B alternate this many times a second, in the same place: the eye catches "
                               "small shifts that side by side hides."},
                              0.25, 15, 0),
-      field<&S::editB>({"editB", "editB", -1, nullptr, "edit B", "The panels edit B instead of A."}, 0, 1, 0),
+      field<&S::editB>({"editB", nullptr, -1, nullptr, "edit B", "The panels edit B instead of A."}, 0, 1, 0),
   };
   return t;
 }

@@ -301,7 +301,7 @@ bool GpuRaycaster::trace(const render::RenderSettings& s, const render::VolumeCa
   traceProgram_.setProlog(render::gpuDefines(s, plan, hasOcclusion_) + "#define TRACE\n");
   if (!traceProgram_.valid() || !uploadedVolume_) return false;
   // N: every sample of the longest ray through the box (the diagonal over the step), and one texel more.
-  const float step = s.step > 1e-4f ? s.step : 1.0f;
+  const float step = marchStep(s);
   const int n = static_cast<int>(glm::length(glm::vec3(dims_)) / step) + 2;
   traceFbo_.resize(2 * n + 1, 1);
   traceFbo_.bind();

@@ -7,6 +7,7 @@ namespace vislab::color {
 
 const fields::EnumNames& scalingNames() {
   static constexpr const char* kNames[] = {"linear", "log"};
+  static_assert(std::size(kNames) == static_cast<size_t>(Scaling::Log) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"linear", "logarithmic"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;

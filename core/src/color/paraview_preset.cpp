@@ -284,6 +284,7 @@ PresetSpace presetSpaceFromName(const std::string& name, const std::string& wher
 
 const char* presetSpaceName(PresetSpace s) {
   static constexpr const char* kNames[] = {"RGB", "HSV", "Lab", "Diverging", "Step"};
+  static_assert(std::size(kNames) == static_cast<size_t>(PresetSpace::Step) + 1, "a name per value, in order");
   return kNames[static_cast<int>(s)];
 }
 

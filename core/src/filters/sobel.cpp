@@ -8,6 +8,7 @@ namespace vislab::filters {
 
 const fields::EnumNames& gradientPartNames() {
   static constexpr const char* kNames[] = {"x", "y", "magnitude", "direction"};
+  static_assert(std::size(kNames) == static_cast<size_t>(GradientPart::Direction) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"x (gx)", "y (gy)", "magnitude", "direction (radians)"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;

@@ -10,6 +10,7 @@ namespace vislab::isolines {
 
 const fields::EnumNames& placementNames() {
   static constexpr const char* kNames[] = {"none", "linear"};
+  static_assert(std::size(kNames) == static_cast<size_t>(Placement::Linear) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"none (edge midpoints)", "linear"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
@@ -17,6 +18,7 @@ const fields::EnumNames& placementNames() {
 
 const fields::EnumNames& deciderNames() {
   static constexpr const char* kNames[] = {"midpoint", "asymptotic"};
+  static_assert(std::size(kNames) == static_cast<size_t>(Decider::Asymptotic) + 1, "a name per value, in order");
   static const fields::EnumNames names{kNames, {}};
   return names;
 }

@@ -184,7 +184,7 @@ PacketParams packetParams(const Scene& sc, const RenderSettings& s) {
                  sc.skipBound->max.data(),
                  sc.skipBound->cells,
                  glm::vec3(sc.volume->dims) - 1.0f,
-                 s.step > 1e-4f ? s.step : 1.0f,
+                 marchStep(s),
                  0,
                  0,
                  nullptr,
@@ -712,7 +712,7 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
 
 __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc, const RenderSettings& s) {
   const bool shaded = s.shading == Shading::Phong;
-  const float step = s.step > 1e-4f ? s.step : 1.0f;
+  const float step = marchStep(s);
   CompositeParams cp{&sc.tf,
                      sc.tf.transparentBelow(),
                      s.earlyTermination,

@@ -620,7 +620,7 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
   const glm::vec4 bg(s.background, 0.0f);
   float t0, t1;
   if (v.empty() || !visibleRange(r, s, hi, t0, t1)) return bg;
-  const float step = s.step > 1e-4f ? s.step : 1.0f;
+  const float step = marchStep(s);
   const Ctx c{sc, s, v, hi, greyMapping(v.minValue, v.maxValue), -glm::normalize(s.lightDirection), world, &mt.toWorld};
   const March m{r, t0, t1, t0 + jitter * step, step, opacityExponent(s, v, step)};
   switch (s.mode) {
@@ -657,7 +657,7 @@ RayTrace traceRay(const Scene& sc, const RenderSettings& s, const Ray& world, fl
   RayTrace out;
   const MarchTransform mt(sc.volume ? sc.volume->geometry : volume::Geometry{});
   out.ray = mt(world);
-  out.step = s.step > 1e-4f ? s.step : 1.0f;
+  out.step = marchStep(s);
   if (sc.volume && !sc.volume->empty())
     visibleRange(out.ray, s, glm::vec3(sc.volume->dims) - 1.0f, out.t0, out.t1);  // Missed stays when it fails
   Tracer tracer{out};
@@ -672,7 +672,7 @@ bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& world, float&
   const glm::vec3 hi = glm::vec3(v.dims) - 1.0f;
   float t0, t1;
   if (!visibleRange(r, s, hi, t0, t1)) return false;
-  const float step = s.step > 1e-4f ? s.step : 1.0f;
+  const float step = marchStep(s);
   auto f = [&](float t) { return volume::sample(v, r.origin + t * r.direction, s.interpolation); };
   float A = 0.0f, prev = t0;
   for (float t = t0; t <= t1; prev = t, t += step) {

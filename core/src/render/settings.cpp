@@ -27,6 +27,7 @@ const fields::EnumNames& modeNames() {
 
 const fields::EnumNames& shadingNames() {
   static constexpr const char* kNames[] = {"none", "phong", "gooch", "blinn-phong"};
+  static_assert(std::size(kNames) == static_cast<size_t>(Shading::BlinnPhong) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"none", "Phong", "Gooch", "Blinn-Phong"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;

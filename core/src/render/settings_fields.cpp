@@ -17,37 +17,37 @@ void modeRows(std::vector<RenderField>& t) {
   t.insert(
       t.end(),
       {
-          field<&S::mode>({"mode", "mode", -1, "--mode", "mode", "What a ray computes."}, 0, 0, kAll, &modeNames()),
+          field<&S::mode>({"mode", nullptr, -1, "--mode", "mode", "What a ray computes."}, 0, 0, kAll, &modeNames()),
           field<&S::interpolation>({"interpolation", "interp", -1, "--interp", "interpolation",
                                     "Reconstruction between voxels (the packets run trilinear only)."},
                                    0, 0, kAll, &volume::interpolationNames()),
-          field<&S::step>({"step", "step", -1, "--step", "sample step",
+          field<&S::step>({"step", nullptr, -1, "--step", "sample step",
                            "Distance between samples along a ray, in the volume's smallest spacing (voxels for "
                            "unit spacing; `vislab render --sample-distance` takes world units). Opacity is corrected "
                            "for the step (reference 1, or the opacity unit distance): a_i = 1 - (1 - a_tf)^step, so a "
                            "smaller step does not brighten the picture."},
                           0.01, 16.0, kAll),
-          field<&S::jitter>({"jitter", "jitter", -1, "--jitter", "ray-start jitter",
+          field<&S::jitter>({"jitter", nullptr, -1, "--jitter", "ray-start jitter",
                              "A per-pixel offset in [0, step) along each ray removes wood-grain rings. On by default "
                              "in the lab; the command line uses it only with --jitter."},
                             0, 1, kAll),
-          field<&S::jitterSeed>({"jitterSeed", "jitterSeed", -1, "--jitter-seed", "jitter seed",
+          field<&S::jitterSeed>({"jitterSeed", nullptr, -1, "--jitter-seed", "jitter seed",
                                  "Changes the per-pixel offsets of the jitter."},
                                 0, 1 << 30, kAll),
-          field<&S::isoValue>({"isoValue", "isoValue", -1, "--iso", "iso value",
+          field<&S::isoValue>({"isoValue", nullptr, -1, "--iso", "iso value",
                                "Iso-surface value in data units (command line default: the middle of the value "
                                "range)."},
                               -1e30, 1e30, kAll | fields::kCliOwnDefault),
-          field<&S::isoColor>({"isoColor", "isoColor", -1, "--iso-color", "iso colour", "Iso-surface colour, RGB."}, 0,
-                              1, kAll),
-          field<&S::bisection>({"bisection", "bisection", -1, "--no-bisection", "bisection",
+          field<&S::isoColor>({"isoColor", nullptr, -1, "--iso-color", "iso colour", "Iso-surface colour, RGB."}, 0, 1,
+                              kAll),
+          field<&S::bisection>({"bisection", nullptr, -1, "--no-bisection", "bisection",
                                 "Refine the first sample at or above the iso value between it and the previous sample, "
                                 "until |f - iso| < 0.01 or the step cap."},
                                0, 1, kAll),
-          field<&S::bisectionSteps>({"bisectionSteps", "bisectionSteps", -1, "--bisection-steps", "bisection steps",
+          field<&S::bisectionSteps>({"bisectionSteps", nullptr, -1, "--bisection-steps", "bisection steps",
                                      "Most halvings of the iso bracket."},
                                     1, 64, kAll),
-          field<&S::midaGamma>({"midaGamma", "midaGamma", -1, "--gamma", "gamma",
+          field<&S::midaGamma>({"midaGamma", nullptr, -1, "--gamma", "gamma",
                                 "MIDA (Bruckner and Groller 2009): -1 is compositing (DVR), 0 MIDA, +1 MIP."},
                                -1, 1, kAll),
       });
@@ -58,9 +58,9 @@ void lightingRows(std::vector<RenderField>& t) {
   t.insert(
       t.end(),
       {
-          field<&S::shading>({"shading", "shading", -1, "--shading", "shading",
-                              "How samples are lit (the packets run none and Phong)."},
-                             0, 0, kAll, &shadingNames()),
+          field<&S::shading>(
+              {"shading", nullptr, -1, "--shading", "shading", "How samples are lit (the packets run none and Phong)."},
+              0, 0, kAll, &shadingNames()),
           field<&S::gradientScheme>({"gradientScheme", "gradient", -1, "--gradient", "gradient",
                                      "Finite differences of the gradient that shading uses."},
                                     0, 0, kAll, &volume::gradientSchemeNames()),
@@ -73,10 +73,10 @@ void lightingRows(std::vector<RenderField>& t) {
           field<&S::material, 3>(
               {"specularPower", "material", 3, "--specular-power", "alpha", "Specular exponent (course: 100)."}, 1, 512,
               kAll),
-          field<&S::lightAtEye>({"lightAtEye", "lightAtEye", -1, "--no-light-at-eye", "light at the eye",
+          field<&S::lightAtEye>({"lightAtEye", nullptr, -1, "--no-light-at-eye", "light at the eye",
                                  "The light shines along the view direction; off: from the light direction."},
                                 0, 1, kAll),
-          field<&S::lightDirection>({"lightDirection", "lightDirection", -1, "--light-direction", "light direction",
+          field<&S::lightDirection>({"lightDirection", nullptr, -1, "--light-direction", "light direction",
                                      "Direction the light shines in (from the light), used when it is not at the eye."},
                                     -10, 10, kAll),
           field<&S::goochBlue>({"goochBlue", "gooch", 0, "--gooch-blue", "k_blue",
@@ -103,27 +103,24 @@ void compositingRows(std::vector<RenderField>& t) {
   t.insert(
       t.end(),
       {
-          field<&S::earlyTermination>(
-              {"earlyTermination", "earlyTermination", -1, "--early-termination", "early termination",
-               "Compositing stops when the accumulated opacity exceeds this."},
-              0.5, 1, kAll),
+          field<&S::earlyTermination>({"earlyTermination", nullptr, -1, "--early-termination", "early termination",
+                                       "Compositing stops when the accumulated opacity exceeds this."},
+                                      0.5, 1, kAll),
           field<&S::opacityCorrection>(
-              {"opacityCorrection", "opacityCorrection", -1, "--no-opacity-correction", "opacity correction",
+              {"opacityCorrection", nullptr, -1, "--no-opacity-correction", "opacity correction",
                "a_i = 1 - (1 - a_tf)^step, so a smaller step does not brighten the picture. Off: "
                "each sample takes the TF's opacity as it is (the ray packets step aside)."},
               0, 1, kImage | kGpu),
           field<&S::opacityUnitDistance>(
-              {"opacityUnitDistance", "opacityUnitDistance", -1, "--opacity-unit-distance", "opacity unit distance",
+              {"opacityUnitDistance", nullptr, -1, "--opacity-unit-distance", "opacity unit distance",
                "The world distance the TF's opacity is for (VTK's ScalarOpacityUnitDistance): a sample step of d "
                "world units gets 1 - (1 - a_tf)^(d / this). 0: the volume's smallest spacing, as a step of 1."},
               0, 1e6, kAll),
-          field<&S::emptySpaceSkipping>(
-              {"emptySpaceSkipping", "emptySpaceSkipping", -1, "--no-skipping", "empty-space skipping",
-               "Skip bricks the TF makes transparent (exact: the picture stays the same)."},
-              0, 1, kGpu | kPacketSafe),
+          field<&S::emptySpaceSkipping>({"emptySpaceSkipping", nullptr, -1, "--no-skipping", "empty-space skipping",
+                                         "Skip bricks the TF makes transparent (exact: the picture stays the same)."},
+                                        0, 1, kGpu | kPacketSafe),
           field<&S::background>(
-              {"background", "background", -1, "--background", "background", "Colour behind the volume, RGB."}, 0, 1,
-              kAll),
+              {"background", nullptr, -1, "--background", "background", "Colour behind the volume, RGB."}, 0, 1, kAll),
           field<&S::aoStrength>({"aoStrength", "ao", 0, "--ao", "AO strength",
                                  "Colour x (1 - strength x occlusion). Occlusion = the opacity a short ray collects, "
                                  "averaged over the sample directions (local ambient occlusion after Hernell et al. "
@@ -165,18 +162,18 @@ void cutRows(std::vector<RenderField>& t) {
   t.insert(
       t.end(),
       {
-          field<&S::cropMin>({"cropMin", "cropMin", -1, "--crop-min", "crop min",
+          field<&S::cropMin>({"cropMin", nullptr, -1, "--crop-min", "crop min",
                               "Crop box corner, as fractions of the volume box per axis."},
                              0, 1, kAll),
-          field<&S::cropMax>(
-              {"cropMax", "cropMax", -1, "--crop-max", "crop max", "The opposite corner of the crop box."}, 0, 1, kAll),
-          field<&S::clip>({"clip", "clip", -1, "--clip", "clipping plane",
+          field<&S::cropMax>({"cropMax", nullptr, -1, "--crop-max", "crop max", "The opposite corner of the crop box."},
+                             0, 1, kAll),
+          field<&S::clip>({"clip", nullptr, -1, "--clip", "clipping plane",
                            "Removes the side the normal points to, beyond `offset` voxels from the centre."},
                           0, 1, kAll),
-          field<&S::clipNormal>({"clipNormal", "clipNormal", -1, "--clip-normal", "normal",
+          field<&S::clipNormal>({"clipNormal", nullptr, -1, "--clip-normal", "normal",
                                  "Normal of the clipping plane: the side it points to is removed."},
                                 -1, 1, kAll),
-          field<&S::clipOffset>({"clipOffset", "clipOffset", -1, "--clip-offset", "offset",
+          field<&S::clipOffset>({"clipOffset", nullptr, -1, "--clip-offset", "offset",
                                  "Plane position from the centre along the normal, voxels."},
                                 -1e5, 1e5, kAll),
       });

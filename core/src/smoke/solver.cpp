@@ -16,6 +16,7 @@ namespace vislab::smoke {
 
 const fields::EnumNames& smokeFieldNames() {
   static constexpr const char* kNames[] = {"density", "velocity", "force", "divergence"};
+  static_assert(std::size(kNames) == static_cast<size_t>(SmokeField::Divergence) + 1, "a name per value, in order");
   static const fields::EnumNames names{kNames, {}};
   return names;
 }

@@ -9,18 +9,22 @@ namespace vislab::vector {
 
 const fields::EnumNames& glyphKindNames() {
   static constexpr const char* kNames[] = {"lines", "arrows", "triangles"};
+  static_assert(std::size(kNames) == static_cast<size_t>(GlyphKind::Triangles) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"hedgehog lines", "arrows", "triangles (cones)"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }
 const fields::EnumNames& glyphPlacementNames() {
   static constexpr const char* kNames[] = {"grid", "jitter", "poisson"};
+  static_assert(std::size(kNames) == static_cast<size_t>(GlyphPlacement::PoissonDisc) + 1,
+                "a name per value, in order");
   static constexpr const char* kLabels[] = {"grid", "jittered grid", "Poisson disc"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;
 }
 const fields::EnumNames& glyphLengthNames() {
   static constexpr const char* kNames[] = {"linear", "log", "clamped", "fixed"};
+  static_assert(std::size(kNames) == static_cast<size_t>(GlyphLength::Fixed) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"linear", "logarithmic", "clamped", "fixed (colour = speed)"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;

@@ -7,6 +7,7 @@ namespace vislab::vector {
 
 const fields::EnumNames& particleModeNames() {
   static constexpr const char* kNames[] = {"off", "pathlines", "streaklines"};
+  static_assert(std::size(kNames) == static_cast<size_t>(ParticleMode::Streaklines) + 1, "a name per value, in order");
   static const fields::EnumNames names{kNames, {}};
   return names;
 }

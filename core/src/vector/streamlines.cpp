@@ -18,16 +18,19 @@ namespace vislab::vector {
 
 const fields::EnumNames& integratorNames() {
   static constexpr const char* kNames[] = {"euler", "rk2", "rk4", "rk45"};
+  static_assert(std::size(kNames) == static_cast<size_t>(Integrator::RK45) + 1, "a name per value, in order");
   static const fields::EnumNames names{kNames, {}};
   return names;
 }
 const fields::EnumNames& directionNames() {
   static constexpr const char* kNames[] = {"forward", "backward", "both"};
+  static_assert(std::size(kNames) == static_cast<size_t>(Direction::Both) + 1, "a name per value, in order");
   static const fields::EnumNames names{kNames, {}};
   return names;
 }
 const fields::EnumNames& stepUnitNames() {
   static constexpr const char* kNames[] = {"length", "time"};
+  static_assert(std::size(kNames) == static_cast<size_t>(StepUnit::Time) + 1, "a name per value, in order");
   static const fields::EnumNames names{kNames, {}};
   return names;
 }

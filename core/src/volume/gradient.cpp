@@ -9,6 +9,8 @@ namespace vislab::volume {
 
 const fields::EnumNames& gradientSchemeNames() {
   static constexpr const char* kNames[] = {"central", "intermediate"};
+  static_assert(std::size(kNames) == static_cast<size_t>(GradientScheme::Intermediate) + 1,
+                "a name per value, in order");
   static constexpr const char* kLabels[] = {"central differences", "intermediate differences"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;

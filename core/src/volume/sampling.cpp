@@ -61,6 +61,7 @@ inline void catmullRom(float t, float w[4]) {
 
 const fields::EnumNames& interpolationNames() {
   static constexpr const char* kNames[] = {"nearest", "linear", "cubic"};
+  static_assert(std::size(kNames) == static_cast<size_t>(Interpolation::Cubic) + 1, "a name per value, in order");
   static constexpr const char* kLabels[] = {"nearest", "trilinear", "tricubic (Catmull-Rom)"};
   static const fields::EnumNames names{kNames, kLabels};
   return names;

@@ -72,4 +72,10 @@ struct RenderSettings {
 struct Ray;
 bool visibleRange(const Ray& r, const RenderSettings& s, glm::vec3 hi, float& t0, float& t1);
 
+// The step a ray marches by, in smallest spacings: the settings' step, or 1 where it is too small to march (at most
+// 1e-4; a session or flag may say 0). Every renderer reads it through here.
+inline float marchStep(const RenderSettings& s) {
+  return s.step > 1e-4f ? s.step : 1.0f;
+}
+
 }  // namespace vislab::render

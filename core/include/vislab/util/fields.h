@@ -158,7 +158,7 @@ void set(typename MemberOf<decltype(M)>::Struct& s, const Value& v) {
 // The text a row reads in a table: where it is stored, what the user sees, and its valid range.
 struct Text {
   const char* name;
-  const char* key;
+  const char* key;  // nullptr: the member's name
   int index;
   const char* cli;
   const char* label;
@@ -176,7 +176,7 @@ Field<typename detail::MemberOf<decltype(M)>::Struct> field(const Text& t, doubl
   if (kind == Kind::Enum && names) hi = names->count() - 1;
   if (kind == Kind::Bool) lo = 0, hi = 1;
   return {t.name,
-          t.key,
+          t.key ? t.key : t.name,  // the session key defaults to the member's name
           t.index,
           t.cli,
           t.label,
