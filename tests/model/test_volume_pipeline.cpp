@@ -10,6 +10,16 @@
 #include "model/volume_pipeline.h"
 #include "vislab/util/memory.h"
 
+namespace {
+// Loads `path` and waits for it (and every later job: blocking), as a scripted lab does.
+void loadBlocking(vislab::app::VolumePipeline& p, const char* path) {
+  p.setBlocking(true);
+  p.requestLoad(path);
+  p.poll();
+  REQUIRE(p.scene() != nullptr);
+}
+}  // namespace
+
 TEST_CASE("volume pipeline: the drag scale keeps the render within its budget") {
   using vislab::app::VolumePipeline;
   // 1 us per pixel over a 1000 x 500 view: the full view costs 500 ms; a 20 ms budget fits 20000 pixels,
@@ -72,10 +82,7 @@ TEST_CASE("volume pipeline: gradients are built when shading first needs them, a
     rs.render.shading = vislab::render::Shading::Phong;
     ::setenv("VISLAB_MEMORY_LIMIT", limit, 1);
     VolumePipeline view;
-    view.setBlocking(true);
-    view.requestLoad("builtin:ct-phantom:64");
-    view.poll();
-    REQUIRE(view.scene() != nullptr);
+    loadBlocking(view, "builtin:ct-phantom:64");
     const uint64_t held = vislab::render::totalBytes(view.memoryInUse());
     view.update(rs, still, 32, 32);
     const auto items = view.memoryInUse();
@@ -109,10 +116,7 @@ TEST_CASE("volume pipeline: the 16-bit copy makes room for gradients that would 
   ::setenv("VISLAB_MEMORY_LIMIT", "3.2M", 1);
   {
     VolumePipeline view;
-    view.setBlocking(true);
-    view.requestLoad("builtin:ct-phantom:64");
-    view.poll();
-    REQUIRE(view.scene() != nullptr);
+    loadBlocking(view, "builtin:ct-phantom:64");
     REQUIRE(view.scene()->compact != nullptr);
     CHECK(vislab::render::totalBytes(view.memoryInUse()) == 1197058u);
     // Phong differentiates the voxels where they do not fit: the copy stays, no gradients, a note, a picture.
@@ -147,10 +151,7 @@ TEST_CASE("volume pipeline: Phong shades from the voxels until the gradients are
   for (const char* limit : {"3.2M", ""}) {  // no room for gradients (the voxels differentiated), then room
     ::setenv("VISLAB_MEMORY_LIMIT", limit, 1);
     VolumePipeline view;
-    view.setBlocking(true);
-    view.requestLoad("builtin:ct-phantom:64");
-    view.poll();
-    REQUIRE(view.scene() != nullptr);
+    loadBlocking(view, "builtin:ct-phantom:64");
     view.update(rs, vislab::app::ViewInput{}, 48, 40);
     CHECK((view.scene()->gradients != nullptr) == (*limit == 0));
     const auto img = view.takeImage();
@@ -230,10 +231,7 @@ TEST_CASE("volume pipeline: a large volume's half-resolution preview is marched 
 TEST_CASE("volume pipeline: the GPU's frames are planned, not rendered, at the drag's interactive scale") {
   using vislab::app::VolumePipeline;
   VolumePipeline p;
-  p.setBlocking(true);
-  p.requestLoad("builtin:ct-phantom:64");
-  p.poll();
-  REQUIRE(p.scene() != nullptr);
+  loadBlocking(p, "builtin:ct-phantom:64");
   vislab::app::RaycasterSettings rs;
   rs.gpu = true;
   rs.render.mode = vislab::render::Mode::Mip;
@@ -264,10 +262,7 @@ TEST_CASE("volume pipeline: the GPU's frames are planned, not rendered, at the d
 TEST_CASE("volume pipeline: the occlusion grid is built for ambient occlusion and rebuilt when the TF changes") {
   using vislab::app::VolumePipeline;
   VolumePipeline p;
-  p.setBlocking(true);
-  p.requestLoad("builtin:ct-phantom:48");
-  p.poll();
-  REQUIRE(p.scene() != nullptr);
+  loadBlocking(p, "builtin:ct-phantom:48");
   vislab::app::RaycasterSettings rs;
   rs.render.mode = vislab::render::Mode::Composite;
   p.update(rs, vislab::app::ViewInput{}, 32, 32);
@@ -293,10 +288,7 @@ TEST_CASE("volume pipeline: the occlusion grid is built for ambient occlusion an
 TEST_CASE("volume pipeline: a cancelled load says so and keeps the volume shown; a newer request wins") {
   using vislab::app::VolumePipeline;
   VolumePipeline p;
-  p.setBlocking(true);
-  p.requestLoad("builtin:ct-phantom:32");
-  p.poll();
-  REQUIRE(p.scene() != nullptr);
+  loadBlocking(p, "builtin:ct-phantom:32");
   p.setBlocking(false);
   // 256 x 256 x 192 voxels take far longer to build than the next line takes to run: the flag is read between steps.
   p.requestLoad("builtin:ct-phantom:256");

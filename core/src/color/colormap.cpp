@@ -85,12 +85,7 @@ constexpr ColormapRow kColormaps[] = {
     {ColormapKind::Cyclic, "cyclic", cyclicAt},
     {ColormapKind::Preset, "preset", grayscaleAt},
 };
-constexpr bool rowsInKindOrder() {
-  for (size_t i = 0; i < std::size(kColormaps); ++i)
-    if (static_cast<size_t>(kColormaps[i].kind) != i) return false;
-  return true;
-}
-static_assert(rowsInKindOrder() && std::size(kColormaps) == static_cast<size_t>(ColormapKind::Preset) + 1,
+static_assert(fields::rowsInEnumOrder<ColormapKind::Preset, &ColormapRow::kind>(kColormaps),
               "one row per ColormapKind, in its order");
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "vislab/render/paraview_script.h"
+#include "vislab/util/fields.h"
 
 namespace vislab::render {
 
@@ -46,15 +47,7 @@ inline constexpr ModeRow kModes[] = {
      "MIDA: rendered as plain compositing"},
 };
 
-namespace detail {
-constexpr bool rowsInModeOrder() {
-  for (size_t i = 0; i < std::size(kModes); ++i)
-    if (static_cast<size_t>(kModes[i].mode) != i) return false;
-  return true;
-}
-static_assert(rowsInModeOrder() && std::size(kModes) == static_cast<size_t>(Mode::Mida) + 1,
-              "one row per Mode, in its order");
-}  // namespace detail
+static_assert(fields::rowsInEnumOrder<Mode::Mida, &ModeRow::mode>(kModes), "one row per Mode, in its order");
 
 inline std::span<const ModeRow> modeTable() {
   return kModes;

@@ -40,6 +40,16 @@ struct EnumNames {
   int count() const { return static_cast<int>(names.size()); }
 };
 
+// A table with one row per value of an enum, in its order, whose last value is kLast: row i's `member` is value i.
+// For static_asserts beside such tables (colormaps, render modes).
+template <auto kLast, auto kMember, typename Row, size_t N>
+constexpr bool rowsInEnumOrder(const Row (&rows)[N]) {
+  if (N != static_cast<size_t>(kLast) + 1) return false;
+  for (size_t i = 0; i < N; ++i)
+    if (static_cast<size_t>(rows[i].*kMember) != i) return false;
+  return true;
+}
+
 // What a field holds.
 enum class Kind { Bool, Int, Float, Enum, Vec3, Vec4 };
 
