@@ -373,7 +373,7 @@ void VolumePipeline::updateOcclusion(const RaycasterSettings& rs) {
   auto sc = scene_;
   auto grads = scene_->gradients;
   const render::RenderSettings settings = rs.render;
-  const auto table = tf::makeTable(transferFunction(rs, sc->volume), sc->volume.minValue, sc->volume.maxValue);
+  const auto table = tfTable(rs, sc->volume);
   const tf::TransferFunction2D tf2{rs.tf2dWidgets};
   const float radius = rs.render.aoRadius;
   const int samples = std::clamp(rs.render.aoSamples, 1, 256);
@@ -432,6 +432,10 @@ VolumeLoadStatus VolumePipeline::loadStatus() const {
 tf::TransferFunction1D VolumePipeline::transferFunction(const RaycasterSettings& rs, const volume::Volume& v) {
   if (rs.tfPoints.empty()) return tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue);
   return tf::TransferFunction1D(rs.tfPoints);
+}
+
+tf::TfTable VolumePipeline::tfTable(const RaycasterSettings& rs, const volume::Volume& v, int n) {
+  return tf::makeTable(transferFunction(rs, v), v.minValue, v.maxValue, n);
 }
 
 void VolumePipeline::finishLoad() {
@@ -683,7 +687,7 @@ bool VolumePipeline::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, in
   render::Scene scene;
   setVolumeAndGradients(scene, sc, sc.gradients.get(), rs.render);  // as the render
   scene.occlusion = occlusion(rs);
-  scene.tf = tf::makeTable(transferFunction(rs, sc.volume), sc.volume.minValue, sc.volume.maxValue);
+  scene.tf = tfTable(rs, sc.volume);
   scene.tf2d = tf::TransferFunction2D{rs.tf2dWidgets};
   render::BrickGrid bricks = sc.bricks;  // classified by this TF, as a render does
   render::classifyBricks(bricks, scene.tf);
@@ -701,7 +705,7 @@ bool VolumePipeline::probe(const RaycasterSettings& rs, glm::vec2 px, int w, int
   if (!scene_ || w <= 0 || h <= 0) return false;
   render::Scene sc;
   sc.volume = &scene_->volume;
-  sc.tf = tf::makeTable(transferFunction(rs, scene_->volume), scene_->volume.minValue, scene_->volume.maxValue, 256);
+  sc.tf = tfTable(rs, scene_->volume, 256);
   const auto cam = volumeCamera(rs, scene_->volume.geometry, scene_->volume.dims, w, h);
   const render::Ray ray = cam.ray(px.x, px.y, w, h);
   float t;

@@ -145,6 +145,8 @@ class VolumePipeline {
 
   // The TF table the renderer uses for settings rs (the course default when rs has no points).
   static tf::TransferFunction1D transferFunction(const RaycasterSettings& rs, const volume::Volume& v);
+  // That TF as the renderers' table over v's value range (n entries).
+  static tf::TfTable tfTable(const RaycasterSettings& rs, const volume::Volume& v, int n = 1024);
   // The render scale while dragging: `interactive`, lowered where the last render's cost per pixel (ms) says
   // a w x h view would take longer than budgetMs, never below 0.05. The previous scale `current` is kept while
   // the new one is within -5% and +15% of it, so holding the mouse still does not start render after render.

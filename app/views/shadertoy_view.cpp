@@ -432,19 +432,17 @@ void ShadertoyView::drawInspector(const ShadertoySettings& s, int w, int h) {
 }
 
 void ShadertoyView::updateWebglNotes(const ShadertoySettings& s) {
-  std::vector<std::pair<std::string, const gl::Program*>> passes = {{s.file, program_.get()}};
-  for (int i = 0; i < 4; ++i)
-    if (s.buffers[i].enabled) passes.push_back({s.buffers[i].file, passes_[i].program.get()});
-  if (s.cubeA.enabled) passes.push_back({s.cubeA.file, cube_.program.get()});
-  passes.push_back({s.soundFile, sound_.get()});
-  size_t hash = passes.size();
-  for (const auto& [file, p] : passes)
-    hash = hash * 1000003u ^ std::hash<std::string>{}(file) ^ (p ? p->contentHash() : 0);
+  // Found again when the passes' files or any program's text changed.
+  const std::vector<std::string> files = passFiles(s);
+  size_t hash = files.size();
+  for (const auto& file : files) hash = hash * 1000003u ^ std::hash<std::string>{}(file);
+  for (const gl::Program* p : {program_.get(), passes_[0].program.get(), passes_[1].program.get(),
+                               passes_[2].program.get(), passes_[3].program.get(), cube_.program.get(), sound_.get()})
+    hash = hash * 1000003u ^ (p ? p->contentHash() : 0);
   if (hash == webglHash_) return;
   webglHash_ = hash;
   webglLines_.clear();
-  for (const auto& [file, p] : passes) {
-    if (file.empty()) continue;
+  for (const auto& file : files) {
     for (const auto& d : glsl::webglDifferences(gl::fileReaderUnder(root_)(file).value_or(""))) {
       webglLines_.push_back(file + ":" + std::to_string(d.line) + ": note: " + d.message);
       if (watcher_) watcher_->note("WebGL differences", webglLines_.back(), frameTime_);

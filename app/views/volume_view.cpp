@@ -28,7 +28,7 @@ GLuint VolumeView::texture() const {
   return image_ ? image_->id() : 0;
 }
 
-bool VolumeView::prepareGpu(const RaycasterSettings& rs) {
+std::optional<tf::TfTable> VolumeView::prepareGpu(const RaycasterSettings& rs) {
   if (!gpu_) {
     gpu_ = std::make_unique<GpuRaycaster>(root_);
     if (watcher_)
@@ -37,25 +37,24 @@ bool VolumeView::prepareGpu(const RaycasterSettings& rs) {
       gpu_->program().rebuild();
   }
   const VolumeScene* sc = pipeline_.scene();
-  if (!sc || !sc->gradients) return false;  // the GPU's textures carry them: wait for the set (update starts it)
+  if (!sc || !sc->gradients) return std::nullopt;  // the GPU's textures carry them: wait for the set (update starts it)
   const GradientSet& g = *sc->gradients;
   gpu_->setVolume(sc->volume, g.gradients, g.secondOrNull(), pipeline_.gradientRevision());
   gpu_->setOcclusion(pipeline_.occlusion(rs), pipeline_.occlusionRevision());
-  const auto table =
-      tf::makeTable(VolumePipeline::transferFunction(rs, sc->volume), sc->volume.minValue, sc->volume.maxValue);
+  auto table = VolumePipeline::tfTable(rs, sc->volume);
   render::BrickGrid bricks = sc->bricks;  // which bricks the TF makes transparent (this render's TF)
   render::classifyBricks(bricks, table);
   gpu_->setBricks(&bricks, ++gpuBrickRevision_);
-  return true;
+  return table;
 }
 
 void VolumeView::renderGpu(const RaycasterSettings& rs, const VolumeFrame& f, size_t key) {
-  if (!prepareGpu(rs)) return;
+  const auto table = prepareGpu(rs);
+  if (!table) return;
   const auto t0 = pipeline_.clock()();
   const volume::Volume& v = pipeline_.scene()->volume;
   const auto cam = volumeCamera(rs, v.geometry, v.dims, f.w, f.h);
-  const auto table = tf::makeTable(VolumePipeline::transferFunction(rs, v), v.minValue, v.maxValue);
-  if (gpu_->render(rs.render, cam, table, tf::TransferFunction2D{rs.tf2dWidgets}, f.w, f.h)) {
+  if (gpu_->render(rs.render, cam, *table, tf::TransferFunction2D{rs.tf2dWidgets}, f.w, f.h)) {
     glFinish();
     pipeline_.noteGpuFrame(millisecondsBetween(t0, pipeline_.clock()()), {f.w, f.h});
     gpuShownKey_ = key;
@@ -64,11 +63,12 @@ void VolumeView::renderGpu(const RaycasterSettings& rs, const VolumeFrame& f, si
 }
 
 bool VolumeView::traceGpu(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out) {
-  if (!gpu_ || !pipeline_.scene() || w <= 0 || h <= 0 || !prepareGpu(rs)) return false;
+  if (!gpu_ || !pipeline_.scene() || w <= 0 || h <= 0) return false;
+  const auto table = prepareGpu(rs);
+  if (!table) return false;
   const volume::Volume& v = pipeline_.scene()->volume;
   const auto cam = volumeCamera(rs, v.geometry, v.dims, w, h);
-  const auto table = tf::makeTable(VolumePipeline::transferFunction(rs, v), v.minValue, v.maxValue);
-  return gpu_->trace(rs.render, cam, table, tf::TransferFunction2D{rs.tf2dWidgets}, w, h, px, out);
+  return gpu_->trace(rs.render, cam, *table, tf::TransferFunction2D{rs.tf2dWidgets}, w, h, px, out);
 }
 
 void VolumeView::uploadImage() {

@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "gl/shader_watcher.h"
@@ -42,8 +43,9 @@ class VolumeView : public LabView {
 
  private:
   void renderGpu(const RaycasterSettings& rs, const VolumeFrame& f, size_t key);
-  // The GPU's brick classification for this TF (the GPU's textures carry the volume and its gradients).
-  bool prepareGpu(const RaycasterSettings& rs);
+  // The GPU's textures (the volume, its gradients, the occlusion grid) and brick classification for this TF; the
+  // TF's table, or none while the gradients are not built.
+  std::optional<tf::TfTable> prepareGpu(const RaycasterSettings& rs);
   void uploadImage();       // a finished CPU render into the view's texture
   void uploadHistograms();  // the histograms of a new gradient set (or none after a load)
   std::string root_;

@@ -45,16 +45,14 @@ std::vector<uint8_t> gzip(const std::vector<uint8_t>& bytes) {
 
 using Encoder = std::vector<uint8_t> (*)(const volume::Volume& v);
 
-// The writers of one file of float32 voxels (native voxels written from a float copy).
+// The writers of one file of float32 voxels (writeVolume hands native voxels over as a float copy).
 template <Encoder kEncode, bool kGzip = false>
 void encoded(const std::string& path, const volume::Volume& v) {
-  if (v.isNative()) return encoded<kEncode, kGzip>(path, volume::withFloatVoxels(v));
   const std::vector<uint8_t> bytes = kGzip ? gzip(kEncode(v)) : kEncode(v);
   writeFileAtomic(path, bytes.data(), bytes.size());
 }
 
 void writeFld(const std::string& path, const volume::Volume& v) {
-  if (v.isNative()) return writeFld(path, volume::withFloatVoxels(v));
   const std::vector<uint8_t> bytes = formats::writeFld(v, path);
   writeFileAtomic(path, bytes.data(), bytes.size());
 }
@@ -62,7 +60,6 @@ void writeFld(const std::string& path, const volume::Volume& v) {
 // A detached header and the raw float32 file next to it (<stem>.raw).
 template <std::string (*kHeader)(const volume::Volume&, const std::string&)>
 void detached(const std::string& path, const volume::Volume& v) {
-  if (v.isNative()) return detached<kHeader>(path, volume::withFloatVoxels(v));
   const std::string raw = std::filesystem::path(path).replace_extension(".raw").string();
   std::vector<uint8_t> data;
   formats::appendFloats(data, v.data.data(), v.data.size());
@@ -90,7 +87,7 @@ std::vector<uint8_t> encodeVti(const volume::Volume& v) {
 }  // namespace
 
 const std::vector<VolumeFormat>& volumeFormats() {
-  // name, extensions, read, write, spacing, direction, anatomical frame, one file
+  // name, extensions, read, write, spacing, direction, anatomical frame, one file, native voxels
   static const std::vector<VolumeFormat> kFormats = {
       {"AVS field", {".fld"}, mapped<formats::readFld>, writeFld, true, false, false},
       {"NRRD", {".nrrd", ".nhdr"}, mapped<formats::readNrrd>, writeNrrd},
@@ -108,7 +105,9 @@ const std::vector<VolumeFormat>& volumeFormats() {
        formats::writeNpyVolume,
        false,
        false,
-       false},
+       false,
+       true,
+       true},
       {"DICOM series",
        {".dcm"},
        [](const std::string& path, LoadProgress* p, const ReadOptions& options) {

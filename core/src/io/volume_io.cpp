@@ -297,7 +297,8 @@ uint64_t writeBufferBytes(const std::string& path, glm::ivec3 dims, size_t bytes
   const std::string ext = detail::extensionOf(path);
   const uint64_t voxels = static_cast<uint64_t>(dims.x) * dims.y * dims.z;
   const uint64_t image = voxels * sizeof(float);
-  if (ext == ".npy") return voxels * bytesPerVoxel;                    // the file's image in the voxels' own type
+  const VolumeFormat* f = formatOf(path);
+  if (f && f->nativeVoxels) return voxels * bytesPerVoxel;             // the file's image in the voxels' own type
   const uint64_t floats = bytesPerVoxel == sizeof(float) ? 0 : image;  // native voxels are written from a float copy
   return floats + (ext == ".nii.gz" ? 2 * image : image);
 }
@@ -308,6 +309,7 @@ void writeVolume(const std::string& path, const volume::Volume& v) {
   if (!f)
     throw Error(path, "unknown volume format '" + detail::extensionOf(path) + "' (use " + extensionList(true) + ")");
   if (!f->write) throw Error(path, std::string(f->name) + " is read, not written (use " + extensionList(true) + ")");
+  if (v.isNative() && !f->nativeVoxels) return f->write(path, volume::withFloatVoxels(v));
   f->write(path, v);
 }
 

@@ -15,11 +15,12 @@ struct VolumeFormat {
   const char* name;                     // "NRRD"
   std::vector<std::string> extensions;  // lower case, ".nii.gz" as one
   Read read;
-  Write write = nullptr;   // null: read only (writeVolume refuses it)
-  bool spacing = true;     // keeps spacing and origin
-  bool direction = true;   // keeps the index axes' direction
-  bool anatomical = true;  // keeps the anatomical frame (the world is RAS or LPS, not plain coordinates)
-  bool singleFile = true;  // one file holds everything (the fuzz targets write one): no folder, no pieces
+  Write write = nullptr;      // null: read only (writeVolume refuses it)
+  bool spacing = true;        // keeps spacing and origin
+  bool direction = true;      // keeps the index axes' direction
+  bool anatomical = true;     // keeps the anatomical frame (the world is RAS or LPS, not plain coordinates)
+  bool singleFile = true;     // one file holds everything (the fuzz targets write one): no folder, no pieces
+  bool nativeVoxels = false;  // writes 8- and 16-bit voxels in their type (the others get a float32 copy)
 };
 
 // Every format, in the order help texts list them.
