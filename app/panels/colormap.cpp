@@ -60,10 +60,10 @@ void drawColormapPanel(ColormapSettings& c, field::Range dataRange, bool rangeFo
   const auto mapping = colorMappingFields();
   // With auto or a forced range the range shown is this frame's (frame state); the settings keep the user's.
   const bool derived = c.autoRange || rangeForced;
-  float shown[2] = {shownRange.min, shownRange.max};
+  color::ColorMapping shown = m;
+  if (derived) shown.clampMin = shownRange.min, shown.clampMax = shownRange.max;
   ImGui::BeginDisabled(derived);
-  ImGui::DragFloatRange2("clamp range", derived ? &shown[0] : &m.clampMin, derived ? &shown[1] : &m.clampMax, 0.01f,
-                         -1e6f, 1e6f, "min %.3g", "max %.3g");  // the clampMin and clampMax rows, as one range
+  drawRows(mapping, derived ? shown : m, {"clampMin", "clampMax"});
   ImGui::EndDisabled();
   if (m.clampMax < m.clampMin) m.clampMax = m.clampMin;
   fieldWidget(colormapFields(), "autoRange", c);

@@ -45,27 +45,16 @@ void drawNumbers(const CompareNumbers& n) {
 CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::string>& differences,
                                  const CompareNumbers& numbers) {
   CompareRequests r;
-  bool on = c.enabled;
-  if (ImGui::Checkbox("compare A / B", &on)) {
-    c.enabled = on;
-    r.start = on;
-  }
-  helpMarker("Turning it on copies the current settings into B. The camera, the simulation and the time stay shared.");
+  auto row = [&](const char* name) { return fieldWidget(compareFields(), name, c); };
+  if (row("enabled")) r.start = c.enabled;
   if (!c.enabled) {
     return r;
   }
-  auto row = [&](const char* name) { return fieldWidget(compareFields(), name, c); };
   row("layout");
   if (c.layout == CompareLayout::Wipe) row("wipe");
   if (c.layout == CompareLayout::Difference) row("gain");
   if (c.layout == CompareLayout::Flicker) row("flickerRate");
-  int side = c.editB ? 1 : 0;
-  ImGui::TextUnformatted("panels edit:");
-  ImGui::SameLine();
-  ImGui::RadioButton("A", &side, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("B", &side, 1);
-  c.editB = side == 1;
+  row("editB");
   ImGui::SameLine();
   if (ImGui::SmallButton("A -> B")) r.copyAToB = true;
   ImGui::SameLine();

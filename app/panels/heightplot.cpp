@@ -13,10 +13,9 @@ void drawHeightplotPanel(HeightplotSettings& h) {
   row("shading");
   ImGui::BeginDisabled(!h.shading);
   for (const char* name : {"ambient", "diffuse", "specular", "specularPower"}) row(name);
-  ImGui::DragFloat3("light position", h.light, 5.0f);
-  helpMarker("In the original framework's units (the plot is 500 wide). Default (300, 300, 200).");
+  for (const char* name : {"lightX", "lightY", "lightZ"}) row(name);
   ImGui::EndDisabled();
-  ImGui::Checkbox("wireframe", &h.wireframe);
+  row("wireframe");
   ImGui::SameLine();
   if (ImGui::Button("reset rotation")) h.camera = HeightplotSettings{}.camera;
   ImGui::TextDisabled("Left drag rotates, right drag pans, wheel zooms.");

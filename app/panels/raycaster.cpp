@@ -207,11 +207,7 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   auto& g = s.render;
   drawVolumeSource(s, info, raw, req);
   ImGui::Separator();
-  int backend = s.gpu ? 1 : 0;
-  if (ImGui::Combo("backend", &backend, "CPU (core ray caster)\0GPU (shaders/raycast.frag)\0")) s.gpu = backend == 1;
-  helpMarker(
-      "Both implement the same modes with the same names (sampleVolume, classify, shade, ...); a test holds "
-      "their images against each other. The GPU shader hot-reloads when you edit it.");
+  fieldWidget(raycasterFields(), "gpu", s);
   auto row = [&](const char* name) { return fieldWidget(render::renderField(name), g); };
   row("interpolation");
   ImGui::TextDisabled("what a ray computes: Compositing; shading: Lighting");

@@ -6,8 +6,10 @@
 #include <filesystem>
 
 #include "panels/panels.h"
+#include "settings/shadertoy_fields.h"
 #include "vislab/glsl/preprocess.h"
 #include "vislab/io/npy.h"
+#include "widgets/field_widget.h"
 #include "widgets/file_browser.h"
 
 namespace vislab::app {
@@ -76,11 +78,7 @@ bool annotationWidgets(ShadertoySettings& s, const std::vector<glsl::Annotation>
 void drawPassInspector(ShadertoySettings& s, const ShadertoyStatus& st) {
   if (s.shownPass != 0 || s.markInvalid) ImGui::SetNextItemOpen(true, ImGuiCond_Once);  // a session that uses it
   if (!ImGui::TreeNode("Pass inspector")) return;
-  static constexpr const char* kPasses[] = {"Image", "Buffer A", "Buffer B", "Buffer C", "Buffer D"};
-  ImGui::Combo("show", &s.shownPass, kPasses, 5);
-  helpMarker("The view shows this pass's float target (a Buffer's latest output) instead of the image.");
-  ImGui::Checkbox("mark NaN / Inf / out of range", &s.markInvalid);
-  helpMarker("Magenta: NaN, yellow: Inf, cyan: below 0, orange: above 1 (in r, g or b) in the shown pass.");
+  drawRows(shadertoyFields(), s, {"shownPass", "markInvalid"});
   if (s.markInvalid)
     ImGui::Text("NaN %zu  Inf %zu  < 0: %zu  > 1: %zu pixels", st.nanPixels, st.infPixels, st.belowPixels,
                 st.abovePixels);
@@ -94,11 +92,10 @@ void drawPassInspector(ShadertoySettings& s, const ShadertoyStatus& st) {
 // One iChannel: its source and ShaderToy's sampler settings.
 void channelWidgets(int k, ChannelSettings& c) {
   ImGui::PushID(k);
-  int src = static_cast<int>(c.source);
-  const std::string label = "iChannel" + std::to_string(k);
-  const auto& sources = channelSourceNames();
-  if (ImGui::Combo(label.c_str(), &src, sources.labels.data(), sources.count()))
-    c.source = static_cast<ChannelSource>(src);
+  ImGui::AlignTextToFramePadding();
+  ImGui::Text("iChannel%d", k);
+  ImGui::SameLine();
+  fieldWidget(channelFields(), "source", c);
   if (c.source == ChannelSource::Image) ImGui::InputText("PNG / JPEG", &c.file);
   if (c.source == ChannelSource::Audio) ImGui::InputText("sound file", &c.file);
   if (c.source == ChannelSource::Video) ImGui::InputText("video file", &c.file);
@@ -109,17 +106,12 @@ void channelWidgets(int k, ChannelSettings& c) {
         "shadertoy.com's six files (name.jpg, name_1.jpg .. name_5.jpg: +x, -x, +y, -y, +z, -z).");
   }
   if (c.source != ChannelSource::None) {
-    int filter = static_cast<int>(c.filter);
     ImGui::SetNextItemWidth(90);
-    const auto& filters = channelFilterNames();
-    if (ImGui::Combo("filter", &filter, filters.names.data(), filters.count()))
-      c.filter = static_cast<ChannelFilter>(filter);
+    fieldWidget(channelFields(), "filter", c);
     ImGui::SameLine();
-    ImGui::Checkbox("repeat", &c.repeat);
-    if (c.source == ChannelSource::Image || c.source == ChannelSource::Video) {
-      ImGui::SameLine();
-      ImGui::Checkbox("vflip", &c.vflip);
-    }
+    ImGui::SetNextItemWidth(90);
+    fieldWidget(channelFields(), "repeat", c);
+    if (c.source == ChannelSource::Image || c.source == ChannelSource::Video) fieldWidget(channelFields(), "vflip", c);
   }
   ImGui::PopID();
 }
@@ -203,7 +195,9 @@ void drawFileAndClock(ShadertoySettings& s, ShadertoyRequests& r, float& time, S
   if (ImGui::Button("Reset time")) r.resetTime = true;
   ImGui::SameLine();
   if (ImGui::Button("Step")) time += 1.0f / 60.0f;
-  ImGui::DragFloat("iTime", &time, 0.01f, 0.0f, 1e6f, "%.2f s");
+  ShadertoySettings clock;  // the live clock is the model's (time); the row gives its label, range and help
+  clock.time = time;
+  if (fieldWidget(shadertoyFields(), "time", clock)) time = clock.time;
 }
 
 // Cube A: a mainCubemap() pass drawn into the six faces of a cube map after the buffers.
@@ -211,13 +205,10 @@ void drawCubeWidgets(ShadertoySettings& s) {
   if (s.cubeA.enabled) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (!ImGui::TreeNode("Cube A (cubemap pass)")) return;
   ImGui::PushID(200);
-  ImGui::Checkbox("Cube A", &s.cubeA.enabled);
+  fieldWidget(passFields(), "enabled", s.cubeA);
   if (s.cubeA.enabled) {
     ImGui::InputText("shader", &s.cubeA.file);
-    static constexpr int kSizes[] = {128, 256, 512, 1024};
-    static constexpr const char* kLabels[] = {"128", "256", "512", "1024 (shadertoy.com)"};
-    int at = static_cast<int>(std::find(std::begin(kSizes), std::end(kSizes), s.cubeSize) - std::begin(kSizes));
-    if (ImGui::Combo("face size", &at, kLabels, 4)) s.cubeSize = kSizes[std::clamp(at, 0, 3)];
+    fieldWidget(shadertoyFields(), "cubeSize", s);
     ImGui::Indent();
     for (int k = 0; k < 4; ++k) channelWidgets(k, s.cubeA.channels[k]);
     ImGui::Unindent();
@@ -226,9 +217,7 @@ void drawCubeWidgets(ShadertoySettings& s) {
   helpMarker(
       "mainCubemap(out vec4 fragColor, in vec2 fragCoord, in vec3 rayOri, in vec3 rayDir) runs for each texel of "
       "the six faces (+x, -x, +y, -y, +z, -z) with rayDir the direction whose lookup finds that texel, as on "
-      "shadertoy.com. A channel bound to Cube A reads it as a samplerCube (its own previous faces in Cube A). "
-      "Under software OpenGL the six 1024 x 1024 faces cost as much as a large picture: a smaller face size "
-      "draws faster.");
+      "shadertoy.com. A channel bound to Cube A reads it as a samplerCube (its own previous faces in Cube A).");
   ImGui::TreePop();
 }
 

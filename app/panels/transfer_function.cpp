@@ -2,9 +2,11 @@
 #include <imgui_stdlib.h>
 
 #include "panels/panels.h"
+#include "settings/raycaster_fields.h"
 #include "vislab/io/npy.h"
 #include "vislab/tf/preset_tf.h"
 #include "vislab/tf/transfer_function.h"
+#include "widgets/field_widget.h"
 #include "widgets/file_browser.h"
 #include "widgets/tf1d_editor.h"
 #include "widgets/tf2d_editor.h"
@@ -25,7 +27,7 @@ void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfE
     if (ImGui::IsItemActivated()) st.undo.push_back(s.tfPoints), st.undo.back()[st.selected].rgba = old;
     ImGui::DragFloat("point value", &p.value, (info.maxValue - info.minValue) / 500.0f);
   }
-  ImGui::Checkbox("log histogram", &s.histogramLog);
+  fieldWidget(raycasterFields(), "histogramLog", s);
   ImGui::SameLine();
   ImGui::BeginDisabled(st.undo.empty());
   if (ImGui::Button("Undo") && !st.undo.empty()) {

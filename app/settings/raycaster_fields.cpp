@@ -19,8 +19,20 @@ using fields::field;
 using fields::kImage;
 using R = RaycasterSettings;
 
+const char* const kBackendNames[] = {"cpu", "gpu"};
+
+const fields::EnumNames& backendNames() {
+  static constexpr const char* kLabels[] = {"CPU (core ray caster)", "GPU (shaders/raycast.frag)"};
+  static const fields::EnumNames names{kBackendNames, kLabels};
+  return names;
+}
+
 std::vector<RaycasterField> makeTable() {
   return {
+      field<&R::gpu>({"gpu", "backend", -1, nullptr, "backend",
+                      "Both implement the same modes with the same names (sampleVolume, classify, shade, ...); a test "
+                      "holds their images against each other. The GPU shader hot-reloads when you edit it."},
+                     0, 0, kImage, &backendNames()),
       field<&R::azimuth>({"azimuth", nullptr, -1, "--azimuth", "azimuth", "Camera angle about +z, degrees."}, -1e4, 1e4,
                          kImage),
       field<&R::elevation>(
@@ -84,7 +96,6 @@ std::vector<RaycasterField> makeTable() {
   };
 }
 
-const char* const kBackendNames[] = {"cpu", "gpu"};
 }  // namespace
 
 std::span<const RaycasterField> raycasterFields() {
@@ -178,7 +189,6 @@ size_t renderSettingsKey(const RaycasterSettings& rs) {
   };
   mixFields(render::renderFields(), rs.render);
   mixFields(raycasterFields(), rs);
-  mix(rs.gpu);
   mix(rs.tfPoints.size());
   for (const auto& p : rs.tfPoints) mix(p.value), mix(p.rgba.x), mix(p.rgba.y), mix(p.rgba.z), mix(p.rgba.w);
   mix(rs.tf2dWidgets.size());

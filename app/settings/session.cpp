@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "settings/raycaster_fields.h"
+#include "settings/shadertoy_fields.h"
 #include "settings/view_fields.h"
 #include "vislab/io/npy.h"
 #include "vislab/render/settings_fields.h"
@@ -16,37 +17,12 @@ namespace vislab::app {
 using nlohmann::json;
 
 namespace {
-// The pass inspector's passes (ShadertoySettings::shownPass).
-const std::string kPassNames[] = {"image", "bufferA", "bufferB", "bufferC", "bufferD"};
-
-// An enum's name in a session, and back: an unknown name or a wrong type keeps the value, with a warning.
-template <typename E>
-std::string enumName(E e, const fields::EnumNames& names) {
-  return names.name(static_cast<int>(e));
-}
-template <typename E>
-void enumFrom(const json& j, const fields::EnumNames& names, const std::string& key, E& out,
-              std::vector<std::string>& warnings) {
-  const int i = j.is_string() ? names.find(j.get<std::string>()) : -1;
-  if (i >= 0)
-    out = static_cast<E>(i);
-  else
-    warnings.push_back("session key '" + key + "': " + j.dump() + " is not " + names.choices() + "; kept " +
-                       names.name(static_cast<int>(out)));
-}
 json rgb(const color::Rgb& c) {
   return json::array({c.r, c.g, c.b});
 }
 void rgbFrom(const json& j, color::Rgb& c) {
   if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number())
     c = {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
-}
-template <typename T>
-void num(const json& j, const char* key, T& out) {
-  if (j.contains(key) && j[key].is_number()) out = j[key].get<T>();
-}
-void flag(const json& j, const char* key, bool& out) {
-  if (j.contains(key) && j[key].is_boolean()) out = j[key].get<bool>();
 }
 void str(const json& j, const char* key, std::string& out) {
   if (j.contains(key) && j[key].is_string()) out = j[key].get<std::string>();
@@ -83,7 +59,7 @@ bool fieldFrom(const fields::Field<S>& f, const json& x, fields::Value& v, std::
   v.n = fields::components(f.kind);
   if (f.kind == fields::Kind::Enum) {
     const int i = x.is_string() ? f.names->find(x.get<std::string>()) : -1;
-    if (i < 0) why = "choose " + f.names->choices();
+    if (i < 0) why = x.dump() + " is not " + f.names->choices();
     v.v[0] = i;
     return i >= 0;
   }
@@ -167,14 +143,8 @@ json raycasterJson(const RaycasterSettings& r) {
                   {"shape", w.shape == tf::WidgetShape::Rectangle ? "rectangle" : "triangle"},
                   {"gradient", {w.gradientLo, w.gradientHi}},
                   {"second", {w.secondLo, w.secondHi}}});
-  json j = {{"volume", r.volume},
-            {"volumeArray", r.volumeArray},
-            {"tf", pts},
-            {"tf2d", ws},
-            {"tfPath", r.tfPath},
-            {"tf2dPath", r.tf2dPath},
-            {"browseFolder", r.browseFolder},
-            {"backend", r.gpu ? "gpu" : "cpu"}};
+  json j = {{"volume", r.volume},     {"volumeArray", r.volumeArray},  {"tf", pts}, {"tf2d", ws}, {"tfPath", r.tfPath},
+            {"tf2dPath", r.tf2dPath}, {"browseFolder", r.browseFolder}};
   writeFields(render::renderFields(), r.render, j);
   writeFields(raycasterFields(), r, j);
   return j;
@@ -203,17 +173,15 @@ void raycasterFrom(const json& j, RaycasterSettings& r, const std::string& prefi
   str(j, "tfPath", r.tfPath);
   str(j, "tf2dPath", r.tf2dPath);
   str(j, "browseFolder", r.browseFolder);
-  if (j.contains("backend") && j["backend"].is_string()) r.gpu = j["backend"] == "gpu";
 }
 
 json channelsJson(const std::array<ChannelSettings, 4>& cs) {
   json a = json::array();
-  for (const auto& c : cs)
-    a.push_back({{"source", enumName(c.source, channelSourceNames())},
-                 {"file", c.file},
-                 {"filter", enumName(c.filter, channelFilterNames())},
-                 {"wrap", c.repeat ? "repeat" : "clamp"},
-                 {"vflip", c.vflip}});
+  for (const auto& c : cs) {
+    json j = {{"file", c.file}};
+    writeFields(channelFields(), c, j);
+    a.push_back(j);
+  }
   return a;
 }
 
@@ -223,17 +191,15 @@ void channelsFrom(const json& j, const std::string& prefix, std::array<ChannelSe
   for (size_t i = 0; i < 4 && i < j.size(); ++i) {
     const json& c = j[i];
     if (!c.is_object()) continue;
-    const std::string key = prefix + "channels[" + std::to_string(i) + "].";
-    if (c.contains("source")) enumFrom(c["source"], channelSourceNames(), key + "source", cs[i].source, warnings);
+    readFields(channelFields(), c, prefix + "channels[" + std::to_string(i) + "].", cs[i], warnings);
     str(c, "file", cs[i].file);
-    if (c.contains("filter")) enumFrom(c["filter"], channelFilterNames(), key + "filter", cs[i].filter, warnings);
-    if (c.contains("wrap") && c["wrap"].is_string()) cs[i].repeat = c["wrap"] == "repeat";
-    flag(c, "vflip", cs[i].vflip);
   }
 }
 
 json passJson(const BufferPass& b) {
-  return {{"enabled", b.enabled}, {"file", b.file}, {"channels", channelsJson(b.channels)}};
+  json j = {{"file", b.file}, {"channels", channelsJson(b.channels)}};
+  writeFields(passFields(), b, j);
+  return j;
 }
 
 json buffersJson(const std::array<BufferPass, 4>& bs) {
@@ -244,9 +210,21 @@ json buffersJson(const std::array<BufferPass, 4>& bs) {
 
 void passFrom(const json& b, const std::string& prefix, BufferPass& pass, std::vector<std::string>& warnings) {
   if (!b.is_object()) return;
-  flag(b, "enabled", pass.enabled);
+  readFields(passFields(), b, prefix, pass, warnings);
   str(b, "file", pass.file);
   if (b.contains("channels")) channelsFrom(b["channels"], prefix, pass.channels, warnings);
+}
+
+json shadertoyJson(const ShadertoySettings& s) {
+  json j = {{"file", s.file},
+            {"uniforms", s.uniforms},
+            {"toggles", s.toggles},
+            {"channels", channelsJson(s.channels)},
+            {"buffers", buffersJson(s.buffers)},
+            {"cubeA", passJson(s.cubeA)},
+            {"sound", s.soundFile}};
+  writeFields(shadertoyFields(), s, j);
+  return j;
 }
 
 json viewJson(const ViewSettings& s) {
@@ -274,26 +252,14 @@ json viewJson(const ViewSettings& s) {
       {"isolines", il},
       {"vectors", vf},
       {"raycaster", raycasterJson(s.raycaster)},
-      {"shadertoy",
-       {{"file", s.shadertoy.file},
-        {"paused", s.shadertoy.paused},
-        {"time", s.shadertoy.time},
-        {"uniforms", s.shadertoy.uniforms},
-        {"toggles", s.shadertoy.toggles},
-        {"channels", channelsJson(s.shadertoy.channels)},
-        {"buffers", buffersJson(s.shadertoy.buffers)},
-        {"cubeA", passJson(s.shadertoy.cubeA)},
-        {"cubeSize", s.shadertoy.cubeSize},
-        {"sound", s.shadertoy.soundFile},
-        {"shownPass", kPassNames[std::clamp(s.shadertoy.shownPass, 0, 4)]},
-        {"markInvalid", s.shadertoy.markInvalid}}},
+      {"shadertoy", shadertoyJson(s.shadertoy)},
   };
 }
 
 json toJson(const AppState& s) {
   json j = viewJson(s.a());
   j["version"] = 1;
-  j["view"] = viewName(s.view);
+  writeFields(appFields(), s, j);
   json sim = json::object(), c = json::object();
   writeFields(simulationFields(), s.simulation, sim);
   writeFields(smokeParamsFields(), s.simulation.params, sim);
@@ -338,20 +304,7 @@ void pipelineFrom(const json& j, ViewSettings& s, const std::string& prefix, std
 void shadertoyFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
   const json& st = sub(j, "shadertoy");
   str(st, "file", s.shadertoy.file);
-  flag(st, "paused", s.shadertoy.paused);
-  flag(st, "markInvalid", s.shadertoy.markInvalid);
-  if (st.contains("shownPass")) {
-    const auto it = st["shownPass"].is_string()
-                        ? std::find(std::begin(kPassNames), std::end(kPassNames), st["shownPass"].get<std::string>())
-                        : std::end(kPassNames);
-    if (it != std::end(kPassNames))
-      s.shadertoy.shownPass = static_cast<int>(it - std::begin(kPassNames));
-    else
-      warnings.push_back("session key '" + prefix + "shadertoy.shownPass': " + st["shownPass"].dump() +
-                         " is not image, bufferA, bufferB, bufferC or bufferD; kept " +
-                         kPassNames[s.shadertoy.shownPass]);
-  }
-  num(st, "time", s.shadertoy.time);
+  readFields(shadertoyFields(), st, prefix + "shadertoy.", s.shadertoy, warnings);
   if (st.contains("uniforms") && st["uniforms"].is_object())
     for (auto it = st["uniforms"].begin(); it != st["uniforms"].end(); ++it) {
       std::vector<float> v;
@@ -370,8 +323,6 @@ void shadertoyFrom(const json& j, ViewSettings& s, const std::string& prefix, st
                warnings);
   if (st.contains("cubeA")) passFrom(st["cubeA"], prefix + "shadertoy.cubeA.", s.shadertoy.cubeA, warnings);
   str(st, "sound", s.shadertoy.soundFile);
-  if (st.contains("cubeSize") && st["cubeSize"].is_number_integer())
-    s.shadertoy.cubeSize = std::clamp(st["cubeSize"].get<int>(), 16, 2048);
 }
 
 void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::vector<std::string>& warnings) {
@@ -381,7 +332,7 @@ void viewFrom(const json& j, ViewSettings& s, const std::string& prefix, std::ve
 }
 
 void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {
-  if (j.contains("view") && j["view"].is_string()) viewFromName(j["view"].get<std::string>(), s.view);
+  readFields(appFields(), j, "", s, warnings);
   const json& sim = sub(j, "simulation");
   readFields(simulationFields(), sim, "simulation.", s.simulation, warnings);
   readFields(smokeParamsFields(), sim, "simulation.", s.simulation.params, warnings);

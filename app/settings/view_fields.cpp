@@ -33,6 +33,14 @@ const fields::EnumNames& compareLayoutNames() {
   return names;
 }
 
+std::span<const fields::Field<AppState>> appFields() {
+  static const std::vector<fields::Field<AppState>> t = {
+      field<&AppState::view>({"view", nullptr, -1, nullptr, "view", "What the main area shows."}, 0, 0, 0,
+                             &viewNames()),
+  };
+  return t;
+}
+
 std::span<const fields::Field<SimulationSettings>> simulationFields() {
   using S = SimulationSettings;
   static const std::vector<fields::Field<S>> t = {
@@ -329,7 +337,9 @@ std::span<const fields::Field<IsolineSettings>> isolineFields() {
       field<&S::count>({"count", nullptr, -1, nullptr, "number of lines",
                         "n isovalues rho_k = min + k (max - min) / (n - 1); one line gives rho = min."},
                        1, 50, 0),
-      field<&S::rangeMin>({"rangeMin", nullptr, -1, nullptr, "range min", "First isovalue."}, -1e30, 1e30, 0),
+      field<&S::rangeMin>({"rangeMin", nullptr, -1, nullptr, "range min",
+                           "First isovalue. Cells with a NaN corner give no segment; a constant field gives no line."},
+                          -1e30, 1e30, 0),
       field<&S::rangeMax>({"rangeMax", nullptr, -1, nullptr, "range max", "Last isovalue."}, -1e30, 1e30, 0),
       field<&S::useColormapRange>({"useColormapRange", nullptr, -1, nullptr, "use colormap range",
                                    "Follow the colormap's effective range every frame."},
@@ -356,7 +366,10 @@ std::span<const fields::Field<IsolineSettings>> isolineFields() {
 std::span<const fields::Field<CompareSettings>> compareFields() {
   using S = CompareSettings;
   static const std::vector<fields::Field<S>> t = {
-      field<&S::enabled>({"enabled", nullptr, -1, nullptr, "compare A / B", "Show A and B."}, 0, 1, 0),
+      field<&S::enabled>({"enabled", nullptr, -1, nullptr, "compare A / B",
+                          "Show A and B. Turning it on copies the current settings into B. The camera, the "
+                          "simulation and the time stay shared."},
+                         0, 1, 0),
       field<&S::layout>(
           {"layout", nullptr, -1, nullptr, "layout", "Side by side, a wipe, the difference, or A and B in turn."}, 0, 0,
           0, &compareLayoutNames()),

@@ -14,6 +14,7 @@ const fields::EnumNames& isolineSourceNames();    // "shown", "density", "veloci
 const fields::EnumNames& heightColorModeNames();  // "colormap", "gradient", "bivariate"
 const fields::EnumNames& compareLayoutNames();    // "side-by-side", "wipe", "difference"
 
+std::span<const fields::Field<AppState>> appFields();                              // the view shown
 std::span<const fields::Field<SimulationSettings>> simulationFields();             // "simulation"
 std::span<const fields::Field<smoke::SmokeParams>> smokeParamsFields();            // "simulation" too
 std::span<const fields::Field<filters::PreprocessOptions>> preprocessingFields();  // "preprocessing"

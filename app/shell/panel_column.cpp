@@ -3,7 +3,9 @@
 #include <imgui.h>
 
 #include "settings/session.h"
+#include "settings/view_fields.h"
 #include "shell/panel_table.h"
+#include "widgets/field_widget.h"
 
 namespace vislab::app {
 
@@ -16,9 +18,7 @@ void drawPanels(Lab& lab) {
   // default of two thirds of the column cut them short.
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 12.0f);
   AppState& s = lab.state();
-  int view = static_cast<int>(s.view);
-  const auto& names = viewNames();
-  if (ImGui::Combo("view", &view, names.names.data(), names.count())) s.view = static_cast<ViewKind>(view);
+  fieldWidget(appFields(), "view", s);
   for (const PanelRow& e : panelTable()) {
     const std::string name = e.title;
     // Compare chooses the side the panels below edit, so each panel reads it afresh.

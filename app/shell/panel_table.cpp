@@ -150,13 +150,14 @@ const PanelRow kPanels[] = {
      "around: n = normalize(-s dh/dx, -s dh/dy, 1) with dh/dx = (h(x+1) - h(x-1)) / 2. The vertex shader "
      "computes Phong's reflection (Gouraud shading); the fragment shader maps the value through the "
      "colormap with clamping, or shows the gradient, or the bivariate map.",
-     never, [](PanelContext& c) { drawHeightplotPanel(c.vs.heightplot); }},
+     [](const AppState& s) { return s.view == ViewKind::HeightPlot; },
+     [](PanelContext& c) { drawHeightplotPanel(c.vs.heightplot); }},
     {"Isolines",
      "Marching squares: each cell's corners v0 (bottom-left), v1, v2, v3 (counter-clockwise) give a case "
      "index b0 | b1<<1 | b2<<2 | b3<<3 with b_k = v_k > rho; a 16-entry table says which edges the line "
      "crosses. End points sit at edge midpoints, or at t = (rho - va) / (vb - va) along the edge. Segments "
      "that share an edge are joined into polylines; the smoke grid wraps, so cells across the border count too.",
-     never, drawIsolines},
+     [](const AppState& s) { return s.a().isolines.enabled; }, drawIsolines},
     {"Vector field",
      "The smoke's velocity (vx, vy) as vectors over the 2D view. Glyphs: a grid of N x M sampled bilinearly at "
      "the cells' centres (periodic, as the simulation), whatever the simulation's size, or jittered within their "

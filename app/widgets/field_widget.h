@@ -3,6 +3,8 @@
 // row, so a panel states only which rows it shows and where.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <span>
 #include <string_view>
@@ -52,7 +54,9 @@ bool fieldWidget(const fields::Field<S>& f, S& s) {
     }
     case fields::Kind::Float: {
       float x = static_cast<float>(v.v[0]);
-      changed = unbounded ? ImGui::DragFloat(f.label, &x, 0.5f, lo, hi, "%.4g", ImGuiSliderFlags_AlwaysClamp)
+      // An unbounded drag moves by 0.5% of the value's size a pixel (at least 0.005): fine near 0, fast far out.
+      const float speed = 0.005f * std::max(std::abs(x), 1.0f);
+      changed = unbounded ? ImGui::DragFloat(f.label, &x, speed, lo, hi, "%.4g", ImGuiSliderFlags_AlwaysClamp)
                           : ImGui::SliderFloat(f.label, &x, lo, hi, "%.3g", sliderFlags);
       v.v[0] = x;
       break;
@@ -62,9 +66,11 @@ bool fieldWidget(const fields::Field<S>& f, S& s) {
       for (int k = 0; k < v.n; ++k) x[k] = static_cast<float>(v.v[k]);
       const std::string_view name = f.name;
       const bool colour =
-          f.kind == fields::Kind::Vec3 && lo == 0.0f && hi == 1.0f && (name.ends_with("Color") || name == "background");
-      if (colour)
+          lo == 0.0f && hi == 1.0f && (name.ends_with("Color") || name == "color" || name == "background");
+      if (colour && v.n == 3)
         changed = ImGui::ColorEdit3(f.label, x);
+      else if (colour)
+        changed = ImGui::ColorEdit4(f.label, x, ImGuiColorEditFlags_AlphaBar);
       else if (v.n == 3)
         changed = ImGui::DragFloat3(f.label, x, 0.01f, lo, hi, "%.3g", ImGuiSliderFlags_AlwaysClamp);
       else

@@ -8,6 +8,7 @@
 #include "../field_values.h"
 #include "settings/raycaster_fields.h"
 #include "settings/session.h"
+#include "settings/shadertoy_fields.h"
 #include "settings/state.h"
 #include "settings/view_fields.h"
 #include "vislab/render/settings_fields.h"
@@ -121,7 +122,7 @@ TEST_CASE("fields: a value of the wrong type is refused with a warning and the o
   app::sessionFromJson(j.dump(), "mem", s, warnings);
   REQUIRE(warnings.size() == 3);
   CHECK(warnings[0].find("'raycaster.mode'") != std::string::npos);
-  CHECK(warnings[0].find("choose slicer, mip") != std::string::npos);
+  CHECK(warnings[0].find("\"xray\" is not slicer, mip") != std::string::npos);
   CHECK(s.a().raycaster.render.mode == render::Mode::Composite);
   CHECK(warnings[1].find("'raycaster.gooch[4]'") != std::string::npos);
   CHECK(warnings[2].find("'raycaster.cropMin'") != std::string::npos);
@@ -239,4 +240,38 @@ TEST_CASE("fields: every row of the 2D, simulation and compare tables round-trip
   walkTable(app::isolineFields(), [](app::AppState & s) -> auto& { return s.a().isolines; }, {"isolines"});
   walkTable(app::vectorFields(), [](app::AppState & s) -> auto& { return s.a().vectors; }, {"vectors"});
   walkTable(app::compareFields(), [](app::AppState & s) -> auto& { return s.compare; }, {"compare"});
+}
+
+TEST_CASE("fields: the view choice and the ShaderToy tables round-trip, and a pass's or channel's row too") {
+  walkTable(app::appFields(), [](app::AppState & s) -> auto& { return s; }, {});
+  walkTable(app::shadertoyFields(), [](app::AppState & s) -> auto& { return s.a().shadertoy; }, {"shadertoy"});
+  // The pass and channel rows live in arrays of objects: each row once in Buffer C's channel 3 and in Cube A.
+  for (const auto& f : app::channelFields()) {
+    CAPTURE(f.name);
+    app::AppState a;
+    auto& c = a.a().shadertoy.buffers[2].channels[3];
+    f.set(c, test::otherValue(f, c));
+    app::AppState b;
+    std::vector<std::string> warnings;
+    app::sessionFromJson(app::sessionToJson(a), "mem", b, warnings);
+    CHECK(warnings.empty());
+    CHECK(f.get(b.a().shadertoy.buffers[2].channels[3]) == f.get(c));
+    CHECK(!(f.get(b.a().shadertoy.buffers[2].channels[2]) == f.get(c)));  // its neighbour kept the default
+  }
+  for (const auto& f : app::passFields()) {
+    app::AppState a;
+    f.set(a.a().shadertoy.cubeA, test::otherValue(f, a.a().shadertoy.cubeA));
+    app::AppState b;
+    std::vector<std::string> warnings;
+    app::sessionFromJson(app::sessionToJson(a), "mem", b, warnings);
+    CHECK(f.get(b.a().shadertoy.cubeA) == f.get(a.a().shadertoy.cubeA));
+  }
+  // The session's spelling of the two-valued rows: "wrap": "repeat", "backend": "gpu".
+  app::AppState a;
+  a.a().shadertoy.channels[1].repeat = true;
+  a.a().raycaster.gpu = true;
+  const json j = json::parse(app::sessionToJson(a));
+  CHECK(j["shadertoy"]["channels"][1]["wrap"] == "repeat");
+  CHECK(j["shadertoy"]["channels"][0]["wrap"] == "clamp");
+  CHECK(j["raycaster"]["backend"] == "gpu");
 }

@@ -180,8 +180,8 @@ template <auto M, int C = -1>
 Field<typename detail::MemberOf<decltype(M)>::Struct> field(const Text& t, double lo, double hi, unsigned flags,
                                                             const EnumNames* names = nullptr) {
   using T = typename detail::MemberOf<decltype(M)>::Type;
-  // An int with names (a combo's index) is an enum too.
-  const bool namedInt = names && std::is_integral_v<T> && !std::is_same_v<T, bool>;
+  // An int with names (a combo's index) is an enum too, and so is a bool with two names ("cpu", "gpu").
+  const bool namedInt = names && std::is_integral_v<T>;
   const Kind kind = C >= 0 ? Kind::Float : namedInt ? Kind::Enum : detail::kindOf<T>();
   if (kind == Kind::Enum && names) hi = names->count() - 1;
   if (kind == Kind::Bool) lo = 0, hi = 1;
