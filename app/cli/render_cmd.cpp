@@ -133,7 +133,7 @@ void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_
   line.step("16-bit copies");
   d.compact = volume::compactVolume(d.volume);
   if (!d.compact.empty()) sc.compact = &d.compact;
-  if (needs.compactGradients) d.compactGradients = volume::compactGradients(d.gradients, d.volume.geometry);
+  if (needs.compactGradients) d.compactGradients = volume::compactGradients(d.gradients, d.volume);
   if (!d.compactGradients.empty()) sc.compactGradients = &d.compactGradients;
 }
 

@@ -126,7 +126,7 @@ std::shared_ptr<const GradientSet> buildGradientSet(std::shared_ptr<const Volume
            {{"gradients", [&] { g->gradients = volume::computeGradients(sc->volume, scheme); }},
             {"16-bit gradients",
              [&] {
-               if (room) g->compactGradients = volume::compactGradients(g->gradients, sc->volume.geometry);
+               if (room) g->compactGradients = volume::compactGradients(g->gradients, sc->volume);
              }},
             {"second derivative",
              [&] {

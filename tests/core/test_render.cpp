@@ -578,8 +578,9 @@ TEST_CASE("Phong-shaded compositing in packets agrees with castRay (the highligh
     const auto bound = vol::boundGrid(v);
     const auto compact = vol::compactVolume(v);
     const auto grads = vol::computeGradients(v);
-    const auto grads16 = vol::compactGradients(grads, v.geometry);
+    const auto grads16 = vol::compactGradients(grads, v);  // with the values (the packets' joint reads)
     REQUIRE(grads16.empty() == !integers);  // central differences of integers are halves: exact in 16 bits
+    REQUIRE(grads16.holdsValues == integers);
     auto sc =
         sceneOf(v, tf::TransferFunction1D(
                        {{0, {0, 0, 0, 0}}, {0.3f * top, {0.2f, 0.4f, 1, 0}}, {0.8f * top, {1, 0.8f, 0.2f, 0.5f}}}));
@@ -686,6 +687,32 @@ TEST_CASE("compact volume: kept only where 16 bits hold every voxel exactly") {
   CHECK(g.twice[i + 2] == 2000);
   CHECK(g.twice[i + 3] == 0);
   CHECK(g.twice[4 * v.index(4, 0, 0)] == 1);
+  CHECK_FALSE(g.holdsValues);
+  // With the volume, the fourth element is the voxel's value: uint16 bits (above 32767 too), int16 where a voxel is
+  // negative, none where one is not an integer.
+  const auto high = vol::makeVolume({4, 4, 4}, [](int x, int, int) { return 40000.0f + static_cast<float>(x); });
+  const auto highValues = vol::compactGradients(vol::computeGradients(high), high);
+  REQUIRE(highValues.holdsValues);
+  CHECK_FALSE(highValues.valuesSigned);
+  CHECK(static_cast<uint16_t>(highValues.twice[4 * high.index(1, 2, 3) + 3]) == 40001);
+  CHECK(highValues.twice[4 * high.index(1, 2, 3)] == 2);  // 2 x (40002 - 40000) / 2
+  const auto withValues = vol::compactGradients(vol::computeGradients(smooth), smooth);
+  REQUIRE(withValues.holdsValues);
+  CHECK_FALSE(withValues.valuesSigned);
+  CHECK(withValues.twice[i + 3] == static_cast<int16_t>(smooth.at(3, 2, 1)));
+  CHECK(static_cast<uint16_t>(withValues.twice[4 * v.index(4, 3, 2) + 3]) == 2034);
+  CHECK(withValues.twice[i] == 2);  // the gradient as before
+  auto negative = smooth;
+  negative.set(0, 0, 0) = -3.0f;
+  vol::updateRange(negative);
+  const auto signedValues = vol::compactGradients(vol::computeGradients(negative), negative);
+  REQUIRE(signedValues.holdsValues);
+  CHECK(signedValues.valuesSigned);
+  CHECK(signedValues.twice[3] == -3);
+  auto fractional = smooth;
+  fractional.set(0, 0, 0) = 0.5f;  // its gradients are not integers either: nothing compact
+  vol::updateRange(fractional);
+  CHECK(vol::compactGradients(vol::computeGradients(fractional), fractional).empty());
 }
 
 TEST_CASE("compact gradients of anisotropic, flipped and swapped axes: scaled per world axis, exact") {
@@ -732,11 +759,18 @@ TEST_CASE("Phong packets on anisotropic compact gradients agree with castRay") {
   s.shading = r::Shading::Phong;
   s.jitter = true;  // compareWithCastRay gives castRay each pixel's jitter
   s.material = {0.1f, 0.6f, 0.8f, 7.5f};
-  const CastRayDiff d = compareWithCastRay(sc, s);
-  CHECK(d.worst < 2e-5f);
-  CHECK(d.lit > 0.5f);
-  s.lightAtEye = false;
-  CHECK(compareWithCastRay(sc, s).worst < 2e-5f);
+  // The gradients alone (the voxels gathered from the compact copy), and holding the values (one set of reads).
+  const auto withValues = vol::compactGradients(grads, v);
+  REQUIRE(withValues.holdsValues);
+  for (const auto* g : {&grads16, &withValues}) {
+    sc.compactGradients = g;
+    s.lightAtEye = true;
+    const CastRayDiff d = compareWithCastRay(sc, s);
+    CHECK(d.worst < 2e-5f);
+    CHECK(d.lit > 0.5f);
+    s.lightAtEye = false;
+    CHECK(compareWithCastRay(sc, s).worst < 2e-5f);
+  }
 }
 
 TEST_CASE("Phong packets differentiating the voxels agree with castRay on stored gradients") {

@@ -259,6 +259,39 @@ __attribute__((target("avx2"))) void startPacket(const PacketParams& m, const Re
   k.active = _mm256_cmp_ps(k.T, k.T1, _CMP_LE_OQ);
 }
 
+// How many steps ahead the rows of a lane's sample are asked for: a volume's rows do not stay in cache, and the
+// out-of-order window does not reach the next step's loads; on the stent CT's Phong frame 1, 2, 3, 4 and 6 steps
+// ahead took 1, 0.91, 0.90, 0.88 and 0.88 of the time.
+constexpr int kPrefetchSteps = 4;
+
+// The row addresses (d, d + sy, d + sz, d + sy + sz) of the cells kPrefetchSteps steps ahead of the lanes in
+// `lanes` (those that sampled this step: they are likely to sample again), in an array of `bytes` a voxel, asked
+// for (the position is only a hint: a jump on the way makes it wrong, never unsafe, since locate clamps it).
+__attribute__((target("avx2"))) inline void prefetchRows(const PacketParams& m, const void* data, int bytes,
+                                                         const RayPacket& r, int lanes) {
+  if (!lanes) return;
+  const __m256 ahead = _mm256_set1_ps(static_cast<float>(kPrefetchSteps - 1));
+  const Vec8 p = {_mm256_add_ps(r.P.x, _mm256_mul_ps(ahead, r.DP.x)),
+                  _mm256_add_ps(r.P.y, _mm256_mul_ps(ahead, r.DP.y)),
+                  _mm256_add_ps(r.P.z, _mm256_mul_ps(ahead, r.DP.z))};
+  const Cell8 q = locate(m, p);
+  const Weights8 w = weights8(m.v->dims, q);
+  alignas(32) int base[8], sy[8], sz[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(base), q.base);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sy), w.sy);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sz), w.sz);
+  for (int bits = lanes; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(static_cast<unsigned>(bits));
+    const char* c = static_cast<const char*>(data) + static_cast<size_t>(bytes) * static_cast<size_t>(base[k]);
+    const size_t oy = static_cast<size_t>(bytes) * static_cast<size_t>(sy[k]);
+    const size_t oz = static_cast<size_t>(bytes) * static_cast<size_t>(sz[k]);
+    _mm_prefetch(c, _MM_HINT_T0);
+    _mm_prefetch(c + oy, _MM_HINT_T0);
+    _mm_prefetch(c + oz, _MM_HINT_T0);
+    _mm_prefetch(c + oy + oz, _MM_HINT_T0);
+  }
+}
+
 // One step of every marching lane: the bound at the truncated position decides between a jump and a sample.
 template <int kVox>
 __attribute__((target("avx2"))) inline void advancePacket(const PacketParams& m, RayPacket& k) {
@@ -313,10 +346,9 @@ __attribute__((target("avx2"))) void castMipPacketsAvx2(const PacketParams& m, c
 struct CompositePacket {
   RayPacket ray;  // t, t1, position, step and jump vectors, the marching lanes (best unused)
   __m256 C[3], A;
-  __m256 opaque;       // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
-  __m256i recheck;     // castRay's recheckIn: due samples until the lane reads the bound again
-  Vec8 D;              // the rays' directions (the view for Phong)
-  int shadedLast = 0;  // the lanes shaded at the last sample (prefetchGradients)
+  __m256 opaque;    // lanes whose last sample lay above the TF's transparent run: castRay's !checkBound
+  __m256i recheck;  // castRay's recheckIn: due samples until the lane reads the bound again
+  Vec8 D;           // the rays' directions (the view for Phong)
 };
 
 // Eight rows of four floats as four vectors (lane k = row k): a 4 x 4 transpose in each half.
@@ -338,6 +370,16 @@ __attribute__((target("avx2"))) inline void loadEntries(const float* e, const in
   const float* row[8];
   for (int k = 0; k < 8; ++k) row[k] = e + 4 * (idx[k] + next);
   transposeRows(row, out);
+}
+
+// The lanes whose unclamped position p lies inside the box [0, hi] (castRay's sampleGradient is zero outside).
+__attribute__((target("avx2"))) inline __m256 insideBox(const Vec8& p, glm::vec3 hi) {
+  const __m256 zero = _mm256_setzero_ps();
+  return _mm256_and_ps(
+      _mm256_and_ps(
+          _mm256_and_ps(_mm256_cmp_ps(p.x, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.x, _mm256_set1_ps(hi.x), _CMP_LE_OQ)),
+          _mm256_and_ps(_mm256_cmp_ps(p.y, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.y, _mm256_set1_ps(hi.y), _CMP_LE_OQ))),
+      _mm256_and_ps(_mm256_cmp_ps(p.z, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.z, _mm256_set1_ps(hi.z), _CMP_LE_OQ)));
 }
 
 // Two voxels' compact gradients (x, y, z, 0 each) as eight floats.
@@ -400,12 +442,7 @@ __attribute__((target("avx2"))) inline void gradient8(const glm::vec3* grad, con
   for (int k = 0; k < 8; ++k) row[k] = (lanes >> k) & 1 ? rows[k] : kZeroRow;
   __m256 g[4];
   transposeRows(row, g);
-  const __m256 zero = _mm256_setzero_ps();
-  const __m256 inside = _mm256_and_ps(
-      _mm256_and_ps(
-          _mm256_and_ps(_mm256_cmp_ps(p.x, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.x, _mm256_set1_ps(hi.x), _CMP_LE_OQ)),
-          _mm256_and_ps(_mm256_cmp_ps(p.y, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.y, _mm256_set1_ps(hi.y), _CMP_LE_OQ))),
-      _mm256_and_ps(_mm256_cmp_ps(p.z, zero, _CMP_GE_OQ), _mm256_cmp_ps(p.z, _mm256_set1_ps(hi.z), _CMP_LE_OQ)));
+  const __m256 inside = insideBox(p, hi);
   for (int c = 0; c < 3; ++c) out[c] = _mm256_and_ps(g[c], inside);
 }
 
@@ -592,12 +629,66 @@ struct CompositeParams {
   const glm::vec3* gradients;  // for Phong
   const int16_t* gradients16;  // the compact gradients, or null
   glm::vec4 inverseScale;      // 1 / their scale, (x, y, z, 0)
+  bool valuesInGradients;      // they hold the voxels' values too (CompactGradients::holdsValues)
+  bool valuesSigned;           // ... as int16
   float exponent;              // the opacity correction's (render::opacityExponent)
   bool corrected;              // exponent != 1: the opacity is corrected for the step
   bool boundAlways;            // step > 4: the bound is read at every sample (castRay's checkBound || step > reach)
   Phong8 phong;
   std::optional<volume::VoxelGradients> voxels;  // no stored gradients: differentiate the voxels (central)
 };
+
+// Two voxels' compact gradients and values (x, y, z, value each) as eight floats; `keep` zero-extends the values
+// where they are uint16 bit patterns (all ones: int16, sign-extended as the gradients).
+__attribute__((target("avx2"))) inline __m256 voxelPair16(const int16_t* at, __m256i keep) {
+  return _mm256_cvtepi32_ps(
+      _mm256_and_si256(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(at))), keep));
+}
+
+// The sample and the gradient at the sampled lanes `lanes` from the compact gradients that hold the values
+// (CompositeParams::valuesInGradients): each lane's four rows of [x, y, z, value] pairs are four 16-byte loads, which
+// bring the value and the gradient in the same cache lines, interpolated as castRay's sampleLinearInside (x, then
+// y, then z). The value is exact (integers); the gradient is zero outside the box, as gradient8's.
+__attribute__((target("avx2"))) inline __m256 valueAndGradient8(const CompositeParams& cp, const Cell8& q,
+                                                                const Weights8& w, const Vec8& p, glm::vec3 hi,
+                                                                int lanes, __m256* g) {
+  alignas(32) int base[8], sy[8], sz[8];
+  alignas(32) float fx[8], fy[8], fz[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(base), q.base);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sy), w.sy);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sz), w.sz);
+  _mm256_store_ps(fx, w.fx);
+  _mm256_store_ps(fy, w.fy);
+  _mm256_store_ps(fz, w.fz);
+  const __m256i keep =
+      cp.valuesSigned ? _mm256_set1_epi32(-1) : _mm256_setr_epi32(-1, -1, -1, 0xFFFF, -1, -1, -1, 0xFFFF);
+  const __m128 scale = _mm_setr_ps(cp.inverseScale.x, cp.inverseScale.y, cp.inverseScale.z, 1.0f);
+  alignas(16) float rows[8][4];
+  for (int bits = lanes; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(static_cast<unsigned>(bits));
+    const int16_t* c = cp.gradients16 + 4 * static_cast<size_t>(base[k]);
+    const size_t oy = 4 * static_cast<size_t>(sy[k]), oz = 4 * static_cast<size_t>(sz[k]);
+    const __m256 r0 = voxelPair16(c, keep), r1 = voxelPair16(c + oy, keep);
+    const __m256 r2 = voxelPair16(c + oz, keep), r3 = voxelPair16(c + oy + oz, keep);
+    // x: the two rows of a slice side by side, their x0 halves against their x0 + 1 halves.
+    const __m256 kx = _mm256_broadcast_ss(&fx[k]);
+    const __m256 lower = lerp8(_mm256_permute2f128_ps(r0, r1, 0x20), _mm256_permute2f128_ps(r0, r1, 0x31), kx);
+    const __m256 upper = lerp8(_mm256_permute2f128_ps(r2, r3, 0x20), _mm256_permute2f128_ps(r2, r3, 0x31), kx);
+    const __m128 ky = _mm_broadcast_ss(&fy[k]);
+    auto lerp4 = [](__m128 a, __m128 b, __m128 f) { return _mm_add_ps(a, _mm_mul_ps(f, _mm_sub_ps(b, a))); };
+    const __m128 s0 = lerp4(_mm256_castps256_ps128(lower), _mm256_extractf128_ps(lower, 1), ky);
+    const __m128 s1 = lerp4(_mm256_castps256_ps128(upper), _mm256_extractf128_ps(upper, 1), ky);
+    _mm_store_ps(rows[k], _mm_mul_ps(scale, lerp4(s0, s1, _mm_broadcast_ss(&fz[k]))));
+  }
+  alignas(16) static constexpr float kZeroRow[4] = {};
+  const float* row[8];
+  for (int k = 0; k < 8; ++k) row[k] = (lanes >> k) & 1 ? rows[k] : kZeroRow;
+  __m256 t[4];
+  transposeRows(row, t);
+  const __m256 inside = insideBox(p, hi);
+  for (int c = 0; c < 3; ++c) g[c] = _mm256_and_ps(t[c], inside);
+  return t[3];
+}
 
 // Phong at the lanes in `lanes` with the stored gradients or the voxels' differences.
 template <int kVox>
@@ -613,26 +704,23 @@ __attribute__((target("avx2"))) inline void shadeLanes(const PacketParams& m, co
   phong8(g, k.D, cp.phong, rgba);
 }
 
-// The gradient rows the next sample of the lanes just shaded will read (they are likely to shade again), asked for
-// one step ahead: the compact gradients (8 bytes a voxel) do not stay in cache, and each sample waits on 4 rows.
-__attribute__((target("avx2"))) inline void prefetchGradients(const PacketParams& m, const CompositeParams& cp,
-                                                              const RayPacket& r, int lanes) {
-  if (!cp.gradients16 || !lanes) return;
-  const Cell8 q = locate(m, r.P);
-  const Weights8 w = weights8(m.v->dims, q);
-  alignas(32) int base[8], sy[8], sz[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(base), q.base);
-  _mm256_store_si256(reinterpret_cast<__m256i*>(sy), w.sy);
-  _mm256_store_si256(reinterpret_cast<__m256i*>(sz), w.sz);
-  for (int bits = lanes; bits; bits &= bits - 1) {
-    const int k = __builtin_ctz(static_cast<unsigned>(bits));
-    const char* c = reinterpret_cast<const char*>(cp.gradients16 + 4 * static_cast<size_t>(base[k]));
-    const size_t oy = 8 * static_cast<size_t>(sy[k]), oz = 8 * static_cast<size_t>(sz[k]);
-    _mm_prefetch(c, _MM_HINT_T0);
-    _mm_prefetch(c + oy, _MM_HINT_T0);
-    _mm_prefetch(c + oz, _MM_HINT_T0);
-    _mm_prefetch(c + oy + oz, _MM_HINT_T0);
-  }
+// The TF at eight values as castRay's FastTf: p = clamp((v - lo) scale, 0, last), i = min(int(p), last - 1),
+// e[i] + (p - i) (e[i + 1] - e[i]).
+__attribute__((target("avx2"))) inline void classify8(const tf::TfTable& tf, __m256 val, __m256* rgba) {
+  const float n1 = static_cast<float>(tf.entries.size() - 1);
+  const float scale = tf.hi > tf.lo ? n1 / (tf.hi - tf.lo) : 0.0f;
+  const __m256 tp =
+      _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(val, _mm256_set1_ps(tf.lo)), _mm256_set1_ps(scale)),
+                                  _mm256_setzero_ps()),
+                    _mm256_set1_ps(n1));
+  const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(tp), _mm256_set1_epi32(static_cast<int>(n1) - 1));
+  const __m256 f = _mm256_sub_ps(tp, _mm256_cvtepi32_ps(i));
+  alignas(32) int idx[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(idx), i);
+  __m256 lo[4], hi[4];
+  loadEntries(&tf.entries[0].x, idx, 0, lo);
+  loadEntries(&tf.entries[0].x, idx, 1, hi);
+  for (int c = 0; c < 4; ++c) rgba[c] = _mm256_add_ps(lo[c], _mm256_mul_ps(f, _mm256_sub_ps(hi[c], lo[c])));
 }
 
 template <int kVox, bool kShaded>
@@ -657,29 +745,26 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
   }
   const __m256 take = _mm256_andnot_ps(skip, r.active);
   k.opaque = _mm256_andnot_ps(skip, k.opaque);
+  int read = 0;  // the lanes whose rows this sample read: prefetchRows asks for their next ones
   if (_mm256_movemask_ps(take)) {
-    const __m256 val = sampleAt<kVox>(m, q, take);
+    // Phong on gradients that hold the values: the sample and its gradient at once (one set of cache lines).
+    const bool joint = kShaded && cp.valuesInGradients;
+    __m256 g[3];
+    const __m256 val = joint ? valueAndGradient8(cp, q, weights8(m.v->dims, q), r.P, m.hi, _mm256_movemask_ps(take), g)
+                             : sampleAt<kVox>(m, q, take);
     k.opaque = _mm256_blendv_ps(k.opaque, _mm256_cmp_ps(val, _mm256_set1_ps(transparent), _CMP_GT_OQ), take);
-    // FastTf: p = clamp((v - lo) scale, 0, last), i = min(int(p), last - 1), e[i] + (p - i) (e[i + 1] - e[i]).
-    const float n1 = static_cast<float>(tf.entries.size() - 1);
-    const float scale = tf.hi > tf.lo ? n1 / (tf.hi - tf.lo) : 0.0f;
-    const __m256 tp = _mm256_min_ps(
-        _mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(val, _mm256_set1_ps(tf.lo)), _mm256_set1_ps(scale)), zero),
-        _mm256_set1_ps(n1));
-    const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(tp), _mm256_set1_epi32(static_cast<int>(n1) - 1));
-    const __m256 f = _mm256_sub_ps(tp, _mm256_cvtepi32_ps(i));
-    alignas(32) int idx[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(idx), i);
-    __m256 lo[4], hi[4];
-    loadEntries(&tf.entries[0].x, idx, 0, lo);
-    loadEntries(&tf.entries[0].x, idx, 1, hi);
     __m256 rgba[4];
-    for (int c = 0; c < 4; ++c) rgba[c] = _mm256_add_ps(lo[c], _mm256_mul_ps(f, _mm256_sub_ps(hi[c], lo[c])));
+    classify8(tf, val, rgba);
     // Transparent samples add nothing (castRay: continue); a = min(alpha, 1).
     const __m256 adds = _mm256_and_ps(take, _mm256_cmp_ps(rgba[3], zero, _CMP_GT_OQ));
+    read = _mm256_movemask_ps(take);
     if constexpr (kShaded) {
-      k.shadedLast = _mm256_movemask_ps(adds);
-      shadeLanes<kVox>(m, cp, q, k, k.shadedLast, rgba);
+      const int shaded = _mm256_movemask_ps(adds);
+      if (!joint)
+        shadeLanes<kVox>(m, cp, q, k, shaded, rgba);
+      else if (shaded)
+        phong8(g, k.D, cp.phong, rgba);
+      if (!joint) read = shaded;  // the gradient rows are the ones that wait
     }
     __m256 a = _mm256_min_ps(rgba[3], _mm256_set1_ps(1.0f));
     if (cp.corrected) {
@@ -707,7 +792,9 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
   }
   r.active = _mm256_and_ps(r.active, _mm256_cmp_ps(r.T, r.T1, _CMP_LE_OQ));
   r.active = _mm256_andnot_ps(_mm256_cmp_ps(k.A, _mm256_set1_ps(cp.termination), _CMP_GT_OQ), r.active);
-  if constexpr (kShaded) prefetchGradients(m, cp, r, k.shadedLast);
+  // The 16-bit voxels of unshaded samples (2 bytes a voxel) gained nothing from it.
+  if constexpr (kShaded)
+    if (cp.gradients16) prefetchRows(m, cp.gradients16, 8, r, read & _mm256_movemask_ps(r.active));
 }
 
 __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc, const RenderSettings& s) {
@@ -719,6 +806,8 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
                      shaded && sc.gradients ? sc.gradients->data.data() : nullptr,
                      nullptr,
                      glm::vec4(0.5f, 0.5f, 0.5f, 0.0f),
+                     false,
+                     false,
                      opacityExponent(s, *sc.volume, step),
                      opacityExponent(s, *sc.volume, step) != 1.0f,
                      step > static_cast<float>(volume::kBoundSkipVoxels),
@@ -729,6 +818,8 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
   if (shaded && g16 && !g16->empty() && g16->dims == sc.volume->dims) {
     cp.gradients16 = g16->twice.data();
     cp.inverseScale = glm::vec4(1.0f / g16->scale, 0.0f);
+    cp.valuesInGradients = g16->holdsValues;
+    cp.valuesSigned = g16->valuesSigned;
   }
   const float rvMin = s.material.w > 0.0f ? static_cast<float>(0.999 * std::exp2(-12.0 / s.material.w)) : 0.0f;
   cp.phong = {_mm256_set1_ps(s.material.x),     _mm256_set1_ps(s.material.y), _mm256_set1_ps(s.material.z),

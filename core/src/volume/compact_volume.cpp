@@ -112,4 +112,18 @@ CompactGradients compactGradients(const GradientVolume& g, const Geometry& geo) 
   return c;
 }
 
+CompactGradients compactGradients(const GradientVolume& g, const Volume& v) {
+  CompactGradients c = compactGradients(g, v.geometry);
+  if (c.empty() || v.dims != g.dims) return c;
+  const bool isUnsigned = fitsUint16(v);
+  if (!isUnsigned && !fitsInt16(v)) return c;
+  visitVoxels(v, [&](const auto* d) {
+    for (size_t i = 0; i < v.voxelCount(); ++i)
+      c.twice[4 * i + 3] = isUnsigned ? static_cast<int16_t>(static_cast<uint16_t>(d[i])) : static_cast<int16_t>(d[i]);
+  });
+  c.holdsValues = true;
+  c.valuesSigned = !isUnsigned;
+  return c;
+}
+
 }  // namespace vislab::volume

@@ -25,10 +25,15 @@ struct CompactVolume {
 // are halves of integers over the spacing: for a volume whose index axes lie along the world's (any spacing, axes
 // flipped or swapped), scale 2 x the spacing of the index axis along that world axis makes every component an
 // integer (2 for unit spacing). One padding voxel at the end, as CompactVolume.
+// With the volume (the second compactGradients), the fourth element holds the voxel's value where the voxels fit 16
+// bits exactly, as CompactVolume's bits: the Phong packets then read a voxel's value and gradient from one cache line
+// (the stent CT's Phong frame waited on the separate arrays' lines).
 struct CompactGradients {
   glm::ivec3 dims{0};
   glm::vec3 scale{2.0f};       // stored = gradient x scale, per world axis
-  std::vector<int16_t> twice;  // 4 (voxelCount + 1) entries
+  std::vector<int16_t> twice;  // 4 (voxelCount + 1) entries: x, y, z, value (or 0)
+  bool holdsValues = false;    // the fourth elements are the voxels' values
+  bool valuesSigned = false;   // ... as int16 (else uint16 bit patterns)
 
   bool empty() const { return twice.empty(); }
 };
@@ -45,5 +50,7 @@ glm::vec3 gradientScale(const Geometry& geo);
 // The compact copy of g (computed with geometry geo), or empty where some scaled component is not an integer in
 // [-32768, 32767] (within float rounding: 0.01).
 CompactGradients compactGradients(const GradientVolume& g, const Geometry& geo);
+// The same for the gradients g of v, with v's values in the fourth elements where they fit 16 bits exactly.
+CompactGradients compactGradients(const GradientVolume& g, const Volume& v);
 
 }  // namespace vislab::volume
