@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "vislab/io/volume_io.h"
+#include "vislab/io/volume_series.h"
 #include "vislab/util/error.h"
 #include "vislab/util/fields.h"
 
@@ -30,14 +32,19 @@ void addParaViewExportCommand(CLI::App& app, Runner& run);
 void addShadertoyCheckCommand(CLI::App& app, Runner& run);
 
 // The options every volume-reading subcommand takes: --spacing X,Y,Z, --origin X,Y,Z (for .npy and raw, which
-// have none; they replace a file's own) and --array NAME (legacy .vtk files with several arrays).
+// have none; they replace a file's own), --array NAME (legacy .vtk files with several arrays) and, for a series
+// (io/volume_series.h), --frame K or --time T.
 struct VolumeArgs {
   std::string spacing, origin, array;
+  int frame = -1;              // -1: by --time, else the first
+  std::optional<double> time;  // data time: the frame shown then (io::frameAtTime)
 };
 void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args);
-// Reads the volume with those options; the reader's warnings go to stderr as "warning: <file>: <what>".
-// `progress` (optional) follows the read and carries the memory check's helpers (io::LoadProgress).
-volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args, io::LoadProgress* progress = nullptr);
+// Reads the volume (a series' frame: --frame, --time, else the first, with a note) with those options; the reader's
+// warnings go to stderr as "warning: <file>: <what>". `progress` (optional) follows the read and carries the memory
+// check's helpers (io::LoadProgress). series: where given, the series the path names.
+volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args, io::LoadProgress* progress = nullptr,
+                              io::VolumeSeries* series = nullptr);
 // "X,Y,Z" as three finite numbers; errors name the option.
 glm::dvec3 parseTriple(const std::string& text, const std::string& option);
 

@@ -31,15 +31,28 @@ void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args) {
   sub->add_option("--array,--series", args.array,
                   "the array of a legacy .vtk file (default: its first scalar one), or the Series Instance UID of a "
                   "DICOM folder (default: the largest series; `vislab info FOLDER` lists them)");
+  sub->add_option("--frame", args.frame,
+                  "the frame K (from 0) of a series: a 4D NIfTI, 'dir/rho_%04d.vti', 'dir/*.vti', a .pvd or a "
+                  ".series file (`vislab info` lists its times); default the first")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--time", args.time, "the frame of a series shown at data time T (the last at or before it)")
+      ->excludes("--frame");
 }
 
-volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args, io::LoadProgress* progress) {
+volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args, io::LoadProgress* progress,
+                              io::VolumeSeries* series) {
   io::ReadOptions o;
   o.array = args.array;
   if (!args.spacing.empty()) o.spacing = parseTriple(args.spacing, "--spacing");
   if (!args.origin.empty()) o.origin = parseTriple(args.origin, "--origin");
-  volume::Volume v = io::readVolume(path, progress, o);
+  const io::VolumeSeries s = io::openSeries(path);
+  const size_t k = args.frame >= 0 ? static_cast<size_t>(args.frame) : args.time ? io::frameAtTime(s, *args.time) : 0;
+  if (s.size() > 1 && args.frame < 0 && !args.time && !series)
+    std::fprintf(stderr, "note: %s: a series of %zu frames: the first is read (--frame K or --time T reads another)\n",
+                 path.c_str(), s.size());
+  volume::Volume v = io::readFrame(s, k, progress, o);
   for (const auto& w : v.warnings) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
+  if (series) *series = s;
   return v;
 }
 
@@ -68,6 +81,19 @@ nlohmann::json volumeInfo(const volume::Volume& v) {
   if (!v.arrayName.empty()) j[series ? "series" : "array"] = v.arrayName;
   if (!v.arrays.empty()) j[series ? "series_list" : "arrays"] = v.arrays;
   return j;
+}
+// A series' time steps in `info --json`: "frames", "times" and "time_unit" ("" where the data name none).
+void addTimes(nlohmann::json& j, const io::VolumeSeries& s) {
+  nlohmann::json times = nlohmann::json::array();
+  for (const auto& f : s.frames) times.push_back(f.time);
+  j["frames"] = s.size();
+  j["times"] = times;
+  j["time_unit"] = s.timeUnit;
+}
+void printTimes(const io::VolumeSeries& s) {
+  if (s.size() < 2) return;
+  const std::string unit = s.timeUnit.empty() ? "" : " " + s.timeUnit;
+  std::printf("time steps: %zu, t = %g .. %g%s\n", s.size(), s.frames.front().time, s.frames.back().time, unit.c_str());
 }
 // x with -0 as 0: an origin of -0 (a flipped axis of 0) reads as the 0 it is.
 double noNegativeZero(double x) {
@@ -104,15 +130,21 @@ void addInfoCommand(CLI::App& app, Runner& run) {
       ->required();
   sub->add_flag("--json", o->json,
                 "print one JSON object: dims, type, range, spacing, origin, direction (3 rows), index_to_world (4 "
-                "rows), orientation (nibabel's code, \"\" without an anatomical frame)");
+                "rows), orientation (nibabel's code, \"\" without an anatomical frame), frames, times and time_unit "
+                "(a series: its time steps; one frame at 0 otherwise)");
   addVolumeReadOptions(sub, o->read);
   sub->callback([o, &run] {
     run = [o] {
-      const auto v = readVolumeWith(o->path, o->read);
-      if (o->json)
-        std::printf("%s\n", volumeInfo(v).dump().c_str());
-      else
+      io::VolumeSeries series;
+      const auto v = readVolumeWith(o->path, o->read, nullptr, &series);
+      if (o->json) {
+        nlohmann::json j = volumeInfo(v);
+        addTimes(j, series);
+        std::printf("%s\n", j.dump().c_str());
+      } else {
         printInfo(v);
+        printTimes(series);
+      }
     };
   });
 }

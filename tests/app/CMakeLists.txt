@@ -8,7 +8,8 @@ add_test(NAME gl COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh $<TARGET_FI
 
 file(GLOB VISLAB_BINARY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_bin_*.cpp)
 add_executable(test_binary ${VISLAB_BINARY_TESTS} ../core/main.cpp)
-target_link_libraries(test_binary PRIVATE vislab_settings vislab_video vislab::core doctest::doctest)
+target_link_libraries(test_binary PRIVATE vislab_settings vislab_video vislab::core doctest::doctest
+                                          nlohmann_json::nlohmann_json)
 target_compile_definitions(test_binary PRIVATE VISLAB_BINARY="$<TARGET_FILE:vislab>" VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_binary vislab)
 add_test(NAME binary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh $<TARGET_FILE:test_binary>)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "binary.h"
@@ -235,6 +236,39 @@ TEST_CASE("info, convert and sample on a built-in volume and a file") {
   CHECK(runVislab("sample " + fld + " --points " + npy + " --out " + tmp("v.npy")).output.find("shape (M, 3)") !=
         std::string::npos);
   CHECK(runVislab("sample " + fld + " --points " + tmp("pts.npy") + " --interp sinc --out " + tmp("v.npy")).code == 1);
+}
+
+TEST_CASE("a series on the command line: info lists its times, --frame and --time pick a frame, errors") {
+  // Three frames of a numbered pattern (their numbers are their times), each a constant volume of 10 k.
+  const std::string dir = tmp("series");
+  std::filesystem::create_directories(dir);
+  for (int k : {1, 2, 4}) {
+    std::vector<float> d(4 * 3 * 2, 10.0f * static_cast<float>(k));
+    io::writeNpy(dir + "/f_" + std::to_string(k) + ".npy", {2, 3, 4}, d.data());
+  }
+  const std::string pattern = "'" + dir + "/f_%d.npy'";
+  auto r = runVislab("info " + pattern);
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  CHECK(r.output.find("time steps: 3, t = 1 .. 4\n") != std::string::npos);
+  r = runVislab("info --json " + pattern + " --frame 2");
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(r.output);
+  CHECK(j["frames"] == 3);
+  CHECK(j["times"] == nlohmann::json::array({1.0, 2.0, 4.0}));
+  CHECK(j["time_unit"] == "");
+  CHECK(j["range"][1] == 40.0);  // frame 2: the file numbered 4
+  CHECK(runVislab("info " + pattern + " --time 3.5").output.find("range: 20 20") != std::string::npos);  // t = 2
+  const float pts[] = {0, 0, 0};
+  io::writeNpy(tmp("series_pts.npy"), {1, 3}, pts);
+  r = runVislab("sample " + pattern + " --points " + tmp("series_pts.npy") + " --out " + tmp("v.npy"));
+  CHECK(io::readNpy(tmp("v.npy")).data[0] == 10.0f);
+  CHECK(r.output.find("note: " + dir + "/f_%d.npy: a series of 3 frames: the first is read") != std::string::npos);
+  r = runVislab("info " + pattern + " --frame 3");
+  CHECK(r.code == 1);
+  CHECK(r.output.rfind("error: " + dir + "/f_%d.npy: no frame 3: the series has 3", 0) == 0);
+  CHECK(runVislab("info " + pattern + " --frame 1 --time 2").code != 0);  // one or the other
+  r = runVislab("info '" + dir + "/g_%d.npy'");
+  CHECK(r.output.rfind("error: " + dir + "/g_%d.npy: no file matches", 0) == 0);
 }
 
 TEST_CASE("compare: the numbers of two pictures as JSON, the difference picture, and the documented errors") {

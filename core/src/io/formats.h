@@ -1,6 +1,7 @@
 #pragma once
 // Private to core/src/io: one reader and writer per volume format.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,16 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
 std::vector<uint8_t> writeNrrd(const volume::Volume& v);
 // The header text (without the blank line that ends an attached header); dataFile "" for attached data.
 std::string nrrdHeader(const volume::Volume& v, const std::string& dataFile);
-volume::Volume readNifti(const std::string& path, LoadProgress* p);
+// frame: volume k of a 4D image (an error past its last); none: the first, with a warning where there are more.
+volume::Volume readNifti(const std::string& path, LoadProgress* p, std::optional<int> frame = std::nullopt);
+// A NIfTI image's volumes and their times (toffset + k pixdim[4], pixdim[4] taken as 1 where it is not positive),
+// from the header alone.
+struct NiftiTimes {
+  int count = 1;
+  double step = 1.0, offset = 0.0;
+  std::string unit;  // "s", "ms", "us" (xyzt_units), or "" where it says none
+};
+NiftiTimes niftiTimes(const std::string& path);
 std::vector<uint8_t> writeNifti(const volume::Volume& v);
 volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p);
 std::vector<uint8_t> writeMeta(const volume::Volume& v);

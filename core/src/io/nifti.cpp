@@ -117,8 +117,8 @@ namespace {
 // The payload of a .nii.gz after `skip` bytes of extensions, inflated into a buffer and converted into v.
 void readGzPayload(gzFile_s* f, size_t skip, size_t bytes, size_t count, VoxelType t, bool swap, volume::Volume& v,
                    LoadProgress* p, const std::string& path) {
-  std::vector<uint8_t> skipBuf(skip);
-  if (skip && gzread(f, skipBuf.data(), static_cast<unsigned>(skip)) != static_cast<int>(skip))
+  // Past the header's extensions (and a 4D image's earlier volumes): gzseek inflates what it passes, in its buffer.
+  if (skip && gzseek(f, static_cast<z_off_t>(348 + skip), SEEK_SET) != static_cast<z_off_t>(348 + skip))
     throw Error(path, "truncated file");
   // 8- and 16-bit voxels are read straight into their storage: no second copy.
   const bool native = detail::keptNative(t);
@@ -146,7 +146,47 @@ void readGzPayload(gzFile_s* f, size_t skip, size_t bytes, size_t count, VoxelTy
 }
 }  // namespace
 
-volume::Volume readNifti(const std::string& path, LoadProgress* p) {
+namespace {
+// The header's volumes after the first three axes (dim[4] x ... x dim[dim[0]]): a 4D image's time steps.
+int volumesOf(const int* dim, int nd) {
+  int n = 1;
+  for (int i = 4; i <= nd; ++i) n *= std::max(1, dim[i]);
+  return n;
+}
+}  // namespace
+
+NiftiTimes niftiTimes(const std::string& path) {
+  std::unique_ptr<gzFile_s, GzCloser> f(gzopen(path.c_str(), "rb"));
+  if (!f) throw Error(path, "cannot open");
+  uint8_t h[348] = {};
+  if (gzread(f.get(), h, 348) != 348) throw Error(path, "truncated NIfTI header (less than 348 bytes)");
+  const bool swap = get<int32_t>(h, 0, false) != 348;
+  const int nd = std::clamp<int>(get<int16_t>(h, 40, swap), 0, 7);
+  int dim[8];
+  for (int i = 0; i < 8; ++i) dim[i] = get<int16_t>(h, 40 + 2 * i, swap);
+  NiftiTimes t;
+  t.count = volumesOf(dim, nd);
+  t.step = get<float>(h, 92, swap);  // pixdim[4]
+  if (!std::isfinite(t.step) || t.step <= 0) t.step = 1.0;
+  t.offset = get<float>(h, 136, swap);  // toffset
+  if (!std::isfinite(t.offset)) t.offset = 0.0;
+  switch (h[123] & 0x38) {  // xyzt_units: the time bits
+    case 8:
+      t.unit = "s";
+      break;
+    case 16:
+      t.unit = "ms";
+      break;
+    case 24:
+      t.unit = "us";
+      break;
+    default:
+      t.unit = "";
+  }
+  return t;
+}
+
+volume::Volume readNifti(const std::string& path, LoadProgress* p, std::optional<int> frame) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path, "no such file");
   std::unique_ptr<gzFile_s, GzCloser> f(gzopen(path.c_str(), "rb"));
@@ -165,26 +205,27 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p) {
   for (int i = 0; i < 8; ++i) dim[i] = get<int16_t>(h, 40 + 2 * i, swap);
   if (nd < 2 || nd > 7) throw Error(path, "bad dim[0] = " + std::to_string(nd));
   volume::Volume v;
-  for (int i = 4; i <= nd; ++i)
-    if (dim[i] > 1) {
-      v.warnings.push_back("a " + std::to_string(nd) + "D image: only its first 3D volume is read (dim[" +
-                           std::to_string(i) + "] = " + std::to_string(dim[i]) + ")");
-      break;
-    }
+  const int volumes = volumesOf(dim, nd);
+  if (frame && (*frame < 0 || *frame >= volumes))
+    throw Error(path, "no volume " + std::to_string(*frame) + ": the image has " + std::to_string(volumes));
+  if (!frame && volumes > 1)
+    v.warnings.push_back("a " + std::to_string(nd) + "D image of " + std::to_string(volumes) +
+                         " volumes: the first is read (`vislab info` lists its time steps, --frame K reads another)");
   v.dims = {dim[1], dim[2], nd >= 3 ? dim[3] : 1};
   const size_t count = detail::checkedVoxelCount(v.dims, path);
   const VoxelType t = niftiType(get<int16_t>(h, 70, swap), path);
   v.geometry = niftiGeometry(h, swap, v.dims, path);
   const float voxOffset = get<float>(h, 108, swap);
   if (!(voxOffset >= 348.0f && voxOffset < 1e9f)) throw Error(path, "bad vox_offset");
-  const size_t skip = static_cast<size_t>(voxOffset) - 348;
   const size_t bytes = count * voxelTypeSize(t);
+  // Volume k of a 4D image starts k volumes after the first (x, y, z, then t, fastest first).
+  const size_t skip = static_cast<size_t>(voxOffset) - 348 + static_cast<size_t>(frame.value_or(0)) * bytes;
   // A plain .nii must be large enough before anything is allocated (a .gz is checked while reading).
   if (detail::extensionOf(path) == ".nii" && std::filesystem::file_size(path, ec) < 348 + skip + bytes)
     throw Error(path, "truncated data: the header promises " + std::to_string(bytes) + " bytes of voxels");
   if (detail::extensionOf(path) == ".nii") {  // a plain file: its payload is mapped and converted, not read first
     const MappedFile file(path);
-    decodeAt(file.view(), static_cast<size_t>(voxOffset), count, t, swap, v, p, path);
+    decodeAt(file.view(), 348 + skip, count, t, swap, v, p, path);
   } else {
     // The payload is inflated into a buffer, then converted; 8- and 16-bit voxels are read into their storage.
     if (detail::keptNative(t))

@@ -93,7 +93,9 @@ const std::vector<VolumeFormat>& volumeFormats() {
       {"NRRD", {".nrrd", ".nhdr"}, mapped<formats::readNrrd>, writeNrrd},
       {"NIfTI-1",
        {".nii", ".nii.gz"},
-       [](const std::string& path, LoadProgress* p, const ReadOptions&) { return formats::readNifti(path, p); },
+       [](const std::string& path, LoadProgress* p, const ReadOptions& o) {
+         return formats::readNifti(path, p, o.frame);
+       },
        writeNifti},
       {"MetaImage", {".mha", ".mhd"}, mapped<formats::readMeta>, writeMeta},
       {"VTK XML image", {".vti"}, mapped<formats::readVti>, encoded<encodeVti>, true, true, false},

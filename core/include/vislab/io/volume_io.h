@@ -35,6 +35,7 @@ struct ReadOptions {
       array;  // the array of a file with several (.vtk), or a DICOM folder's series UID; "": the first / largest
   std::optional<glm::dvec3> spacing;  // replaces the file's spacing (for .npy and raw, which have none)
   std::optional<glm::dvec3> origin;   // replaces the file's origin
+  std::optional<int> frame;           // the volume of a file holding several (a 4D NIfTI's t index)
 };
 
 // Reads a volume by its format (io/volume_format.h: by extension), a DICOM series (a folder,

@@ -1,0 +1,43 @@
+#pragma once
+// Volumes in time: what a series names (a 4D NIfTI, a numbered file pattern, a glob, ParaView's .pvd collection,
+// VTK's .series JSON) as a list of frames, each a file (and the volume within it) at a data time, read one frame at
+// a time. A single 3D volume is a series of one frame at time 0.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "vislab/io/volume_io.h"
+
+namespace vislab::io {
+
+struct SeriesFrame {
+  std::string path;   // the file
+  int volume = -1;    // the volume within it (a 4D NIfTI's t index); -1: the file holds one
+  double time = 0.0;  // data time, in the series' unit
+};
+
+struct VolumeSeries {
+  std::string source;               // what was opened: "run/rho_%04d.vti", "run.pvd", ...
+  std::vector<SeriesFrame> frames;  // in time order
+  std::string timeUnit;  // "s", "ms", "us" (a NIfTI's xyzt_units), or "" (the files' numbers or the collection's)
+  size_t size() const { return frames.size(); }
+};
+
+// True when spec names a series by its shape alone: a printf number (%d, %04d) or a glob (*, ?) in the file name,
+// or a .pvd or .series file. (A 4D NIfTI is a series too, found by openSeries from its header.)
+bool namesSeries(const std::string& spec);
+
+// The frames spec names: a pattern's files sorted by their number (the number is the time), a glob's in natural
+// order (time = index), a collection's by their time steps (files relative to the collection's folder), a 4D NIfTI's
+// volumes at toffset + k pixdim[4]. Every file must exist. Errors: vislab::Error("<spec>", "<why>").
+VolumeSeries openSeries(const std::string& spec);
+
+// Frame k, read as readVolume reads its file. first: the series' first frame, whose shape and geometry every frame
+// must have (an error naming the file otherwise); null: not checked.
+volume::Volume readFrame(const VolumeSeries& s, size_t k, LoadProgress* progress = nullptr,
+                         const ReadOptions& options = {}, const volume::Volume* first = nullptr);
+
+// The frame shown at data time t: the last whose time is <= t (the first before it).
+size_t frameAtTime(const VolumeSeries& s, double t);
+
+}  // namespace vislab::io
