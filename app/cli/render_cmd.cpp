@@ -179,7 +179,9 @@ void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::R
   progress.helperBytes = [&](glm::ivec3 dims, size_t bytesPerVoxel) {
     return render::helperBytes(dims, render::withoutCompactCopies(least), bytesPerVoxel);
   };
-  d.volume = readVolumeWith(rs.volume, o.read, &progress);
+  VolumeArgs read = o.read;  // a session's frame of its series, unless the line picks one
+  if (read.frame < 0 && !read.time && rs.frame > 0) read.frame = rs.frame;
+  d.volume = readVolumeWith(rs.volume, read, &progress);
   volume::floatWhereSmall(d.volume);
   const auto& v = d.volume;
   if (v.empty()) throw Error(rs.volume, "the volume is empty");

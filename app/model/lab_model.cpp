@@ -64,6 +64,8 @@ void LabModel::advance(double dt) {
   clock += dt;
   simulate(dt);
   if (!state.a().shadertoy.paused) shadertoyTime += static_cast<float>(dt);
+  const int frame = advancePlayhead(state.timeline, playhead, state.a().raycaster.frame, seriesFrames, dt, frameShown);
+  state.a().raycaster.frame = state.b().raycaster.frame = frame;
   keys.beginFrame();
   if (!keyTrack.empty()) {  // a frame at time t sees the events up to t
     glsl::applyKeyTrack(keyTrack, keyTrackTime, shadertoyTime, keys);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/field_frame.h"
+#include "model/playhead.h"
 #include "settings/state.h"
 #include "vislab/glsl/keyboard.h"
 #include "vislab/smoke/solver.h"
@@ -32,8 +33,14 @@ struct LabModel {
   double keyTrackTime = -1.0;            // the clock up to which the track has been applied
   float shadertoyTime = 0.0f;            // the ShaderToy clock (iTime), shared by A and B: frame state, set from a
                                          // session's "time" when one opens and written back when one is saved
+  // The series the volume view shows (frames; whether the frame asked for is on screen), set by the shell each frame,
+  // and the playhead that steps through it while the timeline plays.
+  int seriesFrames = 0;
+  bool frameShown = true;
+  Playhead playhead;
 
-  // One frame of the clock: the simulation's steps for dt seconds, the ShaderToy time, both 2D pipelines.
+  // One frame of the clock: the simulation's steps for dt seconds, the ShaderToy time, the series' playhead (both
+  // sides), both 2D pipelines.
   void advance(double dt);
   // The simulation's steps for dt seconds (at most 8 a frame: a slow frame never snowballs).
   void simulate(double dt);

@@ -348,6 +348,10 @@ std::vector<render::MemoryItem> VolumePipeline::memoryInUse() const {
   std::vector<render::MemoryItem> items = memoryOf(*scene_);
   items.push_back({"occlusion grid", occlusion_ ? bytesOf(occlusion_->data) : 0});
   if (scene_->preview) items.push_back({"drag preview", render::totalBytes(memoryOf(*scene_->preview))});
+  uint64_t cached = 0;  // a series' frames read besides the shown one
+  for (const auto& [k, sc] : cache_)
+    if (sc != scene_) cached += render::totalBytes(memoryOf(*sc));
+  items.push_back({"cached frames", cached});
   std::erase_if(items, [](const render::MemoryItem& m) { return m.bytes == 0; });
   return items;
 }
@@ -405,7 +409,92 @@ void VolumePipeline::startLoad(const std::string& label, std::function<volume::V
 void VolumePipeline::requestLoad(const std::string& path, const std::string& array) {
   io::ReadOptions options;
   options.array = array;
+  cache_.clear();
+  series_.reset();
+  frameShape_.reset();
+  shownFrame_ = readingFrame_ = failedFrame_ = -1;
+  wantedFrame_ = 0;
+  if (path.rfind("builtin:", 0) != 0) {
+    try {
+      auto series = std::make_shared<io::VolumeSeries>(io::openSeries(path));
+      if (series->size() > 1) {
+        series_ = std::move(series);
+        return;  // update() reads the frame the settings ask for
+      }
+    } catch (const std::exception& e) {
+      if (io::namesSeries(path)) {  // a single file's problems are the reader's to say
+        cancelLoad();
+        error_ = std::string("error: ") + e.what();
+        return;
+      }
+    }
+  }
   startLoad(path, [path, options](io::LoadProgress* p) { return io::readVolume(path, p, options); });
+}
+
+SeriesStatus VolumePipeline::seriesStatus() const {
+  SeriesStatus st;
+  st.series = series_.get();
+  st.shown = shownFrame_;
+  st.reading = readingFrame_;
+  for (const auto& [k, scene] : cache_) st.cached.push_back(k);
+  return st;
+}
+
+void VolumePipeline::startFrameLoad(int k) {
+  auto series = series_;
+  auto shape = frameShape_;
+  startLoad(series->source, [series, shape, k](io::LoadProgress* p) {
+    return io::readFrame(*series, static_cast<size_t>(k), p, {}, shape.get());
+  });
+  readingFrame_ = k;  // after startLoad, which collects the job it cancels
+}
+
+void VolumePipeline::keepInCache(int k, std::shared_ptr<VolumeScene> s) {
+  cache_[k] = std::move(s);
+  // At most 8 frames, and the ones besides the shown within half of what the memory limit leaves.
+  uint64_t held = 0;
+  for (const auto& [f, scene] : cache_) held += render::totalBytes(memoryOf(*scene));
+  uint64_t room = 0;
+  try {
+    room = util::availableBeside(held) / 2;
+  } catch (const std::exception&) {
+  }
+  auto far = [&] {
+    auto worst = cache_.end();
+    for (auto it = cache_.begin(); it != cache_.end(); ++it)
+      if (it->first != shownFrame_ && it->first != k &&
+          (worst == cache_.end() || std::abs(it->first - wantedFrame_) > std::abs(worst->first - wantedFrame_)))
+        worst = it;
+    return worst;
+  };
+  while (cache_.size() > 8 || (cache_.size() > 2 && room < held / cache_.size())) {
+    const auto it = far();
+    if (it == cache_.end()) break;
+    held -= render::totalBytes(memoryOf(*it->second));
+    cache_.erase(it);
+  }
+}
+
+void VolumePipeline::selectFrame(RaycasterSettings& rs) {
+  if (!series_) return;
+  const int last = static_cast<int>(series_->size()) - 1;
+  rs.frame = std::clamp(rs.frame, 0, last);
+  if (rs.frame != wantedFrame_) failedFrame_ = -1;
+  wantedFrame_ = rs.frame;
+  if (wantedFrame_ == shownFrame_) {
+    // The next frame ahead of the playhead, while nothing else is read (not when blocking: each frame would wait).
+    const int next = wantedFrame_ == last ? 0 : wantedFrame_ + 1;
+    if (!blocking_ && !loading_.running() && !cache_.count(next) && error_.empty()) startFrameLoad(next);
+    return;
+  }
+  if (const auto it = cache_.find(wantedFrame_); it != cache_.end()) {
+    shownFrame_ = wantedFrame_;
+    show(it->second);
+    return;
+  }
+  if (wantedFrame_ != failedFrame_ && (readingFrame_ != wantedFrame_ || !loading_.running()))
+    startFrameLoad(wantedFrame_);
 }
 
 void VolumePipeline::requestLoadRaw(const std::string& path, glm::ivec3 dims, io::VoxelType type, bool big,
@@ -440,22 +529,40 @@ tf::TfTable VolumePipeline::tfTable(const RaycasterSettings& rs, const volume::V
 
 void VolumePipeline::finishLoad() {
   if (!loading_.done(blocking_)) return;
+  const int frame = readingFrame_;
+  readingFrame_ = -1;
   try {
     auto s = loading_.take();
-    stopRender();        // a render that still reads the old scene ends before it is replaced
-    deriving_.drop();    // the old scene's gradients: no longer wanted
-    previewing_.drop();  // nor its preview
-    previewDeriving_.drop();
-    scene_ = std::move(s);
-    ++sceneSerial_;
-    dropOcclusionJob();
-    occlusion_.reset();
-    occlusionKey_ = 0;
-    ++gradientRevision_;
-    shownKey_ = 0;
+    if (series_ && frame >= 0) {  // a series' frame: into the cache, and shown when it is the one wanted
+      if (!frameShape_) {
+        auto shape = std::make_shared<volume::Volume>();
+        shape->dims = s->volume.dims;
+        shape->geometry = s->volume.geometry;
+        frameShape_ = std::move(shape);
+      }
+      keepInCache(frame, s);
+      if (frame != wantedFrame_) return;
+      shownFrame_ = frame;
+    }
+    show(std::move(s));
   } catch (const std::exception& e) {
-    error_ = std::string("error: ") + e.what();  // the previous volume stays
+    error_ = std::string("error: ") + e.what();                     // the previous volume (or frame) stays
+    if (frame >= 0 && frame == wantedFrame_) failedFrame_ = frame;  // not read again until another is wanted
   }
+}
+
+void VolumePipeline::show(std::shared_ptr<VolumeScene> s) {
+  stopRender();        // a render that still reads the old scene ends before it is replaced
+  deriving_.drop();    // the old scene's gradients: no longer wanted
+  previewing_.drop();  // nor its preview
+  previewDeriving_.drop();
+  scene_ = std::move(s);
+  ++sceneSerial_;
+  dropOcclusionJob();
+  occlusion_.reset();
+  occlusionKey_ = 0;
+  ++gradientRevision_;
+  shownKey_ = 0;
 }
 
 void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size_t key,
@@ -649,6 +756,8 @@ RaycasterSettings VolumePipeline::frameSettings(const RaycasterSettings& rs, int
 
 VolumeFrame VolumePipeline::update(RaycasterSettings& rs, const ViewInput& in, int w, int h) {
   finishLoad();  // waits for a running load when blocking
+  selectFrame(rs);
+  finishLoad();  // the frame just asked for, when blocking
   orbit(rs, in);
   collectRender();
   if (!scene_) return {};

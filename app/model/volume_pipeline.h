@@ -6,6 +6,7 @@
 #include <atomic>
 #include <functional>
 #include <future>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "model/view_input.h"
 #include "settings/state.h"
 #include "vislab/io/volume_io.h"
+#include "vislab/io/volume_series.h"
 #include "vislab/render/ambient_occlusion.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
@@ -77,6 +79,14 @@ struct VolumeLoadStatus {
   std::string loaded;     // path of the volume shown
 };
 
+// The series being shown (VolumePipeline::series): its frames and times, the frame on screen, the one being read
+// (-1: none) and those held in the cache (read ahead of the playhead, within the memory limit).
+struct SeriesStatus {
+  const io::VolumeSeries* series = nullptr;  // null: a single volume
+  int shown = -1, reading = -1;
+  std::vector<int> cached;
+};
+
 // What a frame of the view draws (VolumePipeline::update): on the GPU, the render of size w x h whose picture
 // depends on `key` (the view adds its program's hash); on the CPU, the pipeline renders and hands images over.
 struct VolumeFrame {
@@ -100,8 +110,11 @@ class VolumePipeline {
   VolumePipeline(const VolumePipeline&) = delete;
   VolumePipeline& operator=(const VolumePipeline&) = delete;
 
-  // Starts loading a file or builtin:NAME in the background (a running load is cancelled first).
+  // Starts loading a file or builtin:NAME in the background (a running load is cancelled first). A series
+  // (io/volume_series.h: a 4D NIfTI, a file pattern, a glob, a .pvd or .series) shows the frame the settings ask for
+  // (RaycasterSettings::frame), each frame read on demand and the next one ahead of it into a bounded cache.
   void requestLoad(const std::string& path, const std::string& array = "");
+  SeriesStatus seriesStatus() const;
   // Starts loading a raw file with a layout the user gave.
   void requestLoadRaw(const std::string& path, glm::ivec3 dims, io::VoxelType type, bool bigEndian, size_t headerBytes);
   void cancelLoad();
@@ -167,7 +180,12 @@ class VolumePipeline {
   };
   void startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read);
   void finishLoad();
-  void orbit(RaycasterSettings& rs, const ViewInput& in);  // the mouse moves the camera
+  void show(std::shared_ptr<VolumeScene> s);  // the scene the view draws from now on
+  // A series: shows the settings' frame from the cache or starts reading it; else reads the next one ahead.
+  void selectFrame(RaycasterSettings& rs);
+  void startFrameLoad(int k);
+  void keepInCache(int k, std::shared_ptr<VolumeScene> s);  // evicts the frames farthest from the wanted one
+  void orbit(RaycasterSettings& rs, const ViewInput& in);   // the mouse moves the camera
   // Collects a finished gradient set, or starts one where the settings need gradients the scene lacks.
   void updateGradients(const RaycasterSettings& rs);
   void yieldCompactCopy(bool second);
@@ -195,6 +213,12 @@ class VolumePipeline {
   Clock clock_ = steadyClock();
   bool blocking_ = false;
   std::shared_ptr<VolumeScene> scene_;
+  // A series: its frames, the frame shown, wanted and being read (-1: none), the frames read (the shown one among
+  // them) and the shape every frame must have (the first frame's dims and geometry, without voxels).
+  std::shared_ptr<const io::VolumeSeries> series_;
+  int shownFrame_ = -1, wantedFrame_ = 0, readingFrame_ = -1, failedFrame_ = -1;
+  std::map<int, std::shared_ptr<VolumeScene>> cache_;
+  std::shared_ptr<const volume::Volume> frameShape_;
   BackgroundJob<std::shared_ptr<VolumeScene>> loading_;
   std::string loadingPath_, error_;
   unsigned sceneSerial_ = 0;  // loads so far

@@ -11,6 +11,7 @@
 #include "vislab/field/grid2d.h"
 #include "vislab/filters/image_metrics.h"
 #include "vislab/glsl/annotations.h"
+#include "vislab/io/volume_series.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/scene_memory.h"
 #include "widgets/preset_picker.h"
@@ -139,6 +140,14 @@ CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::stri
                                  const CompareNumbers& numbers);
 // Raycaster: the volume, the back end, interpolation, camera, crop and clipping, resolution.
 VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw);
+// Timeline: a series' frames (the frame shown is rs.frame), play / pause / step, the rate and the end's mode, the
+// frame's data time, the frame being read and those cached. `series` null: none is loaded (the panel says how).
+struct TimelineStatus {
+  const io::VolumeSeries* series = nullptr;
+  int shown = -1, reading = -1;
+  std::vector<int> cached;
+};
+void drawTimelinePanel(TimelineSettings& t, RaycasterSettings& rs, const TimelineStatus& st);
 // Compositing: what a ray computes and how its samples combine (shared by the CPU and GPU ray casters).
 void drawCompositingPanel(render::RenderSettings& g, const VolumeInfo& info);
 // Lighting: the gradient, the shading model and its terms, the light, ambient occlusion.

@@ -33,6 +33,10 @@ std::vector<RaycasterField> makeTable() {
                       "Both implement the same modes with the same names (sampleVolume, classify, shade, ...); a test "
                       "holds their images against each other. The GPU shader hot-reloads when you edit it."},
                      0, 0, kImage, &backendNames()),
+      field<&R::frame>({"frame", nullptr, -1, nullptr, "frame",
+                        "The frame of a series shown (from 0): a 4D NIfTI's volume, a file pattern's or a .pvd's "
+                        "file. The Timeline panel plays them."},
+                       0, 1e6, 0),
       field<&R::azimuth>({"azimuth", nullptr, -1, "--azimuth", "azimuth", "Camera angle about +z, degrees."}, -1e4, 1e4,
                          kImage),
       field<&R::elevation>(
@@ -168,6 +172,7 @@ std::string renderCommand(const RaycasterSettings& settings, int w, int h) {
   if (mode == render::Mode::Tf2d)
     args.insert(args.end(), {"--tf2d", oneLine(tf::tf2dToJson(tf::TransferFunction2D{rs.tf2dWidgets}))});
   if (rs.gpu) args.insert(args.end(), {"--backend", kBackendNames[1]});
+  if (rs.frame > 0) args.insert(args.end(), {"--frame", std::to_string(rs.frame)});
   args.insert(args.end(), {"--out", "out.png"});
   std::string out;
   for (const auto& a : args) {

@@ -264,6 +264,9 @@ json toJson(const AppState& s) {
   writeFields(simulationFields(), s.simulation, sim);
   writeFields(smokeParamsFields(), s.simulation.params, sim);
   writeFields(compareFields(), s.compare, c);
+  json timeline = json::object();
+  writeFields(timelineFields(), s.timeline, timeline);
+  j["timeline"] = timeline;
   c["b"] = viewJson(s.b());
   j["simulation"] = sim;
   j["compare"] = c;
@@ -338,6 +341,7 @@ void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {
   readFields(smokeParamsFields(), sim, "simulation.", s.simulation.params, warnings);
   s.simulation.params.dim = smoke::sanitizeDim(s.simulation.params.dim);
   viewFrom(j, s.a(), "", warnings);
+  readFields(timelineFields(), sub(j, "timeline"), "timeline.", s.timeline, warnings);
   const json& c = sub(j, "compare");
   readFields(compareFields(), c, "compare.", s.compare, warnings);
   if (c.contains("b") && c["b"].is_object()) {

@@ -85,6 +85,7 @@ void shareCameraAndTime(const ViewSettings& a, ViewSettings& b) {
   b.raycaster.elevation = a.raycaster.elevation;
   b.raycaster.zoom = a.raycaster.zoom;
   b.raycaster.ortho = a.raycaster.ortho;
+  b.raycaster.frame = a.raycaster.frame;
   b.shadertoy.time = a.shadertoy.time;
   b.shadertoy.paused = a.shadertoy.paused;
 }

@@ -132,11 +132,12 @@ struct VectorSettings {
 struct RaycasterSettings {
   std::string volume = "builtin:ct-phantom:128";  // VOLUME path or builtin:NAME[:SIZE]
   std::string volumeArray;                        // the array of a file with several (.vtk); "": the first
-  render::RenderSettings render;                  // mode, interpolation, step, shading, ...
-  float azimuth = 30.0f;                          // camera, degrees about +z
-  float elevation = 20.0f;                        // degrees above the xy plane
-  float zoom = 1.0f;                              // 1: the whole volume in view (its bounding sphere fits)
-  bool ortho = false;                             // orthographic projection
+  int frame = 0;  // the frame of a series shown (a 4D NIfTI, a file pattern, a .pvd: io/volume_series.h)
+  render::RenderSettings render;  // mode, interpolation, step, shading, ...
+  float azimuth = 30.0f;          // camera, degrees about +z
+  float elevation = 20.0f;        // degrees above the xy plane
+  float zoom = 1.0f;              // 1: the whole volume in view (its bounding sphere fits)
+  bool ortho = false;             // orthographic projection
   // The camera in ParaView's terms (world coordinates); used instead of the orbit angles while the position and
   // the focal point differ (render::CameraSpec).
   glm::vec3 cameraPosition{0.0f};
@@ -249,10 +250,19 @@ struct CompareSettings {
 enum class Side { A = 0, B = 1 };
 
 // Every panel's settings; saved and loaded as a session (JSON): A's at the top level, B's as "compare.b".
+// How a series plays (the Timeline panel): the frame shown is RaycasterSettings::frame.
+enum class PlayMode { Once, Loop, Bounce };
+struct TimelineSettings {
+  bool playing = false;
+  float framesPerSecond = 10.0f;  // at most: a frame still being read is waited for, not skipped
+  PlayMode mode = PlayMode::Loop;
+};
+
 struct AppState {
   ViewKind view = ViewKind::Field2D;  // the view in the main area
   SimulationSettings simulation;
   CompareSettings compare;
+  TimelineSettings timeline;
   std::array<ViewSettings, 2> sides;  // A and B
 
   ViewSettings& side(Side s) { return sides[static_cast<size_t>(s)]; }

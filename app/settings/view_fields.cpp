@@ -387,4 +387,27 @@ std::span<const fields::Field<CompareSettings>> compareFields() {
   return t;
 }
 
+const fields::EnumNames& playModeNames() {
+  static constexpr const char* kNames[] = {"once", "loop", "bounce"};
+  static_assert(std::size(kNames) == static_cast<size_t>(PlayMode::Bounce) + 1, "a name per value, in order");
+  static constexpr const char* kLabels[] = {"once", "loop", "bounce (back and forth)"};
+  static const fields::EnumNames names{kNames, kLabels};
+  return names;
+}
+
+std::span<const fields::Field<TimelineSettings>> timelineFields() {
+  using S = TimelineSettings;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::playing>({"playing", nullptr, -1, nullptr, "playing", "The series plays."}, 0, 1, 0),
+      field<&S::framesPerSecond>({"framesPerSecond", "fps", -1, nullptr, "frames per second",
+                                  "At most: a frame still being read is waited for (the view shows the last one and "
+                                  "says so), never skipped."},
+                                 0.1, 120, 0),
+      field<&S::mode>({"mode", nullptr, -1, nullptr, "at the end",
+                       "Stop at the last frame, start again at the first, or play back and forth."},
+                      0, 0, 0, &playModeNames()),
+  };
+  return t;
+}
+
 }  // namespace vislab::app

@@ -26,5 +26,7 @@ std::span<const fields::Field<IsolineSettings>> isolineFields();                
 std::span<const fields::Field<VectorSettings>> vectorFields();                     // "vectors"
 const fields::EnumNames& seedModeNames();                                          // "grid", "even", "rake", "points"
 std::span<const fields::Field<CompareSettings>> compareFields();                   // "compare"
+const fields::EnumNames& playModeNames();                                          // "once", "loop", "bounce"
+std::span<const fields::Field<TimelineSettings>> timelineFields();                 // "timeline"
 
 }  // namespace vislab::app

@@ -103,6 +103,9 @@ void stirFromMouse(Lab& lab) {
 // What the panels and the views read this frame, before ImGui draws.
 void updateModel(Lab& lab, double dt) {
   stirFromMouse(lab);
+  const SeriesStatus series = lab.views(Side::A).volume().pipeline().seriesStatus();
+  lab.model.seriesFrames = series.series ? static_cast<int>(series.series->size()) : 0;
+  lab.model.frameShown = series.shown == lab.state().a().raycaster.frame;
   lab.model.advance(dt);
   readShadertoyKeys(lab);
   openDropped(lab);

@@ -46,6 +46,11 @@ void drawSimulation(PanelContext& c) {
   if (req.singleStep) m.solver.step();
 }
 
+void drawTimeline(PanelContext& c) {
+  const SeriesStatus ss = c.lab.views(c.side).volume().pipeline().seriesStatus();
+  drawTimelinePanel(c.lab.state().timeline, c.vs.raycaster, {ss.series, ss.shown, ss.reading, ss.cached});
+}
+
 void drawIsolines(PanelContext& c) {
   const IsolineStatus st{c.frame.isoSegments, c.frame.isoMs, {c.frame.mapping.clampMin, c.frame.mapping.clampMax}};
   if (drawIsolinesPanel(c.vs.isolines, st).exportFile) c.lab.model.exportIsolines();
@@ -203,6 +208,15 @@ const PanelRow kPanels[] = {
      "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
      "8^3 voxels that the TF makes transparent are skipped.",
      volumeView, drawRaycaster},
+    {"Timeline",
+     "A series is a volume in time: a 4D NIfTI (its volumes at toffset + k pixdim[4], in the unit of its xyzt_units), "
+     "a numbered pattern (run/rho_%04d.vti: the files by their number, which is their time), a glob (run/*.vti, in "
+     "natural order), ParaView's .pvd or VTK's .series (the files and times they list). Each frame is read when it "
+     "is asked for, the next one ahead of it while it shows, into a cache of at most 8 frames within half the "
+     "memory left; a frame being read leaves the last one on screen. Playing steps a frame at a time at most at the "
+     "rate, waiting for a frame still being read. `vislab render --frame K` or `--time T` draws one frame headless.",
+     [](const AppState& s) { return s.view == ViewKind::Volume && io::namesSeries(s.a().raycaster.volume); },
+     drawTimeline},
     {"Compositing",
      "How the samples along a ray become a pixel, for the CPU and the GPU ray caster alike. Every `step` voxels "
      "a sample is classified by the TF; its opacity is corrected for the step, a = 1 - (1 - a_tf)^step, and "

@@ -91,6 +91,18 @@ TEST_CASE("series: a 4D NIfTI's volumes at toffset + k pixdim[4], in its time un
     CHECK(io::readFrame(s, 1).at(0, 0, 1) == 106);
     CHECK(errorOf([&] { io::readFrame(s, 3); }).find("no frame 3: the series has 3") != std::string::npos);
   }
+  // A plain file shorter than the volumes its header promises is refused when it opens; a .gz when the frame is read.
+  auto cut = bytes;
+  cut.resize(cut.size() - 4);
+  std::ofstream(d / "cut.nii", std::ios::binary).write(reinterpret_cast<const char*>(cut.data()), cut.size());
+  CHECK(errorOf([&] { io::openSeries((d / "cut.nii").string()); }).find("promises 3 volumes of 24 bytes") !=
+        std::string::npos);
+  const auto cutGz = vislab::test::gzipBytes(cut);
+  std::ofstream(d / "cut.nii.gz", std::ios::binary).write(reinterpret_cast<const char*>(cutGz.data()), cutGz.size());
+  const auto cutSeries = io::openSeries((d / "cut.nii.gz").string());
+  REQUIRE(cutSeries.size() == 3);
+  CHECK(errorOf([&] { io::readFrame(cutSeries, 2); }).find("truncated") != std::string::npos);
+  CHECK(io::readFrame(cutSeries, 1).at(0, 0, 0) == 100);
   // Read as one volume, the first, with a warning that says how to read the others.
   const vol::Volume v = io::readVolume((d / "a.nii").string());
   CHECK(v.at(2, 1, 1) == 11);

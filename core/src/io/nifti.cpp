@@ -147,11 +147,13 @@ void readGzPayload(gzFile_s* f, size_t skip, size_t bytes, size_t count, VoxelTy
 }  // namespace
 
 namespace {
-// The header's volumes after the first three axes (dim[4] x ... x dim[dim[0]]): a 4D image's time steps.
+// The header's volumes after the first three axes (dim[4] x ... x dim[dim[0]]): a 4D image's time steps, saturated
+// above kMaxVolumes (no header's product overflows).
+constexpr int64_t kMaxVolumes = 100000;
 int volumesOf(const int* dim, int nd) {
-  int n = 1;
-  for (int i = 4; i <= nd; ++i) n *= std::max(1, dim[i]);
-  return n;
+  int64_t n = 1;
+  for (int i = 4; i <= nd; ++i) n = std::min<int64_t>(n * std::max(1, dim[i]), kMaxVolumes + 1);
+  return static_cast<int>(n);
 }
 }  // namespace
 
@@ -161,11 +163,24 @@ NiftiTimes niftiTimes(const std::string& path) {
   uint8_t h[348] = {};
   if (gzread(f.get(), h, 348) != 348) throw Error(path, "truncated NIfTI header (less than 348 bytes)");
   const bool swap = get<int32_t>(h, 0, false) != 348;
-  const int nd = std::clamp<int>(get<int16_t>(h, 40, swap), 0, 7);
+  NiftiTimes t;
+  // Not a NIfTI-1 header (readNifti says why): one frame.
+  if (get<int32_t>(h, 0, swap) != 348 || std::memcmp(h + 344, "n+1", 4) != 0) return t;
+  const int nd = get<int16_t>(h, 40, swap);
+  if (nd < 2 || nd > 7) return t;
   int dim[8];
   for (int i = 0; i < 8; ++i) dim[i] = get<int16_t>(h, 40 + 2 * i, swap);
-  NiftiTimes t;
   t.count = volumesOf(dim, nd);
+  if (t.count > kMaxVolumes)
+    throw Error(path, "the header promises more than " + std::to_string(kMaxVolumes) + " volumes");
+  // A plain file holds every volume it promises (a .gz says so while a frame is read).
+  const int64_t volumeBytes = static_cast<int64_t>(std::max(1, dim[1])) * std::max(1, dim[2]) * std::max(1, dim[3]) *
+                              std::max<int>(1, get<int16_t>(h, 72, swap) / 8);
+  std::error_code ec;
+  if (detail::extensionOf(path) == ".nii" && t.count > 1 &&
+      static_cast<int64_t>(std::filesystem::file_size(path, ec)) < 348 + volumeBytes * t.count)
+    throw Error(path, "truncated data: the header promises " + std::to_string(t.count) + " volumes of " +
+                          std::to_string(volumeBytes) + " bytes");
   t.step = get<float>(h, 92, swap);  // pixdim[4]
   if (!std::isfinite(t.step) || t.step <= 0) t.step = 1.0;
   t.offset = get<float>(h, 136, swap);  // toffset

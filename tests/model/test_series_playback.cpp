@@ -1,0 +1,94 @@
+// A series in the lab without a window: the playhead's steps worked out by hand (model/playhead.h), and the volume
+// pipeline showing the frame the settings ask for, from the cache where it was read, with a frame of another shape
+// refused and the last good frame kept (model/volume_pipeline.h).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+#include "model/playhead.h"
+#include "model/volume_pipeline.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/volume/volume.h"
+
+namespace app = vislab::app;
+namespace fs = std::filesystem;
+
+TEST_CASE("playhead: one step per 1 / fps seconds once the frame is shown; once, loop and bounce at the ends") {
+  app::TimelineSettings t;
+  t.playing = true;
+  t.framesPerSecond = 10.0f;  // a step every 0.1 s
+  app::Playhead p;
+  // 0.06 s: not yet; 0.06 more: 0.12 owed, one step, 0.02 left; a frame not shown yet waits (the owed time capped at
+  // one step), then steps once it is.
+  CHECK(app::advancePlayhead(t, p, 0, 4, 0.06, true) == 0);
+  CHECK(app::advancePlayhead(t, p, 0, 4, 0.06, true) == 1);
+  CHECK(p.owed == doctest::Approx(0.02));
+  CHECK(app::advancePlayhead(t, p, 1, 4, 5.0, false) == 1);  // a slow read: no backlog of steps
+  CHECK(p.owed == doctest::Approx(0.1));
+  CHECK(app::advancePlayhead(t, p, 1, 4, 0.0, true) == 2);
+  // Loop: after the last frame, the first.
+  p = {};
+  CHECK(app::advancePlayhead(t, p, 3, 4, 0.1, true) == 0);
+  // Bounce: 2 -> 3, then back 3 -> 2 -> 1 -> 0, then forward again.
+  t.mode = app::PlayMode::Bounce;
+  p = {};
+  int f = 2;
+  std::vector<int> seen;
+  for (int i = 0; i < 6; ++i) seen.push_back(f = app::advancePlayhead(t, p, f, 4, 0.1, true));
+  CHECK(seen == std::vector<int>{3, 2, 1, 0, 1, 2});
+  // Once: stops at the last frame (the timeline no longer plays).
+  t.mode = app::PlayMode::Once;
+  p = {};
+  CHECK(app::advancePlayhead(t, p, 2, 4, 0.1, true) == 3);
+  CHECK(app::advancePlayhead(t, p, 3, 4, 0.1, true) == 3);
+  CHECK_FALSE(t.playing);
+  // Not playing, or a single frame: the frame stays.
+  CHECK(app::advancePlayhead(t, p, 1, 4, 1.0, true) == 1);
+  t.playing = true;
+  CHECK(app::advancePlayhead(t, p, 0, 1, 1.0, true) == 0);
+}
+
+TEST_CASE("volume pipeline: a series shows the frame asked for, held frames at once, a bad frame refused") {
+  const fs::path d = fs::temp_directory_path() / "vislab_series_pipeline";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  for (int k = 0; k < 4; ++k) {  // frame k is the constant 10 (k + 1); frame 3 has another shape
+    const glm::ivec3 dims = k == 3 ? glm::ivec3(6, 5, 5) : glm::ivec3(6, 5, 4);
+    vislab::io::writeVolume((d / ("v_" + std::to_string(k) + ".vti")).string(),
+                            vislab::volume::makeVolume(dims, [k](int, int, int) { return 10.0f * (k + 1); }));
+  }
+  app::VolumePipeline p;
+  p.setBlocking(true);
+  p.requestLoad((d / "v_%d.vti").string());
+  REQUIRE(p.seriesStatus().series != nullptr);
+  CHECK(p.seriesStatus().series->size() == 4);
+  app::RaycasterSettings rs;
+  rs.volume = (d / "v_%d.vti").string();
+  auto showFrame = [&](int k) {
+    rs.frame = k;
+    p.update(rs, {}, 32, 24);
+    REQUIRE(p.scene() != nullptr);
+    return p.scene()->volume.maxValue;
+  };
+  CHECK(showFrame(0) == 10.0f);
+  CHECK(showFrame(2) == 30.0f);
+  CHECK(p.seriesStatus().shown == 2);
+  CHECK(p.seriesStatus().cached == std::vector<int>{0, 2});
+  const auto* heldFrame = p.scene();
+  CHECK(showFrame(0) == 10.0f);  // from the cache: no read
+  CHECK(p.loadStatus().error.empty());
+  CHECK(showFrame(2) == 30.0f);
+  CHECK(p.scene() == heldFrame);  // the same scene, not read again
+  // Frame 3 has another shape: refused with its file named, frame 2 stays on screen.
+  CHECK(showFrame(3) == 30.0f);
+  CHECK(p.loadStatus().error.find("v_3.vti: frame 3 is 6 x 5 x 5") != std::string::npos);
+  CHECK(p.seriesStatus().shown == 2);
+  // Past the end: the last frame (the setting clamped).
+  rs.frame = 9;
+  p.update(rs, {}, 32, 24);
+  CHECK(rs.frame == 3);
+  // A single volume is no series.
+  p.requestLoad("builtin:ct-phantom:16");
+  p.poll();
+  CHECK(p.seriesStatus().series == nullptr);
+}
