@@ -176,9 +176,11 @@ NiftiTimes niftiTimes(const std::string& path) {
   // A plain file holds every volume it promises (a .gz says so while a frame is read).
   const int64_t volumeBytes = static_cast<int64_t>(std::max(1, dim[1])) * std::max(1, dim[2]) * std::max(1, dim[3]) *
                               std::max<int>(1, get<int16_t>(h, 72, swap) / 8);
+  const float voxOffset = get<float>(h, 108, swap);
+  const int64_t start = voxOffset >= 348.0f && voxOffset < 1e9f ? static_cast<int64_t>(voxOffset) : 352;
   std::error_code ec;
   if (detail::extensionOf(path) == ".nii" && t.count > 1 &&
-      static_cast<int64_t>(std::filesystem::file_size(path, ec)) < 348 + volumeBytes * t.count)
+      static_cast<int64_t>(std::filesystem::file_size(path, ec)) < start + volumeBytes * t.count)
     throw Error(path, "truncated data: the header promises " + std::to_string(t.count) + " volumes of " +
                           std::to_string(volumeBytes) + " bytes");
   t.step = get<float>(h, 92, swap);  // pixdim[4]
