@@ -110,6 +110,48 @@ TEST_CASE("series: a 4D NIfTI's volumes at toffset + k pixdim[4], in its time un
   CHECK(v.warnings[0].find("--frame") != std::string::npos);
 }
 
+TEST_CASE("series: a 4D NRRD's volumes by its fourth axis (axis mins + k spacings, its unit), raw and gzip") {
+  const fs::path d = folder("nrrd");
+  // The voxels of nifti4d() after its header: 3 x 2 x 2 x 3 int16, frame k's voxel (x, y, z) = 100 k + x + 3 y + 6 z.
+  const auto all = nifti4d();
+  const std::vector<uint8_t> voxels(all.begin() + 352, all.end());
+  const std::string header =
+      "NRRD0004\ntype: short\ndimension: 4\nsizes: 3 2 2 3\nkinds: domain domain domain time\nspacings: 1 1 2 "
+      "0.25\naxis mins: nan nan nan 3\nunits: \"mm\" \"mm\" \"mm\" \"s\"\nendian: little\n";
+  auto write = [&](const char* name, const std::string& text, const std::vector<uint8_t>& data) {
+    std::ofstream f(d / name, std::ios::binary);
+    f << text << "\n";
+    f.write(reinterpret_cast<const char*>(data.data()), static_cast<std::streamsize>(data.size()));
+  };
+  write("a.nrrd", header + "encoding: raw\n", voxels);
+  write("a_gz.nrrd", header + "encoding: gzip\n", vislab::test::gzipBytes(voxels));
+  for (const char* name : {"a.nrrd", "a_gz.nrrd"}) {
+    INFO(name);
+    const auto s = io::openSeries((d / name).string());
+    REQUIRE(s.size() == 3);
+    CHECK(s.timeUnit == "s");
+    CHECK(s.frames[0].time == 3.0);
+    CHECK(s.frames[2].time == 3.5);
+    const vol::Volume last = io::readFrame(s, 2);
+    REQUIRE(last.dims == glm::ivec3(3, 2, 2));
+    CHECK(last.at(2, 1, 1) == 211);
+    CHECK(last.geometry.spacing.z == 2.0);  // the fourth spacing is the time step, not the geometry's
+    CHECK(io::readFrame(s, 1).at(0, 0, 1) == 106);
+  }
+  // A gzip payload one frame short is refused when the last frame is read (and the first one's read names it too).
+  std::vector<uint8_t> short2(voxels.begin(), voxels.end() - 24);
+  write("short.nrrd", header + "encoding: gzip\n", vislab::test::gzipBytes(short2));
+  const auto cut = io::openSeries((d / "short.nrrd").string());
+  CHECK(errorOf([&] { io::readFrame(cut, 2); }).find("short") != std::string::npos);
+  // A vector-valued 4D file (the components first) is no series.
+  write("vec.nrrd",
+        "NRRD0004\ntype: short\ndimension: 4\nsizes: 3 3 2 2\nkinds: vector domain domain domain\nendian: "
+        "little\nencoding: raw\n",
+        voxels);
+  CHECK(errorOf([&] { io::openSeries((d / "vec.nrrd").string()); }).find("only volumes in time are read") !=
+        std::string::npos);
+}
+
 TEST_CASE("series: nibabel's example4d.nii.gz as nibabel reads it") {
   const std::string path = "/usr/lib/python3/dist-packages/nibabel/tests/data/example4d.nii.gz";
   if (!fs::exists(path)) return;  // python3-nibabel's test data

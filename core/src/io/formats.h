@@ -49,22 +49,29 @@ class MappedFile {
 
 using Bytes = std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>>;
 
+// A file's volumes and their data times: volume k at offset + k step, in `unit` ("" where the file names none).
+struct SeriesTimes {
+  int count = 1;
+  double step = 1.0, offset = 0.0;
+  std::string unit;
+};
+
 volume::Volume readFld(ByteView bytes, const std::string& name, LoadProgress* p);
 std::vector<uint8_t> writeFld(const volume::Volume& v, const std::string& name);
-volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p);
+// frame: volume k of a 4D NRRD (a fourth axis of kind time, list or domain); none: the first, with a warning.
+volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p,
+                        std::optional<int> frame = std::nullopt);
+// A NRRD's volumes and their times (the fourth axis: axis mins + k spacings where given, else k; its unit), from the
+// header alone. A 3D file: one.
+SeriesTimes nrrdTimes(ByteView bytes, const std::string& path);
 std::vector<uint8_t> writeNrrd(const volume::Volume& v);
 // The header text (without the blank line that ends an attached header); dataFile "" for attached data.
 std::string nrrdHeader(const volume::Volume& v, const std::string& dataFile);
 // frame: volume k of a 4D image (an error past its last); none: the first, with a warning where there are more.
 volume::Volume readNifti(const std::string& path, LoadProgress* p, std::optional<int> frame = std::nullopt);
-// A NIfTI image's volumes and their times (toffset + k pixdim[4], pixdim[4] taken as 1 where it is not positive),
-// from the header alone.
-struct NiftiTimes {
-  int count = 1;
-  double step = 1.0, offset = 0.0;
-  std::string unit;  // "s", "ms", "us" (xyzt_units), or "" where it says none
-};
-NiftiTimes niftiTimes(const std::string& path);
+// A NIfTI image's volumes and their times (toffset + k pixdim[4], pixdim[4] taken as 1 where it is not positive;
+// the unit from xyzt_units: "s", "ms", "us" or ""), from the header alone.
+SeriesTimes niftiTimes(const std::string& path);
 std::vector<uint8_t> writeNifti(const volume::Volume& v);
 volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p);
 std::vector<uint8_t> writeMeta(const volume::Volume& v);
@@ -100,7 +107,7 @@ void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool big
 // straight into the volume's storage): those after the decompressed data's first `skip` bytes, or its last ones
 // with skip -1 (detail::inflateInto).
 void inflateAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
-               LoadProgress* p, const std::string& name, long long skip = 0);
+               LoadProgress* p, const std::string& name, long long skip = 0, size_t after = 0);
 // The raw file next to a header (.nhdr / .mhd data file), relative to the header's folder.
 std::string siblingPath(const std::string& header, const std::string& file);
 // Appends the bytes of a float32 little-endian array.

@@ -157,13 +157,13 @@ int volumesOf(const int* dim, int nd) {
 }
 }  // namespace
 
-NiftiTimes niftiTimes(const std::string& path) {
+SeriesTimes niftiTimes(const std::string& path) {
   std::unique_ptr<gzFile_s, GzCloser> f(gzopen(path.c_str(), "rb"));
   if (!f) throw Error(path, "cannot open");
   uint8_t h[348] = {};
   if (gzread(f.get(), h, 348) != 348) throw Error(path, "truncated NIfTI header (less than 348 bytes)");
   const bool swap = get<int32_t>(h, 0, false) != 348;
-  NiftiTimes t;
+  SeriesTimes t;
   // Not a NIfTI-1 header (readNifti says why): one frame.
   if (get<int32_t>(h, 0, swap) != 348 || std::memcmp(h + 344, "n+1", 4) != 0) return t;
   const int nd = get<int16_t>(h, 40, swap);

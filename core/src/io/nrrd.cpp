@@ -2,6 +2,8 @@
 // detached .nhdr naming its "data file". Encodings raw and gzip. Geometry: `space` (RAS, LPS or LAS, turned
 // into RAS; `space dimension: 3` for a frame without anatomy), `space directions` (one vector per axis, spacing
 // included) and `space origin`; or `spacings` alone.
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <sstream>
 
@@ -53,7 +55,7 @@ volume::Geometry nrrdGeometry(std::map<std::string, std::string>& kv, const std:
   if (!kv.count("space directions")) {
     if (kv.count("spacings")) {
       const auto s = splitWords(kv["spacings"]);
-      if (s.size() == 3)
+      if (s.size() == 3 || s.size() == 4)  // a 4D file's fourth is its time step
         for (int i = 0; i < 3; ++i) {
           const double x = parseFloat(s[i], path, "spacings");
           g.spacing[i] = std::isfinite(x) && x > 0 ? x : 1.0;
@@ -127,12 +129,18 @@ std::string nrrdHeader(const volume::Volume& v, const std::string& dataFile) {
   return h.str();
 }
 
-volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p) {
+namespace {
+struct NrrdHeader {
+  std::map<std::string, std::string> kv;
+  size_t dataStart = 0;
+};
+// Header: lines up to the first empty line (or the end for a detached header).
+NrrdHeader parseHeader(ByteView bytes, const std::string& path) {
   if (bytes.size() < 8 || std::string(bytes.begin(), bytes.begin() + 4) != "NRRD")
     throw Error(path, "not a NRRD file (no NRRD magic)");
-  // Header: lines up to the first empty line (or the end for a detached header).
-  size_t pos = 0, dataStart = bytes.size();
-  std::map<std::string, std::string> kv;
+  size_t pos = 0;
+  NrrdHeader h;
+  h.dataStart = bytes.size();
   bool first = true;
   while (pos < bytes.size()) {
     size_t nl = pos;
@@ -145,7 +153,7 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
       continue;
     }
     if (line.empty()) {
-      dataStart = pos;
+      h.dataStart = pos;
       break;
     }
     if (line[0] == '#') continue;
@@ -153,18 +161,78 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
     if (colon == std::string::npos) continue;
     std::string key = trim(line.substr(0, colon)), value = line.substr(colon + 1);
     if (!value.empty() && value[0] == '=') continue;  // key:=value pairs
-    kv[key] = trim(value);
+    h.kv[key] = trim(value);
   }
+  return h;
+}
+
+// The volumes of a header: 1 for a 3D file, the fourth size of a 4D one whose fourth axis is not spatial (kinds
+// time, list or domain); anything else is refused.
+int volumeCount(std::map<std::string, std::string>& kv, const std::string& path) {
+  if (!kv.count("dimension")) throw Error(path, "NRRD header has no 'dimension' field");
+  const long long d = parseInt(kv["dimension"], path, "dimension");
+  if (d == 3) return 1;
+  if (d != 4)
+    throw Error(path, "only 3D NRRD volumes and 4D ones in time are supported (dimension " + std::to_string(d) + ")");
+  const auto sizes = splitWords(kv.count("sizes") ? kv["sizes"] : "");
+  if (sizes.size() != 4) throw Error(path, "sizes must list 4 numbers");
+  if (kv.count("kinds")) {
+    const auto kinds = splitWords(kv["kinds"]);
+    const auto spatial = [](const std::string& k) { return k == "domain" || k == "space" || k == "???"; };
+    const bool timeLast = kinds.size() == 4 && spatial(kinds[0]) && spatial(kinds[1]) && spatial(kinds[2]) &&
+                          (kinds[3] == "time" || kinds[3] == "list" || kinds[3] == "domain" || kinds[3] == "???");
+    if (!timeLast)
+      throw Error(path,
+                  "kinds '" + kv["kinds"] +
+                      "': only volumes in time are read (three space axes, then one of kind time, list or domain)");
+  }
+  const long long n = parseInt(sizes[3], path, "sizes");
+  if (n < 1 || n > 100000) throw Error(path, "the fourth size must be 1 to 100000, not " + sizes[3]);
+  return static_cast<int>(n);
+}
+// The fourth word of a per-axis field, "" without one.
+std::string fourth(std::map<std::string, std::string>& kv, const char* key) {
+  if (!kv.count(key)) return "";
+  auto w = splitWords(kv[key]);
+  return w.size() == 4 ? w[3] : "";
+}
+}  // namespace
+
+SeriesTimes nrrdTimes(ByteView bytes, const std::string& path) {
+  NrrdHeader h = parseHeader(bytes, path);
+  SeriesTimes t;
+  t.count = volumeCount(h.kv, path);
+  const std::string min = fourth(h.kv, "axis mins"), step = fourth(h.kv, "spacings");
+  std::string unit = fourth(h.kv, "units");
+  unit.erase(std::remove(unit.begin(), unit.end(), '"'), unit.end());
+  const double m = min.empty() ? 0.0 : std::strtod(min.c_str(), nullptr),
+               s = step.empty() ? 1.0 : std::strtod(step.c_str(), nullptr);
+  t.offset = std::isfinite(m) ? m : 0.0;
+  t.step = std::isfinite(s) && s > 0 ? s : 1.0;
+  t.unit = unit == "???" ? "" : unit;
+  return t;
+}
+
+volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p, std::optional<int> frame) {
+  NrrdHeader header = parseHeader(bytes, path);
+  auto& kv = header.kv;
+  const size_t dataStart = header.dataStart;
   auto need = [&](const char* key) -> const std::string& {
     auto it = kv.find(key);
     if (it == kv.end()) throw Error(path, std::string("NRRD header has no '") + key + "' field");
     return it->second;
   };
-  if (parseInt(need("dimension"), path, "dimension") != 3) throw Error(path, "only 3D NRRD volumes are supported");
+  const int volumes = volumeCount(kv, path);
+  if (frame && (*frame < 0 || *frame >= volumes))
+    throw Error(path, "no volume " + std::to_string(*frame) + ": the file has " + std::to_string(volumes));
   const VoxelType t = nrrdType(need("type"), path);
   const auto sizes = splitWords(need("sizes"));
-  if (sizes.size() != 3) throw Error(path, "sizes must list 3 numbers");
+  if (sizes.size() != (volumes > 1 || kv["dimension"] == "4" ? 4u : 3u))
+    throw Error(path, "sizes must list " + kv["dimension"] + " numbers");
   volume::Volume v;
+  if (!frame && volumes > 1)
+    v.warnings.push_back("a 4D NRRD of " + std::to_string(volumes) +
+                         " volumes: the first is read (`vislab info` lists its time steps, --frame K reads another)");
   v.dims = {parseInt(sizes[0], path, "sizes"), parseInt(sizes[1], path, "sizes"), parseInt(sizes[2], path, "sizes")};
   const size_t count = detail::checkedVoxelCount(v.dims, path);
   v.geometry = nrrdGeometry(kv, path);
@@ -185,14 +253,20 @@ volume::Volume readNrrd(ByteView bytes, const std::string& path, LoadProgress* p
   const long long skip = kv.count("byte skip") ? parseInt(kv["byte skip"], path, "byte skip") : 0;
   if (skip < -1)
     throw Error(path, "'byte skip' must be -1 (the data end the file) or at least 0, not " + kv["byte skip"]);
+  // Volume k of a 4D file: k volumes into the data (x, y, z, then t, fastest first); the later ones after it.
+  const size_t frameBytes = count * voxelTypeSize(t), k = static_cast<size_t>(frame.value_or(0));
+  const size_t before = k * frameBytes, after = (static_cast<size_t>(volumes) - 1 - k) * frameBytes;
   if (enc == "raw") {
-    const size_t need = count * voxelTypeSize(t);
+    const size_t need = frameBytes * static_cast<size_t>(volumes);
     if (skip == -1 && need > src.size() - std::min(offset, src.size()))
       throw Error(path, "truncated data: 'byte skip: -1' takes the last " + std::to_string(need) +
                             " bytes, the file has " + std::to_string(src.size() - std::min(offset, src.size())));
-    decodeAt(src, skip == -1 ? src.size() - need : offset + static_cast<size_t>(skip), count, t, big, v, p, path);
+    decodeAt(src, (skip == -1 ? src.size() - need : offset + static_cast<size_t>(skip)) + before, count, t, big, v, p,
+             path);
   } else if (enc == "gzip" || enc == "gz") {
-    inflateAt(src, offset, count, t, big, v, p, path, skip);  // the skip counts decompressed bytes
+    if (skip == -1 && volumes > 1) throw Error(path, "'byte skip: -1' with gzip is read for 3D files only");
+    inflateAt(src, offset, count, t, big, v, p, path, skip == -1 ? -1 : skip + static_cast<long long>(before),
+              after);  // the skip counts decompressed bytes
   } else {
     throw Error(path, "unsupported NRRD encoding '" + enc + "' (raw or gzip)");
   }

@@ -90,7 +90,14 @@ const std::vector<VolumeFormat>& volumeFormats() {
   // name, extensions, read, write, spacing, direction, anatomical frame, one file, native voxels
   static const std::vector<VolumeFormat> kFormats = {
       {"AVS field", {".fld"}, mapped<formats::readFld>, writeFld, true, false, false},
-      {"NRRD", {".nrrd", ".nhdr"}, mapped<formats::readNrrd>, writeNrrd},
+      {"NRRD",
+       {".nrrd", ".nhdr"},
+       [](const std::string& path, LoadProgress* p, const ReadOptions& o) {
+         const formats::MappedFile file(path);
+         if (p) p->fraction = 0.5f;
+         return formats::readNrrd(file.view(), path, p, o.frame);
+       },
+       writeNrrd},
       {"NIfTI-1",
        {".nii", ".nii.gz"},
        [](const std::string& path, LoadProgress* p, const ReadOptions& o) {

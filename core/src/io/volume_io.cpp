@@ -98,13 +98,13 @@ void decodeAt(ByteView bytes, size_t offset, size_t count, VoxelType t, bool big
 }
 
 void inflateAt(ByteView src, size_t offset, size_t count, VoxelType t, bool bigEndian, volume::Volume& v,
-               LoadProgress* p, const std::string& name, long long skip) {
+               LoadProgress* p, const std::string& name, long long skip, size_t after) {
   if (offset > src.size()) throw Error(name, "truncated file");
   const size_t bytes = count * voxelTypeSize(t);
   if (!detail::keptNative(t)) {
     detail::requireVoxelMemory(v.dims, bytes, p, name);  // the inflated payload too
     populate(src, offset, src.size() - offset);
-    const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, bytes, name, skip);
+    const auto raw = detail::inflateExactly(src.data() + offset, src.size() - offset, bytes, name, skip, after);
     decodeAt(raw, 0, count, t, bigEndian, v, p, name);
     return;
   }
@@ -112,7 +112,7 @@ void inflateAt(ByteView src, size_t offset, size_t count, VoxelType t, bool bigE
   detail::requireVoxelMemory(v.dims, 0, p, name, voxelTypeSize(t));
   populate(src, offset, src.size() - offset);
   detail::inflateInto(src.data() + offset, src.size() - offset, detail::nativeStorage(v.native, t, count), bytes, name,
-                      skip);
+                      skip, after);
   detail::finishNative(v, t, bigEndian);
 }
 

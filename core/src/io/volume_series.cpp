@@ -178,9 +178,8 @@ VolumeSeries jsonSeries(const std::string& spec) {
   return s;
 }
 
-// A NIfTI file: its volumes when it has several, else the one.
-VolumeSeries niftiSeries(const std::string& spec) {
-  const formats::NiftiTimes t = formats::niftiTimes(spec);
+// A NIfTI or NRRD file: its volumes when it has several, else the one.
+VolumeSeries fileSeries(const std::string& spec, const formats::SeriesTimes& t) {
   VolumeSeries s;
   s.source = spec;
   s.timeUnit = t.count > 1 ? t.unit : "";
@@ -222,7 +221,9 @@ VolumeSeries openSeries(const std::string& spec) {
   else if (ext == ".series")
     s = jsonSeries(spec);
   else if ((ext == ".nii" || ext == ".nii.gz") && fs::is_regular_file(spec))
-    s = niftiSeries(spec);
+    s = fileSeries(spec, formats::niftiTimes(spec));
+  else if ((ext == ".nrrd" || ext == ".nhdr") && fs::is_regular_file(spec))
+    s = fileSeries(spec, formats::nrrdTimes(formats::MappedFile(spec).view(), spec));
   else
     s = {spec, {{spec, -1, 0.0}}, ""};  // one volume (readVolume says what is wrong with it)
   std::error_code ec;

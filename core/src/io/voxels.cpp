@@ -263,7 +263,8 @@ void inflateTail(Inflater& in, uint8_t* out, size_t expected, const std::string&
 }
 }  // namespace
 
-void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, const std::string& name, long long skip) {
+void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, const std::string& name, long long skip,
+                 size_t after) {
   Inflater in(src, n, name);
   if (skip < 0) return inflateTail(in, out, expected, name);
   std::vector<uint8_t> scratch(static_cast<size_t>(std::min<long long>(skip, 1 << 20)) + 1);
@@ -273,14 +274,21 @@ void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, co
     left -= static_cast<long long>(got);
   }
   const size_t got = in.read(out, expected);
-  if (got < expected) throw Error(name, tooShort(got + skip, expected + skip));
-  if (in.read(scratch.data(), 1) > 0) throw Error(name, tooLong(expected + skip));
+  const size_t whole = expected + static_cast<size_t>(skip) + after;
+  if (got < expected) throw Error(name, tooShort(got + skip, whole));
+  for (size_t left = after; left > 0;) {  // the later frames of a 4D payload: there, but not kept
+    const size_t more = in.read(scratch.data(), std::min(left, scratch.size()));
+    if (more == 0) throw Error(name, tooShort(whole - left, whole));
+    left -= more;
+  }
+  if (in.read(scratch.data(), 1) > 0) throw Error(name, tooLong(whole));
 }
 
 std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
-                                                                         const std::string& name, long long skip) {
+                                                                         const std::string& name, long long skip,
+                                                                         size_t after) {
   std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> out(expected);  // huge pages where large
-  inflateInto(src, n, out.data(), expected, name, skip);
+  inflateInto(src, n, out.data(), expected, name, skip, after);
   return out;
 }
 

@@ -89,13 +89,14 @@ void finishNative(volume::Volume& v, VoxelType t, bool bigEndian);
 void decodeNative(const uint8_t* src, size_t count, VoxelType t, bool bigEndian, volume::NativeVoxels& out,
                   LoadProgress* progress, const std::string& name, bool releaseSource = false);
 // Inflates a zlib or gzip stream and keeps `expected` bytes of it at out: those after its first `skip` bytes, where
-// the stream must end (a broken, shorter or longer stream is an error), or with skip -1 its last `expected` bytes,
-// however many precede them (NRRD's "byte skip: -1").
+// the stream must end `after` bytes later (a broken, shorter or longer stream is an error; `after`: a 4D payload's
+// later frames), or with skip -1 its last `expected` bytes, however many precede them (NRRD's "byte skip: -1").
 void inflateInto(const uint8_t* src, size_t n, uint8_t* out, size_t expected, const std::string& name,
-                 long long skip = 0);
+                 long long skip = 0, size_t after = 0);
 // The same into a buffer of its own.
 std::vector<uint8_t, util::DefaultInitAllocator<uint8_t>> inflateExactly(const uint8_t* src, size_t n, size_t expected,
-                                                                         const std::string& name, long long skip = 0);
+                                                                         const std::string& name, long long skip = 0,
+                                                                         size_t after = 0);
 // Lower-cased file extension including ".nii.gz" as one.
 std::string extensionOf(const std::string& path);
 }  // namespace detail
