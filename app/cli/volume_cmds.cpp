@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -149,18 +150,53 @@ void addInfoCommand(CLI::App& app, Runner& run) {
   });
 }
 
+namespace {
+struct ConvertOpts {
+  std::string in, out;
+  VolumeArgs read;
+};
+
+// Every frame of the input series written out: to a pattern's files (frame k as number k), or as .vti files beside
+// a .pvd that lists them with their times. Each frame is held to the first one's shape and geometry.
+void convertSeries(const ConvertOpts& o) {
+  const io::VolumeSeries s = io::openSeries(o.in);
+  const bool pvd = io::detail::extensionOf(o.out) == ".pvd";
+  const std::string pattern = pvd ? (std::filesystem::path(o.out).replace_extension("").string() + "_%04d.vti") : o.out;
+  io::ReadOptions options;
+  if (!o.read.spacing.empty()) options.spacing = parseTriple(o.read.spacing, "--spacing");
+  if (!o.read.origin.empty()) options.origin = parseTriple(o.read.origin, "--origin");
+  std::vector<io::SeriesFrame> written;
+  volume::Volume first;
+  for (size_t k = 0; k < s.size(); ++k) {
+    const volume::Volume v = io::readFrame(s, k, nullptr, options, k ? &first : nullptr);
+    if (k == 0) first.dims = v.dims, first.geometry = v.geometry;
+    const std::string file = io::patternFile(pattern, static_cast<int>(k));
+    io::writeVolume(file, v);
+    written.push_back({file, -1, s.frames[k].time});
+    std::fprintf(stderr, "\rconvert: frame %zu of %zu", k + 1, s.size());
+  }
+  std::fprintf(stderr, "\n");
+  if (pvd) io::writeCollection(o.out, written);
+}
+}  // namespace
+
 void addConvertCommand(CLI::App& app, Runner& run) {
-  struct Opts {
-    std::string in, out;
-    VolumeArgs read;
-  };
+  using Opts = ConvertOpts;
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("convert", "Convert a volume between formats (chosen by extension), geometry kept");
-  sub->add_option("input", o->in, "volume file or builtin:NAME")->required();
-  sub->add_option("output", o->out, "output: " + io::extensionList(true))->required();
+  sub->add_option("input", o->in,
+                  "volume file, a series (all its frames with an output pattern or .pvd) or builtin:NAME")
+      ->required();
+  sub->add_option("output", o->out,
+                  "output: " + io::extensionList(true) +
+                      "; for every frame of a series: a pattern ('out/f_%04d.nrrd': frame k as number k) or a .pvd "
+                      "(frames as .vti beside it, <name>_0000.vti ..., with their times)")
+      ->required();
   addVolumeReadOptions(sub, o->read);
   sub->callback([o, &run] {
     run = [o] {
+      const std::string name = std::filesystem::path(o->out).filename().string();
+      if (name.find('%') != std::string::npos || io::detail::extensionOf(o->out) == ".pvd") return convertSeries(*o);
       io::LoadProgress progress;  // the memory check counts what writing holds beside the voxels
       progress.helperBytes = [&](glm::ivec3 dims, size_t bytesPerVoxel) {
         return io::writeBufferBytes(o->out, dims, bytesPerVoxel);

@@ -269,6 +269,19 @@ TEST_CASE("a series on the command line: info lists its times, --frame and --tim
   CHECK(runVislab("info " + pattern + " --frame 1 --time 2").code != 0);  // one or the other
   r = runVislab("info '" + dir + "/g_%d.npy'");
   CHECK(r.output.rfind("error: " + dir + "/g_%d.npy: no file matches", 0) == 0);
+  // convert: every frame into a .pvd (its .vti files beside it, the times kept), and back out to a pattern.
+  r = runVislab("convert " + pattern + " " + dir + "/joined.pvd");
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  CHECK(std::filesystem::exists(dir + "/joined_0002.vti"));
+  r = runVislab("info --json " + dir + "/joined.pvd --frame 1");
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  const auto back = nlohmann::json::parse(r.output);
+  CHECK(back["times"] == nlohmann::json::array({1.0, 2.0, 4.0}));
+  CHECK(back["range"][1] == 20.0);
+  r = runVislab("convert " + dir + "/joined.pvd '" + dir + "/split_%02d.nrrd'");
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  CHECK(runVislab("info " + dir + "/split_02.nrrd").output.find("range: 40 40") != std::string::npos);
+  CHECK(runVislab("convert " + pattern + " '" + dir + "/bad_%d_%d.nrrd'").output.find("one %d") != std::string::npos);
 }
 
 TEST_CASE("compare: the numbers of two pictures as JSON, the difference picture, and the documented errors") {

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "formats.h"
+#include "vislab/io/npy.h"
 #include "vislab/util/error.h"
 
 namespace vislab::io {
@@ -254,6 +255,37 @@ size_t frameAtTime(const VolumeSeries& s, double t) {
   size_t k = 0;
   while (k + 1 < s.frames.size() && s.frames[k + 1].time <= t) ++k;
   return k;
+}
+
+std::string patternFile(const std::string& pattern, int k) {
+  const fs::path p(pattern);
+  const std::string name = p.filename().string();
+  static const std::regex number("%(0?[0-9]*)d");
+  std::smatch m;
+  if (!std::regex_search(name, m, number) || name.find('%', m.position(0) + 1) != std::string::npos)
+    throw Error(pattern, "expected one %d (or %04d) in the file name");
+  char digits[32];
+  std::snprintf(digits, sizeof digits, ("%" + m[1].str() + "d").c_str(), k);
+  return (p.parent_path() / (name.substr(0, m.position(0)) + digits + name.substr(m.position(0) + m.length(0))))
+      .string();
+}
+
+void writeCollection(const std::string& pvd, const std::vector<SeriesFrame>& frames) {
+  const fs::path dir = fs::absolute(fs::path(pvd)).parent_path();
+  std::ostringstream x;
+  x.precision(17);
+  x << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+       "  <Collection>\n";
+  for (const auto& f : frames) {
+    const fs::path file = fs::absolute(f.path);
+    const fs::path rel = file.lexically_relative(dir);
+    const bool below = !rel.empty() && rel.native().rfind("..", 0) != 0;
+    x << "    <DataSet timestep=\"" << f.time << "\" group=\"\" part=\"0\" file=\""
+      << (below ? rel.string() : file.string()) << "\"/>\n";
+  }
+  x << "  </Collection>\n</VTKFile>\n";
+  const std::string text = x.str();
+  writeFileAtomic(pvd, text.data(), text.size());
 }
 
 }  // namespace vislab::io

@@ -40,4 +40,12 @@ volume::Volume readFrame(const VolumeSeries& s, size_t k, LoadProgress* progress
 // The frame shown at data time t: the last whose time is <= t (the first before it).
 size_t frameAtTime(const VolumeSeries& s, double t);
 
+// The file name of frame number k of a printf pattern ("rho_%04d.vti", 7 -> "rho_0007.vti"); an error where the file
+// name holds no single %d (or %0Nd).
+std::string patternFile(const std::string& pattern, int k);
+
+// ParaView's collection at `pvd`: one <DataSet timestep part="0" file> per frame, files relative to the .pvd's folder
+// where they lie below it (written atomically).
+void writeCollection(const std::string& pvd, const std::vector<SeriesFrame>& frames);
+
 }  // namespace vislab::io
