@@ -418,6 +418,9 @@ void VolumePipeline::requestLoad(const std::string& path, const std::string& arr
     try {
       auto series = std::make_shared<io::VolumeSeries>(io::openSeries(path));
       if (series->size() > 1) {
+        cancelLoad();  // a volume still loading would otherwise replace the series' first frame
+        if (loading_.done(true)) finishLoad();  // collected (cancelled) before the series starts
+        error_.clear();
         series_ = std::move(series);
         return;  // update() reads the frame the settings ask for
       }

@@ -201,13 +201,6 @@ const PanelRow kPanels[] = {
      "1994); the cosine's running sum slides along the lines as the box's does. `vislab lic` computes the same "
      "headless.",
      [](const AppState& s) { return s.a().vectors.lic; }, [](PanelContext& c) { drawLicPanel(c.vs.vectors, c.frame); }},
-    {"Raycaster",
-     "For each pixel a ray enters the volume box [0, dims - 1] and is sampled every `step` voxels. Slicer: "
-     "the plane through the centre facing you. MIP: the largest sample / the volume maximum. Average: the "
-     "mean sample. Iso-surface: the first sample >= iso, refined by bisection, Phong-shaded with the gradient "
-     "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
-     "8^3 voxels that the TF makes transparent are skipped.",
-     volumeView, drawRaycaster},
     {"Timeline",
      "A series is a volume in time: a 4D NIfTI (its volumes at toffset + k pixdim[4], in the unit of its xyzt_units), "
      "a numbered pattern (run/rho_%04d.vti: the files by their number, which is their time), a glob (run/*.vti, in "
@@ -215,8 +208,18 @@ const PanelRow kPanels[] = {
      "is asked for, the next one ahead of it while it shows, into a cache of at most 8 frames within half the "
      "memory left; a frame being read leaves the last one on screen. Playing steps a frame at a time at most at the "
      "rate, waiting for a frame still being read. `vislab render --frame K` or `--time T` draws one frame headless.",
-     [](const AppState& s) { return s.view == ViewKind::Volume && io::namesSeries(s.a().raycaster.volume); },
+     [](const AppState& s) {
+       return s.view == ViewKind::Volume &&
+              (io::namesSeries(s.a().raycaster.volume) || s.a().raycaster.frame > 0 || s.timeline.playing);
+     },
      drawTimeline},
+    {"Raycaster",
+     "For each pixel a ray enters the volume box [0, dims - 1] and is sampled every `step` voxels. Slicer: "
+     "the plane through the centre facing you. MIP: the largest sample / the volume maximum. Average: the "
+     "mean sample. Iso-surface: the first sample >= iso, refined by bisection, Phong-shaded with the gradient "
+     "as normal. Composite: front to back, C += (1 - A) a C_i, A += (1 - A) a, until A > 0.99. Bricks of "
+     "8^3 voxels that the TF makes transparent are skipped.",
+     volumeView, drawRaycaster},
     {"Compositing",
      "How the samples along a ray become a pixel, for the CPU and the GPU ray caster alike. Every `step` voxels "
      "a sample is classified by the TF; its opacity is corrected for the step, a = 1 - (1 - a_tf)^step, and "
