@@ -493,6 +493,7 @@ void VolumePipeline::selectFrame(RaycasterSettings& rs) {
   }
   if (const auto it = cache_.find(wantedFrame_); it != cache_.end()) {
     shownFrame_ = wantedFrame_;
+    error_.clear();  // a refused frame's message belongs to that frame
     show(it->second);
     return;
   }

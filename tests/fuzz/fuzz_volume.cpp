@@ -1,14 +1,18 @@
 // libFuzzer target for the volume readers: the input is written to a file with the extension the environment names
 // (VISLAB_FUZZ_EXT=.nrrd: `fuzz_make_seeds --formats` lists them) and read with vislab::io::readVolume, the path
-// users take.
+// users take, and opened as a series (io/volume_series.h) as the lab and the subcommands open every path.
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 #include "vislab/io/volume_io.h"
+#include "vislab/io/volume_series.h"
 #include "vislab/util/error.h"
+#include "vislab/volume/volume.h"
 
 namespace {
 std::string extension() {
@@ -34,7 +38,25 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::fclose(f);
   try {
     const auto v = vislab::io::readVolume(path);
-    if (v.voxelCount() != v.data.size()) __builtin_trap();  // a reader must never lie about its size
+    // A reader must never lie about its size: the floats, or the native voxels and their padding.
+    const size_t held = std::visit(
+        [&](const auto& n) -> size_t {
+          if constexpr (std::is_same_v<std::decay_t<decltype(n)>, std::monostate>)
+            return v.data.size();
+          else
+            return n.size() - vislab::volume::kNativePadding;
+        },
+        v.native);
+    if (v.voxelCount() != held) __builtin_trap();
+  } catch (const vislab::Error&) {
+  }
+  // As a series too (a 4D NIfTI or NRRD header's frames): its last frame, held to the first one's shape.
+  try {
+    const auto s = vislab::io::openSeries(path);
+    if (s.size() > 1) {
+      const auto first = vislab::io::readFrame(s, 0);
+      vislab::io::readFrame(s, s.size() - 1, nullptr, {}, &first);
+    }
   } catch (const vislab::Error&) {
   }
   return 0;
