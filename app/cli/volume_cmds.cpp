@@ -40,12 +40,20 @@ void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args) {
       ->excludes("--frame");
 }
 
-volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args, io::LoadProgress* progress,
-                              io::VolumeSeries* series) {
+namespace {
+// The reader's options the volume options state.
+io::ReadOptions readOptionsOf(const VolumeArgs& args) {
   io::ReadOptions o;
   o.array = args.array;
   if (!args.spacing.empty()) o.spacing = parseTriple(args.spacing, "--spacing");
   if (!args.origin.empty()) o.origin = parseTriple(args.origin, "--origin");
+  return o;
+}
+}  // namespace
+
+volume::Volume readVolumeWith(const std::string& path, const VolumeArgs& args, io::LoadProgress* progress,
+                              io::VolumeSeries* series) {
+  const io::ReadOptions o = readOptionsOf(args);
   const io::VolumeSeries s = io::openSeries(path);
   const size_t k = args.frame >= 0 ? static_cast<size_t>(args.frame) : args.time ? io::frameAtTime(s, *args.time) : 0;
   if (s.size() > 1 && args.frame < 0 && !args.time && !series)
@@ -162,9 +170,7 @@ void convertSeries(const ConvertOpts& o) {
   const io::VolumeSeries s = io::openSeries(o.in);
   const bool pvd = io::detail::extensionOf(o.out) == ".pvd";
   const std::string pattern = pvd ? (std::filesystem::path(o.out).replace_extension("").string() + "_%04d.vti") : o.out;
-  io::ReadOptions options;
-  if (!o.read.spacing.empty()) options.spacing = parseTriple(o.read.spacing, "--spacing");
-  if (!o.read.origin.empty()) options.origin = parseTriple(o.read.origin, "--origin");
+  const io::ReadOptions options = readOptionsOf(o.read);
   std::vector<io::SeriesFrame> written;
   volume::Volume first;
   for (size_t k = 0; k < s.size(); ++k) {

@@ -35,6 +35,12 @@ std::string readText(const std::string& path) {
   return ss.str();
 }
 
+// The frames in time order (equal times keep their listed order).
+void sortByTime(VolumeSeries& s) {
+  std::stable_sort(s.frames.begin(), s.frames.end(),
+                   [](const SeriesFrame& a, const SeriesFrame& b) { return a.time < b.time; });
+}
+
 // a before b with runs of digits compared as numbers ("f2" < "f10"), as file managers sort.
 bool naturalLess(const std::string& a, const std::string& b) {
   size_t i = 0, j = 0;
@@ -96,8 +102,7 @@ VolumeSeries numbered(const std::string& spec) {
     s.frames.push_back(
         {(p.parent_path() / n).string(), -1,
          static_cast<double>(std::stol(n.substr(before.size(), n.size() - before.size() - after.size())))});
-  std::stable_sort(s.frames.begin(), s.frames.end(),
-                   [](const SeriesFrame& a, const SeriesFrame& b) { return a.time < b.time; });
+  sortByTime(s);
   return s;
 }
 
@@ -147,8 +152,7 @@ VolumeSeries collection(const std::string& spec) {
     s.frames.push_back({fs::path(file).is_absolute() ? file : (dir / file).string(), -1, time});
   }
   if (s.frames.empty()) throw Error(spec, "the collection names no data set");
-  std::stable_sort(s.frames.begin(), s.frames.end(),
-                   [](const SeriesFrame& a, const SeriesFrame& b) { return a.time < b.time; });
+  sortByTime(s);
   return s;
 }
 
@@ -174,8 +178,7 @@ VolumeSeries jsonSeries(const std::string& spec) {
     s.frames.push_back({fs::path(name).is_absolute() ? name : (dir / name).string(), -1, time});
   }
   if (s.frames.empty()) throw Error(spec, "the series names no file");
-  std::stable_sort(s.frames.begin(), s.frames.end(),
-                   [](const SeriesFrame& a, const SeriesFrame& b) { return a.time < b.time; });
+  sortByTime(s);
   return s;
 }
 
