@@ -256,6 +256,65 @@ json viewJson(const ViewSettings& s) {
   };
 }
 
+json animationJson(const AnimationSettings& a) {
+  json j = json::object(), tracks = json::array();
+  writeFields(animationFields(), a, j);
+  for (const auto& tr : a.tracks) {
+    json t = {{"key", tr.key}}, keys = json::array();
+    writeFields(animationTrackFields(), tr, t);
+    for (const auto& k : tr.keys) {
+      json value;
+      try {
+        value = json::parse(k.value);
+      } catch (const json::exception&) {
+        value = k.value;  // kept as text: animationProblems names it
+      }
+      keys.push_back({{"t", k.time}, {"value", value}});
+    }
+    t["keys"] = keys;
+    tracks.push_back(t);
+  }
+  j["tracks"] = tracks;
+  return j;
+}
+
+// "session key 'NAME<what>": appended, not chained with +, which GCC 12 warns about (-Wrestrict) in this file.
+std::string keyWarning(const std::string& name, const char* what) {
+  std::string out = "session key '";
+  out.append(name).append("'").append(what);
+  return out;
+}
+
+// One track of a session's "animation": its key, interpolation and keys by time; false with a warning when malformed.
+bool trackFrom(const json& t, const std::string& name, AnimationTrack& tr, std::vector<std::string>& warnings) {
+  if (!t.is_object() || !t.contains("key") || !t["key"].is_string() || !t.contains("keys") || !t["keys"].is_array()) {
+    warnings.push_back(keyWarning(name, R"(: expected {"key": "raycaster.azimuth", "keys": [...]}; ignored)"));
+    return false;
+  }
+  tr.key = t["key"].get<std::string>();
+  readFields(animationTrackFields(), t, name + ".", tr, warnings);
+  for (const auto& k : t["keys"]) {
+    if (!k.is_object() || !k.contains("t") || !k["t"].is_number() || !k.contains("value")) {
+      warnings.push_back(keyWarning(name, R"(.keys: a key is {"t": SECONDS, "value": ...}; one ignored)"));
+      continue;
+    }
+    tr.keys.push_back({k["t"].get<double>(), k["value"].dump()});
+  }
+  std::stable_sort(tr.keys.begin(), tr.keys.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
+  return true;
+}
+
+void animationFrom(const json& j, AnimationSettings& a, std::vector<std::string>& warnings) {
+  readFields(animationFields(), j, "animation.", a, warnings);
+  if (!j.contains("tracks") || !j["tracks"].is_array()) return;
+  a.tracks.clear();
+  for (size_t i = 0; i < j["tracks"].size(); ++i) {
+    AnimationTrack tr;
+    if (trackFrom(j["tracks"][i], "animation.tracks[" + std::to_string(i) + "]", tr, warnings))
+      a.tracks.push_back(std::move(tr));
+  }
+}
+
 json toJson(const AppState& s) {
   json j = viewJson(s.a());
   j["version"] = 1;
@@ -267,6 +326,7 @@ json toJson(const AppState& s) {
   json timeline = json::object();
   writeFields(timelineFields(), s.timeline, timeline);
   j["timeline"] = timeline;
+  j["animation"] = animationJson(s.animation);
   c["b"] = viewJson(s.b());
   j["simulation"] = sim;
   j["compare"] = c;
@@ -342,6 +402,7 @@ void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {
   s.simulation.params.dim = smoke::sanitizeDim(s.simulation.params.dim);
   viewFrom(j, s.a(), "", warnings);
   readFields(timelineFields(), sub(j, "timeline"), "timeline.", s.timeline, warnings);
+  animationFrom(sub(j, "animation"), s.animation, warnings);
   const json& c = sub(j, "compare");
   readFields(compareFields(), c, "compare.", s.compare, warnings);
   if (c.contains("b") && c["b"].is_object()) {

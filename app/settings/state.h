@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "vislab/anim/keyframes.h"
 #include "vislab/color/color_mapping.h"
 #include "vislab/color/colormap.h"
 #include "vislab/filters/pipeline.h"
@@ -258,11 +259,33 @@ struct TimelineSettings {
   PlayMode mode = PlayMode::Loop;
 };
 
+// Keyframes of session settings (the Keyframes panel, `vislab animate`; settings/animation.h): a track animates
+// one session key, named by its dotted path in the session ("raycaster.azimuth", "raycaster.tf",
+// "shadertoy.uniforms.speed", "compare.b.raycaster.step"); each key holds the JSON value at a time.
+struct AnimationKey {
+  double time = 0.0;  // seconds of the animation
+  std::string value;  // the session key's value there, as JSON text ("30", "[1,0,0]")
+};
+struct AnimationTrack {
+  std::string key;
+  anim::Interp interp = anim::Interp::Linear;  // numbers only: other values (names, switches, text) step
+  anim::Ease ease = anim::Ease::None;
+  std::vector<AnimationKey> keys;  // by time
+};
+struct AnimationSettings {
+  float duration = 0.0f;  // seconds; 0: up to the last key
+  float time = 0.0f;      // the Keyframes panel's playhead
+  bool playing = false;
+  bool loop = true;  // start again at the end (else stop there)
+  std::vector<AnimationTrack> tracks;
+};
+
 struct AppState {
   ViewKind view = ViewKind::Field2D;  // the view in the main area
   SimulationSettings simulation;
   CompareSettings compare;
   TimelineSettings timeline;
+  AnimationSettings animation;
   std::array<ViewSettings, 2> sides;  // A and B
 
   ViewSettings& side(Side s) { return sides[static_cast<size_t>(s)]; }

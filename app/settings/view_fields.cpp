@@ -410,4 +410,31 @@ std::span<const fields::Field<TimelineSettings>> timelineFields() {
   return t;
 }
 
+std::span<const fields::Field<AnimationSettings>> animationFields() {
+  using S = AnimationSettings;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::duration>({"duration", nullptr, -1, nullptr, "duration",
+                           "Seconds the animation lasts (0: up to its last key); `vislab animate` renders this long."},
+                          0, 3600, 0),
+      field<&S::time>({"time", nullptr, -1, nullptr, "time", "The animation's playhead, seconds."}, 0, 3600, 0),
+      field<&S::playing>({"playing", nullptr, -1, nullptr, "playing", "The keyframes play."}, 0, 1, 0),
+      field<&S::loop>({"loop", nullptr, -1, nullptr, "loop", "Start again at the end (else stop there)."}, 0, 1, 0),
+  };
+  return t;
+}
+
+std::span<const fields::Field<AnimationTrack>> animationTrackFields() {
+  using S = AnimationTrack;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::interp>({"interp", nullptr, -1, nullptr, "interpolation",
+                         "Between keys: hold (step), straight (linear) or a smooth curve through them (Catmull-Rom). "
+                         "Whole numbers are rounded; names, switches and text always step."},
+                        0, 0, 0, &anim::interpNames()),
+      field<&S::ease>({"ease", nullptr, -1, nullptr, "ease",
+                       "Each segment starts slowly (in), ends slowly (out), or both (in-out)."},
+                      0, 0, 0, &anim::easeNames()),
+  };
+  return t;
+}
+
 }  // namespace vislab::app

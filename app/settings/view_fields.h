@@ -28,5 +28,7 @@ const fields::EnumNames& seedModeNames();                                       
 std::span<const fields::Field<CompareSettings>> compareFields();                   // "compare"
 const fields::EnumNames& playModeNames();                                          // "once", "loop", "bounce"
 std::span<const fields::Field<TimelineSettings>> timelineFields();                 // "timeline"
+std::span<const fields::Field<AnimationSettings>> animationFields();               // "animation"
+std::span<const fields::Field<AnimationTrack>> animationTrackFields();             // "animation.tracks[i]"
 
 }  // namespace vislab::app

@@ -237,7 +237,8 @@ std::string formatValue(const Field<S>& f, const Value& v) {
         if (std::strtof(buf, nullptr) == x) break;
       }
     }
-    out += (i ? "," : "") + std::string(buf);
+    if (i) out += ',';
+    out += buf;
   }
   return out;
 }

@@ -1,0 +1,41 @@
+#pragma once
+// Keyframes evaluated (AnimationSettings in state.h): the session at an animation time, keys added from the lab's
+// state, and the presets. A track's key is a dotted path into the session JSON, so every setting a session holds
+// (each table row, the TFs, ShaderToy uniforms, the frame of a series) can be animated, and the state at time t is
+// exactly what `vislab render --session` of sessionJsonAt(t) draws.
+#include <string>
+#include <vector>
+
+#include "settings/state.h"
+
+namespace vislab::app {
+
+// Seconds the animation lasts: its duration, else its last key's time (0 without keys).
+double animationLength(const AnimationSettings& a);
+
+// A track's value at t as JSON text: interpolated (interp, ease) where every key holds numbers in the same shape (a
+// number, an array of them, a TF's array of points: matched element by element), rounded with `whole` (an integer
+// setting); otherwise the value of the key at or before t (a name, a switch, a path).
+std::string trackValueAt(const AnimationTrack& track, double t, bool whole = false);
+
+// The session JSON text of s at time t: each track's value at its key, the animation itself left out (a still).
+std::string sessionJsonAt(const AppState& s, double t);
+// s at time t (s's tracks kept, so it can go on playing); warnings: what a value gave (clamped into range ...).
+AppState stateAt(const AppState& s, double t, std::vector<std::string>& warnings);
+
+// What is wrong with the tracks, one line each ("animation track 'raycaster.stepp': no such session key"; a value
+// outside its setting's range or of the wrong shape, keys out of time order); empty when they are fine.
+std::vector<std::string> animationProblems(const AppState& s);
+
+// A key at time t for every setting that differs between `before` (the state at the previous key, at beforeTime)
+// and `now`; a new track starts with its value from `before` at beforeTime. The animation itself, the view shown and
+// the ShaderToy clock are not keyed. Returns the session keys that got a key.
+std::vector<std::string> addKeyframe(AnimationSettings& a, const AppState& before, double beforeTime,
+                                     const AppState& now, double t);
+
+// Presets: a full turn of the volume view's camera about its up axis over `seconds` (raycaster.azimuth from its
+// value to 360 degrees more, linear), and a sweep of one numeric session key between two values.
+void addOrbitPreset(AppState& s, double seconds);
+void addSweepPreset(AnimationSettings& a, const std::string& key, double from, double to, double seconds);
+
+}  // namespace vislab::app
