@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
   vislab::cli::addConvertCommand(app, run);
   vislab::cli::addSampleCommand(app, run);
   vislab::cli::addRenderCommand(app, run);
+  vislab::cli::addAnimateCommand(app, run);
   vislab::cli::addCompareCommand(app, run);
   vislab::cli::addStreamlinesCommand(app, run);
   vislab::cli::addLicCommand(app, run);

@@ -24,6 +24,7 @@ void addInfoCommand(CLI::App& app, Runner& run);
 void addConvertCommand(CLI::App& app, Runner& run);
 void addSampleCommand(CLI::App& app, Runner& run);
 void addRenderCommand(CLI::App& app, Runner& run);
+void addAnimateCommand(CLI::App& app, Runner& run);
 void addCompareCommand(CLI::App& app, Runner& run);
 void addStreamlinesCommand(CLI::App& app, Runner& run);
 void addLicCommand(CLI::App& app, Runner& run);

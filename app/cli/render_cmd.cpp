@@ -12,6 +12,7 @@
 #include "cli/field_options.h"
 #include "cli/hidden_context.h"
 #include "cli/progress_line.h"
+#include "cli/render_scene.h"
 #include "gl/gl.h"
 #include "settings/raycaster_fields.h"
 #include "settings/session.h"
@@ -39,12 +40,11 @@ namespace vislab::cli {
 namespace {
 // What `vislab render` was given besides the settings tables' options.
 struct RenderOpts {
-  std::string volume, size = "512x512", out, tf, tf2d, view, backend = "cpu", session, tracePixel, traceOut, clipRange;
+  std::string volume, size = "512x512", out, view, backend = "cpu", session, tracePixel, traceOut, clipRange;
   bool printCommand = false, annotations = false;
-  int repeat = 0;
   double sampleDistance = 0.0;       // world units; 0: --step (in smallest spacings)
   FieldArguments render, raycaster;  // the settings tables' options
-  VolumeArgs read;
+  SceneInputs in;                    // --tf, --tf2d, the volume's read options, --repeat
 };
 
 // The settings to render with: the session's volume view (or the command's defaults), then the options.
@@ -75,134 +75,6 @@ app::RaycasterSettings settingsFromCommand(const RenderOpts& o, const CLI::App* 
     rs.clipFar = f;
   }
   return rs;
-}
-
-// The volume and every helper a render of these settings reads, and the scene that points at them.
-struct SceneData {
-  volume::Volume volume;
-  volume::GradientVolume gradients;
-  volume::SecondDerivativeVolume second;
-  render::OcclusionVolume occlusion;
-  render::BrickGrid bricks;
-  volume::BoundGrid bound;
-  volume::CompactVolume compact;
-  volume::CompactGradients compactGradients;
-  render::Scene scene;
-};
-
-// The gradients, the 2D TF's third axis and the occlusion grid, where `needs` asks for them.
-void addDerived(const render::RenderSettings& s, const render::SceneNeeds& needs, int repeat, SceneData& d,
-                ProgressLine& line) {
-  render::Scene& sc = d.scene;
-  const auto& v = d.volume;
-  if (needs.gradients) {
-    line.step("gradients");
-    d.gradients = volume::computeGradients(v, s.gradientScheme);
-  }
-  if (needs.gradientsSampled) sc.gradients = &d.gradients;
-  sc.gradientsFromVoxels = needs.gradientsFromVoxels && !needs.gradients;
-  if (needs.secondDerivative) {
-    line.step("second derivative");
-    d.second = volume::computeSecondDerivative(d.gradients, d.volume.geometry);
-    sc.second = &d.second;
-  }
-  if (!needs.occlusionOpacity) return;
-  line.step("ambient occlusion");
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto opacity = render::occlusionOpacity(s, v, sc.tf, sc.tf2d, &d.gradients, sc.second);
-  d.occlusion =
-      render::computeOcclusion(v.dims, opacity, s.aoRadius, s.aoSamples, 0, &d.gradients, nullptr, nullptr, v.geometry);
-  if (repeat > 0)  // computed once per TF: reported on its own
-    std::printf("occlusion grid %d x %d x %d: %.3f ms\n", d.occlusion.dims.x, d.occlusion.dims.y, d.occlusion.dims.z,
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  sc.occlusion = &d.occlusion;
-}
-
-// The 16-bit copies of the CPU packets (optional speed-ups): built where exact and where they fit beside the rest. A
-// single Phong picture has no gradients to copy (shadingNeeds: it differentiates the voxels).
-void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_t available, SceneData& d,
-                      ProgressLine& line) {
-  render::Scene& sc = d.scene;
-  if (d.gradients.empty()) needs.compactGradients = false;
-  if (!needs.compact) return;
-  if (render::totalBytes(render::memoryEstimate(d.volume.dims, needs, d.volume.bytesPerVoxel())) > available) {
-    std::fprintf(stderr, "note: %s: the 16-bit copies are left out (they would not fit in %s): slower rendering\n",
-                 path.c_str(), util::formatBytes(available).c_str());
-    return;
-  }
-  line.step("16-bit copies");
-  d.compact = volume::compactVolume(d.volume);
-  if (!d.compact.empty()) sc.compact = &d.compact;
-  if (needs.compactGradients) d.compactGradients = volume::compactGradients(d.gradients, d.volume);
-  if (!d.compactGradients.empty()) sc.compactGradients = &d.compactGradients;
-}
-
-// Stored gradients or the voxels differentiated where the Phong packets sample (render::withoutStoredGradients):
-// a single picture differentiates (computing a gradient volume takes longer than the 10-20% of one frame it saves),
-// --repeat stores them where they fit and make frames faster (render::storedGradientsPay).
-render::SceneNeeds shadingNeeds(const std::string& path, const volume::Volume& v, const render::SceneNeeds& full,
-                                const render::SceneNeeds& least, int repeat, uint64_t available) {
-  if (!full.gradientsFromVoxels || repeat == 0 || !render::storedGradientsPay(v.dims)) return least;
-  const auto estimate = render::memoryEstimate(v.dims, render::withoutCompactCopies(full), v.bytesPerVoxel());
-  if (render::totalBytes(estimate) <= available) return full;
-  std::fprintf(stderr,
-               "note: %s: no gradient volume (it would not fit in %s): the voxels are differentiated where "
-               "they are sampled, slower frames\n",
-               path.c_str(), util::formatBytes(available).c_str());
-  return least;
-}
-
-// --tf and --tf2d: a file, or the JSON itself (what --print-command writes, so that its line needs no file).
-bool inlineJson(const std::string& arg) {
-  const size_t at = arg.find_first_not_of(" \t\r\n");
-  return at != std::string::npos && arg[at] == '\x7b';  // an opening brace (spelled so for tools/function_lengths.py)
-}
-tf::TransferFunction1D tfArgument(const std::string& arg) {
-  return inlineJson(arg) ? tf::parseTf(arg, "--tf") : tf::readTfFile(arg);
-}
-tf::TransferFunction2D tf2dArgument(const std::string& arg) {
-  return inlineJson(arg) ? tf::parseTf2d(arg, "--tf2d") : tf::readTf2dFile(arg);
-}
-
-// Reads the volume and builds what the settings need (render::sceneNeeds): TFs, gradients, occlusion, bricks, the
-// skip bound (both back ends) and on the CPU its compact copies. Refuses a volume whose voxels and helpers would not
-// fit in memory before allocating it; shows a progress line on a terminal.
-void buildScene(const RenderOpts& o, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d,
-                io::LoadProgress& progress, ProgressLine& line) {
-  render::Scene& sc = d.scene;
-  sc.tf2d = !o.tf2d.empty() ? tf2dArgument(o.tf2d) : tf::TransferFunction2D{rs.tf2dWidgets};
-  const bool third = std::any_of(sc.tf2d.widgets.begin(), sc.tf2d.widgets.end(),
-                                 [](const tf::Widget2D& x) { return x.secondLo > -1.0f || x.secondHi < 1.0f; });
-  const render::SceneNeeds full = render::sceneNeeds(s, rs.gpu, third);
-  const render::SceneNeeds least = render::withoutStoredGradients(full);
-  progress.available = util::availableMemory();
-  progress.helperBytes = [&](glm::ivec3 dims, size_t bytesPerVoxel) {
-    return render::helperBytes(dims, render::withoutCompactCopies(least), bytesPerVoxel);
-  };
-  VolumeArgs read = o.read;  // a session's frame of its series, unless the line picks one
-  if (read.frame < 0 && !read.time && rs.frame > 0) read.frame = rs.frame;
-  d.volume = readVolumeWith(rs.volume, read, &progress);
-  volume::floatWhereSmall(d.volume);
-  const auto& v = d.volume;
-  if (v.empty()) throw Error(rs.volume, "the volume is empty");
-  const render::SceneNeeds needs = shadingNeeds(rs.volume, v, full, least, o.repeat, progress.available);
-  if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
-  const tf::TransferFunction1D tf1 = !o.tf.empty() ? tfArgument(o.tf)
-                                     : !rs.tfPoints.empty()
-                                         ? tf::TransferFunction1D(rs.tfPoints)
-                                         : tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue);
-  sc.volume = &v;
-  sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
-  addDerived(s, needs, o.repeat, d, line);
-  line.step("bricks");
-  d.bricks = render::buildBricks(v);
-  render::classifyBricks(d.bricks, sc.tf);
-  sc.bricks = &d.bricks;
-  if (rs.gpu || !needs.skipBound) return;  // the GPU builds its own bound, per voxel
-  line.step("skip bound");
-  d.bound = volume::boundGrid(v);
-  sc.skipBound = &d.bound;
-  addCompactCopies(rs.volume, needs, progress.available, d, line);
 }
 
 // --trace-pixel X,Y --trace-out F: the pixel, checked against the image and the file's extension.
@@ -260,19 +132,6 @@ render::Image renderOnGpu(const SceneData& d, const render::RenderSettings& s, c
   return gpu.readImage();
 }
 
-void writeImage(const std::string& path, const render::Image& img) {
-  const std::string ext = io::detail::extensionOf(path);
-  const int w = img.width, h = img.height;
-  if (ext == ".npy") {
-    io::writeNpy(path, {static_cast<size_t>(h), static_cast<size_t>(w), 4}, &img.pixels[0].x);
-  } else if (ext == ".png") {
-    const auto px = render::toRgba8(img);
-    io::writePng(path, w, h, 4, px.data());
-  } else {
-    throw Error("--out " + path, "write .png or .npy");
-  }
-}
-
 void runRender(const RenderOpts& o, const CLI::App* sub) {
   int w = 0, h = 0;
   if (!parseSize(o.size, w, h, 1, 16384)) throw Error("--size " + o.size, "expected WxH, e.g. 512x512");
@@ -288,7 +147,7 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   SceneData d;
   io::LoadProgress progress;
   ProgressLine line(rs.volume, progress);
-  buildScene(o, rs, s, d, progress, line);
+  buildScene(o.in, rs, s, d, progress, line);
   if (o.sampleDistance > 0.0) {  // world units into the step's smallest spacings
     s.step = static_cast<float>(o.sampleDistance / d.volume.geometry.minSpacing());
     if (!(s.step >= 0.01f && s.step <= 16.0f))
@@ -307,9 +166,9 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   line.step("rendering");
   render::Image img;
   if (rs.gpu)
-    img = renderOnGpu(d, s, cam, w, h, o.repeat, gpuTrace);
+    img = renderOnGpu(d, s, cam, w, h, o.in.repeat, gpuTrace);
   else
-    timedRepeat("render", o.repeat, [&] { render::renderImage(d.scene, s, cam, w, h, img); });
+    timedRepeat("render", o.in.repeat, [&] { render::renderImage(d.scene, s, cam, w, h, img); });
   if (o.annotations) {
     const bool anatomical = d.volume.geometry.anatomical;
     render::drawOverlay(img, render::orientationMarker(cam, anatomical, w, h));
@@ -332,13 +191,13 @@ void addRenderCommand(CLI::App& app, Runner& run) {
                 "print the equivalent `vislab render` line (as the Raycaster panel shows it) and exit");
   sub->add_option("--size", o->size, "image size WxH (default 512x512)");
   sub->add_option("--out", o->out, "IMG.png or IMG.npy (float32 (H, W, 4), row 0 at the top)");
-  sub->add_option("--tf", o->tf,
+  sub->add_option("--tf", o->in.tf,
                   "1D TF: a JSON file {\"points\": [[value, r, g, b, a], ...]} or that JSON itself (default: the "
                   "course's TF)");
-  sub->add_option("--tf2d", o->tf2d,
+  sub->add_option("--tf2d", o->in.tf2d,
                   "2D TF: a JSON file {\"widgets\": [...]} or that JSON itself (default: the course's triangle)");
   sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along a world axis");
-  addVolumeReadOptions(sub, o->read);
+  addVolumeReadOptions(sub, o->in.read);
   sub->add_flag("--annotations", o->annotations,
                 "draw the orientation marker (R/L A/P S/I cube, or an x y z triad) and a scale bar into the image");
   sub->add_option("--sample-distance", o->sampleDistance,
@@ -350,7 +209,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   addFieldOptions(sub, app::raycasterFields(), defaults, o->raycaster);
   sub->add_option("--backend", o->backend,
                   "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
-  sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
+  sub->add_option("--repeat", o->in.repeat, "render N more times and print the median time");
   sub->add_option("--trace-pixel", o->tracePixel,
                   "X,Y: record the ray of that pixel (column, row from the top) sample by sample (with --backend gpu "
                   "the GPU's: t, value, opacity and accumulation)");

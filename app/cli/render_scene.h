@@ -1,0 +1,52 @@
+#pragma once
+// The scene `vislab render` and `vislab animate` draw: the volume read as the settings say, and every helper the
+// settings need (gradients, occlusion, bricks, the skip bound, the 16-bit copies) built beside it.
+#include <cstdint>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/progress_line.h"
+#include "settings/state.h"
+#include "vislab/render/ambient_occlusion.h"
+#include "vislab/render/raycaster.h"
+#include "vislab/volume/bound_grid.h"
+
+namespace vislab::cli {
+
+// What the command line adds to a session's settings: --tf, --tf2d (a file or the JSON itself), the volume's read
+// options and --repeat (which decides whether stored gradients pay).
+struct SceneInputs {
+  std::string tf, tf2d;
+  VolumeArgs read;
+  int repeat = 0;
+};
+
+// The volume and every helper a render of these settings reads, and the scene that points at them.
+struct SceneData {
+  volume::Volume volume;
+  volume::GradientVolume gradients;
+  volume::SecondDerivativeVolume second;
+  render::OcclusionVolume occlusion;
+  render::BrickGrid bricks;
+  volume::BoundGrid bound;
+  volume::CompactVolume compact;
+  volume::CompactGradients compactGradients;
+  render::Scene scene;
+};
+
+// Reads the volume of rs (a series' frame: the read options', else rs.frame), refusing one whose voxels and helpers
+// would not fit in memory before allocating it.
+volume::Volume readSceneVolume(const SceneInputs& in, const app::RaycasterSettings& rs, const render::RenderSettings& s,
+                               io::LoadProgress& progress);
+// Builds what the settings need of d.volume (render::sceneNeeds): TFs, gradients, occlusion, bricks, the skip bound
+// (both back ends) and on the CPU its compact copies, where they fit in `available` bytes. Replaces what d held.
+// Sets an unset (NaN) iso value to the middle of the value range.
+void deriveScene(const SceneInputs& in, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d,
+                 uint64_t available, ProgressLine& line);
+// Both, with a progress line on a terminal.
+void buildScene(const SceneInputs& in, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d,
+                io::LoadProgress& progress, ProgressLine& line);
+// IMG.png (8-bit RGBA) or IMG.npy (float32 (H, W, 4), row 0 at the top).
+void writeImage(const std::string& path, const render::Image& img);
+
+}  // namespace vislab::cli
