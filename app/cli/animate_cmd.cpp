@@ -54,18 +54,20 @@ app::AppState animatedSession(const AnimateOpts& o, double& seconds) {
   app::loadSession(o.session, s, warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s: %s\n", o.session.c_str(), w.c_str());
   const auto problems = app::animationProblems(s);
-  for (size_t i = 1; i < problems.size(); ++i) std::fprintf(stderr, "error: %s: %s\n", o.session.c_str(), problems[i].c_str());
+  for (size_t i = 1; i < problems.size(); ++i)
+    std::fprintf(stderr, "error: %s: %s\n", o.session.c_str(), problems[i].c_str());
   if (!problems.empty()) throw Error(o.session, problems[0]);
   const size_t frames = seriesFrames(s);
   bool framePlayed = false;
   for (const auto& tr : s.animation.tracks) framePlayed = framePlayed || tr.key == "raycaster.frame";
   seconds = o.duration > 0.0                          ? o.duration
             : app::animationLength(s.animation) > 0.0 ? app::animationLength(s.animation)
-            : frames > 1                               ? static_cast<double>(frames) / s.timeline.framesPerSecond
-                                                       : 0.0;
+            : frames > 1                              ? static_cast<double>(frames) / s.timeline.framesPerSecond
+                                                      : 0.0;
   if (seconds <= 0.0)
-    throw Error(o.session, "nothing moves: no keyframes (add them in the Keyframes panel) and no series; give "
-                           "--duration SECONDS for a still movie");
+    throw Error(o.session,
+                "nothing moves: no keyframes (add them in the Keyframes panel) and no series; give "
+                "--duration SECONDS for a still movie");
   if (frames > 1 && !framePlayed) {
     app::AnimationTrack& tr = s.animation.tracks.emplace_back();
     tr.key = "raycaster.frame";
@@ -224,8 +226,9 @@ void addAnimateCommand(CLI::App& app, Runner& run) {
   auto* sub = app.add_subcommand("animate", "Render a session's keyframes and series into a movie or numbered PNGs");
   sub->add_option("--session", o->session, "the lab session (its keyframes: the Keyframes panel)")->required();
   sub->add_option("--out", o->out, "movie.mp4 | movie.webm | a folder/ (frame_0000.png ...)");
-  sub->add_option("--duration", o->duration, "seconds (default: the session's animation; a series alone plays at "
-                                             "the Timeline's frames per second)")
+  sub->add_option("--duration", o->duration,
+                  "seconds (default: the session's animation; a series alone plays at "
+                  "the Timeline's frames per second)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--fps", o->fps, "frames per second of the movie (default 25)")->check(CLI::Range(1, 240));
   sub->add_option("--size", o->size, "image size WxH (default 512x512)");

@@ -168,5 +168,4 @@ void writeImage(const std::string& path, const render::Image& img) {
   }
 }
 
-
 }  // namespace vislab::cli

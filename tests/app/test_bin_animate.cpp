@@ -80,8 +80,8 @@ TEST_CASE("animate: a series plays by itself over the duration, each frame an eq
   }
   writeText(dir + "/s.json", R"({"view": "volume", "raycaster": {"volume": ")" + dir + R"(/f_%d.npy"}})");
   for (auto [k, frame] : {std::pair{0, 0}, {1, 0}, {2, 1}, {5, 2}}) {  // 6 frames of 3 s: two per series frame
-    const auto r = runVislab("animate --session " + dir + "/s.json --duration 3 --fps 2 --print-session " +
-                             std::to_string(k));
+    const auto r =
+        runVislab("animate --session " + dir + "/s.json --duration 3 --fps 2 --print-session " + std::to_string(k));
     REQUIRE_MESSAGE(r.code == 0, r.output);
     CHECK(nlohmann::json::parse(r.output)["raycaster"]["frame"] == frame);
   }

@@ -48,8 +48,8 @@ double tangent(std::span<const double> times, std::span<const std::vector<double
 }
 }  // namespace
 
-std::vector<double> interpolate(std::span<const double> times, std::span<const std::vector<double>> values, Interp interp,
-                                Ease e, double t) {
+std::vector<double> interpolate(std::span<const double> times, std::span<const std::vector<double>> values,
+                                Interp interp, Ease e, double t) {
   const Segment s = segmentAt(times, t);
   const int k = s.index;
   if (interp == Interp::Step || s.u == 0.0 || k + 1 >= static_cast<int>(times.size())) return values[k];

@@ -30,7 +30,7 @@ Segment segmentAt(std::span<const double> times, double t);
 
 // The interpolated value at t of keys (times increasing, each value the same number of components, at least one
 // key). Components are interpolated one by one; Step (and a single key) gives a key's value exactly.
-std::vector<double> interpolate(std::span<const double> times, std::span<const std::vector<double>> values, Interp interp,
-                                Ease e, double t);
+std::vector<double> interpolate(std::span<const double> times, std::span<const std::vector<double>> values,
+                                Interp interp, Ease e, double t);
 
 }  // namespace vislab::anim
