@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include "settings/animation.h"
 #include "settings/raycaster_fields.h"
 #include "settings/session.h"
 
@@ -64,6 +65,7 @@ void LabModel::advance(double dt) {
   clock += dt;
   simulate(dt);
   if (!state.a().shadertoy.paused) shadertoyTime += static_cast<float>(dt);
+  advanceAnimation(state, keyframes, dt);
   const int frame = advancePlayhead(state.timeline, playhead, state.a().raycaster.frame, seriesFrames, dt, frameShown);
   state.a().raycaster.frame = state.b().raycaster.frame = frame;
   keys.beginFrame();
@@ -87,6 +89,8 @@ void LabModel::openSession(const std::string& path) {
   state = next;
   shadertoyTime = state.a().shadertoy.time;  // the clock starts where the session says
   solver.setParams(state.simulation.params);
+  keyframes = KeyframePlayer{};  // the session's animation starts where it says
+  for (const auto& p : animationProblems(state)) warnings.push_back(p);
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
   message = "opened " + path;
   if (!warnings.empty())
@@ -131,6 +135,7 @@ void LabModel::exportIsolines() {
 
 void LabModel::recordEdit() {
   // The demo stirring changes by itself: it is no edit (the clock is frame state, not in the settings).
+  if (state.animation.playing) return;
   AppState snap = state;
   snap.simulation.autoStir = false;
   history.record(sessionToJson(snap));

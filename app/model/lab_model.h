@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/field_frame.h"
+#include "model/keyframe_player.h"
 #include "model/playhead.h"
 #include "settings/state.h"
 #include "vislab/glsl/keyboard.h"
@@ -38,9 +39,10 @@ struct LabModel {
   int seriesFrames = 0;
   bool frameShown = true;
   Playhead playhead;
+  KeyframePlayer keyframes;  // the animation's playhead and the base of the next key (the Keyframes panel)
 
-  // One frame of the clock: the simulation's steps for dt seconds, the ShaderToy time, the series' playhead (both
-  // sides), both 2D pipelines.
+  // One frame of the clock: the simulation's steps for dt seconds, the ShaderToy time, the keyframes, the series'
+  // playhead (both sides), both 2D pipelines.
   void advance(double dt);
   // The simulation's steps for dt seconds (at most 8 a frame: a slow frame never snowballs).
   void simulate(double dt);
@@ -65,7 +67,8 @@ struct LabModel {
   // Writes side A's isolines to its export path; the status line says what happened.
   void exportIsolines();
 
-  // Records the settings as an undo step when they changed (called when no mouse button is held).
+  // Records the settings as an undo step when they changed (called when no mouse button is held); not while the
+  // keyframes play (the settings they move are no edit).
   void recordEdit();
   // Undo / redo: the settings as they were; the clock and the demo stirring are not part of an edit.
   void undo();

@@ -148,6 +148,20 @@ struct TimelineStatus {
   std::vector<int> cached;
 };
 void drawTimelinePanel(TimelineSettings& t, RaycasterSettings& rs, const TimelineStatus& st);
+// Keyframes: the animation's time and transport, Add key, the presets, every track with its interpolation and keys.
+// The sweep preset's choice is the panel's own (KeyframesEditor, owned by the lab); what the buttons ask for comes
+// back as requests.
+struct KeyframesEditor {
+  int sweepRow = 0;                    // which numeric setting a sweep animates (keyframeSweepKeys())
+  float sweepRange[2] = {0.5f, 2.0f};  // from, to
+};
+struct KeyframesRequests {
+  bool addKey = false, orbit = false, clear = false, sweep = false;
+  int removeTrack = -1, removeKey = -1;  // a key to delete (the track goes with its last key)
+};
+// The settings a sweep can animate: the volume view's numeric rows, as (session key, label).
+std::vector<std::pair<std::string, std::string>> keyframeSweepKeys();
+KeyframesRequests drawKeyframesPanel(AnimationSettings& a, KeyframesEditor& e);
 // Compositing: what a ray computes and how its samples combine (shared by the CPU and GPU ray casters).
 void drawCompositingPanel(render::RenderSettings& g, const VolumeInfo& info);
 // Lighting: the gradient, the shading model and its terms, the light, ambient occlusion.

@@ -229,6 +229,10 @@ std::vector<std::string> addKeyframe(AnimationSettings& a, const AppState& befor
   for (const auto& [path, value] : is) {
     const auto old = was.find(path);
     if (!keyable(path) || old == was.end() || old->second == value) continue;
+    // B's settings that equal A's follow A (the shared camera): A's track moves both.
+    if (const auto a = is.find(path.substr(std::min(path.size(), sizeof("compare.b.") - 1)));
+        path.rfind("compare.b.", 0) == 0 && a != is.end() && a->second == value)
+      continue;
     AnimationTrack& tr = trackFor(a, path);
     if (tr.keys.empty() && std::abs(t - beforeTime) > 1e-6) setKey(tr, beforeTime, old->second);
     setKey(tr, t, value);

@@ -93,7 +93,8 @@ struct Lab {
   bool cursorValid = false;    // one cursor shared by the 2D view and the height plot
   glm::vec2 cursorCell{0.0f};  // grid cell (fractional) last hovered in either
   TfEditorState tfEditor;
-  PresetBrowser presets;  // the ParaView preset file of the Colormap and Transfer function panels
+  KeyframesEditor keyframesEditor;  // the Keyframes panel's sweep choice
+  PresetBrowser presets;            // the ParaView preset file of the Colormap and Transfer function panels
   ShaderEditorState shaderEditor;
   RawLayout rawLayout;
   VolumeInfo volumeInfo;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "model/setting_bindings.h"
+#include "settings/animation.h"
 #include "settings/session.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
@@ -49,6 +50,24 @@ void drawSimulation(PanelContext& c) {
 void drawTimeline(PanelContext& c) {
   const SeriesStatus ss = c.lab.views(c.side).volume().pipeline().seriesStatus();
   drawTimelinePanel(c.lab.state().timeline, c.vs.raycaster, {ss.series, ss.shown, ss.reading, ss.cached});
+}
+
+void drawKeyframes(PanelContext& c) {
+  LabModel& m = c.lab.model;
+  AppState& s = m.state;
+  const auto req = drawKeyframesPanel(s.animation, c.lab.keyframesEditor);
+  const double seconds = animationLength(s.animation) > 0.0 ? animationLength(s.animation) : 4.0;
+  if (req.addKey) m.message = addKey(s, m.keyframes);
+  if (req.orbit) addOrbitPreset(s, seconds);
+  if (req.sweep) {
+    const auto keys = keyframeSweepKeys();
+    const KeyframesEditor& e = c.lab.keyframesEditor;
+    addSweepPreset(s.animation, keys[static_cast<size_t>(e.sweepRow)].first, e.sweepRange[0], e.sweepRange[1], seconds);
+  }
+  if (req.clear) clearKeys(s, m.keyframes);
+  if (req.removeTrack >= 0)
+    removeKey(s.animation, static_cast<size_t>(req.removeTrack), static_cast<size_t>(req.removeKey));
+  if (req.orbit || req.sweep || req.removeTrack >= 0) m.keyframes.appliedTime = -1.0;  // show the new curve's state
 }
 
 void drawIsolines(PanelContext& c) {
@@ -213,6 +232,16 @@ const PanelRow kPanels[] = {
               (io::namesSeries(s.a().raycaster.volume) || s.a().raycaster.frame > 0 || s.timeline.playing);
      },
      drawTimeline},
+    {"Keyframes",
+     "Any setting a session holds can be animated: a track per session key (raycaster.azimuth, raycaster.tf, "
+     "shadertoy.uniforms.speed, raycaster.frame ...) with keys at times. Between keys numbers are held (step), "
+     "joined linearly, or follow a cubic Hermite curve with Catmull-Rom tangents m_k = (p_{k+1} - p_{k-1}) / "
+     "(t_{k+1} - t_{k-1}) (one-sided at the ends); an ease reshapes each segment (in u^2, out 1 - (1 - u)^2, "
+     "in-out 3u^2 - 2u^3). Arrays (colours, a TF's points) are matched element by element when their shapes agree; "
+     "names, switches and paths step. Add key compares the settings with the last key's and keys what changed. "
+     "`vislab animate --session S.json --out movie.mp4` renders the same frames headless (--print-session K prints "
+     "frame K's session: `vislab render --session` of it draws that frame).",
+     [](const AppState& s) { return !s.animation.tracks.empty(); }, drawKeyframes},
     {"Raycaster",
      "For each pixel a ray enters the volume box [0, dims - 1] and is sampled every `step` voxels. Slicer: "
      "the plane through the centre facing you. MIP: the largest sample / the volume maximum. Average: the "

@@ -923,3 +923,28 @@ TEST_CASE("gui: shadertoy.com volume inputs are sampler3D channels: a .bin from 
   img = vislab::io::decodePng(vislab::io::readFileBytes(out), out);
   CHECK(pixel(img, 3 * img.width / 4, img.height / 2)[1] > 250);
 }
+
+TEST_CASE("gui: playing keyframes, the view shows what a still session of the settings at that time shows") {
+  // A step track: the camera holds 30 degrees until 0.2 s, then 150; at the fixed 1/60 s a frame, frame 40 is past it.
+  const std::string keyed = tmp("keyed.json"), still = tmp("keyed_still.json");
+  std::ofstream(keyed) << R"({"view": "volume", "raycaster": {"volume": "builtin:ct-phantom:48", "jitter": false},
+    "animation": {"playing": true, "loop": false, "tracks": [{"key": "raycaster.azimuth", "interp": "step",
+    "keys": [{"t": 0, "value": 30}, {"t": 0.2, "value": 150}]}]}})";
+  std::ofstream(still) << R"({"view": "volume", "raycaster": {"volume": "builtin:ct-phantom:48", "jitter": false,
+    "azimuth": 150}})";
+  const auto a = shot("--session " + keyed + " --frames 40", "gui_keyed.png");
+  const auto b = shot("--session " + still + " --frames 40", "gui_keyed_still.png");
+  const auto first = shot("--session " + keyed + " --frames 3", "gui_keyed_first.png");
+  auto viewDifference = [](const vislab::io::Image& x, const vislab::io::Image& y) {
+    int worst = 0;
+    for (int row = 40; row < 710; ++row)
+      for (int col = 400; col < 1270; ++col)
+        for (int c = 0; c < 3; ++c) {
+          const size_t i = (static_cast<size_t>(row) * x.width + col) * 4 + c;
+          worst = std::max(worst, std::abs(x.rgba[i] - y.rgba[i]));
+        }
+    return worst;
+  };
+  CHECK(viewDifference(a, b) <= 1);
+  CHECK(viewDifference(first, b) > 20);  // at frame 3 the camera was still at 30 degrees
+}

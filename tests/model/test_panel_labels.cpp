@@ -19,6 +19,7 @@ const std::map<std::pair<std::string, std::string>, const char*>& notSettings() 
   static const char* const kRaw = "the raw-file dialog: a layout for one import, not kept in sessions";
   static const char* const kTf = "an item of the TF (a control point, a 2D widget): the TF's content, not a setting";
   static const char* const kDialog = "a File menu dialog's request (screenshot, ParaView, recording)";
+  static const char* const kPreset = "a Keyframes preset's choice: what the next sweep adds, kept in its keys";
   static const char* const kPicker = "picks a file to load (a built-in volume or shader, a preset)";
   static const std::map<std::pair<std::string, std::string>, const char*> m = {
       {{"panels/raycaster.cpp", "dims x y z"}, kRaw},
@@ -36,6 +37,8 @@ const std::map<std::pair<std::string, std::string>, const char*>& notSettings() 
       {{"panels/transfer_function.cpp", "shape"}, kTf},
       {{"panels/transfer_function.cpp", "gradient band"}, kTf},
       {{"panels/transfer_function.cpp", "f'' band"}, kTf},
+      {{"panels/keyframes.cpp", "sweep"}, kPreset},
+      {{"panels/keyframes.cpp", "from, to"}, kPreset},
       {{"shell/menus.cpp", "view only (not the whole window)"}, kDialog},
       {{"shell/menus.cpp", "2x resolution"}, kDialog},
       {{"shell/menus.cpp", "pieces"}, kDialog},
