@@ -46,6 +46,9 @@ void buttons(KeyframesRequests& req) {
 
 void sweepRow(KeyframesEditor& e, KeyframesRequests& req) {
   const auto keys = keyframeSweepKeys();
+  if (e.sweepRow < 0)  // the zoom first: its default range (0.5 to 2) zooms out and in
+    for (size_t i = 0; i < keys.size(); ++i)
+      if (keys[i].first == "raycaster.zoom") e.sweepRow = static_cast<int>(i);
   e.sweepRow = std::clamp(e.sweepRow, 0, static_cast<int>(keys.size()) - 1);
   if (ImGui::BeginCombo("sweep", keys[static_cast<size_t>(e.sweepRow)].second.c_str())) {
     for (int i = 0; i < static_cast<int>(keys.size()); ++i)

@@ -152,7 +152,7 @@ void drawTimelinePanel(TimelineSettings& t, RaycasterSettings& rs, const Timelin
 // The sweep preset's choice is the panel's own (KeyframesEditor, owned by the lab); what the buttons ask for comes
 // back as requests.
 struct KeyframesEditor {
-  int sweepRow = 0;                    // which numeric setting a sweep animates (keyframeSweepKeys())
+  int sweepRow = -1;                   // which numeric setting a sweep animates (keyframeSweepKeys()); -1: the zoom
   float sweepRange[2] = {0.5f, 2.0f};  // from, to
 };
 struct KeyframesRequests {
