@@ -184,6 +184,19 @@ void convertSeries(const ConvertOpts& o) {
   std::fprintf(stderr, "\n");
   if (pvd) io::writeCollection(o.out, written);
 }
+
+// A series of several frames into a .nii / .nii.gz without --frame or --time: one 4D NIfTI of them all.
+bool convertToNifti4d(const ConvertOpts& o) {
+  const std::string ext = io::detail::extensionOf(o.out);
+  if ((ext != ".nii" && ext != ".nii.gz") || o.read.frame >= 0 || o.read.time) return false;
+  const io::VolumeSeries s = io::openSeries(o.in);
+  if (s.size() < 2) return false;
+  std::vector<std::string> warnings;
+  io::writeNiftiSeries(o.out, s, readOptionsOf(o.read), warnings);
+  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s: %s\n", o.out.c_str(), w.c_str());
+  std::fprintf(stderr, "convert: %zu frames into one 4D image\n", s.size());
+  return true;
+}
 }  // namespace
 
 void addConvertCommand(CLI::App& app, Runner& run) {
@@ -196,13 +209,15 @@ void addConvertCommand(CLI::App& app, Runner& run) {
   sub->add_option("output", o->out,
                   "output: " + io::extensionList(true) +
                       "; for every frame of a series: a pattern ('out/f_%04d.nrrd': frame k as number k) or a .pvd "
-                      "(frames as .vti beside it, <name>_0000.vti ..., with their times)")
+                      "(frames as .vti beside it, <name>_0000.vti ..., with their times) or a .nii / .nii.gz (one 4D image: "
+                      "float32, the step from their times)")
       ->required();
   addVolumeReadOptions(sub, o->read);
   sub->callback([o, &run] {
     run = [o] {
       const std::string name = std::filesystem::path(o->out).filename().string();
       if (name.find('%') != std::string::npos || io::detail::extensionOf(o->out) == ".pvd") return convertSeries(*o);
+      if (convertToNifti4d(*o)) return;
       io::LoadProgress progress;  // the memory check counts what writing holds beside the voxels
       progress.helperBytes = [&](glm::ivec3 dims, size_t bytesPerVoxel) {
         return io::writeBufferBytes(o->out, dims, bytesPerVoxel);

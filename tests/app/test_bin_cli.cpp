@@ -282,6 +282,25 @@ TEST_CASE("a series on the command line: info lists its times, --frame and --tim
   REQUIRE_MESSAGE(r.code == 0, r.output);
   CHECK(runVislab("info " + dir + "/split_02.nrrd").output.find("range: 40 40") != std::string::npos);
   CHECK(runVislab("convert " + pattern + " '" + dir + "/bad_%d_%d.nrrd'").output.find("one %d") != std::string::npos);
+  // Into one 4D NIfTI, and nibabel (an independent reader) finds nibabel's example again: voxels, affine, time step.
+  const std::string ex4d = "/usr/lib/python3/dist-packages/nibabel/tests/data/example4d.nii.gz";
+  r = runVislab("convert " + pattern + " " + dir + "/joined.nii.gz");
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  CHECK(runVislab("info " + dir + "/joined.nii.gz").output.find("time steps: 3, t = 1 .. 4 s") != std::string::npos);
+  CHECK(r.output.find("not evenly spaced") != std::string::npos);  // 1, 2, 4: written with the mean step 1.5
+  if (std::filesystem::exists(ex4d) && std::system("/usr/bin/python3 -c 'import nibabel' 2>/dev/null") == 0) {
+    REQUIRE(runVislab("convert " + ex4d + " " + dir + "/ex4d.nii.gz").code == 0);
+    const std::string check = "/usr/bin/python3 -c \"import nibabel as n, numpy as np; a = n.load('" + ex4d +
+                              "'); b = n.load('" + dir + "/ex4d.nii.gz'); print(a.shape == b.shape, " +
+                              "np.abs(a.get_fdata() - b.get_fdata()).max(), np.abs(a.affine - b.affine).max() < 1e-5, " +
+                              "b.header.get_zooms()[3], b.header.get_xyzt_units())\"";
+    FILE* p = popen(check.c_str(), "r");
+    char line[256] = {};
+    REQUIRE(p);
+    CHECK(std::fgets(line, sizeof line, p) != nullptr);
+    pclose(p);
+    CHECK(std::string(line) == "True 0.0 True 2000.0 ('mm', 'sec')\n");
+  }
 }
 
 TEST_CASE("compare: the numbers of two pictures as JSON, the difference picture, and the documented errors") {

@@ -272,3 +272,30 @@ TEST_CASE("series: the frame at a data time, and what names a series") {
   REQUIRE(one.size() == 1);
   CHECK(io::readFrame(one, 0).dims.x == 16);
 }
+
+TEST_CASE("series: every frame into one 4D NIfTI, read back with its times; uneven times are said") {
+  const fs::path d = folder("to4d");
+  for (int n : {1, 2, 3}) io::writeVolume((d / ("f_" + std::to_string(n) + ".npy")).string(), marked(10.0f * n));
+  const auto s = io::openSeries((d / "f_%d.npy").string());
+  for (const char* name : {"all.nii", "all.nii.gz"}) {
+    std::vector<std::string> warnings;
+    io::writeNiftiSeries((d / name).string(), s, {}, warnings);
+    CHECK(warnings.empty());
+    const auto back = io::openSeries((d / name).string());
+    REQUIRE(back.size() == 3);  // dim[4] = 3, toffset 1, pixdim[4] 1: the pattern's numbers
+    CHECK(back.frames[0].time == 1.0);
+    CHECK(back.frames[2].time == 3.0);
+    CHECK(back.timeUnit == "s");
+    const vol::Volume v = io::readFrame(back, 2);
+    CHECK(v.dims == glm::ivec3(3, 2, 2));
+    CHECK(v.at(2, 1, 1) == 32.0f);  // frame 3's mark 30 + x
+  }
+  // Times 1, 2, 4: NIfTI has one step, the mean 1.5, and says so.
+  io::writeVolume((d / "f_4.npy").string(), marked(40.0f));
+  fs::remove(d / "f_3.npy");
+  std::vector<std::string> warnings;
+  io::writeNiftiSeries((d / "uneven.nii").string(), io::openSeries((d / "f_%d.npy").string()), {}, warnings);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].find("not evenly spaced") != std::string::npos);
+  CHECK(io::openSeries((d / "uneven.nii").string()).frames[2].time == 4.0);  // 1 + 2 x 1.5
+}

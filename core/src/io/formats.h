@@ -73,6 +73,11 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p, std::optional
 // the unit from xyzt_units: "s", "ms", "us" or ""), from the header alone.
 SeriesTimes niftiTimes(const std::string& path);
 std::vector<uint8_t> writeNifti(const volume::Volume& v);
+// The 352 bytes before a float32 NIfTI-1 payload of `volumes` volumes of v's shape and geometry (a 4D image where
+// volumes > 1: time step dt and first time toffset, in seconds).
+std::vector<uint8_t> niftiHeader(const volume::Volume& v, int volumes, double toffset, double dt);
+// gzip of the whole file (NIfTI's .nii.gz is a gzipped .nii).
+std::vector<uint8_t> gzip(const std::vector<uint8_t>& bytes);
 volume::Volume readMeta(ByteView bytes, const std::string& path, LoadProgress* p);
 std::vector<uint8_t> writeMeta(const volume::Volume& v);
 // The header text; dataFile is "LOCAL" for attached data.

@@ -260,12 +260,18 @@ volume::Volume readNifti(const std::string& path, LoadProgress* p, std::optional
   return v;
 }
 
-std::vector<uint8_t> writeNifti(const volume::Volume& v) {
+std::vector<uint8_t> niftiHeader(const volume::Volume& v, int volumes, double toffset, double dt) {
   std::vector<uint8_t> out(352, 0);
   uint8_t* h = out.data();
   put<int32_t>(h, 0, 348);
-  const int16_t dims[8] = {
-      3, static_cast<int16_t>(v.dims.x), static_cast<int16_t>(v.dims.y), static_cast<int16_t>(v.dims.z), 1, 1, 1, 1};
+  const int16_t dims[8] = {static_cast<int16_t>(volumes > 1 ? 4 : 3),
+                           static_cast<int16_t>(v.dims.x),
+                           static_cast<int16_t>(v.dims.y),
+                           static_cast<int16_t>(v.dims.z),
+                           static_cast<int16_t>(volumes),
+                           1,
+                           1,
+                           1};
   for (int i = 0; i < 8; ++i) put<int16_t>(h, 40 + 2 * i, dims[i]);
   put<int16_t>(h, 70, 16);  // float32
   put<int16_t>(h, 72, 32);
@@ -278,11 +284,12 @@ std::vector<uint8_t> writeNifti(const volume::Volume& v) {
                         static_cast<float>(g.spacing.x),
                         static_cast<float>(g.spacing.y),
                         static_cast<float>(g.spacing.z),
-                        1,
+                        static_cast<float>(dt),
                         1,
                         1,
                         1};
   for (int i = 0; i < 8; ++i) put<float>(h, 76 + 4 * i, pix[i]);
+  put<float>(h, 136, static_cast<float>(toffset));  // toffset (132 is slice_duration)
   put<int16_t>(h, 252, 2);
   put<int16_t>(h, 254, 2);
   const glm::dvec3 q = rotationQuaternion(rot);
@@ -291,10 +298,15 @@ std::vector<uint8_t> writeNifti(const volume::Volume& v) {
   const glm::dmat4 a = g.indexToWorld();
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 4; ++col) put<float>(h, 280 + 16 * row + 4 * col, static_cast<float>(a[col][row]));
-  put<uint8_t>(h, 123, 2 | (8 << 3));  // xyzt_units: mm, seconds
+  put<uint8_t>(h, 123, 2 | 8);  // xyzt_units: NIFTI_UNITS_MM (2) | NIFTI_UNITS_SEC (8)
   put<float>(h, 108, 352.0f);
   put<float>(h, 112, 1.0f);
   std::memcpy(h + 344, "n+1", 4);
+  return out;
+}
+
+std::vector<uint8_t> writeNifti(const volume::Volume& v) {
+  std::vector<uint8_t> out = niftiHeader(v, 1, 0.0, 1.0);
   appendFloats(out, v.data.data(), v.data.size());
   return out;
 }

@@ -11,6 +11,20 @@
 
 namespace vislab::io {
 
+std::vector<uint8_t> formats::gzip(const std::vector<uint8_t>& bytes) {
+  z_stream zs{};
+  std::vector<uint8_t> z(compressBound(static_cast<uLong>(bytes.size())) + 64);
+  deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+  zs.next_in = const_cast<Bytef*>(bytes.data());
+  zs.avail_in = static_cast<uInt>(bytes.size());
+  zs.next_out = z.data();
+  zs.avail_out = static_cast<uInt>(z.size());
+  deflate(&zs, Z_FINISH);
+  z.resize(zs.total_out);
+  deflateEnd(&zs);
+  return z;
+}
+
 namespace {
 using Reader = volume::Volume (*)(formats::ByteView bytes, const std::string& path, LoadProgress* p);
 
@@ -28,27 +42,12 @@ volume::Volume readVtk(const std::string& path, LoadProgress* p, const ReadOptio
   return formats::readVtkLegacy(file.view(), path, options.array, p);
 }
 
-// gzip of the whole file (NIfTI's .nii.gz is a gzipped .nii).
-std::vector<uint8_t> gzip(const std::vector<uint8_t>& bytes) {
-  z_stream zs{};
-  std::vector<uint8_t> z(compressBound(static_cast<uLong>(bytes.size())) + 64);
-  deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-  zs.next_in = const_cast<Bytef*>(bytes.data());
-  zs.avail_in = static_cast<uInt>(bytes.size());
-  zs.next_out = z.data();
-  zs.avail_out = static_cast<uInt>(z.size());
-  deflate(&zs, Z_FINISH);
-  z.resize(zs.total_out);
-  deflateEnd(&zs);
-  return z;
-}
-
 using Encoder = std::vector<uint8_t> (*)(const volume::Volume& v);
 
 // The writers of one file of float32 voxels (writeVolume hands native voxels over as a float copy).
 template <Encoder kEncode, bool kGzip = false>
 void encoded(const std::string& path, const volume::Volume& v) {
-  const std::vector<uint8_t> bytes = kGzip ? gzip(kEncode(v)) : kEncode(v);
+  const std::vector<uint8_t> bytes = kGzip ? formats::gzip(kEncode(v)) : kEncode(v);
   writeFileAtomic(path, bytes.data(), bytes.size());
 }
 

@@ -15,6 +15,7 @@
 #include "formats.h"
 #include "vislab/io/npy.h"
 #include "vislab/util/error.h"
+#include "vislab/util/memory.h"
 
 namespace vislab::io {
 
@@ -289,6 +290,36 @@ void writeCollection(const std::string& pvd, const std::vector<SeriesFrame>& fra
   x << "  </Collection>\n</VTKFile>\n";
   const std::string text = x.str();
   writeFileAtomic(pvd, text.data(), text.size());
+}
+
+void writeNiftiSeries(const std::string& path, const VolumeSeries& s, const ReadOptions& options,
+                      std::vector<std::string>& warnings) {
+  if (s.frames.empty()) throw Error(s.source, "the series has no frames");
+  const double t0 = s.frames.front().time, n = static_cast<double>(s.size());
+  const double dt = s.size() > 1 ? (s.frames.back().time - t0) / (n - 1.0) : 1.0;
+  for (size_t k = 1; k < s.size(); ++k)
+    if (std::abs(s.frames[k].time - (t0 + dt * static_cast<double>(k))) > 1e-6 * std::max(1.0, std::abs(dt))) {
+      warnings.push_back("the frames' times are not evenly spaced; NIfTI holds one step: written with the mean, " +
+                         std::to_string(dt));
+      break;
+    }
+  if (s.timeUnit == "ms" || s.timeUnit == "us")
+    warnings.push_back("times in " + s.timeUnit + " are written as seconds (NIfTI's xyzt_units of this writer)");
+  volume::Volume first = readFrame(s, 0, nullptr, options);
+  const uint64_t frameBytes = 4ull * first.voxelCount();
+  if (frameBytes * s.size() > util::availableMemory())
+    throw Error(path, "the 4D image (" + util::formatBytes(frameBytes * s.size()) +
+                          ") does not fit in the memory left: write a pattern ('out/f_%04d.nii') instead");
+  std::vector<uint8_t> out = formats::niftiHeader(first, static_cast<int>(s.size()), t0, dt);
+  out.reserve(out.size() + frameBytes * s.size());
+  for (size_t k = 0; k < s.size(); ++k) {
+    volume::Volume v = k ? readFrame(s, k, nullptr, options, &first) : first;
+    volume::toFloatStorage(v);
+    const auto* bytes = reinterpret_cast<const uint8_t*>(v.data.data());
+    out.insert(out.end(), bytes, bytes + frameBytes);  // little-endian float32, as the header says (x86 and ARM)
+  }
+  if (detail::extensionOf(path) == ".nii.gz") out = formats::gzip(out);
+  writeFileAtomic(path, out.data(), out.size());
 }
 
 }  // namespace vislab::io

@@ -48,4 +48,12 @@ std::string patternFile(const std::string& pattern, int k);
 // where they lie below it (written atomically).
 void writeCollection(const std::string& pvd, const std::vector<SeriesFrame>& frames);
 
+// Every frame of s in one 4D NIfTI-1 (.nii, or .nii.gz gzipped): float32 voxels, the first frame's shape and
+// geometry (every frame is held to them), dim[4] = the frame count, toffset the first time and pixdim[4] the step
+// (seconds in xyzt_units; a series whose times have no unit is written with its numbers as seconds). NIfTI holds one
+// step: uneven times are written with their mean step and a warning. The image is built in memory (the frames as
+// float32, refused beyond the memory left) and written atomically.
+void writeNiftiSeries(const std::string& path, const VolumeSeries& s, const ReadOptions& options,
+                      std::vector<std::string>& warnings);
+
 }  // namespace vislab::io
