@@ -206,11 +206,12 @@ void addConvertCommand(CLI::App& app, Runner& run) {
   sub->add_option("input", o->in,
                   "volume file, a series (all its frames with an output pattern or .pvd) or builtin:NAME")
       ->required();
-  sub->add_option("output", o->out,
-                  "output: " + io::extensionList(true) +
-                      "; for every frame of a series: a pattern ('out/f_%04d.nrrd': frame k as number k) or a .pvd "
-                      "(frames as .vti beside it, <name>_0000.vti ..., with their times) or a .nii / .nii.gz (one 4D image: "
-                      "float32, the step from their times)")
+  sub->add_option(
+         "output", o->out,
+         "output: " + io::extensionList(true) +
+             "; for every frame of a series: a pattern ('out/f_%04d.nrrd': frame k as number k) or a .pvd "
+             "(frames as .vti beside it, <name>_0000.vti ..., with their times) or a .nii / .nii.gz (one 4D image: "
+             "float32, the step from their times)")
       ->required();
   addVolumeReadOptions(sub, o->read);
   sub->callback([o, &run] {

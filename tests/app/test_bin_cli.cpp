@@ -290,10 +290,11 @@ TEST_CASE("a series on the command line: info lists its times, --frame and --tim
   CHECK(r.output.find("not evenly spaced") != std::string::npos);  // 1, 2, 4: written with the mean step 1.5
   if (std::filesystem::exists(ex4d) && std::system("/usr/bin/python3 -c 'import nibabel' 2>/dev/null") == 0) {
     REQUIRE(runVislab("convert " + ex4d + " " + dir + "/ex4d.nii.gz").code == 0);
-    const std::string check = "/usr/bin/python3 -c \"import nibabel as n, numpy as np; a = n.load('" + ex4d +
-                              "'); b = n.load('" + dir + "/ex4d.nii.gz'); print(a.shape == b.shape, " +
-                              "np.abs(a.get_fdata() - b.get_fdata()).max(), np.abs(a.affine - b.affine).max() < 1e-5, " +
-                              "b.header.get_zooms()[3], b.header.get_xyzt_units())\"";
+    const std::string check =
+        "/usr/bin/python3 -c \"import nibabel as n, numpy as np; a = n.load('" + ex4d + "'); b = n.load('" + dir +
+        "/ex4d.nii.gz'); print(a.shape == b.shape, " +
+        "np.abs(a.get_fdata() - b.get_fdata()).max(), np.abs(a.affine - b.affine).max() < 1e-5, " +
+        "b.header.get_zooms()[3], b.header.get_xyzt_units())\"";
     FILE* p = popen(check.c_str(), "r");
     char line[256] = {};
     REQUIRE(p);
