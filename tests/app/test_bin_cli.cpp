@@ -12,6 +12,7 @@
 #include "vislab/color/colormap.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
+#include "vislab/io/volume_series.h"
 
 using namespace vislab::test;
 namespace io = vislab::io;
@@ -158,6 +159,31 @@ TEST_CASE("smoke: deterministic output of the requested size, errors for bad par
   CHECK(runVislab("smoke --dim 33 --out " + a).code == 1);
   CHECK(runVislab("smoke --dim 32 --field pressure --out " + a).output.find("error: --field pressure") !=
         std::string::npos);
+}
+
+TEST_CASE("smoke --every: a series of frames, each the field a run of that many steps ends with") {
+  const std::string dir = tmp("smoke_series");
+  std::filesystem::remove_all(dir);
+  auto r = runVislab("smoke --dim 32 --steps 40 --every 20 --out " + dir + "/");
+  REQUIRE_MESSAGE(r.code == 0, r.output);
+  CHECK(r.output.find("smoke: 2 frames (every 20 of 40 steps)") != std::string::npos);
+  // Frame at step 20 = the last field of a 20-step run (the stirring is scripted by step): density and velocity.
+  REQUIRE(runVislab("smoke --dim 32 --steps 20 --out " + tmp("smoke20.npy")).code == 0);
+  CHECK(io::readNpy(dir + "/density_000020.npy").data == io::readNpy(tmp("smoke20.npy")).data);
+  REQUIRE(runVislab("smoke --dim 32 --steps 40 --field velocity --out " + tmp("smoke40v.npy")).code == 0);
+  const auto v40 = io::readNpy(dir + "/velocity_000040.npy");
+  CHECK(v40.shape == std::vector<size_t>{32, 32, 2});
+  CHECK(v40.data == io::readNpy(tmp("smoke40v.npy")).data);
+  // The files are a series whose times are the steps.
+  const auto series = io::openSeries(dir + "/velocity_%06d.npy");
+  REQUIRE(series.size() == 2);
+  CHECK(series.frames[1].time == 40.0);
+  // One (T, H, W) array of --field.
+  REQUIRE(runVislab("smoke --dim 32 --steps 40 --every 10 --field speed --out " + tmp("speed_t.npy")).code == 0);
+  CHECK(io::readNpy(tmp("speed_t.npy")).shape == std::vector<size_t>{4, 32, 32});
+  r = runVislab("smoke --dim 32 --steps 10 --every 20 --out " + dir + "/");
+  CHECK(r.output.rfind("error: --every 20: must be 1..--steps", 0) == 0);
+  CHECK(runVislab("smoke --dim 32 --steps 10 --every 5 --out " + tmp("x.png")).code == 1);
 }
 
 TEST_CASE("isolines: JSON of a hand-made diamond, SVG, and the documented bad inputs") {
