@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   std::string size;
   app.add_option("--session", lab.session, "open a session file (JSON)");
   app.add_option("--volume", lab.volume, "volume to load: a file or builtin:NAME");
+  app.add_option("--replay", lab.replay,
+                 "replay a recorded 2D series instead of the live simulation: the folder `vislab smoke --every K --out "
+                 "DIR/` writes, a pattern of its files, or a (T, H, W) / (T, H, W, 2) .npy");
   app.add_option("--view", lab.view, "main view: field2d | heightplot | volume | shadertoy");
   addShadertoyOptions(app, lab);
   app.add_option("--size", size, "window size WxH (default 1280x720)");

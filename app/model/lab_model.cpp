@@ -1,5 +1,6 @@
 #include "model/lab_model.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <string_view>
 
@@ -31,6 +32,11 @@ FileKind fileKind(const std::string& path) {
     return FileKind::Session;
   }
   if (ext == ".glsl" || ext == ".frag") return FileKind::Shader;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))  // the frames of `vislab smoke --every K --out DIR/`
+    for (const auto& e : std::filesystem::directory_iterator(path, ec))
+      if (e.path().filename().string().rfind("velocity_", 0) == 0 && e.path().extension() == ".npy")
+        return FileKind::Replay;
   return FileKind::Volume;
 }
 
@@ -50,6 +56,34 @@ void LabModel::simulate(double dt) {
   stepsTaken += n;
 }
 
+void LabModel::advanceReplay(double dt) {
+  SimulationSettings& sim = state.simulation;
+  auto stop = [&](const std::string& why) {
+    message = why;
+    std::fprintf(stderr, "error: %s\n", why.c_str());
+    sim.replay.clear(), replayOpened.clear(), replayShown = -1;
+  };
+  if (sim.replay != replayOpened) {
+    try {
+      replay = openFieldSeries(sim.replay);
+    } catch (const Error& e) {
+      return stop(e.what());
+    }
+    replayOpened = sim.replay, replayShown = -1;
+    message = "replaying " + sim.replay + " (" + std::to_string(replay.size()) + " frames)";
+  }
+  const int n = static_cast<int>(replay.size());
+  sim.replayFrame = std::clamp(sim.replayFrame, 0, n - 1);
+  sim.replayFrame = advancePlayhead(state.timeline, replayPlayhead, sim.replayFrame, n, dt, true);
+  if (sim.replayFrame == replayShown) return;
+  try {
+    loadFieldFrame(replay, static_cast<size_t>(sim.replayFrame), solver);
+    replayShown = sim.replayFrame;
+  } catch (const Error& e) {
+    stop(e.what());
+  }
+}
+
 void LabModel::updateFields() {
   for (Side side : {Side::A, Side::B}) {
     if (side == Side::B && !state.compare.enabled) break;
@@ -63,9 +97,14 @@ void LabModel::updateFields() {
 
 void LabModel::advance(double dt) {
   clock += dt;
-  simulate(dt);
   if (!state.a().shadertoy.paused) shadertoyTime += static_cast<float>(dt);
   advanceAnimation(state, keyframes, dt);
+  if (!state.simulation.replay.empty()) {
+    advanceReplay(dt);
+  } else {
+    replayOpened.clear(), replayShown = -1;
+    simulate(dt);
+  }
   const int frame = advancePlayhead(state.timeline, playhead, state.a().raycaster.frame, seriesFrames, dt, frameShown);
   state.a().raycaster.frame = state.b().raycaster.frame = frame;
   keys.beginFrame();
@@ -106,6 +145,10 @@ void LabModel::openFile(const std::string& path) {
     case FileKind::Shader:
       state.a().shadertoy.file = path;  // the shell's file sync loads it
       state.view = ViewKind::ShaderToy;
+      break;
+    case FileKind::Replay:
+      state.simulation.replay = path;
+      if (state.view != ViewKind::HeightPlot) state.view = ViewKind::Field2D;
       break;
     case FileKind::Volume:
       state.a().raycaster.volume = path;

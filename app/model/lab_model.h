@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/field_frame.h"
+#include "model/field_series.h"
 #include "model/keyframe_player.h"
 #include "model/playhead.h"
 #include "settings/state.h"
@@ -15,8 +16,9 @@
 
 namespace vislab::app {
 
-// What a file opened in the lab (dropped, from the recent list, a panel) is taken for, by its extension.
-enum class FileKind { Session, Shader, Volume };
+// What a file opened in the lab (dropped, from the recent list, a panel) is taken for, by its extension (a folder of
+// `vislab smoke --every` frames: a replay).
+enum class FileKind { Session, Shader, Volume, Replay };
 FileKind fileKind(const std::string& path);
 
 struct LabModel {
@@ -40,12 +42,21 @@ struct LabModel {
   bool frameShown = true;
   Playhead playhead;
   KeyframePlayer keyframes;  // the animation's playhead and the base of the next key (the Keyframes panel)
+  // A recorded 2D series replayed instead of the simulation (SimulationSettings::replay), stepped by the Timeline's
+  // rate and mode; the frame in the solver.
+  FieldSeries replay;
+  std::string replayOpened;  // the spec `replay` holds ("": the simulation runs live)
+  int replayShown = -1;
+  Playhead replayPlayhead;
 
   // One frame of the clock: the simulation's steps for dt seconds, the ShaderToy time, the keyframes, the series'
   // playhead (both sides), both 2D pipelines.
   void advance(double dt);
   // The simulation's steps for dt seconds (at most 8 a frame: a slow frame never snowballs).
   void simulate(double dt);
+  // A replay instead: its series opened when the setting names a new one (a bad one: the message, and live again),
+  // the frame stepped and put into the solver. The live simulation goes on from the last frame shown.
+  void advanceReplay(double dt);
   // Both sides' shown fields and isolines (B only while comparing).
   void updateFields();
   // The user stirs the smoke at a grid cell (the demo stirring stops).

@@ -23,6 +23,7 @@ struct SimulationStatus {
   long steps = 0;                // steps since reset
   float stepsPerSecond = 0.0f;   // measured simulation rate
   float framesPerSecond = 0.0f;  // measured frame rate
+  int replayFrames = 0;          // a replay's frames (0: the simulation runs live)
 };
 // Buttons the Simulation panel pressed this frame.
 struct SimulationRequests {
@@ -30,6 +31,9 @@ struct SimulationRequests {
   bool singleStep = false;  // one step while paused
 };
 SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationStatus& status);
+// The same panel while a recorded series replays (SimulationSettings::replay): its frames played by the Timeline's
+// play, rate and end mode, the frame slider, the step shown, and Live (the simulation goes on from the frame shown).
+SimulationRequests drawReplayPanel(SimulationSettings& s, TimelineSettings& t, const SimulationStatus& status);
 
 void drawPreprocessingPanel(filters::PreprocessOptions& p);
 

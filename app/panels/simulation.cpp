@@ -1,5 +1,7 @@
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "panels/panels.h"
 #include "settings/view_fields.h"
 #include "widgets/field_widget.h"
@@ -22,6 +24,25 @@ SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationSt
   ImGui::Text("%ld steps, %.0f steps/s, %.0f frames/s", status.steps, status.stepsPerSecond, status.framesPerSecond);
   ImGui::TextDisabled("Drag the mouse over the field to stir it.");
   return r;
+}
+
+SimulationRequests drawReplayPanel(SimulationSettings& s, TimelineSettings& t, const SimulationStatus& status) {
+  ImGui::TextWrapped("Replaying %s: frame %d of %d (step %ld)", s.replay.c_str(), s.replayFrame + 1,
+                     status.replayFrames, status.steps);
+  if (ImGui::Button(t.playing ? "Pause" : "Play")) {
+    t.playing = !t.playing;
+    if (t.playing && s.replayFrame >= status.replayFrames - 1) s.replayFrame = 0;  // once more from the start
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Live")) s.replay.clear();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to the live simulation, which goes on from this frame.");
+  fields::Field<SimulationSettings> frame = fields::row(simulationFields(), "replayFrame");
+  frame.max = std::max(0, status.replayFrames - 1);  // the row's label and help, over this recording
+  fieldWidget(frame, s);
+  drawRows(timelineFields(), t, {"framesPerSecond", "mode"});
+  fieldWidget(simulationFields(), "field", s);
+  ImGui::TextDisabled("The 2D views, isolines, vectors and particles read the recorded fields.");
+  return {};
 }
 
 }  // namespace vislab::app

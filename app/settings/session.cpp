@@ -322,6 +322,7 @@ json toJson(const AppState& s) {
   json sim = json::object(), c = json::object();
   writeFields(simulationFields(), s.simulation, sim);
   writeFields(smokeParamsFields(), s.simulation.params, sim);
+  sim["replay"] = s.simulation.replay;
   writeFields(compareFields(), s.compare, c);
   json timeline = json::object();
   writeFields(timelineFields(), s.timeline, timeline);
@@ -399,6 +400,7 @@ void fromJson(const json& j, AppState& s, std::vector<std::string>& warnings) {
   const json& sim = sub(j, "simulation");
   readFields(simulationFields(), sim, "simulation.", s.simulation, warnings);
   readFields(smokeParamsFields(), sim, "simulation.", s.simulation.params, warnings);
+  str(sim, "replay", s.simulation.replay);
   s.simulation.params.dim = smoke::sanitizeDim(s.simulation.params.dim);
   viewFrom(j, s.a(), "", warnings);
   readFields(timelineFields(), sub(j, "timeline"), "timeline.", s.timeline, warnings);

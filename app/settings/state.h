@@ -37,6 +37,10 @@ struct SimulationSettings {
   smoke::SmokeField field = smoke::SmokeField::Density;  // field shown
   float stepsPerSecond = 60.0f;                          // simulation rate on the lab clock
   bool autoStir = true;                                  // demo stirring until the user drags the mouse
+  // A recorded series replayed instead of the simulation (model/field_series.h: `vislab smoke --every K` frames, a
+  // (T, H, W[, 2]) .npy); "": the live simulation. The Timeline plays it; replayFrame is the frame shown.
+  std::string replay;
+  int replayFrame = 0;
 };
 
 // Colormap panel: which map, how many colours, and how values map to it.

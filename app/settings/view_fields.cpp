@@ -53,6 +53,9 @@ std::span<const fields::Field<SimulationSettings>> simulationFields() {
       field<&S::autoStir>({"autoStir", nullptr, -1, nullptr, "demo stirring",
                            "A source circling the centre stirs the fluid until you drag the mouse over the field."},
                           0, 1, 0),
+      field<&S::replayFrame>({"replayFrame", nullptr, -1, nullptr, "frame",
+                              "The recorded frame shown (a replay: the Simulation panel's replay field)."},
+                             0, 1e7, 0),
   };
   return t;
 }

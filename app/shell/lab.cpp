@@ -49,6 +49,7 @@ void applyOptions(Lab& lab) {
   }
   if (lab.opt.session.empty() && !restored)
     m.isoFromVolume = s.a().raycaster.volume;  // a first start: the default volume's iso from its range
+  if (!lab.opt.replay.empty()) s.simulation.replay = lab.opt.replay;  // opened on the first frame (a bad one: said)
   if (!lab.opt.volume.empty()) {
     s.a().raycaster.volume = lab.opt.volume;
     m.isoFromVolume = lab.opt.volume;

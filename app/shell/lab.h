@@ -6,11 +6,12 @@ namespace vislab::app {
 
 // GUI options from the command line (docs/conventions.md#command-line).
 struct LabOptions {
-  std::string session;                  // --session FILE.json
-  std::string volume;                   // --volume PATH|builtin:NAME
-  std::string view;                     // --view field2d|heightplot|volume|shadertoy
-  std::string shadertoy;                // --shadertoy FILE.glsl | FILE.json (a shadertoy.com export)
-  std::string keys;                     // --keys "t:code,...": scripted ShaderToy key presses
+  std::string session;    // --session FILE.json
+  std::string volume;     // --volume PATH|builtin:NAME
+  std::string replay;     // --replay DIR|PATTERN|FILE.npy: a recorded smoke series instead of the live one
+  std::string view;       // --view field2d|heightplot|volume|shadertoy
+  std::string shadertoy;  // --shadertoy FILE.glsl | FILE.json (a shadertoy.com export)
+  std::string keys;       // --keys "t:code,...": scripted ShaderToy key presses
   std::array<std::string, 4> ichannel;  // --ichannel0..3 KIND[:PATH]
   std::string media;  // --media DIR: the textures a ShaderToy export names (default: media/ next to it)
   int width = 1280;   // --size WxH

@@ -41,8 +41,11 @@ void drawCompare(PanelContext& c) {
 
 void drawSimulation(PanelContext& c) {
   LabModel& m = c.lab.model;
-  const SimulationStatus st{m.solver.steps(), c.lab.rates.sps, c.lab.rates.fps};
-  const auto req = drawSimulationPanel(m.state.simulation, st);
+  const int replayFrames = m.replayOpened.empty() ? 0 : static_cast<int>(m.replay.size());
+  const SimulationStatus st{m.solver.steps(), c.lab.rates.sps, c.lab.rates.fps, replayFrames};
+  TimelineSettings& t = m.state.timeline;
+  const auto req =
+      replayFrames ? drawReplayPanel(m.state.simulation, t, st) : drawSimulationPanel(m.state.simulation, st);
   if (req.reset) m.solver.reset();
   if (req.singleStep) m.solver.step();
 }
@@ -150,7 +153,10 @@ const PanelRow kPanels[] = {
      "(x0.85) and added to the velocity (u += dt f); the velocity is advected semi-Lagrangian (trace each "
      "cell back by dt u, sample bilinearly); in Fourier space viscosity damps each wave by exp(-|k|^2 dt "
      "visc) and the projection u_hat -= k (k . u_hat) / |k|^2 removes divergence; finally the density, "
-     "damped x0.995, is advected by the new velocity. The grid wraps left-right and top-bottom.",
+     "damped x0.995, is advected by the new velocity. The grid wraps left-right and top-bottom. A recording "
+     "(`vislab smoke --every K --out DIR/`, opened with File > Open, a drop or --replay) replays instead: each frame's "
+     "density and velocity go into the solver, so every 2D view and overlay reads them, and pathlines move through "
+     "the recorded velocities; Live goes on simulating from the frame shown.",
      fieldView, drawSimulation},
     {"Preprocessing",
      "Order: quantize, blur, gradients (each optional). Quantization: u = round(255 (x - min) / (max - min)), "

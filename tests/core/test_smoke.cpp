@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -7,6 +8,7 @@
 
 #include "vislab/smoke/advect.h"
 #include "vislab/smoke/solver.h"
+#include "vislab/util/error.h"
 
 namespace s = vislab::smoke;
 
@@ -194,4 +196,27 @@ TEST_CASE("smoke advection: results below 1e-30 become zero, larger ones are kep
     CHECK(dst[4] == 0.0f);
     CHECK(dst[9] == 3.0f);
   }
+}
+
+TEST_CASE("smoke: a recorded frame loaded replaces the fields and clears the forces; bad sizes are refused") {
+  // b stirs for 20 steps (forces are left, damped), then loads a still frame: uniform density 2, no velocity. With the
+  // forces cleared nothing moves it: a step keeps the velocity exactly zero (left forces would have pushed it).
+  vislab::smoke::SmokeParams p;
+  p.dim = 64;
+  vislab::smoke::SmokeSolver b(p);
+  for (long i = 0; i < 20; ++i) vislab::smoke::scriptedStir(b, i), b.step();
+  vislab::field::ScalarGrid rho(32, 32, 2.0f), zero(32, 32, 0.0f);
+  b.load(rho, zero, zero, 120);
+  CHECK(b.dim() == 32);  // the frame's grid
+  CHECK(b.steps() == 120);
+  CHECK(b.density().data == rho.data);
+  b.step();
+  CHECK(b.steps() == 121);
+  float speed = 0;
+  for (size_t i = 0; i < zero.data.size(); ++i)
+    speed = std::max({speed, std::abs(b.velocityX().data[i]), std::abs(b.velocityY().data[i])});
+  CHECK(speed == 0.0f);
+  vislab::field::ScalarGrid odd(15, 15), sq(16, 16), wide(16, 8);
+  CHECK_THROWS_AS(b.load(odd, odd, odd, 0), vislab::Error);
+  CHECK_THROWS_AS(b.load(sq, wide, sq, 0), vislab::Error);
 }

@@ -1,6 +1,7 @@
 #include "vislab/smoke/solver.h"
 
 #include "vislab/smoke/advect.h"
+#include "vislab/util/error.h"
 
 #include <fftw3.h>
 
@@ -120,6 +121,22 @@ void SmokeSolver::allocate() {
 void SmokeSolver::reset() {
   for (auto* g : {&vx_, &vy_, &fx_, &fy_, &rho_, &rhoNext_}) std::fill(g->data.begin(), g->data.end(), 0.0f);
   steps_ = 0;
+}
+
+void SmokeSolver::load(const field::ScalarGrid& density, const field::ScalarGrid& vx, const field::ScalarGrid& vy,
+                       long step) {
+  const int n = density.width;
+  const auto same = [n](const field::ScalarGrid& g) { return g.width == n && g.height == n; };
+  if (!same(density) || !same(vx) || !same(vy) || sanitizeDim(n) != n)
+    throw Error("smoke frame", "density and velocity must be n x n grids of one even n in 16..512, got " +
+                                   std::to_string(density.width) + " x " + std::to_string(density.height));
+  if (n != params_.dim) {
+    params_.dim = n;
+    allocate();
+  }
+  rho_ = density, vx_ = vx, vy_ = vy;
+  for (auto* g : {&fx_, &fy_}) std::fill(g->data.begin(), g->data.end(), 0.0f);
+  steps_ = step;
 }
 
 void SmokeSolver::stir(int cellX, int cellY, float dx, float dy) {

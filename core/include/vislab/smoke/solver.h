@@ -48,6 +48,11 @@ class SmokeSolver {
   void addForce(int cellX, int cellY, float fx, float fy);
   void addDensity(int cellX, int cellY, float amount);
 
+  // A recorded frame's fields (a replay of `vislab smoke --every`): density and velocity, each n x n with n the
+  // sanitised size of itself (the grids are rebuilt for another n, as setParams does); the forces cleared, the step
+  // count set to `step`. vislab::Error when the three grids differ in size or n is not a valid grid size.
+  void load(const field::ScalarGrid& density, const field::ScalarGrid& vx, const field::ScalarGrid& vy, long step);
+
   // A scalar field for display (a copy, n x n).
   field::ScalarGrid scalarField(SmokeField which) const;
   const field::ScalarGrid& density() const { return rho_; }
