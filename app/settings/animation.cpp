@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include <glm/glm.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include "settings/session.h"
@@ -167,15 +169,69 @@ std::string trackValueAt(const AnimationTrack& track, double t, bool whole) {
   return withNumbers(shape, v, i, whole).dump();
 }
 
+namespace {
+// A 3-vector key value, false where it is none.
+bool vec3Of(const std::string& text, glm::dvec3& out) {
+  const json x = parsedOr(text, json());
+  if (!x.is_array() || x.size() != 3 || !x[0].is_number() || !x[1].is_number() || !x[2].is_number()) return false;
+  out = {x[0].get<double>(), x[1].get<double>(), x[2].get<double>()};
+  return true;
+}
+
+// ParaView's camera (raycaster.cameraPosition) moves on the sphere about the focal point, not on the chord: the
+// offset from the focal point at each key's time turns by slerp and its length is interpolated linearly (the focal
+// point's own track, or its value, gives the centre). False where the keys are not 3-vectors (then they stay linear).
+bool cameraOnSphere(const AnimationTrack& tr, const AnimationTrack* focal, glm::dvec3 focalValue, double t,
+                    glm::dvec3& out) {
+  if (tr.interp == anim::Interp::Step || tr.keys.size() < 2) return false;
+  std::vector<double> times;
+  for (const auto& k : tr.keys) times.push_back(k.time);
+  const anim::Segment seg = anim::segmentAt(times, t);
+  if (seg.u == 0.0 || seg.index + 1 >= static_cast<int>(tr.keys.size())) return false;
+  auto focalAt = [&](double when) {
+    glm::dvec3 f = focalValue;
+    if (focal) vec3Of(trackValueAt(*focal, when), f);
+    return f;
+  };
+  glm::dvec3 p0, p1;
+  const auto& k0 = tr.keys[static_cast<size_t>(seg.index)];
+  const auto& k1 = tr.keys[static_cast<size_t>(seg.index) + 1];
+  if (!vec3Of(k0.value, p0) || !vec3Of(k1.value, p1)) return false;
+  const glm::dvec3 o0 = p0 - focalAt(k0.time), o1 = p1 - focalAt(k1.time);
+  const double r0 = glm::length(o0), r1 = glm::length(o1), u = anim::ease(tr.ease, seg.u);
+  if (r0 <= 0.0 || r1 <= 0.0) return false;
+  const glm::dvec3 a = o0 / r0, b = o1 / r1;
+  const double angle = std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0));
+  const glm::dvec3 dir =
+      angle < 1e-9 ? a : (std::sin((1.0 - u) * angle) * a + std::sin(u * angle) * b) / std::sin(angle);
+  out = focalAt(t) + dir * (r0 + u * (r1 - r0));
+  return true;
+}
+
+const AnimationTrack* trackNamed(const AnimationSettings& a, const std::string& key) {
+  for (const auto& tr : a.tracks)
+    if (tr.key == key && !tr.keys.empty()) return &tr;
+  return nullptr;
+}
+}  // namespace
+
 std::string sessionJsonAt(const AppState& s, double t) {
   json j = sessionObject(s);
-  for (const auto& tr : s.animation.tracks)
-    if (json* at = find(j, tr.key); at && !tr.keys.empty()) {
-      std::vector<double> ignored;
-      bool whole = true;  // an integer setting (the frame of a series, a count) stays whole
-      whole = numbersOf(*at, ignored, whole) && whole;
-      *at = parsedOr(trackValueAt(tr, t, whole), *at);
+  const glm::vec3 focal = s.a().raycaster.focalPoint;  // before any track moves it: the centre when none does
+  for (const auto& tr : s.animation.tracks) {
+    json* at = find(j, tr.key);
+    if (!at || tr.keys.empty()) continue;
+    glm::dvec3 p;
+    if (tr.key == "raycaster.cameraPosition" &&
+        cameraOnSphere(tr, trackNamed(s.animation, "raycaster.focalPoint"), glm::dvec3(focal), t, p)) {
+      *at = json::array({p.x, p.y, p.z});
+      continue;
     }
+    std::vector<double> ignored;
+    bool whole = true;  // an integer setting (the frame of a series, a count) stays whole
+    whole = numbersOf(*at, ignored, whole) && whole;
+    *at = parsedOr(trackValueAt(tr, t, whole), *at);
+  }
   j.erase("animation");
   return j.dump(2) + "\n";
 }

@@ -2,6 +2,8 @@
 // out by hand for each kind of value, keys added from the lab's state, the presets and the refusals.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "settings/animation.h"
@@ -136,4 +138,25 @@ TEST_CASE("animation: presets, and what is wrong with tracks is said") {
   CHECK(mentions(problems, "'raycaster.step' at 1 s: session key 'raycaster.step': 40 is outside"));
   CHECK(mentions(problems, "'raycaster.ortho' at 0 s: session key 'raycaster.ortho': expected true or false"));
   CHECK(problems.size() == 3);
+}
+
+TEST_CASE("animation: ParaView's camera position turns on the sphere about the focal point") {
+  AppState s;
+  s.a().raycaster.focalPoint = {1.0f, 2.0f, 3.0f};
+  using vislab::anim::Interp;
+  s.animation.tracks = {track("raycaster.cameraPosition", {{0.0, "[11, 2, 3]"}, {2.0, "[1, 22, 3]"}}, Interp::Linear)};
+  // Offsets (10, 0, 0) and (0, 20, 0): halfway the direction is 45 degrees and the distance 15, so the position is
+  // the focal point + 15 (cos 45, sin 45, 0), not the chord's middle (6, 12, 3).
+  const json p = at(s, 1.0)["raycaster"]["cameraPosition"];
+  const double r = 15.0 / std::sqrt(2.0);
+  CHECK(p[0].get<double>() == doctest::Approx(1.0 + r).epsilon(1e-6));
+  CHECK(p[1].get<double>() == doctest::Approx(2.0 + r).epsilon(1e-6));
+  CHECK(p[2].get<double>() == doctest::Approx(3.0));
+  // A focal point moving along its own track carries the sphere with it: at t = 1 it is (1, 2, 13).
+  s.animation.tracks.push_back(
+      track("raycaster.focalPoint", {{0.0, "[1, 2, 3]"}, {2.0, "[1, 2, 23]"}}, Interp::Linear));
+  s.animation.tracks[0].keys[1].value = "[1, 22, 23]";  // the same offset from the moved focal point
+  const json q = at(s, 1.0)["raycaster"]["cameraPosition"];
+  CHECK(q[0].get<double>() == doctest::Approx(1.0 + r).epsilon(1e-6));
+  CHECK(q[2].get<double>() == doctest::Approx(13.0));
 }
