@@ -22,6 +22,10 @@ add_test(NAME gui_seed_gestures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display
 # File > Open through the one file browser, clicked as a user does (XTEST).
 add_test(NAME gui_open_menu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/open_menu.py $<TARGET_FILE:vislab>)
+# The Keyframes panel clicked through (open it, Orbit 360, Play), the kept session checked.
+add_test(NAME gui_keyframes_panel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/keyframes_panel.py $<TARGET_FILE:vislab>)
 # The XTEST scripts move the pointer and the focus of the display they share with the lab's other windows (xvfb-run
 # around ctest): under ctest -j the tests that open windows run one at a time.
-set_tests_properties(gl binary gui_record_menu gui_seed_gestures gui_open_menu PROPERTIES RESOURCE_LOCK display)
+set_tests_properties(gl binary gui_record_menu gui_seed_gestures gui_open_menu gui_keyframes_panel
+                     PROPERTIES RESOURCE_LOCK display)
