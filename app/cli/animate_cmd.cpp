@@ -138,15 +138,18 @@ class FrameSink {
 struct FrameRenderer {
   SceneInputs in;
   SceneData d;
-  std::string volumeKey, key;
+  std::string volumeKey, key, rangeOf;
   std::unique_ptr<HiddenContext> ctx;
   std::unique_ptr<app::GpuRaycaster> gpu;
   unsigned revision = 0;
 
   render::Image render(const app::RaycasterSettings& rs, int w, int h, io::LoadProgress& progress, ProgressLine& line) {
     render::RenderSettings s = rs.render;
-    const std::string vkey = rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame);
+    const std::string vkey =
+        rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame) + (rs.seriesRange ? "|series" : "");
     in.read.frame = rs.frame;
+    if (rs.seriesRange && rangeOf != rs.volume)  // scanned once per series
+      in.seriesRange = io::seriesValueRange(io::openSeries(rs.volume)), rangeOf = rs.volume;
     if (vkey != volumeKey) d.volume = readSceneVolume(in, rs, s, progress), volumeKey = vkey, key.clear();
     if (sceneKey(rs) != key) {
       deriveScene(in, rs, s, d, progress.available, line);

@@ -9,6 +9,7 @@
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
+#include "vislab/io/volume_series.h"
 #include "vislab/render/scene_memory.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"
@@ -117,6 +118,10 @@ volume::Volume readSceneVolume(const SceneInputs& o, const app::RaycasterSetting
   volume::Volume v = readVolumeWith(rs.volume, read, &progress);
   volume::floatWhereSmall(v);
   if (v.empty()) throw Error(rs.volume, "the volume is empty");
+  if (rs.seriesRange) {
+    const auto range = o.seriesRange ? *o.seriesRange : io::seriesValueRange(io::openSeries(rs.volume));
+    v.minValue = range.first, v.maxValue = range.second;
+  }
   return v;
 }
 

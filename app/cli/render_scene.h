@@ -2,6 +2,7 @@
 // The scene `vislab render` and `vislab animate` draw: the volume read as the settings say, and every helper the
 // settings need (gradients, occlusion, bricks, the skip bound, the 16-bit copies) built beside it.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "cli/commands.h"
@@ -19,6 +20,7 @@ struct SceneInputs {
   std::string tf, tf2d;
   VolumeArgs read;
   int repeat = 0;
+  std::optional<std::pair<float, float>> seriesRange;  // with rs.seriesRange: the range over the series, if known
 };
 
 // The volume and every helper a render of these settings reads, and the scene that points at them.
@@ -35,7 +37,8 @@ struct SceneData {
 };
 
 // Reads the volume of rs (a series' frame: the read options', else rs.frame), refusing one whose voxels and helpers
-// would not fit in memory before allocating it.
+// would not fit in memory before allocating it. With rs.seriesRange its value range is the series' (in.seriesRange,
+// else every frame scanned).
 volume::Volume readSceneVolume(const SceneInputs& in, const app::RaycasterSettings& rs, const render::RenderSettings& s,
                                io::LoadProgress& progress);
 // Builds what the settings need of d.volume (render::sceneNeeds): TFs, gradients, occlusion, bricks, the skip bound

@@ -412,6 +412,9 @@ void VolumePipeline::requestLoad(const std::string& path, const std::string& arr
   cache_.clear();
   series_.reset();
   frameShape_.reset();
+  rangeScan_.drop();
+  seriesRange_.reset();
+  readAny_ = false;
   shownFrame_ = readingFrame_ = failedFrame_ = -1;
   wantedFrame_ = 0;
   if (path.rfind("builtin:", 0) != 0) {
@@ -440,6 +443,7 @@ SeriesStatus VolumePipeline::seriesStatus() const {
   st.series = series_.get();
   st.shown = shownFrame_;
   st.reading = readingFrame_;
+  if (rangeScan_.running()) st.rangeScan = rangeScan_.progress() ? rangeScan_.progress()->fraction.load() : 0.0f;
   for (const auto& [k, scene] : cache_) st.cached.push_back(k);
   return st;
 }
@@ -544,6 +548,11 @@ void VolumePipeline::finishLoad() {
         shape->geometry = s->volume.geometry;
         frameShape_ = std::move(shape);
       }
+      s->ownRange = std::pair{s->volume.minValue, s->volume.maxValue};
+      readRange_ = readAny_ ? std::pair{std::min(readRange_.first, s->volume.minValue),
+                                        std::max(readRange_.second, s->volume.maxValue)}
+                            : *s->ownRange;
+      readAny_ = true;
       keepInCache(frame, s);
       if (frame != wantedFrame_) return;
       shownFrame_ = frame;
@@ -765,6 +774,7 @@ VolumeFrame VolumePipeline::update(RaycasterSettings& rs, const ViewInput& in, i
   orbit(rs, in);
   collectRender();
   if (!scene_) return {};
+  applySeriesRange(rs);
   updateGradients(rs);
   updatePreview(rs);
   updateOcclusion(rs);
@@ -792,6 +802,32 @@ VolumeFrame VolumePipeline::update(RaycasterSettings& rs, const ViewInput& in, i
     return update(rs, still, w, h);
   }
   return frame;
+}
+
+void VolumePipeline::applySeriesRange(const RaycasterSettings& rs) {
+  if (!series_ || !scene_->ownRange) return;
+  if (rs.seriesRange && !seriesRange_ && !rangeScan_.running()) {
+    auto series = series_;
+    rangeScan_.start([series](io::LoadProgress& p) { return io::seriesValueRange(*series, &p); });
+  }
+  if (rangeScan_.done(blocking_)) {
+    try {
+      seriesRange_ = rangeScan_.take();
+    } catch (const std::exception& e) {
+      seriesRange_ = readRange_;  // a frame the scan could not read: the frames read so far
+      error_ = std::string("error: ") + e.what();
+    }
+  }
+  const std::pair<float, float> want = !rs.seriesRange ? *scene_->ownRange : seriesRange_ ? *seriesRange_ : readRange_;
+  auto holds = [&](const VolumeScene* sc) {
+    return !sc || (sc->volume.minValue == want.first && sc->volume.maxValue == want.second);
+  };
+  if (holds(scene_.get()) && holds(scene_->preview.get())) return;  // the preview too, once it is built
+  stopRender();  // a render reads the range: it ends before the range changes
+  for (VolumeScene* sc : {scene_.get(), scene_->preview.get()})
+    if (sc) sc->volume.minValue = want.first, sc->volume.maxValue = want.second;
+  ++gradientRevision_;  // the views take the volume again (the GPU's range, the histogram) and render anew
+  shownKey_ = 0;
 }
 
 bool VolumePipeline::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out) const {

@@ -8,6 +8,7 @@
 #include <future>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,9 @@ struct VolumeScene {
   // above kPreviewLargest voxels, with its own helpers (its gradients, in the settings' scheme, once they shade),
   // for volumes of at least kPreviewVoxels where it fits; null until built.
   std::shared_ptr<VolumeScene> preview;
+  // A series' frame: its own value range, kept while the volume's range is the series'
+  // (RaycasterSettings::seriesRange).
+  std::optional<std::pair<float, float>> ownRange;
 };
 constexpr size_t kPreviewVoxels = size_t{1} << 23;  // 8.4 million voxels: about 200^3
 // A drag's rays are sparse: through a 512^3 preview each sample waits on memory (18-20 images a second at 1024^3),
@@ -85,6 +89,7 @@ struct SeriesStatus {
   const io::VolumeSeries* series = nullptr;  // null: a single volume
   int shown = -1, reading = -1;
   std::vector<int> cached;
+  float rangeScan = -1.0f;  // the range over the series being scanned: the fraction read (-1: not scanning)
 };
 
 // What a frame of the view draws (VolumePipeline::update): on the GPU, the render of size w x h whose picture
@@ -219,6 +224,13 @@ class VolumePipeline {
   int shownFrame_ = -1, wantedFrame_ = 0, readingFrame_ = -1, failedFrame_ = -1;
   std::map<int, std::shared_ptr<VolumeScene>> cache_;
   std::shared_ptr<const volume::Volume> frameShape_;
+  // The range over the series (RaycasterSettings::seriesRange): every frame scanned in the background, the union of
+  // the frames read so far standing in until the scan is done.
+  BackgroundJob<std::pair<float, float>> rangeScan_;
+  std::optional<std::pair<float, float>> seriesRange_;
+  std::pair<float, float> readRange_{0.0f, 0.0f};
+  bool readAny_ = false;
+  void applySeriesRange(const RaycasterSettings& rs);  // the shown frame (and its preview) take the range asked for
   BackgroundJob<std::shared_ptr<VolumeScene>> loading_;
   std::string loadingPath_, error_;
   unsigned sceneSerial_ = 0;  // loads so far

@@ -150,6 +150,7 @@ struct TimelineStatus {
   const io::VolumeSeries* series = nullptr;
   int shown = -1, reading = -1;
   std::vector<int> cached;
+  float rangeScan = -1.0f;  // the range over the series being scanned: the fraction read (-1: not scanning)
 };
 void drawTimelinePanel(TimelineSettings& t, RaycasterSettings& rs, const TimelineStatus& st);
 // Keyframes: the animation's time and transport, Add key, the presets, every track with its interpolation and keys.

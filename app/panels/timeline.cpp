@@ -74,6 +74,10 @@ void drawTimelinePanel(TimelineSettings& t, RaycasterSettings& rs, const Timelin
     ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "reading frame %d (%s): showing frame %d", rs.frame,
                        timeText(s, std::clamp(rs.frame, 0, last)).c_str(), st.shown);
   drawRows(timelineFields(), t, {"framesPerSecond", "mode"});
+  fieldWidget(raycasterFields(), "seriesRange", rs);
+  if (st.rangeScan >= 0.0f)
+    ImGui::TextDisabled("scanning the frames for their range: %.0f%% (the frames read so far meanwhile)",
+                        100.0f * st.rangeScan);
 }
 
 }  // namespace vislab::app

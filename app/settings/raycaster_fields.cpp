@@ -37,6 +37,11 @@ std::vector<RaycasterField> makeTable() {
                         "The frame of a series shown (from 0): a 4D NIfTI's volume, a file pattern's or a .pvd's "
                         "file. The Timeline panel plays them."},
                        0, 1e6, 0),
+      field<&R::seriesRange>({"seriesRange", nullptr, -1, "--series-range", "range over the series",
+                              "A series' values mapped over the range of all its frames instead of each frame's own: "
+                              "the TF's default, MIP and average keep their brightness from frame to frame (the lab "
+                              "scans the frames in the background; the frames read so far stand in meanwhile)."},
+                             0, 1, 0),
       field<&R::azimuth>({"azimuth", nullptr, -1, "--azimuth", "azimuth", "Camera angle about +z, degrees."}, -1e4, 1e4,
                          kImage),
       field<&R::elevation>(

@@ -137,7 +137,8 @@ struct VectorSettings {
 struct RaycasterSettings {
   std::string volume = "builtin:ct-phantom:128";  // VOLUME path or builtin:NAME[:SIZE]
   std::string volumeArray;                        // the array of a file with several (.vtk); "": the first
-  int frame = 0;  // the frame of a series shown (a 4D NIfTI, a file pattern, a .pvd: io/volume_series.h)
+  int frame = 0;             // the frame of a series shown (a 4D NIfTI, a file pattern, a .pvd: io/volume_series.h)
+  bool seriesRange = false;  // a series' value range over all its frames (not each frame's own): TF default, MIP
   render::RenderSettings render;  // mode, interpolation, step, shading, ...
   float azimuth = 30.0f;          // camera, degrees about +z
   float elevation = 20.0f;        // degrees above the xy plane

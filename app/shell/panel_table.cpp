@@ -52,7 +52,7 @@ void drawSimulation(PanelContext& c) {
 
 void drawTimeline(PanelContext& c) {
   const SeriesStatus ss = c.lab.views(c.side).volume().pipeline().seriesStatus();
-  drawTimelinePanel(c.lab.state().timeline, c.vs.raycaster, {ss.series, ss.shown, ss.reading, ss.cached});
+  drawTimelinePanel(c.lab.state().timeline, c.vs.raycaster, {ss.series, ss.shown, ss.reading, ss.cached, ss.rangeScan});
 }
 
 void drawKeyframes(PanelContext& c) {

@@ -308,6 +308,17 @@ TEST_CASE("a series on the command line: info lists its times, --frame and --tim
   REQUIRE_MESSAGE(r.code == 0, r.output);
   CHECK(runVislab("info " + dir + "/split_02.nrrd").output.find("range: 40 40") != std::string::npos);
   CHECK(runVislab("convert " + pattern + " '" + dir + "/bad_%d_%d.nrrd'").output.find("one %d") != std::string::npos);
+  // --series-range: MIP maps over every frame's values, 10 .. 40 (frame 1, all 20: a third of the way), where a frame
+  // alone is a constant volume (white).
+  auto centre = [&](const std::string& extra) {
+    const auto rr =
+        runVislab("render " + pattern + " --frame 1 --mode mip --size 16x16 --out " + tmp("sr.png") + extra);
+    REQUIRE_MESSAGE(rr.code == 0, rr.output);
+    const auto img = io::decodePng(io::readFileBytes(tmp("sr.png")), "sr.png");
+    return static_cast<int>(img.rgba[(8 * 16 + 8) * 4]);
+  };
+  CHECK(centre("") == 255);
+  CHECK(std::abs(centre(" --series-range") - 85) <= 1);
   // Into one 4D NIfTI, and nibabel (an independent reader) finds nibabel's example again: voxels, affine, time step.
   const std::string ex4d = "/usr/lib/python3/dist-packages/nibabel/tests/data/example4d.nii.gz";
   r = runVislab("convert " + pattern + " " + dir + "/joined.nii.gz");

@@ -299,3 +299,16 @@ TEST_CASE("series: every frame into one 4D NIfTI, read back with its times; unev
   CHECK(warnings[0].find("not evenly spaced") != std::string::npos);
   CHECK(io::openSeries((d / "uneven.nii").string()).frames[2].time == 4.0);  // 1 + 2 x 1.5
 }
+
+TEST_CASE("series: the value range over every frame") {
+  const fs::path d = folder("range");
+  for (int n : {1, 2, 3}) io::writeVolume((d / ("f_" + std::to_string(n) + ".npy")).string(), marked(10.0f * n));
+  const auto s = io::openSeries((d / "f_%d.npy").string());
+  io::LoadProgress p;
+  const auto [lo, hi] = io::seriesValueRange(s, &p);
+  CHECK(lo == 10.0f);  // frame 1's mark + x = 0
+  CHECK(hi == 32.0f);  // frame 3's mark + x = 2
+  CHECK(p.fraction == 1.0f);
+  p.cancel = true;
+  CHECK(errorOf([&] { io::seriesValueRange(s, &p); }).find("cancelled") != std::string::npos);
+}

@@ -92,3 +92,36 @@ TEST_CASE("volume pipeline: a series shows the frame asked for, held frames at o
   p.poll();
   CHECK(p.seriesStatus().series == nullptr);
 }
+
+TEST_CASE("volume pipeline: the range over the series replaces each frame's own, and goes back") {
+  const fs::path d = fs::temp_directory_path() / "vislab_series_range";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  for (int k = 0; k < 3; ++k)  // frame k: 10 (k + 1) + x, x = 0..5
+    vislab::io::writeVolume(
+        (d / ("v_" + std::to_string(k) + ".vti")).string(),
+        vislab::volume::makeVolume({6, 5, 4}, [k](int x, int, int) { return 10.0f * (k + 1) + x; }));
+  app::VolumePipeline p;
+  p.setBlocking(true);  // the scan is waited for as the frames are
+  p.requestLoad((d / "v_%d.vti").string());
+  app::RaycasterSettings rs;
+  rs.volume = (d / "v_%d.vti").string();
+  rs.frame = 1;
+  p.update(rs, {}, 32, 24);
+  REQUIRE(p.scene() != nullptr);
+  CHECK(p.scene()->volume.minValue == 20.0f);  // frame 1's own: 20 .. 25
+  CHECK(p.scene()->volume.maxValue == 25.0f);
+  const unsigned revision = p.gradientRevision();
+  rs.seriesRange = true;
+  p.update(rs, {}, 32, 24);                    // starts the scan, waits for it, applies it
+  CHECK(p.scene()->volume.minValue == 10.0f);  // every frame: 10 .. 35
+  CHECK(p.scene()->volume.maxValue == 35.0f);
+  CHECK(p.gradientRevision() != revision);  // the views take the range
+  rs.frame = 0;
+  p.update(rs, {}, 32, 24);
+  CHECK(p.scene()->volume.maxValue == 35.0f);  // another frame, the same range
+  rs.seriesRange = false;
+  p.update(rs, {}, 32, 24);
+  CHECK(p.scene()->volume.minValue == 10.0f);  // frame 0's own: 10 .. 15
+  CHECK(p.scene()->volume.maxValue == 15.0f);
+}

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -290,6 +291,20 @@ void writeCollection(const std::string& pvd, const std::vector<SeriesFrame>& fra
   x << "  </Collection>\n</VTKFile>\n";
   const std::string text = x.str();
   writeFileAtomic(pvd, text.data(), text.size());
+}
+
+std::pair<float, float> seriesValueRange(const VolumeSeries& s, LoadProgress* progress, const ReadOptions& options) {
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  volume::Volume first;
+  for (size_t k = 0; k < s.size(); ++k) {
+    if (progress && progress->cancel) throw Error(s.source, "cancelled");
+    const volume::Volume v = readFrame(s, k, nullptr, options, k ? &first : nullptr);
+    if (k == 0) first.dims = v.dims, first.geometry = v.geometry;
+    lo = std::min(lo, v.minValue), hi = std::max(hi, v.maxValue);
+    if (progress) progress->fraction = static_cast<float>(k + 1) / static_cast<float>(s.size());
+  }
+  if (s.size() == 0) lo = hi = 0.0f;
+  return {lo, hi};
 }
 
 void writeNiftiSeries(const std::string& path, const VolumeSeries& s, const ReadOptions& options,

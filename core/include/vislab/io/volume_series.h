@@ -4,6 +4,7 @@
 // a time. A single 3D volume is a series of one frame at time 0.
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vislab/io/volume_io.h"
@@ -47,6 +48,11 @@ std::string patternFile(const std::string& pattern, int k);
 // ParaView's collection at `pvd`: one <DataSet timestep part="0" file> per frame, files relative to the .pvd's folder
 // where they lie below it (written atomically).
 void writeCollection(const std::string& pvd, const std::vector<SeriesFrame>& frames);
+
+// The value range over every frame (the least minimum and the largest maximum), each frame read in turn (one held at a
+// time); progress: the fraction of frames read, and its cancel flag (vislab::Error "cancelled").
+std::pair<float, float> seriesValueRange(const VolumeSeries& s, LoadProgress* progress = nullptr,
+                                         const ReadOptions& options = {});
 
 // Every frame of s in one 4D NIfTI-1 (.nii, or .nii.gz gzipped): float32 voxels, the first frame's shape and
 // geometry (every frame is held to them), dim[4] = the frame count, toffset the first time and pixdim[4] the step
