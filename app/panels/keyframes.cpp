@@ -68,17 +68,23 @@ void trackRows(AnimationTrack& tr, int i, AnimationSettings& a, KeyframesRequest
   ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (ImGui::TreeNode(head)) {
     drawRows(animationTrackFields(), tr, {"interp", "ease"});
+    bool moved = false;
     for (int k = 0; k < static_cast<int>(tr.keys.size()); ++k) {
-      const AnimationKey& key = tr.keys[static_cast<size_t>(k)];
+      AnimationKey& key = tr.keys[static_cast<size_t>(k)];
       ImGui::PushID(k);
       if (ImGui::SmallButton("go")) a.time = static_cast<float>(key.time);
       ImGui::SameLine();
       if (ImGui::SmallButton("x")) req.removeTrack = i, req.removeKey = k;
       ImGui::SameLine();
-      const std::string v = key.value.size() > 40 ? key.value.substr(0, 37) + "..." : key.value;
-      ImGui::Text("%7.2f s  %s", key.time, v.c_str());
+      ImGui::SetNextItemWidth(64.0f);
+      moved |= fieldWidget(animationKeyFields(), "time", key);
+      ImGui::SameLine();
+      const std::string v = key.value.size() > 32 ? key.value.substr(0, 29) + "..." : key.value;
+      ImGui::TextUnformatted(v.c_str());
       ImGui::PopID();
     }
+    if (moved)  // a key dragged past its neighbour takes its place in time order
+      std::stable_sort(tr.keys.begin(), tr.keys.end(), [](const auto& x, const auto& y) { return x.time < y.time; });
     ImGui::TreePop();
   }
   ImGui::PopID();

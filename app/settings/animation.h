@@ -29,7 +29,8 @@ std::vector<std::string> animationProblems(const AppState& s);
 
 // A key at time t for every setting that differs between `before` (the state at the previous key, at beforeTime)
 // and `now`; a new track starts with its value from `before` at beforeTime. The animation itself, the view shown and
-// the ShaderToy clock are not keyed. Returns the session keys that got a key.
+// the ShaderToy clock are not keyed, nor B's settings that equal A's (the shared camera: A's track moves both).
+// Returns the session keys that got a key.
 std::vector<std::string> addKeyframe(AnimationSettings& a, const AppState& before, double beforeTime,
                                      const AppState& now, double t);
 

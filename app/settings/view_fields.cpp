@@ -426,6 +426,16 @@ std::span<const fields::Field<AnimationSettings>> animationFields() {
   return t;
 }
 
+std::span<const fields::Field<AnimationKey>> animationKeyFields() {
+  using S = AnimationKey;
+  static const std::vector<fields::Field<S>> t = {
+      field<&S::time>(
+          {"time", "t", -1, nullptr, "s", "The key's time, seconds: drag it (or Ctrl+click and type) to move the key."},
+          0, 1e5, 0),
+  };
+  return t;
+}
+
 std::span<const fields::Field<AnimationTrack>> animationTrackFields() {
   using S = AnimationTrack;
   static const std::vector<fields::Field<S>> t = {

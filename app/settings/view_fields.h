@@ -30,5 +30,6 @@ const fields::EnumNames& playModeNames();                                       
 std::span<const fields::Field<TimelineSettings>> timelineFields();                 // "timeline"
 std::span<const fields::Field<AnimationSettings>> animationFields();               // "animation"
 std::span<const fields::Field<AnimationTrack>> animationTrackFields();             // "animation.tracks[i]"
+std::span<const fields::Field<AnimationKey>> animationKeyFields();                 // a track's "keys[k]"
 
 }  // namespace vislab::app

@@ -240,6 +240,23 @@ TEST_CASE("fields: every row of the 2D, simulation and compare tables round-trip
   walkTable(app::isolineFields(), [](app::AppState & s) -> auto& { return s.a().isolines; }, {"isolines"});
   walkTable(app::vectorFields(), [](app::AppState & s) -> auto& { return s.a().vectors; }, {"vectors"});
   walkTable(app::compareFields(), [](app::AppState & s) -> auto& { return s.compare; }, {"compare"});
+  walkTable(app::timelineFields(), [](app::AppState & s) -> auto& { return s.timeline; }, {"timeline"});
+  walkTable(app::animationFields(), [](app::AppState & s) -> auto& { return s.animation; }, {"animation"});
+  // A track's rows live in the tracks' array: each once in a session's second track.
+  for (const auto& f : app::animationTrackFields()) {
+    CAPTURE(f.name);
+    app::AppState a;
+    a.animation.tracks.resize(2);
+    for (auto& tr : a.animation.tracks) tr.key = "raycaster.zoom", tr.keys = {{0.0, "1.0"}};
+    f.set(a.animation.tracks[1], test::otherValue(f, a.animation.tracks[1]));
+    app::AppState b;
+    std::vector<std::string> warnings;
+    app::sessionFromJson(app::sessionToJson(a), "mem", b, warnings);
+    CHECK(warnings.empty());
+    REQUIRE(b.animation.tracks.size() == 2);
+    CHECK(f.get(b.animation.tracks[1]) == f.get(a.animation.tracks[1]));
+    CHECK(!(f.get(b.animation.tracks[0]) == f.get(a.animation.tracks[1])));  // its neighbour kept the default
+  }
 }
 
 TEST_CASE("fields: the view choice and the ShaderToy tables round-trip, and a pass's or channel's row too") {
