@@ -6,7 +6,7 @@ JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 PACKAGES   := cmake g++ make pkg-config libglfw3-dev libimgui-dev libglm-dev doctest-dev python3-glad \
               libbenchmark-dev libfftw3-dev libtbb-dev nlohmann-json3-dev libcli11-dev libstb-dev \
               zlib1g-dev libgdcm-dev python3-pil libxtst6 libavcodec-dev libavformat-dev libswscale-dev libasound2-dev xvfb xauth libgl1-mesa-dri \
-              clang-format
+              clang-format pybind11-dev python3-dev python3-numpy python3-pytest
 SHELL      := /bin/bash
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
@@ -52,13 +52,13 @@ define run_ctest
 endef
 
 # Every C++ file of the project as .clang-format states it (tables.cpp's generated data is fenced off), and
-# no function of app/ or core/ longer than 79 lines.
+# no function of app/, core/ or python/ longer than 79 lines.
 format-check: deps
 	@echo "== clang-format"
-	@files=$$(git ls-files 'app/*.cpp' 'app/*.h' 'core/*.cpp' 'core/*.h' 'tests/*.cpp' 'tests/*.h'); \
+	@files=$$(git ls-files 'app/*.cpp' 'app/*.h' 'core/*.cpp' 'core/*.h' 'python/*.cpp' 'python/*.h' 'tests/*.cpp' 'tests/*.h'); \
 	  clang-format --dry-run --Werror $$files || { echo "clang-format differs: run clang-format -i on the files above"; exit 1; }
-	@echo "== function lengths (app/ and core/ under 80 lines)"
-	@python3 tools/function_lengths.py --max 79 app core
+	@echo "== function lengths (app/, core/ and python/ under 80 lines)"
+	@python3 tools/function_lengths.py --max 79 app core python
 
 test: format-check build
 	@echo "== Release suite"

@@ -28,11 +28,20 @@ add_library(vislab_audio STATIC audio/sound_player.cpp)
 target_include_directories(vislab_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_audio PUBLIC vislab::core PRIVATE PkgConfig::ALSA Threads::Threads)
 
+# The scene of a headless render (cli/render_scene.h) and the volume options it reads with, GL-free: the executable
+# and the Python module (python/) build on it.
+set(VISLAB_CLI_SCENE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_scene.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/volume_args.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_line.cpp)
+add_library(vislab_cli_scene STATIC ${VISLAB_CLI_SCENE_SOURCES})
+target_include_directories(vislab_cli_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vislab_cli_scene PUBLIC vislab_settings vislab::core CLI11::CLI11)
+
 file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.cpp)
+list(REMOVE_ITEM VISLAB_APP_SOURCES ${VISLAB_CLI_SCENE_SOURCES})
 add_executable(vislab ${VISLAB_APP_SOURCES})
 target_compile_definitions(vislab PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vislab PRIVATE vislab_lab_model vislab_gl vislab_video vislab_audio vislab::imgui CLI11::CLI11
+target_link_libraries(vislab PRIVATE vislab_cli_scene vislab_lab_model vislab_gl vislab_video vislab_audio vislab::imgui CLI11::CLI11
                                      nlohmann_json::nlohmann_json)

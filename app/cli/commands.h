@@ -41,6 +41,8 @@ struct VolumeArgs {
   std::optional<double> time;  // data time: the frame shown then (io::frameAtTime)
 };
 void addVolumeReadOptions(CLI::App* sub, VolumeArgs& args);
+// The reader's options those state (spacing and origin parsed; errors name the option).
+io::ReadOptions readOptionsOf(const VolumeArgs& args);
 // Reads the volume (a series' frame: --frame, --time, else the first, with a note) with those options; the reader's
 // warnings go to stderr as "warning: <file>: <what>". `progress` (optional) follows the read and carries the memory
 // check's helpers (io::LoadProgress). series: where given, the series the path names.

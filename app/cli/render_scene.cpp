@@ -21,7 +21,7 @@ namespace {
 void addDerived(const render::RenderSettings& s, const render::SceneNeeds& needs, int repeat, SceneData& d,
                 ProgressLine& line) {
   render::Scene& sc = d.scene;
-  const auto& v = d.volume;
+  const auto& v = d.voxels();
   if (needs.gradients) {
     line.step("gradients");
     d.gradients = volume::computeGradients(v, s.gradientScheme);
@@ -30,7 +30,7 @@ void addDerived(const render::RenderSettings& s, const render::SceneNeeds& needs
   sc.gradientsFromVoxels = needs.gradientsFromVoxels && !needs.gradients;
   if (needs.secondDerivative) {
     line.step("second derivative");
-    d.second = volume::computeSecondDerivative(d.gradients, d.volume.geometry);
+    d.second = volume::computeSecondDerivative(d.gradients, d.voxels().geometry);
     sc.second = &d.second;
   }
   if (!needs.occlusionOpacity) return;
@@ -52,15 +52,15 @@ void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_
   render::Scene& sc = d.scene;
   if (d.gradients.empty()) needs.compactGradients = false;
   if (!needs.compact) return;
-  if (render::totalBytes(render::memoryEstimate(d.volume.dims, needs, d.volume.bytesPerVoxel())) > available) {
+  if (render::totalBytes(render::memoryEstimate(d.voxels().dims, needs, d.voxels().bytesPerVoxel())) > available) {
     std::fprintf(stderr, "note: %s: the 16-bit copies are left out (they would not fit in %s): slower rendering\n",
                  path.c_str(), util::formatBytes(available).c_str());
     return;
   }
   line.step("16-bit copies");
-  d.compact = volume::compactVolume(d.volume);
+  d.compact = volume::compactVolume(d.voxels());
   if (!d.compact.empty()) sc.compact = &d.compact;
-  if (needs.compactGradients) d.compactGradients = volume::compactGradients(d.gradients, d.volume);
+  if (needs.compactGradients) d.compactGradients = volume::compactGradients(d.gradients, d.voxels());
   if (!d.compactGradients.empty()) sc.compactGradients = &d.compactGradients;
 }
 
@@ -133,7 +133,7 @@ void deriveScene(const SceneInputs& o, const app::RaycasterSettings& rs, render:
   render::Scene& sc = d.scene;
   sc.tf2d = tf2dOf(o, rs);
   const NeedsOf both = needsOf(s, rs, sc.tf2d);
-  const auto& v = d.volume;
+  const auto& v = d.voxels();
   const render::SceneNeeds needs = shadingNeeds(rs.volume, v, both.full, both.least, o.repeat, available);
   if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
   const tf::TransferFunction1D tf1 = !o.tf.empty() ? tfArgument(o.tf)

@@ -25,7 +25,9 @@ struct SceneInputs {
 
 // The volume and every helper a render of these settings reads, and the scene that points at them.
 struct SceneData {
-  volume::Volume volume;
+  volume::Volume volume;                   // what readSceneVolume read
+  const volume::Volume* source = nullptr;  // or a volume held elsewhere (Python's), rendered without a copy
+  const volume::Volume& voxels() const { return source ? *source : volume; }
   volume::GradientVolume gradients;
   volume::SecondDerivativeVolume second;
   render::OcclusionVolume occlusion;
@@ -41,7 +43,7 @@ struct SceneData {
 // else every frame scanned).
 volume::Volume readSceneVolume(const SceneInputs& in, const app::RaycasterSettings& rs, const render::RenderSettings& s,
                                io::LoadProgress& progress);
-// Builds what the settings need of d.volume (render::sceneNeeds): TFs, gradients, occlusion, bricks, the skip bound
+// Builds what the settings need of d.voxels() (render::sceneNeeds): TFs, gradients, occlusion, bricks, the skip bound
 // (both back ends) and on the CPU its compact copies, where they fit in `available` bytes. Replaces what d held.
 // Sets an unset (NaN) iso value to the middle of the value range.
 void deriveScene(const SceneInputs& in, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d,

@@ -1,0 +1,21 @@
+# The Python module: `import vislab` with PYTHONPATH=<build>/python (README: Python). _vislab links the same
+# vislab_core and the command line's render scene; the package's .py files are copied beside it.
+# Debian's interpreter, whose numpy, pytest and pybind11 the Makefile installs (a python3 earlier on PATH may lack them).
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+set(VISLAB_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)  # what tests/python runs pytest with
+
+file(GLOB VISLAB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+pybind11_add_module(_vislab ${VISLAB_PYTHON_SOURCES})
+target_link_libraries(_vislab PRIVATE vislab_cli_scene vislab_settings vislab::core)
+set(VISLAB_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/vislab)
+set_target_properties(_vislab PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VISLAB_PYTHON_DIR})
+
+file(GLOB VISLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vislab/*.py ${CMAKE_CURRENT_SOURCE_DIR}/vislab/*.pyi)
+foreach(f ${VISLAB_PYTHON_FILES})
+  get_filename_component(name ${f} NAME)
+  add_custom_command(TARGET _vislab POST_BUILD COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${VISLAB_PYTHON_DIR}/${name})
+endforeach()

@@ -1,0 +1,10 @@
+#pragma once
+// The module's parts, one binding file each (module.cpp puts them together).
+#include <pybind11/pybind11.h>
+
+namespace vislab::python {
+void bindVolume(pybind11::module_& m);
+void bindRender(pybind11::module_& m);
+void bindFields2d(pybind11::module_& m);
+void bindSmoke(pybind11::module_& m);
+}  // namespace vislab::python

@@ -1,0 +1,169 @@
+// vislab.filters, isolines, colormap and png: the 2D core on numpy arrays (README: Python).
+#include <algorithm>
+#include <cstring>
+
+#include "bindings.h"
+#include "common.h"
+#include "vislab/color/colormap.h"
+#include "vislab/field/grid2d.h"
+#include "vislab/filters/gaussian.h"
+#include "vislab/filters/quantize.h"
+#include "vislab/filters/sobel.h"
+#include "vislab/io/png.h"
+#include "vislab/isolines/marching_squares.h"
+#include "vislab/isolines/polyline.h"
+
+namespace vislab::python {
+
+namespace {
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+// A 2D array (rows = y, columns = x, as `vislab filter` reads a .npy) as a grid of float32 values.
+field::ScalarGrid gridOf(const py::array& in, const char* what) {
+  const FloatArray a = FloatArray::ensure(in);
+  if (!a || a.ndim() != 2 || a.shape(0) < 1 || a.shape(1) < 1)
+    throw py::value_error(std::string(what) + ": expected a non-empty 2D array (rows = y, columns = x)");
+  field::ScalarGrid g(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
+  std::memcpy(g.data.data(), a.data(), g.size() * sizeof(float));
+  return g;
+}
+
+py::array arrayOf(const field::ScalarGrid& g) {
+  FloatArray out({g.height, g.width});
+  std::memcpy(out.mutable_data(), g.data.data(), g.size() * sizeof(float));
+  return out;
+}
+
+// Runs a filter off the GIL (they are short: no Ctrl+C check).
+template <typename F>
+py::array filtered(const py::array& in, F f) {
+  const field::ScalarGrid g = gridOf(in, "field");
+  field::ScalarGrid out;
+  {
+    py::gil_scoped_release release;
+    out = f(g);
+  }
+  return arrayOf(out);
+}
+
+filters::GradientPart sobelPartOf(const std::string& name) {
+  const int i = filters::gradientPartNames().find(name);
+  if (i < 0)
+    throw py::value_error("part: '" + name + "' is not a choice: choose " + filters::gradientPartNames().choices());
+  return static_cast<filters::GradientPart>(i);
+}
+
+template <typename E>
+E enumOf(const fields::EnumNames& names, const char* what, const std::string& name) {
+  const int i = names.find(name);
+  if (i < 0) throw py::value_error(std::string(what) + ": '" + name + "' is not a choice: choose " + names.choices());
+  return static_cast<E>(i);
+}
+
+// The stitched lines of one level: each an (N, 2) array of (x, y) = (column, row); a closed loop ends on its first
+// point again, so that plotting the array draws the whole loop.
+py::list linesOf(const std::vector<isolines::Segment>& segments) {
+  py::list out;
+  for (const auto& p : isolines::stitch(segments)) {
+    const size_t n = p.points.size() + (p.closed ? 1 : 0);
+    FloatArray a({static_cast<py::ssize_t>(n), py::ssize_t{2}});
+    float* d = a.mutable_data();
+    for (size_t i = 0; i < n; ++i) {
+      const auto& q = p.points[i % p.points.size()];
+      d[2 * i] = q.x, d[2 * i + 1] = q.y;
+    }
+    out.append(a);
+  }
+  return out;
+}
+
+py::array segmentsOf(const std::vector<isolines::Segment>& segments) {
+  FloatArray a({static_cast<py::ssize_t>(segments.size()), py::ssize_t{4}});
+  float* d = a.mutable_data();
+  for (const auto& s : segments) *d++ = s.x0, *d++ = s.y0, *d++ = s.x1, *d++ = s.y1;
+  return a;
+}
+
+py::object isolinesOf(const py::array& in, py::object levels, const std::string& decider, const std::string& interp,
+                      bool periodic, bool segments) {
+  const field::ScalarGrid g = gridOf(in, "field");
+  isolines::Options o;
+  o.decider = enumOf<isolines::Decider>(isolines::deciderNames(), "decider", decider);
+  o.placement = enumOf<isolines::Placement>(isolines::placementNames(), "interp", interp);
+  o.periodic = periodic;
+  const bool one = !py::isinstance<py::sequence>(levels) && !py::isinstance<py::array>(levels);
+  const std::vector<float> values = one ? std::vector<float>{levels.cast<float>()} : levels.cast<std::vector<float>>();
+  std::vector<std::vector<isolines::Segment>> found(values.size());
+  {
+    py::gil_scoped_release release;
+    for (size_t k = 0; k < values.size(); ++k) found[k] = isolines::marchingSquares(g, values[k], o);
+  }
+  py::list out;
+  for (const auto& s : found) out.append(segments ? py::object(segmentsOf(s)) : py::object(linesOf(s)));
+  return one ? out[0] : py::object(out);
+}
+
+py::array colormapOf(const std::string& name, int n) {
+  const int i = color::colormapNames().find(name);
+  if (i < 0)
+    throw py::value_error("name: '" + name + "' is not a colormap: choose " + color::colormapNames().choices());
+  if (n < 1 || n > 65536) throw py::value_error("n: " + std::to_string(n) + " must be within 1..65536");
+  const auto table = color::colormapTable(static_cast<color::ColormapKind>(i), n);
+  FloatArray a({n, 3});
+  float* d = a.mutable_data();
+  for (const auto& c : table) *d++ = c.r, *d++ = c.g, *d++ = c.b;
+  return a;
+}
+
+// PNG bytes of an (H, W), (H, W, 3) or (H, W, 4) image: uint8 pixels as they are, floats clamped to [0, 1] and
+// rounded as `vislab render --out F.png` writes them (alpha opaque: a render is already over its background).
+py::bytes pngOf(const py::array& in) {
+  const bool bytes8 = py::isinstance<py::array_t<uint8_t>>(in);
+  const auto a = FloatArray::ensure(in);
+  if (!a || (a.ndim() != 2 && a.ndim() != 3) || (a.ndim() == 3 && a.shape(2) != 3 && a.shape(2) != 4))
+    throw py::value_error("image: expected an (H, W), (H, W, 3) or (H, W, 4) array");
+  const int h = static_cast<int>(a.shape(0)), w = static_cast<int>(a.shape(1));
+  const int c = a.ndim() == 3 ? static_cast<int>(a.shape(2)) : 1;
+  std::vector<uint8_t> px(static_cast<size_t>(w) * h * c);
+  const float* d = a.data();
+  for (size_t i = 0; i < px.size(); ++i) {
+    const bool alpha = c == 4 && i % 4 == 3;
+    px[i] = bytes8  ? static_cast<uint8_t>(d[i])
+            : alpha ? uint8_t{255}
+                    : static_cast<uint8_t>(std::clamp(d[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+  }
+  const auto bytes = io::encodePng(w, h, c, px.data());
+  return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+}  // namespace
+
+void bindFields2d(py::module_& m) {
+  auto f = m.def_submodule("filters", "The course's preprocessing filters on 2D fields (periodic borders)");
+  f.def(
+      "gaussian", [](const py::array& a) { return filtered(a, filters::gaussianBlur3x3); }, py::arg("field"),
+      "The 3 x 3 Gaussian [1 2 1; 2 4 2; 1 2 1] / 16 (as `vislab filter --op gaussian`).");
+  f.def(
+      "sobel",
+      [](const py::array& a, const std::string& part) {
+        const auto p = sobelPartOf(part);
+        return filtered(a, [p](const field::ScalarGrid& g) { return filters::sobelPart(g, p); });
+      },
+      py::arg("field"), py::arg("part") = "magnitude", "A part of the Sobel gradient: x, y, magnitude or direction.");
+  f.def(
+      "quantize",
+      [](const py::array& a, int bits) {
+        if (!filters::isValidQuantizationBits(bits))
+          throw py::value_error("bits: " + std::to_string(bits) + " must be 1, 2, 4 or 8");
+        return filtered(a, [bits](const field::ScalarGrid& g) { return filters::quantize(g, bits); });
+      },
+      py::arg("field"), py::arg("bits"), "Quantizes to 2^bits levels over the field's range.");
+  m.def("isolines", &isolinesOf, py::arg("field"), py::arg("levels"), py::arg("decider") = "asymptotic",
+        py::arg("interp") = "linear", py::arg("periodic") = false, py::arg("segments") = false,
+        "Marching squares. levels: one value (a list of (N, 2) arrays of (x, y) = (column, row), a closed loop "
+        "ending on its first point) or a sequence of values (a list per value). segments=True: an (M, 4) array of "
+        "x0, y0, x1, y1 per level instead, as `vislab isolines --out F.json` lists them.");
+  m.def("colormap", &colormapOf, py::arg("name"), py::arg("n") = 256, "An (n, 3) float32 table of a colormap.");
+  m.def("png", &pngOf, py::arg("image"), "PNG bytes of an image (float in [0, 1], or uint8).");
+}
+
+}  // namespace vislab::python

@@ -1,0 +1,180 @@
+// vislab.render, render_session and trace_ray: the CPU ray caster of `vislab render`, with the same settings rows as
+// keyword arguments (README: Python).
+#include <cmath>
+#include <memory>
+
+#include "bindings.h"
+#include "cli/render_scene.h"
+#include "common.h"
+#include "settings/raycaster_fields.h"
+#include "settings/session.h"
+#include "settings/state.h"
+#include "vislab/render/ray_trace.h"
+#include "vislab/render/raycaster.h"
+#include "vislab/render/settings_fields.h"
+#include "vislab/util/memory.h"
+#include "vislab/util/pixel_hash.h"
+
+namespace vislab::python {
+
+namespace {
+using VolumePtr = std::shared_ptr<volume::Volume>;
+
+// What `vislab render VOLUME` starts from without a session: the command line's defaults, the iso value at the middle
+// of the value range and the course's 2D triangle.
+app::RaycasterSettings commandDefaults() {
+  app::RaycasterSettings rs = app::commandLineDefaults();
+  rs.render.isoValue = std::nanf("");
+  rs.tf2dWidgets = tf::courseDefault2D().widgets;
+  return rs;
+}
+
+// The raycaster rows that change the picture (camera, backend): the others are the lab's (drag rates, panels).
+bool imageRow(const app::RaycasterField& f) {
+  return f.has(fields::kImage);
+}
+
+// Every keyword: a render row, else a raycaster row that changes the picture; unknown names are a TypeError as
+// Python gives for any function.
+void applySettings(const py::dict& settings, app::RaycasterSettings& rs) {
+  static const std::vector<app::RaycasterField> picture = [] {
+    std::vector<app::RaycasterField> rows;
+    for (const auto& f : app::raycasterFields())
+      if (imageRow(f)) rows.push_back(f);
+    return rows;
+  }();
+  for (const auto& [k, x] : settings) {
+    const std::string name = py::str(k);
+    if (setFromPython(render::renderFields(), name, x, rs.render)) continue;
+    if (setFromPython(std::span<const app::RaycasterField>(picture), name, x, rs)) continue;
+    throw py::type_error("render() got an unexpected keyword argument '" + name +
+                         "' (vislab.render_settings() lists them)");
+  }
+  if (rs.gpu)
+    throw py::value_error(
+        "backend: 'gpu' is not in the Python module yet: `vislab render --backend gpu` renders on "
+        "the GPU");
+}
+
+// The volume the ray caster reads: a small volume of 8- or 16-bit voxels as float32, as `vislab render` holds it
+// (volume::floatWhereSmall: the same picture, bit for bit), else the caller's voxels themselves.
+const volume::Volume& renderedVoxels(const volume::Volume& v, volume::Volume& floatCopy) {
+  if (!v.isNative() || v.voxelCount() >= volume::kFloatBelowVoxels) return v;
+  floatCopy = volume::withFloatVoxels(v);
+  return floatCopy;
+}
+
+// The image as a float32 (H, W, 4) array that owns it (no copy).
+py::array imageArray(render::Image&& img) {
+  auto* held = new render::Image(std::move(img));
+  py::capsule owner(held, [](void* p) { delete static_cast<render::Image*>(p); });
+  return py::array_t<float>({held->height, held->width, 4}, &held->pixels[0].x, owner);
+}
+
+struct Request {
+  int w = 512, h = 512;
+  std::string view;
+  cli::SceneInputs in;
+};
+
+// Derives the scene of rs over d.voxels() and renders it off the GIL (Ctrl+C cancels).
+py::array renderScene(const Request& q, const app::RaycasterSettings& rs, cli::SceneData& d) {
+  if (q.w < 1 || q.h < 1 || q.w > 16384 || q.h > 16384)
+    throw py::value_error("size: (" + std::to_string(q.w) + ", " + std::to_string(q.h) + ") must be within 1..16384");
+  render::RenderSettings s = rs.render;
+  render::Image img;
+  io::LoadProgress progress;
+  runInterruptible(
+      [&] {
+        cli::ProgressLine line("render", progress);
+        cli::deriveScene(q.in, rs, s, d, util::availableMemory(), line);
+        const auto& v = d.voxels();
+        const render::VolumeCamera cam = app::volumeCamera(rs, v.geometry, v.dims, q.w, q.h, q.view);
+        line.step("rendering");
+        render::renderImage(d.scene, s, cam, q.w, q.h, img, &progress.cancel);
+      },
+      progress.cancel);
+  return imageArray(std::move(img));
+}
+
+py::array renderVolume(const VolumePtr& vol, int w, int h, const std::string& tf, const std::string& tf2d,
+                       const std::string& view, const py::dict& settings) {
+  app::RaycasterSettings rs = commandDefaults();
+  applySettings(settings, rs);
+  Request q{w, h, view, {}};
+  q.in.tf = tf, q.in.tf2d = tf2d;
+  cli::SceneData d;
+  volume::Volume floatCopy;
+  d.source = &renderedVoxels(*vol, floatCopy);
+  return renderScene(q, rs, d);
+}
+
+// A lab session (a file, or its JSON text) as `vislab render --session` draws it, settings applied over it.
+py::array renderSession(const std::string& session, bool isText, int w, int h, const std::string& view,
+                        const py::dict& settings) {
+  app::AppState state;
+  std::vector<std::string> warnings;
+  if (isText)
+    app::sessionFromJson(session, "session", state, warnings);
+  else
+    app::loadSession(session, state, warnings);
+  if (!warnings.empty()) {
+    auto warn = py::module_::import("warnings").attr("warn");
+    for (const auto& x : warnings) warn("session: " + x);
+  }
+  app::RaycasterSettings rs = state.a().raycaster;
+  applySettings(settings, rs);
+  Request q{w, h, view, {}};
+  cli::SceneData d;
+  std::atomic<bool> cancel{false};
+  runInterruptible(
+      [&] {
+        io::LoadProgress progress;
+        d.volume = cli::readSceneVolume(q.in, rs, rs.render, progress);
+      },
+      cancel);
+  return renderScene(q, rs, d);
+}
+
+// The ray of pixel (x, y) (column, row from the top) sample by sample, as `render --trace-out RAY.json` writes it.
+std::string traceRay(const VolumePtr& vol, int x, int y, int w, int h, const std::string& tf, const std::string& view,
+                     const py::dict& settings) {
+  app::RaycasterSettings rs = commandDefaults();
+  applySettings(settings, rs);
+  if (x < 0 || y < 0 || x >= w || y >= h)
+    throw py::value_error("pixel: (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                          std::to_string(w) + " x " + std::to_string(h) + " image");
+  cli::SceneInputs in;
+  in.tf = tf;
+  cli::SceneData d;
+  volume::Volume floatCopy;
+  d.source = &renderedVoxels(*vol, floatCopy);
+  render::RenderSettings s = rs.render;
+  io::LoadProgress progress;
+  cli::ProgressLine line("trace", progress);
+  cli::deriveScene(in, rs, s, d, util::availableMemory(), line);
+  const auto& v = d.voxels();
+  const render::VolumeCamera cam = app::volumeCamera(rs, v.geometry, v.dims, w, h, view);
+  const render::Ray ray = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
+  const float jitter = s.jitter ? util::pixelHash(x, y, s.jitterSeed) : 0.0f;
+  return render::rayTraceJson(render::traceRay(d.scene, s, ray, jitter));
+}
+}  // namespace
+
+void bindRender(py::module_& m) {
+  m.def("_render", &renderVolume, py::arg("volume"), py::arg("width"), py::arg("height"), py::arg("tf"),
+        py::arg("tf2d"), py::arg("view"), py::arg("settings"));
+  m.def("_render_session", &renderSession, py::arg("session"), py::arg("is_text"), py::arg("width"), py::arg("height"),
+        py::arg("view"), py::arg("settings"));
+  m.def("_trace_ray", &traceRay, py::arg("volume"), py::arg("x"), py::arg("y"), py::arg("width"), py::arg("height"),
+        py::arg("tf"), py::arg("view"), py::arg("settings"));
+  m.def("_render_rows", [] { return describeRows(render::renderFields(), commandDefaults().render); });
+  m.def("_raycaster_rows", [] {
+    std::vector<app::RaycasterField> rows;
+    for (const auto& f : app::raycasterFields())
+      if (imageRow(f)) rows.push_back(f);
+    return describeRows(std::span<const app::RaycasterField>(rows), commandDefaults());
+  });
+}
+
+}  // namespace vislab::python

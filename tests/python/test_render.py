@@ -1,0 +1,148 @@
+"""vislab.render against its command-line twin `vislab render` (the same core: bit for bit), and every settings row
+as a keyword with the row's range."""
+import json
+import re
+import signal
+import threading
+import warnings
+
+import numpy as np
+import pytest
+
+from conftest import MRI_HEAD
+
+import vislab
+
+TF = [[0, 0, 0, 0, 0], [120, 1, 0.6, 0.3, 0.05], [254, 1, 1, 1, 0.9]]
+
+
+@pytest.fixture(scope="module")
+def head():
+    return vislab.read_volume(MRI_HEAD)
+
+
+def cli_render(binary, tmp_path, *args):
+    out = tmp_path / "cli.npy"
+    binary("render", *args, "--out", out)
+    return np.load(out)
+
+
+@pytest.mark.parametrize("flags, kwargs", [
+    (["--mode", "mip"], dict(mode="mip")),
+    (["--mode", "composite", "--shading", "phong", "--step", "0.7", "--azimuth", "120"],
+     dict(mode="composite", shading="phong", step=0.7, azimuth=120)),
+    (["--mode", "iso", "--iso", "90", "--ambient", "0.3", "--ortho", "--elevation", "-30"],
+     dict(mode="iso", isoValue=90, ambient=0.3, ortho=True, elevation=-30)),
+    (["--mode", "average", "--no-skipping", "--background", "0.2,0.3,0.4"],
+     dict(mode="average", emptySpaceSkipping=False, background=(0.2, 0.3, 0.4))),
+])
+def test_render_equals_command_line(binary, tmp_path, head, flags, kwargs):
+    expected = cli_render(binary, tmp_path, MRI_HEAD, "--size", "96x64", *flags)
+    img = vislab.render(head, size=(96, 64), **kwargs)
+    assert img.shape == (64, 96, 4) and img.dtype == np.float32
+    np.testing.assert_array_equal(img, expected)
+
+
+def test_tf_and_camera_equal_command_line(binary, tmp_path, head):
+    tf_file = tmp_path / "tf.json"
+    tf_file.write_text(json.dumps({"points": TF}))
+    cam = vislab.Camera(position=(300, -200, 150), focal_point=(0, -18, 18), view_up=(0, 0, 1), view_angle=25)
+    expected = cli_render(binary, tmp_path, MRI_HEAD, "--size", "80x80", "--tf", tf_file, "--camera-position",
+                          "300,-200,150", "--focal-point", "0,-18,18", "--view-angle", "25")
+    np.testing.assert_array_equal(vislab.render(head, tf=TF, size=(80, 80), camera=cam), expected)
+    np.testing.assert_array_equal(vislab.render(head, tf=str(tf_file), size=(80, 80), camera=cam), expected)
+
+
+def test_render_session_equals_command_line(binary, tmp_path):
+    session = {"view": "volume", "raycaster": {"volume": MRI_HEAD, "mode": "mip", "azimuth": 200, "zoom": 1.5}}
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(session))
+    expected = cli_render(binary, tmp_path, "--session", path, "--size", "64x48")
+    default = cli_render(binary, tmp_path, MRI_HEAD, "--mode", "mip", "--size", "64x48")
+    assert not np.array_equal(default, expected)  # the session's camera counts
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a session this test got wrong would warn
+        np.testing.assert_array_equal(vislab.render_session(str(path), size=(64, 48)), expected)
+        np.testing.assert_array_equal(vislab.render_session(session, size=(64, 48)), expected)
+    over = cli_render(binary, tmp_path, "--session", path, "--size", "64x48", "--azimuth", "20")
+    np.testing.assert_array_equal(vislab.render_session(session, size=(64, 48), azimuth=20), over)
+    with pytest.warns(UserWarning, match="unknown session key 'colour'"):
+        vislab.render_session({**session, "colour": 1}, size=(8, 8))
+
+
+def test_from_numpy_renders_as_the_file(head):
+    copy = vislab.Volume.from_numpy(head.voxels, spacing=head.spacing, origin=head.origin, direction=head.direction)
+    np.testing.assert_array_equal(vislab.render(copy, size=(48, 48), mode="mip"),
+                                  vislab.render(head, size=(48, 48), mode="mip"))
+
+
+def test_image_shows_inline_as_the_command_line_png(binary, tmp_path, head):
+    out = tmp_path / "cli.png"
+    binary("render", MRI_HEAD, "--size", "40x30", "--out", out)
+    assert vislab.render(head, size=(40, 30))._repr_png_() == out.read_bytes()
+
+
+def cli_flags(binary):
+    """The flags `vislab render --help` lists: an independent list of what the command line takes."""
+    return set(re.findall(r"(--[a-z][a-z0-9-]*)", binary("render", "--help").stdout))
+
+
+def test_every_render_row_is_a_keyword_with_its_range(binary):
+    tiny = vislab.Volume.from_numpy(np.arange(27, dtype=np.float32).reshape(3, 3, 3))
+    rows = vislab.render_settings()
+    flags = cli_flags(binary)
+    # Every flag of a row is a keyword; the others are the command's own (read_volume's, size, tf, tf2d, view,
+    # trace_ray's, the output): a new flag without a row fails here until Python has its counterpart.
+    command_only = {"--annotations", "--array", "--backend", "--clip-range", "--frame", "--help", "--origin", "--out",
+                    "--print-command", "--repeat", "--sample-distance", "--series", "--series-range", "--session",
+                    "--size", "--spacing", "--tf", "--tf2d", "--time", "--trace-out", "--trace-pixel", "--view"}
+    assert flags - {r["cli"] for r in rows if r["cli"]} == command_only
+    for row in rows:
+        name, kind = row["name"], row["kind"]
+        if kind == "enum":
+            for choice in row["choices"]:
+                if row["key"] != "backend" or choice == "cpu":
+                    vislab.render(tiny, size=(4, 4), **{name: choice})
+            with pytest.raises(ValueError, match=f"^{name}: 'nonsense' is not a choice: choose"):
+                vislab.render(tiny, size=(4, 4), **{name: "nonsense"})
+            continue
+        if kind == "bool":
+            for b in (False, True):
+                vislab.render(tiny, size=(4, 4), **{name: b})
+            with pytest.raises(ValueError, match="is not True or False"):
+                vislab.render(tiny, size=(4, 4), **{name: 3})
+            continue
+        n = {"vec3": 3, "vec4": 4}.get(kind, 1)
+        lo, hi = row["min"], row["max"]
+        for x in (lo, hi):
+            vislab.render(tiny, size=(4, 4), **{name: x if n == 1 else [x] * n})
+        beyond = hi + max(1.0, abs(hi))
+        with pytest.raises(ValueError, match=rf"^{name}: .* must be in "):
+            vislab.render(tiny, size=(4, 4), **{name: beyond if n == 1 else [beyond] * n})
+
+
+def test_array_keys_of_the_session_set_all_their_rows(head):
+    by_rows = vislab.render(head, size=(32, 32), mode="composite", shading="phong", ambient=0.4, diffuse=0.5,
+                            specular=0.1, specularPower=20)
+    by_key = vislab.render(head, size=(32, 32), mode="composite", shading="phong", material=[0.4, 0.5, 0.1, 20])
+    np.testing.assert_array_equal(by_rows, by_key)
+    with pytest.raises(ValueError, match="material: .* is not a sequence of 4 values"):
+        vislab.render(head, material=[1, 2])
+
+
+def test_trace_ray_equals_command_line(binary, tmp_path, head):
+    out = tmp_path / "ray.json"
+    binary("render", MRI_HEAD, "--size", "64x64", "--mode", "composite", "--trace-pixel", "32,30", "--trace-out", out)
+    assert vislab.trace_ray(head, (32, 30), size=(64, 64), mode="composite") == json.loads(out.read_text())
+    with pytest.raises(ValueError, match="outside"):
+        vislab.trace_ray(head, (64, 0), size=(64, 64))
+
+
+def test_ctrl_c_stops_a_render(head):
+    """A render far longer than the signal's delay on any machine (4096^2 pixels at a 0.05 voxel step): SIGINT
+    raises KeyboardInterrupt instead of waiting for the picture."""
+    timer = threading.Timer(0.3, lambda: signal.raise_signal(signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        vislab.render(head, size=(4096, 4096), step=0.05, mode="composite", emptySpaceSkipping=False)
+    timer.join()

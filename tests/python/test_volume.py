@@ -1,0 +1,90 @@
+"""vislab.read_volume and vislab.Volume against nibabel (an independent reader) and hand-made arrays."""
+import gc
+import os
+import warnings
+
+import numpy as np
+import pytest
+
+from conftest import MRI_HEAD, NIBABEL_DATA, ensure
+
+import vislab
+
+nib = ensure("nibabel", "python3-nibabel")
+
+
+@pytest.mark.parametrize("path", [MRI_HEAD] + [os.path.join(NIBABEL_DATA, f) for f in (
+    "anatomical.nii", "functional.nii", "reoriented_anat_moved.nii", "standard.nii.gz")])
+def test_nifti_equals_nibabel(path):
+    if not os.path.exists(path):
+        pytest.skip(f"{path}: not installed")
+    img = nib.load(path)
+    v = vislab.read_volume(path, frame=0)
+    data = np.asanyarray(img.dataobj)
+    if data.ndim == 4:
+        data = data[..., 0]
+    slope = img.dataobj.slope if hasattr(img.dataobj, "slope") else 1.0
+    expected = img.get_fdata()[..., 0] if data.ndim == 3 and img.ndim == 4 else img.get_fdata()
+    assert v.dims == data.shape[:3]
+    # voxels[k, j, i]: transposed, nibabel's [i, j, k]
+    np.testing.assert_allclose(v.voxels.T, expected, rtol=1e-6, atol=1e-6 * max(1.0, abs(slope)))
+    np.testing.assert_allclose(v.affine, img.affine, atol=5e-4)
+    assert v.orientation == "".join(nib.aff2axcodes(img.affine))
+    np.testing.assert_allclose(v.spacing, np.linalg.norm(img.affine[:3, :3], axis=0), rtol=1e-5)
+    assert v.range == pytest.approx((float(expected.min()), float(expected.max())), rel=1e-6)
+
+
+def test_voxels_are_a_view_of_the_file_type():
+    v = vislab.read_volume(MRI_HEAD)
+    a, b = v.voxels, v.voxels
+    assert a.dtype == np.uint8 and v.type == "uint8"  # the file's type, not float32
+    assert np.shares_memory(a, b)  # the same storage both times: a view, no copy
+    assert not a.flags.writeable
+    del v
+    gc.collect()
+    assert int(a[90, 108, 90]) == int(b[90, 108, 90])  # the array keeps the volume alive
+
+
+def test_from_numpy_keeps_type_and_geometry():
+    z, y, x = np.mgrid[0:4, 0:5, 0:6]
+    a = (100 * z + 10 * y + x - 200).astype(np.int16)
+    direction = np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]], float)  # i runs along +y, j along -x
+    v = vislab.Volume.from_numpy(a, spacing=(0.5, 2, 3), origin=(10, 20, 30), direction=direction)
+    assert v.type == "int16" and v.dims == (6, 5, 4) and v.range == (-200, 145)
+    np.testing.assert_array_equal(v.voxels, a)
+    # affine by hand: the columns are direction * spacing, the last column the origin
+    np.testing.assert_allclose(v.affine, [[0, -2, 0, 10], [0.5, 0, 0, 20], [0, 0, 3, 30], [0, 0, 0, 1]])
+    xyz = vislab.Volume.from_numpy(a.T, order="xyz")  # nibabel's order
+    np.testing.assert_array_equal(xyz.voxels, a)
+
+
+def test_from_numpy_converts_other_types():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        v = vislab.Volume.from_numpy(np.arange(8, dtype=np.int64).reshape(2, 2, 2))  # exact: no warning
+    assert v.type == "float32" and v.range == (0, 7)
+    with pytest.warns(UserWarning, match="not all exact"):
+        vislab.Volume.from_numpy(np.full((2, 2, 2), 0.1, dtype=np.float64))
+    big = vislab.Volume.from_numpy(np.arange(8, dtype=">u2").reshape(2, 2, 2))  # big-endian: swapped to native
+    assert big.type == "uint16" and big.range == (0, 7)
+    with pytest.raises(ValueError, match="3D array"):
+        vislab.Volume.from_numpy(np.zeros((3, 3)))
+
+
+def test_write_and_read_back(tmp_path):
+    a = np.arange(60, dtype=np.uint8).reshape(3, 4, 5)
+    v = vislab.Volume.from_numpy(a, spacing=(1, 2, 3), origin=(4, 5, 6))
+    path = tmp_path / "v.nii.gz"
+    v.write(str(path))
+    img = nib.load(str(path))
+    np.testing.assert_array_equal(img.get_fdata().T, a)
+    np.testing.assert_allclose(img.affine, v.affine)
+
+
+def test_bad_files_raise_value_error(tmp_path):
+    with pytest.raises(ValueError, match="no such file"):
+        vislab.read_volume(tmp_path / "missing.nii")
+    junk = tmp_path / "junk.nrrd"
+    junk.write_bytes(b"NRRD0004\nsizes: 99999 99999 99999\ntype: float\n\n")
+    with pytest.raises(ValueError, match="junk.nrrd"):
+        vislab.read_volume(junk)
