@@ -18,7 +18,7 @@ namespace vislab::cli {
 
 namespace {
 // The gradients, the 2D TF's third axis and the occlusion grid, where `needs` asks for them.
-void addDerived(const render::RenderSettings& s, const render::SceneNeeds& needs, int repeat, SceneData& d,
+void addDerived(const render::RenderSettings& s, const render::SceneNeeds& needs, bool report, SceneData& d,
                 ProgressLine& line) {
   render::Scene& sc = d.scene;
   const auto& v = d.voxels();
@@ -39,7 +39,7 @@ void addDerived(const render::RenderSettings& s, const render::SceneNeeds& needs
   const auto opacity = render::occlusionOpacity(s, v, sc.tf, sc.tf2d, &d.gradients, sc.second);
   d.occlusion =
       render::computeOcclusion(v.dims, opacity, s.aoRadius, s.aoSamples, 0, &d.gradients, nullptr, nullptr, v.geometry);
-  if (repeat > 0)  // computed once per TF: reported on its own
+  if (report)  // computed once per TF: reported on its own
     std::printf("occlusion grid %d x %d x %d: %.3f ms\n", d.occlusion.dims.x, d.occlusion.dims.y, d.occlusion.dims.z,
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   sc.occlusion = &d.occlusion;
@@ -142,7 +142,7 @@ void deriveScene(const SceneInputs& o, const app::RaycasterSettings& rs, render:
                                          : tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue);
   sc.volume = &v;
   sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
-  addDerived(s, needs, o.repeat, d, line);
+  addDerived(s, needs, o.repeat > 0 && o.reportTimes, d, line);
   line.step("bricks");
   d.bricks = render::buildBricks(v);
   render::classifyBricks(d.bricks, sc.tf);

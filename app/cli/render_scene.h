@@ -20,6 +20,7 @@ struct SceneInputs {
   std::string tf, tf2d;
   VolumeArgs read;
   int repeat = 0;
+  bool reportTimes = true;  // with repeat, print the occlusion grid's time beside the frames' (the command line)
   std::optional<std::pair<float, float>> seriesRange;  // with rs.seriesRange: the range over the series, if known
 };
 

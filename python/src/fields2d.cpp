@@ -28,22 +28,23 @@ field::ScalarGrid gridOf(const py::array& in, const char* what) {
   return g;
 }
 
-py::array arrayOf(const field::ScalarGrid& g) {
-  FloatArray out({g.height, g.width});
-  std::memcpy(out.mutable_data(), g.data.data(), g.size() * sizeof(float));
-  return out;
+// The grid as an array that owns it (no copy).
+py::array arrayOf(field::ScalarGrid&& g) {
+  auto* held = new field::ScalarGrid(std::move(g));
+  py::capsule owner(held, [](void* p) { delete static_cast<field::ScalarGrid*>(p); });
+  return py::array_t<float>({held->height, held->width}, held->data.data(), owner);
 }
 
-// Runs a filter off the GIL (they are short: no Ctrl+C check).
+// Runs a filter, off the GIL where the field is large enough for that to pay (a 64 x 64 one takes microseconds: the
+// release would cost a tenth of it). Filters are short: no Ctrl+C check.
 template <typename F>
 py::array filtered(const py::array& in, F f) {
   const field::ScalarGrid g = gridOf(in, "field");
-  field::ScalarGrid out;
-  {
-    py::gil_scoped_release release;
-    out = f(g);
-  }
-  return arrayOf(out);
+  if (g.size() < 65536) return arrayOf(f(g));
+  py::gil_scoped_release release;
+  field::ScalarGrid out = f(g);
+  py::gil_scoped_acquire acquire;
+  return arrayOf(std::move(out));
 }
 
 filters::GradientPart sobelPartOf(const std::string& name) {

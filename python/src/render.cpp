@@ -1,6 +1,7 @@
 // vislab.render, render_session and trace_ray: the CPU ray caster of `vislab render`, with the same settings rows as
 // keyword arguments (README: Python).
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 #include "bindings.h"
@@ -14,11 +15,11 @@
 #include "vislab/render/settings_fields.h"
 #include "vislab/util/memory.h"
 #include "vislab/util/pixel_hash.h"
+#include "volume_handle.h"
 
 namespace vislab::python {
 
 namespace {
-using VolumePtr = std::shared_ptr<volume::Volume>;
 
 // What `vislab render VOLUME` starts from without a session: the command line's defaults, the iso value at the middle
 // of the value range and the course's 2D triangle.
@@ -77,36 +78,85 @@ struct Request {
   cli::SceneInputs in;
 };
 
-// Derives the scene of rs over d.voxels() and renders it off the GIL (Ctrl+C cancels).
-py::array renderScene(const Request& q, const app::RaycasterSettings& rs, cli::SceneData& d) {
+// The camera of rs over the scene's volume.
+render::VolumeCamera cameraOf(const Request& q, const app::RaycasterSettings& rs, const cli::SceneData& d) {
+  const auto& v = d.voxels();
+  return app::volumeCamera(rs, v.geometry, v.dims, q.w, q.h, q.view);
+}
+
+void checkSize(const Request& q) {
   if (q.w < 1 || q.h < 1 || q.w > 16384 || q.h > 16384)
     throw py::value_error("size: (" + std::to_string(q.w) + ", " + std::to_string(q.h) + ") must be within 1..16384");
-  render::RenderSettings s = rs.render;
+}
+
+// Renders the scene d (derived for settings s) off the GIL; Ctrl+C cancels.
+py::array renderDerived(const Request& q, const app::RaycasterSettings& rs, const cli::SceneData& d,
+                        const render::RenderSettings& s) {
   render::Image img;
+  std::atomic<bool> cancel{false};
+  runInterruptible([&] { render::renderImage(d.scene, s, cameraOf(q, rs, d), q.w, q.h, img, &cancel); }, cancel);
+  return imageArray(std::move(img));
+}
+
+// A TF argument's file as it is now (its time and size), so that a rewritten file derives the scene again; "" for
+// inline JSON and no file.
+std::string fileStamp(const std::string& arg) {
+  std::error_code e;
+  if (arg.empty() || arg.front() == '\x7b' || !std::filesystem::is_regular_file(arg, e)) return "";
+  const auto time = std::filesystem::last_write_time(arg, e).time_since_epoch().count();
+  return std::to_string(time) + ":" + std::to_string(std::filesystem::file_size(arg, e));
+}
+
+// What shapes a derived scene: the TFs and every render setting (the camera is not among them).
+std::string sceneKey(const cli::SceneInputs& in, const app::RaycasterSettings& rs) {
+  std::string key = in.tf + '\n' + fileStamp(in.tf) + '\n' + in.tf2d + '\n' + fileStamp(in.tf2d) + '\n';
+  for (const auto& f : render::renderFields()) key += fields::formatValue(f, f.get(rs.render)) + ';';
+  return key;
+}
+
+// Derives the scene of rs over c's source (off the GIL: Ctrl+C cancels) as `vislab render --repeat` does: a kept
+// scene serves many renders, so gradients are stored where that pays (render::storedGradientsPay).
+void derive(cli::SceneInputs in, const app::RaycasterSettings& rs, CachedScene& c) {
+  in.repeat = 1;
+  in.reportTimes = false;
+  c.settings = rs.render;
   io::LoadProgress progress;
   runInterruptible(
       [&] {
         cli::ProgressLine line("render", progress);
-        cli::deriveScene(q.in, rs, s, d, util::availableMemory(), line);
-        const auto& v = d.voxels();
-        const render::VolumeCamera cam = app::volumeCamera(rs, v.geometry, v.dims, q.w, q.h, q.view);
-        line.step("rendering");
-        render::renderImage(d.scene, s, cam, q.w, q.h, img, &progress.cancel);
+        cli::deriveScene(in, rs, c.settings, c.data, util::availableMemory(), line);
       },
       progress.cancel);
-  return imageArray(std::move(img));
 }
 
-py::array renderVolume(const VolumePtr& vol, int w, int h, const std::string& tf, const std::string& tf2d,
+// The scene of these settings over the handle's volume: the last one where the key is the same, else derived and kept
+// for the next render.
+std::shared_ptr<const CachedScene> sceneOf(VolumeHandle& h, const cli::SceneInputs& in,
+                                           const app::RaycasterSettings& rs) {
+  const std::string key = sceneKey(in, rs);
+  {
+    std::lock_guard lock(h.sceneMutex);
+    if (h.scene && h.scene->key == key) return h.scene;
+    h.scene.reset();  // its memory is free for the new one
+  }
+  auto c = std::make_shared<CachedScene>();
+  c->key = key;
+  c->data.source = &renderedVoxels(h, c->floatCopy);
+  derive(in, rs, *c);
+  std::lock_guard lock(h.sceneMutex);
+  h.scene = c;
+  return c;
+}
+
+py::array renderVolume(VolumeHandle& vol, int w, int h, const std::string& tf, const std::string& tf2d,
                        const std::string& view, const py::dict& settings) {
   app::RaycasterSettings rs = commandDefaults();
   applySettings(settings, rs);
   Request q{w, h, view, {}};
+  checkSize(q);
   q.in.tf = tf, q.in.tf2d = tf2d;
-  cli::SceneData d;
-  volume::Volume floatCopy;
-  d.source = &renderedVoxels(*vol, floatCopy);
-  return renderScene(q, rs, d);
+  const auto scene = sceneOf(vol, q.in, rs);
+  return renderDerived(q, rs, scene->data, scene->settings);
 }
 
 // A lab session (a file, or its JSON text) as `vislab render --session` draws it, settings applied over it.
@@ -125,39 +175,29 @@ py::array renderSession(const std::string& session, bool isText, int w, int h, c
   app::RaycasterSettings rs = state.a().raycaster;
   applySettings(settings, rs);
   Request q{w, h, view, {}};
-  cli::SceneData d;
-  std::atomic<bool> cancel{false};
-  runInterruptible(
-      [&] {
-        io::LoadProgress progress;
-        d.volume = cli::readSceneVolume(q.in, rs, rs.render, progress);
-      },
-      cancel);
-  return renderScene(q, rs, d);
+  checkSize(q);
+  CachedScene c;
+  io::LoadProgress progress;
+  runInterruptible([&] { c.data.volume = cli::readSceneVolume(q.in, rs, rs.render, progress); }, progress.cancel);
+  derive(q.in, rs, c);
+  return renderDerived(q, rs, c.data, c.settings);
 }
 
 // The ray of pixel (x, y) (column, row from the top) sample by sample, as `render --trace-out RAY.json` writes it.
-std::string traceRay(const VolumePtr& vol, int x, int y, int w, int h, const std::string& tf, const std::string& view,
+std::string traceRay(VolumeHandle& vol, int x, int y, int w, int h, const std::string& tf, const std::string& view,
                      const py::dict& settings) {
   app::RaycasterSettings rs = commandDefaults();
   applySettings(settings, rs);
   if (x < 0 || y < 0 || x >= w || y >= h)
     throw py::value_error("pixel: (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
                           std::to_string(w) + " x " + std::to_string(h) + " image");
-  cli::SceneInputs in;
-  in.tf = tf;
-  cli::SceneData d;
-  volume::Volume floatCopy;
-  d.source = &renderedVoxels(*vol, floatCopy);
-  render::RenderSettings s = rs.render;
-  io::LoadProgress progress;
-  cli::ProgressLine line("trace", progress);
-  cli::deriveScene(in, rs, s, d, util::availableMemory(), line);
-  const auto& v = d.voxels();
-  const render::VolumeCamera cam = app::volumeCamera(rs, v.geometry, v.dims, w, h, view);
-  const render::Ray ray = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
+  Request q{w, h, view, {}};
+  q.in.tf = tf;
+  const auto c = sceneOf(vol, q.in, rs);
+  const render::Ray ray = cameraOf(q, rs, c->data).ray(static_cast<float>(x), static_cast<float>(y), w, h);
+  const auto& s = c->settings;
   const float jitter = s.jitter ? util::pixelHash(x, y, s.jitterSeed) : 0.0f;
-  return render::rayTraceJson(render::traceRay(d.scene, s, ray, jitter));
+  return render::rayTraceJson(render::traceRay(c->data.scene, s, ray, jitter));
 }
 }  // namespace
 

@@ -8,11 +8,12 @@
 #include "vislab/io/volume_series.h"
 #include "vislab/volume/geometry.h"
 #include "vislab/volume/volume.h"
+#include "volume_handle.h"
 
 namespace vislab::python {
 
 namespace {
-using VolumePtr = std::shared_ptr<volume::Volume>;
+using VolumePtr = std::shared_ptr<VolumeHandle>;
 
 // The voxels as a read-only (z, y, x) array of their own type over the volume's storage; `owner` (the Python Volume)
 // keeps it alive. Read-only: the volume's range and every derived grid are of these values.
@@ -83,7 +84,7 @@ VolumePtr fromNumpy(const py::array& a, py::handle spacing, py::handle origin, p
     throw py::value_error("voxels: expected a 3D array indexed [z, y, x], got " + std::to_string(a.ndim()) +
                           " dimensions");
   if (!(a.flags() & py::array::c_style)) throw py::value_error("voxels: expected a C-contiguous array");
-  auto v = std::make_shared<volume::Volume>();
+  auto v = std::make_shared<VolumeHandle>();
   v->dims = {static_cast<int>(a.shape(2)), static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0))};
   io::detail::checkedVoxelCount(v->dims, "voxels");
   copyVoxels(a, *v);
@@ -94,7 +95,7 @@ VolumePtr fromNumpy(const py::array& a, py::handle spacing, py::handle origin, p
 
 VolumePtr readVolume(const std::string& path, py::handle frame, const std::string& array, py::handle time) {
   io::LoadProgress progress;
-  auto v = std::make_shared<volume::Volume>();
+  auto v = std::make_shared<VolumeHandle>();
   const int k = frame.is_none() ? -1 : frame.cast<int>();
   const std::optional<double> t = time.is_none() ? std::nullopt : std::optional<double>(time.cast<double>());
   if (k < -1) throw py::value_error("frame: " + std::to_string(k) + " must be 0 or more");
@@ -104,7 +105,7 @@ VolumePtr readVolume(const std::string& path, py::handle frame, const std::strin
         o.array = array;
         const io::VolumeSeries s = io::openSeries(path);
         const size_t at = k >= 0 ? static_cast<size_t>(k) : t ? io::frameAtTime(s, *t) : 0;
-        *v = io::readFrame(s, at, &progress, o);
+        static_cast<volume::Volume&>(*v) = io::readFrame(s, at, &progress, o);
       },
       progress.cancel);
   return v;
@@ -120,11 +121,8 @@ std::string repr(const volume::Volume& v) {
 }  // namespace
 
 void bindVolume(py::module_& m) {
-  py::class_<volume::Volume, VolumePtr>(m, "Volume",
-                                        "A scalar volume: voxels indexed [k, j, i] = [z, y, x] (x fastest in memory), "
-                                        "placed in the world by `affine` (index (i, j, k, 1) to world).")
-      .def_static("_from_numpy", &fromNumpy, py::arg("voxels"), py::arg("spacing"), py::arg("origin"),
-                  py::arg("direction"))
+  // The volume's data (the properties) as a base of Volume, which adds the render cache (volume_handle.h).
+  py::class_<volume::Volume, std::shared_ptr<volume::Volume>>(m, "_VolumeData")
       .def_property_readonly(
           "voxels", [](py::object self) { return voxelArray(self.cast<const volume::Volume&>(), self); },
           "The voxels as a read-only numpy array (z, y, x) of the file's own type (uint8, int16, "
@@ -171,6 +169,20 @@ void bindVolume(py::module_& m) {
           },
           py::arg("path"), "Writes the volume by the path's format (as `vislab convert`).")
       .def("__repr__", [](const volume::Volume& v) { return repr(v); });
+  py::class_<VolumeHandle, volume::Volume, VolumePtr>(
+      m, "Volume",
+      "A scalar volume: voxels indexed [k, j, i] = [z, y, x] (x fastest "
+      "in memory), placed in the world by `affine` (index (i, j, k, 1) "
+      "to world).")
+      .def_static("_from_numpy", &fromNumpy, py::arg("voxels"), py::arg("spacing"), py::arg("origin"),
+                  py::arg("direction"))
+      .def(
+          "release_scene",
+          [](VolumeHandle& h) {
+            std::lock_guard lock(h.sceneMutex);
+            h.scene.reset();
+          },
+          "Frees what the last render derived (gradients, bricks, copies); the next render derives it again.");
   m.def("_read_volume", &readVolume, py::arg("path"), py::arg("frame"), py::arg("array"), py::arg("time"));
 }
 

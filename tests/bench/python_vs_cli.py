@@ -2,10 +2,11 @@
 """The Python module's costs beside the command line, in one run (README: Python; issue: call overhead, copies, the
 GIL): tests/bench/python_vs_cli.py [build/bin/vislab]
 
-1. vislab.render of the MRI head at 512 x 512 (median of 7) against `vislab render --repeat 7`'s median, per mode.
+1. vislab.render of the MRI head at 512 x 512 against `vislab render --repeat 7`, per mode, in alternating rounds.
 2. 1000 vislab.filters.gaussian calls on a 64 x 64 field against `vislab filter --op gaussian --repeat 1000`'s median
    (the C++ call alone): the call overhead and the copies in and out.
-3. Two Python threads running single-threaded work (the Gaussian of a 2048^2 field, 20 times each) at once
+3. Two Python threads running single-threaded work (marching squares of a 2048^2 field, three levels, five times
+   each) at once
    against one after the other: the GIL released while the core works.
 4. Peak resident memory of Volume.from_numpy of a 512^3 int16 array and a MIP of it, against the array's bytes.
 Medians and ratios only: the machine is shared."""
@@ -43,14 +44,21 @@ def median_time(f, n):
 
 
 def render_overhead():
+    """Rounds of (the command line's median of 7, Python's median of 7) in turn, so that load drifting over the run
+    falls on both; the ratio is the median of the rounds'."""
     head = vislab.read_volume(HEAD)
     for mode, extra in (("mip", {}), ("composite", {}), ("composite", {"shading": "phong"})):
         flags = ["--mode", mode] + sum((["--" + k, v] for k, v in extra.items()), [])
-        cli = cli_median(["render", HEAD, "--size", "512x512", "--out", "/tmp/vislab_bench.npy", "--repeat", "7",
-                          *flags])
-        py = median_time(lambda: vislab.render(head, mode=mode, size=(512, 512), **extra), 7)
+        rounds = []
+        for _ in range(5):
+            cli = cli_median(["render", HEAD, "--size", "512x512", "--out", "/tmp/vislab_bench.npy", "--repeat", "7",
+                              *flags])
+            py = median_time(lambda: vislab.render(head, mode=mode, size=(512, 512), **extra), 7)
+            rounds.append((py / cli, py, cli))
+        ratio, py, cli = sorted(rounds)[len(rounds) // 2]
         name = mode + ("+" + extra["shading"] if extra else "")
-        print(f"render {name:16s} python {py * 1e3:7.2f} ms  command line {cli * 1e3:7.2f} ms  ratio {py / cli:.3f}")
+        print(f"render {name:16s} python {py * 1e3:7.2f} ms  command line {cli * 1e3:7.2f} ms  ratio {ratio:.3f} "
+              f"(median of {len(rounds)} rounds)")
 
 
 def call_overhead():
@@ -64,11 +72,12 @@ def call_overhead():
 
 
 def threads_overlap():
-    field = np.random.default_rng(1).random((2048, 2048)).astype(np.float32)
+    y, x = np.mgrid[0:2048, 0:2048]
+    field = (np.sin(x / 40.0) * np.cos(y / 53.0)).astype(np.float32)
 
     def work():
-        for _ in range(20):
-            vislab.filters.gaussian(field)
+        for _ in range(5):
+            vislab.isolines(field, [-0.5, 0.0, 0.5], segments=True)
     serial = median_time(lambda: (work(), work()), 3)
 
     def both():
@@ -84,7 +93,7 @@ def threads_overlap():
 
 def zero_copy():
     script = ("import resource, sys, numpy as np; sys.path.insert(0, %r); import vislab\n"
-              "a = np.zeros((512, 512, 512), np.int16); a[100:400, 100:400, 100:400] = 1000\n"
+              "a = np.full((512, 512, 512), 5, np.int16); a[100:400, 100:400, 100:400] = 1000\n"
               "base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss\n"
               "v = vislab.Volume.from_numpy(a)\n"
               "img = vislab.render(v, mode='mip', size=(256, 256))\n"

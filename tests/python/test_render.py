@@ -1,6 +1,7 @@
 """vislab.render against its command-line twin `vislab render` (the same core: bit for bit), and every settings row
 as a keyword with the row's range."""
 import json
+import os
 import re
 import signal
 import threading
@@ -22,8 +23,10 @@ def head():
 
 
 def cli_render(binary, tmp_path, *args):
+    """`vislab render ARGS` as a loop of renders runs it (--repeat: stored gradients where they pay), which is how
+    the module derives the scene it keeps for the next render."""
     out = tmp_path / "cli.npy"
-    binary("render", *args, "--out", out)
+    binary("render", *args, "--out", out, "--repeat", "1")
     return np.load(out)
 
 
@@ -78,7 +81,7 @@ def test_from_numpy_renders_as_the_file(head):
 
 def test_image_shows_inline_as_the_command_line_png(binary, tmp_path, head):
     out = tmp_path / "cli.png"
-    binary("render", MRI_HEAD, "--size", "40x30", "--out", out)
+    binary("render", MRI_HEAD, "--size", "40x30", "--out", out, "--repeat", "1")
     assert vislab.render(head, size=(40, 30))._repr_png_() == out.read_bytes()
 
 
@@ -132,7 +135,8 @@ def test_array_keys_of_the_session_set_all_their_rows(head):
 
 def test_trace_ray_equals_command_line(binary, tmp_path, head):
     out = tmp_path / "ray.json"
-    binary("render", MRI_HEAD, "--size", "64x64", "--mode", "composite", "--trace-pixel", "32,30", "--trace-out", out)
+    binary("render", MRI_HEAD, "--size", "64x64", "--mode", "composite", "--trace-pixel", "32,30", "--trace-out", out,
+           "--repeat", "1")
     assert vislab.trace_ray(head, (32, 30), size=(64, 64), mode="composite") == json.loads(out.read_text())
     with pytest.raises(ValueError, match="outside"):
         vislab.trace_ray(head, (64, 0), size=(64, 64))
@@ -146,3 +150,36 @@ def test_ctrl_c_stops_a_render(head):
     with pytest.raises(KeyboardInterrupt):
         vislab.render(head, size=(4096, 4096), step=0.05, mode="composite", emptySpaceSkipping=False)
     timer.join()
+
+
+def test_the_kept_scene_follows_the_settings_and_the_tf_file(binary, tmp_path, head):
+    """A render keeps the scene it derived for the next one with the same TFs and render settings (a camera loop
+    costs what `render --repeat` does); a different setting, or a TF file written since, derives it again."""
+    tf_file = tmp_path / "tf.json"
+    tf_file.write_text(json.dumps({"points": TF}))
+    first = vislab.render(head, tf=str(tf_file), size=(48, 48))
+    tf_file.write_text(json.dumps({"points": [[0, 0, 0, 0, 0], [254, 0.2, 0.9, 0.4, 0.8]]}))
+    os.utime(tf_file, ns=(10**18, 10**18))  # a time unlike the first write's, however fast the machine
+    expected = cli_render(binary, tmp_path, MRI_HEAD, "--size", "48x48", "--tf", tf_file)
+    assert not np.array_equal(first, expected)
+    np.testing.assert_array_equal(vislab.render(head, tf=str(tf_file), size=(48, 48)), expected)
+    mip = cli_render(binary, tmp_path, MRI_HEAD, "--size", "48x48", "--mode", "mip")
+    np.testing.assert_array_equal(vislab.render(head, size=(48, 48), mode="mip"), mip)
+    head.release_scene()
+    np.testing.assert_array_equal(vislab.render(head, size=(48, 48), mode="mip"), mip)
+
+
+def test_threads_rendering_one_volume_get_their_own_pictures(head):
+    settings = [dict(mode="mip"), dict(mode="composite", shading="phong"), dict(mode="iso", isoValue=80)] * 2
+    alone = [vislab.render(head, size=(40, 40), **s) for s in settings]
+    together = [None] * len(settings)
+
+    def work(i):
+        together[i] = vislab.render(head, size=(40, 40), **settings[i])
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(len(settings))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(alone, together):
+        np.testing.assert_array_equal(a, b)
