@@ -19,3 +19,6 @@ foreach(f ${VISLAB_PYTHON_FILES})
   get_filename_component(name ${f} NAME)
   add_custom_command(TARGET _vislab POST_BUILD COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${VISLAB_PYTHON_DIR}/${name})
 endforeach()
+# The type stubs, written from the settings rows of the module just built.
+add_custom_command(TARGET _vislab POST_BUILD COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py
+                                                     ${VISLAB_PYTHON_DIR})

@@ -7,6 +7,7 @@
 #include "vislab/color/colormap.h"
 #include "vislab/field/grid2d.h"
 #include "vislab/filters/gaussian.h"
+#include "vislab/filters/image_metrics.h"
 #include "vislab/filters/quantize.h"
 #include "vislab/filters/sobel.h"
 #include "vislab/io/png.h"
@@ -116,25 +117,64 @@ py::array colormapOf(const std::string& name, int n) {
   return a;
 }
 
-// PNG bytes of an (H, W), (H, W, 3) or (H, W, 4) image: uint8 pixels as they are, floats clamped to [0, 1] and
-// rounded as `vislab render --out F.png` writes them (alpha opaque: a render is already over its background).
-py::bytes pngOf(const py::array& in) {
+// An (H, W), (H, W, 3) or (H, W, 4) image as 8-bit pixels with `channels` per pixel (1 for a grey image, else as
+// given; `opaque`: RGBA's alpha 255, as a render over its background): uint8 as they are, floats clamped to [0, 1]
+// and rounded as `vislab render --out F.png` writes them.
+struct Pixels8 {
+  int width = 0, height = 0, channels = 0;
+  std::vector<uint8_t> bytes;
+};
+Pixels8 pixels8(const py::array& in, const char* what, bool opaque) {
   const bool bytes8 = py::isinstance<py::array_t<uint8_t>>(in);
   const auto a = FloatArray::ensure(in);
   if (!a || (a.ndim() != 2 && a.ndim() != 3) || (a.ndim() == 3 && a.shape(2) != 3 && a.shape(2) != 4))
-    throw py::value_error("image: expected an (H, W), (H, W, 3) or (H, W, 4) array");
-  const int h = static_cast<int>(a.shape(0)), w = static_cast<int>(a.shape(1));
-  const int c = a.ndim() == 3 ? static_cast<int>(a.shape(2)) : 1;
-  std::vector<uint8_t> px(static_cast<size_t>(w) * h * c);
+    throw py::value_error(std::string(what) + ": expected an (H, W), (H, W, 3) or (H, W, 4) array");
+  Pixels8 p{
+      static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)), a.ndim() == 3 ? static_cast<int>(a.shape(2)) : 1, {}};
+  p.bytes.resize(static_cast<size_t>(p.width) * p.height * p.channels);
   const float* d = a.data();
-  for (size_t i = 0; i < px.size(); ++i) {
-    const bool alpha = c == 4 && i % 4 == 3;
-    px[i] = bytes8  ? static_cast<uint8_t>(d[i])
-            : alpha ? uint8_t{255}
-                    : static_cast<uint8_t>(std::clamp(d[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+  for (size_t i = 0; i < p.bytes.size(); ++i) {
+    const bool alpha = p.channels == 4 && i % 4 == 3;
+    p.bytes[i] = bytes8            ? static_cast<uint8_t>(d[i])
+                 : alpha && opaque ? uint8_t{255}
+                                   : static_cast<uint8_t>(std::clamp(d[i], 0.0f, 1.0f) * 255.0f + 0.5f);
   }
-  const auto bytes = io::encodePng(w, h, c, px.data());
+  return p;
+}
+
+// PNG bytes of an image (pixels8, alpha opaque).
+py::bytes pngOf(const py::array& in) {
+  const Pixels8 p = pixels8(in, "image", true);
+  const auto bytes = io::encodePng(p.width, p.height, p.channels, p.bytes.data());
   return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+// The same picture as RGBA, 4 bytes a pixel (what the image metrics read).
+std::vector<uint8_t> rgba8(const py::array& in, const char* what, int& w, int& h) {
+  const Pixels8 p = pixels8(in, what, true);
+  w = p.width, h = p.height;
+  std::vector<uint8_t> out(static_cast<size_t>(w) * h * 4, 255);
+  for (size_t i = 0; i < static_cast<size_t>(w) * h; ++i)
+    for (int c = 0; c < 3; ++c) out[4 * i + c] = p.bytes[i * p.channels + (p.channels == 1 ? 0 : c)];
+  return out;
+}
+
+// The numbers of `vislab compare --json` for two pictures.
+py::dict compareOf(const py::array& a, const py::array& b) {
+  int wa = 0, ha = 0, wb = 0, hb = 0;
+  const auto pa = rgba8(a, "a", wa, ha), pb = rgba8(b, "b", wb, hb);
+  filters::ImageDifference d;
+  {
+    py::gil_scoped_release release;
+    d = filters::compareImages({wa, ha, pa.data()}, {wb, hb, pb.data()});
+  }
+  py::dict out;
+  out["max"] = py::make_tuple(d.max[0], d.max[1], d.max[2]);
+  out["mean"] = py::make_tuple(d.mean[0], d.mean[1], d.mean[2]);
+  out["psnr"] = d.psnr;
+  out["ssim"] = d.ssim;
+  out["over_1_255"] = d.over1of255;
+  return out;
 }
 }  // namespace
 
@@ -164,6 +204,10 @@ void bindFields2d(py::module_& m) {
         "ending on its first point) or a sequence of values (a list per value). segments=True: an (M, 4) array of "
         "x0, y0, x1, y1 per level instead, as `vislab isolines --out F.json` lists them.");
   m.def("colormap", &colormapOf, py::arg("name"), py::arg("n") = 256, "An (n, 3) float32 table of a colormap.");
+  m.def("compare", &compareOf, py::arg("a"), py::arg("b"),
+        "How far apart two pictures are, as `vislab compare --json`: max and mean |a - b| per channel (0..1), psnr "
+        "(dB; inf when equal), ssim (of the luminance, as scikit-image) and over_1_255 (the share of pixels with a "
+        "channel off by more than 1/255). Images as png() takes them.");
   m.def("png", &pngOf, py::arg("image"), "PNG bytes of an image (float in [0, 1], or uint8).");
 }
 

@@ -13,9 +13,9 @@ from dataclasses import dataclass as _dataclass
 import numpy as _np
 
 from . import _vislab
-from ._vislab import Error, Volume, colormap, filters, isolines, png, smoke
+from ._vislab import Error, Volume, colormap, compare, filters, isolines, png, smoke
 
-__all__ = ["Camera", "Error", "Image", "Volume", "colormap", "filters", "isolines", "png", "read_volume", "render",
+__all__ = ["Camera", "Error", "Image", "Volume", "colormap", "compare", "filters", "isolines", "png", "read_volume", "render",
            "render_session", "render_settings", "smoke", "trace_ray"]
 
 _NATIVE = {_np.dtype(t) for t in ("uint8", "int8", "uint16", "int16", "float32")}
@@ -135,3 +135,18 @@ def render_settings():
     """Every keyword of render(): a dict per row with name, key (the session key), kind, default, min, max,
     choices, help and cli (the `vislab render` flag)."""
     return _vislab._render_rows() + _vislab._raycaster_rows()
+
+
+def _keywords_doc(rows):
+    """The rows as the docstring's list: name (range or choices; the command line's flag): help."""
+    lines = []
+    for r in rows:
+        span = ", ".join(r["choices"]) if r["kind"] == "enum" else f"{r['min']:g}..{r['max']:g}"
+        flag = f"; {r['cli']}" if r["cli"] else ""
+        lines.append(f"    {r['name']} ({span}{flag}): {r['help']}")
+    return "\n".join(lines)
+
+
+render.__doc__ += "\n\nKeywords (the settings rows; session keys such as material=[...] set all of theirs):\n" + \
+    _keywords_doc(render_settings())
+smoke.Simulation.__doc__ += "\n\nKeywords:\n" + _keywords_doc(smoke.settings())

@@ -91,3 +91,30 @@ def test_colormap_equals_the_command_line(binary, tmp_path):
     np.testing.assert_allclose(vislab.colormap("grayscale", 3), [[0, 0, 0], [0.5, 0.5, 0.5], [1, 1, 1]])
     with pytest.raises(ValueError, match="name: 'jet' is not a colormap"):
         vislab.colormap("jet")
+
+
+def test_compare_by_hand_and_as_the_command_line(binary, tmp_path):
+    a = np.zeros((8, 10, 3), np.uint8)
+    b = a.copy()
+    b[2, 3, 1] = 10  # one green channel off by 10/255
+    d = vislab.compare(a, b)
+    assert d["max"] == pytest.approx((0, 10 / 255, 0))
+    assert d["mean"] == pytest.approx((0, 10 / 255 / 80, 0))
+    mse = (10 / 255) ** 2 / (80 * 3)  # over R, G and B
+    assert d["psnr"] == pytest.approx(10 * np.log10(1 / mse))
+    assert d["over_1_255"] == pytest.approx(1 / 80)
+    same = vislab.compare(a, a)
+    assert same["psnr"] == float("inf") and same["ssim"] == 1
+    pa, pb = tmp_path / "a.png", tmp_path / "b.png"
+    img = rng.random((20, 24, 4)).astype(np.float32)
+    other = np.clip(img + 0.02 * rng.standard_normal(img.shape), 0, 1).astype(np.float32)
+    pa.write_bytes(vislab.png(img))
+    pb.write_bytes(vislab.png(other))
+    cli = json.loads(binary("compare", pa, pb, "--json").stdout)
+    mine = vislab.compare(img, other)
+    for k in ("max", "mean"):
+        assert list(mine[k]) == cli[k]
+    for k in ("psnr", "ssim", "over_1_255"):
+        assert mine[k] == cli[k]
+    with pytest.raises(ValueError, match="images"):
+        vislab.compare(a, np.zeros((8, 9, 3), np.uint8))
