@@ -7,4 +7,5 @@ void bindVolume(pybind11::module_& m);
 void bindRender(pybind11::module_& m);
 void bindFields2d(pybind11::module_& m);
 void bindSmoke(pybind11::module_& m);
+void bindVectors(pybind11::module_& m);
 }  // namespace vislab::python

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_vislab, m) {
   vislab::python::bindRender(m);
   vislab::python::bindFields2d(m);
   vislab::python::bindSmoke(m);
+  vislab::python::bindVectors(m);
 }

@@ -111,6 +111,69 @@ VolumePtr readVolume(const std::string& path, py::handle frame, const std::strin
   return v;
 }
 
+// A series' frame k (negative: from the end, as Python indexes), read off the GIL, held to frame 0's shape and
+// geometry.
+VolumePtr seriesFrame(const io::VolumeSeries& s, long k) {
+  const long n = static_cast<long>(s.size());
+  if (k < 0) k += n;
+  if (k < 0 || k >= n) throw py::index_error("frame " + std::to_string(k) + " of a series of " + std::to_string(n));
+  auto v = std::make_shared<VolumeHandle>();
+  io::LoadProgress progress;
+  runInterruptible(
+      [&] {
+        const volume::Volume first = k > 0 ? io::readFrame(s, 0) : volume::Volume{};
+        static_cast<volume::Volume&>(*v) =
+            io::readFrame(s, static_cast<size_t>(k), &progress, {}, k > 0 ? &first : nullptr);
+      },
+      progress.cancel);
+  return v;
+}
+
+void bindSeries(py::module_& m) {
+  py::class_<io::VolumeSeries>(m, "Series",
+                               "Volumes in time (a 4D NIfTI, 'dir/rho_%04d.vti', 'dir/*.vti', a .pvd or a .series "
+                               "file), read one frame at a time: series[k] is a Volume.")
+      .def("__len__", &io::VolumeSeries::size)
+      .def("__getitem__", &seriesFrame, py::arg("k"))
+      .def_property_readonly(
+          "times",
+          [](const io::VolumeSeries& s) {
+            std::vector<double> t;
+            for (const auto& f : s.frames) t.push_back(f.time);
+            return t;
+          },
+          "Each frame's data time, in time_unit.")
+      .def_property_readonly("time_unit", [](const io::VolumeSeries& s) { return s.timeUnit; })
+      .def_property_readonly("files",
+                             [](const io::VolumeSeries& s) {
+                               std::vector<std::string> f;
+                               for (const auto& x : s.frames) f.push_back(x.path);
+                               return f;
+                             })
+      .def(
+          "frame_at", [](const io::VolumeSeries& s, double t) { return io::frameAtTime(s, t); }, py::arg("time"),
+          "The frame shown at data time t: the last at or before it.")
+      .def(
+          "value_range",
+          [](const io::VolumeSeries& s) {
+            io::LoadProgress progress;
+            std::pair<float, float> r;
+            runInterruptible([&] { r = io::seriesValueRange(s, &progress); }, progress.cancel);
+            return py::make_tuple(r.first, r.second);
+          },
+          "The least minimum and the largest maximum over every frame (each read in turn).")
+      .def("__repr__", [](const io::VolumeSeries& s) {
+        return "<vislab.Series " + s.source + ", " + std::to_string(s.size()) + " frames>";
+      });
+  m.def(
+      "read_series",
+      [](const std::string& spec) {
+        py::gil_scoped_release release;
+        return io::openSeries(spec);
+      },
+      py::arg("spec"), "The frames a series names (README: Time), without reading them.");
+}
+
 std::string repr(const volume::Volume& v) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "<vislab.Volume %d x %d x %d %s, range [%g, %g]%s%s>", v.dims.x, v.dims.y, v.dims.z,
@@ -183,6 +246,7 @@ void bindVolume(py::module_& m) {
             h.scene.reset();
           },
           "Frees what the last render derived (gradients, bricks, copies); the next render derives it again.");
+  bindSeries(m);
   m.def("_read_volume", &readVolume, py::arg("path"), py::arg("frame"), py::arg("array"), py::arg("time"));
 }
 

@@ -88,3 +88,28 @@ def test_bad_files_raise_value_error(tmp_path):
     junk.write_bytes(b"NRRD0004\nsizes: 99999 99999 99999\ntype: float\n\n")
     with pytest.raises(ValueError, match="junk.nrrd"):
         vislab.read_volume(junk)
+
+
+def test_a_4d_nifti_series_equals_nibabel():
+    path = os.path.join(NIBABEL_DATA, "example4d.nii.gz")
+    if not os.path.exists(path):
+        pytest.skip(f"{path}: not installed")
+    img = nib.load(path)
+    data = img.get_fdata()
+    s = vislab.read_series(path)
+    assert len(s) == data.shape[3]
+    step, offset = float(img.header.get_zooms()[3]), float(img.header["toffset"])
+    assert s.times == pytest.approx([offset + k * step for k in range(len(s))])
+    for k in (0, len(s) - 1, -1):
+        np.testing.assert_allclose(s[k].voxels.T, data[..., k], rtol=1e-6)
+    assert s.value_range() == pytest.approx((data.min(), data.max()), rel=1e-6)
+    with pytest.raises(IndexError):
+        s[len(s)]
+
+
+def test_a_numbered_series_by_hand(tmp_path):
+    for k in range(3):
+        vislab.Volume.from_numpy(np.full((2, 3, 4), 10 * k, np.uint8)).write(str(tmp_path / f"v_{k:04d}.nii"))
+    s = vislab.read_series(str(tmp_path / "v_%04d.nii"))
+    assert len(s) == 3 and s.times == [0, 1, 2] and s.frame_at(1.5) == 1
+    assert s[2].range == (20, 20) and s.value_range() == (0, 20)
