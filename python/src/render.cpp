@@ -1,5 +1,5 @@
-// vislab.render, render_session and trace_ray: the CPU ray caster of `vislab render`, with the same settings rows as
-// keyword arguments (README: Python).
+// vislab.render, render_session and trace_ray: the ray casters of `vislab render` (CPU; GPU: gpu.h), with the same
+// settings rows as keyword arguments (README: Python).
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -7,6 +7,7 @@
 #include "bindings.h"
 #include "cli/render_scene.h"
 #include "common.h"
+#include "gpu.h"
 #include "settings/raycaster_fields.h"
 #include "settings/session.h"
 #include "settings/state.h"
@@ -51,10 +52,6 @@ void applySettings(const py::dict& settings, app::RaycasterSettings& rs) {
     throw py::type_error("render() got an unexpected keyword argument '" + name +
                          "' (vislab.render_settings() lists them)");
   }
-  if (rs.gpu)
-    throw py::value_error(
-        "backend: 'gpu' is not in the Python module yet: `vislab render --backend gpu` renders on "
-        "the GPU");
 }
 
 // The volume the ray caster reads: a small volume of 8- or 16-bit voxels as float32, as `vislab render` holds it
@@ -93,8 +90,13 @@ void checkSize(const Request& q) {
 py::array renderDerived(const Request& q, const app::RaycasterSettings& rs, const cli::SceneData& d,
                         const render::RenderSettings& s) {
   render::Image img;
-  std::atomic<bool> cancel{false};
-  runInterruptible([&] { render::renderImage(d.scene, s, cameraOf(q, rs, d), q.w, q.h, img, &cancel); }, cancel);
+  if (rs.gpu) {  // on this thread, whose context it makes current; a GPU frame is short
+    py::gil_scoped_release release;
+    img = renderOnGpu(d, s, cameraOf(q, rs, d), q.w, q.h);
+  } else {
+    std::atomic<bool> cancel{false};
+    runInterruptible([&] { render::renderImage(d.scene, s, cameraOf(q, rs, d), q.w, q.h, img, &cancel); }, cancel);
+  }
   return imageArray(std::move(img));
 }
 
@@ -109,7 +111,8 @@ std::string fileStamp(const std::string& arg) {
 
 // What shapes a derived scene: the TFs and every render setting (the camera is not among them).
 std::string sceneKey(const cli::SceneInputs& in, const app::RaycasterSettings& rs) {
-  std::string key = in.tf + '\n' + fileStamp(in.tf) + '\n' + in.tf2d + '\n' + fileStamp(in.tf2d) + '\n';
+  std::string key = in.tf + '\n' + fileStamp(in.tf) + '\n' + in.tf2d + '\n' + fileStamp(in.tf2d) + '\n' +
+                    (rs.gpu ? "gpu\n" : "cpu\n");  // the GPU builds its own skip bound, and no 16-bit copies
   for (const auto& f : render::renderFields()) key += fields::formatValue(f, f.get(rs.render)) + ';';
   return key;
 }
@@ -188,6 +191,10 @@ std::string traceRay(VolumeHandle& vol, int x, int y, int w, int h, const std::s
                      const py::dict& settings) {
   app::RaycasterSettings rs = commandDefaults();
   applySettings(settings, rs);
+  if (rs.gpu)
+    throw py::value_error(
+        "backend: trace_ray records the CPU's ray (`vislab render --backend gpu --trace-out` the "
+        "GPU's)");
   if (x < 0 || y < 0 || x >= w || y >= h)
     throw py::value_error("pixel: (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
                           std::to_string(w) + " x " + std::to_string(h) + " image");

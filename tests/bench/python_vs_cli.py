@@ -5,10 +5,10 @@ GIL): tests/bench/python_vs_cli.py [build/bin/vislab]
 1. vislab.render of the MRI head at 512 x 512 against `vislab render --repeat 7`, per mode, in alternating rounds.
 2. 1000 vislab.filters.gaussian calls on a 64 x 64 field against `vislab filter --op gaussian --repeat 1000`'s median
    (the C++ call alone): the call overhead and the copies in and out.
-3. Two Python threads running single-threaded work (marching squares of a 2048^2 field, three levels, five times
-   each) at once
+3. Two Python threads running single-threaded work (the Gaussian of a 2048^2 field, ten times each) at once
    against one after the other: the GIL released while the core works.
-4. Peak resident memory of Volume.from_numpy of a 512^3 int16 array and a MIP of it, against the array's bytes.
+4. Peak resident memory of Volume.from_numpy of a 512^3 int16 array and a MIP of it, against the array's bytes,
+   and how soon Ctrl+C (SIGINT one second into a 2048^2 composite render of it) raises KeyboardInterrupt.
 Medians and ratios only: the machine is shared."""
 import os
 import re
@@ -76,9 +76,9 @@ def threads_overlap():
     field = (np.sin(x / 40.0) * np.cos(y / 53.0)).astype(np.float32)
 
     def work():
-        for _ in range(5):
-            vislab.isolines(field, [-0.5, 0.0, 0.5], segments=True)
-    serial = median_time(lambda: (work(), work()), 3)
+        for _ in range(10):
+            vislab.filters.gaussian(field)
+    serial = median_time(lambda: (work(), work()), 5)
 
     def both():
         ts = [threading.Thread(target=work) for _ in range(2)]
@@ -86,7 +86,7 @@ def threads_overlap():
             t.start()
         for t in ts:
             t.join()
-    parallel = median_time(both, 3)
+    parallel = median_time(both, 5)
     print(f"two threads        together {parallel:.3f} s  one after the other {serial:.3f} s  ratio "
           f"{parallel / serial:.3f} ({os.cpu_count()} cores)")
 
@@ -98,11 +98,23 @@ def zero_copy():
               "v = vislab.Volume.from_numpy(a)\n"
               "img = vislab.render(v, mode='mip', size=(256, 256))\n"
               "peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss\n"
-              "print(base, peak, a.nbytes // 1024)") % os.path.join(os.path.dirname(os.path.dirname(BIN)), "python")
-    base, peak, array = map(int, subprocess.run([sys.executable, "-c", script], check=True, capture_output=True,
-                                                text=True).stdout.split())
+              "import signal, threading, time\n"
+              "threading.Timer(1.0, lambda: signal.raise_signal(signal.SIGINT)).start()\n"
+              "t0 = time.perf_counter()\n"
+              "try:\n"
+              "    vislab.render(v, mode='composite', size=(2048, 2048), step=0.1, emptySpaceSkipping=False)\n"
+              "    late = -1.0\n"
+              "except KeyboardInterrupt:\n"
+              "    late = time.perf_counter() - t0 - 1.0\n"
+              "print(base, peak, a.nbytes // 1024, late)") % os.path.join(os.path.dirname(os.path.dirname(BIN)),
+                                                                       "python")
+    base, peak, array, late = subprocess.run([sys.executable, "-c", script], check=True, capture_output=True,
+                                             text=True).stdout.split()
+    base, peak, array, late = int(base), int(peak), int(array), float(late)
     print(f"from_numpy 512^3 int16 + MIP: {(peak - base) / 1024:.0f} MiB above the array's own "
           f"{array / 1024:.0f} MiB (peak {peak / 1024:.0f} MiB, {peak / array:.2f}x the array)")
+    print(f"Ctrl+C one second into a 2048^2 render of it: KeyboardInterrupt {late * 1e3:.0f} ms later" if late >= 0
+          else "Ctrl+C: the render ended before the signal")
 
 
 if __name__ == "__main__":

@@ -183,3 +183,14 @@ def test_threads_rendering_one_volume_get_their_own_pictures(head):
         t.join()
     for a, b in zip(alone, together):
         np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="the GPU back end needs a display (ctest gives one)")
+def test_gpu_backend_equals_the_command_line_and_the_cpu(binary, tmp_path, head):
+    expected = cli_render(binary, tmp_path, MRI_HEAD, "--size", "96x64", "--backend", "gpu", "--mode", "composite")
+    gpu = vislab.render(head, size=(96, 64), backend="gpu", mode="composite")
+    np.testing.assert_array_equal(gpu, expected)
+    cpu = vislab.render(head, size=(96, 64), mode="composite")
+    assert np.abs(gpu[..., :3] - cpu[..., :3]).max() < 4 / 255  # the two ray casters agree (alpha: the GPU's opaque)
+    with pytest.raises(ValueError, match="trace_ray records the CPU's ray"):
+        vislab.trace_ray(head, (1, 1), backend="gpu")
