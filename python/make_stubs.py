@@ -172,6 +172,9 @@ def streamlines(field: np.ndarray, seeds: np.ndarray | str, integrator: Literal[
                 step: float = ..., unit: Literal["length", "time"] = ..., max_length: float = ..., max_steps: int = ...,
                 terminal_speed: float = ..., direction: Literal["forward", "backward", "both"] = ...,
                 periodic: bool = ..., tolerance: float = ...) -> list[np.ndarray]: ...
+def glyphs(field: np.ndarray, grid: tuple[int, int] = ..., placement: Literal["grid", "jitter", "poisson"] = ...,
+           length: Literal["linear", "log", "clamped", "fixed"] = ..., scale: float = ..., clamp_at: float = ...,
+           seed: int = ..., periodic: bool = ..., max_speed: float | None = ...) -> dict: ...
 def lic(field: np.ndarray, length: float = ..., step: float = ..., seed: int = ..., periodic: bool = ...,
         ripple: float = ..., phase: float = ...) -> np.ndarray: ...
 '''

@@ -3,6 +3,7 @@
 
 #include "bindings.h"
 #include "common.h"
+#include "vislab/vector/glyphs.h"
 #include "vislab/vector/lic.h"
 #include "vislab/vector/streamlines.h"
 #include "vislab/vector/vector_field.h"
@@ -77,6 +78,38 @@ py::array licOf(const py::array& field, const vector::LicOptions& o) {
   std::memcpy(out.mutable_data(), g.data.data(), g.size() * sizeof(float));
   return out;
 }
+
+// The glyphs of `vislab glyphs` as arrays: base (N, 2), tip (N, 2), speed (N,); the longest glyph for the field's
+// largest speed (or max_speed).
+py::dict glyphsOf(const py::array& field, const vector::GlyphOptions& o, const std::string& placement,
+                  const std::string& length, py::handle maxSpeed) {
+  const vector::VectorGrid v = vectorsOf(field);
+  vector::GlyphOptions g = o;
+  if (g.columns < 1 || g.rows < 1 || g.columns > 4096 || g.rows > 4096)
+    throw py::value_error("grid: each side must be within 1..4096");
+  if (!(g.scale > 0.0f && g.scale <= 100.0f)) throw py::value_error("scale: must be in (0, 100]");
+  g.placement = choice<vector::GlyphPlacement>(vector::glyphPlacementNames(), "placement", placement);
+  g.length = choice<vector::GlyphLength>(vector::glyphLengthNames(), "length", length);
+  float top = 0.0f;
+  if (maxSpeed.is_none()) {
+    for (float x : vector::magnitude(v).data)
+      if (std::isfinite(x)) top = std::max(top, x);
+  } else {
+    top = maxSpeed.cast<float>();
+  }
+  const auto glyphs = vector::makeGlyphs(v, g, top);
+  const auto n = static_cast<py::ssize_t>(glyphs.size());
+  py::array_t<float> base({n, py::ssize_t{2}}), tip({n, py::ssize_t{2}}), speed(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const auto& x = glyphs[static_cast<size_t>(i)];
+    base.mutable_at(i, 0) = x.base.x, base.mutable_at(i, 1) = x.base.y;
+    tip.mutable_at(i, 0) = x.tip.x, tip.mutable_at(i, 1) = x.tip.y;
+    speed.mutable_at(i) = x.speed;
+  }
+  py::dict out;
+  out["base"] = base, out["tip"] = tip, out["speed"] = speed;
+  return out;
+}
 }  // namespace
 
 void bindVectors(py::module_& m) {
@@ -107,6 +140,21 @@ void bindVectors(py::module_& m) {
       py::arg("field"), py::arg("length") = 20.0f, py::arg("step") = 1.0f, py::arg("seed") = 1,
       py::arg("periodic") = true, py::arg("ripple") = 0.0f, py::arg("phase") = 0.0f,
       "Line integral convolution of an (H, W, 2) field: (H, W) float32 in [0, 1], as `vislab lic`.");
+  m.def(
+      "glyphs",
+      [](const py::array& field, std::pair<int, int> grid, const std::string& placement, const std::string& length,
+         float scale, float clampAt, uint32_t seed, bool periodic, py::handle maxSpeed) {
+        vector::GlyphOptions o;
+        o.columns = grid.first, o.rows = grid.second, o.scale = scale, o.clampAt = clampAt, o.seed = seed;
+        o.periodic = periodic;
+        return glyphsOf(field, o, placement, length, maxSpeed);
+      },
+      py::arg("field"), py::arg("grid") = std::pair<int, int>{24, 24}, py::arg("placement") = "grid",
+      py::arg("length") = "linear", py::arg("scale") = 1.0f, py::arg("clamp_at") = 0.5f, py::arg("seed") = 1,
+      py::arg("periodic") = true, py::arg("max_speed") = py::none(),
+      "Glyphs of an (H, W, 2) field as `vislab glyphs` places them: a dict of base and tip ((N, 2), x = column, "
+      "y = row) and speed (N,); the longest (scale glyph cells) at the largest speed (or max_speed); none where "
+      "the flow stands still.");
 }
 
 }  // namespace vislab::python

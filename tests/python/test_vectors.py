@@ -50,3 +50,21 @@ def test_lic_smears_the_noise_along_the_flow(binary, tmp_path):
     np.testing.assert_array_equal(vislab.lic(ROTATION, length=8), np.load(tmp_path / "l.npy"))
     with pytest.raises(ValueError, match="field: expected an \\(H, W, 2\\) array"):
         vislab.lic(np.zeros((4, 4)))
+
+
+def test_glyphs_of_a_uniform_flow_by_hand():
+    flow = np.zeros((40, 60, 2), np.float32)
+    flow[..., 1] = 2.0  # along +y (rows), speed 2
+    g = vislab.glyphs(flow, grid=(6, 4), scale=0.8)
+    assert g["base"].shape == (24, 2) and g["tip"].shape == (24, 2)
+    # centres of a 6 x 4 partition of the cells' extent [-0.5, 59.5) x [-0.5, 39.5): cells of 10 x 10
+    np.testing.assert_allclose(np.unique(g["base"][:, 0]), 10 * np.arange(6) + 4.5)
+    np.testing.assert_allclose(np.unique(g["base"][:, 1]), 10 * np.arange(4) + 4.5)
+    # the largest speed gets scale x the smaller side of a glyph cell: 0.8 x 10 = 8 cells, along the flow
+    np.testing.assert_allclose(g["tip"] - g["base"], np.tile([0, 8], (24, 1)), atol=1e-5)
+    np.testing.assert_allclose(g["speed"], 2)
+    half = vislab.glyphs(flow, grid=(6, 4), scale=0.8, max_speed=4)  # linear: half the speed of the longest
+    np.testing.assert_allclose((half["tip"] - half["base"])[:, 1], 4, atol=1e-5)
+    assert len(vislab.glyphs(np.zeros((8, 8, 2), np.float32))["speed"]) == 0  # none where the flow stands still
+    with pytest.raises(ValueError, match="placement: 'hex' is not a choice"):
+        vislab.glyphs(flow, placement="hex")
