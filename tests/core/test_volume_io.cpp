@@ -109,6 +109,62 @@ TEST_CASE("hand-written headers: fld, nrrd (raw, gzip, detached), mha, mhd, vti,
   CHECK(io::readVolume(tmp("a.nii.gz")).at(2, 1, 1) == doctest::Approx(223));
 }
 
+namespace {
+// A NIfTI-2 file by hand (nibabel's nifti2.py layout): the 540-byte header in 64-bit integers and doubles (dims
+// 3 x 2 x 2, int16, pixdim, vox_offset 544, scl_slope 2, scl_inter -1, an oblique sform), then the int16 voxels; in
+// big-endian order where bigEndian (every field and voxel byte-swapped).
+std::vector<uint8_t> nifti2File(bool bigEndian) {
+  std::vector<uint8_t> b(544, 0);
+  auto put = [&](size_t off, auto x) {
+    std::memcpy(&b[off], &x, sizeof x);
+    if (bigEndian) std::reverse(b.begin() + static_cast<long>(off), b.begin() + static_cast<long>(off + sizeof x));
+  };
+  put(0, int32_t{540});
+  std::memcpy(&b[4], "n+2\0\r\n\032\n", 8);
+  put(12, int16_t{4}), put(14, int16_t{16});
+  const int64_t dim[8] = {3, 3, 2, 2, 1, 1, 1, 1};
+  for (int i = 0; i < 8; ++i) put(16 + 8 * i, dim[i]);
+  for (int i = 1; i <= 3; ++i) put(104 + 8 * i, double{0.5} * i);
+  put(168, int64_t{544}), put(176, 2.0), put(184, -1.0);
+  put(348, int32_t{1});  // sform_code: the rows below are the affine (i along +y, j along -x)
+  const double srow[3][4] = {{0, -2, 0, 10}, {1, 0, 0, 20}, {0, 0, 3, 30}};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) put(400 + 32 * r + 8 * c, srow[r][c]);
+  put(500, int32_t{2 | 8});  // mm and s
+  auto voxels = int16Voxels();
+  if (bigEndian)
+    for (size_t i = 0; i < voxels.size(); i += 2) std::swap(voxels[i], voxels[i + 1]);
+  b.insert(b.end(), voxels.begin(), voxels.end());
+  return b;
+}
+}  // namespace
+
+TEST_CASE("NIfTI-2 (nibabel's 540-byte header) read as NIfTI-1 is: voxels, scaling, sform, both byte orders") {
+  for (const bool big : {false, true}) {
+    INFO(big);
+    const auto file = nifti2File(big);
+    writeBytes(tmp("n2.nii"), "", file);
+    for (const std::string& path : {tmp("n2.nii"), tmp("n2.nii.gz")}) {
+      if (path.ends_with(".gz")) writeBytes(path, "", gzip(file));
+      const vol::Volume v = io::readVolume(path);
+      REQUIRE(v.dims == glm::ivec3(3, 2, 2));
+      CHECK(v.at(2, 1, 1) == doctest::Approx(112 * 2 - 1));  // scl_slope 2, scl_inter -1
+      CHECK(v.at(1, 0, 1) == doctest::Approx(101 * 2 - 1));
+      // the sform by hand: spacing = column lengths (1, 2, 3), origin = the last column
+      CHECK(v.geometry.spacing.x == doctest::Approx(1.0));
+      CHECK(v.geometry.spacing.y == doctest::Approx(2.0));
+      CHECK(v.geometry.spacing.z == doctest::Approx(3.0));
+      CHECK(v.geometry.toWorld({1, 1, 1}).x == doctest::Approx(8.0));   // 10 - 2
+      CHECK(v.geometry.toWorld({1, 1, 1}).y == doctest::Approx(21.0));  // 20 + 1
+      CHECK(v.geometry.toWorld({1, 1, 1}).z == doctest::Approx(33.0));
+    }
+  }
+  auto cut = nifti2File(false);
+  cut.resize(400);  // the header stops short of its 540 bytes
+  writeBytes(tmp("n2cut.nii"), "", cut);
+  CHECK_THROWS_WITH_AS(io::readVolume(tmp("n2cut.nii")), doctest::Contains("NIfTI-2 header"), vislab::Error);
+}
+
 TEST_CASE("every writer round-trips through its reader") {
   vol::Volume v =
       vol::makeVolume({5, 4, 3}, [](int x, int y, int z) { return static_cast<float>(x + 7 * y - 20 * z); });

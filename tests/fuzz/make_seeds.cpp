@@ -1,6 +1,7 @@
 // Writes the seed corpus of the fuzz targets: small valid files of every format (<out>/<extension or target>/);
 // `--formats` prints the volume extensions fuzz_volume takes (io/volume_format.h's one-file formats), one a line.
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -60,7 +61,7 @@ int main(int argc, char** argv) {
        "1\nY_COORDINATES 2 float\n0 3\nZ_COORDINATES 1 float\n0\nPOINT_DATA 4\nSCALARS a float\nLOOKUP_TABLE "
        "default\n1 2 3 4\nFIELD f 1\nb 1 4 int\n5 6 7 8\n");
   // The third-party shapes the readers take (README, Robustness): NRRD byte skip -1 over gzip and line skip, VTI cell
-  // data, legacy COLOR_SCALARS, .npy in Fortran order, float16, int64 and big-endian, a shadertoy.com volume.
+  // data, legacy COLOR_SCALARS, .npy in Fortran order, float16, int64 and big-endian, NIfTI-2, a shadertoy.com volume.
   auto bytes = [&](const char* dir, const char* name, const std::string& head, const std::vector<uint8_t>& body) {
     fs::create_directories(out / dir);
     std::ofstream f(out / dir / name, std::ios::binary);
@@ -90,6 +91,14 @@ int main(int argc, char** argv) {
   npy("half.npy", "<f2", false, {0, 0x3c, 0, 0xc0, 0, 0x38, 0xff, 0x7b});
   npy("int64.npy", "<i8", false, std::vector<uint8_t>(32, 1));
   npy("big.npy", ">f4", false, {0x3f, 0xc0, 0, 0, 0, 0, 0, 0, 0x40, 0, 0, 0, 0x3f, 0x80, 0, 0});
+  std::vector<uint8_t> nifti2(546, 0);  // NIfTI-2: 540 bytes of header (sizes, uint8, vox_offset 544), two voxels
+  auto put = [&](size_t off, auto x) { std::memcpy(&nifti2[off], &x, sizeof x); };
+  put(0, int32_t{540}), put(12, int16_t{2}), put(14, int16_t{8}), put(168, int64_t{544});
+  std::memcpy(&nifti2[4], "n+2\0\r\n\032\n", 8);
+  const int64_t dim[4] = {3, 2, 1, 1};
+  for (int i = 0; i < 4; ++i) put(16 + 8 * i, dim[i]);
+  nifti2[544] = 7, nifti2[545] = 9;
+  bytes("nii", "nifti2.nii", "", nifti2);
   bytes("stvol", "seed.bin", "",
         {'B', 'I', 'N', 0, 2, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 4, 0, 0, 0, 255, 0, 0, 255, 0, 255, 0, 255});
   fs::create_directories(out / "npymem");

@@ -14,7 +14,7 @@ nib = ensure("nibabel", "python3-nibabel")
 
 
 @pytest.mark.parametrize("path", [MRI_HEAD] + [os.path.join(NIBABEL_DATA, f) for f in (
-    "anatomical.nii", "functional.nii", "reoriented_anat_moved.nii", "standard.nii.gz")])
+    "anatomical.nii", "functional.nii", "example_nifti2.nii.gz", "reoriented_anat_moved.nii", "standard.nii.gz")])
 def test_nifti_equals_nibabel(path):
     if not os.path.exists(path):
         pytest.skip(f"{path}: not installed")

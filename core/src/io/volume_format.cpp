@@ -97,7 +97,7 @@ const std::vector<VolumeFormat>& volumeFormats() {
          return formats::readNrrd(file.view(), path, p, o.frame);
        },
        writeNrrd},
-      {"NIfTI-1",
+      {"NIfTI",
        {".nii", ".nii.gz"},
        [](const std::string& path, LoadProgress* p, const ReadOptions& o) {
          return formats::readNifti(path, p, o.frame);
