@@ -36,12 +36,20 @@ add_library(vislab_cli_scene STATIC ${VISLAB_CLI_SCENE_SOURCES})
 target_include_directories(vislab_cli_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vislab_cli_scene PUBLIC vislab_settings vislab::core CLI11::CLI11)
 
+# What animate and render --backend gpu share with the Python module: the frames of an animation, the headless GPU
+# ray caster and its hidden context.
+set(VISLAB_CLI_FRAMES_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/animation_frames.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/cli/gpu_session.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/hidden_context.cpp)
+add_library(vislab_cli_frames STATIC ${VISLAB_CLI_FRAMES_SOURCES})
+target_compile_definitions(vislab_cli_frames PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(vislab_cli_frames PUBLIC vislab_cli_scene vislab_gl vislab_video vislab_settings vislab::core)
+
 file(GLOB VISLAB_APP_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.cpp)
-list(REMOVE_ITEM VISLAB_APP_SOURCES ${VISLAB_CLI_SCENE_SOURCES})
+list(REMOVE_ITEM VISLAB_APP_SOURCES ${VISLAB_CLI_SCENE_SOURCES} ${VISLAB_CLI_FRAMES_SOURCES})
 add_executable(vislab ${VISLAB_APP_SOURCES})
 target_compile_definitions(vislab PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vislab PRIVATE vislab_cli_scene vislab_lab_model vislab_gl vislab_video vislab_audio vislab::imgui CLI11::CLI11
+target_link_libraries(vislab PRIVATE vislab_cli_frames vislab_cli_scene vislab_lab_model vislab_gl vislab_video vislab_audio vislab::imgui CLI11::CLI11
                                      nlohmann_json::nlohmann_json)

@@ -9,10 +9,8 @@ find_package(pybind11 CONFIG REQUIRED)
 set(VISLAB_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)  # what tests/python runs pytest with
 
 file(GLOB VISLAB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-# backend="gpu" renders in the command line's hidden context (its one file compiled here too).
-pybind11_add_module(_vislab ${VISLAB_PYTHON_SOURCES} ${PROJECT_SOURCE_DIR}/app/cli/hidden_context.cpp)
-target_compile_definitions(_vislab PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(_vislab PRIVATE vislab_cli_scene vislab_gl vislab_settings vislab::core)
+pybind11_add_module(_vislab ${VISLAB_PYTHON_SOURCES})
+target_link_libraries(_vislab PRIVATE vislab_cli_frames vislab_cli_scene vislab_settings vislab::core)
 set(VISLAB_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/vislab)
 set_target_properties(_vislab PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VISLAB_PYTHON_DIR})
 

@@ -10,7 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/field_options.h"
-#include "cli/hidden_context.h"
+#include "cli/gpu_session.h"
 #include "cli/progress_line.h"
 #include "cli/render_scene.h"
 #include "gl/gl.h"
@@ -110,15 +110,11 @@ struct GpuTrace {
   std::string path;
 };
 
-render::Image renderOnGpu(const SceneData& d, const render::RenderSettings& s, const render::VolumeCamera& cam, int w,
-                          int h, int repeat, const GpuTrace& trace) {
-  HiddenContext ctx("--backend gpu");
-  char* root = std::getenv("VISLAB_ROOT");
-  app::GpuRaycaster gpu(root ? root : VISLAB_SOURCE_DIR);
-  if (!gpu.program().rebuild()) throw Error("shaders/raycast.frag", gpu.program().error());
-  gpu.setVolume(d.volume, d.gradients, d.scene.second, 0);
-  gpu.setOcclusion(d.scene.occlusion, 1);
-  gpu.setBricks(&d.bricks, 1);
+render::Image renderCommandOnGpu(const SceneData& d, const render::RenderSettings& s, const render::VolumeCamera& cam,
+                                 int w, int h, int repeat, const GpuTrace& trace) {
+  GpuSession session("--backend gpu");
+  uploadScene(session, d, 1);
+  app::GpuRaycaster& gpu = session.raycaster();
   if (trace.on) {
     render::RayTrace t;
     if (!gpu.trace(s, cam, d.scene.tf, d.scene.tf2d, w, h, trace.pixel, t))
@@ -166,7 +162,7 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   line.step("rendering");
   render::Image img;
   if (rs.gpu)
-    img = renderOnGpu(d, s, cam, w, h, o.in.repeat, gpuTrace);
+    img = renderCommandOnGpu(d, s, cam, w, h, o.in.repeat, gpuTrace);
   else
     timedRepeat("render", o.in.repeat, [&] { render::renderImage(d.scene, s, cam, w, h, img); });
   if (o.annotations) {

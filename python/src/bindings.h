@@ -8,4 +8,5 @@ void bindRender(pybind11::module_& m);
 void bindFields2d(pybind11::module_& m);
 void bindSmoke(pybind11::module_& m);
 void bindVectors(pybind11::module_& m);
+void bindAnimate(pybind11::module_& m);
 }  // namespace vislab::python

@@ -13,4 +13,5 @@ PYBIND11_MODULE(_vislab, m) {
   vislab::python::bindFields2d(m);
   vislab::python::bindSmoke(m);
   vislab::python::bindVectors(m);
+  vislab::python::bindAnimate(m);
 }

@@ -1,13 +1,13 @@
-// vislab.render, render_session and trace_ray: the ray casters of `vislab render` (CPU; GPU: gpu.h), with the same
-// settings rows as keyword arguments (README: Python).
+// vislab.render, render_session and trace_ray: the ray casters of `vislab render` (CPU; GPU: cli/gpu_session.h), with
+// the same settings rows as keyword arguments (README: Python).
 #include <cmath>
 #include <filesystem>
 #include <memory>
 
 #include "bindings.h"
+#include "cli/gpu_session.h"
 #include "cli/render_scene.h"
 #include "common.h"
-#include "gpu.h"
 #include "settings/raycaster_fields.h"
 #include "settings/session.h"
 #include "settings/state.h"
@@ -92,7 +92,8 @@ py::array renderDerived(const Request& q, const app::RaycasterSettings& rs, cons
   render::Image img;
   if (rs.gpu) {  // on this thread, whose context it makes current; a GPU frame is short
     py::gil_scoped_release release;
-    img = renderOnGpu(d, s, cameraOf(q, rs, d), q.w, q.h);
+    cli::GpuSession gpu("backend gpu");
+    img = cli::renderOnGpu(gpu, d, s, cameraOf(q, rs, d), q.w, q.h, 1);
   } else {
     std::atomic<bool> cancel{false};
     runInterruptible([&] { render::renderImage(d.scene, s, cameraOf(q, rs, d), q.w, q.h, img, &cancel); }, cancel);

@@ -16,9 +16,9 @@ from . import _vislab
 from ._vislab import (Error, Series, Volume, colormap, compare, filters, glyphs, isolines, lic, png, read_series,
                       smoke, streamlines)
 
-__all__ = ["Camera", "Error", "Image", "Series", "Volume", "colormap", "compare", "filters", "glyphs", "isolines", "lic",
-           "png", "read_series", "read_volume", "render", "render_session", "render_settings", "smoke", "streamlines",
-           "trace_ray"]
+__all__ = ["Camera", "Error", "Image", "Series", "Volume", "animate", "colormap", "compare", "filters", "glyphs",
+           "isolines", "lic", "png", "read_series", "read_volume", "render", "render_session", "render_settings", "smoke",
+           "streamlines", "trace_ray"]
 
 _NATIVE = {_np.dtype(t) for t in ("uint8", "int8", "uint16", "int16", "float32")}
 
@@ -121,6 +121,22 @@ def render_session(session, size=(512, 512), camera=None, view="", **settings):
     else:
         text, is_text = _os.fspath(session), False
     return _vislab._render_session(text, is_text, w, h, view, _settings(camera, settings)).view(Image)
+
+
+def animate(session, out=None, fps=25, duration=None, size=(512, 512), backend=None):
+    """A session's keyframes and series frame by frame, as `vislab animate` renders them (frame k: the still of the
+    session at t_k = k D / n). session: a file path or the session as a dict; out: None returns the frames as a
+    float32 (n, H, W, 4) array, else "movie.mp4" / "movie.webm" / "folder/" (frame_0000.png, ...) is written and
+    the frame count returned. duration: seconds (default the session's animation); backend: "cpu" or "gpu" (default
+    the session's). Ctrl+C stops it between frames."""
+    w, h = _size(size)
+    if isinstance(session, dict):
+        text, is_text = _json.dumps(session), True
+    else:
+        text, is_text = _os.fspath(session), False
+    frames = _vislab._animate(text, is_text, w, h, int(fps), float(duration or 0.0), backend or "",
+                              "" if out is None else _os.fspath(out))
+    return frames
 
 
 def trace_ray(volume, pixel, tf=None, size=(512, 512), camera=None, view="", **settings):

@@ -194,3 +194,27 @@ def test_gpu_backend_equals_the_command_line_and_the_cpu(binary, tmp_path, head)
     assert np.abs(gpu[..., :3] - cpu[..., :3]).max() < 4 / 255  # the two ray casters agree (alpha: the GPU's opaque)
     with pytest.raises(ValueError, match="trace_ray records the CPU's ray"):
         vislab.trace_ray(head, (1, 1), backend="gpu")
+
+
+ORBIT = {"view": "volume",
+         "raycaster": {"volume": MRI_HEAD, "mode": "mip", "azimuth": 0},
+         "animation": {"duration": 2, "tracks": [
+             {"key": "raycaster.azimuth", "keys": [{"t": 0, "value": 0}, {"t": 2, "value": 90}]}]}}
+
+
+def test_animate_equals_the_command_line(binary, tmp_path):
+    path = tmp_path / "orbit.json"
+    path.write_text(json.dumps(ORBIT))
+    binary("animate", "--session", path, "--fps", "2", "--size", "48x40", "--out", str(tmp_path / "cli") + "/")
+    frames = vislab.animate(ORBIT, fps=2, size=(48, 40))
+    assert frames.shape == (4, 40, 48, 4) and frames.dtype == np.float32
+    assert vislab.animate(str(path), fps=2, size=(48, 40), out=str(tmp_path / "py") + "/") == 4
+    for k in range(4):
+        cli = (tmp_path / "cli" / f"frame_{k:04d}.png").read_bytes()
+        assert (tmp_path / "py" / f"frame_{k:04d}.png").read_bytes() == cli
+        assert vislab.png(frames[k]) == cli
+    # frame k is the still of the session at t_k = k D / n: frame 1 at t = 0.5, the azimuth a quarter of the way
+    still = vislab.render_session({**ORBIT, "raycaster": {**ORBIT["raycaster"], "azimuth": 22.5}}, size=(48, 40))
+    assert vislab.png(still) == vislab.png(frames[1])
+    with pytest.raises(ValueError, match="nothing moves: .* give duration=SECONDS"):
+        vislab.animate({"view": "volume", "raycaster": {"volume": MRI_HEAD}}, size=(16, 16))
