@@ -151,6 +151,71 @@ TEST_CASE("VTI: point data only from inside <PointData>; cell data refused with 
   CHECK(v.at(1, 0, 0) == 5.0f);
 }
 
+namespace {
+// base64 (RFC 4648) of bytes, padded: what VTK's writers put in a .vti's text.
+std::string base64(const std::vector<uint8_t>& b) {
+  static const char* const kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < b.size(); i += 3) {
+    const uint32_t n = b[i] << 16 | (i + 1 < b.size() ? b[i + 1] << 8 : 0) | (i + 2 < b.size() ? b[i + 2] : 0);
+    out += kAlphabet[n >> 18 & 63];
+    out += kAlphabet[n >> 12 & 63];
+    out += i + 1 < b.size() ? kAlphabet[n >> 6 & 63] : '=';
+    out += i + 2 < b.size() ? kAlphabet[n & 63] : '=';
+  }
+  return out;
+}
+std::vector<uint8_t> le32(std::initializer_list<uint32_t> words) {
+  std::vector<uint8_t> out;
+  for (uint32_t w : words)
+    for (int k = 0; k < 4; ++k) out.push_back(static_cast<uint8_t>(w >> (8 * k)));
+  return out;
+}
+std::string vtiHead(const std::string& compressor, const std::string& arrayFormat) {
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt32\"" +
+         compressor +
+         ">\n<ImageData WholeExtent=\"0 2 0 1 0 1\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece "
+         "Extent=\"0 2 0 1 0 1\">\n<PointData><DataArray type=\"Int16\" Name=\"v\" format=\"" +
+         arrayFormat + "\"";
+}
+}  // namespace
+
+TEST_CASE("VTI as VTK's writer saves it by default: zlib blocks, base64, inline binary") {
+  const auto values = voxels16();  // 24 bytes of int16
+  const std::string zlib = " compressor=\"vtkZLibDataCompressor\"";
+  // Appended raw, two zlib blocks of 16 and 8 bytes: header (2 blocks, block size 16, last block 8, the compressed
+  // sizes), then the blocks.
+  const auto a = gzip({values.begin(), values.begin() + 16}), b = gzip({values.begin() + 16, values.end()});
+  auto payload = le32({2, 16, 8, static_cast<uint32_t>(a.size()), static_cast<uint32_t>(b.size())});
+  payload.insert(payload.end(), a.begin(), a.end());
+  payload.insert(payload.end(), b.begin(), b.end());
+  const std::string appended = " offset=\"0\"/>\n</PointData></Piece></ImageData>\n<AppendedData encoding=\"";
+  writeFile(tmp("zlib_raw.vti"), vtiHead(zlib, "appended") + appended + "raw\">_", payload);
+  checkVoxels16(io::readVolume(tmp("zlib_raw.vti")));
+  // The same appended as base64: the compressed header and the blocks are two runs.
+  std::vector<uint8_t> blocks(payload.begin() + 20, payload.end());
+  writeFile(tmp("zlib_b64.vti"), vtiHead(zlib, "appended") + appended + "base64\">\n_" +
+                                     base64({payload.begin(), payload.begin() + 20}) + base64(blocks) +
+                                     "\n</AppendedData></VTKFile>\n");
+  checkVoxels16(io::readVolume(tmp("zlib_b64.vti")));
+  // Inline binary, uncompressed: the byte count and the values as one run.
+  auto counted = le32({24});
+  counted.insert(counted.end(), values.begin(), values.end());
+  const std::string tail = "</DataArray></PointData></Piece></ImageData></VTKFile>\n";
+  writeFile(tmp("binary.vti"), vtiHead("", "binary") + ">\n  " + base64(counted) + "\n" + tail);
+  checkVoxels16(io::readVolume(tmp("binary.vti")));
+  // A count that disagrees with the sizes, a broken base64 character and another compressor: errors that say so.
+  auto wrong = counted;
+  wrong[0] = 22;
+  writeFile(tmp("count.vti"), vtiHead("", "binary") + ">" + base64(wrong) + tail);
+  CHECK(errorOf(tmp("count.vti")).find("byte count is 22") != std::string::npos);
+  writeFile(tmp("b64bad.vti"), vtiHead("", "binary") + ">" + base64(counted).replace(5, 1, "*") + tail);
+  CHECK(errorOf(tmp("b64bad.vti")).find("base64") != std::string::npos);
+  writeFile(tmp("lz4.vti"), vtiHead(" compressor=\"vtkLZ4DataCompressor\"", "binary") + ">" + tail);
+  CHECK(errorOf(tmp("lz4.vti")).find("vtkLZ4DataCompressor is not supported") != std::string::npos);
+}
+
 TEST_CASE("legacy VTK: COLOR_SCALARS as VTK's writer stores unsigned char voxels") {
   const std::string head = "# vtk DataFile Version 3.0\nbytes\n";
   const std::string grid = "DATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 1\nORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 4\n";

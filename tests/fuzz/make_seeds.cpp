@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
        "1\nY_COORDINATES 2 float\n0 3\nZ_COORDINATES 1 float\n0\nPOINT_DATA 4\nSCALARS a float\nLOOKUP_TABLE "
        "default\n1 2 3 4\nFIELD f 1\nb 1 4 int\n5 6 7 8\n");
   // The third-party shapes the readers take (README, Robustness): NRRD byte skip -1 over gzip and line skip, VTI cell
-  // data, legacy COLOR_SCALARS, .npy in Fortran order, float16, int64 and big-endian, NIfTI-2, a shadertoy.com volume.
+  // data, VTI base64, legacy COLOR_SCALARS, .npy in Fortran order, float16, int64 and big-endian, NIfTI-2, a
+  // shadertoy.com volume.
   auto bytes = [&](const char* dir, const char* name, const std::string& head, const std::vector<uint8_t>& body) {
     fs::create_directories(out / dir);
     std::ofstream f(out / dir / name, std::ios::binary);
@@ -75,6 +76,10 @@ int main(int argc, char** argv) {
        "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\"><ImageData WholeExtent=\"0 2 0 1 0 1\">"
        "<Piece Extent=\"0 2 0 1 0 1\"><PointData></PointData><CellData><DataArray type=\"Float32\" format=\"ascii\">"
        "1 2</DataArray></CellData></Piece></ImageData></VTKFile>\n");
+  text("vti", "binary.vti",  // VTK's inline base64 (a byte count of 8, then 1.0f and 2.0f), which zlib blocks share
+       "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" header_type=\"UInt32\">"
+       "<ImageData WholeExtent=\"0 1 0 0 0 0\"><Piece Extent=\"0 1 0 0 0 0\"><PointData><DataArray type=\"Float32\" "
+       "format=\"binary\">CAAAAAAAgD8AAABA</DataArray></PointData></Piece></ImageData></VTKFile>\n");
   bytes("vtk", "color.vtk",
         "# vtk DataFile Version 3.0\nc\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 1\nORIGIN 0 0 0\nSPACING 1 1 "
         "1\nPOINT_DATA 4\nCOLOR_SCALARS c 1\n",

@@ -113,3 +113,58 @@ def test_a_numbered_series_by_hand(tmp_path):
     s = vislab.read_series(str(tmp_path / "v_%04d.nii"))
     assert len(s) == 3 and s.times == [0, 1, 2] and s.frame_at(1.5) == 1
     assert s[2].range == (20, 20) and s.value_range() == (0, 20)
+
+
+def test_vtk_files_equal_vtk_readers(tmp_path):
+    """VTK's own writers and readers (python3-vtk9) against vislab's: a volume VTK writes reads to its values and
+    geometry, and one vislab writes reads back in VTK the same."""
+    vtk = ensure("vtk", "python3-vtk9")
+    from vtk.util import numpy_support
+    src = vtk.vtkRTAnalyticSource()  # VTK's wavelet, 21 x 17 x 11 voxels
+    src.SetWholeExtent(0, 20, 0, 16, 0, 10)
+    src.Update()
+    image = src.GetOutput()
+    image.SetSpacing(0.5, 1.5, 2.0)
+    image.SetOrigin(-3, 4, 7)
+    expected = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(11, 17, 21)
+    for writer, ext in ((vtk.vtkXMLImageDataWriter(), ".vti"), (vtk.vtkStructuredPointsWriter(), ".vtk")):
+        path = str(tmp_path / ("wavelet" + ext))
+        writer.SetFileName(path)
+        writer.SetInputData(image)
+        if ext == ".vtk":
+            writer.SetFileTypeToBinary()
+        writer.Write()
+        v = vislab.read_volume(path)
+        np.testing.assert_array_equal(v.voxels, expected)
+        assert v.spacing == (0.5, 1.5, 2.0) and v.origin == (-3, 4, 7)
+    # every layout vtkXMLImageDataWriter writes: appended base64 (its default) or raw, inline binary, zlib or none,
+    # 32- or 64-bit headers, several blocks (a block size below the array's bytes)
+    variants = {"appended raw": lambda w: w.EncodeAppendedDataOff(), "inline binary": lambda w: w.SetDataModeToBinary(),
+                "uncompressed": lambda w: w.SetCompressorTypeToNone(), "UInt64": lambda w: w.SetHeaderTypeToUInt64(),
+                "blocks": lambda w: w.SetBlockSize(1000),
+                "raw blocks": lambda w: (w.EncodeAppendedDataOff(), w.SetBlockSize(999))}
+    for label, setup in variants.items():
+        writer = vtk.vtkXMLImageDataWriter()
+        path = str(tmp_path / "variant.vti")
+        writer.SetFileName(path)
+        writer.SetInputData(image)
+        setup(writer)
+        writer.Write()
+        np.testing.assert_array_equal(vislab.read_volume(path).voxels, expected, err_msg=label)
+    writer = vtk.vtkXMLImageDataWriter()
+    writer.SetFileName(str(tmp_path / "lz4.vti"))
+    writer.SetInputData(image)
+    writer.SetCompressorTypeToLZ4()
+    writer.Write()
+    with pytest.raises(ValueError, match="compressor vtkLZ4DataCompressor is not supported"):
+        vislab.read_volume(tmp_path / "lz4.vti")
+    ours = vislab.Volume.from_numpy(expected, spacing=(0.5, 1.5, 2.0), origin=(-3, 4, 7))
+    ours.write(str(tmp_path / "ours.vti"))
+    reader = vtk.vtkXMLImageDataReader()
+    reader.SetFileName(str(tmp_path / "ours.vti"))
+    reader.Update()
+    back = reader.GetOutput()
+    assert back.GetDimensions() == (21, 17, 11)
+    assert back.GetSpacing() == (0.5, 1.5, 2.0) and back.GetOrigin() == (-3, 4, 7)
+    np.testing.assert_array_equal(numpy_support.vtk_to_numpy(back.GetPointData().GetScalars()).reshape(11, 17, 21),
+                                  expected)

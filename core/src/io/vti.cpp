@@ -1,7 +1,8 @@
 // VTK XML image data (.vti): <ImageData WholeExtent Origin Spacing Direction> (Direction row-major, as
 // vtkImageData's direction matrix: its columns are the index axes; the world as stored, no anatomical frame), the first
-// <DataArray> of <PointData>, format "appended" with <AppendedData encoding="raw"> (a byte-count header of header_type,
-// then the values) or format "ascii". Compressed and base64 data are not read: save with raw appended data.
+// <DataArray> of <PointData>: format "ascii", "binary" (base64) or "appended" (<AppendedData encoding="raw"> or
+// "base64"), uncompressed or zlib-compressed (compressor="vtkZLibDataCompressor": what VTK's and ParaView's writers
+// write by default); the binary layouts in vtk_xml_data.h.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include "formats.h"
 #include "vislab/io/npy.h"
 #include "vislab/util/error.h"
+#include "vtk_xml_data.h"
 
 namespace vislab::io::formats {
 
@@ -87,10 +89,12 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
   size_t at = 0;
   const std::string file = tagText(head, "VTKFile", at);
   if (file.empty() || attr(file, "type") != "ImageData") throw Error(name, "not a VTK ImageData file");
-  if (!attr(file, "compressor").empty())
-    throw Error(name, "compressed .vti is not supported; save without compression");
+  const std::string compressor = attr(file, "compressor");
+  if (!compressor.empty() && compressor != "vtkZLibDataCompressor")
+    throw Error(name, "compressor " + compressor + " is not supported: save with zlib compression or none");
   const bool big = attr(file, "byte_order") == "BigEndian";
-  const size_t headerBytes = attr(file, "header_type") == "UInt64" ? 8 : 4;
+  const VtkBinaryLayout layout{attr(file, "header_type") == "UInt64" ? size_t{8} : size_t{4}, big, !compressor.empty()};
+  const size_t headerBytes = layout.headerBytes;
   const std::string image = tagText(head, "ImageData", at);
   const auto ext = splitWords(attr(image, "WholeExtent"));
   if (ext.size() != 6) throw Error(name, "ImageData has no WholeExtent of 6 numbers");
@@ -118,18 +122,37 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
     volume::updateRange(v);
     return v;
   }
+  const size_t valueBytes = count * voxelTypeSize(t);
+  if (format == "binary") {  // base64 between the tag and </DataArray>
+    const size_t open = rest.find('>', at) + 1, close = rest.find("</DataArray>", open);
+    if (close == std::string::npos) throw Error(name, "unterminated binary <DataArray>");
+    detail::requireVoxelMemory(v.dims, 2 * valueBytes, p, name);
+    const auto values = vtkArrayBytes(reinterpret_cast<const uint8_t*>(rest.data()) + open, close - open, true, layout,
+                                      valueBytes, name);
+    decodeAt(values, 0, count, t, big, v, p, name);
+    return v;
+  }
   if (format != "appended")
-    throw Error(name, "DataArray format '" + format + "' is not supported (raw appended or ascii)");
+    throw Error(name, "DataArray format '" + format + "' is not supported (ascii, binary or appended)");
   if (!app) throw Error(name, "format=\"appended\" but no <AppendedData>");
   const std::string appTag(static_cast<const char*>(app), std::min<size_t>(200, bytes.size() - headLen));
-  if (attr(appTag, "encoding") != "raw") throw Error(name, "only encoding=\"raw\" appended data is supported");
+  const std::string encoding = attr(appTag, "encoding");
+  if (encoding != "raw" && encoding != "base64")
+    throw Error(name, "appended data of encoding '" + encoding + "' (raw or base64 are read)");
   const void* underscore = memchr(app, '_', bytes.size() - headLen);
   if (!underscore) throw Error(name, "appended data has no '_' marker");
   const std::string off = attr(array, "offset");
   const size_t base = static_cast<const char*>(underscore) - b + 1 +
                       static_cast<size_t>(off.empty() ? 0 : std::max(0, parseInt(off, name, "offset")));
   if (base + headerBytes > bytes.size()) throw Error(name, "truncated appended data");
-  decodeAt(bytes, base + headerBytes, count, t, big, v, p, name);
+  if (encoding == "raw" && !layout.compressed) {  // the values straight from the file: no copy
+    decodeAt(bytes, base + headerBytes, count, t, big, v, p, name);
+    return v;
+  }
+  detail::requireVoxelMemory(v.dims, 2 * valueBytes, p, name);
+  const auto values =
+      vtkArrayBytes(bytes.data() + base, bytes.size() - base, encoding == "base64", layout, valueBytes, name);
+  decodeAt(values, 0, count, t, big, v, p, name);
   return v;
 }
 
