@@ -5,6 +5,7 @@
 #include "bindings.h"
 #include "common.h"
 #include "vislab/color/colormap.h"
+#include "vislab/color/paraview_preset.h"
 #include "vislab/field/grid2d.h"
 #include "vislab/filters/gaussian.h"
 #include "vislab/filters/image_metrics.h"
@@ -105,13 +106,22 @@ py::object isolinesOf(const py::array& in, py::object levels, const std::string&
   return one ? out[0] : py::object(out);
 }
 
-py::array colormapOf(const std::string& name, int n) {
-  const int i = color::colormapNames().find(name);
-  if (i < 0)
-    throw py::value_error("name: '" + name + "' is not a colormap: choose " + color::colormapNames().choices());
+// A colormap's table, or with presetFile a ParaView preset's (sampled as ParaView looks it up, `vislab colormap
+// --preset-file F --name N`).
+py::array colormapOf(const std::string& name, int n, const std::string& presetFile) {
   if (n < 1 || n > 65536) throw py::value_error("n: " + std::to_string(n) + " must be within 1..65536");
-  const auto table = color::colormapTable(static_cast<color::ColormapKind>(i), n);
-  FloatArray a({n, 3});
+  std::vector<color::Rgb> table;
+  if (!presetFile.empty()) {
+    py::gil_scoped_release release;
+    const auto presets = color::readPresetFile(presetFile);
+    table = color::presetTable(color::findPreset(presets, name, presetFile), n);
+  } else {
+    const int i = color::colormapNames().find(name);
+    if (i < 0)
+      throw py::value_error("name: '" + name + "' is not a colormap: choose " + color::colormapNames().choices());
+    table = color::colormapTable(static_cast<color::ColormapKind>(i), n);
+  }
+  FloatArray a({static_cast<py::ssize_t>(table.size()), py::ssize_t{3}});  // a categorical preset: its own colours
   float* d = a.mutable_data();
   for (const auto& c : table) *d++ = c.r, *d++ = c.g, *d++ = c.b;
   return a;
@@ -203,7 +213,17 @@ void bindFields2d(py::module_& m) {
         "Marching squares. levels: one value (a list of (N, 2) arrays of (x, y) = (column, row), a closed loop "
         "ending on its first point) or a sequence of values (a list per value). segments=True: an (M, 4) array of "
         "x0, y0, x1, y1 per level instead, as `vislab isolines --out F.json` lists them.");
-  m.def("colormap", &colormapOf, py::arg("name"), py::arg("n") = 256, "An (n, 3) float32 table of a colormap.");
+  m.def("colormap", &colormapOf, py::arg("name"), py::arg("n") = 256, py::arg("preset_file") = "",
+        "An (n, 3) float32 table of a colormap, or with preset_file of the ParaView preset called name in that file "
+        "(Choose Preset > Export), sampled as ParaView looks it up (a categorical preset: its own colours).");
+  m.def(
+      "presets",
+      [](const std::string& path) {
+        std::vector<std::string> names;
+        for (const auto& p : color::readPresetFile(path)) names.push_back(p.name);
+        return names;
+      },
+      py::arg("preset_file"), "The names of the presets in a ParaView preset file.");
   m.def("compare", &compareOf, py::arg("a"), py::arg("b"),
         "How far apart two pictures are, as `vislab compare --json`: max and mean |a - b| per channel (0..1), psnr "
         "(dB; inf when equal), ssim (of the luminance, as scikit-image) and over_1_255 (the share of pixels with a "

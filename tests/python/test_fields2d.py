@@ -118,3 +118,20 @@ def test_compare_by_hand_and_as_the_command_line(binary, tmp_path):
         assert mine[k] == cli[k]
     with pytest.raises(ValueError, match="images"):
         vislab.compare(a, np.zeros((8, 9, 3), np.uint8))
+
+
+def test_paraview_presets_by_hand_and_as_the_command_line(binary, tmp_path):
+    path = tmp_path / "presets.json"
+    path.write_text(json.dumps([
+        {"Name": "red to blue", "ColorSpace": "RGB", "RGBPoints": [0, 1, 0, 0, 10, 0, 0, 1]},
+        {"Name": "bands", "IndexedColors": [1, 1, 0, 0, 1, 1], "Annotations": ["a", "A", "b", "B"]}]))
+    assert vislab.presets(str(path)) == ["red to blue", "bands"]
+    # RGB space: linear between the points, sampled from the first point to the last
+    np.testing.assert_allclose(vislab.colormap("red to blue", 3, preset_file=str(path)),
+                               [[1, 0, 0], [0.5, 0, 0.5], [0, 0, 1]], atol=1e-6)
+    assert vislab.colormap("bands", 256, preset_file=str(path)).tolist() == [[1, 1, 0], [0, 1, 1]]  # its own colours
+    binary("colormap", "--preset-file", path, "--name", "red to blue", "--colors", "16", "--out", tmp_path / "c.csv")
+    np.testing.assert_allclose(vislab.colormap("red to blue", 16, preset_file=str(path)),
+                               np.loadtxt(tmp_path / "c.csv", delimiter=","), atol=5e-7)
+    with pytest.raises(ValueError, match="green"):
+        vislab.colormap("green", preset_file=str(path))
