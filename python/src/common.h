@@ -25,6 +25,16 @@ namespace py = pybind11;
 // module's translator). Work must not touch Python objects.
 void runInterruptible(const std::function<void()>& work, std::atomic<bool>& cancel);
 
+// in as a C-contiguous float32 array (converted where it is another real type); ValueError("<what>: ...") for complex
+// and non-numeric arrays, whose conversion would drop or invent values.
+inline py::array_t<float, py::array::c_style | py::array::forcecast> realArray(const py::array& in, const char* what) {
+  const char kind = in.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
+    throw py::value_error(std::string(what) + ": a " + std::string(py::str(in.dtype())) +
+                          " array; expected real numbers (float or integer)");
+  return py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(in);
+}
+
 // x as a double (int, float, numpy scalars); fail(why) otherwise.
 template <typename Fail>
 double number(py::handle x, const Fail& fail) {

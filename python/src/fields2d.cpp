@@ -22,7 +22,7 @@ using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>
 
 // A 2D array (rows = y, columns = x, as `vislab filter` reads a .npy) as a grid of float32 values.
 field::ScalarGrid gridOf(const py::array& in, const char* what) {
-  const FloatArray a = FloatArray::ensure(in);
+  const FloatArray a = realArray(in, what);
   if (!a || a.ndim() != 2 || a.shape(0) < 1 || a.shape(1) < 1)
     throw py::value_error(std::string(what) + ": expected a non-empty 2D array (rows = y, columns = x)");
   field::ScalarGrid g(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
@@ -136,7 +136,7 @@ struct Pixels8 {
 };
 Pixels8 pixels8(const py::array& in, const char* what, bool opaque) {
   const bool bytes8 = py::isinstance<py::array_t<uint8_t>>(in);
-  const auto a = FloatArray::ensure(in);
+  const auto a = realArray(in, what);
   if (!a || (a.ndim() != 2 && a.ndim() != 3) || (a.ndim() == 3 && a.shape(2) != 3 && a.shape(2) != 4))
     throw py::value_error(std::string(what) + ": expected an (H, W), (H, W, 3) or (H, W, 4) array");
   Pixels8 p{

@@ -13,7 +13,7 @@ namespace vislab::python {
 namespace {
 // An (H, W, 2) array of (vx, vy) per cell, rows = y, as `vislab streamlines FIELD.npy` reads it.
 vector::VectorGrid vectorsOf(const py::array& in) {
-  const auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(in);
+  const auto a = realArray(in, "field");
   if (!a || a.ndim() != 3 || a.shape(2) != 2 || a.shape(0) < 2 || a.shape(1) < 2)
     throw py::value_error("field: expected an (H, W, 2) array of (vx, vy) per cell, H and W at least 2");
   vector::VectorGrid v(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));

@@ -1,4 +1,5 @@
 // vislab.Volume, read_volume and the volume's writers (README: Python).
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -39,7 +40,10 @@ glm::dvec3 triple(py::handle x, const char* name) {
   const auto s = py::reinterpret_borrow<py::sequence>(x);
   if (!py::isinstance<py::sequence>(x) || py::len(x) != 3)
     throw py::value_error(std::string(name) + ": expected three numbers");
-  return {s[0].cast<double>(), s[1].cast<double>(), s[2].cast<double>()};
+  const glm::dvec3 v{s[0].cast<double>(), s[1].cast<double>(), s[2].cast<double>()};
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+    throw py::value_error(std::string(name) + ": expected three finite numbers");
+  return v;
 }
 
 glm::dmat3 direction(py::handle x) {
@@ -84,12 +88,13 @@ VolumePtr fromNumpy(const py::array& a, py::handle spacing, py::handle origin, p
     throw py::value_error("voxels: expected a 3D array indexed [z, y, x], got " + std::to_string(a.ndim()) +
                           " dimensions");
   if (!(a.flags() & py::array::c_style)) throw py::value_error("voxels: expected a C-contiguous array");
+  const glm::dvec3 step = triple(spacing, "spacing");
+  if (!(step.x > 0 && step.y > 0 && step.z > 0)) throw py::value_error("spacing: every voxel size must be above 0");
   auto v = std::make_shared<VolumeHandle>();
+  v->geometry = volume::geometryFrom(step, direction(dir), triple(origin, "origin"), false, "direction");
   v->dims = {static_cast<int>(a.shape(2)), static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0))};
   io::detail::checkedVoxelCount(v->dims, "voxels");
   copyVoxels(a, *v);
-  v->geometry =
-      volume::geometryFrom(triple(spacing, "spacing"), direction(dir), triple(origin, "origin"), false, "the geometry");
   return v;
 }
 
