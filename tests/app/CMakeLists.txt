@@ -5,6 +5,9 @@ add_executable(test_gl test_gl.cpp ../core/main.cpp)
 target_link_libraries(test_gl PRIVATE vislab_gl doctest::doctest)
 target_compile_definitions(test_gl PRIVATE VISLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME gl COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh $<TARGET_FILE:test_gl>)
+# llvmpipe without its worker threads: LeakSanitizer's check at exit stops every thread, and a Mesa thread still
+# winding down once crashed its tracer (signal 11, all tests passed) on a loaded machine; the GL tests are small.
+set_tests_properties(gl PROPERTIES ENVIRONMENT "LP_NUM_THREADS=0")
 
 file(GLOB VISLAB_BINARY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_bin_*.cpp)
 add_executable(test_binary ${VISLAB_BINARY_TESTS} ../core/main.cpp)
