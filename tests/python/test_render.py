@@ -5,6 +5,7 @@ import os
 import re
 import signal
 import threading
+import time
 import warnings
 
 import numpy as np
@@ -218,3 +219,26 @@ def test_animate_equals_the_command_line(binary, tmp_path):
     assert vislab.png(still) == vislab.png(frames[1])
     with pytest.raises(ValueError, match="nothing moves: .* give duration=SECONDS"):
         vislab.animate({"view": "volume", "raycaster": {"volume": MRI_HEAD}}, size=(16, 16))
+
+
+def test_a_forked_process_renders(head):
+    """multiprocessing forks by default: a child of a process that has rendered renders too (the parent's worker
+    thread is not in the child)."""
+    vislab.render(head, size=(16, 16), mode="mip")
+    pid = os.fork()
+    if pid == 0:
+        try:
+            img = vislab.render(head, size=(16, 16), mode="mip")
+            os._exit(0 if img.shape == (16, 16, 4) else 1)
+        except BaseException:
+            os._exit(2)
+    for _ in range(600):  # up to a minute: a child stuck on the parent's worker would never end
+        done, status = os.waitpid(pid, os.WNOHANG)
+        if done:
+            break
+        time.sleep(0.1)
+    else:
+        os.kill(pid, signal.SIGKILL)
+        os.waitpid(pid, 0)
+        pytest.fail("the forked child hung")
+    assert os.waitstatus_to_exitcode(status) == 0
