@@ -110,6 +110,9 @@ test-paraview: build
 	@echo "== ParaView hand-off: the exported view in pvbatch (1 and 2 MPI ranks) against the lab's render"
 	PYTHONPATH=$(PV_PATH) xvfb-run -a /usr/bin/python3 tests/paraview/export_vs_paraview.py $(BUILD)/bin/vislab \
 	  $(BUILD)/paraview-work
+	@echo "== ParaView keeps time: a .pvd read by ParaView, a keyframed movie through SaveAnimation against vislab animate"
+	PYTHONPATH=$(PV_PATH) xvfb-run -a /usr/bin/python3 tests/paraview/series_vs_paraview.py $(BUILD)/bin/vislab \
+	  $(BUILD)/paraview-work/series
 
 # Every libFuzzer target for FUZZ_SECONDS each, from the seed corpus (tests/fuzz/corpus is made by
 # fuzz_make_seeds; crashes land in build-fuzz/crashes/ and are kept as regression inputs in tests/fuzz/regressions).

@@ -29,14 +29,14 @@ struct AnimateOpts {
 };
 
 // The session to animate, its load warnings and keyframe problems on stderr (the first one thrown).
-Animation animatedSession(const AnimateOpts& o) {
+app::Animation animatedSession(const AnimateOpts& o) {
   app::AppState s;
   std::vector<std::string> warnings;
   app::loadSession(o.session, s, warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s: %s\n", o.session.c_str(), w.c_str());
   std::vector<std::string> more;
   try {
-    return prepareAnimation(std::move(s), o.session, o.duration, o.fps, more, "--duration SECONDS");
+    return app::prepareAnimation(std::move(s), o.session, o.duration, o.fps, more, "--duration SECONDS");
   } catch (const Error&) {
     for (const auto& p : more) std::fprintf(stderr, "error: %s: %s\n", o.session.c_str(), p.c_str());
     throw;
@@ -60,7 +60,7 @@ void runAnimate(const AnimateOpts& o) {
   if (!parseSize(o.size, w, h, 16, 8192)) throw Error("--size " + o.size, "expected WxH, e.g. 512x512");
   if (o.backend != "" && o.backend != "cpu" && o.backend != "gpu")
     throw Error("--backend " + o.backend, "choose cpu or gpu");
-  const Animation a = animatedSession(o);
+  const app::Animation a = animatedSession(o);
   const int n = a.frames;
   if (o.printSession >= 0) {
     if (o.printSession >= n) throw Error("--print-session", "the movie has frames 0.." + std::to_string(n - 1));

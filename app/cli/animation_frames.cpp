@@ -16,15 +16,6 @@
 namespace vislab::cli {
 
 namespace {
-// The frames of the session's series, if its volume names one of several frames (1 otherwise).
-size_t seriesFrames(const app::AppState& s) {
-  try {
-    return io::openSeries(s.a().raycaster.volume).size();
-  } catch (const Error&) {
-    return 1;  // not a series (or unreadable: the first frame's read says why)
-  }
-}
-
 // What decides the scene besides the camera: the volume and frame, the TFs and the render settings.
 std::string sceneKey(const app::RaycasterSettings& rs) {
   std::string key = rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame) + (rs.gpu ? "|gpu" : "|cpu");
@@ -45,36 +36,6 @@ std::string sceneKey(const app::RaycasterSettings& rs) {
 }
 
 }  // namespace
-
-Animation prepareAnimation(app::AppState s, const std::string& name, double duration, int fps,
-                           std::vector<std::string>& more, const std::string& durationOption) {
-  auto problems = app::animationProblems(s);
-  if (!problems.empty()) {
-    more.assign(problems.begin() + 1, problems.end());
-    throw Error(name, problems[0]);
-  }
-  const size_t frames = seriesFrames(s);
-  bool framePlayed = false;
-  for (const auto& tr : s.animation.tracks) framePlayed = framePlayed || tr.key == "raycaster.frame";
-  Animation a;
-  a.seconds = duration > 0.0                            ? duration
-              : app::animationLength(s.animation) > 0.0 ? app::animationLength(s.animation)
-              : frames > 1                              ? static_cast<double>(frames) / s.timeline.framesPerSecond
-                                                        : 0.0;
-  if (a.seconds <= 0.0)
-    throw Error(name, "nothing moves: no keyframes (add them in the Keyframes panel) and no series; give " +
-                          durationOption + " for a still movie");
-  if (frames > 1 && !framePlayed) {
-    app::AnimationTrack& tr = s.animation.tracks.emplace_back();
-    tr.key = "raycaster.frame";
-    tr.interp = anim::Interp::Step;
-    for (size_t k = 0; k < frames; ++k)
-      tr.keys.push_back({a.seconds * static_cast<double>(k) / static_cast<double>(frames), std::to_string(k)});
-  }
-  a.frames = std::max(1, static_cast<int>(std::lround(a.seconds * fps)));
-  a.state = std::move(s);
-  return a;
-}
 
 FrameSink::FrameSink(const std::string& out, int w, int h, int fps, const std::string& option) : out_(out) {
   namespace fs = std::filesystem;

@@ -1,7 +1,7 @@
 #pragma once
 // A session's keyframes and series frame by frame (README: Time): frame k is the still `vislab render --session`
-// draws of the session at t_k = k D / n. What `vislab animate` and the Python module's vislab.animate share: the
-// animation made ready, the scene of each frame (rebuilt only when its key changes) and where the frames go.
+// draws of the session at t_k = k D / n (app::Animation). What `vislab animate` and the Python module's
+// vislab.animate share: the scene of each frame (rebuilt only when its key changes) and where the frames go.
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,21 +15,6 @@
 namespace vislab::cli {
 
 class GpuSession;
-
-// A session made ready to animate: its keyframes checked, a series that no track plays given a step track that shows
-// each frame for an equal share of the duration, and the frame times.
-struct Animation {
-  app::AppState state;
-  double seconds = 0.0;  // the movie's length
-  int frames = 1;        // n = round(seconds x fps), at least 1
-  double timeOf(int k) const { return seconds * k / frames; }
-};
-// The animation of session s (named `name` in errors) at fps frames a second for `duration` seconds (0: the session's
-// animation, else a series' frames at the Timeline's rate). Its keyframe problems: the first thrown as
-// vislab::Error(name, ...), the others in `more`; a session where nothing moves is an error that says what to add
-// (durationOption: "--duration SECONDS", the caller's way to give a duration).
-Animation prepareAnimation(app::AppState s, const std::string& name, double duration, int fps,
-                           std::vector<std::string>& more, const std::string& durationOption);
 
 // Where the frames go: a movie (.mp4, .webm) or numbered PNGs (frame_0000.png, ...) in a folder (a path ending in /
 // or an existing folder); `option` names the path in errors ("--out").

@@ -1,8 +1,10 @@
 #include "model/paraview_export.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "settings/raycaster_fields.h"
 #include "vislab/io/npy.h"
@@ -84,6 +86,58 @@ void extrasOf(const render::RenderSettings& s, render::ParaViewView& pv) {
     pv.skipped.push_back("the interpolation (" + std::string(volume::interpolationName(s.interpolation)) +
                          "): ParaView interpolates linearly");
 }
+size_t frameOf(const RaycasterSettings& rs, const io::VolumeSeries& s) {
+  return static_cast<size_t>(std::clamp(rs.frame, 0, static_cast<int>(s.size()) - 1));
+}
+
+// Every frame as volume_0000.vti (.pvti in pieces) ... beside volume.pvd, which lists them with their times.
+void writeSeries(const ParaViewExport& e, const std::string& dir, render::ParaViewView& pv) {
+  const io::VolumeSeries& s = *e.series;
+  std::vector<io::SeriesFrame> written;
+  volume::Volume first;
+  for (size_t k = 0; k < s.size(); ++k) {
+    const volume::Volume v = io::readFrame(s, k, nullptr, e.read, k ? &first : nullptr);
+    if (k == 0) first.dims = v.dims, first.geometry = v.geometry;
+    const std::string file = dir + io::patternFile(e.pieces > 1 ? "volume_%04d.pvti" : "volume_%04d.vti", int(k));
+    if (e.pieces > 1)
+      io::writePvti(file, v, e.pieces);
+    else
+      io::writeVolume(file, v);
+    written.push_back({file, -1, s.frames[k].time});
+  }
+  pv.dataFile = "volume.pvd";
+  io::writeCollection(dir + pv.dataFile, written);
+}
+
+// What a frame's view states besides the camera (and the slice normal, which follows it), named for the note.
+void changedBesidesCamera(const render::ParaViewView& a, const render::ParaViewView& b, std::set<std::string>& out) {
+  if (a.rgbPoints != b.rgbPoints || a.opacityPoints != b.opacityPoints) out.insert("the transfer functions");
+  if (a.mode != b.mode) out.insert("the rendering mode");
+  if (a.shade != b.shade || a.material != b.material) out.insert("the shading");
+  if (a.contourValue != b.contourValue || a.contourColor != b.contourColor) out.insert("the iso-surface");
+  if (a.background != b.background) out.insert("the background");
+  if (a.opacityUnitDistance != b.opacityUnitDistance) out.insert("the opacity unit distance");
+  if (a.sliceOrigin != b.sliceOrigin) out.insert("the slice");
+}
+
+void movieOf(const ParaViewExport& e, const volume::Volume& v, render::ParaViewView& pv) {
+  render::ParaViewAnimation& a = pv.animation;
+  a.frames = static_cast<int>(e.movie.size());
+  a.seconds = e.seconds;
+  a.fps = e.fps;
+  std::set<std::string> changed;
+  for (const RaycasterSettings& rs : e.movie) {
+    const render::ParaViewView f = paraViewViewOf(rs, v, e.width, e.height);
+    a.cameras.push_back(f.camera);
+    if (a.series) a.dataTimes.push_back(e.series->frames[frameOf(rs, *e.series)].time);
+    changedBesidesCamera(f, pv, changed);
+  }
+  if (changed.empty()) return;
+  std::string what;
+  for (const auto& c : changed) what += (what.empty() ? "" : ", ") + c;
+  pv.skipped.push_back("the animation of " + what + ": ParaView's movie holds the session's (only the camera and " +
+                       "the time step move there)");
+}
 }  // namespace
 
 render::ParaViewView paraViewViewOf(const RaycasterSettings& rs, const volume::Volume& v, int w, int h) {
@@ -117,12 +171,17 @@ render::ParaViewView exportForParaView(const RaycasterSettings& rs, const volume
   render::ParaViewView pv = paraViewViewOf(rs, v, e.width, e.height);
   pv.madeBy = e.madeBy;
   const std::string dir = e.dir.empty() || e.dir.back() == '/' ? e.dir : e.dir + "/";
-  if (e.pieces > 1) {
+  pv.animation.series = e.series && e.series->size() > 1;
+  if (pv.animation.series) {
+    pv.animation.stillTime = e.series->frames[frameOf(rs, *e.series)].time;
+    writeSeries(e, dir, pv);
+  } else if (e.pieces > 1) {
     pv.dataFile = "volume.pvti";
     io::writePvti(dir + pv.dataFile, v, e.pieces);
   } else {
     io::writeVolume(dir + pv.dataFile, v);
   }
+  if (!e.movie.empty()) movieOf(e, v, pv);
   const std::string script = render::paraViewScript(pv);
   io::writeFileAtomic(dir + "view.py", script.data(), script.size());
   return pv;

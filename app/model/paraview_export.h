@@ -3,6 +3,7 @@
 #include <string>
 
 #include "settings/state.h"
+#include "vislab/io/volume_series.h"
 #include "vislab/render/paraview_script.h"
 #include "vislab/volume/volume.h"
 
@@ -12,14 +13,23 @@ namespace vislab::app {
 // camera, background, Phong terms, and the settings ParaView has no counterpart for (view.skipped).
 render::ParaViewView paraViewViewOf(const RaycasterSettings& rs, const volume::Volume& v, int w, int h);
 
-// What to write where: into `dir` (created), volume.vti (pieces 1) or volume.pvti with its pieces, and view.py.
+// What to write where: into `dir` (created), volume.vti (pieces 1) or volume.pvti with its pieces, and view.py; a
+// series as volume.pvd over volume_0000.vti (.pvti) ..., each frame with its data time.
 struct ParaViewExport {
   std::string dir;
   int pieces = 1;
   int width = 512, height = 512;
-  std::string madeBy;  // a comment in the script: the command or session
+  std::string madeBy;                        // a comment in the script: the command or session
+  const io::VolumeSeries* series = nullptr;  // the session's series (more than one frame), or null
+  io::ReadOptions read;                      // how its frames are read
+  // The lab's movie: the volume view at each frame k (the session at t_k = seconds k / n); empty: a still.
+  std::vector<RaycasterSettings> movie;
+  double seconds = 0.0;
+  int fps = 25;
 };
-// Writes the files; returns the view written (its skipped list is what the user should be told).
+// Writes the files; returns the view written (its skipped list is what the user should be told). A movie becomes
+// ParaView's animation (render::ParaViewAnimation): the camera and the series' time step move with it; other
+// settings the lab animates are held at the session's values there, and listed in skipped.
 render::ParaViewView exportForParaView(const RaycasterSettings& rs, const volume::Volume& v, const ParaViewExport& e);
 
 }  // namespace vislab::app

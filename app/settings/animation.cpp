@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "settings/session.h"
+#include "vislab/io/volume_series.h"
+#include "vislab/util/error.h"
 
 namespace vislab::app {
 
@@ -307,6 +309,55 @@ void addSweepPreset(AnimationSettings& a, const std::string& key, double from, d
 void addOrbitPreset(AppState& s, double seconds) {
   const double az = s.a().raycaster.azimuth;
   addSweepPreset(s.animation, "raycaster.azimuth", az, az + 360.0, seconds);
+}
+
+namespace {
+// The frames of the session's series, if its volume names one of several frames (1 otherwise).
+size_t seriesFrames(const app::AppState& s) {
+  try {
+    return io::openSeries(s.a().raycaster.volume).size();
+  } catch (const Error&) {
+    return 1;  // not a series (or unreadable: the first frame's read says why)
+  }
+}
+
+}  // namespace
+
+Animation prepareAnimation(AppState s, const std::string& name, double duration, int fps,
+                           std::vector<std::string>& more, const std::string& durationOption) {
+  auto problems = animationProblems(s);
+  if (!problems.empty()) {
+    more.assign(problems.begin() + 1, problems.end());
+    throw Error(name, problems[0]);
+  }
+  const size_t frames = seriesFrames(s);
+  bool framePlayed = false;
+  for (const auto& tr : s.animation.tracks) framePlayed = framePlayed || tr.key == "raycaster.frame";
+  Animation a;
+  a.seconds = duration > 0.0                       ? duration
+              : animationLength(s.animation) > 0.0 ? animationLength(s.animation)
+              : frames > 1                         ? static_cast<double>(frames) / s.timeline.framesPerSecond
+                                                   : 0.0;
+  if (a.seconds <= 0.0)
+    throw Error(name, "nothing moves: no keyframes (add them in the Keyframes panel) and no series; give " +
+                          durationOption + " for a still movie");
+  if (frames > 1 && !framePlayed) {
+    AnimationTrack& tr = s.animation.tracks.emplace_back();
+    tr.key = "raycaster.frame";
+    tr.interp = anim::Interp::Step;
+    for (size_t k = 0; k < frames; ++k)
+      tr.keys.push_back({a.seconds * static_cast<double>(k) / static_cast<double>(frames), std::to_string(k)});
+  }
+  a.frames = std::max(1, static_cast<int>(std::lround(a.seconds * fps)));
+  a.state = std::move(s);
+  return a;
+}
+
+std::vector<RaycasterSettings> volumeViews(const Animation& a, Side side) {
+  std::vector<RaycasterSettings> out;
+  std::vector<std::string> warnings;  // the values were checked by prepareAnimation
+  for (int k = 0; k < a.frames; ++k) out.push_back(stateAt(a.state, a.timeOf(k), warnings).side(side).raycaster);
+  return out;
 }
 
 }  // namespace vislab::app

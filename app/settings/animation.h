@@ -39,4 +39,22 @@ std::vector<std::string> addKeyframe(AnimationSettings& a, const AppState& befor
 void addOrbitPreset(AppState& s, double seconds);
 void addSweepPreset(AnimationSettings& a, const std::string& key, double from, double to, double seconds);
 
+// A session made ready to animate: its keyframes checked, a series that no track plays given a step track that shows
+// each frame for an equal share of the duration, and the frame times.
+struct Animation {
+  AppState state;
+  double seconds = 0.0;  // the movie's length
+  int frames = 1;        // n = round(seconds x fps), at least 1
+  double timeOf(int k) const { return seconds * k / frames; }
+};
+// The animation of session s (named `name` in errors) at fps frames a second for `duration` seconds (0: the session's
+// animation, else a series' frames at the Timeline's rate). Its keyframe problems: the first thrown as
+// vislab::Error(name, ...), the others in `more`; a session where nothing moves is an error that says what to add
+// (durationOption: "--duration SECONDS", the caller's way to give a duration).
+Animation prepareAnimation(AppState s, const std::string& name, double duration, int fps,
+                           std::vector<std::string>& more, const std::string& durationOption);
+
+// The volume view at each frame of a: the raycaster settings of the session's side at t_k.
+std::vector<RaycasterSettings> volumeViews(const Animation& a, Side side = Side::A);
+
 }  // namespace vislab::app

@@ -6,6 +6,8 @@
 #include <filesystem>
 
 #include "model/paraview_export.h"
+#include "model/volume_pipeline.h"
+#include "settings/animation.h"
 #include "settings/session.h"
 #include "shell/lab_shell.h"
 #include "vislab/io/volume_format.h"
@@ -76,17 +78,34 @@ void drawScreenshotDialog(Lab& lab) {
   ImGui::EndPopup();
 }
 
+// The session's movie as `vislab animate` makes it at 25 frames a second (its keyframes, a series played), the edited
+// side's volume view at each frame; none where nothing moves.
+void addMovie(const AppState& state, Side side, ParaViewExport& e) {
+  if (state.animation.tracks.empty() && !e.series) return;
+  std::vector<std::string> more;
+  const Animation a = prepareAnimation(state, "Export for ParaView", 0.0, e.fps, more, "a duration (Keyframes panel)");
+  e.seconds = a.seconds;
+  e.movie = volumeViews(a, side);
+}
+
 // The edited side's volume view as volume.vti (or .pvti) and view.py; the result lines stay in the dialog.
 void exportParaView(Lab& lab) {
   Dialogs& d = lab.dialogs;
   const VolumeScene* scene = lab.views(editedSide(lab)).volume().pipeline().scene();
   try {
     if (!scene) throw Error("Export for ParaView", "no volume is loaded yet (open one in the Raycaster panel)");
-    const auto pv = exportForParaView(
-        lab.state().side(editedSide(lab)).raycaster, scene->volume,
-        {d.paraviewDir, d.paraviewPieces, lab.viewSize.x, lab.viewSize.y, "the lab, File > Export for ParaView"});
+    ParaViewExport e;
+    e.dir = d.paraviewDir, e.pieces = d.paraviewPieces, e.width = lab.viewSize.x, e.height = lab.viewSize.y;
+    e.madeBy = "the lab, File > Export for ParaView";
+    const SeriesStatus series = lab.views(editedSide(lab)).volume().pipeline().seriesStatus();
+    if (series.series && series.series->size() > 1) e.series = series.series;
+    addMovie(lab.state(), editedSide(lab), e);
+    const auto pv = exportForParaView(lab.state().side(editedSide(lab)).raycaster, scene->volume, e);
     d.paraviewResult = "wrote " + d.paraviewDir + "/" + pv.dataFile + " and view.py\nrun: pvbatch " + d.paraviewDir +
                        "/view.py --screenshot out.png";
+    if (pv.animation.frames > 0)
+      d.paraviewResult += "\nthe movie (" + std::to_string(pv.animation.frames) + " frames): pvbatch " + d.paraviewDir +
+                          "/view.py --animate frames/frame.png";
     for (const auto& k : pv.skipped) d.paraviewResult += "\nnot in ParaView, left out: " + k;
     lab.model.message = "exported for ParaView: " + d.paraviewDir;
   } catch (const std::exception& e) {

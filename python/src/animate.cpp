@@ -19,7 +19,7 @@ void warn(const std::string& text) {
 
 // The animation of a session (a file, or its JSON text); its load warnings and later keyframe problems as Python
 // warnings, the first problem raised.
-cli::Animation animationOf(const std::string& session, bool isText, int fps, double duration) {
+app::Animation animationOf(const std::string& session, bool isText, int fps, double duration) {
   app::AppState s;
   std::vector<std::string> warnings, more;
   if (isText)
@@ -28,7 +28,7 @@ cli::Animation animationOf(const std::string& session, bool isText, int fps, dou
     app::loadSession(session, s, warnings);
   for (const auto& w : warnings) warn("session: " + w);
   try {
-    return cli::prepareAnimation(std::move(s), isText ? "session" : session, duration, fps, more, "duration=SECONDS");
+    return app::prepareAnimation(std::move(s), isText ? "session" : session, duration, fps, more, "duration=SECONDS");
   } catch (const Error&) {
     for (const auto& p : more) warn("session: " + p);
     throw;
@@ -43,7 +43,7 @@ struct AnimateArgs {
 
 // Renders every frame into sink (a movie or a folder) or into frames (n x h x w x 4 floats), stopping between frames
 // where cancel is set.
-void renderFrames(const cli::Animation& a, const AnimateArgs& q, cli::FrameSink* sink, float* frames,
+void renderFrames(const app::Animation& a, const AnimateArgs& q, cli::FrameSink* sink, float* frames,
                   const std::atomic<bool>& cancel) {
   cli::FrameRenderer r;
   io::LoadProgress progress;
@@ -68,7 +68,7 @@ py::object animate(const std::string& session, bool isText, const AnimateArgs& q
   if (q.fps < 1 || q.fps > 240) throw py::value_error("fps: " + std::to_string(q.fps) + " must be within 1..240");
   if (q.backend != "" && q.backend != "cpu" && q.backend != "gpu")
     throw py::value_error("backend: '" + q.backend + "' is not a choice: choose cpu or gpu");
-  const cli::Animation a = animationOf(session, isText, q.fps, q.duration);
+  const app::Animation a = animationOf(session, isText, q.fps, q.duration);
   const uint64_t bytes = uint64_t{16} * q.w * q.h * static_cast<uint64_t>(a.frames);
   if (q.out.empty() && bytes > util::availableMemory())
     throw py::value_error("frames: " + std::to_string(a.frames) + " frames take " + util::formatBytes(bytes) +

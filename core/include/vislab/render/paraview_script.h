@@ -13,6 +13,19 @@ namespace vislab::render {
 // What ParaView draws: a volume representation with a blend mode, a Contour filter, or a Slice.
 enum class ParaViewMode { Composite, Mip, Average, Contour, Slice };
 
+// The lab's movie of the view (README: Time) as ParaView's animation: n frames at t_k = seconds k / n, each with its
+// camera (as camera keyframes, one a frame, so ParaView's spline passes through the lab's path at every frame) and the
+// data time of the series frame it shows (a step track on a ForceTime filter); none of either: they stand still.
+struct ParaViewAnimation {
+  int frames = 0;  // 0: a still, no animation
+  double seconds = 0.0;
+  int fps = 25;
+  std::vector<CameraSpec> cameras;  // one a frame, or empty
+  std::vector<double> dataTimes;    // one a frame, or empty (not a series)
+  double stillTime = 0.0;           // a series' data time the still shows
+  bool series = false;              // the data file is a .pvd of time steps
+};
+
 // Everything the script states. Transfer-function values are in data units.
 struct ParaViewView {
   std::string dataFile;  // relative to the script: volume.vti or volume.pvti
@@ -30,12 +43,14 @@ struct ParaViewView {
   float contourValue = 0.0f;  // ParaViewMode::Contour
   glm::vec3 contourColor{1.0f};
   glm::vec3 sliceOrigin{0.0f}, sliceNormal{0.0f, 0.0f, 1.0f};  // ParaViewMode::Slice
+  ParaViewAnimation animation;
   std::vector<std::string> skipped;  // the lab's settings without a ParaView counterpart, one line each
   std::string madeBy;                // the command or session it came from (a comment)
 };
 
-// The script. Run as `pvbatch view.py [--screenshot out.png] [--size WxH]`; without --screenshot it renders
-// once (an interactive pvpython session can go on from there).
+// The script. Run as `pvbatch view.py [--screenshot out.png] [--size WxH] [--animate frames/frame.png | movie.avi]`;
+// without --screenshot it renders once (an interactive pvpython session can go on from there); --animate saves the
+// animation's frames through SaveAnimation (frame.0000.png ...).
 std::string paraViewScript(const ParaViewView& view);
 
 }  // namespace vislab::render
