@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "vislab/io/volume_io.h"
+#include "vislab/io/volume_series.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/volume.h"
 
@@ -87,4 +88,39 @@ TEST_CASE("DICOM: pydicom's test image reads to the same values in every transfe
     REQUIRE(v.dims == ref.dims);
     CHECK(v.data == ref.data);
   }
+}
+
+TEST_CASE("DICOM in time: temporal positions become frames at their trigger times; twins without a time are refused") {
+  const auto s = io::openSeries(data("temporal"));
+  REQUIRE(s.size() == 3);
+  CHECK(s.timeUnit == "ms");
+  // Trigger Time 5 + 40 t + 0.5 k over the 4 slices of position t: the mean is 5.75 + 40 t.
+  for (int t = 0; t < 3; ++t) CHECK(s.frames[size_t(t)].time == doctest::Approx(5.75 + 40.0 * t));
+  const vislab::volume::Volume first = io::readFrame(s, 0);
+  for (int t = 0; t < 3; ++t) {
+    const auto v = io::readFrame(s, size_t(t), nullptr, {}, &first);
+    REQUIRE(v.dims == glm::ivec3(3, 2, 4));
+    CHECK(v.geometry.spacing.z == doctest::Approx(1.5));
+    CHECK(v.warnings.empty());
+    for (int k = 0; k < 4; ++k)
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 3; ++c) {
+          INFO(t << ": " << c << "," << r << "," << k);
+          CHECK(v.at(c, r, k) == float(1000 * t + 100 * k + 10 * r + c));
+        }
+  }
+  CHECK(io::readVolume(data("temporal")).at(2, 1, 3) == 312.0f);  // a plain read: the first frame
+  io::ReadOptions o;
+  o.frame = 3;
+  CHECK_THROWS_WITH_AS(io::readVolume(data("temporal"), nullptr, o), doctest::Contains("no frame 3"), vislab::Error);
+  // Told apart by the Trigger Time alone.
+  const auto trig = io::openSeries(data("trigger"));
+  REQUIRE(trig.size() == 2);
+  CHECK(trig.frames[1].time == 500.0);
+  const auto late = io::readFrame(trig, 1);
+  REQUIRE(late.dims == glm::ivec3(2, 2, 3));
+  for (int k = 0; k < 3; ++k) CHECK(late.at(1, 0, k) == float(10 + k));
+  CHECK(io::openSeries(data("oblique")).size() == 1);  // a still series stays one volume
+  CHECK_THROWS_WITH_AS(io::readVolume(data("twins")), doctest::Contains("no Temporal Position Identifier"),
+                       vislab::Error);
 }

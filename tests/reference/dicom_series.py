@@ -7,6 +7,11 @@
              along the slice normal); series B: 2 slices of 2 x 2 (a smaller second series in the same folder)
   gap/       4 slices at 0, 1, 2 and 4 mm (one missing)
   mixed/     2 slices of different sizes
+  temporal/  a series in time: 3 temporal positions of 4 slices of 3 x 2 pixels, 1.5 mm apart, every file at
+             its Temporal Position Identifier (1, 2, 3) and a Trigger Time (5 + 40 t + slice ms: 5.0 .. 86.5 within
+             a position), file names in no order; stored value = 1000 t + 100 k + 10 row + column
+  trigger/   2 frames of 3 slices told apart by the Trigger Time alone (0 and 500 ms); value = 10 t + k
+  twins/     2 slices at one position and nothing to tell them apart
 
   tests/reference/dicom_series.py tests/core/data/dicom
 """
@@ -28,7 +33,7 @@ from pydicom.uid import ExplicitVRLittleEndian, generate_uid
 out = sys.argv[1] if len(sys.argv) > 1 else "tests/core/data/dicom"
 
 
-def write(path, series_uid, position, orientation, spacing, pixels, slope=1.0, intercept=0.0):
+def write(path, series_uid, position, orientation, spacing, pixels, slope=1.0, intercept=0.0, **tags):
     meta = FileMetaDataset()
     meta.MediaStorageSOPClassUID = "1.2.840.10008.5.1.4.1.1.2"  # CT Image Storage
     meta.MediaStorageSOPInstanceUID = generate_uid(entropy_srcs=[path])
@@ -48,11 +53,13 @@ def write(path, series_uid, position, orientation, spacing, pixels, slope=1.0, i
     ds.BitsAllocated, ds.BitsStored, ds.HighBit, ds.PixelRepresentation = 16, 16, 15, 1
     ds.RescaleSlope, ds.RescaleIntercept = f"{slope}", f"{intercept}"
     ds.PixelData = pixels.astype("<i2").tobytes()
+    for name, value in tags.items():
+        setattr(ds, name, value)
     ds.is_little_endian, ds.is_implicit_VR = True, False
     ds.save_as(path, write_like_original=False)
 
 
-for d in ("oblique", "gap", "mixed"):
+for d in ("oblique", "gap", "mixed", "temporal", "trigger", "twins"):
     os.makedirs(os.path.join(out, d), exist_ok=True)
 a = math.radians(30)
 row = [math.cos(a), math.sin(a), 0.0]   # direction of a row (increasing column index), LPS
@@ -73,4 +80,17 @@ for i, z in enumerate([0.0, 1.0, 2.0, 4.0]):
 for i, shape in enumerate([(2, 2), (3, 2)]):
     write(os.path.join(out, "mixed", f"m{i}"), "1.2.3.4.400", [0, 0, i], [1, 0, 0, 0, 1, 0], (1, 1),
           np.zeros(shape, dtype=np.int16))
+for t in range(3):
+    for k in range(4):
+        px = np.array([[1000 * t + 100 * k + 10 * r + c for c in range(3)] for r in range(2)], dtype=np.int16)
+        write(os.path.join(out, "temporal", f"im{(7 * (4 * t + k)) % 12:02d}"), "1.2.3.4.500", [0, 0, 1.5 * k],
+              [1, 0, 0, 0, 1, 0], (1, 1), px, TemporalPositionIdentifier=t + 1, NumberOfTemporalPositions=3,
+              TriggerTime=f"{5 + 40 * t + 0.5 * k}")
+for t in range(2):
+    for k in range(3):
+        write(os.path.join(out, "trigger", f"t{t}_{k}"), "1.2.3.4.600", [0, 0, k], [1, 0, 0, 0, 1, 0], (1, 1),
+              np.full((2, 2), 10 * t + k, dtype=np.int16), TriggerTime=f"{500 * t}")
+for i in range(2):
+    write(os.path.join(out, "twins", f"w{i}"), "1.2.3.4.700", [0, 0, 0], [1, 0, 0, 0, 1, 0], (1, 1),
+          np.full((2, 2), i, dtype=np.int16))
 print("written to", out)

@@ -12,17 +12,20 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "formats.h"
 #include "vislab/util/error.h"
+#include "vislab/util/format.h"
 
 namespace vislab::io::formats {
 
 namespace {
 const gdcm::Tag kSeries(0x0020, 0x000e), kPosition(0x0020, 0x0032), kOrientation(0x0020, 0x0037), kRows(0x0028, 0x0010),
-    kColumns(0x0028, 0x0011);
+    kColumns(0x0028, 0x0011), kTemporal(0x0020, 0x0100), kTrigger(0x0018, 0x1060);
 
 // "a\b\c" as numbers.
 std::vector<double> numbers(const char* text) {
@@ -41,8 +44,16 @@ std::string trimmed(const char* text) {
 struct Slice {
   std::string file;
   glm::dvec3 position;
-  double depth = 0.0;  // along the slice normal
+  double depth = 0.0;              // along the slice normal
+  std::optional<double> temporal;  // Temporal Position Identifier
+  std::optional<double> trigger;   // Trigger Time, ms
 };
+
+std::optional<double> numberOf(const char* text) {
+  const auto v = numbers(text);
+  if (v.size() != 1 || !std::isfinite(v[0])) return std::nullopt;
+  return v[0];
+}
 
 VoxelType dicomType(const gdcm::PixelFormat& pf, const std::string& file) {
   switch (pf.GetScalarType()) {
@@ -99,6 +110,8 @@ std::map<std::string, std::vector<std::string>> seriesOf(const std::string& fold
   scanner.AddTag(kOrientation);
   scanner.AddTag(kRows);
   scanner.AddTag(kColumns);
+  scanner.AddTag(kTemporal);
+  scanner.AddTag(kTrigger);
   if (!scanner.Scan(dir.GetFilenames())) throw Error(folder, "cannot scan the folder's DICOM files");
   std::map<std::string, std::vector<std::string>> series;
   for (const auto& f : dir.GetFilenames()) {
@@ -145,7 +158,17 @@ double sliceSpacing(const std::vector<Slice>& slices, const std::string& path, s
 }
 }  // namespace
 
-volume::Volume readDicom(const std::string& path, const std::string& seriesUid, LoadProgress* p) {
+namespace {
+// The chosen series of a folder: its slices (unsorted), their axes (rows along r, columns along c, n = r x c) and
+// every series UID the folder holds.
+struct ScannedSeries {
+  std::vector<Slice> slices;
+  glm::dvec3 r{1, 0, 0}, c{0, 1, 0}, n{0, 0, 1};
+  std::vector<std::string> uids;
+  std::string uid;
+};
+
+ScannedSeries scanSeries(const std::string& path, const std::string& seriesUid) {
   // GDCM's warnings (a "Forcing Modality LUT ..." per slice) would fill the user's terminal: what matters is reported
   // as this reader's errors and warnings.
   gdcm::Trace::WarningOff();
@@ -157,36 +180,111 @@ volume::Volume readDicom(const std::string& path, const std::string& seriesUid, 
   gdcm::Scanner scanner;
   const auto series = seriesOf(folder.empty() ? "." : folder, scanner);
   if (series.empty()) throw Error(path, "no DICOM images with an Image Position (Patient) here");
+  ScannedSeries out;
   // The series: named, else the one of the file given, else the largest.
-  std::string uid = seriesUid;
-  if (uid.empty() && !isDir && scanner.IsKey(path.c_str())) uid = trimmed(scanner.GetValue(path.c_str(), kSeries));
-  if (uid.empty())
-    uid = std::max_element(series.begin(), series.end(), [](const auto& a, const auto& b) {
-            return a.second.size() < b.second.size();
-          })->first;
-  const auto chosen = series.find(uid);
+  out.uid = seriesUid;
+  if (out.uid.empty() && !isDir && scanner.IsKey(path.c_str()))
+    out.uid = trimmed(scanner.GetValue(path.c_str(), kSeries));
+  if (out.uid.empty())
+    out.uid = std::max_element(series.begin(), series.end(), [](const auto& a, const auto& b) {
+                return a.second.size() < b.second.size();
+              })->first;
+  const auto chosen = series.find(out.uid);
   if (chosen == series.end())
-    throw Error(path, "no series '" + uid + "' here (--series UID; `vislab info` lists them)");
+    throw Error(path, "no series '" + out.uid + "' here (--series UID; `vislab info` lists them)");
+  for (const auto& [id, files] : series) out.uids.push_back(id);
   const auto& files = chosen->second;
-  // Orientation of the first slice: rows along r, columns along c, slices along n = r x c.
   const auto iop = numbers(scanner.GetValue(files[0].c_str(), kOrientation));
   if (iop.size() != 6) throw Error(files[0], "no Image Orientation (Patient) of 6 numbers");
   // Unit cosines (files round them to a few digits), so the pixel spacing stays as written.
-  const glm::dvec3 r = glm::normalize(glm::dvec3(iop[0], iop[1], iop[2])),
-                   c = glm::normalize(glm::dvec3(iop[3], iop[4], iop[5]));
-  const glm::dvec3 n = glm::normalize(glm::cross(r, c));
-  std::vector<Slice> slices;
+  out.r = glm::normalize(glm::dvec3(iop[0], iop[1], iop[2]));
+  out.c = glm::normalize(glm::dvec3(iop[3], iop[4], iop[5]));
+  out.n = glm::normalize(glm::cross(out.r, out.c));
   for (const auto& f : files) {
     const auto ipp = numbers(scanner.GetValue(f.c_str(), kPosition));
     if (ipp.size() != 3) throw Error(f, "no Image Position (Patient) of 3 numbers");
-    Slice s{f, {ipp[0], ipp[1], ipp[2]}};
-    s.depth = glm::dot(s.position, n);
-    slices.push_back(s);
+    Slice sl{f, {ipp[0], ipp[1], ipp[2]}};
+    sl.depth = glm::dot(sl.position, out.n);
+    sl.temporal = numberOf(scanner.GetValue(f.c_str(), kTemporal));
+    sl.trigger = numberOf(scanner.GetValue(f.c_str(), kTrigger));
+    out.slices.push_back(sl);
   }
-  std::sort(slices.begin(), slices.end(), [](const Slice& a, const Slice& b) { return a.depth < b.depth; });
+  return out;
+}
+
+// The slices in time: one volume unless slices share a position; then one frame per Temporal Position Identifier
+// (else per Trigger Time), each sorted along the normal, at the mean Trigger Time of its slices (ms; else at its
+// identifier). Every frame must have the first one's slice positions.
+struct TimeFrames {
+  std::vector<std::vector<Slice>> frames;
+  std::vector<double> times;
+  std::string unit;
+};
+
+bool sharesPositions(const std::vector<Slice>& sorted) {
+  for (size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i].depth - sorted[i - 1].depth < 1e-4) return true;
+  return false;
+}
+
+void checkFrame(const std::vector<Slice>& frame, const std::vector<Slice>& first, double key, const std::string& path) {
+  bool same = frame.size() == first.size();
+  for (size_t i = 0; same && i < frame.size(); ++i) same = std::abs(frame[i].depth - first[i].depth) < 1e-4;
+  if (!same)
+    throw Error(path, "the temporal position " + util::formatNumber(key) + " has " + std::to_string(frame.size()) +
+                          " slices at other positions than the first one's " + std::to_string(first.size()) +
+                          ": every frame needs the same slices");
+}
+
+TimeFrames timeFrames(std::vector<Slice> slices, const std::string& path) {
+  std::stable_sort(slices.begin(), slices.end(), [](const Slice& a, const Slice& b) { return a.depth < b.depth; });
+  TimeFrames t;
+  if (!sharesPositions(slices)) return {{slices}, {0.0}, ""};
+  auto all = [&](auto has) { return std::all_of(slices.begin(), slices.end(), has); };
+  const bool byTemporal = all([](const Slice& s) { return s.temporal.has_value(); });
+  const bool timed = all([](const Slice& s) { return s.trigger.has_value(); });
+  if (!byTemporal && !timed)
+    throw Error(path,
+                "slices share a position and no Temporal Position Identifier (0020,0100) or Trigger Time "
+                "(0018,1060) tells them apart: not one volume");
+  std::map<double, std::vector<Slice>> groups;  // in time order; each stays sorted along the normal
+  for (const Slice& s : slices) groups[byTemporal ? *s.temporal : *s.trigger].push_back(s);
+  for (const auto& [key, frame] : groups) {
+    checkFrame(frame, groups.begin()->second, key, path);
+    double sum = 0.0;
+    for (const Slice& s : frame) sum += timed ? *s.trigger : key;
+    t.frames.push_back(frame);
+    t.times.push_back(sum / static_cast<double>(frame.size()));
+  }
+  t.unit = timed ? "ms" : "";
+  return t;
+}
+}  // namespace
+
+bool isDicomFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  char b[132] = {};
+  return f.read(b, 132) && std::string(b + 128, 4) == "DICM";
+}
+
+SeriesTimes dicomTimes(const std::string& path, const std::string& uid) {
+  const TimeFrames t = timeFrames(scanSeries(path, uid).slices, path);
+  SeriesTimes out;
+  out.count = static_cast<int>(t.frames.size());
+  out.unit = t.unit;
+  out.times = t.times;
+  return out;
+}
+
+volume::Volume readDicom(const std::string& path, const std::string& seriesUid, LoadProgress* p, int frame) {
+  const ScannedSeries scanned = scanSeries(path, seriesUid);
+  const TimeFrames t = timeFrames(scanned.slices, path);
+  if (frame < 0 || static_cast<size_t>(frame) >= t.frames.size())
+    throw Error(path, "no frame " + std::to_string(frame) + ": the series has " + std::to_string(t.frames.size()));
+  const std::vector<Slice>& slices = t.frames[static_cast<size_t>(frame)];
   volume::Volume v;
-  for (const auto& [id, fs] : series) v.arrays.push_back(id);
-  v.arrayName = uid;
+  v.arrays = scanned.uids;
+  v.arrayName = scanned.uid;
   v.arrayKind = "series";
   const double spacingZ = sliceSpacing(slices, path, v.warnings);
   // The first slice decides the size and the in-plane spacing.
@@ -210,7 +308,8 @@ volume::Volume readDicom(const std::string& path, const std::string& seriesUid, 
   v.type = valueType(v, dicomType(img.GetPixelFormat(), slices[0].file), slope != 1.0 || intercept != 0.0,
                      slope == std::round(slope) && intercept == std::round(intercept));
   const glm::dvec3 spacing(img.GetSpacing(0), img.GetSpacing(1), spacingZ);  // GDCM: x along rows, y down columns
-  v.geometry = volume::flipLpsRas(volume::geometryFrom(spacing, glm::dmat3(r, c, n), slices[0].position, true, path));
+  v.geometry = volume::flipLpsRas(
+      volume::geometryFrom(spacing, glm::dmat3(scanned.r, scanned.c, scanned.n), slices[0].position, true, path));
   return v;
 }
 

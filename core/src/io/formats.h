@@ -54,6 +54,7 @@ struct SeriesTimes {
   int count = 1;
   double step = 1.0, offset = 0.0;
   std::string unit;
+  std::vector<double> times;  // each frame's own time (a DICOM series' trigger times), else offset + k step
 };
 
 volume::Volume readFld(ByteView bytes, const std::string& name, LoadProgress* p);
@@ -95,7 +96,14 @@ volume::Volume readNpyVolume(const std::string& path, LoadProgress* p);
 // Writes 8- and 16-bit voxels in their type, the others as float32.
 void writeNpyVolume(const std::string& path, const volume::Volume& v);
 // A DICOM series (a folder, or a file of it): the series `uid`, or the file's, or the largest. Not written.
-volume::Volume readDicom(const std::string& path, const std::string& uid, LoadProgress* p);
+// DICOM Part 10: "DICM" after a 128-byte preamble (files of a series often have no extension).
+bool isDicomFile(const std::string& path);
+// Frame `frame` of the series (a series in time: DICOM's temporal positions; 0 otherwise).
+volume::Volume readDicom(const std::string& path, const std::string& uid, LoadProgress* p, int frame = 0);
+// The frames in time of the folder's (or file's) series `uid` ("": the file's, else the largest): one unless slices
+// share a position and a Temporal Position Identifier or Trigger Time tells them apart (times in ms from the
+// latter).
+SeriesTimes dicomTimes(const std::string& path, const std::string& uid);
 
 // Helpers of the text headers.
 std::string trim(const std::string& s);

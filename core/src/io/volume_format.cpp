@@ -119,7 +119,7 @@ const std::vector<VolumeFormat>& volumeFormats() {
       {"DICOM series",
        {".dcm"},
        [](const std::string& path, LoadProgress* p, const ReadOptions& options) {
-         return formats::readDicom(path, options.array, p);
+         return formats::readDicom(path, options.array, p, options.frame.value_or(0));
        },
        nullptr,
        true,

@@ -256,12 +256,7 @@ std::string geometryLoss(const std::string& path, const volume::Geometry& g) {
 }
 
 namespace {
-// DICOM Part 10: "DICM" after a 128-byte preamble (files of a series often have no extension).
-bool isDicomFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  char b[132] = {};
-  return f.read(b, 132) && std::string(b + 128, 4) == "DICM";
-}
+using formats::isDicomFile;
 
 volume::Volume readByExtension(const std::string& path, LoadProgress* progress, const ReadOptions& options) {
   if (path.rfind("builtin:", 0) == 0) {

@@ -190,7 +190,8 @@ VolumeSeries fileSeries(const std::string& spec, const formats::SeriesTimes& t) 
   s.source = spec;
   s.timeUnit = t.count > 1 ? t.unit : "";
   if (t.count <= 1) s.frames.push_back({spec, -1, 0.0});
-  for (int k = 0; k < t.count && t.count > 1; ++k) s.frames.push_back({spec, k, t.offset + k * t.step});
+  for (int k = 0; k < t.count && t.count > 1; ++k)
+    s.frames.push_back({spec, k, t.times.size() == size_t(t.count) ? t.times[size_t(k)] : t.offset + k * t.step});
   return s;
 }
 
@@ -204,6 +205,13 @@ bool sameGeometry(const volume::Geometry& a, const volume::Geometry& b) {
   for (int k = 0; k < 3; ++k)
     if (!near(a.direction[k], b.direction[k])) return false;
   return near(a.spacing, b.spacing) && near(a.origin, b.origin);
+}
+
+// A DICOM folder or file (its folder's series): what readVolume reads as DICOM.
+bool isDicom(const std::string& spec, const std::string& ext) {
+  std::error_code ec;
+  if (spec.rfind("builtin:", 0) == 0) return false;
+  return fs::is_directory(spec, ec) || ext == ".dcm" || (fs::is_regular_file(spec, ec) && formats::isDicomFile(spec));
 }
 }  // namespace
 
@@ -230,6 +238,8 @@ VolumeSeries openSeries(const std::string& spec) {
     s = fileSeries(spec, formats::niftiTimes(spec));
   else if ((ext == ".nrrd" || ext == ".nhdr") && fs::is_regular_file(spec))
     s = fileSeries(spec, formats::nrrdTimes(formats::MappedFile(spec).view(), spec));
+  else if (isDicom(spec, ext))
+    s = fileSeries(spec, formats::dicomTimes(spec, ""));
   else
     s = {spec, {{spec, -1, 0.0}}, ""};  // one volume (readVolume says what is wrong with it)
   std::error_code ec;
