@@ -76,7 +76,7 @@ render::Image FrameRenderer::render(const app::RaycasterSettings& rs, int w, int
       rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame) + (rs.seriesRange ? "|series" : "");
   in_.read.frame = rs.frame;
   if (rs.seriesRange && rangeOf_ != rs.volume)  // scanned once per series
-    in_.seriesRange = io::seriesValueRange(io::openSeries(rs.volume)), rangeOf_ = rs.volume;
+    in_.seriesRange = rangeOfSeries(rs.volume), rangeOf_ = rs.volume;
   if (vkey != volumeKey_) d_.volume = readSceneVolume(in_, rs, s, progress), volumeKey_ = vkey, key_.clear();
   if (sceneKey(rs) != key_) {
     deriveScene(in_, rs, s, d_, progress.available, line);

@@ -106,6 +106,11 @@ tf::TransferFunction2D tf2dOf(const SceneInputs& o, const app::RaycasterSettings
 }
 }  // namespace
 
+std::pair<float, float> rangeOfSeries(const std::string& spec) {
+  const io::SeriesValues v = io::seriesValues(io::openSeries(spec));
+  return {v.lo, v.hi};
+}
+
 volume::Volume readSceneVolume(const SceneInputs& o, const app::RaycasterSettings& rs, const render::RenderSettings& s,
                                io::LoadProgress& progress) {
   const NeedsOf needs = needsOf(s, rs, tf2dOf(o, rs));
@@ -119,7 +124,7 @@ volume::Volume readSceneVolume(const SceneInputs& o, const app::RaycasterSetting
   volume::floatWhereSmall(v);
   if (v.empty()) throw Error(rs.volume, "the volume is empty");
   if (rs.seriesRange) {
-    const auto range = o.seriesRange ? *o.seriesRange : io::seriesValueRange(io::openSeries(rs.volume));
+    const auto range = o.seriesRange ? *o.seriesRange : rangeOfSeries(rs.volume);
     v.minValue = range.first, v.maxValue = range.second;
   }
   return v;

@@ -39,6 +39,8 @@ struct SceneData {
   render::Scene scene;
 };
 
+// The value range over every frame of the series spec names (io::seriesValues): what --series-range maps over.
+std::pair<float, float> rangeOfSeries(const std::string& spec);
 // Reads the volume of rs (a series' frame: the read options', else rs.frame), refusing one whose voxels and helpers
 // would not fit in memory before allocating it. With rs.seriesRange its value range is the series' (in.seriesRange,
 // else every frame scanned).

@@ -413,7 +413,8 @@ void VolumePipeline::requestLoad(const std::string& path, const std::string& arr
   series_.reset();
   frameShape_.reset();
   rangeScan_.drop();
-  seriesRange_.reset();
+  seriesValues_.reset();
+  rangeHistogram_.reset();
   readAny_ = false;
   shownFrame_ = readingFrame_ = failedFrame_ = -1;
   wantedFrame_ = 0;
@@ -806,19 +807,22 @@ VolumeFrame VolumePipeline::update(RaycasterSettings& rs, const ViewInput& in, i
 
 void VolumePipeline::applySeriesRange(const RaycasterSettings& rs) {
   if (!series_ || !scene_->ownRange) return;
-  if (rs.seriesRange && !seriesRange_ && !rangeScan_.running()) {
+  if (rs.seriesRange && !seriesValues_ && !rangeScan_.running()) {
     auto series = series_;
-    rangeScan_.start([series](io::LoadProgress& p) { return io::seriesValueRange(*series, &p); });
+    rangeScan_.start([series](io::LoadProgress& p) { return io::seriesValues(*series, &p); });
   }
   if (rangeScan_.done(blocking_)) {
     try {
-      seriesRange_ = rangeScan_.take();
+      seriesValues_ = rangeScan_.take();
     } catch (const std::exception& e) {
-      seriesRange_ = readRange_;  // a frame the scan could not read: the frames read so far
+      seriesValues_ = io::SeriesValues{readRange_.first, readRange_.second, {}};  // the frames read so far
       error_ = std::string("error: ") + e.what();
     }
   }
-  const std::pair<float, float> want = !rs.seriesRange ? *scene_->ownRange : seriesRange_ ? *seriesRange_ : readRange_;
+  const std::pair<float, float> want = !rs.seriesRange ? *scene_->ownRange
+                                       : seriesValues_ ? std::pair{seriesValues_->lo, seriesValues_->hi}
+                                                       : readRange_;
+  updateRangeHistogram(rs.seriesRange, want);
   auto holds = [&](const VolumeScene* sc) {
     return !sc || (sc->volume.minValue == want.first && sc->volume.maxValue == want.second);
   };
@@ -828,6 +832,23 @@ void VolumePipeline::applySeriesRange(const RaycasterSettings& rs) {
     if (sc) sc->volume.minValue = want.first, sc->volume.maxValue = want.second;
   ++gradientRevision_;  // the views take the volume again (the GPU's range, the histogram) and render anew
   shownKey_ = 0;
+}
+
+void VolumePipeline::updateRangeHistogram(bool seriesRange, std::pair<float, float> range) {
+  if (!seriesRange) return rangeHistogram_.reset();
+  if (seriesValues_ && !seriesValues_->histogram.counts.empty()) {
+    if (!rangeHistogram_ || rangeHistogram_->counts != seriesValues_->histogram.counts)
+      rangeHistogram_ = seriesValues_->histogram;
+    return;
+  }
+  volume::Histogram1D h{range.first, range.second, std::vector<double>(scene_->histogram.counts.size(), 0.0)};
+  volume::addRebinned(scene_->histogram, h);
+  rangeHistogram_ = std::move(h);
+}
+
+const volume::Histogram1D* VolumePipeline::valueHistogram() const {
+  if (!scene_) return nullptr;
+  return rangeHistogram_ ? &*rangeHistogram_ : &scene_->histogram;
 }
 
 bool VolumePipeline::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, int h, render::RayTrace& out) const {

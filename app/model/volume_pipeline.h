@@ -120,6 +120,9 @@ class VolumePipeline {
   // (RaycasterSettings::frame), each frame read on demand and the next one ahead of it into a bounded cache.
   void requestLoad(const std::string& path, const std::string& array = "");
   SeriesStatus seriesStatus() const;
+  // The value histogram over the range the shown frame maps: its own, or with RaycasterSettings::seriesRange the
+  // series' (the scan's histogram of every frame once done, until then the frame's own over the range so far).
+  const volume::Histogram1D* valueHistogram() const;
   // Starts loading a raw file with a layout the user gave.
   void requestLoadRaw(const std::string& path, glm::ivec3 dims, io::VoxelType type, bool bigEndian, size_t headerBytes);
   void cancelLoad();
@@ -225,12 +228,15 @@ class VolumePipeline {
   std::map<int, std::shared_ptr<VolumeScene>> cache_;
   std::shared_ptr<const volume::Volume> frameShape_;
   // The range over the series (RaycasterSettings::seriesRange): every frame scanned in the background, the union of
-  // the frames read so far standing in until the scan is done.
-  BackgroundJob<std::pair<float, float>> rangeScan_;
-  std::optional<std::pair<float, float>> seriesRange_;
+  // the frames read so far standing in until the scan is done; the histogram over the range shown (the scan's, else
+  // the frame's own re-binned over the range so far).
+  BackgroundJob<io::SeriesValues> rangeScan_;
+  std::optional<io::SeriesValues> seriesValues_;
+  std::optional<volume::Histogram1D> rangeHistogram_;
   std::pair<float, float> readRange_{0.0f, 0.0f};
   bool readAny_ = false;
   void applySeriesRange(const RaycasterSettings& rs);  // the shown frame (and its preview) take the range asked for
+  void updateRangeHistogram(bool seriesRange, std::pair<float, float> range);
   BackgroundJob<std::shared_ptr<VolumeScene>> loading_;
   std::string loadingPath_, error_;
   unsigned sceneSerial_ = 0;  // loads so far

@@ -40,7 +40,8 @@ std::vector<RaycasterField> makeTable() {
       field<&R::seriesRange>({"seriesRange", nullptr, -1, "--series-range", "range over the series",
                               "A series' values mapped over the range of all its frames instead of each frame's own: "
                               "the TF's default, MIP and average keep their brightness from frame to frame (the lab "
-                              "scans the frames in the background; the frames read so far stand in meanwhile)."},
+                              "scans the frames in the background; the frames read so far stand in meanwhile) and the "
+                              "histograms show every frame's values."},
                              0, 1, 0),
       field<&R::azimuth>({"azimuth", nullptr, -1, "--azimuth", "azimuth", "Camera angle about +z, degrees."}, -1e4, 1e4,
                          kImage),

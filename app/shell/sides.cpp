@@ -160,7 +160,7 @@ void updateVolumeInfo(Lab& lab) {
     vi.minValue = sc->volume.minValue;
     vi.maxValue = sc->volume.maxValue;
     vi.maxGradient = sc->gradients ? sc->gradients->gradients.maxMagnitude : 1.0f;
-    vi.histogram = &sc->histogram.counts;
+    vi.histogram = volume.valueHistogram() ? &volume.valueHistogram()->counts : nullptr;
     vi.histogram2dTexture = reinterpret_cast<void*>(static_cast<intptr_t>(view.histogram2dTexture()));
     vi.histogramSecondTexture = reinterpret_cast<void*>(static_cast<intptr_t>(view.histogramSecondTexture()));
     vi.maxSecond = sc->gradients ? sc->gradients->second.maxAbs : 0.0f;

@@ -162,11 +162,25 @@ void bindSeries(py::module_& m) {
           "value_range",
           [](const io::VolumeSeries& s) {
             io::LoadProgress progress;
-            std::pair<float, float> r;
-            runInterruptible([&] { r = io::seriesValueRange(s, &progress); }, progress.cancel);
-            return py::make_tuple(r.first, r.second);
+            io::SeriesValues r;
+            runInterruptible([&] { r = io::seriesValues(s, &progress); }, progress.cancel);
+            return py::make_tuple(r.lo, r.hi);
           },
           "The least minimum and the largest maximum over every frame (each read in turn).")
+      .def(
+          "histogram",
+          [](const io::VolumeSeries& s, int bins) {
+            if (bins < 1 || bins > 65536) throw py::value_error("bins: from 1 to 65536");
+            io::LoadProgress progress;
+            io::SeriesValues r;
+            runInterruptible([&] { r = io::seriesValues(s, &progress, {}, bins); }, progress.cancel);
+            return py::make_tuple(
+                py::array_t<double>(static_cast<py::ssize_t>(r.histogram.counts.size()), r.histogram.counts.data()),
+                r.lo, r.hi);
+          },
+          py::arg("bins") = 256,
+          "(counts, lo, hi): the voxel values of every frame in `bins` equal bins over [lo, hi], the range over the "
+          "series (each frame counted in 4096 bins over its own range and re-binned).")
       .def("__repr__", [](const io::VolumeSeries& s) {
         return "<vislab.Series " + s.source + ", " + std::to_string(s.size()) + " frames>";
       });

@@ -300,15 +300,59 @@ TEST_CASE("series: every frame into one 4D NIfTI, read back with its times; unev
   CHECK(io::openSeries((d / "uneven.nii").string()).frames[2].time == 4.0);  // 1 + 2 x 1.5
 }
 
+TEST_CASE("series: the histogram over every frame, by hand and against direct counting") {
+  const fs::path d = folder("histogram");
+  // Constant frames 10, 20, 40 of 12 voxels: bins over [10, 40] at floor((v - 10) / 30 x 256): 0, 85, 255.
+  for (int n : {0, 1, 2})
+    io::writeVolume((d / ("c_" + std::to_string(n) + ".npy")).string(),
+                    vol::makeVolume({3, 2, 2}, [n](int, int, int) { return n == 2 ? 40.0f : 10.0f * (n + 1); }));
+  const auto values = io::seriesValues(io::openSeries((d / "c_%d.npy").string()));
+  CHECK(values.lo == 10.0f);
+  CHECK(values.hi == 40.0f);
+  REQUIRE(values.histogram.counts.size() == 256);
+  CHECK(values.histogram.counts[0] == 12.0);
+  CHECK(values.histogram.counts[85] == 12.0);
+  CHECK(values.histogram.counts[255] == 12.0);
+  double total = 0.0;
+  for (double c : values.histogram.counts) total += c;
+  CHECK(total == 36.0);
+  // Two ramps of 1000 distinct values (0.37 i and 100 + 0.51 i) in 64 bins: each count within the values that lie
+  // within 1/4096 of their frame's range of a bin edge of the direct count.
+  auto ramp = [](float a, float b) {
+    return vol::makeVolume({10, 10, 10}, [=](int x, int y, int z) { return a + b * float(x + 10 * y + 100 * z); });
+  };
+  io::writeVolume((d / "r_0.npy").string(), ramp(0.0f, 0.37f));
+  io::writeVolume((d / "r_1.npy").string(), ramp(100.0f, 0.51f));
+  const auto r = io::seriesValues(io::openSeries((d / "r_%d.npy").string()), nullptr, {}, 64);
+  CHECK(r.lo == 0.0f);
+  CHECK(r.hi == doctest::Approx(100.0f + 0.51f * 999.0f));
+  std::vector<double> direct(64, 0.0);
+  double nearEdge = 0.0;  // values within one fine bin (their frame's range / 4096) of a bin edge: they may move
+  const double width = (r.hi - r.lo) / 64.0;
+  for (int f = 0; f < 2; ++f)
+    for (int i = 0; i < 1000; ++i) {
+      const float v = f ? 100.0f + 0.51f * float(i) : 0.37f * float(i);
+      direct[size_t(std::clamp(int((v - r.lo) / (r.hi - r.lo) * 64.0f), 0, 63))] += 1.0;
+      const double fine = (f ? 0.51 : 0.37) * 999.0 / 4096.0, t = (v - r.lo) / width;
+      if (std::min(t - std::floor(t), std::ceil(t) - t) * width < fine) nearEdge += 1.0;
+    }
+  double moved = 0.0, counted = 0.0;
+  for (size_t b = 0; b < 64; ++b)
+    moved += std::abs(r.histogram.counts[b] - direct[b]), counted += r.histogram.counts[b];
+  CHECK(counted == 2000.0);
+  CHECK(nearEdge < 50.0);          // the bound is a small share of the 2000 values
+  CHECK(moved <= 2.0 * nearEdge);  // each moved value leaves one bin and enters another
+}
+
 TEST_CASE("series: the value range over every frame") {
   const fs::path d = folder("range");
   for (int n : {1, 2, 3}) io::writeVolume((d / ("f_" + std::to_string(n) + ".npy")).string(), marked(10.0f * n));
   const auto s = io::openSeries((d / "f_%d.npy").string());
   io::LoadProgress p;
-  const auto [lo, hi] = io::seriesValueRange(s, &p);
-  CHECK(lo == 10.0f);  // frame 1's mark + x = 0
-  CHECK(hi == 32.0f);  // frame 3's mark + x = 2
+  const auto values = io::seriesValues(s, &p);
+  CHECK(values.lo == 10.0f);  // frame 1's mark + x = 0
+  CHECK(values.hi == 32.0f);  // frame 3's mark + x = 2
   CHECK(p.fraction == 1.0f);
   p.cancel = true;
-  CHECK(errorOf([&] { io::seriesValueRange(s, &p); }).find("cancelled") != std::string::npos);
+  CHECK(errorOf([&] { io::seriesValues(s, &p); }).find("cancelled") != std::string::npos);
 }

@@ -117,6 +117,17 @@ TEST_CASE("volume pipeline: the range over the series replaces each frame's own,
   CHECK(p.scene()->volume.minValue == 10.0f);  // every frame: 10 .. 35
   CHECK(p.scene()->volume.maxValue == 35.0f);
   CHECK(p.gradientRevision() != revision);  // the views take the range
+  // The histogram shown is the series': 256 bins over 10 .. 35, each of the 18 values 20 times (6 x 5 x 4 voxels a
+  // frame, one value a column), in bin floor((v - 10) / 25 x 256).
+  const auto* h = p.valueHistogram();
+  REQUIRE(h != nullptr);
+  CHECK(h->lo == 10.0f);
+  CHECK(h->hi == 35.0f);
+  REQUIRE(h->counts.size() == 256);
+  std::vector<double> want(256, 0.0);
+  for (int k = 0; k < 3; ++k)
+    for (int x = 0; x < 6; ++x) want[size_t(std::min(255, int((10.0 * k + x) / 25.0 * 256.0)))] += 20.0;
+  CHECK(h->counts == want);
   rs.frame = 0;
   p.update(rs, {}, 32, 24);
   CHECK(p.scene()->volume.maxValue == 35.0f);  // another frame, the same range
@@ -124,4 +135,5 @@ TEST_CASE("volume pipeline: the range over the series replaces each frame's own,
   p.update(rs, {}, 32, 24);
   CHECK(p.scene()->volume.minValue == 10.0f);  // frame 0's own: 10 .. 15
   CHECK(p.scene()->volume.maxValue == 15.0f);
+  CHECK(p.valueHistogram()->hi == 15.0f);  // and its own histogram
 }

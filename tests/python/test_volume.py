@@ -103,6 +103,12 @@ def test_a_4d_nifti_series_equals_nibabel():
     for k in (0, len(s) - 1, -1):
         np.testing.assert_allclose(s[k].voxels.T, data[..., k], rtol=1e-6)
     assert s.value_range() == pytest.approx((data.min(), data.max()), rel=1e-6)
+    # The histogram over the series against numpy's over the 4D array: the same voxels, each within one fine bin.
+    counts, lo, hi = s.histogram(64)
+    ref, _ = np.histogram(data, bins=64, range=(data.min(), data.max()))
+    assert (lo, hi) == pytest.approx((data.min(), data.max()), rel=1e-6)
+    assert counts.sum() == data.size
+    assert np.abs(counts - ref).sum() <= 0.01 * data.size
     with pytest.raises(IndexError):
         s[len(s)]
 
@@ -113,6 +119,8 @@ def test_a_numbered_series_by_hand(tmp_path):
     s = vislab.read_series(str(tmp_path / "v_%04d.nii"))
     assert len(s) == 3 and s.times == [0, 1, 2] and s.frame_at(1.5) == 1
     assert s[2].range == (20, 20) and s.value_range() == (0, 20)
+    counts, lo, hi = s.histogram()  # 24 voxels each at 0, 10 and 20: bins 0, 128 and 255 over [0, 20]
+    assert (lo, hi) == (0, 20) and counts[0] == counts[128] == counts[255] == 24 and counts.sum() == 72
 
 
 def test_vtk_files_equal_vtk_readers(tmp_path):

@@ -303,18 +303,23 @@ void writeCollection(const std::string& pvd, const std::vector<SeriesFrame>& fra
   writeFileAtomic(pvd, text.data(), text.size());
 }
 
-std::pair<float, float> seriesValueRange(const VolumeSeries& s, LoadProgress* progress, const ReadOptions& options) {
-  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+SeriesValues seriesValues(const VolumeSeries& s, LoadProgress* progress, const ReadOptions& options, int bins) {
+  SeriesValues out;
+  out.lo = std::numeric_limits<float>::infinity(), out.hi = -out.lo;
+  std::vector<volume::Histogram1D> fine;  // 4096 bins a frame: 32 KiB each
   volume::Volume first;
   for (size_t k = 0; k < s.size(); ++k) {
     if (progress && progress->cancel) throw Error(s.source, "cancelled");
     const volume::Volume v = readFrame(s, k, nullptr, options, k ? &first : nullptr);
     if (k == 0) first.dims = v.dims, first.geometry = v.geometry;
-    lo = std::min(lo, v.minValue), hi = std::max(hi, v.maxValue);
+    out.lo = std::min(out.lo, v.minValue), out.hi = std::max(out.hi, v.maxValue);
+    fine.push_back(volume::histogram1D(v, 4096));
     if (progress) progress->fraction = static_cast<float>(k + 1) / static_cast<float>(s.size());
   }
-  if (s.size() == 0) lo = hi = 0.0f;
-  return {lo, hi};
+  if (s.size() == 0) out.lo = out.hi = 0.0f;
+  out.histogram = {out.lo, out.hi, std::vector<double>(static_cast<size_t>(std::max(bins, 1)), 0.0)};
+  for (const auto& h : fine) volume::addRebinned(h, out.histogram);
+  return out;
 }
 
 void writeNiftiSeries(const std::string& path, const VolumeSeries& s, const ReadOptions& options,

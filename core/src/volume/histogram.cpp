@@ -22,6 +22,16 @@ Histogram1D histogram1D(const Volume& v, int bins) {
   return h;
 }
 
+void addRebinned(const Histogram1D& src, Histogram1D& dst) {
+  const int n = static_cast<int>(dst.counts.size()), m = static_cast<int>(src.counts.size());
+  if (n == 0 || m == 0) return;
+  const double width = (static_cast<double>(src.hi) - src.lo) / m;
+  for (int i = 0; i < m; ++i)
+    if (src.counts[size_t(i)] != 0.0)
+      dst.counts[size_t(bin(static_cast<float>(src.lo + (i + 0.5) * width), dst.lo, dst.hi, n))] +=
+          src.counts[size_t(i)];
+}
+
 // Counts over value (x) and a second per-voxel quantity y(i) binned over [yLo, yHi]; hi is kept in gradientHi.
 template <typename Y>
 Histogram2D valueHistogram(const Volume& v, size_t ySize, int binsX, int binsY, float yLo, float yHi, float hi, Y y) {

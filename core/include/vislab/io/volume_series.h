@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vislab/io/volume_io.h"
+#include "vislab/volume/histogram.h"
 
 namespace vislab::io {
 
@@ -49,10 +50,16 @@ std::string patternFile(const std::string& pattern, int k);
 // where they lie below it (written atomically).
 void writeCollection(const std::string& pvd, const std::vector<SeriesFrame>& frames);
 
-// The value range over every frame (the least minimum and the largest maximum), each frame read in turn (one held at a
-// time); progress: the fraction of frames read, and its cancel flag (vislab::Error "cancelled").
-std::pair<float, float> seriesValueRange(const VolumeSeries& s, LoadProgress* progress = nullptr,
-                                         const ReadOptions& options = {});
+// The values over every frame: their range (the least minimum and the largest maximum) and histogram (bins equal bins
+// over that range; a frame is counted in 4096 bins over its own range and re-binned, so a count lands within 1/4096
+// of its frame's range of its value's bin). Each frame read in turn (one held at a time); progress: the fraction of
+// frames read, and its cancel flag (vislab::Error "cancelled").
+struct SeriesValues {
+  float lo = 0.0f, hi = 0.0f;
+  volume::Histogram1D histogram;
+};
+SeriesValues seriesValues(const VolumeSeries& s, LoadProgress* progress = nullptr, const ReadOptions& options = {},
+                          int bins = 256);
 
 // Every frame of s in one 4D NIfTI-1 (.nii, or .nii.gz gzipped): float32 voxels, the first frame's shape and
 // geometry (every frame is held to them), dim[4] = the frame count, toffset the first time and pixdim[4] the step

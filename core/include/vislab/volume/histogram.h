@@ -13,6 +13,9 @@ struct Histogram1D {
   std::vector<double> counts;  // one per bin
 };
 Histogram1D histogram1D(const Volume& v, int bins = 256);
+// Adds src's counts into dst's bins (dst.lo, dst.hi and its bin count as they are): each source bin's count goes to
+// the bin that holds its centre, so a fine source (4096 bins) lands within its own bin width of where its values lie.
+void addRebinned(const Histogram1D& src, Histogram1D& dst);
 
 // Counts over value (x, bins over [v.min, v.max]) and gradient magnitude (y, bins over [0, maxMagnitude]).
 struct Histogram2D {
