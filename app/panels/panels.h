@@ -19,6 +19,21 @@
 namespace vislab::app {
 
 // What the Simulation panel shows besides settings.
+// What the Timeline plays: the series of the view shown, a volume series in the volume view (the playhead is
+// RaycasterSettings::frame), the recorded 2D series in the 2D views (SimulationSettings::replayFrame). No frames:
+// nothing to play (the panel says how to open one).
+struct TimelineStatus {
+  bool volume = true;         // a volume series (else a 2D recording)
+  std::string source;         // what plays
+  std::vector<double> times;  // each frame's time, in `unit` ("" : the frames' numbers)
+  std::string unit;
+  int shown = -1;           // the frame on screen
+  std::vector<int> cached;  // frames read and held
+  float rangeScan = -1.0f;  // the range over the series being scanned: the fraction read (-1: not scanning)
+};
+// The transport (first, back, play / pause, on, last), the frame slider over the frames, the strip of the frames held
+// and the time shown: the Timeline panel and the Simulation panel's replay share it.
+void drawTimelineStrip(TimelineSettings& t, int& frame, const TimelineStatus& st);
 struct SimulationStatus {
   long steps = 0;                // steps since reset
   float stepsPerSecond = 0.0f;   // measured simulation rate
@@ -33,7 +48,8 @@ struct SimulationRequests {
 SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationStatus& status);
 // The same panel while a recorded series replays (SimulationSettings::replay): its frames played by the Timeline's
 // play, rate and end mode, the frame slider, the step shown, and Live (the simulation goes on from the frame shown).
-SimulationRequests drawReplayPanel(SimulationSettings& s, TimelineSettings& t, const SimulationStatus& status);
+SimulationRequests drawReplayPanel(SimulationSettings& s, TimelineSettings& t, const SimulationStatus& status,
+                                   const TimelineStatus& timeline);
 
 void drawPreprocessingPanel(filters::PreprocessOptions& p);
 
@@ -144,15 +160,8 @@ CompareRequests drawComparePanel(CompareSettings& c, const std::vector<std::stri
                                  const CompareNumbers& numbers);
 // Raycaster: the volume, the back end, interpolation, camera, crop and clipping, resolution.
 VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, RawLayout& raw);
-// Timeline: a series' frames (the frame shown is rs.frame), play / pause / step, the rate and the end's mode, the
-// frame's data time, the frame being read and those cached. `series` null: none is loaded (the panel says how).
-struct TimelineStatus {
-  const io::VolumeSeries* series = nullptr;
-  int shown = -1, reading = -1;
-  std::vector<int> cached;
-  float rangeScan = -1.0f;  // the range over the series being scanned: the fraction read (-1: not scanning)
-};
-void drawTimelinePanel(TimelineSettings& t, RaycasterSettings& rs, const TimelineStatus& st);
+// Timeline: the strip, the frame being read, the rate and the end's mode; for a volume series the range switch (rs).
+void drawTimelinePanel(TimelineSettings& t, int& frame, const TimelineStatus& st, RaycasterSettings* rs);
 // Keyframes: the animation's time and transport, Add key, the presets, every track with its interpolation and keys.
 // The sweep preset's choice is the panel's own (KeyframesEditor, owned by the lab); what the buttons ask for comes
 // back as requests.

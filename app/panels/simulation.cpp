@@ -26,19 +26,13 @@ SimulationRequests drawSimulationPanel(SimulationSettings& s, const SimulationSt
   return r;
 }
 
-SimulationRequests drawReplayPanel(SimulationSettings& s, TimelineSettings& t, const SimulationStatus& status) {
+SimulationRequests drawReplayPanel(SimulationSettings& s, TimelineSettings& t, const SimulationStatus& status,
+                                   const TimelineStatus& timeline) {
   ImGui::TextWrapped("Replaying %s: frame %d of %d (step %ld)", s.replay.c_str(), s.replayFrame + 1,
                      status.replayFrames, status.steps);
-  if (ImGui::Button(t.playing ? "Pause" : "Play")) {
-    t.playing = !t.playing;
-    if (t.playing && s.replayFrame >= status.replayFrames - 1) s.replayFrame = 0;  // once more from the start
-  }
-  ImGui::SameLine();
   if (ImGui::Button("Live")) s.replay.clear();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to the live simulation, which goes on from this frame.");
-  fields::Field<SimulationSettings> frame = fields::row(simulationFields(), "replayFrame");
-  frame.max = std::max(0, status.replayFrames - 1);  // the row's label and help, over this recording
-  fieldWidget(frame, s);
+  drawTimelineStrip(t, s.replayFrame, timeline);  // the Timeline's own strip: one playhead, one rate
   drawRows(timelineFields(), t, {"framesPerSecond", "mode"});
   fieldWidget(simulationFields(), "field", s);
   ImGui::TextDisabled("The 2D views, isolines, vectors and particles read the recorded fields.");

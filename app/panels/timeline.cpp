@@ -1,5 +1,5 @@
-// The Timeline panel: a series' frames as a slider with the cached ones marked under it, the transport buttons,
-// the rate and what happens at the end.
+// The Timeline panel: the frames of the series the view shows (a volume series, or a recorded 2D series in the 2D
+// views) as a slider with the held ones marked under it, the transport buttons, the rate and what happens at the end.
 #include <imgui.h>
 
 #include <algorithm>
@@ -13,11 +13,12 @@
 namespace vislab::app {
 
 namespace {
-// "t = 2000 s" in the series' unit (frame numbers where it names none).
-std::string timeText(const io::VolumeSeries& s, int k) {
+// "t = 2000 s" in the series' unit (the frame's number where it has no times).
+std::string timeText(const TimelineStatus& st, int k) {
   char b[64];
-  std::snprintf(b, sizeof b, "t = %g%s%s", s.frames[static_cast<size_t>(k)].time, s.timeUnit.empty() ? "" : " ",
-                s.timeUnit.c_str());
+  const double t = static_cast<size_t>(k) < st.times.size() ? st.times[static_cast<size_t>(k)] : k;
+  std::snprintf(b, sizeof b, "%s%g%s%s", st.unit == "step" ? "step " : "t = ", t,
+                st.unit.empty() || st.unit == "step" ? "" : " ", st.unit == "step" ? "" : st.unit.c_str());
   return b;
 }
 
@@ -38,43 +39,63 @@ void cachedStrip(const TimelineStatus& st, int count) {
     ImGui::SetTooltip("frames read and held (%zu); the brighter one is shown", st.cached.size());
 }
 
-void transport(TimelineSettings& t, RaycasterSettings& rs, int last) {
-  if (ImGui::Button("|<")) rs.frame = 0;
+void transport(TimelineSettings& t, int& frame, int last) {
+  if (ImGui::Button("|<")) frame = 0;
   ImGui::SameLine();
-  if (ImGui::Button("<")) rs.frame = std::max(0, rs.frame - 1);
+  if (ImGui::Button("<")) frame = std::max(0, frame - 1);
   ImGui::SameLine();
   if (ImGui::Button(t.playing ? "Pause" : "Play")) {
     t.playing = !t.playing;
-    if (t.playing && t.mode == PlayMode::Once && rs.frame >= last) rs.frame = 0;  // once more from the start
+    if (t.playing && t.mode == PlayMode::Once && frame >= last) frame = 0;  // once more from the start
   }
   ImGui::SameLine();
-  if (ImGui::Button(">")) rs.frame = std::min(last, rs.frame + 1);
+  if (ImGui::Button(">")) frame = std::min(last, frame + 1);
   ImGui::SameLine();
-  if (ImGui::Button(">|")) rs.frame = last;
+  if (ImGui::Button(">|")) frame = last;
 }
 }  // namespace
 
-void drawTimelinePanel(TimelineSettings& t, RaycasterSettings& rs, const TimelineStatus& st) {
-  if (!st.series) {
-    ImGui::TextWrapped(
-        "No series is loaded. In the Raycaster panel's file field (or --volume): a 4D NIfTI, a numbered pattern "
-        "such as run/rho_%%04d.vti, a glob such as run/*.vti, a ParaView .pvd or a VTK .series file.");
+void drawTimelineStrip(TimelineSettings& t, int& frame, const TimelineStatus& st) {
+  const int last = std::max(0, static_cast<int>(st.times.size()) - 1);
+  transport(t, frame, last);
+  // The frame rows' labels and help (raycaster.frame, simulation.replayFrame), over this series' frames.
+  if (st.volume) {
+    fields::Field<RaycasterSettings> row = fields::row(raycasterFields(), "frame");
+    row.max = last;
+    RaycasterSettings rs;
+    rs.frame = frame;
+    if (fieldWidget(row, rs)) frame = rs.frame;
+  } else {
+    fields::Field<SimulationSettings> row = fields::row(simulationFields(), "replayFrame");
+    row.max = last;
+    SimulationSettings s;
+    s.replayFrame = frame;
+    if (fieldWidget(row, s)) frame = s.replayFrame;
+  }
+  cachedStrip(st, last + 1);
+  ImGui::Text("%s   (frame %d of %d)", timeText(st, std::clamp(frame, 0, last)).c_str(), frame + 1, last + 1);
+}
+
+void drawTimelinePanel(TimelineSettings& t, int& frame, const TimelineStatus& st, RaycasterSettings* rs) {
+  if (st.times.empty()) {
+    ImGui::TextWrapped(st.volume ? "No series is loaded. In the Raycaster panel's file field (or --volume): a 4D NIfTI "
+                                   "or NRRD, a DICOM series in time, a numbered pattern such as run/rho_%%04d.vti, a "
+                                   "glob such as run/*.vti, a ParaView .pvd or a VTK .series file."
+                                 : "No recording is replayed. File > Open a folder that `vislab smoke --every K --out "
+                                   "DIR/` wrote, or a (T, H, W) .npy (or --replay DIR); the volume view plays "
+                                   "volume series.");
     return;
   }
-  const io::VolumeSeries& s = *st.series;
-  const int last = static_cast<int>(s.size()) - 1;
-  transport(t, rs, last);
-  fields::Field<RaycasterSettings> frame = fields::row(raycasterFields(), "frame");
-  frame.max = last;  // the row's label and help, over this series' frames
-  fieldWidget(frame, rs);
-  cachedStrip(st, last + 1);
-  ImGui::Text("%s   (frame %d of %d)", timeText(s, std::clamp(rs.frame, 0, last)).c_str(), rs.frame + 1, last + 1);
-  const bool held = std::find(st.cached.begin(), st.cached.end(), rs.frame) != st.cached.end();
-  if (st.shown != rs.frame && st.shown >= 0 && !held)  // a held frame is on screen by the view's next update
-    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "reading frame %d (%s): showing frame %d", rs.frame,
-                       timeText(s, std::clamp(rs.frame, 0, last)).c_str(), st.shown);
+  ImGui::TextDisabled("%s: %s", st.volume ? "volume series" : "2D recording", st.source.c_str());
+  drawTimelineStrip(t, frame, st);
+  const int last = static_cast<int>(st.times.size()) - 1;
+  const bool held = std::find(st.cached.begin(), st.cached.end(), frame) != st.cached.end();
+  if (st.shown != frame && st.shown >= 0 && !held)  // a held frame is on screen by the view's next update
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "reading frame %d (%s): showing frame %d", frame,
+                       timeText(st, std::clamp(frame, 0, last)).c_str(), st.shown);
   drawRows(timelineFields(), t, {"framesPerSecond", "mode"});
-  fieldWidget(raycasterFields(), "seriesRange", rs);
+  if (!rs) return;
+  fieldWidget(raycasterFields(), "seriesRange", *rs);
   if (st.rangeScan >= 0.0f)
     ImGui::TextDisabled("scanning the frames for their range: %.0f%% (the frames read so far meanwhile)",
                         100.0f * st.rangeScan);

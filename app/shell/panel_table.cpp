@@ -39,20 +39,53 @@ void drawCompare(PanelContext& c) {
   if (req.swap) std::swap(s.sides[0], s.sides[1]);
 }
 
+// The recorded 2D series the 2D views replay: its frames at their simulation steps (a stack is held whole).
+TimelineStatus replayTimeline(const LabModel& m) {
+  TimelineStatus st;
+  st.volume = false;
+  if (m.replayOpened.empty()) return st;
+  st.source = m.replayOpened;
+  st.unit = "step";
+  for (long step : m.replay.steps) st.times.push_back(static_cast<double>(step));
+  st.shown = m.replayShown;
+  if (m.replay.stacked)
+    for (int k = 0; k < static_cast<int>(m.replay.size()); ++k) st.cached.push_back(k);
+  else if (m.replayShown >= 0)
+    st.cached.push_back(m.replayShown);
+  return st;
+}
+
+TimelineStatus volumeTimeline(const SeriesStatus& ss) {
+  TimelineStatus st;
+  if (!ss.series) return st;
+  st.source = ss.series->source;
+  st.unit = ss.series->timeUnit;
+  for (const auto& f : ss.series->frames) st.times.push_back(f.time);
+  st.shown = ss.shown;
+  st.cached = ss.cached;
+  st.rangeScan = ss.rangeScan;
+  return st;
+}
+
 void drawSimulation(PanelContext& c) {
   LabModel& m = c.lab.model;
   const int replayFrames = m.replayOpened.empty() ? 0 : static_cast<int>(m.replay.size());
   const SimulationStatus st{m.solver.steps(), c.lab.rates.sps, c.lab.rates.fps, replayFrames};
   TimelineSettings& t = m.state.timeline;
-  const auto req =
-      replayFrames ? drawReplayPanel(m.state.simulation, t, st) : drawSimulationPanel(m.state.simulation, st);
+  const auto req = replayFrames ? drawReplayPanel(m.state.simulation, t, st, replayTimeline(m))
+                                : drawSimulationPanel(m.state.simulation, st);
   if (req.reset) m.solver.reset();
   if (req.singleStep) m.solver.step();
 }
 
+// One Timeline for every view: the volume view plays its volume series, the 2D views (the field, the height plot)
+// the recorded 2D series; the ShaderToy view has its own clock.
 void drawTimeline(PanelContext& c) {
+  AppState& s = c.lab.state();
+  if (s.view == ViewKind::Field2D || s.view == ViewKind::HeightPlot)
+    return drawTimelinePanel(s.timeline, s.simulation.replayFrame, replayTimeline(c.lab.model), nullptr);
   const SeriesStatus ss = c.lab.views(c.side).volume().pipeline().seriesStatus();
-  drawTimelinePanel(c.lab.state().timeline, c.vs.raycaster, {ss.series, ss.shown, ss.reading, ss.cached, ss.rangeScan});
+  drawTimelinePanel(s.timeline, c.vs.raycaster.frame, volumeTimeline(ss), &c.vs.raycaster);
 }
 
 void drawKeyframes(PanelContext& c) {
@@ -232,8 +265,11 @@ const PanelRow kPanels[] = {
      "natural order), ParaView's .pvd or VTK's .series (the files and times they list). Each frame is read when it "
      "is asked for, the next one ahead of it while it shows, into a cache of at most 8 frames within half the "
      "memory left; a frame being read leaves the last one on screen. Playing steps a frame at a time at most at the "
-     "rate, waiting for a frame still being read. `vislab render --frame K` or `--time T` draws one frame headless.",
+     "rate, waiting for a frame still being read. `vislab render --frame K` or `--time T` draws one frame headless. "
+     "In the 2D views the same Timeline plays the recorded smoke series the Simulation panel replays (`vislab smoke "
+     "--every K --out DIR/`), one playhead, rate and end mode for both.",
      [](const AppState& s) {
+       if (s.view == ViewKind::Field2D || s.view == ViewKind::HeightPlot) return !s.simulation.replay.empty();
        return s.view == ViewKind::Volume &&
               (io::namesSeries(s.a().raycaster.volume) || s.a().raycaster.frame > 0 || s.timeline.playing);
      },
