@@ -15,28 +15,6 @@
 
 namespace vislab::cli {
 
-namespace {
-// What decides the scene besides the camera: the volume and frame, the TFs and the render settings.
-std::string sceneKey(const app::RaycasterSettings& rs) {
-  std::string key = rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame) + (rs.gpu ? "|gpu" : "|cpu");
-  for (const auto& a : render::renderArguments(rs.render)) key += " " + a;
-  char buf[160];
-  for (const auto& p : rs.tfPoints) {
-    std::snprintf(buf, sizeof buf, "|%.9g,%.9g,%.9g,%.9g,%.9g", p.value, p.rgba.x, p.rgba.y, p.rgba.z, p.rgba.w);
-    key += buf;
-  }
-  for (const auto& w : rs.tf2dWidgets) {
-    std::snprintf(buf, sizeof buf, "|%.9g,%.9g,%d,%.9g,%.9g,%.9g,%.9g", w.intensity, w.radius,
-                  static_cast<int>(w.shape), w.gradientLo, w.gradientHi, w.secondLo, w.secondHi);
-    key += buf;
-    std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g", w.color.x, w.color.y, w.color.z, w.color.w);
-    key += buf;
-  }
-  return key;
-}
-
-}  // namespace
-
 FrameSink::FrameSink(const std::string& out, int w, int h, int fps, const std::string& option) : out_(out) {
   namespace fs = std::filesystem;
   folder_ = !out.empty() && (out.back() == '/' || fs::is_directory(out));
@@ -66,7 +44,10 @@ void FrameSink::finish() {
   if (movie_) movie_->finish();
 }
 
-FrameRenderer::FrameRenderer() = default;
+// A movie is many frames of one scene while only the camera moves: gradients stored where that pays, as the module.
+FrameRenderer::FrameRenderer() {
+  in_.manyFrames = true;
+}
 FrameRenderer::~FrameRenderer() = default;
 
 render::Image FrameRenderer::render(const app::RaycasterSettings& rs, int w, int h, io::LoadProgress& progress,
@@ -78,9 +59,9 @@ render::Image FrameRenderer::render(const app::RaycasterSettings& rs, int w, int
   if (rs.seriesRange && rangeOf_ != rs.volume)  // scanned once per series
     in_.seriesRange = rangeOfSeries(rs.volume), rangeOf_ = rs.volume;
   if (vkey != volumeKey_) d_.volume = readSceneVolume(in_, rs, s, progress), volumeKey_ = vkey, key_.clear();
-  if (sceneKey(rs) != key_) {
+  if (sceneKey(in_, rs) != key_) {
     deriveScene(in_, rs, s, d_, progress.available, line);
-    key_ = sceneKey(rs);
+    key_ = sceneKey(in_, rs);
     ++revision_;
   } else if (std::isnan(s.isoValue)) {
     s.isoValue = 0.5f * (d_.volume.minValue + d_.volume.maxValue);

@@ -44,7 +44,8 @@ struct RenderOpts {
   bool printCommand = false, annotations = false;
   double sampleDistance = 0.0;       // world units; 0: --step (in smallest spacings)
   FieldArguments render, raycaster;  // the settings tables' options
-  SceneInputs in;                    // --tf, --tf2d, the volume's read options, --repeat
+  SceneInputs in;                    // --tf, --tf2d, the volume's read options
+  int repeat = 0;                    // --repeat: renders after the first, timed
 };
 
 // The settings to render with: the session's volume view (or the command's defaults), then the options.
@@ -143,7 +144,9 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   SceneData d;
   io::LoadProgress progress;
   ProgressLine line(rs.volume, progress);
-  buildScene(o.in, rs, s, d, progress, line);
+  SceneInputs in = o.in;
+  in.manyFrames = in.reportTimes = o.repeat > 0;
+  buildScene(in, rs, s, d, progress, line);
   if (o.sampleDistance > 0.0) {  // world units into the step's smallest spacings
     s.step = static_cast<float>(o.sampleDistance / d.volume.geometry.minSpacing());
     if (!(s.step >= 0.01f && s.step <= 16.0f))
@@ -162,9 +165,9 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   line.step("rendering");
   render::Image img;
   if (rs.gpu)
-    img = renderCommandOnGpu(d, s, cam, w, h, o.in.repeat, gpuTrace);
+    img = renderCommandOnGpu(d, s, cam, w, h, o.repeat, gpuTrace);
   else
-    timedRepeat("render", o.in.repeat, [&] { render::renderImage(d.scene, s, cam, w, h, img); });
+    timedRepeat("render", o.repeat, [&] { render::renderImage(d.scene, s, cam, w, h, img); });
   if (o.annotations) {
     const bool anatomical = d.volume.geometry.anatomical;
     render::drawOverlay(img, render::orientationMarker(cam, anatomical, w, h));
@@ -205,7 +208,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   addFieldOptions(sub, app::raycasterFields(), defaults, o->raycaster);
   sub->add_option("--backend", o->backend,
                   "cpu (the core's ray caster, default) | gpu (shaders/raycast.frag; needs a display)");
-  sub->add_option("--repeat", o->in.repeat, "render N more times and print the median time");
+  sub->add_option("--repeat", o->repeat, "render N more times and print the median time");
   sub->add_option("--trace-pixel", o->tracePixel,
                   "X,Y: record the ray of that pixel (column, row from the top) sample by sample (with --backend gpu "
                   "the GPU's: t, value, opacity and accumulation)");

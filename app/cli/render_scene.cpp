@@ -6,11 +6,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include <filesystem>
+
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/io/volume_series.h"
 #include "vislab/render/scene_memory.h"
+#include "vislab/render/settings_fields.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"
 
@@ -66,10 +69,10 @@ void addCompactCopies(const std::string& path, render::SceneNeeds needs, uint64_
 
 // Stored gradients or the voxels differentiated where the Phong packets sample (render::withoutStoredGradients):
 // a single picture differentiates (computing a gradient volume takes longer than the 10-20% of one frame it saves),
-// --repeat stores them where they fit and make frames faster (render::storedGradientsPay).
+// a scene of many frames stores them where they fit and make frames faster (render::storedGradientsPay).
 render::SceneNeeds shadingNeeds(const std::string& path, const volume::Volume& v, const render::SceneNeeds& full,
-                                const render::SceneNeeds& least, int repeat, uint64_t available) {
-  if (!full.gradientsFromVoxels || repeat == 0 || !render::storedGradientsPay(v.dims)) return least;
+                                const render::SceneNeeds& least, bool manyFrames, uint64_t available) {
+  if (!full.gradientsFromVoxels || !manyFrames || !render::storedGradientsPay(v.dims)) return least;
   const auto estimate = render::memoryEstimate(v.dims, render::withoutCompactCopies(full), v.bytesPerVoxel());
   if (render::totalBytes(estimate) <= available) return full;
   std::fprintf(stderr,
@@ -106,6 +109,35 @@ tf::TransferFunction2D tf2dOf(const SceneInputs& o, const app::RaycasterSettings
 }
 }  // namespace
 
+namespace {
+// A TF argument's file as it is now (its time and size); "" for inline JSON and no file.
+std::string fileStamp(const std::string& arg) {
+  std::error_code e;
+  if (arg.empty() || arg.front() == '\x7b' || !std::filesystem::is_regular_file(arg, e)) return "";
+  const auto time = std::filesystem::last_write_time(arg, e).time_since_epoch().count();
+  return std::to_string(time) + ":" + std::to_string(std::filesystem::file_size(arg, e));
+}
+}  // namespace
+
+std::string sceneKey(const SceneInputs& in, const app::RaycasterSettings& rs) {
+  std::string key = rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame) + "|" + in.tf + "|" +
+                    fileStamp(in.tf) + "|" + in.tf2d + "|" + fileStamp(in.tf2d) +
+                    (rs.gpu ? "|gpu|" : "|cpu|");  // the GPU builds its own skip bound, and no 16-bit copies
+  for (const auto& f : render::renderFields()) key += fields::formatValue(f, f.get(rs.render)) + ';';
+  char buf[160];
+  for (const auto& p : rs.tfPoints) {
+    std::snprintf(buf, sizeof buf, "|%.9g,%.9g,%.9g,%.9g,%.9g", p.value, p.rgba.x, p.rgba.y, p.rgba.z, p.rgba.w);
+    key += buf;
+  }
+  for (const auto& w : rs.tf2dWidgets) {
+    std::snprintf(buf, sizeof buf, "|%.9g,%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", w.intensity, w.radius,
+                  static_cast<int>(w.shape), w.gradientLo, w.gradientHi, w.secondLo, w.secondHi, w.color.x, w.color.y,
+                  w.color.z, w.color.w);
+    key += buf;
+  }
+  return key;
+}
+
 std::pair<float, float> rangeOfSeries(const std::string& spec) {
   const io::SeriesValues v = io::seriesValues(io::openSeries(spec));
   return {v.lo, v.hi};
@@ -139,7 +171,7 @@ void deriveScene(const SceneInputs& o, const app::RaycasterSettings& rs, render:
   sc.tf2d = tf2dOf(o, rs);
   const NeedsOf both = needsOf(s, rs, sc.tf2d);
   const auto& v = d.voxels();
-  const render::SceneNeeds needs = shadingNeeds(rs.volume, v, both.full, both.least, o.repeat, available);
+  const render::SceneNeeds needs = shadingNeeds(rs.volume, v, both.full, both.least, o.manyFrames, available);
   if (std::isnan(s.isoValue)) s.isoValue = 0.5f * (v.minValue + v.maxValue);
   const tf::TransferFunction1D tf1 = !o.tf.empty() ? tfArgument(o.tf)
                                      : !rs.tfPoints.empty()
@@ -147,7 +179,7 @@ void deriveScene(const SceneInputs& o, const app::RaycasterSettings& rs, render:
                                          : tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue);
   sc.volume = &v;
   sc.tf = tf::makeTable(tf1, v.minValue, v.maxValue);
-  addDerived(s, needs, o.repeat > 0 && o.reportTimes, d, line);
+  addDerived(s, needs, o.reportTimes, d, line);
   line.step("bricks");
   d.bricks = render::buildBricks(v);
   render::classifyBricks(d.bricks, sc.tf);

@@ -19,8 +19,10 @@ namespace vislab::cli {
 struct SceneInputs {
   std::string tf, tf2d;
   VolumeArgs read;
-  int repeat = 0;
-  bool reportTimes = true;  // with repeat, print the occlusion grid's time beside the frames' (the command line)
+  // The scene serves many renders (render --repeat, animate, the Python module's kept scene): gradients are stored
+  // where that pays (render::storedGradientsPay); a single picture differentiates the voxels where it samples.
+  bool manyFrames = false;
+  bool reportTimes = false;  // print the helpers' build times (the occlusion grid's) beside the frames' (--repeat)
   std::optional<std::pair<float, float>> seriesRange;  // with rs.seriesRange: the range over the series, if known
 };
 
@@ -39,6 +41,10 @@ struct SceneData {
   render::Scene scene;
 };
 
+// What decides a derived scene besides the camera (render, animate and the Python module's kept scene): the volume,
+// its array and frame, the TF arguments and their files as they are now (a rewritten file derives anew), the
+// session's TFs, the back end and every render row. Equal keys: the same scene.
+std::string sceneKey(const SceneInputs& in, const app::RaycasterSettings& rs);
 // The value range over every frame of the series spec names (io::seriesValues): what --series-range maps over.
 std::pair<float, float> rangeOfSeries(const std::string& spec);
 // Reads the volume of rs (a series' frame: the read options', else rs.frame), refusing one whose voxels and helpers

@@ -14,6 +14,7 @@
 #include "vislab/io/png.h"
 #include "vislab/isolines/marching_squares.h"
 #include "vislab/isolines/polyline.h"
+#include "vislab/render/raycaster.h"
 
 namespace vislab::python {
 
@@ -147,7 +148,7 @@ Pixels8 pixels8(const py::array& in, const char* what, bool opaque) {
     const bool alpha = p.channels == 4 && i % 4 == 3;
     p.bytes[i] = bytes8            ? static_cast<uint8_t>(d[i])
                  : alpha && opaque ? uint8_t{255}
-                                   : static_cast<uint8_t>(std::clamp(d[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+                                   : vislab::render::channelByte(d[i]);
   }
   return p;
 }

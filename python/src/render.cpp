@@ -1,7 +1,6 @@
 // vislab.render, render_session and trace_ray: the ray casters of `vislab render` (CPU; GPU: cli/gpu_session.h), with
 // the same settings rows as keyword arguments (README: Python).
 #include <cmath>
-#include <filesystem>
 #include <memory>
 
 #include "bindings.h"
@@ -57,7 +56,7 @@ void applySettings(const py::dict& settings, app::RaycasterSettings& rs) {
 // The volume the ray caster reads: a small volume of 8- or 16-bit voxels as float32, as `vislab render` holds it
 // (volume::floatWhereSmall: the same picture, bit for bit), else the caller's voxels themselves.
 const volume::Volume& renderedVoxels(const volume::Volume& v, volume::Volume& floatCopy) {
-  if (!v.isNative() || v.voxelCount() >= volume::kFloatBelowVoxels) return v;
+  if (!volume::floatsWhenSmall(v)) return v;
   floatCopy = volume::withFloatVoxels(v);
   return floatCopy;
 }
@@ -101,28 +100,10 @@ py::array renderDerived(const Request& q, const app::RaycasterSettings& rs, cons
   return imageArray(std::move(img));
 }
 
-// A TF argument's file as it is now (its time and size), so that a rewritten file derives the scene again; "" for
-// inline JSON and no file.
-std::string fileStamp(const std::string& arg) {
-  std::error_code e;
-  if (arg.empty() || arg.front() == '\x7b' || !std::filesystem::is_regular_file(arg, e)) return "";
-  const auto time = std::filesystem::last_write_time(arg, e).time_since_epoch().count();
-  return std::to_string(time) + ":" + std::to_string(std::filesystem::file_size(arg, e));
-}
-
-// What shapes a derived scene: the TFs and every render setting (the camera is not among them).
-std::string sceneKey(const cli::SceneInputs& in, const app::RaycasterSettings& rs) {
-  std::string key = in.tf + '\n' + fileStamp(in.tf) + '\n' + in.tf2d + '\n' + fileStamp(in.tf2d) + '\n' +
-                    (rs.gpu ? "gpu\n" : "cpu\n");  // the GPU builds its own skip bound, and no 16-bit copies
-  for (const auto& f : render::renderFields()) key += fields::formatValue(f, f.get(rs.render)) + ';';
-  return key;
-}
-
 // Derives the scene of rs over c's source (off the GIL: Ctrl+C cancels) as `vislab render --repeat` does: a kept
 // scene serves many renders, so gradients are stored where that pays (render::storedGradientsPay).
 void derive(cli::SceneInputs in, const app::RaycasterSettings& rs, CachedScene& c) {
-  in.repeat = 1;
-  in.reportTimes = false;
+  in.manyFrames = true;
   c.settings = rs.render;
   io::LoadProgress progress;
   runInterruptible(
@@ -137,7 +118,7 @@ void derive(cli::SceneInputs in, const app::RaycasterSettings& rs, CachedScene& 
 // for the next render.
 std::shared_ptr<const CachedScene> sceneOf(VolumeHandle& h, const cli::SceneInputs& in,
                                            const app::RaycasterSettings& rs) {
-  const std::string key = sceneKey(in, rs);
+  const std::string key = cli::sceneKey(in, rs);
   {
     std::lock_guard lock(h.sceneMutex);
     if (h.scene && h.scene->key == key) return h.scene;

@@ -1,5 +1,5 @@
 """Shared fixtures of the Python module's tests: the package on the path, the vislab binary (its command-line twin)
-and the references (numpy, nibabel), installed from Debian when missing."""
+and the references (numpy, nibabel, the MRI head of mricron-data), installed from Debian when missing."""
 import os
 import subprocess
 import sys
@@ -29,5 +29,12 @@ def binary():
     return run
 
 
-MRI_HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
+def ensure_file(path, package):
+    """path, installing the Debian package that ships it when it is missing (a fresh machine has no reference data)."""
+    if not os.path.exists(path):
+        subprocess.run(["apt-get", "install", "-y", "-qq", package], check=True, stdout=subprocess.DEVNULL)
+    return path
+
+
+MRI_HEAD = ensure_file("/usr/share/mricron/templates/ch2.nii.gz", "mricron-data")
 NIBABEL_DATA = "/usr/lib/python3/dist-packages/nibabel/tests/data"

@@ -782,11 +782,15 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   return !stopped;
 }
 
+uint8_t channelByte(float x) {
+  return static_cast<uint8_t>(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
 std::vector<uint8_t> toRgba8(const Image& img) {
   std::vector<uint8_t> px(img.pixels.size() * 4);
   for (size_t i = 0; i < img.pixels.size(); ++i) {
     const glm::vec4 p = img.pixels[i];
-    for (int k = 0; k < 3; ++k) px[4 * i + k] = static_cast<uint8_t>(std::clamp(p[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+    for (int k = 0; k < 3; ++k) px[4 * i + k] = channelByte(p[k]);
     px[4 * i + 3] = 255;
   }
   return px;

@@ -65,8 +65,12 @@ Volume withFloatVoxels(const Volume& v) {
   return f;
 }
 
+bool floatsWhenSmall(const Volume& v) {
+  return v.isNative() && v.voxelCount() < kFloatBelowVoxels;
+}
+
 void floatWhereSmall(Volume& v) {
-  if (v.voxelCount() < kFloatBelowVoxels) toFloatStorage(v);
+  if (floatsWhenSmall(v)) toFloatStorage(v);
 }
 
 void toFloatStorage(Volume& v) {

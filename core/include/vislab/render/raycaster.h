@@ -98,5 +98,7 @@ float opacityExponent(const RenderSettings& s, const volume::Volume& v, float st
 
 // 8-bit RGBA of an image (clamped), row 0 at the top.
 std::vector<uint8_t> toRgba8(const Image& img);
+// A colour channel in [0, 1] as a byte, as toRgba8 writes it: clamped, times 255, rounded to the nearest.
+uint8_t channelByte(float x);
 
 }  // namespace vislab::render

@@ -88,6 +88,9 @@ void toFloatStorage(Volume& v);
 constexpr size_t kFloatBelowVoxels = size_t{1} << 24;
 // toFloatStorage where v has fewer than kFloatBelowVoxels voxels (the CLI's render and the lab, after reading).
 void floatWhereSmall(Volume& v);
+// Whether floatWhereSmall turns v's voxels into float32 (native voxels, fewer than kFloatBelowVoxels): the rule a
+// caller that keeps v as it is (the Python module's array) and renders a float copy follows too.
+bool floatsWhenSmall(const Volume& v);
 
 // A volume of the given size filled with f(x, y, z) evaluated at every voxel.
 template <typename F>
