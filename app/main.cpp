@@ -42,6 +42,25 @@ void addShadertoyOptions(CLI::App& app, vislab::app::LabOptions& lab) {
                  "where a ShaderToy export's textures are (/media/a/<file> by file name; default: media/ next to it)");
 }
 
+// The window's options as given: sizes, counts and the traced pixel in range, or an error naming the option.
+void checkLabOptions(vislab::app::LabOptions& lab, const std::string& size, const std::string& tracePixel) {
+  if (!size.empty() && !vislab::cli::parseSize(size, lab.width, lab.height, 64, 8192))
+    throw vislab::Error("--size " + size, "expected WxH with each side in 64..8192");
+  if (lab.frames < 0) throw vislab::Error("--frames", "must be >= 0");
+  if (!(lab.timeStep >= 0.0 && lab.timeStep < 3600.0)) throw vislab::Error("--time-step", "must be in [0, 3600)");
+  if (!lab.screenshot.empty() && lab.frames == 0) lab.frames = 1;
+  if (lab.screenshotScale != 1 && lab.screenshotScale != 2) throw vislab::Error("--screenshot-scale", "choose 1 or 2");
+  if (lab.screenshotScale == 2) lab.screenshotView = true;
+  if (!tracePixel.empty()) {
+    char rest = 0;
+    if (std::sscanf(tracePixel.c_str(), "%d,%d%c", &lab.traceX, &lab.traceY, &rest) != 2 || lab.traceX < 0 ||
+        lab.traceY < 0)
+      throw vislab::Error("--trace-pixel " + tracePixel, "expected X,Y (a column and a row of the view, from 0)");
+    lab.tracing = true;
+  }
+  if (!(lab.seconds >= 0.0 && lab.seconds < 86400.0)) throw vislab::Error("--seconds", "must be in [0, 86400)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,6 +78,9 @@ int main(int argc, char** argv) {
   addShadertoyOptions(app, lab);
   app.add_option("--size", size, "window size WxH (default 1280x720)");
   app.add_option("--frames", lab.frames, "render N frames, then exit (with --screenshot / --record)");
+  app.add_option("--seconds", lab.seconds,
+                 "run the live lab (real time, reading and rendering in the background) for S seconds, then exit: "
+                 "with VISLAB_FRAME_STATS=1, the rates a user sees");
   app.add_option("--screenshot", lab.screenshot, "after the last frame, save the whole window as PNG");
   app.add_flag("--screenshot-view", lab.screenshotView, "with --screenshot: save the view alone, not the whole window");
   app.add_option("--screenshot-scale", lab.screenshotScale,
@@ -101,21 +123,7 @@ int main(int argc, char** argv) {
       run();
       return 0;
     }
-    if (!size.empty() && !vislab::cli::parseSize(size, lab.width, lab.height, 64, 8192))
-      throw vislab::Error("--size " + size, "expected WxH with each side in 64..8192");
-    if (lab.frames < 0) throw vislab::Error("--frames", "must be >= 0");
-    if (!(lab.timeStep >= 0.0 && lab.timeStep < 3600.0)) throw vislab::Error("--time-step", "must be in [0, 3600)");
-    if (!lab.screenshot.empty() && lab.frames == 0) lab.frames = 1;
-    if (lab.screenshotScale != 1 && lab.screenshotScale != 2)
-      throw vislab::Error("--screenshot-scale", "choose 1 or 2");
-    if (lab.screenshotScale == 2) lab.screenshotView = true;
-    if (!tracePixel.empty()) {
-      char rest = 0;
-      if (std::sscanf(tracePixel.c_str(), "%d,%d%c", &lab.traceX, &lab.traceY, &rest) != 2 || lab.traceX < 0 ||
-          lab.traceY < 0)
-        throw vislab::Error("--trace-pixel " + tracePixel, "expected X,Y (a column and a row of the view, from 0)");
-      lab.tracing = true;
-    }
+    checkLabOptions(lab, size, tracePixel);
     lab.shaderRoot = findShaderRoot(argv[0]);
     return vislab::app::runLab(lab);
   } catch (const std::exception& e) {

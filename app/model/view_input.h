@@ -14,6 +14,7 @@ struct ViewInput {
   float wheel = 0.0f;          // wheel steps this frame
   bool ctrl = false;           // Ctrl held (the ray inspector follows the cursor)
   bool shift = false;          // Shift held (the 2D view's seeds are placed instead of stirring)
+  bool playing = false;        // a series or keyframes play: the view changes every frame without the mouse
 };
 
 }  // namespace vislab::app

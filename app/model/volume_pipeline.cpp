@@ -76,7 +76,7 @@ render::SceneNeeds sceneBaseNeeds() {
 }
 
 std::shared_ptr<VolumeScene> loadScene(const std::string& path,
-                                       const std::function<volume::Volume(io::LoadProgress*)>& read,
+                                       const std::function<volume::Volume(io::LoadProgress*)>& read, bool frame,
                                        io::LoadProgress& p) {
   auto s = std::make_shared<VolumeScene>();
   s->path = path;
@@ -86,7 +86,10 @@ std::shared_ptr<VolumeScene> loadScene(const std::string& path,
     return render::helperBytes(d, render::withoutCompactCopies(needs), bytesPerVoxel);
   };
   s->volume = read(&p);
-  volume::floatWhereSmall(s->volume);
+  // A series' frame of 16-bit voxels stays as read: the packets march those bits, as they would its 16-bit copy,
+  // and the float copy would cost a frame's time and twice its memory (a third of the frames cached).
+  const bool sixteen = s->volume.isNative() && s->volume.bytesPerVoxel() == 2;
+  if (!(frame && sixteen)) volume::floatWhereSmall(s->volume);
   if (s->volume.empty()) throw Error(path, "the volume is empty");
   // The 16-bit copies only speed the CPU packets up: left out where they would not fit.
   const bool room =
@@ -232,7 +235,8 @@ void VolumePipeline::updatePreview(const RaycasterSettings& rs) {
   // One job at a time, after the volume's own gradients (every job counts the memory the others hold).
   if (!previewApplies(rs) || previewing_.running() || deriving_.running() || previewDeriving_.running()) return;
   if (!scene_->preview) {  // one try per volume
-    if (previewFor_ == sceneSerial_ || scene_->volume.voxelCount() < kPreviewVoxels) return;
+    // Not while a series plays: each frame would start one that the next frame drops (built once it stops).
+    if (playing_ || previewFor_ == sceneSerial_ || scene_->volume.voxelCount() < kPreviewVoxels) return;
     previewFor_ = sceneSerial_;
     const uint64_t held = render::totalBytes(memoryInUse());
     previewing_.start([full = std::shared_ptr<const VolumeScene>(scene_), held](io::LoadProgress& p) {
@@ -398,12 +402,14 @@ void VolumePipeline::updateOcclusion(const RaycasterSettings& rs) {
   if (blocking_) updateOcclusion(rs);
 }
 
-void VolumePipeline::startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read) {
+void VolumePipeline::startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read,
+                               bool frame) {
   cancelLoad();
   if (loading_.done(true)) finishLoad();  // the cancelled load reports "cancelled"; the newer request follows
   loadingPath_ = label;
   error_.clear();
-  loading_.start([label, read = std::move(read)](io::LoadProgress& p) { return loadScene(label, read, p); });
+  loading_.start(
+      [label, read = std::move(read), frame](io::LoadProgress& p) { return loadScene(label, read, frame, p); });
 }
 
 void VolumePipeline::requestLoad(const std::string& path, const std::string& array) {
@@ -416,7 +422,7 @@ void VolumePipeline::requestLoad(const std::string& path, const std::string& arr
   seriesValues_.reset();
   rangeHistogram_.reset();
   readAny_ = false;
-  shownFrame_ = readingFrame_ = failedFrame_ = -1;
+  shownFrame_ = readingFrame_ = failedFrame_ = imagedFrame_ = -1;
   wantedFrame_ = 0;
   if (path.rfind("builtin:", 0) != 0) {
     try {
@@ -443,6 +449,7 @@ SeriesStatus VolumePipeline::seriesStatus() const {
   SeriesStatus st;
   st.series = series_.get();
   st.shown = shownFrame_;
+  st.imaged = imagedFrame_;
   st.reading = readingFrame_;
   if (rangeScan_.running()) st.rangeScan = rangeScan_.progress() ? rangeScan_.progress()->fraction.load() : 0.0f;
   for (const auto& [k, scene] : cache_) st.cached.push_back(k);
@@ -452,9 +459,12 @@ SeriesStatus VolumePipeline::seriesStatus() const {
 void VolumePipeline::startFrameLoad(int k) {
   auto series = series_;
   auto shape = frameShape_;
-  startLoad(series->source, [series, shape, k](io::LoadProgress* p) {
-    return io::readFrame(*series, static_cast<size_t>(k), p, {}, shape.get());
-  });
+  startLoad(
+      series->source,
+      [series, shape, k](io::LoadProgress* p) {
+        return io::readFrame(*series, static_cast<size_t>(k), p, {}, shape.get());
+      },
+      true);
   readingFrame_ = k;  // after startLoad, which collects the job it cancels
 }
 
@@ -482,6 +492,7 @@ void VolumePipeline::keepInCache(int k, std::shared_ptr<VolumeScene> s) {
     held -= render::totalBytes(memoryOf(*it->second));
     cache_.erase(it);
   }
+  if (held > cachePeak_) cachePeak_ = held, cacheRoom_ = room;
 }
 
 void VolumePipeline::selectFrame(RaycasterSettings& rs) {
@@ -595,6 +606,7 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
   job_ = std::make_unique<Job>();
   job_->key = key;
   job_->preview = sc != scene_;
+  job_->frame = series_ ? shownFrame_ : -1;
   job_->start = clock_();
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
@@ -664,9 +676,12 @@ void orbitExplicitCamera(RaycasterSettings& rs, const ViewInput& in) {
 void VolumePipeline::orbit(RaycasterSettings& rs, const ViewInput& in) {
   // Trackball-style orbit: left drag rotates, right drag zooms, wheel zooms (ImGui keeps its own input).
   const bool drag = in.hovered && (in.leftDown || in.rightDown) && (in.mouseDelta.x != 0 || in.mouseDelta.y != 0);
+  // A series or keyframes playing render as a drag does, at the drag target's scale (offline runs render each frame
+  // whole); the full picture follows once they stop.
+  const bool playing = playing_ = in.playing && !blocking_;
   if (in.hovered && rs.cameraPosition != rs.focalPoint) {
     orbitExplicitCamera(rs, in);
-    dragging_ = drag || in.leftDown || in.rightDown;
+    dragging_ = drag || in.leftDown || in.rightDown || playing;
     return;
   }
   if (in.hovered && in.leftDown) {
@@ -675,7 +690,7 @@ void VolumePipeline::orbit(RaycasterSettings& rs, const ViewInput& in) {
   }
   if (in.hovered && in.rightDown) rs.zoom = std::clamp(rs.zoom * std::pow(1.01f, -in.mouseDelta.y), 0.05f, 50.0f);
   if (in.hovered && in.wheel != 0.0f) rs.zoom = std::clamp(rs.zoom * std::pow(1.1f, in.wheel), 0.05f, 50.0f);
-  dragging_ = drag || (in.hovered && (in.leftDown || in.rightDown));
+  dragging_ = drag || (in.hovered && (in.leftDown || in.rightDown)) || playing;
 }
 
 // A render made while dragging: its time and the interval since the last one (the drag statistics and the
@@ -708,6 +723,9 @@ void VolumePipeline::collectRender() {
     (job_->preview ? previewMsPerPixel_ : msPerPixel_) =
         *job_->renderMs / static_cast<float>(std::max(1, img->width * img->height));
     noteDragRender(*job_->renderMs);
+    if (job_->frame >= 0 && (frameImages_.empty() || frameImages_.back().frame != job_->frame))
+      frameImages_.push_back({job_->frame, clock_()});
+    imagedFrame_ = job_->frame;
     image_ = std::move(img);
   }
   job_.reset();
@@ -724,6 +742,7 @@ void VolumePipeline::noteGpuFrame(float ms, glm::ivec2 size) {
   lastMs_ = ms;
   lastSize_ = size;
   shownKey_ = 0;  // the CPU's next picture is rendered anew
+  imagedFrame_ = shownFrame_;
 }
 
 const render::OcclusionVolume* VolumePipeline::occlusion(const RaycasterSettings& rs) const {

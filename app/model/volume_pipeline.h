@@ -88,6 +88,8 @@ struct VolumeLoadStatus {
 struct SeriesStatus {
   const io::VolumeSeries* series = nullptr;  // null: a single volume
   int shown = -1, reading = -1;
+  int imaged = -1;  // the frame whose picture is on screen: the playhead steps on from it, so no frame goes unseen
+  bool onScreen(int frame) const { return shown == frame && imaged == frame; }
   std::vector<int> cached;
   float rangeScan = -1.0f;  // the range over the series being scanned: the fraction read (-1: not scanning)
 };
@@ -106,6 +108,12 @@ struct DragRender {
   float ms, intervalMs;
   glm::ivec2 size;
   bool preview;  // the half-resolution preview was marched
+};
+
+// The first image collected of each series frame (for VISLAB_FRAME_STATS: the rate a series plays at).
+struct FrameImage {
+  int frame;
+  TimePoint at;
 };
 
 class VolumePipeline {
@@ -157,6 +165,9 @@ class VolumePipeline {
   float lastRenderMs() const { return lastMs_; }
   glm::ivec2 lastRenderSize() const { return lastSize_; }
   const std::vector<DragRender>& dragRenders() const { return dragRenders_; }
+  const std::vector<FrameImage>& frameImages() const { return frameImages_; }
+  // The most bytes the series' cache held, and the room it had then (half what the memory limit left).
+  std::pair<uint64_t, uint64_t> cachePeak() const { return {cachePeak_, cacheRoom_}; }
 
   // First hit under the cursor (view pixels, origin top-left): position and value, for the probe.
   bool probe(const RaycasterSettings& rs, glm::vec2 px, int w, int h, glm::vec3& pos, float& value) const;
@@ -181,12 +192,14 @@ class VolumePipeline {
   struct Job {
     size_t key;
     bool preview = false;  // marched the half-resolution preview
+    int frame = -1;        // the series frame shown when it started
     std::future<std::shared_ptr<render::Image>> result;
     TimePoint start;
     std::shared_ptr<float> renderMs = std::make_shared<float>(0.0f);  // written by the render itself
     bool dragging = false;
   };
-  void startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read);
+  // frame: a series' frame (16-bit voxels kept as read).
+  void startLoad(const std::string& label, std::function<volume::Volume(io::LoadProgress*)> read, bool frame = false);
   void finishLoad();
   void show(std::shared_ptr<VolumeScene> s);  // the scene the view draws from now on
   // A series: shows the settings' frame from the cache or starts reading it; else reads the next one ahead.
@@ -225,6 +238,8 @@ class VolumePipeline {
   // them) and the shape every frame must have (the first frame's dims and geometry, without voxels).
   std::shared_ptr<const io::VolumeSeries> series_;
   int shownFrame_ = -1, wantedFrame_ = 0, readingFrame_ = -1, failedFrame_ = -1;
+  int imagedFrame_ = -1;  // the frame of the picture on screen
+  bool playing_ = false;  // ViewInput::playing, live
   std::map<int, std::shared_ptr<VolumeScene>> cache_;
   std::shared_ptr<const volume::Volume> frameShape_;
   // The range over the series (RaycasterSettings::seriesRange): every frame scanned in the background, the union of
@@ -271,6 +286,8 @@ class VolumePipeline {
   float previewMsPerPixel_ = 0.0f, previewScale_ = 0.0f;  // the same for the preview's renders
   float overheadMs_ = -1.0f;                              // a drag frame's time besides its render (-1: not seen yet)
   std::vector<DragRender> dragRenders_;
+  std::vector<FrameImage> frameImages_;
+  uint64_t cachePeak_ = 0, cacheRoom_ = 0;
   TimePoint lastDragImage_{};
 };
 

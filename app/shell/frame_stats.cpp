@@ -1,6 +1,7 @@
 // Frame and simulation rates for the Simulation panel, and VISLAB_FRAME_STATS's medians.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "shell/lab_shell.h"
 
@@ -31,6 +32,31 @@ void printDragStats(const std::vector<DragRender>& d) {
       "median %.2f ms between images (%.1f fps)\n",
       d.size(), preview, medianOf(ms), medianOf(pixels), gap, gap > 0.0f ? 1000.0f / gap : 0.0f);
 }
+
+// A series played: the new frames' images as medians of the time between them, the steps that were not to the
+// next frame (skipped, or shown again), and the cache's peak against its room.
+void printSeriesStats(const VolumePipeline& p) {
+  const auto& f = p.frameImages();
+  const SeriesStatus st = p.seriesStatus();
+  if (f.size() < 2 || !st.series) return;
+  const int last = static_cast<int>(st.series->size()) - 1;
+  std::vector<float> interval;
+  size_t outOfStep = 0;
+  for (size_t i = 1; i < f.size(); ++i) {
+    const int a = f[i - 1].frame, b = f[i].frame;
+    if (std::abs(b - a) == 1 || (a == last && b == 0)) {
+      interval.push_back(millisecondsBetween(f[i - 1].at, f[i].at));
+    } else {
+      ++outOfStep;
+    }
+  }
+  const float gap = medianOf(interval);
+  const auto [peak, room] = p.cachePeak();
+  std::printf(
+      "series playback: %zu frames shown, median %.2f ms between them (%.1f fps), %zu steps not to the next frame; "
+      "cache peak %.1f MiB (room %.1f MiB)\n",
+      f.size(), gap, gap > 0.0f ? 1000.0f / gap : 0.0f, outOfStep, peak / 1048576.0, room / 1048576.0);
+}
 }  // namespace
 
 void updateFrameRates(Lab& lab, double now) {
@@ -51,6 +77,7 @@ void printFrameStats(const Lab& lab, const std::vector<double>& frameTimes) {
     std::printf("frames: %zu timed, median %.2f ms (%.1f fps)\n", frameTimes.size(), 1000.0 * median, 1.0 / median);
   }
   printDragStats(lab.sides[0].volume().pipeline().dragRenders());
+  printSeriesStats(lab.sides[0].volume().pipeline());
 }
 
 }  // namespace vislab::app

@@ -106,7 +106,7 @@ void updateModel(Lab& lab, double dt) {
   stirFromMouse(lab);
   const SeriesStatus series = lab.views(Side::A).volume().pipeline().seriesStatus();
   lab.model.seriesFrames = series.series ? static_cast<int>(series.series->size()) : 0;
-  lab.model.frameShown = series.shown == lab.state().a().raycaster.frame;
+  lab.model.frameShown = series.onScreen(lab.state().a().raycaster.frame);
   lab.model.advance(dt);
   readShadertoyKeys(lab);
   openDropped(lab);
@@ -193,8 +193,9 @@ int loop(Lab& lab) {
     drawWindow(lab, static_cast<float>(dt));
     updateSound(lab);
     const bool done = afterFrame(lab);
-    updateFrameRates(lab, std::chrono::duration<double>(now - start).count());
-    if (done) break;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    updateFrameRates(lab, elapsed);
+    if (done || (lab.opt.seconds > 0.0 && elapsed >= lab.opt.seconds)) break;
     glfwSwapBuffers(lab.window);
     if (trace && rebuilt > 0) traceReload();
     std::string saveError;

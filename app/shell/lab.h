@@ -17,6 +17,7 @@ struct LabOptions {
   int width = 1280;   // --size WxH
   int height = 720;
   int frames = 0;               // --frames N (0: run until closed)
+  double seconds = 0.0;         // --seconds S: the live lab closes after S seconds (0: when closed)
   std::string screenshot;       // --screenshot OUT.png (after the last frame)
   bool screenshotView = false;  // --screenshot-view: the view alone, not the whole window
   int screenshotScale = 1;      // --screenshot-scale 1|2: the view rendered at that multiple of its size

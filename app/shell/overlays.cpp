@@ -451,6 +451,8 @@ void drawViewWindow(Lab& lab) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   drawPicture(lab, origin, avail);
   readViewInput(lab.viewInput, origin);
+  const AppState& st = lab.state();
+  lab.viewInput.playing = (st.timeline.playing && lab.model.seriesFrames > 1) || st.animation.playing;
   drawIsolines(lab, origin, avail);
   drawCursorMarker(lab, origin);
   drawSideLabels(lab, origin, avail);

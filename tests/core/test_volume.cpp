@@ -125,6 +125,53 @@ TEST_CASE("histograms: counts, 2D by gradient magnitude, log normalisation") {
   CHECK(ln[1] == doctest::Approx(std::log(2.0) / std::log(4.0)));
 }
 
+TEST_CASE("range and histogram of native voxels: int16, uint8 and float32 against a plain count") {
+  // 300 000 voxels (several parallel chunks): int16 from -1000 to 2999 in a shuffled order, one voxel at each end.
+  const glm::ivec3 dims{100, 60, 50};
+  const size_t n = size_t(dims.x) * dims.y * dims.z;
+  std::vector<int16_t> values(n);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pick(-999, 2998);
+  for (auto& x : values) x = static_cast<int16_t>(pick(rng));
+  values[12345] = -1000, values[n - 1] = 2999;
+  vol::Volume v;
+  v.dims = dims;
+  auto& native = v.native.emplace<vol::VoxelVector<int16_t>>(n + vol::kNativePadding, int16_t{0});
+  std::copy(values.begin(), values.end(), native.begin());
+  vol::updateRange(v);
+  CHECK(v.minValue == -1000.0f);
+  CHECK(v.maxValue == 2999.0f);
+  // bin = floor((x - lo) / (hi - lo) 256), the last value in the last bin.
+  auto count = [](const auto& xs, double lo, double hi, int bins) {
+    std::vector<double> c(size_t(bins), 0.0);
+    for (const auto x : xs)
+      c[size_t(std::min(bins - 1, static_cast<int>(std::floor((double(x) - lo) / (hi - lo) * bins))))] += 1.0;
+    return c;
+  };
+  CHECK(vol::histogram1D(v, 256).counts == count(values, -1000, 2999, 256));
+  CHECK(vol::histogram1D(v, 7).counts == count(values, -1000, 2999, 7));
+  // uint8 over 3 .. 200; float32 with a NaN, which no range or bin counts.
+  std::vector<uint8_t> bytes(n);
+  for (size_t i = 0; i < n; ++i) bytes[i] = static_cast<uint8_t>(3 + (i * 7919) % 198);
+  vol::Volume b;
+  b.dims = dims;
+  auto& nb = b.native.emplace<vol::VoxelVector<uint8_t>>(n + vol::kNativePadding, uint8_t{0});
+  std::copy(bytes.begin(), bytes.end(), nb.begin());
+  vol::updateRange(b);
+  CHECK(b.minValue == 3.0f);
+  CHECK(b.maxValue == 200.0f);
+  CHECK(vol::histogram1D(b, 256).counts == count(bytes, 3, 200, 256));
+  vol::Volume f = vol::makeVolume(dims, [&](int x, int y, int z) { return 0.25f * values[v.index(x, y, z)]; });
+  f.data[777] = std::nanf("");
+  vol::updateRange(f);
+  CHECK(f.minValue == -250.0f);
+  CHECK(f.maxValue == 749.75f);
+  std::vector<float> finite;
+  for (const float x : f.data)
+    if (!std::isnan(x)) finite.push_back(x);
+  CHECK(vol::histogram1D(f, 256).counts == count(finite, -250.0, 749.75, 256));
+}
+
 TEST_CASE("built-in volumes") {
   const auto ml = vol::makeBuiltin("builtin:marschner-lobb", 41);
   CHECK(ml.dims == glm::ivec3(41));

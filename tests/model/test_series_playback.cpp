@@ -3,7 +3,9 @@
 // refused and the last good frame kept (model/volume_pipeline.h).
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "model/playhead.h"
 #include "model/volume_pipeline.h"
@@ -136,4 +138,52 @@ TEST_CASE("volume pipeline: the range over the series replaces each frame's own,
   CHECK(p.scene()->volume.minValue == 10.0f);  // frame 0's own: 10 .. 15
   CHECK(p.scene()->volume.maxValue == 15.0f);
   CHECK(p.valueHistogram()->hi == 15.0f);  // and its own histogram
+}
+
+TEST_CASE("volume pipeline: a frame is on screen once its picture is; playing renders at the drag's scale, live only") {
+  const fs::path d = fs::temp_directory_path() / "vislab_series_onscreen";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  for (int k = 0; k < 3; ++k)
+    vislab::io::writeVolume((d / ("v_" + std::to_string(k) + ".vti")).string(),
+                            vislab::volume::makeVolume({12, 10, 8}, [k](int x, int, int) { return 10.0f * k + x; }));
+  app::VolumePipeline p;  // live: loads and renders run in the background
+  p.requestLoad((d / "v_%d.vti").string());
+  app::RaycasterSettings rs;
+  rs.volume = (d / "v_%d.vti").string();
+  rs.render.mode = vislab::render::Mode::Mip;
+  // Updates until a picture comes (the jobs finish on their threads; a generous bound, not a timing).
+  auto picture = [&](const app::ViewInput& in) -> std::shared_ptr<const vislab::render::Image> {
+    for (int i = 0; i < 20000; ++i) {
+      p.update(rs, in, 64, 48);
+      if (auto img = p.takeImage()) return img;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return nullptr;
+  };
+  auto img = picture({});
+  REQUIRE(img != nullptr);
+  CHECK(img->width == 64);  // still: the whole view
+  CHECK(p.seriesStatus().onScreen(0));
+  // Frame 1 asked for: read, shown, but not on screen until its picture is (a render is started and collected by a
+  // later update), so the playhead waits for it.
+  rs.frame = 1;
+  p.update(rs, {}, 64, 48);
+  CHECK_FALSE(p.seriesStatus().onScreen(1));
+  app::ViewInput playing;
+  playing.playing = true;
+  img = picture(playing);
+  REQUIRE(img != nullptr);
+  CHECK(p.seriesStatus().onScreen(1));
+  CHECK(img->width <= static_cast<int>(64 * rs.interactiveScale));  // the drag's scale while the series plays
+  CHECK(p.frameImages().size() >= 2);
+  CHECK(p.frameImages().back().frame == 1);
+  // Offline (--frames, a movie, a screenshot) every frame renders whole, playing or not.
+  p.setBlocking(true);
+  rs.frame = 2;
+  p.update(rs, playing, 64, 48);
+  img = p.takeImage();
+  REQUIRE(img != nullptr);
+  CHECK(img->width == 64);
+  CHECK(p.seriesStatus().onScreen(2));
 }

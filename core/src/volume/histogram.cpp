@@ -2,6 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <type_traits>
 
 namespace vislab::volume {
 
@@ -10,14 +18,57 @@ inline int bin(float v, float lo, float hi, int n) {
   if (!(hi > lo)) return 0;
   return std::clamp(static_cast<int>((v - lo) / (hi - lo) * n), 0, n - 1);
 }
+
+// Integer voxels of at most 16 bits (exact as floats) over a range of at most 2^16 values: each value counted (a thread's own counts, no division per
+// voxel), then each value's count added to its bin, as bin() places it.
+template <typename T>
+bool countIntegers(const T* d, size_t n, Histogram1D& h) {
+  const double span = static_cast<double>(h.hi) - h.lo;
+  if constexpr (std::is_floating_point_v<T> || sizeof(T) > 2) {
+    return false;
+  } else {
+    if (!(span >= 0.0 && span < 65536.0)) return false;
+    const auto lo = static_cast<int64_t>(h.lo);
+    const size_t values = static_cast<size_t>(span) + 1;
+    tbb::enumerable_thread_specific<std::vector<uint64_t>> counts([values] { return std::vector<uint64_t>(values); });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, size_t{1} << 16), [&](const tbb::blocked_range<size_t>& r) {
+      auto& c = counts.local();
+      for (size_t i = r.begin(); i < r.end(); ++i) ++c[size_t(static_cast<int64_t>(d[i]) - lo)];
+    });
+    const int nb = static_cast<int>(h.counts.size());
+    for (const auto& c : counts)
+      for (size_t k = 0; k < values; ++k)
+        if (c[k]) h.counts[size_t(bin(static_cast<float>(lo + int64_t(k)), h.lo, h.hi, nb))] += double(c[k]);
+    return true;
+  }
+}
+
+// Any voxels in parallel, each chunk counted in integers (exact) and the chunks added.
+template <typename T>
+void countValues(const T* d, size_t n, Histogram1D& h) {
+  using Counts = std::vector<uint64_t>;
+  const int nb = static_cast<int>(h.counts.size());
+  const Counts total = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, n, size_t{1} << 16), Counts(size_t(nb), 0),
+      [&](const tbb::blocked_range<size_t>& r, Counts c) {
+        for (size_t i = r.begin(); i < r.end(); ++i)
+          if (const float x = static_cast<float>(d[i]); !std::isnan(x)) ++c[size_t(bin(x, h.lo, h.hi, nb))];
+        return c;
+      },
+      [](Counts a, const Counts& b) {
+        for (size_t i = 0; i < a.size(); ++i) a[i] += b[i];
+        return a;
+      });
+  for (size_t i = 0; i < total.size(); ++i) h.counts[i] = static_cast<double>(total[i]);
+}
 }  // namespace
 
+// A series' frames are counted while one plays: in parallel, and integer voxels without a division per voxel.
 Histogram1D histogram1D(const Volume& v, int bins) {
   Histogram1D h{v.minValue, v.maxValue, std::vector<double>(static_cast<size_t>(std::max(bins, 1)), 0.0)};
   if (v.empty()) return h;
   visitVoxels(v, [&](const auto* d) {
-    for (size_t i = 0, n = v.voxelCount(); i < n; ++i)
-      if (const float x = static_cast<float>(d[i]); !std::isnan(x)) h.counts[bin(x, h.lo, h.hi, bins)] += 1.0;
+    if (!countIntegers(d, v.voxelCount(), h)) countValues(d, v.voxelCount(), h);
   });
   return h;
 }

@@ -6,6 +6,9 @@
 #include <type_traits>
 #include <utility>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 namespace vislab::volume {
 
 size_t Volume::bytesPerVoxel() const {
@@ -25,17 +28,38 @@ uint64_t Volume::voxelBytes() const {
   return static_cast<uint64_t>(voxelCount() + kNativePadding) * bytesPerVoxel();
 }
 
+namespace {
+// The lowest and highest of d[b..e), NaNs left out (integers have none: a loop the compiler vectorises).
+template <typename T>
+std::pair<float, float> rangeOf(const T* d, size_t b, size_t e) {
+  T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+  if constexpr (std::is_floating_point_v<T>) {
+    lo = std::numeric_limits<T>::infinity(), hi = -lo;
+    for (size_t i = b; i < e; ++i)
+      if (!std::isnan(d[i])) lo = std::min(lo, d[i]), hi = std::max(hi, d[i]);
+  } else {
+    for (size_t i = b; i < e; ++i) lo = std::min(lo, d[i]), hi = std::max(hi, d[i]);
+  }
+  if (b >= e || lo > hi) return {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
+  return {static_cast<float>(lo), static_cast<float>(hi)};
+}
+}  // namespace
+
+// In parallel: a series' frames are read while one plays, and a mapped file's first pass here is its read.
 void updateRange(Volume& v) {
   const size_t n = v.isNative() ? v.voxelCount() : v.data.size();
   auto range = [n](const auto* d) {
-    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-    for (size_t i = 0; i < n; ++i) {
-      const float x = static_cast<float>(d[i]);
-      if (std::isnan(x)) continue;
-      lo = x < lo ? x : lo;
-      hi = x > hi ? x : hi;
-    }
-    return std::pair{lo, hi};
+    using P = std::pair<float, float>;
+    const P none{std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
+    return tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, n, size_t{1} << 16), none,
+        [d](const tbb::blocked_range<size_t>& r, P acc) {
+          const P x = rangeOf(d, r.begin(), r.end());
+          return P{std::min(acc.first, x.first), std::max(acc.second, x.second)};
+        },
+        [](P a, P b) {
+          return P{std::min(a.first, b.first), std::max(a.second, b.second)};
+        });
   };
   const auto [lo, hi] = v.empty() ? std::pair{1.0f, 0.0f} : visitVoxels(v, range);
   v.minValue = lo <= hi ? lo : 0.0f;
