@@ -19,8 +19,8 @@ inline int bin(float v, float lo, float hi, int n) {
   return std::clamp(static_cast<int>((v - lo) / (hi - lo) * n), 0, n - 1);
 }
 
-// Integer voxels of at most 16 bits (exact as floats) over a range of at most 2^16 values: each value counted (a thread's own counts, no division per
-// voxel), then each value's count added to its bin, as bin() places it.
+// Integer voxels of at most 16 bits (exact as floats) over a range of at most 2^16 values: each value counted (a
+// thread's own counts, no division per voxel), then each value's count added to its bin, as bin() places it.
 template <typename T>
 bool countIntegers(const T* d, size_t n, Histogram1D& h) {
   const double span = static_cast<double>(h.hi) - h.lo;
