@@ -8,6 +8,7 @@
 
 #include "settings/raycaster_fields.h"
 #include "shell/lab_shell.h"
+#include "shell/panel_table.h"
 #include "vislab/color/colormap.h"
 #include "vislab/isolines/polyline.h"
 #include "vislab/render/view_annotations.h"
@@ -423,6 +424,28 @@ void drawPicture(Lab& lab, ImVec2 origin, ImVec2 size) {
 }
 
 // The mouse over the view image, for the views (never what ImGui wants elsewhere).
+// The strip under the view: two rows (the transport and the frame slider, the frames held and the time) and a margin.
+constexpr float kStripHeight = 86.0f;
+
+// Whether the shown view plays a series of more than one frame (the ShaderToy view has its own clock).
+bool hasTimelineStrip(Lab& lab) {
+  return lab.state().view != ViewKind::ShaderToy && viewTimeline(lab, Side::A).status.times.size() > 1;
+}
+
+// The Timeline's strip under the view, as in the panel: the transport, the frame slider, the frames held, the time.
+void drawTimelineStripUnder(Lab& lab, ImVec2 at, ImVec2 size) {
+  ImGui::GetWindowDrawList()->AddRectFilled(at, ImVec2(at.x + size.x, at.y + size.y), IM_COL32(30, 30, 34, 255));
+  const ViewTimeline vt = viewTimeline(lab, Side::A);
+  ImGui::SetCursorScreenPos(ImVec2(at.x + 8.0f, at.y + 6.0f));
+  ImGui::BeginGroup();
+  ImGui::PushItemWidth(std::max(80.0f, size.x - 140.0f));
+  ImGui::PushID("view timeline");
+  drawTimelineStrip(lab.state().timeline, *vt.frame, vt.status);
+  ImGui::PopID();
+  ImGui::PopItemWidth();
+  ImGui::EndGroup();
+}
+
 void readViewInput(ViewInput& in, ImVec2 origin) {
   const ImGuiIO& io = ImGui::GetIO();
   in.hovered = ImGui::IsItemHovered();
@@ -446,7 +469,9 @@ void drawViewWindow(Lab& lab) {
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus |
                    ImGuiWindowFlags_NoBackground);  // the picture covers it
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float strip = hasTimelineStrip(lab) ? kStripHeight : 0.0f;  // the series' strip under the view
+  avail.y = std::max(1.0f, avail.y - strip);
   lab.viewSize = {std::max(1, static_cast<int>(avail.x)), std::max(1, static_cast<int>(avail.y))};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   drawPicture(lab, origin, avail);
@@ -460,6 +485,7 @@ void drawViewWindow(Lab& lab) {
   drawProbe(lab);
   drawRayMarker(lab, origin);
   drawVolumeAnnotations(lab, origin, avail);
+  if (strip > 0.0f) drawTimelineStripUnder(lab, ImVec2(origin.x, origin.y + avail.y), ImVec2(avail.x, strip));
   ImGui::End();
   ImGui::PopStyleVar();
 }

@@ -78,14 +78,9 @@ void drawSimulation(PanelContext& c) {
   if (req.singleStep) m.solver.step();
 }
 
-// One Timeline for every view: the volume view plays its volume series, the 2D views (the field, the height plot)
-// the recorded 2D series; the ShaderToy view has its own clock.
 void drawTimeline(PanelContext& c) {
-  AppState& s = c.lab.state();
-  if (s.view == ViewKind::Field2D || s.view == ViewKind::HeightPlot)
-    return drawTimelinePanel(s.timeline, s.simulation.replayFrame, replayTimeline(c.lab.model), nullptr);
-  const SeriesStatus ss = c.lab.views(c.side).volume().pipeline().seriesStatus();
-  drawTimelinePanel(s.timeline, c.vs.raycaster.frame, volumeTimeline(ss), &c.vs.raycaster);
+  const ViewTimeline vt = viewTimeline(c.lab, c.side);
+  drawTimelinePanel(c.lab.state().timeline, *vt.frame, vt.status, vt.raycaster);
 }
 
 void drawKeyframes(PanelContext& c) {
@@ -356,6 +351,16 @@ const PanelRow kPanels[] = {
      never, drawShaderLog},
 };
 }  // namespace
+
+// One Timeline for every view: the volume view plays its volume series, the 2D views (the field, the height plot)
+// the recorded 2D series; the ShaderToy view has its own clock (the volume's series meanwhile).
+ViewTimeline viewTimeline(Lab& lab, Side side) {
+  AppState& s = lab.state();
+  if (s.view == ViewKind::Field2D || s.view == ViewKind::HeightPlot)
+    return {replayTimeline(lab.model), &s.simulation.replayFrame, nullptr};
+  RaycasterSettings& rs = s.side(side).raycaster;
+  return {volumeTimeline(lab.views(side).volume().pipeline().seriesStatus()), &rs.frame, &rs};
+}
 
 std::span<const PanelRow> panelTable() {
   return kPanels;

@@ -23,6 +23,15 @@ struct PanelRow {
 };
 
 std::span<const PanelRow> panelTable();
+
+// The series the shown view plays (the Timeline panel's and the strip under the view): its frames and times, the
+// setting of the frame shown, and the volume view's settings (null for a 2D recording).
+struct ViewTimeline {
+  TimelineStatus status;
+  int* frame;
+  RaycasterSettings* raycaster;
+};
+ViewTimeline viewTimeline(Lab& lab, Side side);
 // Throws vislab::Error when two rows share a title or a row's help says too little (checked when the lab starts).
 void checkPanelTable();
 
