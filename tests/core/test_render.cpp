@@ -852,3 +852,37 @@ TEST_CASE("camera: project is the inverse of ray, perspective and orthographic")
     if (!ortho) CHECK(!cam.project(cam.eye() - 5.0f * cam.forward, 64, 48, behind));
   }
 }
+
+TEST_CASE("bricks: each brick's range is the lowest and highest voxel of its kSize + 1 voxels a side, NaNs left out") {
+  namespace vol = vislab::volume;
+  namespace r = vislab::render;
+  const glm::ivec3 dims{21, 17, 10};  // partial bricks at every far end
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> pick(-3000, 3000);
+  vol::Volume f = vol::makeVolume(dims, [&](int, int, int) { return static_cast<float>(pick(rng)); });
+  f.data[f.index(0, 0, 0)] = std::nanf("");  // a row's first voxel
+  f.data[f.index(9, 8, 8)] = std::nanf("");  // inside a row
+  vol::updateRange(f);
+  vol::Volume n;  // the same values as int16 (the NaNs as 0)
+  n.dims = dims;
+  auto& native = n.native.emplace<vol::VoxelVector<int16_t>>(f.voxelCount() + vol::kNativePadding, int16_t{0});
+  for (size_t i = 0; i < f.voxelCount(); ++i) native[i] = std::isnan(f.data[i]) ? 0 : static_cast<int16_t>(f.data[i]);
+  vol::updateRange(n);
+  const int k = r::BrickGrid::kSize;
+  for (const vol::Volume* v : {&f, &n}) {
+    const r::BrickGrid b = r::buildBricks(*v);
+    REQUIRE(b.bricks == (dims + k - 1) / k);
+    for (int bz = 0; bz < b.bricks.z; ++bz)
+      for (int by = 0; by < b.bricks.y; ++by)
+        for (int bx = 0; bx < b.bricks.x; ++bx) {
+          float lo = 1e30f, hi = -1e30f;  // brute force: every voxel of [b k, b k + k] clipped to the volume
+          for (int z = bz * k; z <= std::min(bz * k + k, dims.z - 1); ++z)
+            for (int y = by * k; y <= std::min(by * k + k, dims.y - 1); ++y)
+              for (int x = bx * k; x <= std::min(bx * k + k, dims.x - 1); ++x)
+                if (const float val = v->at(x, y, z); !std::isnan(val)) lo = std::min(lo, val), hi = std::max(hi, val);
+          const size_t i = (static_cast<size_t>(bz) * b.bricks.y + by) * b.bricks.x + bx;
+          CHECK(b.minV[i] == lo);
+          CHECK(b.maxV[i] == hi);
+        }
+  }
+}

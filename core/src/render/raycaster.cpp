@@ -250,6 +250,36 @@ glm::vec3 shadeBlinnPhong(glm::vec3 c, glm::vec3 n, glm::vec3 l, glm::vec3 v, gl
   return m.x * c + m.y * diff * c + m.z * spec * glm::vec3(1.0f);
 }
 
+namespace {
+// The lowest and highest voxel of the brick from `at` to at + kSize on each axis (the next brick's first voxels
+// included: a sample between two bricks reads both), NaNs left out; each row a contiguous run, in T (integers
+// exact) and then as float.
+template <typename T>
+void brickRange(const T* d, glm::ivec3 dims, glm::ivec3 at, float& lo, float& hi) {
+  const int k = BrickGrid::kSize;
+  const glm::ivec3 end = glm::min(at + k, dims - 1);
+  float l = 1e30f, h = -1e30f;
+  for (int z = at.z; z <= end.z; ++z)
+    for (int y = at.y; y <= end.y; ++y) {
+      const T* row = d + (static_cast<size_t>(z) * dims.y + y) * dims.x + at.x;
+      const int n = end.x - at.x + 1;
+      T rl = row[0], rh = row[0];
+      for (int x = 1; x < n; ++x) rl = std::min(rl, row[x]), rh = std::max(rh, row[x]);
+      if constexpr (std::is_floating_point_v<T>) {
+        if (std::isnan(rl) || std::isnan(rh)) {  // the row again, NaNs left out (std::min keeps its first argument)
+          for (int x = 0; x < n; ++x)
+            if (!std::isnan(row[x]))
+              l = std::min(l, static_cast<float>(row[x])), h = std::max(h, static_cast<float>(row[x]));
+          continue;
+        }
+      }
+      l = std::min(l, static_cast<float>(rl));
+      h = std::max(h, static_cast<float>(rh));
+    }
+  lo = l, hi = h;
+}
+}  // namespace
+
 BrickGrid buildBricks(const volume::Volume& v) {
   BrickGrid b;
   const int k = BrickGrid::kSize;
@@ -263,17 +293,8 @@ BrickGrid buildBricks(const volume::Volume& v) {
     tbb::parallel_for(0, b.bricks.z, [&](int bz) {
       for (int by = 0; by < b.bricks.y; ++by)
         for (int bx = 0; bx < b.bricks.x; ++bx) {
-          float lo = 1e30f, hi = -1e30f;
-          for (int z = bz * k; z <= std::min(bz * k + k, v.dims.z - 1); ++z)
-            for (int y = by * k; y <= std::min(by * k + k, v.dims.y - 1); ++y)
-              for (int x = bx * k; x <= std::min(bx * k + k, v.dims.x - 1); ++x) {
-                const float val = static_cast<float>(d[v.index(x, y, z)]);
-                lo = std::min(lo, val);
-                hi = std::max(hi, val);
-              }
           const size_t i = (static_cast<size_t>(bz) * b.bricks.y + by) * b.bricks.x + bx;
-          b.minV[i] = lo;
-          b.maxV[i] = hi;
+          brickRange(d, v.dims, glm::ivec3(bx, by, bz) * k, b.minV[i], b.maxV[i]);
         }
     });
   });

@@ -37,10 +37,16 @@ Span spanOf(int c, int n) {
 template <typename T>
 void rowBounds(const T* line, int n, int cells, float* cellMax, float* out) {
   for (int c = 0; c < cells; ++c) {
-    float m = kLow;
-    for (int x = c * BoundGrid::kCell, e = std::min(n, x + BoundGrid::kCell); x < e; ++x)
-      m = std::max(m, boundValue(line[x]));
-    cellMax[c] = m;
+    const int x0 = c * BoundGrid::kCell, e = std::min(n, x0 + BoundGrid::kCell);
+    if constexpr (std::is_floating_point_v<T>) {
+      float m = kLow;
+      for (int x = x0; x < e; ++x) m = std::max(m, boundValue(line[x]));
+      cellMax[c] = m;
+    } else {  // the largest in T, one conversion a cell
+      T m = line[x0];
+      for (int x = x0 + 1; x < e; ++x) m = std::max(m, line[x]);
+      cellMax[c] = static_cast<float>(m);
+    }
   }
   for (int c = 0; c < cells; ++c) {
     const Span s = spanOf(c, n);
