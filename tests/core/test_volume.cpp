@@ -248,6 +248,15 @@ TEST_CASE("boundGrid: each cell is the maximum from 4 voxels below its 4^3 voxel
     CHECK(wrong == 0);
     CHECK(loose == 0);
   }
+  // Native int16 voxels (compared in their own type): the same cells as their float copy's.
+  std::uniform_int_distribution<int> pick(-32768, 32767);
+  const glm::ivec3 d{30, 17, 13};
+  vol::Volume n;
+  n.dims = d;
+  auto& native = n.native.emplace<vol::VoxelVector<int16_t>>(n.voxelCount() + vol::kNativePadding, int16_t{0});
+  for (size_t i = 0; i < n.voxelCount(); ++i) native[i] = static_cast<int16_t>(pick(rng));
+  const auto asFloat = vol::makeVolume(d, [&](int x, int y, int z) { return n.at(x, y, z); });
+  CHECK(vol::boundGrid(n).max == vol::boundGrid(asFloat).max);
   // A NaN voxel bounds its neighbourhood by +inf (never skipped); a bright voxel only the cells that reach it.
   auto one = vol::makeVolume({48, 4, 4}, [](int x, int, int) { return x == 2 ? 3.0f : 1.0f; });
   one.set(46, 0, 0) = std::nanf("");

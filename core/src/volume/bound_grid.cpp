@@ -33,32 +33,36 @@ Span spanOf(int c, int n) {
 }
 
 // Row maxima of one line of n voxels: out[c] = the largest voxel of spanOf(c, n), from the maxima of whole cells
-// (each voxel read once) and the voxels of the span's partial cells at both ends.
+// (each voxel read once) and the voxels of the span's partial cells at both ends; integers compared in their own
+// type (a conversion per run, not per voxel), floats with NaN as +inf.
 template <typename T>
 void rowBounds(const T* line, int n, int cells, float* cellMax, float* out) {
-  for (int c = 0; c < cells; ++c) {
-    const int x0 = c * BoundGrid::kCell, e = std::min(n, x0 + BoundGrid::kCell);
-    if constexpr (std::is_floating_point_v<T>) {
+  constexpr bool kFloat = std::is_floating_point_v<T>;
+  using A = std::conditional_t<kFloat, float, T>;
+  auto maxOf = [line](int a, int b) {  // over [a, b), b > a
+    if constexpr (kFloat) {
       float m = kLow;
-      for (int x = x0; x < e; ++x) m = std::max(m, boundValue(line[x]));
-      cellMax[c] = m;
-    } else {  // the largest in T, one conversion a cell
-      T m = line[x0];
-      for (int x = x0 + 1; x < e; ++x) m = std::max(m, line[x]);
-      cellMax[c] = static_cast<float>(m);
+      for (int x = a; x < b; ++x) m = std::max(m, boundValue(line[x]));
+      return m;
+    } else {
+      A m = line[a];
+      for (int x = a + 1; x < b; ++x) m = std::max(m, line[x]);
+      return static_cast<float>(m);
     }
-  }
+  };
+  constexpr int k = BoundGrid::kCell;
+  for (int c = 0; c < cells; ++c) cellMax[c] = maxOf(c * k, std::min(n, c * k + k));
   for (int c = 0; c < cells; ++c) {
     const Span s = spanOf(c, n);
-    const int first = (s.lo + BoundGrid::kCell - 1) >> BoundGrid::kShift, last = ((s.hi + 1) >> BoundGrid::kShift) - 1;
-    float m = kLow;
+    const int first = (s.lo + k - 1) >> BoundGrid::kShift, last = ((s.hi + 1) >> BoundGrid::kShift) - 1;
     if (first > last) {
-      for (int x = s.lo; x <= s.hi; ++x) m = std::max(m, boundValue(line[x]));
-    } else {
-      for (int x = s.lo; x < first * BoundGrid::kCell; ++x) m = std::max(m, boundValue(line[x]));
-      for (int k = first; k <= last; ++k) m = std::max(m, cellMax[k]);
-      for (int x = (last + 1) * BoundGrid::kCell; x <= s.hi; ++x) m = std::max(m, boundValue(line[x]));
+      out[c] = maxOf(s.lo, s.hi + 1);
+      continue;
     }
+    float m = kLow;
+    if (s.lo < first * k) m = maxOf(s.lo, first * k);
+    for (int j = first; j <= last; ++j) m = std::max(m, cellMax[j]);
+    if ((last + 1) * k <= s.hi) m = std::max(m, maxOf((last + 1) * k, s.hi + 1));
     out[c] = m;
   }
 }
