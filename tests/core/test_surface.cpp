@@ -1,0 +1,121 @@
+// Marching cubes held to hand values (one voxel: an octahedron), analytic surfaces (a sphere's area and volume, a
+// torus' Euler characteristic) and random fields: every surface closed and consistently oriented, the ambiguous
+// faces included, and the same mesh for any number of threads.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <set>
+
+#include <tbb/task_arena.h>
+
+#include "vislab/surface/marching_cubes.h"
+#include "vislab/surface/mesh.h"
+
+namespace vol = vislab::volume;
+namespace sf = vislab::surface;
+
+TEST_CASE("marching cubes: every case's triangles use only its crossed edges, and close up with its neighbours") {
+  for (int c = 0; c < 256; ++c) {
+    std::set<int> crossed, used;
+    for (int e = 0; e < 12; ++e) {
+      const auto [a, b] = sf::edgeCorners(e);
+      if (((c >> a) & 1) != ((c >> b) & 1)) crossed.insert(e);
+    }
+    for (const auto& t : sf::cubeCase(c))
+      for (int e : t) used.insert(e);
+    CHECK(used == crossed);  // every crossed edge carries a vertex, no other does
+  }
+  CHECK(sf::cubeCase(0).empty());
+  CHECK(sf::cubeCase(255).empty());
+  CHECK(sf::cubeCase(1).size() == 1);
+  CHECK(sf::cubeCase(0b00001111).size() == 2);  // a plane through four edges: a quad
+}
+
+TEST_CASE("marching cubes: one voxel above the iso value is an octahedron, by hand") {
+  // 3^3 zeros, the centre 1, iso 0.5: a vertex half way along each of the 6 edges from the centre, 8 triangles,
+  // facing out; volume (4/3) a^3 with a = 0.5, area 8 (sqrt(3)/4) (a sqrt(2))^2.
+  vol::Volume v =
+      vol::makeVolume({3, 3, 3}, [](int x, int y, int z) { return x == 1 && y == 1 && z == 1 ? 1.0f : 0.0f; });
+  const sf::Mesh m = sf::marchingCubes(v, 0.5f);
+  const sf::MeshStats s = sf::measure(m);
+  CHECK(s.vertices == 6);
+  CHECK(s.triangles == 8);
+  CHECK(s.closed);
+  CHECK(s.euler == 2);
+  CHECK(s.volume == doctest::Approx(4.0 / 3.0 * 0.125));
+  CHECK(s.area == doctest::Approx(8.0 * std::sqrt(3.0) / 4.0 * 0.5));
+  for (size_t i = 0; i < m.vertices.size(); ++i) {
+    CHECK(glm::length(m.vertices[i] - glm::vec3(1.0f)) == doctest::Approx(0.5));
+    CHECK(glm::dot(m.normals[i], m.vertices[i] - glm::vec3(1.0f)) == doctest::Approx(0.5));  // unit, radial, out
+  }
+  CHECK(sf::marchingCubes(v, 1.5f).empty());  // outside the range: no surface
+}
+
+TEST_CASE("marching cubes: a sphere's area and volume within 1%, closed, Euler characteristic 2; in world space") {
+  const float r = 30.0f;
+  const glm::ivec3 d{72, 72, 72};
+  const glm::vec3 c(35.5f, 35.2f, 35.7f);
+  vol::Volume v = vol::makeVolume(d, [&](int x, int y, int z) { return r - glm::length(glm::vec3(x, y, z) - c); });
+  v.geometry.spacing = {0.5, 0.5, 0.5};  // world: half the index lengths, moved
+  v.geometry.origin = {10.0, -4.0, 2.0};
+  const sf::MeshStats s = sf::measure(sf::marchingCubes(v, 0.0f));
+  const double R = 0.5 * r;
+  CHECK(s.closed);
+  CHECK(s.euler == 2);
+  CHECK(s.area == doctest::Approx(4.0 * std::numbers::pi * R * R).epsilon(0.01));
+  CHECK(s.volume == doctest::Approx(4.0 / 3.0 * std::numbers::pi * R * R * R).epsilon(0.01));
+  CHECK(s.lo.x == doctest::Approx(10.0 + 0.5 * (c.x - r)).epsilon(0.01));
+  CHECK(s.hi.z == doctest::Approx(2.0 + 0.5 * (c.z + r)).epsilon(0.01));
+}
+
+TEST_CASE("marching cubes: a torus is closed with Euler characteristic 0") {
+  const glm::ivec3 d{60, 60, 30};
+  vol::Volume v = vol::makeVolume(d, [](int x, int y, int z) {
+    const float px = x - 29.5f, py = y - 29.5f, pz = z - 14.5f;
+    const float q = std::sqrt(px * px + py * py) - 18.0f;
+    return 7.0f - std::sqrt(q * q + pz * pz);
+  });
+  const sf::MeshStats s = sf::measure(sf::marchingCubes(v, 0.0f));
+  CHECK(s.closed);
+  CHECK(s.euler == 0);
+  CHECK(s.volume == doctest::Approx(2.0 * std::numbers::pi * std::numbers::pi * 18.0 * 49.0).epsilon(0.01));
+}
+
+TEST_CASE(
+    "marching cubes: random fields (ambiguous faces everywhere) give closed, oriented surfaces, whatever the threads") {
+  std::uniform_real_distribution<float> any(0.0f, 1.0f);
+  // Noise inside a border of zeros: every surface closes inside the volume.
+  const glm::ivec3 d{24, 20, 18};
+  for (const auto [seed, iso] : {std::pair{5u, 0.3f}, {6u, 0.5f}, {7u, 0.7f}, {8u, 0.45f}, {9u, 0.55f}}) {
+    std::mt19937 rng(seed);
+    vol::Volume v = vol::makeVolume(d, [&](int x, int y, int z) {
+      const bool border = x == 0 || y == 0 || z == 0 || x == d.x - 1 || y == d.y - 1 || z == d.z - 1;
+      return border ? 0.0f : any(rng);
+    });
+    const sf::Mesh m = sf::marchingCubes(v, iso);
+    const sf::MeshStats s = sf::measure(m);
+    CHECK(s.triangles > 1000);
+    CHECK(s.closed);
+    CHECK(s.volume > 0.0);
+    // One thread: the same vertices and triangles in the same order.
+    sf::Mesh one;
+    tbb::task_arena(1).execute([&] { one = sf::marchingCubes(v, iso); });
+    CHECK(one.vertices == m.vertices);
+    CHECK(one.triangles == m.triangles);
+  }
+}
+
+TEST_CASE("marching cubes: native int16 voxels give the mesh of their float copy") {
+  vol::Volume n;
+  n.dims = {16, 12, 10};
+  auto& native = n.native.emplace<vol::VoxelVector<int16_t>>(n.voxelCount() + vol::kNativePadding, int16_t{0});
+  for (size_t i = 0; i < n.voxelCount(); ++i) native[i] = static_cast<int16_t>((i * 7919) % 2000 - 1000);
+  vol::updateRange(n);
+  const vol::Volume f = vol::makeVolume(n.dims, [&](int x, int y, int z) { return n.at(x, y, z); });
+  const sf::Mesh a = sf::marchingCubes(n, 100.5f), b = sf::marchingCubes(f, 100.5f);
+  CHECK_FALSE(a.empty());
+  CHECK(a.vertices == b.vertices);
+  CHECK(a.triangles == b.triangles);
+}
