@@ -108,6 +108,7 @@ int main(int argc, char** argv) {
   vislab::cli::addGlyphsCommand(app, run);
   vislab::cli::addParaViewExportCommand(app, run);
   vislab::cli::addShadertoyCheckCommand(app, run);
+  vislab::cli::addIsosurfaceCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -31,6 +31,7 @@ void addLicCommand(CLI::App& app, Runner& run);
 void addGlyphsCommand(CLI::App& app, Runner& run);
 void addParaViewExportCommand(CLI::App& app, Runner& run);
 void addShadertoyCheckCommand(CLI::App& app, Runner& run);
+void addIsosurfaceCommand(CLI::App& app, Runner& run);
 
 // The options every volume-reading subcommand takes: --spacing X,Y,Z, --origin X,Y,Z (for .npy and raw, which
 // have none; they replace a file's own), --array NAME (legacy .vtk files with several arrays) and, for a series

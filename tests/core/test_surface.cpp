@@ -25,7 +25,8 @@ TEST_CASE("marching cubes: every case's triangles use only its crossed edges, an
     }
     for (const auto& t : sf::cubeCase(c))
       for (int e : t) used.insert(e);
-    CHECK(used == crossed);  // every crossed edge carries a vertex, no other does
+    CHECK(used == crossed);               // every crossed edge carries a vertex, no other does
+    CHECK(sf::cubeCase(c).size() <= 10);  // what the cell loop's flat table holds
   }
   CHECK(sf::cubeCase(0).empty());
   CHECK(sf::cubeCase(255).empty());

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <type_traits>
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+
+#include "vislab/util/error.h"
 
 namespace vislab::surface {
 
@@ -120,103 +122,178 @@ std::vector<std::vector<std::array<uint8_t, 3>>> buildTable() {
   return table;
 }
 
-// Voxels as floats, whichever way they are held.
-struct Field {
-  const volume::Volume& v;
-  glm::ivec3 d;
-  float at(int x, int y, int z) const { return v.at(x, y, z); }
-  // Central differences in index space, one-sided at the faces.
-  glm::vec3 gradient(int x, int y, int z) const {
-    auto diff = [&](int axis) {
-      glm::ivec3 lo(x, y, z), hi(x, y, z);
-      lo[axis] = std::max(0, lo[axis] - 1);
-      hi[axis] = std::min(d[axis] - 1, hi[axis] + 1);
-      const float h = static_cast<float>(hi[axis] - lo[axis]);
-      return h > 0.0f ? (at(hi.x, hi.y, hi.z) - at(lo.x, lo.y, lo.z)) / h : 0.0f;
-    };
-    return {diff(0), diff(1), diff(2)};
-  }
+// A case's triangles in a fixed array (at most 12 vertices in loops: at most 10 triangles), for the cell loop.
+struct FlatCase {
+  int count = 0;
+  std::array<std::array<uint8_t, 3>, 10> t{};
+};
+const FlatCase& flatCase(int config);
+
+// Per point of a plane: whether it is inside (value >= iso), and the vertex numbers of its edges along +x, +y, +z
+// (valid where that edge is crossed).
+struct Plane {
+  std::vector<uint8_t> in;
+  std::vector<uint32_t> x, y, z;
 };
 
-// Per point of a plane: the vertex numbers of its edges along +x, +y and +z (-1: not crossed).
-struct PlaneIds {
-  std::vector<int64_t> x, y, z;
-};
-
-// The crossed edges that start in plane k, in their order (y, then x; at each point its x, y, z edge), numbered
-// from `first`; where `mesh` is given, their vertices written there.
-struct PlaneScan {
-  const Field& f;
+// The extraction over voxels of type T (the file's own, or float).
+template <typename T>
+struct Extraction {
+  const T* d;
+  glm::ivec3 n;
   float iso;
   bool withNormals;
-  glm::dmat4 toWorld;
+  glm::mat4 toWorld;
   glm::mat3 normalMatrix;  // index-space gradients into world directions (the inverse transpose)
 
-  bool inside(int x, int y, int z) const { return f.at(x, y, z) >= iso; }
-  // Crossings of plane k: counted, numbered into ids, and written into mesh (each as asked).
-  int64_t scan(int k, int64_t first, PlaneIds* ids, Mesh* mesh) const {
-    const glm::ivec3 d = f.d;
-    const size_t plane = size_t(d.x) * d.y;
-    if (ids) ids->x.assign(plane, -1), ids->y.assign(plane, -1), ids->z.assign(plane, -1);
-    int64_t n = first;
-    for (int y = 0; y < d.y; ++y)
-      for (int x = 0; x < d.x; ++x) {
-        const bool here = inside(x, y, k);
-        const size_t p = size_t(y) * d.x + x;
-        const glm::ivec3 to[3] = {{x + 1, y, k}, {x, y + 1, k}, {x, y, k + 1}};
-        for (int a = 0; a < 3; ++a) {
-          const glm::ivec3 b = to[a];
-          if (b[a] >= d[a] || inside(b.x, b.y, b.z) == here) continue;
-          if (ids) (a == 0 ? ids->x : a == 1 ? ids->y : ids->z)[p] = n;
-          if (mesh) write(glm::ivec3(x, y, k), b, size_t(n), *mesh);
-          ++n;
-        }
+  size_t plane() const { return size_t(n.x) * n.y; }
+  float at(int x, int y, int z) const { return static_cast<float>(d[(size_t(z) * n.y + y) * n.x + x]); }
+  void flags(int k, std::vector<uint8_t>& in) const {
+    in.resize(plane());
+    const T* p = d + size_t(k) * plane();
+    for (size_t i = 0; i < plane(); ++i) in[i] = static_cast<float>(p[i]) >= iso;
+  }
+  // How many edges that start in a plane (flags `in`, the next plane's `up`; null for the last) are crossed: what
+  // edges() numbers, counted without a branch.
+  uint64_t crossings(const std::vector<uint8_t>& in, const std::vector<uint8_t>* up) const {
+    uint64_t c = 0;
+    const size_t nx = size_t(n.x);
+    for (int y = 0; y < n.y; ++y) {
+      const uint8_t* r = in.data() + size_t(y) * nx;
+      unsigned row = 0;
+      for (size_t i = 0; i + 1 < nx; ++i) row += r[i] ^ r[i + 1];
+      if (y + 1 < n.y)
+        for (size_t i = 0; i < nx; ++i) row += r[i] ^ r[i + nx];
+      if (up)
+        for (size_t i = 0, o = size_t(y) * nx; i < nx; ++i) row += r[i] ^ (*up)[o + i];
+      c += row;
+    }
+    return c;
+  }
+  // The crossed edges that start in plane k (flags `in`, the next plane's `up`; null for the last), in their order:
+  // y, then x, and at each point its x, y, z edge. Numbered from `first` into ids and written into mesh where given.
+  uint32_t edges(int k, const std::vector<uint8_t>& in, const std::vector<uint8_t>* up, uint64_t first, Plane* ids,
+                 Mesh* mesh) const {
+    auto c = static_cast<uint32_t>(first);
+    for (int y = 0; y < n.y; ++y)
+      for (int x = 0; x < n.x; ++x) {
+        const size_t p = size_t(y) * n.x + x;
+        const uint8_t f = in[p];
+        if (x + 1 < n.x && in[p + 1] != f) mark(ids ? &ids->x[p] : nullptr, mesh, {x, y, k}, {x + 1, y, k}, c++);
+        if (y + 1 < n.y && in[p + size_t(n.x)] != f)
+          mark(ids ? &ids->y[p] : nullptr, mesh, {x, y, k}, {x, y + 1, k}, c++);
+        if (up && (*up)[p] != f) mark(ids ? &ids->z[p] : nullptr, mesh, {x, y, k}, {x, y, k + 1}, c++);
       }
-    return n - first;
+    return c - static_cast<uint32_t>(first);
+  }
+  void mark(uint32_t* id, Mesh* mesh, glm::ivec3 a, glm::ivec3 b, uint32_t i) const {
+    if (id) *id = i;
+    if (mesh) write(a, b, i, *mesh);
+  }
+  // Central differences in index space, one-sided at the faces.
+  glm::vec3 gradient(glm::ivec3 q) const {
+    glm::vec3 g;
+    for (int axis = 0; axis < 3; ++axis) {
+      glm::ivec3 lo = q, hi = q;
+      lo[axis] = std::max(0, lo[axis] - 1);
+      hi[axis] = std::min(n[axis] - 1, hi[axis] + 1);
+      g[axis] = (at(hi.x, hi.y, hi.z) - at(lo.x, lo.y, lo.z)) / static_cast<float>(std::max(1, hi[axis] - lo[axis]));
+    }
+    return g;
   }
   // The vertex where the edge a-b crosses iso (linear), and its normal.
-  void write(glm::ivec3 a, glm::ivec3 b, size_t i, Mesh& m) const {
-    const float va = f.at(a.x, a.y, a.z), vb = f.at(b.x, b.y, b.z);
+  void write(glm::ivec3 a, glm::ivec3 b, uint32_t i, Mesh& m) const {
+    const float va = at(a.x, a.y, a.z), vb = at(b.x, b.y, b.z);
     float t = (iso - va) / (vb - va);
     if (!(t >= 0.0f && t <= 1.0f)) t = 0.5f;  // a NaN end
-    const glm::dvec3 p = glm::dvec3(a) + double(t) * glm::dvec3(b - a);
-    m.vertices[i] = glm::vec3(glm::dvec3(toWorld * glm::dvec4(p, 1.0)));
+    const glm::vec3 p = glm::vec3(a) + t * glm::vec3(b - a);
+    m.vertices[i] = glm::vec3(toWorld * glm::vec4(p, 1.0f));
     if (!withNormals) return;
-    const glm::vec3 g = normalMatrix * ((1.0f - t) * f.gradient(a.x, a.y, a.z) + t * f.gradient(b.x, b.y, b.z));
+    const glm::vec3 g = normalMatrix * ((1.0f - t) * gradient(a) + t * gradient(b));
     const float len = glm::length(g);
     m.normals[i] = len > 0.0f ? -g / len : glm::vec3(0.0f);  // out of the inside: towards lower values
   }
+  // The triangles of layer k's cells (between planes lo and hi).
+  void cells(const Plane& lo, const Plane& hi, std::vector<std::array<uint32_t, 3>>& out) const {
+    const size_t nx = size_t(n.x);
+    for (int y = 0; y + 1 < n.y; ++y)
+      for (int x = 0; x + 1 < n.x; ++x) {
+        const size_t p = size_t(y) * nx + x, q = p + nx;
+        const int config = lo.in[p] | lo.in[p + 1] << 1 | lo.in[q] << 2 | lo.in[q + 1] << 3 | hi.in[p] << 4 |
+                           hi.in[p + 1] << 5 | hi.in[q] << 6 | hi.in[q + 1] << 7;
+        if (config == 0 || config == 255) continue;
+        const std::array<uint32_t, 12> e = {lo.x[p], lo.x[q],     hi.x[p], hi.x[q],     lo.y[p], lo.y[p + 1],
+                                            hi.y[p], hi.y[p + 1], lo.z[p], lo.z[p + 1], lo.z[q], lo.z[q + 1]};
+        const FlatCase& c = flatCase(config);
+        for (int i = 0; i < c.count; ++i) out.push_back({e[c.t[i][0]], e[c.t[i][1]], e[c.t[i][2]]});
+      }
+  }
 };
 
-// Edge e of the cell at (x, y) between planes k (lo) and k + 1 (hi): its vertex number.
-int64_t cellEdge(int e, int x, int y, int nx, const PlaneIds& lo, const PlaneIds& hi) {
-  const size_t p = size_t(y) * nx + x, py = p + size_t(nx);
-  switch (e) {
-    case 0:
-      return lo.x[p];
-    case 1:
-      return lo.x[py];
-    case 2:
-      return hi.x[p];
-    case 3:
-      return hi.x[py];
-    case 4:
-      return lo.y[p];
-    case 5:
-      return lo.y[p + 1];
-    case 6:
-      return hi.y[p];
-    case 7:
-      return hi.y[p + 1];
-    case 8:
-      return lo.z[p];
-    case 9:
-      return lo.z[p + 1];
-    case 10:
-      return lo.z[py];
-    default:
-      return lo.z[py + 1];
-  }
+// Layers per task: each task carries its planes from one layer to the next (the numbers come from the counts, so the
+// split changes nothing in the mesh).
+constexpr int kLayersPerTask = 4;
+
+template <typename T>
+Mesh extract(const Extraction<T>& x) {
+  Mesh mesh;
+  const int nz = x.n.z;
+  // Count each plane's crossings, number them plane after plane, then write the vertices and each layer's cells.
+  std::vector<uint64_t> count(size_t(nz) + 1, 0);
+  tbb::parallel_for(0, nz, [&](int k) {
+    std::vector<uint8_t> in, up;
+    x.flags(k, in);
+    if (k + 1 < nz) x.flags(k + 1, up);
+    count[size_t(k) + 1] = x.crossings(in, k + 1 < nz ? &up : nullptr);
+  });
+  std::partial_sum(count.begin(), count.end(), count.begin());
+  if (count.back() >= (uint64_t{1} << 31))
+    throw Error("iso-surface", std::to_string(count.back()) + " vertices: more than a mesh holds (2^31)");
+  mesh.vertices.resize(count.back());
+  if (x.withNormals) mesh.normals.resize(mesh.vertices.size());
+  const int tasks = (nz - 1 + kLayersPerTask - 1) / kLayersPerTask;
+  std::vector<std::vector<std::array<uint32_t, 3>>> parts(static_cast<size_t>(tasks));
+  tbb::parallel_for(0, tasks, [&](int task) {
+    const int k0 = task * kLayersPerTask, k1 = std::min(nz - 1, k0 + kLayersPerTask);
+    Plane lo, hi;
+    std::vector<uint8_t> above;
+    auto ready = [&](Plane& pl, int k, std::vector<uint8_t>* next, bool write) {  // ids (and vertices) of plane k
+      pl.x.resize(x.plane()), pl.y.resize(x.plane()), pl.z.resize(x.plane());
+      if (next && k + 1 < nz) x.flags(k + 1, *next);
+      x.edges(k, pl.in, k + 1 < nz ? next : nullptr, count[size_t(k)], &pl, write ? &mesh : nullptr);
+    };
+    x.flags(k0, lo.in);
+    ready(lo, k0, &hi.in, true);
+    for (int k = k0; k < k1; ++k) {
+      ready(hi, k + 1, &above, k + 1 < k1 || k + 1 == nz - 1);  // the next task writes plane k1 (but the last)
+      x.cells(lo, hi, parts[size_t(task)]);
+      std::swap(lo, hi);
+      std::swap(hi.in, above);  // plane k + 2's flags, for the next layer's upper plane
+    }
+  });
+  // The tasks' triangles in task order, copied in parallel to their offsets.
+  std::vector<size_t> at(parts.size() + 1, 0);
+  for (size_t i = 0; i < parts.size(); ++i) at[i + 1] = at[i] + parts[i].size();
+  mesh.triangles.resize(at.back());
+  tbb::parallel_for(size_t{0}, parts.size(), [&](size_t i) {
+    std::copy(parts[i].begin(), parts[i].end(), mesh.triangles.begin() + static_cast<std::ptrdiff_t>(at[i]));
+  });
+  return mesh;
+}
+}  // namespace
+
+namespace {
+const FlatCase& flatCase(int config) {
+  static const std::array<FlatCase, 256> flat = [] {
+    std::array<FlatCase, 256> f{};
+    for (int c = 0; c < 256; ++c) {
+      const auto& tris = cubeCase(c);
+      f[size_t(c)].count = static_cast<int>(std::min(tris.size(), f[size_t(c)].t.size()));  // at most 10, tested
+      std::copy_n(tris.begin(), f[size_t(c)].count, f[size_t(c)].t.begin());
+    }
+    return f;
+  }();
+  return flat[size_t(config)];
 }
 }  // namespace
 
@@ -230,37 +307,14 @@ std::array<int, 2> edgeCorners(int e) {
 }
 
 Mesh marchingCubes(const volume::Volume& v, float iso, Normals normals) {
-  Mesh mesh;
   const glm::ivec3 d = v.dims;
-  if (v.empty() || d.x < 2 || d.y < 2 || d.z < 2 || !(iso >= v.minValue && iso <= v.maxValue)) return mesh;
-  const Field f{v, d};
+  if (v.empty() || d.x < 2 || d.y < 2 || d.z < 2 || !(iso >= v.minValue && iso <= v.maxValue)) return {};
   const glm::dmat4 toWorld = v.geometry.indexToWorld();
-  const PlaneScan scan{f, iso, normals == Normals::Gradient, toWorld,
-                       glm::mat3(glm::transpose(glm::inverse(glm::dmat3(toWorld))))};
-  // Count each plane's crossings, number them plane after plane, then write the vertices and each layer's cells.
-  std::vector<int64_t> count(size_t(d.z) + 1, 0);
-  tbb::parallel_for(0, d.z, [&](int k) { count[size_t(k) + 1] = scan.scan(k, 0, nullptr, nullptr); });
-  std::partial_sum(count.begin(), count.end(), count.begin());
-  mesh.vertices.resize(size_t(count.back()));
-  if (scan.withNormals) mesh.normals.resize(mesh.vertices.size());
-  std::vector<std::vector<std::array<uint32_t, 3>>> layers(size_t(d.z - 1));
-  tbb::enumerable_thread_specific<std::pair<PlaneIds, PlaneIds>> planes;
-  tbb::parallel_for(0, d.z - 1, [&](int k) {
-    auto& [lo, hi] = planes.local();
-    scan.scan(k, count[size_t(k)], &lo, &mesh);
-    scan.scan(k + 1, count[size_t(k) + 1], &hi, k + 1 == d.z - 1 ? &mesh : nullptr);  // the last plane's own
-    auto& out = layers[size_t(k)];
-    for (int y = 0; y + 1 < d.y; ++y)
-      for (int x = 0; x + 1 < d.x; ++x) {
-        int config = 0;
-        for (int c = 0; c < 8; ++c) config |= scan.inside(x + (c & 1), y + ((c >> 1) & 1), k + (c >> 2)) << c;
-        for (const auto& t : cubeCase(config))
-          out.push_back({uint32_t(cellEdge(t[0], x, y, d.x, lo, hi)), uint32_t(cellEdge(t[1], x, y, d.x, lo, hi)),
-                         uint32_t(cellEdge(t[2], x, y, d.x, lo, hi))});
-      }
+  const auto normalMatrix = glm::mat3(glm::transpose(glm::inverse(glm::dmat3(toWorld))));
+  return volume::visitVoxels(v, [&](const auto* voxels) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(voxels)>>;
+    return extract(Extraction<T>{voxels, d, iso, normals == Normals::Gradient, glm::mat4(toWorld), normalMatrix});
   });
-  for (auto& l : layers) mesh.triangles.insert(mesh.triangles.end(), l.begin(), l.end());
-  return mesh;
 }
 
 }  // namespace vislab::surface

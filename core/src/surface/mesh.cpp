@@ -1,7 +1,9 @@
 #include "vislab/surface/mesh.h"
 
 #include <algorithm>
-#include <unordered_map>
+#include <vector>
+
+#include <tbb/parallel_sort.h>
 
 namespace vislab::surface {
 
@@ -13,23 +15,27 @@ MeshStats measure(const Mesh& m) {
     s.lo = s.hi = m.vertices[0];
     for (const auto& p : m.vertices) s.lo = glm::min(s.lo, p), s.hi = glm::max(s.hi, p);
   }
-  // Directed edges a -> b as one key: each undirected edge counted once, closed where every one runs both ways once.
-  std::unordered_map<uint64_t, int> directed;
-  directed.reserve(m.triangles.size() * 3);
+  // Each triangle side as its undirected edge (the smaller vertex first) and its direction, sorted: an edge is a
+  // run of equal keys, closed where every run is one side each way.
+  std::vector<uint64_t> sides;
+  sides.reserve(m.triangles.size() * 3);
   for (const auto& t : m.triangles) {
     const glm::dvec3 a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
-    const glm::dvec3 n = glm::cross(b - a, c - a);
-    s.area += 0.5 * glm::length(n);
+    s.area += 0.5 * glm::length(glm::cross(b - a, c - a));
     s.volume += glm::dot(a, glm::cross(b, c)) / 6.0;
-    for (int k = 0; k < 3; ++k) ++directed[(uint64_t(t[size_t(k)]) << 32) | t[size_t((k + 1) % 3)]];
+    for (int k = 0; k < 3; ++k) {
+      const uint64_t u = t[size_t(k)], w = t[size_t((k + 1) % 3)];
+      sides.push_back((std::min(u, w) << 33) | (std::max(u, w) << 1) | (u < w ? 1u : 0u));
+    }
   }
+  tbb::parallel_sort(sides.begin(), sides.end());
   s.closed = !m.triangles.empty();
-  for (const auto& [key, n] : directed) {
-    const uint64_t back = (key << 32) | (key >> 32);
-    const auto it = directed.find(back);
-    const int reverse = it == directed.end() ? 0 : it->second;
-    if (n != 1 || reverse != 1) s.closed = false;
-    if ((key >> 32) < (key & 0xffffffffu) || reverse == 0) ++s.edges;  // once per undirected edge
+  for (size_t i = 0; i < sides.size();) {
+    size_t j = i + 1;
+    while (j < sides.size() && (sides[j] >> 1) == (sides[i] >> 1)) ++j;
+    if (j - i != 2 || (sides[i] & 1) == (sides[i + 1] & 1)) s.closed = false;
+    ++s.edges;
+    i = j;
   }
   s.euler = static_cast<long long>(s.vertices) - static_cast<long long>(s.edges) + static_cast<long long>(s.triangles);
   return s;

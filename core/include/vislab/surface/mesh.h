@@ -7,12 +7,18 @@
 
 #include <glm/glm.hpp>
 
+#include "vislab/util/default_init_allocator.h"
+
 namespace vislab::surface {
 
+// Arrays that resize without zeroing (the extraction writes every element).
+template <typename T>
+using MeshArray = std::vector<T, util::DefaultInitAllocator<T>>;
+
 struct Mesh {
-  std::vector<glm::vec3> vertices;
-  std::vector<glm::vec3> normals;  // one per vertex, unit, pointing out; empty: none
-  std::vector<std::array<uint32_t, 3>> triangles;
+  MeshArray<glm::vec3> vertices;
+  MeshArray<glm::vec3> normals;  // one per vertex, unit, pointing out; empty: none
+  MeshArray<std::array<uint32_t, 3>> triangles;
 
   bool empty() const { return triangles.empty(); }
 };
