@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <tuple>
 #include <type_traits>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "vislab/util/error.h"
@@ -131,8 +134,12 @@ const FlatCase& flatCase(int config);
 
 // Per point of a plane: whether it is inside (value >= iso), and the vertex numbers of its edges along +x, +y, +z
 // (valid where that edge is crossed).
-struct Plane {
+struct Flags {
   std::vector<uint8_t> in;
+  std::vector<uint8_t> rows;  // per row: 0 all outside, 1 all inside, 2 both (uniform rows are skipped)
+};
+struct Plane {
+  Flags f;
   std::vector<uint32_t> x, y, z;
 };
 
@@ -148,18 +155,46 @@ struct Extraction {
 
   size_t plane() const { return size_t(n.x) * n.y; }
   float at(int x, int y, int z) const { return static_cast<float>(d[(size_t(z) * n.y + y) * n.x + x]); }
-  void flags(int k, std::vector<uint8_t>& in) const {
-    in.resize(plane());
-    const T* p = d + size_t(k) * plane();
-    for (size_t i = 0; i < plane(); ++i) in[i] = static_cast<float>(p[i]) >= iso;
+  // Plane k's inside flags and row states, a row at a time (v >= iso; integers as v >= ceil(iso), in T's lanes).
+  void flags(int k, Flags& f) const {
+    f.in.resize(plane());
+    f.rows.resize(size_t(n.y));
+    for (int y = 0; y < n.y; ++y) {
+      const T* p = d + size_t(k) * plane() + size_t(y) * n.x;
+      uint8_t* r = f.in.data() + size_t(y) * n.x;
+      const int nx = n.x;  // locals: the byte stores could alias the members, and keep them from the registers
+      if constexpr (std::is_integral_v<T>) {
+        const T thr = threshold();
+        for (int x = 0; x < nx; ++x) r[x] = p[x] >= thr;
+      } else {
+        const float level = iso;
+        for (int x = 0; x < nx; ++x) r[x] = p[x] >= level;
+      }
+      uint8_t any = 0, all = 1;
+      for (int x = 0; x < nx; ++x) any |= r[x], all &= r[x];
+      f.rows[size_t(y)] = all ? 1 : any ? 2 : 0;
+    }
+  }
+  // The smallest integer at or above iso, within T (above T's range: no voxel is inside, so the largest + 1 would
+  // be wanted: iso is within the volume's range here, so ceil(iso) <= its maximum).
+  T threshold() const {
+    const double t = std::ceil(double(iso));
+    return T(std::clamp(t, double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max())));
+  }
+  // Row y's edges that start in plane `in` cannot be crossed: it, the next row and the row above are alike.
+  bool quietRow(const Flags& in, const Flags* up, int y) const {
+    const uint8_t s = in.rows[size_t(y)];
+    return s != 2 && (y + 1 == n.y || in.rows[size_t(y) + 1] == s) && (!up || up->rows[size_t(y)] == s);
   }
   // How many edges that start in a plane (flags `in`, the next plane's `up`; null for the last) are crossed: what
   // edges() numbers, counted without a branch.
-  uint64_t crossings(const std::vector<uint8_t>& in, const std::vector<uint8_t>* up) const {
+  uint64_t crossings(const Flags& f, const Flags* upFlags) const {
     uint64_t c = 0;
     const size_t nx = size_t(n.x);
+    const std::vector<uint8_t>* up = upFlags ? &upFlags->in : nullptr;
     for (int y = 0; y < n.y; ++y) {
-      const uint8_t* r = in.data() + size_t(y) * nx;
+      if (quietRow(f, upFlags, y)) continue;
+      const uint8_t* r = f.in.data() + size_t(y) * nx;
       unsigned row = 0;
       for (size_t i = 0; i + 1 < nx; ++i) row += r[i] ^ r[i + 1];
       if (y + 1 < n.y)
@@ -172,10 +207,12 @@ struct Extraction {
   }
   // The crossed edges that start in plane k (flags `in`, the next plane's `up`; null for the last), in their order:
   // y, then x, and at each point its x, y, z edge. Numbered from `first` into ids and written into mesh where given.
-  uint32_t edges(int k, const std::vector<uint8_t>& in, const std::vector<uint8_t>* up, uint64_t first, Plane* ids,
-                 Mesh* mesh) const {
+  uint32_t edges(int k, const Flags& f, const Flags* upFlags, uint64_t first, Plane* ids, Mesh* mesh) const {
     auto c = static_cast<uint32_t>(first);
-    for (int y = 0; y < n.y; ++y)
+    const std::vector<uint8_t>& in = f.in;
+    const std::vector<uint8_t>* up = upFlags ? &upFlags->in : nullptr;
+    for (int y = 0; y < n.y; ++y) {
+      if (quietRow(f, upFlags, y)) continue;
       for (int x = 0; x < n.x; ++x) {
         const size_t p = size_t(y) * n.x + x;
         const uint8_t f = in[p];
@@ -184,6 +221,7 @@ struct Extraction {
           mark(ids ? &ids->y[p] : nullptr, mesh, {x, y, k}, {x, y + 1, k}, c++);
         if (up && (*up)[p] != f) mark(ids ? &ids->z[p] : nullptr, mesh, {x, y, k}, {x, y, k + 1}, c++);
       }
+    }
     return c - static_cast<uint32_t>(first);
   }
   void mark(uint32_t* id, Mesh* mesh, glm::ivec3 a, glm::ivec3 b, uint32_t i) const {
@@ -216,23 +254,27 @@ struct Extraction {
   // The triangles of layer k's cells (between planes lo and hi).
   void cells(const Plane& lo, const Plane& hi, std::vector<std::array<uint32_t, 3>>& out) const {
     const size_t nx = size_t(n.x);
-    for (int y = 0; y + 1 < n.y; ++y)
+    for (int y = 0; y + 1 < n.y; ++y) {
+      const uint8_t r = lo.f.rows[size_t(y)];
+      if (r != 2 && lo.f.rows[size_t(y) + 1] == r && hi.f.rows[size_t(y)] == r && hi.f.rows[size_t(y) + 1] == r)
+        continue;
       for (int x = 0; x + 1 < n.x; ++x) {
         const size_t p = size_t(y) * nx + x, q = p + nx;
-        const int config = lo.in[p] | lo.in[p + 1] << 1 | lo.in[q] << 2 | lo.in[q + 1] << 3 | hi.in[p] << 4 |
-                           hi.in[p + 1] << 5 | hi.in[q] << 6 | hi.in[q + 1] << 7;
+        const int config = lo.f.in[p] | lo.f.in[p + 1] << 1 | lo.f.in[q] << 2 | lo.f.in[q + 1] << 3 | hi.f.in[p] << 4 |
+                           hi.f.in[p + 1] << 5 | hi.f.in[q] << 6 | hi.f.in[q + 1] << 7;
         if (config == 0 || config == 255) continue;
         const std::array<uint32_t, 12> e = {lo.x[p], lo.x[q],     hi.x[p], hi.x[q],     lo.y[p], lo.y[p + 1],
                                             hi.y[p], hi.y[p + 1], lo.z[p], lo.z[p + 1], lo.z[q], lo.z[q + 1]};
         const FlatCase& c = flatCase(config);
         for (int i = 0; i < c.count; ++i) out.push_back({e[c.t[i][0]], e[c.t[i][1]], e[c.t[i][2]]});
       }
+    }
   }
 };
 
 // Layers per task: each task carries its planes from one layer to the next (the numbers come from the counts, so the
 // split changes nothing in the mesh).
-constexpr int kLayersPerTask = 4;
+constexpr int kLayersPerTask = 8;
 
 template <typename T>
 Mesh extract(const Extraction<T>& x) {
@@ -240,11 +282,17 @@ Mesh extract(const Extraction<T>& x) {
   const int nz = x.n.z;
   // Count each plane's crossings, number them plane after plane, then write the vertices and each layer's cells.
   std::vector<uint64_t> count(size_t(nz) + 1, 0);
-  tbb::parallel_for(0, nz, [&](int k) {
-    std::vector<uint8_t> in, up;
-    x.flags(k, in);
-    if (k + 1 < nz) x.flags(k + 1, up);
-    count[size_t(k) + 1] = x.crossings(in, k + 1 < nz ? &up : nullptr);
+  const int planeTasks = (nz + kLayersPerTask - 1) / kLayersPerTask;
+  tbb::enumerable_thread_specific<std::pair<Flags, Flags>> countFlags;
+  tbb::parallel_for(0, planeTasks, [&](int task) {
+    auto& [in, up] = countFlags.local();  // kept from task to task: no fresh pages to clear
+    const int k0 = task * kLayersPerTask, k1 = std::min(nz, k0 + kLayersPerTask);
+    x.flags(k0, in);
+    for (int k = k0; k < k1; ++k) {
+      if (k + 1 < nz) x.flags(k + 1, up);
+      count[size_t(k) + 1] = x.crossings(in, k + 1 < nz ? &up : nullptr);
+      std::swap(in, up);
+    }
   });
   std::partial_sum(count.begin(), count.end(), count.begin());
   if (count.back() >= (uint64_t{1} << 31))
@@ -253,22 +301,22 @@ Mesh extract(const Extraction<T>& x) {
   if (x.withNormals) mesh.normals.resize(mesh.vertices.size());
   const int tasks = (nz - 1 + kLayersPerTask - 1) / kLayersPerTask;
   std::vector<std::vector<std::array<uint32_t, 3>>> parts(static_cast<size_t>(tasks));
+  tbb::enumerable_thread_specific<std::tuple<Plane, Plane, Flags>> planes;
   tbb::parallel_for(0, tasks, [&](int task) {
     const int k0 = task * kLayersPerTask, k1 = std::min(nz - 1, k0 + kLayersPerTask);
-    Plane lo, hi;
-    std::vector<uint8_t> above;
-    auto ready = [&](Plane& pl, int k, std::vector<uint8_t>* next, bool write) {  // ids (and vertices) of plane k
+    auto& [lo, hi, above] = planes.local();                        // kept from task to task
+    auto ready = [&](Plane& pl, int k, Flags* next, bool write) {  // ids (and vertices) of plane k
       pl.x.resize(x.plane()), pl.y.resize(x.plane()), pl.z.resize(x.plane());
       if (next && k + 1 < nz) x.flags(k + 1, *next);
-      x.edges(k, pl.in, k + 1 < nz ? next : nullptr, count[size_t(k)], &pl, write ? &mesh : nullptr);
+      x.edges(k, pl.f, k + 1 < nz ? next : nullptr, count[size_t(k)], &pl, write ? &mesh : nullptr);
     };
-    x.flags(k0, lo.in);
-    ready(lo, k0, &hi.in, true);
+    x.flags(k0, lo.f);
+    ready(lo, k0, &hi.f, true);
     for (int k = k0; k < k1; ++k) {
       ready(hi, k + 1, &above, k + 1 < k1 || k + 1 == nz - 1);  // the next task writes plane k1 (but the last)
       x.cells(lo, hi, parts[size_t(task)]);
       std::swap(lo, hi);
-      std::swap(hi.in, above);  // plane k + 2's flags, for the next layer's upper plane
+      std::swap(hi.f, above);  // plane k + 2's flags, for the next layer's upper plane
     }
   });
   // The tasks' triangles in task order, copied in parallel to their offsets.
