@@ -1,0 +1,75 @@
+"""`vislab isosurface` against independent references: scikit-image's marching_cubes (the same vertices, as sets,
+within 1e-4 voxels) and VTK's readers of the four formats written (the same counts back)."""
+import re
+
+import numpy as np
+import pytest
+
+from conftest import ensure
+
+vtk = ensure("vtk", "python3-vtk9")
+ensure("skimage", "python3-skimage")
+ensure("scipy", "python3-scipy")
+from scipy.spatial import cKDTree  # noqa: E402
+from skimage.measure import marching_cubes  # noqa: E402
+
+
+def field():
+    """A smooth field of three Gaussian blobs on 40 x 36 x 30 voxels, array [z, y, x] (x fastest, as .npy holds)."""
+    z, y, x = np.mgrid[0:30, 0:36, 0:40].astype(np.float64)
+    f = np.zeros_like(x)
+    for cx, cy, cz, s in ((12, 14, 10, 6.0), (27, 20, 17, 7.5), (18, 25, 22, 4.0)):
+        f += np.exp(-((x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2) / (2 * s * s))
+    return f.astype(np.float32)
+
+
+def extract(binary, tmp_path, out, *extra):
+    np.save(tmp_path / "f.npy", field())
+    r = binary("isosurface", tmp_path / "f.npy", "--value", "0.5", "--out", tmp_path / out, *extra)
+    m = re.search(r"(\d+) triangles, (\d+) vertices", r.stdout)
+    return int(m.group(1)), int(m.group(2)), r.stdout
+
+
+def read_ply(path):
+    r = vtk.vtkPLYReader()
+    r.SetFileName(str(path))
+    r.Update()
+    return r.GetOutput()
+
+
+def test_vertices_equal_scikit_image(binary, tmp_path):
+    tris, verts, out = extract(binary, tmp_path, "m.ply")
+    mesh = read_ply(tmp_path / "m.ply")
+    ours = np.array([mesh.GetPoint(i) for i in range(mesh.GetNumberOfPoints())])
+    sv, sf, _, _ = marching_cubes(field(), 0.5, method="lewiner")
+    theirs = sv[:, ::-1]  # skimage's (z, y, x) as (x, y, z)
+    assert len(ours) == verts == len(theirs)
+    d1, _ = cKDTree(theirs).query(ours)
+    d2, _ = cKDTree(ours).query(theirs)
+    assert d1.max() < 1e-4 and d2.max() < 1e-4
+    assert tris == len(sf)
+
+
+@pytest.mark.parametrize("ext", ["ply", "stl", "obj", "vtp"])
+def test_files_read_back_by_vtk(binary, tmp_path, ext):
+    tris, verts, out = extract(binary, tmp_path, "m." + ext)
+    assert ", closed, Euler characteristic 2" in out  # the three blobs merge into one closed surface at 0.5
+    reader = {"ply": vtk.vtkPLYReader, "stl": vtk.vtkSTLReader, "obj": vtk.vtkOBJReader,
+              "vtp": vtk.vtkXMLPolyDataReader}[ext]()
+    reader.SetFileName(str(tmp_path / ("m." + ext)))
+    reader.Update()
+    mesh = reader.GetOutput()
+    assert mesh.GetNumberOfPolys() == tris
+    assert mesh.GetNumberOfPoints() == verts  # STL holds corners per triangle: VTK's reader merges them back
+    if ext in ("ply", "vtp", "obj"):
+        normals = mesh.GetPointData().GetNormals()
+        assert normals is not None and normals.GetNumberOfTuples() == verts
+
+
+def test_bad_arguments(binary, tmp_path):
+    np.save(tmp_path / "f.npy", field())
+    r = binary("isosurface", tmp_path / "f.npy", "--value", "0.5", "--out", tmp_path / "m.xyz", check=False)
+    assert r.returncode != 0 and "error: --out" in r.stderr and ".ply" in r.stderr
+    r = binary("isosurface", tmp_path / "f.npy", "--value", "7", "--out", tmp_path / "e.ply", check=False)
+    assert r.returncode == 0 and "outside the volume's range" in r.stderr and "0 triangles" in r.stdout
+    assert read_ply(tmp_path / "e.ply").GetNumberOfPolys() == 0
