@@ -9,4 +9,5 @@ void bindFields2d(pybind11::module_& m);
 void bindSmoke(pybind11::module_& m);
 void bindVectors(pybind11::module_& m);
 void bindAnimate(pybind11::module_& m);
+void bindSurface(pybind11::module_& m);
 }  // namespace vislab::python

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_vislab, m) {
   vislab::python::bindSmoke(m);
   vislab::python::bindVectors(m);
   vislab::python::bindAnimate(m);
+  vislab::python::bindSurface(m);
 }

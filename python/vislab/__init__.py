@@ -13,11 +13,11 @@ from dataclasses import dataclass as _dataclass
 import numpy as _np
 
 from . import _vislab
-from ._vislab import (Error, Series, Volume, colormap, compare, filters, glyphs, isolines, lic, png, presets,
-                      read_series, smoke, streamlines)
+from ._vislab import (Error, Series, Volume, colormap, compare, filters, glyphs, isolines, isosurface, lic, png,
+                      presets, read_series, smoke, streamlines)
 
 __all__ = ["Camera", "Error", "Image", "Series", "Volume", "animate", "colormap", "compare", "filters", "glyphs",
-           "isolines", "lic", "png", "presets", "read_series", "read_volume", "render", "render_session",
+           "isolines", "isosurface", "lic", "png", "presets", "read_series", "read_volume", "render", "render_session",
            "render_settings", "smoke", "streamlines", "trace_ray"]
 
 _NATIVE = {_np.dtype(t) for t in ("uint8", "int8", "uint16", "int16", "float32")}

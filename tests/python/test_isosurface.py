@@ -73,3 +73,17 @@ def test_bad_arguments(binary, tmp_path):
     r = binary("isosurface", tmp_path / "f.npy", "--value", "7", "--out", tmp_path / "e.ply", check=False)
     assert r.returncode == 0 and "outside the volume's range" in r.stderr and "0 triangles" in r.stdout
     assert read_ply(tmp_path / "e.ply").GetNumberOfPolys() == 0
+
+
+def test_python_equals_command_line(binary, tmp_path):
+    import vislab
+    tris, verts, _ = extract(binary, tmp_path, "m.ply")
+    cli = read_ply(tmp_path / "m.ply")
+    m = vislab.isosurface(vislab.read_volume(str(tmp_path / "f.npy")), 0.5)
+    assert m["triangles"].shape == (tris, 3) and m["vertices"].shape == (verts, 3) == m["normals"].shape
+    points = np.array([cli.GetPoint(i) for i in range(cli.GetNumberOfPoints())], dtype=np.float32)
+    np.testing.assert_array_equal(m["vertices"], points)  # the same mesh, in the same order
+    assert m["closed"] and m["euler"] == 2
+    np.testing.assert_allclose(np.linalg.norm(m["normals"], axis=1), 1.0, atol=1e-5)
+    both = vislab.isosurface(vislab.read_volume(str(tmp_path / "f.npy")), [0.5, 0.8])
+    assert len(both["triangles"]) > tris and both["euler"] > 2  # a second, inner surface in the same mesh

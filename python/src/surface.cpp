@@ -1,0 +1,64 @@
+// vislab.isosurface: marching cubes on a vislab.Volume (README: Python), as `vislab isosurface` extracts.
+#include <cstring>
+#include <vector>
+
+#include "bindings.h"
+#include "common.h"
+#include "vislab/surface/marching_cubes.h"
+
+namespace vislab::python {
+
+namespace {
+// An (n, 3) array copied from n rows of three T.
+template <typename T, typename Row>
+py::array_t<T> rows3(const Row* data, size_t n) {
+  py::array_t<T> a({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+  if (n) std::memcpy(a.mutable_data(), data, n * 3 * sizeof(T));
+  return a;
+}
+
+// One iso value or a sequence of them.
+std::vector<float> valuesOf(const py::object& values) {
+  if (py::isinstance<py::float_>(values) || py::isinstance<py::int_>(values)) return {values.cast<float>()};
+  return values.cast<std::vector<float>>();
+}
+
+py::dict isosurfaceOf(const volume::Volume& v, const py::object& valueArg, const std::string& normals) {
+  const std::vector<float> values = valuesOf(valueArg);
+  if (normals != "gradient" && normals != "face" && normals != "none")
+    throw py::value_error("normals: '" + normals + "' is not a choice: choose gradient, face or none");
+  surface::Mesh all;
+  {
+    py::gil_scoped_release free;  // the extraction runs on the cores, not the interpreter
+    for (const float iso : values) {
+      const surface::Mesh m =
+          surface::marchingCubes(v, iso, normals == "gradient" ? surface::Normals::Gradient : surface::Normals::None);
+      const auto base = static_cast<uint32_t>(all.vertices.size());
+      all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
+      all.normals.insert(all.normals.end(), m.normals.begin(), m.normals.end());
+      for (auto t : m.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    }
+    if (normals == "face") all = surface::withFaceNormals(all);
+  }
+  const surface::MeshStats s = surface::measure(all);
+  py::dict out;
+  out["vertices"] = rows3<float>(all.vertices.data(), all.vertices.size());
+  out["triangles"] = rows3<uint32_t>(all.triangles.data(), all.triangles.size());
+  out["normals"] = rows3<float>(all.normals.data(), all.normals.size());
+  out["area"] = s.area;
+  out["volume"] = s.volume;
+  out["euler"] = s.euler;
+  out["closed"] = s.closed;
+  return out;
+}
+}  // namespace
+
+void bindSurface(py::module_& m) {
+  m.def("isosurface", &isosurfaceOf, py::arg("volume"), py::arg("values"), py::arg("normals") = "gradient",
+        "Marching cubes, as `vislab isosurface`: a dict of vertices (N, 3) float32 in world coordinates, triangles "
+        "(M, 3) uint32 (counter-clockwise seen from outside, towards lower values), normals (N, 3) float32 (empty "
+        "with normals='none'; 'face': three vertices per triangle), and the mesh's area, enclosed volume, Euler "
+        "characteristic and whether it is closed. values: one iso value or several (one mesh).");
+}
+
+}  // namespace vislab::python
