@@ -1,4 +1,5 @@
-// vislab isosurface VOL --value V [--value V2 ...] --out mesh.ply|stl|obj|vtp: the iso-surface as a triangle mesh.
+// vislab isosurface VOL --value V [--value V2 ...] [--smooth N] [--largest-component] --out mesh.ply|stl|obj|vtp:
+// the iso-surface as a triangle mesh.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -7,6 +8,7 @@
 #include "cli/commands.h"
 #include "vislab/io/mesh_io.h"
 #include "vislab/surface/marching_cubes.h"
+#include "vislab/surface/mesh_filters.h"
 #include "vislab/util/error.h"
 
 namespace vislab::cli {
@@ -15,7 +17,8 @@ namespace {
 struct IsosurfaceOpts {
   std::string volume, normals = "gradient", out;
   std::vector<float> values;
-  int repeat = 0;
+  int smooth = 0, repeat = 0;
+  bool largest = false;
   VolumeArgs read;
 };
 
@@ -33,6 +36,7 @@ surface::Mesh surfacesOf(const volume::Volume& v, const std::vector<float>& valu
 }
 
 void runIsosurface(const IsosurfaceOpts& o) {
+  if (o.smooth < 0 || o.smooth > 1000) throw Error("--smooth " + std::to_string(o.smooth), "must be in 0..1000");
   if (!io::isMeshFile(o.out)) throw Error("--out " + o.out, "write a mesh as .ply, .stl, .obj or .vtp");
   if (o.normals != "gradient" && o.normals != "face" && o.normals != "none")
     throw Error("--normals " + o.normals, "choose gradient, face or none");
@@ -44,6 +48,8 @@ void runIsosurface(const IsosurfaceOpts& o) {
   const auto kind = o.normals == "gradient" ? surface::Normals::Gradient : surface::Normals::None;
   surface::Mesh m;
   timedRepeat("isosurface", o.repeat, [&] { m = surfacesOf(v, o.values, kind); });
+  if (o.largest) m = surface::largestComponent(m);
+  if (o.smooth > 0) m = surface::taubinSmooth(m, o.smooth);
   if (o.normals == "face") m = surface::withFaceNormals(m);
   io::writeMesh(o.out, m);
   const surface::MeshStats s = surface::measure(m);
@@ -65,6 +71,9 @@ void addIsosurfaceCommand(CLI::App& app, Runner& run) {
                   "gradient (the volume's gradient at each vertex, default) | face (each triangle's own, flat) | none");
   sub->add_option("--out", o->out, "mesh.ply (binary) | mesh.stl (binary) | mesh.obj | mesh.vtp (VTK XML PolyData)")
       ->required();
+  sub->add_option("--smooth", o->smooth,
+                  "N iterations of Taubin's smoothing (lambda 0.5, mu -0.53: no shrinking; the mesh stays closed)");
+  sub->add_flag("--largest-component", o->largest, "keep only the connected piece with the most triangles");
   sub->add_option("--repeat", o->repeat, "extract N more times and print the median time");
   addVolumeReadOptions(sub, o->read);
   sub->callback([o, &run] { run = [o] { runIsosurface(*o); }; });

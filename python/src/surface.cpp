@@ -5,6 +5,7 @@
 #include "bindings.h"
 #include "common.h"
 #include "vislab/surface/marching_cubes.h"
+#include "vislab/surface/mesh_filters.h"
 
 namespace vislab::python {
 
@@ -23,7 +24,9 @@ std::vector<float> valuesOf(const py::object& values) {
   return values.cast<std::vector<float>>();
 }
 
-py::dict isosurfaceOf(const volume::Volume& v, const py::object& valueArg, const std::string& normals) {
+py::dict isosurfaceOf(const volume::Volume& v, const py::object& valueArg, const std::string& normals, int smooth,
+                      bool largest) {
+  if (smooth < 0 || smooth > 1000) throw py::value_error("smooth: must be in 0..1000");
   const std::vector<float> values = valuesOf(valueArg);
   if (normals != "gradient" && normals != "face" && normals != "none")
     throw py::value_error("normals: '" + normals + "' is not a choice: choose gradient, face or none");
@@ -38,6 +41,8 @@ py::dict isosurfaceOf(const volume::Volume& v, const py::object& valueArg, const
       all.normals.insert(all.normals.end(), m.normals.begin(), m.normals.end());
       for (auto t : m.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
     }
+    if (largest) all = surface::largestComponent(all);
+    if (smooth > 0) all = surface::taubinSmooth(all, smooth);
     if (normals == "face") all = surface::withFaceNormals(all);
   }
   const surface::MeshStats s = surface::measure(all);
@@ -55,10 +60,12 @@ py::dict isosurfaceOf(const volume::Volume& v, const py::object& valueArg, const
 
 void bindSurface(py::module_& m) {
   m.def("isosurface", &isosurfaceOf, py::arg("volume"), py::arg("values"), py::arg("normals") = "gradient",
+        py::arg("smooth") = 0, py::arg("largest_component") = false,
         "Marching cubes, as `vislab isosurface`: a dict of vertices (N, 3) float32 in world coordinates, triangles "
         "(M, 3) uint32 (counter-clockwise seen from outside, towards lower values), normals (N, 3) float32 (empty "
         "with normals='none'; 'face': three vertices per triangle), and the mesh's area, enclosed volume, Euler "
-        "characteristic and whether it is closed. values: one iso value or several (one mesh).");
+        "characteristic and whether it is closed. values: one iso value or several (one mesh); smooth: iterations of "
+        "Taubin's smoothing; largest_component: only the connected piece with the most triangles.");
 }
 
 }  // namespace vislab::python

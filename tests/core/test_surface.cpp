@@ -12,6 +12,7 @@
 
 #include "vislab/surface/marching_cubes.h"
 #include "vislab/surface/mesh.h"
+#include "vislab/surface/mesh_filters.h"
 
 namespace vol = vislab::volume;
 namespace sf = vislab::surface;
@@ -119,4 +120,51 @@ TEST_CASE("marching cubes: native int16 voxels give the mesh of their float copy
   CHECK_FALSE(a.empty());
   CHECK(a.vertices == b.vertices);
   CHECK(a.triangles == b.triangles);
+}
+
+TEST_CASE(
+    "Taubin smoothing keeps a rough sphere closed, its volume within 1%, and evens its radius; without mu it shrinks") {
+  const float r = 12.0f;
+  const glm::vec3 c(15.3f, 15.6f, 15.1f);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> noise(-0.35f, 0.35f);  // a rough sphere: its vertices off by up to ~0.35
+  const vol::Volume v = vol::makeVolume(
+      {32, 32, 32}, [&](int x, int y, int z) { return r - glm::length(glm::vec3(x, y, z) - c) + noise(rng); });
+  const sf::Mesh m = sf::marchingCubes(v, 0.0f);
+  auto spread = [&](const sf::Mesh& mesh) {  // the standard deviation of the vertices' distance to the centre
+    double s = 0.0, s2 = 0.0;
+    for (const auto& p : mesh.vertices) {
+      const double d = glm::length(p - c);
+      s += d, s2 += d * d;
+    }
+    const double n = static_cast<double>(mesh.vertices.size());
+    return std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n)));
+  };
+  const sf::Mesh smooth = sf::taubinSmooth(m, 10);
+  const sf::MeshStats a = sf::measure(m), b = sf::measure(smooth);
+  CHECK(b.closed);
+  CHECK(b.euler == 2);
+  CHECK(smooth.triangles == m.triangles);
+  CHECK(b.volume == doctest::Approx(a.volume).epsilon(0.01));
+  CHECK(spread(smooth) < 0.7 * spread(m));
+  const sf::Mesh shrunk = sf::taubinSmooth(m, 10, 0.5f, 0.0f);  // plain Laplacian steps: the sphere shrinks
+  CHECK(sf::measure(shrunk).volume < 0.97 * a.volume);
+  for (const auto& n : smooth.normals) CHECK(glm::length(n) == doctest::Approx(1.0f).epsilon(1e-4));
+}
+
+TEST_CASE("largestComponent keeps the bigger of two spheres, renumbered") {
+  const vol::Volume v = vol::makeVolume({48, 24, 24}, [](int x, int y, int z) {
+    const float a = 9.0f - glm::length(glm::vec3(x, y, z) - glm::vec3(11.5f, 11.5f, 11.5f));
+    const float b = 5.0f - glm::length(glm::vec3(x, y, z) - glm::vec3(35.5f, 11.5f, 11.5f));
+    return std::max(a, b);
+  });
+  const sf::Mesh both = sf::marchingCubes(v, 0.0f);
+  CHECK(sf::measure(both).euler == 4);  // two spheres
+  const sf::Mesh big = sf::largestComponent(both);
+  const sf::MeshStats s = sf::measure(big);
+  CHECK(s.closed);
+  CHECK(s.euler == 2);
+  CHECK(s.volume == doctest::Approx(4.0 / 3.0 * std::numbers::pi * 729.0).epsilon(0.02));
+  CHECK(big.vertices.size() == big.normals.size());
+  CHECK(s.hi.x < 24.0f);  // the one on the left
 }

@@ -87,3 +87,19 @@ def test_python_equals_command_line(binary, tmp_path):
     np.testing.assert_allclose(np.linalg.norm(m["normals"], axis=1), 1.0, atol=1e-5)
     both = vislab.isosurface(vislab.read_volume(str(tmp_path / "f.npy")), [0.5, 0.8])
     assert len(both["triangles"]) > tris and both["euler"] > 2  # a second, inner surface in the same mesh
+
+
+def test_smooth_and_largest_component(binary, tmp_path):
+    import vislab
+    extract(binary, tmp_path, "s.ply", "--smooth", "5", "--largest-component")
+    cli = read_ply(tmp_path / "s.ply")
+    v = vislab.read_volume(str(tmp_path / "f.npy"))
+    plain = vislab.isosurface(v, 0.5)
+    m = vislab.isosurface(v, 0.5, smooth=5, largest_component=True)
+    assert m["closed"] and m["euler"] == 2 and len(m["triangles"]) == cli.GetNumberOfPolys()
+    assert abs(m["volume"] - plain["volume"]) < 0.01 * plain["volume"]  # Taubin's steps do not shrink it
+    points = np.array([cli.GetPoint(i) for i in range(cli.GetNumberOfPoints())], dtype=np.float32)
+    np.testing.assert_array_equal(m["vertices"], points)
+    r = binary("isosurface", tmp_path / "f.npy", "--value", "0.5", "--smooth", "-1", "--out", tmp_path / "x.ply",
+               check=False)
+    assert r.returncode != 0 and "error: --smooth -1" in r.stderr
