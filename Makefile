@@ -90,6 +90,8 @@ bench-compare: build
 	xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/vector_fps.py $(BUILD)/bin/vislab
 	tests/bench/reload_latency.py $(BUILD)/bin/vislab
 	xvfb-run -a tests/bench/large_volume_vs_vtk.py $(BUILD)/bin/vislab
+	tests/bench/isosurface_vs_vtk.py $(BUILD)/bin/vislab
+	xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/series_playback.py $(BUILD)/bin/vislab
 
 test-asan: deps asan-suite
 
