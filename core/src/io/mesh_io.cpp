@@ -11,23 +11,40 @@
 namespace vislab::io {
 
 namespace {
+// The bytes of a file on their way out: gathered a MiB at a time, so a large mesh is never held twice.
+struct Sink {
+  std::ofstream& file;
+  std::string buf;
+  void append(const char* p, size_t n) {
+    buf.append(p, n);
+    if (buf.size() >= (size_t{1} << 20)) flush();
+  }
+  Sink& operator+=(const std::string& t) {
+    append(t.data(), t.size());
+    return *this;
+  }
+  void flush() {
+    file.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+    buf.clear();
+  }
+};
+
 template <typename T>
-void put(std::string& out, T x) {  // little-endian, as the formats say (the hosts the lab builds on are)
+void put(Sink& out, T x) {  // little-endian, as the formats say (the hosts the lab builds on are)
   char b[sizeof(T)];
   std::memcpy(b, &x, sizeof(T));
   out.append(b, sizeof(T));
 }
 
 // Binary PLY 1.0: x y z (and nx ny nz) as float, faces as a uchar count and int indices.
-std::string plyBytes(const surface::Mesh& m) {
+void plyBytes(const surface::Mesh& m, Sink& out) {
   const bool normals = !m.normals.empty();
   std::ostringstream h;
   h << "ply\nformat binary_little_endian 1.0\ncomment written by vislab\nelement vertex " << m.vertices.size()
     << "\nproperty float x\nproperty float y\nproperty float z\n"
     << (normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "") << "element face "
     << m.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
-  std::string out = h.str();
-  out.reserve(out.size() + m.vertices.size() * 24 + m.triangles.size() * 13);
+  out += h.str();
   for (size_t i = 0; i < m.vertices.size(); ++i) {
     for (int k = 0; k < 3; ++k) put(out, m.vertices[i][k]);
     if (normals)
@@ -37,13 +54,13 @@ std::string plyBytes(const surface::Mesh& m) {
     put(out, uint8_t{3});
     for (uint32_t v : t) put(out, static_cast<int32_t>(v));
   }
-  return out;
 }
 
 // Binary STL: an 80-byte header, the count, then per triangle its normal, three corners and a zero attribute.
-std::string stlBytes(const surface::Mesh& m) {
-  std::string out(80, '\0');
-  std::memcpy(out.data(), "vislab iso-surface", 18);
+void stlBytes(const surface::Mesh& m, Sink& out) {
+  std::string header(80, '\0');
+  std::memcpy(header.data(), "vislab iso-surface", 18);
+  out += header;
   put(out, static_cast<uint32_t>(m.triangles.size()));
   for (const auto& t : m.triangles) {
     const glm::vec3 a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
@@ -53,12 +70,11 @@ std::string stlBytes(const surface::Mesh& m) {
       for (int k = 0; k < 3; ++k) put(out, p[k]);
     put(out, uint16_t{0});
   }
-  return out;
 }
 
 // OBJ: v lines, vn lines where there are normals, faces 1-based (v//vn).
-std::string objText(const surface::Mesh& m) {
-  std::string out = "# written by vislab\n";
+void objText(const surface::Mesh& m, Sink& out) {
+  out += "# written by vislab\n";
   char b[128];
   for (const auto& p : m.vertices)
     out.append(b, size_t(std::snprintf(b, sizeof b, "v %.9g %.9g %.9g\n", p.x, p.y, p.z)));
@@ -71,12 +87,10 @@ std::string objText(const surface::Mesh& m) {
                           : std::snprintf(b, sizeof b, "f %u %u %u\n", a, c, d);
     out.append(b, size_t(n));
   }
-  return out;
 }
 
 // VTK XML PolyData, ASCII: Points, Polys (connectivity and offsets), the normals as point data.
-std::string vtpText(const surface::Mesh& m) {
-  std::string out;
+void vtpText(const surface::Mesh& m, Sink& out) {
   char b[128];
   auto line = [&](const char* fmt, auto... xs) { out.append(b, size_t(std::snprintf(b, sizeof b, fmt, xs...))); };
   out +=
@@ -99,7 +113,6 @@ std::string vtpText(const surface::Mesh& m) {
   out += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
   for (size_t i = 0; i < m.triangles.size(); ++i) line("%zu\n", 3 * (i + 1));
   out += "</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
-  return out;
 }
 }  // namespace
 
@@ -110,14 +123,15 @@ bool isMeshFile(const std::string& path) {
 
 void writeMesh(const std::string& path, const surface::Mesh& m) {
   const std::string e = detail::extensionOf(path);
-  const std::string bytes = e == ".ply"   ? plyBytes(m)
-                            : e == ".stl" ? stlBytes(m)
-                            : e == ".obj" ? objText(m)
-                            : e == ".vtp" ? vtpText(m)
-                                          : throw Error(path, "write a mesh as .ply, .stl, .obj or .vtp");
+  if (!isMeshFile(path)) throw Error(path, "write a mesh as .ply, .stl, .obj or .vtp");
   std::ofstream f(path, std::ios::binary);
   if (!f) throw Error(path, "cannot be written (no such folder, or no permission)");
-  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  Sink out{f, {}};
+  if (e == ".ply") plyBytes(m, out);
+  if (e == ".stl") stlBytes(m, out);
+  if (e == ".obj") objText(m, out);
+  if (e == ".vtp") vtpText(m, out);
+  out.flush();
   if (!f) throw Error(path, "writing failed (disk full?)");
 }
 
