@@ -48,3 +48,29 @@ def write_nrrd_slabs(path, n, nrrd_type, dtype, spacing, slab):
             f.write(np.clip(slab(z / (n - 1) * 2 - 1, xx, yy, rng), info.min, info.max).astype(dtype).tobytes())
     os.replace(path + ".part", path)
     return path
+
+
+def ct_slab(zz, xx, yy, rng):
+    """A CT-like slab of write_nrrd_slabs: air -1000, a body ellipsoid of soft tissue near 40, a bone shell near 1200,
+    a contrast-filled vessel, noise."""
+    import numpy as np
+    r = np.sqrt((xx / 0.8) ** 2 + (yy / 0.7) ** 2 + (zz / 0.9) ** 2)
+    s = np.full(xx.shape, -1000.0, np.float32)
+    s[r < 1.0] = 40.0
+    s[(r > 0.86) & (r < 0.93)] = 1200.0
+    s[np.hypot(xx - 0.2, yy + 0.1) + abs(zz) * 0.1 < 0.08] = 300.0
+    return s + rng.normal(0, 20, xx.shape).astype(np.float32)
+
+
+def vtk_ct_reader(vtk, path, n, header):
+    """VTK's reader of the generated n^3 int16 raw NRRD (VTK 9.1's vtkNrrdReader does not take it): its payload after
+    `header` bytes, 0.5 x 0.5 x 1.25 spacing."""
+    reader = vtk.vtkImageReader2()
+    reader.SetHeaderSize(header)
+    reader.SetDataScalarTypeToShort()
+    reader.SetDataByteOrderToLittleEndian()
+    reader.SetFileDimensionality(3)
+    reader.SetDataExtent(0, n - 1, 0, n - 1, 0, n - 1)
+    reader.SetDataSpacing(0.5, 0.5, 1.25)
+    reader.SetFileName(path)
+    return reader

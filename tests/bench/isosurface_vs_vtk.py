@@ -13,11 +13,10 @@ Usage: tests/bench/isosurface_vs_vtk.py [build/bin/vislab [ROUNDS [--no-ct]]]
 import os, re, statistics, subprocess, sys, tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchlib import ensure, write_nrrd_slabs  # noqa: E402
+from benchlib import ct_slab, ensure, write_nrrd_slabs  # noqa: E402
 
 ensure("vtk", "python3-vtk9")
 ensure("numpy", "python3-numpy")
-import numpy as np  # noqa: E402
 
 args = [a for a in sys.argv[1:] if not a.startswith("--")]
 vislab = args[0] if args else "build/bin/vislab"
@@ -28,31 +27,16 @@ if not os.path.exists(HEAD):
     subprocess.run(["apt-get", "install", "-y", "-qq", "mricron-data"], check=True)
 
 
-def ct_slab(zz, xx, yy, rng):
-    """The CT of large_volume_vs_vtk.py: air, a body ellipsoid, a bone shell, a vessel, noise."""
-    r = np.sqrt((xx / 0.8) ** 2 + (yy / 0.7) ** 2 + (zz / 0.9) ** 2)
-    s = np.full(xx.shape, -1000.0, np.float32)
-    s[r < 1.0] = 40.0
-    s[(r > 0.86) & (r < 0.93)] = 1200.0
-    s[np.hypot(xx - 0.2, yy + 0.1) + abs(zz) * 0.1 < 0.08] = 300.0
-    return s + rng.normal(0, 20, xx.shape).astype(np.float32)
-
-
 VTK_SCRIPT = r'''
 import statistics, sys, time
 import vtk
 path, value, repeat = sys.argv[1], float(sys.argv[2]), int(sys.argv[3])
-if path.endswith(".nrrd"):  # the generated raw NRRD (VTK 9.1's vtkNrrdReader does not take it): its payload
-    n = int(sys.argv[4])
-    reader = vtk.vtkImageReader2()
-    reader.SetHeaderSize(int(sys.argv[5]))
-    reader.SetDataScalarTypeToShort(); reader.SetDataByteOrderToLittleEndian()
-    reader.SetFileDimensionality(3); reader.SetDataExtent(0, n - 1, 0, n - 1, 0, n - 1)
-    reader.SetDataSpacing(0.5, 0.5, 1.25)
+sys.path.insert(0, sys.argv[4])
+from benchlib import vtk_ct_reader
+if path.endswith(".nrrd"):  # the generated raw NRRD
+    reader = vtk_ct_reader(vtk, path, int(sys.argv[5]), int(sys.argv[6]))
 else:
     reader = vtk.vtkNIFTIImageReader()
-    reader.SetFileName(path)
-if path.endswith(".nrrd"):
     reader.SetFileName(path)
 reader.Update()
 image = reader.GetOutput()
@@ -80,7 +64,8 @@ def run_vislab(path, value):
 def run_vtk(path, value, extra):
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
         f.write(VTK_SCRIPT)
-    out = subprocess.run(["/usr/bin/python3", f.name, path, str(value), str(REPEAT), *extra], check=True,
+    here = os.path.dirname(os.path.abspath(__file__))
+    out = subprocess.run(["/usr/bin/python3", f.name, path, str(value), str(REPEAT), here, *extra], check=True,
                          capture_output=True, text=True).stdout
     os.unlink(f.name)
     m = re.search(r"flyingedges ([\d.]+) ms (\d+) triangles", out)

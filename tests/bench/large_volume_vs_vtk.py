@@ -16,11 +16,10 @@ Usage: xvfb-run -a tests/bench/large_volume_vs_vtk.py [build/bin/vislab] [--size
 import json, math, os, re, statistics, subprocess, sys, tempfile, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchlib import ensure, write_nrrd_slabs  # noqa: E402
+from benchlib import ct_slab, ensure, write_nrrd_slabs  # noqa: E402
 
 ensure("vtk", "python3-vtk9")
 ensure("numpy", "python3-numpy")
-import numpy as np  # noqa: E402
 
 args = [a for a in sys.argv[1:] if not a.startswith("--")]
 vislab = args[0] if args else "build/bin/vislab"
@@ -31,34 +30,19 @@ AZ, EL, REPEAT = 30.0, 20.0, 3
 HEAD = "/usr/share/mricron/templates/ch2.nii.gz"
 
 
-def ct_slab(zz, xx, yy, rng):
-    """A CT-like slab: air -1000, a body ellipsoid of soft tissue near 40, a bone shell near 1200, a vessel, noise."""
-    r = np.sqrt((xx / 0.8) ** 2 + (yy / 0.7) ** 2 + (zz / 0.9) ** 2)
-    s = np.full(xx.shape, -1000.0, np.float32)
-    s[r < 1.0] = 40.0
-    s[(r > 0.86) & (r < 0.93)] = 1200.0
-    s[np.hypot(xx - 0.2, yy + 0.1) + abs(zz) * 0.1 < 0.08] = 300.0  # a contrast-filled vessel
-    return s + rng.normal(0, 20, xx.shape).astype(np.float32)
-
-
 VTK_SCRIPT = r'''
 import math, statistics, sys, time
 t_start = time.perf_counter()
 import vtk
 sys.path.insert(0, sys.argv[12])
-from benchlib import vtk_volume_property
+from benchlib import vtk_ct_reader, vtk_volume_property
 path, mode, W, H, repeat = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 pos, focal = [float(x) for x in sys.argv[6].split(",")], [float(x) for x in sys.argv[7].split(",")]
-if path.endswith(".nrrd"):  # the generated raw NRRD: VTK 9.1's vtkNrrdReader does not take it, so its payload
-    n = int(sys.argv[8])
-    reader = vtk.vtkImageReader2()
-    reader.SetHeaderSize(int(sys.argv[9]))
-    reader.SetDataScalarTypeToShort(); reader.SetDataByteOrderToLittleEndian()
-    reader.SetFileDimensionality(3); reader.SetDataExtent(0, n - 1, 0, n - 1, 0, n - 1)
-    reader.SetDataSpacing(0.5, 0.5, 1.25)
+if path.endswith(".nrrd"):  # the generated raw NRRD
+    reader = vtk_ct_reader(vtk, path, int(sys.argv[8]), int(sys.argv[9]))
 else:
     reader = vtk.vtkNIFTIImageReader()
-reader.SetFileName(path)
+    reader.SetFileName(path)
 change = vtk.vtkImageChangeInformation()  # the world vislab uses: its origin and spacing (vislab info --json)
 change.SetInputConnection(reader.GetOutputPort())
 change.SetOutputOrigin(*[float(x) for x in sys.argv[10].split(",")])
