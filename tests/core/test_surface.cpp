@@ -53,6 +53,12 @@ TEST_CASE("marching cubes: one voxel above the iso value is an octahedron, by ha
     CHECK(glm::dot(m.normals[i], m.vertices[i] - glm::vec3(1.0f)) == doctest::Approx(0.5));  // unit, radial, out
   }
   CHECK(sf::marchingCubes(v, 1.5f).empty());  // outside the range: no surface
+  // A mirroring affine (x flipped, as an LPS file read as RAS): still facing out, the volume still positive.
+  v.geometry.direction[0] = glm::dvec3(-1.0, 0.0, 0.0);
+  const sf::Mesh flipped = sf::marchingCubes(v, 0.5f);
+  CHECK(sf::measure(flipped).volume == doctest::Approx(4.0 / 3.0 * 0.125));
+  for (size_t i = 0; i < flipped.vertices.size(); ++i)
+    CHECK(glm::dot(flipped.normals[i], flipped.vertices[i] - glm::vec3(-1.0f, 1.0f, 1.0f)) == doctest::Approx(0.5));
 }
 
 TEST_CASE("marching cubes: a sphere's area and volume within 1%, closed, Euler characteristic 2; in world space") {

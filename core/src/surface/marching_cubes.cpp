@@ -152,6 +152,7 @@ struct Extraction {
   bool withNormals;
   glm::mat4 toWorld;
   glm::mat3 normalMatrix;  // index-space gradients into world directions (the inverse transpose)
+  bool mirrored;           // the affine's determinant is negative (a flipped axis, as LPS files read as RAS)
 
   size_t plane() const { return size_t(n.x) * n.y; }
   float at(int x, int y, int z) const { return static_cast<float>(d[(size_t(z) * n.y + y) * n.x + x]); }
@@ -266,7 +267,8 @@ struct Extraction {
         const std::array<uint32_t, 12> e = {lo.x[p], lo.x[q],     hi.x[p], hi.x[q],     lo.y[p], lo.y[p + 1],
                                             hi.y[p], hi.y[p + 1], lo.z[p], lo.z[p + 1], lo.z[q], lo.z[q + 1]};
         const FlatCase& c = flatCase(config);
-        for (int i = 0; i < c.count; ++i) out.push_back({e[c.t[i][0]], e[c.t[i][1]], e[c.t[i][2]]});
+        const int b = mirrored ? 2 : 1;  // a mirroring affine turns the winding over: turn it back
+        for (int i = 0; i < c.count; ++i) out.push_back({e[c.t[i][0]], e[c.t[i][b]], e[c.t[i][3 - b]]});
       }
     }
   }
@@ -361,7 +363,8 @@ Mesh marchingCubes(const volume::Volume& v, float iso, Normals normals) {
   const auto normalMatrix = glm::mat3(glm::transpose(glm::inverse(glm::dmat3(toWorld))));
   return volume::visitVoxels(v, [&](const auto* voxels) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(voxels)>>;
-    return extract(Extraction<T>{voxels, d, iso, normals == Normals::Gradient, glm::mat4(toWorld), normalMatrix});
+    return extract(Extraction<T>{voxels, d, iso, normals == Normals::Gradient, glm::mat4(toWorld), normalMatrix,
+                                 glm::determinant(glm::dmat3(toWorld)) < 0.0});
   });
 }
 
