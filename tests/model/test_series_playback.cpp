@@ -152,11 +152,12 @@ TEST_CASE("volume pipeline: a frame is on screen once its picture is; playing re
   app::RaycasterSettings rs;
   rs.volume = (d / "v_%d.vti").string();
   rs.render.mode = vislab::render::Mode::Mip;
-  // Updates until a picture comes (the jobs finish on their threads; a generous bound, not a timing).
+  // Updates until a picture of the frame asked for comes (the jobs finish on their threads, and pictures of the
+  // frame before may come first; a generous bound, not a timing).
   auto picture = [&](const app::ViewInput& in) -> std::shared_ptr<const vislab::render::Image> {
     for (int i = 0; i < 20000; ++i) {
       p.update(rs, in, 64, 48);
-      if (auto img = p.takeImage()) return img;
+      if (auto img = p.takeImage(); img && p.seriesStatus().imaged == rs.frame) return img;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     return nullptr;
@@ -167,11 +168,11 @@ TEST_CASE("volume pipeline: a frame is on screen once its picture is; playing re
   CHECK(p.seriesStatus().onScreen(0));
   // Frame 1 asked for: read, shown, but not on screen until its picture is (a render is started and collected by a
   // later update), so the playhead waits for it.
-  rs.frame = 1;
-  p.update(rs, {}, 64, 48);
-  CHECK_FALSE(p.seriesStatus().onScreen(1));
   app::ViewInput playing;
   playing.playing = true;
+  rs.frame = 1;
+  p.update(rs, playing, 64, 48);
+  CHECK_FALSE(p.seriesStatus().onScreen(1));
   img = picture(playing);
   REQUIRE(img != nullptr);
   CHECK(p.seriesStatus().onScreen(1));
