@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "settings/raycaster_fields.h"
 #include "shell/lab_shell.h"
@@ -423,19 +424,20 @@ void drawPicture(Lab& lab, ImVec2 origin, ImVec2 size) {
   dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
 }
 
-// The mouse over the view image, for the views (never what ImGui wants elsewhere).
-// The strip under the view: two rows (the transport and the frame slider, the frames held and the time) and a margin.
+// The strip under the view: four rows (the transport, the frame slider, the frames held, the time) and a margin.
 constexpr float kStripHeight = 86.0f;
 
-// Whether the shown view plays a series of more than one frame (the ShaderToy view has its own clock).
-bool hasTimelineStrip(Lab& lab) {
-  return lab.state().view != ViewKind::ShaderToy && viewTimeline(lab, Side::A).status.times.size() > 1;
+// The series the shown view plays, where it has more than one frame (the ShaderToy view has its own clock).
+std::optional<ViewTimeline> stripTimeline(Lab& lab) {
+  if (lab.state().view == ViewKind::ShaderToy) return std::nullopt;
+  ViewTimeline vt = viewTimeline(lab, Side::A);
+  if (vt.status.times.size() < 2) return std::nullopt;
+  return vt;
 }
 
 // The Timeline's strip under the view, as in the panel: the transport, the frame slider, the frames held, the time.
-void drawTimelineStripUnder(Lab& lab, ImVec2 at, ImVec2 size) {
+void drawTimelineStripUnder(Lab& lab, const ViewTimeline& vt, ImVec2 at, ImVec2 size) {
   ImGui::GetWindowDrawList()->AddRectFilled(at, ImVec2(at.x + size.x, at.y + size.y), IM_COL32(30, 30, 34, 255));
-  const ViewTimeline vt = viewTimeline(lab, Side::A);
   ImGui::SetCursorScreenPos(ImVec2(at.x + 8.0f, at.y + 6.0f));
   ImGui::BeginGroup();
   ImGui::PushItemWidth(std::max(80.0f, size.x - 140.0f));
@@ -446,6 +448,7 @@ void drawTimelineStripUnder(Lab& lab, ImVec2 at, ImVec2 size) {
   ImGui::EndGroup();
 }
 
+// The mouse over the view image, for the views (never what ImGui wants elsewhere).
 void readViewInput(ViewInput& in, ImVec2 origin) {
   const ImGuiIO& io = ImGui::GetIO();
   in.hovered = ImGui::IsItemHovered();
@@ -470,7 +473,8 @@ void drawViewWindow(Lab& lab) {
                    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus |
                    ImGuiWindowFlags_NoBackground);  // the picture covers it
   ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float strip = hasTimelineStrip(lab) ? kStripHeight : 0.0f;  // the series' strip under the view
+  const std::optional<ViewTimeline> timeline = stripTimeline(lab);  // the series' strip under the view
+  const float strip = timeline ? kStripHeight : 0.0f;
   avail.y = std::max(1.0f, avail.y - strip);
   lab.viewSize = {std::max(1, static_cast<int>(avail.x)), std::max(1, static_cast<int>(avail.y))};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -485,7 +489,7 @@ void drawViewWindow(Lab& lab) {
   drawProbe(lab);
   drawRayMarker(lab, origin);
   drawVolumeAnnotations(lab, origin, avail);
-  if (strip > 0.0f) drawTimelineStripUnder(lab, ImVec2(origin.x, origin.y + avail.y), ImVec2(avail.x, strip));
+  if (timeline) drawTimelineStripUnder(lab, *timeline, ImVec2(origin.x, origin.y + avail.y), ImVec2(avail.x, strip));
   ImGui::End();
   ImGui::PopStyleVar();
 }
