@@ -259,9 +259,11 @@ __attribute__((target("avx2"))) void startPacket(const PacketParams& m, const Re
   k.active = _mm256_cmp_ps(k.T, k.T1, _CMP_LE_OQ);
 }
 
-// How many steps ahead the rows of a lane's sample are asked for: a volume's rows do not stay in cache, and the
-// out-of-order window does not reach the next step's loads; on the stent CT's Phong frame 1, 2, 3, 4 and 6 steps
-// ahead took 1, 0.91, 0.90, 0.88 and 0.88 of the time.
+// How many steps ahead the rows of a lane's sample are asked for: a volume's rows do not stay in cache, and on an
+// AVX2 core the out-of-order window does not reach the next step's loads; on the stent CT's Phong frame 1, 2, 3, 4
+// and 6 steps ahead took 1, 0.91, 0.90, 0.88 and 0.88 of the time (asking 1 step ahead saved 8% already). A Zen 5
+// core (AVX-512) reaches them itself: there the requests cost 13% of the stent's Phong frame and 16% of the MRI
+// head's and gain nothing, so they are made only without AVX-512 (CompositeParams::prefetch).
 constexpr int kPrefetchSteps = 4;
 
 // The row addresses (d, d + sy, d + sz, d + sy + sz) of the cells kPrefetchSteps steps ahead of the lanes in
@@ -634,6 +636,7 @@ struct CompositeParams {
   float exponent;              // the opacity correction's (render::opacityExponent)
   bool corrected;              // exponent != 1: the opacity is corrected for the step
   bool boundAlways;            // step > 4: the bound is read at every sample (castRay's checkBound || step > reach)
+  bool prefetch;               // the shaded lanes' next rows are asked for (kPrefetchSteps: cores without AVX-512)
   Phong8 phong;
   std::optional<volume::VoxelGradients> voxels;  // no stored gradients: differentiate the voxels (central)
 };
@@ -794,7 +797,7 @@ __attribute__((target("avx2"))) inline void advanceComposite(const PacketParams&
   r.active = _mm256_andnot_ps(_mm256_cmp_ps(k.A, _mm256_set1_ps(cp.termination), _CMP_GT_OQ), r.active);
   // The 16-bit voxels of unshaded samples (2 bytes a voxel) gained nothing from it.
   if constexpr (kShaded)
-    if (cp.gradients16) prefetchRows(m, cp.gradients16, 8, r, read & _mm256_movemask_ps(r.active));
+    if (cp.gradients16 && cp.prefetch) prefetchRows(m, cp.gradients16, 8, r, read & _mm256_movemask_ps(r.active));
 }
 
 __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc, const RenderSettings& s) {
@@ -811,6 +814,7 @@ __attribute__((target("avx2"))) CompositeParams compositeParams(const Scene& sc,
                      opacityExponent(s, *sc.volume, step),
                      opacityExponent(s, *sc.volume, step) != 1.0f,
                      step > static_cast<float>(volume::kBoundSkipVoxels),
+                     !util::hasAvx512(),
                      {},
                      std::nullopt};
   if (shaded && !sc.gradients) cp.voxels.emplace(*sc.volume, s.gradientScheme);  // central: compositePacketApplies

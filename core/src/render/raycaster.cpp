@@ -681,7 +681,7 @@ RayTrace traceRay(const Scene& sc, const RenderSettings& s, const Ray& world, fl
   out.step = marchStep(s);
   if (sc.volume && !sc.volume->empty())
     visibleRange(out.ray, s, glm::vec3(sc.volume->dims) - 1.0f, out.t0, out.t1);  // Missed stays when it fails
-  Tracer tracer{out};
+  Tracer tracer{out, false, false, std::nullopt};
   if (sc.volume) out.color = castRayPlanned(sc, s, planMarch(sc, s), mt, out.ray, world.direction, jitter, tracer);
   return out;
 }
