@@ -210,6 +210,7 @@ size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int 
 VolumePipeline::~VolumePipeline() {
   stopRender();
   loading_.drop();
+  ahead_.drop();
   if (occlusionCancel_) occlusionCancel_->store(true);
   if (occlusionJob_.valid()) occlusionJob_.wait();
   deriving_.drop();
@@ -415,6 +416,8 @@ void VolumePipeline::startLoad(const std::string& label, std::function<volume::V
 void VolumePipeline::requestLoad(const std::string& path, const std::string& array) {
   io::ReadOptions options;
   options.array = array;
+  ahead_.drop();  // a frame of the series before
+  aheadFrame_ = -1;
   cache_.clear();
   series_.reset();
   frameShape_.reset();
@@ -456,16 +459,54 @@ SeriesStatus VolumePipeline::seriesStatus() const {
   return st;
 }
 
+std::function<volume::Volume(io::LoadProgress*)> VolumePipeline::frameReader(int k) const {
+  return [series = series_, shape = frameShape_, k](io::LoadProgress* p) {
+    return io::readFrame(*series, static_cast<size_t>(k), p, {}, shape.get());
+  };
+}
+
 void VolumePipeline::startFrameLoad(int k) {
-  auto series = series_;
-  auto shape = frameShape_;
-  startLoad(
-      series->source,
-      [series, shape, k](io::LoadProgress* p) {
-        return io::readFrame(*series, static_cast<size_t>(k), p, {}, shape.get());
-      },
-      true);
+  startLoad(series_->source, frameReader(k), true);
   readingFrame_ = k;  // after startLoad, which collects the job it cancels
+}
+
+void VolumePipeline::startAheadLoad(int k) {
+  ahead_.start([label = series_->source, read = frameReader(k)](io::LoadProgress& p) {
+    return loadScene(label, read, true, p);
+  });
+  aheadFrame_ = k;
+}
+
+void VolumePipeline::finishAhead() {
+  if (!ahead_.done(false)) return;
+  const int frame = aheadFrame_;
+  aheadFrame_ = -1;
+  try {
+    auto s = ahead_.take();
+    storeFrame(frame, s);
+    if (frame == wantedFrame_ && frame != shownFrame_) {
+      shownFrame_ = frame;
+      error_.clear();
+      show(std::move(s));
+    }
+  } catch (const std::exception&) {
+    // Not said here: the frame is read again when it is wanted, and that read reports its error.
+  }
+}
+
+void VolumePipeline::storeFrame(int k, const std::shared_ptr<VolumeScene>& s) {
+  if (!frameShape_) {
+    auto shape = std::make_shared<volume::Volume>();
+    shape->dims = s->volume.dims;
+    shape->geometry = s->volume.geometry;
+    frameShape_ = std::move(shape);
+  }
+  s->ownRange = std::pair{s->volume.minValue, s->volume.maxValue};
+  readRange_ = readAny_ ? std::pair{std::min(readRange_.first, s->volume.minValue),
+                                    std::max(readRange_.second, s->volume.maxValue)}
+                        : *s->ownRange;
+  readAny_ = true;
+  keepInCache(k, s);
 }
 
 void VolumePipeline::keepInCache(int k, std::shared_ptr<VolumeScene> s) {
@@ -501,10 +542,22 @@ void VolumePipeline::selectFrame(RaycasterSettings& rs) {
   rs.frame = std::clamp(rs.frame, 0, last);
   if (rs.frame != wantedFrame_) failedFrame_ = -1;
   wantedFrame_ = rs.frame;
+  auto inFlight = [&](int f) {
+    return (loading_.running() && readingFrame_ == f) || (ahead_.running() && aheadFrame_ == f);
+  };
   if (wantedFrame_ == shownFrame_) {
-    // The next frame ahead of the playhead, while nothing else is read (not when blocking: each frame would wait).
-    const int next = wantedFrame_ == last ? 0 : wantedFrame_ + 1;
-    if (!blocking_ && !loading_.running() && !cache_.count(next) && error_.empty()) startFrameLoad(next);
+    // The next frame ahead of the playhead (not when blocking: each frame would wait), and while playing the one
+    // after it beside (once a frame has given the series' shape).
+    const int next = wantedFrame_ == last ? 0 : wantedFrame_ + 1, after = next == last ? 0 : next + 1;
+    if (blocking_ || !error_.empty()) return;
+    for (const int f : {next, after}) {
+      if (f == after && !playing_) break;
+      if (cache_.count(f) || inFlight(f) || f == wantedFrame_) continue;
+      if (!loading_.running())
+        startFrameLoad(f);
+      else if (playing_ && frameShape_ && !ahead_.running())
+        startAheadLoad(f);
+    }
     return;
   }
   if (const auto it = cache_.find(wantedFrame_); it != cache_.end()) {
@@ -513,8 +566,7 @@ void VolumePipeline::selectFrame(RaycasterSettings& rs) {
     show(it->second);
     return;
   }
-  if (wantedFrame_ != failedFrame_ && (readingFrame_ != wantedFrame_ || !loading_.running()))
-    startFrameLoad(wantedFrame_);
+  if (wantedFrame_ != failedFrame_ && !inFlight(wantedFrame_)) startFrameLoad(wantedFrame_);
 }
 
 void VolumePipeline::requestLoadRaw(const std::string& path, glm::ivec3 dims, io::VoxelType type, bool big,
@@ -554,18 +606,7 @@ void VolumePipeline::finishLoad() {
   try {
     auto s = loading_.take();
     if (series_ && frame >= 0) {  // a series' frame: into the cache, and shown when it is the one wanted
-      if (!frameShape_) {
-        auto shape = std::make_shared<volume::Volume>();
-        shape->dims = s->volume.dims;
-        shape->geometry = s->volume.geometry;
-        frameShape_ = std::move(shape);
-      }
-      s->ownRange = std::pair{s->volume.minValue, s->volume.maxValue};
-      readRange_ = readAny_ ? std::pair{std::min(readRange_.first, s->volume.minValue),
-                                        std::max(readRange_.second, s->volume.maxValue)}
-                            : *s->ownRange;
-      readAny_ = true;
-      keepInCache(frame, s);
+      storeFrame(frame, s);
       if (frame != wantedFrame_) return;
       shownFrame_ = frame;
     }
@@ -788,6 +829,7 @@ RaycasterSettings VolumePipeline::frameSettings(const RaycasterSettings& rs, int
 }
 
 VolumeFrame VolumePipeline::update(RaycasterSettings& rs, const ViewInput& in, int w, int h) {
+  finishAhead();
   finishLoad();  // waits for a running load when blocking
   selectFrame(rs);
   finishLoad();  // the frame just asked for, when blocking

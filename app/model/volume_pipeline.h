@@ -142,7 +142,10 @@ class VolumePipeline {
   void setClock(Clock c) { clock_ = std::move(c); }
   const Clock& clock() const { return clock_; }
   // Finishes a load that is done (waits for it when blocking), without rendering: for other views' use.
-  void poll() { finishLoad(); }
+  void poll() {
+    finishAhead();
+    finishLoad();
+  }
   VolumeLoadStatus loadStatus() const;
   // Once a frame: finishes loads, applies the mouse to the camera settings (left drag rotates, right drag or the
   // wheel zooms), builds what the settings need, starts and collects CPU renders; says what the frame draws.
@@ -204,9 +207,13 @@ class VolumePipeline {
   void show(std::shared_ptr<VolumeScene> s);  // the scene the view draws from now on
   // A series: shows the settings' frame from the cache or starts reading it; else reads the next one ahead.
   void selectFrame(RaycasterSettings& rs);
+  std::function<volume::Volume(io::LoadProgress*)> frameReader(int k) const;  // reads the series' frame k
   void startFrameLoad(int k);
-  void keepInCache(int k, std::shared_ptr<VolumeScene> s);  // evicts the frames farthest from the wanted one
-  void orbit(RaycasterSettings& rs, const ViewInput& in);   // the mouse moves the camera
+  void startAheadLoad(int k);  // a second frame ahead while playing, on ahead_
+  void finishAhead();
+  void storeFrame(int k, const std::shared_ptr<VolumeScene>& s);  // a frame read: its range and shape noted, cached
+  void keepInCache(int k, std::shared_ptr<VolumeScene> s);        // evicts the frames farthest from the wanted one
+  void orbit(RaycasterSettings& rs, const ViewInput& in);         // the mouse moves the camera
   // Collects a finished gradient set, or starts one where the settings need gradients the scene lacks.
   void updateGradients(const RaycasterSettings& rs);
   void yieldCompactCopy(bool second);
@@ -253,6 +260,10 @@ class VolumePipeline {
   void applySeriesRange(const RaycasterSettings& rs);  // the shown frame (and its preview) take the range asked for
   void updateRangeHistogram(bool seriesRange, std::pair<float, float> range);
   BackgroundJob<std::shared_ptr<VolumeScene>> loading_;
+  // While playing, the frame after the next one is read beside it: one frame's read waits on the disk while the
+  // other's helpers take the cores.
+  BackgroundJob<std::shared_ptr<VolumeScene>> ahead_;
+  int aheadFrame_ = -1;
   std::string loadingPath_, error_;
   unsigned sceneSerial_ = 0;  // loads so far
   // The gradient set being built (Cancel stops it) and the key of one that failed (not retried until a setting

@@ -166,8 +166,38 @@ void traceReload() {
   std::fflush(stderr);
 }
 
+// The live lab's shortest time between frames: the display's refresh period (60 Hz where it does not say). Swapping
+// with vsync waits that long on a real display; where nothing waits (Xvfb, a compositor that does not throttle) the
+// panels would be redrawn as fast as the processor goes, taking the cores from the view's renders and loads.
+double framePeriod() {
+  const GLFWvidmode* mode = glfwGetPrimaryMonitor() ? glfwGetVideoMode(glfwGetPrimaryMonitor()) : nullptr;
+  const int hz = mode && mode->refreshRate >= 30 && mode->refreshRate <= 500 ? mode->refreshRate : 60;
+  return 1.0 / hz;
+}
+
+// Live frames at most one a period, on a schedule (a wait that overshoots is made up by the next one, so the frames
+// keep the display's rate rather than drifting below it); a frame that ran late starts the schedule again. Input
+// ends a wait at once.
+class FramePacer {
+ public:
+  explicit FramePacer(double period) : period_(std::chrono::duration<double>(period)) {}
+  void wait() {
+    const auto now = std::chrono::steady_clock::now();
+    due_ += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period_);
+    if (due_ <= now)
+      due_ = now;
+    else
+      glfwWaitEventsTimeout(std::chrono::duration<double>(due_ - now).count());
+  }
+
+ private:
+  std::chrono::duration<double> period_;
+  std::chrono::steady_clock::time_point due_ = std::chrono::steady_clock::now();
+};
+
 int loop(Lab& lab) {
   const bool offline = lab.opt.frames > 0;
+  FramePacer pacer(framePeriod());
   const double fixedStep = lab.opt.timeStep > 0 ? lab.opt.timeStep : offline ? 1.0 / 60.0 : 0.0;
   auto last = std::chrono::steady_clock::now();
   const auto start = last;
@@ -198,6 +228,7 @@ int loop(Lab& lab) {
     if (done || (lab.opt.seconds > 0.0 && elapsed >= lab.opt.seconds)) break;
     glfwSwapBuffers(lab.window);
     if (trace && rebuilt > 0) traceReload();
+    if (!offline && !lab.recording.active()) pacer.wait();
     std::string saveError;
     autosave.update(
         std::chrono::duration<double>(now - start).count(), [&] { return sessionToJson(lab.model.stateToSave()); },

@@ -332,6 +332,33 @@ TEST_CASE("volume illustration factors against hand values (Rheingans and Ebert 
   CHECK(r::depthCue(s, {0, 0, 0}, 0.0f).x == doctest::Approx(0.0));
 }
 
+TEST_CASE("bricks are empty exactly where the TF's largest opacity over their range is 0") {
+  namespace tf = vislab::tf;
+  // A TF with two opaque bands, (100, 150) and (220, 240), transparent between: 61 entries over [0, 300] (spacing 5).
+  const tf::TransferFunction1D f({{0, {0, 0, 0, 0}},
+                                  {100, {1, 1, 1, 0}},
+                                  {125, {1, 1, 1, 0.5f}},
+                                  {150, {1, 1, 1, 0}},
+                                  {220, {1, 1, 1, 0}},
+                                  {230, {1, 1, 1, 1}},
+                                  {240, {1, 1, 1, 0}},
+                                  {300, {1, 1, 1, 0}}});
+  const auto t = tf::makeTable(f, 0.0f, 300.0f, 61);
+  r::BrickGrid b;
+  // Hand cases: inside the gap, touching a band's zero end, straddling a band, beyond the range, a point in a band.
+  const std::vector<std::pair<float, float>> ranges = {{0, 90},    {155, 215}, {150, 150}, {140, 160}, {60, 260},
+                                                       {-50, -10}, {310, 400}, {125, 125}, {239, 300}, {241, 300}};
+  for (auto [lo, hi] : ranges) b.minV.push_back(lo), b.maxV.push_back(hi);
+  // And a sweep of ranges whose ends step by 2.5 (half an entry) over the whole table and past it.
+  for (float lo = -10; lo <= 310; lo += 2.5f)
+    for (float hi = lo; hi <= 310; hi += 7.5f) b.minV.push_back(lo), b.maxV.push_back(hi);
+  r::classifyBricks(b, t);
+  REQUIRE(b.empty.size() == b.minV.size());
+  const std::vector<uint8_t> hand = {1, 1, 1, 0, 0, 1, 1, 0, 0, 1};
+  for (size_t i = 0; i < hand.size(); ++i) CHECK(b.empty[i] == hand[i]);
+  for (size_t i = 0; i < b.minV.size(); ++i) CHECK(b.empty[i] == (t.maxOpacity(b.minV[i], b.maxV[i]) <= 0.0f ? 1 : 0));
+}
+
 TEST_CASE("TF table: the leading transparent run ends at the last zero entry") {
   namespace tf = vislab::tf;
   // Opacity 0 up to 100, rising to 0.5 at 200; 11 entries over [0, 300]: spacing 30, entries 0..3 (0, 30, 60,

@@ -3,6 +3,7 @@
 // refused and the last good frame kept (model/volume_pipeline.h).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -187,4 +188,45 @@ TEST_CASE("volume pipeline: a frame is on screen once its picture is; playing re
   REQUIRE(img != nullptr);
   CHECK(img->width == 64);
   CHECK(p.seriesStatus().onScreen(2));
+}
+
+TEST_CASE("volume pipeline: playing, the two frames after the shown one are read ahead; still, only the next") {
+  const fs::path d = fs::temp_directory_path() / "vislab_series_ahead";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  for (int k = 0; k < 6; ++k)  // frame k is the constant k + 1, so a frame's range names it
+    vislab::io::writeVolume((d / ("v_" + std::to_string(k) + ".vti")).string(),
+                            vislab::volume::makeVolume({8, 6, 5}, [k](int, int, int) { return k + 1.0f; }));
+  app::VolumePipeline p;  // live: the reads run in the background
+  p.requestLoad((d / "v_%d.vti").string());
+  app::RaycasterSettings rs;
+  rs.volume = (d / "v_%d.vti").string();
+  rs.render.mode = vislab::render::Mode::Mip;
+  // Updates until the cache holds `want` (the reads finish on their threads: a generous bound, not a timing).
+  auto cacheHolds = [&](const app::ViewInput& in, const std::vector<int>& want) {
+    for (int i = 0; i < 20000; ++i) {
+      p.update(rs, in, 16, 12);
+      const auto c = p.seriesStatus().cached;
+      if (std::all_of(want.begin(), want.end(), [&](int f) { return std::count(c.begin(), c.end(), f) > 0; }))
+        return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return false;
+  };
+  // Still at frame 0: frame 1 is read ahead, and nothing beyond it (a still view does not read the series away).
+  REQUIRE(cacheHolds({}, {0, 1}));
+  for (int i = 0; i < 50; ++i) p.update(rs, {}, 16, 12), std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  CHECK(p.seriesStatus().cached == std::vector<int>{0, 1});
+  // Playing at frame 3 (asked for, read, shown): frames 4 and 5 both come, on the two reads.
+  app::ViewInput playing;
+  playing.playing = true;
+  rs.frame = 3;
+  REQUIRE(cacheHolds(playing, {3, 4, 5}));
+  CHECK(p.seriesStatus().shown == 3);
+  CHECK(p.scene()->volume.maxValue == 4.0f);
+  // The frame read ahead is shown from the cache when the playhead gets there: its own voxels.
+  rs.frame = 5;
+  p.update(rs, playing, 16, 12);
+  CHECK(p.seriesStatus().shown == 5);
+  CHECK(p.scene()->volume.maxValue == 6.0f);
 }

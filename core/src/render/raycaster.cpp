@@ -303,7 +303,15 @@ BrickGrid buildBricks(const volume::Volume& v) {
 
 void classifyBricks(BrickGrid& b, const tf::TfTable& t) {
   b.empty.resize(b.minV.size());
-  for (size_t i = 0; i < b.minV.size(); ++i) b.empty[i] = t.maxOpacity(b.minV[i], b.maxV[i]) <= 0.0f ? 1 : 0;
+  if (t.entries.empty()) return std::fill(b.empty.begin(), b.empty.end(), uint8_t{1});
+  // A brick is empty where no entry of its range is opaque (maxOpacity <= 0): counted from a prefix sum of the
+  // opaque entries, so each brick costs two reads instead of a scan of its range (per render, per brick).
+  std::vector<int> opaqueBefore(t.entries.size() + 1, 0);
+  for (size_t k = 0; k < t.entries.size(); ++k) opaqueBefore[k + 1] = opaqueBefore[k] + (t.entries[k].w > 0.0f);
+  for (size_t i = 0; i < b.minV.size(); ++i) {
+    const auto [i0, i1] = t.entryRange(b.minV[i], b.maxV[i]);
+    b.empty[i] = opaqueBefore[static_cast<size_t>(i1) + 1] == opaqueBefore[static_cast<size_t>(i0)] ? 1 : 0;
+  }
 }
 
 namespace {

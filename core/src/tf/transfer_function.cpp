@@ -61,11 +61,15 @@ glm::vec4 TfTable::lookup(float v) const {
   return glm::mix(entries[i], entries[i + 1], p - static_cast<float>(i));
 }
 
-float TfTable::maxOpacity(float a, float b) const {
-  if (entries.empty()) return 0.0f;
+std::pair<int, int> TfTable::entryRange(float a, float b) const {
   const float n1 = static_cast<float>(entries.size() - 1);
   auto idx = [&](float v) { return hi > lo ? std::clamp((v - lo) / (hi - lo) * n1, 0.0f, n1) : 0.0f; };
-  const int i0 = static_cast<int>(std::floor(idx(a))), i1 = static_cast<int>(std::ceil(idx(b)));
+  return {static_cast<int>(std::floor(idx(a))), static_cast<int>(std::ceil(idx(b)))};
+}
+
+float TfTable::maxOpacity(float a, float b) const {
+  if (entries.empty()) return 0.0f;
+  const auto [i0, i1] = entryRange(a, b);
   float m = 0.0f;
   for (int i = i0; i <= i1; ++i) m = std::max(m, entries[static_cast<size_t>(i)].w);
   return m;

@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -42,6 +43,8 @@ struct TfTable {
   glm::vec4 lookup(float v) const;
   // Largest opacity of the table over [a, b] (for empty-space skipping).
   float maxOpacity(float a, float b) const;
+  // The entries that values in [a, b] interpolate between: first and last index (entries not empty).
+  std::pair<int, int> entryRange(float a, float b) const;
   // The largest value v with opacity 0 on everything up to v (the leading run of transparent entries; values
   // below lo read the first entry): lowest() when the first entry is not transparent, max() when none is opaque.
   float transparentBelow() const;
