@@ -51,8 +51,32 @@ void rowBounds(const T* line, int n, int cells, float* cellMax, float* out) {
     }
   };
   constexpr int k = BoundGrid::kCell;
-  for (int c = 0; c < cells; ++c) cellMax[c] = maxOf(c * k, std::min(n, c * k + k));
+  const int whole = n / k;  // cells of k voxels inside the row
+  if constexpr (kFloat) {
+    for (int c = 0; c < cells; ++c) cellMax[c] = maxOf(c * k, std::min(n, c * k + k));
+  } else {
+    static_assert(k == 4);
+    // Whole cells as one loop of fixed-size maxima (the compiler vectorises it; the loop of maxOf did not).
+    for (int c = 0; c < whole; ++c) {
+      const T* q = line + 4 * c;
+      cellMax[c] = static_cast<float>(std::max(std::max(q[0], q[1]), std::max(q[2], q[3])));
+    }
+    if (whole < cells) cellMax[whole] = maxOf(whole * k, n);
+  }
+  // A span of kBoundBelow = k and kBoundAbove = k + 1 is the cells c - 1 .. c + 1 and the voxel after them: inside
+  // the row, three cell maxima and one voxel.
+  int c0 = 0;
+  if constexpr (kBoundBelow == k && kBoundAbove == k + 1) {
+    const int inner = std::min(cells - 1, (n - 1 - 2 * k) / k);  // the last c with (c + 2) k <= n - 1
+    for (int c = 1; c <= inner; ++c)
+      out[c] = std::max(std::max(cellMax[c - 1], cellMax[c]), std::max(cellMax[c + 1], boundValue(line[(c + 2) * k])));
+    if (inner >= 1) {
+      out[0] = kLow;  // the first cell by the general rule below, then the rest after `inner`
+      c0 = inner + 1;
+    }
+  }
   for (int c = 0; c < cells; ++c) {
+    if (c > 0 && c < c0) continue;
     const Span s = spanOf(c, n);
     const int first = (s.lo + k - 1) >> BoundGrid::kShift, last = ((s.hi + 1) >> BoundGrid::kShift) - 1;
     if (first > last) {
