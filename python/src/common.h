@@ -47,6 +47,14 @@ double number(py::handle x, const Fail& fail) {
   return 0.0;
 }
 
+// The enum value that `name` names among names; else ValueError "<what>: '<name>' is not a choice: choose ...".
+template <typename E>
+E choice(const fields::EnumNames& names, const char* what, const std::string& name) {
+  const int i = names.find(name);
+  if (i < 0) throw py::value_error(std::string(what) + ": '" + name + "' is not a choice: choose " + names.choices());
+  return static_cast<E>(i);
+}
+
 // Converts a Python value into a row's value: a name for an enum (its choices listed otherwise), True/False for a
 // switch, a whole number for an integer, a number, or a sequence of 3 or 4 numbers; then checks the row's range.
 // Throws ValueError("<name>: <why>").

@@ -51,17 +51,7 @@ py::array filtered(const py::array& in, F f) {
 }
 
 filters::GradientPart sobelPartOf(const std::string& name) {
-  const int i = filters::gradientPartNames().find(name);
-  if (i < 0)
-    throw py::value_error("part: '" + name + "' is not a choice: choose " + filters::gradientPartNames().choices());
-  return static_cast<filters::GradientPart>(i);
-}
-
-template <typename E>
-E enumOf(const fields::EnumNames& names, const char* what, const std::string& name) {
-  const int i = names.find(name);
-  if (i < 0) throw py::value_error(std::string(what) + ": '" + name + "' is not a choice: choose " + names.choices());
-  return static_cast<E>(i);
+  return choice<filters::GradientPart>(filters::gradientPartNames(), "part", name);
 }
 
 // The stitched lines of one level: each an (N, 2) array of (x, y) = (column, row); a closed loop ends on its first
@@ -92,8 +82,8 @@ py::object isolinesOf(const py::array& in, py::object levels, const std::string&
                       bool periodic, bool segments) {
   const field::ScalarGrid g = gridOf(in, "field");
   isolines::Options o;
-  o.decider = enumOf<isolines::Decider>(isolines::deciderNames(), "decider", decider);
-  o.placement = enumOf<isolines::Placement>(isolines::placementNames(), "interp", interp);
+  o.decider = choice<isolines::Decider>(isolines::deciderNames(), "decider", decider);
+  o.placement = choice<isolines::Placement>(isolines::placementNames(), "interp", interp);
   o.periodic = periodic;
   const bool one = !py::isinstance<py::sequence>(levels) && !py::isinstance<py::array>(levels);
   const std::vector<float> values = one ? std::vector<float>{levels.cast<float>()} : levels.cast<std::vector<float>>();

@@ -1,11 +1,11 @@
 // vislab.isosurface: marching cubes on a vislab.Volume (README: Python), as `vislab isosurface` extracts.
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "bindings.h"
 #include "common.h"
-#include "vislab/surface/marching_cubes.h"
-#include "vislab/surface/mesh_filters.h"
+#include "vislab/surface/isosurface.h"
 
 namespace vislab::python {
 
@@ -26,26 +26,19 @@ std::vector<float> valuesOf(const py::object& values) {
 
 py::dict isosurfaceOf(const volume::Volume& v, const py::object& valueArg, const std::string& normals, int smooth,
                       bool largest) {
-  if (smooth < 0 || smooth > 1000) throw py::value_error("smooth: must be in 0..1000");
-  const std::vector<float> values = valuesOf(valueArg);
-  if (normals != "gradient" && normals != "face" && normals != "none")
-    throw py::value_error("normals: '" + normals + "' is not a choice: choose gradient, face or none");
+  if (smooth < 0 || smooth > surface::kMaxSmoothIterations)
+    throw py::value_error("smooth: must be in 0.." + std::to_string(surface::kMaxSmoothIterations));
+  surface::IsosurfaceSettings settings;
+  settings.values = valuesOf(valueArg);
+  settings.normals = choice<surface::MeshNormals>(surface::meshNormalsNames(), "normals", normals);
+  settings.smooth = smooth;
+  settings.largestComponent = largest;
   surface::Mesh all;
+  surface::MeshStats s;
   {
     py::gil_scoped_release free;  // the extraction runs on the cores, not the interpreter
-    for (const float iso : values) {
-      const surface::Mesh m =
-          surface::marchingCubes(v, iso, normals == "gradient" ? surface::Normals::Gradient : surface::Normals::None);
-      const auto base = static_cast<uint32_t>(all.vertices.size());
-      all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
-      all.normals.insert(all.normals.end(), m.normals.begin(), m.normals.end());
-      for (auto t : m.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-    }
-    if (largest) all = surface::largestComponent(all);
-    if (smooth > 0) all = surface::taubinSmooth(all, smooth);
-    if (normals == "face") all = surface::withFaceNormals(all);
+    all = surface::isosurface(v, settings, &s);
   }
-  const surface::MeshStats s = surface::measure(all);
   py::dict out;
   out["vertices"] = rows3<float>(all.vertices.data(), all.vertices.size());
   out["triangles"] = rows3<uint32_t>(all.triangles.data(), all.triangles.size());

@@ -21,13 +21,6 @@ vector::VectorGrid vectorsOf(const py::array& in) {
   return v;
 }
 
-template <typename E>
-E choice(const fields::EnumNames& names, const char* what, const std::string& name) {
-  const int i = names.find(name);
-  if (i < 0) throw py::value_error(std::string(what) + ": '" + name + "' is not a choice: choose " + names.choices());
-  return static_cast<E>(i);
-}
-
 // Seeds as an (N, 2) array of (x, y) or the command line's "rake:x0,y0,x1,y1,N" / "grid:NxM".
 std::vector<glm::vec2> seedsOf(py::handle seeds, const vector::VectorGrid& v) {
   if (py::isinstance<py::str>(seeds)) return vector::parseSeeds(seeds.cast<std::string>(), v.width, v.height);

@@ -10,6 +10,7 @@
 
 #include <tbb/task_arena.h>
 
+#include "vislab/surface/isosurface.h"
 #include "vislab/surface/marching_cubes.h"
 #include "vislab/surface/mesh.h"
 #include "vislab/surface/mesh_filters.h"
@@ -173,4 +174,45 @@ TEST_CASE("largestComponent keeps the bigger of two spheres, renumbered") {
   CHECK(s.volume == doctest::Approx(4.0 / 3.0 * std::numbers::pi * 729.0).epsilon(0.02));
   CHECK(big.vertices.size() == big.normals.size());
   CHECK(s.hi.x < 24.0f);  // the one on the left
+}
+
+TEST_CASE("isosurface: several values in one mesh, then the largest piece, smoothing and face normals as asked") {
+  // r - |p - c| on a 40^3 grid: the value 12 is the sphere of radius 8, the value 16 the sphere of radius 4.
+  const glm::vec3 c(19.5f, 19.3f, 19.7f);
+  const vol::Volume v =
+      vol::makeVolume({40, 40, 40}, [&](int x, int y, int z) { return 20.0f - glm::length(glm::vec3(x, y, z) - c); });
+  const sf::Mesh big = sf::marchingCubes(v, 12.0f), small = sf::marchingCubes(v, 16.0f);
+  sf::IsosurfaceSettings s;
+  s.values = {12.0f, 16.0f};
+  const sf::Mesh both = sf::isosurface(v, s);
+  // The second value's vertices after the first's, its triangles renumbered by that many.
+  REQUIRE(both.vertices.size() == big.vertices.size() + small.vertices.size());
+  REQUIRE(both.triangles.size() == big.triangles.size() + small.triangles.size());
+  const auto base = static_cast<uint32_t>(big.vertices.size());
+  CHECK(both.vertices[base] == small.vertices[0]);
+  CHECK(both.triangles[big.triangles.size()][0] == small.triangles[0][0] + base);
+  CHECK(both.normals.size() == both.vertices.size());
+  CHECK(sf::measure(both).euler == 4);
+  // The largest piece: the radius-8 sphere's triangles alone; face normals: three vertices a triangle.
+  s.largestComponent = true;
+  s.normals = sf::MeshNormals::Face;
+  const sf::Mesh one = sf::isosurface(v, s);
+  CHECK(one.triangles.size() == big.triangles.size());
+  CHECK(one.vertices.size() == 3 * one.triangles.size());
+  sf::MeshStats st;
+  sf::isosurface(v, s, &st);
+  CHECK(st.closed);  // measured before the face normals split the vertices
+  CHECK(st.volume == doctest::Approx(4.0 / 3.0 * std::numbers::pi * 512.0).epsilon(0.02));
+  // Smoothing keeps the triangles; no normals asked for: none; a count out of range is refused.
+  s = {};
+  s.values = {12.0f};
+  s.smooth = 5;
+  s.normals = sf::MeshNormals::None;
+  const sf::Mesh smooth = sf::isosurface(v, s);
+  CHECK(smooth.triangles.size() == big.triangles.size());
+  CHECK(smooth.normals.empty());
+  CHECK(sf::measure(smooth).closed);
+  s.smooth = sf::kMaxSmoothIterations + 1;
+  CHECK_THROWS_WITH_AS(sf::isosurface(v, s), doctest::Contains("must be in 0..1000"), vislab::Error);
+  CHECK(std::string(sf::meshNormalsNames().name(static_cast<int>(sf::MeshNormals::Face))) == "face");
 }

@@ -1,0 +1,31 @@
+#pragma once
+// An iso-surface as it is handed on: the surfaces of one or more iso values as one mesh, then its largest piece,
+// Taubin's smoothing and flat normals where asked for. What `vislab isosurface` and `vislab.isosurface` both run.
+#include <vector>
+
+#include "vislab/surface/mesh.h"
+#include "vislab/util/fields.h"
+#include "vislab/volume/volume.h"
+
+namespace vislab::surface {
+
+// Per-vertex normals from the volume's gradient, each triangle's own (three vertices a triangle), or none.
+enum class MeshNormals { Gradient, Face, None };
+const fields::EnumNames& meshNormalsNames();  // "gradient", "face", "none"
+
+constexpr int kMaxSmoothIterations = 1000;
+
+struct IsosurfaceSettings {
+  std::vector<float> values;  // one surface each, in this order (each value's vertices after the previous one's)
+  MeshNormals normals = MeshNormals::Gradient;
+  int smooth = 0;  // Taubin iterations, 0 .. kMaxSmoothIterations
+  bool largestComponent = false;
+};
+
+// The surfaces of s.values in v (marchingCubes each), merged; then the largest connected piece, smoothing and face
+// normals as s asks, in that order. stats (when given): the mesh's measures before face normals split its vertices
+// (three a triangle, so no longer shared: the split mesh would read open). Throws vislab::Error for a smoothing
+// count out of its range.
+Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats* stats = nullptr);
+
+}  // namespace vislab::surface

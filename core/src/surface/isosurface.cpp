@@ -1,0 +1,49 @@
+#include "vislab/surface/isosurface.h"
+
+#include <iterator>
+#include <string>
+#include <utility>
+
+#include "vislab/surface/marching_cubes.h"
+#include "vislab/surface/mesh_filters.h"
+#include "vislab/util/error.h"
+
+namespace vislab::surface {
+
+const fields::EnumNames& meshNormalsNames() {
+  static constexpr const char* kNames[] = {"gradient", "face", "none"};
+  static_assert(std::size(kNames) == static_cast<size_t>(MeshNormals::None) + 1, "a name per value, in order");
+  static const fields::EnumNames names{kNames, {}};
+  return names;
+}
+
+namespace {
+// b's vertices after a's, its triangles renumbered.
+void append(Mesh& a, const Mesh& b) {
+  const auto base = static_cast<uint32_t>(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  a.normals.insert(a.normals.end(), b.normals.begin(), b.normals.end());
+  for (auto t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+}  // namespace
+
+Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats* stats) {
+  if (s.smooth < 0 || s.smooth > kMaxSmoothIterations)
+    throw Error("smoothing " + std::to_string(s.smooth), "must be in 0.." + std::to_string(kMaxSmoothIterations));
+  const Normals each = s.normals == MeshNormals::Gradient ? Normals::Gradient : Normals::None;
+  Mesh all;
+  for (size_t i = 0; i < s.values.size(); ++i) {
+    Mesh m = marchingCubes(v, s.values[i], each);
+    if (i == 0)
+      all = std::move(m);
+    else
+      append(all, m);
+  }
+  if (s.largestComponent) all = largestComponent(all);
+  if (s.smooth > 0) all = taubinSmooth(all, s.smooth);
+  if (stats) *stats = measure(all);
+  if (s.normals == MeshNormals::Face) all = withFaceNormals(all);
+  return all;
+}
+
+}  // namespace vislab::surface
