@@ -5,7 +5,6 @@
 
 #include "cli/commands.h"
 #include "model/paraview_export.h"
-#include "settings/animation.h"
 #include "settings/session.h"
 #include "settings/state.h"
 #include "vislab/util/error.h"
@@ -22,19 +21,15 @@ struct ExportOpts {
 
 // The session's movie as `vislab animate` makes it (its keyframes, a series' frames), one volume view a frame; none
 // where nothing moves.
-void addMovie(const ExportOpts& o, const app::AppState& state, size_t seriesFrames, app::ParaViewExport& e) {
-  if (state.animation.tracks.empty() && seriesFrames < 2 && o.duration <= 0.0) return;
+void addMovie(const ExportOpts& o, const app::AppState& state, app::ParaViewExport& e) {
   std::vector<std::string> more;
-  app::Animation a;
+  e.fps = o.fps;
   try {
-    a = app::prepareAnimation(state, o.session, o.duration, o.fps, more, "--duration SECONDS");
+    app::addParaViewMovie(state, app::Side::A, o.duration, o.session, "--duration SECONDS", more, e);
   } catch (const Error&) {
     for (const auto& m : more) std::fprintf(stderr, "error: %s: %s\n", o.session.c_str(), m.c_str());
     throw;
   }
-  e.seconds = a.seconds;
-  e.fps = o.fps;
-  e.movie = app::volumeViews(a);
   for (auto& rs : e.movie)
     if (!o.volume.empty()) rs.volume = o.volume;
 }
@@ -57,7 +52,7 @@ void runExport(const ExportOpts& o) {
   e.dir = o.out, e.pieces = o.pieces, e.width = w, e.height = h;
   e.madeBy = "vislab paraview-export --session " + o.session;
   if (series.size() > 1) e.series = &series, e.read = readOptionsOf(read);
-  addMovie(o, state, series.size(), e);
+  addMovie(o, state, e);
   const auto pv = app::exportForParaView(rs, v, e);
   std::printf("wrote %s/%s and %s/view.py (run: pvbatch %s/view.py --screenshot out.png%s)\n", o.out.c_str(),
               pv.dataFile.c_str(), o.out.c_str(), o.out.c_str(),

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "settings/animation.h"
 #include "settings/raycaster_fields.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_io.h"
@@ -185,6 +186,14 @@ render::ParaViewView exportForParaView(const RaycasterSettings& rs, const volume
   const std::string script = render::paraViewScript(pv);
   io::writeFileAtomic(dir + "view.py", script.data(), script.size());
   return pv;
+}
+
+void addParaViewMovie(const AppState& state, Side side, double duration, const std::string& source,
+                      const std::string& durationHint, std::vector<std::string>& more, ParaViewExport& e) {
+  if (state.animation.tracks.empty() && !e.series && duration <= 0.0) return;
+  const Animation a = prepareAnimation(state, source, duration, e.fps, more, durationHint);
+  e.seconds = a.seconds;
+  e.movie = volumeViews(a, side);
 }
 
 }  // namespace vislab::app

@@ -1,6 +1,7 @@
 #pragma once
 // File > Export for ParaView and `vislab paraview-export`: the volume view's data and a pvbatch script of it.
 #include <string>
+#include <vector>
 
 #include "settings/state.h"
 #include "vislab/io/volume_series.h"
@@ -27,6 +28,12 @@ struct ParaViewExport {
   double seconds = 0.0;
   int fps = 25;
 };
+// The session's movie into e (e.fps as set): the volume view of `side` at each frame of its keyframes and series
+// (prepareAnimation's), over `duration` seconds (0: the keys' or the series' own). Left a still where nothing moves
+// (no keys, no series in e, no duration). A refused animation throws as prepareAnimation does, its messages in
+// `more`; source and durationHint name the session and the way to give a duration in them.
+void addParaViewMovie(const AppState& state, Side side, double duration, const std::string& source,
+                      const std::string& durationHint, std::vector<std::string>& more, ParaViewExport& e);
 // Writes the files; returns the view written (its skipped list is what the user should be told). A movie becomes
 // ParaView's animation (render::ParaViewAnimation): the camera and the series' time step move with it; other
 // settings the lab animates are held at the session's values there, and listed in skipped.

@@ -7,7 +7,6 @@
 
 #include "model/paraview_export.h"
 #include "model/volume_pipeline.h"
-#include "settings/animation.h"
 #include "settings/session.h"
 #include "shell/lab_shell.h"
 #include "vislab/io/volume_format.h"
@@ -80,14 +79,6 @@ void drawScreenshotDialog(Lab& lab) {
 
 // The session's movie as `vislab animate` makes it at 25 frames a second (its keyframes, a series played), the edited
 // side's volume view at each frame; none where nothing moves.
-void addMovie(const AppState& state, Side side, ParaViewExport& e) {
-  if (state.animation.tracks.empty() && !e.series) return;
-  std::vector<std::string> more;
-  const Animation a = prepareAnimation(state, "Export for ParaView", 0.0, e.fps, more, "a duration (Keyframes panel)");
-  e.seconds = a.seconds;
-  e.movie = volumeViews(a, side);
-}
-
 // The edited side's volume view as volume.vti (or .pvti) and view.py; the result lines stay in the dialog.
 void exportParaView(Lab& lab) {
   Dialogs& d = lab.dialogs;
@@ -99,7 +90,8 @@ void exportParaView(Lab& lab) {
     e.madeBy = "the lab, File > Export for ParaView";
     const SeriesStatus series = lab.views(editedSide(lab)).volume().pipeline().seriesStatus();
     if (series.series && series.series->size() > 1) e.series = series.series;
-    addMovie(lab.state(), editedSide(lab), e);
+    std::vector<std::string> more;
+    addParaViewMovie(lab.state(), editedSide(lab), 0.0, "Export for ParaView", "a duration (Keyframes panel)", more, e);
     const auto pv = exportForParaView(lab.state().side(editedSide(lab)).raycaster, scene->volume, e);
     d.paraviewResult = "wrote " + d.paraviewDir + "/" + pv.dataFile + " and view.py\nrun: pvbatch " + d.paraviewDir +
                        "/view.py --screenshot out.png";
