@@ -744,7 +744,7 @@ void VolumePipeline::noteDragRender(float renderMs) {
   }
   const bool first = dragRenders_.empty() || lastDragImage_ == TimePoint{};
   const float interval = first ? 0.0f : millisecondsBetween(lastDragImage_, now);
-  dragRenders_.push_back({renderMs, interval, lastSize_, job_->preview});
+  if (dragRenders_.size() < kStatsRecords) dragRenders_.push_back({renderMs, interval, lastSize_, job_->preview});
   if (interval > 0.0f) {  // what a drag frame costs besides the render, smoothed
     const float overhead = std::max(0.0f, interval - renderMs);
     overheadMs_ = overheadMs_ < 0.0f ? overhead : 0.7f * overheadMs_ + 0.3f * overhead;
@@ -764,7 +764,8 @@ void VolumePipeline::collectRender() {
     (job_->preview ? previewMsPerPixel_ : msPerPixel_) =
         *job_->renderMs / static_cast<float>(std::max(1, img->width * img->height));
     noteDragRender(*job_->renderMs);
-    if (job_->frame >= 0 && (frameImages_.empty() || frameImages_.back().frame != job_->frame))
+    if (job_->frame >= 0 && frameImages_.size() < kStatsRecords &&
+        (frameImages_.empty() || frameImages_.back().frame != job_->frame))
       frameImages_.push_back({job_->frame, clock_()});
     imagedFrame_ = job_->frame;
     image_ = std::move(img);

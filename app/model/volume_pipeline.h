@@ -167,6 +167,9 @@ class VolumePipeline {
   std::vector<render::MemoryItem> memoryInUse() const;
   float lastRenderMs() const { return lastMs_; }
   glm::ivec2 lastRenderSize() const { return lastSize_; }
+  // The drag renders and the series' first pictures of a sitting (VISLAB_FRAME_STATS reads them), the first
+  // kStatsRecords of each: a lab left playing for days stays within a few MiB.
+  static constexpr size_t kStatsRecords = size_t{1} << 16;
   const std::vector<DragRender>& dragRenders() const { return dragRenders_; }
   const std::vector<FrameImage>& frameImages() const { return frameImages_; }
   // The most bytes the series' cache held, and the room it had then (half what the memory limit left).
