@@ -477,6 +477,20 @@ void VolumePipeline::startAheadLoad(int k) {
   aheadFrame_ = k;
 }
 
+bool VolumePipeline::roomForSecondRead() const {
+  if (!scene_) return false;
+  uint64_t held = 0;
+  for (const auto& [f, scene] : cache_) held += render::totalBytes(memoryOf(*scene));
+  // A frame's need as its load reckons it (loadScene refuses a frame by the same estimate).
+  const uint64_t frame =
+      render::totalBytes(render::memoryEstimate(scene_->volume.dims, sceneBaseNeeds(), scene_->volume.bytesPerVoxel()));
+  try {
+    return 2 * frame <= util::availableBeside(held) / 2;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 void VolumePipeline::finishAhead() {
   if (!ahead_.done(false)) return;
   const int frame = aheadFrame_;
@@ -555,7 +569,7 @@ void VolumePipeline::selectFrame(RaycasterSettings& rs) {
       if (cache_.count(f) || inFlight(f) || f == wantedFrame_) continue;
       if (!loading_.running())
         startFrameLoad(f);
-      else if (playing_ && frameShape_ && !ahead_.running())
+      else if (playing_ && frameShape_ && !ahead_.running() && roomForSecondRead())
         startAheadLoad(f);
     }
     return;

@@ -213,6 +213,10 @@ class VolumePipeline {
   std::function<volume::Volume(io::LoadProgress*)> frameReader(int k) const;  // reads the series' frame k
   void startFrameLoad(int k);
   void startAheadLoad(int k);  // a second frame ahead while playing, on ahead_
+  // Whether two frames being read (each as a frame's load estimates its need) fit in half of what the memory limit
+  // leaves beside the frames held, the share keepInCache gives them: else the second read waits (never the
+  // out-of-memory killer).
+  bool roomForSecondRead() const;
   void finishAhead();
   void storeFrame(int k, const std::shared_ptr<VolumeScene>& s);  // a frame read: its range and shape noted, cached
   void keepInCache(int k, std::shared_ptr<VolumeScene> s);        // evicts the frames farthest from the wanted one

@@ -230,3 +230,38 @@ TEST_CASE("volume pipeline: playing, the two frames after the shown one are read
   CHECK(p.seriesStatus().shown == 5);
   CHECK(p.scene()->volume.maxValue == 6.0f);
 }
+
+TEST_CASE("volume pipeline: the second frame ahead waits where two reads would not fit in the memory limit") {
+  const fs::path d = fs::temp_directory_path() / "vislab_series_ahead_limit";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  for (int k = 0; k < 6; ++k)
+    vislab::io::writeVolume((d / ("v_" + std::to_string(k) + ".vti")).string(),
+                            vislab::volume::makeVolume({8, 6, 5}, [k](int, int, int) { return k + 1.0f; }));
+  // A frame's load reckons about 0.5 MiB (its histograms' estimate dominates): 1 MiB lets one read at a time in,
+  // not two beside the frames held.
+  ::setenv("VISLAB_MEMORY_LIMIT", "1M", 1);
+  {
+    app::VolumePipeline p;
+    p.requestLoad((d / "v_%d.vti").string());
+    app::RaycasterSettings rs;
+    rs.volume = (d / "v_%d.vti").string();
+    rs.render.mode = vislab::render::Mode::Mip;
+    app::ViewInput playing;
+    playing.playing = true;
+    rs.frame = 2;
+    bool next = false;
+    for (int i = 0; i < 20000 && !next; ++i) {  // until frame 3 is read ahead (a generous bound, not a timing)
+      p.update(rs, playing, 16, 12);
+      const auto c = p.seriesStatus().cached;
+      next = p.seriesStatus().shown == 2 && std::count(c.begin(), c.end(), 3) > 0;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    REQUIRE(next);
+    CHECK(p.loadStatus().error.empty());
+    // Frame 4 comes only on the one read, after 3: it is not being read beside 3, and any read of it started after.
+    const auto c = p.seriesStatus().cached;
+    CHECK(std::count(c.begin(), c.end(), 4) == 0);
+  }
+  ::unsetenv("VISLAB_MEMORY_LIMIT");
+}
