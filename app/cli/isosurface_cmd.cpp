@@ -21,9 +21,8 @@ struct IsosurfaceOpts {
 };
 
 void runIsosurface(IsosurfaceOpts& o) {
-  if (o.mesh.smooth < 0 || o.mesh.smooth > surface::kMaxSmoothIterations)
-    throw Error("--smooth " + std::to_string(o.mesh.smooth),
-                "must be in 0.." + std::to_string(surface::kMaxSmoothIterations));
+  if (const std::string why = surface::smoothProblem(o.mesh.smooth); !why.empty())
+    throw Error("--smooth " + std::to_string(o.mesh.smooth), why);
   if (!io::isMeshFile(o.out)) throw Error("--out " + o.out, "write a mesh as .ply, .stl, .obj or .vtp");
   o.mesh.normals = enumOption<surface::MeshNormals>(surface::meshNormalsNames(), "--normals", o.normals);
   const volume::Volume v = readVolumeWith(o.volume, o.read);

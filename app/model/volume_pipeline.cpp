@@ -477,10 +477,15 @@ void VolumePipeline::startAheadLoad(int k) {
   aheadFrame_ = k;
 }
 
-bool VolumePipeline::roomForSecondRead() const {
-  if (!scene_) return false;
+uint64_t VolumePipeline::cacheBytes() const {
   uint64_t held = 0;
   for (const auto& [f, scene] : cache_) held += render::totalBytes(memoryOf(*scene));
+  return held;
+}
+
+bool VolumePipeline::roomForSecondRead() const {
+  if (!scene_) return false;
+  const uint64_t held = cacheBytes();
   // A frame's need as its load reckons it (loadScene refuses a frame by the same estimate).
   const uint64_t frame =
       render::totalBytes(render::memoryEstimate(scene_->volume.dims, sceneBaseNeeds(), scene_->volume.bytesPerVoxel()));
@@ -526,8 +531,7 @@ void VolumePipeline::storeFrame(int k, const std::shared_ptr<VolumeScene>& s) {
 void VolumePipeline::keepInCache(int k, std::shared_ptr<VolumeScene> s) {
   cache_[k] = std::move(s);
   // At most 8 frames, and the ones besides the shown within half of what the memory limit leaves.
-  uint64_t held = 0;
-  for (const auto& [f, scene] : cache_) held += render::totalBytes(memoryOf(*scene));
+  uint64_t held = cacheBytes();
   uint64_t room = 0;
   try {
     room = util::availableBeside(held) / 2;

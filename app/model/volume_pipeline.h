@@ -217,6 +217,7 @@ class VolumePipeline {
   // leaves beside the frames held, the share keepInCache gives them: else the second read waits (never the
   // out-of-memory killer).
   bool roomForSecondRead() const;
+  uint64_t cacheBytes() const;  // what the series' cached frames hold (the shown one among them)
   void finishAhead();
   void storeFrame(int k, const std::shared_ptr<VolumeScene>& s);  // a frame read: its range and shape noted, cached
   void keepInCache(int k, std::shared_ptr<VolumeScene> s);        // evicts the frames farthest from the wanted one

@@ -26,8 +26,7 @@ std::vector<float> valuesOf(const py::object& values) {
 
 py::dict isosurfaceOf(const volume::Volume& v, const py::object& valueArg, const std::string& normals, int smooth,
                       bool largest) {
-  if (smooth < 0 || smooth > surface::kMaxSmoothIterations)
-    throw py::value_error("smooth: must be in 0.." + std::to_string(surface::kMaxSmoothIterations));
+  if (const std::string why = surface::smoothProblem(smooth); !why.empty()) throw py::value_error("smooth: " + why);
   surface::IsosurfaceSettings settings;
   settings.values = valuesOf(valueArg);
   settings.normals = choice<surface::MeshNormals>(surface::meshNormalsNames(), "normals", normals);

@@ -27,9 +27,14 @@ void append(Mesh& a, const Mesh& b) {
 }
 }  // namespace
 
+std::string smoothProblem(int iterations) {
+  if (iterations >= 0 && iterations <= kMaxSmoothIterations) return "";
+  return "must be in 0.." + std::to_string(kMaxSmoothIterations);
+}
+
 Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats* stats) {
-  if (s.smooth < 0 || s.smooth > kMaxSmoothIterations)
-    throw Error("smoothing " + std::to_string(s.smooth), "must be in 0.." + std::to_string(kMaxSmoothIterations));
+  if (const std::string why = smoothProblem(s.smooth); !why.empty())
+    throw Error("smoothing " + std::to_string(s.smooth), why);
   const Normals each = s.normals == MeshNormals::Gradient ? Normals::Gradient : Normals::None;
   Mesh all;
   for (size_t i = 0; i < s.values.size(); ++i) {

@@ -70,10 +70,7 @@ void rowBounds(const T* line, int n, int cells, float* cellMax, float* out) {
     const int inner = std::min(cells - 1, (n - 1 - 2 * k) / k);  // the last c with (c + 2) k <= n - 1
     for (int c = 1; c <= inner; ++c)
       out[c] = std::max(std::max(cellMax[c - 1], cellMax[c]), std::max(cellMax[c + 1], boundValue(line[(c + 2) * k])));
-    if (inner >= 1) {
-      out[0] = kLow;  // the first cell by the general rule below, then the rest after `inner`
-      c0 = inner + 1;
-    }
+    if (inner >= 1) c0 = inner + 1;  // the first cell and those after `inner` by the general rule below
   }
   for (int c = 0; c < cells; ++c) {
     if (c > 0 && c < c0) continue;

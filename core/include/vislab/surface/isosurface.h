@@ -1,6 +1,7 @@
 #pragma once
 // An iso-surface as it is handed on: the surfaces of one or more iso values as one mesh, then its largest piece,
 // Taubin's smoothing and flat normals where asked for. What `vislab isosurface` and `vislab.isosurface` both run.
+#include <string>
 #include <vector>
 
 #include "vislab/surface/mesh.h"
@@ -14,6 +15,8 @@ enum class MeshNormals { Gradient, Face, None };
 const fields::EnumNames& meshNormalsNames();  // "gradient", "face", "none"
 
 constexpr int kMaxSmoothIterations = 1000;
+// "" for a smoothing count in 0 .. kMaxSmoothIterations, else why not ("must be in 0..1000").
+std::string smoothProblem(int iterations);
 
 struct IsosurfaceSettings {
   std::vector<float> values;  // one surface each, in this order (each value's vertices after the previous one's)
