@@ -23,6 +23,7 @@
 #include "views/shadertoy_view.h"
 #include "vislab/color/colormap.h"
 #include "vislab/glsl/keyboard.h"
+#include "vislab/glsl/webgl_differences.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
@@ -43,6 +44,7 @@ struct CheckResult {
   bool compiled = false;
   std::vector<std::string> errors, unbound;
   std::vector<std::string> webgl;  // where shadertoy.com's WebGL would draw otherwise (notes: not failures)
+  std::vector<std::string> notes;  // what the frames' NaN pixels mean (glsl::imageNanNote)
   int passes = 1, nanFrames = 0;
   double msPerFrame = 0.0;
   bool ok() const { return compiled && nanFrames == 0; }
@@ -100,7 +102,8 @@ app::ShadertoySettings settingsFor(const std::string& file, const CheckOpts& o, 
 }
 
 CheckResult checkOne(const std::string& file, const CheckOpts& o, int w, int h, const std::string& root) {
-  CheckResult r{file, false, {}, {}, {}};
+  CheckResult r;
+  r.file = file;
   app::RaycasterSettings rs;
   app::ShadertoySettings s;
   try {
@@ -133,14 +136,18 @@ CheckResult checkOne(const std::string& file, const CheckOpts& o, int w, int h, 
   in.volume = wantsVolume ? &vol : nullptr;
   in.keyboard = keys.texels.data();
   std::vector<double> times;
+  std::array<size_t, 4> imageNanIn{};  // the most NaN pixels of a frame, per channel
   const float dt = 1.0f / 60.0f;
   for (int f = 0; f < o.frames && view.program() && view.program()->valid(); ++f) {
     const auto t0 = std::chrono::steady_clock::now();
     view.render(w, h, dt * static_cast<float>(f), dt, app::ViewInput{}, s, in);
     glFinish();
     times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    if (view.nonFinitePixels(s) > 0) ++r.nanFrames;
+    const auto bad = view.nonFinitePixels(s);
+    if (bad.pixels > 0) ++r.nanFrames;
+    for (size_t c = 0; c < 4; ++c) imageNanIn[c] = std::max(imageNanIn[c], bad.imageNanIn[c]);
   }
+  if (const std::string note = glsl::imageNanNote(imageNanIn); !note.empty()) r.notes.push_back(note);
   if (view.program()) addLines(view.program()->error(), r.errors);
   addLines(view.passErrors(), r.errors);
   r.webgl = view.webglNotes();
@@ -169,7 +176,8 @@ void report(const std::vector<CheckResult>& results, bool json) {
                      {"unbound", r.unbound},
                      {"nan_frames", r.nanFrames},
                      {"ms_per_frame", r.msPerFrame},
-                     {"webgl", r.webgl}});
+                     {"webgl", r.webgl},
+                     {"notes", r.notes}});
     std::printf("%s\n", out.dump(2).c_str());
     return;
   }
@@ -180,6 +188,7 @@ void report(const std::vector<CheckResult>& results, bool json) {
     for (const auto& e : r.errors) std::printf("    %s\n", e.c_str());
     for (const auto& u : r.unbound) std::printf("    unbound: %s\n", u.c_str());
     for (const auto& n : r.webgl) std::printf("    webgl: %s\n", n.c_str());
+    for (const auto& n : r.notes) std::printf("    note: %s\n", n.c_str());
   }
 }
 
@@ -216,7 +225,7 @@ void addShadertoyCheckCommand(CLI::App& app, Runner& run) {
   sub->add_option("--media", o->media, "the textures of the exports (default: media/ next to each)");
   sub->add_flag("--json", o->json,
                 "print [{\"file\", \"compiled\", \"errors\", \"passes\", \"unbound\", \"nan_frames\", "
-                "\"ms_per_frame\", \"webgl\"}, ...]");
+                "\"ms_per_frame\", \"webgl\", \"notes\"}, ...]");
   sub->callback([o, &run] { run = [o] { runCheck(*o); }; });
 }
 

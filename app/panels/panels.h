@@ -218,6 +218,7 @@ struct ShadertoyStatus {
   };
   std::vector<PassValue> passValues;
   size_t nanPixels = 0, infPixels = 0, belowPixels = 0, abovePixels = 0;
+  std::array<size_t, 4> nanIn{};  // the shown pass's NaN pixels per channel (r, g, b, a)
 };
 // `time` is the ShaderToy clock (the lab's frame state; iTime): the panel steps and sets it.
 ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus& status, ShaderEditorState& editor,

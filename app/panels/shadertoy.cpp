@@ -8,6 +8,7 @@
 #include "panels/panels.h"
 #include "settings/shadertoy_fields.h"
 #include "vislab/glsl/preprocess.h"
+#include "vislab/glsl/webgl_differences.h"
 #include "vislab/io/npy.h"
 #include "widgets/field_widget.h"
 #include "widgets/file_browser.h"
@@ -79,9 +80,12 @@ void drawPassInspector(ShadertoySettings& s, const ShadertoyStatus& st) {
   if (s.shownPass != 0 || s.markInvalid) ImGui::SetNextItemOpen(true, ImGuiCond_Once);  // a session that uses it
   if (!ImGui::TreeNode("Pass inspector")) return;
   drawRows(shadertoyFields(), s, {"shownPass", "markInvalid"});
-  if (s.markInvalid)
+  if (s.markInvalid) {
     ImGui::Text("NaN %zu  Inf %zu  < 0: %zu  > 1: %zu pixels", st.nanPixels, st.infPixels, st.belowPixels,
                 st.abovePixels);
+    if (ImGui::IsItemHovered() && s.shownPass == 0 && st.nanPixels > 0)
+      ImGui::SetTooltip("%s", glsl::imageNanNote(st.nanIn).c_str());
+  }
   for (const auto& p : st.passValues)
     ImGui::Text("%-9s %.4g %.4g %.4g %.4g", p.pass.c_str(), p.value.x, p.value.y, p.value.z, p.value.w);
   if (st.passValues.empty()) ImGui::TextDisabled("hover the view: each pass's value at that pixel");

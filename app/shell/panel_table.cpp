@@ -144,6 +144,7 @@ void drawShadertoy(PanelContext& c) {
   st.infPixels = counts.inf;
   st.belowPixels = counts.below;
   st.abovePixels = counts.above;
+  st.nanIn = counts.nanIn;
   st.generatedSource = view.generatedSource();
   st.shaderRoot = lab.opt.shaderRoot;
   const auto req = drawShadertoyPanel(s, st, lab.shaderEditor, lab.model.shadertoyTime);

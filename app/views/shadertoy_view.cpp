@@ -384,6 +384,7 @@ ShadertoyView::InvalidCounts countInvalid(const gl::Framebuffer& f) {
   for (size_t i = 0; i < px.size(); i += 4) {
     bool nan = false, inf = false, below = false, above = false;
     for (int c = 0; c < 4; ++c) {
+      n.nanIn[c] += std::isnan(px[i + c]);
       nan |= std::isnan(px[i + c]);
       inf |= std::isinf(px[i + c]);
       below |= c < 3 && px[i + c] < 0.0f;
@@ -398,9 +399,10 @@ ShadertoyView::InvalidCounts countInvalid(const gl::Framebuffer& f) {
 }
 }  // namespace
 
-size_t ShadertoyView::nonFinitePixels(const ShadertoySettings& s) const {
+ShadertoyView::NonFinite ShadertoyView::nonFinitePixels(const ShadertoySettings& s) const {
   InvalidCounts c = countInvalid(fbo_);
-  size_t n = c.nan + c.inf;
+  NonFinite out{c.nan + c.inf, c.nanIn};
+  size_t& n = out.pixels;
   for (int i = 0; i < 4; ++i)
     if (s.buffers[i].enabled && passes_[i].front) {
       c = countInvalid(*passes_[i].front);
@@ -410,7 +412,7 @@ size_t ShadertoyView::nonFinitePixels(const ShadertoySettings& s) const {
     for (int f = 0; f < glsl::kCubeFaces; ++f)
       for (float v : cube_.front->readFace(f)) n += !std::isfinite(v);  // counts values, not pixels: any is a fault
   gl::Framebuffer::unbind();
-  return n;
+  return out;
 }
 
 void ShadertoyView::drawInspector(const ShadertoySettings& s, int w, int h) {

@@ -81,11 +81,16 @@ class ShadertoyView : public LabView {
   // (counted while marking).
   struct InvalidCounts {
     size_t nan = 0, inf = 0, below = 0, above = 0;
+    std::array<size_t, 4> nanIn{};  // pixels with NaN in r, g, b and a
   };
   const InvalidCounts& invalidCounts() const { return counts_; }
-  // NaN or Inf pixels in the last frame of the image pass, every enabled buffer and Cube A's faces, together (reads
-  // them back).
-  size_t nonFinitePixels(const ShadertoySettings& s) const;
+  // NaN or Inf pixels in the last frame of the image pass, every enabled buffer and Cube A's faces, together, and the
+  // image pass's NaN per channel (reads them back).
+  struct NonFinite {
+    size_t pixels = 0;
+    std::array<size_t, 4> imageNanIn{};
+  };
+  NonFinite nonFinitePixels(const ShadertoySettings& s) const;
   // Where shadertoy.com's WebGL and desktop OpenGL differ in the passes' files (glsl/webgl_differences.h), one
   // "file:line: note: ..." each; found again (and written to the Shader log) when a pass's program changed.
   const std::vector<std::string>& webglNotes() const { return webglLines_; }

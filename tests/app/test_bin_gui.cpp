@@ -459,6 +459,8 @@ TEST_CASE("shadertoy-check: a broken shader with its line, a NaN shader, a good 
   const size_t nan = r.output.find("\"file\": \"" + dir + "/nan.glsl\"");
   REQUIRE(nan != std::string::npos);
   CHECK(r.output.find("\"nan_frames\": 3", nan) != std::string::npos);  // every frame of it
+  // sqrt of a negative in red alone: every one of the 64 x 48 pixels, named with what it means.
+  CHECK(r.output.find("NaN in the image pass (r 3072, g 0, b 0, a 0 pixels): drawn as 0", nan) != std::string::npos);
   // The WebGL difference (an uninitialised local) is named at its line, a note that does not fail the shader.
   CHECK(r.output.find(dir + "/nan.glsl:2: note: 'float s' is declared without a value", nan) != std::string::npos);
   CHECK(r.output.find("error: shadertoy-check: 2 of 3 failed") != std::string::npos);

@@ -327,7 +327,7 @@ void checkEveryModeAgrees(const vislab::volume::Geometry& geo) {
       }
     sc.tf2d.widgets[0].secondLo = -1.0f;
     sc.tf2d.widgets[0].secondHi = 1.0f;
-    INFO("case " << m << ", mode " << r::modeName(s.mode));
+    INFO("case " << m << ", mode " << std::string(r::modeName(s.mode)));
     CHECK(sum / n <= 2.0 / 255.0);
     CHECK(maxOff <= 16.0f / 255.0f);
   }

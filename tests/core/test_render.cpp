@@ -131,7 +131,7 @@ TEST_CASE("a half-resolution preview draws the volume's picture: the same world 
       lit += a.pixels[i].x;
     }
     const double n = static_cast<double>(a.pixels.size());
-    INFO("mode " << r::modeName(mode) << ": mean difference " << diff / n << ", mean grey " << lit / n);
+    INFO("mode " << std::string(r::modeName(mode)) << ": mean difference " << diff / n << ", mean grey " << lit / n);
     CHECK(lit / n > 0.05);  // a picture, not the background
     // Within 20% of the picture's mean (measured: MIP 15%, the block means lower thin maxima; compositing 11%).
     // Without the unit distance compositing is off by 166%: the preview's samples lie twice as far apart.
@@ -454,7 +454,9 @@ CastRayDiff compareWithCastRay(const r::Scene& sc, const r::RenderSettings& s, c
 }
 
 // Renders MIP (steps 1 and 0.7) and compositing with a glowing TF over [0, top] (transparent below 0.3 top, so
-// the bound jumps) and compares every pixel with castRay: the packets must give castRay's colours exactly.
+// the bound jumps) and compares every pixel with castRay: MIP packets must give castRay's colours exactly, the
+// compositing ones within rounding (their multiplies and adds are fused: one rounding where castRay rounds twice).
+constexpr float kFusedRounding = 1e-6f;
 void checkPacketsEqualCastRay(r::Scene sc, float top) {
   r::RenderSettings s;
   s.jitter = true;
@@ -471,8 +473,11 @@ void checkPacketsEqualCastRay(r::Scene sc, float top) {
     s.step = step;
     if (mode == r::Mode::Composite) sc.tf = glow;
     const CastRayDiff d = compareWithCastRay(sc, s);
-    INFO("mode " << r::modeName(mode) << ", step " << step);
-    CHECK(d.mismatches == 0);
+    INFO("mode " << std::string(r::modeName(mode)) << ", step " << step << ", worst " << d.worst);
+    if (mode == r::Mode::Mip)
+      CHECK(d.mismatches == 0);
+    else
+      CHECK(d.worst <= kFusedRounding);
     CHECK(d.background > 0);
   }
 }
@@ -489,7 +494,7 @@ vol::Volume blobOverNoise(float scale, bool integers) {
 }
 }  // namespace
 
-TEST_CASE("MIP and compositing renders (in ray packets where the processor allows) equal castRay pixel by pixel") {
+TEST_CASE("MIP packets equal castRay pixel by pixel, compositing packets within rounding") {
   const auto v = blobOverNoise(1.0f, false);
   const auto bound = vol::boundGrid(v);
   auto sc = sceneOf(v, tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue));
@@ -548,10 +553,13 @@ TEST_CASE("native 16- and 8-bit voxels render as castRay does on the same values
     s.jitter = true;
     for (r::Mode mode : {r::Mode::Mip, r::Mode::Composite}) {
       s.mode = mode;
-      INFO("offset " << offset << ", mode " << r::modeName(mode));
+      INFO("offset " << offset << ", mode " << std::string(r::modeName(mode)));
       CHECK(r::planMarch(sc, s).mipPackets == (mode == r::Mode::Mip && vislab::util::hasAvx2()));
       const CastRayDiff d = compareWithCastRay(sc, s, &ref);
-      CHECK(d.mismatches == 0);
+      if (mode == r::Mode::Mip)
+        CHECK(d.mismatches == 0);
+      else
+        CHECK(d.worst <= kFusedRounding);
       CHECK(d.lit > 0.1f);
     }
     // Phong from the voxels' differences, against castRay on the floats' stored gradients.

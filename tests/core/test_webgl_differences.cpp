@@ -38,3 +38,11 @@ TEST_CASE("webgl differences: uninitialised locals, texture bias in loops, integ
   CHECK(g::webglDifferences("").empty());
   CHECK(g::webglDifferences("void f() { for (;;) { while (true) { float x").size() == 0);  // unfinished: no crash
 }
+
+TEST_CASE("the image pass's NaN note: nothing without NaN; the channels' counts and the usual cause otherwise") {
+  CHECK(vislab::glsl::imageNanNote({0, 0, 0, 0}).empty());
+  const std::string n = vislab::glsl::imageNanNote({3072, 0, 7, 0});
+  CHECK(n.find("(r 3072, g 0, b 7, a 0 pixels)") != std::string::npos);
+  CHECK(n.find("drawn as 0") != std::string::npos);
+  CHECK(n.find("pow(x, y) for x < 0") != std::string::npos);
+}

@@ -186,4 +186,15 @@ std::vector<WebglDifference> webglDifferences(const std::string& text) {
   return Scanner(withoutComments(text)).run();
 }
 
+std::string imageNanNote(const std::array<size_t, 4>& nanIn) {
+  if (nanIn == std::array<size_t, 4>{}) return "";
+  std::string counts;
+  for (int c = 0; c < 4; ++c)
+    counts += std::string(c ? ", " : "") + "rgba"[c] + " " + std::to_string(nanIn[static_cast<size_t>(c)]);
+  return "NaN in the image pass (" + counts +
+         " pixels): drawn as 0 in that channel, here as on shadertoy.com's 8-bit canvas; not a WebGL difference: "
+         "pow(x, y) for x < 0, sqrt(x) and log(x) for x < 0 and 0 / 0 are undefined in both and give NaN on GPUs "
+         "(a colour below 0 raised to a power, e.g. pow(color, vec3(0.65)) for gamma, is the usual one)";
+}
+
 }  // namespace vislab::glsl
