@@ -9,6 +9,7 @@
 
 #include "vislab/io/volume_io.h"
 #include "vislab/io/volume_series.h"
+#include "vislab/surface/mesh.h"
 #include "vislab/util/error.h"
 #include "vislab/util/fields.h"
 
@@ -65,5 +66,9 @@ bool parseSize(const std::string& text, int& w, int& h, int minSide, int maxSide
 
 // Runs work once, then `repeat` more times, and prints "<name>: median X ms over N runs" (computation only).
 void timedRepeat(const char* name, int repeat, const std::function<void()>& work);
+
+// "NAME: T triangles, V vertices, area, enclosed volume, closed or open, Euler characteristic" and the bounds: what
+// isosurface, info and convert print of a mesh.
+void printMeshSummary(const std::string& name, const surface::MeshStats& s);
 
 }  // namespace vislab::cli

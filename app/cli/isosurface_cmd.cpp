@@ -34,13 +34,17 @@ void runIsosurface(IsosurfaceOpts& o) {
   surface::MeshStats s;
   timedRepeat("isosurface", o.repeat, [&] { m = surface::isosurface(v, o.mesh, &s); });
   io::writeMesh(o.out, m);
+  printMeshSummary(o.out, s);
+}
+}  // namespace
+
+void printMeshSummary(const std::string& name, const surface::MeshStats& s) {
   std::printf(
       "%s: %zu triangles, %zu vertices, area %.6g, enclosed volume %.6g (world units), %s, Euler "
       "characteristic %lld\n",
-      o.out.c_str(), s.triangles, s.vertices, s.area, s.volume, s.closed ? "closed" : "open", s.euler);
+      name.c_str(), s.triangles, s.vertices, s.area, s.volume, s.closed ? "closed" : "open", s.euler);
   std::printf("bounds: %.6g %.6g %.6g .. %.6g %.6g %.6g\n", s.lo.x, s.lo.y, s.lo.z, s.hi.x, s.hi.y, s.hi.z);
 }
-}  // namespace
 
 void addIsosurfaceCommand(CLI::App& app, Runner& run) {
   auto o = std::make_shared<IsosurfaceOpts>();

@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/progress_line.h"
+#include "vislab/io/mesh_io.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
@@ -77,6 +78,25 @@ void printInfo(const volume::Volume& v) {
     std::printf("\n");
   }
 }
+// `info` of a mesh file: its summary, or (json) vertices, triangles, area, volume, closed, euler, bounds, normals.
+void meshInfo(const std::string& path, bool json) {
+  const surface::Mesh m = io::readMesh(path);
+  const surface::MeshStats s = surface::measure(m);
+  if (!json) {
+    printMeshSummary(path, s);
+    std::printf("normals: %s\n", m.normals.empty() ? "none" : "per vertex");
+    return;
+  }
+  const nlohmann::json j = {{"vertices", s.vertices},
+                            {"triangles", s.triangles},
+                            {"area", s.area},
+                            {"volume", s.volume},
+                            {"closed", s.closed},
+                            {"euler", s.euler},
+                            {"bounds", {{s.lo.x, s.lo.y, s.lo.z}, {s.hi.x, s.hi.y, s.hi.z}}},
+                            {"normals", !m.normals.empty()}};
+  std::printf("%s\n", j.dump().c_str());
+}
 }  // namespace
 
 void addInfoCommand(CLI::App& app, Runner& run) {
@@ -86,16 +106,21 @@ void addInfoCommand(CLI::App& app, Runner& run) {
     VolumeArgs read;
   };
   auto o = std::make_shared<Opts>();
-  auto* sub = app.add_subcommand("info", "Print a volume's dims, voxel type, value range and geometry");
-  sub->add_option("volume", o->path, "volume file (" + io::extensionList(false) + ", a DICOM folder) or builtin:NAME")
+  auto* sub = app.add_subcommand(
+      "info", "Print a volume's dims, voxel type, value range and geometry, or a mesh's counts and measures");
+  sub->add_option("volume", o->path,
+                  "volume file (" + io::extensionList(false) +
+                      ", a DICOM folder), builtin:NAME, or a mesh (.ply, .stl, .obj, .vtp)")
       ->required();
   sub->add_flag("--json", o->json,
                 "print one JSON object: dims, type, range, spacing, origin, direction (3 rows), index_to_world (4 "
                 "rows), orientation (nibabel's code, \"\" without an anatomical frame), frames, times and time_unit "
-                "(a series: its time steps; one frame at 0 otherwise)");
+                "(a series: its time steps; one frame at 0 otherwise); of a mesh: vertices, triangles, area, volume, "
+                "closed, euler, bounds (two corners) and normals");
   addVolumeReadOptions(sub, o->read);
   sub->callback([o, &run] {
     run = [o] {
+      if (io::isMeshFile(o->path)) return meshInfo(o->path, o->json);
       io::VolumeSeries series;
       const auto v = readVolumeWith(o->path, o->read, nullptr, &series);
       if (o->json) {
@@ -137,6 +162,15 @@ void convertSeries(const ConvertOpts& o) {
   if (pvd) io::writeCollection(o.out, written);
 }
 
+// A mesh file into another mesh format (the vertices and triangles as read; normals where both formats hold them).
+void convertMesh(const ConvertOpts& o) {
+  if (!io::isMeshFile(o.in) || !io::isMeshFile(o.out))
+    throw Error("convert " + o.in + " " + o.out, "a mesh converts to a mesh: both .ply, .stl, .obj or .vtp");
+  const surface::Mesh m = io::readMesh(o.in);
+  io::writeMesh(o.out, m);
+  printMeshSummary(o.out, surface::measure(m));
+}
+
 // A series of several frames into a .nii / .nii.gz without --frame or --time: one 4D NIfTI of them all.
 bool convertToNifti4d(const ConvertOpts& o) {
   const std::string ext = io::detail::extensionOf(o.out);
@@ -154,7 +188,10 @@ bool convertToNifti4d(const ConvertOpts& o) {
 void addConvertCommand(CLI::App& app, Runner& run) {
   using Opts = ConvertOpts;
   auto o = std::make_shared<Opts>();
-  auto* sub = app.add_subcommand("convert", "Convert a volume between formats (chosen by extension), geometry kept");
+  auto* sub = app.add_subcommand(
+      "convert",
+      "Convert a volume between formats (chosen by extension), geometry kept; or a mesh between .ply, .stl, "
+      ".obj and .vtp");
   sub->add_option("input", o->in,
                   "volume file, a series (all its frames with an output pattern or .pvd) or builtin:NAME")
       ->required();
@@ -168,6 +205,7 @@ void addConvertCommand(CLI::App& app, Runner& run) {
   addVolumeReadOptions(sub, o->read);
   sub->callback([o, &run] {
     run = [o] {
+      if (io::isMeshFile(o->in) || io::isMeshFile(o->out)) return convertMesh(*o);
       const std::string name = std::filesystem::path(o->out).filename().string();
       if (name.find('%') != std::string::npos || io::detail::extensionOf(o->out) == ".pvd") return convertSeries(*o);
       if (convertToNifti4d(*o)) return;

@@ -63,6 +63,20 @@ TEST_CASE("every volume-reading subcommand with missing, empty, truncated and ra
   }
 }
 
+TEST_CASE("the mesh-reading subcommands with missing, empty, truncated and random files of every mesh format") {
+  for (const std::string ext : {".ply", ".stl", ".obj", ".vtp"}) {
+    const std::string valid = tmp("robust_mesh" + ext);
+    REQUIRE(runVislab("isosurface builtin:shepp-logan:16 --value 0.5 --out " + valid).code == 0);
+    REQUIRE(runVislab("info " + valid).code == 0);
+    const auto bad = badVersions(valid, ext, "mesh_" + ext.substr(1));
+    for (size_t k = 0; k < bad.size(); ++k) {
+      if (ext == ".obj" && k == 2) continue;  // OBJ has no counts: a file cut at a line's end is a smaller mesh
+      expectError("info " + bad[k]);
+      expectError("convert " + bad[k] + " " + tmp("robust_out.ply"));
+    }
+  }
+}
+
 TEST_CASE("2D-field subcommands, TF files and sessions with bad files") {
   vislab::field::ScalarGrid g(4, 4, 1.0f);
   const std::string field = tmp("robust_field.npy");

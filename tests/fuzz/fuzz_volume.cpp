@@ -1,5 +1,5 @@
-// libFuzzer target for the volume readers: the input is written to a file with the extension the environment names
-// (VISLAB_FUZZ_EXT=.nrrd: `fuzz_make_seeds --formats` lists them) and read with vislab::io::readVolume, the path
+// libFuzzer target for the volume and mesh readers: the input is written to a file with the extension the environment
+// names (VISLAB_FUZZ_EXT=.nrrd: `fuzz_make_seeds --formats` lists them) and read with vislab::io::readVolume, the path
 // users take, and opened as a series (io/volume_series.h) as the lab and the subcommands open every path.
 #include <unistd.h>
 
@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "vislab/io/mesh_io.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/io/volume_series.h"
 #include "vislab/util/error.h"
@@ -36,6 +37,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!f) return 0;
   std::fwrite(data, 1, size, f);
   std::fclose(f);
+  if (vislab::io::isMeshFile(path)) {  // a mesh reader must name only vertices it has, normals one a vertex or none
+    try {
+      const auto m = vislab::io::readMesh(path);
+      for (const auto& t : m.triangles)
+        for (uint32_t i : t)
+          if (i >= m.vertices.size()) __builtin_trap();
+      if (!m.normals.empty() && m.normals.size() != m.vertices.size()) __builtin_trap();
+    } catch (const vislab::Error&) {
+    }
+    return 0;
+  }
   try {
     const auto v = vislab::io::readVolume(path);
     // A reader must never lie about its size: the floats, or the native voxels and their padding.

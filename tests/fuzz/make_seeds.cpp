@@ -1,5 +1,6 @@
 // Writes the seed corpus of the fuzz targets: small valid files of every format (<out>/<extension or target>/);
-// `--formats` prints the volume extensions fuzz_volume takes (io/volume_format.h's one-file formats), one a line.
+// `--formats` prints the extensions fuzz_volume takes (io/volume_format.h's one-file formats, and the meshes of
+// io/mesh_io.h), one a line.
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -8,6 +9,7 @@
 
 #include "settings/session.h"
 #include "settings/state.h"
+#include "vislab/io/mesh_io.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/volume_format.h"
 #include "vislab/io/volume_io.h"
@@ -22,7 +24,17 @@ std::vector<std::string> fuzzedExtensions() {
   for (const auto& f : vislab::io::volumeFormats())
     if (f.singleFile && f.write)
       for (const auto& e : f.extensions) out.push_back(e.substr(1));
+  for (const char* mesh : {"ply", "stl", "obj", "vtp"}) out.push_back(mesh);
   return out;
+}
+
+// A tetrahedron with normals: what every mesh format's seed holds.
+vislab::surface::Mesh tetrahedron() {
+  vislab::surface::Mesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.normals = {{-0.577f, -0.577f, -0.577f}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.triangles = {{{0, 2, 1}}, {{0, 1, 3}}, {{0, 3, 2}}, {{1, 2, 3}}};
+  return m;
 }
 }  // namespace
 
@@ -37,7 +49,11 @@ int main(int argc, char** argv) {
       vislab::volume::makeVolume({3, 2, 2}, [](int x, int y, int z) { return static_cast<float>(x + 4 * y + 9 * z); });
   for (const auto& ext : fuzzedExtensions()) {
     fs::create_directories(out / ext);
-    vislab::io::writeVolume((out / ext / ("seed." + ext)).string(), v);
+    const std::string seed = (out / ext / ("seed." + ext)).string();
+    if (vislab::io::isMeshFile(seed))
+      vislab::io::writeMesh(seed, tetrahedron());
+    else
+      vislab::io::writeVolume(seed, v);
   }
   auto text = [&](const char* dir, const char* name, const std::string& s) {
     fs::create_directories(out / dir);
@@ -56,6 +72,14 @@ int main(int argc, char** argv) {
        "#version 330 core\n#include \"lib/b.glsl\"\nuniform float s; // @range 0 1 = 0.5\n#define A // @toggle\nvoid "
        "main() {}\n"
        "uniform int t; // @choice X Y\nfloat f() { return 1.0; }\n");
+  // Meshes as other tools write them: ascii PLY with a quad and another element, ASCII STL.
+  text("ply", "ascii.ply",
+       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face "
+       "1\nproperty list uchar int vertex_indices\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
+       "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n0 1\n");
+  text("stl", "ascii.stl",
+       "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+       "endsolid s\n");
   text("vtk", "ascii.vtk",
        "# vtk DataFile Version 3.0\nseed\nASCII\nDATASET RECTILINEAR_GRID\nDIMENSIONS 2 2 1\nX_COORDINATES 2 float\n0 "
        "1\nY_COORDINATES 2 float\n0 3\nZ_COORDINATES 1 float\n0\nPOINT_DATA 4\nSCALARS a float\nLOOKUP_TABLE "

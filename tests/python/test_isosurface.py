@@ -103,3 +103,70 @@ def test_smooth_and_largest_component(binary, tmp_path):
     r = binary("isosurface", tmp_path / "f.npy", "--value", "0.5", "--smooth", "-1", "--out", tmp_path / "x.ply",
                check=False)
     assert r.returncode != 0 and "error: --smooth -1" in r.stderr
+
+
+VTK_WRITERS = {  # file name: (writer, its settings) - every layout VTK's mesh writers produce
+    "default.vtp": (vtk.vtkXMLPolyDataWriter, []),  # appended, base64, zlib
+    "raw.vtp": (vtk.vtkXMLPolyDataWriter, ["SetDataModeToAppended", "EncodeAppendedDataOff"]),
+    "binary.vtp": (vtk.vtkXMLPolyDataWriter, ["SetDataModeToBinary"]),
+    "ascii.vtp": (vtk.vtkXMLPolyDataWriter, ["SetDataModeToAscii"]),
+    "be64.vtp": (vtk.vtkXMLPolyDataWriter, ["SetCompressorTypeToNone", "SetHeaderTypeToUInt64",
+                                             "SetByteOrderToBigEndian"]),
+    "binary.ply": (vtk.vtkPLYWriter, []),
+    "ascii.ply": (vtk.vtkPLYWriter, ["SetFileTypeToASCII"]),
+    "be.ply": (vtk.vtkPLYWriter, ["SetDataByteOrderToBigEndian"]),
+    "ascii.stl": (vtk.vtkSTLWriter, ["SetFileTypeToASCII"]),
+    "binary.stl": (vtk.vtkSTLWriter, ["SetFileTypeToBinary"]),
+    "vtk.obj": (vtk.vtkOBJWriter, []),
+    "strips.vtp": (vtk.vtkXMLPolyDataWriter, []),  # triangle strips (vtkStripper)
+}
+
+
+@pytest.mark.parametrize("name", sorted(VTK_WRITERS))
+def test_files_vtk_writes_are_read(binary, tmp_path, name):
+    """`vislab info` of what VTK's writers write: VTK's own counts of points and triangles, its area
+    (vtkMassProperties) and the closed surface with its normals where the format holds them."""
+    import json
+    extract(binary, tmp_path, "m.ply")
+    mesh = read_ply(tmp_path / "m.ply")
+    writer_class, settings = VTK_WRITERS[name]
+    data = mesh
+    if name == "strips.vtp":
+        strip = vtk.vtkStripper()
+        strip.SetInputData(mesh)
+        strip.Update()
+        data = strip.GetOutput()
+        assert data.GetNumberOfStrips() > 0
+    w = writer_class()
+    for s in settings:
+        getattr(w, s)()
+    w.SetFileName(str(tmp_path / name))
+    w.SetInputData(data)
+    assert w.Write() == 1
+    info = json.loads(binary("info", "--json", tmp_path / name).stdout)
+    area = vtk.vtkMassProperties()
+    area.SetInputData(mesh)
+    area.Update()
+    assert info["vertices"] == mesh.GetNumberOfPoints()
+    assert info["triangles"] == mesh.GetNumberOfPolys()
+    assert info["area"] == pytest.approx(area.GetSurfaceArea(), rel=1e-5)
+    assert info["volume"] == pytest.approx(area.GetVolume(), rel=1e-4)
+    assert info["closed"] and info["euler"] == 2
+    assert info["normals"] == (not name.endswith(".stl"))
+
+
+def test_convert_between_mesh_formats(binary, tmp_path):
+    """`vislab convert` of a mesh keeps it: PLY to OBJ to STL to VTP, the counts and area as VTK reads them."""
+    extract(binary, tmp_path, "m.ply")
+    prev = tmp_path / "m.ply"
+    for ext in ("obj", "stl", "vtp"):
+        binary("convert", prev, tmp_path / ("c." + ext))
+        prev = tmp_path / ("c." + ext)
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(str(prev))
+    r.Update()
+    src = read_ply(tmp_path / "m.ply")
+    assert r.GetOutput().GetNumberOfPolys() == src.GetNumberOfPolys()
+    assert r.GetOutput().GetNumberOfPoints() == src.GetNumberOfPoints()
+    bad = binary("convert", tmp_path / "m.ply", tmp_path / "m.nrrd", check=False)
+    assert bad.returncode != 0 and "error: convert" in bad.stderr and "a mesh converts to a mesh" in bad.stderr

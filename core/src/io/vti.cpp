@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <regex>
 #include <sstream>
 
 #include "formats.h"
@@ -17,19 +16,6 @@
 namespace vislab::io::formats {
 
 namespace {
-// The value of attribute `name` inside the tag text, or "".
-std::string attr(const std::string& tag, const std::string& name) {
-  const std::regex re("\\b" + name + "\\s*=\\s*\"([^\"]*)\"");
-  std::smatch m;
-  return std::regex_search(tag, m, re) ? m[1].str() : "";
-}
-// The text of the first opening tag <name ...>.
-std::string tagText(const std::string& head, const std::string& name, size_t& at) {
-  at = head.find("<" + name);
-  if (at == std::string::npos) return "";
-  const auto end = head.find('>', at);
-  return end == std::string::npos ? "" : head.substr(at, end - at + 1);
-}
 VoxelType vtkType(const std::string& t, const std::string& name) {
   if (t == "UInt8") return VoxelType::U8;
   if (t == "Int8") return VoxelType::I8;
@@ -45,11 +31,11 @@ VoxelType vtkType(const std::string& t, const std::string& name) {
 volume::Geometry vtiGeometry(const std::string& image, const int* e, const std::string& name) {
   glm::dvec3 spacing(1.0), origin(0.0);
   glm::dmat3 dir(1.0);
-  if (const auto sp = splitWords(attr(image, "Spacing")); sp.size() == 3)
+  if (const auto sp = splitWords(xmlAttr(image, "Spacing")); sp.size() == 3)
     for (int i = 0; i < 3; ++i) spacing[i] = std::fabs(parseFloat(sp[i], name, "Spacing"));
-  if (const auto o = splitWords(attr(image, "Origin")); o.size() == 3)
+  if (const auto o = splitWords(xmlAttr(image, "Origin")); o.size() == 3)
     for (int i = 0; i < 3; ++i) origin[i] = parseFloat(o[i], name, "Origin");
-  if (const auto d = splitWords(attr(image, "Direction")); !d.empty()) {
+  if (const auto d = splitWords(xmlAttr(image, "Direction")); !d.empty()) {
     if (d.size() != 9) throw Error(name, "Direction must list 9 numbers");
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) dir[c][r] = parseFloat(d[3 * r + c], name, "Direction");
@@ -87,16 +73,17 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
   const size_t headLen = app ? static_cast<const char*>(app) - b : bytes.size();
   const std::string head(b, headLen);
   size_t at = 0;
-  const std::string file = tagText(head, "VTKFile", at);
-  if (file.empty() || attr(file, "type") != "ImageData") throw Error(name, "not a VTK ImageData file");
-  const std::string compressor = attr(file, "compressor");
+  const std::string file = xmlTag(head, "VTKFile", at);
+  if (file.empty() || xmlAttr(file, "type") != "ImageData") throw Error(name, "not a VTK ImageData file");
+  const std::string compressor = xmlAttr(file, "compressor");
   if (!compressor.empty() && compressor != "vtkZLibDataCompressor")
     throw Error(name, "compressor " + compressor + " is not supported: save with zlib compression or none");
-  const bool big = attr(file, "byte_order") == "BigEndian";
-  const VtkBinaryLayout layout{attr(file, "header_type") == "UInt64" ? size_t{8} : size_t{4}, big, !compressor.empty()};
+  const bool big = xmlAttr(file, "byte_order") == "BigEndian";
+  const VtkBinaryLayout layout{xmlAttr(file, "header_type") == "UInt64" ? size_t{8} : size_t{4}, big,
+                               !compressor.empty()};
   const size_t headerBytes = layout.headerBytes;
-  const std::string image = tagText(head, "ImageData", at);
-  const auto ext = splitWords(attr(image, "WholeExtent"));
+  const std::string image = xmlTag(head, "ImageData", at);
+  const auto ext = splitWords(xmlAttr(image, "WholeExtent"));
   if (ext.size() != 6) throw Error(name, "ImageData has no WholeExtent of 6 numbers");
   volume::Volume v;
   int e[6];
@@ -105,11 +92,11 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
   const size_t count = detail::checkedVoxelCount(v.dims, name);
   v.geometry = vtiGeometry(image, e, name);
   const std::string rest = pointDataSection(head, name);
-  const std::string array = tagText(rest, "DataArray", at);
-  const VoxelType t = vtkType(attr(array, "type"), name);
-  const std::string comps = attr(array, "NumberOfComponents");
+  const std::string array = xmlTag(rest, "DataArray", at);
+  const VoxelType t = vtkType(xmlAttr(array, "type"), name);
+  const std::string comps = xmlAttr(array, "NumberOfComponents");
   if (!comps.empty() && comps != "1") throw Error(name, "only scalar arrays (NumberOfComponents 1) are supported");
-  const std::string format = attr(array, "format");
+  const std::string format = xmlAttr(array, "format");
   if (format == "ascii") {
     const size_t open = rest.find('>', at) + 1, close = rest.find("</DataArray>", open);
     if (close == std::string::npos) throw Error(name, "unterminated ascii <DataArray>");
@@ -136,12 +123,12 @@ volume::Volume readVti(ByteView bytes, const std::string& name, LoadProgress* p)
     throw Error(name, "DataArray format '" + format + "' is not supported (ascii, binary or appended)");
   if (!app) throw Error(name, "format=\"appended\" but no <AppendedData>");
   const std::string appTag(static_cast<const char*>(app), std::min<size_t>(200, bytes.size() - headLen));
-  const std::string encoding = attr(appTag, "encoding");
+  const std::string encoding = xmlAttr(appTag, "encoding");
   if (encoding != "raw" && encoding != "base64")
     throw Error(name, "appended data of encoding '" + encoding + "' (raw or base64 are read)");
   const void* underscore = memchr(app, '_', bytes.size() - headLen);
   if (!underscore) throw Error(name, "appended data has no '_' marker");
-  const std::string off = attr(array, "offset");
+  const std::string off = xmlAttr(array, "offset");
   const size_t base = static_cast<const char*>(underscore) - b + 1 +
                       static_cast<size_t>(off.empty() ? 0 : std::max(0, parseInt(off, name, "offset")));
   if (base + headerBytes > bytes.size()) throw Error(name, "truncated appended data");
@@ -202,9 +189,9 @@ void placePiece(const volume::Volume& piece, int z0, volume::Volume& v, std::vec
 volume::Volume readPvti(ByteView bytes, const std::string& path, LoadProgress* p) {
   const std::string head(reinterpret_cast<const char*>(bytes.data()), std::min<size_t>(bytes.size(), 1 << 20));
   size_t at = 0;
-  if (attr(tagText(head, "VTKFile", at), "type") != "PImageData") throw Error(path, "not a VTK PImageData file");
-  const std::string image = tagText(head, "PImageData", at);
-  const auto ext = splitWords(attr(image, "WholeExtent"));
+  if (xmlAttr(xmlTag(head, "VTKFile", at), "type") != "PImageData") throw Error(path, "not a VTK PImageData file");
+  const std::string image = xmlTag(head, "PImageData", at);
+  const auto ext = splitWords(xmlAttr(image, "WholeExtent"));
   if (ext.size() != 6) throw Error(path, "PImageData has no WholeExtent of 6 numbers");
   int e[6];
   for (int i = 0; i < 6; ++i) e[i] = parseInt(ext[i], path, "WholeExtent");
@@ -219,8 +206,8 @@ volume::Volume readPvti(ByteView bytes, const std::string& path, LoadProgress* p
   std::vector<int> planes(static_cast<size_t>(v.dims.z), 0);
   for (size_t pos = head.find("<Piece", at); pos != std::string::npos; pos = head.find("<Piece", pos + 6)) {
     const std::string tag = head.substr(pos, head.find('>', pos) - pos + 1);
-    const auto pe = splitWords(attr(tag, "Extent"));
-    const std::string source = attr(tag, "Source");
+    const auto pe = splitWords(xmlAttr(tag, "Extent"));
+    const std::string source = xmlAttr(tag, "Source");
     if (pe.size() != 6 || source.empty()) throw Error(path, "a <Piece> needs an Extent and a Source");
     if (detail::extensionOf(source) != ".vti") throw Error(path, "piece '" + source + "' is not a .vti file");
     if (p && p->cancel) throw Error(path, "cancelled");

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <regex>
 
 #include "vislab/io/volume_io.h"
 #include "vislab/util/error.h"
@@ -107,6 +108,19 @@ std::vector<uint8_t> vtkArrayBytes(const uint8_t* src, size_t n, bool base64, co
                           std::to_string(expected));
   all.erase(all.begin(), all.begin() + static_cast<long>(layout.headerBytes));
   return all;
+}
+
+std::string xmlAttr(const std::string& tag, const std::string& name) {
+  const std::regex re("\\b" + name + "\\s*=\\s*\"([^\"]*)\"");
+  std::smatch m;
+  return std::regex_search(tag, m, re) ? m[1].str() : "";
+}
+
+std::string xmlTag(const std::string& head, const std::string& name, size_t& at) {
+  at = head.find("<" + name);
+  if (at == std::string::npos) return "";
+  const auto end = head.find('>', at);
+  return end == std::string::npos ? "" : head.substr(at, end - at + 1);
 }
 
 }  // namespace vislab::io::formats

@@ -28,4 +28,9 @@ std::vector<uint8_t> vtkArrayBytes(const uint8_t* src, size_t n, bool base64, co
 // read (a whole number of 4-character groups). False when the text ends first or holds another character.
 bool decodeBase64(const uint8_t* text, size_t n, size_t bytes, std::vector<uint8_t>& out, size_t& used);
 
+// The value of attribute `name` inside a tag's text, or "".
+std::string xmlAttr(const std::string& tag, const std::string& name);
+// The text of the first opening tag <name ...> in head (at: where it starts; npos and "" when there is none).
+std::string xmlTag(const std::string& head, const std::string& name, size_t& at);
+
 }  // namespace vislab::io::formats
