@@ -196,6 +196,9 @@ TEST_CASE("VTP by hand: ascii Polys and Strips in two pieces; a count that lies;
   std::string far = file;
   far.replace(far.find("0 1 2 3"), 7, "0 1 2 9");
   CHECK(readError("far.vtp", far).find("face 0 names vertex 9 of 4") != std::string::npos);
+  std::string noArray = file;  // a fuzzed shape that once threw out of the reader
+  noArray.erase(noArray.find("<DataArray type=\"Float64\""), noArray.find("</Points>") - noArray.find("<DataArray"));
+  CHECK(readError("noarray.vtp", noArray).find("have no <DataArray>") != std::string::npos);
   CHECK(readError("image.vtp", "<VTKFile type=\"ImageData\">").find("not a VTK PolyData file") != std::string::npos);
   CHECK(readError("m.xyz", "").find("read a mesh from .ply, .stl, .obj or .vtp") != std::string::npos);
 }

@@ -450,7 +450,9 @@ Num vtkNum(const std::string& t, const std::string& name) {
 // The `count` values of the <DataArray> whose tag starts at `at` in f.head, as doubles.
 std::vector<double> vtpArray(const VtpFile& f, size_t at, size_t count) {
   size_t tagAt = 0;
+  if (at >= f.head.size()) throw Error(f.name, "a <DataArray> the cells or points need is missing");
   const std::string tag = formats::xmlTag(f.head.substr(at), "DataArray", tagAt);
+  if (tag.empty()) throw Error(f.name, "a <DataArray> the cells or points need is missing");
   const Num t = vtkNum(formats::xmlAttr(tag, "type"), f.name);
   const std::string format = formats::xmlAttr(tag, "format");
   const size_t open = at + tagAt + tag.size(), close = f.head.find("</DataArray>", open);
@@ -540,7 +542,10 @@ void vtpPiece(const VtpFile& f, size_t at, size_t end, surface::Mesh& m) {
   const size_t pts = f.head.find("<Points", at);
   if (points > 0 && pts >= end) throw Error(f.name, "a <Piece> has no <Points>");
   if (points > 0) {
-    const auto xyz = vtpArray(f, f.head.find("<DataArray", pts), 3 * points);
+    const size_t xyzAt = f.head.find("<DataArray", pts);
+    if (xyzAt >= std::min(end, f.head.find("</Points>", pts)))
+      throw Error(f.name, "the <Points> of a <Piece> have no <DataArray>");
+    const auto xyz = vtpArray(f, xyzAt, 3 * points);
     for (size_t i = 0; i < points; ++i) m.vertices.push_back(glm::vec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]));
   }
   const size_t pd = f.head.find("<PointData", at);
