@@ -75,6 +75,11 @@ asan-suite:
 	@cmake --build build-asan -j $(JOBS) > build-asan.log 2>&1 || { tail -40 build-asan.log; exit 1; }
 	$(call run_ctest,build-asan)
 
+# A private X display (Mesa's llvmpipe) of the given size. -noreset: by default Xvfb resets itself when its last
+# client disconnects, and a program that connects while it resets is refused ("bad X server connection"), or worse:
+# 12 of 70 back-to-back `mpiexec -n 2 pvbatch` runs aborted or hung without it, none of 100 with it.
+xvfb = xvfb-run -a -s "-screen 0 $(1)x24 -noreset"
+
 bench: build
 	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
 
@@ -82,16 +87,16 @@ bench-compare: build
 	tests/bench/isolines_vs_contourpy.py $(BUILD)/bin/vislab
 	tests/bench/sample_vs_scipy.py $(BUILD)/bin/vislab
 	tests/bench/load_vs_zcat.py $(BUILD)/bin/vislab
-	xvfb-run -a tests/bench/raycast_vs_vtk.py $(BUILD)/bin/vislab
-	xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/drag_fps.py $(BUILD)/bin/vislab
+	$(call xvfb,1280x1024) tests/bench/raycast_vs_vtk.py $(BUILD)/bin/vislab
+	$(call xvfb,1280x720) tests/bench/drag_fps.py $(BUILD)/bin/vislab
 	tests/bench/extension_costs.py $(BUILD)/bin/vislab
 	tests/bench/streamlines_vs_vtk.py $(BUILD)/bin/vislab
 	tests/bench/lic_vs_numpy.py $(BUILD)/bin/vislab
-	xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/vector_fps.py $(BUILD)/bin/vislab
+	$(call xvfb,1280x720) tests/bench/vector_fps.py $(BUILD)/bin/vislab
 	tests/bench/reload_latency.py $(BUILD)/bin/vislab
-	xvfb-run -a tests/bench/large_volume_vs_vtk.py $(BUILD)/bin/vislab
+	$(call xvfb,1280x1024) tests/bench/large_volume_vs_vtk.py $(BUILD)/bin/vislab
 	tests/bench/isosurface_vs_vtk.py $(BUILD)/bin/vislab
-	xvfb-run -a -s "-screen 0 1280x720x24" tests/bench/series_playback.py $(BUILD)/bin/vislab
+	$(call xvfb,1280x720) tests/bench/series_playback.py $(BUILD)/bin/vislab
 
 test-asan: deps asan-suite
 
@@ -110,10 +115,10 @@ test-paraview: build
 	@echo "== ParaView presets: every preset ParaView ships, against its own lookup"
 	PYTHONPATH=$(PV_PATH) pvbatch tests/paraview/presets_vs_paraview.py $(BUILD)/bin/vislab $(BUILD)/paraview-work
 	@echo "== ParaView hand-off: the exported view in pvbatch (1 and 2 MPI ranks) against the lab's render"
-	PYTHONPATH=$(PV_PATH) xvfb-run -a /usr/bin/python3 tests/paraview/export_vs_paraview.py $(BUILD)/bin/vislab \
+	PYTHONPATH=$(PV_PATH) $(call xvfb,1280x1024) /usr/bin/python3 tests/paraview/export_vs_paraview.py $(BUILD)/bin/vislab \
 	  $(BUILD)/paraview-work
 	@echo "== ParaView keeps time: a .pvd read by ParaView, a keyframed movie through SaveAnimation against vislab animate"
-	PYTHONPATH=$(PV_PATH) xvfb-run -a /usr/bin/python3 tests/paraview/series_vs_paraview.py $(BUILD)/bin/vislab \
+	PYTHONPATH=$(PV_PATH) $(call xvfb,1280x1024) /usr/bin/python3 tests/paraview/series_vs_paraview.py $(BUILD)/bin/vislab \
 	  $(BUILD)/paraview-work/series
 
 # Every libFuzzer target for FUZZ_SECONDS each, from the seed corpus (tests/fuzz/corpus is made by

@@ -69,23 +69,20 @@ for name, rc in sessions.items():
 pieces = os.path.join(work, "pieces")
 run([vislab, "paraview-export", "--session", os.path.join(work, "composite.json"), "--out", pieces, "--pieces", "2",
      "--size", SIZE])
-# Idle ranks yield the processor: two busy-polling ranks on a 2-core machine with Xvfb beside them can starve each
-# other (a run once spun for over ten minutes); a run that still hangs is stopped and tried again.
+# Idle ranks yield the processor: two busy-polling ranks on a 2-core machine with Xvfb beside them slow each other.
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1",
            OMPI_MCA_mpi_yield_when_idle="1")
 mpi = ["mpiexec", "-n", "2", "-x", "DISPLAY", "-x", "XAUTHORITY", "pvbatch", os.path.join(pieces, "view.py"), "--screenshot",
        os.path.join(pieces, "paraview_mpi2.png")]
-# A run that fails outright (once: a rank lost its X connection while another Xvfb came and went) is tried again too.
-for attempt in range(3):
-    try:
-        r = subprocess.run(mpi, capture_output=True, text=True, env=env, timeout=240)
-        if r.returncode == 0:
-            break
-        print(f"mpiexec -n 2: exit {r.returncode} (attempt {attempt + 1} of 3)\n{r.stderr[-400:]}")
-    except subprocess.TimeoutExpired:
-        print(f"mpiexec -n 2: no picture after 240 s (attempt {attempt + 1} of 3)")
-else:
-    sys.exit("FAILED: mpiexec -n 2 pvbatch failed or hung three times")
+# One run: the aborts (a rank's "bad X server connection", SIGABRT) and hangs (both ranks in a barrier) this check
+# once retried came from Xvfb resetting itself between two programs; the Makefile starts it with -noreset. A run that
+# still fails or hangs fails the check with what the ranks printed.
+try:
+    r = subprocess.run(mpi, capture_output=True, text=True, env=env, timeout=240)
+except subprocess.TimeoutExpired as e:
+    sys.exit(f"FAILED: mpiexec -n 2 pvbatch: no picture after 240 s\n{str(e.stderr or '')[-800:]}")
+if r.returncode != 0:
+    sys.exit(f"FAILED: mpiexec -n 2 pvbatch: exit {r.returncode}\n{r.stderr[-800:]}")
 one, two = rgb(os.path.join(work, "composite", "paraview.png")), rgb(os.path.join(pieces, "paraview_mpi2.png"))
 diff = np.abs(one - two)
 mad, mx = diff.reshape(-1, 3).mean(axis=0).max() * 255, diff.max() * 255
