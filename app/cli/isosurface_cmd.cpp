@@ -1,6 +1,9 @@
 // vislab isosurface VOL --value V [--value V2 ...] [--smooth N] [--largest-component] --out mesh.ply|stl|obj|vtp:
-// the iso-surface as a triangle mesh.
+// the iso-surface as a triangle mesh; vislab isosurface --labels SEG [--label 3,5] --out DIR/: one mesh a label.
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,6 +12,7 @@
 #include "vislab/io/mesh_io.h"
 #include "vislab/surface/isosurface.h"
 #include "vislab/util/error.h"
+#include "vislab/volume/labels.h"
 
 namespace vislab::cli {
 
@@ -18,13 +22,51 @@ struct IsosurfaceOpts {
   surface::IsosurfaceSettings mesh;
   int repeat = 0;
   VolumeArgs read;
+  std::string labels, labelTable, format = "ply";
+  std::vector<int> only;  // --label: these labels alone
 };
+
+// A label's file name: its value and, where the table names it, the name in letters, digits, '-' and '_'.
+std::string labelFile(const volume::Label* l, int value, const std::string& format) {
+  std::string name = std::to_string(value);
+  if (l && !l->name.empty()) {
+    name += '_';
+    for (const char c : l->name) name += std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? c : '_';
+  }
+  return name + "." + format;
+}
+
+// --labels: one mesh a label (its mask's surface at 0.5), written into the folder --out.
+void runLabels(IsosurfaceOpts& o) {
+  if (!io::isMeshFile("x." + o.format)) throw Error("--format " + o.format, "ply, stl, obj or vtp");
+  const volume::Volume seg = readVolumeWith(o.labels, o.read);
+  const volume::LabelTable table = o.labelTable.empty() ? volume::LabelTable{} : volume::readLabelTable(o.labelTable);
+  std::vector<int> values = volume::labelValues(seg, o.labels);
+  for (const int l : o.only)
+    if (std::find(values.begin(), values.end(), l) == values.end())
+      std::fprintf(stderr, "note: label %d is not in %s: no mesh for it\n", l, o.labels.c_str());
+  if (!o.only.empty())
+    std::erase_if(values, [&](int l) { return std::find(o.only.begin(), o.only.end(), l) == o.only.end(); });
+  std::filesystem::create_directories(o.out);
+  surface::IsosurfaceSettings settings = o.mesh;
+  settings.values = {0.5f};
+  for (const int value : values) {
+    const std::string path = (std::filesystem::path(o.out) / labelFile(table.find(value), value, o.format)).string();
+    surface::MeshStats s;
+    io::writeMesh(path, surface::isosurface(volume::labelMask(seg, value), settings, &s));
+    printMeshSummary(path, s);
+  }
+  std::printf("%zu label%s\n", values.size(), values.size() == 1 ? "" : "s");
+}
 
 void runIsosurface(IsosurfaceOpts& o) {
   if (const std::string why = surface::smoothProblem(o.mesh.smooth); !why.empty())
     throw Error("--smooth " + std::to_string(o.mesh.smooth), why);
-  if (!io::isMeshFile(o.out)) throw Error("--out " + o.out, "write a mesh as .ply, .stl, .obj or .vtp");
   o.mesh.normals = enumOption<surface::MeshNormals>(surface::meshNormalsNames(), "--normals", o.normals);
+  if (!o.labels.empty()) return runLabels(o);
+  if (o.volume.empty() || o.mesh.values.empty())
+    throw Error("isosurface", "give a volume and --value V, or --labels SEG for one mesh a label");
+  if (!io::isMeshFile(o.out)) throw Error("--out " + o.out, "write a mesh as .ply, .stl, .obj or .vtp");
   const volume::Volume v = readVolumeWith(o.volume, o.read);
   for (const float iso : o.mesh.values)
     if (!(iso >= v.minValue && iso <= v.maxValue))
@@ -50,11 +92,20 @@ void addIsosurfaceCommand(CLI::App& app, Runner& run) {
   auto o = std::make_shared<IsosurfaceOpts>();
   auto* sub =
       app.add_subcommand("isosurface", "Extract iso-surfaces as a triangle mesh (marching cubes, world coordinates)");
-  sub->add_option("volume", o->volume, "volume file or builtin:NAME")->required();
-  sub->add_option("--value", o->mesh.values, "iso value (repeat for several surfaces in one mesh)")->required();
+  sub->add_option("volume", o->volume, "volume file or builtin:NAME (not with --labels)");
+  sub->add_option("--value", o->mesh.values, "iso value (repeat for several surfaces in one mesh)");
+  sub->add_option("--labels", o->labels,
+                  "a label volume (integer voxels, 0 the background): one mesh a label, written into the folder "
+                  "--out as VALUE[_NAME].FORMAT");
+  sub->add_option("--label", o->only, "with --labels: these labels alone (e.g. --label 3,5)")->delimiter(',');
+  sub->add_option("--label-table", o->labelTable,
+                  "with --labels: the labels' names (ITK-SNAP label description or 3D Slicer colour table)");
+  sub->add_option("--format", o->format, "with --labels: the meshes' format, ply (default) | stl | obj | vtp");
   sub->add_option("--normals", o->normals,
                   "gradient (the volume's gradient at each vertex, default) | face (each triangle's own, flat) | none");
-  sub->add_option("--out", o->out, "mesh.ply (binary) | mesh.stl (binary) | mesh.obj | mesh.vtp (VTK XML PolyData)")
+  sub->add_option("--out", o->out,
+                  "mesh.ply (binary) | mesh.stl (binary) | mesh.obj | mesh.vtp (VTK XML PolyData); with --labels a "
+                  "folder")
       ->required();
   sub->add_option("--smooth", o->mesh.smooth,
                   "N iterations of Taubin's smoothing (lambda 0.5, mu -0.53: no shrinking; the mesh stays closed)");

@@ -170,3 +170,42 @@ def test_convert_between_mesh_formats(binary, tmp_path):
     assert r.GetOutput().GetNumberOfPoints() == src.GetNumberOfPoints()
     bad = binary("convert", tmp_path / "m.ply", tmp_path / "m.nrrd", check=False)
     assert bad.returncode != 0 and "error: convert" in bad.stderr and "a mesh converts to a mesh" in bad.stderr
+
+
+def boxes():
+    """Label 2 on x 1..3, y 1..4, z 1..5 and label 5 on x 6..7, y 6..7, z 6..7 (touching the last slice), as an int16
+    array [z, y, x]."""
+    s = np.zeros((8, 10, 10), np.int16)
+    s[1:6, 1:5, 1:4] = 2
+    s[6:8, 6:8, 6:8] = 5
+    return s
+
+
+def test_label_meshes(binary, tmp_path):
+    """`isosurface --labels`: one closed mesh a label, named from a 3D Slicer colour table, each enclosing its box of
+    voxels less marching cubes' chamfers (a b c - (a + b + c) / 2 + 2/3, by VTK's vtkMassProperties), in the world
+    of the label volume's affine (a NIfTI written by nibabel: spacing 2, origin (10, 20, 30))."""
+    nib = ensure("nibabel", "python3-nibabel")
+    affine = np.diag([2.0, 2.0, 2.0, 1.0])
+    affine[:3, 3] = (10, 20, 30)
+    nib.save(nib.Nifti1Image(np.ascontiguousarray(boxes().transpose(2, 1, 0)), affine), tmp_path / "seg.nii.gz")
+    (tmp_path / "t.ctbl").write_text("# Color table file\n0 Background 0 0 0 0\n2 kidney 1 2 3 255\n")
+    r = binary("isosurface", "--labels", tmp_path / "seg.nii.gz", "--label-table", tmp_path / "t.ctbl", "--out",
+               tmp_path / "meshes")
+    assert "2 labels" in r.stdout
+    for name, (a, b, c), lo in (("2_kidney.ply", (3, 4, 5), (1, 1, 1)), ("5.ply", (2, 2, 2), (6, 6, 6))):
+        mesh = read_ply(tmp_path / "meshes" / name)
+        mass = vtk.vtkMassProperties()
+        mass.SetInputData(mesh)
+        mass.Update()
+        assert mass.GetVolume() == pytest.approx(8 * (a * b * c - (a + b + c) / 2 + 2 / 3), rel=1e-6)  # 2^3 a voxel
+        bounds = mesh.GetBounds()
+        for axis in range(3):  # half a voxel outside the first voxel, in world units
+            assert bounds[2 * axis] == pytest.approx(affine[axis, 3] + 2 * (lo[axis] - 0.5))
+    only = binary("isosurface", "--labels", tmp_path / "seg.nii.gz", "--label", "5,9", "--format", "stl", "--out",
+                  tmp_path / "only")
+    assert sorted(p.name for p in (tmp_path / "only").iterdir()) == ["5.stl"]
+    assert "label 9 is not in" in only.stderr
+    np.save(tmp_path / "f.npy", field())
+    bad = binary("isosurface", "--labels", tmp_path / "f.npy", "--out", tmp_path / "x", check=False)
+    assert bad.returncode != 0 and "not a whole number" in bad.stderr

@@ -1,0 +1,137 @@
+#include "vislab/volume/labels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "vislab/util/error.h"
+
+namespace vislab::volume {
+
+const Label* LabelTable::find(int value) const {
+  for (const auto& l : labels)
+    if (l.value == value) return &l;
+  return nullptr;
+}
+
+namespace {
+// A whole number in [lo, hi] from word w of a table line, else an error naming the line and what it is.
+int wholeIn(const std::string& w, int lo, int hi, const std::string& what, const std::string& where) {
+  char* end = nullptr;
+  const long v = std::strtol(w.c_str(), &end, 10);
+  if (w.empty() || *end || v < lo || v > hi)
+    throw Error(where, what + " '" + w + "' is not a whole number in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return static_cast<int>(v);
+}
+
+// ITK-SNAP: IDX R G B A VIS MSH "LABEL" (the name may hold spaces).
+Label itkSnapLine(const std::string& line, const std::string& where) {
+  const size_t q0 = line.find('"'), q1 = line.rfind('"');
+  if (q1 == q0) throw Error(where, "an ITK-SNAP label line ends in its quoted name");
+  std::istringstream in(line.substr(0, q0));
+  std::vector<std::string> w;
+  for (std::string x; in >> x;) w.push_back(x);
+  if (w.size() != 7) throw Error(where, "an ITK-SNAP label line has 7 numbers before its name (IDX R G B A VIS MSH)");
+  Label l;
+  l.value = wholeIn(w[0], 0, 65535, "label", where);
+  for (int c = 0; c < 3; ++c) l.color[c] = static_cast<float>(wholeIn(w[1 + c], 0, 255, "colour", where)) / 255.0f;
+  char* end = nullptr;
+  l.opacity = std::strtof(w[4].c_str(), &end);
+  if (*end || !(l.opacity >= 0.0f && l.opacity <= 1.0f)) throw Error(where, "opacity '" + w[4] + "' is not in 0..1");
+  l.visible = wholeIn(w[5], 0, 1, "visibility", where) == 1;
+  l.name = line.substr(q0 + 1, q1 - q0 - 1);
+  return l;
+}
+
+// 3D Slicer: value name r g b a (0-255).
+Label slicerLine(const std::vector<std::string>& w, const std::string& where) {
+  if (w.size() != 6) throw Error(where, "a colour table line is 'value name r g b a' (6 words)");
+  Label l;
+  l.value = wholeIn(w[0], 0, 65535, "label", where);
+  l.name = w[1];
+  for (int c = 0; c < 3; ++c) l.color[c] = static_cast<float>(wholeIn(w[2 + c], 0, 255, "colour", where)) / 255.0f;
+  l.opacity = static_cast<float>(wholeIn(w[5], 0, 255, "opacity", where)) / 255.0f;
+  l.visible = l.opacity > 0.0f;
+  return l;
+}
+}  // namespace
+
+LabelTable readLabelTable(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw Error(path, "cannot read the label table (no such file?)");
+  LabelTable t;
+  std::set<int> seen;
+  std::string line;
+  for (int k = 1; std::getline(f, line); ++k) {
+    const size_t start = line.find_first_not_of(" \t\r");
+    if (start == std::string::npos || line[start] == '#') continue;
+    if (line.back() == '\r') line.pop_back();
+    const std::string where = path + ": line " + std::to_string(k);
+    std::istringstream in(line);
+    std::vector<std::string> w;
+    for (std::string x; in >> x;) w.push_back(x);
+    const Label l = line.find('"') != std::string::npos ? itkSnapLine(line, where) : slicerLine(w, where);
+    if (!seen.insert(l.value).second) throw Error(where, "label " + std::to_string(l.value) + " is named twice");
+    t.labels.push_back(l);
+  }
+  return t;
+}
+
+std::vector<int> labelValues(const Volume& v, const std::string& name) {
+  std::vector<char> present(65536 * 2, 0);  // -65536 .. 65535
+  bool fractional = false, far = false;
+  visitVoxels(v, [&](const auto* d) {
+    for (size_t i = 0, n = v.voxelCount(); i < n; ++i) {
+      const float x = static_cast<float>(d[i]);
+      if (x != std::floor(x)) {
+        fractional = true;
+        return;
+      }
+      if (!(x >= -65536.0f && x <= 65535.0f)) {
+        far = true;
+        return;
+      }
+      present[static_cast<size_t>(static_cast<int>(x) + 65536)] = 1;
+    }
+  });
+  if (fractional) throw Error(name, "a voxel is not a whole number: a label volume holds integers (0: background)");
+  if (far) throw Error(name, "a voxel is past the labels' range -65536..65535");
+  std::vector<int> out;
+  for (size_t i = 0; i < present.size(); ++i)
+    if (present[i] && i != 65536) out.push_back(static_cast<int>(i) - 65536);
+  return out;
+}
+
+glm::vec3 defaultLabelColor(int value) {
+  // 12 colours of distinct hue and lightness (ColorBrewer's Paired, reordered so that neighbours differ).
+  static const glm::vec3 kPalette[12] = {{0.89f, 0.10f, 0.11f}, {0.20f, 0.63f, 0.17f}, {0.12f, 0.47f, 0.71f},
+                                         {1.00f, 0.50f, 0.00f}, {0.42f, 0.24f, 0.60f}, {0.69f, 0.35f, 0.16f},
+                                         {0.98f, 0.60f, 0.60f}, {0.70f, 0.87f, 0.54f}, {0.65f, 0.81f, 0.89f},
+                                         {0.99f, 0.75f, 0.44f}, {0.79f, 0.70f, 0.84f}, {1.00f, 1.00f, 0.60f}};
+  const int k = ((value - 1) % 12 + 12) % 12;
+  return kPalette[k];
+}
+
+Volume labelMask(const Volume& v, int value) {
+  Volume m;
+  m.dims = v.dims + 2;
+  m.geometry = v.geometry;
+  m.geometry.origin = v.geometry.toWorld(glm::dvec3(-1.0));  // voxel (0, 0, 0) of the mask is (-1, -1, -1) of v
+  m.type = "uint8";
+  auto& d = m.native.emplace<VoxelVector<uint8_t>>(m.voxelCount() + kNativePadding, uint8_t{0});
+  const float target = static_cast<float>(value);
+  visitVoxels(v, [&](const auto* s) {
+    for (int z = 0; z < v.dims.z; ++z)
+      for (int y = 0; y < v.dims.y; ++y) {
+        const auto* row = s + v.index(0, y, z);
+        uint8_t* out = d.data() + m.index(1, y + 1, z + 1);
+        for (int x = 0; x < v.dims.x; ++x) out[x] = static_cast<float>(row[x]) == target;
+      }
+  });
+  updateRange(m);
+  return m;
+}
+
+}  // namespace vislab::volume
