@@ -2,9 +2,10 @@
 file(GLOB_RECURSE VISLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(vislab_core STATIC ${VISLAB_CORE_SOURCES})
 target_include_directories(vislab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-find_package(GDCM REQUIRED)  # DICOM series (Debian's libgdcm-dev)
+find_package(GDCM REQUIRED)           # DICOM series (Debian's libgdcm-dev)
+find_package(meshoptimizer REQUIRED)  # mesh decimation (Debian's libmeshoptimizer-dev)
 target_link_libraries(vislab_core PUBLIC glm::glm PRIVATE vislab::fftw3f ZLIB::ZLIB TBB::tbb nlohmann_json::nlohmann_json
-                                                          gdcmMSFF)
+                                                          gdcmMSFF meshoptimizer::meshoptimizer)
 target_compile_definitions(vislab_core PUBLIC GLM_FORCE_XYZW_ONLY)
 # sqrt and friends need not set errno, and no code here reads floating-point exception flags: that lets the
 # compiler vectorise the filter loops and the branch-free selects of the smoke solver (values are unchanged).

@@ -11,7 +11,9 @@
 #include "cli/commands.h"
 #include "vislab/io/mesh_io.h"
 #include "vislab/surface/isosurface.h"
+#include "vislab/surface/mesh_filters.h"
 #include "vislab/util/error.h"
+#include "vislab/util/format.h"
 #include "vislab/volume/labels.h"
 
 namespace vislab::cli {
@@ -34,6 +36,18 @@ std::string labelFile(const volume::Label* l, int value, const std::string& form
     for (const char c : l->name) name += std::isalnum(static_cast<unsigned char>(c)) || c == '-' ? c : '_';
   }
   return name + "." + format;
+}
+
+// What the decimation did, and the edges it left open where a thin part folded.
+void printDecimation(const surface::DecimationReport& d) {
+  const double kept = d.before ? double(d.after) / double(d.before) : 1.0;
+  std::printf("decimated: %zu of %zu triangles (%.1f%%), deviation below %.3g (world units)\n", d.after, d.before,
+              100.0 * kept, d.deviation);
+  if (d.opened)
+    std::fprintf(stderr,
+                 "note: decimation left %zu edge%s open where thin parts folded (--decimate closer to 1 "
+                 "keeps more)\n",
+                 d.opened, d.opened == 1 ? "" : "s");
 }
 
 // --labels: one mesh a label (its mask's surface at 0.5), written into the folder --out.
@@ -62,6 +76,8 @@ void runLabels(IsosurfaceOpts& o) {
 void runIsosurface(IsosurfaceOpts& o) {
   if (const std::string why = surface::smoothProblem(o.mesh.smooth); !why.empty())
     throw Error("--smooth " + std::to_string(o.mesh.smooth), why);
+  if (const std::string why = surface::decimateProblem(o.mesh.decimate); !why.empty())
+    throw Error("--decimate " + util::formatNumber(o.mesh.decimate), why);
   o.mesh.normals = enumOption<surface::MeshNormals>(surface::meshNormalsNames(), "--normals", o.normals);
   if (!o.labels.empty()) return runLabels(o);
   if (o.volume.empty() || o.mesh.values.empty())
@@ -74,9 +90,11 @@ void runIsosurface(IsosurfaceOpts& o) {
                    v.minValue, v.maxValue);
   surface::Mesh m;
   surface::MeshStats s;
-  timedRepeat("isosurface", o.repeat, [&] { m = surface::isosurface(v, o.mesh, &s); });
+  surface::DecimationReport d;
+  timedRepeat("isosurface", o.repeat, [&] { m = surface::isosurface(v, o.mesh, &s, &d); });
   io::writeMesh(o.out, m);
   printMeshSummary(o.out, s);
+  if (o.mesh.decimate < 1.0) printDecimation(d);
 }
 }  // namespace
 
@@ -109,6 +127,9 @@ void addIsosurfaceCommand(CLI::App& app, Runner& run) {
       ->required();
   sub->add_option("--smooth", o->mesh.smooth,
                   "N iterations of Taubin's smoothing (lambda 0.5, mu -0.53: no shrinking; the mesh stays closed)");
+  sub->add_option("--decimate", o->mesh.decimate,
+                  "keep this fraction of the triangles, in (0, 1] (quadric-error edge collapses, after smoothing; a "
+                  "border stays; edges a fold leaves open are counted in a note)");
   sub->add_flag("--largest-component", o->mesh.largestComponent,
                 "keep only the connected piece with the most triangles");
   sub->add_option("--repeat", o->repeat, "extract N more times and print the median time");

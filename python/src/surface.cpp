@@ -6,6 +6,7 @@
 #include "bindings.h"
 #include "common.h"
 #include "vislab/surface/isosurface.h"
+#include "vislab/surface/mesh_filters.h"
 
 namespace vislab::python {
 
@@ -25,13 +26,16 @@ std::vector<float> valuesOf(const py::object& values) {
 }
 
 py::dict isosurfaceOf(const volume::Volume& v, const py::object& valueArg, const std::string& normals, int smooth,
-                      bool largest) {
+                      bool largest, double decimate) {
   if (const std::string why = surface::smoothProblem(smooth); !why.empty()) throw py::value_error("smooth: " + why);
+  if (const std::string why = surface::decimateProblem(decimate); !why.empty())
+    throw py::value_error("decimate: " + why);
   surface::IsosurfaceSettings settings;
   settings.values = valuesOf(valueArg);
   settings.normals = choice<surface::MeshNormals>(surface::meshNormalsNames(), "normals", normals);
   settings.smooth = smooth;
   settings.largestComponent = largest;
+  settings.decimate = decimate;
   surface::Mesh all;
   surface::MeshStats s;
   {
@@ -52,12 +56,13 @@ py::dict isosurfaceOf(const volume::Volume& v, const py::object& valueArg, const
 
 void bindSurface(py::module_& m) {
   m.def("isosurface", &isosurfaceOf, py::arg("volume"), py::arg("values"), py::arg("normals") = "gradient",
-        py::arg("smooth") = 0, py::arg("largest_component") = false,
+        py::arg("smooth") = 0, py::arg("largest_component") = false, py::arg("decimate") = 1.0,
         "Marching cubes, as `vislab isosurface`: a dict of vertices (N, 3) float32 in world coordinates, triangles "
         "(M, 3) uint32 (counter-clockwise seen from outside, towards lower values), normals (N, 3) float32 (empty "
         "with normals='none'; 'face': three vertices per triangle), and the mesh's area, enclosed volume, Euler "
         "characteristic and whether it is closed. values: one iso value or several (one mesh); smooth: iterations of "
-        "Taubin's smoothing; largest_component: only the connected piece with the most triangles.");
+        "Taubin's smoothing; largest_component: only the connected piece with the most triangles; decimate: the "
+        "fraction of the triangles to keep (quadric-error decimation that keeps the topology).");
 }
 
 }  // namespace vislab::python

@@ -56,9 +56,10 @@ TEST_CASE("label tables: ITK-SNAP's label description and 3D Slicer's colour tab
   CHECK(x->opacity == doctest::Approx(0.5));
   CHECK_FALSE(x->visible);
   CHECK(itk.find(2) == nullptr);
-  const auto slicer = v::readLabelTable(tableFile(
-      "slicer.ctbl", "# Color table file GenericAnatomyColors.txt\n# 3 values\n0 Background 0 0 0 0\n\n"
-                     "1 tissue 128 174 128 255\n2 bone 241 214 145 51\n"));
+  const auto slicer =
+      v::readLabelTable(tableFile("slicer.ctbl",
+                                  "# Color table file GenericAnatomyColors.txt\n# 3 values\n0 Background 0 0 0 0\n\n"
+                                  "1 tissue 128 174 128 255\n2 bone 241 214 145 51\n"));
   REQUIRE(slicer.labels.size() == 3);
   CHECK(slicer.find(2)->name == "bone");
   CHECK(slicer.find(2)->opacity == doctest::Approx(0.2));

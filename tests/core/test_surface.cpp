@@ -14,6 +14,7 @@
 #include "vislab/surface/marching_cubes.h"
 #include "vislab/surface/mesh.h"
 #include "vislab/surface/mesh_filters.h"
+#include "vislab/volume/builtin.h"
 
 namespace vol = vislab::volume;
 namespace sf = vislab::surface;
@@ -215,4 +216,50 @@ TEST_CASE("isosurface: several values in one mesh, then the largest piece, smoot
   s.smooth = sf::kMaxSmoothIterations + 1;
   CHECK_THROWS_WITH_AS(sf::isosurface(v, s), doctest::Contains("must be in 0..1000"), vislab::Error);
   CHECK(std::string(sf::meshNormalsNames().name(static_cast<int>(sf::MeshNormals::Face))) == "face");
+}
+
+TEST_CASE("decimation: a sphere kept to a tenth stays closed and round, its volume within 1.5%") {
+  const float r = 20.0f;
+  const glm::vec3 c(24.3f, 24.6f, 24.1f);
+  const vol::Volume v =
+      vol::makeVolume({50, 50, 50}, [&](int x, int y, int z) { return r - glm::length(glm::vec3(x, y, z) - c); });
+  const sf::Mesh full = sf::marchingCubes(v, 0.0f);
+  double deviation = -1.0;
+  size_t opened = 99;
+  const sf::Mesh d = sf::decimate(full, 0.1, &deviation, &opened);
+  CHECK(opened == 0);
+  const sf::MeshStats s = sf::measure(d);
+  CHECK(d.triangles.size() <= full.triangles.size() / 10 + 2);
+  CHECK(d.triangles.size() >= full.triangles.size() / 12);
+  CHECK(s.closed);
+  CHECK(s.euler == 2);
+  CHECK(s.volume == doctest::Approx(4.0 / 3.0 * std::numbers::pi * r * r * r).epsilon(0.015));
+  float worst = 0.0f;  // every vertex kept lies on the sphere within half a voxel
+  for (const auto& p : d.vertices) worst = std::max(worst, std::fabs(glm::length(p - c) - r));
+  CHECK(worst < 0.5f);
+  CHECK(deviation > 0.0);
+  CHECK(deviation < 1.0);                          // voxels
+  REQUIRE(d.normals.size() == d.vertices.size());  // the faces' mean, pointing out
+  for (size_t i = 0; i < d.vertices.size(); ++i)
+    CHECK(glm::dot(d.normals[i], glm::normalize(d.vertices[i] - c)) > 0.9f);
+  CHECK(sf::decimate(full, 0.1).triangles == d.triangles);  // deterministic
+  CHECK(sf::decimate(full, 1.0).triangles.size() == full.triangles.size());
+  CHECK(sf::decimateProblem(0.0) != "");
+  CHECK(sf::decimateProblem(1.5) != "");
+  CHECK(sf::decimateProblem(0.25) == "");
+}
+
+TEST_CASE("decimation names the edges a fold leaves open: the count agrees with the mesh's own closure") {
+  // The CT phantom's thin shells fold at strong decimation (meshoptimizer checks no link condition); whatever happens,
+  // `opened` is 0 exactly where the result measures closed, and the triangles come down to the fraction asked.
+  const sf::Mesh full = sf::marchingCubes(vol::makeBuiltin("ct-phantom", 64), 0.5f);
+  REQUIRE(sf::measure(full).closed);
+  for (const double keep : {0.5, 0.2, 0.1}) {
+    size_t opened = 0;
+    const sf::Mesh d = sf::decimate(full, keep, nullptr, &opened);
+    INFO("keep " << keep << ": " << opened << " edges opened");
+    CHECK(sf::measure(d).closed == (opened == 0));
+    CHECK(double(d.triangles.size()) <= keep * double(full.triangles.size()) + 2);
+    CHECK(double(d.triangles.size()) >= 0.9 * keep * double(full.triangles.size()));
+  }
 }

@@ -209,3 +209,28 @@ def test_label_meshes(binary, tmp_path):
     np.save(tmp_path / "f.npy", field())
     bad = binary("isosurface", "--labels", tmp_path / "f.npy", "--out", tmp_path / "x", check=False)
     assert bad.returncode != 0 and "not a whole number" in bad.stderr
+
+
+def test_decimate(binary, tmp_path):
+    """--decimate 0.25 keeps a quarter of the triangles (VTK's reader counts them), the blobs' surface closed and its
+    volume (vtkMassProperties) within 1% of the full mesh's; Python's decimate= gives the command line's mesh."""
+    import vislab
+    tris, _, _ = extract(binary, tmp_path, "full.ply")
+    quarter, verts, out = extract(binary, tmp_path, "q.ply", "--decimate", "0.25")
+    assert "decimated: %d of %d triangles" % (quarter, tris) in out
+    assert 0.24 * tris <= quarter <= 0.25 * tris + 2
+    assert ", closed, Euler characteristic 2" in out
+    volumes = []
+    for name in ("full.ply", "q.ply"):
+        mass = vtk.vtkMassProperties()
+        mass.SetInputData(read_ply(tmp_path / name))
+        mass.Update()
+        volumes.append(mass.GetVolume())
+    assert volumes[1] == pytest.approx(volumes[0], rel=0.01)
+    m = vislab.isosurface(vislab.read_volume(str(tmp_path / "f.npy")), 0.5, decimate=0.25)
+    assert m["triangles"].shape == (quarter, 3) and m["vertices"].shape == (verts, 3)
+    with pytest.raises(ValueError, match="decimate"):
+        vislab.isosurface(vislab.read_volume(str(tmp_path / "f.npy")), 0.5, decimate=0)
+    bad = binary("isosurface", tmp_path / "f.npy", "--value", "0.5", "--decimate", "1.5", "--out", tmp_path / "x.ply",
+                 check=False)
+    assert bad.returncode != 0 and "error: --decimate 1.5" in bad.stderr

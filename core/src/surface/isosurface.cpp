@@ -7,6 +7,7 @@
 #include "vislab/surface/marching_cubes.h"
 #include "vislab/surface/mesh_filters.h"
 #include "vislab/util/error.h"
+#include "vislab/util/format.h"
 
 namespace vislab::surface {
 
@@ -32,9 +33,11 @@ std::string smoothProblem(int iterations) {
   return "must be in 0.." + std::to_string(kMaxSmoothIterations);
 }
 
-Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats* stats) {
+Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats* stats, DecimationReport* decimation) {
   if (const std::string why = smoothProblem(s.smooth); !why.empty())
     throw Error("smoothing " + std::to_string(s.smooth), why);
+  if (const std::string why = decimateProblem(s.decimate); !why.empty())
+    throw Error("decimation " + util::formatNumber(s.decimate), why);
   const Normals each = s.normals == MeshNormals::Gradient ? Normals::Gradient : Normals::None;
   Mesh all;
   for (size_t i = 0; i < s.values.size(); ++i) {
@@ -46,6 +49,10 @@ Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats*
   }
   if (s.largestComponent) all = largestComponent(all);
   if (s.smooth > 0) all = taubinSmooth(all, s.smooth);
+  DecimationReport d{all.triangles.size(), 0, 0.0, 0};
+  all = decimate(all, s.decimate, &d.deviation, &d.opened);
+  d.after = all.triangles.size();
+  if (decimation) *decimation = d;
   if (stats) *stats = measure(all);
   if (s.normals == MeshNormals::Face) all = withFaceNormals(all);
   return all;

@@ -1,5 +1,7 @@
 #include "vislab/surface/mesh_filters.h"
 
+#include <meshoptimizer.h>
+
 #include <algorithm>
 #include <numeric>
 
@@ -100,6 +102,90 @@ Mesh largestComponent(const Mesh& m) {
     if (find(t[0]) == best)
       out.triangles.push_back({uint32_t(index[t[0]]), uint32_t(index[t[1]]), uint32_t(index[t[2]])});
   return out;
+}
+
+namespace {
+// The edges (of the triangles in idx, 3 a triangle) not shared by exactly two triangles running opposite ways: 0 for
+// a closed, oriented mesh; a border's edges otherwise.
+size_t faultyEdges(const std::vector<unsigned>& idx) {
+  std::vector<uint64_t> e(idx.size());
+  for (size_t t = 0; t < idx.size(); t += 3)
+    for (size_t k = 0; k < 3; ++k) e[t + k] = uint64_t{idx[t + k]} << 32 | idx[t + (k + 1) % 3];
+  std::sort(e.begin(), e.end());
+  std::vector<uint64_t> faulty;  // as undirected edges (lower corner first)
+  for (size_t i = 0; i < e.size(); ++i) {
+    const uint64_t twin = e[i] << 32 | e[i] >> 32;
+    const auto [lo, hi] = std::equal_range(e.begin(), e.end(), twin);
+    if ((i > 0 && e[i - 1] == e[i]) || (i + 1 < e.size() && e[i + 1] == e[i]) || hi - lo != 1)
+      faulty.push_back(std::min(e[i], twin));
+  }
+  std::sort(faulty.begin(), faulty.end());
+  return static_cast<size_t>(std::unique(faulty.begin(), faulty.end()) - faulty.begin());
+}
+
+// Drops the pairs of triangles on the same three corners (the fin an edge collapse leaves where two faces fold).
+void dropFins(std::vector<unsigned>& idx) {
+  std::vector<std::pair<std::array<unsigned, 3>, size_t>> keys(idx.size() / 3);
+  for (size_t t = 0; t < keys.size(); ++t) {
+    std::array<unsigned, 3> k = {idx[3 * t], idx[3 * t + 1], idx[3 * t + 2]};
+    std::sort(k.begin(), k.end());
+    keys[t] = {k, t};
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<char> drop(keys.size(), 0);
+  for (size_t i = 0; i + 1 < keys.size(); ++i)
+    if (keys[i].first == keys[i + 1].first) drop[keys[i].second] = drop[keys[i + 1].second] = 1;
+  size_t w = 0;
+  for (size_t t = 0; t < keys.size(); ++t)
+    if (!drop[t])
+      for (size_t k = 0; k < 3; ++k) idx[w++] = idx[3 * t + k];
+  idx.resize(w);
+}
+
+// The triangles idx of m's vertices as a mesh of the vertices they use, in m's order; normals the faces' mean.
+Mesh compacted(const Mesh& m, const std::vector<unsigned>& idx) {
+  std::vector<int64_t> index(m.vertices.size(), -1);
+  for (const unsigned v : idx) index[v] = 0;
+  Mesh r;
+  for (size_t v = 0; v < m.vertices.size(); ++v)
+    if (index[v] >= 0) {
+      index[v] = static_cast<int64_t>(r.vertices.size());
+      r.vertices.push_back(m.vertices[v]);
+    }
+  r.triangles.resize(idx.size() / 3);
+  for (size_t t = 0; t < r.triangles.size(); ++t)
+    for (size_t k = 0; k < 3; ++k) r.triangles[t][k] = static_cast<uint32_t>(index[idx[3 * t + k]]);
+  if (!m.normals.empty()) faceWeightedNormals(r);
+  return r;
+}
+}  // namespace
+
+Mesh decimate(const Mesh& m, double keep, double* error, size_t* opened) {
+  if (error) *error = 0.0;
+  if (opened) *opened = 0;
+  if (keep >= 1.0 || m.triangles.empty()) return m;
+  std::vector<unsigned> in(3 * m.triangles.size());
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+    for (size_t k = 0; k < 3; ++k) in[3 * t + k] = m.triangles[t][k];
+  const size_t goal = 3 * std::max<size_t>(1, static_cast<size_t>(std::llround(keep * double(m.triangles.size()))));
+  const size_t faults = faultyEdges(in);
+  std::vector<unsigned> out(in.size());
+  float relative = 0.0f;
+  // A target error of 1 (the mesh's whole extent): the count decides where it stops, the quadrics what goes first;
+  // a border stays where it is (locked).
+  out.resize(meshopt_simplify(out.data(), in.data(), in.size(), &m.vertices[0].x, m.vertices.size(), sizeof(glm::vec3),
+                              goal, 1.0f, faults > 0 ? meshopt_SimplifyLockBorder : 0, &relative));
+  dropFins(out);
+  if (opened) {
+    const size_t now = faultyEdges(out);
+    *opened = now > faults ? now - faults : 0;
+  }
+  if (error) *error = relative * meshopt_simplifyScale(&m.vertices[0].x, m.vertices.size(), sizeof(glm::vec3));
+  return compacted(m, out);
+}
+
+std::string decimateProblem(double keep) {
+  return keep > 0.0 && keep <= 1.0 ? "" : "the fraction of triangles to keep must be in (0, 1], e.g. 0.1";
 }
 
 }  // namespace vislab::surface

@@ -22,7 +22,8 @@ int wholeIn(const std::string& w, int lo, int hi, const std::string& what, const
   char* end = nullptr;
   const long v = std::strtol(w.c_str(), &end, 10);
   if (w.empty() || *end || v < lo || v > hi)
-    throw Error(where, what + " '" + w + "' is not a whole number in " + std::to_string(lo) + ".." + std::to_string(hi));
+    throw Error(where,
+                what + " '" + w + "' is not a whole number in " + std::to_string(lo) + ".." + std::to_string(hi));
   return static_cast<int>(v);
 }
 

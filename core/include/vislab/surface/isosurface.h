@@ -23,12 +23,20 @@ struct IsosurfaceSettings {
   MeshNormals normals = MeshNormals::Gradient;
   int smooth = 0;  // Taubin iterations, 0 .. kMaxSmoothIterations
   bool largestComponent = false;
+  double decimate = 1.0;  // the fraction of the triangles kept by quadric-error decimation, in (0, 1] (1: all)
 };
 
-// The surfaces of s.values in v (marchingCubes each), merged; then the largest connected piece, smoothing and face
-// normals as s asks, in that order. stats (when given): the mesh's measures before face normals split its vertices
-// (three a triangle, so no longer shared: the split mesh would read open). Throws vislab::Error for a smoothing
-// count out of its range.
-Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats* stats = nullptr);
+// The surfaces of s.values in v (marchingCubes each), merged; then the largest connected piece, smoothing,
+// decimation and face normals as s asks, in that order. stats (when given): the mesh's measures before face normals
+// split its vertices (three a triangle, so no longer shared: the split mesh would read open); decimation (when
+// given): the triangles before and after it and a bound of the deviation it caused, in world units. Throws
+// vislab::Error for a smoothing count or a fraction to keep out of its range.
+struct DecimationReport {
+  size_t before = 0, after = 0;  // triangles
+  double deviation = 0.0;
+  size_t opened = 0;  // edges closed before and not after (surface::decimate)
+};
+Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats* stats = nullptr,
+                DecimationReport* decimation = nullptr);
 
 }  // namespace vislab::surface
