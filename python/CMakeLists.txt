@@ -15,10 +15,16 @@ set(VISLAB_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/vislab)
 set_target_properties(_vislab PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VISLAB_PYTHON_DIR})
 
 file(GLOB VISLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vislab/*.py ${CMAKE_CURRENT_SOURCE_DIR}/vislab/*.pyi)
+# The package's Python files beside the module, copied again whenever one changes (not only when the module links).
+set(VISLAB_PYTHON_COPIES)
 foreach(f ${VISLAB_PYTHON_FILES})
   get_filename_component(name ${f} NAME)
-  add_custom_command(TARGET _vislab POST_BUILD COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${VISLAB_PYTHON_DIR}/${name})
+  add_custom_command(OUTPUT ${VISLAB_PYTHON_DIR}/${name} COMMAND ${CMAKE_COMMAND} -E copy ${f} ${VISLAB_PYTHON_DIR}/${name}
+                     DEPENDS ${f})
+  list(APPEND VISLAB_PYTHON_COPIES ${VISLAB_PYTHON_DIR}/${name})
 endforeach()
+add_custom_target(vislab_python_files ALL DEPENDS ${VISLAB_PYTHON_COPIES})
+add_dependencies(_vislab vislab_python_files)
 # The type stubs, written from the settings rows of the module just built.
 add_custom_command(TARGET _vislab POST_BUILD COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py
                                                      ${VISLAB_PYTHON_DIR})

@@ -14,11 +14,11 @@ import numpy as _np
 
 from . import _vislab
 from ._vislab import (Error, Series, Volume, colormap, compare, filters, glyphs, isolines, isosurface, lic, png,
-                      presets, read_series, smoke, streamlines)
+                      presets, read_mesh, read_series, smoke, streamlines, write_mesh)
 
 __all__ = ["Camera", "Error", "Image", "Series", "Volume", "animate", "colormap", "compare", "filters", "glyphs",
-           "isolines", "isosurface", "lic", "png", "presets", "read_series", "read_volume", "render", "render_session",
-           "render_settings", "smoke", "streamlines", "trace_ray"]
+           "isolines", "isosurface", "lic", "png", "presets", "read_mesh", "read_series", "read_volume", "render",
+           "render_session", "render_settings", "smoke", "streamlines", "trace_ray", "write_mesh"]
 
 _NATIVE = {_np.dtype(t) for t in ("uint8", "int8", "uint16", "int16", "float32")}
 

@@ -234,3 +234,30 @@ def test_decimate(binary, tmp_path):
     bad = binary("isosurface", tmp_path / "f.npy", "--value", "0.5", "--decimate", "1.5", "--out", tmp_path / "x.ply",
                  check=False)
     assert bad.returncode != 0 and "error: --decimate 1.5" in bad.stderr
+
+
+def test_read_and_write_mesh(binary, tmp_path):
+    """vislab.read_mesh gives VTK's points and triangles of a file VTK wrote (the default zlib .vtp), with the
+    measures `vislab info` prints; write_mesh writes isosurface's dict back, and refuses a triangle past the vertices."""
+    import vislab
+    extract(binary, tmp_path, "m.ply")
+    mesh = read_ply(tmp_path / "m.ply")
+    w = vtk.vtkXMLPolyDataWriter()
+    w.SetFileName(str(tmp_path / "m.vtp"))
+    w.SetInputData(mesh)
+    w.Write()
+    m = vislab.read_mesh(str(tmp_path / "m.vtp"))
+    points = np.array([mesh.GetPoint(i) for i in range(mesh.GetNumberOfPoints())], dtype=np.float32)
+    np.testing.assert_array_equal(m["vertices"], points)
+    from vtk.util.numpy_support import vtk_to_numpy
+    cells = vtk_to_numpy(mesh.GetPolys().GetData()).reshape(-1, 4)[:, 1:]
+    np.testing.assert_array_equal(m["triangles"], cells)
+    assert m["closed"] and m["euler"] == 2 and m["normals"].shape == points.shape
+    vislab.write_mesh(str(tmp_path / "back.obj"), m)
+    back = vislab.read_mesh(str(tmp_path / "back.obj"))
+    np.testing.assert_array_equal(back["triangles"], m["triangles"])
+    np.testing.assert_allclose(back["vertices"], m["vertices"], rtol=1e-6)
+    with pytest.raises(ValueError, match="names vertex 5 of 3"):
+        vislab.write_mesh(str(tmp_path / "bad.ply"), {"vertices": np.zeros((3, 3)), "triangles": [[0, 1, 5]]})
+    with pytest.raises(ValueError):
+        vislab.read_mesh(str(tmp_path / "missing.ply"))
