@@ -152,7 +152,12 @@ def test_files_vtk_writes_are_read(binary, tmp_path, name):
     assert info["area"] == pytest.approx(area.GetSurfaceArea(), rel=1e-5)
     assert info["volume"] == pytest.approx(area.GetVolume(), rel=1e-4)
     assert info["closed"] and info["euler"] == 2
-    assert info["normals"] == (not name.endswith(".stl"))
+    # Normals where VTK's own reader finds them in the file (whether vtkPLYWriter writes them varies between builds).
+    back = {"vtp": vtk.vtkXMLPolyDataReader, "ply": vtk.vtkPLYReader, "stl": vtk.vtkSTLReader,
+            "obj": vtk.vtkOBJReader}[name.rsplit(".", 1)[1]]()
+    back.SetFileName(str(tmp_path / name))
+    back.Update()
+    assert info["normals"] == (back.GetOutput().GetPointData().GetNormals() is not None)
 
 
 def test_convert_between_mesh_formats(binary, tmp_path):
