@@ -5,6 +5,7 @@
 
 #include "vislab/render/march_plan.h"
 #include "vislab/render/ray_trace.h"
+#include "vislab/render/scene_meshes.h"
 
 #include "ray_packets.h"
 
@@ -670,10 +671,37 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
   return bg;
 }
 
-glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const MarchTransform& mt,
-                         const Ray& world, float jitter) {
+glm::vec4 castVolume(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const MarchTransform& mt,
+                     const Ray& world, float jitter) {
   NoTrace none;
   return castRayPlanned(sc, s, plan, mt, mt(world), world.direction, jitter, none);
+}
+
+// A ray through the scene's meshes: the volume from the ray's start to the first surface, that surface, the volume
+// to the next, and so on, front to back (C += (1 - A) c, A += (1 - A) a for each part); each part of the volume
+// marches from where the previous surface was. shaders/raycast.frag's MESH_LAYERS does the same with the layers
+// the GPU peels.
+glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const MarchTransform& mt,
+                         const Ray& world, float jitter) {
+  MeshHit hits[kMaxMeshLayers];
+  const int n = sc.meshes ? sc.meshes->trace(world, std::span(hits, static_cast<size_t>(sc.meshes->layersNeeded())))
+                          : 0;
+  if (n == 0) return castVolume(sc, s, plan, mt, world, jitter);
+  glm::vec3 C(0.0f);
+  float A = 0.0f;
+  Ray part = world;
+  for (int i = 0; i <= n; ++i) {
+    part.tMax = i < n ? std::min(hits[i].t, world.tMax) : world.tMax;
+    const glm::vec4 v = volumeLayer(s.mode, castVolume(sc, s, plan, mt, part, jitter), s.background);
+    C += (1.0f - A) * glm::vec3(v);
+    A += (1.0f - A) * v.w;
+    if (i == n || A > s.earlyTermination) break;
+    const glm::vec4 m = shadeMeshHit(sc.meshes->meshes()[static_cast<size_t>(hits[i].mesh)], hits[i], s, world.direction);
+    C += (1.0f - A) * glm::vec3(m);
+    A += (1.0f - A) * m.w;
+    part.tMin = hits[i].t;
+  }
+  return {C + (1.0f - A) * s.background, A};
 }
 }  // namespace
 
@@ -761,9 +789,10 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   const MarchPlan plan = planMarch(sc, s);       // once per render: skipping and packets
   const MarchTransform mt(sc.volume->geometry);  // world rays into index space
   const PixelRays camRays(cam, w, h);
-  const bool mipPackets = plan.mipPackets, packets = plan.mipPackets || plan.compositePackets;
+  const bool withMeshes = sc.meshes && !sc.meshes->empty();  // every pixel may show a mesh; castRay's path
+  const bool mipPackets = plan.mipPackets, packets = !withMeshes && (plan.mipPackets || plan.compositePackets);
   const int tx = (w + kTile - 1) / kTile, ty = (h + kTile - 1) / kTile;
-  const glm::ivec4 covered = coveredPixels(cam, *sc.volume, s, w, h);
+  const glm::ivec4 covered = withMeshes ? glm::ivec4(0, 0, w, h) : coveredPixels(cam, *sc.volume, s, w, h);
   std::atomic<bool> stopped{false};
   tbb::parallel_for(0, tx * ty, [&](int tile) {
     const int x0 = (tile % tx) * kTile, y0 = (tile / tx) * kTile, x1 = std::min(x0 + kTile, w);

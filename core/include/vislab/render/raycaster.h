@@ -14,6 +14,8 @@
 
 namespace vislab::render {
 
+class SceneMeshes;
+
 // An RGBA float image, row 0 at the top.
 struct Image {
   int width = 0, height = 0;
@@ -50,6 +52,9 @@ struct Scene {
   // settings' scheme): the same normals with no gradient volume. For what reads gradients only to shade them
   // (render::SceneNeeds::gradientsFromVoxels); the 2D TF, the illustration terms and AO need the stored ones.
   bool gradientsFromVoxels = false;
+  // Optional: meshes in the view (render/scene_meshes.h). Rays march the volume between the surfaces they meet and
+  // composite each in depth order (an opaque one ends the ray); such rays take castRay's path, not the packets.
+  const SceneMeshes* meshes = nullptr;
 };
 
 // Renders the scene into a w x h image with the CPU ray caster, tile-parallel (TBB). Returns false
