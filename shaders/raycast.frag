@@ -54,17 +54,7 @@ uniform vec3 cropMax;
 uniform int clip;             // cut with a plane: dot(p - centre, n) > offset is removed
 uniform vec3 clipNormal;
 uniform float clipOffset;
-// Camera (VolumeCamera): target, forward, right, up, distance, focal length in pixels, ortho pixel size.
-uniform vec3 camTarget;
-uniform vec3 camForward;
-uniform vec3 camRight;
-uniform vec3 camUp;
-uniform float camDistance;
-uniform float camFocal;
-uniform int camOrtho;
-uniform float camPixel;
-uniform vec2 imageSize;
-uniform vec2 camClip;          // near, far distances from the eye along camForward (0, 0: none)
+#include "lib/view_camera.glsl"
 // The volume's geometry (render::marchRay): world rays go into index space once per ray; t counts the smallest
 // spacing of world distance, so steps and the opacity reference are in those units.
 uniform mat4 worldToIndex;
@@ -515,6 +505,62 @@ bool visibleRange(vec3 o, vec3 d, float tMin, float tMax, out float t0, out floa
   return visible;
 }
 
+// The march of one part [tMin, tMax] (world units) of the pixel's ray (origin o, direction d in the world): the
+// march ray (render::marchRay), the visible range, then the mode's function. Returns bg where it sees nothing.
+vec4 castPart(vec2 px, vec3 o, vec3 d, float tMin, float tMax, vec4 bg) {
+  o = (worldToIndex * vec4(o, 1.0)).xyz;
+  d = mat3(worldToIndex) * d * marchScale;
+  tMin /= marchScale;
+  tMax = tMax < 1e30 ? tMax / marchScale : 1e30;
+  float t0, t1;
+  if (!visibleRange(o, d, tMin, tMax, t0, t1)) return bg;  // TRACE: traceEnded stays false (missed)
+  float s = stepSize > 1e-4 ? stepSize : 1.0;
+  float j = jitter == 1 ? jitterOffset(ivec2(px), jitterSeed) : 0.0;
+  March m = March(o, d, t0, t1, t0 + j * s, s, j);
+#if MODE == MODE_SLICER
+  return castSlicer(m, bg);
+#elif MODE == MODE_MIP && defined(BOUND_SKIP)
+  return castMipBound(m);
+#elif MODE == MODE_MIP
+  return castMip(m);
+#elif MODE == MODE_AVERAGE
+  return castAverage(m);
+#elif MODE == MODE_ISO
+  return castIso(m, bg);
+#elif MODE == MODE_MIDA
+  return castMida(m);
+#else
+  return castComposite(m);
+#endif
+}
+
+#ifdef MESH_LAYERS
+// The mesh layers the GPU peeled (app/views/mesh_layers.cpp), nearest first: per layer the distance along the
+// pixel's world ray (1e30: none) and the lit, premultiplied colour. GLSL 3.30 indexes sampler arrays by constants
+// only, hence one sampler per layer.
+uniform sampler2D meshDepth0, meshDepth1, meshDepth2, meshDepth3;
+uniform sampler2D meshColor0, meshColor1, meshColor2, meshColor3;
+float meshDepth(int k, ivec2 p) {
+  return k == 0 ? texelFetch(meshDepth0, p, 0).r
+       : k == 1 ? texelFetch(meshDepth1, p, 0).r
+       : k == 2 ? texelFetch(meshDepth2, p, 0).r : texelFetch(meshDepth3, p, 0).r;
+}
+vec4 meshColor(int k, ivec2 p) {
+  return k == 0 ? texelFetch(meshColor0, p, 0)
+       : k == 1 ? texelFetch(meshColor1, p, 0)
+       : k == 2 ? texelFetch(meshColor2, p, 0) : texelFetch(meshColor3, p, 0);
+}
+// What a part of the volume adds in front of a mesh (render::volumeLayer): MIP and average as a grey of that
+// opacity, the others their colour less the background they were composited over.
+vec4 volumeLayer(vec4 r) {
+#if MODE == MODE_MIP || MODE == MODE_AVERAGE
+  return vec4(r.rgb, r.r);
+#else
+  return vec4(r.rgb - (1.0 - r.a) * background, r.a);
+#endif
+}
+#endif
+
 void main() {
 #ifdef TRACE
   int texel = int(gl_FragCoord.x);
@@ -525,46 +571,32 @@ void main() {
   vec2 px;
   vec3 o, d;
   pixelRay(px, o, d);
-  // The clipping range along this ray (VolumeCamera::ray), then the march ray (render::marchRay).
-  float c = dot(d, camForward), tMin = 0.0, tMax = 1e30;
-  if (camClip.x > 0.0 || camClip.y > 0.0) {
-    tMin = camClip.x / c;
-    tMax = camClip.y > 0.0 ? camClip.y / c : 1e30;
-  }
+  vec2 clipT = clipRange(d);  // the clipping range along this ray (VolumeCamera::ray)
   worldDir = d;
-  o = (worldToIndex * vec4(o, 1.0)).xyz;
-  d = mat3(worldToIndex) * d * marchScale;
-  tMin /= marchScale;
-  tMax = tMax < 1e30 ? tMax / marchScale : 1e30;
   vec4 bg = vec4(background, 1.0);  // opaque: the output is composited over the background
-  float t0, t1;
-  if (!visibleRange(o, d, tMin, tMax, t0, t1)) {
-    fragColor = bg;
-#ifdef TRACE
-    fragColor = vec4(0.0);
-#endif
-    return;
+#if defined(MESH_LAYERS) && !defined(TRACE)
+  // The volume between the surfaces, each surface after the part in front of it (render::castRay with meshes).
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  vec3 C = vec3(0.0);
+  float A = 0.0, from = clipT.x;
+  for (int k = 0; k <= MESH_LAYERS; ++k) {
+    float hit = k < MESH_LAYERS ? meshDepth(k, texel) : 1e30;
+    bool last = hit >= 1e29;
+    vec4 v = volumeLayer(castPart(px, o, d, from, last ? clipT.y : min(hit, clipT.y), vec4(background, 0.0)));
+    C += (1.0 - A) * v.rgb;
+    A += (1.0 - A) * v.a;
+    if (last || A > earlyTermination) break;
+    vec4 mc = meshColor(k, texel);
+    C += (1.0 - A) * mc.rgb;
+    A += (1.0 - A) * mc.a;
+    from = hit;
   }
-  float s = stepSize > 1e-4 ? stepSize : 1.0;
-  float j = jitter == 1 ? jitterOffset(ivec2(px), jitterSeed) : 0.0;
-  March m = March(o, d, t0, t1, t0 + j * s, s, j);
-#if MODE == MODE_SLICER
-  fragColor = castSlicer(m, bg);
-#elif MODE == MODE_MIP && defined(BOUND_SKIP)
-  fragColor = castMipBound(m);
-#elif MODE == MODE_MIP
-  fragColor = castMip(m);
-#elif MODE == MODE_AVERAGE
-  fragColor = castAverage(m);
-#elif MODE == MODE_ISO
-  fragColor = castIso(m, bg);
-#elif MODE == MODE_MIDA
-  fragColor = castMida(m);
+  fragColor = vec4(C + (1.0 - A) * background, 1.0);
 #else
-  fragColor = castComposite(m);
-#endif
+  fragColor = castPart(px, o, d, clipT.x, clipT.y, bg);
   fragColor.a = 1.0;  // composited over the background: opaque (the CPU's .npy keeps A; see README)
+#endif
 #ifdef TRACE
-  fragColor = traceStopRow ? vec4(traceStop, traceStopT, float(traceCount), 1.0) : traceOut;
+  fragColor = !traceEnded ? vec4(0.0) : traceStopRow ? vec4(traceStop, traceStopT, float(traceCount), 1.0) : traceOut;
 #endif
 }

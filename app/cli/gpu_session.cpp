@@ -20,6 +20,7 @@ void uploadScene(GpuSession& g, const SceneData& d, unsigned revision) {
   gpu.setVolume(d.voxels(), d.gradients, d.scene.second, revision);
   gpu.setOcclusion(d.scene.occlusion, revision);
   gpu.setBricks(&d.bricks, revision);
+  gpu.setMeshes(d.scene.meshes, revision);
 }
 
 render::Image renderOnGpu(GpuSession& g, const SceneData& d, const render::RenderSettings& s,

@@ -40,7 +40,7 @@ namespace vislab::cli {
 namespace {
 // What `vislab render` was given besides the settings tables' options.
 struct RenderOpts {
-  std::string volume, size = "512x512", out, view, backend = "cpu", session, tracePixel, traceOut, clipRange;
+  std::string volume, size = "512x512", out, view, backend = "cpu", session, tracePixel, traceOut, clipRange, mesh;
   bool printCommand = false, annotations = false;
   double sampleDistance = 0.0;       // world units; 0: --step (in smallest spacings)
   FieldArguments render, raycaster;  // the settings tables' options
@@ -65,8 +65,10 @@ app::RaycasterSettings settingsFromCommand(const RenderOpts& o, const CLI::App* 
   if (!o.volume.empty()) rs.volume = o.volume;
   if (o.volume.empty() && o.session.empty()) throw Error("render", "name a VOLUME (or a --session)");
   if (sub->count("--backend")) rs.gpu = o.backend == "gpu";
+  if (!o.mesh.empty()) rs.meshFile = o.mesh;
   applyFieldOptions(sub, render::renderFields(), o.render, rs.render);
   applyFieldOptions(sub, app::raycasterFields(), o.raycaster, rs);
+  if (sub->count("--surface")) rs.surface = true;
   if (!o.clipRange.empty()) {  // ParaView's CameraClippingRange: both planes at once
     float n = 0, f = 0;
     char rest = 0;
@@ -123,7 +125,7 @@ render::Image renderCommandOnGpu(const SceneData& d, const render::RenderSetting
     writeTrace(trace.path, t);
   }
   timedRepeat("render", repeat, [&] {
-    gpu.render(s, cam, d.scene.tf, d.scene.tf2d, w, h);
+    if (!gpu.render(s, cam, d.scene.tf, d.scene.tf2d, w, h)) throw Error("--backend gpu", gpu.error());
     glFinish();  // the time of the whole frame, not of queuing it
   });
   return gpu.readImage();
@@ -196,6 +198,8 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--tf2d", o->in.tf2d,
                   "2D TF: a JSON file {\"widgets\": [...]} or that JSON itself (default: the course's triangle)");
   sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along a world axis");
+  sub->add_option("--mesh", o->mesh,
+                  "a mesh (PLY, STL, OBJ, VTP) in the volume's world frame, composited with it in depth order");
   addVolumeReadOptions(sub, o->in.read);
   sub->add_flag("--annotations", o->annotations,
                 "draw the orientation marker (R/L A/P S/I cube, or an x y z triad) and a scale bar into the image");

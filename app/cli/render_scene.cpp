@@ -8,12 +8,14 @@
 
 #include <filesystem>
 
+#include "vislab/io/mesh_io.h"
 #include "vislab/io/npy.h"
 #include "vislab/io/png.h"
 #include "vislab/io/volume_io.h"
 #include "vislab/io/volume_series.h"
 #include "vislab/render/scene_memory.h"
 #include "vislab/render/settings_fields.h"
+#include "vislab/surface/isosurface.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"
 
@@ -122,7 +124,9 @@ std::string fileStamp(const std::string& arg) {
 std::string sceneKey(const SceneInputs& in, const app::RaycasterSettings& rs) {
   std::string key = rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame) + "|" + in.tf + "|" +
                     fileStamp(in.tf) + "|" + in.tf2d + "|" + fileStamp(in.tf2d) +
-                    (rs.gpu ? "|gpu|" : "|cpu|");  // the GPU builds its own skip bound, and no 16-bit copies
+                    (rs.gpu ? "|gpu|" : "|cpu|") +  // the GPU builds its own skip bound, and no 16-bit copies
+                    rs.meshFile + "|" + fileStamp(rs.meshFile) + "|" +
+                    (rs.surface ? std::to_string(rs.surfaceValue) + "," + std::to_string(rs.surfaceSmooth) : "") + "|";
   for (const auto& f : render::renderFields()) key += fields::formatValue(f, f.get(rs.render)) + ';';
   char buf[160];
   for (const auto& p : rs.tfPoints) {
@@ -162,6 +166,32 @@ volume::Volume readSceneVolume(const SceneInputs& o, const app::RaycasterSetting
   return v;
 }
 
+namespace {
+// The meshes of the settings (the mesh file, the iso-surface) in the settings' colour and opacity.
+void addMeshes(const app::RaycasterSettings& rs, const render::RenderSettings& s, SceneData& d, ProgressLine& line) {
+  d.fileMesh = {}, d.surfaceMesh = {};
+  d.meshes.reset();
+  if (rs.meshFile.empty() && !rs.surface) return;
+  if (!rs.meshFile.empty()) {
+    line.step("mesh");
+    d.fileMesh = io::readMesh(rs.meshFile);
+  }
+  if (rs.surface) {
+    line.step("surface");
+    surface::IsosurfaceSettings is;
+    is.values = {rs.surfaceValue};
+    is.smooth = rs.surfaceSmooth;
+    d.surfaceMesh = surface::isosurface(d.voxels(), is);
+    if (d.surfaceMesh.empty())
+      std::fprintf(stderr, "note: surface value %g: no surface (the volume's values are %g .. %g)\n", rs.surfaceValue,
+                   d.voxels().minValue, d.voxels().maxValue);
+  }
+  d.meshes = std::make_unique<render::SceneMeshes>(std::vector<render::SceneMesh>{
+      {&d.fileMesh, s.meshColor, s.meshOpacity}, {&d.surfaceMesh, s.meshColor, s.meshOpacity}});
+  d.scene.meshes = d.meshes.get();
+}
+}  // namespace
+
 void deriveScene(const SceneInputs& o, const app::RaycasterSettings& rs, render::RenderSettings& s, SceneData& d,
                  uint64_t available, ProgressLine& line) {
   d.gradients = {}, d.second = {}, d.occlusion = {}, d.bricks = {}, d.bound = {}, d.compact = {};
@@ -184,6 +214,7 @@ void deriveScene(const SceneInputs& o, const app::RaycasterSettings& rs, render:
   d.bricks = render::buildBricks(v);
   render::classifyBricks(d.bricks, sc.tf);
   sc.bricks = &d.bricks;
+  addMeshes(rs, s, d, line);
   if (rs.gpu || !needs.skipBound) return;  // the GPU builds its own bound, per voxel
   line.step("skip bound");
   d.bound = volume::boundGrid(v);

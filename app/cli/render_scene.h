@@ -2,6 +2,7 @@
 // The scene `vislab render` and `vislab animate` draw: the volume read as the settings say, and every helper the
 // settings need (gradients, occlusion, bricks, the skip bound, the 16-bit copies) built beside it.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -10,6 +11,8 @@
 #include "settings/state.h"
 #include "vislab/render/ambient_occlusion.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/render/scene_meshes.h"
+#include "vislab/surface/mesh.h"
 #include "vislab/volume/bound_grid.h"
 
 namespace vislab::cli {
@@ -38,6 +41,8 @@ struct SceneData {
   volume::BoundGrid bound;
   volume::CompactVolume compact;
   volume::CompactGradients compactGradients;
+  surface::Mesh fileMesh, surfaceMesh;          // the settings' mesh file and iso-surface (empty: none)
+  std::unique_ptr<render::SceneMeshes> meshes;  // both, ready to intersect (null: neither)
   render::Scene scene;
 };
 

@@ -13,6 +13,7 @@ struct ShaderEditorState {
   bool dirty = false;                       // edited since the last save or load
   std::string message;                      // the last load's, reload's or save's result
   std::string lastError;                    // the compiler's error last shown (a new one opens the editor at it)
+  bool scrollToError = false;               // a new error: the panel column scrolls to the editor's messages once
   std::string diskText;                     // the file's text as last read or written
   std::filesystem::file_time_type stamp{};  // its modification time then
   bool conflict = false;     // the file changed on disk while the text had unsaved changes: the user chooses

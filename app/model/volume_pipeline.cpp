@@ -662,6 +662,7 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
   auto occlusion = s.aoStrength > 0.0f ? occlusion_ : nullptr;
   auto grads = sc->gradients;  // null until built: unshaded meanwhile, or Phong from the voxels' differences
   auto compact = sc->compact;
+  auto meshes = surfaces_.meshes(s);
   job_ = std::make_unique<Job>();
   job_->key = key;
   job_->preview = sc != scene_;
@@ -670,12 +671,13 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
   job_->result = std::async(std::launch::async,
-                            [sc, grads, compact, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion, renderMs,
+                            [sc, grads, compact, meshes, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion, renderMs,
                              clock = clock_]() -> std::shared_ptr<render::Image> {
                               const auto t0 = clock();
                               render::Scene scene;
                               setVolumeAndGradients(scene, *sc, grads.get(), s);
                               scene.occlusion = occlusion.get();
+                              scene.meshes = meshes.get();
                               scene.tf = tf::makeTable(tfn, lo, hi);
                               scene.tf2d = tf2;
                               render::BrickGrid bricks =
@@ -859,11 +861,13 @@ VolumeFrame VolumePipeline::update(RaycasterSettings& rs, const ViewInput& in, i
   updateGradients(rs);
   updatePreview(rs);
   updateOcclusion(rs);
+  surfaces_.update(rs, scene_, blocking_);
   float scale = 1.0f;
   std::shared_ptr<const VolumeScene> marched;
   const RaycasterSettings shown = frameSettings(rs, w, h, scale, marched);
   const int rw = std::max(8, static_cast<int>(w * scale)), rh = std::max(8, static_cast<int>(h * scale));
-  const unsigned revision = gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u);
+  const unsigned revision = gradientRevision_ * 31u + (rs.render.aoStrength > 0.0f ? occlusionRevision_ : 0u) +
+                            surfaces_.revision() * 131071u;
   const size_t key = renderKey(shown, marched.get(), rw, rh, revision);
   if (rs.gpu) return {true, rw, rh, key};  // the view renders on its thread (a frame of a real GPU)
   const VolumeFrame frame{false, rw, rh, key};

@@ -14,6 +14,7 @@
 
 #include "model/background_job.h"
 #include "model/clock.h"
+#include "model/surface_model.h"
 #include "model/view_input.h"
 #include "settings/state.h"
 #include "vislab/io/volume_io.h"
@@ -156,6 +157,9 @@ class VolumePipeline {
   void noteGpuFrame(float ms, glm::ivec2 size);
 
   const VolumeScene* scene() const { return scene_.get(); }
+  // The meshes in the view (the surface, the mesh file), kept up to date by update().
+  SurfaceModel& surfaces() { return surfaces_; }
+  const SurfaceModel& surfaces() const { return surfaces_; }
   // Counts every new gradient set and every load (what the GPU's textures and the histograms are made from).
   unsigned gradientRevision() const { return gradientRevision_; }
   // The occlusion grid where ambient occlusion is on and one is built, else null; its revision.
@@ -308,6 +312,7 @@ class VolumePipeline {
   std::vector<FrameImage> frameImages_;
   uint64_t cachePeak_ = 0, cacheRoom_ = 0;
   TimePoint lastDragImage_{};
+  SurfaceModel surfaces_;
 };
 
 }  // namespace vislab::app

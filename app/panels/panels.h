@@ -178,6 +178,17 @@ std::vector<std::pair<std::string, std::string>> keyframeSweepKeys();
 KeyframesRequests drawKeyframesPanel(AnimationSettings& a, KeyframesEditor& e);
 // Compositing: what a ray computes and how its samples combine (shared by the CPU and GPU ray casters).
 void drawCompositingPanel(render::RenderSettings& g, const VolumeInfo& info);
+// Surface: the iso-surface mesh shown in the volume view, a mesh file beside it, their look, numbers and export.
+struct SurfaceStatus;
+struct SurfacePanelState {
+  std::string meshFile, exportPath = "surface.ply";
+  std::string message;  // what the last export did
+};
+struct SurfaceRequests {
+  std::string exportPath;  // write the surface there
+};
+SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, const SurfaceStatus& st,
+                                 SurfacePanelState& ps);
 // Lighting: the gradient, the shading model and its terms, the light, ambient occlusion.
 void drawLightingPanel(render::RenderSettings& g, const VolumeInfo& info);
 // Editing state of the Transfer function panel (owned by the lab): undo stack, presets, selection.

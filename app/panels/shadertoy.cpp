@@ -152,6 +152,10 @@ void editorWidgets(const ShadertoySettings& s, const ShadertoyStatus& status, Sh
   const std::string path = resolve(status.shaderRoot, s.file);
   followFile(ed, s.file, path);  // an outside edit reloads an unedited text, or is named as a conflict
   drawLineMessages(glsl::messagesForFile(status.error, s.file), ed.text);
+  if (ed.scrollToError) {  // the messages in view, however many panels stand above
+    ImGui::SetScrollHereY(0.5f);
+    ed.scrollToError = false;
+  }
   if (ImGui::InputTextMultiline("##source", &ed.text, ImVec2(-1, 220), ImGuiInputTextFlags_AllowTabInput))
     ed.dirty = true;
   const bool focused = ImGui::IsItemActive() || ImGui::IsItemFocused();
@@ -297,6 +301,7 @@ ShadertoyRequests drawShadertoyPanel(ShadertoySettings& s, const ShadertoyStatus
   if (status.error != editor.lastError) {  // a new compile error: open the editor to show it at its line
     editor.lastError = status.error;
     if (!status.error.empty()) ImGui::SetNextItemOpen(true);
+    editor.scrollToError = !status.error.empty();
   }
   if (ImGui::TreeNode("Editor")) {
     editorWidgets(s, status, editor);

@@ -27,8 +27,38 @@ const fields::EnumNames& backendNames() {
   return names;
 }
 
+// The meshes in the view (the settings of the surface, the mesh file's path is a session string).
+void surfaceRows(std::vector<RaycasterField>& t) {
+  t.insert(t.end(),
+           {
+               field<&R::surface>({"surface", nullptr, -1, nullptr, "show the surface",
+                                   "The iso-surface of the volume at the surface value as a mesh in the view (marching "
+                                   "cubes), composited with the volume: a bone mesh inside the rendered skin."},
+                                  0, 1, kImage),
+               field<&R::surfaceValue>({"surfaceValue", nullptr, -1, "--surface", "surface value",
+                                        "Iso value of the surface mesh, data units (render --surface V shows it)."},
+                                       -1e30, 1e30, kImage),
+               field<&R::surfaceSmooth>({"surfaceSmooth", nullptr, -1, "--surface-smooth", "smoothing",
+                                         "Taubin smoothing passes of the surface mesh (0: none); it keeps the volume."},
+                                        0, 500, kImage),
+           });
+}
+
+// The TF editors' own settings.
+void editorRows(std::vector<RaycasterField>& t) {
+  t.insert(
+      t.end(),
+      {
+          field<&R::tfAutoDefault>({"tfAutoDefault", nullptr, -1, nullptr, "course TF on load",
+                                    "Set the course's default TF when a volume loads."},
+                                   0, 1, 0),
+          field<&R::histogramLog>(
+              {"histogramLog", nullptr, -1, nullptr, "log histogram", "Log counts behind the TF editors."}, 0, 1, 0),
+      });
+}
+
 std::vector<RaycasterField> makeTable() {
-  return {
+  std::vector<RaycasterField> t = {
       field<&R::gpu>({"gpu", "backend", -1, nullptr, "backend",
                       "Both implement the same modes with the same names (sampleVolume, classify, shade, ...); a test "
                       "holds their images against each other. The GPU shader hot-reloads when you edit it."},
@@ -98,12 +128,10 @@ std::vector<RaycasterField> makeTable() {
                                  "so the picture keeps its brightness): half the samples, so a finer preview at the "
                                  "same rate."},
                                 0, 1, 0),
-      field<&R::tfAutoDefault>({"tfAutoDefault", nullptr, -1, nullptr, "course TF on load",
-                                "Set the course's default TF when a volume loads."},
-                               0, 1, 0),
-      field<&R::histogramLog>(
-          {"histogramLog", nullptr, -1, nullptr, "log histogram", "Log counts behind the TF editors."}, 0, 1, 0),
   };
+  editorRows(t);
+  surfaceRows(t);
+  return t;
 }
 
 }  // namespace
@@ -169,6 +197,10 @@ std::string renderCommand(const RaycasterSettings& settings, int w, int h) {
   // exist.
   std::vector<std::string> args = {"vislab", "render", userPath(rs.volume), "--size",
                                    std::to_string(w) + "x" + std::to_string(h)};
+  // --surface V turns the surface on: stated whenever it is on (whatever V), never while it is off.
+  if (rs.surface) base.surfaceValue = std::nanf("");
+  if (!rs.surface) rs.surfaceValue = base.surfaceValue, rs.surfaceSmooth = base.surfaceSmooth;
+  if (!rs.meshFile.empty()) args.insert(args.end(), {"--mesh", userPath(rs.meshFile)});
   fields::appendArguments(raycasterFields(), rs, base, args);
   fields::appendArguments(render::renderFields(), rs.render, base.render, args);
   const auto mode = rs.render.mode;

@@ -143,8 +143,14 @@ json raycasterJson(const RaycasterSettings& r) {
                   {"shape", w.shape == tf::WidgetShape::Rectangle ? "rectangle" : "triangle"},
                   {"gradient", {w.gradientLo, w.gradientHi}},
                   {"second", {w.secondLo, w.secondHi}}});
-  json j = {{"volume", r.volume},     {"volumeArray", r.volumeArray},  {"tf", pts}, {"tf2d", ws}, {"tfPath", r.tfPath},
-            {"tf2dPath", r.tf2dPath}, {"browseFolder", r.browseFolder}};
+  json j = {{"volume", r.volume},
+            {"volumeArray", r.volumeArray},
+            {"tf", pts},
+            {"tf2d", ws},
+            {"tfPath", r.tfPath},
+            {"tf2dPath", r.tf2dPath},
+            {"browseFolder", r.browseFolder},
+            {"mesh", r.meshFile}};
   writeFields(render::renderFields(), r.render, j);
   writeFields(raycasterFields(), r, j);
   return j;
@@ -173,6 +179,7 @@ void raycasterFrom(const json& j, RaycasterSettings& r, const std::string& prefi
   str(j, "tfPath", r.tfPath);
   str(j, "tf2dPath", r.tf2dPath);
   str(j, "browseFolder", r.browseFolder);
+  str(j, "mesh", r.meshFile);
 }
 
 json channelsJson(const std::array<ChannelSettings, 4>& cs) {

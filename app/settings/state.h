@@ -167,6 +167,12 @@ struct RaycasterSettings {
   std::string tf2dPath = "tf2d.json";                         // load/save path of the 2D TF
   std::string browseFolder = "/usr/share/mricron/templates";  // where the volume file browser opens
   bool gpu = false;                                           // backend: the CPU core (false) or shaders/raycast.frag
+  // Meshes in the view: a mesh file (PLY, STL, OBJ, VTP in the volume's world frame) and the iso-surface of the
+  // volume at surfaceValue (the Surface panel; render --surface V), Taubin-smoothed surfaceSmooth times.
+  std::string meshFile;
+  bool surface = false;
+  float surfaceValue = 0.0f;
+  int surfaceSmooth = 0;
 };
 
 // What a ShaderToy iChannel reads (ShaderToy's inputs, plus the lab's own data).

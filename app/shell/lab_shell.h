@@ -97,6 +97,7 @@ struct Lab {
   PresetBrowser presets;            // the ParaView preset file of the Colormap and Transfer function panels
   ShaderEditorState shaderEditor;
   RawLayout rawLayout;
+  SurfacePanelState surfacePanel;
   VolumeInfo volumeInfo;
   std::vector<std::string> dropped;  // files dropped on the window this frame
   Dialogs dialogs;

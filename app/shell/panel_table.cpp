@@ -125,6 +125,17 @@ void drawRaycaster(PanelContext& c) {
   if (req.cancelLoad) volume.cancelLoad();
 }
 
+void drawSurface(PanelContext& c) {
+  Lab& lab = c.lab;
+  const SurfaceModel& surfaces = lab.views(c.side).volume().pipeline().surfaces();
+  SurfacePanelState& ps = lab.surfacePanel;
+  const auto req = drawSurfacePanel(c.vs.raycaster, lab.volumeInfo, surfaces.status(), ps);
+  if (!req.exportPath.empty()) {
+    const std::string error = surfaces.exportSurface(req.exportPath);
+    ps.message = error.empty() ? "wrote " + req.exportPath : error;
+  }
+}
+
 void drawShadertoy(PanelContext& c) {
   Lab& lab = c.lab;
   ShadertoyView& view = lab.views(c.side).shadertoy();
@@ -297,6 +308,17 @@ const PanelRow kPanels[] = {
      "illustration terms (Rheingans and Ebert 2001) scale the opacity at boundaries and silhouettes and fade "
      "far samples towards the background.",
      volumeView, [](PanelContext& c) { drawCompositingPanel(c.vs.raycaster.render, c.lab.volumeInfo); }},
+    {"Surface",
+     "The iso-surface of the volume as a triangle mesh (marching cubes, Lorensen and Cline 1987: a vertex where a "
+     "cell edge crosses the value, at the linear crossing; ambiguous faces decided alike by both cells, so a closed "
+     "surface has no cracks; normals from the volume's gradient), optionally Taubin-smoothed, built on a worker; a "
+     "mesh file can be shown beside it. The meshes sit inside the rendered volume: each pixel's ray marches the "
+     "volume up to the first surface it meets, composites that surface (lit with the Lighting panel's model, Phong "
+     "where the volume is unlit) and marches on behind it, so an opaque bone stops the rays and a translucent one "
+     "lets the tissue behind it show (up to 4 surfaces deep). The CPU finds the surfaces with Embree, the GPU by "
+     "depth peeling; a test holds the two within 2/255. `vislab render --surface V` and `--mesh FILE` draw the same "
+     "headless; `vislab isosurface` writes the mesh.",
+     volumeView, drawSurface},
     {"Lighting",
      "Shading of samples and iso-surfaces with the gradient as normal, by central ((f(x+1) - f(x-1)) / 2) or "
      "intermediate (f(x+1) - f(x)) differences. Phong: k_a c + k_d c max(N . L, 0) + k_s (R . V)^alpha, two-"

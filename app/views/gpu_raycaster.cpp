@@ -1,4 +1,5 @@
 #include "views/gpu_raycaster.h"
+#include "views/raycast_uniforms.h"
 
 #include "vislab/render/march_plan.h"
 #include "vislab/render/settings_fields.h"
@@ -14,51 +15,6 @@
 namespace vislab::app {
 
 namespace {
-// Every kGpu row of the render table as the uniform of its name (bools and enums as int); a program skips
-// the names it does not declare. The packed ones (stepSize, material, gooch) and the gated aoStrength are set
-// by name below.
-void setFieldUniforms(const gl::Program& P, const render::RenderSettings& s) {
-  for (const auto& f : render::renderFields()) {
-    if (!f.has(fields::kGpu)) continue;
-    const fields::Value v = f.get(s);
-    const auto x = [&](int i) { return static_cast<float>(v.v[i]); };
-    switch (f.kind) {
-      case fields::Kind::Float:
-        P.set(f.name, x(0));
-        break;
-      case fields::Kind::Vec3:
-        P.set(f.name, glm::vec3(x(0), x(1), x(2)));
-        break;
-      case fields::Kind::Vec4:
-        P.set(f.name, glm::vec4(x(0), x(1), x(2), x(3)));
-        break;
-      default:
-        P.set(f.name, static_cast<int>(v.v[0]));
-        break;
-    }
-  }
-}
-
-// The camera as raycast.frag's pixelRay reads it (VolumeCamera::ray), and the volume's geometry as its marchRay
-// does (render::marchRay: world rays into index space, t in units of the smallest spacing).
-void setCameraUniforms(const gl::Program& P, const render::VolumeCamera& cam, const volume::Geometry& g, int w, int h) {
-  const glm::dmat4 toIndex = g.worldToIndex();
-  const float hmin = static_cast<float>(g.minSpacing());
-  P.set("worldToIndex", glm::mat4(toIndex));
-  P.set("marchScale", hmin);
-  P.set("marchToWorld", render::marchToWorld(g));
-  P.set("camClip", glm::vec2(cam.nearClip, cam.farClip));
-  P.set("camTarget", cam.target);
-  P.set("camForward", cam.forward);
-  P.set("camRight", glm::normalize(glm::cross(cam.forward, cam.up)));
-  P.set("camUp", cam.up);
-  P.set("camDistance", cam.distance);
-  P.set("camFocal", cam.focalPixels(h));
-  P.set("camOrtho", cam.ortho ? 1 : 0);
-  P.set("camPixel", cam.orthoPixel / cam.zoom);
-  P.set("imageSize", glm::vec2(w, h));
-}
-
 // The 2D TF's widgets (at most 8) as raycast.frag's classify2D reads them.
 void setWidgetUniforms(const gl::Program& P, const tf::TransferFunction2D& tf2d) {
   const int n = std::min<int>(8, static_cast<int>(tf2d.widgets.size()));
@@ -117,7 +73,8 @@ GpuRaycaster::GpuRaycaster(const std::string& shaderRoot)
     : program_("raycast", shaderRoot,
                {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}),
       traceProgram_("raycast trace", shaderRoot,
-                    {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}) {}
+                    {{GL_VERTEX_SHADER, "shaders/fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shaders/raycast.frag"}}),
+      meshLayers_(shaderRoot) {}
 
 void GpuRaycaster::setVolume(const volume::Volume& v, const volume::GradientVolume& g,
                              const volume::SecondDerivativeVolume* second, unsigned revision, bool boundSkip) {
@@ -221,7 +178,10 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   // The core's plan decides the skipping, as for the CPU; the variant's defines follow from it.
   const render::MarchPlan plan = render::planSkipping(s, tf, boundSkip_, hasBricks_);
   const bool bound = plan.boundJump;
-  program_.setProlog(render::gpuDefines(s, plan, hasOcclusion_));  // rebuilds only when the variant changes
+  const int layers = meshLayers_.layers();
+  const std::string meshDefine = layers > 0 ? "#define MESH_LAYERS " + std::to_string(layers) + "\n" : "";
+  program_.setProlog(render::gpuDefines(s, plan, hasOcclusion_) + meshDefine);  // rebuilds when the variant changes
+  const bool peeled = uploadedVolume_ && meshLayers_.peel(s, cam, w, h);
   fbo_.resize(w, h);
   fbo_.bind();
   glClearColor(s.background.x, s.background.y, s.background.z, 1.0f);
@@ -230,11 +190,23 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
     gl::Framebuffer::unbind();
     return false;
   }
+  if (layers > 0 && !peeled) {
+    gl::Framebuffer::unbind();
+    return false;
+  }
   setDrawUniforms(program_, s, cam, tf, tf2d, w, h, bound);
+  // Units 5.. (the volume's textures take 0..4); every layer's sampler gets its own unit, used or not: two samplers
+  // of different types on one unit make the draw fail.
+  for (int k = 0; k < render::kMaxMeshLayers && layers > 0; ++k) {
+    if (k < layers) meshLayers_.bind(k, 5 + 2 * k, 6 + 2 * k);
+    program_.set(("meshDepth" + std::to_string(k)).c_str(), 5 + 2 * k);
+    program_.set(("meshColor" + std::to_string(k)).c_str(), 6 + 2 * k);
+  }
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glm::ivec4 rect;
-  const bool scissor = boxRect(s, cam, geometry_, glm::vec3(dims_) - 1.0f, w, h, rect);
+  // With meshes every pixel may show one; else the pixels whose rays can meet the box.
+  const bool scissor = layers == 0 && boxRect(s, cam, geometry_, glm::vec3(dims_) - 1.0f, w, h, rect);
   if (scissor) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(rect.x, h - rect.w, rect.z - rect.x, rect.w - rect.y);  // GL's rows run bottom-up

@@ -6,6 +6,7 @@
 #include "gl/fullscreen_pass.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "views/mesh_layers.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
 
@@ -30,10 +31,15 @@ class GpuRaycaster {
   void setBricks(const render::BrickGrid* b, unsigned revision);
   // The ambient-occlusion grid (null: none; then aoStrength has no effect); uploaded when `revision` changes.
   void setOcclusion(const render::OcclusionVolume* o, unsigned revision);
+  // The meshes in the view (null: none), composited with the volume in depth order (MeshLayers); their geometry is
+  // uploaded when `revision` changes.
+  void setMeshes(const render::SceneMeshes* m, unsigned revision) { meshLayers_.setMeshes(m, revision); }
   // Renders into the internal framebuffer (w x h); false when the program is not valid.
   bool render(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
               const tf::TransferFunction2D& tf2d, int w, int h);
   const gl::Framebuffer& target() const { return fbo_; }
+  // Why the last render failed: the ray caster's or the mesh layers' build error.
+  const std::string& error() const { return program_.valid() ? meshLayers_.error() : program_.error(); }
   // The last render as an image (row 0 at the top), for the CLI and the CPU/GPU comparison.
   render::Image readImage() const;
   // The ray of pixel px (row 0 at the top) of a w x h render through the shader's TRACE variant: its samples'
@@ -53,6 +59,7 @@ class GpuRaycaster {
       occlusionTex_{GL_TEXTURE_3D}, brickTex_{GL_TEXTURE_3D}, boundTex_{GL_TEXTURE_3D};
   gl::Framebuffer fbo_;
   gl::FullscreenPass pass_;
+  MeshLayers meshLayers_;
   const void* uploadedVolume_ = nullptr;
   const volume::Volume* volume_ = nullptr;  // what setVolume last named (for the lazy MIP texture)
   const void* boundUploaded_ = nullptr;     // the volume boundTex_ holds

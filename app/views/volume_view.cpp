@@ -45,6 +45,8 @@ std::optional<tf::TfTable> VolumeView::prepareGpu(const RaycasterSettings& rs) {
   render::BrickGrid bricks = sc->bricks;  // which bricks the TF makes transparent (this render's TF)
   render::classifyBricks(bricks, table);
   gpu_->setBricks(&bricks, ++gpuBrickRevision_);
+  gpuMeshes_ = pipeline_.surfaces().meshes(rs.render);  // held while the GPU draws them
+  gpu_->setMeshes(gpuMeshes_.get(), pipeline_.surfaces().revision());
   return table;
 }
 

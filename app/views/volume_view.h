@@ -55,6 +55,7 @@ class VolumeView : public LabView {
   bool showingGpu_ = false;
   size_t gpuShownKey_ = 0;
   unsigned gpuBrickRevision_ = 0, histogramRevision_ = 0;
+  std::shared_ptr<const render::SceneMeshes> gpuMeshes_;  // the meshes the GPU draws (VolumePipeline::surfaces)
   std::unique_ptr<gl::Texture> image_, hist2d_, hist2dSecond_;
 };
 

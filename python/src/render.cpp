@@ -46,6 +46,10 @@ void applySettings(const py::dict& settings, app::RaycasterSettings& rs) {
   }();
   for (const auto& [k, x] : settings) {
     const std::string name = py::str(k);
+    if (name == "mesh") {  // `vislab render --mesh FILE`: a mesh file shown with the volume
+      rs.meshFile = x.is_none() ? std::string() : std::string(py::str(py::module_::import("os").attr("fspath")(x)));
+      continue;
+    }
     if (setFromPython(render::renderFields(), name, x, rs.render)) continue;
     if (setFromPython(std::span<const app::RaycasterField>(picture), name, x, rs)) continue;
     throw py::type_error("render() got an unexpected keyword argument '" + name +

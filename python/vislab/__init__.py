@@ -106,7 +106,9 @@ def render(volume, tf=None, tf2d=None, size=(512, 512), camera=None, view="", **
     """Renders a Volume with the CPU ray caster: a float32 (H, W, 4) Image, row 0 at the top, the same picture as
     `vislab render --out F.npy` of the same settings. tf: [[value, r, g, b, a], ...], {"points": ...}, a file or its
     JSON; tf2d: the 2D TF's widgets likewise; camera: a Camera (else the orbit rows azimuth, elevation, zoom); view:
-    "+x" ... "-z" looks along a world axis. settings: the render rows (render_settings()). Ctrl+C stops it."""
+    "+x" ... "-z" looks along a world axis. settings: the render rows (render_settings()), and mesh= a mesh file
+    (PLY, STL, OBJ, VTP) in the volume's world frame composited with it (`vislab render --mesh`); surface=True with
+    surfaceValue= shows the volume's iso-surface mesh the same way. Ctrl+C stops it."""
     w, h = _size(size)
     img = _vislab._render(volume, w, h, _tf_text(tf, "tf"), _tf_text(tf2d, "tf2d"), view, _settings(camera, settings))
     return img.view(Image)

@@ -79,6 +79,10 @@ TEST_CASE("render: for every flag, the panel's command renders what the lab's vo
       app::RaycasterSettings rs = base;
       auto& s = member(rs);
       f.set(s, otherValue(f, s));
+      if (name == "surfaceValue" || name == "surfaceSmooth") {  // they matter with the surface on, in the range
+        rs.surface = true;
+        if (name == "surfaceSmooth") rs.surfaceValue = 1200.0f;
+      }
       const std::string session = writeSession(rs, std::string("fields_") + f.name + ".json");
       // What the lab shows: its volume view alone (the CPU renderer at the view's size), after a few frames.
       const std::string shown = tmp("fields_lab.png");

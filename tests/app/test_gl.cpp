@@ -346,6 +346,75 @@ TEST_CASE("... and on an anisotropic, oblique volume (world-space rays, gradient
   checkEveryModeAgrees(vislab::volume::geometryFrom({0.9, 0.6, 1.4}, rot, {-20, 5, 13}, true, "oblique"));
 }
 
+#include "vislab/render/scene_meshes.h"
+
+TEST_CASE("meshes in the volume view: the GPU's peeled layers composite as the CPU's traced ones (2/255)") {
+  REQUIRE(context().w != nullptr);
+  namespace r = vislab::render;
+  const auto v = vislab::volume::makeBuiltin("ct-phantom", 48);
+  const auto g = vislab::volume::computeGradients(v);
+  vislab::app::GpuRaycaster gpu(VISLAB_SOURCE_DIR);
+  REQUIRE_MESSAGE(gpu.program().rebuild(), gpu.program().error());
+  gpu.setVolume(v, g);
+  r::Scene sc;
+  sc.volume = &v;
+  sc.gradients = &g;
+  const vislab::tf::TransferFunction1D tf1(
+      {{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.02f}}, {3000, {1, 1, 1, 0.6f}}});
+  sc.tf = vislab::tf::makeTable(tf1, v.minValue, v.maxValue);
+  // Hand-placed geometry: a wall in front of the box's left half (opaque: those pixels are the wall alone) and a
+  // tilted sheet through the middle of the volume, translucent in the second round.
+  const glm::vec3 c = 0.5f * (glm::vec3(v.dims) - 1.0f);
+  vislab::surface::Mesh wall, sheet;
+  wall.vertices = {{-40, -30, -40}, {c.x - 6, -30, -40}, {c.x - 6, -30, 90}, {-40, -30, 90}};
+  wall.triangles = {{0, 1, 2}, {0, 2, 3}};
+  sheet.vertices = {{-20, c.y - 8, -20}, {70, c.y + 8, -20}, {70, c.y + 8, 70}, {-20, c.y - 8, 70}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const int w = 96, h = 96;
+  for (int round = 0; round < 4; ++round) {
+    const float sheetOpacity = round == 0 ? 1.0f : 0.5f;
+    const r::SceneMeshes meshes({{&wall, {0.2f, 0.6f, 0.9f}, 1.0f}, {&sheet, {0.9f, 0.8f, 0.3f}, sheetOpacity}});
+    sc.meshes = &meshes;
+    gpu.setMeshes(&meshes, static_cast<unsigned>(round));
+    r::RenderSettings s;
+    s.mode = round == 2 ? r::Mode::Mip : r::Mode::Composite;
+    s.shading = round == 3 ? r::Shading::Gooch : r::Shading::Phong;
+    const auto cam = r::cameraFromView(v.dims, "+y", 0.8f, round == 3, w, h);
+    r::Image cpu;
+    r::renderImage(sc, s, cam, w, h, cpu);
+    REQUIRE_MESSAGE(gpu.render(s, cam, sc.tf, sc.tf2d, w, h), gpu.error());
+    const r::Image gp = gpu.readImage();
+    // The wall's pixels (its ray meets it first): lit alike to 2/255, away from its edge. Elsewhere the volume
+    // between the layers: as the volume-only comparison, mean within 2/255.
+    float wallMax = 0.0f;
+    double sum = 0.0;
+    int wallPixels = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const r::Ray ray = cam.ray(static_cast<float>(x), static_cast<float>(y), w, h);
+        r::MeshHit hit[1];
+        const bool onWall = meshes.trace(ray, hit) == 1 && hit[0].mesh == 0;
+        bool inner = onWall;
+        for (int d = -1; d <= 1 && inner; d += 2) {  // the 4-neighbours on the wall too: not its edge
+          r::MeshHit n[1];
+          inner =
+              meshes.trace(cam.ray(static_cast<float>(x + d), static_cast<float>(y), w, h), n) == 1 && n[0].mesh == 0 &&
+              meshes.trace(cam.ray(static_cast<float>(x), static_cast<float>(y + d), w, h), n) == 1 && n[0].mesh == 0;
+        }
+        for (int k = 0; k < 3; ++k) {
+          const float diff = std::fabs(glm::clamp(cpu.at(x, y)[k], 0.0f, 1.0f) - gp.at(x, y)[k]);
+          sum += diff;
+          if (inner) wallMax = std::max(wallMax, diff);
+        }
+        wallPixels += inner;
+      }
+    INFO("round " << round);
+    CHECK(wallPixels > w * h / 8);
+    CHECK(wallMax <= 2.0f / 255.0f);
+    CHECK(sum / (3.0 * w * h) <= 2.0 / 255.0);
+  }
+}
+
 TEST_CASE("GPU: native voxels in normalised 16-bit textures render as their float copy does") {
   REQUIRE(context().w != nullptr);
   namespace r = vislab::render;

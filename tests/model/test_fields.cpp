@@ -79,8 +79,8 @@ TEST_CASE("fields: every row has a unique name, a session key, a label, help and
   };
   check(render::renderFields());
   check(app::raycasterFields());
-  // Every RenderSettings member is in the table: 39 members, material split into its four terms.
-  CHECK(render::renderFields().size() == 42);
+  // Every RenderSettings member is in the table: 41 members, material split into its four terms.
+  CHECK(render::renderFields().size() == 44);
 }
 
 TEST_CASE("fields: every row survives a session round trip") {

@@ -266,3 +266,32 @@ def test_read_and_write_mesh(binary, tmp_path):
         vislab.write_mesh(str(tmp_path / "bad.ply"), {"vertices": np.zeros((3, 3)), "triangles": [[0, 1, 5]]})
     with pytest.raises(ValueError):
         vislab.read_mesh(str(tmp_path / "missing.ply"))
+
+
+def test_meshes_in_the_render(binary, tmp_path):
+    """A mesh in the volume view: the surface the render extracts draws as the same surface read from the file
+    `vislab isosurface` wrote; a VTK plane in front of the box covers it, lit head-on: k_a + k_d of the mesh colour
+    plus k_s of white (0.1 + 0.7, 0.2: the course's Phong terms)."""
+    import vislab
+    extract(binary, tmp_path, "m.ply", "--normals", "gradient")
+    v = vislab.Volume.from_numpy(field())
+    kw = dict(size=(64, 48), view="+z", ortho=True)
+    inside = vislab.render(v, surface=True, surfaceValue=0.5, **kw)
+    from_file = vislab.render(v, mesh=str(tmp_path / "m.ply"), **kw)
+    bare = vislab.render(v, **kw)
+    np.testing.assert_allclose(from_file, inside, atol=1e-6)
+    assert np.abs(inside - bare).max() > 0.3  # the surface shows
+    plane = vtk.vtkPlaneSource()
+    plane.SetOrigin(-50, -50, -3)
+    plane.SetPoint1(100, -50, -3)
+    plane.SetPoint2(-50, 100, -3)
+    tri = vtk.vtkTriangleFilter()
+    tri.SetInputConnection(plane.GetOutputPort())
+    w = vtk.vtkPLYWriter()
+    w.SetFileName(str(tmp_path / "plane.ply"))
+    w.SetInputConnection(tri.GetOutputPort())
+    w.Write()
+    covered = vislab.render(v, mesh=str(tmp_path / "plane.ply"), meshColor=(0.5, 0.25, 1.0), **kw)
+    np.testing.assert_allclose(covered[..., :3], np.broadcast_to([0.6, 0.4, 1.0], covered[..., :3].shape), atol=1e-5)
+    with pytest.raises(ValueError, match="missing.ply"):
+        vislab.render(v, mesh=str(tmp_path / "missing.ply"), **kw)

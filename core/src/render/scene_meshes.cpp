@@ -49,44 +49,60 @@ bool validTriangles(const surface::Mesh& m) {
 }
 }  // namespace
 
-SceneMeshes::SceneMeshes(std::vector<SceneMesh> meshes) : device_(std::make_unique<Device>()), meshes_(std::move(meshes)) {
-  madeNormals_.resize(meshes_.size());
-  lo_ = glm::vec3(1e30f), hi_ = glm::vec3(-1e30f);
+SceneMeshes::SceneMeshes(std::vector<SceneMesh> meshes) : meshes_(std::move(meshes)) {
+  auto sh = std::make_shared<Shared>();
+  sh->madeNormals.resize(meshes_.size());
+  sh->lo = glm::vec3(1e30f), sh->hi = glm::vec3(-1e30f);
   for (size_t i = 0; i < meshes_.size(); ++i) {
     const surface::Mesh* m = meshes_[i].mesh;
     if (!m || m->empty()) continue;
     if (!validTriangles(*m)) throw Error("mesh " + std::to_string(i + 1), "a triangle names a vertex it does not have");
-    for (const glm::vec3& p : m->vertices) lo_ = glm::min(lo_, p), hi_ = glm::max(hi_, p);
-    triangles_ += m->triangles.size();
+    for (const glm::vec3& p : m->vertices) sh->lo = glm::min(sh->lo, p), sh->hi = glm::max(sh->hi, p);
+    sh->triangles += m->triangles.size();
     if (m->normals.size() != m->vertices.size()) {
       surface::Mesh copy;
       copy.vertices = m->vertices;
       copy.triangles = m->triangles;
       surface::faceWeightedNormals(copy);
-      madeNormals_[i] = std::move(copy.normals);
+      sh->madeNormals[i] = std::move(copy.normals);
     }
   }
-  if (triangles_ == 0) {
-    lo_ = hi_ = glm::vec3(0.0f);
+  if (sh->triangles == 0) {
+    sh->lo = sh->hi = glm::vec3(0.0f);
+    shared_ = std::move(sh);
     return;
   }
-  separation_ = std::max(1e-6f, 1e-5f * glm::length(hi_ - lo_));
-  device_->device = rtcNewDevice(nullptr);
-  if (!device_->device) throw Error("mesh", "Embree could not start on this CPU");
-  device_->scene = rtcNewScene(device_->device);
-  rtcSetSceneFlags(device_->scene, RTC_SCENE_FLAG_ROBUST);  // no ray slips through a shared edge
+  sh->separation = std::max(1e-6f, 1e-5f * glm::length(sh->hi - sh->lo));
+  sh->device = std::make_shared<Device>();
+  Device& d = *sh->device;
+  d.device = rtcNewDevice(nullptr);
+  if (!d.device) throw Error("mesh", "Embree could not start on this CPU");
+  d.scene = rtcNewScene(d.device);
+  rtcSetSceneFlags(d.scene, RTC_SCENE_FLAG_ROBUST);  // no ray slips through a shared edge
   for (size_t i = 0; i < meshes_.size(); ++i)
     if (meshes_[i].mesh && !meshes_[i].mesh->empty())
-      attachMesh(device_->device, device_->scene, *meshes_[i].mesh, static_cast<unsigned>(i));
-  rtcCommitScene(device_->scene);
-  if (rtcGetDeviceError(device_->device) != RTC_ERROR_NONE) throw Error("mesh", "Embree could not build its BVH");
+      attachMesh(d.device, d.scene, *meshes_[i].mesh, static_cast<unsigned>(i));
+  rtcCommitScene(d.scene);
+  if (rtcGetDeviceError(d.device) != RTC_ERROR_NONE) throw Error("mesh", "Embree could not build its BVH");
+  shared_ = std::move(sh);
 }
 
 SceneMeshes::~SceneMeshes() = default;
 
+SceneMeshes SceneMeshes::withLooks(std::span<const SceneMesh> looks) const {
+  SceneMeshes out;
+  out.shared_ = shared_;
+  out.meshes_ = meshes_;
+  for (size_t i = 0; i < looks.size() && i < out.meshes_.size(); ++i) {
+    out.meshes_[i].color = looks[i].color;
+    out.meshes_[i].opacity = looks[i].opacity;
+  }
+  return out;
+}
+
 const surface::MeshArray<glm::vec3>& SceneMeshes::normals(int i) const {
   const size_t k = static_cast<size_t>(i);
-  return madeNormals_[k].empty() ? meshes_[k].mesh->normals : madeNormals_[k];
+  return shared_->madeNormals[k].empty() ? meshes_[k].mesh->normals : shared_->madeNormals[k];
 }
 
 int SceneMeshes::layersNeeded() const {
@@ -110,7 +126,7 @@ int SceneMeshes::trace(const Ray& world, std::span<MeshHit> out) const {
     rh.ray.tfar = world.tMax;
     rh.ray.mask = ~0u;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(device_->scene, &context, &rh);
+    rtcIntersect1(shared_->device->scene, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
     const int id = static_cast<int>(rh.hit.geomID);
     const auto& tri = mesh(id).triangles[rh.hit.primID];
@@ -121,7 +137,7 @@ int SceneMeshes::trace(const Ray& world, std::span<MeshHit> out) const {
     nrm = len > 1e-12f ? nrm / len : glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z) + 1e-30f);
     out[static_cast<size_t>(n++)] = {rh.ray.tfar, nrm, id};
     if (meshes_[static_cast<size_t>(id)].opacity >= 1.0f) break;  // nothing behind an opaque surface shows
-    from = rh.ray.tfar + separation_;
+    from = rh.ray.tfar + shared_->separation;
   }
   return n;
 }

@@ -179,12 +179,27 @@ void cutRows(std::vector<RenderField>& t) {
       });
 }
 
+// The meshes in the view.
+void meshRows(std::vector<RenderField>& t) {
+  t.insert(t.end(), {
+                        field<&S::meshColor>({"meshColor", nullptr, -1, "--mesh-color", "mesh colour",
+                                              "Colour of the meshes in the view (the surface, --mesh), RGB; lit with "
+                                              "the lighting model (Phong where the volume is unlit)."},
+                                             0, 1, kAll),
+                        field<&S::meshOpacity>({"meshOpacity", nullptr, -1, "--mesh-opacity", "mesh opacity",
+                                                "1: rays stop at the mesh. Below 1 the mesh is composited in depth "
+                                                "order with the volume, up to 4 surfaces deep."},
+                                               0, 1, kAll),
+                    });
+}
+
 std::vector<RenderField> makeTable() {
   std::vector<RenderField> t;
   modeRows(t);
   lightingRows(t);
   compositingRows(t);
   cutRows(t);
+  meshRows(t);
   return t;
 }
 }  // namespace

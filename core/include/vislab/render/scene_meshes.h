@@ -35,24 +35,25 @@ struct MeshHit {
 };
 
 // The meshes of a scene, ready to intersect (Intel's Embree, Debian's libembree-dev: a BVH over every triangle).
-// Meshes without normals get area-weighted vertex normals here. Throws vislab::Error when Embree cannot start.
+// Meshes without normals get area-weighted vertex normals here. Copies share the BVH (withLooks recolours without
+// building it again). Throws vislab::Error when Embree cannot start.
 class SceneMeshes {
  public:
   explicit SceneMeshes(std::vector<SceneMesh> meshes);
   ~SceneMeshes();
-  SceneMeshes(const SceneMeshes&) = delete;
-  SceneMeshes& operator=(const SceneMeshes&) = delete;
+  // The same geometry with other colours and opacities (looks[i] for mesh i; meshes beyond keep theirs).
+  SceneMeshes withLooks(std::span<const SceneMesh> looks) const;
 
-  bool empty() const { return triangles_ == 0; }
+  bool empty() const { return !shared_ || shared_->triangles == 0; }
   std::span<const SceneMesh> meshes() const { return meshes_; }
   const surface::Mesh& mesh(int i) const { return *meshes_[static_cast<size_t>(i)].mesh; }
   // The normals a mesh is lit with: its own, or the ones made here.
   const surface::MeshArray<glm::vec3>& normals(int i) const;
-  glm::vec3 lo() const { return lo_; }  // the bounding box of every vertex
-  glm::vec3 hi() const { return hi_; }
+  glm::vec3 lo() const { return shared_->lo; }  // the bounding box of every vertex
+  glm::vec3 hi() const { return shared_->hi; }
   // Two surfaces closer than this along a ray count as one (the diagonal of the box x 1e-5): the GPU's depth
   // peeling and the CPU's layers skip alike past a hit.
-  float separation() const { return separation_; }
+  float separation() const { return shared_->separation; }
   // The layers a ray draws: every opaque mesh ends the list, so an all-opaque scene needs one.
   int layersNeeded() const;
   // The surfaces the ray meets in [tMin, tMax], nearest first, each beyond the previous by separation(); at most
@@ -61,12 +62,16 @@ class SceneMeshes {
 
  private:
   struct Device;
-  std::unique_ptr<Device> device_;
+  struct Shared {
+    std::shared_ptr<Device> device;
+    std::vector<surface::MeshArray<glm::vec3>> madeNormals;  // per mesh; empty where the mesh has its own
+    size_t triangles = 0;
+    glm::vec3 lo{0.0f}, hi{0.0f};
+    float separation = 1e-6f;
+  };
+  SceneMeshes() = default;
+  std::shared_ptr<const Shared> shared_;
   std::vector<SceneMesh> meshes_;
-  std::vector<surface::MeshArray<glm::vec3>> madeNormals_;  // per mesh; empty where the mesh has its own
-  size_t triangles_ = 0;
-  glm::vec3 lo_{0.0f}, hi_{0.0f};
-  float separation_ = 1e-6f;
 };
 
 // The premultiplied colour and opacity of a hit: the mesh's colour lit by the settings' model (Phong where the

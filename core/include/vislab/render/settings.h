@@ -65,6 +65,9 @@ struct RenderSettings {
   bool clip = false;                       // cut the volume open with a plane
   glm::vec3 clipNormal{1.0f, 0.0f, 0.0f};  // the side the normal points to is removed
   float clipOffset = 0.0f;                 // plane position from the centre along the normal, in voxels
+  // Meshes in the view (render/scene_meshes.h): the iso-surface the Surface panel extracts, a mesh file.
+  glm::vec3 meshColor{0.92f, 0.86f, 0.76f};
+  float meshOpacity = 1.0f;  // 1: opaque, the rays stop at it
 };
 
 // The part of a ray inside the crop box and on the kept side of the clipping plane: [t0, t1], false when

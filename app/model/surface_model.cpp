@@ -1,0 +1,144 @@
+#include "model/surface_model.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "model/volume_pipeline.h"
+#include "vislab/io/mesh_io.h"
+#include "vislab/surface/isosurface.h"
+#include "vislab/util/error.h"
+
+namespace vislab::app {
+
+namespace {
+std::string surfaceKeyOf(const RaycasterSettings& rs, const VolumeScene* scene) {
+  if (!rs.surface || !scene) return "";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%p|%.9g|%d", static_cast<const void*>(scene), rs.surfaceValue, rs.surfaceSmooth);
+  return buf;
+}
+
+void throwIfCancelled(const io::LoadProgress& p) {
+  if (p.cancel) throw Error("surface", "cancelled");
+}
+}  // namespace
+
+SurfaceModel::~SurfaceModel() {
+  job_.drop();
+}
+
+void SurfaceModel::update(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene, bool blocking) {
+  const std::string key = surfaceKeyOf(rs, scene.get()) + "#" + rs.meshFile;
+  if (job_.running()) {
+    if (!job_.done(blocking)) return;  // the newest request starts when this one ends
+    collect();
+  }
+  if (key == builtKey_ || key == failedKey_ || (key == "#" && !built_)) return;
+  start(rs, scene, key);
+  if (blocking && job_.done(true)) collect();
+}
+
+void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene,
+                         const std::string& key) {
+  jobKey_ = key;
+  const std::string surfaceKey = surfaceKeyOf(rs, scene.get());
+  const std::string file = rs.meshFile;
+  const float value = rs.surfaceValue;
+  const int smooth = rs.surfaceSmooth;
+  job_.start([previous = built_, scene, surfaceKey, file, value, smooth](io::LoadProgress& p) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto b = std::make_shared<MeshBundle>();
+    b->surfaceKey = surfaceKey, b->fileKey = file;
+    if (previous && previous->surfaceKey == surfaceKey) {  // the part that did not change is kept
+      b->surface = previous->surface, b->surfaceStats = previous->surfaceStats;
+    } else if (!surfaceKey.empty()) {
+      p.step = "marching cubes";
+      surface::IsosurfaceSettings is;
+      is.values = {value};
+      is.smooth = smooth;
+      auto m = std::make_shared<surface::Mesh>(surface::isosurface(scene->volume, is, &b->surfaceStats));
+      if (m->empty()) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "no surface at %g: the volume's values are %g .. %g", value,
+                      scene->volume.minValue, scene->volume.maxValue);
+        b->note = buf;
+      }
+      b->surface = std::move(m);
+    }
+    throwIfCancelled(p);
+    if (previous && previous->fileKey == file) {
+      b->file = previous->file, b->fileStats = previous->fileStats;
+    } else if (!file.empty()) {
+      p.step = "reading the mesh";
+      auto m = std::make_shared<surface::Mesh>(io::readMesh(file));
+      b->fileStats = surface::measure(*m);
+      b->file = std::move(m);
+    }
+    throwIfCancelled(p);
+    p.step = "building the BVH";
+    std::vector<render::SceneMesh> list;
+    for (const auto& m : {b->surface, b->file})
+      if (m && !m->empty()) list.push_back({m.get()});
+    if (!list.empty()) b->meshes = std::make_unique<render::SceneMeshes>(std::move(list));
+    b->ms = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return std::shared_ptr<const MeshBundle>(std::move(b));
+  });
+}
+
+void SurfaceModel::collect() {
+  try {
+    built_ = job_.take();
+    builtKey_ = jobKey_;
+    failedKey_.clear();
+    error_.clear();
+    looked_.reset();
+    ++revision_;
+  } catch (const std::exception& e) {
+    failedKey_ = jobKey_;  // not tried again until a setting changes
+    error_ = std::string("error: ") + e.what();
+  }
+}
+
+std::shared_ptr<const render::SceneMeshes> SurfaceModel::meshes(const render::RenderSettings& s) {
+  if (!built_ || !built_->meshes) return nullptr;
+  const glm::vec4 look(s.meshColor, s.meshOpacity);
+  if (looked_ && look == look_) return looked_;
+  std::vector<render::SceneMesh> looks(built_->meshes->meshes().size(), {nullptr, s.meshColor, s.meshOpacity});
+  struct Looked {  // the recoloured copy and the bundle whose meshes it points at
+    std::shared_ptr<const MeshBundle> bundle;
+    render::SceneMeshes meshes;
+  };
+  auto l = std::make_shared<Looked>(Looked{built_, built_->meshes->withLooks(looks)});
+  looked_ = std::shared_ptr<const render::SceneMeshes>(l, &l->meshes);
+  look_ = look;
+  return looked_;
+}
+
+SurfaceStatus SurfaceModel::status() const {
+  SurfaceStatus st;
+  st.working = job_.running();
+  if (const io::LoadProgress* p = job_.progress()) st.step = p->step.load();
+  st.error = error_;
+  if (built_) {
+    st.ms = built_->ms;
+    st.note = built_->note;
+    st.hasSurface = built_->surface && !built_->surface->empty();
+    st.hasFile = built_->file && !built_->file->empty();
+    st.surface = built_->surfaceStats;
+    st.file = built_->fileStats;
+  }
+  return st;
+}
+
+std::string SurfaceModel::exportSurface(const std::string& path) const {
+  if (!built_ || !built_->surface || built_->surface->empty()) return "error: export: there is no surface to write";
+  try {
+    io::writeMesh(path, *built_->surface);
+    return "";
+  } catch (const std::exception& e) {
+    return std::string("error: ") + e.what();
+  }
+}
+
+}  // namespace vislab::app

@@ -1,0 +1,68 @@
+#pragma once
+// The meshes of the volume view in the lab (the Surface panel): the iso-surface of the volume shown at the settings'
+// value and the mesh file, built together on a worker (marching cubes, smoothing, the file read, Embree's BVH) with
+// their numbers. A request that arrives while one runs waits for it to end and then starts (the newest wins; the UI
+// never waits). Renders take the meshes as render::SceneMeshes in the settings' colour and opacity.
+#include <memory>
+#include <string>
+
+#include "model/background_job.h"
+#include "settings/state.h"
+#include "vislab/render/scene_meshes.h"
+#include "vislab/surface/mesh.h"
+
+namespace vislab::app {
+
+struct VolumeScene;
+
+// What the Surface panel shows.
+struct SurfaceStatus {
+  bool working = false;  // a build runs
+  std::string step;      // what it does now
+  float ms = 0.0f;       // how long the last build took
+  std::string error;     // the last failure (the meshes before it stay)
+  std::string note;      // e.g. no surface at that value
+  bool hasSurface = false, hasFile = false;
+  surface::MeshStats surface, file;
+};
+
+// The geometry of one build: the meshes, their numbers and what they were made from.
+struct MeshBundle {
+  std::shared_ptr<const surface::Mesh> surface, file;
+  surface::MeshStats surfaceStats, fileStats;
+  std::string surfaceKey, fileKey;  // what each was made from ("" : none)
+  std::string note;
+  float ms = 0.0f;
+  std::unique_ptr<render::SceneMeshes> meshes;  // null when neither has a triangle
+};
+
+class SurfaceModel {
+ public:
+  SurfaceModel() = default;
+  ~SurfaceModel();
+  SurfaceModel(const SurfaceModel&) = delete;
+  SurfaceModel& operator=(const SurfaceModel&) = delete;
+
+  // Once a frame: collects a finished build (waits for it when blocking) and starts one where the settings or the
+  // volume shown (null: none) ask for other meshes than the last build's.
+  void update(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene, bool blocking);
+  // The meshes in the look of s (its mesh colour and opacity), or null: shared, so that a render keeps its own.
+  std::shared_ptr<const render::SceneMeshes> meshes(const render::RenderSettings& s);
+  unsigned revision() const { return revision_; }  // counts every new geometry
+  SurfaceStatus status() const;
+  // Writes the surface mesh (PLY, STL, OBJ or VTP by the extension): "" when written, else the error.
+  std::string exportSurface(const std::string& path) const;
+
+ private:
+  void start(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene, const std::string& key);
+  void collect();
+  BackgroundJob<std::shared_ptr<const MeshBundle>> job_;
+  std::string jobKey_, builtKey_, failedKey_;
+  std::shared_ptr<const MeshBundle> built_;
+  std::shared_ptr<const render::SceneMeshes> looked_;  // built_'s meshes in the last look asked for
+  glm::vec4 look_{-1.0f};
+  unsigned revision_ = 0;
+  std::string error_;
+};
+
+}  // namespace vislab::app

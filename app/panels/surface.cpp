@@ -1,0 +1,71 @@
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "model/surface_model.h"
+#include "panels/panels.h"
+#include "settings/raycaster_fields.h"
+#include "vislab/render/settings_fields.h"
+#include "widgets/field_widget.h"
+
+namespace vislab::app {
+
+namespace {
+// A mesh's numbers, as `vislab isosurface` prints them.
+void meshNumbers(const surface::MeshStats& m) {
+  ImGui::Text("%zu triangles, %zu vertices", m.triangles, m.vertices);
+  ImGui::Text("area %.6g, enclosed volume %.6g", m.area, m.volume);
+  ImGui::Text("Euler characteristic %lld, %s", m.euler, m.closed ? "closed" : "open");
+  ImGui::TextDisabled("box (%.4g, %.4g, %.4g) .. (%.4g, %.4g, %.4g)", m.lo.x, m.lo.y, m.lo.z, m.hi.x, m.hi.y, m.hi.z);
+}
+}  // namespace
+
+SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, const SurfaceStatus& st,
+                                 SurfacePanelState& ps) {
+  SurfaceRequests req;
+  const auto& table = raycasterFields();
+  if (fieldWidget(table, "surface", s) && s.surface &&
+      !(s.surfaceValue > info.minValue && s.surfaceValue < info.maxValue))
+    s.surfaceValue = s.render.isoValue;  // a first surface: at the iso value, inside the volume's range
+  if (s.surface) {
+    // The value's slider spans the loaded volume's range (the table's is unbounded).
+    ImGui::SliderFloat(fields::row(table, "surfaceValue").label, &s.surfaceValue, info.minValue, info.maxValue);
+    helpMarker(fields::row(table, "surfaceValue").help);
+    fieldWidget(table, "surfaceSmooth", s);
+  }
+  ImGui::InputText("mesh file", &ps.meshFile);
+  helpMarker(
+      "A PLY, STL, OBJ or VTP mesh in the volume's world frame (a surface from 3D Slicer, a `vislab isosurface` "
+      "file), shown with the volume.");
+  if (ImGui::Button("Show")) s.meshFile = ps.meshFile;
+  ImGui::SameLine();
+  if (ImGui::Button("Remove")) s.meshFile.clear();
+  if (!s.meshFile.empty()) ImGui::TextDisabled("showing %s", s.meshFile.c_str());
+  if (s.surface || !s.meshFile.empty()) {
+    fieldWidget(render::renderField("meshColor"), s.render);
+    fieldWidget(render::renderField("meshOpacity"), s.render);
+  }
+  if (st.working) {  // marching cubes says no fraction: the step and a running dot
+    const int dots = static_cast<int>(ImGui::GetTime() * 3.0) % 4;
+    ImGui::Text("%s%.*s", st.step.c_str(), dots, "...");
+  }
+  if (!st.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", st.error.c_str());
+  if (!st.note.empty() && s.surface) ImGui::TextDisabled("%s", st.note.c_str());
+  if (st.hasSurface && s.surface) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Surface");
+    meshNumbers(st.surface);
+    ImGui::TextDisabled("built in %.0f ms", st.ms);
+    ImGui::InputText("export to", &ps.exportPath);
+    helpMarker("The surface as .ply (binary), .stl, .obj or .vtp, in world coordinates.");
+    if (ImGui::Button("Export")) req.exportPath = ps.exportPath;
+  }
+  if (st.hasFile && !s.meshFile.empty()) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Mesh file");
+    meshNumbers(st.file);
+  }
+  if (!ps.message.empty()) ImGui::TextWrapped("%s", ps.message.c_str());
+  return req;
+}
+
+}  // namespace vislab::app
