@@ -5,8 +5,11 @@
 #include <cmath>
 
 #include "render_scene.h"
+#include "vislab/render/march_plan.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/render/scene_meshes.h"
+#include "vislab/util/cpu.h"
+#include "vislab/volume/bound_grid.h"
 #include "vislab/volume/volume.h"
 
 namespace r = vislab::render;
@@ -131,4 +134,42 @@ TEST_CASE("MIP shows a mesh where the projection is dark; renderImage draws mesh
   CHECK(img.at(5, 4).x == doctest::Approx(1.0f));  // the maximum 1 hides the mesh
   CHECK(img.at(5, 4).z == doctest::Approx(1.0f));
   CHECK(r::volumeLayer(r::Mode::Composite, {0.5f, 0.5f, 0.5f, 0.25f}, glm::vec3(0.4f)).x == doctest::Approx(0.2f));
+}
+
+TEST_CASE("renderImage with opaque meshes: the packets march to the surface and give castRay's colour") {
+  const auto v = vol::makeVolume({40, 36, 30}, [](int x, int y, int z) {
+    return std::sin(0.3f * static_cast<float>(x)) * std::cos(0.2f * static_cast<float>(y)) + 0.05f * z;
+  });
+  const tf::TransferFunction1D t({{-2.0f, {0.2f, 0.4f, 1.0f, 0.0f}},
+                                  {0.0f, {0.2f, 0.4f, 1.0f, 0.0f}},
+                                  {0.5f, {1.0f, 0.6f, 0.2f, 0.2f}},
+                                  {2.5f, {1, 1, 1, 0.6f}}});
+  auto sc = vislab::test::sceneOf(v, t);
+  const vol::BoundGrid bound = vol::boundGrid(v);  // what the packets need (with AVX2 and FMA)
+  sc.skipBound = &bound;
+  sc.gradientsFromVoxels = true;
+  vislab::surface::Mesh sheet;  // tilted through the middle, wider than the box
+  sheet.vertices = {{-20, -20, 5}, {60, -20, 25}, {60, 60, 25}, {-20, 60, 5}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const r::SceneMeshes meshes({{&sheet, {0.3f, 0.9f, 0.5f}, 1.0f}});
+  sc.meshes = &meshes;
+  for (const r::Mode mode : {r::Mode::Composite, r::Mode::Mip}) {
+    r::RenderSettings s;
+    s.mode = mode;
+    s.shading = mode == r::Mode::Composite ? r::Shading::Phong : r::Shading::None;
+    const int w = 48, h = 40;
+    const auto cam = r::cameraFromAngles(v.dims, 30, 20, 1.0f, false, w, h);
+    const r::MarchPlan plan = r::planMarch(sc, s);
+    CHECK((plan.compositePackets || plan.mipPackets) == (vislab::util::hasAvx2() && vislab::util::hasFma()));
+    r::Image img;
+    REQUIRE(r::renderImage(sc, s, cam, w, h, img));
+    float most = 0.0f;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const glm::vec4 c = r::castRay(sc, s, cam.ray(static_cast<float>(x), static_cast<float>(y), w, h), 0.0f);
+        for (int k = 0; k < 4; ++k) most = std::max(most, std::fabs(c[k] - img.at(x, y)[k]));
+      }
+    CAPTURE(static_cast<int>(mode));
+    CHECK(most <= 2e-6f);
+  }
 }

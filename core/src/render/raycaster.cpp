@@ -677,6 +677,18 @@ glm::vec4 castVolume(const Scene& sc, const RenderSettings& s, const MarchPlan& 
   return castRayPlanned(sc, s, plan, mt, mt(world), world.direction, jitter, none);
 }
 
+// The volume in front of an opaque surface (a ray marched up to it) over that surface: castRayPlanned's loop for one
+// layer that ends the ray.
+glm::vec4 overOpaqueMesh(const Scene& sc, const RenderSettings& s, glm::vec4 front, const MeshHit& hit,
+                         glm::vec3 direction) {
+  const glm::vec4 v = volumeLayer(s.mode, front, s.background);
+  if (v.w > s.earlyTermination) return {glm::vec3(v) + (1.0f - v.w) * s.background, v.w};  // as the loop stops
+  const glm::vec4 m = shadeMeshHit(sc.meshes->meshes()[static_cast<size_t>(hit.mesh)], hit, s, direction);
+  const glm::vec3 C = glm::vec3(v) + (1.0f - v.w) * glm::vec3(m);
+  const float A = v.w + (1.0f - v.w) * m.w;
+  return {C + (1.0f - A) * s.background, A};
+}
+
 // A ray through the scene's meshes: the volume from the ray's start to the first surface, that surface, the volume
 // to the next, and so on, front to back (C += (1 - A) c, A += (1 - A) a for each part); each part of the volume
 // marches from where the previous surface was. shaders/raycast.frag's MESH_LAYERS does the same with the layers
@@ -684,8 +696,8 @@ glm::vec4 castVolume(const Scene& sc, const RenderSettings& s, const MarchPlan& 
 glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const MarchTransform& mt,
                          const Ray& world, float jitter) {
   MeshHit hits[kMaxMeshLayers];
-  const int n = sc.meshes ? sc.meshes->trace(world, std::span(hits, static_cast<size_t>(sc.meshes->layersNeeded())))
-                          : 0;
+  const int n =
+      sc.meshes ? sc.meshes->trace(world, std::span(hits, static_cast<size_t>(sc.meshes->layersNeeded()))) : 0;
   if (n == 0) return castVolume(sc, s, plan, mt, world, jitter);
   glm::vec3 C(0.0f);
   float A = 0.0f;
@@ -696,7 +708,8 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
     C += (1.0f - A) * glm::vec3(v);
     A += (1.0f - A) * v.w;
     if (i == n || A > s.earlyTermination) break;
-    const glm::vec4 m = shadeMeshHit(sc.meshes->meshes()[static_cast<size_t>(hits[i].mesh)], hits[i], s, world.direction);
+    const glm::vec4 m =
+        shadeMeshHit(sc.meshes->meshes()[static_cast<size_t>(hits[i].mesh)], hits[i], s, world.direction);
     C += (1.0f - A) * glm::vec3(m);
     A += (1.0f - A) * m.w;
     part.tMin = hits[i].t;
@@ -789,8 +802,12 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
   const MarchPlan plan = planMarch(sc, s);       // once per render: skipping and packets
   const MarchTransform mt(sc.volume->geometry);  // world rays into index space
   const PixelRays camRays(cam, w, h);
-  const bool withMeshes = sc.meshes && !sc.meshes->empty();  // every pixel may show a mesh; castRay's path
-  const bool mipPackets = plan.mipPackets, packets = !withMeshes && (plan.mipPackets || plan.compositePackets);
+  // With meshes every pixel may show one. Opaque ones end the rays: the packets march up to them (the ray's tMax)
+  // and the surface goes behind; translucent ones take castRay's path, which marches on behind them.
+  const bool withMeshes = sc.meshes && !sc.meshes->empty();
+  const bool opaqueMeshes = withMeshes && sc.meshes->layersNeeded() == 1;
+  const bool mipPackets = plan.mipPackets;
+  const bool packets = (!withMeshes || opaqueMeshes) && (plan.mipPackets || plan.compositePackets);
   const int tx = (w + kTile - 1) / kTile, ty = (h + kTile - 1) / kTile;
   const glm::ivec4 covered = withMeshes ? glm::ivec4(0, 0, w, h) : coveredPixels(cam, *sc.volume, s, w, h);
   std::atomic<bool> stopped{false};
@@ -814,9 +831,13 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
         glm::vec3 views[detail::kPacketRays];
         float jitter[detail::kPacketRays];
         glm::vec4 colours[detail::kPacketRays];
+        MeshHit hits[detail::kPacketRays];
+        bool hit[detail::kPacketRays] = {};
         for (int k = 0; k < detail::kPacketRays; ++k) {
           const int px = std::min(x0 + k % kTile, x1 - 1), py = y + k / kTile;
-          const Ray world = camRays(static_cast<float>(px), static_cast<float>(py));
+          Ray world = camRays(static_cast<float>(px), static_cast<float>(py));
+          if (opaqueMeshes && (hit[k] = sc.meshes->trace(world, std::span(&hits[k], 1)) == 1))
+            world.tMax = std::min(world.tMax, hits[k].t);
           rays[k] = mt(world);
           views[k] = world.direction;
           jitter[k] = s.jitter ? util::pixelHash(px, py, s.jitterSeed) : 0.0f;
@@ -825,8 +846,11 @@ bool renderImage(const Scene& sc, const RenderSettings& s, const VolumeCamera& c
           detail::castMipPackets(sc, s, rays, jitter, colours);
         else
           detail::castCompositePackets(sc, s, rays, views, jitter, colours);
-        for (int k = 0; k < detail::kPacketRays; ++k)
-          if (x0 + k % kTile < x1) out.at(x0 + k % kTile, y + k / kTile) = colours[k];
+        for (int k = 0; k < detail::kPacketRays; ++k) {
+          if (x0 + k % kTile >= x1) continue;
+          out.at(x0 + k % kTile, y + k / kTile) =
+              hit[k] ? overOpaqueMesh(sc, s, colours[k], hits[k], views[k]) : colours[k];
+        }
         y += kRows;
         continue;
       }
