@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "vislab/io/mesh_io.h"
 #include "vislab/surface/isosurface.h"
+#include "vislab/surface/label_surfaces.h"
 #include "vislab/surface/mesh_filters.h"
 #include "vislab/util/error.h"
 #include "vislab/util/format.h"
@@ -55,22 +56,17 @@ void runLabels(IsosurfaceOpts& o) {
   if (!io::isMeshFile("x." + o.format)) throw Error("--format " + o.format, "ply, stl, obj or vtp");
   const volume::Volume seg = readVolumeWith(o.labels, o.read);
   const volume::LabelTable table = o.labelTable.empty() ? volume::LabelTable{} : volume::readLabelTable(o.labelTable);
-  std::vector<int> values = volume::labelValues(seg, o.labels);
-  for (const int l : o.only)
-    if (std::find(values.begin(), values.end(), l) == values.end())
-      std::fprintf(stderr, "note: label %d is not in %s: no mesh for it\n", l, o.labels.c_str());
-  if (!o.only.empty())
-    std::erase_if(values, [&](int l) { return std::find(o.only.begin(), o.only.end(), l) == o.only.end(); });
   std::filesystem::create_directories(o.out);
-  surface::IsosurfaceSettings settings = o.mesh;
-  settings.values = {0.5f};
-  for (const int value : values) {
+  std::vector<int> missing;
+  const auto surfaces = surface::labelSurfaces(seg, o.labels, table, o.only, o.mesh, &missing);
+  for (const int l : missing) std::fprintf(stderr, "note: label %d is not in %s: no mesh for it\n", l, o.labels.c_str());
+  for (const auto& ls : surfaces) {
+    const int value = ls.label.value;
     const std::string path = (std::filesystem::path(o.out) / labelFile(table.find(value), value, o.format)).string();
-    surface::MeshStats s;
-    io::writeMesh(path, surface::isosurface(volume::labelMask(seg, value), settings, &s));
-    printMeshSummary(path, s);
+    io::writeMesh(path, ls.mesh);
+    printMeshSummary(path, ls.stats);
   }
-  std::printf("%zu label%s\n", values.size(), values.size() == 1 ? "" : "s");
+  std::printf("%zu label%s\n", surfaces.size(), surfaces.size() == 1 ? "" : "s");
 }
 
 void runIsosurface(IsosurfaceOpts& o) {

@@ -41,6 +41,7 @@ namespace {
 // What `vislab render` was given besides the settings tables' options.
 struct RenderOpts {
   std::string volume, size = "512x512", out, view, backend = "cpu", session, tracePixel, traceOut, clipRange, mesh;
+  std::string labels, labelTable, labelsShown;  // --labels, --label-table, --label
   bool printCommand = false, annotations = false;
   double sampleDistance = 0.0;       // world units; 0: --step (in smallest spacings)
   FieldArguments render, raycaster;  // the settings tables' options
@@ -66,6 +67,9 @@ app::RaycasterSettings settingsFromCommand(const RenderOpts& o, const CLI::App* 
   if (o.volume.empty() && o.session.empty()) throw Error("render", "name a VOLUME (or a --session)");
   if (sub->count("--backend")) rs.gpu = o.backend == "gpu";
   if (!o.mesh.empty()) rs.meshFile = o.mesh;
+  if (!o.labels.empty()) rs.labels = o.labels;
+  if (!o.labelTable.empty()) rs.labelTable = o.labelTable;
+  if (!o.labelsShown.empty()) rs.labelsShown = o.labelsShown;
   applyFieldOptions(sub, render::renderFields(), o.render, rs.render);
   applyFieldOptions(sub, app::raycasterFields(), o.raycaster, rs);
   if (sub->count("--surface")) rs.surface = true;
@@ -200,6 +204,12 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--view", o->view, "+x | -x | +y | -y | +z | -z: look along a world axis");
   sub->add_option("--mesh", o->mesh,
                   "a mesh (PLY, STL, OBJ, VTP) in the volume's world frame, composited with it in depth order");
+  sub->add_option("--labels", o->labels,
+                  "a segmentation (integer labels, any volume format): each label's surface in the view, in its "
+                  "table's colour");
+  sub->add_option("--label-table", o->labelTable,
+                  "with --labels: ITK-SNAP label description or 3D Slicer colour table (colours, opacities, names)");
+  sub->add_option("--label", o->labelsShown, "with --labels: these labels alone, e.g. 3,5");
   addVolumeReadOptions(sub, o->in.read);
   sub->add_flag("--annotations", o->annotations,
                 "draw the orientation marker (R/L A/P S/I cube, or an x y z triad) and a scale bar into the image");

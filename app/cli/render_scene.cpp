@@ -16,6 +16,7 @@
 #include "vislab/render/scene_memory.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/surface/isosurface.h"
+#include "vislab/surface/label_surfaces.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"
 
@@ -125,7 +126,8 @@ std::string sceneKey(const SceneInputs& in, const app::RaycasterSettings& rs) {
   std::string key = rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame) + "|" + in.tf + "|" +
                     fileStamp(in.tf) + "|" + in.tf2d + "|" + fileStamp(in.tf2d) +
                     (rs.gpu ? "|gpu|" : "|cpu|") +  // the GPU builds its own skip bound, and no 16-bit copies
-                    rs.meshFile + "|" + fileStamp(rs.meshFile) + "|" +
+                    rs.meshFile + "|" + fileStamp(rs.meshFile) + "|" + rs.labels + "|" + fileStamp(rs.labels) + "|" +
+                    rs.labelTable + "|" + fileStamp(rs.labelTable) + "|" + rs.labelsShown + "|" +
                     (rs.surface ? std::to_string(rs.surfaceValue) + "," + std::to_string(rs.surfaceSmooth) : "") + "|";
   for (const auto& f : render::renderFields()) key += fields::formatValue(f, f.get(rs.render)) + ';';
   char buf[160];
@@ -169,9 +171,9 @@ volume::Volume readSceneVolume(const SceneInputs& o, const app::RaycasterSetting
 namespace {
 // The meshes of the settings (the mesh file, the iso-surface) in the settings' colour and opacity.
 void addMeshes(const app::RaycasterSettings& rs, const render::RenderSettings& s, SceneData& d, ProgressLine& line) {
-  d.fileMesh = {}, d.surfaceMesh = {};
+  d.fileMesh = {}, d.surfaceMesh = {}, d.labelMeshes = {};
   d.meshes.reset();
-  if (rs.meshFile.empty() && !rs.surface) return;
+  if (rs.meshFile.empty() && !rs.surface && rs.labels.empty()) return;
   if (!rs.meshFile.empty()) {
     line.step("mesh");
     d.fileMesh = io::readMesh(rs.meshFile);
@@ -186,8 +188,20 @@ void addMeshes(const app::RaycasterSettings& rs, const render::RenderSettings& s
       std::fprintf(stderr, "note: surface value %g: no surface (the volume's values are %g .. %g)\n", rs.surfaceValue,
                    d.voxels().minValue, d.voxels().maxValue);
   }
-  d.meshes = std::make_unique<render::SceneMeshes>(std::vector<render::SceneMesh>{
-      {&d.fileMesh, s.meshColor, s.meshOpacity}, {&d.surfaceMesh, s.meshColor, s.meshOpacity}});
+  if (!rs.labels.empty()) {
+    line.step("label surfaces");
+    std::vector<int> missing;
+    const std::vector<int> only = surface::parseLabelList(rs.labelsShown);
+    surface::IsosurfaceSettings is;
+    is.smooth = rs.surfaceSmooth;  // a label's mask is binary: smoothing takes its voxel steps away
+    d.labelMeshes = surface::readLabelSurfaces(rs.labels, rs.labelTable, only, is, &missing);
+    for (const int l : missing) std::fprintf(stderr, "note: label %d is not in %s\n", l, rs.labels.c_str());
+  }
+  std::vector<render::SceneMesh> list = {{&d.fileMesh, s.meshColor, s.meshOpacity},
+                                         {&d.surfaceMesh, s.meshColor, s.meshOpacity}};
+  for (const auto& ls : d.labelMeshes)  // in the table's colour and opacity; hidden ones left out
+    if (ls.label.visible) list.push_back({&ls.mesh, ls.label.color, ls.label.opacity});
+  d.meshes = std::make_unique<render::SceneMeshes>(std::move(list));
   d.scene.meshes = d.meshes.get();
 }
 }  // namespace

@@ -12,6 +12,7 @@
 #include "vislab/render/ambient_occlusion.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/render/scene_meshes.h"
+#include "vislab/surface/label_surfaces.h"
 #include "vislab/surface/mesh.h"
 #include "vislab/volume/bound_grid.h"
 
@@ -42,6 +43,7 @@ struct SceneData {
   volume::CompactVolume compact;
   volume::CompactGradients compactGradients;
   surface::Mesh fileMesh, surfaceMesh;          // the settings' mesh file and iso-surface (empty: none)
+  std::vector<surface::LabelSurface> labelMeshes;  // the settings' label surfaces
   std::unique_ptr<render::SceneMeshes> meshes;  // both, ready to intersect (null: neither)
   render::Scene scene;
 };

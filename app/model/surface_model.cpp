@@ -19,6 +19,11 @@ std::string surfaceKeyOf(const RaycasterSettings& rs, const VolumeScene* scene) 
   return buf;
 }
 
+std::string labelsKeyOf(const RaycasterSettings& rs) {
+  if (rs.labels.empty()) return "";
+  return rs.labels + "|" + rs.labelTable + "|" + rs.labelsShown + "|" + std::to_string(rs.surfaceSmooth);
+}
+
 void throwIfCancelled(const io::LoadProgress& p) {
   if (p.cancel) throw Error("surface", "cancelled");
 }
@@ -29,12 +34,12 @@ SurfaceModel::~SurfaceModel() {
 }
 
 void SurfaceModel::update(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene, bool blocking) {
-  const std::string key = surfaceKeyOf(rs, scene.get()) + "#" + rs.meshFile;
+  const std::string key = surfaceKeyOf(rs, scene.get()) + "#" + rs.meshFile + "#" + labelsKeyOf(rs);
   if (job_.running()) {
     if (!job_.done(blocking)) return;  // the newest request starts when this one ends
     collect();
   }
-  if (key == builtKey_ || key == failedKey_ || (key == "#" && !built_)) return;
+  if (key == builtKey_ || key == failedKey_ || (key == "##" && !built_)) return;
   start(rs, scene, key);
   if (blocking && job_.done(true)) collect();
 }
@@ -43,13 +48,14 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
                          const std::string& key) {
   jobKey_ = key;
   const std::string surfaceKey = surfaceKeyOf(rs, scene.get());
-  const std::string file = rs.meshFile;
+  const std::string file = rs.meshFile, labelsKey = labelsKeyOf(rs);
   const float value = rs.surfaceValue;
   const int smooth = rs.surfaceSmooth;
-  job_.start([previous = built_, scene, surfaceKey, file, value, smooth](io::LoadProgress& p) {
+  job_.start([previous = built_, scene, surfaceKey, file, labelsKey, value, smooth, labels = rs.labels,
+              table = rs.labelTable, shown = rs.labelsShown](io::LoadProgress& p) {
     const auto t0 = std::chrono::steady_clock::now();
     auto b = std::make_shared<MeshBundle>();
-    b->surfaceKey = surfaceKey, b->fileKey = file;
+    b->surfaceKey = surfaceKey, b->fileKey = file, b->labelsKey = labelsKey;
     if (previous && previous->surfaceKey == surfaceKey) {  // the part that did not change is kept
       b->surface = previous->surface, b->surfaceStats = previous->surfaceStats;
     } else if (!surfaceKey.empty()) {
@@ -76,11 +82,31 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
       b->file = std::move(m);
     }
     throwIfCancelled(p);
+    if (previous && previous->labelsKey == labelsKey) {
+      b->labels = previous->labels;
+    } else if (!labels.empty()) {
+      p.step = "label surfaces";
+      surface::IsosurfaceSettings is;
+      is.smooth = smooth;
+      std::vector<int> missing;
+      auto l = std::make_shared<std::vector<surface::LabelSurface>>(
+          surface::readLabelSurfaces(labels, table, surface::parseLabelList(shown), is, &missing));
+      for (const int m : missing)
+        b->note += (b->note.empty() ? "" : "; ") + ("label " + std::to_string(m) + " is not there");
+      b->labels = std::move(l);
+    }
+    throwIfCancelled(p);
     p.step = "building the BVH";
-    std::vector<render::SceneMesh> list;
-    for (const auto& m : {b->surface, b->file})
-      if (m && !m->empty()) list.push_back({m.get()});
-    if (!list.empty()) b->meshes = std::make_unique<render::SceneMeshes>(std::move(list));
+    // Slots 0 and 1 always (the surface, the file: SceneMeshes passes over empty ones), so withLooks recolours them.
+    std::vector<render::SceneMesh> list = {{b->surface.get()}, {b->file.get()}};
+    size_t triangles = (b->surface ? b->surface->triangles.size() : 0) + (b->file ? b->file->triangles.size() : 0);
+    if (b->labels)
+      for (const auto& ls : *b->labels)
+        if (ls.label.visible) {
+          list.push_back({&ls.mesh, ls.label.color, ls.label.opacity});
+          triangles += ls.mesh.triangles.size();
+        }
+    if (triangles > 0) b->meshes = std::make_unique<render::SceneMeshes>(std::move(list));
     b->ms = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return std::shared_ptr<const MeshBundle>(std::move(b));
   });
@@ -104,7 +130,7 @@ std::shared_ptr<const render::SceneMeshes> SurfaceModel::meshes(const render::Re
   if (!built_ || !built_->meshes) return nullptr;
   const glm::vec4 look(s.meshColor, s.meshOpacity);
   if (looked_ && look == look_) return looked_;
-  std::vector<render::SceneMesh> looks(built_->meshes->meshes().size(), {nullptr, s.meshColor, s.meshOpacity});
+  const std::vector<render::SceneMesh> looks(2, {nullptr, s.meshColor, s.meshOpacity});  // the labels keep theirs
   struct Looked {  // the recoloured copy and the bundle whose meshes it points at
     std::shared_ptr<const MeshBundle> bundle;
     render::SceneMeshes meshes;
@@ -127,6 +153,9 @@ SurfaceStatus SurfaceModel::status() const {
     st.hasFile = built_->file && !built_->file->empty();
     st.surface = built_->surfaceStats;
     st.file = built_->fileStats;
+    if (built_->labels)
+      for (const auto& ls : *built_->labels)
+        if (ls.label.visible) ++st.labels, st.labelTriangles += ls.mesh.triangles.size();
   }
   return st;
 }

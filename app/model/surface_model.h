@@ -9,6 +9,7 @@
 #include "model/background_job.h"
 #include "settings/state.h"
 #include "vislab/render/scene_meshes.h"
+#include "vislab/surface/label_surfaces.h"
 #include "vislab/surface/mesh.h"
 
 namespace vislab::app {
@@ -24,16 +25,19 @@ struct SurfaceStatus {
   std::string note;      // e.g. no surface at that value
   bool hasSurface = false, hasFile = false;
   surface::MeshStats surface, file;
+  size_t labels = 0, labelTriangles = 0;  // the label surfaces shown
 };
 
 // The geometry of one build: the meshes, their numbers and what they were made from.
 struct MeshBundle {
   std::shared_ptr<const surface::Mesh> surface, file;
+  std::shared_ptr<const std::vector<surface::LabelSurface>> labels;
   surface::MeshStats surfaceStats, fileStats;
-  std::string surfaceKey, fileKey;  // what each was made from ("" : none)
+  std::string surfaceKey, fileKey, labelsKey;  // what each was made from ("" : none)
   std::string note;
   float ms = 0.0f;
-  std::unique_ptr<render::SceneMeshes> meshes;  // null when neither has a triangle
+  // The surface, the file, then the visible labels in their own look; null when none has a triangle.
+  std::unique_ptr<render::SceneMeshes> meshes;
 };
 
 class SurfaceModel {

@@ -182,7 +182,9 @@ void drawCompositingPanel(render::RenderSettings& g, const VolumeInfo& info);
 struct SurfaceStatus;
 struct SurfacePanelState {
   std::string meshFile, exportPath = "surface.ply";
-  std::string message;  // what the last export did
+  std::string labels, labelTable, labelsShown;  // the label fields as typed, taken by Show
+  bool filled = false;                          // the fields were filled from the settings (a session's files)
+  std::string message;                          // what the last export did
 };
 struct SurfaceRequests {
   std::string exportPath;  // write the surface there

@@ -22,6 +22,10 @@ void meshNumbers(const surface::MeshStats& m) {
 SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, const SurfaceStatus& st,
                                  SurfacePanelState& ps) {
   SurfaceRequests req;
+  if (!ps.filled) {  // a session's files in the fields at first
+    ps.meshFile = s.meshFile, ps.labels = s.labels, ps.labelTable = s.labelTable, ps.labelsShown = s.labelsShown;
+    ps.filled = true;
+  }
   const auto& table = raycasterFields();
   if (fieldWidget(table, "surface", s) && s.surface &&
       !(s.surfaceValue > info.minValue && s.surfaceValue < info.maxValue))
@@ -30,8 +34,8 @@ SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, c
     // The value's slider spans the loaded volume's range (the table's is unbounded).
     ImGui::SliderFloat(fields::row(table, "surfaceValue").label, &s.surfaceValue, info.minValue, info.maxValue);
     helpMarker(fields::row(table, "surfaceValue").help);
-    fieldWidget(table, "surfaceSmooth", s);
   }
+  if (s.surface || !s.labels.empty()) fieldWidget(table, "surfaceSmooth", s);
   ImGui::InputText("mesh file", &ps.meshFile);
   helpMarker(
       "A PLY, STL, OBJ or VTP mesh in the volume's world frame (a surface from 3D Slicer, a `vislab isosurface` "
@@ -40,6 +44,21 @@ SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, c
   ImGui::SameLine();
   if (ImGui::Button("Remove")) s.meshFile.clear();
   if (!s.meshFile.empty()) ImGui::TextDisabled("showing %s", s.meshFile.c_str());
+  ImGui::InputText("labels", &ps.labels);
+  helpMarker(
+      "A segmentation (integer labels: 3D Slicer, ITK-SNAP, nnU-Net; NIfTI, NRRD, any volume format): each "
+      "label's surface in the view, in its table's colour and opacity (a default palette without one). The "
+      "smoothing above applies to them too.");
+  ImGui::InputText("label table", &ps.labelTable);
+  helpMarker("ITK-SNAP's label description file or a 3D Slicer colour table (.txt, .ctbl); empty: default colours.");
+  ImGui::InputText("labels shown", &ps.labelsShown);
+  helpMarker("e.g. 3,5: those labels alone; empty: every label.");
+  if (ImGui::Button("Show labels")) s.labels = ps.labels, s.labelTable = ps.labelTable, s.labelsShown = ps.labelsShown;
+  ImGui::SameLine();
+  if (ImGui::Button("Remove labels")) s.labels.clear();
+  if (!s.labels.empty())
+    ImGui::TextDisabled("showing %zu label surfaces of %s (%zu triangles)", st.labels, s.labels.c_str(),
+                        st.labelTriangles);
   if (s.surface || !s.meshFile.empty()) {
     fieldWidget(render::renderField("meshColor"), s.render);
     fieldWidget(render::renderField("meshOpacity"), s.render);
@@ -49,7 +68,7 @@ SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, c
     ImGui::Text("%s%.*s", st.step.c_str(), dots, "...");
   }
   if (!st.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", st.error.c_str());
-  if (!st.note.empty() && s.surface) ImGui::TextDisabled("%s", st.note.c_str());
+  if (!st.note.empty()) ImGui::TextDisabled("%s", st.note.c_str());
   if (st.hasSurface && s.surface) {
     ImGui::Separator();
     ImGui::TextUnformatted("Surface");

@@ -29,19 +29,22 @@ const fields::EnumNames& backendNames() {
 
 // The meshes in the view (the settings of the surface, the mesh file's path is a session string).
 void surfaceRows(std::vector<RaycasterField>& t) {
-  t.insert(t.end(),
-           {
-               field<&R::surface>({"surface", nullptr, -1, nullptr, "show the surface",
-                                   "The iso-surface of the volume at the surface value as a mesh in the view (marching "
-                                   "cubes), composited with the volume: a bone mesh inside the rendered skin."},
-                                  0, 1, kImage),
-               field<&R::surfaceValue>({"surfaceValue", nullptr, -1, "--surface", "surface value",
-                                        "Iso value of the surface mesh, data units (render --surface V shows it)."},
-                                       -1e30, 1e30, kImage),
-               field<&R::surfaceSmooth>({"surfaceSmooth", nullptr, -1, "--surface-smooth", "smoothing",
-                                         "Taubin smoothing passes of the surface mesh (0: none); it keeps the volume."},
-                                        0, 500, kImage),
-           });
+  t.insert(
+      t.end(),
+      {
+          field<&R::surface>({"surface", nullptr, -1, nullptr, "show the surface",
+                              "The iso-surface of the volume at the surface value as a mesh in the view (marching "
+                              "cubes), composited with the volume: a bone mesh inside the rendered skin."},
+                             0, 1, kImage),
+          field<&R::surfaceValue>({"surfaceValue", nullptr, -1, "--surface", "surface value",
+                                   "Iso value of the surface mesh, data units (render --surface V shows it)."},
+                                  -1e30, 1e30, kImage),
+          field<&R::surfaceSmooth>(
+              {"surfaceSmooth", nullptr, -1, "--surface-smooth", "smoothing",
+               "Taubin smoothing passes of the surface and label meshes (0: none); it keeps their volume and takes a "
+               "label mask's voxel steps away."},
+              0, 500, kImage),
+      });
 }
 
 // The TF editors' own settings.
@@ -201,6 +204,9 @@ std::string renderCommand(const RaycasterSettings& settings, int w, int h) {
   if (rs.surface) base.surfaceValue = std::nanf("");
   if (!rs.surface) rs.surfaceValue = base.surfaceValue, rs.surfaceSmooth = base.surfaceSmooth;
   if (!rs.meshFile.empty()) args.insert(args.end(), {"--mesh", userPath(rs.meshFile)});
+  if (!rs.labels.empty()) args.insert(args.end(), {"--labels", userPath(rs.labels)});
+  if (!rs.labels.empty() && !rs.labelTable.empty()) args.insert(args.end(), {"--label-table", userPath(rs.labelTable)});
+  if (!rs.labels.empty() && !rs.labelsShown.empty()) args.insert(args.end(), {"--label", rs.labelsShown});
   fields::appendArguments(raycasterFields(), rs, base, args);
   fields::appendArguments(render::renderFields(), rs.render, base.render, args);
   const auto mode = rs.render.mode;

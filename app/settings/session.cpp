@@ -150,7 +150,10 @@ json raycasterJson(const RaycasterSettings& r) {
             {"tfPath", r.tfPath},
             {"tf2dPath", r.tf2dPath},
             {"browseFolder", r.browseFolder},
-            {"mesh", r.meshFile}};
+            {"mesh", r.meshFile},
+            {"labels", r.labels},
+            {"labelTable", r.labelTable},
+            {"labelsShown", r.labelsShown}};
   writeFields(render::renderFields(), r.render, j);
   writeFields(raycasterFields(), r, j);
   return j;
@@ -180,6 +183,9 @@ void raycasterFrom(const json& j, RaycasterSettings& r, const std::string& prefi
   str(j, "tf2dPath", r.tf2dPath);
   str(j, "browseFolder", r.browseFolder);
   str(j, "mesh", r.meshFile);
+  str(j, "labels", r.labels);
+  str(j, "labelTable", r.labelTable);
+  str(j, "labelsShown", r.labelsShown);
 }
 
 json channelsJson(const std::array<ChannelSettings, 4>& cs) {

@@ -170,6 +170,9 @@ struct RaycasterSettings {
   // Meshes in the view: a mesh file (PLY, STL, OBJ, VTP in the volume's world frame) and the iso-surface of the
   // volume at surfaceValue (the Surface panel; render --surface V), Taubin-smoothed surfaceSmooth times.
   std::string meshFile;
+  // A segmentation's labels as surfaces in the view (each label's mask at 0.5, in its table's colour and opacity):
+  // the label volume, its table (ITK-SNAP or 3D Slicer; "": default colours) and the labels shown ("3,5"; "": all).
+  std::string labels, labelTable, labelsShown;
   bool surface = false;
   float surfaceValue = 0.0f;
   int surfaceSmooth = 0;

@@ -46,8 +46,22 @@ void applySettings(const py::dict& settings, app::RaycasterSettings& rs) {
   }();
   for (const auto& [k, x] : settings) {
     const std::string name = py::str(k);
-    if (name == "mesh") {  // `vislab render --mesh FILE`: a mesh file shown with the volume
-      rs.meshFile = x.is_none() ? std::string() : std::string(py::str(py::module_::import("os").attr("fspath")(x)));
+    // The command's own file options: --mesh, --labels, --label-table (paths) and --label (labels shown).
+    const auto path = [&] {
+      return x.is_none() ? std::string() : std::string(py::str(py::module_::import("os").attr("fspath")(x)));
+    };
+    if (name == "mesh" || name == "labels" || name == "label_table") {
+      (name == "mesh" ? rs.meshFile : name == "labels" ? rs.labels : rs.labelTable) = path();
+      continue;
+    }
+    if (name == "label") {  // an int or a sequence of them
+      std::string list;
+      if (py::isinstance<py::int_>(x))
+        list = std::to_string(x.cast<int>());
+      else
+        for (const auto v : py::reinterpret_borrow<py::iterable>(x))
+          list += (list.empty() ? "" : ",") + std::to_string(v.cast<int>());
+      rs.labelsShown = list;
       continue;
     }
     if (setFromPython(render::renderFields(), name, x, rs.render)) continue;

@@ -108,7 +108,8 @@ def render(volume, tf=None, tf2d=None, size=(512, 512), camera=None, view="", **
     JSON; tf2d: the 2D TF's widgets likewise; camera: a Camera (else the orbit rows azimuth, elevation, zoom); view:
     "+x" ... "-z" looks along a world axis. settings: the render rows (render_settings()), and mesh= a mesh file
     (PLY, STL, OBJ, VTP) in the volume's world frame composited with it (`vislab render --mesh`); surface=True with
-    surfaceValue= shows the volume's iso-surface mesh the same way. Ctrl+C stops it."""
+    surfaceValue= shows the volume's iso-surface mesh the same way; labels= a segmentation file shows each label's
+    surface in its label_table= colour (label=[3, 5]: those alone). Ctrl+C stops it."""
     w, h = _size(size)
     img = _vislab._render(volume, w, h, _tf_text(tf, "tf"), _tf_text(tf2d, "tf2d"), view, _settings(camera, settings))
     return img.view(Image)

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "vislab/surface/isosurface.h"
+#include "vislab/surface/label_surfaces.h"
 #include "vislab/util/error.h"
 #include "vislab/volume/labels.h"
 
@@ -86,13 +87,15 @@ TEST_CASE("the labels of a volume, their masks and default colours") {
   CHECK_THROWS_WITH_AS(v::labelValues(frac, "f.nii"), doctest::Contains("not a whole number"), vislab::Error);
   const v::Volume m = v::labelMask(b, 2);
   CHECK(m.type == "uint8");
-  CHECK(m.dims == glm::ivec3(12, 12, 10));  // a voxel of 0 more on every side, in the same world
-  CHECK(m.geometry.toWorld(glm::dvec3(1, 1, 1)) == b.geometry.toWorld(glm::dvec3(0, 0, 0)));
-  CHECK(m.at(2, 2, 2) == 1.0f);  // b's (1, 1, 1)
-  CHECK(m.at(4, 5, 6) == 1.0f);
-  CHECK(m.at(5, 5, 6) == 0.0f);
-  CHECK(m.at(7, 7, 7) == 0.0f);
-  CHECK(m.at(7, 7, 8) == 0.0f);
+  // The label's box, (1, 1, 1) .. (3, 4, 5) of b, with a voxel of 0 more on every side, in the same world.
+  CHECK(m.dims == glm::ivec3(5, 6, 7));
+  CHECK(m.geometry.toWorld(glm::dvec3(1, 1, 1)) == b.geometry.toWorld(glm::dvec3(1, 1, 1)));
+  CHECK(m.at(1, 1, 1) == 1.0f);  // b's (1, 1, 1)
+  CHECK(m.at(3, 4, 5) == 1.0f);  // b's (3, 4, 5)
+  CHECK(m.at(4, 4, 5) == 0.0f);  // the border of 0
+  CHECK(m.at(0, 1, 1) == 0.0f);
+  CHECK(v::labelMask(b, 9).dims == glm::ivec3(3));  // a label b lacks
+  CHECK(v::labelMask(b, 9).maxValue == 0.0f);
   size_t inside = 0;
   for (size_t i = 0; i < m.voxelCount(); ++i) inside += m.value(i) == 1.0f;
   CHECK(inside == 3 * 4 * 5);
@@ -124,4 +127,35 @@ TEST_CASE("a label's mesh: closed, and the volume of its box less the chamfers m
     }
     CHECK(st.volume == doctest::Approx(abc.x * abc.y * abc.z - (abc.x + abc.y + abc.z) / 2 + 2.0 / 3.0));
   }
+}
+
+TEST_CASE("label surfaces: the labels asked for in value order, the table's look, the default palette elsewhere") {
+  const v::Volume b = twoBoxes();
+  v::LabelTable table;
+  table.labels.push_back({5, {0.1f, 0.2f, 0.3f}, 0.5f, "five", true});
+  std::vector<int> missing;
+  const auto all = vislab::surface::labelSurfaces(b, "b", table, {}, {}, &missing);
+  REQUIRE(all.size() == 2);
+  CHECK(all[0].label.value == 2);
+  CHECK(all[0].label.color == v::defaultLabelColor(2));
+  CHECK(all[0].label.name == "2");
+  CHECK(all[1].label.name == "five");
+  CHECK(all[1].label.opacity == 0.5f);
+  CHECK(all[1].stats.closed);
+  CHECK(all[1].stats.volume == doctest::Approx(8.0 - 3.0 + 2.0 / 3.0));  // 2 x 2 x 2 less the chamfers
+  CHECK(missing.empty());
+  const std::vector<int> only = {5, 9};
+  const auto some = vislab::surface::labelSurfaces(b, "b", table, only, {}, &missing);
+  REQUIRE(some.size() == 1);
+  CHECK(some[0].label.value == 5);
+  CHECK(missing == std::vector<int>{9});
+  const auto ramp =
+      v::makeVolume({11, 11, 10}, [](int x, int y, int z) { return static_cast<float>(x + 11 * (y + 11 * z)); });
+  CHECK_THROWS_WITH_AS(vislab::surface::labelSurfaces(ramp, "ct", table, {}, {}), doctest::Contains("1209 labels"),
+                       vislab::Error);
+  CHECK(vislab::surface::parseLabelList("3,5 12") == std::vector<int>{3, 5, 12});
+  CHECK(vislab::surface::parseLabelList("").empty());
+  CHECK_THROWS_WITH_AS(vislab::surface::parseLabelList("3,x"), doctest::Contains("expected whole numbers"),
+                       vislab::Error);
+  CHECK_THROWS_AS(vislab::surface::parseLabelList("3.5"), vislab::Error);
 }

@@ -216,6 +216,29 @@ def test_label_meshes(binary, tmp_path):
     assert bad.returncode != 0 and "not a whole number" in bad.stderr
 
 
+def test_label_surfaces_in_the_render(binary, tmp_path):
+    """render --labels: each label's surface in the view in its table's colour, lit head-on (k_a + k_d of the colour
+    plus k_s of white), where its box of voxels is; --label picks; a label the table does not name takes the
+    default palette's colour (5: the fifth), and a hidden one (ITK-SNAP's VIS 0) is left out."""
+    seg = boxes()
+    np.save(tmp_path / "seg.npy", seg)
+    np.save(tmp_path / "vol.npy", np.zeros(seg.shape, np.float32))  # an empty scan: only the labels show
+    (tmp_path / "t.txt").write_text('0 0 0 0 0 0 0 "bg"\n2 255 0 0 1 1 1 "red"\n5 0 0 255 1 0 1 "hidden"\n')
+    out = tmp_path / "l.npy"
+    base = ["render", tmp_path / "vol.npy", "--view", "+z", "--ortho", "--size", "10x10", "--out", out]
+    binary(*base, "--labels", tmp_path / "seg.npy", "--label-table", tmp_path / "t.txt")
+    img = np.load(out)
+    np.testing.assert_allclose(img[2, 2, :3], [1.0, 0.2, 0.2], atol=1e-5)  # label 2 over x, y 1..3, 1..4: red, lit
+    np.testing.assert_allclose(img[6, 6, :3], [0, 0, 0], atol=1e-6)  # label 5 hidden
+    binary(*base, "--labels", tmp_path / "seg.npy", "--label", "5")
+    img = np.load(out)
+    np.testing.assert_allclose(img[2, 2, :3], [0, 0, 0], atol=1e-6)  # label 2 not asked for
+    c = img[7, 7, :3]  # label 5 (its box two voxels wide: no normal faces the eye) in the default palette's colour
+    assert c.max() > 0.3 and abs(c[2] - c[0]) > 0.1
+    bad = binary(*base, "--labels", tmp_path / "seg.npy", "--label", "x", check=False)
+    assert bad.returncode != 0 and "expected whole numbers" in bad.stderr
+
+
 def test_decimate(binary, tmp_path):
     """--decimate 0.25 keeps a quarter of the triangles (VTK's reader counts them), the blobs' surface closed and its
     volume (vtkMassProperties) within 1% of the full mesh's; Python's decimate= gives the command line's mesh."""

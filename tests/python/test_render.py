@@ -97,7 +97,8 @@ def test_every_render_row_is_a_keyword_with_its_range(binary):
     flags = cli_flags(binary)
     # Every flag of a row is a keyword; the others are the command's own (read_volume's, size, tf, tf2d, view,
     # trace_ray's, the output): a new flag without a row fails here until Python has its counterpart.
-    command_only = {"--annotations", "--array", "--backend", "--clip-range", "--frame", "--help", "--mesh", "--origin",
+    command_only = {"--annotations", "--array", "--backend", "--clip-range", "--frame", "--help", "--label",
+                    "--label-table", "--labels", "--mesh", "--origin",
                     "--out", "--print-command", "--repeat", "--sample-distance", "--series", "--series-range",
                     "--session", "--size", "--spacing", "--tf", "--tf2d", "--time", "--trace-out", "--trace-pixel",
                     "--view"}

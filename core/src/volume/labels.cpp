@@ -1,5 +1,8 @@
 #include "vislab/volume/labels.h"
 
+#include <limits>
+#include <utility>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -115,20 +118,45 @@ glm::vec3 defaultLabelColor(int value) {
   return kPalette[k];
 }
 
-Volume labelMask(const Volume& v, int value) {
-  Volume m;
-  m.dims = v.dims + 2;
-  m.geometry = v.geometry;
-  m.geometry.origin = v.geometry.toWorld(glm::dvec3(-1.0));  // voxel (0, 0, 0) of the mask is (-1, -1, -1) of v
-  m.type = "uint8";
-  auto& d = m.native.emplace<VoxelVector<uint8_t>>(m.voxelCount() + kNativePadding, uint8_t{0});
-  const float target = static_cast<float>(value);
+namespace {
+// The smallest box of voxels holding every voxel of `value` (lo > hi on some axis where there is none).
+std::pair<glm::ivec3, glm::ivec3> labelBox(const Volume& v, float value) {
+  glm::ivec3 lo(std::numeric_limits<int>::max()), hi(-1);
   visitVoxels(v, [&](const auto* s) {
     for (int z = 0; z < v.dims.z; ++z)
       for (int y = 0; y < v.dims.y; ++y) {
         const auto* row = s + v.index(0, y, z);
-        uint8_t* out = d.data() + m.index(1, y + 1, z + 1);
-        for (int x = 0; x < v.dims.x; ++x) out[x] = static_cast<float>(row[x]) == target;
+        int first = -1, last = -1;
+        for (int x = 0; x < v.dims.x; ++x)
+          if (static_cast<float>(row[x]) == value) {
+            if (first < 0) first = x;
+            last = x;
+          }
+        if (first < 0) continue;
+        lo = glm::min(lo, glm::ivec3(first, y, z));
+        hi = glm::max(hi, glm::ivec3(last, y, z));
+      }
+  });
+  return {lo, hi};
+}
+}  // namespace
+
+Volume labelMask(const Volume& v, int value) {
+  const float target = static_cast<float>(value);
+  auto [lo, hi] = labelBox(v, target);
+  if (hi.x < 0) lo = hi = glm::ivec3(0);  // no such voxel: a mask of 0 alone
+  Volume m;
+  m.dims = hi - lo + 3;
+  m.geometry = v.geometry;
+  m.geometry.origin = v.geometry.toWorld(glm::dvec3(lo - 1));  // mask voxel (1, 1, 1) is v's lo
+  m.type = "uint8";
+  auto& d = m.native.emplace<VoxelVector<uint8_t>>(m.voxelCount() + kNativePadding, uint8_t{0});
+  visitVoxels(v, [&](const auto* s) {
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y) {
+        const auto* row = s + v.index(lo.x, y, z);
+        uint8_t* out = d.data() + m.index(1, y - lo.y + 1, z - lo.z + 1);
+        for (int x = 0; x <= hi.x - lo.x; ++x) out[x] = static_cast<float>(row[x]) == target;
       }
   });
   updateRange(m);

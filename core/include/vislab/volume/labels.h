@@ -37,9 +37,10 @@ std::vector<int> labelValues(const Volume& v, const std::string& name);
 // The colour of a label no table names: one of 12 distinct colours, by value (1 red, 2 green, 3 blue, ...).
 glm::vec3 defaultLabelColor(int value);
 
-// Label `value`'s mask in v: uint8 voxels, 1 inside and 0 elsewhere (its surface is at 0.5), with one voxel of 0 more
-// on every side (dims + 2, the origin one voxel back along each axis: the same world) so that a label touching the
-// volume's border still gives a closed surface.
+// Label `value`'s mask in v over the smallest box of voxels that holds the label: uint8 voxels, 1 inside and 0
+// elsewhere (its surface is at 0.5), with one voxel of 0 more on every side (the box + 2, its origin one voxel before
+// the box along each axis: the same world) so that a label touching the volume's border still gives a closed surface.
+// Marching cubes then walks the label's box, not the whole volume. A label v lacks gives a 3^3 mask of 0.
 Volume labelMask(const Volume& v, int value);
 
 }  // namespace vislab::volume

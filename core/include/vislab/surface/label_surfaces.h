@@ -1,0 +1,35 @@
+#pragma once
+// One surface a label of a segmentation: each label's mask (volume::labelMask, over the label's own box) at 0.5
+// through the iso-surface chain, in the label volume's world, with the label's look from its table.
+#include <span>
+#include <vector>
+
+#include "vislab/surface/isosurface.h"
+#include "vislab/volume/labels.h"
+
+namespace vislab::surface {
+
+struct LabelSurface {
+  volume::Label label;  // the table's entry, or the default colour and the value's number where it names none
+  Mesh mesh;
+  MeshStats stats;
+};
+
+// The most label surfaces one call makes (AAL has 116 labels, FreeSurfer's aseg about 45).
+constexpr size_t kMostLabelSurfaces = 1000;
+
+// The surfaces of seg's labels in ascending value (only those in `only` where it is not empty), with s's normals,
+// smoothing and decimation (its values are set to 0.5). `missing` (when given): the labels of `only` seg lacks.
+// Throws vislab::Error where seg holds a value that is not a whole number, or more than kMostLabelSurfaces labels.
+std::vector<LabelSurface> labelSurfaces(const volume::Volume& seg, const std::string& name,
+                                        const volume::LabelTable& table, std::span<const int> only,
+                                        IsosurfaceSettings s, std::vector<int>* missing = nullptr);
+// The same of files: the label volume at segPath (any volume format the lab reads) and its table at tablePath (""
+// : the default colours).
+std::vector<LabelSurface> readLabelSurfaces(const std::string& segPath, const std::string& tablePath,
+                                            std::span<const int> only, IsosurfaceSettings s,
+                                            std::vector<int>* missing = nullptr);
+// "3,5" (or "3 5") as labels; "" gives none (every label shown). Throws vislab::Error naming the text.
+std::vector<int> parseLabelList(const std::string& text);
+
+}  // namespace vislab::surface

@@ -1,0 +1,67 @@
+#include "vislab/surface/label_surfaces.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
+#include "vislab/io/volume_io.h"
+#include "vislab/util/error.h"
+
+namespace vislab::surface {
+
+std::vector<LabelSurface> labelSurfaces(const volume::Volume& seg, const std::string& name,
+                                        const volume::LabelTable& table, std::span<const int> only,
+                                        IsosurfaceSettings s, std::vector<int>* missing) {
+  std::vector<int> values = volume::labelValues(seg, name);
+  if (missing) {
+    missing->clear();
+    for (const int l : only)
+      if (std::find(values.begin(), values.end(), l) == values.end()) missing->push_back(l);
+  }
+  if (!only.empty()) std::erase_if(values, [&](int l) { return std::find(only.begin(), only.end(), l) == only.end(); });
+  // An intensity volume of whole numbers (a CT) reads as thousands of labels: a mesh each would take minutes.
+  if (values.size() > kMostLabelSurfaces)
+    throw Error(name, std::to_string(values.size()) + " labels (an intensity volume?): pick at most " +
+                          std::to_string(kMostLabelSurfaces) + " of them (--label 3,5)");
+  s.values = {0.5f};
+  std::vector<LabelSurface> out;
+  out.reserve(values.size());
+  for (const int value : values) {
+    LabelSurface ls;
+    if (const volume::Label* l = table.find(value))
+      ls.label = *l;
+    else
+      ls.label = {value, volume::defaultLabelColor(value), 1.0f, std::to_string(value), true};
+    ls.mesh = isosurface(volume::labelMask(seg, value), s, &ls.stats);
+    out.push_back(std::move(ls));
+  }
+  return out;
+}
+
+std::vector<LabelSurface> readLabelSurfaces(const std::string& segPath, const std::string& tablePath,
+                                            std::span<const int> only, IsosurfaceSettings s,
+                                            std::vector<int>* missing) {
+  const volume::Volume seg = io::readVolume(segPath);
+  const volume::LabelTable table = tablePath.empty() ? volume::LabelTable{} : volume::readLabelTable(tablePath);
+  return labelSurfaces(seg, segPath, table, only, s, missing);
+}
+
+std::vector<int> parseLabelList(const std::string& text) {
+  std::vector<int> out;
+  const char* p = text.c_str();
+  while (*p) {
+    if (*p == ',' || *p == ' ') {
+      ++p;
+      continue;
+    }
+    char* end = nullptr;
+    const long v = std::strtol(p, &end, 10);
+    if (end == p || (*end && *end != ',' && *end != ' ') || v < -2147483647L || v > 2147483647L)
+      throw Error("labels '" + text + "'", "expected whole numbers separated by commas, e.g. 3,5");
+    out.push_back(static_cast<int>(v));
+    p = end;
+  }
+  return out;
+}
+
+}  // namespace vislab::surface
