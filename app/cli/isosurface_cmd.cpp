@@ -59,7 +59,8 @@ void runLabels(IsosurfaceOpts& o) {
   std::filesystem::create_directories(o.out);
   std::vector<int> missing;
   const auto surfaces = surface::labelSurfaces(seg, o.labels, table, o.only, o.mesh, &missing);
-  for (const int l : missing) std::fprintf(stderr, "note: label %d is not in %s: no mesh for it\n", l, o.labels.c_str());
+  for (const int l : missing)
+    std::fprintf(stderr, "note: label %d is not in %s: no mesh for it\n", l, o.labels.c_str());
   for (const auto& ls : surfaces) {
     const int value = ls.label.value;
     const std::string path = (std::filesystem::path(o.out) / labelFile(table.find(value), value, o.format)).string();

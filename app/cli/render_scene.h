@@ -42,9 +42,9 @@ struct SceneData {
   volume::BoundGrid bound;
   volume::CompactVolume compact;
   volume::CompactGradients compactGradients;
-  surface::Mesh fileMesh, surfaceMesh;          // the settings' mesh file and iso-surface (empty: none)
+  surface::Mesh fileMesh, surfaceMesh;             // the settings' mesh file and iso-surface (empty: none)
   std::vector<surface::LabelSurface> labelMeshes;  // the settings' label surfaces
-  std::unique_ptr<render::SceneMeshes> meshes;  // both, ready to intersect (null: neither)
+  std::unique_ptr<render::SceneMeshes> meshes;     // both, ready to intersect (null: neither)
   render::Scene scene;
 };
 
