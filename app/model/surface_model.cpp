@@ -6,6 +6,7 @@
 
 #include "model/volume_pipeline.h"
 #include "vislab/io/mesh_io.h"
+#include "vislab/io/volume_io.h"
 #include "vislab/surface/isosurface.h"
 #include "vislab/util/error.h"
 
@@ -84,13 +85,17 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
     throwIfCancelled(p);
     if (previous && previous->labelsKey == labelsKey) {
       b->labels = previous->labels;
+      b->segmentation = previous->segmentation, b->labelTable = previous->labelTable;
     } else if (!labels.empty()) {
       p.step = "label surfaces";
       surface::IsosurfaceSettings is;
       is.smooth = smooth;
       std::vector<int> missing;
+      auto seg = std::make_shared<volume::Volume>(io::readVolume(labels));
+      b->labelTable = table.empty() ? volume::LabelTable{} : volume::readLabelTable(table);
       auto l = std::make_shared<std::vector<surface::LabelSurface>>(
-          surface::readLabelSurfaces(labels, table, surface::parseLabelList(shown), is, &missing));
+          surface::labelSurfaces(*seg, labels, b->labelTable, surface::parseLabelList(shown), is, &missing));
+      b->segmentation = std::move(seg);
       for (const int m : missing)
         b->note += (b->note.empty() ? "" : "; ") + ("label " + std::to_string(m) + " is not there");
       b->labels = std::move(l);
@@ -158,6 +163,17 @@ SurfaceStatus SurfaceModel::status() const {
         if (ls.label.visible) ++st.labels, st.labelTriangles += ls.mesh.triangles.size();
   }
   return st;
+}
+
+std::string SurfaceModel::labelAt(glm::vec3 p) const {
+  if (!built_ || !built_->segmentation) return "";
+  const volume::Volume& seg = *built_->segmentation;
+  const glm::ivec3 i = glm::ivec3(glm::round(seg.geometry.toIndex(glm::dvec3(p))));  // the nearest voxel
+  if (glm::any(glm::lessThan(i, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(i, seg.dims))) return "";
+  const int value = static_cast<int>(seg.at(i.x, i.y, i.z));
+  if (value == 0) return "no label";
+  const volume::Label* l = built_->labelTable.find(value);
+  return "label " + std::to_string(value) + (l && !l->name.empty() ? " (" + l->name + ")" : "");
 }
 
 std::string SurfaceModel::exportSurface(const std::string& path) const {

@@ -32,6 +32,8 @@ struct SurfaceStatus {
 struct MeshBundle {
   std::shared_ptr<const surface::Mesh> surface, file;
   std::shared_ptr<const std::vector<surface::LabelSurface>> labels;
+  std::shared_ptr<const volume::Volume> segmentation;  // the label volume the label surfaces come from
+  volume::LabelTable labelTable;
   surface::MeshStats surfaceStats, fileStats;
   std::string surfaceKey, fileKey, labelsKey;  // what each was made from ("" : none)
   std::string note;
@@ -54,6 +56,8 @@ class SurfaceModel {
   std::shared_ptr<const render::SceneMeshes> meshes(const render::RenderSettings& s);
   unsigned revision() const { return revision_; }  // counts every new geometry
   SurfaceStatus status() const;
+  // The label of the segmentation shown at world point p, as "label 3 (Left kidney)"; "" outside it or without one.
+  std::string labelAt(glm::vec3 p) const;
   // Writes the surface mesh (PLY, STL, OBJ or VTP by the extension): "" when written, else the error.
   std::string exportSurface(const std::string& path) const;
 

@@ -95,6 +95,7 @@ struct VolumeInfo {
   bool probeHit = false;  // first hit under the cursor
   glm::vec3 probePos{0.0f};
   float probeValue = 0.0f;
+  std::string probeLabel;                  // the segmentation's label there (SurfaceModel::labelAt), or ""
   void* histogram2dTexture = nullptr;      // ImTextureID of the value x gradient histogram
   void* histogramSecondTexture = nullptr;  // ImTextureID of the value x second-derivative histogram
   float maxSecond = 0.0f;                  // largest |f''| (third axis runs over [-maxSecond, maxSecond])

@@ -242,8 +242,8 @@ VolumeRequests drawRaycasterPanel(RaycasterSettings& s, const VolumeInfo& info, 
   if (ImGui::Button("reset camera")) resetVolumeCamera(s);
   ImGui::Text("%.0f ms at %d x %d", info.renderMs, info.renderSize.x, info.renderSize.y);
   if (info.probeHit)
-    ImGui::Text("under the cursor: (%.1f, %.1f, %.1f) value %.4g", info.probePos.x, info.probePos.y, info.probePos.z,
-                info.probeValue);
+    ImGui::Text("under the cursor: (%.1f, %.1f, %.1f) value %.4g%s%s", info.probePos.x, info.probePos.y,
+                info.probePos.z, info.probeValue, info.probeLabel.empty() ? "" : ", ", info.probeLabel.c_str());
   ImGui::TextDisabled("same picture as:");
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextUnformatted(info.command.c_str());

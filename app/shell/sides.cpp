@@ -178,6 +178,10 @@ void updateVolumeInfo(Lab& lab) {
   updateRayInspector(lab, size);
   vi.probeHit = lab.state().view == ViewKind::Volume && lab.viewInput.hovered &&
                 volume.probe(rs, sideInput(lab, lab.viewInput).mouse, size.x, size.y, vi.probePos, vi.probeValue);
+  vi.probeLabel.clear();
+  if (vi.probeHit && volume.scene())  // the probe's point is in the volume's voxels; the labels have their own grid
+    vi.probeLabel =
+        volume.surfaces().labelAt(glm::vec3(volume.scene()->volume.geometry.toWorld(glm::dvec3(vi.probePos))));
 }
 
 }  // namespace vislab::app

@@ -1,0 +1,82 @@
+// The Surface panel's meshes without a window (model/surface_model.h): what the volume pipeline builds for the
+// settings, the numbers it reports, the probe's label and a bad file's message.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "model/volume_pipeline.h"
+#include "vislab/io/volume_io.h"
+#include "vislab/surface/isosurface.h"
+
+namespace {
+namespace fs = std::filesystem;
+std::string tmpPath(const std::string& name) {
+  return (fs::temp_directory_path() / ("vislab_surface_model_" + name)).string();
+}
+
+// A 12 x 10 x 8 segmentation: label 2 on x 1..3, y 1..4, z 1..5 and label 5 on x 6..7, y 6..7, z 5..6.
+vislab::volume::Volume boxes() {
+  return vislab::volume::makeVolume({12, 10, 8}, [](int x, int y, int z) {
+    if (x >= 1 && x <= 3 && y >= 1 && y <= 4 && z >= 1 && z <= 5) return 2.0f;
+    if (x >= 6 && x <= 7 && y >= 6 && y <= 7 && z >= 5 && z <= 6) return 5.0f;
+    return 0.0f;
+  });
+}
+}  // namespace
+
+TEST_CASE("surface model: the surface of the settings' value, the label surfaces, the probe's label") {
+  using namespace vislab;
+  app::VolumePipeline p;
+  p.setBlocking(true);
+  p.requestLoad("builtin:ct-phantom:48");
+  p.poll();
+  REQUIRE(p.scene() != nullptr);
+  app::RaycasterSettings rs;
+  rs.volume = "builtin:ct-phantom:48";
+  rs.surface = true;
+  rs.surfaceValue = 1500.0f;
+  p.update(rs, {}, 32, 32);
+  app::SurfaceStatus st = p.surfaces().status();
+  CHECK(!st.working);
+  CHECK(st.error.empty());
+  REQUIRE(st.hasSurface);
+  surface::IsosurfaceSettings is;
+  is.values = {1500.0f};
+  CHECK(st.surface.triangles == surface::isosurface(p.scene()->volume, is).triangles.size());  // the core's mesh
+  REQUIRE(p.surfaces().meshes(rs.render) != nullptr);
+  CHECK(p.surfaces().meshes(rs.render)->meshes()[0].color == rs.render.meshColor);
+  const unsigned revision = p.surfaces().revision();
+  p.update(rs, {}, 32, 32);  // nothing changed: nothing rebuilt
+  CHECK(p.surfaces().revision() == revision);
+
+  // The labels beside it, in their table's looks; the probe names the label at a world point.
+  const std::string seg = tmpPath("seg.nii"), table = tmpPath("labels.txt");
+  io::writeVolume(seg, boxes());
+  std::ofstream(table) << "0 0 0 0 0 0 0 \"bg\"\n2 255 0 0 0.5 1 1 \"kidney\"\n";
+  rs.labels = seg;
+  rs.labelTable = table;
+  p.update(rs, {}, 32, 32);
+  st = p.surfaces().status();
+  CHECK(st.error.empty());
+  CHECK(st.labels == 2);
+  CHECK(st.labelTriangles > 0);
+  const auto meshes = p.surfaces().meshes(rs.render);
+  REQUIRE(meshes->meshes().size() == 4);  // the surface, the (empty) file, label 2, label 5
+  CHECK(meshes->meshes()[2].color == glm::vec3(1, 0, 0));
+  CHECK(meshes->meshes()[2].opacity == 0.5f);
+  CHECK(meshes->layersNeeded() == render::kMaxMeshLayers);  // a translucent label
+  CHECK(p.surfaces().labelAt({2, 2, 3}) == "label 2 (kidney)");
+  CHECK(p.surfaces().labelAt({7, 7, 5}) == "label 5");
+  CHECK(p.surfaces().labelAt({10, 1, 1}) == "no label");
+  CHECK(p.surfaces().labelAt({40, 1, 1}).empty());
+
+  // A mesh file that is not there: the message, the meshes before it kept.
+  rs.meshFile = tmpPath("missing.ply");
+  p.update(rs, {}, 32, 32);
+  st = p.surfaces().status();
+  CHECK(st.error.find("missing.ply") != std::string::npos);
+  CHECK(st.labels == 2);
+  fs::remove(seg);
+  fs::remove(table);
+}
