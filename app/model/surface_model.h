@@ -58,6 +58,9 @@ class SurfaceModel {
   SurfaceStatus status() const;
   // The label of the segmentation shown at world point p, as "label 3 (Left kidney)"; "" outside it or without one.
   std::string labelAt(glm::vec3 p) const;
+  // Stops the build running at its next step (marching cubes, the file, the labels, the BVH); the settings are not
+  // built again until they change.
+  void cancel() { job_.cancel(); }
   // Writes the surface mesh (PLY, STL, OBJ or VTP by the extension): "" when written, else the error.
   std::string exportSurface(const std::string& path) const;
 

@@ -189,6 +189,7 @@ struct SurfacePanelState {
 };
 struct SurfaceRequests {
   std::string exportPath;  // write the surface there
+  bool cancel = false;     // stop the build running
 };
 SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, const SurfaceStatus& st,
                                  SurfacePanelState& ps);

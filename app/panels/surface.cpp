@@ -66,6 +66,8 @@ SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, c
   if (st.working) {  // marching cubes says no fraction: the step and a running dot
     const int dots = static_cast<int>(ImGui::GetTime() * 3.0) % 4;
     ImGui::Text("%s%.*s", st.step.c_str(), dots, "...");
+    ImGui::SameLine();
+    req.cancel = ImGui::SmallButton("Cancel");
   }
   if (!st.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", st.error.c_str());
   if (!st.note.empty()) ImGui::TextDisabled("%s", st.note.c_str());

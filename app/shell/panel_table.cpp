@@ -127,9 +127,10 @@ void drawRaycaster(PanelContext& c) {
 
 void drawSurface(PanelContext& c) {
   Lab& lab = c.lab;
-  const SurfaceModel& surfaces = lab.views(c.side).volume().pipeline().surfaces();
+  SurfaceModel& surfaces = lab.views(c.side).volume().pipeline().surfaces();
   SurfacePanelState& ps = lab.surfacePanel;
   const auto req = drawSurfacePanel(c.vs.raycaster, lab.volumeInfo, surfaces.status(), ps);
+  if (req.cancel) surfaces.cancel();
   if (!req.exportPath.empty()) {
     const std::string error = surfaces.exportSurface(req.exportPath);
     ps.message = error.empty() ? "wrote " + req.exportPath : error;
