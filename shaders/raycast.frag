@@ -21,6 +21,15 @@
 
 out vec4 fragColor;
 
+// LABEL_MASK: the voxels that count (render::Scene::keep: a segmentation's labels shown), nearest; a sample whose
+// voxel is 0 adds nothing in any mode, as on the CPU.
+#ifdef LABEL_MASK
+uniform sampler3D keepTex;
+bool kept(vec3 p) { return texelFetch(keepTex, clamp(ivec3(floor(p + 0.5)), ivec3(0), ivec3(dims) - 1), 0).r > 0.0; }
+#else
+bool kept(vec3 p) { return true; }
+#endif
+
 uniform float stepSize;       // voxels
 uniform float boundSkipVoxels;  // BOUND_SKIP: voxels the bound covers (volume::kBoundSkipVoxels)
 uniform float transparentBelow;  // BOUND_SKIP compositing: the TF is transparent up to this value
@@ -226,6 +235,10 @@ vec4 castSlicer(March m, vec4 bg) {
     TRACE_END(0.0, m.t1);
     return bg;
   }
+  if (!kept(m.o + tp * m.d)) {  // outside the labels shown
+    TRACE_END(0.0, m.t1);
+    return bg;
+  }
   float range = valueMax - valueMin;
   float v = sampleVolume(m.o + tp * m.d), g = range > 0.0 ? (v - valueMin) / range : 0.0;
   TRACE_SAMPLE(tp, v, 1.0, vec4(g, g, g, 1.0));
@@ -258,7 +271,7 @@ vec4 castMipBound(March m) {
   for (; t <= m.t1;) {
     vec2 vb = textureLod(volumeTex, tc, 0.0).rg;
     float k = vb.g <= best ? jump : 1.0;
-    best = max(best, vb.r);
+    if (kept(m.o + t * m.d)) best = max(best, vb.r);
     TRACE_SAMPLE(t, vb.r, 0.0, grey(best));
     t += k * m.s;
     tc += k * dtc;
@@ -288,7 +301,7 @@ vec4 castMip(March m) {
     }
 #endif
     float v = sampleAt(m.o + t * m.d, tc);
-    best = max(best, v);
+    if (kept(m.o + t * m.d)) best = max(best, v);
     TRACE_SAMPLE(t, v, 0.0, grey(best));
 #ifndef SKIP_BRICKS
     if (best >= valueMax) {  // with bricks, every later brick is skipped once the maximum is reached
@@ -307,10 +320,12 @@ vec4 castAverage(March m) {
   float sum = 0.0;
   int n = 0;
   vec3 tc = toTex(m.o + m.t * m.d), dtc = m.s * m.d / dims;
-  for (float t = m.t; t <= m.t1; t += m.s, ++n, tc += dtc) {
+  for (float t = m.t; t <= m.t1; t += m.s, tc += dtc) {
     float v = sampleAt(m.o + t * m.d, tc);
+    if (!kept(m.o + t * m.d)) continue;  // the mean of the samples that count
     sum += v;
-    TRACE_SAMPLE(t, v, 0.0, grey(sum / float(n + 1)));
+    ++n;
+    TRACE_SAMPLE(t, v, 0.0, grey(sum / float(n)));
   }
   TRACE_END(0.0, m.t1);
   return n > 0 ? grey(sum / float(n)) : vec4(0.0, 0.0, 0.0, 1.0);
@@ -334,7 +349,7 @@ vec4 castIso(March m, vec4 bg) {
   for (float t = m.t; t <= m.t1; prevT = t, t += m.s) {
     float v = sampleVolume(m.o + t * m.d);
     TRACE_SAMPLE(t, v, v < isoValue ? 0.0 : 1.0, vec4(0.0, 0.0, 0.0, v < isoValue ? 0.0 : 1.0));
-    if (v < isoValue) continue;
+    if (v < isoValue || !kept(m.o + t * m.d)) continue;
     bool refine = bisection == 1 && t > m.t0 + m.j * m.s;
     float hitT = refine ? bisectIso(m, prevT, t) : t;
     vec3 hit = m.o + hitT * m.d;
@@ -356,6 +371,7 @@ vec4 castMida(March m) {
     vec3 p = m.o + t * m.d;
     float val = sampleVolume(p), n = clamp((val - valueMin) * inv, 0.0, 1.0);
     vec4 c = classify(val, p);
+    if (!kept(p)) c.a = 0.0;
     float delta = n > maxN ? n - maxN : 0.0;
     maxN = max(maxN, n);
     if (c.a <= 0.0) {
@@ -448,6 +464,7 @@ vec4 castComposite(March m) {
     float v = sampleAt(p, tc);
 #endif
     vec4 c = classify(v, p);
+    if (!kept(p)) c.a = 0.0;
 #if SHADING != SHADING_NONE || defined(ILLUSTRATE) || defined(AMBIENT) || defined(DEPTH_CUE)
     if (c.a <= 0.0) {  // spares the lighting; unlit, a transparent sample adds nothing anyway
       TRACE_SAMPLE(t, v, 0.0, vec4(C, A));

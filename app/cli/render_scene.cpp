@@ -128,6 +128,7 @@ std::string sceneKey(const SceneInputs& in, const app::RaycasterSettings& rs) {
                     (rs.gpu ? "|gpu|" : "|cpu|") +  // the GPU builds its own skip bound, and no 16-bit copies
                     rs.meshFile + "|" + fileStamp(rs.meshFile) + "|" + rs.labels + "|" + fileStamp(rs.labels) + "|" +
                     rs.labelTable + "|" + fileStamp(rs.labelTable) + "|" + rs.labelsShown + "|" +
+                    std::to_string(static_cast<int>(rs.labelsAs)) + "|" +
                     (rs.surface ? std::to_string(rs.surfaceValue) + "," + std::to_string(rs.surfaceSmooth) : "") + "|";
   for (const auto& f : render::renderFields()) key += fields::formatValue(f, f.get(rs.render)) + ';';
   char buf[160];
@@ -169,10 +170,31 @@ volume::Volume readSceneVolume(const SceneInputs& o, const app::RaycasterSetting
 }
 
 namespace {
+// The segmentation of the settings: its labels' surfaces (unless it is a mask alone) and, as a mask, the voxels of the
+// labels shown (Scene::keep).
+void addLabels(const app::RaycasterSettings& rs, SceneData& d, ProgressLine& line) {
+  line.step("labels");
+  const volume::Volume seg = io::readVolume(rs.labels);
+  const std::vector<int> only = surface::parseLabelList(rs.labelsShown);
+  if (rs.labelsAs != app::LabelsAs::Surfaces) {
+    (void)volume::labelValues(seg, rs.labels);  // refuses an intensity volume given as labels
+    d.keep = volume::keptLabels(seg, only, d.voxels());
+    d.scene.keep = &d.keep;
+  }
+  if (rs.labelsAs == app::LabelsAs::Mask) return;
+  std::vector<int> missing;
+  const volume::LabelTable table = rs.labelTable.empty() ? volume::LabelTable{} : volume::readLabelTable(rs.labelTable);
+  surface::IsosurfaceSettings is;
+  is.smooth = rs.surfaceSmooth;  // a label's mask is binary: smoothing takes its voxel steps away
+  d.labelMeshes = surface::labelSurfaces(seg, rs.labels, table, only, is, &missing);
+  for (const int l : missing) std::fprintf(stderr, "note: label %d is not in %s\n", l, rs.labels.c_str());
+}
+
 // The meshes of the settings (the mesh file, the iso-surface) in the settings' colour and opacity.
 void addMeshes(const app::RaycasterSettings& rs, const render::RenderSettings& s, SceneData& d, ProgressLine& line) {
-  d.fileMesh = {}, d.surfaceMesh = {}, d.labelMeshes = {};
+  d.fileMesh = {}, d.surfaceMesh = {}, d.labelMeshes = {}, d.keep = {};
   d.meshes.reset();
+  d.scene.keep = nullptr;
   if (rs.meshFile.empty() && !rs.surface && rs.labels.empty()) return;
   if (!rs.meshFile.empty()) {
     line.step("mesh");
@@ -188,15 +210,9 @@ void addMeshes(const app::RaycasterSettings& rs, const render::RenderSettings& s
       std::fprintf(stderr, "note: surface value %g: no surface (the volume's values are %g .. %g)\n", rs.surfaceValue,
                    d.voxels().minValue, d.voxels().maxValue);
   }
-  if (!rs.labels.empty()) {
-    line.step("label surfaces");
-    std::vector<int> missing;
-    const std::vector<int> only = surface::parseLabelList(rs.labelsShown);
-    surface::IsosurfaceSettings is;
-    is.smooth = rs.surfaceSmooth;  // a label's mask is binary: smoothing takes its voxel steps away
-    d.labelMeshes = surface::readLabelSurfaces(rs.labels, rs.labelTable, only, is, &missing);
-    for (const int l : missing) std::fprintf(stderr, "note: label %d is not in %s\n", l, rs.labels.c_str());
-  }
+  if (!rs.labels.empty()) addLabels(rs, d, line);
+  if (rs.labels.empty() || rs.labelsAs == app::LabelsAs::Mask) d.labelMeshes.clear();
+  if (rs.meshFile.empty() && !rs.surface && d.labelMeshes.empty()) return;
   std::vector<render::SceneMesh> list = {{&d.fileMesh, s.meshColor, s.meshOpacity},
                                          {&d.surfaceMesh, s.meshColor, s.meshOpacity}};
   for (const auto& ls : d.labelMeshes)  // in the table's colour and opacity; hidden ones left out

@@ -44,6 +44,7 @@ struct SceneData {
   volume::CompactGradients compactGradients;
   surface::Mesh fileMesh, surfaceMesh;             // the settings' mesh file and iso-surface (empty: none)
   std::vector<surface::LabelSurface> labelMeshes;  // the settings' label surfaces
+  volume::Volume keep;                             // the labels shown as a mask (Scene::keep), when asked
   std::unique_ptr<render::SceneMeshes> meshes;     // both, ready to intersect (null: neither)
   render::Scene scene;
 };

@@ -20,9 +20,12 @@ std::string surfaceKeyOf(const RaycasterSettings& rs, const VolumeScene* scene) 
   return buf;
 }
 
-std::string labelsKeyOf(const RaycasterSettings& rs) {
+std::string labelsKeyOf(const RaycasterSettings& rs, const VolumeScene* scene) {
   if (rs.labels.empty()) return "";
-  return rs.labels + "|" + rs.labelTable + "|" + rs.labelsShown + "|" + std::to_string(rs.surfaceSmooth);
+  char grid[64] = "";  // a mask is made on the grid of the volume shown
+  if (rs.labelsAs != LabelsAs::Surfaces) std::snprintf(grid, sizeof grid, "|%p", static_cast<const void*>(scene));
+  return rs.labels + "|" + rs.labelTable + "|" + rs.labelsShown + "|" + std::to_string(rs.surfaceSmooth) + "|" +
+         std::to_string(static_cast<int>(rs.labelsAs)) + grid;
 }
 
 void throwIfCancelled(const io::LoadProgress& p) {
@@ -35,7 +38,7 @@ SurfaceModel::~SurfaceModel() {
 }
 
 void SurfaceModel::update(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene, bool blocking) {
-  const std::string key = surfaceKeyOf(rs, scene.get()) + "#" + rs.meshFile + "#" + labelsKeyOf(rs);
+  const std::string key = surfaceKeyOf(rs, scene.get()) + "#" + rs.meshFile + "#" + labelsKeyOf(rs, scene.get());
   if (job_.running()) {
     if (!job_.done(blocking)) return;  // the newest request starts when this one ends
     collect();
@@ -49,10 +52,11 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
                          const std::string& key) {
   jobKey_ = key;
   const std::string surfaceKey = surfaceKeyOf(rs, scene.get());
-  const std::string file = rs.meshFile, labelsKey = labelsKeyOf(rs);
+  const std::string file = rs.meshFile, labelsKey = labelsKeyOf(rs, scene.get());
+  const LabelsAs as = rs.labelsAs;
   const float value = rs.surfaceValue;
   const int smooth = rs.surfaceSmooth;
-  job_.start([previous = built_, scene, surfaceKey, file, labelsKey, value, smooth, labels = rs.labels,
+  job_.start([previous = built_, scene, surfaceKey, file, labelsKey, as, value, smooth, labels = rs.labels,
               table = rs.labelTable, shown = rs.labelsShown](io::LoadProgress& p) {
     const auto t0 = std::chrono::steady_clock::now();
     auto b = std::make_shared<MeshBundle>();
@@ -85,7 +89,7 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
     throwIfCancelled(p);
     if (previous && previous->labelsKey == labelsKey) {
       b->labels = previous->labels;
-      b->segmentation = previous->segmentation, b->labelTable = previous->labelTable;
+      b->segmentation = previous->segmentation, b->labelTable = previous->labelTable, b->keep = previous->keep;
     } else if (!labels.empty()) {
       p.step = "label surfaces";
       surface::IsosurfaceSettings is;
@@ -93,8 +97,14 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
       std::vector<int> missing;
       auto seg = std::make_shared<volume::Volume>(io::readVolume(labels));
       b->labelTable = table.empty() ? volume::LabelTable{} : volume::readLabelTable(table);
+      const std::vector<int> only = surface::parseLabelList(shown);
+      if (as != LabelsAs::Surfaces && scene) {
+        (void)volume::labelValues(*seg, labels);  // refuses an intensity volume given as labels
+        b->keep = std::make_shared<volume::Volume>(volume::keptLabels(*seg, only, scene->volume));
+      }
       auto l = std::make_shared<std::vector<surface::LabelSurface>>(
-          surface::labelSurfaces(*seg, labels, b->labelTable, surface::parseLabelList(shown), is, &missing));
+          as == LabelsAs::Mask ? std::vector<surface::LabelSurface>{}
+                               : surface::labelSurfaces(*seg, labels, b->labelTable, only, is, &missing));
       b->segmentation = std::move(seg);
       for (const int m : missing)
         b->note += (b->note.empty() ? "" : "; ") + ("label " + std::to_string(m) + " is not there");

@@ -33,6 +33,7 @@ struct MeshBundle {
   std::shared_ptr<const surface::Mesh> surface, file;
   std::shared_ptr<const std::vector<surface::LabelSurface>> labels;
   std::shared_ptr<const volume::Volume> segmentation;  // the label volume the label surfaces come from
+  std::shared_ptr<const volume::Volume> keep;          // the labels shown as a mask on the volume's grid (or null)
   volume::LabelTable labelTable;
   surface::MeshStats surfaceStats, fileStats;
   std::string surfaceKey, fileKey, labelsKey;  // what each was made from ("" : none)
@@ -54,7 +55,9 @@ class SurfaceModel {
   void update(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene, bool blocking);
   // The meshes in the look of s (its mesh colour and opacity), or null: shared, so that a render keeps its own.
   std::shared_ptr<const render::SceneMeshes> meshes(const render::RenderSettings& s);
-  unsigned revision() const { return revision_; }  // counts every new geometry
+  unsigned revision() const { return revision_; }  // counts every new geometry (and mask)
+  // The labels shown as a mask of the volume shown (render::Scene::keep), or null.
+  std::shared_ptr<const volume::Volume> keep() const { return built_ ? built_->keep : nullptr; }
   SurfaceStatus status() const;
   // The label of the segmentation shown at world point p, as "label 3 (Left kidney)"; "" outside it or without one.
   std::string labelAt(glm::vec3 p) const;

@@ -265,7 +265,7 @@ void VolumePipeline::updatePreview(const RaycasterSettings& rs) {
 std::shared_ptr<const VolumeScene> VolumePipeline::usablePreview(const RaycasterSettings& rs) const {
   const auto& p = scene_->preview;
   const render::RenderSettings& g = rs.render;
-  if (!p || !previewApplies(rs)) return nullptr;
+  if (!p || !previewApplies(rs) || surfaces_.keep()) return nullptr;  // the labels' mask is on the volume's grid
   const render::SceneNeeds needs = render::sceneNeeds(g, false, false);
   if (needs.gradients && !needs.gradientsFromVoxels && (!p->gradients || p->gradients->scheme != g.gradientScheme))
     return nullptr;
@@ -663,6 +663,7 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
   auto grads = sc->gradients;  // null until built: unshaded meanwhile, or Phong from the voxels' differences
   auto compact = sc->compact;
   auto meshes = surfaces_.meshes(s);
+  auto keep = surfaces_.keep();
   job_ = std::make_unique<Job>();
   job_->key = key;
   job_->preview = sc != scene_;
@@ -671,13 +672,14 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
   job_->result = std::async(std::launch::async,
-                            [sc, grads, compact, meshes, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion, renderMs,
-                             clock = clock_]() -> std::shared_ptr<render::Image> {
+                            [sc, grads, compact, meshes, keep, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion,
+                             renderMs, clock = clock_]() -> std::shared_ptr<render::Image> {
                               const auto t0 = clock();
                               render::Scene scene;
                               setVolumeAndGradients(scene, *sc, grads.get(), s);
                               scene.occlusion = occlusion.get();
                               scene.meshes = meshes.get();
+                              scene.keep = keep && keep->dims == sc->volume.dims ? keep.get() : nullptr;
                               scene.tf = tf::makeTable(tfn, lo, hi);
                               scene.tf2d = tf2;
                               render::BrickGrid bricks =

@@ -21,6 +21,8 @@ using R = RaycasterSettings;
 
 const char* const kBackendNames[] = {"cpu", "gpu"};
 
+const char* const kLabelsAsNames[] = {"surfaces", "mask", "both"};
+
 const fields::EnumNames& backendNames() {
   static constexpr const char* kLabels[] = {"CPU (core ray caster)", "GPU (shaders/raycast.frag)"};
   static const fields::EnumNames names{kBackendNames, kLabels};
@@ -32,6 +34,10 @@ void surfaceRows(std::vector<RaycasterField>& t) {
   t.insert(
       t.end(),
       {
+          field<&R::labelsAs>({"labelsAs", nullptr, -1, "--labels-as", "labels as",
+                               "How the segmentation (--labels) shows: each label's surface, a mask (the volume "
+                               "inside the labels shown alone, in every mode), or both."},
+                              0, 0, kImage, &labelsAsNames()),
           field<&R::surface>({"surface", nullptr, -1, nullptr, "show the surface",
                               "The iso-surface of the volume at the surface value as a mesh in the view (marching "
                               "cubes), composited with the volume: a bone mesh inside the rendered skin."},
@@ -138,6 +144,12 @@ std::vector<RaycasterField> makeTable() {
 }
 
 }  // namespace
+
+const fields::EnumNames& labelsAsNames() {
+  static constexpr const char* kLabels[] = {"surfaces", "mask", "surfaces and mask"};
+  static const fields::EnumNames names{kLabelsAsNames, kLabels};
+  return names;
+}
 
 std::span<const RaycasterField> raycasterFields() {
   static const std::vector<RaycasterField> table = makeTable();

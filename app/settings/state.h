@@ -134,6 +134,11 @@ struct VectorSettings {
 };
 
 // Raycaster, Transfer function and 2D transfer function panels: what the volume view renders.
+// How a segmentation shows in the volume view: its labels' surfaces, a mask (the volume inside the labels shown
+// alone: render::Scene::keep), or both.
+enum class LabelsAs { Surfaces, Mask, Both };
+const fields::EnumNames& labelsAsNames();  // "surfaces", "mask", "both"
+
 struct RaycasterSettings {
   std::string volume = "builtin:ct-phantom:128";  // VOLUME path or builtin:NAME[:SIZE]
   std::string volumeArray;                        // the array of a file with several (.vtk); "": the first
@@ -173,6 +178,7 @@ struct RaycasterSettings {
   // A segmentation's labels as surfaces in the view (each label's mask at 0.5, in its table's colour and opacity):
   // the label volume, its table (ITK-SNAP or 3D Slicer; "": default colours) and the labels shown ("3,5"; "": all).
   std::string labels, labelTable, labelsShown;
+  LabelsAs labelsAs = LabelsAs::Surfaces;  // the labels as surfaces, as a mask of the volume, or both
   bool surface = false;
   float surfaceValue = 0.0f;
   int surfaceSmooth = 0;

@@ -134,6 +134,21 @@ void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revis
   occlusionRevision_ = revision;
 }
 
+void GpuRaycaster::setKeep(const volume::Volume* keep, unsigned revision) {
+  hasKeep_ = keep && keep->dims == dims_ && std::holds_alternative<volume::VoxelVector<uint8_t>>(keep->native);
+  if (!hasKeep_ || revision == keepRevision_) return;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of bytes
+  keepTex_.upload(dims_.x, dims_.y, dims_.z, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
+                  std::get<volume::VoxelVector<uint8_t>>(keep->native).data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  keepTex_.setFilter(GL_NEAREST);
+  keepRevision_ = revision;
+}
+
+std::string GpuRaycaster::variantDefines(const render::RenderSettings& s, const render::MarchPlan& plan) const {
+  return render::gpuDefines(s, plan, hasOcclusion_) + (hasKeep_ ? "#define LABEL_MASK\n" : "");
+}
+
 void GpuRaycaster::uploadBoundTexture() {
   if (boundUploaded_ == volume_) return;
   const volume::Volume bound = volume::voxelSkipBound(*volume_);
@@ -180,7 +195,7 @@ bool GpuRaycaster::render(const render::RenderSettings& s, const render::VolumeC
   const bool bound = plan.boundJump;
   const int layers = meshLayers_.layers();
   const std::string meshDefine = layers > 0 ? "#define MESH_LAYERS " + std::to_string(layers) + "\n" : "";
-  program_.setProlog(render::gpuDefines(s, plan, hasOcclusion_) + meshDefine);  // rebuilds when the variant changes
+  program_.setProlog(variantDefines(s, plan) + meshDefine);  // rebuilds when the variant changes
   const bool peeled = uploadedVolume_ && meshLayers_.peel(s, cam, w, h);
   fbo_.resize(w, h);
   fbo_.bind();
@@ -238,6 +253,8 @@ void GpuRaycaster::setDrawUniforms(const gl::Program& P, const render::RenderSet
   occlusionTex_.bind(3);
   brickTex_.bind(4);
   P.set("brickTex", 4);
+  keepTex_.bind(13);  // after the mesh layers' 5..12
+  P.set("keepTex", 13);
   P.set("brickCount", glm::vec3(brickCount_));
   P.set("occlusionTex", 3);
   P.set("aoStrength", hasOcclusion_ ? s.aoStrength : 0.0f);
@@ -270,7 +287,7 @@ void GpuRaycaster::setDrawUniforms(const gl::Program& P, const render::RenderSet
 bool GpuRaycaster::trace(const render::RenderSettings& s, const render::VolumeCamera& cam, const tf::TfTable& tf,
                          const tf::TransferFunction2D& tf2d, int w, int h, glm::ivec2 px, render::RayTrace& out) {
   const render::MarchPlan plan = render::planSkipping(s, tf, boundSkip_, hasBricks_);
-  traceProgram_.setProlog(render::gpuDefines(s, plan, hasOcclusion_) + "#define TRACE\n");
+  traceProgram_.setProlog(variantDefines(s, plan) + "#define TRACE\n");
   if (!traceProgram_.valid() || !uploadedVolume_) return false;
   // N: every sample of the longest ray through the box (the diagonal over the step), and one texel more.
   const float step = marchStep(s);

@@ -7,6 +7,7 @@
 #include "gl/program.h"
 #include "gl/texture.h"
 #include "views/mesh_layers.h"
+#include "vislab/render/march_plan.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
 
@@ -31,6 +32,9 @@ class GpuRaycaster {
   void setBricks(const render::BrickGrid* b, unsigned revision);
   // The ambient-occlusion grid (null: none; then aoStrength has no effect); uploaded when `revision` changes.
   void setOcclusion(const render::OcclusionVolume* o, unsigned revision);
+  // Which voxels count (render::Scene::keep, uint8 on the volume's grid; null: all), uploaded when `revision`
+  // changes; the LABEL_MASK variant reads it.
+  void setKeep(const volume::Volume* keep, unsigned revision);
   // The meshes in the view (null: none), composited with the volume in depth order (MeshLayers); their geometry is
   // uploaded when `revision` changes.
   void setMeshes(const render::SceneMeshes* m, unsigned revision) { meshLayers_.setMeshes(m, revision); }
@@ -56,7 +60,10 @@ class GpuRaycaster {
   gl::Program program_, traceProgram_;
   gl::Framebuffer traceFbo_{GL_RGBA32F};
   gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D},
-      occlusionTex_{GL_TEXTURE_3D}, brickTex_{GL_TEXTURE_3D}, boundTex_{GL_TEXTURE_3D};
+      occlusionTex_{GL_TEXTURE_3D}, brickTex_{GL_TEXTURE_3D}, boundTex_{GL_TEXTURE_3D}, keepTex_{GL_TEXTURE_3D};
+  bool hasKeep_ = false;
+  unsigned keepRevision_ = ~0u;
+  std::string variantDefines(const render::RenderSettings& s, const render::MarchPlan& plan) const;
   gl::Framebuffer fbo_;
   gl::FullscreenPass pass_;
   MeshLayers meshLayers_;

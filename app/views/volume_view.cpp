@@ -47,6 +47,8 @@ std::optional<tf::TfTable> VolumeView::prepareGpu(const RaycasterSettings& rs) {
   gpu_->setBricks(&bricks, ++gpuBrickRevision_);
   gpuMeshes_ = pipeline_.surfaces().meshes(rs.render);  // held while the GPU draws them
   gpu_->setMeshes(gpuMeshes_.get(), pipeline_.surfaces().revision());
+  gpuKeep_ = pipeline_.surfaces().keep();
+  gpu_->setKeep(gpuKeep_.get(), pipeline_.surfaces().revision());
   return table;
 }
 

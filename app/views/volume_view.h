@@ -56,6 +56,7 @@ class VolumeView : public LabView {
   size_t gpuShownKey_ = 0;
   unsigned gpuBrickRevision_ = 0, histogramRevision_ = 0;
   std::shared_ptr<const render::SceneMeshes> gpuMeshes_;  // the meshes the GPU draws (VolumePipeline::surfaces)
+  std::shared_ptr<const volume::Volume> gpuKeep_;         // the labels' mask it reads
   std::unique_ptr<gl::Texture> image_, hist2d_, hist2dSecond_;
 };
 

@@ -211,19 +211,32 @@ TEST_CASE("an error inside an included file names that file and its line") {
 #include "vislab/volume/builtin.h"
 
 namespace {
+// The CT phantom at 48 voxels placed by `geo`, with its gradients: uploaded to a GPU ray caster, and the CPU's scene
+// over the same voxels (its TF left to the test).
+struct PhantomScene {
+  vislab::volume::Volume v;
+  vislab::volume::GradientVolume g;
+  vislab::app::GpuRaycaster gpu{VISLAB_SOURCE_DIR};
+  vislab::render::Scene sc;
+  explicit PhantomScene(const vislab::volume::Geometry& geo = {}) : v(vislab::volume::makeBuiltin("ct-phantom", 48)) {
+    REQUIRE(context().w != nullptr);
+    v.geometry = geo;
+    g = vislab::volume::computeGradients(v);
+    REQUIRE_MESSAGE(gpu.program().rebuild(), gpu.program().error());
+    gpu.setVolume(v, g);
+    sc.volume = &v;
+    sc.gradients = &g;
+  }
+};
+
 // The GPU-vs-CPU agreement in every mode for the CT phantom placed by `geo`.
 void checkEveryModeAgrees(const vislab::volume::Geometry& geo) {
-  REQUIRE(context().w != nullptr);
   namespace r = vislab::render;
-  auto v = vislab::volume::makeBuiltin("ct-phantom", 48);
-  v.geometry = geo;
-  const auto g = vislab::volume::computeGradients(v);
-  vislab::app::GpuRaycaster gpu(VISLAB_SOURCE_DIR);
-  REQUIRE_MESSAGE(gpu.program().rebuild(), gpu.program().error());
-  gpu.setVolume(v, g);
-  r::Scene sc;
-  sc.volume = &v;
-  sc.gradients = &g;
+  PhantomScene ph(geo);
+  const auto& v = ph.v;
+  const auto& g = ph.g;
+  auto& gpu = ph.gpu;
+  r::Scene& sc = ph.sc;
   const vislab::tf::TransferFunction1D tf1(
       {{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.02f}}, {1500, {1, 1, 0.9f, 0.2f}}, {3000, {1, 1, 1, 0.9f}}});
   sc.tf = vislab::tf::makeTable(tf1, v.minValue, v.maxValue);
@@ -347,18 +360,14 @@ TEST_CASE("... and on an anisotropic, oblique volume (world-space rays, gradient
 }
 
 #include "vislab/render/scene_meshes.h"
+#include "vislab/volume/labels.h"
 
 TEST_CASE("meshes in the volume view: the GPU's peeled layers composite as the CPU's traced ones (2/255)") {
-  REQUIRE(context().w != nullptr);
   namespace r = vislab::render;
-  const auto v = vislab::volume::makeBuiltin("ct-phantom", 48);
-  const auto g = vislab::volume::computeGradients(v);
-  vislab::app::GpuRaycaster gpu(VISLAB_SOURCE_DIR);
-  REQUIRE_MESSAGE(gpu.program().rebuild(), gpu.program().error());
-  gpu.setVolume(v, g);
-  r::Scene sc;
-  sc.volume = &v;
-  sc.gradients = &g;
+  PhantomScene ph;
+  const auto& v = ph.v;
+  auto& gpu = ph.gpu;
+  r::Scene& sc = ph.sc;
   const vislab::tf::TransferFunction1D tf1(
       {{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.02f}}, {3000, {1, 1, 1, 0.6f}}});
   sc.tf = vislab::tf::makeTable(tf1, v.minValue, v.maxValue);
@@ -412,6 +421,46 @@ TEST_CASE("meshes in the volume view: the GPU's peeled layers composite as the C
     CHECK(wallPixels > w * h / 8);
     CHECK(wallMax <= 2.0f / 255.0f);
     CHECK(sum / (3.0 * w * h) <= 2.0 / 255.0);
+  }
+}
+
+TEST_CASE("a segmentation as a mask: the GPU's LABEL_MASK variant counts the samples the CPU counts") {
+  namespace r = vislab::render;
+  namespace vol = vislab::volume;
+  PhantomScene ph;
+  const auto& v = ph.v;
+  auto& gpu = ph.gpu;
+  r::Scene& sc = ph.sc;
+  // Labels by position: 1 in the left half, 2 in the right; label 2 alone is kept.
+  const auto seg = vol::makeVolume(v.dims, [&](int x, int, int) { return x < v.dims.x / 2 ? 1.0f : 2.0f; });
+  const std::vector<int> two = {2};
+  const vol::Volume keep = vol::keptLabels(seg, two, v);
+  gpu.setKeep(&keep, 1);
+  sc.keep = &keep;
+  const vislab::tf::TransferFunction1D tf1(
+      {{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.05f}}, {3000, {1, 1, 1, 0.8f}}});
+  sc.tf = vislab::tf::makeTable(tf1, v.minValue, v.maxValue);
+  const int w = 80, h = 80;
+  for (const r::Mode mode : {r::Mode::Composite, r::Mode::Mip, r::Mode::Iso}) {
+    r::RenderSettings s;
+    s.mode = mode;
+    s.isoValue = 1000.0f;
+    s.shading = mode == r::Mode::Mip ? r::Shading::None : r::Shading::Phong;
+    const auto cam = r::cameraFromView(v.dims, "+y", 1.0f, true, w, h);
+    r::Image cpu;
+    r::renderImage(sc, s, cam, w, h, cpu);
+    REQUIRE(gpu.render(s, cam, sc.tf, sc.tf2d, w, h));
+    const r::Image gp = gpu.readImage();
+    double sum = 0.0, left = 0.0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int k = 0; k < 3; ++k) {
+          sum += std::fabs(glm::clamp(cpu.at(x, y)[k], 0.0f, 1.0f) - gp.at(x, y)[k]);
+          if (x < w / 2 - 2) left += gp.at(x, y)[k];  // the left half is label 1: nothing of it is drawn
+        }
+    CAPTURE(static_cast<int>(mode));
+    CHECK(sum / (3.0 * w * h) <= 1.0 / 255.0);
+    CHECK(left == 0.0);
   }
 }
 

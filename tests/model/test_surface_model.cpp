@@ -71,6 +71,23 @@ TEST_CASE("surface model: the surface of the settings' value, the label surfaces
   CHECK(p.surfaces().labelAt({10, 1, 1}) == "no label");
   CHECK(p.surfaces().labelAt({40, 1, 1}).empty());
 
+  // The labels as a mask: on the volume's grid, label 2's voxels kept (the segmentation's grid is the volume's here),
+  // no label surfaces.
+  rs.labelsAs = app::LabelsAs::Mask;
+  rs.labelsShown = "2";
+  p.update(rs, {}, 32, 32);
+  const auto keep = p.surfaces().keep();
+  REQUIRE(keep != nullptr);
+  CHECK(keep->dims == p.scene()->volume.dims);
+  CHECK(keep->at(2, 2, 3) == 1.0f);
+  CHECK(keep->at(7, 7, 5) == 0.0f);     // label 5 is not shown
+  CHECK(keep->at(20, 20, 20) == 0.0f);  // outside the segmentation
+  CHECK(p.surfaces().status().labels == 0);
+  rs.labelsAs = app::LabelsAs::Surfaces;
+  rs.labelsShown.clear();
+  p.update(rs, {}, 32, 32);
+  CHECK(p.surfaces().keep() == nullptr);
+
   // A mesh file that is not there: the message, the meshes before it kept.
   rs.meshFile = tmpPath("missing.ply");
   p.update(rs, {}, 32, 32);

@@ -879,7 +879,7 @@ __attribute__((target("avx2"))) void powApprox8Avx2(const float* x, float alpha,
 bool packetsUsable(const Scene& sc, const RenderSettings& s) {
   bool isSigned = false;
   // Native 8-bit voxels without their 16-bit copy have no lanes to gather: castRay reads them.
-  return util::hasAvx2() && packetsTakeSettings(s) && sc.volume && !sc.volume->empty() && sc.skipBound &&
+  return util::hasAvx2() && packetsTakeSettings(s) && sc.volume && !sc.volume->empty() && !sc.keep && sc.skipBound &&
          sc.skipBound->dims == sc.volume->dims && sc.volume->voxelCount() < (size_t{1} << 31) &&
          (!sc.volume->isNative() || sixteenBits(sc, isSigned));
 }

@@ -80,6 +80,17 @@ struct Ctx {
                                               : std::nullopt;
 
   const float* floats = v.isNative() ? nullptr : v.data.data();  // float32 voxels: read without a switch per sample
+  // Scene::keep where it matches the volume's grid: its voxels, else null (every sample counts).
+  const uint8_t* keep =
+      sc.keep && sc.keep->dims == v.dims && std::holds_alternative<volume::VoxelVector<uint8_t>>(sc.keep->native)
+          ? std::get<volume::VoxelVector<uint8_t>>(sc.keep->native).data()
+          : nullptr;
+  // Whether the sample at p counts: its nearest voxel is kept (or nothing is masked).
+  bool kept(glm::vec3 p) const {
+    if (!keep) return true;
+    const glm::ivec3 i = glm::clamp(glm::ivec3(glm::round(p)), glm::ivec3(0), v.dims - 1);
+    return keep[(static_cast<size_t>(i.z) * v.dims.y + i.y) * v.dims.x + i.x] != 0;
+  }
 
   // Trilinear inside the box (clamped to it).
   __attribute__((always_inline)) float linear(glm::vec3 p) const {
@@ -334,6 +345,10 @@ glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg, Rec& rec) {
     rec.stop(RayStop::LeftBox, m.t1);
     return bg;
   }
+  if (!c.kept(m.r.origin + tp * d)) {  // outside the labels shown
+    rec.stop(RayStop::LeftBox, m.t1);
+    return bg;
+  }
   const float range = c.v.maxValue - c.v.minValue;
   const float val = c.sampleVolume(m.r.origin + tp * d), g = range > 0 ? (val - c.v.minValue) / range : 0.0f;
   rec.sample(c, tp, m.r.origin + tp * d, val, glm::vec4(0.0f), 1.0f, glm::vec4(g, g, g, 1.0f));
@@ -401,7 +416,7 @@ glm::vec4 castMipBound(const Ctx& c, const March& m, Rec& rec) {
       continue;
     }
     const float val = c.linear(p);
-    best = std::max(best, val);
+    if (c.kept(p)) best = std::max(best, val);
     rec.sample(c, t, p, val, glm::vec4(0.0f), 0.0f, grey(c, best));
     if (best >= c.v.maxValue) {
       rec.stop(RayStop::Max, t);
@@ -436,7 +451,7 @@ glm::vec4 castMip(const Ctx& c, const March& m, const MarchPlan& plan, Rec& rec)
       brickExit = exitT;
     }
     const float val = linear ? c.linear(p) : c.sampleVolume(p);
-    best = std::max(best, val);
+    if (c.kept(p)) best = std::max(best, val);
     rec.sample(c, t, p, val, glm::vec4(0.0f), 0.0f, grey(c, best));
     if (best >= c.v.maxValue) {  // nothing can exceed the volume maximum
       rec.stop(RayStop::Max, t);
@@ -451,11 +466,12 @@ template <class Rec>
 glm::vec4 castAverage(const Ctx& c, const March& m, Rec& rec) {
   double sum = 0.0;
   int n = 0;
-  for (float t = m.t; t <= m.t1; t += m.step, ++n) {
+  for (float t = m.t; t <= m.t1; t += m.step) {
     const float val = c.sampleVolume(m.r.origin + t * m.r.direction);
+    if (!c.kept(m.r.origin + t * m.r.direction)) continue;  // the mean of the samples that count
     sum += val;
-    rec.sample(c, t, m.r.origin + t * m.r.direction, val, glm::vec4(0.0f), 0.0f,
-               grey(c, static_cast<float>(sum / (n + 1))));
+    ++n;
+    rec.sample(c, t, m.r.origin + t * m.r.direction, val, glm::vec4(0.0f), 0.0f, grey(c, static_cast<float>(sum / n)));
   }
   rec.stop(RayStop::LeftBox, m.t1);
   return n ? grey(c, static_cast<float>(sum / n)) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
@@ -484,7 +500,7 @@ template <class Rec>
   float prevT = m.t;
   for (float t = m.t; t <= m.t1; prevT = t, t += m.step) {
     const float val = f(t);
-    const bool above = val >= s.isoValue;
+    const bool above = val >= s.isoValue && c.kept(o + t * d);
     rec.sample(c, t, o + t * d, val, glm::vec4(0.0f), above ? 1.0f : 0.0f,
                glm::vec4(0.0f, 0.0f, 0.0f, above ? 1.0f : 0.0f));
     if (!above) continue;
@@ -515,6 +531,7 @@ glm::vec4 castMida(const Ctx& c, const March& m, Rec& rec) {
     const glm::vec3 p = m.r.origin + t * m.r.direction;
     const float val = c.sampleVolume(p), n = std::clamp((val - v.minValue) * inv, 0.0f, 1.0f);
     glm::vec4 rgba = c.classify(val, p);
+    if (!c.kept(p)) rgba.w = 0.0f;
     const float delta = n > maxN ? n - maxN : 0.0f;
     maxN = std::max(maxN, n);
     const glm::vec4 tfRgba = rgba;
@@ -621,7 +638,8 @@ glm::vec4 castComposite(const Ctx& c, const March& m, const MarchPlan& plan, Rec
     }
     const float val = linear ? c.linear(p) : c.sampleVolume(p);
     checkBound = !(val > transparent);
-    const glm::vec4 rgba = s.mode == Mode::Tf2d ? c.classify(val, p) : tfFast(val);
+    glm::vec4 rgba = s.mode == Mode::Tf2d ? c.classify(val, p) : tfFast(val);
+    if (c.keep && !c.kept(p)) rgba.w = 0.0f;
     if (rgba.w <= 0.0f) {
       rec.sample(c, t, p, val, rgba, 0.0f, glm::vec4(C, A));
       continue;

@@ -163,4 +163,30 @@ Volume labelMask(const Volume& v, int value) {
   return m;
 }
 
+Volume keptLabels(const Volume& seg, std::span<const int> labels, const Volume& onto) {
+  Volume m;
+  m.dims = onto.dims;
+  m.geometry = onto.geometry;
+  m.type = "uint8";
+  auto& d = m.native.emplace<VoxelVector<uint8_t>>(m.voxelCount() + kNativePadding, uint8_t{0});
+  const bool same = seg.dims == onto.dims && seg.geometry.indexToWorld() == onto.geometry.indexToWorld();
+  const glm::dmat4 ontoToSeg = seg.geometry.worldToIndex() * onto.geometry.indexToWorld();
+  auto keeps = [&](float value) {
+    const int l = static_cast<int>(value);
+    return labels.empty() ? l != 0 : std::find(labels.begin(), labels.end(), l) != labels.end();
+  };
+  for (int z = 0; z < m.dims.z; ++z)
+    for (int y = 0; y < m.dims.y; ++y)
+      for (int x = 0; x < m.dims.x; ++x) {
+        glm::ivec3 i(x, y, z);
+        if (!same) {
+          i = glm::ivec3(glm::round(glm::dvec3(ontoToSeg * glm::dvec4(x, y, z, 1.0))));
+          if (glm::any(glm::lessThan(i, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(i, seg.dims))) continue;
+        }
+        d[m.index(x, y, z)] = keeps(seg.at(i.x, i.y, i.z)) ? 1 : 0;
+      }
+  updateRange(m);
+  return m;
+}
+
 }  // namespace vislab::volume

@@ -2,6 +2,7 @@
 // Segmentations: a volume of integer labels beside the scan (as 3D Slicer, ITK-SNAP and nnU-Net write them, NIfTI
 // or NRRD), the table of their colours and names (ITK-SNAP's label description file, 3D Slicer's colour table), the
 // labels present and each one's mask.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,10 @@ glm::vec3 defaultLabelColor(int value);
 // the box along each axis: the same world) so that a label touching the volume's border still gives a closed surface.
 // Marching cubes then walks the label's box, not the whole volume. A label v lacks gives a 3^3 mask of 0.
 Volume labelMask(const Volume& v, int value);
+
+// The voxels of `onto` that lie in one of `labels` of seg (any label but 0 where `labels` is empty): uint8 on onto's
+// grid, 1 kept and 0 not (render::Scene::keep). seg's nearest voxel at each of onto's voxel centres, through both
+// affines, so a segmentation on another grid than the scan masks it where it lies; outside seg nothing is kept.
+Volume keptLabels(const Volume& seg, std::span<const int> labels, const Volume& onto);
 
 }  // namespace vislab::volume
