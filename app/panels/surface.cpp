@@ -56,7 +56,11 @@ SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, c
   if (ImGui::Button("Show labels")) s.labels = ps.labels, s.labelTable = ps.labelTable, s.labelsShown = ps.labelsShown;
   ImGui::SameLine();
   if (ImGui::Button("Remove labels")) s.labels.clear();
-  if (!s.labels.empty())
+  if (!s.labels.empty()) fieldWidget(table, "labelsAs", s);
+  if (!s.labels.empty() && s.labelsAs != LabelsAs::Surfaces)
+    ImGui::TextDisabled("the volume inside the labels %s alone",
+                        s.labelsShown.empty() ? "(all)" : s.labelsShown.c_str());
+  if (!s.labels.empty() && s.labelsAs != LabelsAs::Mask)
     ImGui::TextDisabled("showing %zu label surfaces of %s (%zu triangles)", st.labels, s.labels.c_str(),
                         st.labelTriangles);
   if (s.surface || !s.meshFile.empty()) {
