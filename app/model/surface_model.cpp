@@ -68,6 +68,7 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
       surface::IsosurfaceSettings is;
       is.values = {value};
       is.smooth = smooth;
+      is.cancel = &p.cancel;  // Cancel stops it mid-way
       auto m = std::make_shared<surface::Mesh>(surface::isosurface(scene->volume, is, &b->surfaceStats));
       if (m->empty()) {
         char buf[160];
@@ -94,6 +95,7 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
       p.step = "label surfaces";
       surface::IsosurfaceSettings is;
       is.smooth = smooth;
+      is.cancel = &p.cancel;
       std::vector<int> missing;
       auto seg = std::make_shared<volume::Volume>(io::readVolume(labels));
       b->labelTable = table.empty() ? volume::LabelTable{} : volume::readLabelTable(table);

@@ -3,6 +3,7 @@
 // faces included, and the same mesh for any number of threads.
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -14,6 +15,7 @@
 #include "vislab/surface/marching_cubes.h"
 #include "vislab/surface/mesh.h"
 #include "vislab/surface/mesh_filters.h"
+#include "vislab/util/error.h"
 #include "vislab/volume/builtin.h"
 
 namespace vol = vislab::volume;
@@ -262,4 +264,17 @@ TEST_CASE("decimation names the edges a fold leaves open: the count agrees with 
     CHECK(double(d.triangles.size()) <= keep * double(full.triangles.size()) + 2);
     CHECK(double(d.triangles.size()) >= 0.9 * keep * double(full.triangles.size()));
   }
+}
+
+TEST_CASE("isosurface: a cancel flag stops the extraction with 'cancelled'") {
+  const auto v = vislab::volume::makeVolume({20, 20, 20}, [](int x, int y, int z) {
+    return std::sqrt(static_cast<float>((x - 10) * (x - 10) + (y - 10) * (y - 10) + (z - 10) * (z - 10)));
+  });
+  std::atomic<bool> cancel{true};
+  vislab::surface::IsosurfaceSettings s;
+  s.values = {6.0f};
+  s.cancel = &cancel;
+  CHECK_THROWS_WITH_AS(vislab::surface::isosurface(v, s), doctest::Contains("cancelled"), vislab::Error);
+  cancel = false;
+  CHECK(!vislab::surface::isosurface(v, s).empty());
 }

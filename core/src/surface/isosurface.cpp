@@ -41,12 +41,13 @@ Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats*
   const Normals each = s.normals == MeshNormals::Gradient ? Normals::Gradient : Normals::None;
   Mesh all;
   for (size_t i = 0; i < s.values.size(); ++i) {
-    Mesh m = marchingCubes(v, s.values[i], each);
+    Mesh m = marchingCubes(v, s.values[i], each, s.cancel);
     if (i == 0)
       all = std::move(m);
     else
       append(all, m);
   }
+  if (s.cancel && s.cancel->load()) throw Error("iso-surface", "cancelled");
   if (s.largestComponent) all = largestComponent(all);
   if (s.smooth > 0) all = taubinSmooth(all, s.smooth);
   DecimationReport d{all.triangles.size(), 0, 0.0, 0};

@@ -27,6 +27,7 @@ std::vector<LabelSurface> labelSurfaces(const volume::Volume& seg, const std::st
   std::vector<LabelSurface> out;
   out.reserve(values.size());
   for (const int value : values) {
+    if (s.cancel && s.cancel->load()) throw Error(name, "cancelled");
     LabelSurface ls;
     if (const volume::Label* l = table.find(value))
       ls.label = *l;

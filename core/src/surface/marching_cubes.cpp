@@ -11,6 +11,8 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <atomic>
+
 #include "vislab/util/error.h"
 
 namespace vislab::surface {
@@ -153,6 +155,12 @@ struct Extraction {
   glm::mat4 toWorld;
   glm::mat3 normalMatrix;  // index-space gradients into world directions (the inverse transpose)
   bool mirrored;           // the affine's determinant is negative (a flipped axis, as LPS files read as RAS)
+  const std::atomic<bool>* cancel = nullptr;  // set: the tasks stop, the extraction throws "cancelled"
+
+  bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
+  void throwIfCancelled() const {
+    if (cancelled()) throw Error("iso-surface", "cancelled");
+  }
 
   size_t plane() const { return size_t(n.x) * n.y; }
   float at(int x, int y, int z) const { return static_cast<float>(d[(size_t(z) * n.y + y) * n.x + x]); }
@@ -287,6 +295,7 @@ Mesh extract(const Extraction<T>& x) {
   const int planeTasks = (nz + kLayersPerTask - 1) / kLayersPerTask;
   tbb::enumerable_thread_specific<std::pair<Flags, Flags>> countFlags;
   tbb::parallel_for(0, planeTasks, [&](int task) {
+    if (x.cancelled()) return;
     auto& [in, up] = countFlags.local();  // kept from task to task: no fresh pages to clear
     const int k0 = task * kLayersPerTask, k1 = std::min(nz, k0 + kLayersPerTask);
     x.flags(k0, in);
@@ -296,6 +305,7 @@ Mesh extract(const Extraction<T>& x) {
       std::swap(in, up);
     }
   });
+  x.throwIfCancelled();
   std::partial_sum(count.begin(), count.end(), count.begin());
   if (count.back() >= (uint64_t{1} << 31))
     throw Error("iso-surface", std::to_string(count.back()) + " vertices: more than a mesh holds (2^31)");
@@ -305,6 +315,7 @@ Mesh extract(const Extraction<T>& x) {
   std::vector<std::vector<std::array<uint32_t, 3>>> parts(static_cast<size_t>(tasks));
   tbb::enumerable_thread_specific<std::tuple<Plane, Plane, Flags>> planes;
   tbb::parallel_for(0, tasks, [&](int task) {
+    if (x.cancelled()) return;
     const int k0 = task * kLayersPerTask, k1 = std::min(nz - 1, k0 + kLayersPerTask);
     auto& [lo, hi, above] = planes.local();                        // kept from task to task
     auto ready = [&](Plane& pl, int k, Flags* next, bool write) {  // ids (and vertices) of plane k
@@ -321,6 +332,7 @@ Mesh extract(const Extraction<T>& x) {
       std::swap(hi.f, above);  // plane k + 2's flags, for the next layer's upper plane
     }
   });
+  x.throwIfCancelled();
   // The tasks' triangles in task order, copied in parallel to their offsets.
   std::vector<size_t> at(parts.size() + 1, 0);
   for (size_t i = 0; i < parts.size(); ++i) at[i + 1] = at[i] + parts[i].size();
@@ -356,7 +368,7 @@ std::array<int, 2> edgeCorners(int e) {
   return kEdges[size_t(std::clamp(e, 0, 11))];
 }
 
-Mesh marchingCubes(const volume::Volume& v, float iso, Normals normals) {
+Mesh marchingCubes(const volume::Volume& v, float iso, Normals normals, const std::atomic<bool>* cancel) {
   const glm::ivec3 d = v.dims;
   if (v.empty() || d.x < 2 || d.y < 2 || d.z < 2 || !(iso >= v.minValue && iso <= v.maxValue)) return {};
   const glm::dmat4 toWorld = v.geometry.indexToWorld();
@@ -364,7 +376,7 @@ Mesh marchingCubes(const volume::Volume& v, float iso, Normals normals) {
   return volume::visitVoxels(v, [&](const auto* voxels) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(voxels)>>;
     return extract(Extraction<T>{voxels, d, iso, normals == Normals::Gradient, glm::mat4(toWorld), normalMatrix,
-                                 glm::determinant(glm::dmat3(toWorld)) < 0.0});
+                                 glm::determinant(glm::dmat3(toWorld)) < 0.0, cancel});
   });
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // An iso-surface as it is handed on: the surfaces of one or more iso values as one mesh, then its largest piece,
 // Taubin's smoothing and flat normals where asked for. What `vislab isosurface` and `vislab.isosurface` both run.
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct IsosurfaceSettings {
   int smooth = 0;  // Taubin iterations, 0 .. kMaxSmoothIterations
   bool largestComponent = false;
   double decimate = 1.0;  // the fraction of the triangles kept by quadric-error decimation, in (0, 1] (1: all)
+  const std::atomic<bool>* cancel = nullptr;  // set: the extraction stops with vislab::Error "cancelled"
 };
 
 // The surfaces of s.values in v (marchingCubes each), merged; then the largest connected piece, smoothing,

@@ -4,6 +4,7 @@
 // that reads the face's four values only, so the two cells sharing it agree and a closed surface has no cracks. The
 // case table is derived from that rule (loops of face segments, fanned into triangles), not typed in.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -26,7 +27,8 @@ enum class Normals { Gradient, None };
 // away from the inside (towards lower values). Deterministic: the same mesh, in the same order, for any number of
 // threads (vertices in the order of their edges, plane by plane; triangles cell by cell). Normals::Gradient: the
 // volume's central-difference gradient at each vertex, interpolated along its edge and turned out. An iso value
-// outside the range gives an empty mesh.
-Mesh marchingCubes(const volume::Volume& v, float iso, Normals normals = Normals::Gradient);
+// outside the range gives an empty mesh. `cancel` (when given) set mid-way stops the tasks: vislab::Error "cancelled".
+Mesh marchingCubes(const volume::Volume& v, float iso, Normals normals = Normals::Gradient,
+                   const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace vislab::surface
