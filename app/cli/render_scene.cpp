@@ -174,20 +174,17 @@ namespace {
 // labels shown (Scene::keep).
 void addLabels(const app::RaycasterSettings& rs, SceneData& d, ProgressLine& line) {
   line.step("labels");
-  const volume::Volume seg = io::readVolume(rs.labels);
-  const std::vector<int> only = surface::parseLabelList(rs.labelsShown);
-  if (rs.labelsAs != app::LabelsAs::Surfaces) {
-    (void)volume::labelValues(seg, rs.labels);  // refuses an intensity volume given as labels
-    d.keep = volume::keptLabels(seg, only, d.voxels());
-    d.scene.keep = &d.keep;
-  }
-  if (rs.labelsAs == app::LabelsAs::Mask) return;
-  std::vector<int> missing;
-  const volume::LabelTable table = rs.labelTable.empty() ? volume::LabelTable{} : volume::readLabelTable(rs.labelTable);
+  const bool mask = rs.labelsAs != app::LabelsAs::Surfaces, surfaces = rs.labelsAs != app::LabelsAs::Mask;
   surface::IsosurfaceSettings is;
   is.smooth = rs.surfaceSmooth;  // a label's mask is binary: smoothing takes its voxel steps away
-  d.labelMeshes = surface::labelSurfaces(seg, rs.labels, table, only, is, &missing);
-  for (const int l : missing) std::fprintf(stderr, "note: label %d is not in %s\n", l, rs.labels.c_str());
+  auto sg = surface::readSegmentation(rs.labels, surfaces ? rs.labelTable : "", rs.labelsShown, surfaces,
+                                      mask ? &d.voxels() : nullptr, is);
+  if (mask) {
+    d.keep = std::move(sg.keep);
+    d.scene.keep = &d.keep;
+  }
+  d.labelMeshes = std::move(sg.surfaces);
+  for (const int l : sg.missing) std::fprintf(stderr, "note: label %d is not in %s\n", l, rs.labels.c_str());
 }
 
 // The meshes of the settings (the mesh file, the iso-surface) in the settings' colour and opacity.

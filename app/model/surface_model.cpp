@@ -96,21 +96,15 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
       surface::IsosurfaceSettings is;
       is.smooth = smooth;
       is.cancel = &p.cancel;
-      std::vector<int> missing;
-      auto seg = std::make_shared<volume::Volume>(io::readVolume(labels));
-      b->labelTable = table.empty() ? volume::LabelTable{} : volume::readLabelTable(table);
-      const std::vector<int> only = surface::parseLabelList(shown);
-      if (as != LabelsAs::Surfaces && scene) {
-        (void)volume::labelValues(*seg, labels);  // refuses an intensity volume given as labels
-        b->keep = std::make_shared<volume::Volume>(volume::keptLabels(*seg, only, scene->volume));
-      }
-      auto l = std::make_shared<std::vector<surface::LabelSurface>>(
-          as == LabelsAs::Mask ? std::vector<surface::LabelSurface>{}
-                               : surface::labelSurfaces(*seg, labels, b->labelTable, only, is, &missing));
-      b->segmentation = std::move(seg);
-      for (const int m : missing)
+      const bool mask = as != LabelsAs::Surfaces && scene;
+      auto sg =
+          surface::readSegmentation(labels, table, shown, as != LabelsAs::Mask, mask ? &scene->volume : nullptr, is);
+      if (mask) b->keep = std::make_shared<volume::Volume>(std::move(sg.keep));
+      b->labelTable = std::move(sg.table);
+      b->segmentation = std::make_shared<volume::Volume>(std::move(sg.labels));
+      for (const int m : sg.missing)
         b->note += (b->note.empty() ? "" : "; ") + ("label " + std::to_string(m) + " is not there");
-      b->labels = std::move(l);
+      b->labels = std::make_shared<std::vector<surface::LabelSurface>>(std::move(sg.surfaces));
     }
     throwIfCancelled(p);
     p.step = "building the BVH";

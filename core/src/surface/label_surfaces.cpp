@@ -39,12 +39,18 @@ std::vector<LabelSurface> labelSurfaces(const volume::Volume& seg, const std::st
   return out;
 }
 
-std::vector<LabelSurface> readLabelSurfaces(const std::string& segPath, const std::string& tablePath,
-                                            std::span<const int> only, IsosurfaceSettings s,
-                                            std::vector<int>* missing) {
-  const volume::Volume seg = io::readVolume(segPath);
-  const volume::LabelTable table = tablePath.empty() ? volume::LabelTable{} : volume::readLabelTable(tablePath);
-  return labelSurfaces(seg, segPath, table, only, s, missing);
+Segmentation readSegmentation(const std::string& path, const std::string& tablePath, const std::string& shown,
+                              bool surfaces, const volume::Volume* onto, const IsosurfaceSettings& s) {
+  Segmentation sg;
+  sg.labels = io::readVolume(path);
+  sg.table = tablePath.empty() ? volume::LabelTable{} : volume::readLabelTable(tablePath);
+  const std::vector<int> only = parseLabelList(shown);
+  if (onto) {
+    (void)volume::labelValues(sg.labels, path);  // refuses an intensity volume given as labels
+    sg.keep = volume::keptLabels(sg.labels, only, *onto);
+  }
+  if (surfaces) sg.surfaces = labelSurfaces(sg.labels, path, sg.table, only, s, &sg.missing);
+  return sg;
 }
 
 std::vector<int> parseLabelList(const std::string& text) {

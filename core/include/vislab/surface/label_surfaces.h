@@ -24,11 +24,19 @@ constexpr size_t kMostLabelSurfaces = 1000;
 std::vector<LabelSurface> labelSurfaces(const volume::Volume& seg, const std::string& name,
                                         const volume::LabelTable& table, std::span<const int> only,
                                         IsosurfaceSettings s, std::vector<int>* missing = nullptr);
-// The same of files: the label volume at segPath (any volume format the lab reads) and its table at tablePath (""
-// : the default colours).
-std::vector<LabelSurface> readLabelSurfaces(const std::string& segPath, const std::string& tablePath,
-                                            std::span<const int> only, IsosurfaceSettings s,
-                                            std::vector<int>* missing = nullptr);
+// A segmentation file as the volume view shows it: the label volume at `path` (any volume format the lab reads), its
+// table at tablePath ("" : the default colours), the surfaces of the labels `shown` ("3,5"; "" : all) where
+// `surfaces` is set (`missing`: those of `shown` it lacks), and where `onto` is given those labels as a mask on onto's
+// grid (volume::keptLabels). Throws vislab::Error as the readers, labelSurfaces and parseLabelList do.
+struct Segmentation {
+  volume::Volume labels;
+  volume::LabelTable table;
+  std::vector<LabelSurface> surfaces;
+  std::vector<int> missing;
+  volume::Volume keep;  // empty without `onto`
+};
+Segmentation readSegmentation(const std::string& path, const std::string& tablePath, const std::string& shown,
+                              bool surfaces, const volume::Volume* onto, const IsosurfaceSettings& s);
 // "3,5" (or "3 5") as labels; "" gives none (every label shown). Throws vislab::Error naming the text.
 std::vector<int> parseLabelList(const std::string& text);
 
