@@ -21,13 +21,50 @@
 
 out vec4 fragColor;
 
-// LABEL_MASK: the voxels that count (render::Scene::keep: a segmentation's labels shown), nearest; a sample whose
-// voxel is 0 adds nothing in any mode, as on the CPU.
-#ifdef LABEL_MASK
+// The labels on the volume's grid (volume::labelIndices: 0 none, k the k-th label shown), normalised texels k /
+// labelScale, read nearest. LABEL_MASK: the voxels that count (render::Scene::keep), a sample whose voxel is 0 adding
+// nothing in any mode, as on the CPU. LABEL_OVERLAY: the labels over the slicer's plane (render::sliceLabelColor).
+#if defined(LABEL_MASK) || defined(LABEL_OVERLAY)
 uniform sampler3D keepTex;
-bool kept(vec3 p) { return texelFetch(keepTex, clamp(ivec3(floor(p + 0.5)), ivec3(0), ivec3(dims) - 1), 0).r > 0.0; }
+uniform float labelScale;  // 255 (uint8 indices) or 65535 (uint16)
+int labelIndex(ivec3 i) { return int(floor(texelFetch(keepTex, i, 0).r * labelScale + 0.5)); }
+ivec3 nearestVoxel(vec3 p) { return clamp(ivec3(floor(p + 0.5)), ivec3(0), ivec3(dims) - 1); }
+#endif
+#ifdef LABEL_MASK
+bool kept(vec3 p) { return texelFetch(keepTex, nearestVoxel(p), 0).r > 0.0; }
 #else
 bool kept(vec3 p) { return true; }
+#endif
+#ifdef LABEL_OVERLAY
+uniform sampler2D labelColors;  // index k at texel ((k - 1) % 256, (k - 1) / 256): colour and opacity
+uniform int labelCount;
+uniform int labelOverlay;  // render::LabelOverlay: 1 fill, 2 outline, 3 both
+uniform float labelFill;
+// render::planeSteps: one voxel along the plane, across the axis its normal n is least along.
+void planeSteps(vec3 n, out vec3 u, out vec3 w) {
+  n = normalize(n);
+  vec3 a = abs(n);
+  int least = a.x <= a.y && a.x <= a.z ? 0 : a.y <= a.z ? 1 : 2;
+  vec3 axis = vec3(0.0);
+  axis[least] = 1.0;
+  u = normalize(cross(n, axis));
+  w = cross(n, u);
+}
+vec4 sliceLabelColor(vec3 p, vec3 u, vec3 w) {
+  ivec3 i = nearestVoxel(p);
+  int k = labelIndex(i);
+  if (k < 1 || k > labelCount) return vec4(0.0);
+  bool border = false;
+  vec3 steps[4] = vec3[4](u, -u, w, -w);
+  for (int j = 0; j < 4; ++j) {
+    ivec3 n = ivec3(floor(p + steps[j] + 0.5));
+    bool inside = all(greaterThanEqual(n, ivec3(0))) && all(lessThan(n, ivec3(dims)));
+    if (inside && labelIndex(n) != k) border = true;  // the grid's edge is no border
+  }
+  vec4 c = texelFetch(labelColors, ivec2((k - 1) % 256, (k - 1) / 256), 0);
+  bool outline = border && labelOverlay >= 2, fill = labelOverlay == 1 || labelOverlay == 3;
+  return vec4(c.rgb, clamp(outline ? c.a : fill ? labelFill * c.a : 0.0, 0.0, 1.0));
+}
 #endif
 
 uniform float stepSize;       // voxels
@@ -243,7 +280,14 @@ vec4 castSlicer(March m, vec4 bg) {
   float v = sampleVolume(m.o + tp * m.d), g = range > 0.0 ? (v - valueMin) / range : 0.0;
   TRACE_SAMPLE(tp, v, 1.0, vec4(g, g, g, 1.0));
   TRACE_END(2.0, tp);
+#ifdef LABEL_OVERLAY
+  vec3 u, w;  // the labels over the grey, outlined within the plane (its normal in voxels)
+  planeSteps(transpose(marchToWorld) * worldDir, u, w);
+  vec4 l = sliceLabelColor(m.o + tp * m.d, u, w);
+  return vec4(mix(vec3(g), l.rgb, l.a), 1.0);
+#else
   return vec4(g, g, g, 1.0);
+#endif
 }
 #endif
 

@@ -21,7 +21,7 @@ void uploadScene(GpuSession& g, const SceneData& d, unsigned revision) {
   gpu.setOcclusion(d.scene.occlusion, revision);
   gpu.setBricks(&d.bricks, revision);
   gpu.setMeshes(d.scene.meshes, revision);
-  gpu.setKeep(d.scene.keep, revision);
+  gpu.setLabels(d.scene.keep, d.scene.sliceLabels, revision);
 }
 
 render::Image renderOnGpu(GpuSession& g, const SceneData& d, const render::RenderSettings& s,

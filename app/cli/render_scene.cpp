@@ -123,13 +123,16 @@ std::string fileStamp(const std::string& arg) {
 }  // namespace
 
 std::string sceneKey(const SceneInputs& in, const app::RaycasterSettings& rs) {
-  std::string key = rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame) + "|" + in.tf + "|" +
-                    fileStamp(in.tf) + "|" + in.tf2d + "|" + fileStamp(in.tf2d) +
-                    (rs.gpu ? "|gpu|" : "|cpu|") +  // the GPU builds its own skip bound, and no 16-bit copies
-                    rs.meshFile + "|" + fileStamp(rs.meshFile) + "|" + rs.labels + "|" + fileStamp(rs.labels) + "|" +
-                    rs.labelTable + "|" + fileStamp(rs.labelTable) + "|" + rs.labelsShown + "|" +
-                    std::to_string(static_cast<int>(rs.labelsAs)) + "|" +
-                    (rs.surface ? std::to_string(rs.surfaceValue) + "," + std::to_string(rs.surfaceSmooth) : "") + "|";
+  std::string key =
+      rs.volume + "|" + rs.volumeArray + "|" + std::to_string(rs.frame) + "|" + in.tf + "|" + fileStamp(in.tf) + "|" +
+      in.tf2d + "|" + fileStamp(in.tf2d) +
+      (rs.gpu ? "|gpu|" : "|cpu|") +  // the GPU builds its own skip bound, and no 16-bit copies
+      rs.meshFile + "|" + fileStamp(rs.meshFile) + "|" + rs.labels + "|" + fileStamp(rs.labels) + "|" + rs.labelTable +
+      "|" + fileStamp(rs.labelTable) + "|" + rs.labelsShown + "|" + std::to_string(static_cast<int>(rs.labelsAs)) +
+      "|" +
+      (app::labelsOverSlice(rs) ? std::to_string(static_cast<int>(rs.labelOverlay)) + "," + std::to_string(rs.labelFill)
+                                : "") +
+      "|" + (rs.surface ? std::to_string(rs.surfaceValue) + "," + std::to_string(rs.surfaceSmooth) : "") + "|";
   for (const auto& f : render::renderFields()) key += fields::formatValue(f, f.get(rs.render)) + ';';
   char buf[160];
   for (const auto& p : rs.tfPoints) {
@@ -170,28 +173,33 @@ volume::Volume readSceneVolume(const SceneInputs& o, const app::RaycasterSetting
 }
 
 namespace {
-// The segmentation of the settings: its labels' surfaces (unless it is a mask alone) and, as a mask, the voxels of the
-// labels shown (Scene::keep).
+// The segmentation of the settings: its labels' surfaces (unless it is a mask alone) and, on the volume's grid, the
+// labels shown as a mask (Scene::keep) and over the slicer's plane (Scene::sliceLabels).
 void addLabels(const app::RaycasterSettings& rs, SceneData& d, ProgressLine& line) {
   line.step("labels");
-  const bool mask = rs.labelsAs != app::LabelsAs::Surfaces, surfaces = rs.labelsAs != app::LabelsAs::Mask;
+  // Over the slicer the labels show on its plane instead of as surfaces (which would hide it).
+  const bool mask = app::labelsMask(rs), slice = app::labelsOverSlice(rs);
+  const bool surfaces = rs.labelsAs != app::LabelsAs::Mask && !slice;
   surface::IsosurfaceSettings is;
   is.smooth = rs.surfaceSmooth;  // a label's mask is binary: smoothing takes its voxel steps away
-  auto sg = surface::readSegmentation(rs.labels, surfaces ? rs.labelTable : "", rs.labelsShown, surfaces,
-                                      mask ? &d.voxels() : nullptr, is);
-  if (mask) {
-    d.keep = std::move(sg.keep);
-    d.scene.keep = &d.keep;
+  auto sg = surface::readSegmentation(rs.labels, surfaces || slice ? rs.labelTable : "", rs.labelsShown, surfaces,
+                                      mask || slice ? &d.voxels() : nullptr, is);
+  d.labelGrid = std::move(sg.onGrid);
+  if (mask) d.scene.keep = &d.labelGrid;
+  if (slice) {
+    d.sliceLabels = {&d.labelGrid, render::labelColors(sg.gridLabels), rs.labelOverlay, rs.labelFill};
+    d.scene.sliceLabels = &d.sliceLabels;
   }
-  d.labelMeshes = std::move(sg.surfaces);
+  if (surfaces) d.labelMeshes = std::move(sg.surfaces);
   for (const int l : sg.missing) std::fprintf(stderr, "note: label %d is not in %s\n", l, rs.labels.c_str());
 }
 
 // The meshes of the settings (the mesh file, the iso-surface) in the settings' colour and opacity.
 void addMeshes(const app::RaycasterSettings& rs, const render::RenderSettings& s, SceneData& d, ProgressLine& line) {
-  d.fileMesh = {}, d.surfaceMesh = {}, d.labelMeshes = {}, d.keep = {};
+  d.fileMesh = {}, d.surfaceMesh = {}, d.labelMeshes = {}, d.labelGrid = {}, d.sliceLabels = {};
   d.meshes.reset();
   d.scene.keep = nullptr;
+  d.scene.sliceLabels = nullptr;
   if (rs.meshFile.empty() && !rs.surface && rs.labels.empty()) return;
   if (!rs.meshFile.empty()) {
     line.step("mesh");
@@ -208,7 +216,6 @@ void addMeshes(const app::RaycasterSettings& rs, const render::RenderSettings& s
                    d.voxels().minValue, d.voxels().maxValue);
   }
   if (!rs.labels.empty()) addLabels(rs, d, line);
-  if (rs.labels.empty() || rs.labelsAs == app::LabelsAs::Mask) d.labelMeshes.clear();
   if (rs.meshFile.empty() && !rs.surface && d.labelMeshes.empty()) return;
   std::vector<render::SceneMesh> list = {{&d.fileMesh, s.meshColor, s.meshOpacity},
                                          {&d.surfaceMesh, s.meshColor, s.meshOpacity}};

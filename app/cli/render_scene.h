@@ -44,8 +44,9 @@ struct SceneData {
   volume::CompactGradients compactGradients;
   surface::Mesh fileMesh, surfaceMesh;             // the settings' mesh file and iso-surface (empty: none)
   std::vector<surface::LabelSurface> labelMeshes;  // the settings' label surfaces
-  volume::Volume keep;                             // the labels shown as a mask (Scene::keep), when asked
-  std::unique_ptr<render::SceneMeshes> meshes;     // both, ready to intersect (null: neither)
+  volume::Volume labelGrid;  // the labels shown on the volume's grid (Scene::keep, the slicer's labels), when asked
+  render::SliceLabels sliceLabels;              // the labels over the slicer's plane (Scene::sliceLabels)
+  std::unique_ptr<render::SceneMeshes> meshes;  // both, ready to intersect (null: neither)
   render::Scene scene;
 };
 

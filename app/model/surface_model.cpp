@@ -20,16 +20,49 @@ std::string surfaceKeyOf(const RaycasterSettings& rs, const VolumeScene* scene) 
   return buf;
 }
 
-std::string labelsKeyOf(const RaycasterSettings& rs, const VolumeScene* scene) {
-  if (rs.labels.empty()) return "";
-  char grid[64] = "";  // a mask is made on the grid of the volume shown
-  if (rs.labelsAs != LabelsAs::Surfaces) std::snprintf(grid, sizeof grid, "|%p", static_cast<const void*>(scene));
-  return rs.labels + "|" + rs.labelTable + "|" + rs.labelsShown + "|" + std::to_string(rs.surfaceSmooth) + "|" +
-         std::to_string(static_cast<int>(rs.labelsAs)) + grid;
+// The label surfaces' key: what they are made from.
+std::string labelsKeyOf(const RaycasterSettings& rs) {
+  if (rs.labels.empty() || rs.labelsAs == LabelsAs::Mask) return "";
+  return rs.labels + "|" + rs.labelTable + "|" + rs.labelsShown + "|" + std::to_string(rs.surfaceSmooth);
+}
+
+// The labels on the grid of the volume shown: only where a mask or the slicer's overlay asks for them.
+std::string gridKeyOf(const RaycasterSettings& rs, const VolumeScene* scene) {
+  if (!scene || (!labelsMask(rs) && !labelsOverSlice(rs))) return "";
+  char grid[64];
+  std::snprintf(grid, sizeof grid, "|%p", static_cast<const void*>(scene));
+  return rs.labels + "|" + rs.labelTable + "|" + rs.labelsShown + grid;
 }
 
 void throwIfCancelled(const io::LoadProgress& p) {
   if (p.cancel) throw Error("surface", "cancelled");
+}
+// The label surfaces and the labels on the volume's grid of a build: each kept from the previous one where it did
+// not change, the rest read at once.
+void addLabels(MeshBundle& b, const MeshBundle* previous, const std::string& labels, const std::string& table,
+               const std::string& shown, int smooth, const VolumeScene* scene, io::LoadProgress& p) {
+  // The label surfaces and the labels on the grid: each kept where it did not change, the rest read at once.
+  const bool keepSurfaces = previous && previous->labelsKey == b.labelsKey,
+             keepGrid = previous && previous->gridKey == b.gridKey;
+  if (keepSurfaces) b.labels = previous->labels;
+  if (keepGrid) b.labelGrid = previous->labelGrid, b.gridLabels = previous->gridLabels;
+  if (keepSurfaces && keepGrid && previous)
+    b.segmentation = previous->segmentation, b.labelTable = previous->labelTable;
+  if (!labels.empty() && (!keepSurfaces || !keepGrid)) {
+    p.step = "label surfaces";
+    surface::IsosurfaceSettings is;
+    is.smooth = smooth;
+    is.cancel = &p.cancel;
+    const bool grid = !b.gridKey.empty() && !keepGrid;
+    auto sg = surface::readSegmentation(labels, table, shown, !b.labelsKey.empty() && !keepSurfaces,
+                                        grid ? &scene->volume : nullptr, is);
+    if (grid) b.labelGrid = std::make_shared<volume::Volume>(std::move(sg.onGrid)), b.gridLabels = sg.gridLabels;
+    b.labelTable = std::move(sg.table);
+    b.segmentation = std::make_shared<volume::Volume>(std::move(sg.labels));
+    for (const int m : sg.missing)
+      b.note += (b.note.empty() ? "" : "; ") + ("label " + std::to_string(m) + " is not there");
+    if (!keepSurfaces) b.labels = std::make_shared<std::vector<surface::LabelSurface>>(std::move(sg.surfaces));
+  }
 }
 }  // namespace
 
@@ -38,12 +71,13 @@ SurfaceModel::~SurfaceModel() {
 }
 
 void SurfaceModel::update(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene, bool blocking) {
-  const std::string key = surfaceKeyOf(rs, scene.get()) + "#" + rs.meshFile + "#" + labelsKeyOf(rs, scene.get());
+  const std::string key =
+      surfaceKeyOf(rs, scene.get()) + "#" + rs.meshFile + "#" + labelsKeyOf(rs) + "#" + gridKeyOf(rs, scene.get());
   if (job_.running()) {
     if (!job_.done(blocking)) return;  // the newest request starts when this one ends
     collect();
   }
-  if (key == builtKey_ || key == failedKey_ || (key == "##" && !built_)) return;
+  if (key == builtKey_ || key == failedKey_ || (key == "###" && !built_)) return;
   start(rs, scene, key);
   if (blocking && job_.done(true)) collect();
 }
@@ -52,15 +86,14 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
                          const std::string& key) {
   jobKey_ = key;
   const std::string surfaceKey = surfaceKeyOf(rs, scene.get());
-  const std::string file = rs.meshFile, labelsKey = labelsKeyOf(rs, scene.get());
-  const LabelsAs as = rs.labelsAs;
+  const std::string file = rs.meshFile, labelsKey = labelsKeyOf(rs), gridKey = gridKeyOf(rs, scene.get());
   const float value = rs.surfaceValue;
   const int smooth = rs.surfaceSmooth;
-  job_.start([previous = built_, scene, surfaceKey, file, labelsKey, as, value, smooth, labels = rs.labels,
+  job_.start([previous = built_, scene, surfaceKey, file, labelsKey, gridKey, value, smooth, labels = rs.labels,
               table = rs.labelTable, shown = rs.labelsShown](io::LoadProgress& p) {
     const auto t0 = std::chrono::steady_clock::now();
     auto b = std::make_shared<MeshBundle>();
-    b->surfaceKey = surfaceKey, b->fileKey = file, b->labelsKey = labelsKey;
+    b->surfaceKey = surfaceKey, b->fileKey = file, b->labelsKey = labelsKey, b->gridKey = gridKey;
     if (previous && previous->surfaceKey == surfaceKey) {  // the part that did not change is kept
       b->surface = previous->surface, b->surfaceStats = previous->surfaceStats;
     } else if (!surfaceKey.empty()) {
@@ -88,24 +121,7 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
       b->file = std::move(m);
     }
     throwIfCancelled(p);
-    if (previous && previous->labelsKey == labelsKey) {
-      b->labels = previous->labels;
-      b->segmentation = previous->segmentation, b->labelTable = previous->labelTable, b->keep = previous->keep;
-    } else if (!labels.empty()) {
-      p.step = "label surfaces";
-      surface::IsosurfaceSettings is;
-      is.smooth = smooth;
-      is.cancel = &p.cancel;
-      const bool mask = as != LabelsAs::Surfaces && scene;
-      auto sg =
-          surface::readSegmentation(labels, table, shown, as != LabelsAs::Mask, mask ? &scene->volume : nullptr, is);
-      if (mask) b->keep = std::make_shared<volume::Volume>(std::move(sg.keep));
-      b->labelTable = std::move(sg.table);
-      b->segmentation = std::make_shared<volume::Volume>(std::move(sg.labels));
-      for (const int m : sg.missing)
-        b->note += (b->note.empty() ? "" : "; ") + ("label " + std::to_string(m) + " is not there");
-      b->labels = std::make_shared<std::vector<surface::LabelSurface>>(std::move(sg.surfaces));
-    }
+    addLabels(*b, previous.get(), labels, table, shown, smooth, scene.get(), p);
     throwIfCancelled(p);
     p.step = "building the BVH";
     // Slots 0 and 1 always (the surface, the file: SceneMeshes passes over empty ones), so withLooks recolours them.
@@ -117,6 +133,13 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
           list.push_back({&ls.mesh, ls.label.color, ls.label.opacity});
           triangles += ls.mesh.triangles.size();
         }
+    const bool labelled = list.size() > 2;
+    if (labelled && (b->surface || b->file)) {
+      const size_t bare = (b->surface ? b->surface->triangles.size() : 0) + (b->file ? b->file->triangles.size() : 0);
+      if (bare > 0)
+        b->bareMeshes =
+            std::make_unique<render::SceneMeshes>(std::vector<render::SceneMesh>(list.begin(), list.begin() + 2));
+    }
     if (triangles > 0) b->meshes = std::make_unique<render::SceneMeshes>(std::move(list));
     b->ms = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return std::shared_ptr<const MeshBundle>(std::move(b));
@@ -137,19 +160,41 @@ void SurfaceModel::collect() {
   }
 }
 
-std::shared_ptr<const render::SceneMeshes> SurfaceModel::meshes(const render::RenderSettings& s) {
-  if (!built_ || !built_->meshes) return nullptr;
+std::shared_ptr<const render::SceneMeshes> SurfaceModel::meshes(const RaycasterSettings& rs) {
+  if (!built_) return nullptr;
+  const bool labelled = built_->meshes && built_->meshes->meshes().size() > 2;
+  const bool bare = labelled && labelsOverSlice(rs);
+  const render::SceneMeshes* from = bare ? built_->bareMeshes.get() : built_->meshes.get();
+  if (!from) return nullptr;
+  const render::RenderSettings& s = rs.render;
   const glm::vec4 look(s.meshColor, s.meshOpacity);
-  if (looked_ && look == look_) return looked_;
+  if (looked_ && look == look_ && bare == lookedBare_) return looked_;
   const std::vector<render::SceneMesh> looks(2, {nullptr, s.meshColor, s.meshOpacity});  // the labels keep theirs
   struct Looked {  // the recoloured copy and the bundle whose meshes it points at
     std::shared_ptr<const MeshBundle> bundle;
     render::SceneMeshes meshes;
   };
-  auto l = std::make_shared<Looked>(Looked{built_, built_->meshes->withLooks(looks)});
+  auto l = std::make_shared<Looked>(Looked{built_, from->withLooks(looks)});
   looked_ = std::shared_ptr<const render::SceneMeshes>(l, &l->meshes);
   look_ = look;
+  lookedBare_ = bare;
   return looked_;
+}
+
+std::shared_ptr<const volume::Volume> SurfaceModel::keep(const RaycasterSettings& rs) const {
+  return built_ && labelsMask(rs) ? built_->labelGrid : nullptr;
+}
+
+std::shared_ptr<const render::SliceLabels> SurfaceModel::sliceLabels(const RaycasterSettings& rs) const {
+  if (!built_ || !built_->labelGrid || !labelsOverSlice(rs)) return nullptr;
+  struct Held {  // the overlay and the grid it points at
+    std::shared_ptr<const volume::Volume> grid;
+    render::SliceLabels overlay;
+  };
+  auto h = std::make_shared<Held>();
+  h->grid = built_->labelGrid;
+  h->overlay = {h->grid.get(), render::labelColors(built_->gridLabels), rs.labelOverlay, rs.labelFill};
+  return std::shared_ptr<const render::SliceLabels>(h, &h->overlay);
 }
 
 SurfaceStatus SurfaceModel::status() const {

@@ -33,14 +33,18 @@ struct MeshBundle {
   std::shared_ptr<const surface::Mesh> surface, file;
   std::shared_ptr<const std::vector<surface::LabelSurface>> labels;
   std::shared_ptr<const volume::Volume> segmentation;  // the label volume the label surfaces come from
-  std::shared_ptr<const volume::Volume> keep;          // the labels shown as a mask on the volume's grid (or null)
+  // The labels shown on the volume's grid (volume::labelIndices; null unless a mask or the slicer asks for it) and
+  // each index's label.
+  std::shared_ptr<const volume::Volume> labelGrid;
+  std::vector<volume::Label> gridLabels;
   volume::LabelTable labelTable;
   surface::MeshStats surfaceStats, fileStats;
-  std::string surfaceKey, fileKey, labelsKey;  // what each was made from ("" : none)
+  std::string surfaceKey, fileKey, labelsKey, gridKey;  // what each was made from ("" : none)
   std::string note;
   float ms = 0.0f;
-  // The surface, the file, then the visible labels in their own look; null when none has a triangle.
-  std::unique_ptr<render::SceneMeshes> meshes;
+  // The surface, the file, then the visible labels in their own look; null when none has a triangle. bareMeshes: the
+  // surface and the file alone (the slicer's labels show instead of their surfaces); null when the same or empty.
+  std::unique_ptr<render::SceneMeshes> meshes, bareMeshes;
 };
 
 class SurfaceModel {
@@ -53,11 +57,15 @@ class SurfaceModel {
   // Once a frame: collects a finished build (waits for it when blocking) and starts one where the settings or the
   // volume shown (null: none) ask for other meshes than the last build's.
   void update(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene, bool blocking);
-  // The meshes in the look of s (its mesh colour and opacity), or null: shared, so that a render keeps its own.
-  std::shared_ptr<const render::SceneMeshes> meshes(const render::RenderSettings& s);
+  // The meshes in the look of rs (its mesh colour and opacity), or null: shared, so that a render keeps its own. The
+  // label surfaces are left out where the labels show over the slicer's plane (labelsOverSlice) instead.
+  std::shared_ptr<const render::SceneMeshes> meshes(const RaycasterSettings& rs);
   unsigned revision() const { return revision_; }  // counts every new geometry (and mask)
-  // The labels shown as a mask of the volume shown (render::Scene::keep), or null.
-  std::shared_ptr<const volume::Volume> keep() const { return built_ ? built_->keep : nullptr; }
+  // The labels shown as a mask of the volume shown (render::Scene::keep) where rs asks for one (labelsMask), or null.
+  std::shared_ptr<const volume::Volume> keep(const RaycasterSettings& rs) const;
+  // The labels over the slicer's plane in rs's overlay (render::Scene::sliceLabels; labelsOverSlice), or null: it
+  // holds the grid it points at.
+  std::shared_ptr<const render::SliceLabels> sliceLabels(const RaycasterSettings& rs) const;
   SurfaceStatus status() const;
   // The label of the segmentation shown at world point p, as "label 3 (Left kidney)"; "" outside it or without one.
   std::string labelAt(glm::vec3 p) const;
@@ -75,6 +83,7 @@ class SurfaceModel {
   std::shared_ptr<const MeshBundle> built_;
   std::shared_ptr<const render::SceneMeshes> looked_;  // built_'s meshes in the last look asked for
   glm::vec4 look_{-1.0f};
+  bool lookedBare_ = false;
   unsigned revision_ = 0;
   std::string error_;
 };

@@ -265,7 +265,8 @@ void VolumePipeline::updatePreview(const RaycasterSettings& rs) {
 std::shared_ptr<const VolumeScene> VolumePipeline::usablePreview(const RaycasterSettings& rs) const {
   const auto& p = scene_->preview;
   const render::RenderSettings& g = rs.render;
-  if (!p || !previewApplies(rs) || surfaces_.keep()) return nullptr;  // the labels' mask is on the volume's grid
+  // The labels' mask and the slicer's labels are on the volume's grid
+  if (!p || !previewApplies(rs) || surfaces_.keep(rs) || surfaces_.sliceLabels(rs)) return nullptr;
   const render::SceneNeeds needs = render::sceneNeeds(g, false, false);
   if (needs.gradients && !needs.gradientsFromVoxels && (!p->gradients || p->gradients->scheme != g.gradientScheme))
     return nullptr;
@@ -662,8 +663,9 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
   auto occlusion = s.aoStrength > 0.0f ? occlusion_ : nullptr;
   auto grads = sc->gradients;  // null until built: unshaded meanwhile, or Phong from the voxels' differences
   auto compact = sc->compact;
-  auto meshes = surfaces_.meshes(s);
-  auto keep = surfaces_.keep();
+  auto meshes = surfaces_.meshes(rs);
+  auto keep = surfaces_.keep(rs);
+  auto sliceLabels = surfaces_.sliceLabels(rs);
   job_ = std::make_unique<Job>();
   job_->key = key;
   job_->preview = sc != scene_;
@@ -671,29 +673,30 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
   job_->start = clock_();
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
-  job_->result = std::async(std::launch::async,
-                            [sc, grads, compact, meshes, keep, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion,
-                             renderMs, clock = clock_]() -> std::shared_ptr<render::Image> {
-                              const auto t0 = clock();
-                              render::Scene scene;
-                              setVolumeAndGradients(scene, *sc, grads.get(), s);
-                              scene.occlusion = occlusion.get();
-                              scene.meshes = meshes.get();
-                              scene.keep = keep && keep->dims == sc->volume.dims ? keep.get() : nullptr;
-                              scene.tf = tf::makeTable(tfn, lo, hi);
-                              scene.tf2d = tf2;
-                              render::BrickGrid bricks =
-                                  sc->bricks;  // the TF decides which bricks are empty: classify a copy
-                              render::classifyBricks(bricks, scene.tf);
-                              scene.bricks = &bricks;
-                              scene.skipBound = &sc->skipBound;
-                              scene.compact = compact.get();
-                              scene.compactGradients = grads ? &grads->compactGradients : nullptr;
-                              auto img = std::make_shared<render::Image>();
-                              if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
-                              *renderMs = millisecondsBetween(t0, clock());
-                              return img;
-                            });
+  job_->result = std::async(
+      std::launch::async,
+      [sc, grads, compact, meshes, keep, sliceLabels, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion, renderMs,
+       clock = clock_]() -> std::shared_ptr<render::Image> {
+        const auto t0 = clock();
+        render::Scene scene;
+        setVolumeAndGradients(scene, *sc, grads.get(), s);
+        scene.occlusion = occlusion.get();
+        scene.meshes = meshes.get();
+        scene.keep = keep && keep->dims == sc->volume.dims ? keep.get() : nullptr;
+        scene.sliceLabels = sliceLabels && sliceLabels->indices->dims == sc->volume.dims ? sliceLabels.get() : nullptr;
+        scene.tf = tf::makeTable(tfn, lo, hi);
+        scene.tf2d = tf2;
+        render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
+        render::classifyBricks(bricks, scene.tf);
+        scene.bricks = &bricks;
+        scene.skipBound = &sc->skipBound;
+        scene.compact = compact.get();
+        scene.compactGradients = grads ? &grads->compactGradients : nullptr;
+        auto img = std::make_shared<render::Image>();
+        if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
+        *renderMs = millisecondsBetween(t0, clock());
+        return img;
+      });
 }
 
 glm::ivec3 VolumePipeline::previewDims(glm::ivec3 d) {

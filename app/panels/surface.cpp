@@ -19,6 +19,36 @@ void meshNumbers(const surface::MeshStats& m) {
 }
 }  // namespace
 
+// The segmentation's fields: its files, the labels shown, how they show (surfaces, mask, over the slicer).
+void labelFields(RaycasterSettings& s, const SurfaceStatus& st, SurfacePanelState& ps) {
+  const auto& table = raycasterFields();
+  ImGui::InputText("labels", &ps.labels);
+  helpMarker(
+      "A segmentation (integer labels: 3D Slicer, ITK-SNAP, nnU-Net; NIfTI, NRRD, any volume format): each "
+      "label's surface in the view, in its table's colour and opacity (a default palette without one). The "
+      "smoothing above applies to them too.");
+  ImGui::InputText("label table", &ps.labelTable);
+  helpMarker("ITK-SNAP's label description file or a 3D Slicer colour table (.txt, .ctbl); empty: default colours.");
+  ImGui::InputText("labels shown", &ps.labelsShown);
+  helpMarker("e.g. 3,5: those labels alone; empty: every label.");
+  if (ImGui::Button("Show labels")) s.labels = ps.labels, s.labelTable = ps.labelTable, s.labelsShown = ps.labelsShown;
+  ImGui::SameLine();
+  if (ImGui::Button("Remove labels")) s.labels.clear();
+  if (!s.labels.empty()) fieldWidget(table, "labelsAs", s);
+  if (!s.labels.empty() && s.labelsAs != LabelsAs::Surfaces)
+    ImGui::TextDisabled("the volume inside the labels %s alone",
+                        s.labelsShown.empty() ? "(all)" : s.labelsShown.c_str());
+  if (!s.labels.empty()) {  // over the slicer's plane (the Raycaster panel's mode)
+    fieldWidget(table, "labelOverlay", s);
+    if (s.labelOverlay == render::LabelOverlay::Fill || s.labelOverlay == render::LabelOverlay::Both)
+      fieldWidget(table, "labelFill", s);
+    if (s.render.mode != render::Mode::Slicer) ImGui::TextDisabled("(shown in the slicer mode)");
+  }
+  if (!s.labels.empty() && s.labelsAs != LabelsAs::Mask)
+    ImGui::TextDisabled("showing %zu label surfaces of %s (%zu triangles)", st.labels, s.labels.c_str(),
+                        st.labelTriangles);
+}
+
 SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, const SurfaceStatus& st,
                                  SurfacePanelState& ps) {
   SurfaceRequests req;
@@ -44,25 +74,7 @@ SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, c
   ImGui::SameLine();
   if (ImGui::Button("Remove")) s.meshFile.clear();
   if (!s.meshFile.empty()) ImGui::TextDisabled("showing %s", s.meshFile.c_str());
-  ImGui::InputText("labels", &ps.labels);
-  helpMarker(
-      "A segmentation (integer labels: 3D Slicer, ITK-SNAP, nnU-Net; NIfTI, NRRD, any volume format): each "
-      "label's surface in the view, in its table's colour and opacity (a default palette without one). The "
-      "smoothing above applies to them too.");
-  ImGui::InputText("label table", &ps.labelTable);
-  helpMarker("ITK-SNAP's label description file or a 3D Slicer colour table (.txt, .ctbl); empty: default colours.");
-  ImGui::InputText("labels shown", &ps.labelsShown);
-  helpMarker("e.g. 3,5: those labels alone; empty: every label.");
-  if (ImGui::Button("Show labels")) s.labels = ps.labels, s.labelTable = ps.labelTable, s.labelsShown = ps.labelsShown;
-  ImGui::SameLine();
-  if (ImGui::Button("Remove labels")) s.labels.clear();
-  if (!s.labels.empty()) fieldWidget(table, "labelsAs", s);
-  if (!s.labels.empty() && s.labelsAs != LabelsAs::Surfaces)
-    ImGui::TextDisabled("the volume inside the labels %s alone",
-                        s.labelsShown.empty() ? "(all)" : s.labelsShown.c_str());
-  if (!s.labels.empty() && s.labelsAs != LabelsAs::Mask)
-    ImGui::TextDisabled("showing %zu label surfaces of %s (%zu triangles)", st.labels, s.labels.c_str(),
-                        st.labelTriangles);
+  labelFields(s, st, ps);
   if (s.surface || !s.meshFile.empty()) {
     fieldWidget(render::renderField("meshColor"), s.render);
     fieldWidget(render::renderField("meshOpacity"), s.render);

@@ -22,6 +22,7 @@ using R = RaycasterSettings;
 const char* const kBackendNames[] = {"cpu", "gpu"};
 
 const char* const kLabelsAsNames[] = {"surfaces", "mask", "both"};
+const char* const kLabelOverlayNames[] = {"none", "fill", "outline", "both"};
 
 const fields::EnumNames& backendNames() {
   static constexpr const char* kLabels[] = {"CPU (core ray caster)", "GPU (shaders/raycast.frag)"};
@@ -38,6 +39,15 @@ void surfaceRows(std::vector<RaycasterField>& t) {
                                "How the segmentation (--labels) shows: each label's surface, a mask (the volume "
                                "inside the labels shown alone, in every mode), or both."},
                               0, 0, kImage, &labelsAsNames()),
+          field<&R::labelOverlay>({"labelOverlay", nullptr, -1, "--label-overlay", "on the slicer",
+                                   "The labels shown over the slicer's plane, as 3D Slicer and ITK-SNAP show a "
+                                   "segmentation over its scan: each label filled in its colour, its outline (the "
+                                   "label's voxels beside another label), both, or none."},
+                                  0, 0, kImage, &labelOverlayNames()),
+          field<&R::labelFill>({"labelFill", nullptr, -1, "--label-fill", "fill opacity",
+                                "How opaque a label's fill is on the slicer (times its table's opacity); outlines "
+                                "are drawn at the table's opacity."},
+                               0, 1, kImage),
           field<&R::surface>({"surface", nullptr, -1, nullptr, "show the surface",
                               "The iso-surface of the volume at the surface value as a mesh in the view (marching "
                               "cubes), composited with the volume: a bone mesh inside the rendered skin."},
@@ -144,6 +154,20 @@ std::vector<RaycasterField> makeTable() {
 }
 
 }  // namespace
+
+bool labelsMask(const RaycasterSettings& rs) {
+  return !rs.labels.empty() && rs.labelsAs != LabelsAs::Surfaces;
+}
+
+bool labelsOverSlice(const RaycasterSettings& rs) {
+  return !rs.labels.empty() && rs.render.mode == render::Mode::Slicer && rs.labelOverlay != render::LabelOverlay::None;
+}
+
+const fields::EnumNames& labelOverlayNames() {
+  static constexpr const char* kLabels[] = {"none", "filled", "outlined", "filled and outlined"};
+  static const fields::EnumNames names{kLabelOverlayNames, kLabels};
+  return names;
+}
 
 const fields::EnumNames& labelsAsNames() {
   static constexpr const char* kLabels[] = {"surfaces", "mask", "surfaces and mask"};

@@ -11,6 +11,7 @@
 #include "vislab/isolines/marching_squares.h"
 #include "vislab/render/orbit_camera.h"
 #include "vislab/render/settings.h"
+#include "vislab/render/slice_labels.h"
 #include "vislab/smoke/solver.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
@@ -137,7 +138,8 @@ struct VectorSettings {
 // How a segmentation shows in the volume view: its labels' surfaces, a mask (the volume inside the labels shown
 // alone: render::Scene::keep), or both.
 enum class LabelsAs { Surfaces, Mask, Both };
-const fields::EnumNames& labelsAsNames();  // "surfaces", "mask", "both"
+const fields::EnumNames& labelsAsNames();      // "surfaces", "mask", "both"
+const fields::EnumNames& labelOverlayNames();  // "none", "fill", "outline", "both"
 
 struct RaycasterSettings {
   std::string volume = "builtin:ct-phantom:128";  // VOLUME path or builtin:NAME[:SIZE]
@@ -179,10 +181,18 @@ struct RaycasterSettings {
   // the label volume, its table (ITK-SNAP or 3D Slicer; "": default colours) and the labels shown ("3,5"; "": all).
   std::string labels, labelTable, labelsShown;
   LabelsAs labelsAs = LabelsAs::Surfaces;  // the labels as surfaces, as a mask of the volume, or both
+  // The labels shown over the slicer's plane: filled (at labelFill times each label's opacity), outlined, or both.
+  render::LabelOverlay labelOverlay = render::LabelOverlay::Both;
+  float labelFill = 0.4f;
   bool surface = false;
   float surfaceValue = 0.0f;
   int surfaceSmooth = 0;
 };
+
+// Whether rs shows its segmentation as a mask of the volume (render::Scene::keep), and over the slicer's plane
+// (render::SliceLabels): both need the labels on the volume's grid.
+bool labelsMask(const RaycasterSettings& rs);
+bool labelsOverSlice(const RaycasterSettings& rs);
 
 // What a ShaderToy iChannel reads (ShaderToy's inputs, plus the lab's own data).
 enum class ChannelSource {

@@ -134,19 +134,38 @@ void GpuRaycaster::setOcclusion(const render::OcclusionVolume* o, unsigned revis
   occlusionRevision_ = revision;
 }
 
-void GpuRaycaster::setKeep(const volume::Volume* keep, unsigned revision) {
-  hasKeep_ = keep && keep->dims == dims_ && std::holds_alternative<volume::VoxelVector<uint8_t>>(keep->native);
-  if (!hasKeep_ || revision == keepRevision_) return;
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of bytes
-  keepTex_.upload(dims_.x, dims_.y, dims_.z, GL_R8, GL_RED, GL_UNSIGNED_BYTE,
-                  std::get<volume::VoxelVector<uint8_t>>(keep->native).data());
+void GpuRaycaster::setLabels(const volume::Volume* keep, const render::SliceLabels* overlay, unsigned revision) {
+  const volume::Volume* grid = keep ? keep : overlay ? overlay->indices : nullptr;
+  const auto* bytes = grid ? std::get_if<volume::VoxelVector<uint8_t>>(&grid->native) : nullptr;
+  const auto* shorts = grid ? std::get_if<volume::VoxelVector<uint16_t>>(&grid->native) : nullptr;
+  const bool usable = grid && grid->dims == dims_ && (bytes || shorts);
+  hasKeep_ = usable && keep;
+  hasOverlay_ = usable && overlay && overlay->overlay != render::LabelOverlay::None && !overlay->colors.empty();
+  if (hasOverlay_) {  // index k's colour at texel ((k - 1) % 256, (k - 1) / 256), as the shader reads it
+    overlay_ = overlay->overlay, labelFill_ = overlay->fill;
+    labelCount_ = static_cast<int>(overlay->colors.size());
+    const int w = std::min(labelCount_, 256), h = (labelCount_ + 255) / 256;
+    std::vector<glm::vec4> texels(static_cast<size_t>(w) * h, glm::vec4(0.0f));
+    std::copy(overlay->colors.begin(), overlay->colors.end(), texels.begin());
+    labelColorTex_.upload(w, h, 1, GL_RGBA32F, GL_RGBA, GL_FLOAT, texels.data());
+    labelColorTex_.setFilter(GL_NEAREST);
+  }
+  if (!usable || revision == keepRevision_) return;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of bytes or shorts, any length
+  if (bytes)
+    keepTex_.upload(dims_.x, dims_.y, dims_.z, GL_R8, GL_RED, GL_UNSIGNED_BYTE, bytes->data());
+  else
+    keepTex_.upload(dims_.x, dims_.y, dims_.z, GL_R16, GL_RED, GL_UNSIGNED_SHORT, shorts->data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   keepTex_.setFilter(GL_NEAREST);
+  labelScale_ = bytes ? 255.0f : 65535.0f;
   keepRevision_ = revision;
 }
 
 std::string GpuRaycaster::variantDefines(const render::RenderSettings& s, const render::MarchPlan& plan) const {
-  return render::gpuDefines(s, plan, hasOcclusion_) + (hasKeep_ ? "#define LABEL_MASK\n" : "");
+  const bool overlay = hasOverlay_ && s.mode == render::Mode::Slicer;
+  return render::gpuDefines(s, plan, hasOcclusion_) + (hasKeep_ ? "#define LABEL_MASK\n" : "") +
+         (overlay ? "#define LABEL_OVERLAY\n" : "");
 }
 
 void GpuRaycaster::uploadBoundTexture() {
@@ -255,6 +274,12 @@ void GpuRaycaster::setDrawUniforms(const gl::Program& P, const render::RenderSet
   P.set("brickTex", 4);
   keepTex_.bind(13);  // after the mesh layers' 5..12
   P.set("keepTex", 13);
+  P.set("labelScale", labelScale_);
+  labelColorTex_.bind(14);
+  P.set("labelColors", 14);
+  P.set("labelCount", labelCount_);
+  P.set("labelOverlay", static_cast<int>(overlay_));
+  P.set("labelFill", labelFill_);
   P.set("brickCount", glm::vec3(brickCount_));
   P.set("occlusionTex", 3);
   P.set("aoStrength", hasOcclusion_ ? s.aoStrength : 0.0f);

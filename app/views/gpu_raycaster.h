@@ -32,9 +32,11 @@ class GpuRaycaster {
   void setBricks(const render::BrickGrid* b, unsigned revision);
   // The ambient-occlusion grid (null: none; then aoStrength has no effect); uploaded when `revision` changes.
   void setOcclusion(const render::OcclusionVolume* o, unsigned revision);
-  // Which voxels count (render::Scene::keep, uint8 on the volume's grid; null: all), uploaded when `revision`
-  // changes; the LABEL_MASK variant reads it.
-  void setKeep(const volume::Volume* keep, unsigned revision);
+  // A segmentation's labels on the volume's grid (volume::labelIndices, uint8 or uint16): `keep` as the voxels that
+  // count (render::Scene::keep; null: all; the LABEL_MASK variant), `overlay` over the slicer's plane
+  // (render::Scene::sliceLabels; null: none; LABEL_OVERLAY). Both name the same grid; its voxels are uploaded when
+  // `revision` changes, the overlay's colours every call.
+  void setLabels(const volume::Volume* keep, const render::SliceLabels* overlay, unsigned revision);
   // The meshes in the view (null: none), composited with the volume in depth order (MeshLayers); their geometry is
   // uploaded when `revision` changes.
   void setMeshes(const render::SceneMeshes* m, unsigned revision) { meshLayers_.setMeshes(m, revision); }
@@ -61,7 +63,11 @@ class GpuRaycaster {
   gl::Framebuffer traceFbo_{GL_RGBA32F};
   gl::Texture volumeTex_{GL_TEXTURE_3D}, gradientTex_{GL_TEXTURE_3D}, tfTex_{GL_TEXTURE_1D},
       occlusionTex_{GL_TEXTURE_3D}, brickTex_{GL_TEXTURE_3D}, boundTex_{GL_TEXTURE_3D}, keepTex_{GL_TEXTURE_3D};
-  bool hasKeep_ = false;
+  gl::Texture labelColorTex_{GL_TEXTURE_2D};
+  bool hasKeep_ = false, hasOverlay_ = false;
+  render::LabelOverlay overlay_ = render::LabelOverlay::None;
+  float labelFill_ = 0.0f, labelScale_ = 255.0f;
+  int labelCount_ = 0;
   unsigned keepRevision_ = ~0u;
   std::string variantDefines(const render::RenderSettings& s, const render::MarchPlan& plan) const;
   gl::Framebuffer fbo_;

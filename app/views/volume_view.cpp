@@ -45,10 +45,11 @@ std::optional<tf::TfTable> VolumeView::prepareGpu(const RaycasterSettings& rs) {
   render::BrickGrid bricks = sc->bricks;  // which bricks the TF makes transparent (this render's TF)
   render::classifyBricks(bricks, table);
   gpu_->setBricks(&bricks, ++gpuBrickRevision_);
-  gpuMeshes_ = pipeline_.surfaces().meshes(rs.render);  // held while the GPU draws them
+  gpuMeshes_ = pipeline_.surfaces().meshes(rs);  // held while the GPU draws them
   gpu_->setMeshes(gpuMeshes_.get(), pipeline_.surfaces().revision());
-  gpuKeep_ = pipeline_.surfaces().keep();
-  gpu_->setKeep(gpuKeep_.get(), pipeline_.surfaces().revision());
+  gpuKeep_ = pipeline_.surfaces().keep(rs);  // held while the GPU reads them
+  gpuSliceLabels_ = pipeline_.surfaces().sliceLabels(rs);
+  gpu_->setLabels(gpuKeep_.get(), gpuSliceLabels_.get(), pipeline_.surfaces().revision());
   return table;
 }
 

@@ -55,8 +55,9 @@ class VolumeView : public LabView {
   bool showingGpu_ = false;
   size_t gpuShownKey_ = 0;
   unsigned gpuBrickRevision_ = 0, histogramRevision_ = 0;
-  std::shared_ptr<const render::SceneMeshes> gpuMeshes_;  // the meshes the GPU draws (VolumePipeline::surfaces)
-  std::shared_ptr<const volume::Volume> gpuKeep_;         // the labels' mask it reads
+  std::shared_ptr<const render::SceneMeshes> gpuMeshes_;       // the meshes the GPU draws (VolumePipeline::surfaces)
+  std::shared_ptr<const volume::Volume> gpuKeep_;              // the labels' mask it reads
+  std::shared_ptr<const render::SliceLabels> gpuSliceLabels_;  // the labels over its slicer
   std::unique_ptr<gl::Texture> image_, hist2d_, hist2dSecond_;
 };
 

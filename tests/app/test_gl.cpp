@@ -434,8 +434,8 @@ TEST_CASE("a segmentation as a mask: the GPU's LABEL_MASK variant counts the sam
   // Labels by position: 1 in the left half, 2 in the right; label 2 alone is kept.
   const auto seg = vol::makeVolume(v.dims, [&](int x, int, int) { return x < v.dims.x / 2 ? 1.0f : 2.0f; });
   const std::vector<int> two = {2};
-  const vol::Volume keep = vol::keptLabels(seg, two, v);
-  gpu.setKeep(&keep, 1);
+  const vol::Volume keep = vol::labelIndices(seg, two, v);
+  gpu.setLabels(&keep, nullptr, 1);
   sc.keep = &keep;
   const vislab::tf::TransferFunction1D tf1(
       {{0, {0, 0, 0, 0}}, {800, {0.9f, 0.5f, 0.3f, 0.05f}}, {3000, {1, 1, 1, 0.8f}}});
@@ -462,6 +462,63 @@ TEST_CASE("a segmentation as a mask: the GPU's LABEL_MASK variant counts the sam
     CHECK(sum / (3.0 * w * h) <= 1.0 / 255.0);
     CHECK(left == 0.0);
   }
+}
+
+TEST_CASE("labels over the slicer: the GPU's LABEL_OVERLAY variant draws the fills and outlines the CPU draws") {
+  namespace r = vislab::render;
+  namespace vol = vislab::volume;
+  PhantomScene ph;
+  const auto& v = ph.v;
+  auto& gpu = ph.gpu;
+  r::Scene& sc = ph.sc;
+  // Labels by position: 1 in a slab of x, 2 in a box inside it; bytes, then 16 bits (a list of 300 with them last).
+  const auto seg = vol::makeVolume(v.dims, [&](int x, int y, int z) {
+    const glm::ivec3 d = v.dims;
+    if (x > d.x / 3 && x < d.x / 2 && y > d.y / 4 && z > d.z / 4) return 2.0f;
+    return x > d.x / 4 && x < 2 * d.x / 3 ? 1.0f : 0.0f;
+  });
+  std::vector<int> wideList;
+  for (int i = 0; i < 298; ++i) wideList.push_back(1000 + i);
+  wideList.push_back(1), wideList.push_back(2);
+  std::vector<int> both = {1, 2};
+  // The GPU's slicer greys over the TF's range (the volume's, as in the lab), the CPU's over the volume's.
+  sc.tf = vislab::tf::makeTable(vislab::tf::TransferFunction1D::courseDefault(v.minValue, v.maxValue), v.minValue,
+                                v.maxValue);
+  for (const std::vector<int>* list : {&both, &wideList}) {
+    const vol::Volume idx = vol::labelIndices(seg, *list, v);
+    std::vector<glm::vec4> colors(list->size(), glm::vec4(0.0f));
+    colors[list->size() - 2] = {0.0f, 1.0f, 0.0f, 1.0f};  // label 1 green
+    colors[list->size() - 1] = {1.0f, 0.0f, 1.0f, 0.8f};  // label 2 magenta
+    for (const r::LabelOverlay o : {r::LabelOverlay::Both, r::LabelOverlay::Outline}) {
+      const r::SliceLabels sl{&idx, colors, o, 0.5f};
+      gpu.setLabels(nullptr, &sl, list == &both ? 1 : 2);
+      sc.sliceLabels = &sl;
+      const int w = 96, h = 96;
+      r::RenderSettings s;
+      s.mode = r::Mode::Slicer;
+      const auto cam = r::cameraFromView(v.dims, "+z", 1.0f, true, w, h);
+      r::Image cpu;
+      r::renderImage(sc, s, cam, w, h, cpu);
+      REQUIRE(gpu.render(s, cam, sc.tf, sc.tf2d, w, h));
+      const r::Image gp = gpu.readImage();
+      double sum = 0.0;
+      int green = 0, magenta = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const glm::vec4 c = gp.at(x, y);
+          for (int k = 0; k < 3; ++k) sum += std::fabs(glm::clamp(cpu.at(x, y)[k], 0.0f, 1.0f) - c[k]);
+          green += c.y > c.x + 0.2f && c.y > c.z + 0.2f;
+          magenta += c.x > c.y + 0.2f && c.z > c.y + 0.2f;
+        }
+      CAPTURE(list->size());
+      CAPTURE(static_cast<int>(o));
+      CHECK(sum / (3.0 * w * h) <= 1.0 / 255.0);
+      CHECK(green > (o == r::LabelOverlay::Both ? w * h / 20 : 20));
+      CHECK(magenta > 20);
+    }
+  }
+  sc.sliceLabels = nullptr;
+  gpu.setLabels(nullptr, nullptr, 3);
 }
 
 TEST_CASE("GPU: native voxels in normalised 16-bit textures render as their float copy does") {

@@ -44,8 +44,8 @@ TEST_CASE("surface model: the surface of the settings' value, the label surfaces
   surface::IsosurfaceSettings is;
   is.values = {1500.0f};
   CHECK(st.surface.triangles == surface::isosurface(p.scene()->volume, is).triangles.size());  // the core's mesh
-  REQUIRE(p.surfaces().meshes(rs.render) != nullptr);
-  CHECK(p.surfaces().meshes(rs.render)->meshes()[0].color == rs.render.meshColor);
+  REQUIRE(p.surfaces().meshes(rs) != nullptr);
+  CHECK(p.surfaces().meshes(rs)->meshes()[0].color == rs.render.meshColor);
   const unsigned revision = p.surfaces().revision();
   p.update(rs, {}, 32, 32);  // nothing changed: nothing rebuilt
   CHECK(p.surfaces().revision() == revision);
@@ -61,7 +61,7 @@ TEST_CASE("surface model: the surface of the settings' value, the label surfaces
   CHECK(st.error.empty());
   CHECK(st.labels == 2);
   CHECK(st.labelTriangles > 0);
-  const auto meshes = p.surfaces().meshes(rs.render);
+  const auto meshes = p.surfaces().meshes(rs);
   REQUIRE(meshes->meshes().size() == 4);  // the surface, the (empty) file, label 2, label 5
   CHECK(meshes->meshes()[2].color == glm::vec3(1, 0, 0));
   CHECK(meshes->meshes()[2].opacity == 0.5f);
@@ -76,17 +76,39 @@ TEST_CASE("surface model: the surface of the settings' value, the label surfaces
   rs.labelsAs = app::LabelsAs::Mask;
   rs.labelsShown = "2";
   p.update(rs, {}, 32, 32);
-  const auto keep = p.surfaces().keep();
+  const auto keep = p.surfaces().keep(rs);
   REQUIRE(keep != nullptr);
   CHECK(keep->dims == p.scene()->volume.dims);
   CHECK(keep->at(2, 2, 3) == 1.0f);
   CHECK(keep->at(7, 7, 5) == 0.0f);     // label 5 is not shown
   CHECK(keep->at(20, 20, 20) == 0.0f);  // outside the segmentation
   CHECK(p.surfaces().status().labels == 0);
+  CHECK(p.surfaces().sliceLabels(rs) == nullptr);  // not the slicer
+  // Over the slicer: the same grid, label 2 as index 1 in the table's colour (red at 0.5), at the overlay asked for.
+  rs.render.mode = render::Mode::Slicer;
+  rs.labelOverlay = render::LabelOverlay::Outline;
+  rs.labelFill = 0.25f;
+  p.update(rs, {}, 32, 32);
+  const auto slice = p.surfaces().sliceLabels(rs);
+  REQUIRE(slice != nullptr);
+  CHECK(slice->indices->at(2, 2, 3) == 1.0f);
+  REQUIRE(slice->colors.size() == 1);
+  CHECK(slice->colors[0] == glm::vec4(1, 0, 0, 0.5f));
+  CHECK(slice->overlay == render::LabelOverlay::Outline);
+  CHECK(slice->fill == 0.25f);
+  // With the label surfaces too: they are left out of the slicer while its labels show (they would hide the plane).
+  rs.labelsAs = app::LabelsAs::Both;
+  p.update(rs, {}, 32, 32);
+  REQUIRE(p.surfaces().meshes(rs) != nullptr);
+  CHECK(p.surfaces().meshes(rs)->meshes().size() == 2);  // the surface and the (empty) file
+  rs.labelOverlay = render::LabelOverlay::None;
+  CHECK(p.surfaces().sliceLabels(rs) == nullptr);
+  CHECK(p.surfaces().meshes(rs)->meshes().size() == 3);  // label 2's surface back
+  rs.render.mode = render::Mode::Composite;
   rs.labelsAs = app::LabelsAs::Surfaces;
   rs.labelsShown.clear();
   p.update(rs, {}, 32, 32);
-  CHECK(p.surfaces().keep() == nullptr);
+  CHECK(p.surfaces().keep(rs) == nullptr);
 
   // A mesh file that is not there: the message, the meshes before it kept.
   rs.meshFile = tmpPath("missing.ply");

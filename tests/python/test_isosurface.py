@@ -318,3 +318,31 @@ def test_meshes_in_the_render(binary, tmp_path):
     np.testing.assert_allclose(covered[..., :3], np.broadcast_to([0.6, 0.4, 1.0], covered[..., :3].shape), atol=1e-5)
     with pytest.raises(ValueError, match="missing.ply"):
         vislab.render(v, mesh=str(tmp_path / "missing.ply"), **kw)
+
+
+def test_labels_over_the_slicer(binary, tmp_path):
+    """render --mode slicer --labels: the slice of an empty scan (black) under label 2's voxels in its table's red,
+    filled at --label-fill times its opacity and outlined at its opacity where the label's voxel has another beside
+    it within the plane, --label-overlay picking; the label surfaces are left out while it shows (no lit shades)."""
+    seg = boxes()
+    np.save(tmp_path / "seg.npy", seg)
+    np.save(tmp_path / "vol.npy", np.zeros(seg.shape, np.float32))
+    (tmp_path / "t.txt").write_text('0 0 0 0 0 0 0 "bg"\n2 255 0 0 1 1 1 "red"\n')
+    out = tmp_path / "s.npy"
+    base = ["render", tmp_path / "vol.npy", "--mode", "slicer", "--view", "+z", "--ortho", "--size", "64x64",
+            "--labels", tmp_path / "seg.npy", "--label-table", tmp_path / "t.txt", "--out", out]
+
+    def reds(*args):
+        binary(*base, *args)
+        img = np.load(out)[..., :3]
+        assert np.all(img[..., 1:] == 0)  # black, or red alone
+        return {round(float(v), 4): int(n) for v, n in zip(*np.unique(img[..., 0], return_counts=True))}
+
+    both = reds()  # the plane z = 3.5 (nearest voxels z = 4): label 2 on x 1..3, y 1..4, inside it x = 2, y = 2..3
+    assert set(both) == {0.0, 0.4, 1.0}
+    assert both[1.0] > 3 * both[0.4]  # 10 voxels of outline about 2 of fill
+    assert set(reds("--label-overlay", "outline")) == {0.0, 1.0}
+    fill = reds("--label-overlay", "fill", "--label-fill", "0.5")
+    assert set(fill) == {0.0, 0.5} and fill[0.5] == both[1.0] + both[0.4]
+    binary(*base, "--label-overlay", "none")  # no overlay: the label surfaces are back, lit (white highlights)
+    assert np.load(out)[..., 1].max() > 0.05

@@ -80,16 +80,20 @@ struct Ctx {
                                               : std::nullopt;
 
   const float* floats = v.isNative() ? nullptr : v.data.data();  // float32 voxels: read without a switch per sample
-  // Scene::keep where it matches the volume's grid: its voxels, else null (every sample counts).
-  const uint8_t* keep =
-      sc.keep && sc.keep->dims == v.dims && std::holds_alternative<volume::VoxelVector<uint8_t>>(sc.keep->native)
-          ? std::get<volume::VoxelVector<uint8_t>>(sc.keep->native).data()
-          : nullptr;
+  // Scene::keep where it matches the volume's grid: its voxels (bytes or 16-bit indices), else null (all count).
+  const volume::Volume* keep = sc.keep && sc.keep->dims == v.dims ? sc.keep : nullptr;
+  const uint8_t* keep8 = keep && std::holds_alternative<volume::VoxelVector<uint8_t>>(keep->native)
+                             ? std::get<volume::VoxelVector<uint8_t>>(keep->native).data()
+                             : nullptr;
+  const uint16_t* keep16 = keep && std::holds_alternative<volume::VoxelVector<uint16_t>>(keep->native)
+                               ? std::get<volume::VoxelVector<uint16_t>>(keep->native).data()
+                               : nullptr;
   // Whether the sample at p counts: its nearest voxel is kept (or nothing is masked).
   bool kept(glm::vec3 p) const {
-    if (!keep) return true;
+    if (!keep8 && !keep16) return true;
     const glm::ivec3 i = glm::clamp(glm::ivec3(glm::round(p)), glm::ivec3(0), v.dims - 1);
-    return keep[(static_cast<size_t>(i.z) * v.dims.y + i.y) * v.dims.x + i.x] != 0;
+    const size_t at = (static_cast<size_t>(i.z) * v.dims.y + i.y) * v.dims.x + i.x;
+    return keep8 ? keep8[at] != 0 : keep16[at] != 0;
   }
 
   // Trilinear inside the box (clamped to it).
@@ -350,10 +354,16 @@ glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg, Rec& rec) {
     return bg;
   }
   const float range = c.v.maxValue - c.v.minValue;
-  const float val = c.sampleVolume(m.r.origin + tp * d), g = range > 0 ? (val - c.v.minValue) / range : 0.0f;
-  rec.sample(c, tp, m.r.origin + tp * d, val, glm::vec4(0.0f), 1.0f, glm::vec4(g, g, g, 1.0f));
+  const glm::vec3 p = m.r.origin + tp * d;
+  const float val = c.sampleVolume(p), g = range > 0 ? (val - c.v.minValue) / range : 0.0f;
+  rec.sample(c, tp, p, val, glm::vec4(0.0f), 1.0f, glm::vec4(g, g, g, 1.0f));
   rec.stop(RayStop::Hit, tp);
-  return {g, g, g, 1.0f};
+  if (!c.sc.sliceLabels) return {g, g, g, 1.0f};
+  // The labels over the grey, outlined within the plane: its normal in voxels is toWorld^T times the world's.
+  glm::vec3 u, w;
+  planeSteps(glm::transpose(*c.toWorld) * c.rayDirection, u, w);
+  const glm::vec4 l = sliceLabelColor(*c.sc.sliceLabels, p, u, w);
+  return {glm::mix(glm::vec3(g), glm::vec3(l), l.w), 1.0f};
 }
 
 }  // namespace

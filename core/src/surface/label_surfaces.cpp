@@ -9,6 +9,11 @@
 
 namespace vislab::surface {
 
+volume::Label labelLook(const volume::LabelTable& table, int value) {
+  if (const volume::Label* l = table.find(value)) return *l;
+  return {value, volume::defaultLabelColor(value), 1.0f, std::to_string(value), true};
+}
+
 std::vector<LabelSurface> labelSurfaces(const volume::Volume& seg, const std::string& name,
                                         const volume::LabelTable& table, std::span<const int> only,
                                         IsosurfaceSettings s, std::vector<int>* missing) {
@@ -29,10 +34,7 @@ std::vector<LabelSurface> labelSurfaces(const volume::Volume& seg, const std::st
   for (const int value : values) {
     if (s.cancel && s.cancel->load()) throw Error(name, "cancelled");
     LabelSurface ls;
-    if (const volume::Label* l = table.find(value))
-      ls.label = *l;
-    else
-      ls.label = {value, volume::defaultLabelColor(value), 1.0f, std::to_string(value), true};
+    ls.label = labelLook(table, value);
     ls.mesh = isosurface(volume::labelMask(seg, value), s, &ls.stats);
     out.push_back(std::move(ls));
   }
@@ -46,8 +48,9 @@ Segmentation readSegmentation(const std::string& path, const std::string& tableP
   sg.table = tablePath.empty() ? volume::LabelTable{} : volume::readLabelTable(tablePath);
   const std::vector<int> only = parseLabelList(shown);
   if (onto) {
-    (void)volume::labelValues(sg.labels, path);  // refuses an intensity volume given as labels
-    sg.keep = volume::keptLabels(sg.labels, only, *onto);
+    const std::vector<int> onGrid = only.empty() ? volume::labelValues(sg.labels, path) : only;
+    sg.onGrid = volume::labelIndices(sg.labels, onGrid, *onto);
+    for (const int l : onGrid) sg.gridLabels.push_back(labelLook(sg.table, l));
   }
   if (surfaces) sg.surfaces = labelSurfaces(sg.labels, path, sg.table, only, s, &sg.missing);
   return sg;

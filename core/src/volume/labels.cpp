@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include <tbb/parallel_for.h>
+
 #include "vislab/util/error.h"
 
 namespace vislab::volume {
@@ -163,19 +165,27 @@ Volume labelMask(const Volume& v, int value) {
   return m;
 }
 
-Volume keptLabels(const Volume& seg, std::span<const int> labels, const Volume& onto) {
-  Volume m;
-  m.dims = onto.dims;
-  m.geometry = onto.geometry;
-  m.type = "uint8";
-  auto& d = m.native.emplace<VoxelVector<uint8_t>>(m.voxelCount() + kNativePadding, uint8_t{0});
-  const bool same = seg.dims == onto.dims && seg.geometry.indexToWorld() == onto.geometry.indexToWorld();
-  const glm::dmat4 ontoToSeg = seg.geometry.worldToIndex() * onto.geometry.indexToWorld();
-  auto keeps = [&](float value) {
+namespace {
+// 1 + the position of each of `labels` (ascending copy for the search), 0 for a value none of them is.
+struct IndexOf {
+  std::vector<std::pair<int, int>> sorted;  // (label, 1 + its position in the list)
+  explicit IndexOf(std::span<const int> labels) {
+    for (size_t i = 0; i < labels.size(); ++i) sorted.emplace_back(labels[i], static_cast<int>(i) + 1);
+    std::sort(sorted.begin(), sorted.end());
+  }
+  int operator()(float value) const {
     const int l = static_cast<int>(value);
-    return labels.empty() ? l != 0 : std::find(labels.begin(), labels.end(), l) != labels.end();
-  };
-  for (int z = 0; z < m.dims.z; ++z)
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(l, 0));
+    return it != sorted.end() && it->first == l ? it->second : 0;
+  }
+};
+
+template <class T>
+void fillIndices(const Volume& seg, const IndexOf& indexOf, Volume& m) {
+  auto& d = m.native.emplace<VoxelVector<T>>(m.voxelCount() + kNativePadding, T{0});
+  const bool same = seg.dims == m.dims && seg.geometry.indexToWorld() == m.geometry.indexToWorld();
+  const glm::dmat4 ontoToSeg = seg.geometry.worldToIndex() * m.geometry.indexToWorld();
+  tbb::parallel_for(0, m.dims.z, [&](int z) {
     for (int y = 0; y < m.dims.y; ++y)
       for (int x = 0; x < m.dims.x; ++x) {
         glm::ivec3 i(x, y, z);
@@ -183,8 +193,29 @@ Volume keptLabels(const Volume& seg, std::span<const int> labels, const Volume& 
           i = glm::ivec3(glm::round(glm::dvec3(ontoToSeg * glm::dvec4(x, y, z, 1.0))));
           if (glm::any(glm::lessThan(i, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(i, seg.dims))) continue;
         }
-        d[m.index(x, y, z)] = keeps(seg.at(i.x, i.y, i.z)) ? 1 : 0;
+        d[m.index(x, y, z)] = static_cast<T>(indexOf(seg.at(i.x, i.y, i.z)));
       }
+  });
+}
+}  // namespace
+
+Volume labelIndices(const Volume& seg, std::span<const int> labels, const Volume& onto) {
+  std::vector<int> all;
+  if (labels.empty()) {
+    all = labelValues(seg, "labels");
+    labels = all;
+  }
+  Volume m;
+  m.dims = onto.dims;
+  m.geometry = onto.geometry;
+  const IndexOf indexOf(labels);
+  if (labels.size() <= 255) {
+    m.type = "uint8";
+    fillIndices<uint8_t>(seg, indexOf, m);
+  } else {
+    m.type = "uint16";
+    fillIndices<uint16_t>(seg, indexOf, m);
+  }
   updateRange(m);
   return m;
 }

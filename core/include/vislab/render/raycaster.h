@@ -4,6 +4,7 @@
 
 #include "vislab/render/ambient_occlusion.h"
 #include "vislab/render/settings.h"
+#include "vislab/render/slice_labels.h"
 #include "vislab/render/volume_camera.h"
 #include "vislab/tf/transfer_function.h"
 #include "vislab/tf/transfer_function_2d.h"
@@ -55,10 +56,12 @@ struct Scene {
   // Optional: meshes in the view (render/scene_meshes.h). Rays march the volume between the surfaces they meet and
   // composite each in depth order (an opaque one ends the ray); such rays take castRay's path, not the packets.
   const SceneMeshes* meshes = nullptr;
-  // Optional: which voxels count (uint8 on the volume's grid, 1 kept; volume::keptLabels): samples whose nearest voxel
-  // is 0 add nothing in every mode (compositing: no opacity; MIP, average: left out; iso: below the value; slicer:
-  // the background). The packets step aside.
+  // Optional: which voxels count (on the volume's grid, non-zero kept; volume::labelIndices, uint8 or uint16): samples
+  // whose nearest voxel is 0 add nothing in every mode (compositing: no opacity; MIP, average: left out; iso: below
+  // the value; slicer: the background). The packets step aside.
   const volume::Volume* keep = nullptr;
+  // Optional: a segmentation's labels over the slicer's plane (render/slice_labels.h); other modes ignore it.
+  const SliceLabels* sliceLabels = nullptr;
 };
 
 // Renders the scene into a w x h image with the CPU ray caster, tile-parallel (TBB). Returns false

@@ -15,6 +15,9 @@ struct LabelSurface {
   MeshStats stats;
 };
 
+// Label `value`'s entry in the table, or the default colour (volume::defaultLabelColor), opaque, named by its number.
+volume::Label labelLook(const volume::LabelTable& table, int value);
+
 // The most label surfaces one call makes (AAL has 116 labels, FreeSurfer's aseg about 45).
 constexpr size_t kMostLabelSurfaces = 1000;
 
@@ -26,14 +29,16 @@ std::vector<LabelSurface> labelSurfaces(const volume::Volume& seg, const std::st
                                         IsosurfaceSettings s, std::vector<int>* missing = nullptr);
 // A segmentation file as the volume view shows it: the label volume at `path` (any volume format the lab reads), its
 // table at tablePath ("" : the default colours), the surfaces of the labels `shown` ("3,5"; "" : all) where
-// `surfaces` is set (`missing`: those of `shown` it lacks), and where `onto` is given those labels as a mask on onto's
-// grid (volume::keptLabels). Throws vislab::Error as the readers, labelSurfaces and parseLabelList do.
+// `surfaces` is set (`missing`: those of `shown` it lacks), and where `onto` is given those labels on onto's grid
+// (volume::labelIndices: the mask of render::Scene::keep, the slicer's overlay) with each index's look. Throws
+// vislab::Error as the readers, labelSurfaces and parseLabelList do.
 struct Segmentation {
   volume::Volume labels;
   volume::LabelTable table;
   std::vector<LabelSurface> surfaces;
   std::vector<int> missing;
-  volume::Volume keep;  // empty without `onto`
+  volume::Volume onGrid;                  // empty without `onto`
+  std::vector<volume::Label> gridLabels;  // gridLabels[k - 1]: the label of onGrid's index k
 };
 Segmentation readSegmentation(const std::string& path, const std::string& tablePath, const std::string& shown,
                               bool surfaces, const volume::Volume* onto, const IsosurfaceSettings& s);

@@ -44,9 +44,11 @@ glm::vec3 defaultLabelColor(int value);
 // Marching cubes then walks the label's box, not the whole volume. A label v lacks gives a 3^3 mask of 0.
 Volume labelMask(const Volume& v, int value);
 
-// The voxels of `onto` that lie in one of `labels` of seg (any label but 0 where `labels` is empty): uint8 on onto's
-// grid, 1 kept and 0 not (render::Scene::keep). seg's nearest voxel at each of onto's voxel centres, through both
-// affines, so a segmentation on another grid than the scan masks it where it lies; outside seg nothing is kept.
-Volume keptLabels(const Volume& seg, std::span<const int> labels, const Volume& onto);
+// The labels of seg on onto's grid: at each of onto's voxel centres seg's nearest voxel (through both affines, so a
+// segmentation on another grid than the scan lies where it lies), as 1 + the position of its label in `labels`; 0
+// where it is none of them or outside seg. uint8 voxels for up to 255 labels, uint16 beyond. render::Scene::keep
+// counts the non-zero voxels as kept; render::SliceLabels colours each by its index. An empty `labels` stands for
+// every label seg holds, ascending (labelValues; it refuses voxels that are not whole numbers).
+Volume labelIndices(const Volume& seg, std::span<const int> labels, const Volume& onto);
 
 }  // namespace vislab::volume
