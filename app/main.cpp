@@ -42,8 +42,16 @@ void addShadertoyOptions(CLI::App& app, vislab::app::LabOptions& lab) {
                  "where a ShaderToy export's textures are (/media/a/<file> by file name; default: media/ next to it)");
 }
 
+// A view pixel "X,Y" of an option, or an error naming it.
+void parsePixel(const std::string& option, const std::string& text, int& x, int& y) {
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%d,%d%c", &x, &y, &rest) != 2 || x < 0 || y < 0)
+    throw vislab::Error(option + " " + text, "expected X,Y (a column and a row of the view, from 0)");
+}
+
 // The window's options as given: sizes, counts and the traced pixel in range, or an error naming the option.
-void checkLabOptions(vislab::app::LabOptions& lab, const std::string& size, const std::string& tracePixel) {
+void checkLabOptions(vislab::app::LabOptions& lab, const std::string& size, const std::string& tracePixel,
+                     const std::string& probePixel) {
   if (!size.empty() && !vislab::cli::parseSize(size, lab.width, lab.height, 64, 8192))
     throw vislab::Error("--size " + size, "expected WxH with each side in 64..8192");
   if (lab.frames < 0) throw vislab::Error("--frames", "must be >= 0");
@@ -51,13 +59,8 @@ void checkLabOptions(vislab::app::LabOptions& lab, const std::string& size, cons
   if (!lab.screenshot.empty() && lab.frames == 0) lab.frames = 1;
   if (lab.screenshotScale != 1 && lab.screenshotScale != 2) throw vislab::Error("--screenshot-scale", "choose 1 or 2");
   if (lab.screenshotScale == 2) lab.screenshotView = true;
-  if (!tracePixel.empty()) {
-    char rest = 0;
-    if (std::sscanf(tracePixel.c_str(), "%d,%d%c", &lab.traceX, &lab.traceY, &rest) != 2 || lab.traceX < 0 ||
-        lab.traceY < 0)
-      throw vislab::Error("--trace-pixel " + tracePixel, "expected X,Y (a column and a row of the view, from 0)");
-    lab.tracing = true;
-  }
+  if (!tracePixel.empty()) parsePixel("--trace-pixel", tracePixel, lab.traceX, lab.traceY), lab.tracing = true;
+  if (!probePixel.empty()) parsePixel("--probe-pixel", probePixel, lab.probeX, lab.probeY), lab.probing = true;
   if (!(lab.seconds >= 0.0 && lab.seconds < 86400.0)) throw vislab::Error("--seconds", "must be in [0, 86400)");
 }
 
@@ -89,7 +92,10 @@ int main(int argc, char** argv) {
   app.add_option("--record", lab.record,
                  "with --frames: record every frame, as a video where the path ends in .mp4 (H.264) or .webm (VP9), "
                  "else as DIR/frame_NNNNN.png");
-  std::string tracePixel;
+  std::string tracePixel, probePixel;
+  app.add_option("--probe-pixel", probePixel,
+                 "X,Y: the volume view's probe reads that pixel as if the cursor were over it (the Raycaster panel's "
+                 "point, the Surface panel's case inspector)");
   app.add_option("--trace-pixel", tracePixel,
                  "X,Y: the Ray panel records the volume view's ray through that pixel (column, row from the top)");
   vislab::cli::Runner run;
@@ -124,7 +130,7 @@ int main(int argc, char** argv) {
       run();
       return 0;
     }
-    checkLabOptions(lab, size, tracePixel);
+    checkLabOptions(lab, size, tracePixel, probePixel);
     lab.shaderRoot = findShaderRoot(argv[0]);
     return vislab::app::runLab(lab);
   } catch (const std::exception& e) {

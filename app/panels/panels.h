@@ -2,6 +2,7 @@
 // One ImGui panel per task, each a free function over plain settings (the imgui_demo shape). Panels
 // never call OpenGL; what they cannot do themselves they return as a request.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "vislab/io/volume_series.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/scene_memory.h"
+#include "vislab/surface/cube_cell.h"
 #include "widgets/preset_picker.h"
 
 namespace vislab::app {
@@ -95,11 +97,12 @@ struct VolumeInfo {
   bool probeHit = false;  // first hit under the cursor
   glm::vec3 probePos{0.0f};
   float probeValue = 0.0f;
-  std::string probeLabel;                  // the segmentation's label there (SurfaceModel::labelAt), or ""
-  void* histogram2dTexture = nullptr;      // ImTextureID of the value x gradient histogram
-  void* histogramSecondTexture = nullptr;  // ImTextureID of the value x second-derivative histogram
-  float maxSecond = 0.0f;                  // largest |f''| (third axis runs over [-maxSecond, maxSecond])
-  bool aoComputing = false;                // the ambient-occlusion grid is being computed
+  std::string probeLabel;                      // the segmentation's label there (SurfaceModel::labelAt), or ""
+  std::optional<surface::CubeCell> probeCell;  // with the surface on: the marching cubes cell there, at its value
+  void* histogram2dTexture = nullptr;          // ImTextureID of the value x gradient histogram
+  void* histogramSecondTexture = nullptr;      // ImTextureID of the value x second-derivative histogram
+  float maxSecond = 0.0f;                      // largest |f''| (third axis runs over [-maxSecond, maxSecond])
+  bool aoComputing = false;                    // the ambient-occlusion grid is being computed
   float aoProgress = 0.0f;
   float aoMs = 0.0f;     // time of the last AO computation
   glm::ivec3 aoDims{0};  // its grid points
@@ -186,6 +189,8 @@ struct SurfacePanelState {
   std::string labels, labelTable, labelsShown;  // the label fields as typed, taken by Show
   bool filled = false;                          // the fields were filled from the settings (a session's files)
   std::string message;                          // what the last export did
+  std::optional<surface::CubeCell> cell;        // the case inspector's cell: the last under the cursor
+  float cellValue = 0.0f;                       // the value it was cut at
 };
 struct SurfaceRequests {
   std::string exportPath;  // write the surface there

@@ -5,6 +5,7 @@
 #include "panels/panels.h"
 #include "settings/raycaster_fields.h"
 #include "vislab/render/settings_fields.h"
+#include "widgets/cube_case_view.h"
 #include "widgets/field_widget.h"
 
 namespace vislab::app {
@@ -18,6 +19,19 @@ void meshNumbers(const surface::MeshStats& m) {
   ImGui::TextDisabled("box (%.4g, %.4g, %.4g) .. (%.4g, %.4g, %.4g)", m.lo.x, m.lo.y, m.lo.z, m.hi.x, m.hi.y, m.hi.z);
 }
 }  // namespace
+
+// The marching cubes case inspector: the cell last under the cursor, at the surface's value.
+void caseInspector(const RaycasterSettings& s, const VolumeInfo& info, SurfacePanelState& ps) {
+  if (!s.surface) return;
+  if (info.probeCell) ps.cell = info.probeCell, ps.cellValue = s.surfaceValue;
+  ImGui::Separator();
+  if (!ImGui::TreeNodeEx("Case inspector", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (ps.cell)
+    cubeCaseView(*ps.cell, ps.cellValue);
+  else
+    ImGui::TextDisabled("hover the volume (the slicer: a slice) to see the cell under the cursor");
+  ImGui::TreePop();
+}
 
 // The segmentation's fields: its files, the labels shown, how they show (surfaces, mask, over the slicer).
 void labelFields(RaycasterSettings& s, const SurfaceStatus& st, SurfacePanelState& ps) {
@@ -102,6 +116,7 @@ SurfaceRequests drawSurfacePanel(RaycasterSettings& s, const VolumeInfo& info, c
     meshNumbers(st.file);
   }
   if (!ps.message.empty()) ImGui::TextWrapped("%s", ps.message.c_str());
+  caseInspector(s, info, ps);
   return req;
 }
 

@@ -25,6 +25,8 @@ struct LabOptions {
   std::string record;           // --record DIR (one PNG per frame) | FILE.mp4 | FILE.webm
   bool tracing = false;         // --trace-pixel X,Y: the Ray panel records that view pixel's ray every frame
   int traceX = 0, traceY = 0;   // (as if Ctrl were held over it; for figures and tests)
+  bool probing = false;         // --probe-pixel X,Y: the volume view's probe reads that pixel as if hovered
+  int probeX = 0, probeY = 0;   // (the Raycaster panel's point, the Surface panel's case inspector; for figures)
   std::string shaderRoot;       // folder that holds shaders/
 };
 

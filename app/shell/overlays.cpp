@@ -349,20 +349,27 @@ void drawSideLabels(const Lab& lab, ImVec2 origin, ImVec2 size) {
     dl->AddLine(ImVec2(bx, origin.y), ImVec2(bx, origin.y + size.y), IM_COL32(255, 255, 255, 120), 1.0f);
 }
 
-// The ray inspector's pixel: a crosshair in the volume view (in both halves side by side).
+// A crosshair with a gap at view point c.
+void crosshair(ImDrawList* dl, ImVec2 c, ImU32 col) {
+  dl->AddLine(ImVec2(c.x - 9, c.y), ImVec2(c.x - 3, c.y), col, 1.5f);
+  dl->AddLine(ImVec2(c.x + 3, c.y), ImVec2(c.x + 9, c.y), col, 1.5f);
+  dl->AddLine(ImVec2(c.x, c.y - 9), ImVec2(c.x, c.y - 3), col, 1.5f);
+  dl->AddLine(ImVec2(c.x, c.y + 3), ImVec2(c.x, c.y + 9), col, 1.5f);
+}
+
+// The ray inspector's pixel: a crosshair in the volume view (in both halves side by side); --probe-pixel's too.
 void drawRayMarker(const Lab& lab, ImVec2 origin) {
-  const RayInspector& ri = lab.rayInspector;
-  if (!ri.valid || lab.state().view != ViewKind::Volume) return;
+  if (lab.state().view != ViewKind::Volume) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  auto cross = [&](float x0) {
-    const ImVec2 c(x0 + ri.pixel.x + 0.5f, origin.y + ri.pixel.y + 0.5f);
-    dl->AddLine(ImVec2(c.x - 9, c.y), ImVec2(c.x - 3, c.y), IM_COL32(255, 255, 0, 230), 1.5f);
-    dl->AddLine(ImVec2(c.x + 3, c.y), ImVec2(c.x + 9, c.y), IM_COL32(255, 255, 0, 230), 1.5f);
-    dl->AddLine(ImVec2(c.x, c.y - 9), ImVec2(c.x, c.y - 3), IM_COL32(255, 255, 0, 230), 1.5f);
-    dl->AddLine(ImVec2(c.x, c.y + 3), ImVec2(c.x, c.y + 9), IM_COL32(255, 255, 0, 230), 1.5f);
-  };
-  cross(origin.x);
-  if (comparing(lab) && lab.state().compare.layout == CompareLayout::SideBySide) cross(origin.x + ri.size.x);
+  if (lab.opt.probing)  // the pixel the probe reads in place of the cursor
+    crosshair(dl, ImVec2(origin.x + lab.opt.probeX + 0.5f, origin.y + lab.opt.probeY + 0.5f),
+              IM_COL32(0, 255, 255, 230));
+  const RayInspector& ri = lab.rayInspector;
+  if (!ri.valid) return;
+  const ImU32 yellow = IM_COL32(255, 255, 0, 230);
+  crosshair(dl, ImVec2(origin.x + ri.pixel.x + 0.5f, origin.y + ri.pixel.y + 0.5f), yellow);
+  if (comparing(lab) && lab.state().compare.layout == CompareLayout::SideBySide)
+    crosshair(dl, ImVec2(origin.x + ri.size.x + ri.pixel.x + 0.5f, origin.y + ri.pixel.y + 0.5f), yellow);
 }
 
 // The orientation marker and the scale bar over the volume view (render::orientationMarker, scaleBar).

@@ -318,7 +318,13 @@ const PanelRow kPanels[] = {
      "where the volume is unlit) and marches on behind it, so an opaque bone stops the rays and a translucent one "
      "lets the tissue behind it show (up to 4 surfaces deep). The CPU finds the surfaces with Embree, the GPU by "
      "depth peeling; a test holds the two within 2/255. `vislab render --surface V` and `--mesh FILE` draw the same "
-     "headless; `vislab isosurface` writes the mesh.",
+     "headless; `vislab isosurface` writes the mesh. The case inspector shows the cell under the cursor (on the "
+     "slicer: "
+     "the cell of the slice): its eight corners' values, its case (bit i set where corner i = x + 2y + 4z is at or "
+     "above the value), the triangles the table gives as edge numbers, drawn at the edges' crossings t = (value - "
+     "v_a) / (v_b - v_a), and its ambiguous faces (diagonal corners alike: decided by keeping the corners above the "
+     "value apart, so both cells sharing the face agree). A segmentation's labels lie over the slicer's plane, "
+     "filled and outlined within it.",
      volumeView, drawSurface},
     {"Lighting",
      "Shading of samples and iso-surfaces with the gradient as normal, by central ((f(x+1) - f(x-1)) / 2) or "

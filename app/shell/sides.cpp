@@ -176,12 +176,19 @@ void updateVolumeInfo(Lab& lab) {
       comparing(lab) ? CompareView::sideSize(lab.state().compare.layout, lab.viewSize.x, lab.viewSize.y) : lab.viewSize;
   vi.command = renderCommand(rs, size.x, size.y);
   updateRayInspector(lab, size);
-  vi.probeHit = lab.state().view == ViewKind::Volume && lab.viewInput.hovered &&
-                volume.probe(rs, sideInput(lab, lab.viewInput).mouse, size.x, size.y, vi.probePos, vi.probeValue);
+  const glm::vec2 probed = lab.opt.probing ? glm::vec2(lab.opt.probeX, lab.opt.probeY)  // --probe-pixel
+                                           : sideInput(lab, lab.viewInput).mouse;
+  vi.probeHit = lab.state().view == ViewKind::Volume && (lab.viewInput.hovered || lab.opt.probing) &&
+                volume.probe(rs, probed, size.x, size.y, vi.probePos, vi.probeValue);
   vi.probeLabel.clear();
-  if (vi.probeHit && volume.scene())  // the probe's point is in the volume's voxels; the labels have their own grid
-    vi.probeLabel =
-        volume.surfaces().labelAt(glm::vec3(volume.scene()->volume.geometry.toWorld(glm::dvec3(vi.probePos))));
+  vi.probeCell.reset();
+  if (vi.probeHit && volume.scene()) {  // the probe's point is in the volume's voxels; the labels have their own grid
+    const volume::Volume& v = volume.scene()->volume;
+    vi.probeLabel = volume.surfaces().labelAt(glm::vec3(v.geometry.toWorld(glm::dvec3(vi.probePos))));
+    surface::CubeCell cell;  // the case inspector's: the cell holding the point, at the surface's value
+    if (rs.surface && surface::cubeCell(v, glm::ivec3(glm::floor(vi.probePos)), rs.surfaceValue, cell))
+      vi.probeCell = cell;
+  }
 }
 
 }  // namespace vislab::app

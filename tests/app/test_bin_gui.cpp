@@ -12,6 +12,8 @@
 #include <fstream>
 #include <map>
 
+#include <glm/glm.hpp>
+
 #include "binary.h"
 #include "video/sound_file.h"
 #include "video/video_writer.h"
@@ -757,6 +759,35 @@ TEST_CASE("gui: --trace-pixel opens the Ray panel with the recorded ray; a bad p
   const auto bad = runVislab("--session " + session + " --frames 1 --trace-pixel 3");
   CHECK(bad.code == 1);
   CHECK(bad.output.find("error: --trace-pixel 3: expected X,Y") != std::string::npos);
+}
+
+TEST_CASE("gui: --probe-pixel probes that view pixel as the cursor would, marked in the view; a bad pixel is refused") {
+  const std::string session = tmp("probe_gui.json");
+  std::ofstream(session) << R"({"view": "volume", "raycaster": {"volume": "builtin:ct-phantom:48", "mode": "slicer",
+    "surface": true, "surfaceValue": 1000, "jitter": false}})";
+  const auto probed = shot("--session " + session + " --frames 3 --probe-pixel 450,330", "probed.png");
+  const auto plain = shot("--session " + session + " --frames 3", "unprobed.png");
+  // The cyan crosshair (arms from 3 to 9 pixels out of its centre) in the view, which the plain run lacks.
+  auto cyanBox = [](const vislab::io::Image& img, glm::ivec2& lo, glm::ivec2& hi) {
+    size_t n = 0;
+    lo = glm::ivec2(1 << 20), hi = glm::ivec2(-1);
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const uint8_t* p = &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4];
+        if (p[0] < 80 && p[1] > 140 && p[2] > 140 && std::abs(p[1] - p[2]) < 30)
+          ++n, lo = glm::min(lo, glm::ivec2(x, y)), hi = glm::max(hi, glm::ivec2(x, y));
+      }
+    return n;
+  };
+  glm::ivec2 lo, hi;
+  CHECK(cyanBox(plain, lo, hi) == 0u);
+  CHECK(cyanBox(probed, lo, hi) >= 20u);
+  CHECK(hi.x - lo.x <= 20);
+  CHECK(hi.y - lo.y <= 20);
+  CHECK(lo.x > 450);  // right of the panel column, 450 pixels into the view
+  const auto bad = runVislab("--session " + session + " --frames 1 --probe-pixel 3,x");
+  CHECK(bad.code == 1);
+  CHECK(bad.output.find("error: --probe-pixel 3,x: expected X,Y") != std::string::npos);
 }
 
 TEST_CASE("gui: the pass inspector marks exactly the pixels a shader makes NaN, Inf, negative or above 1") {

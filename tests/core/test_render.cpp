@@ -192,6 +192,12 @@ TEST_CASE("iso hit depth of a plane with and without bisection") {
   const glm::vec4 c = r::castRay(sc, s, ray, 0.0f);
   CHECK(c.x == doctest::Approx(0.8));
   CHECK(c.z == doctest::Approx(0.2));
+  // The slicer's probe: the plane through the box's centre z = 3.5 across the ray, t = 4.5 from z = -1, value 3.5.
+  s.mode = r::Mode::Slicer;
+  REQUIRE(r::firstHit(sc, s, ray, t, val));
+  CHECK(t == doctest::Approx(4.5f));
+  CHECK(val == doctest::Approx(3.5f));
+  CHECK_FALSE(r::firstHit(sc, s, r::Ray{{9.5f, 1.5f, -1.0f}, {0, 0, 1}}, t, val));  // beside the box
 }
 
 TEST_CASE("Phong at a known normal, light and view") {

@@ -7,6 +7,7 @@
 
 #include "model/volume_pipeline.h"
 #include "vislab/io/volume_io.h"
+#include "vislab/surface/cube_cell.h"
 #include "vislab/surface/isosurface.h"
 
 namespace {
@@ -118,4 +119,35 @@ TEST_CASE("surface model: the surface of the settings' value, the label surfaces
   CHECK(st.labels == 2);
   fs::remove(seg);
   fs::remove(table);
+}
+
+TEST_CASE("case inspector: the slicer's probe is on its plane, and its cell's case is its corners against the value") {
+  using namespace vislab;
+  app::VolumePipeline p;
+  p.setBlocking(true);
+  p.requestLoad("builtin:ct-phantom:48");
+  p.poll();
+  REQUIRE(p.scene() != nullptr);
+  const volume::Volume& v = p.scene()->volume;
+  app::RaycasterSettings rs;
+  rs.volume = "builtin:ct-phantom:48";
+  rs.render.mode = render::Mode::Slicer;
+  rs.azimuth = 0.0f, rs.elevation = 90.0f;  // looking down z: the plane z = (dims.z - 1) / 2
+  rs.ortho = true;                          // (each ray meets the plane perpendicular to it)
+  glm::vec3 pos;
+  float value = 0.0f;
+  REQUIRE(p.probe(rs, {20.0f, 24.0f}, 48, 48, pos, value));
+  CHECK(pos.z == doctest::Approx(0.5f * (v.dims.z - 1)).epsilon(1e-4));
+  CHECK(value == doctest::Approx(volume::sample(v, pos, volume::Interpolation::Linear)).epsilon(1e-4));
+  CHECK_FALSE(p.probe(rs, {0.0f, 0.0f}, 48, 48, pos, value));  // the corner of the view: beside the box
+  REQUIRE(p.probe(rs, {20.0f, 24.0f}, 48, 48, pos, value));
+  surface::CubeCell cell;
+  const float iso = value;  // a value the cell straddles or touches
+  REQUIRE(surface::cubeCell(v, glm::ivec3(glm::floor(pos)), iso, cell));
+  CHECK(cell.cell == glm::ivec3(glm::floor(pos)));
+  for (int k = 0; k < 8; ++k) {
+    const glm::ivec3 c = cell.cell + glm::ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+    CHECK(cell.values[size_t(k)] == v.at(c.x, c.y, c.z));
+    CHECK(((cell.config >> k) & 1) == (v.at(c.x, c.y, c.z) >= iso ? 1 : 0));
+  }
 }

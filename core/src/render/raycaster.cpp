@@ -338,14 +338,19 @@ struct March {
   float opacityStep;  // the step over the opacity's unit distance: the exponent of the opacity correction
 };
 
+// The slicer's plane through the box's centre (hi / 2), perpendicular in the world to the ray's world direction:
+// the t of march ray r on it, dot(toWorld (centre - o), world) (the plane is perpendicular in the world).
+float slicerPlaneT(const Ray& r, glm::vec3 world, const glm::mat3& toWorld, glm::vec3 hi) {
+  return glm::dot(toWorld * (0.5f * hi - r.origin), world);
+}
+
 // The plane through the centre facing the viewer: perpendicular to the ray of the image centre; per ray, the
 // point of the ray on the plane dot(p - centre, d) = 0.
 template <class Rec>
 glm::vec4 castSlicer(const Ctx& c, const March& m, glm::vec4 bg, Rec& rec) {
-  const glm::vec3 d = m.r.direction, centre = 0.5f * c.hi;
-  const float tp =
-      glm::dot(*c.toWorld * (centre - m.r.origin), c.rayDirection);  // the plane is perpendicular in the world
-  if (tp < 0 || tp < m.t0 || tp > m.t1) {                            // outside the (cropped, clipped) box
+  const glm::vec3 d = m.r.direction;
+  const float tp = slicerPlaneT(m.r, c.rayDirection, *c.toWorld, c.hi);
+  if (tp < 0 || tp < m.t0 || tp > m.t1) {  // outside the (cropped, clipped) box
     rec.stop(RayStop::LeftBox, m.t1);
     return bg;
   }
@@ -772,6 +777,12 @@ bool firstHit(const Scene& sc, const RenderSettings& s, const Ray& world, float&
   if (!visibleRange(r, s, hi, t0, t1)) return false;
   const float step = marchStep(s);
   auto f = [&](float t) { return volume::sample(v, r.origin + t * r.direction, s.interpolation); };
+  if (s.mode == Mode::Slicer) {  // the point on the slicer's plane
+    tHit = slicerPlaneT(r, world.direction, MarchTransform(v.geometry).toWorld, hi);
+    if (!(tHit >= t0 && tHit <= t1)) return false;
+    value = f(tHit);
+    return true;
+  }
   float A = 0.0f, prev = t0;
   for (float t = t0; t <= t1; prev = t, t += step) {
     const float val = f(t);

@@ -80,8 +80,8 @@ GreyMapping greyMapping(float minValue, float maxValue);
 // One ray, exposed for tests: the colour (premultiplied, alpha in .w) over the background.
 glm::vec4 castRay(const Scene& scene, const RenderSettings& s, const Ray& ray, float jitter);
 
-// The first hit along a ray, for probes and tests: in iso mode the (bisected) iso-surface, otherwise
-// where the accumulated opacity first exceeds 0.5. False when the ray hits nothing.
+// The first hit along a ray, for probes and tests: in iso mode the (bisected) iso-surface, in the slicer its plane,
+// otherwise where the accumulated opacity first exceeds 0.5. False when the ray hits nothing.
 bool firstHit(const Scene& scene, const RenderSettings& s, const Ray& ray, float& t, float& value);
 
 // Phong (ambient + diffuse + specular, white highlights) of base colour c with unit normal n, unit
