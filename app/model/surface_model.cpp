@@ -160,7 +160,7 @@ void SurfaceModel::collect() {
   }
 }
 
-std::shared_ptr<const render::SceneMeshes> SurfaceModel::meshes(const RaycasterSettings& rs) {
+std::shared_ptr<const render::SceneMeshes> SurfaceModel::meshes(const RaycasterSettings& rs) const {
   if (!built_) return nullptr;
   const bool labelled = built_->meshes && built_->meshes->meshes().size() > 2;
   const bool bare = labelled && labelsOverSlice(rs);

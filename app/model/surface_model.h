@@ -59,7 +59,7 @@ class SurfaceModel {
   void update(const RaycasterSettings& rs, const std::shared_ptr<const VolumeScene>& scene, bool blocking);
   // The meshes in the look of rs (its mesh colour and opacity), or null: shared, so that a render keeps its own. The
   // label surfaces are left out where the labels show over the slicer's plane (labelsOverSlice) instead.
-  std::shared_ptr<const render::SceneMeshes> meshes(const RaycasterSettings& rs);
+  std::shared_ptr<const render::SceneMeshes> meshes(const RaycasterSettings& rs) const;
   unsigned revision() const { return revision_; }  // counts every new geometry (and mask)
   // The labels shown as a mask of the volume shown (render::Scene::keep) where rs asks for one (labelsMask), or null.
   std::shared_ptr<const volume::Volume> keep(const RaycasterSettings& rs) const;
@@ -81,9 +81,10 @@ class SurfaceModel {
   BackgroundJob<std::shared_ptr<const MeshBundle>> job_;
   std::string jobKey_, builtKey_, failedKey_;
   std::shared_ptr<const MeshBundle> built_;
-  std::shared_ptr<const render::SceneMeshes> looked_;  // built_'s meshes in the last look asked for
-  glm::vec4 look_{-1.0f};
-  bool lookedBare_ = false;
+  // built_'s meshes in the last look asked for (a cache: meshes() stays const)
+  mutable std::shared_ptr<const render::SceneMeshes> looked_;
+  mutable glm::vec4 look_{-1.0f};
+  mutable bool lookedBare_ = false;
   unsigned revision_ = 0;
   std::string error_;
 };

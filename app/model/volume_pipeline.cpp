@@ -952,6 +952,12 @@ bool VolumePipeline::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, in
   render::classifyBricks(bricks, scene.tf);
   scene.bricks = &bricks;
   scene.skipBound = &sc.skipBound;
+  const auto meshes = surfaces_.meshes(rs);  // the surfaces and labels as the render has them
+  const auto keep = surfaces_.keep(rs);
+  const auto sliceLabels = surfaces_.sliceLabels(rs);
+  scene.meshes = meshes.get();
+  scene.keep = keep && keep->dims == sc.volume.dims ? keep.get() : nullptr;
+  scene.sliceLabels = sliceLabels && sliceLabels->indices->dims == sc.volume.dims ? sliceLabels.get() : nullptr;
   const auto cam = volumeCamera(rs, sc.volume.geometry, sc.volume.dims, w, h);
   const render::Ray ray = cam.ray(static_cast<float>(px.x), static_cast<float>(px.y), w, h);
   const render::RenderSettings& s = rs.render;

@@ -67,6 +67,12 @@ void drawMarks(ImDrawList* dl, const PlotFrame& f, const render::RayTrace& tr) {
                 IM_COL32(255, 255, 255, 80));
   for (float t : tr.bisection)
     dl->AddLine(ImVec2(f.at(t, 0).x, f.lo.y), ImVec2(f.at(t, 0).x, f.lo.y + 8), IM_COL32(255, 255, 255, 200));
+  for (const auto& m : tr.meshes)  // the surfaces met: a line in their colour, thicker the more opaque
+    dl->AddLine(ImVec2(f.at(m.t, 0).x, f.lo.y), ImVec2(f.at(m.t, 0).x, f.hi.y),
+                ImGui::ColorConvertFloat4ToU32(ImVec4(m.color.x / std::max(m.color.w, 1e-3f),
+                                                      m.color.y / std::max(m.color.w, 1e-3f),
+                                                      m.color.z / std::max(m.color.w, 1e-3f), 1.0f)),
+                1.0f + 3.0f * m.color.w);
   if (tr.stop != render::RayStop::Missed)
     dl->AddLine(ImVec2(f.at(tr.stopT, 0).x, f.lo.y), ImVec2(f.at(tr.stopT, 0).x, f.hi.y), IM_COL32(255, 60, 60, 200),
                 2.0f);
@@ -166,6 +172,7 @@ void drawInset(const RayInspector& st) {
   for (const auto& sp : tr.skipped) dl->AddLine(at(pos(sp.from)), at(pos(sp.to)), IM_COL32(90, 90, 110, 255), 3.0f);
   for (const auto& s : tr.samples)
     if (s.alpha > 0.0f) dl->AddCircleFilled(at(s.p), 1.5f, IM_COL32(80, 200, 255, 60 + int(195 * s.alpha)));
+  for (const auto& m : tr.meshes) dl->AddCircle(at(pos(m.t)), 4.0f, IM_COL32(255, 120, 255, 255));
   if (tr.stop != render::RayStop::Missed) dl->AddCircleFilled(at(pos(tr.stopT)), 3.0f, IM_COL32(255, 60, 60, 255));
   if (st.cursor >= 0 && st.cursor < static_cast<int>(tr.samples.size()))
     dl->AddCircleFilled(at(tr.samples[st.cursor].p), 4.0f, IM_COL32(255, 255, 0, 255));
@@ -228,6 +235,9 @@ void drawRayPanel(RayInspector& st) {
     ImGui::Text("B: %zu samples, stop: %s at t = %.2f", st.traces[1].samples.size(),
                 render::rayStopName(st.traces[1].stop), st.traces[1].stopT);
   if (!a.skipped.empty()) ImGui::TextDisabled("%zu spans skipped (grey)", a.skipped.size());
+  for (const auto& m : a.meshes)  // the surfaces composited between the samples
+    ImGui::TextWrapped("surface %d at t = %.2f: rgba %.3f %.3f %.3f %.3f (premultiplied), accumulated opacity %.3f",
+                       m.mesh, m.t, m.color.x, m.color.y, m.color.z, m.color.w, m.acc.w);
   if (st.hasGpu)
     ImGui::TextWrapped("GPU (circles): %zu samples, stop: %s at t = %.2f; largest accumulated-opacity difference %.4f",
                        st.gpu.samples.size(), render::rayStopName(st.gpu.stop), st.gpu.stopT, gpuDifference(st));

@@ -6,6 +6,7 @@
 
 #include "render_scene.h"
 #include "vislab/render/march_plan.h"
+#include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/render/scene_meshes.h"
 #include "vislab/util/cpu.h"
@@ -113,6 +114,31 @@ TEST_CASE("a translucent mesh is composited between the volume's samples") {
   CHECK(c.y == doctest::Approx(C.y).epsilon(1e-5));
   CHECK(c.z == doctest::Approx(C.z + (1 - A)).epsilon(1e-5));
   CHECK(c.w == doctest::Approx(A).epsilon(1e-5));
+
+  // The ray inspector's record of it: the 16 samples, the quad between them at t = 12.5 (5 before the box) with its
+  // lit colour at half opacity, the samples behind it accumulating over it, and castRay's colour.
+  const r::RayTrace tr = r::traceRay(md.scene, s, ray, 0.0f);
+  CHECK(tr.color == c);
+  REQUIRE(tr.samples.size() == 16);
+  REQUIRE(tr.meshes.size() == 1);
+  CHECK(tr.meshes[0].t == doctest::Approx(12.5f));
+  CHECK(tr.meshes[0].mesh == 0);
+  CHECK(tr.meshes[0].color.y == doctest::Approx(0.5f));
+  CHECK(tr.meshes[0].acc.w == doctest::Approx(a8 + (1 - a8) * 0.5f));
+  CHECK(tr.samples[7].t < tr.meshes[0].t);
+  CHECK(tr.samples[8].t == doctest::Approx(tr.meshes[0].t));  // the volume behind starts at the surface
+  CHECK(tr.samples[7].acc.w == doctest::Approx(a8));
+  CHECK(tr.samples[15].acc.w == doctest::Approx(A).epsilon(1e-5));  // over the quad and what lies before it
+  CHECK(tr.stop == r::RayStop::LeftBox);
+  CHECK(r::rayTraceCsv(tr).find("# mesh: 0 at t=12.5 color=") != std::string::npos);
+  // Opaque, it ends the record there.
+  const r::SceneMeshes wall({{&m, {0, 1, 0}, 1.0f}});
+  md.scene.meshes = &wall;
+  const r::RayTrace stopped = r::traceRay(md.scene, s, ray, 0.0f);
+  CHECK(stopped.samples.size() == 8);
+  CHECK(stopped.stop == r::RayStop::Mesh);
+  CHECK(stopped.stopT == doctest::Approx(12.5f));
+  CHECK(stopped.color == r::castRay(md.scene, s, ray, 0.0f));
 }
 
 TEST_CASE("MIP shows a mesh where the projection is dark; renderImage draws meshes outside the box") {

@@ -19,6 +19,8 @@ const char* rayStopName(RayStop s) {
       return "max";
     case RayStop::Missed:
       return "missed";
+    case RayStop::Mesh:
+      return "mesh";
   }
   return "missed";
 }
@@ -31,6 +33,11 @@ std::string rayTraceCsv(const RayTrace& trace) {
     std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d\n",
                   s.t, s.p.x, s.p.y, s.p.z, s.value, s.tf.x, s.tf.y, s.tf.z, s.tf.w, s.alpha, s.acc.x, s.acc.y, s.acc.z,
                   s.acc.w, s.gradient, s.skippedBefore ? 1 : 0);
+    out += line;
+  }
+  for (const RayMeshHit& m : trace.meshes) {
+    std::snprintf(line, sizeof line, "# mesh: %d at t=%.9g color=%.9g,%.9g,%.9g,%.9g\n", m.mesh, m.t, m.color.x,
+                  m.color.y, m.color.z, m.color.w);
     out += line;
   }
   std::snprintf(line, sizeof line, "# stop: %s at t=%.9g\n", rayStopName(trace.stop), trace.stopT);
@@ -54,12 +61,16 @@ std::string rayTraceJson(const RayTrace& trace) {
                        {"weight", s.weight},
                        {"skipped", s.skippedBefore}});
   for (const RaySpan& s : trace.skipped) skipped.push_back(json::array({s.from, s.to}));
+  json meshes = json::array();
+  for (const RayMeshHit& m : trace.meshes)
+    meshes.push_back({{"t", m.t}, {"mesh", m.mesh}, {"color", v4(m.color)}, {"acc", v4(m.acc)}});
   json j = {{"ray", {{"origin", v3(trace.ray.origin)}, {"direction", v3(trace.ray.direction)}}},
             {"t0", trace.t0},
             {"t1", trace.t1},
             {"step", trace.step},
             {"samples", samples},
             {"skipped", skipped},
+            {"meshes", meshes},
             {"bisection", trace.bisection},
             {"stop", rayStopName(trace.stop)},
             {"stop_t", trace.stopT},

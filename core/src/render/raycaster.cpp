@@ -722,22 +722,20 @@ glm::vec4 overOpaqueMesh(const Scene& sc, const RenderSettings& s, glm::vec4 fro
   return {C + (1.0f - A) * s.background, A};
 }
 
-// A ray through the scene's meshes: the volume from the ray's start to the first surface, that surface, the volume
-// to the next, and so on, front to back (C += (1 - A) c, A += (1 - A) a for each part); each part of the volume
-// marches from where the previous surface was. shaders/raycast.frag's MESH_LAYERS does the same with the layers
-// the GPU peels.
-glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const MarchTransform& mt,
-                         const Ray& world, float jitter) {
-  MeshHit hits[kMaxMeshLayers];
-  const int n =
-      sc.meshes ? sc.meshes->trace(world, std::span(hits, static_cast<size_t>(sc.meshes->layersNeeded()))) : 0;
-  if (n == 0) return castVolume(sc, s, plan, mt, world, jitter);
+// A ray through the meshes hit (n of them, nearest first): the volume from the ray's start to the first surface,
+// that surface, the volume to the next, and so on, front to back (C += (1 - A) c, A += (1 - A) a for each part); each
+// part of the volume marches from where the previous surface was. part(ray) gives a part's premultiplied colour
+// (castVolume), seen(i, shaded, C, A) hears of each surface composited. shaders/raycast.frag's MESH_LAYERS does the
+// same with the layers the GPU peels.
+template <class Part, class Seen>
+glm::vec4 throughMeshes(const Scene& sc, const RenderSettings& s, const Ray& world, const MeshHit* hits, int n,
+                        Part&& part, Seen&& seen) {
   glm::vec3 C(0.0f);
   float A = 0.0f;
-  Ray part = world;
+  Ray piece = world;
   for (int i = 0; i <= n; ++i) {
-    part.tMax = i < n ? std::min(hits[i].t, world.tMax) : world.tMax;
-    const glm::vec4 v = volumeLayer(s.mode, castVolume(sc, s, plan, mt, part, jitter), s.background);
+    piece.tMax = i < n ? std::min(hits[i].t, world.tMax) : world.tMax;
+    const glm::vec4 v = volumeLayer(s.mode, part(piece), s.background);
     C += (1.0f - A) * glm::vec3(v);
     A += (1.0f - A) * v.w;
     if (i == n || A > s.earlyTermination) break;
@@ -745,10 +743,48 @@ glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPl
         shadeMeshHit(sc.meshes->meshes()[static_cast<size_t>(hits[i].mesh)], hits[i], s, world.direction);
     C += (1.0f - A) * glm::vec3(m);
     A += (1.0f - A) * m.w;
-    part.tMin = hits[i].t;
+    seen(i, m, C, A);
+    if (m.w >= 1.0f) break;  // an opaque surface ends the ray (nothing behind it adds)
+    piece.tMin = hits[i].t;
   }
   return {C + (1.0f - A) * s.background, A};
 }
+
+// The meshes a ray meets, nearest first (none without meshes).
+int meshHits(const Scene& sc, const Ray& world, MeshHit (&hits)[kMaxMeshLayers]) {
+  return sc.meshes ? sc.meshes->trace(world, std::span(hits, static_cast<size_t>(sc.meshes->layersNeeded()))) : 0;
+}
+
+glm::vec4 castRayPlanned(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const MarchTransform& mt,
+                         const Ray& world, float jitter) {
+  MeshHit hits[kMaxMeshLayers];
+  const int n = meshHits(sc, world, hits);
+  if (n == 0) return castVolume(sc, s, plan, mt, world, jitter);
+  return throughMeshes(
+      sc, s, world, hits, n, [&](const Ray& part) { return castVolume(sc, s, plan, mt, part, jitter); },
+      [](int, glm::vec4, glm::vec3, float) {});
+}
+
+// traceRay's part of the volume: its samples recorded into out after the parts before (a compositing mode's
+// accumulation continued over what lies in front: C + (1 - A) acc), its stop where it has one.
+glm::vec4 traceVolumePart(const Scene& sc, const RenderSettings& s, const MarchPlan& plan, const MarchTransform& mt,
+                          const Ray& part, float jitter, glm::vec4 front, RayTrace& out) {
+  RayTrace piece;
+  Tracer tracer{piece, false, false, std::nullopt};
+  const glm::vec4 c = castRayPlanned(sc, s, plan, mt, mt(part), part.direction, jitter, tracer);
+  const bool over = s.mode == Mode::Composite || s.mode == Mode::Tf2d || s.mode == Mode::Mida;
+  for (RaySample r : piece.samples) {
+    if (over)
+      r.acc = glm::vec4(glm::vec3(front) + (1.0f - front.w) * glm::vec3(r.acc), front.w + (1.0f - front.w) * r.acc.w);
+    out.samples.push_back(r);
+  }
+  out.skipped.insert(out.skipped.end(), piece.skipped.begin(), piece.skipped.end());
+  out.bisection.insert(out.bisection.end(), piece.bisection.begin(), piece.bisection.end());
+  if (piece.bracketLo >= 0.0f) out.bracketLo = piece.bracketLo, out.bracketHi = piece.bracketHi;
+  if (piece.stop != RayStop::Missed) out.stop = piece.stop, out.stopT = piece.stopT;
+  return c;
+}
+
 }  // namespace
 
 glm::vec4 castRay(const Scene& sc, const RenderSettings& s, const Ray& world, float jitter) {
@@ -763,8 +799,26 @@ RayTrace traceRay(const Scene& sc, const RenderSettings& s, const Ray& world, fl
   out.step = marchStep(s);
   if (sc.volume && !sc.volume->empty())
     visibleRange(out.ray, s, glm::vec3(sc.volume->dims) - 1.0f, out.t0, out.t1);  // Missed stays when it fails
-  Tracer tracer{out, false, false, std::nullopt};
-  if (sc.volume) out.color = castRayPlanned(sc, s, planMarch(sc, s), mt, out.ray, world.direction, jitter, tracer);
+  if (!sc.volume) return out;
+  const MarchPlan plan = planMarch(sc, s);
+  MeshHit hits[kMaxMeshLayers];
+  const int n = meshHits(sc, world, hits);
+  if (n == 0) {
+    Tracer tracer{out, false, false, std::nullopt};
+    out.color = castRayPlanned(sc, s, plan, mt, out.ray, world.direction, jitter, tracer);
+    return out;
+  }
+  // Through the meshes: each part's samples, each surface composited; an opaque one ends the ray (RayStop::Mesh).
+  glm::vec4 front(0.0f);
+  out.color = throughMeshes(
+      sc, s, world, hits, n,
+      [&](const Ray& part) { return traceVolumePart(sc, s, plan, mt, part, jitter, front, out); },
+      [&](int i, glm::vec4 m, glm::vec3 C, float A) {
+        const float t = hits[i].t / mt.hmin;  // march units, as the samples'
+        out.meshes.push_back({t, hits[i].mesh, m, glm::vec4(C, A)});
+        front = glm::vec4(C, A);
+        if (m.w >= 1.0f) out.stop = RayStop::Mesh, out.stopT = t;
+      });
   return out;
 }
 

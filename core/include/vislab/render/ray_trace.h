@@ -12,9 +12,10 @@
 namespace vislab::render {
 
 // Why a ray stopped: it left the (cropped, clipped) box, its opacity passed the early-termination threshold,
-// it hit the iso-surface (or the slicer's plane), MIP reached the volume's maximum, or it missed the box.
-enum class RayStop { LeftBox, EarlyTermination, Hit, Max, Missed };
-const char* rayStopName(RayStop s);  // "left-box", "early-termination", "hit", "max", "missed"
+// it hit the iso-surface (or the slicer's plane), MIP reached the volume's maximum, it missed the box, or an opaque
+// mesh ended it (Scene::meshes).
+enum class RayStop { LeftBox, EarlyTermination, Hit, Max, Missed, Mesh };
+const char* rayStopName(RayStop s);  // "left-box", "early-termination", "hit", "max", "missed", "mesh"
 
 struct RaySample {
   float t = 0.0f;              // along the ray from its origin, world units (voxels)
@@ -34,13 +35,23 @@ struct RaySpan {
   float from = 0.0f, to = 0.0f;  // t of the skipped span
 };
 
+// A surface of the scene's meshes the ray composited, between the samples in depth order.
+struct RayMeshHit {
+  float t = 0.0f;         // along the ray, as the samples' t
+  int mesh = 0;           // which of Scene::meshes
+  glm::vec4 color{0.0f};  // its lit colour, premultiplied, and opacity
+  glm::vec4 acc{0.0f};    // the accumulated colour and opacity after it
+};
+
 struct RayTrace {
   Ray ray;
   float t0 = 0.0f, t1 = 0.0f;  // the visible range
   float step = 1.0f;
   std::vector<RaySample> samples;
   std::vector<RaySpan> skipped;
-  std::vector<float> bisection;                // iso: t of each bisection midpoint, in order
+  std::vector<RayMeshHit> meshes;  // the surfaces met, nearest first (a compositing mode's samples behind one carry
+                                   // the accumulation over it; MIP's and the average's each part its own)
+  std::vector<float> bisection;    // iso: t of each bisection midpoint, in order
   float bracketLo = -1.0f, bracketHi = -1.0f;  // iso: the step the crossing lies in
   RayStop stop = RayStop::Missed;
   float stopT = 0.0f;
@@ -51,9 +62,10 @@ struct RayTrace {
 RayTrace traceRay(const Scene& scene, const RenderSettings& s, const Ray& ray, float jitter);
 
 // CSV: the header t,x,y,z,value,r,g,b,a,alpha,acc_r,acc_g,acc_b,acc_a,gradient,skipped, one row per sample,
-// then "# stop: <reason> at t=<t>".
+// then "# mesh: <index> at t=<t> color=r,g,b,a" for each surface met and "# stop: <reason> at t=<t>".
 std::string rayTraceCsv(const RayTrace& trace);
-// JSON: {"ray": {...}, "samples": [...], "skipped": [[from, to], ...], "bisection": [...], "stop": ..., ...}.
+// JSON: {"ray": {...}, "samples": [...], "skipped": [[from, to], ...], "meshes": [{"t", "mesh", "color", "acc"}],
+// "bisection": [...], "stop": ..., ...}.
 std::string rayTraceJson(const RayTrace& trace);
 
 }  // namespace vislab::render
