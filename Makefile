@@ -5,7 +5,7 @@ BUILD      ?= build
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 PACKAGES   := cmake g++ make pkg-config libglfw3-dev libimgui-dev libglm-dev doctest-dev python3-glad \
               libbenchmark-dev libfftw3-dev libtbb-dev nlohmann-json3-dev libcli11-dev libstb-dev \
-              zlib1g-dev libgdcm-dev libmeshoptimizer-dev libembree-dev python3-pil libxtst6 libavcodec-dev libavformat-dev libswscale-dev libasound2-dev xvfb xauth libgl1-mesa-dri \
+              zlib1g-dev libgdcm-dev libmeshoptimizer-dev libopenmesh-dev libembree-dev python3-pil libxtst6 libavcodec-dev libavformat-dev libswscale-dev libasound2-dev xvfb xauth libgl1-mesa-dri \
               clang-format pybind11-dev python3-dev python3-numpy python3-pytest
 SHELL      := /bin/bash
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)

@@ -200,20 +200,15 @@ void addMeshes(const app::RaycasterSettings& rs, const render::RenderSettings& s
   d.meshes.reset();
   d.scene.keep = nullptr;
   d.scene.sliceLabels = nullptr;
-  if (rs.meshFile.empty() && !rs.surface && rs.labels.empty()) return;
   if (!rs.meshFile.empty()) {
     line.step("mesh");
     d.fileMesh = io::readMesh(rs.meshFile);
   }
   if (rs.surface) {
     line.step("surface");
-    surface::IsosurfaceSettings is;
-    is.values = {rs.surfaceValue};
-    is.smooth = rs.surfaceSmooth;
-    d.surfaceMesh = surface::isosurface(d.voxels(), is);
-    if (d.surfaceMesh.empty())
-      std::fprintf(stderr, "note: surface value %g: no surface (the volume's values are %g .. %g)\n", rs.surfaceValue,
-                   d.voxels().minValue, d.voxels().maxValue);
+    std::string note;
+    d.surfaceMesh = surface::viewSurface(d.voxels(), rs.surfaceValue, rs.surfaceSmooth, nullptr, nullptr, &note);
+    if (!note.empty()) std::fprintf(stderr, "note: %s\n", note.c_str());
   }
   if (!rs.labels.empty()) addLabels(rs, d, line);
   if (rs.meshFile.empty() && !rs.surface && d.labelMeshes.empty()) return;

@@ -97,19 +97,9 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
     if (previous && previous->surfaceKey == surfaceKey) {  // the part that did not change is kept
       b->surface = previous->surface, b->surfaceStats = previous->surfaceStats;
     } else if (!surfaceKey.empty()) {
-      p.step = "marching cubes";
-      surface::IsosurfaceSettings is;
-      is.values = {value};
-      is.smooth = smooth;
-      is.cancel = &p.cancel;  // Cancel stops it mid-way
-      auto m = std::make_shared<surface::Mesh>(surface::isosurface(scene->volume, is, &b->surfaceStats));
-      if (m->empty()) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "no surface at %g: the volume's values are %g .. %g", value,
-                      scene->volume.minValue, scene->volume.maxValue);
-        b->note = buf;
-      }
-      b->surface = std::move(m);
+      p.step = "marching cubes";  // Cancel stops it mid-way
+      b->surface = std::make_shared<surface::Mesh>(
+          surface::viewSurface(scene->volume, value, smooth, &p.cancel, &b->surfaceStats, &b->note));
     }
     throwIfCancelled(p);
     if (previous && previous->fileKey == file) {

@@ -251,16 +251,21 @@ TEST_CASE("decimation: a sphere kept to a tenth stays closed and round, its volu
   CHECK(sf::decimateProblem(0.25) == "");
 }
 
-TEST_CASE("decimation names the edges a fold leaves open: the count agrees with the mesh's own closure") {
-  // The CT phantom's thin shells fold at strong decimation (meshoptimizer checks no link condition); whatever happens,
-  // `opened` is 0 exactly where the result measures closed, and the triangles come down to the fraction asked.
+TEST_CASE("decimation keeps thin shells closed: no collapse breaks the link condition, the topology stays") {
+  // The CT phantom's thin shells fold under edge collapses that ignore the link condition (meshoptimizer opened 1-2
+  // edges at 0.2 and 0.1); each collapse here is one OpenMesh allows, so the surface stays closed with its Euler
+  // characteristic at every fraction, and the triangles come down to the fraction asked.
   const sf::Mesh full = sf::marchingCubes(vol::makeBuiltin("ct-phantom", 64), 0.5f);
-  REQUIRE(sf::measure(full).closed);
-  for (const double keep : {0.5, 0.2, 0.1}) {
-    size_t opened = 0;
+  const sf::MeshStats before = sf::measure(full);
+  REQUIRE(before.closed);
+  for (const double keep : {0.5, 0.2, 0.1, 0.05}) {
+    size_t opened = 99;
     const sf::Mesh d = sf::decimate(full, keep, nullptr, &opened);
-    INFO("keep " << keep << ": " << opened << " edges opened");
-    CHECK(sf::measure(d).closed == (opened == 0));
+    const sf::MeshStats after = sf::measure(d);
+    INFO("keep " << keep << ": " << d.triangles.size() << " of " << full.triangles.size());
+    CHECK(opened == 0);
+    CHECK(after.closed);
+    CHECK(after.euler == before.euler);
     CHECK(double(d.triangles.size()) <= keep * double(full.triangles.size()) + 2);
     CHECK(double(d.triangles.size()) >= 0.9 * keep * double(full.triangles.size()));
   }

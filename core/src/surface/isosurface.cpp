@@ -1,5 +1,7 @@
 #include "vislab/surface/isosurface.h"
 
+#include <cstdio>
+
 #include <iterator>
 #include <string>
 #include <utility>
@@ -57,6 +59,21 @@ Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats*
   if (stats) *stats = measure(all);
   if (s.normals == MeshNormals::Face) all = withFaceNormals(all);
   return all;
+}
+
+Mesh viewSurface(const volume::Volume& v, float value, int smooth, const std::atomic<bool>* cancel, MeshStats* stats,
+                 std::string* note) {
+  IsosurfaceSettings s;
+  s.values = {value};
+  s.smooth = smooth;
+  s.cancel = cancel;
+  Mesh m = isosurface(v, s, stats);
+  if (m.empty() && note) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "no surface at %g: the volume's values are %g .. %g", value, v.minValue, v.maxValue);
+    *note = buf;
+  }
+  return m;
 }
 
 }  // namespace vislab::surface

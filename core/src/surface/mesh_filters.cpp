@@ -1,6 +1,10 @@
 #include "vislab/surface/mesh_filters.h"
 
 #include <meshoptimizer.h>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 
 #include <algorithm>
 #include <numeric>
@@ -160,6 +164,83 @@ Mesh compacted(const Mesh& m, const std::vector<unsigned>& idx) {
 }
 }  // namespace
 
+namespace {
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+// Garland and Heckbert's quadrics (OpenMesh's module), noting the largest root-mean-square distance of a collapse's
+// vertex to the planes its quadric sums (its error over the count of those planes, which merge as the quadrics do).
+class ModQuadricNoted : public OpenMesh::Decimater::ModQuadricT<OMesh> {
+ public:
+  using Base = OpenMesh::Decimater::ModQuadricT<OMesh>;
+  explicit ModQuadricNoted(OMesh& m) : Base(m) { m.add_property(planes_); }
+  ~ModQuadricNoted() override { Base::mesh().remove_property(planes_); }
+  void initialize() override {
+    Base::initialize();
+    for (const auto v : Base::mesh().vertices()) Base::mesh().property(planes_, v) = Base::mesh().valence(v);
+  }
+  void preprocess_collapse(const CollapseInfo& ci) override {
+    const double n = Base::mesh().property(planes_, ci.v0) + Base::mesh().property(planes_, ci.v1);
+    worst = std::max(worst, static_cast<double>(Base::collapse_priority(ci)) / std::max(n, 1.0));  // before merging
+    Base::mesh().property(planes_, ci.v1) += Base::mesh().property(planes_, ci.v0);
+    Base::preprocess_collapse(ci);
+  }
+  double worst = 0.0;
+
+ private:
+  OpenMesh::VPropHandleT<double> planes_;
+};
+
+// m as OpenMesh's half-edge mesh, vertex i as m's vertex i; the triangles it cannot hold as a manifold (an edge of
+// more than two, a vertex of two fans) are left out and their corners locked: they come back unchanged.
+OMesh toOpenMesh(const Mesh& m, std::vector<std::array<uint32_t, 3>>& refused) {
+  OMesh om;
+  om.request_vertex_status(), om.request_edge_status(), om.request_face_status();
+  om.request_face_normals();  // what the normal-flipping module compares
+  for (const auto& p : m.vertices) om.add_vertex(OMesh::Point(p.x, p.y, p.z));
+  for (const auto& t : m.triangles) {
+    const OMesh::VertexHandle a(static_cast<int>(t[0])), b(static_cast<int>(t[1])), c(static_cast<int>(t[2]));
+    if (!om.add_face(a, b, c).is_valid()) refused.push_back(t);
+  }
+  for (const auto& t : refused)
+    for (const uint32_t v : t) om.status(OMesh::VertexHandle(static_cast<int>(v))).set_locked(true);
+  om.update_face_normals();
+  return om;
+}
+
+// OpenMesh's collapses down to `goal` triangles of m (whose faulty edges number `faults`): the triangles left on m's
+// vertices moved (OpenMesh keeps the vertex handles until its garbage collection); error as decimate's.
+std::vector<unsigned> linkedCollapses(const Mesh& m, size_t goal, size_t faults, Mesh& moved, double& error) {
+  std::vector<std::array<uint32_t, 3>> refused;
+  OMesh om = toOpenMesh(m, refused);
+  if (faults > 0)  // a border stays where it is
+    for (const auto v : om.vertices())
+      if (om.is_boundary(v)) om.status(v).set_locked(true);
+  // Edge collapses in the order of the quadric error they add, each one only where OpenMesh's is_collapse_ok allows it
+  // (the link condition: the surface stays a closed manifold) and no face flips over, until `keep` of the triangles
+  // are left (fewer collapses where none is allowed).
+  OpenMesh::Decimater::DecimaterT<OMesh> dec(om);
+  OpenMesh::Decimater::ModHandleT<ModQuadricNoted> quadric;
+  OpenMesh::Decimater::ModNormalFlippingT<OMesh>::Handle flipping;
+  dec.add(quadric);
+  dec.add(flipping);
+  dec.initialize();
+  dec.decimate_to_faces(0, goal > refused.size() ? goal - refused.size() : 1);
+  error = std::sqrt(dec.module(quadric).worst);
+  std::vector<unsigned> out;
+  out.reserve(3 * om.n_faces());
+  for (const auto f : om.faces())
+    if (!om.status(f).deleted())
+      for (const auto v : om.fv_range(f)) out.push_back(static_cast<unsigned>(v.idx()));
+  for (const auto& t : refused) out.insert(out.end(), t.begin(), t.end());
+  moved = m;
+  for (const auto v : om.vertices()) {
+    const auto& p = om.point(v);
+    moved.vertices[static_cast<size_t>(v.idx())] = {p[0], p[1], p[2]};
+  }
+  return out;
+}
+}  // namespace
+
 Mesh decimate(const Mesh& m, double keep, double* error, size_t* opened) {
   if (error) *error = 0.0;
   if (opened) *opened = 0;
@@ -167,21 +248,28 @@ Mesh decimate(const Mesh& m, double keep, double* error, size_t* opened) {
   std::vector<unsigned> in(3 * m.triangles.size());
   for (size_t t = 0; t < m.triangles.size(); ++t)
     for (size_t k = 0; k < 3; ++k) in[3 * t + k] = m.triangles[t][k];
-  const size_t goal = 3 * std::max<size_t>(1, static_cast<size_t>(std::llround(keep * double(m.triangles.size()))));
+  const size_t goal = std::max<size_t>(1, static_cast<size_t>(std::llround(keep * double(m.triangles.size()))));
   const size_t faults = faultyEdges(in);
+  // First meshoptimizer's collapses (fast; they keep the topology of most collapses but check no link condition), a
+  // target error of 1 (the mesh's whole extent: the count decides where it stops), a border locked.
   std::vector<unsigned> out(in.size());
   float relative = 0.0f;
-  // A target error of 1 (the mesh's whole extent): the count decides where it stops, the quadrics what goes first;
-  // a border stays where it is (locked).
   out.resize(meshopt_simplify(out.data(), in.data(), in.size(), &m.vertices[0].x, m.vertices.size(), sizeof(glm::vec3),
-                              goal, 1.0f, faults > 0 ? meshopt_SimplifyLockBorder : 0, &relative));
+                              3 * goal, 1.0f, faults > 0 ? meshopt_SimplifyLockBorder : 0, &relative));
   dropFins(out);
-  if (opened) {
-    const size_t now = faultyEdges(out);
-    *opened = now > faults ? now - faults : 0;
+  size_t now = faultyEdges(out);
+  if (now <= faults) {
+    if (error) *error = relative * meshopt_simplifyScale(&m.vertices[0].x, m.vertices.size(), sizeof(glm::vec3));
+    return compacted(m, out);
   }
-  if (error) *error = relative * meshopt_simplifyScale(&m.vertices[0].x, m.vertices.size(), sizeof(glm::vec3));
-  return compacted(m, out);
+  // Where they opened the surface (a thin part folded), OpenMesh's, each collapse under the link condition.
+  Mesh moved;
+  double e = 0.0;
+  out = linkedCollapses(m, goal, faults, moved, e);
+  if (error) *error = e;
+  now = faultyEdges(out);
+  if (opened) *opened = now > faults ? now - faults : 0;
+  return compacted(moved, out);
 }
 
 std::string decimateProblem(double keep) {

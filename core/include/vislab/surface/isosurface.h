@@ -41,4 +41,9 @@ struct DecimationReport {
 Mesh isosurface(const volume::Volume& v, const IsosurfaceSettings& s, MeshStats* stats = nullptr,
                 DecimationReport* decimation = nullptr);
 
+// The volume view's surface (render --surface, the Surface panel): v's surface at `value`, Taubin-smoothed `smooth`
+// times, stopped by `cancel`; `note` (when given) says why it is empty where value lies outside v's values.
+Mesh viewSurface(const volume::Volume& v, float value, int smooth, const std::atomic<bool>* cancel = nullptr,
+                 MeshStats* stats = nullptr, std::string* note = nullptr);
+
 }  // namespace vislab::surface

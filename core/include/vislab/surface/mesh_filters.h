@@ -13,13 +13,15 @@ namespace vislab::surface {
 Mesh taubinSmooth(const Mesh& m, int iterations, float lambda = 0.5f, float mu = -0.53f);
 
 // Quadric-error decimation (Garland and Heckbert 1997, "Surface simplification using quadric error metrics"), by
-// meshoptimizer's meshopt_simplify: edge collapses in the order of the error they add, until `keep` of the
-// triangles are left (0 < keep <= 1; fewer collapses where its topology rules allow none). A border stays where it
-// is. meshoptimizer keeps the topology of most collapses, not of all: where a thin part folds, the pairs of triangles
-// left on the same corners are dropped, and what still opens is counted in `opened` (the edges that were closed
-// before and are not after: 0 on a sphere; see docs/surfaces.md). The vertices left keep their order; the normals,
-// where the mesh has them, become the area-weighted mean of the faces'. error (when given): the deviation the
-// collapses caused, in the mesh's units (meshoptimizer's bound).
+// OpenMesh's decimater (Debian's libopenmesh-dev) with its quadric and normal-flipping modules: edge collapses in the
+// order of the error they add, each one only where the link condition holds (OpenMesh's is_collapse_ok) and no face
+// turns over, until `keep` of the triangles are left (0 < keep <= 1; fewer collapses where none is allowed). So a
+// closed surface stays closed, with its Euler characteristic, and thin shells do not fold. A border stays where it
+// is; triangles that are not a manifold (an edge of three) are kept as they are, their corners fixed. `opened` counts
+// the edges that were closed before and are not after (0). The vertices left keep their order; the normals, where
+// the mesh has them, become the area-weighted mean of the faces'. error (when given): the square root of the largest
+// collapse's quadric error (the sum of squared distances of the vertex kept to the planes of the faces it stands for),
+// in the mesh's units: a bound on how far a vertex moved off those planes.
 Mesh decimate(const Mesh& m, double keep, double* error = nullptr, size_t* opened = nullptr);
 // "" for a fraction to keep in (0, 1], else why not.
 std::string decimateProblem(double keep);
