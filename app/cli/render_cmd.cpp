@@ -8,6 +8,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/commands.h"
 #include "cli/field_options.h"
 #include "cli/gpu_session.h"
@@ -30,6 +32,7 @@
 #include "vislab/render/scene_memory.h"
 #include "vislab/render/settings_fields.h"
 #include "vislab/render/view_annotations.h"
+#include "vislab/render/visibility_histogram.h"
 #include "vislab/util/error.h"
 #include "vislab/util/memory.h"
 #include "vislab/util/pixel_hash.h"
@@ -41,6 +44,7 @@ namespace {
 // What `vislab render` was given besides the settings tables' options.
 struct RenderOpts {
   std::string volume, size = "512x512", out, view, backend = "cpu", session, tracePixel, traceOut, clipRange, mesh;
+  std::string visibility;                       // --visibility-histogram OUT.json
   std::string labels, labelTable, labelsShown;  // --labels, --label-table, --label
   bool printCommand = false, annotations = false;
   double sampleDistance = 0.0;       // world units; 0: --step (in smallest spacings)
@@ -110,6 +114,18 @@ render::RayTrace traceCpu(const SceneData& d, const render::RenderSettings& s, c
   return render::traceRay(d.scene, s, ray, s.jitter ? util::pixelHash(px.x, px.y, s.jitterSeed) : 0.0f);
 }
 
+// --visibility-histogram: the render's visibility histogram (the CPU's rays, whichever back end draws) as JSON.
+void writeVisibility(const std::string& path, const SceneData& d, const render::RenderSettings& s,
+                     const render::VolumeCamera& cam, int w, int h) {
+  if (io::detail::extensionOf(path) != ".json") throw Error("--visibility-histogram " + path, "write .json");
+  const render::VisibilityHistogram vh = render::visibilityHistogram(d.scene, s, cam, w, h, 256);
+  const nlohmann::json j = {{"lo", vh.lo},         {"hi", vh.hi},
+                            {"pixels", vh.pixels}, {"total", vh.total()},
+                            {"bins", vh.bins},     {"note", "per bin: opacity x transmittance, summed over pixels"}};
+  const std::string text = j.dump(1) + "\n";
+  io::writeFileAtomic(path, text.data(), text.size());
+}
+
 // A pixel the GPU records (--backend gpu --trace-pixel) and where its record goes.
 struct GpuTrace {
   bool on = false;
@@ -145,7 +161,8 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
   }
   if (o.tracePixel.empty() != o.traceOut.empty())
     throw Error("--trace-pixel", "goes with --trace-out RAY.csv|RAY.json");
-  if (o.out.empty() && o.traceOut.empty()) throw Error("render", "--out IMG.png|IMG.npy is required");
+  if (o.out.empty() && o.traceOut.empty() && o.visibility.empty())
+    throw Error("render", "--out IMG.png|IMG.npy is required");
   render::RenderSettings s = rs.render;
   SceneData d;
   io::LoadProgress progress;
@@ -167,6 +184,7 @@ void runRender(const RenderOpts& o, const CLI::App* sub) {
     else
       writeTrace(o.traceOut, traceCpu(d, s, cam, px, w, h));
   }
+  if (!o.visibility.empty()) writeVisibility(o.visibility, d, s, cam, w, h);
   if (o.out.empty() && !gpuTrace.on) return;
   line.step("rendering");
   render::Image img;
@@ -229,6 +247,9 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   sub->add_option("--trace-out", o->traceOut,
                   "RAY.csv (t,x,y,z,value,r,g,b,a,alpha,acc_r,acc_g,acc_b,acc_a,gradient,skipped; last line "
                   "'# stop: <reason> at t=<t>') or RAY.json (with the skipped spans and the bisection)");
+  sub->add_option("--visibility-histogram", o->visibility,
+                  "OUT.json: per bin of the TF's range, how much its samples add to the picture (opacity times the "
+                  "transmittance before them, Correa and Ma 2011), summed over the pixels; compositing modes");
   sub->callback([o, sub, &run] { run = [o, sub] { runRender(*o, sub); }; });
 }
 

@@ -673,10 +673,14 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
   job_->start = clock_();
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
+  auto visibility = job_->visibility;
+  const bool compositing =
+      s.mode == render::Mode::Composite || s.mode == render::Mode::Tf2d || s.mode == render::Mode::Mida;
+  const bool wantVisibility = rs.visibilityHistogram && compositing && sc == scene_ && !dragging_;
   job_->result = std::async(
       std::launch::async,
       [sc, grads, compact, meshes, keep, sliceLabels, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion, renderMs,
-       clock = clock_]() -> std::shared_ptr<render::Image> {
+       visibility, wantVisibility, clock = clock_]() -> std::shared_ptr<render::Image> {
         const auto t0 = clock();
         render::Scene scene;
         setVolumeAndGradients(scene, *sc, grads.get(), s);
@@ -695,6 +699,9 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
         auto img = std::make_shared<render::Image>();
         if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
         *renderMs = millisecondsBetween(t0, clock());
+        if (wantVisibility)  // the same scene's rays again, recorded into the bins
+          *visibility = std::make_shared<const render::VisibilityHistogram>(
+              render::visibilityHistogram(scene, s, cam, w, h, 256));
         return img;
       });
 }
@@ -794,6 +801,7 @@ void VolumePipeline::collectRender() {
       frameImages_.push_back({job_->frame, clock_()});
     imagedFrame_ = job_->frame;
     image_ = std::move(img);
+    if (*job_->visibility) visibility_ = *job_->visibility;
   }
   job_.reset();
 }
@@ -867,6 +875,7 @@ VolumeFrame VolumePipeline::update(RaycasterSettings& rs, const ViewInput& in, i
   updatePreview(rs);
   updateOcclusion(rs);
   surfaces_.update(rs, scene_, blocking_);
+  if (!rs.visibilityHistogram) visibility_.reset();
   float scale = 1.0f;
   std::shared_ptr<const VolumeScene> marched;
   const RaycasterSettings shown = frameSettings(rs, w, h, scale, marched);

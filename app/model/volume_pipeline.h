@@ -23,6 +23,7 @@
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/render/scene_memory.h"
+#include "vislab/render/visibility_histogram.h"
 #include "vislab/volume/compact_volume.h"
 #include "vislab/volume/histogram.h"
 
@@ -132,6 +133,9 @@ class VolumePipeline {
   // The value histogram over the range the shown frame maps: its own, or with RaycasterSettings::seriesRange the
   // series' (the scan's histogram of every frame once done, until then the frame's own over the range so far).
   const volume::Histogram1D* valueHistogram() const;
+  // With RaycasterSettings::visibilityHistogram in a compositing mode: the last full render's visibility histogram
+  // (render/visibility_histogram.h), made by the CPU's render job after its picture; null otherwise.
+  std::shared_ptr<const render::VisibilityHistogram> visibility() const { return visibility_; }
   // Starts loading a raw file with a layout the user gave.
   void requestLoadRaw(const std::string& path, glm::ivec3 dims, io::VoxelType type, bool bigEndian, size_t headerBytes);
   void cancelLoad();
@@ -206,6 +210,9 @@ class VolumePipeline {
     std::future<std::shared_ptr<render::Image>> result;
     TimePoint start;
     std::shared_ptr<float> renderMs = std::make_shared<float>(0.0f);  // written by the render itself
+    // and its visibility histogram, where asked for
+    std::shared_ptr<std::shared_ptr<const render::VisibilityHistogram>> visibility =
+        std::make_shared<std::shared_ptr<const render::VisibilityHistogram>>();
     bool dragging = false;
   };
   // frame: a series' frame (16-bit voxels kept as read).
@@ -301,6 +308,7 @@ class VolumePipeline {
   std::shared_ptr<std::atomic<bool>> cancel_ = std::make_shared<std::atomic<bool>>(false);
   size_t shownKey_ = 0;
   std::shared_ptr<const render::Image> image_;
+  std::shared_ptr<const render::VisibilityHistogram> visibility_;
   // The drag: whether one is on, the last renders' cost, the scales and the frame's overhead it plans with.
   bool dragging_ = false;
   float lastMs_ = 0.0f;

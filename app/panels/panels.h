@@ -2,6 +2,7 @@
 // One ImGui panel per task, each a free function over plain settings (the imgui_demo shape). Panels
 // never call OpenGL; what they cannot do themselves they return as a request.
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "vislab/io/volume_series.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/scene_memory.h"
+#include "vislab/render/visibility_histogram.h"
 #include "vislab/surface/cube_cell.h"
 #include "widgets/preset_picker.h"
 
@@ -99,10 +101,11 @@ struct VolumeInfo {
   float probeValue = 0.0f;
   std::string probeLabel;                      // the segmentation's label there (SurfaceModel::labelAt), or ""
   std::optional<surface::CubeCell> probeCell;  // with the surface on: the marching cubes cell there, at its value
-  void* histogram2dTexture = nullptr;          // ImTextureID of the value x gradient histogram
-  void* histogramSecondTexture = nullptr;      // ImTextureID of the value x second-derivative histogram
-  float maxSecond = 0.0f;                      // largest |f''| (third axis runs over [-maxSecond, maxSecond])
-  bool aoComputing = false;                    // the ambient-occlusion grid is being computed
+  std::shared_ptr<const render::VisibilityHistogram> visibility;  // the last render's, where asked for
+  void* histogram2dTexture = nullptr;                             // ImTextureID of the value x gradient histogram
+  void* histogramSecondTexture = nullptr;  // ImTextureID of the value x second-derivative histogram
+  float maxSecond = 0.0f;                  // largest |f''| (third axis runs over [-maxSecond, maxSecond])
+  bool aoComputing = false;                // the ambient-occlusion grid is being computed
   float aoProgress = 0.0f;
   float aoMs = 0.0f;     // time of the last AO computation
   glm::ivec3 aoDims{0};  // its grid points

@@ -14,42 +14,8 @@
 namespace vislab::app {
 
 namespace {
-void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message) {
-  bool ended = false;
-  const auto before = s.tfPoints;
-  if (tf1dEditor(s.tfPoints, st.selected, info.minValue, info.maxValue, info.histogram, s.histogramLog, ended) &&
-      (st.undo.empty() || st.undo.back() != before))
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ended) st.undo.push_back(before);
-  if (st.selected >= 0 && st.selected < static_cast<int>(s.tfPoints.size())) {
-    auto& p = s.tfPoints[st.selected];
-    const glm::vec4 old = p.rgba;
-    ImGui::ColorEdit4("point colour", &p.rgba.x, ImGuiColorEditFlags_AlphaBar);
-    if (ImGui::IsItemActivated()) st.undo.push_back(s.tfPoints), st.undo.back()[st.selected].rgba = old;
-    ImGui::DragFloat("point value", &p.value, (info.maxValue - info.minValue) / 500.0f);
-  }
-  fieldWidget(raycasterFields(), "histogramLog", s);
-  ImGui::SameLine();
-  ImGui::BeginDisabled(st.undo.empty());
-  if (ImGui::Button("Undo") && !st.undo.empty()) {
-    s.tfPoints = st.undo.back();
-    st.undo.pop_back();
-    st.selected = -1;
-  }
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  if (ImGui::Button("Course default")) {
-    st.undo.push_back(s.tfPoints);
-    s.tfPoints = tf::TransferFunction1D::courseDefault(info.minValue, info.maxValue).points();
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Auto")) {
-    st.undo.push_back(s.tfPoints);
-    if (info.histogram)
-      s.tfPoints = tf::TransferFunction1D::fromHistogram(*info.histogram, info.minValue, info.maxValue).points();
-  }
-  helpMarker(
-      "Auto: transparent up to just above the most common value (the background), then rising opacity "
-      "from blue to white over the rest of the range.");
+// The TF file's path, Load (or Browse) and Save.
+void tfFileRow(RaycasterSettings& s, TfEditorState& st, std::string& message) {
   ImGui::InputText("TF file", &s.tfPath);
   const bool loadTf = ImGui::Button("Load TF");
   ImGui::SameLine();
@@ -73,6 +39,58 @@ void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfE
       message = std::string("error: ") + e.what();
     }
   }
+}
+
+// The visibility histogram's switch and what it sums to.
+void visibilityRow(RaycasterSettings& s, const VolumeInfo& info) {
+  fieldWidget(raycasterFields(), "visibilityHistogram", s);
+  if (s.visibilityHistogram && info.visibility && info.visibility->pixels > 0)
+    ImGui::TextDisabled("visibility: mean %.3f a pixel (its opacity)",
+                        info.visibility->total() / info.visibility->pixels);
+  else if (s.visibilityHistogram)
+    ImGui::TextDisabled("visibility: after the next CPU render in a compositing mode");
+}
+
+void transferFunctionPanelBody(RaycasterSettings& s, const VolumeInfo& info, TfEditorState& st, std::string& message) {
+  bool ended = false;
+  const auto before = s.tfPoints;
+  const std::vector<double>* visibility = s.visibilityHistogram && info.visibility ? &info.visibility->bins : nullptr;
+  if (tf1dEditor(s.tfPoints, st.selected, info.minValue, info.maxValue, info.histogram, s.histogramLog, ended,
+                 visibility) &&
+      (st.undo.empty() || st.undo.back() != before))
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ended) st.undo.push_back(before);
+  if (st.selected >= 0 && st.selected < static_cast<int>(s.tfPoints.size())) {
+    auto& p = s.tfPoints[st.selected];
+    const glm::vec4 old = p.rgba;
+    ImGui::ColorEdit4("point colour", &p.rgba.x, ImGuiColorEditFlags_AlphaBar);
+    if (ImGui::IsItemActivated()) st.undo.push_back(s.tfPoints), st.undo.back()[st.selected].rgba = old;
+    ImGui::DragFloat("point value", &p.value, (info.maxValue - info.minValue) / 500.0f);
+  }
+  fieldWidget(raycasterFields(), "histogramLog", s);
+  ImGui::SameLine();
+  visibilityRow(s, info);
+  ImGui::BeginDisabled(st.undo.empty());
+  if (ImGui::Button("Undo") && !st.undo.empty()) {
+    s.tfPoints = st.undo.back();
+    st.undo.pop_back();
+    st.selected = -1;
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Course default")) {
+    st.undo.push_back(s.tfPoints);
+    s.tfPoints = tf::TransferFunction1D::courseDefault(info.minValue, info.maxValue).points();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Auto")) {
+    st.undo.push_back(s.tfPoints);
+    if (info.histogram)
+      s.tfPoints = tf::TransferFunction1D::fromHistogram(*info.histogram, info.minValue, info.maxValue).points();
+  }
+  helpMarker(
+      "Auto: transparent up to just above the most common value (the background), then rising opacity "
+      "from blue to white over the rest of the range.");
+  tfFileRow(s, st, message);
   ImGui::Separator();
   ImGui::TextUnformatted("Presets");
   if (ImGui::Button("Store preset (TF + mode + shading)"))

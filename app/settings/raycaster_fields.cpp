@@ -73,6 +73,13 @@ void editorRows(std::vector<RaycasterField>& t) {
                                    0, 1, 0),
           field<&R::histogramLog>(
               {"histogramLog", nullptr, -1, nullptr, "log histogram", "Log counts behind the TF editors."}, 0, 1, 0),
+          field<&R::visibilityHistogram>(
+              {"visibilityHistogram", nullptr, -1, nullptr, "visibility histogram",
+               "Over the TF editor (orange): how much the samples of each value add to the picture, their opacity "
+               "times the transmittance in front of them (Correa and Ma 2011), summed over the CPU render's pixels. "
+               "A value the TF makes opaque that lies behind others shows low. Compositing modes; `vislab render "
+               "--visibility-histogram out.json` writes it."},
+              0, 1, kImage),
       });
 }
 

@@ -168,10 +168,11 @@ struct RaycasterSettings {
   bool dragCoarseStep = true;              // while dragging, the CPU samples at twice the step
   std::vector<tf::ControlPoint> tfPoints;  // 1D TF in data units; empty: the course default
   bool tfAutoDefault = true;               // set the course default when a volume loads
-  std::vector<tf::Widget2D> tf2dWidgets = {tf::Widget2D{}};   // the course's triangle
-  bool histogramLog = true;                                   // log counts behind the TF editors
-  std::string tfPath = "tf.json";                             // load/save path of the 1D TF
-  std::string tf2dPath = "tf2d.json";                         // load/save path of the 2D TF
+  std::vector<tf::Widget2D> tf2dWidgets = {tf::Widget2D{}};  // the course's triangle
+  bool histogramLog = true;                                  // log counts behind the TF editors
+  bool visibilityHistogram = false;    // the visibility histogram over the 1D TF editor (render/visibility_histogram.h)
+  std::string tfPath = "tf.json";      // load/save path of the 1D TF
+  std::string tf2dPath = "tf2d.json";  // load/save path of the 2D TF
   std::string browseFolder = "/usr/share/mricron/templates";  // where the volume file browser opens
   bool gpu = false;                                           // backend: the CPU core (false) or shaders/raycast.frag
   // Meshes in the view: a mesh file (PLY, STL, OBJ, VTP in the volume's world frame) and the iso-surface of the

@@ -181,6 +181,7 @@ void updateVolumeInfo(Lab& lab) {
   vi.probeHit = lab.state().view == ViewKind::Volume && (lab.viewInput.hovered || lab.opt.probing) &&
                 volume.probe(rs, probed, size.x, size.y, vi.probePos, vi.probeValue);
   vi.probeLabel.clear();
+  vi.visibility = volume.visibility();
   vi.probeCell.reset();
   if (vi.probeHit && volume.scene()) {  // the probe's point is in the volume's voxels; the labels have their own grid
     const volume::Volume& v = volume.scene()->volume;

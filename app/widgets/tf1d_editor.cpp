@@ -38,10 +38,20 @@ void drawCurve(ImDrawList* dl, const std::vector<tf::ControlPoint>& pts, int sel
                   i == selected ? 2.5f : 1.0f);
   }
 }
+// The visibility histogram as a line over the editor, its largest bin at 90% of the height.
+void drawVisibility(ImDrawList* dl, const std::vector<double>& bins, ImVec2 p0, float w, float h) {
+  const double most = *std::max_element(bins.begin(), bins.end());
+  if (!(most > 0.0)) return;
+  std::vector<ImVec2> pts(bins.size());
+  for (size_t b = 0; b < bins.size(); ++b)
+    pts[b] = ImVec2(p0.x + (static_cast<float>(b) + 0.5f) / static_cast<float>(bins.size()) * w,
+                    p0.y + h - 0.9f * h * static_cast<float>(bins[b] / most));
+  dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 150, 40, 230), ImDrawFlags_None, 1.5f);
+}
 }  // namespace
 
 bool tf1dEditor(std::vector<tf::ControlPoint>& pts, int& selected, float lo, float hi, const std::vector<double>* hist,
-                bool logScale, bool& editEnded) {
+                bool logScale, bool& editEnded, const std::vector<double>* visibility) {
   editEnded = false;
   const float w = std::max(100.0f, ImGui::GetContentRegionAvail().x), h = 140.0f;
   const ImVec2 p0 = ImGui::GetCursorScreenPos(), p1(p0.x + w, p0.y + h);
@@ -50,6 +60,7 @@ bool tf1dEditor(std::vector<tf::ControlPoint>& pts, int& selected, float lo, flo
   const float span = hi > lo ? hi - lo : 1.0f;
   auto toScreen = [&](float v, float a) { return ImVec2(p0.x + (v - lo) / span * w, p1.y - a * h); };
   if (hist && !hist->empty()) drawHistogramBars(dl, *hist, logScale, p0, w, h);
+  if (visibility && !visibility->empty()) drawVisibility(dl, *visibility, p0, w, h);
   ImGui::InvisibleButton("tf1d", ImVec2(w, h), ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
   const ImVec2 m = ImGui::GetIO().MousePos;

@@ -151,3 +151,31 @@ TEST_CASE("case inspector: the slicer's probe is on its plane, and its cell's ca
     CHECK(((cell.config >> k) & 1) == (v.at(c.x, c.y, c.z) >= iso ? 1 : 0));
   }
 }
+
+TEST_CASE("visibility histogram in the lab: the render job's, the core's for the same view; off, none") {
+  using namespace vislab;
+  app::VolumePipeline p;
+  p.setBlocking(true);
+  p.requestLoad("builtin:ct-phantom:32");
+  p.poll();
+  REQUIRE(p.scene() != nullptr);
+  app::RaycasterSettings rs;
+  rs.volume = "builtin:ct-phantom:32";
+  rs.visibilityHistogram = true;
+  p.update(rs, {}, 40, 30);
+  const auto vh = p.visibility();
+  REQUIRE(vh != nullptr);
+  CHECK(vh->pixels == 40 * 30);
+  CHECK(vh->bins.size() == 256u);
+  // The picture's accumulated opacity over its pixels, as the core sums it for that render.
+  const auto img = p.takeImage();
+  REQUIRE(img != nullptr);
+  double alpha = 0.0;
+  for (const auto& px : img->pixels) alpha += px.w;
+  CHECK(vh->total() == doctest::Approx(alpha).epsilon(1e-4));
+  rs.render.mode = render::Mode::Mip;  // not a compositing mode: the last one stays until it is turned off
+  p.update(rs, {}, 40, 30);
+  rs.visibilityHistogram = false;
+  p.update(rs, {}, 40, 30);
+  CHECK(p.visibility() == nullptr);
+}

@@ -101,7 +101,7 @@ def test_every_render_row_is_a_keyword_with_its_range(binary):
                     "--label-table", "--labels", "--mesh", "--origin",
                     "--out", "--print-command", "--repeat", "--sample-distance", "--series", "--series-range",
                     "--session", "--size", "--spacing", "--tf", "--tf2d", "--time", "--trace-out", "--trace-pixel",
-                    "--view"}
+                    "--view", "--visibility-histogram"}
     assert flags - {r["cli"] for r in rows if r["cli"]} == command_only
     for row in rows:
         name, kind = row["name"], row["kind"]

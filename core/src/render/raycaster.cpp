@@ -1,6 +1,7 @@
 // The CPU ray caster. The functions mirror the GLSL ray caster (shaders/lib/raycast.glsl):
 // sampleVolume, classify, shade, and one composite function per mode.
 #include "vislab/render/raycaster.h"
+#include "vislab/render/visibility_histogram.h"
 #include "vislab/util/pixel_hash.h"
 
 #include "vislab/render/march_plan.h"
@@ -9,8 +10,11 @@
 
 #include "ray_packets.h"
 
+#include "vislab/util/error.h"
 #include "vislab/volume/bound_grid.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -143,6 +147,27 @@ struct Ctx {
 // RayTrace (traceRay, the ray inspector).
 struct NoTrace {
   void sample(const Ctx&, float, glm::vec3, float, glm::vec4, float, glm::vec4, float = 1.0f) {}
+  void skip(float, float) {}
+  void bisect(float) {}
+  void bracket(float, float) {}
+  void stop(RayStop, float) {}
+};
+
+// The visibility histogram's recorder (render/visibility_histogram.h): each sample's share of the ray's opacity,
+// acc.w after it less acc.w before, times what lies in front of the ray's part (1 - the meshes' and parts' A).
+struct VisibilityRec {
+  std::vector<double>& bins;
+  float lo, scale;     // bin = (value - lo) * scale
+  float front = 1.0f;  // the transmittance in front of this part of the ray
+  float before = 0.0f;
+  void sample(const Ctx&, float, glm::vec3, float value, glm::vec4, float, glm::vec4 acc, float = 1.0f) {
+    const float share = acc.w - before;
+    before = acc.w;
+    if (!(share > 0.0f)) return;
+    const int n = static_cast<int>(bins.size());
+    const int b = std::clamp(static_cast<int>((value - lo) * scale), 0, n - 1);
+    bins[static_cast<size_t>(b)] += static_cast<double>(front * share);
+  }
   void skip(float, float) {}
   void bisect(float) {}
   void bracket(float, float) {}
@@ -819,6 +844,51 @@ RayTrace traceRay(const Scene& sc, const RenderSettings& s, const Ray& world, fl
         front = glm::vec4(C, A);
         if (m.w >= 1.0f) out.stop = RayStop::Mesh, out.stopT = t;
       });
+  return out;
+}
+
+double VisibilityHistogram::total() const {
+  double t = 0.0;
+  for (const double b : bins) t += b;
+  return t;
+}
+
+// Here beside traceRay: its recorder is a parameter of the per-mode functions of this file.
+VisibilityHistogram visibilityHistogram(const Scene& sc, const RenderSettings& s, const VolumeCamera& cam, int w, int h,
+                                        int bins) {
+  if (s.mode != Mode::Composite && s.mode != Mode::Tf2d && s.mode != Mode::Mida)
+    throw Error("visibility histogram", "the compositing modes alone (composite, tf2d, mida) accumulate opacity");
+  if (bins < 1) throw Error("visibility histogram", "needs at least 1 bin");
+  VisibilityHistogram out;
+  out.lo = sc.tf.lo, out.hi = sc.tf.hi, out.pixels = std::max(w, 0) * std::max(h, 0);
+  out.bins.assign(static_cast<size_t>(bins), 0.0);
+  if (!sc.volume || sc.volume->empty() || out.pixels == 0) return out;
+  const float scale = out.hi > out.lo ? static_cast<float>(bins) / (out.hi - out.lo) : 0.0f;
+  const MarchPlan plan = planMarch(sc, s);
+  const MarchTransform mt(sc.volume->geometry);
+  const PixelRays camRays(cam, w, h);
+  tbb::enumerable_thread_specific<std::vector<double>> local([&] { return std::vector<double>(out.bins.size()); });
+  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
+    std::vector<double>& mine = local.local();
+    for (int y = rows.begin(); y < rows.end(); ++y)
+      for (int x = 0; x < w; ++x) {
+        const Ray world = camRays(static_cast<float>(x), static_cast<float>(y));
+        const float jitter = s.jitter ? util::pixelHash(x, y, s.jitterSeed) : 0.0f;
+        MeshHit hits[kMaxMeshLayers];
+        const int n = meshHits(sc, world, hits);
+        float front = 1.0f;
+        auto part = [&](const Ray& piece) {
+          VisibilityRec rec{mine, out.lo, scale, front};
+          return castRayPlanned(sc, s, plan, mt, mt(piece), piece.direction, jitter, rec);
+        };
+        if (n == 0)
+          part(world);
+        else
+          throughMeshes(sc, s, world, hits, n, part, [&](int, glm::vec4, glm::vec3, float A) { front = 1.0f - A; });
+      }
+  });
+  for (const auto& l : local)
+    for (size_t b = 0; b < l.size(); ++b) out.bins[b] += l[b];
   return out;
 }
 
