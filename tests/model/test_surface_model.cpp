@@ -16,6 +16,14 @@ std::string tmpPath(const std::string& name) {
   return (fs::temp_directory_path() / ("vislab_surface_model_" + name)).string();
 }
 
+// p waiting for its jobs, with `spec` loaded.
+void loadBlocking(vislab::app::VolumePipeline& p, const std::string& spec) {
+  p.setBlocking(true);
+  p.requestLoad(spec);
+  p.poll();
+  REQUIRE(p.scene() != nullptr);
+}
+
 // A 12 x 10 x 8 segmentation: label 2 on x 1..3, y 1..4, z 1..5 and label 5 on x 6..7, y 6..7, z 5..6.
 vislab::volume::Volume boxes() {
   return vislab::volume::makeVolume({12, 10, 8}, [](int x, int y, int z) {
@@ -29,10 +37,7 @@ vislab::volume::Volume boxes() {
 TEST_CASE("surface model: the surface of the settings' value, the label surfaces, the probe's label") {
   using namespace vislab;
   app::VolumePipeline p;
-  p.setBlocking(true);
-  p.requestLoad("builtin:ct-phantom:48");
-  p.poll();
-  REQUIRE(p.scene() != nullptr);
+  loadBlocking(p, "builtin:ct-phantom:48");
   app::RaycasterSettings rs;
   rs.volume = "builtin:ct-phantom:48";
   rs.surface = true;
@@ -124,10 +129,7 @@ TEST_CASE("surface model: the surface of the settings' value, the label surfaces
 TEST_CASE("case inspector: the slicer's probe is on its plane, and its cell's case is its corners against the value") {
   using namespace vislab;
   app::VolumePipeline p;
-  p.setBlocking(true);
-  p.requestLoad("builtin:ct-phantom:48");
-  p.poll();
-  REQUIRE(p.scene() != nullptr);
+  loadBlocking(p, "builtin:ct-phantom:48");
   const volume::Volume& v = p.scene()->volume;
   app::RaycasterSettings rs;
   rs.volume = "builtin:ct-phantom:48";
@@ -155,10 +157,7 @@ TEST_CASE("case inspector: the slicer's probe is on its plane, and its cell's ca
 TEST_CASE("visibility histogram in the lab: the render job's, the core's for the same view; off, none") {
   using namespace vislab;
   app::VolumePipeline p;
-  p.setBlocking(true);
-  p.requestLoad("builtin:ct-phantom:32");
-  p.poll();
-  REQUIRE(p.scene() != nullptr);
+  loadBlocking(p, "builtin:ct-phantom:32");
   app::RaycasterSettings rs;
   rs.volume = "builtin:ct-phantom:32";
   rs.visibilityHistogram = true;
