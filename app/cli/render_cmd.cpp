@@ -118,11 +118,7 @@ render::RayTrace traceCpu(const SceneData& d, const render::RenderSettings& s, c
 void writeVisibility(const std::string& path, const SceneData& d, const render::RenderSettings& s,
                      const render::VolumeCamera& cam, int w, int h) {
   if (io::detail::extensionOf(path) != ".json") throw Error("--visibility-histogram " + path, "write .json");
-  const render::VisibilityHistogram vh = render::visibilityHistogram(d.scene, s, cam, w, h, 256);
-  const nlohmann::json j = {{"lo", vh.lo},         {"hi", vh.hi},
-                            {"pixels", vh.pixels}, {"total", vh.total()},
-                            {"bins", vh.bins},     {"note", "per bin: opacity x transmittance, summed over pixels"}};
-  const std::string text = j.dump(1) + "\n";
+  const std::string text = render::visibilityJson(render::visibilityHistogram(d.scene, s, cam, w, h, 256));
   io::writeFileAtomic(path, text.data(), text.size());
 }
 

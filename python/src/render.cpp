@@ -13,6 +13,8 @@
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
 #include "vislab/render/settings_fields.h"
+#include "vislab/render/visibility_histogram.h"
+#include "vislab/util/error.h"
 #include "vislab/util/memory.h"
 #include "vislab/util/pixel_hash.h"
 #include "volume_handle.h"
@@ -206,9 +208,28 @@ std::string traceRay(VolumeHandle& vol, int x, int y, int w, int h, const std::s
   const float jitter = s.jitter ? util::pixelHash(x, y, s.jitterSeed) : 0.0f;
   return render::rayTraceJson(render::traceRay(c->data.scene, s, ray, jitter));
 }
+// The visibility histogram of the render of these settings (render/visibility_histogram.h), as JSON.
+std::string visibility(VolumeHandle& vol, int w, int h, const std::string& tf, const std::string& view,
+                       const py::dict& settings, int bins) {
+  app::RaycasterSettings rs = commandDefaults();
+  applySettings(settings, rs);
+  if (rs.gpu) throw py::value_error("backend: the visibility histogram is the CPU's rays'");
+  if (bins < 1 || bins > 65536) throw py::value_error("bins: " + std::to_string(bins) + " is not in 1..65536");
+  Request q{w, h, view, {}};
+  q.in.tf = tf;
+  const auto c = sceneOf(vol, q.in, rs);
+  try {
+    return render::visibilityJson(
+        render::visibilityHistogram(c->data.scene, c->settings, cameraOf(q, rs, c->data), w, h, bins));
+  } catch (const Error& e) {
+    throw py::value_error(e.what());
+  }
+}
 }  // namespace
 
 void bindRender(py::module_& m) {
+  m.def("_visibility_histogram", &visibility, py::arg("volume"), py::arg("width"), py::arg("height"), py::arg("tf"),
+        py::arg("view"), py::arg("settings"), py::arg("bins"));
   m.def("_render", &renderVolume, py::arg("volume"), py::arg("width"), py::arg("height"), py::arg("tf"),
         py::arg("tf2d"), py::arg("view"), py::arg("settings"));
   m.def("_render_session", &renderSession, py::arg("session"), py::arg("is_text"), py::arg("width"), py::arg("height"),

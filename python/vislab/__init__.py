@@ -18,7 +18,8 @@ from ._vislab import (Error, Series, Volume, colormap, compare, filters, glyphs,
 
 __all__ = ["Camera", "Error", "Image", "Series", "Volume", "animate", "colormap", "compare", "filters", "glyphs",
            "isolines", "isosurface", "lic", "png", "presets", "read_mesh", "read_series", "read_volume", "render",
-           "render_session", "render_settings", "smoke", "streamlines", "trace_ray", "write_mesh"]
+           "render_session", "render_settings", "smoke", "streamlines", "trace_ray", "visibility_histogram",
+           "write_mesh"]
 
 _NATIVE = {_np.dtype(t) for t in ("uint8", "int8", "uint16", "int16", "float32")}
 
@@ -150,6 +151,18 @@ def trace_ray(volume, pixel, tf=None, size=(512, 512), camera=None, view="", **s
     x, y = pixel
     text = _vislab._trace_ray(volume, int(x), int(y), w, h, _tf_text(tf, "tf"), view, _settings(camera, settings))
     return _json.loads(text)
+
+
+def visibility_histogram(volume, tf=None, size=(512, 512), camera=None, view="", bins=256, **settings):
+    """The visibility histogram of render(volume, ...) (Correa and Ma 2011), as `vislab render --visibility-histogram`
+    writes it: a dict with "lo", "hi" (the TF's range), "pixels", "total" (the picture's accumulated opacity summed
+    over the pixels) and "bins" (numpy: per bin, its samples' opacity times the transmittance before them, summed).
+    Compositing modes."""
+    w, h = _size(size)
+    out = _json.loads(_vislab._visibility_histogram(volume, w, h, _tf_text(tf, "tf"), view,
+                                                    _settings(camera, settings), int(bins)))
+    out["bins"] = _np.asarray(out["bins"], dtype=_np.float64)
+    return out
 
 
 def render_settings():

@@ -101,7 +101,7 @@ def test_every_render_row_is_a_keyword_with_its_range(binary):
                     "--label-table", "--labels", "--mesh", "--origin",
                     "--out", "--print-command", "--repeat", "--sample-distance", "--series", "--series-range",
                     "--session", "--size", "--spacing", "--tf", "--tf2d", "--time", "--trace-out", "--trace-pixel",
-                    "--view", "--visibility-histogram"}
+                    "--view", "--visibility-histogram"}  # (Python: vislab.visibility_histogram)
     assert flags - {r["cli"] for r in rows if r["cli"]} == command_only
     for row in rows:
         name, kind = row["name"], row["kind"]
@@ -244,3 +244,19 @@ def test_a_forked_process_renders(head):
         os.waitpid(pid, 0)
         pytest.fail("the forked child hung")
     assert os.waitstatus_to_exitcode(status) == 0
+
+
+def test_visibility_histogram_as_the_command_line_writes_it(binary, tmp_path):
+    """vislab.visibility_histogram gives `render --visibility-histogram`'s bins for the same settings; its total is the
+    accumulated opacity of render()'s picture summed over the pixels; MIP is refused."""
+    head = vislab.read_volume(MRI_HEAD)
+    out = tmp_path / "v.json"
+    binary("render", MRI_HEAD, "--size", "40x30", "--visibility-histogram", out)
+    cli = json.loads(out.read_text())
+    vh = vislab.visibility_histogram(head, size=(40, 30))
+    assert vh["pixels"] == cli["pixels"] == 1200
+    np.testing.assert_allclose(vh["bins"], cli["bins"], rtol=1e-12, atol=0)
+    rgba = np.asarray(vislab.render(head, size=(40, 30)))
+    assert vh["total"] == pytest.approx(float(rgba[..., 3].astype(np.float64).sum()), rel=1e-4)
+    with pytest.raises(ValueError, match="compositing"):
+        vislab.visibility_histogram(head, size=(8, 8), mode="mip")

@@ -16,6 +16,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -845,6 +846,13 @@ RayTrace traceRay(const Scene& sc, const RenderSettings& s, const Ray& world, fl
         if (m.w >= 1.0f) out.stop = RayStop::Mesh, out.stopT = t;
       });
   return out;
+}
+
+std::string visibilityJson(const VisibilityHistogram& vh) {
+  const nlohmann::json j = {{"lo", vh.lo},         {"hi", vh.hi},
+                            {"pixels", vh.pixels}, {"total", vh.total()},
+                            {"bins", vh.bins},     {"note", "per bin: opacity x transmittance, summed over pixels"}};
+  return j.dump(1) + "\n";
 }
 
 double VisibilityHistogram::total() const {

@@ -3,6 +3,7 @@
 // 2011): per bin of the TF's value range, how much the samples of those values add to the picture, each sample's
 // opacity times the transmittance in front of it (a_i prod_{j<i} (1 - a_j)), summed over the image's pixels. A bin
 // whose TF is opaque but whose samples lie behind others shows as low: what the TF's opacity hides.
+#include <string>
 #include <vector>
 
 #include "vislab/render/raycaster.h"
@@ -23,5 +24,7 @@ struct VisibilityHistogram {
 // behind them and add no bin. Throws vislab::Error for another mode or fewer than 1 bin.
 VisibilityHistogram visibilityHistogram(const Scene& scene, const RenderSettings& s, const VolumeCamera& cam, int w,
                                         int h, int bins = 256);
+// As JSON: {"lo", "hi", "pixels", "total", "bins": [...], "note"} (render --visibility-histogram, Python's).
+std::string visibilityJson(const VisibilityHistogram& vh);
 
 }  // namespace vislab::render
