@@ -192,6 +192,7 @@ void addLabels(const app::RaycasterSettings& rs, SceneData& d, ProgressLine& lin
   }
   if (surfaces) d.labelMeshes = std::move(sg.surfaces);
   for (const int l : sg.missing) std::fprintf(stderr, "note: label %d is not in %s\n", l, rs.labels.c_str());
+  if (!sg.gridNote.empty()) std::fprintf(stderr, "note: %s\n", sg.gridNote.c_str());
 }
 
 // The meshes of the settings (the mesh file, the iso-surface) in the settings' colour and opacity.

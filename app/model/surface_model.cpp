@@ -61,6 +61,7 @@ void addLabels(MeshBundle& b, const MeshBundle* previous, const std::string& lab
     b.segmentation = std::make_shared<volume::Volume>(std::move(sg.labels));
     for (const int m : sg.missing)
       b.note += (b.note.empty() ? "" : "; ") + ("label " + std::to_string(m) + " is not there");
+    if (!sg.gridNote.empty()) b.note += (b.note.empty() ? "" : "; ") + sg.gridNote;
     if (!keepSurfaces) b.labels = std::make_shared<std::vector<surface::LabelSurface>>(std::move(sg.surfaces));
   }
 }

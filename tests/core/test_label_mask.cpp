@@ -3,10 +3,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "render_scene.h"
+#include "vislab/io/volume_io.h"
 #include "vislab/render/ray_trace.h"
 #include "vislab/render/raycaster.h"
+#include "vislab/surface/label_surfaces.h"
 #include "vislab/volume/labels.h"
 
 namespace r = vislab::render;
@@ -171,4 +174,22 @@ TEST_CASE("labels on the grid: past 255 labels the indices are 16-bit, and a mas
     CHECK(mip > 4.99f);  // 5 times 1 / 299 rounded
     CHECK(mip < 5.5f);
   }
+}
+
+TEST_CASE("a segmentation on another grid: resampled to the scan's with a note; outside it, a note of that") {
+  Ramp rp;
+  const std::string path = (std::filesystem::temp_directory_path() / "vislab_grid_note.nii").string();
+  vislab::io::writeVolume(path, rp.seg);  // the scan's own grid: no note
+  CHECK(vislab::surface::readSegmentation(path, "", "", false, &rp.v, {}).gridNote.empty());
+  vol::Volume coarse = vol::makeVolume({2, 2, 8}, [](int, int, int z) { return z == 2 ? 1.0f : 0.0f; });
+  coarse.geometry = vol::geometryFrom({2.0, 2.0, 2.0}, glm::dmat3(1.0), {0.0, 0.0, 0.0}, false, "coarse");
+  vislab::io::writeVolume(path, coarse);
+  auto sg = vislab::surface::readSegmentation(path, "", "", false, &rp.v, {});
+  CHECK(sg.gridNote.find("resampled") != std::string::npos);
+  CHECK(sg.onGrid.at(1, 1, 4) == 1.0f);  // coarse voxel 2 is the scan's z = 4
+  coarse.geometry = vol::geometryFrom({2.0, 2.0, 2.0}, glm::dmat3(1.0), {500.0, 0.0, 0.0}, false, "far");
+  vislab::io::writeVolume(path, coarse);
+  sg = vislab::surface::readSegmentation(path, "", "", false, &rp.v, {});
+  CHECK(sg.gridNote.find("falls on") != std::string::npos);
+  std::filesystem::remove(path);
 }

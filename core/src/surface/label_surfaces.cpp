@@ -9,6 +9,20 @@
 
 namespace vislab::surface {
 
+namespace {
+std::string dimsText(glm::ivec3 d) {
+  return std::to_string(d.x) + " x " + std::to_string(d.y) + " x " + std::to_string(d.z);
+}
+
+// What the mask and the overlay make of a segmentation on another grid than the scan's (labelIndices resamples it).
+std::string gridNote(const volume::Volume& seg, const volume::Volume& onto, const volume::Volume& onGrid) {
+  if (seg.dims == onto.dims && seg.geometry.indexToWorld() == onto.geometry.indexToWorld()) return "";
+  if (!(onGrid.maxValue > 0.0f)) return "no label shown (of " + dimsText(seg.dims) + ") falls on the scan's voxels";
+  return "the labels' grid (" + dimsText(seg.dims) + ") is not the scan's (" + dimsText(onto.dims) +
+         "): resampled to it, nearest voxel";
+}
+}  // namespace
+
 volume::Label labelLook(const volume::LabelTable& table, int value) {
   if (const volume::Label* l = table.find(value)) return *l;
   return {value, volume::defaultLabelColor(value), 1.0f, std::to_string(value), true};
@@ -51,6 +65,7 @@ Segmentation readSegmentation(const std::string& path, const std::string& tableP
     const std::vector<int> onGrid = only.empty() ? volume::labelValues(sg.labels, path) : only;
     sg.onGrid = volume::labelIndices(sg.labels, onGrid, *onto);
     for (const int l : onGrid) sg.gridLabels.push_back(labelLook(sg.table, l));
+    sg.gridNote = gridNote(sg.labels, *onto, sg.onGrid);
   }
   if (surfaces) sg.surfaces = labelSurfaces(sg.labels, path, sg.table, only, s, &sg.missing);
   return sg;

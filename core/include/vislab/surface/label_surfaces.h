@@ -39,6 +39,8 @@ struct Segmentation {
   std::vector<int> missing;
   volume::Volume onGrid;                  // empty without `onto`
   std::vector<volume::Label> gridLabels;  // gridLabels[k - 1]: the label of onGrid's index k
+  // Where the labels' grid is not onto's: that they were resampled to it (nearest voxel), or that they lie outside it.
+  std::string gridNote;
 };
 Segmentation readSegmentation(const std::string& path, const std::string& tablePath, const std::string& shown,
                               bool surfaces, const volume::Volume* onto, const IsosurfaceSettings& s);
