@@ -41,13 +41,11 @@ void throwIfCancelled(const io::LoadProgress& p) {
 // not change, the rest read at once.
 void addLabels(MeshBundle& b, const MeshBundle* previous, const std::string& labels, const std::string& table,
                const std::string& shown, int smooth, const VolumeScene* scene, io::LoadProgress& p) {
-  // The label surfaces and the labels on the grid: each kept where it did not change, the rest read at once.
   const bool keepSurfaces = previous && previous->labelsKey == b.labelsKey,
              keepGrid = previous && previous->gridKey == b.gridKey;
   if (keepSurfaces) b.labels = previous->labels;
   if (keepGrid) b.labelGrid = previous->labelGrid, b.gridLabels = previous->gridLabels;
-  if (keepSurfaces && keepGrid && previous)
-    b.segmentation = previous->segmentation, b.labelTable = previous->labelTable;
+  if (keepSurfaces && keepGrid) b.segmentation = previous->segmentation, b.labelTable = previous->labelTable;
   if (!labels.empty() && (!keepSurfaces || !keepGrid)) {
     p.step = "label surfaces";
     surface::IsosurfaceSettings is;
@@ -117,21 +115,18 @@ void SurfaceModel::start(const RaycasterSettings& rs, const std::shared_ptr<cons
     p.step = "building the BVH";
     // Slots 0 and 1 always (the surface, the file: SceneMeshes passes over empty ones), so withLooks recolours them.
     std::vector<render::SceneMesh> list = {{b->surface.get()}, {b->file.get()}};
-    size_t triangles = (b->surface ? b->surface->triangles.size() : 0) + (b->file ? b->file->triangles.size() : 0);
+    size_t triangles = 0;
     if (b->labels)
       for (const auto& ls : *b->labels)
         if (ls.label.visible) {
           list.push_back({&ls.mesh, ls.label.color, ls.label.opacity});
           triangles += ls.mesh.triangles.size();
         }
-    const bool labelled = list.size() > 2;
-    if (labelled && (b->surface || b->file)) {
-      const size_t bare = (b->surface ? b->surface->triangles.size() : 0) + (b->file ? b->file->triangles.size() : 0);
-      if (bare > 0)
-        b->bareMeshes =
-            std::make_unique<render::SceneMeshes>(std::vector<render::SceneMesh>(list.begin(), list.begin() + 2));
-    }
-    if (triangles > 0) b->meshes = std::make_unique<render::SceneMeshes>(std::move(list));
+    const size_t bare = (b->surface ? b->surface->triangles.size() : 0) + (b->file ? b->file->triangles.size() : 0);
+    if (list.size() > 2 && bare > 0)  // the surface and the file alone, for the slicer while its labels show
+      b->bareMeshes =
+          std::make_unique<render::SceneMeshes>(std::vector<render::SceneMesh>(list.begin(), list.begin() + 2));
+    if (triangles + bare > 0) b->meshes = std::make_unique<render::SceneMeshes>(std::move(list));
     b->ms = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return std::shared_ptr<const MeshBundle>(std::move(b));
   });

@@ -198,6 +198,13 @@ size_t occlusionKey(const RaycasterSettings& rs, const VolumeScene* sc, unsigned
   return k;
 }
 
+// The labels' mask and the slicer's labels into a scene whose volume is set, where they lie on its grid.
+void attachLabels(render::Scene& scene, const volume::Volume* keep, const render::SliceLabels* sliceLabels) {
+  const glm::ivec3 dims = scene.volume->dims;
+  scene.keep = keep && keep->dims == dims ? keep : nullptr;
+  scene.sliceLabels = sliceLabels && sliceLabels->indices->dims == dims ? sliceLabels : nullptr;
+}
+
 // A hash of everything that changes the picture: the settings (raycaster_fields.h), the scene and the size.
 size_t renderKey(const RaycasterSettings& rs, const VolumeScene* sc, int w, int h, unsigned revision) {
   size_t k = std::hash<const void*>{}(sc) ^ revision * 2654435761u;
@@ -674,36 +681,34 @@ void VolumePipeline::startRender(const RaycasterSettings& rs, int w, int h, size
   job_->dragging = dragging_;
   auto renderMs = job_->renderMs;
   auto visibility = job_->visibility;
-  const bool compositing =
-      s.mode == render::Mode::Composite || s.mode == render::Mode::Tf2d || s.mode == render::Mode::Mida;
-  const bool wantVisibility = rs.visibilityHistogram && compositing && sc == scene_ && !dragging_;
-  job_->result = std::async(
-      std::launch::async,
-      [sc, grads, compact, meshes, keep, sliceLabels, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion, renderMs,
-       visibility, wantVisibility, clock = clock_]() -> std::shared_ptr<render::Image> {
-        const auto t0 = clock();
-        render::Scene scene;
-        setVolumeAndGradients(scene, *sc, grads.get(), s);
-        scene.occlusion = occlusion.get();
-        scene.meshes = meshes.get();
-        scene.keep = keep && keep->dims == sc->volume.dims ? keep.get() : nullptr;
-        scene.sliceLabels = sliceLabels && sliceLabels->indices->dims == sc->volume.dims ? sliceLabels.get() : nullptr;
-        scene.tf = tf::makeTable(tfn, lo, hi);
-        scene.tf2d = tf2;
-        render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
-        render::classifyBricks(bricks, scene.tf);
-        scene.bricks = &bricks;
-        scene.skipBound = &sc->skipBound;
-        scene.compact = compact.get();
-        scene.compactGradients = grads ? &grads->compactGradients : nullptr;
-        auto img = std::make_shared<render::Image>();
-        if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
-        *renderMs = millisecondsBetween(t0, clock());
-        if (wantVisibility)  // the same scene's rays again, recorded into the bins
-          *visibility = std::make_shared<const render::VisibilityHistogram>(
-              render::visibilityHistogram(scene, s, cam, w, h, 256));
-        return img;
-      });
+  const bool wantVisibility =
+      rs.visibilityHistogram && render::accumulatesOpacity(s.mode) && sc == scene_ && !dragging_;
+  job_->result =
+      std::async(std::launch::async,
+                 [sc, grads, compact, meshes, keep, sliceLabels, cancel, s, tfn, lo, hi, tf2, cam, w, h, occlusion,
+                  renderMs, visibility, wantVisibility, clock = clock_]() -> std::shared_ptr<render::Image> {
+                   const auto t0 = clock();
+                   render::Scene scene;
+                   setVolumeAndGradients(scene, *sc, grads.get(), s);
+                   scene.occlusion = occlusion.get();
+                   scene.meshes = meshes.get();
+                   attachLabels(scene, keep.get(), sliceLabels.get());
+                   scene.tf = tf::makeTable(tfn, lo, hi);
+                   scene.tf2d = tf2;
+                   render::BrickGrid bricks = sc->bricks;  // the TF decides which bricks are empty: classify a copy
+                   render::classifyBricks(bricks, scene.tf);
+                   scene.bricks = &bricks;
+                   scene.skipBound = &sc->skipBound;
+                   scene.compact = compact.get();
+                   scene.compactGradients = grads ? &grads->compactGradients : nullptr;
+                   auto img = std::make_shared<render::Image>();
+                   if (!render::renderImage(scene, s, cam, w, h, *img, cancel.get())) return nullptr;
+                   *renderMs = millisecondsBetween(t0, clock());
+                   if (wantVisibility)  // the same scene's rays again, recorded into the bins
+                     *visibility = std::make_shared<const render::VisibilityHistogram>(
+                         render::visibilityHistogram(scene, s, cam, w, h, 256));
+                   return img;
+                 });
 }
 
 glm::ivec3 VolumePipeline::previewDims(glm::ivec3 d) {
@@ -965,8 +970,7 @@ bool VolumePipeline::trace(const RaycasterSettings& rs, glm::ivec2 px, int w, in
   const auto keep = surfaces_.keep(rs);
   const auto sliceLabels = surfaces_.sliceLabels(rs);
   scene.meshes = meshes.get();
-  scene.keep = keep && keep->dims == sc.volume.dims ? keep.get() : nullptr;
-  scene.sliceLabels = sliceLabels && sliceLabels->indices->dims == sc.volume.dims ? sliceLabels.get() : nullptr;
+  attachLabels(scene, keep.get(), sliceLabels.get());
   const auto cam = volumeCamera(rs, sc.volume.geometry, sc.volume.dims, w, h);
   const render::Ray ray = cam.ray(static_cast<float>(px.x), static_cast<float>(px.y), w, h);
   const render::RenderSettings& s = rs.render;

@@ -798,7 +798,7 @@ glm::vec4 traceVolumePart(const Scene& sc, const RenderSettings& s, const MarchP
   RayTrace piece;
   Tracer tracer{piece, false, false, std::nullopt};
   const glm::vec4 c = castRayPlanned(sc, s, plan, mt, mt(part), part.direction, jitter, tracer);
-  const bool over = s.mode == Mode::Composite || s.mode == Mode::Tf2d || s.mode == Mode::Mida;
+  const bool over = accumulatesOpacity(s.mode);
   for (RaySample r : piece.samples) {
     if (over)
       r.acc = glm::vec4(glm::vec3(front) + (1.0f - front.w) * glm::vec3(r.acc), front.w + (1.0f - front.w) * r.acc.w);
@@ -864,7 +864,7 @@ double VisibilityHistogram::total() const {
 // Here beside traceRay: its recorder is a parameter of the per-mode functions of this file.
 VisibilityHistogram visibilityHistogram(const Scene& sc, const RenderSettings& s, const VolumeCamera& cam, int w, int h,
                                         int bins) {
-  if (s.mode != Mode::Composite && s.mode != Mode::Tf2d && s.mode != Mode::Mida)
+  if (!accumulatesOpacity(s.mode))
     throw Error("visibility histogram", "the compositing modes alone (composite, tf2d, mida) accumulate opacity");
   if (bins < 1) throw Error("visibility histogram", "needs at least 1 bin");
   VisibilityHistogram out;

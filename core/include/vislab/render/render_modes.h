@@ -57,5 +57,9 @@ inline const ModeRow& modeRow(Mode m) {
   const auto i = static_cast<size_t>(m);
   return i < std::size(kModes) ? kModes[i] : kModes[static_cast<size_t>(Mode::Composite)];
 }
+// Whether m accumulates opacity front to back (composite, the 2D TF, MIDA: the rows ParaView draws as composite).
+inline bool accumulatesOpacity(Mode m) {
+  return modeRow(m).paraview == ParaViewMode::Composite;
+}
 
 }  // namespace vislab::render
